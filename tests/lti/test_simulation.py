@@ -3,11 +3,16 @@
 References: python-control's own ``forced_response`` (an independent
 simulation), and the closed-form response of a first-order system
 ``x' = -a x + b u`` to a constant and to a ramp input (for which the
-first-order hold is exact), with its derivatives by hand.
+first-order hold is exact), with its derivatives by hand; for models of
+several states, the whole augmented system (model and sensitivity
+equations) discretised by one ``scipy.linalg.expm`` and stepped sample by
+sample in long double, and central differences of ``simulate``.
 """
 
 import control
 import numpy as np
+import pytest
+from scipy import linalg
 
 import unsteady_ss as us
 from unsteady_ss.lti.simulation import simulate, simulate_with_sensitivities
@@ -60,3 +65,110 @@ def test_sensitivity_equations_match_the_closed_form_derivatives():
     assert len(sens) == 5
     for got, want in zip(sens, expected, strict=True):
         assert np.allclose(got[:, 0], want, rtol=1e-11, atol=1e-13)
+
+
+def _sequential(phi, forcing, start):
+    """z_{k+1} = phi z_k + f_k one sample at a time, in long double (the reference)."""
+    phi = phi.astype(np.longdouble)
+    z = np.empty(forcing.shape, dtype=np.longdouble)
+    z[:, 0] = start
+    for k in range(forcing.shape[1] - 1):
+        z[:, k + 1] = phi @ z[:, k] + forcing[:, k]
+    return z.astype(float)
+
+
+@pytest.mark.parametrize("n_samples", [1, 2, 7, 64, 1201])
+def test_prefix_recursion_matches_the_step_by_step_recursion(n_samples):
+    # A defective (Jordan) double eigenvalue at 1, a lightly damped complex
+    # pair and a slowly growing mode, three columns with their own starts.
+    from unsteady_ss.lti.simulation import prefix_recursion
+    rng = np.random.default_rng(11)
+    phi = np.array([[1.0, 0.025, 0.01, 0.0, 0.0], [0.0, 1.0, 0.02, 0.0, 0.0],
+                    [0.0, 0.0, 0.98, 0.15, 0.0], [0.0, 0.0, -0.15, 0.98, 0.01],
+                    [0.0, 0.0, 0.0, 0.0, 1.002]])
+    forcing = rng.normal(size=(5, n_samples, 3))
+    start = rng.normal(size=(5, 3))
+    got = prefix_recursion(phi, forcing, start)
+    ref = _sequential(phi, forcing, start)
+    assert got.shape == ref.shape
+    assert np.max(np.abs(got - ref)) <= 1e-13 * np.max(np.abs(ref))
+
+
+def _augmented_reference(a, b, c, d, derivs, u, dt, x0, n_x0):
+    """Outputs and sensitivities from the whole augmented system [x; x_theta_1; ...]:
+    its first-order hold by one scipy expm, written out here (x_{k+1} = Phi x_k
+    + (G1 - G2) u_k + G2 u_{k+1}), and the step-by-step recursion in long double."""
+    n, m = b.shape
+    p = len(derivs)
+    big_a, big_b = np.zeros((n * (1 + p), n * (1 + p))), np.zeros((n * (1 + p), m))
+    big_a[:n, :n], big_b[:n] = a, b
+    for i, (da, db, _, _) in enumerate(derivs):
+        r = slice(n * (i + 1), n * (i + 2))
+        big_a[r, r], big_a[r, :n], big_b[r] = a, da, db
+    na = big_a.shape[0]
+    hold = np.zeros((na + 2 * m, na + 2 * m))
+    hold[:na, :na], hold[:na, na:na + m], hold[na:na + m, na + m:] = big_a * dt, big_b * dt, np.eye(m)
+    e = linalg.expm(hold)
+    phi, g1, g2 = e[:na, :na], e[:na, na:na + m], e[:na, na + m:]
+    drive = (g1 - g2) @ u.T
+    drive[:, :-1] += g2 @ u[1:].T
+    start = np.zeros(n * (1 + p))
+    start[:n] = x0
+    states = [_sequential(phi, drive[:, :, None], start[:, None])[:, :, 0]]
+    for i in range(n_x0):  # dx/dx0_i: the free response from e_i
+        e = np.zeros(n)
+        e[i] = 1.0
+        states.append(_sequential(phi[:n, :n], np.zeros((n, u.shape[0], 1)), e[:, None])[:, :, 0])
+    x = states[0][:n].T
+    y = x @ c.T + u @ d.T
+    sens = [states[0][n * (i + 1):n * (i + 2)].T @ c.T + x @ dc.T + u @ dd.T
+            for i, (_, _, dc, dd) in enumerate(derivs)]
+    return y, sens + [s.T @ c.T for s in states[1:]]
+
+
+@pytest.mark.parametrize(("n", "m", "q", "p", "n_x0"), [(4, 1, 4, 4, 0), (4, 2, 3, 3, 2),
+                                                        (6, 1, 2, 0, 3), (14, 1, 7, 4, 0)])
+def test_sensitivities_of_several_states_match_the_augmented_recursion(n, m, q, p, n_x0):
+    # Random models (the first two states a double integrator: a defective
+    # eigenvalue) and matrix derivatives; the reference integrates the
+    # augmented system as a whole, sample by sample in long double.
+    rng = np.random.default_rng(n + 10 * p)
+    a = rng.normal(size=(n, n)) - 2.0 * np.eye(n)
+    a[:2] = 0.0
+    a[0, 1] = 1.0
+    b, c, d = rng.normal(size=(n, m)), rng.normal(size=(q, n)), rng.normal(size=(q, m))
+    derivs = [tuple(rng.normal(size=x.shape) for x in (a, b, c, d)) for _ in range(p)]
+    u, x0, dt = rng.normal(size=(400, m)), rng.normal(size=n), 0.025
+    y, sens = simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0)
+    y_ref, sens_ref = _augmented_reference(a, b, c, d, derivs, u, dt, x0, n_x0)
+    assert np.max(np.abs(y - y_ref)) <= 1e-12 * np.max(np.abs(y_ref))
+    assert len(sens) == p + n_x0
+    for got, ref in zip(sens, sens_ref, strict=True):
+        assert got.shape == (400, q)
+        assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+
+
+def test_sensitivities_match_central_differences_of_simulate():
+    # The quasi-steady Navion (4 states, a defective double integrator) with
+    # its four Table 1 derivatives: the sensitivity equations against central
+    # differences of `simulate` (the other simulation path), step 1e-5.
+    ac = us.navion()
+    builder = ParameterModel(ac, "quasisteady")
+    start = {"CLa_t": 3.0, "Cmq": -18.0, "Czde": -0.5, "Cmde": -1.2}
+    base = builder(start)
+    mats = [np.asarray(x, float) for x in (base.A, base.B, base.C, base.D)]
+    t = np.arange(0, 30, 1 / 40)
+    u = (0.02 * np.sign(np.sin(0.8 * t)))[:, None]
+    derivs, fd = [], []
+    for k, v in start.items():
+        h = 1e-5 * abs(v)
+        plus, minus = builder({**start, k: v + h}), builder({**start, k: v - h})
+        derivs.append(tuple((np.asarray(p1, float) - np.asarray(m1, float)) / (2 * h)
+                            for p1, m1 in zip((plus.A, plus.B, plus.C, plus.D),
+                                              (minus.A, minus.B, minus.C, minus.D), strict=True)))
+        fd.append((simulate(plus.A, plus.B, plus.C, plus.D, u, t[1])
+                   - simulate(minus.A, minus.B, minus.C, minus.D, u, t[1])) / (2 * h))
+    y, sens = simulate_with_sensitivities(*mats, derivs, u, t[1], None, 0)
+    assert np.allclose(y, simulate(*mats, u, t[1]), rtol=0, atol=1e-12 * np.max(np.abs(y)))
+    for got, ref in zip(sens, fd, strict=True):
+        assert np.max(np.abs(got - ref)) <= 1e-6 * np.max(np.abs(ref))

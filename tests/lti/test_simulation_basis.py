@@ -19,10 +19,10 @@ from unsteady_ss.lti import simulation as sim
 from unsteady_ss.lti.simulation import block_diagonal_basis, foh_matrices, simulate
 
 
-@pytest.fixture(autouse=True, params=["block basis", "whole Schur basis"])
+@pytest.fixture(autouse=True, params=["block basis", "prefix recursion"])
 def path(request, monkeypatch):
     """Every test on both paths of simulate (long and short records)."""
-    monkeypatch.setattr(sim, "BASIS_MIN_SAMPLES", 0 if request.param == "block basis" else 10**9)
+    monkeypatch.setattr(sim, "PREFIX_MAX_WORK", 0 if request.param == "block basis" else 1e30)
     return request.param
 
 
@@ -125,18 +125,21 @@ def test_a_long_free_decay_is_flushed_to_zero_not_left_subnormal(path):
     assert np.all(np.abs(y[50:, 1][~normal]) < 2 * sim.FLUSH_BELOW)
 
 
-def test_short_records_take_the_whole_schur_path_and_agree_with_the_basis(monkeypatch):
+def test_short_records_take_the_prefix_path_and_agree_with_the_basis(monkeypatch):
+    # The default dispatch: up to n N log2(N) = PREFIX_MAX_WORK no basis is
+    # built; one sample more and the basis is used; the two paths agree.
     rng = np.random.default_rng(5)
     a, _, _ = _real_modal_system(rng)
     b, c, d = rng.normal(size=(5, 1)), rng.normal(size=(2, 5)), rng.normal(size=(2, 1))
-    monkeypatch.setattr(sim, "BASIS_MIN_SAMPLES", 1500)  # the default, not the fixture's
+    monkeypatch.setattr(sim, "PREFIX_MAX_WORK", 5 * 1499 * np.log2(1499))  # the fixture's undone
     u = rng.normal(size=(1499, 1))
+    assert sim.uses_prefix(5, 1499) and not sim.uses_prefix(5, 1500)
     calls = []
     monkeypatch.setattr(sim, "block_diagonal_basis", lambda m: calls.append(m) or
                         block_diagonal_basis(m))
     short = simulate(a, b, c, d, u, 0.01)
     assert not calls
-    longer = simulate(a, b, c, d, np.vstack([u, u]), 0.01)
+    longer = simulate(a, b, c, d, np.vstack([u, u[:1]]), 0.01)
     assert len(calls) == 1
     assert np.max(np.abs(longer[:u.shape[0]] - short)) < 1e-12 * np.max(np.abs(short))
 
@@ -188,7 +191,7 @@ def test_long_record_sensitivities_match_the_closed_form_and_the_short_path(monk
     #   x = x0 e^{-at} + (b/a)(1 - e^{-at}),
     #   dy/da = c [-t x0 e^{-at} - (b/a^2)(1 - e^{-at}) + (b/a) t e^{-at}],
     #   dy/db = c (1 - e^{-at}) / a,  dy/dc = x,  dy/dd = 1,  dy/dx0 = c e^{-at}.
-    monkeypatch.setattr(sim, "BASIS_MIN_SAMPLES", 1500)
+    monkeypatch.setattr(sim, "PREFIX_MAX_WORK", 0)  # the long-record path
     a, b, c, d, x0 = 0.8, 1.5, 3.0, -0.2, 0.4
     mats = (np.array([[-a]]), np.array([[b]]), np.array([[c]]), np.array([[d]]))
     one, zero = np.ones((1, 1)), np.zeros((1, 1))
@@ -205,7 +208,7 @@ def test_long_record_sensitivities_match_the_closed_form_and_the_short_path(monk
     assert np.allclose(y[:, 0], c * x + d, rtol=1e-12, atol=1e-14)
     for got, ref in zip(sens, expected, strict=True):
         assert np.allclose(got[:, 0], ref, rtol=1e-10, atol=1e-12)
-    monkeypatch.setattr(sim, "BASIS_MIN_SAMPLES", 10**9)  # the Schur path, same record
+    monkeypatch.setattr(sim, "PREFIX_MAX_WORK", 1e30)  # the prefix path, same record
     y_short, sens_short = sim.simulate_with_sensitivities(*mats, derivs, u, dt, np.array([x0]), 1)
     assert np.allclose(y, y_short, rtol=1e-12, atol=1e-14)
     for got, ref in zip(sens, sens_short, strict=True):

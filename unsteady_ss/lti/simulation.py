@@ -2,10 +2,13 @@
 
 Inputs are sampled and taken as linear between samples (first-order hold);
 the discretisation is exact for such inputs (the matrix exponential of an
-augmented matrix, :func:`foh_matrices`). The recursion runs in the complex
-Schur basis of the transition matrix, one compiled first-order filter
-(``scipy.signal.lfilter``) per coordinate, which also handles defective
-(Jordan) eigenvalues such as an aircraft model's double integrator.
+augmented matrix, :func:`foh_matrices`). Short records run the recursion
+``x_{k+1} = Phi x_k + drive_k`` by recursive doubling over the whole record
+(:func:`prefix_recursion`, a few dense matrix products); long ones in a
+block-diagonal basis of ``A``, one compiled first-order filter
+(``scipy.signal.lfilter``) per mode and a small triangular recursion per
+cluster of close eigenvalues. Both handle defective (Jordan) eigenvalues
+such as an aircraft model's double integrator.
 
 :func:`simulate_with_sensitivities` integrates a model together with its
 *sensitivity equations* ``x_theta' = A x_theta + A_theta x + B_theta u``,
@@ -22,8 +25,8 @@ from scipy.linalg import lapack
 from .._threads import single_blas_thread
 from .._validation import as_float_array, as_positive_scalar
 
-__all__ = ["block_diagonal_basis", "foh_matrices", "simulate", "simulate_with_sensitivities",
-           "system_matrices", "triangular_recursion"]
+__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_recursion", "simulate",
+           "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
 
 
 def system_matrices(a, b, c, d):
@@ -99,11 +102,13 @@ CLUSTER_TOLERANCE = 1e-3
 #: Largest condition number accepted for the block-diagonalising basis;
 #: above it the whole model is one cluster (the triangular Schur recursion).
 MAX_BASIS_CONDITION = 1e6
-#: Records shorter than this run in the Schur basis of the whole model (no
-#: block-diagonal basis): measured for the 14-state Navion, the basis costs
-#: 1.4 times more than it saves at 1201 samples, breaks even near 1500 and
-#: saves 1.3 / 1.6 / 6 times at 2000 / 3000 / 5000.
-BASIS_MIN_SAMPLES = 1500
+#: Records with ``n N log2(N)`` up to this (n states, N samples) run by the
+#: dense prefix recursion (:func:`prefix_recursion`, work ``n^2 N log2 N``),
+#: longer ones in the block-diagonal basis (work ``~n N`` plus the basis):
+#: measured on one core, random stable models, the prefix recursion is 2.7
+#: to 5 times faster at N = 1201 for n = 4 to 50 states, and the two break
+#: even near N = 3e4 / 6e3 / 3e3 / 3e3 for n = 4 / 14 / 30 / 50.
+PREFIX_MAX_WORK = 1.5e6
 #: A cluster's ``Phi`` whose strictly lower part is below this, relative to
 #: its largest entry (rounding of the block-diagonal basis), is taken as
 #: triangular and run in real arithmetic.
@@ -221,9 +226,9 @@ def simulate(a, b, c, d, u, dt, x0=None):
     basis). The record is run in chunks of :data:`SIM_CHUNK` samples, each
     mode's filter state carried over, the outputs of a chunk one matrix
     product while it is in cache: O(n N) recursion work plus O(n p N) in
-    BLAS, instead of N Python-level steps or O(n^2 N) dense work. Records
-    shorter than :data:`BASIS_MIN_SAMPLES` run in the complex Schur basis of
-    the whole model instead.
+    BLAS, instead of N Python-level steps or O(n^2 N) dense work. Short
+    records (:func:`uses_prefix`) run the dense recursion by recursive
+    doubling instead (:func:`prefix_recursion`), which needs no basis.
 
     Parameters
     ----------
@@ -257,8 +262,8 @@ def simulate(a, b, c, d, u, dt, x0=None):
     if n == 0:
         return u @ d.T
     phi, g1, g2 = foh_matrices(a, b, dt)
-    if n_samples < BASIS_MIN_SAMPLES:  # the basis costs more than it saves
-        return _checked(_whole_schur_outputs(phi, g1, g2, c, d, u, x0))
+    if uses_prefix(n, n_samples):  # the basis costs more than it saves
+        return _checked(_prefix_outputs(phi, g1, g2, c, d, u, x0))
     v, v_inv, ranges = block_diagonal_basis(a)
     # the discretisation in the block basis (block diagonal, as A there)
     a_blk, phi_blk, c_blk = v_inv @ a @ v, v_inv @ phi @ v, c @ v
@@ -309,29 +314,23 @@ def _checked(y):
     return y
 
 
-def _whole_schur_outputs(phi, g1, g2, c, d, u, x0):
-    """Outputs by the FOH recursion in the complex Schur basis of the whole ``Phi``.
+def uses_prefix(n, n_samples):
+    """Whether a record of `n_samples` of an `n`-state model runs by the prefix recursion.
 
-    For short records: the scalar recursions of the triangular form, last
-    coordinate first, each driven by the ones after it (``lfilter``); O(n^2
-    N) work but no basis to build.
+    True when ``n N log2(N)`` is at most :data:`PREFIX_MAX_WORK`.
     """
-    n, n_samples = phi.shape[0], u.shape[0]
-    drive = u @ (g1 - g2).T
-    drive[:-1] += u[1:] @ g2.T  # drive_k = (G1 - G2) u_k + G2 u_{k+1}
-    tri, q = linalg.schur(phi, output="complex")
-    qh = q.conj()
-    forcing = drive @ qh.real + 1j * (drive @ qh.imag)  # Q^H drive_k (real @ complex is slow)
-    start = np.zeros(n, dtype=complex) if x0 is None else q.conj().T @ np.asarray(x0, complex)
-    z = np.empty((n_samples, n), dtype=complex)
+    return n * n_samples * np.log2(max(n_samples, 2)) <= PREFIX_MAX_WORK
+
+
+def _prefix_outputs(phi, g1, g2, c, d, u, x0):
+    """Outputs by the FOH recursion ``x_{k+1} = Phi x_k + drive_k`` (:func:`prefix_recursion`)."""
+    n = phi.shape[0]
+    drive = (g1 - g2) @ u.T
+    drive[:, :-1] += g2 @ u[1:].T  # drive_k = (G1 - G2) u_k + G2 u_{k+1}
+    start = np.zeros((n, 1)) if x0 is None else np.asarray(x0, dtype=float)[:, None]
     with np.errstate(over="ignore", invalid="ignore"):
-        for i in range(n - 1, -1, -1):
-            f = forcing[:, i]
-            if i < n - 1:
-                f = f + z[:, i + 1:] @ tri[i, i + 1:]
-            # z_i[k+1] = T_ii z_i[k] + f[k],  z_i[0] = start_i
-            z[:, i] = signal.lfilter([0.0, 1.0], [1.0, -tri[i, i]], f, zi=[start[i]])[0]
-        return (z @ q.T).real @ c.T + u @ d.T
+        x = prefix_recursion(phi, drive[:, :, None], start)[:, :, 0]
+        return x.T @ c.T + u @ d.T
 
 
 def _is_complex_pair(block):
@@ -417,27 +416,6 @@ class _Cluster:
         return z if self.q is None else (self.q @ z).real
 
 
-def triangular_recursion(tri, forcing, start):
-    """``z_{k+1} = T z_k + f_k`` for upper-triangular T, several columns at once.
-
-    forcing : (N, n, m) complex; start : (n, m); returns (N, n, m).
-    Coordinate by coordinate from the last, each a first-order recursion run
-    by ``lfilter`` on all m columns together (they share ``T_ii``), in a
-    time-contiguous layout.
-    """
-    n_samples, n, m = forcing.shape
-    f_all = np.ascontiguousarray(forcing.transpose(1, 2, 0))  # (n, m, N)
-    z = np.empty_like(f_all)
-    with np.errstate(over="ignore", invalid="ignore"):
-        for i in range(n - 1, -1, -1):
-            f = f_all[i]
-            for j in range(i + 1, n):
-                f = f + tri[i, j] * z[j]
-            z[i] = signal.lfilter([0.0, 1.0], [1.0, -tri[i, i]], f, axis=-1,
-                                  zi=start[i][:, None])[0]
-    return z.transpose(2, 0, 1)
-
-
 @single_blas_thread
 def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     """Model and sensitivity equations, exactly as one augmented FOH system.
@@ -445,62 +423,150 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     The augmented system ``[x; x_theta_1; ...]`` has the model's own matrix
     on every diagonal block, so its discretisation is block lower triangular
     with ``Phi`` on the diagonal: ``x_theta_i[k+1] = Phi x_theta_i[k] +
-    Phi_i' x[k] + drive_i[k]``. The state is simulated first, then all
-    sensitivities together in the Schur basis of the small ``Phi``.
+    Phi_i' x[k] + drive_i[k]`` (:func:`_pair_discretisations`). The state is
+    simulated first, then all sensitivities together, by the prefix
+    recursion (:func:`prefix_recursion`; short records, :func:`uses_prefix`)
+    or, for long records, one block-diagonal :func:`simulate` per parameter
+    of its pair system.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        The model's matrices ``A (n, n)``, ``B (n, m)``, ``C (q, n)``,
+        ``D (q, m)`` (already validated, as by :func:`system_matrices`).
+    derivs : list of tuple of ndarray
+        Per model parameter, ``(A_theta, B_theta, C_theta, D_theta)``.
+    u : ndarray, shape (N, m)
+        Inputs at the samples.
+    dt : float
+        Sample interval.
+    x0 : ndarray (n,) or None
+        Initial state (None: 0).
+    n_x0 : int
+        Also the sensitivities to the first `n_x0` initial states (last).
+
+    Returns
+    -------
+    outs : ndarray (N, q)
+    sens : list of ndarray (N, q)
+        Per model parameter, then per initial state, ``dy/dtheta``.
+
+    Raises
+    ------
+    FloatingPointError
+        If the response overflows.
     """
-    n = a.shape[0]
-    p_model = len(derivs)
-    p = p_model + n_x0
+    n, m = b.shape
     n_samples = u.shape[0]
-    if n_samples >= BASIS_MIN_SAMPLES:
+    if not uses_prefix(n, n_samples):
         return _sensitivities_by_pairs(a, b, c, d, derivs, u, dt, x0, n_x0)
-    # FOH matrices of the model, and for each parameter of the 2n-state
-    # block [[A, 0], [A_theta, A]] (exact; p small expm instead of one big)
-    phi, g1, g2 = foh_matrices(a, b, dt)
-    drive_x = u @ (g1 - g2).T
-    drive_x[:-1] += u[1:] @ g2.T
-    couplings, drives = [], []
-    for da, db, _, _ in derivs:
-        pair_a = np.block([[a, np.zeros_like(a)], [da, a]])  # x_theta' = A x_theta + A_theta x + B_theta u
-        pair_b = np.vstack([b, db])
-        phi2, h1, h2 = foh_matrices(pair_a, pair_b, dt)
-        couplings.append(phi2[n:, :n])
-        dr = u @ (h1[n:] - h2[n:]).T
-        dr[:-1] += u[1:] @ h2[n:].T
-        drives.append(dr)
-    tri, q = linalg.schur(phi, output="complex")
-    qh = q.conj()
-    # base state
-    start = np.zeros((n, 1), dtype=complex)
-    if x0 is not None:
-        start[:, 0] = qh.T @ np.asarray(x0, dtype=float)
-    base_forcing = drive_x @ qh.real + 1j * (drive_x @ qh.imag)
-    zx = triangular_recursion(tri, base_forcing[:, :, None], start)[:, :, 0]
-    x = (zx @ q.T).real
-    # sensitivities: forcing Phi_i' x[k] + drive_i[k] (model parameters), none (x0)
-    forcing = np.zeros((n_samples, n, p), dtype=complex)
-    starts = np.zeros((n, p), dtype=complex)
-    for i in range(p_model):
-        f = x @ couplings[i].T + drives[i]
-        forcing[:, :, i] = f @ qh.real + 1j * (f @ qh.imag)
-    for i in range(n_x0):
-        e = np.zeros(n)
-        e[i] = 1.0
-        starts[:, p_model + i] = qh.T @ e
-    zs = triangular_recursion(tri, forcing, starts)
-    # back to the original basis: one matrix product over all samples
-    flat = zs.transpose(1, 0, 2).reshape(n, n_samples * p)
-    xs = (q @ flat).real.reshape(n, n_samples, p).transpose(1, 0, 2)  # (N, n, p)
-    outs = x @ c.T + u @ d.T
-    sens = []
-    for i in range(p_model):
-        _, _, dc, dd = derivs[i]
-        sens.append(xs[:, :, i] @ c.T + x @ dc.T + u @ dd.T)  # y_theta = C x_theta + C_theta x + D_theta u
-    for i in range(n_x0):
-        sens.append(xs[:, :, p_model + i] @ c.T)
-    if not (np.all(np.isfinite(outs)) and all(np.all(np.isfinite(s)) for s in sens)):
+    phi, holds, lower = _pair_discretisations(a, b, derivs, dt)
+    # [u_k; u_{k+1}] (u_N = 0): drive_k = (G1 - G2) u_k + G2 u_{k+1}
+    pairs = np.zeros((2 * m, n_samples))
+    pairs[:m] = u.T
+    pairs[m:, :-1] = u[1:].T
+    with np.errstate(over="ignore", invalid="ignore"):
+        start = np.zeros((n, 1)) if x0 is None else np.asarray(x0, dtype=float)[:, None]
+        x = prefix_recursion(phi, (holds @ pairs)[:, :, None], start)[:, :, 0]  # (n, N)
+        xs = prefix_recursion(phi, *_sensitivity_forcing(lower, x, pairs, n_x0))  # (n, N, P)
+        outs = x.T @ c.T + u @ d.T
+        sens = _sensitivity_outputs(c, xs, derivs, x, u)  # (q, N, P)
+    if not (np.all(np.isfinite(outs)) and np.all(np.isfinite(sens))):
         raise FloatingPointError("the response overflowed: the model is unstable over this record")
-    return outs, sens
+    return outs, [sens[:, :, i].T for i in range(sens.shape[2])]
+
+
+def _pair_discretisations(a, b, derivs, dt):
+    """The FOH of the model and of each parameter's pair system, by one batched ``expm``.
+
+    Pair system i: ``[x; x_theta]' = [[A, 0], [A_i, A]] [x; x_theta] +
+    [B; B_i] u`` (:func:`foh_matrices` of it). Returns ``Phi (n, n)``, the
+    model's hold ``[G1 - G2, G2] (n, 2m)`` and, per parameter, the lower
+    block row ``[Phi_i', H1_i - H2_i, H2_i] (p, n, n + 2m)``: ``x_theta_i[k+1]
+    = Phi x_theta_i[k] + Phi_i' x[k] + (H1_i - H2_i) u_k + H2_i u_{k+1}``.
+    """
+    n, m = b.shape
+    size = 2 * n + 2 * m
+    big = np.zeros((max(len(derivs), 1), size, size))
+    big[:, :n, :n] = big[:, n:2 * n, n:2 * n] = a * dt
+    big[:, :n, 2 * n:2 * n + m] = b * dt
+    for i, (da, db, _, _) in enumerate(derivs):
+        big[i, n:2 * n, :n] = da * dt  # x_theta' = A x_theta + A_theta x + B_theta u
+        big[i, n:2 * n, 2 * n:2 * n + m] = db * dt
+    big[:, 2 * n:2 * n + m, 2 * n + m:] = np.eye(m)
+    e = linalg.expm(big)
+    phi, g1, g2 = e[0, :n, :n], e[0, :n, 2 * n:2 * n + m], e[0, :n, 2 * n + m:]
+    lower = e[:len(derivs), n:2 * n]
+    lower = np.concatenate([lower[:, :, :n], lower[:, :, 2 * n:2 * n + m] - lower[:, :, 2 * n + m:],
+                            lower[:, :, 2 * n + m:]], axis=2)
+    return phi, np.hstack([g1 - g2, g2]), lower
+
+
+def _sensitivity_forcing(lower, x, pairs, n_x0):
+    """Forcing ``(n, N, P)`` and start ``(n, P)`` of the sensitivity states.
+
+    Model parameters: ``Phi_i' x_k + (H1_i - H2_i) u_k + H2_i u_{k+1}``
+    from rest; initial states: no forcing, the start ``e_i``.
+    """
+    n, n_samples = x.shape
+    p_model = lower.shape[0]
+    forcing = np.zeros((n, n_samples, p_model + n_x0))
+    if p_model:
+        driven = lower.reshape(p_model * n, -1) @ np.vstack([x, pairs])  # (p n, N)
+        forcing[:, :, :p_model] = driven.reshape(p_model, n, n_samples).transpose(1, 2, 0)
+    start = np.zeros((n, p_model + n_x0))
+    start[:n_x0, p_model:] = np.eye(n_x0)
+    return forcing, start
+
+
+def _sensitivity_outputs(c, xs, derivs, x, u):
+    """``y_theta = C x_theta + C_theta x + D_theta u`` for all columns, ``(q, N, P)``."""
+    n, n_samples, n_cols = xs.shape
+    sens = (c @ xs.reshape(n, n_samples * n_cols)).reshape(-1, n_samples, n_cols)
+    if derivs:
+        direct = np.stack([np.hstack([dc, dd]) for _, _, dc, dd in derivs])  # (p, q, n + m)
+        p_model, n_out = direct.shape[:2]
+        extra = direct.reshape(p_model * n_out, -1) @ np.vstack([x, u.T])
+        sens[:, :, :p_model] += extra.reshape(p_model, n_out, n_samples).transpose(1, 2, 0)
+    return sens
+
+
+def prefix_recursion(phi, forcing, start):
+    """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
+
+    The recursion unrolled, ``z_k = Phi^k z_0 + sum_{j<k} Phi^{k-1-j} f_j``,
+    is an inclusive prefix sum under the operator ``Phi``, computed by
+    recursive doubling (Hillis & Steele, "Data parallel algorithms", Comm.
+    ACM 29(12), 1986): after step ``d = 1, 2, 4, ...`` every sample holds
+    the sum of its last ``2d`` terms, so ``ceil(log2 N)`` steps of one
+    ``(n, n)`` matrix product over the whole record finish it. O(n^2 N log
+    N) work in a few BLAS calls, in real arithmetic, instead of N
+    Python-level steps; exact in exact arithmetic, with rounding of the
+    order of ``log2(N)`` roundings of each term.
+
+    Parameters
+    ----------
+    phi : ndarray (n, n)
+        The transition matrix.
+    forcing : ndarray (n, N, P)
+        ``f_k`` of each column (the last sample's is not used).
+    start : ndarray (n, P)
+        ``z_0`` of each column.
+
+    Returns
+    -------
+    ndarray (n, N, P)
+    """
+    n, n_samples, n_cols = forcing.shape
+    z = np.empty_like(forcing)
+    z[:, 0] = start
+    z[:, 1:] = forcing[:, :-1]  # z_k starts as f_{k-1}: the newest term of its sum
+    power, shift = phi, 1
+    while shift < n_samples:
+        # add Phi^shift times the partial sum ``shift`` samples back (read before written)
+        z[:, shift:] += (power @ z[:, :-shift].reshape(n, -1)).reshape(n, -1, n_cols)
+        power, shift = power @ power, 2 * shift
+    return z
 
 
 def _sensitivities_by_pairs(a, b, c, d, derivs, u, dt, x0, n_x0):
