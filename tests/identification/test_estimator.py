@@ -99,8 +99,9 @@ def test_initial_state_and_bias_estimation():
     assert np.allclose(res.initial_states[0], x0, atol=1e-8)
     assert res.biases[0]["alpha"] == pytest.approx(0.003, abs=1e-9)
     assert res.biases[0]["q"] == pytest.approx(-0.002, abs=1e-9)
-    # refused before iterating, naming the combination (x0[u] - bias[u] is free)
-    with pytest.raises(ValueError, match=r"-1 d\[x0\[u\] of manoeuvre 0\] \+1 d\[bias\[u\] "):
+    # refused before iterating, naming the combination (x0[u] - bias[u] is free;
+    # the first of the two equal entries is +1)
+    with pytest.raises(ValueError, match=r"\+1 d\[x0\[u\] of manoeuvre 0\] -1 d\[bias\[u\] "):
         output_error(QS, START, data, estimate_initial_state=True, estimate_bias=True)
     both = output_error(QS, START, data, estimate_initial_state=True, estimate_bias=True,
                         check_identifiability=False)

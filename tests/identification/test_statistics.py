@@ -28,11 +28,12 @@ from unsteady_ss.identification.statistics import (
 RNG = np.random.default_rng(7)
 
 
-def test_colored_middle_matrix_against_brute_force_double_sum():
+@pytest.mark.parametrize("n", [60, 61, 64])  # padded to 120 = 2N, 125 (odd), 128 = 2N
+def test_colored_middle_matrix_against_brute_force_double_sum(n):
     # sum_i sum_j S_i^T R^-1 R_vv(i - j) R^-1 S_j written out, O(N^2), with
     # correlated outputs: the FFT form must equal it.
     rng = np.random.default_rng(0)
-    n, n_out, n_par = 60, 3, 2
+    n_out, n_par = 3, 2
     v = rng.normal(size=(n, n_out))
     v[:, 1] += 0.5 * v[:, 0]
     s = rng.normal(size=(n, n_out, n_par))

@@ -15,12 +15,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import linalg
+from scipy import fft, linalg
 
 from .gauss_newton import fits_to_rounding, normal_equations
 
 __all__ = [
     "Identifiability",
+    "EQUAL_SHARE",
     "NULL_SHARE",
     "OUTLIER_SIGMAS",
     "Statistics",
@@ -42,6 +43,11 @@ __all__ = [
 #: eigenvector of ``M`` is at least this fraction of the largest share: the
 #: few parameters that make up the null direction, not every one touching it.
 NULL_SHARE = 0.2
+
+#: Entries of a null combination within this relative margin of the largest
+#: count as equally large (as +1 and -1 of two parameters entering only
+#: through their difference): the first of them is scaled to +1.
+EQUAL_SHARE = 1e-6
 
 #: A direction of the information matrix, scaled to unit diagonal (the
 #: correlation form, independent of the parameters' units), whose eigenvalue
@@ -156,9 +162,13 @@ def colored_middle(v, s, r_diag):
     """sum_i sum_j S_i^T R^-1 R_vv(i - j) R^-1 S_j with the full residual correlation.
 
     ``R_vv(k)[o1, o2] = (1/N) sum_t v_{t+k, o1} v_{t, o2}`` for every pair
-    of outputs (Morelli & Klein 1997), all lags, by FFT: its circular,
-    zero-padded form is ``irfft(F_o1 conj(F_o2)) / N``, and the sum over j
-    is a convolution with it.
+    of outputs (Morelli & Klein 1997), all lags. With ``w = R^-1 S``
+    zero-padded to a length ``L >= 2N`` (the next length the FFT does fast;
+    neither the correlation nor its product with ``w`` then wraps onto the
+    samples), the double sum is ``sum_t w_t^T (R_vv * w)_t``, by Parseval
+    ``(1 / (N L)) sum_f conj(W_f)^T [V_f V_f^H] W_f`` over the full
+    spectrum: one contraction of the real FFTs of ``v`` and ``w`` (the
+    interior frequencies of the real spectrum stand for two), O(N log N).
 
     Parameters
     ----------
@@ -172,20 +182,22 @@ def colored_middle(v, s, r_diag):
     Returns
     -------
     ndarray (n_par, n_par)
-        The symmetric part of the double sum.
+        The double sum (symmetric, as ``R_vv(-k) = R_vv(k)^T``).
     """
-    n_samples, n_out, n_par = s.shape
-    size = 1 << int(np.ceil(np.log2(2 * n_samples)))
-    spectra = np.fft.rfft(v, size, axis=0)  # (F, n_out)
-    weighted = s / r_diag[None, :, None]  # R^-1 S, (N, n_out, n_par)
-    w_spectra = np.fft.rfft(weighted, size, axis=0)  # (F, n_out, n_par)
-    total = np.zeros((n_par, n_par))
-    for o1 in range(n_out):
-        # sum over o2 of R_vv(.)[o1, o2] convolved with (R^-1 S)_{., o2}
-        cross = spectra[:, o1, None] * spectra.conj()  # (F, n_out): F_o1 conj(F_o2)
-        conv = np.fft.irfft(np.einsum("fo,fop->fp", cross, w_spectra), size, axis=0)
-        total += weighted[:, o1, :].T @ conv[:n_samples] / n_samples
-    return 0.5 * (total + total.T)
+    n_samples = s.shape[0]
+    size = fft.next_fast_len(2 * n_samples, real=True)
+    spectra = fft.rfft(v.T, size, axis=-1)  # V_f, (n_out, F)
+    weighted = np.ascontiguousarray((s / r_diag[None, :, None]).transpose(1, 2, 0))
+    w_spectra = fft.rfft(weighted, size, axis=-1)  # W_f, (n_out, n_par, F)
+    # a_f = V_f^H W_f: the residual spectrum projected on each weighted sensitivity
+    projected = (spectra.conj()[:, None, :] * w_spectra).sum(axis=0)  # (n_par, F)
+    weight = np.full(projected.shape[1], 2.0)  # interior frequencies stand for two
+    weight[0] = 1.0
+    if size % 2 == 0:
+        weight[-1] = 1.0  # the Nyquist frequency
+    total = ((projected.real * weight) @ projected.real.T
+             + (projected.imag * weight) @ projected.imag.T)  # Re sum_f weight a_f a_f^H
+    return total / (n_samples * size)
 
 
 def signal_to_noise(fitted, noise, outputs):
@@ -290,14 +302,17 @@ def _null_basis(null):
     rotation of it: named one by one they mix unrelated combinations and
     repeat parameters. Column-pivoted QR picks k pivot parameters; each row
     of ``inv(N^T[:, pivots]) N^T`` has one pivot at 1 and the others at 0, so
-    each names one combination of its own. Rows scaled to a largest entry of 1.
+    each names one combination of its own. Rows scaled to a largest entry of
+    +1 (the first of the entries within :data:`EQUAL_SHARE` of the largest,
+    so that the sign does not depend on rounding).
     """
     if null.shape[1] == 0:
         return []
     nt = null.T
     _, _, pivots = linalg.qr(nt, pivoting=True)
     rows = np.linalg.solve(nt[:, pivots[:nt.shape[0]]], nt)
-    return [row / row[np.argmax(np.abs(row))] for row in rows]
+    return [row / row[np.flatnonzero(np.abs(row) >= (1.0 - EQUAL_SHARE) * np.abs(row).max())[0]]
+            for row in rows]
 
 
 def not_identified(info, labels):
