@@ -22,6 +22,7 @@ from unsteady_ss.identification.gauss_newton import (
     VARIANCE_FLOOR,
     Point,
     Step,
+    converged_at_point,
     convergence,
     damped_step,
     fits_to_rounding,
@@ -191,6 +192,35 @@ def test_convergence_cases(costs, delta, decrement, damping, noise, expected):
     point = _point([1.0, 2.0], noise)
     step = Step(point, np.array(delta), decrement, damping)
     assert convergence(costs, step, np.ones(2), 1e-8, 1e-6) == expected
+
+
+@pytest.mark.parametrize(("scale", "ftol", "expected"), [
+    (1e-4, 1e-8, True),  # step 1e-4 std: d^T M d = 2e-8 < 1e-6 and < ftol N n_out = 2e-6
+    (1e-2, 1e-8, False),  # step 1e-2 std: d^T M d = 2e-4, above 1e-6
+    (1e-4, 1e-12, False),  # tiny in std, but the predicted decrease is above ftol N n_out
+])
+def test_convergence_at_a_point_from_the_predicted_step(scale, ftol, expected):
+    # M = diag(4, 9), the gradient chosen so that the Gauss-Newton step
+    # d = -M^-1 g is `scale` standard deviations (1/2, 1/3) in each
+    # parameter: its decrement -g^T d = d^T M d = 2 scale^2, by hand.
+    info = np.diag([4.0, 9.0])
+    step = scale * np.array([0.5, 1.0 / 3.0])
+    grad = -info @ step
+    point = _point([1.0, 2.0], [1.0, 1.0])  # N n_out = 200
+    assert converged_at_point(point, info, grad, np.full(2, -np.inf), np.full(2, np.inf),
+                              ftol) is expected
+
+
+def test_convergence_at_a_point_ignores_a_parameter_held_at_its_bound():
+    # The first parameter sits at its lower bound and the gradient pushes it
+    # down (its step would be -1e3 std): held there, the free step is tiny.
+    info = np.eye(2)
+    grad = np.array([1e3, -1e-5])
+    point = _point([0.0, 2.0], [1.0, 1.0])
+    assert converged_at_point(point, info, grad, np.array([0.0, -np.inf]), np.full(2, np.inf),
+                              1e-8)
+    assert not converged_at_point(point, info, grad, np.full(2, -np.inf), np.full(2, np.inf),
+                                  1e-8)
 
 
 def test_singular_information_and_rounding_level():

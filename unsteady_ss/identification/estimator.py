@@ -91,6 +91,8 @@ from .evaluator import (
 )
 from .flight_data import FlightData
 from .gauss_newton import (
+    CONVERGED_AT_POINT,
+    converged_at_point,
     convergence,
     damped_step,
     is_singular,
@@ -290,7 +292,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
 def _iterate(problem, point, normal):
     """Damped Gauss-Newton from `point`, whose normal equations ``(info, grad)``
     are `normal`: the last point, the cost and step histories, the iteration
-    count and the outcome ``(success, message)`` or None when
+    count (steps taken) and the outcome ``(success, message)`` or None when
     `max_iterations` ran out."""
     history, steps = [point.cost], [_history_entry(problem.layout, point, None, None)]
     damping, outcome, iterations = 0.0, None, 0
@@ -298,6 +300,11 @@ def _iterate(problem, point, normal):
         info, grad = normal
         if is_singular(info):
             outcome = (False, not_identified(info, problem.layout.labels))
+            break
+        if damping == 0.0 and converged_at_point(point, info, grad, problem.layout.lower,
+                                                 problem.layout.upper, problem.ftol):
+            # the step would cost a simulation and change nothing: no step is taken
+            outcome, iterations = (True, CONVERGED_AT_POINT), iterations - 1
             break
         step = damped_step(point, info, grad, problem.layout.lower, problem.layout.upper, damping,
                            problem.trial_point)

@@ -23,6 +23,7 @@ import numpy as np
 
 __all__ = [
     "CONVERGED",
+    "CONVERGED_AT_POINT",
     "DAMPING_FACTOR",
     "DAMPING_RESET",
     "EXACT_FIT",
@@ -35,6 +36,7 @@ __all__ = [
     "TINY_DECREMENT",
     "VARIANCE_FLOOR",
     "convergence",
+    "converged_at_point",
     "damped_step",
     "fits_to_rounding",
     "free_parameters",
@@ -87,6 +89,10 @@ TINY_DECREMENT = 1e-6
 #: Message of convergence by the cost and step tests.
 CONVERGED = ("converged: cost change below ftol and the last step below xtol "
              "(or 1e-3 standard deviations)")
+#: Message of convergence found before a step: the Gauss-Newton step from
+#: the point would change nothing the data resolve.
+CONVERGED_AT_POINT = ("converged: the Gauss-Newton step from the estimate is below 1e-3 standard "
+                      "deviations and its predicted cost decrease below ftol")
 #: Message of convergence on noise-free data, fitted to rounding.
 EXACT_FIT = "converged: the model reproduces the data to rounding"
 
@@ -275,6 +281,41 @@ def damped_step(point, info, grad, lower, upper, damping, evaluate):
                         less_damping(damping))
         damping = more_damping(damping)
     return None
+
+
+def converged_at_point(point, info, grad, lower, upper, ftol):
+    """Whether the undamped Gauss-Newton step from `point` is negligible.
+
+    The stopping test of Newton's method on the *predicted* step (Boyd &
+    Vandenberghe, "Convex Optimization", 2004, Sec. 9.5.1): the Newton
+    decrement ``-g^T d = d^T M d`` of the projected step is at most
+    :data:`TINY_DECREMENT` (the step is below 1e-3 standard deviations in
+    every direction) and at most ``ftol N n_out`` (the predicted decrease
+    of the cost, relative to its weighted residual sum ``N n_out``). The
+    same two tests as :func:`convergence` on a step already taken, checked
+    before the step: the trial simulation it would cost changes nothing
+    the data can resolve, so the point is the estimate.
+
+    Parameters
+    ----------
+    point : Point
+        The current point.
+    info, grad : ndarray
+        The normal equations at `point` (:func:`normal_equations`).
+    lower, upper : ndarray
+        Bounds of the vector.
+    ftol : float
+        The cost tolerance.
+
+    Returns
+    -------
+    bool
+    """
+    free = free_parameters(point.vector, lower, upper, grad)
+    step = solve_damped(info, grad, free, 0.0)
+    decrement = float(-grad[free] @ step[free])
+    n_samples = sum(v.shape[0] for v in point.residuals)
+    return decrement <= min(TINY_DECREMENT, ftol * n_samples * point.noise.size)
 
 
 def convergence(costs, step, rms, ftol, xtol):

@@ -54,7 +54,7 @@ class OutputErrorResult:
     cost_history : list of float
         Negative log-likelihood after each accepted iteration.
     iterations : int
-        Gauss-Newton iterations run.
+        Gauss-Newton steps taken (``len(history) - 1``).
     simulations : int
         Model simulations used (an augmented sensitivity run counts one).
     success : bool
