@@ -476,29 +476,49 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     return outs, [sens[:, :, i].T for i in range(sens.shape[2])]
 
 
+#: Up to this order the augmented matrix of the whole sensitivity system
+#: (``n (1 + p) + 2 m``) is exponentiated at once; above it, each pair
+#: system apart (one batched ``expm``). Measured on one core: order 22 (4
+#: states, 4 parameters) 20 us at once against 36 us by pairs, order 38 47
+#: against 70 us, order 74 (14 states) 234 against 119 us.
+JOINT_EXPM_MAX_ORDER = 40
+
+
 def _pair_discretisations(a, b, derivs, dt):
-    """The FOH of the model and of each parameter's pair system, by one batched ``expm``.
+    """The FOH of the model and of each parameter's pair system.
 
     Pair system i: ``[x; x_theta]' = [[A, 0], [A_i, A]] [x; x_theta] +
     [B; B_i] u`` (:func:`foh_matrices` of it). Returns ``Phi (n, n)``, the
     model's hold ``[G1 - G2, G2] (n, 2m)`` and, per parameter, the lower
     block row ``[Phi_i', H1_i - H2_i, H2_i] (p, n, n + 2m)``: ``x_theta_i[k+1]
     = Phi x_theta_i[k] + Phi_i' x[k] + (H1_i - H2_i) u_k + H2_i u_{k+1}``.
+    The pair systems share the model's block, so all of them are also the
+    blocks of the whole system ``[x; x_theta_1; ...]`` (its matrix is zero
+    between different parameters): one ``expm`` of that up to
+    :data:`JOINT_EXPM_MAX_ORDER`, else one batched ``expm`` of the pairs.
     """
     n, m = b.shape
-    size = 2 * n + 2 * m
-    big = np.zeros((max(len(derivs), 1), size, size))
-    big[:, :n, :n] = big[:, n:2 * n, n:2 * n] = a * dt
-    big[:, :n, 2 * n:2 * n + m] = b * dt
+    p = len(derivs)
+    joint = n * (1 + p) + 2 * m <= JOINT_EXPM_MAX_ORDER
+    width = n * (1 + p) if joint else 2 * n  # the states of the exponentiated system
+    big = np.zeros((1 if joint else max(p, 1), width + 2 * m, width + 2 * m))
+    big[:, :n, :n] = a * dt
+    big[:, :n, width:width + m] = b * dt
     for i, (da, db, _, _) in enumerate(derivs):
-        big[i, n:2 * n, :n] = da * dt  # x_theta' = A x_theta + A_theta x + B_theta u
-        big[i, n:2 * n, 2 * n:2 * n + m] = db * dt
-    big[:, 2 * n:2 * n + m, 2 * n + m:] = np.eye(m)
+        rows = slice(n * (i + 1), n * (i + 2)) if joint else slice(n, 2 * n)
+        k = 0 if joint else i
+        big[k, rows, rows] = a * dt
+        big[k, rows, :n] = da * dt  # x_theta' = A x_theta + A_theta x + B_theta u
+        big[k, rows, width:width + m] = db * dt
+    big[:, width:width + m, width + m:] = np.eye(m)
     e = linalg.expm(big)
-    phi, g1, g2 = e[0, :n, :n], e[0, :n, 2 * n:2 * n + m], e[0, :n, 2 * n + m:]
-    lower = e[:len(derivs), n:2 * n]
-    lower = np.concatenate([lower[:, :, :n], lower[:, :, 2 * n:2 * n + m] - lower[:, :, 2 * n + m:],
-                            lower[:, :, 2 * n + m:]], axis=2)
+    phi, g1, g2 = e[0, :n, :n], e[0, :n, width:width + m], e[0, :n, width + m:]
+    if joint:
+        lower = e[0, n:width].reshape(p, n, width + 2 * m)
+    else:
+        lower = e[:p, n:2 * n]
+    lower = np.concatenate([lower[:, :, :n], lower[:, :, width:width + m]
+                            - lower[:, :, width + m:], lower[:, :, width + m:]], axis=2)
     return phi, np.hstack([g1 - g2, g2]), lower
 
 
