@@ -4,17 +4,26 @@
 the experiment's noise and seed), estimated with the quasi-steady model (the
 paper's Table 1 case) from 0.8 x the true values:
 
-* ``unsteady_ss.output_error`` (Gauss-Newton, sensitivity equations);
+* ``unsteady_ss.output_error`` (Gauss-Newton, sensitivity equations), at its
+  default tolerances;
 * the same with finite-difference sensitivities;
-* ``scipy.optimize.least_squares`` (trust-region reflective) on the
-  residuals weighted by the known noise standard deviations, to the same
-  parameter tolerance, (a) with 2-point finite differences and (b) handed
-  the package's analytic Jacobian: the sensitivity equations
-  (``simulate_with_sensitivities``) with the matrix derivatives taken once
-  (the model is affine in these parameters, as ``output_error`` confirms),
-  the residuals and the Jacobian from one simulation per point (cached),
-  and (c) the same Jacobian from a simulation of its own (residuals by
+* ``scipy.optimize.least_squares`` (trust-region reflective, scipy's default
+  tolerances, as a user would call it) on the residuals weighted by the
+  known noise standard deviations, (a) with 2-point finite differences and
+  (b) handed the package's analytic Jacobian: the sensitivity equations
+  (``simulate_with_sensitivities``) with the matrix derivatives by forward
+  differences of the builder (the model is affine in these parameters, as
+  ``output_error`` confirms), the residuals and the Jacobian from one
+  simulation per point (cached). (b) is timed twice: end to end, the
+  matrix derivatives (five builds) computed inside the timing as
+  ``output_error`` computes its own, and with them handed over for free;
+  (c) the same Jacobian from a simulation of its own (residuals by
   ``simulate``, as a user handing ``jac=`` would typically write it).
+
+Equal accuracy: each estimate's distance from its own method's optimum
+(the same method run to tolerances of 1e-15), in standard deviations of
+the estimate, is printed with the times: a ratio between methods means
+something only at comparable distances.
 
 Interleaved repeats, minimum wall time of each. Then the time of building
 each model through ``connect_blocks`` (the package's direct interconnection)
@@ -97,42 +106,78 @@ class LeastSquaresProblem:
         return self._cache[1]
 
 
+#: Tolerances of the reference runs: each method to its own optimum.
+TIGHT = 1e-15
+
+
+def _least_squares(fun, x0, jac):
+    """scipy's trust-region reflective method at its default tolerances."""
+    return optimize.least_squares(fun, x0, jac=jac, method="trf")
+
+
+def _methods(builder, start, data, problem):
+    """The timed methods: name -> callable returning (estimate vector, iterations, simulations)."""
+    names = list(start)
+    x0 = np.array([start[k] for k in names])
+
+    def ours(**kw):
+        res = us.output_error(builder, start, data, **kw)
+        return np.array([res.params[k] for k in names]), res.iterations, res.simulations
+
+    def scipy_run(make_problem, fun, jac):
+        def run():
+            p = make_problem()
+            p.simulations = 0
+            r = _least_squares(getattr(p, fun), x0, jac if jac == "2-point" else getattr(p, jac))
+            return r.x, int(r.nfev), p.simulations
+        return run
+
+    given = lambda: problem  # noqa: E731 - the derivatives computed once, outside the timing
+    fresh = lambda: LeastSquaresProblem(builder, names, data, start)  # noqa: E731
+    return {
+        "output_error": ours,
+        "output_error_fd": lambda: ours(sensitivity="finite_difference"),
+        "least_squares_fd": scipy_run(given, "residuals", "2-point"),
+        "least_squares_jac_end_to_end": scipy_run(fresh, "residuals_with_jacobian", "jacobian"),
+        "least_squares_jac": scipy_run(given, "residuals_with_jacobian", "jacobian"),
+        "least_squares_jac_separate": scipy_run(given, "residuals", "fresh_jacobian"),
+    }
+
+
+def _distances(builder, start, data, problem, estimates, std):
+    """Each estimate's largest distance from its own method's optimum, in standard deviations."""
+    names = list(start)
+    x0 = np.array([start[k] for k in names])
+    tight = us.output_error(builder, start, data, ftol=TIGHT, xtol=TIGHT)
+    ours = np.array([tight.params[k] for k in names])
+    theirs = optimize.least_squares(problem.residuals_with_jacobian, x0, jac=problem.jacobian,
+                                    method="trf", xtol=TIGHT, ftol=TIGHT, gtol=TIGHT).x
+    return {k: float(np.max(np.abs(x - (ours if k.startswith("output") else theirs)) / std))
+            for k, x in estimates.items()}
+
+
 def compare(ac, fits, repeat):
-    """The Table 1 case by the four methods: best times, counts, estimates."""
+    """The Table 1 case by every method: best times, counts, estimates, distances."""
     data = simulate_flight_data(ac, aerodynamics="unsteady", input_kind="3211", fits=fits)
     builder = ParameterModel(ac, "quasisteady")
     start = {k: 0.8 * getattr(ac, f) for k, f in TABLE1_PARAMETERS.items()}
-    names = list(start)
-    x0 = np.array([start[k] for k in names])
-    problem = LeastSquaresProblem(builder, names, data, start)
-    methods = {
-        "output_error": lambda: us.output_error(builder, start, data),
-        "output_error_fd": lambda: us.output_error(builder, start, data,
-                                                   sensitivity="finite_difference"),
-        "least_squares_fd": lambda: optimize.least_squares(
-            problem.residuals, x0, jac="2-point", method="trf", xtol=1e-10, ftol=1e-12),
-        "least_squares_jac": lambda: optimize.least_squares(
-            problem.residuals_with_jacobian, x0, jac=problem.jacobian, method="trf",
-            xtol=1e-10, ftol=1e-12),
-        "least_squares_jac_separate": lambda: optimize.least_squares(
-            problem.residuals, x0, jac=problem.fresh_jacobian, method="trf", xtol=1e-10,
-            ftol=1e-12),
-    }
-    best, out, sims = {k: float("inf") for k in methods}, {}, {}
+    problem = LeastSquaresProblem(builder, list(start), data, start)
+    methods = _methods(builder, start, data, problem)
+    best, out = {k: float("inf") for k in methods}, {}
     for _ in range(repeat):
         for name, fn in methods.items():
-            problem.simulations = 0
             t0 = time.perf_counter()
             out[name] = fn()
             best[name] = min(best[name], time.perf_counter() - t0)
-            sims[name] = out[name].simulations if name.startswith("output") else \
-                problem.simulations
-    est = out["output_error"]
-    diff = {k: max(abs(est.params[n] - out[k].x[i]) / est.std[n] for i, n in enumerate(names))
-            for k in ("least_squares_fd", "least_squares_jac", "least_squares_jac_separate")}
-    iterations = {k: (v.iterations if k.startswith("output") else int(v.nfev))
-                  for k, v in out.items()}
-    return best, iterations, sims, diff, est
+    est = us.output_error(builder, start, data)
+    std = np.array([est.std[k] for k in start])
+    estimates = {k: v[0] for k, v in out.items()}
+    distance = _distances(builder, start, data, problem, estimates, std)
+    between = float(np.max(np.abs(estimates["output_error"] - estimates["least_squares_jac"])
+                           / std))
+    iterations = {k: v[1] for k, v in out.items()}
+    sims = {k: v[2] for k, v in out.items()}
+    return best, iterations, sims, distance, between
 
 
 def _best_ms(fn, repeat):
@@ -208,15 +253,19 @@ def main():
     args = parser.parse_args()
     ac = us.navion()
     fits = us.fit_aerodynamics(ac)
-    best, iterations, sims, diff, est = compare(ac, fits, args.repeat)
+    best, iterations, sims, distance, between = compare(ac, fits, args.repeat)
     print("Output-error estimation, 4 parameters, 30 s at 40/s (1201 samples x 4 outputs)")
-    print(f"{'method':<34} {'time [s]':>9} {'iterations/nfev':>16} {'simulations':>12}")
+    print(f"{'method':<30} {'time [s]':>9} {'iterations/nfev':>16} {'simulations':>12} "
+          f"{'from optimum [std]':>19}")
     for k in best:
-        print(f"{k:<34} {best[k]:9.4f} {iterations[k]:16d} {sims[k]:12d}")
+        print(f"{k:<30} {best[k]:9.4f} {iterations[k]:16d} {sims[k]:12d} {distance[k]:19.1e}")
     ratio = {k: best[k] / best["output_error"] for k in best}
     print(f"speed-up of output_error: {ratio['least_squares_fd']:.1f}x over least_squares (FD), "
-          f"{ratio['least_squares_jac']:.1f}x over least_squares (analytic Jacobian)")
-    print("largest estimate differences [std]:", {k: f"{v:.2e}" for k, v in diff.items()})
+          f"{ratio['least_squares_jac_end_to_end']:.1f}x over least_squares with the analytic "
+          f"Jacobian end to end, {ratio['least_squares_jac']:.1f}x when its matrix derivatives "
+          "are computed outside the timing")
+    print(f"output_error and least_squares estimates differ by {between:.3f} std (their "
+          "objectives differ: estimated against known noise covariance)")
     print("model builds:")
     builds = build_times(ac, fits)
     print("cost per iteration against the record length:")
@@ -225,27 +274,30 @@ def main():
     base = rows[0]["seconds_per_iteration"] / rows[0]["N"]
     scaling = [r["seconds_per_iteration"] / r["N"] / base for r in rows]
     summary = (f"Table 1 case (4 parameters, 1201 samples x 4 outputs, best of {args.repeat} "
-               f"interleaved): `output_error` {best['output_error']:.3f} s "
-               f"({iterations['output_error']} iterations, {sims['output_error']} simulations); "
-               f"`least_squares` 2-point FD {best['least_squares_fd']:.3f} s: "
+               f"interleaved; `least_squares` at scipy's default tolerances): `output_error` "
+               f"{best['output_error']:.4f} s ({iterations['output_error']} iterations, "
+               f"{sims['output_error']} simulations, {distance['output_error']:.0e} std from its "
+               f"optimum); `least_squares` 2-point FD {best['least_squares_fd']:.4f} s: "
                f"**{ratio['least_squares_fd']:.1f}x**; `least_squares` with the package's "
-               f"analytic Jacobian {best['least_squares_jac']:.3f} s: "
-               f"**{ratio['least_squares_jac']:.1f}x** (residuals and Jacobian from one "
-               f"simulation; {ratio['least_squares_jac_separate']:.1f}x when the Jacobian has a "
-               f"simulation of its own); output_error with FD sensitivities "
-               f"{best['output_error_fd']:.3f} s. Per iteration: "
+               f"analytic Jacobian, end to end, {best['least_squares_jac_end_to_end']:.4f} s: "
+               f"**{ratio['least_squares_jac_end_to_end']:.1f}x** "
+               f"({ratio['least_squares_jac']:.1f}x with its matrix derivatives computed outside "
+               f"the timing, {ratio['least_squares_jac_separate']:.1f}x when the Jacobian has a "
+               f"simulation of its own; {iterations['least_squares_jac']} evaluations, "
+               f"{distance['least_squares_jac']:.0e} std from its optimum); output_error with FD "
+               f"sensitivities {best['output_error_fd']:.4f} s. Per iteration: "
                + ", ".join(f"{1e3 * r['seconds_per_iteration']:.1f} ms at N = {r['N']}"
                            for r in rows)
-               + f" (per sample, relative to N = 1201: "
+               + " (per sample, relative to N = 1201: "
                + " / ".join(f"{s:.2f}" for s in scaling) + "). Model builds "
                + ", ".join(f"{k} {v['model_ms']:.2f} ms (connect_blocks "
                            f"{v['connect_blocks_ms']:.2f} ms, control.interconnect "
                            f"{v['control_interconnect_ms']:.2f} ms)" for k, v in builds.items()))
-    _record.record("bench_estimation", {"seconds": best, "iterations": iterations,
-                                        "simulations": sims, "ratio_to_output_error": ratio,
-                                        "estimate_difference_std": diff,
-                                        "per_iteration": rows, "builds_ms": builds, "per_sample_scaling": scaling,
-                                        "repeat": args.repeat}, summary)
+    _record.record("bench_estimation", {
+        "seconds": best, "iterations": iterations, "simulations": sims,
+        "ratio_to_output_error": ratio, "distance_from_optimum_std": distance,
+        "output_error_vs_least_squares_std": between, "per_iteration": rows,
+        "builds_ms": builds, "per_sample_scaling": scaling, "repeat": args.repeat}, summary)
     print(summary)
 
 
