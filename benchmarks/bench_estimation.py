@@ -25,6 +25,11 @@ Equal accuracy: each estimate's distance from its own method's optimum
 the estimate, is printed with the times: a ratio between methods means
 something only at comparable distances.
 
+Where the time goes: one counted run of each method gives its builder
+calls, simulations and sensitivity simulations; times the best time of
+one of each (measured alone), they are the time every method spends in the
+package's shared primitives, and the rest is the optimiser's own work.
+
 Interleaved repeats, minimum wall time of each. Then the time of building
 each model through ``connect_blocks`` (the package's direct interconnection)
 against ``control.interconnect`` of the same blocks, and the cost per
@@ -73,7 +78,8 @@ class LeastSquaresProblem:
             h = 1e-6 * max(1.0, abs(start[k]))
             shifted = matrices(builder({**start, k: start[k] + h}))
             self.derivs.append(tuple((m2 - m) / h for m2, m in zip(shifted, base, strict=True)))
-        self.simulations = 0
+        self.simulations = 0  # of the model alone (simulate)
+        self.sensitivity_simulations = 0  # with the sensitivity equations
         self._cache = (None, None)
 
     def _mats(self, x):
@@ -89,7 +95,7 @@ class LeastSquaresProblem:
     def residuals_with_jacobian(self, x):
         a, b, c, d = self._mats(x)
         derivs = [(da, db, dc[self.idx], dd[self.idx]) for da, db, dc, dd in self.derivs]
-        self.simulations += 1
+        self.sensitivity_simulations += 1
         y, sens = simulate_with_sensitivities(a, b, c, d, derivs, self.u, self.dt, None, 0)
         jac = -np.stack([(s / self.sigma).ravel() for s in sens], axis=1)
         self._cache = (np.array(x), jac)
@@ -127,9 +133,9 @@ def _methods(builder, start, data, problem):
     def scipy_run(make_problem, fun, jac):
         def run():
             p = make_problem()
-            p.simulations = 0
+            p.simulations = p.sensitivity_simulations = 0
             r = _least_squares(getattr(p, fun), x0, jac if jac == "2-point" else getattr(p, jac))
-            return r.x, int(r.nfev), p.simulations
+            return r.x, int(r.nfev), p.simulations + p.sensitivity_simulations
         return run
 
     given = lambda: problem  # noqa: E731 - the derivatives computed once, outside the timing
@@ -142,6 +148,58 @@ def _methods(builder, start, data, problem):
         "least_squares_jac": scipy_run(given, "residuals_with_jacobian", "jacobian"),
         "least_squares_jac_separate": scipy_run(given, "residuals", "fresh_jacobian"),
     }
+
+
+class CountingBuilder:
+    """The builder, counting its calls (its bounds passed on)."""
+
+    def __init__(self, builder):
+        self.builder, self.calls, self.bounds = builder, 0, builder.bounds
+
+    def __call__(self, params):
+        self.calls += 1
+        return self.builder(params)
+
+
+def operation_counts(builder, start, data):
+    """Per method: builds, model simulations and sensitivity simulations (one counted run)."""
+    counts = {}
+    for name in _methods(builder, start, data, None):
+        counter = CountingBuilder(builder)
+        problem = LeastSquaresProblem(counter, list(start), data, start)
+        counter.calls = 0  # the handed-over derivatives are not counted
+        out = _methods(counter, start, data, problem)[name]()
+        if name.startswith("output_error"):
+            sens = out[2] if name == "output_error" else 0
+            plain = out[2] - sens
+        else:
+            plain, sens = problem.simulations, problem.sensitivity_simulations
+            if name == "least_squares_jac_end_to_end":  # its own problem: sensitivity runs only
+                plain, sens = 0, out[2]
+        counts[name] = {"builds": counter.calls, "simulations": plain,
+                        "sensitivity_simulations": sens}
+    return counts
+
+
+def unit_costs(builder, start, data, problem, repeat=30):
+    """Milliseconds of one build, one simulation and one sensitivity simulation (4 parameters)."""
+    a, b, c, d = problem._mats(np.array(list(start.values())))
+    derivs = [(da, db, dc[problem.idx], dd[problem.idx]) for da, db, dc, dd in problem.derivs]
+    return {"build_ms": _best_ms(lambda: builder(start), repeat),
+            "simulation_ms": _best_ms(lambda: us.simulate(a, b, c, d, problem.u, problem.dt),
+                                      repeat),
+            "sensitivity_simulation_ms": _best_ms(lambda: simulate_with_sensitivities(
+                a, b, c, d, derivs, problem.u, problem.dt, None, 0), repeat)}
+
+
+def decompose(best, counts, costs):
+    """Per method: ms in builds and simulations, and the rest (the optimiser's own work)."""
+    rows = {}
+    for k, n in counts.items():
+        shared = (n["builds"] * costs["build_ms"] + n["simulations"] * costs["simulation_ms"]
+                  + n["sensitivity_simulations"] * costs["sensitivity_simulation_ms"])
+        rows[k] = {**n, "builds_and_simulations_ms": shared, "rest_ms": 1e3 * best[k] - shared}
+    return rows
 
 
 def _distances(builder, start, data, problem, estimates, std):
@@ -177,10 +235,13 @@ def compare(ac, fits, repeat):
                            / std))
     iterations = {k: v[1] for k, v in out.items()}
     sims = {k: v[2] for k, v in out.items()}
-    return best, iterations, sims, distance, between
+    parts = decompose(best, operation_counts(builder, start, data),
+                      unit_costs(builder, start, data, problem))
+    return best, iterations, sims, distance, between, parts
 
 
 def _best_ms(fn, repeat):
+    """Best wall time of `fn` in milliseconds (after one warm-up call)."""
     fn()
     best = float("inf")
     for _ in range(repeat):
@@ -253,7 +314,7 @@ def main():
     args = parser.parse_args()
     ac = us.navion()
     fits = us.fit_aerodynamics(ac)
-    best, iterations, sims, distance, between = compare(ac, fits, args.repeat)
+    best, iterations, sims, distance, between, parts = compare(ac, fits, args.repeat)
     print("Output-error estimation, 4 parameters, 30 s at 40/s (1201 samples x 4 outputs)")
     print(f"{'method':<30} {'time [s]':>9} {'iterations/nfev':>16} {'simulations':>12} "
           f"{'from optimum [std]':>19}")
@@ -266,6 +327,11 @@ def main():
           "are computed outside the timing")
     print(f"output_error and least_squares estimates differ by {between:.3f} std (their "
           "objectives differ: estimated against known noise covariance)")
+    print(f"{'where the time goes':<30} {'builds':>7} {'sims':>5} {'sens sims':>9} "
+          f"{'builds+sims [ms]':>17} {'rest [ms]':>10}")
+    for k, r in parts.items():
+        print(f"{k:<30} {r['builds']:7d} {r['simulations']:5d} {r['sensitivity_simulations']:9d} "
+              f"{r['builds_and_simulations_ms']:17.2f} {r['rest_ms']:10.2f}")
     print("model builds:")
     builds = build_times(ac, fits)
     print("cost per iteration against the record length:")
@@ -285,7 +351,12 @@ def main():
                f"the timing, {ratio['least_squares_jac_separate']:.1f}x when the Jacobian has a "
                f"simulation of its own; {iterations['least_squares_jac']} evaluations, "
                f"{distance['least_squares_jac']:.0e} std from its optimum); output_error with FD "
-               f"sensitivities {best['output_error_fd']:.4f} s. Per iteration: "
+               f"sensitivities {best['output_error_fd']:.4f} s. Builds + simulations + "
+               "sensitivity simulations, and the time they take: "
+               + "; ".join(f"{k} {r['builds']} + {r['simulations']} + "
+                           f"{r['sensitivity_simulations']}, {r['builds_and_simulations_ms']:.1f} "
+                           f"of {1e3 * best[k]:.1f} ms" for k, r in parts.items())
+               + ". Per iteration: "
                + ", ".join(f"{1e3 * r['seconds_per_iteration']:.1f} ms at N = {r['N']}"
                            for r in rows)
                + " (per sample, relative to N = 1201: "
@@ -296,7 +367,7 @@ def main():
     _record.record("bench_estimation", {
         "seconds": best, "iterations": iterations, "simulations": sims,
         "ratio_to_output_error": ratio, "distance_from_optimum_std": distance,
-        "output_error_vs_least_squares_std": between, "per_iteration": rows,
+        "output_error_vs_least_squares_std": between, "time_split": parts, "per_iteration": rows,
         "builds_ms": builds, "per_sample_scaling": scaling, "repeat": args.repeat}, summary)
     print(summary)
 
