@@ -194,3 +194,28 @@ def test_fits_of_another_geometry_are_refused(navion_aircraft, navion_fits):
         longitudinal_model(navion_aircraft, fits="x")
     with pytest.raises(TypeError, match="sys must be a control.StateSpace"):
         modes_table({}, airspeed=1.0, chord=1.0)
+
+
+def test_fits_are_kept_per_geometry_and_handed_out_as_copies(monkeypatch):
+    # The second call for the same geometry returns the kept fit (the same
+    # numbers, no exponential fit run); a change of the caller's copy does
+    # not reach later calls; another geometry is fitted afresh.
+    from unsteady_ss import fit_aerodynamics, navion
+    from unsteady_ss.aircraft import longitudinal
+
+    runs = []
+    fit = longitudinal.fit_exponentials
+    monkeypatch.setattr(longitudinal, "fit_exponentials",
+                        lambda *a, **k: runs.append(1) or fit(*a, **k))
+    ac = navion().replace(tail_arm=1.0137 * navion().tail_arm)  # a geometry no other test uses
+    first = fit_aerodynamics(ac)
+    assert len(runs) == 1
+    second = fit_aerodynamics(ac)
+    assert len(runs) == 1 and second is not first
+    assert second.constants == first.constants
+    assert np.array_equal(second.wing.rates, first.wing.rates)
+    second.constants_errors.clear()
+    assert fit_aerodynamics(ac).constants_errors == first.constants_errors
+    other = fit_aerodynamics(ac.replace(tail_arm=1.01 * ac.tail_arm))
+    assert len(runs) == 2
+    assert other.constants != first.constants

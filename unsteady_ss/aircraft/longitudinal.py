@@ -65,6 +65,8 @@ Eq. 20), the rows are solved for ``alpha'`` exactly, not truncated.
 
 from __future__ import annotations
 
+import copy
+import functools
 import warnings
 from dataclasses import dataclass
 
@@ -111,6 +113,10 @@ _OUTPUTS = ["u", "alpha", "q", "theta", "a_x", "a_z", "n_z", "CL_w", "CL_t", "ep
 #: ``1/sqrt(1 - M^2)`` of compressible flow reaches 1.05 there (5 % more
 #: lift slope than the model has), the usual limit of incompressible theory.
 INCOMPRESSIBLE_MACH_LIMIT = 0.3
+#: Fits kept by :func:`fit_aerodynamics`, per geometry and options (the fit
+#: is deterministic and costs about 0.2 s; a Monte-Carlo study, the main
+#: job and a notebook ask for the same aircraft's fits again and again).
+FIT_CACHE_SIZE = 32
 
 
 @dataclass(frozen=True)
@@ -162,6 +168,8 @@ def fit_aerodynamics(aircraft, *, wing_terms=WING_TERMS, ei_rtol=EI_RTOL, band=E
     Returns
     -------
     AerodynamicFits
+        A copy of the fits kept for this geometry and these options (the
+        last :data:`FIT_CACHE_SIZE` are kept: the fit is deterministic).
     """
     _check_aircraft(aircraft)
     wing_terms = as_int(wing_terms, "wing_terms", minimum=1, maximum=6)
@@ -170,17 +178,24 @@ def fit_aerodynamics(aircraft, *, wing_terms=WING_TERMS, ei_rtol=EI_RTOL, band=E
     if s_max is None:
         s_max = max(FIT_WINDOW, 3.0 * geometry.singularity_location)
     s_max = as_positive_scalar(s_max, "s_max")
+    # a copy of the kept fits: nothing the caller does to them reaches the cache
+    return copy.deepcopy(_fitted(geometry, float(aircraft.x0), wing_terms, options["band"],
+                                 options["rtol"], s_max))
+
+
+@functools.lru_cache(maxsize=FIT_CACHE_SIZE)
+def _fitted(geometry, x0, wing_terms, band, rtol, s_max):
+    """The fits of :func:`fit_aerodynamics` for validated, hashable arguments (kept)."""
     s = np.linspace(0.0, s_max, FIT_GRID_POINTS)
-    wing = fit_exponentials(s, wing_lift_indicial(s, geometry.aspect_ratio, aircraft.x0),
-                            wing_terms, final_value=1.0)
+    wing = fit_exponentials(s, wing_lift_indicial(s, geometry.aspect_ratio, x0), wing_terms,
+                            final_value=1.0)
     if not wing.success:
         raise ValueError(f"the wing-lift fit failed: {wing.message}")
     constants = fit_wing_tail_constants(geometry, s_max=s_max)
     if not constants.success:
         raise ValueError(f"the wing-tail constants could not be fitted: {constants.message}")
     try:
-        ei = fit_ei_term(geometry.singularity_location, band=options["band"],
-                         rtol=options["rtol"])
+        ei = fit_ei_term(geometry.singularity_location, band=band, rtol=rtol)
     except ValueError as exc:  # the tolerance cannot be met
         raise ValueError(f"ei_rtol: {exc}") from exc
     return AerodynamicFits(wing.model, wing.max_error, constants.constants, constants.errors, ei,
