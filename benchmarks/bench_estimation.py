@@ -28,7 +28,10 @@ something only at comparable distances.
 Where the time goes: one counted run of each method gives its builder
 calls, simulations and sensitivity simulations; times the best time of
 one of each (measured alone), they are the time every method spends in the
-package's shared primitives, and the rest is the optimiser's own work.
+package's shared primitives, and the rest is the optimiser's own work
+(with the primitives' extra cost inside a run). ``output_error``'s own
+work is also timed directly: the same estimate with every build and
+simulation answered from memory.
 
 Interleaved repeats, minimum wall time of each. Then the time of building
 each model through ``connect_blocks`` (the package's direct interconnection)
@@ -51,6 +54,7 @@ import _record
 import unsteady_ss as us
 from unsteady_ss.aero import plunge
 from unsteady_ss.aircraft import longitudinal
+from unsteady_ss.identification import evaluator
 from unsteady_ss.lti import connect_blocks, simulate_with_sensitivities
 from unsteady_ss.paper.experiment import (NOISE_STD, TABLE1_PARAMETERS, ParameterModel,
                                           simulate_flight_data)
@@ -192,6 +196,40 @@ def unit_costs(builder, start, data, problem, repeat=30):
                 a, b, c, d, derivs, problem.u, problem.dt, None, 0), repeat)}
 
 
+def own_work_ms(builder, start, data, repeat=20):
+    """Milliseconds of ``output_error`` with its builds and simulations answered from memory.
+
+    The estimate is run once to record every model and sensitivity
+    simulation it asks for; the timed runs find them recorded, so what
+    remains is the estimator's own work (checks, normal equations, steps,
+    statistics, the result).
+    """
+    models, runs = {}, {}
+    simulate_sens = evaluator.simulate_with_sensitivities
+
+    class Memo:
+        bounds = builder.bounds
+
+        def __call__(self, params):
+            key = tuple(sorted(params.items()))
+            if key not in models:
+                models[key] = builder(params)
+            return models[key]
+
+    def remembered(a, b, *args):
+        key = (a.tobytes(), b.tobytes())
+        if key not in runs:
+            runs[key] = simulate_sens(a, b, *args)
+        return runs[key]
+
+    evaluator.simulate_with_sensitivities = remembered
+    try:
+        memo = Memo()
+        return _best_ms(lambda: us.output_error(memo, start, data), repeat)
+    finally:
+        evaluator.simulate_with_sensitivities = simulate_sens
+
+
 def decompose(best, counts, costs):
     """Per method: ms in builds and simulations, and the rest (the optimiser's own work)."""
     rows = {}
@@ -237,6 +275,7 @@ def compare(ac, fits, repeat):
     sims = {k: v[2] for k, v in out.items()}
     parts = decompose(best, operation_counts(builder, start, data),
                       unit_costs(builder, start, data, problem))
+    parts["output_error"]["own_work_ms"] = own_work_ms(builder, start, data)
     return best, iterations, sims, distance, between, parts
 
 
@@ -332,6 +371,8 @@ def main():
     for k, r in parts.items():
         print(f"{k:<30} {r['builds']:7d} {r['simulations']:5d} {r['sensitivity_simulations']:9d} "
               f"{r['builds_and_simulations_ms']:17.2f} {r['rest_ms']:10.2f}")
+    print(f"output_error with its builds and simulations answered from memory: "
+          f"{parts['output_error']['own_work_ms']:.2f} ms (its own work)")
     print("model builds:")
     builds = build_times(ac, fits)
     print("cost per iteration against the record length:")
@@ -356,7 +397,8 @@ def main():
                + "; ".join(f"{k} {r['builds']} + {r['simulations']} + "
                            f"{r['sensitivity_simulations']}, {r['builds_and_simulations_ms']:.1f} "
                            f"of {1e3 * best[k]:.1f} ms" for k, r in parts.items())
-               + ". Per iteration: "
+               + f"; output_error's own work (builds and simulations answered from memory) "
+               f"{parts['output_error']['own_work_ms']:.1f} ms. Per iteration: "
                + ", ".join(f"{1e3 * r['seconds_per_iteration']:.1f} ms at N = {r['N']}"
                            for r in rows)
                + " (per sample, relative to N = 1201: "

@@ -5,7 +5,9 @@ the paper's case (quasi-steady estimator on unsteady data, 3-2-1-1): the
 serial loop in this process (``workers=0``), a pool of one worker and a pool
 of two (chunks of seeds per task, the fits handed to each worker once),
 interleaved over the repeats, minimum wall time of each, whole calls
-(pool start and the aerodynamic fits included). Checks that the three
+(pool start included). The aerodynamic fits, which every study needs once
+and ``fit_aerodynamics`` keeps per process, are timed apart first (the
+one serial part a study cannot share out). Checks that the three
 summaries are the same bit for bit.
 
 Run: ``python benchmarks/bench_monte_carlo.py [--seeds 200] [--repeat 2]``
@@ -15,6 +17,7 @@ import argparse
 import time
 
 import _record
+from unsteady_ss import fit_aerodynamics, navion
 from unsteady_ss.paper.experiment import monte_carlo
 
 
@@ -24,6 +27,10 @@ def main():
     parser.add_argument("--repeat", type=int, default=2)
     args = parser.parse_args()
     seeds = range(args.seeds)
+    t0 = time.perf_counter()
+    fit_aerodynamics(navion())  # the first call fits; the studies below find the fits kept
+    fits_s = time.perf_counter() - t0
+    print(f"the aerodynamic fits, once per process: {fits_s:.2f} s")
     runs = {"serial": 0, "1 worker": 1, "2 workers": 2}
     best, out = {k: float("inf") for k in runs}, {}
     for _ in range(args.repeat):
@@ -39,9 +46,11 @@ def main():
     summary = (f"{args.seeds} seeds of the paper's case: serial loop {best['serial']:.1f} s; "
                f"1 worker {best['1 worker']:.1f} s ({speed['1 worker']:.2f}x), 2 workers "
                f"{best['2 workers']:.1f} s (**{speed['2 workers']:.2f}x**); results "
-               f"{'identical' if same else 'NOT identical'} to the serial loop bit for bit")
+               f"{'identical' if same else 'NOT identical'} to the serial loop bit for bit; the "
+               f"fits, once per process and kept, {fits_s:.2f} s before the first study")
     _record.record("bench_monte_carlo", {"seeds": args.seeds, "repeat": args.repeat,
                                          "seconds": best, "speed_up": speed,
+                                         "fits_seconds": fits_s,
                                          "bit_identical": same}, summary)
     print(summary)
 

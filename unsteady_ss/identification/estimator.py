@@ -24,7 +24,12 @@ Convergence (both must hold): every parameter step below `xtol` times
 weighted residual sum is ``N n_out`` at the re-estimated ``R``; the second
 test also ends the iteration on noise-free data, where ``ln det R`` keeps
 falling); on noise-free data the iteration also ends once the residual
-RMS of every output is below 1e-10 of its signal RMS.
+RMS of every output is below 1e-10 of its signal RMS. The same two tests
+are made on the *predicted* undamped step before it is taken
+(:func:`~unsteady_ss.identification.gauss_newton.converged_at_point`): a
+step whose Newton decrement is below both 1e-6 and ``ftol N n_out`` would
+change nothing the data resolve, so the current point is the estimate and
+the trial simulation is saved.
 
 Before the first step the information matrix at the start is checked
 (:func:`~unsteady_ss.identification.statistics.identifiability`): scaled to
