@@ -585,7 +585,9 @@ def prefix_recursion(phi, forcing, start):
     while shift < n_samples:
         # add Phi^shift times the partial sum ``shift`` samples back (read before written)
         z[:, shift:] += (power @ z[:, :-shift].reshape(n, -1)).reshape(n, -1, n_cols)
-        power, shift = power @ power, 2 * shift
+        shift *= 2
+        if shift < n_samples:  # no power beyond the record's (it could overflow unused)
+            power = power @ power
     return z
 
 
