@@ -287,7 +287,7 @@ def converged_at_point(point, info, grad, lower, upper, ftol):
     """Whether the undamped Gauss-Newton step from `point` is negligible.
 
     The stopping test of Newton's method on the *predicted* step (Boyd &
-    Vandenberghe, "Convex Optimization", 2004, Sec. 9.5.1): the Newton
+    Vandenberghe, "Convex Optimization", 2004, Algorithm 9.5): the Newton
     decrement ``-g^T d = d^T M d`` of the projected step is at most
     :data:`TINY_DECREMENT` (the step is below 1e-3 standard deviations in
     every direction) and at most ``ftol N n_out`` (the predicted decrease
