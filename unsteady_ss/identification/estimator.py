@@ -25,7 +25,8 @@ weighted residual sum is ``N n_out`` at the re-estimated ``R``; the second
 test also ends the iteration on noise-free data, where ``ln det R`` keeps
 falling); on noise-free data the iteration also ends once the residual
 RMS of every output is below 1e-10 of its signal RMS. The same two tests
-are made on the *predicted* undamped step before it is taken
+are made on the *predicted* undamped step before each iteration takes a
+step, and on the last point when `max_iterations` run out
 (:func:`~unsteady_ss.identification.gauss_newton.converged_at_point`): a
 step whose Newton decrement is below both 1e-6 and ``ftol N n_out`` would
 change nothing the data resolve, so the current point is the estimate and
@@ -300,19 +301,17 @@ def _iterate(problem, point, normal):
     count (steps taken) and the outcome ``(success, message)`` or None when
     `max_iterations` ran out."""
     history, steps = [point.cost], [_history_entry(problem.layout, point, None, None)]
-    damping, outcome, iterations = 0.0, None, 0
-    for iterations in range(1, problem.max_iterations + 1):
+    damping, outcome = 0.0, None
+    lower, upper = problem.layout.lower, problem.layout.upper
+    for _ in range(problem.max_iterations):
         info, grad = normal
         if is_singular(info):
             outcome = (False, not_identified(info, problem.layout.labels))
             break
-        if damping == 0.0 and converged_at_point(point, info, grad, problem.layout.lower,
-                                                 problem.layout.upper, problem.ftol):
-            # the step would cost a simulation and change nothing: no step is taken
-            outcome, iterations = (True, CONVERGED_AT_POINT), iterations - 1
+        if converged_at_point(point, info, grad, lower, upper, problem.ftol):
+            outcome = (True, CONVERGED_AT_POINT)  # the step would change nothing: not taken
             break
-        step = damped_step(point, info, grad, problem.layout.lower, problem.layout.upper, damping,
-                           problem.trial_point)
+        step = damped_step(point, info, grad, lower, upper, damping, problem.trial_point)
         if step is None:
             outcome = (False, NO_STEP)
             break
@@ -324,7 +323,11 @@ def _iterate(problem, point, normal):
             outcome = (True, converged)
             break
         normal = normal_equations(point.residuals, point.sensitivities, point.noise)
-    return point, history, steps, iterations, outcome
+    else:  # the iterations ran out: the last point may be converged all the same
+        if not is_singular(normal[0]) and converged_at_point(point, *normal, lower, upper,
+                                                             problem.ftol):
+            outcome = (True, CONVERGED_AT_POINT)
+    return point, history, steps, len(history) - 1, outcome
 
 
 def _start_report(info, layout, check):

@@ -92,7 +92,7 @@ CONVERGED = ("converged: cost change below ftol and the last step below xtol "
 #: Message of convergence found before a step: the Gauss-Newton step from
 #: the point would change nothing the data resolve.
 CONVERGED_AT_POINT = ("converged: the Gauss-Newton step from the estimate is below 1e-3 standard "
-                      "deviations and its predicted cost decrease below ftol")
+                      "deviations and its Newton decrement below ftol N n_out")
 #: Message of convergence on noise-free data, fitted to rounding.
 EXACT_FIT = "converged: the model reproduces the data to rounding"
 
