@@ -7,8 +7,8 @@ paper's Table 1 case) from 0.8 x the true values:
 * ``unsteady_ss.output_error`` (Gauss-Newton, sensitivity equations), at its
   default tolerances;
 * the same with finite-difference sensitivities;
-* ``scipy.optimize.least_squares`` (trust-region reflective, scipy's default
-  tolerances, as a user would call it) on the residuals weighted by the
+* ``scipy.optimize.least_squares`` (trust-region reflective, at equal
+  accuracy, below, and at scipy's default tolerances) on the residuals weighted by the
   known noise standard deviations, (a) with 2-point finite differences and
   (b) handed the package's analytic Jacobian: the sensitivity equations
   (``simulate_with_sensitivities``) with the matrix derivatives by forward
@@ -23,15 +23,21 @@ paper's Table 1 case) from 0.8 x the true values:
 Equal accuracy: each estimate's distance from its own method's optimum
 (the same method run to tolerances of 1e-15), in standard deviations of
 the estimate, is printed with the times: a ratio between methods means
-something only at comparable distances.
+something only at comparable distances. ``least_squares`` runs at the
+loosest ftol = xtol that ends at most twice as far from its optimum as
+``output_error`` does from its own, and also at scipy's defaults (which
+land some 25 times closer, for one more evaluation).
 
 Where the time goes: one counted run of each method gives its builder
 calls, simulations and sensitivity simulations; times the best time of
 one of each (measured alone), they are the time every method spends in the
 package's shared primitives, and the rest is the optimiser's own work
-(with the primitives' extra cost inside a run). ``output_error``'s own
-work is also timed directly: the same estimate with every build and
-simulation answered from memory.
+(with the primitives' extra cost inside a run). For ``output_error`` both
+are also timed directly: the time inside its builder calls and
+sensitivity simulations during a run, and the same estimate with every
+build and simulation answered from memory (its own work; the memo keys a
+simulation by ``A`` and ``B``, enough here, where C, D and the matrix
+derivatives do not change).
 
 Interleaved repeats, minimum wall time of each. Then the time of building
 each model through ``connect_blocks`` (the package's direct interconnection)
@@ -120,13 +126,27 @@ class LeastSquaresProblem:
 TIGHT = 1e-15
 
 
-def _least_squares(fun, x0, jac):
-    """scipy's trust-region reflective method at its default tolerances."""
-    return optimize.least_squares(fun, x0, jac=jac, method="trf")
+#: Tolerances tried for least_squares's ftol = xtol, loosest first: the first
+#: whose estimate is as close to its optimum as output_error's is to its own
+#: (within a factor ACCURACY_FACTOR) is the one at equal accuracy.
+TOLERANCES = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)
+#: How much farther from its optimum least_squares may end and still count
+#: as equally accurate (the distances come in steps of the iteration's rate).
+ACCURACY_FACTOR = 2.0
 
 
-def _methods(builder, start, data, problem):
-    """The timed methods: name -> callable returning (estimate vector, iterations, simulations)."""
+def _least_squares(fun, x0, jac, tol=None):
+    """scipy's trust-region reflective method at ftol = xtol = `tol` (None: its defaults)."""
+    tols = {} if tol is None else {"ftol": tol, "xtol": tol}
+    return optimize.least_squares(fun, x0, jac=jac, method="trf", **tols)
+
+
+def _methods(builder, start, data, problem, tol=None):
+    """The timed methods: name -> callable returning (estimate vector, iterations, simulations).
+
+    least_squares at ftol = xtol = `tol` (equal accuracy), and two of them
+    also at scipy's default tolerances.
+    """
     names = list(start)
     x0 = np.array([start[k] for k in names])
 
@@ -134,11 +154,12 @@ def _methods(builder, start, data, problem):
         res = us.output_error(builder, start, data, **kw)
         return np.array([res.params[k] for k in names]), res.iterations, res.simulations
 
-    def scipy_run(make_problem, fun, jac):
+    def scipy_run(make_problem, fun, jac, tol=tol):
         def run():
             p = make_problem()
             p.simulations = p.sensitivity_simulations = 0
-            r = _least_squares(getattr(p, fun), x0, jac if jac == "2-point" else getattr(p, jac))
+            r = _least_squares(getattr(p, fun), x0, jac if jac == "2-point" else getattr(p, jac),
+                               tol)
             return r.x, int(r.nfev), p.simulations + p.sensitivity_simulations
         return run
 
@@ -151,6 +172,9 @@ def _methods(builder, start, data, problem):
         "least_squares_jac_end_to_end": scipy_run(fresh, "residuals_with_jacobian", "jacobian"),
         "least_squares_jac": scipy_run(given, "residuals_with_jacobian", "jacobian"),
         "least_squares_jac_separate": scipy_run(given, "residuals", "fresh_jacobian"),
+        "least_squares_fd_scipy_defaults": scipy_run(given, "residuals", "2-point", None),
+        "least_squares_jac_end_to_end_scipy_defaults": scipy_run(
+            fresh, "residuals_with_jacobian", "jacobian", None),
     }
 
 
@@ -165,20 +189,20 @@ class CountingBuilder:
         return self.builder(params)
 
 
-def operation_counts(builder, start, data):
+def operation_counts(builder, start, data, tol):
     """Per method: builds, model simulations and sensitivity simulations (one counted run)."""
     counts = {}
     for name in _methods(builder, start, data, None):
         counter = CountingBuilder(builder)
         problem = LeastSquaresProblem(counter, list(start), data, start)
         counter.calls = 0  # the handed-over derivatives are not counted
-        out = _methods(counter, start, data, problem)[name]()
+        out = _methods(counter, start, data, problem, tol)[name]()
         if name.startswith("output_error"):
             sens = out[2] if name == "output_error" else 0
             plain = out[2] - sens
         else:
             plain, sens = problem.simulations, problem.sensitivity_simulations
-            if name == "least_squares_jac_end_to_end":  # its own problem: sensitivity runs only
+            if name.startswith("least_squares_jac_end_to_end"):  # its own problem: sensitivity runs
                 plain, sens = 0, out[2]
         counts[name] = {"builds": counter.calls, "simulations": plain,
                         "sensitivity_simulations": sens}
@@ -240,16 +264,54 @@ def decompose(best, counts, costs):
     return rows
 
 
-def _distances(builder, start, data, problem, estimates, std):
-    """Each estimate's largest distance from its own method's optimum, in standard deviations."""
-    names = list(start)
-    x0 = np.array([start[k] for k in names])
+def _optima(builder, start, data, problem):
+    """Each method's own optimum: output_error and least_squares run to tolerances of 1e-15."""
+    x0 = np.array(list(start.values()))
     tight = us.output_error(builder, start, data, ftol=TIGHT, xtol=TIGHT)
-    ours = np.array([tight.params[k] for k in names])
     theirs = optimize.least_squares(problem.residuals_with_jacobian, x0, jac=problem.jacobian,
                                     method="trf", xtol=TIGHT, ftol=TIGHT, gtol=TIGHT).x
-    return {k: float(np.max(np.abs(x - (ours if k.startswith("output") else theirs)) / std))
-            for k, x in estimates.items()}
+    return np.array([tight.params[k] for k in start]), theirs
+
+
+def matched_tolerance(problem, x0, theirs, std, target):
+    """The loosest of :data:`TOLERANCES` that brings least_squares within `target` std of its optimum."""
+    for tol in TOLERANCES:
+        x = _least_squares(problem.residuals_with_jacobian, x0, problem.jacobian, tol).x
+        if np.max(np.abs(x - theirs) / std) <= target:
+            return tol
+    return TOLERANCES[-1]
+
+
+def inside_ms(builder, start, data):
+    """Milliseconds spent inside builder calls and sensitivity simulations during one estimate."""
+    spent = {"builds_inside_ms": 0.0, "sensitivity_simulations_inside_ms": 0.0}
+    simulate_sens = evaluator.simulate_with_sensitivities
+
+    def timed(key, fn):
+        def call(*args):
+            t0 = time.perf_counter()
+            try:
+                return fn(*args)
+            finally:
+                spent[key] += 1e3 * (time.perf_counter() - t0)
+        return call
+
+    class Timed:
+        bounds = builder.bounds
+        __call__ = staticmethod(timed("builds_inside_ms", builder))
+
+    evaluator.simulate_with_sensitivities = timed("sensitivity_simulations_inside_ms",
+                                                  simulate_sens)
+    try:
+        best = None
+        for _ in range(5):  # the run with the least time inside the primitives
+            spent.update(dict.fromkeys(spent, 0.0))
+            us.output_error(Timed(), start, data)
+            if best is None or sum(spent.values()) < sum(best.values()):
+                best = dict(spent)
+        return best
+    finally:
+        evaluator.simulate_with_sensitivities = simulate_sens
 
 
 def compare(ac, fits, repeat):
@@ -258,25 +320,29 @@ def compare(ac, fits, repeat):
     builder = ParameterModel(ac, "quasisteady")
     start = {k: 0.8 * getattr(ac, f) for k, f in TABLE1_PARAMETERS.items()}
     problem = LeastSquaresProblem(builder, list(start), data, start)
-    methods = _methods(builder, start, data, problem)
+    est = us.output_error(builder, start, data)
+    std = np.array([est.std[k] for k in start])
+    ours, theirs = _optima(builder, start, data, problem)
+    target = float(np.max(np.abs(np.array([est.params[k] for k in start]) - ours) / std))
+    tol = matched_tolerance(problem, np.array(list(start.values())), theirs, std,
+                            ACCURACY_FACTOR * target)
+    methods = _methods(builder, start, data, problem, tol)
     best, out = {k: float("inf") for k in methods}, {}
     for _ in range(repeat):
         for name, fn in methods.items():
             t0 = time.perf_counter()
             out[name] = fn()
             best[name] = min(best[name], time.perf_counter() - t0)
-    est = us.output_error(builder, start, data)
-    std = np.array([est.std[k] for k in start])
-    estimates = {k: v[0] for k, v in out.items()}
-    distance = _distances(builder, start, data, problem, estimates, std)
-    between = float(np.max(np.abs(estimates["output_error"] - estimates["least_squares_jac"])
-                           / std))
-    iterations = {k: v[1] for k, v in out.items()}
-    sims = {k: v[2] for k, v in out.items()}
-    parts = decompose(best, operation_counts(builder, start, data),
+    distance = {k: float(np.max(np.abs(v[0] - (ours if k.startswith("output") else theirs))
+                                / std)) for k, v in out.items()}
+    between = float(np.max(np.abs(out["output_error"][0] - out["least_squares_jac"][0]) / std))
+    parts = decompose(best, operation_counts(builder, start, data, tol),
                       unit_costs(builder, start, data, problem))
-    parts["output_error"]["own_work_ms"] = own_work_ms(builder, start, data)
-    return best, iterations, sims, distance, between, parts
+    parts["output_error"].update(own_work_ms=own_work_ms(builder, start, data),
+                                 **inside_ms(builder, start, data))
+    return {"best": best, "iterations": {k: v[1] for k, v in out.items()},
+            "simulations": {k: v[2] for k, v in out.items()}, "distance": distance,
+            "between": between, "parts": parts, "tolerance": tol}
 
 
 def _best_ms(fn, repeat):
@@ -346,6 +412,65 @@ def per_iteration(ac, durations):
     return rows
 
 
+def _print_comparison(c):
+    """The comparison's table, ratios and time split."""
+    best, parts = c["best"], c["parts"]
+    print("Output-error estimation, 4 parameters, 30 s at 40/s (1201 samples x 4 outputs); "
+          f"least_squares at ftol = xtol = {c['tolerance']:g} (equal accuracy) unless named")
+    print(f"{'method':<44} {'time [s]':>9} {'iter/nfev':>9} {'sims':>5} {'from optimum [std]':>19}")
+    for k in best:
+        print(f"{k:<44} {best[k]:9.4f} {c['iterations'][k]:9d} {c['simulations'][k]:5d} "
+              f"{c['distance'][k]:19.1e}")
+    ratio = c["ratio"]
+    print(f"speed-up of output_error: {ratio['least_squares_fd']:.1f}x over least_squares (FD), "
+          f"{ratio['least_squares_jac_end_to_end']:.1f}x over least_squares with the analytic "
+          f"Jacobian end to end, {ratio['least_squares_jac']:.1f}x when its matrix derivatives "
+          f"are handed over (at scipy's defaults: {ratio['least_squares_fd_scipy_defaults']:.1f}x "
+          f"and {ratio['least_squares_jac_end_to_end_scipy_defaults']:.1f}x)")
+    print(f"output_error and least_squares estimates differ by {c['between']:.3f} std (their "
+          "objectives differ: estimated against known noise covariance)")
+    print(f"{'where the time goes':<44} {'builds':>7} {'sims':>5} {'sens sims':>9} "
+          f"{'builds+sims [ms]':>17} {'rest [ms]':>10}")
+    for k, r in parts.items():
+        print(f"{k:<44} {r['builds']:7d} {r['simulations']:5d} {r['sensitivity_simulations']:9d} "
+              f"{r['builds_and_simulations_ms']:17.2f} {r['rest_ms']:10.2f}")
+    oe = parts["output_error"]
+    print(f"output_error inside one run: builds {oe['builds_inside_ms']:.2f} ms, sensitivity "
+          f"simulations {oe['sensitivity_simulations_inside_ms']:.2f} ms; its own work (builds "
+          f"and simulations answered from memory) {oe['own_work_ms']:.2f} ms")
+
+
+def _summary(c, rows, scaling, builds, repeat):
+    """The README line of this benchmark."""
+    best, ratio, it, dist, oe = (c["best"], c["ratio"], c["iterations"], c["distance"],
+                                 c["parts"]["output_error"])
+    return (f"Table 1 case (4 parameters, 1201 samples x 4 outputs, best of {repeat} "
+            f"interleaved): `output_error` {1e3 * best['output_error']:.1f} ms "
+            f"({it['output_error']} steps, {c['simulations']['output_error']} simulations, "
+            f"{dist['output_error']:.0e} std from its optimum); `least_squares` at equal accuracy "
+            f"(ftol = xtol = {c['tolerance']:g}, {dist['least_squares_jac']:.0e} std): 2-point FD "
+            f"{1e3 * best['least_squares_fd']:.1f} ms, **{ratio['least_squares_fd']:.1f}x**; "
+            f"the package's analytic Jacobian end to end "
+            f"{1e3 * best['least_squares_jac_end_to_end']:.1f} ms, "
+            f"**{ratio['least_squares_jac_end_to_end']:.1f}x** "
+            f"({ratio['least_squares_jac']:.1f}x with its matrix derivatives handed over, "
+            f"{ratio['least_squares_jac_separate']:.1f}x with a simulation of its own for the "
+            f"Jacobian); at scipy's default tolerances {ratio['least_squares_fd_scipy_defaults']:.1f}x"
+            f" and {ratio['least_squares_jac_end_to_end_scipy_defaults']:.1f}x. Builder calls + "
+            "simulations + sensitivity simulations: "
+            + "; ".join(f"{k} {r['builds']} + {r['simulations']} + {r['sensitivity_simulations']}"
+                        for k, r in c["parts"].items() if "defaults" not in k)
+            + f". Inside one `output_error` run: builds {oe['builds_inside_ms']:.1f} ms, "
+            f"sensitivity simulations {oe['sensitivity_simulations_inside_ms']:.1f} ms, its own "
+            f"work {oe['own_work_ms']:.1f} ms. Per iteration: "
+            + ", ".join(f"{1e3 * r['seconds_per_iteration']:.1f} ms at N = {r['N']}" for r in rows)
+            + " (per sample, relative to N = 1201: " + " / ".join(f"{x:.2f}" for x in scaling)
+            + "). Model builds " + ", ".join(
+                f"{k} {v['model_ms']:.2f} ms (connect_blocks {v['connect_blocks_ms']:.2f} ms, "
+                f"control.interconnect {v['control_interconnect_ms']:.2f} ms)"
+                for k, v in builds.items()))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
@@ -353,26 +478,9 @@ def main():
     args = parser.parse_args()
     ac = us.navion()
     fits = us.fit_aerodynamics(ac)
-    best, iterations, sims, distance, between, parts = compare(ac, fits, args.repeat)
-    print("Output-error estimation, 4 parameters, 30 s at 40/s (1201 samples x 4 outputs)")
-    print(f"{'method':<30} {'time [s]':>9} {'iterations/nfev':>16} {'simulations':>12} "
-          f"{'from optimum [std]':>19}")
-    for k in best:
-        print(f"{k:<30} {best[k]:9.4f} {iterations[k]:16d} {sims[k]:12d} {distance[k]:19.1e}")
-    ratio = {k: best[k] / best["output_error"] for k in best}
-    print(f"speed-up of output_error: {ratio['least_squares_fd']:.1f}x over least_squares (FD), "
-          f"{ratio['least_squares_jac_end_to_end']:.1f}x over least_squares with the analytic "
-          f"Jacobian end to end, {ratio['least_squares_jac']:.1f}x when its matrix derivatives "
-          "are computed outside the timing")
-    print(f"output_error and least_squares estimates differ by {between:.3f} std (their "
-          "objectives differ: estimated against known noise covariance)")
-    print(f"{'where the time goes':<30} {'builds':>7} {'sims':>5} {'sens sims':>9} "
-          f"{'builds+sims [ms]':>17} {'rest [ms]':>10}")
-    for k, r in parts.items():
-        print(f"{k:<30} {r['builds']:7d} {r['simulations']:5d} {r['sensitivity_simulations']:9d} "
-              f"{r['builds_and_simulations_ms']:17.2f} {r['rest_ms']:10.2f}")
-    print(f"output_error with its builds and simulations answered from memory: "
-          f"{parts['output_error']['own_work_ms']:.2f} ms (its own work)")
+    c = compare(ac, fits, args.repeat)
+    c["ratio"] = {k: v / c["best"]["output_error"] for k, v in c["best"].items()}
+    _print_comparison(c)
     print("model builds:")
     builds = build_times(ac, fits)
     print("cost per iteration against the record length:")
@@ -380,37 +488,14 @@ def main():
     rows = per_iteration(ac, durations)
     base = rows[0]["seconds_per_iteration"] / rows[0]["N"]
     scaling = [r["seconds_per_iteration"] / r["N"] / base for r in rows]
-    summary = (f"Table 1 case (4 parameters, 1201 samples x 4 outputs, best of {args.repeat} "
-               f"interleaved; `least_squares` at scipy's default tolerances): `output_error` "
-               f"{best['output_error']:.4f} s ({iterations['output_error']} iterations, "
-               f"{sims['output_error']} simulations, {distance['output_error']:.0e} std from its "
-               f"optimum); `least_squares` 2-point FD {best['least_squares_fd']:.4f} s: "
-               f"**{ratio['least_squares_fd']:.1f}x**; `least_squares` with the package's "
-               f"analytic Jacobian, end to end, {best['least_squares_jac_end_to_end']:.4f} s: "
-               f"**{ratio['least_squares_jac_end_to_end']:.1f}x** "
-               f"({ratio['least_squares_jac']:.1f}x with its matrix derivatives computed outside "
-               f"the timing, {ratio['least_squares_jac_separate']:.1f}x when the Jacobian has a "
-               f"simulation of its own; {iterations['least_squares_jac']} evaluations, "
-               f"{distance['least_squares_jac']:.0e} std from its optimum); output_error with FD "
-               f"sensitivities {best['output_error_fd']:.4f} s. Builds + simulations + "
-               "sensitivity simulations, and the time they take: "
-               + "; ".join(f"{k} {r['builds']} + {r['simulations']} + "
-                           f"{r['sensitivity_simulations']}, {r['builds_and_simulations_ms']:.1f} "
-                           f"of {1e3 * best[k]:.1f} ms" for k, r in parts.items())
-               + f"; output_error's own work (builds and simulations answered from memory) "
-               f"{parts['output_error']['own_work_ms']:.1f} ms. Per iteration: "
-               + ", ".join(f"{1e3 * r['seconds_per_iteration']:.1f} ms at N = {r['N']}"
-                           for r in rows)
-               + " (per sample, relative to N = 1201: "
-               + " / ".join(f"{s:.2f}" for s in scaling) + "). Model builds "
-               + ", ".join(f"{k} {v['model_ms']:.2f} ms (connect_blocks "
-                           f"{v['connect_blocks_ms']:.2f} ms, control.interconnect "
-                           f"{v['control_interconnect_ms']:.2f} ms)" for k, v in builds.items()))
+    summary = _summary(c, rows, scaling, builds, args.repeat)
     _record.record("bench_estimation", {
-        "seconds": best, "iterations": iterations, "simulations": sims,
-        "ratio_to_output_error": ratio, "distance_from_optimum_std": distance,
-        "output_error_vs_least_squares_std": between, "time_split": parts, "per_iteration": rows,
-        "builds_ms": builds, "per_sample_scaling": scaling, "repeat": args.repeat}, summary)
+        "seconds": c["best"], "iterations": c["iterations"], "simulations": c["simulations"],
+        "ratio_to_output_error": c["ratio"], "distance_from_optimum_std": c["distance"],
+        "least_squares_tolerance": c["tolerance"],
+        "output_error_vs_least_squares_std": c["between"], "time_split": c["parts"],
+        "per_iteration": rows, "builds_ms": builds, "per_sample_scaling": scaling,
+        "repeat": args.repeat}, summary)
     print(summary)
 
 
