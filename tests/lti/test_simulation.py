@@ -172,3 +172,96 @@ def test_sensitivities_match_central_differences_of_simulate():
     assert np.allclose(y, simulate(*mats, u, t[1]), rtol=0, atol=1e-12 * np.max(np.abs(y)))
     for got, ref in zip(sens, fd, strict=True):
         assert np.max(np.abs(got - ref)) <= 1e-6 * np.max(np.abs(ref))
+
+
+def _non_normal_model(seed=300, n=30):
+    """A stable, strongly non-normal model: a random triangular matrix rotated (review case)."""
+    rng = np.random.default_rng(seed)
+    tri = np.triu(rng.normal(size=(n, n)), 1) + np.diag(-rng.uniform(0.1, 3.0, n))
+    q, _ = np.linalg.qr(rng.normal(size=(n, n)))
+    return q @ tri @ q.T
+
+
+def test_a_strongly_non_normal_model_keeps_its_accuracy():
+    # Its powers Phi^k grow some 1e3-fold before they decay: the prefix
+    # recursion would lose 300 times in accuracy (9e-9), so it runs in the
+    # block-diagonal basis; the reference steps it sample by sample in long
+    # double.
+    a = _non_normal_model()
+    n, dt = a.shape[0], 0.025
+    b, c, d = np.ones((n, 1)), np.ones((1, n)), np.zeros((1, 1))
+    u = np.sin(0.5 * dt * np.arange(4000))[:, None]
+    x0 = np.ones(n)
+    y_ref, _ = _augmented_reference(a, b, c, d, [], u, dt, x0, 0)
+    y = simulate(a, b, c, d, u, dt, x0)
+    assert np.max(np.abs(y - y_ref)) <= 1e-10 * np.max(np.abs(y_ref))
+    rng = np.random.default_rng(1)
+    derivs = [tuple(rng.normal(size=m.shape) for m in (a, b, c, d))]
+    y2, sens = simulate_with_sensitivities(a, b, c, d, derivs, u[:600], dt, x0, 0)
+    y2_ref, sens_ref = _augmented_reference(a, b, c, d, derivs, u[:600], dt, x0, 0)
+    assert np.max(np.abs(y2 - y2_ref)) <= 1e-10 * np.max(np.abs(y2_ref))
+    assert np.max(np.abs(sens[0] - sens_ref[0])) <= 1e-9 * np.max(np.abs(sens_ref[0]))
+
+
+@pytest.mark.parametrize("n", [4, 14])  # the joint expm (order 14) and the batched pairs (order 44)
+def test_a_large_derivative_does_not_cost_the_others_their_accuracy(n):
+    # One matrix derivative A_theta 1e8 times the model's size: the outputs
+    # and the other sensitivity, which do not depend on it, keep the accuracy
+    # they have without it, and its own sensitivity, linear in it, is 1e8
+    # times that to A_theta alone plus that to the rest (references: the
+    # long-double augmented recursion, each run with unscaled derivatives).
+    rng = np.random.default_rng(n)
+    a = rng.normal(size=(n, n)) - 3.0 * np.eye(n)
+    b, c, d = rng.normal(size=(n, 1)), rng.normal(size=(2, n)), np.zeros((2, 1))
+    (da, db, dc, dd), other = [tuple(rng.normal(size=m.shape) for m in (a, b, c, d))
+                               for _ in range(2)]
+    u, dt, zero = rng.normal(size=(1000, 1)), 0.025, np.zeros(n)
+    y, sens = simulate_with_sensitivities(a, b, c, d, [(1e8 * da, db, dc, dd), other], u, dt,
+                                          None, 0)
+    y_ref, (other_ref,) = _augmented_reference(a, b, c, d, [other], u, dt, zero, 0)
+    _, (by_a, by_rest) = _augmented_reference(
+        a, b, c, d, [(da, 0 * db, 0 * dc, 0 * dd), (0 * da, db, dc, dd)], u, dt, zero, 0)
+    big_ref = 1e8 * by_a + by_rest
+    assert np.max(np.abs(y - y_ref)) <= 1e-13 * np.max(np.abs(y_ref))
+    assert np.max(np.abs(sens[1] - other_ref)) <= 1e-13 * np.max(np.abs(other_ref))
+    assert np.max(np.abs(sens[0] - big_ref)) <= 1e-13 * np.max(np.abs(big_ref))
+
+
+def test_degenerate_sensitivity_problems():
+    # No parameters at all, a static gain, and columns-free prefix recursion
+    # (each raised before the review of the change).
+    one = np.ones((1, 1))
+    u = np.ones((50, 1))
+    y, sens = simulate_with_sensitivities(-one, one, one, one, [], u, 0.025, None, 0)
+    assert sens == [] and np.allclose(y, simulate(-one, one, one, one, u, 0.025))
+    empty = np.zeros((0, 0))
+    y, sens = simulate_with_sensitivities(empty, np.zeros((0, 1)), np.zeros((1, 0)), 2 * one,
+                                          [(empty, np.zeros((0, 1)), np.zeros((1, 0)), one)], u,
+                                          0.025, None, 0)
+    assert np.array_equal(y, 2 * u) and np.array_equal(sens[0], u)
+    from unsteady_ss.lti.simulation import prefix_recursion
+    assert prefix_recursion(np.eye(2), np.zeros((2, 5, 0)), np.zeros((2, 0))).shape == (2, 5, 0)
+
+
+def test_an_unexcited_unstable_mode_does_not_spoil_the_response():
+    # x1' = -x1 + u, x2' = 30 x2 with x2 neither excited nor seen: y = 1 - e^{-t}
+    # for u = 1 (by hand), though Phi's powers overflow over the record.
+    t = np.arange(2000) * 0.025
+    y = simulate(np.diag([-1.0, 30.0]), [[1.0], [0.0]], [[1.0, 0.0]], [[0.0]],
+                 np.ones((t.size, 1)), 0.025)
+    assert np.allclose(y[:, 0], 1 - np.exp(-t), rtol=0, atol=1e-12)
+
+
+def test_overflow_raises_floating_point_error_without_warnings():
+    # exp(A dt) itself overflows; an unstable model over a long record; the
+    # prefix recursion on its own returns inf silently (documented).
+    from unsteady_ss.lti.simulation import prefix_recursion
+    with pytest.raises(FloatingPointError, match="exp\\(A dt\\)"):
+        simulate([[1e5]], [[1.0]], [[1.0]], [[0.0]], np.ones((10, 1)), 0.025)
+    with pytest.raises(FloatingPointError, match="overflowed"):
+        simulate_with_sensitivities(np.array([[30.0]]), one := np.ones((1, 1)), one, one,
+                                    [(one, one, one, one)], np.ones((2000, 1)), 0.025, None, 0)
+    z = prefix_recursion([[2.0]], np.ones((1, 2000, 1)), np.zeros((1, 1)))
+    assert not np.all(np.isfinite(z))
+    assert np.array_equal(prefix_recursion([[1]], np.ones((1, 4, 1), dtype=int),
+                                           np.zeros((1, 1), dtype=int))[0, :, 0], [0, 1, 2, 3])

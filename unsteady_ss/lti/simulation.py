@@ -25,7 +25,7 @@ from scipy.linalg import lapack
 from .._threads import single_blas_thread
 from .._validation import as_float_array, as_positive_scalar
 
-__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_recursion", "simulate",
+__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_powers", "prefix_recursion", "simulate",
            "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
 
 
@@ -90,8 +90,18 @@ def foh_matrices(a, b, dt):
     big[:n, :n] = a * dt
     big[:n, n:n + m] = b * dt
     big[n:n + m, n + m:] = np.eye(m)
-    e = linalg.expm(big)
+    e = _expm(big)
     return e[:n, :n], e[:n, n:n + m], e[:n, n + m:]
+
+
+def _expm(big):
+    """``expm`` (batched too), a FloatingPointError instead of overflowing numbers and warnings."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = linalg.expm(big)
+    if not np.all(np.isfinite(e)):
+        raise FloatingPointError("the transition matrix exp(A dt) overflows: the model grows by "
+                                 "more than 1e308 within one sample")
+    return e
 
 
 #: Eigenvalues of ``A`` closer than this, relative to ``1 + max |lambda|``,
@@ -109,6 +119,16 @@ MAX_BASIS_CONDITION = 1e6
 #: to 5 times faster at N = 1201 for n = 4 to 50 states, and the two break
 #: even near N = 3e4 / 6e3 / 3e3 / 3e3 for n = 4 / 14 / 30 / 50.
 PREFIX_MAX_WORK = 1.5e6
+#: The prefix recursion's rounding grows with the transient growth of the
+#: powers it multiplies by, ``||Phi^(2^j)|| / rho(Phi)^(2^j)`` (max row sum
+#: over the spectral radius's power: 1 to sqrt(n) for a normal ``Phi``,
+#: polynomial in 2^j for a defective one, the hump of a non-normal one): a
+#: model above this within the record runs in the block-diagonal basis. A
+#: 30-state non-normal model with a transient of 2e5 lost 300 times in
+#: accuracy on the prefix path (9e-9 against 3e-11, review of the change);
+#: the Navion's models, whose double integrator makes it grow to 4e2-7e2
+#: over 30 s, run at 1e-14.
+PREFIX_MAX_TRANSIENT = 1e4
 #: A cluster's ``Phi`` whose strictly lower part is below this, relative to
 #: its largest entry (rounding of the block-diagonal basis), is taken as
 #: triangular and run in real arithmetic.
@@ -228,7 +248,8 @@ def simulate(a, b, c, d, u, dt, x0=None):
     product while it is in cache: O(n N) recursion work plus O(n p N) in
     BLAS, instead of N Python-level steps or O(n^2 N) dense work. Short
     records (:func:`uses_prefix`) run the dense recursion by recursive
-    doubling instead (:func:`prefix_recursion`), which needs no basis.
+    doubling instead (:func:`prefix_recursion`), which needs no basis,
+    unless the powers of ``Phi`` grow beyond :data:`PREFIX_MAX_TRANSIENT`.
 
     Parameters
     ----------
@@ -262,8 +283,9 @@ def simulate(a, b, c, d, u, dt, x0=None):
     if n == 0:
         return u @ d.T
     phi, g1, g2 = foh_matrices(a, b, dt)
-    if uses_prefix(n, n_samples):  # the basis costs more than it saves
-        return _checked(_prefix_outputs(phi, g1, g2, c, d, u, x0))
+    powers = _prefix_plan(phi, n_samples)
+    if powers is not None:  # a short record: the basis costs more than it saves
+        return _checked(_prefix_outputs(phi, g1, g2, c, d, u, x0, powers))
     v, v_inv, ranges = block_diagonal_basis(a)
     # the discretisation in the block basis (block diagonal, as A there)
     a_blk, phi_blk, c_blk = v_inv @ a @ v, v_inv @ phi @ v, c @ v
@@ -322,14 +344,60 @@ def uses_prefix(n, n_samples):
     return n * n_samples * np.log2(max(n_samples, 2)) <= PREFIX_MAX_WORK
 
 
-def _prefix_outputs(phi, g1, g2, c, d, u, x0):
+def prefix_powers(phi, n_samples):
+    """``[Phi, Phi^2, Phi^4, ...]``: the powers :func:`prefix_recursion` uses for `n_samples`.
+
+    Parameters
+    ----------
+    phi : ndarray (n, n)
+        The transition matrix.
+    n_samples : int
+        The record's length N: the powers ``Phi^(2^j)`` with ``2^j < N``.
+
+    Returns
+    -------
+    list of ndarray
+        Overflowing powers are infinite (no warning).
+    """
+    powers, shift, power = [], 1, phi
+    with np.errstate(over="ignore", invalid="ignore"):
+        while shift < n_samples:
+            powers.append(power)
+            shift *= 2
+            if shift < n_samples:  # no power beyond the record's (it could overflow unused)
+                power = power @ power
+    return powers
+
+
+def _prefix_plan(phi, n_samples):
+    """The powers for the prefix path, or None where the block-diagonal basis must run.
+
+    The prefix path needs a short record (:func:`uses_prefix`) and powers
+    whose transient growth stays below :data:`PREFIX_MAX_TRANSIENT` (an
+    overflowing power sends the model to the basis too).
+    """
+    if not uses_prefix(phi.shape[0], n_samples):
+        return None
+    powers = prefix_powers(phi, n_samples)
+    if not powers:
+        return powers
+    norms = np.abs(np.stack(powers)).sum(axis=2).max(axis=1)  # max row sum of each power
+    if not np.all(np.isfinite(norms)):
+        return None  # a power overflowed
+    rho = float(np.max(np.abs(np.linalg.eigvals(phi))))
+    with np.errstate(divide="ignore"):  # a zero norm is no growth
+        growth = np.log(norms) - 2.0 ** np.arange(norms.size) * np.log(max(rho, 1e-300))
+    return powers if np.max(growth) <= np.log(PREFIX_MAX_TRANSIENT) else None
+
+
+def _prefix_outputs(phi, g1, g2, c, d, u, x0, powers):
     """Outputs by the FOH recursion ``x_{k+1} = Phi x_k + drive_k`` (:func:`prefix_recursion`)."""
     n = phi.shape[0]
     drive = (g1 - g2) @ u.T
     drive[:, :-1] += g2 @ u[1:].T  # drive_k = (G1 - G2) u_k + G2 u_{k+1}
     start = np.zeros((n, 1)) if x0 is None else np.asarray(x0, dtype=float)[:, None]
     with np.errstate(over="ignore", invalid="ignore"):
-        x = prefix_recursion(phi, drive[:, :, None], start)[:, :, 0]
+        x = _prefix(phi, drive[:, :, None], start, powers)[:, :, 0]
         return x.T @ c.T + u @ d.T
 
 
@@ -458,18 +526,25 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     """
     n, m = b.shape
     n_samples = u.shape[0]
+    if n == 0:  # a static gain: y_theta = D_theta u
+        return u @ d.T, [u @ dd.T for _, _, _, dd in derivs]
     if not uses_prefix(n, n_samples):
         return _sensitivities_by_pairs(a, b, c, d, derivs, u, dt, x0, n_x0)
     phi, holds, lower = _pair_discretisations(a, b, derivs, dt)
+    powers = _prefix_plan(phi, n_samples)
+    if powers is None:  # too non-normal for the prefix recursion
+        return _sensitivities_by_pairs(a, b, c, d, derivs, u, dt, x0, n_x0)
     # [u_k; u_{k+1}] (u_N = 0): drive_k = (G1 - G2) u_k + G2 u_{k+1}
     pairs = np.zeros((2 * m, n_samples))
     pairs[:m] = u.T
     pairs[m:, :-1] = u[1:].T
     with np.errstate(over="ignore", invalid="ignore"):
         start = np.zeros((n, 1)) if x0 is None else np.asarray(x0, dtype=float)[:, None]
-        x = prefix_recursion(phi, (holds @ pairs)[:, :, None], start)[:, :, 0]  # (n, N)
-        xs = prefix_recursion(phi, *_sensitivity_forcing(lower, x, pairs, n_x0))  # (n, N, P)
+        x = _prefix(phi, (holds @ pairs)[:, :, None], start, powers)[:, :, 0]  # (n, N)
         outs = x.T @ c.T + u @ d.T
+        if not derivs and not n_x0:
+            return _checked(outs), []
+        xs = _prefix(phi, *_sensitivity_forcing(lower, x, pairs, n_x0), powers)  # (n, N, P)
         sens = _sensitivity_outputs(c, xs, derivs, x, u)  # (q, N, P)
     if not (np.all(np.isfinite(outs)) and np.all(np.isfinite(sens))):
         raise FloatingPointError("the response overflowed: the model is unstable over this record")
@@ -485,41 +560,48 @@ JOINT_EXPM_MAX_ORDER = 40
 
 
 def _pair_discretisations(a, b, derivs, dt):
-    """The FOH of the model and of each parameter's pair system.
+    """The FOH of the model and, per parameter, the lower block row of its pair system's.
 
     Pair system i: ``[x; x_theta]' = [[A, 0], [A_i, A]] [x; x_theta] +
     [B; B_i] u`` (:func:`foh_matrices` of it). Returns ``Phi (n, n)``, the
-    model's hold ``[G1 - G2, G2] (n, 2m)`` and, per parameter, the lower
-    block row ``[Phi_i', H1_i - H2_i, H2_i] (p, n, n + 2m)``: ``x_theta_i[k+1]
-    = Phi x_theta_i[k] + Phi_i' x[k] + (H1_i - H2_i) u_k + H2_i u_{k+1}``.
-    The pair systems share the model's block, so all of them are also the
-    blocks of the whole system ``[x; x_theta_1; ...]`` (its matrix is zero
-    between different parameters): one ``expm`` of that up to
+    model's hold ``[G1 - G2, G2] (n, 2m)`` and the lower block rows
+    ``[Phi_i', H1_i - H2_i, H2_i] (p, n, n + 2m)``: ``x_theta_i[k+1] = Phi
+    x_theta_i[k] + Phi_i' x[k] + (H1_i - H2_i) u_k + H2_i u_{k+1}``. The
+    pair systems share the model's block, so they are also the blocks of
+    the whole system ``[x; x_theta_1; ...]`` (its matrix is zero between
+    different parameters): one ``expm`` of that up to
     :data:`JOINT_EXPM_MAX_ORDER`, else one batched ``expm`` of the pairs.
+    The lower block row is linear in ``(A_i, B_i)``, so each parameter's
+    derivatives enter scaled down to the size of ``(A, B)`` and its block
+    is scaled back up: a large derivative adds no squarings of ``expm``,
+    which would cost the model's own ``Phi`` and the others their accuracy.
     """
     n, m = b.shape
     p = len(derivs)
+    if p == 0:
+        phi, g1, g2 = foh_matrices(a, b, dt)
+        return phi, np.hstack([g1 - g2, g2]), np.zeros((0, n, n + 2 * m))
     joint = n * (1 + p) + 2 * m <= JOINT_EXPM_MAX_ORDER
     width = n * (1 + p) if joint else 2 * n  # the states of the exponentiated system
-    big = np.zeros((1 if joint else max(p, 1), width + 2 * m, width + 2 * m))
+    model_size = max(np.abs(a).sum(axis=1).max() + np.abs(b).sum(axis=1).max(), 1e-300)
+    scales = np.array([max(1.0, (np.abs(da).sum(axis=1).max() + np.abs(db).sum(axis=1).max())
+                           / model_size) for da, db, _, _ in derivs])
+    big = np.zeros((1 if joint else p, width + 2 * m, width + 2 * m))
     big[:, :n, :n] = a * dt
     big[:, :n, width:width + m] = b * dt
     for i, (da, db, _, _) in enumerate(derivs):
         rows = slice(n * (i + 1), n * (i + 2)) if joint else slice(n, 2 * n)
         k = 0 if joint else i
         big[k, rows, rows] = a * dt
-        big[k, rows, :n] = da * dt  # x_theta' = A x_theta + A_theta x + B_theta u
-        big[k, rows, width:width + m] = db * dt
+        big[k, rows, :n] = da * (dt / scales[i])  # x_theta' = A x_theta + A_theta x + B_theta u
+        big[k, rows, width:width + m] = db * (dt / scales[i])
     big[:, width:width + m, width + m:] = np.eye(m)
-    e = linalg.expm(big)
+    e = _expm(big)
     phi, g1, g2 = e[0, :n, :n], e[0, :n, width:width + m], e[0, :n, width + m:]
-    if joint:
-        lower = e[0, n:width].reshape(p, n, width + 2 * m)
-    else:
-        lower = e[:p, n:2 * n]
+    lower = e[0, n:width].reshape(p, n, width + 2 * m) if joint else e[:, n:2 * n]
     lower = np.concatenate([lower[:, :, :n], lower[:, :, width:width + m]
                             - lower[:, :, width + m:], lower[:, :, width + m:]], axis=2)
-    return phi, np.hstack([g1 - g2, g2]), lower
+    return phi, np.hstack([g1 - g2, g2]), lower * scales[:, None, None]
 
 
 def _sensitivity_forcing(lower, x, pairs, n_x0):
@@ -551,7 +633,7 @@ def _sensitivity_outputs(c, xs, derivs, x, u):
     return sens
 
 
-def prefix_recursion(phi, forcing, start):
+def prefix_recursion(phi, forcing, start, powers=None):
     """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
 
     The recursion unrolled, ``z_k = Phi^k z_0 + sum_{j<k} Phi^{k-1-j} f_j``,
@@ -561,33 +643,52 @@ def prefix_recursion(phi, forcing, start):
     the sum of its last ``2d`` terms, so ``ceil(log2 N)`` steps of one
     ``(n, n)`` matrix product over the whole record finish it. O(n^2 N log
     N) work in a few BLAS calls, in real arithmetic, instead of N
-    Python-level steps; exact in exact arithmetic, with rounding of the
-    order of ``log2(N)`` roundings of each term.
+    Python-level steps; exact in exact arithmetic. Its rounding grows with
+    the norms of the powers ``Phi^(2^j)`` (a strongly non-normal ``Phi``
+    loses accuracy where a step-by-step recursion would not: the
+    simulators send such models to their block-diagonal path,
+    :data:`PREFIX_MAX_TRANSIENT`).
 
     Parameters
     ----------
-    phi : ndarray (n, n)
+    phi : array_like (n, n)
         The transition matrix.
-    forcing : ndarray (n, N, P)
+    forcing : array_like (n, N, P)
         ``f_k`` of each column (the last sample's is not used).
-    start : ndarray (n, P)
+    start : array_like (n, P)
         ``z_0`` of each column.
+    powers : list of ndarray, optional
+        :func:`prefix_powers` of `phi` for N samples (computed if not given).
 
     Returns
     -------
     ndarray (n, N, P)
+        Where the recursion overflows, infinite or NaN values (no warning).
     """
+    phi = as_float_array(phi, "phi", ndim=2)
+    forcing = as_float_array(forcing, "forcing", ndim=3, allow_empty=True)
+    n, _, n_cols = forcing.shape
+    start = as_float_array(start, "start", ndim=2, allow_empty=True)
+    if phi.shape != (n, n) or start.shape != (n, n_cols):
+        raise ValueError(f"phi must be ({n}, {n}) and start ({n}, {n_cols}) for forcing of shape "
+                         f"{forcing.shape}; got {phi.shape} and {start.shape}")
+    return _prefix(phi, forcing, start, powers)
+
+
+def _prefix(phi, forcing, start, powers=None):
+    """:func:`prefix_recursion` on float arrays of consistent shapes (not checked)."""
     n, n_samples, n_cols = forcing.shape
     z = np.empty_like(forcing)
+    if z.size == 0:
+        return z
     z[:, 0] = start
     z[:, 1:] = forcing[:, :-1]  # z_k starts as f_{k-1}: the newest term of its sum
-    power, shift = phi, 1
-    while shift < n_samples:
-        # add Phi^shift times the partial sum ``shift`` samples back (read before written)
-        z[:, shift:] += (power @ z[:, :-shift].reshape(n, -1)).reshape(n, -1, n_cols)
-        shift *= 2
-        if shift < n_samples:  # no power beyond the record's (it could overflow unused)
-            power = power @ power
+    powers = prefix_powers(phi, n_samples) if powers is None else powers
+    with np.errstate(over="ignore", invalid="ignore"):
+        for j, power in enumerate(powers):
+            shift = 1 << j
+            # add Phi^shift times the partial sum ``shift`` samples back (read before written)
+            z[:, shift:] += (power @ z[:, :-shift].reshape(n, -1)).reshape(n, -1, n_cols)
     return z
 
 
