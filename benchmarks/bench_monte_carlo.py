@@ -10,7 +10,7 @@ and ``fit_aerodynamics`` keeps per process, are timed apart first (the
 one serial part a study cannot share out). Checks that the three
 summaries are the same bit for bit.
 
-Run: ``python benchmarks/bench_monte_carlo.py [--seeds 200] [--repeat 2]``
+Run: ``python benchmarks/bench_monte_carlo.py [--seeds 200] [--repeat 3]``
 """
 
 import argparse
@@ -24,7 +24,7 @@ from unsteady_ss.paper.experiment import monte_carlo
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=200)
-    parser.add_argument("--repeat", type=int, default=2)
+    parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
     seeds = range(args.seeds)
     t0 = time.perf_counter()
