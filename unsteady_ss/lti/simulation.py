@@ -285,7 +285,10 @@ def simulate(a, b, c, d, u, dt, x0=None):
     phi, g1, g2 = foh_matrices(a, b, dt)
     powers = _prefix_plan(phi, n_samples)
     if powers is not None:  # a short record: the basis costs more than it saves
-        return _checked(_prefix_outputs(phi, g1, g2, c, d, u, x0, powers))
+        with np.errstate(over="ignore", invalid="ignore"):
+            x = _prefix_states(phi, np.hstack([g1 - g2, g2]), _input_pairs(u), x0, powers,
+                               n_samples)
+            return _checked(x.T @ c.T + u @ d.T)
     v, v_inv, ranges = block_diagonal_basis(a)
     # the discretisation in the block basis (block diagonal, as A there)
     a_blk, phi_blk, c_blk = v_inv @ a @ v, v_inv @ phi @ v, c @ v
@@ -390,15 +393,23 @@ def _prefix_plan(phi, n_samples):
     return powers if np.max(growth) <= np.log(PREFIX_MAX_TRANSIENT) else None
 
 
-def _prefix_outputs(phi, g1, g2, c, d, u, x0, powers):
-    """Outputs by the FOH recursion ``x_{k+1} = Phi x_k + drive_k`` (:func:`prefix_recursion`)."""
+def _input_pairs(u):
+    """``[u_k; u_{k+1}]`` as rows ``(2m, N)``, ``u_N = 0``: what the first-order hold weighs.
+
+    ``drive_k = (G1 - G2) u_k + G2 u_{k+1} = [G1 - G2, G2] @ pairs[:, k]``.
+    """
+    m, n_samples = u.shape[1], u.shape[0]
+    pairs = np.zeros((2 * m, n_samples))
+    pairs[:m] = u.T
+    pairs[m:, :-1] = u[1:].T
+    return pairs
+
+
+def _prefix_states(phi, holds, pairs, x0, powers, chunk):
+    """States ``(n, N)`` of ``x_{k+1} = Phi x_k + holds @ pairs[:, k]`` by the prefix recursion."""
     n = phi.shape[0]
-    drive = (g1 - g2) @ u.T
-    drive[:, :-1] += g2 @ u[1:].T  # drive_k = (G1 - G2) u_k + G2 u_{k+1}
     start = np.zeros((n, 1)) if x0 is None else np.asarray(x0, dtype=float)[:, None]
-    with np.errstate(over="ignore", invalid="ignore"):
-        x = _prefix(phi, drive[:, :, None], start, powers)[:, :, 0]
-        return x.T @ c.T + u @ d.T
+    return _chunked_prefix(phi, (holds @ pairs)[:, :, None], start, powers, chunk)[:, :, 0]
 
 
 def _is_complex_pair(block):
@@ -525,8 +536,7 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     FloatingPointError
         If the response overflows.
     """
-    n, m = b.shape
-    n_samples = u.shape[0]
+    n, n_samples = a.shape[0], u.shape[0]
     if n == 0:  # a static gain: y_theta = D_theta u
         return u @ d.T, [u @ dd.T for _, _, _, dd in derivs]
     chunk = min(n_samples, SENSITIVITY_CHUNK)
@@ -534,22 +544,16 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     powers = _prefix_plan(phi, chunk)
     if powers is None:  # too many states or too non-normal for the prefix recursion
         return _sensitivities_by_pairs(a, b, c, d, derivs, u, dt, x0, n_x0)
-    # [u_k; u_{k+1}] (u_N = 0): drive_k = (G1 - G2) u_k + G2 u_{k+1}
-    pairs = np.zeros((2 * m, n_samples))
-    pairs[:m] = u.T
-    pairs[m:, :-1] = u[1:].T
+    pairs = _input_pairs(u)
     with np.errstate(over="ignore", invalid="ignore"):
-        start = np.zeros((n, 1)) if x0 is None else np.asarray(x0, dtype=float)[:, None]
-        x = _chunked_prefix(phi, (holds @ pairs)[:, :, None], start, powers, chunk)[:, :, 0]
+        x = _prefix_states(phi, holds, pairs, x0, powers, chunk)
         outs = x.T @ c.T + u @ d.T
         if not derivs and not n_x0:
             return _checked(outs), []
         xs = _chunked_prefix(phi, *_sensitivity_forcing(lower, x, pairs, n_x0), powers,
                              chunk)  # (n, N, P)
-        sens = _sensitivity_outputs(c, xs, derivs, x, u)  # (q, N, P)
-    if not (np.all(np.isfinite(outs)) and np.all(np.isfinite(sens))):
-        raise FloatingPointError("the response overflowed: the model is unstable over this record")
-    return outs, [sens[:, :, i].T for i in range(sens.shape[2])]
+        sens = _checked(_sensitivity_outputs(c, xs, derivs, x, u))  # (q, N, P)
+    return _checked(outs), [sens[:, :, i].T for i in range(sens.shape[2])]
 
 
 #: Samples per pass of the sensitivity equations' prefix recursion: long
@@ -688,7 +692,8 @@ def _chunked_prefix(phi, forcing, start, powers, chunk):
 
     Each chunk starts from the state after the previous one's last sample,
     ``Phi z + f`` (one step of the recursion itself), so the work is
-    ``n^2 N log2(chunk)``, linear in N; `powers` are those for `chunk`.
+    ``n^2 N log2(chunk)``, linear in N; `powers` are those for `chunk` (a
+    shorter last chunk uses the first of them).
     """
     n_samples = forcing.shape[1]
     if n_samples <= chunk:
@@ -696,7 +701,7 @@ def _chunked_prefix(phi, forcing, start, powers, chunk):
     z = np.empty_like(forcing)
     for lo in range(0, n_samples, chunk):
         hi = min(lo + chunk, n_samples)
-        z[:, lo:hi] = _prefix(phi, forcing[:, lo:hi], start, powers if hi - lo == chunk else None)
+        z[:, lo:hi] = _prefix(phi, forcing[:, lo:hi], start, powers)
         start = phi @ z[:, hi - 1] + forcing[:, hi - 1]  # z at the next chunk's first sample
     return z
 
@@ -713,6 +718,8 @@ def _prefix(phi, forcing, start, powers=None):
     with np.errstate(over="ignore", invalid="ignore"):
         for j, power in enumerate(powers):
             shift = 1 << j
+            if shift >= n_samples:  # powers given for a longer record
+                break
             # add Phi^shift times the partial sum ``shift`` samples back (read before written)
             z[:, shift:] += (power @ z[:, :-shift].reshape(n, -1)).reshape(n, -1, n_cols)
     return z
