@@ -1,4 +1,4 @@
-"""Timing helpers shared by the benchmarks of the exact kernels (Wagner, Küssner)."""
+"""Timing helpers shared by the benchmarks."""
 
 import time
 
@@ -26,3 +26,18 @@ def blas_threads_comparison(kernel, s, repeat=3):
                 kernel(s)
                 best[threads] = min(best[threads], (time.perf_counter() - t0) / s.size)
     return best
+
+
+def interleaved_best(methods, repeat, *args):
+    """Every ``methods[name](*args)`` run `repeat` times, interleaved (each once a round).
+
+    Returns ``(best, outputs)``: per name, the best wall time [s] and what its
+    last run returned.
+    """
+    best, outputs = {k: float("inf") for k in methods}, {}
+    for _ in range(repeat):
+        for name, fn in methods.items():
+            t0 = time.perf_counter()
+            outputs[name] = fn(*args)
+            best[name] = min(best[name], time.perf_counter() - t0)
+    return best, outputs

@@ -57,6 +57,7 @@ from scipy import optimize
 import control
 
 import _record
+import _timing
 import unsteady_ss as us
 from unsteady_ss.aero import plunge
 from unsteady_ss.aircraft import longitudinal
@@ -327,12 +328,7 @@ def compare(ac, fits, repeat):
     tol = matched_tolerance(problem, np.array(list(start.values())), theirs, std,
                             ACCURACY_FACTOR * target)
     methods = _methods(builder, start, data, problem, tol)
-    best, out = {k: float("inf") for k in methods}, {}
-    for _ in range(repeat):
-        for name, fn in methods.items():
-            t0 = time.perf_counter()
-            out[name] = fn()
-            best[name] = min(best[name], time.perf_counter() - t0)
+    best, out = _timing.interleaved_best(methods, repeat)
     distance = {k: float(np.max(np.abs(v[0] - (ours if k.startswith("output") else theirs))
                                 / std)) for k, v in out.items()}
     between = float(np.max(np.abs(out["output_error"][0] - out["least_squares_jac"][0]) / std))

@@ -14,9 +14,11 @@ Run: ``python benchmarks/bench_monte_carlo.py [--seeds 200] [--repeat 3]``
 """
 
 import argparse
+import functools
 import time
 
 import _record
+import _timing
 from unsteady_ss import fit_aerodynamics, navion
 from unsteady_ss.paper.experiment import monte_carlo
 
@@ -32,12 +34,9 @@ def main():
     fits_s = time.perf_counter() - t0
     print(f"the aerodynamic fits, once per process: {fits_s:.2f} s")
     runs = {"serial": 0, "1 worker": 1, "2 workers": 2}
-    best, out = {k: float("inf") for k in runs}, {}
-    for _ in range(args.repeat):
-        for name, workers in runs.items():
-            t0 = time.perf_counter()
-            out[name] = monte_carlo(seeds, workers=workers, progress=False)
-            best[name] = min(best[name], time.perf_counter() - t0)
+    best, out = _timing.interleaved_best(
+        {k: functools.partial(monte_carlo, seeds, workers=w, progress=False)
+         for k, w in runs.items()}, args.repeat)
     same = all(out[k] == out["serial"] for k in runs)
     speed = {k: best["serial"] / v for k, v in best.items()}
     for k in runs:

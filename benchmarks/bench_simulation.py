@@ -27,7 +27,6 @@ import ctypes
 import shutil
 import subprocess
 import tempfile
-import time
 from pathlib import Path
 
 import control
@@ -35,6 +34,7 @@ import numpy as np
 from scipy import signal
 
 import _record
+import _timing
 import unsteady_ss as us
 from unsteady_ss.lti import foh_matrices
 
@@ -106,12 +106,7 @@ def main():
         for n in sizes:
             t = np.linspace(0.0, 60.0, n)
             e = smooth_3211(t)
-            best, outs = {k: np.inf for k in methods}, {}
-            for _ in range(args.repeat):  # interleaved: each method once per round
-                for name, fn in methods.items():
-                    t0 = time.perf_counter()
-                    outs[name] = fn(t, e)
-                    best[name] = min(best[name], time.perf_counter() - t0)
+            best, outs = _timing.interleaved_best(methods, args.repeat, t, e)
             # accuracy reference: the same exact discretisation in long double
             ref = (c_run(a, b, c, d, e[:, None], t[1] - t[0], extended=True)
                    if c_run is not None else outs["forced_response"])
