@@ -49,6 +49,7 @@ Run: ``python benchmarks/bench_estimation.py [--repeat 5] [--no-long]``
 """
 
 import argparse
+import contextlib
 import time
 
 import numpy as np
@@ -221,6 +222,27 @@ def unit_costs(builder, start, data, problem, repeat=30):
                 a, b, c, d, derivs, problem.u, problem.dt, None, 0), repeat)}
 
 
+class _Through:
+    """`builder` answered through ``call(params)`` (its bounds passed on)."""
+
+    def __init__(self, builder, call):
+        self.bounds, self._call = builder.bounds, call
+
+    def __call__(self, params):
+        return self._call(params)
+
+
+@contextlib.contextmanager
+def _sensitivity_simulations(replace):
+    """The estimator's ``simulate_with_sensitivities`` is ``replace(original)`` inside."""
+    original = evaluator.simulate_with_sensitivities
+    evaluator.simulate_with_sensitivities = replace(original)
+    try:
+        yield
+    finally:
+        evaluator.simulate_with_sensitivities = original
+
+
 def own_work_ms(builder, start, data, repeat=20):
     """Milliseconds of ``output_error`` with its builds and simulations answered from memory.
 
@@ -230,29 +252,24 @@ def own_work_ms(builder, start, data, repeat=20):
     statistics, the result).
     """
     models, runs = {}, {}
-    simulate_sens = evaluator.simulate_with_sensitivities
 
-    class Memo:
-        bounds = builder.bounds
+    def build(params):
+        key = tuple(sorted(params.items()))
+        if key not in models:
+            models[key] = builder(params)
+        return models[key]
 
-        def __call__(self, params):
-            key = tuple(sorted(params.items()))
-            if key not in models:
-                models[key] = builder(params)
-            return models[key]
+    def remembering(simulate_sens):
+        def remembered(a, b, *args):
+            key = (a.tobytes(), b.tobytes())
+            if key not in runs:
+                runs[key] = simulate_sens(a, b, *args)
+            return runs[key]
+        return remembered
 
-    def remembered(a, b, *args):
-        key = (a.tobytes(), b.tobytes())
-        if key not in runs:
-            runs[key] = simulate_sens(a, b, *args)
-        return runs[key]
-
-    evaluator.simulate_with_sensitivities = remembered
-    try:
-        memo = Memo()
+    memo = _Through(builder, build)
+    with _sensitivity_simulations(remembering):
         return _best_ms(lambda: us.output_error(memo, start, data), repeat)
-    finally:
-        evaluator.simulate_with_sensitivities = simulate_sens
 
 
 def decompose(best, counts, costs):
@@ -286,33 +303,27 @@ def matched_tolerance(problem, x0, theirs, std, target):
 def inside_ms(builder, start, data):
     """Milliseconds spent inside builder calls and sensitivity simulations during one estimate."""
     spent = {"builds_inside_ms": 0.0, "sensitivity_simulations_inside_ms": 0.0}
-    simulate_sens = evaluator.simulate_with_sensitivities
 
-    def timed(key, fn):
-        def call(*args):
-            t0 = time.perf_counter()
-            try:
-                return fn(*args)
-            finally:
-                spent[key] += 1e3 * (time.perf_counter() - t0)
-        return call
+    def timed(key):
+        def wrap(fn):
+            def call(*args):
+                t0 = time.perf_counter()
+                try:
+                    return fn(*args)
+                finally:
+                    spent[key] += 1e3 * (time.perf_counter() - t0)
+            return call
+        return wrap
 
-    class Timed:
-        bounds = builder.bounds
-        __call__ = staticmethod(timed("builds_inside_ms", builder))
-
-    evaluator.simulate_with_sensitivities = timed("sensitivity_simulations_inside_ms",
-                                                  simulate_sens)
-    try:
-        best = None
+    timed_builder = _Through(builder, timed("builds_inside_ms")(builder))
+    best = None
+    with _sensitivity_simulations(timed("sensitivity_simulations_inside_ms")):
         for _ in range(5):  # the run with the least time inside the primitives
             spent.update(dict.fromkeys(spent, 0.0))
-            us.output_error(Timed(), start, data)
+            us.output_error(timed_builder, start, data)
             if best is None or sum(spent.values()) < sum(best.values()):
                 best = dict(spent)
-        return best
-    finally:
-        evaluator.simulate_with_sensitivities = simulate_sens
+    return best
 
 
 def compare(ac, fits, repeat):
