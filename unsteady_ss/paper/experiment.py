@@ -41,6 +41,7 @@ import threading
 
 import numpy as np
 
+from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
 from .._validation import as_choice, as_finite_scalar, as_float_array, as_int, as_positive_scalar
 from ..aircraft.aircraft import Aircraft, navion
@@ -376,11 +377,6 @@ def _check_aircraft(aircraft):
 
 # --- The Monte-Carlo study (issue 15, item 2: chunked warm workers) ---
 
-try:  # a progress bar where tqdm is installed (the "progress" extra)
-    from tqdm import tqdm as _tqdm
-except ImportError:  # pragma: no cover - depends on the environment
-    _tqdm = None
-
 #: Worker processes of the default pool.
 MONTE_CARLO_WORKERS = 2
 #: Default chunks of seeds per worker: few enough that a warm worker's
@@ -438,8 +434,12 @@ class _Progress:
         self.progress, self.total, self.done = progress, total, 0
         self.bar = None
         self.terminal = _sys.stderr.isatty()
-        if progress is True and _tqdm is not None and self.terminal:
-            self.bar = _tqdm(total=total, desc="Monte Carlo", unit="estimate")
+        if progress is True and self.terminal:
+            try:  # a bar where tqdm is installed (the "progress" extra)
+                self.bar = optional_module("tqdm").tqdm(total=total, desc="Monte Carlo",
+                                                        unit="estimate")
+            except ImportError:  # plain lines instead
+                self.bar = None
 
     def update(self, count):
         self.done += count
