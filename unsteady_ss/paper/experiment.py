@@ -223,13 +223,6 @@ def _output_names(outputs):
     return tuple(outputs)
 
 
-def _true_values(aircraft, names=None, fits=None):
-    """The true values of `names` (default Table 1's): aircraft fields and lag constants."""
-    names = list(TABLE1_PARAMETERS) if names is None else names
-    model = ParameterModel(aircraft, "unsteady" if fits is not None else "quasisteady", fits)
-    return model.values(names)
-
-
 def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=None,
                   initial=None, duration=30.0, noise_std=None, outputs=None, parameters=None):
     """One case of Table 1: simulate data, estimate, return the result.
@@ -595,7 +588,7 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
 
 def _mc_summary(results, cases, input_kinds, aircraft):
     """The summary of :func:`monte_carlo` from its results in task order."""
-    true = _true_values(aircraft)
+    true = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
     failed = [(c, k, s) for c, k, s, ok, _, _ in results if not ok]
     summary = {}
     for case in cases:
