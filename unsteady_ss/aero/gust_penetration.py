@@ -250,16 +250,6 @@ def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_
                      f"best error {min(errors):.3g}")
 
 
-def _ring_factor(s, aspect_ratio, tail_arm, x0):
-    """``{K + sqrt(A^2+X^2)/(X/2)}/(2+K)`` (Eq. 3, 5), ``K``, ``s*``."""
-    k_tail = 2.0 * np.hypot(aspect_ratio / tail_arm, 1.0)  # Eq. 13: K
-    location = tail_arm - 1.0 - x0
-    x = s - location
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ring = (k_tail + np.hypot(aspect_ratio, x) / (0.5 * x)) / (2.0 + k_tail)
-    return ring, k_tail, location
-
-
 def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     """The normalised downwash at the tail after a gust step at the wing (P3).
 
@@ -284,7 +274,8 @@ def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     aspect_ratio = as_positive_scalar(aspect_ratio, "aspect_ratio")
     tail_arm = as_tail_arm(tail_arm)
     x0 = as_positive_scalar(x0, "x0")
-    _, k_tail, location = _ring_factor(np.zeros(1), aspect_ratio, tail_arm, x0)
+    k_tail = 2.0 * np.hypot(aspect_ratio / tail_arm, 1.0)  # Eq. 13: K
+    location = tail_arm - 1.0 - x0  # s*: the ring (shed at x0) passes the tail
     if location <= 0:
         raise ValueError(f"tail_arm must exceed 1 + x0 = {1.0 + x0!r} wing half-chords; "
                          f"got {tail_arm!r}")
@@ -292,16 +283,16 @@ def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
                                     wake_speed_ratio=1.0)  # (P3): G(s), ring at U
     g_star = float(circulation(location))
     strength = 2.0 * aspect_ratio * g_star / (2.0 + k_tail)  # (P3): r_g
+    h = 1e-3
+    slope_star = (circulation(location + h) - circulation(location - h)) / (2 * h)  # G'(s*)
 
     def regular(s):
         s = np.asarray(s, dtype=float)
         x = s - location
         g = circulation(s)
-        near = np.abs(x) < 1e-3
+        near = np.abs(x) < h
         safe = np.where(near, 1.0, x)
-        h = 1e-3
-        slope = np.where(near, (circulation(location + h) - circulation(location - h)) / (2 * h),
-                         (g - g_star) / safe)
+        slope = np.where(near, slope_star, (g - g_star) / safe)
         # G (K + 2 sqrt(A^2+X^2)/X) - 2 A G*/X = G K + 2 G X/(sqrt(A^2+X^2) + A) + 2 A (G - G*)/X
         out = (g * k_tail + 2.0 * g * x / (np.hypot(aspect_ratio, x) + aspect_ratio)
                + 2.0 * aspect_ratio * slope)
