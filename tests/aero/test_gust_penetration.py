@@ -185,3 +185,13 @@ def test_gust_downwash_step_against_duhamel_of_the_exact_kernel():
     for length, bound in ((10.0, 0.1), (20.0, 0.025)):  # measured 0.089, 0.0226
         w = np.where(s < length, 0.5 * (1.0 - np.cos(np.pi * s / length)), 1.0)
         assert np.max(np.abs(run(w) - us.duhamel(kernel, s, w))) < bound
+
+
+def test_gust_downwash_final_value_is_one():
+    # G(s) -> 1 and the ring factor -> (K + 2)/(2 + K) = 1 far behind the
+    # tail (Eq. 3 with X -> inf, by hand): the kernel's final value is 1, and
+    # asking for it no longer runs into the circulation's range (review).
+    kernel = gust_downwash_kernel(6.0, 7.29)
+    assert kernel.final_value == pytest.approx(1.0, abs=1e-9)
+    far = np.array([1e5, 1e7, 1e9])
+    np.testing.assert_allclose(kernel(far), 1.0, atol=1e-4)

@@ -86,7 +86,7 @@ from .._validation import as_flag, as_in_range, as_int, as_positive_scalar
 from ..lti.blocks import gain_block, summing_block
 from ..lti.exponential import ExponentialModel, fit_exponentials
 from .exponential_integral import ei_fit_options, fit_ei_term
-from .gust import finite_wing_kussner, gust_effective_angle
+from .gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
 from .indicial import SingularIndicial, as_tail_arm
 from .wing_tail import WingTailGeometry
 
@@ -289,7 +289,8 @@ def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     def regular(s):
         s = np.asarray(s, dtype=float)
         x = s - location
-        g = circulation(s)
+        # beyond GUST_S_MAX, G = 1 to 1e-12: its value there (the final value asks for 1e12)
+        g = circulation(np.minimum(s, GUST_S_MAX))
         near = np.abs(x) < h
         safe = np.where(near, 1.0, x)
         slope = np.where(near, slope_star, (g - g_star) / safe)
