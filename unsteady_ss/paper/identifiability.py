@@ -46,6 +46,7 @@ from ..aircraft.aircraft import navion
 from ..aircraft.longitudinal import fit_aerodynamics
 from ..aircraft.parameter_model import ParameterModel
 from ..identification import output_error
+from ..identification.statistics import covariance
 from ..lti import simulate
 from .experiment import (
     ACCELEROMETER_NOISE_STD,
@@ -408,9 +409,8 @@ def cramer_rao_bounds(info, names):
     -------
     dict
     """
-    try:
-        cov = np.linalg.inv(info)
-    except np.linalg.LinAlgError:
+    cov, singular = covariance(info)
+    if singular:
         return {k: float("inf") for k in names}
     return {k: float(np.sqrt(v)) if v > 0 else float("inf")
             for k, v in zip(names, np.diag(cov), strict=True)}
