@@ -232,3 +232,20 @@ def test_still_air_above_the_light_turbulence_curve_gives_zero_response(navion_g
         assert turbulence_rms(navion_gust, scales.sigma, scales.length_scale,
                               method=method) == {"q": 0.0, "n_z": 0.0}
     np.testing.assert_array_equal(response_psd(navion_gust, [0.1, 1.0], 0.0, LENGTH)["q"], 0.0)
+
+
+@pytest.mark.parametrize("analysis", ["psd", "rms", "discrete"])
+def test_a_model_in_half_chord_time_is_refused(kussner_fit, analysis):
+    """A model recorded in half-chord time would be read as seconds: every analysis refuses it.
+
+    (Review finding: the gust analyses checked continuity but not the time
+    base, which the module's docstrings promise.)
+    """
+    half = kussner_fit.model.to_statespace(output_name="CL", input_name="w_gust",
+                                           time_base="half_chords")
+    calls = {"psd": lambda: response_psd(half, [1.0], SIGMA, LENGTH, AIRSPEED),
+             "rms": lambda: turbulence_rms(half, SIGMA, LENGTH, AIRSPEED),
+             "discrete": lambda: discrete_gust_response(half, np.linspace(0, 1, 11), 1.0, 30.0,
+                                                        AIRSPEED)}
+    with pytest.raises(ValueError, match="half-chord time"):
+        calls[analysis]()

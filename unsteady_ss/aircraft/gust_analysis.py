@@ -67,7 +67,7 @@ from scipy import linalg
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._quadrature import geometric_gauss_rule
-from .._timebase import model_airspeed
+from .._timebase import model_airspeed, require_seconds
 from .._validation import (
     as_choice,
     as_finite_scalar,
@@ -223,6 +223,7 @@ def _channels(sys, outputs, input):
         raise TypeError(f"sys must be a control.StateSpace; got {type(sys).__name__}")
     if not sys.isctime(strict=True):
         raise ValueError(f"sys must be a continuous-time model; got dt = {sys.dt!r}")
+    require_seconds(sys)  # times here are seconds, frequencies rad/s
     if not isinstance(input, str) or input not in sys.input_labels:
         raise ValueError(f"input must be one of {sys.input_labels}; got {input!r}")
     if outputs is None:
