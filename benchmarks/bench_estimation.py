@@ -243,13 +243,15 @@ def _sensitivity_simulations(replace):
         evaluator.simulate_with_sensitivities = original
 
 
-def own_work_ms(builder, start, data, repeat=20):
-    """Milliseconds of ``output_error`` with its builds and simulations answered from memory.
+def own_work_ms(builder, start, data, repeat=20, *, simulations=True):
+    """Milliseconds of ``output_error`` with its builds (and simulations) answered from memory.
 
     The estimate is run once to record every model and sensitivity
     simulation it asks for; the timed runs find them recorded, so what
     remains is the estimator's own work (checks, normal equations, steps,
-    statistics, the result).
+    statistics, the result). With ``simulations=False`` only the builds
+    are remembered: the floor of ``output_error`` with this simulator if
+    the builder cost nothing.
     """
     models, runs = {}, {}
 
@@ -268,7 +270,8 @@ def own_work_ms(builder, start, data, repeat=20):
         return remembered
 
     memo = _Through(builder, build)
-    with _sensitivity_simulations(remembering):
+    replace = remembering if simulations else (lambda original: original)
+    with _sensitivity_simulations(replace):
         return _best_ms(lambda: us.output_error(memo, start, data), repeat)
 
 
@@ -346,6 +349,8 @@ def compare(ac, fits, repeat):
     parts = decompose(best, operation_counts(builder, start, data, tol),
                       unit_costs(builder, start, data, problem))
     parts["output_error"].update(own_work_ms=own_work_ms(builder, start, data),
+                                 free_builds_ms=own_work_ms(builder, start, data,
+                                                            simulations=False),
                                  **inside_ms(builder, start, data))
     return {"best": best, "iterations": {k: v[1] for k, v in out.items()},
             "simulations": {k: v[2] for k, v in out.items()}, "distance": distance,
@@ -444,7 +449,10 @@ def _print_comparison(c):
     oe = parts["output_error"]
     print(f"output_error inside one run: builds {oe['builds_inside_ms']:.2f} ms, sensitivity "
           f"simulations {oe['sensitivity_simulations_inside_ms']:.2f} ms; its own work (builds "
-          f"and simulations answered from memory) {oe['own_work_ms']:.2f} ms")
+          f"and simulations answered from memory) {oe['own_work_ms']:.2f} ms; with only the builds "
+          f"from memory {oe['free_builds_ms']:.2f} ms, which would be "
+          f"{1e3 * best['least_squares_fd'] / oe['free_builds_ms']:.1f}x and "
+          f"{1e3 * best['least_squares_jac_end_to_end'] / oe['free_builds_ms']:.1f}x")
 
 
 def _summary(c, rows, scaling, builds, repeat):
@@ -469,7 +477,11 @@ def _summary(c, rows, scaling, builds, repeat):
                         for k, r in c["parts"].items() if "defaults" not in k)
             + f". Inside one `output_error` run: builds {oe['builds_inside_ms']:.1f} ms, "
             f"sensitivity simulations {oe['sensitivity_simulations_inside_ms']:.1f} ms, its own "
-            f"work {oe['own_work_ms']:.1f} ms. Per iteration: "
+            f"work {oe['own_work_ms']:.1f} ms; with every build free (from memory) it would take "
+            f"{oe['free_builds_ms']:.1f} ms, "
+            f"{1e3 * best['least_squares_fd'] / oe['free_builds_ms']:.1f}x and "
+            f"{1e3 * best['least_squares_jac_end_to_end'] / oe['free_builds_ms']:.1f}x. "
+            "Per iteration: "
             + ", ".join(f"{1e3 * r['seconds_per_iteration']:.1f} ms at N = {r['N']}" for r in rows)
             + " (per sample, relative to N = 1201: " + " / ".join(f"{x:.2f}" for x in scaling)
             + "). Model builds " + ", ".join(
