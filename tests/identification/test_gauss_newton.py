@@ -17,6 +17,7 @@ from unsteady_ss.identification.gauss_newton import (
     CONVERGED,
     DAMPING_RESET,
     EXACT_FIT,
+    FIRST_DAMPING,
     MAX_STEP_ATTEMPTS,
     RESIDUAL_LIMIT,
     VARIANCE_FLOOR,
@@ -142,6 +143,13 @@ def test_damping_sequence_and_giving_up():
         seq.append(more_damping(seq[-1]))
     assert seq == pytest.approx([0.0] + [10.0**k for k in range(-3, 8)], rel=1e-12)  # to 1e7
     assert less_damping(1e-2) == pytest.approx(1e-3) and less_damping(DAMPING_RESET) == 0.0
+    # from the first damping, successes divide by 10 down to DAMPING_RESET
+    # (1e-6: three of them, by hand) and the next returns to 0, although
+    # 1e-5 / 10 rounds to just above 1e-6
+    shrinking = [FIRST_DAMPING]
+    while shrinking[-1] > 0.0:
+        shrinking.append(less_damping(shrinking[-1]))
+    assert shrinking == pytest.approx([1e-3, 1e-4, 1e-5, 1e-6, 0.0], rel=1e-12)
     point = linear_point(np.zeros(P))
     info, grad = normal_equations(point.residuals, point.sensitivities, point.noise)
     tried = []

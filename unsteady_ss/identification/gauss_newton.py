@@ -26,6 +26,7 @@ __all__ = [
     "CONVERGED_AT_POINT",
     "DAMPING_FACTOR",
     "DAMPING_RESET",
+    "DAMPING_RTOL",
     "EXACT_FIT",
     "EXACT_FIT_RATIO",
     "FIRST_DAMPING",
@@ -62,6 +63,10 @@ DAMPING_FACTOR = 10.0
 #: After an accepted step a damping at or below this returns to 0 (a pure
 #: Gauss-Newton step): it no longer changes the step noticeably.
 DAMPING_RESET = 1e-6
+#: The dampings are FIRST_DAMPING times powers of DAMPING_FACTOR, rounded
+#: on the way (1e-5 / 10 = 1.0000000000000002e-06): one within this
+#: relative distance of DAMPING_RESET counts as at it.
+DAMPING_RTOL = 1e-9
 
 #: Failed steps in one iteration before the search gives up: the last one
 #: tried is damped by at least 1e7 (from 0: 0, 1e-3, ..., 1e7), a scaled
@@ -230,7 +235,7 @@ def more_damping(damping):
 
 def less_damping(damping):
     """The damping after an accepted step."""
-    return damping / DAMPING_FACTOR if damping > DAMPING_RESET else 0.0
+    return damping / DAMPING_FACTOR if damping > DAMPING_RESET * (1.0 + DAMPING_RTOL) else 0.0
 
 
 class Step(NamedTuple):
