@@ -267,8 +267,10 @@ def test_overflow_raises_floating_point_error_without_warnings():
                                            np.zeros((1, 1), dtype=int))[0, :, 0], [0, 1, 2, 3])
 
 
-def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy():
-    # 5000 samples (four chunks of 1024 and a short one) of a stiff model
+@pytest.mark.parametrize("n_samples", [1500, 5000])
+def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(n_samples):
+    # 1500 samples (one pass, under twice the chunk) and 5000 (four chunks
+    # of 1024 and a short one) of a stiff model
     # with a double integrator: eigenvalues 0, 0, -0.5 and -800 (a 2e-9
     # decay per sample), two parameters and an initial state; the reference
     # steps the augmented system in long double.
@@ -278,10 +280,10 @@ def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(
                   [0.0, 0.0, 0.0, -800.0]])
     b, c, d = rng.normal(size=(4, 1)), rng.normal(size=(3, 4)), np.zeros((3, 1))
     derivs = [tuple(rng.normal(size=m.shape) for m in (a, b, c, d)) for _ in range(2)]
-    t = np.arange(5000) * 0.01
+    t = np.arange(n_samples) * 0.01
     u = np.sin(0.3 * t)[:, None] * np.exp(-0.05 * t)[:, None]
     x0 = rng.normal(size=4)
-    assert 5000 > sim.SENSITIVITY_CHUNK
+    assert sim.SENSITIVITY_CHUNK < 1500 <= 2 * sim.SENSITIVITY_CHUNK < 5000
     y, sens = simulate_with_sensitivities(a, b, c, d, derivs, u, 0.01, x0, 1)
     y_ref, sens_ref = _augmented_reference(a, b, c, d, derivs, u, 0.01, x0, 1)
     assert np.max(np.abs(y - y_ref)) <= 1e-12 * np.max(np.abs(y_ref))

@@ -505,7 +505,7 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     Phi_i' x[k] + drive_i[k]`` (:func:`_pair_discretisations`). The state is
     simulated first, then all sensitivities together, by the prefix
     recursion (:func:`prefix_recursion`), :data:`SENSITIVITY_CHUNK` samples
-    at a time; a model with too many states for it (:func:`uses_prefix`)
+    at a time for records longer than twice that; a model with too many states for it (:func:`uses_prefix`)
     or too non-normal (:data:`PREFIX_MAX_TRANSIENT`) runs one
     block-diagonal :func:`simulate` per parameter of its pair system.
 
@@ -539,7 +539,9 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     n, n_samples = a.shape[0], u.shape[0]
     if n == 0:  # a static gain: y_theta = D_theta u
         return u @ d.T, [u @ dd.T for _, _, _, dd in derivs]
-    chunk = min(n_samples, SENSITIVITY_CHUNK)
+    # one pass up to twice the chunk (at most one more doubling step than a
+    # chunk's, against a second chunk's whole set of steps)
+    chunk = n_samples if n_samples <= 2 * SENSITIVITY_CHUNK else SENSITIVITY_CHUNK
     phi, holds, lower = _pair_discretisations(a, b, derivs, dt)
     powers = _prefix_plan(phi, chunk)
     if powers is None:  # too many states or too non-normal for the prefix recursion
@@ -556,8 +558,10 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     return _checked(outs), [sens[:, :, i].T for i in range(sens.shape[2])]
 
 
-#: Samples per pass of the sensitivity equations' prefix recursion: long
-#: records run chunk by chunk (linear in N). Measured on one core, 4
+#: Samples per pass of the sensitivity equations' prefix recursion: records
+#: longer than twice this run chunk by chunk (linear in N), shorter ones in
+#: one pass (the Table 1 case's 1201 samples: 0.69 against 0.83 ms, one
+#: core, CPU time). Measured on one core, 4
 #: sensitivities at 1.2e5 samples: 77 ms against 128 ms for the
 #: block-diagonal pairs (4 states), 266 against 527 ms (14 states), results
 #: within 4e-13 and 2e-11 of theirs.
