@@ -362,9 +362,13 @@ def _tail_transform(s):
         return 4.0 * np.sqrt(np.pi) / (r0 + r1) / (r0 + r2) / (r1 + r2)  # (G6)
 
 
-@functools.lru_cache(maxsize=1)
-def _remainder_rule():
-    """Nodes ``x`` and weights ``w * (g - c_inf h)(x)`` of the fixed rule for (G6).
+@functools.lru_cache(maxsize=2)
+def _branch_cut_rule(density, tail_coefficient):
+    """Nodes ``x`` and weights ``w * (density - c h)(x)`` of the fixed rule for (G6).
+
+    One builder for both branch-cut densities: Küssner's ``g`` (G5) with
+    ``c = c_inf`` and the effective angle's ``g_e`` (G10) with
+    ``c = 2 c_inf``; each pair is built once and cached (read-only arrays).
 
     Composite 16-point Gauss-Legendre on geometrically graded panels
     ``[x_j, 4 x_j]`` from ``1e-14`` to beyond ``1e10``: the panels resolve
@@ -372,9 +376,22 @@ def _remainder_rule():
     ``x ln x`` behaviour of ``g`` near 0, and the ``x^(1/2)`` of ``h``.
     ``[0, 1e-14]`` is one midpoint node. Beyond ``1e10`` the remainder
     ``~ c_inf x^(-5/2) / 8`` integrates to below 1e-16.
+
+    Parameters
+    ----------
+    density : callable
+        ``x -> g(x)``, the branch-cut density (:func:`_branch_cut_density`
+        or :func:`_angle_density`).
+    tail_coefficient : float
+        ``c`` of its ``x^(-3/2)`` tail, taken out in closed form.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Nodes (ascending) and weights times the remainder density.
     """
     x, weights = geometric_gauss_rule(_X_LOW, _X_HIGH, _PANEL_RATIO, _PANEL_NODES)
-    remainder = _branch_cut_density(x) - _TAIL_COEFFICIENT * _tail_density(x)  # (G6)
+    remainder = density(x) - tail_coefficient * _tail_density(x)  # (G6)
     wf = weights * remainder
     x.setflags(write=False)
     wf.setflags(write=False)
@@ -424,7 +441,8 @@ def _branch_cut_sum(s, rule, tail_coefficient):
 @single_blas_thread  # one BLAS thread: 2-4 times faster on 2 cores (issue 15, item 5)
 def _kussner_exact(s):
     """Küssner's function from (G6) for ``s > 0``; `s` validated, 1-D."""
-    return _branch_cut_sum(s, _remainder_rule(), _TAIL_COEFFICIENT)
+    rule = _branch_cut_rule(_branch_cut_density, _TAIL_COEFFICIENT)  # (G5)
+    return _branch_cut_sum(s, rule, _TAIL_COEFFICIENT)  # (G6)
 
 
 def kussner(s, method="exact"):
@@ -535,20 +553,11 @@ def _angle_density(x):
     return i1 / (x * x * (e4 * k1 * k1 + np.pi**2 * i1 * i1))  # (G10)
 
 
-@functools.lru_cache(maxsize=1)
-def _angle_rule():
-    """Nodes and weights ``w (g_e - 2 c_inf h)`` of the rule for (G10), as in (G6)."""
-    x, weights = geometric_gauss_rule(_X_LOW, _X_HIGH, _PANEL_RATIO, _PANEL_NODES)
-    wf = weights * (_angle_density(x) - _ANGLE_TAIL_COEFFICIENT * _tail_density(x))  # (G6)
-    x.setflags(write=False)
-    wf.setflags(write=False)
-    return x, wf
-
-
 @single_blas_thread  # as _kussner_exact
 def _effective_angle(s):
     """``alpha_g(s)`` (G10) for validated 1-D ``s > 0``, by the sum of (G6)."""
-    return _branch_cut_sum(s, _angle_rule(), _ANGLE_TAIL_COEFFICIENT)  # (G6), (G10)
+    rule = _branch_cut_rule(_angle_density, _ANGLE_TAIL_COEFFICIENT)  # (G10)
+    return _branch_cut_sum(s, rule, _ANGLE_TAIL_COEFFICIENT)  # (G6), (G10)
 
 
 def gust_effective_angle(s):
