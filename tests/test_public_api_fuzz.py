@@ -530,6 +530,13 @@ def _v_elevator(d):
             "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
 
 
+def _v_step_sequence(d):
+    steps = d(st.lists(st.tuples(floats(0.01, 2.0), st.sampled_from([1, -1, 0.5])),
+                       min_size=1, max_size=5))
+    return {"steps": steps, "timepts": grid(d, 0.0, 10.0, 100),
+            "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
+
+
 def _v_parameter_model(d):
     return {"aircraft": AC, "aerodynamics": d(st.sampled_from(["unsteady", "quasisteady"])),
             "fits": FITS}
@@ -721,6 +728,7 @@ REGISTRY = {
     "output_error": Entry(us.output_error, _v_output_error, examples=60, valid_share=0.2),
     "read_flight_data": Entry(us.read_flight_data, _v_read_flight_data, examples=40),
     "experiment.elevator_input": Entry(ex.elevator_input, _v_elevator),
+    "experiment.step_sequence": Entry(ex.step_sequence, _v_step_sequence),
     "reference_data.jones_elliptic_wing": Entry(us.jones_elliptic_wing, lambda d: {
         "aspect_ratio": d(st.sampled_from([3, 6, 3.0, 6.0])),
         "chord_basis": d(st.sampled_from(["root", "mean"]))}),

@@ -60,9 +60,11 @@ __all__ = [
     "OUTPUT_SETS",
     "PAPER_OUTPUTS",
     "INPUT_KINDS",
+    "INPUT_STEPS",
     "CASES",
     "ParameterModel",
     "elevator_input",
+    "step_sequence",
     "simulate_flight_data",
     "estimate_case",
     "table1",
@@ -108,12 +110,65 @@ MAX_DURATION = 3600.0
 _THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
+#: Each :func:`elevator_input` as consecutive steps ``(duration [s], sign)``:
+#: a 0.1 s pulse, a doublet of 2 x 0.5 s, a 3-2-1-1 of unit 0.3 s.
+INPUT_STEPS = {"pulse": ((0.1, 1),), "doublet": ((0.5, 1), (0.5, -1)),
+               "3211": ((0.9, 1), (0.6, -1), (0.3, 1), (0.3, -1))}
+# [s] a sample this close before a step's edge is taken as at it: sample
+# times k dt and the edges (sums of durations) differ by rounding.
+_EDGE_TOLERANCE = 1e-9
+
+
+def step_sequence(steps, timepts, *, amplitude, start):
+    """An elevator history of consecutive steps [rad] (the multistep inputs' one loop).
+
+    Step ``i`` holds ``sign_i * amplitude`` on ``[t_i, t_i + duration_i)``
+    with ``t_0 = start`` and ``t_{i+1} = t_i + duration_i`` (a sample
+    within 1e-9 s before an edge counts as at it); 0 elsewhere. Used by
+    :func:`elevator_input` and by
+    :func:`unsteady_ss.paper.identifiability.multistep_input`.
+
+    Parameters
+    ----------
+    steps : sequence of (float, float)
+        ``(duration [s] > 0, sign)`` of each step, in order (e.g. a value of
+        :data:`INPUT_STEPS`); the sign is a finite factor on `amplitude`.
+    timepts : array_like, shape (N,)
+        Sample times [s].
+    amplitude : float
+        [rad].
+    start : float
+        Start of the first step [s].
+
+    Returns
+    -------
+    ndarray, shape (N,)
+    """
+    if isinstance(steps, (str, bytes, dict)) or not isinstance(steps, (list, tuple)) or not steps:
+        raise TypeError(f"steps must be a nonempty list or tuple of (duration, sign) pairs; "
+                        f"got {steps!r}")
+    for step in steps:
+        if not isinstance(step, (list, tuple)) or len(step) != 2:
+            raise TypeError(f"steps must hold (duration, sign) pairs; got {step!r}")
+    steps = [(as_positive_scalar(d, "steps duration"), as_finite_scalar(s, "steps sign"))
+             for d, s in steps]
+    t = as_float_array(timepts, "timepts", ndim=1)
+    amplitude = as_finite_scalar(amplitude, "amplitude")
+    t0 = as_finite_scalar(start, "start")
+    out = np.zeros_like(t)
+    for duration, sign in steps:
+        out[(t >= t0 - _EDGE_TOLERANCE) & (t < t0 + duration - _EDGE_TOLERANCE)] = sign * amplitude
+        t0 += duration
+    return out
+
+
 def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
     """Elevator histories for the experiment [rad].
 
     Parameters
     ----------
     kind : {"pulse", "doublet", "3211"}
+        The steps of :data:`INPUT_STEPS`.
     timepts : array_like
         [s].
     amplitude : float
@@ -126,17 +181,7 @@ def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
     ndarray
     """
     as_choice(kind, "kind", INPUT_KINDS)
-    t = as_float_array(timepts, "timepts", ndim=1)
-    amplitude = as_finite_scalar(amplitude, "amplitude")
-    start = as_finite_scalar(start, "start")
-    pattern = {"pulse": [(0.1, 1)], "doublet": [(0.5, 1), (0.5, -1)],
-               "3211": [(0.9, 1), (0.6, -1), (0.3, 1), (0.3, -1)]}[kind]
-    out = np.zeros_like(t)
-    t0 = start
-    for width, sign in pattern:
-        out[(t >= t0 - 1e-9) & (t < t0 + width - 1e-9)] = sign * amplitude
-        t0 += width
-    return out
+    return step_sequence(INPUT_STEPS[kind], timepts, amplitude=amplitude, start=start)
 
 
 def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="pulse",

@@ -57,6 +57,7 @@ from .experiment import (
     TABLE1_PARAMETERS,
     elevator_input,
     simulate_flight_data,
+    step_sequence,
 )
 from .records import record
 
@@ -308,23 +309,24 @@ def multistep_input(kind, unit, timepts, *, amplitude=_AMPLITUDE, start=_START):
     timepts : array_like
         Sample times [s].
     amplitude : float
-        [rad] (default 1 degree).
+        [rad], finite (default 1 degree).
     start : float
-        [s] (default 1).
+        [s], finite (default 1).
 
     Returns
     -------
     ndarray
+        The steps of :func:`~unsteady_ss.paper.experiment.step_sequence`.
+
+    Raises
+    ------
+    ValueError
+        If `unit` is not > 0, or `amplitude` or `start` not finite.
     """
     as_choice(kind, "kind", tuple(MULTISTEP_PATTERNS))
     unit = as_positive_scalar(unit, "unit")
-    t = as_float_array(timepts, "timepts", ndim=1)
-    out = np.zeros_like(t)
-    t0 = float(start)
-    for width, sign in MULTISTEP_PATTERNS[kind]:
-        out[(t >= t0 - 1e-9) & (t < t0 + width * unit - 1e-9)] = sign * amplitude
-        t0 += width * unit
-    return out
+    steps = [(width * unit, sign) for width, sign in MULTISTEP_PATTERNS[kind]]
+    return step_sequence(steps, timepts, amplitude=amplitude, start=start)
 
 
 def equal_energy_amplitude(kind, unit):
