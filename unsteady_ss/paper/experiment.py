@@ -120,7 +120,7 @@ _EDGE_TOLERANCE = 1e-9
 
 
 def step_sequence(steps, timepts, *, amplitude, start):
-    """An elevator history of consecutive steps [rad] (the multistep inputs' one loop).
+    """Elevator history of consecutive steps [rad].
 
     Step ``i`` holds ``sign_i * amplitude`` on ``[t_i, t_i + duration_i)``
     with ``t_0 = start`` and ``t_{i+1} = t_i + duration_i`` (a sample

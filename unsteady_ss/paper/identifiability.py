@@ -377,10 +377,12 @@ def information_matrix(model, params, elevator, dt, noise_std):
     -------
     ndarray, shape (len(params), len(params))
     """
-    names = list(params)
+    return _information(_sensitivities(model, params, elevator, dt, list(noise_std)), noise_std)
+
+
+def _sensitivities(model, params, elevator, dt, outputs):
+    """``S_k`` of :func:`information_matrix` by central differences: (N, outputs, parameters)."""
     u = as_float_array(elevator, "elevator", ndim=1)[:, None]
-    outputs = list(noise_std)
-    weights = np.array([1.0 / noise_std[k] ** 2 for k in outputs])
 
     def outputs_at(values):
         sys = model(values)
@@ -389,14 +391,19 @@ def information_matrix(model, params, elevator, dt, noise_std):
                         np.asarray(sys.D)[rows], u, dt)
 
     sens = []
-    for name in names:
+    for name in params:
         h = CENTRAL_STEP * max(abs(params[name]), 1.0)
         up, down = dict(params), dict(params)
         up[name] += h
         down[name] -= h
         sens.append((outputs_at(up) - outputs_at(down)) / (2.0 * h))
-    s = np.stack(sens, axis=-1)  # (N, outputs, parameters)
-    return np.einsum("kop,o,koq->pq", s, weights, s)
+    return np.stack(sens, axis=-1)  # (N, outputs, parameters)
+
+
+def _information(sens, noise_std):
+    """``M = sum_k S_k^T R^-1 S_k`` (Klein & Morelli 2006, Eq. 6.24) of sensitivities `sens`."""
+    weights = np.array([1.0 / noise_std[k] ** 2 for k in noise_std])
+    return np.einsum("kop,o,koq->pq", sens, weights, sens)  # Eq. 6.24
 
 
 def cramer_rao_bounds(info, names):
@@ -504,20 +511,13 @@ def _elevator_of(input_kind, design):
     return lambda t: elevator_input(input_kind, t)
 
 
-def _case(model, names, input_kind, elevator, scale, seeds, outputs, duration, max_iterations):
-    """One :class:`IdentifiabilityCase`: estimates over `seeds` and the CRB at the truth."""
+def _case(model, names, input_kind, scale, data, info, max_iterations):
+    """One :class:`IdentifiabilityCase`: estimates from `data` (one per seed), CRB from `info`."""
     truth = model.values(names)
-    noise = _noise(outputs, scale)
-    runs = []
-    for seed in seeds:
-        data = simulate_flight_data(model.aircraft, aerodynamics="unsteady", duration=duration,
-                                    noise_std=noise, seed=seed, fits=model.fits,
-                                    outputs=outputs, elevator=elevator)
-        runs.append(output_error(model, {k: 0.8 * v for k, v in truth.items()}, data,
-                                 bounds=model.bounds_for(names), max_iterations=max_iterations))
-    t = data.time
-    crb = cramer_rao_bounds(information_matrix(model, truth, elevator(t), t[1] - t[0], noise),
-                            names)
+    runs = [output_error(model, {k: 0.8 * v for k, v in truth.items()}, d,
+                         bounds=model.bounds_for(names), max_iterations=max_iterations)
+            for d in data]
+    crb = cramer_rao_bounds(info, names)
     good = [r for r in runs if r.success]
     rows = {}
     for k in names:
@@ -531,6 +531,35 @@ def _case(model, names, input_kind, elevator, scale, seeds, outputs, duration, m
     return IdentifiabilityCase(input_kind=input_kind, noise_scale=float(scale),
                                parameters=tuple(names), converged=len(good), runs=len(runs),
                                first_message=runs[0].message, rows=rows)
+
+
+def _cases_of_input(model, input_kind, elevator, scales, sets, seeds, outputs, duration,
+                    max_iterations):
+    """The cases of one input: every noise scale and parameter set.
+
+    The data of a seed and scale are simulated once for every parameter
+    set, and the sensitivities at the truth once for every scale and set
+    (they depend on neither): each set's information matrix is Eq. 6.24 on
+    its columns of the sensitivities of all the parameters.
+    """
+    every = sets[0]
+    sens = None
+    cases = {}
+    for scale in scales:
+        noise = _noise(outputs, scale)
+        data = [simulate_flight_data(model.aircraft, aerodynamics="unsteady", duration=duration,
+                                     noise_std=noise, seed=seed, fits=model.fits,
+                                     outputs=outputs, elevator=elevator) for seed in seeds]
+        if sens is None:
+            t = data[0].time
+            sens = _sensitivities(model, model.values(every), elevator(t), t[1] - t[0],
+                                  list(noise))
+        for names in sets:
+            columns = np.ascontiguousarray(sens[..., [every.index(k) for k in names]])
+            cases[f"{input_kind}/noise x{scale:g}/{len(names)} parameters"] = _case(
+                model, names, input_kind, scale, data, _information(columns, noise),
+                max_iterations)
+    return cases
 
 
 def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=INPUT_KINDS,
@@ -585,14 +614,11 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
         if designed_cases:
             kinds.append("designed")
     sets = (list(IDENTIFIABILITY_PARAMETERS), [k for k in IDENTIFIABILITY_PARAMETERS if k != "b"])
+    scales = [as_positive_scalar(scale, "noise_scales") for scale in noise_scales]
     cases = {}
     for kind in kinds:
-        for scale in noise_scales:
-            scale = as_positive_scalar(scale, "noise_scales")
-            for names in sets:
-                cases[f"{kind}/noise x{scale:g}/{len(names)} parameters"] = _case(
-                    model, names, kind, _elevator_of(kind, plan), scale, range(seeds), outputs,
-                    duration, max_iterations)
+        cases.update(_cases_of_input(model, kind, _elevator_of(kind, plan), scales, sets,
+                                     range(seeds), outputs, duration, max_iterations))
     return UnsteadyIdentifiability(outputs=tuple(outputs), seeds=seeds, cases=cases,
                                    design=plan,
                                    many_parameters=many_parameter_run(model) if many_parameters
