@@ -349,8 +349,30 @@ def equal_energy_amplitude(kind, unit):
 
 
 def _noise(outputs, scale):
+    """The experiment's noise of each of `outputs` (checked: known, each once) times `scale`."""
     every = {**NOISE_STD, **ACCELEROMETER_NOISE_STD}
+    if isinstance(outputs, (str, bytes)) or not isinstance(outputs, (list, tuple)) or not outputs:
+        raise TypeError(f"outputs must be a nonempty list or tuple of output names; got "
+                        f"{outputs!r}")
+    for name in outputs:
+        as_choice(name, "outputs", tuple(every))
+    if len(set(outputs)) != len(outputs):  # a dict of noises would silently drop the repeat
+        raise ValueError(f"outputs must name each output once; got {list(outputs)}")
     return {k: scale * every[k] for k in outputs}
+
+
+def _checked_information(info, names):
+    """`info` as a finite square array with a row per name, and `names` (distinct) as a list."""
+    if isinstance(names, (str, bytes)) or not hasattr(names, "__iter__"):
+        raise TypeError(f"names must be a sequence of parameter names; got {names!r}")
+    names = list(names)
+    if len(set(names)) != len(names):
+        raise ValueError(f"names must name each parameter once; got {names}")
+    info = as_float_array(info, "info", ndim=2)
+    if info.shape != (len(names), len(names)):
+        raise ValueError(f"info must be square with a row and a column per name "
+                         f"({len(names)} x {len(names)}); got shape {info.shape}")
+    return info, names
 
 
 def information_matrix(model, params, elevator, dt, noise_std):
@@ -371,12 +393,17 @@ def information_matrix(model, params, elevator, dt, noise_std):
     dt : float
         Sample interval [s].
     noise_std : dict
-        ``{output: standard deviation}``; its keys are the outputs used.
+        ``{output: standard deviation > 0}``; its keys are the outputs used.
 
     Returns
     -------
     ndarray, shape (len(params), len(params))
     """
+    if not isinstance(noise_std, dict) or not noise_std:
+        raise TypeError(f"noise_std must be a nonempty dict of output -> standard deviation; "
+                        f"got {noise_std!r}")
+    for k, v in noise_std.items():  # a negative one would pass squared
+        as_positive_scalar(v, f"noise_std[{k!r}]")
     return _information(_sensitivities(model, params, elevator, dt, list(noise_std)), noise_std)
 
 
@@ -412,12 +439,20 @@ def cramer_rao_bounds(info, names):
     Parameters
     ----------
     info : ndarray, shape (p, p)
+        Information matrix, finite.
     names : sequence of str
+        Its parameter order: ``p`` distinct names.
 
     Returns
     -------
     dict
+
+    Raises
+    ------
+    ValueError
+        If `info` is not finite and ``p x p`` or `names` repeats a name.
     """
+    info, names = _checked_information(info, names)
     cov, singular = covariance(info)
     if singular:
         return {k: float("inf") for k in names}
@@ -435,18 +470,32 @@ def ds_criterion(info, names, focus=("b", "h")):
     Parameters
     ----------
     info : ndarray, shape (p, p)
-        Information matrix.
+        Information matrix, finite.
     names : sequence of str
-        Its parameter order.
+        Its parameter order: ``p`` distinct names.
     focus : sequence of str
-        The parameters of interest (default ``b``, ``h``).
+        The parameters of interest, distinct names of `names` (default
+        ``b``, ``h``).
 
     Returns
     -------
     float
         ``-inf`` if the complement is not positive definite.
+
+    Raises
+    ------
+    ValueError
+        If `info` is not finite and ``p x p``, or a name repeats, or a
+        name of `focus` is not in `names`.
     """
-    names = list(names)
+    info, names = _checked_information(info, names)
+    if isinstance(focus, (str, bytes)) or not hasattr(focus, "__iter__"):
+        raise TypeError(f"focus must be a sequence of parameter names; got {focus!r}")
+    focus = list(focus)
+    for k in focus:
+        as_choice(k, "focus", tuple(names))
+    if not focus or len(set(focus)) != len(focus):
+        raise ValueError(f"focus must name at least one parameter, each once; got {focus}")
     s = [names.index(k) for k in focus]
     n = [i for i in range(len(names)) if i not in s]
     schur = info[np.ix_(s, s)] - info[np.ix_(s, n)] @ np.linalg.solve(info[np.ix_(n, n)],
