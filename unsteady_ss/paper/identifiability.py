@@ -57,6 +57,7 @@ from .experiment import (
     TABLE1_PARAMETERS,
     elevator_input,
     simulate_flight_data,
+    step_sequence,
 )
 from .records import record
 
@@ -308,23 +309,24 @@ def multistep_input(kind, unit, timepts, *, amplitude=_AMPLITUDE, start=_START):
     timepts : array_like
         Sample times [s].
     amplitude : float
-        [rad] (default 1 degree).
+        [rad], finite (default 1 degree).
     start : float
-        [s] (default 1).
+        [s], finite (default 1).
 
     Returns
     -------
     ndarray
+        The steps of :func:`~unsteady_ss.paper.experiment.step_sequence`.
+
+    Raises
+    ------
+    ValueError
+        If `unit` is not > 0, or `amplitude` or `start` not finite.
     """
     as_choice(kind, "kind", tuple(MULTISTEP_PATTERNS))
     unit = as_positive_scalar(unit, "unit")
-    t = as_float_array(timepts, "timepts", ndim=1)
-    out = np.zeros_like(t)
-    t0 = float(start)
-    for width, sign in MULTISTEP_PATTERNS[kind]:
-        out[(t >= t0 - 1e-9) & (t < t0 + width * unit - 1e-9)] = sign * amplitude
-        t0 += width * unit
-    return out
+    steps = [(width * unit, sign) for width, sign in MULTISTEP_PATTERNS[kind]]
+    return step_sequence(steps, timepts, amplitude=amplitude, start=start)
 
 
 def equal_energy_amplitude(kind, unit):
@@ -347,8 +349,30 @@ def equal_energy_amplitude(kind, unit):
 
 
 def _noise(outputs, scale):
+    """The experiment's noise of each of `outputs` (checked: known, each once) times `scale`."""
     every = {**NOISE_STD, **ACCELEROMETER_NOISE_STD}
+    if isinstance(outputs, (str, bytes)) or not isinstance(outputs, (list, tuple)) or not outputs:
+        raise TypeError(f"outputs must be a nonempty list or tuple of output names; got "
+                        f"{outputs!r}")
+    for name in outputs:
+        as_choice(name, "outputs", tuple(every))
+    if len(set(outputs)) != len(outputs):  # a dict of noises would silently drop the repeat
+        raise ValueError(f"outputs must name each output once; got {list(outputs)}")
     return {k: scale * every[k] for k in outputs}
+
+
+def _checked_information(info, names):
+    """`info` as a finite square array with a row per name, and `names` (distinct) as a list."""
+    if isinstance(names, (str, bytes)) or not hasattr(names, "__iter__"):
+        raise TypeError(f"names must be a sequence of parameter names; got {names!r}")
+    names = list(names)
+    if len(set(names)) != len(names):
+        raise ValueError(f"names must name each parameter once; got {names}")
+    info = as_float_array(info, "info", ndim=2)
+    if info.shape != (len(names), len(names)):
+        raise ValueError(f"info must be square with a row and a column per name "
+                         f"({len(names)} x {len(names)}); got shape {info.shape}")
+    return info, names
 
 
 def information_matrix(model, params, elevator, dt, noise_std):
@@ -369,16 +393,23 @@ def information_matrix(model, params, elevator, dt, noise_std):
     dt : float
         Sample interval [s].
     noise_std : dict
-        ``{output: standard deviation}``; its keys are the outputs used.
+        ``{output: standard deviation > 0}``; its keys are the outputs used.
 
     Returns
     -------
     ndarray, shape (len(params), len(params))
     """
-    names = list(params)
+    if not isinstance(noise_std, dict) or not noise_std:
+        raise TypeError(f"noise_std must be a nonempty dict of output -> standard deviation; "
+                        f"got {noise_std!r}")
+    for k, v in noise_std.items():  # a negative one would pass squared
+        as_positive_scalar(v, f"noise_std[{k!r}]")
+    return _information(_sensitivities(model, params, elevator, dt, list(noise_std)), noise_std)
+
+
+def _sensitivities(model, params, elevator, dt, outputs):
+    """``S_k`` of :func:`information_matrix` by central differences: (N, outputs, parameters)."""
     u = as_float_array(elevator, "elevator", ndim=1)[:, None]
-    outputs = list(noise_std)
-    weights = np.array([1.0 / noise_std[k] ** 2 for k in outputs])
 
     def outputs_at(values):
         sys = model(values)
@@ -387,14 +418,19 @@ def information_matrix(model, params, elevator, dt, noise_std):
                         np.asarray(sys.D)[rows], u, dt)
 
     sens = []
-    for name in names:
+    for name in params:
         h = CENTRAL_STEP * max(abs(params[name]), 1.0)
         up, down = dict(params), dict(params)
         up[name] += h
         down[name] -= h
         sens.append((outputs_at(up) - outputs_at(down)) / (2.0 * h))
-    s = np.stack(sens, axis=-1)  # (N, outputs, parameters)
-    return np.einsum("kop,o,koq->pq", s, weights, s)
+    return np.stack(sens, axis=-1)  # (N, outputs, parameters)
+
+
+def _information(sens, noise_std):
+    """``M = sum_k S_k^T R^-1 S_k`` (Klein & Morelli 2006, Eq. 6.24) of sensitivities `sens`."""
+    weights = np.array([1.0 / noise_std[k] ** 2 for k in noise_std])
+    return np.einsum("kop,o,koq->pq", sens, weights, sens)  # Eq. 6.24
 
 
 def cramer_rao_bounds(info, names):
@@ -403,12 +439,20 @@ def cramer_rao_bounds(info, names):
     Parameters
     ----------
     info : ndarray, shape (p, p)
+        Information matrix, finite.
     names : sequence of str
+        Its parameter order: ``p`` distinct names.
 
     Returns
     -------
     dict
+
+    Raises
+    ------
+    ValueError
+        If `info` is not finite and ``p x p`` or `names` repeats a name.
     """
+    info, names = _checked_information(info, names)
     cov, singular = covariance(info)
     if singular:
         return {k: float("inf") for k in names}
@@ -426,18 +470,32 @@ def ds_criterion(info, names, focus=("b", "h")):
     Parameters
     ----------
     info : ndarray, shape (p, p)
-        Information matrix.
+        Information matrix, finite.
     names : sequence of str
-        Its parameter order.
+        Its parameter order: ``p`` distinct names.
     focus : sequence of str
-        The parameters of interest (default ``b``, ``h``).
+        The parameters of interest, distinct names of `names` (default
+        ``b``, ``h``).
 
     Returns
     -------
     float
         ``-inf`` if the complement is not positive definite.
+
+    Raises
+    ------
+    ValueError
+        If `info` is not finite and ``p x p``, or a name repeats, or a
+        name of `focus` is not in `names`.
     """
-    names = list(names)
+    info, names = _checked_information(info, names)
+    if isinstance(focus, (str, bytes)) or not hasattr(focus, "__iter__"):
+        raise TypeError(f"focus must be a sequence of parameter names; got {focus!r}")
+    focus = list(focus)
+    for k in focus:
+        as_choice(k, "focus", tuple(names))
+    if not focus or len(set(focus)) != len(focus):
+        raise ValueError(f"focus must name at least one parameter, each once; got {focus}")
     s = [names.index(k) for k in focus]
     n = [i for i in range(len(names)) if i not in s]
     schur = info[np.ix_(s, s)] - info[np.ix_(s, n)] @ np.linalg.solve(info[np.ix_(n, n)],
@@ -502,20 +560,13 @@ def _elevator_of(input_kind, design):
     return lambda t: elevator_input(input_kind, t)
 
 
-def _case(model, names, input_kind, elevator, scale, seeds, outputs, duration, max_iterations):
-    """One :class:`IdentifiabilityCase`: estimates over `seeds` and the CRB at the truth."""
+def _case(model, names, input_kind, scale, data, info, max_iterations):
+    """One :class:`IdentifiabilityCase`: estimates from `data` (one per seed), CRB from `info`."""
     truth = model.values(names)
-    noise = _noise(outputs, scale)
-    runs = []
-    for seed in seeds:
-        data = simulate_flight_data(model.aircraft, aerodynamics="unsteady", duration=duration,
-                                    noise_std=noise, seed=seed, fits=model.fits,
-                                    outputs=outputs, elevator=elevator)
-        runs.append(output_error(model, {k: 0.8 * v for k, v in truth.items()}, data,
-                                 bounds=model.bounds_for(names), max_iterations=max_iterations))
-    t = data.time
-    crb = cramer_rao_bounds(information_matrix(model, truth, elevator(t), t[1] - t[0], noise),
-                            names)
+    runs = [output_error(model, {k: 0.8 * v for k, v in truth.items()}, d,
+                         bounds=model.bounds_for(names), max_iterations=max_iterations)
+            for d in data]
+    crb = cramer_rao_bounds(info, names)
     good = [r for r in runs if r.success]
     rows = {}
     for k in names:
@@ -529,6 +580,35 @@ def _case(model, names, input_kind, elevator, scale, seeds, outputs, duration, m
     return IdentifiabilityCase(input_kind=input_kind, noise_scale=float(scale),
                                parameters=tuple(names), converged=len(good), runs=len(runs),
                                first_message=runs[0].message, rows=rows)
+
+
+def _cases_of_input(model, input_kind, elevator, scales, sets, seeds, outputs, duration,
+                    max_iterations):
+    """The cases of one input: every noise scale and parameter set.
+
+    The data of a seed and scale are simulated once for every parameter
+    set, and the sensitivities at the truth once for every scale and set
+    (they depend on neither): each set's information matrix is Eq. 6.24 on
+    its columns of the sensitivities of all the parameters.
+    """
+    every = sets[0]
+    sens = None
+    cases = {}
+    for scale in scales:
+        noise = _noise(outputs, scale)
+        data = [simulate_flight_data(model.aircraft, aerodynamics="unsteady", duration=duration,
+                                     noise_std=noise, seed=seed, fits=model.fits,
+                                     outputs=outputs, elevator=elevator) for seed in seeds]
+        if sens is None:
+            t = data[0].time
+            sens = _sensitivities(model, model.values(every), elevator(t), t[1] - t[0],
+                                  list(noise))
+        for names in sets:
+            columns = np.ascontiguousarray(sens[..., [every.index(k) for k in names]])
+            cases[f"{input_kind}/noise x{scale:g}/{len(names)} parameters"] = _case(
+                model, names, input_kind, scale, data, _information(columns, noise),
+                max_iterations)
+    return cases
 
 
 def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=INPUT_KINDS,
@@ -583,14 +663,11 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
         if designed_cases:
             kinds.append("designed")
     sets = (list(IDENTIFIABILITY_PARAMETERS), [k for k in IDENTIFIABILITY_PARAMETERS if k != "b"])
+    scales = [as_positive_scalar(scale, "noise_scales") for scale in noise_scales]
     cases = {}
     for kind in kinds:
-        for scale in noise_scales:
-            scale = as_positive_scalar(scale, "noise_scales")
-            for names in sets:
-                cases[f"{kind}/noise x{scale:g}/{len(names)} parameters"] = _case(
-                    model, names, kind, _elevator_of(kind, plan), scale, range(seeds), outputs,
-                    duration, max_iterations)
+        cases.update(_cases_of_input(model, kind, _elevator_of(kind, plan), scales, sets,
+                                     range(seeds), outputs, duration, max_iterations))
     return UnsteadyIdentifiability(outputs=tuple(outputs), seeds=seeds, cases=cases,
                                    design=plan,
                                    many_parameters=many_parameter_run(model) if many_parameters
