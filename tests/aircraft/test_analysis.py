@@ -154,3 +154,28 @@ def test_compare_models_outputs_reach_every_model():
         assert np.isnan(entry.dc_gain["alpha"]) and np.isfinite(entry.dc_gain["q"])
     with pytest.raises(ValueError, match="output must be one of"):
         us.compare_models(us.navion(), output="alpha", omega=OMEGA, timepts=TIME, outputs=["q"])
+
+
+def test_check_model_and_signal_index_refuse_with_the_argument_named():
+    seconds = us.longitudinal_model(us.navion(), "quasisteady", gust=True)
+    assert analysis.check_model(seconds) is seconds
+    with pytest.raises(TypeError, match=r"model must be a control.StateSpace; got ndarray"):
+        analysis.check_model(np.eye(2), "model")
+    discrete = control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1)
+    with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.1"):
+        analysis.check_model(discrete)
+    half = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
+    with pytest.raises(ValueError, match="sys runs in half-chord time"):
+        analysis.check_model(half)
+    # Reference: the signal lists python-control keeps.
+    for kind, labels in (("input", seconds.input_labels), ("output", seconds.output_labels)):
+        for k, label in enumerate(labels):
+            assert analysis.signal_index(seconds, label, kind) == k
+    with pytest.raises(TypeError, match=r"outputs must be a signal name \(str\); got int"):
+        analysis.signal_index(seconds, 3, "output", "outputs")
+    with pytest.raises(ValueError, match=r"input must be one of \['elevator', 'w_gust'\]; "
+                                         r"got 'q'"):
+        analysis.signal_index(seconds, "q", "input")
+    with pytest.raises(ValueError, match="kind"):
+        analysis.signal_index(seconds, "q", "state")
+

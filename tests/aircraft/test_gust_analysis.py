@@ -14,7 +14,14 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from unsteady_ss import duhamel, fit_exponentials, kussner, longitudinal_model, navion
+from unsteady_ss import (
+    duhamel,
+    fit_exponentials,
+    frequency_response_data,
+    kussner,
+    longitudinal_model,
+    navion,
+)
 from unsteady_ss.aero.turbulence import turbulence_psd
 from unsteady_ss.aircraft.gust_analysis import (
     TURBULENCE_SEVERITIES,
@@ -249,3 +256,38 @@ def test_a_model_in_half_chord_time_is_refused(kussner_fit, analysis):
                                                         AIRSPEED)}
     with pytest.raises(ValueError, match="half-chord time"):
         calls[analysis]()
+
+
+def test_gust_analyses_check_models_and_signals_as_the_channel_helpers_do(navion_gust):
+    """One validation (review finding: ``_channels`` repeated ``analysis._channel``).
+
+    Reference: the exception and message of
+    :func:`unsteady_ss.frequency_response_data` for the same model or input.
+    """
+    t = np.linspace(0.0, 1.0, 101)
+    calls = [lambda s, **kw: response_psd(s, [1.0], SIGMA, LENGTH, AIRSPEED, **kw),
+             lambda s, **kw: turbulence_rms(s, SIGMA, LENGTH, AIRSPEED, **kw),
+             lambda s, **kw: discrete_gust_response(s, t, 1.0, 30.0, AIRSPEED, **kw)]
+    half = first_order_lag(1.0)
+    half.time_base = "half_chords"
+    bad_models = [np.eye(2), control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1,
+                                        inputs=["w_gust"]), half]
+    for bad in bad_models:
+        with pytest.raises((TypeError, ValueError)) as reference:
+            frequency_response_data(bad, "y", "w_gust", [1.0])
+        for call in calls:
+            with pytest.raises(type(reference.value)) as got:
+                call(bad)
+            assert str(got.value) == str(reference.value)
+    for input, kind in (("q", ValueError), (None, TypeError)):
+        with pytest.raises(kind) as reference:
+            frequency_response_data(navion_gust, "q", input, [1.0])
+        assert "input" in str(reference.value)
+        for call in calls:
+            with pytest.raises(kind) as got:
+                call(navion_gust, input=input)
+            assert str(got.value) == str(reference.value)
+    for outputs, kind in (("alpha", ValueError), (["q", 3], TypeError), ([], TypeError)):
+        for call in calls:
+            with pytest.raises(kind, match="outputs"):
+                call(navion_gust, outputs=outputs)

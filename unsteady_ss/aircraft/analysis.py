@@ -20,12 +20,12 @@ import numpy as np
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._timebase import require_seconds
-from .._validation import as_float_array, as_sorted_times, uniform_step
+from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
 from .aircraft import Aircraft
 from .longitudinal import AERODYNAMICS, Mode, fit_aerodynamics, longitudinal_model, modes_table
 
-__all__ = ["ChannelResponse", "ModelComparisonData", "compare_models", "frequency_response_data",
-           "impulse_response_data"]
+__all__ = ["SIGNAL_KINDS", "ChannelResponse", "ModelComparisonData", "check_model",
+           "compare_models", "frequency_response_data", "impulse_response_data", "signal_index"]
 
 #: The model that :func:`compare_models` names the others' modes against.
 REFERENCE_AERODYNAMICS = "quasisteady"
@@ -38,26 +38,83 @@ COMMON_MODEL_OPTIONS = ("gust", "outputs")
 #: The "zero" frequency [rad/s] of a DC gain: the models keep the integrators
 #: of u and theta, so their gain at exactly 0 is infinite for those outputs.
 _DC_OMEGA = 1e-9
+#: The kinds of signal that :func:`signal_index` looks up.
+SIGNAL_KINDS = ("input", "output")
 
 
-def _check_sys(sys, name="sys"):
+def check_model(sys, name="sys"):
+    """Refuse anything but a continuous-time ``control.StateSpace`` in seconds.
+
+    The one check of a model that the analyses here and in
+    :mod:`unsteady_ss.aircraft.gust_analysis` take.
+
+    Parameters
+    ----------
+    sys : object
+        The model.
+    name : str
+        Its argument name, for the messages.
+
+    Returns
+    -------
+    control.StateSpace
+        `sys` itself.
+
+    Raises
+    ------
+    TypeError
+        If `sys` is not a ``control.StateSpace``.
+    ValueError
+        If it is discrete-time, or recorded in half-chord time
+        (:func:`unsteady_ss.require_seconds`).
+    """
     if not isinstance(sys, control.StateSpace):
         raise TypeError(f"{name} must be a control.StateSpace; got {type(sys).__name__}")
     if not sys.isctime(strict=True):
         raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
-    require_seconds(sys, name)
+    return require_seconds(sys, name)
+
+
+def signal_index(sys, signal, kind, name=None):
+    """Index of the input or output named `signal` of `sys`.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        The model (checked by :func:`check_model`).
+    signal : str
+        A signal name of `sys`.
+    kind : {"input", "output"}
+        Which of its signals `signal` names.
+    name : str, optional
+        The argument name, for the messages (default `kind`).
+
+    Returns
+    -------
+    int
+        The row of ``sys.C`` (output) or column of ``sys.B`` (input).
+
+    Raises
+    ------
+    TypeError
+        If `signal` is not a str.
+    ValueError
+        If `sys` has no such signal (the message lists those it has).
+    """
+    labels = list(sys.input_labels if as_choice(kind, "kind", SIGNAL_KINDS) == "input"
+                  else sys.output_labels)
+    name = kind if name is None else name
+    if not isinstance(signal, str):
+        raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
+    if signal not in labels:
+        raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
+    return labels.index(signal)
 
 
 def _channel(sys, output, input):
-    _check_sys(sys)
-    for name, value in (("output", output), ("input", input)):
-        if not isinstance(value, str):
-            raise TypeError(f"{name} must be a signal name (str); got {type(value).__name__}")
-    if output not in sys.output_labels:
-        raise ValueError(f"output must be one of {sys.output_labels}; got {output!r}")
-    if input not in sys.input_labels:
-        raise ValueError(f"input must be one of {sys.input_labels}; got {input!r}")
-    return sys.output_labels.index(output), sys.input_labels.index(input)
+    """Checked ``(output index, input index)`` of one channel of `sys`."""
+    check_model(sys)
+    return signal_index(sys, output, "output"), signal_index(sys, input, "input")
 
 
 def frequency_response_data(sys, output, input, omega):

@@ -67,7 +67,7 @@ from scipy import linalg
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._quadrature import geometric_gauss_rule
-from .._timebase import model_airspeed, require_seconds
+from .._timebase import model_airspeed
 from .._validation import (
     as_choice,
     as_finite_scalar,
@@ -84,6 +84,7 @@ from ..aero.turbulence import (
     von_karman_filter,
 )
 from ..lti.simulation import simulate
+from .analysis import check_model, signal_index
 from .units import FOOT, KNOT
 
 __all__ = [
@@ -219,13 +220,8 @@ def turbulence_scales(altitude, severity, model="dryden"):
 
 def _channels(sys, outputs, input):
     """Validated ``(output indices, output names, input index)`` of `sys`."""
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"sys must be a control.StateSpace; got {type(sys).__name__}")
-    if not sys.isctime(strict=True):
-        raise ValueError(f"sys must be a continuous-time model; got dt = {sys.dt!r}")
-    require_seconds(sys)  # times here are seconds, frequencies rad/s
-    if not isinstance(input, str) or input not in sys.input_labels:
-        raise ValueError(f"input must be one of {sys.input_labels}; got {input!r}")
+    check_model(sys)  # times here are seconds, frequencies rad/s
+    col = signal_index(sys, input, "input")
     if outputs is None:
         outputs = list(sys.output_labels)
     elif isinstance(outputs, str):
@@ -233,11 +229,7 @@ def _channels(sys, outputs, input):
     if not isinstance(outputs, (list, tuple)) or not outputs:
         raise TypeError(f"outputs must be a signal name or a nonempty list of them; got "
                         f"{outputs!r}")
-    for name in outputs:
-        if not isinstance(name, str) or name not in sys.output_labels:
-            raise ValueError(f"outputs must be among {sys.output_labels}; got {name!r}")
-    return ([sys.output_labels.index(k) for k in outputs], list(outputs),
-            sys.input_labels.index(input))
+    return [signal_index(sys, k, "output", "outputs") for k in outputs], list(outputs), col
 
 
 def _turbulence_arguments(sys, sigma, length_scale, airspeed, model):
