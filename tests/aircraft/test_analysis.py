@@ -179,3 +179,36 @@ def test_check_model_and_signal_index_refuse_with_the_argument_named():
     with pytest.raises(ValueError, match="kind"):
         analysis.signal_index(seconds, "q", "state")
 
+
+def _direct_response(sys, i, j, omega):
+    """``C_i (j omega I - A)^-1 B_j + D_ij`` by one dense solve per frequency (numpy)."""
+    a, b, c, d = (np.asarray(m) for m in (sys.A, sys.B, sys.C, sys.D))
+    return np.array([c[i] @ np.linalg.solve(1j * w * np.eye(a.shape[0]) - a, b[:, j]) + d[i, j]
+                     for w in omega])
+
+
+def test_frequency_response_data_is_the_direct_evaluation_of_one_channel(monkeypatch):
+    """Review finding: every channel of the model was evaluated to keep one.
+
+    The values are checked against a direct solve; that only the asked pair
+    is evaluated is seen by recording the shape of each system that
+    python-control evaluates (nothing in the result shows the wasted work).
+    """
+    sys = us.longitudinal_model(us.navion("complete"), "unsteady", gust=True)
+    assert sys.ninputs == 2 and sys.noutputs > 5
+    evaluated = []
+    call = control.StateSpace.__call__
+
+    def spy(self, *args, **kwargs):
+        evaluated.append((self.noutputs, self.ninputs))
+        return call(self, *args, **kwargs)
+
+    monkeypatch.setattr(control.StateSpace, "__call__", spy)
+    for output, input in (("q", "elevator"), ("n_z", "w_gust"), ("alpha", "w_gust")):
+        i, j = sys.output_labels.index(output), sys.input_labels.index(input)
+        fr = us.frequency_response_data(sys, output, input, OMEGA)
+        np.testing.assert_allclose(fr.complex.ravel(), _direct_response(sys, i, j, OMEGA),
+                                   rtol=1e-11)
+        assert fr.output_labels == [output] and fr.input_labels == [input]
+    assert evaluated == [(1, 1)] * 3
+

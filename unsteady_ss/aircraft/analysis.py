@@ -153,7 +153,7 @@ def frequency_response_data(sys, output, input, omega):
     if np.any(omega <= 0):
         raise ValueError("omega must be > 0")
     i, j = _channel(sys, output, input)
-    response = np.asarray(sys(1j * omega, squeeze=False))[i, j]
+    response = np.asarray(sys[i, j](1j * omega, squeeze=False))[0, 0]  # that channel only
     return control.FrequencyResponseData(response, omega, inputs=[input], outputs=[output],
                                          name=sys.name)
 
