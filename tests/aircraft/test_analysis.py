@@ -1,5 +1,7 @@
 """compare_models and the channel helpers return python-control's own result objects."""
 
+import inspect
+
 import control
 import numpy as np
 import pytest
@@ -212,3 +214,52 @@ def test_frequency_response_data_is_the_direct_evaluation_of_one_channel(monkeyp
         assert fr.output_labels == [output] and fr.input_labels == [input]
     assert evaluated == [(1, 1)] * 3
 
+
+def test_compare_models_checks_timepts_once_with_the_messages_of_impulse_response_data():
+    sys = us.longitudinal_model(us.navion(), "quasisteady")
+    for bad in ([0.1, 0.2, 0.3], [0.0, 0.1, 0.3]):
+        with pytest.raises(ValueError) as direct:
+            us.impulse_response_data(sys, "q", "elevator", bad)
+        with pytest.raises(ValueError) as compared:
+            us.compare_models(us.navion(), omega=OMEGA, timepts=bad)
+        assert str(compared.value) == str(direct.value) and "timepts" in str(direct.value)
+
+
+def test_compare_models_feedthrough_channel_keeps_the_model_and_names(gust_comparison):
+    """The regular part is taken on the channel alone; the model returned keeps its D."""
+    for entry in gust_comparison.models.values():
+        imp = entry.impulse_response
+        assert imp.output_labels == ["n_z"] and imp.input_labels == ["w_gust"]
+        assert imp.state_labels == entry.sys.state_labels and imp.sysname == entry.sys.name
+        i, j = entry.sys.output_labels.index("n_z"), entry.sys.input_labels.index("w_gust")
+        assert entry.sys.D[i, j] == entry.feedthrough != 0.0
+        # second method: the model with D[i, j] zeroed by hand, through the public function
+        d = np.array(entry.sys.D)
+        d[i, j] = 0.0
+        zeroed = control.ss(entry.sys.A, entry.sys.B, entry.sys.C, d,
+                            inputs=entry.sys.input_labels, outputs=entry.sys.output_labels)
+        ref = us.impulse_response_data(zeroed, "n_z", "w_gust", imp.time)
+        np.testing.assert_allclose(entry.impulse, np.ravel(ref.outputs), rtol=1e-12, atol=0)
+
+
+def test_compare_models_builds_no_copy_of_the_whole_model(monkeypatch):
+    """Review finding: the whole model was copied to zero one entry of D.
+
+    The values are the same either way (checked above against C e^{At} B
+    and a hand-zeroed model); what is saved shows only in what is built, so
+    the systems that ``compare_models`` itself makes are recorded.
+    """
+    built = []
+    ss = control.ss
+
+    def spy(*args, **kwargs):
+        model = ss(*args, **kwargs)
+        if inspect.currentframe().f_back.f_globals["__name__"] == analysis.__name__:
+            built.append((model.noutputs, model.ninputs))
+        return model
+
+    monkeypatch.setattr(control, "ss", spy)
+    data = us.compare_models(us.navion(), output="n_z", input="w_gust", omega=OMEGA,
+                             timepts=TIME, gust=True)
+    assert all(entry.feedthrough != 0.0 for entry in data.models.values())
+    assert built == [(1, 1)] * len(AERODYNAMICS)  # one single channel per model

@@ -196,6 +196,17 @@ def impulse_response_data(sys, output, input, timepts):
     """
     t = as_sorted_times(timepts, "timepts")
     i, j = _channel(sys, output, input)
+    _check_impulse_times(t)
+    if np.asarray(sys.D)[i, j] != 0:
+        raise ValueError(
+            f"output {output!r} has a direct feedthrough from {input!r} (D = "
+            f"{float(np.asarray(sys.D)[i, j]):.3g}): its impulse response holds a Dirac delta at "
+            "t = 0 that no sampled response can show; use a step or a pulse instead")
+    return _regular_impulse(sys, i, j, t)
+
+
+def _check_impulse_times(t):
+    """Refuse sorted times `t` [s] that do not start at 0 or are not uniformly spaced."""
     if t[0] != 0.0:
         raise ValueError(f"timepts must start at 0; got {float(t[0])!r}")
     if uniform_step(t) is None:
@@ -203,14 +214,17 @@ def impulse_response_data(sys, output, input, timepts):
         raise ValueError(f"timepts must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of "
                          f"the spacing); got spacings from {float(h.min())!r} to "
                          f"{float(h.max())!r}")
-    if np.asarray(sys.D)[i, j] != 0:
-        raise ValueError(
-            f"output {output!r} has a direct feedthrough from {input!r} (D = "
-            f"{float(np.asarray(sys.D)[i, j]):.3g}): its impulse response holds a Dirac delta at "
-            "t = 0 that no sampled response can show; use a step or a pulse instead")
-    channel = control.ss(sys.A, sys.B[:, [j]], sys.C[[i], :], sys.D[[i]][:, [j]],
-                         inputs=[input], outputs=[output], states=sys.state_labels,
-                         name=sys.name)
+
+
+def _regular_impulse(sys, i, j, t):
+    """Impulse response of the channel ``(i, j)`` of `sys` without its feedthrough.
+
+    Built on that channel alone (``B[:, j]``, ``C[i]``, ``D = 0``): the
+    regular part ``C e^{At} B`` of its impulse response, named like `sys`.
+    """
+    channel = control.ss(sys.A, sys.B[:, [j]], sys.C[[i], :], np.zeros((1, 1)),
+                         inputs=[sys.input_labels[j]], outputs=[sys.output_labels[i]],
+                         states=sys.state_labels, name=sys.name)
     return control.impulse_response(channel, t)
 
 
@@ -374,7 +388,9 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     if not isinstance(aircraft, Aircraft):
         raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
     omega = np.geomspace(0.01, 100.0, 400) if omega is None else omega
-    timepts = np.linspace(0.0, 5.0, 1001) if timepts is None else timepts
+    timepts = as_sorted_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts,
+                              "timepts")
+    _check_impulse_times(timepts)
     fits = fit_aerodynamics(aircraft) if fits is None else fits
     systems = _systems(aircraft, fits, model_options)
     if model_options.get("gust"):  # the modes are the aircraft's, not the gust delay's
@@ -391,8 +407,7 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
             aerodynamics=key,
             sys=sys,
             frequency_response=frequency_response_data(sys, output, input, omega),
-            impulse_response=impulse_response_data(_without_feedthrough(sys, i, j), output,
-                                                   input, timepts),
+            impulse_response=_regular_impulse(sys, i, j, timepts),
             modes=tuple(modes_table(still[key], airspeed=aircraft.airspeed,
                                     chord=aircraft.wing_chord,
                                     reference=None if key == REFERENCE_AERODYNAMICS
@@ -412,13 +427,3 @@ def _systems(aircraft, fits, model_options):
                                     **(model_options if key == "unsteady" else common))
             for key in AERODYNAMICS}
 
-
-def _without_feedthrough(sys, i, j):
-    """`sys` with ``D[i, j] = 0``: the regular part of that channel's impulse response."""
-    if np.asarray(sys.D)[i, j] == 0:
-        return sys
-    d = np.array(sys.D)
-    d[i, j] = 0.0
-    return control.ss(sys.A, sys.B, sys.C, d, states=list(sys.state_labels),
-                      inputs=list(sys.input_labels), outputs=list(sys.output_labels),
-                      name=sys.name)
