@@ -291,3 +291,32 @@ def test_gust_analyses_check_models_and_signals_as_the_channel_helpers_do(navion
         for call in calls:
             with pytest.raises(kind, match="outputs"):
                 call(navion_gust, outputs=outputs)
+
+
+def test_turbulence_rms_refuses_an_unstable_output_alike_by_both_methods():
+    """One stability check (review finding: two, with different messages, one per method).
+
+    States: x (a lag driven by the gust), z (an integrator of x), v (an
+    undamped oscillator that the gust drives and only ``v`` sees).
+    """
+    a = [[-2.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0],
+         [0.0, 0.0, -4.0, 0.0]]
+    sys = control.ss(a, [[2.0], [0.0], [0.0], [1.0]],
+                     [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]],
+                     np.zeros((3, 1)), inputs=["w_gust"], outputs=["x", "z", "v"],
+                     states=["x", "z", "v", "v_dot"])
+    for outputs, bad in ((["x", "z"], "z"), (["v", "x"], "v"), (["x", "v", "z"], "v")):
+        messages = set()
+        for method in ("lyapunov", "quadrature"):
+            with pytest.raises(ValueError, match=f"outputs: '{bad}' sees a mode") as info:
+                turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs=outputs, method=method)
+            messages.add(str(info.value))
+        assert len(messages) == 1
+    # x alone sees only the stable lag: both methods, the closed form of the lag (T = 0.5 s)
+    r = 0.5 * AIRSPEED / LENGTH
+    for method in ("lyapunov", "quadrature"):
+        assert turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="x", method=method)["x"] \
+            == pytest.approx(SIGMA * np.sqrt((r + 2.0) / (2.0 * (1.0 + r) ** 2)), rel=1e-10)
+        # still air: every output at rest, the unstable ones too (the two methods differed)
+        assert turbulence_rms(sys, 0.0, LENGTH, AIRSPEED, method=method) == \
+            {"x": 0.0, "z": 0.0, "v": 0.0}

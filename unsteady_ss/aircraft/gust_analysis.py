@@ -353,22 +353,18 @@ def _observed_and_driven(a, b, c):
         seen, reached = more_seen, more_reached
 
 
-def _rms_lyapunov(sys, rows, names, col, scales, model):
-    """Eq. A3."""
+def _rms_lyapunov(gust, names, scales, model):
+    """Eq. A3 for the single-input `gust` channel (:func:`_gust_channel`)."""
     shaping = (dryden_filter if model == "dryden" else von_karman_filter)(*scales)
-    gust = control.ss(sys.A, sys.B[:, [col]], sys.C[rows], sys.D[rows][:, [col]])
     series = control.series(shaping, gust)
     a, b, c = (np.asarray(m) for m in (series.A, series.B, series.C))
     out = {}
     for j, k in enumerate(names):
         keep = _observed_and_driven(a, b, c[[j]])
-        ak, bk, ck = a[np.ix_(keep, keep)], b[keep], c[[j]][:, keep]
-        if keep.size and np.max(np.linalg.eigvals(ak).real) > -_STABLE_MARGIN:
-            raise ValueError(f"outputs: {k!r} sees a mode that is not asymptotically stable, "
-                             "so its variance in turbulence is infinite")
         if not keep.size:
             out[k] = 0.0
             continue
+        ak, bk, ck = a[np.ix_(keep, keep)], b[keep], c[[j]][:, keep]
         # Balance first (an exact similarity, T^-1 A T): Pade delays give A
         # entries of 1e8 beside 1, which costs the Lyapunov solve digits.
         ak, t = linalg.matrix_balance(ak)
@@ -376,6 +372,28 @@ def _rms_lyapunov(sys, rows, names, col, scales, model):
         p = linalg.solve_continuous_lyapunov(ak, -NOISE_INTENSITY * bk @ bk.T)  # (A3)
         out[k] = float(np.sqrt(max((ck @ p @ ck.T)[0, 0], 0.0)))
     return out
+
+
+def _gust_channel(sys, rows, col):
+    """The outputs `rows` of `sys` per its input `col`: a single-input ``control.StateSpace``."""
+    return control.ss(sys.A, sys.B[:, [col]], sys.C[rows], sys.D[rows][:, [col]])
+
+
+def _require_stable(gust, names):
+    """Refuse an output of `gust` that sees a mode the gust excites and that is not stable (A3).
+
+    On the states each output sees and the input reaches
+    (:func:`_observed_and_driven`), so that an integrator no output sees
+    (``u``, ``theta`` of the rigid body) passes.
+    """
+    a, b, c = (np.asarray(m) for m in (gust.A, gust.B, gust.C))
+    for j, k in enumerate(names):
+        keep = _observed_and_driven(a, b, c[[j]])
+        if keep.size and np.max(np.linalg.eigvals(a[np.ix_(keep, keep)]).real) \
+                > -_STABLE_MARGIN:
+            raise ValueError(f"outputs: {k!r} sees a mode that the gust excites and that is "
+                             "not asymptotically stable, so its variance in turbulence is "
+                             "infinite")
 
 
 def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, input="w_gust",
@@ -415,21 +433,21 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
     ------
     ValueError, TypeError
         For bad arguments (an `airspeed` other than the model's), and
-        (ValueError) if an output sees a mode that the gust excites and
-        that is not asymptotically stable (an integrator or an unstable
-        mode): its variance is infinite.
+        (ValueError, by either method, naming the output) if an output
+        sees a mode that the gust excites and that is not asymptotically
+        stable (an integrator or an unstable mode): its variance is
+        infinite. In still air (``sigma = 0``) every output is 0, whatever
+        its modes.
     """
     rows, names, col = _channels(sys, outputs, input)
     scales = _turbulence_arguments(sys, sigma, length_scale, airspeed, model)
     as_choice(method, "method", RMS_METHODS)
+    gust = _gust_channel(sys, rows, col)
+    if scales[0] == 0.0:  # still air: every output stays at rest
+        return dict.fromkeys(names, 0.0)
+    _require_stable(gust, names)
     if method == "lyapunov":
-        return _rms_lyapunov(sys, rows, names, col, scales, model)
-    gust = control.ss(sys.A, sys.B[:, [col]], sys.C[rows], sys.D[rows][:, [col]])
-    keep = _observed_and_driven(np.asarray(gust.A), np.asarray(gust.B), np.asarray(gust.C))
-    if keep.size and np.max(np.linalg.eigvals(np.asarray(gust.A)[np.ix_(keep, keep)]).real) \
-            > -_STABLE_MARGIN:
-        raise ValueError("outputs: a mode that the gust excites and an output sees is not "
-                         "asymptotically stable, so the variance in turbulence is infinite")
+        return _rms_lyapunov(gust, names, scales, model)
     return _rms_quadrature(gust, list(range(len(rows))), names, 0, scales, model)
 
 
