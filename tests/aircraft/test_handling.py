@@ -7,6 +7,8 @@ alpha-dot terms solved in as Etkin & Reid 1996, Ch. 4, do), and the steady
 pull-up (``alpha' = q' = 0``, ``n_z = U q/g``; MIL-F-8785C's n/alpha).
 """
 
+import dataclasses
+
 import control
 import numpy as np
 import pytest
@@ -106,3 +108,30 @@ def test_alpha_dot_recovery_numbers():
         expected = (v["quasisteady_alpha_dot"] - v["quasisteady"]) / (
             v["unsteady"] - v["quasisteady"])
         assert rec.fraction[key] == pytest.approx(expected, rel=1e-12)
+
+
+def test_fits_are_checked_as_longitudinal_model_checks_them():
+    """One check of `fits` (review finding: ``_fits_for`` repeated ``longitudinal``'s).
+
+    Reference: what :func:`unsteady_ss.longitudinal_model` itself refuses.
+    Fits made for another wing-tail geometry were ignored by the quasi-steady
+    options here (silently); they are refused as by ``longitudinal_model``.
+    """
+    longer = dataclasses.replace(PAPER, tail_arm=1.2 * PAPER.tail_arm)
+    other = us.fit_aerodynamics(longer)
+    for aerodynamics in AERODYNAMICS:
+        for bad, kind in ((other, ValueError), ("fits", TypeError)):
+            with pytest.raises(kind) as reference:
+                us.longitudinal_model(PAPER, aerodynamics, fits=bad)
+            assert "fits" in str(reference.value)
+            with pytest.raises(kind) as got:
+                us.handling_qualities(PAPER, aerodynamics, fits=bad)
+            assert str(got.value) == str(reference.value)
+    for bad, kind in ((other, ValueError), ("fits", TypeError)):
+        with pytest.raises(kind, match="fits"):
+            us.alpha_dot_recovery(PAPER, fits=bad)
+    # fits=None: the unsteady model fits its own, the same as fit_aerodynamics gives
+    assert us.handling_qualities(PAPER, "unsteady") == us.handling_qualities(
+        PAPER, "unsteady", fits=FITS["paper"])
+    assert us.alpha_dot_recovery(PAPER).values == us.alpha_dot_recovery(
+        PAPER, fits=FITS["paper"]).values

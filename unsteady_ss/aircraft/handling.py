@@ -19,14 +19,7 @@ import numpy as np
 from .._frozen import ReadOnlyDict
 from .._validation import as_choice
 from ..lti.blocks import signal_name
-from .longitudinal import (
-    AERODYNAMICS,
-    RIGID_BODY_STATES,
-    AerodynamicFits,
-    fit_aerodynamics,
-    longitudinal_model,
-    modes_table,
-)
+from .longitudinal import AERODYNAMICS, RIGID_BODY_STATES, longitudinal_model, modes_table
 
 __all__ = ["short_period_model", "HandlingQualities", "handling_qualities",
            "AlphaDotRecovery", "alpha_dot_recovery"]
@@ -129,15 +122,6 @@ class HandlingQualities:
     damping_error: float
 
 
-def _fits_for(aircraft, aerodynamics, fits):
-    """`fits` (checked) for the unsteady model, fitted if None; None otherwise."""
-    if fits is not None and not isinstance(fits, AerodynamicFits):
-        raise TypeError(f"fits must be AerodynamicFits; got {type(fits).__name__}")
-    if aerodynamics != "unsteady":
-        return None
-    return fit_aerodynamics(aircraft) if fits is None else fits
-
-
 def _full_short_period(aircraft, sys):
     """The short-period eigenvalue of the full model (named via its quasi-steady twin)."""
     ref = longitudinal_model(aircraft, "quasisteady") if sys.nstates > 4 else None
@@ -158,7 +142,9 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     aerodynamics : {"unsteady", "quasisteady", "quasisteady_alpha_dot"}
         As for :func:`~unsteady_ss.longitudinal_model`.
     fits : AerodynamicFits, optional
-        For ``"unsteady"`` (else fitted here); not used by the others.
+        For ``"unsteady"`` (else fitted here); the others do not use them,
+        but check them as :func:`~unsteady_ss.longitudinal_model` does
+        (fits made for another wing-tail geometry are refused).
 
     Returns
     -------
@@ -174,8 +160,7 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     (3.57, 0.57, 1.22)
     """
     as_choice(aerodynamics, "aerodynamics", AERODYNAMICS)
-    full = longitudinal_model(aircraft, aerodynamics, fits=_fits_for(aircraft, aerodynamics, fits),
-                              outputs=["alpha", "q", "n_z"])
+    full = longitudinal_model(aircraft, aerodynamics, fits=fits, outputs=["alpha", "q", "n_z"])
     full_sp = _full_short_period(aircraft, full)
     reduced = short_period_model(full)
     eig = np.linalg.eigvals(reduced.A)
@@ -217,15 +202,14 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     ----------
     aircraft : Aircraft
     fits : AerodynamicFits, optional
-        For the unsteady model (else fitted here).
+        For the unsteady model (else fitted here); checked against the
+        aircraft's geometry as :func:`~unsteady_ss.longitudinal_model` does.
 
     Returns
     -------
     AlphaDotRecovery
     """
-    fits = _fits_for(aircraft, "unsteady", fits)
-    models = {a: longitudinal_model(aircraft, a, fits=fits if a == "unsteady" else None,
-                                    outputs=["q"]) for a in AERODYNAMICS}
+    models = {a: longitudinal_model(aircraft, a, fits=fits, outputs=["q"]) for a in AERODYNAMICS}
     poles = {a: _full_short_period(aircraft, m) for a, m in models.items()}
     omega_sp = abs(poles["unsteady"])
     values = {
