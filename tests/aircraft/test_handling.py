@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
+from unsteady_ss.aircraft import handling
 from unsteady_ss.aircraft.longitudinal import AERODYNAMICS
 
 PAPER = us.navion()
@@ -135,3 +136,29 @@ def test_fits_are_checked_as_longitudinal_model_checks_them():
         PAPER, "unsteady", fits=FITS["paper"])
     assert us.alpha_dot_recovery(PAPER).values == us.alpha_dot_recovery(
         PAPER, fits=FITS["paper"]).values
+
+
+def test_alpha_dot_recovery_builds_each_model_once(monkeypatch):
+    """Review finding: the quasi-steady model was built again to name the unsteady modes.
+
+    The numbers are the same either way (checked above against the
+    two-state approximation); the rebuild shows only in the models built,
+    so the calls of ``longitudinal_model`` are recorded.
+    """
+    built = []
+    build = handling.longitudinal_model
+
+    def spy(aircraft, aerodynamics, **options):
+        built.append(aerodynamics)
+        return build(aircraft, aerodynamics, **options)
+
+    monkeypatch.setattr(handling, "longitudinal_model", spy)
+    rec = us.alpha_dot_recovery(PAPER, fits=FITS["paper"])
+    assert sorted(built) == sorted(AERODYNAMICS)
+    # the unsteady short period, named via the quasi-steady twin (with every output)
+    modes = us.modes_table(us.longitudinal_model(PAPER, "unsteady", fits=FITS["paper"]),
+                           airspeed=PAPER.airspeed, chord=PAPER.wing_chord,
+                           reference=us.longitudinal_model(PAPER, "quasisteady"))
+    sp = next(m for m in modes if m.name == "short period")
+    assert rec.values["short period frequency"]["unsteady"] == sp.natural_frequency
+    assert rec.values["short period damping"]["unsteady"] == sp.damping_ratio

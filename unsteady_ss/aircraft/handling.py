@@ -122,9 +122,18 @@ class HandlingQualities:
     damping_error: float
 
 
-def _full_short_period(aircraft, sys):
-    """The short-period eigenvalue of the full model (named via its quasi-steady twin)."""
-    ref = longitudinal_model(aircraft, "quasisteady") if sys.nstates > 4 else None
+def _full_short_period(aircraft, sys, quasisteady=None):
+    """The short-period eigenvalue of the full model `sys` of `aircraft`.
+
+    A model with lag states is named via its quasi-steady twin: `quasisteady`
+    if given (any outputs), else built here.
+    """
+    if sys.nstates <= len(RIGID_BODY_STATES):
+        ref = None
+    elif quasisteady is None:
+        ref = longitudinal_model(aircraft, "quasisteady")
+    else:
+        ref = quasisteady
     modes = modes_table(sys, airspeed=aircraft.airspeed, chord=aircraft.wing_chord,
                         reference=ref)
     found = [m for m in modes if m.name == "short period"]
@@ -210,7 +219,7 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     AlphaDotRecovery
     """
     models = {a: longitudinal_model(aircraft, a, fits=fits, outputs=["q"]) for a in AERODYNAMICS}
-    poles = {a: _full_short_period(aircraft, m) for a, m in models.items()}
+    poles = {a: _full_short_period(aircraft, m, models["quasisteady"]) for a, m in models.items()}
     omega_sp = abs(poles["unsteady"])
     values = {
         "short period frequency": {a: float(abs(p)) for a, p in poles.items()},
