@@ -162,3 +162,28 @@ def test_alpha_dot_recovery_builds_each_model_once(monkeypatch):
     sp = next(m for m in modes if m.name == "short period")
     assert rec.values["short period frequency"]["unsteady"] == sp.natural_frequency
     assert rec.values["short period damping"]["unsteady"] == sp.damping_ratio
+
+
+def test_short_period_model_refuses_discrete_time_and_keeps_the_time_base():
+    """Silent wrong answers found in review (this change).
+
+    A discrete-time model (``x[k+1] = A_d x[k]``) came back as a
+    continuous-time one (``dt = 0``) whose ``A`` was ``A_d``: poles near
+    ``1 + 0j`` read as unstable rates. A model in half-chord time came back
+    unmarked, so the analyses in seconds read it as seconds.
+    """
+    full = us.longitudinal_model(COMPLETE, "quasisteady", gust=True)
+    with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.05"):
+        us.short_period_model(control.c2d(full, 0.05))
+    sp = us.short_period_model(full)
+    assert us.time_base_of(sp) == "seconds" and sp.airspeed == COMPLETE.airspeed
+    # the recorded airspeed reaches the gust analyses; reference: the model with it given
+    assert us.turbulence_rms(sp, 2.0, 500.0, outputs="q") == us.turbulence_rms(
+        sp, 2.0, 500.0, COMPLETE.airspeed, outputs="q")
+    half = control.ss(full.A, full.B, full.C, full.D, states=full.state_labels,
+                      inputs=full.input_labels, outputs=full.output_labels)
+    half.time_base = "half_chords"  # as the package's factories record it
+    reduced = us.short_period_model(half)
+    assert us.time_base_of(reduced) == "half_chords" and not hasattr(reduced, "airspeed")
+    with pytest.raises(ValueError, match="half-chord time"):
+        us.frequency_response_data(reduced, "q", "elevator", [1.0])

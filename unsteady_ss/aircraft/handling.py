@@ -17,6 +17,7 @@ import control
 import numpy as np
 
 from .._frozen import ReadOnlyDict
+from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
 from .._validation import as_choice
 from ..lti.blocks import signal_name
 from .longitudinal import AERODYNAMICS, RIGID_BODY_STATES, longitudinal_model, modes_table
@@ -47,8 +48,8 @@ def short_period_model(sys, *, name=None):
     Parameters
     ----------
     sys : control.StateSpace
-        From :func:`~unsteady_ss.longitudinal_model` (states ``u, alpha, q,
-        theta`` first, then any lag states).
+        Continuous-time, from :func:`~unsteady_ss.longitudinal_model`
+        (states ``u, alpha, q, theta`` first, then any lag states).
     name : str, optional
         System name (default ``"<sys.name> short period"``).
 
@@ -56,7 +57,15 @@ def short_period_model(sys, *, name=None):
     -------
     control.StateSpace
         States ``alpha, q`` and the lag states; the inputs of `sys`; its
-        outputs except ``u`` and ``theta``.
+        outputs except ``u`` and ``theta``; the time base
+        (:func:`~unsteady_ss.time_base_of`) and the airspeed [m/s] that
+        `sys` records (attributes ``time_base``, ``airspeed``), if any.
+
+    Raises
+    ------
+    ValueError
+        For a discrete-time `sys` (its states cannot be dropped so), or
+        one without the states ``u, alpha, q, theta`` first.
 
     Examples
     --------
@@ -67,6 +76,8 @@ def short_period_model(sys, *, name=None):
     """
     if not isinstance(sys, control.StateSpace):
         raise TypeError(f"sys must be a control.StateSpace; got {type(sys).__name__}")
+    if not sys.isctime(strict=True):  # dropping states of e^{A T} is no reduction of A
+        raise ValueError(f"sys must be a continuous-time model; got dt = {sys.dt!r}")
     if list(sys.state_labels[:4]) != list(RIGID_BODY_STATES):
         raise ValueError(f"sys must have the states {list(RIGID_BODY_STATES)} first; got "
                          f"{list(sys.state_labels)}")
@@ -80,10 +91,15 @@ def short_period_model(sys, *, name=None):
     if "." in name:
         raise ValueError(f"name must not contain '.' (python-control's signal separator); "
                          f"got {name!r}")
-    return control.ss(a, np.asarray(sys.B)[keep], c, np.asarray(sys.D)[rows],
-                      states=[sys.state_labels[k] for k in keep],
-                      inputs=list(sys.input_labels),
-                      outputs=[sys.output_labels[k] for k in rows], name=name, dt=0)
+    reduced = control.ss(a, np.asarray(sys.B)[keep], c, np.asarray(sys.D)[rows],
+                         states=[sys.state_labels[k] for k in keep],
+                         inputs=list(sys.input_labels),
+                         outputs=[sys.output_labels[k] for k in rows], name=name, dt=0)
+    if time_base_of(sys) is not None:  # the reduction keeps the time base and airspeed
+        mark_time_base(reduced, time_base_of(sys))
+    if airspeed_of(sys) is not None:
+        mark_airspeed(reduced, airspeed_of(sys))
+    return reduced
 
 
 @dataclass(frozen=True)
