@@ -1,5 +1,7 @@
 """compare_models and the channel helpers return python-control's own result objects."""
 
+import inspect
+
 import control
 import numpy as np
 import pytest
@@ -154,3 +156,110 @@ def test_compare_models_outputs_reach_every_model():
         assert np.isnan(entry.dc_gain["alpha"]) and np.isfinite(entry.dc_gain["q"])
     with pytest.raises(ValueError, match="output must be one of"):
         us.compare_models(us.navion(), output="alpha", omega=OMEGA, timepts=TIME, outputs=["q"])
+
+
+def test_check_model_and_signal_index_refuse_with_the_argument_named():
+    seconds = us.longitudinal_model(us.navion(), "quasisteady", gust=True)
+    assert analysis.check_model(seconds) is seconds
+    with pytest.raises(TypeError, match=r"model must be a control.StateSpace; got ndarray"):
+        analysis.check_model(np.eye(2), "model")
+    discrete = control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1)
+    with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.1"):
+        analysis.check_model(discrete)
+    half = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
+    with pytest.raises(ValueError, match="sys runs in half-chord time"):
+        analysis.check_model(half)
+    # Reference: the signal lists python-control keeps.
+    for kind, labels in (("input", seconds.input_labels), ("output", seconds.output_labels)):
+        for k, label in enumerate(labels):
+            assert analysis.signal_index(seconds, label, kind) == k
+    with pytest.raises(TypeError, match=r"outputs must be a signal name \(str\); got int"):
+        analysis.signal_index(seconds, 3, "output", "outputs")
+    with pytest.raises(ValueError, match=r"input must be one of \['elevator', 'w_gust'\]; "
+                                         r"got 'q'"):
+        analysis.signal_index(seconds, "q", "input")
+    with pytest.raises(ValueError, match="kind"):
+        analysis.signal_index(seconds, "q", "state")
+
+
+def _direct_response(sys, i, j, omega):
+    """``C_i (j omega I - A)^-1 B_j + D_ij`` by one dense solve per frequency (numpy)."""
+    a, b, c, d = (np.asarray(m) for m in (sys.A, sys.B, sys.C, sys.D))
+    return np.array([c[i] @ np.linalg.solve(1j * w * np.eye(a.shape[0]) - a, b[:, j]) + d[i, j]
+                     for w in omega])
+
+
+def test_frequency_response_data_is_the_direct_evaluation_of_one_channel(monkeypatch):
+    """Review finding: every channel of the model was evaluated to keep one.
+
+    The values are checked against a direct solve; that only the asked pair
+    is evaluated is seen by recording the shape of each system that
+    python-control evaluates (nothing in the result shows the wasted work).
+    """
+    sys = us.longitudinal_model(us.navion("complete"), "unsteady", gust=True)
+    assert sys.ninputs == 2 and sys.noutputs > 5
+    evaluated = []
+    call = control.StateSpace.__call__
+
+    def spy(self, *args, **kwargs):
+        evaluated.append((self.noutputs, self.ninputs))
+        return call(self, *args, **kwargs)
+
+    monkeypatch.setattr(control.StateSpace, "__call__", spy)
+    for output, input in (("q", "elevator"), ("n_z", "w_gust"), ("alpha", "w_gust")):
+        i, j = sys.output_labels.index(output), sys.input_labels.index(input)
+        fr = us.frequency_response_data(sys, output, input, OMEGA)
+        np.testing.assert_allclose(fr.complex.ravel(), _direct_response(sys, i, j, OMEGA),
+                                   rtol=1e-11)
+        assert fr.output_labels == [output] and fr.input_labels == [input]
+    assert evaluated == [(1, 1)] * 3
+
+
+def test_compare_models_checks_timepts_once_with_the_messages_of_impulse_response_data():
+    sys = us.longitudinal_model(us.navion(), "quasisteady")
+    for bad in ([0.1, 0.2, 0.3], [0.0, 0.1, 0.3]):
+        with pytest.raises(ValueError) as direct:
+            us.impulse_response_data(sys, "q", "elevator", bad)
+        with pytest.raises(ValueError) as compared:
+            us.compare_models(us.navion(), omega=OMEGA, timepts=bad)
+        assert str(compared.value) == str(direct.value) and "timepts" in str(direct.value)
+
+
+def test_compare_models_feedthrough_channel_keeps_the_model_and_names(gust_comparison):
+    """The regular part is taken on the channel alone; the model returned keeps its D."""
+    for entry in gust_comparison.models.values():
+        imp = entry.impulse_response
+        assert imp.output_labels == ["n_z"] and imp.input_labels == ["w_gust"]
+        assert imp.state_labels == entry.sys.state_labels and imp.sysname == entry.sys.name
+        i, j = entry.sys.output_labels.index("n_z"), entry.sys.input_labels.index("w_gust")
+        assert entry.sys.D[i, j] == entry.feedthrough != 0.0
+        # second method: the model with D[i, j] zeroed by hand, through the public function
+        d = np.array(entry.sys.D)
+        d[i, j] = 0.0
+        zeroed = control.ss(entry.sys.A, entry.sys.B, entry.sys.C, d,
+                            inputs=entry.sys.input_labels, outputs=entry.sys.output_labels)
+        ref = us.impulse_response_data(zeroed, "n_z", "w_gust", imp.time)
+        np.testing.assert_allclose(entry.impulse, np.ravel(ref.outputs), rtol=1e-12, atol=0)
+
+
+def test_compare_models_builds_no_copy_of_the_whole_model(monkeypatch):
+    """Review finding: the whole model was copied to zero one entry of D.
+
+    The values are the same either way (checked above against C e^{At} B
+    and a hand-zeroed model); what is saved shows only in what is built, so
+    the systems that ``compare_models`` itself makes are recorded.
+    """
+    built = []
+    ss = control.ss
+
+    def spy(*args, **kwargs):
+        model = ss(*args, **kwargs)
+        if inspect.currentframe().f_back.f_globals["__name__"] == analysis.__name__:
+            built.append((model.noutputs, model.ninputs))
+        return model
+
+    monkeypatch.setattr(control, "ss", spy)
+    data = us.compare_models(us.navion(), output="n_z", input="w_gust", omega=OMEGA,
+                             timepts=TIME, gust=True)
+    assert all(entry.feedthrough != 0.0 for entry in data.models.values())
+    assert built == [(1, 1)] * len(AERODYNAMICS)  # one single channel per model

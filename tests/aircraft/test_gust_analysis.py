@@ -14,7 +14,14 @@ import numpy as np
 import pytest
 from scipy import integrate
 
-from unsteady_ss import duhamel, fit_exponentials, kussner, longitudinal_model, navion
+from unsteady_ss import (
+    duhamel,
+    fit_exponentials,
+    frequency_response_data,
+    kussner,
+    longitudinal_model,
+    navion,
+)
 from unsteady_ss.aero.turbulence import turbulence_psd
 from unsteady_ss.aircraft.gust_analysis import (
     TURBULENCE_SEVERITIES,
@@ -249,3 +256,67 @@ def test_a_model_in_half_chord_time_is_refused(kussner_fit, analysis):
                                                         AIRSPEED)}
     with pytest.raises(ValueError, match="half-chord time"):
         calls[analysis]()
+
+
+def test_gust_analyses_check_models_and_signals_as_the_channel_helpers_do(navion_gust):
+    """One validation (review finding: ``_channels`` repeated ``analysis._channel``).
+
+    Reference: the exception and message of
+    :func:`unsteady_ss.frequency_response_data` for the same model or input.
+    """
+    t = np.linspace(0.0, 1.0, 101)
+    calls = [lambda s, **kw: response_psd(s, [1.0], SIGMA, LENGTH, AIRSPEED, **kw),
+             lambda s, **kw: turbulence_rms(s, SIGMA, LENGTH, AIRSPEED, **kw),
+             lambda s, **kw: discrete_gust_response(s, t, 1.0, 30.0, AIRSPEED, **kw)]
+    half = first_order_lag(1.0)
+    half.time_base = "half_chords"
+    bad_models = [np.eye(2), control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1,
+                                        inputs=["w_gust"]), half]
+    for bad in bad_models:
+        with pytest.raises((TypeError, ValueError)) as reference:
+            frequency_response_data(bad, "y", "w_gust", [1.0])
+        for call in calls:
+            with pytest.raises(type(reference.value)) as got:
+                call(bad)
+            assert str(got.value) == str(reference.value)
+    for input, kind in (("q", ValueError), (None, TypeError)):
+        with pytest.raises(kind) as reference:
+            frequency_response_data(navion_gust, "q", input, [1.0])
+        assert "input" in str(reference.value)
+        for call in calls:
+            with pytest.raises(kind) as got:
+                call(navion_gust, input=input)
+            assert str(got.value) == str(reference.value)
+    for outputs, kind in (("alpha", ValueError), (["q", 3], TypeError), ([], TypeError)):
+        for call in calls:
+            with pytest.raises(kind, match="outputs"):
+                call(navion_gust, outputs=outputs)
+
+
+def test_turbulence_rms_refuses_an_unstable_output_alike_by_both_methods():
+    """One stability check (review finding: two, with different messages, one per method).
+
+    States: x (a lag driven by the gust), z (an integrator of x), v (an
+    undamped oscillator that the gust drives and only ``v`` sees).
+    """
+    a = [[-2.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0],
+         [0.0, 0.0, -4.0, 0.0]]
+    sys = control.ss(a, [[2.0], [0.0], [0.0], [1.0]],
+                     [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]],
+                     np.zeros((3, 1)), inputs=["w_gust"], outputs=["x", "z", "v"],
+                     states=["x", "z", "v", "v_dot"])
+    for outputs, bad in ((["x", "z"], "z"), (["v", "x"], "v"), (["x", "v", "z"], "v")):
+        messages = set()
+        for method in ("lyapunov", "quadrature"):
+            with pytest.raises(ValueError, match=f"outputs: '{bad}' sees a mode") as info:
+                turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs=outputs, method=method)
+            messages.add(str(info.value))
+        assert len(messages) == 1
+    # x alone sees only the stable lag: both methods, the closed form of the lag (T = 0.5 s)
+    r = 0.5 * AIRSPEED / LENGTH
+    for method in ("lyapunov", "quadrature"):
+        assert turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="x", method=method)["x"] \
+            == pytest.approx(SIGMA * np.sqrt((r + 2.0) / (2.0 * (1.0 + r) ** 2)), rel=1e-10)
+        # still air: every output at rest, the unstable ones too (the two methods differed)
+        assert turbulence_rms(sys, 0.0, LENGTH, AIRSPEED, method=method) == \
+            {"x": 0.0, "z": 0.0, "v": 0.0}

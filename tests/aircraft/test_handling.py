@@ -7,11 +7,14 @@ alpha-dot terms solved in as Etkin & Reid 1996, Ch. 4, do), and the steady
 pull-up (``alpha' = q' = 0``, ``n_z = U q/g``; MIL-F-8785C's n/alpha).
 """
 
+import dataclasses
+
 import control
 import numpy as np
 import pytest
 
 import unsteady_ss as us
+from unsteady_ss.aircraft import handling
 from unsteady_ss.aircraft.longitudinal import AERODYNAMICS
 
 PAPER = us.navion()
@@ -106,3 +109,81 @@ def test_alpha_dot_recovery_numbers():
         expected = (v["quasisteady_alpha_dot"] - v["quasisteady"]) / (
             v["unsteady"] - v["quasisteady"])
         assert rec.fraction[key] == pytest.approx(expected, rel=1e-12)
+
+
+def test_fits_are_checked_as_longitudinal_model_checks_them():
+    """One check of `fits` (review finding: ``_fits_for`` repeated ``longitudinal``'s).
+
+    Reference: what :func:`unsteady_ss.longitudinal_model` itself refuses.
+    Fits made for another wing-tail geometry were ignored by the quasi-steady
+    options here (silently); they are refused as by ``longitudinal_model``.
+    """
+    longer = dataclasses.replace(PAPER, tail_arm=1.2 * PAPER.tail_arm)
+    other = us.fit_aerodynamics(longer)
+    for aerodynamics in AERODYNAMICS:
+        for bad, kind in ((other, ValueError), ("fits", TypeError)):
+            with pytest.raises(kind) as reference:
+                us.longitudinal_model(PAPER, aerodynamics, fits=bad)
+            assert "fits" in str(reference.value)
+            with pytest.raises(kind) as got:
+                us.handling_qualities(PAPER, aerodynamics, fits=bad)
+            assert str(got.value) == str(reference.value)
+    for bad, kind in ((other, ValueError), ("fits", TypeError)):
+        with pytest.raises(kind, match="fits"):
+            us.alpha_dot_recovery(PAPER, fits=bad)
+    # fits=None: the unsteady model fits its own, the same as fit_aerodynamics gives
+    assert us.handling_qualities(PAPER, "unsteady") == us.handling_qualities(
+        PAPER, "unsteady", fits=FITS["paper"])
+    assert us.alpha_dot_recovery(PAPER).values == us.alpha_dot_recovery(
+        PAPER, fits=FITS["paper"]).values
+
+
+def test_alpha_dot_recovery_builds_each_model_once(monkeypatch):
+    """Review finding: the quasi-steady model was built again to name the unsteady modes.
+
+    The numbers are the same either way (checked above against the
+    two-state approximation); the rebuild shows only in the models built,
+    so the calls of ``longitudinal_model`` are recorded.
+    """
+    built = []
+    build = handling.longitudinal_model
+
+    def spy(aircraft, aerodynamics, **options):
+        built.append(aerodynamics)
+        return build(aircraft, aerodynamics, **options)
+
+    monkeypatch.setattr(handling, "longitudinal_model", spy)
+    rec = us.alpha_dot_recovery(PAPER, fits=FITS["paper"])
+    assert sorted(built) == sorted(AERODYNAMICS)
+    # the unsteady short period, named via the quasi-steady twin (with every output)
+    modes = us.modes_table(us.longitudinal_model(PAPER, "unsteady", fits=FITS["paper"]),
+                           airspeed=PAPER.airspeed, chord=PAPER.wing_chord,
+                           reference=us.longitudinal_model(PAPER, "quasisteady"))
+    sp = next(m for m in modes if m.name == "short period")
+    assert rec.values["short period frequency"]["unsteady"] == sp.natural_frequency
+    assert rec.values["short period damping"]["unsteady"] == sp.damping_ratio
+
+
+def test_short_period_model_refuses_discrete_time_and_keeps_the_time_base():
+    """Silent wrong answers found in review (this change).
+
+    A discrete-time model (``x[k+1] = A_d x[k]``) came back as a
+    continuous-time one (``dt = 0``) whose ``A`` was ``A_d``: poles near
+    ``1 + 0j`` read as unstable rates. A model in half-chord time came back
+    unmarked, so the analyses in seconds read it as seconds.
+    """
+    full = us.longitudinal_model(COMPLETE, "quasisteady", gust=True)
+    with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.05"):
+        us.short_period_model(control.c2d(full, 0.05))
+    sp = us.short_period_model(full)
+    assert us.time_base_of(sp) == "seconds" and sp.airspeed == COMPLETE.airspeed
+    # the recorded airspeed reaches the gust analyses; reference: the model with it given
+    assert us.turbulence_rms(sp, 2.0, 500.0, outputs="q") == us.turbulence_rms(
+        sp, 2.0, 500.0, COMPLETE.airspeed, outputs="q")
+    half = control.ss(full.A, full.B, full.C, full.D, states=full.state_labels,
+                      inputs=full.input_labels, outputs=full.output_labels)
+    half.time_base = "half_chords"  # as the package's factories record it
+    reduced = us.short_period_model(half)
+    assert us.time_base_of(reduced) == "half_chords" and not hasattr(reduced, "airspeed")
+    with pytest.raises(ValueError, match="half-chord time"):
+        us.frequency_response_data(reduced, "q", "elevator", [1.0])

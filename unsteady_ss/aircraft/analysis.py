@@ -20,12 +20,12 @@ import numpy as np
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._timebase import require_seconds
-from .._validation import as_float_array, as_sorted_times, uniform_step
+from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
 from .aircraft import Aircraft
 from .longitudinal import AERODYNAMICS, Mode, fit_aerodynamics, longitudinal_model, modes_table
 
-__all__ = ["ChannelResponse", "ModelComparisonData", "compare_models", "frequency_response_data",
-           "impulse_response_data"]
+__all__ = ["SIGNAL_KINDS", "ChannelResponse", "ModelComparisonData", "check_model",
+           "compare_models", "frequency_response_data", "impulse_response_data", "signal_index"]
 
 #: The model that :func:`compare_models` names the others' modes against.
 REFERENCE_AERODYNAMICS = "quasisteady"
@@ -38,26 +38,83 @@ COMMON_MODEL_OPTIONS = ("gust", "outputs")
 #: The "zero" frequency [rad/s] of a DC gain: the models keep the integrators
 #: of u and theta, so their gain at exactly 0 is infinite for those outputs.
 _DC_OMEGA = 1e-9
+#: The kinds of signal that :func:`signal_index` looks up.
+SIGNAL_KINDS = ("input", "output")
 
 
-def _check_sys(sys, name="sys"):
+def check_model(sys, name="sys"):
+    """Refuse anything but a continuous-time ``control.StateSpace`` in seconds.
+
+    The one check of a model that the analyses here and in
+    :mod:`unsteady_ss.aircraft.gust_analysis` take.
+
+    Parameters
+    ----------
+    sys : object
+        The model.
+    name : str
+        Its argument name, for the messages.
+
+    Returns
+    -------
+    control.StateSpace
+        `sys` itself.
+
+    Raises
+    ------
+    TypeError
+        If `sys` is not a ``control.StateSpace``.
+    ValueError
+        If it is discrete-time, or recorded in half-chord time
+        (:func:`unsteady_ss.require_seconds`).
+    """
     if not isinstance(sys, control.StateSpace):
         raise TypeError(f"{name} must be a control.StateSpace; got {type(sys).__name__}")
     if not sys.isctime(strict=True):
         raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
-    require_seconds(sys, name)
+    return require_seconds(sys, name)
+
+
+def signal_index(sys, signal, kind, name=None):
+    """Index of the input or output named `signal` of `sys`.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        The model (checked by :func:`check_model`).
+    signal : str
+        A signal name of `sys`.
+    kind : {"input", "output"}
+        Which of its signals `signal` names.
+    name : str, optional
+        The argument name, for the messages (default `kind`).
+
+    Returns
+    -------
+    int
+        The row of ``sys.C`` (output) or column of ``sys.B`` (input).
+
+    Raises
+    ------
+    TypeError
+        If `signal` is not a str.
+    ValueError
+        If `sys` has no such signal (the message lists those it has).
+    """
+    labels = list(sys.input_labels if as_choice(kind, "kind", SIGNAL_KINDS) == "input"
+                  else sys.output_labels)
+    name = kind if name is None else name
+    if not isinstance(signal, str):
+        raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
+    if signal not in labels:
+        raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
+    return labels.index(signal)
 
 
 def _channel(sys, output, input):
-    _check_sys(sys)
-    for name, value in (("output", output), ("input", input)):
-        if not isinstance(value, str):
-            raise TypeError(f"{name} must be a signal name (str); got {type(value).__name__}")
-    if output not in sys.output_labels:
-        raise ValueError(f"output must be one of {sys.output_labels}; got {output!r}")
-    if input not in sys.input_labels:
-        raise ValueError(f"input must be one of {sys.input_labels}; got {input!r}")
-    return sys.output_labels.index(output), sys.input_labels.index(input)
+    """Checked ``(output index, input index)`` of one channel of `sys`."""
+    check_model(sys)
+    return signal_index(sys, output, "output"), signal_index(sys, input, "input")
 
 
 def frequency_response_data(sys, output, input, omega):
@@ -96,7 +153,7 @@ def frequency_response_data(sys, output, input, omega):
     if np.any(omega <= 0):
         raise ValueError("omega must be > 0")
     i, j = _channel(sys, output, input)
-    response = np.asarray(sys(1j * omega, squeeze=False))[i, j]
+    response = np.asarray(sys[i, j](1j * omega, squeeze=False))[0, 0]  # that channel only
     return control.FrequencyResponseData(response, omega, inputs=[input], outputs=[output],
                                          name=sys.name)
 
@@ -139,6 +196,17 @@ def impulse_response_data(sys, output, input, timepts):
     """
     t = as_sorted_times(timepts, "timepts")
     i, j = _channel(sys, output, input)
+    _check_impulse_times(t)
+    if np.asarray(sys.D)[i, j] != 0:
+        raise ValueError(
+            f"output {output!r} has a direct feedthrough from {input!r} (D = "
+            f"{float(np.asarray(sys.D)[i, j]):.3g}): its impulse response holds a Dirac delta at "
+            "t = 0 that no sampled response can show; use a step or a pulse instead")
+    return _regular_impulse(sys, i, j, t)
+
+
+def _check_impulse_times(t):
+    """Refuse sorted times `t` [s] that do not start at 0 or are not uniformly spaced."""
     if t[0] != 0.0:
         raise ValueError(f"timepts must start at 0; got {float(t[0])!r}")
     if uniform_step(t) is None:
@@ -146,14 +214,17 @@ def impulse_response_data(sys, output, input, timepts):
         raise ValueError(f"timepts must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of "
                          f"the spacing); got spacings from {float(h.min())!r} to "
                          f"{float(h.max())!r}")
-    if np.asarray(sys.D)[i, j] != 0:
-        raise ValueError(
-            f"output {output!r} has a direct feedthrough from {input!r} (D = "
-            f"{float(np.asarray(sys.D)[i, j]):.3g}): its impulse response holds a Dirac delta at "
-            "t = 0 that no sampled response can show; use a step or a pulse instead")
-    channel = control.ss(sys.A, sys.B[:, [j]], sys.C[[i], :], sys.D[[i]][:, [j]],
-                         inputs=[input], outputs=[output], states=sys.state_labels,
-                         name=sys.name)
+
+
+def _regular_impulse(sys, i, j, t):
+    """Impulse response of the channel ``(i, j)`` of `sys` without its feedthrough.
+
+    Built on that channel alone (``B[:, j]``, ``C[i]``, ``D = 0``): the
+    regular part ``C e^{At} B`` of its impulse response, named like `sys`.
+    """
+    channel = control.ss(sys.A, sys.B[:, [j]], sys.C[[i], :], np.zeros((1, 1)),
+                         inputs=[sys.input_labels[j]], outputs=[sys.output_labels[i]],
+                         states=sys.state_labels, name=sys.name)
     return control.impulse_response(channel, t)
 
 
@@ -317,7 +388,9 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     if not isinstance(aircraft, Aircraft):
         raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
     omega = np.geomspace(0.01, 100.0, 400) if omega is None else omega
-    timepts = np.linspace(0.0, 5.0, 1001) if timepts is None else timepts
+    timepts = as_sorted_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts,
+                              "timepts")
+    _check_impulse_times(timepts)
     fits = fit_aerodynamics(aircraft) if fits is None else fits
     systems = _systems(aircraft, fits, model_options)
     if model_options.get("gust"):  # the modes are the aircraft's, not the gust delay's
@@ -334,8 +407,7 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
             aerodynamics=key,
             sys=sys,
             frequency_response=frequency_response_data(sys, output, input, omega),
-            impulse_response=impulse_response_data(_without_feedthrough(sys, i, j), output,
-                                                   input, timepts),
+            impulse_response=_regular_impulse(sys, i, j, timepts),
             modes=tuple(modes_table(still[key], airspeed=aircraft.airspeed,
                                     chord=aircraft.wing_chord,
                                     reference=None if key == REFERENCE_AERODYNAMICS
@@ -355,13 +427,3 @@ def _systems(aircraft, fits, model_options):
                                     **(model_options if key == "unsteady" else common))
             for key in AERODYNAMICS}
 
-
-def _without_feedthrough(sys, i, j):
-    """`sys` with ``D[i, j] = 0``: the regular part of that channel's impulse response."""
-    if np.asarray(sys.D)[i, j] == 0:
-        return sys
-    d = np.array(sys.D)
-    d[i, j] = 0.0
-    return control.ss(sys.A, sys.B, sys.C, d, states=list(sys.state_labels),
-                      inputs=list(sys.input_labels), outputs=list(sys.output_labels),
-                      name=sys.name)

@@ -17,16 +17,10 @@ import control
 import numpy as np
 
 from .._frozen import ReadOnlyDict
+from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
 from .._validation import as_choice
 from ..lti.blocks import signal_name
-from .longitudinal import (
-    AERODYNAMICS,
-    RIGID_BODY_STATES,
-    AerodynamicFits,
-    fit_aerodynamics,
-    longitudinal_model,
-    modes_table,
-)
+from .longitudinal import AERODYNAMICS, RIGID_BODY_STATES, longitudinal_model, modes_table
 
 __all__ = ["short_period_model", "HandlingQualities", "handling_qualities",
            "AlphaDotRecovery", "alpha_dot_recovery"]
@@ -54,8 +48,8 @@ def short_period_model(sys, *, name=None):
     Parameters
     ----------
     sys : control.StateSpace
-        From :func:`~unsteady_ss.longitudinal_model` (states ``u, alpha, q,
-        theta`` first, then any lag states).
+        Continuous-time, from :func:`~unsteady_ss.longitudinal_model`
+        (states ``u, alpha, q, theta`` first, then any lag states).
     name : str, optional
         System name (default ``"<sys.name> short period"``).
 
@@ -63,7 +57,15 @@ def short_period_model(sys, *, name=None):
     -------
     control.StateSpace
         States ``alpha, q`` and the lag states; the inputs of `sys`; its
-        outputs except ``u`` and ``theta``.
+        outputs except ``u`` and ``theta``; the time base
+        (:func:`~unsteady_ss.time_base_of`) and the airspeed [m/s] that
+        `sys` records (attributes ``time_base``, ``airspeed``), if any.
+
+    Raises
+    ------
+    ValueError
+        For a discrete-time `sys` (its states cannot be dropped so), or
+        one without the states ``u, alpha, q, theta`` first.
 
     Examples
     --------
@@ -74,6 +76,8 @@ def short_period_model(sys, *, name=None):
     """
     if not isinstance(sys, control.StateSpace):
         raise TypeError(f"sys must be a control.StateSpace; got {type(sys).__name__}")
+    if not sys.isctime(strict=True):  # dropping states of e^{A T} is no reduction of A
+        raise ValueError(f"sys must be a continuous-time model; got dt = {sys.dt!r}")
     if list(sys.state_labels[:4]) != list(RIGID_BODY_STATES):
         raise ValueError(f"sys must have the states {list(RIGID_BODY_STATES)} first; got "
                          f"{list(sys.state_labels)}")
@@ -87,10 +91,15 @@ def short_period_model(sys, *, name=None):
     if "." in name:
         raise ValueError(f"name must not contain '.' (python-control's signal separator); "
                          f"got {name!r}")
-    return control.ss(a, np.asarray(sys.B)[keep], c, np.asarray(sys.D)[rows],
-                      states=[sys.state_labels[k] for k in keep],
-                      inputs=list(sys.input_labels),
-                      outputs=[sys.output_labels[k] for k in rows], name=name, dt=0)
+    reduced = control.ss(a, np.asarray(sys.B)[keep], c, np.asarray(sys.D)[rows],
+                         states=[sys.state_labels[k] for k in keep],
+                         inputs=list(sys.input_labels),
+                         outputs=[sys.output_labels[k] for k in rows], name=name, dt=0)
+    if time_base_of(sys) is not None:  # the reduction keeps the time base and airspeed
+        mark_time_base(reduced, time_base_of(sys))
+    if airspeed_of(sys) is not None:
+        mark_airspeed(reduced, airspeed_of(sys))
+    return reduced
 
 
 @dataclass(frozen=True)
@@ -129,18 +138,18 @@ class HandlingQualities:
     damping_error: float
 
 
-def _fits_for(aircraft, aerodynamics, fits):
-    """`fits` (checked) for the unsteady model, fitted if None; None otherwise."""
-    if fits is not None and not isinstance(fits, AerodynamicFits):
-        raise TypeError(f"fits must be AerodynamicFits; got {type(fits).__name__}")
-    if aerodynamics != "unsteady":
-        return None
-    return fit_aerodynamics(aircraft) if fits is None else fits
+def _full_short_period(aircraft, sys, quasisteady=None):
+    """The short-period eigenvalue of the full model `sys` of `aircraft`.
 
-
-def _full_short_period(aircraft, sys):
-    """The short-period eigenvalue of the full model (named via its quasi-steady twin)."""
-    ref = longitudinal_model(aircraft, "quasisteady") if sys.nstates > 4 else None
+    A model with lag states is named via its quasi-steady twin: `quasisteady`
+    if given (any outputs), else built here.
+    """
+    if sys.nstates <= len(RIGID_BODY_STATES):
+        ref = None
+    elif quasisteady is None:
+        ref = longitudinal_model(aircraft, "quasisteady")
+    else:
+        ref = quasisteady
     modes = modes_table(sys, airspeed=aircraft.airspeed, chord=aircraft.wing_chord,
                         reference=ref)
     found = [m for m in modes if m.name == "short period"]
@@ -158,7 +167,9 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     aerodynamics : {"unsteady", "quasisteady", "quasisteady_alpha_dot"}
         As for :func:`~unsteady_ss.longitudinal_model`.
     fits : AerodynamicFits, optional
-        For ``"unsteady"`` (else fitted here); not used by the others.
+        For ``"unsteady"`` (else fitted here); the others do not use them,
+        but check them as :func:`~unsteady_ss.longitudinal_model` does
+        (fits made for another wing-tail geometry are refused).
 
     Returns
     -------
@@ -174,8 +185,7 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     (3.57, 0.57, 1.22)
     """
     as_choice(aerodynamics, "aerodynamics", AERODYNAMICS)
-    full = longitudinal_model(aircraft, aerodynamics, fits=_fits_for(aircraft, aerodynamics, fits),
-                              outputs=["alpha", "q", "n_z"])
+    full = longitudinal_model(aircraft, aerodynamics, fits=fits, outputs=["alpha", "q", "n_z"])
     full_sp = _full_short_period(aircraft, full)
     reduced = short_period_model(full)
     eig = np.linalg.eigvals(reduced.A)
@@ -217,16 +227,15 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     ----------
     aircraft : Aircraft
     fits : AerodynamicFits, optional
-        For the unsteady model (else fitted here).
+        For the unsteady model (else fitted here); checked against the
+        aircraft's geometry as :func:`~unsteady_ss.longitudinal_model` does.
 
     Returns
     -------
     AlphaDotRecovery
     """
-    fits = _fits_for(aircraft, "unsteady", fits)
-    models = {a: longitudinal_model(aircraft, a, fits=fits if a == "unsteady" else None,
-                                    outputs=["q"]) for a in AERODYNAMICS}
-    poles = {a: _full_short_period(aircraft, m) for a, m in models.items()}
+    models = {a: longitudinal_model(aircraft, a, fits=fits, outputs=["q"]) for a in AERODYNAMICS}
+    poles = {a: _full_short_period(aircraft, m, models["quasisteady"]) for a, m in models.items()}
     omega_sp = abs(poles["unsteady"])
     values = {
         "short period frequency": {a: float(abs(p)) for a, p in poles.items()},
