@@ -160,15 +160,15 @@ def test_compare_models_outputs_reach_every_model():
 
 def test_check_model_and_signal_index_refuse_with_the_argument_named():
     seconds = us.longitudinal_model(us.navion(), "quasisteady", gust=True)
-    assert analysis.check_model(seconds) is seconds
+    assert analysis.check_analysis_model(seconds) is seconds
     with pytest.raises(TypeError, match=r"model must be a control.StateSpace; got ndarray"):
-        analysis.check_model(np.eye(2), "model")
+        analysis.check_analysis_model(np.eye(2), "model")
     discrete = control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1)
     with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.1"):
-        analysis.check_model(discrete)
+        analysis.check_analysis_model(discrete)
     half = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
-        analysis.check_model(half)
+        analysis.check_analysis_model(half)
     # Reference: the signal lists python-control keeps.
     for kind, labels in (("input", seconds.input_labels), ("output", seconds.output_labels)):
         for k, label in enumerate(labels):

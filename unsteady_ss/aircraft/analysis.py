@@ -24,7 +24,7 @@ from .._validation import as_choice, as_float_array, as_sorted_times, uniform_st
 from .aircraft import Aircraft
 from .longitudinal import AERODYNAMICS, Mode, fit_aerodynamics, longitudinal_model, modes_table
 
-__all__ = ["SIGNAL_KINDS", "ChannelResponse", "ModelComparisonData", "check_model",
+__all__ = ["SIGNAL_KINDS", "ChannelResponse", "ModelComparisonData", "check_analysis_model",
            "compare_models", "frequency_response_data", "impulse_response_data", "signal_index"]
 
 #: The model that :func:`compare_models` names the others' modes against.
@@ -42,7 +42,7 @@ _DC_OMEGA = 1e-9
 SIGNAL_KINDS = ("input", "output")
 
 
-def check_model(sys, name="sys"):
+def check_analysis_model(sys, name="sys"):
     """Refuse anything but a continuous-time ``control.StateSpace`` in seconds.
 
     The one check of a model that the analyses here and in
@@ -81,7 +81,7 @@ def signal_index(sys, signal, kind, name=None):
     Parameters
     ----------
     sys : control.StateSpace
-        The model (checked by :func:`check_model`).
+        The model (checked by :func:`check_analysis_model`).
     signal : str
         A signal name of `sys`.
     kind : {"input", "output"}
@@ -113,7 +113,7 @@ def signal_index(sys, signal, kind, name=None):
 
 def _channel(sys, output, input):
     """Checked ``(output index, input index)`` of one channel of `sys`."""
-    check_model(sys)
+    check_analysis_model(sys)
     return signal_index(sys, output, "output"), signal_index(sys, input, "input")
 
 

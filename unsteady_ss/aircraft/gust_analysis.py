@@ -84,7 +84,7 @@ from ..aero.turbulence import (
     von_karman_filter,
 )
 from ..lti.simulation import simulate
-from .analysis import check_model, signal_index
+from .analysis import check_analysis_model, signal_index
 from .units import FOOT, KNOT
 
 __all__ = [
@@ -220,7 +220,7 @@ def turbulence_scales(altitude, severity, model="dryden"):
 
 def _channels(sys, outputs, input):
     """Validated ``(output indices, output names, input index)`` of `sys`."""
-    check_model(sys)  # times here are seconds, frequencies rad/s
+    check_analysis_model(sys)  # times here are seconds, frequencies rad/s
     col = signal_index(sys, input, "input")
     if outputs is None:
         outputs = list(sys.output_labels)
