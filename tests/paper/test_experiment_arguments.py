@@ -6,6 +6,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.paper import experiment as ex
+from unsteady_ss.paper.figures import fig6_data
 
 AC = us.navion()
 
@@ -37,3 +38,37 @@ def test_a_thread_pool_is_an_executor():
     with concurrent.futures.ThreadPoolExecutor(1) as pool:
         mc = ex.monte_carlo([1], executor=pool, progress=False)
     assert mc[("quasisteady_on_unsteady", "3211")]["Cmq"]["n"] == 1
+
+
+@pytest.mark.parametrize("call, error, match", [
+    # a record under one sample interval raised an IndexError deep inside
+    (lambda: ex.simulate_flight_data(AC, duration=0.01), ValueError,
+     "duration must be at least one sample interval"),
+    # a repeated parameter was estimated once, silently
+    (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters=["Cmq", "Cmq"]), ValueError,
+     "parameters must name at least one parameter, each once"),
+    (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters="Cmq"), TypeError,
+     "parameters must be a sequence"),
+    # parameters were silently ignored when initial named others
+    (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters=["Cmq"],
+                              initial={"Czde": -0.5}), ValueError,
+     r"parameters \['Cmq'\] and the names of initial \['Czde'\] differ"),
+    # a pulse no sample falls in, or of zero amplitude, gave 0/0 relative errors
+    (lambda: fig6_data(pulse_width=0.0), ValueError, "pulse_width must be > 0"),
+    (lambda: fig6_data(pulse_width=1e-4), ValueError,
+     "pulse_width must cover at least one sample of the check"),
+    (lambda: fig6_data(pulse_deg=0.0), ValueError, "pulse_deg must not be 0"),
+    (lambda: fig6_data(pulse_deg=float("nan")), ValueError, "pulse_deg must be finite"),
+])
+def test_arguments_once_answered_wrongly_or_obscurely_are_refused(call, error, match):
+    with pytest.raises(error, match=match):
+        call()
+
+
+def test_parameters_and_initial_naming_the_same_parameters_are_accepted():
+    # both given, same names in another order: the estimate starts from initial
+    start = {"Czde": -0.35, "Cmq": -15.0}
+    both = ex.estimate_case("quasisteady_on_quasisteady", parameters=["Cmq", "Czde"],
+                            initial=start, duration=10.0)
+    alone = ex.estimate_case("quasisteady_on_quasisteady", initial=start, duration=10.0)
+    assert both["result"].params == alone["result"].params

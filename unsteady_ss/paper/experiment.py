@@ -223,6 +223,9 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
     as_choice(aerodynamics, "aerodynamics", AERODYNAMICS)
     as_choice(input_kind, "input_kind", INPUT_KINDS)
     duration = as_positive_scalar(duration, "duration")
+    if duration < 1.0 / SAMPLE_RATE:  # a record needs two samples
+        raise ValueError(f"duration must be at least one sample interval, {1.0 / SAMPLE_RATE:g} s "
+                         f"(a record of two samples at {SAMPLE_RATE:g}/s); got {duration!r}")
     if duration > MAX_DURATION:
         raise ValueError(f"duration must be at most {MAX_DURATION:g} s (an hour of data at "
                          f"{SAMPLE_RATE:g}/s); got {duration!r}")
@@ -294,8 +297,9 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     outputs : sequence of str, optional
         Measured outputs (default :data:`MEASURED_OUTPUTS`).
     parameters : sequence of str, optional
-        Estimated parameters, any names of :class:`ParameterModel` (default
-        the four of Table 1); ignored when `initial` is given.
+        Estimated parameters, distinct names of :class:`ParameterModel`
+        (default the four of Table 1, or the names of `initial`); with
+        `initial` given too, the same names (else a ValueError).
 
     Returns
     -------
@@ -312,16 +316,29 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
                                 duration=duration, noise_std=noise_std, seed=seed, fits=fits,
                                 outputs=outputs)
     model = ParameterModel(aircraft, model_aero, fits)
+    names = None if parameters is None else _parameter_names(parameters)
     if initial is None:
-        names = list(TABLE1_PARAMETERS) if parameters is None else parameters
-        true = model.values(names)
+        true = model.values(list(TABLE1_PARAMETERS) if names is None else names)
         initial = {k: 0.8 * v for k, v in true.items()}
     else:
         if not isinstance(initial, dict) or not initial:
             raise TypeError("initial must be a nonempty dict of parameter name -> value")
+        if names is not None and set(names) != set(initial):  # which would be estimated?
+            raise ValueError(f"parameters {names} and the names of initial {list(initial)} "
+                             "differ: give one of them, or both naming the same parameters")
         true = model.values(initial)
     result = output_error(model, initial, data, bounds=model.bounds_for(initial))
     return {"true": true, "result": result, "data": data}
+
+
+def _parameter_names(parameters):
+    """`parameters` as a nonempty list of distinct names (a repeat would be estimated once)."""
+    if isinstance(parameters, (str, bytes)) or not hasattr(parameters, "__iter__"):
+        raise TypeError(f"parameters must be a sequence of parameter names; got {parameters!r}")
+    names = list(parameters)
+    if not names or len(set(names)) != len(names):
+        raise ValueError(f"parameters must name at least one parameter, each once; got {names}")
+    return names
 
 
 def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=MEASURED_OUTPUTS):

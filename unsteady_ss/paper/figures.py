@@ -14,7 +14,7 @@ import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
-from .._validation import as_int, as_positive_scalar
+from .._validation import as_finite_scalar, as_int, as_positive_scalar
 from ..aero.exponential_integral import fit_ei_term
 from ..aero.indicial import Singularity, wing_lift_indicial
 from ..aero.plunge import (
@@ -861,13 +861,29 @@ def fig6_data(aircraft=None, *, omega=None, timepts=None, pulse_width=0.1,
         The :func:`unsteady_ss.compare_models` data as a
         :class:`ModelComparison`, plus the pulse check.
     """
+    t = np.linspace(0.0, as_positive_scalar(verification_time, "verification_time"),
+                    as_int(verification_samples, "verification_samples", minimum=100))
+    pulse = _check_pulse(t, pulse_width, pulse_deg)
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft)
     data = compare_models(aircraft, omega=omega, timepts=timepts, fits=fits)
-    t = np.linspace(0.0, as_positive_scalar(verification_time, "verification_time"),
-                    as_int(verification_samples, "verification_samples", minimum=100))
-    pulse = np.where((t > 0) & (t <= pulse_width), np.radians(pulse_deg), 0.0)
     return Fig6Data.from_compare_models(data, verification=_verification(aircraft, fits, t, pulse))
+
+
+def _check_pulse(t, pulse_width, pulse_deg):
+    """The check's elevator pulse on `t` [rad]; refused if it is zero at every sample.
+
+    A pulse that no sample falls in (or of zero amplitude) would give zero
+    responses, whose relative differences are 0/0.
+    """
+    pulse_width = as_positive_scalar(pulse_width, "pulse_width")
+    pulse_deg = as_finite_scalar(pulse_deg, "pulse_deg")
+    if pulse_deg == 0.0:
+        raise ValueError("pulse_deg must not be 0: the check compares responses to the pulse")
+    if pulse_width < t[1]:
+        raise ValueError(f"pulse_width must cover at least one sample of the check (its step "
+                         f"is {t[1]:g} s); got {pulse_width!r}")
+    return np.where((t > 0) & (t <= pulse_width), np.radians(pulse_deg), 0.0)
 
 
 def _verification(aircraft, fits, t, pulse):
