@@ -54,6 +54,11 @@ def test_a_thread_pool_is_an_executor():
                               initial={"Czde": -0.5}), ValueError,
      r"parameters \['Cmq'\] and the names of initial \['Czde'\] differ"),
     # a pulse no sample falls in, or of zero amplitude, gave 0/0 relative errors
+    # a repeated case or input ran every seed twice and counted it twice (n = 2 x seeds)
+    (lambda: ex.monte_carlo([1], cases=("quasisteady_on_unsteady",) * 2, progress=False),
+     ValueError, "cases must name each once"),
+    (lambda: ex.monte_carlo([1], input_kinds=["3211", "3211"], progress=False), ValueError,
+     "input_kinds must name each once"),
     (lambda: fig6_data(pulse_width=0.0), ValueError, "pulse_width must be > 0"),
     (lambda: fig6_data(pulse_width=1e-4), ValueError,
      "pulse_width must cover at least one sample of the check"),

@@ -579,6 +579,9 @@ def _mc_check(cases, input_kinds, executor, progress, workers, chunksize):
             raise TypeError(f"{name} must be a nonempty list or tuple of names; got {values!r}")
         for value in values:
             as_choice(value, name, choices)
+        if len(set(values)) != len(values):  # each seed would count twice in the scatter
+            raise ValueError(f"{name} must name each once (a repeat runs every seed again and "
+                             f"counts it twice); got {list(values)}")
     if executor is not None and not isinstance(executor, concurrent.futures.Executor):
         raise TypeError(f"executor must be a concurrent.futures.Executor; got "
                         f"{type(executor).__name__}")
