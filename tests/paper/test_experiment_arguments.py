@@ -59,6 +59,9 @@ def test_a_thread_pool_is_an_executor():
      ValueError, "cases must name each once"),
     (lambda: ex.monte_carlo([1], input_kinds=["3211", "3211"], progress=False), ValueError,
      "input_kinds must name each once"),
+    # a repeated output set was estimated twice, the second overwriting the first
+    (lambda: ex.tables_by_outputs(output_sets=[("q",), ["q"]]), ValueError,
+     r"output_sets must name each set once; got \['q', 'q'\]"),
     (lambda: fig6_data(pulse_width=0.0), ValueError, "pulse_width must be > 0"),
     (lambda: fig6_data(pulse_width=1e-4), ValueError,
      "pulse_width must cover at least one sample of the check"),
