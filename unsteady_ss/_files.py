@@ -32,8 +32,18 @@ def write_atomic(path, data, mode="w"):
         The content (UTF-8 text for ``mode="w"``).
     mode : {"w", "wb"}
         Text or binary.
+
+    Raises
+    ------
+    ValueError
+        If `path` is a folder, or its folder does not exist.
     """
     path = Path(path)
+    if path.is_dir():  # os.replace would fail naming the temporary file
+        raise ValueError(f"path must name a file, not the folder {str(path)!r}")
+    if not path.parent.is_dir():  # mkstemp would fail naming the temporary file
+        raise ValueError(f"path {str(path)!r} is in a folder that does not exist: create "
+                         f"{str(path.parent)!r} first")
     try:  # keep the mode of a file replaced; a new one gets 0o666 less the umask
         mode_bits = path.stat().st_mode & 0o777
     except OSError:

@@ -166,3 +166,16 @@ def test_sigterm_ends_the_command_in_one_line_and_writes_nothing(tmp_path):
     assert "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
     assert os.path.exists(tmp_path)
+
+
+def test_write_atomic_names_a_folder_or_a_missing_folder_and_leaves_nothing(tmp_path):
+    # Regression: a folder as the path failed in os.replace naming the
+    # temporary file ("Is a directory: '.x.abc.tmp' -> 'x'"), a missing
+    # folder in mkstemp naming it too.
+    with pytest.raises(ValueError, match="path must name a file, not the folder"):
+        write_atomic(tmp_path, "x")
+    with pytest.raises(ValueError, match="in a folder that does not exist"):
+        write_atomic(tmp_path / "missing" / "a.json", "x")
+    assert list(tmp_path.iterdir()) == []
+    write_atomic(tmp_path / "a.json", "x")  # a file in an existing folder is written whole
+    assert (tmp_path / "a.json").read_text(encoding="utf-8") == "x"
