@@ -77,6 +77,11 @@ def _quasisteady_matrices(ac):
     """Eq. 25-28 with every indicial function at its final value.
 
     Inputs: elevator, extra C_z, extra C_m (the unsteady deficiencies).
+    With the trim terms of the complete small-perturbation equations
+    (Nelson 1998, Ch. 3-4): the trim lift's dynamic pressure ``-2 C_L0
+    u/U`` in ``C_z``, the trim drag turned with the velocity ``-C_D0 alpha``
+    in ``C_z``, and the speed derivative ``(n - 2) C_D0 u/U`` of a thrust
+    ``T ~ U^n`` balancing the drag in ``C_x`` (all zero for Eq. 18-24).
     """
     kx = ac.density * ac.airspeed**2 * ac.wing_area / (2 * ac.mass)
     kz = ac.density * ac.airspeed * ac.wing_area / (2 * ac.mass)
@@ -85,11 +90,14 @@ def _quasisteady_matrices(ac):
     st_s = ac.tail_area / ac.wing_area
     vh = ac.tail_arm * ac.tail_area / (ac.wing_chord * ac.wing_area)
     tail = ac.tail_lift_slope * (1 - ac.downwash_gradient)  # C_Lt = C_Lat (alpha - eps), eps = de/da alpha
-    cz_alpha = -(ac.wing_lift_slope + st_s * tail)  # Eq. 23 at final values
+    cz_alpha = -(ac.wing_lift_slope + st_s * tail) - ac.drag_coefficient  # Eq. 23 at final values
     cm_alpha = -vh * tail + ac.cm_alpha  # Eq. 24 at final values
+    # speed terms: C_xu + C_Tu with C_Tu = (n - 2) C_D0, and C_zu - 2 C_L0 (trim dynamic pressure)
+    cx_u = ac.cx_u + (ac.thrust_speed_exponent - 2) * ac.drag_coefficient
+    cz_u = ac.cz_u - 2 * ac.lift_coefficient
     a = np.array([
-        [kx * ac.cx_u / ac.airspeed, kx * ac.cx_alpha, 0.0, -ac.gravity],  # Eq. 25
-        [kz * ac.cz_u / ac.airspeed, kz * cz_alpha, 1 + kz * ac.cz_q * qc, 0.0],  # Eq. 26
+        [kx * cx_u / ac.airspeed, kx * ac.cx_alpha, 0.0, -ac.gravity],  # Eq. 25
+        [kz * cz_u / ac.airspeed, kz * cz_alpha, 1 + kz * ac.cz_q * qc, 0.0],  # Eq. 26
         [km * ac.cm_u / ac.airspeed, km * cm_alpha, km * ac.cm_q * qc, 0.0],  # Eq. 27
         [0.0, 0.0, 1.0, 0.0],  # Eq. 28
     ])
@@ -106,6 +114,10 @@ def _quasisteady_matrices(ac):
 def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-10,
                            max_iterations=60, method="direct"):
     """Simulate Eq. 25-28 from rest with Duhamel integrals of the indicial functions.
+
+    The aircraft's complete-equation terms (``lift_coefficient``,
+    ``drag_coefficient``, ``thrust_speed_exponent``, the speed derivatives)
+    enter as in :func:`unsteady_ss.longitudinal_model`.
 
     Parameters
     ----------
