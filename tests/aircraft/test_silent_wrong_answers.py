@@ -37,3 +37,37 @@ def test_duhamel_integration_has_the_complete_equations_trim_terms(thrust_speed_
     for i, name in enumerate(("u", "alpha", "q", "theta")):
         peak = np.max(np.abs(ref.outputs[i]))
         assert np.max(np.abs(sim.states[name] - ref.outputs[i])) <= 1e-8 * peak, name
+
+
+NAVION = us.navion()
+QUASI = us.longitudinal_model(NAVION, "quasisteady")
+
+
+def test_modes_table_refuses_a_discrete_time_model():
+    # The eigenvalues of a discrete model's A are e^{lambda T}, not rates: they
+    # were classified as modes (a "short period" of damping -0.999).
+    discrete = control.c2d(QUASI, 0.01)
+    with pytest.raises(ValueError, match="sys must be a continuous-time model"):
+        us.modes_table(discrete, airspeed=NAVION.airspeed, chord=NAVION.wing_chord)
+    unsteady = us.longitudinal_model(NAVION, "unsteady")
+    with pytest.raises(ValueError, match="reference must be a continuous-time model"):
+        us.modes_table(unsteady, airspeed=NAVION.airspeed, chord=NAVION.wing_chord,
+                       reference=discrete)
+
+
+def test_modes_table_refuses_an_airspeed_other_than_the_models():
+    # An airspeed in ft/s (240 for 73.15 m/s) scaled the eigenvectors wrongly
+    # without a word; the model records the airspeed it was built at.
+    with pytest.raises(ValueError, match="airspeed = 240.0 m/s is not the airspeed"):
+        us.modes_table(QUASI, airspeed=240.0, chord=NAVION.wing_chord)
+    other = us.longitudinal_model(NAVION.replace(airspeed=60.0), "quasisteady")
+    unsteady = us.longitudinal_model(NAVION, "unsteady")
+    with pytest.raises(ValueError, match="not the airspeed the model was built at"):
+        us.modes_table(unsteady, airspeed=NAVION.airspeed, chord=NAVION.wing_chord,
+                       reference=other)
+    # The recorded one passes, and a hand-made model (no record) too.
+    names = [m.name for m in us.modes_table(QUASI, airspeed=NAVION.airspeed,
+                                            chord=NAVION.wing_chord)]
+    assert names.count("short period") == 1
+    bare = control.ss(QUASI.A, QUASI.B, QUASI.C, QUASI.D, states=list(QUASI.state_labels))
+    assert len(us.modes_table(bare, airspeed=NAVION.airspeed, chord=NAVION.wing_chord)) == 3

@@ -74,7 +74,7 @@ import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, FIT_GRID_POINTS, FIT_WINDOW, WING_TERMS
-from .._timebase import mark_airspeed, mark_time_base, require_seconds
+from .._timebase import mark_airspeed, mark_time_base, model_airspeed, require_seconds
 from .._validation import as_choice, as_flag, as_int, as_positive_scalar
 from ..aero.downwash_tail import downwash_tail_blocks
 from ..aero.exponential_integral import ei_fit_options, fit_ei_term
@@ -550,9 +550,17 @@ def modes_table(sys, *, airspeed, chord, reference=None):
     sys : control.StateSpace
         From :func:`longitudinal_model` (states ``u, alpha, q, theta`` first).
     airspeed, chord : float
-        For the scaling [m/s], [m].
+        For the scaling [m/s], [m]; `airspeed` must be the one `sys` (and
+        `reference`) record, if they record one.
     reference : control.StateSpace, optional
         The quasi-steady model of the same aircraft.
+
+    Raises
+    ------
+    ValueError
+        For a discrete-time or half-chord-time model, an `airspeed` other
+        than the recorded one, or states other than ``u, alpha, q, theta``
+        first.
 
     Returns
     -------
@@ -564,7 +572,11 @@ def modes_table(sys, *, airspeed, chord, reference=None):
             raise TypeError(f"{name} must be a control.StateSpace; got {type(model).__name__}")
     for name, model in (("sys", sys), ("reference", reference)):
         if model is not None:
+            if not model.isctime(strict=True):  # eigenvalues of e^{A T} are no rates
+                raise ValueError(f"{name} must be a continuous-time model; got dt = "
+                                 f"{model.dt!r}")
             require_seconds(model, name)
+            model_airspeed(model, airspeed, "airspeed")  # the one it was built at, if recorded
     if reference is not None and list(reference.state_labels) != list(RIGID_BODY_STATES):
         raise ValueError(f"reference must be the quasi-steady model (states "
                          f"{list(RIGID_BODY_STATES)}); got the states {reference.state_labels}")
