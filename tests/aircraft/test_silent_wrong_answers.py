@@ -71,3 +71,37 @@ def test_modes_table_refuses_an_airspeed_other_than_the_models():
     assert names.count("short period") == 1
     bare = control.ss(QUASI.A, QUASI.B, QUASI.C, QUASI.D, states=list(QUASI.state_labels))
     assert len(us.modes_table(bare, airspeed=NAVION.airspeed, chord=NAVION.wing_chord)) == 3
+
+
+def test_a_field_given_two_sources_is_refused():
+    # A dict of the pairs kept only the last: source("mass") said "b" and "a"
+    # was lost without a word.
+    with pytest.raises(ValueError, match="sources names the field 'mass' twice"):
+        NAVION.replace(sources=(("mass", "a"), ("cm_q", "c"), ("mass", "b")))
+    assert NAVION.replace(sources={"mass": "a"}).source("mass") == "a"
+
+
+def _navion_text(old, new):
+    text = us.NAVION_FILE.read_text(encoding="utf-8")
+    assert old in text
+    return text.replace(old, new)
+
+
+@pytest.mark.parametrize("unit", ['["lb"]', "1", "{ name = \"lb\" }"])
+def test_a_unit_that_is_not_text_is_named(tmp_path, unit):
+    # A list as the unit raised "TypeError: unhashable type: 'list'", naming no key.
+    path = tmp_path / "unit.toml"
+    path.write_text(_navion_text('value = 2750.0, unit = "lb"', f"value = 2750.0, unit = {unit}"),
+                    encoding="utf-8")
+    with pytest.raises(ValueError, match=r"mass: unknown unit .*expected one of \['kg'"):
+        us.read_aircraft(path)
+
+
+def test_a_utf8_file_with_a_byte_order_mark_reads(tmp_path):
+    # Notepad's UTF-8 begins with a BOM; it was "not valid TOML: Invalid
+    # statement (at line 1, column 1)". The same aircraft as without it.
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + us.NAVION_FILE.read_bytes())
+    back = us.read_aircraft(path)
+    assert back == NAVION
+    assert dict(back.sources) == dict(NAVION.sources)

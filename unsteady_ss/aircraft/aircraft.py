@@ -27,6 +27,7 @@ ft/s, kt``; density ``kg/m^3, slug/ft^3``; coefficients and derivatives
 
 from __future__ import annotations
 
+import codecs
 import dataclasses
 import math
 import tomllib
@@ -122,12 +123,17 @@ def _checked_sources(sources):
     if isinstance(sources, (str, bytes)) or not isinstance(sources, (tuple, list)):
         raise TypeError(f"sources must be (field, text) pairs or a dict; got "
                         f"{type(sources).__name__}")
+    seen = set()
     for item in sources:
         if (not isinstance(item, (tuple, list)) or len(item) != 2
                 or not all(isinstance(v, str) for v in item)):
             raise TypeError(f"sources must be (field, text) string pairs; got {item!r}")
         if item[0] not in _KINDS and item[0] != "name":
             raise ValueError(f"sources names an unknown field {item[0]!r}")
+        if item[0] in seen:  # a dict of them would keep only the last
+            raise ValueError(f"sources names the field {item[0]!r} twice; give one source "
+                             "per field")
+        seen.add(item[0])
         _check_text(item[1], f"sources[{item[0]!r}]")
     return tuple(tuple(item) for item in sources)
 
@@ -456,7 +462,7 @@ def _convert(key, entry):
                              f"derivative per angle needs its unit, e.g. unit = "
                              f"{SI_UNIT[kind]!r}; one of {list(UNITS[kind])})")
         unit = entry.get("unit", SI_UNIT[kind])
-        if unit not in UNITS[kind]:
+        if not isinstance(unit, str) or unit not in UNITS[kind]:
             raise ValueError(f"{key}: unknown unit {unit!r}; expected one of {list(UNITS[kind])}")
         value, source = entry["value"], entry.get("source", "")
         if not isinstance(source, str):
@@ -478,6 +484,8 @@ def _load_toml(path):
         raw = path.read_bytes()
     except OSError as exc:
         raise ValueError(f"path {str(path)!r} cannot be read: {exc.strerror or exc}") from exc
+    if raw.startswith(codecs.BOM_UTF8):  # some Windows editors begin UTF-8 with a BOM
+        raw = raw[len(codecs.BOM_UTF8):]
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
