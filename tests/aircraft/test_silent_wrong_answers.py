@@ -105,3 +105,36 @@ def test_a_utf8_file_with_a_byte_order_mark_reads(tmp_path):
     back = us.read_aircraft(path)
     assert back == NAVION
     assert dict(back.sources) == dict(NAVION.sources)
+
+
+def test_parameter_model_refuses_fits_of_another_geometry_at_once():
+    # The fits were kept, values(["a", ...]) gave the other geometry's lag
+    # constants as this model's, and only each build failed.
+    other = us.fit_aerodynamics(NAVION.replace(tail_arm=6.0))
+    for aerodynamics in ("unsteady", "quasisteady"):
+        with pytest.raises(ValueError, match="fits were made for another wing-tail geometry"):
+            us.ParameterModel(NAVION, aerodynamics, fits=other)
+
+
+@pytest.mark.parametrize("params", [{"mass": COMPLETE.mass * 1.1},
+                                    {"mass": COMPLETE.mass * 0.97},
+                                    {"density": 1.1}, {"airspeed": 50.0},
+                                    {"wing_area": COMPLETE.wing_area * 1.08}])
+def test_parameter_model_keeps_the_trim_lift_with_mass_density_airspeed(params):
+    # lift_coefficient stayed at the aircraft's 0.41 when the estimator moved
+    # the mass, density, airspeed or wing area: within 5 % of m g/(q S) the
+    # model was linearised about untrimmed flight (its -2 C_L0 u/U term wrong
+    # by the change), beyond it the build failed naming lift_coefficient,
+    # which the caller never gave. Closed form: with C_L0 = r m g/(q S) the
+    # alpha' row's u entry, (rho U S/2m)(C_zu - 2 C_L0)/U with C_zu = 0 for
+    # the complete Navion (Nelson 1998, App. B), is -2 r g/U^2 whatever the
+    # mass, density and wing area; r = 0.41 / (m g/(q S)) of the aircraft.
+    assert COMPLETE.cz_u == 0.0
+    ratio = COMPLETE.lift_coefficient / COMPLETE.trim_lift_coefficient
+    sys = us.ParameterModel(COMPLETE, "quasisteady")(params)
+    airspeed = params.get("airspeed", COMPLETE.airspeed)
+    expected = -2.0 * ratio * COMPLETE.gravity / airspeed**2
+    assert sys.A[1, 0] == pytest.approx(expected, rel=1e-12)
+    # An aircraft without the trim terms is left as it is.
+    assert us.ParameterModel(NAVION, "quasisteady")(
+        {"mass": NAVION.mass * 1.3}).A[1, 0] == 0.0

@@ -11,7 +11,9 @@ Names it accepts
   field name (``"wing_lift_slope"``, ``"cm_alpha"``, ``"mass"``, ...; not
   ``altitude``, a record of where the density came from: estimate
   ``density``, which then drops the altitude, since a density off the
-  standard atmosphere's would be refused there);
+  standard atmosphere's would be refused there); not ``lift_coefficient``,
+  the trim value ``m g/(q S)``, which follows the parameters of
+  :data:`TRIM_FIELDS` (mass, gravity, density, airspeed, wing area);
 * the Table 1 names of the paper (Wells & Queijo 1978) as aliases:
   ``CLa_t``, ``Cmq``, ``Czde``, ``Cmde`` (:data:`TABLE1_ALIASES`);
 * for the unsteady model, the constants of the lag models, Eq. 15-16:
@@ -62,6 +64,7 @@ __all__ = [
     "PARAMETER_FIELDS",
     "ParameterModel",
     "TABLE1_ALIASES",
+    "TRIM_FIELDS",
 ]
 
 #: The paper's Table 1 names (Wells & Queijo 1978) -> Aircraft field.
@@ -70,6 +73,11 @@ TABLE1_ALIASES = {"CLa_t": "tail_lift_slope", "Cmq": "cm_q", "Czde": "cz_delta_e
 #: Fields that are not free parameters: ``lift_coefficient`` is the trim
 #: value ``m g/(q S)`` that the aircraft checks (estimate mass or density).
 DERIVED_FIELDS = ("lift_coefficient",)
+#: The fields of the level-flight lift coefficient ``m g/(q S)``, ``q = rho
+#: U^2/2``: when a parameter changes one of them, a nonzero
+#: ``lift_coefficient`` follows it (same ratio to ``m g/(q S)`` as the
+#: aircraft's), so that the model stays linearised about trimmed flight.
+TRIM_FIELDS = ("mass", "gravity", "density", "airspeed", "wing_area")
 #: Every Aircraft field a parameter can be (numeric; ``altitude`` and the
 #: derived fields excluded).
 PARAMETER_FIELDS = tuple(k for k in PLAUSIBLE_RANGES if k not in DERIVED_FIELDS)
@@ -123,6 +131,10 @@ class ParameterModel:
         object.__setattr__(self, "refit", as_flag(self.refit, "refit"))
         if self.fits is not None and not isinstance(self.fits, AerodynamicFits):
             raise TypeError(f"fits must be AerodynamicFits; got {type(self.fits).__name__}")
+        if (self.fits is not None and self.fits.geometry is not None
+                and self.fits.geometry != self.aircraft.wing_tail_geometry()):
+            raise ValueError("fits were made for another wing-tail geometry than the "
+                             "aircraft's: refit with fit_aerodynamics(aircraft)")
         if self.aerodynamics == "unsteady" and self.fits is None:
             object.__setattr__(self, "fits", fit_aerodynamics(self.aircraft))
 
@@ -213,10 +225,19 @@ class ParameterModel:
                 fields[field] = value
         if "density" in fields:  # a density off the ISA's is refused at a recorded altitude
             fields["altitude"] = None
-        aircraft = self.aircraft.replace(**fields)
+        aircraft = self._trimmed(fields)
         if self.aerodynamics != "unsteady":  # no lag states: nothing to refit or replace
             return longitudinal_model(aircraft, self.aerodynamics)
         return longitudinal_model(aircraft, "unsteady", fits=self._fits(aircraft, params))
+
+    def _trimmed(self, fields):
+        """The aircraft with `fields` changed, its trim lift following :data:`TRIM_FIELDS`."""
+        base = self.aircraft
+        if base.lift_coefficient == 0.0 or not any(k in fields for k in TRIM_FIELDS):
+            return base.replace(**fields)
+        free = base.replace(**fields, lift_coefficient=0.0)  # every field validated
+        ratio = base.lift_coefficient / base.trim_lift_coefficient
+        return free.replace(lift_coefficient=ratio * free.trim_lift_coefficient)
 
     def _fits(self, aircraft, params):
         """The fits of `aircraft` (refitted if its geometry changed), lag constants replaced."""
