@@ -11,6 +11,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.aero.indicial import SingularIndicial
+from unsteady_ss.lti.exponential import ExponentialModel
 
 COMPLETE = us.navion("complete")
 
@@ -37,6 +38,24 @@ def test_duhamel_integration_has_the_complete_equations_trim_terms(thrust_speed_
     for i, name in enumerate(("u", "alpha", "q", "theta")):
         peak = np.max(np.abs(ref.outputs[i]))
         assert np.max(np.abs(sim.states[name] - ref.outputs[i])) <= 1e-8 * peak, name
+
+
+def test_duhamel_integration_agrees_with_the_unsteady_complete_model():
+    # The same check for the unsteady model, with the model's own fitted
+    # kernels in the Duhamel integrals (as test_longitudinal.py does for the
+    # paper's Navion): only the Ei-term model and the time discretisation
+    # remain (measured 0.09 % on q; before the fix u was 11 % off).
+    fits = us.fit_aerodynamics(COMPLETE)
+    c = fits.constants
+    kernels = {"wing": fits.wing, "tail": ExponentialModel(1.0, [c.a], [c.b]),
+               "downwash": c.downwash_model(COMPLETE.wing_tail_geometry().tail_arm)}
+    t = np.linspace(0.0, 4.0, 2001)
+    pulse = np.where((t > 0) & (t <= 0.1), np.radians(1.0), 0.0)
+    sim = us.integrate_longitudinal(COMPLETE, t, pulse, kernels=kernels)
+    ref = control.forced_response(us.longitudinal_model(COMPLETE, fits=fits), t, pulse)
+    for i, name in enumerate(("u", "alpha", "q", "theta")):
+        peak = np.max(np.abs(ref.outputs[i]))
+        assert np.max(np.abs(sim.states[name] - ref.outputs[i])) < 0.002 * peak, name
 
 
 NAVION = us.navion()
