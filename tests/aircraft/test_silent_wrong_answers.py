@@ -11,6 +11,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.aero.indicial import SingularIndicial
+from unsteady_ss.aircraft.aircraft import plausible
 from unsteady_ss.lti.exponential import ExponentialModel
 
 COMPLETE = us.navion("complete")
@@ -157,3 +158,10 @@ def test_parameter_model_keeps_the_trim_lift_with_mass_density_airspeed(params):
     # An aircraft without the trim terms is left as it is.
     assert us.ParameterModel(NAVION, "quasisteady")(
         {"mass": NAVION.mass * 1.3}).A[1, 0] == 0.0
+
+
+def test_plausible_names_an_unknown_key():
+    # plausible(1.0, "speed") raised KeyError('speed').
+    with pytest.raises(ValueError, match="key must be one of 'mass'.*got 'speed'"):
+        plausible(1.0, "speed")
+    assert plausible(70, "airspeed") == 70.0

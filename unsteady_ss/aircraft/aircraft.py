@@ -99,6 +99,7 @@ def plausible(value, key, name=None):
     name : str, optional
         The argument's name in the message (default `key`).
     """
+    key = as_choice(key, "key", tuple(PLAUSIBLE_RANGES))  # a KeyError named no argument
     name = key if name is None else name
     low, high = PLAUSIBLE_RANGES[key]
     x = as_finite_scalar(value, name)
