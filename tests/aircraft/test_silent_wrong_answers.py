@@ -155,6 +155,9 @@ def test_parameter_model_keeps_the_trim_lift_with_mass_density_airspeed(params):
     airspeed = params.get("airspeed", COMPLETE.airspeed)
     expected = -2.0 * ratio * COMPLETE.gravity / airspeed**2
     assert sys.A[1, 0] == pytest.approx(expected, rel=1e-12)
+    # Beyond any aircraft's trim lift, the parameters that led there are named.
+    with pytest.raises(ValueError, match=r"params \{'airspeed': 10.0\} give the trim lift"):
+        us.ParameterModel(COMPLETE, "quasisteady")({"airspeed": 10.0})
     # An aircraft without the trim terms is left as it is.
     assert us.ParameterModel(NAVION, "quasisteady")(
         {"mass": NAVION.mass * 1.3}).A[1, 0] == 0.0

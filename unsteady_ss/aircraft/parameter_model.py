@@ -202,6 +202,9 @@ class ParameterModel:
     def __call__(self, params):
         """The model at `params` (``{name: value}``; the others as in the aircraft).
 
+        A nonzero ``lift_coefficient`` keeps its ratio to the level-flight
+        ``m g/(q S)`` when `params` change one of :data:`TRIM_FIELDS`.
+
         Parameters
         ----------
         params : dict
@@ -236,8 +239,14 @@ class ParameterModel:
         if base.lift_coefficient == 0.0 or not any(k in fields for k in TRIM_FIELDS):
             return base.replace(**fields)
         free = base.replace(**fields, lift_coefficient=0.0)  # every field validated
-        ratio = base.lift_coefficient / base.trim_lift_coefficient
-        return free.replace(lift_coefficient=ratio * free.trim_lift_coefficient)
+        lift = base.lift_coefficient / base.trim_lift_coefficient * free.trim_lift_coefficient
+        low, high = PLAUSIBLE_RANGES["lift_coefficient"]
+        if not low <= lift <= high:
+            changed = {k: fields[k] for k in TRIM_FIELDS if k in fields}
+            raise ValueError(f"params {changed} give the trim lift coefficient m g/(q S) = "
+                             f"{lift!r}, outside [{low:g}, {high:g}] (no aircraft flies level "
+                             "there)")
+        return free.replace(lift_coefficient=lift)
 
     def _fits(self, aircraft, params):
         """The fits of `aircraft` (refitted if its geometry changed), lag constants replaced."""
