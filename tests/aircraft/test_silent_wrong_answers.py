@@ -12,6 +12,7 @@ import pytest
 import unsteady_ss as us
 from unsteady_ss.aero.indicial import SingularIndicial
 from unsteady_ss.aircraft.aircraft import plausible
+from unsteady_ss.aircraft.gust_model import gust_inputs
 from unsteady_ss.lti.exponential import ExponentialModel
 
 COMPLETE = us.navion("complete")
@@ -168,3 +169,18 @@ def test_plausible_names_an_unknown_key():
     with pytest.raises(ValueError, match="key must be one of 'mass'.*got 'speed'"):
         plausible(1.0, "speed")
     assert plausible(70, "airspeed") == 70.0
+
+
+@pytest.mark.parametrize("kwargs, error, match", [
+    ({"quasi": "False"}, TypeError, "quasi must be True or False"),
+    ({"quasi": 0}, TypeError, "quasi must be True or False"),
+    ({"switches": (True, True, True)}, TypeError, "switches must be a tuple of 4 booleans"),
+    ({"switches": (True, "no", True, True)}, TypeError, r"switches\[1\] \(unsteady_tail\)"),
+])
+def test_gust_options_that_are_not_booleans_are_refused(kwargs, error, match):
+    # quasi="False" is truthy: add_gust built the quasi-steady gust blocks
+    # without a word; three switches raised "not enough values to unpack".
+    options = {"quasi": False, "switches": (True, True, True, True)} | kwargs
+    for gust in (True, False):
+        with pytest.raises(error, match=match):
+            gust_inputs([], NAVION, gust, **options)

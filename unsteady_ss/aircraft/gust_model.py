@@ -49,8 +49,9 @@ import control
 
 from .._validation import as_flag
 from ..aero.gust_penetration import fit_gust_penetration, gust_blocks, gust_summing_blocks
+from .aircraft import Aircraft
 
-__all__ = ["GUST_INPUT", "add_gust", "gust_inputs"]
+__all__ = ["GUST_INPUT", "SWITCHES", "add_gust", "gust_inputs"]
 
 #: Name of the gust input of the longitudinal models [m/s, positive up].
 GUST_INPUT = "w_gust"
@@ -88,6 +89,23 @@ def _rewire(blocks):
     return out
 
 
+#: The names of the four switches of :func:`add_gust`, in order.
+SWITCHES = ("unsteady_wing", "unsteady_tail", "unsteady_downwash", "downwash_pole")
+
+
+def _checked_options(aircraft, quasi, switches):
+    """`quasi` and `switches` as booleans (a string "False" is no switch), `aircraft` checked."""
+    if not isinstance(aircraft, Aircraft):
+        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    if isinstance(switches, (str, bytes)) or not isinstance(switches, (tuple, list)) \
+            or len(switches) != len(SWITCHES):
+        raise TypeError(f"switches must be a tuple of {len(SWITCHES)} booleans "
+                        f"{SWITCHES}; got {switches!r}")
+    return (as_flag(quasi, "quasi"),
+            tuple(as_flag(v, f"switches[{k}] ({n})") for k, (v, n) in
+                  enumerate(zip(switches, SWITCHES))))
+
+
 def add_gust(blocks, aircraft, *, quasi, switches, delayed_downwash=False):
     """The blocks of a longitudinal model with the gust input ``w_gust`` added.
 
@@ -118,6 +136,7 @@ def add_gust(blocks, aircraft, *, quasi, switches, delayed_downwash=False):
         The rewired blocks followed by the gust blocks; external input
         ``w_gust``.
     """
+    quasi, switches = _checked_options(aircraft, quasi, switches)
     delayed_downwash = as_flag(delayed_downwash, "delayed_downwash")
     if delayed_downwash and not quasi:
         raise ValueError("delayed_downwash applies only to the quasi-steady models")
@@ -160,6 +179,7 @@ def gust_inputs(blocks, aircraft, gust, *, quasi, switches, delayed_downwash=Fal
         ``["elevator"]`` or ``["elevator", "w_gust"]``.
     """
     if not as_flag(gust, "gust"):
+        _checked_options(aircraft, quasi, switches)
         return blocks, ["elevator"]
     return (add_gust(blocks, aircraft, quasi=quasi, switches=switches,
                      delayed_downwash=delayed_downwash), ["elevator", GUST_INPUT])
