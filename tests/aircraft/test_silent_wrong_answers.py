@@ -184,3 +184,19 @@ def test_gust_options_that_are_not_booleans_are_refused(kwargs, error, match):
     for gust in (True, False):
         with pytest.raises(error, match=match):
             gust_inputs([], NAVION, gust, **options)
+
+
+@pytest.mark.parametrize("key, scale", [("wing", NAVION.wing_lift_slope),
+                                        ("tail", NAVION.tail_lift_slope),
+                                        ("downwash", NAVION.downwash_gradient)])
+def test_duhamel_kernels_must_be_normalised(key, scale):
+    # A kernel scaled by its lift slope or downwash gradient (the docstring
+    # asks for each to tend to 1) gave a plausible, wrong simulation.
+    kernels = _steady_kernels()
+    if key == "downwash":
+        kernels[key] = SingularIndicial(lambda x: scale * np.ones_like(x), 3.614, 0.0)
+    else:
+        kernels[key] = lambda x: scale * np.ones_like(x)
+    t = np.linspace(0.0, 1.0, 101)
+    with pytest.raises(ValueError, match=rf"kernels\['{key}'\] must be a normalised"):
+        us.integrate_longitudinal(NAVION, t, np.full(101, 0.01), kernels=kernels)

@@ -47,6 +47,13 @@ from .aircraft import Aircraft
 
 __all__ = ["DuhamelSimulation", "integrate_longitudinal"]
 
+#: Half-chords at which given kernels are checked to have reached their
+#: final value 1 (Eq. 12-14 are within 3e-6 of it there, the slowest, the
+#: downwash's regular part, decaying like 1/s), and how close they must be: a
+#: kernel scaled by a lift slope (4.3) or a downwash gradient (0.45) is far off.
+KERNEL_FINAL_S = 1e6
+KERNEL_FINAL_ATOL = 1e-2
+
 
 @dataclass(frozen=True)
 class DuhamelSimulation:
@@ -128,8 +135,9 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
         Elevator deflection [rad], linear between samples.
     kernels : dict, optional
         Normalised indicial functions ``{"wing": callable, "tail": callable,
-        "downwash": SingularIndicial}`` (each -> 1); default the exact
-        Eq. 12, Eq. 14 and Eq. 13 for this aircraft.
+        "downwash": SingularIndicial}`` (each -> 1, checked at
+        :data:`KERNEL_FINAL_S` half-chords); default the exact Eq. 12,
+        Eq. 14 and Eq. 13 for this aircraft.
     tol : float
         Relative change of alpha that ends the iteration.
     max_iterations : int
@@ -207,6 +215,13 @@ def _deficiency_kernels(geo, kernels):
         raise TypeError("kernels['wing'] and kernels['tail'] must be callable")
     if not isinstance(down, SingularIndicial):
         raise TypeError("kernels['downwash'] must be a SingularIndicial")
+    far = np.array([KERNEL_FINAL_S])
+    for key, final in (("wing", wing(far)), ("tail", tail(far)),
+                       ("downwash", down.regular(far) + down.strength / (far - down.location))):
+        value = np.asarray(final, dtype=float).ravel()
+        if value.size != 1 or not abs(value[0] - 1.0) <= KERNEL_FINAL_ATOL:
+            raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending "
+                             f"to 1); got {value!r} at s = {KERNEL_FINAL_S:g} half-chords")
     return (lambda x: np.asarray(wing(x)) - 1.0,
             lambda x: np.asarray(tail(x)) - 1.0,
             SingularIndicial(lambda x: np.asarray(down.regular(x)) - 1.0, down.location,
