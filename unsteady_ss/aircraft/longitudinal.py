@@ -555,17 +555,17 @@ def modes_table(sys, *, airspeed, chord, reference=None):
     reference : control.StateSpace, optional
         The quasi-steady model of the same aircraft.
 
+    Returns
+    -------
+    list of Mode
+        One per real eigenvalue and per complex pair, sorted by frequency.
+
     Raises
     ------
     ValueError
         For a discrete-time or half-chord-time model, an `airspeed` other
         than the recorded one, or states other than ``u, alpha, q, theta``
         first.
-
-    Returns
-    -------
-    list of Mode
-        One per real eigenvalue and per complex pair, sorted by frequency.
     """
     for name, model in (("sys", sys), ("reference", reference)):
         if (model is not None or name == "sys") and not isinstance(model, control.StateSpace):
