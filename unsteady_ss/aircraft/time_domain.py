@@ -47,6 +47,13 @@ from .aircraft import Aircraft
 
 __all__ = ["DuhamelSimulation", "integrate_longitudinal"]
 
+#: Half-chords at which given kernels are checked to have reached their
+#: final value 1 (Eq. 12-14 are within 3e-6 of it there, the slowest, the
+#: downwash's regular part, decaying like 1/s), and how close they must be: a
+#: kernel scaled by a lift slope (4.3) or a downwash gradient (0.45) is far off.
+KERNEL_FINAL_S = 1e6
+KERNEL_FINAL_ATOL = 1e-2
+
 
 @dataclass(frozen=True)
 class DuhamelSimulation:
@@ -77,6 +84,11 @@ def _quasisteady_matrices(ac):
     """Eq. 25-28 with every indicial function at its final value.
 
     Inputs: elevator, extra C_z, extra C_m (the unsteady deficiencies).
+    With the trim terms of the complete small-perturbation equations
+    (Nelson 1998, Ch. 3-4): the trim lift's dynamic pressure ``-2 C_L0
+    u/U`` in ``C_z``, the trim drag turned with the velocity ``-C_D0 alpha``
+    in ``C_z``, and the speed derivative ``(n - 2) C_D0 u/U`` of a thrust
+    ``T ~ U^n`` balancing the drag in ``C_x`` (all zero for Eq. 18-24).
     """
     kx = ac.density * ac.airspeed**2 * ac.wing_area / (2 * ac.mass)
     kz = ac.density * ac.airspeed * ac.wing_area / (2 * ac.mass)
@@ -85,11 +97,14 @@ def _quasisteady_matrices(ac):
     st_s = ac.tail_area / ac.wing_area
     vh = ac.tail_arm * ac.tail_area / (ac.wing_chord * ac.wing_area)
     tail = ac.tail_lift_slope * (1 - ac.downwash_gradient)  # C_Lt = C_Lat (alpha - eps), eps = de/da alpha
-    cz_alpha = -(ac.wing_lift_slope + st_s * tail)  # Eq. 23 at final values
+    cz_alpha = -(ac.wing_lift_slope + st_s * tail) - ac.drag_coefficient  # Eq. 23 at final values
     cm_alpha = -vh * tail + ac.cm_alpha  # Eq. 24 at final values
+    # speed terms: C_xu + C_Tu with C_Tu = (n - 2) C_D0, and C_zu - 2 C_L0 (trim dynamic pressure)
+    cx_u = ac.cx_u + (ac.thrust_speed_exponent - 2) * ac.drag_coefficient
+    cz_u = ac.cz_u - 2 * ac.lift_coefficient
     a = np.array([
-        [kx * ac.cx_u / ac.airspeed, kx * ac.cx_alpha, 0.0, -ac.gravity],  # Eq. 25
-        [kz * ac.cz_u / ac.airspeed, kz * cz_alpha, 1 + kz * ac.cz_q * qc, 0.0],  # Eq. 26
+        [kx * cx_u / ac.airspeed, kx * ac.cx_alpha, 0.0, -ac.gravity],  # Eq. 25
+        [kz * cz_u / ac.airspeed, kz * cz_alpha, 1 + kz * ac.cz_q * qc, 0.0],  # Eq. 26
         [km * ac.cm_u / ac.airspeed, km * cm_alpha, km * ac.cm_q * qc, 0.0],  # Eq. 27
         [0.0, 0.0, 1.0, 0.0],  # Eq. 28
     ])
@@ -107,6 +122,10 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
                            max_iterations=60, method="direct"):
     """Simulate Eq. 25-28 from rest with Duhamel integrals of the indicial functions.
 
+    The aircraft's complete-equation terms (``lift_coefficient``,
+    ``drag_coefficient``, ``thrust_speed_exponent``, the speed derivatives)
+    enter as in :func:`unsteady_ss.longitudinal_model`.
+
     Parameters
     ----------
     aircraft : Aircraft
@@ -116,8 +135,9 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
         Elevator deflection [rad], linear between samples.
     kernels : dict, optional
         Normalised indicial functions ``{"wing": callable, "tail": callable,
-        "downwash": SingularIndicial}`` (each -> 1); default the exact
-        Eq. 12, Eq. 14 and Eq. 13 for this aircraft.
+        "downwash": SingularIndicial}`` (each -> 1, checked at
+        :data:`KERNEL_FINAL_S` half-chords); default the exact Eq. 12,
+        Eq. 14 and Eq. 13 for this aircraft.
     tol : float
         Relative change of alpha that ends the iteration.
     max_iterations : int
@@ -195,6 +215,13 @@ def _deficiency_kernels(geo, kernels):
         raise TypeError("kernels['wing'] and kernels['tail'] must be callable")
     if not isinstance(down, SingularIndicial):
         raise TypeError("kernels['downwash'] must be a SingularIndicial")
+    far = np.array([KERNEL_FINAL_S])
+    for key, final in (("wing", wing(far)), ("tail", tail(far)),
+                       ("downwash", down.regular(far) + down.strength / (far - down.location))):
+        value = np.asarray(final, dtype=float).ravel()
+        if value.size != 1 or not abs(value[0] - 1.0) <= KERNEL_FINAL_ATOL:
+            raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending "
+                             f"to 1); got {value!r} at s = {KERNEL_FINAL_S:g} half-chords")
     return (lambda x: np.asarray(wing(x)) - 1.0,
             lambda x: np.asarray(tail(x)) - 1.0,
             SingularIndicial(lambda x: np.asarray(down.regular(x)) - 1.0, down.location,
