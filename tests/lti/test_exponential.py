@@ -212,7 +212,11 @@ def test_fit_rejects_malformed_rate_bounds():
 
 def test_model_laplace_at_zero_and_bad_p():
     assert MODEL.laplace(0.0) == complex(np.inf)
-    assert ExponentialModel(0.0, [0.1], [1.0]).laplace(0.0) == 0
+    # c0 = 0: phi_bar(0) is the integral of phi over s >= 0 (scipy quadrature), not 0
+    decaying = ExponentialModel(0.0, [0.1, -0.4], [1.0, 0.25])
+    area = integrate.quad(lambda x: float(decaying(x)), 0, np.inf, epsabs=1e-13)[0]
+    assert decaying.laplace(0.0) == pytest.approx(area, rel=1e-10)
+    assert decaying.laplace([0.0, 1e-9])[1] == pytest.approx(area, rel=1e-7)  # continuous there
     with pytest.raises(TypeError, match="p must be complex numbers"):
         MODEL.transfer_function("a")
     with pytest.raises(ValueError, match="p must be finite"):

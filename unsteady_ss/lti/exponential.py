@@ -179,14 +179,19 @@ class ExponentialModel:
         ----------
         p : array_like of complex
             Laplace variable of half-chord time (``p = i omega`` with
-            ``omega`` the reduced frequency). ``p = 0`` gives inf.
+            ``omega`` the reduced frequency). ``p = 0`` gives inf (or
+            ``-sum a_i / b_i``, the integral of ``phi``, when ``c0 = 0``).
         """
         p = as_complex_array(p, "p")
         with np.errstate(divide="ignore", invalid="ignore"):
             out = self.final_value / p - np.sum(
                 self.amplitudes / (p[..., None] + self.rates), axis=-1
             )
-        return np.where(p == 0, complex(np.inf) if self.final_value else 0j, out)
+        # p = 0: c0/p is infinite unless c0 = 0, and then phi_bar(0) = -sum a_i/b_i
+        # (the integral of phi over s >= 0), not 0
+        at_zero = complex(np.inf) if self.final_value else complex(
+            -np.sum(self.amplitudes / self.rates))
+        return np.where(p == 0, at_zero, out)
 
     def transfer_function(self, p):
         """``C(p)/alpha(p) = c0 - sum a_i p / (p + b_i)`` of the Duhamel operator (Eq. 8).
