@@ -210,3 +210,45 @@ def test_bad_arguments_are_refused():
     with pytest.raises(TypeError, match="name must be a nonempty string"):
         connect_blocks([block], ["r"], ["y"], "")
 
+
+
+def test_a_single_block_not_in_a_list_is_refused_naming_blocks():
+    with pytest.raises(TypeError, match="blocks must be a list of control.StateSpace"):
+        connect_blocks(gain_block(1.0, "r", "y", "g"), ["r"], ["y"], "single")
+
+
+def test_blocks_of_different_time_bases_are_refused_and_a_common_one_is_kept():
+    # A half-chord lag feeding a lag in seconds would read its rates 2U/c off.
+    wing = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
+                                         time_base="half_chords", name="wing")
+    lag = us.JONES_WAGNER.to_statespace(input_name="CL", output_name="z", airspeed=50.0,
+                                        chord=1.5, name="lag")
+    with pytest.raises(ValueError, match="blocks must share one time base.*'wing'.*'lag'"):
+        connect_blocks([wing, lag], ["alpha"], ["z"], "mixed")
+    # all in seconds (gains record none and agree with any): the result says seconds
+    wing_s = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
+                                           airspeed=50.0, chord=1.5, name="wing")
+    both = connect_blocks([wing_s, lag, gain_block(2.0, "z", "y", "g")], ["alpha"], ["y"], "s")
+    assert us.time_base_of(both) == "seconds"
+    assert us.time_base_of(connect_blocks([wing], ["alpha"], ["CL"], "h")) == "half_chords"
+    assert us.time_base_of(connect_blocks([gain_block(2.0, "r", "y", "g")], ["r"], ["y"],
+                                          "g")) is None
+
+
+@pytest.mark.parametrize("value", [np.nan, np.inf, True, "2", [1.0, 2.0]])
+def test_gain_block_refuses_a_gain_that_is_not_a_finite_number(value):
+    with pytest.raises((TypeError, ValueError), match="value must be"):
+        gain_block(value, "r", "y", "g")
+
+
+def test_gain_and_summing_blocks_refuse_bad_signal_names():
+    with pytest.raises(TypeError, match="input_name must be a nonempty string"):
+        gain_block(1.0, 1, "y", "g")
+    # a string is not a list of names: list("ab") would sum signals 'a' and 'b'
+    with pytest.raises(TypeError, match="inputs must be a list of signal names"):
+        summing_block("ab", "y", "s")
+    with pytest.raises(TypeError, match="inputs must be a nonempty string"):
+        summing_block(["a", 2], "y", "s")
+    with pytest.raises(ValueError, match="inputs must name at least one signal"):
+        summing_block([], "y", "s")
+    assert summing_block(("a", "-b"), "y", "s").D.tolist() == [[1.0, -1.0]]  # valid: a - b

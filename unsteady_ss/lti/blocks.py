@@ -13,7 +13,8 @@ from __future__ import annotations
 import control
 import numpy as np
 
-from .._timebase import time_scale_factor
+from .._timebase import TIME_BASE_ATTRIBUTE, mark_time_base, time_base_of, time_scale_factor
+from .._validation import as_finite_scalar
 
 __all__ = ["connect_blocks", "gain_block", "signal_name", "summing_block", "time_scale_factor"]
 
@@ -39,17 +40,34 @@ def gain_block(value, input_name, output_name, name):
     Parameters
     ----------
     value : float
-        The gain.
+        The gain (finite).
     input_name, output_name, name : str
         Signal names and system name.
     """
-    return control.ss([], [], [], [[value]], inputs=[input_name], outputs=[output_name],
-                      name=name)
+    value = as_finite_scalar(value, "value")
+    return control.ss([], [], [], [[value]], inputs=[signal_name(input_name, "input_name")],
+                      outputs=[signal_name(output_name, "output_name")],
+                      name=signal_name(name, "name"))
 
 
 def summing_block(inputs, output, name):
-    """``control.summing_junction``: a ``"-x"`` input enters with a minus sign."""
-    return control.summing_junction(inputs=list(inputs), output=output, name=name)
+    """``control.summing_junction``: a ``"-x"`` input enters with a minus sign.
+
+    Parameters
+    ----------
+    inputs : sequence of str
+        The summed signals (a string alone is refused: ``list("ab")`` would
+        sum ``a`` and ``b``).
+    output, name : str
+        Output signal and system name.
+    """
+    if isinstance(inputs, str) or not hasattr(inputs, "__iter__"):
+        raise TypeError(f"inputs must be a list of signal names; got {inputs!r}")
+    inputs = [signal_name(label, "inputs") for label in inputs]
+    if not inputs:
+        raise ValueError("inputs must name at least one signal; got none")
+    return control.summing_junction(inputs=inputs, output=signal_name(output, "output"),
+                                    name=signal_name(name, "name"))
 
 
 def connect_blocks(blocks, inputs, outputs, name):
@@ -89,15 +107,20 @@ def connect_blocks(blocks, inputs, outputs, name):
     -------
     control.StateSpace
         Continuous; its states are the blocks' own labels, in block order.
+        It records the time base (:func:`unsteady_ss.time_base_of`) that
+        the blocks record (blocks recording none, such as gains, agree with
+        any).
 
     Raises
     ------
     ValueError
         For a block input fed by nothing, a block output used nowhere, an
         output name given by two blocks, an unknown external signal, a
-        repeated name, or a singular algebraic loop, naming the signals.
+        repeated name, a singular algebraic loop, naming the signals, or
+        blocks recorded in different time bases (seconds and half-chords).
     """
     blocks = _checked_blocks(blocks)
+    time_base = _common_time_base(blocks)
     inputs, outputs = _name_list(inputs, "inputs"), _name_list(outputs, "outputs")
     name = signal_name(name, "name")
     a, b, c, d = _stacked_matrices(blocks)
@@ -111,12 +134,34 @@ def connect_blocks(blocks, inputs, outputs, name):
     feed_x, feed_w = gain[:, :a.shape[0]], gain[:, a.shape[0]:]  # u = feed_x x + feed_w w
     rows = [out_labels.index(label) for label in outputs]
     states = [label for block in blocks for label in block.state_labels]
-    return control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
-                      states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
+    sys = control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
+                     states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
+    return sys if time_base is None else mark_time_base(sys, time_base)
+
+
+def _common_time_base(blocks):
+    """The one time base the blocks record (None if none does); refuse a mixture.
+
+    A block in half-chord time connected to one in seconds would read its
+    rates in the wrong unit (by ``2U/c``), a plausible but wrong model.
+    """
+    recorded = {}
+    for block in blocks:
+        if time_base_of(block) is not None:
+            recorded.setdefault(time_base_of(block), block.name)
+    if len(recorded) > 1:
+        raise ValueError("blocks must share one time base; got " + ", ".join(
+            f"{base!r} (block {owner!r})" for base, owner in recorded.items())
+            + f" (attribute {TIME_BASE_ATTRIBUTE!r}): build them all in seconds or all in "
+            "half-chord time")
+    return next(iter(recorded), None)
 
 
 def _checked_blocks(blocks):
     """The blocks as a list of continuous ``control.StateSpace`` with distinct names."""
+    if isinstance(blocks, control.StateSpace) or not hasattr(blocks, "__iter__"):
+        raise TypeError(f"blocks must be a list of control.StateSpace; got "
+                        f"{type(blocks).__name__} (put a single block in a list)")
     blocks = list(blocks)
     if not blocks:
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
