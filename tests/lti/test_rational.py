@@ -33,6 +33,19 @@ def test_rational_model_step_response_matches_control(ei_term_fit):
     assert np.allclose(fit.model.step_response(s), ref, rtol=1e-9, atol=1e-12)
 
 
+@pytest.mark.parametrize("s, error, match", [
+    ([-1.0, 0.0, 1.0], ValueError, "s must be >= 0"),  # gave the growing exp(-q s) branch
+    ([np.nan], ValueError, "s must be finite"),  # gave nan
+    ("1", TypeError, "s must be real numbers"),
+])
+def test_rational_model_step_response_refuses_times_before_the_step(s, error, match):
+    model = RationalModel(0.5, [-1.0], [1.0], [], [])
+    with pytest.raises(error, match=match):
+        model.step_response(s)
+    # valid times: d + (r/q)(e^{q s} - 1) by hand (module docstring), 0.5 + 1 - e^{-s}
+    assert model.step_response([0.0, 2.0]) == pytest.approx([0.5, 1.5 - np.exp(-2.0)])
+
+
 def test_rational_model_rejects_bad_poles_and_residues():
     with pytest.raises(ValueError, match=r"real_poles must be < 0 \(stable\); got 0.1"):
         RationalModel(0.0, [0.1], [1.0], [], [])

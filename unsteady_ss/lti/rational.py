@@ -127,7 +127,7 @@ class RationalModel:
         s : array_like
             Times >= 0.
         """
-        s = np.asarray(s, dtype=float)
+        s = as_float_array(s, "s", allow_empty=True, nonnegative=True)  # causal: no s < 0
         out = np.full(s.shape, self.constant)
         for q, r in zip(self.real_poles, self.real_residues, strict=True):
             out = out + (r / q) * np.expm1(q * s)
