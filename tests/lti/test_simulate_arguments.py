@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
+from unsteady_ss.lti import foh_matrices, simulate_with_sensitivities
 
 SYS = control.ss([[-1.0, 0.0], [1.0, -2.0]], [[1.0], [0.0]], [[0.0, 1.0]], [[0.0]])
 U = np.zeros((50, 1))
@@ -60,3 +61,66 @@ def test_simulate_of_a_static_gain_and_a_1d_input():
     gain = control.ss([], [], [], [[3.0]])
     assert np.array_equal(us.simulate(gain.A, gain.B, gain.C, gain.D, [1.0, 2.0], 0.1)[:, 0],
                           [3.0, 6.0])
+
+
+def _sensitivity_args(**changes):
+    a, b, c, d = (np.asarray(m, dtype=float) for m in (SYS.A, SYS.B, SYS.C, SYS.D))
+    args = {"a": a, "b": b, "c": c, "d": d,
+            "derivs": [(np.ones_like(a), np.zeros_like(b), np.zeros_like(c), np.zeros_like(d))],
+            "u": U, "dt": 0.05, "x0": None, "n_x0": 1}
+    args.update(changes)
+    return args
+
+
+@pytest.mark.parametrize("changes, error, match", [
+    ({"dt": 0.0}, ValueError, "dt must be > 0"),  # gave all-zero outputs and sensitivities
+    ({"dt": -0.05}, ValueError, "dt must be > 0"),  # ran the model backwards
+    ({"dt": np.nan}, ValueError, "dt must be finite"),
+    ({"n_x0": 3}, ValueError, "n_x0 must be <= 2"),  # a numpy broadcasting error
+    ({"n_x0": -1}, ValueError, "n_x0 must be >= 0"),
+    ({"n_x0": True}, TypeError, "n_x0 must be an integer"),
+    ({"u": U[:, 0]}, TypeError, "u must be a 2-D float ndarray"),  # an IndexError
+    ({"u": np.zeros((50, 2))}, ValueError, r"u must have shape \(N, 1\)"),
+    ({"a": [[-1.0, 0.0], [1.0, -2.0]]}, TypeError, "a must be a 2-D float ndarray"),
+    ({"c": np.ones((1, 3))}, ValueError, r"c must have shape \(1, 2\)"),
+    ({"x0": np.zeros(3)}, ValueError, r"x0 must be None or have shape \(2,\)"),
+    ({"derivs": [(np.eye(3), SYS.B, SYS.C, SYS.D)]}, ValueError, r"derivs\[0\] must be"),
+])
+def test_simulate_with_sensitivities_refuses_bad_arguments_naming_them(changes, error, match):
+    with pytest.raises(error, match=match):
+        simulate_with_sensitivities(**_sensitivity_args(**changes))
+
+
+def test_simulate_with_sensitivities_of_valid_arguments_matches_simulate():
+    # the output equals simulate's (a second implementation); dy/dx0_1 is the
+    # free response from x0 = e_1, also by simulate
+    y, sens = simulate_with_sensitivities(**_sensitivity_args())
+    a, b, c, d = (np.asarray(m, dtype=float) for m in (SYS.A, SYS.B, SYS.C, SYS.D))
+    assert np.allclose(y, us.simulate(a, b, c, d, U, 0.05), rtol=1e-12, atol=1e-15)
+    free = us.simulate(a, b, c, d, np.zeros_like(U), 0.05, x0=[1.0, 0.0])
+    assert np.allclose(sens[1], free, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("changes, error, match", [
+    ({"dt": 0.0}, ValueError, "dt must be > 0"),
+    ({"dt": -0.1}, ValueError, "dt must be > 0"),  # gave exp(-A |dt|), a backward step
+    ({"dt": np.nan}, ValueError, "dt must be finite"),  # a FloatingPointError 'overflows'
+    ({"a": [[-1.0]]}, ValueError, "a must be square"),  # a numpy broadcasting error
+    ({"b": [[1.0, 0.0]]}, ValueError, "a must be square"),
+    ({"a": [[np.inf, 0.0], [0.0, -1.0]]}, ValueError, "a must be finite"),
+])
+def test_foh_matrices_refuses_bad_arguments_naming_them(changes, error, match):
+    args = {"a": SYS.A, "b": SYS.B, "dt": 0.05}
+    args.update(changes)
+    with pytest.raises(error, match=match):
+        foh_matrices(**args)
+
+
+def test_foh_matrices_of_a_first_order_lag_match_the_closed_form():
+    # x' = -x + u: Phi = e^{-dt}, G1 = 1 - e^{-dt}, G2 = (dt - 1 + e^{-dt}) / dt
+    # (the integral of e^{-(dt - tau)} tau / dt over one interval, by hand)
+    dt = 0.3
+    phi, g1, g2 = foh_matrices([[-1.0]], [[1.0]], dt)
+    e = np.exp(-dt)
+    assert np.allclose([phi[0, 0], g1[0, 0], g2[0, 0]], [e, 1 - e, (dt - 1 + e) / dt],
+                       rtol=1e-13)

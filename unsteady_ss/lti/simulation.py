@@ -23,7 +23,7 @@ from scipy import linalg, signal
 from scipy.linalg import lapack
 
 from .._threads import single_blas_thread
-from .._validation import as_float_array, as_positive_scalar
+from .._validation import as_float_array, as_int, as_positive_scalar
 
 __all__ = ["block_diagonal_basis", "foh_matrices", "prefix_powers", "prefix_recursion", "simulate",
            "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
@@ -84,7 +84,31 @@ def foh_matrices(a, b, dt):
 
     ``exp([[A, B, 0], [0, 0, I/dt], [0, 0, 0]] dt) = [[Phi, G1, G2], ...]``;
     ``x_{k+1} = Phi x_k + (G1 - G2) u_k + G2 u_{k+1}``.
+
+    Parameters
+    ----------
+    a : array_like, shape (n, n)
+        State matrix, finite, in the time unit of `dt`.
+    b : array_like, shape (n, m)
+        Input matrix, finite.
+    dt : float
+        Sample interval, > 0.
+
+    Returns
+    -------
+    tuple of ndarray
+        ``Phi (n, n)``, ``G1 (n, m)``, ``G2 (n, m)``.
     """
+    a = as_float_array(a, "a", ndim=2)
+    b = as_float_array(b, "b", allow_empty=True, ndim=2)
+    if a.shape[0] != a.shape[1] or b.shape[0] != a.shape[0]:
+        raise ValueError(f"a must be square (n, n) and b (n, m) with the same n; got "
+                         f"{a.shape} and {b.shape}")
+    return _foh_matrices(a, b, as_positive_scalar(dt, "dt"))
+
+
+def _foh_matrices(a, b, dt):
+    """:func:`foh_matrices` of validated arguments."""
     n, m = b.shape
     big = np.zeros((n + 2 * m, n + 2 * m), dtype=np.result_type(a, b, float))
     big[:n, :n] = a * dt
@@ -282,7 +306,7 @@ def simulate(a, b, c, d, u, dt, x0=None):
     n, n_samples = a.shape[0], u.shape[0]
     if n == 0:
         return u @ d.T
-    phi, g1, g2 = foh_matrices(a, b, dt)
+    phi, g1, g2 = _foh_matrices(a, b, dt)
     powers = _prefix_plan(phi, n_samples)
     if powers is not None:  # a short record: the basis costs more than it saves
         with np.errstate(over="ignore", invalid="ignore"):
@@ -533,9 +557,13 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
 
     Raises
     ------
+    ValueError, TypeError
+        For a `dt` that is not > 0, arrays of inconsistent shapes or a bad
+        `n_x0` (naming the argument; values are not checked again).
     FloatingPointError
         If the response overflows.
     """
+    dt = _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0)
     n, n_samples = a.shape[0], u.shape[0]
     if n == 0:  # a static gain: y_theta = D_theta u
         return u @ d.T, [u @ dd.T for _, _, _, dd in derivs]
@@ -556,6 +584,39 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
                              chunk)  # (n, N, P)
         sens = _checked(_sensitivity_outputs(c, xs, derivs, x, u))  # (q, N, P)
     return _checked(outs), [sens[:, :, i].T for i in range(sens.shape[2])]
+
+
+def _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0):
+    """The checks of :func:`simulate_with_sensitivities` that cost no pass over the data.
+
+    Its arrays come validated from the evaluator; what is checked here are
+    their types and shapes, `dt` (0 gave zeros, < 0 a backward run) and
+    `n_x0`. Returns `dt` as a float.
+    """
+    arrays = {"a": a, "b": b, "c": c, "d": d, "u": u}
+    for name, arr in arrays.items():
+        if not isinstance(arr, np.ndarray) or arr.ndim != 2 or arr.dtype.kind != "f":
+            raise TypeError(f"{name} must be a 2-D float ndarray (validated, e.g. by "
+                            f"system_matrices); got {type(arr).__name__} "
+                            f"{getattr(arr, 'shape', '')}")
+    n, m = b.shape
+    shapes = {"a": (n, n), "b": (n, m), "c": (c.shape[0], n), "d": (c.shape[0], m)}
+    for name, shape in shapes.items():
+        if arrays[name].shape != shape:
+            raise ValueError(f"{name} must have shape {shape}; got {arrays[name].shape}")
+    if u.shape[1] != m:
+        raise ValueError(f"u must have shape (N, {m}) (one column per input); got {u.shape}")
+    if x0 is not None and np.shape(x0) != (n,):
+        raise ValueError(f"x0 must be None or have shape ({n},); got {np.shape(x0)}")
+    as_int(n_x0, "n_x0", minimum=0, maximum=n)
+    if isinstance(derivs, (str, bytes)) or not hasattr(derivs, "__iter__"):
+        raise TypeError(f"derivs must be a list of (A, B, C, D) derivatives; got {derivs!r}")
+    for i, deriv in enumerate(derivs):
+        if len(deriv) != 4 or any(np.shape(x) != arrays[k].shape
+                                  for x, k in zip(deriv, "abcd", strict=True)):
+            raise ValueError(f"derivs[{i}] must be (A_theta, B_theta, C_theta, D_theta) of the "
+                             f"shapes of a, b, c, d; got {[np.shape(x) for x in deriv]}")
+    return as_positive_scalar(dt, "dt")
 
 
 #: Samples per pass of the sensitivity equations' prefix recursion: records
@@ -595,7 +656,7 @@ def _pair_discretisations(a, b, derivs, dt):
     n, m = b.shape
     p = len(derivs)
     if p == 0:
-        phi, g1, g2 = foh_matrices(a, b, dt)
+        phi, g1, g2 = _foh_matrices(a, b, dt)
         return phi, np.hstack([g1 - g2, g2]), np.zeros((0, n, n + 2 * m))
     joint = n * (1 + p) + 2 * m <= JOINT_EXPM_MAX_ORDER
     width = n * (1 + p) if joint else 2 * n  # the states of the exponentiated system
