@@ -289,3 +289,19 @@ def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(
     assert np.max(np.abs(y - y_ref)) <= 1e-12 * np.max(np.abs(y_ref))
     for got, ref in zip(sens, sens_ref, strict=True):
         assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+
+
+def test_prefix_recursion_refuses_powers_of_another_matrix_or_too_few():
+    # z_{k+1} = 0.5 z_k + 1 from 0: z_k = 2 (1 - 0.5^k) (geometric sum, by hand).
+    # Powers of another matrix, or too few, returned a plausible wrong record.
+    from unsteady_ss.lti.simulation import prefix_powers, prefix_recursion
+    phi, forcing, start = np.array([[0.5]]), np.ones((1, 6, 1)), np.zeros((1, 1))
+    with pytest.raises(ValueError, match="whose first is not phi"):
+        prefix_recursion(phi, forcing, start, powers=[np.eye(1)] * 3)
+    with pytest.raises(ValueError, match="3 powers"):
+        prefix_recursion(phi, forcing, start, powers=prefix_powers(phi, 4))
+    with pytest.raises(TypeError, match="powers must be the list"):
+        prefix_recursion(phi, forcing, start, powers=phi)
+    for powers in (None, prefix_powers(phi, 6), prefix_powers(phi, 50)):  # more are fine
+        z = prefix_recursion(phi, forcing, start, powers=powers)[0, :, 0]
+        assert np.allclose(z, 2 * (1 - 0.5 ** np.arange(6)), rtol=1e-15)

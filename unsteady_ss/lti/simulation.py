@@ -749,7 +749,25 @@ def prefix_recursion(phi, forcing, start, powers=None):
     if phi.shape != (n, n) or start.shape != (n, n_cols):
         raise ValueError(f"phi must be ({n}, {n}) and start ({n}, {n_cols}) for forcing of shape "
                          f"{forcing.shape}; got {phi.shape} and {start.shape}")
+    if powers is not None:
+        _check_powers(phi, powers, forcing.shape[1])
     return _prefix(phi, forcing, start, powers)
+
+
+def _check_powers(phi, powers, n_samples):
+    """Refuse `powers` that are not :func:`prefix_powers` of `phi` for `n_samples` or more.
+
+    Powers of another matrix, or too few of them (the sums would stop short
+    of the record's start), give a plausible but wrong recursion.
+    """
+    needed = len(prefix_powers(np.zeros((0, 0)), n_samples))  # one per doubling step
+    if isinstance(powers, (str, bytes, np.ndarray)) or not hasattr(powers, "__len__"):
+        raise TypeError(f"powers must be the list prefix_powers(phi, N); got {powers!r}")
+    if len(powers) < needed or (needed and not np.array_equal(powers[0], phi)):
+        raise ValueError(f"powers must be prefix_powers(phi, N) for N >= {n_samples} samples "
+                         f"({needed} powers, the first phi itself); got {len(powers)} powers"
+                         + ("" if not len(powers) or np.array_equal(powers[0], phi)
+                            else " whose first is not phi"))
 
 
 def _chunked_prefix(phi, forcing, start, powers, chunk):
