@@ -12,6 +12,9 @@ import numpy as np
 import pytest
 from scipy import integrate, linalg, special
 
+import unsteady_ss as us
+from unsteady_ss.lti import connect_blocks
+
 from unsteady_ss.aero.turbulence import (
     NOISE_INTENSITY,
     VON_KARMAN_BAND,
@@ -173,3 +176,17 @@ def test_sigma_zero_is_still_air_for_the_psd_and_both_filters():
                                       0.0)
     for shaping in (dryden_filter(0.0, LENGTH, AIRSPEED), von_karman_filter(0.0, LENGTH, AIRSPEED)):
         np.testing.assert_array_equal(np.abs(np.asarray(shaping(1j * omega)).ravel()), 0.0)
+
+
+@pytest.mark.parametrize("make", [dryden_filter, von_karman_filter])
+def test_filters_record_that_they_run_in_seconds(make):
+    # tau = L / U [s]: the filter's rates are per second. Unrecorded, it could
+    # be connected to half-chord models (rates 2U/c off) without a word.
+    sys = make(2.0, 533.0, 73.2)
+    assert us.time_base_of(sys) == "seconds"
+    wing = us.JONES_WAGNER.to_statespace(input_name="w_gust", output_name="CL",
+                                         time_base="half_chords", name="wing")
+    with pytest.raises(ValueError, match="blocks must share one time base"):
+        connect_blocks([sys, wing], ["noise"], ["CL"], "mixed")
+    with pytest.raises(TypeError, match="name must be a nonempty string"):
+        make(2.0, 533.0, 73.2, name=3)

@@ -96,7 +96,9 @@ import control
 import numpy as np
 from scipy import optimize, special
 
+from .._timebase import mark_time_base
 from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
+from ..lti.blocks import signal_name
 
 __all__ = [
     "MAX_SIGMA",
@@ -234,10 +236,10 @@ def _filter(numerator, denominator, gain, tau, name):
     """
     unit = control.tf2ss(control.tf(np.asarray(numerator)[::-1], np.asarray(denominator)[::-1]))
     n = unit.nstates
-    return control.ss(np.asarray(unit.A) / tau, np.asarray(unit.B) / tau,
-                      gain * np.asarray(unit.C), gain * np.asarray(unit.D), inputs=["noise"],
-                      outputs=["w_gust"], states=[f"w_gust_lag{i + 1}" for i in range(n)],
-                      name=name)
+    return mark_time_base(control.ss(
+        np.asarray(unit.A) / tau, np.asarray(unit.B) / tau, gain * np.asarray(unit.C),
+        gain * np.asarray(unit.D), inputs=["noise"], outputs=["w_gust"],
+        states=[f"w_gust_lag{i + 1}" for i in range(n)], name=name), "seconds")
 
 
 def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
@@ -261,7 +263,8 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
         PSD 1: Eq. T4), output ``w_gust`` [m/s], states ``w_gust_lag1``
         (``n / (1 + tau s)``) and ``w_gust_lag2`` (``n / (1 + tau s)^2``).
         ``|H(i omega)|^2`` equals :func:`turbulence_psd` (``"dryden"``)
-        exactly (Eq. T5); no feedthrough.
+        exactly (Eq. T5); no feedthrough. In seconds: its attribute
+        ``time_base`` is ``"seconds"`` (:func:`unsteady_ss.time_base_of`).
 
     Examples
     --------
@@ -276,12 +279,14 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     """
     sigma = _sigma(sigma)
     tau = _time_constant(length_scale, airspeed)
+    name = signal_name(name, "name")
     gain = sigma * np.sqrt(tau / np.pi)  # (T5)
     a = np.array([[-1.0, 0.0], [1.0, -1.0]]) / tau  # two cascaded lags 1/(1 + tau s)
     b = np.array([[1.0 / tau], [0.0]])
     c = gain * np.array([[np.sqrt(3.0), 1.0 - np.sqrt(3.0)]])  # (T5), partial fractions
-    return control.ss(a, b, c, [[0.0]], inputs=["noise"], outputs=["w_gust"],
-                      states=["w_gust_lag1", "w_gust_lag2"], name=name)
+    return mark_time_base(control.ss(a, b, c, [[0.0]], inputs=["noise"], outputs=["w_gust"],
+                                     states=["w_gust_lag1", "w_gust_lag2"], name=name),
+                          "seconds")  # rates per second (tau = L / U [s])
 
 
 def _fit_residual(params, x, target, order):
@@ -362,11 +367,13 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
         Input ``noise`` (unit intensity, Eq. T4), output ``w_gust`` [m/s],
         states ``w_gust_lag1 ...``; ``|H(0)|^2`` equals ``Phi_K(0)``. Its
         error against :func:`turbulence_psd` is :func:`von_karman_error`.
+        In seconds (attribute ``time_base``, :func:`unsteady_ss.time_base_of`).
     """
     sigma = _sigma(sigma)
     tau = _time_constant(length_scale, airspeed)
     as_choice(method, "method", VON_KARMAN_METHODS)
     order = as_int(order, "order", minimum=1, maximum=_MAX_FIT_ORDER)
+    name = signal_name(name, "name")
     num, den = _coefficients(order, method)
     return _filter(num, den, sigma * np.sqrt(tau / np.pi), tau, name)  # (T6)
 
