@@ -157,6 +157,24 @@ def test_pade_delay_statespace_says_its_time_base():
     assert np.allclose(h_sec, np.exp(-1j * k * 8.0), atol=2e-3)
 
 
+def test_pade_delay_fit_refuses_bad_frequencies_and_names():
+    fit = us.fit_pade_delay(8.0)
+    # nan gave nan; a string a numpy error naming nothing
+    for omega, error, match in ((np.nan, ValueError, "omega must be finite"),
+                                ("0.1", TypeError, "omega must be real numbers")):
+        with pytest.raises(error, match=match):
+            fit.frequency_response(omega)
+    with pytest.raises(TypeError, match="input_name must be a nonempty string"):
+        fit.to_statespace(input_name=1, output_name="b", state_prefix="d",
+                          time_base="half_chords")
+    # valid omega (lists too): |P(i omega)| = 1 for a Pade approximant of a delay
+    # (numerator and denominator mirror each other), the phase near -omega tau
+    response = fit.frequency_response([0.0, 0.1, 0.3])
+    assert np.allclose(np.abs(response), 1.0, rtol=1e-12)
+    assert np.allclose(response, np.exp(-1j * np.array([0.0, 0.1, 0.3]) * 8.0),
+                       atol=fit.max_error)
+
+
 def test_gust_downwash_step_against_duhamel_of_the_exact_kernel():
     # eps_gust per alpha_gust, airframe fixed, against the exact kernel (P3):
     # the step's Duhamel integral is the kernel itself; a smooth 1 - cos

@@ -82,8 +82,8 @@ from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
 from .._timebase import mark_time_base, resolve_time_base
-from .._validation import as_flag, as_in_range, as_int, as_positive_scalar
-from ..lti.blocks import gain_block, summing_block
+from .._validation import as_flag, as_float_array, as_in_range, as_int, as_positive_scalar
+from ..lti.blocks import gain_block, signal_name, summing_block
 from ..lti.exponential import ExponentialModel, fit_exponentials
 from .exponential_integral import ei_fit_options, fit_ei_term
 from .gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
@@ -167,8 +167,9 @@ class PadeDelayFit:
         -------
         ndarray of complex
         """
+        omega = as_float_array(omega, "omega", allow_empty=True)
         num, den = control.pade(self.delay, self.order)
-        p = 1j * np.asarray(omega, dtype=float)
+        p = 1j * omega
         return np.polyval(num, p) / np.polyval(den, p)
 
     def to_statespace(self, *, input_name, output_name, state_prefix, airspeed=None, chord=None,
@@ -196,6 +197,9 @@ class PadeDelayFit:
         -------
         control.StateSpace
         """
+        input_name = signal_name(input_name, "input_name")
+        output_name = signal_name(output_name, "output_name")
+        state_prefix = signal_name(state_prefix, "state_prefix")
         time_base, scale = resolve_time_base(time_base, airspeed, chord)
         num, den = control.pade(self.delay, self.order)
         sys = control.ss(control.tf(num, den))
