@@ -19,6 +19,7 @@ from unsteady_ss import (
     constants_fit_errors,
     fit_wing_tail_constants,
     tail_downwash_indicial,
+    tail_downwash_singularity,
     tail_lift_indicial,
 )
 
@@ -54,6 +55,17 @@ def test_downwash_model_is_eq16_as_printed():
     literal = 1 - c.f / (7.29 / 2 - 1 - s / 2) - c.g * np.exp(-c.h * s)
     assert np.allclose(c.downwash_model(7.29)(s), literal, rtol=1e-13)
     assert np.allclose(c.tail_lift_model()(s), 1 - c.a * np.exp(-c.b * s), rtol=1e-14)
+
+
+@pytest.mark.parametrize("tail_arm, x0", [(1.5, 1.0), (2.0, 1.0), (3.0, 2.5)])
+def test_downwash_model_refuses_a_tail_the_shed_vortex_never_passes(tail_arm, x0):
+    # s* = tail_arm - 1 - x0 <= 0: Eq. 16 would get a pole at s <= 0 (for
+    # tail_arm = 1.5 a term 2f/(s + 0.5) of 5 at s = 0), which
+    # WingTailGeometry and tail_downwash_singularity refuse
+    with pytest.raises(ValueError, match="tail_arm must be > 1 \\+ x0"):
+        PAPER_CONSTANTS.downwash_model(tail_arm, x0)
+    with pytest.raises(ValueError, match="tail_arm must"):
+        tail_downwash_singularity(6.0, tail_arm, x0)
 
 
 def test_moments_method_matches_value_at_zero_and_area():

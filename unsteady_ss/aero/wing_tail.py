@@ -182,9 +182,19 @@ class WingTailConstants:
         Returns
         -------
         SingularIndicial
+
+        Raises
+        ------
+        ValueError
+            If ``tail_arm <= 1 + x0``: the pole would lie at ``s* <= 0``,
+            where Eq. 16 has none (as for :class:`WingTailGeometry` and
+            :func:`unsteady_ss.tail_downwash_singularity`).
         """
         tail_arm = as_tail_arm(tail_arm)
         x0 = as_positive_scalar(x0, "x0")
+        if tail_arm <= 1.0 + x0:
+            raise ValueError(f"tail_arm must be > 1 + x0 = {1.0 + x0!r} wing half-chords (the "
+                             f"shed vortex must pass the tail, s* > 0); got {tail_arm!r}")
         return SingularIndicial(self.downwash_lag_model(), tail_arm - 1.0 - x0,
                                 2.0 * self.f)  # Eq. 16, pole term
 
