@@ -188,8 +188,11 @@ def test_indicial_downwash_against_independent_principal_value_transform():
 def test_statespace_method_guards_its_band_and_units():
     with pytest.raises(ValueError, match="omega must lie in the model's band"):
         plunge_tail_lift([2.0], CFG, "statespace")
-    with pytest.raises(TypeError, match="do not give airspeed or chord"):
+    with pytest.raises(TypeError, match="do not give airspeed, chord or time_base"):
         plunge_tail_lift([0.1], CFG, "statespace", airspeed=70.0, chord=1.7)
+    # time_base was passed on twice: "got multiple values for keyword argument"
+    with pytest.raises(TypeError, match="do not give airspeed, chord or time_base"):
+        plunge_tail_lift([0.1], CFG, "statespace", time_base="half_chords")
     wide = plunge_tail_lift([2.0], CFG, "statespace", band=(0.0, 2.5), ei_max_order=24)
     assert abs(wide[0] - plunge_tail_lift([2.0], CFG)[0]) < 0.01 * abs(plunge_tail_lift([2.0], CFG)[0])
 

@@ -299,9 +299,9 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
         return _eq17(omega, config)
     if method == "indicial":
         return _indicial(omega, config)
-    if "airspeed" in model_options or "chord" in model_options:
+    if {"airspeed", "chord", "time_base"} & set(model_options):
         raise TypeError("omega is a reduced frequency: the 'statespace' method evaluates the "
-                        "model in half-chord time; do not give airspeed or chord")
+                        "model in half-chord time; do not give airspeed, chord or time_base")
     band = ei_fit_options(model_options.get("band", EI_BAND))["band"]
     if omega.size and np.max(omega) > band[1]:
         raise ValueError(
