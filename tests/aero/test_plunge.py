@@ -193,6 +193,10 @@ def test_statespace_method_guards_its_band_and_units():
     # time_base was passed on twice: "got multiple values for keyword argument"
     with pytest.raises(TypeError, match="do not give airspeed, chord or time_base"):
         plunge_tail_lift([0.1], CFG, "statespace", time_base="half_chords")
+    # outputs=["eps", "CL_t"] returned the downwash as the tail lift; report=True crashed
+    for options in ({"outputs": ["eps", "CL_t"]}, {"outputs": ["eps"]}, {"report": True}):
+        with pytest.raises(TypeError, match="plunge_tail_lift returns C_Lt/alpha"):
+            plunge_tail_lift([0.1], CFG, "statespace", **options)
     wide = plunge_tail_lift([2.0], CFG, "statespace", band=(0.0, 2.5), ei_max_order=24)
     assert abs(wide[0] - plunge_tail_lift([2.0], CFG)[0]) < 0.01 * abs(plunge_tail_lift([2.0], CFG)[0])
 

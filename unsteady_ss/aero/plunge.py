@@ -302,6 +302,10 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
     if {"airspeed", "chord", "time_base"} & set(model_options):
         raise TypeError("omega is a reduced frequency: the 'statespace' method evaluates the "
                         "model in half-chord time; do not give airspeed, chord or time_base")
+    if {"outputs", "report"} & set(model_options):  # outputs=["eps", ...] gave eps as C_Lt
+        raise TypeError(f"options {sorted({'outputs', 'report'} & set(model_options))} do not "
+                        "apply: plunge_tail_lift returns C_Lt/alpha (build the model with "
+                        "plunge_tail_lift_model for other outputs or a report)")
     band = ei_fit_options(model_options.get("band", EI_BAND))["band"]
     if omega.size and np.max(omega) > band[1]:
         raise ValueError(
