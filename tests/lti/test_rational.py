@@ -72,3 +72,16 @@ def test_vector_fit_recovers_a_known_rational_function():
 def test_vector_fit_rejects_too_few_samples():
     with pytest.raises(ValueError, match="omega must hold more than"):
         vector_fit([0.1, 0.2], [1, 2], 5)
+
+
+def test_vector_fit_refuses_a_complex_value_at_zero_frequency():
+    # 1/(p + 1) + 0.3i is no real function: the fit dropped the 0.3i silently
+    # and returned a model of 1/(p + 1) alone
+    omega = np.linspace(0, 3.0, 40)
+    values = 1 / (1j * omega + 1)
+    with pytest.raises(ValueError, match="values must be real at omega = 0"):
+        vector_fit(omega, values + 0.3j, 1)
+    # the real function itself passes and is recovered: pole -1, residue 1
+    fit = vector_fit(omega, values, 1)
+    assert np.allclose(fit.poles(), [-1.0], atol=1e-8)
+    assert np.allclose(fit(1j * omega), values, atol=1e-10)

@@ -47,6 +47,11 @@ from .blocks import signal_name
 
 __all__ = ["RationalModel", "vector_fit"]
 
+#: A value of a real function at ``omega = 0`` is real: :func:`vector_fit`
+#: refuses one whose imaginary part exceeds this fraction of ``max |values|``
+#: (the real fit would drop it silently).
+REAL_AT_ZERO_RTOL = 1e-9
+
 
 @dataclass(frozen=True, eq=False)
 class RationalModel:
@@ -277,7 +282,8 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
         Frequencies >= 0 (per wing half-chord when used with Eq. 17).
     values : array_like of complex, shape (m,)
         The function at ``1j * omega``; the fit is real, so the values at
-        ``-omega`` are taken as the conjugates.
+        ``-omega`` are taken as the conjugates (and a value at ``omega = 0``
+        must be real, to :data:`REAL_AT_ZERO_RTOL`).
     order : int
         Number of states (poles, conjugates counted), >= 1.
     dc_value : float, optional
@@ -300,6 +306,10 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
         raise ValueError(f"values must have the shape of omega {omega.shape}; got {values.shape}")
     if np.any(omega < 0) or not np.all(np.isfinite(omega)):
         raise ValueError("omega must be finite and >= 0")
+    at_zero = np.abs(values[omega == 0].imag)
+    if at_zero.size and np.max(at_zero) > REAL_AT_ZERO_RTOL * np.max(np.abs(values)):
+        raise ValueError(f"values must be real at omega = 0 (the fit is a real function, "
+                         f"R(0) real); got imaginary part {float(np.max(at_zero))!r}")
     order = as_int(order, "order", minimum=1)
     iterations = as_int(iterations, "iterations", minimum=1)
     if 2 * omega.size < 2 * order + 2:
