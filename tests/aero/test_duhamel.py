@@ -10,12 +10,15 @@ import pytest
 from scipy import integrate
 
 from unsteady_ss import (
+    JONES_WAGNER,
     PAPER_CONSTANTS,
     ExponentialModel,
+    RationalModel,
     SingularIndicial,
     duhamel,
     tail_downwash_indicial,
     tail_downwash_kernel,
+    theodorsen,
     wagner,
 )
 
@@ -210,6 +213,25 @@ def test_duhamel_rejects_bad_indicial():
         duhamel(lambda x: tail_downwash_indicial(x, 6.0, 7.29), s, s)
     with pytest.raises(ValueError, match="indicial must return an array of the shape"):
         duhamel(lambda x: np.zeros(3), [0.0, 1.0], [1.0, 1.0])
+
+
+def test_duhamel_refuses_frequency_responses_given_as_the_indicial_function():
+    # RationalModel, control.StateSpace and theodorsen are callables of the
+    # Laplace variable p: their values at real s were taken as phi(s) (a
+    # ComplexWarning at most) and gave plausible lift histories
+    s = np.linspace(0.0, 10.0, 11)
+    rational = RationalModel(0.5, [-1.0], [0.5], [], [])
+    lag = JONES_WAGNER.to_statespace(time_base="half_chords")
+    for indicial in (rational, lag):
+        with pytest.raises(TypeError, match="indicial must be a function of half-chord time"):
+            duhamel(indicial, s, np.ones_like(s))
+    for indicial in (theodorsen, JONES_WAGNER.transfer_function):
+        with pytest.raises(TypeError, match="indicial must return real numbers"):
+            duhamel(indicial, s, np.ones_like(s))
+    # the step response of that rational model is the indicial function it means:
+    # a unit step in alpha returns it (exact: Duhamel of a step, Eq. 8)
+    assert np.allclose(duhamel(rational.step_response, s, np.ones_like(s)),
+                       rational.step_response(s), rtol=1e-14)
 
 
 @pytest.mark.parametrize("which", ["wagner", "exponential", "eq13"])

@@ -56,11 +56,13 @@ resolved only to first order by the pole part near ``s_kink + s*``.
 
 from __future__ import annotations
 
+import control
 import numpy as np
 from scipy import signal
 from scipy.special import xlogy
 
 from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
+from ..lti.rational import RationalModel
 from .indicial import SingularIndicial
 
 __all__ = ["duhamel", "DUHAMEL_METHODS"]
@@ -70,7 +72,12 @@ DUHAMEL_METHODS = ("direct", "fft")
 
 
 def _call(function, x):
-    out = np.asarray(function(x), dtype=float)
+    out = np.asarray(function(x))
+    if out.dtype.kind not in "biuf":  # complex: a transfer function of p, not of s
+        raise TypeError(f"indicial must return real numbers (a function of half-chord time); "
+                        f"got dtype {out.dtype}: a frequency response such as theodorsen or "
+                        "R(p) is not an indicial function")
+    out = out.astype(float)
     if out.shape != x.shape:
         raise ValueError(
             f"indicial must return an array of the shape of its argument {x.shape}; got {out.shape}"
@@ -236,6 +243,10 @@ def duhamel(indicial, s, alpha, method="direct"):
         raise ValueError(f"alpha must have the same shape as s {s.shape}; got {alpha.shape}")
     if not callable(indicial):
         raise TypeError(f"indicial must be callable; got {type(indicial).__name__}")
+    if isinstance(indicial, (RationalModel, control.StateSpace)):  # callables of p, not s
+        raise TypeError(f"indicial must be a function of half-chord time s; got a "
+                        f"{type(indicial).__name__}, whose call is its transfer function of p "
+                        "(use RationalModel.step_response or ExponentialModel for lag states)")
     if isinstance(indicial, SingularIndicial):
         smooth = _smooth_part(indicial.regular, s, alpha, method)
         if indicial.strength == 0.0:
