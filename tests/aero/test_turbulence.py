@@ -190,3 +190,25 @@ def test_filters_record_that_they_run_in_seconds(make):
         connect_blocks([sys, wing], ["noise"], ["CL"], "mixed")
     with pytest.raises(TypeError, match="name must be a nonempty string"):
         make(2.0, 533.0, 73.2, name=3)
+
+
+@pytest.mark.parametrize("length_scale, airspeed, name", [
+    (1e-300, 1e300, "length_scale"),  # tau underflowed to 0: a zero PSD, a 1/0 filter
+    (1e300, 1e-300, "length_scale"),  # tau overflowed: nan PSD, a filter of zero rates
+    (533.0, 1e-300, "airspeed"),
+    (533.0, 1e6, "airspeed"),
+])
+def test_scale_length_and_airspeed_outside_their_ranges_are_refused(length_scale, airspeed, name):
+    for call in (lambda: turbulence_psd([0.0, 1.0], 1.0, length_scale, airspeed),
+                 lambda: dryden_filter(1.0, length_scale, airspeed),
+                 lambda: von_karman_filter(1.0, length_scale, airspeed)):
+        with pytest.raises(ValueError, match=f"{name} must be in"):
+            call()
+
+
+def test_psd_at_the_ends_of_the_ranges_is_the_closed_form():
+    # Phi(0) = sigma^2 tau / pi (Eq. T2 at omega = 0), tau = L / U at both extremes
+    for length_scale, airspeed in ((1e-3, 1e4), (1e6, 1e-3)):
+        tau = length_scale / airspeed
+        assert turbulence_psd(0.0, 2.0, length_scale, airspeed) == pytest.approx(
+            4.0 * tau / np.pi, rel=1e-14)

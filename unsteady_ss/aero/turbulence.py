@@ -96,11 +96,12 @@ import control
 import numpy as np
 from scipy import optimize, special
 
-from .._timebase import mark_time_base
+from .._timebase import AIRSPEED_RANGE, mark_time_base
 from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
 from ..lti.blocks import signal_name
 
 __all__ = [
+    "LENGTH_SCALE_RANGE",
     "MAX_SIGMA",
     "NOISE_INTENSITY",
     "TURBULENCE_MODELS",
@@ -134,6 +135,11 @@ VON_KARMAN_BAND = (0.05, 30.0)
 VON_KARMAN_HANDBOOK_NUMERATOR = (1.0, 2.7478, 0.3398)
 #: Its denominator, ascending powers of ``tau s``.
 VON_KARMAN_HANDBOOK_DENOMINATOR = (1.0, 2.9958, 1.9754, 0.1539)
+#: Scale lengths ``L`` [m] accepted (a millimetre to 1000 km; MIL-F-8785C's
+#: run from about 0.5 m to 760 m): with :data:`unsteady_ss._timebase.AIRSPEED_RANGE`
+#: they keep ``tau = L / U`` and ``1 / tau`` finite and normal (a ``tau`` that
+#: under- or overflowed gave a zero PSD or a filter of zero rates).
+LENGTH_SCALE_RANGE = (1e-3, 1e6)
 #: Largest RMS gust velocity accepted [m/s]: far above any atmospheric value
 #: (MIL-F-8785C's severe turbulence has sigma_w below 8 m/s); keeps sigma^2 finite.
 MAX_SIGMA = 1000.0
@@ -160,8 +166,10 @@ def _sigma(sigma):
 
 def _time_constant(length_scale, airspeed):
     """``tau = L / U`` [s] from validated arguments (Eq. T2)."""
-    length_scale = as_positive_scalar(length_scale, "length_scale")
-    airspeed = as_positive_scalar(airspeed, "airspeed")
+    length_scale = as_in_range(as_positive_scalar(length_scale, "length_scale"),
+                               "length_scale", *LENGTH_SCALE_RANGE, "m")
+    airspeed = as_in_range(as_positive_scalar(airspeed, "airspeed"), "airspeed",
+                           *AIRSPEED_RANGE, "m/s")
     return length_scale / airspeed
 
 
@@ -195,9 +203,10 @@ def turbulence_psd(omega, sigma, length_scale, airspeed, model="dryden"):
         still air, a zero PSD).
     length_scale : float
         Scale length ``L`` [m] of MIL-F-8785C's forms (twice MIL-HDBK-1797's
-        ``L_w``), > 0.
+        ``L_w``), in :data:`LENGTH_SCALE_RANGE`.
     airspeed : float
-        True airspeed ``U`` [m/s], > 0 (frozen field: ``omega = U Omega``).
+        True airspeed ``U`` [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4; frozen
+        field: ``omega = U Omega``).
     model : {"dryden", "von_karman"}
         Eq. T2 or Eq. T3.
 
@@ -250,9 +259,10 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     sigma : float
         RMS gust velocity [m/s], >= 0 (at most :data:`MAX_SIGMA`; 0: still air).
     length_scale : float
-        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T2), > 0.
+        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T2), in
+        :data:`LENGTH_SCALE_RANGE`.
     airspeed : float
-        True airspeed [m/s], > 0.
+        True airspeed [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4).
     name : str
         System name.
 
@@ -349,9 +359,10 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
     sigma : float
         RMS gust velocity [m/s], >= 0 (at most :data:`MAX_SIGMA`; 0: still air).
     length_scale : float
-        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T3), > 0.
+        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T3), in
+        :data:`LENGTH_SCALE_RANGE`.
     airspeed : float
-        True airspeed [m/s], > 0.
+        True airspeed [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4).
     order : int
         States of the filter: 3 for ``"handbook"``; 1 to 6 for ``"fit"``.
     method : {"handbook", "fit"}
