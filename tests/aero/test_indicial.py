@@ -193,6 +193,9 @@ def test_huge_and_tiny_parameters_give_no_overflow():
     with pytest.raises(ValueError, match=r"aspect_ratio must be in \[0.001, 1000\]"):
         tail_downwash_indicial([0.0, 1.0], 1e200, 7.29)
     assert np.isfinite(wing_lift_indicial([0.0, 1.0], 6.0, x0=1e-300)).all()
+    # s c_w/c_t beyond the largest float (an overflow warning before): the
+    # shed vortex infinitely far, Eq. 14's factor at its limit 1 (closed form)
+    assert tail_lift_indicial([1e300], 3.0, 1e300, wake_speed_ratio=10.0)[0] == 1.0
 
 
 def test_none_and_masked_times_are_refused():

@@ -423,4 +423,6 @@ def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wak
     chord_ratio = as_positive_scalar(chord_ratio, "chord_ratio")
     x0 = as_positive_scalar(x0, "x0")
     wake_speed_ratio = as_positive_scalar(wake_speed_ratio, "wake_speed_ratio")
-    return finite_wing_factor(x0 + wake_speed_ratio * s * chord_ratio, tail_aspect_ratio)  # Eq. 7, Eq. 14
+    with np.errstate(over="ignore"):  # z -> inf (a huge s c_w/c_t): the factor -> 1, correctly
+        z = x0 + wake_speed_ratio * s * chord_ratio
+    return finite_wing_factor(z, tail_aspect_ratio)  # Eq. 7, Eq. 14
