@@ -252,3 +252,24 @@ def test_gain_and_summing_blocks_refuse_bad_signal_names():
     with pytest.raises(ValueError, match="inputs must name at least one signal"):
         summing_block([], "y", "s")
     assert summing_block(("a", "-b"), "y", "s").D.tolist() == [[1.0, -1.0]]  # valid: a - b
+
+
+def test_a_state_name_of_two_blocks_is_refused_naming_both():
+    # control.ss keeps state labels in a dict: the result had 4 states and 2
+    # labels, the second block's overwriting the first's index
+    first = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y1", state_prefix="x",
+                                          time_base="half_chords", name="first")
+    second = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y2",
+                                           state_prefix="x", time_base="half_chords",
+                                           name="second")
+    with pytest.raises(ValueError, match="state 'x_lag1' is in both 'first' and 'second'"):
+        connect_blocks([first, second], ["alpha"], ["y1", "y2"], "twins")
+    # distinct prefixes: one label per state, the same matrices as interconnect
+    second = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y2",
+                                           state_prefix="z", time_base="half_chords",
+                                           name="second")
+    sys = connect_blocks([first, second], ["alpha"], ["y1", "y2"], "pair")
+    assert sys.state_labels == ["x_lag1", "x_lag2", "z_lag1", "z_lag2"]
+    ref = _reference([first, second], ["alpha"], ["y1", "y2"], "pair")
+    for key in "ABCD":
+        np.testing.assert_allclose(getattr(sys, key), getattr(ref, key), rtol=RTOL, atol=0)

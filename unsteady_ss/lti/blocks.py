@@ -115,8 +115,9 @@ def connect_blocks(blocks, inputs, outputs, name):
     ------
     ValueError
         For a block input fed by nothing, a block output used nowhere, an
-        output name given by two blocks, an unknown external signal, a
-        repeated name, a singular algebraic loop, naming the signals, or
+        output name given by two blocks, a state name of two blocks, an
+        unknown external signal, a repeated name, a singular algebraic loop,
+        naming the signals, or
         blocks recorded in different time bases (seconds and half-chords).
     """
     blocks = _checked_blocks(blocks)
@@ -133,10 +134,27 @@ def connect_blocks(blocks, inputs, outputs, name):
     gain = _loop_solve(np.eye(len(in_labels)) - m @ d, np.hstack([m @ c, e]), in_labels)
     feed_x, feed_w = gain[:, :a.shape[0]], gain[:, a.shape[0]:]  # u = feed_x x + feed_w w
     rows = [out_labels.index(label) for label in outputs]
-    states = [label for block in blocks for label in block.state_labels]
+    states = _block_states(blocks)
     sys = control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
                      states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
     return sys if time_base is None else mark_time_base(sys, time_base)
+
+
+def _block_states(blocks):
+    """The stacked state labels; a label of two blocks is refused.
+
+    control.ss keeps its labels in a dict: a repeated one would leave the
+    result with fewer labels than states, the later block's overwriting the
+    earlier's index.
+    """
+    owner = {}
+    for block in blocks:
+        for label in block.state_labels:
+            if label in owner:
+                raise ValueError(f"blocks: the state {label!r} is in both {owner[label]!r} "
+                                 f"and {block.name!r} (give one a state_prefix of its own)")
+            owner[label] = block.name
+    return list(owner)
 
 
 def _common_time_base(blocks):
