@@ -273,3 +273,12 @@ def test_a_state_name_of_two_blocks_is_refused_naming_both():
     ref = _reference([first, second], ["alpha"], ["y1", "y2"], "pair")
     for key in "ABCD":
         np.testing.assert_allclose(getattr(sys, key), getattr(ref, key), rtol=RTOL, atol=0)
+
+
+def test_repeated_signal_names_within_a_block_are_refused():
+    # control.ss keeps one label for two inputs named alike: 2 inputs, 1 label
+    with pytest.raises(ValueError, match=r"inputs names the signals \['a'\] more than once"):
+        summing_block(["a", "-a"], "y", "s")
+    by_hand = control.ss([], [], [], [[1.0, 2.0]], inputs=["a", "a"], outputs=["y"], name="h")
+    with pytest.raises(ValueError, match=r"blocks\[0\] \('h'\) has repeated signal or state"):
+        connect_blocks([by_hand], ["a"], ["y"], "bad")

@@ -66,6 +66,10 @@ def summing_block(inputs, output, name):
     inputs = [signal_name(label, "inputs") for label in inputs]
     if not inputs:
         raise ValueError("inputs must name at least one signal; got none")
+    signals = [label[1:] if label.startswith("-") else label for label in inputs]
+    repeated = sorted({label for label in signals if signals.count(label) > 1})
+    if repeated:  # control.ss would keep one label for two inputs
+        raise ValueError(f"inputs names the signals {repeated} more than once; got {inputs}")
     return control.summing_junction(inputs=inputs, output=signal_name(output, "output"),
                                     name=signal_name(name, "name"))
 
@@ -189,6 +193,11 @@ def _checked_blocks(blocks):
             raise TypeError(f"blocks[{i}] must be a control.StateSpace; got {type(block)}")
         if not block.isctime():
             raise ValueError(f"blocks[{i}] ({block.name!r}) must be continuous; dt={block.dt}")
+        counts = (len(block.state_labels), len(block.input_labels), len(block.output_labels))
+        if counts != (block.nstates, block.ninputs, block.noutputs):  # a label given twice
+            raise ValueError(f"blocks[{i}] ({block.name!r}) has repeated signal or state names: "
+                             f"{counts} labels for {block.nstates} states, {block.ninputs} "
+                             f"inputs and {block.noutputs} outputs")
         if block.name in names:  # control.interconnect warns on this
             raise ValueError(f"blocks: the name {block.name!r} is given to two blocks")
         names.add(block.name)
