@@ -86,3 +86,25 @@ def test_tail_lift_blocks_in_seconds_scale_the_lag_rate():
     assert np.allclose(np.linalg.eigvals(sys.A), [-CFG.constants.b * 50.0])
     # CL_t = C_La,t (alpha - eps) in steady flow (Eq. 10)
     assert np.allclose(control.dcgain(sys), [3.0, -3.0], rtol=1e-14)
+
+
+@pytest.mark.parametrize("call, error, match", [
+    # an Exponential model has a to_statespace of the same signature: it was
+    # realised as the Ei term E(p) without a word
+    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, us.JONES_WAGNER, 0.5), TypeError,
+     "ei_model must be the RationalModel"),
+    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, np.nan), ValueError,
+     "downwash_gradient must be finite"),  # gave a nan model
+    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, unsteady="no"), TypeError,
+     "unsteady must be True or False"),  # "no" was taken as True
+    (lambda fits: downwash_blocks(fits, fits, 0.5), TypeError,
+     "constants must be WingTailConstants"),  # an AttributeError
+    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, units={"speed": 70.0}),
+     TypeError, "units must be None or"),
+    (lambda fits: tail_lift_blocks(us.PAPER_CONSTANTS, np.nan), ValueError,
+     "tail_lift_slope must be finite"),  # named 'gain'
+])
+def test_chain_blocks_refuse_bad_arguments_naming_them(call, error, match):
+    fits = us.fit_ei_term(5.29).model
+    with pytest.raises(error, match=match):
+        call(fits)

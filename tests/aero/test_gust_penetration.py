@@ -138,6 +138,9 @@ def test_bad_arguments():
         gust_blocks(None, 1.0, 1.0, 0.5)
     with pytest.raises(ValueError, match="tail_arm"):
         gust_downwash_kernel(6.0, 1.5)
+    # a nan gradient gave a gust-downwash block of nan gains
+    with pytest.raises(ValueError, match="downwash_gradient must be finite"):
+        gust_blocks(fit_gust_penetration(GEOMETRY), 70.0, 1.7, np.nan)
 
 
 def test_pade_delay_statespace_says_its_time_base():

@@ -24,9 +24,29 @@ from __future__ import annotations
 
 import control
 
+from .._validation import as_finite_scalar, as_flag
 from ..lti.blocks import gain_block, summing_block
+from ..lti.rational import RationalModel
+from .wing_tail import WingTailConstants
 
 __all__ = ["downwash_blocks", "tail_lift_blocks", "downwash_tail_blocks"]
+
+
+def _units(units):
+    """`units` checked: None or a dict of only ``airspeed`` and ``chord``."""
+    if units is None:
+        return {}
+    if not isinstance(units, dict) or not set(units) <= {"airspeed", "chord"}:
+        raise TypeError(f"units must be None or {{'airspeed': U, 'chord': c}}; got {units!r}")
+    return units
+
+
+def _constants(constants):
+    """`constants` if it is a WingTailConstants (needed by an unsteady element)."""
+    if not isinstance(constants, WingTailConstants):
+        raise TypeError(f"constants must be WingTailConstants for the unsteady elements; got "
+                        f"{type(constants).__name__}")
+    return constants
 
 
 def _to_statespace(model, input_name, output_name, state_prefix, name, units):
@@ -65,15 +85,20 @@ def downwash_blocks(constants, ei_model, downwash_gradient, *, unsteady=True, po
     list of control.StateSpace
         Input ``alpha``, output ``eps``.
     """
-    units = units or {}
+    units = _units(units)
+    downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
+    unsteady, pole = as_flag(unsteady, "unsteady"), as_flag(pole, "pole")
     if not unsteady:
         return [gain_block(downwash_gradient, "alpha", "eps", "downwash")]
-    lag = _to_statespace(constants.downwash_lag_model(), "alpha", "eps_regular", "eps",
-                         "downwash_lag", units)  # Eq. 16: 1 - g p/(p + h)
+    lag = _to_statespace(_constants(constants).downwash_lag_model(), "alpha", "eps_regular",
+                         "eps", "downwash_lag", units)  # Eq. 16: 1 - g p/(p + h)
     if not pole:
         return [lag, gain_block(downwash_gradient, "eps_regular", "eps", "downwash")]
     if ei_model is None:
         raise ValueError("ei_model must be given for the unsteady downwash with its pole")
+    if not isinstance(ei_model, RationalModel):  # an ExponentialModel would be taken as E(p)
+        raise TypeError(f"ei_model must be the RationalModel of the Ei term (fit_ei_term(...)"
+                        f".model); got {type(ei_model).__name__}")
     ei = _to_statespace(ei_model, "alpha", "ei", "ei", "ei_term", units)  # Eq. 17: E(p)
     # eps = (d eps/d alpha)_inf [ (1 - g p/(p+h)) alpha - 2 f E(p) alpha ]   (Eq. 16-17)
     combine = control.ss([], [], [], [[downwash_gradient, -2.0 * constants.f * downwash_gradient]],
@@ -101,12 +126,13 @@ def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, units=None):
         Inputs ``alpha`` and ``eps``; output ``CL_t`` (and the internal
         ``alpha_t = alpha - eps``).
     """
-    units = units or {}
+    units = _units(units)
+    tail_lift_slope = as_finite_scalar(tail_lift_slope, "tail_lift_slope")
     alpha_t = summing_block(["alpha", "-eps"], "alpha_t", "alpha_t")  # Eq. 10: alpha - eps
-    if not unsteady:
+    if not as_flag(unsteady, "unsteady"):
         return [alpha_t, gain_block(tail_lift_slope, "alpha_t", "CL_t", "tail_lift")]
-    tail = _to_statespace(constants.tail_lift_model().scaled(tail_lift_slope), "alpha_t",
-                          "CL_t", "CL_t", "tail_lift", units)  # Eq. 15: 1 - a p/(p + b)
+    tail = _to_statespace(_constants(constants).tail_lift_model().scaled(tail_lift_slope),
+                          "alpha_t", "CL_t", "CL_t", "tail_lift", units)  # Eq. 15
     return [alpha_t, tail]
 
 

@@ -82,7 +82,8 @@ from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
 from .._timebase import mark_time_base, resolve_time_base
-from .._validation import as_flag, as_float_array, as_in_range, as_int, as_positive_scalar
+from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_range, as_int,
+                           as_positive_scalar)
 from ..lti.blocks import gain_block, signal_name, summing_block
 from ..lti.exponential import ExponentialModel, fit_exponentials
 from .exponential_integral import ei_fit_options, fit_ei_term
@@ -459,6 +460,7 @@ def gust_blocks(fit, airspeed, wing_chord, downwash_gradient, *, unsteady_wing=T
         raise TypeError(f"fit must be GustPenetrationFit; got {type(fit).__name__}")
     airspeed = as_positive_scalar(airspeed, "airspeed")
     wing_chord = as_positive_scalar(wing_chord, "wing_chord")
+    downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
     flags = [as_flag(v, n) for v, n in ((unsteady_wing, "unsteady_wing"),
                                         (unsteady_tail, "unsteady_tail"),
                                         (unsteady_downwash, "unsteady_downwash"),
