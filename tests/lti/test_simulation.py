@@ -305,3 +305,21 @@ def test_prefix_recursion_refuses_powers_of_another_matrix_or_too_few():
     for powers in (None, prefix_powers(phi, 6), prefix_powers(phi, 50)):  # more are fine
         z = prefix_recursion(phi, forcing, start, powers=powers)[0, :, 0]
         assert np.allclose(z, 2 * (1 - 0.5 ** np.arange(6)), rtol=1e-15)
+
+
+def test_prefix_powers_and_block_diagonal_basis_check_their_arguments():
+    # lists gave "unsupported operand type(s) for @" and an AttributeError, a
+    # record length of 4.5 silently three powers
+    from unsteady_ss.lti.simulation import block_diagonal_basis, prefix_powers
+    with pytest.raises(TypeError, match="n_samples must be an integer"):
+        prefix_powers(np.eye(1), 4.5)
+    with pytest.raises(ValueError, match="phi must be square"):
+        prefix_powers(np.ones((1, 2)), 4)
+    with pytest.raises(ValueError, match="a must be finite"):
+        block_diagonal_basis([[np.nan]])
+    with pytest.raises(ValueError, match="a must be square"):
+        block_diagonal_basis(np.ones((2, 3)))
+    # valid lists: Phi, Phi^2, Phi^4 (by hand), and a diagonal matrix's own blocks
+    assert [p[0, 0] for p in prefix_powers([[0.5]], 5)] == [0.5, 0.25, 0.0625]
+    v, v_inv, ranges = block_diagonal_basis([[-1.0, 0.0], [0.0, -3.0]])
+    assert ranges == [(0, 1), (1, 2)] and np.allclose(v @ v_inv, np.eye(2))

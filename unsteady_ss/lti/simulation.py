@@ -222,6 +222,9 @@ def block_diagonal_basis(a):
     -------
     tuple
     """
+    a = as_float_array(a, "a", ndim=2)
+    if a.shape[0] != a.shape[1]:
+        raise ValueError(f"a must be square; got shape {a.shape}")
     n = a.shape[0]
     tri, v = linalg.schur(a, output="real")
     blocks = _schur_blocks(tri)
@@ -386,6 +389,14 @@ def prefix_powers(phi, n_samples):
     list of ndarray
         Overflowing powers are infinite (no warning).
     """
+    phi = as_float_array(phi, "phi", ndim=2, allow_empty=True)
+    if phi.shape[0] != phi.shape[1]:
+        raise ValueError(f"phi must be square; got shape {phi.shape}")
+    return _prefix_powers(phi, as_int(n_samples, "n_samples", minimum=0))
+
+
+def _prefix_powers(phi, n_samples):
+    """:func:`prefix_powers` of validated arguments."""
     powers, shift, power = [], 1, phi
     with np.errstate(over="ignore", invalid="ignore"):
         while shift < n_samples:
@@ -405,7 +416,7 @@ def _prefix_plan(phi, n_samples):
     """
     if not uses_prefix(phi.shape[0], n_samples):
         return None
-    powers = prefix_powers(phi, n_samples)
+    powers = _prefix_powers(phi, n_samples)
     if not powers:
         return powers
     norms = np.abs(np.stack(powers)).sum(axis=2).max(axis=1)  # max row sum of each power
@@ -760,7 +771,7 @@ def _check_powers(phi, powers, n_samples):
     Powers of another matrix, or too few of them (the sums would stop short
     of the record's start), give a plausible but wrong recursion.
     """
-    needed = len(prefix_powers(np.zeros((0, 0)), n_samples))  # one per doubling step
+    needed = len(_prefix_powers(np.zeros((0, 0)), n_samples))  # one per doubling step
     if isinstance(powers, (str, bytes, np.ndarray)) or not hasattr(powers, "__len__"):
         raise TypeError(f"powers must be the list prefix_powers(phi, N); got {powers!r}")
     if len(powers) < needed or (needed and not np.array_equal(powers[0], phi)):
@@ -797,7 +808,7 @@ def _prefix(phi, forcing, start, powers=None):
         return z
     z[:, 0] = start
     z[:, 1:] = forcing[:, :-1]  # z_k starts as f_{k-1}: the newest term of its sum
-    powers = prefix_powers(phi, n_samples) if powers is None else powers
+    powers = _prefix_powers(phi, n_samples) if powers is None else powers
     with np.errstate(over="ignore", invalid="ignore"):
         for j, power in enumerate(powers):
             shift = 1 << j
