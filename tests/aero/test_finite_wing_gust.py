@@ -201,6 +201,15 @@ def test_bad_arguments_name_themselves():
         gust_effective_angle([np.nan])
     with pytest.raises(TypeError, match="indicial"):
         gust_indicial_from_alpha(1.0, None, None)
+    # a derivative of one value for all nodes: "cannot reshape array of size 1";
+    # a complex one (a transfer function) had its imaginary part dropped
+    ones = np.ones_like
+    for derivative in (lambda t: 0.0, lambda t: 0j * t, lambda t: np.full(t.shape, np.nan)):
+        with pytest.raises(ValueError, match="indicial_derivative must return"):
+            gust_indicial_from_alpha([1.0], ones, derivative)
+    # phi = 1 (phi' = 0): psi is the effective angle itself (Eq. G12 with phi' = 0)
+    assert gust_indicial_from_alpha([1.0], ones, np.zeros_like) == pytest.approx(
+        gust_effective_angle([1.0]), rel=1e-14)
 
 
 def test_sears_is_theodorsen_times_the_effective_angle_transform():

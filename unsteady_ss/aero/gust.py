@@ -665,6 +665,17 @@ def gust_indicial_from_alpha(s, indicial, indicial_derivative):
     return out
 
 
+def _derivative_values(indicial_derivative, t):
+    """``phi'(t)`` for the 2-D nodes `t`, checked: real, finite, one value per node."""
+    values = np.asarray(indicial_derivative(t.ravel()))
+    if values.shape != (t.size,) or values.dtype.kind not in "iuf":
+        raise ValueError(f"indicial_derivative must return real numbers of the shape of its "
+                         f"argument ({t.size},); got dtype {values.dtype}, shape {values.shape}")
+    if not np.all(np.isfinite(values)):
+        raise ValueError("indicial_derivative must return finite values")
+    return values.astype(float).reshape(t.shape)
+
+
 def _convolution(sa, indicial_derivative):
     """``int_0^s phi'(t) alpha_g(s - t) dt`` of (G12) for 1-D ``sa > 0``."""
     top = float(np.max(sa)) / 2.0
@@ -681,8 +692,8 @@ def _convolution(sa, indicial_derivative):
     v = np.concatenate([v1, w2 * w2], axis=1)
     alpha = np.zeros(v.shape)
     alpha[v > 0] = _effective_angle(v[v > 0])
-    d1 = np.asarray(indicial_derivative(t1.ravel()), dtype=float).reshape(t1.shape)
-    d2 = np.asarray(indicial_derivative(t2.ravel()), dtype=float).reshape(t2.shape)
+    d1 = _derivative_values(indicial_derivative, t1)
+    d2 = _derivative_values(indicial_derivative, t2)
     n1 = u.size
     first = (d1 * alpha[:, :n1]) @ wu * half[:, 0]  # int_0^{s/2} phi'(t) alpha_g(s - t) dt
     second = (d2 * alpha[:, n1:] * 2.0 * w2) @ wr * w_top[:, 0]  # dt = 2 w dw  (G12)
