@@ -138,6 +138,9 @@ def test_bad_arguments():
         gust_blocks(None, 1.0, 1.0, 0.5)
     with pytest.raises(ValueError, match="tail_arm"):
         gust_downwash_kernel(6.0, 1.5)
+    # a nan gradient gave a gust-downwash block of nan gains
+    with pytest.raises(ValueError, match="downwash_gradient must be finite"):
+        gust_blocks(fit_gust_penetration(GEOMETRY), 70.0, 1.7, np.nan)
 
 
 def test_pade_delay_statespace_says_its_time_base():
@@ -155,6 +158,24 @@ def test_pade_delay_statespace_says_its_time_base():
     k = np.array([0.05, 0.2, 0.4])
     h_sec = np.array([complex(sec(1j * kk * rate)) for kk in k])
     assert np.allclose(h_sec, np.exp(-1j * k * 8.0), atol=2e-3)
+
+
+def test_pade_delay_fit_refuses_bad_frequencies_and_names():
+    fit = us.fit_pade_delay(8.0)
+    # nan gave nan; a string a numpy error naming nothing
+    for omega, error, match in ((np.nan, ValueError, "omega must be finite"),
+                                ("0.1", TypeError, "omega must be real numbers")):
+        with pytest.raises(error, match=match):
+            fit.frequency_response(omega)
+    with pytest.raises(TypeError, match="input_name must be a nonempty string"):
+        fit.to_statespace(input_name=1, output_name="b", state_prefix="d",
+                          time_base="half_chords")
+    # valid omega (lists too): |P(i omega)| = 1 for a Pade approximant of a delay
+    # (numerator and denominator mirror each other), the phase near -omega tau
+    response = fit.frequency_response([0.0, 0.1, 0.3])
+    assert np.allclose(np.abs(response), 1.0, rtol=1e-12)
+    assert np.allclose(response, np.exp(-1j * np.array([0.0, 0.1, 0.3]) * 8.0),
+                       atol=fit.max_error)
 
 
 def test_gust_downwash_step_against_duhamel_of_the_exact_kernel():

@@ -210,3 +210,75 @@ def test_bad_arguments_are_refused():
     with pytest.raises(TypeError, match="name must be a nonempty string"):
         connect_blocks([block], ["r"], ["y"], "")
 
+
+
+def test_a_single_block_not_in_a_list_is_refused_naming_blocks():
+    with pytest.raises(TypeError, match="blocks must be a list of control.StateSpace"):
+        connect_blocks(gain_block(1.0, "r", "y", "g"), ["r"], ["y"], "single")
+
+
+def test_blocks_of_different_time_bases_are_refused_and_a_common_one_is_kept():
+    # A half-chord lag feeding a lag in seconds would read its rates 2U/c off.
+    wing = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
+                                         time_base="half_chords", name="wing")
+    lag = us.JONES_WAGNER.to_statespace(input_name="CL", output_name="z", airspeed=50.0,
+                                        chord=1.5, name="lag")
+    with pytest.raises(ValueError, match="blocks must share one time base.*'wing'.*'lag'"):
+        connect_blocks([wing, lag], ["alpha"], ["z"], "mixed")
+    # all in seconds (gains record none and agree with any): the result says seconds
+    wing_s = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
+                                           airspeed=50.0, chord=1.5, name="wing")
+    both = connect_blocks([wing_s, lag, gain_block(2.0, "z", "y", "g")], ["alpha"], ["y"], "s")
+    assert us.time_base_of(both) == "seconds"
+    assert us.time_base_of(connect_blocks([wing], ["alpha"], ["CL"], "h")) == "half_chords"
+    assert us.time_base_of(connect_blocks([gain_block(2.0, "r", "y", "g")], ["r"], ["y"],
+                                          "g")) is None
+
+
+@pytest.mark.parametrize("value", [np.nan, np.inf, True, "2", [1.0, 2.0]])
+def test_gain_block_refuses_a_gain_that_is_not_a_finite_number(value):
+    with pytest.raises((TypeError, ValueError), match="value must be"):
+        gain_block(value, "r", "y", "g")
+
+
+def test_gain_and_summing_blocks_refuse_bad_signal_names():
+    with pytest.raises(TypeError, match="input_name must be a nonempty string"):
+        gain_block(1.0, 1, "y", "g")
+    # a string is not a list of names: list("ab") would sum signals 'a' and 'b'
+    with pytest.raises(TypeError, match="inputs must be a list of signal names"):
+        summing_block("ab", "y", "s")
+    with pytest.raises(TypeError, match="inputs must be a nonempty string"):
+        summing_block(["a", 2], "y", "s")
+    with pytest.raises(ValueError, match="inputs must name at least one signal"):
+        summing_block([], "y", "s")
+    assert summing_block(("a", "-b"), "y", "s").D.tolist() == [[1.0, -1.0]]  # valid: a - b
+
+
+def test_a_state_name_of_two_blocks_is_refused_naming_both():
+    # control.ss keeps state labels in a dict: the result had 4 states and 2
+    # labels, the second block's overwriting the first's index
+    first = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y1", state_prefix="x",
+                                          time_base="half_chords", name="first")
+    second = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y2",
+                                           state_prefix="x", time_base="half_chords",
+                                           name="second")
+    with pytest.raises(ValueError, match="state 'x_lag1' is in both 'first' and 'second'"):
+        connect_blocks([first, second], ["alpha"], ["y1", "y2"], "twins")
+    # distinct prefixes: one label per state, the same matrices as interconnect
+    second = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y2",
+                                           state_prefix="z", time_base="half_chords",
+                                           name="second")
+    sys = connect_blocks([first, second], ["alpha"], ["y1", "y2"], "pair")
+    assert sys.state_labels == ["x_lag1", "x_lag2", "z_lag1", "z_lag2"]
+    ref = _reference([first, second], ["alpha"], ["y1", "y2"], "pair")
+    for key in "ABCD":
+        np.testing.assert_allclose(getattr(sys, key), getattr(ref, key), rtol=RTOL, atol=0)
+
+
+def test_repeated_signal_names_within_a_block_are_refused():
+    # control.ss keeps one label for two inputs named alike: 2 inputs, 1 label
+    with pytest.raises(ValueError, match=r"inputs names the signals \['a'\] more than once"):
+        summing_block(["a", "-a"], "y", "s")
+    by_hand = control.ss([], [], [], [[1.0, 2.0]], inputs=["a", "a"], outputs=["y"], name="h")
+    with pytest.raises(ValueError, match=r"blocks\[0\] \('h'\) has repeated signal or state"):
+        connect_blocks([by_hand], ["a"], ["y"], "bad")

@@ -96,9 +96,12 @@ import control
 import numpy as np
 from scipy import optimize, special
 
+from .._timebase import AIRSPEED_RANGE, mark_time_base
 from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
+from ..lti.blocks import signal_name
 
 __all__ = [
+    "LENGTH_SCALE_RANGE",
     "MAX_SIGMA",
     "NOISE_INTENSITY",
     "TURBULENCE_MODELS",
@@ -132,6 +135,11 @@ VON_KARMAN_BAND = (0.05, 30.0)
 VON_KARMAN_HANDBOOK_NUMERATOR = (1.0, 2.7478, 0.3398)
 #: Its denominator, ascending powers of ``tau s``.
 VON_KARMAN_HANDBOOK_DENOMINATOR = (1.0, 2.9958, 1.9754, 0.1539)
+#: Scale lengths ``L`` [m] accepted (a millimetre to 1000 km; MIL-F-8785C's
+#: run from about 0.5 m to 760 m): with :data:`unsteady_ss._timebase.AIRSPEED_RANGE`
+#: they keep ``tau = L / U`` and ``1 / tau`` finite and normal (a ``tau`` that
+#: under- or overflowed gave a zero PSD or a filter of zero rates).
+LENGTH_SCALE_RANGE = (1e-3, 1e6)
 #: Largest RMS gust velocity accepted [m/s]: far above any atmospheric value
 #: (MIL-F-8785C's severe turbulence has sigma_w below 8 m/s); keeps sigma^2 finite.
 MAX_SIGMA = 1000.0
@@ -158,8 +166,10 @@ def _sigma(sigma):
 
 def _time_constant(length_scale, airspeed):
     """``tau = L / U`` [s] from validated arguments (Eq. T2)."""
-    length_scale = as_positive_scalar(length_scale, "length_scale")
-    airspeed = as_positive_scalar(airspeed, "airspeed")
+    length_scale = as_in_range(as_positive_scalar(length_scale, "length_scale"),
+                               "length_scale", *LENGTH_SCALE_RANGE, "m")
+    airspeed = as_in_range(as_positive_scalar(airspeed, "airspeed"), "airspeed",
+                           *AIRSPEED_RANGE, "m/s")
     return length_scale / airspeed
 
 
@@ -193,9 +203,10 @@ def turbulence_psd(omega, sigma, length_scale, airspeed, model="dryden"):
         still air, a zero PSD).
     length_scale : float
         Scale length ``L`` [m] of MIL-F-8785C's forms (twice MIL-HDBK-1797's
-        ``L_w``), > 0.
+        ``L_w``), in :data:`LENGTH_SCALE_RANGE`.
     airspeed : float
-        True airspeed ``U`` [m/s], > 0 (frozen field: ``omega = U Omega``).
+        True airspeed ``U`` [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4; frozen
+        field: ``omega = U Omega``).
     model : {"dryden", "von_karman"}
         Eq. T2 or Eq. T3.
 
@@ -234,10 +245,10 @@ def _filter(numerator, denominator, gain, tau, name):
     """
     unit = control.tf2ss(control.tf(np.asarray(numerator)[::-1], np.asarray(denominator)[::-1]))
     n = unit.nstates
-    return control.ss(np.asarray(unit.A) / tau, np.asarray(unit.B) / tau,
-                      gain * np.asarray(unit.C), gain * np.asarray(unit.D), inputs=["noise"],
-                      outputs=["w_gust"], states=[f"w_gust_lag{i + 1}" for i in range(n)],
-                      name=name)
+    return mark_time_base(control.ss(
+        np.asarray(unit.A) / tau, np.asarray(unit.B) / tau, gain * np.asarray(unit.C),
+        gain * np.asarray(unit.D), inputs=["noise"], outputs=["w_gust"],
+        states=[f"w_gust_lag{i + 1}" for i in range(n)], name=name), "seconds")
 
 
 def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
@@ -248,9 +259,10 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     sigma : float
         RMS gust velocity [m/s], >= 0 (at most :data:`MAX_SIGMA`; 0: still air).
     length_scale : float
-        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T2), > 0.
+        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T2), in
+        :data:`LENGTH_SCALE_RANGE`.
     airspeed : float
-        True airspeed [m/s], > 0.
+        True airspeed [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4).
     name : str
         System name.
 
@@ -261,7 +273,8 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
         PSD 1: Eq. T4), output ``w_gust`` [m/s], states ``w_gust_lag1``
         (``n / (1 + tau s)``) and ``w_gust_lag2`` (``n / (1 + tau s)^2``).
         ``|H(i omega)|^2`` equals :func:`turbulence_psd` (``"dryden"``)
-        exactly (Eq. T5); no feedthrough.
+        exactly (Eq. T5); no feedthrough. In seconds: its attribute
+        ``time_base`` is ``"seconds"`` (:func:`unsteady_ss.time_base_of`).
 
     Examples
     --------
@@ -276,12 +289,14 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     """
     sigma = _sigma(sigma)
     tau = _time_constant(length_scale, airspeed)
+    name = signal_name(name, "name")
     gain = sigma * np.sqrt(tau / np.pi)  # (T5)
     a = np.array([[-1.0, 0.0], [1.0, -1.0]]) / tau  # two cascaded lags 1/(1 + tau s)
     b = np.array([[1.0 / tau], [0.0]])
     c = gain * np.array([[np.sqrt(3.0), 1.0 - np.sqrt(3.0)]])  # (T5), partial fractions
-    return control.ss(a, b, c, [[0.0]], inputs=["noise"], outputs=["w_gust"],
-                      states=["w_gust_lag1", "w_gust_lag2"], name=name)
+    return mark_time_base(control.ss(a, b, c, [[0.0]], inputs=["noise"], outputs=["w_gust"],
+                                     states=["w_gust_lag1", "w_gust_lag2"], name=name),
+                          "seconds")  # rates per second (tau = L / U [s])
 
 
 def _fit_residual(params, x, target, order):
@@ -344,9 +359,10 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
     sigma : float
         RMS gust velocity [m/s], >= 0 (at most :data:`MAX_SIGMA`; 0: still air).
     length_scale : float
-        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T3), > 0.
+        Scale length ``L`` [m] (MIL-F-8785C's form, Eq. T3), in
+        :data:`LENGTH_SCALE_RANGE`.
     airspeed : float
-        True airspeed [m/s], > 0.
+        True airspeed [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4).
     order : int
         States of the filter: 3 for ``"handbook"``; 1 to 6 for ``"fit"``.
     method : {"handbook", "fit"}
@@ -362,11 +378,13 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
         Input ``noise`` (unit intensity, Eq. T4), output ``w_gust`` [m/s],
         states ``w_gust_lag1 ...``; ``|H(0)|^2`` equals ``Phi_K(0)``. Its
         error against :func:`turbulence_psd` is :func:`von_karman_error`.
+        In seconds (attribute ``time_base``, :func:`unsteady_ss.time_base_of`).
     """
     sigma = _sigma(sigma)
     tau = _time_constant(length_scale, airspeed)
     as_choice(method, "method", VON_KARMAN_METHODS)
     order = as_int(order, "order", minimum=1, maximum=_MAX_FIT_ORDER)
+    name = signal_name(name, "name")
     num, den = _coefficients(order, method)
     return _filter(num, den, sigma * np.sqrt(tau / np.pi), tau, name)  # (T6)
 

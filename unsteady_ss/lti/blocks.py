@@ -13,7 +13,8 @@ from __future__ import annotations
 import control
 import numpy as np
 
-from .._timebase import time_scale_factor
+from .._timebase import TIME_BASE_ATTRIBUTE, mark_time_base, time_base_of, time_scale_factor
+from .._validation import as_finite_scalar
 
 __all__ = ["connect_blocks", "gain_block", "signal_name", "summing_block", "time_scale_factor"]
 
@@ -39,17 +40,38 @@ def gain_block(value, input_name, output_name, name):
     Parameters
     ----------
     value : float
-        The gain.
+        The gain (finite).
     input_name, output_name, name : str
         Signal names and system name.
     """
-    return control.ss([], [], [], [[value]], inputs=[input_name], outputs=[output_name],
-                      name=name)
+    value = as_finite_scalar(value, "value")
+    return control.ss([], [], [], [[value]], inputs=[signal_name(input_name, "input_name")],
+                      outputs=[signal_name(output_name, "output_name")],
+                      name=signal_name(name, "name"))
 
 
 def summing_block(inputs, output, name):
-    """``control.summing_junction``: a ``"-x"`` input enters with a minus sign."""
-    return control.summing_junction(inputs=list(inputs), output=output, name=name)
+    """``control.summing_junction``: a ``"-x"`` input enters with a minus sign.
+
+    Parameters
+    ----------
+    inputs : sequence of str
+        The summed signals (a string alone is refused: ``list("ab")`` would
+        sum ``a`` and ``b``).
+    output, name : str
+        Output signal and system name.
+    """
+    if isinstance(inputs, str) or not hasattr(inputs, "__iter__"):
+        raise TypeError(f"inputs must be a list of signal names; got {inputs!r}")
+    inputs = [signal_name(label, "inputs") for label in inputs]
+    if not inputs:
+        raise ValueError("inputs must name at least one signal; got none")
+    signals = [label[1:] if label.startswith("-") else label for label in inputs]
+    repeated = sorted({label for label in signals if signals.count(label) > 1})
+    if repeated:  # control.ss would keep one label for two inputs
+        raise ValueError(f"inputs names the signals {repeated} more than once; got {inputs}")
+    return control.summing_junction(inputs=inputs, output=signal_name(output, "output"),
+                                    name=signal_name(name, "name"))
 
 
 def connect_blocks(blocks, inputs, outputs, name):
@@ -89,15 +111,21 @@ def connect_blocks(blocks, inputs, outputs, name):
     -------
     control.StateSpace
         Continuous; its states are the blocks' own labels, in block order.
+        It records the time base (:func:`unsteady_ss.time_base_of`) that
+        the blocks record (blocks recording none, such as gains, agree with
+        any).
 
     Raises
     ------
     ValueError
         For a block input fed by nothing, a block output used nowhere, an
-        output name given by two blocks, an unknown external signal, a
-        repeated name, or a singular algebraic loop, naming the signals.
+        output name given by two blocks, a state name of two blocks, an
+        unknown external signal, a repeated name, a singular algebraic loop,
+        naming the signals, or
+        blocks recorded in different time bases (seconds and half-chords).
     """
     blocks = _checked_blocks(blocks)
+    time_base = _common_time_base(blocks)
     inputs, outputs = _name_list(inputs, "inputs"), _name_list(outputs, "outputs")
     name = signal_name(name, "name")
     a, b, c, d = _stacked_matrices(blocks)
@@ -110,13 +138,52 @@ def connect_blocks(blocks, inputs, outputs, name):
     gain = _loop_solve(np.eye(len(in_labels)) - m @ d, np.hstack([m @ c, e]), in_labels)
     feed_x, feed_w = gain[:, :a.shape[0]], gain[:, a.shape[0]:]  # u = feed_x x + feed_w w
     rows = [out_labels.index(label) for label in outputs]
-    states = [label for block in blocks for label in block.state_labels]
-    return control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
-                      states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
+    states = _block_states(blocks)
+    sys = control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
+                     states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
+    return sys if time_base is None else mark_time_base(sys, time_base)
+
+
+def _block_states(blocks):
+    """The stacked state labels; a label of two blocks is refused.
+
+    control.ss keeps its labels in a dict: a repeated one would leave the
+    result with fewer labels than states, the later block's overwriting the
+    earlier's index.
+    """
+    owner = {}
+    for block in blocks:
+        for label in block.state_labels:
+            if label in owner:
+                raise ValueError(f"blocks: the state {label!r} is in both {owner[label]!r} "
+                                 f"and {block.name!r} (give one a state_prefix of its own)")
+            owner[label] = block.name
+    return list(owner)
+
+
+def _common_time_base(blocks):
+    """The one time base the blocks record (None if none does); refuse a mixture.
+
+    A block in half-chord time connected to one in seconds would read its
+    rates in the wrong unit (by ``2U/c``), a plausible but wrong model.
+    """
+    recorded = {}
+    for block in blocks:
+        if time_base_of(block) is not None:
+            recorded.setdefault(time_base_of(block), block.name)
+    if len(recorded) > 1:
+        raise ValueError("blocks must share one time base; got " + ", ".join(
+            f"{base!r} (block {owner!r})" for base, owner in recorded.items())
+            + f" (attribute {TIME_BASE_ATTRIBUTE!r}): build them all in seconds or all in "
+            "half-chord time")
+    return next(iter(recorded), None)
 
 
 def _checked_blocks(blocks):
     """The blocks as a list of continuous ``control.StateSpace`` with distinct names."""
+    if isinstance(blocks, control.StateSpace) or not hasattr(blocks, "__iter__"):
+        raise TypeError(f"blocks must be a list of control.StateSpace; got "
+                        f"{type(blocks).__name__} (put a single block in a list)")
     blocks = list(blocks)
     if not blocks:
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
@@ -126,6 +193,11 @@ def _checked_blocks(blocks):
             raise TypeError(f"blocks[{i}] must be a control.StateSpace; got {type(block)}")
         if not block.isctime():
             raise ValueError(f"blocks[{i}] ({block.name!r}) must be continuous; dt={block.dt}")
+        counts = (len(block.state_labels), len(block.input_labels), len(block.output_labels))
+        if counts != (block.nstates, block.ninputs, block.noutputs):  # a label given twice
+            raise ValueError(f"blocks[{i}] ({block.name!r}) has repeated signal or state names: "
+                             f"{counts} labels for {block.nstates} states, {block.ninputs} "
+                             f"inputs and {block.noutputs} outputs")
         if block.name in names:  # control.interconnect warns on this
             raise ValueError(f"blocks: the name {block.name!r} is given to two blocks")
         names.add(block.name)
