@@ -40,10 +40,10 @@ def write_atomic(path, data, mode="w"):
     """
     path = Path(path)
     if path.is_dir():  # os.replace would fail naming the temporary file
-        raise ValueError(f"path must name a file, not the folder {str(path)!r}")
+        raise ValueError(f"path {str(path)!r} is a folder; give a file name")
     if not path.parent.is_dir():  # mkstemp would fail naming the temporary file
-        raise ValueError(f"path {str(path)!r} is in a folder that does not exist: create "
-                         f"{str(path.parent)!r} first")
+        raise ValueError(f"path {str(path)!r} cannot be written: its folder "
+                         f"{str(path.parent)!r} does not exist")
     try:  # keep the mode of a file replaced; a new one gets 0o666 less the umask
         mode_bits = path.stat().st_mode & 0o777
     except OSError:

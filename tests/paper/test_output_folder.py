@@ -172,9 +172,9 @@ def test_write_atomic_names_a_folder_or_a_missing_folder_and_leaves_nothing(tmp_
     # Regression: a folder as the path failed in os.replace naming the
     # temporary file ("Is a directory: '.x.abc.tmp' -> 'x'"), a missing
     # folder in mkstemp naming it too.
-    with pytest.raises(ValueError, match="path must name a file, not the folder"):
+    with pytest.raises(ValueError, match="is a folder; give a file name"):
         write_atomic(tmp_path, "x")
-    with pytest.raises(ValueError, match="in a folder that does not exist"):
+    with pytest.raises(ValueError, match="cannot be written: its folder .* does not exist"):
         write_atomic(tmp_path / "missing" / "a.json", "x")
     assert list(tmp_path.iterdir()) == []
     write_atomic(tmp_path / "a.json", "x")  # a file in an existing folder is written whole
