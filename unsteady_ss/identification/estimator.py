@@ -106,7 +106,13 @@ from .gauss_newton import (
     normal_equations,
     signal_rms,
 )
-from .parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
+from .parameters import (
+    ParameterLayout,
+    as_names,
+    bias_outputs,
+    parse_bounds,
+    state_bias_states,
+)
 from .result import OutputErrorResult
 from .statistics import estimate_statistics, identifiability, not_identified, verdict
 
@@ -377,7 +383,7 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
         raise TypeError(f"builder must be callable; got {type(builder).__name__}")
     if not isinstance(initial, dict) or not initial:
         raise TypeError("initial must be a nonempty dict of parameter name -> value")
-    names = list(initial)
+    names = as_names(initial, "initial (its parameter names)")
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
     manoeuvres = _manoeuvres(data)
     as_choice(sensitivity, "sensitivity", SENSITIVITIES)
@@ -413,6 +419,7 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
                              initial_states=first.state_labels if estimate_initial_state else (),
                              bias_outputs=bias_outputs(estimate_bias, use), low=low, high=high,
                              state_biases=biased, state_bias_shared=shared)
+    _check_labels(layout)
     if n_samples * len(use) <= layout.n_total:
         raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
                          f"{layout.n_total} parameters")
@@ -423,6 +430,16 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
     return _Problem(evaluator, layout, layout.pack(theta, initial_states=starts),
                     signal_rms(evaluator.measured), max_iterations, ftol, xtol, min_snr, colored,
                     max_outlier_fraction)
+
+
+def _check_labels(layout):
+    """Refuse a parameter named like another entry of the vector (its results would merge)."""
+    labels = layout.labels
+    clash = sorted(set(layout.names) & set(labels[layout.n_model:]))
+    if clash:
+        raise ValueError(f"initial names the parameters {clash}, which are also the names of "
+                         "estimated state-equation constants, initial states or biases (results "
+                         "are keyed by name): rename them")
 
 
 def _check_start_in_bounds(names, theta, low, high):

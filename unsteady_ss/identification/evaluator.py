@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._timebase import require_seconds
 from ..lti.simulation import simulate, simulate_with_sensitivities
 from .parameters import as_names
 
@@ -120,13 +121,23 @@ def check_model(model, reference=None):
     TypeError
         If `model` is not a state-space model.
     ValueError
-        If it is not continuous-time or differs from `reference`.
+        If it is not continuous-time, runs in half-chord time (the data are
+        in seconds; :func:`unsteady_ss.time_base_of`), names a signal twice
+        (inputs, outputs and states are found by name), or differs from
+        `reference` (signals, their order, or the states' names).
     """
     if not hasattr(model, "output_labels") or not hasattr(model, "A"):
         raise TypeError("builder must return a control.StateSpace")
     if not model.isctime(strict=True):
         raise ValueError("builder must return a continuous-time model (time in seconds); "
                          f"got dt = {model.dt!r}")
+    require_seconds(model, "the builder's model")
+    for what, size in (("input", model.ninputs), ("output", model.noutputs),
+                       ("state", model.nstates)):
+        labels = list(getattr(model, f"{what}_labels"))
+        if len(labels) != size or len(set(labels)) != size:  # python-control merges repeats
+            raise ValueError(f"builder must return a model that names each of its {what}s "
+                             f"once; got {size} {what}s named {labels}")
     if reference is None:
         return
     if (list(model.output_labels) != list(reference.output_labels)
@@ -134,6 +145,10 @@ def check_model(model, reference=None):
         raise ValueError("builder must return models with the same inputs and outputs")
     if model.nstates != reference.nstates:
         raise ValueError("builder must return models with the same number of states")
+    if list(model.state_labels) != list(reference.state_labels):
+        raise ValueError("builder must return models with the same states in the same order "
+                         f"(initial states and state-equation constants go by state); got "
+                         f"{list(model.state_labels)} after {list(reference.state_labels)}")
 
 
 def used_outputs(model, manoeuvres, outputs=None):

@@ -1,0 +1,116 @@
+"""The builder contract and the names of the estimated vector: no silent wrong answer.
+
+Regressions of a review hunting silent wrong answers in the identification
+layer. Each case below used to return plausible estimates:
+
+* a builder whose model runs in half-chord time (``time_base="half_chords"``,
+  :func:`unsteady_ss.time_base_of`) was fitted to data in seconds, its
+  rates read as rates per second;
+* a model that names a signal twice (python-control then keeps one label
+  for two rows) had its second output silently ignored;
+* a builder whose states change name or order between calls had its
+  known initial states and state-equation constants applied by the first
+  model's order;
+* a parameter named like another entry of the vector
+  (``"state_bias[x]"``) merged with it in ``result.params``;
+* a non-string parameter name was accepted (and the result could not be
+  saved).
+
+Reference: the first-order model ``x' = a x + b u``, ``y = x`` and its
+exact response (``control.forced_response``); with the correct contract
+the estimates are the true ``(a, b)`` (noise-free data give them back).
+"""
+
+import control
+import numpy as np
+import pytest
+
+import unsteady_ss as us
+from unsteady_ss import FlightData, output_error
+
+T = np.arange(200) * 0.02
+U = np.sign(np.sin(2.0 * T))
+TRUE = {"a": -2.0, "b": 3.0}
+START = {"a": -1.0, "b": 1.0}
+
+
+def first_order(p):
+    """``x' = a x + b u``, ``y = x`` (seconds)."""
+    return control.ss([[p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                      states=["x"])
+
+
+DATA = FlightData(T, {"u": U}, {"y": control.forced_response(first_order(TRUE), T, U).outputs})
+
+
+def test_the_reference_problem_gives_back_the_true_parameters():
+    res = output_error(first_order, START, DATA)
+    assert res.success
+    assert res.params == pytest.approx(TRUE, rel=1e-6)
+
+
+def test_a_model_in_half_chord_time_is_refused():
+    def half_chords(p):
+        sys = first_order(p)
+        sys.time_base = "half_chords"  # as the package's factories record it
+        assert us.time_base_of(sys) == "half_chords"
+        return sys
+
+    with pytest.raises(ValueError, match="builder's model runs in half-chord time"):
+        output_error(half_chords, START, DATA)
+
+
+def test_a_builder_that_switches_to_half_chord_time_is_refused():
+    calls = []
+
+    def switching(p):
+        sys = first_order(p)
+        calls.append(1)
+        if len(calls) > 1:
+            sys.time_base = "half_chords"
+        return sys
+
+    with pytest.raises(ValueError, match="half-chord time"):
+        output_error(switching, START, DATA)
+
+
+@pytest.mark.parametrize("what", ["inputs", "outputs", "states"])
+def test_a_model_that_names_a_signal_twice_is_refused(what):
+    names = {"inputs": ["u"], "outputs": ["y"], "states": ["x"]}
+    names[what] = [names[what][0]] * 2
+    b = np.ones((1, len(names["inputs"])))
+    c = np.ones((len(names["outputs"]), 1))
+
+    def twice(p):
+        a = p["a"] * np.eye(len(names["states"]))
+        return control.ss(a, np.ones((a.shape[0], b.shape[1])), np.ones((c.shape[0], a.shape[0])),
+                          np.zeros((c.shape[0], b.shape[1])), **names)
+
+    with pytest.raises(ValueError, match=f"names each of its {what} once"):
+        output_error(twice, {"a": -1.0}, DATA)
+
+
+def test_a_builder_whose_states_change_between_calls_is_refused():
+    calls = []
+
+    def renaming(p):
+        calls.append(1)
+        sys = first_order(p)
+        return sys if len(calls) == 1 else control.ss(sys.A, sys.B, sys.C, sys.D, inputs=["u"],
+                                                      outputs=["y"], states=["z"])
+
+    with pytest.raises(ValueError, match="same states in the same order"):
+        output_error(renaming, START, DATA, state_bias=True)
+
+
+def test_a_parameter_named_like_a_state_equation_constant_is_refused():
+    def builder(p):
+        return first_order({"a": p["a"], "b": p["state_bias[x]"]})
+
+    with pytest.raises(ValueError, match=r"initial names the parameters \['state_bias\[x\]'\]"):
+        output_error(builder, {"a": -1.0, "state_bias[x]": 1.0}, DATA, state_bias=True)
+
+
+def test_parameter_names_must_be_strings():
+    with pytest.raises(TypeError, match="initial .*must hold names"):
+        output_error(lambda p: first_order({"a": p[1], "b": p["b"]}), {1: -1.0, "b": 1.0}, DATA)
