@@ -11,6 +11,7 @@ names the column (and the line) at fault.
 from __future__ import annotations
 
 import csv
+import re
 from collections.abc import Mapping
 
 import numpy as np
@@ -21,10 +22,23 @@ from .._validation import as_flag, as_path, as_positive_scalar
 from .flight_data import FlightData
 from .parameters import as_names
 
-__all__ = ["DELIMITERS", "SIGNAL_DIMENSIONS", "read_flight_data"]
+__all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
+           "read_flight_data"]
 
 #: Field separators: a character, or "whitespace" (any run of blanks and tabs).
 DELIMITERS = (",", ";", "\t", "whitespace")
+
+#: Spellings of units in header names (``"AOA [degrees]"``), lower case, to
+#: their keys of :data:`SIGNAL_UNITS`; ``"dps"``: degrees per second.
+HEADER_UNIT_ALIASES = {
+    "sec": "s", "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
+    "deg/sec": "deg/s", "rad/sec": "rad/s", "ft/sec": "ft/s", "kts": "kt", "knots": "kt",
+    "m/s2": "m/s^2", "ft/s2": "ft/s^2", "m/sec^2": "m/s^2", "ft/sec^2": "ft/s^2",
+}
+
+#: Time units a header may declare that the time column (in seconds, no
+#: conversion) cannot have.
+TIME_UNITS_REFUSED = ("ms", "msec", "us", "min", "h", "hr")
 
 #: The dimension of each signal the longitudinal models output, as their
 #: documentation gives the units (``unsteady_ss.longitudinal_model``: ``u``
@@ -104,12 +118,15 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     delimiter = _delimiter(delimiter, path)
     names, rows = _rows(path, delimiter, as_flag(header, "header"))
     index = _column_index(columns, names, header)
-    width = len(names) if header else max(index.values()) + 1
+    if header:
+        _check_header_units(columns, units or {}, time)
+    width = len(names) if header else len(rows[0][1]) if rows else 0
     table = np.empty((len(rows), len(columns)))
     for r, (line, fields) in enumerate(rows):
-        if (header and len(fields) != width) or len(fields) < width:
-            raise ValueError(f"{path.name} line {line} has {len(fields)} fields; "
-                             f"the {'header has' if header else 'columns need'} {width}")
+        if len(fields) != width or len(fields) <= max(index.values()):
+            raise ValueError(f"{path.name} line {line} has {len(fields)} fields; the "
+                             f"{'header has' if header else 'first row has'} {width} and the "
+                             f"columns need {max(index.values()) + 1}")
         for c, col in enumerate(columns):
             table[r, c] = _number(fields[index[col]], col, line, path.name)
     if len(rows) < 3:
@@ -133,10 +150,10 @@ def _mapping(columns, inputs, time):
     if not isinstance(time, str) or time not in signals:
         raise ValueError(f"columns must map one column to the time signal {time!r}; "
                          f"got signals {signals}")
-    if isinstance(inputs, (list, tuple)) and not inputs:
+    inputs = as_names(inputs, "inputs")
+    if not inputs:
         raise ValueError("inputs must list at least one signal name (a value of columns) that "
                          "is a model input; got an empty list")
-    inputs = as_names(inputs, "inputs")
     unknown = [k for k in inputs if k not in signals or k == time]
     if unknown:
         raise ValueError(f"inputs {unknown} are not signals read by columns {signals}")
@@ -177,6 +194,65 @@ def _check_dimension(column, signal, unit):
     fits = [u for u, d in UNIT_DIMENSIONS.items() if d == wanted]
     raise ValueError(f"units[{column!r}] = {unit!r} is a unit of {UNIT_DIMENSIONS[unit]}, not "
                      f"of {wanted} as the signal {signal!r} needs; choose from {fits}")
+
+
+def _header_unit(column):
+    """The unit a header name declares: ``"AOA [deg]"``, ``"q (deg/s)"``, ``"DE_DEG"``.
+
+    Parameters
+    ----------
+    column : str
+        A header name.
+
+    Returns
+    -------
+    (str, bool) or None
+        The unit (a key of :data:`SIGNAL_UNITS`, or one of
+        :data:`TIME_UNITS_REFUSED`) and whether it is bracketed (explicit)
+        rather than a ``_deg``-style suffix; None if the name declares none
+        (or an unknown one: the brackets may say something else).
+    """
+    match = re.search(r"[\[(]\s*([^\[\]()]+?)\s*[\])]\s*$", column)
+    if match:
+        unit = match.group(1).lower()
+        unit = HEADER_UNIT_ALIASES.get(unit, unit)
+        known = unit in SIGNAL_UNITS or unit in TIME_UNITS_REFUSED
+        return (unit, True) if known else None
+    match = re.search(r"_(deg|dps|rad|ms)$", column.lower())
+    if match:
+        return HEADER_UNIT_ALIASES.get(match.group(1), match.group(1)), False
+    return None
+
+
+def _check_header_units(columns, units, time):
+    """Refuse a column whose header declares a unit that `units` does not convert.
+
+    A ``_deg``-style suffix yields to an explicit `units` entry; a bracketed
+    unit must agree with it (the same SI factor). A column of g mapped to a
+    load factor (``n_z``, in g already) takes no unit or ``"-"``.
+    """
+    for col, signal in columns.items():
+        declared = _header_unit(col)
+        if declared is None:
+            continue
+        unit, explicit = declared
+        if unit in TIME_UNITS_REFUSED:
+            if signal == time:
+                raise ValueError(f"time column {col!r}: its header says {unit!r}, but the time "
+                                 "must be in seconds; convert the column to s")
+            continue
+        given = units.get(col)
+        factor = SIGNAL_UNITS["-" if given is None else given]
+        if factor == SIGNAL_UNITS[unit] or (given is not None and not explicit):
+            continue
+        if unit == "g" and SIGNAL_DIMENSIONS.get(signal) == "dimensionless" and factor == 1.0:
+            continue  # a load factor in g, as n_z is
+        if given is None:
+            raise ValueError(f"column {col!r}: its header says {unit!r}, but units gives it no "
+                             f"unit, so it would be read as SI; give units={{{col!r}: {unit!r}}} "
+                             "(or the column's true unit)")
+        raise ValueError(f"units[{col!r}] = {given!r} contradicts the column's header, which "
+                         f"says {unit!r}")
 
 
 def _delimiter(delimiter, path):
@@ -232,8 +308,8 @@ def _column_index(columns, names, header):
 
 def _number(field, column, line, name):
     """A field as a finite float, or ValueError naming the column and line."""
-    try:
-        value = float(field)
+    try:  # float() also reads "1_0" as 10: a digit separator is no number of a record
+        value = None if "_" in field else float(field)
     except ValueError:
         value = None
     if value is None or not np.isfinite(value):

@@ -1,0 +1,87 @@
+"""read_flight_data: units declared in header names, digit separators, ragged rows.
+
+Regressions of a review hunting silent wrong answers: a column headed
+``"AOA [deg]"`` read without ``units`` was taken as radians (57 times too
+large), ``"Time [ms]"`` as seconds, a field ``"1_0"`` as 10 (Python's
+``float`` reads digit separators), and a headerless file whose rows have
+more fields than the first was read from shifted columns; an empty
+generator of inputs got FlightData's message about its dict.
+
+Reference for the converted values: the degree is exactly pi/180 rad
+(NIST SP 811, 2008, App. B.9), here ``math.radians``.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from unsteady_ss import read_flight_data
+
+ROWS = ("0,1,2,3", "0.1,1,2,3", "0.2,1,2,4", "0.3,2,2,4")
+
+
+def _file(path, header, rows=ROWS):
+    path.write_text("\n".join([header, *rows]) + "\n", encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("name", ["AOA [deg]", "AOA (deg)", "AOA [DEG]", "AOA [degrees]",
+                                  "AOA_deg"])
+def test_a_header_in_degrees_needs_its_unit(tmp_path, name):
+    path = _file(tmp_path / "run.csv", f"t,de,{name},q")
+    columns = {"t": "time", "de": "elevator", name: "alpha", "q": "q"}
+    with pytest.raises(ValueError, match=r"its header says 'deg', but units gives it no unit"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    data = read_flight_data(path, columns, inputs=["elevator"], units={name: "deg"})
+    np.testing.assert_array_equal(data.outputs["alpha"], [math.radians(x) for x in (2, 2, 2, 2)])
+
+
+def test_a_bracketed_unit_must_agree_with_units_and_a_suffix_yields(tmp_path):
+    path = _file(tmp_path / "run.csv", "t,de,AOA (deg),Q_DEG")
+    columns = {"t": "time", "de": "elevator", "AOA (deg)": "alpha", "Q_DEG": "q"}
+    with pytest.raises(ValueError, match=r"units\['AOA \(deg\)'\] = 'rad' contradicts"):
+        read_flight_data(path, columns, inputs=["elevator"], units={"AOA (deg)": "rad",
+                                                                   "Q_DEG": "deg/s"})
+    # a "_DEG" suffix on a rate is loose naming: the explicit unit is taken
+    data = read_flight_data(path, columns, inputs=["elevator"],
+                            units={"AOA (deg)": "deg", "Q_DEG": "deg/s"})
+    np.testing.assert_array_equal(data.outputs["q"], [math.radians(x) for x in (3, 3, 4, 4)])
+
+
+def test_headers_in_si_or_unknown_brackets_or_a_load_factor_in_g_read_as_before(tmp_path):
+    path = _file(tmp_path / "run.csv", "Time [s],de [rad],NZ [g],alpha (vane 1)")
+    columns = {"Time [s]": "time", "de [rad]": "elevator", "NZ [g]": "n_z",
+               "alpha (vane 1)": "alpha"}
+    data = read_flight_data(path, columns, inputs=["elevator"])
+    np.testing.assert_array_equal(data.outputs["n_z"], [2.0, 2.0, 2.0, 2.0])
+    np.testing.assert_array_equal(data.outputs["alpha"], [3.0, 3.0, 4.0, 4.0])
+    np.testing.assert_array_equal(data.time, [0.0, 0.1, 0.2, 0.3])
+
+
+@pytest.mark.parametrize("name", ["Time [ms]", "TIME_MS", "t (min)"])
+def test_a_time_column_headed_in_other_units_than_seconds_is_refused(tmp_path, name):
+    path = _file(tmp_path / "run.csv", f"{name},de,a,q")
+    with pytest.raises(ValueError, match="the time must be in seconds"):
+        read_flight_data(path, {name: "time", "de": "elevator", "q": "q"}, inputs=["elevator"])
+
+
+def test_a_field_with_a_digit_separator_is_refused(tmp_path):
+    path = _file(tmp_path / "run.csv", "t,de,a,q", rows=("0,1_0,2,3", *ROWS[1:]))
+    assert float("1_0") == 10.0  # what float() alone would have read
+    with pytest.raises(ValueError, match=r"column 'de' of run.csv line 2 is '1_0'"):
+        read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"}, inputs=["elevator"])
+
+
+def test_without_a_header_every_row_has_the_first_rows_fields(tmp_path):
+    path = tmp_path / "bare.csv"
+    path.write_text("0,1,2\n0.1,9,1,2\n0.2,1,2\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="bare.csv line 2 has 4 fields; the first row has 3"):
+        read_flight_data(path, {0: "time", 1: "elevator", 2: "q"}, inputs=["elevator"],
+                         header=False)
+
+
+def test_an_empty_iterable_of_inputs_is_named(tmp_path):
+    path = _file(tmp_path / "run.csv", "t,de,a,q")
+    with pytest.raises(ValueError, match="inputs must list at least one signal name"):
+        read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"}, inputs=iter([]))
