@@ -78,7 +78,12 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         positive down] it takes ``"g"`` and the accelerometer's sign.) A
         unit of the wrong dimension for a model signal of
         :data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``)
-        is refused.
+        is refused. A unit that a header name declares (``"AOA [deg]"``,
+        ``"AOA (deg)"``, ``"AOA_DEG"``; spellings of
+        :data:`HEADER_UNIT_ALIASES`) must be given here unless it is SI: a
+        bracketed one must agree with the unit given, a ``_DEG``-style
+        suffix yields to it; a time column headed in ``ms``, ``min``, ...
+        (:data:`TIME_UNITS_REFUSED`) is refused.
     time : str
         The signal name of the time column [s] (default ``"time"``).
     delimiter : {",", ";", "\\t", "whitespace"}, optional
@@ -106,7 +111,7 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     ValueError
         For a file that cannot be read; naming the column (and line): a
         column the file lacks or names twice, an unknown unit or one of the
-        wrong dimension, a field that is not a number, a NaN or empty field, a row of
+        wrong dimension, a unit in a header name not converted, a field that is not a number, a NaN or empty field, a row of
         another length, fewer than three samples, time not uniformly
         spaced; or an input not among the signals read.
     TypeError
