@@ -169,6 +169,8 @@ def used_outputs(model, manoeuvres, outputs=None):
     list of str
     """
     use = list(manoeuvres[0].outputs) if outputs is None else as_names(outputs, "outputs")
+    if not use:
+        raise ValueError("outputs must name at least one measured output; got none")
     for m in manoeuvres:
         missing_in = [k for k in model.input_labels if k not in m.inputs]
         if missing_in:

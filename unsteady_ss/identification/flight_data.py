@@ -15,13 +15,14 @@ holds its first sample.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import MISSING, dataclass, fields
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .json_ready import check_format, from_json_ready, to_json_ready
+from .parameters import as_names
 from .._validation import (
     as_finite_scalar,
     as_float_array,
@@ -147,7 +148,14 @@ class FlightData:
         FlightData
         """
         check_format(data, FLIGHT_DATA_FORMAT, cls.__name__)
-        return cls(**{k: from_json_ready(v) for k, v in data.items() if k != "format"})
+        names = {f.name for f in fields(cls)}
+        required = {f.name for f in fields(cls) if f.default is MISSING}
+        given = set(data) - {"format"}
+        if not required <= given <= names:
+            raise ValueError(f"data must have the fields {sorted(required)} (and may have "
+                             f"{sorted(names - required)}); missing {sorted(required - given)}, "
+                             f"unknown {sorted(given - names)}")
+        return cls(**{k: from_json_ready(data[k]) for k in given})
 
     @property
     def refinement(self):
@@ -167,7 +175,17 @@ class FlightData:
         ndarray, shape ((N - 1) r + 1, len(input_labels))
             At the times ``time[0] + i dt / r`` (:attr:`refinement`); every
             ``r``-th row is a sample time.
+
+        Raises
+        ------
+        ValueError
+            For a name that is not an input of the data, or named twice.
         """
+        input_labels = as_names(input_labels, "input_labels")
+        missing = [k for k in input_labels if k not in self.inputs]
+        if missing:
+            raise ValueError(f"input_labels names {missing}, which are not inputs of the data "
+                             f"{list(self.inputs)}")
         r = self._refinement
         t = self.time
         fine = t[0] + np.arange((t.size - 1) * r + 1) * (self.dt / r)
@@ -198,12 +216,14 @@ class FlightData:
         Raises
         ------
         ValueError
-            For a state name the model does not have, or an array of another
-            length.
+            For a state name the model does not have, an array of another
+            length, or a state named twice in `state_labels`.
+        TypeError
+            If `state_labels` is a string or holds other than str.
         """
+        labels = as_names(state_labels, "state_labels")
         if self.initial_state is None:
             return None
-        labels = list(state_labels)
         if isinstance(self.initial_state, ReadOnlyDict):
             unknown = [k for k in self.initial_state if k not in labels]
             if unknown:

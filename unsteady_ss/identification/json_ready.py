@@ -54,6 +54,9 @@ def to_json_ready(value):
         bad = [k for k in value if not isinstance(k, str)]
         if bad:
             raise TypeError(f"only str keys can be saved; got {bad[0]!r}")
+        if _ARRAY in value or _FLOAT in value:  # it would read back as an array or a float
+            raise ValueError(f"the keys {_ARRAY!r} and {_FLOAT!r} are reserved for the tags of "
+                             f"the JSON form and cannot be saved; got {sorted(value)}")
         return {k: to_json_ready(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [to_json_ready(v) for v in value]
@@ -104,7 +107,10 @@ def save_json(path, document):
     document : dict
         A :func:`to_json_ready` form.
     """
-    write_atomic(as_path(path, "path"), json.dumps(document, allow_nan=False))
+    path = as_path(path, "path")
+    if path.is_dir():
+        raise ValueError(f"path {str(path)!r} is a folder; give a file name")
+    write_atomic(path, json.dumps(document, allow_nan=False))
 
 
 def load_json(path):

@@ -90,10 +90,12 @@ def parse_bounds(names, bounds):
         if not isinstance(pair, (tuple, list)) or len(pair) != 2:
             raise TypeError(f"bounds[{key!r}] must be a pair (low, high); got {pair!r}")
         lo, hi = pair
-        low[names.index(key)] = -np.inf if lo is None else as_finite_scalar(lo, f"bounds[{key!r}]")
-        high[names.index(key)] = np.inf if hi is None else as_finite_scalar(hi, f"bounds[{key!r}]")
-    if np.any(low >= high):
-        raise ValueError("bounds must have low < high")
+        i = names.index(key)
+        low[i] = -np.inf if lo is None else as_finite_scalar(lo, f"bounds[{key!r}]")
+        high[i] = np.inf if hi is None else as_finite_scalar(hi, f"bounds[{key!r}]")
+        if low[i] >= high[i]:
+            raise ValueError(f"bounds[{key!r}] must have low < high (to fix a parameter, leave "
+                             f"it out of initial); got ({float(low[i])!r}, {float(high[i])!r})")
     return low, high
 
 

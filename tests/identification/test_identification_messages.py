@@ -1,0 +1,81 @@
+"""Errors of the identification layer that name the argument at fault.
+
+Regressions of a review hunting misleading errors: each case below used to
+raise a message that named no argument (or the wrong one), a KeyError, a
+dataclass's TypeError, an IsADirectoryError, or, for a state list given as
+a string or naming a state twice, returned an initial state built from its
+characters or its first match.
+"""
+
+import json
+
+import control
+import numpy as np
+import pytest
+
+from unsteady_ss import FlightData, OutputErrorResult, output_error
+from unsteady_ss.identification.json_ready import from_json_ready, save_json, to_json_ready
+from unsteady_ss.identification.parameters import parse_bounds
+
+T = np.arange(50) * 0.1
+DATA = FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state={"x": 1.0})
+
+
+def test_empty_bounds_name_the_parameter():
+    with pytest.raises(ValueError, match=r"bounds\['b'\] must have low < high .*got \(2.0, 1.0\)"):
+        parse_bounds(["a", "b"], {"a": (0.0, 1.0), "b": (2.0, 1.0)})
+
+
+def test_an_empty_list_of_outputs_is_named():
+    def builder(p):
+        return control.ss([[p["a"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                          states=["x"])
+
+    with pytest.raises(ValueError, match="outputs must name at least one measured output"):
+        output_error(builder, {"a": -1.0}, DATA, outputs=[])
+
+
+def test_model_inputs_names_an_unknown_input_and_refuses_a_string():
+    with pytest.raises(ValueError, match=r"input_labels names \['v'\]"):
+        DATA.model_inputs(["v"])
+    with pytest.raises(TypeError, match="input_labels must be a sequence of names"):
+        DATA.model_inputs("u")
+
+
+def test_initial_state_vector_refuses_a_string_and_a_repeated_state():
+    data = FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state=[1.0, 2.0])
+    with pytest.raises(TypeError, match="state_labels must be a sequence of names"):
+        data.initial_state_vector("xy")  # list("xy") has the array's length
+    with pytest.raises(ValueError, match="state_labels must name each signal once"):
+        DATA.initial_state_vector(["x", "x"])
+    assert np.array_equal(DATA.initial_state_vector(["w", "x"]), [0.0, 1.0])
+
+
+def test_flight_data_from_dict_names_missing_and_unknown_fields():
+    doc = DATA.to_dict()
+    with pytest.raises(ValueError, match=r"missing \['outputs'\]"):
+        FlightData.from_dict({k: v for k, v in doc.items() if k != "outputs"})
+    with pytest.raises(ValueError, match=r"unknown \['extra'\]"):
+        FlightData.from_dict({**doc, "extra": 1})
+    # the optional fields may be absent (a record saved without them)
+    bare = FlightData.from_dict({k: v for k, v in doc.items() if k != "input_delays"})
+    assert bare.input_delays is None and bare.initial_state == {"x": 1.0}
+
+
+@pytest.mark.parametrize("key", ["__ndarray__", "__float__"])
+def test_a_key_that_is_a_tag_of_the_json_form_is_refused_on_saving(key):
+    value = {key: np.zeros(2)}
+    # without the check it reads back as something else, or not at all
+    with pytest.raises((TypeError, KeyError)):
+        from_json_ready(json.loads(json.dumps({key: to_json_ready(np.zeros(2))})))
+    with pytest.raises(ValueError, match="reserved for the tags"):
+        to_json_ready(value)
+    with pytest.raises(ValueError, match="reserved for the tags"):
+        FlightData(T, {key: np.sin(T)}, {"y": np.cos(T)}).to_dict()
+
+
+def test_saving_to_a_folder_is_named(tmp_path):
+    with pytest.raises(ValueError, match="is a folder; give a file name"):
+        save_json(tmp_path, {"a": 1})
+    with pytest.raises(ValueError, match="is a folder"):
+        OutputErrorResult(*[None] * 16).save(tmp_path)
