@@ -114,3 +114,17 @@ def test_a_parameter_named_like_a_state_equation_constant_is_refused():
 def test_parameter_names_must_be_strings():
     with pytest.raises(TypeError, match="initial .*must hold names"):
         output_error(lambda p: first_order({"a": p[1], "b": p["b"]}), {1: -1.0, "b": 1.0}, DATA)
+
+
+def test_an_estimate_held_at_its_bound_is_reported():
+    # Regression (review): an estimate on its bound came back as a plain
+    # success, its Cramer-Rao standard deviation read as that of a free
+    # estimate. Noise-free data: the free optimum is the truth a = -2, so
+    # the bound a >= -1.5 holds the estimate at -1.5 exactly (projection).
+    held = output_error(first_order, START, DATA, bounds={"a": (-1.5, 0.0)})
+    assert held.params["a"] == -1.5
+    assert any("held at their bounds (a = -1.5)" in w for w in held.extra["warnings"])
+    assert "held at their bounds" in held.message
+    free = output_error(first_order, START, DATA, bounds={"a": (-5.0, -1.0)})
+    assert free.params == pytest.approx(TRUE, rel=1e-6)
+    assert not free.extra["warnings"]

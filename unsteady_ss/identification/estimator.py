@@ -226,7 +226,10 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
         ``{name: (low, high)}``; ``None`` for an open side. Default: the
         builder's attribute ``bounds`` (a mapping in this format, e.g. a
         parameter model's physics bounds) on the estimated names, if any;
-        an explicit `bounds` (``{}`` for none) wins.
+        an explicit `bounds` (``{}`` for none) wins. Estimates that end on
+        a bound are named in ``result.extra["warnings"]`` and the message
+        (constrained: their standard deviations are not those of free
+        estimates).
     estimate_initial_state : bool
         Estimate each manoeuvre's initial state (default: zero, at rest).
     estimate_bias : bool or sequence of str
@@ -463,6 +466,23 @@ def _check_start_stability(model, manoeuvres):
             "start nearer a stable model")
 
 
+def _held_at_bounds(layout, vector):
+    """A warning naming the estimates that sit on a bound, or None.
+
+    Such an estimate is constrained: its standard deviation (and those of
+    the parameters correlated with it) is the Cramér-Rao bound of the free
+    problem at that point, not the uncertainty of a free estimate.
+    """
+    at = [(label, float(x)) for label, x, lo, hi
+          in zip(layout.labels, vector, layout.lower, layout.upper, strict=True)
+          if x <= lo or x >= hi]
+    if not at:
+        return None
+    listed = ", ".join(f"{label} = {x:g}" for label, x in at)
+    return (f"estimates held at their bounds ({listed}): constrained, their standard "
+            "deviations are not those of free estimates; widen or drop the bounds to check")
+
+
 def _manoeuvres(data):
     """`data` as a nonempty list of FlightData, or raise TypeError naming it."""
     message = "data must be a FlightData or a nonempty sequence of FlightData"
@@ -486,6 +506,10 @@ def _result(problem, point, history, iterations, success, message, steps, report
     stats = estimate_statistics(point, layout.outputs, problem.rms, problem.colored)
     success, message, warnings = verdict(success, message, stats, point.vector, problem.min_snr,
                                          problem.max_outlier_fraction)
+    held = _held_at_bounds(layout, point.vector)
+    if held:
+        warnings.append(held)
+        message = f"{message}; {held}"
     shown, use = layout.reported, list(layout.outputs)
     names = [layout.labels[i] for i in shown]
     std_corrected = (None if stats.std_corrected is None else
