@@ -128,3 +128,22 @@ def test_an_estimate_held_at_its_bound_is_reported():
     free = output_error(first_order, START, DATA, bounds={"a": (-5.0, -1.0)})
     assert free.params == pytest.approx(TRUE, rel=1e-6)
     assert not free.extra["warnings"]
+
+
+def test_a_manoeuvre_given_twice_is_refused():
+    # Regression (review): [data, data] counted the record twice, every
+    # Cramer-Rao standard deviation sqrt(2) too small (the information
+    # matrix is a sum over the samples).
+    with pytest.raises(ValueError, match=r"data\[1\] holds the same samples as data\[0\]"):
+        output_error(first_order, START, [DATA, DATA])
+    copy = FlightData(DATA.time, dict(DATA.inputs), dict(DATA.outputs))
+    with pytest.raises(ValueError, match=r"data\[2\] holds the same samples as data\[0\]"):
+        output_error(first_order, START, [DATA, _shorter(DATA), copy])
+    both = output_error(first_order, START, [DATA, _shorter(DATA)])
+    assert both.params == pytest.approx(TRUE, rel=1e-6)
+
+
+def _shorter(data):
+    """The first 150 samples of `data`: another record of the same system."""
+    return FlightData(data.time[:150], {k: v[:150] for k, v in data.inputs.items()},
+                      {k: v[:150] for k, v in data.outputs.items()})

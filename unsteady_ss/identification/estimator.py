@@ -494,7 +494,25 @@ def _manoeuvres(data):
         raise TypeError(f"{message}; got {type(data).__name__}") from exc
     if not manoeuvres or not all(isinstance(m, FlightData) for m in manoeuvres):
         raise TypeError(message)
+    for j, later in enumerate(manoeuvres):
+        for i, earlier in enumerate(manoeuvres[:j]):
+            if _same_record(earlier, later):
+                raise ValueError(f"data[{j}] holds the same samples as data[{i}]: a manoeuvre "
+                                 "given twice counts twice (standard deviations too small by "
+                                 "sqrt(2)); give each once")
     return manoeuvres
+
+
+def _same_record(a, b):
+    """Whether two FlightData hold the same samples (time, inputs and outputs)."""
+    if a is b:
+        return True
+    if a.time.shape != b.time.shape or list(a.inputs) != list(b.inputs) \
+            or list(a.outputs) != list(b.outputs):
+        return False
+    return (np.array_equal(a.time, b.time)
+            and all(np.array_equal(a.inputs[k], b.inputs[k]) for k in a.inputs)
+            and all(np.array_equal(a.outputs[k], b.outputs[k]) for k in a.outputs))
 
 
 def _result(problem, point, history, iterations, success, message, steps, report):
