@@ -147,3 +147,18 @@ def _shorter(data):
     """The first 150 samples of `data`: another record of the same system."""
     return FlightData(data.time[:150], {k: v[:150] for k, v in data.inputs.items()},
                       {k: v[:150] for k, v in data.outputs.items()})
+
+
+def test_an_output_only_a_later_manoeuvre_measures_is_not_silently_left_out():
+    # Regression (review): by default the outputs are those of data[0]; a
+    # model output that only data[1] measures was dropped without a word.
+    def two_outputs(p):
+        return control.ss([[p["a"]]], [[p["b"]]], [[1.0], [2.0]], [[0.0], [0.0]], inputs=["u"],
+                          outputs=["y", "w"], states=["x"])
+
+    y = DATA.outputs["y"]
+    more = FlightData(T[:150], {"u": U[:150]}, {"y": y[:150], "w": 2.0 * y[:150]})
+    with pytest.raises(ValueError, match=r"data\[1\] measures the model outputs \['w'\]"):
+        output_error(two_outputs, START, [DATA, more])
+    res = output_error(two_outputs, START, [DATA, more], outputs=["y"])
+    assert res.params == pytest.approx(TRUE, rel=1e-6)

@@ -219,9 +219,12 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     initial : dict
         Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FlightData or sequence of FlightData
-        One or several manoeuvres (estimated together).
+        One or several manoeuvres (estimated together), each once (a record
+        given twice, the same samples, is refused).
     outputs : sequence of str, optional
-        Outputs used in the likelihood (default: every measured output).
+        Outputs used in the likelihood (default: every output the first
+        manoeuvre measures; a model output that only a later manoeuvre
+        measures is then refused, as it would be left out).
     bounds : dict, optional
         ``{name: (low, high)}``; ``None`` for an open side. Default: the
         builder's attribute ``bounds`` (a mapping in this format, e.g. a

@@ -162,7 +162,8 @@ def used_outputs(model, manoeuvres, outputs=None):
         The data.
     outputs : sequence of str, optional
         The outputs asked for (default: every output measured in the first
-        manoeuvre).
+        manoeuvre; a model output that only a later manoeuvre measures is
+        then refused, as it would be left out).
 
     Returns
     -------
@@ -171,13 +172,19 @@ def used_outputs(model, manoeuvres, outputs=None):
     use = list(manoeuvres[0].outputs) if outputs is None else as_names(outputs, "outputs")
     if not use:
         raise ValueError("outputs must name at least one measured output; got none")
-    for m in manoeuvres:
+    for j, m in enumerate(manoeuvres):
         missing_in = [k for k in model.input_labels if k not in m.inputs]
         if missing_in:
-            raise ValueError(f"data lack the model inputs {missing_in}")
+            raise ValueError(f"data lack the model inputs {missing_in} (data[{j}])")
         missing_out = [k for k in use if k not in m.outputs]
         if missing_out:
-            raise ValueError(f"data lack the outputs {missing_out}")
+            raise ValueError(f"data lack the outputs {missing_out} (data[{j}])")
+        unused = [k for k in m.outputs if outputs is None and k not in use
+                  and k in model.output_labels]
+        if unused:
+            raise ValueError(f"data[{j}] measures the model outputs {unused}, which data[0] "
+                             f"does not: by default only data[0]'s outputs {use} are used; "
+                             "name the outputs to use (outputs=...)")
     unknown = [k for k in use if k not in model.output_labels]
     if unknown:
         raise ValueError(f"outputs {unknown} are not outputs of the model "
