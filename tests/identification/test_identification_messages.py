@@ -79,3 +79,15 @@ def test_saving_to_a_folder_is_named(tmp_path):
         save_json(tmp_path, {"a": 1})
     with pytest.raises(ValueError, match="is a folder"):
         OutputErrorResult(*[None] * 16).save(tmp_path)
+
+
+@pytest.mark.parametrize("name", ["ftol", "xtol"])
+def test_a_convergence_tolerance_of_one_or_more_is_refused(name):
+    # Regression (review): ftol = xtol = 5 "converged" after one step at
+    # a point far from the optimum (relative changes are always below 5).
+    def builder(p):
+        return control.ss([[p["a"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                          states=["x"])
+
+    with pytest.raises(ValueError, match=rf"{name} must be in \(0, 1\)"):
+        output_error(builder, {"a": -1.0}, DATA, **{name: 1.0})

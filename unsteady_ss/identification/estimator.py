@@ -249,7 +249,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     max_iterations : int
         Gauss-Newton iterations at most.
     ftol, xtol : float
-        Convergence tolerances (see the module notes).
+        Convergence tolerances (see the module notes), in (0, 1).
     sensitivity : {"equations", "finite_difference"}
         How output sensitivities are computed.
     fd_step : float
@@ -394,8 +394,7 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
     manoeuvres = _manoeuvres(data)
     as_choice(sensitivity, "sensitivity", SENSITIVITIES)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
-    ftol = as_positive_scalar(ftol, "ftol")
-    xtol = as_positive_scalar(xtol, "xtol")
+    ftol, xtol = (_relative_tolerance(v, k) for v, k in ((ftol, "ftol"), (xtol, "xtol")))
     fd_step = as_in_range(as_positive_scalar(fd_step, "fd_step"), "fd_step", *FD_STEP_RANGE,
                           "(a relative step)")
     min_snr = as_positive_scalar(min_snr, "min_snr", allow_zero=True)
@@ -436,6 +435,14 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
     return _Problem(evaluator, layout, layout.pack(theta, initial_states=starts),
                     signal_rms(evaluator.measured), max_iterations, ftol, xtol, min_snr, colored,
                     max_outlier_fraction)
+
+
+def _relative_tolerance(value, name):
+    """A convergence tolerance in (0, 1): a relative change of 1 or more "converges" at once."""
+    value = as_positive_scalar(value, name)
+    if value >= 1:
+        raise ValueError(f"{name} must be in (0, 1) (a relative change); got {value!r}")
+    return value
 
 
 def _check_labels(layout):
