@@ -91,3 +91,14 @@ def test_a_convergence_tolerance_of_one_or_more_is_refused(name):
 
     with pytest.raises(ValueError, match=rf"{name} must be in \(0, 1\)"):
         output_error(builder, {"a": -1.0}, DATA, **{name: 1.0})
+
+
+def test_a_starting_model_with_nan_entries_names_initial():
+    # Regression (review): numpy's LinAlgError "Array must not contain infs or NaNs"
+    def builder(p):
+        return control.ss([[np.nan if p["a"] < 0 else p["a"]]], [[1.0]], [[1.0]], [[0.0]],
+                          inputs=["u"], outputs=["y"], states=["x"])
+
+    with pytest.raises(ValueError, match="initial: the builder's model at the starting values "
+                                         "has non-finite entries in A"):
+        output_error(builder, {"a": -1.0}, DATA)

@@ -93,6 +93,7 @@ from .evaluator import (
     ModelEvaluator,
     ModelRefused,
     check_model,
+    model_matrices,
     used_outputs,
 )
 from .flight_data import FlightData
@@ -466,6 +467,11 @@ def _check_start_in_bounds(names, theta, low, high):
 def _check_start_stability(model, manoeuvres):
     """Refuse, naming `initial`, a starting model that grows by far over the record."""
     duration = max(float(m.time[-1] - m.time[0]) for m in manoeuvres)
+    bad = [k for k, m in zip("ABCD", model_matrices(model), strict=True)
+           if not np.all(np.isfinite(m))]
+    if bad:
+        raise ValueError(f"initial: the builder's model at the starting values has non-finite "
+                         f"entries in {', '.join(bad)}")
     if model.nstates == 0:
         return
     growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real))
