@@ -162,3 +162,13 @@ def test_an_output_only_a_later_manoeuvre_measures_is_not_silently_left_out():
         output_error(two_outputs, START, [DATA, more])
     res = output_error(two_outputs, START, [DATA, more], outputs=["y"])
     assert res.params == pytest.approx(TRUE, rel=1e-6)
+
+
+def test_an_input_of_the_data_that_the_model_does_not_take_is_refused():
+    # Regression (review): a measured input the model lacks (a throttle
+    # moving during the manoeuvre) was ignored, its effect fitted away
+    # into the other parameters.
+    data = FlightData(T, {"u": U, "throttle": np.cos(T)}, dict(DATA.outputs))
+    with pytest.raises(ValueError, match=r"data\[0\] has the inputs \['throttle'\], which the "
+                                         "model does not take"):
+        output_error(first_order, START, data)

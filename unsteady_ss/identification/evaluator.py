@@ -168,6 +168,12 @@ def used_outputs(model, manoeuvres, outputs=None):
     Returns
     -------
     list of str
+
+    Raises
+    ------
+    ValueError
+        For a model input the data lack, an input of the data the model
+        does not take, or an output the data or the model lack.
     """
     use = list(manoeuvres[0].outputs) if outputs is None else as_names(outputs, "outputs")
     if not use:
@@ -176,6 +182,11 @@ def used_outputs(model, manoeuvres, outputs=None):
         missing_in = [k for k in model.input_labels if k not in m.inputs]
         if missing_in:
             raise ValueError(f"data lack the model inputs {missing_in} (data[{j}])")
+        extra_in = [k for k in m.inputs if k not in model.input_labels]
+        if extra_in:  # an input that drives the aircraft but not the model biases the fit
+            raise ValueError(f"data[{j}] has the inputs {extra_in}, which the model does not "
+                             f"take (its inputs are {list(model.input_labels)}); drop them from "
+                             "the data or add them to the model")
         missing_out = [k for k in use if k not in m.outputs]
         if missing_out:
             raise ValueError(f"data lack the outputs {missing_out} (data[{j}])")
