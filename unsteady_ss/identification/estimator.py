@@ -232,8 +232,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
         parameter model's physics bounds) on the estimated names, if any;
         an explicit `bounds` (``{}`` for none) wins. Estimates that end on
         a bound are named in ``result.extra["warnings"]`` and the message
-        (constrained: their standard deviations are not those of free
-        estimates).
+        (their standard deviations are not those of free estimates).
     estimate_initial_state : bool
         Estimate each manoeuvre's initial state (default: zero, at rest).
     estimate_bias : bool or sequence of str
