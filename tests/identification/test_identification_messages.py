@@ -13,7 +13,7 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss import FlightData, OutputErrorResult, output_error
+from unsteady_ss import FlightData, OutputErrorResult, output_error, read_flight_data
 from unsteady_ss.identification.json_ready import from_json_ready, save_json, to_json_ready
 from unsteady_ss.identification.parameters import parse_bounds
 
@@ -102,3 +102,23 @@ def test_a_starting_model_with_nan_entries_names_initial():
     with pytest.raises(ValueError, match="initial: the builder's model at the starting values "
                                          "has non-finite entries in A"):
         output_error(builder, {"a": -1.0}, DATA)
+
+
+def test_a_parameter_the_builder_needs_but_initial_lacks_names_initial():
+    # Regression (review): the builder's KeyError 'b' reached the caller as is
+    def builder(p):
+        return control.ss([[p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"],
+                          outputs=["y"], states=["x"])
+
+    with pytest.raises(ValueError, match=r"initial: the builder looks up 'b', which initial "
+                                         r"does not name \(initial names \['a'\]\)"):
+        output_error(builder, {"a": -1.0}, DATA)
+
+
+def test_a_delimiter_that_is_no_string_is_named(tmp_path):
+    # Regression (review): an array gave numpy's "truth value ... is ambiguous"
+    path = tmp_path / "r.csv"
+    path.write_text("t,de,q\n0,1,2\n0.1,1,2\n0.2,1,2\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="delimiter must be one of"):
+        read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
+                         delimiter=np.zeros((2, 2)))

@@ -410,6 +410,11 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
         first = builder(dict(zip(names, theta, strict=True)))
     except BUILDER_REFUSALS as exc:
         raise ValueError(f"initial: the builder refuses the starting values: {exc}") from exc
+    except KeyError as exc:  # a parameter it looks up that initial does not name
+        if not exc.args or exc.args[0] in names:
+            raise
+        raise ValueError(f"initial: the builder looks up {exc}, which initial does not name "
+                         f"(initial names {names})") from exc
     check_model(first)
     _check_start_stability(first, manoeuvres)
     use = used_outputs(first, manoeuvres, outputs)

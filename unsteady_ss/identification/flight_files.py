@@ -18,7 +18,7 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
-from .._validation import as_flag, as_path, as_positive_scalar
+from .._validation import as_choice, as_flag, as_path, as_positive_scalar
 from .flight_data import FlightData
 from .parameters import as_names
 
@@ -264,9 +264,7 @@ def _delimiter(delimiter, path):
     """The field separator (default by the file's suffix)."""
     if delimiter is None:
         return "," if path.suffix.lower() == ".csv" else "whitespace"
-    if delimiter not in DELIMITERS:
-        raise ValueError(f"delimiter must be one of {DELIMITERS}; got {delimiter!r}")
-    return delimiter
+    return as_choice(delimiter, "delimiter", DELIMITERS)
 
 
 def _rows(path, delimiter, header):
