@@ -122,3 +122,15 @@ def test_a_delimiter_that_is_no_string_is_named(tmp_path):
     with pytest.raises(ValueError, match="delimiter must be one of"):
         read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
                          delimiter=np.zeros((2, 2)))
+
+
+def test_model_inputs_of_no_inputs_is_an_empty_matrix():
+    # Regression (review): numpy's "need at least one array to concatenate"
+    assert DATA.model_inputs([]).shape == (T.size, 0)
+
+
+def test_a_damaged_array_tag_is_named():
+    # Regression (review): a KeyError 'dtype'
+    doc = {**DATA.to_dict(), "time": {"__ndarray__": T.tolist()}}
+    with pytest.raises(ValueError, match="a tagged array must have the keys"):
+        FlightData.from_dict(doc)

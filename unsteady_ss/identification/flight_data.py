@@ -198,7 +198,7 @@ class FlightData:
             # before the record np.interp holds the first sample
             columns.append(np.interp(fine - delays.get(k, 0.0), t, u) if r > 1 or k in delays
                            else u)
-        return np.column_stack(columns)
+        return np.column_stack(columns) if columns else np.empty((fine.size, 0))
 
     def initial_state_vector(self, state_labels):
         """The known initial state as an array in the order of `state_labels`.

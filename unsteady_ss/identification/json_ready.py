@@ -69,6 +69,9 @@ def from_json_ready(value):
     """The inverse of :func:`to_json_ready`."""
     if isinstance(value, dict):
         if _ARRAY in value:
+            if set(value) != {_ARRAY, "dtype", "shape"}:
+                raise ValueError(f"a tagged array must have the keys {_ARRAY!r}, 'dtype' and "
+                                 f"'shape'; got {sorted(value)} (a damaged file?)")
             data = from_json_ready(value[_ARRAY])
             return np.array(data, dtype=np.dtype(value["dtype"])).reshape(value["shape"])
         if _FLOAT in value:
