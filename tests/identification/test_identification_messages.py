@@ -66,7 +66,7 @@ def test_flight_data_from_dict_names_missing_and_unknown_fields():
 def test_a_key_that_is_a_tag_of_the_json_form_is_refused_on_saving(key):
     value = {key: np.zeros(2)}
     # without the check it reads back as something else, or not at all
-    with pytest.raises((TypeError, KeyError)):
+    with pytest.raises((TypeError, ValueError)):
         from_json_ready(json.loads(json.dumps({key: to_json_ready(np.zeros(2))})))
     with pytest.raises(ValueError, match="reserved for the tags"):
         to_json_ready(value)
