@@ -7,6 +7,7 @@ a string or naming a state twice, returned an initial state built from its
 characters or its first match.
 """
 
+import dataclasses
 import json
 
 import control
@@ -134,3 +135,19 @@ def test_a_damaged_array_tag_is_named():
     doc = {**DATA.to_dict(), "time": {"__ndarray__": T.tolist()}}
     with pytest.raises(ValueError, match="a tagged array must have the keys"):
         FlightData.from_dict(doc)
+
+
+def test_a_result_equals_the_one_loaded_back(tmp_path):
+    # Regression (review): == raised numpy's "truth value of an array with
+    # more than one element is ambiguous" for a result and its copy.
+    def builder(p):
+        return control.ss([[p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"],
+                          outputs=["y"], states=["x"])
+
+    res = output_error(builder, {"a": -1.0, "b": 1.0}, DATA, estimate_bias=True)
+    res.save(tmp_path / "r.json")
+    back = OutputErrorResult.load(tmp_path / "r.json")
+    assert back == res and back is not res
+    assert back != dataclasses.replace(res, params={**res.params, "a": res.params["a"] + 1e-15})
+    assert back != dataclasses.replace(res, corr=res.corr.astype(np.float32))
+    assert res != "a result"

@@ -105,6 +105,20 @@ class OutputErrorResult:
     state_biases: dict | list | None = None
     history: list = field(default_factory=list)
 
+    def __eq__(self, other):
+        """Whether `other` is a result with exactly the same fields (NaN equal to NaN).
+
+        Fields are compared in their JSON form (:meth:`to_dict`): arrays by
+        dtype, shape and values, so a result and the one :meth:`load` reads
+        back compare equal (the generated comparison raised numpy's
+        "truth value of an array is ambiguous").
+        """
+        if not isinstance(other, OutputErrorResult):
+            return NotImplemented
+        return self.to_dict() == other.to_dict()
+
+    __hash__ = None  # mutable fields (dicts, arrays): not hashable
+
     def to_dict(self):
         """A JSON-ready dict of every field (:func:`to_json_ready`), with a format tag.
 
