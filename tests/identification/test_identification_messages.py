@@ -151,3 +151,16 @@ def test_a_result_equals_the_one_loaded_back(tmp_path):
     assert back != dataclasses.replace(res, params={**res.params, "a": res.params["a"] + 1e-15})
     assert back != dataclasses.replace(res, corr=res.corr.astype(np.float32))
     assert res != "a result"
+
+
+def test_a_builder_bound_that_is_no_pair_is_named():
+    # Regression (review): tuple(1.0) raised "'float' object is not iterable"
+    class Bounded:
+        bounds = {"a": -1.5}
+
+        def __call__(self, p):
+            return control.ss([[p["a"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"],
+                              outputs=["y"], states=["x"])
+
+    with pytest.raises(TypeError, match=r"builder.bounds\['a'\] must be a pair"):
+        output_error(Bounded(), {"a": -1.0}, DATA)

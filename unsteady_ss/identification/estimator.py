@@ -373,6 +373,10 @@ def _builder_bounds(builder, names, bounds):
     if not hasattr(own, "items"):
         raise TypeError(f"builder.bounds must be a mapping {{name: (low, high)}}; got "
                         f"{type(own).__name__}")
+    bad = [k for k, v in own.items() if k in names and not isinstance(v, (tuple, list))]
+    if bad:
+        raise TypeError(f"builder.bounds[{bad[0]!r}] must be a pair (low, high); got "
+                        f"{own[bad[0]]!r}")
     return {k: tuple(v) for k, v in own.items() if k in names}
 
 
