@@ -111,9 +111,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     ValueError
         For a file that cannot be read; naming the column (and line): a
         column the file lacks or names twice, an unknown unit or one of the
-        wrong dimension, a unit in a header name not converted, a field that is not a number, a NaN or empty field, a row of
-        another length, fewer than three samples, time not uniformly
-        spaced; or an input not among the signals read.
+        wrong dimension, a unit in a header name not converted, a field
+        that is not a number, a NaN or empty field, a row of another
+        length, fewer than three samples, time not uniformly spaced; or an
+        input not among the signals read.
     TypeError
         For arguments of the wrong type.
     """
