@@ -164,3 +164,14 @@ def test_a_builder_bound_that_is_no_pair_is_named():
 
     with pytest.raises(TypeError, match=r"builder.bounds\['a'\] must be a pair"):
         output_error(Bounded(), {"a": -1.0}, DATA)
+
+
+def test_a_flight_record_equals_the_one_rebuilt_from_its_dict():
+    # Regression (review): FlightData compared by identity, so the record
+    # that from_dict "rebuilds equal" compared unequal to the original.
+    d = FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state={"x": 1.0},
+                   input_delays={"u": 0.05})
+    assert FlightData.from_dict(json.loads(json.dumps(d.to_dict()))) == d
+    assert d != FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state={"x": 1.0})
+    assert d != dataclasses.replace(d, outputs={"y": np.cos(T) + 1e-16})
+    assert d != "a record"

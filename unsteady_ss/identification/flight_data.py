@@ -119,6 +119,19 @@ class FlightData:
         object.__setattr__(self, "input_delays", delays)
         object.__setattr__(self, "_refinement", _refinement(delays, self.dt))
 
+    def __eq__(self, other):
+        """Whether `other` is a record of exactly the same samples, initial state and delays.
+
+        Compared in the JSON form (:meth:`to_dict`), so that a record and
+        the one :meth:`from_dict` rebuilds from it are equal (the identity
+        comparison said they differ).
+        """
+        if not isinstance(other, FlightData):
+            return NotImplemented
+        return self is other or self.to_dict() == other.to_dict()
+
+    __hash__ = None  # equal by content, and its arrays and dicts are compared by value
+
     def to_dict(self):
         """A JSON-ready dict of the record (:mod:`~unsteady_ss.identification.json_ready`).
 
