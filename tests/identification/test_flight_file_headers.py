@@ -27,7 +27,7 @@ def _file(path, header, rows=ROWS):
 
 
 @pytest.mark.parametrize("name", ["AOA [deg]", "AOA (deg)", "AOA [DEG]", "AOA [degrees]",
-                                  "AOA_deg"])
+                                  "AOA_deg", "AOA [\u00b0]"])
 def test_a_header_in_degrees_needs_its_unit(tmp_path, name):
     path = _file(tmp_path / "run.csv", f"t,de,{name},q")
     columns = {"t": "time", "de": "elevator", name: "alpha", "q": "q"}

@@ -34,6 +34,8 @@ HEADER_UNIT_ALIASES = {
     "sec": "s", "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
     "deg/sec": "deg/s", "rad/sec": "rad/s", "ft/sec": "ft/s", "kts": "kt", "knots": "kt",
     "m/s2": "m/s^2", "ft/s2": "ft/s^2", "m/sec^2": "m/s^2", "ft/sec^2": "ft/s^2",
+    "\u00b0": "deg", "\u00b0/s": "deg/s", "fps": "ft/s", "ktas": "kt", "kias": "kt",
+    "kcas": "kt", "keas": "kt",
 }
 
 #: Time units a header may declare that the time column (in seconds, no
