@@ -93,6 +93,7 @@ from .evaluator import (
     ModelEvaluator,
     ModelRefused,
     check_model,
+    model_matrices,
     used_outputs,
 )
 from .flight_data import FlightData
@@ -106,7 +107,13 @@ from .gauss_newton import (
     normal_equations,
     signal_rms,
 )
-from .parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
+from .parameters import (
+    ParameterLayout,
+    as_names,
+    bias_outputs,
+    parse_bounds,
+    state_bias_states,
+)
 from .result import OutputErrorResult
 from .statistics import estimate_statistics, identifiability, not_identified, verdict
 
@@ -213,14 +220,19 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     initial : dict
         Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FlightData or sequence of FlightData
-        One or several manoeuvres (estimated together).
+        One or several manoeuvres (estimated together), each once (a record
+        given twice, the same samples, is refused).
     outputs : sequence of str, optional
-        Outputs used in the likelihood (default: every measured output).
+        Outputs used in the likelihood (default: every output the first
+        manoeuvre measures; a model output that only a later manoeuvre
+        measures is then refused, as it would be left out).
     bounds : dict, optional
         ``{name: (low, high)}``; ``None`` for an open side. Default: the
         builder's attribute ``bounds`` (a mapping in this format, e.g. a
         parameter model's physics bounds) on the estimated names, if any;
-        an explicit `bounds` (``{}`` for none) wins.
+        an explicit `bounds` (``{}`` for none) wins. Estimates that end on
+        a bound are named in ``result.extra["warnings"]`` and the message
+        (their standard deviations are not those of free estimates).
     estimate_initial_state : bool
         Estimate each manoeuvre's initial state (default: zero, at rest).
     estimate_bias : bool or sequence of str
@@ -237,7 +249,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     max_iterations : int
         Gauss-Newton iterations at most.
     ftol, xtol : float
-        Convergence tolerances (see the module notes).
+        Convergence tolerances (see the module notes), in (0, 1).
     sensitivity : {"equations", "finite_difference"}
         How output sensitivities are computed.
     fd_step : float
@@ -361,6 +373,10 @@ def _builder_bounds(builder, names, bounds):
     if not hasattr(own, "items"):
         raise TypeError(f"builder.bounds must be a mapping {{name: (low, high)}}; got "
                         f"{type(own).__name__}")
+    bad = [k for k, v in own.items() if k in names and not isinstance(v, (tuple, list))]
+    if bad:
+        raise TypeError(f"builder.bounds[{bad[0]!r}] must be a pair (low, high); got "
+                        f"{own[bad[0]]!r}")
     return {k: tuple(v) for k, v in own.items() if k in names}
 
 
@@ -377,13 +393,12 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
         raise TypeError(f"builder must be callable; got {type(builder).__name__}")
     if not isinstance(initial, dict) or not initial:
         raise TypeError("initial must be a nonempty dict of parameter name -> value")
-    names = list(initial)
+    names = as_names(initial, "initial (its parameter names)")
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
     manoeuvres = _manoeuvres(data)
     as_choice(sensitivity, "sensitivity", SENSITIVITIES)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
-    ftol = as_positive_scalar(ftol, "ftol")
-    xtol = as_positive_scalar(xtol, "xtol")
+    ftol, xtol = (_relative_tolerance(v, k) for v, k in ((ftol, "ftol"), (xtol, "xtol")))
     fd_step = as_in_range(as_positive_scalar(fd_step, "fd_step"), "fd_step", *FD_STEP_RANGE,
                           "(a relative step)")
     min_snr = as_positive_scalar(min_snr, "min_snr", allow_zero=True)
@@ -399,6 +414,11 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
         first = builder(dict(zip(names, theta, strict=True)))
     except BUILDER_REFUSALS as exc:
         raise ValueError(f"initial: the builder refuses the starting values: {exc}") from exc
+    except KeyError as exc:  # a parameter it looks up that initial does not name
+        if not exc.args or exc.args[0] in names:
+            raise
+        raise ValueError(f"initial: the builder looks up {exc}, which initial does not name "
+                         f"(initial names {names})") from exc
     check_model(first)
     _check_start_stability(first, manoeuvres)
     use = used_outputs(first, manoeuvres, outputs)
@@ -413,6 +433,7 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
                              initial_states=first.state_labels if estimate_initial_state else (),
                              bias_outputs=bias_outputs(estimate_bias, use), low=low, high=high,
                              state_biases=biased, state_bias_shared=shared)
+    _check_labels(layout)
     if n_samples * len(use) <= layout.n_total:
         raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
                          f"{layout.n_total} parameters")
@@ -423,6 +444,24 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
     return _Problem(evaluator, layout, layout.pack(theta, initial_states=starts),
                     signal_rms(evaluator.measured), max_iterations, ftol, xtol, min_snr, colored,
                     max_outlier_fraction)
+
+
+def _relative_tolerance(value, name):
+    """A convergence tolerance in (0, 1): a relative change of 1 or more "converges" at once."""
+    value = as_positive_scalar(value, name)
+    if value >= 1:
+        raise ValueError(f"{name} must be in (0, 1) (a relative change); got {value!r}")
+    return value
+
+
+def _check_labels(layout):
+    """Refuse a parameter named like another entry of the vector (its results would merge)."""
+    labels = layout.labels
+    clash = sorted(set(layout.names) & set(labels[layout.n_model:]))
+    if clash:
+        raise ValueError(f"initial names the parameters {clash}, which are also the names of "
+                         "estimated state-equation constants, initial states or biases (results "
+                         "are keyed by name): rename them")
 
 
 def _check_start_in_bounds(names, theta, low, high):
@@ -436,6 +475,11 @@ def _check_start_in_bounds(names, theta, low, high):
 def _check_start_stability(model, manoeuvres):
     """Refuse, naming `initial`, a starting model that grows by far over the record."""
     duration = max(float(m.time[-1] - m.time[0]) for m in manoeuvres)
+    bad = [k for k, m in zip("ABCD", model_matrices(model), strict=True)
+           if not np.all(np.isfinite(m))]
+    if bad:
+        raise ValueError(f"initial: the builder's model at the starting values has non-finite "
+                         f"entries in {', '.join(bad)}")
     if model.nstates == 0:
         return
     growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real))
@@ -444,6 +488,23 @@ def _check_start_stability(model, manoeuvres):
             f"initial: the starting model is unstable (an eigenvalue with real part "
             f"{growth:.3g} 1/s grows by e^{growth * duration:.3g} over the {duration:g} s record); "
             "start nearer a stable model")
+
+
+def _held_at_bounds(layout, vector):
+    """A warning naming the estimates that sit on a bound, or None.
+
+    Such an estimate is constrained: its standard deviation (and those of
+    the parameters correlated with it) is the Cramér-Rao bound of the free
+    problem at that point, not the uncertainty of a free estimate.
+    """
+    at = [(label, float(x)) for label, x, lo, hi
+          in zip(layout.labels, vector, layout.lower, layout.upper, strict=True)
+          if x <= lo or x >= hi]
+    if not at:
+        return None
+    listed = ", ".join(f"{label} = {x:g}" for label, x in at)
+    return (f"estimates held at their bounds ({listed}): constrained, their standard "
+            "deviations are not those of free estimates; widen or drop the bounds to check")
 
 
 def _manoeuvres(data):
@@ -457,7 +518,25 @@ def _manoeuvres(data):
         raise TypeError(f"{message}; got {type(data).__name__}") from exc
     if not manoeuvres or not all(isinstance(m, FlightData) for m in manoeuvres):
         raise TypeError(message)
+    for j, later in enumerate(manoeuvres):
+        for i, earlier in enumerate(manoeuvres[:j]):
+            if _same_record(earlier, later):
+                raise ValueError(f"data[{j}] holds the same samples as data[{i}]: a manoeuvre "
+                                 "given twice counts twice (standard deviations too small by "
+                                 "sqrt(2)); give each once")
     return manoeuvres
+
+
+def _same_record(a, b):
+    """Whether two FlightData hold the same samples (time, inputs and outputs)."""
+    if a is b:
+        return True
+    if a.time.shape != b.time.shape or list(a.inputs) != list(b.inputs) \
+            or list(a.outputs) != list(b.outputs):
+        return False
+    return (np.array_equal(a.time, b.time)
+            and all(np.array_equal(a.inputs[k], b.inputs[k]) for k in a.inputs)
+            and all(np.array_equal(a.outputs[k], b.outputs[k]) for k in a.outputs))
 
 
 def _result(problem, point, history, iterations, success, message, steps, report):
@@ -469,6 +548,10 @@ def _result(problem, point, history, iterations, success, message, steps, report
     stats = estimate_statistics(point, layout.outputs, problem.rms, problem.colored)
     success, message, warnings = verdict(success, message, stats, point.vector, problem.min_snr,
                                          problem.max_outlier_fraction)
+    held = _held_at_bounds(layout, point.vector)
+    if held:
+        warnings.append(held)
+        message = f"{message}; {held}"
     shown, use = layout.reported, list(layout.outputs)
     names = [layout.labels[i] for i in shown]
     std_corrected = (None if stats.std_corrected is None else

@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._timebase import require_seconds
 from ..lti.simulation import simulate, simulate_with_sensitivities
 from .parameters import as_names
 
@@ -120,13 +121,23 @@ def check_model(model, reference=None):
     TypeError
         If `model` is not a state-space model.
     ValueError
-        If it is not continuous-time or differs from `reference`.
+        If it is not continuous-time, runs in half-chord time (the data are
+        in seconds; :func:`unsteady_ss.time_base_of`), names a signal twice
+        (inputs, outputs and states are found by name), or differs from
+        `reference` (signals, their order, or the states' names).
     """
     if not hasattr(model, "output_labels") or not hasattr(model, "A"):
         raise TypeError("builder must return a control.StateSpace")
     if not model.isctime(strict=True):
         raise ValueError("builder must return a continuous-time model (time in seconds); "
                          f"got dt = {model.dt!r}")
+    require_seconds(model, "the builder's model")
+    for what, size in (("input", model.ninputs), ("output", model.noutputs),
+                       ("state", model.nstates)):
+        labels = list(getattr(model, f"{what}_labels"))
+        if len(labels) != size or len(set(labels)) != size:  # python-control merges repeats
+            raise ValueError(f"builder must return a model that names each of its {what}s "
+                             f"once; got {size} {what}s named {labels}")
     if reference is None:
         return
     if (list(model.output_labels) != list(reference.output_labels)
@@ -134,6 +145,10 @@ def check_model(model, reference=None):
         raise ValueError("builder must return models with the same inputs and outputs")
     if model.nstates != reference.nstates:
         raise ValueError("builder must return models with the same number of states")
+    if list(model.state_labels) != list(reference.state_labels):
+        raise ValueError("builder must return models with the same states in the same order "
+                         f"(initial states and state-equation constants go by state); got "
+                         f"{list(model.state_labels)} after {list(reference.state_labels)}")
 
 
 def used_outputs(model, manoeuvres, outputs=None):
@@ -147,20 +162,40 @@ def used_outputs(model, manoeuvres, outputs=None):
         The data.
     outputs : sequence of str, optional
         The outputs asked for (default: every output measured in the first
-        manoeuvre).
+        manoeuvre; a model output that only a later manoeuvre measures is
+        then refused, as it would be left out).
 
     Returns
     -------
     list of str
+
+    Raises
+    ------
+    ValueError
+        For a model input the data lack, an input of the data the model
+        does not take, or an output the data or the model lack.
     """
     use = list(manoeuvres[0].outputs) if outputs is None else as_names(outputs, "outputs")
-    for m in manoeuvres:
+    if not use:
+        raise ValueError("outputs must name at least one measured output; got none")
+    for j, m in enumerate(manoeuvres):
         missing_in = [k for k in model.input_labels if k not in m.inputs]
         if missing_in:
-            raise ValueError(f"data lack the model inputs {missing_in}")
+            raise ValueError(f"data lack the model inputs {missing_in} (data[{j}])")
+        extra_in = [k for k in m.inputs if k not in model.input_labels]
+        if extra_in:  # an input that drives the aircraft but not the model biases the fit
+            raise ValueError(f"data[{j}] has the inputs {extra_in}, which the model does not "
+                             f"take (its inputs are {list(model.input_labels)}); drop them from "
+                             "the data or add them to the model")
         missing_out = [k for k in use if k not in m.outputs]
         if missing_out:
-            raise ValueError(f"data lack the outputs {missing_out}")
+            raise ValueError(f"data lack the outputs {missing_out} (data[{j}])")
+        unused = [k for k in m.outputs if outputs is None and k not in use
+                  and k in model.output_labels]
+        if unused:
+            raise ValueError(f"data[{j}] measures the model outputs {unused}, which data[0] "
+                             f"does not: by default only data[0]'s outputs {use} are used; "
+                             "name the outputs to use (outputs=...)")
     unknown = [k for k in use if k not in model.output_labels]
     if unknown:
         raise ValueError(f"outputs {unknown} are not outputs of the model "

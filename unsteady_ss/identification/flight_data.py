@@ -15,13 +15,14 @@ holds its first sample.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import MISSING, dataclass, fields
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .json_ready import check_format, from_json_ready, to_json_ready
+from .parameters import as_names
 from .._validation import (
     as_finite_scalar,
     as_float_array,
@@ -118,6 +119,19 @@ class FlightData:
         object.__setattr__(self, "input_delays", delays)
         object.__setattr__(self, "_refinement", _refinement(delays, self.dt))
 
+    def __eq__(self, other):
+        """Whether `other` is a record of exactly the same samples, initial state and delays.
+
+        Compared in the JSON form (:meth:`to_dict`), so that a record and
+        the one :meth:`from_dict` rebuilds from it are equal (the identity
+        comparison said they differ).
+        """
+        if not isinstance(other, FlightData):
+            return NotImplemented
+        return self is other or self.to_dict() == other.to_dict()
+
+    __hash__ = None  # equal by content, and its arrays and dicts are compared by value
+
     def to_dict(self):
         """A JSON-ready dict of the record (:mod:`~unsteady_ss.identification.json_ready`).
 
@@ -147,7 +161,14 @@ class FlightData:
         FlightData
         """
         check_format(data, FLIGHT_DATA_FORMAT, cls.__name__)
-        return cls(**{k: from_json_ready(v) for k, v in data.items() if k != "format"})
+        names = {f.name for f in fields(cls)}
+        required = {f.name for f in fields(cls) if f.default is MISSING}
+        given = set(data) - {"format"}
+        if not required <= given <= names:
+            raise ValueError(f"data must have the fields {sorted(required)} (and may have "
+                             f"{sorted(names - required)}); missing {sorted(required - given)}, "
+                             f"unknown {sorted(given - names)}")
+        return cls(**{k: from_json_ready(data[k]) for k in given})
 
     @property
     def refinement(self):
@@ -167,7 +188,17 @@ class FlightData:
         ndarray, shape ((N - 1) r + 1, len(input_labels))
             At the times ``time[0] + i dt / r`` (:attr:`refinement`); every
             ``r``-th row is a sample time.
+
+        Raises
+        ------
+        ValueError
+            For a name that is not an input of the data, or named twice.
         """
+        input_labels = as_names(input_labels, "input_labels")
+        missing = [k for k in input_labels if k not in self.inputs]
+        if missing:
+            raise ValueError(f"input_labels names {missing}, which are not inputs of the data "
+                             f"{list(self.inputs)}")
         r = self._refinement
         t = self.time
         fine = t[0] + np.arange((t.size - 1) * r + 1) * (self.dt / r)
@@ -180,7 +211,7 @@ class FlightData:
             # before the record np.interp holds the first sample
             columns.append(np.interp(fine - delays.get(k, 0.0), t, u) if r > 1 or k in delays
                            else u)
-        return np.column_stack(columns)
+        return np.column_stack(columns) if columns else np.empty((fine.size, 0))
 
     def initial_state_vector(self, state_labels):
         """The known initial state as an array in the order of `state_labels`.
@@ -198,12 +229,14 @@ class FlightData:
         Raises
         ------
         ValueError
-            For a state name the model does not have, or an array of another
-            length.
+            For a state name the model does not have, an array of another
+            length, or a state named twice in `state_labels`.
+        TypeError
+            If `state_labels` is a string or holds other than str.
         """
+        labels = as_names(state_labels, "state_labels")
         if self.initial_state is None:
             return None
-        labels = list(state_labels)
         if isinstance(self.initial_state, ReadOnlyDict):
             unknown = [k for k in self.initial_state if k not in labels]
             if unknown:
