@@ -200,3 +200,31 @@ def test_duhamel_kernels_must_be_normalised(key, scale):
     t = np.linspace(0.0, 1.0, 101)
     with pytest.raises(ValueError, match=rf"kernels\['{key}'\] must be a normalised"):
         us.integrate_longitudinal(NAVION, t, np.full(101, 0.01), kernels=kernels)
+
+
+def test_duhamel_kernel_tabulated_over_the_record_only_is_accepted():
+    # A kernel tabulated over the record (scipy's interp1d raises beyond its
+    # table) was refused by scipy's "above the interpolation range" error
+    # from the check at 1e6 half-chords, though the integration never goes
+    # there. Reference: the same simulation with the exact Eq. 12 kernel it
+    # tabulates (densely: linear interpolation error below 1e-6).
+    from scipy.interpolate import interp1d
+    geo = NAVION.wing_tail_geometry()
+    t = np.linspace(0.0, 1.0, 101)
+    pulse = np.where((t > 0) & (t <= 0.1), np.radians(1.0), 0.0)
+    s_end = float(us.reduced_time(t[-1], NAVION.airspeed, NAVION.wing_chord))
+    grid = np.linspace(0.0, 1.01 * s_end, 20001)
+    exact = us.integrate_longitudinal(NAVION, t, pulse)
+    kernels = {"wing": interp1d(grid, us.wing_lift_indicial(grid, geo.aspect_ratio, geo.x0)),
+               "tail": lambda x: us.tail_lift_indicial(x, geo.tail_aspect_ratio,
+                                                       geo.chord_ratio, geo.x0,
+                                                       geo.wake_speed_ratio),
+               "downwash": us.tail_downwash_kernel(geo.aspect_ratio, geo.tail_arm, geo.x0)}
+    tabulated = us.integrate_longitudinal(NAVION, t, pulse, kernels=kernels)
+    scale = np.max(np.abs(exact.states["alpha"]))
+    assert np.max(np.abs(tabulated.states["alpha"] - exact.states["alpha"])) < 1e-4 * scale
+    # the same table scaled by the lift slope is still refused, at the record's end
+    kernels["wing"] = interp1d(grid, NAVION.wing_lift_slope
+                               * us.wing_lift_indicial(grid, geo.aspect_ratio, geo.x0))
+    with pytest.raises(ValueError, match=r"kernels\['wing'\] must be a normalised.*record's end"):
+        us.integrate_longitudinal(NAVION, t, pulse, kernels=kernels)

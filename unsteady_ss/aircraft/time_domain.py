@@ -165,8 +165,8 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     as_choice(method, "method", DUHAMEL_METHODS)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
     ac = aircraft
-    deficiencies = _deficiency_kernels(ac.wing_tail_geometry(), kernels)
     s = reduced_time(t, ac.airspeed, ac.wing_chord)  # Eq. 11
+    deficiencies = _deficiency_kernels(ac.wing_tail_geometry(), kernels, float(s[-1]))
     a, b = _quasisteady_matrices(ac)
     c_out, d_out = np.eye(4), np.zeros((4, 3))
     extra_z = np.zeros_like(t)
@@ -195,10 +195,12 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     )
 
 
-def _deficiency_kernels(geo, kernels):
+def _deficiency_kernels(geo, kernels, s_end):
     """``phi - 1`` of the wing, tail and downwash kernels (each tends to 1).
 
-    Default: the exact Eq. 12, Eq. 14 and Eq. 13 of the geometry `geo`.
+    Default: the exact Eq. 12, Eq. 14 and Eq. 13 of the geometry `geo`;
+    given ones are checked (:func:`_check_normalised`) for a record ending
+    at `s_end` half-chords.
     """
     if kernels is None:
         kernels = {
@@ -215,17 +217,39 @@ def _deficiency_kernels(geo, kernels):
         raise TypeError("kernels['wing'] and kernels['tail'] must be callable")
     if not isinstance(down, SingularIndicial):
         raise TypeError("kernels['downwash'] must be a SingularIndicial")
-    far = np.array([KERNEL_FINAL_S])
-    for key, final in (("wing", wing(far)), ("tail", tail(far)),
-                       ("downwash", down.regular(far) + down.strength / (far - down.location))):
-        value = np.asarray(final, dtype=float).ravel()
-        if value.size != 1 or not abs(value[0] - 1.0) <= KERNEL_FINAL_ATOL:
-            raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending "
-                             f"to 1); got {value!r} at s = {KERNEL_FINAL_S:g} half-chords")
+    for key, kernel, regular in (("wing", wing, wing), ("tail", tail, tail), (
+            "downwash", lambda x: down.regular(x) + down.strength / (x - down.location),
+            down.regular)):
+        _check_normalised(key, kernel, regular, s_end)
     return (lambda x: np.asarray(wing(x)) - 1.0,
             lambda x: np.asarray(tail(x)) - 1.0,
             SingularIndicial(lambda x: np.asarray(down.regular(x)) - 1.0, down.location,
                              down.strength))
+
+
+def _check_normalised(key, kernel, regular, s_end):
+    """Refuse a given kernel that does not tend to 1 (e.g. scaled by a lift slope).
+
+    Checked at :data:`KERNEL_FINAL_S`. A kernel defined only over the record
+    (a table such as scipy's ``interp1d``, raising ValueError or IndexError
+    beyond it) is checked instead at the record's end `s_end`, where an
+    indicial function lies in [0, 1] (to :data:`KERNEL_FINAL_ATOL`; the
+    downwash's `regular` part alone, its pole term being large near the
+    pole): that catches a scaling by a lift slope, not one below 1.
+    """
+    try:
+        at, value = KERNEL_FINAL_S, kernel(np.array([KERNEL_FINAL_S]))
+    except (ValueError, IndexError):  # defined over the record only
+        at, value = s_end, regular(np.array([s_end]))
+    value = np.asarray(value, dtype=float).ravel()
+    if value.size == 1 and at == KERNEL_FINAL_S and abs(value[0] - 1.0) <= KERNEL_FINAL_ATOL:
+        return
+    if value.size == 1 and at != KERNEL_FINAL_S and -KERNEL_FINAL_ATOL <= value[0] \
+            <= 1.0 + KERNEL_FINAL_ATOL:
+        return
+    raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending to 1"
+                     + (")" if at == KERNEL_FINAL_S else ", in [0, 1] at the record's end)")
+                     + f"; got {value!r} at s = {at:g} half-chords")
 
 
 def _unsteady_loads(ac, s, alpha, deficiencies, method):
