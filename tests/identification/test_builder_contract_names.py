@@ -172,3 +172,15 @@ def test_an_input_of_the_data_that_the_model_does_not_take_is_refused():
     with pytest.raises(ValueError, match=r"data\[0\] has the inputs \['throttle'\], which the "
                                          "model does not take"):
         output_error(first_order, START, data)
+
+
+def test_an_input_of_the_data_held_at_zero_is_accepted():
+    # Regression (review): a record's control held at trim (a throttle
+    # column of zero perturbation, which no model output can depend on)
+    # was refused like a moving one. Reference: the estimate from the same
+    # record without that column, and the true parameters.
+    data = FlightData(T, {"u": U, "throttle": np.zeros_like(T)}, dict(DATA.outputs))
+    held = output_error(first_order, START, data)
+    without = output_error(first_order, START, DATA)
+    assert held.params == pytest.approx(without.params, rel=1e-12)
+    assert held.params == pytest.approx(TRUE, rel=1e-6)

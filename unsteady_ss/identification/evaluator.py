@@ -173,7 +173,8 @@ def used_outputs(model, manoeuvres, outputs=None):
     ------
     ValueError
         For a model input the data lack, an input of the data the model
-        does not take, or an output the data or the model lack.
+        does not take (unless it is 0 throughout: a control held at trim),
+        or an output the data or the model lack.
     """
     use = list(manoeuvres[0].outputs) if outputs is None else as_names(outputs, "outputs")
     if not use:
@@ -182,7 +183,8 @@ def used_outputs(model, manoeuvres, outputs=None):
         missing_in = [k for k in model.input_labels if k not in m.inputs]
         if missing_in:
             raise ValueError(f"data lack the model inputs {missing_in} (data[{j}])")
-        extra_in = [k for k in m.inputs if k not in model.input_labels]
+        extra_in = [k for k in m.inputs if k not in model.input_labels
+                    and np.any(m.inputs[k] != 0.0)]  # one held at 0 (at trim) drives nothing
         if extra_in:  # an input that drives the aircraft but not the model biases the fit
             raise ValueError(f"data[{j}] has the inputs {extra_in}, which the model does not "
                              f"take (its inputs are {list(model.input_labels)}); drop them from "
