@@ -151,6 +151,10 @@ def test_a_result_equals_the_one_loaded_back(tmp_path):
     assert back != dataclasses.replace(res, params={**res.params, "a": res.params["a"] + 1e-15})
     assert back != dataclasses.replace(res, corr=res.corr.astype(np.float32))
     assert res != "a result"
+    # not hashable, as its docstring says (the dataclass decorator had
+    # replaced the class's __hash__ = None by a field hash that failed on a dict)
+    with pytest.raises(TypeError, match="unhashable type: 'OutputErrorResult'"):
+        hash(res)
 
 
 def test_a_builder_bound_that_is_no_pair_is_named():

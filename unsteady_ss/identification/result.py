@@ -23,7 +23,7 @@ __all__ = ["OutputErrorResult", "RESULT_FORMAT"]
 #: Format tag of the saved JSON, checked on loading.
 RESULT_FORMAT = "unsteady_ss.OutputErrorResult/1"
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # __eq__ below; __hash__ = None stays
 class OutputErrorResult:
     """Result of :func:`output_error`.
 
