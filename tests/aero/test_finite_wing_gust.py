@@ -204,9 +204,12 @@ def test_bad_arguments_name_themselves():
     # a derivative of one value for all nodes: "cannot reshape array of size 1";
     # a complex one (a transfer function) had its imaginary part dropped
     ones = np.ones_like
-    for derivative in (lambda t: 0.0, lambda t: 0j * t, lambda t: np.full(t.shape, np.nan)):
+    for derivative in (lambda t: 0.0, lambda t: np.full(t.shape, np.nan)):
         with pytest.raises(ValueError, match="indicial_derivative must return"):
             gust_indicial_from_alpha([1.0], ones, derivative)
+    # a complex result is a wrong type, as duhamel's indicial (TypeError) and the package's rule
+    with pytest.raises(TypeError, match="indicial_derivative must return real numbers"):
+        gust_indicial_from_alpha([1.0], ones, lambda t: 0j * t)
     # phi = 1 (phi' = 0): psi is the effective angle itself (Eq. G12 with phi' = 0)
     assert gust_indicial_from_alpha([1.0], ones, np.zeros_like) == pytest.approx(
         gust_effective_angle([1.0]), rel=1e-14)

@@ -668,9 +668,12 @@ def gust_indicial_from_alpha(s, indicial, indicial_derivative):
 def _derivative_values(indicial_derivative, t):
     """``phi'(t)`` for the 2-D nodes `t`, checked: real, finite, one value per node."""
     values = np.asarray(indicial_derivative(t.ravel()))
-    if values.shape != (t.size,) or values.dtype.kind not in "iuf":
-        raise ValueError(f"indicial_derivative must return real numbers of the shape of its "
-                         f"argument ({t.size},); got dtype {values.dtype}, shape {values.shape}")
+    if values.dtype.kind not in "biuf":  # complex: a transfer function (as duhamel refuses)
+        raise TypeError(f"indicial_derivative must return real numbers (a function of "
+                        f"half-chord time); got dtype {values.dtype}")
+    if values.shape != (t.size,):
+        raise ValueError(f"indicial_derivative must return an array of the shape of its "
+                         f"argument ({t.size},); got shape {values.shape}")
     if not np.all(np.isfinite(values)):
         raise ValueError("indicial_derivative must return finite values")
     return values.astype(float).reshape(t.shape)
