@@ -646,9 +646,7 @@ def write_aircraft(aircraft, path):
     if tomllib.loads(text) != document:  # tomli_w's own guarantee, checked
         raise RuntimeError("the TOML writer did not reproduce the aircraft; not written")
     path = as_path(path, "path")
-    if path.is_dir():
-        raise ValueError(f"path {str(path)!r} is a folder; give a file name")
-    try:
+    try:  # write_atomic refuses a folder or a missing folder, naming the path
         write_atomic(path, text)
     except OSError as exc:
         raise ValueError(f"path {str(path)!r} cannot be written: {exc.strerror or exc}") from exc

@@ -109,11 +109,13 @@ def save_json(path, document):
         The file.
     document : dict
         A :func:`to_json_ready` form.
+
+    Raises
+    ------
+    ValueError
+        If `path` is a folder or its folder does not exist.
     """
-    path = as_path(path, "path")
-    if path.is_dir():
-        raise ValueError(f"path {str(path)!r} is a folder; give a file name")
-    write_atomic(path, json.dumps(document, allow_nan=False))
+    write_atomic(as_path(path, "path"), json.dumps(document, allow_nan=False))
 
 
 def load_json(path):
