@@ -37,6 +37,20 @@ def test_a_header_in_degrees_needs_its_unit(tmp_path, name):
     np.testing.assert_array_equal(data.outputs["alpha"], [math.radians(x) for x in (2, 2, 2, 2)])
 
 
+@pytest.mark.parametrize("name, unit", [("Q [deg / s]", "deg/s"), ("AOA [deg.]", "deg"),
+                                        ("Q_DEG_S", "deg/s"), ("Q_deg_sec", "deg/s")])
+def test_spaced_dotted_and_per_second_suffix_spellings_are_recognised(tmp_path, name, unit):
+    # Regression (review): these spellings escaped the header check and were
+    # read as SI, 57 times too small in rad or rad/s
+    path = _file(tmp_path / "run.csv", f"t,de,{name},q")
+    columns = {"t": "time", "de": "elevator", name: "alpha" if unit == "deg" else "q"}
+    with pytest.raises(ValueError, match=rf"its header says '{unit}', but units gives it no"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    data = read_flight_data(path, columns, inputs=["elevator"], units={name: unit})
+    np.testing.assert_array_equal(data.outputs[columns[name]],
+                                  [math.radians(x) for x in (2, 2, 2, 2)])
+
+
 def test_a_bracketed_unit_must_agree_with_units_and_a_suffix_yields(tmp_path):
     path = _file(tmp_path / "run.csv", "t,de,AOA (deg),Q_DEG")
     columns = {"t": "time", "de": "elevator", "AOA (deg)": "alpha", "Q_DEG": "q"}
