@@ -141,6 +141,15 @@ def test_a_manoeuvre_given_twice_is_refused():
         output_error(first_order, START, [DATA, _shorter(DATA), copy])
     both = output_error(first_order, START, [DATA, _shorter(DATA)])
     assert both.params == pytest.approx(TRUE, rel=1e-6)
+    # the same samples on a clock started elsewhere (a record re-read with
+    # absolute times) count twice as well: the likelihood sees only samples and dt
+    shifted = FlightData(DATA.time + 100.0, dict(DATA.inputs), dict(DATA.outputs))
+    with pytest.raises(ValueError, match=r"data\[1\] holds the same samples as data\[0\]"):
+        output_error(first_order, START, [DATA, shifted])
+    # the same values at another sample interval are another manoeuvre
+    slower = FlightData(2.0 * DATA.time, dict(DATA.inputs), dict(DATA.outputs))
+    from unsteady_ss.identification.estimator import _same_record
+    assert not _same_record(DATA, slower)
 
 
 def _shorter(data):

@@ -78,6 +78,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
 from .._validation import (
     as_choice,
@@ -528,13 +529,17 @@ def _manoeuvres(data):
 
 
 def _same_record(a, b):
-    """Whether two FlightData hold the same samples (time, inputs and outputs)."""
+    """Whether two FlightData hold the same samples (inputs and outputs, sample interval).
+
+    The clock's origin does not count: the likelihood sees only the
+    samples and `dt`, so a copy with its time shifted counts twice too.
+    """
     if a is b:
         return True
     if a.time.shape != b.time.shape or list(a.inputs) != list(b.inputs) \
             or list(a.outputs) != list(b.outputs):
         return False
-    return (np.array_equal(a.time, b.time)
+    return (abs(a.dt - b.dt) <= UNIFORM_SPACING_RTOL * a.dt
             and all(np.array_equal(a.inputs[k], b.inputs[k]) for k in a.inputs)
             and all(np.array_equal(a.outputs[k], b.outputs[k]) for k in a.outputs))
 
