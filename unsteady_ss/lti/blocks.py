@@ -56,10 +56,24 @@ def summing_block(inputs, output, name):
     Parameters
     ----------
     inputs : sequence of str
-        The summed signals (a string alone is refused: ``list("ab")`` would
-        sum ``a`` and ``b``).
+        The summed signals, each once (``"x"`` and ``"-x"`` are the same
+        signal); a string alone is refused (``list("ab")`` would sum ``a``
+        and ``b``).
     output, name : str
         Output signal and system name.
+
+    Returns
+    -------
+    control.StateSpace
+        A static gain of ``+1`` or ``-1`` per input.
+
+    Raises
+    ------
+    TypeError
+        For `inputs` that is a string or not iterable, or a name not a str.
+    ValueError
+        For no inputs, or a signal named twice (python-control would keep
+        one label for two inputs).
     """
     if isinstance(inputs, str) or not hasattr(inputs, "__iter__"):
         raise TypeError(f"inputs must be a list of signal names; got {inputs!r}")
@@ -123,6 +137,9 @@ def connect_blocks(blocks, inputs, outputs, name):
         unknown external signal, a repeated name, a singular algebraic loop,
         naming the signals, or
         blocks recorded in different time bases (seconds and half-chords).
+    TypeError
+        If `blocks` is not a list of ``control.StateSpace`` (a single block
+        alone is refused), or a name is not a str.
     """
     blocks = _checked_blocks(blocks)
     time_base = _common_time_base(blocks)
