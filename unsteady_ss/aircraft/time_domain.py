@@ -136,7 +136,8 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     kernels : dict, optional
         Normalised indicial functions ``{"wing": callable, "tail": callable,
         "downwash": SingularIndicial}`` (each -> 1, checked at
-        :data:`KERNEL_FINAL_S` half-chords); default the exact Eq. 12,
+        :data:`KERNEL_FINAL_S` half-chords, or at the record's end for a
+        table defined over the record only); default the exact Eq. 12,
         Eq. 14 and Eq. 13 for this aircraft.
     tol : float
         Relative change of alpha that ends the iteration.
