@@ -302,6 +302,14 @@ def test_prefix_recursion_refuses_powers_of_another_matrix_or_too_few():
         prefix_recursion(phi, forcing, start, powers=prefix_powers(phi, 4))
     with pytest.raises(TypeError, match="powers must be the list"):
         prefix_recursion(phi, forcing, start, powers=phi)
+    # phi itself first, then powers of another matrix (0.9^2, 0.9^4): a wrong record before
+    with pytest.raises(ValueError, match=r"powers\[1\] is not powers\[0\] squared"):
+        prefix_recursion(phi, forcing, start, powers=[phi, np.array([[0.81]]),
+                                                      np.array([[0.6561]])])
+    # overflowing powers (inf, as prefix_powers returns them) are those of phi: accepted
+    big = np.array([[1e200]])
+    assert np.isinf(prefix_powers(big, 6)[1]).all()
+    prefix_recursion(big, forcing, start, powers=prefix_powers(big, 6))
     for powers in (None, prefix_powers(phi, 6), prefix_powers(phi, 50)):  # more are fine
         z = prefix_recursion(phi, forcing, start, powers=powers)[0, :, 0]
         assert np.allclose(z, 2 * (1 - 0.5 ** np.arange(6)), rtol=1e-15)

@@ -765,6 +765,12 @@ def prefix_recursion(phi, forcing, start, powers=None):
     return _prefix(phi, forcing, start, powers)
 
 
+#: How close each power given to :func:`prefix_recursion` must be to the
+#: square of the one before, relative to its largest entry: rounding only
+#: (a list of the powers of another matrix after ``phi`` itself is refused).
+POWERS_RTOL = 1e-12
+
+
 def _check_powers(phi, powers, n_samples):
     """Refuse `powers` that are not :func:`prefix_powers` of `phi` for `n_samples` or more.
 
@@ -779,6 +785,17 @@ def _check_powers(phi, powers, n_samples):
                          f"({needed} powers, the first phi itself); got {len(powers)} powers"
                          + ("" if not len(powers) or np.array_equal(powers[0], phi)
                             else " whose first is not phi"))
+    with np.errstate(over="ignore", invalid="ignore"):  # overflowing powers are inf
+        for j in range(1, needed):  # each the square of the one before, to rounding
+            before = np.asarray(powers[j - 1], dtype=float)
+            square, given = before @ before, np.asarray(powers[j], dtype=float)
+            finite = np.isfinite(square)
+            scale = np.max(np.abs(square[finite]), initial=0.0)
+            if given.shape != square.shape or not np.array_equal(np.isfinite(given), finite) \
+                    or np.any(np.abs(given[finite] - square[finite]) > POWERS_RTOL * scale):
+                raise ValueError(f"powers must be prefix_powers(phi, N): powers[{j}] is not "
+                                 f"powers[{j - 1}] squared (to {POWERS_RTOL:g} of its largest "
+                                 "entry)")
 
 
 def _chunked_prefix(phi, forcing, start, powers, chunk):
