@@ -65,3 +65,31 @@ def test_monte_carlo_result_refuses_other_documents(tmp_path):
     bad = MonteCarloResult({("a", "b"): {"p": {"true": 1.0}}}, [])
     with pytest.raises(ValueError, match="expected"):
         MonteCarloResult.from_dict(bad.to_dict())
+
+
+def _document():
+    row = {"true": 1.0, "mean": 1.1, "bias": 0.1, "sample_std": 0.2, "mean_cr_std": 0.1, "n": 3}
+    res = MonteCarloResult({("a", "3211"): {"Cmq": row}}, [("a", "3211", 4)])
+    return json.loads(json.dumps(res.to_dict(), allow_nan=False))
+
+
+@pytest.mark.parametrize("edit, message", [
+    # a key without its input kind was read as the kind ""
+    (lambda d: d.update(cases={"a": d["cases"]["a/3211"]}), "case/input_kind"),
+    (lambda d: d.update(cases={"a/b/3211": d["cases"]["a/3211"]}), "case/input_kind"),
+    # a fractional count and a seed 1.7 (read as 1) or True were taken as given
+    (lambda d: d["cases"]["a/3211"]["Cmq"].update(n=2.5), "n must be an integer"),
+    (lambda d: d["cases"]["a/3211"]["Cmq"].update(mean="1.1"), "mean must be a number"),
+    (lambda d: d["cases"]["a/3211"]["Cmq"].update(bias=True), "bias must be a number"),
+    (lambda d: d["failed"][0].update(seed=1.7), r"failed'\]\[0\]"),
+    (lambda d: d["failed"][0].update(seed=True), r"failed'\]\[0\]"),
+    (lambda d: d["failed"][0].pop("input_kind"), r"failed'\]\[0\]"),
+    (lambda d: d.update(failed={"a": 1}), r"data\['failed'\] must be a list"),
+    (lambda d: d.update(cases=[]), r"data\['cases'\] must be a dict"),
+])
+def test_monte_carlo_result_refuses_a_document_with_wrong_keys_or_values(edit, message):
+    data = _document()
+    assert MonteCarloResult.from_dict(data)["failed"] == [("a", "3211", 4)]  # as written
+    edit(data)
+    with pytest.raises(ValueError, match=message):
+        MonteCarloResult.from_dict(data)

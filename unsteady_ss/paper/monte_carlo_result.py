@@ -29,6 +29,37 @@ MONTE_CARLO_FORMAT = "unsteady_ss.monte_carlo/1"
 ROW_FIELDS = ("true", "mean", "bias", "sample_std", "mean_cr_std", "n")
 
 
+def _is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _is_count(value):
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
+def _check_row(where, row):
+    """Refuse a row read back whose fields are not those written (numbers; ``n`` a count)."""
+    if not isinstance(row, Mapping) or set(row) != set(ROW_FIELDS):
+        fields = sorted(row) if isinstance(row, Mapping) else type(row).__name__
+        raise ValueError(f"data: the row {where} has the fields {fields}; "
+                         f"expected {sorted(ROW_FIELDS)}")
+    for field in ROW_FIELDS:
+        ok = _is_count(row[field]) if field == "n" else _is_number(row[field])
+        if not ok:
+            expected = "an integer >= 0" if field == "n" else "a number"
+            raise ValueError(f"data: {where}.{field} must be {expected}; got {row[field]!r}")
+
+
+def _failed_run(index, entry):
+    """``(case, input_kind, seed)`` of the entry `index` of ``data["failed"]``, checked."""
+    if (not isinstance(entry, Mapping) or set(entry) != {"case", "input_kind", "seed"}
+            or not all(isinstance(entry[k], str) and entry[k] for k in ("case", "input_kind"))
+            or not _is_count(entry["seed"])):
+        raise ValueError(f"data['failed'][{index}] must be {{'case': str, 'input_kind': str, "
+                         f"'seed': integer >= 0}}; got {entry!r}")
+    return entry["case"], entry["input_kind"], entry["seed"]
+
+
 class MonteCarloResult(Mapping):
     """Bias against scatter of the estimates over noise seeds, per case and input.
 
@@ -96,15 +127,22 @@ class MonteCarloResult(Mapping):
         MonteCarloResult
         """
         check_format(data, MONTE_CARLO_FORMAT, cls.__name__)
+        for part, kind in (("cases", Mapping), ("failed", list)):
+            if not isinstance(data.get(part), kind):
+                raise ValueError(f"data[{part!r}] must be a {'dict' if kind is Mapping else 'list'}"
+                                 f"; got {type(data.get(part)).__name__}")
         rows = {}
         for key, params in from_json_ready(data["cases"]).items():
-            case, _, kind = key.partition("/")
+            parts = key.split("/")
+            if len(parts) != 2 or not all(parts):
+                raise ValueError(f"data: the key {key!r} must be 'case/input_kind'")
+            if not isinstance(params, Mapping):
+                raise ValueError(f"data: {key} must map parameters to rows; got "
+                                 f"{type(params).__name__}")
             for name, row in params.items():
-                if set(row) != set(ROW_FIELDS):
-                    raise ValueError(f"data: the row {key}/{name} has the fields {sorted(row)}; "
-                                     f"expected {sorted(ROW_FIELDS)}")
-            rows[(case, kind)] = params
-        return cls(rows, [(f["case"], f["input_kind"], f["seed"]) for f in data["failed"]])
+                _check_row(f"{key}/{name}", row)
+            rows[tuple(parts)] = params
+        return cls(rows, [_failed_run(i, f) for i, f in enumerate(data["failed"])])
 
     def save(self, path):
         """Write the result as JSON to `path`, whole or not at all.
