@@ -107,3 +107,32 @@ def test_verification_plot():
     assert _labelled(ax) and "[rad/s]" in ax.get_ylabel()
     assert "1.00 % of peak" in line_by_gid(drawn, "statespace").get_label()
     plt.close(fig)
+
+
+@pytest.mark.parametrize("output, input, magnitude_unit, impulse_unit", [
+    ("q", "elevator", "[rad/s per rad]", "[(rad/s) per (rad s)]"),
+    # accelerations had an empty unit ("[ per rad]"), lift-coefficient inputs
+    # were labelled "per rad" (unit table: unsteady_ss.longitudinal_model's
+    # docstring: a_z in m/s^2, n_z in g, CL_w and CL_t dimensionless)
+    ("a_z", "elevator", "[m/s^2 per rad]", "[(m/s^2) per (rad s)]"),
+    ("n_z", "alpha_g_w", "[g per rad]", "[(g) per (rad s)]"),
+    ("q", "CL_t", "[rad/s per -]", "[(rad/s) per (- s)]"),
+])
+def test_comparison_plots_label_each_signal_with_its_own_unit(comparison, output, input,
+                                                              magnitude_unit, impulse_unit):
+    data = dataclasses.replace(comparison, output=output, input=input)
+    drawn = plotting.plot_bode_comparison(data)
+    assert drawn.axes[0, 0].get_ylabel() == f"|{output} / {input}| {magnitude_unit}"
+    plt.close(drawn.figure)
+    drawn = plotting.plot_impulse_comparison(data)
+    assert drawn.axes[0, 0].get_ylabel().endswith(impulse_unit)
+    plt.close(drawn.figure)
+
+
+def test_comparison_plots_refuse_a_signal_of_unknown_unit(comparison):
+    data = dataclasses.replace(comparison, output="h_dot")
+    with pytest.raises(ValueError, match="data.output 'h_dot' has no known unit"):
+        plotting.plot_bode_comparison(data)
+    with pytest.raises(ValueError, match="data.input 'thrust' has no known unit"):
+        plotting.plot_impulse_comparison(dataclasses.replace(comparison, input="thrust"))
+    plt.close("all")

@@ -22,8 +22,20 @@ __all__ = ["plot_fig3", "plot_jones_fehlner_indicial", "plot_fig5", "plot_fig5_e
            "plot_bode_comparison", "plot_impulse_comparison", "plot_verification",
            "plot_estimation_fit", "line_by_gid"]
 
+# Units of the longitudinal models' signals (unsteady_ss.longitudinal_model):
+# outputs, then inputs ("elevator" and the gust angle in rad, the lift
+# coefficients dimensionless); a_x, a_z in m/s^2, n_z in g.
 _UNITS = {"q": "rad/s", "alpha": "rad", "theta": "rad", "u": "m/s", "eps": "rad",
-          "CL_w": "-", "CL_t": "-"}
+          "CL_w": "-", "CL_t": "-", "a_x": "m/s^2", "a_z": "m/s^2", "n_z": "g",
+          "elevator": "rad", "alpha_g_w": "rad"}
+
+
+def _unit(signal, role):
+    """The unit of a model's `signal` (its `role`: ``"output"``/``"input"``) for a label."""
+    if signal not in _UNITS:
+        raise ValueError(f"data.{role} {signal!r} has no known unit; expected one of "
+                         f"{sorted(_UNITS)}")
+    return _UNITS[signal]
 
 # Line styles of the models of Fig. 6, drawn in this order (then any other).
 _MODEL_STYLES = {"quasisteady": "--", "unsteady": "-"}
@@ -298,7 +310,7 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
     if not isinstance(dB, (bool, np.bool_)):
         raise TypeError(f"dB must be a bool; got {type(dB).__name__}")
     omega = data.omega
-    unit = _UNITS.get(data.output, "")
+    unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0
     for key in _model_order(data.models):
         model = data.models[key]
@@ -311,7 +323,7 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
             line = axes[0].loglog(omega, model.magnitude, style, label=label)[0]
         line.set_gid(f"{key}_magnitude")
         axes[1].semilogx(omega, model.phase_deg, style, label=label)[0].set_gid(f"{key}_phase")
-    per = f"{unit} per rad"
+    per = f"{unit} per {input_unit}"
     axes[0].set_ylabel(f"|{data.output} / {data.input}| [dB re 1 {per}]" if dB
                        else f"|{data.output} / {data.input}| [{per}]")
     axes[1].set_ylabel("phase [deg]")
@@ -341,14 +353,14 @@ def plot_impulse_comparison(data, ax=None):
         One line per model, keyed by its name (``quasisteady``, ``unsteady``, ...).
     """
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
-    unit = _UNITS.get(data.output, "")
+    unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0
     for key in _model_order(data.models):
         style = _model_style(key, others)
         others += key not in _MODEL_STYLES
         _plot(ax, key, data.time, data.models[key].impulse, style, label=key)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel(f"{data.output} per unit {data.input} impulse [({unit}) per (rad s)]")
+    ax.set_ylabel(f"{data.output} per unit {data.input} impulse [({unit}) per ({input_unit} s)]")
     ax.set_title(f"Impulse response: {data.output} to {data.input}")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize="small")
