@@ -782,7 +782,8 @@ def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTO
     pade_order : int
         Padé order of the delay model.
     orders : sequence of int
-        Ei-model orders for the error-against-order study.
+        Ei-model orders for the error-against-order study, increasing, each
+        >= 1 (empty: no study).
 
     Returns
     -------
@@ -790,6 +791,7 @@ def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTO
         Errors relative to ``max |Eq. 17|`` over the band.
     """
     config = jones_fehlner_example() if config is None else config
+    orders = _ei_orders(orders)  # checked before any work (and a generator read once)
     omega_max = as_positive_scalar(omega_max, "omega_max")
     n_points = as_int(n_points, "n_points", minimum=2)
     band = (0.0, omega_max)
@@ -817,6 +819,16 @@ def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTO
         pade_order=int(pade_order),
         error_vs_order=_error_vs_order(config, band, omega, eq17, orders),
     )
+
+
+def _ei_orders(orders):
+    """`orders` of :func:`fig5_data` as a tuple of increasing ints >= 1 (may be empty)."""
+    if isinstance(orders, (str, bytes)) or not hasattr(orders, "__iter__"):
+        raise TypeError(f"orders must be a sequence of integers; got {type(orders).__name__}")
+    orders = tuple(as_int(order, "orders", minimum=1) for order in orders)
+    if any(b <= a for a, b in zip(orders, orders[1:])):  # a repeat would be a second row
+        raise ValueError(f"orders must be increasing, each order once; got {list(orders)}")
+    return orders
 
 
 def _error_vs_order(config, band, omega, eq17, orders):
