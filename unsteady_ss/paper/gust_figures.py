@@ -20,6 +20,7 @@ from __future__ import annotations
 import control
 import numpy as np
 
+from .._validation import as_float_array, as_int, as_positive_scalar
 from ..aero.duhamel_integral import duhamel
 from ..aero.gust import kussner
 from ..aero.turbulence import (
@@ -77,6 +78,39 @@ _GUST_SAMPLES = 2001
 _GUST_DURATION = 3.0
 # Frequency grid of the Bode and PSD figures [rad/s].
 _OMEGA = (1e-2, 1e3, 200)
+# The models of the gust study, the keys of the ``models`` arguments.
+_GUST_MODELS = ("unsteady", "quasisteady")
+
+
+def _gust_omega(omega):
+    """`omega` [rad/s] of the gust figures: 1-D, finite, > 0, increasing (default grid).
+
+    The phase is unwrapped along `omega`, so an unsorted grid would give
+    another (wrong) phase; a frequency <= 0 has no place on the log axes.
+    """
+    if omega is None:
+        return np.geomspace(*_OMEGA)
+    omega = as_float_array(omega, "omega", ndim=1)
+    if np.any(omega <= 0.0):
+        raise ValueError(f"omega must be > 0 [rad/s]; got {float(omega[omega <= 0][0])!r}")
+    if np.any(np.diff(omega) <= 0.0):
+        raise ValueError("omega must be strictly increasing (the phase is unwrapped along it)")
+    return omega
+
+
+def _gust_models(models):
+    """`models` checked: a mapping of exactly :data:`_GUST_MODELS` to models with ``w_gust``."""
+    if not hasattr(models, "keys") or not hasattr(models, "__getitem__"):
+        raise TypeError(f"models must be a dict of {list(_GUST_MODELS)} to models; got "
+                        f"{type(models).__name__}")
+    if set(models) != set(_GUST_MODELS):
+        raise ValueError(f"models must have the keys {list(_GUST_MODELS)}; got {list(models)}")
+    for key in _GUST_MODELS:
+        labels = getattr(models[key], "input_labels", None)
+        if labels is None or "w_gust" not in labels:
+            raise ValueError(f"models[{key!r}] must be a model with the input 'w_gust' "
+                             "(longitudinal_model(..., gust=True))")
+    return {key: models[key] for key in _GUST_MODELS}
 
 
 @record
@@ -134,15 +168,16 @@ def kussner_figure_data(s_max=KUSSNER_FIT_WINDOW, samples=KUSSNER_FIT_SAMPLES):
     Parameters
     ----------
     s_max : float
-        Window of the curves and fits [half-chords].
+        Window of the curves and fits [half-chords], > 0.
     samples : int
-        Uniform samples of the window.
+        Uniform samples of the window, >= 2.
 
     Returns
     -------
     KussnerFigureData
     """
-    s = np.linspace(0.0, s_max, samples)
+    s_max = as_positive_scalar(s_max, "s_max")
+    s = np.linspace(0.0, s_max, as_int(samples, "samples", minimum=2))
     exact = kussner(s)
     approx = {m: kussner(s, method=m) for m in ("sears_sparks", "jones")}
     fits = []
@@ -212,13 +247,14 @@ def gust_bode_data(models, omega=None):
     models : dict
         ``"unsteady"``, ``"quasisteady"`` -> model with input ``w_gust``.
     omega : array_like, optional
-        Frequencies [rad/s] (default 200 from 0.01 to 1000).
+        Frequencies [rad/s], > 0 and increasing (default 200 from 0.01 to
+        1000).
 
     Returns
     -------
     GustBodeData
     """
-    omega = np.geomspace(*_OMEGA) if omega is None else np.asarray(omega, dtype=float)
+    omega, models = _gust_omega(omega), _gust_models(models)
     return GustBodeData(omega=omega, unsteady=_channels(models["unsteady"], omega),
                         quasisteady=_channels(models["quasisteady"], omega),
                         nstates={k: int(m.nstates) for k, m in models.items()})
@@ -310,13 +346,13 @@ def turbulence_figure_data(aircraft, models, omega=None):
     models : dict
         ``"unsteady"``, ``"quasisteady"`` -> model with input ``w_gust``.
     omega : array_like, optional
-        Frequencies [rad/s] of the PSD curves.
+        Frequencies [rad/s] of the PSD curves, > 0 and increasing.
 
     Returns
     -------
     TurbulenceFigureData
     """
-    omega = np.geomspace(*_OMEGA) if omega is None else np.asarray(omega, dtype=float)
+    omega, models = _gust_omega(omega), _gust_models(models)
     speed = aircraft.airspeed
     moderate = turbulence_scales(aircraft.altitude, "moderate")
     karman = turbulence_scales(aircraft.altitude, "moderate", "von_karman")
@@ -438,6 +474,7 @@ def discrete_gust_data(aircraft, models, kussner_fit):
     -------
     DiscreteGustData
     """
+    models = _gust_models(models)
     length = DISCRETE_GUST_CHORDS * _mean_geometric_chord(aircraft)  # 14 CFR 23.333(c)
     amplitude = DISCRETE_GUST_EAS * np.sqrt(isa_density(0.0) / aircraft.density)  # EAS -> TAS
     time = np.linspace(0.0, _GUST_DURATION, _GUST_SAMPLES)
@@ -486,7 +523,7 @@ def gust_results(aircraft=None):
     GustResults
     """
     aircraft = navion() if aircraft is None else aircraft
-    models = {k: longitudinal_model(aircraft, k, gust=True) for k in ("unsteady", "quasisteady")}
+    models = {k: longitudinal_model(aircraft, k, gust=True) for k in _GUST_MODELS}
     fig = kussner_figure_data()
     return GustResults(kussner=fig, bode=gust_bode_data(models),
                        turbulence=turbulence_figure_data(aircraft, models),

@@ -11,6 +11,9 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .._validation import as_choice
+from .gust_figures import GUST_OUTPUTS
+
 __all__ = ["plot_discrete_gust", "plot_gust_bode", "plot_kussner", "plot_turbulence"]
 
 _UNITS = {"q": "rad/s", "n_z": "g"}
@@ -123,8 +126,9 @@ def plot_turbulence(data, axes=None, output="n_z"):
     -------
     control.ControlPlot
     """
+    as_choice(output, "output", GUST_OUTPUTS)
     axes = _axes(axes, 1, 3, (16, 4.5))
-    omega, unit = data.omega, _UNITS.get(output, "-")
+    omega, unit = data.omega, _UNITS[output]
     labels = {"dryden": "Dryden", "von_karman": "von Kármán",
               "von_karman_handbook": "von Kármán, MIL-HDBK-1797 3rd-order filter"}
     first = [axes[0, 0].loglog(omega, data.input_psd[k], style, label=labels[k])[0]

@@ -1,0 +1,70 @@
+"""Arguments of the gust figures that were taken and answered with plausible wrong data."""
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+import unsteady_ss as us  # noqa: E402
+from unsteady_ss.paper import gust_figures as gf  # noqa: E402
+from unsteady_ss.paper import gust_plotting as gp  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def models():
+    aircraft = us.navion()
+    return {k: us.longitudinal_model(aircraft, k, gust=True) for k in ("unsteady", "quasisteady")}
+
+
+@pytest.mark.parametrize("omega, message", [
+    ([10.0, 1.0, 5.0], "strictly increasing"),  # was: another unwrapped phase, no error
+    ([1.0, 1.0, 2.0], "strictly increasing"),
+    ([-1.0, 1.0], r"omega must be > 0"),  # was: the response at -1 rad/s
+    ([0.0, 1.0], r"omega must be > 0"),
+    ([1.0, np.nan], "omega must be finite"),  # was: a nan magnitude
+    ([], "omega must not be empty"),  # was: an empty figure
+])
+def test_gust_bode_and_turbulence_data_refuse_a_bad_frequency_grid(models, omega, message):
+    with pytest.raises(ValueError, match=message):
+        gf.gust_bode_data(models, omega)
+    with pytest.raises(ValueError, match=message):
+        gf.turbulence_figure_data(us.navion(), models, omega)
+
+
+def test_gust_bode_phase_is_the_model_phase_on_an_increasing_grid(models):
+    omega = np.array([0.5, 2.0, 8.0])
+    data = gf.gust_bode_data(models, omega)
+    # reference: python-control's own frequency response of the q / w_gust channel
+    sys = models["unsteady"]
+    h = np.asarray(sys(1j * omega))[sys.output_labels.index("q"), sys.input_labels.index("w_gust")]
+    assert np.allclose(data.unsteady["q"].magnitude, np.abs(h), rtol=1e-12)
+    wrapped = np.angle(np.exp(1j * np.radians(data.unsteady["q"].phase_deg)))
+    assert np.allclose(wrapped, np.angle(h), atol=1e-12)
+
+
+def test_gust_data_refuse_other_model_sets(models):
+    aircraft = us.navion()
+    extra = {**models, "other": models["unsteady"]}  # was: written beside the two
+    with pytest.raises(ValueError, match="models must have the keys"):
+        gf.gust_bode_data(extra, [1.0, 2.0])
+    with pytest.raises(ValueError, match="models must have the keys"):
+        gf.discrete_gust_data(aircraft, {"unsteady": models["unsteady"]}, None)
+    still = {k: us.longitudinal_model(aircraft, k) for k in models}  # was: "'w_gust' is not in list"
+    with pytest.raises(ValueError, match=r"models\['unsteady'\] must be a model with the input"):
+        gf.gust_bode_data(still, [1.0, 2.0])
+    with pytest.raises(TypeError, match="models must be a dict"):
+        gf.gust_bode_data([models["unsteady"]], [1.0, 2.0])
+
+
+def test_kussner_figure_data_and_turbulence_plot_name_their_bad_arguments(models):
+    with pytest.raises(ValueError, match="s_max must be"):
+        gf.kussner_figure_data(s_max=-5.0)
+    with pytest.raises(TypeError, match="samples must be an integer"):
+        gf.kussner_figure_data(samples=801.5)
+    data = gf.turbulence_figure_data(us.navion(), models, [1.0, 2.0])
+    with pytest.raises(ValueError, match="output must be one of 'q', 'n_z'; got 'alpha'"):
+        gp.plot_turbulence(data, output="alpha")  # was: KeyError 'alpha'
+    plt.close("all")
