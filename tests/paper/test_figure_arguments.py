@@ -1,9 +1,14 @@
 """Arguments of the figure functions and plots that were taken and answered wrongly."""
 
+import matplotlib
 import numpy as np
 import pytest
 
-from unsteady_ss.paper import figures
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+from unsteady_ss.paper import figures, plotting  # noqa: E402
 
 
 @pytest.mark.parametrize("orders, error, message", [
@@ -27,3 +32,42 @@ def test_fig5_data_reads_orders_from_a_generator_once():
     assert by_generator.ei_order == by_tuple.ei_order == (1, 2)
     assert np.array_equal(by_generator.max_error, by_tuple.max_error)
     assert figures.fig5_data(n_points=11, orders=()).error_vs_order.ei_order == ()
+
+
+@pytest.fixture(scope="module")
+def fig3():
+    return figures.fig3_data(n_points=11)
+
+
+@pytest.fixture(scope="module")
+def fig5():
+    return figures.fig5_data(n_points=11, orders=(1, 2))
+
+
+@pytest.mark.parametrize("plot", ["plot_fig5", "plot_fig5_error_vs_order", "plot_bode_comparison",
+                                  "plot_impulse_comparison", "plot_verification",
+                                  "plot_jones_fehlner_indicial"])
+def test_plots_refuse_the_record_of_another_figure(fig3, plot):
+    # was: AttributeError "'Fig3Data' object has no attribute 'omega'" (or 's', 'time')
+    with pytest.raises(TypeError, match="data must be a .* got Fig3Data"):
+        getattr(plotting, plot)(fig3)
+    plt.close("all")
+
+
+def test_plot_fig3_refuses_a_fig5_record_and_axes_that_are_not_axes(fig3, fig5):
+    with pytest.raises(TypeError, match="data must be a Fig3Data .*got Fig5Data"):
+        plotting.plot_fig3(fig5)
+    with pytest.raises(TypeError, match="ax must be matplotlib Axes; got str"):
+        plotting.plot_fig3(fig3, ax="x")  # was: "'str' object has no attribute 'plot'"
+    fig, axes = plt.subplots(1, 2)
+    with pytest.raises(TypeError, match="ax must be matplotlib Axes; got Figure"):
+        plotting.plot_fig5(fig5, ax=[axes[0], fig])
+    plt.close("all")
+
+
+@pytest.mark.parametrize("tolerance", [float("nan"), 0.0, -0.01, float("inf")])
+def test_fig5_error_plot_refuses_a_tolerance_it_cannot_draw(fig5, tolerance):
+    # was: a "nan % target" legend entry and no line (nan), or a line at 0 on a log axis
+    with pytest.raises(ValueError, match="tolerance must be"):
+        plotting.plot_fig5_error_vs_order(fig5, tolerance=tolerance)
+    plt.close("all")

@@ -68,3 +68,17 @@ def test_kussner_figure_data_and_turbulence_plot_name_their_bad_arguments(models
     with pytest.raises(ValueError, match="output must be one of 'q', 'n_z'; got 'alpha'"):
         gp.plot_turbulence(data, output="alpha")  # was: KeyError 'alpha'
     plt.close("all")
+
+
+def test_gust_plots_refuse_another_record_and_the_wrong_number_of_axes(models):
+    bode = gf.gust_bode_data(models, [1.0, 2.0])
+    with pytest.raises(TypeError, match="data must be a KussnerFigureData .*got GustBodeData"):
+        gp.plot_kussner(bode)  # was: AttributeError 's'
+    with pytest.raises(TypeError, match="data must be a TurbulenceFigureData"):
+        gp.plot_turbulence(bode)
+    fig, axes = plt.subplots(1, 3)
+    with pytest.raises(ValueError, match="axes must hold 2 x 2 Axes; got 3"):
+        gp.plot_gust_bode(bode, axes=axes)  # was: numpy's "cannot reshape array of size 3"
+    with pytest.raises(TypeError, match="axes must be matplotlib Axes; got str"):
+        gp.plot_gust_bode(bode, axes=["a", "b", "c", "d"])
+    plt.close("all")

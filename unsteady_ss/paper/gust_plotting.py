@@ -8,11 +8,18 @@ array of lists shaped like the axes); none computes anything of substance.
 from __future__ import annotations
 
 import control
+import matplotlib.axes
 import matplotlib.pyplot as plt
 import numpy as np
 
 from .._validation import as_choice
-from .gust_figures import GUST_OUTPUTS
+from .gust_figures import (
+    GUST_OUTPUTS,
+    DiscreteGustData,
+    GustBodeData,
+    KussnerFigureData,
+    TurbulenceFigureData,
+)
 
 __all__ = ["plot_discrete_gust", "plot_gust_bode", "plot_kussner", "plot_turbulence"]
 
@@ -25,8 +32,20 @@ def _axes(axes, rows, cols, figsize):
     if axes is None:
         _, axes = plt.subplots(rows, cols, figsize=figsize, layout="constrained",
                                squeeze=False)
-    axes = np.asarray(axes, dtype=object).reshape(rows, cols)
-    return axes
+    axes = np.asarray(axes, dtype=object)
+    if axes.size != rows * cols:
+        raise ValueError(f"axes must hold {rows} x {cols} Axes; got {axes.size}")
+    wrong = [ax for ax in axes.flat if not isinstance(ax, matplotlib.axes.Axes)]
+    if wrong:
+        raise TypeError(f"axes must be matplotlib Axes; got {type(wrong[0]).__name__}")
+    return axes.reshape(rows, cols)
+
+
+def _check_data(data, cls, source):
+    """Refuse a record of another gust figure."""
+    if not isinstance(data, cls):
+        raise TypeError(f"data must be a {cls.__name__} (from {source}); got "
+                        f"{type(data).__name__}")
 
 
 def _result(lines, axes):
@@ -50,6 +69,7 @@ def plot_kussner(data, axes=None):
     -------
     control.ControlPlot
     """
+    _check_data(data, KussnerFigureData, "kussner_figure_data")
     axes = _axes(axes, 1, 2, (12, 4.5))
     s = data.s
     curves = {"Sears-Sparks": data.sears_sparks, "R. T. Jones": data.jones}
@@ -89,6 +109,7 @@ def plot_gust_bode(data, axes=None):
     -------
     control.ControlPlot
     """
+    _check_data(data, GustBodeData, "gust_bode_data")
     outputs = list(data.unsteady)
     axes = _axes(axes, 2, len(outputs), (12, 6.5))
     lines = {}
@@ -126,6 +147,7 @@ def plot_turbulence(data, axes=None, output="n_z"):
     -------
     control.ControlPlot
     """
+    _check_data(data, TurbulenceFigureData, "turbulence_figure_data")
     as_choice(output, "output", GUST_OUTPUTS)
     axes = _axes(axes, 1, 3, (16, 4.5))
     omega, unit = data.omega, _UNITS[output]
@@ -172,6 +194,7 @@ def plot_discrete_gust(data, axes=None):
     -------
     control.ControlPlot
     """
+    _check_data(data, DiscreteGustData, "discrete_gust_data")
     outputs = list(data.peaks["unsteady"])
     axes = _axes(axes, 1, len(outputs), (12, 4.2))
     lines = {}
