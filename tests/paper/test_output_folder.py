@@ -179,3 +179,20 @@ def test_write_atomic_names_a_folder_or_a_missing_folder_and_leaves_nothing(tmp_
     assert list(tmp_path.iterdir()) == []
     write_atomic(tmp_path / "a.json", "x")  # a file in an existing folder is written whole
     assert (tmp_path / "a.json").read_text(encoding="utf-8") == "x"
+
+
+def test_an_output_folder_given_as_a_symbolic_link_is_filled_through_the_link(tmp_path):
+    # was: the link replaced by a new folder, the user's file moved out of the
+    # linked folder, the old results.json left there, and an OSError after the swap
+    real = tmp_path / "real"
+    real.mkdir()
+    (real / "notes.txt").write_text("keep", encoding="utf-8")
+    (real / "results.json").write_text("old", encoding="utf-8")
+    link = tmp_path / "link"
+    link.symlink_to(real, target_is_directory=True)
+    with output_folder.staged_output(link, force=True, owned=("results.json",)) as stage:
+        (stage / "results.json").write_text("new", encoding="utf-8")
+    assert link.is_symlink() and link.resolve() == real.resolve()
+    assert (real / "results.json").read_text(encoding="utf-8") == "new"
+    assert (real / "notes.txt").read_text(encoding="utf-8") == "keep"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link", "real"]  # nothing left over

@@ -30,7 +30,8 @@ def checked_output_path(out, force):
     ----------
     out : str or path-like
         The output folder: absent, an empty folder, or (with `force`) a
-        folder with an earlier output.
+        folder with an earlier output; a symbolic link stands for the
+        folder it links to.
     force : bool
         Whether a non-empty folder may be replaced.
     """
@@ -39,6 +40,8 @@ def checked_output_path(out, force):
     if not str(out).strip():
         raise ValueError(f"out must name a folder; got {str(out)!r}")
     path = Path(out).expanduser().absolute()
+    if path.is_symlink():  # fill the folder it links to: the swap would replace the link
+        path = path.resolve()
     if path.exists() and not path.is_dir():
         raise ValueError(f"out must be a folder; got the file {str(out)!r}")
     if path.is_dir() and any(path.iterdir()) and not force:
