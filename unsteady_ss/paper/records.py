@@ -248,6 +248,8 @@ def to_json(value, hint=None):
     if hint is float:
         if value is None:
             return None
+        if isinstance(value, (bool, str, bytes)):  # float() would take True as 1.0, "2" as 2.0
+            raise TypeError(f"expected a number; got {type(value).__name__}")
         x = float(value)
         return x if math.isfinite(x) else None
     if hint is int:
@@ -266,7 +268,10 @@ def to_json(value, hint=None):
     if _item_type(hint) is not None:
         return [to_json(v, _item_type(hint)) for v in value]
     if _value_type(hint) is not None:
-        return {str(k): to_json(v, _value_type(hint)) for k, v in value.items()}
+        out = {str(k): to_json(v, _value_type(hint)) for k, v in value.items()}
+        if len(out) != len(value):  # e.g. 1 and "1": one would silently replace the other
+            raise ValueError(f"keys {list(value)} are not distinct as strings")
+        return out
     if _is_record(hint):
         if not isinstance(value, hint):
             raise TypeError(f"expected {hint.__name__}; got {type(value).__name__}")
@@ -284,7 +289,7 @@ def validate(data, schema, path="", *, strict=False):
     data : object
         Parsed JSON.
     schema : str, list or dict
-        ``"number"`` (number or null), ``"int"``, ``"str"``, ``"any"``;
+        ``"number"`` (a finite number or null), ``"int"``, ``"str"``, ``"any"``;
         ``[X]``; ``{"*": X}`` (nonempty, every value an X); a dict of
         required keys, ``"key?"`` for an optional one.
     path : str
@@ -323,6 +328,9 @@ def _validate_scalar(data, schema, path):
     if schema == ANY:
         return []
     if schema == NUMBER:
+        if isinstance(data, float) and not math.isfinite(data):  # written null: JSON has none
+            return [f"{path}: expected a number or null (JSON has no NaN or Infinity); "
+                    f"got {data!r}"]
         ok = data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
         expected = "a number"
     elif schema == INT:

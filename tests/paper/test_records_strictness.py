@@ -1,0 +1,33 @@
+"""The JSON writer and validator of the records refuse what they would write or accept wrongly."""
+
+import json
+import math
+
+import pytest
+
+from unsteady_ss.paper import records
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), -math.inf])
+def test_validate_refuses_a_non_finite_number_that_strict_json_cannot_hold(value):
+    # json.loads reads "NaN" and "Infinity" (a non-strict extension); results.json
+    # writes non-finite values as null (json.dumps(..., allow_nan=False) refuses them)
+    data = json.loads(json.dumps([1.0, value]))
+    assert records.validate(data, ["number"], "x") == [
+        f"x[1]: expected a number or null (JSON has no NaN or Infinity); got {value!r}"]
+    assert records.validate([1.0, None, 10 ** 400], ["number"], "x") == []  # still numbers
+
+
+@pytest.mark.parametrize("value", [True, "2.5", b"2"])
+def test_to_json_refuses_a_bool_or_string_for_a_float(value):
+    # was: True written as 1.0 and "2.5" as 2.5
+    with pytest.raises(TypeError, match="expected a number; got"):
+        records.to_json(value, float)
+    assert records.to_json(2, float) == 2.0 and records.to_json(None, float) is None
+
+
+def test_to_json_refuses_keys_that_collide_as_strings():
+    # was: {"1": 3.0}, the value of the key 1 silently dropped
+    with pytest.raises(ValueError, match="not distinct as strings"):
+        records.to_json({1: 2.0, "1": 3.0}, dict[str, float])
+    assert records.to_json({1: 2.0, "2": 3.0}, dict[str, float]) == {"1": 2.0, "2": 3.0}
