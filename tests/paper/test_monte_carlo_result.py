@@ -93,3 +93,12 @@ def test_monte_carlo_result_refuses_a_document_with_wrong_keys_or_values(edit, m
     edit(data)
     with pytest.raises(ValueError, match=message):
         MonteCarloResult.from_dict(data)
+
+
+@pytest.mark.parametrize("key", [("a/b", "3211"), ("a", ""), "a/3211", ("a", "3211", "x")])
+def test_monte_carlo_result_refuses_keys_its_json_form_cannot_hold(key):
+    # was: ("a/b", "3211") written as "a/b/3211", which cannot be read back
+    # as it was (split at its first "/" it gave the case "a", the kind "b/3211")
+    row = {"true": 1.0, "mean": 1.1, "bias": 0.1, "sample_std": 0.2, "mean_cr_std": 0.1, "n": 3}
+    with pytest.raises(ValueError, match="keys must be"):
+        MonteCarloResult({key: {"Cmq": row}}, [])
