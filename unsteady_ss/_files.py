@@ -6,6 +6,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from ._validation import as_choice
+
 __all__ = ["current_umask", "write_atomic"]
 
 
@@ -27,7 +29,8 @@ def write_atomic(path, data, mode="w"):
     Parameters
     ----------
     path : path-like
-        The file (its folder must exist).
+        The file (its folder must exist); a symbolic link stands for the
+        file it links to, which is replaced.
     data : str or bytes
         The content (UTF-8 text for ``mode="w"``).
     mode : {"w", "wb"}
@@ -38,7 +41,10 @@ def write_atomic(path, data, mode="w"):
     ValueError
         If `path` is a folder, or its folder does not exist.
     """
+    as_choice(mode, "mode", ("w", "wb"))  # an "a" would silently replace, not append
     path = Path(path)
+    if path.is_symlink():  # write the file it links to (os.replace would replace the link)
+        path = path.resolve()
     if path.is_dir():  # os.replace would fail naming the temporary file
         raise ValueError(f"path {str(path)!r} is a folder; give a file name")
     if not path.parent.is_dir():  # mkstemp would fail naming the temporary file

@@ -196,3 +196,18 @@ def test_an_output_folder_given_as_a_symbolic_link_is_filled_through_the_link(tm
     assert (real / "results.json").read_text(encoding="utf-8") == "new"
     assert (real / "notes.txt").read_text(encoding="utf-8") == "keep"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link", "real"]  # nothing left over
+
+
+def test_write_atomic_writes_through_a_symbolic_link_and_refuses_other_modes(tmp_path):
+    # was: the link replaced by a regular file, the linked file left as it was
+    target = tmp_path / "target.json"
+    target.write_text("old", encoding="utf-8")
+    link = tmp_path / "link.json"
+    link.symlink_to(target)
+    write_atomic(link, "new")
+    assert link.is_symlink() and target.read_text(encoding="utf-8") == "new"
+    # was: mode "a" accepted and the file replaced rather than appended to
+    with pytest.raises(ValueError, match="mode must be one of 'w', 'wb'; got 'a'"):
+        write_atomic(target, "more", mode="a")
+    assert target.read_text(encoding="utf-8") == "new"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.json", "target.json"]
