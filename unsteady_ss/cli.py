@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .paper.reproduce import reproduce
+from .paper.reproduce import MAX_MONTE_CARLO_RUNS, reproduce
 
 __all__ = ["main"]
 
@@ -38,13 +38,14 @@ def _build_parser():
 
 
 def _runs(text):
-    """``--monte-carlo N``: an integer >= 0 (argparse reports the error)."""
+    """``--monte-carlo N``: an integer 0 to MAX_MONTE_CARLO_RUNS (argparse reports the error)."""
+    expected = f"expected an integer from 0 to {MAX_MONTE_CARLO_RUNS}"
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 0; got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 0; got {value}")
+        raise argparse.ArgumentTypeError(f"{expected}; got {text!r}") from None
+    if not 0 <= value <= MAX_MONTE_CARLO_RUNS:  # checked here, so that the message names N
+        raise argparse.ArgumentTypeError(f"{expected}; got {value}")
     return value
 
 

@@ -139,3 +139,14 @@ def test_results_json_follows_the_documented_schema(produced):
 
 def test_monte_carlo_flag_is_validated():
     assert cli.main(["reproduce", "--out", "/nonexistent/x", "--monte-carlo", "-1"]) == 2
+
+
+def test_monte_carlo_flag_above_the_limit_is_a_usage_error_naming_the_flag(tmp_path, capsys):
+    # was: refused only by reproduce(), as "monte_carlo_runs must be <= 10000",
+    # a name the command line does not have
+    limit = reproduce_module.MAX_MONTE_CARLO_RUNS
+    out = tmp_path / "out"
+    assert cli.main(["reproduce", "--out", str(out), "--monte-carlo", str(limit + 1)]) == 2
+    err = capsys.readouterr().err
+    assert f"--monte-carlo: expected an integer from 0 to {limit}; got {limit + 1}" in err
+    assert not out.exists()
