@@ -31,3 +31,16 @@ def test_to_json_refuses_keys_that_collide_as_strings():
     with pytest.raises(ValueError, match="not distinct as strings"):
         records.to_json({1: 2.0, "1": 3.0}, dict[str, float])
     assert records.to_json({1: 2.0, "2": 3.0}, dict[str, float]) == {"1": 2.0, "2": 3.0}
+
+
+def test_mode_row_of_an_eigenvalue_and_its_refusals():
+    from unsteady_ss.paper.results import ModeRow
+    row = ModeRow.of(-3.0 - 4.0j)
+    # reference: |(-3, 4)| = 5 (a 3-4-5 triangle), damping ratio 3/5
+    assert (row.real, row.imag, row.natural_frequency, row.damping_ratio) == (-3.0, 4.0, 5.0, 0.6)
+    with pytest.raises(ValueError, match="finite and nonzero"):
+        ModeRow.of(0.0)  # was: ZeroDivisionError
+    with pytest.raises(ValueError, match="finite and nonzero"):
+        ModeRow.of(complex("nan"))  # was: a row of nan
+    with pytest.raises(TypeError, match="eigenvalue must be a complex number"):
+        ModeRow.of("-3+4j")  # was: parsed by complex()

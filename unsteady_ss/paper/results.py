@@ -11,7 +11,9 @@ complete or absent.
 
 from __future__ import annotations
 
+import cmath
 import json
+import numbers
 
 from .._files import write_atomic
 from ..aircraft.aircraft import navion
@@ -179,13 +181,18 @@ class ModeRow:
         ----------
         eigenvalue : complex
             The mode's eigenvalue [1/s] (the one of positive imaginary part
-            or its conjugate).
+            or its conjugate), finite and nonzero.
 
         Returns
         -------
         ModeRow
         """
+        if isinstance(eigenvalue, bool) or not isinstance(eigenvalue, numbers.Number):
+            raise TypeError(f"eigenvalue must be a complex number; got "
+                            f"{type(eigenvalue).__name__}")
         lam = complex(eigenvalue)
+        if not (cmath.isfinite(lam) and lam != 0):  # |lambda| divides the damping ratio
+            raise ValueError(f"eigenvalue must be finite and nonzero; got {lam!r}")
         return cls(lam.real, abs(lam.imag), abs(lam), -lam.real / abs(lam))
 
 
