@@ -89,3 +89,15 @@ def test_plot_estimation_convergence_from_history(run):
     with pytest.raises(ValueError, match=r"names \['x'\] are not parameters"):
         plot_estimation_convergence(res, names=["x"])
     plt.close("all")
+
+
+def test_plot_estimation_convergence_refuses_a_string_or_repeated_names(run):
+    res = run["result"]
+    name = res.names[0]
+    with pytest.raises(TypeError, match="names must be a sequence of parameter names"):
+        plot_estimation_convergence(res, names=name)  # was: read letter by letter
+    with pytest.raises(ValueError, match=r"each parameter once; got \['" + name + r"'\]"):
+        plot_estimation_convergence(res, names=[name, name])  # was: two identical lines
+    out = plot_estimation_convergence(res, names=[name])
+    assert [line.get_label() for line in out.lines[1, 0]] == [name]
+    plt.close("all")

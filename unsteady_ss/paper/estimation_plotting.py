@@ -129,7 +129,12 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
     history = result.history
     if not history:
         raise ValueError("result has no history to plot")
+    if isinstance(names, (str, bytes)):  # list("Cmq") would be the names C, m, q
+        raise TypeError(f"names must be a sequence of parameter names; got the string {names!r}")
     names = list(result.names) if names is None else list(names)
+    repeated = sorted({k for k in names if names.count(k) > 1})
+    if repeated:  # a repeated name would be drawn twice, one line over the other
+        raise ValueError(f"names must name each parameter once; got {repeated} more than once")
     unknown = [k for k in names if k not in result.params]
     if unknown:
         raise ValueError(f"names {unknown} are not parameters of the result {result.names}")
