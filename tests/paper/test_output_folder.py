@@ -211,3 +211,20 @@ def test_write_atomic_writes_through_a_symbolic_link_and_refuses_other_modes(tmp
         write_atomic(target, "more", mode="a")
     assert target.read_text(encoding="utf-8") == "new"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link.json", "target.json"]
+
+
+@pytest.mark.parametrize("force", [False, True])
+def test_the_current_working_folder_is_refused_as_out(tmp_path, monkeypatch, force):
+    # was: the folder swapped away under the process, whose working folder
+    # was then the deleted old one (os.listdir(".") == [], the files elsewhere)
+    run = tmp_path / "run"
+    run.mkdir()
+    if force:
+        (run / "keep.txt").write_text("x", encoding="utf-8")
+    monkeypatch.chdir(run)
+    with pytest.raises(ValueError, match="is the current working folder"):
+        output_folder.checked_output_path(".", force)
+    with pytest.raises(ValueError, match="is the current working folder"):
+        output_folder.checked_output_path(str(run), force)
+    assert os.listdir(".") == (["keep.txt"] if force else [])
+    assert output_folder.checked_output_path("sub", force) == run / "sub"  # a subfolder is fine

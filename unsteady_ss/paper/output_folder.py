@@ -31,7 +31,7 @@ def checked_output_path(out, force):
     out : str or path-like
         The output folder: absent, an empty folder, or (with `force`) a
         folder with an earlier output; a symbolic link stands for the
-        folder it links to.
+        folder it links to. Not the current working folder.
     force : bool
         Whether a non-empty folder may be replaced.
     """
@@ -44,6 +44,11 @@ def checked_output_path(out, force):
         path = path.resolve()
     if path.exists() and not path.is_dir():
         raise ValueError(f"out must be a folder; got the file {str(out)!r}")
+    if path.is_dir() and _is_working_folder(path):
+        raise ValueError(f"out {str(out)!r} is the current working folder: the output is "
+                         "swapped in as a new folder, which would leave this process (and "
+                         "your shell) in the deleted old one; give a subfolder, or run from "
+                         "another folder")
     if path.is_dir() and any(path.iterdir()) and not force:
         raise ValueError(f"out {str(out)!r} is not empty; use --force to replace its output")
     ancestor = path.parent
@@ -55,6 +60,14 @@ def checked_output_path(out, force):
         raise ValueError(f"out {str(out)!r} cannot be written: no write permission in "
                          f"{str(ancestor)!r}")
     return path
+
+
+def _is_working_folder(path):
+    """Whether `path` is the process's current working folder."""
+    try:
+        return os.path.samefile(path, os.getcwd())
+    except OSError:  # the working folder was removed
+        return False
 
 
 @contextlib.contextmanager
