@@ -3,6 +3,7 @@
 import json
 import math
 
+import numpy as np
 import pytest
 
 from unsteady_ss.paper import records
@@ -44,3 +45,14 @@ def test_mode_row_of_an_eigenvalue_and_its_refusals():
         ModeRow.of(complex("nan"))  # was: a row of nan
     with pytest.raises(TypeError, match="eigenvalue must be a complex number"):
         ModeRow.of("-3+4j")  # was: parsed by complex()
+
+
+def test_records_refuse_a_string_for_a_sequence_and_complex_values_for_an_array():
+    from unsteady_ss.paper.figures import TailLiftResponse
+    from unsteady_ss.paper.results import Table2
+    with pytest.raises(TypeError, match="parameters must be a sequence; got the string 'Cmq'"):
+        Table2("Cmq", ((1.0,),))  # was: the parameters ('C', 'm', 'q')
+    with pytest.raises(TypeError, match="A must be real numbers; got complex values"):
+        TailLiftResponse(np.array([1.0 + 2.0j]), np.array([1.0]))  # was: the real part kept
+    row = Table2(("Cmq",), ((1.0,),))
+    assert row.parameters == ("Cmq",) and row.correlation == ((1.0,),)

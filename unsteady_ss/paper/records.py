@@ -186,6 +186,8 @@ def _freeze(value, hint, name):
     if inner is not None:
         return None if value is None else _freeze(value, inner, name)
     if hint is np.ndarray:
+        if np.iscomplexobj(value):  # a float copy would drop the imaginary part
+            raise TypeError(f"{name} must be real numbers; got complex values")
         array = np.array(value, dtype=float)
         if array.ndim != 1:
             raise ValueError(f"{name} must be a 1-D array; got the shape {array.shape}")
@@ -194,6 +196,8 @@ def _freeze(value, hint, name):
     if _value_type(hint) is not None:
         return ReadOnlyDict({k: _freeze(v, _value_type(hint), f"{name}[{k!r}]")
                              for k, v in value.items()})
+    if _item_type(hint) is not None and isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be a sequence; got the string {value!r}")  # not its letters
     if _item_type(hint) is not None and typing.get_origin(hint) is tuple:
         return tuple(_freeze(v, _item_type(hint), f"{name}[{i}]") for i, v in enumerate(value))
     return value
