@@ -35,8 +35,7 @@ HEADER_UNIT_ALIASES = {
     "deg/sec": "deg/s", "rad/sec": "rad/s", "ft/sec": "ft/s", "kts": "kt", "knots": "kt",
     "m/s2": "m/s^2", "ft/s2": "ft/s^2", "m/sec^2": "m/s^2", "ft/sec^2": "ft/s^2",
     "\u00b0": "deg", "\u00b0/s": "deg/s", "fps": "ft/s", "ktas": "kt", "kias": "kt",
-    "kcas": "kt", "keas": "kt", "deg_s": "deg/s", "deg_sec": "deg/s", "rad_s": "rad/s",
-    "rad_sec": "rad/s",
+    "kcas": "kt", "keas": "kt",
 }
 
 #: Time units a header may declare that the time column (in seconds, no
@@ -223,11 +222,11 @@ def _header_unit(column):
     """
     match = re.search(r"[\[(]\s*([^\[\]()]+?)\s*[\])]\s*$", column)
     if match:
-        unit = re.sub(r"\s+", "", match.group(1).lower()).rstrip(".")  # "deg / s", "deg."
+        unit = match.group(1).lower()
         unit = HEADER_UNIT_ALIASES.get(unit, unit)
         known = unit in SIGNAL_UNITS or unit in TIME_UNITS_REFUSED
         return (unit, True) if known else None
-    match = re.search(r"_((?:deg|rad)_s(?:ec)?|deg|dps|rad|ms)$", column.lower())
+    match = re.search(r"_(deg|dps|rad|ms)$", column.lower())
     if match:
         return HEADER_UNIT_ALIASES.get(match.group(1), match.group(1)), False
     return None
