@@ -102,3 +102,17 @@ def test_monte_carlo_result_refuses_keys_its_json_form_cannot_hold(key):
     row = {"true": 1.0, "mean": 1.1, "bias": 0.1, "sample_std": 0.2, "mean_cr_std": 0.1, "n": 3}
     with pytest.raises(ValueError, match="keys must be"):
         MonteCarloResult({key: {"Cmq": row}}, [])
+
+
+def test_a_result_read_back_equals_the_one_written_even_with_nan_rows():
+    # was: False for a bit-identical round trip, since nan != nan (and True for
+    # the object itself only because dict comparison tries identity first)
+    rows = {("a", "3211"): {"Cmq": {"true": 1.0, "mean": float("nan"), "bias": float("nan"),
+                                    "sample_std": float("nan"), "mean_cr_std": 0.5, "n": 0}}}
+    res = MonteCarloResult(rows, [("a", "3211", 2)])
+    back = MonteCarloResult.from_dict(json.loads(json.dumps(res.to_dict(), allow_nan=False)))
+    assert back == res and not back != res
+    other = MonteCarloResult({("a", "3211"): {"Cmq": {**rows[("a", "3211")]["Cmq"], "n": 1}}},
+                             [("a", "3211", 2)])
+    assert other != res
+    assert MonteCarloResult(rows, []) != res  # the failed runs count too

@@ -75,10 +75,17 @@ class MonteCarloResult(Mapping):
     -----
     As a mapping its keys are the ``(case, input_kind)`` pairs and
     ``"failed"`` (the list of failed runs), as the plain dict of earlier
-    versions had them.
+    versions had them. Two results are equal when their JSON forms are
+    (so a non-finite number equals itself, as it reads back).
     """
 
     def __init__(self, rows, failed):
+        for key in rows:
+            if (not isinstance(key, tuple) or len(key) != 2
+                    or not all(isinstance(part, str) and part and "/" not in part
+                               for part in key)):  # the JSON key is "case/input_kind"
+                raise ValueError(f"rows: keys must be (case, input_kind) pairs of names "
+                                 f"without '/'; got {key!r}")
         self._rows = ReadOnlyDict({(str(c), str(k)): ReadOnlyDict(
             {p: ReadOnlyDict(r) for p, r in params.items()}) for (c, k), params in rows.items()})
         self._failed = tuple((str(c), str(k), int(s)) for c, k, s in failed)
@@ -94,6 +101,13 @@ class MonteCarloResult(Mapping):
 
     def __len__(self):
         return len(self._rows) + 1
+
+    def __eq__(self, other):
+        if isinstance(other, MonteCarloResult):  # nan == nan here: a row of n = 0 is nan
+            return self.to_dict() == other.to_dict()
+        return super().__eq__(other)
+
+    __hash__ = None
 
     def __repr__(self):
         return f"MonteCarloResult({list(self._rows)}, failed={len(self._failed)})"
