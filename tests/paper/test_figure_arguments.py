@@ -71,3 +71,27 @@ def test_fig5_error_plot_refuses_a_tolerance_it_cannot_draw(fig5, tolerance):
     with pytest.raises(ValueError, match="tolerance must be"):
         plotting.plot_fig5_error_vs_order(fig5, tolerance=tolerance)
     plt.close("all")
+
+
+@pytest.fixture(scope="module")
+def indicial():
+    return figures.jones_fehlner_indicial_data(n_points=61)
+
+
+@pytest.mark.parametrize("limits", [(2.5, -1.5), (1.0, 1.0), (0.0, np.nan), (1.0,), "ab"])
+def test_downwash_limits_must_be_low_then_high(indicial, limits):
+    # was: reversed limits inverted the axis and masked away nearly every point
+    with pytest.raises((ValueError, TypeError), match="downwash_ylim must"):
+        plotting.plot_jones_fehlner_indicial(indicial, downwash_ylim=limits)
+    plt.close("all")
+
+
+def test_downwash_limits_mask_only_what_lies_beyond_them(indicial):
+    drawn = plotting.plot_jones_fehlner_indicial(indicial, downwash_ylim=(-1.0, 2.0))
+    y = plotting.line_by_gid(drawn, "downwash_exact").get_ydata()
+    exact = indicial.downwash.exact
+    # valid limits keep working: values more than 1 beyond them are left out (nan)
+    keep = (exact >= -2.0) & (exact <= 3.0)
+    assert np.array_equal(y[keep], exact[keep]) and np.all(np.isnan(y[~keep]))
+    assert drawn.axes[0, 2].get_ylim() == (-1.0, 2.0)
+    plt.close("all")

@@ -17,7 +17,7 @@ import matplotlib.axes
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .._validation import as_positive_scalar
+from .._validation import as_float_array, as_positive_scalar
 from .estimation_plotting import plot_estimation_fit  # moved there; importable here as before
 from .figures import Fig3Data, Fig5Data, JonesFehlnerIndicialData, ModelComparison, VerificationData
 
@@ -158,8 +158,8 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
     ax : sequence of 3 Axes, optional
         Where to draw (a new 1x3 figure if None).
     downwash_ylim : (float, float)
-        Vertical limits of the downwash panel (the function is infinite at
-        its singularity).
+        Vertical limits (low < high) of the downwash panel (the function is
+        infinite at its singularity).
 
     Returns
     -------
@@ -169,6 +169,10 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
         ``singularity`` marker).
     """
     _check_data(data, JonesFehlnerIndicialData, "jones_fehlner_indicial_data")
+    limits = as_float_array(downwash_ylim, "downwash_ylim", ndim=1)
+    if limits.size != 2 or not limits[0] < limits[1]:  # reversed, the lines were masked away
+        raise ValueError(f"downwash_ylim must be (low, high) with low < high; got "
+                         f"{downwash_ylim!r}")
     axes = _axes_array(_new_axes(3, figsize=(14, 4.2)) if ax is None else ax, 3)
     s = data.s
     geo = data.geometry
@@ -188,7 +192,7 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
                  f"{geo.chord_ratio:g}, wake speed {geo.wake_speed_ratio:g} U)")
     ax = axes[2]
     loc = data.singularity.location
-    lo, hi = downwash_ylim
+    lo, hi = limits
     for key, style, label in (("exact", "-", "Eq. 13"), ("paper", "--", "Eq. 16, paper f, g, h"),
                               ("fitted", ":", "Eq. 16, fitted f, g, h")):
         values = getattr(data.downwash, key)
