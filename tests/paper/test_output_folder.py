@@ -228,3 +228,15 @@ def test_the_current_working_folder_is_refused_as_out(tmp_path, monkeypatch, for
         output_folder.checked_output_path(str(run), force)
     assert os.listdir(".") == (["keep.txt"] if force else [])
     assert output_folder.checked_output_path("sub", force) == run / "sub"  # a subfolder is fine
+
+
+def test_force_must_be_a_bool(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "results.json").write_text("old", encoding="utf-8")
+    with pytest.raises(TypeError, match="force must be True or False; got 'no'"):
+        output_folder.checked_output_path(out, "no")  # was: taken as True, the output replaced
+    with pytest.raises(TypeError, match="force must be True or False"):
+        with output_folder.staged_output(out, force=1):
+            pass
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]

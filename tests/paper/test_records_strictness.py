@@ -56,3 +56,10 @@ def test_records_refuse_a_string_for_a_sequence_and_complex_values_for_an_array(
         TailLiftResponse(np.array([1.0 + 2.0j]), np.array([1.0]))  # was: the real part kept
     row = Table2(("Cmq",), ((1.0,),))
     assert row.parameters == ("Cmq",) and row.correlation == ((1.0,),)
+
+
+def test_validate_strict_must_be_a_bool():
+    # was: strict="no" taken as True (extra keys reported)
+    with pytest.raises(TypeError, match="strict must be True or False; got 'no'"):
+        records.validate({"a": 1, "b": 2}, {"a": "int"}, strict="no")
+    assert records.validate({"a": 1, "b": 2}, {"a": "int"}, strict=False) == []

@@ -19,6 +19,7 @@ import uuid
 from pathlib import Path
 
 from .._files import current_umask
+from .._validation import as_flag
 
 __all__ = ["checked_output_path", "staged_output"]
 
@@ -35,6 +36,7 @@ def checked_output_path(out, force):
     force : bool
         Whether a non-empty folder may be replaced.
     """
+    force = as_flag(force, "force")  # "no" would be a True
     if isinstance(out, bytes) or not isinstance(out, (str, os.PathLike)):
         raise TypeError(f"out must be a path (str or os.PathLike); got {type(out).__name__}")
     if not str(out).strip():

@@ -46,6 +46,7 @@ import typing
 import numpy as np
 
 from .._frozen import ReadOnlyDict
+from .._validation import as_flag
 
 __all__ = ["ANY", "INT", "NUMBER", "STR", "WRITTEN", "json_schema", "not_written", "record",
            "to_json", "validate", "written_fields"]
@@ -307,6 +308,7 @@ def validate(data, schema, path="", *, strict=False):
     list of str
         One message per violation (empty: valid).
     """
+    strict = as_flag(strict, "strict")  # "no" would be a True
     if isinstance(schema, str):
         return _validate_scalar(data, schema, path)
     if isinstance(schema, list):
