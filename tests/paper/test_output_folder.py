@@ -179,3 +179,64 @@ def test_write_atomic_names_a_folder_or_a_missing_folder_and_leaves_nothing(tmp_
     assert list(tmp_path.iterdir()) == []
     write_atomic(tmp_path / "a.json", "x")  # a file in an existing folder is written whole
     assert (tmp_path / "a.json").read_text(encoding="utf-8") == "x"
+
+
+def test_an_output_folder_given_as_a_symbolic_link_is_filled_through_the_link(tmp_path):
+    # was: the link replaced by a new folder, the user's file moved out of the
+    # linked folder, the old results.json left there, and an OSError after the swap
+    real = tmp_path / "real"
+    real.mkdir()
+    (real / "notes.txt").write_text("keep", encoding="utf-8")
+    (real / "results.json").write_text("old", encoding="utf-8")
+    link = tmp_path / "link"
+    link.symlink_to(real, target_is_directory=True)
+    with output_folder.staged_output(link, force=True, owned=("results.json",)) as stage:
+        (stage / "results.json").write_text("new", encoding="utf-8")
+    assert link.is_symlink() and link.resolve() == real.resolve()
+    assert (real / "results.json").read_text(encoding="utf-8") == "new"
+    assert (real / "notes.txt").read_text(encoding="utf-8") == "keep"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link", "real"]  # nothing left over
+
+
+def test_write_atomic_writes_through_a_symbolic_link_and_refuses_other_modes(tmp_path):
+    # was: the link replaced by a regular file, the linked file left as it was
+    target = tmp_path / "target.json"
+    target.write_text("old", encoding="utf-8")
+    link = tmp_path / "link.json"
+    link.symlink_to(target)
+    write_atomic(link, "new")
+    assert link.is_symlink() and target.read_text(encoding="utf-8") == "new"
+    # was: mode "a" accepted and the file replaced rather than appended to
+    with pytest.raises(ValueError, match="mode must be one of 'w', 'wb'; got 'a'"):
+        write_atomic(target, "more", mode="a")
+    assert target.read_text(encoding="utf-8") == "new"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.json", "target.json"]
+
+
+@pytest.mark.parametrize("force", [False, True])
+def test_the_current_working_folder_is_refused_as_out(tmp_path, monkeypatch, force):
+    # was: the folder swapped away under the process, whose working folder
+    # was then the deleted old one (os.listdir(".") == [], the files elsewhere)
+    run = tmp_path / "run"
+    run.mkdir()
+    if force:
+        (run / "keep.txt").write_text("x", encoding="utf-8")
+    monkeypatch.chdir(run)
+    with pytest.raises(ValueError, match="is the current working folder"):
+        output_folder.checked_output_path(".", force)
+    with pytest.raises(ValueError, match="is the current working folder"):
+        output_folder.checked_output_path(str(run), force)
+    assert os.listdir(".") == (["keep.txt"] if force else [])
+    assert output_folder.checked_output_path("sub", force) == run / "sub"  # a subfolder is fine
+
+
+def test_force_must_be_a_bool(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "results.json").write_text("old", encoding="utf-8")
+    with pytest.raises(TypeError, match="force must be True or False; got 'no'"):
+        output_folder.checked_output_path(out, "no")  # was: taken as True, the output replaced
+    with pytest.raises(TypeError, match="force must be True or False"):
+        with output_folder.staged_output(out, force=1):
+            pass
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]

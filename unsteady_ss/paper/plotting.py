@@ -13,17 +13,32 @@ anything of substance.
 from __future__ import annotations
 
 import control
+import matplotlib.axes
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .._validation import as_float_array, as_positive_scalar
 from .estimation_plotting import plot_estimation_fit  # moved there; importable here as before
+from .figures import Fig3Data, Fig5Data, JonesFehlnerIndicialData, ModelComparison, VerificationData
 
 __all__ = ["plot_fig3", "plot_jones_fehlner_indicial", "plot_fig5", "plot_fig5_error_vs_order",
            "plot_bode_comparison", "plot_impulse_comparison", "plot_verification",
            "plot_estimation_fit", "line_by_gid"]
 
+# Units of the longitudinal models' signals (unsteady_ss.longitudinal_model):
+# outputs, then inputs ("elevator" and the gust angle in rad, the lift
+# coefficients dimensionless); a_x, a_z in m/s^2, n_z in g.
 _UNITS = {"q": "rad/s", "alpha": "rad", "theta": "rad", "u": "m/s", "eps": "rad",
-          "CL_w": "-", "CL_t": "-"}
+          "CL_w": "-", "CL_t": "-", "a_x": "m/s^2", "a_z": "m/s^2", "n_z": "g",
+          "elevator": "rad", "alpha_g_w": "rad"}
+
+
+def _unit(signal, role):
+    """The unit of a model's `signal` (its `role`: ``"output"``/``"input"``) for a label."""
+    if signal not in _UNITS:
+        raise ValueError(f"data.{role} {signal!r} has no known unit; expected one of "
+                         f"{sorted(_UNITS)}")
+    return _UNITS[signal]
 
 # Line styles of the models of Fig. 6, drawn in this order (then any other).
 _MODEL_STYLES = {"quasisteady": "--", "unsteady": "-"}
@@ -42,8 +57,18 @@ def _axes_array(ax, n):
         np.asarray(ax, dtype=object).ravel())
     if len(items) != n:
         raise ValueError(f"ax must hold {n} Axes; got {len(items)}")
+    wrong = [item for item in items if not isinstance(item, matplotlib.axes.Axes)]
+    if wrong:
+        raise TypeError(f"ax must be matplotlib Axes; got {type(wrong[0]).__name__}")
     axes[:] = items
     return axes
+
+
+def _check_data(data, cls, source):
+    """Refuse a record of another figure (it would fail on a missing attribute, or draw it)."""
+    if not isinstance(data, cls):
+        raise TypeError(f"data must be a {cls.__name__} (from {source}); got "
+                        f"{type(data).__name__}")
 
 
 def _control_plot(axes, shape=None):
@@ -102,6 +127,7 @@ def plot_fig3(data, ax=None):
     control.ControlPlot
         Lines ``eq12_A<A>``, ``jones_root_A<A>``, ``jones_mean_A<A>``.
     """
+    _check_data(data, Fig3Data, "fig3_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     s = data.s
     colours = {"3": "C0", "6": "C3"}
@@ -132,8 +158,8 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
     ax : sequence of 3 Axes, optional
         Where to draw (a new 1x3 figure if None).
     downwash_ylim : (float, float)
-        Vertical limits of the downwash panel (the function is infinite at
-        its singularity).
+        Vertical limits (low < high) of the downwash panel (the function is
+        infinite at its singularity).
 
     Returns
     -------
@@ -142,6 +168,11 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
         ``tail_fitted``, ``downwash_<exact|paper|fitted>`` (and the
         ``singularity`` marker).
     """
+    _check_data(data, JonesFehlnerIndicialData, "jones_fehlner_indicial_data")
+    limits = as_float_array(downwash_ylim, "downwash_ylim", ndim=1)
+    if limits.size != 2 or not limits[0] < limits[1]:  # reversed, the lines were masked away
+        raise ValueError(f"downwash_ylim must be (low, high) with low < high; got "
+                         f"{downwash_ylim!r}")
     axes = _axes_array(_new_axes(3, figsize=(14, 4.2)) if ax is None else ax, 3)
     s = data.s
     geo = data.geometry
@@ -161,7 +192,7 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
                  f"{geo.chord_ratio:g}, wake speed {geo.wake_speed_ratio:g} U)")
     ax = axes[2]
     loc = data.singularity.location
-    lo, hi = downwash_ylim
+    lo, hi = limits
     for key, style, label in (("exact", "-", "Eq. 13"), ("paper", "--", "Eq. 16, paper f, g, h"),
                               ("fitted", ":", "Eq. 16, fitted f, g, h")):
         values = getattr(data.downwash, key)
@@ -204,6 +235,7 @@ def plot_fig5(data, ax=None):
     control.ControlPlot
         Lines ``<method>_A`` and ``<method>_B`` per method, ``quasisteady``.
     """
+    _check_data(data, Fig5Data, "fig5_data")
     axes = _axes_array(_new_axes(2, figsize=(12, 4.5)) if ax is None else ax, 2)
     omega = data.omega
     for key, response in data.methods.items():
@@ -239,13 +271,15 @@ def plot_fig5_error_vs_order(data, ax=None, tolerance=0.01):
     ax : matplotlib.axes.Axes, optional
         Where to draw (a new figure if None).
     tolerance : float
-        Drawn as a horizontal line (default 1 %).
+        Drawn as a horizontal line, > 0 (a fraction; default 0.01, 1 %).
 
     Returns
     -------
     control.ControlPlot
         Lines ``error`` and ``tolerance``.
     """
+    _check_data(data, Fig5Data, "fig5_data")
+    tolerance = as_positive_scalar(tolerance, "tolerance")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     study = data.error_vs_order
     line = ax.semilogy(study.ei_order, 100 * study.max_error, "o-",
@@ -292,13 +326,14 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
     control.ControlPlot
         Shape (2, 1); lines ``<model>_magnitude`` and ``<model>_phase``.
     """
+    _check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
     if ax is None:
         _, ax = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True, layout="constrained")
     axes = _axes_array(ax, 2)
     if not isinstance(dB, (bool, np.bool_)):
         raise TypeError(f"dB must be a bool; got {type(dB).__name__}")
     omega = data.omega
-    unit = _UNITS.get(data.output, "")
+    unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0
     for key in _model_order(data.models):
         model = data.models[key]
@@ -311,7 +346,7 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
             line = axes[0].loglog(omega, model.magnitude, style, label=label)[0]
         line.set_gid(f"{key}_magnitude")
         axes[1].semilogx(omega, model.phase_deg, style, label=label)[0].set_gid(f"{key}_phase")
-    per = f"{unit} per rad"
+    per = f"{unit} per {input_unit}"
     axes[0].set_ylabel(f"|{data.output} / {data.input}| [dB re 1 {per}]" if dB
                        else f"|{data.output} / {data.input}| [{per}]")
     axes[1].set_ylabel("phase [deg]")
@@ -340,15 +375,16 @@ def plot_impulse_comparison(data, ax=None):
     control.ControlPlot
         One line per model, keyed by its name (``quasisteady``, ``unsteady``, ...).
     """
+    _check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
-    unit = _UNITS.get(data.output, "")
+    unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0
     for key in _model_order(data.models):
         style = _model_style(key, others)
         others += key not in _MODEL_STYLES
         _plot(ax, key, data.time, data.models[key].impulse, style, label=key)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel(f"{data.output} per unit {data.input} impulse [({unit}) per (rad s)]")
+    ax.set_ylabel(f"{data.output} per unit {data.input} impulse [({unit}) per ({input_unit} s)]")
     ax.set_title(f"Impulse response: {data.output} to {data.input}")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize="small")
@@ -370,6 +406,7 @@ def plot_verification(data, ax=None):
     control.ControlPlot
         Lines ``exact``, ``fitted``, ``statespace``, ``quasisteady``.
     """
+    _check_data(data, VerificationData, "fig6_data(...).verification")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     t = data.time
     _plot(ax, "exact", t, data.q_duhamel_exact, lw=2.5, label="Duhamel, exact indicial Eq. 12-14")

@@ -46,6 +46,7 @@ import typing
 import numpy as np
 
 from .._frozen import ReadOnlyDict
+from .._validation import as_flag
 
 __all__ = ["ANY", "INT", "NUMBER", "STR", "WRITTEN", "json_schema", "not_written", "record",
            "to_json", "validate", "written_fields"]
@@ -186,6 +187,8 @@ def _freeze(value, hint, name):
     if inner is not None:
         return None if value is None else _freeze(value, inner, name)
     if hint is np.ndarray:
+        if np.iscomplexobj(value):  # a float copy would drop the imaginary part
+            raise TypeError(f"{name} must be real numbers; got complex values")
         array = np.array(value, dtype=float)
         if array.ndim != 1:
             raise ValueError(f"{name} must be a 1-D array; got the shape {array.shape}")
@@ -194,6 +197,8 @@ def _freeze(value, hint, name):
     if _value_type(hint) is not None:
         return ReadOnlyDict({k: _freeze(v, _value_type(hint), f"{name}[{k!r}]")
                              for k, v in value.items()})
+    if _item_type(hint) is not None and isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be a sequence; got the string {value!r}")  # not its letters
     if _item_type(hint) is not None and typing.get_origin(hint) is tuple:
         return tuple(_freeze(v, _item_type(hint), f"{name}[{i}]") for i, v in enumerate(value))
     return value
@@ -248,6 +253,8 @@ def to_json(value, hint=None):
     if hint is float:
         if value is None:
             return None
+        if isinstance(value, (bool, str, bytes)):  # float() would take True as 1.0, "2" as 2.0
+            raise TypeError(f"expected a number; got {type(value).__name__}")
         x = float(value)
         return x if math.isfinite(x) else None
     if hint is int:
@@ -266,7 +273,10 @@ def to_json(value, hint=None):
     if _item_type(hint) is not None:
         return [to_json(v, _item_type(hint)) for v in value]
     if _value_type(hint) is not None:
-        return {str(k): to_json(v, _value_type(hint)) for k, v in value.items()}
+        out = {str(k): to_json(v, _value_type(hint)) for k, v in value.items()}
+        if len(out) != len(value):  # e.g. 1 and "1": one would silently replace the other
+            raise ValueError(f"keys {list(value)} are not distinct as strings")
+        return out
     if _is_record(hint):
         if not isinstance(value, hint):
             raise TypeError(f"expected {hint.__name__}; got {type(value).__name__}")
@@ -284,7 +294,7 @@ def validate(data, schema, path="", *, strict=False):
     data : object
         Parsed JSON.
     schema : str, list or dict
-        ``"number"`` (number or null), ``"int"``, ``"str"``, ``"any"``;
+        ``"number"`` (a finite number or null), ``"int"``, ``"str"``, ``"any"``;
         ``[X]``; ``{"*": X}`` (nonempty, every value an X); a dict of
         required keys, ``"key?"`` for an optional one.
     path : str
@@ -298,6 +308,7 @@ def validate(data, schema, path="", *, strict=False):
     list of str
         One message per violation (empty: valid).
     """
+    strict = as_flag(strict, "strict")  # "no" would be a True
     if isinstance(schema, str):
         return _validate_scalar(data, schema, path)
     if isinstance(schema, list):
@@ -323,6 +334,9 @@ def _validate_scalar(data, schema, path):
     if schema == ANY:
         return []
     if schema == NUMBER:
+        if isinstance(data, float) and not math.isfinite(data):  # written null: JSON has none
+            return [f"{path}: expected a number or null (JSON has no NaN or Infinity); "
+                    f"got {data!r}"]
         ok = data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
         expected = "a number"
     elif schema == INT:
