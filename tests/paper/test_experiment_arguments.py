@@ -61,7 +61,10 @@ def test_a_thread_pool_is_an_executor():
      "input_kinds must name each once"),
     # a repeated output set was estimated twice, the second overwriting the first
     (lambda: ex.tables_by_outputs(output_sets=[("q",), ["q"]]), ValueError,
-     r"output_sets must name each set once; got \['q', 'q'\]"),
+     r"output_sets must name each set once \(in any order\); got \['q', 'q'\]"),
+    # the same outputs in another order are the same set, estimated twice
+    (lambda: ex.tables_by_outputs(output_sets=[("q", "alpha"), ("alpha", "q")]), ValueError,
+     "output_sets must name each set once"),
     (lambda: fig6_data(pulse_width=0.0), ValueError, "pulse_width must be > 0"),
     (lambda: fig6_data(pulse_width=1e-4), ValueError,
      "pulse_width must cover at least one sample of the check"),

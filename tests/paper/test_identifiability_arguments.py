@@ -76,3 +76,19 @@ def test_design_input_refuses_outputs_it_cannot_measure_once_each(outputs, error
     model = us.ParameterModel(ac, "unsteady", us.fit_aerodynamics(ac))
     with pytest.raises(error, match=match):
         idf.design_input(model, outputs=outputs, units=(0.3,))
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"input_kinds": ("3211", "3211")}, "input_kinds must name each once"),
+    # 1 and 1.0 print the same in the case keys ("noise x1"): the second overwrote the first
+    ({"noise_scales": (1, 1.0)}, "noise_scales must name each once"),
+])
+def test_unsteady_identifiability_refuses_a_repeated_case_before_any_work(kwargs, match,
+                                                                          monkeypatch):
+    # a repeat ran every seed of its cases again and overwrote them under the same key
+    def no_work(*args, **kw):
+        raise AssertionError("the study started before checking its arguments")
+
+    monkeypatch.setattr(idf, "_cases_of_input", no_work)
+    with pytest.raises(ValueError, match=match):
+        idf.unsteady_identifiability(2, design=False, many_parameters=False, **kwargs)

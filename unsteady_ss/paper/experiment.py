@@ -413,8 +413,8 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
         raise TypeError(f"output_sets must be a nonempty list of output sets; got {sets!r}")
     sets = [_output_names(s) for s in sets]
     keys = [",".join(outputs) for outputs in sets]
-    if len(set(keys)) != len(keys):  # the second would overwrite the first's tables
-        raise ValueError(f"output_sets must name each set once; got {keys}")
+    if len({frozenset(outputs) for outputs in sets}) != len(sets):  # the same set twice
+        raise ValueError(f"output_sets must name each set once (in any order); got {keys}")
     fits = fit_aerodynamics(aircraft) if fits is None else fits
     out = {"table1_by_outputs": {}, "table2_by_outputs": {}, "runs": {}}
     for outputs in sets:

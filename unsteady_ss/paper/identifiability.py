@@ -611,6 +611,13 @@ def _cases_of_input(model, input_kind, elevator, scales, sets, seeds, outputs, d
     return cases
 
 
+def _each_once(keys, name):
+    """Refuse a repeat among `keys`: its case would run every seed again under the same key."""
+    if len(set(keys)) != len(keys):
+        raise ValueError(f"{name} must name each once (a repeat runs its cases again and "
+                         f"overwrites them); got {keys}")
+
+
 def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=INPUT_KINDS,
                              noise_scales=NOISE_SCALES, outputs=PAPER_OUTPUTS, duration=30.0,
                              design=True, design_units=DESIGN_UNITS, designed_cases=True,
@@ -656,6 +663,9 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     model = ParameterModel(aircraft, "unsteady", fits)
     for kind in input_kinds:
         as_choice(kind, "input_kinds", INPUT_KINDS)
+    _each_once(list(input_kinds), "input_kinds")
+    scales = [as_positive_scalar(scale, "noise_scales") for scale in noise_scales]
+    _each_once([f"{scale:g}" for scale in scales], "noise_scales")  # as the case keys print them
     plan = None
     kinds = list(input_kinds)
     if design:
@@ -663,7 +673,6 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
         if designed_cases:
             kinds.append("designed")
     sets = (list(IDENTIFIABILITY_PARAMETERS), [k for k in IDENTIFIABILITY_PARAMETERS if k != "b"])
-    scales = [as_positive_scalar(scale, "noise_scales") for scale in noise_scales]
     cases = {}
     for kind in kinds:
         cases.update(_cases_of_input(model, kind, _elevator_of(kind, plan), scales, sets,
