@@ -759,7 +759,8 @@ NOT_CALLED = {
     "GustPenetrationFit", "PadeDelayFit",
     "OutputErrorResult", "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere",
-    "CompressibilityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery", "HandlingQualities",
+    "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
+    "HandlingQualities",
     "ChannelResponse", "ModelComparisonData", "TIME_BASES",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",

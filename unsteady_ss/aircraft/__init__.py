@@ -47,6 +47,7 @@ from .handling import (
 )
 from .longitudinal import (
     AerodynamicFits,
+    FitQualityWarning,
     Mode,
     alpha_dot_derivatives,
     fit_aerodynamics,
@@ -54,7 +55,6 @@ from .longitudinal import (
     modes_table,
 )
 from .parameter_model import ParameterModel
-from .longitudinal import AerodynamicFits, Mode, fit_aerodynamics, longitudinal_model, modes_table
 from .time_domain import DuhamelSimulation, integrate_longitudinal
 
 __all__ = [
@@ -66,6 +66,7 @@ __all__ = [
     "CompressibilityWarning",
     "DiscreteGustResponse",
     "DuhamelSimulation",
+    "FitQualityWarning",
     "HandlingQualities",
     "Mode",
     "ModelComparisonData",

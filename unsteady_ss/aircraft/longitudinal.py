@@ -88,6 +88,8 @@ from .gust_model import gust_inputs
 
 __all__ = [
     "AerodynamicFits",
+    "FIT_WARNING_ERROR",
+    "FitQualityWarning",
     "alpha_dot_derivatives",
     "fit_aerodynamics",
     "longitudinal_model",
@@ -117,6 +119,25 @@ INCOMPRESSIBLE_MACH_LIMIT = 0.3
 #: is deterministic and costs about 0.2 s; a Monte-Carlo study, the main
 #: job and a notebook ask for the same aircraft's fits again and again).
 FIT_CACHE_SIZE = 32
+
+
+#: :func:`fit_aerodynamics` warns (:class:`FitQualityWarning`) when a fitted
+#: indicial function misses the exact one (Eq. 12-14) by more than this,
+#: relative to its final value, anywhere on the fit window: the wing's
+#: exponentials, or the paper's one-lag forms of the tail lift (Eq. 15) and
+#: the downwash (Eq. 16). The Navion's: 0.007, 0.042 and 0.023; a 3 m span
+#: or a 40 m tail arm gives 0.29-0.30 for the downwash.
+FIT_WARNING_ERROR = 0.1
+
+
+class FitQualityWarning(UserWarning):
+    """A fitted indicial function is far from the exact one for this geometry.
+
+    The unsteady model built with such fits realises the fitted functions,
+    not Eq. 12-14: its lag dynamics are then only as good as the fit's
+    recorded error (:attr:`AerodynamicFits.constants_errors`,
+    :attr:`AerodynamicFits.wing_max_error`).
+    """
 
 
 @dataclass(frozen=True)
@@ -170,6 +191,12 @@ def fit_aerodynamics(aircraft, *, wing_terms=WING_TERMS, ei_rtol=EI_RTOL, band=E
     AerodynamicFits
         A copy of the fits kept for this geometry and these options (the
         last :data:`FIT_CACHE_SIZE` are kept: the fit is deterministic).
+
+    Warns
+    -----
+    FitQualityWarning
+        When a fit misses its exact function by more than
+        :data:`FIT_WARNING_ERROR` of the final value.
     """
     _check_aircraft(aircraft)
     wing_terms = as_int(wing_terms, "wing_terms", minimum=1, maximum=6)
@@ -179,8 +206,18 @@ def fit_aerodynamics(aircraft, *, wing_terms=WING_TERMS, ei_rtol=EI_RTOL, band=E
         s_max = max(FIT_WINDOW, 3.0 * geometry.singularity_location)
     s_max = as_positive_scalar(s_max, "s_max")
     # a copy of the kept fits: nothing the caller does to them reaches the cache
-    return copy.deepcopy(_fitted(geometry, float(aircraft.x0), wing_terms, options["band"],
+    fits = copy.deepcopy(_fitted(geometry, float(aircraft.x0), wing_terms, options["band"],
                                  options["rtol"], s_max))
+    errors = {"wing lift (Eq. 12)": fits.wing_max_error,
+              "tail lift (Eq. 15 against Eq. 14)": fits.constants_errors["tail_lift"]["max"],
+              "downwash (Eq. 16 against Eq. 13)": fits.constants_errors["downwash"]["max"]}
+    poor = {k: v for k, v in errors.items() if not v <= FIT_WARNING_ERROR}
+    if poor:  # each call warns, the kept fits too
+        warnings.warn("the fitted indicial functions miss the exact ones for this geometry: "
+                      + ", ".join(f"{k} by {v:.3g}" for k, v in poor.items())
+                      + f" of the final value (above {FIT_WARNING_ERROR:g}); the unsteady model "
+                      "realises the fits", FitQualityWarning, stacklevel=2)
+    return fits
 
 
 @functools.lru_cache(maxsize=FIT_CACHE_SIZE)
