@@ -174,7 +174,7 @@ def test_duplicate_output_names_are_refused_naming_both_blocks():
     blocks = [gain_block(1.0, "r", "y", "g1"), gain_block(2.0, "r", "y", "g2")]
     ref = _reference(blocks, ["r"], ["y"], "dup")  # interconnect silently sums them
     np.testing.assert_array_equal(ref.D, [[3.0]])
-    with pytest.raises(ValueError, match="output 'y' is given by both 'g1' and 'g2'"):
+    with pytest.raises(ValueError, match="output 'y' is in both 'g1' and 'g2'"):
         connect_blocks(blocks, ["r"], ["y"], "dup")
 
 

@@ -147,7 +147,7 @@ def connect_blocks(blocks, inputs, outputs, name):
     name = signal_name(name, "name")
     a, b, c, d = _stacked_matrices(blocks)
     in_labels = [label for block in blocks for label in block.input_labels]
-    out_labels = _block_outputs(blocks)
+    out_labels = _owned_labels(blocks, "output")
     _check_signals(in_labels, out_labels, inputs, outputs)
     # Connection maps: block inputs from block outputs (M), from external inputs (E)
     m = _match(in_labels, out_labels)
@@ -155,27 +155,10 @@ def connect_blocks(blocks, inputs, outputs, name):
     gain = _loop_solve(np.eye(len(in_labels)) - m @ d, np.hstack([m @ c, e]), in_labels)
     feed_x, feed_w = gain[:, :a.shape[0]], gain[:, a.shape[0]:]  # u = feed_x x + feed_w w
     rows = [out_labels.index(label) for label in outputs]
-    states = _block_states(blocks)
+    states = _owned_labels(blocks, "state")
     sys = control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
                      states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
     return sys if time_base is None else mark_time_base(sys, time_base)
-
-
-def _block_states(blocks):
-    """The stacked state labels; a label of two blocks is refused.
-
-    control.ss keeps its labels in a dict: a repeated one would leave the
-    result with fewer labels than states, the later block's overwriting the
-    earlier's index.
-    """
-    owner = {}
-    for block in blocks:
-        for label in block.state_labels:
-            if label in owner:
-                raise ValueError(f"blocks: the state {label!r} is in both {owner[label]!r} "
-                                 f"and {block.name!r} (give one a state_prefix of its own)")
-            owner[label] = block.name
-    return list(owner)
 
 
 def _common_time_base(blocks):
@@ -249,18 +232,22 @@ def _stacked_matrices(blocks):
     return a, b, c, d
 
 
-def _block_outputs(blocks):
-    """The stacked output labels; an output name given by two blocks is refused.
+def _owned_labels(blocks, kind):
+    """The stacked ``"state"`` or ``"output"`` labels; a label of two blocks is refused.
 
-    control.interconnect would silently sum such outputs wherever the name
-    is used; we refuse it, as no model of the package means that.
+    control.ss keeps its labels in a dict: a repeated state label would
+    leave the result with fewer labels than states, the later block's
+    overwriting the earlier's index; control.interconnect would silently
+    sum outputs of one name wherever it is used. No model of the package
+    means either.
     """
+    hint = " (give one a state_prefix of its own)" if kind == "state" else ""
     owner = {}
     for block in blocks:
-        for label in block.output_labels:
+        for label in getattr(block, f"{kind}_labels"):
             if label in owner:
-                raise ValueError(f"blocks: the output {label!r} is given by both "
-                                 f"{owner[label]!r} and {block.name!r}")
+                raise ValueError(f"blocks: the {kind} {label!r} is in both {owner[label]!r} "
+                                 f"and {block.name!r}{hint}")
             owner[label] = block.name
     return list(owner)
 
