@@ -80,8 +80,7 @@ def summing_block(inputs, output, name):
     inputs = [signal_name(label, "inputs") for label in inputs]
     if not inputs:
         raise ValueError("inputs must name at least one signal; got none")
-    signals = [label[1:] if label.startswith("-") else label for label in inputs]
-    repeated = sorted({label for label in signals if signals.count(label) > 1})
+    repeated = _repeated([label[1:] if label.startswith("-") else label for label in inputs])
     if repeated:  # control.ss would keep one label for two inputs
         raise ValueError(f"inputs names the signals {repeated} more than once; got {inputs}")
     return control.summing_junction(inputs=inputs, output=signal_name(output, "output"),
@@ -169,8 +168,9 @@ def _common_time_base(blocks):
     """
     recorded = {}
     for block in blocks:
-        if time_base_of(block) is not None:
-            recorded.setdefault(time_base_of(block), block.name)
+        base = time_base_of(block)
+        if base is not None:
+            recorded.setdefault(base, block.name)
     if len(recorded) > 1:
         raise ValueError("blocks must share one time base; got " + ", ".join(
             f"{base!r} (block {owner!r})" for base, owner in recorded.items())
@@ -209,10 +209,15 @@ def _name_list(names, what):
     if isinstance(names, str):
         raise TypeError(f"{what} must be a list of signal names; got the string {names!r}")
     names = [signal_name(label, what) for label in names]
-    repeated = sorted({label for label in names if names.count(label) > 1})
+    repeated = _repeated(names)
     if repeated:
         raise ValueError(f"{what} names {repeated} more than once")
     return names
+
+
+def _repeated(labels):
+    """The labels that `labels` holds more than once, sorted."""
+    return sorted({label for label in labels if labels.count(label) > 1})
 
 
 def _stacked_matrices(blocks):
