@@ -780,11 +780,11 @@ def _check_powers(phi, powers, n_samples):
     needed = len(_prefix_powers(np.zeros((0, 0)), n_samples))  # one per doubling step
     if isinstance(powers, (str, bytes, np.ndarray)) or not hasattr(powers, "__len__"):
         raise TypeError(f"powers must be the list prefix_powers(phi, N); got {powers!r}")
-    if len(powers) < needed or (needed and not np.array_equal(powers[0], phi)):
+    first_is_phi = len(powers) > 0 and np.array_equal(powers[0], phi)
+    if len(powers) < needed or (needed and not first_is_phi):
         raise ValueError(f"powers must be prefix_powers(phi, N) for N >= {n_samples} samples "
                          f"({needed} powers, the first phi itself); got {len(powers)} powers"
-                         + ("" if not len(powers) or np.array_equal(powers[0], phi)
-                            else " whose first is not phi"))
+                         + ("" if first_is_phi or not len(powers) else " whose first is not phi"))
     with np.errstate(over="ignore", invalid="ignore"):  # overflowing powers are inf
         for j in range(1, needed):  # each the square of the one before, to rounding
             before = np.asarray(powers[j - 1], dtype=float)
