@@ -63,7 +63,7 @@ from scipy.special import xlogy
 
 from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
 from ..lti.rational import RationalModel
-from .indicial import SingularIndicial
+from .indicial import SingularIndicial, kernel_values
 
 __all__ = ["duhamel", "DUHAMEL_METHODS"]
 
@@ -72,23 +72,12 @@ DUHAMEL_METHODS = ("direct", "fft")
 
 
 def _call(function, x):
-    out = np.asarray(function(x))
-    if out.dtype.kind not in "biuf":  # complex: a transfer function of p, not of s
-        raise TypeError(f"indicial must return real numbers (a function of half-chord time); "
-                        f"got dtype {out.dtype}: a frequency response such as theodorsen or "
-                        "R(p) is not an indicial function")
-    out = out.astype(float)
-    if out.shape != x.shape:
-        raise ValueError(
-            f"indicial must return an array of the shape of its argument {x.shape}; got {out.shape}"
-        )
-    if not np.all(np.isfinite(out)):
-        bad = float(x[~np.isfinite(out)].ravel()[0])
-        raise ValueError(
-            f"indicial returned a non-finite value at s = {bad!r}; a kernel with a pole must be "
-            "given as a SingularIndicial (e.g. tail_downwash_kernel)"
-        )
-    return out
+    """The indicial function's values at `x`, checked (:func:`kernel_values`)."""
+    return kernel_values(function, x, "indicial",
+                         complex_hint=": a frequency response such as theodorsen or R(p) is not "
+                                      "an indicial function",
+                         pole_hint="; a kernel with a pole must be given as a SingularIndicial "
+                                   "(e.g. tail_downwash_kernel)")
 
 
 def _log_at_start(v0, h0):

@@ -183,7 +183,7 @@ from .._defaults import SHED_VORTEX_X0
 from .._threads import single_blas_thread
 from .._validation import as_choice, as_float_array, as_in_range, as_positive_scalar
 from ..lti.exponential import ExponentialModel
-from .indicial import ASPECT_RATIO_RANGE, X0_RANGE, finite_wing_factor
+from .indicial import ASPECT_RATIO_RANGE, X0_RANGE, finite_wing_factor, kernel_values
 
 __all__ = [
     "GUST_S_MAX",
@@ -667,16 +667,7 @@ def gust_indicial_from_alpha(s, indicial, indicial_derivative):
 
 def _derivative_values(indicial_derivative, t):
     """``phi'(t)`` for the 2-D nodes `t`, checked: real, finite, one value per node."""
-    values = np.asarray(indicial_derivative(t.ravel()))
-    if values.dtype.kind not in "biuf":  # complex: a transfer function (as duhamel refuses)
-        raise TypeError(f"indicial_derivative must return real numbers (a function of "
-                        f"half-chord time); got dtype {values.dtype}")
-    if values.shape != (t.size,):
-        raise ValueError(f"indicial_derivative must return an array of the shape of its "
-                         f"argument ({t.size},); got shape {values.shape}")
-    if not np.all(np.isfinite(values)):
-        raise ValueError("indicial_derivative must return finite values")
-    return values.astype(float).reshape(t.shape)
+    return kernel_values(indicial_derivative, t.ravel(), "indicial_derivative").reshape(t.shape)
 
 
 def _convolution(sa, indicial_derivative):

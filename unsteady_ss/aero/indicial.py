@@ -32,6 +32,7 @@ __all__ = [
     "Singularity",
     "as_tail_arm",
     "finite_wing_factor",
+    "kernel_values",
 ]
 
 
@@ -426,3 +427,48 @@ def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wak
     with np.errstate(over="ignore"):  # z -> inf (a huge s c_w/c_t): the factor -> 1, correctly
         z = x0 + wake_speed_ratio * s * chord_ratio
     return finite_wing_factor(z, tail_aspect_ratio)  # Eq. 7, Eq. 14
+
+
+def kernel_values(function, x, name, *, complex_hint="", pole_hint=""):
+    """``function(x)`` checked as the values of a real kernel of half-chord time.
+
+    The one check of a user's indicial function (or its derivative) before
+    a Duhamel integral uses it (:func:`unsteady_ss.duhamel`,
+    :func:`unsteady_ss.gust_indicial_from_alpha`).
+
+    Parameters
+    ----------
+    function : callable
+        ``s -> values``.
+    x : ndarray
+        Where to evaluate it [half-chords].
+    name : str
+        The argument's name, for the messages.
+    complex_hint, pole_hint : str
+        Appended to the message for complex and for non-finite values.
+
+    Returns
+    -------
+    ndarray
+        Float values of the shape of `x`.
+
+    Raises
+    ------
+    TypeError
+        For complex values (a transfer function of ``p``, not of ``s``).
+    ValueError
+        For values of another shape than `x`, or not finite.
+    """
+    out = np.asarray(function(x))
+    if out.dtype.kind not in "biuf":  # complex: a transfer function of p, not of s
+        raise TypeError(f"{name} must return real numbers (a function of half-chord time); "
+                        f"got dtype {out.dtype}{complex_hint}")
+    out = out.astype(float)
+    if out.shape != x.shape:
+        raise ValueError(f"{name} must return an array of the shape of its argument {x.shape}; "
+                         f"got {out.shape}")
+    if not np.all(np.isfinite(out)):
+        bad = float(x[~np.isfinite(out)].ravel()[0])
+        raise ValueError(f"{name} must return finite values; got a non-finite value at s = "
+                         f"{bad!r}{pole_hint}")
+    return out
