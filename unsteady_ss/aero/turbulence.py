@@ -244,11 +244,18 @@ def _filter(numerator, denominator, gain, tau, name):
     D)``, so that no power of ``tau`` is formed (it could overflow).
     """
     unit = control.tf2ss(control.tf(np.asarray(numerator)[::-1], np.asarray(denominator)[::-1]))
-    n = unit.nstates
-    return mark_time_base(control.ss(
-        np.asarray(unit.A) / tau, np.asarray(unit.B) / tau, gain * np.asarray(unit.C),
-        gain * np.asarray(unit.D), inputs=["noise"], outputs=["w_gust"],
-        states=[f"w_gust_lag{i + 1}" for i in range(n)], name=name), "seconds")
+    return _gust_filter(np.asarray(unit.A) / tau, np.asarray(unit.B) / tau,
+                        gain * np.asarray(unit.C), gain * np.asarray(unit.D), name)
+
+
+def _gust_filter(a, b, c, d, name):
+    """A shaping filter's matrices as ``noise -> w_gust``, states ``w_gust_lag1 ...``, in seconds.
+
+    Its rates are per second (``tau = L / U`` [s]): recorded as its time base.
+    """
+    return mark_time_base(control.ss(a, b, c, d, inputs=["noise"], outputs=["w_gust"],
+                                     states=[f"w_gust_lag{i + 1}" for i in range(a.shape[0])],
+                                     name=name), "seconds")
 
 
 def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
@@ -294,9 +301,7 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     a = np.array([[-1.0, 0.0], [1.0, -1.0]]) / tau  # two cascaded lags 1/(1 + tau s)
     b = np.array([[1.0 / tau], [0.0]])
     c = gain * np.array([[np.sqrt(3.0), 1.0 - np.sqrt(3.0)]])  # (T5), partial fractions
-    return mark_time_base(control.ss(a, b, c, [[0.0]], inputs=["noise"], outputs=["w_gust"],
-                                     states=["w_gust_lag1", "w_gust_lag2"], name=name),
-                          "seconds")  # rates per second (tau = L / U [s])
+    return _gust_filter(a, b, c, np.zeros((1, 1)), name)
 
 
 def _fit_residual(params, x, target, order):
