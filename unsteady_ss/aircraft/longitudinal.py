@@ -91,6 +91,7 @@ __all__ = [
     "FIT_WARNING_ERROR",
     "FitQualityWarning",
     "alpha_dot_derivatives",
+    "check_fits",
     "fit_aerodynamics",
     "longitudinal_model",
     "Mode",
@@ -490,20 +491,46 @@ def _wing_block(aircraft, fits, unsteady, units):
         input_name="alpha", output_name="CL_w", name="wing", **units)
 
 
+def check_fits(aircraft, fits):
+    """Refuse `fits` that are not :class:`AerodynamicFits` of `aircraft`'s wing-tail geometry.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    fits : AerodynamicFits or None
+        None passes (nothing to check).
+
+    Returns
+    -------
+    AerodynamicFits or None
+        `fits`.
+
+    Raises
+    ------
+    TypeError
+        If `fits` is not AerodynamicFits.
+    ValueError
+        If they were made for another wing-tail geometry.
+    """
+    if fits is None:
+        return None
+    if not isinstance(fits, AerodynamicFits):
+        raise TypeError(f"fits must be AerodynamicFits; got {type(fits).__name__}")
+    if fits.geometry is not None and fits.geometry != aircraft.wing_tail_geometry():
+        raise ValueError(
+            "fits were made for another wing-tail geometry "
+            f"({fits.geometry}); this aircraft has {aircraft.wing_tail_geometry()}: "
+            "refit with fit_aerodynamics(aircraft)")
+    return fits
+
+
 def _resolved_fits(aircraft, fits, need_fits, fit_options):
     """The fits the model uses: `fits` checked against the geometry, or made here."""
     if fit_options and (fits is not None or not need_fits):
         raise TypeError(f"options {sorted(fit_options)} are options of fit_aerodynamics: they "
                         "apply only when the model fits its own aerodynamics (unsteady "
                         "elements and fits=None)")
-    if fits is not None:
-        if not isinstance(fits, AerodynamicFits):
-            raise TypeError(f"fits must be AerodynamicFits; got {type(fits).__name__}")
-        if fits.geometry is not None and fits.geometry != aircraft.wing_tail_geometry():
-            raise ValueError(
-                "fits were made for another wing-tail geometry "
-                f"({fits.geometry}); this aircraft has {aircraft.wing_tail_geometry()}: "
-                "refit with fit_aerodynamics(aircraft)")
+    check_fits(aircraft, fits)
     if need_fits and fits is None:
         fits = fit_aerodynamics(aircraft, **fit_options)
     return fits

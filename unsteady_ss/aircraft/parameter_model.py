@@ -54,7 +54,7 @@ from dataclasses import dataclass
 
 from .._validation import as_choice, as_flag
 from .aircraft import PLAUSIBLE_RANGES, Aircraft
-from .longitudinal import AERODYNAMICS, AerodynamicFits, fit_aerodynamics, longitudinal_model
+from .longitudinal import AERODYNAMICS, check_fits, fit_aerodynamics, longitudinal_model
 
 __all__ = [
     "DERIVED_FIELDS",
@@ -129,12 +129,7 @@ class ParameterModel:
             raise TypeError(f"aircraft must be an Aircraft; got {type(self.aircraft).__name__}")
         as_choice(self.aerodynamics, "aerodynamics", AERODYNAMICS)
         object.__setattr__(self, "refit", as_flag(self.refit, "refit"))
-        if self.fits is not None and not isinstance(self.fits, AerodynamicFits):
-            raise TypeError(f"fits must be AerodynamicFits; got {type(self.fits).__name__}")
-        if (self.fits is not None and self.fits.geometry is not None
-                and self.fits.geometry != self.aircraft.wing_tail_geometry()):
-            raise ValueError("fits were made for another wing-tail geometry than the "
-                             "aircraft's: refit with fit_aerodynamics(aircraft)")
+        check_fits(self.aircraft, self.fits)  # type, and the aircraft's geometry
         if self.aerodynamics == "unsteady" and self.fits is None:
             object.__setattr__(self, "fits", fit_aerodynamics(self.aircraft))
 
