@@ -60,7 +60,8 @@ html_static_path = []
 def _paper_modules():
     paper = importlib.import_module("unsteady_ss.paper")
     return [importlib.import_module(info.name)
-            for info in pkgutil.iter_modules(paper.__path__, "unsteady_ss.paper.")]
+            for info in pkgutil.iter_modules(paper.__path__, "unsteady_ss.paper.")
+            if not info.name.rsplit(".", 1)[1].startswith("_")]  # private helpers: no API
 
 
 def _write_api():

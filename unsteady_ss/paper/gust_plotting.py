@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .._validation import as_choice
+from ._plot_checks import check_data
 from .gust_figures import (
     GUST_OUTPUTS,
     DiscreteGustData,
@@ -41,13 +42,6 @@ def _axes(axes, rows, cols, figsize):
     return axes.reshape(rows, cols)
 
 
-def _check_data(data, cls, source):
-    """Refuse a record of another gust figure."""
-    if not isinstance(data, cls):
-        raise TypeError(f"data must be a {cls.__name__} (from {source}); got "
-                        f"{type(data).__name__}")
-
-
 def _result(lines, axes):
     out = np.empty(axes.shape, dtype=object)
     for idx in np.ndindex(axes.shape):
@@ -69,7 +63,7 @@ def plot_kussner(data, axes=None):
     -------
     control.ControlPlot
     """
-    _check_data(data, KussnerFigureData, "kussner_figure_data")
+    check_data(data, KussnerFigureData, "kussner_figure_data")
     axes = _axes(axes, 1, 2, (12, 4.5))
     s = data.s
     curves = {"Sears-Sparks": data.sears_sparks, "R. T. Jones": data.jones}
@@ -109,7 +103,7 @@ def plot_gust_bode(data, axes=None):
     -------
     control.ControlPlot
     """
-    _check_data(data, GustBodeData, "gust_bode_data")
+    check_data(data, GustBodeData, "gust_bode_data")
     outputs = list(data.unsteady)
     axes = _axes(axes, 2, len(outputs), (12, 6.5))
     lines = {}
@@ -147,7 +141,7 @@ def plot_turbulence(data, axes=None, output="n_z"):
     -------
     control.ControlPlot
     """
-    _check_data(data, TurbulenceFigureData, "turbulence_figure_data")
+    check_data(data, TurbulenceFigureData, "turbulence_figure_data")
     as_choice(output, "output", GUST_OUTPUTS)
     axes = _axes(axes, 1, 3, (16, 4.5))
     omega, unit = data.omega, _UNITS[output]
@@ -194,7 +188,7 @@ def plot_discrete_gust(data, axes=None):
     -------
     control.ControlPlot
     """
-    _check_data(data, DiscreteGustData, "discrete_gust_data")
+    check_data(data, DiscreteGustData, "discrete_gust_data")
     outputs = list(data.peaks["unsteady"])
     axes = _axes(axes, 1, len(outputs), (12, 4.2))
     lines = {}

@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .._validation import as_float_array, as_positive_scalar
+from ._plot_checks import check_data
 from .estimation_plotting import plot_estimation_fit  # moved there; importable here as before
 from .figures import Fig3Data, Fig5Data, JonesFehlnerIndicialData, ModelComparison, VerificationData
 
@@ -62,13 +63,6 @@ def _axes_array(ax, n):
         raise TypeError(f"ax must be matplotlib Axes; got {type(wrong[0]).__name__}")
     axes[:] = items
     return axes
-
-
-def _check_data(data, cls, source):
-    """Refuse a record of another figure (it would fail on a missing attribute, or draw it)."""
-    if not isinstance(data, cls):
-        raise TypeError(f"data must be a {cls.__name__} (from {source}); got "
-                        f"{type(data).__name__}")
 
 
 def _control_plot(axes, shape=None):
@@ -127,7 +121,7 @@ def plot_fig3(data, ax=None):
     control.ControlPlot
         Lines ``eq12_A<A>``, ``jones_root_A<A>``, ``jones_mean_A<A>``.
     """
-    _check_data(data, Fig3Data, "fig3_data")
+    check_data(data, Fig3Data, "fig3_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     s = data.s
     colours = {"3": "C0", "6": "C3"}
@@ -168,7 +162,7 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
         ``tail_fitted``, ``downwash_<exact|paper|fitted>`` (and the
         ``singularity`` marker).
     """
-    _check_data(data, JonesFehlnerIndicialData, "jones_fehlner_indicial_data")
+    check_data(data, JonesFehlnerIndicialData, "jones_fehlner_indicial_data")
     limits = as_float_array(downwash_ylim, "downwash_ylim", ndim=1)
     if limits.size != 2 or not limits[0] < limits[1]:  # reversed, the lines were masked away
         raise ValueError(f"downwash_ylim must be (low, high) with low < high; got "
@@ -235,7 +229,7 @@ def plot_fig5(data, ax=None):
     control.ControlPlot
         Lines ``<method>_A`` and ``<method>_B`` per method, ``quasisteady``.
     """
-    _check_data(data, Fig5Data, "fig5_data")
+    check_data(data, Fig5Data, "fig5_data")
     axes = _axes_array(_new_axes(2, figsize=(12, 4.5)) if ax is None else ax, 2)
     omega = data.omega
     for key, response in data.methods.items():
@@ -278,7 +272,7 @@ def plot_fig5_error_vs_order(data, ax=None, tolerance=0.01):
     control.ControlPlot
         Lines ``error`` and ``tolerance``.
     """
-    _check_data(data, Fig5Data, "fig5_data")
+    check_data(data, Fig5Data, "fig5_data")
     tolerance = as_positive_scalar(tolerance, "tolerance")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     study = data.error_vs_order
@@ -326,7 +320,7 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
     control.ControlPlot
         Shape (2, 1); lines ``<model>_magnitude`` and ``<model>_phase``.
     """
-    _check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
+    check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
     if ax is None:
         _, ax = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True, layout="constrained")
     axes = _axes_array(ax, 2)
@@ -375,7 +369,7 @@ def plot_impulse_comparison(data, ax=None):
     control.ControlPlot
         One line per model, keyed by its name (``quasisteady``, ``unsteady``, ...).
     """
-    _check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
+    check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0
@@ -406,7 +400,7 @@ def plot_verification(data, ax=None):
     control.ControlPlot
         Lines ``exact``, ``fitted``, ``statespace``, ``quasisteady``.
     """
-    _check_data(data, VerificationData, "fig6_data(...).verification")
+    check_data(data, VerificationData, "fig6_data(...).verification")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     t = data.time
     _plot(ax, "exact", t, data.q_duhamel_exact, lw=2.5, label="Duhamel, exact indicial Eq. 12-14")
