@@ -60,9 +60,9 @@ import control
 import _record
 import _timing
 import unsteady_ss as us
-from unsteady_ss.aero import plunge
-from unsteady_ss.aircraft import longitudinal
-from unsteady_ss.identification import evaluator
+from unsteady_ss.aero import _plunge as plunge
+from unsteady_ss.aircraft import _longitudinal as longitudinal
+from unsteady_ss.identification import _evaluator as evaluator
 from unsteady_ss.lti import connect_blocks, simulate_with_sensitivities
 from unsteady_ss.paper.experiment import (NOISE_STD, TABLE1_PARAMETERS, ParameterModel,
                                           simulate_flight_data)

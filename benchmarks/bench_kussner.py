@@ -1,7 +1,7 @@
 """Benchmark: the exact Küssner function against naive adaptive quadrature.
 
 Prints, measured in one run on this machine: points per second and time per
-point of ``unsteady_ss.aero.gust.kussner`` (fixed branch-cut Gauss rule with
+point of ``unsteady_ss.aero._gust.kussner`` (fixed branch-cut Gauss rule with
 the algebraic tail taken out in closed form, module docstring Eq. G5-G6) on
 1e5 points of ``s`` in [0, 200], of a naive evaluation of the same
 branch-cut integral
@@ -21,8 +21,8 @@ from scipy import integrate, special
 
 import _record
 from _timing import best_time_per_point, blas_threads_comparison
-from unsteady_ss.aero import gust
-from unsteady_ss.aero.gust import kussner
+from unsteady_ss.aero import _gust as gust
+from unsteady_ss.aero._gust import kussner
 
 
 def density(x):

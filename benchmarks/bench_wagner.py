@@ -17,7 +17,7 @@ from scipy import integrate
 import _record
 from _timing import best_time_per_point, blas_threads_comparison
 from unsteady_ss import theodorsen, wagner
-from unsteady_ss.aero import wagner_function
+from unsteady_ss.aero import _wagner_function as wagner_function
 
 
 def naive_wagner(s):

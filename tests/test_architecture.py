@@ -1,10 +1,20 @@
 """The package's layering rule, checked on its source.
 
-Layers (README, "Architecture"): ``cli -> paper -> aircraft -> {aero,
+Layers (README, "Architecture"): ``cli -> paper -> {aircraft -> aero,
 identification} -> lti -> core``. Each module may import only its own layer
 and the layers below it; ``identification`` never imports ``aero`` or
-``aircraft``; the top-level ``unsteady_ss/__init__.py`` (the curated public
-namespace) imports the library layers but not ``paper`` (loaded lazily).
+``aircraft``, and ``aircraft`` never imports ``identification``; the
+top-level ``unsteady_ss/__init__.py`` (the curated public namespace) imports
+the library layers but not ``paper`` (loaded lazily). :data:`ALLOWED` is the
+true shape: every edge it allows is also used.
+
+Layer namespaces: the modules of the library layers (``lti``, ``aero``,
+``identification``, ``aircraft``) are private (a leading underscore) behind
+their package's ``__init__``; a module of another layer imports the package
+(``from ..aero import wagner``), never one of its modules. The ``paper``
+layer's public modules (``experiment``, ``figures``, ...) are its chapters
+and may be imported by name; its helpers are private too. The README's
+architecture tree names exactly the modules that exist.
 Also checked: no import cycle between modules, no import inside a function
 (imports are at module level, so a cycle cannot be dodged), no use of
 another module's private names, no function longer than 100 lines.
@@ -34,12 +44,14 @@ ALLOWED = {
     "lti": {"core", "lti"},
     "aero": {"core", "lti", "aero"},
     "identification": {"core", "lti", "identification"},
-    "aircraft": {"core", "lti", "aero", "identification", "aircraft"},
+    "aircraft": {"core", "lti", "aero", "aircraft"},
     "paper": {"core", "lti", "aero", "identification", "aircraft", "paper"},
-    "cli": {"core", "lti", "aero", "identification", "aircraft", "paper"},
-    "facade": {"core", "lti", "aero", "identification", "aircraft"},
+    "cli": {"cli", "paper"},
+    "facade": {"facade", "lti", "aero", "identification", "aircraft"},
 }
 SUBPACKAGES = ("lti", "aero", "aircraft", "identification", "paper")
+#: The layers whose modules are all private helpers behind the package.
+LIBRARY_LAYERS = ("lti", "aero", "aircraft", "identification")
 MAX_FUNCTION_LINES = 100
 
 
@@ -134,9 +146,43 @@ def layer_violations(edges):
         here = layer_of(module)
         for target, lineno in targets.items():
             there = layer_of(target)
-            if there == "facade" or there not in ALLOWED[here]:
+            if there == "facade" or there not in ALLOWED[here] - {"facade"}:
                 bad.append(f"{module}:{lineno} imports {target} ({here} -> {there})")
     return bad
+
+
+def layer_edges(edges):
+    """``{layer: {layers its modules import}}`` (its own included), as used."""
+    used = {}
+    for module, targets in edges.items():
+        here = layer_of(module)
+        used.setdefault(here, {here})
+        used[here].update(layer_of(t) for t in targets)
+    return used
+
+
+def namespace_violations(edges):
+    """Imports of another layer's private module (outside it, only its package or,
+    for ``paper``, its public modules)."""
+    bad = []
+    for module, targets in edges.items():
+        here = layer_of(module)
+        for target, lineno in targets.items():
+            parts = target.split(".")
+            there = layer_of(target)
+            if there == here or len(parts) < 3 or there not in SUBPACKAGES:
+                continue
+            if there in LIBRARY_LAYERS or parts[2].startswith("_"):
+                bad.append(f"{module}:{lineno} imports {target}: import {'.'.join(parts[:2])} "
+                           "(the layer's namespace) instead")
+    return bad
+
+
+def public_helper_modules(trees):
+    """Modules of the library layers whose names have no leading underscore."""
+    return [m for m in trees
+            if layer_of(m) in LIBRARY_LAYERS and len(m.split(".")) > 2
+            and not m.split(".")[-1].startswith("_")]
 
 
 def cycles(edges):
@@ -331,6 +377,65 @@ def test_package_has_every_layer():
 
 def test_package_imports_follow_the_layers():
     assert layer_violations(EDGES) == []
+
+
+def test_allowed_table_is_the_true_shape():
+    # every allowed edge is used: the table documents the package, not a wish
+    assert layer_edges(EDGES) == ALLOWED
+
+
+def test_other_layers_import_only_a_layer_namespace():
+    assert namespace_violations(EDGES) == []
+
+
+def test_library_layer_modules_are_private():
+    assert public_helper_modules(TREES) == []
+
+
+def test_namespace_check_flags_a_private_module_of_another_layer(tmp_path):
+    trees = _fake_package(tmp_path, {
+        "__init__.py": "", "lti/__init__.py": "from ._blocks import x\n", "lti/_blocks.py": "x = 1\n",
+        "aero/__init__.py": "", "aero/_wagner.py": "from ..lti._blocks import x\nfrom ..lti import x\n",
+        "aero/helpers.py": "", "paper/__init__.py": "", "paper/figures.py": "",
+        "paper/_records.py": "", "cli.py": "from .paper import figures\nfrom .paper._records import y\n",
+    })
+    edges = internal_edges(trees)
+    bad = namespace_violations(edges)
+    assert any(b.startswith("unsteady_ss.aero._wagner:1 imports unsteady_ss.lti._blocks") for b in bad)
+    assert any(b.startswith("unsteady_ss.cli:2 imports unsteady_ss.paper._records") for b in bad)
+    assert not any("paper.figures" in b for b in bad)
+    assert public_helper_modules(trees) == ["unsteady_ss.aero.helpers"]
+    assert layer_edges(edges)["aero"] == {"aero", "lti"}
+
+
+def _readme_tree():
+    """The module paths that the README's architecture tree names."""
+    text = (ROOT.parent / "README.md").read_text(encoding="utf-8")
+    block = text.split("## Architecture", 1)[1].split("```", 2)[1]
+    found, folder = set(), None
+    for line in block.splitlines():
+        stripped = line.strip()
+        if not stripped or stripped.startswith("unsteady_ss/"):
+            continue
+        indent = len(line) - len(line.lstrip())
+        first = stripped.split()[0]
+        if indent == 2 and first.endswith("/"):
+            folder = first.rstrip("/")
+            words = stripped.split()[1:]
+        else:
+            if indent == 2:
+                folder = None
+            words = stripped.split()
+        for word in words:
+            word = word.strip("(),;")
+            if word.endswith(".py"):
+                found.add(word if folder is None else f"{folder}/{word}")
+    return found
+
+
+def test_readme_architecture_tree_names_every_module():
+    modules = {str(p.relative_to(ROOT)) for p in ROOT.rglob("*.py")}
+    assert _readme_tree() == modules
 
 
 def test_package_has_no_import_cycle():

@@ -154,8 +154,8 @@ def test_the_checker_finds_missing_and_extra_parameters():
 
 
 def test_public_callables_were_found():
-    assert "unsteady_ss.aircraft.analysis.compare_models" in PUBLIC
-    assert "unsteady_ss.lti.exponential.ExponentialModel.to_statespace" in PUBLIC
+    assert "unsteady_ss.aircraft._analysis.compare_models" in PUBLIC
+    assert "unsteady_ss.lti._exponential.ExponentialModel.to_statespace" in PUBLIC
     assert len(PUBLIC) > 100
 
 

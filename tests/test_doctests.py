@@ -37,8 +37,8 @@ MODULES = _modules_with_examples()
 
 
 def test_examples_were_found():
-    assert {"unsteady_ss.aircraft.analysis", "unsteady_ss.aero.wagner_function",
-            "unsteady_ss.lti.exponential", "unsteady_ss._timebase"} <= set(MODULES)
+    assert {"unsteady_ss.aircraft._analysis", "unsteady_ss.aero._wagner_function",
+            "unsteady_ss.lti._exponential", "unsteady_ss._timebase"} <= set(MODULES)
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -2,7 +2,7 @@
 
 Every model of the package runs either in seconds or in the nondimensional
 time ``s = 2 U t / c_w``, the number of wing half-chords travelled
-(Wells & Queijo 1978, Eq. 11; :mod:`unsteady_ss.aero.reduced_time` gives the
+(Wells & Queijo 1978, Eq. 11; :mod:`unsteady_ss.aero._reduced_time` gives the
 conversions of sampled times). A rate in half-chord time times
 ``2 U / c_w`` is a rate per second; this module is the one place where that
 factor is written.

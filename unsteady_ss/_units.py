@@ -2,7 +2,7 @@
 
 Each factor converts one unit into SI (``value_SI = value * factor``); the
 exact definitions are those of NIST SP 811 (2008), App. B.
-:mod:`unsteady_ss.aircraft.units` (aircraft data files) and
+:mod:`unsteady_ss.aircraft._units` (aircraft data files) and
 :func:`unsteady_ss.read_flight_data` (flight-test records) take them from
 here.
 """

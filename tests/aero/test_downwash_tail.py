@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aero.downwash_tail import downwash_blocks, downwash_tail_blocks, tail_lift_blocks
-from unsteady_ss.lti.blocks import connect_blocks
+from unsteady_ss.aero._downwash_tail import downwash_blocks, downwash_tail_blocks, tail_lift_blocks
+from unsteady_ss.lti._blocks import connect_blocks
 
 CFG = us.jones_fehlner_example()
 OMEGA = np.linspace(0.0, 0.5, 41)

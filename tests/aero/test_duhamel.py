@@ -238,7 +238,7 @@ def test_duhamel_refuses_frequency_responses_given_as_the_indicial_function():
 def test_duhamel_uniform_fast_path_equals_general_path(which, monkeypatch):
     # The uniform-grid convolution and the per-sample loop are two codings of
     # the same quadrature: they must agree to rounding.
-    import unsteady_ss.aero.duhamel_integral as module
+    import unsteady_ss.aero._duhamel_integral as module
 
     indicial = {"wagner": wagner, "exponential": ExponentialModel(1.0, [0.4, 0.2], [0.3, 2.0]),
                 "eq13": tail_downwash_kernel(6.0, 7.29)}[which]

@@ -6,7 +6,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import unsteady_ss as us
-from unsteady_ss.aero.indicial import ASPECT_RATIO_RANGE, TAIL_ARM_MAX, X0_RANGE
+from unsteady_ss.aero._indicial import ASPECT_RATIO_RANGE, TAIL_ARM_MAX, X0_RANGE
 
 
 @pytest.mark.parametrize("aspect_ratio, tail_arm, x0, match", [

@@ -42,7 +42,7 @@ from unsteady_ss import (
     wagner,
     wing_lift_indicial,
 )
-from unsteady_ss.aero.gust import gust_indicial_from_alpha
+from unsteady_ss.aero._gust import gust_indicial_from_alpha
 
 #: R. T. Jones's operational approximations of the lift growth of elliptic
 #: wings entering a sharp-edged gust, ``1 - sum a_i exp(-b_i s)`` normalised

@@ -1,4 +1,4 @@
-"""Tests of the gust blocks (unsteady_ss.aero.gust_penetration, P1-P3).
+"""Tests of the gust blocks (unsteady_ss.aero._gust_penetration, P1-P3).
 
 Independent references: the exact delay ``e^{-i omega tau}`` (numpy); the
 raw product of Eq. 3/5's ring factor and the circulation growth (the
@@ -18,14 +18,14 @@ from scipy import signal
 
 import unsteady_ss as us
 from unsteady_ss._defaults import EI_BAND
-from unsteady_ss.aero.gust_penetration import (
+from unsteady_ss.aero._gust_penetration import (
     DELAY_RTOL,
     fit_gust_penetration,
     fit_pade_delay,
     gust_blocks,
     gust_downwash_kernel,
 )
-from unsteady_ss.lti.blocks import connect_blocks
+from unsteady_ss.lti._blocks import connect_blocks
 
 NAVION = us.navion()
 GEOMETRY = NAVION.wing_tail_geometry()

@@ -10,7 +10,7 @@ import pytest
 
 from unsteady_ss._quadrature import geometric_gauss_rule
 from unsteady_ss._threads import single_blas_thread
-from unsteady_ss.aero import gust
+from unsteady_ss.aero import _gust as gust
 
 S = np.concatenate([np.geomspace(1e-12, 1e6, 400), np.linspace(0.01, 50.0, 300)])
 

@@ -1,4 +1,4 @@
-"""Tests of unsteady_ss.aero.gust: Sears's function and Küssner's function.
+"""Tests of unsteady_ss.aero._gust: Sears's function and Küssner's function.
 
 Every reference here is independent of what the module computes (the
 modified-Bessel form of Sears's function and the branch-cut quadrature of
@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 from scipy import integrate, special
 
-from unsteady_ss.aero.gust import (
+from unsteady_ss.aero._gust import (
     JONES_KUSSNER,
     JONES_KUSSNER_AMPLITUDES,
     JONES_KUSSNER_RATES,
@@ -41,7 +41,7 @@ from unsteady_ss.aero.gust import (
     kussner,
     sears,
 )
-from unsteady_ss.lti.exponential import fit_exponentials
+from unsteady_ss.lti._exponential import fit_exponentials
 
 # ---------------------------------------------------------------- references
 

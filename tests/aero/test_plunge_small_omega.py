@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aero.plunge import SMALL_OMEGA
+from unsteady_ss.aero._plunge import SMALL_OMEGA
 
 CFG = us.jones_fehlner_example()
 

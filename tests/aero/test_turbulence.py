@@ -1,7 +1,7 @@
 """Dryden and von Kármán spectra and filters against closed forms and quadrature.
 
 References: MIL-F-8785C (1980) sec. 3.7 (the spectra, Eq. T2-T3 of
-:mod:`unsteady_ss.aero.turbulence`); MIL-HDBK-1797 (the third-order von
+:mod:`unsteady_ss.aero._turbulence`); MIL-HDBK-1797 (the third-order von
 Kármán filter); Beta-function integrals for the normalisation.
 """
 
@@ -15,7 +15,7 @@ from scipy import integrate, linalg, special
 import unsteady_ss as us
 from unsteady_ss.lti import connect_blocks
 
-from unsteady_ss.aero.turbulence import (
+from unsteady_ss.aero._turbulence import (
     NOISE_INTENSITY,
     VON_KARMAN_BAND,
     VON_KARMAN_CONSTANT,

@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 from scipy import integrate, special
 
-from unsteady_ss.aero.wagner_function import (
+from unsteady_ss.aero._wagner_function import (
     JONES_WAGNER_AMPLITUDES,
     JONES_WAGNER_RATES,
     WAGNER_METHODS,

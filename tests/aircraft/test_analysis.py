@@ -8,9 +8,10 @@ import pytest
 from scipy.linalg import expm
 
 import unsteady_ss as us
-from unsteady_ss.aircraft import analysis
-from unsteady_ss.aircraft.longitudinal import AERODYNAMICS
-from unsteady_ss.paper import figures, records
+from unsteady_ss.aircraft import _analysis as analysis
+from unsteady_ss.aircraft._longitudinal import AERODYNAMICS
+from unsteady_ss.paper import _records as records
+from unsteady_ss.paper import figures
 
 OMEGA = np.geomspace(0.1, 30.0, 40)
 TIME = np.linspace(0.0, 2.0, 81)

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft.longitudinal import AERODYNAMICS, alpha_dot_derivatives
+from unsteady_ss.aircraft._longitudinal import AERODYNAMICS, alpha_dot_derivatives
 
 COMPLETE = us.navion("complete")
 FITS = us.fit_aerodynamics(COMPLETE)

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft.longitudinal import FIT_WARNING_ERROR
+from unsteady_ss.aircraft._longitudinal import FIT_WARNING_ERROR
 
 
 def _downwash_error(fits, geometry, s_max):

@@ -22,8 +22,8 @@ from unsteady_ss import (
     longitudinal_model,
     navion,
 )
-from unsteady_ss.aero.turbulence import turbulence_psd
-from unsteady_ss.aircraft.gust_analysis import (
+from unsteady_ss.aero._turbulence import turbulence_psd
+from unsteady_ss.aircraft._gust_analysis import (
     TURBULENCE_SEVERITIES,
     discrete_gust_response,
     one_minus_cosine_gust,
@@ -31,7 +31,7 @@ from unsteady_ss.aircraft.gust_analysis import (
     turbulence_rms,
     turbulence_scales,
 )
-from unsteady_ss.aircraft.units import FOOT, KNOT
+from unsteady_ss.aircraft._units import FOOT, KNOT
 
 SIGMA, LENGTH, AIRSPEED = 2.0, 500.0, 70.0
 CHORD, LIFT_SLOPE = 1.8, 2 * np.pi

@@ -17,10 +17,10 @@ from scipy import integrate, signal, special
 
 import unsteady_ss as us
 from unsteady_ss._defaults import EI_BAND
-from unsteady_ss.aero.downwash_tail import downwash_tail_blocks
-from unsteady_ss.aero.gust_penetration import DELAY_RTOL, fit_gust_penetration
-from unsteady_ss.aircraft.gust_model import add_gust
-from unsteady_ss.lti.blocks import connect_blocks, gain_block
+from unsteady_ss.aero._downwash_tail import downwash_tail_blocks
+from unsteady_ss.aero._gust_penetration import DELAY_RTOL, fit_gust_penetration
+from unsteady_ss.aircraft._gust_model import add_gust
+from unsteady_ss.lti._blocks import connect_blocks, gain_block
 
 AC = us.navion()
 

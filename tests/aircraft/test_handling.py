@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft import handling
-from unsteady_ss.aircraft.longitudinal import AERODYNAMICS
+from unsteady_ss.aircraft import _handling as handling
+from unsteady_ss.aircraft._longitudinal import AERODYNAMICS
 
 PAPER = us.navion()
 COMPLETE = us.navion("complete")

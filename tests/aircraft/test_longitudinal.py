@@ -201,7 +201,7 @@ def test_fits_are_kept_per_geometry_and_handed_out_as_copies(monkeypatch):
     # numbers, no exponential fit run); a change of the caller's copy does
     # not reach later calls; another geometry is fitted afresh.
     from unsteady_ss import fit_aerodynamics, navion
-    from unsteady_ss.aircraft import longitudinal
+    from unsteady_ss.aircraft import _longitudinal as longitudinal
 
     runs = []
     fit = longitudinal.fit_exponentials

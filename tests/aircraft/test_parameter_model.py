@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft.aircraft import PLAUSIBLE_RANGES
-from unsteady_ss.aircraft.parameter_model import (
+from unsteady_ss.aircraft._aircraft import PLAUSIBLE_RANGES
+from unsteady_ss.aircraft._parameter_model import (
     GEOMETRY_FIELDS,
     LAG_CONSTANTS,
     PARAMETER_FIELDS,

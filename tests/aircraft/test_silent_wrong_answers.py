@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aero.indicial import SingularIndicial
-from unsteady_ss.aircraft.aircraft import plausible
-from unsteady_ss.aircraft.gust_model import gust_inputs
-from unsteady_ss.lti.exponential import ExponentialModel
+from unsteady_ss.aero._indicial import SingularIndicial
+from unsteady_ss.aircraft._aircraft import plausible
+from unsteady_ss.aircraft._gust_model import gust_inputs
+from unsteady_ss.lti._exponential import ExponentialModel
 
 COMPLETE = us.navion("complete")
 

@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import unsteady_ss as us
-from unsteady_ss.aircraft.aircraft import PLAUSIBLE_RANGES
+from unsteady_ss.aircraft._aircraft import PLAUSIBLE_RANGES
 
 
 def _write(tmp_path, text, name="a.toml"):

@@ -148,7 +148,7 @@ def test_a_manoeuvre_given_twice_is_refused():
         output_error(first_order, START, [DATA, shifted])
     # the same values at another sample interval are another manoeuvre
     slower = FlightData(2.0 * DATA.time, dict(DATA.inputs), dict(DATA.outputs))
-    from unsteady_ss.identification.estimator import _same_record
+    from unsteady_ss.identification._estimator import _same_record
     assert not _same_record(DATA, slower)
 
 

@@ -15,13 +15,13 @@ import numpy as np
 import pytest
 
 from unsteady_ss.identification import FlightData
-from unsteady_ss.identification.evaluator import (
+from unsteady_ss.identification._evaluator import (
     ModelEvaluator,
     ModelRefused,
     check_model,
     used_outputs,
 )
-from unsteady_ss.identification.parameters import ParameterLayout
+from unsteady_ss.identification._parameters import ParameterLayout
 
 T = np.arange(0, 4, 0.05)
 DATA = FlightData(T, {"u": np.ones_like(T)}, {"y": np.zeros_like(T), "z": np.zeros_like(T)})

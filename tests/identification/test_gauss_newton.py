@@ -13,7 +13,7 @@ formulas on the concatenated residuals; the damping sequence
 import numpy as np
 import pytest
 
-from unsteady_ss.identification.gauss_newton import (
+from unsteady_ss.identification._gauss_newton import (
     CONVERGED,
     DAMPING_RESET,
     EXACT_FIT,

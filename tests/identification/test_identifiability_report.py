@@ -11,7 +11,7 @@ import pytest
 
 import test_state_bias as sp
 from unsteady_ss import output_error
-from unsteady_ss.identification.statistics import identifiability
+from unsteady_ss.identification._statistics import identifiability
 
 
 def _sum_model(p):

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from unsteady_ss import FlightData, OutputErrorResult, output_error, read_flight_data
-from unsteady_ss.identification.json_ready import from_json_ready, save_json, to_json_ready
-from unsteady_ss.identification.parameters import parse_bounds
+from unsteady_ss.identification._json_ready import from_json_ready, save_json, to_json_ready
+from unsteady_ss.identification._parameters import parse_bounds
 
 T = np.arange(50) * 0.1
 DATA = FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state={"x": 1.0})

@@ -13,7 +13,7 @@ import pytest
 
 import test_state_bias as sp
 from unsteady_ss import FlightData, output_error
-from unsteady_ss.identification.flight_data import MAX_DELAY_REFINEMENT
+from unsteady_ss.identification._flight_data import MAX_DELAY_REFINEMENT
 
 DT = 0.02
 

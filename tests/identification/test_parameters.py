@@ -9,7 +9,7 @@ of the sensitivity matrix.
 import numpy as np
 import pytest
 
-from unsteady_ss.identification.parameters import (
+from unsteady_ss.identification._parameters import (
     ParameterLayout,
     as_names,
     bias_outputs,

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from unsteady_ss import FlightData, read_flight_data
-from unsteady_ss.aircraft.units import FOOT, KNOT, STANDARD_GRAVITY
+from unsteady_ss.aircraft._units import FOOT, KNOT, STANDARD_GRAVITY
 
 T = np.round(np.arange(0, 1.0, 0.02), 10)
 DE_DEG = 2.0 * np.sin(3 * T)

@@ -10,7 +10,7 @@ import pandas
 import pytest
 
 import test_state_bias as sp
-import unsteady_ss.identification.result as result_module
+import unsteady_ss.identification._result as result_module
 from unsteady_ss import FlightData, OutputErrorResult, output_error
 
 

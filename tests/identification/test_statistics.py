@@ -12,8 +12,8 @@ into the information matrix.
 import numpy as np
 import pytest
 
-from unsteady_ss.identification.gauss_newton import measure, normal_equations
-from unsteady_ss.identification.statistics import (
+from unsteady_ss.identification._gauss_newton import measure, normal_equations
+from unsteady_ss.identification._statistics import (
     colored_middle,
     correlation,
     covariance,

@@ -17,10 +17,10 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aero import plunge
-from unsteady_ss.aero.downwash_tail import downwash_tail_blocks
-from unsteady_ss.aircraft import longitudinal
-from unsteady_ss.lti.blocks import connect_blocks, gain_block, summing_block
+from unsteady_ss.aero import _plunge as plunge
+from unsteady_ss.aero._downwash_tail import downwash_tail_blocks
+from unsteady_ss.aircraft import _longitudinal as longitudinal
+from unsteady_ss.lti._blocks import connect_blocks, gain_block, summing_block
 
 RTOL = 1e-13  # the agreement with control.interconnect
 

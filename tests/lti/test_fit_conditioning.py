@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.lti.exponential import AMPLITUDE_LIMIT, MAX_STARTS
+from unsteady_ss.lti._exponential import AMPLITUDE_LIMIT, MAX_STARTS
 
 S = np.linspace(0.0, 60.0, 301)
 

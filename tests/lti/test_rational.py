@@ -1,4 +1,4 @@
-"""Tests of RationalModel and vector_fit (unsteady_ss.lti.rational).
+"""Tests of RationalModel and vector_fit (unsteady_ss.lti._rational).
 
 References: the vector fit's recovery of a known rational function;
 python-control's own frequency and step responses of the modal

@@ -15,7 +15,7 @@ import pytest
 from scipy import linalg
 
 import unsteady_ss as us
-from unsteady_ss.lti.simulation import simulate, simulate_with_sensitivities
+from unsteady_ss.lti._simulation import simulate, simulate_with_sensitivities
 from unsteady_ss.paper.experiment import ParameterModel
 
 DT = 0.05
@@ -81,7 +81,7 @@ def _sequential(phi, forcing, start):
 def test_prefix_recursion_matches_the_step_by_step_recursion(n_samples):
     # A defective (Jordan) double eigenvalue at 1, a lightly damped complex
     # pair and a slowly growing mode, three columns with their own starts.
-    from unsteady_ss.lti.simulation import prefix_recursion
+    from unsteady_ss.lti._simulation import prefix_recursion
     rng = np.random.default_rng(11)
     phi = np.array([[1.0, 0.025, 0.01, 0.0, 0.0], [0.0, 1.0, 0.02, 0.0, 0.0],
                     [0.0, 0.0, 0.98, 0.15, 0.0], [0.0, 0.0, -0.15, 0.98, 0.01],
@@ -239,7 +239,7 @@ def test_degenerate_sensitivity_problems():
                                           [(empty, np.zeros((0, 1)), np.zeros((1, 0)), one)], u,
                                           0.025, None, 0)
     assert np.array_equal(y, 2 * u) and np.array_equal(sens[0], u)
-    from unsteady_ss.lti.simulation import prefix_recursion
+    from unsteady_ss.lti._simulation import prefix_recursion
     assert prefix_recursion(np.eye(2), np.zeros((2, 5, 0)), np.zeros((2, 0))).shape == (2, 5, 0)
 
 
@@ -255,7 +255,7 @@ def test_an_unexcited_unstable_mode_does_not_spoil_the_response():
 def test_overflow_raises_floating_point_error_without_warnings():
     # exp(A dt) itself overflows; an unstable model over a long record; the
     # prefix recursion on its own returns inf silently (documented).
-    from unsteady_ss.lti.simulation import prefix_recursion
+    from unsteady_ss.lti._simulation import prefix_recursion
     with pytest.raises(FloatingPointError, match="exp\\(A dt\\)"):
         simulate([[1e5]], [[1.0]], [[1.0]], [[0.0]], np.ones((10, 1)), 0.025)
     with pytest.raises(FloatingPointError, match="overflowed"):
@@ -274,7 +274,7 @@ def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(
     # with a double integrator: eigenvalues 0, 0, -0.5 and -800 (a 2e-9
     # decay per sample), two parameters and an initial state; the reference
     # steps the augmented system in long double.
-    from unsteady_ss.lti import simulation as sim
+    from unsteady_ss.lti import _simulation as sim
     rng = np.random.default_rng(8)
     a = np.array([[0.0, 1.0, 0.2, 0.0], [0.0, 0.0, 1.0, 0.3], [0.0, 0.0, -0.5, 0.0],
                   [0.0, 0.0, 0.0, -800.0]])
@@ -294,7 +294,7 @@ def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(
 def test_prefix_recursion_refuses_powers_of_another_matrix_or_too_few():
     # z_{k+1} = 0.5 z_k + 1 from 0: z_k = 2 (1 - 0.5^k) (geometric sum, by hand).
     # Powers of another matrix, or too few, returned a plausible wrong record.
-    from unsteady_ss.lti.simulation import prefix_powers, prefix_recursion
+    from unsteady_ss.lti._simulation import prefix_powers, prefix_recursion
     phi, forcing, start = np.array([[0.5]]), np.ones((1, 6, 1)), np.zeros((1, 1))
     with pytest.raises(ValueError, match="whose first is not phi"):
         prefix_recursion(phi, forcing, start, powers=[np.eye(1)] * 3)
@@ -318,7 +318,7 @@ def test_prefix_recursion_refuses_powers_of_another_matrix_or_too_few():
 def test_prefix_powers_and_block_diagonal_basis_check_their_arguments():
     # lists gave "unsupported operand type(s) for @" and an AttributeError, a
     # record length of 4.5 silently three powers
-    from unsteady_ss.lti.simulation import block_diagonal_basis, prefix_powers
+    from unsteady_ss.lti._simulation import block_diagonal_basis, prefix_powers
     with pytest.raises(TypeError, match="n_samples must be an integer"):
         prefix_powers(np.eye(1), 4.5)
     with pytest.raises(ValueError, match="phi must be square"):

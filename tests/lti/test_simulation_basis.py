@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 from scipy import linalg
 
-from unsteady_ss.lti import simulation as sim
-from unsteady_ss.lti.simulation import block_diagonal_basis, foh_matrices, simulate
+from unsteady_ss.lti import _simulation as sim
+from unsteady_ss.lti._simulation import block_diagonal_basis, foh_matrices, simulate
 
 
 @pytest.fixture(autouse=True, params=["block basis", "prefix recursion"])

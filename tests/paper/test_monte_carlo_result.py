@@ -6,7 +6,7 @@ import math
 import pytest
 
 from unsteady_ss.paper import experiment as ex
-from unsteady_ss.paper.monte_carlo_result import MONTE_CARLO_FORMAT, MonteCarloResult
+from unsteady_ss.paper._monte_carlo_result import MONTE_CARLO_FORMAT, MonteCarloResult
 
 CASE = "quasisteady_on_quasisteady"
 

@@ -10,7 +10,7 @@ import pytest
 
 from unsteady_ss import cli
 from unsteady_ss._files import write_atomic
-from unsteady_ss.paper import output_folder
+from unsteady_ss.paper import _output_folder as output_folder
 from unsteady_ss.paper import reproduce as reproduce_module
 
 

@@ -16,7 +16,8 @@ from collections.abc import Mapping
 import numpy as np
 import pytest
 
-from unsteady_ss.paper import figures, records, results
+from unsteady_ss.paper import _records as records
+from unsteady_ss.paper import figures, results
 from unsteady_ss.paper import reproduce as reproduce_module
 from unsteady_ss.paper.experiment import CASES
 

@@ -1,22 +1,25 @@
 """Aerodynamics: reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge.
 
-Modules
--------
-reduced_time          wing half-chords travelled, s = 2 U t / c (Eq. 11)
-wagner_function       exact Wagner function, Theodorsen's function, approximations (Eq. 1)
-indicial              finite-wing lift, tail downwash and tail lift (Eq. 2-7, 12-14)
-gust                  Sears's and Kussner's functions, the gust's effective angle, finite-wing gust
-gust_penetration      gust blocks of a wing-tail aircraft: wing, delayed tail, gust downwash
-duhamel_integral      Duhamel integrals of sampled alpha histories (Eq. 8-10)
-wing_tail             the constants a, b, f, g, h of Eq. 15-16 for a geometry
-exponential_integral  the Ei term of Eq. 17, exact (causal branch) and rational
-downwash_tail         the downwash -> tail-lift chain as named blocks (Eq. 9-10, 15-17)
-plunge                tail lift in plunge: Eq. 17, Fig. 5, state-space models
-turbulence            Dryden and von Karman gust spectra (MIL-F-8785C) and shaping filters
+Modules (private; this namespace is the layer's API)
+----------------------------------------------------
+_reduced_time         wing half-chords travelled, s = 2 U t / c (Eq. 11)
+_wagner_function      exact Wagner function, Theodorsen's function, approximations (Eq. 1)
+_indicial             finite-wing lift, tail downwash and tail lift (Eq. 2-7, 12-14)
+_gust                 Sears's and Kussner's functions, the gust's effective angle, finite-wing gust
+_gust_penetration     gust blocks of a wing-tail aircraft: wing, delayed tail, gust downwash
+_duhamel_integral     Duhamel integrals of sampled alpha histories (Eq. 8-10)
+_wing_tail            the constants a, b, f, g, h of Eq. 15-16 for a geometry
+_exponential_integral the Ei term of Eq. 17, exact (causal branch) and rational
+_downwash_tail        the downwash -> tail-lift chain as named blocks (Eq. 9-10, 15-17)
+_plunge               tail lift in plunge: Eq. 17, Fig. 5, state-space models
+_turbulence           Dryden and von Karman gust spectra (MIL-F-8785C) and shaping filters
 """
 
-from .duhamel_integral import duhamel
-from .gust import (
+from ._duhamel_integral import (
+    DUHAMEL_METHODS,
+    duhamel,
+)
+from ._gust import (
     JONES_KUSSNER,
     SEARS_SPARKS_KUSSNER,
     finite_wing_kussner,
@@ -24,15 +27,23 @@ from .gust import (
     kussner,
     sears,
 )
-from .gust_penetration import (
+from ._gust_penetration import (
     GustPenetrationFit,
     PadeDelayFit,
     fit_gust_penetration,
     fit_pade_delay,
+    gust_blocks,
     gust_downwash_kernel,
+    gust_summing_blocks,
 )
-from .exponential_integral import EiTermFit, ei_term, fit_ei_term, pv_kernel_transform
-from .indicial import (
+from ._exponential_integral import (
+    EiTermFit,
+    ei_fit_options,
+    ei_term,
+    fit_ei_term,
+    pv_kernel_transform,
+)
+from ._indicial import (
     SingularIndicial,
     Singularity,
     tail_downwash_indicial,
@@ -41,7 +52,7 @@ from .indicial import (
     tail_lift_indicial,
     wing_lift_indicial,
 )
-from .plunge import (
+from ._plunge import (
     PlungeModelReport,
     WingTailConfiguration,
     delay_tail_lift,
@@ -50,10 +61,18 @@ from .plunge import (
     plunge_tail_lift,
     plunge_tail_lift_model,
 )
-from .reduced_time import half_chord_rate, reduced_time, time_from_reduced
-from .turbulence import dryden_filter, turbulence_psd, von_karman_error, von_karman_filter
-from .wagner_function import JONES_WAGNER, theodorsen, wagner
-from .wing_tail import (
+from ._reduced_time import half_chord_rate, reduced_time, time_from_reduced
+from ._turbulence import (
+    NOISE_INTENSITY,
+    TURBULENCE_MODELS,
+    VON_KARMAN_BAND,
+    dryden_filter,
+    turbulence_psd,
+    von_karman_error,
+    von_karman_filter,
+)
+from ._wagner_function import JONES_WAGNER, theodorsen, wagner
+from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
     WingTailConstants,
@@ -62,19 +81,24 @@ from .wing_tail import (
     constants_fit_errors,
     fit_wing_tail_constants,
 )
+from ._downwash_tail import downwash_tail_blocks
 
 __all__ = [
+    "DUHAMEL_METHODS",
     "EiTermFit",
     "GustPenetrationFit",
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",
     "JONES_WAGNER",
+    "NOISE_INTENSITY",
     "PAPER_CONSTANTS",
     "PadeDelayFit",
     "PlungeModelReport",
     "SEARS_SPARKS_KUSSNER",
     "SingularIndicial",
     "Singularity",
+    "TURBULENCE_MODELS",
+    "VON_KARMAN_BAND",
     "WingTailConfiguration",
     "WingTailConstants",
     "WingTailFit",
@@ -82,16 +106,20 @@ __all__ = [
     "constants_fit_errors",
     "delay_tail_lift",
     "delay_tail_lift_model",
+    "downwash_tail_blocks",
     "dryden_filter",
     "duhamel",
+    "ei_fit_options",
     "ei_term",
     "finite_wing_kussner",
     "fit_ei_term",
     "fit_gust_penetration",
     "fit_pade_delay",
     "fit_wing_tail_constants",
+    "gust_blocks",
     "gust_downwash_kernel",
     "gust_effective_angle",
+    "gust_summing_blocks",
     "half_chord_rate",
     "jones_fehlner_example",
     "kussner",

@@ -1,19 +1,19 @@
 """Aircraft: units, atmosphere, descriptions and TOML files, longitudinal models.
 
-Modules
--------
-units         SI factors and the unit names of TOML files
-atmosphere    U.S. Standard Atmosphere 1976 to 47 km, CompressibilityWarning
-aircraft      Aircraft, read_aircraft / write_aircraft, the Navion (data/navion.toml)
-longitudinal  unsteady, quasi-steady and alpha-dot longitudinal models (Eq. 18-28), modes
-handling      short-period reduction, handling qualities, alpha-dot recovery
-time_domain   independent Duhamel integration of Eq. 25-28
-analysis      Bode and impulse data of the models (Fig. 6)
-parameter_model  any aircraft parameter by name, for the estimator (ParameterModel)
-gust_analysis  turbulence scales (MIL-F-8785C), response PSD and RMS two ways, 1 - cos gusts
+Modules (private; this namespace is the layer's API)
+----------------------------------------------------
+_units        SI factors and the unit names of TOML files
+_atmosphere   U.S. Standard Atmosphere 1976 to 47 km, CompressibilityWarning
+_aircraft     Aircraft, read_aircraft / write_aircraft, the Navion (data/navion.toml)
+_longitudinal unsteady, quasi-steady and alpha-dot longitudinal models (Eq. 18-28), modes
+_handling     short-period reduction, handling qualities, alpha-dot recovery
+_time_domain  independent Duhamel integration of Eq. 25-28
+_analysis     Bode and impulse data of the models (Fig. 6)
+_parameter_model any aircraft parameter by name, for the estimator (ParameterModel)
+_gust_analysis turbulence scales (MIL-F-8785C), response PSD and RMS two ways, 1 - cos gusts
 """
 
-from .aircraft import (
+from ._aircraft import (
     NAVION_COMPLETE_FILE,
     NAVION_FILE,
     Aircraft,
@@ -21,16 +21,17 @@ from .aircraft import (
     read_aircraft,
     write_aircraft,
 )
-from .analysis import (
+from ._analysis import (
     ChannelResponse,
     ModelComparisonData,
     compare_models,
     frequency_response_data,
     impulse_response_data,
 )
-from .atmosphere import Atmosphere, CompressibilityWarning, isa_density, standard_atmosphere
-from .gust_analysis import (
+from ._atmosphere import Atmosphere, CompressibilityWarning, isa_density, standard_atmosphere
+from ._gust_analysis import (
     DiscreteGustResponse,
+    TURBULENCE_SEVERITIES,
     TurbulenceScales,
     discrete_gust_response,
     one_minus_cosine_gust,
@@ -38,14 +39,15 @@ from .gust_analysis import (
     turbulence_rms,
     turbulence_scales,
 )
-from .handling import (
+from ._handling import (
     AlphaDotRecovery,
     HandlingQualities,
     alpha_dot_recovery,
     handling_qualities,
     short_period_model,
 )
-from .longitudinal import (
+from ._longitudinal import (
+    AERODYNAMICS,
     AerodynamicFits,
     FitQualityWarning,
     Mode,
@@ -54,10 +56,14 @@ from .longitudinal import (
     longitudinal_model,
     modes_table,
 )
-from .parameter_model import ParameterModel
-from .time_domain import DuhamelSimulation, integrate_longitudinal
+from ._parameter_model import (
+    ParameterModel,
+    TABLE1_ALIASES,
+)
+from ._time_domain import DuhamelSimulation, integrate_longitudinal
 
 __all__ = [
+    "AERODYNAMICS",
     "AerodynamicFits",
     "Aircraft",
     "AlphaDotRecovery",
@@ -73,6 +79,8 @@ __all__ = [
     "NAVION_COMPLETE_FILE",
     "NAVION_FILE",
     "ParameterModel",
+    "TABLE1_ALIASES",
+    "TURBULENCE_SEVERITIES",
     "TurbulenceScales",
     "alpha_dot_derivatives",
     "alpha_dot_recovery",

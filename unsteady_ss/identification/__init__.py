@@ -3,22 +3,35 @@
 This layer knows nothing of aerodynamics: a model is any
 ``params -> control.StateSpace`` builder.
 
-Modules
--------
-flight_data   one manoeuvre's sampled inputs and measured outputs (known input delays)
-flight_files  :func:`read_flight_data`: CSV / ASCII records, columns, units, checks
-estimator     :func:`output_error`: validation, the Gauss-Newton loop, the result
-parameters    the parameter vector: system parameters, initial states, biases
-evaluator     the model at a vector: builder calls, responses, sensitivities
-gauss_newton  the likelihood, the damped Gauss-Newton step, the convergence test
-statistics    Cramér-Rao bounds, colored-residual correction, checks of the result
-result        :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas)
-json_ready    the strict-JSON form of nested records (arrays, NaN tagged)
+Modules (private; this namespace is the layer's API)
+----------------------------------------------------
+_flight_data  one manoeuvre's sampled inputs and measured outputs (known input delays)
+_flight_files :func:`read_flight_data`: CSV / ASCII records, columns, units, checks
+_estimator    :func:`output_error`: validation, the Gauss-Newton loop, the result
+_parameters   the parameter vector: system parameters, initial states, biases
+_evaluator    the model at a vector: builder calls, responses, sensitivities
+_gauss_newton the likelihood, the damped Gauss-Newton step, the convergence test
+_statistics   Cramér-Rao bounds, colored-residual correction, checks of the result
+_result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas)
+_json_ready   the strict-JSON form of nested records (arrays, NaN tagged)
 """
 
-from .estimator import output_error
-from .flight_data import FlightData
-from .flight_files import read_flight_data
-from .result import OutputErrorResult
+from ._estimator import output_error
+from ._flight_data import FlightData
+from ._flight_files import read_flight_data
+from ._result import OutputErrorResult
+from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
+from ._statistics import covariance
 
-__all__ = ["FlightData", "OutputErrorResult", "output_error", "read_flight_data"]
+__all__ = [
+    "FlightData",
+    "OutputErrorResult",
+    "check_format",
+    "covariance",
+    "from_json_ready",
+    "load_json",
+    "output_error",
+    "read_flight_data",
+    "save_json",
+    "to_json_ready",
+]

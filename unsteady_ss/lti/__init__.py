@@ -3,21 +3,21 @@
 This layer knows no aerodynamics; it works in whatever time the caller's
 models use (``time_scale_factor`` turns half-chord time into seconds).
 
-Modules
--------
-exponential  sums of exponentials, their fits and their lag-state realisation
-rational     real, stable pole-residue models; vector fitting
-blocks       named gains, summing junctions, interconnection
-simulation   the first-order-hold simulator, with sensitivity equations
-picklable    a picklable description of control.StateSpace (pickle of models)
+Modules (private; this namespace is the layer's API)
+----------------------------------------------------
+_exponential sums of exponentials, their fits and their lag-state realisation
+_rational    real, stable pole-residue models; vector fitting
+_blocks      named gains, summing junctions, interconnection
+_simulation  the first-order-hold simulator, with sensitivity equations
+_picklable   a picklable description of control.StateSpace (pickle of models)
 """
 
 from .._timebase import TIME_BASES, time_base_of
-from .blocks import connect_blocks, gain_block, signal_name, summing_block, time_scale_factor
-from .exponential import ExponentialFit, ExponentialModel, exponential_statespace, fit_exponentials
-from .picklable import StateSpaceDescription
-from .rational import RationalModel, vector_fit
-from .simulation import foh_matrices, simulate, simulate_with_sensitivities
+from ._blocks import connect_blocks, gain_block, signal_name, summing_block, time_scale_factor
+from ._exponential import ExponentialFit, ExponentialModel, exponential_statespace, fit_exponentials
+from ._picklable import StateSpaceDescription
+from ._rational import RationalModel, vector_fit
+from ._simulation import foh_matrices, simulate, simulate_with_sensitivities
 
 __all__ = [
     "ExponentialFit",

@@ -27,7 +27,7 @@ best (over 20 noise seeds the quasi-steady estimator's mean bias is 0.99,
 against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 (:mod:`unsteady_ss.paper.reproduce`) writes it as Table 1;
 ``table1(outputs=PAPER_OUTPUTS)`` computes it.
-:class:`ParameterModel` is :class:`unsteady_ss.aircraft.parameter_model.ParameterModel`
+:class:`ParameterModel` is :class:`unsteady_ss.ParameterModel`
 (any aircraft parameter by name), kept here for existing imports.
 """
 
@@ -44,13 +44,13 @@ import numpy as np
 from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
 from .._validation import as_choice, as_finite_scalar, as_float_array, as_int, as_positive_scalar
-from ..aircraft.aircraft import Aircraft, navion
-from ..aircraft.longitudinal import AERODYNAMICS, fit_aerodynamics
-from ..aircraft.parameter_model import TABLE1_ALIASES, ParameterModel
-from ..aircraft.units import STANDARD_GRAVITY
+from ..aircraft import Aircraft, navion
+from ..aircraft import AERODYNAMICS, fit_aerodynamics
+from ..aircraft import TABLE1_ALIASES, ParameterModel
+from .._units import STANDARD_GRAVITY
 from ..identification import FlightData, output_error
 from ..lti import simulate
-from .monte_carlo_result import MonteCarloResult
+from ._monte_carlo_result import MonteCarloResult
 
 __all__ = [
     "TABLE1_PARAMETERS",

@@ -1,6 +1,6 @@
 """Data behind the paper's figures and tables (computing only; see plotting).
 
-Each function returns a frozen record (:func:`unsteady_ss.paper.records.record`)
+Each function returns a frozen record (:func:`unsteady_ss.paper._records.record`)
 of plain arrays and numbers, read by attribute in
 :mod:`unsteady_ss.paper.plotting`; ``results.json`` and its schema are
 derived from the same records (:mod:`unsteady_ss.paper.results`).
@@ -15,15 +15,15 @@ import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
 from .._validation import as_finite_scalar, as_int, as_positive_scalar
-from ..aero.exponential_integral import fit_ei_term
-from ..aero.indicial import Singularity, wing_lift_indicial
-from ..aero.plunge import (
+from ..aero import fit_ei_term
+from ..aero import Singularity, wing_lift_indicial
+from ..aero import (
     delay_tail_lift,
     jones_fehlner_example,
     plunge_tail_lift,
     plunge_tail_lift_model,
 )
-from ..aero.wing_tail import (
+from ..aero import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
     WingTailConstants,
@@ -31,12 +31,12 @@ from ..aero.wing_tail import (
     constants_fit_errors,
     fit_wing_tail_constants,
 )
-from ..aircraft.aircraft import navion
-from ..aircraft.analysis import compare_models
-from ..aircraft.longitudinal import fit_aerodynamics, longitudinal_model
-from ..aircraft.time_domain import integrate_longitudinal
-from ..lti.exponential import ExponentialModel, fit_exponentials
-from .records import not_written, record
+from ..aircraft import navion
+from ..aircraft import compare_models
+from ..aircraft import fit_aerodynamics, longitudinal_model
+from ..aircraft import integrate_longitudinal
+from ..lti import ExponentialModel, fit_exponentials
+from ._records import not_written, record
 from .reference_data import JONES_ELLIPTIC_COEFFICIENTS, JONES_ELLIPTIC_SOURCE, jones_elliptic_wing
 
 __all__ = [
@@ -190,7 +190,7 @@ class ConstantsRow:
 
     @classmethod
     def of(cls, constants, errors):
-        """From :class:`~unsteady_ss.aero.wing_tail.WingTailConstants` and its error dict.
+        """From :class:`~unsteady_ss.WingTailConstants` and its error dict.
 
         Parameters
         ----------
@@ -445,7 +445,7 @@ class Fig5Data:
 
 @record
 class ModeRow:
-    """One mode of a longitudinal model (:class:`~unsteady_ss.aircraft.longitudinal.Mode`).
+    """One mode of a longitudinal model (:class:`~unsteady_ss.Mode`).
 
     Attributes
     ----------
@@ -469,7 +469,7 @@ class ModeRow:
 
     @classmethod
     def from_mode(cls, mode):
-        """From a :class:`~unsteady_ss.aircraft.longitudinal.Mode`.
+        """From a :class:`~unsteady_ss.Mode`.
 
         Parameters
         ----------
@@ -549,7 +549,7 @@ class ModelComparison:
     Attributes
     ----------
     models : dict of str to ModelResponse
-        One per entry of :data:`unsteady_ss.aircraft.longitudinal.AERODYNAMICS`
+        One per entry of :data:`unsteady_ss.aircraft.AERODYNAMICS`
         (``"unsteady"``, ``"quasisteady"``, ...), in that order.
     omega : ndarray
         [rad/s].

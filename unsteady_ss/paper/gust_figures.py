@@ -1,6 +1,6 @@
 """Data behind the gust figures and ``results.json["gust"]`` (computing only).
 
-Each function returns a frozen record (:func:`unsteady_ss.paper.records.record`);
+Each function returns a frozen record (:func:`unsteady_ss.paper._records.record`);
 the plots are in :mod:`unsteady_ss.paper.gust_plotting`, and the JSON and
 its schema are derived from the records' fields
 (:mod:`unsteady_ss.paper.results`).
@@ -21,27 +21,27 @@ import control
 import numpy as np
 
 from .._validation import as_float_array, as_int, as_positive_scalar
-from ..aero.duhamel_integral import duhamel
-from ..aero.gust import kussner
-from ..aero.turbulence import (
+from ..aero import duhamel
+from ..aero import kussner
+from ..aero import (
     VON_KARMAN_BAND,
     turbulence_psd,
     von_karman_error,
     von_karman_filter,
 )
-from ..aircraft.aircraft import navion
-from ..aircraft.atmosphere import isa_density
-from ..aircraft.gust_analysis import (
+from ..aircraft import navion
+from ..aircraft import isa_density
+from ..aircraft import (
     TURBULENCE_SEVERITIES,
     discrete_gust_response,
     response_psd,
     turbulence_rms,
     turbulence_scales,
 )
-from ..aircraft.longitudinal import longitudinal_model
-from ..aircraft.units import FOOT
-from ..lti.exponential import fit_exponentials
-from .records import not_written, record
+from ..aircraft import longitudinal_model
+from .._units import FOOT
+from ..lti import fit_exponentials
+from ._records import not_written, record
 
 __all__ = [
     "DISCRETE_GUST_CHORDS",

@@ -6,7 +6,7 @@ data can estimate the unsteady model's own constants: here the four Table 1
 parameters plus the tail-lift lag rate ``b`` (Eq. 15, ``1 - a e^{-b s}``)
 and the downwash lag rate ``h`` (Eq. 16, ``1 - g e^{-h s}``), rates per wing
 half-chord travelled (Eq. 11), estimated with the unsteady model
-(:class:`~unsteady_ss.aircraft.parameter_model.ParameterModel`) from
+(:class:`~unsteady_ss.ParameterModel`) from
 simulated unsteady data (:func:`~unsteady_ss.paper.experiment.simulate_flight_data`).
 
 Three numbers per parameter and case (input, noise level):
@@ -42,11 +42,11 @@ from __future__ import annotations
 import numpy as np
 
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
-from ..aircraft.aircraft import navion
-from ..aircraft.longitudinal import fit_aerodynamics
-from ..aircraft.parameter_model import ParameterModel
+from ..aircraft import navion
+from ..aircraft import fit_aerodynamics
+from ..aircraft import ParameterModel
 from ..identification import output_error
-from ..identification.statistics import covariance
+from ..identification import covariance
 from ..lti import simulate
 from .experiment import (
     ACCELEROMETER_NOISE_STD,
@@ -59,7 +59,7 @@ from .experiment import (
     simulate_flight_data,
     step_sequence,
 )
-from .records import record
+from ._records import record
 
 __all__ = [
     "DESIGN_UNITS",

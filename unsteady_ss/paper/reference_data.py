@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._validation import as_choice, as_finite_scalar
-from ..lti.exponential import ExponentialModel
+from ..lti import ExponentialModel
 
 __all__ = [
     "PAPER_TABLE1",

@@ -36,7 +36,7 @@ from .plotting import (
     plot_jones_fehlner_indicial,
     plot_verification,
 )
-from .output_folder import staged_output
+from ._output_folder import staged_output
 from .reference_data import PAPER_TABLE1, PAPER_TABLE2
 from .results import (
     RESULTS_SCHEMA,
@@ -83,7 +83,7 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     Every argument, and whether `out` can be written, is checked before any
     work. The files are written into a temporary sibling folder that
     replaces `out` only once the run is complete
-    (:func:`unsteady_ss.paper.output_folder.staged_output`): an interrupted
+    (:func:`unsteady_ss.paper._output_folder.staged_output`): an interrupted
     run leaves `out` as it was.
 
     Parameters

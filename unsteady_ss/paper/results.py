@@ -3,7 +3,7 @@
 The document is a :class:`Results` record. Its schema :data:`RESULTS_SCHEMA`
 and the JSON the main job writes (:func:`results_document`) are both
 derived from the records' fields and annotations
-(:mod:`unsteady_ss.paper.records`), so a field added to a figure's record
+(:mod:`unsteady_ss.paper._records`), so a field added to a figure's record
 appears in both, and a field cannot be written without being in the schema.
 Files are written atomically (:func:`unsteady_ss._files.write_atomic`):
 complete or absent.
@@ -16,13 +16,13 @@ import json
 import numbers
 
 from .._files import write_atomic
-from ..aircraft.aircraft import navion
-from ..aircraft.longitudinal import AERODYNAMICS, fit_aerodynamics, longitudinal_model, modes_table
+from ..aircraft import navion
+from ..aircraft import AERODYNAMICS, fit_aerodynamics, longitudinal_model, modes_table
 from .experiment import CASES
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
 from .gust_figures import GustResults
-from .records import json_schema, not_written, record, to_json, validate
+from ._records import json_schema, not_written, record, to_json, validate
 
 __all__ = [
     "RESULTS_SCHEMA",

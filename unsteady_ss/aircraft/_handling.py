@@ -19,8 +19,8 @@ import numpy as np
 from .._frozen import ReadOnlyDict
 from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
 from .._validation import as_choice
-from ..lti.blocks import signal_name
-from .longitudinal import AERODYNAMICS, RIGID_BODY_STATES, longitudinal_model, modes_table
+from ..lti import signal_name
+from ._longitudinal import AERODYNAMICS, RIGID_BODY_STATES, longitudinal_model, modes_table
 
 __all__ = ["short_period_model", "HandlingQualities", "handling_qualities",
            "AlphaDotRecovery", "alpha_dot_recovery"]

@@ -1,13 +1,13 @@
 """The model at a parameter vector: builder calls, responses and output sensitivities.
 
 :class:`ModelEvaluator` turns the estimator's parameter vector
-(:class:`~unsteady_ss.identification.parameters.ParameterLayout`) into each
+(:class:`~unsteady_ss.identification._parameters.ParameterLayout`) into each
 manoeuvre's simulated outputs (biases added) and their sensitivities to
 every entry of the vector.
 
 Sensitivities (``sensitivity="equations"``) follow from the sensitivity
 equations of the state-space model, integrated with it as one augmented
-system (:func:`~unsteady_ss.lti.simulation.simulate_with_sensitivities`);
+system (:func:`~unsteady_ss.lti.simulate_with_sensitivities`);
 the matrix derivatives are forward differences of the builder's matrices.
 ``sensitivity="finite_difference"`` takes central differences of simulated
 outputs instead.
@@ -40,8 +40,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._timebase import require_seconds
-from ..lti.simulation import simulate, simulate_with_sensitivities
-from .parameters import as_names
+from ..lti import simulate, simulate_with_sensitivities
+from ._parameters import as_names
 
 __all__ = [
     "AFFINE_ATOL",

@@ -98,7 +98,7 @@ from scipy import optimize, special
 
 from .._timebase import AIRSPEED_RANGE, mark_time_base
 from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
-from ..lti.blocks import signal_name
+from ..lti import signal_name
 
 __all__ = [
     "LENGTH_SCALE_RANGE",
@@ -158,7 +158,7 @@ def _sigma(sigma):
 
     0 is still air (a zero PSD, a filter of zero gain): MIL-F-8785C Fig. 7
     gives ``sigma_w = 0`` for light turbulence above 45000 ft and more
-    (:func:`unsteady_ss.aircraft.gust_analysis.turbulence_scales`).
+    (:func:`unsteady_ss.turbulence_scales`).
     """
     return as_in_range(as_positive_scalar(sigma, "sigma", allow_zero=True), "sigma", 0.0,
                        MAX_SIGMA, "m/s")

@@ -4,7 +4,7 @@
 converts their units to SI (:data:`unsteady_ss._units.SIGNAL_UNITS`: deg,
 deg/s, ft, ft/s, kt, g, ...), checks the record (numbers throughout, no NaN,
 every row complete, at least three samples, uniform sampling) and returns a
-:class:`~unsteady_ss.identification.flight_data.FlightData`. Every error
+:class:`~unsteady_ss.FlightData`. Every error
 names the column (and the line) at fault.
 """
 
@@ -19,8 +19,8 @@ import numpy as np
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
 from .._validation import as_choice, as_flag, as_path, as_positive_scalar
-from .flight_data import FlightData
-from .parameters import as_names
+from ._flight_data import FlightData
+from ._parameters import as_names
 
 __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
            "read_flight_data"]
@@ -103,7 +103,7 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         missing sample is refused). Default: the steps must agree to 1e-9
         relative.
     initial_state, input_delays : optional
-        Passed to :class:`~unsteady_ss.identification.flight_data.FlightData`.
+        Passed to :class:`~unsteady_ss.FlightData`.
 
     Returns
     -------

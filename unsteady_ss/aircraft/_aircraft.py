@@ -39,9 +39,9 @@ import tomli_w
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
 from .._files import write_atomic
 from .._validation import as_choice, as_finite_scalar, as_path, as_positive_scalar
-from ..aero.wing_tail import WingTailGeometry
-from .atmosphere import isa_density, standard_atmosphere
-from .units import SI_UNIT, STANDARD_GRAVITY, UNITS
+from ..aero import WingTailGeometry
+from ._atmosphere import isa_density, standard_atmosphere
+from ._units import SI_UNIT, STANDARD_GRAVITY, UNITS
 
 __all__ = ["Aircraft", "read_aircraft", "write_aircraft", "navion", "NAVION_FILE",
            "NAVION_COMPLETE_FILE", "PLAUSIBLE_RANGES", "plausible"]
@@ -229,7 +229,7 @@ class Aircraft:
         equations (default 0: the paper's Eq. 18-24, without the trim
         forces' dynamic-pressure terms). Nonzero, it must be the level-flight
         ``m g/(q S)`` to 5 % (:data:`TRIM_LIFT_RTOL`); it adds ``-2 C_L0``
-        to ``C_zu`` (see :mod:`unsteady_ss.aircraft.longitudinal`).
+        to ``C_zu`` (see :mod:`unsteady_ss.aircraft._longitudinal`).
     drag_coefficient : float, optional
         Trim drag coefficient ``C_D0`` (default 0), balanced by the thrust
         in level flight; it adds ``-C_D0`` to ``C_za`` and
@@ -411,7 +411,7 @@ class Aircraft:
         return self.mass * self.gravity / (self.dynamic_pressure * self.wing_area)
 
     def wing_tail_geometry(self):
-        """The :class:`~unsteady_ss.aero.wing_tail.WingTailGeometry` of Eq. 13-16."""
+        """The :class:`~unsteady_ss.WingTailGeometry` of Eq. 13-16."""
         return WingTailGeometry(
             aspect_ratio=self.wing_aspect_ratio,
             tail_aspect_ratio=self.tail_aspect_ratio,

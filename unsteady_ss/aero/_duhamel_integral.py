@@ -13,7 +13,7 @@ Quadrature
 Between samples ``alpha`` is linear (``alpha'`` constant on each interval).
 
 * If the indicial function has an ``integral(s)`` method (its antiderivative,
-  e.g. :class:`~unsteady_ss.lti.exponential.ExponentialModel`), each interval is
+  e.g. :class:`~unsteady_ss.ExponentialModel`), each interval is
   integrated exactly (product integration): the result is exact for
   piecewise-linear ``alpha``.
 * Otherwise each interval uses the midpoint rule,
@@ -24,7 +24,7 @@ Principal-value kernels
 -----------------------
 The tail downwash (Eq. 13, Eq. 16) has a simple pole
 ``r / (s - s*)`` where the shed vortex passes the tail. For a
-:class:`~unsteady_ss.aero.indicial.SingularIndicial` the smooth part is treated
+:class:`~unsteady_ss.SingularIndicial` the smooth part is treated
 as above and the pole part as a Cauchy principal value, with ``alpha'``
 interpolated linearly between its sample values (second-order
 ``numpy.gradient``): the integral of each hat function against
@@ -62,8 +62,8 @@ from scipy import signal
 from scipy.special import xlogy
 
 from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
-from ..lti.rational import RationalModel
-from .indicial import SingularIndicial, kernel_values
+from ..lti import RationalModel
+from ._indicial import SingularIndicial, kernel_values
 
 __all__ = ["duhamel", "DUHAMEL_METHODS"]
 
@@ -190,7 +190,7 @@ def duhamel(indicial, s, alpha, method="direct"):
         The indicial function ``phi(s)`` (a callable of an array of
         half-chord times >= 0). An object with an ``integral`` method is
         integrated exactly between samples; a
-        :class:`~unsteady_ss.aero.indicial.SingularIndicial` has its pole
+        :class:`~unsteady_ss.SingularIndicial` has its pole
         integrated as a principal value (see the module notes).
     s : array_like, shape (N,)
         Sample times in wing half-chords (Eq. 11), strictly increasing,

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import fft, linalg
 
-from .gauss_newton import fits_to_rounding, normal_equations
+from ._gauss_newton import fits_to_rounding, normal_equations
 
 __all__ = [
     "Identifiability",

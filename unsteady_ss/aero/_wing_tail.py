@@ -34,8 +34,8 @@ from .._defaults import (
     WAKE_SPEED_RATIO,
 )
 from .._validation import as_choice, as_finite_scalar, as_positive_scalar
-from ..lti.exponential import ExponentialModel, fit_exponentials
-from .indicial import (
+from ..lti import ExponentialModel, fit_exponentials
+from ._indicial import (
     SingularIndicial,
     as_tail_arm,
     tail_downwash_kernel,
@@ -111,7 +111,7 @@ class WingTailGeometry:
                                   self.wake_speed_ratio)
 
     def downwash(self):
-        """Eq. 13 for this geometry as a :class:`~unsteady_ss.aero.indicial.SingularIndicial`."""
+        """Eq. 13 for this geometry as a :class:`~unsteady_ss.SingularIndicial`."""
         return tail_downwash_kernel(self.aspect_ratio, self.tail_arm, self.x0)
 
 

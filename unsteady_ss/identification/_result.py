@@ -2,7 +2,7 @@
 
 :meth:`OutputErrorResult.to_dict` gives a JSON-ready dict (arrays as tagged
 nested lists, non-finite floats as tagged strings, so that strict JSON
-holds them; :mod:`~unsteady_ss.identification.json_ready`) from which
+holds them; :mod:`~unsteady_ss.identification._json_ready`) from which
 :meth:`OutputErrorResult.from_dict` rebuilds an equal
 result, every field with its type (ndarray, dict, list, float, int, bool,
 str, None); :meth:`~OutputErrorResult.save` and
@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from .._optional import optional_module
-from .json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
+from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
 
 __all__ = ["OutputErrorResult", "RESULT_FORMAT"]
 

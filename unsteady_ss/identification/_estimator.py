@@ -27,13 +27,13 @@ falling); on noise-free data the iteration also ends once the residual
 RMS of every output is below 1e-10 of its signal RMS. The same two tests
 are made on the *predicted* undamped step before each iteration takes a
 step, and on the last point when `max_iterations` run out
-(:func:`~unsteady_ss.identification.gauss_newton.converged_at_point`): a
+(:func:`~unsteady_ss.identification._gauss_newton.converged_at_point`): a
 step whose Newton decrement is below both 1e-6 and ``ftol N n_out`` would
 change nothing the data resolve, so the current point is the estimate and
 the trial simulation is saved.
 
 Before the first step the information matrix at the start is checked
-(:func:`~unsteady_ss.identification.statistics.identifiability`): scaled to
+(:func:`~unsteady_ss.identification._statistics.identifiability`): scaled to
 unit diagonal, an eigenvalue below 1e-10 of the largest is a parameter
 combination that the outputs do not depend on, and the estimator refuses
 the problem naming it (``check_identifiability=False`` iterates anyway);
@@ -88,7 +88,7 @@ from .._validation import (
     as_int,
     as_positive_scalar,
 )
-from .evaluator import (
+from ._evaluator import (
     BUILDER_REFUSALS,
     SENSITIVITIES,
     ModelEvaluator,
@@ -97,8 +97,8 @@ from .evaluator import (
     model_matrices,
     used_outputs,
 )
-from .flight_data import FlightData
-from .gauss_newton import (
+from ._flight_data import FlightData
+from ._gauss_newton import (
     CONVERGED_AT_POINT,
     converged_at_point,
     convergence,
@@ -108,15 +108,15 @@ from .gauss_newton import (
     normal_equations,
     signal_rms,
 )
-from .parameters import (
+from ._parameters import (
     ParameterLayout,
     as_names,
     bias_outputs,
     parse_bounds,
     state_bias_states,
 )
-from .result import OutputErrorResult
-from .statistics import estimate_statistics, identifiability, not_identified, verdict
+from ._result import OutputErrorResult
+from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
 __all__ = ["FlightData", "OutputErrorResult", "output_error"]
 
@@ -194,7 +194,7 @@ class _Problem(NamedTuple):
         A failed step: the builder refuses the trial parameters, or the
         trial model's response overflows (:class:`ModelRefused`), or its
         residuals reach
-        :data:`~unsteady_ss.identification.gauss_newton.RESIDUAL_LIMIT`.
+        :data:`~unsteady_ss.identification._gauss_newton.RESIDUAL_LIMIT`.
         Every other error, among them a model that breaks the builder
         contract, reaches the caller.
         """
@@ -271,7 +271,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
         problem whose information matrix at the start is rank-deficient
         (default True). Either way the start's condition number, rank and
         unidentified combinations are in ``result.extra["identifiability"]``
-        (:class:`~unsteady_ss.identification.statistics.Identifiability`).
+        (:class:`~unsteady_ss.identification._statistics.Identifiability`).
 
     Returns
     -------

@@ -4,8 +4,8 @@
 into what ``json.dumps(..., allow_nan=False)`` writes; :func:`from_json_ready`
 inverts it exactly (arrays with their dtype and shape, NaN and inf floats,
 every value with its type). The estimator's records
-(:class:`~unsteady_ss.identification.result.OutputErrorResult`,
-:class:`~unsteady_ss.identification.flight_data.FlightData`) and any
+(:class:`~unsteady_ss.OutputErrorResult`,
+:class:`~unsteady_ss.FlightData`) and any
 summary built of them (a Monte-Carlo study) are saved through it.
 """
 

@@ -5,11 +5,11 @@
 ``alpha_w = alpha + alpha_g_w``, the downwash at the tail is
 ``eps = eps_alpha + eps_gust`` and the tail's angle of attack is
 ``alpha_t = alpha - eps + alpha_g_t``, with the gust blocks of
-:mod:`unsteady_ss.aero.gust_penetration` (P1-P3) from ``w_gust`` [m/s,
+:mod:`unsteady_ss.aero._gust_penetration` (P1-P3) from ``w_gust`` [m/s,
 positive up]. Every other block is left as it is, so a model without the
 gust is unchanged.
 
-What the gust does (derivations in :mod:`unsteady_ss.aero.gust_penetration`):
+What the gust does (derivations in :mod:`unsteady_ss.aero._gust_penetration`):
 
 * the wing sees ``alpha_gust = w_gust/U`` through the gust's effective angle
   (the chordwise penetration, :func:`unsteady_ss.gust_effective_angle`,
@@ -48,8 +48,8 @@ from __future__ import annotations
 import control
 
 from .._validation import as_flag
-from ..aero.gust_penetration import fit_gust_penetration, gust_blocks, gust_summing_blocks
-from .aircraft import Aircraft
+from ..aero import fit_gust_penetration, gust_blocks, gust_summing_blocks
+from ._aircraft import Aircraft
 
 __all__ = ["GUST_INPUT", "SWITCHES", "add_gust", "gust_inputs"]
 

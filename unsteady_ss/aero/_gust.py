@@ -1,7 +1,7 @@
 """Sears's function and Küssner's indicial gust-lift function.
 
 Time is the package's half-chord time ``s`` (wing half-chords travelled,
-defined once in :mod:`unsteady_ss.aero.reduced_time`, Eq. 11); frequencies are
+defined once in :mod:`unsteady_ss.aero._reduced_time`, Eq. 11); frequencies are
 the matching reduced frequency ``k = omega b / U`` per half-chord ``b = c/2``.
 A gust is a vertical velocity ``w(x - U t)`` frozen in the air and convected
 past the aerofoil; ``x`` runs from the leading edge ``x = -b`` to the
@@ -18,7 +18,7 @@ Equations used below (numbered for the comments on the implementing lines):
                = \\frac{2}{\\pi k\\,[H_0^{(2)}(k) - i H_1^{(2)}(k)]},
 
      with ``C`` Theodorsen's function (W1 of
-     :mod:`~unsteady_ss.aero.wagner_function`).
+     :mod:`~unsteady_ss.aero._wagner_function`).
 
 (G2) Referred to the gust velocity at the **leading edge**, which the gust
      reaches one half-chord earlier, ``S_0(k) = exp(-i k) S(k)``. With
@@ -182,8 +182,8 @@ from .._quadrature import geometric_gauss_rule
 from .._defaults import SHED_VORTEX_X0
 from .._threads import single_blas_thread
 from .._validation import as_choice, as_float_array, as_in_range, as_positive_scalar
-from ..lti.exponential import ExponentialModel
-from .indicial import ASPECT_RATIO_RANGE, X0_RANGE, finite_wing_factor, kernel_values
+from ..lti import ExponentialModel
+from ._indicial import ASPECT_RATIO_RANGE, X0_RANGE, finite_wing_factor, kernel_values
 
 __all__ = [
     "GUST_S_MAX",
@@ -214,7 +214,7 @@ SEARS_REFERENCES = ("midchord", "leading_edge")
 SEARS_SPARKS_KUSSNER_AMPLITUDES = (0.5, 0.5)
 #: ... and the rates ``b_i`` [per half-chord travelled].
 SEARS_SPARKS_KUSSNER_RATES = (0.13, 1.0)
-#: ... and as an :class:`~unsteady_ss.lti.exponential.ExponentialModel`
+#: ... and as an :class:`~unsteady_ss.ExponentialModel`
 #: (``1 - 0.5 exp(-0.13 s) - 0.5 exp(-s)``), for fits and lag states.
 SEARS_SPARKS_KUSSNER = ExponentialModel(
     1.0, SEARS_SPARKS_KUSSNER_AMPLITUDES, SEARS_SPARKS_KUSSNER_RATES
@@ -224,7 +224,7 @@ SEARS_SPARKS_KUSSNER = ExponentialModel(
 JONES_KUSSNER_AMPLITUDES = (0.236, 0.513, 0.171)
 #: ... and the rates ``b_i`` [per half-chord travelled].
 JONES_KUSSNER_RATES = (0.058, 0.364, 2.42)
-#: ... and as an :class:`~unsteady_ss.lti.exponential.ExponentialModel`
+#: ... and as an :class:`~unsteady_ss.ExponentialModel`
 #: (``1 - 0.236 exp(-0.058 s) - 0.513 exp(-0.364 s) - 0.171 exp(-2.42 s)``).
 JONES_KUSSNER = ExponentialModel(1.0, JONES_KUSSNER_AMPLITUDES, JONES_KUSSNER_RATES)
 
@@ -292,7 +292,7 @@ def sears(k, reference="midchord"):
     k : array_like
         Reduced frequency ``k = omega b / U`` per half-chord ``b`` (the
         frequency conjugate to the half-chord time ``s`` of
-        :mod:`unsteady_ss.aero.reduced_time`; the gust's wavelength is
+        :mod:`unsteady_ss.aero._reduced_time`; the gust's wavelength is
         ``2 pi b / k``), >= 0.
     reference : {"midchord", "leading_edge"}
         Where the gust velocity the lift is referred to is taken.
@@ -457,7 +457,7 @@ def kussner(s, method="exact"):
     s : array_like
         Half-chord time since the gust front reached the leading edge (the
         number of half-chords travelled, see
-        :mod:`unsteady_ss.aero.reduced_time`); any finite value (the
+        :mod:`unsteady_ss.aero._reduced_time`); any finite value (the
         response is 0 before the gust arrives).
     method : {"exact", "sears_sparks", "jones"}
         ``"exact"``: the branch-cut inversion (Eq. G5, G6) of the Laplace

@@ -51,7 +51,7 @@ from scipy.special import exp1, expi
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, EI_SAMPLES
 from .._frozen import ReadOnlyDict
 from .._validation import as_complex_array, as_finite_scalar, as_int, as_positive_scalar
-from ..lti.rational import RationalModel, vector_fit
+from ..lti import RationalModel, vector_fit
 
 __all__ = ["pv_kernel_transform", "ei_term", "EiTermFit", "fit_ei_term", "ei_fit_options",
            "MAX_EI_ORDER"]
@@ -173,7 +173,7 @@ def fit_ei_term(delay, *, band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_
 
     The order (number of states) is raised from 1 until the relative error
     ``max |R - E| / max |E|`` over `band` (with ``p = i omega``) is at most
-    `rtol`; each order is a vector fit (:func:`unsteady_ss.lti.rational.vector_fit`)
+    `rtol`; each order is a vector fit (:func:`unsteady_ss.vector_fit`)
     with ``R(0) = E(0) = 0`` imposed, so that the downwash keeps its steady
     value. Poles are stable by construction; a pole whose term contributes
     less than ``rtol/100`` of ``max |E|`` on the band (a spurious pole-zero

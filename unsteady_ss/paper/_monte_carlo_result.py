@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from .._frozen import ReadOnlyDict
-from ..identification.json_ready import (
+from ..identification import (
     check_format,
     from_json_ready,
     load_json,
@@ -120,7 +120,7 @@ class MonteCarloResult(Mapping):
         dict
             ``{"format", "cases": {"case/input_kind": {param: row}}, "failed":
             [{"case", "input_kind", "seed"}]}``; non-finite numbers tagged
-            as :func:`unsteady_ss.identification.json_ready.to_json_ready` does.
+            as :func:`unsteady_ss.identification.to_json_ready` does.
         """
         cases = {f"{c}/{k}": {p: dict(r) for p, r in params.items()}
                  for (c, k), params in self._rows.items()}

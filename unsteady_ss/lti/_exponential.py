@@ -36,7 +36,7 @@ from scipy import optimize
 from .._threads import single_blas_thread
 from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_int
 from .._timebase import mark_time_base, resolve_time_base
-from .blocks import signal_name
+from ._blocks import signal_name
 
 __all__ = ["ExponentialModel", "ExponentialFit", "fit_exponentials", "exponential_statespace",
            "MAX_TERMS"]

@@ -21,8 +21,8 @@ from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._timebase import require_seconds
 from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
-from .aircraft import Aircraft
-from .longitudinal import AERODYNAMICS, Mode, fit_aerodynamics, longitudinal_model, modes_table
+from ._aircraft import Aircraft
+from ._longitudinal import AERODYNAMICS, Mode, fit_aerodynamics, longitudinal_model, modes_table
 
 __all__ = ["SIGNAL_KINDS", "ChannelResponse", "ModelComparisonData", "check_analysis_model",
            "compare_models", "frequency_response_data", "impulse_response_data", "signal_index"]
@@ -46,7 +46,7 @@ def check_analysis_model(sys, name="sys"):
     """Refuse anything but a continuous-time ``control.StateSpace`` in seconds.
 
     The one check of a model that the analyses here and in
-    :mod:`unsteady_ss.aircraft.gust_analysis` take.
+    :mod:`unsteady_ss.aircraft._gust_analysis` take.
 
     Parameters
     ----------
@@ -235,7 +235,7 @@ class ChannelResponse:
     Attributes
     ----------
     aerodynamics : str
-        The model (an entry of :data:`unsteady_ss.aircraft.longitudinal.AERODYNAMICS`).
+        The model (an entry of :data:`unsteady_ss.aircraft.AERODYNAMICS`).
     sys : control.StateSpace
         The whole longitudinal model, in seconds.
     frequency_response : control.FrequencyResponseData
@@ -295,7 +295,7 @@ class ModelComparisonData:
     ----------
     models : Mapping[str, ChannelResponse]
         Keyed by aerodynamics, in the order of
-        :data:`unsteady_ss.aircraft.longitudinal.AERODYNAMICS`.
+        :data:`unsteady_ss.aircraft.AERODYNAMICS`.
     output, input : str
         The channel's signal names.
     """
@@ -341,7 +341,7 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
                    fits=None, **model_options):
     """Every longitudinal model of `aircraft` side by side (Fig. 6).
 
-    One model per entry of :data:`unsteady_ss.aircraft.longitudinal.AERODYNAMICS`
+    One model per entry of :data:`unsteady_ss.aircraft.AERODYNAMICS`
     (the paper's unsteady and quasi-steady models, Eq. 25-28, and any
     further one defined there).
 
@@ -379,7 +379,7 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     --------
     >>> import numpy as np, unsteady_ss as us
     >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30, 50))
-    >>> list(data.models) == list(us.aircraft.longitudinal.AERODYNAMICS)
+    >>> list(data.models) == list(us.aircraft.AERODYNAMICS)
     True
     >>> data["quasisteady"].nstates
     4

@@ -3,10 +3,10 @@
 A vertical gust ``w_gust`` [m/s, positive up] frozen in the air raises the
 angle of attack by ``alpha_gust = w_gust / U``. It reaches the wing first
 and the tail ``l_t / U`` later (``l_t/(c/2)`` wing half-chords, the
-``tail_arm`` of :class:`~unsteady_ss.aero.wing_tail.WingTailGeometry`).
+``tail_arm`` of :class:`~unsteady_ss.WingTailGeometry`).
 Time ``s`` is in wing half-chords (Eq. 11), ``p`` its Laplace variable.
 
-(P1) Wing. By (G12) of :mod:`unsteady_ss.aero.gust` the wing's lift is its
+(P1) Wing. By (G12) of :mod:`unsteady_ss.aero._gust` the wing's lift is its
      indicial lift for alpha (Eq. 12) driven by ``alpha + alpha_g``, where
      ``alpha_g = E(p) alpha_gust`` is the gust's effective angle
      (``E = e^{-p}/(p K_1(p))``, Eq. G10). The model realises ``E`` by the
@@ -84,12 +84,12 @@ from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VO
 from .._timebase import mark_time_base, resolve_time_base
 from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_range, as_int,
                            as_positive_scalar)
-from ..lti.blocks import gain_block, signal_name, summing_block
-from ..lti.exponential import ExponentialModel, fit_exponentials
-from .exponential_integral import ei_fit_options, fit_ei_term
-from .gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
-from .indicial import SingularIndicial, as_tail_arm
-from .wing_tail import WingTailGeometry
+from ..lti import gain_block, signal_name, summing_block
+from ..lti import ExponentialModel, fit_exponentials
+from ._exponential_integral import ei_fit_options, fit_ei_term
+from ._gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
+from ._indicial import SingularIndicial, as_tail_arm
+from ._wing_tail import WingTailGeometry
 
 __all__ = [
     "DELAY_MAX_ORDER",

@@ -43,7 +43,7 @@ import numpy as np
 from .._threads import single_blas_thread
 from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_int
 from .._timebase import mark_time_base, resolve_time_base
-from .blocks import signal_name
+from ._blocks import signal_name
 
 __all__ = ["RationalModel", "vector_fit"]
 

@@ -1,7 +1,7 @@
 """Wagner's indicial lift function and Theodorsen's function.
 
 Time is the package's half-chord time ``s`` (wing half-chords travelled,
-defined once in :mod:`unsteady_ss.aero.reduced_time`, Eq. 11); frequencies are the
+defined once in :mod:`unsteady_ss.aero._reduced_time`, Eq. 11); frequencies are the
 matching reduced frequency ``k = omega b / U`` per half-chord ``b = c/2``.
 
 Equations used below (numbered for the comments on the implementing lines):
@@ -59,7 +59,7 @@ from scipy import special
 from .._quadrature import geometric_gauss_rule
 from .._threads import single_blas_thread
 from .._validation import as_choice, as_float_array
-from ..lti.exponential import ExponentialModel
+from ..lti import ExponentialModel
 
 __all__ = [
     "wagner",
@@ -78,7 +78,7 @@ WAGNER_METHODS = ("exact", "garrick", "jones")
 JONES_WAGNER_AMPLITUDES = (0.165, 0.335)
 #: ... and the rates ``b_i`` [per half-chord travelled].
 JONES_WAGNER_RATES = (0.0455, 0.3)
-#: ... and as an :class:`~unsteady_ss.lti.exponential.ExponentialModel`
+#: ... and as an :class:`~unsteady_ss.ExponentialModel`
 #: (``1 - 0.165 exp(-0.0455 s) - 0.335 exp(-0.3 s)``), for fits and lag states.
 JONES_WAGNER = ExponentialModel(1.0, JONES_WAGNER_AMPLITUDES, JONES_WAGNER_RATES)
 
@@ -112,7 +112,7 @@ def theodorsen(k):
     k : array_like
         Reduced frequency ``k = omega b / U`` per half-chord ``b`` (the
         frequency conjugate to the half-chord time ``s`` of
-        :mod:`unsteady_ss.aero.reduced_time`), >= 0.
+        :mod:`unsteady_ss.aero._reduced_time`), >= 0.
 
     Returns
     -------
@@ -212,7 +212,7 @@ def wagner(s, method="exact"):
     ----------
     s : array_like
         Half-chord time, the number of half-chords travelled since the step
-        (see :mod:`unsteady_ss.aero.reduced_time`), >= 0.
+        (see :mod:`unsteady_ss.aero._reduced_time`), >= 0.
     method : {"exact", "garrick", "jones"}
         ``"exact"``: the branch-cut inversion of the Laplace transform
         ``C(p)/p`` of Theodorsen's function (module docstring, Eq. W3),

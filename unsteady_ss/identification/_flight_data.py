@@ -21,8 +21,8 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
-from .json_ready import check_format, from_json_ready, to_json_ready
-from .parameters import as_names
+from ._json_ready import check_format, from_json_ready, to_json_ready
+from ._parameters import as_names
 from .._validation import (
     as_finite_scalar,
     as_float_array,
@@ -133,7 +133,7 @@ class FlightData:
     __hash__ = None  # equal by content, and its arrays and dicts are compared by value
 
     def to_dict(self):
-        """A JSON-ready dict of the record (:mod:`~unsteady_ss.identification.json_ready`).
+        """A JSON-ready dict of the record (:mod:`~unsteady_ss.identification._json_ready`).
 
         Returns
         -------

@@ -7,7 +7,7 @@ gust=True)``); every other input is held at zero.
 Equations used below (numbered for the comments on the implementing lines):
 
 (A1) Response PSD in turbulence of one-sided PSD ``Phi`` (the convention
-     of :mod:`unsteady_ss.aero.turbulence`, Eq. T1):
+     of :mod:`unsteady_ss.aero._turbulence`, Eq. T1):
      ``Phi_y(omega) = |H_y(i omega)|^2 Phi(omega)``.
 
 (A2) RMS, first way (quadrature): ``sigma_y^2 = int_0^inf Phi_y d omega``,
@@ -76,16 +76,16 @@ from .._validation import (
     as_sorted_times,
     uniform_step,
 )
-from ..aero.turbulence import (
+from ..aero import (
     NOISE_INTENSITY,
     TURBULENCE_MODELS,
     dryden_filter,
     turbulence_psd,
     von_karman_filter,
 )
-from ..lti.simulation import simulate
-from .analysis import check_analysis_model, signal_index
-from .units import FOOT, KNOT
+from ..lti import simulate
+from ._analysis import check_analysis_model, signal_index
+from ._units import FOOT, KNOT
 
 __all__ = [
     "GUST_SAMPLES_MIN",
@@ -117,7 +117,7 @@ HIGH_ALTITUDE_SCALE = {"dryden": 1750.0 * FOOT, "von_karman": 2500.0 * FOOT}
 #: ``sigma_w`` [ft/s] against altitude [ft] above 2000 ft: MIL-F-8785C Fig. 7
 #: as digitised in JSBSim's FGWinds.cpp (rows for the exceedance
 #: probabilities 1e-2, 1e-3, 1e-5). Kept in the handbook's units; converted
-#: with :data:`~unsteady_ss.aircraft.units.FOOT` where used.
+#: with :data:`~unsteady_ss.aircraft._units.FOOT` where used.
 TURBULENCE_INTENSITY_TABLE = {
     "altitude_ft": (500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0,
                     55000.0, 65000.0, 75000.0, 80000.0),
@@ -192,7 +192,7 @@ def turbulence_scales(altitude, severity, model="dryden"):
     -------
     TurbulenceScales
         ``sigma`` [m/s] and ``length_scale`` [m] for
-        :func:`~unsteady_ss.aero.turbulence.turbulence_psd` and the filters.
+        :func:`~unsteady_ss.turbulence_psd` and the filters.
         ``sigma`` is 0 where the exceedance curve reaches zero (light
         turbulence from about 45000 ft, moderate from 65000 ft: still air);
         the spectra, filters and analyses take it (a zero gust).
@@ -251,7 +251,7 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
         Frequencies [rad/s], >= 0.
     sigma, length_scale : float
         RMS gust velocity [m/s] (>= 0; 0: still air) and scale length [m]
-        of :func:`~unsteady_ss.aero.turbulence.turbulence_psd`.
+        of :func:`~unsteady_ss.turbulence_psd`.
     airspeed : float, optional
         True airspeed [m/s]: the one `sys` records (``sys.airspeed``, set
         by ``longitudinal_model``; another is refused), which None takes;
@@ -419,8 +419,8 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
         The spectrum.
     method : {"lyapunov", "quadrature"}
         ``"lyapunov"`` (Eq. A3): `sys` in series with the shaping filter
-        (:func:`~unsteady_ss.aero.turbulence.dryden_filter`, exact; or the
-        handbook's :func:`~unsteady_ss.aero.turbulence.von_karman_filter`,
+        (:func:`~unsteady_ss.dryden_filter`, exact; or the
+        handbook's :func:`~unsteady_ss.von_karman_filter`,
         an approximation). ``"quadrature"`` (Eq. A2): the integral of
         ``|H|^2 Phi`` with the exact spectrum.
 
@@ -541,7 +541,7 @@ def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, 
     Notes
     -----
     Simulated by the first-order-hold recursion of
-    :func:`unsteady_ss.lti.simulation.simulate` (exact for a gust linear
+    :func:`unsteady_ss.simulate` (exact for a gust linear
     between samples; sample the gust finely: its second derivative sets
     the error).
     """

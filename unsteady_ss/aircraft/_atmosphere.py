@@ -41,7 +41,7 @@ import math
 from dataclasses import dataclass
 
 from .._validation import as_finite_scalar, as_in_range
-from .units import STANDARD_GRAVITY
+from ._units import STANDARD_GRAVITY
 
 __all__ = ["Atmosphere", "CompressibilityWarning", "isa_density", "standard_atmosphere"]
 

@@ -11,7 +11,7 @@ the tail lags. With the Duhamel operators (Eq. 9-10) in the Laplace domain
 where ``T(p) = p L[Delta C_Lt / (C_La)_inf,t]`` and ``D(p) = p L[Delta eps /
 (d eps/d alpha)_inf]``. With Eq. 15-16, ``T = 1 - a p/(p + b)`` and
 ``D = 1 - 2 f E(p) - g p/(p + h)``, ``E`` the Ei term
-(:mod:`unsteady_ss.aero.exponential_integral`): that is Eq. 17.
+(:mod:`unsteady_ss.aero._exponential_integral`): that is Eq. 17.
 
 Three evaluations are offered (:func:`plunge_tail_lift`): Eq. 17 itself,
 the exact indicial functions Eq. 13-14 by numerical Fourier transform (which
@@ -21,7 +21,7 @@ the downwash as a pure delay ``l_t/U`` (:func:`delay_tail_lift` and
 :func:`delay_tail_lift_model`), is there to compare.
 
 Meaningful band: Eq. 17's ``|C_Lt|`` grows like ``omega`` at high frequency
-(the singular downwash kernel, see :mod:`unsteady_ss.aero.exponential_integral`); the models
+(the singular downwash kernel, see :mod:`unsteady_ss.aero._exponential_integral`); the models
 are for low reduced frequency, ``omega <= 0.5`` as in Fig. 5.
 """
 
@@ -38,11 +38,11 @@ from scipy.special import exp1
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, PADE_ORDER
 from .._validation import as_choice, as_flag, as_float_array, as_int, as_positive_scalar
 from .._timebase import mark_time_base, resolve_time_base
-from ..lti.blocks import connect_blocks, signal_name
-from .downwash_tail import downwash_tail_blocks, tail_lift_blocks
-from .exponential_integral import ei_fit_options, ei_term, fit_ei_term, pv_kernel_transform
-from .indicial import finite_wing_factor
-from .wing_tail import (
+from ..lti import connect_blocks, signal_name
+from ._downwash_tail import downwash_tail_blocks, tail_lift_blocks
+from ._exponential_integral import ei_fit_options, ei_term, fit_ei_term, pv_kernel_transform
+from ._indicial import finite_wing_factor
+from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
     WingTailConstants,
@@ -374,7 +374,7 @@ def plunge_tail_lift_model(config=None, *, time_base=None, airspeed=None, chord=
     """``C_Lt/alpha`` in plunge as one named ``control.StateSpace``.
 
     Built with ``control.interconnect`` from the named blocks of
-    :func:`unsteady_ss.aero.downwash_tail.downwash_tail_blocks` (the same
+    :func:`unsteady_ss.aero.downwash_tail_blocks` (the same
     chain as the aircraft models' tail):
 
     * ``ei_1 .. ei_n``: the rational model of the Ei term (``fit_ei_term``,

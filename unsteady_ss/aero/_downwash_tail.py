@@ -25,9 +25,9 @@ from __future__ import annotations
 import control
 
 from .._validation import as_finite_scalar, as_flag
-from ..lti.blocks import gain_block, summing_block
-from ..lti.rational import RationalModel
-from .wing_tail import WingTailConstants
+from ..lti import gain_block, summing_block
+from ..lti import RationalModel
+from ._wing_tail import WingTailConstants
 
 __all__ = ["downwash_blocks", "tail_lift_blocks", "downwash_tail_blocks"]
 

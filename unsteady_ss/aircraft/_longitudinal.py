@@ -76,15 +76,15 @@ import numpy as np
 from .._defaults import EI_BAND, EI_RTOL, FIT_GRID_POINTS, FIT_WINDOW, WING_TERMS
 from .._timebase import mark_airspeed, mark_time_base, model_airspeed, require_seconds
 from .._validation import as_choice, as_flag, as_int, as_positive_scalar
-from ..aero.downwash_tail import downwash_tail_blocks
-from ..aero.exponential_integral import ei_fit_options, fit_ei_term
-from ..aero.indicial import wing_lift_indicial
-from ..aero.wing_tail import fit_wing_tail_constants
-from ..lti.blocks import connect_blocks, gain_block, signal_name
-from ..lti.exponential import ExponentialModel, fit_exponentials
-from .aircraft import Aircraft, plausible
-from .atmosphere import CompressibilityWarning
-from .gust_model import gust_inputs
+from ..aero import downwash_tail_blocks
+from ..aero import ei_fit_options, fit_ei_term
+from ..aero import wing_lift_indicial
+from ..aero import fit_wing_tail_constants
+from ..lti import connect_blocks, gain_block, signal_name
+from ..lti import ExponentialModel, fit_exponentials
+from ._aircraft import Aircraft, plausible
+from ._atmosphere import CompressibilityWarning
+from ._gust_model import gust_inputs
 
 __all__ = [
     "AerodynamicFits",
@@ -106,6 +106,7 @@ RIGID_BODY_STATES = ("u", "alpha", "q", "theta")
 #: imaginary part below this fraction of max(1, |lambda|) is rounding (a real
 #: mode): eigenvalues of these models are computed to ~1e-14.
 EIGENVALUE_RTOL = 1e-9
+#: The aerodynamics options of :func:`longitudinal_model`, in the order the comparisons list them.
 AERODYNAMICS = ("unsteady", "quasisteady", "quasisteady_alpha_dot")
 #: Accelerometer outputs of the longitudinal models: specific force at the
 #: cg, a_x positive forward and a_z positive down [m/s^2], n_z = -a_z/g [g].
@@ -388,7 +389,7 @@ def longitudinal_model(aircraft, aerodynamics="unsteady", *, unsteady_wing=None,
         Outputs to keep, in order (default all; see Returns).
     gust : bool, optional
         Add the input ``w_gust`` [m/s, positive up] after ``elevator``
-        (default False); see :func:`unsteady_ss.aircraft.gust_model.add_gust`.
+        (default False); see :func:`unsteady_ss.aircraft._gust_model.add_gust`.
         The gust raises the aerodynamic angle in every alpha term (lift, and
         ``C_x_alpha``, ``-C_D0 alpha``, wing-body ``C_m_alpha`` by ``alpha_g_w``).
         The paper's ``"quasisteady"`` gust downwash ``(d eps/d alpha) w/U``

@@ -39,7 +39,7 @@ fits and takes every field. Lift slopes and derivatives never need a refit.
 Bounds
 ------
 :attr:`ParameterModel.bounds` maps every accepted name to the physical
-range of :data:`~unsteady_ss.aircraft.aircraft.PLAUSIBLE_RANGES` (positive
+range of :data:`~unsteady_ss.aircraft._aircraft.PLAUSIBLE_RANGES` (positive
 lift slopes and mass, ``0 <= d eps/d alpha < 1``, ...), with the rates
 ``b`` and ``h`` positive and ``a``, ``f``, ``g`` open, in the form
 ``output_error(bounds=...)`` takes (``(low, high)``, None for an open
@@ -53,8 +53,8 @@ import dataclasses
 from dataclasses import dataclass
 
 from .._validation import as_choice, as_flag
-from .aircraft import PLAUSIBLE_RANGES, Aircraft
-from .longitudinal import AERODYNAMICS, check_fits, fit_aerodynamics, longitudinal_model
+from ._aircraft import PLAUSIBLE_RANGES, Aircraft
+from ._longitudinal import AERODYNAMICS, check_fits, fit_aerodynamics, longitudinal_model
 
 __all__ = [
     "DERIVED_FIELDS",

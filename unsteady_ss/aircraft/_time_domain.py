@@ -1,7 +1,7 @@
 """Independent time-domain integration of Eq. 25-28 with Duhamel integrals.
 
 This is the reference the state-space models are checked against: it uses
-no lag state and none of :mod:`unsteady_ss.aircraft.longitudinal`. The rigid-body
+no lag state and none of :mod:`unsteady_ss.aircraft._longitudinal`. The rigid-body
 equations are written out again here from Eq. 25-28 (on purpose: a second,
 independent coding), the aerodynamic loads are Duhamel integrals
 (:func:`unsteady_ss.duhamel`) of the exact indicial functions Eq. 12-14 (the
@@ -34,16 +34,16 @@ from .._validation import (
     as_sorted_times,
     uniform_step,
 )
-from ..aero.duhamel_integral import DUHAMEL_METHODS, duhamel
-from ..aero.reduced_time import reduced_time
-from ..aero.indicial import (
+from ..aero import DUHAMEL_METHODS, duhamel
+from ..aero import reduced_time
+from ..aero import (
     SingularIndicial,
     tail_downwash_kernel,
     tail_lift_indicial,
     wing_lift_indicial,
 )
-from ..lti.simulation import simulate
-from .aircraft import Aircraft
+from ..lti import simulate
+from ._aircraft import Aircraft
 
 __all__ = ["DuhamelSimulation", "integrate_longitudinal"]
 
