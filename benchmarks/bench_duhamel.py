@@ -65,7 +65,7 @@ def main():
     ac = us.navion()
     fits = us.fit_aerodynamics(ac)
     sys = us.longitudinal_model(ac, "unsteady", fits=fits)
-    kernels = kernels_of(fits, ac.wing_tail_geometry().tail_arm)
+    kernels = kernels_of(fits, ac.airframe.wing_tail_geometry().tail_arm)
     duration = 60.0
     sizes = [n for n in (1_000, 10_000, 100_000, 1_000_000) if n <= args.max]
 
@@ -126,7 +126,7 @@ def main():
     t, e = grid(100_000)
     by_states = {}
     for order in (2, 4, 7, 10, 14):
-        ei = us.fit_ei_term(ac.wing_tail_geometry().singularity_location, order=order)
+        ei = us.fit_ei_term(ac.airframe.wing_tail_geometry().singularity_location, order=order)
         f2 = us.AerodynamicFits(fits.wing, fits.wing_max_error, fits.constants,
                                 fits.constants_errors, ei, fits.geometry)
         s2 = us.longitudinal_model(ac, "unsteady", fits=f2)

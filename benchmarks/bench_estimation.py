@@ -64,8 +64,7 @@ from unsteady_ss.aero import _plunge as plunge
 from unsteady_ss.aircraft import _longitudinal as longitudinal
 from unsteady_ss.identification import _evaluator as evaluator
 from unsteady_ss.lti import connect_blocks, simulate_with_sensitivities
-from unsteady_ss.paper.experiment import (NOISE_STD, TABLE1_PARAMETERS, ParameterModel,
-                                          simulate_flight_data)
+from unsteady_ss.paper.experiment import NOISE_STD, TABLE1_PARAMETERS, simulate_flight_data
 
 OUTPUTS = ["u", "alpha", "q", "theta"]
 
@@ -332,8 +331,8 @@ def inside_ms(builder, start, data):
 def compare(ac, fits, repeat):
     """The Table 1 case by every method: best times, counts, estimates, distances."""
     data = simulate_flight_data(ac, aerodynamics="unsteady", input_kind="3211", fits=fits)
-    builder = ParameterModel(ac, "quasisteady")
-    start = {k: 0.8 * getattr(ac, f) for k, f in TABLE1_PARAMETERS.items()}
+    builder = us.LongitudinalModel(ac, "quasisteady").builder()
+    start = {k: 0.8 * ac.value(f) for k, f in TABLE1_PARAMETERS.items()}
     problem = LeastSquaresProblem(builder, list(start), data, start)
     est = us.output_error(builder, start, data)
     std = np.array([est.std[k] for k in start])
@@ -408,8 +407,8 @@ def build_times(ac, fits, repeat=30):
 
 def per_iteration(ac, durations):
     """Seconds per Gauss-Newton iteration of output_error against the record length."""
-    builder = ParameterModel(ac, "quasisteady")
-    start = {k: 0.8 * getattr(ac, f) for k, f in TABLE1_PARAMETERS.items()}
+    builder = us.LongitudinalModel(ac, "quasisteady").builder()
+    start = {k: 0.8 * ac.value(f) for k, f in TABLE1_PARAMETERS.items()}
     rows = []
     for duration in durations:
         data = simulate_flight_data(ac, aerodynamics="quasisteady", input_kind="3211",

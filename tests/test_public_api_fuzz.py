@@ -53,7 +53,7 @@ QS = us.longitudinal_model(AC, "quasisteady")
 US_MODEL = us.longitudinal_model(AC, "unsteady", fits=FITS)
 CFG = us.jones_fehlner_example()
 DATA = ex.simulate_flight_data(AC, aerodynamics="quasisteady", input_kind="3211", duration=8.0)
-TRUE = {"CLa_t": AC.tail_lift_slope, "Cmq": AC.cm_q, "Czde": AC.cz_delta_e, "Cmde": AC.cm_delta_e}
+TRUE = {"CLa_t": AC.longitudinal.tail_lift_slope, "Cmq": AC.longitudinal.cm_q, "Czde": AC.longitudinal.cz_delta_e, "Cmde": AC.longitudinal.cm_delta_e}
 
 #: Bad values tried in place of an argument.
 BAD = [None, "x", "", True, np.nan, np.inf, -np.inf, -1.0, 0.0, 1e300, -1e300, 1e-300, 1j,
@@ -142,8 +142,8 @@ def _numbers_finite(value, seen=None):
 
 def _zero_eigenvalue_modes(result):
     """Modes of a zero eigenvalue carry nan damping and inf time constant (documented)."""
-    if isinstance(result, list):
-        modes, rest = result, []
+    if isinstance(result, us.ModeTable):
+        modes, rest = list(result), []
     else:  # compare_models: a ModelComparisonData
         modes = [m for entry in result.models.values() for m in entry.modes]
         rest = [[entry.magnitude, entry.phase_deg, entry.impulse, dict(entry.dc_gain)]
@@ -303,7 +303,7 @@ def _v_fit_wing_tail(d):
 
 
 def _v_fit_gust(d):
-    geo = d(st.sampled_from([us.navion().wing_tail_geometry(), us.JONES_FEHLNER_GEOMETRY]))
+    geo = d(st.sampled_from([us.navion().airframe.wing_tail_geometry(), us.JONES_FEHLNER_GEOMETRY]))
     return {"geometry": geo, "angle_terms": d(st.integers(2, 3)),
             "downwash_terms": 1, "delay_rtol": d(floats(1e-3, 1e-2))}
 
@@ -354,10 +354,121 @@ def _v_delay_model(d):
     return out
 
 
-def _v_aircraft_fields(d):
-    fields = {f.name: getattr(AC, f.name) for f in dataclasses.fields(us.Aircraft)}
-    fields.update(airspeed=d(floats(30.0, 120.0)), mass=AC.mass * d(floats(0.5, 2.0)))
+def _v_aircraft_parts(d):
+    return {"airframe": _airframe(d), "condition": us.FlightCondition(
+        d(floats(30.0, 120.0)), AC.condition.density), "longitudinal": AC.longitudinal}
+
+
+def _airframe(d):
+    return AC.airframe.replace(mass=AC.airframe.mass * d(floats(0.5, 2.0)),
+                               tail_arm=AC.airframe.tail_arm * d(floats(1.0, 1.5)))
+
+
+def _v_airframe_fields(d):
+    frame = _airframe(d)
+    return {f.name: getattr(frame, f.name) for f in dataclasses.fields(us.Airframe)}
+
+
+def _v_condition_fields(d):
+    return {"airspeed": d(floats(30.0, 120.0)), "density": d(floats(0.3, 1.3)),
+            "gravity": d(floats(9.7, 9.9))}
+
+
+def _v_condition_at_altitude(d):
+    speed = d(st.sampled_from(["airspeed", "mach"]))
+    return {"altitude": d(floats(-500.0, 20000.0)),
+            speed: d(floats(30.0, 120.0)) if speed == "airspeed" else d(floats(0.05, 0.8))}
+
+
+def _v_derivative_fields(d):
+    fields = {f.name: getattr(AC.longitudinal, f.name)
+              for f in dataclasses.fields(us.LongitudinalDerivatives)}
+    fields.update(cm_q=d(floats(-25.0, -5.0)), downwash_gradient=d(floats(0.0, 0.9)))
     return fields
+
+
+COMPLETE = us.navion("complete")
+
+
+def _v_from_totals(d):
+    return {"airframe": COMPLETE.airframe, "cl_alpha": d(floats(4.0, 5.5)),
+            "cm_alpha": d(floats(-1.0, -0.3)), "cm_q": d(floats(-15.0, -5.0)),
+            "cl_delta_e": 0.355, "cm_delta_e": -0.923, "cx_alpha": d(floats(-0.1, 0.2)),
+            "cl_q": d(floats(0.0, 5.0)),
+            "tail_lift_slope": d(st.sampled_from([None, 3.91])),
+            "downwash_gradient": d(st.sampled_from([None, 0.45]))}
+
+
+def _v_aerodynamics(d):
+    downwash = d(st.booleans())
+    return {"wing": d(st.booleans()), "tail": d(st.booleans()), "downwash": downwash,
+            "alpha_dot": False if downwash else d(st.booleans())}
+
+
+def _v_model_object(d):
+    aero = d(st.sampled_from(["unsteady", "quasisteady", "quasisteady_alpha_dot"]))
+    return {"aircraft": AC.replace(airspeed=d(floats(40.0, 90.0))), "aerodynamics": aero,
+            "fits": d(st.sampled_from([None, FITS]))}
+
+
+QS_OBJECT = us.LongitudinalModel(AC, "quasisteady")
+US_OBJECT = us.LongitudinalModel(AC, "unsteady", FITS)
+
+
+def _v_statespace_method(d):
+    return {"self": d(st.sampled_from([QS_OBJECT, US_OBJECT])),
+            "outputs": d(st.sampled_from([None, ["q"], ["n_z", "alpha", "eps"]])),
+            "gust": d(st.booleans()), "time_base": d(st.sampled_from(["seconds", "half_chords"])),
+            "name": d(st.sampled_from([None, "model"]))}
+
+
+def _v_with_values(d):
+    keys = d(st.lists(st.sampled_from(["cm_q", "Cmq", "mass", "b", "airspeed"]), unique=True,
+                      max_size=3).filter(lambda k: not {"cm_q", "Cmq"} <= set(k)))
+    return {"self": US_OBJECT, **{k: US_OBJECT.values([k])[k] * d(floats(0.8, 1.2))
+                                  for k in keys}}
+
+
+def _v_builder_method(d):
+    keys = d(st.lists(st.sampled_from(["cm_q", "mass", "CLa_t", "a", "h"]), unique=True,
+                      min_size=1))
+    return {"self": US_OBJECT, "names": keys, "refit": d(st.booleans())}
+
+
+def _v_builder_call(d):
+    builder = d(st.sampled_from([US_OBJECT.builder(["Cmq", "b", "CLa_t"]),
+                                 QS_OBJECT.builder(["Cmq", "mass"])]))
+    keys = d(st.lists(st.sampled_from(list(builder.names)), unique=True))
+    values = builder.model.values(keys)
+    return {"self": builder, "params": {k: v * d(floats(0.8, 1.2)) for k, v in values.items()}}
+
+
+def _v_model_response(d):
+    return {"self": d(st.sampled_from([QS_OBJECT, US_OBJECT])),
+            "output": d(st.sampled_from(["q", "alpha", "CL_t"])), "input": "elevator",
+            "omega": np.geomspace(0.01, 100.0, d(st.integers(1, 30)))}
+
+
+def _v_model_impulse(d):
+    return {"self": d(st.sampled_from([QS_OBJECT, US_OBJECT])),
+            "output": d(st.sampled_from(["q", "alpha"])), "input": "elevator",
+            "timepts": np.linspace(0.0, 3.0, d(st.integers(2, 100)))}
+
+
+def _v_at_altitude(d):
+    return {"self": d(st.sampled_from([AC, COMPLETE])), **_v_condition_at_altitude(d)}
+
+
+def _v_gust_loads(d):
+    return {"aircraft": d(st.sampled_from([AC, COMPLETE])),
+            "gust_velocity": d(floats(1.0, 30.0))}
+
+
+def _method(name):
+    def call(self, **kwargs):
+        return getattr(self, name)(**kwargs)
+    call.__name__ = name
+    return call
 
 
 def _v_long_model(d):
@@ -369,15 +480,14 @@ def _v_long_model(d):
                 "name": d(st.sampled_from([None, "model"])),
                 "outputs": d(st.sampled_from([None, ["q"], ["n_z", "alpha", "eps"]])),
                 "gust": d(st.booleans())}
-    return {"aircraft": ac, "aerodynamics": "unsteady",
-            "unsteady_wing": d(st.booleans()), "unsteady_tail": d(st.booleans()),
-            "unsteady_downwash": d(st.booleans()), "downwash_pole": d(st.booleans()),
-            "fits": FITS, "name": d(st.sampled_from([None, "model"])), "gust": d(st.booleans())}
+    return {"aircraft": ac, "aerodynamics": us.Aerodynamics(**_v_aerodynamics(d)),
+            "fits": FITS, "name": d(st.sampled_from([None, "model"])), "gust": d(st.booleans()),
+            "time_base": d(st.sampled_from(["seconds", "half_chords"]))}
 
 
 def _v_modes(d):
     unsteady = d(st.booleans())
-    return {"sys": US_MODEL if unsteady else QS, "airspeed": AC.airspeed, "chord": AC.wing_chord,
+    return {"sys": US_MODEL if unsteady else QS, "airspeed": AC.condition.airspeed, "chord": AC.airframe.wing_chord,
             "reference": QS if unsteady else d(st.sampled_from([None, QS]))}
 
 
@@ -495,7 +605,7 @@ def _v_read_flight_data(d):
 
 
 def _v_output_error(d):
-    return {"builder": ex.ParameterModel(AC, "quasisteady"),
+    return {"builder": QS_OBJECT.builder(),
             "initial": {k: v * d(floats(0.7, 1.2)) for k, v in TRUE.items()}, "data": DATA,
             "outputs": d(st.sampled_from([None, ["q", "alpha"], ["u", "alpha", "q", "theta"]])),
             "estimate_bias": d(st.sampled_from([False, True, ["q"]])),
@@ -537,38 +647,10 @@ def _v_step_sequence(d):
             "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
 
 
-def _v_parameter_model(d):
-    return {"aircraft": AC, "aerodynamics": d(st.sampled_from(["unsteady", "quasisteady"])),
-            "fits": FITS}
-
-
-def _v_parameter_model_any(d):
-    return {"aircraft": AC, "aerodynamics": d(st.sampled_from(["unsteady", "quasisteady"])),
-            "fits": d(st.sampled_from([None, FITS])), "refit": d(st.booleans())}
-
-
-def _v_parameter_model_any_call(d):
-    builder = us.ParameterModel(AC, d(st.sampled_from(["unsteady", "quasisteady"])), FITS)
-    keys = d(st.lists(st.sampled_from(["wing_lift_slope", "downwash_gradient", "cx_alpha",
-                                       "cm_alpha", "mass", "CLa_t"]
-                                      + (["a", "b", "g", "h"] if builder.aerodynamics ==
-                                         "unsteady" else [])), unique=True))
-    values = builder.values(keys)
-    return {"self": builder,
-            "params": {k: v * d(floats(0.8, 1.2)) if v else d(floats(-0.1, 0.1))
-                       for k, v in values.items()}}
-
-
 def _v_tables_by_outputs(d):
     return {"aircraft": AC, "input_kind": "3211", "seed": d(st.integers(0, 100)), "fits": FITS,
             "output_sets": d(st.sampled_from([None, [("alpha", "q", "a_z")],
                                               [("q", "n_z"), ("u", "theta", "a_x")]]))}
-
-
-def _v_parameter_model_call(d):
-    builder = ex.ParameterModel(AC, d(st.sampled_from(["unsteady", "quasisteady"])), FITS)
-    keys = d(st.lists(st.sampled_from(list(TRUE)), unique=True))
-    return {"self": builder, "params": {k: TRUE[k] * d(floats(0.8, 1.2)) for k in keys}}
 
 
 def _call_parameter_model(self, params):
@@ -684,8 +766,39 @@ REGISTRY = {
     "plunge_tail_lift_model": Entry(us.plunge_tail_lift_model, _v_plunge_model, examples=50),
     "delay_tail_lift": Entry(us.delay_tail_lift, _v_delay),
     "delay_tail_lift_model": Entry(us.delay_tail_lift_model, _v_delay_model),
-    "Aircraft": Entry(us.Aircraft, _v_aircraft_fields, mutable=tuple(
-        f.name for f in dataclasses.fields(us.Aircraft))),
+    "Aircraft": Entry(us.Aircraft, _v_aircraft_parts),
+    "Aircraft.at_altitude": Entry(_method("at_altitude"), _v_at_altitude,
+                                  mutable=("altitude", "airspeed", "mach"),
+                                  may_refuse="a slow or high condition of the complete Navion "
+                                             "needs a trim lift coefficient above any aircraft's"),
+    "Airframe": Entry(us.Airframe, _v_airframe_fields, mutable=tuple(
+        f.name for f in dataclasses.fields(us.Airframe))),
+    "FlightCondition": Entry(us.FlightCondition, _v_condition_fields),
+    "FlightCondition.at_altitude": Entry(us.FlightCondition.at_altitude,
+                                         _v_condition_at_altitude),
+    "LongitudinalDerivatives": Entry(us.LongitudinalDerivatives, _v_derivative_fields,
+                                     mutable=("cm_q", "downwash_gradient", "wing_lift_slope",
+                                              "cx_alpha", "sources")),
+    "LongitudinalDerivatives.from_totals": Entry(us.LongitudinalDerivatives.from_totals,
+                                                 _v_from_totals),
+    "Aerodynamics": Entry(us.Aerodynamics, _v_aerodynamics),
+    "LongitudinalModel": Entry(us.LongitudinalModel, _v_model_object, examples=40),
+    "LongitudinalModel.statespace": Entry(_method("statespace"), _v_statespace_method,
+                                          mutable=("outputs", "gust", "time_base", "name")),
+    "LongitudinalModel.with_values": Entry(_method("with_values"), _v_with_values,
+                                           examples=30, mutable=("cm_q", "Cmq", "mass", "b")),
+    "LongitudinalModel.builder": Entry(_method("builder"), _v_builder_method,
+                                       mutable=("names", "refit")),
+    "LongitudinalModel.frequency_response": Entry(_method("frequency_response"),
+                                                  _v_model_response,
+                                                  mutable=("output", "input", "omega")),
+    "LongitudinalModel.impulse_response": Entry(_method("impulse_response"), _v_model_impulse,
+                                                mutable=("output", "input", "timepts")),
+    "ModelBuilder.__call__": Entry(_call_parameter_model, _v_builder_call, mutable=("params",)),
+    "airplane_lift_slope": Entry(us.airplane_lift_slope, lambda d: {
+        "aircraft": d(st.sampled_from([AC, COMPLETE]))}),
+    "part23_discrete_gust": Entry(us.part23_discrete_gust, _v_gust_loads),
+    "pratt_load_factor": Entry(us.pratt_load_factor, _v_gust_loads),
     "navion": Entry(us.navion, lambda d: {"derivatives": d(st.sampled_from(
         ["paper", "complete"]))}, examples=10),
     "read_aircraft": Entry(us.read_aircraft, _v_read, examples=30),
@@ -732,14 +845,8 @@ REGISTRY = {
     "reference_data.jones_elliptic_wing": Entry(us.jones_elliptic_wing, lambda d: {
         "aspect_ratio": d(st.sampled_from([3, 6, 3.0, 6.0])),
         "chord_basis": d(st.sampled_from(["root", "mean"]))}),
-    "experiment.ParameterModel": Entry(ex.ParameterModel, _v_parameter_model),
-    "ParameterModel": Entry(us.ParameterModel, _v_parameter_model_any, examples=40),
-    "ParameterModel.__call__": Entry(_call_parameter_model, _v_parameter_model_any_call,
-                                     mutable=("params",)),
     "experiment.tables_by_outputs": Entry(ex.tables_by_outputs, _v_tables_by_outputs,
                                           examples=8, valid_share=0.1),
-    "experiment.ParameterModel.__call__": Entry(_call_parameter_model, _v_parameter_model_call,
-                                                mutable=("params",)),
     "experiment.simulate_flight_data": Entry(ex.simulate_flight_data, _v_simulate_flight_data,
                                              examples=50),
     "experiment.estimate_case": Entry(ex.estimate_case, _v_estimate_case, examples=25,
@@ -764,6 +871,9 @@ NOT_CALLED = {
     "ChannelResponse", "ModelComparisonData", "TIME_BASES",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
+    # records the aircraft layer returns, and its builder (made by LongitudinalModel.builder)
+    "LongitudinalTotals", "ModeTable", "ResponsePSD", "TurbulenceRMS", "DiscreteGust",
+    "PrattLoadFactor", "ModelBuilder",
 }
 
 

@@ -28,7 +28,7 @@ from unsteady_ss.aero._gust_penetration import (
 from unsteady_ss.lti._blocks import connect_blocks
 
 NAVION = us.navion()
-GEOMETRY = NAVION.wing_tail_geometry()
+GEOMETRY = NAVION.airframe.wing_tail_geometry()
 
 
 @pytest.mark.parametrize("delay", [0.5, 5.614035087719298, 12.0, 40.0])
@@ -46,9 +46,9 @@ def test_pade_order_is_the_lowest_meeting_the_tolerance(delay):
 def test_pade_delay_in_seconds_against_the_exact_delay():
     fit = fit_pade_delay(GEOMETRY.tail_arm)
     sys = fit.to_statespace(input_name="a", output_name="b", state_prefix="d",
-                            airspeed=NAVION.airspeed, chord=NAVION.wing_chord)
-    tau = NAVION.tail_arm / NAVION.airspeed  # l_t / U [s]
-    omega = np.linspace(0.0, EI_BAND[1] * 2.0 * NAVION.airspeed / NAVION.wing_chord, 500)
+                            airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord)
+    tau = NAVION.airframe.tail_arm / NAVION.condition.airspeed  # l_t / U [s]
+    omega = np.linspace(0.0, EI_BAND[1] * 2.0 * NAVION.condition.airspeed / NAVION.airframe.wing_chord, 500)
     response = np.array([complex(sys(1j * w)) for w in omega])
     assert np.max(np.abs(response - np.exp(-1j * omega * tau))) <= DELAY_RTOL
     assert sys.state_labels == [f"d_{i + 1}" for i in range(fit.order)]
@@ -115,7 +115,7 @@ def test_navion_gust_fit_has_the_stated_structure_and_errors():
 
 def test_gust_blocks_dc_gains():
     fit = fit_gust_penetration(GEOMETRY)
-    u, c, grad = NAVION.airspeed, NAVION.wing_chord, NAVION.downwash_gradient
+    u, c, grad = NAVION.condition.airspeed, NAVION.airframe.wing_chord, NAVION.longitudinal.downwash_gradient
     for unsteady in (True, False):
         blocks = gust_blocks(fit, u, c, grad, unsteady_wing=unsteady, unsteady_tail=unsteady,
                              unsteady_downwash=unsteady)
@@ -183,7 +183,7 @@ def test_gust_downwash_step_against_duhamel_of_the_exact_kernel():
     # the step's Duhamel integral is the kernel itself; a smooth 1 - cos
     # ramp against us.duhamel of the kernel (its pole as a principal value)
     fit = fit_gust_penetration(GEOMETRY)
-    u, c, grad = NAVION.airspeed, NAVION.wing_chord, NAVION.downwash_gradient
+    u, c, grad = NAVION.condition.airspeed, NAVION.airframe.wing_chord, NAVION.longitudinal.downwash_gradient
     sys = connect_blocks(gust_blocks(fit, u, c, grad), ["w_gust"],
                          ["eps_gust", "alpha_gust", "alpha_g_w", "alpha_g_t"], "gust")
     assert abs(sys.D[0, 0]) < 1e-12  # no downwash before the circulation grows

@@ -29,11 +29,11 @@ def test_accelerations_follow_from_the_models_own_state_derivatives(model):
         y = sys.C @ x + sys.D @ u
         i = {k: sys.state_labels.index(k) for k in ("u", "alpha", "q", "theta")}
         scale = max(abs(y[_index(sys, "a_z")]), 1e-12)
-        assert y[_index(sys, "a_x")] == pytest.approx(xdot[i["u"]] + ac.gravity * x[i["theta"]],
+        assert y[_index(sys, "a_x")] == pytest.approx(xdot[i["u"]] + ac.condition.gravity * x[i["theta"]],
                                                       rel=1e-12, abs=1e-15)
         assert y[_index(sys, "a_z")] == pytest.approx(
-            ac.airspeed * (xdot[i["alpha"]] - x[i["q"]]), rel=1e-12, abs=1e-12 * scale)
-        assert y[_index(sys, "n_z")] == pytest.approx(-y[_index(sys, "a_z")] / ac.gravity,
+            ac.condition.airspeed * (xdot[i["alpha"]] - x[i["q"]]), rel=1e-12, abs=1e-12 * scale)
+        assert y[_index(sys, "n_z")] == pytest.approx(-y[_index(sys, "a_z")] / ac.condition.gravity,
                                                       rel=1e-14)
 
 
@@ -46,8 +46,8 @@ def test_accelerations_match_finite_differences_of_a_simulated_response(model):
     elevator = np.radians(1.0) * np.sin(2.0 * t) ** 2
     y = us.simulate(sys.A, sys.B, sys.C, sys.D, elevator[:, None], dt)
     alpha, q, u, theta = (y[:, _index(sys, k)] for k in ("alpha", "q", "u", "theta"))
-    a_z_fd = ac.airspeed * (np.gradient(alpha, dt) - q)
-    a_x_fd = np.gradient(u, dt) + ac.gravity * theta
+    a_z_fd = ac.condition.airspeed * (np.gradient(alpha, dt) - q)
+    a_x_fd = np.gradient(u, dt) + ac.condition.gravity * theta
     inner = slice(5, -5)
     for name, fd in (("a_z", a_z_fd), ("a_x", a_x_fd)):
         got = y[:, _index(sys, name)]

@@ -5,12 +5,17 @@ and slug), the US Standard Atmosphere 1976 table (5000 ft: 0.0020482
 slug/ft^3, 1.0555 kg/m^3), and the paper's Table 1 values as comparisons.
 """
 
-import dataclasses
-
 import numpy as np
 import pytest
 
-from unsteady_ss import NAVION_FILE, Aircraft, isa_density, navion, read_aircraft, write_aircraft
+from pathlib import Path
+
+from unsteady_ss import Aircraft, isa_density, navion, read_aircraft, write_aircraft
+from unsteady_ss.aircraft import FIELD_PARTS
+
+#: Today's Navion file in the flat format 1 (the package's files are format 2 now): the
+#: error tests edit its lines, and format 1 must still be read.
+NAVION_FILE = Path(__file__).with_name("data") / "navion_format1.toml"
 
 FT = 0.3048
 LB = 0.45359237
@@ -28,38 +33,38 @@ def test_isa_density_against_standard_atmosphere_table():
 
 def test_navion_values_and_units():
     ac = navion()
-    assert ac.mass == pytest.approx(2750 * LB, rel=1e-12)
-    assert ac.pitch_inertia == pytest.approx(3000 * SLUG * FT**2, rel=1e-9)
-    assert ac.wing_area == pytest.approx(184 * FT**2, rel=1e-12)
-    assert ac.airspeed == pytest.approx(240 * FT, rel=1e-12)
-    assert ac.density == pytest.approx(isa_density(5000 * FT), rel=1e-12)
+    assert ac.airframe.mass == pytest.approx(2750 * LB, rel=1e-12)
+    assert ac.airframe.pitch_inertia == pytest.approx(3000 * SLUG * FT**2, rel=1e-9)
+    assert ac.airframe.wing_area == pytest.approx(184 * FT**2, rel=1e-12)
+    assert ac.condition.airspeed == pytest.approx(240 * FT, rel=1e-12)
+    assert ac.condition.density == pytest.approx(isa_density(5000 * FT), rel=1e-12)
     # The paper's Table 1 "true" values (comparisons, kept in the data file)
-    assert (ac.tail_lift_slope, ac.cm_q, ac.cz_delta_e, ac.cm_delta_e) == (3.88, -18.10, -0.51, -1.42)
-    assert ac.wing_aspect_ratio == pytest.approx(33.4**2 / 184)
-    assert ac.tail_span == pytest.approx(np.sqrt(4 * 43) * FT)
+    assert (ac.longitudinal.tail_lift_slope, ac.longitudinal.cm_q, ac.longitudinal.cz_delta_e, ac.longitudinal.cm_delta_e) == (3.88, -18.10, -0.51, -1.42)
+    assert ac.airframe.wing_aspect_ratio == pytest.approx(33.4**2 / 184)
+    assert ac.airframe.tail_span == pytest.approx(np.sqrt(4 * 43) * FT)
     assert ac.trim_lift_coefficient == pytest.approx(0.2534, abs=5e-4)
-    geo = ac.wing_tail_geometry()
+    geo = ac.airframe.wing_tail_geometry()
     assert geo.tail_arm == pytest.approx(16 / (5.7 / 2))
     assert geo.chord_ratio == pytest.approx(5.7 / (43 / np.sqrt(4 * 43)))
 
 
 def test_navion_every_value_has_a_source():
     ac = navion()
-    for f in dataclasses.fields(Aircraft):
-        if f.name in ("name", "sources", "cx_u", "cz_u", "cm_u", "cm_alpha", "cz_q", "x0",
-                      "wake_speed_ratio", "gravity", "density", "lift_coefficient",
-                      "drag_coefficient", "thrust_speed_exponent"):
+    for key in FIELD_PARTS:
+        if key in ("name", "cx_u", "cz_u", "cm_u", "cm_alpha", "cz_q", "x0",
+                   "wake_speed_ratio", "gravity", "density", "lift_coefficient",
+                   "drag_coefficient", "thrust_speed_exponent"):
             continue
-        assert ac.source(f.name), f"{f.name} has no source"
+        assert ac.source(key), f"{key} has no source"
     assert "Table 1" in ac.source("cm_q")
 
 
 def test_navion_complete_every_value_has_a_source():
     ac = navion("complete")
-    for f in dataclasses.fields(Aircraft):
-        if f.name in ("name", "sources", "x0", "wake_speed_ratio", "gravity", "density"):
+    for key in FIELD_PARTS:
+        if key in ("name", "x0", "wake_speed_ratio", "gravity", "density"):
             continue
-        assert ac.source(f.name), f"{f.name} has no source"
+        assert ac.source(key), f"{key} has no source"
     assert "App. B" in ac.source("drag_coefficient")
 
 
@@ -112,8 +117,8 @@ def test_toml_values_in_other_units(tmp_path):
     path = tmp_path / "u.toml"
     path.write_text(lines)
     ac = read_aircraft(path)
-    assert ac.airspeed == pytest.approx(240 * FT, rel=1e-5)
-    assert ac.cz_delta_e == pytest.approx(-0.51, rel=1e-4)
+    assert ac.condition.airspeed == pytest.approx(240 * FT, rel=1e-5)
+    assert ac.longitudinal.cz_delta_e == pytest.approx(-0.51, rel=1e-4)
 
 
 @pytest.mark.parametrize(
@@ -127,19 +132,24 @@ def test_toml_values_in_other_units(tmp_path):
      ({"cm_q": np.inf}, ValueError, r"cm_q must be finite"),
      ({"cm_q": "x"}, TypeError, r"cm_q must be a real number"),
      ({"name": ""}, TypeError, r"name must be a nonempty string"),
-     ({"sources": (("nonsense", "x"),)}, ValueError, r"unknown field 'nonsense'")],
+     ({"sources": 1}, TypeError, r"sources must be \(field, text\) pairs")],
 )
 def test_aircraft_validation_names_the_field(navion_aircraft, change, error, match):
     with pytest.raises(error, match=match):
         navion_aircraft.replace(**change)
 
 
+def test_part_sources_name_their_own_fields(navion_aircraft):
+    with pytest.raises(ValueError, match=r"unknown field 'nonsense'"):
+        navion_aircraft.airframe.replace(sources=(("nonsense", "x"),))
+    with pytest.raises(ValueError, match=r"unknown field 'cm_q' \(the fields of Airframe"):
+        navion_aircraft.airframe.replace(sources=(("cm_q", "x"),))
+
+
 def test_aircraft_at_altitude(navion_aircraft):
-    base = navion_aircraft
-    fields = {f.name: getattr(base, f.name) for f in dataclasses.fields(Aircraft)
-              if f.name not in ("density", "altitude")}
-    ac = Aircraft.at_altitude(1524.0, **fields)
-    assert ac.density == pytest.approx(isa_density(1524.0)) and ac.altitude == 1524.0
+    ac = navion_aircraft.at_altitude(1524.0, navion_aircraft.condition.airspeed)
+    assert ac.condition.density == pytest.approx(isa_density(1524.0)) and ac.condition.altitude == 1524.0
+    assert isinstance(ac, Aircraft) and ac.airframe is navion_aircraft.airframe
 
 
 def test_toml_needs_units_and_consistent_density(tmp_path):

@@ -57,4 +57,4 @@ def test_longitudinal_model_over_random_aircraft_is_stable_with_documented_dc_ga
     # Eq. 23 at final values: eps = d eps/d alpha * alpha
     i_a, i_e = quasi.output_labels.index("alpha"), quasi.output_labels.index("eps")
     g = np.asarray(unsteady(low))
-    assert complex(g[i_e, 0] / g[i_a, 0]) == pytest.approx(ac.downwash_gradient, rel=1e-6)
+    assert complex(g[i_e, 0] / g[i_a, 0]) == pytest.approx(ac.longitudinal.downwash_gradient, rel=1e-6)

@@ -9,7 +9,8 @@ from scipy.linalg import expm
 
 import unsteady_ss as us
 from unsteady_ss.aircraft import _analysis as analysis
-from unsteady_ss.aircraft._longitudinal import AERODYNAMICS
+from unsteady_ss.aircraft import _responses as responses
+from unsteady_ss.aircraft import AERODYNAMICS
 from unsteady_ss.paper import _records as records
 from unsteady_ss.paper import figures
 
@@ -66,32 +67,28 @@ def test_compare_models_results_go_to_pandas_and_plot(comparison):
     plt.close("all")
 
 
-def _third_model(aircraft, aerodynamics="unsteady", **options):
-    """A stand-in for a third entry of AERODYNAMICS: the unsteady model without wing lag."""
-    if aerodynamics == "third":
-        return us.longitudinal_model(aircraft, "unsteady", unsteady_wing=False,
-                                     fits=options["fits"], name=f"{aircraft.name} third")
-    return us.longitudinal_model(aircraft, aerodynamics, **options)
+#: A further variant: the unsteady model without its wing lag.
+THIRD = us.Aerodynamics(wing=False)
 
 
-def test_a_further_model_flows_through_records_and_json(monkeypatch):
-    monkeypatch.setattr(analysis, "AERODYNAMICS", (*AERODYNAMICS, "third"))
-    monkeypatch.setattr(analysis, "longitudinal_model", _third_model)
-    data = us.compare_models(us.navion(), omega=OMEGA, timepts=TIME)
-    assert list(data.models) == [*AERODYNAMICS, "third"]
-    third = data["third"]
+def test_a_further_model_flows_through_records_and_json():
+    data = us.compare_models(us.navion(), omega=OMEGA, timepts=TIME,
+                             aerodynamics=[*AERODYNAMICS, THIRD])
+    assert list(data.models) == [*AERODYNAMICS, THIRD.name] and THIRD.name == \
+        "unsteady (tail, downwash)"
+    third = data[THIRD.name]
     assert third.nstates == data["unsteady"].nstates - data["unsteady"].sys.state_labels.count(
         "CL_w_lag1") - data["unsteady"].sys.state_labels.count("CL_w_lag2")
     # The third model's modes are named against the quasi-steady model too.
     assert any(m.name == "short period" for m in third.modes)
     record = figures.ModelComparison.from_compare_models(data)
-    assert list(record.models) == [*AERODYNAMICS, "third"]
+    assert list(record.models) == [*AERODYNAMICS, THIRD.name]
     doc = records.to_json(record)
-    assert list(doc["models"]) == [*AERODYNAMICS, "third"]
+    assert list(doc["models"]) == [*AERODYNAMICS, THIRD.name]
     schema = records.json_schema(figures.ModelComparison)
     assert records.validate(doc, schema, strict=True) == []
-    assert doc["models"]["third"]["nstates"] == third.nstates
-    assert np.allclose(doc["models"]["third"]["magnitude"], third.magnitude, rtol=1e-15)
+    assert doc["models"][THIRD.name]["nstates"] == third.nstates
+    assert np.allclose(doc["models"][THIRD.name]["magnitude"], third.magnitude, rtol=1e-15)
 
 
 def test_the_channel_helpers_refuse_a_half_chord_model():
@@ -126,12 +123,12 @@ def test_compare_models_passes_gust_to_every_model_and_reads_the_gust_dc_gain(gu
         assert "w_gust" in entry.sys.input_labels, key
         # steady updraft w: the aircraft settles at its trim angle of attack to the air,
         # so its body alpha changes by -w/U (and no steady pitch rate): alpha/w -> -1/U
-        assert entry.dc_gain["alpha"] == pytest.approx(-1.0 / ac.airspeed, rel=1e-6), key
+        assert entry.dc_gain["alpha"] == pytest.approx(-1.0 / ac.condition.airspeed, rel=1e-6), key
         assert abs(entry.dc_gain["q"]) < 1e-12
         # the modes are the aircraft's: the same as without the gust input
         plain = us.longitudinal_model(ac, key)
         assert len(entry.modes) == len(us.modes_table(
-            plain, airspeed=ac.airspeed, chord=ac.wing_chord,
+            plain, airspeed=ac.condition.airspeed, chord=ac.airframe.wing_chord,
             reference=us.longitudinal_model(ac, "quasisteady")))
 
 
@@ -161,26 +158,30 @@ def test_compare_models_outputs_reach_every_model():
 
 def test_check_model_and_signal_index_refuse_with_the_argument_named():
     seconds = us.longitudinal_model(us.navion(), "quasisteady", gust=True)
-    assert analysis.check_analysis_model(seconds) is seconds
-    with pytest.raises(TypeError, match=r"model must be a control.StateSpace; got ndarray"):
-        analysis.check_analysis_model(np.eye(2), "model")
+    assert analysis.analysis_system(seconds) is seconds
+    with pytest.raises(TypeError, match=r"model must be a LongitudinalModel or a "
+                                        r"control.StateSpace; got ndarray"):
+        analysis.analysis_system(np.eye(2), "model")
     discrete = control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1)
     with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.1"):
-        analysis.check_analysis_model(discrete)
+        analysis.analysis_system(discrete)
     half = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
-        analysis.check_analysis_model(half)
+        analysis.analysis_system(half)
+    # a model's own state space (with the gust input when asked)
+    model = us.LongitudinalModel(us.navion(), "quasisteady")
+    assert analysis.analysis_system(model, gust=True).input_labels == ["elevator", "w_gust"]
     # Reference: the signal lists python-control keeps.
     for kind, labels in (("input", seconds.input_labels), ("output", seconds.output_labels)):
         for k, label in enumerate(labels):
-            assert analysis.signal_index(seconds, label, kind) == k
+            assert responses.signal_index(seconds, label, kind) == k
     with pytest.raises(TypeError, match=r"outputs must be a signal name \(str\); got int"):
-        analysis.signal_index(seconds, 3, "output", "outputs")
+        responses.signal_index(seconds, 3, "output", "outputs")
     with pytest.raises(ValueError, match=r"input must be one of \['elevator', 'w_gust'\]; "
                                          r"got 'q'"):
-        analysis.signal_index(seconds, "q", "input")
+        responses.signal_index(seconds, "q", "input")
     with pytest.raises(ValueError, match="kind"):
-        analysis.signal_index(seconds, "q", "state")
+        responses.signal_index(seconds, "q", "state")
 
 
 def _direct_response(sys, i, j, omega):
@@ -255,7 +256,7 @@ def test_compare_models_builds_no_copy_of_the_whole_model(monkeypatch):
 
     def spy(*args, **kwargs):
         model = ss(*args, **kwargs)
-        if inspect.currentframe().f_back.f_globals["__name__"] == analysis.__name__:
+        if inspect.currentframe().f_back.f_globals["__name__"] == responses.__name__:
             built.append((model.noutputs, model.ninputs))
         return model
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft._longitudinal import AERODYNAMICS, alpha_dot_derivatives
+from unsteady_ss.aircraft import AERODYNAMICS, alpha_dot_derivatives
 
 COMPLETE = us.navion("complete")
 FITS = us.fit_aerodynamics(COMPLETE)
@@ -25,15 +25,15 @@ NELSON_PHUGOID = -0.017 + 0.213j
 
 
 def _model(ac, aerodynamics, **kw):
-    fits = FITS if aerodynamics == "unsteady" and ac.wing_tail_geometry() == \
-        COMPLETE.wing_tail_geometry() else None
+    fits = FITS if aerodynamics == "unsteady" and ac.airframe.wing_tail_geometry() == \
+        COMPLETE.airframe.wing_tail_geometry() else None
     return us.longitudinal_model(ac, aerodynamics, fits=fits, **kw)
 
 
 def _modes(ac, aerodynamics):
     sys = _model(ac, aerodynamics)
     ref = us.longitudinal_model(ac, "quasisteady") if sys.nstates > 4 else None
-    table = us.modes_table(sys, airspeed=ac.airspeed, chord=ac.wing_chord, reference=ref)
+    table = us.modes_table(sys, airspeed=ac.condition.airspeed, chord=ac.airframe.wing_chord, reference=ref)
     return {m.name: m for m in table}
 
 
@@ -43,27 +43,27 @@ def _nelson_matrix(ac, alpha_dot):
     2 C_D0) QS/(m u0)), with Z_wdot, M_wdot of the tail's downwash lag
     (Ch. 3) when `alpha_dot`; Etkin & Reid's closed form of the w-row divided
     by (1 - Z_wdot)."""
-    u0, c, qs = ac.airspeed, ac.wing_chord, ac.dynamic_pressure * ac.wing_area
-    vh = ac.tail_arm * ac.tail_area / (c * ac.wing_area)
-    tail = ac.tail_lift_slope * (1.0 - ac.downwash_gradient)
-    cl_a = ac.wing_lift_slope + ac.tail_area / ac.wing_area * tail
-    cm_a = ac.cm_alpha - vh * tail
-    m, iy = ac.mass, ac.pitch_inertia
-    cl_ad = 2 * vh * ac.tail_lift_slope * ac.downwash_gradient if alpha_dot else 0.0
-    cm_ad = -cl_ad * ac.tail_arm / c
-    assert ac.thrust_speed_exponent == 0.0
-    xu = -(-ac.cx_u + 2 * ac.drag_coefficient) * qs / (m * u0)
-    xw = ac.cx_alpha * qs / (m * u0)  # Nelson's -(C_Da - C_L0) QS/(m u0), C_xa = C_L0 - C_Da
-    zu = -(-ac.cz_u + 2 * ac.lift_coefficient) * qs / (m * u0)
-    zw = -(cl_a + ac.drag_coefficient) * qs / (m * u0)
-    zq = ac.cz_q * c / (2 * u0) * qs / m
+    u0, c, qs = ac.condition.airspeed, ac.airframe.wing_chord, ac.condition.dynamic_pressure * ac.airframe.wing_area
+    vh = ac.airframe.tail_arm * ac.airframe.tail_area / (c * ac.airframe.wing_area)
+    tail = ac.longitudinal.tail_lift_slope * (1.0 - ac.longitudinal.downwash_gradient)
+    cl_a = ac.longitudinal.wing_lift_slope + ac.airframe.tail_area / ac.airframe.wing_area * tail
+    cm_a = ac.longitudinal.cm_alpha - vh * tail
+    m, iy = ac.airframe.mass, ac.airframe.pitch_inertia
+    cl_ad = 2 * vh * ac.longitudinal.tail_lift_slope * ac.longitudinal.downwash_gradient if alpha_dot else 0.0
+    cm_ad = -cl_ad * ac.airframe.tail_arm / c
+    assert ac.longitudinal.thrust_speed_exponent == 0.0
+    xu = -(-ac.longitudinal.cx_u + 2 * ac.longitudinal.drag_coefficient) * qs / (m * u0)
+    xw = ac.longitudinal.cx_alpha * qs / (m * u0)  # Nelson's -(C_Da - C_L0) QS/(m u0), C_xa = C_L0 - C_Da
+    zu = -(-ac.longitudinal.cz_u + 2 * ac.longitudinal.lift_coefficient) * qs / (m * u0)
+    zw = -(cl_a + ac.longitudinal.drag_coefficient) * qs / (m * u0)
+    zq = ac.longitudinal.cz_q * c / (2 * u0) * qs / m
     zwd = -cl_ad * c / (2 * u0) * qs / (m * u0)
-    mu = ac.cm_u * qs * c / (u0 * iy)
+    mu = ac.longitudinal.cm_u * qs * c / (u0 * iy)
     mw = cm_a * qs * c / (u0 * iy)
     mwd = cm_ad * c / (2 * u0) * qs * c / (u0 * iy)
-    mq = ac.cm_q * c / (2 * u0) * qs * c / iy
-    zde, mde = ac.cz_delta_e * qs / m, ac.cm_delta_e * qs * c / iy
-    g = ac.gravity
+    mq = ac.longitudinal.cm_q * c / (2 * u0) * qs * c / iy
+    zde, mde = ac.longitudinal.cz_delta_e * qs / m, ac.longitudinal.cm_delta_e * qs * c / iy
+    g = ac.condition.gravity
     zrow = np.array([zu, zw, u0 + zq, 0.0]) / (1 - zwd)  # w' (1 - Z_wdot) = ...
     a_w = np.array([[xu, xw, 0, -g], zrow,
                     [mu, mw, mq, 0] + mwd * zrow, [0, 0, 1, 0]])
@@ -87,15 +87,15 @@ def test_thrust_speed_exponent_constant_power():
     # gains -C_D0 QS/(m u0): X_u = -(C_Du + 3 C_D0) QS/(m u0).
     ac = COMPLETE.replace(thrust_speed_exponent=-1.0)
     sys = us.longitudinal_model(ac, "quasisteady")
-    qs = ac.dynamic_pressure * ac.wing_area
-    assert sys.A[0, 0] == pytest.approx(-3 * ac.drag_coefficient * qs / (ac.mass * ac.airspeed),
+    qs = ac.condition.dynamic_pressure * ac.airframe.wing_area
+    assert sys.A[0, 0] == pytest.approx(-3 * ac.longitudinal.drag_coefficient * qs / (ac.airframe.mass * ac.condition.airspeed),
                                         rel=1e-12)
 
 
 def test_paper_preset_keeps_eq_18_24():
     # navion() has none of the complete terms: the two integrators remain.
     ac = us.navion()
-    assert (ac.lift_coefficient, ac.drag_coefficient, ac.cx_u, ac.cz_u) == (0, 0, 0, 0)
+    assert (ac.longitudinal.lift_coefficient, ac.longitudinal.drag_coefficient, ac.longitudinal.cx_u, ac.longitudinal.cz_u) == (0, 0, 0, 0)
     eig = np.linalg.eigvals(us.longitudinal_model(ac, "quasisteady").A)
     assert np.sum(np.abs(eig) < 1e-9) == 2
 
@@ -136,14 +136,14 @@ def test_complete_model_dcgain_is_the_trim_derivative(aerodynamics):
     # (C_zu - 2 C_L0) u/U + C_za alpha + C_zde de = 0.
     ac = COMPLETE
     sys = _model(ac, aerodynamics)
-    vh = ac.tail_arm * ac.tail_area / (ac.wing_chord * ac.wing_area)
-    tail = ac.tail_lift_slope * (1 - ac.downwash_gradient)
-    cm_a = ac.cm_alpha - vh * tail
-    cz_a = -(ac.wing_lift_slope + ac.tail_area / ac.wing_area * tail + ac.drag_coefficient)
+    vh = ac.airframe.tail_arm * ac.airframe.tail_area / (ac.airframe.wing_chord * ac.airframe.wing_area)
+    tail = ac.longitudinal.tail_lift_slope * (1 - ac.longitudinal.downwash_gradient)
+    cm_a = ac.longitudinal.cm_alpha - vh * tail
+    cz_a = -(ac.longitudinal.wing_lift_slope + ac.airframe.tail_area / ac.airframe.wing_area * tail + ac.longitudinal.drag_coefficient)
     dc = dict(zip(sys.output_labels, np.ravel(control.dcgain(sys)), strict=True))
-    alpha = -ac.cm_delta_e / cm_a
+    alpha = -ac.longitudinal.cm_delta_e / cm_a
     assert dc["alpha"] == pytest.approx(alpha, rel=1e-9)
-    u = -(cz_a * alpha + ac.cz_delta_e) / (ac.cz_u - 2 * ac.lift_coefficient) * ac.airspeed
+    u = -(cz_a * alpha + ac.longitudinal.cz_delta_e) / (ac.longitudinal.cz_u - 2 * ac.longitudinal.lift_coefficient) * ac.condition.airspeed
     assert dc["u"] == pytest.approx(u, rel=1e-9)
     assert dc["q"] == pytest.approx(0.0, abs=1e-9)
 
@@ -164,10 +164,10 @@ def test_alpha_dot_derivatives_against_the_dimensional_formula():
     # its moment -l_t times it; divided by q S (c/(2U)) and q S c (c/(2U)).
     for ac in (us.navion(), COMPLETE):
         cz_ad, cm_ad = alpha_dot_derivatives(ac)
-        lift = ac.tail_area * ac.tail_lift_slope * ac.downwash_gradient * ac.tail_arm
-        assert cz_ad == pytest.approx(-2 * lift / (ac.wing_area * ac.wing_chord), rel=1e-12)
-        assert cm_ad == pytest.approx(-2 * lift * ac.tail_arm
-                                      / (ac.wing_area * ac.wing_chord**2), rel=1e-12)
+        lift = ac.airframe.tail_area * ac.longitudinal.tail_lift_slope * ac.longitudinal.downwash_gradient * ac.airframe.tail_arm
+        assert cz_ad == pytest.approx(-2 * lift / (ac.airframe.wing_area * ac.airframe.wing_chord), rel=1e-12)
+        assert cm_ad == pytest.approx(-2 * lift * ac.airframe.tail_arm
+                                      / (ac.airframe.wing_area * ac.airframe.wing_chord**2), rel=1e-12)
     # The complete Navion: V_H = 0.65599, a_t = 3.91, l_t/c = 2.807: -6.48
     # (Nelson's App. B tabulates -4.36 for C_malphadot).
     assert alpha_dot_derivatives(COMPLETE)[1] == pytest.approx(-6.4798, abs=1e-3)
@@ -177,12 +177,12 @@ def test_alpha_dot_outputs_carry_the_lagged_downwash():
     # eps = (d eps/d alpha)(alpha - tau alpha'), tau = l_t/U, at every frequency.
     ac = us.navion()
     sys = us.longitudinal_model(ac, "quasisteady_alpha_dot")
-    tau = ac.tail_arm / ac.airspeed
+    tau = ac.airframe.tail_arm / ac.condition.airspeed
     for omega in (0.3, 3.0, 30.0):
         h = dict(zip(sys.output_labels, np.ravel(sys(1j * omega)), strict=True))
-        expected = ac.downwash_gradient * (1 - 1j * omega * tau)
+        expected = ac.longitudinal.downwash_gradient * (1 - 1j * omega * tau)
         assert h["eps"] / h["alpha"] == pytest.approx(expected, rel=1e-10)
-        tail = ac.tail_lift_slope * (1 - expected)
+        tail = ac.longitudinal.tail_lift_slope * (1 - expected)
         assert h["CL_t"] / h["alpha"] == pytest.approx(tail, rel=1e-10)
 
 
@@ -230,11 +230,11 @@ def test_complete_navion_totals_are_nelsons():
     # quasi-steady totals are Nelson's (1998) App. B C_La = 4.44, C_ma = -0.683
     # (to the file's 4-5 digits).
     ac = COMPLETE
-    vh = ac.tail_arm * ac.tail_area / (ac.wing_chord * ac.wing_area)
-    tail = ac.tail_lift_slope * (1 - ac.downwash_gradient)
-    assert ac.wing_lift_slope + ac.tail_area / ac.wing_area * tail == pytest.approx(4.44, abs=1e-4)
-    assert ac.cm_alpha - vh * tail == pytest.approx(-0.683, abs=1e-4)
-    assert ac.trim_lift_coefficient == pytest.approx(ac.lift_coefficient, rel=0.02)
+    vh = ac.airframe.tail_arm * ac.airframe.tail_area / (ac.airframe.wing_chord * ac.airframe.wing_area)
+    tail = ac.longitudinal.tail_lift_slope * (1 - ac.longitudinal.downwash_gradient)
+    assert ac.longitudinal.wing_lift_slope + ac.airframe.tail_area / ac.airframe.wing_area * tail == pytest.approx(4.44, abs=1e-4)
+    assert ac.longitudinal.cm_alpha - vh * tail == pytest.approx(-0.683, abs=1e-4)
+    assert ac.trim_lift_coefficient == pytest.approx(ac.longitudinal.lift_coefficient, rel=0.02)
 
 
 def test_complete_navion_toml_round_trip(tmp_path):

@@ -40,6 +40,6 @@ def test_a_geometry_the_one_lag_downwash_cannot_follow_warns_on_every_call(chang
     with pytest.warns(us.FitQualityWarning):  # the kept fits warn too
         us.fit_aerodynamics(ac)
     assert issubclass(us.FitQualityWarning, UserWarning)
-    geometry = ac.wing_tail_geometry()
+    geometry = ac.airframe.wing_tail_geometry()
     independent = _downwash_error(fits, geometry, 30.0)
     assert independent > FIT_WARNING_ERROR  # the warning is not a false alarm

@@ -67,21 +67,21 @@ def test_first_order_lag_rms_in_dryden_turbulence_closed_form(time_constant, met
     r = time_constant * AIRSPEED / LENGTH
     exact = SIGMA * np.sqrt((r + 2.0) / (2.0 * (1.0 + r) ** 2))
     rms = turbulence_rms(first_order_lag(time_constant), SIGMA, LENGTH, AIRSPEED,
-                         method=method)
+                         method=method).rms
     assert rms["y"] == pytest.approx(exact, rel=1e-10)
 
 
 def test_rms_of_the_gust_itself_is_sigma_for_both_spectra():
     gain = control.ss([], [], [], [[1.0]], inputs=["w_gust"], outputs=["w"], dt=0)
     for model in ("dryden", "von_karman"):
-        rms = turbulence_rms(gain, SIGMA, LENGTH, AIRSPEED, model=model, method="quadrature")
+        rms = turbulence_rms(gain, SIGMA, LENGTH, AIRSPEED, model=model, method="quadrature").rms
         assert rms["w"] == pytest.approx(SIGMA, rel=1e-7)
 
 
 def test_wing_gust_model_rms_two_ways_agree(kussner_fit):
     sys = wing_gust_model(kussner_fit.model)
-    a = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, method="lyapunov")["CL"]
-    b = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, method="quadrature")["CL"]
+    a = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, method="lyapunov").rms["CL"]
+    b = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, method="quadrature").rms["CL"]
     assert a == pytest.approx(b, rel=1e-9)
     # gust alleviation: below the quasi-steady a sigma / U
     assert 0.5 * LIFT_SLOPE * SIGMA / AIRSPEED < a < LIFT_SLOPE * SIGMA / AIRSPEED
@@ -90,13 +90,13 @@ def test_wing_gust_model_rms_two_ways_agree(kussner_fit):
 def test_response_psd_is_h_squared_phi_and_integrates_to_the_rms(kussner_fit):
     sys = wing_gust_model(kussner_fit.model)
     omega = np.array([0.0, 0.1, 1.0, 30.0])
-    psd = response_psd(sys, omega, SIGMA, LENGTH, AIRSPEED)["CL"]
+    psd = response_psd(sys, omega, SIGMA, LENGTH, AIRSPEED).psd["CL"]
     h = np.array([complex(np.asarray(sys(1j * w)).ravel()[0]) for w in omega])
     np.testing.assert_allclose(psd, np.abs(h) ** 2 * turbulence_psd(omega, SIGMA, LENGTH,
                                                                      AIRSPEED), rtol=1e-12)
-    var, _ = integrate.quad(lambda w: response_psd(sys, [w], SIGMA, LENGTH, AIRSPEED)["CL"][0],
+    var, _ = integrate.quad(lambda w: response_psd(sys, [w], SIGMA, LENGTH, AIRSPEED).psd["CL"][0],
                             0.0, np.inf, limit=500)
-    assert np.sqrt(var) == pytest.approx(turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED)["CL"],
+    assert np.sqrt(var) == pytest.approx(turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED).rms["CL"],
                                          rel=1e-7)
 
 
@@ -105,12 +105,12 @@ def test_lyapunov_leaves_out_unobserved_integrators_and_refuses_observed_ones():
     a = [[-2.0, 0.0], [1.0, 0.0]]
     sys = control.ss(a, [[2.0], [0.0]], [[1.0, 0.0], [0.0, 1.0]], [[0.0], [0.0]],
                      inputs=["w_gust"], outputs=["x", "z"], states=["x", "z"])
-    rms = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs=["x"])
+    rms = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs=["x"]).rms
     assert rms["x"] == pytest.approx(turbulence_rms(first_order_lag(0.5), SIGMA, LENGTH,
-                                                    AIRSPEED)["y"], rel=1e-12)
+                                                    AIRSPEED).rms["y"], rel=1e-12)
     for method in ("lyapunov", "quadrature"):
         with pytest.raises(ValueError, match="stable"):
-            turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="z", method=method)
+            turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="z", method=method).rms
 
 
 def test_one_minus_cosine_gust_shape():
@@ -174,9 +174,9 @@ def test_turbulence_scales_medium_altitude_table_and_transition():
     (lambda: turbulence_scales(-1.0, "light"), "altitude"),
     (lambda: turbulence_scales(1e5, "light"), "altitude"),
     (lambda: turbulence_scales(100.0, "extreme"), "severity"),
-    (lambda: turbulence_rms(first_order_lag(1.0), 1.0, 1.0, 1.0, outputs="q"), "outputs"),
-    (lambda: turbulence_rms(first_order_lag(1.0), 1.0, 1.0, 1.0, input="elevator"), "input"),
-    (lambda: turbulence_rms(first_order_lag(1.0), 1.0, 1.0, 1.0, method="mc"), "method"),
+    (lambda: turbulence_rms(first_order_lag(1.0), 1.0, 1.0, 1.0, outputs="q").rms, "outputs"),
+    (lambda: turbulence_rms(first_order_lag(1.0), 1.0, 1.0, 1.0, input="elevator").rms, "input"),
+    (lambda: turbulence_rms(first_order_lag(1.0), 1.0, 1.0, 1.0, method="mc").rms, "method"),
     (lambda: discrete_gust_response(first_order_lag(1.0), [0.0, 0.1, 0.3], 1.0, 1.0, 1.0),
      "timepts"),
     (lambda: one_minus_cosine_gust([0.0], 1.0, 0.0, 1.0), "gust_length"),
@@ -192,7 +192,7 @@ def navion_gust():
 
 
 def test_model_records_its_airspeed_through_pickle(navion_gust):
-    assert navion_gust.airspeed == navion().airspeed  # 240 ft/s = 73.152 m/s
+    assert navion_gust.airspeed == navion().condition.airspeed  # 240 ft/s = 73.152 m/s
     back = pickle.loads(pickle.dumps(navion_gust))
     assert back.airspeed == navion_gust.airspeed and back.time_base == "seconds"
 
@@ -200,8 +200,8 @@ def test_model_records_its_airspeed_through_pickle(navion_gust):
 def test_gust_analyses_refuse_an_airspeed_other_than_the_models(navion_gust):
     u = navion_gust.airspeed
     t = np.linspace(0.0, 2.0, 2001)
-    calls = [lambda v: turbulence_rms(navion_gust, SIGMA, LENGTH, v),
-             lambda v: response_psd(navion_gust, [0.5, 2.0], SIGMA, LENGTH, v),
+    calls = [lambda v: turbulence_rms(navion_gust, SIGMA, LENGTH, v).rms,
+             lambda v: response_psd(navion_gust, [0.5, 2.0], SIGMA, LENGTH, v).psd,
              lambda v: discrete_gust_response(navion_gust, t, 5.0, 30.0, v)]
     for call in calls:
         with pytest.raises(ValueError, match=r"airspeed = 100.0 m/s is not the airspeed the "
@@ -210,16 +210,16 @@ def test_gust_analyses_refuse_an_airspeed_other_than_the_models(navion_gust):
         with pytest.raises(ValueError, match="airspeed"):
             call(u * (1 + 1e-7))
     # rounding passes; None is the model's airspeed (the same numbers as giving it)
-    assert turbulence_rms(navion_gust, SIGMA, LENGTH, u * (1 + 1e-12)) == pytest.approx(
-        turbulence_rms(navion_gust, SIGMA, LENGTH), rel=1e-9)
-    np.testing.assert_array_equal(response_psd(navion_gust, [0.5, 2.0], SIGMA, LENGTH)["n_z"],
-                                  response_psd(navion_gust, [0.5, 2.0], SIGMA, LENGTH, u)["n_z"])
+    assert turbulence_rms(navion_gust, SIGMA, LENGTH, u * (1 + 1e-12)).rms == pytest.approx(
+        turbulence_rms(navion_gust, SIGMA, LENGTH).rms, rel=1e-9)
+    np.testing.assert_array_equal(response_psd(navion_gust, [0.5, 2.0], SIGMA, LENGTH).psd["n_z"],
+                                  response_psd(navion_gust, [0.5, 2.0], SIGMA, LENGTH, u).psd["n_z"])
     assert discrete_gust_response(navion_gust, t, 5.0, 30.0).peaks == \
         discrete_gust_response(navion_gust, t, 5.0, 30.0, u).peaks
     # a model that records no airspeed needs one, and takes any
     with pytest.raises(ValueError, match="airspeed must be given"):
-        turbulence_rms(first_order_lag(1.0), SIGMA, LENGTH)
-    assert turbulence_rms(first_order_lag(1.0), SIGMA, LENGTH, 123.0)["y"] > 0
+        turbulence_rms(first_order_lag(1.0), SIGMA, LENGTH).rms
+    assert turbulence_rms(first_order_lag(1.0), SIGMA, LENGTH, 123.0).rms["y"] > 0
 
 
 def test_discrete_gust_response_refuses_timepts_too_coarse_for_the_gust():
@@ -237,8 +237,8 @@ def test_still_air_above_the_light_turbulence_curve_gives_zero_response(navion_g
     assert scales.sigma == 0.0
     for method in ("lyapunov", "quadrature"):
         assert turbulence_rms(navion_gust, scales.sigma, scales.length_scale,
-                              method=method) == {"q": 0.0, "n_z": 0.0}
-    np.testing.assert_array_equal(response_psd(navion_gust, [0.1, 1.0], 0.0, LENGTH)["q"], 0.0)
+                              method=method).rms == {"q": 0.0, "n_z": 0.0}
+    np.testing.assert_array_equal(response_psd(navion_gust, [0.1, 1.0], 0.0, LENGTH).psd["q"], 0.0)
 
 
 @pytest.mark.parametrize("analysis", ["psd", "rms", "discrete"])
@@ -250,8 +250,8 @@ def test_a_model_in_half_chord_time_is_refused(kussner_fit, analysis):
     """
     half = kussner_fit.model.to_statespace(output_name="CL", input_name="w_gust",
                                            time_base="half_chords")
-    calls = {"psd": lambda: response_psd(half, [1.0], SIGMA, LENGTH, AIRSPEED),
-             "rms": lambda: turbulence_rms(half, SIGMA, LENGTH, AIRSPEED),
+    calls = {"psd": lambda: response_psd(half, [1.0], SIGMA, LENGTH, AIRSPEED).psd,
+             "rms": lambda: turbulence_rms(half, SIGMA, LENGTH, AIRSPEED).rms,
              "discrete": lambda: discrete_gust_response(half, np.linspace(0, 1, 11), 1.0, 30.0,
                                                         AIRSPEED)}
     with pytest.raises(ValueError, match="half-chord time"):
@@ -265,8 +265,8 @@ def test_gust_analyses_check_models_and_signals_as_the_channel_helpers_do(navion
     :func:`unsteady_ss.frequency_response_data` for the same model or input.
     """
     t = np.linspace(0.0, 1.0, 101)
-    calls = [lambda s, **kw: response_psd(s, [1.0], SIGMA, LENGTH, AIRSPEED, **kw),
-             lambda s, **kw: turbulence_rms(s, SIGMA, LENGTH, AIRSPEED, **kw),
+    calls = [lambda s, **kw: response_psd(s, [1.0], SIGMA, LENGTH, AIRSPEED, **kw).psd,
+             lambda s, **kw: turbulence_rms(s, SIGMA, LENGTH, AIRSPEED, **kw).rms,
              lambda s, **kw: discrete_gust_response(s, t, 1.0, 30.0, AIRSPEED, **kw)]
     half = first_order_lag(1.0)
     half.time_base = "half_chords"
@@ -309,14 +309,14 @@ def test_turbulence_rms_refuses_an_unstable_output_alike_by_both_methods():
         messages = set()
         for method in ("lyapunov", "quadrature"):
             with pytest.raises(ValueError, match=f"outputs: '{bad}' sees a mode") as info:
-                turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs=outputs, method=method)
+                turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs=outputs, method=method).rms
             messages.add(str(info.value))
         assert len(messages) == 1
     # x alone sees only the stable lag: both methods, the closed form of the lag (T = 0.5 s)
     r = 0.5 * AIRSPEED / LENGTH
     for method in ("lyapunov", "quadrature"):
-        assert turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="x", method=method)["x"] \
+        assert turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="x", method=method).rms["x"] \
             == pytest.approx(SIGMA * np.sqrt((r + 2.0) / (2.0 * (1.0 + r) ** 2)), rel=1e-10)
         # still air: every output at rest, the unstable ones too (the two methods differed)
-        assert turbulence_rms(sys, 0.0, LENGTH, AIRSPEED, method=method) == \
+        assert turbulence_rms(sys, 0.0, LENGTH, AIRSPEED, method=method).rms == \
             {"x": 0.0, "z": 0.0, "v": 0.0}

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft import _handling as handling
-from unsteady_ss.aircraft._longitudinal import AERODYNAMICS
+from unsteady_ss.aircraft import _model as model_module
+from unsteady_ss.aircraft import AERODYNAMICS
 
 PAPER = us.navion()
 COMPLETE = us.navion("complete")
@@ -24,17 +24,17 @@ FITS = {"paper": us.fit_aerodynamics(PAPER), "complete": us.fit_aerodynamics(COM
 
 def _derivatives(ac, alpha_dot):
     """Dimensional short-period derivatives [1/s, 1/s^2] of the quasi-steady model."""
-    u0, c, qs = ac.airspeed, ac.wing_chord, ac.dynamic_pressure * ac.wing_area
-    vh = ac.tail_arm * ac.tail_area / (c * ac.wing_area)
-    tail = ac.tail_lift_slope * (1 - ac.downwash_gradient)
-    cz_a = -(ac.wing_lift_slope + ac.tail_area / ac.wing_area * tail + ac.drag_coefficient)
-    cm_a = ac.cm_alpha - vh * tail
-    cl_ad = 2 * vh * ac.tail_lift_slope * ac.downwash_gradient if alpha_dot else 0.0
-    k_z, k_m = qs / (ac.mass * u0), qs * c / ac.pitch_inertia
-    return {"za": k_z * cz_a, "zq": k_z * ac.cz_q * c / (2 * u0), "zde": k_z * ac.cz_delta_e,
+    u0, c, qs = ac.condition.airspeed, ac.airframe.wing_chord, ac.condition.dynamic_pressure * ac.airframe.wing_area
+    vh = ac.airframe.tail_arm * ac.airframe.tail_area / (c * ac.airframe.wing_area)
+    tail = ac.longitudinal.tail_lift_slope * (1 - ac.longitudinal.downwash_gradient)
+    cz_a = -(ac.longitudinal.wing_lift_slope + ac.airframe.tail_area / ac.airframe.wing_area * tail + ac.longitudinal.drag_coefficient)
+    cm_a = ac.longitudinal.cm_alpha - vh * tail
+    cl_ad = 2 * vh * ac.longitudinal.tail_lift_slope * ac.longitudinal.downwash_gradient if alpha_dot else 0.0
+    k_z, k_m = qs / (ac.airframe.mass * u0), qs * c / ac.airframe.pitch_inertia
+    return {"za": k_z * cz_a, "zq": k_z * ac.longitudinal.cz_q * c / (2 * u0), "zde": k_z * ac.longitudinal.cz_delta_e,
             "zad": -k_z * cl_ad * c / (2 * u0), "ma": k_m * cm_a,
-            "mq": k_m * ac.cm_q * c / (2 * u0), "mde": k_m * ac.cm_delta_e,
-            "mad": -k_m * cl_ad * ac.tail_arm / c * c / (2 * u0)}
+            "mq": k_m * ac.longitudinal.cm_q * c / (2 * u0), "mde": k_m * ac.longitudinal.cm_delta_e,
+            "mad": -k_m * cl_ad * ac.airframe.tail_arm / c * c / (2 * u0)}
 
 
 def _two_state(ac, alpha_dot):
@@ -86,7 +86,7 @@ def test_handling_qualities(preset, aerodynamics):
     d = _derivatives(ac, False)
     lhs = np.array([[1 + d["zq"], d["zde"]], [d["mq"], d["mde"]]])
     q, _ = np.linalg.solve(lhs, [-d["za"], -d["ma"]])
-    assert hq.n_alpha == pytest.approx(ac.airspeed * q / ac.gravity, rel=1e-9)
+    assert hq.n_alpha == pytest.approx(ac.condition.airspeed * q / ac.condition.gravity, rel=1e-9)
     assert hq.cap == pytest.approx(hq.frequency**2 / hq.n_alpha, rel=1e-12)
     if aerodynamics != "unsteady":
         eig = np.linalg.eigvals(_two_state(ac, aerodynamics != "quasisteady")[0])
@@ -118,7 +118,7 @@ def test_fits_are_checked_as_longitudinal_model_checks_them():
     Fits made for another wing-tail geometry were ignored by the quasi-steady
     options here (silently); they are refused as by ``longitudinal_model``.
     """
-    longer = dataclasses.replace(PAPER, tail_arm=1.2 * PAPER.tail_arm)
+    longer = PAPER.replace(tail_arm=1.2 * PAPER.airframe.tail_arm)
     other = us.fit_aerodynamics(longer)
     for aerodynamics in AERODYNAMICS:
         for bad, kind in ((other, ValueError), ("fits", TypeError)):
@@ -143,21 +143,21 @@ def test_alpha_dot_recovery_builds_each_model_once(monkeypatch):
 
     The numbers are the same either way (checked above against the
     two-state approximation); the rebuild shows only in the models built,
-    so the calls of ``longitudinal_model`` are recorded.
+    so the state spaces the models build are recorded.
     """
     built = []
-    build = handling.longitudinal_model
+    build = model_module.build_statespace
 
-    def spy(aircraft, aerodynamics, **options):
-        built.append(aerodynamics)
-        return build(aircraft, aerodynamics, **options)
+    def spy(aircraft, aerodynamics, *args, **options):
+        built.append(aerodynamics.name)
+        return build(aircraft, aerodynamics, *args, **options)
 
-    monkeypatch.setattr(handling, "longitudinal_model", spy)
+    monkeypatch.setattr(model_module, "build_statespace", spy)
     rec = us.alpha_dot_recovery(PAPER, fits=FITS["paper"])
     assert sorted(built) == sorted(AERODYNAMICS)
     # the unsteady short period, named via the quasi-steady twin (with every output)
     modes = us.modes_table(us.longitudinal_model(PAPER, "unsteady", fits=FITS["paper"]),
-                           airspeed=PAPER.airspeed, chord=PAPER.wing_chord,
+                           airspeed=PAPER.condition.airspeed, chord=PAPER.airframe.wing_chord,
                            reference=us.longitudinal_model(PAPER, "quasisteady"))
     sp = next(m for m in modes if m.name == "short period")
     assert rec.values["short period frequency"]["unsteady"] == sp.natural_frequency
@@ -176,10 +176,10 @@ def test_short_period_model_refuses_discrete_time_and_keeps_the_time_base():
     with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.05"):
         us.short_period_model(control.c2d(full, 0.05))
     sp = us.short_period_model(full)
-    assert us.time_base_of(sp) == "seconds" and sp.airspeed == COMPLETE.airspeed
+    assert us.time_base_of(sp) == "seconds" and sp.airspeed == COMPLETE.condition.airspeed
     # the recorded airspeed reaches the gust analyses; reference: the model with it given
-    assert us.turbulence_rms(sp, 2.0, 500.0, outputs="q") == us.turbulence_rms(
-        sp, 2.0, 500.0, COMPLETE.airspeed, outputs="q")
+    assert us.turbulence_rms(sp, 2.0, 500.0, outputs="q").rms == us.turbulence_rms(
+        sp, 2.0, 500.0, COMPLETE.condition.airspeed, outputs="q").rms
     half = control.ss(full.A, full.B, full.C, full.D, states=full.state_labels,
                       inputs=full.input_labels, outputs=full.output_labels)
     half.time_base = "half_chords"  # as the package's factories record it

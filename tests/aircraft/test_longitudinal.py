@@ -10,6 +10,7 @@ import control
 import numpy as np
 import pytest
 
+import unsteady_ss as us
 from unsteady_ss import (
     ExponentialModel,
     SingularIndicial,
@@ -24,13 +25,13 @@ from unsteady_ss import (
 
 def _hand_alpha_q(ac):
     """Z_alpha, M_alpha, M_q, Z_de, M_de from Eq. 19-20, 23-24 at final values."""
-    kz = ac.density * ac.airspeed * ac.wing_area / (2 * ac.mass)
-    km = ac.density * ac.airspeed**2 * ac.wing_area * ac.wing_chord / (2 * ac.pitch_inertia)
-    tail = ac.tail_lift_slope * (1 - ac.downwash_gradient)
-    z_a = -kz * (ac.wing_lift_slope + ac.tail_area / ac.wing_area * tail)
-    m_a = -km * ac.tail_arm * ac.tail_area / (ac.wing_chord * ac.wing_area) * tail
-    m_q = km * ac.cm_q * ac.wing_chord / (2 * ac.airspeed)
-    return z_a, m_a, m_q, kz * ac.cz_delta_e, km * ac.cm_delta_e
+    kz = ac.condition.density * ac.condition.airspeed * ac.airframe.wing_area / (2 * ac.airframe.mass)
+    km = ac.condition.density * ac.condition.airspeed**2 * ac.airframe.wing_area * ac.airframe.wing_chord / (2 * ac.airframe.pitch_inertia)
+    tail = ac.longitudinal.tail_lift_slope * (1 - ac.longitudinal.downwash_gradient)
+    z_a = -kz * (ac.longitudinal.wing_lift_slope + ac.airframe.tail_area / ac.airframe.wing_area * tail)
+    m_a = -km * ac.airframe.tail_arm * ac.airframe.tail_area / (ac.airframe.wing_chord * ac.airframe.wing_area) * tail
+    m_q = km * ac.longitudinal.cm_q * ac.airframe.wing_chord / (2 * ac.condition.airspeed)
+    return z_a, m_a, m_q, kz * ac.longitudinal.cz_delta_e, km * ac.longitudinal.cm_delta_e
 
 
 def test_quasisteady_model_matches_hand_derivation(navion_aircraft, navion_quasisteady):
@@ -38,13 +39,13 @@ def test_quasisteady_model_matches_hand_derivation(navion_aircraft, navion_quasi
     a = navion_quasisteady.A
     assert a[1, 1] == pytest.approx(z_a, rel=1e-12) and a[1, 2] == pytest.approx(1.0)
     assert a[2, 1] == pytest.approx(m_a, rel=1e-12) and a[2, 2] == pytest.approx(m_q, rel=1e-12)
-    assert a[0, 3] == pytest.approx(-navion_aircraft.gravity) and a[3, 2] == 1.0
+    assert a[0, 3] == pytest.approx(-navion_aircraft.condition.gravity) and a[3, 2] == 1.0
     b = navion_quasisteady.B
     assert b[1, 0] == pytest.approx(z_de) and b[2, 0] == pytest.approx(m_de)
     # short period of the 2x2 alpha-q system = the model's oscillatory pair
     sp = np.linalg.eigvals([[z_a, 1.0], [m_a, m_q]])
-    modes = {m.name: m for m in modes_table(navion_quasisteady, airspeed=navion_aircraft.airspeed,
-                                            chord=navion_aircraft.wing_chord)}
+    modes = {m.name: m for m in modes_table(navion_quasisteady, airspeed=navion_aircraft.condition.airspeed,
+                                            chord=navion_aircraft.airframe.wing_chord)}
     assert modes["short period"].eigenvalue == pytest.approx(sp[np.argmax(sp.imag)], rel=1e-10)
 
 
@@ -91,7 +92,7 @@ def test_unsteady_model_agrees_with_independent_duhamel_integration(
     # discretisation remain: measured 0.07 %.
     c = navion_fits.constants
     kernels = {"wing": navion_fits.wing, "tail": ExponentialModel(1.0, [c.a], [c.b]),
-               "downwash": c.downwash_model(navion_aircraft.wing_tail_geometry().tail_arm)}
+               "downwash": c.downwash_model(navion_aircraft.airframe.wing_tail_geometry().tail_arm)}
     fitted = integrate_longitudinal(navion_aircraft, t, pulse, kernels=kernels)
     assert np.max(np.abs(q_ss - fitted.states["q"])) / peak < 0.002
 
@@ -111,17 +112,18 @@ def test_duhamel_integration_with_steady_kernels_is_the_quasisteady_model(navion
 
 def test_switching_every_unsteady_element_off_gives_the_quasisteady_model(
         navion_aircraft, navion_fits, navion_quasisteady):
-    sys = longitudinal_model(navion_aircraft, unsteady_wing=False, unsteady_tail=False,
-                             unsteady_downwash=False, fits=navion_fits)
+    sys = longitudinal_model(navion_aircraft, us.Aerodynamics(wing=False, tail=False,
+                                                              downwash=False), fits=navion_fits)
     omega = np.geomspace(0.1, 50, 40)
     assert np.allclose(np.asarray(sys(1j * omega))[:4],
                        np.asarray(navion_quasisteady(1j * omega))[:4], rtol=1e-10)
-    no_pole = longitudinal_model(navion_aircraft, downwash_pole=False, fits=navion_fits)
+    no_pole = longitudinal_model(navion_aircraft, us.Aerodynamics(downwash_pole=False),
+                                 fits=navion_fits)
     assert not any(label.startswith("ei_") for label in no_pole.state_labels)
 
 
 def test_unsteady_model_modes_table(navion_aircraft, navion_quasisteady, navion_unsteady):
-    units = {"airspeed": navion_aircraft.airspeed, "chord": navion_aircraft.wing_chord}
+    units = {"airspeed": navion_aircraft.condition.airspeed, "chord": navion_aircraft.airframe.wing_chord}
     modes = modes_table(navion_unsteady, **units, reference=navion_quasisteady)
     names = [m.name for m in modes]
     assert names.count("short period") == 1
@@ -136,7 +138,7 @@ def test_unsteady_model_modes_table(navion_aircraft, navion_quasisteady, navion_
 def test_phugoid_appears_with_speed_derivatives(navion_aircraft):
     ac = navion_aircraft.replace(cx_u=-0.1, cz_u=-0.5)
     sys = longitudinal_model(ac, "quasisteady")
-    names = [m.name for m in modes_table(sys, airspeed=ac.airspeed, chord=ac.wing_chord)]
+    names = [m.name for m in modes_table(sys, airspeed=ac.condition.airspeed, chord=ac.airframe.wing_chord)]
     assert "phugoid" in names and "short period" in names
     assert np.all(sys.poles().real < 0)
 
@@ -166,11 +168,11 @@ def test_compare_models_fig6_data(navion_aircraft, navion_fits, navion_unsteady)
 
 
 def test_model_arguments_are_checked(navion_aircraft):
-    with pytest.raises(ValueError, match="aerodynamics must be one of"):
+    with pytest.raises(ValueError, match="aerodynamics must be an Aerodynamics or one of"):
         longitudinal_model(navion_aircraft, "steady")
     with pytest.raises(TypeError, match="aircraft must be an Aircraft"):
         longitudinal_model({"mass": 1.0})
-    with pytest.raises(TypeError, match="apply only when the model fits its own aerodynamics"):
+    with pytest.raises(TypeError, match="wing_terms"):  # fit options are fit_aerodynamics'
         longitudinal_model(navion_aircraft, "quasisteady", wing_terms=3)
     t = np.linspace(0, 1, 11)
     with pytest.raises(ValueError, match="timepts must be uniformly spaced"):
@@ -182,12 +184,12 @@ def test_model_arguments_are_checked(navion_aircraft):
 def test_modes_table_of_a_model_with_lag_states_needs_its_reference(navion_aircraft,
                                                                     navion_unsteady):
     with pytest.raises(ValueError, match="give reference="):
-        modes_table(navion_unsteady, airspeed=navion_aircraft.airspeed,
-                    chord=navion_aircraft.wing_chord)
+        modes_table(navion_unsteady, airspeed=navion_aircraft.condition.airspeed,
+                    chord=navion_aircraft.airframe.wing_chord)
 
 
 def test_fits_of_another_geometry_are_refused(navion_aircraft, navion_fits):
-    other = navion_aircraft.replace(tail_arm=1.6 * navion_aircraft.tail_arm)
+    other = navion_aircraft.replace(tail_arm=1.6 * navion_aircraft.airframe.tail_arm)
     with pytest.raises(ValueError, match="fits were made for another wing-tail geometry"):
         longitudinal_model(other, fits=navion_fits)
     with pytest.raises(TypeError, match="fits must be AerodynamicFits"):
@@ -207,7 +209,7 @@ def test_fits_are_kept_per_geometry_and_handed_out_as_copies(monkeypatch):
     fit = longitudinal.fit_exponentials
     monkeypatch.setattr(longitudinal, "fit_exponentials",
                         lambda *a, **k: runs.append(1) or fit(*a, **k))
-    ac = navion().replace(tail_arm=1.0137 * navion().tail_arm)  # a geometry no other test uses
+    ac = navion().replace(tail_arm=1.0137 * navion().airframe.tail_arm)  # a geometry no other test uses
     first = fit_aerodynamics(ac)
     assert len(runs) == 1
     second = fit_aerodynamics(ac)
@@ -216,6 +218,6 @@ def test_fits_are_kept_per_geometry_and_handed_out_as_copies(monkeypatch):
     assert np.array_equal(second.wing.rates, first.wing.rates)
     second.constants_errors.clear()
     assert fit_aerodynamics(ac).constants_errors == first.constants_errors
-    other = fit_aerodynamics(ac.replace(tail_arm=1.01 * ac.tail_arm))
+    other = fit_aerodynamics(ac.replace(tail_arm=1.01 * ac.airframe.tail_arm))
     assert len(runs) == 2
     assert other.constants != first.constants

@@ -17,7 +17,7 @@ def test_modes_table_refuses_a_half_chord_model():
     half = us.JONES_WAGNER.to_statespace(time_base="half_chords")
     assert us.time_base_of(half) == "half_chords"
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
-        us.modes_table(half, airspeed=ac.airspeed, chord=ac.wing_chord)
+        us.modes_table(half, airspeed=ac.condition.airspeed, chord=ac.airframe.wing_chord)
     with pytest.raises(ValueError, match="reference runs in half-chord time"):
-        us.modes_table(us.longitudinal_model(ac, "quasisteady"), airspeed=ac.airspeed,
-                       chord=ac.wing_chord, reference=half)
+        us.modes_table(us.longitudinal_model(ac, "quasisteady"), airspeed=ac.condition.airspeed,
+                       chord=ac.airframe.wing_chord, reference=half)

@@ -1,4 +1,4 @@
-"""Mach number: ``Aircraft.at_altitude(mach=...)``, ``mach`` in TOML files, the warning.
+"""Mach number: ``aircraft.at_altitude(altitude, mach=...)``, ``mach`` in TOML files, the warning.
 
 References: the speed of sound of the U.S. Standard Atmosphere 1976
 (NOAA-S/T 76-1562; ICAO Doc 7488/3 gives the same): 1097.1 ft/s at 5000 ft
@@ -8,7 +8,6 @@ hydrostatic law ``rho = rho_11 exp(-g0 (H - 11000)/(R T))`` (USSA 1976
 Eq. 33b) above it; the 0.3 limit is that of issue 13 (incompressible theory).
 """
 
-import dataclasses
 import math
 import warnings
 
@@ -28,19 +27,13 @@ RHO_11_KM = 0.363918
 FL400 = 40000 * FT
 
 
-def _fields(aircraft):
-    """The fields of `aircraft` that at_altitude does not set."""
-    return {f.name: getattr(aircraft, f.name) for f in dataclasses.fields(Aircraft)
-            if f.name not in ("density", "altitude", "airspeed", "sources")}
-
-
 def _jet(navion, mach):
-    """The Navion's geometry at 40,000 ft and `mach` (a Learjet-like flight condition)."""
-    return Aircraft.at_altitude(FL400, mach=mach, **_fields(navion))
+    """The Navion's airframe at 40,000 ft and `mach` (a Learjet-like flight condition)."""
+    return navion.at_altitude(FL400, mach=mach)
 
 
 def test_navion_mach_number_is_0_22_and_its_model_does_not_warn(navion_aircraft):
-    assert navion_aircraft.mach == pytest.approx(240.0 / A_5000_FT, rel=1e-4)
+    assert navion_aircraft.condition.mach == pytest.approx(240.0 / A_5000_FT, rel=1e-4)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         longitudinal_model(navion_aircraft, "quasisteady")
@@ -49,22 +42,26 @@ def test_navion_mach_number_is_0_22_and_its_model_does_not_warn(navion_aircraft)
 
 def test_at_altitude_with_a_mach_number(navion_aircraft):
     jet = _jet(navion_aircraft, 0.75)
-    assert jet.airspeed == pytest.approx(0.75 * A_TROPOPAUSE, rel=1e-5)
-    assert jet.mach == pytest.approx(0.75, rel=1e-12)
-    assert jet.altitude == FL400
+    assert jet.condition.airspeed == pytest.approx(0.75 * A_TROPOPAUSE, rel=1e-5)
+    assert jet.condition.mach == pytest.approx(0.75, rel=1e-12)
+    assert jet.condition.altitude == FL400
     rho = RHO_11_KM * math.exp(-9.80665 * (FL400 - 11000.0) / (287.05287 * 216.65))
-    assert jet.density == pytest.approx(rho, rel=1e-5)
+    assert jet.condition.density == pytest.approx(rho, rel=1e-5)
 
 
 def test_at_altitude_with_an_airspeed_is_unchanged(navion_aircraft):
-    ac = Aircraft.at_altitude(1524.0, airspeed=73.152, **_fields(navion_aircraft))
-    assert ac.airspeed == 73.152 and ac.density == us.isa_density(1524.0)
+    ac = navion_aircraft.at_altitude(1524.0, airspeed=73.152)
+    assert ac.airframe is navion_aircraft.airframe  # the airframe is kept, not checked again
+    assert ac == navion_aircraft
+    cond = us.FlightCondition.at_altitude(1524.0, 73.152)
+    assert navion_aircraft.at(cond).condition == cond
+    assert ac.condition.airspeed == 73.152 and ac.condition.density == us.isa_density(1524.0)
 
 
 @pytest.mark.parametrize("speeds", [{}, {"airspeed": 200.0, "mach": 0.7}])
 def test_at_altitude_needs_exactly_one_of_airspeed_and_mach(navion_aircraft, speeds):
     with pytest.raises(ValueError, match=r"exactly one of airspeed and mach"):
-        Aircraft.at_altitude(FL400, **speeds, **_fields(navion_aircraft))
+        navion_aircraft.at_altitude(FL400, **speeds)
 
 
 @pytest.mark.parametrize("mach, error, match", [
@@ -80,7 +77,7 @@ def test_bad_mach_is_refused_naming_it(navion_aircraft, mach, error, match):
 
 def test_mach_is_none_without_altitude(navion_aircraft):
     ac = navion_aircraft.replace(altitude=None, airspeed=250.0)
-    assert ac.mach is None
+    assert ac.condition.mach is None
     longitudinal_model(ac, "quasisteady")  # no warning: the Mach number is unknown
 
 
@@ -121,8 +118,8 @@ def test_toml_mach_with_altitude(tmp_path):
                     encoding="utf-8")
     ac = us.read_aircraft(path)
     # 5000 ft: a = 1097.1 ft/s (USSA 1976 English table)
-    assert ac.airspeed == pytest.approx(0.7 * A_5000_FT * FT, rel=1e-4)
-    assert ac.mach == pytest.approx(0.7, rel=1e-12)
+    assert ac.condition.airspeed == pytest.approx(0.7 * A_5000_FT * FT, rel=1e-4)
+    assert ac.condition.mach == pytest.approx(0.7, rel=1e-12)
     assert "mach = 0.7" in ac.source("airspeed") and "cruise" in ac.source("airspeed")
     again = tmp_path / "again.toml"
     us.write_aircraft(ac, again)  # written with its airspeed in m/s
@@ -132,11 +129,12 @@ def test_toml_mach_with_altitude(tmp_path):
 def test_toml_mach_as_a_bare_number(tmp_path):
     path = tmp_path / "bare.toml"
     path.write_text(_navion_text("mach = 0.2"), encoding="utf-8")
-    assert us.read_aircraft(path).mach == pytest.approx(0.2, rel=1e-12)
+    assert us.read_aircraft(path).condition.mach == pytest.approx(0.2, rel=1e-12)
 
 
 def test_toml_mach_with_airspeed_is_refused(tmp_path):
-    text = us.NAVION_FILE.read_text(encoding="utf-8") + "mach = 0.22\n"
+    text = us.NAVION_FILE.read_text(encoding="utf-8").replace("[condition]\n",
+                                                             "[condition]\nmach = 0.22\n")
     path = tmp_path / "both.toml"
     path.write_text(text, encoding="utf-8")
     with pytest.raises(ValueError, match=r"both\.toml: give airspeed or mach, not both"):

@@ -11,8 +11,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.aero._indicial import SingularIndicial
-from unsteady_ss.aircraft._aircraft import plausible
-from unsteady_ss.aircraft._gust_model import gust_inputs
+from unsteady_ss.aircraft import plausible
 from unsteady_ss.lti._exponential import ExponentialModel
 
 COMPLETE = us.navion("complete")
@@ -50,7 +49,7 @@ def test_duhamel_integration_agrees_with_the_unsteady_complete_model():
     fits = us.fit_aerodynamics(COMPLETE)
     c = fits.constants
     kernels = {"wing": fits.wing, "tail": ExponentialModel(1.0, [c.a], [c.b]),
-               "downwash": c.downwash_model(COMPLETE.wing_tail_geometry().tail_arm)}
+               "downwash": c.downwash_model(COMPLETE.airframe.wing_tail_geometry().tail_arm)}
     t = np.linspace(0.0, 4.0, 2001)
     pulse = np.where((t > 0) & (t <= 0.1), np.radians(1.0), 0.0)
     sim = us.integrate_longitudinal(COMPLETE, t, pulse, kernels=kernels)
@@ -69,10 +68,10 @@ def test_modes_table_refuses_a_discrete_time_model():
     # were classified as modes (a "short period" of damping -0.999).
     discrete = control.c2d(QUASI, 0.01)
     with pytest.raises(ValueError, match="sys must be a continuous-time model"):
-        us.modes_table(discrete, airspeed=NAVION.airspeed, chord=NAVION.wing_chord)
+        us.modes_table(discrete, airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord)
     unsteady = us.longitudinal_model(NAVION, "unsteady")
     with pytest.raises(ValueError, match="reference must be a continuous-time model"):
-        us.modes_table(unsteady, airspeed=NAVION.airspeed, chord=NAVION.wing_chord,
+        us.modes_table(unsteady, airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord,
                        reference=discrete)
 
 
@@ -80,18 +79,18 @@ def test_modes_table_refuses_an_airspeed_other_than_the_models():
     # An airspeed in ft/s (240 for 73.15 m/s) scaled the eigenvectors wrongly
     # without a word; the model records the airspeed it was built at.
     with pytest.raises(ValueError, match="airspeed = 240.0 m/s is not the airspeed"):
-        us.modes_table(QUASI, airspeed=240.0, chord=NAVION.wing_chord)
+        us.modes_table(QUASI, airspeed=240.0, chord=NAVION.airframe.wing_chord)
     other = us.longitudinal_model(NAVION.replace(airspeed=60.0), "quasisteady")
     unsteady = us.longitudinal_model(NAVION, "unsteady")
     with pytest.raises(ValueError, match="not the airspeed the model was built at"):
-        us.modes_table(unsteady, airspeed=NAVION.airspeed, chord=NAVION.wing_chord,
+        us.modes_table(unsteady, airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord,
                        reference=other)
     # The recorded one passes, and a hand-made model (no record) too.
-    names = [m.name for m in us.modes_table(QUASI, airspeed=NAVION.airspeed,
-                                            chord=NAVION.wing_chord)]
+    names = [m.name for m in us.modes_table(QUASI, airspeed=NAVION.condition.airspeed,
+                                            chord=NAVION.airframe.wing_chord)]
     assert names.count("short period") == 1
     bare = control.ss(QUASI.A, QUASI.B, QUASI.C, QUASI.D, states=list(QUASI.state_labels))
-    assert len(us.modes_table(bare, airspeed=NAVION.airspeed, chord=NAVION.wing_chord)) == 3
+    assert len(us.modes_table(bare, airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord)) == 3
 
 
 def test_a_field_given_two_sources_is_refused():
@@ -128,20 +127,20 @@ def test_a_utf8_file_with_a_byte_order_mark_reads(tmp_path):
     assert dict(back.sources) == dict(NAVION.sources)
 
 
-def test_parameter_model_refuses_fits_of_another_geometry_at_once():
+def test_builder_refuses_fits_of_another_geometry_at_once():
     # The fits were kept, values(["a", ...]) gave the other geometry's lag
     # constants as this model's, and only each build failed.
     other = us.fit_aerodynamics(NAVION.replace(tail_arm=6.0))
     for aerodynamics in ("unsteady", "quasisteady"):
         with pytest.raises(ValueError, match="fits were made for another wing-tail geometry"):
-            us.ParameterModel(NAVION, aerodynamics, fits=other)
+            us.LongitudinalModel(NAVION, aerodynamics, fits=other)
 
 
-@pytest.mark.parametrize("params", [{"mass": COMPLETE.mass * 1.1},
-                                    {"mass": COMPLETE.mass * 0.97},
+@pytest.mark.parametrize("params", [{"mass": COMPLETE.airframe.mass * 1.1},
+                                    {"mass": COMPLETE.airframe.mass * 0.97},
                                     {"density": 1.1}, {"airspeed": 50.0},
-                                    {"wing_area": COMPLETE.wing_area * 1.08}])
-def test_parameter_model_keeps_the_trim_lift_with_mass_density_airspeed(params):
+                                    {"wing_area": COMPLETE.airframe.wing_area * 1.08}])
+def test_builder_keeps_the_trim_lift_with_mass_density_airspeed(params):
     # lift_coefficient stayed at the aircraft's 0.41 when the estimator moved
     # the mass, density, airspeed or wing area: within 5 % of m g/(q S) the
     # model was linearised about untrimmed flight (its -2 C_L0 u/U term wrong
@@ -150,18 +149,20 @@ def test_parameter_model_keeps_the_trim_lift_with_mass_density_airspeed(params):
     # alpha' row's u entry, (rho U S/2m)(C_zu - 2 C_L0)/U with C_zu = 0 for
     # the complete Navion (Nelson 1998, App. B), is -2 r g/U^2 whatever the
     # mass, density and wing area; r = 0.41 / (m g/(q S)) of the aircraft.
-    assert COMPLETE.cz_u == 0.0
-    ratio = COMPLETE.lift_coefficient / COMPLETE.trim_lift_coefficient
-    sys = us.ParameterModel(COMPLETE, "quasisteady")(params)
-    airspeed = params.get("airspeed", COMPLETE.airspeed)
-    expected = -2.0 * ratio * COMPLETE.gravity / airspeed**2
+    assert COMPLETE.longitudinal.cz_u == 0.0
+    ratio = COMPLETE.longitudinal.lift_coefficient / COMPLETE.trim_lift_coefficient
+    sys = us.LongitudinalModel(COMPLETE, "quasisteady").builder(list(params))(params)
+    airspeed = params.get("airspeed", COMPLETE.condition.airspeed)
+    expected = -2.0 * ratio * COMPLETE.condition.gravity / airspeed**2
     assert sys.A[1, 0] == pytest.approx(expected, rel=1e-12)
     # Beyond any aircraft's trim lift, the parameters that led there are named.
-    with pytest.raises(ValueError, match=r"params \{'airspeed': 10.0\} give the trim lift"):
-        us.ParameterModel(COMPLETE, "quasisteady")({"airspeed": 10.0})
+    with pytest.raises(ValueError, match=r"\{'airspeed': 10.0\} give the trim lift"):
+        us.LongitudinalModel(COMPLETE, "quasisteady").builder(["airspeed"])({"airspeed": 10.0})
+    with pytest.raises(ValueError, match=r"\{'airspeed': 10.0\} give the trim lift"):
+        COMPLETE.replace(airspeed=10.0)  # the same rule for the aircraft itself
     # An aircraft without the trim terms is left as it is.
-    assert us.ParameterModel(NAVION, "quasisteady")(
-        {"mass": NAVION.mass * 1.3}).A[1, 0] == 0.0
+    assert us.LongitudinalModel(NAVION, "quasisteady").builder(["mass"])(
+        {"mass": NAVION.airframe.mass * 1.3}).A[1, 0] == 0.0
 
 
 def test_plausible_names_an_unknown_key():
@@ -172,23 +173,23 @@ def test_plausible_names_an_unknown_key():
 
 
 @pytest.mark.parametrize("kwargs, error, match", [
-    ({"quasi": "False"}, TypeError, "quasi must be True or False"),
-    ({"quasi": 0}, TypeError, "quasi must be True or False"),
-    ({"switches": (True, True, True)}, TypeError, "switches must be a tuple of 4 booleans"),
-    ({"switches": (True, "no", True, True)}, TypeError, r"switches\[1\] \(unsteady_tail\)"),
+    ({"gust": "False"}, TypeError, "gust must be True or False"),
+    ({"gust": 0}, TypeError, "gust must be True or False"),
+    ({"aerodynamics": (True, True, True)}, ValueError, "aerodynamics must be an Aerodynamics"),
+    ({"aerodynamics": "False"}, ValueError, "aerodynamics must be an Aerodynamics"),
 ])
 def test_gust_options_that_are_not_booleans_are_refused(kwargs, error, match):
     # quasi="False" is truthy: add_gust built the quasi-steady gust blocks
-    # without a word; three switches raised "not enough values to unpack".
-    options = {"quasi": False, "switches": (True, True, True, True)} | kwargs
-    for gust in (True, False):
-        with pytest.raises(error, match=match):
-            gust_inputs([], NAVION, gust, **options)
+    # without a word; three switches raised "not enough values to unpack". The
+    # variant is one checked value now, and the gust switch is checked at the face.
+    options = {"aerodynamics": "unsteady", "gust": True} | kwargs
+    with pytest.raises(error, match=match):
+        us.longitudinal_model(NAVION, options["aerodynamics"], gust=options["gust"])
 
 
-@pytest.mark.parametrize("key, scale", [("wing", NAVION.wing_lift_slope),
-                                        ("tail", NAVION.tail_lift_slope),
-                                        ("downwash", NAVION.downwash_gradient)])
+@pytest.mark.parametrize("key, scale", [("wing", NAVION.longitudinal.wing_lift_slope),
+                                        ("tail", NAVION.longitudinal.tail_lift_slope),
+                                        ("downwash", NAVION.longitudinal.downwash_gradient)])
 def test_duhamel_kernels_must_be_normalised(key, scale):
     # A kernel scaled by its lift slope or downwash gradient (the docstring
     # asks for each to tend to 1) gave a plausible, wrong simulation.
@@ -209,10 +210,10 @@ def test_duhamel_kernel_tabulated_over_the_record_only_is_accepted():
     # there. Reference: the same simulation with the exact Eq. 12 kernel it
     # tabulates (densely: linear interpolation error below 1e-6).
     from scipy.interpolate import interp1d
-    geo = NAVION.wing_tail_geometry()
+    geo = NAVION.airframe.wing_tail_geometry()
     t = np.linspace(0.0, 1.0, 101)
     pulse = np.where((t > 0) & (t <= 0.1), np.radians(1.0), 0.0)
-    s_end = float(us.reduced_time(t[-1], NAVION.airspeed, NAVION.wing_chord))
+    s_end = float(us.reduced_time(t[-1], NAVION.condition.airspeed, NAVION.airframe.wing_chord))
     grid = np.linspace(0.0, 1.01 * s_end, 20001)
     exact = us.integrate_longitudinal(NAVION, t, pulse)
     kernels = {"wing": interp1d(grid, us.wing_lift_indicial(grid, geo.aspect_ratio, geo.x0)),
@@ -224,7 +225,7 @@ def test_duhamel_kernel_tabulated_over_the_record_only_is_accepted():
     scale = np.max(np.abs(exact.states["alpha"]))
     assert np.max(np.abs(tabulated.states["alpha"] - exact.states["alpha"])) < 1e-4 * scale
     # the same table scaled by the lift slope is still refused, at the record's end
-    kernels["wing"] = interp1d(grid, NAVION.wing_lift_slope
+    kernels["wing"] = interp1d(grid, NAVION.longitudinal.wing_lift_slope
                                * us.wing_lift_indicial(grid, geo.aspect_ratio, geo.x0))
     with pytest.raises(ValueError, match=r"kernels\['wing'\] must be a normalised.*record's end"):
         us.integrate_longitudinal(NAVION, t, pulse, kernels=kernels)

@@ -1,6 +1,5 @@
 """TOML files: every value with its unit, clear errors, files that always read back."""
 
-import dataclasses
 import math
 
 import numpy as np
@@ -9,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import unsteady_ss as us
-from unsteady_ss.aircraft._aircraft import PLAUSIBLE_RANGES
+from unsteady_ss.aircraft import PLAUSIBLE_RANGES
 
 
 def _write(tmp_path, text, name="a.toml"):
@@ -39,8 +38,8 @@ def test_an_empty_file_lists_every_missing_key(tmp_path):
 
 
 def test_another_format_version_is_refused(tmp_path):
-    text = us.NAVION_FILE.read_text(encoding="utf-8").replace("format = 1", "format = 99")
-    with pytest.raises(ValueError, match="format must be 1 .*got 99"):
+    text = us.NAVION_FILE.read_text(encoding="utf-8").replace("format = 2", "format = 99")
+    with pytest.raises(ValueError, match=r"format must be one of \[1, 2\] .*got 99"):
         us.read_aircraft(_write(tmp_path, text))
 
 
@@ -59,7 +58,7 @@ def test_values_no_aircraft_can_have_are_refused_with_the_range(key, value, matc
 def test_the_navion_is_plausible_everywhere():
     ac = us.navion()
     for key, (low, high) in PLAUSIBLE_RANGES.items():
-        assert low <= getattr(ac, key) <= high
+        assert low <= ac.value(key) <= high
 
 
 def test_the_name_can_carry_a_source(tmp_path):
@@ -84,7 +83,7 @@ def test_write_then_read_gives_back_every_field_and_source(tmp_path_factory, nam
     # write_aircraft write a file that read_aircraft could not read.
     base = us.navion()
     sources = tuple((k, source) for k, _ in base.sources[:3]) + (("name", source),)
-    ac = base.replace(name=name, mass=base.mass * scale, cm_q=cm_q,
+    ac = base.replace(name=name, mass=base.airframe.mass * scale, cm_q=cm_q,
                       sources=tuple(s for s in sources if s[1]))
     path = tmp_path_factory.mktemp("rt") / "ac.toml"
     us.write_aircraft(ac, path)
@@ -92,7 +91,7 @@ def test_write_then_read_gives_back_every_field_and_source(tmp_path_factory, nam
     assert back == ac  # every compared field, exactly (floats written with repr)
     assert back.name == name
     assert dict(back.sources) == dict(ac.sources)
-    assert math.isclose(back.mass, ac.mass, rel_tol=0.0)
+    assert math.isclose(back.airframe.mass, ac.airframe.mass, rel_tol=0.0)
 
 
 def test_write_is_atomic_when_the_folder_is_missing(tmp_path):
@@ -108,7 +107,7 @@ def test_write_is_atomic_when_the_folder_is_missing(tmp_path):
 def test_write_refuses_what_is_not_an_aircraft(tmp_path):
     with pytest.raises(TypeError, match="aircraft must be an Aircraft"):
         us.write_aircraft({"name": "x"}, tmp_path / "a.toml")
-    assert np.isfinite(us.navion().mass)
+    assert np.isfinite(us.navion().airframe.mass)
 
 
 def test_an_aircraft_with_density_and_altitude_apart_is_refused(tmp_path):
@@ -116,8 +115,7 @@ def test_an_aircraft_with_density_and_altitude_apart_is_refused(tmp_path):
     # write_aircraft then wrote a file that read_aircraft refused.
     with pytest.raises(ValueError, match="disagrees with the standard atmosphere"):
         us.navion().replace(altitude=3000.0)
-    moved = us.Aircraft.at_altitude(3000.0, **{k: v for k, v in dataclasses.asdict(
-        us.navion()).items() if k not in ("density", "altitude", "sources")})
+    moved = us.navion().at_altitude(3000.0, us.navion().condition.airspeed)
     path = tmp_path / "moved.toml"
     us.write_aircraft(moved, path)
     assert us.read_aircraft(path) == moved

@@ -16,7 +16,6 @@ import unsteady_ss as us
 from unsteady_ss import FlightData, output_error
 from unsteady_ss.paper.experiment import (
     TABLE1_PARAMETERS,
-    ParameterModel,
     elevator_input,
     monte_carlo,
     simulate_flight_data,
@@ -26,10 +25,10 @@ from unsteady_ss.paper.reference_data import PAPER_TABLE1
 
 AC = us.navion()
 FITS = us.fit_aerodynamics(AC)
-TRUE = {k: getattr(AC, f) for k, f in TABLE1_PARAMETERS.items()}
+TRUE = {k: AC.value(f) for k, f in TABLE1_PARAMETERS.items()}
 START = {k: 0.8 * v for k, v in TRUE.items()}
-QS = ParameterModel(AC, "quasisteady")
-US = ParameterModel(AC, "unsteady", FITS)
+QS = us.LongitudinalModel(AC, "quasisteady").builder()
+US = us.LongitudinalModel(AC, "unsteady", FITS).builder()
 
 
 def _data(builder, kind="3211", duration=20.0, noise=0.0, seed=0, x0=None, bias=None,

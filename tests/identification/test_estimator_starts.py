@@ -7,8 +7,8 @@ import unsteady_ss as us
 from unsteady_ss.paper import experiment as ex
 
 AC = us.navion()
-TRUE = {"CLa_t": AC.tail_lift_slope, "Cmq": AC.cm_q, "Czde": AC.cz_delta_e, "Cmde": AC.cm_delta_e}
-QS = ex.ParameterModel(AC, "quasisteady")
+TRUE = {"CLa_t": AC.longitudinal.tail_lift_slope, "Cmq": AC.longitudinal.cm_q, "Czde": AC.longitudinal.cz_delta_e, "Cmde": AC.longitudinal.cm_delta_e}
+QS = us.LongitudinalModel(AC, "quasisteady").builder()
 DATA = ex.simulate_flight_data(AC, aerodynamics="quasisteady", input_kind="3211", duration=15.0)
 
 
@@ -50,7 +50,7 @@ def test_noise_free_unsteady_data_from_a_far_start_are_a_success_at_the_truth():
     clean = ex.simulate_flight_data(AC, aerodynamics="unsteady", input_kind="3211",
                                     noise_std={k: 0.0 for k in ex.NOISE_STD}, fits=fits)
     factors = {"CLa_t": 2.4, "Cmq": 10.0, "Czde": 10.0, "Cmde": 10.0}
-    res = us.output_error(ex.ParameterModel(AC, "unsteady", fits),
+    res = us.output_error(us.LongitudinalModel(AC, "unsteady", fits).builder(),
                           {k: factors[k] * v for k, v in TRUE.items()}, clean)
     assert res.success, res.message
     for k, v in TRUE.items():

@@ -30,7 +30,7 @@ def test_flight_data_validates_sampled_times(values):
 
 def test_output_error_rejects_bad_arguments(navion_aircraft):
     ac = navion_aircraft
-    builder = us.paper.experiment.ParameterModel(ac, "quasisteady")
+    builder = us.LongitudinalModel(ac, "quasisteady").builder()
     data = us.paper.experiment.simulate_flight_data(ac, aerodynamics="quasisteady", duration=5.0)
     with pytest.raises(TypeError, match="builder must be callable"):
         us.output_error(3.0, {"Cmq": -10.0}, data)

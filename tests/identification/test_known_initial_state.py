@@ -7,8 +7,8 @@ import unsteady_ss as us
 from unsteady_ss.paper import experiment as ex
 
 AC = us.navion()
-TRUE = {"CLa_t": AC.tail_lift_slope, "Cmq": AC.cm_q, "Czde": AC.cz_delta_e, "Cmde": AC.cm_delta_e}
-QS = ex.ParameterModel(AC, "quasisteady")
+TRUE = {"CLa_t": AC.longitudinal.tail_lift_slope, "Cmq": AC.longitudinal.cm_q, "Czde": AC.longitudinal.cz_delta_e, "Cmde": AC.longitudinal.cm_delta_e}
+QS = us.LongitudinalModel(AC, "quasisteady").builder()
 X0 = {"u": 1.5, "alpha": np.radians(2.0), "q": np.radians(-3.0), "theta": np.radians(1.0)}
 
 

@@ -70,7 +70,7 @@ def _check_recorded(calls, expected_calls=1):
 @pytest.mark.parametrize("gust", [False, True])
 @pytest.mark.parametrize("aerodynamics", ["quasisteady", "quasisteady_alpha_dot"])
 def test_quasisteady_models_match_interconnect(recorded, navion_aircraft, aerodynamics, gust):
-    longitudinal.longitudinal_model(navion_aircraft, aerodynamics, gust=gust)
+    us.longitudinal_model(navion_aircraft, aerodynamics, gust=gust)
     _check_recorded(recorded)
 
 
@@ -79,15 +79,15 @@ def test_quasisteady_models_match_interconnect(recorded, navion_aircraft, aerody
 def test_unsteady_models_match_interconnect(recorded, navion_aircraft, navion_fits, switches,
                                             gust):
     wing, tail, downwash, pole = switches
-    longitudinal.longitudinal_model(navion_aircraft, "unsteady", unsteady_wing=wing,
-                                    unsteady_tail=tail, unsteady_downwash=downwash,
-                                    downwash_pole=pole, fits=navion_fits, gust=gust)
+    aerodynamics = us.Aerodynamics(wing=wing, tail=tail, downwash=downwash,
+                                   downwash_pole=pole and downwash)  # the pole needs the downwash
+    us.longitudinal_model(navion_aircraft, aerodynamics, fits=navion_fits, gust=gust)
     _check_recorded(recorded)
 
 
 def test_other_aircraft_matches_interconnect(recorded):
-    ac = us.navion().replace(tail_arm=2.0 * us.navion().tail_arm)
-    longitudinal.longitudinal_model(ac, "unsteady", gust=True)
+    ac = us.navion().replace(tail_arm=2.0 * us.navion().airframe.tail_arm)
+    us.longitudinal_model(ac, "unsteady", gust=True)
     _check_recorded(recorded)
 
 

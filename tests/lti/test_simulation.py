@@ -16,7 +16,6 @@ from scipy import linalg
 
 import unsteady_ss as us
 from unsteady_ss.lti._simulation import simulate, simulate_with_sensitivities
-from unsteady_ss.paper.experiment import ParameterModel
 
 DT = 0.05
 T = np.arange(0, 4, DT)
@@ -26,7 +25,7 @@ def test_simulate_matches_control_forced_response_with_initial_state():
     # The Schur/lfilter first-order hold against python-control's own
     # simulation, for the unsteady model (a defective double integrator).
     ac = us.navion()
-    sys = ParameterModel(ac, "unsteady", us.fit_aerodynamics(ac))({})
+    sys = us.LongitudinalModel(ac, "unsteady", us.fit_aerodynamics(ac)).statespace()
     t = np.arange(0, 20, 1 / 40)
     de = 0.01 * np.sin(0.7 * t)
     x0 = np.r_[0.5, 0.01, -0.02, 0.005, np.zeros(sys.nstates - 4)]
@@ -153,7 +152,7 @@ def test_sensitivities_match_central_differences_of_simulate():
     # its four Table 1 derivatives: the sensitivity equations against central
     # differences of `simulate` (the other simulation path), step 1e-5.
     ac = us.navion()
-    builder = ParameterModel(ac, "quasisteady")
+    builder = us.LongitudinalModel(ac, "quasisteady").builder()
     start = {"CLa_t": 3.0, "Cmq": -18.0, "Czde": -0.5, "Cmde": -1.2}
     base = builder(start)
     mats = [np.asarray(x, float) for x in (base.A, base.B, base.C, base.D)]

@@ -12,8 +12,9 @@ AC = us.navion()
 
 
 @pytest.mark.parametrize("call, error, match", [
-    (lambda: ex.ParameterModel(AC, "unsteady "), ValueError, "aerodynamics must be one of"),
-    (lambda: ex.ParameterModel("navion", "unsteady"), TypeError, "aircraft must be an Aircraft"),
+    (lambda: us.LongitudinalModel(AC, "unsteady "), ValueError,
+     "aerodynamics must be an Aerodynamics or one of"),
+    (lambda: us.LongitudinalModel("navion", "unsteady"), TypeError, "aircraft must be an Aircraft"),
     (lambda: ex.simulate_flight_data(AC, aerodynamics="unstedy"), ValueError,
      "aerodynamics must be one of"),
     (lambda: ex.simulate_flight_data("navion"), TypeError, "aircraft must be an Aircraft"),

@@ -67,17 +67,17 @@ def test_rms_two_ways_agree_and_scale_with_sigma(gust):
 
 def test_pratt_formula_in_the_regulation_units(gust):
     ac = navion()
-    weight_lb = ac.mass * ac.gravity / POUND_FORCE
-    wing_loading = weight_lb / (ac.wing_area / FOOT**2)  # psf
-    rho = ac.density * FOOT**3 / SLUG  # slug/ft^3
+    weight_lb = ac.airframe.mass * ac.condition.gravity / POUND_FORCE
+    wing_loading = weight_lb / (ac.airframe.wing_area / FOOT**2)  # psf
+    rho = ac.condition.density * FOOT**3 / SLUG  # slug/ft^3
     # C: the mean geometric chord S/b [ft]; a: the airplane's C_NA (wing + tail)
-    chord = (ac.wing_area / ac.wing_span) / FOOT
-    a = ac.wing_lift_slope + ac.tail_area / ac.wing_area * ac.tail_lift_slope * (
-        1 - ac.downwash_gradient)
+    chord = (ac.airframe.wing_area / ac.airframe.wing_span) / FOOT
+    a = ac.longitudinal.wing_lift_slope + ac.airframe.tail_area / ac.airframe.wing_area * ac.longitudinal.tail_lift_slope * (
+        1 - ac.longitudinal.downwash_gradient)
     mu = 2 * wing_loading / (rho * chord * a * 32.174)
     k_g = 0.88 * mu / (5.3 + mu)
     rho0 = 0.0023769  # slug/ft^3, ISA sea level
-    v_e_knots = ac.airspeed * np.sqrt(ac.density / (rho0 * SLUG / FOOT**3)) / KNOT
+    v_e_knots = ac.condition.airspeed * np.sqrt(ac.condition.density / (rho0 * SLUG / FOOT**3)) / KNOT
     expected = k_g * 50.0 * v_e_knots * a / (498.0 * wing_loading)
     assert gust.discrete_gust.pratt_load_factor == pytest.approx(expected, rel=2e-3)
 
@@ -86,15 +86,15 @@ def test_discrete_gust_is_the_regulation_gust_and_the_unsteady_peak_is_lower(gus
     ac = navion()
     g = gust.discrete_gust
     # 14 CFR 23.333(c): 25 mean geometric chords, S/b
-    assert g.gust_length == pytest.approx(25 * ac.wing_area / ac.wing_span, rel=1e-14)
+    assert g.gust_length == pytest.approx(25 * ac.airframe.wing_area / ac.airframe.wing_span, rel=1e-14)
     rho0 = 1.225  # kg/m^3, ISA sea level
-    assert g.amplitude == pytest.approx(50 * FOOT * np.sqrt(rho0 / ac.density), rel=1e-4)
+    assert g.amplitude == pytest.approx(50 * FOOT * np.sqrt(rho0 / ac.condition.density), rel=1e-4)
     assert np.max(g.gust) == pytest.approx(g.amplitude, rel=1e-4)
     assert 0 < g.peaks["unsteady"]["n_z"] < g.peaks["quasisteady"]["n_z"]
     assert g.peak_ratio["n_z"] == pytest.approx(g.peaks["unsteady"]["n_z"]
                                                 / g.peaks["quasisteady"]["n_z"])
     # the peak comes after the gust front and before the gust's end
-    assert 0 < g.peak_times["unsteady"]["n_z"] < g.gust_length / ac.airspeed
+    assert 0 < g.peak_times["unsteady"]["n_z"] < g.gust_length / ac.condition.airspeed
     assert g.wing_duhamel_error < 5e-3
 
 

@@ -10,7 +10,7 @@ from unsteady_ss.paper import _records as records
 
 AC = us.navion()
 FITS = us.fit_aerodynamics(AC)
-MODEL = us.ParameterModel(AC, "unsteady", FITS)
+MODEL = us.LongitudinalModel(AC, "unsteady", FITS)
 T = np.arange(0.0, 30.0 + 0.5 / 40, 1 / 40)
 NAMES = list(idf.IDENTIFIABILITY_PARAMETERS)
 
@@ -53,7 +53,8 @@ def test_information_matrix_agrees_with_the_estimators():
     # equations in output_error; at the estimate and its estimated noise both give M
     names = NAMES[:4] + ["h"]
     data = ex.simulate_flight_data(AC, input_kind="3211", outputs=ex.PAPER_OUTPUTS, fits=FITS)
-    res = us.output_error(MODEL, {k: 0.8 * v for k, v in MODEL.values(names).items()}, data)
+    res = us.output_error(MODEL.builder(), {k: 0.8 * v for k, v in MODEL.values(names).items()},
+                          data)
     assert res.success
     noise = {k: np.sqrt(v) for k, v in res.noise_cov.items()}
     info = idf.information_matrix(MODEL, res.params, data.inputs["elevator"], data.dt, noise)
@@ -110,5 +111,5 @@ def test_study_arguments_are_checked():
         idf.unsteady_identifiability(1)
     with pytest.raises(ValueError, match="input_kinds must be one of"):
         idf.unsteady_identifiability(2, input_kinds=("step",))
-    with pytest.raises(TypeError, match="model must be an unsteady ParameterModel"):
-        idf.design_input(us.ParameterModel(AC, "quasisteady"))
+    with pytest.raises(TypeError, match="model must be an unsteady LongitudinalModel"):
+        idf.design_input(us.LongitudinalModel(AC, "quasisteady"))

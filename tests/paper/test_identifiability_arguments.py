@@ -52,7 +52,7 @@ def test_cramer_rao_bounds_refuses_a_matrix_that_is_not_the_names(info, names, m
 
 def test_information_matrix_refuses_a_noise_that_is_not_positive():
     ac = us.navion()
-    model = us.ParameterModel(ac, "unsteady", us.fit_aerodynamics(ac))
+    model = us.LongitudinalModel(ac, "unsteady", us.fit_aerodynamics(ac))
     t = np.arange(0.0, 10.0, 0.025)
     args = (model, model.values(["Cmq"]), ex.elevator_input("3211", t), 0.025)
     # a negative standard deviation was squared into a valid weight
@@ -73,7 +73,7 @@ def test_information_matrix_refuses_a_noise_that_is_not_positive():
 def test_design_input_refuses_outputs_it_cannot_measure_once_each(outputs, error, match):
     # a repeated output was dropped by the dict of noises, and the design made without it
     ac = us.navion()
-    model = us.ParameterModel(ac, "unsteady", us.fit_aerodynamics(ac))
+    model = us.LongitudinalModel(ac, "unsteady", us.fit_aerodynamics(ac))
     with pytest.raises(error, match=match):
         idf.design_input(model, outputs=outputs, units=(0.3,))
 

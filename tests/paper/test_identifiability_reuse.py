@@ -16,7 +16,7 @@ from unsteady_ss.paper import identifiability as idf
 
 AC = us.navion()
 FITS = us.fit_aerodynamics(AC)
-MODEL = us.ParameterModel(AC, "unsteady", FITS)
+MODEL = us.LongitudinalModel(AC, "unsteady", FITS)
 SCALES = (1.0, 0.2)
 SEEDS = 2
 
@@ -66,8 +66,9 @@ def test_every_case_is_what_the_public_functions_give_for_it(counted_study):
             for seed in range(SEEDS):
                 data = ex.simulate_flight_data(AC, input_kind="3211", noise_std=noise,
                                                seed=seed, fits=FITS, outputs=ex.PAPER_OUTPUTS)
-                runs.append(us.output_error(MODEL, {k: 0.8 * v for k, v in truth.items()},
-                                            data, bounds=MODEL.bounds_for(names),
+                builder = MODEL.builder(names)
+                runs.append(us.output_error(builder, {k: 0.8 * v for k, v in truth.items()},
+                                            data, bounds=builder.bounds,
                                             max_iterations=idf.STUDY_MAX_ITERATIONS))
             t = data.time
             info = idf.information_matrix(MODEL, truth, ex.elevator_input("3211", t),

@@ -18,7 +18,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.paper import figures
-from unsteady_ss.paper.experiment import ParameterModel, simulate_flight_data
+from unsteady_ss.paper.experiment import simulate_flight_data
 
 AC = us.navion()
 OMEGA = np.array([0.3, 2.0, 9.0])
@@ -109,7 +109,7 @@ def test_fits_and_results_survive_pickle(navion_fits):
 
 
 def test_an_estimation_result_survives_pickle():
-    builder = ParameterModel(AC, "quasisteady")
+    builder = us.LongitudinalModel(AC, "quasisteady").builder()
     data = simulate_flight_data(AC, aerodynamics="quasisteady", input_kind="doublet", duration=8.0)
     start = {"CLa_t": 3.0, "Cmq": -15.0, "Czde": -0.4, "Cmde": -1.1}
     result = us.output_error(builder, start, data)

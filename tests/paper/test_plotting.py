@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from unsteady_ss import compare_models, navion  # noqa: E402
 from unsteady_ss.paper import figures, plotting  # noqa: E402
-from unsteady_ss.aircraft._longitudinal import AERODYNAMICS  # noqa: E402
+from unsteady_ss.aircraft import AERODYNAMICS  # noqa: E402
 from unsteady_ss.paper.plotting import line_by_gid  # noqa: E402
 
 

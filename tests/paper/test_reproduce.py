@@ -12,7 +12,7 @@ import pytest
 matplotlib.use("Agg")
 
 from unsteady_ss import cli  # noqa: E402
-from unsteady_ss.aircraft._longitudinal import AERODYNAMICS  # noqa: E402
+from unsteady_ss.aircraft import AERODYNAMICS  # noqa: E402
 from unsteady_ss.paper import reproduce as reproduce_module  # noqa: E402
 from unsteady_ss.paper.figures import fig3_data, jones_fehlner_indicial_data  # noqa: E402
 from unsteady_ss.paper.plotting import (  # noqa: E402

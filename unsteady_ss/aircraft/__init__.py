@@ -1,43 +1,68 @@
-"""Aircraft: units, atmosphere, descriptions and TOML files, longitudinal models.
+"""Aircraft: airframe, flight condition and aerodynamic data as values; their models.
+
+An :class:`Aircraft` is an :class:`Airframe` at a :class:`FlightCondition`
+with its :class:`LongitudinalDerivatives`; a :class:`LongitudinalModel`
+holds an aircraft, its :class:`Aerodynamics` variant and its fits, and builds
+state spaces, modes, responses and estimator builders from them.
 
 Modules (private; this namespace is the layer's API)
 ----------------------------------------------------
-_units        SI factors and the unit names of TOML files
-_atmosphere   U.S. Standard Atmosphere 1976 to 47 km, CompressibilityWarning
-_aircraft     Aircraft, read_aircraft / write_aircraft, the Navion (data/navion.toml)
-_longitudinal unsteady, quasi-steady and alpha-dot longitudinal models (Eq. 18-28), modes
-_handling     short-period reduction, handling qualities, alpha-dot recovery
-_time_domain  independent Duhamel integration of Eq. 25-28
-_analysis     Bode and impulse data of the models (Fig. 6)
-_parameter_model any aircraft parameter by name, for the estimator (ParameterModel)
-_gust_analysis turbulence scales (MIL-F-8785C), response PSD and RMS two ways, 1 - cos gusts
+_units          the unit names of aircraft files
+_atmosphere     U.S. Standard Atmosphere 1976 to 47 km, CompressibilityWarning
+_ranges         the plausible range of every field
+_airframe       Airframe
+_condition      FlightCondition
+_derivatives    LongitudinalDerivatives, LongitudinalTotals (published totals split)
+_aircraft       Aircraft (the three together)
+_aircraft_file  read_aircraft / write_aircraft (TOML formats 1 and 2), navion
+_aerodynamics   Aerodynamics and its presets
+_longitudinal   the state-space kernel of Eq. 18-28, fit_aerodynamics
+_gust_model     the gust input of the longitudinal models
+_modes          Mode, ModeTable and the mode classification
+_responses      frequency and impulse responses of one channel
+_model          LongitudinalModel, ModelBuilder, longitudinal_model
+_analysis       Bode, impulse and modal analysis faces, compare_models (Fig. 6)
+_handling       short-period reduction, handling qualities, alpha-dot recovery
+_gust_analysis  turbulence scales (MIL-F-8785C), response PSD and RMS, 1 - cos gusts
+_gust_loads     the 14 CFR 23.333(c) discrete gust and Pratt's formula
+_time_domain    independent Duhamel integration of Eq. 25-28
 """
 
-from ._aircraft import (
-    NAVION_COMPLETE_FILE,
-    NAVION_FILE,
-    Aircraft,
-    navion,
-    read_aircraft,
-    write_aircraft,
-)
+from ._aerodynamics import AERODYNAMICS, Aerodynamics
+from ._aircraft import FIELD_PARTS, NAVION_COMPLETE_FILE, NAVION_FILE, Aircraft
+from ._aircraft_file import navion, read_aircraft, write_aircraft
+from ._airframe import Airframe
 from ._analysis import (
     ChannelResponse,
     ModelComparisonData,
     compare_models,
     frequency_response_data,
     impulse_response_data,
+    modes_table,
 )
 from ._atmosphere import Atmosphere, CompressibilityWarning, isa_density, standard_atmosphere
+from ._condition import FlightCondition
+from ._derivatives import LongitudinalDerivatives, LongitudinalTotals
 from ._gust_analysis import (
-    DiscreteGustResponse,
     TURBULENCE_SEVERITIES,
+    DiscreteGustResponse,
+    ResponsePSD,
+    TurbulenceRMS,
     TurbulenceScales,
     discrete_gust_response,
     one_minus_cosine_gust,
     response_psd,
     turbulence_rms,
     turbulence_scales,
+)
+from ._gust_loads import (
+    PART23_GUST_CHORDS,
+    PART23_GUST_VELOCITY,
+    DiscreteGust,
+    PrattLoadFactor,
+    airplane_lift_slope,
+    part23_discrete_gust,
+    pratt_load_factor,
 )
 from ._handling import (
     AlphaDotRecovery,
@@ -47,41 +72,59 @@ from ._handling import (
     short_period_model,
 )
 from ._longitudinal import (
-    AERODYNAMICS,
     AerodynamicFits,
     FitQualityWarning,
-    Mode,
     alpha_dot_derivatives,
     fit_aerodynamics,
-    longitudinal_model,
-    modes_table,
 )
-from ._parameter_model import (
-    ParameterModel,
+from ._model import (
+    PARAMETER_FIELDS,
     TABLE1_ALIASES,
+    LongitudinalModel,
+    ModelBuilder,
+    longitudinal_model,
 )
+from ._modes import Mode, ModeTable
+from ._ranges import PLAUSIBLE_RANGES, plausible
 from ._time_domain import DuhamelSimulation, integrate_longitudinal
 
 __all__ = [
     "AERODYNAMICS",
     "AerodynamicFits",
+    "Aerodynamics",
     "Aircraft",
+    "Airframe",
     "AlphaDotRecovery",
     "Atmosphere",
     "ChannelResponse",
     "CompressibilityWarning",
+    "DiscreteGust",
     "DiscreteGustResponse",
     "DuhamelSimulation",
+    "FIELD_PARTS",
     "FitQualityWarning",
+    "FlightCondition",
     "HandlingQualities",
+    "LongitudinalDerivatives",
+    "LongitudinalModel",
+    "LongitudinalTotals",
     "Mode",
+    "ModeTable",
+    "ModelBuilder",
     "ModelComparisonData",
     "NAVION_COMPLETE_FILE",
     "NAVION_FILE",
-    "ParameterModel",
+    "PARAMETER_FIELDS",
+    "PART23_GUST_CHORDS",
+    "PART23_GUST_VELOCITY",
+    "PLAUSIBLE_RANGES",
+    "PrattLoadFactor",
+    "ResponsePSD",
     "TABLE1_ALIASES",
     "TURBULENCE_SEVERITIES",
+    "TurbulenceRMS",
     "TurbulenceScales",
+    "airplane_lift_slope",
     "alpha_dot_derivatives",
     "alpha_dot_recovery",
     "compare_models",
@@ -96,6 +139,9 @@ __all__ = [
     "modes_table",
     "navion",
     "one_minus_cosine_gust",
+    "part23_discrete_gust",
+    "plausible",
+    "pratt_load_factor",
     "read_aircraft",
     "response_psd",
     "short_period_model",

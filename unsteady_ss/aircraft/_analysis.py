@@ -1,9 +1,11 @@
-"""Bode and impulse analysis of the longitudinal models (Fig. 6).
+"""Bode, impulse and modal analysis of longitudinal models (Fig. 6).
 
-Functions here compute and return python-control's own result objects
-(:class:`control.FrequencyResponseData`, :class:`control.TimeResponseData`,
-with named signals, ``.plot()`` and ``.to_pandas()``) or small frozen
-dataclasses holding them; :mod:`unsteady_ss.paper.plotting` draws them.
+Functions here take a :class:`~unsteady_ss.LongitudinalModel` or a bare
+``control.StateSpace`` (a closed loop included) and compute python-control's
+own result objects (:class:`control.FrequencyResponseData`,
+:class:`control.TimeResponseData`, with named signals, ``.plot()`` and
+``.to_pandas()``) or small frozen dataclasses holding them;
+:mod:`unsteady_ss.paper.plotting` draws them.
 
 Every function here works in seconds: it refuses a model whose
 ``time_base`` attribute (set by the package's factories, see
@@ -17,114 +19,75 @@ import dataclasses
 import control
 import numpy as np
 
-from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._timebase import require_seconds
-from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
+from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
-from ._longitudinal import AERODYNAMICS, Mode, fit_aerodynamics, longitudinal_model, modes_table
+from ._longitudinal import fit_aerodynamics
+from ._model import LongitudinalModel
+from ._modes import ModeTable, modes_of, resolve_mode_arguments
+from ._responses import (
+    channel_frequency_response,
+    channel_impulse_response,
+    checked_impulse_times,
+    checked_omega,
+    impulse_without_feedthrough,
+    signal_index,
+)
 
-__all__ = ["SIGNAL_KINDS", "ChannelResponse", "ModelComparisonData", "check_analysis_model",
-           "compare_models", "frequency_response_data", "impulse_response_data", "signal_index"]
+__all__ = ["ChannelResponse", "ModelComparisonData", "analysis_system", "compare_models",
+           "frequency_response_data", "impulse_response_data", "modes_table"]
 
-#: The model that :func:`compare_models` names the others' modes against.
-REFERENCE_AERODYNAMICS = "quasisteady"
 #: Outputs whose DC gain :func:`compare_models` reports.
 DC_GAIN_OUTPUTS = ("alpha", "q")
-#: Options of :func:`unsteady_ss.longitudinal_model` that :func:`compare_models`
-#: passes to every model (the others, the unsteady switches and fit options,
-#: go to the unsteady model only).
-COMMON_MODEL_OPTIONS = ("gust", "outputs")
 #: The "zero" frequency [rad/s] of a DC gain: the models keep the integrators
 #: of u and theta, so their gain at exactly 0 is infinite for those outputs.
 _DC_OMEGA = 1e-9
-#: The kinds of signal that :func:`signal_index` looks up.
-SIGNAL_KINDS = ("input", "output")
 
 
-def check_analysis_model(sys, name="sys"):
-    """Refuse anything but a continuous-time ``control.StateSpace`` in seconds.
-
-    The one check of a model that the analyses here and in
-    :mod:`unsteady_ss.aircraft._gust_analysis` take.
+def analysis_system(sys, name="sys", *, gust=False):
+    """The ``control.StateSpace`` an analysis works on: a model's, or `sys` checked.
 
     Parameters
     ----------
-    sys : object
-        The model.
+    sys : LongitudinalModel or control.StateSpace
+        A model (its state space is built, with the gust input if `gust`),
+        or a continuous-time state space in seconds.
     name : str
         Its argument name, for the messages.
+    gust : bool
+        Build a model's state space with the input ``w_gust``.
 
     Returns
     -------
     control.StateSpace
-        `sys` itself.
 
     Raises
     ------
     TypeError
-        If `sys` is not a ``control.StateSpace``.
+        If `sys` is neither.
     ValueError
-        If it is discrete-time, or recorded in half-chord time
-        (:func:`unsteady_ss.require_seconds`).
+        If it is discrete-time, or recorded in half-chord time.
     """
+    if isinstance(sys, LongitudinalModel):
+        return sys.statespace(gust=gust)
     if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"{name} must be a control.StateSpace; got {type(sys).__name__}")
+        raise TypeError(f"{name} must be a LongitudinalModel or a control.StateSpace; got "
+                        f"{type(sys).__name__}")
     if not sys.isctime(strict=True):
         raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
     return require_seconds(sys, name)
 
 
-def signal_index(sys, signal, kind, name=None):
-    """Index of the input or output named `signal` of `sys`.
-
-    Parameters
-    ----------
-    sys : control.StateSpace
-        The model (checked by :func:`check_analysis_model`).
-    signal : str
-        A signal name of `sys`.
-    kind : {"input", "output"}
-        Which of its signals `signal` names.
-    name : str, optional
-        The argument name, for the messages (default `kind`).
-
-    Returns
-    -------
-    int
-        The row of ``sys.C`` (output) or column of ``sys.B`` (input).
-
-    Raises
-    ------
-    TypeError
-        If `signal` is not a str.
-    ValueError
-        If `sys` has no such signal (the message lists those it has).
-    """
-    labels = list(sys.input_labels if as_choice(kind, "kind", SIGNAL_KINDS) == "input"
-                  else sys.output_labels)
-    name = kind if name is None else name
-    if not isinstance(signal, str):
-        raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
-    if signal not in labels:
-        raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
-    return labels.index(signal)
-
-
-def _channel(sys, output, input):
-    """Checked ``(output index, input index)`` of one channel of `sys`."""
-    check_analysis_model(sys)
-    return signal_index(sys, output, "output"), signal_index(sys, input, "input")
-
-
 def frequency_response_data(sys, output, input, omega):
-    """Frequency response of one output/input pair of `sys`.
+    """Return the frequency response of one output/input pair of a model.
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous, in seconds (a model whose ``time_base`` is
-        ``"half_chords"`` is refused).
+    sys : LongitudinalModel or control.StateSpace
+        A model (``input="w_gust"`` builds its gust model), or a
+        continuous-time state space in seconds (a model whose ``time_base``
+        is ``"half_chords"`` is refused).
     output : str
         Output signal name (e.g. ``"q"``).
     input : str
@@ -139,6 +102,10 @@ def frequency_response_data(sys, output, input, omega):
         ``.complex``, ``.magnitude``, ``.phase`` [rad, wrapped], ``.omega``
         [rad/s], ``.plot()`` (a Bode plot) and ``.to_pandas()``.
 
+    See Also
+    --------
+    LongitudinalModel.frequency_response, impulse_response_data, compare_models
+
     Examples
     --------
     >>> import numpy as np, unsteady_ss as us
@@ -149,13 +116,12 @@ def frequency_response_data(sys, output, input, omega):
     >>> fr.magnitude.shape
     (5,)
     """
-    omega = as_float_array(omega, "omega", ndim=1)
-    if np.any(omega <= 0):
-        raise ValueError("omega must be > 0")
-    i, j = _channel(sys, output, input)
-    response = np.asarray(sys[i, j](1j * omega, squeeze=False))[0, 0]  # that channel only
-    return control.FrequencyResponseData(response, omega, inputs=[input], outputs=[output],
-                                         name=sys.name)
+    if isinstance(sys, LongitudinalModel):
+        return sys.frequency_response(output, input, omega)
+    omega = checked_omega(omega)
+    sys = analysis_system(sys)
+    i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
+    return channel_frequency_response(sys, i, j, omega)
 
 
 def _phase_deg(frd):
@@ -164,14 +130,15 @@ def _phase_deg(frd):
 
 
 def impulse_response_data(sys, output, input, timepts):
-    """Response of one output to a unit impulse in one input.
+    """Return the response of one output to a unit impulse in one input.
 
     The impulse is exact (the initial state ``B e_j``), not a pulse.
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous, in seconds (a half-chord model is refused).
+    sys : LongitudinalModel or control.StateSpace
+        A model, or a continuous-time state space in seconds (a half-chord
+        model is refused).
     output : str
         Output signal name; it must have no direct feedthrough from `input`.
     input : str
@@ -186,6 +153,10 @@ def impulse_response_data(sys, output, input, timepts):
         impulse of input, shape ``(n,)``), ``.states`` (named like the
         states of `sys`), ``.plot()`` and ``.to_pandas()``.
 
+    See Also
+    --------
+    LongitudinalModel.impulse_response, frequency_response_data
+
     Examples
     --------
     >>> import numpy as np, unsteady_ss as us
@@ -194,38 +165,79 @@ def impulse_response_data(sys, output, input, timepts):
     >>> imp.output_labels, imp.outputs.shape
     (['q'], (201,))
     """
-    t = as_sorted_times(timepts, "timepts")
-    i, j = _channel(sys, output, input)
-    _check_impulse_times(t)
-    if np.asarray(sys.D)[i, j] != 0:
-        raise ValueError(
-            f"output {output!r} has a direct feedthrough from {input!r} (D = "
-            f"{float(np.asarray(sys.D)[i, j]):.3g}): its impulse response holds a Dirac delta at "
-            "t = 0 that no sampled response can show; use a step or a pulse instead")
-    return _regular_impulse(sys, i, j, t)
+    if isinstance(sys, LongitudinalModel):
+        return sys.impulse_response(output, input, timepts)
+    t = checked_impulse_times(timepts)
+    sys = analysis_system(sys)
+    i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
+    return impulse_without_feedthrough(sys, i, j, t)
 
 
-def _check_impulse_times(t):
-    """Refuse sorted times `t` [s] that do not start at 0 or are not uniformly spaced."""
-    if t[0] != 0.0:
-        raise ValueError(f"timepts must start at 0; got {float(t[0])!r}")
-    if uniform_step(t) is None:
-        h = np.diff(t)
-        raise ValueError(f"timepts must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of "
-                         f"the spacing); got spacings from {float(h.min())!r} to "
-                         f"{float(h.max())!r}")
+def modes_table(sys, *, airspeed=None, chord=None, reference=None):
+    """Classify the eigenvalues of a longitudinal model into modes.
 
+    Eigenvectors are scaled so that states are comparable (``u/U``,
+    ``q c/(2U)``, angles and lag states in radians); a mode is "rigid-body"
+    when most of its eigenvector lies in ``u, alpha, q, theta``. Of the
+    oscillatory rigid-body modes the one with the largest ``alpha``-``q``
+    share is the short period, the other the phugoid.
 
-def _regular_impulse(sys, i, j, t):
-    """Impulse response of the channel ``(i, j)`` of `sys` without its feedthrough.
+    In an unsteady model the lag states follow alpha, so the short period's
+    eigenvector also lies largely in them: each named mode of the
+    quasi-steady twin (`reference`) is matched to the nearest eigenvalue of
+    `sys` instead. A :class:`LongitudinalModel` brings its airspeed, chord
+    and twin. In a closed loop (``control.interconnect``), the rigid-body
+    states are found by their names' ending (``..._alpha``).
 
-    Built on that channel alone (``B[:, j]``, ``C[i]``, ``D = 0``): the
-    regular part ``C e^{At} B`` of its impulse response, named like `sys`.
+    Parameters
+    ----------
+    sys : LongitudinalModel or control.StateSpace
+        A model, or a continuous-time state space in seconds with the
+        states ``u, alpha, q, theta`` (or names ending so).
+    airspeed : float, optional
+        [m/s]: for a state space, the one it records if None (another is
+        refused); taken from `reference` for a closed loop that records none.
+    chord : float, optional
+        Wing chord [m]: needed for a state space unless `reference` is a
+        LongitudinalModel.
+    reference : LongitudinalModel or control.StateSpace, optional
+        The quasi-steady model of the same aircraft (needed when `sys` has
+        states besides the rigid body's).
+
+    Returns
+    -------
+    ModeTable
+        One :class:`Mode` per real eigenvalue and per complex pair, sorted by
+        frequency; ``table["short period"]`` looks one up by name.
+
+    Raises
+    ------
+    ValueError
+        For a discrete-time or half-chord-time model, an `airspeed` other
+        than the recorded one, missing rigid-body states, or lag states
+        without a `reference`.
+
+    See Also
+    --------
+    LongitudinalModel.modes, short_period_model
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion("complete"), "quasisteady")
+    >>> [m.name for m in us.modes_table(model)]
+    ['phugoid', 'short period']
     """
-    channel = control.ss(sys.A, sys.B[:, [j]], sys.C[[i], :], np.zeros((1, 1)),
-                         inputs=[sys.input_labels[j]], outputs=[sys.output_labels[i]],
-                         states=sys.state_labels, name=sys.name)
-    return control.impulse_response(channel, t)
+    if isinstance(sys, LongitudinalModel):
+        if airspeed is not None or chord is not None or reference is not None:
+            raise TypeError("a LongitudinalModel brings its airspeed, chord and reference: "
+                            "give none of them")
+        return sys.modes()
+    if isinstance(reference, LongitudinalModel):
+        chord = reference.aircraft.airframe.wing_chord if chord is None else chord
+        reference = reference.quasisteady.statespace()
+    airspeed, chord = resolve_mode_arguments(sys, airspeed, chord, reference)
+    return modes_of(sys, airspeed, chord, reference)
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -235,7 +247,7 @@ class ChannelResponse:
     Attributes
     ----------
     aerodynamics : str
-        The model (an entry of :data:`unsteady_ss.aircraft.AERODYNAMICS`).
+        The model's :attr:`Aerodynamics.name` (e.g. ``"unsteady"``).
     sys : control.StateSpace
         The whole longitudinal model, in seconds.
     frequency_response : control.FrequencyResponseData
@@ -244,9 +256,9 @@ class ChannelResponse:
     impulse_response : control.TimeResponseData
         Of the channel (:func:`impulse_response_data`), named likewise.
     modes : tuple of Mode
-        :func:`unsteady_ss.modes_table` of `sys` (built without the gust
-        input when `sys` has one: the gust's delay states are the input's,
-        not the aircraft's modes).
+        :meth:`LongitudinalModel.modes` of the model (without the gust
+        input: the gust's delay states are the input's, not the aircraft's
+        modes).
     dc_gain : Mapping[str, float]
         Gains at omega -> 0 of the outputs ``alpha`` and ``q`` per unit of
         the channel's input (``[rad per rad]``, ``[rad/s per rad]`` for
@@ -262,7 +274,7 @@ class ChannelResponse:
     sys: control.StateSpace
     frequency_response: control.FrequencyResponseData
     impulse_response: control.TimeResponseData
-    modes: tuple[Mode, ...]
+    modes: ModeTable
     dc_gain: ReadOnlyDict
     feedthrough: float = 0.0
 
@@ -294,8 +306,8 @@ class ModelComparisonData:
     Attributes
     ----------
     models : Mapping[str, ChannelResponse]
-        Keyed by aerodynamics, in the order of
-        :data:`unsteady_ss.aircraft.AERODYNAMICS`.
+        Keyed by the models' :attr:`Aerodynamics.name`, in the order given
+        to :func:`compare_models`.
     output, input : str
         The channel's signal names.
     """
@@ -338,17 +350,13 @@ class ModelComparisonData:
 
 
 def compare_models(aircraft, *, output="q", input="elevator", omega=None, timepts=None,
-                   fits=None, **model_options):
-    """Every longitudinal model of `aircraft` side by side (Fig. 6).
-
-    One model per entry of :data:`unsteady_ss.aircraft.AERODYNAMICS`
-    (the paper's unsteady and quasi-steady models, Eq. 25-28, and any
-    further one defined there).
+                   fits=None, gust=False, outputs=None, aerodynamics=AERODYNAMICS):
+    """Compare the longitudinal models of an aircraft side by side (Fig. 6).
 
     Parameters
     ----------
     aircraft : Aircraft
-        The aircraft; its models are built with :func:`unsteady_ss.longitudinal_model`.
+        The aircraft; its models are :class:`LongitudinalModel`.
     output : str
         Output signal name (default ``"q"``, pitch rate, as in Fig. 6).
     input : str
@@ -358,22 +366,29 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     timepts : array_like, optional
         Impulse-response times [s] (default 0 to 5 s, 1001 points).
     fits : AerodynamicFits, optional
-        Reused by every model (default: :func:`unsteady_ss.fit_aerodynamics`).
-    **model_options
-        Passed to :func:`unsteady_ss.longitudinal_model`: those of
-        :data:`COMMON_MODEL_OPTIONS` (``gust``, ``outputs``) to every model,
-        the others to the ``"unsteady"`` model only (its switches, e.g.
-        ``unsteady_wing=False``).
+        Reused by every model with an unsteady element (default:
+        :func:`unsteady_ss.fit_aerodynamics`).
+    gust : bool, optional
+        Build every model with the gust input ``w_gust``.
+    outputs : sequence of str, optional
+        Outputs every model keeps (default all).
+    aerodynamics : sequence of Aerodynamics or str
+        The variants, each once (default the three presets, in the order of
+        :data:`unsteady_ss.aircraft.AERODYNAMICS`).
 
     Returns
     -------
     ModelComparisonData
-        ``.models[aerodynamics]`` a :class:`ChannelResponse` (system,
+        ``.models[name]`` a :class:`ChannelResponse` (system,
         ``FrequencyResponseData``, ``TimeResponseData`` (the regular part
         where the channel has a feedthrough, ``.feedthrough`` its ``D``),
         modes named against the quasi-steady model's, DC gains of ``alpha``
-        and ``q`` per unit `input`);
-        ``.frequency_responses().plot()`` draws the Bode plot of them all.
+        and ``q`` per unit `input`); ``.frequency_responses().plot()`` draws
+        the Bode plot of them all.
+
+    See Also
+    --------
+    LongitudinalModel, frequency_response_data, modes_table
 
     Examples
     --------
@@ -387,43 +402,43 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     """
     if not isinstance(aircraft, Aircraft):
         raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
-    omega = np.geomspace(0.01, 100.0, 400) if omega is None else omega
-    timepts = as_sorted_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts,
-                              "timepts")
-    _check_impulse_times(timepts)
-    fits = fit_aerodynamics(aircraft) if fits is None else fits
-    systems = _systems(aircraft, fits, model_options)
-    if model_options.get("gust"):  # the modes are the aircraft's, not the gust delay's
-        still = _systems(aircraft, fits, {k: v for k, v in model_options.items() if k != "gust"})
-    else:
-        still = systems
-    reference = still[REFERENCE_AERODYNAMICS]
-    models = {}
-    for key, sys in systems.items():
-        i, j = _channel(sys, output, input)
-        low = np.asarray(sys(_DC_OMEGA * 1j))
-        feedthrough = float(np.asarray(sys.D)[i, j])
-        models[key] = ChannelResponse(
-            aerodynamics=key,
-            sys=sys,
-            frequency_response=frequency_response_data(sys, output, input, omega),
-            impulse_response=_regular_impulse(sys, i, j, timepts),
-            modes=tuple(modes_table(still[key], airspeed=aircraft.airspeed,
-                                    chord=aircraft.wing_chord,
-                                    reference=None if key == REFERENCE_AERODYNAMICS
-                                    else reference)),
-            dc_gain=ReadOnlyDict({name: float(low[sys.output_labels.index(name), j].real)
-                                  if name in sys.output_labels else float("nan")
-                                  for name in DC_GAIN_OUTPUTS}),
-            feedthrough=feedthrough,
-        )
-    return ModelComparisonData(ReadOnlyDict(models), output, input)
+    omega = checked_omega(np.geomspace(0.01, 100.0, 400) if omega is None else omega)
+    timepts = checked_impulse_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts)
+    variants = _variants(aerodynamics)
+    fits = fit_aerodynamics(aircraft) if fits is None and not all(
+        v.is_quasisteady for v in variants) else fits
+    models = [LongitudinalModel(aircraft, v, fits) for v in variants]
+    built = [m.statespace(outputs, gust=gust) for m in models]  # checks outputs and gust once
+    first = built[0]
+    i, j = signal_index(first, output, "output"), signal_index(first, input, "input")
+    entries = {m.aerodynamics.name: _channel_response(m, sys, i, j, omega, timepts)
+               for m, sys in zip(models, built, strict=True)}
+    return ModelComparisonData(ReadOnlyDict(entries), output, input)
 
 
-def _systems(aircraft, fits, model_options):
-    """``{aerodynamics: longitudinal_model}``; only the common options beyond the unsteady one."""
-    common = {k: v for k, v in model_options.items() if k in COMMON_MODEL_OPTIONS}
-    return {key: longitudinal_model(aircraft, key, fits=fits,
-                                    **(model_options if key == "unsteady" else common))
-            for key in AERODYNAMICS}
+def _variants(aerodynamics):
+    """`aerodynamics` as a nonempty tuple of distinct :class:`Aerodynamics`."""
+    if isinstance(aerodynamics, (str, Aerodynamics)) or not isinstance(aerodynamics,
+                                                                        (list, tuple)):
+        raise TypeError(f"aerodynamics must be a list or tuple of Aerodynamics or preset "
+                        f"names; got {aerodynamics!r}")
+    variants = tuple(Aerodynamics.of(v) for v in aerodynamics)
+    if not variants or len(set(variants)) != len(variants):
+        raise ValueError(f"aerodynamics must name at least one variant, each once; got "
+                         f"{[v.name for v in variants]}")
+    return variants
 
+
+def _channel_response(model, sys, i, j, omega, timepts):
+    """The :class:`ChannelResponse` of channel ``(i, j)`` of `model`'s state space `sys`."""
+    low = np.asarray(sys(_DC_OMEGA * 1j))
+    labels = list(sys.output_labels)
+    name = model.aerodynamics.name
+    return ChannelResponse(
+        aerodynamics=name, sys=sys,
+        frequency_response=channel_frequency_response(sys, i, j, omega),
+        impulse_response=channel_impulse_response(sys, i, j, timepts),
+        modes=model.modes(),
+        dc_gain=ReadOnlyDict({k: float(low[labels.index(k), j].real) if k in labels
+                              else float("nan") for k in DC_GAIN_OUTPUTS}),
+        feedthrough=float(np.asarray(sys.D)[i, j]))

@@ -66,6 +66,8 @@ import numpy as np
 from scipy import linalg
 
 from .._defaults import UNIFORM_SPACING_RTOL
+from .._frozen import ReadOnlyDict
+from .._optional import optional_module
 from .._quadrature import geometric_gauss_rule
 from .._timebase import model_airspeed
 from .._validation import (
@@ -84,7 +86,8 @@ from ..aero import (
     von_karman_filter,
 )
 from ..lti import simulate
-from ._analysis import check_analysis_model, signal_index
+from ._analysis import analysis_system
+from ._responses import signal_index
 from ._units import FOOT, KNOT
 
 __all__ = [
@@ -93,6 +96,8 @@ __all__ = [
     "TURBULENCE_INTENSITY_TABLE",
     "TURBULENCE_SEVERITIES",
     "DiscreteGustResponse",
+    "ResponsePSD",
+    "TurbulenceRMS",
     "TurbulenceScales",
     "discrete_gust_response",
     "one_minus_cosine_gust",
@@ -167,6 +172,81 @@ class TurbulenceScales:
     model: str
 
 
+@dataclass(frozen=True, eq=False)
+class ResponsePSD:
+    """One-sided PSDs of a model's outputs in turbulence (:func:`response_psd`).
+
+    Attributes
+    ----------
+    omega : ndarray
+        Frequencies [rad/s].
+    input_psd : ndarray
+        The turbulence spectrum ``Phi(omega)`` [(m/s)^2 per rad/s].
+    psd : Mapping[str, ndarray]
+        Output name -> ``Phi_y(omega)`` [unit^2 per rad/s] (Eq. A1).
+    sigma, length_scale, airspeed : float
+        The turbulence [m/s], [m] and the true airspeed [m/s].
+    model : str
+        ``"dryden"`` or ``"von_karman"``.
+    """
+
+    omega: np.ndarray
+    input_psd: np.ndarray
+    psd: ReadOnlyDict
+    sigma: float
+    length_scale: float
+    airspeed: float
+    model: str
+
+    def to_pandas(self):
+        """Return the PSDs as a ``pandas.DataFrame`` indexed by ``omega`` [rad/s].
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``input`` (the turbulence spectrum) and one per output.
+        """
+        pandas = optional_module("pandas")
+        frame = pandas.DataFrame({"input": self.input_psd, **self.psd},
+                                 index=pandas.Index(self.omega, name="omega"))
+        return frame
+
+
+@dataclass(frozen=True, eq=False)
+class TurbulenceRMS:
+    """RMS values of a model's outputs in continuous turbulence (:func:`turbulence_rms`).
+
+    Attributes
+    ----------
+    rms : Mapping[str, float]
+        Output name -> RMS value [unit of the output].
+    sigma, length_scale, airspeed : float
+        The turbulence [m/s], [m] and the true airspeed [m/s].
+    model : str
+        ``"dryden"`` or ``"von_karman"``.
+    method : str
+        ``"lyapunov"`` (Eq. A3) or ``"quadrature"`` (Eq. A2).
+    """
+
+    rms: ReadOnlyDict
+    sigma: float
+    length_scale: float
+    airspeed: float
+    model: str
+    method: str
+
+    def to_pandas(self):
+        """Return the RMS values as a ``pandas.Series`` indexed by output name.
+
+        Returns
+        -------
+        pandas.Series
+        """
+        pandas = optional_module("pandas")
+        return pandas.Series(dict(self.rms), name="rms").rename_axis("output")
+
+
+
 def _high_altitude(altitude, severity, model):
     """``(sigma, L)`` [m/s, m] of the medium/high-altitude model (Eq. A5)."""
     table = TURBULENCE_INTENSITY_TABLE
@@ -219,8 +299,7 @@ def turbulence_scales(altitude, severity, model="dryden"):
 
 
 def _channels(sys, outputs, input):
-    """Validated ``(output indices, output names, input index)`` of `sys`."""
-    check_analysis_model(sys)  # times here are seconds, frequencies rad/s
+    """Validated ``(output indices, output names, input index)`` of the state space `sys`."""
     col = signal_index(sys, input, "input")
     if outputs is None:
         outputs = list(sys.output_labels)
@@ -245,17 +324,18 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous, in seconds, with the input `input`.
+    sys : LongitudinalModel or control.StateSpace
+        A model (its gust model is built), or a continuous-time state space
+        in seconds with the input `input`.
     omega : array_like
         Frequencies [rad/s], >= 0.
     sigma, length_scale : float
         RMS gust velocity [m/s] (>= 0; 0: still air) and scale length [m]
         of :func:`~unsteady_ss.turbulence_psd`.
     airspeed : float, optional
-        True airspeed [m/s]: the one `sys` records (``sys.airspeed``, set
-        by ``longitudinal_model``; another is refused), which None takes;
-        required for a model that records none.
+        True airspeed [m/s]: the one `sys` records (a model's, or
+        ``sys.airspeed`` of a state space it built; another is refused),
+        which None takes; required for a state space that records none.
     outputs : str or list of str, optional
         Output names (default: every output).
     input : str
@@ -265,26 +345,34 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
 
     Returns
     -------
-    dict
-        Output name -> ``Phi_y(omega)`` [unit^2 per rad/s].
+    ResponsePSD
+        ``.psd[name]`` the output's ``Phi_y(omega)`` [unit^2 per rad/s];
+        ``.to_pandas()`` a table of them all.
+
+    See Also
+    --------
+    turbulence_rms, unsteady_ss.turbulence_psd
     """
+    sys = analysis_system(sys, gust=True)  # times here are seconds, frequencies rad/s
     rows, names, col = _channels(sys, outputs, input)
     sigma, length_scale, airspeed = _turbulence_arguments(sys, sigma, length_scale, airspeed,
                                                           model)
     omega = as_float_array(omega, "omega", ndim=1, nonnegative=True, allow_empty=True)
     phi = turbulence_psd(omega, sigma, length_scale, airspeed, model=model)
     if not omega.size:
-        return {k: np.zeros(0) for k in names}
-    h = _gust_responses(sys, rows, col, omega)
-    with np.errstate(over="ignore"):
-        psd = {k: np.abs(h[j]) ** 2 * phi for j, k in enumerate(names)}  # (A1)
+        psd = {k: np.zeros(0) for k in names}
+    else:
+        h = _gust_responses(sys, rows, col, omega)
+        with np.errstate(over="ignore"):
+            psd = {k: np.abs(h[j]) ** 2 * phi for j, k in enumerate(names)}  # (A1)
     for k, v in psd.items():
         if not np.all(np.isfinite(v)):
             raise ValueError(f"omega: the PSD of {k!r} overflows at omega = "
                              f"{omega[~np.isfinite(v)][0]!r} (a pole of the model near that "
                              "frequency, e.g. an integrator near omega = 0): leave that "
                              "frequency out of omega or that output out of outputs")
-    return psd
+    return ResponsePSD(omega, np.asarray(phi), ReadOnlyDict(psd), sigma, length_scale,
+                       airspeed, model)
 
 
 def _gust_responses(sys, rows, col, omega):
@@ -402,15 +490,16 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous, in seconds, with the input `input`.
+    sys : LongitudinalModel or control.StateSpace
+        A model (its gust model is built), or a continuous-time state space
+        in seconds with the input `input`.
     sigma, length_scale : float
         RMS gust velocity [m/s] (>= 0; 0, still air, gives zeros) and scale
         length [m].
     airspeed : float, optional
-        True airspeed [m/s]: the one `sys` records (``sys.airspeed``, set
-        by ``longitudinal_model``; another is refused), which None takes;
-        required for a model that records none.
+        True airspeed [m/s]: the one `sys` records (a model's, or
+        ``sys.airspeed`` of a state space it built; another is refused),
+        which None takes; required for a state space that records none.
     outputs : str or list of str, optional
         Output names (default: every output).
     input : str
@@ -426,8 +515,9 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
 
     Returns
     -------
-    dict
-        Output name -> RMS value [unit of the output].
+    TurbulenceRMS
+        ``.rms[name]`` the output's RMS value [unit of the output];
+        ``.to_pandas()`` a table of them.
 
     Raises
     ------
@@ -439,16 +529,18 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
         infinite. In still air (``sigma = 0``) every output is 0, whatever
         its modes.
     """
+    sys = analysis_system(sys, gust=True)
     rows, names, col = _channels(sys, outputs, input)
     scales = _turbulence_arguments(sys, sigma, length_scale, airspeed, model)
     as_choice(method, "method", RMS_METHODS)
     gust = _gust_channel(sys, rows, col)
     if scales[0] == 0.0:  # still air: every output stays at rest
-        return dict.fromkeys(names, 0.0)
-    _require_stable(gust, names)
-    if method == "lyapunov":
-        return _rms_lyapunov(gust, names, scales, model)
-    return _rms_quadrature(gust, list(range(len(rows))), names, 0, scales, model)
+        rms = dict.fromkeys(names, 0.0)
+    else:
+        _require_stable(gust, names)
+        rms = (_rms_lyapunov(gust, names, scales, model) if method == "lyapunov"
+               else _rms_quadrature(gust, list(range(len(rows))), names, 0, scales, model))
+    return TurbulenceRMS(ReadOnlyDict(rms), *scales, model, method)
 
 
 def one_minus_cosine_gust(timepts, amplitude, gust_length, airspeed, *, start=0.0):
@@ -486,7 +578,7 @@ def one_minus_cosine_gust(timepts, amplitude, gust_length, airspeed, *, start=0.
                     0.0)  # (A4)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class DiscreteGustResponse:
     """Response of a model to a discrete gust (:func:`discrete_gust_response`).
 
@@ -506,9 +598,21 @@ class DiscreteGustResponse:
 
     time: np.ndarray
     gust: np.ndarray
-    outputs: dict
-    peaks: dict
-    peak_times: dict
+    outputs: ReadOnlyDict
+    peaks: ReadOnlyDict
+    peak_times: ReadOnlyDict
+
+    def to_pandas(self):
+        """Return the time histories as a ``pandas.DataFrame`` indexed by time [s].
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``w_gust`` [m/s] and one per output.
+        """
+        pandas = optional_module("pandas")
+        return pandas.DataFrame({"w_gust": self.gust, **self.outputs},
+                                index=pandas.Index(self.time, name="time"))
 
 
 def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, *, outputs=None,
@@ -517,8 +621,9 @@ def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, 
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous, in seconds, with the input `input` (others held at 0).
+    sys : LongitudinalModel or control.StateSpace
+        A model (its gust model is built), or a continuous-time state space
+        in seconds with the input `input` (others held at 0).
     timepts : array_like
         Uniformly spaced times [s] from 0, at least 2, at least
         :data:`GUST_SAMPLES_MIN` (10) steps over the gust's duration
@@ -526,9 +631,9 @@ def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, 
     amplitude, gust_length, start : float
         As for :func:`one_minus_cosine_gust`.
     airspeed : float, optional
-        True airspeed [m/s]: the one `sys` records (``sys.airspeed``, set
-        by ``longitudinal_model``; another is refused), which None takes;
-        required for a model that records none.
+        True airspeed [m/s]: the one `sys` records (a model's, or
+        ``sys.airspeed`` of a state space it built; another is refused),
+        which None takes; required for a state space that records none.
     outputs : str or list of str, optional
         Output names (default: every output).
     input : str
@@ -545,6 +650,7 @@ def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, 
     between samples; sample the gust finely: its second derivative sets
     the error).
     """
+    sys = analysis_system(sys, gust=True)
     rows, names, col = _channels(sys, outputs, input)
     timepts = as_sorted_times(timepts, "timepts")
     dt = uniform_step(timepts)
@@ -562,6 +668,7 @@ def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, 
                  dt)
     responses = {k: y[:, j] for j, k in enumerate(names)}
     peak_index = {k: int(np.argmax(np.abs(v))) for k, v in responses.items()}
-    return DiscreteGustResponse(timepts, gust, responses,
-                                {k: float(responses[k][i]) for k, i in peak_index.items()},
-                                {k: float(timepts[i]) for k, i in peak_index.items()})
+    return DiscreteGustResponse(
+        timepts, gust, ReadOnlyDict(responses),
+        ReadOnlyDict({k: float(responses[k][i]) for k, i in peak_index.items()}),
+        ReadOnlyDict({k: float(timepts[i]) for k, i in peak_index.items()}))

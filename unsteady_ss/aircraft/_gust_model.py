@@ -1,4 +1,4 @@
-"""The gust input ``w_gust`` of the longitudinal models (issue 12, item 3).
+"""The gust input ``w_gust`` of the longitudinal models.
 
 :func:`add_gust` rewires the aerodynamic blocks of
 :func:`unsteady_ss.longitudinal_model` so that the wing's lift block sees
@@ -47,11 +47,9 @@ from __future__ import annotations
 
 import control
 
-from .._validation import as_flag
 from ..aero import fit_gust_penetration, gust_blocks, gust_summing_blocks
-from ._aircraft import Aircraft
 
-__all__ = ["GUST_INPUT", "SWITCHES", "add_gust", "gust_inputs"]
+__all__ = ["GUST_INPUT", "add_gust", "gust_inputs"]
 
 #: Name of the gust input of the longitudinal models [m/s, positive up].
 GUST_INPUT = "w_gust"
@@ -89,24 +87,7 @@ def _rewire(blocks):
     return out
 
 
-#: The names of the four switches of :func:`add_gust`, in order.
-SWITCHES = ("unsteady_wing", "unsteady_tail", "unsteady_downwash", "downwash_pole")
-
-
-def _checked_options(aircraft, quasi, switches):
-    """`quasi` and `switches` as booleans (a string "False" is no switch), `aircraft` checked."""
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
-    if isinstance(switches, (str, bytes)) or not isinstance(switches, (tuple, list)) \
-            or len(switches) != len(SWITCHES):
-        raise TypeError(f"switches must be a tuple of {len(SWITCHES)} booleans "
-                        f"{SWITCHES}; got {switches!r}")
-    return (as_flag(quasi, "quasi"),
-            tuple(as_flag(v, f"switches[{k}] ({n})") for k, (v, n) in
-                  enumerate(zip(switches, SWITCHES))))
-
-
-def add_gust(blocks, aircraft, *, quasi, switches, delayed_downwash=False):
+def add_gust(blocks, ac, aero):
     """The blocks of a longitudinal model with the gust input ``w_gust`` added.
 
     Parameters
@@ -115,20 +96,13 @@ def add_gust(blocks, aircraft, *, quasi, switches, delayed_downwash=False):
         The model's blocks (rigid body, wing lift with input ``alpha`` and
         output ``CL_w``, the downwash with output ``eps``, the junction
         ``alpha_t = alpha - eps``, the tail lift).
-    aircraft : Aircraft
+    ac : Aircraft
         The aircraft (geometry, ``U``, ``c``, ``(d eps/d alpha)_inf``).
-    quasi : bool
-        The quasi-steady model: every gust element at its final value
-        except the penetration delay ``l_t/U`` (kept, Padé states only).
-    switches : tuple of bool
-        ``(unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole)``
-        of the unsteady model (they switch the gust elements too).
-    delayed_downwash : bool, optional
-        The alpha-dot model's gust downwash: ``(d eps/d alpha) alpha_gust(t -
-        l_t/U)``, from the delayed gust signal like its alpha downwash
-        (default False: the paper's quasi-steady ``(d eps/d alpha)
-        alpha_gust(t)``, every indicial function at its final value).
-        Quasi-steady models only.
+    aero : Aerodynamics
+        Its unsteady elements switch the gust's too; a model without any
+        keeps every gust element at its final value except the penetration
+        delay ``l_t/U`` (Padé states only), and ``aero.alpha_dot`` lags the
+        gust downwash by it like the alpha downwash.
 
     Returns
     -------
@@ -136,41 +110,30 @@ def add_gust(blocks, aircraft, *, quasi, switches, delayed_downwash=False):
         The rewired blocks followed by the gust blocks; external input
         ``w_gust``.
     """
-    quasi, switches = _checked_options(aircraft, quasi, switches)
-    delayed_downwash = as_flag(delayed_downwash, "delayed_downwash")
-    if delayed_downwash and not quasi:
-        raise ValueError("delayed_downwash applies only to the quasi-steady models")
-    unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole = switches
-    fit = fit_gust_penetration(aircraft.wing_tail_geometry())
-    gust = gust_blocks(fit, aircraft.airspeed, aircraft.wing_chord, aircraft.downwash_gradient,
-                       unsteady_wing=not quasi and unsteady_wing,
-                       unsteady_tail=not quasi and unsteady_tail,
-                       unsteady_downwash=not quasi and unsteady_downwash,
-                       downwash_pole=downwash_pole)
-    if delayed_downwash:  # eps_gust = (d eps/d alpha) w(t - l_t/U)/U
+    fit = fit_gust_penetration(ac.airframe.wing_tail_geometry())
+    gust = gust_blocks(fit, ac.condition.airspeed, ac.airframe.wing_chord,
+                       ac.longitudinal.downwash_gradient, unsteady_wing=aero.wing,
+                       unsteady_tail=aero.tail, unsteady_downwash=aero.downwash,
+                       downwash_pole=aero.downwash_pole)
+    if aero.alpha_dot:  # eps_gust = (d eps/d alpha) w(t - l_t/U)/U
         gust = [_renamed(b, inputs={"alpha_gust": "alpha_gust_t"})
                 if b.name == "gust_downwash" else b for b in gust]
     return _rewire(blocks) + gust + gust_summing_blocks()
 
 
-def gust_inputs(blocks, aircraft, gust, *, quasi, switches, delayed_downwash=False):
+def gust_inputs(blocks, ac, aero, gust):
     """The blocks and external inputs of a longitudinal model, with the gust if asked.
 
     Parameters
     ----------
     blocks : list of control.StateSpace
         As for :func:`add_gust`.
-    aircraft : Aircraft
+    ac : Aircraft
+    aero : Aerodynamics
     gust : bool
         Add the gust input (:func:`add_gust`); False returns `blocks` as they
         are, with the input ``elevator`` only (the model is then exactly the
         one without the gust).
-    quasi : bool
-        The quasi-steady model.
-    switches : tuple of bool
-        The unsteady model's four switches.
-    delayed_downwash : bool, optional
-        The alpha-dot model's lagged gust downwash (:func:`add_gust`).
 
     Returns
     -------
@@ -178,8 +141,6 @@ def gust_inputs(blocks, aircraft, gust, *, quasi, switches, delayed_downwash=Fal
     inputs : list of str
         ``["elevator"]`` or ``["elevator", "w_gust"]``.
     """
-    if not as_flag(gust, "gust"):
-        _checked_options(aircraft, quasi, switches)
+    if not gust:
         return blocks, ["elevator"]
-    return (add_gust(blocks, aircraft, quasi=quasi, switches=switches,
-                     delayed_downwash=delayed_downwash), ["elevator", GUST_INPUT])
+    return add_gust(blocks, ac, aero), ["elevator", GUST_INPUT]

@@ -18,9 +18,11 @@ import numpy as np
 
 from .._frozen import ReadOnlyDict
 from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
-from .._validation import as_choice
 from ..lti import signal_name
-from ._longitudinal import AERODYNAMICS, RIGID_BODY_STATES, longitudinal_model, modes_table
+from ._aerodynamics import AERODYNAMICS
+from ._aircraft import Aircraft
+from ._model import LongitudinalModel
+from ._modes import modes_of, rigid_body_indices
 
 __all__ = ["short_period_model", "HandlingQualities", "handling_qualities",
            "AlphaDotRecovery", "alpha_dot_recovery"]
@@ -47,9 +49,10 @@ def short_period_model(sys, *, name=None):
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous-time, from :func:`~unsteady_ss.longitudinal_model`
-        (states ``u, alpha, q, theta`` first, then any lag states).
+    sys : LongitudinalModel or control.StateSpace
+        A model, or a continuous-time state space with the states ``u,
+        alpha, q, theta`` (or, in a closed loop, names ending so) and any
+        lag states.
     name : str, optional
         System name (default ``"<sys.name> short period"``).
 
@@ -65,7 +68,11 @@ def short_period_model(sys, *, name=None):
     ------
     ValueError
         For a discrete-time `sys` (its states cannot be dropped so), or
-        one without the states ``u, alpha, q, theta`` first.
+        one without the states ``u, alpha, q, theta``.
+
+    See Also
+    --------
+    handling_qualities
 
     Examples
     --------
@@ -74,15 +81,18 @@ def short_period_model(sys, *, name=None):
     >>> us.short_period_model(full).state_labels
     ['alpha', 'q']
     """
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"sys must be a control.StateSpace; got {type(sys).__name__}")
+    if isinstance(sys, LongitudinalModel):
+        sys = sys.statespace()
+    elif not isinstance(sys, control.StateSpace):
+        raise TypeError(f"sys must be a LongitudinalModel or a control.StateSpace; got "
+                        f"{type(sys).__name__}")
     if not sys.isctime(strict=True):  # dropping states of e^{A T} is no reduction of A
         raise ValueError(f"sys must be a continuous-time model; got dt = {sys.dt!r}")
-    if list(sys.state_labels[:4]) != list(RIGID_BODY_STATES):
-        raise ValueError(f"sys must have the states {list(RIGID_BODY_STATES)} first; got "
-                         f"{list(sys.state_labels)}")
-    keep = [k for k, s in enumerate(sys.state_labels) if s not in DROPPED_STATES]
-    rows = [k for k, o in enumerate(sys.output_labels) if o not in DROPPED_STATES]
+    index = rigid_body_indices(sys)
+    dropped = {index[0], index[3]}  # u and theta
+    keep = [k for k in range(sys.nstates) if k not in dropped]
+    gone = {sys.state_labels[k] for k in dropped}
+    rows = [k for k, o in enumerate(sys.output_labels) if o not in DROPPED_STATES and o not in gone]
     if not rows:
         raise ValueError("sys has no output other than u and theta")
     a = np.asarray(sys.A)[np.ix_(keep, keep)]
@@ -138,44 +148,44 @@ class HandlingQualities:
     damping_error: float
 
 
-def _full_short_period(aircraft, sys, quasisteady=None):
-    """The short-period eigenvalue of the full model `sys` of `aircraft`.
-
-    A model with lag states is named via its quasi-steady twin: `quasisteady`
-    if given (any outputs), else built here.
-    """
-    if sys.nstates <= len(RIGID_BODY_STATES):
-        ref = None
-    elif quasisteady is None:
-        ref = longitudinal_model(aircraft, "quasisteady")
-    else:
-        ref = quasisteady
-    modes = modes_table(sys, airspeed=aircraft.airspeed, chord=aircraft.wing_chord,
-                        reference=ref)
+def _short_period(model, sys, reference=None):
+    """The short-period eigenvalue of `model`'s state space `sys` (`reference`: its
+    quasi-steady twin's state space, built here when needed and not given)."""
+    frame, condition = model.aircraft.airframe, model.aircraft.condition
+    if sys.nstates <= 4:
+        reference = None
+    elif reference is None:
+        reference = model.quasisteady.statespace(["q"])
+    modes = modes_of(sys, condition.airspeed, frame.wing_chord, reference)
     found = [m for m in modes if m.name == "short period"]
     if not found:
-        raise ValueError(f"{aircraft.name}: the model has no oscillatory short period")
+        raise ValueError(f"{model.aircraft.name}: the model has no oscillatory short period")
     return found[0].eigenvalue
 
 
 def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
-    """Short-period frequency, damping, ``n_z`` per ``alpha`` and CAP.
+    """Return the short-period frequency, damping, ``n_z`` per ``alpha`` and CAP.
 
     Parameters
     ----------
-    aircraft : Aircraft
-    aerodynamics : {"unsteady", "quasisteady", "quasisteady_alpha_dot"}
-        As for :func:`~unsteady_ss.longitudinal_model`.
+    aircraft : Aircraft or LongitudinalModel
+        An aircraft (with `aerodynamics` and `fits`), or a model.
+    aerodynamics : Aerodynamics or str
+        As for :class:`~unsteady_ss.LongitudinalModel` (default the paper's
+        quasi-steady model); not with a model.
     fits : AerodynamicFits, optional
-        For ``"unsteady"`` (else fitted here); the others do not use them,
-        but check them as :func:`~unsteady_ss.longitudinal_model` does
-        (fits made for another wing-tail geometry are refused).
+        For a variant with an unsteady element (else fitted here); checked
+        against the airframe's geometry. Not with a model.
 
     Returns
     -------
     HandlingQualities
         Figures of the reduced model (:func:`short_period_model`), with the
         reduction's error against the full model's short period.
+
+    See Also
+    --------
+    short_period_model, alpha_dot_recovery
 
     Examples
     --------
@@ -184,9 +194,9 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     >>> round(hq.frequency, 2), round(hq.damping, 2), round(hq.cap, 2)
     (3.57, 0.57, 1.22)
     """
-    as_choice(aerodynamics, "aerodynamics", AERODYNAMICS)
-    full = longitudinal_model(aircraft, aerodynamics, fits=fits, outputs=["alpha", "q", "n_z"])
-    full_sp = _full_short_period(aircraft, full)
+    model = _model_of(aircraft, aerodynamics, fits)
+    full = model.statespace(["alpha", "q", "n_z"])
+    full_sp = _short_period(model, full)
     reduced = short_period_model(full)
     eig = np.linalg.eigvals(reduced.A)
     sp = eig[np.argmin(np.abs(eig - full_sp))]  # the reduced model's short period
@@ -194,9 +204,21 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     n_alpha = float(dc["n_z"] / dc["alpha"])  # steady pull-up: n_z = U q / g
     omega, zeta = abs(sp), -sp.real / abs(sp)
     return HandlingQualities(
-        aerodynamics, float(omega), float(zeta), n_alpha, float(omega**2 / n_alpha),
+        model.aerodynamics.name, float(omega), float(zeta), n_alpha, float(omega**2 / n_alpha),
         float(abs(full_sp)), float(-full_sp.real / abs(full_sp)),
         float(omega / abs(full_sp) - 1.0), float(zeta + full_sp.real / abs(full_sp)))
+
+
+def _model_of(aircraft, aerodynamics, fits):
+    """A :class:`LongitudinalModel` from a model, or from an aircraft and its options."""
+    if isinstance(aircraft, LongitudinalModel):
+        if aerodynamics != "quasisteady" or fits is not None:
+            raise TypeError("a LongitudinalModel brings its aerodynamics and fits: give neither")
+        return aircraft
+    if not isinstance(aircraft, Aircraft):
+        raise TypeError(f"aircraft must be an Aircraft or a LongitudinalModel; got "
+                        f"{type(aircraft).__name__}")
+    return LongitudinalModel(aircraft, aerodynamics, fits)
 
 
 @dataclass(frozen=True)
@@ -234,8 +256,11 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     -------
     AlphaDotRecovery
     """
-    models = {a: longitudinal_model(aircraft, a, fits=fits, outputs=["q"]) for a in AERODYNAMICS}
-    poles = {a: _full_short_period(aircraft, m, models["quasisteady"]) for a, m in models.items()}
+    if not isinstance(aircraft, Aircraft):
+        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    built = {a: LongitudinalModel(aircraft, a, fits) for a in AERODYNAMICS}
+    models = {a: m.statespace(["q"]) for a, m in built.items()}
+    poles = {a: _short_period(built[a], m, models["quasisteady"]) for a, m in models.items()}
     omega_sp = abs(poles["unsteady"])
     values = {
         "short period frequency": {a: float(abs(p)) for a, p in poles.items()},

@@ -20,6 +20,7 @@ number of iterations is reported).
 
 from __future__ import annotations
 
+import types
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,16 +35,17 @@ from .._validation import (
     as_sorted_times,
     uniform_step,
 )
-from ..aero import DUHAMEL_METHODS, duhamel
-from ..aero import reduced_time
 from ..aero import (
+    DUHAMEL_METHODS,
     SingularIndicial,
+    duhamel,
+    reduced_time,
     tail_downwash_kernel,
     tail_lift_indicial,
     wing_lift_indicial,
 )
 from ..lti import simulate
-from ._aircraft import Aircraft
+from ._aircraft import FIELD_PARTS, Aircraft
 
 __all__ = ["DuhamelSimulation", "integrate_longitudinal"]
 
@@ -165,9 +167,10 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     tol = as_positive_scalar(tol, "tol")
     as_choice(method, "method", DUHAMEL_METHODS)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
-    ac = aircraft
+    # one flat record of every value: this second coding reads them as Eq. 25-28 name them
+    ac = types.SimpleNamespace(**{k: aircraft.value(k) for k in FIELD_PARTS})
     s = reduced_time(t, ac.airspeed, ac.wing_chord)  # Eq. 11
-    deficiencies = _deficiency_kernels(ac.wing_tail_geometry(), kernels, float(s[-1]))
+    deficiencies = _deficiency_kernels(aircraft.airframe.wing_tail_geometry(), kernels, float(s[-1]))
     a, b = _quasisteady_matrices(ac)
     c_out, d_out = np.eye(4), np.zeros((4, 3))
     extra_z = np.zeros_like(t)

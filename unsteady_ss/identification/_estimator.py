@@ -291,7 +291,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     >>> from unsteady_ss.paper import experiment
     >>> ac = us.navion()
     >>> data = experiment.simulate_flight_data(ac, aerodynamics="quasisteady")  # 3-2-1-1, noisy
-    >>> builder = experiment.ParameterModel(ac, "quasisteady")
+    >>> builder = us.LongitudinalModel(ac, "quasisteady").builder()
     >>> start = {"CLa_t": 3.0, "Cmq": -15.0, "Czde": -0.4, "Cmde": -1.1}
     >>> res = us.output_error(builder, start, data)
     >>> res.success, sorted(res.params)

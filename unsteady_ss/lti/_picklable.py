@@ -12,9 +12,11 @@ package adds (such as ``time_base``). Importing this module (which
 ``import unsteady_ss`` does) registers it with the standard library's
 :mod:`copyreg`, the registry for pickling classes one does not own, so that
 ``pickle.dumps(sys)`` of a ``control.StateSpace`` works and
-``pickle.loads`` rebuilds it with ``control.ss``. Only the class
-``control.StateSpace`` itself is registered (not its subclasses, such as
-``LinearICSystem``, which carry sub-systems).
+``pickle.loads`` rebuilds it with ``control.ss``. A closed loop of
+``control.interconnect`` (a ``control.LinearICSystem``, which also carries
+its sub-systems and connection maps) is registered too: its description,
+sub-systems and maps travel, and unpickling restores the same class with the
+same sub-systems, so that ``pickle`` round-trips a closed loop as well.
 """
 
 from __future__ import annotations
@@ -115,4 +117,40 @@ def _reduce(sys):
     return _rebuild, (StateSpaceDescription.of(sys),)
 
 
+#: What a ``control.LinearICSystem`` holds beyond its state space (python-control 0.10:
+#: ``LinearICSystem.__init__`` copies these from the interconnected system).
+_INTERCONNECTION = ("syslist", "syslist_index", "state_offset", "input_offset",
+                    "output_offset", "connect_map", "input_map", "output_map", "params",
+                    "connection_type")
+
+
+def _rebuild_interconnection(description, parts):
+    """Unpickle a ``control.LinearICSystem``: its state space, sub-systems and maps."""
+    plain = description.to_statespace()
+    sys = control.LinearICSystem.__new__(control.LinearICSystem)
+    control.InputOutputSystem.__init__(sys, name=plain.name, inputs=plain.ninputs,
+                                       outputs=plain.noutputs, states=plain.nstates,
+                                       dt=plain.dt)
+    for key, value in parts.items():
+        setattr(sys, key, value)
+    control.StateSpace.__init__(sys, plain, name=plain.name, inputs=list(description.inputs),
+                                outputs=list(description.outputs),
+                                states=list(description.states), params=parts["params"],
+                                remove_useless_states=False)
+    for key, value in description.attributes.items():
+        setattr(sys, key, value)
+    return sys
+
+
+def _reduce_interconnection(sys):
+    """Pickle a ``control.LinearICSystem`` through its description and its parts."""
+    parts = {key: getattr(sys, key) for key in _INTERCONNECTION}
+    extra = set(_INTERCONNECTION) | {"_current_params"}
+    description = StateSpaceDescription.of(sys)
+    description = dataclasses.replace(description, attributes=ReadOnlyDict(
+        {k: v for k, v in description.attributes.items() if k not in extra}))
+    return _rebuild_interconnection, (description, parts)
+
+
 copyreg.pickle(control.StateSpace, _reduce)
+copyreg.pickle(control.LinearICSystem, _reduce_interconnection)

@@ -27,8 +27,6 @@ best (over 20 noise seeds the quasi-steady estimator's mean bias is 0.99,
 against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 (:mod:`unsteady_ss.paper.reproduce`) writes it as Table 1;
 ``table1(outputs=PAPER_OUTPUTS)`` computes it.
-:class:`ParameterModel` is :class:`unsteady_ss.ParameterModel`
-(any aircraft parameter by name), kept here for existing imports.
 """
 
 from __future__ import annotations
@@ -44,9 +42,14 @@ import numpy as np
 from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
 from .._validation import as_choice, as_finite_scalar, as_float_array, as_int, as_positive_scalar
-from ..aircraft import Aircraft, navion
-from ..aircraft import AERODYNAMICS, fit_aerodynamics
-from ..aircraft import TABLE1_ALIASES, ParameterModel
+from ..aircraft import (
+    AERODYNAMICS,
+    TABLE1_ALIASES,
+    Aircraft,
+    LongitudinalModel,
+    fit_aerodynamics,
+    navion,
+)
 from .._units import STANDARD_GRAVITY
 from ..identification import FlightData, output_error
 from ..lti import simulate
@@ -62,7 +65,6 @@ __all__ = [
     "INPUT_KINDS",
     "INPUT_STEPS",
     "CASES",
-    "ParameterModel",
     "elevator_input",
     "step_sequence",
     "simulate_flight_data",
@@ -247,7 +249,7 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
     if elevator.shape != t.shape:
         raise ValueError(f"elevator(timepts) must have one value per sample ({t.size}); got "
                          f"{elevator.shape}")
-    sys = ParameterModel(aircraft, aerodynamics, fits)({})
+    sys = LongitudinalModel(aircraft, aerodynamics, fits).statespace()
     y = simulate(np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C), np.asarray(sys.D),
                  elevator[:, None], t[1] - t[0])
     rng = np.random.default_rng(seed)
@@ -297,7 +299,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     outputs : sequence of str, optional
         Measured outputs (default :data:`MEASURED_OUTPUTS`).
     parameters : sequence of str, optional
-        Estimated parameters, distinct names of :class:`ParameterModel`
+        Estimated parameters, distinct parameter names of :class:`~unsteady_ss.LongitudinalModel`
         (default the four of Table 1, or the names of `initial`); with
         `initial` given too, the same names (else a ValueError).
 
@@ -305,7 +307,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     -------
     dict
         ``{"true": ..., "result": OutputErrorResult, "data": FlightData}``.
-        The estimator is bounded by :attr:`ParameterModel.bounds`.
+        The estimator is bounded by :attr:`~unsteady_ss.ModelBuilder.bounds`.
     """
     as_choice(case, "case", tuple(CASES))
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
@@ -315,7 +317,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     data = simulate_flight_data(aircraft, aerodynamics=data_aero, input_kind=input_kind,
                                 duration=duration, noise_std=noise_std, seed=seed, fits=fits,
                                 outputs=outputs)
-    model = ParameterModel(aircraft, model_aero, fits)
+    model = LongitudinalModel(aircraft, model_aero, fits)
     names = None if parameters is None else _parameter_names(parameters)
     if initial is None:
         true = model.values(list(TABLE1_PARAMETERS) if names is None else names)
@@ -327,7 +329,8 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
             raise ValueError(f"parameters {names} and the names of initial {list(initial)} "
                              "differ: give one of them, or both naming the same parameters")
         true = model.values(initial)
-    result = output_error(model, initial, data, bounds=model.bounds_for(initial))
+    builder = model.builder(list(initial))
+    result = output_error(builder, initial, data, bounds=builder.bounds)
     return {"true": true, "result": result, "data": data}
 
 
@@ -656,7 +659,7 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
 
 def _mc_summary(results, cases, input_kinds, aircraft):
     """The summary of :func:`monte_carlo` from its results in task order."""
-    true = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
+    true = LongitudinalModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
     failed = [(c, k, s) for c, k, s, ok, _, _ in results if not ok]
     summary = {}
     for case in cases:

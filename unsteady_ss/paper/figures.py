@@ -15,26 +15,28 @@ import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
 from .._validation import as_finite_scalar, as_int, as_positive_scalar
-from ..aero import fit_ei_term
-from ..aero import Singularity, wing_lift_indicial
-from ..aero import (
-    delay_tail_lift,
-    jones_fehlner_example,
-    plunge_tail_lift,
-    plunge_tail_lift_model,
-)
 from ..aero import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
+    Singularity,
     WingTailConstants,
     WingTailGeometry,
     constants_fit_errors,
+    delay_tail_lift,
+    fit_ei_term,
     fit_wing_tail_constants,
+    jones_fehlner_example,
+    plunge_tail_lift,
+    plunge_tail_lift_model,
+    wing_lift_indicial,
 )
-from ..aircraft import navion
-from ..aircraft import compare_models
-from ..aircraft import fit_aerodynamics, longitudinal_model
-from ..aircraft import integrate_longitudinal
+from ..aircraft import (
+    compare_models,
+    fit_aerodynamics,
+    integrate_longitudinal,
+    longitudinal_model,
+    navion,
+)
 from ..lti import ExponentialModel, fit_exponentials
 from ._records import not_written, record
 from .reference_data import JONES_ELLIPTIC_COEFFICIENTS, JONES_ELLIPTIC_SOURCE, jones_elliptic_wing
@@ -903,8 +905,8 @@ def _verification(aircraft, fits, t, pulse):
     exact = integrate_longitudinal(aircraft, t, pulse)
     c = fits.constants
     fitted_kernels = {"wing": fits.wing, "tail": c.tail_lift_model(),
-                      "downwash": c.downwash_model(aircraft.wing_tail_geometry().tail_arm,
-                                                   aircraft.x0)}
+                      "downwash": c.downwash_model(aircraft.airframe.wing_tail_geometry().tail_arm,
+                                                   aircraft.airframe.x0)}
     fitted = integrate_longitudinal(aircraft, t, pulse, kernels=fitted_kernels)
     for run, label in ((exact, "exact"), (fitted, "fitted")):
         if not run.converged:

@@ -21,31 +21,29 @@ import control
 import numpy as np
 
 from .._validation import as_float_array, as_int, as_positive_scalar
-from ..aero import duhamel
-from ..aero import kussner
 from ..aero import (
     VON_KARMAN_BAND,
+    duhamel,
+    kussner,
     turbulence_psd,
     von_karman_error,
     von_karman_filter,
 )
-from ..aircraft import navion
-from ..aircraft import isa_density
 from ..aircraft import (
     TURBULENCE_SEVERITIES,
     discrete_gust_response,
+    longitudinal_model,
+    navion,
+    part23_discrete_gust,
+    pratt_load_factor,
     response_psd,
     turbulence_rms,
     turbulence_scales,
 )
-from ..aircraft import longitudinal_model
-from .._units import FOOT
 from ..lti import fit_exponentials
 from ._records import not_written, record
 
 __all__ = [
-    "DISCRETE_GUST_CHORDS",
-    "DISCRETE_GUST_EAS",
     "GUST_OUTPUTS",
     "DiscreteGustData",
     "GustBodeData",
@@ -64,10 +62,6 @@ __all__ = [
 
 #: Outputs of the Navion gust study: pitch rate [rad/s] and load factor [g].
 GUST_OUTPUTS = ("q", "n_z")
-#: Length of the discrete gust in mean geometric chords S/b (14 CFR 23.333(c)).
-DISCRETE_GUST_CHORDS = 25.0
-#: Derived gust velocity U_de [m/s EAS] at V_C (14 CFR 23.333(c): 50 ft/s).
-DISCRETE_GUST_EAS = 50.0 * FOOT
 #: Exponential terms of the Küssner fits shown (fitted on KUSSNER_FIT_WINDOW).
 KUSSNER_FIT_TERMS = (1, 2, 3, 4)
 #: Window [half-chords] and samples of the Küssner fits.
@@ -324,9 +318,9 @@ def _case(models, scales, airspeed):
     difference = 0.0
     for key, sys in models.items():
         lyap = turbulence_rms(sys, scales.sigma, scales.length_scale, airspeed,
-                              outputs=list(GUST_OUTPUTS))
+                              outputs=list(GUST_OUTPUTS)).rms
         quad = turbulence_rms(sys, scales.sigma, scales.length_scale, airspeed,
-                              outputs=list(GUST_OUTPUTS), method="quadrature")
+                              outputs=list(GUST_OUTPUTS), method="quadrature").rms
         difference = max(difference, max(abs(lyap[k] / quad[k] - 1.0) for k in GUST_OUTPUTS))
         rms[key] = lyap
     return TurbulenceCase(
@@ -353,9 +347,9 @@ def turbulence_figure_data(aircraft, models, omega=None):
     TurbulenceFigureData
     """
     omega, models = _gust_omega(omega), _gust_models(models)
-    speed = aircraft.airspeed
-    moderate = turbulence_scales(aircraft.altitude, "moderate")
-    karman = turbulence_scales(aircraft.altitude, "moderate", "von_karman")
+    speed, altitude = aircraft.condition.airspeed, aircraft.condition.altitude
+    moderate = turbulence_scales(altitude, "moderate")
+    karman = turbulence_scales(altitude, "moderate", "von_karman")
     handbook = von_karman_filter(karman.sigma, karman.length_scale, speed)
     input_psd = {
         "dryden": turbulence_psd(omega, moderate.sigma, moderate.length_scale, speed),
@@ -363,14 +357,14 @@ def turbulence_figure_data(aircraft, models, omega=None):
                                      model="von_karman"),
         "von_karman_handbook": np.abs(np.asarray(handbook(1j * omega)).ravel()) ** 2,
     }
-    psd = {k: response_psd(m, omega, moderate.sigma, moderate.length_scale, speed,
-                           outputs=list(GUST_OUTPUTS)) for k, m in models.items()}
-    cases = {sev: _case(models, turbulence_scales(aircraft.altitude, sev), speed)
+    psd = {k: dict(response_psd(m, omega, moderate.sigma, moderate.length_scale, speed,
+                                outputs=list(GUST_OUTPUTS)).psd) for k, m in models.items()}
+    cases = {sev: _case(models, turbulence_scales(altitude, sev), speed)
              for sev in TURBULENCE_SEVERITIES}
     errors = {"handbook": von_karman_error()["max_db"]}
     errors.update({f"fit_{n}": von_karman_error(order=n, method="fit")["max_db"]
                    for n in range(1, 7)})
-    return TurbulenceFigureData(omega=omega, altitude=float(aircraft.altitude), airspeed=speed,
+    return TurbulenceFigureData(omega=omega, altitude=float(altitude), airspeed=speed,
                                 input_psd=input_psd, response_psd=psd, cases=cases,
                                 von_karman_max_db=errors,
                                 von_karman_band=np.array(VON_KARMAN_BAND))
@@ -418,37 +412,9 @@ class DiscreteGustData:
     wing_duhamel_error: float
 
 
-def _airplane_lift_slope(aircraft):
-    """The airplane's normal-force slope ``C_NA`` [1/rad] of 14 CFR 23.341(c):
-    wing plus tail, ``C_La,w + (S_t/S) C_La,t (1 - d eps/d alpha)`` (quasi-steady)."""
-    return (aircraft.wing_lift_slope + aircraft.tail_area / aircraft.wing_area
-            * aircraft.tail_lift_slope * (1.0 - aircraft.downwash_gradient))
-
-
-def _mean_geometric_chord(aircraft):
-    """``S / b`` [m], the chord of 14 CFR 23.341(c) and 23.333(c)."""
-    return aircraft.wing_area / aircraft.wing_span
-
-
-def _pratt_load_factor(aircraft):
-    """``K_g rho_0 U_de V_e a / (2 W/S)`` in SI (14 CFR 23.341(c)).
-
-    ``mu_g = 2 (W/S) / (rho C a g)`` with ``C`` the mean geometric chord and
-    ``a`` the airplane's normal-force slope.
-    """
-    rho0 = isa_density(0.0)
-    slope = _airplane_lift_slope(aircraft)
-    wing_loading = aircraft.mass * aircraft.gravity / aircraft.wing_area
-    mu_g = 2.0 * wing_loading / (aircraft.density * _mean_geometric_chord(aircraft)
-                                 * slope * aircraft.gravity)
-    k_g = 0.88 * mu_g / (5.3 + mu_g)
-    v_e = aircraft.airspeed * np.sqrt(aircraft.density / rho0)
-    return float(k_g * rho0 * DISCRETE_GUST_EAS * v_e * slope / (2.0 * wing_loading))
-
-
 def _wing_duhamel_error(aircraft, fit_row, time, gust):
     """Lag states of a 4-term Küssner fit against Duhamel with the exact function."""
-    speed, chord = aircraft.airspeed, aircraft.wing_chord
+    speed, chord = aircraft.condition.airspeed, aircraft.airframe.wing_chord
     rates = fit_row.rates * 2.0 * speed / chord  # per second (Eq. 11)
     sys = control.ss(np.diag(-rates), (rates / speed).reshape(-1, 1),
                      fit_row.amplitudes.reshape(1, -1),
@@ -475,10 +441,10 @@ def discrete_gust_data(aircraft, models, kussner_fit):
     DiscreteGustData
     """
     models = _gust_models(models)
-    length = DISCRETE_GUST_CHORDS * _mean_geometric_chord(aircraft)  # 14 CFR 23.333(c)
-    amplitude = DISCRETE_GUST_EAS * np.sqrt(isa_density(0.0) / aircraft.density)  # EAS -> TAS
+    setup = part23_discrete_gust(aircraft)  # 14 CFR 23.333(c)
+    length, amplitude = setup.length, setup.amplitude
     time = np.linspace(0.0, _GUST_DURATION, _GUST_SAMPLES)
-    runs = {k: discrete_gust_response(m, time, amplitude, length, aircraft.airspeed,
+    runs = {k: discrete_gust_response(m, time, amplitude, length, setup.airspeed,
                                       outputs=list(GUST_OUTPUTS)) for k, m in models.items()}
     gust = runs["unsteady"].gust
     return DiscreteGustData(
@@ -488,7 +454,7 @@ def discrete_gust_data(aircraft, models, kussner_fit):
         peak_times={k: r.peak_times for k, r in runs.items()},
         peak_ratio={k: runs["unsteady"].peaks[k] / runs["quasisteady"].peaks[k]
                     for k in GUST_OUTPUTS},
-        pratt_load_factor=_pratt_load_factor(aircraft),
+        pratt_load_factor=pratt_load_factor(aircraft).load_factor,
         wing_duhamel_error=_wing_duhamel_error(aircraft, kussner_fit, time, gust))
 
 

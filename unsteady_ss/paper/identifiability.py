@@ -6,7 +6,7 @@ data can estimate the unsteady model's own constants: here the four Table 1
 parameters plus the tail-lift lag rate ``b`` (Eq. 15, ``1 - a e^{-b s}``)
 and the downwash lag rate ``h`` (Eq. 16, ``1 - g e^{-h s}``), rates per wing
 half-chord travelled (Eq. 11), estimated with the unsteady model
-(:class:`~unsteady_ss.ParameterModel`) from
+(:meth:`~unsteady_ss.LongitudinalModel.builder`) from
 simulated unsteady data (:func:`~unsteady_ss.paper.experiment.simulate_flight_data`).
 
 Three numbers per parameter and case (input, noise level):
@@ -42,11 +42,8 @@ from __future__ import annotations
 import numpy as np
 
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
-from ..aircraft import navion
-from ..aircraft import fit_aerodynamics
-from ..aircraft import ParameterModel
-from ..identification import output_error
-from ..identification import covariance
+from ..aircraft import Aerodynamics, LongitudinalModel, fit_aerodynamics, navion
+from ..identification import covariance, output_error
 from ..lti import simulate
 from .experiment import (
     ACCELEROMETER_NOISE_STD,
@@ -268,7 +265,7 @@ def many_parameter_run(model=None, *, parameters=MANY_PARAMETERS,
 
     Parameters
     ----------
-    model : ParameterModel, optional
+    model : LongitudinalModel, optional
         Unsteady model at the true values (default the Navion's).
     parameters : sequence of str
         Default :data:`MANY_PARAMETERS` (12); a true value of 0 starts at
@@ -281,15 +278,16 @@ def many_parameter_run(model=None, *, parameters=MANY_PARAMETERS,
     -------
     ManyParameterRun
     """
-    model = ParameterModel(navion(), "unsteady") if model is None else model
-    if not isinstance(model, ParameterModel) or model.aerodynamics != "unsteady":
-        raise TypeError("model must be an unsteady ParameterModel")
+    model = LongitudinalModel(navion(), "unsteady") if model is None else model
+    if not isinstance(model, LongitudinalModel) or model.aerodynamics != Aerodynamics.UNSTEADY:
+        raise TypeError("model must be an unsteady LongitudinalModel")
     names = list(parameters)
     truth = model.values(names)
     data = simulate_flight_data(model.aircraft, input_kind=input_kind, fits=model.fits,
                                 outputs=outputs, noise_std={k: 0.0 for k in outputs})
     start = {k: 0.8 * v if v else ZERO_START for k, v in truth.items()}
-    res = output_error(model, start, data, bounds=model.bounds_for(names))
+    builder = model.builder(names)
+    res = output_error(builder, start, data, bounds=builder.bounds)
     error = max(abs(res.params[k] - truth[k]) / max(abs(truth[k]), 1.0) for k in names)
     return ManyParameterRun(parameters=tuple(names), outputs=tuple(outputs), true=truth,
                             start=start, estimate=res.params, success=int(res.success),
@@ -385,7 +383,7 @@ def information_matrix(model, params, elevator, dt, noise_std):
 
     Parameters
     ----------
-    model : ParameterModel
+    model : LongitudinalModel
     params : dict
         ``{name: value}`` at which `M` is computed.
     elevator : array_like, shape (N,)
@@ -411,8 +409,10 @@ def _sensitivities(model, params, elevator, dt, outputs):
     """``S_k`` of :func:`information_matrix` by central differences: (N, outputs, parameters)."""
     u = as_float_array(elevator, "elevator", ndim=1)[:, None]
 
+    builder = model.builder(list(params))
+
     def outputs_at(values):
-        sys = model(values)
+        sys = builder(values)
         rows = [list(sys.output_labels).index(k) for k in outputs]
         return simulate(np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C)[rows],
                         np.asarray(sys.D)[rows], u, dt)
@@ -510,7 +510,7 @@ def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration
 
     Parameters
     ----------
-    model : ParameterModel, optional
+    model : LongitudinalModel, optional
         Unsteady model at the true values (default the Navion's).
     outputs : sequence of str
         Measured outputs (default :data:`~unsteady_ss.paper.experiment.PAPER_OUTPUTS`).
@@ -525,9 +525,9 @@ def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration
     -------
     InputDesign
     """
-    model = ParameterModel(navion(), "unsteady") if model is None else model
-    if not isinstance(model, ParameterModel) or model.aerodynamics != "unsteady":
-        raise TypeError("model must be an unsteady ParameterModel")
+    model = LongitudinalModel(navion(), "unsteady") if model is None else model
+    if not isinstance(model, LongitudinalModel) or model.aerodynamics != Aerodynamics.UNSTEADY:
+        raise TypeError("model must be an unsteady LongitudinalModel")
     noise = _noise(outputs, as_positive_scalar(noise_scale, "noise_scale"))
     units = as_float_array(units, "units", ndim=1)
     t = np.arange(0.0, as_positive_scalar(duration, "duration") + 0.5 / SAMPLE_RATE,
@@ -563,8 +563,9 @@ def _elevator_of(input_kind, design):
 def _case(model, names, input_kind, scale, data, info, max_iterations):
     """One :class:`IdentifiabilityCase`: estimates from `data` (one per seed), CRB from `info`."""
     truth = model.values(names)
-    runs = [output_error(model, {k: 0.8 * v for k, v in truth.items()}, d,
-                         bounds=model.bounds_for(names), max_iterations=max_iterations)
+    builder = model.builder(names)
+    runs = [output_error(builder, {k: 0.8 * v for k, v in truth.items()}, d,
+                         bounds=builder.bounds, max_iterations=max_iterations)
             for d in data]
     crb = cramer_rao_bounds(info, names)
     good = [r for r in runs if r.success]
@@ -660,7 +661,7 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
-    model = ParameterModel(aircraft, "unsteady", fits)
+    model = LongitudinalModel(aircraft, "unsteady", fits)
     for kind in input_kinds:
         as_choice(kind, "input_kinds", INPUT_KINDS)
     _each_once(list(input_kinds), "input_kinds")

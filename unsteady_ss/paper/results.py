@@ -16,8 +16,7 @@ import json
 import numbers
 
 from .._files import write_atomic
-from ..aircraft import navion
-from ..aircraft import AERODYNAMICS, fit_aerodynamics, longitudinal_model, modes_table
+from ..aircraft import AERODYNAMICS, LongitudinalModel, fit_aerodynamics, navion
 from .experiment import CASES
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
@@ -231,13 +230,9 @@ def modes_complete(aircraft=None, *, fits=None):
     """
     aircraft = navion("complete") if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
-    reference = longitudinal_model(aircraft, "quasisteady")
     models = {}
     for aerodynamics in AERODYNAMICS:
-        sys = longitudinal_model(aircraft, aerodynamics,
-                                 fits=fits if aerodynamics == "unsteady" else None)
-        table = modes_table(sys, airspeed=aircraft.airspeed, chord=aircraft.wing_chord,
-                            reference=reference if sys.nstates > 4 else None)
+        table = LongitudinalModel(aircraft, aerodynamics, fits).modes()
         models[aerodynamics] = {m.name: ModeRow.of(m.eigenvalue) for m in table
                                 if m.name in NELSON_NAVION_MODES}
     return ModesComplete(aircraft.name, models,

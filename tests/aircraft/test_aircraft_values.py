@@ -1,0 +1,216 @@
+"""The aircraft as values: Airframe, FlightCondition, LongitudinalDerivatives, totals, files.
+
+References: Nelson (1998) App. B Navion totals and Example 2.2 tail data (the
+hand split recorded in data/navion_complete.toml, to its 5 digits); the
+state matrix written from Nelson's dimensional-derivative formulas
+(``Z_alpha = -(C_La + C_D0) q S / m``); Helmbold's lift slope at A = 4 by
+hand; the complete equations' closed form ``A[1, 0] = -2 C_L0 (q S/m)/U^2 =
+-2 r g / U^2`` (r the trim lift over ``m g/(q S)``); today's files in format
+1 (tests/aircraft/data/*_format1.toml, the files before format 2).
+"""
+
+import math
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import unsteady_ss as us
+from unsteady_ss.aircraft import _airframe
+
+DATA = Path(__file__).with_name("data")
+PAPER = us.navion()
+COMPLETE = us.navion("complete")
+#: Nelson (1998), App. B: the Navion at sea level, 176 ft/s (totals per radian).
+NELSON = {"cl_alpha": 4.44, "cm_alpha": -0.683, "cm_q": -9.96, "cl_q": 3.8,
+          "cl_delta_e": 0.355, "cm_delta_e": -0.923, "cd_alpha": 0.33,
+          "lift_coefficient": 0.41, "drag_coefficient": 0.05}
+
+
+def test_parts_are_checked_once_when_made_and_not_when_the_condition_changes(monkeypatch):
+    # the airframe is checked when it is made; a new condition keeps the very object
+    def refuse(self):
+        raise AssertionError("the airframe was checked again")
+
+    monkeypatch.setattr(us.Airframe, "__post_init__", refuse)
+    moved = PAPER.at_altitude(3000.0, mach=0.25)
+    assert moved.airframe is PAPER.airframe
+    assert moved.condition.altitude == 3000.0
+    again = moved.at(PAPER.condition)
+    assert again == PAPER and again.airframe is PAPER.airframe
+    monkeypatch.undo()
+    with pytest.raises(ValueError, match="tail_arm must be >"):
+        PAPER.airframe.replace(tail_arm=1.0)
+
+
+def test_a_new_condition_keeps_the_trim_lift_ratio():
+    # closed form: A[1, 0] = (rho U S/2m)(-2 C_L0)/U with C_L0 = r m g/(q S): -2 r g/U^2
+    ratio = COMPLETE.longitudinal.lift_coefficient / COMPLETE.trim_lift_coefficient
+    for airspeed in (50.0, 60.0):
+        faster = COMPLETE.at(COMPLETE.condition.replace(airspeed=airspeed))
+        level = faster.trim_lift_coefficient
+        assert faster.longitudinal.lift_coefficient == pytest.approx(ratio * level, rel=1e-14)
+        sys = us.longitudinal_model(faster, "quasisteady")
+        assert sys.A[1, 0] == pytest.approx(-2.0 * ratio * 9.80665 / airspeed**2, rel=1e-12)
+    with pytest.raises(ValueError, match=r"the condition \(airspeed 5 m/s.*gives the trim lift"):
+        COMPLETE.at(us.FlightCondition(5.0, 1.225))
+
+
+def test_flight_condition_at_altitude_and_its_derived_values():
+    cond = us.FlightCondition.at_altitude(1524.0, 73.152)
+    assert cond.density == us.isa_density(1524.0)
+    assert cond.dynamic_pressure == pytest.approx(0.5 * cond.density * 73.152**2, rel=1e-15)
+    # EAS = TAS sqrt(rho / rho0), rho0 = 1.225 kg/m^3 (ISA sea level)
+    assert cond.equivalent_airspeed == pytest.approx(73.152 * math.sqrt(cond.density / 1.225))
+    assert cond.mach == pytest.approx(240.0 / 1097.1, rel=1e-4)  # USSA 1976: a = 1097.1 ft/s
+    assert us.FlightCondition(70.0, 1.0).mach is None  # no altitude: no speed of sound
+    with pytest.raises(ValueError, match="exactly one of airspeed and mach"):
+        us.FlightCondition.at_altitude(1000.0)
+    # a new density drops the recorded altitude (it would disagree with the ISA there)
+    assert cond.replace(density=1.0).altitude is None
+    with pytest.raises(ValueError, match="disagrees with the standard atmosphere"):
+        cond.replace(altitude=3000.0)
+
+
+def test_aircraft_replace_routes_each_field_to_its_part():
+    ac = PAPER.replace(mass=1300.0, airspeed=70.0, cm_q=-20.0,
+                       sources=(("mass", "scaled"), ("cm_q", "guess")))
+    assert (ac.airframe.mass, ac.condition.airspeed, ac.longitudinal.cm_q) == (1300.0, 70.0, -20.0)
+    assert ac.source("mass") == "scaled" and ac.source("cm_q") == "guess"
+    assert ac.source("airspeed") == ""  # every part's sources are replaced
+    assert ac.airframe.wing_area == PAPER.airframe.wing_area
+    for key, part in us.aircraft.FIELD_PARTS.items():
+        assert ac.value(key) == getattr(getattr(ac, part), key)
+    with pytest.raises(TypeError, match=r"unknown fields \['cmq'\]"):
+        PAPER.replace(cmq=1.0)
+    with pytest.raises(TypeError, match="condition must be a FlightCondition"):
+        us.Aircraft(PAPER.airframe, "5000 ft", PAPER.longitudinal)
+    with pytest.raises(TypeError, match="lateral must be None"):
+        us.Aircraft(PAPER.airframe, PAPER.condition, PAPER.longitudinal, lateral=object())
+    assert pickle.loads(pickle.dumps(ac)) == ac
+
+
+def test_from_totals_reproduces_the_hand_split_of_nelsons_navion():
+    # data/navion_complete.toml was split by hand from Nelson's totals with his tail
+    # slope 3.91 and downwash 0.45: wing 3.9374, wing-body C_ma 0.7277 (5 digits)
+    data = us.LongitudinalDerivatives.from_totals(
+        COMPLETE.airframe, **NELSON, tail_lift_slope=3.91, downwash_gradient=0.45,
+        source="Nelson (1998), App. B")
+    hand = COMPLETE.longitudinal
+    assert data.wing_lift_slope == pytest.approx(hand.wing_lift_slope, abs=5e-5)
+    assert data.cm_alpha == pytest.approx(hand.cm_alpha, abs=5e-5)
+    for key in ("tail_lift_slope", "downwash_gradient", "cm_q", "cz_q", "cz_delta_e",
+                "cm_delta_e", "cx_alpha", "lift_coefficient", "drag_coefficient"):
+        assert getattr(data, key) == pytest.approx(getattr(hand, key), rel=1e-12, abs=1e-15)
+    assert "split from totals (T3)" in data.source("wing_lift_slope")
+    assert data.source("cm_alpha").startswith("Nelson (1998), App. B; split from totals (T4)")
+
+
+def test_from_totals_and_totals_are_inverse():
+    totals = COMPLETE.longitudinal.totals(COMPLETE.airframe)
+    fields = {k: v for k, v in vars(totals).items()}
+    fields.pop("cx_alpha")
+    given = {"tail_lift_slope": COMPLETE.longitudinal.tail_lift_slope}
+    # the downwash from C_m_alphadot by the alpha-dot rule (T2): the same 0.45
+    back = us.LongitudinalDerivatives.from_totals(COMPLETE.airframe, cx_alpha=totals.cx_alpha,
+                                                  **fields, **given)
+    for key in ("wing_lift_slope", "downwash_gradient", "cm_alpha", "cz_q", "cx_u", "cz_u"):
+        assert getattr(back, key) == pytest.approx(getattr(COMPLETE.longitudinal, key),
+                                                   rel=1e-12, abs=1e-14)
+    # the model's own totals: Nelson's state-matrix entry Z_alpha/U = -(C_La + C_D0) qS/(mU)
+    sys = us.longitudinal_model(COMPLETE, "quasisteady")
+    f, c = COMPLETE.airframe, COMPLETE.condition
+    kz = c.density * c.airspeed * f.wing_area / (2.0 * f.mass)
+    assert sys.A[1, 1] == pytest.approx(-kz * (totals.cl_alpha + 0.05), rel=1e-12)
+
+
+def test_from_totals_without_the_tail_data_uses_helmbold_and_lifting_line():
+    data = us.LongitudinalDerivatives.from_totals(COMPLETE.airframe, **NELSON)
+    # Helmbold at A_t = 4 by hand: 2 pi 4 / (2 + sqrt(20)) = 25.1327 / 6.47214 = 3.88322
+    assert data.tail_lift_slope == pytest.approx(2 * math.pi * 4 / (2 + math.sqrt(20.0)),
+                                                 rel=1e-14)
+    assert data.tail_lift_slope == pytest.approx(3.88322, abs=1e-5)
+    # lifting line: d eps/d alpha = 2 a_w / (pi A), and the totals are kept
+    assert data.downwash_gradient == pytest.approx(
+        2 * data.wing_lift_slope / (math.pi * COMPLETE.airframe.wing_aspect_ratio), rel=1e-12)
+    totals = data.totals(COMPLETE.airframe)
+    assert totals.cl_alpha == pytest.approx(4.44, rel=1e-12)
+    assert totals.cm_alpha == pytest.approx(-0.683, rel=1e-12)
+    assert "Helmbold" in data.source("tail_lift_slope")
+    assert "lifting line" in data.source("downwash_gradient")
+
+
+@pytest.mark.parametrize("change, error, match", [
+    ({"cd_alpha": None}, ValueError, "exactly one of cx_alpha and cd_alpha"),
+    ({"cx_alpha": 0.1}, ValueError, "exactly one of cx_alpha and cd_alpha"),
+    ({"cl_alpha": 0.3}, ValueError, r"cl_alpha 0.3 less the tail's quasi-steady share"),
+    ({"cl_alpha": None}, TypeError, "cl_alpha must be a real number"),
+    ({"cm_alpha_dot": 5.0}, ValueError, r"downwash gradient .* outside \[0, 1\)"),
+])
+def test_from_totals_refusals_name_the_total(change, error, match):
+    with pytest.raises(error, match=match):
+        us.LongitudinalDerivatives.from_totals(COMPLETE.airframe, **{**NELSON, **change},
+                                               tail_lift_slope=3.91)
+
+
+@pytest.mark.parametrize("package, old", [
+    (us.NAVION_FILE, "navion_format1.toml"),
+    (us.NAVION_COMPLETE_FILE, "navion_complete_format1.toml"),
+    (Path(__file__).parents[2] / "examples" / "my_aircraft.toml", "my_aircraft_format1.toml"),
+])
+def test_format_2_files_hold_what_the_format_1_files_held(package, old):
+    new, before = us.read_aircraft(package), us.read_aircraft(DATA / old)
+    assert new == before and new.sources == before.sources
+    assert package.read_text().count("format = 2") == 1
+
+
+def test_write_aircraft_writes_format_2_that_reads_back(tmp_path):
+    path = tmp_path / "a.toml"
+    us.write_aircraft(COMPLETE, path)
+    text = path.read_text()
+    assert "format = 2" in text and "[airframe" in text and "[longitudinal" in text
+    back = us.read_aircraft(path)
+    assert back == COMPLETE and back.sources == COMPLETE.sources
+
+
+def test_a_totals_table_is_split_on_reading(tmp_path):
+    text = us.NAVION_COMPLETE_FILE.read_text()
+    head, longitudinal = text.split("[longitudinal]\n")
+    totals = "\n".join([
+        "[longitudinal_totals]", 'source = "N98 App. B"',
+        'cl_alpha = { value = 4.44, unit = "1/rad" }',
+        'cm_alpha = { value = -0.683, unit = "1/rad" }', "cm_q = -9.96", "cl_q = 3.8",
+        'cl_delta_e = { value = 0.355, unit = "1/rad" }',
+        'cm_delta_e = { value = -0.923, unit = "1/rad", source = "N98, C_mde" }',
+        'cd_alpha = { value = 0.33, unit = "1/rad" }', "lift_coefficient = 0.41",
+        "drag_coefficient = 0.05", 'tail_lift_slope = { value = 3.91, unit = "1/rad" }',
+        "downwash_gradient = 0.45", ""])
+    path = tmp_path / "totals.toml"
+    path.write_text(head + totals)
+    ac = us.read_aircraft(path)
+    assert ac.longitudinal.wing_lift_slope == pytest.approx(3.9374, abs=5e-5)
+    assert ac.source("cm_delta_e") == "N98, C_mde"  # a same-named total keeps its source
+    assert ac.source("wing_lift_slope").startswith("N98 App. B; split from totals (T3)")
+    path.write_text(head + totals + "[longitudinal]\n" + longitudinal)
+    with pytest.raises(ValueError, match=r"give one of the tables \[longitudinal\]"):
+        us.read_aircraft(path)
+
+
+@pytest.mark.parametrize("edit, match", [
+    (lambda t: t.replace("[condition]", "[flight]"), r"unknown keys \['flight'\]"),
+    (lambda t: t.replace("cm_q = ", "cmq = "), r"unknown keys \['cmq'\] in \[longitudinal\]"),
+    (lambda t: t.replace("format = 2", "format = 1"), "tables .* belong to format 2"),
+    (lambda t: t.replace('name = "Navion"\n', ""), r"missing keys \['name'\]"),
+])
+def test_format_2_errors_name_the_table_and_key(tmp_path, edit, match):
+    path = tmp_path / "bad.toml"
+    path.write_text(edit(us.NAVION_FILE.read_text()))
+    with pytest.raises(ValueError, match=match):
+        us.read_aircraft(path)
+
+
+def test_sources_are_checked_per_part():
+    with pytest.raises(ValueError, match=r"unknown field 'cm_q' \(the fields of FlightCondition"):
+        us.FlightCondition(70.0, 1.2, sources=(("cm_q", "x"),))
+    assert _airframe.checked_sources({"mass": "a"}, ("mass",), "Airframe") == (("mass", "a"),)

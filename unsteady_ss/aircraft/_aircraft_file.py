@@ -1,0 +1,419 @@
+"""Aircraft files: TOML with every quantity's unit and source.
+
+Format 2 (what :func:`write_aircraft` writes) holds one table per part:
+
+.. code-block:: toml
+
+   format = 2
+   name = { value = "Navion", source = "Nelson (1998), App. B" }
+
+   [airframe]
+   mass = { value = 2750.0, unit = "lb", source = "..." }
+   wing_area = { value = 184.0, unit = "ft^2" }
+   ...
+
+   [condition]
+   altitude = { value = 5000.0, unit = "ft" }   # or density = {...}
+   airspeed = { value = 240.0, unit = "ft/s" }  # or, with altitude, mach = 0.22
+
+   [longitudinal]                               # or [longitudinal_totals]
+   cm_q = -18.10                                # bare numbers only for pure numbers
+   ...
+
+``[longitudinal_totals]`` gives published total derivatives instead
+(``cl_alpha``, ``cm_alpha``, ``cm_q``, ``cl_q``, ``cl_delta_e``,
+``cm_delta_e``, ``cx_alpha`` or ``cd_alpha``, and optionally
+``cm_alpha_dot``, ``cd_u``, ``cl_u``, ``cm_u``, ``lift_coefficient``,
+``drag_coefficient``, ``thrust_speed_exponent``, ``tail_lift_slope``,
+``downwash_gradient``, and a ``source`` text for the set); they are split
+into components by :meth:`~unsteady_ss.LongitudinalDerivatives.from_totals`,
+whose rule each derived value's source records.
+
+Format 1 (the earlier, flat form: every field at the top level) is read
+too. Every dimensional value, and every derivative per angle, needs its
+unit; ``density`` and ``altitude`` may both be given only if they agree
+with the ISA (to 0.5 %). ``mach`` (a pure number) may replace ``airspeed``
+when ``altitude`` is given. Units understood: mass ``kg, slug, lb``
+(pound-mass); pitch inertia ``kg m^2, slug ft^2``; length ``m, ft``; area
+``m^2, ft^2``; speed ``m/s, ft/s, kt``; density ``kg/m^3, slug/ft^3``;
+coefficients and derivatives ``-, 1/rad, 1/deg``. Unknown or missing keys
+and unknown units are errors.
+"""
+
+from __future__ import annotations
+
+import codecs
+import dataclasses
+import tomllib
+
+import tomli_w
+
+from .._files import write_atomic
+from .._validation import as_path
+from ._aircraft import FIELD_PARTS, Aircraft, navion_file
+from ._airframe import AIRFRAME_FIELDS, Airframe
+from ._atmosphere import isa_density, standard_atmosphere
+from ._condition import FlightCondition, airspeed_from
+from ._derivatives import LONGITUDINAL_FIELDS, LongitudinalDerivatives
+from ._ranges import FIELD_KINDS
+from ._units import SI_UNIT, UNITS
+
+__all__ = ["FORMAT_VERSION", "READABLE_VERSIONS", "navion", "read_aircraft", "write_aircraft"]
+
+#: The format :func:`write_aircraft` writes.
+FORMAT_VERSION = 2
+#: The formats :func:`read_aircraft` reads (1: the flat form of earlier versions).
+READABLE_VERSIONS = (1, 2)
+#: Quantity kinds of the keys of ``[longitudinal_totals]``.
+TOTALS_KINDS = {
+    "cl_alpha": "per_angle", "cm_alpha": "per_angle", "cm_q": "number", "cl_q": "number",
+    "cl_delta_e": "per_angle", "cm_delta_e": "per_angle", "cx_alpha": "per_angle",
+    "cd_alpha": "per_angle", "cm_alpha_dot": "number", "cd_u": "number", "cl_u": "number",
+    "cm_u": "number", "lift_coefficient": "number", "drag_coefficient": "number",
+    "thrust_speed_exponent": "number", "tail_lift_slope": "per_angle",
+    "downwash_gradient": "number",
+}
+#: Totals that are also component fields, under the same name (their sources carry over).
+_SAME_NAMED = ("cm_q", "cm_delta_e", "cx_alpha", "cm_u", "lift_coefficient",
+               "drag_coefficient", "thrust_speed_exponent", "tail_lift_slope",
+               "downwash_gradient")
+#: Keys of each table of format 2 beside the fields: the Mach number (condition).
+_TABLES = {"airframe": AIRFRAME_FIELDS, "condition": ("airspeed", "density", "altitude",
+                                                      "gravity", "mach"),
+           "longitudinal": LONGITUDINAL_FIELDS}
+#: The keys a format-1 file must give, in the order its messages list them.
+_V1_REQUIRED = ("name", "mass", "pitch_inertia", "wing_area", "wing_span", "wing_chord",
+                "tail_area", "tail_aspect_ratio", "tail_arm", "airspeed", "wing_lift_slope",
+                "tail_lift_slope", "downwash_gradient", "cx_alpha", "cm_q", "cz_delta_e",
+                "cm_delta_e")
+_HEADER = "# unsteady_ss aircraft description (SI units; derivatives per radian)\n"
+
+
+def _convert(key, entry, kind):
+    """``(SI value, source)`` of one TOML entry (a bare number or a table)."""
+    if isinstance(entry, dict):
+        unknown = set(entry) - {"value", "unit", "source"}
+        if unknown:
+            raise ValueError(f"{key}: unknown entries {sorted(unknown)}; "
+                             "allowed are value, unit, source")
+        if "value" not in entry:
+            raise ValueError(f"{key}: missing 'value'")
+        if "unit" not in entry and kind != "number":
+            raise ValueError(f"{key}: missing 'unit' (every dimensional value and every "
+                             f"derivative per angle needs its unit, e.g. unit = "
+                             f"{SI_UNIT[kind]!r}; one of {list(UNITS[kind])})")
+        unit = entry.get("unit", SI_UNIT[kind])
+        if not isinstance(unit, str) or unit not in UNITS[kind]:
+            raise ValueError(f"{key}: unknown unit {unit!r}; expected one of {list(UNITS[kind])}")
+        value, source = entry["value"], entry.get("source", "")
+        if not isinstance(source, str):
+            raise TypeError(f"{key}: source must be a string; got {source!r}")
+    else:
+        if kind != "number":
+            raise ValueError(
+                f"{key}: a dimensional value needs its unit, e.g. "
+                f"{key} = {{ value = {entry!r}, unit = {SI_UNIT[kind]!r} }}")
+        value, unit, source = entry, SI_UNIT[kind], ""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"{key} must be a number; got {value!r}")
+    return float(value) * UNITS[kind][unit], source
+
+
+def _load_toml(path):
+    """The TOML document of `path` as a dict, or a ValueError naming the file."""
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ValueError(f"path {str(path)!r} cannot be read: {exc.strerror or exc}") from exc
+    if raw.startswith(codecs.BOM_UTF8):  # some Windows editors begin UTF-8 with a BOM
+        raw = raw[len(codecs.BOM_UTF8):]
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start}: {raw[exc.start]:#04x}); "
+                         "save the file as UTF-8") from exc
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{path}: not valid TOML: {exc}") from exc
+
+
+def _name_entry(entry):
+    """``(name, source)`` of the ``name`` entry: a string or ``{value, source}``."""
+    if isinstance(entry, dict):
+        unknown = set(entry) - {"value", "source"}
+        if unknown or "value" not in entry:
+            raise ValueError(f"name: expected a string or {{ value = ..., source = ... }}; "
+                             f"got the keys {sorted(entry)}")
+        name, source = entry["value"], entry.get("source", "")
+    else:
+        name, source = entry, ""
+    if not isinstance(name, str) or not isinstance(source, str):
+        raise TypeError(f"name must be a string (and its source a string); got {entry!r}")
+    return name, source
+
+
+def _table(entries, allowed, kinds, where):
+    """``({key: SI value}, {key: source})`` of one table, its keys among `allowed`."""
+    if not isinstance(entries, dict):
+        raise ValueError(f"{where} must be a table; got {entries!r}")
+    unknown = sorted(set(entries) - set(allowed))
+    if unknown:
+        raise ValueError(f"unknown keys {unknown}" + (f" in [{where}]" if where else ""))
+    values, sources = {}, {}
+    for key, entry in entries.items():
+        values[key], source = _convert(key, entry, kinds[key])
+        if source:
+            sources[key] = source
+    return values, sources
+
+
+def _condition(values, sources):
+    """The :class:`FlightCondition` of a file's condition entries (``mach`` or ``airspeed``)."""
+    if "mach" in values:
+        if "airspeed" in values:
+            raise ValueError("give airspeed or mach, not both")
+        if "altitude" not in values:
+            raise ValueError("mach needs altitude (the speed of sound of the standard "
+                             "atmosphere)")
+        air = standard_atmosphere(values["altitude"])
+        mach = values.pop("mach")
+        values["airspeed"] = airspeed_from(None, mach, air)
+        note = f"mach = {mach!r} at the standard speed of sound {air.speed_of_sound:.6g} m/s"
+        text = sources.pop("mach", "")
+        sources["airspeed"] = f"{note}; {text}" if text else note
+    missing = [k for k in ("airspeed",) if k not in values]
+    if "density" not in values and "altitude" not in values:
+        missing.append("density or altitude")
+    if missing:
+        raise ValueError(f"missing keys {missing}")
+    if "density" not in values:
+        values["density"] = isa_density(values["altitude"])
+    return FlightCondition(**values, sources=tuple(sources.items()))
+
+
+def _required(cls, values, where):
+    """Refuse `values` that lack a required field of the dataclass `cls`."""
+    missing = [f.name for f in dataclasses.fields(cls)
+               if f.default is dataclasses.MISSING and f.name not in values]
+    if missing:
+        raise ValueError(f"missing keys {missing}" + (f" in [{where}]" if where else ""))
+
+
+def _totals(frame, entries):
+    """The :class:`LongitudinalDerivatives` split from a ``[longitudinal_totals]`` table."""
+    entries = dict(entries)
+    source = entries.pop("source", "")
+    if not isinstance(source, str):
+        raise TypeError(f"longitudinal_totals.source must be a string; got {source!r}")
+    values, sources = _table(entries, TOTALS_KINDS, TOTALS_KINDS, "longitudinal_totals")
+    for key in ("cl_alpha", "cm_alpha", "cm_q", "cl_delta_e", "cm_delta_e"):
+        if key not in values:
+            raise ValueError(f"missing keys [{key!r}] in [longitudinal_totals]")
+    data = LongitudinalDerivatives.from_totals(frame, **values, source=source)
+    notes = dict(data.sources)
+    notes.update({k: v for k, v in sources.items() if k in _SAME_NAMED})
+    return data.replace(sources=tuple(notes.items()))
+
+
+def _parts_v2(data):
+    """The parts of a format-2 document."""
+    unknown = sorted(set(data) - {"format", "name", *_TABLES, "longitudinal_totals"})
+    if unknown:
+        raise ValueError(f"unknown keys {unknown}")
+    if "name" not in data:
+        raise ValueError("missing keys ['name']")
+    name, name_source = _name_entry(data["name"])
+    for table in ("airframe", "condition"):
+        if table not in data:
+            raise ValueError(f"missing table [{table}]")
+    if ("longitudinal" in data) == ("longitudinal_totals" in data):
+        raise ValueError("give one of the tables [longitudinal] (components) and "
+                         "[longitudinal_totals] (published totals)")
+    kinds = {**FIELD_KINDS, "mach": "number"}
+    values, sources = _table(data["airframe"], AIRFRAME_FIELDS, kinds, "airframe")
+    _required(Airframe, {**values, "name": name}, "airframe")
+    if name_source:
+        sources["name"] = name_source
+    frame = Airframe(name=name, **values, sources=tuple(sources.items()))
+    condition = _condition(*_table(data["condition"], _TABLES["condition"], kinds, "condition"))
+    if "longitudinal_totals" in data:
+        return frame, condition, _totals(frame, data["longitudinal_totals"])
+    values, sources = _table(data["longitudinal"], LONGITUDINAL_FIELDS, kinds, "longitudinal")
+    _required(LongitudinalDerivatives, values, "longitudinal")
+    return frame, condition, LongitudinalDerivatives(**values, sources=tuple(sources.items()))
+
+
+def _parts_v1(data):
+    """The parts of a format-1 (flat) document."""
+    tables = sorted(k for k in data if k in (*_TABLES, "longitudinal_totals"))
+    if tables:
+        raise ValueError(f"tables {tables} belong to format 2: add format = 2 at the top")
+    kinds = {**FIELD_KINDS, "mach": "number"}
+    unknown = sorted(set(data) - set(kinds) - {"name", "format"})
+    if unknown:
+        raise ValueError(f"unknown keys {unknown}")
+    grouped = {"airframe": ({}, {}), "condition": ({}, {}), "longitudinal": ({}, {})}
+    name, name_source = _name_entry(data["name"]) if "name" in data else (None, "")
+    for key, entry in data.items():
+        if key in ("format", "name"):
+            continue
+        values, sources = grouped["condition" if key == "mach" else FIELD_PARTS[key]]
+        values[key], source = _convert(key, entry, kinds[key])
+        if source:
+            sources[key] = source
+    frame_values, frame_sources = grouped["airframe"]
+    given = {*data, *(("airspeed",) if "mach" in data else ())}
+    missing = [k for k in _V1_REQUIRED if k not in given]
+    if "density" not in data and "altitude" not in data:
+        missing.append("density or altitude")
+    if missing:
+        raise ValueError(f"missing keys {missing}")
+    if name_source:
+        frame_sources["name"] = name_source
+    frame = Airframe(name=name, **frame_values, sources=tuple(frame_sources.items()))
+    condition = _condition(*grouped["condition"])
+    values, sources = grouped["longitudinal"]
+    return frame, condition, LongitudinalDerivatives(**values, sources=tuple(sources.items()))
+
+
+def read_aircraft(path):
+    """Read an :class:`~unsteady_ss.Aircraft` from a TOML file (units converted to SI).
+
+    Parameters
+    ----------
+    path : path-like
+        A UTF-8 TOML file of format 2 (tables ``[airframe]``,
+        ``[condition]`` and ``[longitudinal]`` or ``[longitudinal_totals]``)
+        or format 1 (every field at the top level; ``format = 1`` may be
+        left out). Give either ``density`` or ``altitude`` (ISA density), or
+        both if they agree to 0.5 %; and either ``airspeed`` or, with
+        ``altitude``, ``mach``.
+
+    Returns
+    -------
+    Aircraft
+
+    Raises
+    ------
+    ValueError
+        For a path that cannot be read (missing, a folder, no permission),
+        a file that is not UTF-8 or not TOML, another format version,
+        unknown, missing or badly formed keys or units, and values the parts
+        refuse (the message starts with the file's name and names the key;
+        values are quoted in SI).
+    TypeError
+        For a `path` that is not a path, or a value that is not a number (or
+        a source that is not text).
+
+    See Also
+    --------
+    write_aircraft, unsteady_ss.navion
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.read_aircraft(us.NAVION_FILE).name
+    'Navion'
+    """
+    path = as_path(path, "path")
+    try:
+        data = _load_toml(path)
+        version = data.get("format", 1)
+        if isinstance(version, bool) or version not in READABLE_VERSIONS:
+            raise ValueError(f"format must be one of {list(READABLE_VERSIONS)} (the versions "
+                             f"this package reads); got {version!r}")
+        parts = _parts_v2(data) if version == 2 else _parts_v1(data)
+        return Aircraft(*parts)
+    except (TypeError, ValueError) as exc:
+        text = str(exc)
+        raise type(exc)(text if text.startswith(f"{path}:") else f"{path}: {text}") from exc
+
+
+def _entries(part, fields):
+    """The format-2 table of one part: ``{field: {value, unit, source?}}``."""
+    table = {}
+    for key in fields:
+        value = getattr(part, key)
+        if value is None:
+            continue
+        entry = {"value": value, "unit": SI_UNIT[FIELD_KINDS[key]]}
+        if part.source(key):
+            entry["source"] = part.source(key)
+        table[key] = entry
+    return table
+
+
+def write_aircraft(aircraft, path):
+    """Write an :class:`~unsteady_ss.Aircraft` to a TOML file (format 2, SI units, sources).
+
+    The document is made by ``tomli_w`` (a maintained TOML writer, so any
+    text in the name and the sources, newlines and control characters
+    included, reads back unchanged) and checked by reading it back before
+    the file is replaced.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    path : path-like
+        Written completely or not at all (a temporary file in the same
+        folder, then an atomic rename).
+
+    Raises
+    ------
+    ValueError
+        If `path` is a folder or its folder cannot be written.
+
+    See Also
+    --------
+    read_aircraft
+    """
+    if not isinstance(aircraft, Aircraft):
+        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    name_source = aircraft.source("name")
+    document = {"format": FORMAT_VERSION,
+                "name": ({"value": aircraft.name, "source": name_source} if name_source
+                         else aircraft.name),
+                "airframe": _entries(aircraft.airframe, AIRFRAME_FIELDS),
+                "condition": _entries(aircraft.condition, ("altitude", "airspeed", "density",
+                                                            "gravity")),
+                "longitudinal": _entries(aircraft.longitudinal, LONGITUDINAL_FIELDS)}
+    text = _HEADER + tomli_w.dumps(document)
+    if tomllib.loads(text) != document:  # tomli_w's own guarantee, checked
+        raise RuntimeError("the TOML writer did not reproduce the aircraft; not written")
+    path = as_path(path, "path")
+    try:  # write_atomic refuses a folder or a missing folder, naming the path
+        write_atomic(path, text)
+    except OSError as exc:
+        raise ValueError(f"path {str(path)!r} cannot be written: {exc.strerror or exc}") from exc
+
+
+def navion(derivatives="paper"):
+    """Return the Navion: the paper's preset, or the complete one of Nelson's App. B.
+
+    Parameters
+    ----------
+    derivatives : {"paper", "complete"}
+        ``"paper"``: at 5000 ft and 240 ft/s, as in Wells & Queijo Sec. VI
+        (``data/navion.toml``; no speed derivatives: Eq. 18-24 as printed).
+        ``"complete"``: at sea level and 176 ft/s with Nelson's (1998)
+        App. B derivatives, the trim lift and drag and the speed terms, so
+        that the longitudinal model has a phugoid
+        (``data/navion_complete.toml``).
+
+    Returns
+    -------
+    Aircraft
+        Every value carries its source (:meth:`Aircraft.source`).
+
+    See Also
+    --------
+    read_aircraft, unsteady_ss.LongitudinalModel
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.navion("complete").condition.altitude
+    0.0
+    """
+    return read_aircraft(navion_file(derivatives))

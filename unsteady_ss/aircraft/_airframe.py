@@ -1,0 +1,201 @@
+"""The airframe: geometry, mass and inertia, independent of the flight condition."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
+from ..aero import WingTailGeometry
+from ._ranges import check_fields, check_text
+
+__all__ = ["AIRFRAME_FIELDS", "Airframe", "checked_sources"]
+
+#: The numeric fields of :class:`Airframe`, in order.
+AIRFRAME_FIELDS = ("mass", "pitch_inertia", "wing_area", "wing_span", "wing_chord", "tail_area",
+                   "tail_aspect_ratio", "tail_arm", "x0", "wake_speed_ratio")
+
+
+def checked_sources(sources, fields, owner):
+    """`sources` as a tuple of ``(field, text)`` string pairs, one per field of `fields`.
+
+    Parameters
+    ----------
+    sources : tuple of (str, str) or dict
+        Where each value came from.
+    fields : collection of str
+        The fields a source may name.
+    owner : str
+        The value class, for the messages.
+    """
+    if isinstance(sources, dict):
+        sources = tuple(sources.items())
+    if isinstance(sources, (str, bytes)) or not isinstance(sources, (tuple, list)):
+        raise TypeError(f"sources must be (field, text) pairs or a dict; got "
+                        f"{type(sources).__name__}")
+    seen = set()
+    for item in sources:
+        if (not isinstance(item, (tuple, list)) or len(item) != 2
+                or not all(isinstance(v, str) for v in item)):
+            raise TypeError(f"sources must be (field, text) string pairs; got {item!r}")
+        if item[0] not in fields:
+            raise ValueError(f"sources names an unknown field {item[0]!r} (the fields of "
+                             f"{owner}: {', '.join(sorted(fields))})")
+        if item[0] in seen:  # a dict of them would keep only the last
+            raise ValueError(f"sources names the field {item[0]!r} twice; give one source "
+                             "per field")
+        seen.add(item[0])
+        check_text(item[1], f"sources[{item[0]!r}]")
+    return tuple(tuple(item) for item in sources)
+
+
+@dataclass(frozen=True)
+class Airframe:
+    """The airframe of the longitudinal equations: geometry, mass and pitch inertia (SI).
+
+    What does not change with the flight condition. The wing-tail geometry
+    of Eq. 12-16 (and so the unsteady model's fits) depends on these values
+    only. Checked once, when made.
+
+    Parameters
+    ----------
+    name : str
+        The aircraft's name.
+    mass : float
+        [kg].
+    pitch_inertia : float
+        ``I_y`` [kg m^2].
+    wing_area, wing_span, wing_chord : float
+        ``S`` [m^2], ``b`` [m], mean aerodynamic chord ``c_w`` [m].
+    tail_area : float
+        Horizontal tail area ``S_t`` [m^2], below `wing_area`.
+    tail_aspect_ratio : float
+        ``A_t``; the tail span is ``sqrt(A_t S_t)`` and its chord ``S_t/b_t``.
+    tail_arm : float
+        ``l_t`` [m], wing quarter-chord to tail quarter-chord; must exceed
+        ``(1 + x0) c_w/2`` so that the wing's shed vortex passes the tail.
+    x0 : float, optional
+        Initial shed-vortex distance in each surface's half-chords (Eq. 12-14;
+        default 1).
+    wake_speed_ratio : float, optional
+        Speed of the tail's shed vortex over ``U`` in Eq. 14 (default 1).
+    sources : tuple of (str, str), optional
+        ``(field, source)`` pairs documenting where each value came from
+        (``"name"`` included).
+
+    See Also
+    --------
+    unsteady_ss.Aircraft : an airframe at a flight condition, with its derivatives.
+    unsteady_ss.FlightCondition, unsteady_ss.LongitudinalDerivatives
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> frame = us.navion().airframe
+    >>> round(frame.wing_aspect_ratio, 3), round(frame.mean_geometric_chord, 3)
+    (6.063, 1.679)
+    """
+
+    name: str
+    mass: float
+    pitch_inertia: float
+    wing_area: float
+    wing_span: float
+    wing_chord: float
+    tail_area: float
+    tail_aspect_ratio: float
+    tail_arm: float
+    x0: float = SHED_VORTEX_X0
+    wake_speed_ratio: float = WAKE_SPEED_RATIO
+    sources: tuple = field(default=(), compare=False, repr=False)
+
+    def __post_init__(self):
+        if not isinstance(self.name, str) or not self.name.strip():
+            raise TypeError(f"name must be a nonempty string; got {self.name!r}")
+        check_text(self.name, "name")
+        check_fields(self, AIRFRAME_FIELDS)
+        limit = (1.0 + self.x0) * self.wing_chord / 2.0
+        if self.tail_arm <= limit:
+            raise ValueError(
+                f"tail_arm must be > (1 + x0) c/2 = {limit!r} m (the tail must lie behind the "
+                f"wing's starting vortex); got {self.tail_arm!r}")
+        if self.tail_area >= self.wing_area:
+            raise ValueError(f"tail_area must be < wing_area = {self.wing_area!r}; "
+                             f"got {self.tail_area!r}")
+        object.__setattr__(self, "sources", checked_sources(
+            self.sources, (*AIRFRAME_FIELDS, "name"), "Airframe"))
+
+    def replace(self, **changes):
+        """Return a copy with some fields changed (checked again).
+
+        Parameters
+        ----------
+        **changes
+            Field names and their new values (SI units).
+
+        Returns
+        -------
+        Airframe
+        """
+        return dataclasses.replace(self, **changes)
+
+    @property
+    def wing_aspect_ratio(self):
+        """``A = b^2/S``."""
+        return self.wing_span**2 / self.wing_area
+
+    @property
+    def tail_span(self):
+        """``b_t = sqrt(A_t S_t)`` [m]."""
+        return math.sqrt(self.tail_aspect_ratio * self.tail_area)
+
+    @property
+    def tail_chord(self):
+        """``c_t = S_t / b_t`` [m]."""
+        return self.tail_area / self.tail_span
+
+    @property
+    def mean_geometric_chord(self):
+        """``S / b`` [m] (the chord of 14 CFR 23.333(c) and 23.341)."""
+        return self.wing_area / self.wing_span
+
+    @property
+    def tail_volume(self):
+        """Horizontal-tail volume ratio ``V_H = l_t S_t / (c_w S)``."""
+        return self.tail_arm * self.tail_area / (self.wing_chord * self.wing_area)
+
+    def wing_tail_geometry(self):
+        """Return the :class:`~unsteady_ss.WingTailGeometry` of Eq. 13-16.
+
+        Returns
+        -------
+        WingTailGeometry
+            Aspect ratios, chord ratio, tail arm in wing half-chords, ``x0``
+            and the wake speed ratio.
+        """
+        return WingTailGeometry(
+            aspect_ratio=self.wing_aspect_ratio,
+            tail_aspect_ratio=self.tail_aspect_ratio,
+            chord_ratio=self.wing_chord / self.tail_chord,
+            tail_arm=self.tail_arm / (self.wing_chord / 2.0),
+            x0=self.x0,
+            wake_speed_ratio=self.wake_speed_ratio,
+        )
+
+    def source(self, key):
+        """Return where the value of the field `key` came from ('' if not recorded).
+
+        Parameters
+        ----------
+        key : str
+            A field of :class:`Airframe` or ``"name"``.
+
+        Returns
+        -------
+        str
+        """
+        if key not in (*AIRFRAME_FIELDS, "name"):
+            raise ValueError(f"key must be a field of Airframe; got {key!r}")
+        return dict(self.sources).get(key, "")
+

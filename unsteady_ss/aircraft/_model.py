@@ -1,0 +1,577 @@
+"""The longitudinal model as an object: an aircraft, its aerodynamics and its fits.
+
+:class:`LongitudinalModel` is the identity of a model (which aircraft, which
+aerodynamic variant, which fits), checked once when it is made. Its
+methods build what a study needs, in seconds or in half-chord time: the
+``control.StateSpace`` (:meth:`~LongitudinalModel.statespace`), the modes,
+frequency and impulse responses, the model at other parameter values
+(:meth:`~LongitudinalModel.with_values`) and a builder for the estimators
+(:meth:`~LongitudinalModel.builder`).
+
+Parameter names
+---------------
+* every numeric field of the aircraft's parts by its name
+  (:data:`PARAMETER_FIELDS`: ``"wing_lift_slope"``, ``"cm_alpha"``,
+  ``"mass"``, ``"density"``, ...; not ``altitude``, a record of where the
+  density came from: a new ``density`` drops it; not ``lift_coefficient``,
+  the trim value ``m g/(q S)``, which follows :data:`TRIM_FIELDS`);
+* the Table 1 names of the paper (Wells & Queijo 1978) as aliases:
+  ``CLa_t``, ``Cmq``, ``Czde``, ``Cmde`` (:data:`TABLE1_ALIASES`);
+* with fits (a model with an unsteady element), the constants of the lag
+  models, Eq. 15-16: ``a``, ``b`` (tail lift ``1 - a e^{-b s}``), ``f``
+  (strength of the downwash pole) and ``g``, ``h`` (downwash lag ``1 - g
+  e^{-h s}``); rates per wing half-chord travelled (Eq. 11). They replace
+  the fits' constants (no refit).
+
+The fields that change the wing-tail geometry of Eq. 12-16
+(:data:`GEOMETRY_FIELDS`) change the fits: :meth:`~LongitudinalModel.with_values`
+refits; a builder refuses them unless made with ``refit=True`` (each build
+then refits, about 0.25 s, and the fitted constants are smooth in the
+geometry only to the fits' tolerances).
+
+Bounds
+------
+:attr:`ModelBuilder.bounds` gives each name's physical range
+(:data:`~unsteady_ss.aircraft.PLAUSIBLE_RANGES`: positive lift slopes and
+mass, ``0 <= d eps/d alpha < 1``, ...; the rates ``b``, ``h`` positive, the
+amplitudes ``a``, ``f``, ``g`` open), in the form
+``output_error(bounds=...)`` takes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+from dataclasses import dataclass
+
+from .._timebase import TIME_BASES, mark_time_base
+from .._validation import as_choice, as_finite_scalar, as_flag
+from ..lti import signal_name
+from ._aerodynamics import Aerodynamics
+from ._aircraft import Aircraft
+from ._airframe import AIRFRAME_FIELDS
+from ._atmosphere import CompressibilityWarning
+from ._condition import CONDITION_FIELDS
+from ._derivatives import LONGITUDINAL_FIELDS
+from ._longitudinal import MODEL_OUTPUTS, build_statespace, check_fits, fit_aerodynamics
+from ._modes import modes_of
+from ._ranges import PLAUSIBLE_RANGES
+from ._responses import (
+    channel_frequency_response,
+    checked_impulse_times,
+    checked_omega,
+    impulse_without_feedthrough,
+    signal_index,
+)
+
+__all__ = ["GEOMETRY_FIELDS", "INCOMPRESSIBLE_MACH_LIMIT", "LAG_CONSTANTS",
+           "LAG_CONSTANT_BOUNDS", "LongitudinalModel", "ModelBuilder", "PARAMETER_FIELDS",
+           "TABLE1_ALIASES", "longitudinal_model"]
+
+#: Mach number above which a model warns: the indicial functions are
+#: incompressible, and the Prandtl-Glauert factor ``1/sqrt(1 - M^2)`` of
+#: compressible flow reaches 1.05 there (5 % more lift slope than the model
+#: has), the usual limit of incompressible theory.
+INCOMPRESSIBLE_MACH_LIMIT = 0.3
+#: The paper's Table 1 names (Wells & Queijo 1978) -> field.
+TABLE1_ALIASES = {"CLa_t": "tail_lift_slope", "Cmq": "cm_q", "Czde": "cz_delta_e",
+                  "Cmde": "cm_delta_e"}
+#: Every field a parameter can be (numeric; ``altitude`` and the trim
+#: ``lift_coefficient`` excluded).
+PARAMETER_FIELDS = tuple(k for k in (*AIRFRAME_FIELDS, *CONDITION_FIELDS, *LONGITUDINAL_FIELDS)
+                         if k not in ("altitude", "lift_coefficient"))
+#: Fields that change the wing-tail geometry (Eq. 12-16), hence the fits.
+GEOMETRY_FIELDS = ("wing_area", "wing_span", "wing_chord", "tail_area", "tail_aspect_ratio",
+                   "tail_arm", "x0", "wake_speed_ratio")
+#: The constants of the lag models (Eq. 15-16), models with fits only.
+LAG_CONSTANTS = ("a", "b", "f", "g", "h")
+#: Their bounds: the rates b and h (Eq. 15-16) decay, so they are positive;
+#: the amplitudes are open.
+LAG_CONSTANT_BOUNDS = {"a": (None, None), "b": (0.0, None), "f": (None, None),
+                       "g": (None, None), "h": (0.0, None)}
+#: Characters of python-control's signal syntax (``sys.signal``, ``y[0:2]``)
+#: that a system name must not carry; python-control 0.10 refuses ``.``.
+_NAME_RESERVED = ".[]:"
+
+
+@dataclass(frozen=True, eq=False)
+class LongitudinalModel:
+    """The longitudinal model of an aircraft: its aerodynamics and fits, checked once.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    aerodynamics : Aerodynamics or str, optional
+        The variant (default :attr:`Aerodynamics.UNSTEADY`); a preset's
+        name is accepted (``"unsteady"``, ``"quasisteady"``,
+        ``"quasisteady_alpha_dot"``).
+    fits : AerodynamicFits, optional
+        The indicial-function fits of the aircraft's airframe, for a
+        variant with an unsteady element (made here with
+        :func:`~unsteady_ss.fit_aerodynamics` when not given); refused if
+        made for another wing-tail geometry.
+
+    Attributes
+    ----------
+    aircraft : Aircraft
+    aerodynamics : Aerodynamics
+    fits : AerodynamicFits or None
+        None for a quasi-steady variant.
+
+    See Also
+    --------
+    unsteady_ss.longitudinal_model : ``LongitudinalModel(...).statespace(...)`` in one call.
+    unsteady_ss.Aerodynamics, unsteady_ss.output_error
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")
+    >>> sys = model.statespace(outputs=["q", "n_z"])
+    >>> sys.nstates, sys.output_labels
+    (14, ['q', 'n_z'])
+    >>> sp = model.modes()["short period"]
+    >>> round(sp.natural_frequency, 3), round(sp.damping_ratio, 3)
+    (6.397, 0.57)
+    >>> fr = model.frequency_response("q", "elevator", np.geomspace(0.1, 10, 5))
+    >>> stiffer = model.with_values(Cmq=-25.0)
+    """
+
+    aircraft: Aircraft
+    aerodynamics: Aerodynamics = Aerodynamics.UNSTEADY
+    fits: object = None
+
+    def __post_init__(self):
+        if not isinstance(self.aircraft, Aircraft):
+            raise TypeError(f"aircraft must be an Aircraft; got {type(self.aircraft).__name__}")
+        aero = Aerodynamics.of(self.aerodynamics)
+        object.__setattr__(self, "aerodynamics", aero)
+        fits = check_fits(self.aircraft.airframe, self.fits)
+        if aero.is_quasisteady:
+            fits = None  # nothing lags: the fits are not used
+        elif fits is None:
+            fits = fit_aerodynamics(self.aircraft)
+        object.__setattr__(self, "fits", fits)
+
+    def __repr__(self):
+        return f"LongitudinalModel({self.aircraft.name!r}, {self.aerodynamics.name!r})"
+
+    @property
+    def name(self):
+        """The default system name: ``"<aircraft> <aerodynamics>"`` (signal syntax as ``_``)."""
+        clean = "".join("_" if ch in _NAME_RESERVED or not (ch.isprintable() or ch == " ")
+                        or (ch.isspace() and ch != " ") else ch for ch in self.aircraft.name)
+        return f"{clean.strip() or '_'} {self.aerodynamics.name}"
+
+    @property
+    def quasisteady(self):
+        """The paper's quasi-steady twin of this model (same aircraft) (LongitudinalModel)."""
+        if self.aerodynamics == Aerodynamics.QUASISTEADY:
+            return self
+        return LongitudinalModel(self.aircraft, Aerodynamics.QUASISTEADY)
+
+    def statespace(self, outputs=None, *, gust=False, time_base="seconds", name=None):
+        """Build the ``control.StateSpace`` of the model (Eq. 25-28 with its lag states).
+
+        Parameters
+        ----------
+        outputs : sequence of str, optional
+            Outputs to keep, in order (default all; see Returns).
+        gust : bool, optional
+            Add the input ``w_gust`` [m/s, positive up] after ``elevator``
+            (default False). The gust raises the aerodynamic angle in every
+            alpha term (lift, and ``C_x_alpha``, ``-C_D0 alpha``, wing-body
+            ``C_m_alpha``); the paper's quasi-steady gust downwash acts at
+            once, the alpha-dot variant lags it by ``tau = l_t/U``.
+        time_base : {"seconds", "half_chords"}
+            Rates per second (default) or per wing half-chord travelled
+            (``A`` and ``B`` times ``c/(2U)``, Eq. 11; the signals keep
+            their units).
+        name : str, optional
+            System name, no ``.`` (default :attr:`name`).
+
+        Returns
+        -------
+        control.StateSpace
+            States ``u, alpha, q, theta`` then the lag states (``CL_w_lag*``,
+            ``ei_*``, ``eps_lag1``, ``CL_t_lag1``; with the gust its delay
+            and lag states); inputs ``elevator`` [rad] (and ``w_gust``);
+            outputs ``u`` [m/s], ``alpha``, ``q`` [rad/s], ``theta`` [rad],
+            the accelerometer outputs ``a_x``, ``a_z`` [m/s^2] (specific
+            force at the cg, positive forward / down: ``a_x = u' + g theta``
+            from Eq. 18, ``a_z = U (alpha' - q)`` from Eq. 19) and ``n_z =
+            -a_z / g`` [g], and ``CL_w``, ``CL_t`` (tail lift on the tail
+            area), ``eps`` [rad]. Attributes ``time_base`` and ``airspeed``
+            [m/s] record its time base and the aircraft's true airspeed
+            (kept by ``pickle``, not by python-control's operations).
+
+        Warns
+        -----
+        CompressibilityWarning
+            If the aircraft's Mach number (known when its condition has an
+            altitude) exceeds 0.3 (:data:`INCOMPRESSIBLE_MACH_LIMIT`): the
+            theory (Wagner, Jones, Eq. 12-16) is incompressible.
+        """
+        return self._statespace(outputs, gust, time_base, name, stacklevel=3)
+
+    def _statespace(self, outputs, gust, time_base, name, *, stacklevel):
+        """:meth:`statespace`, warning `stacklevel` frames up (the user's call)."""
+        outputs = _output_names(outputs)
+        gust = as_flag(gust, "gust")
+        as_choice(time_base, "time_base", TIME_BASES)
+        name = self.name if name is None else _system_name(name)
+        mach = self.aircraft.condition.mach
+        if mach is not None and mach > INCOMPRESSIBLE_MACH_LIMIT:
+            warnings.warn(f"{self.aircraft.name} flies at Mach {mach:.3g} > "
+                          f"{INCOMPRESSIBLE_MACH_LIMIT}: the unsteady aerodynamics of this "
+                          "model are incompressible theory", CompressibilityWarning,
+                          stacklevel=stacklevel)
+        sys = build_statespace(self.aircraft, self.aerodynamics, self.fits, gust=gust,
+                               outputs=outputs, name=name)
+        if time_base == "half_chords":
+            scale = self.aircraft.airframe.wing_chord / (2.0 * self.aircraft.condition.airspeed)
+            sys.A, sys.B = sys.A * scale, sys.B * scale  # Eq. 11: d/ds = (c/2U) d/dt
+            mark_time_base(sys, "half_chords")
+        return sys
+
+    def modes(self):
+        """Return the modes of the model, named against its quasi-steady twin.
+
+        Returns
+        -------
+        ModeTable
+            Short period, phugoid (or the integrators of ``u`` and ``theta``),
+            aerodynamic lags; sorted by frequency.
+
+        See Also
+        --------
+        unsteady_ss.modes_table
+        """
+        sys = self.statespace()
+        reference = None if sys.nstates == 4 else self.quasisteady.statespace()
+        frame = self.aircraft.airframe
+        return modes_of(sys, self.aircraft.condition.airspeed, frame.wing_chord, reference)
+
+    def frequency_response(self, output, input, omega):
+        """Return the frequency response of one channel.
+
+        Parameters
+        ----------
+        output, input : str
+            Signal names (``input="w_gust"`` builds the gust model).
+        omega : array_like
+            Frequencies [rad/s], > 0, shape ``(n,)``.
+
+        Returns
+        -------
+        control.FrequencyResponseData
+            SISO, named like the model with its `input` and `output` labels.
+
+        See Also
+        --------
+        unsteady_ss.frequency_response_data
+        """
+        omega = checked_omega(omega)
+        sys = self.statespace(gust=_is_gust(input))
+        i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
+        return channel_frequency_response(sys, i, j, omega)
+
+    def impulse_response(self, output, input, timepts):
+        """Return the response of one output to a unit impulse in one input (from rest).
+
+        The impulse is exact (the initial state ``B e_j``), not a pulse.
+
+        Parameters
+        ----------
+        output, input : str
+            Signal names; the channel must have no direct feedthrough.
+        timepts : array_like
+            Times [s] from 0, increasing, uniformly spaced, shape ``(n,)``.
+
+        Returns
+        -------
+        control.TimeResponseData
+
+        See Also
+        --------
+        unsteady_ss.impulse_response_data
+        """
+        t = checked_impulse_times(timepts)
+        sys = self.statespace(gust=_is_gust(input))
+        i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
+        return impulse_without_feedthrough(sys, i, j, t)
+
+    def values(self, names=None):
+        """Return the model's own values of parameters (default: every accepted name).
+
+        Parameters
+        ----------
+        names : sequence of str, optional
+            Parameter names (module notes).
+
+        Returns
+        -------
+        dict
+            ``{name: value}``.
+        """
+        names = (self.parameter_names if names is None
+                 else _parameter_names(self, names, distinct_fields=False))
+        lag = {} if self.fits is None else self.fits.constants.as_dict()
+        return {k: float(lag[k]) if k in LAG_CONSTANTS
+                else float(self.aircraft.value(TABLE1_ALIASES.get(k, k))) for k in names}
+
+    @property
+    def parameter_names(self):
+        """Every parameter name this model accepts (tuple of str)."""
+        lag = LAG_CONSTANTS if self.fits is not None else ()
+        return PARAMETER_FIELDS + tuple(TABLE1_ALIASES) + lag
+
+    def with_values(self, **params):
+        """Return the model with some parameters changed (geometry refits the fits).
+
+        Parameters
+        ----------
+        **params
+            Parameter names (module notes) and their values (SI, per radian).
+
+        Returns
+        -------
+        LongitudinalModel
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> model.with_values(Cmq=-20.0, mass=1300.0).aircraft.longitudinal.cm_q
+        -20.0
+        """
+        _parameter_names(self, params)
+        params = {k: as_finite_scalar(v, k) for k, v in params.items()}
+        aircraft, fits = _changed(self, params, refit=True)
+        return LongitudinalModel(aircraft, self.aerodynamics, fits)
+
+    def builder(self, names=None, *, refit=False):
+        """Return a picklable builder ``params -> control.StateSpace`` for the estimators.
+
+        Parameters
+        ----------
+        names : sequence of str, optional
+            The parameters a build may give (module notes), each once;
+            default every name the model accepts.
+        refit : bool, optional
+            Let geometry parameters (:data:`GEOMETRY_FIELDS`) change the fits
+            at each build (slow); default False refuses them for a model
+            with fits.
+
+        Returns
+        -------
+        ModelBuilder
+
+        See Also
+        --------
+        unsteady_ss.output_error
+        """
+        return ModelBuilder(self, names, refit)
+
+
+@dataclass(frozen=True, eq=False)
+class ModelBuilder:
+    """A builder ``params -> control.StateSpace`` of a :class:`LongitudinalModel` (picklable).
+
+    Made by :meth:`LongitudinalModel.builder`; the names are checked once
+    there, each call checks only the values (a refused value is a failed
+    step of the estimator).
+
+    Parameters
+    ----------
+    model : LongitudinalModel
+        The values of every parameter not given.
+    names : sequence of str or None
+        The parameters a call may give (None: every name the model accepts).
+    refit : bool
+        Refit the indicial functions when a geometry parameter moves.
+
+    Attributes
+    ----------
+    bounds : dict
+        ``{name: (low, high)}`` of `names` (None: open), for
+        ``output_error(bounds=...)`` (which takes them by default).
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder(["Cmq", "CLa_t"])
+    >>> builder({"Cmq": -20.0, "CLa_t": 3.5}).nstates
+    4
+    >>> builder.bounds["CLa_t"]
+    (0.0, 9.42477796076938)
+    """
+
+    model: LongitudinalModel
+    names: tuple
+    refit: bool = False
+
+    def __post_init__(self):
+        if not isinstance(self.model, LongitudinalModel):
+            raise TypeError(f"model must be a LongitudinalModel; got {type(self.model).__name__}")
+        if self.names is None:
+            names = self.model.parameter_names
+        else:
+            names = tuple(_parameter_names(self.model, self.names))
+        if not names:
+            raise ValueError("names must name at least one parameter")
+        refit = as_flag(self.refit, "refit")
+        geometry = [k for k in names if k in GEOMETRY_FIELDS]
+        if geometry and self.model.fits is not None and not refit and self.names is not None:
+            raise ValueError(
+                f"parameters {geometry} change the wing-tail geometry, hence the unsteady fits: "
+                "use builder(..., refit=True) (refits at each build), or estimate them with "
+                "the quasi-steady model")
+        object.__setattr__(self, "_open", self.names is None)  # any name: check pairs per call
+        object.__setattr__(self, "names", names)
+        object.__setattr__(self, "refit", refit)
+
+    @property
+    def bounds(self):
+        """``{name: (low, high)}`` of :attr:`names` (a new dict; None: an open side)."""
+        return {k: LAG_CONSTANT_BOUNDS[k] if k in LAG_CONSTANTS
+                else PLAUSIBLE_RANGES[TABLE1_ALIASES.get(k, k)] for k in self.names}
+
+    def values(self):
+        """Return the model's own values of :attr:`names` (dict)."""
+        return self.model.values(self.names)
+
+    def __call__(self, params):
+        """Build the model at `params` (``{name: value}``, names among :attr:`names`).
+
+        Parameters
+        ----------
+        params : dict
+
+        Returns
+        -------
+        control.StateSpace
+        """
+        if not isinstance(params, dict):
+            raise TypeError(f"params must be a dict of parameter name -> value; got "
+                            f"{type(params).__name__}")
+        unknown = [k for k in params if k not in self.names]
+        if unknown:
+            raise ValueError(f"unknown parameters {unknown}: this builder takes {list(self.names)}")
+        if self._open and len(params) > 1:
+            _parameter_names(self.model, params)  # a field and its alias together
+        params = {k: as_finite_scalar(v, k) for k, v in params.items()}
+        aircraft, fits = _changed(self.model, params, refit=self.refit)
+        model = self.model
+        return build_statespace(aircraft, model.aerodynamics, fits, gust=False,
+                                outputs=MODEL_OUTPUTS, name=model.name)
+
+
+def longitudinal_model(aircraft, aerodynamics="unsteady", *, fits=None, outputs=None,
+                       gust=False, time_base="seconds", name=None):
+    """Build the longitudinal ``control.StateSpace`` of `aircraft`.
+
+    ``LongitudinalModel(aircraft, aerodynamics, fits).statespace(outputs,
+    gust=gust, time_base=time_base, name=name)``.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    aerodynamics : Aerodynamics or str
+        The variant (default the paper's unsteady model).
+    fits : AerodynamicFits, optional
+        Reused (default: fitted for a variant with an unsteady element).
+    outputs : sequence of str, optional
+        As for :meth:`LongitudinalModel.statespace`.
+    gust : bool, optional
+        Add the input ``w_gust``.
+    time_base : {"seconds", "half_chords"}
+        Default seconds.
+    name : str, optional
+        System name.
+
+    Returns
+    -------
+    control.StateSpace
+
+    See Also
+    --------
+    LongitudinalModel
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.longitudinal_model(us.navion(), "quasisteady").state_labels
+    ['u', 'alpha', 'q', 'theta']
+    """
+    model = LongitudinalModel(aircraft, aerodynamics, fits)
+    return model._statespace(outputs, gust, time_base, name, stacklevel=3)
+
+
+def _is_gust(input):
+    """Whether the input name `input` asks for the gust model (anything else: the plain one)."""
+    return isinstance(input, str) and input == "w_gust"
+
+
+def _output_names(outputs):
+    """`outputs` as a tuple of distinct names of :data:`MODEL_OUTPUTS` (default all)."""
+    if outputs is None:
+        return MODEL_OUTPUTS
+    if isinstance(outputs, str) or not isinstance(outputs, (list, tuple)):
+        raise TypeError(f"outputs must be a list of output names; got {outputs!r}")
+    unknown = [o for o in outputs if not isinstance(o, str) or o not in MODEL_OUTPUTS]
+    if unknown or not outputs or len(set(outputs)) != len(outputs):
+        raise ValueError(f"outputs must be distinct names among {list(MODEL_OUTPUTS)}; got "
+                         f"{list(outputs)!r}")
+    return tuple(outputs)
+
+
+def _system_name(name):
+    """A checked system name (no ``.``, python-control's signal separator)."""
+    name = signal_name(name, "name")
+    if "." in name:
+        raise ValueError(f"name must not contain '.' (python-control's signal separator); "
+                         f"got {name!r}")
+    return name
+
+
+def _parameter_names(model, names, *, distinct_fields=True):
+    """`names` as a list of accepted parameter names of `model` (distinct fields if asked)."""
+    if isinstance(names, (str, bytes)) or not hasattr(names, "__iter__"):
+        raise TypeError(f"names must be an iterable of parameter names; got {names!r}")
+    names = list(names)
+    accepted = model.parameter_names
+    unknown = [k for k in names if k not in accepted]
+    if unknown:
+        lag = "" if model.fits is not None else (
+            "; the lag constants a, b, f, g, h belong to models with an unsteady element")
+        raise ValueError(f"unknown parameters {unknown}: expected fields "
+                         f"{list(PARAMETER_FIELDS)}, the Table 1 names "
+                         f"{list(TABLE1_ALIASES)}{lag}")
+    fields = [TABLE1_ALIASES.get(k, k) for k in names] if distinct_fields else names
+    twice = sorted({f for f in fields if fields.count(f) > 1})
+    if twice:
+        raise ValueError(f"names give {twice} twice (a field and its Table 1 alias, or a "
+                         "repeat); give each parameter once")
+    return names
+
+
+def _changed(model, params, *, refit):
+    """The aircraft and fits of `model` with the parameters `params` (names checked)."""
+    fields = {TABLE1_ALIASES.get(k, k): v for k, v in params.items() if k not in LAG_CONSTANTS}
+    aircraft = model.aircraft.replace(**fields) if fields else model.aircraft
+    fits = model.fits
+    if fits is None:
+        return aircraft, None
+    moved = [k for k in fields if k in GEOMETRY_FIELDS
+             and fields[k] != model.aircraft.value(k)]
+    if moved:
+        if not refit:
+            raise ValueError(f"parameters {moved} change the wing-tail geometry, hence the "
+                             "unsteady fits; use refit=True")
+        fits = fit_aerodynamics(aircraft)
+    lag = {k: v for k, v in params.items() if k in LAG_CONSTANTS}
+    if lag:  # Eq. 15-16 with the given constants
+        fits = dataclasses.replace(fits, constants=dataclasses.replace(fits.constants, **lag))
+    return aircraft, fits
+

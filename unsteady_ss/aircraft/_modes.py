@@ -1,0 +1,253 @@
+"""The modes of a longitudinal model: short period, phugoid, integrators, lags."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from .._optional import optional_module
+from .._timebase import airspeed_of, model_airspeed, require_seconds
+from ._longitudinal import RIGID_BODY_STATES
+from ._ranges import plausible
+
+__all__ = ["EIGENVALUE_RTOL", "Mode", "ModeTable", "modes_of", "rigid_body_indices"]
+
+#: An eigenvalue below this magnitude [1/s] is zero (an integrator), and an
+#: imaginary part below this fraction of max(1, |lambda|) is rounding (a real
+#: mode): eigenvalues of these models are computed to ~1e-14.
+EIGENVALUE_RTOL = 1e-9
+#: Separators python-control puts between a subsystem's name and its signal's
+#: in an interconnection (``"Navion quasisteady_alpha"``), and ours (``"."``).
+_NAME_SEPARATORS = ("_", ".")
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode of a linear model.
+
+    Attributes
+    ----------
+    name : str
+        ``"short period"``, ``"phugoid"``, ``"integrator (u)"``,
+        ``"integrator (theta)"``, ``"aerodynamic lag"`` or ``"rigid-body"``.
+    eigenvalue : complex
+        Upper-half-plane member for a pair [1/s].
+    natural_frequency : float
+        ``|lambda|`` [rad/s].
+    damping_ratio : float
+        ``-Re(lambda)/|lambda|`` (1 for a real stable pole, nan at 0).
+    time_constant : float
+        ``-1/Re(lambda)`` [s] (inf at 0).
+    rigid_body_share : float
+        Fraction of the eigenvector (2-norm) in ``u/U, alpha, q c/(2U), theta``.
+    """
+
+    name: str
+    eigenvalue: complex
+    natural_frequency: float
+    damping_ratio: float
+    time_constant: float
+    rigid_body_share: float
+
+
+@dataclass(frozen=True)
+class ModeTable:
+    """The modes of a model, sorted by frequency: a sequence of :class:`Mode`.
+
+    Iterating gives the modes; ``table["short period"]`` the first mode of
+    that name (KeyError if none), ``table[0]`` by position.
+
+    Attributes
+    ----------
+    modes : tuple of Mode
+    """
+
+    modes: tuple
+
+    def __iter__(self):
+        return iter(self.modes)
+
+    def __len__(self):
+        return len(self.modes)
+
+    def __getitem__(self, key):
+        if isinstance(key, str):
+            for mode in self.modes:
+                if mode.name == key:
+                    return mode
+            raise KeyError(f"no mode named {key!r}; the modes are "
+                           f"{[m.name for m in self.modes]}")
+        return self.modes[key]
+
+    def names(self):
+        """Return the names of the modes, in order (list of str)."""
+        return [m.name for m in self.modes]
+
+    def to_pandas(self):
+        """Return the table as a ``pandas.DataFrame``, one row per mode.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``name``, ``eigenvalue``, ``natural_frequency``,
+            ``damping_ratio``, ``time_constant``, ``rigid_body_share``.
+        """
+        pandas = optional_module("pandas")
+        return pandas.DataFrame([vars(m) for m in self.modes],
+                                columns=["name", "eigenvalue", "natural_frequency",
+                                         "damping_ratio", "time_constant",
+                                         "rigid_body_share"])
+
+
+def rigid_body_indices(sys, name="sys"):
+    """Indices of the states ``u, alpha, q, theta`` of `sys`, found by name.
+
+    A state named exactly so, else the one state whose name ends with
+    ``_<name>`` or ``.<name>`` (a python-control interconnection prefixes
+    each subsystem's name).
+
+    Returns
+    -------
+    list of int
+    """
+    labels = list(sys.state_labels)
+    found = []
+    for state in RIGID_BODY_STATES:
+        if state in labels:
+            found.append(labels.index(state))
+            continue
+        ends = [k for k, lab in enumerate(labels)
+                if any(lab.endswith(sep + state) for sep in _NAME_SEPARATORS)]
+        if len(ends) != 1:
+            raise ValueError(
+                f"{name} must have the states {list(RIGID_BODY_STATES)} (or one state each "
+                f"whose name ends in _<state>, as in an interconnection); "
+                f"{'none' if not ends else 'several'} for {state!r} among {labels}")
+        found.append(ends[0])
+    return found
+
+
+def check_mode_model(sys, name):
+    """Refuse anything but a continuous-time ``control.StateSpace`` in seconds."""
+    if not isinstance(sys, control.StateSpace):
+        raise TypeError(f"{name} must be a control.StateSpace or a LongitudinalModel; got "
+                        f"{type(sys).__name__}")
+    if not sys.isctime(strict=True):  # eigenvalues of e^{A T} are no rates
+        raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
+    return require_seconds(sys, name)
+
+
+def modes_of(sys, airspeed, chord, reference=None):
+    """The :class:`ModeTable` of checked models (kernel of :func:`~unsteady_ss.modes_table`).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+    airspeed, chord : float
+        Checked [m/s], [m].
+    reference : control.StateSpace or None
+        Checked quasi-steady twin (its modes name those of `sys`).
+    """
+    index = rigid_body_indices(sys)
+    scale = np.ones(sys.nstates)
+    scale[index[0]] = 1.0 / airspeed
+    scale[index[2]] = chord / (2.0 * airspeed)
+    modes = _eigen_modes(np.asarray(sys.A), scale, index)
+    _name_oscillations(modes)
+    _name_integrators(modes)
+    if reference is not None:
+        _name_by_reference(modes, modes_of(reference, airspeed, chord))
+    modes.sort(key=lambda m: m[2])
+    return ModeTable(tuple(Mode(*m[:-1]) for m in modes))
+
+
+def resolve_mode_arguments(sys, airspeed, chord, reference):
+    """Checked ``(airspeed, chord)`` of :func:`~unsteady_ss.modes_table`'s arguments."""
+    check_mode_model(sys, "sys")
+    if reference is not None:
+        check_mode_model(reference, "reference")
+    if reference is not None:
+        if len(reference.state_labels) != len(RIGID_BODY_STATES):
+            raise ValueError(f"reference must be the quasi-steady model (states "
+                             f"{list(RIGID_BODY_STATES)}); got the states "
+                             f"{reference.state_labels}")
+        rigid_body_indices(reference, "reference")
+    index = rigid_body_indices(sys)
+    if sys.nstates > len(index) and reference is None:
+        raise ValueError(
+            "sys has states besides u, alpha, q, theta: give reference= (its quasi-steady "
+            "twin) so that the short period and phugoid can be named; lag states carry most "
+            "of their eigenvectors")
+    if airspeed is None and airspeed_of(sys) is None and reference is not None:
+        airspeed = airspeed_of(reference)
+    airspeed = model_airspeed(sys, airspeed, "airspeed")
+    if reference is not None:
+        model_airspeed(reference, airspeed, "airspeed")
+    if chord is None:
+        raise ValueError("chord must be given: the wing chord [m] scales q (q c/(2U)); a "
+                         "LongitudinalModel knows it")
+    return plausible(airspeed, "airspeed"), plausible(chord, "wing_chord", "chord")
+
+
+def _eigen_modes(a, scale, index):
+    """``[name, eigenvalue, |lambda|, damping, tau, share, alpha-q share]`` per mode.
+
+    One row per real eigenvalue and per complex pair (its upper member);
+    names are provisional: integrators, "rigid-body" or "aerodynamic lag".
+    """
+    values, vectors = np.linalg.eig(a)
+    u, alpha, q, theta = index
+    modes = []
+    for lam, vec in zip(values, vectors.T, strict=True):
+        if lam.imag < -EIGENVALUE_RTOL * max(1.0, abs(lam)):
+            continue
+        v = np.abs(vec * scale)
+        v = v / np.linalg.norm(v)
+        share = float(np.sum(v[index] ** 2))
+        mag = abs(lam)
+        if mag < EIGENVALUE_RTOL:
+            name = "integrator (u)" if v[u] >= v[theta] else "integrator (theta)"
+            damping, tau = float("nan"), float("inf")
+        else:
+            damping = float(-lam.real / mag)
+            tau = float(-1.0 / lam.real) if lam.real != 0 else float("inf")
+            name = "rigid-body" if share > 0.5 else "aerodynamic lag"
+        modes.append([name, complex(lam) if abs(lam.imag) > EIGENVALUE_RTOL * max(1.0, mag)
+                      else complex(lam.real), float(mag), damping, tau, share,
+                      float(v[alpha] ** 2 + v[q] ** 2)])
+    return modes
+
+
+def _name_oscillations(modes):
+    """The oscillatory rigid-body mode with most alpha-q share is the short period."""
+    oscillatory = [m for m in modes if m[0] == "rigid-body"
+                   and abs(m[1].imag) > EIGENVALUE_RTOL * max(1.0, m[2])]
+    oscillatory.sort(key=lambda m: m[-1], reverse=True)
+    for k, m in enumerate(oscillatory):
+        m[0] = "short period" if k == 0 else "phugoid"
+
+
+def _name_integrators(modes):
+    """Two zero eigenvalues: one integrator of u, one of theta."""
+    counts = {"integrator (u)": 0, "integrator (theta)": 0}
+    for m in modes:
+        if m[0] in counts:
+            counts[m[0]] += 1
+            if counts[m[0]] > 1:
+                m[0] = "integrator (theta)" if m[0] == "integrator (u)" else "integrator (u)"
+
+
+def _name_by_reference(modes, reference_modes):
+    """Name each mode of the reference's by the nearest eigenvalue of the same kind."""
+    for m in modes:
+        if m[0] in ("rigid-body", "aerodynamic lag", "short period", "phugoid"):
+            m[0] = "aerodynamic lag"
+    for ref in reference_modes:
+        if ref.name in ("short period", "phugoid", "rigid-body") and ref.natural_frequency > 0:
+            candidates = [m for m in modes if m[0] == "aerodynamic lag"
+                          and (abs(m[1].imag) > 0) == (abs(ref.eigenvalue.imag) > 0)]
+            if candidates:
+                best = min(candidates, key=lambda m: abs(m[1] - ref.eigenvalue))
+                best[0] = ref.name

@@ -1,0 +1,103 @@
+"""Frequency and impulse responses of one channel: the kernels, and the checks of their grids."""
+
+from __future__ import annotations
+
+import control
+import numpy as np
+
+from .._defaults import UNIFORM_SPACING_RTOL
+from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
+
+__all__ = ["SIGNAL_KINDS", "channel_frequency_response", "channel_impulse_response",
+           "checked_impulse_times", "checked_omega", "impulse_without_feedthrough",
+           "signal_index"]
+
+#: The kinds of signal that :func:`signal_index` looks up.
+SIGNAL_KINDS = ("input", "output")
+
+
+def signal_index(sys, signal, kind, name=None):
+    """Index of the input or output named `signal` of `sys`.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        The model.
+    signal : str
+        A signal name of `sys`.
+    kind : {"input", "output"}
+        Which of its signals `signal` names.
+    name : str, optional
+        The argument name, for the messages (default `kind`).
+
+    Returns
+    -------
+    int
+        The row of ``sys.C`` (output) or column of ``sys.B`` (input).
+
+    Raises
+    ------
+    TypeError
+        If `signal` is not a str.
+    ValueError
+        If `sys` has no such signal (the message lists those it has).
+    """
+    labels = list(sys.input_labels if as_choice(kind, "kind", SIGNAL_KINDS) == "input"
+                  else sys.output_labels)
+    name = kind if name is None else name
+    if not isinstance(signal, str):
+        raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
+    if signal not in labels:
+        raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
+    return labels.index(signal)
+
+
+def checked_omega(omega):
+    """`omega` as a 1-D array of finite frequencies > 0 [rad/s]."""
+    omega = as_float_array(omega, "omega", ndim=1)
+    if np.any(omega <= 0):
+        raise ValueError("omega must be > 0")
+    return omega
+
+
+def checked_impulse_times(timepts):
+    """`timepts` [s] as sorted times from 0, uniformly spaced."""
+    t = as_sorted_times(timepts, "timepts")
+    if t[0] != 0.0:
+        raise ValueError(f"timepts must start at 0; got {float(t[0])!r}")
+    if uniform_step(t) is None:
+        h = np.diff(t)
+        raise ValueError(f"timepts must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of "
+                         f"the spacing); got spacings from {float(h.min())!r} to "
+                         f"{float(h.max())!r}")
+    return t
+
+
+def channel_frequency_response(sys, i, j, omega):
+    """``H_ij(i omega)`` of `sys` as a SISO ``control.FrequencyResponseData`` (kernel)."""
+    response = np.asarray(sys[i, j](1j * omega, squeeze=False))[0, 0]  # that channel only
+    return control.FrequencyResponseData(response, omega, inputs=[sys.input_labels[j]],
+                                         outputs=[sys.output_labels[i]], name=sys.name)
+
+
+def channel_impulse_response(sys, i, j, t):
+    """Impulse response of the channel ``(i, j)`` of `sys` without its feedthrough.
+
+    Built on that channel alone (``B[:, j]``, ``C[i]``, ``D = 0``): the
+    regular part ``C e^{At} B`` of its impulse response, named like `sys`.
+    """
+    channel = control.ss(sys.A, sys.B[:, [j]], sys.C[[i], :], np.zeros((1, 1)),
+                         inputs=[sys.input_labels[j]], outputs=[sys.output_labels[i]],
+                         states=sys.state_labels, name=sys.name)
+    return control.impulse_response(channel, t)
+
+
+def impulse_without_feedthrough(sys, i, j, t):
+    """The impulse response of channel ``(i, j)``, refused if it has a feedthrough."""
+    d = float(np.asarray(sys.D)[i, j])
+    if d != 0:
+        raise ValueError(
+            f"output {sys.output_labels[i]!r} has a direct feedthrough from "
+            f"{sys.input_labels[j]!r} (D = {d:.3g}): its impulse response holds a Dirac delta "
+            "at t = 0 that no sampled response can show; use a step or a pulse instead")
+    return channel_impulse_response(sys, i, j, t)
