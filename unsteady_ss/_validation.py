@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import numbers
 import os
+from collections.abc import Iterable
 from pathlib import Path
 
+import control
 import numpy as np
 
 from ._defaults import UNIFORM_SPACING_RTOL
@@ -24,7 +26,9 @@ __all__ = [
     "as_choice",
     "as_flag",
     "as_in_range",
+    "as_names",
     "as_path",
+    "as_statespace",
     "uniform_step",
 ]
 
@@ -199,6 +203,86 @@ def as_in_range(value, name, low, high, detail=""):
         suffix = f" {detail}" if detail else ""
         raise ValueError(f"{name} must be in [{low:g}, {high:g}]{suffix}; got {value!r}")
     return value
+
+
+def as_names(value, name, choices=None, distinct=True):
+    """Return `value` as a tuple of nonempty names, or raise naming `name`.
+
+    Parameters
+    ----------
+    value : sequence of str
+        The names (any iterable of str but a str itself: ``list("ab")``
+        would be the names ``"a"`` and ``"b"``). May be empty.
+    name : str
+        Argument name used in the messages.
+    choices : sequence of str, optional
+        The names accepted (default any nonempty str).
+    distinct : bool
+        Refuse a name given twice (default True).
+
+    Returns
+    -------
+    tuple of str
+        The names, in the order given.
+
+    Raises
+    ------
+    TypeError
+        If `value` is a str or not iterable, or holds something that is not
+        a nonempty str.
+    ValueError
+        For a name not among `choices` (the message lists them), or, with
+        `distinct`, a name given twice (the message lists the repeated ones).
+    """
+    if isinstance(value, (str, bytes)) or not isinstance(value, Iterable):
+        raise TypeError(f"{name} must be a list of names (a sequence of str, not one str); "
+                        f"got {value!r}")
+    names = tuple(value)
+    for i, item in enumerate(names):
+        if not isinstance(item, str) or not item:
+            raise TypeError(f"{name} must be a nonempty string at every position; got "
+                            f"{item!r} at position {i}")
+        if choices is not None and item not in choices:
+            allowed = ", ".join(repr(c) for c in choices)
+            raise ValueError(f"{name} must be one of {allowed}; got {item!r}")
+    if distinct and len(set(names)) != len(names):
+        repeated = sorted({item for item in names if names.count(item) > 1})
+        raise ValueError(f"{name} must be distinct: {name} names {repeated} more than once; "
+                         f"got {list(names)}")
+    return names
+
+
+def as_statespace(sys, name="sys", continuous=True):
+    """Return `sys` if it is a ``control.StateSpace`` (continuous-time if asked), or raise.
+
+    Parameters
+    ----------
+    sys : object
+        The model.
+    name : str
+        Argument name used in the messages.
+    continuous : bool
+        Refuse a discrete-time model (python-control's ``sys.isctime()``:
+        ``dt`` 0, or None, which python-control leaves unspecified).
+
+    Returns
+    -------
+    control.StateSpace
+        `sys` itself.
+
+    Raises
+    ------
+    TypeError
+        If `sys` is not a ``control.StateSpace``.
+    ValueError
+        If `continuous` and `sys` is discrete-time.
+    """
+    if not isinstance(sys, control.StateSpace):
+        raise TypeError(f"{name} must be a control.StateSpace; got {type(sys).__name__}")
+    if continuous and not sys.isctime():
+        raise ValueError(f"{name} must be continuous-time (a continuous-time model, dt = 0); "
+                         f"got dt = {sys.dt!r}")
+    return sys
 
 
 def as_path(value, name):

@@ -1,0 +1,56 @@
+"""The shared validators of names and state-space models (unsteady_ss._validation).
+
+Each refusal names the argument and says what was expected; the references
+are the inputs themselves (what a valid call returns is what was given, in
+order, as a tuple, or the very model).
+"""
+
+import control
+import numpy as np
+import pytest
+
+from unsteady_ss._validation import as_names, as_statespace
+
+
+def test_as_names_returns_the_names_in_order_as_a_tuple():
+    assert as_names(["b", "a"], "outputs") == ("b", "a")
+    assert as_names(("x",), "outputs") == ("x",)
+    assert as_names((n for n in ["u", "q"]), "outputs") == ("u", "q")  # any iterable of str
+    assert as_names([], "outputs") == ()  # emptiness is the caller's rule
+    assert as_names(["a", "a"], "inputs", distinct=False) == ("a", "a")
+    assert as_names(["q", "u"], "outputs", choices=("u", "q", "theta")) == ("q", "u")
+
+
+@pytest.mark.parametrize("value, error, match", [
+    # list("ab") would be the names "a" and "b": a string alone is refused
+    ("ab", TypeError, r"outputs must be a list of names \(a sequence of str, not one str\); "
+                      r"got 'ab'"),
+    (b"ab", TypeError, "outputs must be a list of names"),
+    (3, TypeError, "outputs must be a list of names"),
+    (None, TypeError, "outputs must be a list of names"),
+    (["u", 2], TypeError, "outputs must be a nonempty string at every position; got 2 at "
+                          "position 1"),
+    (["u", ""], TypeError, "outputs must be a nonempty string at every position; got '' at "
+                           "position 1"),
+    (["u", "w"], ValueError, "outputs must be one of 'u', 'q'; got 'w'"),
+    (["q", "u", "q", "u", "u"], ValueError,
+     r"outputs must be distinct: outputs names \['q', 'u'\] more than once"),
+])
+def test_as_names_refuses_naming_the_argument_the_choices_and_the_repeats(value, error, match):
+    with pytest.raises(error, match=match):
+        as_names(value, "outputs", choices=("u", "q"))
+
+
+def test_as_statespace_passes_a_model_and_refuses_other_things():
+    sys = control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]])
+    assert as_statespace(sys) is sys
+    gain = control.ss([], [], [], [[2.0]])  # dt None (unspecified): continuous for python-control
+    assert as_statespace(gain, "gain") is gain
+    discrete = control.c2d(sys, 0.1)
+    assert as_statespace(discrete, continuous=False) is discrete
+    with pytest.raises(ValueError, match=r"model must be continuous-time .*got dt = 0.1"):
+        as_statespace(discrete, "model")
+    with pytest.raises(TypeError, match="model must be a control.StateSpace; got TransferFunction"):
+        as_statespace(control.tf([1.0], [1.0, 1.0]), "model")
+    with pytest.raises(TypeError, match="sys must be a control.StateSpace; got ndarray"):
+        as_statespace(np.eye(2))
