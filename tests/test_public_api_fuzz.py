@@ -240,13 +240,21 @@ def _v_statespace(d):
     model = us.ExponentialModel(1.0, [0.165, 0.335], [0.0455, 0.3])
     out = {"model": model, "input_name": "alpha", "output_name": d(st.sampled_from(["y", "CL"])),
            "name": d(st.sampled_from([None, "wing"]))}
-    if d(st.booleans()):
-        out.update(airspeed=d(floats(1.0, 300.0)), chord=d(floats(0.1, 10.0)))
-        if d(st.booleans()):
-            out["time_base"] = "seconds"
-    else:
-        out["time_base"] = "half_chords"
+    out["time_base"] = _time_base(d, (1.0, 300.0), (0.1, 10.0))
     return out
+
+
+def _time_base(d, airspeeds, chords):
+    """A valid time base: seconds at a drawn airspeed and chord, or half-chords (two forms)."""
+    if d(st.booleans()):
+        return us.TimeBase.seconds(d(floats(*airspeeds)), d(floats(*chords)))
+    return d(st.sampled_from(["half_chords", us.HALF_CHORDS]))
+
+
+def _v_time_base(d):
+    if d(st.booleans()):
+        return {"kind": "seconds", "airspeed": d(floats(1e-3, 1e4)), "chord": d(floats(1e-3, 1e3))}
+    return {"kind": d(st.sampled_from(["half_chords", "seconds"]))}
 
 
 def _v_time_base_of(d):
@@ -327,12 +335,7 @@ def _v_plunge(d):
 def _v_plunge_model(d):
     out = {"config": CFG, "ei_order": d(st.sampled_from([None, 3, 7])),
            "report": d(st.booleans()), "name": "plunge"}
-    if d(st.booleans()):
-        out.update(airspeed=d(floats(10.0, 200.0)), chord=d(floats(0.5, 5.0)))
-        if d(st.booleans()):
-            out["time_base"] = "seconds"
-    else:
-        out["time_base"] = "half_chords"
+    out["time_base"] = _time_base(d, (10.0, 200.0), (0.5, 5.0))
     out["outputs"] = d(st.sampled_from([None, ["CL_t"], ["eps", "CL_t"]]))
     return out
 
@@ -344,12 +347,7 @@ def _v_delay(d):
 
 def _v_delay_model(d):
     out = {"config": CFG, "pade_order": d(st.integers(1, 10)), "tail_lag": d(st.booleans())}
-    if d(st.booleans()):
-        out.update(airspeed=d(floats(10.0, 200.0)), chord=d(floats(0.5, 5.0)))
-        if d(st.booleans()):
-            out["time_base"] = "seconds"
-    else:
-        out["time_base"] = "half_chords"
+    out["time_base"] = _time_base(d, (10.0, 200.0), (0.5, 5.0))
     out["outputs"] = d(st.sampled_from([None, ["CL_t"], ["eps", "CL_t"]]))
     return out
 
@@ -709,6 +707,9 @@ REGISTRY = {
     "integrate_longitudinal": Entry(us.integrate_longitudinal, _v_integrate, examples=40),
     "simulate": Entry(us.simulate, _v_simulate),
     "time_base_of": Entry(us.time_base_of, _v_time_base_of),
+    "TimeBase": Entry(us.TimeBase, _v_time_base),
+    "TimeBase.seconds": Entry(us.TimeBase.seconds, lambda d: {
+        "airspeed": d(floats(1e-3, 1e4)), "chord": d(floats(1e-3, 1e3))}),
     "StateSpaceDescription.of": Entry(us.StateSpaceDescription.of, _v_time_base_of),
     "turbulence_psd": Entry(us.turbulence_psd, _v_psd),
     "dryden_filter": Entry(us.dryden_filter, _v_turbulence),
@@ -761,7 +762,7 @@ NOT_CALLED = {
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",
-    "ChannelResponse", "ModelComparisonData", "TIME_BASES",
+    "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
 }

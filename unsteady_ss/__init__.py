@@ -110,11 +110,13 @@ from .aircraft import (
 )
 from .identification import FlightData, OutputErrorResult, output_error, read_flight_data
 from .lti import (
+    HALF_CHORDS,
     TIME_BASES,
     ExponentialFit,
     ExponentialModel,
     RationalModel,
     StateSpaceDescription,
+    TimeBase,
     exponential_statespace,
     fit_exponentials,
     simulate,
@@ -139,6 +141,7 @@ __all__ = [
     "FitQualityWarning",
     "FlightData",
     "GustPenetrationFit",
+    "HALF_CHORDS",
     "HandlingQualities",
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",
@@ -158,6 +161,7 @@ __all__ = [
     "Singularity",
     "StateSpaceDescription",
     "TIME_BASES",
+    "TimeBase",
     "TurbulenceScales",
     "WingTailConfiguration",
     "WingTailConstants",

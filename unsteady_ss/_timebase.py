@@ -3,24 +3,28 @@
 Every model of the package runs either in seconds or in the nondimensional
 time ``s = 2 U t / c_w``, the number of wing half-chords travelled
 (Wells & Queijo 1978, Eq. 11; :mod:`unsteady_ss.aero._reduced_time` gives the
-conversions of sampled times). A rate in half-chord time times
-``2 U / c_w`` is a rate per second; this module is the one place where that
-factor is written.
+conversions of sampled times). A time base is a value, :class:`TimeBase`:
+half-chord time (:data:`HALF_CHORDS`), or seconds at an airspeed and a
+chord (``TimeBase.seconds(U, c)``). A rate in half-chord time times
+:attr:`TimeBase.rate`, ``2 U / c``, is a rate per second; that property
+is the one place where the factor is written.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ._validation import as_choice, as_in_range, as_positive_scalar
 
-__all__ = ["AIRSPEED_ATTRIBUTE", "AIRSPEED_RANGE", "AIRSPEED_RTOL", "CHORD_RANGE", "TIME_BASES",
-           "TIME_BASE_ATTRIBUTE", "airspeed_of", "half_chord_rate", "mark_airspeed",
-           "mark_time_base", "model_airspeed", "require_seconds", "resolve_time_base",
-           "time_base_of", "time_scale_factor"]
+__all__ = ["AIRSPEED_ATTRIBUTE", "AIRSPEED_RANGE", "AIRSPEED_RTOL", "CHORD_RANGE", "HALF_CHORDS",
+           "SECONDS", "TIME_BASES", "TIME_BASE_ATTRIBUTE", "TimeBase", "airspeed_of",
+           "as_time_base", "half_chord_rate", "mark_airspeed", "mark_time_base",
+           "model_airspeed", "require_seconds", "time_base_of"]
 
-#: The two time bases of a model: seconds, or wing half-chords travelled (Eq. 11).
+#: The two kinds of time base: seconds, or wing half-chords travelled (Eq. 11).
 TIME_BASES = ("seconds", "half_chords")
 #: Attribute of every ``control.StateSpace`` built by the package's factories
-#: that says its time base (one of :data:`TIME_BASES`); see :func:`time_base_of`.
+#: that holds its :class:`TimeBase`; see :func:`time_base_of`.
 TIME_BASE_ATTRIBUTE = "time_base"
 #: Attribute of the aircraft models (``longitudinal_model``) that records the
 #: true airspeed [m/s] they were built at; see :func:`airspeed_of`.
@@ -36,8 +40,204 @@ AIRSPEED_RANGE = (1e-3, 1e4)
 CHORD_RANGE = (1e-3, 1e3)
 
 
+def _airspeed(value):
+    return as_in_range(as_positive_scalar(value, "airspeed"), "airspeed", *AIRSPEED_RANGE, "m/s")
+
+
+def _chord(value):
+    return as_in_range(as_positive_scalar(value, "chord"), "chord", *CHORD_RANGE, "m")
+
+
+@dataclass(frozen=True)
+class TimeBase:
+    """The time of a model: wing half-chords travelled, or seconds (Eq. 11).
+
+    A model in half-chord time has rates per half-chord travelled,
+    ``s = 2 U t / c``; the same model in seconds has them times
+    ``2 U / c`` (:attr:`rate`). Build the two with :data:`HALF_CHORDS` and
+    :meth:`TimeBase.seconds`; the factories of the package take one as
+    ``time_base=`` and record it on the model they build
+    (:func:`unsteady_ss.time_base_of`). A value: it compares, hashes and
+    pickles by its fields.
+
+    Parameters
+    ----------
+    kind : {"seconds", "half_chords"}
+        The time unit.
+    airspeed : float, optional
+        True airspeed ``U`` [m/s], in :data:`AIRSPEED_RANGE`: with
+        ``kind="seconds"`` only.
+    chord : float, optional
+        Wing mean chord ``c`` [m], in :data:`CHORD_RANGE`: with `airspeed`.
+        Without both, ``TimeBase("seconds")`` is the time of a model made in
+        seconds (a turbulence filter), which has no half-chord rate.
+
+    Raises
+    ------
+    ValueError
+        For another `kind`, `airspeed` or `chord` with ``"half_chords"``,
+        one of them without the other, or a value out of its range.
+    TypeError
+        For an airspeed or chord that is not a real number.
+
+    See Also
+    --------
+    as_time_base : a factory's ``time_base`` argument, checked.
+    time_base_of : the time base a model records.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> tb = us.TimeBase.seconds(70.0, 1.75)
+    >>> print(tb, tb.rate)
+    seconds (U = 70 m/s, c = 1.75 m) 80.0
+    >>> print(us.HALF_CHORDS, us.HALF_CHORDS.rate)
+    half_chords 1.0
+    """
+
+    kind: str
+    airspeed: float | None = None
+    chord: float | None = None
+
+    def __post_init__(self):
+        as_choice(self.kind, "kind", TIME_BASES)
+        given = [n for n in ("airspeed", "chord") if getattr(self, n) is not None]
+        if self.kind == "half_chords" and given:
+            raise ValueError(f"{given[0]} must be None with time_base='half_chords' (it sets "
+                             f"seconds); got {getattr(self, given[0])!r}")
+        if len(given) == 1:
+            missing = "chord" if given == ["airspeed"] else "airspeed"
+            raise ValueError(f"{missing} must be given with time_base='seconds' and "
+                             f"{given[0]} (both, or neither for a model made in seconds); "
+                             "got None")
+        if given:
+            object.__setattr__(self, "airspeed", _airspeed(self.airspeed))
+            object.__setattr__(self, "chord", _chord(self.chord))
+
+    @classmethod
+    def seconds(cls, airspeed, chord):
+        """Seconds, at true airspeed `airspeed` and wing chord `chord` (Eq. 11).
+
+        Parameters
+        ----------
+        airspeed : float
+            True airspeed ``U`` [m/s], > 0, in :data:`AIRSPEED_RANGE`.
+        chord : float
+            Wing mean chord ``c`` [m], > 0, in :data:`CHORD_RANGE`.
+
+        Returns
+        -------
+        TimeBase
+            Its :attr:`rate` is ``2 U / c`` [1/s].
+
+        Raises
+        ------
+        TypeError
+            If either is not a real number.
+        ValueError
+            If either is not finite, not > 0 or out of its range.
+
+        See Also
+        --------
+        HALF_CHORDS : the other time base.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.TimeBase.seconds(10.0, 2.0).rate
+        10.0
+        """
+        time_base = object.__new__(cls)  # checked here once, not again by __post_init__
+        for field, value in (("kind", "seconds"), ("airspeed", _airspeed(airspeed)),
+                             ("chord", _chord(chord))):
+            object.__setattr__(time_base, field, value)
+        return time_base
+
+    @property
+    def rate(self):
+        """Half-chords travelled per unit of this time: ``2 U / c`` [1/s], or 1.
+
+        Raises
+        ------
+        ValueError
+            For ``TimeBase("seconds")`` without airspeed and chord.
+        """
+        if self.kind == "half_chords":
+            return 1.0
+        if self.airspeed is None:
+            raise ValueError("this time base is seconds without an airspeed and chord: it has "
+                             "no half-chord rate; use TimeBase.seconds(airspeed, chord)")
+        return 2.0 * self.airspeed / self.chord  # Eq. 11: ds/dt = 2U/c
+
+    def __str__(self):
+        if self.kind == "half_chords" or self.airspeed is None:
+            return self.kind
+        return f"seconds (U = {self.airspeed:g} m/s, c = {self.chord:g} m)"
+
+
+#: Wing half-chords travelled, ``s = 2 U t / c`` (Eq. 11): a model's own time.
+HALF_CHORDS = TimeBase("half_chords")
+#: Seconds, for a model made in seconds (no half-chord rate: a turbulence filter).
+SECONDS = TimeBase("seconds")
+
+
+def as_time_base(value, name="time_base"):
+    """A factory's `time_base` argument as a :class:`TimeBase` with a rate.
+
+    Parameters
+    ----------
+    value : TimeBase or "half_chords"
+        ``TimeBase.seconds(airspeed, chord)``, :data:`HALF_CHORDS` or its
+        name. The string ``"seconds"`` is refused: seconds need the airspeed
+        and chord, so pass ``TimeBase.seconds(airspeed, chord)``.
+    name : str
+        The argument's name, for the messages.
+
+    Returns
+    -------
+    TimeBase
+        `value`, whose :attr:`TimeBase.rate` is defined.
+
+    Raises
+    ------
+    ValueError
+        For None, the string ``"seconds"``, another string, or
+        ``TimeBase("seconds")`` without airspeed and chord.
+    TypeError
+        For anything else.
+
+    See Also
+    --------
+    TimeBase : the value itself.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> as_time_base("half_chords") == us.HALF_CHORDS
+    True
+    """
+    if isinstance(value, TimeBase):
+        if value.kind == "seconds" and value.airspeed is None:
+            raise ValueError(f"{name} must be TimeBase.seconds(airspeed, chord) to run in "
+                             f"seconds: {value!r} has no airspeed and chord")
+        return value
+    if value is None:
+        raise ValueError(f"{name} must be 'seconds' (TimeBase.seconds(airspeed, chord)) or "
+                         "'half_chords'; got None: a model can be built in either, so say which")
+    if isinstance(value, str):
+        if value == "half_chords":
+            return HALF_CHORDS
+        if value == "seconds":
+            raise ValueError(f"{name}='seconds' needs the airspeed and chord: pass "
+                             f"{name}=TimeBase.seconds(airspeed, chord)")
+        raise ValueError(f"{name} must be one of 'seconds', 'half_chords' (as "
+                         f"TimeBase.seconds(airspeed, chord) or 'half_chords'); got {value!r}")
+    raise TypeError(f"{name} must be a TimeBase (TimeBase.seconds(airspeed, chord) or "
+                    f"HALF_CHORDS) or 'half_chords'; got {type(value).__name__}")
+
+
 def half_chord_rate(airspeed, chord):
-    """Half-chords travelled per second, ``2 U / c`` [1/s] (Eq. 11).
+    """Return the half-chords travelled per second, ``2 U / c`` [1/s] (Eq. 11).
 
     Parameters
     ----------
@@ -51,74 +251,18 @@ def half_chord_rate(airspeed, chord):
     float
         ``ds/dt`` [1/s]. A rate in half-chord time times this is a rate
         per second.
+
+    See Also
+    --------
+    TimeBase.rate : the same factor, of a time base.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.half_chord_rate(10.0, 2.0)
+    10.0
     """
-    airspeed = as_in_range(as_positive_scalar(airspeed, "airspeed"), "airspeed",
-                           *AIRSPEED_RANGE, "m/s")
-    chord = as_in_range(as_positive_scalar(chord, "chord"), "chord", *CHORD_RANGE, "m")
-    return 2.0 * airspeed / chord  # Eq. 11
-
-
-def time_scale_factor(airspeed, chord):
-    """Factor from half-chord time to seconds: ``2U/c``, or 1 if both are None.
-
-    Parameters
-    ----------
-    airspeed : float or None
-        Airspeed [m/s].
-    chord : float or None
-        Wing mean chord [m].
-
-    Returns
-    -------
-    float
-        What rates of a half-chord-time model are multiplied by to run in
-        seconds (1: stay in half-chord time).
-    """
-    if airspeed is None and chord is None:
-        return 1.0
-    if airspeed is None or chord is None:
-        missing = "airspeed" if airspeed is None else "chord"
-        raise ValueError(f"{missing} must be given with the other to work in seconds; got None")
-    return half_chord_rate(airspeed, chord)
-
-
-def resolve_time_base(time_base, airspeed, chord):
-    """A factory's time base, checked against its airspeed and chord.
-
-    Parameters
-    ----------
-    time_base : {"seconds", "half_chords"} or None
-        None means ``"seconds"`` when both `airspeed` and `chord` are given
-        (the form callers used before the option existed); with neither it
-        is refused, since both time bases are then possible.
-    airspeed : float or None
-        Airspeed [m/s]; needed by, and only by, ``"seconds"``.
-    chord : float or None
-        Wing mean chord [m]; likewise.
-
-    Returns
-    -------
-    (str, float)
-        The time base and the factor ``2U/c`` of Eq. 11 that multiplies the
-        rates of a half-chord model (1 for ``"half_chords"``).
-    """
-    if time_base is None:
-        if airspeed is None and chord is None:
-            raise ValueError(
-                "time_base must be 'seconds' (with airspeed and chord) or 'half_chords'; got "
-                "None: a model can be built in either, so say which")
-        time_base = "seconds"
-    as_choice(time_base, "time_base", TIME_BASES)
-    if time_base == "half_chords":
-        if airspeed is not None or chord is not None:
-            given = "airspeed" if airspeed is not None else "chord"
-            raise ValueError(f"{given} must be None with time_base='half_chords' (it sets "
-                             f"seconds); got {airspeed if airspeed is not None else chord!r}")
-        return time_base, 1.0
-    if airspeed is None or chord is None:
-        missing = "airspeed" if airspeed is None else "chord"
-        raise ValueError(f"{missing} must be given with time_base='seconds'; got None")
-    return time_base, half_chord_rate(airspeed, chord)
+    return TimeBase.seconds(airspeed, chord).rate
 
 
 def mark_time_base(sys, time_base):
@@ -128,20 +272,27 @@ def mark_time_base(sys, time_base):
     ----------
     sys : control.StateSpace
         A model built by one of the package's factories.
-    time_base : {"seconds", "half_chords"}
-        Its time base.
+    time_base : TimeBase
+        Its time base (already checked by the factory).
 
     Returns
     -------
     control.StateSpace
         `sys` itself.
+
+    Raises
+    ------
+    TypeError
+        If `time_base` is not a TimeBase (a string is no longer a time base).
     """
-    setattr(sys, TIME_BASE_ATTRIBUTE, as_choice(time_base, "time_base", TIME_BASES))
+    if not isinstance(time_base, TimeBase):
+        raise TypeError(f"time_base must be a TimeBase; got {time_base!r}")
+    setattr(sys, TIME_BASE_ATTRIBUTE, time_base)
     return sys
 
 
 def time_base_of(sys):
-    """The time base of a model: ``"seconds"``, ``"half_chords"`` or None (not recorded).
+    """Return the time base a model records, a :class:`TimeBase`, or None.
 
     The package's factories record it on every model they build (an
     attribute ``time_base``, kept by ``copy`` and ``pickle``); the results of
@@ -155,18 +306,23 @@ def time_base_of(sys):
 
     Returns
     -------
-    str or None
+    TimeBase or None
+
+    See Also
+    --------
+    TimeBase : the value recorded.
 
     Examples
     --------
     >>> import unsteady_ss as us
-    >>> us.time_base_of(us.JONES_WAGNER.to_statespace(time_base="half_chords"))
-    'half_chords'
-    >>> us.time_base_of(us.JONES_WAGNER.to_statespace(airspeed=70.0, chord=1.7))
-    'seconds'
+    >>> print(us.time_base_of(us.JONES_WAGNER.to_statespace(time_base="half_chords")))
+    half_chords
+    >>> tb = us.TimeBase.seconds(70.0, 1.7)
+    >>> us.time_base_of(us.JONES_WAGNER.to_statespace(time_base=tb)) == tb
+    True
     """
     value = getattr(sys, TIME_BASE_ATTRIBUTE, None)
-    return value if value in TIME_BASES else None
+    return value if isinstance(value, TimeBase) else None
 
 
 def mark_airspeed(sys, airspeed):
@@ -262,9 +418,10 @@ def require_seconds(sys, name="sys"):
     object
         `sys` (models in seconds and models without a recorded time base pass).
     """
-    if time_base_of(sys) == "half_chords":
+    time_base = time_base_of(sys)
+    if time_base is not None and time_base.kind == "half_chords":
         raise ValueError(
             f"{name} runs in half-chord time (time_base='half_chords'), but times here are "
-            "seconds and frequencies rad/s: build it with time_base='seconds', airspeed=... "
-            "and chord=...")
+            "seconds and frequencies rad/s (time_base='seconds' is needed): build it with "
+            "time_base=TimeBase.seconds(airspeed, chord)")
     return sys

@@ -80,9 +80,9 @@ def test_downwash_with_pole_needs_the_ei_model():
 
 def test_tail_lift_blocks_in_seconds_scale_the_lag_rate():
     # In seconds the Eq. 15 lag rate is b 2U/c (Eq. 11).
-    units = {"airspeed": 50.0, "chord": 2.0}
-    sys = connect_blocks(tail_lift_blocks(CFG.constants, 3.0, units=units), ["alpha", "eps"],
-                         ["CL_t"], "tail")
+    seconds = us.TimeBase.seconds(50.0, 2.0)
+    sys = connect_blocks(tail_lift_blocks(CFG.constants, 3.0, time_base=seconds),
+                         ["alpha", "eps"], ["CL_t"], "tail")
     assert np.allclose(np.linalg.eigvals(sys.A), [-CFG.constants.b * 50.0])
     # CL_t = C_La,t (alpha - eps) in steady flow (Eq. 10)
     assert np.allclose(control.dcgain(sys), [3.0, -3.0], rtol=1e-14)
@@ -99,8 +99,12 @@ def test_tail_lift_blocks_in_seconds_scale_the_lag_rate():
      "unsteady must be True or False"),  # "no" was taken as True
     (lambda fits: downwash_blocks(fits, fits, 0.5), TypeError,
      "constants must be WingTailConstants"),  # an AttributeError
-    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, units={"speed": 70.0}),
-     TypeError, "units must be None or"),
+    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, time_base={"speed": 70.0}),
+     TypeError, "time_base must be a TimeBase"),
+    # "seconds" alone has no airspeed and chord to scale the rates with
+    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, time_base="seconds"),
+     ValueError, r"time_base='seconds' needs the airspeed and chord: pass "
+                 r"time_base=TimeBase.seconds\(airspeed, chord\)"),
     (lambda fits: tail_lift_blocks(us.PAPER_CONSTANTS, np.nan), ValueError,
      "tail_lift_slope must be finite"),  # named 'gain'
 ])

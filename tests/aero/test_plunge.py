@@ -13,6 +13,7 @@ import pytest
 from unsteady_ss import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
+    TimeBase,
     WingTailConfiguration,
     WingTailGeometry,
     delay_tail_lift,
@@ -99,7 +100,7 @@ def test_statespace_model_is_named_real_stable_with_documented_dc_gain():
 
 def test_statespace_model_in_seconds_is_time_scaled():
     airspeed, chord = 73.0, 1.74
-    sys_s = plunge_tail_lift_model(CFG, airspeed=airspeed, chord=chord)
+    sys_s = plunge_tail_lift_model(CFG, time_base=TimeBase.seconds(airspeed, chord))
     sys_h = plunge_tail_lift_model(CFG, time_base="half_chords")
     omega = np.linspace(0.01, 0.5, 20)
     scale = 2 * airspeed / chord  # Eq. 11
@@ -148,7 +149,7 @@ def test_plunge_rejects_bad_input():
     with pytest.raises(ValueError, match="tail_lift_slope must be > 0"):
         WingTailConfiguration(JONES_FEHLNER_GEOMETRY, -3.363, 0.5, PAPER_CONSTANTS)
     with pytest.raises(ValueError, match="chord must be given"):
-        plunge_tail_lift_model(CFG, airspeed=70.0)
+        plunge_tail_lift_model(CFG, time_base=TimeBase("seconds", airspeed=70.0))
 
 
 def test_indicial_downwash_against_independent_principal_value_transform():

@@ -183,7 +183,8 @@ def test_filters_record_that_they_run_in_seconds(make):
     # tau = L / U [s]: the filter's rates are per second. Unrecorded, it could
     # be connected to half-chord models (rates 2U/c off) without a word.
     sys = make(2.0, 533.0, 73.2)
-    assert us.time_base_of(sys) == "seconds"
+    assert us.time_base_of(sys).kind == "seconds"
+    assert us.time_base_of(sys) == us.TimeBase("seconds")  # made in seconds: no 2U/c of its own
     wing = us.JONES_WAGNER.to_statespace(input_name="w_gust", output_name="CL",
                                          time_base="half_chords", name="wing")
     with pytest.raises(ValueError, match="blocks must share one time base"):

@@ -15,6 +15,8 @@ import pytest
 from scipy import integrate
 
 from unsteady_ss import (
+    HALF_CHORDS,
+    TimeBase,
     duhamel,
     fit_exponentials,
     frequency_response_data,
@@ -52,8 +54,8 @@ def kussner_fit():
 
 def wing_gust_model(model):
     """2-D wing held fixed in a gust: C_L = a * Duhamel(psi, w_g / U), in seconds."""
-    lag = model.to_statespace(input_name="alpha_g", output_name="CL", airspeed=AIRSPEED,
-                              chord=CHORD)
+    lag = model.to_statespace(input_name="alpha_g", output_name="CL",
+                              time_base=TimeBase.seconds(AIRSPEED, CHORD))
     return control.ss(lag.A, np.asarray(lag.B) / AIRSPEED, LIFT_SLOPE * np.asarray(lag.C),
                       LIFT_SLOPE * np.asarray(lag.D) / AIRSPEED, inputs=["w_gust"],
                       outputs=["CL"], states=lag.state_labels)
@@ -194,7 +196,7 @@ def navion_gust():
 def test_model_records_its_airspeed_through_pickle(navion_gust):
     assert navion_gust.airspeed == navion().airspeed  # 240 ft/s = 73.152 m/s
     back = pickle.loads(pickle.dumps(navion_gust))
-    assert back.airspeed == navion_gust.airspeed and back.time_base == "seconds"
+    assert back.airspeed == navion_gust.airspeed and back.time_base == navion_gust.time_base
 
 
 def test_gust_analyses_refuse_an_airspeed_other_than_the_models(navion_gust):
@@ -269,7 +271,7 @@ def test_gust_analyses_check_models_and_signals_as_the_channel_helpers_do(navion
              lambda s, **kw: turbulence_rms(s, SIGMA, LENGTH, AIRSPEED, **kw),
              lambda s, **kw: discrete_gust_response(s, t, 1.0, 30.0, AIRSPEED, **kw)]
     half = first_order_lag(1.0)
-    half.time_base = "half_chords"
+    half.time_base = HALF_CHORDS
     bad_models = [np.eye(2), control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1,
                                         inputs=["w_gust"]), half]
     for bad in bad_models:

@@ -33,16 +33,16 @@ def _aero_only(ac, aerodynamics):
     """
     quasi = aerodynamics == "quasisteady"
     fits = None if quasi else us.fit_aerodynamics(ac)
-    units = {"airspeed": ac.airspeed, "chord": ac.wing_chord}
+    seconds = us.TimeBase.seconds(ac.airspeed, ac.wing_chord)
     if quasi:
         wing = gain_block(ac.wing_lift_slope, "alpha", "CL_w", "wing")
     else:
         wing = fits.wing.scaled(ac.wing_lift_slope).to_statespace(
-            input_name="alpha", output_name="CL_w", name="wing", **units)
+            input_name="alpha", output_name="CL_w", name="wing", time_base=seconds)
     blocks = [wing] + downwash_tail_blocks(
         None if quasi else fits.constants, None if quasi else fits.ei.model,
         ac.tail_lift_slope, ac.downwash_gradient, unsteady_downwash=not quasi,
-        unsteady_tail=not quasi, units=units)
+        unsteady_tail=not quasi, time_base=seconds)
     blocks = add_gust(blocks, ac, quasi=quasi, switches=(True, True, True, True))
     return connect_blocks(blocks, ["alpha", "w_gust"], ["CL_w", "CL_t", "eps", "alpha_t"],
                           "aero")

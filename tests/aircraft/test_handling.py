@@ -176,14 +176,15 @@ def test_short_period_model_refuses_discrete_time_and_keeps_the_time_base():
     with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.05"):
         us.short_period_model(control.c2d(full, 0.05))
     sp = us.short_period_model(full)
-    assert us.time_base_of(sp) == "seconds" and sp.airspeed == COMPLETE.airspeed
+    assert us.time_base_of(sp) == us.TimeBase.seconds(COMPLETE.airspeed, COMPLETE.wing_chord)
+    assert sp.airspeed == COMPLETE.airspeed
     # the recorded airspeed reaches the gust analyses; reference: the model with it given
     assert us.turbulence_rms(sp, 2.0, 500.0, outputs="q") == us.turbulence_rms(
         sp, 2.0, 500.0, COMPLETE.airspeed, outputs="q")
     half = control.ss(full.A, full.B, full.C, full.D, states=full.state_labels,
                       inputs=full.input_labels, outputs=full.output_labels)
-    half.time_base = "half_chords"  # as the package's factories record it
+    half.time_base = us.HALF_CHORDS  # as the package's factories record it
     reduced = us.short_period_model(half)
-    assert us.time_base_of(reduced) == "half_chords" and not hasattr(reduced, "airspeed")
+    assert us.time_base_of(reduced) == us.HALF_CHORDS and not hasattr(reduced, "airspeed")
     with pytest.raises(ValueError, match="half-chord time"):
         us.frequency_response_data(reduced, "q", "elevator", [1.0])

@@ -8,14 +8,15 @@ import unsteady_ss as us
 @pytest.mark.parametrize("aerodynamics", ["quasisteady", "quasisteady_alpha_dot"])
 @pytest.mark.parametrize("gust", [False, True])
 def test_longitudinal_model_is_marked_in_seconds(aerodynamics, gust):
-    sys = us.longitudinal_model(us.navion(), aerodynamics, gust=gust, outputs=["q", "n_z"])
-    assert us.time_base_of(sys) == "seconds"
+    ac = us.navion()
+    sys = us.longitudinal_model(ac, aerodynamics, gust=gust, outputs=["q", "n_z"])
+    assert us.time_base_of(sys) == us.TimeBase.seconds(ac.airspeed, ac.wing_chord)
 
 
 def test_modes_table_refuses_a_half_chord_model():
     ac = us.navion()
     half = us.JONES_WAGNER.to_statespace(time_base="half_chords")
-    assert us.time_base_of(half) == "half_chords"
+    assert us.time_base_of(half) == us.HALF_CHORDS
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
         us.modes_table(half, airspeed=ac.airspeed, chord=ac.wing_chord)
     with pytest.raises(ValueError, match="reference runs in half-chord time"):

@@ -52,8 +52,8 @@ def test_the_reference_problem_gives_back_the_true_parameters():
 def test_a_model_in_half_chord_time_is_refused():
     def half_chords(p):
         sys = first_order(p)
-        sys.time_base = "half_chords"  # as the package's factories record it
-        assert us.time_base_of(sys) == "half_chords"
+        sys.time_base = us.HALF_CHORDS  # as the package's factories record it
+        assert us.time_base_of(sys) == us.HALF_CHORDS
         return sys
 
     with pytest.raises(ValueError, match="builder's model runs in half-chord time"):
@@ -67,7 +67,7 @@ def test_a_builder_that_switches_to_half_chord_time_is_refused():
         sys = first_order(p)
         calls.append(1)
         if len(calls) > 1:
-            sys.time_base = "half_chords"
+            sys.time_base = us.HALF_CHORDS
         return sys
 
     with pytest.raises(ValueError, match="half-chord time"):

@@ -93,10 +93,10 @@ def test_other_aircraft_matches_interconnect(recorded):
 
 @pytest.mark.parametrize("time_base", ["half_chords", "seconds"])
 def test_plunge_models_match_interconnect(recorded, time_base):
-    units = {"airspeed": 73.0, "chord": 1.74} if time_base == "seconds" else {}
-    plunge.plunge_tail_lift_model(time_base=time_base, **units)
-    plunge.delay_tail_lift_model(time_base=time_base, **units)
-    plunge.delay_tail_lift_model(time_base=time_base, tail_lag=False, **units)
+    time_base = us.TimeBase.seconds(73.0, 1.74) if time_base == "seconds" else us.HALF_CHORDS
+    plunge.plunge_tail_lift_model(time_base=time_base)
+    plunge.delay_tail_lift_model(time_base=time_base)
+    plunge.delay_tail_lift_model(time_base=time_base, tail_lag=False)
     _check_recorded(recorded, expected_calls=3)
 
 
@@ -221,16 +221,23 @@ def test_blocks_of_different_time_bases_are_refused_and_a_common_one_is_kept():
     # A half-chord lag feeding a lag in seconds would read its rates 2U/c off.
     wing = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
                                          time_base="half_chords", name="wing")
-    lag = us.JONES_WAGNER.to_statespace(input_name="CL", output_name="z", airspeed=50.0,
-                                        chord=1.5, name="lag")
+    lag = us.JONES_WAGNER.to_statespace(input_name="CL", output_name="z",
+                                        time_base=us.TimeBase.seconds(50.0, 1.5), name="lag")
     with pytest.raises(ValueError, match="blocks must share one time base.*'wing'.*'lag'"):
         connect_blocks([wing, lag], ["alpha"], ["z"], "mixed")
     # all in seconds (gains record none and agree with any): the result says seconds
     wing_s = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
-                                           airspeed=50.0, chord=1.5, name="wing")
+                                           time_base=us.TimeBase.seconds(50.0, 1.5),
+                                           name="wing")
     both = connect_blocks([wing_s, lag, gain_block(2.0, "z", "y", "g")], ["alpha"], ["y"], "s")
-    assert us.time_base_of(both) == "seconds"
-    assert us.time_base_of(connect_blocks([wing], ["alpha"], ["CL"], "h")) == "half_chords"
+    assert us.time_base_of(both) == us.TimeBase.seconds(50.0, 1.5)
+    assert us.time_base_of(connect_blocks([wing], ["alpha"], ["CL"], "h")) == us.HALF_CHORDS
+    # seconds scaled at another chord (a tail's lag in tail half-chords) are still seconds:
+    # accepted, and the first block's time base is kept
+    tail = us.JONES_WAGNER.to_statespace(input_name="CL", output_name="z",
+                                         time_base=us.TimeBase.seconds(50.0, 0.75), name="tail")
+    mixed_chords = connect_blocks([wing_s, tail], ["alpha"], ["z"], "wt")
+    assert us.time_base_of(mixed_chords) == us.TimeBase.seconds(50.0, 1.5)
     assert us.time_base_of(connect_blocks([gain_block(2.0, "r", "y", "g")], ["r"], ["y"],
                                           "g")) is None
 
@@ -245,7 +252,7 @@ def test_gain_and_summing_blocks_refuse_bad_signal_names():
     with pytest.raises(TypeError, match="input_name must be a nonempty string"):
         gain_block(1.0, 1, "y", "g")
     # a string is not a list of names: list("ab") would sum signals 'a' and 'b'
-    with pytest.raises(TypeError, match="inputs must be a list of signal names"):
+    with pytest.raises(TypeError, match="inputs must be a list of names"):
         summing_block("ab", "y", "s")
     with pytest.raises(TypeError, match="inputs must be a nonempty string"):
         summing_block(["a", 2], "y", "s")
@@ -277,7 +284,8 @@ def test_a_state_name_of_two_blocks_is_refused_naming_both():
 
 def test_repeated_signal_names_within_a_block_are_refused():
     # control.ss keeps one label for two inputs named alike: 2 inputs, 1 label
-    with pytest.raises(ValueError, match=r"inputs names the signals \['a'\] more than once"):
+    with pytest.raises(ValueError, match=r"inputs must be distinct: inputs names \['a'\] more "
+                                         "than once"):
         summing_block(["a", "-a"], "y", "s")
     by_hand = control.ss([], [], [], [[1.0, 2.0]], inputs=["a", "a"], outputs=["y"], name="h")
     with pytest.raises(ValueError, match=r"blocks\[0\] \('h'\) has repeated signal or state"):

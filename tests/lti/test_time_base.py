@@ -1,5 +1,8 @@
 """Every factory that can build either time base says which, and takes no silent default."""
 
+import copy
+import pickle
+
 import control
 import numpy as np
 import pytest
@@ -9,6 +12,7 @@ from unsteady_ss import _timebase
 
 U, C = 70.0, 1.7
 SCALE = 2 * U / C  # Eq. 11: half-chords per second
+SECONDS = us.TimeBase.seconds(U, C)
 
 
 def _factories():
@@ -30,11 +34,11 @@ FACTORIES = _factories()
 def test_factories_record_their_time_base_and_scale_by_eq11(name):
     build = FACTORIES[name]
     half = build(time_base="half_chords")
-    seconds = build(time_base="seconds", airspeed=U, chord=C)
-    legacy = build(airspeed=U, chord=C)  # airspeed and chord alone still mean seconds
-    assert us.time_base_of(half) == half.time_base == "half_chords"
-    assert us.time_base_of(seconds) == us.time_base_of(legacy) == "seconds"
-    assert np.array_equal(seconds.A, legacy.A)
+    seconds = build(time_base=SECONDS)
+    constant = build(time_base=us.HALF_CHORDS)  # the value and its name build the same
+    assert us.time_base_of(half) == half.time_base == us.HALF_CHORDS
+    assert us.time_base_of(seconds) == SECONDS and us.time_base_of(seconds).kind == "seconds"
+    assert np.array_equal(half.A, constant.A)
     # Reference: Eq. 11, s = 2Ut/c, so a pole p per half-chord is p 2U/c per second
     # (the Pade delay is rebuilt in seconds, so compare the frequency responses instead).
     omega = np.array([0.05, 0.2, 0.45])
@@ -49,22 +53,71 @@ def test_factories_refuse_an_unstated_or_inconsistent_time_base(name):
     with pytest.raises(ValueError, match="time_base must be 'seconds' .* or 'half_chords'"):
         build()
     with pytest.raises(ValueError, match="airspeed must be None with time_base='half_chords'"):
-        build(time_base="half_chords", airspeed=U, chord=C)
+        build(time_base=us.TimeBase("half_chords", airspeed=U, chord=C))
     with pytest.raises(ValueError, match="chord must be given with time_base='seconds'"):
-        build(time_base="seconds", airspeed=U)
+        build(time_base=us.TimeBase("seconds", airspeed=U))
     with pytest.raises(ValueError, match="time_base must be one of 'seconds', 'half_chords'"):
-        build(time_base="minutes", airspeed=U, chord=C)
+        build(time_base="minutes")
+    # "seconds" by name has no airspeed and chord: the message says what to pass
+    with pytest.raises(ValueError, match=r"pass time_base=TimeBase.seconds\(airspeed, chord\)"):
+        build(time_base="seconds")
+    with pytest.raises(ValueError, match=r"time_base must be TimeBase.seconds\(airspeed, chord\)"):
+        build(time_base=us.TimeBase("seconds"))
+    with pytest.raises(TypeError, match="time_base must be a TimeBase"):
+        build(time_base=2.0)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'airspeed'"):
+        build(time_base="half_chords", airspeed=U)
+
+
+def test_time_base_is_a_checked_value():
+    # Reference: Eq. 11, ds/dt = 2U/c, computed here by hand
+    assert SECONDS.rate == 2 * U / C and us.HALF_CHORDS.rate == 1.0
+    assert str(SECONDS) == "seconds (U = 70 m/s, c = 1.7 m)"
+    assert str(us.HALF_CHORDS) == "half_chords"
+    assert us.TimeBase("seconds", U, C) == SECONDS and hash(us.TimeBase("seconds", U, C)) == hash(SECONDS)
+    assert us.TimeBase.seconds(U, 1.8) != SECONDS != us.HALF_CHORDS
+    assert us.TimeBase("half_chords") == us.HALF_CHORDS
+    for value in (SECONDS, us.HALF_CHORDS):
+        assert pickle.loads(pickle.dumps(value)) == value and copy.deepcopy(value) == value
+    assert isinstance(SECONDS.airspeed, float) and SECONDS.chord == C
+    with pytest.raises(ValueError, match="kind must be one of 'seconds', 'half_chords'"):
+        us.TimeBase("minutes")
+    with pytest.raises(ValueError, match="airspeed must be > 0; got -1.0"):
+        us.TimeBase.seconds(-1.0, C)
+    with pytest.raises(ValueError, match=r"chord must be in \[0.001, 1000\] m"):
+        us.TimeBase.seconds(U, 1e4)
+    with pytest.raises(TypeError, match="airspeed must be a real number"):
+        us.TimeBase.seconds(None, C)
+    with pytest.raises(ValueError, match="airspeed must be in"):
+        us.TimeBase("seconds", 1e9, C)
+    with pytest.raises(ValueError, match="no half-chord rate"):
+        _ = us.TimeBase("seconds").rate
+    with pytest.raises(Exception, match="cannot assign"):
+        SECONDS.airspeed = 1.0  # frozen
+
+
+def test_as_time_base_accepts_a_time_base_or_the_name_half_chords():
+    assert _timebase.as_time_base("half_chords") is us.HALF_CHORDS
+    assert _timebase.as_time_base(SECONDS) is SECONDS
+    with pytest.raises(ValueError, match=r"base='seconds' needs the airspeed and chord: pass "
+                                         r"base=TimeBase.seconds\(airspeed, chord\)"):
+        _timebase.as_time_base("seconds", "base")
+    with pytest.raises(TypeError, match="base must be a TimeBase"):
+        _timebase.as_time_base(["half_chords"], "base")
 
 
 def test_time_base_of_other_objects_and_operations():
     half = us.JONES_WAGNER.to_statespace(time_base="half_chords")
-    assert us.time_base_of(half.copy()) == "half_chords"  # copy keeps it
+    assert us.time_base_of(half.copy()) == us.HALF_CHORDS  # copy keeps it
     assert us.time_base_of(control.feedback(half, 1)) is None  # a new system: unknown
     assert us.time_base_of(object()) is None
     assert us.TIME_BASES == ("seconds", "half_chords")
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
         _timebase.require_seconds(half)
     assert _timebase.require_seconds(control.feedback(half, 1)) is not None
+    # a string is no time base: marking with one is refused, not recorded as unknown
+    with pytest.raises(TypeError, match="time_base must be a TimeBase"):
+        _timebase.mark_time_base(half.copy(), "seconds")
 
 
 def test_plunge_models_keep_the_chosen_outputs():
@@ -81,7 +134,8 @@ def test_plunge_models_keep_the_chosen_outputs():
         us.plunge_tail_lift_model(time_base="half_chords", outputs=["q"])
     with pytest.raises(ValueError, match="outputs must be distinct"):
         us.plunge_tail_lift_model(time_base="half_chords", outputs=["eps", "eps"])
-    with pytest.raises(TypeError, match="outputs must be a sequence of signal names"):
+    # the shared validator's wording (as_names): a str alone is not a sequence of names
+    with pytest.raises(TypeError, match=r"outputs must be a list of names \(a sequence of str"):
         us.plunge_tail_lift_model(time_base="half_chords", outputs="CL_t")
 
 

@@ -41,10 +41,11 @@ def _models(fits):
         "unsteady": us.longitudinal_model(AC, "unsteady", fits=fits),
         "quasisteady": us.longitudinal_model(AC, "quasisteady"),
         "plunge": us.plunge_tail_lift_model(time_base="half_chords", ei_order=5),
-        "plunge_seconds": us.plunge_tail_lift_model(airspeed=73.0, chord=1.74, ei_order=5),
+        "plunge_seconds": us.plunge_tail_lift_model(time_base=us.TimeBase.seconds(73.0, 1.74),
+                                                    ei_order=5),
         "delay": us.delay_tail_lift_model(time_base="half_chords"),
         "lag": us.JONES_WAGNER.to_statespace(time_base="half_chords"),
-        "rational": ei.model.to_statespace(time_base="seconds", airspeed=50.0, chord=2.0),
+        "rational": ei.model.to_statespace(time_base=us.TimeBase.seconds(50.0, 2.0)),
         "hand_made": control.ss([[-1.0, 2.0], [0.0, -3.0]], [[1.0], [0.5]], [[1.0, 0.0]], 0.1,
                                 inputs=["u"], outputs=["y"], states=["a", "b"], name="plain"),
         "static": control.ss([], [], [], [[2.0]], inputs=["x"], outputs=["z"]),
@@ -67,7 +68,7 @@ def test_every_model_survives_pickle(models):
 def test_the_description_is_the_picklable_form(models):
     sys = models["plunge"]
     description = us.StateSpaceDescription.of(sys)
-    assert description.attributes == {"time_base": "half_chords"}
+    assert description.attributes == {"time_base": us.HALF_CHORDS}
     assert description.states == tuple(sys.state_labels)
     _same_system(sys, pickle.loads(pickle.dumps(description)).to_statespace())
     with pytest.raises(TypeError, match="sys must be a control.StateSpace; got TransferFunction"):

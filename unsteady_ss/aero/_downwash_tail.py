@@ -15,30 +15,23 @@ tail from here, so that they share one realisation and one set of names:
   ``1 - a p/(p + b)`` (Eq. 15, state ``CL_t_lag1``).
 
 Each element can be quasi-steady instead (a gain at its final value). The
-blocks are in half-chord time, or in seconds when a time-scale factor
-``2U/c`` is given (Eq. 11). States come in the order ``ei_*``, ``eps_lag1``,
-``CL_t_lag1``.
+blocks are in the given :class:`~unsteady_ss.TimeBase`: half-chord time
+(:data:`~unsteady_ss.HALF_CHORDS`, the default) or seconds
+(``TimeBase.seconds(airspeed, chord)``, Eq. 11). States come in the order
+``ei_*``, ``eps_lag1``, ``CL_t_lag1``.
 """
 
 from __future__ import annotations
 
 import control
 
+from .._timebase import HALF_CHORDS, as_time_base
 from .._validation import as_finite_scalar, as_flag
 from ..lti import gain_block, summing_block
 from ..lti import RationalModel
 from ._wing_tail import WingTailConstants
 
-__all__ = ["downwash_blocks", "tail_lift_blocks", "downwash_tail_blocks"]
-
-
-def _units(units):
-    """`units` checked: None or a dict of only ``airspeed`` and ``chord``."""
-    if units is None:
-        return {}
-    if not isinstance(units, dict) or not set(units) <= {"airspeed", "chord"}:
-        raise TypeError(f"units must be None or {{'airspeed': U, 'chord': c}}; got {units!r}")
-    return units
+__all__ = ["downwash_blocks", "downwash_tail_blocks", "tail_lift_blocks"]
 
 
 def _constants(constants):
@@ -49,17 +42,36 @@ def _constants(constants):
     return constants
 
 
-def _to_statespace(model, input_name, output_name, state_prefix, name, units):
-    units = {key: value for key, value in units.items() if value is not None}
-    time_base = "seconds" if units else "half_chords"  # units: airspeed and chord, or none
-    return model.to_statespace(input_name=input_name, output_name=output_name,
-                               state_prefix=state_prefix, name=name, time_base=time_base,
-                               **units)
+def _ei_model(ei_model):
+    """`ei_model` if it is the RationalModel of the Ei term (needed by the downwash pole)."""
+    if ei_model is None:
+        raise ValueError("ei_model must be given for the unsteady downwash with its pole")
+    if not isinstance(ei_model, RationalModel):  # an ExponentialModel would be taken as E(p)
+        raise TypeError(f"ei_model must be the RationalModel of the Ei term (fit_ei_term(...)"
+                        f".model); got {type(ei_model).__name__}")
+    return ei_model
+
+
+def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base):
+    """The blocks of :func:`downwash_blocks`, from checked arguments."""
+    if not unsteady:
+        return [gain_block(downwash_gradient, "alpha", "eps", "downwash")]
+    lag = constants.downwash_lag_model().to_statespace(
+        input_name="alpha", output_name="eps_regular", state_prefix="eps", name="downwash_lag",
+        time_base=time_base)  # Eq. 16: 1 - g p/(p + h)
+    if not pole:
+        return [lag, gain_block(downwash_gradient, "eps_regular", "eps", "downwash")]
+    ei = ei_model.to_statespace(input_name="alpha", output_name="ei", state_prefix="ei",
+                                name="ei_term", time_base=time_base)  # Eq. 17: E(p)
+    # eps = (d eps/d alpha)_inf [ (1 - g p/(p+h)) alpha - 2 f E(p) alpha ]   (Eq. 16-17)
+    combine = control.ss([], [], [], [[downwash_gradient, -2.0 * constants.f * downwash_gradient]],
+                         inputs=["eps_regular", "ei"], outputs=["eps"], name="downwash")
+    return [ei, lag, combine]
 
 
 def downwash_blocks(constants, ei_model, downwash_gradient, *, unsteady=True, pole=True,
-                    units=None):
-    """Blocks from ``alpha`` to the downwash at the tail ``eps`` (Eq. 9, 16-17).
+                    time_base=HALF_CHORDS):
+    """Build the blocks from ``alpha`` to the downwash at the tail ``eps`` (Eq. 9, 16-17).
 
     Parameters
     ----------
@@ -76,38 +88,36 @@ def downwash_blocks(constants, ei_model, downwash_gradient, *, unsteady=True, po
         Keep the Ei term (the pole of Eq. 16). Without it the remaining lag
         ``1 - g e^{-h s}`` was fitted with the pole present: use it to see
         the pole's share, not as a model of its own.
-    units : dict, optional
-        ``{"airspeed": U, "chord": c}`` for blocks in seconds (Eq. 11);
-        None for half-chord time.
+    time_base : TimeBase or "half_chords"
+        ``TimeBase.seconds(airspeed, chord)`` for blocks in seconds (Eq. 11);
+        default :data:`unsteady_ss.HALF_CHORDS`.
 
     Returns
     -------
     list of control.StateSpace
         Input ``alpha``, output ``eps``.
+
+    Raises
+    ------
+    TypeError
+        For `constants` or `ei_model` of the wrong type (where used), a
+        switch that is not a bool, or a bad `time_base`.
+    ValueError
+        For a non-finite `downwash_gradient`, a missing `ei_model`, or a
+        `time_base` of None or ``"seconds"``.
     """
-    units = _units(units)
     downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
     unsteady, pole = as_flag(unsteady, "unsteady"), as_flag(pole, "pole")
-    if not unsteady:
-        return [gain_block(downwash_gradient, "alpha", "eps", "downwash")]
-    lag = _to_statespace(_constants(constants).downwash_lag_model(), "alpha", "eps_regular",
-                         "eps", "downwash_lag", units)  # Eq. 16: 1 - g p/(p + h)
-    if not pole:
-        return [lag, gain_block(downwash_gradient, "eps_regular", "eps", "downwash")]
-    if ei_model is None:
-        raise ValueError("ei_model must be given for the unsteady downwash with its pole")
-    if not isinstance(ei_model, RationalModel):  # an ExponentialModel would be taken as E(p)
-        raise TypeError(f"ei_model must be the RationalModel of the Ei term (fit_ei_term(...)"
-                        f".model); got {type(ei_model).__name__}")
-    ei = _to_statespace(ei_model, "alpha", "ei", "ei", "ei_term", units)  # Eq. 17: E(p)
-    # eps = (d eps/d alpha)_inf [ (1 - g p/(p+h)) alpha - 2 f E(p) alpha ]   (Eq. 16-17)
-    combine = control.ss([], [], [], [[downwash_gradient, -2.0 * constants.f * downwash_gradient]],
-                         inputs=["eps_regular", "ei"], outputs=["eps"], name="downwash")
-    return [ei, lag, combine]
+    time_base = as_time_base(time_base)
+    if unsteady:
+        _constants(constants)
+        if pole:
+            _ei_model(ei_model)
+    return _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base)
 
 
-def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, units=None):
-    """Blocks from ``alpha`` and ``eps`` to the tail lift ``CL_t`` (Eq. 10, 14-15).
+def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, time_base=HALF_CHORDS):
+    """Build the blocks from ``alpha`` and ``eps`` to the tail lift ``CL_t`` (Eq. 10, 14-15).
 
     Parameters
     ----------
@@ -117,7 +127,7 @@ def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, units=None):
         ``(C_La)_inf,t`` [1/rad], on the tail area.
     unsteady : bool
         False: ``CL_t = (C_La)_inf,t alpha_t`` (quasi-steady).
-    units : dict, optional
+    time_base : TimeBase or "half_chords"
         As for :func:`downwash_blocks`.
 
     Returns
@@ -125,21 +135,39 @@ def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, units=None):
     list of control.StateSpace
         Inputs ``alpha`` and ``eps``; output ``CL_t`` (and the internal
         ``alpha_t = alpha - eps``).
+
+    Raises
+    ------
+    TypeError
+        For `constants` of the wrong type (when used), a switch that is not
+        a bool, or a bad `time_base`.
+    ValueError
+        For a non-finite `tail_lift_slope`, or a `time_base` of None or
+        ``"seconds"``.
     """
-    units = _units(units)
     tail_lift_slope = as_finite_scalar(tail_lift_slope, "tail_lift_slope")
+    unsteady = as_flag(unsteady, "unsteady")
+    time_base = as_time_base(time_base)
+    if unsteady:
+        _constants(constants)
+    return _tail_lift(constants, tail_lift_slope, unsteady, time_base)
+
+
+def _tail_lift(constants, tail_lift_slope, unsteady, time_base):
+    """The blocks of :func:`tail_lift_blocks`, from checked arguments."""
     alpha_t = summing_block(["alpha", "-eps"], "alpha_t", "alpha_t")  # Eq. 10: alpha - eps
-    if not as_flag(unsteady, "unsteady"):
+    if not unsteady:
         return [alpha_t, gain_block(tail_lift_slope, "alpha_t", "CL_t", "tail_lift")]
-    tail = _to_statespace(_constants(constants).tail_lift_model().scaled(tail_lift_slope),
-                          "alpha_t", "CL_t", "CL_t", "tail_lift", units)  # Eq. 15
+    tail = constants.tail_lift_model().scaled(tail_lift_slope).to_statespace(
+        input_name="alpha_t", output_name="CL_t", state_prefix="CL_t", name="tail_lift",
+        time_base=time_base)  # Eq. 15
     return [alpha_t, tail]
 
 
 def downwash_tail_blocks(constants, ei_model, tail_lift_slope, downwash_gradient, *,
                          unsteady_downwash=True, downwash_pole=True, unsteady_tail=True,
-                         units=None):
-    """The whole chain ``alpha -> eps -> alpha_t -> CL_t`` (Eq. 9-10, 15-17).
+                         time_base=HALF_CHORDS):
+    """Build the whole chain ``alpha -> eps -> alpha_t -> CL_t`` (Eq. 9-10, 15-17).
 
     Parameters
     ----------
@@ -149,17 +177,59 @@ def downwash_tail_blocks(constants, ei_model, tail_lift_slope, downwash_gradient
         Rational model of the Ei term.
     tail_lift_slope, downwash_gradient : float
         ``(C_La)_inf,t`` [1/rad] and ``(d eps/d alpha)_inf``.
-    unsteady_downwash, downwash_pole, unsteady_tail : bool
-        See :func:`downwash_blocks` and :func:`tail_lift_blocks`.
-    units : dict, optional
-        ``{"airspeed": U, "chord": c}`` for seconds; None for half-chord time.
+    unsteady_downwash : bool
+        False: ``eps = (d eps/d alpha)_inf alpha`` (quasi-steady).
+    downwash_pole : bool
+        Keep the Ei term (the pole of Eq. 16). Without it the remaining lag
+        ``1 - g e^{-h s}`` was fitted with the pole present: use it to see
+        the pole's share, not as a model of its own.
+    unsteady_tail : bool
+        False: ``CL_t = (C_La)_inf,t alpha_t`` (quasi-steady).
+    time_base : TimeBase or "half_chords"
+        ``TimeBase.seconds(airspeed, chord)`` for seconds; default
+        :data:`unsteady_ss.HALF_CHORDS`.
 
     Returns
     -------
     list of control.StateSpace
         Input ``alpha``; outputs ``eps`` and ``CL_t``; states ``ei_*``,
         ``eps_lag1``, ``CL_t_lag1`` (those of the unsteady elements).
+
+    Raises
+    ------
+    TypeError
+        For `constants` not WingTailConstants or `ei_model` not a
+        RationalModel where an unsteady element needs them, a switch that is
+        not a bool, or a `time_base` that is not a time base.
+    ValueError
+        For a non-finite slope or gradient, no `ei_model` for the downwash
+        pole, or a `time_base` of None or ``"seconds"``.
+
+    See Also
+    --------
+    unsteady_ss.plunge_tail_lift_model : the chain as one model.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.aero import downwash_tail_blocks
+    >>> blocks = downwash_tail_blocks(us.PAPER_CONSTANTS, None, 3.363, 0.5,
+    ...                               downwash_pole=False,
+    ...                               time_base=us.TimeBase.seconds(50.0, 1.5))
+    >>> [label for block in blocks for label in block.state_labels]
+    ['eps_lag1', 'CL_t_lag1']
     """
-    return (downwash_blocks(constants, ei_model, downwash_gradient, unsteady=unsteady_downwash,
-                            pole=downwash_pole, units=units)
-            + tail_lift_blocks(constants, tail_lift_slope, unsteady=unsteady_tail, units=units))
+    tail_lift_slope = as_finite_scalar(tail_lift_slope, "tail_lift_slope")
+    downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
+    flags = [as_flag(v, n) for v, n in ((unsteady_downwash, "unsteady_downwash"),
+                                        (downwash_pole, "downwash_pole"),
+                                        (unsteady_tail, "unsteady_tail"))]
+    unsteady_downwash, downwash_pole, unsteady_tail = flags
+    time_base = as_time_base(time_base)
+    if unsteady_downwash or unsteady_tail:
+        _constants(constants)
+    if unsteady_downwash and downwash_pole:
+        _ei_model(ei_model)
+    return (_downwash(constants, ei_model, downwash_gradient, unsteady_downwash, downwash_pole,
+                      time_base)
+            + _tail_lift(constants, tail_lift_slope, unsteady_tail, time_base))

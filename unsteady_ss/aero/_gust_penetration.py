@@ -81,7 +81,7 @@ import numpy as np
 from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
-from .._timebase import mark_time_base, resolve_time_base
+from .._timebase import TimeBase, as_time_base, mark_time_base
 from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_range, as_int,
                            as_positive_scalar)
 from ..lti import gain_block, signal_name, summing_block
@@ -173,26 +173,22 @@ class PadeDelayFit:
         p = 1j * omega
         return np.polyval(num, p) / np.polyval(den, p)
 
-    def to_statespace(self, *, input_name, output_name, state_prefix, airspeed=None, chord=None,
-                      time_base=None):
+    def to_statespace(self, *, input_name, output_name, state_prefix, time_base=None):
         """The approximant as a named ``control.StateSpace``.
 
         Realised in half-chord time (controllable form of ``control.pade``'s
         transfer function, diagonally balanced, ``scipy.linalg.matrix_balance``),
-        then time-scaled by ``2U/c`` when `airspeed` and `chord` are given
-        (Eq. 11): the realisation in seconds of a high order in the
-        controllable form would have coefficients ``(U/l_t)^k`` apart.
+        then time-scaled by ``2U/c`` in seconds (Eq. 11): the realisation in
+        seconds of a high order in the controllable form would have
+        coefficients ``(U/l_t)^k`` apart.
 
         Parameters
         ----------
         input_name, output_name, state_prefix : str
             Signal names; states ``f"{state_prefix}_{i}"``.
-        airspeed, chord : float, optional
-            Both for a model in seconds.
-        time_base : {"seconds", "half_chords"}, optional
-            Required without `airspeed` and `chord` (``"half_chords"``);
-            with them it defaults to ``"seconds"``. Recorded as
-            ``sys.time_base``.
+        time_base : TimeBase or "half_chords"
+            Required: ``TimeBase.seconds(airspeed, chord)`` or
+            :data:`unsteady_ss.HALF_CHORDS`. Recorded as ``sys.time_base``.
 
         Returns
         -------
@@ -201,7 +197,8 @@ class PadeDelayFit:
         input_name = signal_name(input_name, "input_name")
         output_name = signal_name(output_name, "output_name")
         state_prefix = signal_name(state_prefix, "state_prefix")
-        time_base, scale = resolve_time_base(time_base, airspeed, chord)
+        time_base = as_time_base(time_base)
+        scale = time_base.rate
         num, den = control.pade(self.delay, self.order)
         sys = control.ss(control.tf(num, den))
         a, (d, _) = linalg.matrix_balance(sys.A, permute=False, separate=True)
@@ -423,25 +420,27 @@ def _fit_cached(geometry, angle_terms, downwash_terms, delay_rtol, band, ei_rtol
                               kernel.strength, down_err, ei, delay)
 
 
-def _penetration(model, unsteady, input_name, output_name, prefix, units):
+def _penetration(model, unsteady, input_name, output_name, prefix, time_base):
     if not unsteady:
         return gain_block(1.0, input_name, output_name, prefix)
     return model.to_statespace(input_name=input_name, output_name=output_name,
-                               state_prefix=prefix, name=prefix, **units)
+                               state_prefix=prefix, name=prefix, time_base=time_base)
 
 
-def gust_blocks(fit, airspeed, wing_chord, downwash_gradient, *, unsteady_wing=True,
+def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
                 unsteady_tail=True, unsteady_downwash=True, downwash_pole=True):
-    """The gust blocks (P1-P3) in seconds, from ``w_gust`` [m/s].
+    """Build the gust blocks (P1-P3) in seconds, from ``w_gust`` [m/s].
 
     Parameters
     ----------
     fit : GustPenetrationFit
         From :func:`fit_gust_penetration`.
-    airspeed, wing_chord : float
-        ``U`` [m/s] and ``c_w`` [m] (the time scale, Eq. 11).
     downwash_gradient : float
         ``(d eps/d alpha)_inf``.
+    time_base : TimeBase
+        Required: ``TimeBase.seconds(airspeed, wing_chord)``, the aircraft's
+        true airspeed ``U`` [m/s] (``alpha_gust = w_gust / U``) and wing chord
+        ``c_w`` [m] (the time scale, Eq. 11).
     unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole : bool
         False: that element quasi-steady (the effective angle equal to
         ``alpha_gust``; the downwash ``(d eps/d alpha)_inf alpha_gust``).
@@ -458,42 +457,46 @@ def gust_blocks(fit, airspeed, wing_chord, downwash_gradient, *, unsteady_wing=T
     """
     if not isinstance(fit, GustPenetrationFit):
         raise TypeError(f"fit must be GustPenetrationFit; got {type(fit).__name__}")
-    airspeed = as_positive_scalar(airspeed, "airspeed")
-    wing_chord = as_positive_scalar(wing_chord, "wing_chord")
+    wing_time = as_time_base(time_base)
+    if wing_time.kind != "seconds":
+        raise ValueError("time_base must be TimeBase.seconds(airspeed, wing_chord): the gust "
+                         "blocks run in seconds (w_gust / U needs the airspeed); got "
+                         f"{wing_time}")
     downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
     flags = [as_flag(v, n) for v, n in ((unsteady_wing, "unsteady_wing"),
                                         (unsteady_tail, "unsteady_tail"),
                                         (unsteady_downwash, "unsteady_downwash"),
                                         (downwash_pole, "downwash_pole"))]
     unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole = flags
-    wing_units = {"airspeed": airspeed, "chord": wing_chord}
-    tail_units = {"airspeed": airspeed, "chord": wing_chord / fit.geometry.chord_ratio}
+    # (P2): the tail's effective angle runs in tail half-chords, s c_w / c_t
+    tail_time = TimeBase.seconds(wing_time.airspeed, wing_time.chord / fit.geometry.chord_ratio)
     blocks = [
-        gain_block(1.0 / airspeed, "w_gust", "alpha_gust", "gust_angle"),  # alpha = w/U
+        gain_block(1.0 / wing_time.airspeed, "w_gust", "alpha_gust", "gust_angle"),  # w/U
         _penetration(fit.angle, unsteady_wing, "alpha_gust", "alpha_g_w", "alpha_g_w",
-                     wing_units),  # (P1): E(p)
+                     wing_time),  # (P1): E(p)
         fit.delay.to_statespace(input_name="alpha_gust", output_name="alpha_gust_t",
-                                state_prefix="gust_delay", **wing_units),  # (P2): e^{-tau p}
+                                state_prefix="gust_delay", time_base=wing_time),  # e^{-tau p}
         _penetration(fit.angle, unsteady_tail, "alpha_gust_t", "alpha_g_t", "alpha_g_t",
-                     tail_units),  # (P2): E(p) in tail half-chords
+                     tail_time),  # (P2): E(p) in tail half-chords
     ]
     return blocks + _gust_downwash_blocks(fit, downwash_gradient, unsteady_downwash,
-                                          downwash_pole, wing_units)
+                                          downwash_pole, wing_time)
 
 
-def _gust_downwash_blocks(fit, downwash_gradient, unsteady, pole, units):
+def _gust_downwash_blocks(fit, downwash_gradient, unsteady, pole, time_base):
     """``alpha_gust -> eps_gust`` (P3)."""
     if not unsteady:
         return [gain_block(downwash_gradient, "alpha_gust", "eps_gust", "gust_downwash")]
     lag = fit.downwash_regular.to_statespace(input_name="alpha_gust",
                                              output_name="eps_gust_regular",
                                              state_prefix="eps_gust", name="gust_downwash_lag",
-                                             **units)
+                                             time_base=time_base)
     if not pole:
         return [lag, gain_block(downwash_gradient, "eps_gust_regular", "eps_gust",
                                 "gust_downwash")]
     ei = fit.ei.model.to_statespace(input_name="alpha_gust", output_name="ei_gust",
-                                    state_prefix="ei_gust", name="gust_ei_term", **units)
+                                    state_prefix="ei_gust", name="gust_ei_term",
+                                    time_base=time_base)
     # eps_g = (d eps/d alpha)_inf [R_g(p) - r_g E(p)] alpha_gust   (P3), Eq. 17
     combine = control.ss([], [], [], [[downwash_gradient, -fit.downwash_strength * downwash_gradient]],
                          inputs=["eps_gust_regular", "ei_gust"], outputs=["eps_gust"],

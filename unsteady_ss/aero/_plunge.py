@@ -36,8 +36,8 @@ from scipy import integrate
 from scipy.special import exp1
 
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, PADE_ORDER
-from .._validation import as_choice, as_flag, as_float_array, as_int, as_positive_scalar
-from .._timebase import mark_time_base, resolve_time_base
+from .._validation import as_choice, as_flag, as_float_array, as_int, as_names, as_positive_scalar
+from .._timebase import HALF_CHORDS, as_time_base, mark_time_base
 from ..lti import connect_blocks, signal_name
 from ._downwash_tail import downwash_tail_blocks, tail_lift_blocks
 from ._exponential_integral import ei_fit_options, ei_term, fit_ei_term, pv_kernel_transform
@@ -312,7 +312,7 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
             f"omega must lie in the model's band [{band[0]!r}, {band[1]!r}] (the Ei-term model "
             f"is fitted there and departs from Eq. 17 above it); got {float(np.max(omega))!r}; "
             "pass band=(0, omega_max) to fit a wider one")
-    sys = plunge_tail_lift_model(config, time_base="half_chords", **model_options)
+    sys = plunge_tail_lift_model(config, time_base=HALF_CHORDS, **model_options)
     if omega.size == 0:
         return np.zeros(omega.shape, dtype=complex)
     resp = np.asarray(sys(1j * omega.ravel()))  # shape (outputs, inputs, n), half-chord time
@@ -351,12 +351,9 @@ def _outputs(outputs):
     """The chosen outputs of a plunge model, in the order given."""
     if outputs is None:
         return list(PLUNGE_OUTPUTS)
-    if isinstance(outputs, str) or not hasattr(outputs, "__iter__"):
-        raise TypeError(f"outputs must be a sequence of signal names; got {outputs!r}")
-    chosen = [as_choice(o, "outputs", PLUNGE_OUTPUTS) for o in outputs]
-    if not chosen or len(set(chosen)) != len(chosen):
-        raise ValueError(f"outputs must be distinct names of {PLUNGE_OUTPUTS}, at least one; "
-                         f"got {list(outputs)!r}")
+    chosen = list(as_names(outputs, "outputs", PLUNGE_OUTPUTS))
+    if not chosen:
+        raise ValueError(f"outputs must name at least one of {PLUNGE_OUTPUTS}; got none")
     return chosen
 
 
@@ -368,9 +365,9 @@ def _select_outputs(sys, outputs, time_base):
                                      outputs=list(outputs), name=sys.name), time_base)
 
 
-def plunge_tail_lift_model(config=None, *, time_base=None, airspeed=None, chord=None,
-                           ei_rtol=EI_RTOL, band=EI_BAND, ei_max_order=EI_MAX_ORDER,
-                           ei_order=None, outputs=None, name="plunge_tail_lift", report=False):
+def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band=EI_BAND,
+                           ei_max_order=EI_MAX_ORDER, ei_order=None, outputs=None,
+                           name="plunge_tail_lift", report=False):
     """``C_Lt/alpha`` in plunge as one named ``control.StateSpace``.
 
     Built with ``control.interconnect`` from the named blocks of
@@ -387,14 +384,10 @@ def plunge_tail_lift_model(config=None, *, time_base=None, airspeed=None, chord=
     ----------
     config : WingTailConfiguration, optional
         Default :func:`jones_fehlner_example`.
-    time_base : {"seconds", "half_chords"}, optional
-        The model's time: seconds (needs `airspeed` and `chord`, Eq. 11) or
-        wing half-chords travelled. Required unless `airspeed` and `chord`
-        are given (which mean ``"seconds"``).
-    airspeed : float, optional
-        Airspeed [m/s], with ``time_base="seconds"`` only.
-    chord : float, optional
-        Wing mean chord [m], with ``time_base="seconds"`` only.
+    time_base : TimeBase or "half_chords"
+        Required: the model's time, seconds
+        (``TimeBase.seconds(airspeed, chord)``, Eq. 11) or wing half-chords
+        travelled (:data:`unsteady_ss.HALF_CHORDS`).
     ei_rtol : float
         Relative tolerance of the Ei-term approximation on `band`.
     band : (float, float)
@@ -424,18 +417,17 @@ def plunge_tail_lift_model(config=None, *, time_base=None, airspeed=None, chord=
     --------
     >>> import unsteady_ss as us
     >>> sys = us.plunge_tail_lift_model(time_base="half_chords", outputs=["CL_t"])
-    >>> sys.output_labels, sys.time_base, sys.nstates
+    >>> sys.output_labels, str(sys.time_base), sys.nstates
     (['CL_t'], 'half_chords', 9)
-    >>> seconds = us.plunge_tail_lift_model(airspeed=73.0, chord=1.74)
-    >>> seconds.time_base
-    'seconds'
+    >>> seconds = us.plunge_tail_lift_model(time_base=us.TimeBase.seconds(73.0, 1.74))
+    >>> print(seconds.time_base)
+    seconds (U = 73 m/s, c = 1.74 m)
     """
     config = jones_fehlner_example() if config is None else config
     _check_config(config)
-    time_base, scale = resolve_time_base(time_base, airspeed, chord)
+    time_base = as_time_base(time_base)
     report = as_flag(report, "report")
     outputs = _outputs(outputs)
-    units = {"airspeed": airspeed, "chord": chord}
     options = ei_fit_options(band, ei_rtol, ei_max_order, order=ei_order, names=_EI_NAMES)
     band = options["band"]
     name = signal_name(name, "name")
@@ -445,14 +437,14 @@ def plunge_tail_lift_model(config=None, *, time_base=None, airspeed=None, chord=
     except ValueError as exc:  # the tolerance cannot be met
         raise ValueError(f"ei_rtol: {exc}") from exc
     blocks = downwash_tail_blocks(config.constants, fit.model, config.tail_lift_slope,
-                                  config.downwash_gradient, units=units)  # Eq. 17
+                                  config.downwash_gradient, time_base=time_base)  # Eq. 17
     full = connect_blocks(blocks, ["alpha"], list(PLUNGE_OUTPUTS), name)
     sys = _select_outputs(full, outputs, time_base)
     if not report:
         return sys
     omega = np.linspace(band[0], band[1], 201)
     exact = _eq17(omega, config)
-    model = np.asarray(full(1j * omega * scale, squeeze=False))[0, 0]
+    model = np.asarray(full(1j * omega * time_base.rate, squeeze=False))[0, 0]
     return sys, PlungeModelReport(
         states=int(sys.nstates), ei_order=int(fit.order), ei_max_error=float(fit.max_error),
         max_error=float(np.max(np.abs(model - exact)) / np.max(np.abs(exact))),
@@ -500,7 +492,7 @@ def delay_tail_lift(omega, config=None, *, pade_order=None, tail_lag=True):
 
 
 def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, time_base=None,
-                          airspeed=None, chord=None, outputs=None, name="delay_tail_lift"):
+                          outputs=None, name="delay_tail_lift"):
     """State-space ``C_Lt/alpha`` with a Padé-approximated downwash delay.
 
     Parameters
@@ -511,12 +503,8 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
         Order of ``control.pade`` (default 6).
     tail_lag : bool
         Keep the Eq. 15 tail-lift lag.
-    time_base : {"seconds", "half_chords"}, optional
-        As for :func:`plunge_tail_lift_model`.
-    airspeed : float, optional
-        Airspeed [m/s], with ``time_base="seconds"`` only.
-    chord : float, optional
-        Wing mean chord [m], with ``time_base="seconds"`` only.
+    time_base : TimeBase or "half_chords"
+        Required, as for :func:`plunge_tail_lift_model`.
     outputs : sequence of str, optional
         Of ``("CL_t", "eps")`` (default both).
     name : str
@@ -532,18 +520,17 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
     _check_config(config)
     tail_lag = as_flag(tail_lag, "tail_lag")
     name = signal_name(name, "name")
-    time_base, scale = resolve_time_base(time_base, airspeed, chord)
+    time_base = as_time_base(time_base)
     outputs = _outputs(outputs)
     pade_order = as_int(pade_order, "pade_order", minimum=1, maximum=20)
-    tau = config.geometry.tail_arm / scale  # half-chords -> seconds if scaled
+    tau = config.geometry.tail_arm / time_base.rate  # half-chords -> seconds if scaled
     num, den = control.pade(tau, pade_order)
     delay = control.ss(control.tf(num, den))
     delay = control.ss(delay.A, delay.B, delay.C * config.downwash_gradient,
                        delay.D * config.downwash_gradient,
                        states=[f"delay_{i + 1}" for i in range(delay.nstates)],
                        inputs=["alpha"], outputs=["eps"], name="downwash_delay")
-    units = {"airspeed": airspeed, "chord": chord}
     tail = tail_lift_blocks(config.constants, config.tail_lift_slope, unsteady=tail_lag,
-                            units=units)  # Eq. 10, 15
+                            time_base=time_base)  # Eq. 10, 15
     return _select_outputs(connect_blocks([delay] + tail, ["alpha"], list(PLUNGE_OUTPUTS), name),
                            outputs, time_base)

@@ -1,7 +1,8 @@
 """Nondimensional time: wing half-chords travelled (Eq. 11).
 
 This module documents the package's time variable; its one factor ``2U/c``
-is written in :func:`half_chord_rate`. Everywhere, ``s`` (or "half-chord
+is :attr:`unsteady_ss.TimeBase.rate` (:func:`half_chord_rate` returns it).
+Everywhere, ``s`` (or "half-chord
 time") means
 
 .. math:: s = \\frac{U t}{c_w / 2} = \\frac{2 U t}{c_w},

@@ -96,7 +96,7 @@ import control
 import numpy as np
 from scipy import optimize, special
 
-from .._timebase import AIRSPEED_RANGE, mark_time_base
+from .._timebase import AIRSPEED_RANGE, SECONDS, mark_time_base
 from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
 from ..lti import signal_name
 
@@ -255,7 +255,7 @@ def _gust_filter(a, b, c, d, name):
     """
     return mark_time_base(control.ss(a, b, c, d, inputs=["noise"], outputs=["w_gust"],
                                      states=[f"w_gust_lag{i + 1}" for i in range(a.shape[0])],
-                                     name=name), "seconds")
+                                     name=name), SECONDS)
 
 
 def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
@@ -281,7 +281,9 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
         (``n / (1 + tau s)``) and ``w_gust_lag2`` (``n / (1 + tau s)^2``).
         ``|H(i omega)|^2`` equals :func:`turbulence_psd` (``"dryden"``)
         exactly (Eq. T5); no feedthrough. In seconds: its attribute
-        ``time_base`` is ``"seconds"`` (:func:`unsteady_ss.time_base_of`).
+        ``time_base`` is ``TimeBase("seconds")`` (made in seconds, so
+        without the airspeed and chord of a half-chord rate;
+        :func:`unsteady_ss.time_base_of`).
 
     Examples
     --------

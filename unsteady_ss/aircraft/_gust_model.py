@@ -47,6 +47,7 @@ from __future__ import annotations
 
 import control
 
+from .._timebase import TimeBase
 from .._validation import as_flag
 from ..aero import fit_gust_penetration, gust_blocks, gust_summing_blocks
 from ._aircraft import Aircraft
@@ -142,7 +143,8 @@ def add_gust(blocks, aircraft, *, quasi, switches, delayed_downwash=False):
         raise ValueError("delayed_downwash applies only to the quasi-steady models")
     unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole = switches
     fit = fit_gust_penetration(aircraft.wing_tail_geometry())
-    gust = gust_blocks(fit, aircraft.airspeed, aircraft.wing_chord, aircraft.downwash_gradient,
+    gust = gust_blocks(fit, aircraft.downwash_gradient,
+                       time_base=TimeBase.seconds(aircraft.airspeed, aircraft.wing_chord),
                        unsteady_wing=not quasi and unsteady_wing,
                        unsteady_tail=not quasi and unsteady_tail,
                        unsteady_downwash=not quasi and unsteady_downwash,

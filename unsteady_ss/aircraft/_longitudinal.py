@@ -74,7 +74,7 @@ import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, FIT_GRID_POINTS, FIT_WINDOW, WING_TERMS
-from .._timebase import mark_airspeed, mark_time_base, model_airspeed, require_seconds
+from .._timebase import TimeBase, mark_airspeed, mark_time_base, model_airspeed, require_seconds
 from .._validation import as_choice, as_flag, as_int, as_positive_scalar
 from ..aero import downwash_tail_blocks
 from ..aero import ei_fit_options, fit_ei_term
@@ -409,7 +409,8 @@ def longitudinal_model(aircraft, aerodynamics="unsteady", *, unsteady_wing=None,
         cg, positive forward / down: ``a_x = u' + g theta`` from Eq. 18,
         ``a_z = U (alpha' - q)`` from Eq. 19) and ``n_z = -a_z / g`` [g], and
         ``CL_w``, ``CL_t`` (tail lift on the tail area), ``eps`` [rad].
-        Attributes ``time_base`` (``"seconds"``) and ``airspeed`` (the
+        Attributes ``time_base`` (``TimeBase.seconds(airspeed, wing_chord)``)
+        and ``airspeed`` (the
         aircraft's true airspeed [m/s], which the gust analyses check),
         kept by ``pickle``.
 
@@ -435,23 +436,23 @@ def longitudinal_model(aircraft, aerodynamics="unsteady", *, unsteady_wing=None,
         warnings.warn(f"{aircraft.name} flies at Mach {aircraft.mach:.3g} > "
                       f"{INCOMPRESSIBLE_MACH_LIMIT}: the unsteady aerodynamics of this model "
                       "are incompressible theory", CompressibilityWarning, stacklevel=2)
-    units = {"airspeed": aircraft.airspeed, "chord": aircraft.wing_chord}
+    time_base = TimeBase.seconds(aircraft.airspeed, aircraft.wing_chord)
     need_fits = not quasi and (unsteady_wing or unsteady_tail or unsteady_downwash)
     fits = _resolved_fits(aircraft, fits, need_fits, fit_options)
     gust = as_flag(gust, "gust")
     blocks = [_rigid_body(aircraft, alpha_dot=aerodynamics == "quasisteady_alpha_dot",
                           gust=gust)]
-    blocks.append(_wing_block(aircraft, fits, not quasi and unsteady_wing, units))
+    blocks.append(_wing_block(aircraft, fits, not quasi and unsteady_wing, time_base))
     # Downwash at the tail (Eq. 9 / 13 / 16) and tail lift (Eq. 10 / 14 / 15)
     blocks += downwash_tail_blocks(
         None if fits is None else fits.constants, None if fits is None else fits.ei.model,
         aircraft.tail_lift_slope, aircraft.downwash_gradient,
         unsteady_downwash=not quasi and unsteady_downwash, downwash_pole=downwash_pole,
-        unsteady_tail=not quasi and unsteady_tail, units=units)
+        unsteady_tail=not quasi and unsteady_tail, time_base=time_base)
     blocks, inputs = gust_inputs(blocks, aircraft, gust, quasi=quasi, switches=switches,
                                  delayed_downwash=aerodynamics == "quasisteady_alpha_dot")
     return _finish(connect_blocks(blocks, inputs, _OUTPUTS, name), aircraft, aerodynamics,
-                   outputs)
+                   outputs, time_base)
 
 
 #: Characters of python-control's signal syntax (``sys.signal``, ``y[0:2]``)
@@ -484,12 +485,12 @@ def _selected_outputs(outputs):
     return list(outputs)
 
 
-def _wing_block(aircraft, fits, unsteady, units):
+def _wing_block(aircraft, fits, unsteady, time_base):
     """Wing lift ``alpha -> CL_w``: Eq. 12's lag states, or its final value (Eq. 8)."""
     if not unsteady:
         return gain_block(aircraft.wing_lift_slope, "alpha", "CL_w", "wing")
     return fits.wing.scaled(aircraft.wing_lift_slope).to_statespace(
-        input_name="alpha", output_name="CL_w", name="wing", **units)
+        input_name="alpha", output_name="CL_w", name="wing", time_base=time_base)
 
 
 def check_fits(aircraft, fits):
@@ -537,7 +538,7 @@ def _resolved_fits(aircraft, fits, need_fits, fit_options):
     return fits
 
 
-def _finish(sys, aircraft, aerodynamics, outputs):
+def _finish(sys, aircraft, aerodynamics, outputs, time_base):
     """`sys` with the alpha-dot model's lagged downwash outputs and only `outputs`."""
     if aerodynamics == "quasisteady_alpha_dot":
         sys = _lagged_downwash_outputs(sys, aircraft)
@@ -545,7 +546,7 @@ def _finish(sys, aircraft, aerodynamics, outputs):
     sys = control.ss(sys.A, sys.B, np.asarray(sys.C)[rows], np.asarray(sys.D)[rows],
                      states=list(sys.state_labels), inputs=list(sys.input_labels),
                      outputs=outputs, name=sys.name, dt=0)
-    return mark_airspeed(mark_time_base(sys, "seconds"), aircraft.airspeed)
+    return mark_airspeed(mark_time_base(sys, time_base), aircraft.airspeed)
 
 
 def _lagged_downwash_outputs(sys, aircraft):

@@ -1,7 +1,9 @@
 """Generic LTI toolkit: exponential and rational models, blocks, the simulator.
 
 This layer knows no aerodynamics; it works in whatever time the caller's
-models use (``time_scale_factor`` turns half-chord time into seconds).
+models use: a :class:`TimeBase`, half-chord time (:data:`HALF_CHORDS`) or
+seconds (``TimeBase.seconds(airspeed, chord)``, whose ``rate`` ``2U/c``
+turns half-chord time into seconds).
 
 Modules (private; this namespace is the layer's API)
 ----------------------------------------------------
@@ -12,8 +14,8 @@ _simulation  the first-order-hold simulator, with sensitivity equations
 _picklable   a picklable description of control.StateSpace (pickle of models)
 """
 
-from .._timebase import TIME_BASES, time_base_of
-from ._blocks import connect_blocks, gain_block, signal_name, summing_block, time_scale_factor
+from .._timebase import HALF_CHORDS, TIME_BASES, TimeBase, time_base_of
+from ._blocks import connect_blocks, gain_block, signal_name, summing_block
 from ._exponential import ExponentialFit, ExponentialModel, exponential_statespace, fit_exponentials
 from ._picklable import StateSpaceDescription
 from ._rational import RationalModel, vector_fit
@@ -22,9 +24,11 @@ from ._simulation import foh_matrices, simulate, simulate_with_sensitivities
 __all__ = [
     "ExponentialFit",
     "ExponentialModel",
+    "HALF_CHORDS",
     "RationalModel",
     "StateSpaceDescription",
     "TIME_BASES",
+    "TimeBase",
     "connect_blocks",
     "exponential_statespace",
     "fit_exponentials",
@@ -35,6 +39,5 @@ __all__ = [
     "simulate_with_sensitivities",
     "summing_block",
     "time_base_of",
-    "time_scale_factor",
     "vector_fit",
 ]

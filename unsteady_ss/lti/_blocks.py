@@ -13,10 +13,10 @@ from __future__ import annotations
 import control
 import numpy as np
 
-from .._timebase import TIME_BASE_ATTRIBUTE, mark_time_base, time_base_of, time_scale_factor
-from .._validation import as_finite_scalar
+from .._timebase import TIME_BASE_ATTRIBUTE, mark_time_base, time_base_of
+from .._validation import as_finite_scalar, as_names, as_statespace
 
-__all__ = ["connect_blocks", "gain_block", "signal_name", "summing_block", "time_scale_factor"]
+__all__ = ["connect_blocks", "gain_block", "signal_name", "summing_block"]
 
 
 def signal_name(value, what):
@@ -75,14 +75,11 @@ def summing_block(inputs, output, name):
         For no inputs, or a signal named twice (python-control would keep
         one label for two inputs).
     """
-    if isinstance(inputs, str) or not hasattr(inputs, "__iter__"):
-        raise TypeError(f"inputs must be a list of signal names; got {inputs!r}")
-    inputs = [signal_name(label, "inputs") for label in inputs]
+    inputs = list(as_names(inputs, "inputs", distinct=False))
     if not inputs:
         raise ValueError("inputs must name at least one signal; got none")
-    repeated = _repeated([label[1:] if label.startswith("-") else label for label in inputs])
-    if repeated:  # control.ss would keep one label for two inputs
-        raise ValueError(f"inputs names the signals {repeated} more than once; got {inputs}")
+    # "x" and "-x" are one signal: control.ss would keep one label for two inputs
+    as_names([label[1:] if label.startswith("-") else label for label in inputs], "inputs")
     return control.summing_junction(inputs=inputs, output=signal_name(output, "output"),
                                     name=signal_name(name, "name"))
 
@@ -126,7 +123,8 @@ def connect_blocks(blocks, inputs, outputs, name):
         Continuous; its states are the blocks' own labels, in block order.
         It records the time base (:func:`unsteady_ss.time_base_of`) that
         the blocks record (blocks recording none, such as gains, agree with
-        any).
+        any); of blocks in seconds scaled at different chords (a tail's lag
+        in tail half-chords), the first one's.
 
     Raises
     ------
@@ -142,7 +140,7 @@ def connect_blocks(blocks, inputs, outputs, name):
     """
     blocks = _checked_blocks(blocks)
     time_base = _common_time_base(blocks)
-    inputs, outputs = _name_list(inputs, "inputs"), _name_list(outputs, "outputs")
+    inputs, outputs = list(as_names(inputs, "inputs")), list(as_names(outputs, "outputs"))
     name = signal_name(name, "name")
     a, b, c, d = _stacked_matrices(blocks)
     in_labels = [label for block in blocks for label in block.input_labels]
@@ -161,22 +159,24 @@ def connect_blocks(blocks, inputs, outputs, name):
 
 
 def _common_time_base(blocks):
-    """The one time base the blocks record (None if none does); refuse a mixture.
+    """The time base the blocks record (None if none does); refuse a mixture of kinds.
 
     A block in half-chord time connected to one in seconds would read its
     rates in the wrong unit (by ``2U/c``), a plausible but wrong model.
+    Blocks in seconds agree whatever airspeed and chord scaled them; the
+    first block's time base is kept.
     """
     recorded = {}
     for block in blocks:
         base = time_base_of(block)
         if base is not None:
-            recorded.setdefault(base, block.name)
+            recorded.setdefault(base.kind, (base, block.name))
     if len(recorded) > 1:
         raise ValueError("blocks must share one time base; got " + ", ".join(
-            f"{base!r} (block {owner!r})" for base, owner in recorded.items())
+            f"{kind!r} (block {owner!r})" for kind, (_, owner) in recorded.items())
             + f" (attribute {TIME_BASE_ATTRIBUTE!r}): build them all in seconds or all in "
             "half-chord time")
-    return next(iter(recorded), None)
+    return next(iter(recorded.values()), (None, None))[0]
 
 
 def _checked_blocks(blocks):
@@ -189,10 +189,7 @@ def _checked_blocks(blocks):
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
     names = set()
     for i, block in enumerate(blocks):
-        if not isinstance(block, control.StateSpace):
-            raise TypeError(f"blocks[{i}] must be a control.StateSpace; got {type(block)}")
-        if not block.isctime():
-            raise ValueError(f"blocks[{i}] ({block.name!r}) must be continuous; dt={block.dt}")
+        as_statespace(block, f"blocks[{i}]")
         counts = (len(block.state_labels), len(block.input_labels), len(block.output_labels))
         if counts != (block.nstates, block.ninputs, block.noutputs):  # a label given twice
             raise ValueError(f"blocks[{i}] ({block.name!r}) has repeated signal or state names: "
@@ -202,22 +199,6 @@ def _checked_blocks(blocks):
             raise ValueError(f"blocks: the name {block.name!r} is given to two blocks")
         names.add(block.name)
     return blocks
-
-
-def _name_list(names, what):
-    """`names` as a list of distinct nonempty strings, or raise naming `what`."""
-    if isinstance(names, str):
-        raise TypeError(f"{what} must be a list of signal names; got the string {names!r}")
-    names = [signal_name(label, what) for label in names]
-    repeated = _repeated(names)
-    if repeated:
-        raise ValueError(f"{what} names {repeated} more than once")
-    return names
-
-
-def _repeated(labels):
-    """The labels that `labels` holds more than once, sorted."""
-    return sorted({label for label in labels if labels.count(label) > 1})
 
 
 def _stacked_matrices(blocks):

@@ -35,7 +35,7 @@ from scipy import optimize
 
 from .._threads import single_blas_thread
 from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_int
-from .._timebase import mark_time_base, resolve_time_base
+from .._timebase import as_time_base, mark_time_base
 from ._blocks import signal_name
 
 __all__ = ["ExponentialModel", "ExponentialFit", "fit_exponentials", "exponential_statespace",
@@ -224,7 +224,7 @@ class ExponentialModel:
         return ExponentialModel(gain * self.final_value, gain * self.amplitudes, self.rates)
 
     def to_statespace(self, *, input_name="alpha", output_name="y", state_prefix=None,
-                      time_base=None, airspeed=None, chord=None, name=None):
+                      time_base=None, name=None):
         """Realise the model as augmented lag states (``control.StateSpace``).
 
         See :func:`exponential_statespace`, which this calls with the same
@@ -238,13 +238,9 @@ class ExponentialModel:
             Name of the output (default ``"y"``).
         state_prefix : str, optional
             Lag states are ``f"{state_prefix}_lag{i}"`` (default `output_name`).
-        time_base : {"seconds", "half_chords"}, optional
-            Required unless `airspeed` and `chord` are given (which mean
-            ``"seconds"``).
-        airspeed : float, optional
-            Airspeed [m/s], with ``time_base="seconds"``.
-        chord : float, optional
-            Wing mean chord [m], with ``time_base="seconds"``.
+        time_base : TimeBase or "half_chords"
+            Required: ``TimeBase.seconds(airspeed, chord)`` (rates times
+            ``2U/c``, Eq. 11) or :data:`unsteady_ss.HALF_CHORDS`.
         name : str, optional
             System name.
 
@@ -253,18 +249,22 @@ class ExponentialModel:
         control.StateSpace
             With the attribute ``time_base`` (:func:`unsteady_ss.time_base_of`).
 
+        See Also
+        --------
+        exponential_statespace : the same realisation, as a function.
+
         Examples
         --------
         >>> import unsteady_ss as us
         >>> sys = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
-        >>> sys.state_labels, sys.time_base
+        >>> sys.state_labels, str(sys.time_base)
         (['CL_lag1', 'CL_lag2'], 'half_chords')
         >>> print(round(sys.dcgain(), 6))
         1.0
         """
         return exponential_statespace(
             self, input_name=input_name, output_name=output_name, state_prefix=state_prefix,
-            time_base=time_base, airspeed=airspeed, chord=chord, name=name,
+            time_base=time_base, name=name,
         )
 
 
@@ -548,7 +548,7 @@ def _judge_amplitudes(z, values):
 
 
 def exponential_statespace(model, *, input_name="alpha", output_name="y", state_prefix=None,
-                           time_base=None, airspeed=None, chord=None, name=None):
+                           time_base=None, name=None):
     """``control.StateSpace`` of an exponential model's Duhamel operator (Eq. 8).
 
     Parameters
@@ -562,14 +562,10 @@ def exponential_statespace(model, *, input_name="alpha", output_name="y", state_
     state_prefix : str, optional
         Lag states are named ``f"{state_prefix}_lag{i}"``, ``i = 1..n``
         (default: `output_name`).
-    time_base : {"seconds", "half_chords"}, optional
-        ``"seconds"``: rates times ``2U/c`` (Eq. 11), needs `airspeed` and
-        `chord`; ``"half_chords"``: the model's own time ``s``. Required
-        unless `airspeed` and `chord` are given (which mean ``"seconds"``).
-    airspeed : float, optional
-        Airspeed [m/s], with ``time_base="seconds"`` only.
-    chord : float, optional
-        Wing mean chord [m], with ``time_base="seconds"`` only.
+    time_base : TimeBase or "half_chords"
+        Required. ``TimeBase.seconds(airspeed, chord)``: rates times ``2U/c``
+        (Eq. 11); :data:`unsteady_ss.HALF_CHORDS` (or ``"half_chords"``): the
+        model's own time ``s``.
     name : str, optional
         System name.
 
@@ -578,15 +574,37 @@ def exponential_statespace(model, *, input_name="alpha", output_name="y", state_
     control.StateSpace
         ``n`` states, one input, one output; its step response is
         ``model(s)`` (or ``model(2 U t / c)`` in seconds) and its DC gain is
-        ``model.final_value``. Its attribute ``time_base`` says which
+        ``model.final_value``. Its attribute ``time_base`` is `time_base`
         (:func:`unsteady_ss.time_base_of`).
+
+    Raises
+    ------
+    TypeError
+        If `model` is not an ExponentialModel, a name is not a nonempty
+        str, or `time_base` is not a time base.
+    ValueError
+        For a `time_base` of None or ``"seconds"`` (seconds need
+        ``TimeBase.seconds(airspeed, chord)``).
+
+    See Also
+    --------
+    ExponentialModel.to_statespace : the same, as a method.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> sys = us.exponential_statespace(us.JONES_WAGNER,
+    ...                                 time_base=us.TimeBase.seconds(50.0, 2.0))
+    >>> [round(float(p), 6) for p in sorted(sys.poles().real)]
+    [-15.0, -2.275]
     """
     if not isinstance(model, ExponentialModel):
         raise TypeError(f"model must be an ExponentialModel; got {type(model).__name__}")
     input_name = signal_name(input_name, "input_name")
     output_name = signal_name(output_name, "output_name")
     prefix = output_name if state_prefix is None else signal_name(state_prefix, "state_prefix")
-    time_base, scale = resolve_time_base(time_base, airspeed, chord)
+    time_base = as_time_base(time_base)
+    scale = time_base.rate
     b = model.rates
     a_mat = np.diag(-scale * b)  # x_i' = b_i (alpha - x_i)
     b_mat = (scale * b).reshape(-1, 1)

@@ -26,6 +26,7 @@ import control
 import numpy as np
 
 from .._frozen import ReadOnlyDict
+from .._validation import as_statespace
 
 __all__ = ["StateSpaceDescription"]
 
@@ -81,11 +82,10 @@ class StateSpaceDescription:
         >>> import pickle, unsteady_ss as us
         >>> sys = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
         >>> back = pickle.loads(pickle.dumps(sys))
-        >>> back.state_labels, back.time_base
-        (['CL_lag1', 'CL_lag2'], 'half_chords')
+        >>> back.state_labels, back.time_base == us.HALF_CHORDS
+        (['CL_lag1', 'CL_lag2'], True)
         """
-        if not isinstance(sys, control.StateSpace):
-            raise TypeError(f"sys must be a control.StateSpace; got {type(sys).__name__}")
+        as_statespace(sys, "sys", continuous=False)
         extra = {k: v for k, v in vars(sys).items() if k not in _STANDARD_ATTRIBUTES}
         return cls(np.array(sys.A), np.array(sys.B), np.array(sys.C), np.array(sys.D), sys.dt,
                    sys.name, tuple(sys.input_labels), tuple(sys.output_labels),

@@ -42,7 +42,7 @@ import numpy as np
 
 from .._threads import single_blas_thread
 from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_int
-from .._timebase import mark_time_base, resolve_time_base
+from .._timebase import as_time_base, mark_time_base
 from ._blocks import signal_name
 
 __all__ = ["RationalModel", "vector_fit"]
@@ -153,15 +153,15 @@ class RationalModel:
                              self.complex_poles, gain * self.complex_residues)
 
     def to_statespace(self, *, input_name="u", output_name="y", state_prefix=None,
-                      time_base=None, airspeed=None, chord=None, name=None):
+                      time_base=None, name=None):
         """Real modal realisation as a ``control.StateSpace``.
 
         Real pole ``q``: ``x' = q x + u``, ``y += r x``. Pair
         ``lambda = sigma + i nu`` with residue ``c = rho + i kappa``: states
         ``x' = [[sigma, nu], [-nu, sigma]] x + [0, 1]^T u`` and
         ``y += [-2 kappa, 2 rho] x``. The variable ``p`` is per wing
-        half-chord; ``time_base="seconds"`` with `airspeed` and `chord`
-        scales it to seconds (Eq. 11).
+        half-chord; ``time_base=TimeBase.seconds(airspeed, chord)`` scales it
+        to seconds (Eq. 11).
 
         Parameters
         ----------
@@ -169,13 +169,9 @@ class RationalModel:
             Signal names.
         state_prefix : str, optional
             States are ``f"{state_prefix}_{i}"`` (default `output_name`).
-        time_base : {"seconds", "half_chords"}, optional
-            Required unless `airspeed` and `chord` are given (which mean
-            ``"seconds"``).
-        airspeed : float, optional
-            Airspeed [m/s], with ``time_base="seconds"`` only.
-        chord : float, optional
-            Wing mean chord [m], with ``time_base="seconds"`` only.
+        time_base : TimeBase or "half_chords"
+            Required: ``TimeBase.seconds(airspeed, chord)`` or
+            :data:`unsteady_ss.HALF_CHORDS`.
         name : str, optional
             System name.
 
@@ -183,11 +179,32 @@ class RationalModel:
         -------
         control.StateSpace
             With the attribute ``time_base`` (:func:`unsteady_ss.time_base_of`).
+
+        Raises
+        ------
+        TypeError
+            For a name that is not a nonempty str or a `time_base` that is
+            not a time base.
+        ValueError
+            For a `time_base` of None or ``"seconds"``.
+
+        See Also
+        --------
+        vector_fit : fits such a model to frequency samples.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.RationalModel(0.0, [-2.0], [2.0], [], [])
+        >>> sys = model.to_statespace(time_base=us.TimeBase.seconds(10.0, 2.0))
+        >>> float(sys.A[0, 0]), str(sys.time_base)
+        (-20.0, 'seconds (U = 10 m/s, c = 2 m)')
         """
         input_name = signal_name(input_name, "input_name")
         output_name = signal_name(output_name, "output_name")
         prefix = output_name if state_prefix is None else signal_name(state_prefix, "state_prefix")
-        time_base, scale = resolve_time_base(time_base, airspeed, chord)
+        time_base = as_time_base(time_base)
+        scale = time_base.rate
         n = self.order
         a = np.zeros((n, n))
         b = np.zeros((n, 1))
