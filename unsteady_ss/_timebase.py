@@ -333,14 +333,14 @@ def mark_airspeed(sys, airspeed):
     sys : control.StateSpace
         A model built by one of the package's factories.
     airspeed : float
-        Its true airspeed [m/s], > 0.
+        Its true airspeed [m/s], > 0 (the aircraft's, already checked).
 
     Returns
     -------
     control.StateSpace
         `sys` itself.
     """
-    setattr(sys, AIRSPEED_ATTRIBUTE, as_positive_scalar(airspeed, "airspeed"))
+    setattr(sys, AIRSPEED_ATTRIBUTE, airspeed)
     return sys
 
 

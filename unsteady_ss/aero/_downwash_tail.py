@@ -31,7 +31,8 @@ from ..lti import gain_block, summing_block
 from ..lti import RationalModel
 from ._wing_tail import WingTailConstants
 
-__all__ = ["downwash_blocks", "downwash_tail_blocks", "tail_lift_blocks"]
+__all__ = ["downwash_blocks", "downwash_tail_blocks", "downwash_tail_chain", "tail_lift_blocks",
+           "tail_lift_chain"]
 
 
 def _constants(constants):
@@ -150,11 +151,27 @@ def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, time_base=HAL
     time_base = as_time_base(time_base)
     if unsteady:
         _constants(constants)
-    return _tail_lift(constants, tail_lift_slope, unsteady, time_base)
+    return tail_lift_chain(constants, tail_lift_slope, unsteady, time_base)
 
 
-def _tail_lift(constants, tail_lift_slope, unsteady, time_base):
-    """The blocks of :func:`tail_lift_blocks`, from checked arguments."""
+def tail_lift_chain(constants, tail_lift_slope, unsteady, time_base):
+    """The blocks of :func:`tail_lift_blocks` from checked arguments (the layer's kernel).
+
+    Parameters
+    ----------
+    constants : WingTailConstants
+        Used when `unsteady`.
+    tail_lift_slope : float
+        Finite.
+    unsteady : bool
+        Keep the lag of Eq. 15.
+    time_base : TimeBase
+        With a rate (read by :func:`unsteady_ss._timebase.as_time_base`).
+
+    Returns
+    -------
+    list of control.StateSpace
+    """
     alpha_t = summing_block(["alpha", "-eps"], "alpha_t", "alpha_t")  # Eq. 10: alpha - eps
     if not unsteady:
         return [alpha_t, gain_block(tail_lift_slope, "alpha_t", "CL_t", "tail_lift")]
@@ -230,6 +247,31 @@ def downwash_tail_blocks(constants, ei_model, tail_lift_slope, downwash_gradient
         _constants(constants)
     if unsteady_downwash and downwash_pole:
         _ei_model(ei_model)
+    return downwash_tail_chain(constants, ei_model, tail_lift_slope, downwash_gradient,
+                               unsteady_downwash, downwash_pole, unsteady_tail, time_base)
+
+
+def downwash_tail_chain(constants, ei_model, tail_lift_slope, downwash_gradient,
+                        unsteady_downwash, downwash_pole, unsteady_tail, time_base):
+    """The blocks of :func:`downwash_tail_blocks` from checked arguments (the layer's kernel).
+
+    Parameters
+    ----------
+    constants : WingTailConstants
+        Used by the unsteady elements.
+    ei_model : RationalModel or None
+        Used by the unsteady downwash with its pole.
+    tail_lift_slope, downwash_gradient : float
+        Finite.
+    unsteady_downwash, downwash_pole, unsteady_tail : bool
+        As for :func:`downwash_tail_blocks`.
+    time_base : TimeBase
+        With a rate.
+
+    Returns
+    -------
+    list of control.StateSpace
+    """
     return (_downwash(constants, ei_model, downwash_gradient, unsteady_downwash, downwash_pole,
                       time_base)
-            + _tail_lift(constants, tail_lift_slope, unsteady_tail, time_base))
+            + tail_lift_chain(constants, tail_lift_slope, unsteady_tail, time_base))

@@ -53,7 +53,8 @@ from .._frozen import ReadOnlyDict
 from .._validation import as_complex_array, as_finite_scalar, as_int, as_positive_scalar
 from ..lti import RationalModel, vector_fit
 
-__all__ = ["pv_kernel_transform", "ei_term", "EiTermFit", "fit_ei_term", "ei_fit_options",
+__all__ = ["pv_kernel_transform", "ei_term", "EiTermFit", "fit_ei_term", "ei_fit_of_options",
+           "ei_fit_options",
            "MAX_EI_ORDER"]
 
 
@@ -215,11 +216,35 @@ def fit_ei_term(delay, *, band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_
         best error reached), or for bad arguments.
     """
     delay = as_positive_scalar(delay, "delay")
-    options = ei_fit_options(band, rtol, max_order, n_samples, order)
+    return ei_fit_of_options(delay, ei_fit_options(band, rtol, max_order, n_samples, order))
+
+
+def ei_fit_of_options(delay, options):
+    """:func:`fit_ei_term` of a checked delay (> 0) and :func:`ei_fit_options`.
+
+    The layer's kernel: its callers have checked both.
+
+    Parameters
+    ----------
+    delay : float
+        ``a`` in wing half-chords, > 0.
+    options : dict
+        The return of :func:`ei_fit_options`.
+
+    Returns
+    -------
+    EiTermFit
+        Cached: results are immutable (frozen, read-only arrays and dict),
+        so repeated requests (a model built several times, a study over
+        orders) share one.
+
+    Raises
+    ------
+    ValueError
+        If no order up to ``max_order`` meets ``rtol``.
+    """
     (low, high), rtol = options["band"], options["rtol"]
     max_order, n_samples, order = options["max_order"], options["n_samples"], options["order"]
-    # Results are immutable (frozen, read-only arrays and dict), so repeated
-    # requests (a model built several times, a study over orders) share one.
     return _fit_ei_term_cached(delay, low, high, rtol, max_order, n_samples, order)
 
 

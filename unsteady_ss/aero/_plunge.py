@@ -39,8 +39,8 @@ from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, PADE_ORDER
 from .._validation import as_choice, as_flag, as_float_array, as_int, as_names, as_positive_scalar
 from .._timebase import HALF_CHORDS, as_time_base, mark_time_base
 from ..lti import connect_blocks, signal_name
-from ._downwash_tail import downwash_tail_blocks, tail_lift_blocks
-from ._exponential_integral import ei_fit_options, ei_term, fit_ei_term, pv_kernel_transform
+from ._downwash_tail import downwash_tail_chain, tail_lift_chain
+from ._exponential_integral import ei_fit_of_options, ei_fit_options, ei_term, pv_kernel_transform
 from ._indicial import finite_wing_factor
 from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
@@ -154,8 +154,13 @@ def jones_fehlner_example():
     Returns
     -------
     WingTailConfiguration
+        One immutable value, made (and checked) once: every model built
+        with the default configuration shares it.
     """
-    return WingTailConfiguration(JONES_FEHLNER_GEOMETRY, 3.363, 0.50, PAPER_CONSTANTS)
+    return _JONES_FEHLNER
+
+
+_JONES_FEHLNER = WingTailConfiguration(JONES_FEHLNER_GEOMETRY, 3.363, 0.50, PAPER_CONSTANTS)
 
 
 def _omega(omega):
@@ -432,12 +437,11 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
     band = options["band"]
     name = signal_name(name, "name")
     try:
-        fit = fit_ei_term(config.ei_delay, band=band, rtol=options["rtol"],
-                          max_order=options["max_order"], order=options["order"])
+        fit = ei_fit_of_options(config.ei_delay, options)
     except ValueError as exc:  # the tolerance cannot be met
         raise ValueError(f"ei_rtol: {exc}") from exc
-    blocks = downwash_tail_blocks(config.constants, fit.model, config.tail_lift_slope,
-                                  config.downwash_gradient, time_base=time_base)  # Eq. 17
+    blocks = downwash_tail_chain(config.constants, fit.model, config.tail_lift_slope,
+                                 config.downwash_gradient, True, True, True, time_base)  # Eq. 17
     full = connect_blocks(blocks, ["alpha"], list(PLUNGE_OUTPUTS), name)
     sys = _select_outputs(full, outputs, time_base)
     if not report:
@@ -530,7 +534,7 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
                        delay.D * config.downwash_gradient,
                        states=[f"delay_{i + 1}" for i in range(delay.nstates)],
                        inputs=["alpha"], outputs=["eps"], name="downwash_delay")
-    tail = tail_lift_blocks(config.constants, config.tail_lift_slope, unsteady=tail_lag,
-                            time_base=time_base)  # Eq. 10, 15
+    tail = tail_lift_chain(config.constants, config.tail_lift_slope, tail_lag,
+                           time_base)  # Eq. 10, 15
     return _select_outputs(connect_blocks([delay] + tail, ["alpha"], list(PLUNGE_OUTPUTS), name),
                            outputs, time_base)

@@ -21,6 +21,7 @@ b = 0.824`` (see :func:`fit_wing_tail_constants`, ``tail_lift_method``).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -157,11 +158,32 @@ class WingTailConstants:
         return {k: getattr(self, k) for k in ("a", "b", "f", "g", "h")}
 
     def tail_lift_model(self):
-        """Eq. 15 normalised by ``(C_La)_inf,t``: ``1 - a exp(-b s)``."""
-        return ExponentialModel(1.0, [self.a], [self.b])  # Eq. 15
+        """Eq. 15 normalised by ``(C_La)_inf,t``: ``1 - a exp(-b s)``.
+
+        Returns
+        -------
+        ExponentialModel
+            Made once per constants (it is immutable): every model build
+            reuses it.
+        """
+        return self._tail_lift_model
 
     def downwash_lag_model(self):
-        """The regular part of Eq. 16, normalised: ``1 - g exp(-h s)``."""
+        """The regular part of Eq. 16, normalised: ``1 - g exp(-h s)``.
+
+        Returns
+        -------
+        ExponentialModel
+            Made once per constants, like :meth:`tail_lift_model`.
+        """
+        return self._downwash_lag_model
+
+    @functools.cached_property
+    def _tail_lift_model(self):
+        return ExponentialModel(1.0, [self.a], [self.b])  # Eq. 15
+
+    @functools.cached_property
+    def _downwash_lag_model(self):
         return ExponentialModel(1.0, [self.g], [self.h])  # Eq. 16, 1 - g exp(-h s)
 
     def downwash_model(self, tail_arm, x0=SHED_VORTEX_X0):

@@ -103,6 +103,15 @@ class ExponentialModel:
         object.__setattr__(self, "amplitudes", amplitudes)
         object.__setattr__(self, "rates", rates)
 
+    @classmethod
+    def _trusted(cls, final_value, amplitudes, rates):
+        """A model of values already checked (finite; 1-D read-only arrays of one length)."""
+        model = object.__new__(cls)
+        for field, value in (("final_value", final_value), ("amplitudes", amplitudes),
+                             ("rates", rates)):
+            object.__setattr__(model, field, value)
+        return model
+
     def __repr__(self):
         return (
             f"ExponentialModel(final_value={self.final_value!r}, "
@@ -141,11 +150,14 @@ class ExponentialModel:
         s : array_like
             Times >= 0 (half-chords travelled for the package's models).
         """
-        s = self._s(s)
-        decay = np.exp(-np.multiply.outer(s, self.rates))
-        return self.final_value - decay @ self.amplitudes
+        return self._values(self._s(s))
 
     evaluate = __call__
+
+    def _values(self, s):
+        """``phi(s)`` at checked times."""
+        decay = np.exp(-np.multiply.outer(s, self.rates))
+        return self.final_value - decay @ self.amplitudes
 
     def derivative(self, s):
         """``phi'(s) = sum a_i b_i exp(-b_i s)``.
@@ -221,7 +233,12 @@ class ExponentialModel:
             Finite factor.
         """
         gain = as_finite_scalar(gain, "gain")
-        return ExponentialModel(gain * self.final_value, gain * self.amplitudes, self.rates)
+        final_value, amplitudes = gain * self.final_value, gain * self.amplitudes
+        if not (np.isfinite(final_value) and np.all(np.isfinite(amplitudes))):
+            raise ValueError(f"gain must keep the model finite; got {gain!r}, which overflows "
+                             f"its values")
+        amplitudes.flags.writeable = False
+        return ExponentialModel._trusted(final_value, amplitudes, self.rates)
 
     def to_statespace(self, *, input_name="alpha", output_name="y", state_prefix=None,
                       time_base=None, name=None):
@@ -417,7 +434,7 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
         success, message = _judge_amplitudes(z, values[weights > 0])
     success = success and bool(best.success) and bool(np.all(np.isfinite(z)))
     model = ExponentialModel(scale * z[0], scale * z[1:], np.exp(log_rates))
-    res = model(s) - data
+    res = model._values(s) - data
     active = weights > 0
     return ExponentialFit(
         model=model,

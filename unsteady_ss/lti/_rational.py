@@ -86,8 +86,6 @@ class RationalModel:
         if cp.shape != cr.shape:
             raise ValueError(f"complex_poles and complex_residues must have the same length "
                              f"(one residue per pole); got {cp.size} and {cr.size}")
-        if np.any(~np.isfinite(rp)) or np.any(~np.isfinite(rr)):
-            raise ValueError("real_poles and real_residues must be finite")
         if np.any(rp >= 0):
             raise ValueError(f"real_poles must be < 0 (stable); got {float(rp[rp >= 0][0])!r}")
         if np.any(cp.real >= 0):
