@@ -56,6 +56,13 @@ def test_model_scaled():
     scaled = MODEL.scaled(2.0)
     s = np.linspace(0, 10, 11)
     assert np.allclose(scaled(s), 2.0 * MODEL(s), rtol=1e-15)
+    # the scaled model is as immutable and as equal-by-value as a constructed one
+    assert scaled == ExponentialModel(2.0 * MODEL.final_value, 2.0 * MODEL.amplitudes, MODEL.rates)
+    with pytest.raises(ValueError, match="read-only"):
+        scaled.amplitudes[0] = 1.0
+    # a gain that overflows the values is refused, as the constructor refuses inf
+    with pytest.raises(ValueError, match="gain must keep the model finite"):
+        ExponentialModel(1e300, [1e300], [1.0]).scaled(1e10)
 
 
 @pytest.mark.parametrize(

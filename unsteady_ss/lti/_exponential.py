@@ -233,7 +233,8 @@ class ExponentialModel:
             Finite factor.
         """
         gain = as_finite_scalar(gain, "gain")
-        final_value, amplitudes = gain * self.final_value, gain * self.amplitudes
+        with np.errstate(over="ignore"):  # an overflow is refused just below
+            final_value, amplitudes = gain * self.final_value, gain * self.amplitudes
         if not (np.isfinite(final_value) and np.all(np.isfinite(amplitudes))):
             raise ValueError(f"gain must keep the model finite; got {gain!r}, which overflows "
                              f"its values")
