@@ -124,11 +124,13 @@ from .aircraft import (
 )
 from .identification import FlightData, OutputErrorResult, output_error, read_flight_data
 from .lti import (
+    HALF_CHORDS,
     TIME_BASES,
     ExponentialFit,
     ExponentialModel,
     RationalModel,
     StateSpaceDescription,
+    TimeBase,
     exponential_statespace,
     fit_exponentials,
     simulate,
@@ -157,6 +159,7 @@ __all__ = [
     "FlightCondition",
     "FlightData",
     "GustPenetrationFit",
+    "HALF_CHORDS",
     "HandlingQualities",
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",
@@ -182,6 +185,7 @@ __all__ = [
     "Singularity",
     "StateSpaceDescription",
     "TIME_BASES",
+    "TimeBase",
     "TurbulenceRMS",
     "TurbulenceScales",
     "WingTailConfiguration",

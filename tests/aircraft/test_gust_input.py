@@ -33,16 +33,16 @@ def _aero_only(ac, aerodynamics):
     """
     quasi = aerodynamics == "quasisteady"
     fits = None if quasi else us.fit_aerodynamics(ac)
-    units = {"airspeed": ac.condition.airspeed, "chord": ac.airframe.wing_chord}
+    seconds = us.TimeBase.seconds(ac.condition.airspeed, ac.airframe.wing_chord)
     if quasi:
         wing = gain_block(ac.longitudinal.wing_lift_slope, "alpha", "CL_w", "wing")
     else:
         wing = fits.wing.scaled(ac.longitudinal.wing_lift_slope).to_statespace(
-            input_name="alpha", output_name="CL_w", name="wing", **units)
+            input_name="alpha", output_name="CL_w", name="wing", time_base=seconds)
     blocks = [wing] + downwash_tail_blocks(
         None if quasi else fits.constants, None if quasi else fits.ei.model,
         ac.longitudinal.tail_lift_slope, ac.longitudinal.downwash_gradient, unsteady_downwash=not quasi,
-        unsteady_tail=not quasi, units=units)
+        unsteady_tail=not quasi, time_base=seconds)
     blocks = add_gust(blocks, ac, us.Aerodynamics.of(aerodynamics))
     return connect_blocks(blocks, ["alpha", "w_gust"], ["CL_w", "CL_t", "eps", "alpha_t"],
                           "aero")

@@ -13,9 +13,11 @@ without checking the airframe again.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 
+from .._timebase import TimeBase
 from .._validation import as_choice
 from ._airframe import AIRFRAME_FIELDS, Airframe, checked_sources
 from ._condition import CONDITION_FIELDS, FlightCondition
@@ -100,6 +102,11 @@ class Aircraft:
     def name(self):
         """The aircraft's name (its airframe's)."""
         return self.airframe.name
+
+    @functools.cached_property
+    def time_base(self):
+        """The seconds time base of its models: ``TimeBase.seconds(U, c_w)`` (Eq. 11)."""
+        return TimeBase.seconds(self.condition.airspeed, self.airframe.wing_chord)
 
     @property
     def trim_lift_coefficient(self):

@@ -111,10 +111,9 @@ def add_gust(blocks, ac, aero):
         ``w_gust``.
     """
     fit = fit_gust_penetration(ac.airframe.wing_tail_geometry())
-    gust = gust_blocks(fit, ac.condition.airspeed, ac.airframe.wing_chord,
-                       ac.longitudinal.downwash_gradient, unsteady_wing=aero.wing,
-                       unsteady_tail=aero.tail, unsteady_downwash=aero.downwash,
-                       downwash_pole=aero.downwash_pole)
+    gust = gust_blocks(fit, ac.longitudinal.downwash_gradient, time_base=ac.time_base,
+                       unsteady_wing=aero.wing, unsteady_tail=aero.tail,
+                       unsteady_downwash=aero.downwash, downwash_pole=aero.downwash_pole)
     if aero.alpha_dot:  # eps_gust = (d eps/d alpha) w(t - l_t/U)/U
         gust = [_renamed(b, inputs={"alpha_gust": "alpha_gust_t"})
                 if b.name == "gust_downwash" else b for b in gust]

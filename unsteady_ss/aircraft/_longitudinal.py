@@ -406,18 +406,13 @@ def _acceleration_outputs(a, b, airspeed, gravity):
     return c, d
 
 
-def _units(ac):
-    """The seconds time base of `ac`'s lag states: its airspeed and wing chord."""
-    return {"airspeed": ac.condition.airspeed, "chord": ac.airframe.wing_chord}
-
-
 def _wing_block(ac, fits, unsteady):
     """Wing lift ``alpha -> CL_w``: Eq. 12's lag states, or its final value (Eq. 8)."""
     slope = ac.longitudinal.wing_lift_slope
     if not unsteady:
         return gain_block(slope, "alpha", "CL_w", "wing")
     return fits.wing.scaled(slope).to_statespace(input_name="alpha", output_name="CL_w",
-                                                 name="wing", **_units(ac))
+                                                 name="wing", time_base=ac.time_base)
 
 
 def build_statespace(ac, aero, fits, *, gust, outputs, name):
@@ -439,7 +434,8 @@ def build_statespace(ac, aero, fits, *, gust, outputs, name):
     Returns
     -------
     control.StateSpace
-        In seconds (attributes ``time_base`` and ``airspeed``).
+        In seconds (attributes ``time_base``, the aircraft's
+        :attr:`~unsteady_ss.Aircraft.time_base`, and ``airspeed``).
     """
     d = ac.longitudinal
     blocks = [_rigid_body(ac, alpha_dot=aero.alpha_dot, gust=gust), _wing_block(ac, fits, aero.wing)]
@@ -447,7 +443,7 @@ def build_statespace(ac, aero, fits, *, gust, outputs, name):
     blocks += downwash_tail_blocks(
         None if fits is None else fits.constants, None if fits is None else fits.ei.model,
         d.tail_lift_slope, d.downwash_gradient, unsteady_downwash=aero.downwash,
-        downwash_pole=aero.downwash_pole, unsteady_tail=aero.tail, units=_units(ac))
+        downwash_pole=aero.downwash_pole, unsteady_tail=aero.tail, time_base=ac.time_base)
     blocks, inputs = gust_inputs(blocks, ac, aero, gust)
     sys = connect_blocks(blocks, inputs, list(MODEL_OUTPUTS), name)
     if aero.alpha_dot:
@@ -456,7 +452,7 @@ def build_statespace(ac, aero, fits, *, gust, outputs, name):
     sys = control.ss(sys.A, sys.B, np.asarray(sys.C)[rows], np.asarray(sys.D)[rows],
                      states=list(sys.state_labels), inputs=list(sys.input_labels),
                      outputs=list(outputs), name=sys.name, dt=0)
-    return mark_airspeed(mark_time_base(sys, "seconds"), ac.condition.airspeed)
+    return mark_airspeed(mark_time_base(sys, ac.time_base), ac.condition.airspeed)
 
 
 def _lagged_downwash_outputs(sys, ac):

@@ -44,7 +44,7 @@ import dataclasses
 import warnings
 from dataclasses import dataclass
 
-from .._timebase import TIME_BASES, mark_time_base
+from .._timebase import HALF_CHORDS, TimeBase, mark_time_base
 from .._validation import as_choice, as_finite_scalar, as_flag
 from ..lti import signal_name
 from ._aerodynamics import Aerodynamics
@@ -183,10 +183,11 @@ class LongitudinalModel:
             alpha term (lift, and ``C_x_alpha``, ``-C_D0 alpha``, wing-body
             ``C_m_alpha``); the paper's quasi-steady gust downwash acts at
             once, the alpha-dot variant lags it by ``tau = l_t/U``.
-        time_base : {"seconds", "half_chords"}
-            Rates per second (default) or per wing half-chord travelled
-            (``A`` and ``B`` times ``c/(2U)``, Eq. 11; the signals keep
-            their units).
+        time_base : {"seconds", "half_chords"} or TimeBase
+            Rates per second (default; :attr:`Aircraft.time_base`, the
+            aircraft's own ``TimeBase.seconds(U, c_w)``) or per wing
+            half-chord travelled (``A`` and ``B`` times ``c/(2U)``, Eq. 11;
+            the signals keep their units; ``HALF_CHORDS``).
         name : str, optional
             System name, no ``.`` (default :attr:`name`).
 
@@ -218,7 +219,7 @@ class LongitudinalModel:
         """:meth:`statespace`, warning `stacklevel` frames up (the user's call)."""
         outputs = _output_names(outputs)
         gust = as_flag(gust, "gust")
-        as_choice(time_base, "time_base", TIME_BASES)
+        half = _is_half_chords(time_base, self.aircraft)
         name = self.name if name is None else _system_name(name)
         mach = self.aircraft.condition.mach
         if mach is not None and mach > INCOMPRESSIBLE_MACH_LIMIT:
@@ -228,10 +229,10 @@ class LongitudinalModel:
                           stacklevel=stacklevel)
         sys = build_statespace(self.aircraft, self.aerodynamics, self.fits, gust=gust,
                                outputs=outputs, name=name)
-        if time_base == "half_chords":
-            scale = self.aircraft.airframe.wing_chord / (2.0 * self.aircraft.condition.airspeed)
+        if half:
+            scale = 1.0 / self.aircraft.time_base.rate
             sys.A, sys.B = sys.A * scale, sys.B * scale  # Eq. 11: d/ds = (c/2U) d/dt
-            mark_time_base(sys, "half_chords")
+            mark_time_base(sys, HALF_CHORDS)
         return sys
 
     def modes(self):
@@ -485,8 +486,8 @@ def longitudinal_model(aircraft, aerodynamics="unsteady", *, fits=None, outputs=
         As for :meth:`LongitudinalModel.statespace`.
     gust : bool, optional
         Add the input ``w_gust``.
-    time_base : {"seconds", "half_chords"}
-        Default seconds.
+    time_base : {"seconds", "half_chords"} or TimeBase
+        Default seconds (:meth:`LongitudinalModel.statespace`).
     name : str, optional
         System name.
 
@@ -506,6 +507,18 @@ def longitudinal_model(aircraft, aerodynamics="unsteady", *, fits=None, outputs=
     """
     model = LongitudinalModel(aircraft, aerodynamics, fits)
     return model._statespace(outputs, gust, time_base, name, stacklevel=3)
+
+
+def _is_half_chords(time_base, aircraft):
+    """Whether `time_base` asks for half-chord time (seconds: the aircraft's own)."""
+    if isinstance(time_base, TimeBase):
+        if time_base == HALF_CHORDS:
+            return True
+        if time_base != aircraft.time_base:
+            raise ValueError(f"time_base {time_base} is not the aircraft's seconds "
+                             f"({aircraft.time_base}): give 'seconds' or 'half_chords'")
+        return False
+    return as_choice(time_base, "time_base", ("seconds", "half_chords")) == "half_chords"
 
 
 def _is_gust(input):
