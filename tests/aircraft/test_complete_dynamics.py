@@ -191,7 +191,7 @@ def test_outputs_selection():
     full = us.longitudinal_model(COMPLETE, "quasisteady")
     assert list(sys.output_labels) == ["q", "alpha"]
     np.testing.assert_array_equal(sys.C, np.asarray(full.C)[[2, 1]])
-    with pytest.raises(ValueError, match="among .*'CL_w'"):
+    with pytest.raises(ValueError, match="outputs must be one of .*'CL_w'"):
         us.longitudinal_model(COMPLETE, "quasisteady", outputs=["q", "pitch"])
     with pytest.raises(ValueError, match="distinct"):
         us.longitudinal_model(COMPLETE, "quasisteady", outputs=["q", "q"])

@@ -79,7 +79,8 @@ def test_plunge_switches_must_be_booleans(call):
     (lambda: us.impulse_response_data(us.longitudinal_model(AC, "quasisteady"), "q", "elevator",
                                       [0.0, 0.1, 0.3]), ValueError, "uniformly spaced"),
     (lambda: us.modes_table(us.longitudinal_model(AC, "unsteady"), airspeed=70.0, chord=1.7,
-                            reference="x"), TypeError, "reference must be a control.StateSpace"),
+                            reference="x"), TypeError,
+     "reference must be a LongitudinalModel or a control.StateSpace"),
 ])
 def test_analysis_names_the_wrong_argument(call, error, match):
     with pytest.raises(error, match=match):

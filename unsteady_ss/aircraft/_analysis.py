@@ -20,7 +20,6 @@ import control
 import numpy as np
 
 from .._frozen import ReadOnlyDict
-from .._timebase import require_seconds
 from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
 from ._longitudinal import fit_aerodynamics
@@ -31,6 +30,7 @@ from ._responses import (
     channel_impulse_response,
     checked_impulse_times,
     checked_omega,
+    checked_system,
     impulse_without_feedthrough,
     signal_index,
 )
@@ -71,12 +71,7 @@ def analysis_system(sys, name="sys", *, gust=False):
     """
     if isinstance(sys, LongitudinalModel):
         return sys.statespace(gust=gust)
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"{name} must be a LongitudinalModel or a control.StateSpace; got "
-                        f"{type(sys).__name__}")
-    if not sys.isctime(strict=True):
-        raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
-    return require_seconds(sys, name)
+    return checked_system(sys, name)
 
 
 def frequency_response_data(sys, output, input, omega):

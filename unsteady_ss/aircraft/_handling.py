@@ -23,6 +23,7 @@ from ._aerodynamics import AERODYNAMICS
 from ._aircraft import Aircraft
 from ._model import LongitudinalModel
 from ._modes import modes_of, rigid_body_indices
+from ._responses import checked_system
 
 __all__ = ["short_period_model", "HandlingQualities", "handling_qualities",
            "AlphaDotRecovery", "alpha_dot_recovery"]
@@ -81,13 +82,8 @@ def short_period_model(sys, *, name=None):
     >>> us.short_period_model(full).state_labels
     ['alpha', 'q']
     """
-    if isinstance(sys, LongitudinalModel):
-        sys = sys.statespace()
-    elif not isinstance(sys, control.StateSpace):
-        raise TypeError(f"sys must be a LongitudinalModel or a control.StateSpace; got "
-                        f"{type(sys).__name__}")
-    if not sys.isctime(strict=True):  # dropping states of e^{A T} is no reduction of A
-        raise ValueError(f"sys must be a continuous-time model; got dt = {sys.dt!r}")
+    sys = (sys.statespace() if isinstance(sys, LongitudinalModel)
+           else checked_system(sys, seconds=False))
     index = rigid_body_indices(sys)
     dropped = {index[0], index[3]}  # u and theta
     keep = [k for k in range(sys.nstates) if k not in dropped]

@@ -45,7 +45,7 @@ import warnings
 from dataclasses import dataclass
 
 from .._timebase import HALF_CHORDS, TimeBase, mark_time_base
-from .._validation import as_choice, as_finite_scalar, as_flag
+from .._validation import as_choice, as_finite_scalar, as_flag, as_names
 from ..lti import signal_name
 from ._aerodynamics import Aerodynamics
 from ._aircraft import Aircraft
@@ -527,16 +527,13 @@ def _is_gust(input):
 
 
 def _output_names(outputs):
-    """`outputs` as a tuple of distinct names of :data:`MODEL_OUTPUTS` (default all)."""
+    """`outputs` as a nonempty tuple of distinct names of :data:`MODEL_OUTPUTS` (default all)."""
     if outputs is None:
         return MODEL_OUTPUTS
-    if isinstance(outputs, str) or not isinstance(outputs, (list, tuple)):
-        raise TypeError(f"outputs must be a list of output names; got {outputs!r}")
-    unknown = [o for o in outputs if not isinstance(o, str) or o not in MODEL_OUTPUTS]
-    if unknown or not outputs or len(set(outputs)) != len(outputs):
-        raise ValueError(f"outputs must be distinct names among {list(MODEL_OUTPUTS)}; got "
-                         f"{list(outputs)!r}")
-    return tuple(outputs)
+    names = as_names(outputs, "outputs", choices=MODEL_OUTPUTS)
+    if not names:
+        raise ValueError("outputs must name at least one output")
+    return names
 
 
 def _system_name(name):

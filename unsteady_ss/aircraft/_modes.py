@@ -8,9 +8,10 @@ import control
 import numpy as np
 
 from .._optional import optional_module
-from .._timebase import airspeed_of, model_airspeed, require_seconds
+from .._timebase import airspeed_of, model_airspeed
 from ._longitudinal import RIGID_BODY_STATES
 from ._ranges import plausible
+from ._responses import checked_system
 
 __all__ = ["EIGENVALUE_RTOL", "Mode", "ModeTable", "modes_of", "rigid_body_indices"]
 
@@ -129,16 +130,6 @@ def rigid_body_indices(sys, name="sys"):
     return found
 
 
-def check_mode_model(sys, name):
-    """Refuse anything but a continuous-time ``control.StateSpace`` in seconds."""
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"{name} must be a control.StateSpace or a LongitudinalModel; got "
-                        f"{type(sys).__name__}")
-    if not sys.isctime(strict=True):  # eigenvalues of e^{A T} are no rates
-        raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
-    return require_seconds(sys, name)
-
-
 def modes_of(sys, airspeed, chord, reference=None):
     """The :class:`ModeTable` of checked models (kernel of :func:`~unsteady_ss.modes_table`).
 
@@ -165,9 +156,9 @@ def modes_of(sys, airspeed, chord, reference=None):
 
 def resolve_mode_arguments(sys, airspeed, chord, reference):
     """Checked ``(airspeed, chord)`` of :func:`~unsteady_ss.modes_table`'s arguments."""
-    check_mode_model(sys, "sys")
+    checked_system(sys, "sys")
     if reference is not None:
-        check_mode_model(reference, "reference")
+        checked_system(reference, "reference")
     if reference is not None:
         if len(reference.state_labels) != len(RIGID_BODY_STATES):
             raise ValueError(f"reference must be the quasi-steady model (states "

@@ -6,9 +6,11 @@ import control
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
+from .._timebase import require_seconds
 from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
 
 __all__ = ["SIGNAL_KINDS", "channel_frequency_response", "channel_impulse_response",
+           "checked_system",
            "checked_impulse_times", "checked_omega", "impulse_without_feedthrough",
            "signal_index"]
 
@@ -50,6 +52,22 @@ def signal_index(sys, signal, kind, name=None):
     if signal not in labels:
         raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
     return labels.index(signal)
+
+
+def checked_system(sys, name="sys", *, seconds=True):
+    """`sys` if it is a continuous-time ``control.StateSpace`` (in seconds), or raise.
+
+    The one check of a bare state space that the analyses, the modes and the
+    short-period reduction take (a :class:`~unsteady_ss.LongitudinalModel`
+    is resolved before it); the reduction keeps any time base
+    (``seconds=False``).
+    """
+    if not isinstance(sys, control.StateSpace):
+        raise TypeError(f"{name} must be a LongitudinalModel or a control.StateSpace; got "
+                        f"{type(sys).__name__}")
+    if not sys.isctime(strict=True):  # eigenvalues, reductions, rad/s: not of e^{A T}
+        raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
+    return require_seconds(sys, name) if seconds else sys
 
 
 def checked_omega(omega):
