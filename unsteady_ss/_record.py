@@ -1,0 +1,1175 @@
+"""Frozen records and their JSON: one codec, driven by the type annotations.
+
+A *record* is a frozen dataclass that subclasses :class:`Record`. Its type
+annotations are the one description of its data. They freeze the values it
+is built with, write it to JSON and read it back (:meth:`Record.to_dict`,
+:meth:`Record.from_dict`, :meth:`Record.save`, :meth:`Record.load`), and
+give the schema (:func:`json_schema`) and the validator (:func:`validate`)
+of a published document such as ``results.json``. Two records are equal
+when their lossless JSON forms are (a NaN equals itself); records are not
+hashable.
+
+The two encodings
+-----------------
+The annotations say what a value is; the encoding says only how the leaves
+are written.
+
+:data:`LOSSLESS`
+    Every field reads back bit for bit. An array is ``{"__ndarray__":
+    nested lists, "dtype": ..., "shape": [...]}``, a non-finite float
+    ``{"__float__": "nan"}`` (strict JSON has no NaN or Infinity), a field
+    that is None is written as null. For files of their own: a saved
+    estimate, a manoeuvre of flight data.
+:data:`PLAIN`
+    The form of a published document: an array is a list of numbers, a
+    non-finite float (or None) is null, an optional field that is None is
+    left out. :func:`json_schema` describes it.
+
+**How a record chooses.** A record declared with a format tag,
+``class OutputErrorResult(Record, format="unsteady_ss.OutputErrorResult/1")``,
+is a file of its own: it is written losslessly, with ``"format": tag``
+beside its fields, and :meth:`Record.from_dict` refuses a document of
+another tag. A record declared without one (``class Table1Row(Record)``)
+is a part of a published document, or the document itself (``results.json``
+is a :class:`~unsteady_ss.paper.results.Results`): it is written in the
+plain encoding. Records nested in a record are written in the encoding of
+the document that holds them. The class attributes ``record_format`` and
+``record_encoding`` tell a record class's choice.
+
+Annotation -> value held -> JSON (schema)
+-----------------------------------------
+``float``
+    a Python float (bools and strings refused) -> a number (``"number"``:
+    a number or null).
+``int``, ``bool``, ``str``
+    as named (a bool is no int) -> ``"int"``, ``"bool"``, ``"str"``.
+``numpy.ndarray``
+    a read-only 1-D float copy -> a list of numbers (``["number"]``).
+:data:`Matrix` (``Annotated[numpy.ndarray, NDim(2)]``)
+    a read-only 2-D float copy -> a list of lists (``[["number"]]``).
+``tuple[X, ...]``
+    a tuple of X (a string is refused, not split into letters) -> a list
+    (``[X]``).
+``dict[str, X]``
+    a :class:`~unsteady_ss._frozen.ReadOnlyDict` of X -> an object
+    (``{"*": X}``, nonempty).
+a record (a :class:`Record`, or any dataclass or ``NamedTuple``)
+    an instance -> an object with one key per written field (``{"field":
+    X, "optional?": Y}``).
+``X | None``, as a field's annotation
+    an optional field: None or an X; a document may leave it out (read as
+    None).
+``object`` (or a bare ``dict``, ``list``, ``tuple``, ``typing.Any``)
+    any nested value of dicts with str keys, lists and tuples (held as
+    tuples), arrays (any dtype and shape, read-only), bools, ints,
+    floats, strings and None -> the same, tagged in the lossless encoding
+    as above (``"any"``).
+
+``list[X]`` has no form: a record holds ``tuple[X, ...]``. A field made
+with :func:`not_written` is frozen by its annotation but not written, not
+in the schema and not compared: objects that the JSON does not describe.
+A class's own ``__post_init__`` runs first (to check its arguments with
+messages of its own), then every field is frozen.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import json
+import math
+import types
+import typing
+from collections.abc import Mapping
+
+import numpy as np
+
+from ._files import write_atomic
+from ._frozen import ReadOnlyDict
+from ._validation import as_flag, as_path
+
+__all__ = [
+    "ANY", "BOOL", "INT", "LOSSLESS", "Matrix", "NDim", "NUMBER", "PLAIN", "Record", "STR",
+    "WRITTEN", "Encoding", "check_format", "from_json", "from_json_ready", "json_schema",
+    "load_json", "not_written", "save_json", "to_json", "to_json_ready", "validate",
+    "written_fields",
+]
+
+#: Schema of a JSON number or null (a non-finite float).
+NUMBER = "number"
+#: Schema of a JSON integer.
+INT = "int"
+#: Schema of a JSON true or false.
+BOOL = "bool"
+#: Schema of a JSON string.
+STR = "str"
+#: Schema that accepts anything (an ``object`` field).
+ANY = "any"
+
+#: Field-metadata key: ``False`` keeps a field out of the JSON and its schema.
+WRITTEN = "written"
+
+#: Tags of the lossless form: an array, a non-finite float.
+_ARRAY, _FLOAT = "__ndarray__", "__float__"
+
+# Report at most this many violations per list (a wrong array is one mistake).
+_MAX_LIST_ERRORS = 20
+
+
+@dataclasses.dataclass(frozen=True)
+class Encoding:
+    """How the leaves of a JSON document are written (:data:`LOSSLESS` or :data:`PLAIN`).
+
+    Attributes
+    ----------
+    name : str
+        ``"lossless"`` or ``"plain"``.
+    lossless : bool
+        Tag arrays (dtype, shape) and non-finite floats, and write every
+        field (None as null); else arrays as lists, non-finite floats as
+        null, None optional fields left out.
+    indent : int or None
+        Indentation of a saved file (None: one line).
+    """
+
+    name: str
+    lossless: bool
+    indent: int | None
+
+
+#: Every value reads back bit for bit (files of their own).
+LOSSLESS = Encoding("lossless", True, None)
+#: Numbers, null for non-finite values (a published document: results.json).
+PLAIN = Encoding("plain", False, 1)
+
+
+@dataclasses.dataclass(frozen=True)
+class NDim:
+    """Mark an array annotation with its number of dimensions.
+
+    Attributes
+    ----------
+    n : int
+        The number of dimensions, e.g. ``Annotated[numpy.ndarray, NDim(2)]``.
+    """
+
+    n: int
+
+
+#: A 2-D float array (a plain ``numpy.ndarray`` annotation is 1-D).
+Matrix = typing.Annotated[np.ndarray, NDim(2)]
+
+
+def not_written(**options):
+    """Make a record field that is frozen and kept in memory but not written to JSON.
+
+    Parameters
+    ----------
+    **options
+        Passed to :func:`dataclasses.field` (e.g. ``default=None``).
+
+    Returns
+    -------
+    dataclasses.Field
+    """
+    metadata = {**options.pop("metadata", {}), WRITTEN: False}
+    return dataclasses.field(metadata=metadata, **options)
+
+
+# --- the annotation kinds ----------------------------------------------------
+
+def _at(where, text):
+    """A message about the value at `where` ("" for a value given on its own)."""
+    return f"{where}: {text}" if where else text
+
+
+def _name(value):
+    return type(value).__name__
+
+
+class _Kind:
+    """The four operations of one kind of annotation."""
+
+    def freeze(self, value, where):
+        """`value` as a record holds it (checked, copied, read-only)."""
+        raise NotImplementedError
+
+    def encode(self, value, encoding, where):
+        """The JSON data of `value`."""
+        raise NotImplementedError
+
+    def decode(self, data, encoding, where):
+        """The value of the JSON `data` (frozen)."""
+        raise NotImplementedError
+
+    def schema(self):
+        """The schema of the plain JSON."""
+        raise NotImplementedError
+
+
+def _real(value, where):
+    """`value` as a float: a real number, not a bool, a string or a complex number."""
+    if isinstance(value, (bool, np.bool_, str, bytes)) or np.iscomplexobj(value):
+        raise TypeError(_at(where, f"expected a number; got {_name(value)}"))
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise TypeError(_at(where, f"expected a number; got {_name(value)}")) from None
+
+
+def _encode_float(x, encoding):
+    """A float's JSON: itself if finite, else tagged (lossless) or null (plain)."""
+    if math.isfinite(x):
+        return x
+    return {_FLOAT: repr(x)} if encoding.lossless else None
+
+
+def _decode_tagged_float(data, where):
+    text = data[_FLOAT]
+    try:
+        return float(text) if isinstance(text, str) else float("invalid")
+    except ValueError:
+        raise ValueError(_at(where, f"a tagged float must hold 'nan', 'inf' or '-inf'; got "
+                                    f"{text!r}")) from None
+
+
+class _Float(_Kind):
+    def freeze(self, value, where):
+        return _real(value, where)
+
+    def encode(self, value, encoding, where):
+        if value is None and not encoding.lossless:  # null, as a non-finite number
+            return None
+        return _encode_float(_real(value, where), encoding)
+
+    def decode(self, data, encoding, where):
+        if data is None and not encoding.lossless:
+            return math.nan
+        if encoding.lossless and isinstance(data, dict) and set(data) == {_FLOAT}:
+            return _decode_tagged_float(data, where)
+        if isinstance(data, bool) or not isinstance(data, (int, float)):
+            raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
+        return float(data)
+
+    def schema(self):
+        return NUMBER
+
+
+class _Int(_Kind):
+    def freeze(self, value, where):
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+            raise TypeError(_at(where, f"expected an integer; got {_name(value)}"))
+        return int(value)
+
+    def encode(self, value, encoding, where):
+        return self.freeze(value, where)
+
+    def decode(self, data, encoding, where):
+        if isinstance(data, bool) or not isinstance(data, int):
+            raise ValueError(_at(where, f"expected an integer; got {_name(data)}"))
+        return data
+
+    def schema(self):
+        return INT
+
+
+class _Bool(_Kind):
+    def freeze(self, value, where):
+        if not isinstance(value, (bool, np.bool_)):
+            raise TypeError(_at(where, f"expected True or False; got {_name(value)}"))
+        return bool(value)
+
+    def encode(self, value, encoding, where):
+        return self.freeze(value, where)
+
+    def decode(self, data, encoding, where):
+        if not isinstance(data, bool):
+            raise ValueError(_at(where, f"expected true or false; got {_name(data)}"))
+        return data
+
+    def schema(self):
+        return BOOL
+
+
+class _Str(_Kind):
+    def freeze(self, value, where):
+        if not isinstance(value, str):
+            raise TypeError(_at(where, f"expected a string; got {_name(value)}"))
+        return value
+
+    def encode(self, value, encoding, where):
+        return self.freeze(value, where)
+
+    def decode(self, data, encoding, where):
+        if not isinstance(data, str):
+            raise ValueError(_at(where, f"expected a string; got {_name(data)}"))
+        return data
+
+    def schema(self):
+        return STR
+
+
+def _floats_to_json(data, encoding):
+    """Nested lists of floats (``ndarray.tolist()``) with their non-finite values encoded."""
+    if isinstance(data, list):
+        return [_floats_to_json(x, encoding) for x in data]
+    return _encode_float(data, encoding)
+
+
+def _floats_from_json(data, where):
+    """Nested lists of numbers, tagged floats and nulls as nested lists of floats."""
+    if isinstance(data, list):
+        return [_floats_from_json(x, where) for x in data]
+    if data is None:
+        return math.nan
+    if isinstance(data, dict) and set(data) == {_FLOAT}:
+        return _decode_tagged_float(data, where)
+    if isinstance(data, bool) or not isinstance(data, (int, float)):
+        raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
+    return data
+
+
+def _read_only(array):
+    array.flags.writeable = False
+    return array
+
+
+class _Array(_Kind):
+    def __init__(self, ndim):
+        self.ndim = ndim
+
+    def freeze(self, value, where):
+        where = where or "value"
+        if np.iscomplexobj(value):  # a float copy would drop the imaginary part
+            raise TypeError(f"{where} must be real numbers; got complex values")
+        try:
+            array = np.array(value, dtype=float)
+        except (TypeError, ValueError):
+            raise TypeError(f"{where} must be an array of numbers; got {_name(value)}") from None
+        if array.ndim != self.ndim:
+            raise ValueError(f"{where} must be a {self.ndim}-D array; got the shape {array.shape}")
+        return _read_only(array)
+
+    def encode(self, value, encoding, where):
+        array = value if isinstance(value, np.ndarray) and value.dtype == float \
+            and value.ndim == self.ndim else self.freeze(value, where)
+        data = _floats_to_json(array.tolist(), encoding)
+        if not encoding.lossless:
+            return data
+        return {_ARRAY: data, "dtype": array.dtype.str, "shape": list(array.shape)}
+
+    def decode(self, data, encoding, where):
+        if encoding.lossless:
+            return _decode_tagged_array(data, where, self.freeze)
+        if not isinstance(data, list):
+            raise ValueError(_at(where, f"expected a list of numbers; got {_name(data)}"))
+        return self.freeze(_floats_from_json(data, where), where)
+
+    def schema(self):
+        schema = NUMBER
+        for _ in range(self.ndim):
+            schema = [schema]
+        return schema
+
+
+def _decode_tagged_array(data, where, freeze):
+    """The array of a tagged ``{"__ndarray__", "dtype", "shape"}``, frozen by `freeze`."""
+    if not isinstance(data, dict) or set(data) != {_ARRAY, "dtype", "shape"}:
+        found = sorted(data) if isinstance(data, dict) else _name(data)
+        raise ValueError(_at(where, f"a tagged array must have the keys {_ARRAY!r}, 'dtype' and "
+                                    f"'shape'; got {found} (a damaged file?)"))
+    try:
+        array = np.array(_floats_from_json(data[_ARRAY], where), dtype=np.dtype(data["dtype"]))
+        array = array.reshape(data["shape"])
+    except (TypeError, ValueError) as exc:
+        raise ValueError(_at(where, f"the tagged array cannot be read: {exc}")) from None
+    return freeze(array, where)
+
+
+class _Sequence(_Kind):
+    def __init__(self, item):
+        self.item = item
+
+    def _items(self, value, where):
+        if isinstance(value, (str, bytes)):  # not its letters
+            raise TypeError(f"{where or 'value'} must be a sequence; got the string {value!r}")
+        if isinstance(value, Mapping) or not hasattr(value, "__iter__"):
+            raise TypeError(f"{where or 'value'} must be a sequence; got {_name(value)}")
+        return value
+
+    def freeze(self, value, where):
+        return tuple(self.item.freeze(v, f"{where}[{i}]")
+                     for i, v in enumerate(self._items(value, where)))
+
+    def encode(self, value, encoding, where):
+        return [self.item.encode(v, encoding, f"{where}[{i}]")
+                for i, v in enumerate(self._items(value, where))]
+
+    def decode(self, data, encoding, where):
+        if not isinstance(data, list):
+            raise ValueError(_at(where, f"expected a list; got {_name(data)}"))
+        return tuple(self.item.decode(v, encoding, f"{where}[{i}]") for i, v in enumerate(data))
+
+    def schema(self):
+        return [self.item.schema()]
+
+
+def _encode_mapping(value, encode, encoding, where, str_keys):
+    """The JSON object of a mapping, its values by ``encode(value, where)``.
+
+    Keys become strings (refused unless str when `str_keys` or lossless);
+    the lossless form refuses the keys of its tags.
+    """
+    if not isinstance(value, Mapping):
+        raise TypeError(_at(where, f"expected a dict; got {_name(value)}"))
+    out = {}
+    for key, item in value.items():
+        if not isinstance(key, str) and (str_keys or encoding.lossless):
+            raise TypeError(_at(where, f"only str keys can be saved; got {key!r}"))
+        out[str(key)] = encode(item, f"{where}[{key!r}]")
+    if len(out) != len(value):  # e.g. 1 and "1": one would silently replace the other
+        raise ValueError(_at(where, f"keys {list(value)} are not distinct as strings"))
+    if encoding.lossless and (_ARRAY in out or _FLOAT in out):  # read back as an array, a float
+        raise ValueError(_at(where, f"the keys {_ARRAY!r} and {_FLOAT!r} are reserved for the "
+                                    f"tags of the JSON form and cannot be saved; got "
+                                    f"{sorted(out)}"))
+    return out
+
+
+class _Mapping(_Kind):
+    def __init__(self, value):
+        self.value = value
+
+    def freeze(self, value, where):
+        if not isinstance(value, Mapping):
+            raise TypeError(f"{where or 'value'} must be a dict; got {_name(value)}")
+        return ReadOnlyDict({k: self.value.freeze(v, f"{where}[{k!r}]") for k, v in value.items()})
+
+    def encode(self, value, encoding, where):
+        return _encode_mapping(value, lambda v, at: self.value.encode(v, encoding, at), encoding,
+                               where, str_keys=False)
+
+    def decode(self, data, encoding, where):
+        if not isinstance(data, dict):
+            raise ValueError(_at(where, f"expected an object; got {_name(data)}"))
+        return ReadOnlyDict({k: self.value.decode(v, encoding, f"{where}[{k!r}]")
+                             for k, v in data.items()})
+
+    def schema(self):
+        return {"*": self.value.schema()}
+
+
+class _Optional(_Kind):
+    def __init__(self, inner):
+        self.inner = inner
+
+    def freeze(self, value, where):
+        return None if value is None else self.inner.freeze(value, where)
+
+    def encode(self, value, encoding, where):
+        return None if value is None else self.inner.encode(value, encoding, where)
+
+    def decode(self, data, encoding, where):
+        return None if data is None else self.inner.decode(data, encoding, where)
+
+    def schema(self):
+        raise TypeError("X | None has a schema only as a record field (the key 'name?')")
+
+
+class _Dynamic(_Kind):
+    """Any nested value (an ``object`` annotation): its JSON says its type."""
+
+    def freeze(self, value, where):
+        if isinstance(value, Mapping):
+            return ReadOnlyDict({k: self.freeze(v, f"{where}[{k!r}]") for k, v in value.items()})
+        if isinstance(value, (list, tuple)):
+            return tuple(self.freeze(v, f"{where}[{i}]") for i, v in enumerate(value))
+        if isinstance(value, np.ndarray):
+            return _read_only(np.array(value))
+        if isinstance(value, np.bool_):
+            return bool(value)
+        if isinstance(value, np.integer):
+            return int(value)
+        if isinstance(value, np.floating):
+            return float(value)
+        return value  # an object the JSON does not describe is kept as given
+
+    def encode(self, value, encoding, where):
+        if isinstance(value, np.ndarray):
+            data = self.encode(value.tolist(), encoding, where)
+            if not encoding.lossless:
+                return data
+            return {_ARRAY: data, "dtype": value.dtype.str, "shape": list(value.shape)}
+        if isinstance(value, (bool, np.bool_)):
+            return bool(value)
+        if isinstance(value, (int, np.integer)):
+            return int(value)
+        if isinstance(value, (float, np.floating)):
+            return _encode_float(float(value), encoding)
+        if isinstance(value, Mapping):
+            return _encode_mapping(value, lambda v, at: self.encode(v, encoding, at), encoding,
+                                   where, str_keys=True)
+        if isinstance(value, (list, tuple)):
+            return [self.encode(v, encoding, f"{where}[{i}]") for i, v in enumerate(value)]
+        if value is None or isinstance(value, str):
+            return value
+        raise TypeError(_at(where, f"cannot save a {_name(value)} as JSON"))
+
+    def decode(self, data, encoding, where):
+        return self.freeze(self._parse(data, encoding, where), where)
+
+    def _parse(self, data, encoding, where):
+        if isinstance(data, dict):
+            if encoding.lossless and _ARRAY in data:
+                return _decode_tagged_array(data, where, lambda array, at: array)
+            if encoding.lossless and _FLOAT in data:
+                if set(data) != {_FLOAT}:
+                    raise ValueError(_at(where, f"a tagged float must have the one key "
+                                                f"{_FLOAT!r}; got {sorted(data)}"))
+                return _decode_tagged_float(data, where)
+            return {k: self._parse(v, encoding, f"{where}[{k!r}]") for k, v in data.items()}
+        if isinstance(data, list):
+            return [self._parse(v, encoding, f"{where}[{i}]") for i, v in enumerate(data)]
+        return data
+
+    def schema(self):
+        return ANY
+
+
+def _is_record(tp):
+    """A dataclass or a NamedTuple class."""
+    return isinstance(tp, type) and (dataclasses.is_dataclass(tp)
+                                     or (issubclass(tp, tuple) and hasattr(tp, "_fields")))
+
+
+@functools.cache
+def _field_types(cls):
+    """``{name: annotation}`` of every field of a record class, in order."""
+    hints = typing.get_type_hints(cls, include_extras=True)
+    names = cls._fields if issubclass(cls, tuple) else [f.name for f in dataclasses.fields(cls)]
+    return {name: hints[name] for name in names}
+
+
+@functools.cache
+def _field_kinds(cls):
+    """``{name: kind}`` of every field (written or not) of a record class."""
+    return {name: _kind(hint) for name, hint in _field_types(cls).items()}
+
+
+@functools.cache
+def written_fields(cls):
+    """List the fields of a record class that are written to JSON.
+
+    Parameters
+    ----------
+    cls : type
+        A record class (or any dataclass or NamedTuple class).
+
+    Returns
+    -------
+    tuple of (str, type, bool)
+        ``(name, annotation, optional)`` in field order; ``optional`` is
+        True for an ``X | None`` field, whose annotation is then given as ``X``.
+    """
+    hidden = set()
+    if dataclasses.is_dataclass(cls):
+        hidden = {f.name for f in dataclasses.fields(cls) if not f.metadata.get(WRITTEN, True)}
+    out = []
+    for name, hint in _field_types(cls).items():
+        if name not in hidden:
+            inner = _optional_of(hint)
+            out.append((name, hint if inner is None else inner, inner is not None))
+    return tuple(out)
+
+
+def _optional_of(hint):
+    """``X`` of an ``X | None`` annotation, else None."""
+    if typing.get_origin(hint) in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(hint) if a is not type(None)]
+        if len(args) == 1 and len(typing.get_args(hint)) == 2:
+            return args[0]
+    return None
+
+
+class _RecordKind(_Kind):
+    def __init__(self, cls):
+        self.cls = cls
+
+    @functools.cached_property
+    def fields(self):
+        """``((name, kind, optional), ...)`` of the written fields."""
+        return tuple((name, _kind(hint), optional)
+                     for name, hint, optional in written_fields(self.cls))
+
+    def freeze(self, value, where):
+        if not isinstance(value, self.cls):
+            raise TypeError(_at(where, f"expected {self.cls.__name__}; got {_name(value)}"))
+        return value
+
+    def encode(self, value, encoding, where):
+        self.freeze(value, where)
+        out = {}
+        for name, kind, optional in self.fields:
+            item = getattr(value, name)
+            if optional and item is None and not encoding.lossless:
+                continue  # left out of a published document
+            at = f"{where}.{name}" if where else name
+            out[name] = None if optional and item is None else kind.encode(item, encoding, at)
+        return out
+
+    def decode(self, data, encoding, where):
+        where = where or "data"
+        if not isinstance(data, dict):
+            raise ValueError(f"{where} must be an object of the fields of {self.cls.__name__}; "
+                             f"got {_name(data)}")
+        names = {name for name, _, _ in self.fields}
+        required = {name for name, _, optional in self.fields if not optional}
+        given = set(data)
+        if not required <= given <= names:
+            may = f" (and may have {sorted(names - required)})" if names - required else ""
+            raise ValueError(f"{where} must have the fields {sorted(required)}{may}; missing "
+                             f"{sorted(required - given)}, unknown {sorted(given - names)}")
+        self._check_constructible(where)
+        values = {}
+        for name, kind, optional in self.fields:
+            absent = optional and data.get(name) is None  # left out, or null
+            values[name] = None if absent else kind.decode(data[name], encoding, f"{where}.{name}")
+        return self.cls(**values)
+
+    def _check_constructible(self, where):
+        if not dataclasses.is_dataclass(self.cls):
+            return
+        for f in dataclasses.fields(self.cls):
+            if (not f.metadata.get(WRITTEN, True) and f.default is dataclasses.MISSING
+                    and f.default_factory is dataclasses.MISSING):
+                raise ValueError(f"{where}: a {self.cls.__name__} cannot be read from JSON: its "
+                                 f"field {f.name!r} is not written and has no default")
+
+    def schema(self):
+        return {name + ("?" if optional else ""): kind.schema()
+                for name, kind, optional in self.fields}
+
+
+_SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str}
+_DYNAMIC = (object, typing.Any, dict, list, tuple)
+
+
+@functools.cache
+def _kind(hint):
+    """The kind of an annotation (see the module docstring)."""
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if hint in _DYNAMIC:
+        return _Dynamic()
+    if hint in _SCALARS:
+        return _SCALARS[hint]()
+    if hint is np.ndarray:
+        return _Array(1)
+    if origin is typing.Annotated and args[0] is np.ndarray:
+        dims = [a.n for a in args[1:] if isinstance(a, NDim)]
+        if len(dims) == 1:
+            return _Array(dims[0])
+    if _optional_of(hint) is not None:
+        return _Optional(_kind(_optional_of(hint)))
+    if origin is tuple and len(args) == 2 and args[1] is Ellipsis:
+        return _Sequence(_kind(args[0]))
+    if origin is dict and len(args) == 2 and args[0] is str:
+        return _Mapping(_kind(args[1]))
+    if _is_record(hint):
+        return _RecordKind(hint)
+    detail = "; a record holds tuple[X, ...], not list[X]" if origin is list else ""
+    raise TypeError(f"no JSON form for the annotation {hint!r}{detail}")
+
+
+# --- the public faces --------------------------------------------------------
+
+def _encoding_of(hint, encoding):
+    """`encoding` if given, else a record class's own, else :data:`PLAIN`."""
+    if encoding is not None:
+        if not isinstance(encoding, Encoding):
+            raise TypeError(f"encoding must be LOSSLESS or PLAIN; got {encoding!r}")
+        return encoding
+    if isinstance(hint, type) and issubclass(hint, Record):
+        return hint.record_encoding
+    return PLAIN
+
+
+def to_json(value, hint=None, *, encoding=None):
+    """Return `value` as JSON data: dicts, lists, numbers, strings, bools and None.
+
+    Parameters
+    ----------
+    value : object
+        Of the annotation `hint`.
+    hint : type, optional
+        Its annotation (see the module docstring). Default: the type of
+        `value`, a record.
+    encoding : Encoding, optional
+        :data:`LOSSLESS` or :data:`PLAIN`. Default: the record class's own
+        (``hint.record_encoding``), else :data:`PLAIN`.
+
+    Returns
+    -------
+    object
+        Ready for ``json.dumps(..., allow_nan=False)``.
+
+    Raises
+    ------
+    TypeError
+        For a value that is not of its annotation, naming where it is, or
+        an annotation without a JSON form.
+    ValueError
+        For keys that collide as strings or that are the lossless form's tags.
+
+    See Also
+    --------
+    from_json : The inverse.
+    Record.to_dict : A record's document (with its format tag).
+
+    Examples
+    --------
+    >>> import math
+    >>> to_json([1.0, math.inf], tuple[float, ...])
+    [1.0, None]
+    >>> to_json([1.0, math.inf], tuple[float, ...], encoding=LOSSLESS)
+    [1.0, {'__float__': 'inf'}]
+    """
+    hint = type(value) if hint is None else hint
+    return _kind(hint).encode(value, _encoding_of(hint, encoding), "")
+
+
+def from_json(data, hint, *, encoding=None, path="data"):
+    """Return the value of the annotation `hint` that :func:`to_json` gave `data` for.
+
+    Parameters
+    ----------
+    data : object
+        Parsed JSON.
+    hint : type
+        Its annotation.
+    encoding : Encoding, optional
+        As for :func:`to_json`. The plain encoding reads null as NaN.
+    path : str
+        Name of `data` in the messages.
+
+    Returns
+    -------
+    object
+        Frozen as a record field of the annotation holds it.
+
+    Raises
+    ------
+    ValueError
+        For data that do not have the form of the annotation, naming where.
+
+    See Also
+    --------
+    to_json : The inverse.
+
+    Examples
+    --------
+    >>> from_json([1.0, None], tuple[float, ...])
+    (1.0, nan)
+    """
+    return _kind(hint).decode(data, _encoding_of(hint, encoding), path)
+
+
+def to_json_ready(value):
+    """Return any nested value in the lossless JSON form (``to_json(value, object, LOSSLESS)``).
+
+    Parameters
+    ----------
+    value : object
+        Nested dicts (str keys), lists, tuples, arrays, bools, ints, floats,
+        strings and None.
+
+    Returns
+    -------
+    object
+        Arrays and non-finite floats tagged; :func:`from_json_ready` inverts it.
+
+    See Also
+    --------
+    to_json : The same for any annotation and either encoding.
+    """
+    return to_json(value, object, encoding=LOSSLESS)
+
+
+def from_json_ready(data):
+    """Return the value of :func:`to_json_ready`'s form (frozen: read-only dicts, tuples).
+
+    Parameters
+    ----------
+    data : object
+        Parsed JSON of the lossless form.
+
+    Returns
+    -------
+    object
+
+    See Also
+    --------
+    from_json : The same for any annotation and either encoding.
+    """
+    return from_json(data, object, encoding=LOSSLESS)
+
+
+def json_schema(hint):
+    """Return the JSON schema of an annotation's plain form (see the module docstring).
+
+    Parameters
+    ----------
+    hint : type
+        ``float``, ``int``, ``bool``, ``str``, ``numpy.ndarray``,
+        :data:`Matrix`, ``tuple[X, ...]``, ``dict[str, X]``, ``object`` or
+        a record class.
+
+    Returns
+    -------
+    str, list or dict
+        ``"number"``, ``"int"``, ``"bool"``, ``"str"``, ``"any"``; ``[X]`` a
+        list of X; a dict of required keys (``"key?"``: optional), or
+        ``{"*": X}``.
+
+    Raises
+    ------
+    TypeError
+        For an annotation without a JSON form.
+
+    See Also
+    --------
+    validate : Checks data against a schema.
+
+    Examples
+    --------
+    >>> json_schema(dict[str, tuple[int, ...]])
+    {'*': ['int']}
+    """
+    return _kind(hint).schema()
+
+
+def validate(data, schema, path="", *, strict=False):
+    """Check JSON data against a schema of :func:`json_schema`'s form.
+
+    Parameters
+    ----------
+    data : object
+        Parsed JSON.
+    schema : str, list or dict
+        ``"number"`` (a finite number or null), ``"int"``, ``"bool"``,
+        ``"str"``, ``"any"``; ``[X]``; ``{"*": X}`` (nonempty, every value
+        an X); a dict of required keys, ``"key?"`` for an optional one.
+    path : str
+        Name of `data` in the messages.
+    strict : bool
+        Also report keys that an object's schema does not name (default:
+        extra keys are allowed).
+
+    Returns
+    -------
+    list of str
+        One message per violation (empty: valid).
+
+    See Also
+    --------
+    json_schema : The schema of an annotation.
+
+    Examples
+    --------
+    >>> validate({"n": 2.5}, {"n": "int"}, "doc")
+    ['doc.n: expected an integer; got float']
+    """
+    strict = as_flag(strict, "strict")  # "no" would be a True
+    if isinstance(schema, str):
+        return _validate_scalar(data, schema, path)
+    if isinstance(schema, list):
+        if not isinstance(data, list):
+            return [f"{path}: expected a list; got {_name(data)}"]
+        errors = []
+        for i, item in enumerate(data):
+            errors += validate(item, schema[0], f"{path}[{i}]", strict=strict)
+            if len(errors) > _MAX_LIST_ERRORS:
+                break
+        return errors
+    if not isinstance(data, dict):
+        return [f"{path}: expected an object; got {_name(data)}"]
+    if "*" in schema:
+        errors = [] if data else [f"{path}: expected a nonempty object"]
+        for key, value in data.items():
+            errors += validate(value, schema["*"], f"{path}.{key}", strict=strict)
+        return errors
+    return _validate_object(data, schema, path, strict)
+
+
+def _validate_scalar(data, schema, path):
+    if schema == ANY:
+        return []
+    if schema == NUMBER:
+        if isinstance(data, float) and not math.isfinite(data):  # written null: JSON has none
+            return [f"{path}: expected a number or null (JSON has no NaN or Infinity); "
+                    f"got {data!r}"]
+        ok = data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
+        expected = "a number"
+    elif schema == INT:
+        ok = isinstance(data, int) and not isinstance(data, bool)
+        expected = "an integer"
+    elif schema == BOOL:
+        ok, expected = isinstance(data, bool), "true or false"
+    elif schema == STR:
+        ok, expected = isinstance(data, str), "a string"
+    else:
+        raise ValueError(f"unknown schema {schema!r}")
+    return [] if ok else [f"{path}: expected {expected}; got {_name(data)}"]
+
+
+def _validate_object(data, schema, path, strict):
+    errors, named = [], set()
+    for key, sub in schema.items():
+        name = key[:-1] if key.endswith("?") else key
+        named.add(name)
+        if name in data:
+            errors += validate(data[name], sub, f"{path}.{name}", strict=strict)
+        elif name == key:
+            errors.append(f"{path}: missing key {name!r}")
+    if strict:
+        errors += [f"{path}: unexpected key {key!r}" for key in data if key not in named]
+    return errors
+
+
+# --- files -------------------------------------------------------------------
+
+def check_format(data, tag, what):
+    """Refuse `data` unless it is a mapping with ``data["format"] == tag``.
+
+    Parameters
+    ----------
+    data : object
+        A document read back.
+    tag : str
+        The format tag its writer puts in it.
+    what : str
+        The record's class name, for the message.
+
+    Raises
+    ------
+    ValueError
+        For data of another format, or no mapping.
+    """
+    found = data.get("format") if isinstance(data, Mapping) else _name(data)
+    if not isinstance(data, Mapping) or found != tag:
+        raise ValueError(f"data must be a dict of format {tag!r} (from {what}.to_dict); "
+                         f"got {found!r}")
+
+
+def save_json(path, document, indent=None):
+    """Write `document` as strict JSON (no NaN) to `path`, whole or not at all.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+    document : object
+        JSON data (:func:`to_json`).
+    indent : int, optional
+        Indentation (default: one line).
+
+    Raises
+    ------
+    TypeError
+        If `path` is not a path.
+    ValueError
+        If `path` is a folder or its folder does not exist.
+    """
+    write_atomic(as_path(path, "path"), json.dumps(document, allow_nan=False, indent=indent))
+
+
+def load_json(path):
+    """Read the JSON document in `path`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+
+    Returns
+    -------
+    object
+
+    Raises
+    ------
+    ValueError
+        Naming `path` if it cannot be read or is not JSON.
+    """
+    path = as_path(path, "path")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ValueError(f"path {str(path)!r} cannot be read: "
+                         f"{getattr(exc, 'strerror', None) or exc}") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"path {str(path)!r} is not JSON: {exc}") from None
+
+
+# --- the record base ---------------------------------------------------------
+
+def _freeze_fields(record):
+    """Store every field of `record` in its frozen form (by its annotation)."""
+    for name, kind in _field_kinds(type(record)).items():
+        object.__setattr__(record, name, kind.freeze(getattr(record, name), name))
+
+
+def _then_freeze(own):
+    """A ``__post_init__`` that runs the class's own, then freezes the fields."""
+    @functools.wraps(own)
+    def __post_init__(self):
+        own(self)
+        _freeze_fields(self)
+    return __post_init__
+
+
+@typing.dataclass_transform(frozen_default=True, eq_default=False,
+                            field_specifiers=(dataclasses.field, not_written))
+class Record:
+    """Base of the frozen records: a subclass is made a frozen dataclass.
+
+    Declare a record by its fields' annotations; the class keywords are
+    ``format`` (a tag: the record is a file of its own, written losslessly,
+    see the module docstring) and ``kw_only`` (as for
+    :func:`dataclasses.dataclass`).
+
+    Attributes
+    ----------
+    record_format : str or None
+        The format tag of the class (None: a part of a published document).
+    record_encoding : Encoding
+        :data:`LOSSLESS` with a format tag, else :data:`PLAIN`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> class Point(Record, format="example.Point/1"):
+    ...     x: float
+    ...     samples: np.ndarray
+    >>> p = Point(1.5, [0.0, np.nan])
+    >>> p.to_dict()["samples"]["__ndarray__"]
+    [0.0, {'__float__': 'nan'}]
+    >>> Point.from_dict(p.to_dict()) == p
+    True
+    """
+
+    record_format = None
+    record_encoding = PLAIN
+
+    def __init_subclass__(cls, *, format=None, kw_only=False, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if format is not None:
+            if not isinstance(format, str) or not format:
+                raise TypeError(f"format must be a nonempty str; got {format!r}")
+            cls.record_format = format
+            cls.record_encoding = LOSSLESS
+        own = cls.__dict__.get("__post_init__")
+        if own is not None:
+            cls.__post_init__ = _then_freeze(own)
+        dataclasses.dataclass(cls, frozen=True, eq=False, kw_only=kw_only)
+
+    def __post_init__(self):
+        _freeze_fields(self)
+
+    def __eq__(self, other):
+        """Whether `other` is a record of the same class with the same lossless JSON form."""
+        if type(other) is not type(self):
+            return NotImplemented
+        return self is other or (to_json(self, encoding=LOSSLESS)
+                                 == to_json(other, encoding=LOSSLESS))
+
+    __hash__ = None  # equal by content
+
+    def to_dict(self):
+        """Return the record's JSON document (its format tag first, if it has one).
+
+        Returns
+        -------
+        dict
+            In the class's encoding (:attr:`record_encoding`).
+
+        See Also
+        --------
+        from_dict : The inverse.
+        """
+        body = to_json(self)
+        return body if self.record_format is None else {"format": self.record_format, **body}
+
+    @classmethod
+    def from_dict(cls, data):
+        """Return the record that :meth:`to_dict` gave `data` for.
+
+        Parameters
+        ----------
+        data : dict
+            From :meth:`to_dict` (or its JSON read back).
+
+        Returns
+        -------
+        Record
+
+        Raises
+        ------
+        ValueError
+            For a document of another format tag, with fields missing or
+            unknown, or a value not of its field's annotation.
+
+        See Also
+        --------
+        to_dict : The inverse.
+        """
+        if cls.record_format is not None:
+            check_format(data, cls.record_format, cls.__name__)
+            data = {k: v for k, v in data.items() if k != "format"}
+        return from_json(data, cls)
+
+    def save(self, path):
+        """Write the record's document to a JSON file, whole or not at all.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file.
+
+        Raises
+        ------
+        TypeError
+            If `path` is not a path.
+        ValueError
+            If `path` is a folder or its folder does not exist.
+
+        See Also
+        --------
+        load : The inverse.
+        """
+        path = as_path(path, "path")
+        save_json(path, self.to_dict(), indent=self.record_encoding.indent)
+
+    @classmethod
+    def load(cls, path):
+        """Read a record written by :meth:`save`.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file.
+
+        Returns
+        -------
+        Record
+
+        Raises
+        ------
+        ValueError
+            If the file cannot be read, is not JSON or not the record's document.
+
+        See Also
+        --------
+        save : The inverse.
+        """
+        return cls.from_dict(load_json(path))
