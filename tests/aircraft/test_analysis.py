@@ -10,7 +10,7 @@ from scipy.linalg import expm
 import unsteady_ss as us
 from unsteady_ss.aircraft import _analysis as analysis
 from unsteady_ss.aircraft._longitudinal import AERODYNAMICS
-from unsteady_ss.paper import _records as records
+from unsteady_ss import _record as records
 from unsteady_ss.paper import figures
 
 OMEGA = np.geomspace(0.1, 30.0, 40)

@@ -17,7 +17,7 @@ import pytest
 
 from unsteady_ss import kussner, navion
 from unsteady_ss.aircraft._units import FOOT, KNOT, POUND_FORCE, SLUG
-from unsteady_ss.paper import _records as records
+from unsteady_ss import _record as records
 from unsteady_ss.paper import gust_figures, results
 from unsteady_ss.paper.gust_plotting import (
     plot_discrete_gust,

@@ -6,7 +6,7 @@ import pytest
 import unsteady_ss as us
 from unsteady_ss.paper import experiment as ex
 from unsteady_ss.paper import identifiability as idf
-from unsteady_ss.paper import _records as records
+from unsteady_ss import _record as records
 
 AC = us.navion()
 FITS = us.fit_aerodynamics(AC)

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from unsteady_ss.paper import _records as records
+from unsteady_ss import _record as records
 
 
 @pytest.mark.parametrize("value", [float("nan"), float("inf"), -math.inf])

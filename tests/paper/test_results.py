@@ -16,7 +16,7 @@ from collections.abc import Mapping
 import numpy as np
 import pytest
 
-from unsteady_ss.paper import _records as records
+from unsteady_ss import _record as records
 from unsteady_ss.paper import figures, results
 from unsteady_ss.paper import reproduce as reproduce_module
 from unsteady_ss.paper.experiment import CASES
@@ -174,14 +174,12 @@ def test_monte_carlo_rows_are_optional_and_follow_the_schema():
 
 # --- the records and their JSON, on made-up records -------------------------
 
-@records.record
-class _Inner:
+class _Inner(records.Record):
     x: float
     label: str
 
 
-@records.record
-class _Outer:
+class _Outer(records.Record):
     values: np.ndarray
     count: int
     ratio: float

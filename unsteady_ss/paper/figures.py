@@ -1,6 +1,6 @@
 """Data behind the paper's figures and tables (computing only; see plotting).
 
-Each function returns a frozen record (:func:`unsteady_ss.paper._records.record`)
+Each function returns a frozen record (:class:`unsteady_ss._record.Record`)
 of plain arrays and numbers, read by attribute in
 :mod:`unsteady_ss.paper.plotting`; ``results.json`` and its schema are
 derived from the same records (:mod:`unsteady_ss.paper.results`).
@@ -14,6 +14,7 @@ import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
+from .._record import Record, not_written
 from .._validation import as_finite_scalar, as_int, as_positive_scalar
 from ..aero import fit_ei_term
 from ..aero import Singularity, wing_lift_indicial
@@ -36,7 +37,6 @@ from ..aircraft import compare_models
 from ..aircraft import fit_aerodynamics, longitudinal_model
 from ..aircraft import integrate_longitudinal
 from ..lti import ExponentialModel, fit_exponentials
-from ._records import not_written, record
 from .reference_data import JONES_ELLIPTIC_COEFFICIENTS, JONES_ELLIPTIC_SOURCE, jones_elliptic_wing
 
 __all__ = [
@@ -72,8 +72,7 @@ __all__ = [
 
 # --- Fig. 3 ------------------------------------------------------------------
 
-@record
-class EllipticWingCurves:
+class EllipticWingCurves(Record):
     """Indicial lift of one elliptic wing (Fig. 3), per unit steady lift.
 
     Attributes
@@ -90,8 +89,7 @@ class EllipticWingCurves:
     jones_mean_chord: np.ndarray
 
 
-@record
-class JonesDifference:
+class JonesDifference(Record):
     """Largest difference of Eq. 12 from Jones's wing, per reading of ``s``.
 
     Attributes
@@ -104,8 +102,7 @@ class JonesDifference:
     jones_mean_chord: float
 
 
-@record
-class Fig3Data:
+class Fig3Data(Record):
     """Fig. 3: Eq. 12 against R. T. Jones's elliptic wings.
 
     Attributes
@@ -128,8 +125,7 @@ class Fig3Data:
 
 # --- the constants of Eq. 15-16 and the Jones-Fehlner indicial functions ----
 
-@record
-class ErrorStats:
+class ErrorStats(Record):
     """Maximum and rms of an approximation error.
 
     Attributes
@@ -142,8 +138,7 @@ class ErrorStats:
     rms: float
 
 
-@record
-class FitErrors:
+class FitErrors(Record):
     """Errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
 
     Attributes
@@ -156,8 +151,8 @@ class FitErrors:
     downwash: ErrorStats
 
     @classmethod
-    def from_dict(cls, errors):
-        """From the dict of :func:`unsteady_ss.constants_fit_errors`.
+    def of(cls, errors):
+        """Make the record of the dict of :func:`unsteady_ss.constants_fit_errors`.
 
         Parameters
         ----------
@@ -171,8 +166,7 @@ class FitErrors:
         return cls(**{part: ErrorStats(**stats) for part, stats in errors.items()})
 
 
-@record
-class ConstantsRow:
+class ConstantsRow(Record):
     """One set of the constants a, b (Eq. 15) and f, g, h (Eq. 16), with its errors.
 
     Attributes
@@ -203,11 +197,10 @@ class ConstantsRow:
         -------
         ConstantsRow
         """
-        return cls(**constants.as_dict(), errors=FitErrors.from_dict(errors))
+        return cls(**constants.as_dict(), errors=FitErrors.of(errors))
 
 
-@record
-class FitWindow:
+class FitWindow(Record):
     """The window on which the constants are fitted and compared.
 
     Attributes
@@ -222,8 +215,7 @@ class FitWindow:
     exclude_halfwidth: float
 
 
-@record
-class ConstantsTable:
+class ConstantsTable(Record):
     """The paper's a, b, f, g, h beside ours (Eq. 15-16), with the fit errors.
 
     Attributes
@@ -246,8 +238,7 @@ class ConstantsTable:
     fitted_constants: WingTailConstants = not_written()
 
 
-@record
-class WingLiftFit:
+class WingLiftFit(Record):
     """The wing's indicial lift (Eq. 12) and its exponential fit.
 
     Attributes
@@ -266,8 +257,7 @@ class WingLiftFit:
     max_error: float
 
 
-@record
-class ConstantsCurves:
+class ConstantsCurves(Record):
     """An exact indicial function against Eq. 15 or 16 with both sets of constants.
 
     Attributes
@@ -283,8 +273,7 @@ class ConstantsCurves:
     fitted: np.ndarray
 
 
-@record
-class JonesFehlnerIndicialData:
+class JonesFehlnerIndicialData(Record):
     """Indicial functions of a wing-tail configuration against their fits.
 
     Attributes
@@ -313,8 +302,7 @@ class JonesFehlnerIndicialData:
 
 # --- Fig. 5 ------------------------------------------------------------------
 
-@record
-class TailLiftResponse:
+class TailLiftResponse(Record):
     """Tail lift in plunge per angle of attack, ``C_Lt(i omega)/alpha = A + i B``.
 
     Attributes
@@ -347,8 +335,7 @@ class TailLiftResponse:
         return self.A + 1j * self.B
 
 
-@record
-class Fig5Methods:
+class Fig5Methods(Record):
     """The tail lift in plunge by each method of Fig. 5.
 
     Attributes
@@ -374,8 +361,7 @@ class Fig5Methods:
         return tuple((f.name, getattr(self, f.name)) for f in dataclasses.fields(self))
 
 
-@record
-class StateSpaceSummary:
+class StateSpaceSummary(Record):
     """The state-space model of Eq. 17.
 
     Attributes
@@ -396,8 +382,7 @@ class StateSpaceSummary:
     max_error: float
 
 
-@record
-class ErrorVsOrder:
+class ErrorVsOrder(Record):
     """The state-space model's error against the order of its Ei-term model.
 
     Attributes
@@ -413,8 +398,7 @@ class ErrorVsOrder:
     max_error: np.ndarray
 
 
-@record
-class Fig5Data:
+class Fig5Data(Record):
     """Fig. 5: tail lift of a wing-tail combination in plunge (Eq. 17).
 
     Attributes
@@ -443,8 +427,7 @@ class Fig5Data:
 
 # --- Fig. 6 ------------------------------------------------------------------
 
-@record
-class ModeRow:
+class ModeRow(Record):
     """One mode of a longitudinal model (:class:`~unsteady_ss.Mode`).
 
     Attributes
@@ -484,8 +467,7 @@ class ModeRow:
                    mode.natural_frequency, mode.damping_ratio, mode.time_constant)
 
 
-@record
-class DcGain:
+class DcGain(Record):
     """Steady-state gains per elevator (omega -> 0).
 
     Attributes
@@ -500,8 +482,7 @@ class DcGain:
     q: float
 
 
-@record
-class ModelResponse:
+class ModelResponse(Record):
     """One model's channel in Fig. 6: frequency and impulse response, modes.
 
     Attributes
@@ -542,8 +523,7 @@ class ModelResponse:
                    DcGain(**channel.dc_gain))
 
 
-@record
-class ModelComparison:
+class ModelComparison(Record):
     """Every longitudinal model of one channel (Eq. 25-28), as plain arrays.
 
     Attributes
@@ -596,8 +576,7 @@ class ModelComparison:
                    **extra)
 
 
-@record
-class VerificationData:
+class VerificationData(Record):
     """An elevator pulse: the state-space model against Duhamel integration (Eq. 25-28).
 
     Attributes
@@ -629,7 +608,6 @@ class VerificationData:
     quasisteady_vs_exact: float
 
 
-@record
 class Fig6Data(ModelComparison):
     """Fig. 6: the Navion's pitch rate per elevator, with the pulse check.
 

@@ -1,6 +1,6 @@
 """Data behind the gust figures and ``results.json["gust"]`` (computing only).
 
-Each function returns a frozen record (:func:`unsteady_ss.paper._records.record`);
+Each function returns a frozen record (:class:`unsteady_ss._record.Record`);
 the plots are in :mod:`unsteady_ss.paper.gust_plotting`, and the JSON and
 its schema are derived from the records' fields
 (:mod:`unsteady_ss.paper.results`).
@@ -20,6 +20,7 @@ from __future__ import annotations
 import control
 import numpy as np
 
+from .._record import Record, not_written
 from .._validation import as_float_array, as_int, as_positive_scalar
 from ..aero import duhamel
 from ..aero import kussner
@@ -41,7 +42,6 @@ from ..aircraft import (
 from ..aircraft import longitudinal_model
 from .._units import FOOT
 from ..lti import fit_exponentials
-from ._records import not_written, record
 
 __all__ = [
     "DISCRETE_GUST_CHORDS",
@@ -113,8 +113,7 @@ def _gust_models(models):
     return {key: models[key] for key in _GUST_MODELS}
 
 
-@record
-class KussnerFitRow:
+class KussnerFitRow(Record):
     """One exponential fit of Küssner's function ``1 - sum a_i exp(-b_i s)``.
 
     Attributes
@@ -135,8 +134,7 @@ class KussnerFitRow:
     rms_error: float
 
 
-@record
-class KussnerFigureData:
+class KussnerFigureData(Record):
     """Küssner's function: exact, the classical approximations and fits.
 
     Attributes
@@ -193,8 +191,7 @@ def kussner_figure_data(s_max=KUSSNER_FIT_WINDOW, samples=KUSSNER_FIT_SAMPLES):
         fit_window=float(s_max), fits=tuple(fits))
 
 
-@record
-class GustChannel:
+class GustChannel(Record):
     """One output per ``w_gust``: magnitude [unit per m/s] and phase [deg].
 
     Attributes
@@ -209,8 +206,7 @@ class GustChannel:
     phase_deg: np.ndarray
 
 
-@record
-class GustBodeData:
+class GustBodeData(Record):
     """Frequency responses per ``w_gust`` of both models.
 
     Attributes
@@ -260,8 +256,7 @@ def gust_bode_data(models, omega=None):
                         nstates={k: int(m.nstates) for k, m in models.items()})
 
 
-@record
-class TurbulenceCase:
+class TurbulenceCase(Record):
     """RMS responses in one severity of Dryden turbulence.
 
     Attributes
@@ -284,8 +279,7 @@ class TurbulenceCase:
     two_way_difference: float
 
 
-@record
-class TurbulenceFigureData:
+class TurbulenceFigureData(Record):
     """Spectra, response PSDs and RMS values of the Navion in turbulence.
 
     Attributes
@@ -376,8 +370,7 @@ def turbulence_figure_data(aircraft, models, omega=None):
                                 von_karman_band=np.array(VON_KARMAN_BAND))
 
 
-@record
-class DiscreteGustData:
+class DiscreteGustData(Record):
     """Response of both models to the 14 CFR 23.333(c) discrete gust.
 
     Attributes
@@ -492,8 +485,7 @@ def discrete_gust_data(aircraft, models, kussner_fit):
         wing_duhamel_error=_wing_duhamel_error(aircraft, kussner_fit, time, gust))
 
 
-@record
-class GustResults:
+class GustResults(Record):
     """``results.json["gust"]``: the Küssner fits and the Navion gust study.
 
     Attributes

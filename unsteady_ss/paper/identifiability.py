@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._record import Record
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import navion
 from ..aircraft import fit_aerodynamics
@@ -59,7 +60,6 @@ from .experiment import (
     simulate_flight_data,
     step_sequence,
 )
-from ._records import record
 
 __all__ = [
     "DESIGN_UNITS",
@@ -121,8 +121,7 @@ _AMPLITUDE = np.radians(1.0)
 STANDARD_UNIT = 0.3
 
 
-@record
-class IdentifiabilityRow:
+class IdentifiabilityRow(Record):
     """One parameter of one case of the study.
 
     Attributes
@@ -146,8 +145,7 @@ class IdentifiabilityRow:
     mc_mean_cr_std: float
 
 
-@record
-class IdentifiabilityCase:
+class IdentifiabilityCase(Record):
     """One input and noise level.
 
     Attributes
@@ -173,8 +171,7 @@ class IdentifiabilityCase:
     rows: dict[str, IdentifiabilityRow]
 
 
-@record
-class InputDesign:
+class InputDesign(Record):
     """The Ds-optimal multistep input for ``b`` and ``h`` (:func:`design_input`).
 
     Attributes
@@ -206,8 +203,7 @@ class InputDesign:
     crb_standard: dict[str, float]
 
 
-@record
-class ManyParameterRun:
+class ManyParameterRun(Record):
     """The 12-parameter convergence run (:func:`many_parameter_run`).
 
     Attributes
@@ -237,8 +233,7 @@ class ManyParameterRun:
     max_error: float
 
 
-@record
-class UnsteadyIdentifiability:
+class UnsteadyIdentifiability(Record):
     """The whole study (``results.json["unsteady_identifiability"]``).
 
     Attributes

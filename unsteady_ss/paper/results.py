@@ -2,11 +2,11 @@
 
 The document is a :class:`Results` record. Its schema :data:`RESULTS_SCHEMA`
 and the JSON the main job writes (:func:`results_document`) are both
-derived from the records' fields and annotations
-(:mod:`unsteady_ss.paper._records`), so a field added to a figure's record
-appears in both, and a field cannot be written without being in the schema.
-Files are written atomically (:func:`unsteady_ss._files.write_atomic`):
-complete or absent.
+derived from the records' fields and annotations, in the plain encoding
+of :mod:`unsteady_ss._record` (numbers; null for a non-finite value), so a
+field added to a figure's record appears in both, and a field cannot be
+written without being in the schema. Files are written atomically
+(:func:`unsteady_ss._files.write_atomic`): complete or absent.
 """
 
 from __future__ import annotations
@@ -15,14 +15,13 @@ import cmath
 import json
 import numbers
 
-from .._files import write_atomic
+from .._record import Record, json_schema, not_written, save_json, to_json, validate
 from ..aircraft import navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics, longitudinal_model, modes_table
 from .experiment import CASES
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
 from .gust_figures import GustResults
-from ._records import json_schema, not_written, record, to_json, validate
 
 __all__ = [
     "RESULTS_SCHEMA",
@@ -48,8 +47,7 @@ __all__ = [
 RESULTS_SCHEMA_VERSION = 2
 
 
-@record
-class Table1Row:
+class Table1Row(Record):
     """One parameter of one case of Table 1.
 
     Attributes
@@ -68,8 +66,7 @@ class Table1Row:
     std_corrected: float | None = not_written(default=None)
 
 
-@record
-class Table1:
+class Table1(Record):
     """Table 1: parameter -> :class:`Table1Row` for each estimation case.
 
     Attributes
@@ -112,8 +109,7 @@ class Table1:
                       for case in CASES})
 
 
-@record
-class Table2:
+class Table2(Record):
     """Table 2: correlations of the estimates of the paper's case.
 
     Attributes
@@ -128,8 +124,7 @@ class Table2:
     correlation: tuple[tuple[float, ...], ...]
 
 
-@record
-class MonteCarloRow:
+class MonteCarloRow(Record):
     """One parameter of a Monte-Carlo study (bias against scatter).
 
     Attributes
@@ -154,8 +149,7 @@ class MonteCarloRow:
 NELSON_NAVION_MODES = {"short period": -2.51 + 2.59j, "phugoid": -0.017 + 0.213j}
 
 
-@record
-class ModeRow:
+class ModeRow(Record):
     """One oscillatory mode.
 
     Attributes
@@ -196,8 +190,7 @@ class ModeRow:
         return cls(lam.real, abs(lam.imag), abs(lam), -lam.real / abs(lam))
 
 
-@record
-class ModesComplete:
+class ModesComplete(Record):
     """Short period and phugoid of the complete Navion, per aerodynamics option.
 
     Attributes
@@ -244,8 +237,7 @@ def modes_complete(aircraft=None, *, fits=None):
                          {k: ModeRow.of(v) for k, v in NELSON_NAVION_MODES.items()})
 
 
-@record(kw_only=True)
-class Results:
+class Results(Record, kw_only=True):
     """The whole of ``results.json``.
 
     Attributes
@@ -380,5 +372,5 @@ def write_results(path, results):
         The document written (see :func:`results_document`).
     """
     document = results_document(results)
-    write_atomic(path, json.dumps(document, indent=1, allow_nan=False))
+    save_json(path, document, indent=Results.record_encoding.indent)
     return document
