@@ -158,7 +158,7 @@ def test_unobservable_parameter_is_reported_not_estimated():
     res = output_error(builder, {**START, "dummy": 1.0}, data, check_identifiability=False)
     assert not res.success
     assert "singular" in res.message and "dummy" in res.message
-    assert res.extra["identifiability"]["combinations"] == ["+1 d[dummy]"]
+    assert list(res.extra["identifiability"]["combinations"]) == ["+1 d[dummy]"]  # a tuple
 
 
 def test_diverging_start_is_never_a_silent_wrong_answer():

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from unsteady_ss import FlightData, OutputErrorResult, output_error, read_flight_data
-from unsteady_ss.identification._json_ready import from_json_ready, save_json, to_json_ready
+from unsteady_ss._record import from_json_ready, save_json, to_json_ready
 from unsteady_ss.identification._parameters import parse_bounds
 
 T = np.arange(50) * 0.1
@@ -79,7 +79,16 @@ def test_saving_to_a_folder_is_named(tmp_path):
     with pytest.raises(ValueError, match="is a folder; give a file name"):
         save_json(tmp_path, {"a": 1})
     with pytest.raises(ValueError, match="is a folder"):
-        OutputErrorResult(*[None] * 16).save(tmp_path)
+        _small_result().save(tmp_path)
+
+
+def _small_result():
+    """A made-up result of one parameter (its fields, not an estimate)."""
+    return OutputErrorResult(
+        params={"a": -1.0}, std={"a": 0.1}, std_corrected=None, corr=[[1.0]], cov=[[0.01]],
+        names=["a"], noise_cov={"y": 1.0}, residuals=[{"y": np.zeros(3)}],
+        fitted=[{"y": np.zeros(3)}], initial_states=None, biases=None, cost_history=[0.0],
+        iterations=0, simulations=1, success=True, message="")
 
 
 @pytest.mark.parametrize("name", ["ftol", "xtol"])

@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from collections.abc import Mapping
 from dataclasses import fields
 
 import numpy as np
@@ -20,11 +21,11 @@ def _same(a, b, where="result"):
     if isinstance(a, np.ndarray):
         assert a.dtype == b.dtype and a.shape == b.shape, where
         assert np.array_equal(a, b, equal_nan=True), where
-    elif isinstance(a, dict):
+    elif isinstance(a, Mapping):  # a record's read-only dict
         assert list(a) == list(b), where
         for k in a:
             _same(a[k], b[k], f"{where}[{k!r}]")
-    elif isinstance(a, list):
+    elif isinstance(a, (list, tuple)):  # a record holds tuples
         assert len(a) == len(b), where
         for i, (x, y) in enumerate(zip(a, b, strict=True)):
             _same(x, y, f"{where}[{i}]")
@@ -75,7 +76,7 @@ def test_result_to_pandas(results):
     res = results[0]
     frame = res.to_pandas()
     assert isinstance(frame, pandas.DataFrame)
-    assert list(frame.index) == res.names
+    assert list(frame.index) == list(res.names)
     assert frame.loc["m_q", "estimate"] == res.params["m_q"]
     assert frame.loc["state_bias[q] of manoeuvre 1", "std"] == \
         res.std["state_bias[q] of manoeuvre 1"]
@@ -86,7 +87,7 @@ def test_result_history_holds_vector_cost_and_step(results):
     res = results[0]
     hist = res.history
     assert len(hist) == res.iterations + 1 == len(res.cost_history)
-    assert [h["cost"] for h in hist] == res.cost_history
+    assert [h["cost"] for h in hist] == list(res.cost_history)
     assert hist[0]["step"] is None and hist[0]["params"]["m_q"] == sp.START["m_q"]
     for before, after in zip(hist, hist[1:]):
         for k, v in after["step"].items():

@@ -59,7 +59,7 @@ def test_state_bias_recovers_the_short_period_model_to_1e6():
     res = output_error(short_period, START, _data(), state_bias=True)
     assert res.success, res.message
     truth = {**TRUE, "state_bias[alpha]": Z0, "state_bias[q]": M0}
-    assert res.names == list(truth)
+    assert res.names == tuple(truth)
     for k, v in truth.items():
         assert res.params[k] == pytest.approx(v, rel=1e-6, abs=1e-9), k
     assert res.state_biases == {"alpha": pytest.approx(Z0, abs=1e-9),

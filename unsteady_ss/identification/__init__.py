@@ -13,14 +13,19 @@ _evaluator    the model at a vector: builder calls, responses, sensitivities
 _gauss_newton the likelihood, the damped Gauss-Newton step, the convergence test
 _statistics   Cramér-Rao bounds, colored-residual correction, checks of the result
 _result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas)
-_json_ready   the strict-JSON form of nested records (arrays, NaN tagged)
+
+:class:`FlightData` and :class:`OutputErrorResult` are records of the core
+codec (:mod:`unsteady_ss._record`), saved in its lossless encoding.
+``check_format``, ``load_json``, ``save_json``, ``to_json_ready`` and
+``from_json_ready`` are that codec's, named here for the Monte-Carlo
+result of the paper layer, which is not yet a record.
 """
 
 from ._estimator import output_error
 from ._flight_data import FlightData
 from ._flight_files import read_flight_data
 from ._result import OutputErrorResult
-from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
+from .._record import check_format, from_json_ready, load_json, save_json, to_json_ready
 from ._statistics import covariance
 
 __all__ = [

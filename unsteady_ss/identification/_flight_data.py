@@ -15,13 +15,13 @@ holds its first sample.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import MISSING, dataclass, fields
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
-from ._json_ready import check_format, from_json_ready, to_json_ready
+from .._optional import optional_module
+from .._record import Record
 from ._parameters import as_names
 from .._validation import (
     as_finite_scalar,
@@ -33,7 +33,8 @@ from .._validation import (
 
 __all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT"]
 
-#: Format tag of :meth:`FlightData.to_dict`, checked by :meth:`FlightData.from_dict`.
+#: Format tag of :meth:`FlightData.to_dict` (the lossless JSON of the record),
+#: checked by :meth:`FlightData.from_dict`.
 FLIGHT_DATA_FORMAT = "unsteady_ss.FlightData/1"
 
 #: Finest refinement of the sample grid for input delays: each delay must be
@@ -49,8 +50,7 @@ MAX_DELAY_REFINEMENT = 100
 DELAY_GRID_RTOL = 1e-9
 
 
-@dataclass(frozen=True, eq=False)
-class FlightData:
+class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     """One manoeuvre: sampled inputs and measured outputs.
 
     Parameters
@@ -79,14 +79,18 @@ class FlightData:
     Notes
     -----
     The record keeps its own read-only copies (arrays and mappings): the
-    data that were checked stay the data that are used.
+    data that were checked stay the data that are used. It is a
+    :class:`~unsteady_ss._record.Record`: :meth:`to_dict` / :meth:`from_dict`
+    and :meth:`save` / :meth:`load` give it a lossless JSON form (every
+    sample bit for bit), and two records are equal when every sample,
+    the initial state and the delays are.
     """
 
     time: np.ndarray
-    inputs: dict
-    outputs: dict
-    initial_state: object = None
-    input_delays: object = None
+    inputs: dict[str, np.ndarray]
+    outputs: dict[str, np.ndarray]
+    initial_state: object | None = None
+    input_delays: dict[str, float] | None = None
 
     def __post_init__(self):
         t = as_sorted_times(self.time, "time", min_length=3)
@@ -95,9 +99,7 @@ class FlightData:
             raise ValueError(
                 f"time must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the mean "
                 f"spacing; a gap in the data?): spacing from {h.min()!r} to {h.max()!r}")
-        t = t.copy()
-        t.flags.writeable = False
-        object.__setattr__(self, "time", t)
+        object.__setattr__(self, "time", t)  # then frozen (copied, read-only) by Record
         for what in ("inputs", "outputs"):
             mapping = getattr(self, what)
             if not isinstance(mapping, Mapping) or not mapping:
@@ -110,65 +112,12 @@ class FlightData:
                 if arr.shape != t.shape:
                     raise ValueError(f"{what}[{name!r}] must have the length of time {t.size}; "
                                      f"got {arr.size}")
-                arr = arr.copy()  # the record's own, read-only: checked data stay checked
-                arr.flags.writeable = False
                 clean[name] = arr
             object.__setattr__(self, what, ReadOnlyDict(clean))
         object.__setattr__(self, "initial_state", _initial_state(self.initial_state))
         delays = _input_delays(self.input_delays, self.inputs)
         object.__setattr__(self, "input_delays", delays)
         object.__setattr__(self, "_refinement", _refinement(delays, self.dt))
-
-    def __eq__(self, other):
-        """Whether `other` is a record of exactly the same samples, initial state and delays.
-
-        Compared in the JSON form (:meth:`to_dict`), so that a record and
-        the one :meth:`from_dict` rebuilds from it are equal (the identity
-        comparison said they differ).
-        """
-        if not isinstance(other, FlightData):
-            return NotImplemented
-        return self is other or self.to_dict() == other.to_dict()
-
-    __hash__ = None  # equal by content, and its arrays and dicts are compared by value
-
-    def to_dict(self):
-        """A JSON-ready dict of the record (:mod:`~unsteady_ss.identification._json_ready`).
-
-        Returns
-        -------
-        dict
-            :meth:`from_dict` rebuilds an equal record from it.
-        """
-        def plain(value):
-            return dict(value) if isinstance(value, ReadOnlyDict) else value
-
-        return {"format": FLIGHT_DATA_FORMAT, **{
-            k: to_json_ready(plain(getattr(self, k)))
-            for k in ("time", "inputs", "outputs", "initial_state", "input_delays")}}
-
-    @classmethod
-    def from_dict(cls, data):
-        """The record :meth:`to_dict` gave `data` for.
-
-        Parameters
-        ----------
-        data : dict
-            From :meth:`to_dict` (or its JSON read back).
-
-        Returns
-        -------
-        FlightData
-        """
-        check_format(data, FLIGHT_DATA_FORMAT, cls.__name__)
-        names = {f.name for f in fields(cls)}
-        required = {f.name for f in fields(cls) if f.default is MISSING}
-        given = set(data) - {"format"}
-        if not required <= given <= names:
-            raise ValueError(f"data must have the fields {sorted(required)} (and may have "
-                             f"{sorted(names - required)}); missing {sorted(required - given)}, "
-                             f"unknown {sorted(given - names)}")
-        return cls(**{k: from_json_ready(data[k]) for k in given})
 
     @property
     def refinement(self):
@@ -256,6 +205,28 @@ class FlightData:
         """Sample interval [s]."""
         return float(self.time[1] - self.time[0])
 
+    def to_pandas(self):
+        """Return the samples as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by :attr:`time` [s] (``"time"``); the columns are the pairs
+            ``("input", name)`` and ``("output", name)``, inputs first (a
+            signal may be both an input and an output).
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed.
+        """
+        pandas = optional_module("pandas")
+        columns = {("input", k): v for k, v in self.inputs.items()}
+        columns.update({("output", k): v for k, v in self.outputs.items()})
+        frame = pandas.DataFrame(columns, index=pandas.Index(self.time, name="time"))
+        frame.columns.names = ["kind", "signal"]
+        return frame
+
 
 def _input_delays(value, inputs):
     """None or a read-only ``{input: delay [s]}``, each named input known, delays >= 0."""
@@ -296,7 +267,7 @@ def _refinement(delays, dt):
 
 
 def _initial_state(value):
-    """None, a read-only ``{name: float}`` or a read-only 1-D float array."""
+    """None, a read-only ``{name: float}`` or a 1-D float array (frozen by Record)."""
     if value is None:
         return None
     if isinstance(value, Mapping):
@@ -306,6 +277,4 @@ def _initial_state(value):
                 raise TypeError(f"initial_state must be keyed by state names (str); got {name!r}")
             clean[name] = as_finite_scalar(x, f"initial_state[{name!r}]")
         return ReadOnlyDict(clean)
-    arr = as_float_array(value, "initial_state", ndim=1).copy()
-    arr.flags.writeable = False
-    return arr
+    return as_float_array(value, "initial_state", ndim=1)

@@ -1,57 +1,57 @@
-"""The result of the output-error estimator, and its JSON form.
+"""The result of the output-error estimator, a record that saves itself losslessly.
 
-:meth:`OutputErrorResult.to_dict` gives a JSON-ready dict (arrays as tagged
-nested lists, non-finite floats as tagged strings, so that strict JSON
-holds them; :mod:`~unsteady_ss.identification._json_ready`) from which
-:meth:`OutputErrorResult.from_dict` rebuilds an equal
-result, every field with its type (ndarray, dict, list, float, int, bool,
-str, None); :meth:`~OutputErrorResult.save` and
-:meth:`~OutputErrorResult.load` do the same through a file.
+:class:`OutputErrorResult` is a :class:`~unsteady_ss._record.Record` with a
+format tag: :meth:`~OutputErrorResult.to_dict` gives its lossless JSON
+(arrays with dtype and shape, non-finite floats tagged, so that strict
+JSON holds them), from which :meth:`~OutputErrorResult.from_dict` rebuilds
+an equal result, every field with its type;
+:meth:`~OutputErrorResult.save` and :meth:`~OutputErrorResult.load` do the
+same through a file.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import field
 
 import numpy as np
 
 from .._optional import optional_module
-from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
+from .._record import Matrix, Record
 
 __all__ = ["OutputErrorResult", "RESULT_FORMAT"]
 
 #: Format tag of the saved JSON, checked on loading.
 RESULT_FORMAT = "unsteady_ss.OutputErrorResult/1"
 
-@dataclass(frozen=True, eq=False)  # __eq__ below; __hash__ = None stays
-class OutputErrorResult:
+
+class OutputErrorResult(Record, format=RESULT_FORMAT):
     """Result of :func:`output_error`.
 
     Attributes
     ----------
-    params : dict
+    params : mapping of str to float
         Estimates by name.
-    std : dict
+    std : mapping of str to float
         Cramér-Rao standard deviations by name.
-    std_corrected : dict or None
+    std_corrected : mapping of str to float, or None
         Standard deviations with the colored-residual correction.
-    corr : ndarray
+    corr : ndarray, shape (n, n)
         Correlation matrix of the estimates (order of `names`).
-    cov : ndarray
+    cov : ndarray, shape (n, n)
         Their covariance ``M^-1``.
-    names : list of str
+    names : tuple of str
         Parameter order.
-    noise_cov : dict
+    noise_cov : mapping of str to float
         Estimated noise variance of each output.
-    residuals : list of dict
+    residuals : tuple of mapping of str to ndarray
         Per manoeuvre, ``{output: z - y}``.
-    fitted : list of dict
+    fitted : tuple of mapping of str to ndarray
         Per manoeuvre, ``{output: y(theta_hat)}``.
-    initial_states : list of ndarray or None
+    initial_states : tuple of ndarray, or None
         Estimated initial states per manoeuvre.
-    biases : list of dict or None
+    biases : tuple of mapping of str to float, or None
         Estimated output biases per manoeuvre.
-    cost_history : list of float
+    cost_history : tuple of float
         Negative log-likelihood after each accepted iteration.
     iterations : int
         Gauss-Newton steps taken (``len(history) - 1``).
@@ -61,17 +61,17 @@ class OutputErrorResult:
         Whether the estimate converged and passed the checks of the result.
     message : str
         Why the iteration stopped, or which check failed.
-    extra : dict
+    extra : mapping
         ``"signal_to_noise"`` (output -> fitted RMS over noise std),
         ``"outliers"`` (output -> samples beyond 6 std), ``"builds"`` (calls
         of the builder), ``"affine_model"`` (whether the matrices were
         confirmed affine in the parameters), ``"warnings"`` and
         ``"identifiability"`` (at the start: ``condition``, ``rank``,
         ``size`` and the unidentified ``combinations``).
-    state_biases : dict or list of dict or None
+    state_biases : mapping, tuple of mapping, or None
         Estimated constants of the state equations ``{state: value}``
-        (shared), a list of such dicts (one per manoeuvre), or None.
-    history : list of dict
+        (shared), a tuple of such mappings (one per manoeuvre), or None.
+    history : tuple of mapping
         One entry per iteration, the start first: ``"params"`` (the whole
         vector by label), ``"cost"``, ``"step"`` (the accepted step by
         label; None at the start) and ``"damping"`` (of that step).
@@ -83,105 +83,35 @@ class OutputErrorResult:
     ``"state_bias[<state>]"``, ``"... of manoeuvre <j>"`` when estimated per
     manoeuvre); initial states and output biases are in ``initial_states``
     and ``biases``.
+
+    The result is frozen all the way down: mappings are read-only
+    (:class:`~unsteady_ss._frozen.ReadOnlyDict`; ``dict(m)`` is an editable
+    copy), sequences are tuples and arrays are read-only. Two results are
+    equal when every field is, bit for bit (NaN equal to NaN).
     """
 
-    params: dict
-    std: dict
-    std_corrected: dict | None
-    corr: np.ndarray
-    cov: np.ndarray
-    names: list
-    noise_cov: dict
-    residuals: list
-    fitted: list
-    initial_states: list | None
-    biases: list | None
-    cost_history: list
+    params: dict[str, float]
+    std: dict[str, float]
+    std_corrected: dict[str, float] | None
+    corr: Matrix
+    cov: Matrix
+    names: tuple[str, ...]
+    noise_cov: dict[str, float]
+    residuals: tuple[dict[str, np.ndarray], ...]
+    fitted: tuple[dict[str, np.ndarray], ...]
+    initial_states: tuple[np.ndarray, ...] | None
+    biases: tuple[dict[str, float], ...] | None
+    cost_history: tuple[float, ...]
     iterations: int
     simulations: int
     success: bool
     message: str
     extra: dict = field(default_factory=dict)
-    state_biases: dict | list | None = None
-    history: list = field(default_factory=list)
-
-    def __eq__(self, other):
-        """Whether `other` is a result with exactly the same fields (NaN equal to NaN).
-
-        Fields are compared in their JSON form (:meth:`to_dict`): arrays by
-        dtype, shape and values, so a result and the one :meth:`load` reads
-        back compare equal (the generated comparison raised numpy's
-        "truth value of an array is ambiguous").
-        """
-        if not isinstance(other, OutputErrorResult):
-            return NotImplemented
-        return self.to_dict() == other.to_dict()
-
-    __hash__ = None  # mutable fields (dicts, arrays): not hashable
-
-    def to_dict(self):
-        """A JSON-ready dict of every field (:func:`to_json_ready`), with a format tag.
-
-        Returns
-        -------
-        dict
-        """
-        body = {f.name: to_json_ready(getattr(self, f.name)) for f in fields(self)}
-        return {"format": RESULT_FORMAT, **body}
-
-    @classmethod
-    def from_dict(cls, data):
-        """The result that :meth:`to_dict` gave `data` for.
-
-        Parameters
-        ----------
-        data : dict
-            From :meth:`to_dict` (or its JSON read back).
-
-        Returns
-        -------
-        OutputErrorResult
-
-        Raises
-        ------
-        ValueError
-            For a dict of another format, or with fields missing or unknown.
-        """
-        check_format(data, RESULT_FORMAT, cls.__name__)
-        names = {f.name for f in fields(cls)}
-        given = set(data) - {"format"}
-        if given != names:
-            raise ValueError(f"data must have the fields {sorted(names)}; missing "
-                             f"{sorted(names - given)}, unknown {sorted(given - names)}")
-        return cls(**{k: from_json_ready(data[k]) for k in names})
-
-    def save(self, path):
-        """Write the result to a JSON file (whole or not at all).
-
-        Parameters
-        ----------
-        path : path-like
-            The file.
-        """
-        save_json(path, self.to_dict())
-
-    @classmethod
-    def load(cls, path):
-        """Read a result written by :meth:`save`.
-
-        Parameters
-        ----------
-        path : path-like
-            The file.
-
-        Returns
-        -------
-        OutputErrorResult
-        """
-        return cls.from_dict(load_json(path))
+    state_biases: object | None = None
+    history: tuple[dict, ...] = ()
 
     def to_pandas(self):
-        """The estimates as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
+        """Return the estimates as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
 
         Returns
         -------

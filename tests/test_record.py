@@ -1,0 +1,298 @@
+"""The record base and its JSON codec (unsteady_ss._record), on made-up records.
+
+The reference for every JSON form below is the format as the module
+docstring defines it (written out here by hand, not produced by the code
+under test); the round trips are checked bit for bit by the bytes of the
+floats (``ndarray.tobytes``), which the float's ``repr`` in JSON preserves
+exactly (Python's shortest round-tripping repr, IEEE 754 binary64).
+"""
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from unsteady_ss import _record as rec
+from unsteady_ss._frozen import ReadOnlyDict
+
+NAN, INF = math.nan, math.inf
+
+
+class Inner(rec.Record):
+    x: float
+    label: str
+
+
+class Outer(rec.Record, format="test.Outer/1"):
+    values: np.ndarray
+    table: rec.Matrix
+    count: int
+    flag: bool
+    items: tuple[Inner, ...]
+    by_name: dict[str, Inner]
+    note: str | None = None
+    anything: object = None
+    cache: object = rec.not_written(default=None)
+
+
+class Part(rec.Record):
+    """The same fields without a format tag: the plain encoding."""
+
+    values: np.ndarray
+    items: tuple[Inner, ...]
+    note: str | None = None
+
+
+def _outer(**changes):
+    fields = dict(values=[1.0, -0.0, 5e-324, NAN, INF, -INF], table=[[1.0, 2.0], [3.0, NAN]],
+                  count=np.int64(3), flag=np.bool_(True), items=[Inner(0.1, "a")],
+                  by_name={"b": Inner(-INF, "b")}, anything={"k": [1, 2.5, None, "s", False]})
+    return Outer(**{**fields, **changes})
+
+
+def _same_bits(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+# --- each annotation kind, both ways, in both encodings ----------------------
+
+KINDS = [
+    # (annotation, value, lossless JSON, plain JSON, value read back from the plain JSON)
+    (float, 1.5, 1.5, 1.5, 1.5),
+    (float, NAN, {"__float__": "nan"}, None, NAN),
+    (float, -INF, {"__float__": "-inf"}, None, NAN),  # plain: null reads back as NaN
+    (int, 7, 7, 7, 7),
+    (bool, True, True, True, True),
+    (str, "é", "é", "é", "é"),
+    (np.ndarray, [1.0, INF], {"__ndarray__": [1.0, {"__float__": "inf"}], "dtype": "<f8",
+                              "shape": [2]}, [1.0, None], [1.0, NAN]),
+    (rec.Matrix, [[1.0], [NAN]], {"__ndarray__": [[1.0], [{"__float__": "nan"}]],
+                                  "dtype": "<f8", "shape": [2, 1]}, [[1.0], [None]],
+     [[1.0], [NAN]]),
+    (tuple[int, ...], [1, 2], [1, 2], [1, 2], (1, 2)),
+    (dict[str, float], {"a": NAN}, {"a": {"__float__": "nan"}}, {"a": None}, {"a": NAN}),
+    (float | None, None, None, None, None),
+    (Inner, Inner(2.0, "p"), {"x": 2.0, "label": "p"}, {"x": 2.0, "label": "p"},
+     Inner(2.0, "p")),
+    (object, {"a": (1, 2.5, NAN, None, "s", True)},
+     {"a": [1, 2.5, {"__float__": "nan"}, None, "s", True]},
+     {"a": [1, 2.5, None, None, "s", True]}, {"a": (1, 2.5, None, None, "s", True)}),
+]
+
+
+def _equal(a, b):
+    """Equal values (arrays and floats bit for bit, NaN equal to NaN; mappings, tuples by item)."""
+    if isinstance(b, np.ndarray):
+        return not b.flags.writeable and _same_bits(np.asarray(a, dtype=float), b)
+    if isinstance(a, (dict, ReadOnlyDict)):
+        return isinstance(b, ReadOnlyDict) and list(a) == list(b) and all(
+            _equal(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)):  # a record holds tuples
+        return isinstance(b, tuple) and len(a) == len(b) and all(map(_equal, a, b))
+    if isinstance(a, float):
+        return type(b) is float and _same_bits(a, b)
+    return type(a) is type(b) and a == b
+
+
+@pytest.mark.parametrize("hint, value, lossless, plain, from_plain", KINDS,
+                         ids=[repr(k[0]) for k in KINDS])
+def test_each_annotation_kind_has_its_json_in_both_encodings_and_reads_back(
+        hint, value, lossless, plain, from_plain):
+    assert json.dumps(rec.to_json(value, hint, encoding=rec.LOSSLESS), allow_nan=False) \
+        == json.dumps(lossless, allow_nan=False)
+    assert json.dumps(rec.to_json(value, hint, encoding=rec.PLAIN), allow_nan=False) \
+        == json.dumps(plain, allow_nan=False)
+    # lossless: the value itself, frozen; plain: NaN for every non-finite number
+    assert _equal(value, rec.from_json(lossless, hint, encoding=rec.LOSSLESS))
+    assert _equal(from_plain, rec.from_json(plain, hint, encoding=rec.PLAIN))
+
+
+def test_the_schema_of_each_kind_is_the_plain_json_it_describes():
+    for hint, value, _, plain, _ in KINDS:
+        if hint != float | None:
+            assert rec.validate(plain, rec.json_schema(hint), "x", strict=True) == [], hint
+    assert rec.json_schema(Part) == {"values": ["number"], "items": [{"x": "number",
+                                                                       "label": "str"}],
+                                     "note?": "str"}
+    assert rec.json_schema(Outer)["table"] == [["number"]]
+    assert rec.json_schema(Outer)["anything"] == "any" and "cache" not in rec.json_schema(Outer)
+
+
+# --- a nested record, both encodings ------------------------------------------
+
+def test_a_nested_record_round_trips_bit_for_bit_through_a_lossless_file(tmp_path):
+    value = _outer()
+    value.save(tmp_path / "outer.json")
+    text = (tmp_path / "outer.json").read_text()
+    json.loads(text, parse_constant=lambda c: pytest.fail(f"non-strict JSON {c}"))
+    back = Outer.load(tmp_path / "outer.json")
+    assert back == value and back is not value
+    assert _same_bits(back.values, value.values) and _same_bits(back.table, value.table)
+    assert math.copysign(1.0, back.values[1]) == -1.0  # -0.0 kept
+    assert back.items == (Inner(0.1, "a"),) and back.by_name["b"].x == -INF
+    assert back.count == 3 and type(back.count) is int and back.flag is True
+    assert back.anything == {"k": (1, 2.5, None, "s", False)}
+    assert back.note is None and back.cache is None
+    # the document: the format tag first, every written field (None as null)
+    doc = json.loads(text)
+    assert list(doc) == ["format", "values", "table", "count", "flag", "items", "by_name",
+                         "note", "anything"]
+    assert doc["format"] == "test.Outer/1" and doc["note"] is None
+
+
+def test_a_nested_record_in_the_plain_encoding_leaves_none_out_and_reads_nan_for_null():
+    part = Part([1.0, NAN], [Inner(INF, "a")])
+    assert Part.record_encoding is rec.PLAIN and Part.record_format is None
+    doc = part.to_dict()
+    assert doc == {"values": [1.0, None], "items": [{"x": None, "label": "a"}]}
+    assert rec.validate(doc, rec.json_schema(Part), strict=True) == []
+    back = Part.from_dict(doc)
+    assert math.isnan(back.items[0].x) and math.isnan(back.values[1])
+    assert back != part  # inf read back as NaN: the plain encoding is not lossless
+    assert Part.from_dict({**doc, "note": "n"}).note == "n"
+
+
+# --- refusals name the field ---------------------------------------------------
+
+@pytest.mark.parametrize("changes, error, message", [
+    ({"count": 2.5}, TypeError, "count: expected an integer; got float"),
+    ({"count": True}, TypeError, "count: expected an integer; got bool"),
+    ({"flag": 1}, TypeError, "flag: expected True or False; got int"),
+    ({"values": [[1.0]]}, ValueError, r"values must be a 1-D array; got the shape \(1, 1\)"),
+    ({"table": [1.0]}, ValueError, r"table must be a 2-D array; got the shape \(1,\)"),
+    ({"values": [1j]}, TypeError, "values must be real numbers; got complex values"),
+    ({"items": "ab"}, TypeError, "items must be a sequence; got the string 'ab'"),
+    ({"items": [{"x": 1.0, "label": "a"}]}, TypeError, r"items\[0\]: expected Inner; got dict"),
+    ({"by_name": [Inner(1.0, "a")]}, TypeError, "by_name must be a dict; got list"),
+    ({"by_name": {"b": 3}}, TypeError, r"by_name\['b'\]: expected Inner; got int"),
+    ({"note": 3}, TypeError, "note: expected a string; got int"),
+])
+def test_a_value_not_of_its_annotation_is_refused_naming_the_field(changes, error, message):
+    with pytest.raises(error, match=message):
+        _outer(**changes)
+
+
+def test_inner_fields_are_named_on_construction():
+    with pytest.raises(TypeError, match="x: expected a number; got str"):
+        Inner("1.0", "a")
+    with pytest.raises(TypeError, match="x: expected a number; got bool"):
+        Inner(True, "a")
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda d: d["items"][0].update(x="1.0"), r"data\.items\[0\]\.x: expected a number; got str"),
+    (lambda d: d["items"][0].pop("label"),
+     r"data\.items\[0\] must have the fields \['label', 'x'\]; missing \['label'\]"),
+    (lambda d: d["by_name"]["b"].update(y=1),
+     r"data\.by_name\['b'\] must have the fields .*unknown \['y'\]"),
+    (lambda d: d.pop("count"), r"data must have the fields .* missing \['count'\]"),
+    (lambda d: d.update(count=3.0), r"data\.count: expected an integer; got float"),
+    (lambda d: d["values"].update(shape=[7]), r"data\.values: the tagged array cannot be read"),
+    (lambda d: d.update(values=[1.0, 2.0]), r"data\.values: a tagged array must have the keys"),
+    (lambda d: d["table"].update(__ndarray__=[[{"__float__": "x"}]], shape=[1, 1]),
+     r"data\.table: a tagged float must hold 'nan', 'inf' or '-inf'; got 'x'"),
+    (lambda d: d.update(format="test.Other/1"), r"data must be a dict of format 'test.Outer/1'"),
+])
+def test_a_document_not_of_the_record_is_refused_naming_where(edit, message):
+    doc = json.loads(json.dumps(_outer().to_dict()))
+    edit(doc)
+    with pytest.raises(ValueError, match=message):
+        Outer.from_dict(doc)
+
+
+def test_what_the_lossless_form_could_not_read_back_is_refused_on_writing():
+    with pytest.raises(ValueError, match=r"anything: the keys '__ndarray__' and '__float__' are "
+                                         r"reserved"):
+        _outer(anything={"__float__": 1.0}).to_dict()
+    with pytest.raises(TypeError, match=r"anything: only str keys can be saved; got 1"):
+        _outer(anything={1: 2.0}).to_dict()
+    with pytest.raises(TypeError, match=r"anything\['s'\]: cannot save a set as JSON"):
+        _outer(anything={"s": {1, 2}}).to_dict()
+    with pytest.raises(TypeError, match=r"no JSON form .*a record holds tuple\[X, \.\.\.\]"):
+        rec.json_schema(list[float])
+    with pytest.raises(TypeError, match="no JSON form for the annotation <class 'complex'>"):
+        rec.to_json(1j, complex)
+
+
+def test_a_record_with_an_unwritten_field_without_default_cannot_be_read_back():
+    class Cached(rec.Record):
+        x: float
+        model: object = rec.not_written()
+
+    with pytest.raises(ValueError, match="its field 'model' is not written and has no default"):
+        Cached.from_dict(Cached(1.0, model="m").to_dict())
+
+
+def test_save_writes_whole_or_not_at_all(tmp_path):
+    path = tmp_path / "outer.json"
+    _outer().save(path)
+    before = path.read_bytes()
+    with pytest.raises(TypeError, match="cannot save a set"):
+        _outer(anything={1, 2}).save(path)
+    assert path.read_bytes() == before and list(tmp_path.iterdir()) == [path]
+    with pytest.raises(TypeError, match="path must be a path"):
+        _outer().save(3)
+
+
+# --- frozen, compared by content ---------------------------------------------
+
+def test_records_are_frozen_all_the_way_down_and_hold_their_own_copies():
+    source = np.array([1.0, 2.0])
+    value = _outer(values=source, anything={"a": [1, [2]], "v": np.arange(3)})
+    source[0] = 9.0
+    assert value.values[0] == 1.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        value.count = 4
+    with pytest.raises(ValueError, match="read-only"):
+        value.table[0, 0] = 0.0
+    with pytest.raises(TypeError, match="read-only"):
+        value.by_name["c"] = Inner(0.0, "c")
+    assert value.anything["a"] == (1, (2,)) and isinstance(value.items, tuple)
+    with pytest.raises(ValueError, match="read-only"):
+        value.anything["v"][0] = 5
+    assert value.anything["v"].dtype == np.arange(3).dtype  # an object field keeps the dtype
+    assert type(value.count) is int and type(value.flag) is bool
+
+
+def test_equal_by_lossless_content_unhashable():
+    assert _outer() == _outer()  # NaN equal to NaN
+    assert _outer() != _outer(values=[1.0, -0.0, 5e-324, NAN, INF, INF])  # inf is not -inf
+    assert Part([NAN], []) != Part([INF], [])  # compared losslessly, also without a tag
+    assert _outer(cache="one") == _outer(cache="other")  # unwritten fields are not compared
+    assert Inner(1.0, "a") != Part([1.0], [])
+    with pytest.raises(TypeError, match="unhashable"):
+        hash(Inner(1.0, "a"))
+
+
+def test_a_class_post_init_runs_first_then_the_fields_are_frozen():
+    class Scaled(rec.Record):
+        values: np.ndarray
+
+        def __post_init__(self):
+            if not isinstance(self.values, list):
+                raise TypeError("values must be a list, checked by the class")
+            object.__setattr__(self, "values", [2 * v for v in self.values])
+
+    value = Scaled([1, 2])
+    assert value.values.dtype == float and not value.values.flags.writeable
+    assert list(value.values) == [2.0, 4.0]
+    with pytest.raises(TypeError, match="checked by the class"):
+        Scaled((1, 2))
+
+
+def test_the_record_class_keywords():
+    class KeywordOnly(rec.Record, kw_only=True):
+        a: int = 0
+        b: str
+
+    assert KeywordOnly(b="x").a == 0
+    with pytest.raises(TypeError):
+        KeywordOnly(1, "x")
+    with pytest.raises(TypeError, match="format must be a nonempty str"):
+        class Bad(rec.Record, format=""):
+            a: int
+    with pytest.raises(TypeError, match="encoding must be LOSSLESS or PLAIN"):
+        rec.to_json(1.0, float, encoding="lossless")
