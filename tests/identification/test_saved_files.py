@@ -80,3 +80,16 @@ def test_flight_data_to_pandas_is_indexed_by_time_with_inputs_then_outputs():
     assert np.array_equal(frame[("input", "u")], np.sin(t))
     assert np.array_equal(frame[("output", "y")], -t)
     assert frame.columns.names == ["kind", "signal"]
+
+
+def test_flight_data_saves_and_loads_through_a_file_bit_for_bit(tmp_path):
+    doc = json.loads((DATA / "flight_data_v1.json").read_text())[0]
+    data = FlightData.from_dict(doc)
+    data.save(tmp_path / "manoeuvre.json")
+    back = FlightData.load(tmp_path / "manoeuvre.json")
+    assert back == data and back is not data
+    assert back.time.tobytes() == data.time.tobytes()
+    assert back.outputs["y"].tobytes() == data.outputs["y"].tobytes()
+    assert json.loads((tmp_path / "manoeuvre.json").read_text()) == doc
+    with pytest.raises(ValueError, match="format 'unsteady_ss.FlightData/1'"):
+        FlightData.load(DATA / RESULTS[0])  # a result is no flight data
