@@ -133,3 +133,15 @@ def test_result_load_names_an_unreadable_or_non_json_path(tmp_path):
     (tmp_path / "bad.json").write_text("{", encoding="utf-8")
     with pytest.raises(ValueError, match="is not JSON"):
         OutputErrorResult.load(tmp_path / "bad.json")
+
+
+def test_a_results_read_only_params_start_another_estimate():
+    # a result's params are a read-only mapping; output_error takes them as
+    # its start (was: "initial must be a nonempty dict" for anything but a dict)
+    data = sp._data(constants=(0.0, 0.0))
+    first = output_error(sp.short_period, sp.START, data)
+    again = output_error(sp.short_period, first.params, data)
+    assert not isinstance(first.params, dict) and again.success
+    # reference: the estimate is a stationary point, so starting there stays there
+    assert again.params == pytest.approx(dict(first.params), rel=1e-6)
+    assert again.iterations <= 1

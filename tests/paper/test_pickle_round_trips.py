@@ -116,7 +116,9 @@ def test_an_estimation_result_survives_pickle():
     back = pickle.loads(pickle.dumps(result))
     assert back.params == result.params and back.std == result.std
     assert np.array_equal(back.corr, result.corr)
-    _same_system(builder(result.params), pickle.loads(pickle.dumps(builder))(back.params))
+    # (ParameterModel takes a dict; a result holds read-only mappings)
+    _same_system(builder(dict(result.params)),
+                 pickle.loads(pickle.dumps(builder))(dict(back.params)))
     assert np.array_equal(pickle.loads(pickle.dumps(data)).time, data.time)
 
 

@@ -74,6 +74,7 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import NamedTuple
 
 import numpy as np
@@ -219,7 +220,8 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
         ``builder(params: dict) -> control.StateSpace`` (continuous, seconds,
         named inputs and outputs).
     initial : dict
-        Starting values ``{name: value}``; the keys name the estimated parameters.
+        Starting values ``{name: value}`` (any mapping: a result's ``params``
+        too); the keys name the estimated parameters.
     data : FlightData or sequence of FlightData
         One or several manoeuvres (estimated together), each once (a record
         given twice, the same samples, is refused).
@@ -392,7 +394,7 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
     """
     if not callable(builder):
         raise TypeError(f"builder must be callable; got {type(builder).__name__}")
-    if not isinstance(initial, dict) or not initial:
+    if not isinstance(initial, Mapping) or not initial:  # a result's read-only params too
         raise TypeError("initial must be a nonempty dict of parameter name -> value")
     names = as_names(initial, "initial (its parameter names)")
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
