@@ -219,9 +219,8 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     builder : callable
         ``builder(params: dict) -> control.StateSpace`` (continuous, seconds,
         named inputs and outputs).
-    initial : dict
-        Starting values ``{name: value}`` (any mapping: a result's ``params``
-        too); the keys name the estimated parameters.
+    initial : mapping
+        Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FlightData or sequence of FlightData
         One or several manoeuvres (estimated together), each once (a record
         given twice, the same samples, is refused).
