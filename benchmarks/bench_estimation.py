@@ -169,7 +169,8 @@ def _methods(builder, start, data, problem, tol=None):
     fresh = lambda: LeastSquaresProblem(builder, names, data, start)  # noqa: E731
     return {
         "output_error": ours,
-        "output_error_fd": lambda: ours(sensitivity="finite_difference"),
+        "output_error_fd": lambda: ours(
+            options=us.OutputErrorOptions(sensitivity="finite_difference")),
         "least_squares_fd": scipy_run(given, "residuals", "2-point"),
         "least_squares_jac_end_to_end": scipy_run(fresh, "residuals_with_jacobian", "jacobian"),
         "least_squares_jac": scipy_run(given, "residuals_with_jacobian", "jacobian"),
@@ -288,7 +289,8 @@ def decompose(best, counts, costs):
 def _optima(builder, start, data, problem):
     """Each method's own optimum: output_error and least_squares run to tolerances of 1e-15."""
     x0 = np.array(list(start.values()))
-    tight = us.output_error(builder, start, data, ftol=TIGHT, xtol=TIGHT)
+    tight = us.output_error(builder, start, data,
+                            options=us.OutputErrorOptions(ftol=TIGHT, xtol=TIGHT))
     theirs = optimize.least_squares(problem.residuals_with_jacobian, x0, jac=problem.jacobian,
                                     method="trf", xtol=TIGHT, ftol=TIGHT, gtol=TIGHT).x
     return np.array([tight.params[k] for k in start]), theirs

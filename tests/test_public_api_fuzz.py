@@ -498,10 +498,26 @@ def _v_output_error(d):
     return {"builder": ex.ParameterModel(AC, "quasisteady"),
             "initial": {k: v * d(floats(0.7, 1.2)) for k, v in TRUE.items()}, "data": DATA,
             "outputs": d(st.sampled_from([None, ["q", "alpha"], ["u", "alpha", "q", "theta"]])),
-            "estimate_bias": d(st.sampled_from([False, True, ["q"]])),
-            "state_bias": d(st.sampled_from([False, ["q"]])),
-            "sensitivity": d(st.sampled_from(["equations", "finite_difference"])),
-            "max_iterations": d(st.integers(1, 20)), "colored_residuals": d(st.booleans())}
+            "estimate": us.Nuisance(output_bias=d(st.sampled_from([False, True, ["q"]])),
+                                    state_bias=d(st.sampled_from([False, ["q"]]))),
+            "options": us.OutputErrorOptions(
+                sensitivity=d(st.sampled_from(["equations", "finite_difference"])),
+                max_iterations=d(st.integers(1, 20)), colored_residuals=d(st.booleans()))}
+
+
+def _v_nuisance(d):
+    return {"output_bias": d(st.sampled_from([False, True, ["q"]])),
+            "state_bias": d(st.sampled_from([False, ["q"], "per_manoeuvre"])),
+            "initial_state": d(st.booleans())}
+
+
+def _v_output_error_options(d):
+    return {"sensitivity": d(st.sampled_from(["equations", "finite_difference"])),
+            "max_iterations": d(st.integers(1, 20)), "colored_residuals": d(st.booleans()),
+            "ftol": d(floats(1e-10, 1e-4)), "xtol": d(floats(1e-10, 1e-4)),
+            "fd_step": d(floats(1e-9, 1e-4)), "min_snr": d(floats(0.0, 5.0)),
+            "max_outlier_fraction": d(floats(0.0, 0.5)),
+            "check_identifiability": d(st.booleans())}
 
 
 def _v_read(d):
@@ -726,6 +742,8 @@ REGISTRY = {
     "discrete_gust_response": Entry(us.discrete_gust_response, _v_discrete_gust, examples=60),
     "FlightData": Entry(us.FlightData, _v_flight_data),
     "output_error": Entry(us.output_error, _v_output_error, examples=60, valid_share=0.2),
+    "Nuisance": Entry(us.Nuisance, _v_nuisance),
+    "OutputErrorOptions": Entry(us.OutputErrorOptions, _v_output_error_options),
     "read_flight_data": Entry(us.read_flight_data, _v_read_flight_data, examples=40),
     "experiment.elevator_input": Entry(ex.elevator_input, _v_elevator),
     "experiment.step_sequence": Entry(ex.step_sequence, _v_step_sequence),

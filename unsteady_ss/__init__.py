@@ -8,7 +8,7 @@ Layers (each imports only the layers below it)
 paper           the reproduction: reference data, experiment, figures, main job
 aircraft        units, atmosphere, Aircraft + TOML, longitudinal models, analysis
 aero            reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge
-identification  flight data, the output-error estimator, its results
+identification  flight data, the output-error estimator (its options), its results
 lti             exponential and rational models, lag states, blocks, simulator
 (core)          _validation, _defaults, _timebase, _threads, _frozen
 
@@ -108,7 +108,14 @@ from .aircraft import (
     turbulence_scales,
     write_aircraft,
 )
-from .identification import FlightData, OutputErrorResult, output_error, read_flight_data
+from .identification import (
+    FlightData,
+    Nuisance,
+    OutputErrorOptions,
+    OutputErrorResult,
+    output_error,
+    read_flight_data,
+)
 from .lti import (
     TIME_BASES,
     ExponentialFit,
@@ -147,6 +154,8 @@ __all__ = [
     "ModelComparisonData",
     "NAVION_COMPLETE_FILE",
     "NAVION_FILE",
+    "Nuisance",
+    "OutputErrorOptions",
     "OutputErrorResult",
     "PAPER_CONSTANTS",
     "PadeDelayFit",

@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss import FlightData, output_error
+from unsteady_ss import FlightData, Nuisance, output_error
 
 T = np.arange(200) * 0.02
 U = np.sign(np.sin(2.0 * T))
@@ -100,7 +100,7 @@ def test_a_builder_whose_states_change_between_calls_is_refused():
                                                       outputs=["y"], states=["z"])
 
     with pytest.raises(ValueError, match="same states in the same order"):
-        output_error(renaming, START, DATA, state_bias=True)
+        output_error(renaming, START, DATA, estimate=Nuisance(state_bias=True))
 
 
 def test_a_parameter_named_like_a_state_equation_constant_is_refused():
@@ -108,7 +108,8 @@ def test_a_parameter_named_like_a_state_equation_constant_is_refused():
         return first_order({"a": p["a"], "b": p["state_bias[x]"]})
 
     with pytest.raises(ValueError, match=r"initial names the parameters \['state_bias\[x\]'\]"):
-        output_error(builder, {"a": -1.0, "state_bias[x]": 1.0}, DATA, state_bias=True)
+        output_error(builder, {"a": -1.0, "state_bias[x]": 1.0}, DATA,
+                     estimate=Nuisance(state_bias=True))
 
 
 def test_parameter_names_must_be_strings():

@@ -80,9 +80,11 @@ def test_a_converged_point_at_the_iteration_limit_is_a_success():
     data = _data(0)
     start = {k: 0.0 for k in NAMES}
     free = us.output_error(_builder, start, data)
-    cut = us.output_error(_builder, start, data, max_iterations=free.iterations)
+    cut = us.output_error(_builder, start, data,
+                          options=us.OutputErrorOptions(max_iterations=free.iterations))
     assert cut.success and cut.params == free.params
-    short = us.output_error(_builder, start, data, max_iterations=free.iterations - 1)
+    short = us.output_error(_builder, start, data,
+                            options=us.OutputErrorOptions(max_iterations=free.iterations - 1))
     assert not short.success and short.message == "maximum number of iterations reached"
 
 

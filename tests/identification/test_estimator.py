@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss import FlightData, output_error
+from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, output_error
 from unsteady_ss.paper.experiment import (
     TABLE1_PARAMETERS,
     ParameterModel,
@@ -50,7 +50,8 @@ def _data(builder, kind="3211", duration=20.0, noise=0.0, seed=0, x0=None, bias=
 @pytest.mark.parametrize("builder", [QS, US], ids=["quasisteady", "unsteady"])
 @pytest.mark.parametrize("sensitivity", ["equations", "finite_difference"])
 def test_noise_free_data_give_the_true_parameters(builder, sensitivity):
-    res = output_error(builder, START, _data(builder), sensitivity=sensitivity)
+    res = output_error(builder, START, _data(builder),
+                       options=OutputErrorOptions(sensitivity=sensitivity))
     assert res.success, res.message
     for k, v in TRUE.items():
         assert res.params[k] == pytest.approx(v, rel=1e-6)
@@ -58,8 +59,8 @@ def test_noise_free_data_give_the_true_parameters(builder, sensitivity):
 
 def test_sensitivity_equations_and_finite_differences_agree_and_equations_simulate_less():
     data = _data(QS, noise=1.0, seed=3)
-    a = output_error(QS, START, data, sensitivity="equations")
-    b = output_error(QS, START, data, sensitivity="finite_difference")
+    a = output_error(QS, START, data, options=OutputErrorOptions(sensitivity="equations"))
+    b = output_error(QS, START, data, options=OutputErrorOptions(sensitivity="finite_difference"))
     for k in TRUE:
         assert a.params[k] == pytest.approx(b.params[k], rel=1e-7)
         assert a.std[k] == pytest.approx(b.std[k], rel=1e-5)
@@ -91,8 +92,8 @@ def test_initial_state_and_bias_estimation():
     data = _data(QS, x0=x0, bias=bias)
     # (a bias on u would be confounded with u's initial value: u is a pure
     # integrator that feeds nothing back; the estimator says so, below)
-    res = output_error(QS, START, data, estimate_initial_state=True,
-                       estimate_bias=["alpha", "q"])
+    res = output_error(QS, START, data,
+                       estimate=Nuisance(initial_state=True, output_bias=["alpha", "q"]))
     assert res.success, res.message
     for k, v in TRUE.items():
         assert res.params[k] == pytest.approx(v, rel=1e-6)
@@ -102,9 +103,9 @@ def test_initial_state_and_bias_estimation():
     # refused before iterating, naming the combination (x0[u] - bias[u] is free;
     # the first of the two equal entries is +1)
     with pytest.raises(ValueError, match=r"\+1 d\[x0\[u\] of manoeuvre 0\] -1 d\[bias\[u\] "):
-        output_error(QS, START, data, estimate_initial_state=True, estimate_bias=True)
-    both = output_error(QS, START, data, estimate_initial_state=True, estimate_bias=True,
-                        check_identifiability=False)
+        output_error(QS, START, data, estimate=Nuisance(initial_state=True, output_bias=True))
+    both = output_error(QS, START, data, estimate=Nuisance(initial_state=True, output_bias=True),
+                        options=OutputErrorOptions(check_identifiability=False))
     assert not both.success
     assert "x0[u] of manoeuvre 0" in both.message and "bias[u] of manoeuvre 0" in both.message
     assert both.extra["identifiability"]["rank"] == both.extra["identifiability"]["size"] - 1
@@ -155,7 +156,8 @@ def test_unobservable_parameter_is_reported_not_estimated():
     data = _data(QS, noise=1.0, seed=10)
     with pytest.raises(ValueError, match=r"rank 4 of 5.*: \+1 d\[dummy\]\. "):
         output_error(builder, {**START, "dummy": 1.0}, data)
-    res = output_error(builder, {**START, "dummy": 1.0}, data, check_identifiability=False)
+    res = output_error(builder, {**START, "dummy": 1.0}, data,
+                       options=OutputErrorOptions(check_identifiability=False))
     assert not res.success
     assert "singular" in res.message and "dummy" in res.message
     assert res.extra["identifiability"]["combinations"] == ["+1 d[dummy]"]
@@ -168,9 +170,9 @@ def test_diverging_start_is_never_a_silent_wrong_answer():
     far = {"CLa_t": 9.0, "Cmq": 60.0, "Czde": 5.0, "Cmde": 3.0}
     # C_mq = +60 is an unstable start (it grows by e^hundreds over the record)
     with pytest.raises(ValueError, match="initial: the starting model is unstable"):
-        output_error(QS, far, data, max_iterations=30)
+        output_error(QS, far, data, options=OutputErrorOptions(max_iterations=30))
     far["Cmq"] = -60.0  # far but stable
-    res = output_error(QS, far, data, max_iterations=30)
+    res = output_error(QS, far, data, options=OutputErrorOptions(max_iterations=30))
     if res.success:
         for k in TRUE:
             assert abs(res.params[k] - TRUE[k]) < 5 * res.std[k]
@@ -291,7 +293,7 @@ def test_outliers_are_reported_not_silently_fitted():
     assert res.success and res.extra["outliers"]["q"] == 3
     assert res.extra["warnings"] and "outliers" in res.message
     # with no tolerance for outliers: a failure naming them
-    res = output_error(QS, START, spiked_data, max_outlier_fraction=0.0)
+    res = output_error(QS, START, spiked_data, options=OutputErrorOptions(max_outlier_fraction=0.0))
     assert not res.success and "outliers" in res.message
     # more than the default 0.5 % (16 of 3204): 5 spikes of 60 sigma on each output
     many = {k: v + np.where(np.arange(v.size) % 160 == 80, 60 * us.paper.experiment.NOISE_STD[k],
@@ -339,7 +341,8 @@ def test_a_builder_breaking_the_contract_in_a_trial_step_is_an_error(broken, mat
     # of the parameters and reported "no step lowers the cost".
     data = _data(QS, noise=1.0, seed=17)
     with pytest.raises(ValueError, match=match):
-        output_error(_breaking(broken), START, data, sensitivity=sensitivity)
+        output_error(_breaking(broken), START, data,
+                     options=OutputErrorOptions(sensitivity=sensitivity))
 
 
 def test_an_overflowing_trial_model_is_a_failed_step():
@@ -348,7 +351,7 @@ def test_an_overflowing_trial_model_is_a_failed_step():
     # simulator): failed steps, damped further, until the search converges.
     data = _data(QS, noise=1.0, seed=11)
     res = output_error(QS, {"CLa_t": 0.5, "Cmq": -100.0, "Czde": 2.0, "Cmde": 1.0}, data,
-                       max_iterations=30)
+                       options=OutputErrorOptions(max_iterations=30))
     assert res.success, res.message
     for k in TRUE:
         assert abs(res.params[k] - TRUE[k]) < 4 * res.std[k]
@@ -365,15 +368,25 @@ def test_builder_refusing_the_final_estimate_is_not_a_success():
     ({"data": 3.0}, TypeError, "data must be a FlightData"),
     ({"outputs": "q"}, TypeError, "outputs must be a sequence of names"),
     ({"outputs": [["q"]]}, TypeError, "outputs must hold names"),
-    ({"estimate_bias": None}, TypeError, "estimate_bias must be True, False or"),
-    ({"sensitivity": np.zeros(2)}, ValueError, "sensitivity must be"),
-    ({"colored_residuals": np.ones(2)}, TypeError, "colored_residuals must be True or False"),
-    ({"estimate_initial_state": "yes"}, TypeError, "estimate_initial_state must be True or False"),
+    ({"estimate": {"output_bias": None}}, TypeError, "output_bias must be True, False or"),
+    ({"options": {"sensitivity": np.zeros(2)}}, ValueError, "sensitivity must be"),
+    ({"options": {"colored_residuals": np.ones(2)}}, TypeError,
+     "colored_residuals must be True or False"),
+    ({"estimate": {"initial_state": "yes"}}, TypeError, "initial_state must be True or False"),
+    ({"estimate": {"output_bias": True}, "options": {"maxiter": 3}}, TypeError,
+     "unexpected keyword argument 'maxiter'"),
+    ({"estimate": "yes"}, TypeError, "estimate must be a Nuisance"),
+    ({"options": {}}, TypeError, "options must be an OutputErrorOptions"),
 ])
 def test_bad_arguments_name_themselves(arguments, error, match):
-    kwargs = {"data": _data(QS), **arguments}
+    # "estimate" and "options" as dicts are the keywords of Nuisance and
+    # OutputErrorOptions, made inside the raises block; "yes" and {} as given
+    data = arguments.get("data", _data(QS))
+    made = {"estimate": Nuisance, "options": OutputErrorOptions}
     with pytest.raises(error, match=match):
-        output_error(QS, START, **kwargs)
+        kwargs = {k: made[k](**v) if k in made and v and isinstance(v, dict) else v
+                  for k, v in arguments.items() if k != "data"}
+        output_error(QS, START, data, **kwargs)
 
 
 def test_discrete_time_builder_and_bad_bounds_are_errors():

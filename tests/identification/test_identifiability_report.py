@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import test_state_bias as sp
-from unsteady_ss import output_error
+from unsteady_ss import Nuisance, OutputErrorOptions, output_error
 from unsteady_ss.identification._statistics import identifiability
 
 
@@ -26,7 +26,7 @@ def test_a_sum_of_two_parameters_is_refused_before_iterating():
     data = sp._data()
     start = {"a": -0.5, "b": -0.5, "m_q": -2.0}
     with pytest.raises(ValueError, match=r"rank 4 of 5.*: \+1 d\[a\] -1 d\[b\]\. "):
-        output_error(_sum_model, start, data, state_bias=True)
+        output_error(_sum_model, start, data, estimate=Nuisance(state_bias=True))
 
 
 def test_a_product_is_named_along_its_own_direction():
@@ -34,16 +34,16 @@ def test_a_product_is_named_along_its_own_direction():
     start = {"k1": -2.0, "k2": 4.0, "m_q": -2.0}  # k1 k2 = -8
     # (dk1, dk2) = (k1, -k2) = (-2, -4): +0.5 d[k1] +1 d[k2] with the largest 1
     with pytest.raises(ValueError, match=r"rank 4 of 5.*: \+0\.5 d\[k1\] \+1 d\[k2\]\. "):
-        output_error(_product_model, start, data, state_bias=True)
-    res = output_error(_product_model, start, data, state_bias=True, check_identifiability=False,
-                       max_iterations=3)
+        output_error(_product_model, start, data, estimate=Nuisance(state_bias=True))
+    res = output_error(_product_model, start, data, estimate=Nuisance(state_bias=True),
+                       options=OutputErrorOptions(check_identifiability=False, max_iterations=3))
     report = res.extra["identifiability"]
     assert report["rank"] == 4 and report["size"] == 5 and report["condition"] > 1e10
     assert report["combinations"] == ["+0.5 d[k1] +1 d[k2]"]
 
 
 def test_a_well_posed_start_reports_full_rank_and_its_condition():
-    res = output_error(sp.short_period, sp.START, sp._data(), state_bias=True)
+    res = output_error(sp.short_period, sp.START, sp._data(), estimate=Nuisance(state_bias=True))
     report = res.extra["identifiability"]
     assert report["rank"] == report["size"] == 8 and report["combinations"] == []
     assert 1 < report["condition"] < 1e10
@@ -73,15 +73,15 @@ def test_builder_bounds_apply_by_default_and_explicit_bounds_win():
     data = sp._data()
     start = {"m_q": -3.0, "z_alpha": -1.0}
     # the truth m_q = -2.5 lies inside the bound: found
-    res = output_error(_BoundedBuilder(), start, data, state_bias=True)
+    res = output_error(_BoundedBuilder(), start, data, estimate=Nuisance(state_bias=True))
     assert res.params["m_q"] == pytest.approx(-2.5, rel=1e-8)
 
     class Tight(_BoundedBuilder):
         bounds = {"m_q": (None, -2.7)}
 
-    held = output_error(Tight(), start, data, state_bias=True)
+    held = output_error(Tight(), start, data, estimate=Nuisance(state_bias=True))
     assert held.params["m_q"] == pytest.approx(-2.7, abs=1e-12)  # held at the bound
-    free = output_error(Tight(), start, data, state_bias=True, bounds={})
+    free = output_error(Tight(), start, data, bounds={}, estimate=Nuisance(state_bias=True))
     assert free.params["m_q"] == pytest.approx(-2.5, rel=1e-8)
 
     class Broken(_BoundedBuilder):

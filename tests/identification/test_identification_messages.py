@@ -14,7 +14,14 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss import FlightData, OutputErrorResult, output_error, read_flight_data
+from unsteady_ss import (
+    FlightData,
+    Nuisance,
+    OutputErrorOptions,
+    OutputErrorResult,
+    output_error,
+    read_flight_data,
+)
 from unsteady_ss.identification._json_ready import from_json_ready, save_json, to_json_ready
 from unsteady_ss.identification._parameters import parse_bounds
 
@@ -91,7 +98,7 @@ def test_a_convergence_tolerance_of_one_or_more_is_refused(name):
                           states=["x"])
 
     with pytest.raises(ValueError, match=rf"{name} must be in \(0, 1\)"):
-        output_error(builder, {"a": -1.0}, DATA, **{name: 1.0})
+        output_error(builder, {"a": -1.0}, DATA, options=OutputErrorOptions(**{name: 1.0}))
 
 
 def test_a_starting_model_with_nan_entries_names_initial():
@@ -144,7 +151,7 @@ def test_a_result_equals_the_one_loaded_back(tmp_path):
         return control.ss([[p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"],
                           outputs=["y"], states=["x"])
 
-    res = output_error(builder, {"a": -1.0, "b": 1.0}, DATA, estimate_bias=True)
+    res = output_error(builder, {"a": -1.0, "b": 1.0}, DATA, estimate=Nuisance(output_bias=True))
     res.save(tmp_path / "r.json")
     back = OutputErrorResult.load(tmp_path / "r.json")
     assert back == res and back is not res

@@ -41,7 +41,8 @@ def test_output_error_rejects_bad_arguments(navion_aircraft):
     with pytest.raises(TypeError, match="data must be a FlightData"):
         us.output_error(builder, {"Cmq": -10.0}, {"q": [1, 2]})
     with pytest.raises(ValueError, match="sensitivity must be"):
-        us.output_error(builder, {"Cmq": -10.0}, data, sensitivity="adjoint")
+        us.output_error(builder, {"Cmq": -10.0}, data,
+                        options=us.OutputErrorOptions(sensitivity="adjoint"))
 
 
 def test_flight_data_keys_are_names_and_the_record_is_read_only():

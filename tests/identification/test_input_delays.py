@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import test_state_bias as sp
-from unsteady_ss import FlightData, output_error
+from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, output_error
 from unsteady_ss.identification._flight_data import MAX_DELAY_REFINEMENT
 
 DT = 0.02
@@ -42,8 +42,8 @@ def _reference(delays, t, factor=40):
 
 def _estimate_outputs(data):
     """The model's outputs at the truth through output_error's own evaluation (0 iterations)."""
-    res = output_error(_two_input_model, {"m_q": sp.TRUE["m_q"]}, data, max_iterations=1,
-                       min_snr=0)
+    res = output_error(_two_input_model, {"m_q": sp.TRUE["m_q"]}, data,
+                       options=OutputErrorOptions(max_iterations=1, min_snr=0))
     return res.fitted[0], res
 
 
@@ -125,9 +125,10 @@ def test_input_delays_with_finite_differences_initial_states_and_constants():
                                       for k, v in _reference(delays, t).items()},
                       input_delays=delays)
     start = {k: 0.8 * v for k, v in sp.TRUE.items()}
-    kw = {"estimate_initial_state": True, "state_bias": ["q"]}
+    kw = {"estimate": Nuisance(initial_state=True, state_bias=["q"])}
     eq = output_error(_two_input_model, start, data, **kw)
-    fd = output_error(_two_input_model, start, data, sensitivity="finite_difference", **kw)
+    fd = output_error(_two_input_model, start, data, **kw,
+                      options=OutputErrorOptions(sensitivity="finite_difference"))
     assert eq.success and fd.success
     for k in eq.params:
         assert fd.params[k] == pytest.approx(eq.params[k], rel=1e-5, abs=1e-8), k

@@ -46,7 +46,7 @@ def test_estimated_initial_states_start_from_the_known_one():
     t, elevator, outputs = _clean_data(X0)
     data = us.FlightData(t, {"elevator": elevator}, outputs, initial_state=X0)
     res = us.output_error(QS, {k: 0.8 * v for k, v in TRUE.items()}, data,
-                          estimate_initial_state=True)
+                          estimate=us.Nuisance(initial_state=True))
     assert res.success, res.message
     assert res.initial_states[0] == pytest.approx([X0[k] for k in ("u", "alpha", "q", "theta")],
                                                   rel=1e-6, abs=1e-9)

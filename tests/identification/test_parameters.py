@@ -9,6 +9,7 @@ of the sensitivity matrix.
 import numpy as np
 import pytest
 
+from unsteady_ss.identification import Nuisance
 from unsteady_ss.identification._parameters import (
     ParameterLayout,
     as_names,
@@ -94,12 +95,12 @@ def test_bias_outputs():
     assert bias_outputs(True, ["a", "b"]) == ["a", "b"]
     assert bias_outputs(False, ["a", "b"]) == []
     assert bias_outputs(["b"], ["a", "b"]) == ["b"]
-    assert bias_outputs(np.True_, ["a"]) == ["a"]
+    assert bias_outputs(Nuisance(output_bias=np.True_).output_bias, ["a"]) == ["a"]
     with pytest.raises(ValueError, match=r"names outputs \['c'\] that are not used"):
-        bias_outputs(["c"], ["a", "b"])
-    for bad in (None, 1.0, "a", np.zeros((2, 2))):
-        with pytest.raises(TypeError, match="estimate_bias must"):
-            bias_outputs(bad, ["a", "b"])
+        bias_outputs(("c",), ["a", "b"])
+    for bad in (None, 1.0, "a", np.zeros((2, 2))):  # the form is checked once, by Nuisance
+        with pytest.raises(TypeError, match="output_bias must"):
+            Nuisance(output_bias=bad)
 
 
 def test_as_names():

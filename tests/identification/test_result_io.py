@@ -11,7 +11,7 @@ import pytest
 
 import test_state_bias as sp
 import unsteady_ss.identification._result as result_module
-from unsteady_ss import FlightData, OutputErrorResult, output_error
+from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, OutputErrorResult, output_error
 
 
 def _same(a, b, where="result"):
@@ -37,16 +37,17 @@ def _same(a, b, where="result"):
 @pytest.fixture(scope="module")
 def results():
     data = sp._data(noise=0.05, rng=np.random.default_rng(4))
-    full = output_error(sp.short_period, sp.START, data, state_bias="per_manoeuvre",
-                        estimate_bias=["alpha"])
+    full = output_error(sp.short_period, sp.START, data,
+                        estimate=Nuisance(state_bias="per_manoeuvre", output_bias=["alpha"]))
     # (with the initial states estimated too, an output bias on alpha takes
     # one direction of each manoeuvre's constants: the start check refuses it)
-    states = output_error(sp.short_period, sp.START, data, state_bias=["q"],
-                          estimate_initial_state=True, estimate_bias=["alpha"])
+    states = output_error(sp.short_period, sp.START, data,
+                          estimate=Nuisance(state_bias=["q"], initial_state=True,
+                                            output_bias=["alpha"]))
     # a singular one: NaN covariance, no corrected deviations
     dummy = output_error(lambda p: sp.short_period({**sp.TRUE, "m_q": p["m_q"]}),
-                         {"m_q": -2.0, "dummy": 1.0}, data, check_identifiability=False,
-                         max_iterations=2)
+                         {"m_q": -2.0, "dummy": 1.0}, data,
+                         options=OutputErrorOptions(check_identifiability=False, max_iterations=2))
     return full, dummy, states
 
 

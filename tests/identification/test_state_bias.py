@@ -13,7 +13,7 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss import FlightData, output_error
+from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, output_error
 
 TRUE = {"z_alpha": -1.2, "z_q": -0.02, "z_de": -0.15, "m_alpha": -8.0, "m_q": -2.5,
         "m_de": -11.0}
@@ -56,7 +56,7 @@ def _data(noise=0.0, rng=None, constants=(Z0, M0), kinds=("doublet", "3211")):
 
 
 def test_state_bias_recovers_the_short_period_model_to_1e6():
-    res = output_error(short_period, START, _data(), state_bias=True)
+    res = output_error(short_period, START, _data(), estimate=Nuisance(state_bias=True))
     assert res.success, res.message
     truth = {**TRUE, "state_bias[alpha]": Z0, "state_bias[q]": M0}
     assert res.names == list(truth)
@@ -72,9 +72,9 @@ def test_state_bias_recovers_the_short_period_model_to_1e6():
 
 def test_state_bias_finite_differences_agree_with_the_sensitivity_equations():
     data = _data(noise=0.05, rng=np.random.default_rng(3))
-    eq = output_error(short_period, START, data, state_bias=True)
-    fd = output_error(short_period, START, data, state_bias=True,
-                      sensitivity="finite_difference")
+    eq = output_error(short_period, START, data, estimate=Nuisance(state_bias=True))
+    fd = output_error(short_period, START, data, estimate=Nuisance(state_bias=True),
+                      options=OutputErrorOptions(sensitivity="finite_difference"))
     for k in eq.params:
         assert fd.params[k] == pytest.approx(eq.params[k], rel=1e-5, abs=1e-8)
         assert fd.std[k] == pytest.approx(eq.std[k], rel=1e-4)
@@ -84,12 +84,13 @@ def test_state_bias_per_manoeuvre_and_subset():
     constants = [(Z0, M0), (-0.002, 0.05)]
     data = [_data(constants=c, kinds=(k,) * 2)[j]
             for j, (c, k) in enumerate(zip(constants, ("doublet", "3211"), strict=True))]
-    res = output_error(short_period, START, data, state_bias="per_manoeuvre")
+    res = output_error(short_period, START, data, estimate=Nuisance(state_bias="per_manoeuvre"))
     assert res.success, res.message
     for j, (z0, m0) in enumerate(constants):
         assert res.state_biases[j]["alpha"] == pytest.approx(z0, abs=1e-9)
         assert res.params[f"state_bias[q] of manoeuvre {j}"] == pytest.approx(m0, abs=1e-9)
-    only_q = output_error(short_period, START, _data(constants=(0.0, M0)), state_bias=["q"])
+    only_q = output_error(short_period, START, _data(constants=(0.0, M0)),
+                          estimate=Nuisance(state_bias=["q"]))
     assert only_q.state_biases == {"q": pytest.approx(M0, abs=1e-9)}
     assert "state_bias[alpha]" not in only_q.params
 
@@ -99,8 +100,9 @@ def test_state_bias_crb_matches_the_monte_carlo_scatter():
     # against the mean Cramér-Rao bound (white noise: they should agree to
     # the sampling error of a 40-sample standard deviation, about 11 %)
     rng = np.random.default_rng(1978)
-    runs = [output_error(short_period, START, _data(noise=0.05, rng=rng), state_bias=True,
-                         colored_residuals=False) for _ in range(40)]
+    runs = [output_error(short_period, START, _data(noise=0.05, rng=rng),
+                         estimate=Nuisance(state_bias=True),
+                         options=OutputErrorOptions(colored_residuals=False)) for _ in range(40)]
     assert all(r.success for r in runs)
     names = runs[0].names
     est = np.array([[r.params[k] for k in names] for r in runs])
@@ -115,8 +117,8 @@ def test_state_bias_crb_matches_the_monte_carlo_scatter():
 def test_state_bias_is_validated():
     data = _data()
     with pytest.raises(ValueError, match="state_bias names states \\['w'\\]"):
-        output_error(short_period, START, data, state_bias=["w"])
+        output_error(short_period, START, data, estimate=Nuisance(state_bias=["w"]))
     with pytest.raises(ValueError, match="state_bias must be True, False, 'per_manoeuvre'"):
-        output_error(short_period, START, data, state_bias="shared")
+        output_error(short_period, START, data, estimate=Nuisance(state_bias="shared"))
     with pytest.raises(TypeError, match="state_bias must be"):
-        output_error(short_period, START, data, state_bias=None)
+        output_error(short_period, START, data, estimate=Nuisance(state_bias=None))

@@ -66,9 +66,10 @@ def test_every_case_is_what_the_public_functions_give_for_it(counted_study):
             for seed in range(SEEDS):
                 data = ex.simulate_flight_data(AC, input_kind="3211", noise_std=noise,
                                                seed=seed, fits=FITS, outputs=ex.PAPER_OUTPUTS)
-                runs.append(us.output_error(MODEL, {k: 0.8 * v for k, v in truth.items()},
-                                            data, bounds=MODEL.bounds_for(names),
-                                            max_iterations=idf.STUDY_MAX_ITERATIONS))
+                runs.append(us.output_error(MODEL, {k: 0.8 * v for k, v in truth.items()}, data,
+                                            bounds=MODEL.bounds_for(names),
+                                            options=us.OutputErrorOptions(
+                                                max_iterations=idf.STUDY_MAX_ITERATIONS)))
             t = data.time
             info = idf.information_matrix(MODEL, truth, ex.elevator_input("3211", t),
                                           t[1] - t[0], noise)

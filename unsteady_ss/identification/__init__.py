@@ -8,6 +8,7 @@ Modules (private; this namespace is the layer's API)
 _flight_data  one manoeuvre's sampled inputs and measured outputs (known input delays)
 _flight_files :func:`read_flight_data`: CSV / ASCII records, columns, units, checks
 _estimator    :func:`output_error`: validation, the Gauss-Newton loop, the result
+_options      :class:`OutputErrorOptions` (the settings), :class:`Nuisance` (what else is estimated)
 _parameters   the parameter vector: system parameters, initial states, biases
 _evaluator    the model at a vector: builder calls, responses, sensitivities
 _gauss_newton the likelihood, the damped Gauss-Newton step, the convergence test
@@ -17,6 +18,7 @@ _json_ready   the strict-JSON form of nested records (arrays, NaN tagged)
 """
 
 from ._estimator import output_error
+from ._options import Nuisance, OutputErrorOptions
 from ._flight_data import FlightData
 from ._flight_files import read_flight_data
 from ._result import OutputErrorResult
@@ -25,6 +27,8 @@ from ._statistics import covariance
 
 __all__ = [
     "FlightData",
+    "Nuisance",
+    "OutputErrorOptions",
     "OutputErrorResult",
     "check_format",
     "covariance",

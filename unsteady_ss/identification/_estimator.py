@@ -15,7 +15,11 @@ step that solves ``(M + lambda diag M) d = -g`` with the information matrix
 sensitivities ``dy/dtheta``). The Levenberg-Marquardt damping ``lambda``
 starts at 0 (a pure Gauss-Newton step) and grows tenfold each time a step
 fails to lower the cost; after 12 failures the estimator stops with
-``success = False``. Bounds are enforced by projection.
+``success = False``. Bounds are enforced by projection. The settings named
+below (`xtol`, `ftol`, `max_iterations`, ``colored_residuals``,
+``sensitivity``, ...) are the fields of
+:class:`~unsteady_ss.identification.OutputErrorOptions`; what is estimated
+beside the parameters is a :class:`~unsteady_ss.identification.Nuisance`.
 
 Convergence (both must hold): every parameter step below `xtol` times
 ``max(|theta_i|, 1)`` or the whole step below 1e-3 standard deviations
@@ -36,10 +40,11 @@ Before the first step the information matrix at the start is checked
 (:func:`~unsteady_ss.identification._statistics.identifiability`): scaled to
 unit diagonal, an eigenvalue below 1e-10 of the largest is a parameter
 combination that the outputs do not depend on, and the estimator refuses
-the problem naming it (``check_identifiability=False`` iterates anyway);
+the problem naming it (``OutputErrorOptions(check_identifiability=False)`` iterates anyway);
 its rank, condition and combinations are ``result.extra["identifiability"]``.
 
-Constants in the state equations, ``x' = A x + B u + b`` (``state_bias``),
+Constants in the state equations, ``x' = A x + B u + b``
+(``Nuisance(state_bias=...)``),
 are simulated as one more input, the constant 1, with ``b`` its column of
 ``B``; their sensitivities come from the same augmented simulation.
 
@@ -80,17 +85,9 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import (
-    as_choice,
-    as_finite_scalar,
-    as_flag,
-    as_in_range,
-    as_int,
-    as_positive_scalar,
-)
+from .._validation import as_finite_scalar
 from ._evaluator import (
     BUILDER_REFUSALS,
-    SENSITIVITIES,
     ModelEvaluator,
     ModelRefused,
     check_model,
@@ -108,6 +105,7 @@ from ._gauss_newton import (
     normal_equations,
     signal_rms,
 )
+from ._options import Nuisance, OutputErrorOptions
 from ._parameters import (
     ParameterLayout,
     as_names,
@@ -118,50 +116,31 @@ from ._parameters import (
 from ._result import OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
-__all__ = ["FlightData", "OutputErrorResult", "output_error"]
-
-#: Gauss-Newton iterations at most: from 20 % off, the quadratic convergence
-#: takes 4 to 8; 50 leaves room for a heavily damped start far away.
-MAX_ITERATIONS = 50
-
-#: Relative cost change (and Newton decrement per residual) of convergence:
-#: about the square root of the double-precision epsilon (1.5e-8), where a
-#: Gauss-Newton step has converged to the resolution of the cost.
-FTOL = 1e-8
-
-#: Parameter step of convergence, relative to max(|theta|, 1): a millionth
-#: of the value, far below any standard deviation flight data give.
-XTOL = 1e-6
-
-#: Relative step of the finite differences: forward differences of matrices
-#: affine in theta are exact at any step, so it is well above sqrt(eps)
-#: (1.5e-8) to keep their rounding near 1e-10; for central differences of
-#: outputs it is near the optimum eps^(1/3) (6e-6).
-FD_STEP = 1e-6
-#: Relative steps that make sense: below, rounding swamps the difference (a
-#: false singular information matrix); above, the step leaves the model's
-#: neighbourhood (and often its valid range).
-FD_STEP_RANGE = (1e-12, 1e-2)
+__all__ = ["Nuisance", "OutputErrorOptions", "output_error"]
 
 #: A starting model whose fastest-growing mode grows by more than this factor
 #: over the record is refused: its response swamps any fit (an output-error
 #: fit needs a stable model, or one that diverges only slowly).
 UNSTABLE_GROWTH = 1e3
 
-#: The fitted response must stand this many noise standard deviations above
-#: the noise on some output for the estimate to count (a 3-sigma signal).
-MIN_SNR = 3.0
-
-#: Outliers (residual samples beyond 6 sigma) up to this fraction of the
-#: samples are reported (``result.extra["warnings"]``) but do not make the
-#: estimate a failure: real flight data carry a few spikes; more than 1 in
-#: 200 samples means the Gaussian likelihood does not describe the data.
-MAX_OUTLIER_FRACTION = 0.005
-
 #: Message when no damping of the step lowers the cost.
 NO_STEP = "no step lowers the cost (diverging or at a bound); stopped"
 #: Message when the iterations ran out.
 MAX_REACHED = "maximum number of iterations reached"
+
+
+class _Request(NamedTuple):
+    """The arguments of :func:`output_error`, checked as far as they can be without a model."""
+
+    builder: object  # callable params -> control.StateSpace
+    names: list  # the estimated parameters, in the order of initial
+    theta: np.ndarray  # their starting values
+    manoeuvres: list  # of FlightData, each once
+    outputs: list | None  # the outputs asked for (None: the first manoeuvre's)
+    low: np.ndarray  # bounds of the parameters
+    high: np.ndarray
+    estimate: Nuisance
+    options: OutputErrorOptions
 
 
 class _Problem(NamedTuple):
@@ -171,12 +150,7 @@ class _Problem(NamedTuple):
     layout: ParameterLayout
     start: np.ndarray  # the starting vector
     rms: np.ndarray  # measured RMS of each output
-    max_iterations: int
-    ftol: float
-    xtol: float
-    min_snr: float
-    colored: bool
-    max_outlier_fraction: float
+    options: OutputErrorOptions
 
     def start_point(self):
         """The point at the starting vector; an overflowing start is refused naming `initial`."""
@@ -206,12 +180,9 @@ class _Problem(NamedTuple):
 
 
 @single_blas_thread
-def output_error(builder, initial, data, *, outputs=None, bounds=None,
-                 estimate_initial_state=False, estimate_bias=False, state_bias=False,
-                 max_iterations=MAX_ITERATIONS, ftol=FTOL, xtol=XTOL, sensitivity="equations",
-                 fd_step=FD_STEP, colored_residuals=True, min_snr=MIN_SNR,
-                 max_outlier_fraction=MAX_OUTLIER_FRACTION, check_identifiability=True):
-    """Maximum-likelihood output-error estimation of model parameters.
+def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=None,
+                 options=None):
+    """Estimate model parameters by maximum-likelihood output error.
 
     Parameters
     ----------
@@ -234,56 +205,41 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
         an explicit `bounds` (``{}`` for none) wins. Estimates that end on
         a bound are named in ``result.extra["warnings"]`` and the message
         (their standard deviations are not those of free estimates).
-    estimate_initial_state : bool
-        Estimate each manoeuvre's initial state (default: zero, at rest).
-    estimate_bias : bool or sequence of str
-        Estimate a constant bias on each output (or on the outputs named)
-        of each manoeuvre (``y = C x + D u + c``).
-    state_bias : bool, "per_manoeuvre" or sequence of str
-        Estimate a constant in each state equation, ``x' = A x + B u + b``
-        (default False): ``True`` one per state shared by all manoeuvres,
-        ``"per_manoeuvre"`` one set per manoeuvre, or the states named
-        (shared). The estimates (starting at 0) are ``result.state_biases``
-        and, by the names ``"state_bias[<state>]"`` (``"state_bias[<state>]
-        of manoeuvre <j>"`` per manoeuvre), in ``result.params``, ``std`` and
-        ``corr``.
-    max_iterations : int
-        Gauss-Newton iterations at most.
-    ftol, xtol : float
-        Convergence tolerances (see the module notes), in (0, 1).
-    sensitivity : {"equations", "finite_difference"}
-        How output sensitivities are computed.
-    fd_step : float
-        Relative step of the finite differences (of matrices or outputs).
-    colored_residuals : bool
-        Also compute the Morelli-Klein corrected standard deviations.
-    min_snr : float
-        The estimate counts as a success only if, on at least one output,
-        the RMS of the fitted response (about its mean) exceeds `min_snr`
-        times the estimated noise standard deviation (default 3); the
-        ratios are in ``result.extra["signal_to_noise"]``.
-    max_outlier_fraction : float
-        Up to this fraction of the residual samples (default 0.005) may lie
-        beyond 6 standard deviations (counts in ``result.extra["outliers"]``,
-        a warning in ``result.extra["warnings"]``); more: ``success = False``.
-    check_identifiability : bool
-        Before iterating, refuse (ValueError naming the combinations) a
-        problem whose information matrix at the start is rank-deficient
-        (default True). Either way the start's condition number, rank and
-        unidentified combinations are in ``result.extra["identifiability"]``
-        (:class:`~unsteady_ss.identification._statistics.Identifiability`).
+    estimate : Nuisance, optional
+        What is estimated beside the model parameters: initial states,
+        output biases, state-equation constants (default none: the initial
+        state known, zero at rest unless the data give it).
+    options : OutputErrorOptions, optional
+        Iteration limits, tolerances, sensitivities and the checks of the
+        result (default ``OutputErrorOptions()``).
 
     Returns
     -------
     OutputErrorResult
+        The estimates, their Cramér-Rao standard deviations (and the
+        colored-residual ones), the fit and its diagnostics;
+        ``result.extra["identifiability"]`` holds the start's rank,
+        condition and unidentified combinations
+        (:class:`~unsteady_ss.identification._statistics.Identifiability`).
 
     Raises
     ------
+    TypeError
+        For an argument of the wrong type (`estimate` not a
+        :class:`Nuisance`, `options` not an :class:`OutputErrorOptions`).
     ValueError
         For bad data (NaN, mismatched lengths, unknown signal names, too few
         samples, no excitation), starting values (`initial`) that the
         builder refuses or that give an unstable model, or parameters that
-        the data do not identify at the start (`check_identifiability`).
+        the data do not identify at the start
+        (``options.check_identifiability``).
+
+    See Also
+    --------
+    OutputErrorOptions : the settings of the iteration and its checks.
+    Nuisance : initial states, output biases, state-equation constants.
+    FlightData : one manoeuvre's samples.
+    monte_carlo : the estimate repeated over noise seeds.
 
     Examples
     --------
@@ -293,16 +249,15 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None,
     >>> data = experiment.simulate_flight_data(ac, aerodynamics="quasisteady")  # 3-2-1-1, noisy
     >>> builder = experiment.ParameterModel(ac, "quasisteady")
     >>> start = {"CLa_t": 3.0, "Cmq": -15.0, "Czde": -0.4, "Cmde": -1.1}
-    >>> res = us.output_error(builder, start, data)
+    >>> res = us.output_error(builder, start, data,
+    ...                       options=us.OutputErrorOptions(max_iterations=30))
     >>> res.success, sorted(res.params)
     (True, ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
     """
-    problem = _set_up(builder, initial, data, outputs, bounds, estimate_initial_state,
-                      estimate_bias, state_bias, max_iterations, ftol, xtol, sensitivity, fd_step,
-                      min_snr, colored_residuals, max_outlier_fraction)
+    problem = _set_up(_request(builder, initial, data, outputs, bounds, estimate, options))
     point = problem.start_point()
     start = normal_equations(point.residuals, point.sensitivities, point.noise)
-    report = _start_report(start[0], problem.layout, check_identifiability)
+    report = _start_report(start[0], problem.layout, problem.options.check_identifiability)
     point, history, steps, iterations, outcome = _iterate(problem, point, start)
     success, message = outcome or (False, MAX_REACHED)
     return _result(problem, point, history, iterations, success, message, steps, report)
@@ -316,12 +271,13 @@ def _iterate(problem, point, normal):
     history, steps = [point.cost], [_history_entry(problem.layout, point, None, None)]
     damping, outcome = 0.0, None
     lower, upper = problem.layout.lower, problem.layout.upper
-    for _ in range(problem.max_iterations):
+    ftol, xtol = problem.options.ftol, problem.options.xtol
+    for _ in range(problem.options.max_iterations):
         info, grad = normal
         if is_singular(info):
             outcome = (False, not_identified(info, problem.layout.labels))
             break
-        if converged_at_point(point, info, grad, lower, upper, problem.ftol):
+        if converged_at_point(point, info, grad, lower, upper, ftol):
             outcome = (True, CONVERGED_AT_POINT)  # the step would change nothing: not taken
             break
         step = damped_step(point, info, grad, lower, upper, damping, problem.trial_point)
@@ -330,7 +286,7 @@ def _iterate(problem, point, normal):
             break
         history.append(step.point.cost)
         steps.append(_history_entry(problem.layout, step.point, step.delta, step.damping))
-        converged = convergence(history, step, problem.rms, problem.ftol, problem.xtol)
+        converged = convergence(history, step, problem.rms, ftol, xtol)
         point, damping = step.point, step.damping
         if converged:
             outcome = (True, converged)
@@ -338,7 +294,7 @@ def _iterate(problem, point, normal):
         normal = normal_equations(point.residuals, point.sensitivities, point.noise)
     else:  # the iterations ran out: the last point may be converged all the same
         if not is_singular(normal[0]) and converged_at_point(point, *normal, lower, upper,
-                                                             problem.ftol):
+                                                             ftol):
             outcome = (True, CONVERGED_AT_POINT)
     return point, history, steps, len(history) - 1, outcome
 
@@ -346,14 +302,14 @@ def _iterate(problem, point, normal):
 def _start_report(info, layout, check):
     """The identifiability of the start (information matrix `info`); raise
     ValueError if rank-deficient and `check`."""
-    check = as_flag(check, "check_identifiability")
     report = identifiability(info, layout.labels)
     if check and not report.identified:
         raise ValueError(
             f"the data do not identify every parameter at the start (information matrix of rank "
             f"{report.rank} of {report.size}, condition {report.condition:.3g}); these changes "
             "leave the outputs unchanged: " + "; ".join(report.combinations)
-            + ". Fix or remove one parameter of each, or pass check_identifiability=False")
+            + ". Fix or remove one parameter of each, or pass "
+            "options=OutputErrorOptions(check_identifiability=False)")
     return report
 
 
@@ -381,15 +337,8 @@ def _builder_bounds(builder, names, bounds):
     return {k: tuple(v) for k, v in own.items() if k in names}
 
 
-def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, estimate_bias,
-            state_bias, max_iterations, ftol, xtol, sensitivity, fd_step, min_snr, colored,
-            max_outlier_fraction):
-    """Validate the arguments of :func:`output_error`, build the first model, lay out the vector.
-
-    Returns
-    -------
-    _Problem
-    """
+def _request(builder, initial, data, outputs, bounds, estimate, options):
+    """Check the arguments of :func:`output_error` that need no model: a :class:`_Request`."""
     if not callable(builder):
         raise TypeError(f"builder must be callable; got {type(builder).__name__}")
     if not isinstance(initial, dict) or not initial:
@@ -397,22 +346,69 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
     names = as_names(initial, "initial (its parameter names)")
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
     manoeuvres = _manoeuvres(data)
-    as_choice(sensitivity, "sensitivity", SENSITIVITIES)
-    max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
-    ftol, xtol = (_relative_tolerance(v, k) for v, k in ((ftol, "ftol"), (xtol, "xtol")))
-    fd_step = as_in_range(as_positive_scalar(fd_step, "fd_step"), "fd_step", *FD_STEP_RANGE,
-                          "(a relative step)")
-    min_snr = as_positive_scalar(min_snr, "min_snr", allow_zero=True)
-    estimate_initial_state = as_flag(estimate_initial_state, "estimate_initial_state")
-    colored = as_flag(colored, "colored_residuals")
-    max_outlier_fraction = as_positive_scalar(max_outlier_fraction, "max_outlier_fraction",
-                                              allow_zero=True)
-    if max_outlier_fraction >= 1:
-        raise ValueError(f"max_outlier_fraction must be in [0, 1); got {max_outlier_fraction!r}")
+    estimate = Nuisance() if estimate is None else estimate
+    if not isinstance(estimate, Nuisance):
+        raise TypeError(f"estimate must be a Nuisance (what is estimated beside the parameters) "
+                        f"or None; got {type(estimate).__name__}")
+    options = OutputErrorOptions() if options is None else options
+    if not isinstance(options, OutputErrorOptions):
+        raise TypeError(f"options must be an OutputErrorOptions or None; got "
+                        f"{type(options).__name__}")
+    if outputs is not None:
+        outputs = as_names(outputs, "outputs")
     low, high = parse_bounds(names, _builder_bounds(builder, names, bounds))
     _check_start_in_bounds(names, theta, low, high)
+    return _Request(builder, names, theta, manoeuvres, outputs, low, high, estimate, options)
+
+
+def _set_up(request):
+    """Build the first model, check the request against it, lay out the vector.
+
+    Parameters
+    ----------
+    request : _Request
+        The arguments, checked by :func:`_request`.
+
+    Returns
+    -------
+    _Problem
+    """
+    names, theta, manoeuvres = request.names, request.theta, request.manoeuvres
+    estimate, options = request.estimate, request.options
+    first = _first_model(request.builder, names, theta)
+    check_model(first)
+    _check_start_stability(first, manoeuvres)
+    use = used_outputs(first, manoeuvres, request.outputs)
+    known = [m.initial_state_vector(first.state_labels) for m in manoeuvres]
+    biased, shared = state_bias_states(estimate.state_bias, first.state_labels)
+    if not estimate.initial_state and not biased and all(
+            x is None or not np.any(x) for x in known) and all(
+            np.all(m.inputs[k] == 0) for m in manoeuvres for k in first.input_labels):
+        raise ValueError("the inputs are zero throughout and the initial state is not "
+                         "estimated: the data do not excite the model")
+    n_samples = sum(m.time.size for m in manoeuvres)
+    layout = ParameterLayout(names, use, len(manoeuvres),
+                             initial_states=first.state_labels if estimate.initial_state else (),
+                             bias_outputs=bias_outputs(estimate.output_bias, use),
+                             low=request.low, high=request.high, state_biases=biased,
+                             state_bias_shared=shared)
+    _check_labels(layout)
+    if n_samples * len(use) <= layout.n_total:
+        raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
+                         f"{layout.n_total} parameters")
+    evaluator = ModelEvaluator(request.builder, layout, theta, first, manoeuvres,
+                               options.sensitivity, options.fd_step,
+                               None if estimate.initial_state else known)
+    starts = ([np.zeros(first.nstates) if x is None else x for x in known]
+              if estimate.initial_state else None)  # estimated initial states start there
+    return _Problem(evaluator, layout, layout.pack(theta, initial_states=starts),
+                    signal_rms(evaluator.measured), options)
+
+
+def _first_model(builder, names, theta):
+    """The builder's model at the starting values; a refusal is a ValueError naming `initial`."""
     try:
-        first = builder(dict(zip(names, theta, strict=True)))
+        return builder(dict(zip(names, theta, strict=True)))
     except BUILDER_REFUSALS as exc:
         raise ValueError(f"initial: the builder refuses the starting values: {exc}") from exc
     except KeyError as exc:  # a parameter it looks up that initial does not name
@@ -420,39 +416,6 @@ def _set_up(builder, initial, data, outputs, bounds, estimate_initial_state, est
             raise
         raise ValueError(f"initial: the builder looks up {exc}, which initial does not name "
                          f"(initial names {names})") from exc
-    check_model(first)
-    _check_start_stability(first, manoeuvres)
-    use = used_outputs(first, manoeuvres, outputs)
-    known = [m.initial_state_vector(first.state_labels) for m in manoeuvres]
-    biased, shared = state_bias_states(state_bias, first.state_labels)
-    if not estimate_initial_state and not biased and all(x is None or not np.any(x) for x in known) and all(
-            np.all(m.inputs[k] == 0) for m in manoeuvres for k in first.input_labels):
-        raise ValueError("the inputs are zero throughout and the initial state is not "
-                         "estimated: the data do not excite the model")
-    n_samples = sum(m.time.size for m in manoeuvres)
-    layout = ParameterLayout(names, use, len(manoeuvres),
-                             initial_states=first.state_labels if estimate_initial_state else (),
-                             bias_outputs=bias_outputs(estimate_bias, use), low=low, high=high,
-                             state_biases=biased, state_bias_shared=shared)
-    _check_labels(layout)
-    if n_samples * len(use) <= layout.n_total:
-        raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
-                         f"{layout.n_total} parameters")
-    evaluator = ModelEvaluator(builder, layout, theta, first, manoeuvres, sensitivity, fd_step,
-                               None if estimate_initial_state else known)
-    starts = ([np.zeros(first.nstates) if x is None else x for x in known]
-              if estimate_initial_state else None)  # estimated initial states start there
-    return _Problem(evaluator, layout, layout.pack(theta, initial_states=starts),
-                    signal_rms(evaluator.measured), max_iterations, ftol, xtol, min_snr, colored,
-                    max_outlier_fraction)
-
-
-def _relative_tolerance(value, name):
-    """A convergence tolerance in (0, 1): a relative change of 1 or more "converges" at once."""
-    value = as_positive_scalar(value, name)
-    if value >= 1:
-        raise ValueError(f"{name} must be in (0, 1) (a relative change); got {value!r}")
-    return value
 
 
 def _check_labels(layout):
@@ -550,9 +513,10 @@ def _result(problem, point, history, iterations, success, message, steps, report
     final = evaluator.confirm_final(point.vector)
     if final is not None:
         success, message = False, final
-    stats = estimate_statistics(point, layout.outputs, problem.rms, problem.colored)
-    success, message, warnings = verdict(success, message, stats, point.vector, problem.min_snr,
-                                         problem.max_outlier_fraction)
+    options = problem.options
+    stats = estimate_statistics(point, layout.outputs, problem.rms, options.colored_residuals)
+    success, message, warnings = verdict(success, message, stats, point.vector, options.min_snr,
+                                         options.max_outlier_fraction)
     held = _held_at_bounds(layout, point.vector)
     if held:
         warnings.append(held)

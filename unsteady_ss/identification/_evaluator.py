@@ -41,7 +41,6 @@ import numpy as np
 
 from .._timebase import require_seconds
 from ..lti import simulate, simulate_with_sensitivities
-from ._parameters import as_names
 
 __all__ = [
     "AFFINE_ATOL",
@@ -160,10 +159,11 @@ def used_outputs(model, manoeuvres, outputs=None):
         The first model.
     manoeuvres : list of FlightData
         The data.
-    outputs : sequence of str, optional
-        The outputs asked for (default: every output measured in the first
-        manoeuvre; a model output that only a later manoeuvre measures is
-        then refused, as it would be left out).
+    outputs : list of str, optional
+        The outputs asked for, distinct names (checked by the caller);
+        default: every output measured in the first manoeuvre (a model
+        output that only a later manoeuvre measures is then refused, as it
+        would be left out).
 
     Returns
     -------
@@ -176,7 +176,7 @@ def used_outputs(model, manoeuvres, outputs=None):
         does not take (unless it is 0 throughout: a control held at trim),
         or an output the data or the model lack.
     """
-    use = list(manoeuvres[0].outputs) if outputs is None else as_names(outputs, "outputs")
+    use = list(manoeuvres[0].outputs) if outputs is None else list(outputs)
     if not use:
         raise ValueError("outputs must name at least one measured output; got none")
     for j, m in enumerate(manoeuvres):

@@ -3,7 +3,7 @@
 :func:`~unsteady_ss.identification.output_error` works on one vector: the
 system parameters (the builder's, in the order of ``initial``), the
 constants of the state equations shared by all manoeuvres (when estimated,
-``state_bias=True``), then for each manoeuvre its initial state (when
+``Nuisance(state_bias=True)``), then for each manoeuvre its initial state (when
 estimated), its own state-equation constants (``state_bias="per_manoeuvre"``)
 and its output biases (when estimated).
 
@@ -99,29 +99,33 @@ def parse_bounds(names, bounds):
     return low, high
 
 
-def bias_outputs(estimate_bias, outputs):
+def bias_outputs(output_bias, outputs):
     """The outputs whose constant bias is estimated.
 
     Parameters
     ----------
-    estimate_bias : bool or sequence of str
-        ``True``: every output; ``False``: none; or the outputs named.
+    output_bias : bool or tuple of str
+        ``True``: every output; ``False``: none; or the outputs named (as
+        :class:`~unsteady_ss.identification.Nuisance` holds it).
     outputs : list of str
         The outputs used in the likelihood.
 
     Returns
     -------
     list of str
+
+    Raises
+    ------
+    ValueError
+        If a named output is not used.
     """
-    if isinstance(estimate_bias, (bool, np.bool_)):
-        return list(outputs) if estimate_bias else []
-    if estimate_bias is None:
-        raise TypeError("estimate_bias must be True, False or a sequence of output names; got None")
-    chosen = as_names(estimate_bias, "estimate_bias")
-    bad = [k for k in chosen if k not in outputs]
+    if isinstance(output_bias, bool):
+        return list(outputs) if output_bias else []
+    bad = [k for k in output_bias if k not in outputs]
     if bad:
-        raise ValueError(f"estimate_bias names outputs {bad} that are not used {outputs}")
-    return chosen
+        raise ValueError(f"estimate: output_bias names outputs {bad} that are not used "
+                         f"{outputs}")
+    return list(output_bias)
 
 
 def state_bias_states(state_bias, states):
@@ -129,10 +133,11 @@ def state_bias_states(state_bias, states):
 
     Parameters
     ----------
-    state_bias : bool, "per_manoeuvre" or sequence of str
+    state_bias : bool, "per_manoeuvre" or tuple of str
         ``False``: none; ``True``: every state, one constant shared by all
         manoeuvres; ``"per_manoeuvre"``: every state, one set per manoeuvre;
-        a sequence of state names: those states, shared.
+        state names: those states, shared (as
+        :class:`~unsteady_ss.identification.Nuisance` holds it).
     states : sequence of str
         The model's states.
 
@@ -140,24 +145,22 @@ def state_bias_states(state_bias, states):
     -------
     chosen : list of str
     shared : bool
+
+    Raises
+    ------
+    ValueError
+        If a named state is not one of the model's.
     """
     states = list(states)
-    if isinstance(state_bias, (bool, np.bool_)):
+    if isinstance(state_bias, bool):
         return (states if state_bias else []), True
-    if isinstance(state_bias, str):
-        if state_bias not in STATE_BIAS_CHOICES:
-            raise ValueError(f"state_bias must be True, False, {STATE_BIAS_CHOICES[0]!r} or a "
-                             f"sequence of state names; got {state_bias!r}")
+    if isinstance(state_bias, str):  # "per_manoeuvre"
         return states, False
-    if state_bias is None:
-        raise TypeError("state_bias must be True, False, 'per_manoeuvre' or a sequence of state "
-                        "names; got None")
-    chosen = as_names(state_bias, "state_bias")
-    bad = [k for k in chosen if k not in states]
+    bad = [k for k in state_bias if k not in states]
     if bad:
-        raise ValueError(f"state_bias names states {bad} that the model does not have; its "
-                         f"states are {states}")
-    return chosen, True
+        raise ValueError(f"estimate: state_bias names states {bad} that the model does not have; "
+                         f"its states are {states}")
+    return list(state_bias), True
 
 
 @dataclass(frozen=True, eq=False)

@@ -45,7 +45,7 @@ from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import navion
 from ..aircraft import fit_aerodynamics
 from ..aircraft import ParameterModel
-from ..identification import output_error
+from ..identification import OutputErrorOptions, output_error
 from ..identification import covariance
 from ..lti import simulate
 from .experiment import (
@@ -564,7 +564,8 @@ def _case(model, names, input_kind, scale, data, info, max_iterations):
     """One :class:`IdentifiabilityCase`: estimates from `data` (one per seed), CRB from `info`."""
     truth = model.values(names)
     runs = [output_error(model, {k: 0.8 * v for k, v in truth.items()}, d,
-                         bounds=model.bounds_for(names), max_iterations=max_iterations)
+                         bounds=model.bounds_for(names),
+                         options=OutputErrorOptions(max_iterations=max_iterations))
             for d in data]
     crb = cramer_rao_bounds(info, names)
     good = [r for r in runs if r.success]
