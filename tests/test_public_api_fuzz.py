@@ -546,10 +546,11 @@ def _v_elevator(d):
             "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
 
 
-def _v_step_sequence(d):
-    steps = d(st.lists(st.tuples(floats(0.01, 2.0), st.sampled_from([1, -1, 0.5])),
-                       min_size=1, max_size=5))
-    return {"steps": steps, "timepts": grid(d, 0.0, 10.0, 100),
+def _v_multistep(d):
+    steps = d(st.one_of(st.sampled_from(sorted(us.MULTISTEP_PATTERNS)),
+                        st.lists(st.tuples(floats(0.01, 2.0), st.sampled_from([1, -1, 0.5])),
+                                 min_size=1, max_size=5)))
+    return {"steps": steps, "timepts": grid(d, 0.0, 10.0, 100), "unit": d(floats(0.01, 2.0)),
             "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
 
 
@@ -746,7 +747,7 @@ REGISTRY = {
     "OutputErrorOptions": Entry(us.OutputErrorOptions, _v_output_error_options),
     "read_flight_data": Entry(us.read_flight_data, _v_read_flight_data, examples=40),
     "experiment.elevator_input": Entry(ex.elevator_input, _v_elevator),
-    "experiment.step_sequence": Entry(ex.step_sequence, _v_step_sequence),
+    "multistep": Entry(us.multistep, _v_multistep),
     "reference_data.jones_elliptic_wing": Entry(us.jones_elliptic_wing, lambda d: {
         "aspect_ratio": d(st.sampled_from([3, 6, 3.0, 6.0])),
         "chord_basis": d(st.sampled_from(["root", "mean"]))}),
@@ -776,7 +777,7 @@ NOT_CALLED = {
     "AerodynamicFits", "DuhamelSimulation", "EiTermFit", "ExponentialFit", "Mode",
     "GustPenetrationFit", "PadeDelayFit",
     "OutputErrorResult", "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
-    "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere",
+    "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",
     "ChannelResponse", "ModelComparisonData", "TIME_BASES",

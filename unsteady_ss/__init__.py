@@ -8,7 +8,7 @@ Layers (each imports only the layers below it)
 paper           the reproduction: reference data, experiment, figures, main job
 aircraft        units, atmosphere, Aircraft + TOML, longitudinal models, analysis
 aero            reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge
-identification  flight data, the output-error estimator (its options), its results
+identification  flight data, multistep inputs, the output-error estimator, its results
 lti             exponential and rational models, lag states, blocks, simulator
 (core)          _validation, _defaults, _timebase, _threads, _frozen
 
@@ -109,11 +109,13 @@ from .aircraft import (
     write_aircraft,
 )
 from .identification import (
+    MULTISTEP_PATTERNS,
     FlightData,
     Nuisance,
     OutputErrorOptions,
     OutputErrorResult,
     output_error,
+    multistep,
     read_flight_data,
 )
 from .lti import (
@@ -150,6 +152,7 @@ __all__ = [
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",
     "JONES_WAGNER",
+    "MULTISTEP_PATTERNS",
     "Mode",
     "ModelComparisonData",
     "NAVION_COMPLETE_FILE",
@@ -202,6 +205,7 @@ __all__ = [
     "kussner",
     "longitudinal_model",
     "modes_table",
+    "multistep",
     "navion",
     "one_minus_cosine_gust",
     "output_error",

@@ -15,18 +15,20 @@ T = np.arange(0.0, 30.0 + 0.5 / 40, 1 / 40)
 NAMES = list(idf.IDENTIFIABILITY_PARAMETERS)
 
 
-def test_multistep_input_is_the_experiments_at_its_units():
-    assert np.array_equal(idf.multistep_input("3211", 0.3, T), ex.elevator_input("3211", T))
-    assert np.array_equal(idf.multistep_input("doublet", 0.5, T), ex.elevator_input("doublet", T))
+def test_the_design_inputs_are_the_experiments_at_its_units():
+    for kind, unit in (("3211", 0.3), ("doublet", 0.5)):
+        assert np.array_equal(us.multistep(T, kind, unit, np.radians(1.0), start=1.0),
+                              ex.elevator_input(kind, T))
+    assert idf.DESIGN_KINDS == ("3211", "doublet")
     with pytest.raises(ValueError, match="kind must be one of"):
-        idf.multistep_input("pulse", 0.1, T)
+        idf.equal_energy_amplitude("pulse", 0.1)
 
 
 @pytest.mark.parametrize("kind, unit", [("3211", 0.25), ("doublet", 0.2), ("doublet", 1.0)])
 def test_equal_energy_inputs_have_the_energy_of_the_standard_3211(kind, unit):
     # int de^2 dt of a multistep input = amplitude^2 x its width (closed form); sampled, the
     # sum is exact to one sample per step edge
-    u = idf.multistep_input(kind, unit, T, amplitude=idf.equal_energy_amplitude(kind, unit))
+    u = us.multistep(T, kind, unit, idf.equal_energy_amplitude(kind, unit), start=1.0)
     reference = ex.elevator_input("3211", T)
     assert np.sum(u**2) == pytest.approx(np.sum(reference**2), rel=0.03)
     assert idf.equal_energy_amplitude("3211", idf.STANDARD_UNIT) == pytest.approx(np.radians(1.0))

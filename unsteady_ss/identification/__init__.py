@@ -1,4 +1,4 @@
-"""System identification: flight data, the output-error estimator, its results.
+"""System identification: flight data, inputs, the output-error estimator, its results.
 
 This layer knows nothing of aerodynamics: a model is any
 ``params -> control.StateSpace`` builder.
@@ -8,6 +8,7 @@ Modules (private; this namespace is the layer's API)
 _flight_data  one manoeuvre's sampled inputs and measured outputs (known input delays)
 _flight_files :func:`read_flight_data`: CSV / ASCII records, columns, units, checks
 _estimator    :func:`output_error`: validation, the Gauss-Newton loop, the result
+_inputs       :func:`multistep`: pulse, doublet, 3-2-1-1 and any sequence of steps
 _options      :class:`OutputErrorOptions` (the settings), :class:`Nuisance` (what else is estimated)
 _parameters   the parameter vector: system parameters, initial states, biases
 _evaluator    the model at a vector: builder calls, responses, sensitivities
@@ -21,12 +22,14 @@ from ._estimator import output_error
 from ._options import Nuisance, OutputErrorOptions
 from ._flight_data import FlightData
 from ._flight_files import read_flight_data
+from ._inputs import MULTISTEP_PATTERNS, multistep
 from ._result import OutputErrorResult
 from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
 from ._statistics import covariance
 
 __all__ = [
     "FlightData",
+    "MULTISTEP_PATTERNS",
     "Nuisance",
     "OutputErrorOptions",
     "OutputErrorResult",
@@ -34,6 +37,7 @@ __all__ = [
     "covariance",
     "from_json_ready",
     "load_json",
+    "multistep",
     "output_error",
     "read_flight_data",
     "save_json",

@@ -10,7 +10,8 @@ with the unsteady model as the estimator.
 Inputs (:func:`elevator_input`): the paper's Fig. 6 uses an impulse; here
 ``"pulse"`` is a 1-degree, 0.1 s rectangular pulse (a sampled impulse),
 ``"doublet"`` a 1-degree doublet of 2 x 0.5 s and ``"3211"`` a 1-degree
-3-2-1-1 of unit 0.3 s, each starting at 1 s. The tables use the 3-2-1-1 by
+3-2-1-1 of unit 0.3 s, each starting at 1 s (the named patterns of
+:func:`unsteady_ss.multistep` at the units of :data:`INPUT_UNITS`). The tables use the 3-2-1-1 by
 default: it excites the short period far better than the pulse (standard
 deviations 5 to 7 times smaller at the same noise), so that, as in the
 paper's Table 1, the bias of the quasi-steady estimator stands well above
@@ -43,12 +44,12 @@ import numpy as np
 
 from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
-from .._validation import as_choice, as_finite_scalar, as_float_array, as_int, as_positive_scalar
+from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import Aircraft, navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics
 from ..aircraft import TABLE1_ALIASES, ParameterModel
 from .._units import STANDARD_GRAVITY
-from ..identification import FlightData, output_error
+from ..identification import FlightData, multistep, output_error
 from ..lti import simulate
 from ._monte_carlo_result import MonteCarloResult
 
@@ -60,11 +61,10 @@ __all__ = [
     "OUTPUT_SETS",
     "PAPER_OUTPUTS",
     "INPUT_KINDS",
-    "INPUT_STEPS",
+    "INPUT_UNITS",
     "CASES",
     "ParameterModel",
     "elevator_input",
-    "step_sequence",
     "simulate_flight_data",
     "estimate_case",
     "table1",
@@ -110,65 +110,19 @@ MAX_DURATION = 3600.0
 _THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
-#: Each :func:`elevator_input` as consecutive steps ``(duration [s], sign)``:
-#: a 0.1 s pulse, a doublet of 2 x 0.5 s, a 3-2-1-1 of unit 0.3 s.
-INPUT_STEPS = {"pulse": ((0.1, 1),), "doublet": ((0.5, 1), (0.5, -1)),
-               "3211": ((0.9, 1), (0.6, -1), (0.3, 1), (0.3, -1))}
-# [s] a sample this close before a step's edge is taken as at it: sample
-# times k dt and the edges (sums of durations) differ by rounding.
-_EDGE_TOLERANCE = 1e-9
-
-
-def step_sequence(steps, timepts, *, amplitude, start):
-    """Elevator history of consecutive steps [rad].
-
-    Step ``i`` holds ``sign_i * amplitude`` on ``[t_i, t_i + duration_i)``
-    with ``t_0 = start`` and ``t_{i+1} = t_i + duration_i`` (a sample
-    within 1e-9 s before an edge counts as at it); 0 elsewhere. Used by
-    :func:`elevator_input` and by
-    :func:`unsteady_ss.paper.identifiability.multistep_input`.
-
-    Parameters
-    ----------
-    steps : sequence of (float, float)
-        ``(duration [s] > 0, sign)`` of each step, in order (e.g. a value of
-        :data:`INPUT_STEPS`); the sign is a finite factor on `amplitude`.
-    timepts : array_like, shape (N,)
-        Sample times [s].
-    amplitude : float
-        [rad].
-    start : float
-        Start of the first step [s].
-
-    Returns
-    -------
-    ndarray, shape (N,)
-    """
-    if isinstance(steps, (str, bytes, dict)) or not isinstance(steps, (list, tuple)) or not steps:
-        raise TypeError(f"steps must be a nonempty list or tuple of (duration, sign) pairs; "
-                        f"got {steps!r}")
-    for step in steps:
-        if not isinstance(step, (list, tuple)) or len(step) != 2:
-            raise TypeError(f"steps must hold (duration, sign) pairs; got {step!r}")
-    steps = [(as_positive_scalar(d, "steps duration"), as_finite_scalar(s, "steps sign"))
-             for d, s in steps]
-    t = as_float_array(timepts, "timepts", ndim=1)
-    amplitude = as_finite_scalar(amplitude, "amplitude")
-    t0 = as_finite_scalar(start, "start")
-    out = np.zeros_like(t)
-    for duration, sign in steps:
-        out[(t >= t0 - _EDGE_TOLERANCE) & (t < t0 + duration - _EDGE_TOLERANCE)] = sign * amplitude
-        t0 += duration
-    return out
+#: The unit time [s] of each :func:`elevator_input` (a named pattern of
+#: :func:`unsteady_ss.multistep`): a 0.1 s pulse, a doublet of 2 x 0.5 s, a
+#: 3-2-1-1 of unit 0.3 s.
+INPUT_UNITS = {"pulse": 0.1, "doublet": 0.5, "3211": 0.3}
 
 
 def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
-    """Elevator histories for the experiment [rad].
+    """Return an elevator history of the experiment [rad].
 
     Parameters
     ----------
     kind : {"pulse", "doublet", "3211"}
-        The steps of :data:`INPUT_STEPS`.
+        The pattern, at its unit time of :data:`INPUT_UNITS`.
     timepts : array_like
         [s].
     amplitude : float
@@ -179,9 +133,14 @@ def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
     Returns
     -------
     ndarray
+        :func:`unsteady_ss.multistep` of the pattern.
+
+    See Also
+    --------
+    unsteady_ss.multistep : any pattern, unit and amplitude.
     """
     as_choice(kind, "kind", INPUT_KINDS)
-    return step_sequence(INPUT_STEPS[kind], timepts, amplitude=amplitude, start=start)
+    return multistep(timepts, kind, INPUT_UNITS[kind], amplitude, start)
 
 
 def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="pulse",

@@ -45,23 +45,24 @@ from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import navion
 from ..aircraft import fit_aerodynamics
 from ..aircraft import ParameterModel
-from ..identification import OutputErrorOptions, output_error
+from ..identification import MULTISTEP_PATTERNS, OutputErrorOptions, multistep, output_error
 from ..identification import covariance
 from ..lti import simulate
 from .experiment import (
     ACCELEROMETER_NOISE_STD,
     INPUT_KINDS,
+    INPUT_UNITS,
     NOISE_STD,
     PAPER_OUTPUTS,
     SAMPLE_RATE,
     TABLE1_PARAMETERS,
     elevator_input,
     simulate_flight_data,
-    step_sequence,
 )
 from ._records import record
 
 __all__ = [
+    "DESIGN_KINDS",
     "DESIGN_UNITS",
     "IDENTIFIABILITY_PARAMETERS",
     "IdentifiabilityCase",
@@ -71,7 +72,6 @@ __all__ = [
     "MANY_PARAMETER_OUTPUTS",
     "ManyParameterRun",
     "STUDY_MAX_ITERATIONS",
-    "MULTISTEP_PATTERNS",
     "NOISE_SCALES",
     "STANDARD_UNIT",
     "UnsteadyIdentifiability",
@@ -81,7 +81,6 @@ __all__ = [
     "equal_energy_amplitude",
     "information_matrix",
     "many_parameter_run",
-    "multistep_input",
     "unsteady_identifiability",
 ]
 
@@ -89,10 +88,10 @@ __all__ = [
 IDENTIFIABILITY_PARAMETERS = tuple(TABLE1_PARAMETERS) + ("b", "h")
 #: Noise levels studied, as factors on the experiment's noise.
 NOISE_SCALES = (1.0, 0.2)
-#: Multistep inputs: (relative width, sign) of each step; unit 0.3 s gives
-#: :func:`~unsteady_ss.paper.experiment.elevator_input`'s 3-2-1-1 and unit
-#: 0.5 s its doublet.
-MULTISTEP_PATTERNS = {"3211": ((3, 1), (2, -1), (1, 1), (1, -1)), "doublet": ((1, 1), (1, -1))}
+#: The multistep patterns of the design (:func:`unsteady_ss.multistep`); unit
+#: 0.3 s gives :func:`~unsteady_ss.paper.experiment.elevator_input`'s 3-2-1-1
+#: and unit 0.5 s its doublet.
+DESIGN_KINDS = ("3211", "doublet")
 #: Unit times [s] searched by :func:`design_input`.
 DESIGN_UNITS = tuple(np.round(np.arange(0.05, 1.0001, 0.05), 2).tolist())
 #: Relative step of the central differences of :func:`information_matrix`:
@@ -117,8 +116,9 @@ MANY_PARAMETER_OUTPUTS = ("u", "alpha", "q", "theta", "a_z")
 ZERO_START = 0.05
 _START = 1.0  # [s], the inputs start as the experiment's do
 _AMPLITUDE = np.radians(1.0)
-#: The reference input of the design (equal energy): 3-2-1-1, unit 0.3 s.
-STANDARD_UNIT = 0.3
+#: The reference input of the design (equal energy): the experiment's
+#: 3-2-1-1, unit 0.3 s.
+STANDARD_UNIT = INPUT_UNITS["3211"]
 
 
 @record
@@ -298,37 +298,6 @@ def many_parameter_run(model=None, *, parameters=MANY_PARAMETERS,
                             max_error=float(error))
 
 
-def multistep_input(kind, unit, timepts, *, amplitude=_AMPLITUDE, start=_START):
-    """A 3-2-1-1 or doublet elevator input of any unit time [rad].
-
-    Parameters
-    ----------
-    kind : {"3211", "doublet"}
-    unit : float
-        Unit time [s] (the 3-2-1-1's steps last 3, 2, 1, 1 units).
-    timepts : array_like
-        Sample times [s].
-    amplitude : float
-        [rad], finite (default 1 degree).
-    start : float
-        [s], finite (default 1).
-
-    Returns
-    -------
-    ndarray
-        The steps of :func:`~unsteady_ss.paper.experiment.step_sequence`.
-
-    Raises
-    ------
-    ValueError
-        If `unit` is not > 0, or `amplitude` or `start` not finite.
-    """
-    as_choice(kind, "kind", tuple(MULTISTEP_PATTERNS))
-    unit = as_positive_scalar(unit, "unit")
-    steps = [(width * unit, sign) for width, sign in MULTISTEP_PATTERNS[kind]]
-    return step_sequence(steps, timepts, amplitude=amplitude, start=start)
-
-
 def equal_energy_amplitude(kind, unit):
     """The amplitude [rad] of `kind` at `unit` with the energy of the 1-degree 3-2-1-1 of 0.3 s.
 
@@ -342,7 +311,7 @@ def equal_energy_amplitude(kind, unit):
     -------
     float
     """
-    as_choice(kind, "kind", tuple(MULTISTEP_PATTERNS))
+    as_choice(kind, "kind", DESIGN_KINDS)
     width = sum(w for w, _ in MULTISTEP_PATTERNS[kind]) * as_positive_scalar(unit, "unit")
     standard = sum(w for w, _ in MULTISTEP_PATTERNS["3211"]) * STANDARD_UNIT
     return float(_AMPLITUDE * np.sqrt(standard / width))  # int de^2 dt = A^2 x width
@@ -534,9 +503,9 @@ def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration
                   1.0 / SAMPLE_RATE)
     names = list(IDENTIFIABILITY_PARAMETERS)
     truth = model.values(names)
-    infos = {kind: [information_matrix(model, truth, multistep_input(
-        kind, unit, t, amplitude=equal_energy_amplitude(kind, unit)), t[1] - t[0], noise)
-        for unit in units] for kind in MULTISTEP_PATTERNS}
+    infos = {kind: [information_matrix(model, truth, multistep(
+        t, kind, unit, equal_energy_amplitude(kind, unit), start=_START), t[1] - t[0], noise)
+        for unit in units] for kind in DESIGN_KINDS}
     values = {kind: np.array([ds_criterion(m, names) for m in mats])
               for kind, mats in infos.items()}
     kind = max(values, key=lambda k: np.max(values[k]))
@@ -556,7 +525,7 @@ def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration
 def _elevator_of(input_kind, design):
     """The elevator function of an input kind (``"designed"``: the design's)."""
     if input_kind == "designed":
-        return lambda t: multistep_input(design.kind, design.unit, t, amplitude=design.amplitude)
+        return lambda t: multistep(t, design.kind, design.unit, design.amplitude, start=_START)
     return lambda t: elevator_input(input_kind, t)
 
 
