@@ -176,12 +176,23 @@ def _transform_at_zero(result, kwargs):
 
 
 def _monte_carlo_small_samples(result):
-    """A summary row of n < 2 estimates has nan sample_std (n = 0: nan statistics), documented."""
-    rows = [row for key, entry in result.items() if key != "failed" for row in entry.values()]
-    return all(_numbers_finite({k: v for k, v in row.items()
-                                if not (k in ("sample_std",) and row["n"] < 2)
-                                and not (row["n"] == 0 and k != "n")})
-               for row in rows)
+    """A summary row of n < 2 estimates has nan sample_std (n = 0: nan statistics), documented.
+
+    The numbers of a failed run (its std may be nan) are its own; the
+    converged runs' must be finite.
+    """
+    results = (list(result.results.values()) if isinstance(result, ex.MonteCarloStudy)
+               else [result])
+    for res in results:
+        for s in res.summary.values():
+            row = dataclasses.asdict(s)
+            if not _numbers_finite({k: v for k, v in row.items()
+                                    if not (k == "sample_std" and s.n < 2)
+                                    and not (s.n == 0 and k not in ("n", "true"))}):
+                return False
+        if not _numbers_finite([[dict(r.params), dict(r.std)] for r in res.runs if r.success]):
+            return False
+    return True
 
 
 def _kernel_check(result):
@@ -617,6 +628,28 @@ def _v_monte_carlo(d):
             "executor": POOL, "progress": False}
 
 
+def _lag(p):
+    return control.ss([[-p["a"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                      states=["x"])
+
+
+def _fit_lag(seed):
+    """A small picklable estimate function (a first-order lag) for the generic driver."""
+    t = np.arange(0.0, 4.0, 0.05)
+    u = us.multistep(t, "doublet", 0.5, 1.0, start=0.5)
+    clean = us.simulate(np.array([[-2.0]]), np.array([[1.0]]), np.array([[1.0]]),
+                        np.array([[0.0]]), u[:, None], 0.05)[:, 0]
+    y = clean + 0.01 * np.random.default_rng(seed).standard_normal(t.size)
+    return us.output_error(_lag, {"a": 1.5}, us.FlightData(t, {"u": u}, {"y": y}))
+
+
+def _v_generic_monte_carlo(d):
+    return {"estimate": _fit_lag,
+            "seeds": d(st.lists(st.integers(0, 50), min_size=1, max_size=3, unique=True)),
+            "truth": d(st.sampled_from([None, {"a": 2.0}])), "executor": POOL,
+            "progress": False, "chunksize": d(st.sampled_from([None, 1, 2]))}
+
+
 def _v_cli(d):
     return {"argv": ["reproduce", "--out", "/nonexistent/fuzz", "--monte-carlo",
                      d(st.sampled_from(["-1", "x", "1.5"]))]}
@@ -766,6 +799,8 @@ REGISTRY = {
     "experiment.table1": Entry(ex.table1, _v_table1, examples=12, valid_share=0.1),
     "experiment.monte_carlo": Entry(ex.monte_carlo, _v_monte_carlo, examples=25,
                                     valid_share=0.1, singular=_monte_carlo_small_samples),
+    "monte_carlo": Entry(us.monte_carlo, _v_generic_monte_carlo, examples=40,
+                         singular=_monte_carlo_small_samples),
     "cli.main": Entry(_call_cli, _v_cli, examples=10),
     "reproduce": Entry(_reproduce_arguments_only, _v_reproduce, examples=25,
                        call_valid=False, mutable=("out", "log", "monte_carlo_runs")),
@@ -776,13 +811,15 @@ REGISTRY = {
 NOT_CALLED = {
     "AerodynamicFits", "DuhamelSimulation", "EiTermFit", "ExponentialFit", "Mode",
     "GustPenetrationFit", "PadeDelayFit",
-    "OutputErrorResult", "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
+    "OutputErrorResult", "MonteCarloResult", "MonteCarloRun", "ParameterSummary",
+    "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",
     "ChannelResponse", "ModelComparisonData", "TIME_BASES",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
+    "experiment.MonteCarloStudy",  # the result record of experiment.monte_carlo
 }
 
 
@@ -792,7 +829,7 @@ def test_every_public_callable_has_a_registry_entry():
     assert {k for k in REGISTRY if "." not in k and k != "reproduce"} <= public
     experiment_functions = {f"experiment.{n}" for n in ex.__all__
                             if callable(getattr(ex, n)) and not isinstance(getattr(ex, n), dict)}
-    assert experiment_functions - set(REGISTRY) == set()
+    assert experiment_functions - set(REGISTRY) - NOT_CALLED == set()
 
 
 def _names_argument(message, names):

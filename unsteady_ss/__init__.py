@@ -8,7 +8,7 @@ Layers (each imports only the layers below it)
 paper           the reproduction: reference data, experiment, figures, main job
 aircraft        units, atmosphere, Aircraft + TOML, longitudinal models, analysis
 aero            reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge
-identification  flight data, multistep inputs, the output-error estimator, its results
+identification  flight data, multistep inputs, output error, Monte-Carlo studies
 lti             exponential and rational models, lag states, blocks, simulator
 (core)          _validation, _defaults, _timebase, _threads, _frozen
 
@@ -111,11 +111,15 @@ from .aircraft import (
 from .identification import (
     MULTISTEP_PATTERNS,
     FlightData,
+    MonteCarloResult,
+    MonteCarloRun,
     Nuisance,
     OutputErrorOptions,
     OutputErrorResult,
-    output_error,
+    ParameterSummary,
+    monte_carlo,
     multistep,
+    output_error,
     read_flight_data,
 )
 from .lti import (
@@ -155,6 +159,8 @@ __all__ = [
     "MULTISTEP_PATTERNS",
     "Mode",
     "ModelComparisonData",
+    "MonteCarloResult",
+    "MonteCarloRun",
     "NAVION_COMPLETE_FILE",
     "NAVION_FILE",
     "Nuisance",
@@ -163,6 +169,7 @@ __all__ = [
     "PAPER_CONSTANTS",
     "PadeDelayFit",
     "ParameterModel",
+    "ParameterSummary",
     "PlungeModelReport",
     "RationalModel",
     "SEARS_SPARKS_KUSSNER",
@@ -205,6 +212,7 @@ __all__ = [
     "kussner",
     "longitudinal_model",
     "modes_table",
+    "monte_carlo",
     "multistep",
     "navion",
     "one_minus_cosine_gust",

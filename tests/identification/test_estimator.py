@@ -232,9 +232,9 @@ def test_monte_carlo_runs_through_any_executor_and_reports_progress():
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
         mc = monte_carlo(range(3), cases=("unsteady_on_unsteady",), executor=pool,
                          progress=lambda done, total: seen.append((done, total)))
-    assert seen[-1] == (3, 3) and not mc["failed"]
-    entry = mc[("unsteady_on_unsteady", "3211")]
-    assert entry["Cmq"]["n"] == 3 and np.isfinite(entry["Cmq"]["sample_std"])
+    assert seen[-1] == (3, 3) and not mc.failed
+    entry = mc.results[("unsteady_on_unsteady", "3211")].summary
+    assert entry["Cmq"].n == 3 and np.isfinite(entry["Cmq"].sample_std)
     with pytest.raises(ValueError, match="cases must be"):
         monte_carlo([1], cases=("nope",))
 
@@ -401,7 +401,8 @@ def test_discrete_time_builder_and_bad_bounds_are_errors():
 
 def test_monte_carlo_default_executor_spawns_local_processes():
     mc = monte_carlo([1, 2], cases=("quasisteady_on_quasisteady",), progress=False)
-    assert mc[("quasisteady_on_quasisteady", "3211")]["CLa_t"]["n"] == 2 and not mc["failed"]
+    assert mc.results[("quasisteady_on_quasisteady", "3211")].summary["CLa_t"].n == 2
+    assert not mc.failed
 
 
 def test_experiment_inputs_are_validated():
@@ -424,6 +425,6 @@ def test_monte_carlo_runs_on_a_dask_distributed_executor():
                 dashboard_address=None) as client:
         mc = monte_carlo([1, 2], cases=("quasisteady_on_quasisteady",),
                          executor=client.get_executor(), progress=False)
-    entry = mc[("quasisteady_on_quasisteady", "3211")]
-    assert entry["CLa_t"]["n"] == 2 and not mc["failed"]
-    assert abs(entry["CLa_t"]["mean"] - 3.88) < 4 * entry["CLa_t"]["mean_cr_std"]
+    entry = mc.results[("quasisteady_on_quasisteady", "3211")].summary
+    assert entry["CLa_t"].n == 2 and not mc.failed
+    assert abs(entry["CLa_t"].mean - 3.88) < 4 * entry["CLa_t"].mean_cr_std

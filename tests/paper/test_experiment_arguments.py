@@ -37,7 +37,7 @@ def test_experiment_arguments_are_named_in_the_error(call, error, match):
 def test_a_thread_pool_is_an_executor():
     with concurrent.futures.ThreadPoolExecutor(1) as pool:
         mc = ex.monte_carlo([1], executor=pool, progress=False)
-    assert mc[("quasisteady_on_unsteady", "3211")]["Cmq"]["n"] == 1
+    assert mc.results[("quasisteady_on_unsteady", "3211")].summary["Cmq"].n == 1
 
 
 @pytest.mark.parametrize("call, error, match", [

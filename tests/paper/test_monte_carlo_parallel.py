@@ -1,4 +1,4 @@
-"""The Monte-Carlo study in chunks on warm workers (issue 15, item 2).
+"""The paper's Monte-Carlo study (``unsteady_ss.monte_carlo`` per case), in chunks on warm workers.
 
 Reference: the serial loop, i.e. :func:`estimate_case` seed after seed in
 this process and the summary statistics taken with numpy by hand; the pool
@@ -25,10 +25,10 @@ def test_serial_loop_summary_is_the_statistics_of_the_single_estimates(serial):
     ac = ex.navion()
     estimates = [ex.estimate_case(CASE, aircraft=ac, seed=s)["result"].params["Cmq"]
                  for s in SEEDS]
-    entry = serial[(CASE, "3211")]["Cmq"]
-    assert entry["n"] == len(SEEDS)
-    assert entry["mean"] == pytest.approx(np.mean(estimates), rel=1e-12)
-    assert entry["sample_std"] == pytest.approx(np.std(estimates, ddof=1), rel=1e-9)
+    entry = serial.results[(CASE, "3211")].summary["Cmq"]
+    assert entry.n == len(SEEDS)
+    assert entry.mean == pytest.approx(np.mean(estimates), rel=1e-12)
+    assert entry.sample_std == pytest.approx(np.std(estimates, ddof=1), rel=1e-9)
 
 
 def test_process_pool_gives_the_serial_results_bit_for_bit(serial):

@@ -16,10 +16,11 @@ from collections.abc import Mapping
 import numpy as np
 import pytest
 
+import unsteady_ss as us
 from unsteady_ss.paper import _records as records
 from unsteady_ss.paper import figures, results
 from unsteady_ss.paper import reproduce as reproduce_module
-from unsteady_ss.paper.experiment import CASES
+from unsteady_ss.paper.experiment import CASES, MonteCarloStudy
 
 
 def _record_types(hint, seen=None):
@@ -159,15 +160,16 @@ def test_table1_fields_are_the_experiment_cases():
 
 def test_monte_carlo_rows_are_optional_and_follow_the_schema():
     nan = float("nan")
-    summary = {"failed": [("quasisteady_on_unsteady", "pulse", 3)],
-               ("quasisteady_on_unsteady", "pulse"): {
-                   "Cmq": {"true": -18.1, "mean": -20.0, "bias": -1.9, "sample_std": nan,
-                           "mean_cr_std": 0.2, "n": 1}}}
-    rows = results.monte_carlo_rows(summary)
+    # one converged run (its sample std is nan: n = 1) and a failed one, left out
+    runs = [us.MonteCarloRun(3, False, {"Cmq": 5.0}, {"Cmq": nan}, "stopped"),
+            us.MonteCarloRun(4, True, {"Cmq": -20.0}, {"Cmq": 0.2}, "converged")]
+    study = MonteCarloStudy({("quasisteady_on_unsteady", "pulse"): us.MonteCarloResult(
+        runs, {"Cmq": -18.0})})
+    rows = results.monte_carlo_rows(study)
     hint = dict[str, dict[str, results.MonteCarloRow]]
     doc = records.to_json(rows, hint)
     assert doc == {"quasisteady_on_unsteady/pulse": {"Cmq": {
-        "true": -18.1, "mean": -20.0, "bias": -1.9, "sample_std": None, "mean_cr_std": 0.2,
+        "true": -18.0, "mean": -20.0, "bias": -2.0, "sample_std": None, "mean_cr_std": 0.2,
         "n": 1}}}
     assert records.validate(doc, results.RESULTS_SCHEMA["monte_carlo?"], strict=True) == []
 

@@ -1,4 +1,4 @@
-"""System identification: flight data, inputs, the output-error estimator, its results.
+"""System identification: flight data, inputs, the output-error estimator, Monte-Carlo studies.
 
 This layer knows nothing of aerodynamics: a model is any
 ``params -> control.StateSpace`` builder.
@@ -15,6 +15,8 @@ _evaluator    the model at a vector: builder calls, responses, sensitivities
 _gauss_newton the likelihood, the damped Gauss-Newton step, the convergence test
 _statistics   Cramér-Rao bounds, colored-residual correction, checks of the result
 _result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas)
+_monte_carlo  :func:`monte_carlo`: any estimate function over many seeds, on warm workers
+_monte_carlo_result  :class:`MonteCarloResult`: the per-seed table and the summaries
 _json_ready   the strict-JSON form of nested records (arrays, NaN tagged)
 """
 
@@ -23,6 +25,8 @@ from ._options import Nuisance, OutputErrorOptions
 from ._flight_data import FlightData
 from ._flight_files import read_flight_data
 from ._inputs import MULTISTEP_PATTERNS, multistep
+from ._monte_carlo import monte_carlo
+from ._monte_carlo_result import MonteCarloResult, MonteCarloRun, ParameterSummary
 from ._result import OutputErrorResult
 from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
 from ._statistics import covariance
@@ -30,13 +34,17 @@ from ._statistics import covariance
 __all__ = [
     "FlightData",
     "MULTISTEP_PATTERNS",
+    "MonteCarloResult",
+    "MonteCarloRun",
     "Nuisance",
     "OutputErrorOptions",
     "OutputErrorResult",
+    "ParameterSummary",
     "check_format",
     "covariance",
     "from_json_ready",
     "load_json",
+    "monte_carlo",
     "multistep",
     "output_error",
     "read_flight_data",

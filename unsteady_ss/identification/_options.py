@@ -68,7 +68,7 @@ def _field(default, doc, kind=None):
 
 
 def _render_fields(cls):
-    """Write each field of `cls` (name, type, default, description) where its docstring has ``{fields}``."""
+    """Write each field of `cls` (name, type, default, description) at ``{fields}`` of its doc."""
     lines = []
     for f in dataclasses.fields(cls):
         kind = f.metadata["kind"] or f.type
@@ -90,7 +90,7 @@ def _relative_tolerance(value, name):
 @_render_fields
 @dataclasses.dataclass(frozen=True)
 class OutputErrorOptions:
-    """Settings of :func:`~unsteady_ss.identification.output_error`: iteration, sensitivities, checks.
+    """Settings of :func:`~unsteady_ss.identification.output_error`: iteration and checks.
 
     Each setting is a keyword with its default; an unknown name is a
     TypeError. The values are checked here, once.

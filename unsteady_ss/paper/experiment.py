@@ -34,24 +34,30 @@ against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 
 from __future__ import annotations
 
-import concurrent.futures
-import multiprocessing
-import os
-import sys as _sys
-import threading
+import functools
+from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
+from .._frozen import ReadOnlyDict
 from .._optional import optional_module
-from .._threads import limit_process_blas, single_blas_thread
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import Aircraft, navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics
 from ..aircraft import TABLE1_ALIASES, ParameterModel
 from .._units import STANDARD_GRAVITY
-from ..identification import FlightData, multistep, output_error
+from ..identification import (
+    FlightData,
+    MonteCarloResult,
+    check_format,
+    load_json,
+    multistep,
+    output_error,
+    save_json,
+)
+from ..identification import monte_carlo as identification_monte_carlo
 from ..lti import simulate
-from ._monte_carlo_result import MonteCarloResult
 
 __all__ = [
     "TABLE1_PARAMETERS",
@@ -70,6 +76,8 @@ __all__ = [
     "table1",
     "tables_by_outputs",
     "monte_carlo",
+    "MonteCarloStudy",
+    "MONTE_CARLO_STUDY_FORMAT",
 ]
 
 #: Estimated parameters: name -> Aircraft field.
@@ -107,7 +115,6 @@ CASES = {
 SAMPLE_RATE = 40.0  # per second, as in the paper
 #: Longest simulated record [s] (144,000 samples at 40/s).
 MAX_DURATION = 3600.0
-_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
 #: The unit time [s] of each :func:`elevator_input` (a named pattern of
@@ -392,247 +399,220 @@ def _check_aircraft(aircraft):
     return aircraft
 
 
-# --- The Monte-Carlo study (issue 15, item 2: chunked warm workers) ---
+# --- The Monte-Carlo study: unsteady_ss.monte_carlo over the cases and inputs ---
 
-#: Worker processes of the default pool.
-MONTE_CARLO_WORKERS = 2
-#: Default chunks of seeds per worker: few enough that a warm worker's
-#: fixed costs are paid rarely, enough for the progress report and for
-#: balancing the load.
-MONTE_CARLO_CHUNKS_PER_WORKER = 4
-#: The aircraft and fits of a pool's worker, set once by its initializer.
-_WORKER_MODEL = {}
+#: Format tag of a :class:`MonteCarloStudy`'s JSON form.
+MONTE_CARLO_STUDY_FORMAT = "unsteady_ss.paper.MonteCarloStudy/1"
 
 
-def _seed_list(seeds):
-    """The seeds as a nonempty list of ints >= 0, or a TypeError/ValueError naming them."""
-    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
-        raise TypeError(f"seeds must be a sequence of integers; got {type(seeds).__name__}")
-    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
-    if not seeds:
-        raise ValueError("seeds must not be empty")
-    repeated = sorted({s for s in seeds if seeds.count(s) > 1})
-    if repeated:  # the same noise twice would shrink the scatter
-        raise ValueError(f"seeds must be distinct (a repeated seed repeats its noise and "
-                         f"understates the scatter); got {repeated} more than once")
-    return seeds
+@dataclass(frozen=True)
+class _CaseEstimate:
+    """``seed -> OutputErrorResult`` of one case and input (picklable: a warm worker keeps it)."""
+
+    case: str
+    input_kind: str
+    aircraft: Aircraft
+    fits: object
+
+    def __call__(self, seed):
+        return estimate_case(self.case, aircraft=self.aircraft, input_kind=self.input_kind,
+                             seed=seed, fits=self.fits)["result"]
 
 
-def _mc_init(aircraft, fits):
-    """Initializer of a pool's worker: one BLAS thread, the model's fits kept."""
-    limit_process_blas(1)
-    _WORKER_MODEL["model"] = (aircraft, fits)
+def _study_progress(progress, done, pairs, count, total):
+    """Report `count` of `total` estimates of one (case, input) as the whole study's."""
+    progress(done + count, total * pairs)
 
 
-@single_blas_thread
-def _mc_task(args):
-    """One chunk of seeds: ``[(case, input_kind, seed, success, params, std), ...]``.
+@dataclass(frozen=True, eq=False)
+class MonteCarloStudy:
+    """The Monte-Carlo study: one :class:`~unsteady_ss.MonteCarloResult` per case and input.
 
-    ``args = (case, input_kind, seeds, model)``; ``model`` is ``(aircraft,
-    fits)``, or None in a pool's worker (set by :func:`_mc_init`). One BLAS
-    thread in every path (serial, pool, any executor), so that the results
-    are the same bit for bit wherever a chunk runs.
+    Parameters
+    ----------
+    results : Mapping
+        ``(case, input_kind)`` -> :class:`~unsteady_ss.MonteCarloResult`
+        (names without ``"/"``: the JSON key is ``"case/input_kind"``).
+
+    See Also
+    --------
+    monte_carlo : the study that returns it.
+    unsteady_ss.monte_carlo : the driver of each case and input.
+
+    Notes
+    -----
+    Two studies are equal when their JSON forms are (a nan equals itself).
     """
-    case, input_kind, seeds, model = args
-    aircraft, fits = _WORKER_MODEL["model"] if model is None else model
-    out = []
-    for seed in seeds:
-        run = estimate_case(case, aircraft=aircraft, input_kind=input_kind, seed=seed,
-                            fits=fits)
-        res = run["result"]
-        out.append((case, input_kind, seed, res.success, res.params, res.std))
-    return out
+
+    results: Mapping
+
+    def __post_init__(self):
+        for key in self.results:
+            if (not isinstance(key, tuple) or len(key) != 2
+                    or not all(isinstance(part, str) and part and "/" not in part
+                               for part in key)):  # the JSON key is "case/input_kind"
+                raise ValueError(f"results: keys must be (case, input_kind) pairs of names "
+                                 f"without '/'; got {key!r}")
+        object.__setattr__(self, "results", ReadOnlyDict(self.results))
+
+    @property
+    def failed(self):
+        """The ``(case, input_kind, seed)`` runs that did not converge (list)."""
+        return [(c, k, s) for (c, k), res in self.results.items() for s in res.failed]
+
+    def __eq__(self, other):
+        if not isinstance(other, MonteCarloStudy):
+            return NotImplemented
+        return self.to_dict() == other.to_dict()
+
+    __hash__ = None
+
+    def to_pandas(self):
+        """The summaries as one ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``(case, input_kind, parameter)``; the columns of
+            :class:`~unsteady_ss.ParameterSummary`.
+        """
+        pandas = optional_module("pandas")
+        return pandas.concat({key: res.to_pandas() for key, res in self.results.items()},
+                             names=["case", "input_kind"])
+
+    def to_dict(self):
+        """The strict-JSON form: ``{"format", "results": {"case/input_kind": ...}}``.
+
+        Returns
+        -------
+        dict
+        """
+        return {"format": MONTE_CARLO_STUDY_FORMAT,
+                "results": {f"{c}/{k}": res.to_dict() for (c, k), res in self.results.items()}}
+
+    @classmethod
+    def from_dict(cls, data):
+        """The study from :meth:`to_dict`'s form, checked.
+
+        Parameters
+        ----------
+        data : dict
+            As :meth:`to_dict` returns it (or ``json.load`` reads it).
+
+        Returns
+        -------
+        MonteCarloStudy
+        """
+        check_format(data, MONTE_CARLO_STUDY_FORMAT, cls.__name__)
+        if not isinstance(data.get("results"), dict):
+            raise ValueError(f"data['results'] must be a dict; got "
+                             f"{type(data.get('results')).__name__}")
+        results = {}
+        for key, value in data["results"].items():
+            parts = key.split("/")
+            if len(parts) != 2 or not all(parts):
+                raise ValueError(f"data: the key {key!r} must be 'case/input_kind'")
+            results[tuple(parts)] = MonteCarloResult.from_dict(value)
+        return cls(results)
+
+    def save(self, path):
+        """Write the study as JSON to `path`, whole or not at all.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to write.
+        """
+        save_json(path, self.to_dict())
+
+    @classmethod
+    def load(cls, path):
+        """Read a study written by :meth:`save`.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to read.
+
+        Returns
+        -------
+        MonteCarloStudy
+        """
+        return cls.from_dict(load_json(path))
 
 
-class _Progress:
-    """Progress of the study: a callable, tqdm on a terminal, or plain lines on stderr."""
-
-    def __init__(self, progress, total):
-        self.progress, self.total, self.done = progress, total, 0
-        self.bar = None
-        self.terminal = _sys.stderr.isatty()
-        if progress is True and self.terminal:
-            try:  # a bar where tqdm is installed (the "progress" extra)
-                self.bar = optional_module("tqdm").tqdm(total=total, desc="Monte Carlo",
-                                                        unit="estimate")
-            except ImportError:  # plain lines instead
-                self.bar = None
-
-    def update(self, count):
-        self.done += count
-        if callable(self.progress):
-            self.progress(self.done, self.total)
-        elif self.bar is not None:
-            self.bar.update(count)
-        elif self.progress:
-            start, end = ("\r", "") if self.terminal else ("", "\n")
-            print(f"{start}Monte Carlo: {self.done}/{self.total} estimates", end=end,
-                  file=_sys.stderr, flush=True)
-
-    def close(self):
-        if self.bar is not None:
-            self.bar.close()
-        elif self.progress is True and self.terminal:
-            print(file=_sys.stderr)
-
-
-def _mc_pool(workers, aircraft, fits):
-    """A pool of warm workers: forked where safe, else spawned.
-
-    Forked (no import in the workers: the pool starts in milliseconds) when
-    the process runs no other Python thread and the interpreter is older
-    than 3.12, which deprecates forking a process that has threads (it
-    counts the BLAS library's too); spawned otherwise (each worker then
-    imports the package once, about a second).
-    """
-    safe_fork = ("fork" in multiprocessing.get_all_start_methods()
-                 and threading.active_count() == 1 and _sys.version_info < (3, 12))
-    context = multiprocessing.get_context("fork" if safe_fork else "spawn")
-    return concurrent.futures.ProcessPoolExecutor(
-        max_workers=workers, mp_context=context, initializer=_mc_init,
-        initargs=(aircraft, fits))
-
-
-def _mc_run(chunks, executor, workers, model, report):
-    """Results of every chunk, in the order of `chunks` (not of completion)."""
-    if executor is None and workers == 0:  # the serial loop, in this process
-        results = []
-        for case, kind, seeds in chunks:
-            results.append(_mc_task((case, kind, seeds, model)))
-            report.update(len(seeds))
-        return results
-    own = executor is None
-    saved = {k: os.environ.get(k) for k in _THREAD_VARIABLES}
-    if own:
-        # one BLAS thread per worker (a spawned worker's numpy reads these at
-        # import; a forked one is limited by the initializer), or the threads
-        # spin against each other (10-100 times slower)
-        os.environ.update({k: "1" for k in _THREAD_VARIABLES})
-        executor = _mc_pool(workers, *model)
-    try:
-        futures = {executor.submit(_mc_task, (case, kind, seeds, None if own else model)): i
-                   for i, (case, kind, seeds) in enumerate(chunks)}
-        results = [None] * len(chunks)
-        for fut in concurrent.futures.as_completed(futures):
-            results[futures[fut]] = fut.result()
-            report.update(len(chunks[futures[fut]][2]))
-        return results
-    finally:
-        if own:
-            executor.shutdown()
-            for k, v in saved.items():
-                if v is None:
-                    os.environ.pop(k, None)
-                else:
-                    os.environ[k] = v
-
-
-def _mc_chunks(cases, input_kinds, seeds, chunksize):
-    """``[(case, input_kind, seeds), ...]``: the study in chunks of `chunksize` seeds."""
-    return [(c, k, seeds[i:i + chunksize]) for c in cases for k in input_kinds
-            for i in range(0, len(seeds), chunksize)]
-
-
-def _mc_check(cases, input_kinds, executor, progress, workers, chunksize):
-    """Validated ``(workers, chunksize)`` (None: the defaults) of :func:`monte_carlo`."""
-    for name, values, choices in (("cases", cases, tuple(CASES)),
-                                  ("input_kinds", input_kinds, INPUT_KINDS)):
-        if isinstance(values, str) or not isinstance(values, (list, tuple)) or not values:
-            raise TypeError(f"{name} must be a nonempty list or tuple of names; got {values!r}")
-        for value in values:
-            as_choice(value, name, choices)
-        if len(set(values)) != len(values):  # each seed would count twice in the scatter
-            raise ValueError(f"{name} must name each once (a repeat runs every seed again and "
-                             f"counts it twice); got {list(values)}")
-    if executor is not None and not isinstance(executor, concurrent.futures.Executor):
-        raise TypeError(f"executor must be a concurrent.futures.Executor; got "
-                        f"{type(executor).__name__}")
-    if not (isinstance(progress, bool) or callable(progress)):
-        raise TypeError(f"progress must be True, False or a callable; got {progress!r}")
-    if workers is not None and executor is not None:
-        raise ValueError("give executor or workers, not both (workers sizes the default "
-                         "process pool)")
-    workers = MONTE_CARLO_WORKERS if workers is None else as_int(workers, "workers", minimum=0)
-    if chunksize is not None:
-        chunksize = as_int(chunksize, "chunksize", minimum=1)
-    return workers, chunksize
+def _distinct_names(values, name, choices):
+    """Refuse `values` unless a nonempty list or tuple of distinct `choices`."""
+    if isinstance(values, str) or not isinstance(values, (list, tuple)) or not values:
+        raise TypeError(f"{name} must be a nonempty list or tuple of names; got {values!r}")
+    for value in values:
+        as_choice(value, name, choices)
+    if len(set(values)) != len(values):  # each seed would count twice in the scatter
+        raise ValueError(f"{name} must name each once (a repeat runs every seed again and "
+                         f"counts it twice); got {list(values)}")
 
 
 def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211",),
                 aircraft=None, executor=None, progress=True, workers=None, chunksize=None):
-    """Estimates over many noise seeds: bias against standard deviation.
+    """Estimate Table 1 over many noise seeds: bias against standard deviation.
 
-    The seeds run in chunks (one task each) on warm workers: the
-    aerodynamic fits are made once, here, and handed to each worker once
-    (the pool's initializer), and every estimate runs with one BLAS thread,
-    so that the results are the same bit for bit on any executor, any
-    number of workers and in the serial loop (``workers=0``).
+    Each case and input is one :func:`unsteady_ss.monte_carlo` of
+    :func:`estimate_case` over the seeds, with Table 1's true values: the
+    aerodynamic fits are made once, here, and handed to each warm worker
+    once (the pool's initializer); the results are the same bit for bit on
+    any executor, any number of workers and in the serial loop
+    (``workers=0``).
 
     Parameters
     ----------
     seeds : sequence of int
+        Distinct noise seeds >= 0.
     cases : sequence of str
         Keys of :data:`CASES`.
     input_kinds : sequence of str
+        From :data:`INPUT_KINDS`.
     aircraft : Aircraft, optional
+        The truth (default :func:`unsteady_ss.navion`).
     executor : concurrent.futures.Executor, optional
         Any executor (``client.get_executor()`` of ``dask.distributed``
         works unchanged); default a local process pool of `workers`.
     progress : bool or callable
-        ``True`` reports to stderr (a tqdm bar on a terminal where tqdm is
-        installed, else a line per chunk); a callable gets ``(done, total)``
-        estimates after each chunk; ``False`` is silent.
+        ``True`` reports to stderr; a callable gets ``(done, total)``
+        estimates of the whole study after each chunk; ``False`` is silent.
     workers : int, optional
-        Processes of the default pool (default :data:`MONTE_CARLO_WORKERS`);
-        0 runs the serial loop in this process. Not with `executor`.
+        Processes of the default pool (default
+        :data:`unsteady_ss.identification.MONTE_CARLO_WORKERS`, 2); 0 runs
+        the serial loop in this process. Not with `executor`.
     chunksize : int, optional
-        Seeds per task (default: :data:`MONTE_CARLO_CHUNKS_PER_WORKER`
-        chunks per worker).
+        Seeds per task (default: four chunks per worker).
 
     Returns
     -------
-    MonteCarloResult
-        A read-only mapping ``(case, input_kind)`` -> parameter -> ``{"true",
-        "mean", "bias", "sample_std", "mean_cr_std", "n"}``, plus
-        ``"failed"``: the ``(case, input_kind, seed)`` runs that did not
-        converge; ``.to_dict()`` / ``.save(path)`` give its JSON form.
+    MonteCarloStudy
+        ``.results[(case, input_kind)]`` is the
+        :class:`~unsteady_ss.MonteCarloResult` (per-seed table, summary
+        per parameter with its ``true`` and ``bias``); ``.failed`` the runs
+        that did not converge; ``.save(path)`` its JSON form.
+
+    See Also
+    --------
+    unsteady_ss.monte_carlo : any estimate function over many seeds.
+    estimate_case : one seed of one case.
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
-    seeds = _seed_list(seeds)
-    workers, chunksize = _mc_check(cases, input_kinds, executor, progress, workers, chunksize)
-    if chunksize is None:
-        chunksize = -(-len(seeds) // (MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1)))
+    _distinct_names(cases, "cases", tuple(CASES))
+    _distinct_names(input_kinds, "input_kinds", INPUT_KINDS)
+    if not isinstance(seeds, (str, bytes)) and hasattr(seeds, "__iter__"):
+        seeds = tuple(seeds)  # one pass for every case and input (a generator too)
     fits = fit_aerodynamics(aircraft)
-    chunks = _mc_chunks(cases, input_kinds, seeds, chunksize)
-    report = _Progress(progress, len(seeds) * len(cases) * len(input_kinds))
-    try:
-        results = [r for chunk in _mc_run(chunks, executor, workers, (aircraft, fits), report)
-                   for r in chunk]
-    finally:
-        report.close()
-    return _mc_summary(results, cases, input_kinds, aircraft)
-
-
-def _mc_summary(results, cases, input_kinds, aircraft):
-    """The summary of :func:`monte_carlo` from its results in task order."""
-    true = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
-    failed = [(c, k, s) for c, k, s, ok, _, _ in results if not ok]
-    summary = {}
-    for case in cases:
-        for kind in input_kinds:
-            rows = [r for r in results if r[0] == case and r[1] == kind and r[3]]
-            entry = {}
-            for name in TABLE1_PARAMETERS:
-                est = np.array([r[4][name] for r in rows])
-                crs = np.array([r[5][name] for r in rows])
-                entry[name] = {
-                    "true": true[name], "mean": float(est.mean()) if est.size else float("nan"),
-                    "bias": float(est.mean() - true[name]) if est.size else float("nan"),
-                    "sample_std": float(est.std(ddof=1)) if est.size > 1 else float("nan"),
-                    "mean_cr_std": float(crs.mean()) if crs.size else float("nan"),
-                    "n": int(est.size),
-                }
-            summary[(case, kind)] = entry
-    return MonteCarloResult(summary, failed)
-
-
+    truth = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
+    pairs = [(case, kind) for case in cases for kind in input_kinds]
+    results, done = {}, 0
+    for case, kind in pairs:
+        report = (functools.partial(_study_progress, progress, done, len(pairs))
+                  if callable(progress) else progress)
+        results[case, kind] = identification_monte_carlo(
+            _CaseEstimate(case, kind, aircraft, fits), seeds, truth=truth, executor=executor,
+            progress=report, workers=workers, chunksize=chunksize)
+        done += len(results[case, kind].runs)
+    return MonteCarloStudy(results)

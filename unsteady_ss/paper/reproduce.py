@@ -385,21 +385,18 @@ def _table2_text(t2, names, paper2):
     return "\n".join(lines) + "\n", "\n".join(rows) + "\n"
 
 
-def _monte_carlo_text(mc):
+def _monte_carlo_text(study):
     """``monte_carlo.md`` from :func:`~unsteady_ss.paper.experiment.monte_carlo`."""
     lines = ["# Monte Carlo: bias against standard deviation", "",
              "| case | input | parameter | true | mean | bias | sample std | mean CR std | n |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for key, entry in mc.items():
-        if key == "failed":
-            continue
-        case, kind = key
-        for name, v in entry.items():
-            lines.append(f"| {case} | {kind} | {name} | {v['true']:.3f} | {v['mean']:.4f} | "
-                         f"{v['bias']:.4f} | {v['sample_std']:.4f} | {v['mean_cr_std']:.4f} | "
-                         f"{v['n']} |")
+    for (case, kind), result in study.results.items():
+        for name, v in result.summary.items():
+            lines.append(f"| {case} | {kind} | {name} | {v.true:.3f} | {v.mean:.4f} | "
+                         f"{v.bias:.4f} | {v.sample_std:.4f} | {v.mean_cr_std:.4f} | "
+                         f"{v.n} |")
     lines.append("")
-    lines.append(f"failed runs: {len(mc['failed'])}")
+    lines.append(f"failed runs: {len(study.failed)}")
     return "\n".join(lines) + "\n"
 
 

@@ -302,21 +302,25 @@ class Results:
 RESULTS_SCHEMA = json_schema(Results)
 
 
-def monte_carlo_rows(summary):
+def monte_carlo_rows(study):
     """The Monte-Carlo study of results.json from :func:`~unsteady_ss.paper.experiment.monte_carlo`.
 
     Parameters
     ----------
-    summary : dict
-        ``(case, input_kind)`` -> parameter -> dict, and ``"failed"``.
+    study : MonteCarloStudy
+        One :class:`~unsteady_ss.MonteCarloResult` per case and input,
+        with Table 1's true values.
 
     Returns
     -------
     dict
         ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow`.
     """
-    return {f"{case}/{kind}": {name: MonteCarloRow(**row) for name, row in entry.items()}
-            for (case, kind), entry in ((k, v) for k, v in summary.items() if k != "failed")}
+    return {f"{case}/{kind}": {
+        name: MonteCarloRow(true=s.true, mean=s.mean, bias=s.bias, sample_std=s.sample_std,
+                            mean_cr_std=s.mean_cr_std, n=s.n)
+        for name, s in result.summary.items()}
+        for (case, kind), result in study.results.items()}
 
 
 def validate_results(data, schema=None, path="results", *, strict=False):

@@ -1,0 +1,171 @@
+"""The Monte-Carlo driver ``unsteady_ss.monte_carlo``: any estimate function over many seeds.
+
+References: the serial loop written out here (the estimate called seed
+after seed, the statistics taken with numpy by hand); every executor and
+worker count must give the same table bit for bit. The estimate is a real
+output-error fit of a first-order lag ``y' = -a y + b u`` to noisy data,
+whose scatter over seeds must match its Cramér-Rao bound and whose bias
+must vanish within the scatter (an efficient, unbiased estimator on the
+right model; Klein and Morelli 2006, Sec. 6.3).
+"""
+
+import concurrent.futures
+import json
+from types import SimpleNamespace
+
+import control
+import numpy as np
+import pytest
+
+import unsteady_ss as us
+
+TRUE = {"a": 2.0, "b": 1.5}
+T = np.arange(0.0, 6.0, 0.02)
+U = us.multistep(T, "3211", 0.4, 1.0, start=0.5)
+SEEDS = [7, 3, 11, 5, 2]
+
+
+def _lag(p):
+    return control.ss([[-p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                      states=["x"])
+
+
+def _clean():
+    sys = _lag(TRUE)
+    return us.simulate(np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C),
+                       np.asarray(sys.D), U[:, None], T[1] - T[0])[:, 0]
+
+
+CLEAN = _clean()
+
+
+def fit_lag(seed):
+    """One seed's estimate: output error on the lag's response plus noise of std 0.02."""
+    noise = 0.02 * np.random.default_rng(seed).standard_normal(T.size)
+    data = us.FlightData(T, {"u": U}, {"y": CLEAN + noise})
+    return us.output_error(_lag, {"a": 1.6, "b": 1.2}, data)
+
+
+@pytest.fixture(scope="module")
+def serial():
+    return us.monte_carlo(fit_lag, SEEDS, truth=TRUE, workers=0, progress=False)
+
+
+def test_the_serial_loop_is_the_table_and_statistics_of_the_single_estimates(serial):
+    single = [fit_lag(s) for s in SEEDS]
+    assert serial.seeds == SEEDS and serial.parameters == ("a", "b") and serial.failed == []
+    for run, res in zip(serial.runs, single, strict=True):
+        assert run.params == res.params and run.std == res.std and run.success
+        assert run.message == res.message
+    for name in TRUE:
+        est = np.array([r.params[name] for r in single])
+        s = serial.summary[name]
+        assert s.n == len(SEEDS) and s.true == TRUE[name]
+        assert s.mean == np.mean(est) and s.bias == np.mean(est) - TRUE[name]
+        assert s.sample_std == np.std(est, ddof=1)
+        assert s.mean_cr_std == np.mean([r.std[name] for r in single])
+
+
+def test_scatter_matches_the_bound_and_the_bias_vanishes():
+    mc = us.monte_carlo(fit_lag, range(40), truth=TRUE, workers=0, progress=False)
+    for name, s in mc.summary.items():
+        assert s.n == 40
+        assert 0.7 < s.sample_std / s.mean_cr_std < 1.4, name  # 40 seeds: +-25 % (2 sigma)
+        assert abs(s.bias) < 3 * s.sample_std / np.sqrt(s.n), name
+
+
+def test_pools_and_executors_give_the_serial_table_bit_for_bit(serial):
+    seen = []
+    pooled = us.monte_carlo(fit_lag, SEEDS, truth=TRUE, workers=2, chunksize=1,
+                            progress=lambda done, total: seen.append((done, total)))
+    assert pooled == serial  # exact float equality throughout
+    assert sorted(d for d, _ in seen) == [1, 2, 3, 4, 5] and {t for _, t in seen} == {5}
+    assert us.monte_carlo(fit_lag, SEEDS, truth=TRUE, workers=1, chunksize=3,
+                          progress=False) == serial
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        assert us.monte_carlo(fit_lag, SEEDS, truth=TRUE, executor=pool, chunksize=2,
+                              progress=False) == serial
+
+
+def test_a_dask_executor_gives_the_serial_table(serial):
+    from distributed import Client
+
+    with Client(processes=False, n_workers=1, threads_per_worker=2,
+                dashboard_address=None) as client:
+        got = us.monte_carlo(fit_lag, SEEDS, truth=TRUE, executor=client.get_executor(),
+                             chunksize=2, progress=False)
+    assert got == serial
+
+
+def test_progress_on_stderr_is_one_plain_line_per_chunk(capsys):
+    us.monte_carlo(fit_lag, SEEDS[:4], workers=0, chunksize=2, progress=True)
+    err = capsys.readouterr().err  # not a terminal: plain lines, no bar
+    assert err.splitlines() == ["Monte Carlo: 2/4 estimates", "Monte Carlo: 4/4 estimates"]
+    us.monte_carlo(fit_lag, SEEDS[:1], workers=0, progress=False)
+    assert capsys.readouterr() == ("", "")
+
+
+def test_without_truth_there_is_no_bias_and_failed_runs_are_left_out(serial):
+    def flaky(seed):  # seed 3 fails: its numbers must not enter the summary
+        res = fit_lag(seed)
+        return SimpleNamespace(params=res.params, std=res.std, success=seed != 3,
+                               message="made to fail" if seed == 3 else res.message)
+
+    mc = us.monte_carlo(flaky, SEEDS, workers=0, progress=False)
+    assert mc.failed == [3] and mc.runs[1].message == "made to fail"
+    kept = [r.params["a"] for r in serial.runs if r.seed != 3]
+    assert mc.summary["a"].n == 4 and mc.summary["a"].mean == np.mean(kept)
+    assert mc.summary["a"].true is None and mc.summary["a"].bias is None
+
+
+def _no_std(seed):
+    return SimpleNamespace(params={"a": 1.0}, success=True)
+
+
+def _other_names(seed):
+    return SimpleNamespace(params={"a": 1.0} if seed else {"b": 1.0}, std={"a": 0.1},
+                           success=True)
+
+
+@pytest.mark.parametrize(("kwargs", "error", "match"), [
+    ({"estimate": 3}, TypeError, "estimate must be a callable"),
+    ({"seeds": None}, TypeError, "seeds must be a sequence of integers"),
+    ({"seeds": []}, ValueError, "seeds must not be empty"),
+    ({"seeds": [1.5]}, TypeError, "seeds must be an integer"),
+    ({"seeds": [1, 2, 1]}, ValueError, "seeds must be distinct"),
+    ({"truth": [("a", 1.0)]}, TypeError, "truth must be a mapping"),
+    ({"truth": {"a": np.nan}}, ValueError, r"truth\['a'\] must be finite"),
+    ({"truth": {"c": 1.0}}, ValueError, r"truth names \['c'\]"),
+    ({"executor": "x"}, TypeError, "executor must be a concurrent.futures.Executor"),
+    ({"progress": "yes"}, TypeError, "progress must be"),
+    ({"workers": -1}, ValueError, "workers must be >= 0"),
+    ({"workers": 1.5}, TypeError, "workers must be an integer"),
+    ({"chunksize": 0}, ValueError, "chunksize must be >= 1"),
+    ({"workers": 2, "executor": concurrent.futures.ThreadPoolExecutor(1)}, ValueError,
+     "give executor or workers, not both"),
+    ({"estimate": _no_std}, TypeError, r"must return a result with \.params, \.std"),
+    ({"estimate": _other_names, "seeds": [1, 0]}, ValueError,
+     "estimate must return the same parameters for every seed"),
+])
+def test_bad_arguments_name_themselves(kwargs, error, match):
+    arguments = {"estimate": fit_lag, "seeds": [1, 2], "workers": 0, "progress": False,
+                 **kwargs}
+    if "executor" in kwargs and "workers" not in kwargs:
+        del arguments["workers"]
+    with pytest.raises(error, match=match):
+        us.monte_carlo(**arguments)
+
+
+def test_the_result_reads_back_equal_and_as_tables(serial, tmp_path):
+    serial.save(tmp_path / "mc.json")
+    back = us.MonteCarloResult.load(tmp_path / "mc.json")
+    assert back == serial and back is not serial
+    assert back.runs[2].params == serial.runs[2].params  # bit for bit
+    assert json.loads((tmp_path / "mc.json").read_text())["summary"]["a"]["n"] == len(SEEDS)
+    pandas = pytest.importorskip("pandas")
+    frame = serial.to_pandas()
+    assert list(frame.index) == ["a", "b"] and frame.loc["a", "n"] == len(SEEDS)
+    assert frame.loc["b", "bias"] == serial.summary["b"].bias
+    table = serial.to_pandas(per_seed=True)
+    assert list(table.index) == SEEDS and table.loc[11, "std[a]"] == serial.runs[2].std["a"]
+    assert isinstance(table, pandas.DataFrame)
