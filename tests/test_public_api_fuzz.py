@@ -33,6 +33,7 @@ import os
 import re
 import signal
 from collections import Counter
+from collections.abc import Mapping
 from pathlib import Path
 
 import control
@@ -130,7 +131,7 @@ def _numbers_finite(value, seen=None):
         return value.dtype.kind not in "fc" or bool(np.all(np.isfinite(value)))
     if isinstance(value, control.StateSpace):
         return all(np.all(np.isfinite(np.asarray(getattr(value, m)))) for m in "ABCD")
-    if isinstance(value, dict):
+    if isinstance(value, Mapping):  # dicts and the records' read-only mappings
         return all(_numbers_finite(v, seen) for v in value.values())
     if isinstance(value, (list, tuple)):
         return all(_numbers_finite(v, seen) for v in value)
@@ -819,7 +820,10 @@ NOT_CALLED = {
     "ChannelResponse", "ModelComparisonData", "TIME_BASES",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
-    "experiment.MonteCarloStudy",  # the result record of experiment.monte_carlo
+    # the experiment's result records
+    "experiment.MonteCarloStudy", "experiment.CaseRun", "experiment.Tables",
+    "experiment.TablesByOutputs", "experiment.Table1", "experiment.Table1Row",
+    "experiment.Table2",
 }
 
 

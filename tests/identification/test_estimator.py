@@ -211,20 +211,20 @@ def test_no_excitation_and_unknown_names_are_errors():
 
 def test_table1_reproduces_the_papers_findings():
     tables = table1(fits=FITS)
-    t1 = tables["table1"]
-    qu, uu = t1["quasisteady_on_unsteady"], t1["unsteady_on_unsteady"]
+    t1 = tables.table1
+    qu, uu = t1.quasisteady_on_unsteady, t1.unsteady_on_unsteady
     for k, (true, paper_est, _) in PAPER_TABLE1.items():
-        assert qu[k]["true"] == true
+        assert qu[k].true == true
         # the quasi-steady estimator's bias points the way the paper's does
-        assert np.sign(qu[k]["estimate"] - true) == np.sign(paper_est - true)
+        assert np.sign(qu[k].estimate - true) == np.sign(paper_est - true)
         # the unsteady estimator recovers the true value within 3 std
-        assert abs(uu[k]["estimate"] - true) < 3 * uu[k]["std"]
+        assert abs(uu[k].estimate - true) < 3 * uu[k].std
     # the large biases stand far above the scatter, as in the paper
-    assert abs(qu["CLa_t"]["estimate"] - 3.88) > 5 * qu["CLa_t"]["std"]
-    assert abs(qu["Cmq"]["estimate"] + 18.10) > 5 * qu["Cmq"]["std"]
-    corr = np.asarray(tables["table2"]["correlation"])
+    assert abs(qu["CLa_t"].estimate - 3.88) > 5 * qu["CLa_t"].std
+    assert abs(qu["Cmq"].estimate + 18.10) > 5 * qu["Cmq"].std
+    corr = np.asarray(tables.table2.correlation)
     assert np.allclose(corr, corr.T) and np.allclose(np.diag(corr), 1.0)
-    assert tables["table2"]["parameters"] == list(TABLE1_PARAMETERS)
+    assert tables.table2.parameters == tuple(TABLE1_PARAMETERS)
 
 
 def test_monte_carlo_runs_through_any_executor_and_reports_progress():

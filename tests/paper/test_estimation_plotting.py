@@ -44,7 +44,7 @@ def run():
 
 
 def test_plot_estimation_fit_draws_one_column_per_manoeuvre_with_residuals(run):
-    out = plot_estimation_fit(run, title="two manoeuvres")
+    out = plot_estimation_fit(run["data"], run["result"], title="two manoeuvres")
     assert isinstance(out, control.ControlPlot)
     assert out.axes.shape == out.lines.shape == (4, 2)
     res = run["result"]
@@ -61,15 +61,15 @@ def test_plot_estimation_fit_draws_one_column_per_manoeuvre_with_residuals(run):
 
 
 def test_plot_estimation_fit_single_manoeuvre_on_given_axes(run):
-    single = {"data": run["data"][0], "result": output_error(_model, TRUE, run["data"][0])}
+    single = (run["data"][0], output_error(_model, TRUE, run["data"][0]))
     fig, axes = plt.subplots(2, 1)
-    out = old_name(single, axes=axes, residuals=False)
+    out = old_name(*single, axes=axes, residuals=False)
     assert out.figure is fig and out.lines.shape == (2, 1)
     assert us.plot_estimation_fit is plot_estimation_fit
     with pytest.raises(ValueError, match="axes must hold 4 x 1 Axes"):
-        plot_estimation_fit(single, axes=axes)
-    with pytest.raises(ValueError, match="run has 1 manoeuvres of data but the result 2"):
-        plot_estimation_fit({"data": run["data"][0], "result": run["result"]})
+        plot_estimation_fit(*single, axes=axes)
+    with pytest.raises(ValueError, match="data has 1 manoeuvres but the result 2"):
+        plot_estimation_fit(run["data"][0], run["result"])
     plt.close("all")
 
 

@@ -82,4 +82,9 @@ def test_parameters_and_initial_naming_the_same_parameters_are_accepted():
     both = ex.estimate_case("quasisteady_on_quasisteady", parameters=["Cmq", "Czde"],
                             initial=start, duration=10.0)
     alone = ex.estimate_case("quasisteady_on_quasisteady", initial=start, duration=10.0)
-    assert both["result"].params == alone["result"].params
+    assert both.result.params == alone.result.params
+    assert both.true == alone.true and both.case == "quasisteady_on_quasisteady"
+    frame = both.to_pandas()  # the estimates beside the true values
+    assert list(frame.columns[:2]) == ["true", "estimate"]
+    assert frame.loc["Cmq", "true"] == both.true["Cmq"]
+    assert frame.loc["Cmq", "estimate"] == both.result.params["Cmq"]

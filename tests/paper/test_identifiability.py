@@ -46,8 +46,12 @@ def test_ds_criterion_is_minus_log_det_of_the_crb_covariance():
 
 
 def test_cramer_rao_bounds_of_a_singular_matrix_are_infinite():
-    assert idf.cramer_rao_bounds(np.zeros((2, 2)), ["x", "y"]) == {"x": np.inf, "y": np.inf}
-    assert idf.cramer_rao_bounds(np.diag([4.0, 0.25]), ["x", "y"]) == {"x": 0.5, "y": 2.0}
+    singular = idf.cramer_rao_bounds(np.zeros((2, 2)), ["x", "y"])
+    assert singular.std == {"x": np.inf, "y": np.inf} and singular.singular
+    diagonal = idf.cramer_rao_bounds(np.diag([4.0, 0.25]), ["x", "y"])
+    assert diagonal.std == {"x": 0.5, "y": 2.0} and not diagonal.singular
+    assert diagonal.parameters == ("x", "y")
+    assert diagonal.to_pandas().to_dict() == {"x": 0.5, "y": 2.0}
 
 
 def test_information_matrix_agrees_with_the_estimators():
@@ -68,7 +72,7 @@ def test_the_tail_lift_lag_rate_is_not_identified_at_the_experiments_noise():
              if k in ex.PAPER_OUTPUTS}
     info = idf.information_matrix(MODEL, MODEL.values(NAMES), ex.elevator_input("3211", T),
                                   T[1] - T[0], noise)
-    crb = idf.cramer_rao_bounds(info, NAMES)
+    crb = idf.cramer_rao_bounds(info, NAMES).std
     assert crb["b"] > 2 * FITS.constants.b
     assert crb["h"] < 0.05 * FITS.constants.h
 

@@ -73,7 +73,7 @@ def test_every_case_is_what_the_public_functions_give_for_it(counted_study):
             t = data.time
             info = idf.information_matrix(MODEL, truth, ex.elevator_input("3211", t),
                                           t[1] - t[0], noise)
-            crb = idf.cramer_rao_bounds(info, names)
+            crb = idf.cramer_rao_bounds(info, names).std
             assert case.converged == sum(r.success for r in runs)
             assert case.first_message == runs[0].message
             for k in names:  # bit for bit

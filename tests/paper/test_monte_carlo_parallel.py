@@ -23,7 +23,7 @@ def serial():
 
 def test_serial_loop_summary_is_the_statistics_of_the_single_estimates(serial):
     ac = ex.navion()
-    estimates = [ex.estimate_case(CASE, aircraft=ac, seed=s)["result"].params["Cmq"]
+    estimates = [ex.estimate_case(CASE, aircraft=ac, seed=s).result.params["Cmq"]
                  for s in SEEDS]
     entry = serial.results[(CASE, "3211")].summary["Cmq"]
     assert entry.n == len(SEEDS)

@@ -20,7 +20,7 @@ import unsteady_ss as us
 from unsteady_ss.paper import _records as records
 from unsteady_ss.paper import figures, results
 from unsteady_ss.paper import reproduce as reproduce_module
-from unsteady_ss.paper.experiment import CASES, MonteCarloStudy
+from unsteady_ss.paper.experiment import CASES, MonteCarloStudy, Table1
 
 
 def _record_types(hint, seen=None):
@@ -155,7 +155,7 @@ def test_the_derived_schema_catches_missing_keys_wrong_types_and_list_elements(d
 
 
 def test_table1_fields_are_the_experiment_cases():
-    assert [f.name for f in dataclasses.fields(results.Table1)] == list(CASES)
+    assert [f.name for f in dataclasses.fields(Table1)] == list(CASES)
 
 
 def test_monte_carlo_rows_are_optional_and_follow_the_schema():

@@ -41,16 +41,16 @@ def _grid(axes, rows, cols, sharex):
     return grid[0, 0].figure, grid
 
 
-def plot_estimation_fit(run, axes=None, title=None, *, residuals=True):
-    """Measured against fitted outputs of every manoeuvre of one estimation.
+def plot_estimation_fit(data, result, axes=None, title=None, *, residuals=True):
+    """Plot measured against fitted outputs of every manoeuvre of one estimation.
 
     Parameters
     ----------
-    run : dict
-        ``{"data": FlightData or sequence of FlightData, "result":
-        OutputErrorResult}`` (e.g. from
-        :func:`unsteady_ss.paper.experiment.estimate_case`), the data in the
-        order they were estimated.
+    data : FlightData or sequence of FlightData
+        The manoeuvres, in the order they were estimated (e.g. ``run.data``
+        of :func:`unsteady_ss.paper.experiment.estimate_case`).
+    result : OutputErrorResult
+        The estimate from them (``run.result``).
     axes : array_like of Axes, optional
         ``(rows, manoeuvres)``, ``rows`` two per output (fit, residual) with
         `residuals`, else one (a 1-D sequence for one manoeuvre); a new
@@ -65,10 +65,9 @@ def plot_estimation_fit(run, axes=None, title=None, *, residuals=True):
     control.ControlPlot
         ``lines[row, manoeuvre]`` the lines of each panel.
     """
-    data, result = run["data"], run["result"]
     manoeuvres = [data] if isinstance(data, FlightData) else list(data)
     if len(manoeuvres) != len(result.fitted):
-        raise ValueError(f"run has {len(manoeuvres)} manoeuvres of data but the result "
+        raise ValueError(f"data has {len(manoeuvres)} manoeuvres but the result "
                          f"{len(result.fitted)}")
     names = list(result.fitted[0])
     per = 2 if residuals else 1

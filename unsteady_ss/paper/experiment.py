@@ -35,29 +35,28 @@ against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 from __future__ import annotations
 
 import functools
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
-from .._frozen import ReadOnlyDict
-from .._optional import optional_module
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import Aircraft, navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics
 from ..aircraft import TABLE1_ALIASES, ParameterModel
 from .._units import STANDARD_GRAVITY
-from ..identification import (
-    FlightData,
-    MonteCarloResult,
-    check_format,
-    load_json,
-    multistep,
-    output_error,
-    save_json,
-)
+from ..identification import FlightData, multistep, output_error
 from ..identification import monte_carlo as identification_monte_carlo
 from ..lti import simulate
+from ._experiment_records import (
+    MONTE_CARLO_STUDY_FORMAT,
+    CaseRun,
+    MonteCarloStudy,
+    Table1,
+    Table1Row,
+    Table2,
+    Tables,
+    TablesByOutputs,
+)
 
 __all__ = [
     "TABLE1_PARAMETERS",
@@ -76,6 +75,12 @@ __all__ = [
     "table1",
     "tables_by_outputs",
     "monte_carlo",
+    "CaseRun",
+    "Tables",
+    "TablesByOutputs",
+    "Table1",
+    "Table1Row",
+    "Table2",
     "MonteCarloStudy",
     "MONTE_CARLO_STUDY_FORMAT",
 ]
@@ -269,9 +274,16 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
 
     Returns
     -------
-    dict
-        ``{"true": ..., "result": OutputErrorResult, "data": FlightData}``.
-        The estimator is bounded by :attr:`ParameterModel.bounds`.
+    CaseRun
+        ``.true`` (the true values), ``.result`` (the
+        :class:`~unsteady_ss.OutputErrorResult`, bounded by
+        :attr:`ParameterModel.bounds`), ``.data`` (the
+        :class:`~unsteady_ss.FlightData`); ``.to_pandas()``.
+
+    See Also
+    --------
+    table1 : every case.
+    unsteady_ss.output_error : the estimator.
     """
     as_choice(case, "case", tuple(CASES))
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
@@ -294,7 +306,8 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
                              "differ: give one of them, or both naming the same parameters")
         true = model.values(initial)
     result = output_error(model, initial, data, bounds=model.bounds_for(initial))
-    return {"true": true, "result": result, "data": data}
+    return CaseRun(case=case, input_kind=input_kind, seed=int(seed), true=true, result=result,
+                   data=data)
 
 
 def _parameter_names(parameters):
@@ -327,10 +340,21 @@ def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=ME
 
     Returns
     -------
-    dict
-        ``"table1"``: case -> parameter -> ``{"true", "estimate", "std",
-        "std_corrected"}``; ``"table2"``: ``{"parameters", "correlation"}`` of
-        the paper's case; ``"runs"``: the :func:`estimate_case` results.
+    Tables
+        ``.table1`` (a :class:`Table1`: case -> parameter -> :class:`Table1Row`),
+        ``.table2`` (a :class:`Table2`: the correlations of the paper's case),
+        ``.runs`` (case -> the :class:`CaseRun` of :func:`estimate_case`);
+        ``.to_pandas()``.
+
+    Raises
+    ------
+    RuntimeError
+        If the estimator does not converge in some case.
+
+    See Also
+    --------
+    estimate_case : one case.
+    tables_by_outputs : the tables for several output sets.
     """
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
@@ -338,18 +362,19 @@ def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=ME
     for case in CASES:
         run = estimate_case(case, aircraft=aircraft, input_kind=input_kind, seed=seed, fits=fits,
                             outputs=outputs)
-        res = run["result"]
+        res = run.result
         if not res.success:
             raise RuntimeError(f"case {case}: the estimator did not converge: {res.message}")
         runs[case] = run
         table[case] = {
-            k: {"true": run["true"][k], "estimate": res.params[k], "std": res.std[k],
-                "std_corrected": None if res.std_corrected is None else res.std_corrected[k]}
+            k: Table1Row(true=run.true[k], estimate=res.params[k], std=res.std[k],
+                         std_corrected=None if res.std_corrected is None
+                         else res.std_corrected[k])
             for k in TABLE1_PARAMETERS}
-    paper = runs["quasisteady_on_unsteady"]["result"]
-    return {"table1": table,
-            "table2": {"parameters": list(paper.names), "correlation": paper.corr.tolist()},
-            "runs": runs}
+    paper = runs["quasisteady_on_unsteady"].result
+    return Tables(outputs=tuple(paper.fitted[0]), table1=Table1(**table),
+                  table2=Table2(parameters=tuple(paper.names), correlation=paper.corr.tolist()),
+                  runs=runs)
 
 
 def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
@@ -368,10 +393,14 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
 
     Returns
     -------
-    dict
-        ``"table1_by_outputs"`` and ``"table2_by_outputs"``: ``"u,alpha,..."``
-        (the set joined by commas) -> the ``"table1"`` / ``"table2"`` of
-        :func:`table1`; ``"runs"``: set -> :func:`table1`'s ``"runs"``.
+    TablesByOutputs
+        ``.tables``: ``"u,alpha,..."`` (the set joined by commas) -> the
+        :class:`Tables` of :func:`table1`; ``.table1_by_outputs`` and
+        ``.table2_by_outputs`` by set; ``.to_pandas()``.
+
+    See Also
+    --------
+    table1 : the tables of one set.
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
     sets = list(OUTPUT_SETS.values()) if output_sets is None else output_sets
@@ -382,15 +411,9 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
     if len({frozenset(outputs) for outputs in sets}) != len(sets):  # the same set twice
         raise ValueError(f"output_sets must name each set once (in any order); got {keys}")
     fits = fit_aerodynamics(aircraft) if fits is None else fits
-    out = {"table1_by_outputs": {}, "table2_by_outputs": {}, "runs": {}}
-    for outputs in sets:
-        key = ",".join(outputs)
-        tables = table1(aircraft=aircraft, input_kind=input_kind, seed=seed, fits=fits,
-                        outputs=outputs)
-        out["table1_by_outputs"][key] = tables["table1"]
-        out["table2_by_outputs"][key] = tables["table2"]
-        out["runs"][key] = tables["runs"]
-    return out
+    return TablesByOutputs({",".join(outputs): table1(aircraft=aircraft, input_kind=input_kind,
+                                                      seed=seed, fits=fits, outputs=outputs)
+                            for outputs in sets})
 
 
 def _check_aircraft(aircraft):
@@ -401,12 +424,8 @@ def _check_aircraft(aircraft):
 
 # --- The Monte-Carlo study: unsteady_ss.monte_carlo over the cases and inputs ---
 
-#: Format tag of a :class:`MonteCarloStudy`'s JSON form.
-MONTE_CARLO_STUDY_FORMAT = "unsteady_ss.paper.MonteCarloStudy/1"
-
-
 @dataclass(frozen=True)
-class _CaseEstimate:
+class _SeedEstimate:
     """``seed -> OutputErrorResult`` of one case and input (picklable: a warm worker keeps it)."""
 
     case: str
@@ -416,129 +435,12 @@ class _CaseEstimate:
 
     def __call__(self, seed):
         return estimate_case(self.case, aircraft=self.aircraft, input_kind=self.input_kind,
-                             seed=seed, fits=self.fits)["result"]
+                             seed=seed, fits=self.fits).result
 
 
 def _study_progress(progress, done, pairs, count, total):
     """Report `count` of `total` estimates of one (case, input) as the whole study's."""
     progress(done + count, total * pairs)
-
-
-@dataclass(frozen=True, eq=False)
-class MonteCarloStudy:
-    """The Monte-Carlo study: one :class:`~unsteady_ss.MonteCarloResult` per case and input.
-
-    Parameters
-    ----------
-    results : Mapping
-        ``(case, input_kind)`` -> :class:`~unsteady_ss.MonteCarloResult`
-        (names without ``"/"``: the JSON key is ``"case/input_kind"``).
-
-    See Also
-    --------
-    monte_carlo : the study that returns it.
-    unsteady_ss.monte_carlo : the driver of each case and input.
-
-    Notes
-    -----
-    Two studies are equal when their JSON forms are (a nan equals itself).
-    """
-
-    results: Mapping
-
-    def __post_init__(self):
-        for key in self.results:
-            if (not isinstance(key, tuple) or len(key) != 2
-                    or not all(isinstance(part, str) and part and "/" not in part
-                               for part in key)):  # the JSON key is "case/input_kind"
-                raise ValueError(f"results: keys must be (case, input_kind) pairs of names "
-                                 f"without '/'; got {key!r}")
-        object.__setattr__(self, "results", ReadOnlyDict(self.results))
-
-    @property
-    def failed(self):
-        """The ``(case, input_kind, seed)`` runs that did not converge (list)."""
-        return [(c, k, s) for (c, k), res in self.results.items() for s in res.failed]
-
-    def __eq__(self, other):
-        if not isinstance(other, MonteCarloStudy):
-            return NotImplemented
-        return self.to_dict() == other.to_dict()
-
-    __hash__ = None
-
-    def to_pandas(self):
-        """The summaries as one ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
-
-        Returns
-        -------
-        pandas.DataFrame
-            Indexed by ``(case, input_kind, parameter)``; the columns of
-            :class:`~unsteady_ss.ParameterSummary`.
-        """
-        pandas = optional_module("pandas")
-        return pandas.concat({key: res.to_pandas() for key, res in self.results.items()},
-                             names=["case", "input_kind"])
-
-    def to_dict(self):
-        """The strict-JSON form: ``{"format", "results": {"case/input_kind": ...}}``.
-
-        Returns
-        -------
-        dict
-        """
-        return {"format": MONTE_CARLO_STUDY_FORMAT,
-                "results": {f"{c}/{k}": res.to_dict() for (c, k), res in self.results.items()}}
-
-    @classmethod
-    def from_dict(cls, data):
-        """The study from :meth:`to_dict`'s form, checked.
-
-        Parameters
-        ----------
-        data : dict
-            As :meth:`to_dict` returns it (or ``json.load`` reads it).
-
-        Returns
-        -------
-        MonteCarloStudy
-        """
-        check_format(data, MONTE_CARLO_STUDY_FORMAT, cls.__name__)
-        if not isinstance(data.get("results"), dict):
-            raise ValueError(f"data['results'] must be a dict; got "
-                             f"{type(data.get('results')).__name__}")
-        results = {}
-        for key, value in data["results"].items():
-            parts = key.split("/")
-            if len(parts) != 2 or not all(parts):
-                raise ValueError(f"data: the key {key!r} must be 'case/input_kind'")
-            results[tuple(parts)] = MonteCarloResult.from_dict(value)
-        return cls(results)
-
-    def save(self, path):
-        """Write the study as JSON to `path`, whole or not at all.
-
-        Parameters
-        ----------
-        path : str or os.PathLike
-            The file to write.
-        """
-        save_json(path, self.to_dict())
-
-    @classmethod
-    def load(cls, path):
-        """Read a study written by :meth:`save`.
-
-        Parameters
-        ----------
-        path : str or os.PathLike
-            The file to read.
-
-        Returns
-        -------
-        MonteCarloStudy
-        """
-        return cls.from_dict(load_json(path))
 
 
 def _distinct_names(values, name, choices):
@@ -612,7 +514,7 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
         report = (functools.partial(_study_progress, progress, done, len(pairs))
                   if callable(progress) else progress)
         results[case, kind] = identification_monte_carlo(
-            _CaseEstimate(case, kind, aircraft, fits), seeds, truth=truth, executor=executor,
+            _SeedEstimate(case, kind, aircraft, fits), seeds, truth=truth, executor=executor,
             progress=report, workers=workers, chunksize=chunksize)
         done += len(results[case, kind].runs)
     return MonteCarloStudy(results)

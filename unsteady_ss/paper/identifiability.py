@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._optional import optional_module
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import navion
 from ..aircraft import fit_aerodynamics
@@ -62,6 +63,7 @@ from .experiment import (
 from ._records import record
 
 __all__ = [
+    "CramerRaoBounds",
     "DESIGN_KINDS",
     "DESIGN_UNITS",
     "IDENTIFIABILITY_PARAMETERS",
@@ -119,6 +121,37 @@ _AMPLITUDE = np.radians(1.0)
 #: The reference input of the design (equal energy): the experiment's
 #: 3-2-1-1, unit 0.3 s.
 STANDARD_UNIT = INPUT_UNITS["3211"]
+
+
+@record
+class CramerRaoBounds:
+    """Cramér-Rao bounds of an information matrix (:func:`cramer_rao_bounds`).
+
+    Attributes
+    ----------
+    parameters : tuple of str
+        The matrix's parameter order.
+    std : dict of str to float
+        ``sqrt(diag M^-1)`` by name; inf where the matrix is singular.
+    singular : bool
+        Whether the matrix is singular (every bound inf).
+    """
+
+    parameters: tuple[str, ...]
+    std: dict[str, float]
+    singular: bool
+
+    def to_pandas(self):
+        """The bounds as a ``pandas.Series`` indexed by parameter (the "pandas" extra).
+
+        Returns
+        -------
+        pandas.Series
+        """
+        pandas = optional_module("pandas")
+        return pandas.Series([self.std[k] for k in self.parameters],
+                             index=pandas.Index(list(self.parameters), name="parameter"),
+                             name="crb")
 
 
 @record
@@ -403,7 +436,7 @@ def _information(sens, noise_std):
 
 
 def cramer_rao_bounds(info, names):
-    """``sqrt(diag M^-1)`` by name (inf where `info` is singular).
+    """Return the Cramér-Rao bounds ``sqrt(diag M^-1)`` by name (inf where `info` is singular).
 
     Parameters
     ----------
@@ -414,19 +447,26 @@ def cramer_rao_bounds(info, names):
 
     Returns
     -------
-    dict
+    CramerRaoBounds
+        ``.std[name]`` and ``.singular``; ``.to_pandas()``.
 
     Raises
     ------
     ValueError
         If `info` is not finite and ``p x p`` or `names` repeats a name.
+
+    See Also
+    --------
+    information_matrix : the matrix ``M`` of simulated data.
     """
     info, names = _checked_information(info, names)
     cov, singular = covariance(info)
     if singular:
-        return {k: float("inf") for k in names}
-    return {k: float(np.sqrt(v)) if v > 0 else float("inf")
-            for k, v in zip(names, np.diag(cov), strict=True)}
+        return CramerRaoBounds(parameters=tuple(names), std={k: float("inf") for k in names},
+                               singular=True)
+    return CramerRaoBounds(parameters=tuple(names), singular=False, std={
+        k: float(np.sqrt(v)) if v > 0 else float("inf")
+        for k, v in zip(names, np.diag(cov), strict=True)})
 
 
 def ds_criterion(info, names, focus=("b", "h")):
@@ -518,8 +558,8 @@ def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration
         kind=kind, unit=float(units[best]),
         amplitude=equal_energy_amplitude(kind, float(units[best])), units=units,
         log10_criterion=values,
-        crb=cramer_rao_bounds(infos[kind][best], names),
-        crb_standard=cramer_rao_bounds(standard, names))
+        crb=cramer_rao_bounds(infos[kind][best], names).std,
+        crb_standard=cramer_rao_bounds(standard, names).std)
 
 
 def _elevator_of(input_kind, design):
@@ -536,7 +576,7 @@ def _case(model, names, input_kind, scale, data, info, max_iterations):
                          bounds=model.bounds_for(names),
                          options=OutputErrorOptions(max_iterations=max_iterations))
             for d in data]
-    crb = cramer_rao_bounds(info, names)
+    crb = cramer_rao_bounds(info, names).std
     good = [r for r in runs if r.success]
     rows = {}
     for k in names:

@@ -42,8 +42,6 @@ from .results import (
     RESULTS_SCHEMA,
     RESULTS_SCHEMA_VERSION,
     Results,
-    Table1,
-    Table2,
     modes_complete,
     monte_carlo_rows,
     validate_results,
@@ -233,8 +231,7 @@ def _tables_step(out, log):
     tables = tables_by_outputs()
     log(f"  {len(CASES) * len(OUTPUT_SETS)} estimations in {time.perf_counter() - start:.1f} s")
     paper_key = ",".join(PAPER_OUTPUTS)
-    by1 = {k: Table1.from_experiment(v) for k, v in tables["table1_by_outputs"].items()}
-    by2 = {k: Table2(**v) for k, v in tables["table2_by_outputs"].items()}
+    by1, by2 = tables.table1_by_outputs, tables.table2_by_outputs
     t1, t2 = by1[paper_key], by2[paper_key]
     names = list(PAPER_TABLE1)
     md1, csv1 = _table1_text(t1, PAPER_TABLE1)
@@ -246,10 +243,10 @@ def _tables_step(out, log):
         log(f"  {key}: quasi-steady on unsteady " + ", ".join(
             f"{k} {v.estimate:.3f} +- {v.std:.3f}"
             for k, v in table.quasisteady_on_unsteady.items()))
-    run = tables["runs"][paper_key]["quasisteady_on_unsteady"]
+    run = tables.tables[paper_key].runs["quasisteady_on_unsteady"]
     with _figure(out / "table1_fit.png", len(PAPER_OUTPUTS), 1, figsize=(9, 7),
                  sharex=True) as axes:
-        plot_estimation_fit(run, axes=axes,
+        plot_estimation_fit(run.data, run.result, axes=axes,
                             title="Quasi-steady estimator on unsteady data (Table 1 case)",
                             residuals=False)
     return t1, t2, by1, by2

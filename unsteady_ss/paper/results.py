@@ -6,7 +6,9 @@ derived from the records' fields and annotations
 (:mod:`unsteady_ss.paper._records`), so a field added to a figure's record
 appears in both, and a field cannot be written without being in the schema.
 Files are written atomically (:func:`unsteady_ss._files.write_atomic`):
-complete or absent.
+complete or absent. Tables 1 and 2 are the experiment's records
+(:class:`~unsteady_ss.paper.experiment.Table1`,
+:class:`~unsteady_ss.paper.experiment.Table2`).
 """
 
 from __future__ import annotations
@@ -18,11 +20,11 @@ import numbers
 from .._files import write_atomic
 from ..aircraft import navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics, longitudinal_model, modes_table
-from .experiment import CASES
+from ._experiment_records import Table1, Table2
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
 from .gust_figures import GustResults
-from ._records import json_schema, not_written, record, to_json, validate
+from ._records import json_schema, record, to_json, validate
 
 __all__ = [
     "RESULTS_SCHEMA",
@@ -32,9 +34,6 @@ __all__ = [
     "MonteCarloRow",
     "NELSON_NAVION_MODES",
     "Results",
-    "Table1",
-    "Table1Row",
-    "Table2",
     "modes_complete",
     "monte_carlo_rows",
     "results_document",
@@ -46,86 +45,6 @@ __all__ = [
 # the keys "unsteady" and "quasisteady" beside "omega"; values unchanged).
 #: Version of the layout of results.json (raise it when a key changes meaning).
 RESULTS_SCHEMA_VERSION = 2
-
-
-@record
-class Table1Row:
-    """One parameter of one case of Table 1.
-
-    Attributes
-    ----------
-    true, estimate, std : float
-        The true value, the output-error estimate and its Cramér-Rao
-        standard deviation.
-    std_corrected : float or None
-        The standard deviation corrected for coloured residuals (in the
-        tables' CSV, not in results.json).
-    """
-
-    true: float
-    estimate: float
-    std: float
-    std_corrected: float | None = not_written(default=None)
-
-
-@record
-class Table1:
-    """Table 1: parameter -> :class:`Table1Row` for each estimation case.
-
-    Attributes
-    ----------
-    quasisteady_on_unsteady : dict of str to Table1Row
-        The paper's case: the quasi-steady estimator on unsteady data.
-    quasisteady_on_quasisteady : dict of str to Table1Row
-        The reference case.
-    unsteady_on_unsteady : dict of str to Table1Row
-        The unsteady estimator on unsteady data.
-    alpha_dot_on_unsteady : dict of str to Table1Row
-        The textbook quasi-steady estimator with the alpha-dot derivatives
-        (``"quasisteady_alpha_dot"``) on unsteady data.
-
-    Notes
-    -----
-    The fields are the cases of :data:`unsteady_ss.paper.experiment.CASES`,
-    in its order (checked by the tests).
-    """
-
-    quasisteady_on_unsteady: dict[str, Table1Row]
-    quasisteady_on_quasisteady: dict[str, Table1Row]
-    unsteady_on_unsteady: dict[str, Table1Row]
-    alpha_dot_on_unsteady: dict[str, Table1Row]
-
-    @classmethod
-    def from_experiment(cls, table):
-        """From the ``"table1"`` dict of :func:`unsteady_ss.paper.experiment.table1`.
-
-        Parameters
-        ----------
-        table : dict
-            case -> parameter -> ``{"true", "estimate", "std", "std_corrected"}``.
-
-        Returns
-        -------
-        Table1
-        """
-        return cls(**{case: {name: Table1Row(**row) for name, row in table[case].items()}
-                      for case in CASES})
-
-
-@record
-class Table2:
-    """Table 2: correlations of the estimates of the paper's case.
-
-    Attributes
-    ----------
-    parameters : tuple of str
-        Row and column order.
-    correlation : tuple of tuple of float
-        The correlation matrix.
-    """
-
-    parameters: tuple[str, ...]
-    correlation: tuple[tuple[float, ...], ...]
 
 
 @record
