@@ -479,8 +479,9 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
         Any executor (``client.get_executor()`` of ``dask.distributed``
         works unchanged); default a local process pool of `workers`.
     progress : bool or callable
-        ``True`` reports to stderr; a callable gets ``(done, total)``
-        estimates of the whole study after each chunk; ``False`` is silent.
+        ``True`` reports to stderr, each case and input in turn; a callable
+        gets ``(done, total)`` estimates of the whole study after each
+        chunk; ``False`` is silent.
     workers : int, optional
         Processes of the default pool (default
         :data:`unsteady_ss.identification.MONTE_CARLO_WORKERS`, 2); 0 runs
