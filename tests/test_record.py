@@ -74,6 +74,8 @@ KINDS = [
      [[1.0], [NAN]]),
     (tuple[int, ...], [1, 2], [1, 2], [1, 2], (1, 2)),
     (dict[str, float], {"a": NAN}, {"a": {"__float__": "nan"}}, {"a": None}, {"a": NAN}),
+    (dict[tuple[str, str], int], {("a", "b"): 1, ("a", "c"): 2}, {"a/b": 1, "a/c": 2},
+     {"a/b": 1, "a/c": 2}, {("a", "b"): 1, ("a", "c"): 2}),
     (float | None, None, None, None, None),
     (Inner, Inner(2.0, "p"), {"x": 2.0, "label": "p"}, {"x": 2.0, "label": "p"},
      Inner(2.0, "p")),
@@ -296,3 +298,42 @@ def test_the_record_class_keywords():
             a: int
     with pytest.raises(TypeError, match="encoding must be LOSSLESS or PLAIN"):
         rec.to_json(1.0, float, encoding="lossless")
+
+
+# --- keys of several names; derived fields -------------------------------------
+
+@pytest.mark.parametrize("key", [("a/b", "c"), ("a", ""), "a/c", ("a", "b", "c"), ("a", 1)])
+def test_a_key_of_names_its_json_key_cannot_hold_is_refused(key):
+    # ("a/b", "c") would be written "a/b/c", which reads back as three names
+    with pytest.raises(ValueError, match="keys must be tuples of 2 nonempty str without '/'"):
+        rec.from_json(rec.to_json({key: 1}, dict[tuple[str, str], int]),
+                      dict[tuple[str, str], int])
+    assert rec.json_schema(dict[tuple[str, str], int]) == {"*": "int"}
+
+
+class Totalled(rec.Record, format="test.Totalled/1"):
+    """A record with derived fields: one written (total), one not (count)."""
+
+    values: tuple[float, ...]
+    total: float = dataclasses.field(init=False)
+    count: int = rec.not_written(init=False)
+
+    def __post_init__(self):
+        object.__setattr__(self, "total", float(sum(self.values)))
+        object.__setattr__(self, "count", len(self.values))
+
+
+def test_a_derived_field_is_written_and_must_follow_from_the_others_on_reading():
+    value = Totalled([1.0, 2.5])
+    doc = value.to_dict()
+    # the form by the module docstring: the derived field written, the unwritten one not
+    assert doc == {"format": "test.Totalled/1", "values": [1.0, 2.5], "total": 3.5}
+    assert rec.json_schema(Totalled) == {"values": ["number"], "total": "number"}
+    back = Totalled.from_dict(json.loads(json.dumps(doc)))
+    assert back == value and back.count == 2
+    with pytest.raises(ValueError, match=r"data\.total does not follow from the other fields"):
+        Totalled.from_dict({**doc, "total": 4.0})  # an edited total
+    with pytest.raises(ValueError, match=r"data\.total does not follow"):
+        Totalled.from_dict({**doc, "values": [1.0, 2.0]})  # edited values
+    with pytest.raises(ValueError, match=r"missing \['total'\]"):
+        Totalled.from_dict({"format": "test.Totalled/1", "values": [1.0]})

@@ -53,6 +53,10 @@ Annotation -> value held -> JSON (schema)
 ``dict[str, X]``
     a :class:`~unsteady_ss._frozen.ReadOnlyDict` of X -> an object
     (``{"*": X}``, nonempty).
+``dict[tuple[str, str], X]`` (keys of two or more names)
+    a :class:`~unsteady_ss._frozen.ReadOnlyDict` keyed by tuples of
+    nonempty names without ``"/"`` -> an object whose keys are the names
+    joined by ``"/"`` (``("a", "b")`` is ``"a/b"``; ``{"*": X}``).
 a record (a :class:`Record`, or any dataclass or ``NamedTuple``)
     an instance -> an object with one key per written field (``{"field":
     X, "optional?": Y}``).
@@ -68,8 +72,13 @@ a record (a :class:`Record`, or any dataclass or ``NamedTuple``)
 ``list[X]`` has no form: a record holds ``tuple[X, ...]``. A field made
 with :func:`not_written` is frozen by its annotation but not written, not
 in the schema and not compared: objects that the JSON does not describe.
-A class's own ``__post_init__`` runs first (to check its arguments with
-messages of its own), then every field is frozen.
+A field declared with ``dataclasses.field(init=False)`` is *derived*: the
+class's ``__post_init__`` computes it from the other fields. It is written
+(for readers of the file) and in the schema, but not read: a document is
+read by constructing the record from its other fields, and refused if the
+derived field it holds is not the one derived again (an edited or damaged
+file). A class's own ``__post_init__`` runs first (to check its arguments
+with messages of its own, and to derive), then every field is frozen.
 """
 
 from __future__ import annotations
@@ -90,9 +99,8 @@ from ._validation import as_flag, as_path
 
 __all__ = [
     "ANY", "BOOL", "INT", "LOSSLESS", "Matrix", "NDim", "NUMBER", "PLAIN", "Record", "STR",
-    "WRITTEN", "Encoding", "check_format", "from_json", "from_json_ready", "json_schema",
-    "load_json", "not_written", "save_json", "to_json", "to_json_ready", "validate",
-    "written_fields",
+    "WRITTEN", "Encoding", "check_format", "from_json", "json_schema", "load_json",
+    "not_written", "save_json", "to_json", "validate", "written_fields",
 ]
 
 #: Schema of a JSON number or null (a non-finite float).
@@ -436,24 +444,45 @@ def _encode_mapping(value, encode, encoding, where, str_keys):
     return out
 
 
+#: The separator of the names of a tuple key in its JSON key ("case/input_kind").
+_KEY_SEPARATOR = "/"
+
+
 class _Mapping(_Kind):
-    def __init__(self, value):
+    def __init__(self, value, key_names=None):
         self.value = value
+        self.key_names = key_names  # None: str keys; n: keys are tuples of n names
+
+    def _key(self, key, where):
+        """`key` checked: a tuple of `key_names` nonempty str without the separator."""
+        if self.key_names is None:
+            return key
+        if (not isinstance(key, tuple) or len(key) != self.key_names
+                or not all(isinstance(k, str) and k and _KEY_SEPARATOR not in k for k in key)):
+            raise ValueError(f"{where or 'value'}: keys must be tuples of {self.key_names} "
+                             f"nonempty str without {_KEY_SEPARATOR!r}; got {key!r}")
+        return key
 
     def freeze(self, value, where):
         if not isinstance(value, Mapping):
             raise TypeError(f"{where or 'value'} must be a dict; got {_name(value)}")
-        return ReadOnlyDict({k: self.value.freeze(v, f"{where}[{k!r}]") for k, v in value.items()})
+        return ReadOnlyDict({self._key(k, where): self.value.freeze(v, f"{where}[{k!r}]")
+                             for k, v in value.items()})
 
     def encode(self, value, encoding, where):
+        if self.key_names is not None and isinstance(value, Mapping):
+            value = {_KEY_SEPARATOR.join(self._key(k, where)): v for k, v in value.items()}
         return _encode_mapping(value, lambda v, at: self.value.encode(v, encoding, at), encoding,
                                where, str_keys=False)
 
     def decode(self, data, encoding, where):
         if not isinstance(data, dict):
             raise ValueError(_at(where, f"expected an object; got {_name(data)}"))
-        return ReadOnlyDict({k: self.value.decode(v, encoding, f"{where}[{k!r}]")
-                             for k, v in data.items()})
+        out = {}
+        for k, v in data.items():
+            key = k if self.key_names is None else tuple(k.split(_KEY_SEPARATOR))
+            out[key] = self.value.decode(v, encoding, f"{where}[{k!r}]")
+        return ReadOnlyDict(out)
 
     def schema(self):
         return {"*": self.value.schema()}
@@ -557,6 +586,14 @@ def _field_kinds(cls):
 
 
 @functools.cache
+def _derived_fields(cls):
+    """Names of the fields of a record class that its ``__post_init__`` derives (init=False)."""
+    if not dataclasses.is_dataclass(cls):
+        return frozenset()
+    return frozenset(f.name for f in dataclasses.fields(cls) if not f.init)
+
+
+@functools.cache
 def written_fields(cls):
     """List the fields of a record class that are written to JSON.
 
@@ -630,17 +667,33 @@ class _RecordKind(_Kind):
             raise ValueError(f"{where} must have the fields {sorted(required)}{may}; missing "
                              f"{sorted(required - given)}, unknown {sorted(given - names)}")
         self._check_constructible(where)
+        derived = _derived_fields(self.cls)
         values = {}
         for name, kind, optional in self.fields:
+            if name in derived:
+                continue
             absent = optional and data.get(name) is None  # left out, or null
             values[name] = None if absent else kind.decode(data[name], encoding, f"{where}.{name}")
-        return self.cls(**values)
+        record = self.cls(**values)
+        for name, kind, optional in self.fields:
+            if name in derived and data.get(name) != self._encode_field(
+                    record, name, kind, optional, encoding, where):
+                raise ValueError(f"{where}.{name} does not follow from the other fields of the "
+                                 f"{self.cls.__name__} (a damaged or edited file?)")
+        return record
+
+    @staticmethod
+    def _encode_field(record, name, kind, optional, encoding, where):
+        """The JSON of one field of `record` (None for an optional field that is None)."""
+        item = getattr(record, name)
+        return None if optional and item is None else kind.encode(item, encoding,
+                                                                  f"{where}.{name}")
 
     def _check_constructible(self, where):
         if not dataclasses.is_dataclass(self.cls):
             return
         for f in dataclasses.fields(self.cls):
-            if (not f.metadata.get(WRITTEN, True) and f.default is dataclasses.MISSING
+            if (f.init and not f.metadata.get(WRITTEN, True) and f.default is dataclasses.MISSING
                     and f.default_factory is dataclasses.MISSING):
                 raise ValueError(f"{where}: a {self.cls.__name__} cannot be read from JSON: its "
                                  f"field {f.name!r} is not written and has no default")
@@ -648,6 +701,12 @@ class _RecordKind(_Kind):
     def schema(self):
         return {name + ("?" if optional else ""): kind.schema()
                 for name, kind, optional in self.fields}
+
+
+def _is_names_key(hint):
+    """Whether `hint` is ``tuple[str, str, ...]``: two or more str, a fixed number."""
+    args = typing.get_args(hint)
+    return typing.get_origin(hint) is tuple and len(args) >= 2 and all(a is str for a in args)
 
 
 _SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str}
@@ -674,6 +733,8 @@ def _kind(hint):
         return _Sequence(_kind(args[0]))
     if origin is dict and len(args) == 2 and args[0] is str:
         return _Mapping(_kind(args[1]))
+    if origin is dict and len(args) == 2 and _is_names_key(args[0]):
+        return _Mapping(_kind(args[1]), key_names=len(typing.get_args(args[0])))
     if _is_record(hint):
         return _RecordKind(hint)
     detail = "; a record holds tuple[X, ...], not list[X]" if origin is list else ""
@@ -771,46 +832,6 @@ def from_json(data, hint, *, encoding=None, path="data"):
     (1.0, nan)
     """
     return _kind(hint).decode(data, _encoding_of(hint, encoding), path)
-
-
-def to_json_ready(value):
-    """Return any nested value in the lossless JSON form (``to_json(value, object, LOSSLESS)``).
-
-    Parameters
-    ----------
-    value : object
-        Nested dicts (str keys), lists, tuples, arrays, bools, ints, floats,
-        strings and None.
-
-    Returns
-    -------
-    object
-        Arrays and non-finite floats tagged; :func:`from_json_ready` inverts it.
-
-    See Also
-    --------
-    to_json : The same for any annotation and either encoding.
-    """
-    return to_json(value, object, encoding=LOSSLESS)
-
-
-def from_json_ready(data):
-    """Return the value of :func:`to_json_ready`'s form (frozen: read-only dicts, tuples).
-
-    Parameters
-    ----------
-    data : object
-        Parsed JSON of the lossless form.
-
-    Returns
-    -------
-    object
-
-    See Also
-    --------
-    from_json : The same for any annotation and either encoding.
-    """
-    return from_json(data, object, encoding=LOSSLESS)
 
 
 def json_schema(hint):

@@ -14,8 +14,15 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss import FlightData, OutputErrorResult, output_error, read_flight_data
-from unsteady_ss._record import from_json_ready, save_json, to_json_ready
+from unsteady_ss import (
+    FlightData,
+    Nuisance,
+    OutputErrorOptions,
+    OutputErrorResult,
+    output_error,
+    read_flight_data,
+)
+from unsteady_ss._record import LOSSLESS, from_json, save_json, to_json
 from unsteady_ss.identification._parameters import parse_bounds
 
 T = np.arange(50) * 0.1
@@ -68,9 +75,10 @@ def test_a_key_that_is_a_tag_of_the_json_form_is_refused_on_saving(key):
     value = {key: np.zeros(2)}
     # without the check it reads back as something else, or not at all
     with pytest.raises((TypeError, ValueError)):
-        from_json_ready(json.loads(json.dumps({key: to_json_ready(np.zeros(2))})))
+        from_json(json.loads(json.dumps({key: to_json(np.zeros(2), object, encoding=LOSSLESS)})),
+                  object, encoding=LOSSLESS)
     with pytest.raises(ValueError, match="reserved for the tags"):
-        to_json_ready(value)
+        to_json(value, object, encoding=LOSSLESS)
     with pytest.raises(ValueError, match="reserved for the tags"):
         FlightData(T, {key: np.sin(T)}, {"y": np.cos(T)}).to_dict()
 
@@ -100,7 +108,7 @@ def test_a_convergence_tolerance_of_one_or_more_is_refused(name):
                           states=["x"])
 
     with pytest.raises(ValueError, match=rf"{name} must be in \(0, 1\)"):
-        output_error(builder, {"a": -1.0}, DATA, **{name: 1.0})
+        output_error(builder, {"a": -1.0}, DATA, options=OutputErrorOptions(**{name: 1.0}))
 
 
 def test_a_starting_model_with_nan_entries_names_initial():
@@ -153,7 +161,7 @@ def test_a_result_equals_the_one_loaded_back(tmp_path):
         return control.ss([[p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"],
                           outputs=["y"], states=["x"])
 
-    res = output_error(builder, {"a": -1.0, "b": 1.0}, DATA, estimate_bias=True)
+    res = output_error(builder, {"a": -1.0, "b": 1.0}, DATA, estimate=Nuisance(output_bias=True))
     res.save(tmp_path / "r.json")
     back = OutputErrorResult.load(tmp_path / "r.json")
     assert back == res and back is not res

@@ -10,7 +10,8 @@ with the unsteady model as the estimator.
 Inputs (:func:`elevator_input`): the paper's Fig. 6 uses an impulse; here
 ``"pulse"`` is a 1-degree, 0.1 s rectangular pulse (a sampled impulse),
 ``"doublet"`` a 1-degree doublet of 2 x 0.5 s and ``"3211"`` a 1-degree
-3-2-1-1 of unit 0.3 s, each starting at 1 s. The tables use the 3-2-1-1 by
+3-2-1-1 of unit 0.3 s, each starting at 1 s (the named patterns of
+:func:`unsteady_ss.multistep` at the units of :data:`INPUT_UNITS`). The tables use the 3-2-1-1 by
 default: it excites the short period far better than the pulse (standard
 deviations 5 to 7 times smaller at the same noise), so that, as in the
 paper's Table 1, the bias of the quasi-steady estimator stands well above
@@ -33,24 +34,29 @@ against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 
 from __future__ import annotations
 
-import concurrent.futures
-import multiprocessing
-import os
-import sys as _sys
-import threading
+import functools
+from dataclasses import dataclass
 
 import numpy as np
 
-from .._optional import optional_module
-from .._threads import limit_process_blas, single_blas_thread
-from .._validation import as_choice, as_finite_scalar, as_float_array, as_int, as_positive_scalar
+from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
 from ..aircraft import Aircraft, navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics
 from ..aircraft import TABLE1_ALIASES, ParameterModel
 from .._units import STANDARD_GRAVITY
-from ..identification import FlightData, output_error
+from ..identification import FlightData, multistep, output_error
+from ..identification import monte_carlo as identification_monte_carlo
 from ..lti import simulate
-from ._monte_carlo_result import MonteCarloResult
+from ._experiment_records import (
+    MONTE_CARLO_STUDY_FORMAT,
+    CaseRun,
+    MonteCarloStudy,
+    Table1,
+    Table1Row,
+    Table2,
+    Tables,
+    TablesByOutputs,
+)
 
 __all__ = [
     "TABLE1_PARAMETERS",
@@ -60,16 +66,23 @@ __all__ = [
     "OUTPUT_SETS",
     "PAPER_OUTPUTS",
     "INPUT_KINDS",
-    "INPUT_STEPS",
+    "INPUT_UNITS",
     "CASES",
     "ParameterModel",
     "elevator_input",
-    "step_sequence",
     "simulate_flight_data",
     "estimate_case",
     "table1",
     "tables_by_outputs",
     "monte_carlo",
+    "CaseRun",
+    "Tables",
+    "TablesByOutputs",
+    "Table1",
+    "Table1Row",
+    "Table2",
+    "MonteCarloStudy",
+    "MONTE_CARLO_STUDY_FORMAT",
 ]
 
 #: Estimated parameters: name -> Aircraft field.
@@ -107,68 +120,21 @@ CASES = {
 SAMPLE_RATE = 40.0  # per second, as in the paper
 #: Longest simulated record [s] (144,000 samples at 40/s).
 MAX_DURATION = 3600.0
-_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
-#: Each :func:`elevator_input` as consecutive steps ``(duration [s], sign)``:
-#: a 0.1 s pulse, a doublet of 2 x 0.5 s, a 3-2-1-1 of unit 0.3 s.
-INPUT_STEPS = {"pulse": ((0.1, 1),), "doublet": ((0.5, 1), (0.5, -1)),
-               "3211": ((0.9, 1), (0.6, -1), (0.3, 1), (0.3, -1))}
-# [s] a sample this close before a step's edge is taken as at it: sample
-# times k dt and the edges (sums of durations) differ by rounding.
-_EDGE_TOLERANCE = 1e-9
-
-
-def step_sequence(steps, timepts, *, amplitude, start):
-    """Elevator history of consecutive steps [rad].
-
-    Step ``i`` holds ``sign_i * amplitude`` on ``[t_i, t_i + duration_i)``
-    with ``t_0 = start`` and ``t_{i+1} = t_i + duration_i`` (a sample
-    within 1e-9 s before an edge counts as at it); 0 elsewhere. Used by
-    :func:`elevator_input` and by
-    :func:`unsteady_ss.paper.identifiability.multistep_input`.
-
-    Parameters
-    ----------
-    steps : sequence of (float, float)
-        ``(duration [s] > 0, sign)`` of each step, in order (e.g. a value of
-        :data:`INPUT_STEPS`); the sign is a finite factor on `amplitude`.
-    timepts : array_like, shape (N,)
-        Sample times [s].
-    amplitude : float
-        [rad].
-    start : float
-        Start of the first step [s].
-
-    Returns
-    -------
-    ndarray, shape (N,)
-    """
-    if isinstance(steps, (str, bytes, dict)) or not isinstance(steps, (list, tuple)) or not steps:
-        raise TypeError(f"steps must be a nonempty list or tuple of (duration, sign) pairs; "
-                        f"got {steps!r}")
-    for step in steps:
-        if not isinstance(step, (list, tuple)) or len(step) != 2:
-            raise TypeError(f"steps must hold (duration, sign) pairs; got {step!r}")
-    steps = [(as_positive_scalar(d, "steps duration"), as_finite_scalar(s, "steps sign"))
-             for d, s in steps]
-    t = as_float_array(timepts, "timepts", ndim=1)
-    amplitude = as_finite_scalar(amplitude, "amplitude")
-    t0 = as_finite_scalar(start, "start")
-    out = np.zeros_like(t)
-    for duration, sign in steps:
-        out[(t >= t0 - _EDGE_TOLERANCE) & (t < t0 + duration - _EDGE_TOLERANCE)] = sign * amplitude
-        t0 += duration
-    return out
+#: The unit time [s] of each :func:`elevator_input` (a named pattern of
+#: :func:`unsteady_ss.multistep`): a 0.1 s pulse, a doublet of 2 x 0.5 s, a
+#: 3-2-1-1 of unit 0.3 s.
+INPUT_UNITS = {"pulse": 0.1, "doublet": 0.5, "3211": 0.3}
 
 
 def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
-    """Elevator histories for the experiment [rad].
+    """Return an elevator history of the experiment [rad].
 
     Parameters
     ----------
     kind : {"pulse", "doublet", "3211"}
-        The steps of :data:`INPUT_STEPS`.
+        The pattern, at its unit time of :data:`INPUT_UNITS`.
     timepts : array_like
         [s].
     amplitude : float
@@ -179,9 +145,14 @@ def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
     Returns
     -------
     ndarray
+        :func:`unsteady_ss.multistep` of the pattern.
+
+    See Also
+    --------
+    unsteady_ss.multistep : any pattern, unit and amplitude.
     """
     as_choice(kind, "kind", INPUT_KINDS)
-    return step_sequence(INPUT_STEPS[kind], timepts, amplitude=amplitude, start=start)
+    return multistep(timepts, kind, INPUT_UNITS[kind], amplitude, start)
 
 
 def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="pulse",
@@ -303,9 +274,16 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
 
     Returns
     -------
-    dict
-        ``{"true": ..., "result": OutputErrorResult, "data": FlightData}``.
-        The estimator is bounded by :attr:`ParameterModel.bounds`.
+    CaseRun
+        ``.true`` (the true values), ``.result`` (the
+        :class:`~unsteady_ss.OutputErrorResult`, bounded by
+        :attr:`ParameterModel.bounds`), ``.data`` (the
+        :class:`~unsteady_ss.FlightData`); ``.to_pandas()``.
+
+    See Also
+    --------
+    table1 : every case.
+    unsteady_ss.output_error : the estimator.
     """
     as_choice(case, "case", tuple(CASES))
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
@@ -328,7 +306,8 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
                              "differ: give one of them, or both naming the same parameters")
         true = model.values(initial)
     result = output_error(model, initial, data, bounds=model.bounds_for(initial))
-    return {"true": true, "result": result, "data": data}
+    return CaseRun(case=case, input_kind=input_kind, seed=int(seed), true=true, result=result,
+                   data=data)
 
 
 def _parameter_names(parameters):
@@ -361,10 +340,21 @@ def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=ME
 
     Returns
     -------
-    dict
-        ``"table1"``: case -> parameter -> ``{"true", "estimate", "std",
-        "std_corrected"}``; ``"table2"``: ``{"parameters", "correlation"}`` of
-        the paper's case; ``"runs"``: the :func:`estimate_case` results.
+    Tables
+        ``.table1`` (a :class:`Table1`: case -> parameter -> :class:`Table1Row`),
+        ``.table2`` (a :class:`Table2`: the correlations of the paper's case),
+        ``.runs`` (case -> the :class:`CaseRun` of :func:`estimate_case`);
+        ``.to_pandas()``.
+
+    Raises
+    ------
+    RuntimeError
+        If the estimator does not converge in some case.
+
+    See Also
+    --------
+    estimate_case : one case.
+    tables_by_outputs : the tables for several output sets.
     """
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
@@ -372,18 +362,19 @@ def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=ME
     for case in CASES:
         run = estimate_case(case, aircraft=aircraft, input_kind=input_kind, seed=seed, fits=fits,
                             outputs=outputs)
-        res = run["result"]
+        res = run.result
         if not res.success:
             raise RuntimeError(f"case {case}: the estimator did not converge: {res.message}")
         runs[case] = run
         table[case] = {
-            k: {"true": run["true"][k], "estimate": res.params[k], "std": res.std[k],
-                "std_corrected": None if res.std_corrected is None else res.std_corrected[k]}
+            k: Table1Row(true=run.true[k], estimate=res.params[k], std=res.std[k],
+                         std_corrected=None if res.std_corrected is None
+                         else res.std_corrected[k])
             for k in TABLE1_PARAMETERS}
-    paper = runs["quasisteady_on_unsteady"]["result"]
-    return {"table1": table,
-            "table2": {"parameters": list(paper.names), "correlation": paper.corr.tolist()},
-            "runs": runs}
+    paper = runs["quasisteady_on_unsteady"].result
+    return Tables(outputs=tuple(paper.fitted[0]), table1=Table1(**table),
+                  table2=Table2(parameters=tuple(paper.names), correlation=paper.corr.tolist()),
+                  runs=runs)
 
 
 def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
@@ -402,10 +393,14 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
 
     Returns
     -------
-    dict
-        ``"table1_by_outputs"`` and ``"table2_by_outputs"``: ``"u,alpha,..."``
-        (the set joined by commas) -> the ``"table1"`` / ``"table2"`` of
-        :func:`table1`; ``"runs"``: set -> :func:`table1`'s ``"runs"``.
+    TablesByOutputs
+        ``.tables``: ``"u,alpha,..."`` (the set joined by commas) -> the
+        :class:`Tables` of :func:`table1`; ``.table1_by_outputs`` and
+        ``.table2_by_outputs`` by set; ``.to_pandas()``.
+
+    See Also
+    --------
+    table1 : the tables of one set.
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
     sets = list(OUTPUT_SETS.values()) if output_sets is None else output_sets
@@ -416,15 +411,9 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
     if len({frozenset(outputs) for outputs in sets}) != len(sets):  # the same set twice
         raise ValueError(f"output_sets must name each set once (in any order); got {keys}")
     fits = fit_aerodynamics(aircraft) if fits is None else fits
-    out = {"table1_by_outputs": {}, "table2_by_outputs": {}, "runs": {}}
-    for outputs in sets:
-        key = ",".join(outputs)
-        tables = table1(aircraft=aircraft, input_kind=input_kind, seed=seed, fits=fits,
-                        outputs=outputs)
-        out["table1_by_outputs"][key] = tables["table1"]
-        out["table2_by_outputs"][key] = tables["table2"]
-        out["runs"][key] = tables["runs"]
-    return out
+    return TablesByOutputs({",".join(outputs): table1(aircraft=aircraft, input_kind=input_kind,
+                                                      seed=seed, fits=fits, outputs=outputs)
+                            for outputs in sets})
 
 
 def _check_aircraft(aircraft):
@@ -433,247 +422,100 @@ def _check_aircraft(aircraft):
     return aircraft
 
 
-# --- The Monte-Carlo study (issue 15, item 2: chunked warm workers) ---
+# --- The Monte-Carlo study: unsteady_ss.monte_carlo over the cases and inputs ---
 
-#: Worker processes of the default pool.
-MONTE_CARLO_WORKERS = 2
-#: Default chunks of seeds per worker: few enough that a warm worker's
-#: fixed costs are paid rarely, enough for the progress report and for
-#: balancing the load.
-MONTE_CARLO_CHUNKS_PER_WORKER = 4
-#: The aircraft and fits of a pool's worker, set once by its initializer.
-_WORKER_MODEL = {}
+@dataclass(frozen=True)
+class _SeedEstimate:
+    """``seed -> OutputErrorResult`` of one case and input (picklable: a warm worker keeps it)."""
 
+    case: str
+    input_kind: str
+    aircraft: Aircraft
+    fits: object
 
-def _seed_list(seeds):
-    """The seeds as a nonempty list of ints >= 0, or a TypeError/ValueError naming them."""
-    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
-        raise TypeError(f"seeds must be a sequence of integers; got {type(seeds).__name__}")
-    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
-    if not seeds:
-        raise ValueError("seeds must not be empty")
-    repeated = sorted({s for s in seeds if seeds.count(s) > 1})
-    if repeated:  # the same noise twice would shrink the scatter
-        raise ValueError(f"seeds must be distinct (a repeated seed repeats its noise and "
-                         f"understates the scatter); got {repeated} more than once")
-    return seeds
+    def __call__(self, seed):
+        return estimate_case(self.case, aircraft=self.aircraft, input_kind=self.input_kind,
+                             seed=seed, fits=self.fits).result
 
 
-def _mc_init(aircraft, fits):
-    """Initializer of a pool's worker: one BLAS thread, the model's fits kept."""
-    limit_process_blas(1)
-    _WORKER_MODEL["model"] = (aircraft, fits)
+def _study_progress(progress, done, pairs, count, total):
+    """Report `count` of `total` estimates of one (case, input) as the whole study's."""
+    progress(done + count, total * pairs)
 
 
-@single_blas_thread
-def _mc_task(args):
-    """One chunk of seeds: ``[(case, input_kind, seed, success, params, std), ...]``.
-
-    ``args = (case, input_kind, seeds, model)``; ``model`` is ``(aircraft,
-    fits)``, or None in a pool's worker (set by :func:`_mc_init`). One BLAS
-    thread in every path (serial, pool, any executor), so that the results
-    are the same bit for bit wherever a chunk runs.
-    """
-    case, input_kind, seeds, model = args
-    aircraft, fits = _WORKER_MODEL["model"] if model is None else model
-    out = []
-    for seed in seeds:
-        run = estimate_case(case, aircraft=aircraft, input_kind=input_kind, seed=seed,
-                            fits=fits)
-        res = run["result"]
-        out.append((case, input_kind, seed, res.success, res.params, res.std))
-    return out
-
-
-class _Progress:
-    """Progress of the study: a callable, tqdm on a terminal, or plain lines on stderr."""
-
-    def __init__(self, progress, total):
-        self.progress, self.total, self.done = progress, total, 0
-        self.bar = None
-        self.terminal = _sys.stderr.isatty()
-        if progress is True and self.terminal:
-            try:  # a bar where tqdm is installed (the "progress" extra)
-                self.bar = optional_module("tqdm").tqdm(total=total, desc="Monte Carlo",
-                                                        unit="estimate")
-            except ImportError:  # plain lines instead
-                self.bar = None
-
-    def update(self, count):
-        self.done += count
-        if callable(self.progress):
-            self.progress(self.done, self.total)
-        elif self.bar is not None:
-            self.bar.update(count)
-        elif self.progress:
-            start, end = ("\r", "") if self.terminal else ("", "\n")
-            print(f"{start}Monte Carlo: {self.done}/{self.total} estimates", end=end,
-                  file=_sys.stderr, flush=True)
-
-    def close(self):
-        if self.bar is not None:
-            self.bar.close()
-        elif self.progress is True and self.terminal:
-            print(file=_sys.stderr)
-
-
-def _mc_pool(workers, aircraft, fits):
-    """A pool of warm workers: forked where safe, else spawned.
-
-    Forked (no import in the workers: the pool starts in milliseconds) when
-    the process runs no other Python thread and the interpreter is older
-    than 3.12, which deprecates forking a process that has threads (it
-    counts the BLAS library's too); spawned otherwise (each worker then
-    imports the package once, about a second).
-    """
-    safe_fork = ("fork" in multiprocessing.get_all_start_methods()
-                 and threading.active_count() == 1 and _sys.version_info < (3, 12))
-    context = multiprocessing.get_context("fork" if safe_fork else "spawn")
-    return concurrent.futures.ProcessPoolExecutor(
-        max_workers=workers, mp_context=context, initializer=_mc_init,
-        initargs=(aircraft, fits))
-
-
-def _mc_run(chunks, executor, workers, model, report):
-    """Results of every chunk, in the order of `chunks` (not of completion)."""
-    if executor is None and workers == 0:  # the serial loop, in this process
-        results = []
-        for case, kind, seeds in chunks:
-            results.append(_mc_task((case, kind, seeds, model)))
-            report.update(len(seeds))
-        return results
-    own = executor is None
-    saved = {k: os.environ.get(k) for k in _THREAD_VARIABLES}
-    if own:
-        # one BLAS thread per worker (a spawned worker's numpy reads these at
-        # import; a forked one is limited by the initializer), or the threads
-        # spin against each other (10-100 times slower)
-        os.environ.update({k: "1" for k in _THREAD_VARIABLES})
-        executor = _mc_pool(workers, *model)
-    try:
-        futures = {executor.submit(_mc_task, (case, kind, seeds, None if own else model)): i
-                   for i, (case, kind, seeds) in enumerate(chunks)}
-        results = [None] * len(chunks)
-        for fut in concurrent.futures.as_completed(futures):
-            results[futures[fut]] = fut.result()
-            report.update(len(chunks[futures[fut]][2]))
-        return results
-    finally:
-        if own:
-            executor.shutdown()
-            for k, v in saved.items():
-                if v is None:
-                    os.environ.pop(k, None)
-                else:
-                    os.environ[k] = v
-
-
-def _mc_chunks(cases, input_kinds, seeds, chunksize):
-    """``[(case, input_kind, seeds), ...]``: the study in chunks of `chunksize` seeds."""
-    return [(c, k, seeds[i:i + chunksize]) for c in cases for k in input_kinds
-            for i in range(0, len(seeds), chunksize)]
-
-
-def _mc_check(cases, input_kinds, executor, progress, workers, chunksize):
-    """Validated ``(workers, chunksize)`` (None: the defaults) of :func:`monte_carlo`."""
-    for name, values, choices in (("cases", cases, tuple(CASES)),
-                                  ("input_kinds", input_kinds, INPUT_KINDS)):
-        if isinstance(values, str) or not isinstance(values, (list, tuple)) or not values:
-            raise TypeError(f"{name} must be a nonempty list or tuple of names; got {values!r}")
-        for value in values:
-            as_choice(value, name, choices)
-        if len(set(values)) != len(values):  # each seed would count twice in the scatter
-            raise ValueError(f"{name} must name each once (a repeat runs every seed again and "
-                             f"counts it twice); got {list(values)}")
-    if executor is not None and not isinstance(executor, concurrent.futures.Executor):
-        raise TypeError(f"executor must be a concurrent.futures.Executor; got "
-                        f"{type(executor).__name__}")
-    if not (isinstance(progress, bool) or callable(progress)):
-        raise TypeError(f"progress must be True, False or a callable; got {progress!r}")
-    if workers is not None and executor is not None:
-        raise ValueError("give executor or workers, not both (workers sizes the default "
-                         "process pool)")
-    workers = MONTE_CARLO_WORKERS if workers is None else as_int(workers, "workers", minimum=0)
-    if chunksize is not None:
-        chunksize = as_int(chunksize, "chunksize", minimum=1)
-    return workers, chunksize
+def _distinct_names(values, name, choices):
+    """Refuse `values` unless a nonempty list or tuple of distinct `choices`."""
+    if isinstance(values, str) or not isinstance(values, (list, tuple)) or not values:
+        raise TypeError(f"{name} must be a nonempty list or tuple of names; got {values!r}")
+    for value in values:
+        as_choice(value, name, choices)
+    if len(set(values)) != len(values):  # each seed would count twice in the scatter
+        raise ValueError(f"{name} must name each once (a repeat runs every seed again and "
+                         f"counts it twice); got {list(values)}")
 
 
 def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211",),
                 aircraft=None, executor=None, progress=True, workers=None, chunksize=None):
-    """Estimates over many noise seeds: bias against standard deviation.
+    """Estimate Table 1 over many noise seeds: bias against standard deviation.
 
-    The seeds run in chunks (one task each) on warm workers: the
-    aerodynamic fits are made once, here, and handed to each worker once
-    (the pool's initializer), and every estimate runs with one BLAS thread,
-    so that the results are the same bit for bit on any executor, any
-    number of workers and in the serial loop (``workers=0``).
+    Each case and input is one :func:`unsteady_ss.monte_carlo` of
+    :func:`estimate_case` over the seeds, with Table 1's true values: the
+    aerodynamic fits are made once, here, and handed to each warm worker
+    once (the pool's initializer); the results are the same bit for bit on
+    any executor, any number of workers and in the serial loop
+    (``workers=0``).
 
     Parameters
     ----------
     seeds : sequence of int
+        Distinct noise seeds >= 0.
     cases : sequence of str
         Keys of :data:`CASES`.
     input_kinds : sequence of str
+        From :data:`INPUT_KINDS`.
     aircraft : Aircraft, optional
+        The truth (default :func:`unsteady_ss.navion`).
     executor : concurrent.futures.Executor, optional
         Any executor (``client.get_executor()`` of ``dask.distributed``
         works unchanged); default a local process pool of `workers`.
     progress : bool or callable
-        ``True`` reports to stderr (a tqdm bar on a terminal where tqdm is
-        installed, else a line per chunk); a callable gets ``(done, total)``
-        estimates after each chunk; ``False`` is silent.
+        ``True`` reports to stderr, each case and input in turn; a callable
+        gets ``(done, total)`` estimates of the whole study after each
+        chunk; ``False`` is silent.
     workers : int, optional
-        Processes of the default pool (default :data:`MONTE_CARLO_WORKERS`);
-        0 runs the serial loop in this process. Not with `executor`.
+        Processes of the default pool (default
+        :data:`unsteady_ss.identification.MONTE_CARLO_WORKERS`, 2); 0 runs
+        the serial loop in this process. Not with `executor`.
     chunksize : int, optional
-        Seeds per task (default: :data:`MONTE_CARLO_CHUNKS_PER_WORKER`
-        chunks per worker).
+        Seeds per task (default: four chunks per worker).
 
     Returns
     -------
-    MonteCarloResult
-        A read-only mapping ``(case, input_kind)`` -> parameter -> ``{"true",
-        "mean", "bias", "sample_std", "mean_cr_std", "n"}``, plus
-        ``"failed"``: the ``(case, input_kind, seed)`` runs that did not
-        converge; ``.to_dict()`` / ``.save(path)`` give its JSON form.
+    MonteCarloStudy
+        ``.results[(case, input_kind)]`` is the
+        :class:`~unsteady_ss.MonteCarloResult` (per-seed table, summary
+        per parameter with its ``true`` and ``bias``); ``.failed`` the runs
+        that did not converge; ``.save(path)`` its JSON form.
+
+    See Also
+    --------
+    unsteady_ss.monte_carlo : any estimate function over many seeds.
+    estimate_case : one seed of one case.
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
-    seeds = _seed_list(seeds)
-    workers, chunksize = _mc_check(cases, input_kinds, executor, progress, workers, chunksize)
-    if chunksize is None:
-        chunksize = -(-len(seeds) // (MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1)))
+    _distinct_names(cases, "cases", tuple(CASES))
+    _distinct_names(input_kinds, "input_kinds", INPUT_KINDS)
+    if not isinstance(seeds, (str, bytes)) and hasattr(seeds, "__iter__"):
+        seeds = tuple(seeds)  # one pass for every case and input (a generator too)
     fits = fit_aerodynamics(aircraft)
-    chunks = _mc_chunks(cases, input_kinds, seeds, chunksize)
-    report = _Progress(progress, len(seeds) * len(cases) * len(input_kinds))
-    try:
-        results = [r for chunk in _mc_run(chunks, executor, workers, (aircraft, fits), report)
-                   for r in chunk]
-    finally:
-        report.close()
-    return _mc_summary(results, cases, input_kinds, aircraft)
-
-
-def _mc_summary(results, cases, input_kinds, aircraft):
-    """The summary of :func:`monte_carlo` from its results in task order."""
-    true = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
-    failed = [(c, k, s) for c, k, s, ok, _, _ in results if not ok]
-    summary = {}
-    for case in cases:
-        for kind in input_kinds:
-            rows = [r for r in results if r[0] == case and r[1] == kind and r[3]]
-            entry = {}
-            for name in TABLE1_PARAMETERS:
-                est = np.array([r[4][name] for r in rows])
-                crs = np.array([r[5][name] for r in rows])
-                entry[name] = {
-                    "true": true[name], "mean": float(est.mean()) if est.size else float("nan"),
-                    "bias": float(est.mean() - true[name]) if est.size else float("nan"),
-                    "sample_std": float(est.std(ddof=1)) if est.size > 1 else float("nan"),
-                    "mean_cr_std": float(crs.mean()) if crs.size else float("nan"),
-                    "n": int(est.size),
-                }
-            summary[(case, kind)] = entry
-    return MonteCarloResult(summary, failed)
-
-
+    truth = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
+    pairs = [(case, kind) for case in cases for kind in input_kinds]
+    results, done = {}, 0
+    for case, kind in pairs:
+        report = (functools.partial(_study_progress, progress, done, len(pairs))
+                  if callable(progress) else progress)
+        results[case, kind] = identification_monte_carlo(
+            _SeedEstimate(case, kind, aircraft, fits), seeds, truth=truth, executor=executor,
+            progress=report, workers=workers, chunksize=chunksize)
+        done += len(results[case, kind].runs)
+    return MonteCarloStudy(results)

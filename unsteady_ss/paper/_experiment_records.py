@@ -1,0 +1,261 @@
+"""The records of the paper's experiment: runs, Tables 1 and 2, the Monte-Carlo study.
+
+:func:`~unsteady_ss.paper.experiment.estimate_case` returns a
+:class:`CaseRun` (the data, the true values and the estimate),
+:func:`~unsteady_ss.paper.experiment.table1` a :class:`Tables` (Tables 1
+and 2 of one measured output set, with the runs behind them),
+:func:`~unsteady_ss.paper.experiment.tables_by_outputs` a
+:class:`TablesByOutputs` and :func:`~unsteady_ss.paper.experiment.monte_carlo`
+a :class:`MonteCarloStudy`. Each is frozen and has ``to_pandas()``
+(pandas optional); :class:`Table1` and :class:`Table2` are the records
+written to ``results.json``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import fields
+
+from .._optional import optional_module
+from .._record import Record, not_written
+from ..identification import FlightData, MonteCarloResult, OutputErrorResult
+
+__all__ = ["MONTE_CARLO_STUDY_FORMAT", "CaseRun", "MonteCarloStudy", "Table1", "Table1Row",
+           "Table2", "Tables", "TablesByOutputs"]
+
+#: The columns of a Table 1 row in ``to_pandas``.
+_TABLE1_COLUMNS = ("true", "estimate", "std", "std_corrected")
+
+
+class Table1Row(Record):
+    """One parameter of one case of Table 1.
+
+    Attributes
+    ----------
+    true, estimate, std : float
+        The true value, the output-error estimate and its Cramér-Rao
+        standard deviation.
+    std_corrected : float or None
+        The standard deviation corrected for coloured residuals (in the
+        tables' CSV, not in results.json).
+    """
+
+    true: float
+    estimate: float
+    std: float
+    std_corrected: float | None = not_written(default=None)
+
+
+class Table1(Record):
+    """Table 1: parameter -> :class:`Table1Row` for each estimation case.
+
+    Attributes
+    ----------
+    quasisteady_on_unsteady : dict of str to Table1Row
+        The paper's case: the quasi-steady estimator on unsteady data.
+    quasisteady_on_quasisteady : dict of str to Table1Row
+        The reference case.
+    unsteady_on_unsteady : dict of str to Table1Row
+        The unsteady estimator on unsteady data.
+    alpha_dot_on_unsteady : dict of str to Table1Row
+        The textbook quasi-steady estimator with the alpha-dot derivatives
+        (``"quasisteady_alpha_dot"``) on unsteady data.
+
+    Notes
+    -----
+    The fields are the cases of :data:`unsteady_ss.paper.experiment.CASES`,
+    in its order (checked by the tests).
+    """
+
+    quasisteady_on_unsteady: dict[str, Table1Row]
+    quasisteady_on_quasisteady: dict[str, Table1Row]
+    unsteady_on_unsteady: dict[str, Table1Row]
+    alpha_dot_on_unsteady: dict[str, Table1Row]
+
+
+class Table2(Record):
+    """Table 2: correlations of the estimates of the paper's case.
+
+    Attributes
+    ----------
+    parameters : tuple of str
+        Row and column order.
+    correlation : tuple of tuple of float
+        The correlation matrix.
+    """
+
+    parameters: tuple[str, ...]
+    correlation: tuple[tuple[float, ...], ...]
+
+
+class CaseRun(Record):
+    """One case of Table 1 as run: the data, the true values, the estimate.
+
+    Attributes
+    ----------
+    case : str
+        A key of :data:`~unsteady_ss.paper.experiment.CASES`.
+    input_kind : str
+        The elevator input.
+    seed : int
+        The seed of the measurement noise.
+    true : dict of str to float
+        The true values of the estimated parameters.
+    result : OutputErrorResult
+        The estimate.
+    data : FlightData
+        The simulated flight data it was estimated from.
+    """
+
+    case: str
+    input_kind: str
+    seed: int
+    true: dict[str, float]
+    result: OutputErrorResult
+    data: FlightData
+
+    def to_pandas(self):
+        """The estimates beside the true values (needs pandas, the "pandas" extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            :meth:`OutputErrorResult.to_pandas` with a first column ``true``.
+        """
+        frame = self.result.to_pandas()
+        frame.insert(0, "true", [self.true.get(k, float("nan")) for k in frame.index])
+        return frame
+
+
+class Tables(Record):
+    """Tables 1 and 2 of one measured output set, and the runs behind them.
+
+    Attributes
+    ----------
+    outputs : tuple of str
+        The measured outputs.
+    table1 : Table1
+        Every case of :data:`~unsteady_ss.paper.experiment.CASES`.
+    table2 : Table2
+        The correlations of the paper's case.
+    runs : dict of str to CaseRun
+        Case -> its run (data and estimate).
+    """
+
+    outputs: tuple[str, ...]
+    table1: Table1
+    table2: Table2
+    runs: dict[str, CaseRun] = not_written()
+
+    def to_pandas(self):
+        """Table 1 as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``(case, parameter)``; columns ``true``,
+            ``estimate``, ``std``, ``std_corrected``.
+        """
+        pandas = optional_module("pandas")
+        rows = {(f.name, name): [getattr(row, c) for c in _TABLE1_COLUMNS]
+                for f in fields(self.table1) for name, row in getattr(self.table1, f.name).items()}
+        index = pandas.MultiIndex.from_tuples(list(rows), names=["case", "parameter"])
+        return pandas.DataFrame(list(rows.values()), index=index, columns=list(_TABLE1_COLUMNS))
+
+
+class TablesByOutputs(Record):
+    """Tables 1 and 2 for each measured output set.
+
+    Attributes
+    ----------
+    tables : dict of str to Tables
+        ``"u,alpha,..."`` (the set joined by commas) -> its :class:`Tables`.
+    """
+
+    tables: dict[str, Tables]
+
+    @property
+    def table1_by_outputs(self):
+        """Set -> its :class:`Table1` (dict)."""
+        return {key: t.table1 for key, t in self.tables.items()}
+
+    @property
+    def table2_by_outputs(self):
+        """Set -> its :class:`Table2` (dict)."""
+        return {key: t.table2 for key, t in self.tables.items()}
+
+    def to_pandas(self):
+        """Table 1 of every set as one ``pandas.DataFrame`` (the "pandas" extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``(outputs, case, parameter)``.
+        """
+        pandas = optional_module("pandas")
+        return pandas.concat({key: t.to_pandas() for key, t in self.tables.items()},
+                             names=["outputs"])
+
+
+#: Format tag of a :class:`MonteCarloStudy`'s JSON form.
+MONTE_CARLO_STUDY_FORMAT = "unsteady_ss.paper.MonteCarloStudy/1"
+
+
+class MonteCarloStudy(Record, format=MONTE_CARLO_STUDY_FORMAT):
+    """The Monte-Carlo study: one :class:`~unsteady_ss.MonteCarloResult` per case and input.
+
+    Parameters
+    ----------
+    results : Mapping
+        ``(case, input_kind)`` -> :class:`~unsteady_ss.MonteCarloResult`
+        (names without ``"/"``: the JSON key is ``"case/input_kind"``).
+
+    Raises
+    ------
+    ValueError
+        For a key that is not such a pair.
+
+    See Also
+    --------
+    monte_carlo : the study that returns it.
+    unsteady_ss.monte_carlo : the driver of each case and input.
+
+    Notes
+    -----
+    A record of the core codec with a format tag: ``to_dict`` /
+    ``from_dict`` / ``save`` / ``load`` are its lossless JSON, written whole
+    or not at all. Two studies are equal when their JSON forms are (a nan
+    equals itself).
+    """
+
+    results: dict[tuple[str, str], MonteCarloResult]
+
+    def __post_init__(self):
+        for key in getattr(self.results, "keys", tuple)():
+            if (not isinstance(key, tuple) or len(key) != 2
+                    or not all(isinstance(part, str) and part and "/" not in part
+                               for part in key)):  # the JSON key is "case/input_kind"
+                raise ValueError(f"results: keys must be (case, input_kind) pairs of names "
+                                 f"without '/' (written 'case/input_kind'); got {key!r}")
+
+    @property
+    def failed(self):
+        """The ``(case, input_kind, seed)`` runs that did not converge (list)."""
+        return [(c, k, s) for (c, k), res in self.results.items() for s in res.failed]
+
+    def to_pandas(self):
+        """Return the summaries as one ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``(case, input_kind, parameter)``; the columns of
+            :class:`~unsteady_ss.ParameterSummary`.
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed.
+        """
+        pandas = optional_module("pandas")
+        return pandas.concat({key: res.to_pandas() for key, res in self.results.items()},
+                             names=["case", "input_kind"])
