@@ -83,3 +83,20 @@ def test_a_document_with_wrong_fields_or_values_is_refused(edit, message):
     edit(data)
     with pytest.raises(ValueError, match=message):
         MonteCarloResult.from_dict(data)
+
+
+def test_the_file_is_the_record_codecs_lossless_form(tmp_path):
+    # reference: the lossless encoding as unsteady_ss._record's docstring
+    # defines it (format tag first, non-finite floats tagged, None as null),
+    # written out here by hand; the summary of no converged run is all nan
+    res = MonteCarloResult(RUNS[2:], {"Cmq": 1.0})
+    nan = {"__float__": "nan"}
+    res.save(tmp_path / "mc.json")
+    assert json.loads((tmp_path / "mc.json").read_text(encoding="utf-8")) == {
+        "format": MONTE_CARLO_FORMAT,
+        "runs": [{"seed": 4, "success": False, "params": {"Cmq": 99.0}, "std": {"Cmq": nan},
+                  "message": "no step lowers the cost"}],
+        "truth": {"Cmq": 1.0},
+        "summary": {"Cmq": {"mean": nan, "sample_std": nan, "mean_cr_std": nan, "n": 0,
+                            "true": 1.0, "bias": nan}}}
+    assert MonteCarloResult(RUNS[:1]).to_dict()["truth"] is None

@@ -80,3 +80,13 @@ def test_keys_its_json_form_cannot_hold_are_refused(key):
     runs = [MonteCarloRun(4, True, {"Cmq": 1.0}, {"Cmq": 0.1}, "converged")]
     with pytest.raises(ValueError, match="keys must be"):
         ex.MonteCarloStudy({key: MonteCarloResult(runs)})
+
+
+def test_the_study_file_keys_its_results_by_case_slash_input():
+    # reference: the codec's form of a dict[tuple[str, str], X] field (the
+    # names joined by "/") and of a nested record (its fields, no format tag)
+    runs = [MonteCarloRun(4, True, {"Cmq": 1.0}, {"Cmq": 0.1}, "converged")]
+    doc = ex.MonteCarloStudy({("a", "3211"): MonteCarloResult(runs)}).to_dict()
+    assert doc["format"] == ex.MONTE_CARLO_STUDY_FORMAT and list(doc["results"]) == ["a/3211"]
+    assert doc["results"]["a/3211"] == {k: v for k, v in MonteCarloResult(runs).to_dict().items()
+                                        if k != "format"}
