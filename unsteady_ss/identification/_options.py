@@ -121,7 +121,7 @@ class OutputErrorOptions:
     max_iterations: int = _field(MAX_ITERATIONS, "Gauss-Newton iterations at most (>= 1).")
     ftol: float = _field(FTOL, "Convergence: relative cost change (and Newton decrement per "
                                "residual), in (0, 1); see the estimator's notes.")
-    xtol: float = _field(XTOL, "Convergence: parameter step relative to max(|theta|, 1), "
+    xtol: float = _field(XTOL, "Convergence: parameter step relative to ``max(|theta|, 1)``, "
                                "in (0, 1).")
     sensitivity: str = _field("equations", "How output sensitivities are computed: the "
                                            "sensitivity equations or central differences of "
