@@ -33,6 +33,7 @@ import os
 import re
 import signal
 from collections import Counter
+from collections.abc import Mapping
 from pathlib import Path
 
 import control
@@ -130,7 +131,7 @@ def _numbers_finite(value, seen=None):
         return value.dtype.kind not in "fc" or bool(np.all(np.isfinite(value)))
     if isinstance(value, control.StateSpace):
         return all(np.all(np.isfinite(np.asarray(getattr(value, m)))) for m in "ABCD")
-    if isinstance(value, dict):
+    if isinstance(value, Mapping):  # dicts and the records' read-only mappings
         return all(_numbers_finite(v, seen) for v in value.values())
     if isinstance(value, (list, tuple)):
         return all(_numbers_finite(v, seen) for v in value)
@@ -176,12 +177,23 @@ def _transform_at_zero(result, kwargs):
 
 
 def _monte_carlo_small_samples(result):
-    """A summary row of n < 2 estimates has nan sample_std (n = 0: nan statistics), documented."""
-    rows = [row for key, entry in result.items() if key != "failed" for row in entry.values()]
-    return all(_numbers_finite({k: v for k, v in row.items()
-                                if not (k in ("sample_std",) and row["n"] < 2)
-                                and not (row["n"] == 0 and k != "n")})
-               for row in rows)
+    """A summary row of n < 2 estimates has nan sample_std (n = 0: nan statistics), documented.
+
+    The numbers of a failed run (its std may be nan) are its own; the
+    converged runs' must be finite.
+    """
+    results = (list(result.results.values()) if isinstance(result, ex.MonteCarloStudy)
+               else [result])
+    for res in results:
+        for s in res.summary.values():
+            row = dataclasses.asdict(s)
+            if not _numbers_finite({k: v for k, v in row.items()
+                                    if not (k == "sample_std" and s.n < 2)
+                                    and not (s.n == 0 and k not in ("n", "true"))}):
+                return False
+        if not _numbers_finite([[dict(r.params), dict(r.std)] for r in res.runs if r.success]):
+            return False
+    return True
 
 
 def _kernel_check(result):
@@ -496,10 +508,26 @@ def _v_output_error(d):
     return {"builder": ex.ParameterModel(AC, "quasisteady"),
             "initial": {k: v * d(floats(0.7, 1.2)) for k, v in TRUE.items()}, "data": DATA,
             "outputs": d(st.sampled_from([None, ["q", "alpha"], ["u", "alpha", "q", "theta"]])),
-            "estimate_bias": d(st.sampled_from([False, True, ["q"]])),
-            "state_bias": d(st.sampled_from([False, ["q"]])),
-            "sensitivity": d(st.sampled_from(["equations", "finite_difference"])),
-            "max_iterations": d(st.integers(1, 20)), "colored_residuals": d(st.booleans())}
+            "estimate": us.Nuisance(output_bias=d(st.sampled_from([False, True, ["q"]])),
+                                    state_bias=d(st.sampled_from([False, ["q"]]))),
+            "options": us.OutputErrorOptions(
+                sensitivity=d(st.sampled_from(["equations", "finite_difference"])),
+                max_iterations=d(st.integers(1, 20)), colored_residuals=d(st.booleans()))}
+
+
+def _v_nuisance(d):
+    return {"output_bias": d(st.sampled_from([False, True, ["q"]])),
+            "state_bias": d(st.sampled_from([False, ["q"], "per_manoeuvre"])),
+            "initial_state": d(st.booleans())}
+
+
+def _v_output_error_options(d):
+    return {"sensitivity": d(st.sampled_from(["equations", "finite_difference"])),
+            "max_iterations": d(st.integers(1, 20)), "colored_residuals": d(st.booleans()),
+            "ftol": d(floats(1e-10, 1e-4)), "xtol": d(floats(1e-10, 1e-4)),
+            "fd_step": d(floats(1e-9, 1e-4)), "min_snr": d(floats(0.0, 5.0)),
+            "max_outlier_fraction": d(floats(0.0, 0.5)),
+            "check_identifiability": d(st.booleans())}
 
 
 def _v_read(d):
@@ -528,10 +556,11 @@ def _v_elevator(d):
             "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
 
 
-def _v_step_sequence(d):
-    steps = d(st.lists(st.tuples(floats(0.01, 2.0), st.sampled_from([1, -1, 0.5])),
-                       min_size=1, max_size=5))
-    return {"steps": steps, "timepts": grid(d, 0.0, 10.0, 100),
+def _v_multistep(d):
+    steps = d(st.one_of(st.sampled_from(sorted(us.MULTISTEP_PATTERNS)),
+                        st.lists(st.tuples(floats(0.01, 2.0), st.sampled_from([1, -1, 0.5])),
+                                 min_size=1, max_size=5)))
+    return {"steps": steps, "timepts": grid(d, 0.0, 10.0, 100), "unit": d(floats(0.01, 2.0)),
             "amplitude": d(floats(-0.1, 0.1)), "start": d(floats(0.0, 5.0))}
 
 
@@ -596,6 +625,28 @@ def _v_monte_carlo(d):
     return {"seeds": d(st.lists(st.integers(0, 50), min_size=1, max_size=2, unique=True)),
             "cases": ("quasisteady_on_unsteady",), "input_kinds": ("3211",), "aircraft": AC,
             "executor": POOL, "progress": False}
+
+
+def _lag(p):
+    return control.ss([[-p["a"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                      states=["x"])
+
+
+def _fit_lag(seed):
+    """A small picklable estimate function (a first-order lag) for the generic driver."""
+    t = np.arange(0.0, 4.0, 0.05)
+    u = us.multistep(t, "doublet", 0.5, 1.0, start=0.5)
+    clean = us.simulate(np.array([[-2.0]]), np.array([[1.0]]), np.array([[1.0]]),
+                        np.array([[0.0]]), u[:, None], 0.05)[:, 0]
+    y = clean + 0.01 * np.random.default_rng(seed).standard_normal(t.size)
+    return us.output_error(_lag, {"a": 1.5}, us.FlightData(t, {"u": u}, {"y": y}))
+
+
+def _v_generic_monte_carlo(d):
+    return {"estimate": _fit_lag,
+            "seeds": d(st.lists(st.integers(0, 50), min_size=1, max_size=3, unique=True)),
+            "truth": d(st.sampled_from([None, {"a": 2.0}])), "executor": POOL,
+            "progress": False, "chunksize": d(st.sampled_from([None, 1, 2]))}
 
 
 def _v_cli(d):
@@ -727,9 +778,11 @@ REGISTRY = {
     "discrete_gust_response": Entry(us.discrete_gust_response, _v_discrete_gust, examples=60),
     "FlightData": Entry(us.FlightData, _v_flight_data),
     "output_error": Entry(us.output_error, _v_output_error, examples=60, valid_share=0.2),
+    "Nuisance": Entry(us.Nuisance, _v_nuisance),
+    "OutputErrorOptions": Entry(us.OutputErrorOptions, _v_output_error_options),
     "read_flight_data": Entry(us.read_flight_data, _v_read_flight_data, examples=40),
     "experiment.elevator_input": Entry(ex.elevator_input, _v_elevator),
-    "experiment.step_sequence": Entry(ex.step_sequence, _v_step_sequence),
+    "multistep": Entry(us.multistep, _v_multistep),
     "reference_data.jones_elliptic_wing": Entry(us.jones_elliptic_wing, lambda d: {
         "aspect_ratio": d(st.sampled_from([3, 6, 3.0, 6.0])),
         "chord_basis": d(st.sampled_from(["root", "mean"]))}),
@@ -748,6 +801,8 @@ REGISTRY = {
     "experiment.table1": Entry(ex.table1, _v_table1, examples=12, valid_share=0.1),
     "experiment.monte_carlo": Entry(ex.monte_carlo, _v_monte_carlo, examples=25,
                                     valid_share=0.1, singular=_monte_carlo_small_samples),
+    "monte_carlo": Entry(us.monte_carlo, _v_generic_monte_carlo, examples=40,
+                         singular=_monte_carlo_small_samples),
     "cli.main": Entry(_call_cli, _v_cli, examples=10),
     "reproduce": Entry(_reproduce_arguments_only, _v_reproduce, examples=25,
                        call_valid=False, mutable=("out", "log", "monte_carlo_runs")),
@@ -758,13 +813,18 @@ REGISTRY = {
 NOT_CALLED = {
     "AerodynamicFits", "DuhamelSimulation", "EiTermFit", "ExponentialFit", "Mode",
     "GustPenetrationFit", "PadeDelayFit",
-    "OutputErrorResult", "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
-    "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere",
+    "OutputErrorResult", "MonteCarloResult", "MonteCarloRun", "ParameterSummary",
+    "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
+    "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",
     "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
+    # the experiment's result records
+    "experiment.MonteCarloStudy", "experiment.CaseRun", "experiment.Tables",
+    "experiment.TablesByOutputs", "experiment.Table1", "experiment.Table1Row",
+    "experiment.Table2",
 }
 
 
@@ -774,7 +834,7 @@ def test_every_public_callable_has_a_registry_entry():
     assert {k for k in REGISTRY if "." not in k and k != "reproduce"} <= public
     experiment_functions = {f"experiment.{n}" for n in ex.__all__
                             if callable(getattr(ex, n)) and not isinstance(getattr(ex, n), dict)}
-    assert experiment_functions - set(REGISTRY) == set()
+    assert experiment_functions - set(REGISTRY) - NOT_CALLED == set()
 
 
 def _names_argument(message, names):

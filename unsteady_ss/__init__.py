@@ -8,7 +8,7 @@ Layers (each imports only the layers below it)
 paper           the reproduction: reference data, experiment, figures, main job
 aircraft        units, atmosphere, Aircraft + TOML, longitudinal models, analysis
 aero            reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge
-identification  flight data, the output-error estimator, its results
+identification  flight data, multistep inputs, output error, Monte-Carlo studies
 lti             exponential and rational models, lag states, blocks, simulator
 (core)          _validation, _defaults, _timebase, _threads, _frozen
 
@@ -108,7 +108,20 @@ from .aircraft import (
     turbulence_scales,
     write_aircraft,
 )
-from .identification import FlightData, OutputErrorResult, output_error, read_flight_data
+from .identification import (
+    MULTISTEP_PATTERNS,
+    FlightData,
+    MonteCarloResult,
+    MonteCarloRun,
+    Nuisance,
+    OutputErrorOptions,
+    OutputErrorResult,
+    ParameterSummary,
+    monte_carlo,
+    multistep,
+    output_error,
+    read_flight_data,
+)
 from .lti import (
     HALF_CHORDS,
     TIME_BASES,
@@ -146,14 +159,20 @@ __all__ = [
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",
     "JONES_WAGNER",
+    "MULTISTEP_PATTERNS",
     "Mode",
     "ModelComparisonData",
+    "MonteCarloResult",
+    "MonteCarloRun",
     "NAVION_COMPLETE_FILE",
     "NAVION_FILE",
+    "Nuisance",
+    "OutputErrorOptions",
     "OutputErrorResult",
     "PAPER_CONSTANTS",
     "PadeDelayFit",
     "ParameterModel",
+    "ParameterSummary",
     "PlungeModelReport",
     "RationalModel",
     "SEARS_SPARKS_KUSSNER",
@@ -197,6 +216,8 @@ __all__ = [
     "kussner",
     "longitudinal_model",
     "modes_table",
+    "monte_carlo",
+    "multistep",
     "navion",
     "one_minus_cosine_gust",
     "output_error",

@@ -1,4 +1,4 @@
-"""System identification: flight data, the output-error estimator, its results.
+"""System identification: flight data, inputs, the output-error estimator, Monte-Carlo studies.
 
 This layer knows nothing of aerodynamics: a model is any
 ``params -> control.StateSpace`` builder.
@@ -8,30 +8,43 @@ Modules (private; this namespace is the layer's API)
 _flight_data  one manoeuvre's sampled inputs and measured outputs (known input delays)
 _flight_files :func:`read_flight_data`: CSV / ASCII records, columns, units, checks
 _estimator    :func:`output_error`: validation, the Gauss-Newton loop, the result
+_inputs       :func:`multistep`: pulse, doublet, 3-2-1-1 and any sequence of steps
+_options      :class:`OutputErrorOptions` (the settings), :class:`Nuisance` (what else is estimated)
 _parameters   the parameter vector: system parameters, initial states, biases
 _evaluator    the model at a vector: builder calls, responses, sensitivities
 _gauss_newton the likelihood, the damped Gauss-Newton step, the convergence test
 _statistics   Cramér-Rao bounds, colored-residual correction, checks of the result
 _result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas)
-_json_ready   the strict-JSON form of nested records (arrays, NaN tagged)
+_monte_carlo  :func:`monte_carlo`: any estimate function over many seeds, on warm workers
+_monte_carlo_result  :class:`MonteCarloResult`: the per-seed table and the summaries
+
+:class:`FlightData`, :class:`OutputErrorResult` and :class:`MonteCarloResult`
+are records of the core codec (:mod:`unsteady_ss._record`), saved in its
+lossless encoding.
 """
 
 from ._estimator import output_error
+from ._options import Nuisance, OutputErrorOptions
 from ._flight_data import FlightData
 from ._flight_files import read_flight_data
+from ._inputs import MULTISTEP_PATTERNS, multistep
+from ._monte_carlo import monte_carlo
+from ._monte_carlo_result import MonteCarloResult, MonteCarloRun, ParameterSummary
 from ._result import OutputErrorResult
-from ._json_ready import check_format, from_json_ready, load_json, save_json, to_json_ready
 from ._statistics import covariance
 
 __all__ = [
     "FlightData",
+    "MULTISTEP_PATTERNS",
+    "MonteCarloResult",
+    "MonteCarloRun",
+    "Nuisance",
+    "OutputErrorOptions",
     "OutputErrorResult",
-    "check_format",
+    "ParameterSummary",
     "covariance",
-    "from_json_ready",
-    "load_json",
+    "monte_carlo",
+    "multistep",
     "output_error",
     "read_flight_data",
-    "save_json",
-    "to_json_ready",
 ]

@@ -2,11 +2,14 @@
 
 The document is a :class:`Results` record. Its schema :data:`RESULTS_SCHEMA`
 and the JSON the main job writes (:func:`results_document`) are both
-derived from the records' fields and annotations
-(:mod:`unsteady_ss.paper._records`), so a field added to a figure's record
-appears in both, and a field cannot be written without being in the schema.
-Files are written atomically (:func:`unsteady_ss._files.write_atomic`):
-complete or absent.
+derived from the records' fields and annotations, in the plain encoding
+of :mod:`unsteady_ss._record` (numbers; null for a non-finite value), so a
+field added to a figure's record appears in both, and a field cannot be
+written without being in the schema. Files are written atomically
+(:func:`unsteady_ss._files.write_atomic`): complete or absent. Tables 1
+and 2 are the experiment's records
+(:class:`~unsteady_ss.paper.experiment.Table1`,
+:class:`~unsteady_ss.paper.experiment.Table2`).
 """
 
 from __future__ import annotations
@@ -15,14 +18,13 @@ import cmath
 import json
 import numbers
 
-from .._files import write_atomic
+from .._record import Record, json_schema, save_json, to_json, validate
 from ..aircraft import navion
 from ..aircraft import AERODYNAMICS, fit_aerodynamics, longitudinal_model, modes_table
-from .experiment import CASES
+from ._experiment_records import Table1, Table2
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
 from .gust_figures import GustResults
-from ._records import json_schema, not_written, record, to_json, validate
 
 __all__ = [
     "RESULTS_SCHEMA",
@@ -32,9 +34,6 @@ __all__ = [
     "MonteCarloRow",
     "NELSON_NAVION_MODES",
     "Results",
-    "Table1",
-    "Table1Row",
-    "Table2",
     "modes_complete",
     "monte_carlo_rows",
     "results_document",
@@ -48,88 +47,7 @@ __all__ = [
 RESULTS_SCHEMA_VERSION = 2
 
 
-@record
-class Table1Row:
-    """One parameter of one case of Table 1.
-
-    Attributes
-    ----------
-    true, estimate, std : float
-        The true value, the output-error estimate and its Cramér-Rao
-        standard deviation.
-    std_corrected : float or None
-        The standard deviation corrected for coloured residuals (in the
-        tables' CSV, not in results.json).
-    """
-
-    true: float
-    estimate: float
-    std: float
-    std_corrected: float | None = not_written(default=None)
-
-
-@record
-class Table1:
-    """Table 1: parameter -> :class:`Table1Row` for each estimation case.
-
-    Attributes
-    ----------
-    quasisteady_on_unsteady : dict of str to Table1Row
-        The paper's case: the quasi-steady estimator on unsteady data.
-    quasisteady_on_quasisteady : dict of str to Table1Row
-        The reference case.
-    unsteady_on_unsteady : dict of str to Table1Row
-        The unsteady estimator on unsteady data.
-    alpha_dot_on_unsteady : dict of str to Table1Row
-        The textbook quasi-steady estimator with the alpha-dot derivatives
-        (``"quasisteady_alpha_dot"``) on unsteady data.
-
-    Notes
-    -----
-    The fields are the cases of :data:`unsteady_ss.paper.experiment.CASES`,
-    in its order (checked by the tests).
-    """
-
-    quasisteady_on_unsteady: dict[str, Table1Row]
-    quasisteady_on_quasisteady: dict[str, Table1Row]
-    unsteady_on_unsteady: dict[str, Table1Row]
-    alpha_dot_on_unsteady: dict[str, Table1Row]
-
-    @classmethod
-    def from_experiment(cls, table):
-        """From the ``"table1"`` dict of :func:`unsteady_ss.paper.experiment.table1`.
-
-        Parameters
-        ----------
-        table : dict
-            case -> parameter -> ``{"true", "estimate", "std", "std_corrected"}``.
-
-        Returns
-        -------
-        Table1
-        """
-        return cls(**{case: {name: Table1Row(**row) for name, row in table[case].items()}
-                      for case in CASES})
-
-
-@record
-class Table2:
-    """Table 2: correlations of the estimates of the paper's case.
-
-    Attributes
-    ----------
-    parameters : tuple of str
-        Row and column order.
-    correlation : tuple of tuple of float
-        The correlation matrix.
-    """
-
-    parameters: tuple[str, ...]
-    correlation: tuple[tuple[float, ...], ...]
-
-
-@record
-class MonteCarloRow:
+class MonteCarloRow(Record):
     """One parameter of a Monte-Carlo study (bias against scatter).
 
     Attributes
@@ -154,8 +72,7 @@ class MonteCarloRow:
 NELSON_NAVION_MODES = {"short period": -2.51 + 2.59j, "phugoid": -0.017 + 0.213j}
 
 
-@record
-class ModeRow:
+class ModeRow(Record):
     """One oscillatory mode.
 
     Attributes
@@ -196,8 +113,7 @@ class ModeRow:
         return cls(lam.real, abs(lam.imag), abs(lam), -lam.real / abs(lam))
 
 
-@record
-class ModesComplete:
+class ModesComplete(Record):
     """Short period and phugoid of the complete Navion, per aerodynamics option.
 
     Attributes
@@ -244,8 +160,7 @@ def modes_complete(aircraft=None, *, fits=None):
                          {k: ModeRow.of(v) for k, v in NELSON_NAVION_MODES.items()})
 
 
-@record(kw_only=True)
-class Results:
+class Results(Record, kw_only=True):
     """The whole of ``results.json``.
 
     Attributes
@@ -302,21 +217,25 @@ class Results:
 RESULTS_SCHEMA = json_schema(Results)
 
 
-def monte_carlo_rows(summary):
+def monte_carlo_rows(study):
     """The Monte-Carlo study of results.json from :func:`~unsteady_ss.paper.experiment.monte_carlo`.
 
     Parameters
     ----------
-    summary : dict
-        ``(case, input_kind)`` -> parameter -> dict, and ``"failed"``.
+    study : MonteCarloStudy
+        One :class:`~unsteady_ss.MonteCarloResult` per case and input,
+        with Table 1's true values.
 
     Returns
     -------
     dict
         ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow`.
     """
-    return {f"{case}/{kind}": {name: MonteCarloRow(**row) for name, row in entry.items()}
-            for (case, kind), entry in ((k, v) for k, v in summary.items() if k != "failed")}
+    return {f"{case}/{kind}": {
+        name: MonteCarloRow(true=s.true, mean=s.mean, bias=s.bias, sample_std=s.sample_std,
+                            mean_cr_std=s.mean_cr_std, n=s.n)
+        for name, s in result.summary.items()}
+        for (case, kind), result in study.results.items()}
 
 
 def validate_results(data, schema=None, path="results", *, strict=False):
@@ -380,5 +299,5 @@ def write_results(path, results):
         The document written (see :func:`results_document`).
     """
     document = results_document(results)
-    write_atomic(path, json.dumps(document, indent=1, allow_nan=False))
+    save_json(path, document, indent=Results.record_encoding.indent)
     return document
