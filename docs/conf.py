@@ -72,7 +72,7 @@ def _write_api():
              "``docs/conf.py`` from those lists at each build.", ""]
     sections = [("unsteady_ss", sorted(unsteady_ss.__all__))]
     top = [getattr(unsteady_ss, name) for name in unsteady_ss.__all__]
-    # a paper module's re-export of a name documented above (ParameterModel) is left out
+    # a paper module's re-export of a name documented above is left out
     sections += [(m.__name__, sorted(n for n in getattr(m, "__all__", ())
                                      if not any(getattr(m, n) is obj for obj in top)))
                  for m in _paper_modules()]

@@ -8,7 +8,7 @@ Layers (each imports only the layers below it)
 paper           the reproduction: reference data, experiment, figures, main job
 aircraft        Airframe, FlightCondition, derivatives, Aircraft + TOML, LongitudinalModel, analysis
 aero            reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge
-identification  flight data, the output-error estimator, its results
+identification  flight data, multistep inputs, output error, Monte-Carlo studies
 lti             exponential and rational models, lag states, blocks, simulator
 (core)          _validation, _defaults, _timebase, _threads, _frozen
 
@@ -122,7 +122,20 @@ from .aircraft import (
     turbulence_scales,
     write_aircraft,
 )
-from .identification import FlightData, OutputErrorResult, output_error, read_flight_data
+from .identification import (
+    MULTISTEP_PATTERNS,
+    FlightData,
+    MonteCarloResult,
+    MonteCarloRun,
+    Nuisance,
+    OutputErrorOptions,
+    OutputErrorResult,
+    ParameterSummary,
+    monte_carlo,
+    multistep,
+    output_error,
+    read_flight_data,
+)
 from .lti import (
     HALF_CHORDS,
     TIME_BASES,
@@ -167,15 +180,21 @@ __all__ = [
     "LongitudinalDerivatives",
     "LongitudinalModel",
     "LongitudinalTotals",
+    "MULTISTEP_PATTERNS",
     "Mode",
     "ModeTable",
     "ModelBuilder",
     "ModelComparisonData",
+    "MonteCarloResult",
+    "MonteCarloRun",
     "NAVION_COMPLETE_FILE",
     "NAVION_FILE",
+    "Nuisance",
+    "OutputErrorOptions",
     "OutputErrorResult",
     "PAPER_CONSTANTS",
     "PadeDelayFit",
+    "ParameterSummary",
     "PlungeModelReport",
     "PrattLoadFactor",
     "RationalModel",
@@ -223,6 +242,8 @@ __all__ = [
     "kussner",
     "longitudinal_model",
     "modes_table",
+    "monte_carlo",
+    "multistep",
     "navion",
     "one_minus_cosine_gust",
     "output_error",

@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from collections.abc import Mapping
 from dataclasses import fields
 
 import numpy as np
@@ -11,7 +12,7 @@ import pytest
 
 import test_state_bias as sp
 import unsteady_ss.identification._result as result_module
-from unsteady_ss import FlightData, OutputErrorResult, output_error
+from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, OutputErrorResult, output_error
 
 
 def _same(a, b, where="result"):
@@ -20,11 +21,11 @@ def _same(a, b, where="result"):
     if isinstance(a, np.ndarray):
         assert a.dtype == b.dtype and a.shape == b.shape, where
         assert np.array_equal(a, b, equal_nan=True), where
-    elif isinstance(a, dict):
+    elif isinstance(a, Mapping):  # a record's read-only dict
         assert list(a) == list(b), where
         for k in a:
             _same(a[k], b[k], f"{where}[{k!r}]")
-    elif isinstance(a, list):
+    elif isinstance(a, (list, tuple)):  # a record holds tuples
         assert len(a) == len(b), where
         for i, (x, y) in enumerate(zip(a, b, strict=True)):
             _same(x, y, f"{where}[{i}]")
@@ -37,16 +38,17 @@ def _same(a, b, where="result"):
 @pytest.fixture(scope="module")
 def results():
     data = sp._data(noise=0.05, rng=np.random.default_rng(4))
-    full = output_error(sp.short_period, sp.START, data, state_bias="per_manoeuvre",
-                        estimate_bias=["alpha"])
+    full = output_error(sp.short_period, sp.START, data,
+                        estimate=Nuisance(state_bias="per_manoeuvre", output_bias=["alpha"]))
     # (with the initial states estimated too, an output bias on alpha takes
     # one direction of each manoeuvre's constants: the start check refuses it)
-    states = output_error(sp.short_period, sp.START, data, state_bias=["q"],
-                          estimate_initial_state=True, estimate_bias=["alpha"])
+    states = output_error(sp.short_period, sp.START, data,
+                          estimate=Nuisance(state_bias=["q"], initial_state=True,
+                                            output_bias=["alpha"]))
     # a singular one: NaN covariance, no corrected deviations
     dummy = output_error(lambda p: sp.short_period({**sp.TRUE, "m_q": p["m_q"]}),
-                         {"m_q": -2.0, "dummy": 1.0}, data, check_identifiability=False,
-                         max_iterations=2)
+                         {"m_q": -2.0, "dummy": 1.0}, data,
+                         options=OutputErrorOptions(check_identifiability=False, max_iterations=2))
     return full, dummy, states
 
 
@@ -75,7 +77,7 @@ def test_result_to_pandas(results):
     res = results[0]
     frame = res.to_pandas()
     assert isinstance(frame, pandas.DataFrame)
-    assert list(frame.index) == res.names
+    assert list(frame.index) == list(res.names)
     assert frame.loc["m_q", "estimate"] == res.params["m_q"]
     assert frame.loc["state_bias[q] of manoeuvre 1", "std"] == \
         res.std["state_bias[q] of manoeuvre 1"]
@@ -86,7 +88,7 @@ def test_result_history_holds_vector_cost_and_step(results):
     res = results[0]
     hist = res.history
     assert len(hist) == res.iterations + 1 == len(res.cost_history)
-    assert [h["cost"] for h in hist] == res.cost_history
+    assert [h["cost"] for h in hist] == list(res.cost_history)
     assert hist[0]["step"] is None and hist[0]["params"]["m_q"] == sp.START["m_q"]
     for before, after in zip(hist, hist[1:]):
         for k, v in after["step"].items():
@@ -126,9 +128,21 @@ def test_import_does_not_load_pandas():
 
 
 def test_result_load_names_an_unreadable_or_non_json_path(tmp_path):
-    # one loader for every saved record (identification.json_ready.load_json)
+    # one loader for every saved record (the codec's load_json, unsteady_ss._record)
     with pytest.raises(ValueError, match="cannot be read"):
         OutputErrorResult.load(tmp_path / "missing.json")
     (tmp_path / "bad.json").write_text("{", encoding="utf-8")
     with pytest.raises(ValueError, match="is not JSON"):
         OutputErrorResult.load(tmp_path / "bad.json")
+
+
+def test_a_results_read_only_params_start_another_estimate():
+    # a result's params are a read-only mapping; output_error takes them as
+    # its start (was: "initial must be a nonempty dict" for anything but a dict)
+    data = sp._data(constants=(0.0, 0.0))
+    first = output_error(sp.short_period, sp.START, data)
+    again = output_error(sp.short_period, first.params, data)
+    assert not isinstance(first.params, dict) and again.success
+    # reference: the estimate is a stationary point, so starting there stays there
+    assert again.params == pytest.approx(dict(first.params), rel=1e-6)
+    assert again.iterations <= 1

@@ -69,11 +69,12 @@ def test_every_case_is_what_the_public_functions_give_for_it(counted_study):
                 builder = MODEL.builder(names)
                 runs.append(us.output_error(builder, {k: 0.8 * v for k, v in truth.items()},
                                             data, bounds=builder.bounds,
-                                            max_iterations=idf.STUDY_MAX_ITERATIONS))
+                                            options=us.OutputErrorOptions(
+                                                max_iterations=idf.STUDY_MAX_ITERATIONS)))
             t = data.time
             info = idf.information_matrix(MODEL, truth, ex.elevator_input("3211", t),
                                           t[1] - t[0], noise)
-            crb = idf.cramer_rao_bounds(info, names)
+            crb = idf.cramer_rao_bounds(info, names).std
             assert case.converged == sum(r.success for r in runs)
             assert case.first_message == runs[0].message
             for k in names:  # bit for bit

@@ -117,6 +117,7 @@ def test_an_estimation_result_survives_pickle():
     back = pickle.loads(pickle.dumps(result))
     assert back.params == result.params and back.std == result.std
     assert np.array_equal(back.corr, result.corr)
+    # the builder takes a result's read-only mapping of parameters as it is
     _same_system(builder(result.params), pickle.loads(pickle.dumps(builder))(back.params))
     assert np.array_equal(pickle.loads(pickle.dumps(data)).time, data.time)
 

@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from .._timebase import HALF_CHORDS, TimeBase, mark_time_base
@@ -447,13 +448,14 @@ class ModelBuilder:
 
         Parameters
         ----------
-        params : dict
+        params : Mapping
+            E.g. an estimate's ``result.params``.
 
         Returns
         -------
         control.StateSpace
         """
-        if not isinstance(params, dict):
+        if not isinstance(params, Mapping):
             raise TypeError(f"params must be a dict of parameter name -> value; got "
                             f"{type(params).__name__}")
         unknown = [k for k in params if k not in self.names]

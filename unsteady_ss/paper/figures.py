@@ -1,6 +1,6 @@
 """Data behind the paper's figures and tables (computing only; see plotting).
 
-Each function returns a frozen record (:func:`unsteady_ss.paper._records.record`)
+Each function returns a frozen record (:class:`unsteady_ss._record.Record`)
 of plain arrays and numbers, read by attribute in
 :mod:`unsteady_ss.paper.plotting`; ``results.json`` and its schema are
 derived from the same records (:mod:`unsteady_ss.paper.results`).
@@ -14,6 +14,7 @@ import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
+from .._record import Record, not_written
 from .._validation import as_finite_scalar, as_int, as_positive_scalar
 from ..aero import (
     JONES_FEHLNER_GEOMETRY,
@@ -38,7 +39,6 @@ from ..aircraft import (
     navion,
 )
 from ..lti import ExponentialModel, fit_exponentials
-from ._records import not_written, record
 from .reference_data import JONES_ELLIPTIC_COEFFICIENTS, JONES_ELLIPTIC_SOURCE, jones_elliptic_wing
 
 __all__ = [
@@ -74,8 +74,7 @@ __all__ = [
 
 # --- Fig. 3 ------------------------------------------------------------------
 
-@record
-class EllipticWingCurves:
+class EllipticWingCurves(Record):
     """Indicial lift of one elliptic wing (Fig. 3), per unit steady lift.
 
     Attributes
@@ -92,8 +91,7 @@ class EllipticWingCurves:
     jones_mean_chord: np.ndarray
 
 
-@record
-class JonesDifference:
+class JonesDifference(Record):
     """Largest difference of Eq. 12 from Jones's wing, per reading of ``s``.
 
     Attributes
@@ -106,8 +104,7 @@ class JonesDifference:
     jones_mean_chord: float
 
 
-@record
-class Fig3Data:
+class Fig3Data(Record):
     """Fig. 3: Eq. 12 against R. T. Jones's elliptic wings.
 
     Attributes
@@ -130,8 +127,7 @@ class Fig3Data:
 
 # --- the constants of Eq. 15-16 and the Jones-Fehlner indicial functions ----
 
-@record
-class ErrorStats:
+class ErrorStats(Record):
     """Maximum and rms of an approximation error.
 
     Attributes
@@ -144,8 +140,7 @@ class ErrorStats:
     rms: float
 
 
-@record
-class FitErrors:
+class FitErrors(Record):
     """Errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
 
     Attributes
@@ -158,8 +153,8 @@ class FitErrors:
     downwash: ErrorStats
 
     @classmethod
-    def from_dict(cls, errors):
-        """From the dict of :func:`unsteady_ss.constants_fit_errors`.
+    def of(cls, errors):
+        """Make the record of the dict of :func:`unsteady_ss.constants_fit_errors`.
 
         Parameters
         ----------
@@ -173,8 +168,7 @@ class FitErrors:
         return cls(**{part: ErrorStats(**stats) for part, stats in errors.items()})
 
 
-@record
-class ConstantsRow:
+class ConstantsRow(Record):
     """One set of the constants a, b (Eq. 15) and f, g, h (Eq. 16), with its errors.
 
     Attributes
@@ -205,11 +199,10 @@ class ConstantsRow:
         -------
         ConstantsRow
         """
-        return cls(**constants.as_dict(), errors=FitErrors.from_dict(errors))
+        return cls(**constants.as_dict(), errors=FitErrors.of(errors))
 
 
-@record
-class FitWindow:
+class FitWindow(Record):
     """The window on which the constants are fitted and compared.
 
     Attributes
@@ -224,8 +217,7 @@ class FitWindow:
     exclude_halfwidth: float
 
 
-@record
-class ConstantsTable:
+class ConstantsTable(Record):
     """The paper's a, b, f, g, h beside ours (Eq. 15-16), with the fit errors.
 
     Attributes
@@ -248,8 +240,7 @@ class ConstantsTable:
     fitted_constants: WingTailConstants = not_written()
 
 
-@record
-class WingLiftFit:
+class WingLiftFit(Record):
     """The wing's indicial lift (Eq. 12) and its exponential fit.
 
     Attributes
@@ -268,8 +259,7 @@ class WingLiftFit:
     max_error: float
 
 
-@record
-class ConstantsCurves:
+class ConstantsCurves(Record):
     """An exact indicial function against Eq. 15 or 16 with both sets of constants.
 
     Attributes
@@ -285,8 +275,7 @@ class ConstantsCurves:
     fitted: np.ndarray
 
 
-@record
-class JonesFehlnerIndicialData:
+class JonesFehlnerIndicialData(Record):
     """Indicial functions of a wing-tail configuration against their fits.
 
     Attributes
@@ -315,8 +304,7 @@ class JonesFehlnerIndicialData:
 
 # --- Fig. 5 ------------------------------------------------------------------
 
-@record
-class TailLiftResponse:
+class TailLiftResponse(Record):
     """Tail lift in plunge per angle of attack, ``C_Lt(i omega)/alpha = A + i B``.
 
     Attributes
@@ -349,8 +337,7 @@ class TailLiftResponse:
         return self.A + 1j * self.B
 
 
-@record
-class Fig5Methods:
+class Fig5Methods(Record):
     """The tail lift in plunge by each method of Fig. 5.
 
     Attributes
@@ -376,8 +363,7 @@ class Fig5Methods:
         return tuple((f.name, getattr(self, f.name)) for f in dataclasses.fields(self))
 
 
-@record
-class StateSpaceSummary:
+class StateSpaceSummary(Record):
     """The state-space model of Eq. 17.
 
     Attributes
@@ -398,8 +384,7 @@ class StateSpaceSummary:
     max_error: float
 
 
-@record
-class ErrorVsOrder:
+class ErrorVsOrder(Record):
     """The state-space model's error against the order of its Ei-term model.
 
     Attributes
@@ -415,8 +400,7 @@ class ErrorVsOrder:
     max_error: np.ndarray
 
 
-@record
-class Fig5Data:
+class Fig5Data(Record):
     """Fig. 5: tail lift of a wing-tail combination in plunge (Eq. 17).
 
     Attributes
@@ -445,8 +429,7 @@ class Fig5Data:
 
 # --- Fig. 6 ------------------------------------------------------------------
 
-@record
-class ModeRow:
+class ModeRow(Record):
     """One mode of a longitudinal model (:class:`~unsteady_ss.Mode`).
 
     Attributes
@@ -486,8 +469,7 @@ class ModeRow:
                    mode.natural_frequency, mode.damping_ratio, mode.time_constant)
 
 
-@record
-class DcGain:
+class DcGain(Record):
     """Steady-state gains per elevator (omega -> 0).
 
     Attributes
@@ -502,8 +484,7 @@ class DcGain:
     q: float
 
 
-@record
-class ModelResponse:
+class ModelResponse(Record):
     """One model's channel in Fig. 6: frequency and impulse response, modes.
 
     Attributes
@@ -544,8 +525,7 @@ class ModelResponse:
                    DcGain(**channel.dc_gain))
 
 
-@record
-class ModelComparison:
+class ModelComparison(Record):
     """Every longitudinal model of one channel (Eq. 25-28), as plain arrays.
 
     Attributes
@@ -598,8 +578,7 @@ class ModelComparison:
                    **extra)
 
 
-@record
-class VerificationData:
+class VerificationData(Record):
     """An elevator pulse: the state-space model against Duhamel integration (Eq. 25-28).
 
     Attributes
@@ -631,7 +610,6 @@ class VerificationData:
     quasisteady_vs_exact: float
 
 
-@record
 class Fig6Data(ModelComparison):
     """Fig. 6: the Navion's pitch rate per elevator, with the pulse check.
 

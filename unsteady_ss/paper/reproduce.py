@@ -42,8 +42,6 @@ from .results import (
     RESULTS_SCHEMA,
     RESULTS_SCHEMA_VERSION,
     Results,
-    Table1,
-    Table2,
     modes_complete,
     monte_carlo_rows,
     validate_results,
@@ -233,8 +231,7 @@ def _tables_step(out, log):
     tables = tables_by_outputs()
     log(f"  {len(CASES) * len(OUTPUT_SETS)} estimations in {time.perf_counter() - start:.1f} s")
     paper_key = ",".join(PAPER_OUTPUTS)
-    by1 = {k: Table1.from_experiment(v) for k, v in tables["table1_by_outputs"].items()}
-    by2 = {k: Table2(**v) for k, v in tables["table2_by_outputs"].items()}
+    by1, by2 = tables.table1_by_outputs, tables.table2_by_outputs
     t1, t2 = by1[paper_key], by2[paper_key]
     names = list(PAPER_TABLE1)
     md1, csv1 = _table1_text(t1, PAPER_TABLE1)
@@ -246,10 +243,10 @@ def _tables_step(out, log):
         log(f"  {key}: quasi-steady on unsteady " + ", ".join(
             f"{k} {v.estimate:.3f} +- {v.std:.3f}"
             for k, v in table.quasisteady_on_unsteady.items()))
-    run = tables["runs"][paper_key]["quasisteady_on_unsteady"]
+    run = tables.tables[paper_key].runs["quasisteady_on_unsteady"]
     with _figure(out / "table1_fit.png", len(PAPER_OUTPUTS), 1, figsize=(9, 7),
                  sharex=True) as axes:
-        plot_estimation_fit(run, axes=axes,
+        plot_estimation_fit(run.data, run.result, axes=axes,
                             title="Quasi-steady estimator on unsteady data (Table 1 case)",
                             residuals=False)
     return t1, t2, by1, by2
@@ -385,21 +382,18 @@ def _table2_text(t2, names, paper2):
     return "\n".join(lines) + "\n", "\n".join(rows) + "\n"
 
 
-def _monte_carlo_text(mc):
+def _monte_carlo_text(study):
     """``monte_carlo.md`` from :func:`~unsteady_ss.paper.experiment.monte_carlo`."""
     lines = ["# Monte Carlo: bias against standard deviation", "",
              "| case | input | parameter | true | mean | bias | sample std | mean CR std | n |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for key, entry in mc.items():
-        if key == "failed":
-            continue
-        case, kind = key
-        for name, v in entry.items():
-            lines.append(f"| {case} | {kind} | {name} | {v['true']:.3f} | {v['mean']:.4f} | "
-                         f"{v['bias']:.4f} | {v['sample_std']:.4f} | {v['mean_cr_std']:.4f} | "
-                         f"{v['n']} |")
+    for (case, kind), result in study.results.items():
+        for name, v in result.summary.items():
+            lines.append(f"| {case} | {kind} | {name} | {v.true:.3f} | {v.mean:.4f} | "
+                         f"{v.bias:.4f} | {v.sample_std:.4f} | {v.mean_cr_std:.4f} | "
+                         f"{v.n} |")
     lines.append("")
-    lines.append(f"failed runs: {len(mc['failed'])}")
+    lines.append(f"failed runs: {len(study.failed)}")
     return "\n".join(lines) + "\n"
 
 
