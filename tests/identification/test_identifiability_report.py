@@ -61,7 +61,7 @@ def test_identifiability_of_a_known_matrix():
 
 
 class _BoundedBuilder:
-    """A builder with physics bounds (the protocol of ``ParameterModel.bounds``)."""
+    """A builder with physics bounds (the protocol of ``ModelBuilder.bounds``)."""
 
     bounds = {"m_q": (None, -2.4), "z_alpha": (-5.0, 0.0), "not_estimated": (0.0, 1.0)}
 

@@ -9,6 +9,7 @@ import math
 
 import pytest
 
+import unsteady_ss as us
 from unsteady_ss import MonteCarloResult, MonteCarloRun
 from unsteady_ss.paper import experiment as ex
 
@@ -27,7 +28,7 @@ def test_the_study_holds_one_result_per_case_and_input(study):
     result = study.results[(CASE, "3211")]
     assert isinstance(result, MonteCarloResult) and result.seeds == [1, 2]
     s = result.summary["Cmq"]
-    truth = ex.ParameterModel(ex.navion(), "quasisteady").values(["Cmq"])["Cmq"]
+    truth = us.LongitudinalModel(us.navion(), "quasisteady").values(["Cmq"])["Cmq"]
     assert s.true == truth
     assert s.bias == pytest.approx(s.mean - s.true, rel=1e-12, abs=1e-15)
     assert study.failed == []

@@ -28,8 +28,6 @@ best (over 20 noise seeds the quasi-steady estimator's mean bias is 0.99,
 against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 (:mod:`unsteady_ss.paper.reproduce`) writes it as Table 1;
 ``table1(outputs=PAPER_OUTPUTS)`` computes it.
-:class:`ParameterModel` is :class:`unsteady_ss.ParameterModel`
-(any aircraft parameter by name), kept here for existing imports.
 """
 
 from __future__ import annotations
@@ -40,9 +38,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
-from ..aircraft import Aircraft, navion
-from ..aircraft import AERODYNAMICS, fit_aerodynamics
-from ..aircraft import TABLE1_ALIASES, ParameterModel
+from ..aircraft import (
+    AERODYNAMICS,
+    TABLE1_ALIASES,
+    Aircraft,
+    LongitudinalModel,
+    fit_aerodynamics,
+    navion,
+)
 from .._units import STANDARD_GRAVITY
 from ..identification import FlightData, multistep, output_error
 from ..identification import monte_carlo as identification_monte_carlo
@@ -68,7 +71,6 @@ __all__ = [
     "INPUT_KINDS",
     "INPUT_UNITS",
     "CASES",
-    "ParameterModel",
     "elevator_input",
     "simulate_flight_data",
     "estimate_case",
@@ -218,7 +220,7 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
     if elevator.shape != t.shape:
         raise ValueError(f"elevator(timepts) must have one value per sample ({t.size}); got "
                          f"{elevator.shape}")
-    sys = ParameterModel(aircraft, aerodynamics, fits)({})
+    sys = LongitudinalModel(aircraft, aerodynamics, fits).statespace()
     y = simulate(np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C), np.asarray(sys.D),
                  elevator[:, None], t[1] - t[0])
     rng = np.random.default_rng(seed)
@@ -268,7 +270,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     outputs : sequence of str, optional
         Measured outputs (default :data:`MEASURED_OUTPUTS`).
     parameters : sequence of str, optional
-        Estimated parameters, distinct names of :class:`ParameterModel`
+        Estimated parameters, distinct parameter names of :class:`~unsteady_ss.LongitudinalModel`
         (default the four of Table 1, or the names of `initial`); with
         `initial` given too, the same names (else a ValueError).
 
@@ -277,7 +279,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     CaseRun
         ``.true`` (the true values), ``.result`` (the
         :class:`~unsteady_ss.OutputErrorResult`, bounded by
-        :attr:`ParameterModel.bounds`), ``.data`` (the
+        :attr:`~unsteady_ss.ModelBuilder.bounds`), ``.data`` (the
         :class:`~unsteady_ss.FlightData`); ``.to_pandas()``.
 
     See Also
@@ -293,7 +295,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     data = simulate_flight_data(aircraft, aerodynamics=data_aero, input_kind=input_kind,
                                 duration=duration, noise_std=noise_std, seed=seed, fits=fits,
                                 outputs=outputs)
-    model = ParameterModel(aircraft, model_aero, fits)
+    model = LongitudinalModel(aircraft, model_aero, fits)
     names = None if parameters is None else _parameter_names(parameters)
     if initial is None:
         true = model.values(list(TABLE1_PARAMETERS) if names is None else names)
@@ -305,7 +307,8 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
             raise ValueError(f"parameters {names} and the names of initial {list(initial)} "
                              "differ: give one of them, or both naming the same parameters")
         true = model.values(initial)
-    result = output_error(model, initial, data, bounds=model.bounds_for(initial))
+    builder = model.builder(list(initial))
+    result = output_error(builder, initial, data, bounds=builder.bounds)
     return CaseRun(case=case, input_kind=input_kind, seed=int(seed), true=true, result=result,
                    data=data)
 
@@ -508,7 +511,7 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
     if not isinstance(seeds, (str, bytes)) and hasattr(seeds, "__iter__"):
         seeds = tuple(seeds)  # one pass for every case and input (a generator too)
     fits = fit_aerodynamics(aircraft)
-    truth = ParameterModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
+    truth = LongitudinalModel(aircraft, "quasisteady").values(TABLE1_PARAMETERS)  # Table 1's truth
     pairs = [(case, kind) for case in cases for kind in input_kinds]
     results, done = {}, 0
     for case, kind in pairs:
