@@ -14,7 +14,9 @@ which ``tests/test_doctests.py`` runs.
 import importlib
 import inspect
 import pkgutil
+import re
 import warnings
+from pathlib import Path
 
 import pytest
 from numpydoc.docscrape import FunctionDoc
@@ -46,6 +48,8 @@ def _modules():
     ``paper`` layer is used by its modules (``figures``, ``plotting``, ...).
     """
     yield unsteady_ss
+    for layer in ("lti", "aero", "identification", "aircraft"):  # names the layers share
+        yield importlib.import_module(f"unsteady_ss.{layer}")
     paper = importlib.import_module("unsteady_ss.paper")
     yield paper
     for info in pkgutil.walk_packages(paper.__path__, "unsteady_ss.paper."):
@@ -162,6 +166,58 @@ def test_public_callables_were_found():
 @pytest.mark.parametrize("name", sorted(PUBLIC))
 def test_every_parameter_is_documented(name):
     assert _parameter_problems(name, PUBLIC[name]) == []
+
+
+#: Public callables that do not yet carry both an Examples and a See Also section, per
+#: layer (tests/docs_pending/<layer>.txt, one qualified name a line); each list only
+#: shrinks, and a name in it that has both sections, or is no longer public, fails.
+PENDING_DIR = Path(__file__).with_name("docs_pending")
+PENDING = {line.strip(): path.stem for path in sorted(PENDING_DIR.glob("*.txt"))
+           for line in path.read_text(encoding="utf-8").splitlines() if line.strip()}
+#: First words of a summary that are not an imperative verb (functions and methods
+#: say what to do: "Return ...", "Build ...", not "Returns ..." or "The ...").
+NOT_IMPERATIVE = ("a", "an", "the", "this", "returns", "computes", "builds", "gives",
+                  "makes", "creates")
+
+
+def _sections(obj):
+    _, doc = _documented(obj)
+    return bool(doc["Examples"]), bool(doc["See Also"]), doc["Summary"]
+
+
+@pytest.mark.parametrize("name", sorted(PUBLIC))
+def test_every_public_callable_has_examples_and_see_also(name):
+    examples, see_also, _ = _sections(PUBLIC[name])
+    if name in PENDING:
+        assert not (examples and see_also), f"{name} is done: remove it from " \
+                                             f"tests/docs_pending/{PENDING[name]}.txt"
+        return
+    assert examples, f"{name} has no Examples section"
+    assert see_also, f"{name} has no See Also section"
+
+
+def test_pending_names_are_public():
+    assert sorted(set(PENDING) - set(PUBLIC)) == []
+
+
+@pytest.mark.parametrize("name", sorted(PUBLIC))
+def test_summary_is_one_imperative_line(name):
+    obj = PUBLIC[name]
+    _, _, summary = _sections(obj)
+    assert len(summary) == 1, f"{name}: the summary is {len(summary)} lines"
+    if inspect.isclass(obj) or name in PENDING:
+        return
+    first = summary[0].split()[0].strip("`").lower()
+    assert first not in NOT_IMPERATIVE, f"{name}: summary starts {first!r}, not a verb"
+
+
+def test_no_issue_numbers_in_the_package_text():
+    # history lives in git and the issues, not in the code a user reads
+    root = Path(unsteady_ss.__file__).parent
+    hits = [f"{p.relative_to(root)}:{k}" for p in sorted(root.rglob("*.py"))
+            for k, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+            if re.search(r"\bissues? \d+", line, re.IGNORECASE)]
+    assert hits == []
 
 
 def documented_parameter_count():

@@ -3,7 +3,7 @@
 pandas (the ``pandas`` extra) is needed only by ``to_pandas`` and tqdm
 (the ``progress`` extra) only by the Monte-Carlo study's bar on a terminal;
 importing pandas with the package would add about 0.13 s to ``import
-unsteady_ss`` (issue 15, item 3) for every user. This is the one module that loads another by name
+unsteady_ss`` for every user. This is the one module that loads another by name
 (``tests/test_architecture.py`` allows it here and in the facade only), and
 it loads only third-party packages, never one of the package's layers.
 """

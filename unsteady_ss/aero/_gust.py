@@ -438,7 +438,7 @@ def _branch_cut_sum(s, rule, tail_coefficient):
     return out
 
 
-@single_blas_thread  # one BLAS thread: 2-4 times faster on 2 cores (issue 15, item 5)
+@single_blas_thread  # one BLAS thread: 2-4 times faster on 2 cores
 def _kussner_exact(s):
     """Küssner's function from (G6) for ``s > 0``; `s` validated, 1-D."""
     rule = _branch_cut_rule(_branch_cut_density, _TAIL_COEFFICIENT)  # (G5)

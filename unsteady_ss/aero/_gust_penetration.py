@@ -1,4 +1,4 @@
-"""Gust penetration of a wing-tail aircraft: the gust blocks (issue 12, item 3).
+"""Gust penetration of a wing-tail aircraft: the gust blocks.
 
 A vertical gust ``w_gust`` [m/s, positive up] frozen in the air raises the
 angle of attack by ``alpha_gust = w_gust / U``. It reaches the wing first

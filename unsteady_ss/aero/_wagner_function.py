@@ -186,7 +186,7 @@ def _branch_cut_rule():
     return x, wf
 
 
-@single_blas_thread  # one BLAS thread: 2-4 times faster on 2 cores (issue 15, item 5)
+@single_blas_thread  # one BLAS thread: 2-4 times faster on 2 cores
 def _wagner_exact(s):
     """Wagner's function from (W3); `s` validated, any shape."""
     x, wf = _branch_cut_rule()

@@ -34,7 +34,7 @@ DROPPED_STATES = ("u", "theta")
 
 
 def short_period_model(sys, *, name=None):
-    """The short-period reduction of a longitudinal model.
+    """Reduce a longitudinal model to its short period (constant speed).
 
     The classical constant-speed approximation (Nelson 1998, Ch. 4; Etkin &
     Reid 1996, Ch. 6): the speed perturbation is held at zero and its

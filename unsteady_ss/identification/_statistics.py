@@ -134,7 +134,32 @@ def estimate_statistics(point, outputs, rms, colored=True):
 
 
 def covariance(info):
-    """``M^-1``, and whether M was singular (then NaN throughout)."""
+    """Invert an information matrix, or say that it is singular.
+
+    Parameters
+    ----------
+    info : ndarray, shape (n, n)
+        The information matrix ``M`` (symmetric, of a problem's parameters).
+
+    Returns
+    -------
+    cov : ndarray, shape (n, n)
+        ``M^-1`` (the Cramér-Rao covariance), NaN throughout if singular.
+    singular : bool
+        Whether ``M`` could not be inverted.
+
+    See Also
+    --------
+    unsteady_ss.output_error : its ``result.cov`` is this at the estimate.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.identification import covariance
+    >>> cov, singular = covariance(np.diag([4.0, 0.25]))
+    >>> cov.diagonal().tolist(), singular
+    ([0.25, 4.0], False)
+    """
     try:
         return np.linalg.inv(info), False
     except np.linalg.LinAlgError:

@@ -116,7 +116,7 @@ CASES = {
     "quasisteady_on_quasisteady": ("quasisteady", "quasisteady"),
     "unsteady_on_unsteady": ("unsteady", "unsteady"),
     # the textbook quasi-steady model with the alpha-dot derivatives of the
-    # downwash lag (issue 13): how much of the paper's bias does it remove?
+    # downwash lag: how much of the paper's bias does it remove?
     "alpha_dot_on_unsteady": ("unsteady", "quasisteady_alpha_dot"),
 }
 SAMPLE_RATE = 40.0  # per second, as in the paper

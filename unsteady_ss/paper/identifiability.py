@@ -1,4 +1,4 @@
-"""Can flight data identify the unsteady model's own lag constants? (issue 11, item 7)
+"""Can flight data identify the unsteady model's own lag constants?
 
 The paper (Wells & Queijo 1978, Sec. VI) shows that a quasi-steady model
 biases the estimates of unsteady data. The next question is whether the
@@ -106,8 +106,7 @@ CENTRAL_STEP = 1e-5
 #: converging run takes 4 to 18; the cap ends the runs that wander off
 #: along the unidentified b sooner than the estimator's 50.
 STUDY_MAX_ITERATIONS = 25
-#: A well-posed 12-parameter problem of the unsteady Navion (issue 11,
-#: item 6): Table 1's four, the wing's lift slope, the downwash gradient,
+#: A well-posed 12-parameter problem of the unsteady Navion: Table 1's four, the wing's lift slope, the downwash gradient,
 #: C_xa, the downwash lag g, h (Eq. 16) and the speed derivatives. Not
 #: ``b`` (the tail-lift lag, 14 ms: unidentified at 40/s) and not ``f``
 #: with ``g`` and the downwash gradient (the tail lift depends on them

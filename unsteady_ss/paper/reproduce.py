@@ -286,7 +286,7 @@ def _monte_carlo_step(out, log, runs):
 
 
 def _gust_step(out, log):
-    """Gusts (issue 12): ``kussner.png``, ``gust_bode.png``, ``turbulence.png``, ``gust_1cos.png``."""
+    """Gusts: ``kussner.png``, ``gust_bode.png``, ``turbulence.png``, ``gust_1cos.png``."""
     log("Gusts: Kussner's function, the Navion in turbulence and in a 1 - cos gust ...")
     data = gust_results()
     with _figure(out / "kussner.png", 1, 2, figsize=(12, 4.5), squeeze=False) as axes:

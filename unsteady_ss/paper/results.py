@@ -183,7 +183,7 @@ class Results(Record, kw_only=True):
         Can the data identify the lag rates b and h?
         (:mod:`unsteady_ss.paper.identifiability`).
     gust : GustResults or None
-        The gust study (issue 12): Küssner fits, the Navion's gust
+        The gust study: Küssner fits, the Navion's gust
         responses, RMS in turbulence, discrete-gust peaks
         (:mod:`unsteady_ss.paper.gust_figures`); the main job writes it.
     """
