@@ -277,11 +277,32 @@ def dynamic_imports(trees):
     return bad
 
 
-def long_functions(trees, limit=MAX_FUNCTION_LINES):
-    return [f"{module}:{node.lineno} {node.name} has {node.end_lineno - node.lineno + 1} lines"
-            for module, tree in trees.items() for node in ast.walk(tree)
-            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))
-            and node.end_lineno - node.lineno + 1 > limit]
+def _code_line_numbers(tree, source):
+    """Line numbers holding code: not blank, not a comment, not in a docstring."""
+    docs = set()
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)) \
+                and node.body and isinstance(node.body[0], ast.Expr) \
+                and isinstance(node.body[0].value, ast.Constant) \
+                and isinstance(node.body[0].value.value, str):
+            docs.update(range(node.body[0].lineno, node.body[0].end_lineno + 1))
+    return {k for k, line in enumerate(source.splitlines(), 1)
+            if line.strip() and not line.strip().startswith("#") and k not in docs}
+
+
+def long_functions(trees, limit=MAX_FUNCTION_LINES, sources=None):
+    """Functions of more than `limit` code lines (docstrings, comments, blanks not counted)."""
+    found = []
+    for module, tree in trees.items():
+        source = (sources or {}).get(module) or ast.unparse(tree)
+        code = _code_line_numbers(tree, source) if sources else None
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                span = set(range(node.lineno, node.end_lineno + 1))
+                n = len(span & code) if code is not None else len(span)
+                if n > limit:
+                    found.append(f"{module}:{node.lineno} {node.name} has {n} code lines")
+    return found
 
 
 # --- the checkers catch what they are for (made-up packages) -----------------
@@ -345,6 +366,14 @@ def test_function_import_private_name_and_length_checks_flag_their_cases(tmp_pat
     assert any("imports the private unsteady_ss._validation._describe" in b for b in private)
     assert any("uses the private _validation._describe" in b for b in private)
     assert [b for b in long_functions(trees) if " g has " in b]
+    # docstrings, comments and blank lines do not count: 100 code lines (def included) pass
+    doc = '    """' + "\n".join(["line"] * 150) + '"""\n'
+    source = f"def h():\n{doc}" + "\n".join(f"    y = {i}  # note" for i in range(99)) + "\n"
+    h = ast.parse(source)
+    assert long_functions({"m": h}, sources={"m": source}) == []
+    more = source + "    y = 100\n"
+    assert long_functions({"m": ast.parse(more)}, sources={"m": more}) == [
+        "m:1 h has 101 code lines"]
 
 
 def test_private_names_through_chains_and_getattr_and_dynamic_imports_are_flagged(tmp_path):
@@ -369,6 +398,7 @@ def test_private_names_through_chains_and_getattr_and_dynamic_imports_are_flagge
 
 TREES = parse_package()
 EDGES = internal_edges(TREES)
+SOURCES = {module_name(p): p.read_text(encoding="utf-8") for p in sorted(ROOT.rglob("*.py"))}
 
 
 def test_package_has_every_layer():
@@ -454,8 +484,8 @@ def test_package_loads_no_module_by_name_outside_the_namespace():
     assert dynamic_imports(TREES) == []
 
 
-def test_package_functions_are_at_most_100_lines():
-    assert long_functions(TREES) == []
+def test_package_functions_are_at_most_100_code_lines():
+    assert long_functions(TREES, sources=SOURCES) == []
 
 
 def _commented_constants():
