@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import importlib
 
+from ._validation import as_choice
+
 __all__ = ["optional_module"]
 
 #: Optional packages and the extra that installs each.
@@ -19,7 +21,7 @@ OPTIONAL_PACKAGES = {"pandas": "pandas", "tqdm": "progress"}
 
 
 def optional_module(name):
-    """The optional package `name`, imported now (cached by Python after the first time).
+    """Return the optional package `name`, imported now (cached by Python after the first time).
 
     Parameters
     ----------
@@ -32,11 +34,12 @@ def optional_module(name):
 
     Raises
     ------
+    ValueError
+        For a `name` that is not one of :data:`OPTIONAL_PACKAGES`.
     ImportError
         If it is not installed, naming the extra that installs it.
     """
-    if name not in OPTIONAL_PACKAGES:
-        raise ValueError(f"name must be one of {sorted(OPTIONAL_PACKAGES)}; got {name!r}")
+    as_choice(name, "name", sorted(OPTIONAL_PACKAGES))
     try:
         return importlib.import_module(name)
     except ImportError as exc:

@@ -83,6 +83,7 @@ with messages of its own, and to derive), then every field is frozen.
 
 from __future__ import annotations
 
+import abc
 import dataclasses
 import functools
 import json
@@ -195,34 +196,34 @@ def _name(value):
     return type(value).__name__
 
 
-class _Kind:
+class _Kind(abc.ABC):
     """The four operations of one kind of annotation."""
 
+    @abc.abstractmethod
     def freeze(self, value, where):
         """`value` as a record holds it (checked, copied, read-only)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def encode(self, value, encoding, where):
         """The JSON data of `value`."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def decode(self, data, encoding, where):
         """The value of the JSON `data` (frozen)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def schema(self):
         """The schema of the plain JSON."""
-        raise NotImplementedError
 
 
 def _real(value, where):
     """`value` as a float: a real number, not a bool, a string or a complex number."""
-    if isinstance(value, (bool, np.bool_, str, bytes)) or np.iscomplexobj(value):
-        raise TypeError(_at(where, f"expected a number; got {_name(value)}"))
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise TypeError(_at(where, f"expected a number; got {_name(value)}")) from None
+    if not isinstance(value, (bool, np.bool_, str, bytes)) and not np.iscomplexobj(value):
+        try:
+            return float(value)
+        except (TypeError, ValueError):
+            pass
+    raise TypeError(_at(where, f"expected a number; got {_name(value)}"))
 
 
 def _encode_float(x, encoding):
@@ -241,6 +242,17 @@ def _decode_tagged_float(data, where):
                                     f"{text!r}")) from None
 
 
+def _number_from_json(data, where, *, null, tagged):
+    """The float of a JSON number; null (NaN) and a tagged float where allowed."""
+    if null and data is None:
+        return math.nan
+    if tagged and isinstance(data, dict) and set(data) == {_FLOAT}:
+        return _decode_tagged_float(data, where)
+    if isinstance(data, bool) or not isinstance(data, (int, float)):
+        raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
+    return data
+
+
 class _Float(_Kind):
     def freeze(self, value, where):
         return _real(value, where)
@@ -251,70 +263,52 @@ class _Float(_Kind):
         return _encode_float(_real(value, where), encoding)
 
     def decode(self, data, encoding, where):
-        if data is None and not encoding.lossless:
-            return math.nan
-        if encoding.lossless and isinstance(data, dict) and set(data) == {_FLOAT}:
-            return _decode_tagged_float(data, where)
-        if isinstance(data, bool) or not isinstance(data, (int, float)):
-            raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
-        return float(data)
+        return float(_number_from_json(data, where, null=not encoding.lossless,
+                                       tagged=encoding.lossless))
 
     def schema(self):
         return NUMBER
 
 
-class _Int(_Kind):
+class _Scalar(_Kind):
+    """An int, bool or str: the values it holds and the JSON it reads, declared once.
+
+    A value held is an instance of `held` but not of `refused` (a bool is no
+    int), converted by `convert`; JSON read is an instance of `read` but not
+    of `refused`. `expected` and `expected_json` name it in the messages
+    (``"True or False"`` in Python, ``"true or false"`` in JSON).
+    """
+
+    def __init__(self, held, read, refused, convert, expected, expected_json, schema):
+        self.held, self.read, self.refused, self.convert = held, read, refused, convert
+        self.expected, self.expected_json, self.schema_name = expected, expected_json, schema
+
+    def reads(self, data):
+        """Whether the JSON `data` is of this kind."""
+        return isinstance(data, self.read) and not isinstance(data, self.refused)
+
     def freeze(self, value, where):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-            raise TypeError(_at(where, f"expected an integer; got {_name(value)}"))
-        return int(value)
+        if isinstance(value, self.refused) or not isinstance(value, self.held):
+            raise TypeError(_at(where, f"expected {self.expected}; got {_name(value)}"))
+        return self.convert(value)
 
     def encode(self, value, encoding, where):
         return self.freeze(value, where)
 
     def decode(self, data, encoding, where):
-        if isinstance(data, bool) or not isinstance(data, int):
-            raise ValueError(_at(where, f"expected an integer; got {_name(data)}"))
+        if not self.reads(data):
+            raise ValueError(_at(where, f"expected {self.expected_json}; got {_name(data)}"))
         return data
 
     def schema(self):
-        return INT
+        return self.schema_name
 
 
-class _Bool(_Kind):
-    def freeze(self, value, where):
-        if not isinstance(value, (bool, np.bool_)):
-            raise TypeError(_at(where, f"expected True or False; got {_name(value)}"))
-        return bool(value)
-
-    def encode(self, value, encoding, where):
-        return self.freeze(value, where)
-
-    def decode(self, data, encoding, where):
-        if not isinstance(data, bool):
-            raise ValueError(_at(where, f"expected true or false; got {_name(data)}"))
-        return data
-
-    def schema(self):
-        return BOOL
-
-
-class _Str(_Kind):
-    def freeze(self, value, where):
-        if not isinstance(value, str):
-            raise TypeError(_at(where, f"expected a string; got {_name(value)}"))
-        return value
-
-    def encode(self, value, encoding, where):
-        return self.freeze(value, where)
-
-    def decode(self, data, encoding, where):
-        if not isinstance(data, str):
-            raise ValueError(_at(where, f"expected a string; got {_name(data)}"))
-        return data
-
-    def schema(self):
-        return STR
+_INT = _Scalar((int, np.integer), int, (bool, np.bool_), int, "an integer", "an integer", INT)
+_BOOL = _Scalar((bool, np.bool_), bool, (), bool, "True or False", "true or false", BOOL)
+_STR = _Scalar(str, str, (), str, "a string", "a string", STR)
+#: The scalar kinds by their schema (:func:`validate` reads JSON as they do).
+_SCHEMA_SCALARS = {kind.schema_name: kind for kind in (_INT, _BOOL, _STR)}
 
 
 def _floats_to_json(data, encoding):
@@ -328,13 +322,7 @@ def _floats_from_json(data, where):
     """Nested lists of numbers, tagged floats and nulls as nested lists of floats."""
     if isinstance(data, list):
         return [_floats_from_json(x, where) for x in data]
-    if data is None:
-        return math.nan
-    if isinstance(data, dict) and set(data) == {_FLOAT}:
-        return _decode_tagged_float(data, where)
-    if isinstance(data, bool) or not isinstance(data, (int, float)):
-        raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
-    return data
+    return _number_from_json(data, where, null=True, tagged=True)
 
 
 def _read_only(array):
@@ -709,7 +697,7 @@ def _is_names_key(hint):
     return typing.get_origin(hint) is tuple and len(args) >= 2 and all(a is str for a in args)
 
 
-_SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str}
+_SCALARS = {float: _Float(), int: _INT, bool: _BOOL, str: _STR}
 _DYNAMIC = (object, typing.Any, dict, list, tuple)
 
 
@@ -720,7 +708,7 @@ def _kind(hint):
     if hint in _DYNAMIC:
         return _Dynamic()
     if hint in _SCALARS:
-        return _SCALARS[hint]()
+        return _SCALARS[hint]
     if hint is np.ndarray:
         return _Array(1)
     if origin is typing.Annotated and args[0] is np.ndarray:
@@ -930,13 +918,8 @@ def _validate_scalar(data, schema, path):
                     f"got {data!r}"]
         ok = data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
         expected = "a number"
-    elif schema == INT:
-        ok = isinstance(data, int) and not isinstance(data, bool)
-        expected = "an integer"
-    elif schema == BOOL:
-        ok, expected = isinstance(data, bool), "true or false"
-    elif schema == STR:
-        ok, expected = isinstance(data, str), "a string"
+    elif schema in _SCHEMA_SCALARS:
+        ok, expected = _SCHEMA_SCALARS[schema].reads(data), _SCHEMA_SCALARS[schema].expected_json
     else:
         raise ValueError(f"unknown schema {schema!r}")
     return [] if ok else [f"{path}: expected {expected}; got {_name(data)}"]
@@ -1168,7 +1151,6 @@ class Record:
         --------
         load : The inverse.
         """
-        path = as_path(path, "path")
         save_json(path, self.to_dict(), indent=self.record_encoding.indent)
 
     @classmethod

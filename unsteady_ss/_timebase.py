@@ -40,12 +40,14 @@ AIRSPEED_RANGE = (1e-3, 1e4)
 CHORD_RANGE = (1e-3, 1e3)
 
 
-def _airspeed(value):
-    return as_in_range(as_positive_scalar(value, "airspeed"), "airspeed", *AIRSPEED_RANGE, "m/s")
+#: What a time scale is built from: each quantity's range and unit.
+_SCALE_RANGES = {"airspeed": (AIRSPEED_RANGE, "m/s"), "chord": (CHORD_RANGE, "m")}
 
 
-def _chord(value):
-    return as_in_range(as_positive_scalar(value, "chord"), "chord", *CHORD_RANGE, "m")
+def _scale(name, value):
+    """`value` of the time scale's `name` (``"airspeed"`` or ``"chord"``), > 0 and in range."""
+    (low, high), unit = _SCALE_RANGES[name]
+    return as_in_range(as_positive_scalar(value, name), name, low, high, unit)
 
 
 @dataclass(frozen=True)
@@ -110,9 +112,8 @@ class TimeBase:
             raise ValueError(f"{missing} must be given with time_base='seconds' and "
                              f"{given[0]} (both, or neither for a model made in seconds); "
                              "got None")
-        if given:
-            object.__setattr__(self, "airspeed", _airspeed(self.airspeed))
-            object.__setattr__(self, "chord", _chord(self.chord))
+        for name in given:
+            object.__setattr__(self, name, _scale(name, getattr(self, name)))
 
     @classmethod
     def seconds(cls, airspeed, chord):
@@ -148,8 +149,8 @@ class TimeBase:
         10.0
         """
         time_base = object.__new__(cls)  # checked here once, not again by __post_init__
-        for field, value in (("kind", "seconds"), ("airspeed", _airspeed(airspeed)),
-                             ("chord", _chord(chord))):
+        for field, value in (("kind", "seconds"), ("airspeed", _scale("airspeed", airspeed)),
+                             ("chord", _scale("chord", chord))):
             object.__setattr__(time_base, field, value)
         return time_base
 

@@ -469,14 +469,12 @@ def _fit_samples(s, values, weights):
     """Validated sample points, values and weights (default 1) of a fit."""
     s = as_float_array(s, "s", nonnegative=True, ndim=1)
     values = as_float_array(values, "values", ndim=1)
-    if values.shape != s.shape:
-        raise ValueError(f"values must have the same shape as s {s.shape}; got {values.shape}")
-    if weights is None:
-        return s, values, np.ones_like(s)
-    weights = as_float_array(weights, "weights", nonnegative=True, ndim=1)
-    if weights.shape != s.shape:
-        raise ValueError(f"weights must have the same shape as s {s.shape}; got {weights.shape}")
-    return s, values, weights
+    if weights is not None:
+        weights = as_float_array(weights, "weights", nonnegative=True, ndim=1)
+    for name, arr in (("values", values), ("weights", weights)):
+        if arr is not None and arr.shape != s.shape:
+            raise ValueError(f"{name} must have the same shape as s {s.shape}; got {arr.shape}")
+    return s, values, np.ones_like(s) if weights is None else weights
 
 
 def _rate_bounds(rate_bounds, span, spacing):

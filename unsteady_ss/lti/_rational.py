@@ -80,12 +80,10 @@ class RationalModel:
         rr = as_float_array(self.real_residues, "real_residues", allow_empty=True).ravel()
         cp = as_complex_array(self.complex_poles, "complex_poles").ravel()
         cr = as_complex_array(self.complex_residues, "complex_residues").ravel()
-        if rp.shape != rr.shape:
-            raise ValueError(f"real_poles and real_residues must have the same length (one "
-                             f"residue per pole); got {rp.size} and {rr.size}")
-        if cp.shape != cr.shape:
-            raise ValueError(f"complex_poles and complex_residues must have the same length "
-                             f"(one residue per pole); got {cp.size} and {cr.size}")
+        for kind, poles, residues in (("real", rp, rr), ("complex", cp, cr)):
+            if poles.shape != residues.shape:
+                raise ValueError(f"{kind}_poles and {kind}_residues must have the same length "
+                                 f"(one residue per pole); got {poles.size} and {residues.size}")
         if np.any(rp >= 0):
             raise ValueError(f"real_poles must be < 0 (stable); got {float(rp[rp >= 0][0])!r}")
         if np.any(cp.real >= 0):
@@ -319,8 +317,6 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
     values = as_complex_array(values, "values").ravel()
     if omega.shape != values.shape:
         raise ValueError(f"values must have the shape of omega {omega.shape}; got {values.shape}")
-    if np.any(omega < 0) or not np.all(np.isfinite(omega)):
-        raise ValueError("omega must be finite and >= 0")
     at_zero = np.abs(values[omega == 0].imag)
     if at_zero.size and np.max(at_zero) > REAL_AT_ZERO_RTOL * np.max(np.abs(values)):
         raise ValueError(f"values must be real at omega = 0 (the fit is a real function, "
@@ -332,7 +328,7 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
                          f"got {omega.size}")
     weights = (np.ones_like(omega) if weights is None
                else as_float_array(weights, "weights").ravel())
-    if weights.shape != omega.shape or np.any(weights <= 0) or not np.all(np.isfinite(weights)):
+    if weights.shape != omega.shape or np.any(weights <= 0):  # finite: as_float_array
         raise ValueError("weights must be finite, > 0 and shaped like omega")
     if dc_value is not None:
         dc_value = as_finite_scalar(dc_value, "dc_value")

@@ -225,6 +225,11 @@ def block_diagonal_basis(a):
     a = as_float_array(a, "a", ndim=2)
     if a.shape[0] != a.shape[1]:
         raise ValueError(f"a must be square; got shape {a.shape}")
+    return _block_diagonal_basis(a)
+
+
+def _block_diagonal_basis(a):
+    """:func:`block_diagonal_basis` of a validated square float array."""
     n = a.shape[0]
     tri, v = linalg.schur(a, output="real")
     blocks = _schur_blocks(tri)
@@ -306,6 +311,11 @@ def simulate(a, b, c, d, u, dt, x0=None):
     a, b, c, d = system_matrices(a, b, c, d)
     dt = as_positive_scalar(dt, "dt")
     u, x0 = _inputs_and_start(u, x0, a.shape[0], b.shape[1])
+    return _simulate(a, b, c, d, u, dt, x0)
+
+
+def _simulate(a, b, c, d, u, dt, x0):
+    """:func:`simulate` of validated arguments: float arrays of consistent shapes, ``u (N, m)``."""
     n, n_samples = a.shape[0], u.shape[0]
     if n == 0:
         return u @ d.T
@@ -316,7 +326,7 @@ def simulate(a, b, c, d, u, dt, x0=None):
             x = _prefix_states(phi, np.hstack([g1 - g2, g2]), _input_pairs(u), x0, powers,
                                n_samples)
             return _checked(x.T @ c.T + u @ d.T)
-    v, v_inv, ranges = block_diagonal_basis(a)
+    v, v_inv, ranges = _block_diagonal_basis(a)
     # the discretisation in the block basis (block diagonal, as A there)
     a_blk, phi_blk, c_blk = v_inv @ a @ v, v_inv @ phi @ v, c @ v
     gd_blk, g2_blk = v_inv @ (g1 - g2), v_inv @ g2
@@ -844,14 +854,14 @@ def _sensitivities_by_pairs(a, b, c, d, derivs, u, dt, x0, n_x0):
     x_theta] + D_theta u``; initial state i: ``y = C e^{At} e_i``.
     """
     n = a.shape[0]
-    outs = simulate(a, b, c, d, u, dt, x0)
+    outs = _simulate(a, b, c, d, u, dt, x0)
     start = np.zeros(2 * n) if x0 is None else np.concatenate([x0, np.zeros(n)])
     sens = []
     for da, db, dc, dd in derivs:
         pair_a = np.block([[a, np.zeros_like(a)], [da, a]])  # x_theta' = A x_theta + A_theta x + B_theta u
-        sens.append(simulate(pair_a, np.vstack([b, db]), np.hstack([dc, c]), dd, u, dt, start))
+        sens.append(_simulate(pair_a, np.vstack([b, db]), np.hstack([dc, c]), dd, u, dt, start))
     for i in range(n_x0):
         e = np.zeros(n)
         e[i] = 1.0
-        sens.append(simulate(a, np.zeros_like(b), c, np.zeros_like(d), np.zeros_like(u), dt, e))
+        sens.append(_simulate(a, np.zeros_like(b), c, np.zeros_like(d), np.zeros_like(u), dt, e))
     return outs, sens
