@@ -117,7 +117,7 @@ class TimeBase:
 
     @classmethod
     def seconds(cls, airspeed, chord):
-        """Seconds, at true airspeed `airspeed` and wing chord `chord` (Eq. 11).
+        """Return the time base of seconds at true airspeed `airspeed` and wing chord `chord`.
 
         Parameters
         ----------
@@ -129,7 +129,7 @@ class TimeBase:
         Returns
         -------
         TimeBase
-            Its :attr:`rate` is ``2 U / c`` [1/s].
+            Its :attr:`rate` is ``2 U / c`` [1/s] (Eq. 11).
 
         Raises
         ------
@@ -183,7 +183,7 @@ SECONDS = TimeBase("seconds")
 
 
 def as_time_base(value, name="time_base"):
-    """A factory's `time_base` argument as a :class:`TimeBase` with a rate.
+    """Return a factory's `time_base` argument as a :class:`TimeBase` with a rate.
 
     Parameters
     ----------

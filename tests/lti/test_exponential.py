@@ -70,7 +70,7 @@ def test_model_scaled():
     [((1.0, [0.1], [-0.2]), ValueError, r"rates must be > 0; got -0.2"),
      ((1.0, [0.1, 0.2], [0.2]), ValueError, r"amplitudes and rates must have the same length"),
      ((np.nan, [0.1], [0.2]), ValueError, r"final_value must be finite"),
-     ((1.0, [[0.1]], [[0.2]]), ValueError, r"amplitudes must be 1-D"),
+     ((1.0, [[0.1]], [[0.2]]), ValueError, r"amplitudes must have 1 dimension\(s\)"),
      ((1.0, ["x"], [0.2]), TypeError, r"amplitudes must be real numbers")],
 )
 def test_model_rejects_bad_arrays(args, error, match):

@@ -22,12 +22,39 @@ __all__ = ["connect_blocks", "gain_block", "signal_name", "summing_block"]
 def signal_name(value, what):
     """Return `value` if it is a nonempty string, or raise naming `what`.
 
+    The one check of a signal, state or system name that the blocks and
+    the layers above them share.
+
     Parameters
     ----------
     value : object
         A signal, state or system name.
     what : str
         The argument's name for the message.
+
+    Returns
+    -------
+    str
+        `value` itself.
+
+    Raises
+    ------
+    TypeError
+        If `value` is not a str, or is empty.
+
+    See Also
+    --------
+    gain_block, summing_block, connect_blocks : the blocks whose names it checks.
+
+    Examples
+    --------
+    >>> from unsteady_ss.lti import signal_name
+    >>> signal_name("CL_w", "output_name")
+    'CL_w'
+    >>> signal_name("", "output_name")
+    Traceback (most recent call last):
+        ...
+    TypeError: output_name must be a nonempty string; got ''
     """
     if not isinstance(value, str) or not value:
         raise TypeError(f"{what} must be a nonempty string; got {value!r}")
@@ -35,14 +62,41 @@ def signal_name(value, what):
 
 
 def gain_block(value, input_name, output_name, name):
-    """A static gain ``output = value * input`` as a named ``control.StateSpace``.
+    """Build the static gain ``output = value * input`` as a named ``control.StateSpace``.
 
     Parameters
     ----------
     value : float
-        The gain (finite).
+        The gain (finite), in the output's units per the input's.
     input_name, output_name, name : str
         Signal names and system name.
+
+    Returns
+    -------
+    control.StateSpace
+        No states, one input, one output; ``D = [[value]]``. It records no
+        time base, so it connects to blocks in either
+        (:func:`connect_blocks`).
+
+    Raises
+    ------
+    TypeError
+        For a `value` that is not a real number, or a name that is not a
+        nonempty str.
+    ValueError
+        For a `value` that is not finite.
+
+    See Also
+    --------
+    summing_block : the other static block.
+    connect_blocks : connects blocks by their signal names.
+
+    Examples
+    --------
+    >>> from unsteady_ss.lti import gain_block
+    >>> gain = gain_block(2.0, "alpha", "CL", name="lift")
+    >>> gain.D, gain.input_labels, gain.output_labels
+    (array([[2.]]), ['alpha'], ['CL'])
     """
     value = as_finite_scalar(value, "value")
     return control.ss([], [], [], [[value]], inputs=[signal_name(input_name, "input_name")],
@@ -51,7 +105,7 @@ def gain_block(value, input_name, output_name, name):
 
 
 def summing_block(inputs, output, name):
-    """``control.summing_junction``: a ``"-x"`` input enters with a minus sign.
+    """Build a summing junction (``control.summing_junction``); a ``"-x"`` input is subtracted.
 
     Parameters
     ----------
@@ -74,6 +128,18 @@ def summing_block(inputs, output, name):
     ValueError
         For no inputs, or a signal named twice (python-control would keep
         one label for two inputs).
+
+    See Also
+    --------
+    gain_block : the other static block.
+    connect_blocks : connects blocks by their signal names.
+
+    Examples
+    --------
+    >>> from unsteady_ss.lti import summing_block
+    >>> total = summing_block(["CL_w", "-CL_t"], "CL", name="sum")
+    >>> total.D, total.input_labels
+    (array([[ 1., -1.]]), ['CL_w', 'CL_t'])
     """
     inputs = list(as_names(inputs, "inputs", distinct=False))
     if not inputs:
@@ -96,15 +162,6 @@ def connect_blocks(blocks, inputs, outputs, name):
     outputs, ``u = M y + E w`` (``w`` the external inputs) gives
     ``(I - M D) u = M C x + E w``, solved once: this also resolves algebraic
     loops, which control.interconnect refuses ("algebraic loop detected").
-
-    We do not call ``control.interconnect``: it builds the result by
-    numerical linearisation with fixed-point passes over the blocks, which
-    took 1.0 ms per quasi-steady Navion model (4.0 ms unsteady, 19.7 ms with
-    the gust), about half of ``output_error``'s time on the Table 1 case;
-    this construction takes 0.12, 0.14 and 0.25 ms for the same blocks
-    (``benchmarks/bench_estimation.py``, "model builds").
-    ``tests/lti/test_connect_blocks.py`` checks it against
-    control.interconnect for every model built through it.
 
     Parameters
     ----------
@@ -137,6 +194,37 @@ def connect_blocks(blocks, inputs, outputs, name):
     TypeError
         If `blocks` is not a list of ``control.StateSpace`` (a single block
         alone is refused), or a name is not a str.
+
+    See Also
+    --------
+    gain_block, summing_block : static blocks to connect.
+    ExponentialModel.to_statespace : a lag-state block.
+    control.interconnect : python-control's general interconnection.
+
+    Notes
+    -----
+    ``control.interconnect`` builds its result by numerical linearisation
+    with fixed-point passes over the blocks, which took 1.0 ms per
+    quasi-steady Navion model (4.0 ms unsteady, 19.7 ms with the gust),
+    about half of ``output_error``'s time on the Table 1 case; this
+    construction takes 0.12, 0.14 and 0.25 ms for the same blocks
+    (``benchmarks/bench_estimation.py``, "model builds"), and agrees with
+    ``control.interconnect`` to 1e-13 for every model the package builds
+    through it (``tests/lti/test_connect_blocks.py``).
+
+    Examples
+    --------
+    A wing's lag states (Jones's Wagner function) and a tail gain, summed:
+
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.lti import connect_blocks, gain_block, summing_block
+    >>> wing = us.JONES_WAGNER.to_statespace(output_name="CL_w", time_base="half_chords",
+    ...                                      name="wing")
+    >>> blocks = [wing, gain_block(0.5, "alpha", "CL_t", "tail"),
+    ...           summing_block(["CL_w", "CL_t"], "CL", "sum")]
+    >>> sys = connect_blocks(blocks, ["alpha"], ["CL"], name="lift")
+    >>> sys.state_labels, round(float(sys.dcgain()), 6), str(us.time_base_of(sys))
+    (['CL_w_lag1', 'CL_w_lag2'], 1.5, 'half_chords')
     """
     blocks = _checked_blocks(blocks)
     time_base = _common_time_base(blocks)

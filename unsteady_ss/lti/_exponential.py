@@ -58,10 +58,8 @@ AMPLITUDE_LIMIT = 100.0
 
 
 def _readonly(values, name):
-    arr = as_float_array(values, name, allow_empty=True)
-    if arr.ndim != 1:
-        raise ValueError(f"{name} must be 1-D; got shape {arr.shape}")
-    arr = arr.copy()
+    """`values` as a read-only 1-D float copy, checked (finite)."""
+    arr = as_float_array(values, name, allow_empty=True, ndim=1).copy()
     arr.flags.writeable = False
     return arr
 
@@ -79,11 +77,34 @@ class ExponentialModel:
     rates : array_like, shape (n,)
         ``b_i`` > 0, per wing half-chord travelled (Eq. 11).
 
+    Raises
+    ------
+    TypeError
+        For values that are not real numbers.
+    ValueError
+        For values that are not finite, arrays that are not 1-D or not of
+        one length, or a rate that is not > 0.
+
+    See Also
+    --------
+    fit_exponentials : fits such a model to samples.
+    exponential_statespace : its lag-state realisation.
+    unsteady_ss.JONES_WAGNER : R. T. Jones's approximation of Wagner's function.
+
     Notes
     -----
     The arrays are stored read-only; every method (value, derivative,
     integral, Laplace transform, state-space realisation) is computed from
     these same arrays, so the constants live in one place.
+
+    Examples
+    --------
+    >>> from unsteady_ss.lti import ExponentialModel
+    >>> phi = ExponentialModel(1.0, [0.165, 0.335], [0.0455, 0.3])  # Jones's Wagner function
+    >>> phi.initial_value, phi.n_terms
+    (0.5, 2)
+    >>> phi([0.0, 10.0]).round(4)
+    array([0.5   , 0.8786])
     """
 
     final_value: float
@@ -143,12 +164,37 @@ class ExponentialModel:
         return as_float_array(s, "s", allow_empty=True, nonnegative=True)
 
     def __call__(self, s):
-        """``phi(s) = c0 - sum a_i exp(-b_i s)`` for ``s >= 0``.
+        """Return ``phi(s) = c0 - sum a_i exp(-b_i s)`` for ``s >= 0``.
+
+        Also available as :meth:`evaluate`.
 
         Parameters
         ----------
         s : array_like
             Times >= 0 (half-chords travelled for the package's models).
+
+        Returns
+        -------
+        ndarray
+            Same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            For `s` that are not real numbers.
+        ValueError
+            For `s` that are not finite or not >= 0.
+
+        See Also
+        --------
+        derivative, integral : of the same model.
+        unsteady_ss.wagner : the exact Wagner function it approximates.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.JONES_WAGNER([0.0, 1.0, 10.0]).round(4)
+        array([0.5   , 0.5942, 0.8786])
         """
         return self._values(self._s(s))
 
@@ -160,32 +206,78 @@ class ExponentialModel:
         return self.final_value - decay @ self.amplitudes
 
     def derivative(self, s):
-        """``phi'(s) = sum a_i b_i exp(-b_i s)``.
+        """Return the derivative ``phi'(s) = sum a_i b_i exp(-b_i s)``.
 
         Parameters
         ----------
         s : array_like
-            Times >= 0.
+            Times >= 0 (half-chords travelled).
+
+        Returns
+        -------
+        ndarray
+            Per unit of `s`; same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            For `s` that are not real numbers.
+        ValueError
+            For `s` that are not finite or not >= 0.
+
+        See Also
+        --------
+        __call__ : the model's values.
+        integral : its integral from 0.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.JONES_WAGNER.derivative([0.0, 1.0]).round(4)
+        array([0.108 , 0.0816])
         """
         s = self._s(s)
         return np.exp(-np.multiply.outer(s, self.rates)) @ (self.amplitudes * self.rates)
 
     def integral(self, s):
-        """``int_0^s phi = c0 s - sum (a_i / b_i)(1 - exp(-b_i s))``.
+        """Return the integral ``int_0^s phi = c0 s - sum (a_i / b_i)(1 - exp(-b_i s))``.
 
         :func:`unsteady_ss.duhamel` uses it for exact product integration.
 
         Parameters
         ----------
         s : array_like
-            Times >= 0.
+            Times >= 0 (half-chords travelled).
+
+        Returns
+        -------
+        ndarray
+            In the units of `s` times those of ``phi``; same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            For `s` that are not real numbers.
+        ValueError
+            For `s` that are not finite or not >= 0.
+
+        See Also
+        --------
+        __call__, derivative : of the same model.
+        unsteady_ss.duhamel : the Duhamel integral that uses it.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.JONES_WAGNER.integral([0.0, 10.0]).round(4)
+        array([0.    , 7.6133])
         """
         s = self._s(s)
         growth = -np.expm1(-np.multiply.outer(s, self.rates))
         return self.final_value * s - growth @ (self.amplitudes / self.rates)
 
     def laplace(self, p):
-        """Laplace transform ``phi_bar(p) = c0/p - sum a_i/(p + b_i)``.
+        """Return the Laplace transform ``phi_bar(p) = c0/p - sum a_i/(p + b_i)``.
 
         Parameters
         ----------
@@ -193,6 +285,28 @@ class ExponentialModel:
             Laplace variable of half-chord time (``p = i omega`` with
             ``omega`` the reduced frequency). ``p = 0`` gives inf (or
             ``-sum a_i / b_i``, the integral of ``phi``, when ``c0 = 0``).
+
+        Returns
+        -------
+        ndarray of complex
+            Same shape as `p`.
+
+        Raises
+        ------
+        TypeError
+            For `p` that are not numbers.
+        ValueError
+            For `p` that are not finite.
+
+        See Also
+        --------
+        transfer_function : ``p phi_bar(p)``, the Duhamel operator's.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.JONES_WAGNER.laplace([1.0, 1j]).round(4)
+        array([ 0.5845+0.j   , -0.0997-0.528j])
         """
         p = as_complex_array(p, "p")
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -206,7 +320,7 @@ class ExponentialModel:
         return np.where(p == 0, at_zero, out)
 
     def transfer_function(self, p):
-        """``C(p)/alpha(p) = c0 - sum a_i p / (p + b_i)`` of the Duhamel operator (Eq. 8).
+        """Return ``C(p)/alpha(p) = c0 - sum a_i p / (p + b_i)``, the Duhamel operator's (Eq. 8).
 
         Parameters
         ----------
@@ -218,6 +332,29 @@ class ExponentialModel:
         -------
         ndarray of complex
             Same shape as `p`.
+
+        Raises
+        ------
+        TypeError
+            For `p` that are not numbers.
+        ValueError
+            For `p` that are not finite.
+
+        See Also
+        --------
+        laplace : the transform of ``phi`` itself.
+        to_statespace : a realisation of this transfer function.
+        unsteady_ss.theodorsen : Theodorsen's function, which Jones's Wagner
+            approximation's transfer function approximates.
+
+        Examples
+        --------
+        At reduced frequency 0.5, against Theodorsen's ``C(k)``:
+
+        >>> import numpy as np, unsteady_ss as us
+        >>> print(np.round(us.JONES_WAGNER.transfer_function(0.5j), 3),
+        ...       np.round(us.theodorsen(0.5), 3))
+        (0.59-0.163j) (0.598-0.151j)
         """
         p = as_complex_array(p, "p")
         return self.final_value - np.sum(
@@ -225,12 +362,35 @@ class ExponentialModel:
         )
 
     def scaled(self, gain):
-        """The model times `gain` (e.g. ``(C_La)_inf`` times a normalised model).
+        """Return the model times `gain` (e.g. ``(C_La)_inf`` times a normalised model).
 
         Parameters
         ----------
         gain : float
-            Finite factor.
+            Finite factor (the units of the scaled model per the model's).
+
+        Returns
+        -------
+        ExponentialModel
+            ``gain c0 - sum (gain a_i) exp(-b_i s)``: the same rates.
+
+        Raises
+        ------
+        TypeError
+            For a `gain` that is not a real number.
+        ValueError
+            For a `gain` that is not finite, or that overflows the values.
+
+        See Also
+        --------
+        RationalModel.scaled : the same for a rational model.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> lift = us.JONES_WAGNER.scaled(2 * np.pi)  # a thin aerofoil's lift slope
+        >>> round(lift.final_value, 4), lift.amplitudes.round(4)
+        (6.2832, array([1.0367, 2.1049]))
         """
         gain = as_finite_scalar(gain, "gain")
         with np.errstate(over="ignore"):  # an overflow is refused just below
@@ -288,7 +448,7 @@ class ExponentialModel:
 
 @dataclass(frozen=True)
 class ExponentialFit:
-    """Result of :func:`fit_exponentials`.
+    """Fitted exponential model with its fit report (the result of :func:`fit_exponentials`).
 
     Attributes
     ----------
@@ -306,6 +466,23 @@ class ExponentialFit:
         The optimiser's message, or what went wrong.
     nfev : int
         Residual evaluations over all starting points.
+
+    See Also
+    --------
+    fit_exponentials : makes it.
+    ExponentialModel : the model fitted.
+
+    Examples
+    --------
+    Samples of Jones's approximation of Wagner's function are fitted back
+    to its rates, 0.0455 and 0.3:
+
+    >>> import numpy as np, unsteady_ss as us
+    >>> s = np.linspace(0.0, 30.0, 301)  # half-chords travelled
+    >>> fit = us.fit_exponentials(s, us.JONES_WAGNER(s), n_terms=2, final_value=1.0,
+    ...                           n_starts=2)
+    >>> fit.success, fit.model.rates.round(6), bool(fit.max_error < 1e-12)
+    (True, array([0.0455, 0.3   ]), True)
     """
 
     model: ExponentialModel
@@ -348,7 +525,7 @@ def _linear_solve(basis, values, weights, n_terms, final_value, initial_value):
 @single_blas_thread
 def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None,
                      weights=None, rate_bounds=None, n_starts=8):
-    """Least-squares fit of ``c0 - sum a_i exp(-b_i s)`` to samples.
+    """Fit ``c0 - sum a_i exp(-b_i s)`` to samples by least squares.
 
     Variable projection: for given rates the amplitudes (and ``c0``) follow
     from a linear least-squares problem, so the nonlinear search
@@ -388,8 +565,19 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
 
     Raises
     ------
+    TypeError
+        For arrays that are not real numbers, an `n_terms` or `n_starts`
+        that is not an int, or `rate_bounds` that are not a pair.
     ValueError
-        For bad input, or too few samples for the free parameters.
+        For bad input (non-finite values, negative `s` or weights, arrays
+        of different shapes, an `n_terms` or `n_starts` out of range), or
+        too few samples for the free parameters.
+
+    See Also
+    --------
+    ExponentialFit : the result.
+    ExponentialModel : the model fitted.
+    vector_fit : the fit of a rational model to frequency samples.
 
     Examples
     --------
@@ -565,7 +753,7 @@ def _judge_amplitudes(z, values):
 
 def exponential_statespace(model, *, input_name="alpha", output_name="y", state_prefix=None,
                            time_base=None, name=None):
-    """``control.StateSpace`` of an exponential model's Duhamel operator (Eq. 8).
+    """Realise an exponential model's Duhamel operator (Eq. 8) as a ``control.StateSpace``.
 
     Parameters
     ----------

@@ -53,6 +53,19 @@ class StateSpaceDescription:
         Signal names.
     attributes : Mapping[str, object]
         Further instance attributes (e.g. ``time_base``).
+
+    See Also
+    --------
+    StateSpaceDescription.of : the description of a model.
+    StateSpaceDescription.to_statespace : the model described.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> sys = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
+    >>> description = us.StateSpaceDescription.of(sys)
+    >>> description.states, description.inputs, str(description.attributes["time_base"])
+    (('CL_lag1', 'CL_lag2'), ('alpha',), 'half_chords')
     """
 
     A: np.ndarray
@@ -68,16 +81,26 @@ class StateSpaceDescription:
 
     @classmethod
     def of(cls, sys):
-        """The description of `sys`.
+        """Return the description of `sys`.
 
         Parameters
         ----------
         sys : control.StateSpace
-            The model.
+            The model (continuous or discrete).
 
         Returns
         -------
         StateSpaceDescription
+            Copies of its matrices, its names and its added attributes.
+
+        Raises
+        ------
+        TypeError
+            If `sys` is not a ``control.StateSpace``.
+
+        See Also
+        --------
+        to_statespace : the inverse.
 
         Examples
         --------
@@ -94,11 +117,24 @@ class StateSpaceDescription:
                    tuple(sys.state_labels), ReadOnlyDict(extra))
 
     def to_statespace(self):
-        """The ``control.StateSpace`` described.
+        """Return the ``control.StateSpace`` described.
 
         Returns
         -------
         control.StateSpace
+            A new model with the matrices, names and attributes described.
+
+        See Also
+        --------
+        of : the inverse.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> sys = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
+        >>> back = us.StateSpaceDescription.of(sys).to_statespace()
+        >>> back.state_labels, str(back.time_base), bool((back.A == sys.A).all())
+        (['CL_lag1', 'CL_lag2'], 'half_chords', True)
         """
         sys = control.ss(self.A, self.B, self.C, self.D, self.dt, inputs=list(self.inputs),
                          outputs=list(self.outputs), states=list(self.states), name=self.name)

@@ -66,6 +66,31 @@ class RationalModel:
     complex_poles, complex_residues : array_like of complex, shape (n_c,)
         One pole of each conjugate pair (``Im > 0``, ``Re < 0``) and its
         residue; the conjugates are implied.
+
+    Poles are per unit of the model's time (per wing half-chord travelled
+    for the Ei-term models, Eq. 17).
+
+    Raises
+    ------
+    TypeError
+        For values that are not numbers (real ones where real).
+    ValueError
+        For values that are not finite, poles and residues of different
+        lengths, an unstable pole, or a complex pole with ``Im <= 0``.
+
+    See Also
+    --------
+    vector_fit : fits such a model to frequency samples.
+    ExponentialModel : the exponential indicial models.
+
+    Examples
+    --------
+    ``R(p) = 0.5 + 1/(p + 2) + c/(p - lambda) + conj(c)/(p - conj(lambda))``:
+
+    >>> import unsteady_ss as us
+    >>> model = us.RationalModel(0.5, [-2.0], [1.0], [-0.5 + 2j], [0.25 - 0.1j])
+    >>> model.order, model([0.0, 1j]).round(4)
+    (3, array([1.1529+0.j    , 1.1259-0.1157j]))
     """
 
     constant: float
@@ -102,31 +127,93 @@ class RationalModel:
         return int(self.real_poles.size + 2 * self.complex_poles.size)
 
     def poles(self):
-        """All poles, conjugates included."""
+        """Return all poles, conjugates included.
+
+        Returns
+        -------
+        ndarray of complex, shape (order,)
+            The real poles, then the given complex ones, then their
+            conjugates (per unit of the model's time).
+
+        See Also
+        --------
+        to_statespace : whose eigenvalues they are.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.RationalModel(0.0, [-2.0], [1.0], [-0.5 + 2j], [0.25 - 0.1j]).poles()
+        array([-2. +0.j, -0.5+2.j, -0.5-2.j])
+        """
         return np.concatenate([self.real_poles.astype(complex), self.complex_poles,
                                self.complex_poles.conj()])
 
     def __call__(self, p):
-        """Evaluate ``R(p)`` at complex `p` (any shape; finite).
+        """Return ``R(p)`` at complex `p` (any shape; finite).
 
         Parameters
         ----------
         p : array_like of complex
             Laplace variable (per wing half-chord for the Ei-term models).
+
+        Returns
+        -------
+        ndarray of complex
+            Same shape as `p`.
+
+        Raises
+        ------
+        TypeError
+            For `p` that are not numbers.
+        ValueError
+            For `p` that are not finite.
+
+        See Also
+        --------
+        step_response : the response in time.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.RationalModel(0.5, [-2.0], [1.0], [], [])([0.0, 2.0]).round(4)
+        array([1.  +0.j, 0.75+0.j])
         """
         p = as_complex_array(p, "p")
         return self.constant + _basis(p.ravel(), self.real_poles, self.complex_poles).dot(
             _coefficients(self.real_residues, self.complex_residues)).reshape(p.shape)
 
     def step_response(self, s):
-        """Response to a unit step, ``L^-1[R(p)/p](s)``, for ``s >= 0``.
+        """Return the response to a unit step, ``L^-1[R(p)/p](s)``, for ``s >= 0``.
 
         ``d + sum (r/q)(e^{q s} - 1) + sum 2 Re[(c/lambda)(e^{lambda s} - 1)]``.
 
         Parameters
         ----------
         s : array_like
-            Times >= 0.
+            Times >= 0 (in the model's time: half-chords travelled for the
+            Ei-term models).
+
+        Returns
+        -------
+        ndarray
+            Same shape as `s`; ``R(inf) = d`` at ``s = 0``, tending to ``R(0)``.
+
+        Raises
+        ------
+        TypeError
+            For `s` that are not real numbers.
+        ValueError
+            For `s` that are not finite or not >= 0.
+
+        See Also
+        --------
+        __call__ : the transfer function itself.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.RationalModel(0.5, [-2.0], [1.0], [], []).step_response([0.0, 50.0]).round(4)
+        array([0.5, 1. ])
         """
         s = as_float_array(s, "s", allow_empty=True, nonnegative=True)  # causal: no s < 0
         out = np.full(s.shape, self.constant)
@@ -137,12 +224,34 @@ class RationalModel:
         return out
 
     def scaled(self, gain):
-        """``gain * R``.
+        """Return the model times `gain`, ``gain * R``.
 
         Parameters
         ----------
         gain : float
-            Finite factor.
+            Finite factor (the units of the scaled model per the model's).
+
+        Returns
+        -------
+        RationalModel
+            The same poles; the constant and residues times `gain`.
+
+        Raises
+        ------
+        TypeError
+            For a `gain` that is not a real number.
+        ValueError
+            For a `gain` that is not finite, or that overflows the values.
+
+        See Also
+        --------
+        ExponentialModel.scaled : the same for an exponential model.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.RationalModel(0.5, [-2.0], [1.0], [], []).scaled(2.0).real_residues
+        array([2.])
         """
         gain = as_finite_scalar(gain, "gain")
         return RationalModel(gain * self.constant, self.real_poles, gain * self.real_residues,
@@ -312,6 +421,39 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
     RationalModel
         Poles are stable by construction (unstable ones are reflected
         into the left half-plane at every step).
+
+    Raises
+    ------
+    TypeError
+        For arrays that are not numbers, or an `order` or `iterations` that
+        is not an int.
+    ValueError
+        For values that are not finite, arrays of different shapes, negative
+        frequencies or no frequency > 0, a value at ``omega = 0`` that is
+        not real, weights that are not > 0, or too few samples for `order`.
+
+    See Also
+    --------
+    RationalModel : the model fitted.
+    fit_exponentials : the fit of an exponential model to samples in time.
+
+    Notes
+    -----
+    Vector fitting (Gustavsen & Semlyen, IEEE Trans. Power Delivery 14(3),
+    1999; see the module's references): each step solves a linear least
+    squares problem for the residues of a weighting function on the current
+    poles, whose zeros become the next poles.
+
+    Examples
+    --------
+    Samples of a known third-order model are fitted back to its poles:
+
+    >>> import numpy as np, unsteady_ss as us
+    >>> true = us.RationalModel(0.5, [-2.0], [1.0], [-0.5 + 2j], [0.25 - 0.1j])
+    >>> omega = np.linspace(0.0, 5.0, 200)
+    >>> fit = us.vector_fit(omega, true(1j * omega), order=3)
+    >>> fit.poles().round(6)
+    array([-2. +0.j, -0.5+2.j, -0.5-2.j])
     """
     omega = as_float_array(omega, "omega", nonnegative=True).ravel()
     values = as_complex_array(values, "values").ravel()

@@ -80,7 +80,7 @@ def _inputs_and_start(u, x0, n, m):
 
 
 def foh_matrices(a, b, dt):
-    """Exact discretisation for inputs linear between samples (first-order hold).
+    """Return the exact discretisation for inputs linear between samples (first-order hold).
 
     ``exp([[A, B, 0], [0, 0, I/dt], [0, 0, 0]] dt) = [[Phi, G1, G2], ...]``;
     ``x_{k+1} = Phi x_k + (G1 - G2) u_k + G2 u_{k+1}``.
@@ -88,16 +88,47 @@ def foh_matrices(a, b, dt):
     Parameters
     ----------
     a : array_like, shape (n, n)
-        State matrix, finite, in the time unit of `dt`.
+        State matrix, finite, in the time unit of `dt` (per second for the
+        aircraft models).
     b : array_like, shape (n, m)
         Input matrix, finite.
     dt : float
-        Sample interval, > 0.
+        Sample interval, > 0 (seconds for the aircraft models).
 
     Returns
     -------
-    tuple of ndarray
-        ``Phi (n, n)``, ``G1 (n, m)``, ``G2 (n, m)``.
+    Phi : ndarray, shape (n, n)
+        ``exp(A dt)``.
+    G1 : ndarray, shape (n, m)
+        ``int_0^dt exp(A (dt - tau)) B dtau``.
+    G2 : ndarray, shape (n, m)
+        ``int_0^dt exp(A (dt - tau)) B tau / dt dtau``.
+
+    Raises
+    ------
+    TypeError
+        For matrices that are not real numbers, or a `dt` that is not a
+        real number.
+    ValueError
+        For matrices that are not finite or not of shapes ``(n, n)`` and
+        ``(n, m)``, or a `dt` that is not finite or not > 0.
+    FloatingPointError
+        If ``exp(A dt)`` overflows.
+
+    See Also
+    --------
+    simulate : runs the recursion these matrices define.
+    scipy.signal.cont2discrete : the same hold (``method="foh"``) in another
+        state coordinate.
+
+    Examples
+    --------
+    A first-order lag ``x' = -x + u``, against the closed forms ``e^-dt``,
+    ``1 - e^-dt`` and ``(dt - 1 + e^-dt) / dt``:
+
+    >>> from unsteady_ss.lti import foh_matrices
+    >>> [m.round(6) for m in foh_matrices([[-1.0]], [[1.0]], dt=0.1)]
+    [array([[0.904837]]), array([[0.095163]]), array([[0.048374]])]
     """
     a = as_float_array(a, "a", ndim=2)
     b = as_float_array(b, "b", allow_empty=True, ndim=2)
@@ -265,7 +296,7 @@ def _block_diagonal_basis(a):
 
 @single_blas_thread
 def simulate(a, b, c, d, u, dt, x0=None):
-    """Outputs of a continuous LTI system for sampled inputs (linear in between).
+    """Return the outputs of a continuous LTI system for sampled inputs (linear in between).
 
     The exact first-order-hold recursion ``x_{k+1} = Phi x_k + drive_k``
     (:func:`foh_matrices`) is run in a block-diagonal basis of ``A``
@@ -299,6 +330,7 @@ def simulate(a, b, c, d, u, dt, x0=None):
     Returns
     -------
     ndarray, shape (N, p)
+        The outputs at the samples.
 
     Raises
     ------
@@ -307,6 +339,21 @@ def simulate(a, b, c, d, u, dt, x0=None):
         is not a positive real number, or `u` / `x0` of the wrong shape.
     FloatingPointError
         If the response overflows (an unstable model over a long record).
+
+    See Also
+    --------
+    simulate_with_sensitivities : the outputs and their parameter sensitivities.
+    foh_matrices : the discretisation.
+    control.forced_response : python-control's simulation of a model.
+
+    Examples
+    --------
+    The step response of ``x' = -x + u``, ``y = x``, against ``1 - e^-t``:
+
+    >>> import numpy as np, unsteady_ss as us
+    >>> y = us.simulate([[-1.0]], [[1.0]], [[1.0]], [[0.0]], np.ones(11), dt=0.1)
+    >>> y[[0, 10], 0].round(6), round(1 - float(np.exp(-1.0)), 6)
+    (array([0.      , 0.632121]), 0.632121)
     """
     a, b, c, d = system_matrices(a, b, c, d)
     dt = as_positive_scalar(dt, "dt")
@@ -542,7 +589,7 @@ class _Cluster:
 
 @single_blas_thread
 def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
-    """Model and sensitivity equations, exactly as one augmented FOH system.
+    """Simulate a model and its sensitivity equations, exactly, as one augmented FOH system.
 
     The augmented system ``[x; x_theta_1; ...]`` has the model's own matrix
     on every diagonal block, so its discretisation is block lower triangular
@@ -573,6 +620,7 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     Returns
     -------
     outs : ndarray (N, q)
+        The outputs at the samples.
     sens : list of ndarray (N, q)
         Per model parameter, then per initial state, ``dy/dtheta``.
 
@@ -583,6 +631,24 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
         `n_x0` (naming the argument; values are not checked again).
     FloatingPointError
         If the response overflows.
+
+    See Also
+    --------
+    simulate : the outputs alone.
+    unsteady_ss.output_error : the estimator whose Gauss-Newton steps use them.
+
+    Examples
+    --------
+    ``x' = a x + u``, ``y = x``, at ``a = -1`` after a unit step: ``dy/da``
+    at ``t = 1`` is ``1 - 2/e`` (differentiate ``(e^(a t) - 1) / a``):
+
+    >>> import numpy as np
+    >>> from unsteady_ss.lti import simulate_with_sensitivities
+    >>> one, zero = np.ones((1, 1)), np.zeros((1, 1))
+    >>> y, sens = simulate_with_sensitivities(-one, one, one, zero, [(one, zero, zero, zero)],
+    ...                                       np.ones((11, 1)), 0.1, None, 0)
+    >>> y[-1].round(6), sens[0][-1].round(6), round(1 - 2 / np.e, 6)
+    (array([0.632121]), array([0.264241]), 0.264241)
     """
     dt = _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0)
     n, n_samples = a.shape[0], u.shape[0]
