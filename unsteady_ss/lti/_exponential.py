@@ -23,6 +23,15 @@ so each lag state has the units of its input and tends to it in steady
 flight (unit DC gain), and the step response is exactly
 ``c0 - sum a_i exp(-b_i s)``. In half-chord time the prime is ``d/ds``; in
 seconds the state and input matrices are multiplied by ``2U/c`` (Eq. 11).
+
+Fitting
+-------
+:func:`fit_exponentials` uses variable projection: for given rates the
+amplitudes (and ``c0``) follow from a linear least-squares problem, so the
+nonlinear search (``scipy.optimize.least_squares``, trust-region
+reflective) runs over the log-rates only, which keeps every rate positive.
+It starts from `n_starts` geometric spreads of rates across the data's time
+scales and keeps the best.
 """
 
 from __future__ import annotations
@@ -527,12 +536,8 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
                      weights=None, rate_bounds=None, n_starts=8):
     """Fit ``c0 - sum a_i exp(-b_i s)`` to samples by least squares.
 
-    Variable projection: for given rates the amplitudes (and ``c0``) follow
-    from a linear least-squares problem, so the nonlinear search
-    (``scipy.optimize.least_squares``, trust-region reflective) runs over
-    the log-rates only, which keeps every rate positive. It starts from
-    `n_starts` geometric spreads of rates across the data's time scales and
-    keeps the best, so no starting values are needed.
+    By variable projection from `n_starts` spreads of rates (see the module
+    docstring): no starting values are needed.
 
     Parameters
     ----------
@@ -565,13 +570,10 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
 
     Raises
     ------
-    TypeError
-        For arrays that are not real numbers, an `n_terms` or `n_starts`
-        that is not an int, or `rate_bounds` that are not a pair.
-    ValueError
-        For bad input (non-finite values, negative `s` or weights, arrays
-        of different shapes, an `n_terms` or `n_starts` out of range), or
-        too few samples for the free parameters.
+    TypeError, ValueError
+        For bad input, naming the argument (`n_terms` and `n_starts` are
+        ints in range, `rate_bounds` a pair); ValueError for too few
+        samples for the free parameters.
 
     See Also
     --------
@@ -589,22 +591,19 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
     s, data, weights = _fit_samples(s, values, weights)
     n_terms = as_int(n_terms, "n_terms", minimum=1, maximum=MAX_TERMS)
     n_starts = as_int(n_starts, "n_starts", minimum=1, maximum=MAX_STARTS)
-    # Data scaled by a power of two near their magnitude (exact; 1 for indicial
-    # functions): neither the fit nor its stopping tests depend on their units.
-    scale = _power_of_two_scale(data)
+    scale = _power_of_two_scale(data)  # the fit and its stopping tests are free of units
     values = data / scale
     final_value = _fixed_value(final_value, "final_value", scale)
     initial_value = _fixed_value(initial_value, "initial_value", scale)
     n_free = 2 * n_terms + 1 - (final_value is not None) - (initial_value is not None)
-    if np.count_nonzero(weights) <= n_free:
-        raise ValueError(
-            f"s must hold more weighted samples than the {n_free} free parameters; "
-            f"got {np.count_nonzero(weights)}"
-        )
-    span = float(np.ptp(s[weights > 0]))
+    active = weights > 0
+    if np.count_nonzero(active) <= n_free:
+        raise ValueError(f"s must hold more weighted samples than the {n_free} free "
+                         f"parameters; got {np.count_nonzero(active)}")
+    span = float(np.ptp(s[active]))
     if span <= 0:
         raise ValueError("s must span a nonzero range")
-    spacing = float(np.min(np.diff(np.unique(s[weights > 0]))))
+    spacing = float(np.min(np.diff(np.unique(s[active]))))
     low, high = _rate_bounds(rate_bounds, span, spacing)
 
     def amplitudes_for(log_rates):
@@ -620,11 +619,10 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
     z, _ = amplitudes_for(log_rates)
     success, message = _judge_rates(log_rates, span, spacing)
     if success:
-        success, message = _judge_amplitudes(z, values[weights > 0])
+        success, message = _judge_amplitudes(z, values[active])
     success = success and bool(best.success) and bool(np.all(np.isfinite(z)))
     model = ExponentialModel(scale * z[0], scale * z[1:], np.exp(log_rates))
     res = model._values(s) - data
-    active = weights > 0
     return ExponentialFit(
         model=model,
         rms_error=float(scale * np.sqrt(np.mean((res[active] / scale) ** 2))),
@@ -637,7 +635,11 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
 
 
 def _power_of_two_scale(values):
-    """``2^round(log2(max |values|))`` (1 for all-zero data)."""
+    """``2^round(log2(max |values|))`` (1 for all-zero data).
+
+    The data of a fit are scaled by it (exactly; 1 for indicial functions),
+    so that neither the fit nor its stopping tests depend on their units.
+    """
     size = float(np.max(np.abs(values)))
     return 1.0 if size == 0.0 else float(2.0 ** round(np.log2(size)))
 

@@ -394,6 +394,40 @@ def _solve_residues(p, values, weights, real_poles, complex_poles, dc_value):
     return x
 
 
+def _relocated_poles(p, values, weights, order, iterations, scale):
+    """The poles of :func:`vector_fit`, relocated from spread starting poles.
+
+    Starting poles: lightly damped pairs spread over the band up to
+    `scale`, one real pole if `order` is odd. Each step fits ``sigma(p)
+    values`` and ``sigma(p)`` on the current poles (linear least squares)
+    and moves the poles to the zeros of ``sigma``; it stops once they change
+    by less than 1e-10 relative, after `iterations`, or when a pair would
+    split into two real poles. Returns ``(real poles, upper members of the
+    pairs)``.
+    """
+    n_pairs = order // 2
+    upper = scale * (np.arange(1, n_pairs + 1) / max(n_pairs, 1)) * (1j - 0.01)
+    real = np.array([-0.5 * scale]) if order % 2 else np.zeros(0)
+    for _ in range(iterations):
+        basis = _basis(p, real, upper)
+        w = weights[:, None]
+        system = np.column_stack([basis, np.ones(p.size), -values[:, None] * basis]) * w
+        lhs = np.vstack([system.real, system.imag])
+        rhs = np.concatenate([(weights * values).real, (weights * values).imag])
+        x = np.linalg.lstsq(lhs, rhs, rcond=None)[0]
+        sigma_coef = x[basis.shape[1] + 1:]
+        zeros = _sigma_zeros(real, upper, sigma_coef)
+        new_real, new_upper = _split_poles(zeros, scale)
+        if new_real.size + 2 * new_upper.size != order:  # a pair split into two reals, say
+            break
+        converged = (new_real.size == real.size and np.allclose(new_real, real, rtol=1e-10)
+                     and np.allclose(new_upper, upper, rtol=1e-10))
+        real, upper = new_real, new_upper
+        if converged:
+            break
+    return real, upper
+
+
 @single_blas_thread
 def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=30):
     """Fit a real, stable :class:`RationalModel` to ``values`` at ``p = i omega``.
@@ -478,27 +512,7 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
     if scale <= 0:
         raise ValueError("omega must contain a frequency > 0")
     p = 1j * omega
-    # Starting poles: lightly damped pairs spread over the band, one real pole if odd.
-    n_pairs = order // 2
-    upper = scale * (np.arange(1, n_pairs + 1) / max(n_pairs, 1)) * (1j - 0.01)
-    real = np.array([-0.5 * scale]) if order % 2 else np.zeros(0)
-    for _ in range(iterations):
-        basis = _basis(p, real, upper)
-        w = weights[:, None]
-        system = np.column_stack([basis, np.ones(p.size), -values[:, None] * basis]) * w
-        lhs = np.vstack([system.real, system.imag])
-        rhs = np.concatenate([(weights * values).real, (weights * values).imag])
-        x = np.linalg.lstsq(lhs, rhs, rcond=None)[0]
-        sigma_coef = x[basis.shape[1] + 1:]
-        zeros = _sigma_zeros(real, upper, sigma_coef)
-        new_real, new_upper = _split_poles(zeros, scale)
-        if new_real.size + 2 * new_upper.size != order:  # a pair split into two reals, say
-            break
-        converged = (new_real.size == real.size and np.allclose(new_real, real, rtol=1e-10)
-                     and np.allclose(new_upper, upper, rtol=1e-10))
-        real, upper = new_real, new_upper
-        if converged:
-            break
+    real, upper = _relocated_poles(p, values, weights, order, iterations, scale)
     x = _solve_residues(p, values, weights, real, upper, None if dc_value is None else dc_value)
     nr = real.size
     coef = x[1:]
