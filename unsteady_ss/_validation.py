@@ -41,6 +41,27 @@ def _describe(value):
     return f"an array of shape {arr.shape}"
 
 
+def _numbers(value, name, what, number, kinds):
+    """`value` as an array of numbers of the dtype kinds `kinds`, or a TypeError naming `name`.
+
+    `what` names them in the messages (``"real numbers"``); an object array
+    must hold instances of `number` (``numbers.Real``), bools refused.
+    """
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be {what}; got a string")
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError) as exc:  # ragged lists and the like
+        raise TypeError(f"{name} must be an array of {what}; got {type(value).__name__}") from exc
+    if arr.dtype.kind == "O":
+        bad = [v for v in arr.ravel() if isinstance(v, bool) or not isinstance(v, number)]
+        if bad:
+            raise TypeError(f"{name} must be {what}; got {type(bad[0]).__name__}")
+    elif arr.dtype.kind not in kinds:
+        raise TypeError(f"{name} must be {what}; got dtype {arr.dtype}")
+    return arr
+
+
 def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=None):
     """Return `value` as a finite float array, or raise naming `name`.
 
@@ -57,21 +78,9 @@ def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=No
     ndim : int, optional
         Required number of dimensions (scalars count as 0).
     """
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be real numbers; got a string")
-    try:
-        arr = np.asarray(value)
-    except (TypeError, ValueError) as exc:  # ragged lists and the like
-        raise TypeError(f"{name} must be an array of real numbers; got {type(value).__name__}") from exc
+    arr = _numbers(value, name, "real numbers", numbers.Real, "iuf")
     if isinstance(value, np.ma.MaskedArray) and np.ma.is_masked(value):
         raise ValueError(f"{name} must not have masked values; fill or drop them first")
-    if arr.dtype.kind == "O":
-        bad = [v for v in arr.ravel() if isinstance(v, bool) or not isinstance(v, numbers.Real)]
-        if bad:
-            raise TypeError(f"{name} must be real numbers; got {type(bad[0]).__name__}")
-        arr = arr.astype(float)
-    elif arr.dtype.kind not in "iuf":
-        raise TypeError(f"{name} must be real numbers; got dtype {arr.dtype}")
     arr = arr.astype(float, copy=False)
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must have {ndim} dimension(s); got shape {arr.shape}")
@@ -138,19 +147,7 @@ def as_sorted_times(value, name, *, min_length=2):
 
 def as_complex_array(value, name):
     """Return `value` as a finite complex array, or raise naming `name`."""
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} must be complex numbers; got a string")
-    try:
-        arr = np.asarray(value)
-    except (TypeError, ValueError) as exc:  # ragged lists and the like
-        raise TypeError(f"{name} must be complex numbers; got {type(value).__name__}") from exc
-    if arr.dtype.kind == "O":
-        bad = [v for v in arr.ravel() if isinstance(v, bool) or not isinstance(v, numbers.Number)]
-        if bad:
-            raise TypeError(f"{name} must be complex numbers; got {type(bad[0]).__name__}")
-    elif arr.dtype.kind not in "iufc":
-        raise TypeError(f"{name} must be complex numbers; got dtype {arr.dtype}")
-    arr = arr.astype(complex)
+    arr = _numbers(value, name, "complex numbers", numbers.Number, "iufc").astype(complex)
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite")
     return arr
