@@ -440,7 +440,7 @@ def test_namespace_check_flags_a_private_module_of_another_layer(tmp_path):
 
 def _readme_tree():
     """The module paths that the README's architecture tree names."""
-    text = (ROOT.parent / "README.md").read_text(encoding="utf-8")
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
     block = text.split("## Architecture", 1)[1].split("```", 2)[1]
     found, folder = set(), None
     for line in block.splitlines():

@@ -360,16 +360,18 @@ def _split(frame, given):
         notes["tail_lift_slope"] = (f"split from totals (T1): Helmbold's slope of the tail's "
                                     f"aspect ratio {frame.tail_aspect_ratio:.4g}")
     cl_alpha = given["cl_alpha"]
-    eps = given.get("downwash_gradient")
+    eps, eps_from = given.get("downwash_gradient"), "downwash_gradient"
     if eps is None and "cm_alpha_dot" in given:  # (T2), the downwash-lag rule
         eps = -given["cm_alpha_dot"] / (2.0 * volume * a_t * frame.tail_arm / frame.wing_chord)
         notes["downwash_gradient"] = (f"split from totals (T2): C_m_alphadot = "
                                       f"{given['cm_alpha_dot']:.6g} = -2 V_H a_t (l_t/c) "
                                       "d eps/d alpha")
+        eps_from = "cm_alpha_dot (or give downwash_gradient)"
     if eps is None:  # (T2)-(T3) together: eps = 2 a_w/(pi A)
         k = 2.0 / (math.pi * frame.wing_aspect_ratio)
         a_w = (cl_alpha - tau * a_t) / (1.0 - tau * a_t * k)
         eps = k * a_w
+        eps_from = "cl_alpha and tail_lift_slope (or give downwash_gradient)"
         notes["downwash_gradient"] = ("split from totals (T2): lifting line, d eps/d alpha = "
                                       "2 a_w/(pi A)")
     share = tau * a_t * (1.0 - eps)
@@ -404,5 +406,5 @@ def _split(frame, given):
                          "may be wrong")
     if not 0.0 <= eps < 1.0:
         raise ValueError(f"the downwash gradient from the totals is {eps!r}, outside [0, 1): "
-                         "check cm_alpha_dot (or give downwash_gradient)")
+                         f"check {eps_from}")
     return values, notes
