@@ -922,6 +922,7 @@ NOT_CALLED = {
     "GustPenetrationFit", "PadeDelayFit",
     "OutputErrorResult", "MonteCarloResult", "MonteCarloRun", "ParameterSummary",
     "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
+    "ConstantsFitErrors", "ErrorSummary", "VonKarmanError",
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",

@@ -54,3 +54,20 @@ def test_as_statespace_passes_a_model_and_refuses_other_things():
         as_statespace(control.tf([1.0], [1.0, 1.0]), "model")
     with pytest.raises(TypeError, match="sys must be a control.StateSpace; got ndarray"):
         as_statespace(np.eye(2))
+
+
+def test_as_instance_passes_an_instance_and_refuses_naming_the_argument_and_the_class():
+    from collections.abc import Callable
+
+    from unsteady_ss._validation import as_instance
+
+    value = [1.0]
+    assert as_instance(value, "values", list) is value
+    assert as_instance(True, "flag", int) is True  # isinstance's rule: a bool is an int
+    assert as_instance(len, "function", Callable, "callable") is len
+    with pytest.raises(TypeError, match=r"^geometry must be dict; got str$"):
+        as_instance("navion", "geometry", dict)
+    with pytest.raises(TypeError, match=r"^gain must be int or float; got NoneType$"):
+        as_instance(None, "gain", (int, float))
+    with pytest.raises(TypeError, match=r"^regular must be callable; got float$"):
+        as_instance(1.0, "regular", Callable, "callable")

@@ -310,3 +310,52 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     h = np.diff(times)
     mean = float(h.mean())
     return mean if np.all(np.abs(h - mean) <= rtol * mean) else None
+
+
+def as_instance(value, name, cls, what=None):
+    """Return `value` if it is an instance of `cls`, or raise a TypeError naming `name`.
+
+    Parameters
+    ----------
+    value : object
+        The argument given.
+    name : str
+        Argument name used in the message.
+    cls : type or tuple of type
+        The accepted class or classes (as for ``isinstance``: an abstract
+        base class such as ``collections.abc.Callable`` too).
+    what : str, optional
+        What `value` must be, for the message (default: the class names,
+        joined by ``" or "``).
+
+    Returns
+    -------
+    object
+        `value` itself.
+
+    Raises
+    ------
+    TypeError
+        ``"{name} must be {what}; got {type of value}"``.
+
+    See Also
+    --------
+    as_statespace : The same for a python-control model, with its time domain.
+
+    Examples
+    --------
+    >>> as_instance(2.5, "gain", float)
+    2.5
+    >>> as_instance("2.5", "gain", (int, float))
+    Traceback (most recent call last):
+    ...
+    TypeError: gain must be int or float; got str
+    """
+    if not isinstance(value, cls):
+        if what is None:
+            what = " or ".join(c.__name__ for c in (cls if isinstance(cls, tuple) else (cls,)))
+        raise TypeError(f"{name} must be {what}; got {type(value).__name__}")
+    return value
+
+
+__all__ += ["as_instance"]

@@ -208,9 +208,10 @@ def test_none_and_masked_times_are_refused():
 def test_downwash_rejects_tail_ahead_of_the_wing():
     with pytest.raises(ValueError, match=r"tail_arm must be > 0 \(the tail lies behind the wing\); got -3.0"):
         tail_downwash_indicial(S, 6.0, -3.0)
-    with pytest.raises(ValueError, match=r"tail_arm must exceed 1 \+ x0"):
+    # one wording of the pole's condition for every face that needs the pole
+    with pytest.raises(ValueError, match=r"tail_arm must be > 1 \+ x0"):
         tail_downwash_kernel(6.0, 1.5)
-    with pytest.raises(ValueError, match=r"tail_arm must exceed 1 \+ x0"):
+    with pytest.raises(ValueError, match=r"tail_arm must be > 1 \+ x0"):
         tail_downwash_singularity(6.0, 0.9)
 
 

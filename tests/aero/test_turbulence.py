@@ -116,24 +116,24 @@ def test_von_karman_handbook_filter_coefficients_and_error():
     h2 = np.abs(np.asarray(sys(1j * x / TAU)).ravel()) ** 2
     db = np.max(np.abs(10 * np.log10(h2 / turbulence_psd(x / TAU, SIGMA, LENGTH, AIRSPEED,
                                                           "von_karman"))))
-    assert err["max_db"] == pytest.approx(db, abs=2e-3)
-    assert 0.3 < err["max_db"] < 0.6
+    assert err.max_db == pytest.approx(db, abs=2e-3)
+    assert 0.3 < err.max_db < 0.6
     # variance of the filter's output by quadrature of |H|^2 against the Lyapunov value
     var, _ = integrate.quad(lambda w: abs(complex(np.asarray(sys(1j * w)).ravel()[0])) ** 2,
                             0.0, np.inf, limit=400)
-    assert var / SIGMA**2 == pytest.approx(err["variance_ratio"], rel=1e-6)
+    assert var / SIGMA**2 == pytest.approx(err.variance_ratio, rel=1e-6)
 
 
 def test_von_karman_fits_improve_with_order():
-    errors = [von_karman_error(order=n, method="fit")["max_db"] for n in range(1, 7)]
+    errors = [von_karman_error(order=n, method="fit").max_db for n in range(1, 7)]
     assert all(b < a for a, b in zip(errors[2:], errors[3:]))
-    assert errors[2] < von_karman_error()["max_db"]  # the 3rd-order fit beats the handbook's
+    assert errors[2] < von_karman_error().max_db  # the 3rd-order fit beats the handbook's
     assert errors[5] < 1e-3
     sys = von_karman_filter(SIGMA, LENGTH, AIRSPEED, order=5, method="fit")
     assert sys.nstates == 5 and np.all(np.linalg.eigvals(np.asarray(sys.A)).real < 0)
     zeros = control.zeros(control.ss2tf(sys))
     assert np.all(zeros.real < 0)  # minimum phase
-    assert von_karman_error(order=6, method="fit")["variance_ratio"] == pytest.approx(1.0,
+    assert von_karman_error(order=6, method="fit").variance_ratio == pytest.approx(1.0,
                                                                                    abs=0.1)
 
 

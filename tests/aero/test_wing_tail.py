@@ -38,8 +38,8 @@ def test_fitted_g_h_are_close_to_papers(jones_fehlner_fit):
 
 def test_fitted_constants_fit_better_than_papers_in_least_squares_sense(jones_fehlner_fit):
     paper = constants_fit_errors(PAPER_CONSTANTS, JONES_FEHLNER_GEOMETRY)
-    assert jones_fehlner_fit.errors["tail_lift"]["rms"] < paper["tail_lift"]["rms"]
-    assert jones_fehlner_fit.errors["downwash"]["rms"] < paper["downwash"]["rms"]
+    assert jones_fehlner_fit.errors.tail_lift.rms < paper.tail_lift.rms
+    assert jones_fehlner_fit.errors.downwash.rms < paper.downwash.rms
     # Measured max errors: paper 0.0429 (Eq. 15) and 0.0309 (Eq. 16); ours
     # 0.0365 and 0.0256.
     assert paper["tail_lift"]["max"] == pytest.approx(0.0429, abs=5e-4)

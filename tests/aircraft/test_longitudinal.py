@@ -6,6 +6,8 @@ References: the alpha-q equations written out by hand from Eq. 19-20 and
 responses.
 """
 
+import dataclasses
+
 import control
 import numpy as np
 import pytest
@@ -216,7 +218,9 @@ def test_fits_are_kept_per_geometry_and_handed_out_as_copies(monkeypatch):
     assert len(runs) == 1 and second is not first
     assert second.constants == first.constants
     assert np.array_equal(second.wing.rates, first.wing.rates)
-    second.constants_errors.clear()
+    # a frozen record: nothing the caller does to it reaches the cache
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        second.constants_errors.tail_lift = None
     assert fit_aerodynamics(ac).constants_errors == first.constants_errors
     other = fit_aerodynamics(ac.replace(tail_arm=1.01 * ac.airframe.tail_arm))
     assert len(runs) == 2

@@ -37,6 +37,7 @@ from ._gust_penetration import (
     gust_summing_blocks,
 )
 from ._exponential_integral import (
+    EiFitOptions,
     EiTermFit,
     ei_fit_options,
     ei_term,
@@ -66,6 +67,7 @@ from ._turbulence import (
     NOISE_INTENSITY,
     TURBULENCE_MODELS,
     VON_KARMAN_BAND,
+    VonKarmanError,
     dryden_filter,
     turbulence_psd,
     von_karman_error,
@@ -75,6 +77,8 @@ from ._wagner_function import JONES_WAGNER, theodorsen, wagner
 from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
+    ConstantsFitErrors,
+    ErrorSummary,
     WingTailConstants,
     WingTailFit,
     WingTailGeometry,
@@ -84,8 +88,11 @@ from ._wing_tail import (
 from ._downwash_tail import downwash_tail_blocks
 
 __all__ = [
+    "ConstantsFitErrors",
     "DUHAMEL_METHODS",
+    "EiFitOptions",
     "EiTermFit",
+    "ErrorSummary",
     "GustPenetrationFit",
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",
@@ -99,6 +106,7 @@ __all__ = [
     "Singularity",
     "TURBULENCE_MODELS",
     "VON_KARMAN_BAND",
+    "VonKarmanError",
     "WingTailConfiguration",
     "WingTailConstants",
     "WingTailFit",

@@ -26,7 +26,7 @@ from __future__ import annotations
 import control
 
 from .._timebase import HALF_CHORDS, as_time_base
-from .._validation import as_finite_scalar, as_flag
+from .._validation import as_finite_scalar, as_flag, as_instance
 from ..lti import gain_block, summing_block
 from ..lti import RationalModel
 from ._wing_tail import WingTailConstants
@@ -37,20 +37,17 @@ __all__ = ["downwash_blocks", "downwash_tail_blocks", "downwash_tail_chain", "ta
 
 def _constants(constants):
     """`constants` if it is a WingTailConstants (needed by an unsteady element)."""
-    if not isinstance(constants, WingTailConstants):
-        raise TypeError(f"constants must be WingTailConstants for the unsteady elements; got "
-                        f"{type(constants).__name__}")
-    return constants
+    return as_instance(constants, "constants", WingTailConstants,
+                       "WingTailConstants for the unsteady elements")
 
 
 def _ei_model(ei_model):
     """`ei_model` if it is the RationalModel of the Ei term (needed by the downwash pole)."""
     if ei_model is None:
         raise ValueError("ei_model must be given for the unsteady downwash with its pole")
-    if not isinstance(ei_model, RationalModel):  # an ExponentialModel would be taken as E(p)
-        raise TypeError(f"ei_model must be the RationalModel of the Ei term (fit_ei_term(...)"
-                        f".model); got {type(ei_model).__name__}")
-    return ei_model
+    # an ExponentialModel (same to_statespace) would be taken as E(p)
+    return as_instance(ei_model, "ei_model", RationalModel,
+                       "the RationalModel of the Ei term (fit_ei_term(...).model)")
 
 
 def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base):

@@ -50,12 +50,12 @@ from scipy.special import exp1, expi
 
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, EI_SAMPLES
 from .._frozen import ReadOnlyDict
+from .._record import Record
 from .._validation import as_complex_array, as_finite_scalar, as_int, as_positive_scalar
 from ..lti import RationalModel, vector_fit
 
-__all__ = ["pv_kernel_transform", "ei_term", "EiTermFit", "fit_ei_term", "ei_fit_of_options",
-           "ei_fit_options",
-           "MAX_EI_ORDER"]
+__all__ = ["pv_kernel_transform", "ei_term", "EiFitOptions", "EiTermFit", "fit_ei_term",
+           "ei_fit_of_options", "ei_fit_options", "MAX_EI_ORDER"]
 
 
 def _p_array(p, delay=None):
@@ -90,7 +90,11 @@ def pv_kernel_transform(p, delay):
         real ``p``); see the module notes for the branch.
     """
     delay = as_positive_scalar(delay, "delay")
-    p = _p_array(p, delay)
+    return _pv_transform(_p_array(p, delay), delay)
+
+
+def _pv_transform(p, delay):
+    """:func:`pv_kernel_transform` of checked `p` and `delay`."""
     z = -delay * p
     sign = np.sign(p.imag)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
@@ -124,9 +128,10 @@ def ei_term(p, delay):
         ``-p F(p)``, 0 at ``p = 0``. Eq. 17's downwash bracket is
         ``1 - 2 f E(p) - g p/(p + h)``.
     """
-    p = _p_array(p)
+    delay = as_positive_scalar(delay, "delay")
+    p = _p_array(p, delay)
     with np.errstate(invalid="ignore"):
-        out = -p * pv_kernel_transform(p, delay)  # Eq. 17
+        out = -p * _pv_transform(p, delay)  # Eq. 17
     return np.where(p == 0, 0j, out)
 
 
@@ -243,9 +248,45 @@ def ei_fit_of_options(delay, options):
     ValueError
         If no order up to ``max_order`` meets ``rtol``.
     """
-    (low, high), rtol = options["band"], options["rtol"]
-    max_order, n_samples, order = options["max_order"], options["n_samples"], options["order"]
-    return _fit_ei_term_cached(delay, low, high, rtol, max_order, n_samples, order)
+    (low, high) = options.band
+    return _fit_ei_term_cached(delay, low, high, options.rtol, options.max_order,
+                               options.n_samples, options.order)
+
+
+class EiFitOptions(Record):
+    """The validated options of :func:`fit_ei_term`.
+
+    Attributes
+    ----------
+    band : tuple of float
+        ``(omega_min, omega_max)``, reduced frequencies per wing half-chord,
+        ``0 <= omega_min < omega_max``.
+    rtol : float
+        Relative tolerance of the approximation on the band, in (0, 0.5].
+    max_order : int
+        Largest number of states tried.
+    n_samples : int
+        Fit samples on the band.
+    order : int or None
+        An exact order to fit, or None to choose it by `rtol`.
+
+    See Also
+    --------
+    ei_fit_options : makes it from the arguments of :func:`fit_ei_term`.
+
+    Examples
+    --------
+    >>> from unsteady_ss.aero import ei_fit_options
+    >>> options = ei_fit_options(band=(0.0, 0.5), rtol=1e-3)
+    >>> options.band, options.rtol, options.order
+    ((0.0, 0.5), 0.001, None)
+    """
+
+    band: tuple[float, ...]
+    rtol: float
+    max_order: int
+    n_samples: int
+    order: int | None = None
 
 
 def ei_fit_options(band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples=EI_SAMPLES,
@@ -271,14 +312,14 @@ def ei_fit_options(band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples
     low, high = (as_finite_scalar(v, n["band"]) for v in band)
     if not 0 <= low < high:
         raise ValueError(f"{n['band']} must satisfy 0 <= omega_min < omega_max; got {band!r}")
-    return {
-        "band": (low, high),
-        "rtol": _tolerance(rtol, n["rtol"]),
-        "max_order": as_int(max_order, n["max_order"], minimum=1, maximum=MAX_EI_ORDER),
-        "n_samples": as_int(n_samples, n["n_samples"], minimum=20, maximum=100_000),
-        "order": None if order is None else as_int(order, n["order"], minimum=1,
-                                                   maximum=MAX_EI_ORDER),
-    }
+    return EiFitOptions(
+        band=(low, high),
+        rtol=_tolerance(rtol, n["rtol"]),
+        max_order=as_int(max_order, n["max_order"], minimum=1, maximum=MAX_EI_ORDER),
+        n_samples=as_int(n_samples, n["n_samples"], minimum=20, maximum=100_000),
+        order=None if order is None else as_int(order, n["order"], minimum=1,
+                                                maximum=MAX_EI_ORDER),
+    )
 
 
 def _tolerance(rtol, name):

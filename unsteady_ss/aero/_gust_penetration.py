@@ -82,13 +82,13 @@ from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
 from .._timebase import TimeBase, as_time_base, mark_time_base
-from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_range, as_int,
-                           as_positive_scalar)
+from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_range, as_instance,
+                           as_int, as_positive_scalar)
 from ..lti import gain_block, signal_name, summing_block
 from ..lti import ExponentialModel, fit_exponentials
 from ._exponential_integral import ei_fit_options, fit_ei_term
 from ._gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
-from ._indicial import SingularIndicial, as_tail_arm
+from ._indicial import SingularIndicial, pole_geometry
 from ._wing_tail import WingTailGeometry
 
 __all__ = [
@@ -235,7 +235,7 @@ def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_
     delay = as_in_range(as_positive_scalar(delay, "delay"), "delay", *DELAY_RANGE,
                         "(half-chords)")
     options = ei_fit_options(band, rtol)
-    low, high = options["band"]
+    low, high = options.band
     max_order = as_int(max_order, "max_order", minimum=1, maximum=DELAY_MAX_ORDER)
     omega = np.linspace(low, high, 2001)
     exact = np.exp(-1j * omega * delay)
@@ -245,8 +245,8 @@ def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_
         err = float(np.max(np.abs(np.polyval(num, 1j * omega) / np.polyval(den, 1j * omega)
                                   - exact)))
         errors.append(err)
-        if err <= options["rtol"]:
-            return PadeDelayFit(delay, order, err, (low, high), options["rtol"])
+        if err <= options.rtol:
+            return PadeDelayFit(delay, order, err, (low, high), options.rtol)
     raise ValueError(f"rtol = {rtol:g} cannot be met by a Padé approximant of order <= "
                      f"{max_order} of a delay of {delay:g} half-chords on band {band!r}; "
                      f"best error {min(errors):.3g}")
@@ -273,14 +273,8 @@ def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
         subtracted analytically) with ``(G(s) - G(s*))/(s - s*)`` by a
         difference quotient (a central derivative within 1e-3 of the pole).
     """
-    aspect_ratio = as_positive_scalar(aspect_ratio, "aspect_ratio")
-    tail_arm = as_tail_arm(tail_arm)
-    x0 = as_positive_scalar(x0, "x0")
-    k_tail = 2.0 * np.hypot(aspect_ratio / tail_arm, 1.0)  # Eq. 13: K
-    location = tail_arm - 1.0 - x0  # s*: the ring (shed at x0) passes the tail
-    if location <= 0:
-        raise ValueError(f"tail_arm must exceed 1 + x0 = {1.0 + x0!r} wing half-chords; "
-                         f"got {tail_arm!r}")
+    # Eq. 13's geometry: K, and s* where the ring (shed at x0) passes the tail
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
     circulation = functools.partial(finite_wing_kussner, aspect_ratio=aspect_ratio, x0=x0,
                                     wake_speed_ratio=1.0)  # (P3): G(s), ring at U
     g_star = float(circulation(location))
@@ -374,10 +368,9 @@ def fit_gust_penetration(geometry, *, angle_terms=GUST_ANGLE_TERMS,
     ValueError
         If a tolerance cannot be met or a fit fails, naming the option.
     """
-    if not isinstance(geometry, WingTailGeometry):
-        raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
+    as_instance(geometry, "geometry", WingTailGeometry)
     options = ei_fit_options(band, ei_rtol, names={"rtol": "ei_rtol"})
-    delay_rtol = ei_fit_options(band, delay_rtol, names={"rtol": "delay_rtol"})["rtol"]
+    delay_rtol = ei_fit_options(band, delay_rtol, names={"rtol": "delay_rtol"}).rtol
     angle_terms = as_int(angle_terms, "angle_terms", minimum=1, maximum=6)
     downwash_terms = as_int(downwash_terms, "downwash_terms", minimum=1, maximum=6)
     s_max = (max(FIT_WINDOW, 3.0 * geometry.singularity_location) if s_max is None
@@ -385,8 +378,8 @@ def fit_gust_penetration(geometry, *, angle_terms=GUST_ANGLE_TERMS,
     if s_max < 2.0 * geometry.singularity_location:
         raise ValueError(f"s_max must be >= 2 s* = {2.0 * geometry.singularity_location!r} "
                          f"(the fit must see the downwash settle); got {s_max!r}")
-    return _fit_cached(geometry, angle_terms, downwash_terms, delay_rtol, options["band"],
-                       options["rtol"], s_max)
+    return _fit_cached(geometry, angle_terms, downwash_terms, delay_rtol, options.band,
+                       options.rtol, s_max)
 
 
 @functools.lru_cache(maxsize=16)
@@ -455,8 +448,7 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
         states ``gust_delay_*``, ``alpha_g_w_*``, ``alpha_g_t_*``,
         ``eps_gust_*``, ``ei_gust_*`` (of the unsteady elements).
     """
-    if not isinstance(fit, GustPenetrationFit):
-        raise TypeError(f"fit must be GustPenetrationFit; got {type(fit).__name__}")
+    as_instance(fit, "fit", GustPenetrationFit)
     wing_time = as_time_base(time_base)
     if wing_time.kind != "seconds":
         raise ValueError("time_base must be TimeBase.seconds(airspeed, wing_chord): the gust "

@@ -14,13 +14,15 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import as_finite_scalar, as_float_array, as_in_range, as_positive_scalar
+from .._validation import (as_finite_scalar, as_float_array, as_in_range, as_instance,
+                           as_positive_scalar)
 
 __all__ = [
     "wing_lift_indicial",
@@ -33,6 +35,7 @@ __all__ = [
     "as_tail_arm",
     "finite_wing_factor",
     "kernel_values",
+    "pole_geometry",
 ]
 
 
@@ -119,20 +122,34 @@ class Singularity(NamedTuple):
     strength: float
 
 
-def _downwash_geometry(aspect_ratio, tail_arm, x0):
+def pole_geometry(aspect_ratio, tail_arm, x0, *, pole=True):
     """Validated Eq. 13 geometry, ``K`` and the pole location ``s*``.
 
+    The one check of the geometry of Eq. 13 (and of the gust downwash that
+    shares its vortex ring, :func:`unsteady_ss.gust_downwash_kernel`).
     Limits: beyond them no wing-tail aircraft exists, and the closed forms
     of Eq. 13 and of its pole-free part over- or underflow in floating point
     (``A^2``, ``1/z^2``), so that the kernel could no longer equal the
     function.
+
+    Parameters
+    ----------
+    aspect_ratio, tail_arm, x0 : float
+        As for :func:`tail_downwash_indicial`.
+    pole : bool
+        Also require the pole at ``s* > 0`` (``tail_arm > 1 + x0``).
+
+    Returns
+    -------
+    tuple of float
+        ``(aspect_ratio, tail_arm, x0, K, s*)``.
     """
     aspect_ratio = as_in_range(as_positive_scalar(aspect_ratio, "aspect_ratio"), "aspect_ratio",
                                *ASPECT_RATIO_RANGE, "(a wing's aspect ratio)")
     x0 = as_in_range(as_positive_scalar(x0, "x0"), "x0", *X0_RANGE,
                      "(shed-vortex distance in half-chords)")
-    tail_arm = as_in_range(as_tail_arm(tail_arm), "tail_arm", 0.0, TAIL_ARM_MAX,
-                           "(tail arm in wing half-chords)")
+    tail_arm = as_in_range(as_tail_arm(tail_arm, x0 if pole else None), "tail_arm", 0.0,
+                           TAIL_ARM_MAX, "(tail arm in wing half-chords)")
     # K = sqrt((A / (l_t/c))^2 + 4) = sqrt((b/l_t)^2 + 4), l_t/c = tail_arm/2  (Eq. 13)
     with np.errstate(over="ignore"):
         k_tail = 2.0 * np.hypot(aspect_ratio / tail_arm, 1.0)
@@ -140,12 +157,36 @@ def _downwash_geometry(aspect_ratio, tail_arm, x0):
     return aspect_ratio, tail_arm, x0, k_tail, location
 
 
-def as_tail_arm(tail_arm):
-    """Return ``tail_arm = l_t/(c_w/2)`` as a float > 0 (tail behind the wing), or raise."""
+def as_tail_arm(tail_arm, x0=None):
+    """Return ``tail_arm = l_t/(c_w/2)`` as a float > 0 (> ``1 + x0`` if given), or raise.
+
+    Parameters
+    ----------
+    tail_arm : float
+        Wing quarter-chord to tail quarter-chord in wing half-chords: > 0,
+        the tail lies behind the wing.
+    x0 : float, optional
+        A validated shed-vortex distance [half-chords]: then ``tail_arm``
+        must exceed ``1 + x0``, so that the shed vortex passes the tail at
+        ``s* = tail_arm - 1 - x0 > 0``, where Eq. 13 and Eq. 16 are singular.
+
+    Returns
+    -------
+    float
+    """
     x = as_finite_scalar(tail_arm, "tail_arm")
     if x <= 0:
         raise ValueError(f"tail_arm must be > 0 (the tail lies behind the wing); got {x!r}")
+    if x0 is not None and x <= 1.0 + x0:
+        raise ValueError(f"tail_arm must be > 1 + x0 = {1.0 + x0!r} wing half-chords (the shed "
+                         f"vortex must pass the tail, at s* = tail_arm - 1 - x0 > 0); got {x!r}")
     return x
+
+
+def _pole_strength(aspect_ratio, x0, k_tail, location):
+    """The residue ``r = 2 A W(s*) / (2 + K)`` of Eq. 13 at its pole, from a checked geometry."""
+    wing = finite_wing_factor(x0 + location, aspect_ratio)
+    return float(2.0 * aspect_ratio * wing / (2.0 + k_tail))
 
 
 def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
@@ -191,14 +232,8 @@ def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     >>> pole.location, round(pole.strength, 4)
     (5.29, 2.4804)
     """
-    aspect_ratio, tail_arm, x0, k_tail, location = _downwash_geometry(aspect_ratio, tail_arm, x0)
-    if location <= 0:
-        raise ValueError(
-            f"tail_arm must exceed 1 + x0 = {1.0 + x0!r} wing half-chords for the shed vortex "
-            f"to pass the tail (and Eq. 13 to be singular at s > 0); got {tail_arm!r}"
-        )
-    wing = finite_wing_factor(x0 + location, aspect_ratio)
-    return Singularity(float(location), float(2.0 * aspect_ratio * wing / (2.0 + k_tail)))
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
+    return Singularity(float(location), _pole_strength(aspect_ratio, x0, k_tail, location))
 
 
 def _downwash_raw(s, aspect_ratio, x0, k_tail, location):
@@ -285,7 +320,8 @@ def tail_downwash_indicial(s, aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
         ``Delta eps / (d eps/d alpha)_inf``, same shape as `s`; tends to 1.
     """
     s = _times(s)
-    aspect_ratio, tail_arm, x0, k_tail, location = _downwash_geometry(aspect_ratio, tail_arm, x0)
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0,
+                                                                 pole=False)
     return _downwash_raw(s, aspect_ratio, x0, k_tail, location)
 
 
@@ -313,8 +349,7 @@ class SingularIndicial:
     strength: float
 
     def __post_init__(self):
-        if not callable(self.regular):
-            raise TypeError(f"regular must be callable; got {type(self.regular).__name__}")
+        as_instance(self.regular, "regular", Callable, "callable")
         object.__setattr__(self, "location", as_finite_scalar(self.location, "location"))
         object.__setattr__(self, "strength", as_finite_scalar(self.strength, "strength"))
 
@@ -336,7 +371,10 @@ class SingularIndicial:
         s : array_like
             Wing half-chords travelled (Eq. 11).
         """
-        s = _times(s)
+        return self._pole_values(_times(s))
+
+    def _pole_values(self, s):
+        """:meth:`pole_part` of checked `s`."""
         with np.errstate(divide="ignore", invalid="ignore"):
             out = self.strength / (s - self.location)
         return np.where(s == self.location, np.nan, out)
@@ -350,7 +388,7 @@ class SingularIndicial:
             Wing half-chords travelled (Eq. 11).
         """
         s = _times(s)
-        return np.asarray(self.regular(s), dtype=float) + self.pole_part(s)
+        return np.asarray(self.regular(s), dtype=float) + self._pole_values(s)
 
 
 def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
@@ -370,8 +408,8 @@ def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     SingularIndicial
         Calling it equals :func:`tail_downwash_indicial` (to rounding).
     """
-    aspect_ratio, tail_arm, x0, k_tail, location = _downwash_geometry(aspect_ratio, tail_arm, x0)
-    strength = tail_downwash_singularity(aspect_ratio, tail_arm, x0).strength
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
+    strength = _pole_strength(aspect_ratio, x0, k_tail, location)
 
     def regular(s):
         s = _times(s)

@@ -36,11 +36,13 @@ from scipy import integrate
 from scipy.special import exp1
 
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, PADE_ORDER
-from .._validation import as_choice, as_flag, as_float_array, as_int, as_names, as_positive_scalar
+from .._validation import (as_choice, as_flag, as_float_array, as_instance, as_int, as_names,
+                           as_positive_scalar)
 from .._timebase import HALF_CHORDS, as_time_base, mark_time_base
 from ..lti import connect_blocks, signal_name
 from ._downwash_tail import downwash_tail_chain, tail_lift_chain
 from ._exponential_integral import ei_fit_of_options, ei_fit_options, ei_term, pv_kernel_transform
+from ._gust_penetration import DELAY_MAX_ORDER
 from ._indicial import finite_wing_factor
 from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
@@ -71,6 +73,15 @@ _EI_NAMES = {"rtol": "ei_rtol", "max_order": "ei_max_order", "order": "ei_order"
 #: (QUADPACK's QAWF stops converging near 1e-4).
 SMALL_OMEGA = 1e-3
 
+# Options of plunge_tail_lift_model that plunge_tail_lift refuses, and why
+# (outputs=["eps", ...] gave eps as C_Lt).
+_NOT_PLUNGE_OPTIONS = {
+    ("airspeed", "chord", "time_base"): "omega is a reduced frequency: the 'statespace' method "
+    "evaluates the model in half-chord time; do not give airspeed, chord or time_base",
+    ("outputs", "report"): "plunge_tail_lift returns C_Lt/alpha (build the model with "
+    "plunge_tail_lift_model for other outputs or a report)",
+}
+
 
 @dataclass(frozen=True)
 class WingTailConfiguration:
@@ -94,11 +105,8 @@ class WingTailConfiguration:
     constants: WingTailConstants
 
     def __post_init__(self):
-        if not isinstance(self.geometry, WingTailGeometry):
-            raise TypeError(f"geometry must be WingTailGeometry; got {type(self.geometry).__name__}")
-        if not isinstance(self.constants, WingTailConstants):
-            raise TypeError(
-                f"constants must be WingTailConstants; got {type(self.constants).__name__}")
+        as_instance(self.geometry, "geometry", WingTailGeometry)
+        as_instance(self.constants, "constants", WingTailConstants)
         object.__setattr__(self, "tail_lift_slope",
                            as_positive_scalar(self.tail_lift_slope, "tail_lift_slope"))
         gradient = as_positive_scalar(self.downwash_gradient, "downwash_gradient", allow_zero=True)
@@ -165,11 +173,6 @@ _JONES_FEHLNER = WingTailConfiguration(JONES_FEHLNER_GEOMETRY, 3.363, 0.50, PAPE
 
 def _omega(omega):
     return as_float_array(omega, "omega", allow_empty=True, nonnegative=True)
-
-
-def _check_config(config):
-    if not isinstance(config, WingTailConfiguration):
-        raise TypeError(f"config must be WingTailConfiguration; got {type(config).__name__}")
 
 
 def _eq17(omega, config):
@@ -296,7 +299,7 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
     """
     omega = _omega(omega)
     config = jones_fehlner_example() if config is None else config
-    _check_config(config)
+    as_instance(config, "config", WingTailConfiguration)
     as_choice(method, "method", PLUNGE_METHODS)
     if model_options and method != "statespace":
         raise TypeError(f"options {sorted(model_options)} apply only to method='statespace'")
@@ -304,14 +307,10 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
         return _eq17(omega, config)
     if method == "indicial":
         return _indicial(omega, config)
-    if {"airspeed", "chord", "time_base"} & set(model_options):
-        raise TypeError("omega is a reduced frequency: the 'statespace' method evaluates the "
-                        "model in half-chord time; do not give airspeed, chord or time_base")
-    if {"outputs", "report"} & set(model_options):  # outputs=["eps", ...] gave eps as C_Lt
-        raise TypeError(f"options {sorted({'outputs', 'report'} & set(model_options))} do not "
-                        "apply: plunge_tail_lift returns C_Lt/alpha (build the model with "
-                        "plunge_tail_lift_model for other outputs or a report)")
-    band = ei_fit_options(model_options.get("band", EI_BAND))["band"]
+    for names, reason in _NOT_PLUNGE_OPTIONS.items():
+        if refused := sorted(set(names) & set(model_options)):
+            raise TypeError(f"options {refused} do not apply: {reason}")
+    band = ei_fit_options(model_options.get("band", EI_BAND)).band
     if omega.size and np.max(omega) > band[1]:
         raise ValueError(
             f"omega must lie in the model's band [{band[0]!r}, {band[1]!r}] (the Ei-term model "
@@ -429,12 +428,12 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
     seconds (U = 73 m/s, c = 1.74 m)
     """
     config = jones_fehlner_example() if config is None else config
-    _check_config(config)
+    as_instance(config, "config", WingTailConfiguration)
     time_base = as_time_base(time_base)
     report = as_flag(report, "report")
     outputs = _outputs(outputs)
     options = ei_fit_options(band, ei_rtol, ei_max_order, order=ei_order, names=_EI_NAMES)
-    band = options["band"]
+    band = options.band
     name = signal_name(name, "name")
     try:
         fit = ei_fit_of_options(config.ei_delay, options)
@@ -480,14 +479,14 @@ def delay_tail_lift(omega, config=None, *, pade_order=None, tail_lag=True):
     """
     omega = _omega(omega)
     config = jones_fehlner_example() if config is None else config
-    _check_config(config)
+    as_instance(config, "config", WingTailConfiguration)
     tail_lag = as_flag(tail_lag, "tail_lag")
     p = 1j * omega
     tau = config.geometry.tail_arm  # l_t/U in half-chords: l_t/(c/2)
     if pade_order is None:
         delay = np.exp(-p * tau)
     else:
-        pade_order = as_int(pade_order, "pade_order", minimum=1, maximum=20)
+        pade_order = as_int(pade_order, "pade_order", minimum=1, maximum=DELAY_MAX_ORDER)
         num, den = control.pade(tau, pade_order)
         delay = np.polyval(num, p) / np.polyval(den, p)
     c = config.constants
@@ -521,12 +520,12 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
         ``delay_1..n`` (and ``CL_t_lag1``); attribute ``time_base``.
     """
     config = jones_fehlner_example() if config is None else config
-    _check_config(config)
+    as_instance(config, "config", WingTailConfiguration)
     tail_lag = as_flag(tail_lag, "tail_lag")
     name = signal_name(name, "name")
     time_base = as_time_base(time_base)
     outputs = _outputs(outputs)
-    pade_order = as_int(pade_order, "pade_order", minimum=1, maximum=20)
+    pade_order = as_int(pade_order, "pade_order", minimum=1, maximum=DELAY_MAX_ORDER)
     tau = config.geometry.tail_arm / time_base.rate  # half-chords -> seconds if scaled
     num, den = control.pade(tau, pade_order)
     delay = control.ss(control.tf(num, den))

@@ -96,6 +96,7 @@ import control
 import numpy as np
 from scipy import optimize, special
 
+from .._record import Record
 from .._timebase import AIRSPEED_RANGE, SECONDS, mark_time_base
 from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
 from ..lti import signal_name
@@ -110,6 +111,7 @@ __all__ = [
     "VON_KARMAN_HANDBOOK_DENOMINATOR",
     "VON_KARMAN_HANDBOOK_NUMERATOR",
     "VON_KARMAN_METHODS",
+    "VonKarmanError",
     "dryden_filter",
     "turbulence_psd",
     "von_karman_error",
@@ -153,24 +155,21 @@ _FIT_POWERS = (4, 8, 16)
 _BAND_SAMPLES = 400
 
 
-def _sigma(sigma):
-    """Validated RMS gust velocity: >= 0 and at most :data:`MAX_SIGMA`.
-
-    0 is still air (a zero PSD, a filter of zero gain): MIL-F-8785C Fig. 7
-    gives ``sigma_w = 0`` for light turbulence above 45000 ft and more
-    (:func:`unsteady_ss.turbulence_scales`).
-    """
-    return as_in_range(as_positive_scalar(sigma, "sigma", allow_zero=True), "sigma", 0.0,
-                       MAX_SIGMA, "m/s")
+#: The scalars of the spectra and filters: name -> (smallest, largest, unit). sigma may
+#: be 0, still air (a zero PSD, a filter of zero gain): MIL-F-8785C Fig. 7 gives
+#: sigma_w = 0 for light turbulence above 45000 ft (unsteady_ss.turbulence_scales).
+_SCALAR_RANGES = {"sigma": (0.0, MAX_SIGMA, "m/s"), "length_scale": (*LENGTH_SCALE_RANGE, "m"),
+                  "airspeed": (*AIRSPEED_RANGE, "m/s")}
 
 
-def _time_constant(length_scale, airspeed):
-    """``tau = L / U`` [s] from validated arguments (Eq. T2)."""
-    length_scale = as_in_range(as_positive_scalar(length_scale, "length_scale"),
-                               "length_scale", *LENGTH_SCALE_RANGE, "m")
-    airspeed = as_in_range(as_positive_scalar(airspeed, "airspeed"), "airspeed",
-                           *AIRSPEED_RANGE, "m/s")
-    return length_scale / airspeed
+def _turbulence_scalars(sigma, length_scale, airspeed):
+    """Validated ``sigma`` [m/s] and ``tau = L / U`` [s] (Eq. T2), each in its range."""
+    sigma, length_scale, airspeed = (
+        as_in_range(as_positive_scalar(value, name, allow_zero=name == "sigma"), name,
+                    *_SCALAR_RANGES[name])
+        for name, value in (("sigma", sigma), ("length_scale", length_scale),
+                            ("airspeed", airspeed)))
+    return sigma, length_scale / airspeed
 
 
 def _von_karman_shape(x):
@@ -228,8 +227,7 @@ def turbulence_psd(omega, sigma, length_scale, airspeed, model="dryden"):
     1.0
     """
     omega = as_float_array(omega, "omega", allow_empty=True, nonnegative=True)
-    sigma = _sigma(sigma)
-    tau = _time_constant(length_scale, airspeed)
+    sigma, tau = _turbulence_scalars(sigma, length_scale, airspeed)
     as_choice(model, "model", TURBULENCE_MODELS)
     with np.errstate(over="ignore"):
         x = tau * omega
@@ -296,8 +294,7 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     >>> round(float(np.sqrt((f.C @ x @ f.C.T)[0, 0])), 6)
     3.0
     """
-    sigma = _sigma(sigma)
-    tau = _time_constant(length_scale, airspeed)
+    sigma, tau = _turbulence_scalars(sigma, length_scale, airspeed)
     name = signal_name(name, "name")
     gain = sigma * np.sqrt(tau / np.pi)  # (T5)
     a = np.array([[-1.0, 0.0], [1.0, -1.0]]) / tau  # two cascaded lags 1/(1 + tau s)
@@ -387,13 +384,53 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
         error against :func:`turbulence_psd` is :func:`von_karman_error`.
         In seconds (attribute ``time_base``, :func:`unsteady_ss.time_base_of`).
     """
-    sigma = _sigma(sigma)
-    tau = _time_constant(length_scale, airspeed)
+    sigma, tau = _turbulence_scalars(sigma, length_scale, airspeed)
     as_choice(method, "method", VON_KARMAN_METHODS)
     order = as_int(order, "order", minimum=1, maximum=_MAX_FIT_ORDER)
     name = signal_name(name, "name")
     num, den = _coefficients(order, method)
     return _filter(num, den, sigma * np.sqrt(tau / np.pi), tau, name)  # (T6)
+
+
+class VonKarmanError(Record):
+    """How closely a von Kármán shaping filter's PSD follows Eq. T3 on a band.
+
+    Attributes
+    ----------
+    order : int
+        States of the filter.
+    method : str
+        ``"handbook"`` or ``"fit"`` (:func:`von_karman_filter`).
+    band : tuple of float
+        ``(x_low, x_high)``, the band of ``x = L omega / U`` (dimensionless).
+    max_db : float
+        ``max |10 log10(|H|^2 / Phi_K)|`` on the band [dB].
+    max_relative : float
+        ``max ||H|^2 / Phi_K - 1|`` on the band.
+    variance_ratio : float
+        The filter's output variance (Lyapunov, Eq. T4) over ``sigma^2``.
+
+    All independent of ``sigma``, ``L`` and ``U``.
+
+    See Also
+    --------
+    von_karman_error : makes it.
+    von_karman_filter : the filter it describes.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> error = us.von_karman_error()
+    >>> error.method, error.order, round(error.max_db, 2), round(error.variance_ratio, 3)
+    ('handbook', 3, 0.48, 0.962)
+    """
+
+    order: int
+    method: str
+    band: tuple[float, ...]
+    max_db: float
+    max_relative: float
+    variance_ratio: float
 
 
 def von_karman_error(*, order=3, method="handbook", band=VON_KARMAN_BAND):
@@ -423,11 +460,13 @@ def von_karman_error(*, order=3, method="handbook", band=VON_KARMAN_BAND):
     band = as_float_array(band, "band", ndim=1)
     if band.shape != (2,) or not 0.0 < band[0] < band[1]:
         raise ValueError(f"band must be (x_low, x_high) with 0 < x_low < x_high; got {band}")
-    sys = von_karman_filter(1.0, 1.0, 1.0, order=order, method=method)
+    num, den = _coefficients(order, method)
+    sys = _filter(num, den, np.sqrt(1.0 / np.pi), 1.0, "von_karman")  # sigma = L = U = 1 (T6)
     x = np.geomspace(band[0], band[1], _BAND_SAMPLES)
     h2 = np.abs(np.asarray(sys(1j * x)).ravel()) ** 2
-    ratio = h2 / turbulence_psd(x, 1.0, 1.0, 1.0, model="von_karman")
+    ratio = h2 / (1.0 / np.pi * _von_karman_shape(x))  # Phi_K of (T3) with sigma = tau = 1
     p = control.lyap(sys.A, NOISE_INTENSITY * sys.B @ sys.B.T)  # (T4)
-    return {"max_db": float(np.max(np.abs(10.0 * np.log10(ratio)))),
-            "max_relative": float(np.max(np.abs(ratio - 1.0))),
-            "variance_ratio": float((sys.C @ p @ sys.C.T)[0, 0])}
+    return VonKarmanError(order=order, method=method, band=(float(band[0]), float(band[1])),
+                          max_db=float(np.max(np.abs(10.0 * np.log10(ratio)))),
+                          max_relative=float(np.max(np.abs(ratio - 1.0))),
+                          variance_ratio=float((sys.C @ p @ sys.C.T)[0, 0]))

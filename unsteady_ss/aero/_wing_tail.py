@@ -34,7 +34,9 @@ from .._defaults import (
     SHED_VORTEX_X0,
     WAKE_SPEED_RATIO,
 )
-from .._validation import as_choice, as_finite_scalar, as_positive_scalar
+from .._optional import optional_module
+from .._record import Record
+from .._validation import as_choice, as_finite_scalar, as_instance, as_positive_scalar
 from ..lti import ExponentialModel, fit_exponentials
 from ._indicial import (
     SingularIndicial,
@@ -44,6 +46,8 @@ from ._indicial import (
 )
 
 __all__ = [
+    "ConstantsFitErrors",
+    "ErrorSummary",
     "WingTailGeometry",
     "WingTailConstants",
     "WingTailFit",
@@ -88,12 +92,7 @@ class WingTailGeometry:
     def __post_init__(self):
         for name in ("aspect_ratio", "tail_aspect_ratio", "chord_ratio", "x0", "wake_speed_ratio"):
             object.__setattr__(self, name, as_positive_scalar(getattr(self, name), name))
-        object.__setattr__(self, "tail_arm", as_tail_arm(self.tail_arm))
-        if self.tail_arm <= 1.0 + self.x0:
-            raise ValueError(
-                f"tail_arm must be > 1 + x0 = {1.0 + self.x0!r} wing half-chords "
-                f"(the shed vortex must pass the tail); got {self.tail_arm!r}"
-            )
+        object.__setattr__(self, "tail_arm", as_tail_arm(self.tail_arm, self.x0))
 
     @property
     def singularity_location(self):
@@ -212,11 +211,8 @@ class WingTailConstants:
             where Eq. 16 has none (as for :class:`WingTailGeometry` and
             :func:`unsteady_ss.tail_downwash_singularity`).
         """
-        tail_arm = as_tail_arm(tail_arm)
         x0 = as_positive_scalar(x0, "x0")
-        if tail_arm <= 1.0 + x0:
-            raise ValueError(f"tail_arm must be > 1 + x0 = {1.0 + x0!r} wing half-chords (the "
-                             f"shed vortex must pass the tail, s* > 0); got {tail_arm!r}")
+        tail_arm = as_tail_arm(tail_arm, x0)
         return SingularIndicial(self.downwash_lag_model(), tail_arm - 1.0 - x0,
                                 2.0 * self.f)  # Eq. 16, pole term
 
@@ -225,27 +221,123 @@ class WingTailConstants:
 PAPER_CONSTANTS = WingTailConstants(a=0.299, b=0.824, f=1.2402, g=0.617, h=0.0706)
 
 
+class ErrorSummary(Record):
+    """The largest and the root-mean-square error of one fitted indicial function.
+
+    Attributes
+    ----------
+    max : float
+        ``max |approximation - exact|`` over the comparison window,
+        normalised by the function's final value (dimensionless).
+    rms : float
+        The root-mean-square of the same errors (dimensionless).
+
+    See Also
+    --------
+    ConstantsFitErrors : one for the tail lift and one for the downwash.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+    >>> round(errors.tail_lift.max, 4), round(errors.tail_lift.rms, 4)
+    (0.0429, 0.0088)
+    """
+
+    max: float
+    rms: float
+
+
+class ConstantsFitErrors(Record):
+    """The errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
+
+    Both normalised, by ``(C_La)_inf,t`` and by ``(d eps/d alpha)_inf``.
+
+    Attributes
+    ----------
+    tail_lift : ErrorSummary
+        Eq. 15, ``1 - a exp(-b s)``, against the exact tail lift Eq. 14.
+    downwash : ErrorSummary
+        Eq. 16 against the exact downwash Eq. 13, outside the exclusion
+        window around their common pole.
+
+    See Also
+    --------
+    constants_fit_errors : computes them for any constants.
+    fit_wing_tail_constants : fits the constants and records these errors.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+    >>> errors.to_pandas().round(4)
+                  max     rms
+    tail_lift  0.0429  0.0088
+    downwash   0.0309  0.0161
+    """
+
+    tail_lift: ErrorSummary
+    downwash: ErrorSummary
+
+    def to_pandas(self):
+        """Return the errors as a ``pandas.DataFrame``, one row per function.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``tail_lift``, ``downwash``; columns ``max``, ``rms``.
+
+        See Also
+        --------
+        ConstantsFitErrors.to_dict : the same as a JSON document.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> fit = us.fit_wing_tail_constants(us.JONES_FEHLNER_GEOMETRY)
+        >>> list(fit.errors.to_pandas().columns)
+        ['max', 'rms']
+        """
+        pandas = optional_module("pandas")
+        parts = ("tail_lift", "downwash")
+        return pandas.DataFrame([[getattr(self, k).max, getattr(self, k).rms] for k in parts],
+                                index=list(parts), columns=["max", "rms"])
+
+
 @dataclass(frozen=True)
 class WingTailFit:
-    """Result of :func:`fit_wing_tail_constants`.
+    """The constants of Eq. 15-16 fitted to one geometry, with their errors.
+
+    Made by :func:`fit_wing_tail_constants`.
 
     Attributes
     ----------
     constants : WingTailConstants
         The fitted ``a, b, f, g, h``.
-    errors : dict
-        ``{"tail_lift": {"max": ..., "rms": ...}, "downwash": {...}}``:
-        the errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13
+    errors : ConstantsFitErrors
+        The errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13
         (normalised, over the fit window; the downwash outside the
         exclusion window around the pole).
     success : bool
         Both fits converged.
     message : str
         The fits' messages.
+
+    See Also
+    --------
+    fit_wing_tail_constants : makes it.
+    WingTailConfiguration.from_geometry : a configuration with fitted constants.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_wing_tail_constants(us.JONES_FEHLNER_GEOMETRY)
+    >>> fit.success, round(fit.constants.g, 3), round(fit.errors.downwash.max, 4)
+    (True, 0.612, 0.0256)
     """
 
     constants: WingTailConstants
-    errors: dict
+    errors: ConstantsFitErrors
     success: bool
     message: str
 
@@ -256,7 +348,7 @@ def _grid(s_max, n=FIT_GRID_POINTS):
 
 def constants_fit_errors(constants, geometry, *, s_max=FIT_WINDOW,
                          exclude_halfwidth=EXCLUDE_HALFWIDTH):
-    """Errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
+    """Return the errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
 
     Parameters
     ----------
@@ -265,24 +357,49 @@ def constants_fit_errors(constants, geometry, *, s_max=FIT_WINDOW,
     geometry : WingTailGeometry
         The configuration.
     s_max : float, optional
-        End of the comparison window in wing half-chords (default 30).
+        End of the comparison window in wing half-chords, > 0 (default 30).
     exclude_halfwidth : float, optional
-        Samples with ``|s - s*| <= exclude_halfwidth`` are left out of the
-        downwash comparison (default 0.5 half-chord); any mismatch of the
-        pole strengths grows without bound there.
+        Samples with ``|s - s*| <= exclude_halfwidth`` [half-chords] are left
+        out of the downwash comparison (default 0.5 half-chord), >= 0; any
+        mismatch of the pole strengths grows without bound there.
 
     Returns
     -------
-    dict
-        ``{"tail_lift": {"max", "rms"}, "downwash": {"max", "rms"}}``,
+    ConstantsFitErrors
+        ``.tail_lift`` and ``.downwash``, each with ``.max`` and ``.rms``,
         normalised by ``(C_La)_inf,t`` and ``(d eps/d alpha)_inf``.
+
+    Raises
+    ------
+    TypeError
+        If `constants` or `geometry` is not of its class.
+    ValueError
+        For a non-positive `s_max`, a negative `exclude_halfwidth`, or one
+        that leaves no sample of the downwash.
+
+    See Also
+    --------
+    fit_wing_tail_constants : fits the constants, with these errors.
+    WingTailGeometry.tail_lift, WingTailGeometry.downwash : the exact functions.
+
+    Examples
+    --------
+    The paper's constants for the Jones-Fehlner example:
+
+    >>> import unsteady_ss as us
+    >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+    >>> round(errors.tail_lift.max, 4), round(errors.downwash.max, 4)
+    (0.0429, 0.0309)
     """
-    if not isinstance(constants, WingTailConstants):
-        raise TypeError(f"constants must be WingTailConstants; got {type(constants).__name__}")
-    if not isinstance(geometry, WingTailGeometry):
-        raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
+    as_instance(constants, "constants", WingTailConstants)
+    as_instance(geometry, "geometry", WingTailGeometry)
     s_max = as_positive_scalar(s_max, "s_max")
     exclude_halfwidth = as_positive_scalar(exclude_halfwidth, "exclude_halfwidth", allow_zero=True)
+    return _fit_errors(constants, geometry, s_max, exclude_halfwidth)
+
+
+def _fit_errors(constants, geometry, s_max, exclude_halfwidth):
+    """:func:`constants_fit_errors` of checked arguments."""
     s = _grid(s_max)
     lift_err = constants.tail_lift_model()(s) - geometry.tail_lift(s)
     keep = np.abs(s - geometry.singularity_location) > exclude_halfwidth
@@ -294,9 +411,9 @@ def constants_fit_errors(constants, geometry, *, s_max=FIT_WINDOW,
     down_err = approx - exact
 
     def summary(err):
-        return {"max": float(np.max(np.abs(err))), "rms": float(np.sqrt(np.mean(err**2)))}
+        return ErrorSummary(max=float(np.max(np.abs(err))), rms=float(np.sqrt(np.mean(err**2))))
 
-    return {"tail_lift": summary(lift_err), "downwash": summary(down_err)}
+    return ConstantsFitErrors(tail_lift=summary(lift_err), downwash=summary(down_err))
 
 
 def _tail_lift_moments(geometry):
@@ -347,8 +464,7 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
     >>> round(result.constants.f, 4)  # the paper prints 1.2402
     1.2402
     """
-    if not isinstance(geometry, WingTailGeometry):
-        raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
+    as_instance(geometry, "geometry", WingTailGeometry)
     s_max = as_positive_scalar(s_max, "s_max")
     exclude_halfwidth = as_positive_scalar(exclude_halfwidth, "exclude_halfwidth", allow_zero=True)
     if s_max < 2.0 * geometry.singularity_location:
@@ -375,8 +491,7 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
                                   h=float(down.model.rates[0]))
     return WingTailFit(
         constants=constants,
-        errors=constants_fit_errors(constants, geometry, s_max=s_max,
-                                    exclude_halfwidth=exclude_halfwidth),
+        errors=_fit_errors(constants, geometry, s_max, exclude_halfwidth),
         success=bool(down.success and lift_ok),
         message="; ".join(messages),
     )

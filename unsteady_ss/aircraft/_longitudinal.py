@@ -143,7 +143,7 @@ class AerodynamicFits:
         Its max error against Eq. 12 on the fit window.
     constants : WingTailConstants
         ``a, b, f, g, h`` of Eq. 15-16 for this geometry.
-    constants_errors : dict
+    constants_errors : ConstantsFitErrors
         Their errors against Eq. 13-14.
     ei : EiTermFit
         Rational model of the Ei term (delay ``s* = l_t/(c/2) - 1 - x0``).
@@ -221,11 +221,11 @@ def fit_aerodynamics(aircraft, *, wing_terms=WING_TERMS, ei_rtol=EI_RTOL, band=E
         s_max = max(FIT_WINDOW, 3.0 * geometry.singularity_location)
     s_max = as_positive_scalar(s_max, "s_max")
     # a copy of the kept fits: nothing the caller does to them reaches the cache
-    fits = copy.deepcopy(_fitted(geometry, float(frame.x0), wing_terms, options["band"],
-                                 options["rtol"], s_max))
+    fits = copy.deepcopy(_fitted(geometry, float(frame.x0), wing_terms, options.band,
+                                 options.rtol, s_max))
     errors = {"wing lift (Eq. 12)": fits.wing_max_error,
-              "tail lift (Eq. 15 against Eq. 14)": fits.constants_errors["tail_lift"]["max"],
-              "downwash (Eq. 16 against Eq. 13)": fits.constants_errors["downwash"]["max"]}
+              "tail lift (Eq. 15 against Eq. 14)": fits.constants_errors.tail_lift.max,
+              "downwash (Eq. 16 against Eq. 13)": fits.constants_errors.downwash.max}
     poor = {k: v for k, v in errors.items() if not v <= FIT_WARNING_ERROR}
     if poor:  # each call warns, the kept fits too
         warnings.warn("the fitted indicial functions miss the exact ones for this geometry: "

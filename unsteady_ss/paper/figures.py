@@ -154,18 +154,19 @@ class FitErrors(Record):
 
     @classmethod
     def of(cls, errors):
-        """Make the record of the dict of :func:`unsteady_ss.constants_fit_errors`.
+        """Make the record of the errors of :func:`unsteady_ss.constants_fit_errors`.
 
         Parameters
         ----------
-        errors : dict
-            ``{"tail_lift": {"max", "rms"}, "downwash": {"max", "rms"}}``.
+        errors : ConstantsFitErrors
+            ``.tail_lift`` and ``.downwash``, each with ``.max`` and ``.rms``.
 
         Returns
         -------
         FitErrors
         """
-        return cls(**{part: ErrorStats(**stats) for part, stats in errors.items()})
+        return cls(**{part: ErrorStats(max=getattr(errors, part).max, rms=getattr(errors, part).rms)
+                      for part in ("tail_lift", "downwash")})
 
 
 class ConstantsRow(Record):
@@ -192,7 +193,7 @@ class ConstantsRow(Record):
         ----------
         constants : WingTailConstants
             The constants.
-        errors : dict
+        errors : ConstantsFitErrors
             Their fit errors (:func:`unsteady_ss.constants_fit_errors`).
 
         Returns

@@ -355,8 +355,8 @@ def turbulence_figure_data(aircraft, models, omega=None):
                                 outputs=list(GUST_OUTPUTS)).psd) for k, m in models.items()}
     cases = {sev: _case(models, turbulence_scales(altitude, sev), speed)
              for sev in TURBULENCE_SEVERITIES}
-    errors = {"handbook": von_karman_error()["max_db"]}
-    errors.update({f"fit_{n}": von_karman_error(order=n, method="fit")["max_db"]
+    errors = {"handbook": von_karman_error().max_db}
+    errors.update({f"fit_{n}": von_karman_error(order=n, method="fit").max_db
                    for n in range(1, 7)})
     return TurbulenceFigureData(omega=omega, altitude=float(altitude), airspeed=speed,
                                 input_psd=input_psd, response_psd=psd, cases=cases,
