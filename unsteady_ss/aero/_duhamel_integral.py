@@ -182,7 +182,7 @@ def _pole_part(location, s, alpha, method="direct"):
 
 
 def duhamel(indicial, s, alpha, method="direct"):
-    """Duhamel integral of a sampled alpha history (Eq. 8-10).
+    """Return the Duhamel integral of a sampled alpha history (Eq. 8-10).
 
     Parameters
     ----------
@@ -211,11 +211,29 @@ def duhamel(indicial, s, alpha, method="direct"):
         piecewise-linear alpha when `indicial` has ``integral``); nan only
         on a pole after a step in alpha (see the module notes).
 
+    Raises
+    ------
+    TypeError
+        If `indicial` is not callable or is a function of ``p`` (a
+        RationalModel, a ``control.StateSpace``), returns complex values, or
+        `s` or `alpha` is not real numbers.
+    ValueError
+        If `s` is not 1-D, strictly increasing, finite and >= 0, `alpha` is
+        not finite or not of the shape of `s`, `indicial` returns values of
+        another shape or non-finite values (a pole not given as a
+        SingularIndicial), or `method` is not one of :data:`DUHAMEL_METHODS`.
+
     Notes
     -----
     The cost is O(N^2) time (O(N log N) with ``method="fft"`` on a uniform
     grid) and O(N) memory: it is the independent reference, not the fast
     path (use the lag-state models for that).
+
+    See Also
+    --------
+    unsteady_ss.ExponentialModel : indicial functions integrated exactly, and as lag states.
+    unsteady_ss.tail_downwash_kernel : a kernel with a pole (Eq. 13).
+    unsteady_ss.integrate_longitudinal : the aircraft's equations by this quadrature.
 
     Examples
     --------

@@ -73,21 +73,42 @@ def _p_array(p, delay=None):
 
 
 def pv_kernel_transform(p, delay):
-    """Causal Laplace transform of the principal-value kernel ``1/(s - delay)``.
+    """Return the causal Laplace transform of the principal-value kernel ``1/(s - delay)``.
 
     Parameters
     ----------
     p : array_like of complex
-        Laplace variable of half-chord time, ``Re p >= 0`` (``1j * omega`` for
-        reduced frequency ``omega``); ``p = 0`` gives inf.
+        Laplace variable of half-chord time [per wing half-chord],
+        ``Re p >= 0`` and ``delay * Re p <= 700`` (``1j * omega`` for reduced
+        frequency ``omega``); ``p = 0`` gives inf.
     delay : float
         Pole location ``a > 0`` in wing half-chords.
 
     Returns
     -------
     ndarray of complex
-        ``e^{-a p} [E1(-a p) - i pi sgn(Im p)]`` (= ``-e^{-ap} Ei(ap)`` for
-        real ``p``); see the module notes for the branch.
+        ``F(p) = e^{-a p} [E1(-a p) - i pi sgn(Im p)]`` (``-e^{-ap} Ei(ap)``
+        for real ``p``), same shape as `p`; see the module notes for the
+        branch.
+
+    Raises
+    ------
+    TypeError
+        If `p` is not complex numbers or `delay` not a real number.
+    ValueError
+        If `p` has ``Re p < 0`` or ``delay * Re p > 700`` or is not finite,
+        or `delay` is not finite and > 0.
+
+    See Also
+    --------
+    ei_term : ``E(p) = -p F(p)``, the term of Eq. 17.
+    unsteady_ss.tail_downwash_singularity : the pole whose transform this is.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.pv_kernel_transform([0.1j, 0.5j], delay=5.29).round(4)
+    array([-0.9445-1.8707j, -1.4006+3.0851j])
     """
     delay = as_positive_scalar(delay, "delay")
     return _pv_transform(_p_array(p, delay), delay)
@@ -113,20 +134,39 @@ def _pv_transform(p, delay):
 
 
 def ei_term(p, delay):
-    """The Ei term of Eq. 17, ``E(p) = p e^{-a p} Ei(a p)``, causal branch.
+    """Return the Ei term of Eq. 17, ``E(p) = p e^{-a p} Ei(a p)``, on its causal branch.
 
     Parameters
     ----------
     p : array_like of complex
-        Laplace variable of half-chord time (``Re p >= 0``).
+        Laplace variable of half-chord time [per wing half-chord]
+        (``Re p >= 0``, ``delay * Re p <= 700``).
     delay : float
-        ``a = l_t/(c_w/2) - 2`` (5.29 for the Jones-Fehlner example).
+        ``a = l_t/(c_w/2) - 2`` [wing half-chords], > 0 (5.29 for the
+        Jones-Fehlner example).
 
     Returns
     -------
     ndarray of complex
-        ``-p F(p)``, 0 at ``p = 0``. Eq. 17's downwash bracket is
-        ``1 - 2 f E(p) - g p/(p + h)``.
+        ``-p F(p)`` (dimensionless), 0 at ``p = 0``, same shape as `p`.
+        Eq. 17's downwash bracket is ``1 - 2 f E(p) - g p/(p + h)``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As for :func:`pv_kernel_transform`.
+
+    See Also
+    --------
+    pv_kernel_transform : ``F(p)``.
+    fit_ei_term : a stable rational model of it, for lag states.
+    unsteady_ss.plunge_tail_lift : Eq. 17 with it.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.ei_term([0.0, 0.1j, 0.5j], delay=5.29).round(4)
+    array([ 0.    +0.j    , -0.1871+0.0944j,  1.5425+0.7003j])
     """
     delay = as_positive_scalar(delay, "delay")
     p = _p_array(p, delay)
@@ -137,12 +177,15 @@ def ei_term(p, delay):
 
 @dataclass(frozen=True)
 class EiTermFit:
-    """Result of :func:`fit_ei_term`.
+    """A rational model of the Ei term of Eq. 17, with its error on the band.
+
+    Made by :func:`fit_ei_term`.
 
     Attributes
     ----------
     model : RationalModel
-        Stable, real approximation of ``E(p)`` (``R(0) = 0`` exactly).
+        Stable, real approximation of ``E(p)`` (``R(0) = 0`` exactly), in
+        half-chord time.
     order : int
         Its number of states.
     max_error : float
@@ -152,11 +195,23 @@ class EiTermFit:
         ``{order: max_error}`` of every order tried (read-only: the fit is
         cached and shared, see :func:`fit_ei_term`).
     band : tuple
-        ``(omega_min, omega_max)``.
+        ``(omega_min, omega_max)``, reduced frequencies per wing half-chord.
     rtol : float
         The requested tolerance.
     delay : float
-        ``a``.
+        ``a`` [wing half-chords].
+
+    See Also
+    --------
+    fit_ei_term : makes it.
+    unsteady_ss.RationalModel.to_statespace : its model as lag states.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_ei_term(5.29)
+    >>> fit.order, fit.max_error < fit.rtol, fit.band
+    (7, True, (0.0, 0.5))
     """
 
     model: RationalModel
@@ -175,7 +230,7 @@ def _band_grid(low, high, n):
 
 def fit_ei_term(delay, *, band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples=EI_SAMPLES,
                 order=None):
-    """Stable, real, minimal rational approximation of the Ei term.
+    """Fit the stable, real, minimal rational approximation of the Ei term.
 
     The order (number of states) is raised from 1 until the relative error
     ``max |R - E| / max |E|`` over `band` (with ``p = i omega``) is at most
@@ -216,9 +271,32 @@ def fit_ei_term(delay, *, band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_
 
     Raises
     ------
+    TypeError
+        For an argument of the wrong type (`band` not a pair, an order not
+        an integer).
     ValueError
         If no order up to `max_order` meets `rtol` (the message gives the
-        best error reached), or for bad arguments.
+        best error reached), or for an argument out of its range.
+
+    See Also
+    --------
+    ei_term : the exact term.
+    EiTermFit : what it returns.
+    unsteady_ss.vector_fit : the fit of one order.
+    unsteady_ss.plunge_tail_lift_model : the plunge model built with it.
+
+    Examples
+    --------
+    The Ei term of the Jones-Fehlner example (``a = 5.29``) to 0.1 % on
+    ``0 <= omega <= 0.5``:
+
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_ei_term(5.29, rtol=1e-3)
+    >>> fit.order, round(fit.max_error, 5)
+    (7, 0.00057)
+    >>> fit.model.to_statespace(input_name="alpha", output_name="ei",
+    ...                         time_base="half_chords").nstates
+    7
     """
     delay = as_positive_scalar(delay, "delay")
     return ei_fit_of_options(delay, ei_fit_options(band, rtol, max_order, n_samples, order))
@@ -291,20 +369,52 @@ class EiFitOptions(Record):
 
 def ei_fit_options(band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples=EI_SAMPLES,
                    order=None, *, names=None):
-    """The options of :func:`fit_ei_term`, validated.
+    """Return the options of :func:`fit_ei_term`, validated.
 
     Parameters
     ----------
-    band, rtol, max_order, n_samples, order
-        As for :func:`fit_ei_term`.
+    band : (float, float)
+        Reduced-frequency band ``0 <= omega_min < omega_max`` [per wing
+        half-chord].
+    rtol : float
+        Relative tolerance, in (0, 0.5].
+    max_order : int
+        Largest number of states tried, 1 to :data:`MAX_EI_ORDER`.
+    n_samples : int
+        Fit samples on the band, 20 to 100000.
+    order : int, optional
+        An exact order, 1 to :data:`MAX_EI_ORDER`.
     names : dict, optional
         ``{option: argument name}`` of a caller that takes these options
         under other names (e.g. ``{"rtol": "ei_rtol"}``), for its messages.
 
     Returns
     -------
-    dict
+    EiFitOptions
         ``band`` as a ``(low, high)`` float pair and the other options.
+
+    Raises
+    ------
+    TypeError
+        If `band` is not a pair of real numbers, or an order is not an
+        integer.
+    ValueError
+        For an option out of its range, named as the caller names it.
+
+    See Also
+    --------
+    fit_ei_term : the fit these options are for.
+    EiFitOptions : what it returns.
+
+    Examples
+    --------
+    >>> from unsteady_ss.aero import ei_fit_options
+    >>> ei_fit_options(rtol=1e-4)
+    EiFitOptions(band=(0.0, 0.5), rtol=0.0001, max_order=16, n_samples=300, order=None)
+    >>> ei_fit_options(rtol=2.0, names={"rtol": "ei_rtol"})
+    Traceback (most recent call last):
+    ...
+    ValueError: ei_rtol must be in (0, 0.5] (a relative error); got 2.0
     """
     n = {k: k for k in ("band", "rtol", "max_order", "n_samples", "order")} | (names or {})
     if isinstance(band, (str, bytes)) or not isinstance(band, (tuple, list)) or len(band) != 2:

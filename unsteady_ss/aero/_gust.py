@@ -285,7 +285,7 @@ def _sears_leading_edge(k):
 
 
 def sears(k, reference="midchord"):
-    """Sears's function: the lift of a thin aerofoil in a sinusoidal gust.
+    """Return Sears's function, the lift of a thin aerofoil in a sinusoidal gust.
 
     Parameters
     ----------
@@ -324,6 +324,11 @@ def sears(k, reference="midchord"):
     ``|S| = |S_0|`` falls from 1 to ``(2 pi k)^(-1/2)`` as ``k -> inf``;
     the phase of ``S_0`` tends to ``-pi/4``, that of ``S`` turns like
     ``k - pi/4``.
+
+    See Also
+    --------
+    kussner : its indicial counterpart (with the leading-edge reference).
+    unsteady_ss.theodorsen : the lift deficiency for a change of angle of attack.
 
     Examples
     --------
@@ -446,7 +451,7 @@ def _kussner_exact(s):
 
 
 def kussner(s, method="exact"):
-    """Küssner's indicial gust-lift function ``psi(s)``.
+    """Return Küssner's indicial gust-lift function ``psi(s)``.
 
     The growth of the lift of a thin aerofoil after a sharp-edged gust
     front reaches its leading edge, relative to its steady value:
@@ -501,6 +506,13 @@ def kussner(s, method="exact"):
     ----------
     Küssner (1936); Sears (1941); Sears & Sparks (1941); Bisplinghoff,
     Ashley & Halfman (1955), sec. 5-7. Full entries in the module docstring.
+
+    See Also
+    --------
+    sears : its frequency response.
+    finite_wing_kussner : the gust function of a finite wing.
+    gust_effective_angle : the effective angle of attack of the same gust.
+    SEARS_SPARKS_KUSSNER, JONES_KUSSNER : the approximations as ExponentialModels.
 
     Examples
     --------
@@ -561,7 +573,7 @@ def _effective_angle(s):
 
 
 def gust_effective_angle(s):
-    """The effective angle of attack of a sharp-edged gust, ``alpha_g(s)``.
+    """Return the effective angle of attack of a sharp-edged gust, ``alpha_g(s)``.
 
     A thin aerofoil entering a sharp-edged gust of vertical velocity ``w``
     has the lift of Wagner's (Duhamel) response to the angle of attack
@@ -592,6 +604,12 @@ def gust_effective_angle(s):
     -----
     Branch-cut inversion (Eq. G10) with the slow tail taken out in closed
     form and the fixed quadrature of :func:`kussner` (Eq. G6).
+
+    See Also
+    --------
+    kussner : Wagner's response to this angle (Eq. G11).
+    finite_wing_kussner : a finite wing's response to it (Eq. G12).
+    unsteady_ss.fit_gust_penetration : its exponential fit in the gust blocks.
 
     Examples
     --------
@@ -695,7 +713,7 @@ def _convolution(sa, indicial_derivative):
 
 
 def finite_wing_kussner(s, aspect_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=LIFT_WAKE_SPEED_RATIO):
-    """A finite straight wing's indicial gust-lift function ``psi_A(s)`` (Eq. G12).
+    """Return a finite straight wing's indicial gust-lift function ``psi_A(s)`` (Eq. G12).
 
     The lift growth of a wing of aspect ratio ``A`` entering a sharp-edged
     vertical gust, normalised by its steady value ``(C_La)_inf w/U``: the
@@ -747,6 +765,12 @@ def finite_wing_kussner(s, aspect_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=LIF
     -----
     Compared with Küssner's function (2-D) and R. T. Jones's elliptic-wing
     gust functions (NACA Report 681, 1940) in ``tests/aero/test_finite_wing_gust.py``.
+
+    See Also
+    --------
+    kussner : the two-dimensional gust function.
+    unsteady_ss.wing_lift_indicial : the same wing's indicial lift for alpha (Eq. 2, 12).
+    gust_effective_angle : the gust's effective angle that drives it.
 
     Examples
     --------

@@ -134,7 +134,9 @@ _GRID_POINTS = 1201
 
 @dataclass(frozen=True)
 class PadeDelayFit:
-    """Padé approximant of the pure delay ``e^{-tau p}`` (P2).
+    """A Padé approximant of the pure delay ``e^{-tau p}`` (P2), with its error on a band.
+
+    Made by :func:`fit_pade_delay`.
 
     Attributes
     ----------
@@ -148,6 +150,18 @@ class PadeDelayFit:
         ``(omega_min, omega_max)``, per wing half-chord.
     rtol : float
         The tolerance it meets.
+
+    See Also
+    --------
+    fit_pade_delay : makes it.
+    unsteady_ss.delay_tail_lift_model : the downwash as such a delay.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_pade_delay(7.29)
+    >>> fit.order, fit.max_error <= fit.rtol
+    (5, True)
     """
 
     delay: float
@@ -157,7 +171,7 @@ class PadeDelayFit:
     rtol: float
 
     def frequency_response(self, omega):
-        """``P(i omega)`` at reduced frequencies `omega` (per wing half-chord).
+        """Return the approximant's frequency response ``P(i omega)``.
 
         Parameters
         ----------
@@ -167,6 +181,30 @@ class PadeDelayFit:
         Returns
         -------
         ndarray of complex
+            Same shape as `omega`.
+
+        Raises
+        ------
+        TypeError
+            If `omega` is not real numbers.
+        ValueError
+            If `omega` is not finite.
+
+        See Also
+        --------
+        to_statespace : the approximant as a state-space model.
+
+        Examples
+        --------
+        Against the exact delay ``e^{-i omega tau}``:
+
+        >>> import numpy as np, unsteady_ss as us
+        >>> fit = us.fit_pade_delay(7.29)
+        >>> omega = np.array([0.0, 0.5])
+        >>> fit.frequency_response(omega).round(4)
+        array([ 1.   +0.j    , -0.876+0.4823j])
+        >>> np.exp(-1j * omega * 7.29).round(4)
+        array([ 1.    +0.j    , -0.8759+0.4824j])
         """
         omega = as_float_array(omega, "omega", allow_empty=True)
         num, den = control.pade(self.delay, self.order)
@@ -174,7 +212,7 @@ class PadeDelayFit:
         return np.polyval(num, p) / np.polyval(den, p)
 
     def to_statespace(self, *, input_name, output_name, state_prefix, time_base=None):
-        """The approximant as a named ``control.StateSpace``.
+        """Return the approximant as a named ``control.StateSpace``.
 
         Realised in half-chord time (controllable form of ``control.pade``'s
         transfer function, diagonally balanced, ``scipy.linalg.matrix_balance``),
@@ -193,6 +231,28 @@ class PadeDelayFit:
         Returns
         -------
         control.StateSpace
+            One input, one output, :attr:`order` states.
+
+        Raises
+        ------
+        TypeError
+            If a name is not a nonempty string or `time_base` not a time base.
+        ValueError
+            If `time_base` is None or ``"seconds"`` without airspeed and chord.
+
+        See Also
+        --------
+        frequency_response : its frequency response.
+        unsteady_ss.TimeBase : the time bases.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> sys = us.fit_pade_delay(7.29).to_statespace(
+        ...     input_name="alpha", output_name="alpha_delayed", state_prefix="delay",
+        ...     time_base="half_chords")
+        >>> sys.state_labels
+        ['delay_1', 'delay_2', 'delay_3', 'delay_4', 'delay_5']
         """
         input_name = signal_name(input_name, "input_name")
         output_name = signal_name(output_name, "output_name")
@@ -209,19 +269,19 @@ class PadeDelayFit:
 
 
 def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_ORDER):
-    """The lowest-order Padé approximant of ``e^{-delay p}`` within `rtol` on `band`.
+    """Fit the lowest-order Padé approximant of ``e^{-delay p}`` within `rtol` on `band`.
 
     Parameters
     ----------
     delay : float
-        ``tau`` in wing half-chords (> 0).
+        ``tau`` in wing half-chords, in :data:`DELAY_RANGE`.
     band : (float, float)
         Reduced-frequency band, per wing half-chord (default ``(0, 0.5)``).
     rtol : float
         Largest ``|P(i omega) - e^{-i omega tau}|`` allowed (the exact value
-        has modulus 1, so this is also the relative error).
+        has modulus 1, so this is also the relative error), in (0, 0.5].
     max_order : int
-        Highest order tried.
+        Highest order tried, 1 to :data:`DELAY_MAX_ORDER`.
 
     Returns
     -------
@@ -229,8 +289,24 @@ def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_
 
     Raises
     ------
+    TypeError
+        For an argument of the wrong type.
     ValueError
-        If no order up to `max_order` meets `rtol`.
+        If no order up to `max_order` meets `rtol`, or an argument is out of
+        its range.
+
+    See Also
+    --------
+    PadeDelayFit : what it returns.
+    fit_gust_penetration : the gust blocks, whose tail delay it fits.
+
+    Examples
+    --------
+    The delay of the Jones-Fehlner tail, ``l_t/(c/2) = 7.29`` half-chords:
+
+    >>> import unsteady_ss as us
+    >>> us.fit_pade_delay(7.29).order, us.fit_pade_delay(7.29, rtol=1e-6).order
+    (5, 7)
     """
     delay = as_in_range(as_positive_scalar(delay, "delay"), "delay", *DELAY_RANGE,
                         "(half-chords)")
@@ -253,14 +329,15 @@ def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_
 
 
 def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """The normalised downwash at the tail after a gust step at the wing (P3).
+    """Return the normalised downwash at the tail after a gust step at the wing (P3).
 
     Parameters
     ----------
     aspect_ratio : float
-        Wing aspect ratio (> 0).
+        Wing aspect ratio (in ``[1e-3, 1e3]``).
     tail_arm : float
-        ``l_t / (c_w/2)`` (> ``1 + x0``: the shed vortex passes the tail).
+        ``l_t / (c_w/2)`` [wing half-chords] (> ``1 + x0``: the shed vortex
+        passes the tail; at most ``1e4``).
     x0 : float, optional
         Initial shed-vortex distance in wing half-chords (default 1).
 
@@ -272,6 +349,27 @@ def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
         part is evaluated in the closed form of Eq. 13's (the pole
         subtracted analytically) with ``(G(s) - G(s*))/(s - s*)`` by a
         difference quotient (a central derivative within 1e-3 of the pole).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number.
+    ValueError
+        As for :func:`unsteady_ss.tail_downwash_kernel` (the same ring).
+
+    See Also
+    --------
+    unsteady_ss.tail_downwash_kernel : the downwash after a step in alpha (Eq. 13).
+    unsteady_ss.finite_wing_kussner : the circulation's growth ``G(s)``.
+
+    Examples
+    --------
+    No downwash before the gust's circulation grows; the pole of Eq. 13:
+
+    >>> import unsteady_ss as us
+    >>> kernel = us.gust_downwash_kernel(aspect_ratio=6.0, tail_arm=7.29)
+    >>> kernel.location, round(kernel.strength, 4), kernel([0.0, 2.0, 30.0]).round(4)
+    (5.29, 2.3674, array([ 0.    , -0.2395,  1.0091]))
     """
     # Eq. 13's geometry: K, and s* where the ring (shed at x0) passes the tail
     aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
@@ -302,9 +400,12 @@ def gust_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
 class GustPenetrationFit:
     """The fitted gust blocks of one wing-tail geometry (half-chord time).
 
+    Made by :func:`fit_gust_penetration`.
+
     Attributes
     ----------
     geometry : WingTailGeometry
+        The geometry fitted.
     angle : ExponentialModel
         Fit of the gust's effective angle ``alpha_g`` (Eq. G10), final value 1,
         initial value 0.
@@ -322,6 +423,18 @@ class GustPenetrationFit:
         Rational model of the Ei term at ``s*`` (shared with Eq. 17).
     delay : PadeDelayFit
         Padé approximant of the penetration delay ``l_t/(c/2)``.
+
+    See Also
+    --------
+    fit_gust_penetration : makes it.
+    gust_blocks : the state-space blocks built from it.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_gust_penetration(us.JONES_FEHLNER_GEOMETRY)
+    >>> fit.angle.rates.size, round(fit.angle_max_error, 3), fit.delay.order, fit.ei.order
+    (3, 0.023, 5, 7)
     """
 
     geometry: WingTailGeometry
@@ -365,8 +478,28 @@ def fit_gust_penetration(geometry, *, angle_terms=GUST_ANGLE_TERMS,
 
     Raises
     ------
+    TypeError
+        If `geometry` is not a WingTailGeometry, or an option is of the
+        wrong type.
     ValueError
-        If a tolerance cannot be met or a fit fails, naming the option.
+        If a tolerance cannot be met or a fit fails, naming the option, or
+        an option is out of its range (`s_max` below ``2 s*``).
+
+    See Also
+    --------
+    gust_blocks : the blocks built from the fit.
+    unsteady_ss.gust_effective_angle : the function of the angle fit (P1).
+    gust_downwash_kernel : the function of the downwash fit (P3).
+    fit_pade_delay : the delay fit (P2).
+
+    Examples
+    --------
+    The fit takes a few seconds (then it is kept):
+
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_gust_penetration(us.JONES_FEHLNER_GEOMETRY)
+    >>> round(fit.downwash_strength, 4), round(fit.downwash_max_error, 3)
+    (2.3674, 0.052)
     """
     as_instance(geometry, "geometry", WingTailGeometry)
     options = ei_fit_options(band, ei_rtol, names={"rtol": "ei_rtol"})
@@ -429,7 +562,7 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
     fit : GustPenetrationFit
         From :func:`fit_gust_penetration`.
     downwash_gradient : float
-        ``(d eps/d alpha)_inf``.
+        ``(d eps/d alpha)_inf`` (dimensionless).
     time_base : TimeBase
         Required: ``TimeBase.seconds(airspeed, wing_chord)``, the aircraft's
         true airspeed ``U`` [m/s] (``alpha_gust = w_gust / U``) and wing chord
@@ -447,6 +580,31 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
         delayed) and ``eps_gust`` (downwash of the wing's gust circulation);
         states ``gust_delay_*``, ``alpha_g_w_*``, ``alpha_g_t_*``,
         ``eps_gust_*``, ``ei_gust_*`` (of the unsteady elements).
+
+    Raises
+    ------
+    TypeError
+        If `fit` is not a GustPenetrationFit, `time_base` not a time base,
+        or a switch not a bool.
+    ValueError
+        If `time_base` is not in seconds with an airspeed and chord, or
+        `downwash_gradient` is not finite.
+
+    See Also
+    --------
+    fit_gust_penetration : the fit the blocks are built from.
+    gust_summing_blocks : the junctions that add them to the wing and tail angles.
+    unsteady_ss.LongitudinalModel.statespace : an aircraft model with them (``gust=True``).
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.aero import gust_blocks
+    >>> fit = us.fit_gust_penetration(us.JONES_FEHLNER_GEOMETRY)
+    >>> blocks = gust_blocks(fit, 0.5, time_base=us.TimeBase.seconds(50.0, 1.5))
+    >>> [block.output_labels[0] for block in blocks]
+    ['alpha_gust', 'alpha_g_w', 'alpha_gust_t', 'alpha_g_t', 'ei_gust', 'eps_gust_regular',
+     'eps_gust']
     """
     as_instance(fit, "fit", GustPenetrationFit)
     wing_time = as_time_base(time_base)
@@ -497,7 +655,7 @@ def _gust_downwash_blocks(fit, downwash_gradient, unsteady, pole, time_base):
 
 
 def gust_summing_blocks():
-    """Summing junctions of the gust inputs (P1-P3) into the wing and tail angles.
+    """Build the summing junctions of the gust inputs (P1-P3) into the wing and tail angles.
 
     Returns
     -------
@@ -505,6 +663,20 @@ def gust_summing_blocks():
         ``alpha_w = alpha + alpha_g_w`` (the wing's angle, input of its lift
         block), ``eps = eps_alpha + eps_gust`` (total downwash at the tail)
         and ``alpha_t = alpha - eps + alpha_g_t`` (Eq. 10 with the gust).
+
+    See Also
+    --------
+    gust_blocks : the blocks whose outputs they add.
+    unsteady_ss.aero.downwash_tail_blocks : the blocks whose inputs they make.
+
+    Examples
+    --------
+    >>> from unsteady_ss.aero import gust_summing_blocks
+    >>> for block in gust_summing_blocks():
+    ...     print(block.name, block.input_labels, "->", block.output_labels)
+    wing_angle ['alpha', 'alpha_g_w'] -> ['alpha_w']
+    downwash_total ['eps_alpha', 'eps_gust'] -> ['eps']
+    alpha_t ['alpha', 'eps', 'alpha_g_t'] -> ['alpha_t']
     """
     return [summing_block(["alpha", "alpha_g_w"], "alpha_w", "wing_angle"),
             summing_block(["eps_alpha", "eps_gust"], "eps", "downwash_total"),

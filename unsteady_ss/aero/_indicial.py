@@ -36,6 +36,7 @@ __all__ = [
     "finite_wing_factor",
     "kernel_values",
     "pole_geometry",
+    "tail_lift_values",
 ]
 
 
@@ -73,7 +74,7 @@ def finite_wing_factor(z, aspect_ratio):
 
 
 def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
-    """Indicial lift of a finite straight wing (Eq. 2 / Eq. 12).
+    """Return the indicial lift of a finite straight wing (Eq. 2 / Eq. 12).
 
     The lifting-line wing with its trailing vortices and one shed vortex
     convected at ``U/2``, a distance ``x0`` behind the 3/4-chord line at the
@@ -90,7 +91,7 @@ def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
     s : array_like
         Wing half-chords travelled since the step (Eq. 11), >= 0.
     aspect_ratio : float
-        Wing aspect ratio ``A = b^2/S`` (> 0).
+        Wing aspect ratio ``A = b^2/S`` (dimensionless, > 0).
     x0 : float, optional
         Initial distance of the shed vortex behind the 3/4-chord line, in
         wing half-chords (> 0). Default 1 (Eq. 12).
@@ -98,8 +99,27 @@ def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
     Returns
     -------
     ndarray
-        ``Delta C_L / (C_La)_inf``, same shape as `s`; rises from
-        ``(1 + R) / (R + sqrt(1 + A^2/x0^2))`` at ``s = 0`` to 1.
+        ``Delta C_L / (C_La)_inf`` (dimensionless), same shape as `s`; rises
+        from ``(1 + R) / (R + sqrt(1 + A^2/x0^2))`` at ``s = 0`` to 1.
+
+    Raises
+    ------
+    TypeError
+        If `s` is not real numbers or a scalar is not a real number.
+    ValueError
+        If `s` is negative or not finite, or a scalar is not finite and > 0.
+
+    See Also
+    --------
+    unsteady_ss.wagner : the two-dimensional limit (``A -> inf``).
+    unsteady_ss.finite_wing_kussner : the same wing's lift in a sharp-edged gust.
+    unsteady_ss.fit_exponentials : exponential fits of it, for lag states.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.wing_lift_indicial([0.0, 10.0, 100.0], aspect_ratio=6.0).round(4)
+    array([0.5822, 0.9447, 0.999 ])
     """
     s = _times(s)
     aspect_ratio = as_positive_scalar(aspect_ratio, "aspect_ratio")
@@ -116,6 +136,18 @@ class Singularity(NamedTuple):
         ``s*``, wing half-chords travelled where the pole sits.
     strength : float
         The residue: ``strength / (s - s*)`` near the pole.
+
+    See Also
+    --------
+    tail_downwash_singularity : the pole of Eq. 13.
+    SingularIndicial : a function with such a pole.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> pole = us.tail_downwash_singularity(aspect_ratio=6.0, tail_arm=7.29)
+    >>> pole.location, round(pole.strength, 4)
+    (5.29, 2.4804)
     """
 
     location: float
@@ -190,7 +222,7 @@ def _pole_strength(aspect_ratio, x0, k_tail, location):
 
 
 def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """Where and how strongly Eq. 13 is singular.
+    """Return where and how strongly Eq. 13 is singular: its pole ``r / (s - s*)``.
 
     The shed vortex of Eq. 3, convected at the full airspeed, passes the tail
     point when ``X = 1 + x0 + s - l_t/(c/2) = 0``. There the downwash of
@@ -217,13 +249,24 @@ def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     Returns
     -------
     Singularity
-        ``(location, strength)``.
+        ``(location, strength)``: ``s*`` [wing half-chords] and ``r``
+        (dimensionless, as Eq. 13 is).
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number.
     ValueError
         If ``tail_arm <= 1 + x0``: the shed vortex then starts at or behind
-        the tail point and Eq. 13 has no singularity at ``s > 0``.
+        the tail point and Eq. 13 has no singularity at ``s > 0``; or an
+        argument is out of its range (aspect ratio in ``[1e-3, 1e3]``,
+        ``x0`` in ``[1e-6, 1e3]``, ``tail_arm`` at most ``1e4``).
+
+    See Also
+    --------
+    tail_downwash_indicial : Eq. 13 itself.
+    tail_downwash_kernel : Eq. 13 as its smooth part plus this pole.
+    unsteady_ss.fit_wing_tail_constants : ``f`` of Eq. 16 is ``r / 2``.
 
     Examples
     --------
@@ -278,7 +321,7 @@ def _downwash_regular(s, aspect_ratio, x0, k_tail, location, strength):
 
 
 def tail_downwash_indicial(s, aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """Indicial downwash at the tail (Eq. 6 / Eq. 13), normalised.
+    """Return the indicial downwash at the tail (Eq. 6 / Eq. 13), normalised.
 
     Downwash angle at the tail after a unit step in wing angle of attack,
     divided by its steady value ``(d eps/d alpha)_inf`` (Eq. 5):
@@ -317,7 +360,31 @@ def tail_downwash_indicial(s, aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     Returns
     -------
     ndarray
-        ``Delta eps / (d eps/d alpha)_inf``, same shape as `s`; tends to 1.
+        ``Delta eps / (d eps/d alpha)_inf`` (dimensionless), same shape as
+        `s`; nan at the pole; tends to 1.
+
+    Raises
+    ------
+    TypeError
+        If `s` is not real numbers or a scalar is not a real number.
+    ValueError
+        If `s` is negative or not finite, or a scalar is out of its range
+        (as for :func:`tail_downwash_singularity`; here a tail arm of at most
+        ``1 + x0``, without a pole at ``s > 0``, is accepted).
+
+    See Also
+    --------
+    tail_downwash_kernel : the same as a smooth part plus its pole, for Duhamel integrals.
+    tail_downwash_singularity : where the pole is and its residue.
+    unsteady_ss.WingTailConstants.downwash_model : its approximation, Eq. 16.
+
+    Examples
+    --------
+    The Jones-Fehlner wing-tail (pole at ``s* = 5.29``):
+
+    >>> import unsteady_ss as us
+    >>> us.tail_downwash_indicial([0.0, 2.0, 30.0], aspect_ratio=6.0, tail_arm=7.29).round(4)
+    array([-0.055 , -0.2911,  1.01  ])
     """
     s = _times(s)
     aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0,
@@ -337,11 +404,33 @@ class SingularIndicial:
     Parameters
     ----------
     regular : callable
-        The smooth part, ``regular(s) -> ndarray``.
+        The smooth part, ``regular(s) -> ndarray`` of half-chord time ``s``.
     location : float
         Pole location ``s*`` in wing half-chords.
     strength : float
-        Residue ``r`` of the pole.
+        Residue ``r`` of the pole (in the units of the function times
+        half-chords).
+
+    Raises
+    ------
+    TypeError
+        If `regular` is not callable, or `location` or `strength` is not a
+        real number.
+    ValueError
+        If `location` or `strength` is not finite.
+
+    See Also
+    --------
+    tail_downwash_kernel : Eq. 13 in this form.
+    unsteady_ss.WingTailConstants.downwash_model : Eq. 16 in this form.
+    unsteady_ss.duhamel : integrates the pole as a principal value.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> kernel = us.SingularIndicial(np.ones_like, location=2.0, strength=0.5)
+    >>> kernel([0.0, 1.0, 3.0])
+    array([0.75, 0.5 , 1.5 ])
     """
 
     regular: Callable[[np.ndarray], np.ndarray]
@@ -364,12 +453,34 @@ class SingularIndicial:
         return float(np.asarray(self.regular(np.array([1e12]))).ravel()[0])
 
     def pole_part(self, s):
-        """``strength / (s - location)``; nan at the pole.
+        """Return the pole part ``strength / (s - location)``; nan at the pole.
 
         Parameters
         ----------
         s : array_like
-            Wing half-chords travelled (Eq. 11).
+            Wing half-chords travelled (Eq. 11), >= 0.
+
+        Returns
+        -------
+        ndarray
+            Same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            If `s` is not real numbers.
+        ValueError
+            If `s` is negative or not finite.
+
+        See Also
+        --------
+        SingularIndicial.__call__ : the regular part plus this.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> us.SingularIndicial(np.ones_like, 2.0, 0.5).pole_part([1.0, 2.0, 3.0])
+        array([-0.5,  nan,  0.5])
         """
         return self._pole_values(_times(s))
 
@@ -380,19 +491,44 @@ class SingularIndicial:
         return np.where(s == self.location, np.nan, out)
 
     def __call__(self, s):
-        """Evaluate at `s` (nan at the pole).
+        """Return ``regular(s) + strength / (s - location)`` (nan at the pole).
 
         Parameters
         ----------
         s : array_like
-            Wing half-chords travelled (Eq. 11).
+            Wing half-chords travelled (Eq. 11), >= 0.
+
+        Returns
+        -------
+        ndarray
+            Float, same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            If `s` is not real numbers.
+        ValueError
+            If `s` is negative or not finite.
+
+        See Also
+        --------
+        SingularIndicial.pole_part : the pole part alone.
+
+        Examples
+        --------
+        Eq. 13 of the Jones-Fehlner example, from its kernel:
+
+        >>> import unsteady_ss as us
+        >>> kernel = us.tail_downwash_kernel(aspect_ratio=6.0, tail_arm=7.29)
+        >>> kernel([0.0, 2.0, 30.0]).round(4)
+        array([-0.055 , -0.2911,  1.01  ])
         """
         s = _times(s)
         return np.asarray(self.regular(s), dtype=float) + self._pole_values(s)
 
 
 def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """Eq. 13 as a :class:`SingularIndicial` (smooth part plus its pole).
+    """Return Eq. 13 as a :class:`SingularIndicial` (smooth part plus its pole).
 
     The smooth part is evaluated without cancellation, including at the
     pole, so that the Duhamel integral (Eq. 9) can treat the pole exactly as
@@ -407,6 +543,27 @@ def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     -------
     SingularIndicial
         Calling it equals :func:`tail_downwash_indicial` (to rounding).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number.
+    ValueError
+        As for :func:`tail_downwash_singularity` (the tail arm must exceed
+        ``1 + x0``).
+
+    See Also
+    --------
+    tail_downwash_indicial : Eq. 13 evaluated directly.
+    unsteady_ss.duhamel : its convolution with an alpha history (Eq. 9).
+    unsteady_ss.WingTailGeometry.downwash : the same for a geometry.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> kernel = us.tail_downwash_kernel(aspect_ratio=6.0, tail_arm=7.29)
+    >>> kernel.location, round(kernel.strength, 4), round(kernel.final_value, 9)
+    (5.29, 2.4804, 1.0)
     """
     aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
     strength = _pole_strength(aspect_ratio, x0, k_tail, location)
@@ -419,7 +576,7 @@ def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
 
 
 def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=WAKE_SPEED_RATIO):
-    """Indicial lift of the horizontal tail (Eq. 7 / Eq. 14), normalised.
+    """Return the indicial lift of the horizontal tail (Eq. 7 / Eq. 14), normalised.
 
     Lift of the tail after a unit step in its effective angle of attack
     ``alpha - eps``, divided by ``(C_La)_inf,t``:
@@ -455,13 +612,52 @@ def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wak
     Returns
     -------
     ndarray
-        ``Delta C_Lt / (C_La)_inf,t``, same shape as `s`; tends to 1.
+        ``Delta C_Lt / (C_La)_inf,t`` (dimensionless), same shape as `s`;
+        tends to 1.
+
+    Raises
+    ------
+    TypeError
+        If `s` is not real numbers or a scalar is not a real number.
+    ValueError
+        If `s` is negative or not finite, or a scalar is not finite and > 0.
+
+    See Also
+    --------
+    unsteady_ss.WingTailGeometry.tail_lift : the same for a geometry.
+    unsteady_ss.WingTailConstants.tail_lift_model : its approximation, Eq. 15.
+    wing_lift_indicial : the construction for the wing (Eq. 2).
+
+    Examples
+    --------
+    The Jones-Fehlner tail (``A_t = 3``, ``c_w/c_t = 2``):
+
+    >>> import unsteady_ss as us
+    >>> us.tail_lift_indicial([0.0, 5.0, 50.0], tail_aspect_ratio=3.0, chord_ratio=2.0).round(4)
+    array([0.6581, 0.9913, 0.9999])
     """
     s = _times(s)
     tail_aspect_ratio = as_positive_scalar(tail_aspect_ratio, "tail_aspect_ratio")
     chord_ratio = as_positive_scalar(chord_ratio, "chord_ratio")
     x0 = as_positive_scalar(x0, "x0")
     wake_speed_ratio = as_positive_scalar(wake_speed_ratio, "wake_speed_ratio")
+    return tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio)
+
+
+def tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio):
+    """:func:`tail_lift_indicial` of checked arguments (the layer's kernel).
+
+    Parameters
+    ----------
+    s : ndarray
+        Wing half-chords travelled, finite and >= 0.
+    tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio : float
+        Finite and > 0.
+
+    Returns
+    -------
+    ndarray
+    """
     with np.errstate(over="ignore"):  # z -> inf (a huge s c_w/c_t): the factor -> 1, correctly
         z = x0 + wake_speed_ratio * s * chord_ratio
     return finite_wing_factor(z, tail_aspect_ratio)  # Eq. 7, Eq. 14

@@ -73,8 +73,8 @@ _EI_NAMES = {"rtol": "ei_rtol", "max_order": "ei_max_order", "order": "ei_order"
 #: (QUADPACK's QAWF stops converging near 1e-4).
 SMALL_OMEGA = 1e-3
 
-# Options of plunge_tail_lift_model that plunge_tail_lift refuses, and why
-# (outputs=["eps", ...] gave eps as C_Lt).
+# Options of plunge_tail_lift_model that plunge_tail_lift refuses, and why (with
+# outputs=["eps", ...] the value returned as C_Lt would be eps).
 _NOT_PLUNGE_OPTIONS = {
     ("airspeed", "chord", "time_base"): "omega is a reduced frequency: the 'statespace' method "
     "evaluates the model in half-chord time; do not give airspeed, chord or time_base",
@@ -94,9 +94,31 @@ class WingTailConfiguration:
     tail_lift_slope : float
         ``(C_La)_inf,t`` [1/rad], > 0.
     downwash_gradient : float
-        ``(d eps/d alpha)_inf``, in [0, 1).
+        ``(d eps/d alpha)_inf`` (dimensionless), in [0, 1).
     constants : WingTailConstants
         ``a, b, f, g, h`` of Eq. 15-16.
+
+    Raises
+    ------
+    TypeError
+        If `geometry` or `constants` is not of its class, or a slope is not
+        a real number.
+    ValueError
+        If `tail_lift_slope` is not > 0 or `downwash_gradient` not in [0, 1).
+
+    See Also
+    --------
+    jones_fehlner_example : the paper's configuration.
+    plunge_tail_lift : its tail lift in plunge (Eq. 17, Fig. 5).
+    plunge_tail_lift_model : the same as a state-space model.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> config = us.WingTailConfiguration(us.JONES_FEHLNER_GEOMETRY, tail_lift_slope=3.363,
+    ...                                   downwash_gradient=0.5, constants=us.PAPER_CONSTANTS)
+    >>> config == us.jones_fehlner_example(), config.ei_delay, config.quasisteady_tail_lift
+    (True, 5.29, 1.6815)
     """
 
     geometry: WingTailGeometry
@@ -121,9 +143,37 @@ class WingTailConfiguration:
         Parameters
         ----------
         geometry : WingTailGeometry
+            The wing-tail geometry.
         tail_lift_slope, downwash_gradient : float
+            ``(C_La)_inf,t`` [1/rad] and ``(d eps/d alpha)_inf``, as for
+            :class:`WingTailConfiguration`.
         **fit_options
             Passed to :func:`unsteady_ss.fit_wing_tail_constants`.
+
+        Returns
+        -------
+        WingTailConfiguration
+
+        Raises
+        ------
+        ValueError
+            If the constants could not be fitted, or an argument is out of
+            its range.
+        TypeError
+            For an argument of the wrong type.
+
+        See Also
+        --------
+        unsteady_ss.fit_wing_tail_constants : the fit.
+        with_constants : the same configuration with given constants.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> config = us.WingTailConfiguration.from_geometry(us.JONES_FEHLNER_GEOMETRY,
+        ...                                                 3.363, 0.5)
+        >>> round(config.constants.a, 4), round(config.constants.b, 4)
+        (0.3054, 1.1253)
         """
         fit = fit_wing_tail_constants(geometry, **fit_options)
         if not fit.success:
@@ -141,18 +191,39 @@ class WingTailConfiguration:
         return self.tail_lift_slope * (1.0 - self.downwash_gradient)
 
     def with_constants(self, constants):
-        """The same configuration with other constants (e.g. fitted ones).
+        """Return the same configuration with other constants (e.g. fitted ones).
 
         Parameters
         ----------
         constants : WingTailConstants
             The constants a, b, f, g, h (Eq. 15-16) to use instead.
+
+        Returns
+        -------
+        WingTailConfiguration
+
+        Raises
+        ------
+        TypeError
+            If `constants` is not a WingTailConstants.
+
+        See Also
+        --------
+        from_geometry : a configuration with constants fitted to its geometry.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> config = us.jones_fehlner_example()
+        >>> other = config.with_constants(us.WingTailConstants(0.3, 1.1, 1.24, 0.61, 0.07))
+        >>> other.constants.b, other.geometry == config.geometry
+        (1.1, True)
         """
         return dataclasses.replace(self, constants=constants)
 
 
 def jones_fehlner_example():
-    """The wing-tail example of Jones & Fehlner (NACA TN 771) used in Sec. IV.
+    """Return the wing-tail example of Jones & Fehlner (NACA TN 771) used in Sec. IV.
 
     ``A_w = 6``, ``A_t = 3``, ``c_w/c_t = 2``, ``l_t/(c_w/2) = 7.29``; from
     DATCOM (as the paper reports) ``(C_La)_inf,t = 3.363`` and
@@ -164,6 +235,19 @@ def jones_fehlner_example():
     WingTailConfiguration
         One immutable value, made (and checked) once: every model built
         with the default configuration shares it.
+
+    See Also
+    --------
+    unsteady_ss.JONES_FEHLNER_GEOMETRY : its geometry.
+    unsteady_ss.PAPER_CONSTANTS : its constants, as printed by the paper.
+    WingTailConfiguration : another configuration.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> config = us.jones_fehlner_example()
+    >>> config.tail_lift_slope, config.downwash_gradient, config.geometry.tail_arm
+    (3.363, 0.5, 7.29)
     """
     return _JONES_FEHLNER
 
@@ -275,7 +359,7 @@ def _indicial(omega, config):
 
 
 def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
-    """Tail lift per unit alpha in plunge, ``C_Lt(i omega)/alpha`` (Eq. 17, Fig. 5).
+    """Return the tail lift per unit alpha in plunge, ``C_Lt(i omega)/alpha`` (Eq. 17, Fig. 5).
 
     Parameters
     ----------
@@ -290,12 +374,42 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
         analytically; this checks Eq. 15-16 themselves. ``"statespace"``:
         the frequency response of :func:`plunge_tail_lift_model`.
     **model_options
-        For ``"statespace"``: passed to :func:`plunge_tail_lift_model`.
+        For ``"statespace"``: passed to :func:`plunge_tail_lift_model`
+        (not `time_base`, `outputs` or `report`).
 
     Returns
     -------
     ndarray of complex
-        ``A(omega) + i B(omega)``, the shape of `omega`.
+        ``A(omega) + i B(omega)`` [1/rad], the shape of `omega`.
+
+    Raises
+    ------
+    TypeError
+        If `omega` is not real numbers, `config` not a
+        WingTailConfiguration, or `model_options` are given for another
+        method or are options that do not apply.
+    ValueError
+        If `omega` is negative or not finite (or, for ``"statespace"``,
+        beyond the model's band), or `method` is unknown.
+    RuntimeError
+        If, for ``"indicial"``, a Fourier integral does not converge.
+
+    See Also
+    --------
+    plunge_tail_lift_model : the state-space model.
+    delay_tail_lift : the same with the downwash as a pure delay.
+    unsteady_ss.ei_term : the Ei term of Eq. 17.
+
+    Examples
+    --------
+    Eq. 17 for the Jones-Fehlner example, and the state-space model's
+    frequency response at the same reduced frequencies:
+
+    >>> import unsteady_ss as us
+    >>> us.plunge_tail_lift([0.0, 0.1, 0.5]).round(4)
+    array([1.6815+0.j    , 1.6183+0.8219j, 8.8038+1.6068j])
+    >>> us.plunge_tail_lift([0.1, 0.5], method="statespace").round(4)
+    array([1.6175+0.8217j, 8.8043+1.6043j])
     """
     omega = _omega(omega)
     config = jones_fehlner_example() if config is None else config
@@ -325,7 +439,7 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
 
 @dataclass(frozen=True)
 class PlungeModelReport:
-    """What :func:`plunge_tail_lift_model` built, with ``report=True``.
+    """The size and the errors of a plunge model (``plunge_tail_lift_model(..., report=True)``).
 
     Attributes
     ----------
@@ -338,6 +452,19 @@ class PlungeModelReport:
     max_error : float
         ``max |model - Eq. 17| / max |Eq. 17|`` over the band (201 points).
     band : tuple
+        ``(omega_min, omega_max)``, reduced frequencies per wing half-chord.
+
+    See Also
+    --------
+    plunge_tail_lift_model : makes it.
+    unsteady_ss.EiTermFit : the Ei-term fit it reports on.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> sys, report = us.plunge_tail_lift_model(time_base="half_chords", report=True)
+    >>> report.states, report.ei_order, report.max_error < 1e-3, report.band
+    (9, 7, True, (0.0, 0.5))
     """
 
     states: int
@@ -372,7 +499,7 @@ def _select_outputs(sys, outputs, time_base):
 def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band=EI_BAND,
                            ei_max_order=EI_MAX_ORDER, ei_order=None, outputs=None,
                            name="plunge_tail_lift", report=False):
-    """``C_Lt/alpha`` in plunge as one named ``control.StateSpace``.
+    """Build the plunge model of ``C_Lt/alpha`` (Eq. 17) as one named ``control.StateSpace``.
 
     Built with ``control.interconnect`` from the named blocks of
     :func:`unsteady_ss.aero.downwash_tail_blocks` (the same
@@ -393,9 +520,9 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
         (``TimeBase.seconds(airspeed, chord)``, Eq. 11) or wing half-chords
         travelled (:data:`unsteady_ss.HALF_CHORDS`).
     ei_rtol : float
-        Relative tolerance of the Ei-term approximation on `band`.
+        Relative tolerance of the Ei-term approximation on `band`, in (0, 0.5].
     band : (float, float)
-        Reduced-frequency band of the approximation.
+        Reduced-frequency band of the approximation [per wing half-chord].
     ei_max_order : int
         Largest Ei-model order tried.
     ei_order : int, optional
@@ -416,6 +543,21 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
         ``(C_La)_inf,t (1 - d eps/d alpha)`` and ``d eps/d alpha``. Its
         attribute ``time_base`` says the time base
         (:func:`unsteady_ss.time_base_of`).
+
+    Raises
+    ------
+    TypeError
+        For an argument of the wrong type (`config`, `time_base`, a switch
+        that is not a bool, `outputs` that are not names).
+    ValueError
+        For an option out of its range, an unknown output, a `time_base` of
+        None, or an `ei_rtol` that no order up to `ei_max_order` meets.
+
+    See Also
+    --------
+    plunge_tail_lift : its frequency response, and Eq. 17 itself.
+    delay_tail_lift_model : the same with the downwash as a Padé delay.
+    unsteady_ss.aero.downwash_tail_blocks : the blocks it connects.
 
     Examples
     --------
@@ -455,7 +597,7 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
 
 
 def delay_tail_lift(omega, config=None, *, pade_order=None, tail_lag=True):
-    """``C_Lt/alpha`` with the downwash as a pure delay of ``l_t/U``.
+    """Return ``C_Lt/alpha`` in plunge with the downwash as a pure delay of ``l_t/U``.
 
     ``eps(t) = (d eps/d alpha)_inf alpha(t - l_t/U)``, a delay of
     ``l_t/(c_w/2)`` half-chords; the tail lift keeps the Eq. 15 lag unless
@@ -464,18 +606,39 @@ def delay_tail_lift(omega, config=None, *, pade_order=None, tail_lag=True):
     Parameters
     ----------
     omega : array_like
-        Reduced frequencies >= 0.
+        Reduced frequencies [per wing half-chord], >= 0.
     config : WingTailConfiguration, optional
         Default :func:`jones_fehlner_example`.
     pade_order : int, optional
-        None for the exact delay ``e^{-i omega l_t/(c/2)}``; an order for its
-        Padé approximation (``control.pade``).
+        None for the exact delay ``e^{-i omega l_t/(c/2)}``; an order (1 to
+        20) for its Padé approximation (``control.pade``).
     tail_lag : bool
         Keep the tail-lift lag of Eq. 15.
 
     Returns
     -------
     ndarray of complex
+        ``C_Lt / alpha`` [1/rad], the shape of `omega`.
+
+    Raises
+    ------
+    TypeError
+        If `omega` is not real numbers, `config` not a
+        WingTailConfiguration, `pade_order` not an integer or `tail_lag`
+        not a bool.
+    ValueError
+        If `omega` is negative or not finite, or `pade_order` out of range.
+
+    See Also
+    --------
+    delay_tail_lift_model : the same as a state-space model.
+    plunge_tail_lift : the paper's unsteady downwash instead (Eq. 17).
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.delay_tail_lift([0.0, 0.1, 0.5]).round(4)
+    array([1.6815+0.j    , 2.1398+1.0398j, 4.3392-1.3872j])
     """
     omega = _omega(omega)
     config = jones_fehlner_example() if config is None else config
@@ -496,14 +659,14 @@ def delay_tail_lift(omega, config=None, *, pade_order=None, tail_lag=True):
 
 def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, time_base=None,
                           outputs=None, name="delay_tail_lift"):
-    """State-space ``C_Lt/alpha`` with a Padé-approximated downwash delay.
+    """Build the state-space ``C_Lt/alpha`` in plunge with a Padé-approximated downwash delay.
 
     Parameters
     ----------
     config : WingTailConfiguration, optional
         Default :func:`jones_fehlner_example`.
     pade_order : int
-        Order of ``control.pade`` (default 6).
+        Order of ``control.pade``, 1 to 20 (default 6).
     tail_lag : bool
         Keep the Eq. 15 tail-lift lag.
     time_base : TimeBase or "half_chords"
@@ -518,6 +681,26 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
     control.StateSpace
         Input ``alpha``, outputs ``CL_t`` and ``eps`` (or `outputs`); states
         ``delay_1..n`` (and ``CL_t_lag1``); attribute ``time_base``.
+
+    Raises
+    ------
+    TypeError
+        For an argument of the wrong type.
+    ValueError
+        For `pade_order` out of range, an unknown output, a `time_base` of
+        None, or a time scale the delay cannot be built in.
+
+    See Also
+    --------
+    delay_tail_lift : its exact frequency response.
+    plunge_tail_lift_model : the paper's unsteady downwash instead.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> sys = us.delay_tail_lift_model(time_base="half_chords", pade_order=6)
+    >>> sys.state_labels
+    ['delay_1', 'delay_2', 'delay_3', 'delay_4', 'delay_5', 'delay_6', 'CL_t_lag1']
     """
     config = jones_fehlner_example() if config is None else config
     as_instance(config, "config", WingTailConfiguration)

@@ -140,7 +140,7 @@ VON_KARMAN_HANDBOOK_DENOMINATOR = (1.0, 2.9958, 1.9754, 0.1539)
 #: Scale lengths ``L`` [m] accepted (a millimetre to 1000 km; MIL-F-8785C's
 #: run from about 0.5 m to 760 m): with :data:`unsteady_ss._timebase.AIRSPEED_RANGE`
 #: they keep ``tau = L / U`` and ``1 / tau`` finite and normal (a ``tau`` that
-#: under- or overflowed gave a zero PSD or a filter of zero rates).
+#: under- or overflows gives a zero PSD or a filter of zero rates).
 LENGTH_SCALE_RANGE = (1e-3, 1e6)
 #: Largest RMS gust velocity accepted [m/s]: far above any atmospheric value
 #: (MIL-F-8785C's severe turbulence has sigma_w below 8 m/s); keeps sigma^2 finite.
@@ -191,7 +191,7 @@ def _dryden_shape(x):
 
 
 def turbulence_psd(omega, sigma, length_scale, airspeed, model="dryden"):
-    """One-sided PSD of the vertical gust velocity (Dryden or von Kármán).
+    """Return the one-sided PSD of the vertical gust velocity (Dryden or von Kármán).
 
     Parameters
     ----------
@@ -217,14 +217,31 @@ def turbulence_psd(omega, sigma, length_scale, airspeed, model="dryden"):
 
     Raises
     ------
-    ValueError, TypeError
-        For a negative or non-finite `omega`, a non-positive scalar or an
-        unknown `model`.
+    TypeError
+        If `omega` is not real numbers, or a scalar is not a real number.
+    ValueError
+        For a negative or non-finite `omega`, a scalar out of its range or
+        an unknown `model`.
+
+    See Also
+    --------
+    dryden_filter : the shaping filter whose output has the Dryden PSD.
+    von_karman_filter : rational approximations of the von Kármán PSD.
+    unsteady_ss.turbulence_scales : sigma and L of MIL-F-8785C by altitude.
+    unsteady_ss.response_psd : an aircraft's response to this PSD.
 
     Examples
     --------
     >>> float(turbulence_psd(0.0, 1.0, np.pi, 1.0))  # sigma^2 tau / pi
     1.0
+
+    Moderate turbulence at low altitude (``sigma = 3`` m/s, ``L = 533`` m),
+    flown through at 73.2 m/s:
+
+    >>> turbulence_psd([0.0, 0.1, 1.0], 3.0, 533.0, 73.2).round(4)
+    array([20.8597, 23.0788,  1.1442])
+    >>> turbulence_psd([0.0, 0.1, 1.0], 3.0, 533.0, 73.2, model="von_karman").round(4)
+    array([20.8597, 21.6629,  1.2312])
     """
     omega = as_float_array(omega, "omega", allow_empty=True, nonnegative=True)
     sigma, tau = _turbulence_scalars(sigma, length_scale, airspeed)
@@ -257,7 +274,7 @@ def _gust_filter(a, b, c, d, name):
 
 
 def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
-    """Dryden shaping filter: unit-intensity white noise to ``w_gust``.
+    """Build the Dryden shaping filter, unit-intensity white noise to ``w_gust``.
 
     Parameters
     ----------
@@ -269,7 +286,7 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     airspeed : float
         True airspeed [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4).
     name : str
-        System name.
+        System name (nonempty).
 
     Returns
     -------
@@ -282,6 +299,19 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
         ``time_base`` is ``TimeBase("seconds")`` (made in seconds, so
         without the airspeed and chord of a half-chord rate;
         :func:`unsteady_ss.time_base_of`).
+
+    Raises
+    ------
+    TypeError
+        If a scalar is not a real number or `name` not a string.
+    ValueError
+        If a scalar is out of its range.
+
+    See Also
+    --------
+    turbulence_psd : the spectrum it realises (Eq. T2).
+    von_karman_filter : the same for the von Kármán spectrum.
+    unsteady_ss.turbulence_rms : an aircraft's RMS response to it.
 
     Examples
     --------
@@ -356,7 +386,7 @@ def _coefficients(order, method):
 
 def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handbook",
                       name="von_karman"):
-    """Rational shaping filter approximating the von Kármán spectrum (Eq. T6).
+    """Build a rational shaping filter approximating the von Kármán spectrum (Eq. T6).
 
     Parameters
     ----------
@@ -374,7 +404,7 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
         `order` real poles and ``order - 1`` real zeros on
         :data:`VON_KARMAN_BAND` (see the module notes).
     name : str
-        System name.
+        System name (nonempty).
 
     Returns
     -------
@@ -383,6 +413,33 @@ def von_karman_filter(sigma, length_scale, airspeed, *, order=3, method="handboo
         states ``w_gust_lag1 ...``; ``|H(0)|^2`` equals ``Phi_K(0)``. Its
         error against :func:`turbulence_psd` is :func:`von_karman_error`.
         In seconds (attribute ``time_base``, :func:`unsteady_ss.time_base_of`).
+
+    Raises
+    ------
+    TypeError
+        If a scalar is not a real number, `order` not an integer or `name`
+        not a string.
+    ValueError
+        If a scalar is out of its range, `method` unknown, or `order` not 3
+        for ``"handbook"`` or not 1 to 6 for ``"fit"``.
+
+    See Also
+    --------
+    von_karman_error : how closely each approximation follows the spectrum.
+    dryden_filter : the exact shaping filter of the Dryden spectrum.
+    turbulence_psd : the spectrum (Eq. T3).
+
+    Examples
+    --------
+    The handbook filter: three states, exact at ``omega = 0``:
+
+    >>> import unsteady_ss as us
+    >>> f = us.von_karman_filter(3.0, 533.0, 73.2)
+    >>> f.state_labels
+    ['w_gust_lag1', 'w_gust_lag2', 'w_gust_lag3']
+    >>> exact = us.turbulence_psd(0.0, 3.0, 533.0, 73.2, model="von_karman")
+    >>> round(abs(complex(f(0j))) ** 2 / float(exact), 9)
+    1.0
     """
     sigma, tau = _turbulence_scalars(sigma, length_scale, airspeed)
     as_choice(method, "method", VON_KARMAN_METHODS)
@@ -434,7 +491,7 @@ class VonKarmanError(Record):
 
 
 def von_karman_error(*, order=3, method="handbook", band=VON_KARMAN_BAND):
-    """Error of a von Kármán filter's PSD on a band of ``x = L omega / U``.
+    """Return the error of a von Kármán filter's PSD on a band of ``x = L omega / U``.
 
     Parameters
     ----------
@@ -449,11 +506,33 @@ def von_karman_error(*, order=3, method="handbook", band=VON_KARMAN_BAND):
 
     Returns
     -------
-    dict
-        ``"max_db"``: ``max |10 log10(|H|^2 / Phi_K)|`` on the band [dB];
-        ``"max_relative"``: ``max ||H|^2 / Phi_K - 1|`` there;
-        ``"variance_ratio"``: the filter's output variance (Lyapunov, Eq. T4)
-        over ``sigma^2``. All independent of ``sigma``, ``L`` and ``U``.
+    VonKarmanError
+        ``.max_db``, ``max |10 log10(|H|^2 / Phi_K)|`` on the band [dB];
+        ``.max_relative``, ``max ||H|^2 / Phi_K - 1|`` there;
+        ``.variance_ratio``, the filter's output variance (Lyapunov, Eq. T4)
+        over ``sigma^2``; and the `order`, `method` and `band` it is for.
+        All independent of ``sigma``, ``L`` and ``U``.
+
+    Raises
+    ------
+    TypeError
+        If `order` is not an integer or `band` not real numbers.
+    ValueError
+        As for :func:`von_karman_filter`, or for a `band` that is not
+        ``(x_low, x_high)`` with ``0 < x_low < x_high``.
+
+    See Also
+    --------
+    von_karman_filter : the filter.
+    turbulence_psd : the spectrum it is compared with.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> round(us.von_karman_error().max_db, 3)  # the handbook filter, 3 states
+    0.478
+    >>> round(us.von_karman_error(order=4, method="fit").max_db, 3)
+    0.027
     """
     as_choice(method, "method", VON_KARMAN_METHODS)
     order = as_int(order, "order", minimum=1, maximum=_MAX_FIT_ORDER)

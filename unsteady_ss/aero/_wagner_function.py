@@ -105,7 +105,7 @@ _BLOCK_ELEMENTS = 1 << 19
 
 
 def theodorsen(k):
-    """Theodorsen's function ``C(k) = F(k) + i G(k)``.
+    """Return Theodorsen's function ``C(k) = F(k) + i G(k)`` of a thin aerofoil.
 
     Parameters
     ----------
@@ -133,6 +133,17 @@ def theodorsen(k):
     :func:`scipy.special.hankel2` for ``1e-9 <= k <= 1e4`` and from the
     small- and large-``k`` expansions outside that range. ``F`` falls from
     1 at ``k = 0`` to 1/2 as ``k -> inf``; ``G <= 0``.
+
+    See Also
+    --------
+    wagner : its indicial counterpart, the inverse Laplace transform of ``C(p)/p``.
+    unsteady_ss.sears : the lift in a sinusoidal gust.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.theodorsen([0.0, 0.1, 1.0]).round(4)
+    array([1.    +0.j    , 0.8319-0.1723j, 0.5394-0.1003j])
     """
     k = as_float_array(k, "k", allow_empty=True, nonnegative=True)
     small = k < _SMALL_K
@@ -202,7 +213,7 @@ def _wagner_exact(s):
 
 
 def wagner(s, method="exact"):
-    """Wagner's indicial lift function ``phi(s)``.
+    """Return Wagner's indicial lift function ``phi(s)``.
 
     The growth of the circulatory lift of a thin aerofoil after a unit step
     change in angle of attack, relative to its steady value: ``phi(0) = 1/2``,
@@ -254,6 +265,13 @@ def wagner(s, method="exact"):
     Wagner (1925); Theodorsen, NACA Report 496 (1935); Garrick, NACA TR 629
     (1938); R. T. Jones, NACA Report 681 (1940); Wells & Queijo,
     J. Aircraft (1978), Eq. 1. Full entries in the module docstring.
+
+    See Also
+    --------
+    theodorsen : its frequency response, ``C(k)``.
+    JONES_WAGNER : R. T. Jones's approximation as an ExponentialModel (lag states).
+    unsteady_ss.kussner : the indicial lift of a sharp-edged gust.
+    unsteady_ss.wing_lift_indicial : the finite wing's indicial lift (Eq. 2, 12).
 
     Examples
     --------

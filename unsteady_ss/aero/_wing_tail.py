@@ -36,13 +36,14 @@ from .._defaults import (
 )
 from .._optional import optional_module
 from .._record import Record
-from .._validation import as_choice, as_finite_scalar, as_instance, as_positive_scalar
+from .._validation import (as_choice, as_finite_scalar, as_float_array, as_instance,
+                           as_positive_scalar)
 from ..lti import ExponentialModel, fit_exponentials
 from ._indicial import (
     SingularIndicial,
     as_tail_arm,
     tail_downwash_kernel,
-    tail_lift_indicial,
+    tail_lift_values,
 )
 
 __all__ = [
@@ -60,26 +61,47 @@ __all__ = [
 
 @dataclass(frozen=True)
 class WingTailGeometry:
-    """Geometry that Eq. 13-16 need.
+    """The wing-tail geometry that Eq. 13-16 need, in wing half-chords.
 
     Parameters
     ----------
     aspect_ratio : float
-        Wing aspect ratio ``A_w``.
+        Wing aspect ratio ``A_w`` (dimensionless, > 0).
     tail_aspect_ratio : float
-        Tail aspect ratio ``A_t``.
+        Tail aspect ratio ``A_t`` (> 0).
     chord_ratio : float
-        ``c_w / c_t``.
+        ``c_w / c_t`` (> 0).
     tail_arm : float
         ``l_t / (c_w/2)``: wing quarter-chord to tail quarter-chord in wing
         half-chords (> 1 + x0 so that the shed vortex passes the tail).
     x0 : float
-        Initial shed-vortex distance, in each surface's own half-chords: the
-        wing's for Eq. 13 and the tail's for Eq. 14 (the paper takes 1 for
-        both; a different value is applied to both).
+        Initial shed-vortex distance (> 0), in each surface's own
+        half-chords: the wing's for Eq. 13 and the tail's for Eq. 14 (the
+        paper takes 1 for both; a different value is applied to both).
     wake_speed_ratio : float
-        Speed of the tail's shed vortex over ``U`` in Eq. 14 (1, the
+        Speed of the tail's shed vortex over ``U`` in Eq. 14 (> 0; 1, the
         printed reading; 0.5, the Eq. 2 reading).
+
+    Raises
+    ------
+    TypeError
+        If a value is not a real number.
+    ValueError
+        If a value is not finite and > 0, or ``tail_arm <= 1 + x0``.
+
+    See Also
+    --------
+    JONES_FEHLNER_GEOMETRY : the paper's example.
+    fit_wing_tail_constants : the constants of Eq. 15-16 for a geometry.
+    unsteady_ss.Airframe.wing_tail_geometry : an airframe's geometry.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> geometry = us.WingTailGeometry(aspect_ratio=6.0, tail_aspect_ratio=3.0,
+    ...                                chord_ratio=2.0, tail_arm=7.29)
+    >>> geometry == us.JONES_FEHLNER_GEOMETRY, geometry.singularity_location
+    (True, 5.29)
     """
 
     aspect_ratio: float
@@ -100,18 +122,66 @@ class WingTailGeometry:
         return self.tail_arm - 1.0 - self.x0
 
     def tail_lift(self, s):
-        """Eq. 14 for this geometry (normalised).
+        """Return the tail's indicial lift Eq. 14 for this geometry, normalised.
 
         Parameters
         ----------
         s : array_like
             Wing half-chords travelled (Eq. 11), >= 0.
+
+        Returns
+        -------
+        ndarray
+            ``Delta C_Lt / (C_La)_inf,t`` (dimensionless), same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            If `s` is not real numbers.
+        ValueError
+            If `s` is negative or not finite.
+
+        See Also
+        --------
+        unsteady_ss.tail_lift_indicial : the same for any tail.
+        WingTailConstants.tail_lift_model : its approximation, Eq. 15.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.JONES_FEHLNER_GEOMETRY.tail_lift([0.0, 5.0]).round(4)
+        array([0.6581, 0.9913])
         """
-        return tail_lift_indicial(s, self.tail_aspect_ratio, self.chord_ratio, self.x0,
-                                  self.wake_speed_ratio)
+        s = as_float_array(s, "s", allow_empty=True, nonnegative=True)
+        return tail_lift_values(s, self.tail_aspect_ratio, self.chord_ratio, self.x0,
+                                self.wake_speed_ratio)  # Eq. 14
 
     def downwash(self):
-        """Eq. 13 for this geometry as a :class:`~unsteady_ss.SingularIndicial`."""
+        """Return the downwash at the tail, Eq. 13, for this geometry as a SingularIndicial.
+
+        Returns
+        -------
+        SingularIndicial
+            Its smooth part plus its pole at :attr:`singularity_location`.
+
+        Raises
+        ------
+        ValueError
+            If the geometry is beyond the ranges of Eq. 13 (as for
+            :func:`unsteady_ss.tail_downwash_kernel`).
+
+        See Also
+        --------
+        unsteady_ss.tail_downwash_kernel : the same for any geometry.
+        WingTailConstants.downwash_model : its approximation, Eq. 16.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> kernel = us.JONES_FEHLNER_GEOMETRY.downwash()
+        >>> kernel.location, round(kernel.strength, 4)
+        (5.29, 2.4804)
+        """
         return tail_downwash_kernel(self.aspect_ratio, self.tail_arm, self.x0)
 
 
@@ -122,7 +192,7 @@ JONES_FEHLNER_GEOMETRY = WingTailGeometry(
 
 @dataclass(frozen=True)
 class WingTailConstants:
-    """The constants ``a, b`` (Eq. 15) and ``f, g, h`` (Eq. 16).
+    """The constants ``a, b`` (Eq. 15) and ``f, g, h`` (Eq. 16) of a wing-tail combination.
 
     Rates ``b`` and ``h`` are per wing half-chord travelled (Eq. 11).
 
@@ -133,11 +203,31 @@ class WingTailConstants:
     b : float
         Its rate [per wing half-chord], > 0.
     f : float
-        Strength of the downwash pole term of Eq. 16.
+        Strength of the downwash pole term of Eq. 16 [wing half-chords].
     g : float
         Amplitude of the downwash lag, ``1 - g e^{-h s}`` (Eq. 16).
     h : float
         Its rate [per wing half-chord], > 0.
+
+    Raises
+    ------
+    TypeError
+        If a constant is not a real number.
+    ValueError
+        If a constant is not finite, or a rate not > 0.
+
+    See Also
+    --------
+    PAPER_CONSTANTS : the paper's constants of the Jones-Fehlner example.
+    fit_wing_tail_constants : constants fitted to a geometry.
+    unsteady_ss.aero.downwash_tail_blocks : the state-space chain built from them.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> constants = us.WingTailConstants(a=0.299, b=0.824, f=1.2402, g=0.617, h=0.0706)
+    >>> constants == us.PAPER_CONSTANTS
+    True
     """
 
     a: float
@@ -153,27 +243,68 @@ class WingTailConstants:
             object.__setattr__(self, name, as_positive_scalar(getattr(self, name), name))
 
     def as_dict(self):
-        """``{"a": ..., "b": ..., "f": ..., "g": ..., "h": ...}``."""
+        """Return the constants as a dict ``{"a": ..., "b": ..., "f": ..., "g": ..., "h": ...}``.
+
+        Returns
+        -------
+        dict
+            Of floats, in the order ``a, b, f, g, h`` (e.g. to pass on as
+            keyword arguments).
+
+        See Also
+        --------
+        WingTailConstants : the constants themselves.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.PAPER_CONSTANTS.as_dict()
+        {'a': 0.299, 'b': 0.824, 'f': 1.2402, 'g': 0.617, 'h': 0.0706}
+        """
         return {k: getattr(self, k) for k in ("a", "b", "f", "g", "h")}
 
     def tail_lift_model(self):
-        """Eq. 15 normalised by ``(C_La)_inf,t``: ``1 - a exp(-b s)``.
+        """Return Eq. 15 normalised by ``(C_La)_inf,t``, ``1 - a exp(-b s)``.
 
         Returns
         -------
         ExponentialModel
             Made once per constants (it is immutable): every model build
             reuses it.
+
+        See Also
+        --------
+        WingTailGeometry.tail_lift : the exact function it approximates, Eq. 14.
+        downwash_lag_model : the same form for the downwash.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.PAPER_CONSTANTS.tail_lift_model()
+        >>> model
+        ExponentialModel(final_value=1.0, amplitudes=[0.299], rates=[0.824])
+        >>> model([0.0, 1.0]).round(4)
+        array([0.701 , 0.8688])
         """
         return self._tail_lift_model
 
     def downwash_lag_model(self):
-        """The regular part of Eq. 16, normalised: ``1 - g exp(-h s)``.
+        """Return the regular part of Eq. 16, normalised: ``1 - g exp(-h s)``.
 
         Returns
         -------
         ExponentialModel
             Made once per constants, like :meth:`tail_lift_model`.
+
+        See Also
+        --------
+        downwash_model : Eq. 16 with its pole.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.PAPER_CONSTANTS.downwash_lag_model()
+        ExponentialModel(final_value=1.0, amplitudes=[0.617], rates=[0.0706])
         """
         return self._downwash_lag_model
 
@@ -186,7 +317,7 @@ class WingTailConstants:
         return ExponentialModel(1.0, [self.g], [self.h])  # Eq. 16, 1 - g exp(-h s)
 
     def downwash_model(self, tail_arm, x0=SHED_VORTEX_X0):
-        """Eq. 16 normalised by ``(d eps/d alpha)_inf``, as a SingularIndicial.
+        """Return Eq. 16 normalised by ``(d eps/d alpha)_inf``, as a SingularIndicial.
 
         ``1 - f/(l_t/c - 1 - s/2) - g exp(-h s) = [1 - g exp(-h s)] + 2f/(s - s*)``
         with ``s* = 2 l_t/c - 2 = tail_arm - 2`` (Eq. 16 takes ``x0 = 1``;
@@ -206,10 +337,24 @@ class WingTailConstants:
 
         Raises
         ------
+        TypeError
+            If an argument is not a real number.
         ValueError
             If ``tail_arm <= 1 + x0``: the pole would lie at ``s* <= 0``,
             where Eq. 16 has none (as for :class:`WingTailGeometry` and
             :func:`unsteady_ss.tail_downwash_singularity`).
+
+        See Also
+        --------
+        WingTailGeometry.downwash : the exact function it approximates, Eq. 13.
+        downwash_lag_model : its regular part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.PAPER_CONSTANTS.downwash_model(tail_arm=7.29)
+        >>> model.location, model.strength, model([0.0, 30.0]).round(4)
+        (5.29, 2.4804, array([-0.0859,  1.0262]))
         """
         x0 = as_positive_scalar(x0, "x0")
         tail_arm = as_tail_arm(tail_arm, x0)
@@ -456,6 +601,24 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
     Returns
     -------
     WingTailFit
+        The constants, their errors (:func:`constants_fit_errors`) and
+        whether both fits converged.
+
+    Raises
+    ------
+    TypeError
+        If `geometry` is not a WingTailGeometry, or a scalar is not a real
+        number.
+    ValueError
+        If `s_max` is below ``2 s*`` (the fit would not see the downwash
+        settle after its pole), a scalar is out of its range, or
+        `tail_lift_method` is unknown.
+
+    See Also
+    --------
+    constants_fit_errors : the errors of any constants.
+    WingTailConfiguration.from_geometry : a configuration with fitted constants.
+    unsteady_ss.fit_exponentials : the least-squares fits used.
 
     Examples
     --------
