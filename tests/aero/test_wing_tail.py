@@ -42,10 +42,10 @@ def test_fitted_constants_fit_better_than_papers_in_least_squares_sense(jones_fe
     assert jones_fehlner_fit.errors.downwash.rms < paper.downwash.rms
     # Measured max errors: paper 0.0429 (Eq. 15) and 0.0309 (Eq. 16); ours
     # 0.0365 and 0.0256.
-    assert paper["tail_lift"]["max"] == pytest.approx(0.0429, abs=5e-4)
-    assert paper["downwash"]["max"] == pytest.approx(0.0309, abs=5e-4)
-    assert (jones_fehlner_fit.errors["tail_lift"]["max"] < 0.037
-            and jones_fehlner_fit.errors["downwash"]["max"] < 0.026)
+    assert paper.tail_lift.max == pytest.approx(0.0429, abs=5e-4)
+    assert paper.downwash.max == pytest.approx(0.0309, abs=5e-4)
+    assert (jones_fehlner_fit.errors.tail_lift.max < 0.037
+            and jones_fehlner_fit.errors.downwash.max < 0.026)
 
 
 def test_downwash_model_is_eq16_as_printed():

@@ -249,8 +249,8 @@ def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     Returns
     -------
     Singularity
-        ``(location, strength)``: ``s*`` [wing half-chords] and ``r``
-        (dimensionless, as Eq. 13 is).
+        ``(location, strength)``: ``s*`` and ``r``, both in wing
+        half-chords (Eq. 13 is dimensionless).
 
     Raises
     ------
