@@ -14,13 +14,15 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import as_finite_scalar, as_float_array, as_in_range, as_positive_scalar
+from .._validation import (as_finite_scalar, as_float_array, as_in_range, as_instance,
+                           as_positive_scalar)
 
 __all__ = [
     "wing_lift_indicial",
@@ -33,6 +35,8 @@ __all__ = [
     "as_tail_arm",
     "finite_wing_factor",
     "kernel_values",
+    "pole_geometry",
+    "tail_lift_values",
 ]
 
 
@@ -70,7 +74,7 @@ def finite_wing_factor(z, aspect_ratio):
 
 
 def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
-    """Indicial lift of a finite straight wing (Eq. 2 / Eq. 12).
+    """Return the indicial lift of a finite straight wing (Eq. 2 / Eq. 12).
 
     The lifting-line wing with its trailing vortices and one shed vortex
     convected at ``U/2``, a distance ``x0`` behind the 3/4-chord line at the
@@ -87,7 +91,7 @@ def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
     s : array_like
         Wing half-chords travelled since the step (Eq. 11), >= 0.
     aspect_ratio : float
-        Wing aspect ratio ``A = b^2/S`` (> 0).
+        Wing aspect ratio ``A = b^2/S`` (dimensionless, > 0).
     x0 : float, optional
         Initial distance of the shed vortex behind the 3/4-chord line, in
         wing half-chords (> 0). Default 1 (Eq. 12).
@@ -95,8 +99,27 @@ def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
     Returns
     -------
     ndarray
-        ``Delta C_L / (C_La)_inf``, same shape as `s`; rises from
-        ``(1 + R) / (R + sqrt(1 + A^2/x0^2))`` at ``s = 0`` to 1.
+        ``Delta C_L / (C_La)_inf`` (dimensionless), same shape as `s`; rises
+        from ``(1 + R) / (R + sqrt(1 + A^2/x0^2))`` at ``s = 0`` to 1.
+
+    Raises
+    ------
+    TypeError
+        If `s` is not real numbers or a scalar is not a real number.
+    ValueError
+        If `s` is negative or not finite, or a scalar is not finite and > 0.
+
+    See Also
+    --------
+    unsteady_ss.wagner : the two-dimensional limit (``A -> inf``).
+    unsteady_ss.finite_wing_kussner : the same wing's lift in a sharp-edged gust.
+    unsteady_ss.fit_exponentials : exponential fits of it, for lag states.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.wing_lift_indicial([0.0, 10.0, 100.0], aspect_ratio=6.0).round(4)
+    array([0.5822, 0.9447, 0.999 ])
     """
     s = _times(s)
     aspect_ratio = as_positive_scalar(aspect_ratio, "aspect_ratio")
@@ -113,26 +136,52 @@ class Singularity(NamedTuple):
         ``s*``, wing half-chords travelled where the pole sits.
     strength : float
         The residue: ``strength / (s - s*)`` near the pole.
+
+    See Also
+    --------
+    tail_downwash_singularity : the pole of Eq. 13.
+    SingularIndicial : a function with such a pole.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> pole = us.tail_downwash_singularity(aspect_ratio=6.0, tail_arm=7.29)
+    >>> pole.location, round(pole.strength, 4)
+    (5.29, 2.4804)
     """
 
     location: float
     strength: float
 
 
-def _downwash_geometry(aspect_ratio, tail_arm, x0):
+def pole_geometry(aspect_ratio, tail_arm, x0, *, pole=True):
     """Validated Eq. 13 geometry, ``K`` and the pole location ``s*``.
 
+    The one check of the geometry of Eq. 13 (and of the gust downwash that
+    shares its vortex ring, :func:`unsteady_ss.gust_downwash_kernel`).
     Limits: beyond them no wing-tail aircraft exists, and the closed forms
     of Eq. 13 and of its pole-free part over- or underflow in floating point
     (``A^2``, ``1/z^2``), so that the kernel could no longer equal the
     function.
+
+    Parameters
+    ----------
+    aspect_ratio, tail_arm, x0 : float
+        As for :func:`tail_downwash_indicial`.
+    pole : bool
+        Also require the pole at ``s* > 0`` (``tail_arm > 1 + x0``).
+
+    Returns
+    -------
+    tuple of float
+        ``(aspect_ratio, tail_arm, x0, K, s*)``.
     """
     aspect_ratio = as_in_range(as_positive_scalar(aspect_ratio, "aspect_ratio"), "aspect_ratio",
                                *ASPECT_RATIO_RANGE, "(a wing's aspect ratio)")
     x0 = as_in_range(as_positive_scalar(x0, "x0"), "x0", *X0_RANGE,
                      "(shed-vortex distance in half-chords)")
-    tail_arm = as_in_range(as_tail_arm(tail_arm), "tail_arm", 0.0, TAIL_ARM_MAX,
-                           "(tail arm in wing half-chords)")
+    tail_arm = as_in_range(as_tail_arm(tail_arm, x0 if pole else None), "tail_arm", 0.0,
+                           TAIL_ARM_MAX, "(tail arm in wing half-chords)")
     # K = sqrt((A / (l_t/c))^2 + 4) = sqrt((b/l_t)^2 + 4), l_t/c = tail_arm/2  (Eq. 13)
     with np.errstate(over="ignore"):
         k_tail = 2.0 * np.hypot(aspect_ratio / tail_arm, 1.0)
@@ -140,16 +189,40 @@ def _downwash_geometry(aspect_ratio, tail_arm, x0):
     return aspect_ratio, tail_arm, x0, k_tail, location
 
 
-def as_tail_arm(tail_arm):
-    """Return ``tail_arm = l_t/(c_w/2)`` as a float > 0 (tail behind the wing), or raise."""
+def as_tail_arm(tail_arm, x0=None):
+    """Return ``tail_arm = l_t/(c_w/2)`` as a float > 0 (> ``1 + x0`` if given), or raise.
+
+    Parameters
+    ----------
+    tail_arm : float
+        Wing quarter-chord to tail quarter-chord in wing half-chords: > 0,
+        the tail lies behind the wing.
+    x0 : float, optional
+        A validated shed-vortex distance [half-chords]: then ``tail_arm``
+        must exceed ``1 + x0``, so that the shed vortex passes the tail at
+        ``s* = tail_arm - 1 - x0 > 0``, where Eq. 13 and Eq. 16 are singular.
+
+    Returns
+    -------
+    float
+    """
     x = as_finite_scalar(tail_arm, "tail_arm")
     if x <= 0:
         raise ValueError(f"tail_arm must be > 0 (the tail lies behind the wing); got {x!r}")
+    if x0 is not None and x <= 1.0 + x0:
+        raise ValueError(f"tail_arm must be > 1 + x0 = {1.0 + x0!r} wing half-chords (the shed "
+                         f"vortex must pass the tail, at s* = tail_arm - 1 - x0 > 0); got {x!r}")
     return x
 
 
+def _pole_strength(aspect_ratio, x0, k_tail, location):
+    """The residue ``r = 2 A W(s*) / (2 + K)`` of Eq. 13 at its pole, from a checked geometry."""
+    wing = finite_wing_factor(x0 + location, aspect_ratio)
+    return float(2.0 * aspect_ratio * wing / (2.0 + k_tail))
+
+
 def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """Where and how strongly Eq. 13 is singular.
+    """Return where and how strongly Eq. 13 is singular: its pole ``r / (s - s*)``.
 
     The shed vortex of Eq. 3, convected at the full airspeed, passes the tail
     point when ``X = 1 + x0 + s - l_t/(c/2) = 0``. There the downwash of
@@ -176,13 +249,24 @@ def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     Returns
     -------
     Singularity
-        ``(location, strength)``.
+        ``(location, strength)``: ``s*`` and ``r``, both in wing
+        half-chords (Eq. 13 is dimensionless).
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number.
     ValueError
         If ``tail_arm <= 1 + x0``: the shed vortex then starts at or behind
-        the tail point and Eq. 13 has no singularity at ``s > 0``.
+        the tail point and Eq. 13 has no singularity at ``s > 0``; or an
+        argument is out of its range (aspect ratio in ``[1e-3, 1e3]``,
+        ``x0`` in ``[1e-6, 1e3]``, ``tail_arm`` at most ``1e4``).
+
+    See Also
+    --------
+    tail_downwash_indicial : Eq. 13 itself.
+    tail_downwash_kernel : Eq. 13 as its smooth part plus this pole.
+    unsteady_ss.fit_wing_tail_constants : ``f`` of Eq. 16 is ``r / 2``.
 
     Examples
     --------
@@ -191,14 +275,8 @@ def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     >>> pole.location, round(pole.strength, 4)
     (5.29, 2.4804)
     """
-    aspect_ratio, tail_arm, x0, k_tail, location = _downwash_geometry(aspect_ratio, tail_arm, x0)
-    if location <= 0:
-        raise ValueError(
-            f"tail_arm must exceed 1 + x0 = {1.0 + x0!r} wing half-chords for the shed vortex "
-            f"to pass the tail (and Eq. 13 to be singular at s > 0); got {tail_arm!r}"
-        )
-    wing = finite_wing_factor(x0 + location, aspect_ratio)
-    return Singularity(float(location), float(2.0 * aspect_ratio * wing / (2.0 + k_tail)))
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
+    return Singularity(float(location), _pole_strength(aspect_ratio, x0, k_tail, location))
 
 
 def _downwash_raw(s, aspect_ratio, x0, k_tail, location):
@@ -243,7 +321,7 @@ def _downwash_regular(s, aspect_ratio, x0, k_tail, location, strength):
 
 
 def tail_downwash_indicial(s, aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """Indicial downwash at the tail (Eq. 6 / Eq. 13), normalised.
+    """Return the indicial downwash at the tail (Eq. 6 / Eq. 13), normalised.
 
     Downwash angle at the tail after a unit step in wing angle of attack,
     divided by its steady value ``(d eps/d alpha)_inf`` (Eq. 5):
@@ -282,10 +360,35 @@ def tail_downwash_indicial(s, aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     Returns
     -------
     ndarray
-        ``Delta eps / (d eps/d alpha)_inf``, same shape as `s`; tends to 1.
+        ``Delta eps / (d eps/d alpha)_inf`` (dimensionless), same shape as
+        `s`; nan at the pole; tends to 1.
+
+    Raises
+    ------
+    TypeError
+        If `s` is not real numbers or a scalar is not a real number.
+    ValueError
+        If `s` is negative or not finite, or a scalar is out of its range
+        (as for :func:`tail_downwash_singularity`; here a tail arm of at most
+        ``1 + x0``, without a pole at ``s > 0``, is accepted).
+
+    See Also
+    --------
+    tail_downwash_kernel : the same as a smooth part plus its pole, for Duhamel integrals.
+    tail_downwash_singularity : where the pole is and its residue.
+    unsteady_ss.WingTailConstants.downwash_model : its approximation, Eq. 16.
+
+    Examples
+    --------
+    The Jones-Fehlner wing-tail (pole at ``s* = 5.29``):
+
+    >>> import unsteady_ss as us
+    >>> us.tail_downwash_indicial([0.0, 2.0, 30.0], aspect_ratio=6.0, tail_arm=7.29).round(4)
+    array([-0.055 , -0.2911,  1.01  ])
     """
     s = _times(s)
-    aspect_ratio, tail_arm, x0, k_tail, location = _downwash_geometry(aspect_ratio, tail_arm, x0)
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0,
+                                                                 pole=False)
     return _downwash_raw(s, aspect_ratio, x0, k_tail, location)
 
 
@@ -301,11 +404,33 @@ class SingularIndicial:
     Parameters
     ----------
     regular : callable
-        The smooth part, ``regular(s) -> ndarray``.
+        The smooth part, ``regular(s) -> ndarray`` of half-chord time ``s``.
     location : float
         Pole location ``s*`` in wing half-chords.
     strength : float
-        Residue ``r`` of the pole.
+        Residue ``r`` of the pole (in the units of the function times
+        half-chords).
+
+    Raises
+    ------
+    TypeError
+        If `regular` is not callable, or `location` or `strength` is not a
+        real number.
+    ValueError
+        If `location` or `strength` is not finite.
+
+    See Also
+    --------
+    tail_downwash_kernel : Eq. 13 in this form.
+    unsteady_ss.WingTailConstants.downwash_model : Eq. 16 in this form.
+    unsteady_ss.duhamel : integrates the pole as a principal value.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> kernel = us.SingularIndicial(np.ones_like, location=2.0, strength=0.5)
+    >>> kernel([0.0, 1.0, 3.0])
+    array([0.75, 0.5 , 1.5 ])
     """
 
     regular: Callable[[np.ndarray], np.ndarray]
@@ -313,8 +438,7 @@ class SingularIndicial:
     strength: float
 
     def __post_init__(self):
-        if not callable(self.regular):
-            raise TypeError(f"regular must be callable; got {type(self.regular).__name__}")
+        as_instance(self.regular, "regular", Callable, "callable")
         object.__setattr__(self, "location", as_finite_scalar(self.location, "location"))
         object.__setattr__(self, "strength", as_finite_scalar(self.strength, "strength"))
 
@@ -329,32 +453,82 @@ class SingularIndicial:
         return float(np.asarray(self.regular(np.array([1e12]))).ravel()[0])
 
     def pole_part(self, s):
-        """``strength / (s - location)``; nan at the pole.
+        """Return the pole part ``strength / (s - location)``; nan at the pole.
 
         Parameters
         ----------
         s : array_like
-            Wing half-chords travelled (Eq. 11).
+            Wing half-chords travelled (Eq. 11), >= 0.
+
+        Returns
+        -------
+        ndarray
+            Same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            If `s` is not real numbers.
+        ValueError
+            If `s` is negative or not finite.
+
+        See Also
+        --------
+        SingularIndicial.__call__ : the regular part plus this.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> us.SingularIndicial(np.ones_like, 2.0, 0.5).pole_part([1.0, 2.0, 3.0])
+        array([-0.5,  nan,  0.5])
         """
-        s = _times(s)
+        return self._pole_values(_times(s))
+
+    def _pole_values(self, s):
+        """:meth:`pole_part` of checked `s`."""
         with np.errstate(divide="ignore", invalid="ignore"):
             out = self.strength / (s - self.location)
         return np.where(s == self.location, np.nan, out)
 
     def __call__(self, s):
-        """Evaluate at `s` (nan at the pole).
+        """Return ``regular(s) + strength / (s - location)`` (nan at the pole).
 
         Parameters
         ----------
         s : array_like
-            Wing half-chords travelled (Eq. 11).
+            Wing half-chords travelled (Eq. 11), >= 0.
+
+        Returns
+        -------
+        ndarray
+            Float, same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            If `s` is not real numbers.
+        ValueError
+            If `s` is negative or not finite.
+
+        See Also
+        --------
+        SingularIndicial.pole_part : the pole part alone.
+
+        Examples
+        --------
+        Eq. 13 of the Jones-Fehlner example, from its kernel:
+
+        >>> import unsteady_ss as us
+        >>> kernel = us.tail_downwash_kernel(aspect_ratio=6.0, tail_arm=7.29)
+        >>> kernel([0.0, 2.0, 30.0]).round(4)
+        array([-0.055 , -0.2911,  1.01  ])
         """
         s = _times(s)
-        return np.asarray(self.regular(s), dtype=float) + self.pole_part(s)
+        return np.asarray(self.regular(s), dtype=float) + self._pole_values(s)
 
 
 def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
-    """Eq. 13 as a :class:`SingularIndicial` (smooth part plus its pole).
+    """Return Eq. 13 as a :class:`SingularIndicial` (smooth part plus its pole).
 
     The smooth part is evaluated without cancellation, including at the
     pole, so that the Duhamel integral (Eq. 9) can treat the pole exactly as
@@ -369,9 +543,30 @@ def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     -------
     SingularIndicial
         Calling it equals :func:`tail_downwash_indicial` (to rounding).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number.
+    ValueError
+        As for :func:`tail_downwash_singularity` (the tail arm must exceed
+        ``1 + x0``).
+
+    See Also
+    --------
+    tail_downwash_indicial : Eq. 13 evaluated directly.
+    unsteady_ss.duhamel : its convolution with an alpha history (Eq. 9).
+    unsteady_ss.WingTailGeometry.downwash : the same for a geometry.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> kernel = us.tail_downwash_kernel(aspect_ratio=6.0, tail_arm=7.29)
+    >>> kernel.location, round(kernel.strength, 4), round(kernel.final_value, 9)
+    (5.29, 2.4804, 1.0)
     """
-    aspect_ratio, tail_arm, x0, k_tail, location = _downwash_geometry(aspect_ratio, tail_arm, x0)
-    strength = tail_downwash_singularity(aspect_ratio, tail_arm, x0).strength
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
+    strength = _pole_strength(aspect_ratio, x0, k_tail, location)
 
     def regular(s):
         s = _times(s)
@@ -381,7 +576,7 @@ def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
 
 
 def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=WAKE_SPEED_RATIO):
-    """Indicial lift of the horizontal tail (Eq. 7 / Eq. 14), normalised.
+    """Return the indicial lift of the horizontal tail (Eq. 7 / Eq. 14), normalised.
 
     Lift of the tail after a unit step in its effective angle of attack
     ``alpha - eps``, divided by ``(C_La)_inf,t``:
@@ -417,13 +612,52 @@ def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wak
     Returns
     -------
     ndarray
-        ``Delta C_Lt / (C_La)_inf,t``, same shape as `s`; tends to 1.
+        ``Delta C_Lt / (C_La)_inf,t`` (dimensionless), same shape as `s`;
+        tends to 1.
+
+    Raises
+    ------
+    TypeError
+        If `s` is not real numbers or a scalar is not a real number.
+    ValueError
+        If `s` is negative or not finite, or a scalar is not finite and > 0.
+
+    See Also
+    --------
+    unsteady_ss.WingTailGeometry.tail_lift : the same for a geometry.
+    unsteady_ss.WingTailConstants.tail_lift_model : its approximation, Eq. 15.
+    wing_lift_indicial : the construction for the wing (Eq. 2).
+
+    Examples
+    --------
+    The Jones-Fehlner tail (``A_t = 3``, ``c_w/c_t = 2``):
+
+    >>> import unsteady_ss as us
+    >>> us.tail_lift_indicial([0.0, 5.0, 50.0], tail_aspect_ratio=3.0, chord_ratio=2.0).round(4)
+    array([0.6581, 0.9913, 0.9999])
     """
     s = _times(s)
     tail_aspect_ratio = as_positive_scalar(tail_aspect_ratio, "tail_aspect_ratio")
     chord_ratio = as_positive_scalar(chord_ratio, "chord_ratio")
     x0 = as_positive_scalar(x0, "x0")
     wake_speed_ratio = as_positive_scalar(wake_speed_ratio, "wake_speed_ratio")
+    return tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio)
+
+
+def tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio):
+    """:func:`tail_lift_indicial` of checked arguments (the layer's kernel).
+
+    Parameters
+    ----------
+    s : ndarray
+        Wing half-chords travelled, finite and >= 0.
+    tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio : float
+        Finite and > 0.
+
+    Returns
+    -------
+    ndarray
+    """
     with np.errstate(over="ignore"):  # z -> inf (a huge s c_w/c_t): the factor -> 1, correctly
         z = x0 + wake_speed_ratio * s * chord_ratio
     return finite_wing_factor(z, tail_aspect_ratio)  # Eq. 7, Eq. 14

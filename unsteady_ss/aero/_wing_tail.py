@@ -34,16 +34,21 @@ from .._defaults import (
     SHED_VORTEX_X0,
     WAKE_SPEED_RATIO,
 )
-from .._validation import as_choice, as_finite_scalar, as_positive_scalar
+from .._optional import optional_module
+from .._record import Record
+from .._validation import (as_choice, as_finite_scalar, as_float_array, as_instance,
+                           as_positive_scalar)
 from ..lti import ExponentialModel, fit_exponentials
 from ._indicial import (
     SingularIndicial,
     as_tail_arm,
     tail_downwash_kernel,
-    tail_lift_indicial,
+    tail_lift_values,
 )
 
 __all__ = [
+    "ConstantsFitErrors",
+    "ErrorSummary",
     "WingTailGeometry",
     "WingTailConstants",
     "WingTailFit",
@@ -56,26 +61,47 @@ __all__ = [
 
 @dataclass(frozen=True)
 class WingTailGeometry:
-    """Geometry that Eq. 13-16 need.
+    """The wing-tail geometry that Eq. 13-16 need, in wing half-chords.
 
     Parameters
     ----------
     aspect_ratio : float
-        Wing aspect ratio ``A_w``.
+        Wing aspect ratio ``A_w`` (dimensionless, > 0).
     tail_aspect_ratio : float
-        Tail aspect ratio ``A_t``.
+        Tail aspect ratio ``A_t`` (> 0).
     chord_ratio : float
-        ``c_w / c_t``.
+        ``c_w / c_t`` (> 0).
     tail_arm : float
         ``l_t / (c_w/2)``: wing quarter-chord to tail quarter-chord in wing
         half-chords (> 1 + x0 so that the shed vortex passes the tail).
     x0 : float
-        Initial shed-vortex distance, in each surface's own half-chords: the
-        wing's for Eq. 13 and the tail's for Eq. 14 (the paper takes 1 for
-        both; a different value is applied to both).
+        Initial shed-vortex distance (> 0), in each surface's own
+        half-chords: the wing's for Eq. 13 and the tail's for Eq. 14 (the
+        paper takes 1 for both; a different value is applied to both).
     wake_speed_ratio : float
-        Speed of the tail's shed vortex over ``U`` in Eq. 14 (1, the
+        Speed of the tail's shed vortex over ``U`` in Eq. 14 (> 0; 1, the
         printed reading; 0.5, the Eq. 2 reading).
+
+    Raises
+    ------
+    TypeError
+        If a value is not a real number.
+    ValueError
+        If a value is not finite and > 0, or ``tail_arm <= 1 + x0``.
+
+    See Also
+    --------
+    JONES_FEHLNER_GEOMETRY : the paper's example.
+    fit_wing_tail_constants : the constants of Eq. 15-16 for a geometry.
+    unsteady_ss.Airframe.wing_tail_geometry : an airframe's geometry.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> geometry = us.WingTailGeometry(aspect_ratio=6.0, tail_aspect_ratio=3.0,
+    ...                                chord_ratio=2.0, tail_arm=7.29)
+    >>> geometry == us.JONES_FEHLNER_GEOMETRY, geometry.singularity_location
+    (True, 5.29)
     """
 
     aspect_ratio: float
@@ -88,12 +114,7 @@ class WingTailGeometry:
     def __post_init__(self):
         for name in ("aspect_ratio", "tail_aspect_ratio", "chord_ratio", "x0", "wake_speed_ratio"):
             object.__setattr__(self, name, as_positive_scalar(getattr(self, name), name))
-        object.__setattr__(self, "tail_arm", as_tail_arm(self.tail_arm))
-        if self.tail_arm <= 1.0 + self.x0:
-            raise ValueError(
-                f"tail_arm must be > 1 + x0 = {1.0 + self.x0!r} wing half-chords "
-                f"(the shed vortex must pass the tail); got {self.tail_arm!r}"
-            )
+        object.__setattr__(self, "tail_arm", as_tail_arm(self.tail_arm, self.x0))
 
     @property
     def singularity_location(self):
@@ -101,18 +122,66 @@ class WingTailGeometry:
         return self.tail_arm - 1.0 - self.x0
 
     def tail_lift(self, s):
-        """Eq. 14 for this geometry (normalised).
+        """Return the tail's indicial lift Eq. 14 for this geometry, normalised.
 
         Parameters
         ----------
         s : array_like
             Wing half-chords travelled (Eq. 11), >= 0.
+
+        Returns
+        -------
+        ndarray
+            ``Delta C_Lt / (C_La)_inf,t`` (dimensionless), same shape as `s`.
+
+        Raises
+        ------
+        TypeError
+            If `s` is not real numbers.
+        ValueError
+            If `s` is negative or not finite.
+
+        See Also
+        --------
+        unsteady_ss.tail_lift_indicial : the same for any tail.
+        WingTailConstants.tail_lift_model : its approximation, Eq. 15.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.JONES_FEHLNER_GEOMETRY.tail_lift([0.0, 5.0]).round(4)
+        array([0.6581, 0.9913])
         """
-        return tail_lift_indicial(s, self.tail_aspect_ratio, self.chord_ratio, self.x0,
-                                  self.wake_speed_ratio)
+        s = as_float_array(s, "s", allow_empty=True, nonnegative=True)
+        return tail_lift_values(s, self.tail_aspect_ratio, self.chord_ratio, self.x0,
+                                self.wake_speed_ratio)  # Eq. 14
 
     def downwash(self):
-        """Eq. 13 for this geometry as a :class:`~unsteady_ss.SingularIndicial`."""
+        """Return the downwash at the tail, Eq. 13, for this geometry as a SingularIndicial.
+
+        Returns
+        -------
+        SingularIndicial
+            Its smooth part plus its pole at :attr:`singularity_location`.
+
+        Raises
+        ------
+        ValueError
+            If the geometry is beyond the ranges of Eq. 13 (as for
+            :func:`unsteady_ss.tail_downwash_kernel`).
+
+        See Also
+        --------
+        unsteady_ss.tail_downwash_kernel : the same for any geometry.
+        WingTailConstants.downwash_model : its approximation, Eq. 16.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> kernel = us.JONES_FEHLNER_GEOMETRY.downwash()
+        >>> kernel.location, round(kernel.strength, 4)
+        (5.29, 2.4804)
+        """
         return tail_downwash_kernel(self.aspect_ratio, self.tail_arm, self.x0)
 
 
@@ -123,7 +192,7 @@ JONES_FEHLNER_GEOMETRY = WingTailGeometry(
 
 @dataclass(frozen=True)
 class WingTailConstants:
-    """The constants ``a, b`` (Eq. 15) and ``f, g, h`` (Eq. 16).
+    """The constants ``a, b`` (Eq. 15) and ``f, g, h`` (Eq. 16) of a wing-tail combination.
 
     Rates ``b`` and ``h`` are per wing half-chord travelled (Eq. 11).
 
@@ -134,11 +203,31 @@ class WingTailConstants:
     b : float
         Its rate [per wing half-chord], > 0.
     f : float
-        Strength of the downwash pole term of Eq. 16.
+        Strength of the downwash pole term of Eq. 16 [wing half-chords].
     g : float
         Amplitude of the downwash lag, ``1 - g e^{-h s}`` (Eq. 16).
     h : float
         Its rate [per wing half-chord], > 0.
+
+    Raises
+    ------
+    TypeError
+        If a constant is not a real number.
+    ValueError
+        If a constant is not finite, or a rate not > 0.
+
+    See Also
+    --------
+    PAPER_CONSTANTS : the paper's constants of the Jones-Fehlner example.
+    fit_wing_tail_constants : constants fitted to a geometry.
+    unsteady_ss.aero.downwash_tail_blocks : the state-space chain built from them.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> constants = us.WingTailConstants(a=0.299, b=0.824, f=1.2402, g=0.617, h=0.0706)
+    >>> constants == us.PAPER_CONSTANTS
+    True
     """
 
     a: float
@@ -154,27 +243,68 @@ class WingTailConstants:
             object.__setattr__(self, name, as_positive_scalar(getattr(self, name), name))
 
     def as_dict(self):
-        """``{"a": ..., "b": ..., "f": ..., "g": ..., "h": ...}``."""
+        """Return the constants as a dict ``{"a": ..., "b": ..., "f": ..., "g": ..., "h": ...}``.
+
+        Returns
+        -------
+        dict
+            Of floats, in the order ``a, b, f, g, h`` (e.g. to pass on as
+            keyword arguments).
+
+        See Also
+        --------
+        WingTailConstants : the constants themselves.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.PAPER_CONSTANTS.as_dict()
+        {'a': 0.299, 'b': 0.824, 'f': 1.2402, 'g': 0.617, 'h': 0.0706}
+        """
         return {k: getattr(self, k) for k in ("a", "b", "f", "g", "h")}
 
     def tail_lift_model(self):
-        """Eq. 15 normalised by ``(C_La)_inf,t``: ``1 - a exp(-b s)``.
+        """Return Eq. 15 normalised by ``(C_La)_inf,t``, ``1 - a exp(-b s)``.
 
         Returns
         -------
         ExponentialModel
             Made once per constants (it is immutable): every model build
             reuses it.
+
+        See Also
+        --------
+        WingTailGeometry.tail_lift : the exact function it approximates, Eq. 14.
+        downwash_lag_model : the same form for the downwash.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.PAPER_CONSTANTS.tail_lift_model()
+        >>> model
+        ExponentialModel(final_value=1.0, amplitudes=[0.299], rates=[0.824])
+        >>> model([0.0, 1.0]).round(4)
+        array([0.701 , 0.8688])
         """
         return self._tail_lift_model
 
     def downwash_lag_model(self):
-        """The regular part of Eq. 16, normalised: ``1 - g exp(-h s)``.
+        """Return the regular part of Eq. 16, normalised: ``1 - g exp(-h s)``.
 
         Returns
         -------
         ExponentialModel
             Made once per constants, like :meth:`tail_lift_model`.
+
+        See Also
+        --------
+        downwash_model : Eq. 16 with its pole.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.PAPER_CONSTANTS.downwash_lag_model()
+        ExponentialModel(final_value=1.0, amplitudes=[0.617], rates=[0.0706])
         """
         return self._downwash_lag_model
 
@@ -187,7 +317,7 @@ class WingTailConstants:
         return ExponentialModel(1.0, [self.g], [self.h])  # Eq. 16, 1 - g exp(-h s)
 
     def downwash_model(self, tail_arm, x0=SHED_VORTEX_X0):
-        """Eq. 16 normalised by ``(d eps/d alpha)_inf``, as a SingularIndicial.
+        """Return Eq. 16 normalised by ``(d eps/d alpha)_inf``, as a SingularIndicial.
 
         ``1 - f/(l_t/c - 1 - s/2) - g exp(-h s) = [1 - g exp(-h s)] + 2f/(s - s*)``
         with ``s* = 2 l_t/c - 2 = tail_arm - 2`` (Eq. 16 takes ``x0 = 1``;
@@ -207,16 +337,27 @@ class WingTailConstants:
 
         Raises
         ------
+        TypeError
+            If an argument is not a real number.
         ValueError
             If ``tail_arm <= 1 + x0``: the pole would lie at ``s* <= 0``,
             where Eq. 16 has none (as for :class:`WingTailGeometry` and
             :func:`unsteady_ss.tail_downwash_singularity`).
+
+        See Also
+        --------
+        WingTailGeometry.downwash : the exact function it approximates, Eq. 13.
+        downwash_lag_model : its regular part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.PAPER_CONSTANTS.downwash_model(tail_arm=7.29)
+        >>> model.location, model.strength, model([0.0, 30.0]).round(4)
+        (5.29, 2.4804, array([-0.0859,  1.0262]))
         """
-        tail_arm = as_tail_arm(tail_arm)
         x0 = as_positive_scalar(x0, "x0")
-        if tail_arm <= 1.0 + x0:
-            raise ValueError(f"tail_arm must be > 1 + x0 = {1.0 + x0!r} wing half-chords (the "
-                             f"shed vortex must pass the tail, s* > 0); got {tail_arm!r}")
+        tail_arm = as_tail_arm(tail_arm, x0)
         return SingularIndicial(self.downwash_lag_model(), tail_arm - 1.0 - x0,
                                 2.0 * self.f)  # Eq. 16, pole term
 
@@ -225,27 +366,123 @@ class WingTailConstants:
 PAPER_CONSTANTS = WingTailConstants(a=0.299, b=0.824, f=1.2402, g=0.617, h=0.0706)
 
 
+class ErrorSummary(Record):
+    """The largest and the root-mean-square error of one fitted indicial function.
+
+    Attributes
+    ----------
+    max : float
+        ``max |approximation - exact|`` over the comparison window,
+        normalised by the function's final value (dimensionless).
+    rms : float
+        The root-mean-square of the same errors (dimensionless).
+
+    See Also
+    --------
+    ConstantsFitErrors : one for the tail lift and one for the downwash.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+    >>> round(errors.tail_lift.max, 4), round(errors.tail_lift.rms, 4)
+    (0.0429, 0.0088)
+    """
+
+    max: float
+    rms: float
+
+
+class ConstantsFitErrors(Record):
+    """The errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
+
+    Both normalised, by ``(C_La)_inf,t`` and by ``(d eps/d alpha)_inf``.
+
+    Attributes
+    ----------
+    tail_lift : ErrorSummary
+        Eq. 15, ``1 - a exp(-b s)``, against the exact tail lift Eq. 14.
+    downwash : ErrorSummary
+        Eq. 16 against the exact downwash Eq. 13, outside the exclusion
+        window around their common pole.
+
+    See Also
+    --------
+    constants_fit_errors : computes them for any constants.
+    fit_wing_tail_constants : fits the constants and records these errors.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+    >>> errors.to_pandas().round(4)
+                  max     rms
+    tail_lift  0.0429  0.0088
+    downwash   0.0309  0.0161
+    """
+
+    tail_lift: ErrorSummary
+    downwash: ErrorSummary
+
+    def to_pandas(self):
+        """Return the errors as a ``pandas.DataFrame``, one row per function.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Index ``tail_lift``, ``downwash``; columns ``max``, ``rms``.
+
+        See Also
+        --------
+        ConstantsFitErrors.to_dict : the same as a JSON document.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> fit = us.fit_wing_tail_constants(us.JONES_FEHLNER_GEOMETRY)
+        >>> list(fit.errors.to_pandas().columns)
+        ['max', 'rms']
+        """
+        pandas = optional_module("pandas")
+        parts = ("tail_lift", "downwash")
+        return pandas.DataFrame([[getattr(self, k).max, getattr(self, k).rms] for k in parts],
+                                index=list(parts), columns=["max", "rms"])
+
+
 @dataclass(frozen=True)
 class WingTailFit:
-    """Result of :func:`fit_wing_tail_constants`.
+    """The constants of Eq. 15-16 fitted to one geometry, with their errors.
+
+    Made by :func:`fit_wing_tail_constants`.
 
     Attributes
     ----------
     constants : WingTailConstants
         The fitted ``a, b, f, g, h``.
-    errors : dict
-        ``{"tail_lift": {"max": ..., "rms": ...}, "downwash": {...}}``:
-        the errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13
+    errors : ConstantsFitErrors
+        The errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13
         (normalised, over the fit window; the downwash outside the
         exclusion window around the pole).
     success : bool
         Both fits converged.
     message : str
         The fits' messages.
+
+    See Also
+    --------
+    fit_wing_tail_constants : makes it.
+    WingTailConfiguration.from_geometry : a configuration with fitted constants.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> fit = us.fit_wing_tail_constants(us.JONES_FEHLNER_GEOMETRY)
+    >>> fit.success, round(fit.constants.g, 3), round(fit.errors.downwash.max, 4)
+    (True, 0.612, 0.0256)
     """
 
     constants: WingTailConstants
-    errors: dict
+    errors: ConstantsFitErrors
     success: bool
     message: str
 
@@ -256,7 +493,7 @@ def _grid(s_max, n=FIT_GRID_POINTS):
 
 def constants_fit_errors(constants, geometry, *, s_max=FIT_WINDOW,
                          exclude_halfwidth=EXCLUDE_HALFWIDTH):
-    """Errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
+    """Return the errors of Eq. 15 against Eq. 14 and of Eq. 16 against Eq. 13.
 
     Parameters
     ----------
@@ -265,24 +502,49 @@ def constants_fit_errors(constants, geometry, *, s_max=FIT_WINDOW,
     geometry : WingTailGeometry
         The configuration.
     s_max : float, optional
-        End of the comparison window in wing half-chords (default 30).
+        End of the comparison window in wing half-chords, > 0 (default 30).
     exclude_halfwidth : float, optional
-        Samples with ``|s - s*| <= exclude_halfwidth`` are left out of the
-        downwash comparison (default 0.5 half-chord); any mismatch of the
-        pole strengths grows without bound there.
+        Samples with ``|s - s*| <= exclude_halfwidth`` [half-chords] are left
+        out of the downwash comparison (default 0.5 half-chord), >= 0; any
+        mismatch of the pole strengths grows without bound there.
 
     Returns
     -------
-    dict
-        ``{"tail_lift": {"max", "rms"}, "downwash": {"max", "rms"}}``,
+    ConstantsFitErrors
+        ``.tail_lift`` and ``.downwash``, each with ``.max`` and ``.rms``,
         normalised by ``(C_La)_inf,t`` and ``(d eps/d alpha)_inf``.
+
+    Raises
+    ------
+    TypeError
+        If `constants` or `geometry` is not of its class.
+    ValueError
+        For a non-positive `s_max`, a negative `exclude_halfwidth`, or one
+        that leaves no sample of the downwash.
+
+    See Also
+    --------
+    fit_wing_tail_constants : fits the constants, with these errors.
+    WingTailGeometry.tail_lift, WingTailGeometry.downwash : the exact functions.
+
+    Examples
+    --------
+    The paper's constants for the Jones-Fehlner example:
+
+    >>> import unsteady_ss as us
+    >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+    >>> round(errors.tail_lift.max, 4), round(errors.downwash.max, 4)
+    (0.0429, 0.0309)
     """
-    if not isinstance(constants, WingTailConstants):
-        raise TypeError(f"constants must be WingTailConstants; got {type(constants).__name__}")
-    if not isinstance(geometry, WingTailGeometry):
-        raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
+    as_instance(constants, "constants", WingTailConstants)
+    as_instance(geometry, "geometry", WingTailGeometry)
     s_max = as_positive_scalar(s_max, "s_max")
     exclude_halfwidth = as_positive_scalar(exclude_halfwidth, "exclude_halfwidth", allow_zero=True)
+    return _fit_errors(constants, geometry, s_max, exclude_halfwidth)
+
+
+def _fit_errors(constants, geometry, s_max, exclude_halfwidth):
+    """:func:`constants_fit_errors` of checked arguments."""
     s = _grid(s_max)
     lift_err = constants.tail_lift_model()(s) - geometry.tail_lift(s)
     keep = np.abs(s - geometry.singularity_location) > exclude_halfwidth
@@ -294,9 +556,9 @@ def constants_fit_errors(constants, geometry, *, s_max=FIT_WINDOW,
     down_err = approx - exact
 
     def summary(err):
-        return {"max": float(np.max(np.abs(err))), "rms": float(np.sqrt(np.mean(err**2)))}
+        return ErrorSummary(max=float(np.max(np.abs(err))), rms=float(np.sqrt(np.mean(err**2))))
 
-    return {"tail_lift": summary(lift_err), "downwash": summary(down_err)}
+    return ConstantsFitErrors(tail_lift=summary(lift_err), downwash=summary(down_err))
 
 
 def _tail_lift_moments(geometry):
@@ -339,6 +601,24 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
     Returns
     -------
     WingTailFit
+        The constants, their errors (:func:`constants_fit_errors`) and
+        whether both fits converged.
+
+    Raises
+    ------
+    TypeError
+        If `geometry` is not a WingTailGeometry, or a scalar is not a real
+        number.
+    ValueError
+        If `s_max` is below ``2 s*`` (the fit would not see the downwash
+        settle after its pole), a scalar is out of its range, or
+        `tail_lift_method` is unknown.
+
+    See Also
+    --------
+    constants_fit_errors : the errors of any constants.
+    WingTailConfiguration.from_geometry : a configuration with fitted constants.
+    unsteady_ss.fit_exponentials : the least-squares fits used.
 
     Examples
     --------
@@ -347,8 +627,7 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
     >>> round(result.constants.f, 4)  # the paper prints 1.2402
     1.2402
     """
-    if not isinstance(geometry, WingTailGeometry):
-        raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
+    as_instance(geometry, "geometry", WingTailGeometry)
     s_max = as_positive_scalar(s_max, "s_max")
     exclude_halfwidth = as_positive_scalar(exclude_halfwidth, "exclude_halfwidth", allow_zero=True)
     if s_max < 2.0 * geometry.singularity_location:
@@ -375,8 +654,7 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
                                   h=float(down.model.rates[0]))
     return WingTailFit(
         constants=constants,
-        errors=constants_fit_errors(constants, geometry, s_max=s_max,
-                                    exclude_halfwidth=exclude_halfwidth),
+        errors=_fit_errors(constants, geometry, s_max, exclude_halfwidth),
         success=bool(down.success and lift_ok),
         message="; ".join(messages),
     )
