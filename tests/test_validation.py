@@ -5,11 +5,13 @@ are the inputs themselves (what a valid call returns is what was given, in
 order, as a tuple, or the very model).
 """
 
+from collections.abc import Callable, Mapping
+
 import control
 import numpy as np
 import pytest
 
-from unsteady_ss._validation import as_names, as_statespace
+from unsteady_ss._validation import as_instance, as_names, as_statespace
 
 
 def test_as_names_returns_the_names_in_order_as_a_tuple():
@@ -54,3 +56,21 @@ def test_as_statespace_passes_a_model_and_refuses_other_things():
         as_statespace(control.tf([1.0], [1.0, 1.0]), "model")
     with pytest.raises(TypeError, match="sys must be a control.StateSpace; got ndarray"):
         as_statespace(np.eye(2))
+
+
+def test_as_instance_passes_the_value_itself_and_refuses_naming_the_argument():
+    given = {"a": 1.0}
+    assert as_instance(given, "initial", Mapping) is given
+    assert as_instance(len, "builder", Callable, "callable") is len
+    assert as_instance(2.0, "x", (int, float)) == 2.0
+    with pytest.raises(TypeError, match="builder must be callable; got int"):
+        as_instance(3, "builder", Callable, "callable")
+    with pytest.raises(TypeError, match="options must be an instance of dict or tuple; got str"):
+        as_instance("a", "options", (dict, tuple))
+    # emptiness is refused only when asked, and the message says that it was empty
+    assert as_instance({}, "units", Mapping, "a dict") == {}
+    with pytest.raises(TypeError, match=r"initial must be a nonempty dict \{name: value\}; got "
+                                        r"an empty dict"):
+        as_instance({}, "initial", Mapping, "a nonempty dict {name: value}", nonempty=True)
+    with pytest.raises(TypeError, match="initial must be a nonempty dict; got list"):
+        as_instance([1], "initial", Mapping, "a nonempty dict", nonempty=True)

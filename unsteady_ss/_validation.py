@@ -310,3 +310,48 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     h = np.diff(times)
     mean = float(h.mean())
     return mean if np.all(np.abs(h - mean) <= rtol * mean) else None
+
+
+def as_instance(value, name, types, what=None, *, nonempty=False):
+    """Return `value` if it is an instance of `types` (and not empty, if asked), or raise.
+
+    One check for the many ``if not isinstance(x, T): raise TypeError(...)``
+    of the faces: an argument of a given class, a mapping, a callable
+    (``collections.abc.Callable``).
+
+    Parameters
+    ----------
+    value : object
+        The argument.
+    name : str
+        Argument name used in the message.
+    types : type or tuple of type
+        The accepted types (abstract base classes such as
+        ``collections.abc.Mapping`` included).
+    what : str, optional
+        What is expected, as the message says it (e.g. ``"a nonempty dict
+        {name: value}"``); default ``"an instance of <types>"``.
+    nonempty : bool
+        Also refuse an empty `value` (``len(value) == 0``).
+
+    Returns
+    -------
+    object
+        `value` itself.
+
+    Raises
+    ------
+    TypeError
+        ``"<name> must be <what>; got <its type>"`` (``"got an empty
+        <type>"`` for an empty value with `nonempty`).
+    """
+    if isinstance(value, types) and not (nonempty and len(value) == 0):
+        return value
+    if what is None:
+        classes = types if isinstance(types, tuple) else (types,)
+        what = "an instance of " + " or ".join(c.__name__ for c in classes)
+    got = f"an empty {type(value).__name__}" if isinstance(value, types) else type(value).__name__
+    raise TypeError(f"{name} must be {what}; got {got}")
+
+
+__all__ += ["as_instance"]

@@ -113,7 +113,8 @@ def test_a_parameter_named_like_a_state_equation_constant_is_refused():
 
 
 def test_parameter_names_must_be_strings():
-    with pytest.raises(TypeError, match="initial .*must hold names"):
+    with pytest.raises(TypeError, match=r"initial \(its parameter names\) must be a nonempty "
+                                        r"string at every position; got 1"):
         output_error(lambda p: first_order({"a": p[1], "b": p["b"]}), {1: -1.0, "b": 1.0}, DATA)
 
 

@@ -365,8 +365,8 @@ def test_builder_refusing_the_final_estimate_is_not_a_success():
 @pytest.mark.parametrize(("arguments", "error", "match"), [
     ({"data": None}, TypeError, "data must be a FlightData"),
     ({"data": 3.0}, TypeError, "data must be a FlightData"),
-    ({"outputs": "q"}, TypeError, "outputs must be a sequence of names"),
-    ({"outputs": [["q"]]}, TypeError, "outputs must hold names"),
+    ({"outputs": "q"}, TypeError, "outputs must be a list of names"),
+    ({"outputs": [["q"]]}, TypeError, "outputs must be a nonempty string at every position"),
     ({"estimate": {"output_bias": None}}, TypeError, "output_bias must be True, False or"),
     ({"options": {"sensitivity": np.zeros(2)}}, ValueError, "sensitivity must be"),
     ({"options": {"colored_residuals": np.ones(2)}}, TypeError,

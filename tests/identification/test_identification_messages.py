@@ -46,15 +46,16 @@ def test_an_empty_list_of_outputs_is_named():
 def test_model_inputs_names_an_unknown_input_and_refuses_a_string():
     with pytest.raises(ValueError, match=r"input_labels names \['v'\]"):
         DATA.model_inputs(["v"])
-    with pytest.raises(TypeError, match="input_labels must be a sequence of names"):
+    with pytest.raises(TypeError, match="input_labels must be a list of names"):
         DATA.model_inputs("u")
 
 
 def test_initial_state_vector_refuses_a_string_and_a_repeated_state():
     data = FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state=[1.0, 2.0])
-    with pytest.raises(TypeError, match="state_labels must be a sequence of names"):
+    with pytest.raises(TypeError, match="state_labels must be a list of names"):
         data.initial_state_vector("xy")  # list("xy") has the array's length
-    with pytest.raises(ValueError, match="state_labels must name each signal once"):
+    with pytest.raises(ValueError, match=r"state_labels must be distinct: state_labels names "
+                                         r"\['x'\] more than once"):
         DATA.initial_state_vector(["x", "x"])
     assert np.array_equal(DATA.initial_state_vector(["w", "x"]), [0.0, 1.0])
 

@@ -9,10 +9,10 @@ of the sensitivity matrix.
 import numpy as np
 import pytest
 
+from unsteady_ss._validation import as_names
 from unsteady_ss.identification import Nuisance
 from unsteady_ss.identification._parameters import (
     ParameterLayout,
-    as_names,
     bias_outputs,
     parse_bounds,
 )
@@ -104,13 +104,16 @@ def test_bias_outputs():
 
 
 def test_as_names():
-    assert as_names(("a", "b"), "outputs") == ["a", "b"]
-    assert as_names([], "outputs") == []
-    with pytest.raises(TypeError, match="outputs must be a sequence of names, not a string"):
+    # the layer's names are checked by the shared validator (unsteady_ss._validation)
+    assert as_names(("a", "b"), "outputs") == ("a", "b")
+    assert as_names([], "outputs") == ()
+    with pytest.raises(TypeError, match=r"outputs must be a list of names \(a sequence of str, "
+                                        r"not one str\); got 'q'"):
         as_names("q", "outputs")
-    with pytest.raises(TypeError, match="outputs must be a sequence of names; got float"):
+    with pytest.raises(TypeError, match="outputs must be a list of names .*got 1.0"):
         as_names(1.0, "outputs")
-    with pytest.raises(TypeError, match=r"outputs must hold names \(str\); got list"):
+    with pytest.raises(TypeError, match=r"outputs must be a nonempty string at every position; "
+                                        r"got \['q'\] at position 0"):
         as_names([["q"]], "outputs")
 
 

@@ -86,7 +86,7 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar
+from .._validation import as_finite_scalar, as_names
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -109,7 +109,6 @@ from ._gauss_newton import (
 from ._options import Nuisance, OutputErrorOptions
 from ._parameters import (
     ParameterLayout,
-    as_names,
     bias_outputs,
     parse_bounds,
     state_bias_states,
@@ -344,7 +343,7 @@ def _request(builder, initial, data, outputs, bounds, estimate, options):
         raise TypeError(f"builder must be callable; got {type(builder).__name__}")
     if not isinstance(initial, Mapping) or not initial:  # a result's read-only params too
         raise TypeError("initial must be a nonempty dict of parameter name -> value")
-    names = as_names(initial, "initial (its parameter names)")
+    names = list(as_names(initial, "initial (its parameter names)"))
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
     manoeuvres = _manoeuvres(data)
     estimate = Nuisance() if estimate is None else estimate

@@ -22,10 +22,10 @@ from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record
-from ._parameters import as_names
 from .._validation import (
     as_finite_scalar,
     as_float_array,
+    as_names,
     as_positive_scalar,
     as_sorted_times,
     uniform_step,
@@ -183,7 +183,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         TypeError
             If `state_labels` is a string or holds other than str.
         """
-        labels = as_names(state_labels, "state_labels")
+        labels = list(as_names(state_labels, "state_labels"))
         if self.initial_state is None:
             return None
         if isinstance(self.initial_state, ReadOnlyDict):

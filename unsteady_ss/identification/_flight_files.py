@@ -18,9 +18,8 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
-from .._validation import as_choice, as_flag, as_path, as_positive_scalar
+from .._validation import as_choice, as_flag, as_names, as_path, as_positive_scalar
 from ._flight_data import FlightData
-from ._parameters import as_names
 
 __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
            "read_flight_data"]
@@ -155,7 +154,7 @@ def _mapping(columns, inputs, time):
     """Checked `columns`, `inputs` and `time`."""
     if not isinstance(columns, Mapping) or not columns:
         raise TypeError("columns must be a nonempty dict {file column: model signal name}")
-    signals = as_names(list(columns.values()), "columns (its signal names)")
+    signals = list(as_names(columns.values(), "columns (its signal names)"))
     if not isinstance(time, str) or time not in signals:
         raise ValueError(f"columns must map one column to the time signal {time!r}; "
                          f"got signals {signals}")

@@ -16,9 +16,9 @@ import textwrap
 
 import numpy as np
 
-from .._validation import as_choice, as_flag, as_in_range, as_int, as_positive_scalar
+from .._validation import as_choice, as_flag, as_in_range, as_int, as_names, as_positive_scalar
 from ._evaluator import SENSITIVITIES
-from ._parameters import STATE_BIAS_CHOICES, as_names
+from ._parameters import STATE_BIAS_CHOICES
 
 __all__ = ["FD_STEP", "FD_STEP_RANGE", "FTOL", "MAX_ITERATIONS", "MAX_OUTLIER_FRACTION",
            "MIN_SNR", "Nuisance", "OutputErrorOptions", "XTOL"]
@@ -170,7 +170,7 @@ def _all_or_names(value, name, what, more=""):
     if value is None or isinstance(value, str):
         raise TypeError(f"{name} must be True, False{more} or a sequence of {what} names; got "
                         f"{value!r}")
-    return tuple(as_names(value, name))
+    return as_names(value, name)
 
 
 @_render_fields

@@ -24,38 +24,12 @@ import numpy as np
 
 from .._validation import as_finite_scalar
 
-__all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "as_names", "bias_outputs", "parse_bounds",
+__all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "parse_bounds",
            "state_bias_states"]
 
 #: The string value of ``state_bias`` for one set of constants per manoeuvre
 #: (``True``: one set shared by all manoeuvres).
 STATE_BIAS_CHOICES = ("per_manoeuvre",)
-
-
-def as_names(value, name):
-    """`value` as a list of signal names, or raise TypeError naming `name`.
-
-    Parameters
-    ----------
-    value : sequence of str
-        The names (a single string is refused: it is not a sequence of
-        names).
-    name : str
-        Argument name used in the message.
-    """
-    if isinstance(value, str):
-        raise TypeError(f"{name} must be a sequence of names, not a string; got {value!r}")
-    try:
-        names = list(value)
-    except TypeError as exc:
-        raise TypeError(f"{name} must be a sequence of names; got {type(value).__name__}") from exc
-    bad = [k for k in names if not isinstance(k, str)]
-    if bad:
-        raise TypeError(f"{name} must hold names (str); got {type(bad[0]).__name__}")
-    repeated = sorted({k for k in names if names.count(k) > 1})
-    if repeated:
-        raise ValueError(f"{name} must name each signal once; got {repeated} more than once")
-    return names
 
 
 def parse_bounds(names, bounds):
