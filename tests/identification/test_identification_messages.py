@@ -187,6 +187,12 @@ def test_a_builder_bound_that_is_no_pair_is_named():
     with pytest.raises(TypeError, match=r"builder.bounds\['a'\] must be a pair"):
         output_error(Bounded(), {"a": -1.0}, DATA)
 
+    class Infinite(Bounded):  # the builder's bounds are checked as bounds=, under their own name
+        bounds = {"a": (-np.inf, 0.0)}
+
+    with pytest.raises(ValueError, match=r"builder.bounds\['a'\] must be finite"):
+        output_error(Infinite(), {"a": -1.0}, DATA)
+
 
 def test_a_flight_record_equals_the_one_rebuilt_from_its_dict():
     # Regression (review): FlightData compared by identity, so the record

@@ -117,11 +117,6 @@ def test_as_names():
         as_names([["q"]], "outputs")
 
 
-def test_layout_refuses_bounds_of_the_wrong_size():
-    with pytest.raises(ValueError, match="one entry per parameter"):
-        ParameterLayout(["a", "b"], ["y"], 1, low=[0.0])
-
-
 def test_state_bias_layout_written_out():
     # by hand: p0 | manoeuvre j: x0[w], x0[q], state_bias[w], state_bias[q], bias[q]
     per = ParameterLayout(["p0"], ["alpha", "q"], 2, initial_states=["w", "q"],

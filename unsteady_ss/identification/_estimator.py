@@ -79,14 +79,14 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar, as_names
+from .._validation import as_finite_scalar, as_instance, as_names
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -322,41 +322,31 @@ def _history_entry(layout, point, delta, damping):
             "damping": None if damping is None else float(damping)}
 
 
-def _builder_bounds(builder, names, bounds):
-    """`bounds`, or by default the builder's ``bounds`` attribute on the estimated names."""
+def _bounds(builder, names, bounds):
+    """The checked bounds of `names`: `bounds`, or by default the builder's ``bounds`` attribute.
+
+    The builder's are taken on the estimated names and named ``builder.bounds`` in a refusal.
+    """
     if bounds is not None or not hasattr(builder, "bounds"):
-        return bounds
-    own = builder.bounds
-    if not hasattr(own, "items"):
-        raise TypeError(f"builder.bounds must be a mapping {{name: (low, high)}}; got "
-                        f"{type(own).__name__}")
-    bad = [k for k, v in own.items() if k in names and not isinstance(v, (tuple, list))]
-    if bad:
-        raise TypeError(f"builder.bounds[{bad[0]!r}] must be a pair (low, high); got "
-                        f"{own[bad[0]]!r}")
-    return {k: tuple(v) for k, v in own.items() if k in names}
+        return parse_bounds(names, bounds)
+    own = as_instance(builder.bounds, "builder.bounds", Mapping, "a mapping {name: (low, high)}")
+    return parse_bounds(names, {k: v for k, v in own.items() if k in names}, "builder.bounds")
 
 
 def _request(builder, initial, data, outputs, bounds, estimate, options):
     """Check the arguments of :func:`output_error` that need no model: a :class:`_Request`."""
-    if not callable(builder):
-        raise TypeError(f"builder must be callable; got {type(builder).__name__}")
-    if not isinstance(initial, Mapping) or not initial:  # a result's read-only params too
-        raise TypeError("initial must be a nonempty dict of parameter name -> value")
+    as_instance(builder, "builder", Callable, "callable")
+    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
+                nonempty=True)  # a result's read-only params too
     names = list(as_names(initial, "initial (its parameter names)"))
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
     manoeuvres = _manoeuvres(data)
-    estimate = Nuisance() if estimate is None else estimate
-    if not isinstance(estimate, Nuisance):
-        raise TypeError(f"estimate must be a Nuisance (what is estimated beside the parameters) "
-                        f"or None; got {type(estimate).__name__}")
-    options = OutputErrorOptions() if options is None else options
-    if not isinstance(options, OutputErrorOptions):
-        raise TypeError(f"options must be an OutputErrorOptions or None; got "
-                        f"{type(options).__name__}")
-    if outputs is not None:
-        outputs = as_names(outputs, "outputs")
-    low, high = parse_bounds(names, _builder_bounds(builder, names, bounds))
+    estimate = as_instance(Nuisance() if estimate is None else estimate, "estimate", Nuisance,
+                           "a Nuisance (what is estimated beside the parameters) or None")
+    options = as_instance(OutputErrorOptions() if options is None else options, "options",
+                          OutputErrorOptions, "an OutputErrorOptions or None")
+    outputs = None if outputs is None else as_names(outputs, "outputs")
+    low, high = _bounds(builder, names, bounds)
     _check_start_in_bounds(names, theta, low, high)
     return _Request(builder, names, theta, manoeuvres, outputs, low, high, estimate, options)
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_finite_scalar
+from .._validation import as_finite_scalar, as_instance
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "parse_bounds",
            "state_bias_states"]
@@ -32,7 +32,7 @@ __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "parse_bound
 STATE_BIAS_CHOICES = ("per_manoeuvre",)
 
 
-def parse_bounds(names, bounds):
+def parse_bounds(names, bounds, name="bounds"):
     """Lower and upper bounds of the system parameters.
 
     Parameters
@@ -41,6 +41,9 @@ def parse_bounds(names, bounds):
         The system parameters, in order.
     bounds : dict or None
         ``{name: (low, high)}``; ``None`` for an open side.
+    name : str
+        The argument's name in the messages (``"builder.bounds"`` for the
+        builder's own).
 
     Returns
     -------
@@ -52,23 +55,22 @@ def parse_bounds(names, bounds):
     ValueError
         For an unknown name, a non-finite bound or ``low >= high``.
     TypeError
-        If a bound is not a pair.
+        If `bounds` is not a dict or a bound is not a pair.
     """
-    if bounds is not None and not isinstance(bounds, dict):
-        raise TypeError(f"bounds must be a dict {{name: (low, high)}}; got {type(bounds).__name__}")
     low = np.full(len(names), -np.inf)
     high = np.full(len(names), np.inf)
-    for key, pair in (bounds or {}).items():
+    bounds = {} if bounds is None else as_instance(bounds, name, dict, "a dict {name: (low, high)}")
+    for key, pair in bounds.items():
         if key not in names:
-            raise ValueError(f"bounds names an unknown parameter {key!r}; parameters are {names}")
+            raise ValueError(f"{name} names an unknown parameter {key!r}; parameters are {names}")
         if not isinstance(pair, (tuple, list)) or len(pair) != 2:
-            raise TypeError(f"bounds[{key!r}] must be a pair (low, high); got {pair!r}")
+            raise TypeError(f"{name}[{key!r}] must be a pair (low, high); got {pair!r}")
         lo, hi = pair
         i = names.index(key)
-        low[i] = -np.inf if lo is None else as_finite_scalar(lo, f"bounds[{key!r}]")
-        high[i] = np.inf if hi is None else as_finite_scalar(hi, f"bounds[{key!r}]")
+        low[i] = -np.inf if lo is None else as_finite_scalar(lo, f"{name}[{key!r}]")
+        high[i] = np.inf if hi is None else as_finite_scalar(hi, f"{name}[{key!r}]")
         if low[i] >= high[i]:
-            raise ValueError(f"bounds[{key!r}] must have low < high (to fix a parameter, leave "
+            raise ValueError(f"{name}[{key!r}] must have low < high (to fix a parameter, leave "
                              f"it out of initial); got ({float(low[i])!r}, {float(high[i])!r})")
     return low, high
 
@@ -180,11 +182,8 @@ class ParameterLayout:
             object.__setattr__(self, what, tuple(getattr(self, what)))
         n_model = len(self.names)
         for what, default in (("low", -np.inf), ("high", np.inf)):
-            given = getattr(self, what)
+            given = getattr(self, what)  # one per parameter (parse_bounds), trusted
             bound = np.full(n_model, default) if given is None else np.array(given, float)
-            if bound.shape != (n_model,):
-                raise ValueError(f"{what} must have one entry per parameter ({n_model}); "
-                                 f"got shape {bound.shape}")
             object.__setattr__(self, what, bound)
         open_ = np.full(self.n_total - n_model, np.inf)
         object.__setattr__(self, "_sb_index", self._state_bias_index())
