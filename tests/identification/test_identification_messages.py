@@ -44,9 +44,10 @@ def test_an_empty_list_of_outputs_is_named():
 
 
 def test_model_inputs_names_an_unknown_input_and_refuses_a_string():
-    with pytest.raises(ValueError, match=r"input_labels names \['v'\]"):
+    with pytest.raises(ValueError, match=r"input_labels \(inputs of the data\) must be one of "
+                                         r"'u'; got 'v'"):
         DATA.model_inputs(["v"])
-    with pytest.raises(TypeError, match="input_labels must be a list of names"):
+    with pytest.raises(TypeError, match=r"input_labels .*must be a list of names"):
         DATA.model_inputs("u")
 
 

@@ -49,7 +49,8 @@ def test_flight_data_keys_are_names_and_the_record_is_read_only():
     # Regression (review): non-string keys were accepted and the checked arrays and
     # dicts stayed mutable (a NaN could be written in after the check).
     t = np.arange(5) * 0.1
-    with pytest.raises(TypeError, match="keyed by signal names"):
+    with pytest.raises(TypeError, match=r"inputs \(its keys, the signal names\) must be a nonempty "
+                                        r"string at every position; got 1"):
         FlightData(t, {1: np.zeros(5)}, {"q": np.zeros(5)})
     data = FlightData(t, {"elevator": np.zeros(5)}, {"q": np.ones(5)})
     with pytest.raises(ValueError, match="read-only"):

@@ -103,7 +103,8 @@ def test_output_error_with_known_delays_recovers_the_truth():
 def test_input_delays_are_validated():
     t = np.arange(0, 1, DT)
     u, z = _inputs(t), {"alpha": np.zeros(t.size)}
-    with pytest.raises(ValueError, match=r"input_delays names 'rudder'"):
+    with pytest.raises(ValueError, match=r"input_delays \(inputs of the data\) must be one of "
+                                         r"'elevator', 'flap'; got 'rudder'"):
         FlightData(t, u, z, input_delays={"rudder": 0.1})
     with pytest.raises(ValueError, match=r"input_delays\['elevator'\]"):
         FlightData(t, u, z, input_delays={"elevator": -0.01})

@@ -60,10 +60,12 @@ def test_a_partial_dict_starts_the_other_states_at_zero():
 
 
 @pytest.mark.parametrize("x0, error, match", [
-    ({"beta": 0.1}, ValueError, "initial_state names states \\['beta'\\]"),
+    ({"beta": 0.1}, ValueError,
+     "initial_state \\(names of the model's states\\) must be one of .*got 'beta'"),
     (np.zeros(3), ValueError, "one value per state of the model \\(4\\)"),
     ({"q": np.nan}, ValueError, "initial_state\\['q'\\] must be finite"),
-    ({1: 0.0}, TypeError, "keyed by state names"),
+    ({1: 0.0}, TypeError,
+     "initial_state \\(its keys, the state names\\) must be a nonempty string"),
     ("alpha", TypeError, "initial_state must be real numbers"),
 ])
 def test_a_bad_initial_state_names_the_argument(x0, error, match):

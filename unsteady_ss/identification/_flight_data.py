@@ -25,6 +25,7 @@ from .._record import Record
 from .._validation import (
     as_finite_scalar,
     as_float_array,
+    as_instance,
     as_names,
     as_positive_scalar,
     as_sorted_times,
@@ -101,13 +102,11 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
                 f"spacing; a gap in the data?): spacing from {h.min()!r} to {h.max()!r}")
         object.__setattr__(self, "time", t)  # then frozen (copied, read-only) by Record
         for what in ("inputs", "outputs"):
-            mapping = getattr(self, what)
-            if not isinstance(mapping, Mapping) or not mapping:
-                raise TypeError(f"{what} must be a nonempty dict of name -> samples")
+            mapping = as_instance(getattr(self, what), what, Mapping,
+                                  "a nonempty dict of name -> samples", nonempty=True)
+            as_names(mapping, f"{what} (its keys, the signal names)")
             clean = {}
             for name, values in mapping.items():
-                if not isinstance(name, str) or not name:
-                    raise TypeError(f"{what} must be keyed by signal names (str); got {name!r}")
                 arr = as_float_array(values, f"{what}[{name!r}]", ndim=1)
                 if arr.shape != t.shape:
                     raise ValueError(f"{what}[{name!r}] must have the length of time {t.size}; "
@@ -143,11 +142,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         ValueError
             For a name that is not an input of the data, or named twice.
         """
-        input_labels = as_names(input_labels, "input_labels")
-        missing = [k for k in input_labels if k not in self.inputs]
-        if missing:
-            raise ValueError(f"input_labels names {missing}, which are not inputs of the data "
-                             f"{list(self.inputs)}")
+        input_labels = as_names(input_labels, "input_labels (inputs of the data)",
+                                choices=tuple(self.inputs))
         r = self._refinement
         t = self.time
         fine = t[0] + np.arange((t.size - 1) * r + 1) * (self.dt / r)
@@ -187,10 +183,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         if self.initial_state is None:
             return None
         if isinstance(self.initial_state, ReadOnlyDict):
-            unknown = [k for k in self.initial_state if k not in labels]
-            if unknown:
-                raise ValueError(f"initial_state names states {unknown} that the model does not "
-                                 f"have; its states are {labels}")
+            as_names(self.initial_state, "initial_state (names of the model's states)", labels)
             x0 = np.zeros(len(labels))
             for key, value in self.initial_state.items():
                 x0[labels.index(key)] = value
@@ -232,16 +225,10 @@ def _input_delays(value, inputs):
     """None or a read-only ``{input: delay [s]}``, each named input known, delays >= 0."""
     if value is None:
         return None
-    if not isinstance(value, Mapping):
-        raise TypeError(f"input_delays must be a dict of input name -> delay [s]; got "
-                        f"{type(value).__name__}")
-    clean = {}
-    for name, delay in value.items():
-        if name not in inputs:
-            raise ValueError(f"input_delays names {name!r}, which is not an input of the data "
-                             f"{list(inputs)}")
-        clean[name] = as_positive_scalar(delay, f"input_delays[{name!r}]", allow_zero=True)
-    return ReadOnlyDict(clean)
+    as_instance(value, "input_delays", Mapping, "a dict of input name -> delay [s]")
+    as_names(value, "input_delays (inputs of the data)", choices=tuple(inputs))
+    return ReadOnlyDict({name: as_positive_scalar(delay, f"input_delays[{name!r}]", allow_zero=True)
+                         for name, delay in value.items()})
 
 
 def _refinement(delays, dt):
@@ -271,10 +258,7 @@ def _initial_state(value):
     if value is None:
         return None
     if isinstance(value, Mapping):
-        clean = {}
-        for name, x in value.items():
-            if not isinstance(name, str) or not name:
-                raise TypeError(f"initial_state must be keyed by state names (str); got {name!r}")
-            clean[name] = as_finite_scalar(x, f"initial_state[{name!r}]")
-        return ReadOnlyDict(clean)
+        as_names(value, "initial_state (its keys, the state names)")
+        return ReadOnlyDict({name: as_finite_scalar(x, f"initial_state[{name!r}]")
+                             for name, x in value.items()})
     return as_float_array(value, "initial_state", ndim=1)
