@@ -18,11 +18,11 @@ import multiprocessing
 import os
 import sys
 import threading
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
-from .._validation import as_finite_scalar, as_int
+from .._validation import as_finite_scalar, as_instance, as_int, as_names
 from ._monte_carlo_result import MonteCarloResult, MonteCarloRun
 
 __all__ = ["MONTE_CARLO_CHUNKS_PER_WORKER", "MONTE_CARLO_WORKERS", "monte_carlo"]
@@ -115,15 +115,14 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
                 for run in chunk]
     finally:
         report.close()
-    _check_names(runs, truth)
-    return MonteCarloResult(runs, truth)
+    result = MonteCarloResult(runs, truth)  # refuses runs that name other parameters
+    _check_names(result.parameters, truth)
+    return result
 
 
 def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
     """The arguments of :func:`monte_carlo`, checked: ``(seeds, truth, workers, chunksize)``."""
-    if not callable(estimate):
-        raise TypeError(f"estimate must be a callable seed -> result; got "
-                        f"{type(estimate).__name__}")
+    as_instance(estimate, "estimate", Callable, "a callable seed -> result")
     if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
         raise TypeError(f"seeds must be a sequence of integers; got {type(seeds).__name__}")
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
@@ -134,14 +133,13 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
         raise ValueError(f"seeds must be distinct (a repeated seed repeats its noise and "
                          f"understates the scatter); got {repeated} more than once")
     if truth is not None:
-        if not isinstance(truth, Mapping) or not all(isinstance(k, str) for k in truth):
-            raise TypeError(f"truth must be a mapping of parameter name -> value; got {truth!r}")
+        as_names(as_instance(truth, "truth", Mapping, "a mapping of parameter name -> value"),
+                 "truth (its parameter names)")
         truth = {k: as_finite_scalar(v, f"truth[{k!r}]") for k, v in truth.items()}
-    if executor is not None and not isinstance(executor, concurrent.futures.Executor):
-        raise TypeError(f"executor must be a concurrent.futures.Executor; got "
-                        f"{type(executor).__name__}")
-    if not (isinstance(progress, bool) or callable(progress)):
-        raise TypeError(f"progress must be True, False or a callable; got {progress!r}")
+    if executor is not None:
+        as_instance(executor, "executor", concurrent.futures.Executor,
+                    "a concurrent.futures.Executor")
+    as_instance(progress, "progress", (bool, Callable), "True, False or a callable")
     if workers is not None and executor is not None:
         raise ValueError("give executor or workers, not both (workers sizes the default "
                          "process pool)")
@@ -151,15 +149,9 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
     return seeds, truth, workers, as_int(chunksize, "chunksize", minimum=1)
 
 
-def _check_names(runs, truth):
-    """Refuse runs that name other parameters than the first, or a truth of unknown names."""
-    names = set(runs[0].params)
-    for run in runs:
-        if set(run.params) != names or set(run.std) != names:
-            raise ValueError(f"estimate must return the same parameters for every seed: seed "
-                             f"{run.seed} gave {sorted(run.params)} (std {sorted(run.std)}), "
-                             f"seed {runs[0].seed} {sorted(names)}")
-    unknown = sorted(set(truth or ()) - names)
+def _check_names(names, truth):
+    """Refuse a truth that names parameters the estimates (`names`) do not have."""
+    unknown = sorted(set(truth or ()) - set(names))
     if unknown:
         raise ValueError(f"truth names {unknown}, which the estimates do not have "
                          f"({sorted(names)})")

@@ -158,8 +158,9 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
         for i, run in enumerate(runs):
             if set(run.params) != set(names) or set(run.std) != set(names):
                 raise ValueError(f"runs[{i}] names other parameters than runs[0]: "
-                                 f"{sorted(run.params)} (std {sorted(run.std)}), not "
-                                 f"{sorted(names)}")
+                                 f"{sorted(run.params)} (std {sorted(run.std)}) for seed "
+                                 f"{run.seed}, not {sorted(names)} for seed {runs[0].seed}; the "
+                                 "estimate must return the same parameters for every seed")
         object.__setattr__(self, "parameters", names)
         object.__setattr__(self, "summary", _summary(runs, names, self.truth))
 
