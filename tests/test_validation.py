@@ -11,7 +11,7 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss._validation import as_instance, as_names, as_statespace
+from unsteady_ss._validation import as_in_interval, as_instance, as_names, as_statespace
 
 
 def test_as_names_returns_the_names_in_order_as_a_tuple():
@@ -74,3 +74,26 @@ def test_as_instance_passes_the_value_itself_and_refuses_naming_the_argument():
         as_instance({}, "initial", Mapping, "a nonempty dict {name: value}", nonempty=True)
     with pytest.raises(TypeError, match="initial must be a nonempty dict; got list"):
         as_instance([1], "initial", Mapping, "a nonempty dict", nonempty=True)
+
+
+@pytest.mark.parametrize("value, closed, expected", [
+    (0.0, (True, False), 0.0), (0.5, (False, False), 0.5), (1, (True, True), 1.0),
+    (np.float32(0.25), (False, True), 0.25),
+])
+def test_as_in_interval_passes_values_inside_as_floats(value, closed, expected):
+    got = as_in_interval(value, "x", 0.0, 1.0, closed=closed)
+    assert got == expected and type(got) is float
+
+
+@pytest.mark.parametrize("value, closed, error, match", [
+    # each end as the interval's notation says: a square bracket belongs to it
+    (1.0, (False, False), ValueError, r"ftol must be in \(0, 1\) \(a relative change\); got 1.0"),
+    (0.0, (False, False), ValueError, r"ftol must be in \(0, 1\) \(a relative change\); got 0.0"),
+    (1.0, (True, False), ValueError, r"ftol must be in \[0, 1\) \(a relative change\); got 1.0"),
+    (-0.5, (True, True), ValueError, r"ftol must be in \[0, 1\] \(a relative change\); got -0.5"),
+    (np.nan, (True, True), ValueError, "ftol must be finite"),
+    ("0.5", (True, True), TypeError, "ftol must be a real number; got str"),
+])
+def test_as_in_interval_refuses_naming_the_interval_and_its_ends(value, closed, error, match):
+    with pytest.raises(error, match=match):
+        as_in_interval(value, "ftol", 0.0, 1.0, closed=closed, detail="(a relative change)")

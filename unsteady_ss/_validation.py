@@ -355,3 +355,44 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
 
 
 __all__ += ["as_instance"]
+
+
+def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
+    """Return `value` as a finite float between `low` and `high`, or raise naming `name`.
+
+    Parameters
+    ----------
+    value : float
+        The argument (checked by :func:`as_finite_scalar` first).
+    name : str
+        Argument name used in the messages.
+    low, high : float
+        The ends of the interval.
+    closed : (bool, bool)
+        Whether the low and the high end belong to it (default both:
+        ``[low, high]``; ``(False, False)`` is ``(low, high)``).
+    detail : str, optional
+        Unit or reason, written after the interval (e.g. ``"(a relative
+        change)"``).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If `value` is not a real number.
+    ValueError
+        If it is not finite, or outside the interval (the message writes
+        the interval as ``[low, high)`` and so on).
+    """
+    x = as_finite_scalar(value, name)
+    left, right = closed
+    if (low <= x if left else low < x) and (x <= high if right else x < high):
+        return x
+    interval = f"{'[' if left else '('}{low:g}, {high:g}{']' if right else ')'}"
+    raise ValueError(f"{name} must be in {interval}{' ' + detail if detail else ''}; got {x!r}")
+
+
+__all__ += ["as_in_interval"]

@@ -16,7 +16,14 @@ import textwrap
 
 import numpy as np
 
-from .._validation import as_choice, as_flag, as_in_range, as_int, as_names, as_positive_scalar
+from .._validation import (
+    as_choice,
+    as_flag,
+    as_in_interval,
+    as_int,
+    as_names,
+    as_positive_scalar,
+)
 from ._evaluator import SENSITIVITIES
 from ._parameters import STATE_BIAS_CHOICES
 
@@ -56,6 +63,11 @@ MIN_SNR = 3.0
 #: 200 samples means the Gaussian likelihood does not describe the data.
 MAX_OUTLIER_FRACTION = 0.005
 
+#: The ends of an open interval, ``(low, high)``, for :func:`as_in_interval`.
+_OPEN = (False, False)
+#: What a convergence tolerance is, in its refusal.
+_RELATIVE = "(a relative change)"
+
 #: Where a class docstring takes the rendered list of its fields.
 _FIELDS_MARK = "{fields}"
 #: Key of a field's one-line description in its metadata.
@@ -77,14 +89,6 @@ def _render_fields(cls):
                                subsequent_indent=" " * 8)
     cls.__doc__ = cls.__doc__.replace(f"    {_FIELDS_MARK}", "\n".join(lines))
     return cls
-
-
-def _relative_tolerance(value, name):
-    """A convergence tolerance in (0, 1): a relative change of 1 or more "converges" at once."""
-    value = as_positive_scalar(value, name)
-    if value >= 1:
-        raise ValueError(f"{name} must be in (0, 1) (a relative change); got {value!r}")
-    return value
 
 
 @_render_fields
@@ -142,23 +146,22 @@ class OutputErrorOptions:
                                                "rank-deficient; False iterates anyway.")
 
     def __post_init__(self):
+        # a convergence tolerance of 1 or more "converges" at once (relative changes are below)
         checked = {
             "sensitivity": as_choice(self.sensitivity, "sensitivity", SENSITIVITIES),
             "max_iterations": as_int(self.max_iterations, "max_iterations", minimum=1),
-            "ftol": _relative_tolerance(self.ftol, "ftol"),
-            "xtol": _relative_tolerance(self.xtol, "xtol"),
-            "fd_step": as_in_range(as_positive_scalar(self.fd_step, "fd_step"), "fd_step",
-                                   *FD_STEP_RANGE, "(a relative step)"),
+            "ftol": as_in_interval(self.ftol, "ftol", 0, 1, closed=_OPEN, detail=_RELATIVE),
+            "xtol": as_in_interval(self.xtol, "xtol", 0, 1, closed=_OPEN, detail=_RELATIVE),
+            "fd_step": as_in_interval(self.fd_step, "fd_step", *FD_STEP_RANGE,
+                                      detail="(a relative step)"),
             "min_snr": as_positive_scalar(self.min_snr, "min_snr", allow_zero=True),
             "colored_residuals": as_flag(self.colored_residuals, "colored_residuals"),
-            "max_outlier_fraction": as_positive_scalar(
-                self.max_outlier_fraction, "max_outlier_fraction", allow_zero=True),
+            "max_outlier_fraction": as_in_interval(self.max_outlier_fraction,
+                                                   "max_outlier_fraction", 0, 1,
+                                                   closed=(True, False)),
             "check_identifiability": as_flag(self.check_identifiability,
                                              "check_identifiability"),
         }
-        if checked["max_outlier_fraction"] >= 1:
-            raise ValueError(f"max_outlier_fraction must be in [0, 1); got "
-                             f"{checked['max_outlier_fraction']!r}")
         for name, value in checked.items():
             object.__setattr__(self, name, value)
 
