@@ -224,5 +224,6 @@ def test_used_outputs_checks_the_data_against_the_model():
     with pytest.raises(ValueError, match=r"lack the model inputs \['u'\]"):
         used_outputs(model, [other])
     extra = FlightData(T, {"u": np.ones_like(T)}, {"w": np.zeros_like(T)})
-    with pytest.raises(ValueError, match=r"outputs \['w'\] are not outputs of the model"):
+    with pytest.raises(ValueError, match=r"outputs \(outputs of the model\) must be one of .*; "
+                                         r"got 'w'"):
         used_outputs(model, [extra])

@@ -73,9 +73,11 @@ def test_read_flight_data_errors_name_the_column(tmp_path):
     with pytest.raises(ValueError, match=r"no column 'AOAX'; its columns are \['Time'"):
         read_flight_data(good, {"Time": "time", "AOAX": "alpha", "DE": "elevator"},
                          inputs=["elevator"])
-    with pytest.raises(ValueError, match=r"units\['AOA'\] = 'degree' is not a known unit"):
+    with pytest.raises(ValueError, match=r"units\['AOA'\] \(a unit\) must be one of '-', 's', "
+                                         r"'rad', 'deg', .*; got 'degree'"):
         read_flight_data(good, COLUMNS, inputs=["elevator"], units={"AOA": "degree"})
-    with pytest.raises(ValueError, match=r"inputs \['rudder'\] are not signals"):
+    with pytest.raises(ValueError, match=r"inputs \(signals read by columns, not the time\) must be "
+                                         r"one of .*; got 'rudder'"):
         read_flight_data(good, COLUMNS, inputs=["rudder"])
     with pytest.raises(ValueError, match="map one column to the time signal 'time'"):
         read_flight_data(good, {"DE": "elevator", "Q": "q"}, inputs=["elevator"])

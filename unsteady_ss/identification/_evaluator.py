@@ -40,6 +40,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._timebase import require_seconds
+from .._validation import as_names
 from ..lti import simulate, simulate_with_sensitivities
 
 __all__ = [
@@ -198,10 +199,7 @@ def used_outputs(model, manoeuvres, outputs=None):
             raise ValueError(f"data[{j}] measures the model outputs {unused}, which data[0] "
                              f"does not: by default only data[0]'s outputs {use} are used; "
                              "name the outputs to use (outputs=...)")
-    unknown = [k for k in use if k not in model.output_labels]
-    if unknown:
-        raise ValueError(f"outputs {unknown} are not outputs of the model "
-                         f"{list(model.output_labels)}")
+    as_names(use, "outputs (outputs of the model)", choices=tuple(model.output_labels))
     return use
 
 

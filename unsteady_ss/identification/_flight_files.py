@@ -18,7 +18,7 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
-from .._validation import as_choice, as_flag, as_names, as_path, as_positive_scalar
+from .._validation import as_choice, as_flag, as_instance, as_names, as_path, as_positive_scalar
 from ._flight_data import FlightData
 
 __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
@@ -152,19 +152,17 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
 
 def _mapping(columns, inputs, time):
     """Checked `columns`, `inputs` and `time`."""
-    if not isinstance(columns, Mapping) or not columns:
-        raise TypeError("columns must be a nonempty dict {file column: model signal name}")
+    as_instance(columns, "columns", Mapping, "a nonempty dict {file column: model signal name}",
+                nonempty=True)
     signals = list(as_names(columns.values(), "columns (its signal names)"))
     if not isinstance(time, str) or time not in signals:
         raise ValueError(f"columns must map one column to the time signal {time!r}; "
                          f"got signals {signals}")
-    inputs = as_names(inputs, "inputs")
+    inputs = as_names(inputs, "inputs (signals read by columns, not the time)",
+                      choices=[k for k in signals if k != time])
     if not inputs:
         raise ValueError("inputs must list at least one signal name (a value of columns) that "
                          "is a model input; got an empty list")
-    unknown = [k for k in inputs if k not in signals or k == time]
-    if unknown:
-        raise ValueError(f"inputs {unknown} are not signals read by columns {signals}")
     if len(signals) - len(inputs) < 2:
         raise ValueError("columns must map at least one measured output (a signal not in inputs)")
     return dict(columns), inputs, time
@@ -172,17 +170,13 @@ def _mapping(columns, inputs, time):
 
 def _factors(columns, units, time):
     """``{file column: SI factor}``."""
-    if units is None:
-        units = {}
-    if not isinstance(units, Mapping):
-        raise TypeError(f"units must be a dict {{file column: unit}}; got {type(units).__name__}")
+    units = {} if units is None else as_instance(units, "units", Mapping,
+                                                  "a dict {file column: unit}")
     factors = dict.fromkeys(columns, 1.0)
     for col, unit in units.items():
         if col not in columns:
             raise ValueError(f"units names the column {col!r}, which columns does not read")
-        if unit not in SIGNAL_UNITS:
-            raise ValueError(f"units[{col!r}] = {unit!r} is not a known unit; choose from "
-                             f"{list(SIGNAL_UNITS)}")
+        as_choice(unit, f"units[{col!r}] (a unit)", tuple(SIGNAL_UNITS))
         if columns[col] == time and unit != "s":
             raise ValueError(f"units[{col!r}]: the time column must be in 's'; got {unit!r}")
         _check_dimension(col, columns[col], unit)
