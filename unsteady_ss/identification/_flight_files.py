@@ -123,6 +123,8 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     path = as_path(path, "path")
     columns, inputs, time = _mapping(columns, inputs, time)
     factors = _factors(columns, units, time)
+    if time_resolution is not None:  # its bound, half the sample interval, once the time is read
+        time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     delimiter = _delimiter(delimiter, path)
     names, rows = _rows(path, delimiter, as_flag(header, "header"))
     index = _column_index(columns, names, header)
@@ -320,7 +322,7 @@ def _number(field, column, line, name):
 
 
 def _check_time(t, column, lines, resolution):
-    """Strictly increasing, uniformly spaced time (to `resolution` [s] if given), or ValueError."""
+    """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise."""
     h = np.diff(t)
     if np.any(h <= 0):
         k = int(np.argmax(h <= 0))
@@ -330,7 +332,7 @@ def _check_time(t, column, lines, resolution):
     if resolution is None:
         tol, what = UNIFORM_SPACING_RTOL * mean, f"{UNIFORM_SPACING_RTOL:g} of the mean spacing"
     else:
-        tol = as_positive_scalar(resolution, "time_resolution")
+        tol = resolution
         if tol > mean / 2:
             raise ValueError(f"time_resolution {tol:g} s is more than half the sample interval "
                              f"of time column {column!r} ({mean:g} s): it would hide a missing "
