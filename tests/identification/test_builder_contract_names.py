@@ -125,11 +125,11 @@ def test_an_estimate_held_at_its_bound_is_reported():
     # the bound a >= -1.5 holds the estimate at -1.5 exactly (projection).
     held = output_error(first_order, START, DATA, bounds={"a": (-1.5, 0.0)})
     assert held.params["a"] == -1.5
-    assert any("held at their bounds (a = -1.5)" in w for w in held.extra["warnings"])
+    assert any("held at their bounds (a = -1.5)" in w for w in held.extra.warnings)
     assert "held at their bounds" in held.message
     free = output_error(first_order, START, DATA, bounds={"a": (-5.0, -1.0)})
     assert free.params == pytest.approx(TRUE, rel=1e-6)
-    assert not free.extra["warnings"]
+    assert not free.extra.warnings
 
 
 def test_a_manoeuvre_given_twice_is_refused():

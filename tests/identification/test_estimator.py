@@ -107,7 +107,7 @@ def test_initial_state_and_bias_estimation():
                         options=OutputErrorOptions(check_identifiability=False))
     assert not both.success
     assert "x0[u] of manoeuvre 0" in both.message and "bias[u] of manoeuvre 0" in both.message
-    assert both.extra["identifiability"]["rank"] == both.extra["identifiability"]["size"] - 1
+    assert both.extra.identifiability.rank == both.extra.identifiability.size - 1
 
 
 def test_several_manoeuvres_at_once():
@@ -159,7 +159,7 @@ def test_unobservable_parameter_is_reported_not_estimated():
                        options=OutputErrorOptions(check_identifiability=False))
     assert not res.success
     assert "singular" in res.message and "dummy" in res.message
-    assert list(res.extra["identifiability"]["combinations"]) == ["+1 d[dummy]"]  # a tuple
+    assert res.extra.identifiability.combinations == ("+1 d[dummy]",)  # a tuple
 
 
 def test_diverging_start_is_never_a_silent_wrong_answer():
@@ -259,7 +259,7 @@ def test_weak_excitation_is_not_reported_as_success():
     res = output_error(QS, START, data, bounds={"CLa_t": (0.1, None)})
     assert not res.success
     assert "too little excitation" in res.message
-    assert max(res.extra["signal_to_noise"].values()) < 3
+    assert max(res.extra.signal_to_noise.values()) < 3
 
 
 def _refusing(limit):
@@ -290,8 +290,8 @@ def test_outliers_are_reported_not_silently_fitted():
     spiked_data = FlightData(data.time, data.inputs, spiked)
     # three spikes in 4 outputs x 801 samples (0.09 %): a warning, the estimate stands
     res = output_error(QS, START, spiked_data)
-    assert res.success and res.extra["outliers"]["q"] == 3
-    assert res.extra["warnings"] and "outliers" in res.message
+    assert res.success and res.extra.outliers["q"] == 3
+    assert res.extra.warnings and "outliers" in res.message
     # with no tolerance for outliers: a failure naming them
     res = output_error(QS, START, spiked_data, options=OutputErrorOptions(max_outlier_fraction=0.0))
     assert not res.success and "outliers" in res.message
@@ -301,7 +301,7 @@ def test_outliers_are_reported_not_silently_fitted():
     res = output_error(QS, START, FlightData(data.time, data.inputs, many))
     assert not res.success and "more than 0.50% of the samples" in res.message
     clean = output_error(QS, START, data)
-    assert clean.success and not any(clean.extra["outliers"].values())
+    assert clean.success and not any(clean.extra.outliers.values())
 
 
 def _breaking(broken):

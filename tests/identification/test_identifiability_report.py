@@ -37,16 +37,16 @@ def test_a_product_is_named_along_its_own_direction():
         output_error(_product_model, start, data, estimate=Nuisance(state_bias=True))
     res = output_error(_product_model, start, data, estimate=Nuisance(state_bias=True),
                        options=OutputErrorOptions(check_identifiability=False, max_iterations=3))
-    report = res.extra["identifiability"]
-    assert report["rank"] == 4 and report["size"] == 5 and report["condition"] > 1e10
-    assert list(report["combinations"]) == ["+0.5 d[k1] +1 d[k2]"]  # a tuple
+    report = res.extra.identifiability
+    assert report.rank == 4 and report.size == 5 and report.condition > 1e10
+    assert report.combinations == ("+0.5 d[k1] +1 d[k2]",)  # a tuple
 
 
 def test_a_well_posed_start_reports_full_rank_and_its_condition():
     res = output_error(sp.short_period, sp.START, sp._data(), estimate=Nuisance(state_bias=True))
-    report = res.extra["identifiability"]
-    assert report["rank"] == report["size"] == 8 and list(report["combinations"]) == []
-    assert 1 < report["condition"] < 1e10
+    report = res.extra.identifiability
+    assert report.rank == report.size == 8 and report.combinations == ()
+    assert 1 < report.condition < 1e10 and report.identified
 
 
 def test_identifiability_of_a_known_matrix():

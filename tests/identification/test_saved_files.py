@@ -27,6 +27,7 @@ import pandas
 import pytest
 
 from unsteady_ss import FlightData, OutputErrorResult
+from unsteady_ss.identification import Identifiability, OutputErrorDiagnostics
 
 DATA = Path(__file__).parent / "data"
 RESULTS = ["output_error_result_v1.json", "output_error_result_singular_v1.json"]
@@ -54,6 +55,15 @@ def test_the_fields_of_a_result_saved_before_have_their_types():
     assert np.isnan(singular.cov).all() and math.isnan(singular.std["dummy"])
     assert singular.initial_states is None and singular.biases is None
     assert OutputErrorResult.load(DATA / RESULTS[1]) == singular  # NaN equal to NaN
+    # the diagnostics, a plain dict in those files, read back as their records
+    for loaded in (res, singular):
+        assert isinstance(loaded.extra, OutputErrorDiagnostics)
+        assert isinstance(loaded.extra.identifiability, Identifiability)
+    assert res.extra.builds == 5 and res.extra.affine_model and res.extra.warnings == ()
+    assert res.extra.identifiability.identified and res.extra.identifiability.rank == 6
+    report = singular.extra.identifiability  # the file's {"__float__": "inf"}
+    assert report.condition == math.inf and report.combinations == ("+1 d[dummy]",)
+    assert not report.identified and type(singular.extra.outliers["y"]) is int
 
 
 def test_flight_data_saved_before_loads_and_matches_the_results_saved_with_it():

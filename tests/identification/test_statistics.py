@@ -68,10 +68,24 @@ def test_cramer_rao_bounds_of_a_linear_model_are_the_least_squares_covariance():
 
 
 def test_a_singular_information_matrix_gives_nan_covariance():
-    cov, singular = covariance(np.zeros((2, 2)))
-    assert singular and np.all(np.isnan(cov))
-    std, corr = correlation(cov)
+    inverse = covariance(np.zeros((2, 2)))
+    assert inverse.singular and np.all(np.isnan(inverse.cov))
+    std, corr = correlation(inverse.cov)
     assert np.all(np.isnan(std)) and np.all(np.isnan(corr))
+
+
+def test_covariance_is_the_inverse_as_a_frozen_record_and_refuses_a_non_square_matrix():
+    info = np.array([[4.0, 1.0], [1.0, 2.0]])
+    inverse = covariance(info)
+    # reference: the inverse of a 2 x 2 matrix, [[d, -b], [-c, a]] / (ad - bc)
+    assert np.allclose(inverse.cov, np.array([[2.0, -1.0], [-1.0, 4.0]]) / 7.0, rtol=1e-14)
+    assert inverse.singular is False and not inverse.cov.flags.writeable
+    with pytest.raises(ValueError, match=r"info must be a square matrix; got shape \(2, 3\)"):
+        covariance(np.ones((2, 3)))  # np.linalg.inv's refusal was taken as "singular"
+    with pytest.raises(ValueError, match="info must have 2 dimension"):
+        covariance(np.ones(3))
+    with pytest.raises(ValueError, match="info must be finite"):
+        covariance([[1.0, np.nan], [0.0, 1.0]])
 
 
 def test_correlation_of_a_known_covariance():

@@ -41,7 +41,7 @@ Before the first step the information matrix at the start is checked
 unit diagonal, an eigenvalue below 1e-10 of the largest is a parameter
 combination that the outputs do not depend on, and the estimator refuses
 the problem naming it (``OutputErrorOptions(check_identifiability=False)`` iterates anyway);
-its rank, condition and combinations are ``result.extra["identifiability"]``.
+its rank, condition and combinations are ``result.extra.identifiability``.
 
 Constants in the state equations, ``x' = A x + B u + b``
 (``Nuisance(state_bias=...)``),
@@ -63,7 +63,7 @@ model as one augmented system (the matrix derivatives by forward differences
 of the builder's matrices, exact for matrices affine in ``theta`` as the
 aircraft models are). When one further build confirms that the matrices are
 affine in ``theta`` (to 1e-8), they are taken from that affine form from
-then on and the builder is not called again (``result.extra["builds"]``).
+then on and the builder is not called again (``result.extra.builds``).
 ``sensitivity="finite_difference"`` uses central differences of simulated
 outputs instead (two simulations per parameter).
 
@@ -113,7 +113,7 @@ from ._parameters import (
     parse_bounds,
     state_bias_states,
 )
-from ._result import OutputErrorResult
+from ._result import OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
 __all__ = ["Nuisance", "OutputErrorOptions", "output_error"]
@@ -203,7 +203,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
         builder's attribute ``bounds`` (a mapping in this format, e.g. a
         parameter model's physics bounds) on the estimated names, if any;
         an explicit `bounds` (``{}`` for none) wins. Estimates that end on
-        a bound are named in ``result.extra["warnings"]`` and the message
+        a bound are named in ``result.extra.warnings`` and the message
         (their standard deviations are not those of free estimates).
     estimate : Nuisance, optional
         What is estimated beside the model parameters: initial states,
@@ -218,9 +218,9 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
     OutputErrorResult
         The estimates, their Cramér-Rao standard deviations (and the
         colored-residual ones), the fit and its diagnostics;
-        ``result.extra["identifiability"]`` holds the start's rank,
-        condition and unidentified combinations
-        (:class:`~unsteady_ss.identification._statistics.Identifiability`).
+        ``result.extra`` its diagnostics (:class:`OutputErrorDiagnostics`),
+        among them the start's rank, condition and unidentified
+        combinations (``result.extra.identifiability``).
 
     Raises
     ------
@@ -532,9 +532,10 @@ def _result(problem, point, history, iterations, success, message, steps, report
         simulations=evaluator.simulations,
         success=bool(success),
         message=message,
-        extra={"signal_to_noise": stats.signal_to_noise, "outliers": stats.outliers,
-               "builds": evaluator.builds, "affine_model": bool(evaluator.affine),
-               "warnings": warnings, "identifiability": report.to_dict()},
+        extra=OutputErrorDiagnostics(
+            signal_to_noise=stats.signal_to_noise, outliers=stats.outliers,
+            builds=evaluator.builds, affine_model=bool(evaluator.affine), warnings=warnings,
+            identifiability=report),
         state_biases=layout.state_bias_estimates(point.vector),
         history=steps,
     )

@@ -58,7 +58,7 @@ FD_STEP_RANGE = (1e-12, 1e-2)
 MIN_SNR = 3.0
 
 #: Outliers (residual samples beyond 6 sigma) up to this fraction of the
-#: samples are reported (``result.extra["warnings"]``) but do not make the
+#: samples are reported (``result.extra.warnings``) but do not make the
 #: estimate a failure: real flight data carry a few spikes; more than 1 in
 #: 200 samples means the Gaussian likelihood does not describe the data.
 MAX_OUTLIER_FRACTION = 0.005
@@ -137,7 +137,7 @@ class OutputErrorOptions:
                                            "corrected for colored residuals.")
     min_snr: float = _field(MIN_SNR, "Success needs, on some output, the fitted response's RMS "
                                      "(about its mean) above min_snr noise standard deviations "
-                                     "(ratios in result.extra['signal_to_noise']).")
+                                     "(ratios in result.extra.signal_to_noise).")
     max_outlier_fraction: float = _field(MAX_OUTLIER_FRACTION, "Up to this fraction of the "
                                          "residual samples, in [0, 1), may lie beyond 6 standard "
                                          "deviations (a warning); more: success = False.")

@@ -11,17 +11,65 @@ same through a file.
 
 from __future__ import annotations
 
-from dataclasses import field
-
 import numpy as np
 
 from .._optional import optional_module
 from .._record import Matrix, Record
+from ._statistics import Identifiability
 
-__all__ = ["OutputErrorResult", "RESULT_FORMAT"]
+__all__ = ["OutputErrorDiagnostics", "OutputErrorResult", "RESULT_FORMAT"]
 
 #: Format tag of the saved JSON, checked on loading.
 RESULT_FORMAT = "unsteady_ss.OutputErrorResult/1"
+
+
+class OutputErrorDiagnostics(Record):
+    """Diagnostics of an output-error fit: signal to noise, outliers, builds, warnings.
+
+    Attributes
+    ----------
+    signal_to_noise : mapping of str to float
+        Per output, the fitted response's RMS (about its mean) over the
+        noise standard deviation.
+    outliers : mapping of str to int
+        Per output, the residual samples beyond 6 noise standard deviations.
+    builds : int
+        Calls of the builder.
+    affine_model : bool
+        Whether the model's matrices were confirmed affine in the
+        parameters (the builder was then called no more).
+    warnings : tuple of str
+        What the estimate's message warns of (outliers, estimates held at
+        their bounds).
+    identifiability : Identifiability
+        Rank, condition and unidentified combinations of the information
+        matrix at the start.
+
+    See Also
+    --------
+    OutputErrorResult : holds them as ``result.extra``.
+    OutputErrorOptions : ``min_snr`` and ``max_outlier_fraction``, the limits they are held to.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> res.extra.warnings, res.extra.builds, res.extra.affine_model
+    ((), 5, True)
+    >>> snr = res.extra.signal_to_noise  # the best-excited output, its fit 4.9 noise std
+    >>> max(snr, key=snr.get), round(snr["u"], 1)
+    ('u', 4.9)
+    """
+
+    signal_to_noise: dict[str, float]
+    outliers: dict[str, int]
+    builds: int
+    affine_model: bool
+    warnings: tuple[str, ...]
+    identifiability: Identifiability
 
 
 class OutputErrorResult(Record, format=RESULT_FORMAT):
@@ -61,13 +109,13 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         Whether the estimate converged and passed the checks of the result.
     message : str
         Why the iteration stopped, or which check failed.
-    extra : mapping
-        ``"signal_to_noise"`` (output -> fitted RMS over noise std),
-        ``"outliers"`` (output -> samples beyond 6 std), ``"builds"`` (calls
-        of the builder), ``"affine_model"`` (whether the matrices were
-        confirmed affine in the parameters), ``"warnings"`` and
-        ``"identifiability"`` (at the start: ``condition``, ``rank``,
-        ``size`` and the unidentified ``combinations``).
+    extra : OutputErrorDiagnostics or None
+        ``signal_to_noise`` (output -> fitted RMS over noise std),
+        ``outliers`` (output -> samples beyond 6 std), ``builds`` (calls of
+        the builder), ``affine_model`` (whether the matrices were confirmed
+        affine in the parameters), ``warnings`` and ``identifiability`` (at
+        the start: ``condition``, ``rank``, ``size`` and the unidentified
+        ``combinations``); None for a result made by hand.
     state_biases : mapping, tuple of mapping, or None
         Estimated constants of the state equations ``{state: value}``
         (shared), a tuple of such mappings (one per manoeuvre), or None.
@@ -106,7 +154,7 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     simulations: int
     success: bool
     message: str
-    extra: dict = field(default_factory=dict)
+    extra: OutputErrorDiagnostics | None = None
     state_biases: object | None = None
     history: tuple[dict, ...] = ()
 

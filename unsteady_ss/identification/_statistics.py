@@ -17,9 +17,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import fft, linalg
 
+from .._record import Matrix, Record
+from .._validation import as_float_array
 from ._gauss_newton import fits_to_rounding, normal_equations
 
 __all__ = [
+    "Covariance",
     "Identifiability",
     "EQUAL_SHARE",
     "NULL_SHARE",
@@ -119,7 +122,7 @@ def estimate_statistics(point, outputs, rms, colored=True):
     Statistics
     """
     info, _ = normal_equations(point.residuals, point.sensitivities, point.noise)
-    cov, singular = covariance(info)
+    cov, singular = _inverse(info)
     std, corr = correlation(cov)
     std_corrected = None
     if colored and np.all(np.isfinite(cov)):
@@ -133,33 +136,80 @@ def estimate_statistics(point, outputs, rms, colored=True):
         singular=singular, n_residuals=int(sum(v.size for v in point.residuals)))
 
 
-def covariance(info):
-    """Invert an information matrix, or say that it is singular.
+class Covariance(Record):
+    """The inverse of an information matrix: the Cramér-Rao covariance, or NaN if singular.
 
-    Parameters
+    Attributes
     ----------
-    info : ndarray, shape (n, n)
-        The information matrix ``M`` (symmetric, of a problem's parameters).
-
-    Returns
-    -------
     cov : ndarray, shape (n, n)
-        ``M^-1`` (the Cramér-Rao covariance), NaN throughout if singular.
+        ``M^-1`` (read-only; the square of each standard deviation on the
+        diagonal), NaN throughout if `singular`.
     singular : bool
         Whether ``M`` could not be inverted.
 
     See Also
     --------
+    covariance : the function that returns it.
+    OutputErrorResult : its ``cov`` is this at the estimate.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.identification import Covariance
+    >>> c = Covariance(np.diag([0.25, 4.0]), singular=False)
+    >>> np.sqrt(c.cov.diagonal()).tolist()  # the standard deviations
+    [0.5, 2.0]
+    """
+
+    cov: Matrix
+    singular: bool
+
+
+def covariance(info):
+    """Invert an information matrix, or say that it is singular.
+
+    Parameters
+    ----------
+    info : array_like, shape (n, n)
+        The information matrix ``M`` (symmetric, of a problem's parameters;
+        its units the inverse squares of theirs), finite.
+
+    Returns
+    -------
+    Covariance
+        ``cov``, the matrix ``M^-1`` (NaN throughout if singular), and
+        ``singular``.
+
+    Raises
+    ------
+    TypeError
+        If `info` is not real numbers.
+    ValueError
+        If it is not a finite square matrix.
+
+    See Also
+    --------
     unsteady_ss.output_error : its ``result.cov`` is this at the estimate.
+    Covariance : the record returned.
 
     Examples
     --------
     >>> import numpy as np
     >>> from unsteady_ss.identification import covariance
-    >>> cov, singular = covariance(np.diag([4.0, 0.25]))
-    >>> cov.diagonal().tolist(), singular
+    >>> c = covariance(np.diag([4.0, 0.25]))
+    >>> c.cov.diagonal().tolist(), c.singular
     ([0.25, 4.0], False)
+    >>> covariance(np.zeros((2, 2))).singular
+    True
     """
+    info = as_float_array(info, "info", ndim=2)
+    if info.shape[0] != info.shape[1]:
+        raise ValueError(f"info must be a square matrix; got shape {info.shape}")
+    return Covariance(*_inverse(info))
+
+
+def _inverse(info):
+    """``(M^-1, False)``, or NaN of the shape of `info` and True if it is singular."""
     try:
         return np.linalg.inv(info), False
     except np.linalg.LinAlgError:
@@ -251,9 +301,8 @@ def weakest_direction_names(info, labels):
     return [labels[i] for i in np.argsort(-weakest) if weakest[i] > NULL_SHARE * weakest.max()]
 
 
-@dataclass(frozen=True)
-class Identifiability:
-    """The rank and condition of an information matrix and what it does not identify.
+class Identifiability(Record):
+    """The rank and condition of an information matrix, and the changes it does not identify.
 
     Attributes
     ----------
@@ -265,27 +314,38 @@ class Identifiability:
         of the largest).
     size : int
         Its order.
-    combinations : list of str
+    combinations : tuple of str
         One per unidentified direction: the change of the parameters that
         leaves the outputs unchanged, e.g. ``"+1 d[a] -1 d[b]"`` for two
         parameters entering only through ``a + b`` (largest component 1;
         components below :data:`NULL_SHARE` of it left out).
+
+    See Also
+    --------
+    output_error : reports it for the start, ``result.extra.identifiability``.
+    OutputErrorDiagnostics : the diagnostics of a result, where it is kept.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> report = res.extra.identifiability
+    >>> report.identified, report.rank, report.size, report.combinations
+    (True, 2, 2, ())
     """
 
     condition: float
     rank: int
     size: int
-    combinations: list
+    combinations: tuple[str, ...]
 
     @property
     def identified(self):
         """Whether the matrix has full rank."""
         return self.rank == self.size
-
-    def to_dict(self):
-        """A JSON-ready dict of the attributes."""
-        return {"condition": self.condition, "rank": self.rank, "size": self.size,
-                "combinations": list(self.combinations)}
 
 
 def identifiability(info, labels):

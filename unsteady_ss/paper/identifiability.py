@@ -324,7 +324,7 @@ def many_parameter_run(model=None, *, parameters=MANY_PARAMETERS,
     return ManyParameterRun(parameters=tuple(names), outputs=tuple(outputs), true=truth,
                             start=start, estimate=res.params, success=int(res.success),
                             message=res.message, iterations=res.iterations,
-                            builds=res.extra["builds"], simulations=res.simulations,
+                            builds=res.extra.builds, simulations=res.simulations,
                             max_error=float(error))
 
 
@@ -459,13 +459,13 @@ def cramer_rao_bounds(info, names):
     information_matrix : the matrix ``M`` of simulated data.
     """
     info, names = _checked_information(info, names)
-    cov, singular = covariance(info)
-    if singular:
+    inverse = covariance(info)
+    if inverse.singular:
         return CramerRaoBounds(parameters=tuple(names), std={k: float("inf") for k in names},
                                singular=True)
     return CramerRaoBounds(parameters=tuple(names), singular=False, std={
         k: float(np.sqrt(v)) if v > 0 else float("inf")
-        for k, v in zip(names, np.diag(cov), strict=True)})
+        for k, v in zip(names, np.diag(inverse.cov), strict=True)})
 
 
 def ds_criterion(info, names, focus=("b", "h")):
