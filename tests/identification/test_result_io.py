@@ -88,14 +88,14 @@ def test_result_history_holds_vector_cost_and_step(results):
     res = results[0]
     hist = res.history
     assert len(hist) == res.iterations + 1 == len(res.cost_history)
-    assert [h["cost"] for h in hist] == list(res.cost_history)
-    assert hist[0]["step"] is None and hist[0]["params"]["m_q"] == sp.START["m_q"]
+    assert [h.cost for h in hist] == list(res.cost_history)
+    assert hist[0].step is None and hist[0].params["m_q"] == sp.START["m_q"]
     for before, after in zip(hist, hist[1:]):
-        for k, v in after["step"].items():
-            assert after["params"][k] - before["params"][k] == pytest.approx(v, abs=1e-15)
-    assert {k: hist[-1]["params"][k] for k in res.params} == res.params
-    assert "bias[alpha] of manoeuvre 1" in hist[-1]["params"]
-    assert all(h["cost"] <= g["cost"] for g, h in zip(hist, hist[1:]))
+        for k, v in after.step.items():
+            assert after.params[k] - before.params[k] == pytest.approx(v, abs=1e-15)
+    assert {k: hist[-1].params[k] for k in res.params} == res.params
+    assert "bias[alpha] of manoeuvre 1" in hist[-1].params
+    assert all(h.cost <= g.cost for g, h in zip(hist, hist[1:]))
 
 
 def test_flight_data_round_trips_through_json():

@@ -48,7 +48,8 @@ def test_the_fields_of_a_result_saved_before_have_their_types():
     assert res.corr.shape == res.cov.shape == (4, 4) and res.cov.dtype == np.float64
     assert [x0.shape for x0 in res.initial_states] == [(1,), (1,)]
     assert len(res.state_biases) == 2 and set(res.state_biases[0]) == {"x"}
-    assert res.history[-1]["params"]["a"] == res.params["a"]
+    assert res.history[-1].params["a"] == res.params["a"]
+    assert res.history[0].step is None and res.history[0].damping is None  # the file's nulls
     assert type(res.iterations) is int and type(res.success) is bool
     singular = OutputErrorResult.load(DATA / RESULTS[1])
     assert not singular.success and singular.std_corrected is None

@@ -78,12 +78,12 @@ def test_plot_estimation_convergence_from_history(run):
     out = plot_estimation_convergence(res)
     assert isinstance(out, control.ControlPlot) and out.axes.shape == (2, 1)
     (cost,) = out.lines[0, 0]
-    costs = np.array([h["cost"] for h in res.history])
+    costs = np.array([h.cost for h in res.history])
     assert cost.get_xdata().tolist() == list(range(res.iterations + 1))
     drawn = np.maximum(costs - costs[-1], np.finfo(float).tiny)  # zero cannot go on a log axis
     np.testing.assert_allclose(cost.get_ydata(), drawn)
     m_q = out.lines[1, 0][1]
-    path = np.array([h["params"]["m_q"] for h in res.history])
+    path = np.array([h.params["m_q"] for h in res.history])
     np.testing.assert_allclose(m_q.get_ydata()[0], abs(path[0] - res.params["m_q"]) / res.std["m_q"])
     assert out.axes[1, 0].get_xlabel() == "iteration [-]"
     with pytest.raises(ValueError, match=r"names \['x'\] are not parameters"):

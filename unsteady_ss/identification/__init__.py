@@ -15,8 +15,8 @@ _evaluator    the model at a vector: builder calls, responses, sensitivities
 _gauss_newton the likelihood, the damped Gauss-Newton step, the convergence test
 _statistics   Cramér-Rao bounds (:class:`Covariance`), colored-residual correction,
               :class:`Identifiability`, checks of the result
-_result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas) and its
-              :class:`OutputErrorDiagnostics`
+_result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_pandas), its
+              :class:`OutputErrorDiagnostics` and its history of :class:`Iteration`
 _monte_carlo  :func:`monte_carlo`: any estimate function over many seeds, on warm workers
 _monte_carlo_result  :class:`MonteCarloResult`: the per-seed table and the summaries
 
@@ -32,13 +32,14 @@ from ._flight_files import read_flight_data
 from ._inputs import MULTISTEP_PATTERNS, multistep
 from ._monte_carlo import monte_carlo
 from ._monte_carlo_result import MonteCarloResult, MonteCarloRun, ParameterSummary
-from ._result import OutputErrorDiagnostics, OutputErrorResult
+from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import Covariance, Identifiability, covariance
 
 __all__ = [
     "Covariance",
     "FlightData",
     "Identifiability",
+    "Iteration",
     "MULTISTEP_PATTERNS",
     "MonteCarloResult",
     "MonteCarloRun",

@@ -113,7 +113,7 @@ from ._parameters import (
     parse_bounds,
     state_bias_states,
 )
-from ._result import OutputErrorDiagnostics, OutputErrorResult
+from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
 __all__ = ["Nuisance", "OutputErrorOptions", "output_error"]
@@ -316,10 +316,10 @@ def _start_report(info, layout, check):
 def _history_entry(layout, point, delta, damping):
     """One entry of ``result.history``: iteration's vector, cost, step and damping."""
     labels = layout.labels
-    return {"params": dict(zip(labels, point.vector.tolist(), strict=True)),
-            "cost": float(point.cost),
-            "step": None if delta is None else dict(zip(labels, delta.tolist(), strict=True)),
-            "damping": None if damping is None else float(damping)}
+    return Iteration(params=dict(zip(labels, point.vector.tolist(), strict=True)),
+                     cost=float(point.cost),
+                     step=None if delta is None else dict(zip(labels, delta.tolist(), strict=True)),
+                     damping=None if damping is None else float(damping))
 
 
 def _bounds(builder, names, bounds):

@@ -17,10 +17,48 @@ from .._optional import optional_module
 from .._record import Matrix, Record
 from ._statistics import Identifiability
 
-__all__ = ["OutputErrorDiagnostics", "OutputErrorResult", "RESULT_FORMAT"]
+__all__ = ["Iteration", "OutputErrorDiagnostics", "OutputErrorResult", "RESULT_FORMAT"]
 
 #: Format tag of the saved JSON, checked on loading.
 RESULT_FORMAT = "unsteady_ss.OutputErrorResult/1"
+
+
+class Iteration(Record):
+    """One point of the Gauss-Newton iteration: the whole vector, its cost, the step to it.
+
+    Attributes
+    ----------
+    params : mapping of str to float
+        The whole parameter vector by label (system parameters, initial
+        states, biases, state-equation constants), in their units.
+    cost : float
+        The negative log-likelihood there [-].
+    step : mapping of str to float, or None
+        The accepted step that led here, by label (None at the start).
+    damping : float or None
+        The Levenberg-Marquardt damping of that step [-] (0 for a pure
+        Gauss-Newton step; None at the start).
+
+    See Also
+    --------
+    OutputErrorResult : ``result.history``, one per iteration, the start first.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> start, first = res.history[:2]
+    >>> start.step is None, first.damping, first.cost < start.cost
+    (True, 0.0, True)
+    """
+
+    params: dict[str, float]
+    cost: float
+    step: dict[str, float] | None = None
+    damping: float | None = None
 
 
 class OutputErrorDiagnostics(Record):
@@ -119,10 +157,10 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     state_biases : mapping, tuple of mapping, or None
         Estimated constants of the state equations ``{state: value}``
         (shared), a tuple of such mappings (one per manoeuvre), or None.
-    history : tuple of mapping
-        One entry per iteration, the start first: ``"params"`` (the whole
-        vector by label), ``"cost"``, ``"step"`` (the accepted step by
-        label; None at the start) and ``"damping"`` (of that step).
+    history : tuple of Iteration
+        One per iteration, the start first: ``params`` (the whole vector by
+        label), ``cost``, ``step`` (the accepted step by label; None at the
+        start) and ``damping`` (of that step).
 
     Notes
     -----
@@ -156,7 +194,7 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     message: str
     extra: OutputErrorDiagnostics | None = None
     state_biases: object | None = None
-    history: tuple[dict, ...] = ()
+    history: tuple[Iteration, ...] = ()
 
     def to_pandas(self):
         """Return the estimates as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).

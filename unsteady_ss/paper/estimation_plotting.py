@@ -139,7 +139,7 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
         raise ValueError(f"names {unknown} are not parameters of the result {result.names}")
     fig, grid = _grid(axes, 2, 1, True)
     it = np.arange(len(history))
-    cost = np.array([h["cost"] for h in history])
+    cost = np.array([h.cost for h in history])
     lines = np.empty((2, 1), dtype=object)
     tiny = np.finfo(float).tiny  # the final point itself (0) left out of a log axis
     lines[0, 0] = grid[0, 0].semilogy(it, np.maximum(cost - cost[-1], tiny), "o-", ms=3,
@@ -147,7 +147,7 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
     grid[0, 0].set_ylabel("cost - final cost [-]")
     lines[1, 0] = []
     for k in names:
-        path = np.array([h["params"][k] for h in history])
+        path = np.array([h.params[k] for h in history])
         dist = np.abs(path - result.params[k]) / result.std[k]
         lines[1, 0] += grid[1, 0].semilogy(it, np.maximum(dist, tiny), "o-", ms=3, label=k)
     grid[1, 0].set_ylabel("|theta - estimate| / std [-]")
