@@ -62,20 +62,38 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         Input histories by the model's input names (e.g. ``"elevator"`` [rad]),
         linear between samples.
     outputs : dict of str -> array_like (N,)
-        Measured outputs by the model's output names.
-
+        Measured outputs by the model's output names, in the models' units
+        (``q`` [rad/s], ``alpha`` [rad], ``u`` [m/s], ...).
     initial_state : dict or array_like, optional
         The known state at ``time[0]``: ``{state name: value}`` (states not
         named start at 0) or an array of the model's state length (its
-        order). Default: at rest. :func:`unsteady_ss.output_error` starts the
-        manoeuvre there (and, with ``estimate_initial_state=True``, starts
-        the estimate of it there).
+        order), in the states' units. Default: at rest.
+        :func:`unsteady_ss.output_error` starts the manoeuvre there (and,
+        with ``estimate=Nuisance(initial_state=True)``, starts the estimate
+        of it there).
     input_delays : dict of str -> float, optional
         Known time delay [s] (>= 0) of each input named, e.g. a control
         surface measured ahead of where it acts: the model is driven by
         ``u(t - tau)``, exact for the first-order hold (see the module
         notes). Each delay must be a multiple of ``dt / r`` for an integer
         ``r <= MAX_DELAY_REFINEMENT``. Default: no delays.
+
+    Raises
+    ------
+    TypeError
+        For samples that are not real numbers, mappings that are not
+        mappings (or are empty), or names that are not nonempty str.
+    ValueError
+        For fewer than three samples, time not strictly increasing or not
+        uniformly spaced, a signal of another length than `time`, a NaN,
+        an initial state or a delay of an unknown name, a negative delay,
+        or delays that no refinement ``r`` puts on one grid.
+
+    See Also
+    --------
+    read_flight_data : one manoeuvre from a CSV or ASCII file.
+    output_error : estimates a model's parameters from one or several.
+    multistep : an input for a simulated manoeuvre.
 
     Notes
     -----
@@ -85,6 +103,19 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     and :meth:`save` / :meth:`load` give it a lossless JSON form (every
     sample bit for bit), and two records are equal when every sample,
     the initial state and the delays are.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> t = np.arange(0.0, 2.0, 0.05)
+    >>> de = us.multistep(t, "doublet", unit=0.5, amplitude=np.radians(2.0))
+    >>> data = us.FlightData(t, {"elevator": de}, {"q": 0.1 * np.sin(t)},
+    ...                      input_delays={"elevator": 0.025})
+    >>> data.dt, data.refinement, list(data.outputs)
+    (0.05, 2, ['q'])
+    >>> us.FlightData.from_dict(data.to_dict()) == data  # every sample bit for bit
+    True
     """
 
     time: np.ndarray
@@ -124,7 +155,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         return self._refinement
 
     def model_inputs(self, input_labels):
-        """The inputs that drive the model, delayed, on the grid ``r`` times finer.
+        """Return the inputs that drive the model, delayed, on the grid ``r`` times finer.
 
         Parameters
         ----------
@@ -134,13 +165,31 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         Returns
         -------
         ndarray, shape ((N - 1) r + 1, len(input_labels))
-            At the times ``time[0] + i dt / r`` (:attr:`refinement`); every
-            ``r``-th row is a sample time.
+            At the times ``time[0] + i dt / r`` [s] (:attr:`refinement`);
+            every ``r``-th row is a sample time. In the inputs' units.
 
         Raises
         ------
+        TypeError
+            If `input_labels` is a str or holds other than nonempty str.
         ValueError
             For a name that is not an input of the data, or named twice.
+
+        See Also
+        --------
+        refinement : the factor ``r`` that the input delays need.
+        unsteady_ss.simulate : runs a model on such inputs.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(4) * 0.1
+        >>> data = us.FlightData(t, {"elevator": [0.0, 1.0, 1.0, 0.0]}, {"q": np.zeros(4)},
+        ...                      input_delays={"elevator": 0.05})
+        >>> u = data.model_inputs(["elevator"])  # u(t - 0.05) every 0.05 s
+        >>> u.shape, np.round(u.ravel(), 12).tolist()
+        ((7, 1), [0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 0.5])
         """
         input_labels = as_names(input_labels, "input_labels (inputs of the data)",
                                 choices=tuple(self.inputs))
@@ -159,7 +208,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         return np.column_stack(columns) if columns else np.empty((fine.size, 0))
 
     def initial_state_vector(self, state_labels):
-        """The known initial state as an array in the order of `state_labels`.
+        """Return the known initial state as an array in the order of `state_labels`.
 
         Parameters
         ----------
@@ -169,7 +218,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         Returns
         -------
         ndarray or None
-            None if no initial state was given (the manoeuvre starts at rest).
+            In the states' units (states not named by a dict at 0); None if
+            no initial state was given (the manoeuvre starts at rest).
 
         Raises
         ------
@@ -178,6 +228,20 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
             length, or a state named twice in `state_labels`.
         TypeError
             If `state_labels` is a string or holds other than str.
+
+        See Also
+        --------
+        output_error : starts each manoeuvre at this state.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(3) * 0.1
+        >>> data = us.FlightData(t, {"elevator": np.zeros(3)}, {"q": np.zeros(3)},
+        ...                      initial_state={"theta": 0.02})
+        >>> data.initial_state_vector(["u", "alpha", "q", "theta"]).tolist()
+        [0.0, 0.0, 0.0, 0.02]
         """
         labels = list(as_names(state_labels, "state_labels"))
         if self.initial_state is None:
@@ -206,12 +270,28 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         pandas.DataFrame
             Indexed by :attr:`time` [s] (``"time"``); the columns are the pairs
             ``("input", name)`` and ``("output", name)``, inputs first (a
-            signal may be both an input and an output).
+            signal may be both an input and an output), in the signals' units.
 
         Raises
         ------
         ImportError
             If pandas is not installed.
+
+        See Also
+        --------
+        read_flight_data : the other way in, from a file.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(3) * 0.1
+        >>> frame = us.FlightData(t, {"elevator": [0.0, 0.01, 0.0]}, {"q": [0.0, 0.0, 0.002]}
+        ...                       ).to_pandas()
+        >>> frame.columns.tolist()
+        [('input', 'elevator'), ('output', 'q')]
+        >>> float(frame.loc[0.1, ("input", "elevator")])
+        0.01
         """
         pandas = optional_module("pandas")
         columns = {("input", k): v for k, v in self.inputs.items()}

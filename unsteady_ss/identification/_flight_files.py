@@ -57,7 +57,7 @@ SIGNAL_DIMENSIONS = {
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
                      header=True, time_resolution=None, initial_state=None, input_delays=None):
-    """One manoeuvre from a CSV or whitespace-separated ASCII file.
+    """Read one manoeuvre from a CSV or whitespace-separated ASCII file.
 
     Parameters
     ----------
@@ -107,6 +107,8 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     Returns
     -------
     FlightData
+        The signals by their model names, in SI units; the outputs are the
+        signals read that are neither `time` nor `inputs`.
 
     Raises
     ------
@@ -119,6 +121,30 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         input not among the signals read.
     TypeError
         For arguments of the wrong type.
+
+    See Also
+    --------
+    FlightData : the record returned (and its lossless JSON file).
+    output_error : estimates a model's parameters from the manoeuvres read.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import unsteady_ss as us
+    >>> folder = tempfile.TemporaryDirectory()
+    >>> path = Path(folder.name) / "run.csv"
+    >>> _ = path.write_text("Time,AOA [deg],Q [deg/s],DE [deg]\\n0.00,1.0,0.0,0.0\\n"
+    ...                     "0.05,1.2,0.5,1.0\\n0.10,1.5,0.9,1.0\\n")
+    >>> data = us.read_flight_data(
+    ...     path, {"Time": "time", "AOA [deg]": "alpha", "Q [deg/s]": "q", "DE [deg]": "elevator"},
+    ...     inputs=["elevator"], units={"AOA [deg]": "deg", "Q [deg/s]": "deg/s",
+    ...                                 "DE [deg]": "deg"})
+    >>> data.dt, list(data.inputs), list(data.outputs)
+    (0.05, ['elevator'], ['alpha', 'q'])
+    >>> round(float(data.outputs["alpha"][1]), 6)  # 1.2 deg in rad
+    0.020944
+    >>> folder.cleanup()
     """
     path = as_path(path, "path")
     columns, inputs, time = _mapping(columns, inputs, time)

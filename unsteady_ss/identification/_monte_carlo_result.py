@@ -30,7 +30,7 @@ MONTE_CARLO_FORMAT = "unsteady_ss.MonteCarloResult/1"
 
 
 class MonteCarloRun(Record):
-    """One seed's estimate.
+    """One seed's estimate: a row of a Monte-Carlo study's table.
 
     Attributes
     ----------
@@ -40,9 +40,27 @@ class MonteCarloRun(Record):
         Whether the estimate converged and passed its checks.
     params, std : Mapping of str to float
         The estimates and their Cramér-Rao standard deviations, by name
-        (read-only).
+        (read-only), in the parameters' units.
     message : str
         Why the estimation stopped.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a seed that is not an integer >= 0, or fields not of their
+        types.
+
+    See Also
+    --------
+    MonteCarloResult : the table of runs and their summaries.
+    monte_carlo : the driver that makes one per seed.
+
+    Examples
+    --------
+    >>> from unsteady_ss import MonteCarloRun
+    >>> run = MonteCarloRun(7, True, {"Cmq": -14.9}, {"Cmq": 0.4}, "converged")
+    >>> run.seed, run.params["Cmq"], run.std["Cmq"]
+    (7, -14.9, 0.4)
     """
 
     seed: int
@@ -56,23 +74,38 @@ class MonteCarloRun(Record):
 
 
 class ParameterSummary(Record):
-    """One parameter over the converged runs of a study.
+    """One parameter over the converged runs of a study: its scatter against its bound.
 
     Attributes
     ----------
     mean : float
-        Mean estimate (nan without a converged run).
+        Mean estimate (nan without a converged run), in the parameter's unit.
     sample_std : float
         Sample standard deviation of the estimates, ``ddof=1`` (nan with
-        fewer than two).
+        fewer than two): the scatter.
     mean_cr_std : float
-        Mean Cramér-Rao standard deviation (nan without a converged run).
+        Mean Cramér-Rao standard deviation (nan without a converged run):
+        what the estimator claims.
     n : int
         Converged runs.
     true : float or None
         The true value, when the study was given one.
     bias : float or None
         ``mean - true``, when the study was given a true value.
+
+    See Also
+    --------
+    MonteCarloResult : ``summary``, one per parameter.
+    monte_carlo : the driver of the study.
+
+    Examples
+    --------
+    >>> from unsteady_ss import MonteCarloResult, MonteCarloRun
+    >>> runs = [MonteCarloRun(s, True, {"a": a}, {"a": 0.1}, "") for s, a in
+    ...         enumerate([0.9, 1.1, 1.0])]
+    >>> s = MonteCarloResult(runs, truth={"a": 1.0}).summary["a"]
+    >>> s.n, [round(x, 12) for x in (s.mean, s.sample_std, s.mean_cr_std, s.bias)]
+    (3, [1.0, 0.1, 0.1, 0.0])
     """
 
     mean: float
@@ -199,6 +232,23 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
         ------
         ImportError
             If pandas is not installed.
+
+        See Also
+        --------
+        ParameterSummary : the columns of the summary table.
+
+        Examples
+        --------
+        >>> from unsteady_ss import MonteCarloResult, MonteCarloRun
+        >>> runs = [MonteCarloRun(1, True, {"a": 1.0}, {"a": 0.5}, "converged"),
+        ...         MonteCarloRun(2, False, {"a": 9.0}, {"a": 0.5}, "diverged")]
+        >>> mc = MonteCarloResult(runs)
+        >>> mc.to_pandas()[["mean", "n"]]
+                   mean  n
+        parameter
+        a           1.0  1
+        >>> mc.to_pandas(per_seed=True)["success"].tolist()
+        [True, False]
         """
         pandas = optional_module("pandas")
         if per_seed:

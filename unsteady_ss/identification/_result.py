@@ -111,7 +111,7 @@ class OutputErrorDiagnostics(Record):
 
 
 class OutputErrorResult(Record, format=RESULT_FORMAT):
-    """Result of :func:`output_error`.
+    """Estimates of an output-error fit, their standard deviations, the fit and its diagnostics.
 
     Attributes
     ----------
@@ -174,6 +174,31 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     (:class:`~unsteady_ss._frozen.ReadOnlyDict`; ``dict(m)`` is an editable
     copy), sequences are tuples and arrays are read-only. Two results are
     equal when every field is, bit for bit (NaN equal to NaN).
+
+    See Also
+    --------
+    output_error : the estimator that returns it.
+    OutputErrorDiagnostics : its ``extra``.
+    Iteration : the entries of its ``history``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> res.success, res.names, res.iterations
+    (True, ('Cmq', 'Cmde'), 3)
+    >>> {k: round(v, 1) for k, v in res.params.items()}
+    {'Cmq': -18.1, 'Cmde': -1.4}
+    >>> folder = tempfile.TemporaryDirectory()
+    >>> res.save(Path(folder.name) / "fit.json")  # lossless: reads back equal
+    >>> us.OutputErrorResult.load(Path(folder.name) / "fit.json") == res
+    True
+    >>> folder.cleanup()
     """
 
     params: dict[str, float]
@@ -203,12 +228,30 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         -------
         pandas.DataFrame
             Indexed by parameter name (:attr:`names`), columns ``estimate``,
-            ``std`` and ``std_corrected`` (NaN without the correction).
+            ``std`` and ``std_corrected`` (NaN without the correction), in
+            the parameters' units.
 
         Raises
         ------
         ImportError
             If pandas is not installed.
+
+        See Also
+        --------
+        MonteCarloResult.to_pandas : the scatter of such estimates over seeds.
+
+        Examples
+        --------
+        >>> from unsteady_ss import OutputErrorResult
+        >>> res = OutputErrorResult(
+        ...     params={"Cmq": -12.3}, std={"Cmq": 0.4}, std_corrected=None, corr=[[1.0]],
+        ...     cov=[[0.16]], names=["Cmq"], noise_cov={"q": 1e-6}, residuals=(), fitted=(),
+        ...     initial_states=None, biases=None, cost_history=[0.0], iterations=0,
+        ...     simulations=1, success=True, message="made by hand")
+        >>> res.to_pandas()
+                   estimate  std  std_corrected
+        parameter
+        Cmq           -12.3  0.4            NaN
         """
         pandas = optional_module("pandas")
         corrected = self.std_corrected or {}
