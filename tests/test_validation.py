@@ -11,7 +11,13 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss._validation import as_in_interval, as_instance, as_names, as_statespace
+from unsteady_ss._validation import (
+    as_in_interval,
+    as_instance,
+    as_names,
+    as_statespace,
+    as_uniform_times,
+)
 
 
 def test_as_names_returns_the_names_in_order_as_a_tuple():
@@ -97,3 +103,17 @@ def test_as_in_interval_passes_values_inside_as_floats(value, closed, expected):
 def test_as_in_interval_refuses_naming_the_interval_and_its_ends(value, closed, error, match):
     with pytest.raises(error, match=match):
         as_in_interval(value, "ftol", 0.0, 1.0, closed=closed, detail="(a relative change)")
+
+
+def test_as_uniform_times_passes_uniform_times_and_names_the_spacings_otherwise():
+    t = as_uniform_times([0.0, 0.1, 0.2, 0.3], "time", min_length=3)
+    assert t.dtype == float and t.tolist() == [0.0, 0.1, 0.2, 0.3]
+    # decimal steps are not exact binary fractions: 1e-9 relative is uniform
+    assert as_uniform_times(np.arange(100) * 0.02, "timepts").size == 100
+    with pytest.raises(ValueError, match=r"time must be uniformly spaced \(to 1e-09 of the mean "
+                                         r"spacing; a gap\?\); got spacings from 0.1 to 0.15"):
+        as_uniform_times([0.0, 0.1, 0.25], "time", detail="a gap?")
+    with pytest.raises(ValueError, match="time must hold at least 3 samples; got 2"):
+        as_uniform_times([0.0, 0.1], "time", min_length=3)
+    with pytest.raises(ValueError, match="time must be strictly increasing"):
+        as_uniform_times([0.0, 0.2, 0.1], "time")

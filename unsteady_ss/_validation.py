@@ -396,3 +396,43 @@ def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
 
 
 __all__ += ["as_in_interval"]
+
+
+def as_uniform_times(value, name, *, min_length=2, detail=""):
+    """Return sorted times (:func:`as_sorted_times`) that are uniformly spaced, or raise.
+
+    Parameters
+    ----------
+    value : array_like, shape (N,)
+        The times [s].
+    name : str
+        Argument name used in the messages.
+    min_length : int
+        Fewest samples accepted.
+    detail : str, optional
+        A hint written after the tolerance in the message (e.g. ``"a gap
+        in the data?"``).
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        The times, every spacing within
+        :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` of the mean.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`as_sorted_times`; ValueError naming the smallest and the
+        largest spacing if they are not uniform.
+    """
+    t = as_sorted_times(value, name, min_length=min_length)
+    if uniform_step(t) is None:
+        h = np.diff(t)
+        hint = f"; {detail}" if detail else ""
+        raise ValueError(f"{name} must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the "
+                         f"mean spacing{hint}); got spacings from {float(h.min())!r} to "
+                         f"{float(h.max())!r}")
+    return t
+
+
+__all__ += ["as_uniform_times"]

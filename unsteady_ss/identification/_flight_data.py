@@ -18,7 +18,6 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record
@@ -28,8 +27,7 @@ from .._validation import (
     as_instance,
     as_names,
     as_positive_scalar,
-    as_sorted_times,
-    uniform_step,
+    as_uniform_times,
 )
 
 __all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT"]
@@ -125,12 +123,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     input_delays: dict[str, float] | None = None
 
     def __post_init__(self):
-        t = as_sorted_times(self.time, "time", min_length=3)
-        if uniform_step(t) is None:
-            h = np.diff(t)
-            raise ValueError(
-                f"time must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the mean "
-                f"spacing; a gap in the data?): spacing from {h.min()!r} to {h.max()!r}")
+        t = as_uniform_times(self.time, "time", min_length=3, detail="a gap in the data?")
         object.__setattr__(self, "time", t)  # then frozen (copied, read-only) by Record
         for what in ("inputs", "outputs"):
             mapping = as_instance(getattr(self, what), what, Mapping,
