@@ -20,7 +20,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validation import as_choice, as_finite_scalar, as_float_array, as_positive_scalar
+from .._validation import (
+    as_choice,
+    as_finite_scalar,
+    as_float_array,
+    as_instance,
+    as_positive_scalar,
+)
 
 __all__ = ["MULTISTEP_PATTERNS", "multistep"]
 
@@ -105,9 +111,8 @@ def _steps(steps):
     """`steps` as a list of ``(length > 0, finite level)``, or an error naming `steps`."""
     if isinstance(steps, str):
         return list(MULTISTEP_PATTERNS[as_choice(steps, "steps", tuple(MULTISTEP_PATTERNS))])
-    if isinstance(steps, (bytes, dict)) or not isinstance(steps, (list, tuple)) or not steps:
-        raise TypeError(f"steps must be a pattern's name ({', '.join(MULTISTEP_PATTERNS)}) or a "
-                        f"nonempty list or tuple of (length, level) pairs; got {steps!r}")
+    as_instance(steps, "steps", (list, tuple), f"a pattern's name ({', '.join(MULTISTEP_PATTERNS)})"
+                " or a nonempty list or tuple of (length, level) pairs", nonempty=True)
     for step in steps:
         if not isinstance(step, (list, tuple)) or len(step) != 2:
             raise TypeError(f"steps must hold (length, level) pairs; got {step!r}")
