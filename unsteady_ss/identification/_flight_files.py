@@ -6,6 +6,18 @@ deg/s, ft, ft/s, kt, g, ...), checks the record (numbers throughout, no NaN,
 every row complete, at least three samples, uniform sampling) and returns a
 :class:`~unsteady_ss.FlightData`. Every error
 names the column (and the line) at fault.
+
+Units
+-----
+A column in g mapped to the models' ``n_z``, itself in g, takes no unit; to
+``a_z`` [m/s^2, positive down] it takes ``"g"`` and the accelerometer's
+sign. A unit of the wrong dimension for a model signal of
+:data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``) is
+refused. A unit that a header name declares (``"AOA [deg]"``, ``"AOA
+(deg)"``, ``"AOA_DEG"``; spellings of :data:`HEADER_UNIT_ALIASES`) must be
+given in ``units`` unless it is SI: a bracketed one must agree with the
+unit given, a ``_DEG``-style suffix yields to it; a time column headed in
+``ms``, ``min``, ... (:data:`TIME_UNITS_REFUSED`) is refused.
 """
 
 from __future__ import annotations
@@ -75,17 +87,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         :data:`unsteady_ss._units.SIGNAL_UNITS` (``"deg"``, ``"deg/s"``,
         ``"ft"``, ``"ft/s"``, ``"kt"``, ``"g"``, ``"rad"``, ``"m/s"``,
         ``"m/s^2"``, ...); converted to SI (rad, rad/s, m, m/s, m/s^2).
-        Columns not named are SI already. (A column in g mapped to the
-        models' ``n_z``, itself in g, takes no unit; to ``a_z`` [m/s^2,
-        positive down] it takes ``"g"`` and the accelerometer's sign.) A
-        unit of the wrong dimension for a model signal of
-        :data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``)
-        is refused. A unit that a header name declares (``"AOA [deg]"``,
-        ``"AOA (deg)"``, ``"AOA_DEG"``; spellings of
-        :data:`HEADER_UNIT_ALIASES`) must be given here unless it is SI: a
-        bracketed one must agree with the unit given, a ``_DEG``-style
-        suffix yields to it; a time column headed in ``ms``, ``min``, ...
-        (:data:`TIME_UNITS_REFUSED`) is refused.
+        Columns not named are SI already. A unit of the wrong dimension for
+        the model signal, or a header's unit (``"AOA [deg]"``) left out, is
+        refused (the module's notes on units: load factors in g, header
+        names, the time column).
     time : str
         The signal name of the time column [s] (default ``"time"``).
     delimiter : {",", ";", "\\t", "whitespace"}, optional
@@ -96,11 +101,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     time_resolution : float, optional
         The resolution [s] of the time stamps as written (e.g. 0.001 for
         three decimals of a 30 Hz record), at most half the sample interval:
-        every step may then differ from the mean step by up to this, and
-        the time is taken as uniform, ``t0 + k (t_end - t0) / (N - 1)``,
-        provided every stamp lies within this of its uniform time (a
-        missing sample is refused). Default: the steps must agree to 1e-9
-        relative.
+        every step may then differ from the mean step by up to this, and the
+        time is taken as uniform, ``t0 + k (t_end - t0) / (N - 1)``, provided
+        every stamp lies within this of its uniform time (a missing sample is
+        refused). Default: the steps must agree to 1e-9 relative.
     initial_state, input_delays : optional
         Passed to :class:`~unsteady_ss.FlightData`.
 
@@ -129,21 +133,16 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
 
     Examples
     --------
-    >>> import tempfile
-    >>> from pathlib import Path
+    >>> import pathlib, tempfile
     >>> import unsteady_ss as us
     >>> folder = tempfile.TemporaryDirectory()
-    >>> path = Path(folder.name) / "run.csv"
-    >>> _ = path.write_text("Time,AOA [deg],Q [deg/s],DE [deg]\\n0.00,1.0,0.0,0.0\\n"
-    ...                     "0.05,1.2,0.5,1.0\\n0.10,1.5,0.9,1.0\\n")
+    >>> path = pathlib.Path(folder.name) / "run.csv"
+    >>> _ = path.write_text("t,AOA [deg],DE [deg]\\n0.00,1.0,0.0\\n0.05,1.2,1.0\\n0.10,1.5,1.0\\n")
     >>> data = us.read_flight_data(
-    ...     path, {"Time": "time", "AOA [deg]": "alpha", "Q [deg/s]": "q", "DE [deg]": "elevator"},
-    ...     inputs=["elevator"], units={"AOA [deg]": "deg", "Q [deg/s]": "deg/s",
-    ...                                 "DE [deg]": "deg"})
-    >>> data.dt, list(data.inputs), list(data.outputs)
-    (0.05, ['elevator'], ['alpha', 'q'])
-    >>> round(float(data.outputs["alpha"][1]), 6)  # 1.2 deg in rad
-    0.020944
+    ...     path, {"t": "time", "AOA [deg]": "alpha", "DE [deg]": "elevator"},
+    ...     inputs=["elevator"], units={"AOA [deg]": "deg", "DE [deg]": "deg"})
+    >>> data.dt, list(data.outputs), round(float(data.outputs["alpha"][1]), 6)  # 1.2 deg in rad
+    (0.05, ['alpha'], 0.020944)
     >>> folder.cleanup()
     """
     path = as_path(path, "path")
@@ -156,15 +155,7 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     index = _column_index(columns, names, header)
     if header:
         _check_header_units(columns, units or {}, time)
-    width = len(names) if header else len(rows[0][1]) if rows else 0
-    table = np.empty((len(rows), len(columns)))
-    for r, (line, fields) in enumerate(rows):
-        if len(fields) != width or len(fields) <= max(index.values()):
-            raise ValueError(f"{path.name} line {line} has {len(fields)} fields; the "
-                             f"{'header has' if header else 'first row has'} {width} and the "
-                             f"columns need {max(index.values()) + 1}")
-        for c, col in enumerate(columns):
-            table[r, c] = _number(fields[index[col]], col, line, path.name)
+    table = _table(path, rows, columns, index, len(names) if header else None)
     if len(rows) < 3:
         raise ValueError(f"{path.name} has {len(rows)} samples; a manoeuvre needs at least 3")
     signals = {}
@@ -176,6 +167,21 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     return FlightData(signals[time], {k: signals[k] for k in inputs},
                       {k: v for k, v in signals.items() if k != time and k not in inputs},
                       initial_state=initial_state, input_delays=input_delays)
+
+
+def _table(path, rows, columns, index, width):
+    """The numbers of `columns` in every row; `width`: the header's fields (None: no header)."""
+    header = width is not None
+    width = width if header else len(rows[0][1]) if rows else 0
+    table = np.empty((len(rows), len(columns)))
+    for r, (line, fields) in enumerate(rows):
+        if len(fields) != width or len(fields) <= max(index.values()):
+            raise ValueError(f"{path.name} line {line} has {len(fields)} fields; the "
+                             f"{'header has' if header else 'first row has'} {width} and the "
+                             f"columns need {max(index.values()) + 1}")
+        for c, col in enumerate(columns):
+            table[r, c] = _number(fields[index[col]], col, line, path.name)
+    return table
 
 
 def _mapping(columns, inputs, time):
