@@ -96,7 +96,8 @@ def test_bias_outputs():
     assert bias_outputs(False, ["a", "b"]) == []
     assert bias_outputs(["b"], ["a", "b"]) == ["b"]
     assert bias_outputs(Nuisance(output_bias=np.True_).output_bias, ["a"]) == ["a"]
-    with pytest.raises(ValueError, match=r"names outputs \['c'\] that are not used"):
+    with pytest.raises(ValueError, match=r"output_bias \(outputs used\) must be one of 'a', 'b'; "
+                                         r"got 'c'"):
         bias_outputs(("c",), ["a", "b"])
     for bad in (None, 1.0, "a", np.zeros((2, 2))):  # the form is checked once, by Nuisance
         with pytest.raises(TypeError, match="output_bias must"):

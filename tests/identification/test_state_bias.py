@@ -116,7 +116,8 @@ def test_state_bias_crb_matches_the_monte_carlo_scatter():
 
 def test_state_bias_is_validated():
     data = _data()
-    with pytest.raises(ValueError, match="state_bias names states \\['w'\\]"):
+    with pytest.raises(ValueError, match=r"state_bias \(states of the model\) must be one of "
+                                         r"'alpha', 'q'; got 'w'"):
         output_error(short_period, START, data, estimate=Nuisance(state_bias=["w"]))
     with pytest.raises(ValueError, match="state_bias must be True, False, 'per_manoeuvre'"):
         output_error(short_period, START, data, estimate=Nuisance(state_bias="shared"))

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_finite_scalar, as_instance
+from .._validation import as_finite_scalar, as_instance, as_names
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "parse_bounds",
            "state_bias_states"]
@@ -97,11 +97,7 @@ def bias_outputs(output_bias, outputs):
     """
     if isinstance(output_bias, bool):
         return list(outputs) if output_bias else []
-    bad = [k for k in output_bias if k not in outputs]
-    if bad:
-        raise ValueError(f"estimate: output_bias names outputs {bad} that are not used "
-                         f"{outputs}")
-    return list(output_bias)
+    return list(as_names(output_bias, "estimate: output_bias (outputs used)", tuple(outputs)))
 
 
 def state_bias_states(state_bias, states):
@@ -132,11 +128,7 @@ def state_bias_states(state_bias, states):
         return (states if state_bias else []), True
     if isinstance(state_bias, str):  # "per_manoeuvre"
         return states, False
-    bad = [k for k in state_bias if k not in states]
-    if bad:
-        raise ValueError(f"estimate: state_bias names states {bad} that the model does not have; "
-                         f"its states are {states}")
-    return list(state_bias), True
+    return list(as_names(state_bias, "estimate: state_bias (states of the model)", states)), True
 
 
 @dataclass(frozen=True, eq=False)
