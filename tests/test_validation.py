@@ -5,11 +5,19 @@ are the inputs themselves (what a valid call returns is what was given, in
 order, as a tuple, or the very model).
 """
 
+from collections.abc import Callable, Mapping
+
 import control
 import numpy as np
 import pytest
 
-from unsteady_ss._validation import as_names, as_statespace
+from unsteady_ss._validation import (
+    as_in_interval,
+    as_instance,
+    as_names,
+    as_statespace,
+    as_uniform_times,
+)
 
 
 def test_as_names_returns_the_names_in_order_as_a_tuple():
@@ -57,10 +65,6 @@ def test_as_statespace_passes_a_model_and_refuses_other_things():
 
 
 def test_as_instance_passes_an_instance_and_refuses_naming_the_argument_and_the_class():
-    from collections.abc import Callable
-
-    from unsteady_ss._validation import as_instance
-
     value = [1.0]
     assert as_instance(value, "values", list) is value
     assert as_instance(True, "flag", int) is True  # isinstance's rule: a bool is an int
@@ -71,3 +75,58 @@ def test_as_instance_passes_an_instance_and_refuses_naming_the_argument_and_the_
         as_instance(None, "gain", (int, float))
     with pytest.raises(TypeError, match=r"^regular must be callable; got float$"):
         as_instance(1.0, "regular", Callable, "callable")
+
+
+def test_as_instance_passes_the_value_itself_and_refuses_naming_the_argument():
+    given = {"a": 1.0}
+    assert as_instance(given, "initial", Mapping) is given
+    assert as_instance(len, "builder", Callable, "callable") is len
+    assert as_instance(2.0, "x", (int, float)) == 2.0
+    with pytest.raises(TypeError, match="builder must be callable; got int"):
+        as_instance(3, "builder", Callable, "callable")
+    with pytest.raises(TypeError, match="options must be dict or tuple; got str"):
+        as_instance("a", "options", (dict, tuple))
+    # emptiness is refused only when asked, and the message says that it was empty
+    assert as_instance({}, "units", Mapping, "a dict") == {}
+    with pytest.raises(TypeError, match=r"initial must be a nonempty dict \{name: value\}; got "
+                                        r"an empty dict"):
+        as_instance({}, "initial", Mapping, "a nonempty dict {name: value}", nonempty=True)
+    with pytest.raises(TypeError, match="initial must be a nonempty dict; got list"):
+        as_instance([1], "initial", Mapping, "a nonempty dict", nonempty=True)
+
+
+@pytest.mark.parametrize("value, closed, expected", [
+    (0.0, (True, False), 0.0), (0.5, (False, False), 0.5), (1, (True, True), 1.0),
+    (np.float32(0.25), (False, True), 0.25),
+])
+def test_as_in_interval_passes_values_inside_as_floats(value, closed, expected):
+    got = as_in_interval(value, "x", 0.0, 1.0, closed=closed)
+    assert got == expected and type(got) is float
+
+
+@pytest.mark.parametrize("value, closed, error, match", [
+    # each end as the interval's notation says: a square bracket belongs to it
+    (1.0, (False, False), ValueError, r"ftol must be in \(0, 1\) \(a relative change\); got 1.0"),
+    (0.0, (False, False), ValueError, r"ftol must be in \(0, 1\) \(a relative change\); got 0.0"),
+    (1.0, (True, False), ValueError, r"ftol must be in \[0, 1\) \(a relative change\); got 1.0"),
+    (-0.5, (True, True), ValueError, r"ftol must be in \[0, 1\] \(a relative change\); got -0.5"),
+    (np.nan, (True, True), ValueError, "ftol must be finite"),
+    ("0.5", (True, True), TypeError, "ftol must be a real number; got str"),
+])
+def test_as_in_interval_refuses_naming_the_interval_and_its_ends(value, closed, error, match):
+    with pytest.raises(error, match=match):
+        as_in_interval(value, "ftol", 0.0, 1.0, closed=closed, detail="(a relative change)")
+
+
+def test_as_uniform_times_passes_uniform_times_and_names_the_spacings_otherwise():
+    t = as_uniform_times([0.0, 0.1, 0.2, 0.3], "time", min_length=3)
+    assert t.dtype == float and t.tolist() == [0.0, 0.1, 0.2, 0.3]
+    # decimal steps are not exact binary fractions: 1e-9 relative is uniform
+    assert as_uniform_times(np.arange(100) * 0.02, "timepts").size == 100
+    with pytest.raises(ValueError, match=r"time must be uniformly spaced \(to 1e-09 of the mean "
+                                         r"spacing; a gap\?\); got spacings from 0.1 to 0.15"):
+        as_uniform_times([0.0, 0.1, 0.25], "time", detail="a gap?")
+    with pytest.raises(ValueError, match="time must hold at least 3 samples; got 2"):
+        as_uniform_times([0.0, 0.1], "time", min_length=3)
+    with pytest.raises(ValueError, match="time must be strictly increasing"):
+        as_uniform_times([0.0, 0.2, 0.1], "time")

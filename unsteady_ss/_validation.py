@@ -309,21 +309,27 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     return mean if np.all(np.abs(h - mean) <= rtol * mean) else None
 
 
-def as_instance(value, name, cls, what=None):
-    """Return `value` if it is an instance of `cls`, or raise a TypeError naming `name`.
+def as_instance(value, name, types, what=None, *, nonempty=False):
+    """Return `value` if it is an instance of `types` (and not empty, if asked), or raise.
+
+    One check for the many ``if not isinstance(x, T): raise TypeError(...)``
+    of the faces: an argument of a given class, a mapping, a callable
+    (``collections.abc.Callable``).
 
     Parameters
     ----------
     value : object
-        The argument given.
+        The argument.
     name : str
         Argument name used in the message.
-    cls : type or tuple of type
-        The accepted class or classes (as for ``isinstance``: an abstract
-        base class such as ``collections.abc.Callable`` too).
+    types : type or tuple of type
+        The accepted types (abstract base classes such as
+        ``collections.abc.Mapping`` included).
     what : str, optional
-        What `value` must be, for the message (default: the class names,
-        joined by ``" or "``).
+        What is expected, as the message says it (e.g. ``"a nonempty dict
+        {name: value}"``); default the type names joined by ``" or "``.
+    nonempty : bool
+        Also refuse an empty `value` (``len(value) == 0``).
 
     Returns
     -------
@@ -333,7 +339,8 @@ def as_instance(value, name, cls, what=None):
     Raises
     ------
     TypeError
-        ``"{name} must be {what}; got {type of value}"``.
+        ``"<name> must be <what>; got <its type>"`` (``"got an empty
+        <type>"`` for an empty value with `nonempty`).
 
     See Also
     --------
@@ -348,11 +355,94 @@ def as_instance(value, name, cls, what=None):
     ...
     TypeError: gain must be int or float; got str
     """
-    if not isinstance(value, cls):
-        if what is None:
-            what = " or ".join(c.__name__ for c in (cls if isinstance(cls, tuple) else (cls,)))
-        raise TypeError(f"{name} must be {what}; got {type(value).__name__}")
-    return value
+    if isinstance(value, types) and not (nonempty and len(value) == 0):
+        return value
+    if what is None:
+        classes = types if isinstance(types, tuple) else (types,)
+        what = " or ".join(c.__name__ for c in classes)
+    got = f"an empty {type(value).__name__}" if isinstance(value, types) else type(value).__name__
+    raise TypeError(f"{name} must be {what}; got {got}")
 
 
 __all__ += ["as_instance"]
+
+
+def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
+    """Return `value` as a finite float between `low` and `high`, or raise naming `name`.
+
+    Parameters
+    ----------
+    value : float
+        The argument (checked by :func:`as_finite_scalar` first).
+    name : str
+        Argument name used in the messages.
+    low, high : float
+        The ends of the interval.
+    closed : (bool, bool)
+        Whether the low and the high end belong to it (default both:
+        ``[low, high]``; ``(False, False)`` is ``(low, high)``).
+    detail : str, optional
+        Unit or reason, written after the interval (e.g. ``"(a relative
+        change)"``).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        If `value` is not a real number.
+    ValueError
+        If it is not finite, or outside the interval (the message writes
+        the interval as ``[low, high)`` and so on).
+    """
+    x = as_finite_scalar(value, name)
+    left, right = closed
+    if (low <= x if left else low < x) and (x <= high if right else x < high):
+        return x
+    interval = f"{'[' if left else '('}{low:g}, {high:g}{']' if right else ')'}"
+    raise ValueError(f"{name} must be in {interval}{' ' + detail if detail else ''}; got {x!r}")
+
+
+__all__ += ["as_in_interval"]
+
+
+def as_uniform_times(value, name, *, min_length=2, detail=""):
+    """Return sorted times (:func:`as_sorted_times`) that are uniformly spaced, or raise.
+
+    Parameters
+    ----------
+    value : array_like, shape (N,)
+        The times [s].
+    name : str
+        Argument name used in the messages.
+    min_length : int
+        Fewest samples accepted.
+    detail : str, optional
+        A hint written after the tolerance in the message (e.g. ``"a gap
+        in the data?"``).
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        The times, every spacing within
+        :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` of the mean.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`as_sorted_times`; ValueError naming the smallest and the
+        largest spacing if they are not uniform.
+    """
+    t = as_sorted_times(value, name, min_length=min_length)
+    if uniform_step(t) is None:
+        h = np.diff(t)
+        hint = f"; {detail}" if detail else ""
+        raise ValueError(f"{name} must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the "
+                         f"mean spacing{hint}); got spacings from {float(h.min())!r} to "
+                         f"{float(h.max())!r}")
+    return t
+
+
+__all__ += ["as_uniform_times"]

@@ -113,7 +113,8 @@ def test_a_parameter_named_like_a_state_equation_constant_is_refused():
 
 
 def test_parameter_names_must_be_strings():
-    with pytest.raises(TypeError, match="initial .*must hold names"):
+    with pytest.raises(TypeError, match=r"initial \(its parameter names\) must be a nonempty "
+                                        r"string at every position; got 1"):
         output_error(lambda p: first_order({"a": p[1], "b": p["b"]}), {1: -1.0, "b": 1.0}, DATA)
 
 
@@ -124,11 +125,11 @@ def test_an_estimate_held_at_its_bound_is_reported():
     # the bound a >= -1.5 holds the estimate at -1.5 exactly (projection).
     held = output_error(first_order, START, DATA, bounds={"a": (-1.5, 0.0)})
     assert held.params["a"] == -1.5
-    assert any("held at their bounds (a = -1.5)" in w for w in held.extra["warnings"])
+    assert any("held at their bounds (a = -1.5)" in w for w in held.extra.warnings)
     assert "held at their bounds" in held.message
     free = output_error(first_order, START, DATA, bounds={"a": (-5.0, -1.0)})
     assert free.params == pytest.approx(TRUE, rel=1e-6)
-    assert not free.extra["warnings"]
+    assert not free.extra.warnings
 
 
 def test_a_manoeuvre_given_twice_is_refused():

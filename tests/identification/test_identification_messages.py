@@ -44,17 +44,19 @@ def test_an_empty_list_of_outputs_is_named():
 
 
 def test_model_inputs_names_an_unknown_input_and_refuses_a_string():
-    with pytest.raises(ValueError, match=r"input_labels names \['v'\]"):
+    with pytest.raises(ValueError, match=r"input_labels \(inputs of the data\) must be one of "
+                                         r"'u'; got 'v'"):
         DATA.model_inputs(["v"])
-    with pytest.raises(TypeError, match="input_labels must be a sequence of names"):
+    with pytest.raises(TypeError, match=r"input_labels .*must be a list of names"):
         DATA.model_inputs("u")
 
 
 def test_initial_state_vector_refuses_a_string_and_a_repeated_state():
     data = FlightData(T, {"u": np.sin(T)}, {"y": np.cos(T)}, initial_state=[1.0, 2.0])
-    with pytest.raises(TypeError, match="state_labels must be a sequence of names"):
+    with pytest.raises(TypeError, match="state_labels must be a list of names"):
         data.initial_state_vector("xy")  # list("xy") has the array's length
-    with pytest.raises(ValueError, match="state_labels must name each signal once"):
+    with pytest.raises(ValueError, match=r"state_labels must be distinct: state_labels names "
+                                         r"\['x'\] more than once"):
         DATA.initial_state_vector(["x", "x"])
     assert np.array_equal(DATA.initial_state_vector(["w", "x"]), [0.0, 1.0])
 
@@ -185,6 +187,12 @@ def test_a_builder_bound_that_is_no_pair_is_named():
 
     with pytest.raises(TypeError, match=r"builder.bounds\['a'\] must be a pair"):
         output_error(Bounded(), {"a": -1.0}, DATA)
+
+    class Infinite(Bounded):  # the builder's bounds are checked as bounds=, under their own name
+        bounds = {"a": (-np.inf, 0.0)}
+
+    with pytest.raises(ValueError, match=r"builder.bounds\['a'\] must be finite"):
+        output_error(Infinite(), {"a": -1.0}, DATA)
 
 
 def test_a_flight_record_equals_the_one_rebuilt_from_its_dict():

@@ -9,10 +9,10 @@ of the sensitivity matrix.
 import numpy as np
 import pytest
 
+from unsteady_ss._validation import as_names
 from unsteady_ss.identification import Nuisance
 from unsteady_ss.identification._parameters import (
     ParameterLayout,
-    as_names,
     bias_outputs,
     parse_bounds,
 )
@@ -96,7 +96,8 @@ def test_bias_outputs():
     assert bias_outputs(False, ["a", "b"]) == []
     assert bias_outputs(["b"], ["a", "b"]) == ["b"]
     assert bias_outputs(Nuisance(output_bias=np.True_).output_bias, ["a"]) == ["a"]
-    with pytest.raises(ValueError, match=r"names outputs \['c'\] that are not used"):
+    with pytest.raises(ValueError, match=r"output_bias \(outputs used\) must be one of 'a', 'b'; "
+                                         r"got 'c'"):
         bias_outputs(("c",), ["a", "b"])
     for bad in (None, 1.0, "a", np.zeros((2, 2))):  # the form is checked once, by Nuisance
         with pytest.raises(TypeError, match="output_bias must"):
@@ -104,19 +105,17 @@ def test_bias_outputs():
 
 
 def test_as_names():
-    assert as_names(("a", "b"), "outputs") == ["a", "b"]
-    assert as_names([], "outputs") == []
-    with pytest.raises(TypeError, match="outputs must be a sequence of names, not a string"):
+    # the layer's names are checked by the shared validator (unsteady_ss._validation)
+    assert as_names(("a", "b"), "outputs") == ("a", "b")
+    assert as_names([], "outputs") == ()
+    with pytest.raises(TypeError, match=r"outputs must be a list of names \(a sequence of str, "
+                                        r"not one str\); got 'q'"):
         as_names("q", "outputs")
-    with pytest.raises(TypeError, match="outputs must be a sequence of names; got float"):
+    with pytest.raises(TypeError, match="outputs must be a list of names .*got 1.0"):
         as_names(1.0, "outputs")
-    with pytest.raises(TypeError, match=r"outputs must hold names \(str\); got list"):
+    with pytest.raises(TypeError, match=r"outputs must be a nonempty string at every position; "
+                                        r"got \['q'\] at position 0"):
         as_names([["q"]], "outputs")
-
-
-def test_layout_refuses_bounds_of_the_wrong_size():
-    with pytest.raises(ValueError, match="one entry per parameter"):
-        ParameterLayout(["a", "b"], ["y"], 1, low=[0.0])
 
 
 def test_state_bias_layout_written_out():

@@ -27,6 +27,7 @@ import pandas
 import pytest
 
 from unsteady_ss import FlightData, OutputErrorResult
+from unsteady_ss.identification import Identifiability, OutputErrorDiagnostics
 
 DATA = Path(__file__).parent / "data"
 RESULTS = ["output_error_result_v1.json", "output_error_result_singular_v1.json"]
@@ -47,13 +48,23 @@ def test_the_fields_of_a_result_saved_before_have_their_types():
     assert res.corr.shape == res.cov.shape == (4, 4) and res.cov.dtype == np.float64
     assert [x0.shape for x0 in res.initial_states] == [(1,), (1,)]
     assert len(res.state_biases) == 2 and set(res.state_biases[0]) == {"x"}
-    assert res.history[-1]["params"]["a"] == res.params["a"]
+    assert res.history[-1].params["a"] == res.params["a"]
+    assert res.history[0].step is None and res.history[0].damping is None  # the file's nulls
     assert type(res.iterations) is int and type(res.success) is bool
     singular = OutputErrorResult.load(DATA / RESULTS[1])
     assert not singular.success and singular.std_corrected is None
     assert np.isnan(singular.cov).all() and math.isnan(singular.std["dummy"])
     assert singular.initial_states is None and singular.biases is None
     assert OutputErrorResult.load(DATA / RESULTS[1]) == singular  # NaN equal to NaN
+    # the diagnostics, a plain dict in those files, read back as their records
+    for loaded in (res, singular):
+        assert isinstance(loaded.extra, OutputErrorDiagnostics)
+        assert isinstance(loaded.extra.identifiability, Identifiability)
+    assert res.extra.builds == 5 and res.extra.affine_model and res.extra.warnings == ()
+    assert res.extra.identifiability.identified and res.extra.identifiability.rank == 6
+    report = singular.extra.identifiability  # the file's {"__float__": "inf"}
+    assert report.condition == math.inf and report.combinations == ("+1 d[dummy]",)
+    assert not report.identified and type(singular.extra.outliers["y"]) is int
 
 
 def test_flight_data_saved_before_loads_and_matches_the_results_saved_with_it():

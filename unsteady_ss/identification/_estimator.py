@@ -41,7 +41,7 @@ Before the first step the information matrix at the start is checked
 unit diagonal, an eigenvalue below 1e-10 of the largest is a parameter
 combination that the outputs do not depend on, and the estimator refuses
 the problem naming it (``OutputErrorOptions(check_identifiability=False)`` iterates anyway);
-its rank, condition and combinations are ``result.extra["identifiability"]``.
+its rank, condition and combinations are ``result.extra.identifiability``.
 
 Constants in the state equations, ``x' = A x + B u + b``
 (``Nuisance(state_bias=...)``),
@@ -63,7 +63,7 @@ model as one augmented system (the matrix derivatives by forward differences
 of the builder's matrices, exact for matrices affine in ``theta`` as the
 aircraft models are). When one further build confirms that the matrices are
 affine in ``theta`` (to 1e-8), they are taken from that affine form from
-then on and the builder is not called again (``result.extra["builds"]``).
+then on and the builder is not called again (``result.extra.builds``).
 ``sensitivity="finite_difference"`` uses central differences of simulated
 outputs instead (two simulations per parameter).
 
@@ -79,14 +79,14 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar
+from .._validation import as_finite_scalar, as_instance, as_names
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -109,12 +109,11 @@ from ._gauss_newton import (
 from ._options import Nuisance, OutputErrorOptions
 from ._parameters import (
     ParameterLayout,
-    as_names,
     bias_outputs,
     parse_bounds,
     state_bias_states,
 )
-from ._result import OutputErrorResult
+from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
 __all__ = ["Nuisance", "OutputErrorOptions", "output_error"]
@@ -204,7 +203,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
         builder's attribute ``bounds`` (a mapping in this format, e.g. a
         parameter model's physics bounds) on the estimated names, if any;
         an explicit `bounds` (``{}`` for none) wins. Estimates that end on
-        a bound are named in ``result.extra["warnings"]`` and the message
+        a bound are named in ``result.extra.warnings`` and the message
         (their standard deviations are not those of free estimates).
     estimate : Nuisance, optional
         What is estimated beside the model parameters: initial states,
@@ -219,9 +218,9 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
     OutputErrorResult
         The estimates, their Cramér-Rao standard deviations (and the
         colored-residual ones), the fit and its diagnostics;
-        ``result.extra["identifiability"]`` holds the start's rank,
-        condition and unidentified combinations
-        (:class:`~unsteady_ss.identification._statistics.Identifiability`).
+        ``result.extra`` its diagnostics (:class:`OutputErrorDiagnostics`),
+        among them the start's rank, condition and unidentified
+        combinations (``result.extra.identifiability``).
 
     Raises
     ------
@@ -317,47 +316,37 @@ def _start_report(info, layout, check):
 def _history_entry(layout, point, delta, damping):
     """One entry of ``result.history``: iteration's vector, cost, step and damping."""
     labels = layout.labels
-    return {"params": dict(zip(labels, point.vector.tolist(), strict=True)),
-            "cost": float(point.cost),
-            "step": None if delta is None else dict(zip(labels, delta.tolist(), strict=True)),
-            "damping": None if damping is None else float(damping)}
+    return Iteration(params=dict(zip(labels, point.vector.tolist(), strict=True)),
+                     cost=float(point.cost),
+                     step=None if delta is None else dict(zip(labels, delta.tolist(), strict=True)),
+                     damping=None if damping is None else float(damping))
 
 
-def _builder_bounds(builder, names, bounds):
-    """`bounds`, or by default the builder's ``bounds`` attribute on the estimated names."""
+def _bounds(builder, names, bounds):
+    """The checked bounds of `names`: `bounds`, or by default the builder's ``bounds`` attribute.
+
+    The builder's are taken on the estimated names and named ``builder.bounds`` in a refusal.
+    """
     if bounds is not None or not hasattr(builder, "bounds"):
-        return bounds
-    own = builder.bounds
-    if not hasattr(own, "items"):
-        raise TypeError(f"builder.bounds must be a mapping {{name: (low, high)}}; got "
-                        f"{type(own).__name__}")
-    bad = [k for k, v in own.items() if k in names and not isinstance(v, (tuple, list))]
-    if bad:
-        raise TypeError(f"builder.bounds[{bad[0]!r}] must be a pair (low, high); got "
-                        f"{own[bad[0]]!r}")
-    return {k: tuple(v) for k, v in own.items() if k in names}
+        return parse_bounds(names, bounds)
+    own = as_instance(builder.bounds, "builder.bounds", Mapping, "a mapping {name: (low, high)}")
+    return parse_bounds(names, {k: v for k, v in own.items() if k in names}, "builder.bounds")
 
 
 def _request(builder, initial, data, outputs, bounds, estimate, options):
     """Check the arguments of :func:`output_error` that need no model: a :class:`_Request`."""
-    if not callable(builder):
-        raise TypeError(f"builder must be callable; got {type(builder).__name__}")
-    if not isinstance(initial, Mapping) or not initial:  # a result's read-only params too
-        raise TypeError("initial must be a nonempty dict of parameter name -> value")
-    names = as_names(initial, "initial (its parameter names)")
+    as_instance(builder, "builder", Callable, "callable")
+    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
+                nonempty=True)  # a result's read-only params too
+    names = list(as_names(initial, "initial (its parameter names)"))
     theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
     manoeuvres = _manoeuvres(data)
-    estimate = Nuisance() if estimate is None else estimate
-    if not isinstance(estimate, Nuisance):
-        raise TypeError(f"estimate must be a Nuisance (what is estimated beside the parameters) "
-                        f"or None; got {type(estimate).__name__}")
-    options = OutputErrorOptions() if options is None else options
-    if not isinstance(options, OutputErrorOptions):
-        raise TypeError(f"options must be an OutputErrorOptions or None; got "
-                        f"{type(options).__name__}")
-    if outputs is not None:
-        outputs = as_names(outputs, "outputs")
-    low, high = parse_bounds(names, _builder_bounds(builder, names, bounds))
+    estimate = as_instance(Nuisance() if estimate is None else estimate, "estimate", Nuisance,
+                           "a Nuisance (what is estimated beside the parameters) or None")
+    options = as_instance(OutputErrorOptions() if options is None else options, "options",
+                          OutputErrorOptions, "an OutputErrorOptions or None")
+    outputs = None if outputs is None else as_names(outputs, "outputs")
+    low, high = _bounds(builder, names, bounds)
     _check_start_in_bounds(names, theta, low, high)
     return _Request(builder, names, theta, manoeuvres, outputs, low, high, estimate, options)
 
@@ -543,9 +532,10 @@ def _result(problem, point, history, iterations, success, message, steps, report
         simulations=evaluator.simulations,
         success=bool(success),
         message=message,
-        extra={"signal_to_noise": stats.signal_to_noise, "outliers": stats.outliers,
-               "builds": evaluator.builds, "affine_model": bool(evaluator.affine),
-               "warnings": warnings, "identifiability": report.to_dict()},
+        extra=OutputErrorDiagnostics(
+            signal_to_noise=stats.signal_to_noise, outliers=stats.outliers,
+            builds=evaluator.builds, affine_model=bool(evaluator.affine), warnings=warnings,
+            identifiability=report),
         state_biases=layout.state_bias_estimates(point.vector),
         history=steps,
     )

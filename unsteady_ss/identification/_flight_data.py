@@ -18,17 +18,16 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record
-from ._parameters import as_names
 from .._validation import (
     as_finite_scalar,
     as_float_array,
+    as_instance,
+    as_names,
     as_positive_scalar,
-    as_sorted_times,
-    uniform_step,
+    as_uniform_times,
 )
 
 __all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT"]
@@ -61,20 +60,38 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         Input histories by the model's input names (e.g. ``"elevator"`` [rad]),
         linear between samples.
     outputs : dict of str -> array_like (N,)
-        Measured outputs by the model's output names.
-
+        Measured outputs by the model's output names, in the models' units
+        (``q`` [rad/s], ``alpha`` [rad], ``u`` [m/s], ...).
     initial_state : dict or array_like, optional
         The known state at ``time[0]``: ``{state name: value}`` (states not
         named start at 0) or an array of the model's state length (its
-        order). Default: at rest. :func:`unsteady_ss.output_error` starts the
-        manoeuvre there (and, with ``estimate_initial_state=True``, starts
-        the estimate of it there).
+        order), in the states' units. Default: at rest.
+        :func:`unsteady_ss.output_error` starts the manoeuvre there (and,
+        with ``estimate=Nuisance(initial_state=True)``, starts the estimate
+        of it there).
     input_delays : dict of str -> float, optional
         Known time delay [s] (>= 0) of each input named, e.g. a control
         surface measured ahead of where it acts: the model is driven by
         ``u(t - tau)``, exact for the first-order hold (see the module
         notes). Each delay must be a multiple of ``dt / r`` for an integer
         ``r <= MAX_DELAY_REFINEMENT``. Default: no delays.
+
+    Raises
+    ------
+    TypeError
+        For samples that are not real numbers, mappings that are not
+        mappings (or are empty), or names that are not nonempty str.
+    ValueError
+        For fewer than three samples, time not strictly increasing or not
+        uniformly spaced, a signal of another length than `time`, a NaN,
+        an initial state or a delay of an unknown name, a negative delay,
+        or delays that no refinement ``r`` puts on one grid.
+
+    See Also
+    --------
+    read_flight_data : one manoeuvre from a CSV or ASCII file.
+    output_error : estimates a model's parameters from one or several.
+    multistep : an input for a simulated manoeuvre.
 
     Notes
     -----
@@ -84,6 +101,19 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     and :meth:`save` / :meth:`load` give it a lossless JSON form (every
     sample bit for bit), and two records are equal when every sample,
     the initial state and the delays are.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> t = np.arange(0.0, 2.0, 0.05)
+    >>> de = us.multistep(t, "doublet", unit=0.5, amplitude=np.radians(2.0))
+    >>> data = us.FlightData(t, {"elevator": de}, {"q": 0.1 * np.sin(t)},
+    ...                      input_delays={"elevator": 0.025})
+    >>> data.dt, data.refinement, list(data.outputs)
+    (0.05, 2, ['q'])
+    >>> us.FlightData.from_dict(data.to_dict()) == data  # every sample bit for bit
+    True
     """
 
     time: np.ndarray
@@ -93,21 +123,14 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     input_delays: dict[str, float] | None = None
 
     def __post_init__(self):
-        t = as_sorted_times(self.time, "time", min_length=3)
-        if uniform_step(t) is None:
-            h = np.diff(t)
-            raise ValueError(
-                f"time must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the mean "
-                f"spacing; a gap in the data?): spacing from {h.min()!r} to {h.max()!r}")
+        t = as_uniform_times(self.time, "time", min_length=3, detail="a gap in the data?")
         object.__setattr__(self, "time", t)  # then frozen (copied, read-only) by Record
         for what in ("inputs", "outputs"):
-            mapping = getattr(self, what)
-            if not isinstance(mapping, Mapping) or not mapping:
-                raise TypeError(f"{what} must be a nonempty dict of name -> samples")
+            mapping = as_instance(getattr(self, what), what, Mapping,
+                                  "a nonempty dict of name -> samples", nonempty=True)
+            as_names(mapping, f"{what} (its keys, the signal names)")
             clean = {}
             for name, values in mapping.items():
-                if not isinstance(name, str) or not name:
-                    raise TypeError(f"{what} must be keyed by signal names (str); got {name!r}")
                 arr = as_float_array(values, f"{what}[{name!r}]", ndim=1)
                 if arr.shape != t.shape:
                     raise ValueError(f"{what}[{name!r}] must have the length of time {t.size}; "
@@ -125,7 +148,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         return self._refinement
 
     def model_inputs(self, input_labels):
-        """The inputs that drive the model, delayed, on the grid ``r`` times finer.
+        """Return the inputs that drive the model, delayed, on the grid ``r`` times finer.
 
         Parameters
         ----------
@@ -135,19 +158,34 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         Returns
         -------
         ndarray, shape ((N - 1) r + 1, len(input_labels))
-            At the times ``time[0] + i dt / r`` (:attr:`refinement`); every
-            ``r``-th row is a sample time.
+            At the times ``time[0] + i dt / r`` [s] (:attr:`refinement`);
+            every ``r``-th row is a sample time. In the inputs' units.
 
         Raises
         ------
+        TypeError
+            If `input_labels` is a str or holds other than nonempty str.
         ValueError
             For a name that is not an input of the data, or named twice.
+
+        See Also
+        --------
+        refinement : the factor ``r`` that the input delays need.
+        unsteady_ss.simulate : runs a model on such inputs.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(4) * 0.1
+        >>> data = us.FlightData(t, {"elevator": [0.0, 1.0, 1.0, 0.0]}, {"q": np.zeros(4)},
+        ...                      input_delays={"elevator": 0.05})
+        >>> u = data.model_inputs(["elevator"])  # u(t - 0.05) every 0.05 s
+        >>> u.shape, np.round(u.ravel(), 12).tolist()
+        ((7, 1), [0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 0.5])
         """
-        input_labels = as_names(input_labels, "input_labels")
-        missing = [k for k in input_labels if k not in self.inputs]
-        if missing:
-            raise ValueError(f"input_labels names {missing}, which are not inputs of the data "
-                             f"{list(self.inputs)}")
+        input_labels = as_names(input_labels, "input_labels (inputs of the data)",
+                                choices=tuple(self.inputs))
         r = self._refinement
         t = self.time
         fine = t[0] + np.arange((t.size - 1) * r + 1) * (self.dt / r)
@@ -163,7 +201,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         return np.column_stack(columns) if columns else np.empty((fine.size, 0))
 
     def initial_state_vector(self, state_labels):
-        """The known initial state as an array in the order of `state_labels`.
+        """Return the known initial state as an array in the order of `state_labels`.
 
         Parameters
         ----------
@@ -173,7 +211,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         Returns
         -------
         ndarray or None
-            None if no initial state was given (the manoeuvre starts at rest).
+            In the states' units (states not named by a dict at 0); None if
+            no initial state was given (the manoeuvre starts at rest).
 
         Raises
         ------
@@ -182,15 +221,26 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
             length, or a state named twice in `state_labels`.
         TypeError
             If `state_labels` is a string or holds other than str.
+
+        See Also
+        --------
+        output_error : starts each manoeuvre at this state.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(3) * 0.1
+        >>> data = us.FlightData(t, {"elevator": np.zeros(3)}, {"q": np.zeros(3)},
+        ...                      initial_state={"theta": 0.02})
+        >>> data.initial_state_vector(["u", "alpha", "q", "theta"]).tolist()
+        [0.0, 0.0, 0.0, 0.02]
         """
-        labels = as_names(state_labels, "state_labels")
+        labels = list(as_names(state_labels, "state_labels"))
         if self.initial_state is None:
             return None
         if isinstance(self.initial_state, ReadOnlyDict):
-            unknown = [k for k in self.initial_state if k not in labels]
-            if unknown:
-                raise ValueError(f"initial_state names states {unknown} that the model does not "
-                                 f"have; its states are {labels}")
+            as_names(self.initial_state, "initial_state (names of the model's states)", labels)
             x0 = np.zeros(len(labels))
             for key, value in self.initial_state.items():
                 x0[labels.index(key)] = value
@@ -213,12 +263,28 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         pandas.DataFrame
             Indexed by :attr:`time` [s] (``"time"``); the columns are the pairs
             ``("input", name)`` and ``("output", name)``, inputs first (a
-            signal may be both an input and an output).
+            signal may be both an input and an output), in the signals' units.
 
         Raises
         ------
         ImportError
             If pandas is not installed.
+
+        See Also
+        --------
+        read_flight_data : the other way in, from a file.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(3) * 0.1
+        >>> frame = us.FlightData(t, {"elevator": [0.0, 0.01, 0.0]}, {"q": [0.0, 0.0, 0.002]}
+        ...                       ).to_pandas()
+        >>> frame.columns.tolist()
+        [('input', 'elevator'), ('output', 'q')]
+        >>> float(frame.loc[0.1, ("input", "elevator")])
+        0.01
         """
         pandas = optional_module("pandas")
         columns = {("input", k): v for k, v in self.inputs.items()}
@@ -232,16 +298,10 @@ def _input_delays(value, inputs):
     """None or a read-only ``{input: delay [s]}``, each named input known, delays >= 0."""
     if value is None:
         return None
-    if not isinstance(value, Mapping):
-        raise TypeError(f"input_delays must be a dict of input name -> delay [s]; got "
-                        f"{type(value).__name__}")
-    clean = {}
-    for name, delay in value.items():
-        if name not in inputs:
-            raise ValueError(f"input_delays names {name!r}, which is not an input of the data "
-                             f"{list(inputs)}")
-        clean[name] = as_positive_scalar(delay, f"input_delays[{name!r}]", allow_zero=True)
-    return ReadOnlyDict(clean)
+    as_instance(value, "input_delays", Mapping, "a dict of input name -> delay [s]")
+    as_names(value, "input_delays (inputs of the data)", choices=tuple(inputs))
+    return ReadOnlyDict({name: as_positive_scalar(delay, f"input_delays[{name!r}]", allow_zero=True)
+                         for name, delay in value.items()})
 
 
 def _refinement(delays, dt):
@@ -271,10 +331,7 @@ def _initial_state(value):
     if value is None:
         return None
     if isinstance(value, Mapping):
-        clean = {}
-        for name, x in value.items():
-            if not isinstance(name, str) or not name:
-                raise TypeError(f"initial_state must be keyed by state names (str); got {name!r}")
-            clean[name] = as_finite_scalar(x, f"initial_state[{name!r}]")
-        return ReadOnlyDict(clean)
+        as_names(value, "initial_state (its keys, the state names)")
+        return ReadOnlyDict({name: as_finite_scalar(x, f"initial_state[{name!r}]")
+                             for name, x in value.items()})
     return as_float_array(value, "initial_state", ndim=1)

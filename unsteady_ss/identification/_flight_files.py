@@ -6,6 +6,18 @@ deg/s, ft, ft/s, kt, g, ...), checks the record (numbers throughout, no NaN,
 every row complete, at least three samples, uniform sampling) and returns a
 :class:`~unsteady_ss.FlightData`. Every error
 names the column (and the line) at fault.
+
+Units
+-----
+A column in g mapped to the models' ``n_z``, itself in g, takes no unit; to
+``a_z`` [m/s^2, positive down] it takes ``"g"`` and the accelerometer's
+sign. A unit of the wrong dimension for a model signal of
+:data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``) is
+refused. A unit that a header name declares (``"AOA [deg]"``, ``"AOA
+(deg)"``, ``"AOA_DEG"``; spellings of :data:`HEADER_UNIT_ALIASES`) must be
+given in ``units`` unless it is SI: a bracketed one must agree with the
+unit given, a ``_DEG``-style suffix yields to it; a time column headed in
+``ms``, ``min``, ... (:data:`TIME_UNITS_REFUSED`) is refused.
 """
 
 from __future__ import annotations
@@ -18,9 +30,8 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
-from .._validation import as_choice, as_flag, as_path, as_positive_scalar
+from .._validation import as_choice, as_flag, as_instance, as_names, as_path, as_positive_scalar
 from ._flight_data import FlightData
-from ._parameters import as_names
 
 __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
            "read_flight_data"]
@@ -58,7 +69,7 @@ SIGNAL_DIMENSIONS = {
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
                      header=True, time_resolution=None, initial_state=None, input_delays=None):
-    """One manoeuvre from a CSV or whitespace-separated ASCII file.
+    """Read one manoeuvre from a CSV or whitespace-separated ASCII file.
 
     Parameters
     ----------
@@ -76,17 +87,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         :data:`unsteady_ss._units.SIGNAL_UNITS` (``"deg"``, ``"deg/s"``,
         ``"ft"``, ``"ft/s"``, ``"kt"``, ``"g"``, ``"rad"``, ``"m/s"``,
         ``"m/s^2"``, ...); converted to SI (rad, rad/s, m, m/s, m/s^2).
-        Columns not named are SI already. (A column in g mapped to the
-        models' ``n_z``, itself in g, takes no unit; to ``a_z`` [m/s^2,
-        positive down] it takes ``"g"`` and the accelerometer's sign.) A
-        unit of the wrong dimension for a model signal of
-        :data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``)
-        is refused. A unit that a header name declares (``"AOA [deg]"``,
-        ``"AOA (deg)"``, ``"AOA_DEG"``; spellings of
-        :data:`HEADER_UNIT_ALIASES`) must be given here unless it is SI: a
-        bracketed one must agree with the unit given, a ``_DEG``-style
-        suffix yields to it; a time column headed in ``ms``, ``min``, ...
-        (:data:`TIME_UNITS_REFUSED`) is refused.
+        Columns not named are SI already. A unit of the wrong dimension for
+        the model signal, or a header's unit (``"AOA [deg]"``) left out, is
+        refused (the module's notes on units: load factors in g, header
+        names, the time column).
     time : str
         The signal name of the time column [s] (default ``"time"``).
     delimiter : {",", ";", "\\t", "whitespace"}, optional
@@ -97,17 +101,18 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     time_resolution : float, optional
         The resolution [s] of the time stamps as written (e.g. 0.001 for
         three decimals of a 30 Hz record), at most half the sample interval:
-        every step may then differ from the mean step by up to this, and
-        the time is taken as uniform, ``t0 + k (t_end - t0) / (N - 1)``,
-        provided every stamp lies within this of its uniform time (a
-        missing sample is refused). Default: the steps must agree to 1e-9
-        relative.
+        every step may then differ from the mean step by up to this, and the
+        time is taken as uniform, ``t0 + k (t_end - t0) / (N - 1)``, provided
+        every stamp lies within this of its uniform time (a missing sample is
+        refused). Default: the steps must agree to 1e-9 relative.
     initial_state, input_delays : optional
         Passed to :class:`~unsteady_ss.FlightData`.
 
     Returns
     -------
     FlightData
+        The signals by their model names, in SI units; the outputs are the
+        signals read that are neither `time` nor `inputs`.
 
     Raises
     ------
@@ -120,24 +125,37 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         input not among the signals read.
     TypeError
         For arguments of the wrong type.
+
+    See Also
+    --------
+    FlightData : the record returned (and its lossless JSON file).
+    output_error : estimates a model's parameters from the manoeuvres read.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import unsteady_ss as us
+    >>> folder = tempfile.TemporaryDirectory()
+    >>> path = pathlib.Path(folder.name) / "run.csv"
+    >>> _ = path.write_text("t,AOA [deg],DE [deg]\\n0.00,1.0,0.0\\n0.05,1.2,1.0\\n0.10,1.5,1.0\\n")
+    >>> data = us.read_flight_data(
+    ...     path, {"t": "time", "AOA [deg]": "alpha", "DE [deg]": "elevator"},
+    ...     inputs=["elevator"], units={"AOA [deg]": "deg", "DE [deg]": "deg"})
+    >>> data.dt, list(data.outputs), round(float(data.outputs["alpha"][1]), 6)  # 1.2 deg in rad
+    (0.05, ['alpha'], 0.020944)
+    >>> folder.cleanup()
     """
     path = as_path(path, "path")
     columns, inputs, time = _mapping(columns, inputs, time)
     factors = _factors(columns, units, time)
+    if time_resolution is not None:  # its bound, half the sample interval, once the time is read
+        time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     delimiter = _delimiter(delimiter, path)
     names, rows = _rows(path, delimiter, as_flag(header, "header"))
     index = _column_index(columns, names, header)
     if header:
         _check_header_units(columns, units or {}, time)
-    width = len(names) if header else len(rows[0][1]) if rows else 0
-    table = np.empty((len(rows), len(columns)))
-    for r, (line, fields) in enumerate(rows):
-        if len(fields) != width or len(fields) <= max(index.values()):
-            raise ValueError(f"{path.name} line {line} has {len(fields)} fields; the "
-                             f"{'header has' if header else 'first row has'} {width} and the "
-                             f"columns need {max(index.values()) + 1}")
-        for c, col in enumerate(columns):
-            table[r, c] = _number(fields[index[col]], col, line, path.name)
+    table = _table(path, rows, columns, index, len(names) if header else None)
     if len(rows) < 3:
         raise ValueError(f"{path.name} has {len(rows)} samples; a manoeuvre needs at least 3")
     signals = {}
@@ -151,21 +169,34 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
                       initial_state=initial_state, input_delays=input_delays)
 
 
+def _table(path, rows, columns, index, width):
+    """The numbers of `columns` in every row; `width`: the header's fields (None: no header)."""
+    header = width is not None
+    width = width if header else len(rows[0][1]) if rows else 0
+    table = np.empty((len(rows), len(columns)))
+    for r, (line, fields) in enumerate(rows):
+        if len(fields) != width or len(fields) <= max(index.values()):
+            raise ValueError(f"{path.name} line {line} has {len(fields)} fields; the "
+                             f"{'header has' if header else 'first row has'} {width} and the "
+                             f"columns need {max(index.values()) + 1}")
+        for c, col in enumerate(columns):
+            table[r, c] = _number(fields[index[col]], col, line, path.name)
+    return table
+
+
 def _mapping(columns, inputs, time):
     """Checked `columns`, `inputs` and `time`."""
-    if not isinstance(columns, Mapping) or not columns:
-        raise TypeError("columns must be a nonempty dict {file column: model signal name}")
-    signals = as_names(list(columns.values()), "columns (its signal names)")
+    as_instance(columns, "columns", Mapping, "a nonempty dict {file column: model signal name}",
+                nonempty=True)
+    signals = list(as_names(columns.values(), "columns (its signal names)"))
     if not isinstance(time, str) or time not in signals:
         raise ValueError(f"columns must map one column to the time signal {time!r}; "
                          f"got signals {signals}")
-    inputs = as_names(inputs, "inputs")
+    inputs = as_names(inputs, "inputs (signals read by columns, not the time)",
+                      choices=[k for k in signals if k != time])
     if not inputs:
         raise ValueError("inputs must list at least one signal name (a value of columns) that "
                          "is a model input; got an empty list")
-    unknown = [k for k in inputs if k not in signals or k == time]
-    if unknown:
-        raise ValueError(f"inputs {unknown} are not signals read by columns {signals}")
     if len(signals) - len(inputs) < 2:
         raise ValueError("columns must map at least one measured output (a signal not in inputs)")
     return dict(columns), inputs, time
@@ -173,17 +204,13 @@ def _mapping(columns, inputs, time):
 
 def _factors(columns, units, time):
     """``{file column: SI factor}``."""
-    if units is None:
-        units = {}
-    if not isinstance(units, Mapping):
-        raise TypeError(f"units must be a dict {{file column: unit}}; got {type(units).__name__}")
+    units = {} if units is None else as_instance(units, "units", Mapping,
+                                                  "a dict {file column: unit}")
     factors = dict.fromkeys(columns, 1.0)
     for col, unit in units.items():
         if col not in columns:
             raise ValueError(f"units names the column {col!r}, which columns does not read")
-        if unit not in SIGNAL_UNITS:
-            raise ValueError(f"units[{col!r}] = {unit!r} is not a known unit; choose from "
-                             f"{list(SIGNAL_UNITS)}")
+        as_choice(unit, f"units[{col!r}] (a unit)", tuple(SIGNAL_UNITS))
         if columns[col] == time and unit != "s":
             raise ValueError(f"units[{col!r}]: the time column must be in 's'; got {unit!r}")
         _check_dimension(col, columns[col], unit)
@@ -327,7 +354,7 @@ def _number(field, column, line, name):
 
 
 def _check_time(t, column, lines, resolution):
-    """Strictly increasing, uniformly spaced time (to `resolution` [s] if given), or ValueError."""
+    """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise."""
     h = np.diff(t)
     if np.any(h <= 0):
         k = int(np.argmax(h <= 0))
@@ -337,7 +364,7 @@ def _check_time(t, column, lines, resolution):
     if resolution is None:
         tol, what = UNIFORM_SPACING_RTOL * mean, f"{UNIFORM_SPACING_RTOL:g} of the mean spacing"
     else:
-        tol = as_positive_scalar(resolution, "time_resolution")
+        tol = resolution
         if tol > mean / 2:
             raise ValueError(f"time_resolution {tol:g} s is more than half the sample interval "
                              f"of time column {column!r} ({mean:g} s): it would hide a missing "

@@ -11,21 +11,107 @@ same through a file.
 
 from __future__ import annotations
 
-from dataclasses import field
-
 import numpy as np
 
 from .._optional import optional_module
 from .._record import Matrix, Record
+from ._statistics import Identifiability
 
-__all__ = ["OutputErrorResult", "RESULT_FORMAT"]
+__all__ = ["Iteration", "OutputErrorDiagnostics", "OutputErrorResult", "RESULT_FORMAT"]
 
 #: Format tag of the saved JSON, checked on loading.
 RESULT_FORMAT = "unsteady_ss.OutputErrorResult/1"
 
 
+class Iteration(Record):
+    """One point of the Gauss-Newton iteration: the whole vector, its cost, the step to it.
+
+    Attributes
+    ----------
+    params : mapping of str to float
+        The whole parameter vector by label (system parameters, initial
+        states, biases, state-equation constants), in their units.
+    cost : float
+        The negative log-likelihood there [-].
+    step : mapping of str to float, or None
+        The accepted step that led here, by label (None at the start).
+    damping : float or None
+        The Levenberg-Marquardt damping of that step [-] (0 for a pure
+        Gauss-Newton step; None at the start).
+
+    See Also
+    --------
+    OutputErrorResult : ``result.history``, one per iteration, the start first.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> start, first = res.history[:2]
+    >>> start.step is None, first.damping, first.cost < start.cost
+    (True, 0.0, True)
+    """
+
+    params: dict[str, float]
+    cost: float
+    step: dict[str, float] | None = None
+    damping: float | None = None
+
+
+class OutputErrorDiagnostics(Record):
+    """Diagnostics of an output-error fit: signal to noise, outliers, builds, warnings.
+
+    Attributes
+    ----------
+    signal_to_noise : mapping of str to float
+        Per output, the fitted response's RMS (about its mean) over the
+        noise standard deviation.
+    outliers : mapping of str to int
+        Per output, the residual samples beyond 6 noise standard deviations.
+    builds : int
+        Calls of the builder.
+    affine_model : bool
+        Whether the model's matrices were confirmed affine in the
+        parameters (the builder was then called no more).
+    warnings : tuple of str
+        What the estimate's message warns of (outliers, estimates held at
+        their bounds).
+    identifiability : Identifiability
+        Rank, condition and unidentified combinations of the information
+        matrix at the start.
+
+    See Also
+    --------
+    OutputErrorResult : holds them as ``result.extra``.
+    OutputErrorOptions : ``min_snr`` and ``max_outlier_fraction``, the limits they are held to.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> res.extra.warnings, res.extra.builds, res.extra.affine_model
+    ((), 5, True)
+    >>> snr = res.extra.signal_to_noise  # the best-excited output, its fit 4.9 noise std
+    >>> max(snr, key=snr.get), round(snr["u"], 1)
+    ('u', 4.9)
+    """
+
+    signal_to_noise: dict[str, float]
+    outliers: dict[str, int]
+    builds: int
+    affine_model: bool
+    warnings: tuple[str, ...]
+    identifiability: Identifiability
+
+
 class OutputErrorResult(Record, format=RESULT_FORMAT):
-    """Result of :func:`output_error`.
+    """Estimates of an output-error fit, their standard deviations, the fit and its diagnostics.
 
     Attributes
     ----------
@@ -61,20 +147,20 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         Whether the estimate converged and passed the checks of the result.
     message : str
         Why the iteration stopped, or which check failed.
-    extra : mapping
-        ``"signal_to_noise"`` (output -> fitted RMS over noise std),
-        ``"outliers"`` (output -> samples beyond 6 std), ``"builds"`` (calls
-        of the builder), ``"affine_model"`` (whether the matrices were
-        confirmed affine in the parameters), ``"warnings"`` and
-        ``"identifiability"`` (at the start: ``condition``, ``rank``,
-        ``size`` and the unidentified ``combinations``).
+    extra : OutputErrorDiagnostics or None
+        ``signal_to_noise`` (output -> fitted RMS over noise std),
+        ``outliers`` (output -> samples beyond 6 std), ``builds`` (calls of
+        the builder), ``affine_model`` (whether the matrices were confirmed
+        affine in the parameters), ``warnings`` and ``identifiability`` (at
+        the start: ``condition``, ``rank``, ``size`` and the unidentified
+        ``combinations``); None for a result made by hand.
     state_biases : mapping, tuple of mapping, or None
         Estimated constants of the state equations ``{state: value}``
         (shared), a tuple of such mappings (one per manoeuvre), or None.
-    history : tuple of mapping
-        One entry per iteration, the start first: ``"params"`` (the whole
-        vector by label), ``"cost"``, ``"step"`` (the accepted step by
-        label; None at the start) and ``"damping"`` (of that step).
+    history : tuple of Iteration
+        One per iteration, the start first: ``params`` (the whole vector by
+        label), ``cost``, ``step`` (the accepted step by label; None at the
+        start) and ``damping`` (of that step).
 
     Notes
     -----
@@ -88,6 +174,31 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     (:class:`~unsteady_ss._frozen.ReadOnlyDict`; ``dict(m)`` is an editable
     copy), sequences are tuples and arrays are read-only. Two results are
     equal when every field is, bit for bit (NaN equal to NaN).
+
+    See Also
+    --------
+    output_error : the estimator that returns it.
+    OutputErrorDiagnostics : its ``extra``.
+    Iteration : the entries of its ``history``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper import experiment
+    >>> data = experiment.simulate_flight_data(us.navion(), aerodynamics="quasisteady")
+    >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
+    >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
+    >>> res.success, res.names, res.iterations
+    (True, ('Cmq', 'Cmde'), 3)
+    >>> {k: round(v, 1) for k, v in res.params.items()}
+    {'Cmq': -18.1, 'Cmde': -1.4}
+    >>> folder = tempfile.TemporaryDirectory()
+    >>> res.save(Path(folder.name) / "fit.json")  # lossless: reads back equal
+    >>> us.OutputErrorResult.load(Path(folder.name) / "fit.json") == res
+    True
+    >>> folder.cleanup()
     """
 
     params: dict[str, float]
@@ -106,9 +217,9 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     simulations: int
     success: bool
     message: str
-    extra: dict = field(default_factory=dict)
+    extra: OutputErrorDiagnostics | None = None
     state_biases: object | None = None
-    history: tuple[dict, ...] = ()
+    history: tuple[Iteration, ...] = ()
 
     def to_pandas(self):
         """Return the estimates as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
@@ -117,12 +228,30 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         -------
         pandas.DataFrame
             Indexed by parameter name (:attr:`names`), columns ``estimate``,
-            ``std`` and ``std_corrected`` (NaN without the correction).
+            ``std`` and ``std_corrected`` (NaN without the correction), in
+            the parameters' units.
 
         Raises
         ------
         ImportError
             If pandas is not installed.
+
+        See Also
+        --------
+        MonteCarloResult.to_pandas : the scatter of such estimates over seeds.
+
+        Examples
+        --------
+        >>> from unsteady_ss import OutputErrorResult
+        >>> res = OutputErrorResult(
+        ...     params={"Cmq": -12.3}, std={"Cmq": 0.4}, std_corrected=None, corr=[[1.0]],
+        ...     cov=[[0.16]], names=["Cmq"], noise_cov={"q": 1e-6}, residuals=(), fitted=(),
+        ...     initial_states=None, biases=None, cost_history=[0.0], iterations=0,
+        ...     simulations=1, success=True, message="made by hand")
+        >>> res.to_pandas()
+                   estimate  std  std_corrected
+        parameter
+        Cmq           -12.3  0.4            NaN
         """
         pandas = optional_module("pandas")
         corrected = self.std_corrected or {}
