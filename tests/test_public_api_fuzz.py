@@ -930,7 +930,7 @@ NOT_CALLED = {
     "DiscreteGustResponse", "TurbulenceScales",
     # records the aircraft layer returns, and its builder (made by LongitudinalModel.builder)
     "LongitudinalTotals", "ModeTable", "ResponsePSD", "TurbulenceRMS", "DiscreteGust",
-    "PrattLoadFactor", "ModelBuilder",
+    "PrattLoadFactor", "ModelBuilder", "AlphaDotDerivatives", "TailShare",
     # the experiment's result records
     "experiment.MonteCarloStudy", "experiment.CaseRun", "experiment.Tables",
     "experiment.TablesByOutputs", "experiment.Table1", "experiment.Table1Row",

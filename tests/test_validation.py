@@ -9,7 +9,7 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss._validation import as_names, as_statespace
+from unsteady_ss._validation import as_instance, as_names, as_statespace, as_uniform_times
 
 
 def test_as_names_returns_the_names_in_order_as_a_tuple():
@@ -54,3 +54,30 @@ def test_as_statespace_passes_a_model_and_refuses_other_things():
         as_statespace(control.tf([1.0], [1.0, 1.0]), "model")
     with pytest.raises(TypeError, match="sys must be a control.StateSpace; got ndarray"):
         as_statespace(np.eye(2))
+
+
+def test_as_instance_passes_the_value_and_names_the_expected_classes():
+    sys = control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]])
+    assert as_instance(sys, "sys", control.StateSpace) is sys
+    assert as_instance(True, "flag", int) is True  # isinstance's rule: a bool is an int
+    with pytest.raises(TypeError, match="aircraft must be an Aircraft; got str"):
+        as_instance("navion", "aircraft", type("Aircraft", (), {}))
+    with pytest.raises(TypeError, match="model must be a StateSpace or a TransferFunction; "
+                                        "got ndarray"):
+        as_instance(np.eye(2), "model", (control.StateSpace, control.TransferFunction))
+
+
+def test_as_uniform_times_returns_uniform_times_and_refuses_others():
+    t = np.arange(5) * 0.1  # spacings 0.1 to rounding, far below the tolerance
+    out = as_uniform_times(list(t), "timepts")
+    assert out.dtype == float and np.array_equal(out, t)
+    assert np.array_equal(as_uniform_times(t + 2.0, "time", from_zero=False), t + 2.0)
+    with pytest.raises(ValueError, match=r"timepts must start at 0; got 2.0"):
+        as_uniform_times(t + 2.0, "timepts")
+    with pytest.raises(ValueError, match=r"timepts must be uniformly spaced \(to 1e-09 of the "
+                                         r"mean spacing\); got spacings from 0.25 to 0.5"):
+        as_uniform_times([0.0, 0.25, 0.75], "timepts")  # exact binary spacings
+    with pytest.raises(ValueError, match="timepts must hold at least 3 samples; got 2"):
+        as_uniform_times([0.0, 0.1], "timepts", min_length=3)
+    with pytest.raises(ValueError, match="timepts must be strictly increasing"):
+        as_uniform_times([0.0, 0.2, 0.1], "timepts")

@@ -310,3 +310,74 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     h = np.diff(times)
     mean = float(h.mean())
     return mean if np.all(np.abs(h - mean) <= rtol * mean) else None
+
+
+__all__ += ["as_instance", "as_uniform_times"]
+
+
+def as_instance(value, name, kind):
+    """Return `value` if it is an instance of `kind`, or raise a TypeError naming `name`.
+
+    Parameters
+    ----------
+    value : object
+        The argument given.
+    name : str
+        Argument name used in the message.
+    kind : type or tuple of type
+        The accepted class (or classes: the message names each, "or" between).
+
+    Returns
+    -------
+    object
+        `value` itself.
+
+    Raises
+    ------
+    TypeError
+        ``"aircraft must be an Aircraft; got str"``.
+    """
+    if not isinstance(value, kind):
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        expected = " or ".join(("an " if k.__name__[0] in "AEIOU" else "a ") + k.__name__
+                               for k in kinds)
+        raise TypeError(f"{name} must be {expected}; got {type(value).__name__}")
+    return value
+
+
+def as_uniform_times(value, name, *, min_length=2, from_zero=True):
+    """Return a 1-D strictly increasing, uniformly spaced time array (from 0 if asked).
+
+    Parameters
+    ----------
+    value : array_like
+        The sample times.
+    name : str
+        Argument name used in the messages.
+    min_length : int
+        Fewest samples (as for :func:`as_sorted_times`).
+    from_zero : bool
+        Require the first time to be 0.
+
+    Returns
+    -------
+    ndarray
+        The times as floats.
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`as_sorted_times`; and for a first time other than 0 (if
+        `from_zero`) or spacings that differ by more than
+        :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` of their mean
+        (:func:`uniform_step`).
+    """
+    t = as_sorted_times(value, name, min_length=min_length)
+    if from_zero and t[0] != 0.0:
+        raise ValueError(f"{name} must start at 0; got {float(t[0])!r}")
+    if uniform_step(t) is None:
+        h = np.diff(t)
+        raise ValueError(f"{name} must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the "
+                         f"mean spacing); got spacings from {float(h.min())!r} to "
+                         f"{float(h.max())!r}")
+    return t

@@ -180,8 +180,7 @@ def test_check_model_and_signal_index_refuse_with_the_argument_named():
     with pytest.raises(ValueError, match=r"input must be one of \['elevator', 'w_gust'\]; "
                                          r"got 'q'"):
         responses.signal_index(seconds, "q", "input")
-    with pytest.raises(ValueError, match="kind"):
-        responses.signal_index(seconds, "q", "state")
+    # (kind is the package's own "input" or "output", never a user's: not checked)
 
 
 def _direct_response(sys, i, j, omega):

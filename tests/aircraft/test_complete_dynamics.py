@@ -163,14 +163,15 @@ def test_alpha_dot_derivatives_against_the_dimensional_formula():
     # Dimensional: the tail lift per alpha' is q S_t a_t (d eps/d alpha) l_t/U,
     # its moment -l_t times it; divided by q S (c/(2U)) and q S c (c/(2U)).
     for ac in (us.navion(), COMPLETE):
-        cz_ad, cm_ad = alpha_dot_derivatives(ac)
+        derivatives = alpha_dot_derivatives(ac)
+        cz_ad, cm_ad = derivatives.cz_alpha_dot, derivatives.cm_alpha_dot
         lift = ac.airframe.tail_area * ac.longitudinal.tail_lift_slope * ac.longitudinal.downwash_gradient * ac.airframe.tail_arm
         assert cz_ad == pytest.approx(-2 * lift / (ac.airframe.wing_area * ac.airframe.wing_chord), rel=1e-12)
         assert cm_ad == pytest.approx(-2 * lift * ac.airframe.tail_arm
                                       / (ac.airframe.wing_area * ac.airframe.wing_chord**2), rel=1e-12)
     # The complete Navion: V_H = 0.65599, a_t = 3.91, l_t/c = 2.807: -6.48
     # (Nelson's App. B tabulates -4.36 for C_malphadot).
-    assert alpha_dot_derivatives(COMPLETE)[1] == pytest.approx(-6.4798, abs=1e-3)
+    assert alpha_dot_derivatives(COMPLETE).cm_alpha_dot == pytest.approx(-6.4798, abs=1e-3)
 
 
 def test_alpha_dot_outputs_carry_the_lagged_downwash():

@@ -12,7 +12,7 @@ _atmosphere     U.S. Standard Atmosphere 1976 to 47 km, CompressibilityWarning
 _ranges         the plausible range of every field
 _airframe       Airframe
 _condition      FlightCondition
-_derivatives    LongitudinalDerivatives, LongitudinalTotals (published totals split)
+_derivatives    LongitudinalDerivatives, LongitudinalTotals (published totals split), TailShare
 _aircraft       Aircraft (the three together)
 _aircraft_file  read_aircraft / write_aircraft (TOML formats 1 and 2), navion
 _aerodynamics   Aerodynamics and its presets
@@ -42,7 +42,7 @@ from ._analysis import (
 )
 from ._atmosphere import Atmosphere, CompressibilityWarning, isa_density, standard_atmosphere
 from ._condition import FlightCondition
-from ._derivatives import LongitudinalDerivatives, LongitudinalTotals
+from ._derivatives import LongitudinalDerivatives, LongitudinalTotals, TailShare
 from ._gust_analysis import (
     TURBULENCE_SEVERITIES,
     DiscreteGustResponse,
@@ -73,6 +73,7 @@ from ._handling import (
 )
 from ._longitudinal import (
     AerodynamicFits,
+    AlphaDotDerivatives,
     FitQualityWarning,
     alpha_dot_derivatives,
     fit_aerodynamics,
@@ -94,6 +95,7 @@ __all__ = [
     "Aerodynamics",
     "Aircraft",
     "Airframe",
+    "AlphaDotDerivatives",
     "AlphaDotRecovery",
     "Atmosphere",
     "ChannelResponse",
@@ -122,6 +124,7 @@ __all__ = [
     "ResponsePSD",
     "TABLE1_ALIASES",
     "TURBULENCE_SEVERITIES",
+    "TailShare",
     "TurbulenceRMS",
     "TurbulenceScales",
     "airplane_lift_slope",

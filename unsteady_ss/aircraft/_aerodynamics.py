@@ -74,13 +74,11 @@ class Aerodynamics:
     QUASISTEADY_ALPHA_DOT: ClassVar[Aerodynamics]
 
     def __post_init__(self):
-        for key in ("wing", "tail", "downwash", "alpha_dot"):
-            object.__setattr__(self, key, as_flag(getattr(self, key), key))
-        if self.downwash_pole is None:
+        if self.downwash_pole is None:  # as the downwash (checked next)
             object.__setattr__(self, "downwash_pole", self.downwash)
-        pole = as_flag(self.downwash_pole, "downwash_pole")
-        object.__setattr__(self, "downwash_pole", pole)
-        if pole and not self.downwash:
+        for key in ("wing", "tail", "downwash", "downwash_pole", "alpha_dot"):
+            object.__setattr__(self, key, as_flag(getattr(self, key), key))
+        if self.downwash_pole and not self.downwash:
             raise ValueError("downwash_pole=True needs the unsteady downwash (downwash=True): "
                              "the pole is the Ei term of Eq. 16")
         if self.alpha_dot and self.downwash:

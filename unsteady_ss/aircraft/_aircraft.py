@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .._timebase import TimeBase
-from .._validation import as_choice
+from .._validation import as_choice, as_instance
 from ._airframe import AIRFRAME_FIELDS, Airframe, checked_sources
 from ._condition import CONDITION_FIELDS, FlightCondition
 from ._derivatives import LONGITUDINAL_FIELDS, LongitudinalDerivatives
@@ -90,9 +90,7 @@ class Aircraft:
     def __post_init__(self):
         for key, kind in (("airframe", Airframe), ("condition", FlightCondition),
                           ("longitudinal", LongitudinalDerivatives)):
-            if not isinstance(getattr(self, key), kind):
-                raise TypeError(f"{key} must be a {kind.__name__}; got "
-                                f"{type(getattr(self, key)).__name__}")
+            as_instance(getattr(self, key), key, kind)
         if self.lateral is not None:
             raise TypeError("lateral must be None: lateral-directional data are not modelled "
                             "yet")
@@ -135,9 +133,7 @@ class Aircraft:
         --------
         at_altitude
         """
-        if not isinstance(condition, FlightCondition):
-            raise TypeError(f"condition must be a FlightCondition; got "
-                            f"{type(condition).__name__}")
+        as_instance(condition, "condition", FlightCondition)
         return _retrimmed(self, {"condition": condition}, moved=None)
 
     def at_altitude(self, altitude, airspeed=None, *, mach=None):
@@ -164,8 +160,9 @@ class Aircraft:
         >>> round(jet.condition.airspeed, 1), round(jet.condition.mach, 3)
         (206.5, 0.7)
         """
-        return self.at(FlightCondition.at_altitude(altitude, airspeed, mach=mach,
-                                                   gravity=self.condition.gravity))
+        condition = FlightCondition.at_altitude(altitude, airspeed, mach=mach,
+                                                gravity=self.condition.gravity)
+        return _retrimmed(self, {"condition": condition}, moved=None)
 
     def replace(self, **changes):
         """Return a copy with some fields of its parts changed (those parts checked again).
@@ -235,10 +232,7 @@ class Aircraft:
         >>> us.navion().source("cm_q")[:22]
         'WQ Table 1, true C_mq '
         """
-        if not isinstance(key, str) or key not in FIELD_PARTS:
-            raise ValueError(f"key must be a field of Aircraft (of its airframe, condition or "
-                             f"longitudinal data, e.g. 'cm_q'); got {key!r}")
-        return getattr(self, FIELD_PARTS[key]).source(key)
+        return dict(getattr(self, _part_of(key)).sources).get(key, "")
 
     @property
     def sources(self):
@@ -257,10 +251,15 @@ class Aircraft:
         -------
         float, str or None
         """
-        if key not in FIELD_PARTS:
-            raise ValueError(f"key must be a field of Aircraft (of its airframe, condition or "
-                             f"longitudinal data, e.g. 'cm_q'); got {key!r}")
-        return getattr(getattr(self, FIELD_PARTS[key]), key)
+        return getattr(getattr(self, _part_of(key)), key)
+
+
+def _part_of(key):
+    """The part of an :class:`Aircraft` that holds the field `key`, or a ValueError."""
+    if not isinstance(key, str) or key not in FIELD_PARTS:
+        raise ValueError(f"key must be a field of Aircraft (of its airframe, condition or "
+                         f"longitudinal data, e.g. 'cm_q'); got {key!r}")
+    return FIELD_PARTS[key]
 
 
 def _retrimmed(aircraft, parts, moved):

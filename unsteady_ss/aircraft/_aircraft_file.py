@@ -49,13 +49,13 @@ import tomllib
 import tomli_w
 
 from .._files import write_atomic
-from .._validation import as_path
+from .._validation import as_instance, as_path
 from ._aircraft import FIELD_PARTS, Aircraft, navion_file
 from ._airframe import AIRFRAME_FIELDS, Airframe
 from ._atmosphere import isa_density, standard_atmosphere
 from ._condition import FlightCondition, airspeed_from
 from ._derivatives import LONGITUDINAL_FIELDS, LongitudinalDerivatives
-from ._ranges import FIELD_KINDS
+from ._ranges import FIELD_KINDS, check_text
 from ._units import SI_UNIT, UNITS
 
 __all__ = ["FORMAT_VERSION", "READABLE_VERSIONS", "navion", "read_aircraft", "write_aircraft"]
@@ -106,8 +106,7 @@ def _convert(key, entry, kind):
         if not isinstance(unit, str) or unit not in UNITS[kind]:
             raise ValueError(f"{key}: unknown unit {unit!r}; expected one of {list(UNITS[kind])}")
         value, source = entry["value"], entry.get("source", "")
-        if not isinstance(source, str):
-            raise TypeError(f"{key}: source must be a string; got {source!r}")
+        check_text(source, f"{key}: source")
     else:
         if kind != "number":
             raise ValueError(
@@ -204,8 +203,7 @@ def _totals(frame, entries):
     """The :class:`LongitudinalDerivatives` split from a ``[longitudinal_totals]`` table."""
     entries = dict(entries)
     source = entries.pop("source", "")
-    if not isinstance(source, str):
-        raise TypeError(f"longitudinal_totals.source must be a string; got {source!r}")
+    check_text(source, "longitudinal_totals.source")
     values, sources = _table(entries, TOTALS_KINDS, TOTALS_KINDS, "longitudinal_totals")
     for key in ("cl_alpha", "cm_alpha", "cm_q", "cl_delta_e", "cm_delta_e"):
         if key not in values:
@@ -368,8 +366,7 @@ def write_aircraft(aircraft, path):
     --------
     read_aircraft
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", Aircraft)
     name_source = aircraft.source("name")
     document = {"format": FORMAT_VERSION,
                 "name": ({"value": aircraft.name, "source": name_source} if name_source

@@ -10,7 +10,7 @@ from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
-__all__ = ["AIRFRAME_FIELDS", "Airframe", "checked_sources"]
+__all__ = ["AIRFRAME_FIELDS", "Airframe", "checked_sources", "recorded_source"]
 
 #: The numeric fields of :class:`Airframe`, in order.
 AIRFRAME_FIELDS = ("mass", "pitch_inertia", "wing_area", "wing_span", "wing_chord", "tail_area",
@@ -48,6 +48,24 @@ def checked_sources(sources, fields, owner):
         seen.add(item[0])
         check_text(item[1], f"sources[{item[0]!r}]")
     return tuple(tuple(item) for item in sources)
+
+
+def recorded_source(sources, key, fields, owner):
+    """The source that `sources` records for the field `key` ('' if none).
+
+    Parameters
+    ----------
+    sources : tuple of (str, str)
+        Checked ``(field, text)`` pairs.
+    key : str
+        The field asked for: a ValueError if it is not one of `fields`.
+    fields : tuple of str
+        The fields of the value class `owner` (its name, for the message).
+    owner : str
+    """
+    if key not in fields:
+        raise ValueError(f"key must be a field of {owner}; got {key!r}")
+    return dict(sources).get(key, "")
 
 
 @dataclass(frozen=True)
@@ -195,7 +213,5 @@ class Airframe:
         -------
         str
         """
-        if key not in (*AIRFRAME_FIELDS, "name"):
-            raise ValueError(f"key must be a field of Airframe; got {key!r}")
-        return dict(self.sources).get(key, "")
+        return recorded_source(self.sources, key, (*AIRFRAME_FIELDS, "name"), "Airframe")
 

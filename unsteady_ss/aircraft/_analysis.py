@@ -20,6 +20,7 @@ import control
 import numpy as np
 
 from .._frozen import ReadOnlyDict
+from .._validation import as_instance, as_uniform_times
 from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
 from ._longitudinal import fit_aerodynamics
@@ -28,7 +29,6 @@ from ._modes import ModeTable, modes_of, resolve_mode_arguments
 from ._responses import (
     channel_frequency_response,
     channel_impulse_response,
-    checked_impulse_times,
     checked_omega,
     checked_system,
     impulse_without_feedthrough,
@@ -162,7 +162,7 @@ def impulse_response_data(sys, output, input, timepts):
     """
     if isinstance(sys, LongitudinalModel):
         return sys.impulse_response(output, input, timepts)
-    t = checked_impulse_times(timepts)
+    t = as_uniform_times(timepts, "timepts")
     sys = analysis_system(sys)
     i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
     return impulse_without_feedthrough(sys, i, j, t)
@@ -395,10 +395,10 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     4
     >>> frame = data["unsteady"].impulse_response.to_pandas()
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", Aircraft)
     omega = checked_omega(np.geomspace(0.01, 100.0, 400) if omega is None else omega)
-    timepts = checked_impulse_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts)
+    timepts = as_uniform_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts,
+                               "timepts")
     variants = _variants(aerodynamics)
     fits = fit_aerodynamics(aircraft) if fits is None and not all(
         v.is_quasisteady for v in variants) else fits

@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._validation import as_positive_scalar
-from ._airframe import checked_sources
+from ._airframe import checked_sources, recorded_source
 from ._atmosphere import SEA_LEVEL_DENSITY, standard_atmosphere
 from ._ranges import PLAUSIBLE_RANGES, check_fields
 from ._units import STANDARD_GRAVITY
@@ -65,8 +65,9 @@ class FlightCondition:
     def __post_init__(self):
         check_fields(self, ("airspeed", "density", "gravity"))
         if self.altitude is not None:
-            object.__setattr__(self, "altitude", standard_atmosphere(self.altitude).altitude)
-            _check_density_at_altitude(self.density, self.altitude)
+            air = standard_atmosphere(self.altitude)
+            object.__setattr__(self, "altitude", air.altitude)
+            _check_density_at_altitude(self.density, air)
         object.__setattr__(self, "sources", checked_sources(self.sources, CONDITION_FIELDS,
                                                             "FlightCondition"))
 
@@ -161,17 +162,16 @@ class FlightCondition:
         -------
         str
         """
-        if key not in CONDITION_FIELDS:
-            raise ValueError(f"key must be a field of FlightCondition; got {key!r}")
-        return dict(self.sources).get(key, "")
+        return recorded_source(self.sources, key, CONDITION_FIELDS, "FlightCondition")
 
 
-def _check_density_at_altitude(density, altitude):
-    standard = standard_atmosphere(altitude).density
+def _check_density_at_altitude(density, air):
+    """Refuse a `density` more than 0.5 % off the standard atmosphere `air`'s."""
+    standard = air.density
     if abs(density - standard) > DENSITY_ALTITUDE_RTOL * standard:
         raise ValueError(
             f"density {density!r} kg/m^3 disagrees with the standard atmosphere's "
-            f"{standard!r} at altitude {altitude!r} m; give one of them (or change both: "
+            f"{standard!r} at altitude {air.altitude!r} m; give one of them (or change both: "
             "FlightCondition.at_altitude)")
 
 

@@ -40,11 +40,13 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
-from .._validation import as_finite_scalar
-from ._airframe import Airframe, checked_sources
-from ._ranges import check_fields
+from .._record import Record
+from .._validation import as_finite_scalar, as_instance
+from ._airframe import Airframe, checked_sources, recorded_source
+from ._ranges import check_fields, check_text
 
-__all__ = ["LONGITUDINAL_FIELDS", "LongitudinalDerivatives", "LongitudinalTotals"]
+__all__ = ["LONGITUDINAL_FIELDS", "LongitudinalDerivatives", "LongitudinalTotals", "TailShare",
+           "tail_shares"]
 
 #: The numeric fields of :class:`LongitudinalDerivatives`, in order.
 LONGITUDINAL_FIELDS = ("wing_lift_slope", "tail_lift_slope", "downwash_gradient", "cx_alpha",
@@ -52,8 +54,7 @@ LONGITUDINAL_FIELDS = ("wing_lift_slope", "tail_lift_slope", "downwash_gradient"
                        "cz_q", "lift_coefficient", "drag_coefficient", "thrust_speed_exponent")
 
 
-@dataclass(frozen=True)
-class LongitudinalTotals:
+class LongitudinalTotals(Record):
     """Total longitudinal derivatives of the airplane, as published (per radian).
 
     The quasi-steady model's totals are those of its components
@@ -93,6 +94,44 @@ class LongitudinalTotals:
     lift_coefficient: float
     drag_coefficient: float
     thrust_speed_exponent: float
+
+
+class TailShare(Record):
+    """The horizontal tail's quasi-steady shares of the airplane's lift and moment slopes.
+
+    What :meth:`LongitudinalDerivatives.tail_share` returns: the tail's part
+    of the totals (Eq. 23-24 with every indicial function at its final
+    value; steps (T3) and (T4) of the split).
+
+    Attributes
+    ----------
+    cl_alpha : float
+        ``(S_t/S) a_t (1 - d eps/d alpha)`` [1/rad], of ``C_La``.
+    cm_alpha : float
+        ``-V_H a_t (1 - d eps/d alpha)`` [1/rad], of ``C_ma``.
+
+    See Also
+    --------
+    LongitudinalDerivatives.totals : the totals these shares are part of.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> ac = us.navion()
+    >>> share = ac.longitudinal.tail_share(ac.airframe)
+    >>> round(share.cl_alpha, 4), round(share.cm_alpha, 4)
+    (0.4987, -1.3999)
+    """
+
+    cl_alpha: float
+    cm_alpha: float
+
+
+def tail_shares(data, frame):
+    """The :class:`TailShare` of the derivatives `data` on the airframe `frame` (checked)."""
+    ratio, lag = frame.tail_area / frame.wing_area, 1.0 - data.downwash_gradient
+    return TailShare(ratio * data.tail_lift_slope * lag,
+                     -frame.tail_volume * data.tail_lift_slope * lag)
 
 
 @dataclass(frozen=True)
@@ -200,25 +239,40 @@ class LongitudinalDerivatives:
         -------
         str
         """
-        if key not in LONGITUDINAL_FIELDS:
-            raise ValueError(f"key must be a field of LongitudinalDerivatives; got {key!r}")
-        return dict(self.sources).get(key, "")
+        return recorded_source(self.sources, key, LONGITUDINAL_FIELDS, "LongitudinalDerivatives")
 
     def tail_share(self, airframe):
-        """Return the tail's quasi-steady shares ``(of C_La, of C_ma)`` for `airframe`.
+        """Return the tail's quasi-steady shares of ``C_La`` and ``C_ma`` on `airframe`.
 
         Parameters
         ----------
         airframe : Airframe
+            Its tail area, wing area and tail volume ``V_H``.
 
         Returns
         -------
-        (float, float)
-            ``(S_t/S) a_t (1 - d eps/d alpha)`` and ``-V_H a_t (1 - d eps/d alpha)``.
+        TailShare
+            ``cl_alpha = (S_t/S) a_t (1 - d eps/d alpha)`` and ``cm_alpha =
+            -V_H a_t (1 - d eps/d alpha)`` [1/rad].
+
+        Raises
+        ------
+        TypeError
+            If `airframe` is not an :class:`Airframe`.
+
+        See Also
+        --------
+        totals : the airplane's totals, these shares included.
+        unsteady_ss.airplane_lift_slope : wing and tail lift slope.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> ac = us.navion()
+        >>> round(ac.longitudinal.tail_share(ac.airframe).cl_alpha, 4)
+        0.4987
         """
-        ratio = airframe.tail_area / airframe.wing_area
-        lift = ratio * self.tail_lift_slope * (1.0 - self.downwash_gradient)
-        return lift, -airframe.tail_volume * self.tail_lift_slope * (1.0 - self.downwash_gradient)
+        return tail_shares(self, as_instance(airframe, "airframe", Airframe))
 
     def totals(self, airframe):
         """Return the airplane's total derivatives that these components make.
@@ -239,13 +293,12 @@ class LongitudinalDerivatives:
         --------
         from_totals : the inverse.
         """
-        if not isinstance(airframe, Airframe):
-            raise TypeError(f"airframe must be an Airframe; got {type(airframe).__name__}")
-        lift, moment = self.tail_share(airframe)
+        share = tail_shares(self, as_instance(airframe, "airframe", Airframe))
         alpha_dot = -2.0 * airframe.tail_volume * self.tail_lift_slope \
             * self.downwash_gradient * airframe.tail_arm / airframe.wing_chord  # (T2)
         return LongitudinalTotals(
-            cl_alpha=self.wing_lift_slope + lift, cm_alpha=self.cm_alpha + moment,
+            cl_alpha=self.wing_lift_slope + share.cl_alpha,
+            cm_alpha=self.cm_alpha + share.cm_alpha,
             cm_q=self.cm_q, cl_q=-self.cz_q, cl_delta_e=-self.cz_delta_e,
             cm_delta_e=self.cm_delta_e, cx_alpha=self.cx_alpha, cm_alpha_dot=alpha_dot,
             cd_u=0.0 - self.cx_u, cl_u=0.0 - self.cz_u, cm_u=self.cm_u,
@@ -322,8 +375,7 @@ class LongitudinalDerivatives:
         >>> round(data.wing_lift_slope, 4), round(data.cm_alpha, 4)
         (3.9374, 0.7277)
         """
-        if not isinstance(airframe, Airframe):
-            raise TypeError(f"airframe must be an Airframe; got {type(airframe).__name__}")
+        as_instance(airframe, "airframe", Airframe)
         if (cx_alpha is None) == (cd_alpha is None):
             raise ValueError("give exactly one of cx_alpha and cd_alpha; got "
                              + ("both" if cx_alpha is not None else "neither"))
@@ -338,8 +390,7 @@ class LongitudinalDerivatives:
                     ("downwash_gradient", downwash_gradient))
         given = {k: as_finite_scalar(v, k) for k, v in required}
         given.update({k: as_finite_scalar(v, k) for k, v in optional if v is not None})
-        if not isinstance(source, str):
-            raise TypeError(f"source must be a string; got {type(source).__name__}")
+        check_text(source, "source")
         values, notes = _split(airframe, given)
         prefix = f"{source}; " if source else ""
         return cls(**values, sources=tuple((k, prefix + v) for k, v in notes.items()))

@@ -59,23 +59,22 @@ References
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import control
 import numpy as np
 from scipy import linalg
 
 from .._defaults import UNIFORM_SPACING_RTOL
-from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._quadrature import geometric_gauss_rule
+from .._record import Record
 from .._timebase import model_airspeed
 from .._validation import (
     as_choice,
     as_finite_scalar,
     as_float_array,
+    as_in_range,
     as_positive_scalar,
-    as_sorted_times,
+    as_uniform_times,
     uniform_step,
 )
 from ..aero import (
@@ -130,6 +129,8 @@ TURBULENCE_INTENSITY_TABLE = {
     "moderate": (8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0),
     "severe": (15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1),
 }
+# The top of the handbook's curves [m] (80000 ft).
+_TOP = TURBULENCE_INTENSITY_TABLE["altitude_ft"][-1] * FOOT
 # Quadrature of Eq. A2: decades either side of the reference frequency,
 # panel ratio and nodes (16-point panels [w, 2w] resolve a pole of any
 # damping in it to ~1e-12; checked against Eq. A3 in the tests).
@@ -147,8 +148,7 @@ _STABLE_MARGIN = 1e-9
 GUST_SAMPLES_MIN = 10
 
 
-@dataclass(frozen=True)
-class TurbulenceScales:
+class TurbulenceScales(Record):
     """Vertical-turbulence intensity and scale at one altitude (Eq. A5).
 
     Attributes
@@ -163,6 +163,18 @@ class TurbulenceScales:
         ``"light"``, ``"moderate"`` or ``"severe"``.
     model : str
         ``"dryden"`` or ``"von_karman"``.
+
+    See Also
+    --------
+    turbulence_scales : makes them.
+    turbulence_rms, response_psd : take ``sigma`` and ``length_scale``.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> scales = us.turbulence_scales(1524.0, "moderate")   # 5000 ft
+    >>> round(scales.sigma, 3), round(scales.length_scale, 1)
+    (3.18, 533.4)
     """
 
     sigma: float
@@ -172,8 +184,7 @@ class TurbulenceScales:
     model: str
 
 
-@dataclass(frozen=True, eq=False)
-class ResponsePSD:
+class ResponsePSD(Record):
     """One-sided PSDs of a model's outputs in turbulence (:func:`response_psd`).
 
     Attributes
@@ -188,11 +199,24 @@ class ResponsePSD:
         The turbulence [m/s], [m] and the true airspeed [m/s].
     model : str
         ``"dryden"`` or ``"von_karman"``.
+
+    See Also
+    --------
+    response_psd : computes them.
+    TurbulenceRMS : their integrals, as RMS values.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+    >>> psd = us.response_psd(model, np.geomspace(0.1, 10, 5), 3.18, 533.4, outputs=["n_z"])
+    >>> psd.to_pandas().columns.tolist()
+    ['input', 'n_z']
     """
 
     omega: np.ndarray
     input_psd: np.ndarray
-    psd: ReadOnlyDict
+    psd: dict[str, np.ndarray]
     sigma: float
     length_scale: float
     airspeed: float
@@ -205,6 +229,21 @@ class ResponsePSD:
         -------
         pandas.DataFrame
             Columns ``input`` (the turbulence spectrum) and one per output.
+
+        See Also
+        --------
+        TurbulenceRMS.to_pandas : the RMS values as a table.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> psd = us.response_psd(model, [1.0, 3.0], 3.18, 533.4, outputs=["q", "n_z"])
+        >>> psd.to_pandas().round(5)
+                 input        q      n_z
+        omega
+        1.0    1.28389  0.00007  0.00317
+        3.0    0.14664  0.00009  0.00407
         """
         pandas = optional_module("pandas")
         frame = pandas.DataFrame({"input": self.input_psd, **self.psd},
@@ -212,8 +251,7 @@ class ResponsePSD:
         return frame
 
 
-@dataclass(frozen=True, eq=False)
-class TurbulenceRMS:
+class TurbulenceRMS(Record):
     """RMS values of a model's outputs in continuous turbulence (:func:`turbulence_rms`).
 
     Attributes
@@ -226,9 +264,22 @@ class TurbulenceRMS:
         ``"dryden"`` or ``"von_karman"``.
     method : str
         ``"lyapunov"`` (Eq. A3) or ``"quadrature"`` (Eq. A2).
+
+    See Also
+    --------
+    turbulence_rms : computes them.
+    ResponsePSD : the spectra they integrate.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+    >>> rms = us.turbulence_rms(model, 3.18, 533.4, outputs=["n_z"])
+    >>> round(rms.rms["n_z"], 3), rms.method
+    (0.205, 'lyapunov')
     """
 
-    rms: ReadOnlyDict
+    rms: dict[str, float]
     sigma: float
     length_scale: float
     airspeed: float
@@ -241,10 +292,23 @@ class TurbulenceRMS:
         Returns
         -------
         pandas.Series
+
+        See Also
+        --------
+        ResponsePSD.to_pandas : the spectra as a table.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> us.turbulence_rms(model, 3.18, 533.4, outputs=["n_z", "alpha"]).to_pandas().round(4)
+        output
+        n_z      0.2052
+        alpha    0.0432
+        Name: rms, dtype: float64
         """
         pandas = optional_module("pandas")
         return pandas.Series(dict(self.rms), name="rms").rename_axis("output")
-
 
 
 def _high_altitude(altitude, severity, model):
@@ -255,7 +319,7 @@ def _high_altitude(altitude, severity, model):
 
 
 def turbulence_scales(altitude, severity, model="dryden"):
-    """MIL-F-8785C turbulence intensity and scale length at an altitude.
+    """Return the MIL-F-8785C turbulence intensity and scale length at an altitude.
 
     Parameters
     ----------
@@ -276,12 +340,27 @@ def turbulence_scales(altitude, severity, model="dryden"):
         ``sigma`` is 0 where the exceedance curve reaches zero (light
         turbulence from about 45000 ft, moderate from 65000 ft: still air);
         the spectra, filters and analyses take it (a zero gust).
+
+    Raises
+    ------
+    ValueError, TypeError
+        For an `altitude` that is not a number in (0, 24384] m, or an
+        unknown `severity` or `model`.
+
+    See Also
+    --------
+    turbulence_rms, response_psd : the analyses that take the scales.
+    unsteady_ss.dryden_filter, unsteady_ss.turbulence_psd
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> low, high = us.turbulence_scales(100.0, "light"), us.turbulence_scales(3000.0, "light")
+    >>> round(low.sigma, 3), low.length_scale, round(high.sigma, 3), round(high.length_scale, 1)
+    (0.772, 100.0, 1.842, 533.4)
     """
-    altitude = as_positive_scalar(altitude, "altitude")
-    top = TURBULENCE_INTENSITY_TABLE["altitude_ft"][-1] * FOOT
-    if altitude > top:
-        raise ValueError(f"altitude must be at most {top:g} m (80000 ft, the top of "
-                         f"MIL-F-8785C Fig. 7); got {altitude!r}")
+    altitude = as_in_range(as_positive_scalar(altitude, "altitude"), "altitude", 0.0, _TOP,
+                           "m (80000 ft, the top of MIL-F-8785C Fig. 7)")
     as_choice(severity, "severity", TURBULENCE_SEVERITIES)
     as_choice(model, "model", TURBULENCE_MODELS)
     low_sigma = 0.1 * LOW_ALTITUDE_WIND_20FT[severity]  # sigma_w = 0.1 W_20 (A5)
@@ -320,7 +399,7 @@ def _turbulence_arguments(sys, sigma, length_scale, airspeed, model):
 
 def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None, input="w_gust",
                  model="dryden"):
-    """One-sided PSDs of outputs of `sys` in turbulence (Eq. A1).
+    """Return the one-sided PSDs of outputs of `sys` in turbulence (Eq. A1).
 
     Parameters
     ----------
@@ -349,9 +428,25 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
         ``.psd[name]`` the output's ``Phi_y(omega)`` [unit^2 per rad/s];
         ``.to_pandas()`` a table of them all.
 
+    Raises
+    ------
+    ValueError, TypeError
+        For bad arguments (an `airspeed` other than the model's), or a
+        frequency at which an output's response is infinite (a pole on the
+        imaginary axis there, e.g. an integrator at ``omega = 0``).
+
     See Also
     --------
-    turbulence_rms, unsteady_ss.turbulence_psd
+    turbulence_rms : the RMS values, the integrals of these PSDs.
+    unsteady_ss.turbulence_psd : the input spectrum.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+    >>> psd = us.response_psd(model, [1.0, 3.0], 3.18, 533.4, outputs=["n_z"])
+    >>> np.round(psd.psd["n_z"], 5)
+    array([0.00317, 0.00407])
     """
     sys = analysis_system(sys, gust=True)  # times here are seconds, frequencies rad/s
     rows, names, col = _channels(sys, outputs, input)
@@ -371,7 +466,7 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
                              f"{omega[~np.isfinite(v)][0]!r} (a pole of the model near that "
                              "frequency, e.g. an integrator near omega = 0): leave that "
                              "frequency out of omega or that output out of outputs")
-    return ResponsePSD(omega, np.asarray(phi), ReadOnlyDict(psd), sigma, length_scale,
+    return ResponsePSD(omega, np.asarray(phi), psd, sigma, length_scale,
                        airspeed, model)
 
 
@@ -486,7 +581,7 @@ def _require_stable(gust, names):
 
 def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, input="w_gust",
                    model="dryden", method="lyapunov"):
-    """RMS values of outputs of `sys` in continuous turbulence.
+    """Return the RMS values of outputs of `sys` in continuous turbulence.
 
     Parameters
     ----------
@@ -528,6 +623,22 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
         stable (an integrator or an unstable mode): its variance is
         infinite. In still air (``sigma = 0``) every output is 0, whatever
         its modes.
+
+    See Also
+    --------
+    response_psd : the spectra whose integrals these are.
+    turbulence_scales : ``sigma`` and ``length_scale`` by altitude and severity.
+
+    Examples
+    --------
+    The two methods agree (Eq. A2 against Eq. A3):
+
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+    >>> scales = us.turbulence_scales(1524.0, "moderate")
+    >>> [round(us.turbulence_rms(model, scales.sigma, scales.length_scale, outputs="n_z",
+    ...                          method=m).rms["n_z"], 6) for m in ("lyapunov", "quadrature")]
+    [0.205177, 0.205177]
     """
     sys = analysis_system(sys, gust=True)
     rows, names, col = _channels(sys, outputs, input)
@@ -540,11 +651,11 @@ def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, inp
         _require_stable(gust, names)
         rms = (_rms_lyapunov(gust, names, scales, model) if method == "lyapunov"
                else _rms_quadrature(gust, list(range(len(rows))), names, 0, scales, model))
-    return TurbulenceRMS(ReadOnlyDict(rms), *scales, model, method)
+    return TurbulenceRMS(rms, *scales, model, method)
 
 
 def one_minus_cosine_gust(timepts, amplitude, gust_length, airspeed, *, start=0.0):
-    """A discrete ``1 - cos`` vertical gust sampled in time (Eq. A4).
+    """Return a discrete ``1 - cos`` vertical gust sampled in time (Eq. A4).
 
     Parameters
     ----------
@@ -566,20 +677,46 @@ def one_minus_cosine_gust(timepts, amplitude, gust_length, airspeed, *, start=0.
     -------
     ndarray
         ``w_gust(t)`` [m/s], same shape as `timepts`.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For values that are not finite numbers, a `gust_length` or
+        `airspeed` <= 0, or `timepts` that are not 1-D.
+
+    See Also
+    --------
+    discrete_gust_response : a model's response to this gust.
+    unsteady_ss.part23_discrete_gust : the gust's length and amplitude by 14 CFR 23.333(c).
+
+    Examples
+    --------
+    A 30 m gust of 5 m/s met at 0.1 s, flown through at 60 m/s (0.5 s
+    long, its peak at 0.35 s, between two samples):
+
+    >>> import numpy as np, unsteady_ss as us
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> np.round(us.one_minus_cosine_gust(t, 5.0, 30.0, 60.0, start=0.1), 3)
+    array([0.   , 0.   , 1.727, 4.523, 4.523, 1.727, 0.   , 0.   , 0.   ,
+           0.   , 0.   ])
     """
     timepts = as_float_array(timepts, "timepts", ndim=1)
     amplitude = as_finite_scalar(amplitude, "amplitude")
     gust_length = as_positive_scalar(gust_length, "gust_length")
     airspeed = as_positive_scalar(airspeed, "airspeed")
     start = as_finite_scalar(start, "start")
+    return _one_minus_cosine(timepts, amplitude, gust_length, airspeed, start)
+
+
+def _one_minus_cosine(timepts, amplitude, gust_length, airspeed, start):
+    """:func:`one_minus_cosine_gust` of checked arguments (the kernel, Eq. A4)."""
     x = airspeed * (timepts - start)
     inside = (x >= 0.0) & (x <= gust_length)
     return np.where(inside, 0.5 * amplitude * (1.0 - np.cos(2.0 * np.pi * x / gust_length)),
                     0.0)  # (A4)
 
 
-@dataclass(frozen=True, eq=False)
-class DiscreteGustResponse:
+class DiscreteGustResponse(Record):
     """Response of a model to a discrete gust (:func:`discrete_gust_response`).
 
     Attributes
@@ -588,19 +725,35 @@ class DiscreteGustResponse:
         Times [s].
     gust : ndarray
         ``w_gust(t)`` [m/s].
-    outputs : dict
+    outputs : Mapping[str, ndarray]
         Output name -> its response (from rest).
-    peaks : dict
+    peaks : Mapping[str, float]
         Output name -> the response of largest magnitude (signed).
-    peak_times : dict
+    peak_times : Mapping[str, float]
         Output name -> the time [s] of that peak.
+
+    See Also
+    --------
+    discrete_gust_response : computes it.
+    unsteady_ss.pratt_load_factor : the quasi-steady formula for the ``n_z`` peak.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> ac = us.navion()
+    >>> gust = us.part23_discrete_gust(ac)
+    >>> model = us.LongitudinalModel(ac, "quasisteady")
+    >>> response = us.discrete_gust_response(model, np.linspace(0.0, 3.0, 301), gust.amplitude,
+    ...                                      gust.length, outputs=["n_z"])
+    >>> round(response.peaks["n_z"], 2), response.peak_times["n_z"]
+    (3.18, 0.26)
     """
 
     time: np.ndarray
     gust: np.ndarray
-    outputs: ReadOnlyDict
-    peaks: ReadOnlyDict
-    peak_times: ReadOnlyDict
+    outputs: dict[str, np.ndarray]
+    peaks: dict[str, float]
+    peak_times: dict[str, float]
 
     def to_pandas(self):
         """Return the time histories as a ``pandas.DataFrame`` indexed by time [s].
@@ -609,6 +762,22 @@ class DiscreteGustResponse:
         -------
         pandas.DataFrame
             Columns ``w_gust`` [m/s] and one per output.
+
+        See Also
+        --------
+        ResponsePSD.to_pandas : the turbulence spectra as a table.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> response = us.discrete_gust_response(model, np.linspace(0.0, 1.0, 101), 16.4, 42.0,
+        ...                                      outputs=["n_z"])
+        >>> response.to_pandas().iloc[[0, 26]].round(3)
+              w_gust    n_z
+        time
+        0.00   0.000  0.000
+        0.26  16.043  3.179
         """
         pandas = optional_module("pandas")
         return pandas.DataFrame({"w_gust": self.gust, **self.outputs},
@@ -617,7 +786,7 @@ class DiscreteGustResponse:
 
 def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, *, outputs=None,
                            input="w_gust", start=0.0):
-    """Response of `sys` from rest to a ``1 - cos`` gust, and its peaks.
+    """Return the response of `sys` from rest to a ``1 - cos`` gust, and its peaks.
 
     Parameters
     ----------
@@ -643,32 +812,53 @@ def discrete_gust_response(sys, timepts, amplitude, gust_length, airspeed=None, 
     -------
     DiscreteGustResponse
 
+    Raises
+    ------
+    ValueError, TypeError
+        For bad arguments (an `airspeed` other than the model's), and
+        `timepts` too coarse for the gust.
+
+    See Also
+    --------
+    one_minus_cosine_gust : the gust.
+    unsteady_ss.part23_discrete_gust : the gust of 14 CFR 23.333(c).
+    turbulence_rms : the response to continuous turbulence.
+
     Notes
     -----
     Simulated by the first-order-hold recursion of
     :func:`unsteady_ss.simulate` (exact for a gust linear
     between samples; sample the gust finely: its second derivative sets
     the error).
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> ac = us.navion()
+    >>> gust = us.part23_discrete_gust(ac)
+    >>> model = us.LongitudinalModel(ac, "quasisteady")
+    >>> t = np.linspace(0.0, 3.0, 301)
+    >>> peaks = us.discrete_gust_response(model, t, gust.amplitude, gust.length).peaks
+    >>> round(peaks["n_z"], 2), round(us.pratt_load_factor(ac).load_factor, 2)
+    (3.18, 2.86)
     """
     sys = analysis_system(sys, gust=True)
     rows, names, col = _channels(sys, outputs, input)
-    timepts = as_sorted_times(timepts, "timepts")
+    timepts = as_uniform_times(timepts, "timepts")
     dt = uniform_step(timepts)
-    if dt is None or timepts[0] != 0.0:
-        raise ValueError("timepts must be uniformly spaced and start at 0")
     airspeed = model_airspeed(sys, airspeed)
-    duration = as_positive_scalar(gust_length, "gust_length") / airspeed
+    amplitude, start = as_finite_scalar(amplitude, "amplitude"), as_finite_scalar(start, "start")
+    gust_length = as_positive_scalar(gust_length, "gust_length")
+    duration = gust_length / airspeed
     if duration < GUST_SAMPLES_MIN * dt * (1.0 - UNIFORM_SPACING_RTOL):  # rounding passes
         raise ValueError(f"timepts too coarse for the gust: step {dt:g} s, but the gust lasts "
                          f"{duration:g} s (gust_length / airspeed); use a step of at most "
                          f"{duration / GUST_SAMPLES_MIN:g} s ({GUST_SAMPLES_MIN} samples over "
                          "the gust)")
-    gust = one_minus_cosine_gust(timepts, amplitude, gust_length, airspeed, start=start)
-    y = simulate(sys.A, sys.B[:, [col]], sys.C[rows], sys.D[rows][:, [col]], gust,
-                 dt)
+    gust = _one_minus_cosine(timepts, amplitude, gust_length, airspeed, start)
+    y = simulate(sys.A, sys.B[:, [col]], sys.C[rows], sys.D[rows][:, [col]], gust, dt)
     responses = {k: y[:, j] for j, k in enumerate(names)}
     peak_index = {k: int(np.argmax(np.abs(v))) for k, v in responses.items()}
     return DiscreteGustResponse(
-        timepts, gust, ReadOnlyDict(responses),
-        ReadOnlyDict({k: float(responses[k][i]) for k, i in peak_index.items()}),
-        ReadOnlyDict({k: float(timepts[i]) for k, i in peak_index.items()}))
+        timepts, gust, responses, {k: float(responses[k][i]) for k, i in peak_index.items()},
+        {k: float(timepts[i]) for k, i in peak_index.items()})

@@ -24,12 +24,13 @@ References
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
+from .._record import Record
 from .._units import FOOT
-from .._validation import as_positive_scalar
+from .._validation import as_instance, as_positive_scalar
 from ._aircraft import Aircraft
 from ._atmosphere import SEA_LEVEL_DENSITY
+from ._derivatives import tail_shares
 
 __all__ = ["PART23_GUST_CHORDS", "PART23_GUST_VELOCITY", "DiscreteGust", "PrattLoadFactor",
            "airplane_lift_slope", "part23_discrete_gust", "pratt_load_factor"]
@@ -40,8 +41,7 @@ PART23_GUST_VELOCITY = 50.0 * FOOT
 PART23_GUST_CHORDS = 25.0
 
 
-@dataclass(frozen=True)
-class DiscreteGust:
+class DiscreteGust(Record):
     """A ``1 - cos`` discrete gust at an aircraft's condition (:func:`part23_discrete_gust`).
 
     Attributes
@@ -54,6 +54,18 @@ class DiscreteGust:
         Peak gust velocity [m/s EAS].
     airspeed : float
         The aircraft's true airspeed [m/s].
+
+    See Also
+    --------
+    part23_discrete_gust : the gust of 14 CFR 23.333(c).
+    unsteady_ss.discrete_gust_response : a model's response to it.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> gust = us.part23_discrete_gust(us.navion())
+    >>> round(gust.duration, 3)                  # seconds to cross it, L_g / U
+    0.574
     """
 
     length: float
@@ -67,8 +79,7 @@ class DiscreteGust:
         return self.length / self.airspeed
 
 
-@dataclass(frozen=True)
-class PrattLoadFactor:
+class PrattLoadFactor(Record):
     """The gust load factor of Pratt's formula (:func:`pratt_load_factor`), (G3).
 
     Attributes
@@ -83,6 +94,18 @@ class PrattLoadFactor:
         The airplane's normal-force slope ``a`` [1/rad].
     gust_velocity : float
         ``U_de`` [m/s EAS].
+
+    See Also
+    --------
+    pratt_load_factor : the formula.
+    airplane_lift_slope : its lift slope ``a``.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> pratt = us.pratt_load_factor(us.navion())
+    >>> round(pratt.alleviation_factor, 3), round(pratt.mass_ratio, 2)
+    (0.672, 17.16)
     """
 
     load_factor: float
@@ -93,9 +116,15 @@ class PrattLoadFactor:
 
 
 def _checked(aircraft, gust_velocity):
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    """The checked `gust_velocity` [m/s EAS] of a checked `aircraft`."""
+    as_instance(aircraft, "aircraft", Aircraft)
     return as_positive_scalar(gust_velocity, "gust_velocity")
+
+
+def _lift_slope(aircraft):
+    """:func:`airplane_lift_slope` of a checked `aircraft` (G3)."""
+    data = aircraft.longitudinal
+    return data.wing_lift_slope + tail_shares(data, aircraft.airframe).cl_alpha
 
 
 def airplane_lift_slope(aircraft):
@@ -108,16 +137,26 @@ def airplane_lift_slope(aircraft):
     Returns
     -------
     float
-        ``C_La,w + (S_t/S) C_La,t (1 - d eps/d alpha)`` (G3).
+        ``C_La,w + (S_t/S) C_La,t (1 - d eps/d alpha)`` (G3): the total
+        ``C_La`` of :meth:`~unsteady_ss.LongitudinalDerivatives.totals`.
+
+    Raises
+    ------
+    TypeError
+        If `aircraft` is not an :class:`~unsteady_ss.Aircraft`.
 
     See Also
     --------
-    pratt_load_factor, unsteady_ss.LongitudinalDerivatives.totals
+    pratt_load_factor : the formula that takes it.
+    unsteady_ss.LongitudinalDerivatives.tail_share : the tail's share.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> round(us.airplane_lift_slope(us.navion()), 4)
+    4.7987
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
-    data = aircraft.longitudinal
-    return data.wing_lift_slope + data.tail_share(aircraft.airframe)[0]
+    return _lift_slope(as_instance(aircraft, "aircraft", Aircraft))
 
 
 def part23_discrete_gust(aircraft, gust_velocity=PART23_GUST_VELOCITY):
@@ -179,7 +218,7 @@ def pratt_load_factor(aircraft, gust_velocity=PART23_GUST_VELOCITY):
     """
     gust_velocity = _checked(aircraft, gust_velocity)
     frame, condition = aircraft.airframe, aircraft.condition
-    slope = airplane_lift_slope(aircraft)
+    slope = _lift_slope(aircraft)
     wing_loading = frame.mass * condition.gravity / frame.wing_area  # W/S [N/m^2]
     mu_g = 2.0 * wing_loading / (condition.density * frame.mean_geometric_chord * slope
                                  * condition.gravity)  # (G3)

@@ -18,10 +18,10 @@ import numpy as np
 
 from .._frozen import ReadOnlyDict
 from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
-from ..lti import signal_name
+from .._validation import as_instance
 from ._aerodynamics import AERODYNAMICS
 from ._aircraft import Aircraft
-from ._model import LongitudinalModel
+from ._model import LongitudinalModel, system_name
 from ._modes import modes_of, rigid_body_indices
 from ._responses import checked_system
 
@@ -84,6 +84,11 @@ def short_period_model(sys, *, name=None):
     """
     sys = (sys.statespace() if isinstance(sys, LongitudinalModel)
            else checked_system(sys, seconds=False))
+    return _reduced(sys, f"{sys.name} short period" if name is None else system_name(name))
+
+
+def _reduced(sys, name):
+    """:func:`short_period_model` of a checked continuous-time `sys`, named `name`."""
     index = rigid_body_indices(sys)
     dropped = {index[0], index[3]}  # u and theta
     keep = [k for k in range(sys.nstates) if k not in dropped]
@@ -93,10 +98,6 @@ def short_period_model(sys, *, name=None):
         raise ValueError("sys has no output other than u and theta")
     a = np.asarray(sys.A)[np.ix_(keep, keep)]
     c = np.asarray(sys.C)[np.ix_(rows, keep)]
-    name = f"{sys.name} short period" if name is None else signal_name(name, "name")
-    if "." in name:
-        raise ValueError(f"name must not contain '.' (python-control's signal separator); "
-                         f"got {name!r}")
     reduced = control.ss(a, np.asarray(sys.B)[keep], c, np.asarray(sys.D)[rows],
                          states=[sys.state_labels[k] for k in keep],
                          inputs=list(sys.input_labels),
@@ -193,7 +194,7 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     model = _model_of(aircraft, aerodynamics, fits)
     full = model.statespace(["alpha", "q", "n_z"])
     full_sp = _short_period(model, full)
-    reduced = short_period_model(full)
+    reduced = _reduced(full, f"{full.name} short period")
     eig = np.linalg.eigvals(reduced.A)
     sp = eig[np.argmin(np.abs(eig - full_sp))]  # the reduced model's short period
     dc = dict(zip(reduced.output_labels, np.ravel(control.dcgain(reduced)), strict=True))
@@ -211,9 +212,7 @@ def _model_of(aircraft, aerodynamics, fits):
         if aerodynamics != "quasisteady" or fits is not None:
             raise TypeError("a LongitudinalModel brings its aerodynamics and fits: give neither")
         return aircraft
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft or a LongitudinalModel; got "
-                        f"{type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
     return LongitudinalModel(aircraft, aerodynamics, fits)
 
 
@@ -252,8 +251,7 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     -------
     AlphaDotRecovery
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", Aircraft)
     built = {a: LongitudinalModel(aircraft, a, fits) for a in AERODYNAMICS}
     models = {a: m.statespace(["q"]) for a, m in built.items()}
     poles = {a: _short_period(built[a], m, models["quasisteady"]) for a, m in models.items()}

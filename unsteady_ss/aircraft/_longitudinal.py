@@ -74,8 +74,9 @@ import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, FIT_GRID_POINTS, FIT_WINDOW, WING_TERMS
+from .._record import Record
 from .._timebase import mark_airspeed, mark_time_base
-from .._validation import as_int, as_positive_scalar
+from .._validation import as_instance, as_int, as_positive_scalar
 from ..aero import (
     downwash_tail_blocks,
     ei_fit_options,
@@ -91,6 +92,7 @@ from ._gust_model import gust_inputs
 __all__ = [
     "ACCELERATIONS",
     "AerodynamicFits",
+    "AlphaDotDerivatives",
     "FIT_WARNING_ERROR",
     "FitQualityWarning",
     "MODEL_OUTPUTS",
@@ -127,7 +129,26 @@ class FitQualityWarning(UserWarning):
     The unsteady model built with such fits realises the fitted functions,
     not Eq. 12-14: its lag dynamics are then only as good as the fit's
     recorded error (:attr:`AerodynamicFits.constants_errors`,
-    :attr:`AerodynamicFits.wing_max_error`).
+    :attr:`AerodynamicFits.wing_max_error`). :func:`fit_aerodynamics` issues
+    it when an error exceeds :data:`FIT_WARNING_ERROR` (0.1 of the final value).
+
+    See Also
+    --------
+    fit_aerodynamics : the fits that warn.
+    unsteady_ss.CompressibilityWarning : the other warning of the aircraft models.
+
+    Examples
+    --------
+    A study that must not run on poor fits makes the warning an error (a
+    40 m tail arm on the Navion's wing misses the downwash by 0.3); the
+    Navion's own fits are within 0.05:
+
+    >>> import warnings, unsteady_ss as us
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("error", us.FitQualityWarning)
+    ...     fits = us.fit_aerodynamics(us.navion())
+    >>> fits.constants_errors["tail_lift"]["max"] < 0.1  # FIT_WARNING_ERROR
+    True
     """
 
 
@@ -150,6 +171,20 @@ class AerodynamicFits:
     geometry : WingTailGeometry or None
         The geometry the fits were made for; a model refuses them for an
         airframe of another geometry.
+
+    See Also
+    --------
+    fit_aerodynamics : makes them (kept per geometry).
+    unsteady_ss.LongitudinalModel : a model holds the fits it uses.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> fits = us.fit_aerodynamics(us.navion())
+    >>> round(fits.wing_max_error, 4), round(fits.constants_errors["downwash"]["max"], 4)
+    (0.0073, 0.0228)
+    >>> fits.geometry == us.navion().airframe.wing_tail_geometry()
+    True
     """
 
     wing: ExponentialModel
@@ -160,13 +195,36 @@ class AerodynamicFits:
     geometry: object = None
 
 
+class AlphaDotDerivatives(Record):
+    """The alpha-dot derivatives of the downwash lag (:func:`alpha_dot_derivatives`).
+
+    Attributes
+    ----------
+    cz_alpha_dot : float
+        ``C_z_alphadot = -2 V_H a_t (d eps/d alpha)`` per ``alpha' c/(2U)``.
+    cm_alpha_dot : float
+        ``C_m_alphadot = -2 V_H a_t (l_t/c)(d eps/d alpha)`` per ``alpha' c/(2U)``.
+
+    See Also
+    --------
+    alpha_dot_derivatives : computes them.
+    unsteady_ss.LongitudinalTotals : ``cm_alpha_dot`` among the totals.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> round(us.alpha_dot_derivatives(us.navion()).cm_alpha_dot, 3)
+    -6.43
+    """
+
+    cz_alpha_dot: float
+    cm_alpha_dot: float
+
+
 def _airframe_of(value, name="aircraft"):
     """The :class:`Airframe` of an :class:`Aircraft` or an airframe itself."""
-    if isinstance(value, Aircraft):
-        return value.airframe
-    if isinstance(value, Airframe):
-        return value
-    raise TypeError(f"{name} must be an Aircraft or an Airframe; got {type(value).__name__}")
+    as_instance(value, name, (Aircraft, Airframe))
+    return value.airframe if isinstance(value, Aircraft) else value
 
 
 def fit_aerodynamics(aircraft, *, wing_terms=WING_TERMS, ei_rtol=EI_RTOL, band=EI_BAND,
@@ -315,9 +373,14 @@ def alpha_dot_derivatives(aircraft):
 
     Returns
     -------
-    (float, float)
-        ``(C_z_alphadot, C_m_alphadot)``, nondimensional (per ``alpha'
+    AlphaDotDerivatives
+        ``cz_alpha_dot`` and ``cm_alpha_dot``, nondimensional (per ``alpha'
         c/(2U)``, ``alpha'`` in rad/s).
+
+    Raises
+    ------
+    TypeError
+        If `aircraft` is not an :class:`~unsteady_ss.Aircraft`.
 
     See Also
     --------
@@ -326,16 +389,16 @@ def alpha_dot_derivatives(aircraft):
     Examples
     --------
     >>> import unsteady_ss as us
-    >>> cz, cm = us.alpha_dot_derivatives(us.navion())
-    >>> round(cz, 3), round(cm, 3)
+    >>> d = us.alpha_dot_derivatives(us.navion())
+    >>> round(d.cz_alpha_dot, 3), round(d.cm_alpha_dot, 3)
     (-2.291, -6.43)
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
-    return _alpha_dot(aircraft)
+    as_instance(aircraft, "aircraft", Aircraft)
+    return AlphaDotDerivatives(*_alpha_dot(aircraft))
 
 
 def _alpha_dot(ac):
+    """``(C_z_alphadot, C_m_alphadot)`` of a checked aircraft (the kernel)."""
     frame, data = ac.airframe, ac.longitudinal
     lift = 2.0 * frame.tail_volume * data.tail_lift_slope * data.downwash_gradient  # C_L_alphadot
     return -lift, -lift * frame.tail_arm / frame.wing_chord

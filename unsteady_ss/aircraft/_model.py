@@ -46,7 +46,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from .._timebase import HALF_CHORDS, TimeBase, mark_time_base
-from .._validation import as_choice, as_finite_scalar, as_flag, as_names
+from .._validation import (
+    as_choice,
+    as_finite_scalar,
+    as_flag,
+    as_instance,
+    as_names,
+    as_uniform_times,
+)
 from ..lti import signal_name
 from ._aerodynamics import Aerodynamics
 from ._aircraft import Aircraft
@@ -59,7 +66,6 @@ from ._modes import modes_of
 from ._ranges import PLAUSIBLE_RANGES
 from ._responses import (
     channel_frequency_response,
-    checked_impulse_times,
     checked_omega,
     impulse_without_feedthrough,
     signal_index,
@@ -67,7 +73,7 @@ from ._responses import (
 
 __all__ = ["GEOMETRY_FIELDS", "INCOMPRESSIBLE_MACH_LIMIT", "LAG_CONSTANTS",
            "LAG_CONSTANT_BOUNDS", "LongitudinalModel", "ModelBuilder", "PARAMETER_FIELDS",
-           "TABLE1_ALIASES", "longitudinal_model"]
+           "TABLE1_ALIASES", "longitudinal_model", "system_name"]
 
 #: Mach number above which a model warns: the indicial functions are
 #: incompressible, and the Prandtl-Glauert factor ``1/sqrt(1 - M^2)`` of
@@ -143,8 +149,7 @@ class LongitudinalModel:
     fits: object = None
 
     def __post_init__(self):
-        if not isinstance(self.aircraft, Aircraft):
-            raise TypeError(f"aircraft must be an Aircraft; got {type(self.aircraft).__name__}")
+        as_instance(self.aircraft, "aircraft", Aircraft)
         aero = Aerodynamics.of(self.aerodynamics)
         object.__setattr__(self, "aerodynamics", aero)
         fits = check_fits(self.aircraft.airframe, self.fits)
@@ -221,7 +226,11 @@ class LongitudinalModel:
         outputs = _output_names(outputs)
         gust = as_flag(gust, "gust")
         half = _is_half_chords(time_base, self.aircraft)
-        name = self.name if name is None else _system_name(name)
+        name = self.name if name is None else system_name(name)
+        return self._built(outputs, gust, half, name, stacklevel=stacklevel + 1)
+
+    def _built(self, outputs, gust, half, name, *, stacklevel):
+        """The state space of checked arguments (`half`: in half-chord time)."""
         mach = self.aircraft.condition.mach
         if mach is not None and mach > INCOMPRESSIBLE_MACH_LIMIT:
             warnings.warn(f"{self.aircraft.name} flies at Mach {mach:.3g} > "
@@ -249,7 +258,7 @@ class LongitudinalModel:
         --------
         unsteady_ss.modes_table
         """
-        sys = self.statespace()
+        sys = self._built(MODEL_OUTPUTS, False, False, self.name, stacklevel=3)
         reference = None if sys.nstates == 4 else self.quasisteady.statespace()
         frame = self.aircraft.airframe
         return modes_of(sys, self.aircraft.condition.airspeed, frame.wing_chord, reference)
@@ -274,7 +283,7 @@ class LongitudinalModel:
         unsteady_ss.frequency_response_data
         """
         omega = checked_omega(omega)
-        sys = self.statespace(gust=_is_gust(input))
+        sys = self._built(MODEL_OUTPUTS, _is_gust(input), False, self.name, stacklevel=3)
         i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
         return channel_frequency_response(sys, i, j, omega)
 
@@ -298,8 +307,8 @@ class LongitudinalModel:
         --------
         unsteady_ss.impulse_response_data
         """
-        t = checked_impulse_times(timepts)
-        sys = self.statespace(gust=_is_gust(input))
+        t = as_uniform_times(timepts, "timepts")
+        sys = self._built(MODEL_OUTPUTS, _is_gust(input), False, self.name, stacklevel=3)
         i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
         return impulse_without_feedthrough(sys, i, j, t)
 
@@ -414,8 +423,7 @@ class ModelBuilder:
     refit: bool = False
 
     def __post_init__(self):
-        if not isinstance(self.model, LongitudinalModel):
-            raise TypeError(f"model must be a LongitudinalModel; got {type(self.model).__name__}")
+        as_instance(self.model, "model", LongitudinalModel)
         if self.names is None:
             names = self.model.parameter_names
         else:
@@ -538,8 +546,8 @@ def _output_names(outputs):
     return names
 
 
-def _system_name(name):
-    """A checked system name (no ``.``, python-control's signal separator)."""
+def system_name(name):
+    """`name` checked as a system name: a signal name without ``.`` (python-control's separator)."""
     name = signal_name(name, "name")
     if "." in name:
         raise ValueError(f"name must not contain '.' (python-control's signal separator); "

@@ -159,7 +159,6 @@ def resolve_mode_arguments(sys, airspeed, chord, reference):
     checked_system(sys, "sys")
     if reference is not None:
         checked_system(reference, "reference")
-    if reference is not None:
         if len(reference.state_labels) != len(RIGID_BODY_STATES):
             raise ValueError(f"reference must be the quasi-steady model (states "
                              f"{list(RIGID_BODY_STATES)}); got the states "

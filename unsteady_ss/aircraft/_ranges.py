@@ -48,6 +48,8 @@ PLAUSIBLE_RANGES = {
     "lift_coefficient": (0.0, 5.0), "drag_coefficient": (0.0, 2.0),
     "thrust_speed_exponent": (-3.0, 3.0),
 }
+#: The fields :func:`plausible` knows.
+_KEYS = tuple(PLAUSIBLE_RANGES)
 #: Fields that must be > 0 (the others of :data:`PLAUSIBLE_RANGES` may be 0).
 _POSITIVE = ("wing_lift_slope", "tail_lift_slope")
 #: Fields whose upper end is open (``downwash_gradient`` < 1).
@@ -102,8 +104,12 @@ def plausible(value, key, name=None):
     >>> plausible(73.152, "airspeed")
     73.152
     """
-    key = as_choice(key, "key", tuple(PLAUSIBLE_RANGES))
-    name = key if name is None else name
+    key = as_choice(key, "key", _KEYS)
+    return _plausible(value, key, key if name is None else name)
+
+
+def _plausible(value, key, name):
+    """:func:`plausible` for a known field `key` (the kernel)."""
     x = as_finite_scalar(value, name)
     if not _in_range(key, x):
         raise ValueError(f"{name} must be in {_range_text(key)} (no aircraft is outside); "
@@ -117,7 +123,7 @@ def check_fields(obj, keys):
     The one check of a value class's numbers, made when it is built.
     """
     for key in keys:
-        object.__setattr__(obj, key, plausible(getattr(obj, key), key))
+        object.__setattr__(obj, key, _plausible(getattr(obj, key), key, key))
 
 
 def check_text(text, name):

@@ -1,21 +1,15 @@
-"""Frequency and impulse responses of one channel: the kernels, and the checks of their grids."""
+"""Frequency and impulse responses of one channel: the kernels, and the checks of a model and its grid."""
 
 from __future__ import annotations
 
 import control
 import numpy as np
 
-from .._defaults import UNIFORM_SPACING_RTOL
 from .._timebase import require_seconds
-from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
+from .._validation import as_float_array
 
-__all__ = ["SIGNAL_KINDS", "channel_frequency_response", "channel_impulse_response",
-           "checked_system",
-           "checked_impulse_times", "checked_omega", "impulse_without_feedthrough",
-           "signal_index"]
-
-#: The kinds of signal that :func:`signal_index` looks up.
-SIGNAL_KINDS = ("input", "output")
+__all__ = ["channel_frequency_response", "channel_impulse_response", "checked_omega",
+           "checked_system", "impulse_without_feedthrough", "signal_index"]
 
 
 def signal_index(sys, signal, kind, name=None):
@@ -44,8 +38,7 @@ def signal_index(sys, signal, kind, name=None):
     ValueError
         If `sys` has no such signal (the message lists those it has).
     """
-    labels = list(sys.input_labels if as_choice(kind, "kind", SIGNAL_KINDS) == "input"
-                  else sys.output_labels)
+    labels = list(sys.input_labels if kind == "input" else sys.output_labels)
     name = kind if name is None else name
     if not isinstance(signal, str):
         raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
@@ -76,19 +69,6 @@ def checked_omega(omega):
     if np.any(omega <= 0):
         raise ValueError("omega must be > 0")
     return omega
-
-
-def checked_impulse_times(timepts):
-    """`timepts` [s] as sorted times from 0, uniformly spaced."""
-    t = as_sorted_times(timepts, "timepts")
-    if t[0] != 0.0:
-        raise ValueError(f"timepts must start at 0; got {float(t[0])!r}")
-    if uniform_step(t) is None:
-        h = np.diff(t)
-        raise ValueError(f"timepts must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of "
-                         f"the spacing); got spacings from {float(h.min())!r} to "
-                         f"{float(h.max())!r}")
-    return t
 
 
 def channel_frequency_response(sys, i, j, omega):

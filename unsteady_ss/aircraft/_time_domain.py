@@ -21,19 +21,19 @@ number of iterations is reported).
 from __future__ import annotations
 
 import types
-from dataclasses import dataclass
 
 import numpy as np
 
-from .._defaults import UNIFORM_SPACING_RTOL
+from .._optional import optional_module
+from .._record import Record
 from .._threads import single_blas_thread
 from .._validation import (
     as_choice,
     as_float_array,
+    as_instance,
     as_int,
     as_positive_scalar,
-    as_sorted_times,
-    uniform_step,
+    as_uniform_times,
 )
 from ..aero import (
     DUHAMEL_METHODS,
@@ -57,29 +57,65 @@ KERNEL_FINAL_S = 1e6
 KERNEL_FINAL_ATOL = 1e-2
 
 
-@dataclass(frozen=True)
-class DuhamelSimulation:
-    """Result of :func:`integrate_longitudinal`.
+class DuhamelSimulation(Record):
+    """The time histories of Eq. 25-28 from Duhamel integrals (:func:`integrate_longitudinal`).
 
     Attributes
     ----------
     time : ndarray
         [s].
-    states : dict
+    states : Mapping[str, ndarray]
         ``"u"`` [m/s], ``"alpha"`` [rad], ``"q"`` [rad/s], ``"theta"`` [rad].
-    loads : dict
+    loads : Mapping[str, ndarray]
         ``"CL_w"``, ``"CL_t"`` (on the tail area) and ``"eps"`` [rad].
     iterations : int
         Waveform-relaxation sweeps used.
     converged : bool
         Whether the last change was below the tolerance.
+
+    See Also
+    --------
+    integrate_longitudinal : computes it.
+    unsteady_ss.longitudinal_model : the state-space model it checks.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> t = np.linspace(0.0, 2.0, 201)
+    >>> sim = us.integrate_longitudinal(us.navion(), t, np.radians(1.0) * (t < 0.5))
+    >>> sorted(sim.states), sorted(sim.loads)
+    (['alpha', 'q', 'theta', 'u'], ['CL_t', 'CL_w', 'eps'])
     """
 
     time: np.ndarray
-    states: dict
-    loads: dict
+    states: dict[str, np.ndarray]
+    loads: dict[str, np.ndarray]
     iterations: int
     converged: bool
+
+    def to_pandas(self):
+        """Return the states and loads as a ``pandas.DataFrame`` indexed by time [s].
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``u, alpha, q, theta`` then ``CL_w, CL_t, eps``.
+
+        See Also
+        --------
+        unsteady_ss.DiscreteGustResponse.to_pandas : a gust response as a table.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> t = np.linspace(0.0, 2.0, 201)
+        >>> sim = us.integrate_longitudinal(us.navion(), t, np.radians(1.0) * (t < 0.5))
+        >>> sim.to_pandas().columns.tolist()
+        ['u', 'alpha', 'q', 'theta', 'CL_w', 'CL_t', 'eps']
+        """
+        pandas = optional_module("pandas")
+        return pandas.DataFrame({**self.states, **self.loads},
+                                index=pandas.Index(self.time, name="time"))
 
 
 def _quasisteady_matrices(ac):
@@ -151,16 +187,37 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     Returns
     -------
     DuhamelSimulation
+
+    Raises
+    ------
+    ValueError, TypeError
+        For bad arguments, and given `kernels` that do not tend to 1 (e.g.
+        scaled by a lift slope).
+
+    See Also
+    --------
+    unsteady_ss.longitudinal_model : the lag-state model this checks.
+    unsteady_ss.duhamel : the convolution it uses.
+
+    Examples
+    --------
+    A 1 degree elevator pulse of 0.5 s; the unsteady state space (fitted
+    indicial functions) gives the same pitch rate to 3 %:
+
+    >>> import control, numpy as np, unsteady_ss as us
+    >>> ac = us.navion()
+    >>> t = np.linspace(0.0, 2.0, 201)
+    >>> elevator = np.radians(1.0) * (t < 0.5)
+    >>> sim = us.integrate_longitudinal(ac, t, elevator)
+    >>> sim.converged, round(float(np.abs(sim.states["q"]).max()), 4)
+    (True, 0.0545)
+    >>> fitted = control.forced_response(us.longitudinal_model(ac, outputs=["q"]), t, elevator)
+    >>> bool(np.max(np.abs(fitted.outputs - sim.states["q"])) < 0.03 * np.abs(sim.states["q"]).max())
+    True
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
-    t = as_sorted_times(timepts, "timepts", min_length=3)
-    if t[0] != 0:
-        raise ValueError(f"timepts must start at 0; got {float(t[0])!r}")
+    as_instance(aircraft, "aircraft", Aircraft)
+    t = as_uniform_times(timepts, "timepts", min_length=3)
     h = np.diff(t)
-    if uniform_step(t) is None:
-        raise ValueError(f"timepts must be uniformly spaced (to {UNIFORM_SPACING_RTOL:g} of the "
-                         f"mean spacing); got spacings from {h.min()!r} to {h.max()!r}")
     elevator = as_float_array(elevator, "elevator", ndim=1)
     if elevator.shape != t.shape:
         raise ValueError(f"elevator must have the shape of timepts {t.shape}; got {elevator.shape}")
