@@ -100,6 +100,23 @@ class Aerodynamics:
         Returns
         -------
         Aerodynamics
+
+        Raises
+        ------
+        ValueError
+            For anything else (the message lists the presets' names).
+
+        See Also
+        --------
+        unsteady_ss.LongitudinalModel : takes either form.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.Aerodynamics.of("quasisteady_alpha_dot").alpha_dot
+        True
+        >>> us.Aerodynamics.of(us.Aerodynamics(tail=False)).unsteady_elements
+        ('wing', 'downwash')
         """
         if isinstance(value, cls):
             return value

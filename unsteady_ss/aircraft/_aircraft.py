@@ -124,14 +124,32 @@ class Aircraft:
         Parameters
         ----------
         condition : FlightCondition
+            The new airspeed, density (altitude) and gravity.
 
         Returns
         -------
         Aircraft
 
+        Raises
+        ------
+        TypeError
+            If `condition` is not a :class:`FlightCondition`.
+        ValueError
+            If the trim lift coefficient that follows leaves the plausible
+            range (no aircraft flies level there).
+
         See Also
         --------
-        at_altitude
+        at_altitude : at an altitude of the standard atmosphere.
+        replace : other fields changed.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> ac = us.navion("complete")
+        >>> slow = ac.at(us.FlightCondition(airspeed=45.0, density=1.225))
+        >>> round(ac.longitudinal.lift_coefficient, 3), round(slow.longitudinal.lift_coefficient, 3)
+        (0.41, 0.583)
         """
         as_instance(condition, "condition", FlightCondition)
         return _retrimmed(self, {"condition": condition}, moved=None)
@@ -152,6 +170,16 @@ class Aircraft:
         -------
         Aircraft
             With the condition's gravity kept; see :meth:`at`.
+
+        Raises
+        ------
+        ValueError, TypeError
+            As :meth:`FlightCondition.at_altitude` and :meth:`at`.
+
+        See Also
+        --------
+        at : at any flight condition.
+        unsteady_ss.FlightCondition.at_altitude : the condition alone.
 
         Examples
         --------
@@ -183,6 +211,18 @@ class Aircraft:
         Returns
         -------
         Aircraft
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field of the parts.
+        ValueError, TypeError
+            For a value its part refuses (:data:`~unsteady_ss.aircraft.PLAUSIBLE_RANGES`).
+
+        See Also
+        --------
+        at : the aircraft at another flight condition.
+        unsteady_ss.LongitudinalModel.with_values : the model with parameters changed.
 
         Examples
         --------
@@ -226,6 +266,11 @@ class Aircraft:
         ValueError
             If `key` is no field (a typo would otherwise read as "no source").
 
+        See Also
+        --------
+        value : the field's value.
+        sources : every recorded source.
+
         Examples
         --------
         >>> import unsteady_ss as us
@@ -245,11 +290,29 @@ class Aircraft:
         Parameters
         ----------
         key : str
-            A field (:data:`FIELD_PARTS`).
+            A field (:data:`FIELD_PARTS`), e.g. ``"cm_q"`` or ``"airspeed"``.
 
         Returns
         -------
         float, str or None
+            SI units, per radian (``altitude`` may be None; ``name`` is a str).
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field.
+
+        See Also
+        --------
+        source : where the value came from.
+        unsteady_ss.LongitudinalModel.values : a model's parameters by name.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> ac = us.navion()
+        >>> ac.value("cm_q"), ac.value("airspeed")
+        (-18.1, 73.152)
         """
         return getattr(getattr(self, _part_of(key)), key)
 

@@ -359,12 +359,27 @@ def write_aircraft(aircraft, path):
 
     Raises
     ------
+    TypeError
+        If `aircraft` is not an :class:`~unsteady_ss.Aircraft` or `path` is
+        not a path.
     ValueError
         If `path` is a folder or its folder cannot be written.
 
     See Also
     --------
-    read_aircraft
+    read_aircraft : the inverse.
+    unsteady_ss.Aircraft.replace : change values before writing.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, unsteady_ss as us
+    >>> ac = us.navion().replace(mass=1300.0)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = pathlib.Path(folder) / "heavy.toml"
+    ...     us.write_aircraft(ac, path)
+    ...     back = us.read_aircraft(path)
+    >>> back == ac, back.source("cm_q") == ac.source("cm_q")
+    (True, True)
     """
     as_instance(aircraft, "aircraft", Aircraft)
     name_source = aircraft.source("name")

@@ -155,6 +155,25 @@ class Airframe:
         Returns
         -------
         Airframe
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field.
+        ValueError
+            For a value outside its plausible range, or a tail that no
+            longer lies behind the wing's starting vortex.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.replace : change a field of any part of an aircraft.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> frame = us.navion().airframe
+        >>> round(frame.replace(wing_span=12.0).wing_aspect_ratio, 3)
+        8.424
         """
         return dataclasses.replace(self, **changes)
 
@@ -191,6 +210,18 @@ class Airframe:
         WingTailGeometry
             Aspect ratios, chord ratio, tail arm in wing half-chords, ``x0``
             and the wake speed ratio.
+
+        See Also
+        --------
+        unsteady_ss.fit_aerodynamics : the fits made for this geometry.
+        unsteady_ss.fit_wing_tail_constants : the constants of Eq. 15-16.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> geometry = us.navion().airframe.wing_tail_geometry()
+        >>> round(geometry.tail_arm, 3), round(geometry.chord_ratio, 3)
+        (5.614, 1.738)
         """
         return WingTailGeometry(
             aspect_ratio=self.wing_aspect_ratio,
@@ -212,6 +243,21 @@ class Airframe:
         Returns
         -------
         str
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field of :class:`Airframe`.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.source : the source of a field of any part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.navion().airframe.source("mass")[:17]
+        'T69 Table X-A and'
         """
         return recorded_source(self.sources, key, (*AIRFRAME_FIELDS, "name"), "Airframe")
 

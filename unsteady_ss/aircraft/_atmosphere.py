@@ -70,8 +70,25 @@ class CompressibilityWarning(UserWarning):
     """A model built at a Mach number where the incompressible theory is doubtful.
 
     Wells & Queijo's indicial functions (Wagner, Jones) are those of an
-    incompressible flow; :func:`~unsteady_ss.aircraft.longitudinal_model`
-    issues this warning above Mach 0.3.
+    incompressible flow; :func:`~unsteady_ss.longitudinal_model` and
+    :meth:`~unsteady_ss.LongitudinalModel.statespace` issue this warning
+    above Mach 0.3, when the aircraft's condition has an altitude (so a
+    speed of sound).
+
+    See Also
+    --------
+    unsteady_ss.FlightCondition.at_altitude : a condition with its Mach number.
+    unsteady_ss.FitQualityWarning : the other warning of the aircraft models.
+
+    Examples
+    --------
+    >>> import warnings, unsteady_ss as us
+    >>> fast = us.navion().at_altitude(3000.0, mach=0.5)
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     sys = us.longitudinal_model(fast, "quasisteady")
+    >>> [w.category.__name__ for w in caught]
+    ['CompressibilityWarning']
     """
 
 
@@ -91,6 +108,18 @@ class Atmosphere:
         [kg/m^3].
     speed_of_sound : float
         [m/s].
+
+    See Also
+    --------
+    standard_atmosphere : makes it.
+    unsteady_ss.FlightCondition.atmosphere : a condition's.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> air = us.standard_atmosphere(1524.0)     # 5000 ft
+    >>> round(air.temperature, 2), round(air.density, 4)
+    (278.24, 1.0555)
     """
 
     altitude: float
@@ -128,7 +157,7 @@ LAYER_BASES = _layer_bases()
 
 
 def standard_atmosphere(altitude):
-    """The U.S. Standard Atmosphere 1976 (= ISA) at a geopotential altitude.
+    """Return the U.S. Standard Atmosphere 1976 (= ISA) at a geopotential altitude.
 
     Parameters
     ----------
@@ -145,6 +174,11 @@ def standard_atmosphere(altitude):
     ------
     ValueError, TypeError
         For an `altitude` that is not a finite number in the range.
+
+    See Also
+    --------
+    isa_density : the density alone.
+    unsteady_ss.FlightCondition.at_altitude : a flight condition there.
 
     Examples
     --------
@@ -163,7 +197,7 @@ def standard_atmosphere(altitude):
 
 
 def isa_density(altitude):
-    """Air density of the standard atmosphere [kg/m^3].
+    """Return the air density of the standard atmosphere [kg/m^3].
 
     Parameters
     ----------
@@ -174,5 +208,20 @@ def isa_density(altitude):
     Returns
     -------
     float
+
+    Raises
+    ------
+    ValueError, TypeError
+        For an `altitude` that is not a finite number in the range.
+
+    See Also
+    --------
+    standard_atmosphere : temperature, pressure and speed of sound too.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.isa_density(0.0), round(us.isa_density(1524.0), 4)
+    (1.225, 1.0555)
     """
     return standard_atmosphere(altitude).density

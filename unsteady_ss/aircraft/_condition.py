@@ -94,6 +94,17 @@ class FlightCondition:
         -------
         FlightCondition
 
+        Raises
+        ------
+        ValueError, TypeError
+            For an altitude outside -500 to 47000 m, both or neither of
+            `airspeed` and `mach`, or an airspeed no aircraft flies at.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.at_altitude : an aircraft there.
+        unsteady_ss.standard_atmosphere : the atmosphere used.
+
         Examples
         --------
         >>> import unsteady_ss as us
@@ -118,6 +129,26 @@ class FlightCondition:
         Returns
         -------
         FlightCondition
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field.
+        ValueError
+            For a value outside its plausible range, or a density that
+            disagrees with the standard atmosphere at the altitude.
+
+        See Also
+        --------
+        at_altitude : a condition of the standard atmosphere.
+        unsteady_ss.Aircraft.at : an aircraft at the new condition.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> cruise = us.navion().condition
+        >>> cruise.altitude, cruise.replace(density=1.0).altitude   # a new density: no altitude
+        (1524.0, None)
         """
         if "density" in changes and "altitude" not in changes:
             changes = {**changes, "altitude": None}
@@ -161,6 +192,21 @@ class FlightCondition:
         Returns
         -------
         str
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field of :class:`FlightCondition`.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.source : the source of a field of any part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.navion().condition.source("airspeed")
+        'WQ Sec. VI trim condition'
         """
         return recorded_source(self.sources, key, CONDITION_FIELDS, "FlightCondition")
 

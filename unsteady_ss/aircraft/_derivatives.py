@@ -78,6 +78,21 @@ class LongitudinalTotals(Record):
         Speed derivatives per ``u/U``.
     lift_coefficient, drag_coefficient, thrust_speed_exponent : float
         Trim ``C_L0``, ``C_D0`` and the thrust's ``n`` (``T ~ U^n``).
+
+    See Also
+    --------
+    LongitudinalDerivatives.totals : the totals of a set of components.
+    LongitudinalDerivatives.from_totals : components from published totals.
+
+    Examples
+    --------
+    The complete Navion's components give back Nelson's (1998) App. B totals:
+
+    >>> import unsteady_ss as us
+    >>> ac = us.navion("complete")
+    >>> totals = ac.longitudinal.totals(ac.airframe)
+    >>> round(totals.cl_alpha, 3), round(totals.cm_alpha, 3), totals.cm_q
+    (4.44, -0.683, -9.96)
     """
 
     cl_alpha: float
@@ -224,6 +239,23 @@ class LongitudinalDerivatives:
         Returns
         -------
         LongitudinalDerivatives
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field.
+        ValueError
+            For a value outside its plausible range.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.replace : change a field of any part of an aircraft.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.navion().longitudinal.replace(cm_q=-20.0).cm_q
+        -20.0
         """
         return dataclasses.replace(self, **changes)
 
@@ -238,6 +270,21 @@ class LongitudinalDerivatives:
         Returns
         -------
         str
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field of :class:`LongitudinalDerivatives`.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.source : the source of a field of any part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.navion().longitudinal.source("cm_q")[:22]
+        'WQ Table 1, true C_mq '
         """
         return recorded_source(self.sources, key, LONGITUDINAL_FIELDS, "LongitudinalDerivatives")
 
@@ -284,14 +331,29 @@ class LongitudinalDerivatives:
         Parameters
         ----------
         airframe : Airframe
+            Its areas, chord and tail arm (the tail's shares and ``V_H``).
 
         Returns
         -------
         LongitudinalTotals
 
+        Raises
+        ------
+        TypeError
+            If `airframe` is not an :class:`Airframe`.
+
         See Also
         --------
         from_totals : the inverse.
+        tail_share : the tail's part of ``C_La`` and ``C_ma``.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> ac = us.navion()
+        >>> totals = ac.longitudinal.totals(ac.airframe)
+        >>> round(totals.cl_alpha, 4), round(totals.cm_alpha_dot, 3)
+        (4.7987, -6.43)
         """
         share = tail_shares(self, as_instance(airframe, "airframe", Airframe))
         alpha_dot = -2.0 * airframe.tail_volume * self.tail_lift_slope \

@@ -11,12 +11,10 @@ recover.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import control
 import numpy as np
 
-from .._frozen import ReadOnlyDict
+from .._record import Record
 from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
 from .._validation import as_instance
 from ._aerodynamics import AERODYNAMICS
@@ -109,8 +107,7 @@ def _reduced(sys, name):
     return reduced
 
 
-@dataclass(frozen=True)
-class HandlingQualities:
+class HandlingQualities(Record):
     """Short-period handling-qualities figures of one longitudinal model.
 
     Attributes
@@ -132,6 +129,18 @@ class HandlingQualities:
     frequency_error, damping_error : float
         ``frequency / full_frequency - 1`` and ``damping - full_damping``:
         the reduction's error.
+
+    See Also
+    --------
+    handling_qualities : computes them.
+    short_period_model : the reduced model they are of.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> hq = us.handling_qualities(us.navion("complete"), "quasisteady")
+    >>> round(hq.n_alpha, 2), f"{hq.frequency_error:.1e}"
+    (10.41, '-7.5e-04')
     """
 
     aerodynamics: str
@@ -216,9 +225,8 @@ def _model_of(aircraft, aerodynamics, fits):
     return LongitudinalModel(aircraft, aerodynamics, fits)
 
 
-@dataclass(frozen=True)
-class AlphaDotRecovery:
-    """How much of the unsteady effect the alpha-dot terms recover.
+class AlphaDotRecovery(Record):
+    """How much of the unsteady effect the alpha-dot terms recover (:func:`alpha_dot_recovery`).
 
     Attributes
     ----------
@@ -231,18 +239,36 @@ class AlphaDotRecovery:
         ``{quantity: (alpha_dot - quasisteady) / (unsteady - quasisteady)}``:
         1 recovers the unsteady model's difference from the paper's
         quasi-steady model, 0 none; negative goes the other way.
+
+    See Also
+    --------
+    alpha_dot_recovery : computes it.
+    unsteady_ss.alpha_dot_derivatives : the terms of the alpha-dot model.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> recovery = us.alpha_dot_recovery(us.navion())
+    >>> {k: round(v, 3) for k, v in recovery.values["short period frequency"].items()}
+    {'unsteady': 6.397, 'quasisteady': 6.334, 'quasisteady_alpha_dot': 6.289}
     """
 
-    values: ReadOnlyDict
-    fraction: ReadOnlyDict
+    values: dict[str, dict[str, float]]
+    fraction: dict[str, float]
 
 
 def alpha_dot_recovery(aircraft, *, fits=None):
-    """The share of the unsteady effect that the textbook alpha-dot model recovers.
+    """Return the share of the unsteady effect that the textbook alpha-dot model recovers.
+
+    The short period's frequency and damping and the pitch-rate gain at the
+    unsteady short-period frequency, of the three presets (unsteady,
+    quasi-steady, alpha-dot): how far the alpha-dot model moves from the
+    paper's quasi-steady model towards the unsteady one.
 
     Parameters
     ----------
     aircraft : Aircraft
+        The aircraft (its three models are built).
     fits : AerodynamicFits, optional
         For the unsteady model (else fitted here); checked against the
         aircraft's geometry as :func:`~unsteady_ss.longitudinal_model` does.
@@ -250,6 +276,30 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     Returns
     -------
     AlphaDotRecovery
+
+    Raises
+    ------
+    TypeError
+        If `aircraft` is not an :class:`~unsteady_ss.Aircraft`, or `fits`
+        not :class:`~unsteady_ss.AerodynamicFits`.
+    ValueError
+        For `fits` of another geometry, or a model without an oscillatory
+        short period.
+
+    See Also
+    --------
+    handling_qualities : the short-period figures of one model.
+    unsteady_ss.alpha_dot_derivatives : the alpha-dot terms.
+
+    Examples
+    --------
+    For the Navion the alpha-dot terms move the damping the right way, six
+    times too far:
+
+    >>> import unsteady_ss as us
+    >>> recovery = us.alpha_dot_recovery(us.navion())
+    >>> round(recovery.fraction["short period damping"], 2)
+    6.46
     """
     as_instance(aircraft, "aircraft", Aircraft)
     built = {a: LongitudinalModel(aircraft, a, fits) for a in AERODYNAMICS}
@@ -265,5 +315,4 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     }
     fraction = {k: (v["quasisteady_alpha_dot"] - v["quasisteady"])
                 / (v["unsteady"] - v["quasisteady"]) for k, v in values.items()}
-    return AlphaDotRecovery(ReadOnlyDict({k: ReadOnlyDict(v) for k, v in values.items()}),
-                            ReadOnlyDict(fraction))
+    return AlphaDotRecovery(values, fraction)

@@ -212,12 +212,38 @@ class LongitudinalModel:
             [m/s] record its time base and the aircraft's true airspeed
             (kept by ``pickle``, not by python-control's operations).
 
+        Raises
+        ------
+        ValueError, TypeError
+            For outputs the model does not have (or none, or one twice), a
+            `gust` that is not a bool, a `time_base` other than the
+            aircraft's seconds or half-chords, or a `name` with a ``.``.
+
         Warns
         -----
         CompressibilityWarning
             If the aircraft's Mach number (known when its condition has an
             altitude) exceeds 0.3 (:data:`INCOMPRESSIBLE_MACH_LIMIT`): the
             theory (Wagner, Jones, Eq. 12-16) is incompressible.
+
+        See Also
+        --------
+        unsteady_ss.longitudinal_model : the same in one call from an aircraft.
+        unsteady_ss.time_base_of : the time base a state space records.
+
+        Examples
+        --------
+        In half-chord time the rates are those in seconds times ``c/(2U)``
+        (Eq. 11):
+
+        >>> import unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> seconds = model.statespace(outputs=["q"])
+        >>> half = model.statespace(outputs=["q"], time_base="half_chords")
+        >>> round(float(seconds.A[2, 2] / half.A[2, 2]), 3), us.time_base_of(half).kind
+        (84.211, 'half_chords')
+        >>> model.statespace(gust=True).input_labels
+        ['elevator', 'w_gust']
         """
         return self._statespace(outputs, gust, time_base, name, stacklevel=3)
 
@@ -256,7 +282,15 @@ class LongitudinalModel:
 
         See Also
         --------
-        unsteady_ss.modes_table
+        unsteady_ss.modes_table : the modes of a model or a bare state space.
+        unsteady_ss.handling_qualities : the short period's figures.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> sp = us.LongitudinalModel(us.navion(), "quasisteady").modes()["short period"]
+        >>> round(sp.natural_frequency, 3), round(sp.damping_ratio, 3)
+        (6.334, 0.55)
         """
         sys = self._built(MODEL_OUTPUTS, False, False, self.name, stacklevel=3)
         reference = None if sys.nstates == 4 else self.quasisteady.statespace()
@@ -278,9 +312,24 @@ class LongitudinalModel:
         control.FrequencyResponseData
             SISO, named like the model with its `input` and `output` labels.
 
+        Raises
+        ------
+        ValueError, TypeError
+            For frequencies that are not finite and > 0, or a signal the
+            model does not have.
+
         See Also
         --------
-        unsteady_ss.frequency_response_data
+        unsteady_ss.frequency_response_data : the same for a bare state space too.
+        impulse_response : the channel in time.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> fr = model.frequency_response("q", "elevator", [1.0, 6.0])
+        >>> np.round(fr.magnitude, 3)                 # [rad/s per rad]
+        array([1.83, 4.47])
         """
         omega = checked_omega(omega)
         sys = self._built(MODEL_OUTPUTS, _is_gust(input), False, self.name, stacklevel=3)
@@ -303,9 +352,24 @@ class LongitudinalModel:
         -------
         control.TimeResponseData
 
+        Raises
+        ------
+        ValueError, TypeError
+            For times that are not uniform from 0, a signal the model does
+            not have, or a channel with a direct feedthrough.
+
         See Also
         --------
-        unsteady_ss.impulse_response_data
+        unsteady_ss.impulse_response_data : the same for a bare state space too.
+        frequency_response : the channel in frequency.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
+        >>> imp = model.impulse_response("q", "elevator", np.linspace(0.0, 1.0, 11))
+        >>> round(float(imp.outputs[0]), 2)           # q'(0+) per unit impulse: C_mde's moment
+        -29.28
         """
         t = as_uniform_times(timepts, "timepts")
         sys = self._built(MODEL_OUTPUTS, _is_gust(input), False, self.name, stacklevel=3)
@@ -323,7 +387,24 @@ class LongitudinalModel:
         Returns
         -------
         dict
-            ``{name: value}``.
+            ``{name: value}`` (a start or the truth of an estimate: a
+            mapping of the caller's parameter names).
+
+        Raises
+        ------
+        ValueError, TypeError
+            For names the model does not accept.
+
+        See Also
+        --------
+        with_values : the model at other values.
+        ModelBuilder.values : the values of a builder's names.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.LongitudinalModel(us.navion(), "quasisteady").values(["Cmq", "CLa_t"])
+        {'Cmq': -18.1, 'CLa_t': 3.88}
         """
         names = (self.parameter_names if names is None
                  else _parameter_names(self, names, distinct_fields=False))
@@ -348,6 +429,17 @@ class LongitudinalModel:
         Returns
         -------
         LongitudinalModel
+
+        Raises
+        ------
+        ValueError, TypeError
+            For names the model does not accept (a field and its alias
+            together included), or values its aircraft refuses.
+
+        See Also
+        --------
+        builder : the same change at every call of an estimator, fast.
+        unsteady_ss.Aircraft.replace : the aircraft with fields changed.
 
         Examples
         --------
@@ -378,9 +470,23 @@ class LongitudinalModel:
         -------
         ModelBuilder
 
+        Raises
+        ------
+        ValueError, TypeError
+            For names the model does not accept, a name given twice, or
+            geometry parameters of a model with fits without `refit`.
+
         See Also
         --------
-        unsteady_ss.output_error
+        unsteady_ss.output_error : the estimator that calls it.
+        with_values : one model at other values.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> builder = us.LongitudinalModel(us.navion(), "unsteady").builder(["Cmq", "b"])
+        >>> builder({"Cmq": -20.0, "b": 0.9}).nstates, builder.bounds["b"]
+        (14, (0.0, None))
         """
         return ModelBuilder(self, names, refit)
 
@@ -407,6 +513,11 @@ class ModelBuilder:
     bounds : dict
         ``{name: (low, high)}`` of `names` (None: open), for
         ``output_error(bounds=...)`` (which takes them by default).
+
+    See Also
+    --------
+    LongitudinalModel.builder : makes it.
+    unsteady_ss.output_error : the estimator that calls it.
 
     Examples
     --------
@@ -448,11 +559,31 @@ class ModelBuilder:
                 else PLAUSIBLE_RANGES[TABLE1_ALIASES.get(k, k)] for k in self.names}
 
     def values(self):
-        """Return the model's own values of :attr:`names` (dict)."""
+        """Return the model's own values of :attr:`names`, a start for the estimators.
+
+        Returns
+        -------
+        dict
+            ``{name: value}`` of :attr:`names`.
+
+        See Also
+        --------
+        LongitudinalModel.values : the values of any names.
+        __call__ : the model at other values.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.LongitudinalModel(us.navion(), "quasisteady").builder(["Cmq", "CLa_t"]).values()
+        {'Cmq': -18.1, 'CLa_t': 3.88}
+        """
         return self.model.values(self.names)
 
     def __call__(self, params):
         """Build the model at `params` (``{name: value}``, names among :attr:`names`).
+
+        Each call checks the values (a finite number; in its field's
+        plausible range): a refused value is a failed step of an estimator.
 
         Parameters
         ----------
@@ -462,6 +593,29 @@ class ModelBuilder:
         Returns
         -------
         control.StateSpace
+            In seconds, with every output of the model.
+
+        Raises
+        ------
+        TypeError
+            If `params` is not a mapping, or holds a value that is not a number.
+        ValueError
+            For a name not among :attr:`names`, or a value the aircraft (or
+            the lag constants) refuse.
+
+        See Also
+        --------
+        values : the model's own values, a start.
+        LongitudinalModel.with_values : the model object at other values.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder(["Cmq"])
+        >>> sys = builder({"Cmq": -20.0})
+        >>> short_period = max(np.linalg.eigvals(sys.A), key=lambda lam: lam.imag)
+        >>> round(float(abs(short_period)), 3)        # [rad/s]
+        6.427
         """
         if not isinstance(params, Mapping):
             raise TypeError(f"params must be a dict of parameter name -> value; got "
