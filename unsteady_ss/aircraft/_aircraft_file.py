@@ -29,7 +29,7 @@ Format 2 (what :func:`write_aircraft` writes) holds one table per part:
 into components by :meth:`~unsteady_ss.LongitudinalDerivatives.from_totals`,
 whose rule each derived value's source records.
 
-Format 1 (the earlier, flat form: every field at the top level) is read
+Format 1 (the flat form: every field at the top level) is read
 too. Every dimensional value, and every derivative per angle, needs its
 unit; ``density`` and ``altitude`` may both be given only if they agree
 with the ISA (to 0.5 %). ``mach`` (a pure number) may replace ``airspeed``
@@ -62,7 +62,7 @@ __all__ = ["FORMAT_VERSION", "READABLE_VERSIONS", "navion", "read_aircraft", "wr
 
 #: The format :func:`write_aircraft` writes.
 FORMAT_VERSION = 2
-#: The formats :func:`read_aircraft` reads (1: the flat form of earlier versions).
+#: The formats :func:`read_aircraft` reads (1: the flat form, every field at the top level).
 READABLE_VERSIONS = (1, 2)
 #: Quantity kinds of the keys of ``[longitudinal_totals]``.
 TOTALS_KINDS = {

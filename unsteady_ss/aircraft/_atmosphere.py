@@ -23,8 +23,8 @@ with ``T0 = 288.15 K``, ``p0 = 101325 Pa``, ``R = R*/M0 = 287.05287 J/(kg K)``,
 ``g0 = 9.80665 m/s^2``, ``gamma = 1.4`` and the tabulated sea-level density
 ``rho0 = 1.225 kg/m^3``. The ideal-gas value ``p0/(R T0) = 1.2249992``
 differs from it by 6.6e-7 (relative), far below the tables' five or six
-digits: ``rho0`` is kept so that :func:`isa_density` gives the same numbers
-as before this module covered the stratosphere.
+digits: ``rho0`` is kept, so that the sea-level density is the standards'
+tabulated 1.225 exactly, and the densities above scale with it.
 
 Written here rather than taken from a package: the closed form is a dozen
 lines, and the one maintained candidate (``ambiance`` 1.3.1, 2022) takes

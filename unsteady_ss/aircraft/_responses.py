@@ -1,4 +1,4 @@
-"""Frequency and impulse responses of one channel: the kernels, and the checks of a model and its grid."""
+"""Frequency and impulse responses of one channel: the kernels, the checks of a model and omega."""
 
 from __future__ import annotations
 

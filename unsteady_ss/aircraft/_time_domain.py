@@ -212,7 +212,8 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     >>> sim.converged, round(float(np.abs(sim.states["q"]).max()), 4)
     (True, 0.0545)
     >>> fitted = control.forced_response(us.longitudinal_model(ac, outputs=["q"]), t, elevator)
-    >>> bool(np.max(np.abs(fitted.outputs - sim.states["q"])) < 0.03 * np.abs(sim.states["q"]).max())
+    >>> error = np.max(np.abs(fitted.outputs - sim.states["q"]))
+    >>> bool(error < 0.03 * np.max(np.abs(sim.states["q"])))
     True
     """
     as_instance(aircraft, "aircraft", Aircraft)
