@@ -69,9 +69,9 @@ def test_as_instance_passes_an_instance_and_refuses_naming_the_argument_and_the_
     assert as_instance(value, "values", list) is value
     assert as_instance(True, "flag", int) is True  # isinstance's rule: a bool is an int
     assert as_instance(len, "function", Callable, "callable") is len
-    with pytest.raises(TypeError, match=r"^geometry must be dict; got str$"):
+    with pytest.raises(TypeError, match=r"^geometry must be a dict; got str$"):
         as_instance("navion", "geometry", dict)
-    with pytest.raises(TypeError, match=r"^gain must be int or float; got NoneType$"):
+    with pytest.raises(TypeError, match=r"^gain must be an int or a float; got NoneType$"):
         as_instance(None, "gain", (int, float))
     with pytest.raises(TypeError, match=r"^regular must be callable; got float$"):
         as_instance(1.0, "regular", Callable, "callable")
@@ -84,7 +84,7 @@ def test_as_instance_passes_the_value_itself_and_refuses_naming_the_argument():
     assert as_instance(2.0, "x", (int, float)) == 2.0
     with pytest.raises(TypeError, match="builder must be callable; got int"):
         as_instance(3, "builder", Callable, "callable")
-    with pytest.raises(TypeError, match="options must be dict or tuple; got str"):
+    with pytest.raises(TypeError, match="options must be a dict or a tuple; got str"):
         as_instance("a", "options", (dict, tuple))
     # emptiness is refused only when asked, and the message says that it was empty
     assert as_instance({}, "units", Mapping, "a dict") == {}
@@ -130,3 +130,25 @@ def test_as_uniform_times_passes_uniform_times_and_names_the_spacings_otherwise(
         as_uniform_times([0.0, 0.1], "time", min_length=3)
     with pytest.raises(ValueError, match="time must be strictly increasing"):
         as_uniform_times([0.0, 0.2, 0.1], "time")
+
+
+def test_as_instance_names_each_accepted_class():
+    sys = control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]])
+    assert as_instance(sys, "sys", control.StateSpace) is sys
+    with pytest.raises(TypeError, match="aircraft must be an Aircraft; got str"):
+        as_instance("navion", "aircraft", type("Aircraft", (), {}))
+    with pytest.raises(TypeError, match="model must be a StateSpace or a TransferFunction; "
+                                        "got ndarray"):
+        as_instance(np.eye(2), "model", (control.StateSpace, control.TransferFunction))
+
+
+def test_as_uniform_times_from_zero_refuses_a_late_start_and_passes_exact_binary_spacings():
+    t = np.arange(5) * 0.1  # spacings 0.1 to rounding, far below the tolerance
+    out = as_uniform_times(list(t), "timepts", from_zero=True)
+    assert out.dtype == float and np.array_equal(out, t)
+    assert np.array_equal(as_uniform_times(t + 2.0, "time"), t + 2.0)
+    with pytest.raises(ValueError, match=r"timepts must start at 0; got 2.0"):
+        as_uniform_times(t + 2.0, "timepts", from_zero=True)
+    with pytest.raises(ValueError, match=r"timepts must be uniformly spaced \(to 1e-09 of the "
+                                         r"mean spacing\); got spacings from 0.25 to 0.5"):
+        as_uniform_times([0.0, 0.25, 0.75], "timepts")  # exact binary spacings

@@ -327,7 +327,8 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
         ``collections.abc.Mapping`` included).
     what : str, optional
         What is expected, as the message says it (e.g. ``"a nonempty dict
-        {name: value}"``); default the type names joined by ``" or "``.
+        {name: value}"``); default each type's name with its article,
+        joined by ``" or "`` (``"an int or a float"``).
     nonempty : bool
         Also refuse an empty `value` (``len(value) == 0``).
 
@@ -353,13 +354,14 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
     >>> as_instance("2.5", "gain", (int, float))
     Traceback (most recent call last):
     ...
-    TypeError: gain must be int or float; got str
+    TypeError: gain must be an int or a float; got str
     """
     if isinstance(value, types) and not (nonempty and len(value) == 0):
         return value
     if what is None:
         classes = types if isinstance(types, tuple) else (types,)
-        what = " or ".join(c.__name__ for c in classes)
+        what = " or ".join(("an " if c.__name__[0] in "aeiouAEIOU" else "a ") + c.__name__
+                           for c in classes)
     got = f"an empty {type(value).__name__}" if isinstance(value, types) else type(value).__name__
     raise TypeError(f"{name} must be {what}; got {got}")
 
@@ -408,7 +410,7 @@ def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
 __all__ += ["as_in_interval"]
 
 
-def as_uniform_times(value, name, *, min_length=2, detail=""):
+def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail=""):
     """Return sorted times (:func:`as_sorted_times`) that are uniformly spaced, or raise.
 
     Parameters
@@ -419,6 +421,8 @@ def as_uniform_times(value, name, *, min_length=2, detail=""):
         Argument name used in the messages.
     min_length : int
         Fewest samples accepted.
+    from_zero : bool
+        Also require the first time to be 0 (a response's `timepts`).
     detail : str, optional
         A hint written after the tolerance in the message (e.g. ``"a gap
         in the data?"``).
@@ -432,10 +436,13 @@ def as_uniform_times(value, name, *, min_length=2, detail=""):
     Raises
     ------
     TypeError, ValueError
-        As :func:`as_sorted_times`; ValueError naming the smallest and the
-        largest spacing if they are not uniform.
+        As :func:`as_sorted_times`; ValueError for a first time other than
+        0 (with `from_zero`), or naming the smallest and the largest
+        spacing if they are not uniform.
     """
     t = as_sorted_times(value, name, min_length=min_length)
+    if from_zero and t[0] != 0.0:
+        raise ValueError(f"{name} must start at 0; got {float(t[0])!r}")
     if uniform_step(t) is None:
         h = np.diff(t)
         hint = f"; {detail}" if detail else ""

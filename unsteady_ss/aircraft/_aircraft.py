@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .._timebase import TimeBase
-from .._validation import as_choice
+from .._validation import as_choice, as_instance
 from ._airframe import AIRFRAME_FIELDS, Airframe, checked_sources
 from ._condition import CONDITION_FIELDS, FlightCondition
 from ._derivatives import LONGITUDINAL_FIELDS, LongitudinalDerivatives
@@ -90,9 +90,7 @@ class Aircraft:
     def __post_init__(self):
         for key, kind in (("airframe", Airframe), ("condition", FlightCondition),
                           ("longitudinal", LongitudinalDerivatives)):
-            if not isinstance(getattr(self, key), kind):
-                raise TypeError(f"{key} must be a {kind.__name__}; got "
-                                f"{type(getattr(self, key)).__name__}")
+            as_instance(getattr(self, key), key, kind)
         if self.lateral is not None:
             raise TypeError("lateral must be None: lateral-directional data are not modelled "
                             "yet")
@@ -126,18 +124,34 @@ class Aircraft:
         Parameters
         ----------
         condition : FlightCondition
+            The new airspeed, density (altitude) and gravity.
 
         Returns
         -------
         Aircraft
 
+        Raises
+        ------
+        TypeError
+            If `condition` is not a :class:`FlightCondition`.
+        ValueError
+            If the trim lift coefficient that follows leaves the plausible
+            range (no aircraft flies level there).
+
         See Also
         --------
-        at_altitude
+        at_altitude : at an altitude of the standard atmosphere.
+        replace : other fields changed.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> ac = us.navion("complete")
+        >>> slow = ac.at(us.FlightCondition(airspeed=45.0, density=1.225))
+        >>> round(ac.longitudinal.lift_coefficient, 3), round(slow.longitudinal.lift_coefficient, 3)
+        (0.41, 0.583)
         """
-        if not isinstance(condition, FlightCondition):
-            raise TypeError(f"condition must be a FlightCondition; got "
-                            f"{type(condition).__name__}")
+        as_instance(condition, "condition", FlightCondition)
         return _retrimmed(self, {"condition": condition}, moved=None)
 
     def at_altitude(self, altitude, airspeed=None, *, mach=None):
@@ -157,6 +171,16 @@ class Aircraft:
         Aircraft
             With the condition's gravity kept; see :meth:`at`.
 
+        Raises
+        ------
+        ValueError, TypeError
+            As :meth:`FlightCondition.at_altitude` and :meth:`at`.
+
+        See Also
+        --------
+        at : at any flight condition.
+        unsteady_ss.FlightCondition.at_altitude : the condition alone.
+
         Examples
         --------
         >>> import unsteady_ss as us
@@ -164,8 +188,9 @@ class Aircraft:
         >>> round(jet.condition.airspeed, 1), round(jet.condition.mach, 3)
         (206.5, 0.7)
         """
-        return self.at(FlightCondition.at_altitude(altitude, airspeed, mach=mach,
-                                                   gravity=self.condition.gravity))
+        condition = FlightCondition.at_altitude(altitude, airspeed, mach=mach,
+                                                gravity=self.condition.gravity)
+        return _retrimmed(self, {"condition": condition}, moved=None)
 
     def replace(self, **changes):
         """Return a copy with some fields of its parts changed (those parts checked again).
@@ -186,6 +211,18 @@ class Aircraft:
         Returns
         -------
         Aircraft
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field of the parts.
+        ValueError, TypeError
+            For a value its part refuses (:data:`~unsteady_ss.aircraft.PLAUSIBLE_RANGES`).
+
+        See Also
+        --------
+        at : the aircraft at another flight condition.
+        unsteady_ss.LongitudinalModel.with_values : the model with parameters changed.
 
         Examples
         --------
@@ -229,16 +266,18 @@ class Aircraft:
         ValueError
             If `key` is no field (a typo would otherwise read as "no source").
 
+        See Also
+        --------
+        value : the field's value.
+        sources : every recorded source.
+
         Examples
         --------
         >>> import unsteady_ss as us
         >>> us.navion().source("cm_q")[:22]
         'WQ Table 1, true C_mq '
         """
-        if not isinstance(key, str) or key not in FIELD_PARTS:
-            raise ValueError(f"key must be a field of Aircraft (of its airframe, condition or "
-                             f"longitudinal data, e.g. 'cm_q'); got {key!r}")
-        return getattr(self, FIELD_PARTS[key]).source(key)
+        return dict(getattr(self, _part_of(key)).sources).get(key, "")
 
     @property
     def sources(self):
@@ -251,16 +290,39 @@ class Aircraft:
         Parameters
         ----------
         key : str
-            A field (:data:`FIELD_PARTS`).
+            A field (:data:`FIELD_PARTS`), e.g. ``"cm_q"`` or ``"airspeed"``.
 
         Returns
         -------
         float, str or None
+            SI units, per radian (``altitude`` may be None; ``name`` is a str).
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field.
+
+        See Also
+        --------
+        source : where the value came from.
+        unsteady_ss.LongitudinalModel.values : a model's parameters by name.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> ac = us.navion()
+        >>> ac.value("cm_q"), ac.value("airspeed")
+        (-18.1, 73.152)
         """
-        if key not in FIELD_PARTS:
-            raise ValueError(f"key must be a field of Aircraft (of its airframe, condition or "
-                             f"longitudinal data, e.g. 'cm_q'); got {key!r}")
-        return getattr(getattr(self, FIELD_PARTS[key]), key)
+        return getattr(getattr(self, _part_of(key)), key)
+
+
+def _part_of(key):
+    """The part of an :class:`Aircraft` that holds the field `key`, or a ValueError."""
+    if not isinstance(key, str) or key not in FIELD_PARTS:
+        raise ValueError(f"key must be a field of Aircraft (of its airframe, condition or "
+                         f"longitudinal data, e.g. 'cm_q'); got {key!r}")
+    return FIELD_PARTS[key]
 
 
 def _retrimmed(aircraft, parts, moved):

@@ -29,7 +29,7 @@ Format 2 (what :func:`write_aircraft` writes) holds one table per part:
 into components by :meth:`~unsteady_ss.LongitudinalDerivatives.from_totals`,
 whose rule each derived value's source records.
 
-Format 1 (the earlier, flat form: every field at the top level) is read
+Format 1 (the flat form: every field at the top level) is read
 too. Every dimensional value, and every derivative per angle, needs its
 unit; ``density`` and ``altitude`` may both be given only if they agree
 with the ISA (to 0.5 %). ``mach`` (a pure number) may replace ``airspeed``
@@ -49,20 +49,20 @@ import tomllib
 import tomli_w
 
 from .._files import write_atomic
-from .._validation import as_path
+from .._validation import as_instance, as_path
 from ._aircraft import FIELD_PARTS, Aircraft, navion_file
 from ._airframe import AIRFRAME_FIELDS, Airframe
 from ._atmosphere import isa_density, standard_atmosphere
 from ._condition import FlightCondition, airspeed_from
 from ._derivatives import LONGITUDINAL_FIELDS, LongitudinalDerivatives
-from ._ranges import FIELD_KINDS
+from ._ranges import FIELD_KINDS, check_text
 from ._units import SI_UNIT, UNITS
 
 __all__ = ["FORMAT_VERSION", "READABLE_VERSIONS", "navion", "read_aircraft", "write_aircraft"]
 
 #: The format :func:`write_aircraft` writes.
 FORMAT_VERSION = 2
-#: The formats :func:`read_aircraft` reads (1: the flat form of earlier versions).
+#: The formats :func:`read_aircraft` reads (1: the flat form, every field at the top level).
 READABLE_VERSIONS = (1, 2)
 #: Quantity kinds of the keys of ``[longitudinal_totals]``.
 TOTALS_KINDS = {
@@ -106,8 +106,7 @@ def _convert(key, entry, kind):
         if not isinstance(unit, str) or unit not in UNITS[kind]:
             raise ValueError(f"{key}: unknown unit {unit!r}; expected one of {list(UNITS[kind])}")
         value, source = entry["value"], entry.get("source", "")
-        if not isinstance(source, str):
-            raise TypeError(f"{key}: source must be a string; got {source!r}")
+        check_text(source, f"{key}: source")
     else:
         if kind != "number":
             raise ValueError(
@@ -204,8 +203,7 @@ def _totals(frame, entries):
     """The :class:`LongitudinalDerivatives` split from a ``[longitudinal_totals]`` table."""
     entries = dict(entries)
     source = entries.pop("source", "")
-    if not isinstance(source, str):
-        raise TypeError(f"longitudinal_totals.source must be a string; got {source!r}")
+    check_text(source, "longitudinal_totals.source")
     values, sources = _table(entries, TOTALS_KINDS, TOTALS_KINDS, "longitudinal_totals")
     for key in ("cl_alpha", "cm_alpha", "cm_q", "cl_delta_e", "cm_delta_e"):
         if key not in values:
@@ -361,15 +359,29 @@ def write_aircraft(aircraft, path):
 
     Raises
     ------
+    TypeError
+        If `aircraft` is not an :class:`~unsteady_ss.Aircraft` or `path` is
+        not a path.
     ValueError
         If `path` is a folder or its folder cannot be written.
 
     See Also
     --------
-    read_aircraft
+    read_aircraft : the inverse.
+    unsteady_ss.Aircraft.replace : change values before writing.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, unsteady_ss as us
+    >>> ac = us.navion().replace(mass=1300.0)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = pathlib.Path(folder) / "heavy.toml"
+    ...     us.write_aircraft(ac, path)
+    ...     back = us.read_aircraft(path)
+    >>> back == ac, back.source("cm_q") == ac.source("cm_q")
+    (True, True)
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", Aircraft)
     name_source = aircraft.source("name")
     document = {"format": FORMAT_VERSION,
                 "name": ({"value": aircraft.name, "source": name_source} if name_source

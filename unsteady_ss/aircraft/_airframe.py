@@ -10,7 +10,7 @@ from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
-__all__ = ["AIRFRAME_FIELDS", "Airframe", "checked_sources"]
+__all__ = ["AIRFRAME_FIELDS", "Airframe", "checked_sources", "recorded_source"]
 
 #: The numeric fields of :class:`Airframe`, in order.
 AIRFRAME_FIELDS = ("mass", "pitch_inertia", "wing_area", "wing_span", "wing_chord", "tail_area",
@@ -48,6 +48,24 @@ def checked_sources(sources, fields, owner):
         seen.add(item[0])
         check_text(item[1], f"sources[{item[0]!r}]")
     return tuple(tuple(item) for item in sources)
+
+
+def recorded_source(sources, key, fields, owner):
+    """The source that `sources` records for the field `key` ('' if none).
+
+    Parameters
+    ----------
+    sources : tuple of (str, str)
+        Checked ``(field, text)`` pairs.
+    key : str
+        The field asked for: a ValueError if it is not one of `fields`.
+    fields : tuple of str
+        The fields of the value class `owner` (its name, for the message).
+    owner : str
+    """
+    if key not in fields:
+        raise ValueError(f"key must be a field of {owner}; got {key!r}")
+    return dict(sources).get(key, "")
 
 
 @dataclass(frozen=True)
@@ -137,6 +155,25 @@ class Airframe:
         Returns
         -------
         Airframe
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field.
+        ValueError
+            For a value outside its plausible range, or a tail that no
+            longer lies behind the wing's starting vortex.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.replace : change a field of any part of an aircraft.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> frame = us.navion().airframe
+        >>> round(frame.replace(wing_span=12.0).wing_aspect_ratio, 3)
+        8.424
         """
         return dataclasses.replace(self, **changes)
 
@@ -173,6 +210,18 @@ class Airframe:
         WingTailGeometry
             Aspect ratios, chord ratio, tail arm in wing half-chords, ``x0``
             and the wake speed ratio.
+
+        See Also
+        --------
+        unsteady_ss.fit_aerodynamics : the fits made for this geometry.
+        unsteady_ss.fit_wing_tail_constants : the constants of Eq. 15-16.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> geometry = us.navion().airframe.wing_tail_geometry()
+        >>> round(geometry.tail_arm, 3), round(geometry.chord_ratio, 3)
+        (5.614, 1.738)
         """
         return WingTailGeometry(
             aspect_ratio=self.wing_aspect_ratio,
@@ -194,8 +243,21 @@ class Airframe:
         Returns
         -------
         str
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field of :class:`Airframe`.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.source : the source of a field of any part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.navion().airframe.source("mass")[:17]
+        'T69 Table X-A and'
         """
-        if key not in (*AIRFRAME_FIELDS, "name"):
-            raise ValueError(f"key must be a field of Airframe; got {key!r}")
-        return dict(self.sources).get(key, "")
+        return recorded_source(self.sources, key, (*AIRFRAME_FIELDS, "name"), "Airframe")
 

@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._validation import as_positive_scalar
-from ._airframe import checked_sources
+from ._airframe import checked_sources, recorded_source
 from ._atmosphere import SEA_LEVEL_DENSITY, standard_atmosphere
 from ._ranges import PLAUSIBLE_RANGES, check_fields
 from ._units import STANDARD_GRAVITY
@@ -65,8 +65,9 @@ class FlightCondition:
     def __post_init__(self):
         check_fields(self, ("airspeed", "density", "gravity"))
         if self.altitude is not None:
-            object.__setattr__(self, "altitude", standard_atmosphere(self.altitude).altitude)
-            _check_density_at_altitude(self.density, self.altitude)
+            air = standard_atmosphere(self.altitude)
+            object.__setattr__(self, "altitude", air.altitude)
+            _check_density_at_altitude(self.density, air)
         object.__setattr__(self, "sources", checked_sources(self.sources, CONDITION_FIELDS,
                                                             "FlightCondition"))
 
@@ -93,6 +94,17 @@ class FlightCondition:
         -------
         FlightCondition
 
+        Raises
+        ------
+        ValueError, TypeError
+            For an altitude outside -500 to 47000 m, both or neither of
+            `airspeed` and `mach`, or an airspeed no aircraft flies at.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.at_altitude : an aircraft there.
+        unsteady_ss.standard_atmosphere : the atmosphere used.
+
         Examples
         --------
         >>> import unsteady_ss as us
@@ -117,6 +129,26 @@ class FlightCondition:
         Returns
         -------
         FlightCondition
+
+        Raises
+        ------
+        TypeError
+            For a name that is no field.
+        ValueError
+            For a value outside its plausible range, or a density that
+            disagrees with the standard atmosphere at the altitude.
+
+        See Also
+        --------
+        at_altitude : a condition of the standard atmosphere.
+        unsteady_ss.Aircraft.at : an aircraft at the new condition.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> cruise = us.navion().condition
+        >>> cruise.altitude, cruise.replace(density=1.0).altitude   # a new density: no altitude
+        (1524.0, None)
         """
         if "density" in changes and "altitude" not in changes:
             changes = {**changes, "altitude": None}
@@ -160,18 +192,32 @@ class FlightCondition:
         Returns
         -------
         str
+
+        Raises
+        ------
+        ValueError
+            If `key` is no field of :class:`FlightCondition`.
+
+        See Also
+        --------
+        unsteady_ss.Aircraft.source : the source of a field of any part.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.navion().condition.source("airspeed")
+        'WQ Sec. VI trim condition'
         """
-        if key not in CONDITION_FIELDS:
-            raise ValueError(f"key must be a field of FlightCondition; got {key!r}")
-        return dict(self.sources).get(key, "")
+        return recorded_source(self.sources, key, CONDITION_FIELDS, "FlightCondition")
 
 
-def _check_density_at_altitude(density, altitude):
-    standard = standard_atmosphere(altitude).density
+def _check_density_at_altitude(density, air):
+    """Refuse a `density` more than 0.5 % off the standard atmosphere `air`'s."""
+    standard = air.density
     if abs(density - standard) > DENSITY_ALTITUDE_RTOL * standard:
         raise ValueError(
             f"density {density!r} kg/m^3 disagrees with the standard atmosphere's "
-            f"{standard!r} at altitude {altitude!r} m; give one of them (or change both: "
+            f"{standard!r} at altitude {air.altitude!r} m; give one of them (or change both: "
             "FlightCondition.at_altitude)")
 
 

@@ -11,17 +11,15 @@ recover.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import control
 import numpy as np
 
-from .._frozen import ReadOnlyDict
+from .._record import Record
 from .._timebase import airspeed_of, mark_airspeed, mark_time_base, time_base_of
-from ..lti import signal_name
+from .._validation import as_instance
 from ._aerodynamics import AERODYNAMICS
 from ._aircraft import Aircraft
-from ._model import LongitudinalModel
+from ._model import LongitudinalModel, system_name
 from ._modes import modes_of, rigid_body_indices
 from ._responses import checked_system
 
@@ -84,6 +82,11 @@ def short_period_model(sys, *, name=None):
     """
     sys = (sys.statespace() if isinstance(sys, LongitudinalModel)
            else checked_system(sys, seconds=False))
+    return _reduced(sys, f"{sys.name} short period" if name is None else system_name(name))
+
+
+def _reduced(sys, name):
+    """:func:`short_period_model` of a checked continuous-time `sys`, named `name`."""
     index = rigid_body_indices(sys)
     dropped = {index[0], index[3]}  # u and theta
     keep = [k for k in range(sys.nstates) if k not in dropped]
@@ -93,10 +96,6 @@ def short_period_model(sys, *, name=None):
         raise ValueError("sys has no output other than u and theta")
     a = np.asarray(sys.A)[np.ix_(keep, keep)]
     c = np.asarray(sys.C)[np.ix_(rows, keep)]
-    name = f"{sys.name} short period" if name is None else signal_name(name, "name")
-    if "." in name:
-        raise ValueError(f"name must not contain '.' (python-control's signal separator); "
-                         f"got {name!r}")
     reduced = control.ss(a, np.asarray(sys.B)[keep], c, np.asarray(sys.D)[rows],
                          states=[sys.state_labels[k] for k in keep],
                          inputs=list(sys.input_labels),
@@ -108,8 +107,7 @@ def short_period_model(sys, *, name=None):
     return reduced
 
 
-@dataclass(frozen=True)
-class HandlingQualities:
+class HandlingQualities(Record):
     """Short-period handling-qualities figures of one longitudinal model.
 
     Attributes
@@ -131,6 +129,18 @@ class HandlingQualities:
     frequency_error, damping_error : float
         ``frequency / full_frequency - 1`` and ``damping - full_damping``:
         the reduction's error.
+
+    See Also
+    --------
+    handling_qualities : computes them.
+    short_period_model : the reduced model they are of.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> hq = us.handling_qualities(us.navion("complete"), "quasisteady")
+    >>> round(hq.n_alpha, 2), f"{hq.frequency_error:.1e}"
+    (10.41, '-7.5e-04')
     """
 
     aerodynamics: str
@@ -193,7 +203,7 @@ def handling_qualities(aircraft, aerodynamics="quasisteady", *, fits=None):
     model = _model_of(aircraft, aerodynamics, fits)
     full = model.statespace(["alpha", "q", "n_z"])
     full_sp = _short_period(model, full)
-    reduced = short_period_model(full)
+    reduced = _reduced(full, f"{full.name} short period")
     eig = np.linalg.eigvals(reduced.A)
     sp = eig[np.argmin(np.abs(eig - full_sp))]  # the reduced model's short period
     dc = dict(zip(reduced.output_labels, np.ravel(control.dcgain(reduced)), strict=True))
@@ -211,15 +221,12 @@ def _model_of(aircraft, aerodynamics, fits):
         if aerodynamics != "quasisteady" or fits is not None:
             raise TypeError("a LongitudinalModel brings its aerodynamics and fits: give neither")
         return aircraft
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft or a LongitudinalModel; got "
-                        f"{type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
     return LongitudinalModel(aircraft, aerodynamics, fits)
 
 
-@dataclass(frozen=True)
-class AlphaDotRecovery:
-    """How much of the unsteady effect the alpha-dot terms recover.
+class AlphaDotRecovery(Record):
+    """How much of the unsteady effect the alpha-dot terms recover (:func:`alpha_dot_recovery`).
 
     Attributes
     ----------
@@ -232,18 +239,36 @@ class AlphaDotRecovery:
         ``{quantity: (alpha_dot - quasisteady) / (unsteady - quasisteady)}``:
         1 recovers the unsteady model's difference from the paper's
         quasi-steady model, 0 none; negative goes the other way.
+
+    See Also
+    --------
+    alpha_dot_recovery : computes it.
+    unsteady_ss.alpha_dot_derivatives : the terms of the alpha-dot model.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> recovery = us.alpha_dot_recovery(us.navion())
+    >>> {k: round(v, 3) for k, v in recovery.values["short period frequency"].items()}
+    {'unsteady': 6.397, 'quasisteady': 6.334, 'quasisteady_alpha_dot': 6.289}
     """
 
-    values: ReadOnlyDict
-    fraction: ReadOnlyDict
+    values: dict[str, dict[str, float]]
+    fraction: dict[str, float]
 
 
 def alpha_dot_recovery(aircraft, *, fits=None):
-    """The share of the unsteady effect that the textbook alpha-dot model recovers.
+    """Return the share of the unsteady effect that the textbook alpha-dot model recovers.
+
+    The short period's frequency and damping and the pitch-rate gain at the
+    unsteady short-period frequency, of the three presets (unsteady,
+    quasi-steady, alpha-dot): how far the alpha-dot model moves from the
+    paper's quasi-steady model towards the unsteady one.
 
     Parameters
     ----------
     aircraft : Aircraft
+        The aircraft (its three models are built).
     fits : AerodynamicFits, optional
         For the unsteady model (else fitted here); checked against the
         aircraft's geometry as :func:`~unsteady_ss.longitudinal_model` does.
@@ -251,9 +276,32 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     Returns
     -------
     AlphaDotRecovery
+
+    Raises
+    ------
+    TypeError
+        If `aircraft` is not an :class:`~unsteady_ss.Aircraft`, or `fits`
+        not :class:`~unsteady_ss.AerodynamicFits`.
+    ValueError
+        For `fits` of another geometry, or a model without an oscillatory
+        short period.
+
+    See Also
+    --------
+    handling_qualities : the short-period figures of one model.
+    unsteady_ss.alpha_dot_derivatives : the alpha-dot terms.
+
+    Examples
+    --------
+    For the Navion the alpha-dot terms move the damping the right way, six
+    times too far:
+
+    >>> import unsteady_ss as us
+    >>> recovery = us.alpha_dot_recovery(us.navion())
+    >>> round(recovery.fraction["short period damping"], 2)
+    6.46
     """
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
+    as_instance(aircraft, "aircraft", Aircraft)
     built = {a: LongitudinalModel(aircraft, a, fits) for a in AERODYNAMICS}
     models = {a: m.statespace(["q"]) for a, m in built.items()}
     poles = {a: _short_period(built[a], m, models["quasisteady"]) for a, m in models.items()}
@@ -267,5 +315,4 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     }
     fraction = {k: (v["quasisteady_alpha_dot"] - v["quasisteady"])
                 / (v["unsteady"] - v["quasisteady"]) for k, v in values.items()}
-    return AlphaDotRecovery(ReadOnlyDict({k: ReadOnlyDict(v) for k, v in values.items()}),
-                            ReadOnlyDict(fraction))
+    return AlphaDotRecovery(values, fraction)
