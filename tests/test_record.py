@@ -215,8 +215,8 @@ def test_what_the_lossless_form_could_not_read_back_is_refused_on_writing():
         _outer(anything={"s": {1, 2}}).to_dict()
     with pytest.raises(TypeError, match=r"no JSON form .*a record holds tuple\[X, \.\.\.\]"):
         rec.json_schema(list[float])
-    with pytest.raises(TypeError, match="no JSON form for the annotation <class 'complex'>"):
-        rec.to_json(1j, complex)
+    with pytest.raises(TypeError, match="no JSON form for the annotation <class 'bytes'>"):
+        rec.to_json(b"1", bytes)  # (a complex number has one: its real and imaginary parts)
 
 
 def test_a_record_with_an_unwritten_field_without_default_cannot_be_read_back():
@@ -337,3 +337,51 @@ def test_a_derived_field_is_written_and_must_follow_from_the_others_on_reading()
         Totalled.from_dict({**doc, "values": [1.0, 2.0]})  # edited values
     with pytest.raises(ValueError, match=r"missing \['total'\]"):
         Totalled.from_dict({"format": "test.Totalled/1", "values": [1.0]})
+
+
+# --- complex numbers -----------------------------------------------------------
+
+class Pole(rec.Record, format="test.Pole/1"):
+    """A complex field in a file of its own (lossless) and in a document (plain, Part)."""
+
+    eigenvalue: complex
+
+
+@pytest.mark.parametrize("value, lossless, plain, from_plain", [
+    (-3.0 + 4.0j, {"real": -3.0, "imag": 4.0}, {"real": -3.0, "imag": 4.0}, -3.0 + 4.0j),
+    (np.complex128(0.1 - 5e-324j), {"real": 0.1, "imag": -5e-324},
+     {"real": 0.1, "imag": -5e-324}, 0.1 - 5e-324j),
+    (2, {"real": 2.0, "imag": 0.0}, {"real": 2.0, "imag": 0.0}, 2.0 + 0.0j),  # a real number
+    (complex(NAN, -INF), {"real": {"__float__": "nan"}, "imag": {"__float__": "-inf"}},
+     {"real": None, "imag": None}, complex(NAN, NAN)),
+])
+def test_a_complex_number_is_written_as_its_real_and_imaginary_parts(value, lossless, plain,
+                                                                     from_plain):
+    # reference: the form the module docstring defines, written out by hand
+    assert rec.to_json(value, complex, encoding=rec.LOSSLESS) == lossless
+    assert rec.to_json(value, complex, encoding=rec.PLAIN) == plain
+    back = rec.from_json(lossless, complex, encoding=rec.LOSSLESS)
+    expected = complex(value)
+    assert type(back) is complex and _same_bits(back.real, expected.real) \
+        and _same_bits(back.imag, expected.imag)  # bit for bit, NaN and -0.0 included
+    read = rec.from_json(plain, complex, encoding=rec.PLAIN)
+    assert _same_bits(read.real, from_plain.real) and _same_bits(read.imag, from_plain.imag)
+    assert rec.validate(plain, rec.json_schema(complex), "x", strict=True) == []
+
+
+def test_a_complex_field_round_trips_through_a_file_and_is_refused_when_not_a_number(tmp_path):
+    pole = Pole(np.complex128(-0.0 + 1.0 / 3.0j))
+    assert type(pole.eigenvalue) is complex  # frozen as a Python complex
+    pole.save(tmp_path / "pole.json")
+    assert Pole.load(tmp_path / "pole.json") == pole
+    assert rec.json_schema(Pole) == {"eigenvalue": {"real": "number", "imag": "number"}}
+    for bad in (True, "1+2j", None, [1.0, 2.0], np.array([1j])):
+        with pytest.raises(TypeError, match="eigenvalue: expected a complex number; got"):
+            Pole(bad)
+    with pytest.raises(ValueError, match=r"data\.eigenvalue: expected an object with the keys "
+                                         r"'real' and 'imag'; got \['im', 'real'\]"):
+        Pole.from_dict({"format": "test.Pole/1", "eigenvalue": {"real": 1.0, "im": 2.0}})
+    with pytest.raises(ValueError, match=r"data\.eigenvalue\.imag: expected a number; got str"):
+        Pole.from_dict({"format": "test.Pole/1", "eigenvalue": {"real": 1.0, "imag": "2"}})
+    assert rec.validate({"real": 1.0}, rec.json_schema(complex), "x") == [
+        "x: missing key 'imag'"]

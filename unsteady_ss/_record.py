@@ -43,6 +43,10 @@ Annotation -> value held -> JSON (schema)
     a number or null).
 ``int``, ``bool``, ``str``
     as named (a bool is no int) -> ``"int"``, ``"bool"``, ``"str"``.
+``complex``
+    a Python complex (bools and strings refused) -> ``{"real": x, "imag":
+    y}``, each part a float as above (``{"real": "number", "imag":
+    "number"}``).
 ``numpy.ndarray``
     a read-only 1-D float copy -> a list of numbers (``["number"]``).
 :data:`Matrix` (``Annotated[numpy.ndarray, NDim(2)]``)
@@ -87,6 +91,7 @@ import dataclasses
 import functools
 import json
 import math
+import numbers
 import types
 import typing
 from collections.abc import Mapping
@@ -315,6 +320,35 @@ class _Str(_Kind):
 
     def schema(self):
         return STR
+
+
+#: The keys of a complex number's JSON object.
+_COMPLEX_PARTS = ("real", "imag")
+
+
+class _Complex(_Kind):
+    """A complex number, written as ``{"real": x, "imag": y}`` (each part as a float)."""
+
+    def freeze(self, value, where):
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
+            raise TypeError(_at(where, f"expected a complex number; got {_name(value)}"))
+        return complex(value)
+
+    def encode(self, value, encoding, where):
+        value = self.freeze(value, where)
+        return {"real": _encode_float(value.real, encoding),
+                "imag": _encode_float(value.imag, encoding)}
+
+    def decode(self, data, encoding, where):
+        if not isinstance(data, dict) or set(data) != set(_COMPLEX_PARTS):
+            found = sorted(data) if isinstance(data, dict) else _name(data)
+            raise ValueError(_at(where, f"expected an object with the keys 'real' and 'imag'; "
+                                        f"got {found}"))
+        real, imag = (_Float().decode(data[k], encoding, f"{where}.{k}") for k in _COMPLEX_PARTS)
+        return complex(real, imag)
+
+    def schema(self):
+        return {"real": NUMBER, "imag": NUMBER}
 
 
 def _floats_to_json(data, encoding):
@@ -709,7 +743,7 @@ def _is_names_key(hint):
     return typing.get_origin(hint) is tuple and len(args) >= 2 and all(a is str for a in args)
 
 
-_SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str}
+_SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str, complex: _Complex}
 _DYNAMIC = (object, typing.Any, dict, list, tuple)
 
 
