@@ -1,6 +1,8 @@
 """compare_models and the channel helpers return python-control's own result objects."""
 
 import inspect
+import json
+import math
 
 import control
 import numpy as np
@@ -12,7 +14,6 @@ from unsteady_ss.aircraft import _analysis as analysis
 from unsteady_ss import _record as records
 from unsteady_ss.aircraft import AERODYNAMICS
 from unsteady_ss.aircraft import _responses as responses
-from unsteady_ss.paper import figures
 
 OMEGA = np.geomspace(0.1, 30.0, 40)
 TIME = np.linspace(0.0, 2.0, 81)
@@ -81,14 +82,35 @@ def test_a_further_model_flows_through_records_and_json():
         "CL_w_lag1") - data["unsteady"].sys.state_labels.count("CL_w_lag2")
     # The third model's modes are named against the quasi-steady model too.
     assert any(m.name == "short period" for m in third.modes)
-    record = figures.ModelComparison.from_compare_models(data)
-    assert list(record.models) == [*AERODYNAMICS, THIRD.name]
-    doc = records.to_json(record)
+    doc = records.to_json(data)
     assert list(doc["models"]) == [*AERODYNAMICS, THIRD.name]
-    schema = records.json_schema(figures.ModelComparison)
+    schema = records.json_schema(us.ModelComparisonData)
     assert records.validate(doc, schema, strict=True) == []
     assert doc["models"][THIRD.name]["nstates"] == third.nstates
     assert np.allclose(doc["models"][THIRD.name]["magnitude"], third.magnitude, rtol=1e-15)
+
+
+def test_a_comparison_is_a_record_whose_json_holds_what_is_derived_from_the_control_objects(
+        comparison):
+    entry = comparison["quasisteady"]
+    doc = entry.to_dict()
+    # the python-control objects are not written; the arrays derived from them are
+    assert set(doc) == {"aerodynamics", "modes", "dc_gain", "feedthrough", "nstates",
+                        "magnitude", "phase_deg", "impulse"}
+    assert doc["nstates"] == 4 and doc["dc_gain"] == dict(entry.dc_gain)
+    # Reference: numpy's eigenvalues of A, the upper member of each pair, by frequency.
+    eig = sorted((lam for lam in np.linalg.eigvals(entry.sys.A) if lam.imag >= 0), key=abs)
+    written = [m["eigenvalue"] for m in doc["modes"]["modes"]]
+    assert np.allclose([complex(w["real"], w["imag"]) for w in written], eig, rtol=1e-12)
+    assert records.validate(doc, records.json_schema(us.ChannelResponse), strict=True) == []
+    assert records.json_schema(us.Mode)["eigenvalue"] == {"real": "number", "imag": "number"}
+    with pytest.raises(ValueError, match="field 'sys' is not written and has no default"):
+        us.ChannelResponse.from_dict(doc)  # the JSON is a report, not the model
+    table = comparison["unsteady"].modes
+    text = json.dumps(records.to_json(table, encoding=records.LOSSLESS), allow_nan=False)
+    back = records.from_json(json.loads(text), us.ModeTable, encoding=records.LOSSLESS)
+    assert back == table and back["short period"].eigenvalue == table["short period"].eigenvalue
+    assert math.isinf(back["integrator (u)"].time_constant)  # (the plain form writes null)
 
 
 def test_the_channel_helpers_refuse_a_half_chord_model():

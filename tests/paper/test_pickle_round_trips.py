@@ -17,7 +17,6 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.paper import figures
 from unsteady_ss.paper.experiment import simulate_flight_data
 
 AC = us.navion()
@@ -104,9 +103,8 @@ def test_fits_and_results_survive_pickle(navion_fits):
         assert back[key].frequency_response.output_labels == ["q"]
         assert back[key].dc_gain == entry.dc_gain
         assert repr(back[key].modes) == repr(entry.modes)  # repr: nan damping at 0
-    record = figures.ModelComparison.from_compare_models(comparison)
-    again = pickle.loads(pickle.dumps(record))
-    assert np.array_equal(again.unsteady.phase_deg, record.unsteady.phase_deg)
+    assert np.array_equal(back["unsteady"].phase_deg, comparison["unsteady"].phase_deg)
+    assert back == comparison  # the same record (its JSON form), read back from the pickle
 
 
 def test_an_estimation_result_survives_pickle():

@@ -27,9 +27,8 @@ def _gids(cplt):
 
 @pytest.fixture(scope="module")
 def comparison():
-    return figures.ModelComparison.from_compare_models(
-        compare_models(navion(), omega=np.geomspace(0.1, 30.0, 40),
-                       timepts=np.linspace(0.0, 3.0, 61)))
+    return compare_models(navion(), omega=np.geomspace(0.1, 30.0, 40),
+                          timepts=np.linspace(0.0, 3.0, 61))
 
 
 def test_fig5_plots():
@@ -55,15 +54,15 @@ def test_fig5_plots():
 
 
 def test_model_comparison_plots_accept_compare_models_data(comparison):
-    assert comparison.unsteady.nstates > comparison.quasisteady.nstates == 4
-    assert any(m.name == "short period" for m in comparison.unsteady.modes)
+    assert comparison["unsteady"].nstates > comparison["quasisteady"].nstates == 4
+    assert any(m.name == "short period" for m in comparison["unsteady"].modes)
     fig, axes = plt.subplots(2, 1)
     drawn = plotting.plot_bode_comparison(comparison, ax=axes)
     assert isinstance(drawn, control.ControlPlot) and drawn.axes.shape == (2, 1)
     assert "rad/s per rad" in axes[0].get_ylabel() and axes[1].get_ylabel() == "phase [deg]"
     assert axes[0].get_title() == "q per elevator: unsteady against quasi-steady"
     assert np.array_equal(line_by_gid(drawn, "unsteady_magnitude").get_ydata(),
-                          comparison.unsteady.magnitude)
+                          comparison["unsteady"].magnitude)
     plt.close(fig)
     fig, ax = plt.subplots()
     drawn = plotting.plot_impulse_comparison(comparison, ax=ax)
@@ -75,7 +74,7 @@ def test_bode_comparison_in_decibels(comparison):
     drawn = plotting.plot_bode_comparison(comparison, dB=True)
     mag = line_by_gid(drawn, "quasisteady_magnitude").get_ydata()
     # Reference: the definition of the decibel, 20 log10 |G|.
-    assert np.allclose(10 ** (mag / 20), comparison.quasisteady.magnitude, rtol=1e-12)
+    assert np.allclose(10 ** (mag / 20), comparison["quasisteady"].magnitude, rtol=1e-12)
     assert "dB" in drawn.axes[0, 0].get_ylabel() and drawn.axes[0, 0].get_yscale() == "linear"
     plt.close(drawn.figure)
     with pytest.raises(TypeError, match="dB must be a bool"):
@@ -87,11 +86,12 @@ def test_bode_comparison_in_decibels(comparison):
 
 def test_comparison_plots_draw_every_model(comparison):
     # A third model (as AERODYNAMICS may gain) is drawn with no change to the plots.
-    third = dataclasses.replace(comparison.unsteady, nstates=99)
+    # (its states are the quasi-steady model's: the legend reads them from the model)
+    third = dataclasses.replace(comparison["quasisteady"], aerodynamics="third")
     more = dataclasses.replace(comparison, models={**comparison.models, "third": third})
     drawn = plotting.plot_bode_comparison(more)
     assert {"third_magnitude", "third_phase", "unsteady_phase"} <= _gids(drawn)
-    assert "third (99 states)" in [t.get_text() for t in drawn.axes[0, 0].get_legend().get_texts()]
+    assert "third (4 states)" in [t.get_text() for t in drawn.axes[0, 0].get_legend().get_texts()]
     plt.close(drawn.figure)
     drawn = plotting.plot_impulse_comparison(more)
     assert _gids(drawn) == {*AERODYNAMICS, "third"}

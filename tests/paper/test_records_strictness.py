@@ -34,17 +34,21 @@ def test_to_json_refuses_keys_that_collide_as_strings():
     assert records.to_json({1: 2.0, "2": 3.0}, dict[str, float]) == {"1": 2.0, "2": 3.0}
 
 
-def test_mode_row_of_an_eigenvalue_and_its_refusals():
-    from unsteady_ss.paper.results import ModeRow
-    row = ModeRow.of(-3.0 - 4.0j)
-    # reference: |(-3, 4)| = 5 (a 3-4-5 triangle), damping ratio 3/5
-    assert (row.real, row.imag, row.natural_frequency, row.damping_ratio) == (-3.0, 4.0, 5.0, 0.6)
+def test_a_mode_of_an_eigenvalue_and_its_refusals():
+    from unsteady_ss import Mode
+    row = Mode.of("short period", -3.0 - 4.0j)
+    # reference: |(-3, 4)| = 5 (a 3-4-5 triangle), damping ratio 3/5, time constant 1/3
+    assert (row.eigenvalue.real, row.eigenvalue.imag, row.natural_frequency,
+            row.damping_ratio) == (-3.0, 4.0, 5.0, 0.6)
+    assert row.time_constant == pytest.approx(1.0 / 3.0, rel=1e-15)
+    assert row.rigid_body_share is None and "rigid_body_share" not in row.to_dict()
+    assert row.to_dict()["eigenvalue"] == {"real": -3.0, "imag": 4.0}
     with pytest.raises(ValueError, match="finite and nonzero"):
-        ModeRow.of(0.0)  # was: ZeroDivisionError
+        Mode.of("x", 0.0)  # was: ZeroDivisionError
     with pytest.raises(ValueError, match="finite and nonzero"):
-        ModeRow.of(complex("nan"))  # was: a row of nan
+        Mode.of("x", complex("nan"))  # was: a row of nan
     with pytest.raises(TypeError, match="eigenvalue must be a complex number"):
-        ModeRow.of("-3+4j")  # was: parsed by complex()
+        Mode.of("x", "-3+4j")  # was: parsed by complex()
 
 
 def test_records_refuse_a_string_for_a_sequence_and_complex_values_for_an_array():

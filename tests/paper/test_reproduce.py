@@ -57,7 +57,7 @@ def test_results_json_keys(produced):
     for key in ("unsteady", "quasisteady"):
         model = fig6["models"][key]
         assert len(model["magnitude"]) == len(model["phase_deg"]) == len(fig6["omega"])
-        assert any(m["name"] == "short period" for m in model["modes"])
+        assert any(m["name"] == "short period" for m in model["modes"]["modes"])
     assert fig6["verification"]["statespace_vs_exact"] < 0.015
 
 
@@ -71,7 +71,7 @@ def test_results_json_modes_complete(produced):
     for by_name in modes["models"].values():
         assert set(by_name) == {"short period", "phugoid"}
         assert all(m["damping_ratio"] > 0 for m in by_name.values())
-    assert modes["published"]["short period"]["real"] == -2.51
+    assert modes["published"]["short period"]["eigenvalue"]["real"] == -2.51
     for name, ref in modes["published"].items():
         mode = modes["models"]["quasisteady_alpha_dot"][name]
         assert mode["natural_frequency"] == pytest.approx(ref["natural_frequency"], rel=0.03)

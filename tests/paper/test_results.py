@@ -128,7 +128,7 @@ def test_the_derived_schema_catches_missing_keys_wrong_types_and_list_elements(d
     broken["table1"]["unsteady_on_unsteady"]["Cmq"]["std"] = "small"
     broken["fig5"]["statespace"]["order"] = 9.5
     broken["fig3"]["s"][3] = "3.0"
-    broken["fig6"]["models"]["unsteady"]["modes"][1] = [1.0, 2.0]
+    broken["fig6"]["models"]["unsteady"]["modes"]["modes"][1] = [1.0, 2.0]
     broken["fig5"]["error_vs_order"]["states"][0] = True
     broken["table2"]["correlation"][2][1] = {"r": 0.5}
     broken["fig3"]["curves"] = {}
@@ -140,7 +140,7 @@ def test_the_derived_schema_catches_missing_keys_wrong_types_and_list_elements(d
         "results.table1.unsteady_on_unsteady.Cmq.std: expected a number; got str",
         "results.fig5.statespace.order: expected an integer; got float",
         "results.fig3.s[3]: expected a number; got str",
-        "results.fig6.models.unsteady.modes[1]: expected an object; got list",
+        "results.fig6.models.unsteady.modes.modes[1]: expected an object; got list",
         "results.fig5.error_vs_order.states[0]: expected an integer; got bool",
         "results.table2.correlation[2][1]: expected a number; got dict",
         "results.fig3.curves: expected a nonempty object",
@@ -240,9 +240,9 @@ def test_bad_values_and_annotations_are_refused():
     with pytest.raises(TypeError, match="expected _Inner"):
         records.to_json(_outer(items=[{"x": 1.0, "label": "a"}]))
     with pytest.raises(TypeError, match="no JSON form"):
-        records.json_schema(complex)
+        records.json_schema(bytes)  # (a complex number has one: its real and imaginary parts)
     with pytest.raises(TypeError, match="no JSON form"):
-        records.to_json(1j, complex)
+        records.to_json(b"1", bytes)
 
 
 def test_results_document_refuses_what_the_schema_refuses(monkeypatch):

@@ -4,7 +4,8 @@ Functions here take a :class:`~unsteady_ss.LongitudinalModel` or a bare
 ``control.StateSpace`` (a closed loop included) and compute python-control's
 own result objects (:class:`control.FrequencyResponseData`,
 :class:`control.TimeResponseData`, with named signals, ``.plot()`` and
-``.to_pandas()``) or small frozen dataclasses holding them;
+``.to_pandas()``) or frozen records holding them (:class:`ChannelResponse`,
+whose JSON holds the arrays derived from them);
 :mod:`unsteady_ss.paper.plotting` draws them.
 
 Every function here works in seconds: it refuses a model whose
@@ -19,7 +20,7 @@ import dataclasses
 import control
 import numpy as np
 
-from .._frozen import ReadOnlyDict
+from .._record import Record, not_written
 from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
 from ._longitudinal import fit_aerodynamics
@@ -235,22 +236,26 @@ def modes_table(sys, *, airspeed=None, chord=None, reference=None):
     return modes_of(sys, airspeed, chord, reference)
 
 
-@dataclasses.dataclass(frozen=True, eq=False)
-class ChannelResponse:
-    """One model's channel in :func:`compare_models`.
+class ChannelResponse(Record):
+    """One model's channel in :func:`compare_models`: responses, modes, DC gains.
+
+    The python-control objects are held as they are and not written to
+    JSON; what the JSON of the record holds of them is derived from them
+    (``nstates``, ``magnitude``, ``phase_deg``, ``impulse``).
 
     Attributes
     ----------
     aerodynamics : str
         The model's :attr:`Aerodynamics.name` (e.g. ``"unsteady"``).
     sys : control.StateSpace
-        The whole longitudinal model, in seconds.
+        The whole longitudinal model, in seconds (not written to JSON).
     frequency_response : control.FrequencyResponseData
         Of the channel (:func:`frequency_response_data`), named after
-        `aerodynamics` (legends of ``.plot()`` read it).
+        `aerodynamics` (legends of ``.plot()`` read it); not written.
     impulse_response : control.TimeResponseData
-        Of the channel (:func:`impulse_response_data`), named likewise.
-    modes : tuple of Mode
+        Of the channel (:func:`impulse_response_data`), named likewise;
+        not written.
+    modes : ModeTable
         :meth:`LongitudinalModel.modes` of the model (without the gust
         input: the gust's delay states are the input's, not the aircraft's
         modes).
@@ -263,39 +268,53 @@ class ChannelResponse:
         ``D`` of the channel: its impulse response is ``D delta(t)`` plus
         `impulse_response`, the regular part (0 for ``q`` per
         ``elevator``; nonzero e.g. for ``n_z`` per ``w_gust``).
+    nstates : int
+        Number of states of `sys` (derived).
+    magnitude : ndarray
+        ``|output/input|`` at ``frequency_response.omega`` (derived).
+    phase_deg : ndarray
+        Unwrapped phase [deg] at ``frequency_response.omega`` (derived).
+    impulse : ndarray
+        Output per unit impulse of the input at ``impulse_response.time``,
+        the regular part (derived).
+
+    See Also
+    --------
+    compare_models : Make one per model of an aircraft.
+    frequency_response_data, impulse_response_data : One channel of one model.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30, 50),
+    ...                          aerodynamics=["quasisteady"])
+    >>> channel = data["quasisteady"]
+    >>> channel.nstates, channel.magnitude.shape, round(channel.dc_gain["q"], 3)
+    (4, (50,), -1.659)
     """
 
     aerodynamics: str
-    sys: control.StateSpace
-    frequency_response: control.FrequencyResponseData
-    impulse_response: control.TimeResponseData
+    sys: object = not_written()
+    frequency_response: object = not_written()
+    impulse_response: object = not_written()
     modes: ModeTable
-    dc_gain: ReadOnlyDict
+    dc_gain: dict[str, float]
     feedthrough: float = 0.0
+    nstates: int = dataclasses.field(init=False)
+    magnitude: np.ndarray = dataclasses.field(init=False)
+    phase_deg: np.ndarray = dataclasses.field(init=False)
+    impulse: np.ndarray = dataclasses.field(init=False)
 
-    @property
-    def nstates(self):
-        """Number of states of `sys` (int)."""
-        return int(self.sys.nstates)
-
-    @property
-    def magnitude(self):
-        """``|output/input|`` at ``frequency_response.omega`` (ndarray)."""
-        return np.abs(np.asarray(self.frequency_response.complex).ravel())
-
-    @property
-    def phase_deg(self):
-        """Unwrapped phase [deg] at ``frequency_response.omega`` (ndarray)."""
-        return _phase_deg(self.frequency_response)
-
-    @property
-    def impulse(self):
-        """Output per unit impulse of the input at ``impulse_response.time`` (ndarray)."""
-        return np.asarray(self.impulse_response.outputs).ravel()
+    def __post_init__(self):
+        derived = {"nstates": int(self.sys.nstates),
+                   "magnitude": np.abs(np.asarray(self.frequency_response.complex).ravel()),
+                   "phase_deg": _phase_deg(self.frequency_response),
+                   "impulse": np.asarray(self.impulse_response.outputs).ravel()}
+        for name, value in derived.items():
+            object.__setattr__(self, name, value)
 
 
-@dataclasses.dataclass(frozen=True, eq=False)
-class ModelComparisonData:
+class ModelComparisonData(Record):
     """Result of :func:`compare_models`: one :class:`ChannelResponse` per model.
 
     Attributes
@@ -305,41 +324,81 @@ class ModelComparisonData:
         to :func:`compare_models`.
     output, input : str
         The channel's signal names.
+    omega : ndarray
+        Frequencies [rad/s] of every frequency response (derived).
+    time : ndarray
+        Times [s] of every impulse response (derived).
+
+    See Also
+    --------
+    compare_models : Make it.
+    unsteady_ss.paper.plotting.plot_bode_comparison : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np, unsteady_ss as us
+    >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30, 50),
+    ...                          aerodynamics=["quasisteady", "quasisteady_alpha_dot"])
+    >>> list(data.models), data.omega.shape, float(data.time[-1])
+    (['quasisteady', 'quasisteady_alpha_dot'], (50,), 5.0)
     """
 
-    models: ReadOnlyDict
+    models: dict[str, ChannelResponse]
     output: str
     input: str
+    omega: np.ndarray = dataclasses.field(init=False)
+    time: np.ndarray = dataclasses.field(init=False)
+
+    def __post_init__(self):
+        first = next(iter(self.models.values()))
+        object.__setattr__(self, "omega", np.asarray(first.frequency_response.omega))
+        object.__setattr__(self, "time", np.asarray(first.impulse_response.time))
 
     def __getitem__(self, aerodynamics):
         return self.models[aerodynamics]
 
-    @property
-    def omega(self):
-        """Frequencies [rad/s] of every frequency response (ndarray)."""
-        return np.asarray(next(iter(self.models.values())).frequency_response.omega)
-
-    @property
-    def time(self):
-        """Times [s] of every impulse response (ndarray)."""
-        return np.asarray(next(iter(self.models.values())).impulse_response.time)
-
     def frequency_responses(self):
-        """Every model's channel as a ``control.FrequencyResponseList`` (``.plot()``: Bode).
+        """Return every model's channel as a ``control.FrequencyResponseList``.
 
         Returns
         -------
         control.FrequencyResponseList
+            Its ``.plot()`` draws python-control's Bode plot of them all.
+
+        See Also
+        --------
+        impulse_responses : The impulse responses likewise.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30, 50),
+        ...                          aerodynamics=["quasisteady", "quasisteady_alpha_dot"])
+        >>> [r.sysname for r in data.frequency_responses()]
+        ['Navion quasisteady', 'Navion quasisteady_alpha_dot']
         """
         return control.FrequencyResponseList(
             [m.frequency_response for m in self.models.values()])
 
     def impulse_responses(self):
-        """Every model's impulse response as a ``control.TimeResponseList``.
+        """Return every model's impulse response as a ``control.TimeResponseList``.
 
         Returns
         -------
         control.TimeResponseList
+            Its ``.plot()`` draws them.
+
+        See Also
+        --------
+        frequency_responses : The frequency responses likewise.
+
+        Examples
+        --------
+        >>> import numpy as np, unsteady_ss as us
+        >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30, 50),
+        ...                          aerodynamics=["quasisteady", "quasisteady_alpha_dot"])
+        >>> len(data.impulse_responses())
+        2
         """
         return control.TimeResponseList([m.impulse_response for m in self.models.values()])
 
@@ -408,7 +467,7 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     i, j = signal_index(first, output, "output"), signal_index(first, input, "input")
     entries = {m.aerodynamics.name: _channel_response(m, sys, i, j, omega, timepts)
                for m, sys in zip(models, built, strict=True)}
-    return ModelComparisonData(ReadOnlyDict(entries), output, input)
+    return ModelComparisonData(entries, output, input)
 
 
 def _variants(aerodynamics):
@@ -434,6 +493,6 @@ def _channel_response(model, sys, i, j, omega, timepts):
         frequency_response=channel_frequency_response(sys, i, j, omega),
         impulse_response=channel_impulse_response(sys, i, j, timepts),
         modes=model.modes(),
-        dc_gain=ReadOnlyDict({k: float(low[labels.index(k), j].real) if k in labels
-                              else float("nan") for k in DC_GAIN_OUTPUTS}),
+        dc_gain={k: float(low[labels.index(k), j].real) if k in labels else float("nan")
+                 for k in DC_GAIN_OUTPUTS},
         feedthrough=float(np.asarray(sys.D)[i, j]))

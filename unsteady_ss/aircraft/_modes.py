@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import cmath
+import dataclasses
+import math
+import numbers
 
 import control
 import numpy as np
 
 from .._optional import optional_module
+from .._record import Record
 from .._timebase import airspeed_of, model_airspeed
 from ._longitudinal import RIGID_BODY_STATES
 from ._ranges import plausible
@@ -24,9 +28,8 @@ EIGENVALUE_RTOL = 1e-9
 _NAME_SEPARATORS = ("_", ".")
 
 
-@dataclass(frozen=True)
-class Mode:
-    """One mode of a linear model.
+class Mode(Record):
+    """One mode of a linear model: its eigenvalue, frequency, damping and time constant.
 
     Attributes
     ----------
@@ -34,15 +37,32 @@ class Mode:
         ``"short period"``, ``"phugoid"``, ``"integrator (u)"``,
         ``"integrator (theta)"``, ``"aerodynamic lag"`` or ``"rigid-body"``.
     eigenvalue : complex
-        Upper-half-plane member for a pair [1/s].
+        Upper-half-plane member for a pair [1/s] (written to JSON as
+        ``{"real", "imag"}``).
     natural_frequency : float
         ``|lambda|`` [rad/s].
     damping_ratio : float
         ``-Re(lambda)/|lambda|`` (1 for a real stable pole, nan at 0).
     time_constant : float
         ``-1/Re(lambda)`` [s] (inf at 0).
-    rigid_body_share : float
-        Fraction of the eigenvector (2-norm) in ``u/U, alpha, q c/(2U), theta``.
+    rigid_body_share : float or None
+        Fraction of the eigenvector (2-norm) in ``u/U, alpha, q c/(2U),
+        theta``; None for a mode known by its eigenvalue alone
+        (:meth:`of`).
+
+    See Also
+    --------
+    ModeTable : The modes of one model, by name.
+    modes_table : Classify a model's eigenvalues into modes.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> sp = us.LongitudinalModel(us.navion("complete"), "quasisteady").modes()["short period"]
+    >>> round(sp.natural_frequency, 2), round(sp.damping_ratio, 2)
+    (3.57, 0.58)
+    >>> sp.to_dict()["eigenvalue"].keys()
+    dict_keys(['real', 'imag'])
     """
 
     name: str
@@ -50,11 +70,56 @@ class Mode:
     natural_frequency: float
     damping_ratio: float
     time_constant: float
-    rigid_body_share: float
+    rigid_body_share: float | None = None
+
+    @classmethod
+    def of(cls, name, eigenvalue):
+        """Build the mode of an eigenvalue alone (a published one, say).
+
+        Parameters
+        ----------
+        name : str
+            The mode's name (e.g. ``"short period"``).
+        eigenvalue : complex
+            [1/s], finite and nonzero; either member of a pair (the mode
+            keeps the one of the upper half plane).
+
+        Returns
+        -------
+        Mode
+            Its ``natural_frequency``, ``damping_ratio`` and
+            ``time_constant`` follow from `eigenvalue`;
+            ``rigid_body_share`` is None.
+
+        Raises
+        ------
+        TypeError
+            If `eigenvalue` is not a number.
+        ValueError
+            If it is not finite or is zero (no damping ratio).
+
+        See Also
+        --------
+        modes_table : The modes of a model, with their eigenvectors' shares.
+
+        Examples
+        --------
+        >>> from unsteady_ss import Mode
+        >>> mode = Mode.of("short period", -3.0 - 4.0j)
+        >>> mode.eigenvalue, mode.natural_frequency, mode.damping_ratio
+        ((-3+4j), 5.0, 0.6)
+        """
+        if isinstance(eigenvalue, bool) or not isinstance(eigenvalue, numbers.Number):
+            raise TypeError(f"eigenvalue must be a complex number; got "
+                            f"{type(eigenvalue).__name__}")
+        lam = complex(eigenvalue)
+        if not (cmath.isfinite(lam) and lam != 0):  # |lambda| divides the damping ratio
+            raise ValueError(f"eigenvalue must be finite and nonzero; got {lam!r}")
+        tau = -1.0 / lam.real if lam.real != 0 else math.inf
+        return cls(name, complex(lam.real, abs(lam.imag)), abs(lam), -lam.real / abs(lam), tau)
 
 
-@dataclass(frozen=True)
-class ModeTable:
+class ModeTable(Record):
     """The modes of a model, sorted by frequency: a sequence of :class:`Mode`.
 
     Iterating gives the modes; ``table["short period"]`` the first mode of
@@ -63,9 +128,22 @@ class ModeTable:
     Attributes
     ----------
     modes : tuple of Mode
+        Sorted by natural frequency.
+
+    See Also
+    --------
+    modes_table : Build the table of a model.
+    LongitudinalModel.modes : The table of a model object.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> table = us.LongitudinalModel(us.navion("complete"), "quasisteady").modes()
+    >>> len(table), round(table["phugoid"].natural_frequency, 3)
+    (2, 0.216)
     """
 
-    modes: tuple
+    modes: tuple[Mode, ...]
 
     def __iter__(self):
         return iter(self.modes)
@@ -83,7 +161,22 @@ class ModeTable:
         return self.modes[key]
 
     def names(self):
-        """Return the names of the modes, in order (list of str)."""
+        """Return the names of the modes, in order.
+
+        Returns
+        -------
+        list of str
+
+        See Also
+        --------
+        to_pandas : The whole table.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.LongitudinalModel(us.navion("complete"), "quasisteady").modes().names()
+        ['phugoid', 'short period']
+        """
         return [m.name for m in self.modes]
 
     def to_pandas(self):
@@ -94,12 +187,24 @@ class ModeTable:
         pandas.DataFrame
             Columns ``name``, ``eigenvalue``, ``natural_frequency``,
             ``damping_ratio``, ``time_constant``, ``rigid_body_share``.
+
+        See Also
+        --------
+        names : The names alone.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> frame = us.LongitudinalModel(us.navion("complete"), "quasisteady").modes().to_pandas()
+        >>> print(frame[["name", "damping_ratio"]].round(3).to_string(index=False))
+                name  damping_ratio
+             phugoid          0.075
+        short period          0.575
         """
         pandas = optional_module("pandas")
-        return pandas.DataFrame([vars(m) for m in self.modes],
-                                columns=["name", "eigenvalue", "natural_frequency",
-                                         "damping_ratio", "time_constant",
-                                         "rigid_body_share"])
+        columns = [f.name for f in dataclasses.fields(Mode)]
+        return pandas.DataFrame([[getattr(m, c) for c in columns] for m in self.modes],
+                                columns=columns)
 
 
 def rigid_body_indices(sys, name="sys"):

@@ -32,6 +32,7 @@ from ..aero import (
     wing_lift_indicial,
 )
 from ..aircraft import (
+    ModelComparisonData,
     compare_models,
     fit_aerodynamics,
     integrate_longitudinal,
@@ -45,7 +46,6 @@ __all__ = [
     "ConstantsCurves",
     "ConstantsRow",
     "ConstantsTable",
-    "DcGain",
     "EllipticWingCurves",
     "ErrorStats",
     "ErrorVsOrder",
@@ -57,9 +57,6 @@ __all__ = [
     "FitWindow",
     "JonesDifference",
     "JonesFehlnerIndicialData",
-    "ModeRow",
-    "ModelComparison",
-    "ModelResponse",
     "StateSpaceSummary",
     "TailLiftResponse",
     "VerificationData",
@@ -429,155 +426,6 @@ class Fig5Data(Record):
 
 # --- Fig. 6 ------------------------------------------------------------------
 
-class ModeRow(Record):
-    """One mode of a longitudinal model (:class:`~unsteady_ss.Mode`).
-
-    Attributes
-    ----------
-    name : str
-    eigenvalue_real, eigenvalue_imag : float
-        [1/s].
-    natural_frequency : float
-        [rad/s].
-    damping_ratio : float
-        (null in JSON at a zero eigenvalue).
-    time_constant : float
-        [s] (null in JSON when infinite).
-    """
-
-    name: str
-    eigenvalue_real: float
-    eigenvalue_imag: float
-    natural_frequency: float
-    damping_ratio: float
-    time_constant: float
-
-    @classmethod
-    def from_mode(cls, mode):
-        """From a :class:`~unsteady_ss.Mode`.
-
-        Parameters
-        ----------
-        mode : Mode
-            One mode of :func:`unsteady_ss.modes_table`.
-
-        Returns
-        -------
-        ModeRow
-        """
-        return cls(mode.name, mode.eigenvalue.real, mode.eigenvalue.imag,
-                   mode.natural_frequency, mode.damping_ratio, mode.time_constant)
-
-
-class DcGain(Record):
-    """Steady-state gains per elevator (omega -> 0).
-
-    Attributes
-    ----------
-    alpha : float
-        [rad per rad].
-    q : float
-        [rad/s per rad].
-    """
-
-    alpha: float
-    q: float
-
-
-class ModelResponse(Record):
-    """One model's channel in Fig. 6: frequency and impulse response, modes.
-
-    Attributes
-    ----------
-    magnitude : ndarray
-        ``|output/input|`` at ``omega``.
-    phase_deg : ndarray
-        Unwrapped phase [deg].
-    impulse : ndarray
-        Output per unit impulse of the input at ``time``.
-    modes : tuple of ModeRow
-    nstates : int
-    dc_gain : DcGain
-    """
-
-    magnitude: np.ndarray
-    phase_deg: np.ndarray
-    impulse: np.ndarray
-    modes: tuple[ModeRow, ...]
-    nstates: int
-    dc_gain: DcGain
-
-    @classmethod
-    def from_channel(cls, channel):
-        """From one model of :func:`unsteady_ss.compare_models`.
-
-        Parameters
-        ----------
-        channel : unsteady_ss.ChannelResponse
-            ``compare_models(...).models[aerodynamics]``.
-
-        Returns
-        -------
-        ModelResponse
-        """
-        return cls(channel.magnitude, channel.phase_deg, channel.impulse,
-                   tuple(ModeRow.from_mode(m) for m in channel.modes), channel.nstates,
-                   DcGain(**channel.dc_gain))
-
-
-class ModelComparison(Record):
-    """Every longitudinal model of one channel (Eq. 25-28), as plain arrays.
-
-    Attributes
-    ----------
-    models : dict of str to ModelResponse
-        One per entry of :data:`unsteady_ss.aircraft.AERODYNAMICS`
-        (``"unsteady"``, ``"quasisteady"``, ...), in that order.
-    omega : ndarray
-        [rad/s].
-    time : ndarray
-        [s].
-    output, input : str
-        The channel's signal names.
-    """
-
-    models: dict[str, ModelResponse]
-    omega: np.ndarray
-    time: np.ndarray
-    output: str
-    input: str
-
-    @property
-    def unsteady(self):
-        """``models["unsteady"]`` (ModelResponse)."""
-        return self.models["unsteady"]
-
-    @property
-    def quasisteady(self):
-        """``models["quasisteady"]`` (ModelResponse)."""
-        return self.models["quasisteady"]
-
-    @classmethod
-    def from_compare_models(cls, data, **extra):
-        """From the result of :func:`unsteady_ss.compare_models` (plus `extra` fields).
-
-        Parameters
-        ----------
-        data : unsteady_ss.ModelComparisonData
-            The comparison.
-        **extra
-            Further fields of a subclass (e.g. ``verification`` of :class:`Fig6Data`).
-
-        Returns
-        -------
-        ModelComparison
-        """
-        return cls(models={key: ModelResponse.from_channel(channel)
-                           for key, channel in data.models.items()},
-                   omega=data.omega, time=data.time, output=data.output, input=data.input,
-                   **extra)
-
-
 class VerificationData(Record):
     """An elevator pulse: the state-space model against Duhamel integration (Eq. 25-28).
 
@@ -610,19 +458,22 @@ class VerificationData(Record):
     quasisteady_vs_exact: float
 
 
-class Fig6Data(ModelComparison):
+class Fig6Data(ModelComparisonData):
     """Fig. 6: the Navion's pitch rate per elevator, with the pulse check.
+
+    The :func:`unsteady_ss.compare_models` data of the channel, plus the
+    elevator-pulse check.
 
     Attributes
     ----------
-    models : dict of str to ModelResponse
-        One per longitudinal model (see :class:`ModelComparison`).
-    omega : ndarray
-        [rad/s].
-    time : ndarray
-        [s].
+    models : dict of str to ChannelResponse
+        One per longitudinal model (see :class:`unsteady_ss.ModelComparisonData`).
     output, input : str
         The channel's signal names (``"q"``, ``"elevator"``).
+    omega : ndarray
+        [rad/s] (derived).
+    time : ndarray
+        [s] (derived).
     verification : VerificationData
         The elevator-pulse check.
     """
@@ -850,8 +701,8 @@ def fig6_data(aircraft=None, *, omega=None, timepts=None, pulse_width=0.1,
     Returns
     -------
     Fig6Data
-        The :func:`unsteady_ss.compare_models` data as a
-        :class:`ModelComparison`, plus the pulse check.
+        The :func:`unsteady_ss.compare_models` data (a
+        :class:`~unsteady_ss.ModelComparisonData`), plus the pulse check.
     """
     t = np.linspace(0.0, as_positive_scalar(verification_time, "verification_time"),
                     as_int(verification_samples, "verification_samples", minimum=100))
@@ -859,7 +710,8 @@ def fig6_data(aircraft=None, *, omega=None, timepts=None, pulse_width=0.1,
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft)
     data = compare_models(aircraft, omega=omega, timepts=timepts, fits=fits)
-    return Fig6Data.from_compare_models(data, verification=_verification(aircraft, fits, t, pulse))
+    return Fig6Data(data.models, data.output, data.input,
+                    verification=_verification(aircraft, fits, t, pulse))
 
 
 def _check_pulse(t, pulse_width, pulse_deg):

@@ -18,9 +18,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .._validation import as_float_array, as_positive_scalar
+from ..aircraft import ModelComparisonData
 from ._plot_checks import check_data
 from .estimation_plotting import plot_estimation_fit  # moved there; importable here as before
-from .figures import Fig3Data, Fig5Data, JonesFehlnerIndicialData, ModelComparison, VerificationData
+from .figures import Fig3Data, Fig5Data, JonesFehlnerIndicialData, VerificationData
 
 __all__ = ["plot_fig3", "plot_jones_fehlner_indicial", "plot_fig5", "plot_fig5_error_vs_order",
            "plot_bode_comparison", "plot_impulse_comparison", "plot_verification",
@@ -304,9 +305,9 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
 
     Parameters
     ----------
-    data : ModelComparison
-        E.g. :func:`unsteady_ss.paper.figures.fig6_data`, or
-        ``ModelComparison.from_compare_models(unsteady_ss.compare_models(...))``.
+    data : ModelComparisonData
+        :func:`unsteady_ss.compare_models`, or
+        :func:`unsteady_ss.paper.figures.fig6_data`.
     ax : sequence of 2 Axes, optional
         Magnitude and phase (a new 2x1 figure if None).
     title : str, optional
@@ -320,7 +321,7 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
     control.ControlPlot
         Shape (2, 1); lines ``<model>_magnitude`` and ``<model>_phase``.
     """
-    check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
+    check_data(data, ModelComparisonData, "unsteady_ss.compare_models or fig6_data")
     if ax is None:
         _, ax = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True, layout="constrained")
     axes = _axes_array(ax, 2)
@@ -359,7 +360,7 @@ def plot_impulse_comparison(data, ax=None):
 
     Parameters
     ----------
-    data : ModelComparison
+    data : ModelComparisonData
         As for :func:`plot_bode_comparison`.
     ax : matplotlib.axes.Axes, optional
         Where to draw (a new figure if None).
@@ -369,7 +370,7 @@ def plot_impulse_comparison(data, ax=None):
     control.ControlPlot
         One line per model, keyed by its name (``quasisteady``, ``unsteady``, ...).
     """
-    check_data(data, ModelComparison, "ModelComparison.from_compare_models or fig6_data")
+    check_data(data, ModelComparisonData, "unsteady_ss.compare_models or fig6_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
     unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0

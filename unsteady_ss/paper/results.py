@@ -14,12 +14,10 @@ and 2 are the experiment's records
 
 from __future__ import annotations
 
-import cmath
 import json
-import numbers
 
 from .._record import Record, json_schema, save_json, to_json, validate
-from ..aircraft import AERODYNAMICS, LongitudinalModel, fit_aerodynamics, navion
+from ..aircraft import AERODYNAMICS, LongitudinalModel, Mode, fit_aerodynamics, navion
 from ._experiment_records import Table1, Table2
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
@@ -28,7 +26,6 @@ from .gust_figures import GustResults
 __all__ = [
     "RESULTS_SCHEMA",
     "RESULTS_SCHEMA_VERSION",
-    "ModeRow",
     "ModesComplete",
     "MonteCarloRow",
     "NELSON_NAVION_MODES",
@@ -42,8 +39,11 @@ __all__ = [
 
 # Version 2: fig6 holds one entry per longitudinal model under "models" (was:
 # the keys "unsteady" and "quasisteady" beside "omega"; values unchanged).
+# Version 3: a mode is a Mode record (eigenvalue as {"real", "imag"}, with its
+# time constant and rigid-body share), fig6's models are ChannelResponse
+# records (modes under "modes", with "aerodynamics" and "feedthrough").
 #: Version of the layout of results.json (raise it when a key changes meaning).
-RESULTS_SCHEMA_VERSION = 2
+RESULTS_SCHEMA_VERSION = 3
 
 
 class MonteCarloRow(Record):
@@ -71,47 +71,6 @@ class MonteCarloRow(Record):
 NELSON_NAVION_MODES = {"short period": -2.51 + 2.59j, "phugoid": -0.017 + 0.213j}
 
 
-class ModeRow(Record):
-    """One oscillatory mode.
-
-    Attributes
-    ----------
-    real, imag : float
-        The eigenvalue of the upper half plane [1/s].
-    natural_frequency : float
-        ``|lambda|`` [rad/s].
-    damping_ratio : float
-        ``-Re(lambda)/|lambda|``.
-    """
-
-    real: float
-    imag: float
-    natural_frequency: float
-    damping_ratio: float
-
-    @classmethod
-    def of(cls, eigenvalue):
-        """From an eigenvalue.
-
-        Parameters
-        ----------
-        eigenvalue : complex
-            The mode's eigenvalue [1/s] (the one of positive imaginary part
-            or its conjugate), finite and nonzero.
-
-        Returns
-        -------
-        ModeRow
-        """
-        if isinstance(eigenvalue, bool) or not isinstance(eigenvalue, numbers.Number):
-            raise TypeError(f"eigenvalue must be a complex number; got "
-                            f"{type(eigenvalue).__name__}")
-        lam = complex(eigenvalue)
-        if not (cmath.isfinite(lam) and lam != 0):  # |lambda| divides the damping ratio
-            raise ValueError(f"eigenvalue must be finite and nonzero; got {lam!r}")
-        return cls(lam.real, abs(lam.imag), abs(lam), -lam.real / abs(lam))
-
-
 class ModesComplete(Record):
     """Short period and phugoid of the complete Navion, per aerodynamics option.
 
@@ -119,15 +78,16 @@ class ModesComplete(Record):
     ----------
     aircraft : str
         The aircraft's name (``navion("complete")``).
-    models : dict of str to dict of str to ModeRow
-        Aerodynamics option -> ``"short period"``, ``"phugoid"``.
-    published : dict of str to ModeRow
-        :data:`NELSON_NAVION_MODES`, for comparison.
+    models : dict of str to dict of str to Mode
+        Aerodynamics option -> ``"short period"``, ``"phugoid"``: the
+        modes of :meth:`unsteady_ss.LongitudinalModel.modes`.
+    published : dict of str to Mode
+        :data:`NELSON_NAVION_MODES`, for comparison (:meth:`unsteady_ss.Mode.of`).
     """
 
     aircraft: str
-    models: dict[str, dict[str, ModeRow]]
-    published: dict[str, ModeRow]
+    models: dict[str, dict[str, Mode]]
+    published: dict[str, Mode]
 
 
 def modes_complete(aircraft=None, *, fits=None):
@@ -149,10 +109,9 @@ def modes_complete(aircraft=None, *, fits=None):
     models = {}
     for aerodynamics in AERODYNAMICS:
         table = LongitudinalModel(aircraft, aerodynamics, fits).modes()
-        models[aerodynamics] = {m.name: ModeRow.of(m.eigenvalue) for m in table
-                                if m.name in NELSON_NAVION_MODES}
+        models[aerodynamics] = {m.name: m for m in table if m.name in NELSON_NAVION_MODES}
     return ModesComplete(aircraft.name, models,
-                         {k: ModeRow.of(v) for k, v in NELSON_NAVION_MODES.items()})
+                         {k: Mode.of(k, v) for k, v in NELSON_NAVION_MODES.items()})
 
 
 class Results(Record, kw_only=True):
