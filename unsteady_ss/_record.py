@@ -322,35 +322,6 @@ class _Str(_Kind):
         return STR
 
 
-#: The keys of a complex number's JSON object.
-_COMPLEX_PARTS = ("real", "imag")
-
-
-class _Complex(_Kind):
-    """A complex number, written as ``{"real": x, "imag": y}`` (each part as a float)."""
-
-    def freeze(self, value, where):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
-            raise TypeError(_at(where, f"expected a complex number; got {_name(value)}"))
-        return complex(value)
-
-    def encode(self, value, encoding, where):
-        value = self.freeze(value, where)
-        return {"real": _encode_float(value.real, encoding),
-                "imag": _encode_float(value.imag, encoding)}
-
-    def decode(self, data, encoding, where):
-        if not isinstance(data, dict) or set(data) != set(_COMPLEX_PARTS):
-            found = sorted(data) if isinstance(data, dict) else _name(data)
-            raise ValueError(_at(where, f"expected an object with the keys 'real' and 'imag'; "
-                                        f"got {found}"))
-        real, imag = (_Float().decode(data[k], encoding, f"{where}.{k}") for k in _COMPLEX_PARTS)
-        return complex(real, imag)
-
-    def schema(self):
-        return {"real": NUMBER, "imag": NUMBER}
-
-
 def _floats_to_json(data, encoding):
     """Nested lists of floats (``ndarray.tolist()``) with their non-finite values encoded."""
     if isinstance(data, list):
@@ -537,6 +508,35 @@ class _Optional(_Kind):
 
     def schema(self):
         raise TypeError("X | None has a schema only as a record field (the key 'name?')")
+
+
+#: The keys of a complex number's JSON object.
+_COMPLEX_PARTS = ("real", "imag")
+
+
+class _Complex(_Kind):
+    """A complex number, written as ``{"real": x, "imag": y}`` (each part as a float)."""
+
+    def freeze(self, value, where):
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
+            raise TypeError(_at(where, f"expected a complex number; got {_name(value)}"))
+        return complex(value)
+
+    def encode(self, value, encoding, where):
+        value = self.freeze(value, where)
+        return {"real": _encode_float(value.real, encoding),
+                "imag": _encode_float(value.imag, encoding)}
+
+    def decode(self, data, encoding, where):
+        if not isinstance(data, dict) or set(data) != set(_COMPLEX_PARTS):
+            found = sorted(data) if isinstance(data, dict) else _name(data)
+            raise ValueError(_at(where, f"expected an object with the keys 'real' and 'imag'; "
+                                        f"got {found}"))
+        real, imag = (_Float().decode(data[k], encoding, f"{where}.{k}") for k in _COMPLEX_PARTS)
+        return complex(real, imag)
+
+    def schema(self):
+        return {"real": NUMBER, "imag": NUMBER}
 
 
 class _Dynamic(_Kind):
@@ -743,7 +743,7 @@ def _is_names_key(hint):
     return typing.get_origin(hint) is tuple and len(args) >= 2 and all(a is str for a in args)
 
 
-_SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str, complex: _Complex}
+_SCALARS = {float: _Float, int: _Int, bool: _Bool, str: _Str}
 _DYNAMIC = (object, typing.Any, dict, list, tuple)
 
 
@@ -757,6 +757,8 @@ def _kind(hint):
         return _SCALARS[hint]()
     if hint is np.ndarray:
         return _Array(1)
+    if hint is complex:
+        return _Complex()
     if origin is typing.Annotated and args[0] is np.ndarray:
         dims = [a.n for a in args[1:] if isinstance(a, NDim)]
         if len(dims) == 1:
