@@ -10,7 +10,7 @@ from unsteady_ss.paper import reproduce as reproduce_module  # noqa: E402
 
 @pytest.fixture(scope="session")
 def produced(tmp_path_factory):
-    """``(folder, document, log messages)`` of one ``reproduce`` run."""
+    """``(folder, Results record, log messages)`` of one ``reproduce`` run."""
     out = tmp_path_factory.mktemp("out")
     messages = []
     results = reproduce_module.reproduce(out, force=True, log=messages.append)

@@ -15,6 +15,7 @@ from unsteady_ss import cli  # noqa: E402
 from unsteady_ss.aircraft import AERODYNAMICS  # noqa: E402
 from unsteady_ss.paper import reproduce as reproduce_module  # noqa: E402
 from unsteady_ss.paper.figures import fig3_data, jones_fehlner_indicial_data  # noqa: E402
+from unsteady_ss.paper.results import Results, results_document  # noqa: E402
 from unsteady_ss.paper.plotting import (  # noqa: E402
     line_by_gid,
     plot_fig3,
@@ -37,7 +38,9 @@ def test_reproduce_writes_every_file(produced):
 def test_results_json_keys(produced):
     out, results, _ = produced
     data = json.loads((out / "results.json").read_text())
-    assert data == json.loads(json.dumps(results))
+    assert isinstance(results, Results)  # the record; results.json is its document
+    assert data == json.loads(json.dumps(results_document(results)))
+    assert results.fig6["unsteady"].sys.nstates == data["fig6"]["models"]["unsteady"]["nstates"]
     assert set(data["fig3"]["curves"]) == {"3", "6"}
     assert len(data["fig3"]["s"]) == len(data["fig3"]["curves"]["6"]["eq12"])
     for label in ("paper", "fitted"):

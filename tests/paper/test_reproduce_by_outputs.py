@@ -8,7 +8,7 @@ from unsteady_ss.paper.reference_data import PAPER_TABLE1
 
 
 def test_results_json_has_the_tables_by_outputs_and_the_study(produced):
-    out, results, _ = produced
+    out, _, _ = produced
     data = json.loads((out / "results.json").read_text())
     assert list(data["table1_by_outputs"]) == list(ex.OUTPUT_SETS)
     assert list(data["table2_by_outputs"]) == list(ex.OUTPUT_SETS)

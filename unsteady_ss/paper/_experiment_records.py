@@ -27,16 +27,28 @@ _TABLE1_COLUMNS = ("true", "estimate", "std", "std_corrected")
 
 
 class Table1Row(Record):
-    """One parameter of one case of Table 1.
+    """One parameter of one case of Table 1: true value, estimate, standard deviation.
 
     Attributes
     ----------
     true, estimate, std : float
         The true value, the output-error estimate and its Cramér-Rao
-        standard deviation.
+        standard deviation (in the parameter's unit: per rad for
+        ``CLa_t``, ``Czde``, ``Cmde``; per ``q c/(2U)`` for ``Cmq``).
     std_corrected : float or None
         The standard deviation corrected for coloured residuals (in the
         tables' CSV, not in results.json).
+
+    See Also
+    --------
+    Table1 : The rows of every case.
+    table1 : Compute them.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import Table1Row
+    >>> Table1Row(true=-18.1, estimate=-20.3, std=0.22, std_corrected=0.21).to_dict()
+    {'true': -18.1, 'estimate': -20.3, 'std': 0.22}
     """
 
     true: float
@@ -60,10 +72,22 @@ class Table1(Record):
         The textbook quasi-steady estimator with the alpha-dot derivatives
         (``"quasisteady_alpha_dot"``) on unsteady data.
 
+    See Also
+    --------
+    table1 : Compute it (with :class:`Table2`).
+    Tables.to_pandas : The table as a data frame.
+
     Notes
     -----
     The fields are the cases of :data:`unsteady_ss.paper.experiment.CASES`,
     in its order (checked by the tests).
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import table1
+    >>> row = table1().table1.quasisteady_on_unsteady["Cmq"]
+    >>> row.true, round(row.estimate, 1)  # the quasi-steady estimator's bias
+    (-18.1, -20.3)
     """
 
     quasisteady_on_unsteady: dict[str, Table1Row]
@@ -81,6 +105,20 @@ class Table2(Record):
         Row and column order.
     correlation : tuple of tuple of float
         The correlation matrix.
+
+    See Also
+    --------
+    table1 : Compute it (with :class:`Table1`).
+    unsteady_ss.OutputErrorResult.corr : The correlations of any estimate.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import table1
+    >>> table2 = table1().table2
+    >>> table2.parameters
+    ('CLa_t', 'Cmq', 'Czde', 'Cmde')
+    >>> [round(r, 2) for r in table2.correlation[1]]
+    [0.37, 1.0, 0.57, 0.83]
     """
 
     parameters: tuple[str, ...]
@@ -104,6 +142,18 @@ class CaseRun(Record):
         The estimate.
     data : FlightData
         The simulated flight data it was estimated from.
+
+    See Also
+    --------
+    estimate_case : Run one case.
+    Tables.runs : The runs behind Table 1.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import estimate_case
+    >>> run = estimate_case("quasisteady_on_quasisteady", duration=10.0)
+    >>> run.result.success, run.true["Cmq"], round(run.result.params["Cmq"], 1)
+    (True, -18.1, -18.0)
     """
 
     case: str
@@ -114,12 +164,23 @@ class CaseRun(Record):
     data: FlightData
 
     def to_pandas(self):
-        """The estimates beside the true values (needs pandas, the "pandas" extra).
+        """Return the estimates beside the true values (needs pandas, the "pandas" extra).
 
         Returns
         -------
         pandas.DataFrame
             :meth:`OutputErrorResult.to_pandas` with a first column ``true``.
+
+        See Also
+        --------
+        Tables.to_pandas : Every case of Table 1.
+
+        Examples
+        --------
+        >>> from unsteady_ss.paper.experiment import estimate_case
+        >>> frame = estimate_case("quasisteady_on_quasisteady", duration=10.0).to_pandas()
+        >>> list(frame.columns), list(frame.index)
+        (['true', 'estimate', 'std', 'std_corrected'], ['CLa_t', 'Cmq', 'Czde', 'Cmde'])
         """
         frame = self.result.to_pandas()
         frame.insert(0, "true", [self.true.get(k, float("nan")) for k in frame.index])
@@ -138,7 +199,19 @@ class Tables(Record):
     table2 : Table2
         The correlations of the paper's case.
     runs : dict of str to CaseRun
-        Case -> its run (data and estimate).
+        Case -> its run (data and estimate); not written to JSON.
+
+    See Also
+    --------
+    table1 : Compute it.
+    TablesByOutputs : One per measured output set.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import table1
+    >>> tables = table1()
+    >>> tables.outputs, list(tables.runs)[0]
+    (('u', 'alpha', 'q', 'theta'), 'quasisteady_on_unsteady')
     """
 
     outputs: tuple[str, ...]
@@ -147,13 +220,24 @@ class Tables(Record):
     runs: dict[str, CaseRun] = not_written()
 
     def to_pandas(self):
-        """Table 1 as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
+        """Return Table 1 as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
 
         Returns
         -------
         pandas.DataFrame
             Indexed by ``(case, parameter)``; columns ``true``,
             ``estimate``, ``std``, ``std_corrected``.
+
+        See Also
+        --------
+        TablesByOutputs.to_pandas : Every output set in one frame.
+
+        Examples
+        --------
+        >>> from unsteady_ss.paper.experiment import table1
+        >>> frame = table1().to_pandas()
+        >>> frame.shape, frame.index.names
+        ((16, 4), FrozenList(['case', 'parameter']))
         """
         pandas = optional_module("pandas")
         rows = {(f.name, name): [getattr(row, c) for c in _TABLE1_COLUMNS]
@@ -169,6 +253,18 @@ class TablesByOutputs(Record):
     ----------
     tables : dict of str to Tables
         ``"u,alpha,..."`` (the set joined by commas) -> its :class:`Tables`.
+
+    See Also
+    --------
+    tables_by_outputs : Compute it.
+    Tables : The tables of one set.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import tables_by_outputs
+    >>> by_outputs = tables_by_outputs(output_sets=[("alpha", "q", "a_z")])
+    >>> list(by_outputs.tables), list(by_outputs.table1_by_outputs)
+    (['alpha,q,a_z'], ['alpha,q,a_z'])
     """
 
     tables: dict[str, Tables]
@@ -184,12 +280,23 @@ class TablesByOutputs(Record):
         return {key: t.table2 for key, t in self.tables.items()}
 
     def to_pandas(self):
-        """Table 1 of every set as one ``pandas.DataFrame`` (the "pandas" extra).
+        """Return Table 1 of every set as one ``pandas.DataFrame`` (the "pandas" extra).
 
         Returns
         -------
         pandas.DataFrame
             Indexed by ``(outputs, case, parameter)``.
+
+        See Also
+        --------
+        Tables.to_pandas : One set.
+
+        Examples
+        --------
+        >>> from unsteady_ss.paper.experiment import tables_by_outputs
+        >>> frame = tables_by_outputs(output_sets=[("alpha", "q", "a_z")]).to_pandas()
+        >>> frame.shape, frame.index.names
+        ((16, 4), FrozenList(['outputs', 'case', 'parameter']))
         """
         pandas = optional_module("pandas")
         return pandas.concat({key: t.to_pandas() for key, t in self.tables.items()},
@@ -225,6 +332,16 @@ class MonteCarloStudy(Record, format=MONTE_CARLO_STUDY_FORMAT):
     ``from_dict`` / ``save`` / ``load`` are its lossless JSON, written whole
     or not at all. Two studies are equal when their JSON forms are (a nan
     equals itself).
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import MonteCarloStudy, monte_carlo
+    >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+    ...                     progress=False)
+    >>> list(study.results), study.failed
+    ([('quasisteady_on_quasisteady', '3211')], [])
+    >>> MonteCarloStudy.from_dict(study.to_dict()) == study
+    True
     """
 
     results: dict[tuple[str, str], MonteCarloResult]
@@ -255,6 +372,19 @@ class MonteCarloStudy(Record, format=MONTE_CARLO_STUDY_FORMAT):
         ------
         ImportError
             If pandas is not installed.
+
+        See Also
+        --------
+        unsteady_ss.MonteCarloResult.to_pandas : One case and input.
+
+        Examples
+        --------
+        >>> from unsteady_ss.paper.experiment import monte_carlo
+        >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+        ...                     progress=False)
+        >>> frame = study.to_pandas()
+        >>> frame.index.names, int(frame.loc[("quasisteady_on_quasisteady", "3211", "Cmq"), "n"])
+        (FrozenList(['case', 'input_kind', 'parameter']), 3)
         """
         pandas = optional_module("pandas")
         return pandas.concat({key: res.to_pandas() for key, res in self.results.items()},

@@ -152,6 +152,15 @@ def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
     See Also
     --------
     unsteady_ss.multistep : any pattern, unit and amplitude.
+    simulate_flight_data : the flight data of such an input.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.experiment import elevator_input
+    >>> u = elevator_input("3211", np.arange(0.0, 3.01, 0.3))  # starts at 1 s
+    >>> np.degrees(u).round(1)
+    array([ 0.,  0.,  0.,  0.,  1.,  1.,  1., -1., -1.,  1., -1.])
     """
     as_choice(kind, "kind", INPUT_KINDS)
     return multistep(timepts, kind, INPUT_UNITS[kind], amplitude, start)
@@ -160,15 +169,17 @@ def elevator_input(kind, timepts, *, amplitude=np.radians(1.0), start=1.0):
 def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="pulse",
                          duration=30.0, noise_std=None, seed=1978, fits=None, outputs=None,
                          elevator=None):
-    """Simulated, noisy flight data of the experiment.
+    """Simulate noisy flight data of the experiment (40 samples per second).
 
     Parameters
     ----------
     aircraft : Aircraft, optional
         Default :func:`unsteady_ss.navion` (its parameters are the "true"
         values).
-    aerodynamics : {"unsteady", "quasisteady"}
+    aerodynamics : {"unsteady", "quasisteady", "quasisteady_alpha_dot"}
+        The model that makes the data (default ``"unsteady"``).
     input_kind : {"pulse", "doublet", "3211"}
+        Elevator input of :func:`elevator_input` (default ``"pulse"``).
     duration : float
         [s] at 40 samples per second.
     noise_std : dict, optional
@@ -181,6 +192,7 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
         n_z``) whichever are measured, so that the output sets of one seed
         share their noise.
     fits : AerodynamicFits, optional
+        Reused by an unsteady model (default: fitted here).
     outputs : sequence of str, optional
         Measured outputs, from ``u, alpha, q, theta, a_x, a_z, n_z``
         (default :data:`MEASURED_OUTPUTS`).
@@ -191,6 +203,28 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
     Returns
     -------
     FlightData
+        Time [s], the input ``elevator`` [rad] and the noisy `outputs`
+        (SI units: m/s, rad, rad/s; ``n_z`` in g).
+
+    Raises
+    ------
+    ValueError, TypeError
+        For an unknown `aerodynamics`, `input_kind` or output, a `duration`
+        shorter than one sample or longer than an hour, `noise_std` not
+        giving exactly the measured outputs, or an `elevator` that is not a
+        callable giving one value per sample.
+
+    See Also
+    --------
+    estimate_case : Simulate and estimate one case of Table 1.
+    unsteady_ss.FlightData : The record returned.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import simulate_flight_data
+    >>> data = simulate_flight_data(aerodynamics="quasisteady", duration=5.0)
+    >>> data.time.size, list(data.outputs), list(data.inputs)
+    (201, ['u', 'alpha', 'q', 'theta'], ['elevator'])
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
     as_choice(aerodynamics, "aerodynamics", AERODYNAMICS)
@@ -246,7 +280,7 @@ def _output_names(outputs):
 
 def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=None,
                   initial=None, duration=30.0, noise_std=None, outputs=None, parameters=None):
-    """One case of Table 1: simulate data, estimate, return the result.
+    """Run one case of Table 1: simulate data, estimate, return the result.
 
     Parameters
     ----------
@@ -282,10 +316,24 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
         :attr:`~unsteady_ss.ModelBuilder.bounds`), ``.data`` (the
         :class:`~unsteady_ss.FlightData`); ``.to_pandas()``.
 
+    Raises
+    ------
+    ValueError, TypeError
+        For an unknown `case`, a bad argument of
+        :func:`simulate_flight_data`, or `parameters` and `initial` naming
+        different parameters.
+
     See Also
     --------
     table1 : every case.
     unsteady_ss.output_error : the estimator.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import estimate_case
+    >>> run = estimate_case("quasisteady_on_quasisteady", duration=10.0)
+    >>> run.result.success, sorted(run.true)
+    (True, ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
     """
     as_choice(case, "case", tuple(CASES))
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
@@ -324,7 +372,7 @@ def _parameter_names(parameters):
 
 
 def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=MEASURED_OUTPUTS):
-    """Tables 1 and 2 as measured: every case of :data:`CASES`.
+    """Compute Tables 1 and 2 as measured: every case of :data:`CASES`.
 
     Parameters
     ----------
@@ -358,6 +406,14 @@ def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=ME
     --------
     estimate_case : one case.
     tables_by_outputs : the tables for several output sets.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import table1
+    >>> tables = table1()
+    >>> row = tables.table1.quasisteady_on_unsteady["Cmq"]
+    >>> row.true, round(row.estimate, 1), tables.table2.parameters
+    (-18.1, -20.3, ('CLa_t', 'Cmq', 'Czde', 'Cmde'))
     """
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
@@ -382,15 +438,18 @@ def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=ME
 
 def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
                       output_sets=None):
-    """Tables 1 and 2 for each measured output set (the paper does not state its own).
+    """Compute Tables 1 and 2 for each measured output set (the paper does not state its own).
 
     Parameters
     ----------
     aircraft : Aircraft, optional
+        Default :func:`unsteady_ss.navion`.
     input_kind : {"pulse", "doublet", "3211"}
+        Elevator input (default ``"3211"``).
     seed : int
         One seed for every set: they share the noise of their common outputs.
     fits : AerodynamicFits, optional
+        Reused by every set (default: fitted here).
     output_sets : sequence of sequence of str, optional
         Default the values of :data:`OUTPUT_SETS`.
 
@@ -401,9 +460,23 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
         :class:`Tables` of :func:`table1`; ``.table1_by_outputs`` and
         ``.table2_by_outputs`` by set; ``.to_pandas()``.
 
+    Raises
+    ------
+    ValueError, TypeError
+        For output sets that are not a nonempty list of distinct sets of
+        measurable outputs.
+
     See Also
     --------
     table1 : the tables of one set.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import tables_by_outputs
+    >>> by_outputs = tables_by_outputs(output_sets=[("alpha", "q", "a_z")])
+    >>> row = by_outputs.table1_by_outputs["alpha,q,a_z"].quasisteady_on_unsteady["Cmq"]
+    >>> row.estimate < row.true  # the quasi-steady estimator's bias, as in the paper
+    True
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
     sets = list(OUTPUT_SETS.values()) if output_sets is None else output_sets
@@ -504,6 +577,15 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
     --------
     unsteady_ss.monte_carlo : any estimate function over many seeds.
     estimate_case : one seed of one case.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import monte_carlo
+    >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+    ...                     progress=False)
+    >>> summary = study.results["quasisteady_on_quasisteady", "3211"].summary["Cmq"]
+    >>> summary.n, summary.true, abs(summary.bias) < 3 * summary.mean_cr_std
+    (3, -18.1, True)
     """
     aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
     _distinct_names(cases, "cases", tuple(CASES))

@@ -100,8 +100,10 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
 
     Returns
     -------
-    dict
-        The content written to ``results.json``.
+    Results
+        The record written to ``results.json``
+        (:func:`~unsteady_ss.paper.results.write_results`); its figures'
+        records hold the python-control objects too.
 
     Raises
     ------
@@ -116,10 +118,10 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     matplotlib.use("Agg")
     start = time.perf_counter()
     with staged_output(out, force=force, owned=JOB_FILES) as stage:
-        document = _run(stage, log, monte_carlo_runs)
+        results = _run(stage, log, monte_carlo_runs)
         names = sorted(p.name for p in stage.iterdir())
     log(f"Wrote {', '.join(names)} to {out} in {time.perf_counter() - start:.1f} s")
-    return document
+    return results
 
 
 def _run(out, log, monte_carlo_runs):
@@ -138,7 +140,8 @@ def _run(out, log, monte_carlo_runs):
                       modes_complete=modes,
                       table1_by_outputs=tables[2], table2_by_outputs=tables[3],
                       unsteady_identifiability=study, gust=gust)
-    return write_results(out / "results.json", results)
+    write_results(out / "results.json", results)
+    return results
 
 
 @contextlib.contextmanager
