@@ -81,6 +81,19 @@ class EllipticWingCurves(Record):
     jones_root_chord, jones_mean_chord : ndarray
         R. T. Jones's function with its ``s`` read in root or in mean
         half-chords (:func:`unsteady_ss.paper.reference_data.jones_elliptic_wing`).
+
+    See Also
+    --------
+    fig3_data : Compute them.
+    unsteady_ss.paper.plotting.plot_fig3 : Draw them.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig3_data
+    >>> data = fig3_data(n_points=11)
+    >>> curves = data.curves["6"]
+    >>> curves.eq12.shape, round(float(curves.eq12[-1]), 3)  # toward the steady lift
+    ((11,), 0.981)
     """
 
     eq12: np.ndarray
@@ -95,6 +108,17 @@ class JonesDifference(Record):
     ----------
     jones_root_chord, jones_mean_chord : float
         Against :attr:`EllipticWingCurves.jones_root_chord` and ``jones_mean_chord``.
+
+    See Also
+    --------
+    fig3_data : Compute it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig3_data
+    >>> data = fig3_data(n_points=11)
+    >>> round(data.max_abs_difference["6"].jones_mean_chord, 3)
+    0.07
     """
 
     jones_root_chord: float
@@ -114,6 +138,18 @@ class Fig3Data(Record):
         Per aspect ratio.
     source : str
         The source of Jones's coefficients.
+
+    See Also
+    --------
+    fig3_data : Compute it.
+    unsteady_ss.paper.plotting.plot_fig3 : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig3_data
+    >>> data = fig3_data(n_points=11)
+    >>> list(data.curves), float(data.s[-1])
+    (['3', '6'], 20.0)
     """
 
     s: np.ndarray
@@ -131,6 +167,16 @@ class ErrorStats(Record):
     ----------
     max, rms : float
         In units of the steady value.
+
+    See Also
+    --------
+    constants_table : The errors of the constants.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import ErrorStats
+    >>> ErrorStats(max=0.043, rms=0.0088).to_dict()
+    {'max': 0.043, 'rms': 0.0088}
     """
 
     max: float
@@ -144,6 +190,18 @@ class FitErrors(Record):
     ----------
     tail_lift, downwash : ErrorStats
         See :func:`unsteady_ss.constants_fit_errors`.
+
+    See Also
+    --------
+    constants_table : The errors of each set of constants.
+    unsteady_ss.constants_fit_errors : Compute them.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import ErrorStats, FitErrors
+    >>> errors = FitErrors(tail_lift=ErrorStats(0.043, 0.0088), downwash=ErrorStats(0.031, 0.016))
+    >>> errors.to_dict()["downwash"]
+    {'max': 0.031, 'rms': 0.016}
     """
 
     tail_lift: ErrorStats
@@ -172,6 +230,19 @@ class ConstantsRow(Record):
     ----------
     a, b, f, g, h : float
     errors : FitErrors
+
+    See Also
+    --------
+    constants_table : The rows of the paper and of the fits.
+
+    Examples
+    --------
+    >>> from unsteady_ss import PAPER_CONSTANTS
+    >>> from unsteady_ss.paper.figures import ConstantsRow, ErrorStats, FitErrors
+    >>> errors = FitErrors(tail_lift=ErrorStats(0.043, 0.0088), downwash=ErrorStats(0.031, 0.016))
+    >>> row = ConstantsRow(**PAPER_CONSTANTS.as_dict(), errors=errors)
+    >>> row.a, row.b, row.h
+    (0.299, 0.824, 0.0706)
     """
 
     a: float
@@ -208,6 +279,17 @@ class FitWindow(Record):
         ``0 <= s <= s_max`` wing half-chords.
     exclude_halfwidth : float
         Downwash samples with ``|s - s*| <= exclude_halfwidth`` are left out.
+
+    See Also
+    --------
+    constants_table : The window of its fits.
+    unsteady_ss.fit_wing_tail_constants : The fit.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import FitWindow
+    >>> FitWindow(s_max=30.0, exclude_halfwidth=0.5).to_dict()
+    {'s_max': 30.0, 'exclude_halfwidth': 0.5}
     """
 
     s_max: float
@@ -228,6 +310,18 @@ class ConstantsTable(Record):
     window : FitWindow
     fitted_constants : WingTailConstants
         The least-squares constants as an object (not written to JSON).
+
+    See Also
+    --------
+    constants_table : Compute it.
+    unsteady_ss.fit_wing_tail_constants : The fit of the constants.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import constants_table
+    >>> table = constants_table()
+    >>> round(table.fitted.a, 3), table.paper.a
+    (0.305, 0.299)
     """
 
     paper: ConstantsRow
@@ -248,6 +342,23 @@ class WingLiftFit(Record):
         The fit (written as its ``final_value``, ``amplitudes``, ``rates``).
     max_error : float
         ``max |fit - Eq. 12|``.
+
+    See Also
+    --------
+    jones_fehlner_indicial_data : Compute it.
+    unsteady_ss.fit_exponentials : The fit.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.figures import WingLiftFit
+    >>> s = np.linspace(0.0, 30.0, 61)
+    >>> exact = us.wing_lift_indicial(s, 6.0)  # Eq. 12, A = 6
+    >>> fit = us.fit_exponentials(s, exact, 2, final_value=1.0)
+    >>> record = WingLiftFit(exact, fit.model(s), fit.model, fit.max_error)
+    >>> sorted(record.to_dict()["model"])
+    ['amplitudes', 'final_value', 'rates']
     """
 
     exact: np.ndarray
@@ -265,6 +376,19 @@ class ConstantsCurves(Record):
         Eq. 14 (tail lift) or Eq. 13 (downwash; nan at its pole).
     paper, fitted : ndarray
         Eq. 15 or Eq. 16 with the paper's and with the fitted constants.
+
+    See Also
+    --------
+    jones_fehlner_indicial_data : Compute them.
+    unsteady_ss.paper.plotting.plot_jones_fehlner_indicial : Draw them.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import jones_fehlner_indicial_data
+    >>> data = jones_fehlner_indicial_data(n_points=61)
+    >>> curves = data.tail_lift
+    >>> curves.exact.shape == curves.paper.shape == curves.fitted.shape == (61,)
+    True
     """
 
     exact: np.ndarray
@@ -288,6 +412,18 @@ class JonesFehlnerIndicialData(Record):
         Eq. 14 against Eq. 15; Eq. 13 against Eq. 16.
     constants : ConstantsTable
         See :func:`constants_table` (written to JSON on its own, not here).
+
+    See Also
+    --------
+    jones_fehlner_indicial_data : Compute it.
+    unsteady_ss.paper.plotting.plot_jones_fehlner_indicial : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import jones_fehlner_indicial_data
+    >>> data = jones_fehlner_indicial_data(n_points=61)
+    >>> data.singularity.location, data.geometry.aspect_ratio
+    (5.29, 6.0)
     """
 
     s: np.ndarray
@@ -308,6 +444,21 @@ class TailLiftResponse(Record):
     ----------
     A, B : ndarray
         Real and imaginary parts, per rad.
+
+    See Also
+    --------
+    fig5_data : The responses of Fig. 5.
+    unsteady_ss.plunge_tail_lift : Eq. 17.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.figures import TailLiftResponse
+    >>> eq17 = us.plunge_tail_lift(np.array([0.0, 0.25]), us.jones_fehlner_example(), "eq17")
+    >>> response = TailLiftResponse.of(eq17)
+    >>> float(response.A[0]), float(response.B[0])  # quasi-steady at omega = 0
+    (1.6815, 0.0)
     """
 
     A: np.ndarray
@@ -315,7 +466,7 @@ class TailLiftResponse(Record):
 
     @classmethod
     def of(cls, response):
-        """From a complex array.
+        """Build the record of a complex response, ``A + i B``.
 
         Parameters
         ----------
@@ -325,6 +476,18 @@ class TailLiftResponse(Record):
         Returns
         -------
         TailLiftResponse
+
+        See Also
+        --------
+        TailLiftResponse.complex : The inverse.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from unsteady_ss.paper.figures import TailLiftResponse
+        >>> response = TailLiftResponse.of(np.array([1.5 + 0.25j]))
+        >>> response.A, response.B, response.complex
+        (array([1.5]), array([0.25]), array([1.5+0.25j]))
         """
         return cls(response.real, response.imag)
 
@@ -347,6 +510,18 @@ class Fig5Methods(Record):
         The state-space model.
     delay, delay_pade : TailLiftResponse
         The downwash as a pure delay ``l_t/U``, exact and Padé.
+
+    See Also
+    --------
+    fig5_data : Compute it.
+    unsteady_ss.plunge_tail_lift : Each method but the state space.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig5_data
+    >>> data = fig5_data(n_points=5, orders=())
+    >>> [name for name, _ in data.methods.items()]
+    ['eq17', 'indicial', 'statespace', 'delay', 'delay_pade']
     """
 
     eq17: TailLiftResponse
@@ -356,7 +531,28 @@ class Fig5Methods(Record):
     delay_pade: TailLiftResponse
 
     def items(self):
-        """``((name, TailLiftResponse), ...)`` in the order above."""
+        """Return the pairs ``(name, TailLiftResponse)`` in the order of the fields.
+
+        Returns
+        -------
+        tuple of (str, TailLiftResponse)
+
+        See Also
+        --------
+        fig5_data : The methods of Fig. 5.
+
+        Examples
+        --------
+        >>> from unsteady_ss.paper.figures import fig5_data
+        >>> data = fig5_data(n_points=5, orders=())
+        >>> for name, response in data.methods.items():
+        ...     print(f"{name:10s} A(0) = {response.A[0]:.3f}")
+        eq17       A(0) = 1.681
+        indicial   A(0) = 1.681
+        statespace A(0) = 1.681
+        delay      A(0) = 1.681
+        delay_pade A(0) = 1.681
+        """
         return tuple((f.name, getattr(self, f.name)) for f in dataclasses.fields(self))
 
 
@@ -373,6 +569,18 @@ class StateSpaceSummary(Record):
         Relative error of the Ei-term model on its band.
     max_error : float
         ``max |model - Eq. 17| / max |Eq. 17|``.
+
+    See Also
+    --------
+    fig5_data : Compute it.
+    unsteady_ss.plunge_tail_lift_model : The model.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import StateSpaceSummary
+    >>> summary = StateSpaceSummary(order=9, ei_order=7, ei_max_error=5.7e-4, max_error=2.8e-4)
+    >>> summary.to_dict()["order"]
+    9
     """
 
     order: int
@@ -390,6 +598,18 @@ class ErrorVsOrder(Record):
         Ei-term order and total states of each model.
     max_error : ndarray
         ``max |model - Eq. 17| / max |Eq. 17|`` of each.
+
+    See Also
+    --------
+    fig5_data : Compute it.
+    unsteady_ss.paper.plotting.plot_fig5_error_vs_order : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig5_data
+    >>> data = fig5_data(n_points=5, orders=(1, 2))
+    >>> data.error_vs_order.ei_order, data.error_vs_order.states
+    ((1, 2), (3, 4))
     """
 
     ei_order: tuple[int, ...]
@@ -413,6 +633,18 @@ class Fig5Data(Record):
     pade_order : int
         Of ``methods.delay_pade``.
     error_vs_order : ErrorVsOrder
+
+    See Also
+    --------
+    fig5_data : Compute it.
+    unsteady_ss.paper.plotting.plot_fig5 : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig5_data
+    >>> data = fig5_data(n_points=5, orders=())
+    >>> data.quasisteady, data.pade_order, round(data.indicial_max_error, 3)
+    (1.6815, 6, 0.034)
     """
 
     omega: np.ndarray
@@ -444,6 +676,22 @@ class VerificationData(Record):
         Relaxation sweeps of the exact Duhamel integration.
     statespace_vs_exact, statespace_vs_fitted, quasisteady_vs_exact : float
         ``max |difference|`` over the peak of ``q_duhamel_exact``.
+
+    See Also
+    --------
+    fig6_data : Compute it.
+    unsteady_ss.integrate_longitudinal : The Duhamel integration.
+    unsteady_ss.paper.plotting.plot_verification : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.figures import fig6_data
+    >>> data = fig6_data(omega=np.geomspace(0.1, 30.0, 20), timepts=np.linspace(0.0, 2.0, 21),
+    ...                  verification_time=1.0, verification_samples=201)
+    >>> check = data.verification
+    >>> check.iterations, check.statespace_vs_exact < 0.02 < check.quasisteady_vs_exact
+    (9, True)
     """
 
     time: np.ndarray
@@ -476,6 +724,21 @@ class Fig6Data(ModelComparisonData):
         [s] (derived).
     verification : VerificationData
         The elevator-pulse check.
+
+    See Also
+    --------
+    fig6_data : Compute it.
+    unsteady_ss.compare_models : The comparison without the check.
+    unsteady_ss.paper.plotting.plot_bode_comparison : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.figures import fig6_data
+    >>> data = fig6_data(omega=np.geomspace(0.1, 30.0, 20), timepts=np.linspace(0.0, 2.0, 21),
+    ...                  verification_time=1.0, verification_samples=201)
+    >>> list(data.models), data["quasisteady"].nstates, data.verification.iterations
+    (['unsteady', 'quasisteady', 'quasisteady_alpha_dot'], 4, 9)
     """
 
     verification: VerificationData
@@ -484,12 +747,12 @@ class Fig6Data(ModelComparisonData):
 # --- the figure functions ----------------------------------------------------
 
 def fig3_data(s_max=20.0, n_points=401):
-    """Fig. 3: Eq. 12 against R. T. Jones's elliptic wings, A = 3 and 6.
+    """Compute Fig. 3: Eq. 12 against R. T. Jones's elliptic wings, A = 3 and 6.
 
     Parameters
     ----------
     s_max : float
-        Last wing half-chord travelled (default 20).
+        Last wing half-chord travelled (default 20; ``s = 2 U t / c``).
     n_points : int
         Grid size (default 401).
 
@@ -498,6 +761,24 @@ def fig3_data(s_max=20.0, n_points=401):
     Fig3Data
         Jones's function under both readings of his time variable (see
         :mod:`unsteady_ss.paper.reference_data`) beside Eq. 12.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For an `s_max` that is not a positive number or an `n_points` below 2.
+
+    See Also
+    --------
+    unsteady_ss.wing_lift_indicial : Eq. 12.
+    unsteady_ss.paper.reference_data.jones_elliptic_wing : Jones's wings.
+    unsteady_ss.paper.plotting.plot_fig3 : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig3_data
+    >>> data = fig3_data(n_points=11)
+    >>> {k: round(d.jones_mean_chord, 3) for k, d in data.max_abs_difference.items()}
+    {'3': 0.066, '6': 0.07}
     """
     s_max = as_positive_scalar(s_max, "s_max")
     n_points = as_int(n_points, "n_points", minimum=2)
@@ -516,7 +797,7 @@ def fig3_data(s_max=20.0, n_points=401):
 
 def jones_fehlner_indicial_data(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDOW, n_points=1201,
                                 wing_terms=WING_TERMS):
-    """Indicial functions of a wing-tail configuration (Eq. 12-14) against their fits.
+    """Compute the indicial functions of a wing-tail configuration (Eq. 12-14) against their fits.
 
     Parameters
     ----------
@@ -524,7 +805,7 @@ def jones_fehlner_indicial_data(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDO
         Default: the Jones-Fehlner example (A_w = 6, A_t = 3, c_w/c_t = 2,
         l_t/(c_w/2) = 7.29).
     s_max : float
-        Last half-chord travelled (default: the constants' fit window, 30).
+        Last wing half-chord travelled (default: the constants' fit window, 30).
     n_points : int
         Grid size.
     wing_terms : int
@@ -536,6 +817,24 @@ def jones_fehlner_indicial_data(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDO
         Eq. 12 and its fit; Eq. 14 against Eq. 15 and Eq. 13 against Eq. 16
         (nan at the pole), each with the paper's and the fitted constants;
         the :func:`constants_table`.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For a `geometry` that is not a WingTailGeometry, or a bad `s_max`,
+        `n_points` or `wing_terms` (1 to 8).
+
+    See Also
+    --------
+    constants_table : The constants alone.
+    unsteady_ss.paper.plotting.plot_jones_fehlner_indicial : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import jones_fehlner_indicial_data
+    >>> data = jones_fehlner_indicial_data(n_points=61)
+    >>> float(data.s[-1]), round(data.wing_lift.max_error, 4)
+    (30.0, 0.0042)
     """
     if not isinstance(geometry, WingTailGeometry):
         raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
@@ -569,18 +868,33 @@ def jones_fehlner_indicial_data(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDO
 
 def constants_table(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDOW,
                     exclude_halfwidth=EXCLUDE_HALFWIDTH):
-    """The paper's a, b, f, g, h (Eq. 15-16) beside ours, with the fit errors of both.
+    """Tabulate the paper's a, b, f, g, h (Eq. 15-16) beside ours, with the fit errors of both.
 
     Parameters
     ----------
     geometry : WingTailGeometry
         Default: the Jones-Fehlner example.
     s_max, exclude_halfwidth : float
-        The fit and comparison window (see :func:`unsteady_ss.fit_wing_tail_constants`).
+        The fit and comparison window [wing half-chords] (see
+        :func:`unsteady_ss.fit_wing_tail_constants`).
 
     Returns
     -------
     ConstantsTable
+        ``paper``, ``fitted`` (least squares), ``fitted_moments`` (a and
+        b by moments), each with its errors; ``window``.
+
+    See Also
+    --------
+    unsteady_ss.fit_wing_tail_constants : The fit.
+    unsteady_ss.constants_fit_errors : The errors of a set of constants.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import constants_table
+    >>> table = constants_table()
+    >>> round(table.fitted.a, 3), round(table.fitted_moments.a, 3), table.paper.a
+    (0.305, 0.342, 0.299)
     """
     fit = fit_wing_tail_constants(geometry, s_max=s_max, exclude_halfwidth=exclude_halfwidth)
     moments = fit_wing_tail_constants(geometry, s_max=s_max, exclude_halfwidth=exclude_halfwidth,
@@ -598,14 +912,15 @@ def constants_table(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDOW,
 
 def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTOL,
               pade_order=PADE_ORDER, orders=tuple(range(1, 13))):
-    """Fig. 5: tail lift of a wing-tail combination in plunge (Eq. 17), ``A + i B``.
+    """Compute Fig. 5: tail lift of a wing-tail combination in plunge (Eq. 17), ``A + i B``.
 
     Parameters
     ----------
     config : WingTailConfiguration, optional
         Default :func:`unsteady_ss.jones_fehlner_example` (the paper's constants).
     omega_max : float
-        Upper end of the reduced-frequency band (default 0.5).
+        Upper end of the reduced-frequency band [rad per wing half-chord]
+        (default 0.5).
     n_points : int
         Frequencies on ``[0, omega_max]``.
     ei_rtol : float
@@ -620,6 +935,24 @@ def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTO
     -------
     Fig5Data
         Errors relative to ``max |Eq. 17|`` over the band.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For a bad `omega_max`, `n_points` or `orders` (increasing ints >= 1).
+
+    See Also
+    --------
+    unsteady_ss.plunge_tail_lift : Eq. 17 and the indicial method.
+    unsteady_ss.plunge_tail_lift_model : The state-space model.
+    unsteady_ss.paper.plotting.plot_fig5 : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.figures import fig5_data
+    >>> data = fig5_data(n_points=5, orders=(1, 2))
+    >>> data.statespace.order, round(data.statespace.max_error, 5)
+    (9, 0.00028)
     """
     config = jones_fehlner_example() if config is None else config
     orders = _ei_orders(orders)  # checked before any work (and a generator read once)
@@ -678,7 +1011,7 @@ def _error_vs_order(config, band, omega, eq17, orders):
 
 def fig6_data(aircraft=None, *, omega=None, timepts=None, pulse_width=0.1,
               pulse_deg=1.0, verification_time=4.0, verification_samples=2001):
-    """Fig. 6: the Navion's pitch rate per elevator, unsteady against quasi-steady.
+    """Compute Fig. 6: the Navion's pitch rate per elevator, unsteady against quasi-steady.
 
     Also runs the independent check: an elevator pulse simulated with the
     unsteady state-space model and with the Duhamel integration of Eq. 25-28
@@ -703,6 +1036,30 @@ def fig6_data(aircraft=None, *, omega=None, timepts=None, pulse_width=0.1,
     Fig6Data
         The :func:`unsteady_ss.compare_models` data (a
         :class:`~unsteady_ss.ModelComparisonData`), plus the pulse check.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For a bad argument, or a pulse that no sample of the check falls in
+        (or of zero amplitude).
+    RuntimeError
+        If the Duhamel integration does not converge.
+
+    See Also
+    --------
+    unsteady_ss.compare_models : The comparison without the check.
+    unsteady_ss.integrate_longitudinal : The Duhamel integration.
+    unsteady_ss.paper.plotting.plot_bode_comparison : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.figures import fig6_data
+    >>> data = fig6_data(omega=np.geomspace(0.1, 30.0, 20), timepts=np.linspace(0.0, 2.0, 21),
+    ...                  verification_time=1.0, verification_samples=201)
+    >>> v = data.verification
+    >>> round(v.statespace_vs_exact, 2), round(v.quasisteady_vs_exact, 2)
+    (0.01, 0.06)
     """
     t = np.linspace(0.0, as_positive_scalar(verification_time, "verification_time"),
                     as_int(verification_samples, "verification_samples", minimum=100))
