@@ -113,12 +113,26 @@ class KussnerFitRow(Record):
     Attributes
     ----------
     n_terms : int
+        Exponential terms of the fit.
     amplitudes, rates : ndarray
         ``a_i``; ``b_i`` [per half-chord].
     max_error, rms_error : float
         Against the exact function at the fit's samples (uniform on the
         window; between the first samples, where ``psi`` rises like
         ``sqrt(2 s)/pi``, the error is larger).
+
+    See Also
+    --------
+    kussner_figure_data : The fits of 1 to 4 terms.
+    unsteady_ss.fit_exponentials : The fit.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.gust_figures import KussnerFitRow
+    >>> row = KussnerFitRow(1, np.array([1.0]), np.array([0.26]), 0.18, 0.03)
+    >>> row.to_dict()["rates"]
+    [0.26]
     """
 
     n_terms: int
@@ -143,6 +157,26 @@ class KussnerFigureData(Record):
         ``0 <= s <= fit_window`` of the fits.
     fits : tuple of KussnerFitRow
         1 to 4 terms.
+
+    See Also
+    --------
+    kussner_figure_data : Compute it.
+    unsteady_ss.kussner : Küssner's function.
+    unsteady_ss.paper.gust_plotting.plot_kussner : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.gust_figures import KussnerFigureData, KussnerFitRow
+    >>> s = np.linspace(0.0, 20.0, 41)
+    >>> exact, jones = us.kussner(s), us.kussner(s, method="jones")
+    >>> data = KussnerFigureData(
+    ...     s=s, exact=exact, sears_sparks=us.kussner(s, method="sears_sparks"), jones=jones,
+    ...     approximation_max_error={"jones": float(np.max(np.abs(jones - exact)))},
+    ...     fit_window=20.0, fits=(KussnerFitRow(2, [0.5, 0.5], [0.13, 1.0], 0.08, 0.02),))
+    >>> round(data.approximation_max_error["jones"], 2), len(data.to_dict()["fits"])
+    (0.08, 1)
     """
 
     s: np.ndarray
@@ -155,7 +189,7 @@ class KussnerFigureData(Record):
 
 
 def kussner_figure_data(s_max=KUSSNER_FIT_WINDOW, samples=KUSSNER_FIT_SAMPLES):
-    """Küssner's function exact, approximated (Sears-Sparks, Jones) and fitted.
+    """Compute Küssner's function exact, approximated (Sears-Sparks, Jones) and fitted.
 
     Parameters
     ----------
@@ -167,6 +201,27 @@ def kussner_figure_data(s_max=KUSSNER_FIT_WINDOW, samples=KUSSNER_FIT_SAMPLES):
     Returns
     -------
     KussnerFigureData
+        The curves on ``s`` and the fits of 1 to 4 terms with their errors.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For an `s_max` that is not positive or fewer than 2 `samples`.
+    RuntimeError
+        If a fit fails (e.g. samples too sparse for its fastest rate).
+
+    See Also
+    --------
+    unsteady_ss.kussner : Küssner's function.
+    unsteady_ss.fit_exponentials : The fits.
+    unsteady_ss.paper.gust_plotting.plot_kussner : Draw it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.gust_figures import kussner_figure_data
+    >>> data = kussner_figure_data(s_max=20.0, samples=401)
+    >>> [round(row.max_error, 3) for row in data.fits]
+    [0.184, 0.078, 0.033, 0.006]
     """
     s_max = as_positive_scalar(s_max, "s_max")
     s = np.linspace(0.0, s_max, as_int(samples, "samples", minimum=2))
@@ -194,6 +249,18 @@ class GustChannel(Record):
         ``|H(i omega)|`` [output unit per m/s].
     phase_deg : ndarray
         Unwrapped phase [deg].
+
+    See Also
+    --------
+    gust_bode_data : The channels of both models.
+    unsteady_ss.ChannelResponse : Any channel of any model.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.gust_figures import GustChannel
+    >>> GustChannel(np.array([0.01, 0.02]), np.array([-10.0, -20.0])).to_dict()
+    {'magnitude': [0.01, 0.02], 'phase_deg': [-10.0, -20.0]}
     """
 
     magnitude: np.ndarray
@@ -211,6 +278,23 @@ class GustBodeData(Record):
         Per output of :data:`GUST_OUTPUTS`.
     nstates : dict of str to int
         States of each model.
+
+    See Also
+    --------
+    gust_bode_data : Compute it.
+    unsteady_ss.paper.gust_plotting.plot_gust_bode : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> aircraft = us.navion()
+    >>> models = {k: us.longitudinal_model(aircraft, k, gust=True)
+    ...           for k in ("unsteady", "quasisteady")}
+    >>> from unsteady_ss.paper.gust_figures import gust_bode_data
+    >>> data = gust_bode_data(models, omega=np.geomspace(0.1, 100.0, 20))
+    >>> dict(data.nstates), data.unsteady["n_z"].magnitude.shape
+    ({'unsteady': 32, 'quasisteady': 8}, (20,))
     """
 
     omega: np.ndarray
@@ -230,7 +314,7 @@ def _channels(sys, omega):
 
 
 def gust_bode_data(models, omega=None):
-    """Frequency responses of ``q`` and ``n_z`` per ``w_gust``.
+    """Compute the frequency responses of ``q`` and ``n_z`` per ``w_gust``.
 
     Parameters
     ----------
@@ -243,6 +327,31 @@ def gust_bode_data(models, omega=None):
     Returns
     -------
     GustBodeData
+        Magnitude [rad/s or g per m/s] and phase [deg] of each output and model.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For `models` without exactly those keys, a model without the input
+        ``w_gust``, or an `omega` that is not positive and increasing.
+
+    See Also
+    --------
+    unsteady_ss.compare_models : Any channel of every model.
+    unsteady_ss.paper.gust_plotting.plot_gust_bode : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> aircraft = us.navion()
+    >>> models = {k: us.longitudinal_model(aircraft, k, gust=True)
+    ...           for k in ("unsteady", "quasisteady")}
+    >>> from unsteady_ss.paper.gust_figures import gust_bode_data
+    >>> data = gust_bode_data(models, omega=np.geomspace(0.1, 100.0, 20))
+    >>> ratio = data.unsteady["n_z"].magnitude / data.quasisteady["n_z"].magnitude
+    >>> bool(ratio[-1] < 1.0)  # the unsteady lift lags: less load at high frequency
+    True
     """
     omega, models = _gust_omega(omega), _gust_models(models)
     return GustBodeData(omega=omega, unsteady=_channels(models["unsteady"], omega),
@@ -263,6 +372,20 @@ class TurbulenceCase(Record):
         Unsteady over quasi-steady.
     two_way_difference : float
         Largest ``|Lyapunov / quadrature - 1|`` over outputs and models.
+
+    See Also
+    --------
+    turbulence_figure_data : One per severity.
+    unsteady_ss.turbulence_rms : The RMS values.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.gust_figures import TurbulenceCase
+    >>> case = TurbulenceCase(sigma=3.18, length_scale=533.0, rms_unsteady={"n_z": 0.1},
+    ...                       rms_quasisteady={"n_z": 0.11}, rms_ratio={"n_z": 0.91},
+    ...                       two_way_difference=7e-13)
+    >>> case.to_dict()["rms_ratio"]
+    {'n_z': 0.91}
     """
 
     sigma: float
@@ -295,6 +418,23 @@ class TurbulenceFigureData(Record):
         ``"handbook"`` and ``"fit_1"`` ... ``"fit_6"``.
     von_karman_band : ndarray
         ``(x_low, x_high)`` of ``x = L omega / U``.
+
+    See Also
+    --------
+    turbulence_figure_data : Compute it.
+    unsteady_ss.paper.gust_plotting.plot_turbulence : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> aircraft = us.navion()
+    >>> models = {k: us.longitudinal_model(aircraft, k, gust=True)
+    ...           for k in ("unsteady", "quasisteady")}
+    >>> from unsteady_ss.paper.gust_figures import turbulence_figure_data
+    >>> data = turbulence_figure_data(aircraft, models, omega=np.geomspace(0.1, 100.0, 20))
+    >>> sorted(data.cases), round(data.cases["moderate"].rms_ratio["n_z"], 2)
+    (['light', 'moderate', 'severe'], 0.92)
     """
 
     omega: np.ndarray
@@ -325,7 +465,7 @@ def _case(models, scales, airspeed):
 
 
 def turbulence_figure_data(aircraft, models, omega=None):
-    """Turbulence spectra, Navion response PSDs and RMS values, both models.
+    """Compute the turbulence spectra, the Navion's response PSDs and RMS values, both models.
 
     Parameters
     ----------
@@ -339,6 +479,32 @@ def turbulence_figure_data(aircraft, models, omega=None):
     Returns
     -------
     TurbulenceFigureData
+        The spectra on `omega`, and RMS values per severity, each computed
+        two ways (Lyapunov and quadrature).
+
+    Raises
+    ------
+    ValueError, TypeError
+        For `models` without exactly those keys, a model without the input
+        ``w_gust``, or an `omega` that is not positive and increasing.
+
+    See Also
+    --------
+    unsteady_ss.turbulence_psd : The input spectra.
+    unsteady_ss.response_psd, unsteady_ss.turbulence_rms : The responses.
+    unsteady_ss.paper.gust_plotting.plot_turbulence : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> aircraft = us.navion()
+    >>> models = {k: us.longitudinal_model(aircraft, k, gust=True)
+    ...           for k in ("unsteady", "quasisteady")}
+    >>> from unsteady_ss.paper.gust_figures import turbulence_figure_data
+    >>> data = turbulence_figure_data(aircraft, models, omega=np.geomspace(0.1, 100.0, 20))
+    >>> round(data.von_karman_max_db["handbook"], 2), data.cases["severe"].two_way_difference < 1e-9
+    (0.48, True)
     """
     omega, models = _gust_omega(omega), _gust_models(models)
     speed, altitude = aircraft.condition.airspeed, aircraft.condition.altitude
@@ -391,6 +557,25 @@ class DiscreteGustData(Record):
         The check of the lag states on a 2-D wing held fixed in the same
         gust: ``max |state space with the 4-term fit - Duhamel with the exact
         Küssner function|`` over the peak lift.
+
+    See Also
+    --------
+    discrete_gust_data : Compute it.
+    unsteady_ss.part23_discrete_gust : The gust.
+    unsteady_ss.paper.gust_plotting.plot_discrete_gust : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> aircraft = us.navion()
+    >>> models = {k: us.longitudinal_model(aircraft, k, gust=True)
+    ...           for k in ("unsteady", "quasisteady")}
+    >>> from unsteady_ss.paper.gust_figures import KussnerFitRow, discrete_gust_data
+    >>> jones = KussnerFitRow(2, np.array([0.5, 0.5]), np.array([0.13, 1.0]), 0.08, 0.02)
+    >>> data = discrete_gust_data(aircraft, models, jones)  # the check with R. T. Jones's psi
+    >>> round(data.peaks["unsteady"]["n_z"], 2), round(data.pratt_load_factor, 2)
+    (2.87, 2.86)
     """
 
     gust_length: float
@@ -419,11 +604,12 @@ def _wing_duhamel_error(aircraft, fit_row, time, gust):
 
 
 def discrete_gust_data(aircraft, models, kussner_fit):
-    """Peaks of ``q`` and ``n_z`` in the 14 CFR 23.333(c) gust, both models.
+    """Compute the peaks of ``q`` and ``n_z`` in the 14 CFR 23.333(c) gust, both models.
 
     Parameters
     ----------
     aircraft : Aircraft
+        The aircraft of the models (its speed, chord and wing loading).
     models : dict
         ``"unsteady"``, ``"quasisteady"`` -> model with input ``w_gust``.
     kussner_fit : KussnerFitRow
@@ -432,6 +618,33 @@ def discrete_gust_data(aircraft, models, kussner_fit):
     Returns
     -------
     DiscreteGustData
+        The responses, their signed peaks [rad/s, g] and peak times [s],
+        the Pratt load factor [g] and the 2-D wing check.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For `models` without exactly those keys or a model without the
+        input ``w_gust``.
+
+    See Also
+    --------
+    unsteady_ss.discrete_gust_response : One model in a 1 - cos gust.
+    unsteady_ss.pratt_load_factor : The formula of 14 CFR 23.341(c).
+    unsteady_ss.paper.gust_plotting.plot_discrete_gust : Draw it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import unsteady_ss as us
+    >>> aircraft = us.navion()
+    >>> models = {k: us.longitudinal_model(aircraft, k, gust=True)
+    ...           for k in ("unsteady", "quasisteady")}
+    >>> from unsteady_ss.paper.gust_figures import KussnerFitRow, discrete_gust_data
+    >>> jones = KussnerFitRow(2, np.array([0.5, 0.5]), np.array([0.13, 1.0]), 0.08, 0.02)
+    >>> data = discrete_gust_data(aircraft, models, jones)  # the check with R. T. Jones's psi
+    >>> round(data.peak_ratio["n_z"], 2), data.wing_duhamel_error < 0.1
+    (0.9, True)
     """
     models = _gust_models(models)
     setup = part23_discrete_gust(aircraft)  # 14 CFR 23.333(c)
@@ -469,7 +682,7 @@ class GustResults(Record):
 
 
 def gust_results(aircraft=None):
-    """Everything of the gust study for `aircraft` (default the Navion).
+    """Compute everything of the gust study for `aircraft` (default the Navion).
 
     Parameters
     ----------

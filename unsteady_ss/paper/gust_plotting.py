@@ -50,7 +50,7 @@ def _result(lines, axes):
 
 
 def plot_kussner(data, axes=None):
-    """Küssner's function: exact, Sears-Sparks, Jones and the exponential fits.
+    """Plot Küssner's function: exact, Sears-Sparks, Jones and the exponential fits.
 
     Parameters
     ----------
@@ -62,6 +62,37 @@ def plot_kussner(data, axes=None):
     Returns
     -------
     control.ControlPlot
+        Shape (1, 2): the functions, and their errors against the exact one.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a KussnerFigureData or `axes` not Axes.
+    ValueError
+        If `axes` does not hold 2 Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.gust_figures.kussner_figure_data : The data.
+    unsteady_ss.kussner : Küssner's function.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.gust_figures import KussnerFigureData, KussnerFitRow
+    >>> from unsteady_ss.paper.gust_plotting import plot_kussner
+    >>> s = np.linspace(0.0, 20.0, 41)
+    >>> exact, jones = us.kussner(s), us.kussner(s, method="jones")
+    >>> data = KussnerFigureData(
+    ...     s=s, exact=exact, sears_sparks=us.kussner(s, method="sears_sparks"), jones=jones,
+    ...     approximation_max_error={"jones": float(np.max(np.abs(jones - exact)))},
+    ...     fit_window=20.0, fits=(KussnerFitRow(2, [0.5, 0.5], [0.13, 1.0], 0.08, 0.02),))
+    >>> cplt = plot_kussner(data)
+    >>> cplt.lines.shape, [len(group) for group in cplt.lines.ravel()]
+    ((1, 2), [4, 3])
+    >>> plt.close(cplt.figure)
     """
     check_data(data, KussnerFigureData, "kussner_figure_data")
     axes = _axes(axes, 1, 2, (12, 4.5))
@@ -90,7 +121,7 @@ def plot_kussner(data, axes=None):
 
 
 def plot_gust_bode(data, axes=None):
-    """Bode plots of ``q`` and ``n_z`` per ``w_gust``, unsteady against quasi-steady.
+    """Plot the Bode diagrams of ``q`` and ``n_z`` per ``w_gust``, unsteady against quasi-steady.
 
     Parameters
     ----------
@@ -102,6 +133,36 @@ def plot_gust_bode(data, axes=None):
     Returns
     -------
     control.ControlPlot
+        Shape (2, outputs): magnitude and phase of each output, both models.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a GustBodeData or `axes` not Axes.
+    ValueError
+        If `axes` does not hold 2 x (number of outputs) Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.gust_figures.gust_bode_data : The data.
+    unsteady_ss.paper.plotting.plot_bode_comparison : Any channel of every model.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.gust_figures import GustBodeData, GustChannel
+    >>> from unsteady_ss.paper.gust_plotting import plot_gust_bode
+    >>> omega = np.geomspace(0.1, 100.0, 30)
+    >>> lag = 1.0 / (1.0 + 1j * omega / 5.0)  # a first-order lag, for the picture
+    >>> channel = GustChannel(np.abs(lag), np.degrees(np.angle(lag)))
+    >>> data = GustBodeData(omega=omega, unsteady={"q": channel, "n_z": channel},
+    ...                     quasisteady={"q": channel, "n_z": channel},
+    ...                     nstates={"unsteady": 1, "quasisteady": 1})
+    >>> cplt = plot_gust_bode(data)
+    >>> cplt.axes.shape, cplt.axes[0, 1].get_title()
+    ((2, 2), 'n_z per vertical gust')
+    >>> plt.close(cplt.figure)
     """
     check_data(data, GustBodeData, "gust_bode_data")
     outputs = list(data.unsteady)
@@ -126,7 +187,7 @@ def plot_gust_bode(data, axes=None):
 
 
 def plot_turbulence(data, axes=None, output="n_z"):
-    """Turbulence spectra, one output's PSD and the RMS values by severity.
+    """Plot the turbulence spectra, one output's PSD and the RMS values by severity.
 
     Parameters
     ----------
@@ -140,6 +201,42 @@ def plot_turbulence(data, axes=None, output="n_z"):
     Returns
     -------
     control.ControlPlot
+        Shape (1, 3): the gust spectra, the output's PSD, the RMS bars.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a TurbulenceFigureData or `axes` not Axes.
+    ValueError
+        If `output` is not one of ``q``, ``n_z`` or `axes` does not hold 3 Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.gust_figures.turbulence_figure_data : The data.
+    unsteady_ss.turbulence_psd : The spectra.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.gust_figures import TurbulenceCase, TurbulenceFigureData
+    >>> from unsteady_ss.paper.gust_plotting import plot_turbulence
+    >>> omega = np.geomspace(0.01, 100.0, 50)
+    >>> psd = us.turbulence_psd(omega, 3.0, 533.0, 54.9)  # Dryden [(m/s)^2 per rad/s]
+    >>> case = TurbulenceCase(3.0, 533.0, {"q": 0.01, "n_z": 0.1}, {"q": 0.012, "n_z": 0.11},
+    ...                       {"q": 0.84, "n_z": 0.92}, 1e-12)
+    >>> data = TurbulenceFigureData(
+    ...     omega=omega, altitude=1524.0, airspeed=54.9,
+    ...     input_psd={"dryden": psd, "von_karman": psd, "von_karman_handbook": psd},
+    ...     response_psd={m: {"q": 1e-4 * psd, "n_z": 1e-2 * psd}
+    ...                   for m in ("unsteady", "quasisteady")},
+    ...     cases={"moderate": case}, von_karman_max_db={"handbook": 0.5},
+    ...     von_karman_band=np.array([0.1, 10.0]))
+    >>> cplt = plot_turbulence(data, output="q")
+    >>> cplt.axes.shape, cplt.axes[0, 2].get_ylabel()
+    ((1, 3), 'RMS q [rad/s]')
+    >>> plt.close(cplt.figure)
     """
     check_data(data, TurbulenceFigureData, "turbulence_figure_data")
     as_choice(output, "output", GUST_OUTPUTS)
@@ -175,7 +272,7 @@ def plot_turbulence(data, axes=None, output="n_z"):
 
 
 def plot_discrete_gust(data, axes=None):
-    """Responses of both models to the discrete ``1 - cos`` gust.
+    """Plot the responses of both models to the discrete ``1 - cos`` gust.
 
     Parameters
     ----------
@@ -187,6 +284,39 @@ def plot_discrete_gust(data, axes=None):
     Returns
     -------
     control.ControlPlot
+        Shape (1, outputs): each output of both models against time [s].
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a DiscreteGustData or `axes` not Axes.
+    ValueError
+        If `axes` does not hold one Axes per output.
+
+    See Also
+    --------
+    unsteady_ss.paper.gust_figures.discrete_gust_data : The data.
+    unsteady_ss.discrete_gust_response : One model's response.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.gust_figures import DiscreteGustData
+    >>> from unsteady_ss.paper.gust_plotting import plot_discrete_gust
+    >>> t = np.linspace(0.0, 1.0, 101)
+    >>> gust = 7.5 * (1.0 - np.cos(2.0 * np.pi * t))  # a 1 - cos gust of 1 s, for the picture
+    >>> n_z = {"unsteady": 0.9 * gust / 7.5, "quasisteady": gust / 7.5}
+    >>> data = DiscreteGustData(
+    ...     gust_length=42.0, amplitude=15.0, time=t, gust=gust,
+    ...     responses={k: {"n_z": v} for k, v in n_z.items()},
+    ...     peaks={k: {"n_z": float(v.max())} for k, v in n_z.items()},
+    ...     peak_times={k: {"n_z": 0.5} for k in n_z}, peak_ratio={"n_z": 0.9},
+    ...     pratt_load_factor=1.9, wing_duhamel_error=0.01)
+    >>> cplt = plot_discrete_gust(data)
+    >>> [line.get_label() for line in cplt.lines[0, 0]]
+    ['quasisteady (peak 2 g)', 'unsteady (peak 1.8 g)']
+    >>> plt.close(cplt.figure)
     """
     check_data(data, DiscreteGustData, "discrete_gust_data")
     outputs = list(data.peaks["unsteady"])
