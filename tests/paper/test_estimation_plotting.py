@@ -86,7 +86,7 @@ def test_plot_estimation_convergence_from_history(run):
     path = np.array([h["params"]["m_q"] for h in res.history])
     np.testing.assert_allclose(m_q.get_ydata()[0], abs(path[0] - res.params["m_q"]) / res.std["m_q"])
     assert out.axes[1, 0].get_xlabel() == "iteration [-]"
-    with pytest.raises(ValueError, match=r"names \['x'\] are not parameters"):
+    with pytest.raises(ValueError, match=r"names must be one of 'm_alpha', 'm_q'; got 'x'"):
         plot_estimation_convergence(res, names=["x"])
     plt.close("all")
 
@@ -94,9 +94,9 @@ def test_plot_estimation_convergence_from_history(run):
 def test_plot_estimation_convergence_refuses_a_string_or_repeated_names(run):
     res = run["result"]
     name = res.names[0]
-    with pytest.raises(TypeError, match="names must be a sequence of parameter names"):
+    with pytest.raises(TypeError, match="names must be a list of names"):
         plot_estimation_convergence(res, names=name)  # was: read letter by letter
-    with pytest.raises(ValueError, match=r"each parameter once; got \['" + name + r"'\]"):
+    with pytest.raises(ValueError, match=r"names names \['" + name + r"'\] more than once"):
         plot_estimation_convergence(res, names=[name, name])  # was: two identical lines
     out = plot_estimation_convergence(res, names=[name])
     assert [line.get_label() for line in out.lines[1, 0]] == [name]

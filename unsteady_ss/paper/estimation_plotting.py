@@ -14,6 +14,7 @@ import control
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .._validation import as_names
 from ..identification import FlightData
 
 __all__ = ["DISPLAY_UNITS", "plot_estimation_convergence", "plot_estimation_fit"]
@@ -64,6 +65,28 @@ def plot_estimation_fit(data, result, axes=None, title=None, *, residuals=True):
     -------
     control.ControlPlot
         ``lines[row, manoeuvre]`` the lines of each panel.
+
+    Raises
+    ------
+    ValueError
+        If `data` and `result` have different numbers of manoeuvres, or
+        `axes` does not hold the panels.
+
+    See Also
+    --------
+    plot_estimation_convergence : The iterations of the estimate.
+    unsteady_ss.output_error : The estimate.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.experiment import estimate_case
+    >>> from unsteady_ss.paper.estimation_plotting import plot_estimation_fit
+    >>> run = estimate_case("quasisteady_on_quasisteady", duration=10.0)
+    >>> cplt = plot_estimation_fit(run.data, run.result)  # u, alpha, q, theta: fit, residual
+    >>> cplt.lines.shape, [line.get_label() for line in cplt.lines[0, 0]]
+    ((8, 1), ['measured', 'fitted'])
+    >>> plt.close(cplt.figure)
     """
     manoeuvres = [data] if isinstance(data, FlightData) else list(data)
     if len(manoeuvres) != len(result.fitted):
@@ -98,7 +121,7 @@ def plot_estimation_fit(data, result, axes=None, title=None, *, residuals=True):
 
 
 def plot_estimation_convergence(result, names=None, axes=None, title=None):
-    """The cost and the parameters over the iterations of an estimate.
+    """Plot the cost and the parameters over the iterations of an estimate.
 
     Parameters
     ----------
@@ -124,19 +147,34 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
     log scale: the quadratic convergence of Gauss-Newton shows as a
     steepening fall, and the estimate has converged once every line is
     far below 1.
+
+    Raises
+    ------
+    ValueError, TypeError
+        If `result` has no history, `names` is not a list of distinct
+        parameters of `result`, or `axes` does not hold 2 Axes.
+
+    See Also
+    --------
+    plot_estimation_fit : The fit of the estimate.
+    unsteady_ss.OutputErrorResult.history : The iterations drawn.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.experiment import estimate_case
+    >>> from unsteady_ss.paper.estimation_plotting import plot_estimation_convergence
+    >>> run = estimate_case("quasisteady_on_quasisteady", duration=10.0)
+    >>> cplt = plot_estimation_convergence(run.result, names=["Cmq", "Cmde"])
+    >>> [line.get_label() for line in cplt.lines[1, 0]]
+    ['Cmq', 'Cmde']
+    >>> plt.close(cplt.figure)
     """
     history = result.history
     if not history:
         raise ValueError("result has no history to plot")
-    if isinstance(names, (str, bytes)):  # list("Cmq") would be the names C, m, q
-        raise TypeError(f"names must be a sequence of parameter names; got the string {names!r}")
-    names = list(result.names) if names is None else list(names)
-    repeated = sorted({k for k in names if names.count(k) > 1})
-    if repeated:  # a repeated name would be drawn twice, one line over the other
-        raise ValueError(f"names must name each parameter once; got {repeated} more than once")
-    unknown = [k for k in names if k not in result.params]
-    if unknown:
-        raise ValueError(f"names {unknown} are not parameters of the result {result.names}")
+    # a str would be read letter by letter, a repeated name drawn twice, one line over the other
+    names = list(result.names) if names is None else as_names(names, "names", result.names)
     fig, grid = _grid(axes, 2, 1, True)
     it = np.arange(len(history))
     cost = np.array([h["cost"] for h in history])

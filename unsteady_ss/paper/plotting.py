@@ -80,7 +80,7 @@ def _control_plot(axes, shape=None):
 
 
 def line_by_gid(cplt, gid):
-    """The line of a :class:`control.ControlPlot` of this module with this key.
+    """Return the line of a :class:`control.ControlPlot` of this module with this key.
 
     Parameters
     ----------
@@ -92,6 +92,26 @@ def line_by_gid(cplt, gid):
     Returns
     -------
     matplotlib.lines.Line2D
+        The first line whose ``gid`` is `gid`.
+
+    Raises
+    ------
+    KeyError
+        If no line of `cplt` has that key.
+
+    See Also
+    --------
+    plot_fig3 : One of the plots whose lines carry keys.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.figures import fig3_data
+    >>> from unsteady_ss.paper.plotting import line_by_gid, plot_fig3
+    >>> cplt = plot_fig3(fig3_data(n_points=11))
+    >>> line_by_gid(cplt, "eq12_A6").get_label()
+    'Eq. 12, A = 6'
+    >>> plt.close(cplt.figure)
     """
     for group in np.asarray(cplt.lines, dtype=object).ravel():
         for line in group:
@@ -108,7 +128,7 @@ def _plot(ax, gid, *args, **kwargs):
 
 
 def plot_fig3(data, ax=None):
-    """Fig. 3: indicial lift of elliptic wings, Eq. 12 against R. T. Jones.
+    """Plot Fig. 3: indicial lift of elliptic wings, Eq. 12 against R. T. Jones.
 
     Parameters
     ----------
@@ -121,6 +141,28 @@ def plot_fig3(data, ax=None):
     -------
     control.ControlPlot
         Lines ``eq12_A<A>``, ``jones_root_A<A>``, ``jones_mean_A<A>``.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a Fig3Data or `ax` not Axes.
+    ValueError
+        If `ax` does not hold one Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.figures.fig3_data : The data.
+    line_by_gid : A line by its key.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.figures import fig3_data
+    >>> from unsteady_ss.paper.plotting import plot_fig3
+    >>> cplt = plot_fig3(fig3_data(n_points=11))
+    >>> sorted(line.get_gid() for line in cplt.lines[0, 0])[:3]
+    ['eq12_A3', 'eq12_A6', 'jones_mean_A3']
+    >>> plt.close(cplt.figure)
     """
     check_data(data, Fig3Data, "fig3_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
@@ -144,7 +186,7 @@ def plot_fig3(data, ax=None):
 
 
 def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
-    """Wing lift, tail lift and tail downwash against their exponential fits.
+    """Plot wing lift, tail lift and tail downwash against their exponential fits.
 
     Parameters
     ----------
@@ -162,6 +204,28 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
         Lines ``wing_exact``, ``wing_fit``, ``tail_exact``, ``tail_paper``,
         ``tail_fitted``, ``downwash_<exact|paper|fitted>`` (and the
         ``singularity`` marker).
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a JonesFehlnerIndicialData or `ax` not Axes.
+    ValueError
+        If `ax` does not hold 3 Axes, or `downwash_ylim` is not (low, high).
+
+    See Also
+    --------
+    unsteady_ss.paper.figures.jones_fehlner_indicial_data : The data.
+    line_by_gid : A line by its key.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.figures import jones_fehlner_indicial_data
+    >>> from unsteady_ss.paper.plotting import line_by_gid, plot_jones_fehlner_indicial
+    >>> cplt = plot_jones_fehlner_indicial(jones_fehlner_indicial_data(n_points=61))
+    >>> cplt.lines.shape, line_by_gid(cplt, "singularity").get_label()
+    ((1, 3), 'singularity s* = 5.29')
+    >>> plt.close(cplt.figure)
     """
     check_data(data, JonesFehlnerIndicialData, "jones_fehlner_indicial_data")
     limits = as_float_array(downwash_ylim, "downwash_ylim", ndim=1)
@@ -216,7 +280,7 @@ _FIG5_STYLES = {
 
 
 def plot_fig5(data, ax=None):
-    """Fig. 5: ``A(omega)`` and ``B(omega)`` of the tail lift in plunge.
+    """Plot Fig. 5: ``A(omega)`` and ``B(omega)`` of the tail lift in plunge.
 
     Parameters
     ----------
@@ -229,6 +293,28 @@ def plot_fig5(data, ax=None):
     -------
     control.ControlPlot
         Lines ``<method>_A`` and ``<method>_B`` per method, ``quasisteady``.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a Fig5Data or `ax` not Axes.
+    ValueError
+        If `ax` does not hold 2 Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.figures.fig5_data : The data.
+    plot_fig5_error_vs_order : The error of the state-space model.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.figures import fig5_data
+    >>> from unsteady_ss.paper.plotting import line_by_gid, plot_fig5
+    >>> cplt = plot_fig5(fig5_data(n_points=5, orders=()))
+    >>> line_by_gid(cplt, "quasisteady").get_label()
+    'quasi-steady 1.681'
+    >>> plt.close(cplt.figure)
     """
     check_data(data, Fig5Data, "fig5_data")
     axes = _axes_array(_new_axes(2, figsize=(12, 4.5)) if ax is None else ax, 2)
@@ -257,7 +343,7 @@ def plot_fig5(data, ax=None):
 
 
 def plot_fig5_error_vs_order(data, ax=None, tolerance=0.01):
-    """State-space model error against its Ei-term order (Fig. 5 study).
+    """Plot the state-space model's error against its Ei-term order (Fig. 5 study).
 
     Parameters
     ----------
@@ -272,6 +358,28 @@ def plot_fig5_error_vs_order(data, ax=None, tolerance=0.01):
     -------
     control.ControlPlot
         Lines ``error`` and ``tolerance``.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a Fig5Data or `ax` not Axes.
+    ValueError
+        If `tolerance` is not positive or `ax` does not hold one Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.figures.fig5_data : The data (its ``orders``).
+    plot_fig5 : The responses.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.figures import fig5_data
+    >>> from unsteady_ss.paper.plotting import line_by_gid, plot_fig5_error_vs_order
+    >>> cplt = plot_fig5_error_vs_order(fig5_data(n_points=5, orders=(1, 2)))
+    >>> line_by_gid(cplt, "error").get_xdata().tolist()
+    [1, 2]
+    >>> plt.close(cplt.figure)
     """
     check_data(data, Fig5Data, "fig5_data")
     tolerance = as_positive_scalar(tolerance, "tolerance")
@@ -301,7 +409,7 @@ def _model_style(key, index):
 
 
 def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
-    """Bode plot of one channel, every longitudinal model (Fig. 6).
+    """Plot the Bode diagram of one channel, every longitudinal model (Fig. 6).
 
     Parameters
     ----------
@@ -320,6 +428,32 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
     -------
     control.ControlPlot
         Shape (2, 1); lines ``<model>_magnitude`` and ``<model>_phase``.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a ModelComparisonData, `ax` not Axes or `dB` not a bool.
+    ValueError
+        If `ax` does not hold 2 Axes, or a signal has no known unit.
+
+    See Also
+    --------
+    unsteady_ss.compare_models : The data.
+    unsteady_ss.paper.figures.fig6_data : Fig. 6's data.
+    plot_impulse_comparison : The impulse responses.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.plotting import plot_bode_comparison
+    >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30.0, 40),
+    ...                          aerodynamics=["quasisteady", "quasisteady_alpha_dot"])
+    >>> cplt = plot_bode_comparison(data, dB=True)
+    >>> cplt.axes.shape, cplt.axes[0, 0].get_ylabel()
+    ((2, 1), '|q / elevator| [dB re 1 rad/s per rad]')
+    >>> plt.close(cplt.figure)
     """
     check_data(data, ModelComparisonData, "unsteady_ss.compare_models or fig6_data")
     if ax is None:
@@ -356,7 +490,7 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
 
 
 def plot_impulse_comparison(data, ax=None):
-    """Impulse responses of one channel, every longitudinal model.
+    """Plot the impulse responses of one channel, every longitudinal model.
 
     Parameters
     ----------
@@ -369,6 +503,31 @@ def plot_impulse_comparison(data, ax=None):
     -------
     control.ControlPlot
         One line per model, keyed by its name (``quasisteady``, ``unsteady``, ...).
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a ModelComparisonData or `ax` not Axes.
+    ValueError
+        If `ax` does not hold one Axes.
+
+    See Also
+    --------
+    unsteady_ss.compare_models : The data.
+    plot_bode_comparison : The frequency responses.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.plotting import plot_impulse_comparison
+    >>> data = us.compare_models(us.navion(), omega=np.geomspace(0.1, 30.0, 40),
+    ...                          aerodynamics=["quasisteady", "quasisteady_alpha_dot"])
+    >>> cplt = plot_impulse_comparison(data)
+    >>> sorted(line.get_gid() for line in cplt.lines[0, 0])
+    ['quasisteady', 'quasisteady_alpha_dot']
+    >>> plt.close(cplt.figure)
     """
     check_data(data, ModelComparisonData, "unsteady_ss.compare_models or fig6_data")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
@@ -387,7 +546,7 @@ def plot_impulse_comparison(data, ax=None):
 
 
 def plot_verification(data, ax=None):
-    """The elevator-pulse check: state space against Duhamel integration.
+    """Plot the elevator-pulse check: state space against Duhamel integration.
 
     Parameters
     ----------
@@ -400,6 +559,32 @@ def plot_verification(data, ax=None):
     -------
     control.ControlPlot
         Lines ``exact``, ``fitted``, ``statespace``, ``quasisteady``.
+
+    Raises
+    ------
+    TypeError
+        If `data` is not a VerificationData or `ax` not Axes.
+    ValueError
+        If `ax` does not hold one Axes.
+
+    See Also
+    --------
+    unsteady_ss.paper.figures.fig6_data : The data (its ``verification``).
+    unsteady_ss.integrate_longitudinal : The Duhamel integration.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib.pyplot as plt
+    >>> from unsteady_ss.paper.figures import VerificationData
+    >>> from unsteady_ss.paper.plotting import line_by_gid, plot_verification
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> q = np.sin(t)  # a made-up response, for the picture
+    >>> check = VerificationData(t, 0 * t, q, q, 1.01 * q, 1.1 * q, 3, 0.01, 0.001, 0.1)
+    >>> cplt = plot_verification(check)
+    >>> line_by_gid(cplt, "statespace").get_label()
+    'state space (1.00 % of peak from exact)'
+    >>> plt.close(cplt.figure)
     """
     check_data(data, VerificationData, "fig6_data(...).verification")
     ax = _axes_array(_new_axes() if ax is None else ax, 1)[0]
