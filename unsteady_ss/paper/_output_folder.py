@@ -25,7 +25,7 @@ __all__ = ["checked_output_path", "staged_output"]
 
 
 def checked_output_path(out, force):
-    """`out` as an absolute Path that the job may fill, or a ValueError/TypeError naming it.
+    """Return `out` as an absolute Path that the job may fill, or refuse it naming `out`.
 
     Parameters
     ----------
@@ -35,6 +35,38 @@ def checked_output_path(out, force):
         folder it links to. Not the current working folder.
     force : bool
         Whether a non-empty folder may be replaced.
+
+    Returns
+    -------
+    pathlib.Path
+        The folder (a link resolved), absolute.
+
+    Raises
+    ------
+    TypeError
+        If `out` is not a path or `force` not a bool.
+    ValueError
+        If `out` is a file, the working folder, not empty (without
+        `force`), or cannot be created or written.
+
+    See Also
+    --------
+    staged_output : The staging folder that is swapped in as `out`.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from unsteady_ss.paper._output_folder import checked_output_path
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     _ = (Path(tmp) / "keep.txt").write_text("x")
+    ...     print(checked_output_path(Path(tmp) / "new", force=False).name)
+    ...     try:
+    ...         checked_output_path(tmp, force=False)
+    ...     except ValueError as exc:
+    ...         print(str(exc).split("; ")[1])
+    new
+    use --force to replace its output
     """
     force = as_flag(force, "force")  # "no" would be a True
     if isinstance(out, bytes) or not isinstance(out, (str, os.PathLike)):
@@ -102,6 +134,25 @@ def staged_output(out, *, force=False, owned=()):
     ------
     ValueError, TypeError
         If `out` cannot take the output (checked before any work).
+
+    See Also
+    --------
+    checked_output_path : The checks of `out`, before any work.
+    unsteady_ss.paper.reproduce.reproduce : The main job, which writes through it.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from unsteady_ss.paper._output_folder import staged_output
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     out = Path(tmp) / "out"
+    ...     with staged_output(out, owned=["a.txt"]) as stage:
+    ...         _ = (stage / "a.txt").write_text("done")
+    ...         print(out.exists())  # not yet: the stage is swapped in at the end
+    ...     print(sorted(p.name for p in out.iterdir()))
+    False
+    ['a.txt']
     """
     target = checked_output_path(out, force)
     try:

@@ -21,6 +21,20 @@ def check_data(data, cls, source):
     ------
     TypeError
         If `data` is not a `cls`.
+
+    See Also
+    --------
+    unsteady_ss.paper.plotting : The plots that use it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper._plot_checks import check_data
+    >>> from unsteady_ss.paper.figures import Fig3Data
+    >>> try:
+    ...     check_data({"s": []}, Fig3Data, "fig3_data")
+    ... except TypeError as exc:
+    ...     print(exc)
+    data must be a Fig3Data (from fig3_data); got dict
     """
     if not isinstance(data, cls):
         raise TypeError(f"data must be a {cls.__name__} (from {source}); got "

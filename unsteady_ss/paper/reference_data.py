@@ -51,7 +51,7 @@ ELLIPTIC_MEAN_OVER_ROOT_CHORD = np.pi / 4.0
 
 
 def jones_elliptic_wing(aspect_ratio, chord_basis="root"):
-    """R. T. Jones's indicial lift of an elliptic wing (A = 3 or 6).
+    """Return R. T. Jones's indicial lift of an elliptic wing (A = 3 or 6).
 
     Parameters
     ----------
@@ -66,6 +66,25 @@ def jones_elliptic_wing(aspect_ratio, chord_basis="root"):
     ExponentialModel
         ``1 - a exp(-b s)`` with ``s`` in **mean**-chord half-chords
         (Eq. 11), so that it compares directly with Eq. 12.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For another aspect ratio or chord basis.
+
+    See Also
+    --------
+    unsteady_ss.wing_lift_indicial : Eq. 12, which Fig. 3 compares with it.
+    unsteady_ss.paper.figures.fig3_data : Both readings beside Eq. 12.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.reference_data import jones_elliptic_wing
+    >>> mean = jones_elliptic_wing(6, "mean")
+    >>> mean.amplitudes, mean.rates  # 1 - 0.361 exp(-0.381 s)
+    (array([0.361]), array([0.381]))
+    >>> round(float(jones_elliptic_wing(6, "root").rates[0]), 4)  # 0.381 pi/4
+    0.2992
     """
     key = as_finite_scalar(aspect_ratio, "aspect_ratio")
     if key not in JONES_ELLIPTIC_COEFFICIENTS:
