@@ -136,6 +136,19 @@ class CramerRaoBounds(Record):
         ``sqrt(diag M^-1)`` by name; inf where the matrix is singular.
     singular : bool
         Whether the matrix is singular (every bound inf).
+
+    See Also
+    --------
+    cramer_rao_bounds : Compute them.
+    information_matrix : The matrix of simulated data.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.identifiability import cramer_rao_bounds
+    >>> bounds = cramer_rao_bounds(np.diag([4.0, 100.0]), ["Cmq", "h"])
+    >>> dict(bounds.std), bounds.singular
+    ({'Cmq': 0.5, 'h': 0.1}, False)
     """
 
     parameters: tuple[str, ...]
@@ -143,11 +156,26 @@ class CramerRaoBounds(Record):
     singular: bool
 
     def to_pandas(self):
-        """The bounds as a ``pandas.Series`` indexed by parameter (the "pandas" extra).
+        """Return the bounds as a ``pandas.Series`` indexed by parameter (the "pandas" extra).
 
         Returns
         -------
         pandas.Series
+            Named ``crb``, in the order of ``parameters``.
+
+        See Also
+        --------
+        cramer_rao_bounds : The bounds.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from unsteady_ss.paper.identifiability import cramer_rao_bounds
+        >>> print(cramer_rao_bounds(np.diag([4.0, 100.0]), ["Cmq", "h"]).to_pandas())
+        parameter
+        Cmq    0.5
+        h      0.1
+        Name: crb, dtype: float64
         """
         pandas = optional_module("pandas")
         return pandas.Series([self.std[k] for k in self.parameters],
@@ -161,6 +189,7 @@ class IdentifiabilityRow(Record):
     Attributes
     ----------
     true : float
+        The true value.
     estimate, std : float
         The estimate of the first seed and its Cramér-Rao bound.
     crb_at_truth : float
@@ -168,6 +197,19 @@ class IdentifiabilityRow(Record):
         (:func:`cramer_rao_bounds`).
     mc_mean, mc_sample_std, mc_mean_cr_std : float
         Over the converged Monte-Carlo runs (nan when fewer than two).
+
+    See Also
+    --------
+    unsteady_identifiability : The study of its rows.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.identifiability import unsteady_identifiability
+    >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
+    ...                                  duration=10.0, design=False, many_parameters=False)
+    >>> row = study.cases["3211/noise x1/5 parameters"].rows["h"]
+    >>> round(row.true, 4), round(row.crb_at_truth / row.true, 2)  # h to 4 % at this noise
+    (0.0733, 0.04)
     """
 
     true: float
@@ -185,15 +227,32 @@ class IdentifiabilityCase(Record):
     Attributes
     ----------
     input_kind : str
+        The elevator input (``"designed"``: the designed input).
     noise_scale : float
         Factor on the experiment's noise standard deviations.
     parameters : tuple of str
+        The estimated parameters.
     converged : int
         Monte-Carlo runs that converged, of `runs`.
     runs : int
+        Monte-Carlo runs (the seeds).
     first_message : str
         Why the first seed's estimation stopped.
     rows : dict of str to IdentifiabilityRow
+        Per parameter.
+
+    See Also
+    --------
+    unsteady_identifiability : The study of its cases.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.identifiability import unsteady_identifiability
+    >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
+    ...                                  duration=10.0, design=False, many_parameters=False)
+    >>> case = study.cases["3211/noise x1/6 parameters"]
+    >>> case.parameters, case.converged, case.runs
+    (('CLa_t', 'Cmq', 'Czde', 'Cmde', 'b', 'h'), 2, 2)
     """
 
     input_kind: str
@@ -211,6 +270,7 @@ class InputDesign(Record):
     Attributes
     ----------
     criterion : str
+        What was maximised, in words.
     kind : str
         ``"3211"`` or ``"doublet"``.
     unit : float
@@ -225,6 +285,20 @@ class InputDesign(Record):
         Cramér-Rao bounds of every parameter with the designed input.
     crb_standard : dict of str to float
         With the experiment's 3-2-1-1 (unit 0.3 s).
+
+    See Also
+    --------
+    design_input : Compute it.
+    unsteady_ss.multistep : The input.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")
+    >>> from unsteady_ss.paper.identifiability import design_input
+    >>> design = design_input(model, units=(0.2, 0.3), duration=10.0)
+    >>> design.kind, design.units.tolist()
+    ('3211', [0.2, 0.3])
     """
 
     criterion: str
@@ -243,15 +317,32 @@ class ManyParameterRun(Record):
     Attributes
     ----------
     parameters : tuple of str
+        The estimated parameters.
     outputs : tuple of str
+        The measured outputs.
     true, start, estimate : dict of str to float
+        The true values, the start and the estimate.
     success : int
         1 if the estimator converged.
     message : str
+        Why the estimator stopped.
     iterations, builds, simulations : int
         Gauss-Newton iterations, builder calls, simulations.
     max_error : float
         ``max |estimate - true| / max(|true|, 1)``.
+
+    See Also
+    --------
+    many_parameter_run : Make it.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")
+    >>> from unsteady_ss.paper.identifiability import many_parameter_run
+    >>> run = many_parameter_run(model, parameters=("Cmq", "h"))
+    >>> run.success, run.max_error < 1e-6
+    (1, True)
     """
 
     parameters: tuple[str, ...]
@@ -282,6 +373,18 @@ class UnsteadyIdentifiability(Record):
         Left out when not designed.
     many_parameters : ManyParameterRun or None
         The 12-parameter convergence run, when made.
+
+    See Also
+    --------
+    unsteady_identifiability : Run it.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.identifiability import unsteady_identifiability
+    >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
+    ...                                  duration=10.0, design=False, many_parameters=False)
+    >>> list(study.cases), study.design is None
+    (['3211/noise x1/6 parameters', '3211/noise x1/5 parameters'], True)
     """
 
     outputs: tuple[str, ...]
@@ -305,10 +408,32 @@ def many_parameter_run(model=None, *, parameters=MANY_PARAMETERS,
     outputs : sequence of str
         Measured outputs (default :data:`MANY_PARAMETER_OUTPUTS`).
     input_kind : {"pulse", "doublet", "3211"}
+        Elevator input (default ``"3211"``).
 
     Returns
     -------
     ManyParameterRun
+        The estimate against the truth, and its cost (iterations, builds,
+        simulations).
+
+    Raises
+    ------
+    TypeError
+        If `model` is not an unsteady LongitudinalModel.
+
+    See Also
+    --------
+    unsteady_identifiability : The study that makes it.
+    unsteady_ss.output_error : The estimator.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")
+    >>> from unsteady_ss.paper.identifiability import many_parameter_run
+    >>> run = many_parameter_run(model, parameters=("Cmq", "h"))
+    >>> round(run.start["Cmq"], 2), round(run.estimate["Cmq"], 6)  # from 0.8 x the truth
+    (-14.48, -18.1)
     """
     model = LongitudinalModel(navion(), "unsteady") if model is None else model
     if not isinstance(model, LongitudinalModel) or model.aerodynamics != Aerodynamics.UNSTEADY:
@@ -329,17 +454,38 @@ def many_parameter_run(model=None, *, parameters=MANY_PARAMETERS,
 
 
 def equal_energy_amplitude(kind, unit):
-    """The amplitude [rad] of `kind` at `unit` with the energy of the 1-degree 3-2-1-1 of 0.3 s.
+    """Return the amplitude [rad] of `kind` at `unit` with the energy of the 1-degree 3-2-1-1 of 0.3 s.
 
     Parameters
     ----------
     kind : {"3211", "doublet"}
+        The multistep pattern.
     unit : float
-        [s].
+        Its unit time [s].
 
     Returns
     -------
     float
+        ``A`` with ``A^2 x width = (1 deg)^2 x 2.1 s`` [rad].
+
+    Raises
+    ------
+    ValueError, TypeError
+        For another `kind` or a `unit` that is not positive.
+
+    See Also
+    --------
+    design_input : The design that compares inputs of equal energy.
+    unsteady_ss.multistep : The input.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.identifiability import equal_energy_amplitude
+    >>> round(float(np.degrees(equal_energy_amplitude("3211", 0.3))), 6)  # the reference
+    1.0
+    >>> round(float(np.degrees(equal_energy_amplitude("doublet", 0.5))), 3)  # 2 x 0.5 s vs 7 x 0.3 s
+    1.449
     """
     as_choice(kind, "kind", DESIGN_KINDS)
     width = sum(w for w, _ in MULTISTEP_PATTERNS[kind]) * as_positive_scalar(unit, "unit")
@@ -375,7 +521,7 @@ def _checked_information(info, names):
 
 
 def information_matrix(model, params, elevator, dt, noise_std):
-    """Fisher information matrix of output-error data (independent of the estimator).
+    """Compute the Fisher information matrix of output-error data (independent of the estimator).
 
     ``M = sum_k S_k^T R^-1 S_k`` (Klein & Morelli 2006, Eq. 6.24) with
     ``R = diag(noise_std^2)`` and the output sensitivities ``S_k`` by
@@ -385,6 +531,7 @@ def information_matrix(model, params, elevator, dt, noise_std):
     Parameters
     ----------
     model : LongitudinalModel
+        The model whose parameters `params` are varied.
     params : dict
         ``{name: value}`` at which `M` is computed.
     elevator : array_like, shape (N,)
@@ -397,6 +544,30 @@ def information_matrix(model, params, elevator, dt, noise_std):
     Returns
     -------
     ndarray, shape (len(params), len(params))
+        In the order of `params` [per parameter unit squared].
+
+    Raises
+    ------
+    ValueError, TypeError
+        If `noise_std` is not a nonempty dict of positive numbers.
+
+    See Also
+    --------
+    cramer_rao_bounds : The bounds of the matrix.
+    ds_criterion : The criterion of the design.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.experiment import NOISE_STD, elevator_input
+    >>> from unsteady_ss.paper.identifiability import cramer_rao_bounds, information_matrix
+    >>> t = np.arange(0.0, 10.0, 0.025)
+    >>> info = information_matrix(model, model.values(["Cmq", "h"]), elevator_input("3211", t),
+    ...                           0.025, {"q": NOISE_STD["q"]})
+    >>> info.shape, cramer_rao_bounds(info, ["Cmq", "h"]).std["h"] < 0.01
+    ((2, 2), True)
     """
     if not isinstance(noise_std, dict) or not noise_std:
         raise TypeError(f"noise_std must be a nonempty dict of output -> standard deviation; "
@@ -457,6 +628,15 @@ def cramer_rao_bounds(info, names):
     See Also
     --------
     information_matrix : the matrix ``M`` of simulated data.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.identifiability import cramer_rao_bounds
+    >>> dict(cramer_rao_bounds([[4.0, 0.0], [0.0, 100.0]], ["Cmq", "h"]).std)
+    {'Cmq': 0.5, 'h': 0.1}
+    >>> cramer_rao_bounds(np.ones((2, 2)), ["Cmq", "h"]).singular
+    True
     """
     info, names = _checked_information(info, names)
     cov, singular = covariance(info)
@@ -469,7 +649,7 @@ def cramer_rao_bounds(info, names):
 
 
 def ds_criterion(info, names, focus=("b", "h")):
-    """The Ds-optimal criterion ``log10 det(M_ss - M_sn M_nn^-1 M_ns)``.
+    """Return the Ds-optimal criterion ``log10 det(M_ss - M_sn M_nn^-1 M_ns)``.
 
     The Schur complement of the nuisance block is the inverse of the
     Cramér-Rao covariance of the parameters of interest ``s``, so the
@@ -495,6 +675,19 @@ def ds_criterion(info, names, focus=("b", "h")):
     ValueError
         If `info` is not finite and ``p x p``, or a name repeats, or a
         name of `focus` is not in `names`.
+
+    See Also
+    --------
+    design_input : The design that maximises it.
+    cramer_rao_bounds : The bounds of the whole matrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from unsteady_ss.paper.identifiability import ds_criterion
+    >>> info = np.array([[4.0, 1.0], [1.0, 2.0]])
+    >>> round(ds_criterion(info, ["Cmq", "h"], focus=["h"]), 6) == round(np.log10(2 - 1 / 4), 6)
+    True
     """
     info, names = _checked_information(info, names)
     if isinstance(focus, (str, bytes)) or not hasattr(focus, "__iter__"):
@@ -509,12 +702,12 @@ def ds_criterion(info, names, focus=("b", "h")):
     schur = info[np.ix_(s, s)] - info[np.ix_(s, n)] @ np.linalg.solve(info[np.ix_(n, n)],
                                                                       info[np.ix_(n, s)])
     sign, logdet = np.linalg.slogdet(schur)
-    return logdet / np.log(10.0) if sign > 0 else -np.inf
+    return float(logdet / np.log(10.0)) if sign > 0 else -np.inf
 
 
 def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration=30.0,
                  units=DESIGN_UNITS):
-    """The Ds-optimal multistep input for the lag rates ``b`` and ``h``.
+    """Design the Ds-optimal multistep input for the lag rates ``b`` and ``h``.
 
     Parameters
     ----------
@@ -532,6 +725,29 @@ def design_input(model=None, *, outputs=PAPER_OUTPUTS, noise_scale=1.0, duration
     Returns
     -------
     InputDesign
+        The best pattern and unit time, the criterion over `units`, and the
+        Cramér-Rao bounds with it and with the experiment's 3-2-1-1.
+
+    Raises
+    ------
+    ValueError, TypeError
+        If `model` is not an unsteady LongitudinalModel, or for a bad
+        output, `noise_scale`, `duration` or `units`.
+
+    See Also
+    --------
+    ds_criterion : The criterion.
+    equal_energy_amplitude : The amplitude of each candidate.
+    unsteady_identifiability : The study that runs the designed input.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")
+    >>> from unsteady_ss.paper.identifiability import design_input
+    >>> design = design_input(model, units=(0.2, 0.3), duration=10.0)
+    >>> design.crb["h"] < design.crb["b"]  # h is identified, b hardly
+    True
     """
     model = LongitudinalModel(navion(), "unsteady") if model is None else model
     if not isinstance(model, LongitudinalModel) or model.aerodynamics != Aerodynamics.UNSTEADY:
@@ -632,7 +848,7 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
                              noise_scales=NOISE_SCALES, outputs=PAPER_OUTPUTS, duration=30.0,
                              design=True, design_units=DESIGN_UNITS, designed_cases=True,
                              many_parameters=True, max_iterations=STUDY_MAX_ITERATIONS):
-    """The study: Table 1's four plus ``b`` and ``h``, and Table 1's four plus ``h``.
+    """Run the study: Table 1's four plus ``b`` and ``h``, and Table 1's four plus ``h``.
 
     Parameters
     ----------
@@ -642,6 +858,7 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     aircraft : Aircraft, optional
         The truth (default the Navion).
     fits : AerodynamicFits, optional
+        Reused (default: fitted here).
     input_kinds : sequence of str
         From ``"pulse", "doublet", "3211"``.
     noise_scales : sequence of float
@@ -649,7 +866,7 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     outputs : sequence of str
         Measured outputs.
     duration : float
-        [s].
+        Record length [s].
     design : bool
         Also design the Ds-optimal input (:func:`design_input`).
     design_units : sequence of float
@@ -665,6 +882,31 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     Returns
     -------
     UnsteadyIdentifiability
+        Per input, noise scale and parameter set, the estimates against the
+        bounds and the Monte-Carlo scatter; the design and the 12-parameter
+        run when made.
+
+    Raises
+    ------
+    ValueError, TypeError
+        For fewer than 2 or more than 1000 `seeds`, an unknown or repeated
+        input kind, a repeated or non-positive noise scale, or a bad
+        argument of :func:`design_input`.
+
+    See Also
+    --------
+    design_input : The designed input.
+    many_parameter_run : The 12-parameter run.
+    information_matrix : The bounds at the truth.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.identifiability import unsteady_identifiability
+    >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
+    ...                                  duration=10.0, design=False, many_parameters=False)
+    >>> case = study.cases["3211/noise x1/5 parameters"]
+    >>> case.converged, sorted(case.rows)
+    (2, ['CLa_t', 'Cmde', 'Cmq', 'Czde', 'h'])
     """
     seeds = as_int(seeds, "seeds", minimum=2, maximum=1000)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
