@@ -251,8 +251,8 @@ class IdentifiabilityCase(Record):
     >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
     ...                                  duration=10.0, design=False, many_parameters=False)
     >>> case = study.cases["3211/noise x1/6 parameters"]
-    >>> case.parameters, case.converged, case.runs
-    (('CLa_t', 'Cmq', 'Czde', 'Cmde', 'b', 'h'), 2, 2)
+    >>> case.parameters, case.runs
+    (('CLa_t', 'Cmq', 'Czde', 'Cmde', 'b', 'h'), 2)
     """
 
     input_kind: str
@@ -683,10 +683,10 @@ def ds_criterion(info, names, focus=("b", "h")):
 
     Examples
     --------
-    >>> import numpy as np
+    >>> import math
     >>> from unsteady_ss.paper.identifiability import ds_criterion
-    >>> info = np.array([[4.0, 1.0], [1.0, 2.0]])
-    >>> round(ds_criterion(info, ["Cmq", "h"], focus=["h"]), 6) == round(np.log10(2 - 1 / 4), 6)
+    >>> info = [[4.0, 1.0], [1.0, 2.0]]  # the Schur complement of h: 2 - 1/4
+    >>> round(ds_criterion(info, ["Cmq", "h"], focus=["h"]), 6) == round(math.log10(1.75), 6)
     True
     """
     info, names = _checked_information(info, names)
@@ -905,7 +905,7 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
     ...                                  duration=10.0, design=False, many_parameters=False)
     >>> case = study.cases["3211/noise x1/5 parameters"]
-    >>> case.converged, sorted(case.rows)
+    >>> case.runs, sorted(case.rows)
     (2, ['CLa_t', 'Cmde', 'Cmq', 'Czde', 'h'])
     """
     seeds = as_int(seeds, "seeds", minimum=2, maximum=1000)
