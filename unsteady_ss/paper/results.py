@@ -55,6 +55,22 @@ class MonteCarloRow(Record):
         Over the converged runs (nan when too few).
     n : int
         Converged runs.
+
+    See Also
+    --------
+    monte_carlo_rows : The rows of a study.
+    unsteady_ss.ParameterSummary : The summary each row is written from.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import monte_carlo
+    >>> from unsteady_ss.paper.results import monte_carlo_rows
+    >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+    ...                     progress=False)
+    >>> rows = monte_carlo_rows(study)
+    >>> row = rows["quasisteady_on_quasisteady/3211"]["Cmq"]
+    >>> row.n, row.true, abs(row.bias) < 3 * row.mean_cr_std
+    (3, -18.1, True)
     """
 
     true: float
@@ -83,6 +99,20 @@ class ModesComplete(Record):
         modes of :meth:`unsteady_ss.LongitudinalModel.modes`.
     published : dict of str to Mode
         :data:`NELSON_NAVION_MODES`, for comparison (:meth:`unsteady_ss.Mode.of`).
+
+    See Also
+    --------
+    modes_complete : Compute it.
+    unsteady_ss.Mode : Each mode.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.results import modes_complete
+    >>> modes = modes_complete()
+    >>> round(modes.models["quasisteady_alpha_dot"]["short period"].damping_ratio, 3)
+    0.757
+    >>> modes.published["short period"].eigenvalue  # Nelson (1998)
+    (-2.51+2.59j)
     """
 
     aircraft: str
@@ -91,7 +121,7 @@ class ModesComplete(Record):
 
 
 def modes_complete(aircraft=None, *, fits=None):
-    """The :class:`ModesComplete` record of the complete Navion.
+    """Compute the :class:`ModesComplete` record of the complete Navion.
 
     Parameters
     ----------
@@ -103,6 +133,20 @@ def modes_complete(aircraft=None, *, fits=None):
     Returns
     -------
     ModesComplete
+        The short period and phugoid of each aerodynamics option, beside
+        :data:`NELSON_NAVION_MODES`.
+
+    See Also
+    --------
+    unsteady_ss.LongitudinalModel.modes : The modes of one model.
+    NELSON_NAVION_MODES : The published modes beside them.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.results import modes_complete
+    >>> modes = modes_complete()
+    >>> modes.aircraft, sorted(modes.models["unsteady"])
+    ('Navion (complete)', ['phugoid', 'short period'])
     """
     aircraft = navion("complete") if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
@@ -145,6 +189,21 @@ class Results(Record, kw_only=True):
         The gust study: Küssner fits, the Navion's gust
         responses, RMS in turbulence, discrete-gust peaks
         (:mod:`unsteady_ss.paper.gust_figures`); the main job writes it.
+
+    See Also
+    --------
+    write_results : Write it as results.json.
+    RESULTS_SCHEMA : Its schema, derived from its fields.
+    unsteady_ss.paper.reproduce.reproduce : The main job, which makes it.
+
+    Examples
+    --------
+    >>> import dataclasses
+    >>> from unsteady_ss.paper.results import RESULTS_SCHEMA, Results
+    >>> [f.name for f in dataclasses.fields(Results)][:6]
+    ['schema_version', 'fig3', 'constants', 'jones_fehlner_indicial', 'fig5', 'fig6']
+    >>> RESULTS_SCHEMA["modes_complete?"]["published"]["*"]["eigenvalue"]
+    {'real': 'number', 'imag': 'number'}
     """
 
     schema_version: int = RESULTS_SCHEMA_VERSION
@@ -172,7 +231,7 @@ RESULTS_SCHEMA = json_schema(Results)
 
 
 def monte_carlo_rows(study):
-    """The Monte-Carlo study of results.json from :func:`~unsteady_ss.paper.experiment.monte_carlo`.
+    """Return the Monte-Carlo study of results.json from :func:`~unsteady_ss.paper.experiment.monte_carlo`.
 
     Parameters
     ----------
@@ -183,7 +242,23 @@ def monte_carlo_rows(study):
     Returns
     -------
     dict
-        ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow`.
+        ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow` (the
+        ``monte_carlo`` field of :class:`Results`: a table keyed by names).
+
+    See Also
+    --------
+    unsteady_ss.paper.experiment.monte_carlo : The study.
+    MonteCarloRow : One row.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import monte_carlo
+    >>> from unsteady_ss.paper.results import monte_carlo_rows
+    >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+    ...                     progress=False)
+    >>> rows = monte_carlo_rows(study)
+    >>> list(rows), sorted(rows["quasisteady_on_quasisteady/3211"])
+    (['quasisteady_on_quasisteady/3211'], ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
     """
     return {f"{case}/{kind}": {
         name: MonteCarloRow(true=s.true, mean=s.mean, bias=s.bias, sample_std=s.sample_std,
@@ -210,6 +285,22 @@ def validate_results(data, schema=None, path="results", *, strict=False):
     -------
     list of str
         One message per violation (empty: valid).
+
+    Raises
+    ------
+    TypeError
+        If `strict` is not a bool.
+
+    See Also
+    --------
+    results_document : The document of a Results record, checked.
+    unsteady_ss._record.validate : The validator of any schema.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.results import validate_results
+    >>> validate_results({"schema_version": 3})[:2]
+    ["results: missing key 'fig3'", "results: missing key 'constants'"]
     """
     return validate(data, RESULTS_SCHEMA if schema is None else schema, path, strict=strict)
 
