@@ -606,10 +606,10 @@ class ErrorVsOrder(Record):
 
     Examples
     --------
-    >>> from unsteady_ss.paper.figures import fig5_data
-    >>> data = fig5_data(n_points=5, orders=(1, 2))
-    >>> data.error_vs_order.ei_order, data.error_vs_order.states
-    ((1, 2), (3, 4))
+    >>> from unsteady_ss.paper.figures import ErrorVsOrder
+    >>> study = ErrorVsOrder(ei_order=(1, 2), states=(3, 4), max_error=[0.30, 0.14])
+    >>> study.to_dict()
+    {'ei_order': [1, 2], 'states': [3, 4], 'max_error': [0.3, 0.14]}
     """
 
     ei_order: tuple[int, ...]
