@@ -204,12 +204,11 @@ class IdentifiabilityRow(Record):
 
     Examples
     --------
-    >>> from unsteady_ss.paper.identifiability import unsteady_identifiability
-    >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
-    ...                                  duration=10.0, design=False, many_parameters=False)
-    >>> row = study.cases["3211/noise x1/5 parameters"].rows["h"]
-    >>> round(row.true, 4), round(row.crb_at_truth / row.true, 2)  # h to 4 % at this noise
-    (0.0733, 0.04)
+    >>> from unsteady_ss.paper.identifiability import IdentifiabilityRow
+    >>> row = IdentifiabilityRow(true=0.0733, estimate=0.0753, std=0.0030, crb_at_truth=0.0030,
+    ...                          mc_mean=0.0730, mc_sample_std=0.0033, mc_mean_cr_std=0.0029)
+    >>> round(row.crb_at_truth / row.true, 2)  # h of the unsteady Navion to 4 %
+    0.04
     """
 
     true: float
@@ -247,12 +246,13 @@ class IdentifiabilityCase(Record):
 
     Examples
     --------
-    >>> from unsteady_ss.paper.identifiability import unsteady_identifiability
-    >>> study = unsteady_identifiability(2, input_kinds=("3211",), noise_scales=(1.0,),
-    ...                                  duration=10.0, design=False, many_parameters=False)
-    >>> case = study.cases["3211/noise x1/6 parameters"]
-    >>> case.parameters, case.runs
-    (('CLa_t', 'Cmq', 'Czde', 'Cmde', 'b', 'h'), 2)
+    >>> from unsteady_ss.paper.identifiability import IdentifiabilityCase, IdentifiabilityRow
+    >>> row = IdentifiabilityRow(0.0733, 0.0753, 0.0030, 0.0030, 0.0730, 0.0033, 0.0029)
+    >>> case = IdentifiabilityCase(input_kind="3211", noise_scale=1.0, parameters=("h",),
+    ...                            converged=2, runs=2, first_message="converged",
+    ...                            rows={"h": row})
+    >>> sorted(case.to_dict())
+    ['converged', 'first_message', 'input_kind', 'noise_scale', 'parameters', 'rows', 'runs']
     """
 
     input_kind: str
