@@ -13,7 +13,6 @@ import math
 import pickle
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 import unsteady_ss as us

@@ -7,7 +7,6 @@ alpha-dot terms solved in as Etkin & Reid 1996, Ch. 4, do), and the steady
 pull-up (``alpha' = q' = 0``, ``n_z = U q/g``; MIL-F-8785C's n/alpha).
 """
 
-import dataclasses
 
 import control
 import numpy as np

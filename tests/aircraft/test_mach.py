@@ -14,7 +14,7 @@ import warnings
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aircraft import Aircraft, CompressibilityWarning, longitudinal_model
+from unsteady_ss.aircraft import CompressibilityWarning, longitudinal_model
 
 FT = 0.3048
 #: Speed of sound at 5000 ft, USSA 1976 English table [ft/s].

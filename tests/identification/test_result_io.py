@@ -11,7 +11,6 @@ import pandas
 import pytest
 
 import test_state_bias as sp
-import unsteady_ss.identification._result as result_module
 from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, OutputErrorResult, output_error
 
 

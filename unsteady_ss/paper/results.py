@@ -14,12 +14,10 @@ and 2 are the experiment's records
 
 from __future__ import annotations
 
-import cmath
 import json
-import numbers
 
 from .._record import Record, json_schema, save_json, to_json, validate
-from ..aircraft import AERODYNAMICS, LongitudinalModel, fit_aerodynamics, navion
+from ..aircraft import AERODYNAMICS, LongitudinalModel, Mode, fit_aerodynamics, navion
 from ._experiment_records import Table1, Table2
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
 from .identifiability import UnsteadyIdentifiability
@@ -28,7 +26,6 @@ from .gust_figures import GustResults
 __all__ = [
     "RESULTS_SCHEMA",
     "RESULTS_SCHEMA_VERSION",
-    "ModeRow",
     "ModesComplete",
     "MonteCarloRow",
     "NELSON_NAVION_MODES",
@@ -42,8 +39,11 @@ __all__ = [
 
 # Version 2: fig6 holds one entry per longitudinal model under "models" (was:
 # the keys "unsteady" and "quasisteady" beside "omega"; values unchanged).
+# Version 3: a mode is a Mode record (eigenvalue as {"real", "imag"}, with its
+# time constant and rigid-body share), fig6's models are ChannelResponse
+# records (modes under "modes", with "aerodynamics" and "feedthrough").
 #: Version of the layout of results.json (raise it when a key changes meaning).
-RESULTS_SCHEMA_VERSION = 2
+RESULTS_SCHEMA_VERSION = 3
 
 
 class MonteCarloRow(Record):
@@ -55,6 +55,22 @@ class MonteCarloRow(Record):
         Over the converged runs (nan when too few).
     n : int
         Converged runs.
+
+    See Also
+    --------
+    monte_carlo_rows : The rows of a study.
+    unsteady_ss.ParameterSummary : The summary each row is written from.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import monte_carlo
+    >>> from unsteady_ss.paper.results import monte_carlo_rows
+    >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+    ...                     progress=False)
+    >>> rows = monte_carlo_rows(study)
+    >>> row = rows["quasisteady_on_quasisteady/3211"]["Cmq"]
+    >>> row.n, row.true, abs(row.bias) < 3 * row.mean_cr_std
+    (3, -18.1, True)
     """
 
     true: float
@@ -71,47 +87,6 @@ class MonteCarloRow(Record):
 NELSON_NAVION_MODES = {"short period": -2.51 + 2.59j, "phugoid": -0.017 + 0.213j}
 
 
-class ModeRow(Record):
-    """One oscillatory mode.
-
-    Attributes
-    ----------
-    real, imag : float
-        The eigenvalue of the upper half plane [1/s].
-    natural_frequency : float
-        ``|lambda|`` [rad/s].
-    damping_ratio : float
-        ``-Re(lambda)/|lambda|``.
-    """
-
-    real: float
-    imag: float
-    natural_frequency: float
-    damping_ratio: float
-
-    @classmethod
-    def of(cls, eigenvalue):
-        """From an eigenvalue.
-
-        Parameters
-        ----------
-        eigenvalue : complex
-            The mode's eigenvalue [1/s] (the one of positive imaginary part
-            or its conjugate), finite and nonzero.
-
-        Returns
-        -------
-        ModeRow
-        """
-        if isinstance(eigenvalue, bool) or not isinstance(eigenvalue, numbers.Number):
-            raise TypeError(f"eigenvalue must be a complex number; got "
-                            f"{type(eigenvalue).__name__}")
-        lam = complex(eigenvalue)
-        if not (cmath.isfinite(lam) and lam != 0):  # |lambda| divides the damping ratio
-            raise ValueError(f"eigenvalue must be finite and nonzero; got {lam!r}")
-        return cls(lam.real, abs(lam.imag), abs(lam), -lam.real / abs(lam))
-
-
 class ModesComplete(Record):
     """Short period and phugoid of the complete Navion, per aerodynamics option.
 
@@ -119,19 +94,34 @@ class ModesComplete(Record):
     ----------
     aircraft : str
         The aircraft's name (``navion("complete")``).
-    models : dict of str to dict of str to ModeRow
-        Aerodynamics option -> ``"short period"``, ``"phugoid"``.
-    published : dict of str to ModeRow
-        :data:`NELSON_NAVION_MODES`, for comparison.
+    models : dict of str to dict of str to Mode
+        Aerodynamics option -> ``"short period"``, ``"phugoid"``: the
+        modes of :meth:`unsteady_ss.LongitudinalModel.modes`.
+    published : dict of str to Mode
+        :data:`NELSON_NAVION_MODES`, for comparison (:meth:`unsteady_ss.Mode.of`).
+
+    See Also
+    --------
+    modes_complete : Compute it.
+    unsteady_ss.Mode : Each mode.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.results import modes_complete
+    >>> modes = modes_complete()
+    >>> round(modes.models["quasisteady_alpha_dot"]["short period"].damping_ratio, 3)
+    0.757
+    >>> modes.published["short period"].eigenvalue  # Nelson (1998)
+    (-2.51+2.59j)
     """
 
     aircraft: str
-    models: dict[str, dict[str, ModeRow]]
-    published: dict[str, ModeRow]
+    models: dict[str, dict[str, Mode]]
+    published: dict[str, Mode]
 
 
 def modes_complete(aircraft=None, *, fits=None):
-    """The :class:`ModesComplete` record of the complete Navion.
+    """Compute the :class:`ModesComplete` record of the complete Navion.
 
     Parameters
     ----------
@@ -143,16 +133,29 @@ def modes_complete(aircraft=None, *, fits=None):
     Returns
     -------
     ModesComplete
+        The short period and phugoid of each aerodynamics option, beside
+        :data:`NELSON_NAVION_MODES`.
+
+    See Also
+    --------
+    unsteady_ss.LongitudinalModel.modes : The modes of one model.
+    NELSON_NAVION_MODES : The published modes beside them.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.results import modes_complete
+    >>> modes = modes_complete()
+    >>> modes.aircraft, sorted(modes.models["unsteady"])
+    ('Navion (complete)', ['phugoid', 'short period'])
     """
     aircraft = navion("complete") if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
     models = {}
     for aerodynamics in AERODYNAMICS:
         table = LongitudinalModel(aircraft, aerodynamics, fits).modes()
-        models[aerodynamics] = {m.name: ModeRow.of(m.eigenvalue) for m in table
-                                if m.name in NELSON_NAVION_MODES}
+        models[aerodynamics] = {m.name: m for m in table if m.name in NELSON_NAVION_MODES}
     return ModesComplete(aircraft.name, models,
-                         {k: ModeRow.of(v) for k, v in NELSON_NAVION_MODES.items()})
+                         {k: Mode.of(k, v) for k, v in NELSON_NAVION_MODES.items()})
 
 
 class Results(Record, kw_only=True):
@@ -186,6 +189,21 @@ class Results(Record, kw_only=True):
         The gust study: Küssner fits, the Navion's gust
         responses, RMS in turbulence, discrete-gust peaks
         (:mod:`unsteady_ss.paper.gust_figures`); the main job writes it.
+
+    See Also
+    --------
+    write_results : Write it as results.json.
+    RESULTS_SCHEMA : Its schema, derived from its fields.
+    unsteady_ss.paper.reproduce.reproduce : The main job, which makes it.
+
+    Examples
+    --------
+    >>> import dataclasses
+    >>> from unsteady_ss.paper.results import RESULTS_SCHEMA, Results
+    >>> [f.name for f in dataclasses.fields(Results)][:6]
+    ['schema_version', 'fig3', 'constants', 'jones_fehlner_indicial', 'fig5', 'fig6']
+    >>> RESULTS_SCHEMA["modes_complete?"]["published"]["*"]["eigenvalue"]
+    {'real': 'number', 'imag': 'number'}
     """
 
     schema_version: int = RESULTS_SCHEMA_VERSION
@@ -213,7 +231,7 @@ RESULTS_SCHEMA = json_schema(Results)
 
 
 def monte_carlo_rows(study):
-    """The Monte-Carlo study of results.json from :func:`~unsteady_ss.paper.experiment.monte_carlo`.
+    """Return the Monte-Carlo study of results.json from :func:`~unsteady_ss.paper.experiment.monte_carlo`.
 
     Parameters
     ----------
@@ -224,7 +242,23 @@ def monte_carlo_rows(study):
     Returns
     -------
     dict
-        ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow`.
+        ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow` (the
+        ``monte_carlo`` field of :class:`Results`: a table keyed by names).
+
+    See Also
+    --------
+    unsteady_ss.paper.experiment.monte_carlo : The study.
+    MonteCarloRow : One row.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.experiment import monte_carlo
+    >>> from unsteady_ss.paper.results import monte_carlo_rows
+    >>> study = monte_carlo([1, 2, 3], cases=("quasisteady_on_quasisteady",), workers=0,
+    ...                     progress=False)
+    >>> rows = monte_carlo_rows(study)
+    >>> list(rows), sorted(rows["quasisteady_on_quasisteady/3211"])
+    (['quasisteady_on_quasisteady/3211'], ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
     """
     return {f"{case}/{kind}": {
         name: MonteCarloRow(true=s.true, mean=s.mean, bias=s.bias, sample_std=s.sample_std,
@@ -251,6 +285,22 @@ def validate_results(data, schema=None, path="results", *, strict=False):
     -------
     list of str
         One message per violation (empty: valid).
+
+    Raises
+    ------
+    TypeError
+        If `strict` is not a bool.
+
+    See Also
+    --------
+    results_document : The document of a Results record, checked.
+    unsteady_ss._record.validate : The validator of any schema.
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.results import validate_results
+    >>> validate_results({"schema_version": 3})[:2]
+    ["results: missing key 'fig3'", "results: missing key 'constants'"]
     """
     return validate(data, RESULTS_SCHEMA if schema is None else schema, path, strict=strict)
 
