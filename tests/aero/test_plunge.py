@@ -140,7 +140,7 @@ def test_plunge_rejects_bad_input():
         plunge_tail_lift(OMEGA, CFG, "pade")
     with pytest.raises(ValueError, match="omega must be >= 0"):
         plunge_tail_lift([-0.1], CFG)
-    with pytest.raises(TypeError, match="config must be WingTailConfiguration"):
+    with pytest.raises(TypeError, match="config must be a WingTailConfiguration"):
         plunge_tail_lift(OMEGA, {"A": 6})
     with pytest.raises(TypeError, match="apply only to method='statespace'"):
         plunge_tail_lift(OMEGA, CFG, "eq17", ei_rtol=1e-2)

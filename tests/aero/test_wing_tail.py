@@ -116,7 +116,7 @@ def test_geometry_and_constants_validation():
         WingTailConstants(a=0.3, b=-0.8, f=1.2, g=0.6, h=0.07)
     with pytest.raises(ValueError, match="tail_lift_method must be one of"):
         fit_wing_tail_constants(JONES_FEHLNER_GEOMETRY, tail_lift_method="closed")
-    with pytest.raises(TypeError, match="geometry must be WingTailGeometry"):
+    with pytest.raises(TypeError, match="geometry must be a WingTailGeometry"):
         fit_wing_tail_constants({"aspect_ratio": 6})
     with pytest.raises(dataclasses.FrozenInstanceError):
         PAPER_CONSTANTS.a = 0.3

@@ -147,7 +147,7 @@ class FitQualityWarning(UserWarning):
     >>> with warnings.catch_warnings():
     ...     warnings.simplefilter("error", us.FitQualityWarning)
     ...     fits = us.fit_aerodynamics(us.navion())
-    >>> fits.constants_errors["tail_lift"]["max"] < 0.1  # FIT_WARNING_ERROR
+    >>> fits.constants_errors.tail_lift.max < 0.1  # FIT_WARNING_ERROR
     True
     """
 
@@ -181,7 +181,7 @@ class AerodynamicFits:
     --------
     >>> import unsteady_ss as us
     >>> fits = us.fit_aerodynamics(us.navion())
-    >>> round(fits.wing_max_error, 4), round(fits.constants_errors["downwash"]["max"], 4)
+    >>> round(fits.wing_max_error, 4), round(fits.constants_errors.downwash.max, 4)
     (0.0073, 0.0228)
     >>> fits.geometry == us.navion().airframe.wing_tail_geometry()
     True
@@ -190,7 +190,7 @@ class AerodynamicFits:
     wing: ExponentialModel
     wing_max_error: float
     constants: object
-    constants_errors: dict
+    constants_errors: object
     ei: object
     geometry: object = None
 
