@@ -168,12 +168,6 @@ def test_every_parameter_is_documented(name):
     assert _parameter_problems(name, PUBLIC[name]) == []
 
 
-#: Public callables that do not yet carry both an Examples and a See Also section, per
-#: layer (tests/docs_pending/<layer>.txt, one qualified name a line); each list only
-#: shrinks, and a name in it that has both sections, or is no longer public, fails.
-PENDING_DIR = Path(__file__).with_name("docs_pending")
-PENDING = {line.strip(): path.stem for path in sorted(PENDING_DIR.glob("*.txt"))
-           for line in path.read_text(encoding="utf-8").splitlines() if line.strip()}
 #: First words of a summary that are not an imperative verb (functions and methods
 #: say what to do: "Return ...", "Build ...", not "Returns ..." or "The ...").
 NOT_IMPERATIVE = ("a", "an", "the", "this", "returns", "computes", "builds", "gives",
@@ -188,16 +182,8 @@ def _sections(obj):
 @pytest.mark.parametrize("name", sorted(PUBLIC))
 def test_every_public_callable_has_examples_and_see_also(name):
     examples, see_also, _ = _sections(PUBLIC[name])
-    if name in PENDING:
-        assert not (examples and see_also), f"{name} is done: remove it from " \
-                                             f"tests/docs_pending/{PENDING[name]}.txt"
-        return
     assert examples, f"{name} has no Examples section"
     assert see_also, f"{name} has no See Also section"
-
-
-def test_pending_names_are_public():
-    assert sorted(set(PENDING) - set(PUBLIC)) == []
 
 
 @pytest.mark.parametrize("name", sorted(PUBLIC))
@@ -205,7 +191,7 @@ def test_summary_is_one_imperative_line(name):
     obj = PUBLIC[name]
     _, _, summary = _sections(obj)
     assert len(summary) == 1, f"{name}: the summary is {len(summary)} lines"
-    if inspect.isclass(obj) or name in PENDING:
+    if inspect.isclass(obj):
         return
     first = summary[0].split()[0].strip("`").lower()
     assert first not in NOT_IMPERATIVE, f"{name}: summary starts {first!r}, not a verb"

@@ -250,4 +250,4 @@ def test_results_document_refuses_what_the_schema_refuses(monkeypatch):
     # before it writes results.json
     monkeypatch.setattr(results, "to_json", lambda value, hint: {"schema_version": 1})
     with pytest.raises(RuntimeError, match="does not follow its schema: results: missing key"):
-        results.results_document(None)
+        results.results_document(results.Results.__new__(results.Results))

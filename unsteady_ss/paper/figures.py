@@ -219,6 +219,20 @@ class FitErrors(Record):
         Returns
         -------
         FitErrors
+
+        See Also
+        --------
+        unsteady_ss.constants_fit_errors : The errors this record holds.
+        ConstantsRow.of : The row of a set of constants with its errors.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> from unsteady_ss.paper.figures import FitErrors
+        >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+        >>> record = FitErrors.of(errors)
+        >>> record.downwash.max == errors.downwash.max
+        True
         """
         return cls(**{part: ErrorStats(max=getattr(errors, part).max, rms=getattr(errors, part).rms)
                       for part in ("tail_lift", "downwash")})
@@ -255,7 +269,7 @@ class ConstantsRow(Record):
 
     @classmethod
     def of(cls, constants, errors):
-        """From :class:`~unsteady_ss.WingTailConstants` and its error dict.
+        """Make the row of a set of :class:`~unsteady_ss.WingTailConstants` and its errors.
 
         Parameters
         ----------
@@ -267,6 +281,20 @@ class ConstantsRow(Record):
         Returns
         -------
         ConstantsRow
+
+        See Also
+        --------
+        FitErrors.of : The errors part of the row.
+        constants_table : The rows of the paper and of the fits.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> from unsteady_ss.paper.figures import ConstantsRow
+        >>> errors = us.constants_fit_errors(us.PAPER_CONSTANTS, us.JONES_FEHLNER_GEOMETRY)
+        >>> row = ConstantsRow.of(us.PAPER_CONSTANTS, errors)
+        >>> row.f, row.g, row.errors.tail_lift.rms == errors.tail_lift.rms
+        (1.2402, 0.617, True)
         """
         return cls(**constants.as_dict(), errors=FitErrors.of(errors))
 

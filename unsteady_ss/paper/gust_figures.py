@@ -673,6 +673,18 @@ class GustResults(Record):
     bode : GustBodeData
     turbulence : TurbulenceFigureData
     discrete_gust : DiscreteGustData
+
+    See Also
+    --------
+    gust_results : Compute it.
+    unsteady_ss.paper.results.Results : The whole of results.json.
+
+    Examples
+    --------
+    >>> import dataclasses
+    >>> from unsteady_ss.paper.gust_figures import GustResults
+    >>> [f.name for f in dataclasses.fields(GustResults)]
+    ['kussner', 'bode', 'turbulence', 'discrete_gust']
     """
 
     kussner: KussnerFigureData
@@ -692,6 +704,24 @@ def gust_results(aircraft=None):
     Returns
     -------
     GustResults
+
+    See Also
+    --------
+    unsteady_ss.discrete_gust_response : The 1 - cos gust responses of a model.
+    unsteady_ss.turbulence_rms : RMS responses in Dryden or von Karman turbulence.
+    unsteady_ss.pratt_load_factor : The certification formula, for comparison.
+
+    Examples
+    --------
+    The unsteady model's peak load factor in the 14 CFR 23.333(c) gust
+    against Pratt's formula (the two agree to about 1 %):
+
+    >>> from unsteady_ss.paper.gust_figures import gust_results
+    >>> gust = gust_results().discrete_gust
+    >>> round(gust.pratt_load_factor, 2)
+    2.86
+    >>> abs(gust.peaks["unsteady"]["n_z"] / gust.pratt_load_factor - 1) < 0.02
+    True
     """
     aircraft = navion() if aircraft is None else aircraft
     models = {k: longitudinal_model(aircraft, k, gust=True) for k in _GUST_MODELS}

@@ -109,6 +109,27 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     ------
     ValueError, TypeError
         For a bad argument or an output place that cannot be written.
+
+    See Also
+    --------
+    unsteady_ss.paper.results.Results : The record returned and written.
+    unsteady_ss.paper.results.validate_results : Check a results.json read back.
+
+    Examples
+    --------
+    The whole job takes some 20 s (``unsteady-ss reproduce --out results``
+    on the command line). Its arguments are checked before any work, so a
+    bad one leaves the folder as it was:
+
+    >>> import pathlib, tempfile
+    >>> from unsteady_ss.paper.reproduce import reproduce
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "results"
+    >>> reproduce(out, monte_carlo_runs=-1)
+    Traceback (most recent call last):
+    ...
+    ValueError: monte_carlo_runs must be >= 0; got -1
+    >>> out.exists()
+    False
     """
     force = as_flag(force, "force")
     if not callable(log):

@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 
 from .._record import Record, json_schema, save_json, to_json, validate
+from .._validation import as_instance
 from ..aircraft import AERODYNAMICS, LongitudinalModel, Mode, fit_aerodynamics, navion
 from ._experiment_records import Table1, Table2
 from .figures import ConstantsTable, Fig3Data, Fig5Data, Fig6Data, JonesFehlnerIndicialData
@@ -306,7 +307,7 @@ def validate_results(data, schema=None, path="results", *, strict=False):
 
 
 def results_document(results):
-    """The JSON data of a :class:`Results` record, checked against the schema.
+    """Return the JSON data of a :class:`Results` record, checked against the schema.
 
     Parameters
     ----------
@@ -319,10 +320,30 @@ def results_document(results):
 
     Raises
     ------
+    TypeError
+        If `results` is not a :class:`Results`.
     RuntimeError
         If the data do not follow :data:`RESULTS_SCHEMA` (a bug of this
         package, not of the user's input).
+
+    See Also
+    --------
+    write_results : Write the document as results.json.
+    validate_results : Check a document read back (a user's results.json).
+    unsteady_ss.paper.reproduce.reproduce : The main job, which makes the record.
+
+    Examples
+    --------
+    The record comes from the main job (``unsteady-ss reproduce``); anything
+    else is refused before a document is made:
+
+    >>> from unsteady_ss.paper.results import results_document
+    >>> results_document({"schema_version": 3})
+    Traceback (most recent call last):
+    ...
+    TypeError: results must be a Results; got dict
     """
+    as_instance(results, "results", Results)
     document = to_json(results, Results)
     problems = validate_results(json.loads(json.dumps(document, allow_nan=False)), strict=True)
     if problems:
@@ -342,6 +363,31 @@ def write_results(path, results):
     -------
     dict
         The document written (see :func:`results_document`).
+
+    Raises
+    ------
+    TypeError, RuntimeError
+        As :func:`results_document`; nothing is written then.
+
+    See Also
+    --------
+    results_document : The document, checked against the schema.
+    validate_results : Check a results.json read back.
+
+    Examples
+    --------
+    The main job writes its record this way; a file is written whole or not
+    at all, so a refused record leaves no file behind:
+
+    >>> import pathlib, tempfile
+    >>> from unsteady_ss.paper.results import write_results
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "results.json"
+    >>> write_results(path, {"schema_version": 3})
+    Traceback (most recent call last):
+    ...
+    TypeError: results must be a Results; got dict
+    >>> path.exists()
+    False
     """
     document = results_document(results)
     save_json(path, document, indent=Results.record_encoding.indent)
