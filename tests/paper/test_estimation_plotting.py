@@ -19,7 +19,6 @@ from unsteady_ss.paper.estimation_plotting import (  # noqa: E402
     plot_estimation_convergence,
     plot_estimation_fit,
 )
-from unsteady_ss.paper.plotting import plot_estimation_fit as old_name  # noqa: E402
 
 TRUE = {"m_alpha": -8.0, "m_q": -2.5}
 
@@ -63,7 +62,7 @@ def test_plot_estimation_fit_draws_one_column_per_manoeuvre_with_residuals(run):
 def test_plot_estimation_fit_single_manoeuvre_on_given_axes(run):
     single = (run["data"][0], output_error(_model, TRUE, run["data"][0]))
     fig, axes = plt.subplots(2, 1)
-    out = old_name(*single, axes=axes, residuals=False)
+    out = plot_estimation_fit(*single, axes=axes, residuals=False)
     assert out.figure is fig and out.lines.shape == (2, 1)
     assert us.plot_estimation_fit is plot_estimation_fit
     with pytest.raises(ValueError, match="axes must hold 4 x 1 Axes"):

@@ -20,12 +20,11 @@ import numpy as np
 from .._validation import as_float_array, as_positive_scalar
 from ..aircraft import ModelComparisonData
 from ._plot_checks import check_data
-from .estimation_plotting import plot_estimation_fit  # moved there; importable here as before
 from .figures import Fig3Data, Fig5Data, JonesFehlnerIndicialData, VerificationData
 
 __all__ = ["plot_fig3", "plot_jones_fehlner_indicial", "plot_fig5", "plot_fig5_error_vs_order",
            "plot_bode_comparison", "plot_impulse_comparison", "plot_verification",
-           "plot_estimation_fit", "line_by_gid"]
+           "line_by_gid"]
 
 # Units of the longitudinal models' signals (unsteady_ss.longitudinal_model):
 # outputs, then inputs ("elevator" and the gust angle in rad, the lift

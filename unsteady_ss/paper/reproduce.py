@@ -21,6 +21,7 @@ import numpy as np
 
 from .._files import write_atomic
 from .._validation import as_flag, as_int
+from .estimation_plotting import plot_estimation_fit
 from .experiment import CASES, OUTPUT_SETS, PAPER_OUTPUTS, monte_carlo, tables_by_outputs
 from .figures import fig3_data, fig5_data, fig6_data, jones_fehlner_indicial_data
 from .gust_figures import gust_results
@@ -28,7 +29,6 @@ from .gust_plotting import plot_discrete_gust, plot_gust_bode, plot_kussner, plo
 from .identifiability import unsteady_identifiability
 from .plotting import (
     plot_bode_comparison,
-    plot_estimation_fit,
     plot_fig3,
     plot_fig5,
     plot_fig5_error_vs_order,
