@@ -333,8 +333,8 @@ def _one_more_state(model):
 
 @pytest.mark.parametrize("sensitivity", ["equations", "finite_difference"])
 @pytest.mark.parametrize(("broken", "match"), [
-    (_renamed, "builder must return models with the same inputs and outputs"),
-    (_one_more_state, "builder must return models with the same number of states"),
+    (_renamed, "builder must return models with the same outputs in the same order"),
+    (_one_more_state, "builder must return models with the same states in the same order"),
 ])
 def test_a_builder_breaking_the_contract_in_a_trial_step_is_an_error(broken, match, sensitivity):
     # Regression: the trial step once caught these ValueErrors as a refusal

@@ -15,7 +15,8 @@ DATA = ex.simulate_flight_data(AC, aerodynamics="quasisteady", input_kind="3211"
 def test_starting_values_the_builder_refuses_name_initial():
     # Regression: a start of 1e6 failed inside the aircraft validation with no
     # word of `initial`; now it is outside the builder's physical bounds.
-    with pytest.raises(ValueError, match=r"initial\['Cmq'\] = 1000000.0 is outside its bounds"):
+    with pytest.raises(ValueError, match=r"initial\['Cmq'\] must be in \[.*\] \(its bounds: "
+                                         r"bounds=, or the builder's own bounds\); got 1000000.0"):
         us.output_error(QS, {"Cmq": 1e6}, DATA)
     with pytest.raises(ValueError, match="initial: the builder refuses the starting values"):
         us.output_error(QS, {"Cmq": 1e6}, DATA, bounds={})

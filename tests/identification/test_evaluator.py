@@ -154,8 +154,8 @@ def test_final_estimate_refused_or_not_affine_after_all():
 
 
 BREAKERS = [
-    (lambda p: first_order(p, outputs=("y", "w")), ValueError, "same inputs and outputs"),
-    (lambda p: first_order(p, states=2), ValueError, "same number of states"),
+    (lambda p: first_order(p, outputs=("y", "w")), ValueError, "same outputs in the same order"),
+    (lambda p: first_order(p, states=2), ValueError, "same states in the same order"),
     (lambda p: first_order(p, dt=0.05), ValueError, "continuous-time model"),
     (lambda p: None, TypeError, "must return a control.StateSpace"),
 ]

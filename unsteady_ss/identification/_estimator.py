@@ -86,7 +86,7 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar, as_instance, as_names
+from .._validation import as_in_interval, as_instance, as_names
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -127,6 +127,8 @@ UNSTABLE_GROWTH = 1e3
 NO_STEP = "no step lowers the cost (diverging or at a bound); stopped"
 #: Message when the iterations ran out.
 MAX_REACHED = "maximum number of iterations reached"
+#: A starting value's interval, as its message names it.
+_BOUNDS_DETAIL = "(its bounds: bounds=, or the builder's own bounds)"
 
 
 class _Request(NamedTuple):
@@ -339,15 +341,15 @@ def _request(builder, initial, data, outputs, bounds, estimate, options):
     as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
                 nonempty=True)  # a result's read-only params too
     names = list(as_names(initial, "initial (its parameter names)"))
-    theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
+    low, high = _bounds(builder, names, bounds)
+    theta = np.array([as_in_interval(v, f"initial[{k!r}]", lo, hi, detail=_BOUNDS_DETAIL)
+                      for (k, v), lo, hi in zip(initial.items(), low, high, strict=True)])
     manoeuvres = _manoeuvres(data)
     estimate = as_instance(Nuisance() if estimate is None else estimate, "estimate", Nuisance,
                            "a Nuisance (what is estimated beside the parameters) or None")
     options = as_instance(OutputErrorOptions() if options is None else options, "options",
                           OutputErrorOptions, "an OutputErrorOptions or None")
     outputs = None if outputs is None else as_names(outputs, "outputs")
-    low, high = _bounds(builder, names, bounds)
-    _check_start_in_bounds(names, theta, low, high)
     return _Request(builder, names, theta, manoeuvres, outputs, low, high, estimate, options)
 
 
@@ -418,14 +420,6 @@ def _check_labels(layout):
                          "are keyed by name): rename them")
 
 
-def _check_start_in_bounds(names, theta, low, high):
-    """Refuse starting values outside the bounds (the builder's own by default)."""
-    for name, value, lo, hi in zip(names, theta, low, high, strict=True):
-        if not lo <= value <= hi:
-            raise ValueError(f"initial[{name!r}] = {float(value)!r} is outside its bounds [{lo:g}, "
-                             f"{hi:g}] (bounds=, or the builder's own bounds)")
-
-
 def _check_start_stability(model, manoeuvres):
     """Refuse, naming `initial`, a starting model that grows by far over the record."""
     duration = max(float(m.time[-1] - m.time[0]) for m in manoeuvres)
@@ -434,9 +428,7 @@ def _check_start_stability(model, manoeuvres):
     if bad:
         raise ValueError(f"initial: the builder's model at the starting values has non-finite "
                          f"entries in {', '.join(bad)}")
-    if model.nstates == 0:
-        return
-    growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real))
+    growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real, initial=-np.inf))
     if growth > 0 and growth * duration > np.log(UNSTABLE_GROWTH):
         raise ValueError(
             f"initial: the starting model is unstable (an eigenvalue with real part "

@@ -113,8 +113,8 @@ def check_model(model, reference=None):
     model : object
         What the builder returned.
     reference : control.StateSpace, optional
-        The first model: `model` must have its inputs, outputs and number of
-        states.
+        The first model: `model` must have its inputs, outputs and states,
+        in the same order.
 
     Raises
     ------
@@ -138,17 +138,11 @@ def check_model(model, reference=None):
         if len(labels) != size or len(set(labels)) != size:  # python-control merges repeats
             raise ValueError(f"builder must return a model that names each of its {what}s "
                              f"once; got {size} {what}s named {labels}")
-    if reference is None:
-        return
-    if (list(model.output_labels) != list(reference.output_labels)
-            or list(model.input_labels) != list(reference.input_labels)):
-        raise ValueError("builder must return models with the same inputs and outputs")
-    if model.nstates != reference.nstates:
-        raise ValueError("builder must return models with the same number of states")
-    if list(model.state_labels) != list(reference.state_labels):
-        raise ValueError("builder must return models with the same states in the same order "
-                         f"(initial states and state-equation constants go by state); got "
-                         f"{list(model.state_labels)} after {list(reference.state_labels)}")
+        first = None if reference is None else list(getattr(reference, f"{what}_labels"))
+        if first is not None and labels != first:
+            raise ValueError(f"builder must return models with the same {what}s in the same "
+                             "order (the data's signals, initial states and state-equation "
+                             f"constants go by them); got {labels} after {first}")
 
 
 def used_outputs(model, manoeuvres, outputs=None):

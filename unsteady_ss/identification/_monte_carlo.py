@@ -108,6 +108,8 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
     """
     seeds, truth, workers, chunksize = _checked(estimate, seeds, truth, executor, progress,
                                                 workers, chunksize)
+    if chunksize is None:  # a few chunks per worker
+        chunksize = -(-len(seeds) // (MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1)))
     chunks = [seeds[i:i + chunksize] for i in range(0, len(seeds), chunksize)]
     report = _Progress(progress, len(seeds))
     try:
@@ -121,7 +123,10 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
 
 
 def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
-    """The arguments of :func:`monte_carlo`, checked: ``(seeds, truth, workers, chunksize)``."""
+    """The arguments of :func:`monte_carlo`, checked: ``(seeds, truth, workers, chunksize)``.
+
+    A chunksize not given stays None (the caller sizes it by the seeds and workers).
+    """
     as_instance(estimate, "estimate", Callable, "a callable seed -> result")
     if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
         raise TypeError(f"seeds must be a sequence of integers; got {type(seeds).__name__}")
@@ -136,17 +141,15 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
         as_names(as_instance(truth, "truth", Mapping, "a mapping of parameter name -> value"),
                  "truth (its parameter names)")
         truth = {k: as_finite_scalar(v, f"truth[{k!r}]") for k, v in truth.items()}
-    if executor is not None:
-        as_instance(executor, "executor", concurrent.futures.Executor,
-                    "a concurrent.futures.Executor")
+    as_instance(executor, "executor", (concurrent.futures.Executor, type(None)),
+                "a concurrent.futures.Executor or None")
     as_instance(progress, "progress", (bool, Callable), "True, False or a callable")
     if workers is not None and executor is not None:
         raise ValueError("give executor or workers, not both (workers sizes the default "
                          "process pool)")
     workers = MONTE_CARLO_WORKERS if workers is None else as_int(workers, "workers", minimum=0)
-    if chunksize is None:
-        chunksize = -(-len(seeds) // (MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1)))
-    return seeds, truth, workers, as_int(chunksize, "chunksize", minimum=1)
+    chunksize = None if chunksize is None else as_int(chunksize, "chunksize", minimum=1)
+    return seeds, truth, workers, chunksize
 
 
 def _check_names(names, truth):
