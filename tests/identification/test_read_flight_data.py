@@ -106,7 +106,7 @@ def test_read_flight_data_errors_name_the_column(tmp_path):
     with pytest.raises(ValueError, match="has 2 samples; a manoeuvre needs at least 3"):
         read_flight_data(_write(tmp_path / "two.csv", rows=jitter[:2]), COLUMNS,
                          inputs=["elevator"])
-    with pytest.raises(ValueError, match=r"units\['Time'\]: the time column must be in 's'"):
+    with pytest.raises(ValueError, match=r"units\['Time'\] = 'deg' is a unit of angle, not of time"):
         read_flight_data(good, COLUMNS, inputs=["elevator"], units={"Time": "deg"})
     with pytest.raises(TypeError, match="columns must be keyed by 0-based column index"):
         read_flight_data(good, COLUMNS, inputs=["elevator"], header=False)

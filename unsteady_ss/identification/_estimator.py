@@ -309,9 +309,8 @@ def _start_report(info, layout, check):
         raise ValueError(
             f"the data do not identify every parameter at the start (information matrix of rank "
             f"{report.rank} of {report.size}, condition {report.condition:.3g}); these changes "
-            "leave the outputs unchanged: " + "; ".join(report.combinations)
-            + ". Fix or remove one parameter of each, or pass "
-            "options=OutputErrorOptions(check_identifiability=False)")
+            f"leave the outputs unchanged: {'; '.join(report.combinations)}. Fix or remove one "
+            "parameter of each, or pass options=OutputErrorOptions(check_identifiability=False)")
     return report
 
 
@@ -430,10 +429,9 @@ def _check_start_stability(model, manoeuvres):
                          f"entries in {', '.join(bad)}")
     growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real, initial=-np.inf))
     if growth > 0 and growth * duration > np.log(UNSTABLE_GROWTH):
-        raise ValueError(
-            f"initial: the starting model is unstable (an eigenvalue with real part "
-            f"{growth:.3g} 1/s grows by e^{growth * duration:.3g} over the {duration:g} s record); "
-            "start nearer a stable model")
+        raise ValueError(f"initial: the starting model is unstable (an eigenvalue with real "
+                         f"part {growth:.3g} 1/s grows by e^{growth * duration:.3g} over the "
+                         f"{duration:g} s record); start nearer a stable model")
 
 
 def _held_at_bounds(layout, vector):

@@ -211,16 +211,14 @@ def _factors(columns, units, time):
         if col not in columns:
             raise ValueError(f"units names the column {col!r}, which columns does not read")
         as_choice(unit, f"units[{col!r}] (a unit)", tuple(SIGNAL_UNITS))
-        if columns[col] == time and unit != "s":
-            raise ValueError(f"units[{col!r}]: the time column must be in 's'; got {unit!r}")
-        _check_dimension(col, columns[col], unit)
+        _check_dimension(col, columns[col], unit, "time" if columns[col] == time else None)
         factors[col] = SIGNAL_UNITS[unit]
     return factors
 
 
-def _check_dimension(column, signal, unit):
-    """ValueError when `unit` does not measure what the model signal is (SIGNAL_DIMENSIONS)."""
-    wanted = SIGNAL_DIMENSIONS.get(signal)
+def _check_dimension(column, signal, unit, wanted=None):
+    """ValueError when `unit` does not measure what the signal is (`wanted`, SIGNAL_DIMENSIONS)."""
+    wanted = wanted or SIGNAL_DIMENSIONS.get(signal)
     if wanted is None or UNIT_DIMENSIONS[unit] == wanted:
         return
     if signal == "n_z":
@@ -268,8 +266,7 @@ def _check_header_units(columns, units, time):
     load factor (``n_z``, in g already) takes no unit or ``"-"``.
     """
     for col, signal in columns.items():
-        declared = _header_unit(col)
-        if declared is None:
+        if (declared := _header_unit(col)) is None:
             continue
         unit, explicit = declared
         if unit in TIME_UNITS_REFUSED:
@@ -361,15 +358,12 @@ def _check_time(t, column, lines, resolution):
         raise ValueError(f"time column {column!r} must increase: line {lines[k + 1]} has "
                          f"{t[k + 1]!r} after {t[k]!r}")
     mean = float(h.mean())
-    if resolution is None:
-        tol, what = UNIFORM_SPACING_RTOL * mean, f"{UNIFORM_SPACING_RTOL:g} of the mean spacing"
-    else:
-        tol = resolution
-        if tol > mean / 2:
-            raise ValueError(f"time_resolution {tol:g} s is more than half the sample interval "
-                             f"of time column {column!r} ({mean:g} s): it would hide a missing "
-                             "sample")
-        what = f"time_resolution {tol:g} s"
+    tol = UNIFORM_SPACING_RTOL * mean if resolution is None else resolution
+    if tol > mean / 2:  # a given resolution only: the relative tolerance is far below
+        raise ValueError(f"time_resolution {tol:g} s is more than half the sample interval of "
+                         f"time column {column!r} ({mean:g} s): it would hide a missing sample")
+    what = (f"{UNIFORM_SPACING_RTOL:g} of the mean spacing" if resolution is None
+            else f"time_resolution {tol:g} s")
     off = np.abs(h - mean) > tol
     if np.any(off):
         k = int(np.argmax(off))
