@@ -117,9 +117,7 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
                 for run in chunk]
     finally:
         report.close()
-    result = MonteCarloResult(runs, truth)  # refuses runs that name other parameters
-    _check_names(result.parameters, truth)
-    return result
+    return MonteCarloResult(runs, truth)  # refuses runs, or a truth, naming other parameters
 
 
 def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
@@ -150,14 +148,6 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize):
     workers = MONTE_CARLO_WORKERS if workers is None else as_int(workers, "workers", minimum=0)
     chunksize = None if chunksize is None else as_int(chunksize, "chunksize", minimum=1)
     return seeds, truth, workers, chunksize
-
-
-def _check_names(names, truth):
-    """Refuse a truth that names parameters the estimates (`names`) do not have."""
-    unknown = sorted(set(truth or ()) - set(names))
-    if unknown:
-        raise ValueError(f"truth names {unknown}, which the estimates do not have "
-                         f"({sorted(names)})")
 
 
 def _row(seed, result):

@@ -15,6 +15,7 @@ summary is written for readers and, on reading, derived again from the runs.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import field
 
 import numpy as np
@@ -155,7 +156,8 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
     Raises
     ------
     ValueError
-        If a run names other parameters than the first.
+        If a run names other parameters than the first, or `truth` a
+        parameter that the runs do not have.
 
     See Also
     --------
@@ -194,6 +196,10 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
                                  f"{sorted(run.params)} (std {sorted(run.std)}) for seed "
                                  f"{run.seed}, not {sorted(names)} for seed {runs[0].seed}; the "
                                  "estimate must return the same parameters for every seed")
+        unknown = sorted(set(self.truth) - set(names)) if isinstance(self.truth, Mapping) else ()
+        if unknown:
+            raise ValueError(f"truth names {unknown}, which the estimates do not have "
+                             f"({sorted(names)})")
         object.__setattr__(self, "parameters", names)
         object.__setattr__(self, "summary", _summary(runs, names, self.truth))
 
