@@ -372,9 +372,8 @@ def _set_up(request):
     use = used_outputs(first, manoeuvres, request.outputs)
     known = [m.initial_state_vector(first.state_labels) for m in manoeuvres]
     biased, shared = state_bias_states(estimate.state_bias, first.state_labels)
-    if not estimate.initial_state and not biased and all(
-            x is None or not np.any(x) for x in known) and all(
-            np.all(m.inputs[k] == 0) for m in manoeuvres for k in first.input_labels):
+    if not (estimate.initial_state or biased or any(x is not None and np.any(x) for x in known)
+            or any(np.any(m.inputs[k]) for m in manoeuvres for k in first.input_labels)):
         raise ValueError("the inputs are zero throughout and the initial state is not "
                          "estimated: the data do not excite the model")
     n_samples = sum(m.time.size for m in manoeuvres)
