@@ -86,7 +86,7 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar, as_instance, as_names
+from .._validation import as_in_interval, as_instance, as_names
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -127,6 +127,8 @@ UNSTABLE_GROWTH = 1e3
 NO_STEP = "no step lowers the cost (diverging or at a bound); stopped"
 #: Message when the iterations ran out.
 MAX_REACHED = "maximum number of iterations reached"
+#: A starting value's interval, as its message names it.
+_BOUNDS_DETAIL = "(its bounds: bounds=, or the builder's own bounds)"
 
 
 class _Request(NamedTuple):
@@ -307,9 +309,8 @@ def _start_report(info, layout, check):
         raise ValueError(
             f"the data do not identify every parameter at the start (information matrix of rank "
             f"{report.rank} of {report.size}, condition {report.condition:.3g}); these changes "
-            "leave the outputs unchanged: " + "; ".join(report.combinations)
-            + ". Fix or remove one parameter of each, or pass "
-            "options=OutputErrorOptions(check_identifiability=False)")
+            f"leave the outputs unchanged: {'; '.join(report.combinations)}. Fix or remove one "
+            "parameter of each, or pass options=OutputErrorOptions(check_identifiability=False)")
     return report
 
 
@@ -339,15 +340,15 @@ def _request(builder, initial, data, outputs, bounds, estimate, options):
     as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
                 nonempty=True)  # a result's read-only params too
     names = list(as_names(initial, "initial (its parameter names)"))
-    theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
+    low, high = _bounds(builder, names, bounds)
+    theta = np.array([as_in_interval(v, f"initial[{k!r}]", lo, hi, detail=_BOUNDS_DETAIL)
+                      for (k, v), lo, hi in zip(initial.items(), low, high, strict=True)])
     manoeuvres = _manoeuvres(data)
     estimate = as_instance(Nuisance() if estimate is None else estimate, "estimate", Nuisance,
                            "a Nuisance (what is estimated beside the parameters) or None")
     options = as_instance(OutputErrorOptions() if options is None else options, "options",
                           OutputErrorOptions, "an OutputErrorOptions or None")
     outputs = None if outputs is None else as_names(outputs, "outputs")
-    low, high = _bounds(builder, names, bounds)
-    _check_start_in_bounds(names, theta, low, high)
     return _Request(builder, names, theta, manoeuvres, outputs, low, high, estimate, options)
 
 
@@ -371,9 +372,8 @@ def _set_up(request):
     use = used_outputs(first, manoeuvres, request.outputs)
     known = [m.initial_state_vector(first.state_labels) for m in manoeuvres]
     biased, shared = state_bias_states(estimate.state_bias, first.state_labels)
-    if not estimate.initial_state and not biased and all(
-            x is None or not np.any(x) for x in known) and all(
-            np.all(m.inputs[k] == 0) for m in manoeuvres for k in first.input_labels):
+    if not (estimate.initial_state or biased or any(x is not None and np.any(x) for x in known)
+            or any(np.any(m.inputs[k]) for m in manoeuvres for k in first.input_labels)):
         raise ValueError("the inputs are zero throughout and the initial state is not "
                          "estimated: the data do not excite the model")
     n_samples = sum(m.time.size for m in manoeuvres)
@@ -418,14 +418,6 @@ def _check_labels(layout):
                          "are keyed by name): rename them")
 
 
-def _check_start_in_bounds(names, theta, low, high):
-    """Refuse starting values outside the bounds (the builder's own by default)."""
-    for name, value, lo, hi in zip(names, theta, low, high, strict=True):
-        if not lo <= value <= hi:
-            raise ValueError(f"initial[{name!r}] = {float(value)!r} is outside its bounds [{lo:g}, "
-                             f"{hi:g}] (bounds=, or the builder's own bounds)")
-
-
 def _check_start_stability(model, manoeuvres):
     """Refuse, naming `initial`, a starting model that grows by far over the record."""
     duration = max(float(m.time[-1] - m.time[0]) for m in manoeuvres)
@@ -434,14 +426,11 @@ def _check_start_stability(model, manoeuvres):
     if bad:
         raise ValueError(f"initial: the builder's model at the starting values has non-finite "
                          f"entries in {', '.join(bad)}")
-    if model.nstates == 0:
-        return
-    growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real))
+    growth = float(np.max(np.linalg.eigvals(np.asarray(model.A)).real, initial=-np.inf))
     if growth > 0 and growth * duration > np.log(UNSTABLE_GROWTH):
-        raise ValueError(
-            f"initial: the starting model is unstable (an eigenvalue with real part "
-            f"{growth:.3g} 1/s grows by e^{growth * duration:.3g} over the {duration:g} s record); "
-            "start nearer a stable model")
+        raise ValueError(f"initial: the starting model is unstable (an eigenvalue with real "
+                         f"part {growth:.3g} 1/s grows by e^{growth * duration:.3g} over the "
+                         f"{duration:g} s record); start nearer a stable model")
 
 
 def _held_at_bounds(layout, vector):
