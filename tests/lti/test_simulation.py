@@ -290,43 +290,28 @@ def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(
         assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
 
 
-def test_prefix_recursion_refuses_powers_of_another_matrix_or_too_few():
+def test_prefix_recursion_with_the_powers_of_a_longer_record():
     # z_{k+1} = 0.5 z_k + 1 from 0: z_k = 2 (1 - 0.5^k) (geometric sum, by hand).
-    # Powers of another matrix, or too few, returned a plausible wrong record.
-    from unsteady_ss.lti._simulation import prefix_powers, prefix_recursion
+    # A chunked record's last, shorter chunk reuses the powers of a full chunk.
+    from unsteady_ss.lti._simulation import _prefix, _prefix_powers, prefix_recursion
     phi, forcing, start = np.array([[0.5]]), np.ones((1, 6, 1)), np.zeros((1, 1))
-    with pytest.raises(ValueError, match="whose first is not phi"):
-        prefix_recursion(phi, forcing, start, powers=[np.eye(1)] * 3)
-    with pytest.raises(ValueError, match="3 powers"):
-        prefix_recursion(phi, forcing, start, powers=prefix_powers(phi, 4))
-    with pytest.raises(TypeError, match="powers must be the list"):
-        prefix_recursion(phi, forcing, start, powers=phi)
-    # phi itself first, then powers of another matrix (0.9^2, 0.9^4): a wrong record before
-    with pytest.raises(ValueError, match=r"powers\[1\] is not powers\[0\] squared"):
-        prefix_recursion(phi, forcing, start, powers=[phi, np.array([[0.81]]),
-                                                      np.array([[0.6561]])])
-    # overflowing powers (inf, as prefix_powers returns them) are those of phi: accepted
-    big = np.array([[1e200]])
-    assert np.isinf(prefix_powers(big, 6)[1]).all()
-    prefix_recursion(big, forcing, start, powers=prefix_powers(big, 6))
-    for powers in (None, prefix_powers(phi, 6), prefix_powers(phi, 50)):  # more are fine
-        z = prefix_recursion(phi, forcing, start, powers=powers)[0, :, 0]
-        assert np.allclose(z, 2 * (1 - 0.5 ** np.arange(6)), rtol=1e-15)
+    # overflowing powers are infinite, as the prefix plan reads them
+    assert np.isinf(_prefix_powers(np.array([[1e200]]), 6)[1]).all()
+    expected = 2 * (1 - 0.5 ** np.arange(6))
+    assert np.allclose(prefix_recursion(phi, forcing, start)[0, :, 0], expected, rtol=1e-15)
+    for powers in (_prefix_powers(phi, 6), _prefix_powers(phi, 50)):  # more are fine
+        z = _prefix(phi, forcing, start, powers)[0, :, 0]
+        assert np.allclose(z, expected, rtol=1e-15)
 
 
-def test_prefix_powers_and_block_diagonal_basis_check_their_arguments():
-    # lists gave "unsupported operand type(s) for @" and an AttributeError, a
-    # record length of 4.5 silently three powers
-    from unsteady_ss.lti._simulation import block_diagonal_basis, prefix_powers
-    with pytest.raises(TypeError, match="n_samples must be an integer"):
-        prefix_powers(np.eye(1), 4.5)
-    with pytest.raises(ValueError, match="phi must be square"):
-        prefix_powers(np.ones((1, 2)), 4)
+def test_block_diagonal_basis_checks_its_arguments():
+    # lists gave "unsupported operand type(s) for @" and an AttributeError
+    from unsteady_ss.lti._simulation import _prefix_powers, block_diagonal_basis
     with pytest.raises(ValueError, match="a must be finite"):
         block_diagonal_basis([[np.nan]])
     with pytest.raises(ValueError, match="a must be square"):
         block_diagonal_basis(np.ones((2, 3)))
     # valid lists: Phi, Phi^2, Phi^4 (by hand), and a diagonal matrix's own blocks
-    assert [p[0, 0] for p in prefix_powers([[0.5]], 5)] == [0.5, 0.25, 0.0625]
+    assert [p[0, 0] for p in _prefix_powers(np.array([[0.5]]), 5)] == [0.5, 0.25, 0.0625]
     v, v_inv, ranges = block_diagonal_basis([[-1.0, 0.0], [0.0, -3.0]])
     assert ranges == [(0, 1), (1, 2)] and np.allclose(v @ v_inv, np.eye(2))

@@ -25,7 +25,7 @@ from scipy.linalg import lapack
 from .._threads import single_blas_thread
 from .._validation import as_float_array, as_int, as_positive_scalar
 
-__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_powers", "prefix_recursion", "simulate",
+__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_recursion", "simulate",
            "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
 
 
@@ -431,29 +431,12 @@ def uses_prefix(n, n_samples):
     return n * n_samples * np.log2(max(n_samples, 2)) <= PREFIX_MAX_WORK
 
 
-def prefix_powers(phi, n_samples):
-    """``[Phi, Phi^2, Phi^4, ...]``: the powers :func:`prefix_recursion` uses for `n_samples`.
-
-    Parameters
-    ----------
-    phi : ndarray (n, n)
-        The transition matrix.
-    n_samples : int
-        The record's length N: the powers ``Phi^(2^j)`` with ``2^j < N``.
-
-    Returns
-    -------
-    list of ndarray
-        Overflowing powers are infinite (no warning).
-    """
-    phi = as_float_array(phi, "phi", ndim=2, allow_empty=True)
-    if phi.shape[0] != phi.shape[1]:
-        raise ValueError(f"phi must be square; got shape {phi.shape}")
-    return _prefix_powers(phi, as_int(n_samples, "n_samples", minimum=0))
-
-
 def _prefix_powers(phi, n_samples):
-    """:func:`prefix_powers` of validated arguments."""
+    """``[Phi, Phi^2, Phi^4, ...]``: the powers the prefix recursion uses for `n_samples`.
+
+    ``Phi^(2^j)`` with ``2^j < n_samples``; overflowing powers are infinite
+    (no warning).
+    """
     powers, shift, power = [], 1, phi
     with np.errstate(over="ignore", invalid="ignore"):
         while shift < n_samples:
@@ -797,7 +780,7 @@ def _sensitivity_outputs(c, xs, derivs, x, u):
     return sens
 
 
-def prefix_recursion(phi, forcing, start, powers=None):
+def prefix_recursion(phi, forcing, start):
     """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
 
     The recursion unrolled, ``z_k = Phi^k z_0 + sum_{j<k} Phi^{k-1-j} f_j``,
@@ -821,8 +804,6 @@ def prefix_recursion(phi, forcing, start, powers=None):
         ``f_k`` of each column (the last sample's is not used).
     start : array_like (n, P)
         ``z_0`` of each column.
-    powers : list of ndarray, optional
-        :func:`prefix_powers` of `phi` for N samples (computed if not given).
 
     Returns
     -------
@@ -836,42 +817,7 @@ def prefix_recursion(phi, forcing, start, powers=None):
     if phi.shape != (n, n) or start.shape != (n, n_cols):
         raise ValueError(f"phi must be ({n}, {n}) and start ({n}, {n_cols}) for forcing of shape "
                          f"{forcing.shape}; got {phi.shape} and {start.shape}")
-    if powers is not None:
-        _check_powers(phi, powers, forcing.shape[1])
-    return _prefix(phi, forcing, start, powers)
-
-
-#: How close each power given to :func:`prefix_recursion` must be to the
-#: square of the one before, relative to its largest entry: rounding only
-#: (a list of the powers of another matrix after ``phi`` itself is refused).
-POWERS_RTOL = 1e-12
-
-
-def _check_powers(phi, powers, n_samples):
-    """Refuse `powers` that are not :func:`prefix_powers` of `phi` for `n_samples` or more.
-
-    Powers of another matrix, or too few of them (the sums would stop short
-    of the record's start), give a plausible but wrong recursion.
-    """
-    needed = len(_prefix_powers(np.zeros((0, 0)), n_samples))  # one per doubling step
-    if isinstance(powers, (str, bytes, np.ndarray)) or not hasattr(powers, "__len__"):
-        raise TypeError(f"powers must be the list prefix_powers(phi, N); got {powers!r}")
-    first_is_phi = len(powers) > 0 and np.array_equal(powers[0], phi)
-    if len(powers) < needed or (needed and not first_is_phi):
-        raise ValueError(f"powers must be prefix_powers(phi, N) for N >= {n_samples} samples "
-                         f"({needed} powers, the first phi itself); got {len(powers)} powers"
-                         + ("" if first_is_phi or not len(powers) else " whose first is not phi"))
-    with np.errstate(over="ignore", invalid="ignore"):  # overflowing powers are inf
-        for j in range(1, needed):  # each the square of the one before, to rounding
-            before = np.asarray(powers[j - 1], dtype=float)
-            square, given = before @ before, np.asarray(powers[j], dtype=float)
-            finite = np.isfinite(square)
-            scale = np.max(np.abs(square[finite]), initial=0.0)
-            if given.shape != square.shape or not np.array_equal(np.isfinite(given), finite) \
-                    or np.any(np.abs(given[finite] - square[finite]) > POWERS_RTOL * scale):
-                raise ValueError(f"powers must be prefix_powers(phi, N): powers[{j}] is not "
-                                 f"powers[{j - 1}] squared (to {POWERS_RTOL:g} of its largest "
-                                 "entry)")
+    return _prefix(phi, forcing, start)
 
 
 def _chunked_prefix(phi, forcing, start, powers, chunk):
