@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ._validation import as_choice, as_in_range, as_positive_scalar
+from ._validation import as_choice, as_in_range, as_instance, as_positive_scalar
 
 __all__ = ["AIRSPEED_ATTRIBUTE", "AIRSPEED_RANGE", "AIRSPEED_RTOL", "CHORD_RANGE", "HALF_CHORDS",
            "SECONDS", "TIME_BASES", "TIME_BASE_ATTRIBUTE", "TimeBase", "airspeed_of",
@@ -39,6 +39,9 @@ AIRSPEED_RANGE = (1e-3, 1e4)
 #: Chords [m] that a time scale may be built from (a millimetre to 1 km).
 CHORD_RANGE = (1e-3, 1e3)
 
+
+#: How the messages name the time base of seconds (what to pass).
+_SECONDS_AT = "TimeBase.seconds(airspeed, chord)"
 
 #: What a time scale is built from: each quantity's range and unit.
 _SCALE_RANGES = {"airspeed": (AIRSPEED_RANGE, "m/s"), "chord": (CHORD_RANGE, "m")}
@@ -109,9 +112,8 @@ class TimeBase:
                              f"seconds); got {getattr(self, given[0])!r}")
         if len(given) == 1:
             missing = "chord" if given == ["airspeed"] else "airspeed"
-            raise ValueError(f"{missing} must be given with time_base='seconds' and "
-                             f"{given[0]} (both, or neither for a model made in seconds); "
-                             "got None")
+            raise ValueError(f"{missing} must be given with time_base='seconds' and {given[0]} "
+                             "(both, or neither for a model made in seconds); got None")
         for name in given:
             object.__setattr__(self, name, _scale(name, getattr(self, name)))
 
@@ -167,7 +169,7 @@ class TimeBase:
             return 1.0
         if self.airspeed is None:
             raise ValueError("this time base is seconds without an airspeed and chord: it has "
-                             "no half-chord rate; use TimeBase.seconds(airspeed, chord)")
+                             f"no half-chord rate; use {_SECONDS_AT}")
         return 2.0 * self.airspeed / self.chord  # Eq. 11: ds/dt = 2U/c
 
     def __str__(self):
@@ -217,24 +219,21 @@ def as_time_base(value, name="time_base"):
     >>> as_time_base("half_chords") == us.HALF_CHORDS
     True
     """
-    if isinstance(value, TimeBase):
-        if value.kind == "seconds" and value.airspeed is None:
-            raise ValueError(f"{name} must be TimeBase.seconds(airspeed, chord) to run in "
-                             f"seconds: {value!r} has no airspeed and chord")
+    if isinstance(value, str) and value == "half_chords":
+        return HALF_CHORDS
+    if isinstance(value, TimeBase) and (value.kind == "half_chords" or value.airspeed is not None):
         return value
+    if isinstance(value, TimeBase) or (isinstance(value, str) and value == "seconds"):
+        raise ValueError(f"{name}={value!r} needs the airspeed and chord: pass "
+                         f"{name}={_SECONDS_AT}")
     if value is None:
-        raise ValueError(f"{name} must be 'seconds' (TimeBase.seconds(airspeed, chord)) or "
-                         "'half_chords'; got None: a model can be built in either, so say which")
+        raise ValueError(f"{name} must be 'seconds' ({_SECONDS_AT}) or 'half_chords'; got None: a "
+                         "model can be built in either, so say which")
     if isinstance(value, str):
-        if value == "half_chords":
-            return HALF_CHORDS
-        if value == "seconds":
-            raise ValueError(f"{name}='seconds' needs the airspeed and chord: pass "
-                             f"{name}=TimeBase.seconds(airspeed, chord)")
-        raise ValueError(f"{name} must be one of 'seconds', 'half_chords' (as "
-                         f"TimeBase.seconds(airspeed, chord) or 'half_chords'); got {value!r}")
-    raise TypeError(f"{name} must be a TimeBase (TimeBase.seconds(airspeed, chord) or "
-                    f"HALF_CHORDS) or 'half_chords'; got {type(value).__name__}")
+        raise ValueError(f"{name} must be one of 'seconds', 'half_chords' (as {_SECONDS_AT} or "
+                         f"'half_chords'); got {value!r}")
+    raise TypeError(f"{name} must be a TimeBase ({_SECONDS_AT} or HALF_CHORDS) or 'half_chords'; "
+                    f"got {type(value).__name__}")
 
 
 def half_chord_rate(airspeed, chord):
@@ -286,9 +285,7 @@ def mark_time_base(sys, time_base):
     TypeError
         If `time_base` is not a TimeBase (a string is no longer a time base).
     """
-    if not isinstance(time_base, TimeBase):
-        raise TypeError(f"time_base must be a TimeBase; got {time_base!r}")
-    setattr(sys, TIME_BASE_ATTRIBUTE, time_base)
+    setattr(sys, TIME_BASE_ATTRIBUTE, as_instance(time_base, "time_base", TimeBase))
     return sys
 
 
@@ -421,8 +418,7 @@ def require_seconds(sys, name="sys"):
     """
     time_base = time_base_of(sys)
     if time_base is not None and time_base.kind == "half_chords":
-        raise ValueError(
-            f"{name} runs in half-chord time (time_base='half_chords'), but times here are "
-            "seconds and frequencies rad/s (time_base='seconds' is needed): build it with "
-            "time_base=TimeBase.seconds(airspeed, chord)")
+        raise ValueError(f"{name} runs in half-chord time (time_base='half_chords'), but times "
+                         "here are seconds and frequencies rad/s (time_base='seconds' is "
+                         f"needed): build it with time_base={_SECONDS_AT}")
     return sys

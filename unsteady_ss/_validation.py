@@ -111,11 +111,8 @@ def as_finite_scalar(value, name):
 def as_positive_scalar(value, name, *, allow_zero=False):
     """Return `value` as a finite float > 0 (or >= 0), or raise naming `name`."""
     x = as_finite_scalar(value, name)
-    if allow_zero:
-        if x < 0:
-            raise ValueError(f"{name} must be >= 0; got {x!r}")
-    elif x <= 0:
-        raise ValueError(f"{name} must be > 0; got {x!r}")
+    if x < 0 or (x == 0 and not allow_zero):
+        raise ValueError(f"{name} must be {'>=' if allow_zero else '>'} 0; got {x!r}")
     return x
 
 
@@ -239,9 +236,8 @@ def as_names(value, name, choices=None, distinct=True):
         if not isinstance(item, str) or not item:
             raise TypeError(f"{name} must be a nonempty string at every position; got "
                             f"{item!r} at position {i}")
-        if choices is not None and item not in choices:
-            allowed = ", ".join(repr(c) for c in choices)
-            raise ValueError(f"{name} must be one of {allowed}; got {item!r}")
+        if choices is not None:
+            as_choice(item, name, choices)  # the message lists them
     if distinct and len(set(names)) != len(names):
         repeated = sorted({item for item in names if names.count(item) > 1})
         raise ValueError(f"{name} must be distinct: {name} names {repeated} more than once; "

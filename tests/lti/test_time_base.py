@@ -61,7 +61,9 @@ def test_factories_refuse_an_unstated_or_inconsistent_time_base(name):
     # "seconds" by name has no airspeed and chord: the message says what to pass
     with pytest.raises(ValueError, match=r"pass time_base=TimeBase.seconds\(airspeed, chord\)"):
         build(time_base="seconds")
-    with pytest.raises(ValueError, match=r"time_base must be TimeBase.seconds\(airspeed, chord\)"):
+    with pytest.raises(ValueError, match=r"time_base=TimeBase\(kind='seconds', airspeed=None, "
+                                         r"chord=None\) needs the airspeed and chord: pass "
+                                         r"time_base=TimeBase.seconds\(airspeed, chord\)"):
         build(time_base=us.TimeBase("seconds"))
     with pytest.raises(TypeError, match="time_base must be a TimeBase"):
         build(time_base=2.0)
