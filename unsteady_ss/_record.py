@@ -101,7 +101,7 @@ import numpy as np
 
 from ._files import write_atomic
 from ._frozen import ReadOnlyDict
-from ._validation import as_flag, as_path
+from ._validation import as_flag, as_instance, as_path
 
 __all__ = [
     "ANY", "BOOL", "INT", "LOSSLESS", "Matrix", "NDim", "NUMBER", "PLAIN", "Record", "STR",
@@ -201,6 +201,12 @@ def _name(value):
     return type(value).__name__
 
 
+def _check(ok, where, expected, value, error=ValueError):
+    """Unless `ok`, raise `error` ``"<where>: expected <expected>; got <value's type>"``."""
+    if not ok:
+        raise error(_at(where, f"expected {expected}; got {_name(value)}"))
+
+
 class _Kind(abc.ABC):
     """The four operations of one kind of annotation."""
 
@@ -253,8 +259,7 @@ def _number_from_json(data, where, *, null, tagged):
         return math.nan
     if tagged and isinstance(data, dict) and set(data) == {_FLOAT}:
         return _decode_tagged_float(data, where)
-    if isinstance(data, bool) or not isinstance(data, (int, float)):
-        raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
+    _check(isinstance(data, (int, float)) and not isinstance(data, bool), where, "a number", data)
     return data
 
 
@@ -293,16 +298,15 @@ class _Scalar(_Kind):
         return isinstance(data, self.read) and not isinstance(data, self.refused)
 
     def freeze(self, value, where):
-        if isinstance(value, self.refused) or not isinstance(value, self.held):
-            raise TypeError(_at(where, f"expected {self.expected}; got {_name(value)}"))
+        _check(isinstance(value, self.held) and not isinstance(value, self.refused), where,
+               self.expected, value, TypeError)
         return self.convert(value)
 
     def encode(self, value, encoding, where):
         return self.freeze(value, where)
 
     def decode(self, data, encoding, where):
-        if not self.reads(data):
-            raise ValueError(_at(where, f"expected {self.expected_json}; got {_name(data)}"))
+        _check(self.reads(data), where, self.expected_json, data)
         return data
 
     def schema(self):
@@ -362,8 +366,7 @@ class _Array(_Kind):
     def decode(self, data, encoding, where):
         if encoding.lossless:
             return _decode_tagged_array(data, where, self.freeze)
-        if not isinstance(data, list):
-            raise ValueError(_at(where, f"expected a list of numbers; got {_name(data)}"))
+        _check(isinstance(data, list), where, "a list of numbers", data)
         return self.freeze(_floats_from_json(data, where), where)
 
     def schema(self):
@@ -407,8 +410,7 @@ class _Sequence(_Kind):
                 for i, v in enumerate(self._items(value, where))]
 
     def decode(self, data, encoding, where):
-        if not isinstance(data, list):
-            raise ValueError(_at(where, f"expected a list; got {_name(data)}"))
+        _check(isinstance(data, list), where, "a list", data)
         return tuple(self.item.decode(v, encoding, f"{where}[{i}]") for i, v in enumerate(data))
 
     def schema(self):
@@ -421,8 +423,7 @@ def _encode_mapping(value, encode, encoding, where, str_keys):
     Keys become strings (refused unless str when `str_keys` or lossless);
     the lossless form refuses the keys of its tags.
     """
-    if not isinstance(value, Mapping):
-        raise TypeError(_at(where, f"expected a dict; got {_name(value)}"))
+    _check(isinstance(value, Mapping), where, "a dict", value, TypeError)
     out = {}
     for key, item in value.items():
         if not isinstance(key, str) and (str_keys or encoding.lossless):
@@ -457,8 +458,7 @@ class _Mapping(_Kind):
         return key
 
     def freeze(self, value, where):
-        if not isinstance(value, Mapping):
-            raise TypeError(f"{where or 'value'} must be a dict; got {_name(value)}")
+        as_instance(value, where or "value", Mapping, "a dict")
         return ReadOnlyDict({self._key(k, where): self.value.freeze(v, f"{where}[{k!r}]")
                              for k, v in value.items()})
 
@@ -469,8 +469,7 @@ class _Mapping(_Kind):
                                where, str_keys=False)
 
     def decode(self, data, encoding, where):
-        if not isinstance(data, dict):
-            raise ValueError(_at(where, f"expected an object; got {_name(data)}"))
+        _check(isinstance(data, dict), where, "an object", data)
         out = {}
         for k, v in data.items():
             key = k if self.key_names is None else tuple(k.split(_KEY_SEPARATOR))
@@ -506,8 +505,8 @@ class _Complex(_Kind):
     """A complex number, written as ``{"real": x, "imag": y}`` (each part as a float)."""
 
     def freeze(self, value, where):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
-            raise TypeError(_at(where, f"expected a complex number; got {_name(value)}"))
+        _check(isinstance(value, numbers.Number) and not isinstance(value, (bool, np.bool_)),
+               where, "a complex number", value, TypeError)
         return complex(value)
 
     def encode(self, value, encoding, where):
@@ -661,8 +660,7 @@ class _RecordKind(_Kind):
                      for name, hint, optional in written_fields(self.cls))
 
     def freeze(self, value, where):
-        if not isinstance(value, self.cls):
-            raise TypeError(_at(where, f"expected {self.cls.__name__}; got {_name(value)}"))
+        _check(isinstance(value, self.cls), where, self.cls.__name__, value, TypeError)
         return value
 
     def encode(self, value, encoding, where):
@@ -770,9 +768,7 @@ def _kind(hint):
 def _encoding_of(hint, encoding):
     """`encoding` if given, else a record class's own, else :data:`PLAIN`."""
     if encoding is not None:
-        if not isinstance(encoding, Encoding):
-            raise TypeError(f"encoding must be LOSSLESS or PLAIN; got {encoding!r}")
-        return encoding
+        return as_instance(encoding, "encoding", Encoding, "LOSSLESS or PLAIN")
     if isinstance(hint, type) and issubclass(hint, Record):
         return hint.record_encoding
     return PLAIN
@@ -1104,9 +1100,7 @@ class Record:
     def __init_subclass__(cls, *, format=None, kw_only=False, **kwargs):
         super().__init_subclass__(**kwargs)
         if format is not None:
-            if not isinstance(format, str) or not format:
-                raise TypeError(f"format must be a nonempty str; got {format!r}")
-            cls.record_format = format
+            cls.record_format = as_instance(format, "format", str, "a nonempty str", nonempty=True)
             cls.record_encoding = LOSSLESS
         own = cls.__dict__.get("__post_init__")
         if own is not None:
