@@ -378,8 +378,8 @@ def test_a_complex_field_round_trips_through_a_file_and_is_refused_when_not_a_nu
     for bad in (True, "1+2j", None, [1.0, 2.0], np.array([1j])):
         with pytest.raises(TypeError, match="eigenvalue: expected a complex number; got"):
             Pole(bad)
-    with pytest.raises(ValueError, match=r"data\.eigenvalue: expected an object with the keys "
-                                         r"'real' and 'imag'; got \['im', 'real'\]"):
+    with pytest.raises(ValueError, match=r"data\.eigenvalue: a complex number must have the keys "
+                                         r"\['real', 'imag'\]; got \['im', 'real'\]"):
         Pole.from_dict({"format": "test.Pole/1", "eigenvalue": {"real": 1.0, "im": 2.0}})
     with pytest.raises(ValueError, match=r"data\.eigenvalue\.imag: expected a number; got str"):
         Pole.from_dict({"format": "test.Pole/1", "eigenvalue": {"real": 1.0, "imag": "2"}})

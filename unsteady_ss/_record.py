@@ -227,6 +227,14 @@ class _Kind(abc.ABC):
         """The schema of the plain JSON."""
 
 
+def _check_keys(data, keys, where, what):
+    """Unless `data` is a dict of exactly the `keys`, a ValueError naming `where` and `what`."""
+    if not isinstance(data, dict) or set(data) != set(keys):
+        found = sorted(data) if isinstance(data, dict) else _name(data)
+        raise ValueError(_at(where, f"{what} must have the keys {list(keys)}; got {found} (a "
+                                    "damaged file?)"))
+
+
 def _real(value, where):
     """`value` as a float: a real number, not a bool, a string or a complex number."""
     if not isinstance(value, (bool, np.bool_, str, bytes)) and not np.iscomplexobj(value):
@@ -378,10 +386,7 @@ class _Array(_Kind):
 
 def _decode_tagged_array(data, where, freeze):
     """The array of a tagged ``{"__ndarray__", "dtype", "shape"}``, frozen by `freeze`."""
-    if not isinstance(data, dict) or set(data) != {_ARRAY, "dtype", "shape"}:
-        found = sorted(data) if isinstance(data, dict) else _name(data)
-        raise ValueError(_at(where, f"a tagged array must have the keys {_ARRAY!r}, 'dtype' and "
-                                    f"'shape'; got {found} (a damaged file?)"))
+    _check_keys(data, (_ARRAY, "dtype", "shape"), where, "a tagged array")
     try:
         array = np.array(_floats_from_json(data[_ARRAY], where), dtype=np.dtype(data["dtype"]))
         array = array.reshape(data["shape"])
@@ -515,10 +520,7 @@ class _Complex(_Kind):
                 "imag": _encode_float(value.imag, encoding)}
 
     def decode(self, data, encoding, where):
-        if not isinstance(data, dict) or set(data) != set(_COMPLEX_PARTS):
-            found = sorted(data) if isinstance(data, dict) else _name(data)
-            raise ValueError(_at(where, f"expected an object with the keys 'real' and 'imag'; "
-                                        f"got {found}"))
+        _check_keys(data, _COMPLEX_PARTS, where, "a complex number")
         real, imag = (_Float().decode(data[k], encoding, f"{where}.{k}") for k in _COMPLEX_PARTS)
         return complex(real, imag)
 
@@ -573,9 +575,7 @@ class _Dynamic(_Kind):
             if encoding.lossless and _ARRAY in data:
                 return _decode_tagged_array(data, where, lambda array, at: array)
             if encoding.lossless and _FLOAT in data:
-                if set(data) != {_FLOAT}:
-                    raise ValueError(_at(where, f"a tagged float must have the one key "
-                                                f"{_FLOAT!r}; got {sorted(data)}"))
+                _check_keys(data, (_FLOAT,), where, "a tagged float")
                 return _decode_tagged_float(data, where)
             return {k: self._parse(v, encoding, f"{where}[{k!r}]") for k, v in data.items()}
         if isinstance(data, list):
