@@ -32,13 +32,10 @@ class ReadOnlyDict(Mapping):
     def __len__(self):
         return len(self._data)
 
-    def __setattr__(self, name, value):
-        raise TypeError("ReadOnlyDict is read-only; copy it with dict(...) to change it")
-
     def _refuse(self, *args, **kwargs):
         raise TypeError("ReadOnlyDict is read-only; copy it with dict(...) to change it")
 
-    __setitem__ = __delitem__ = __ior__ = _refuse
+    __setattr__ = __setitem__ = __delitem__ = __ior__ = _refuse
     clear = pop = popitem = setdefault = update = _refuse
 
     def __or__(self, other):

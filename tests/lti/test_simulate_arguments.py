@@ -80,11 +80,13 @@ def _sensitivity_args(**changes):
     ({"n_x0": -1}, ValueError, "n_x0 must be >= 0"),
     ({"n_x0": True}, TypeError, "n_x0 must be an integer"),
     ({"u": U[:, 0]}, TypeError, "u must be a 2-D float ndarray"),  # an IndexError
-    ({"u": np.zeros((50, 2))}, ValueError, r"u must have shape \(N, 1\)"),
+    ({"u": np.zeros((50, 2))}, ValueError, r"u must have shape \(50, 1\); got \(50, 2\)"),
     ({"a": [[-1.0, 0.0], [1.0, -2.0]]}, TypeError, "a must be a 2-D float ndarray"),
     ({"c": np.ones((1, 3))}, ValueError, r"c must have shape \(1, 2\)"),
     ({"x0": np.zeros(3)}, ValueError, r"x0 must be None or have shape \(2,\)"),
     ({"derivs": [(np.eye(3), SYS.B, SYS.C, SYS.D)]}, ValueError, r"derivs\[0\] must be"),
+    # a generator would be used up by the checks before the simulation
+    ({"derivs": iter([])}, TypeError, "derivs must be a list of .*; got list_iterator"),
 ])
 def test_simulate_with_sensitivities_refuses_bad_arguments_naming_them(changes, error, match):
     with pytest.raises(error, match=match):

@@ -329,16 +329,14 @@ def _owned_labels(blocks, kind):
 def _check_signals(in_labels, out_labels, inputs, outputs):
     """Refuse unknown external signals and unconnected block inputs or outputs."""
     fed, made = set(in_labels), set(out_labels)
-    problems = [f"external input {label!r} feeds no block input" for label in inputs
-                if label not in fed]
-    problems += [f"external output {label!r} is no block output" for label in outputs
-                 if label not in made]
-    sources = made | set(inputs)
-    problems += [f"block input {label!r} is fed by no block output or external input"
-                 for label in dict.fromkeys(in_labels) if label not in sources]
-    used = fed | set(outputs)
-    problems += [f"block output {label!r} is used by no block input or external output"
-                 for label in out_labels if label not in used]
+    problems = [f"{kind} {label!r} {fault}" for labels, known, kind, fault in (
+        (inputs, fed, "external input", "feeds no block input"),
+        (outputs, made, "external output", "is no block output"),
+        (dict.fromkeys(in_labels), made | set(inputs), "block input",
+         "is fed by no block output or external input"),
+        (out_labels, fed | set(outputs), "block output",
+         "is used by no block input or external output"))
+        for label in labels if label not in known]
     if problems:
         raise ValueError("connect_blocks: " + "; ".join(problems))
 

@@ -23,7 +23,7 @@ from scipy import linalg, signal
 from scipy.linalg import lapack
 
 from .._threads import single_blas_thread
-from .._validation import as_float_array, as_int, as_positive_scalar
+from .._validation import as_float_array, as_instance, as_int, as_positive_scalar
 
 __all__ = ["block_diagonal_basis", "foh_matrices", "prefix_recursion", "simulate",
            "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
@@ -669,18 +669,15 @@ def _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0):
             raise TypeError(f"{name} must be a 2-D float ndarray (validated, e.g. by "
                             f"system_matrices); got {type(arr).__name__} "
                             f"{getattr(arr, 'shape', '')}")
-    n, m = b.shape
-    shapes = {"a": (n, n), "b": (n, m), "c": (c.shape[0], n), "d": (c.shape[0], m)}
+    (n, m), (p, n_samples) = b.shape, (c.shape[0], u.shape[0])  # b's shape is the reference
+    shapes = {"a": (n, n), "c": (p, n), "d": (p, m), "u": (n_samples, m)}
     for name, shape in shapes.items():
         if arrays[name].shape != shape:
             raise ValueError(f"{name} must have shape {shape}; got {arrays[name].shape}")
-    if u.shape[1] != m:
-        raise ValueError(f"u must have shape (N, {m}) (one column per input); got {u.shape}")
     if x0 is not None and np.shape(x0) != (n,):
         raise ValueError(f"x0 must be None or have shape ({n},); got {np.shape(x0)}")
     as_int(n_x0, "n_x0", minimum=0, maximum=n)
-    if isinstance(derivs, (str, bytes)) or not hasattr(derivs, "__iter__"):
-        raise TypeError(f"derivs must be a list of (A, B, C, D) derivatives; got {derivs!r}")
+    as_instance(derivs, "derivs", (list, tuple), "a list of (A, B, C, D) derivatives")
     for i, deriv in enumerate(derivs):
         if len(deriv) != 4 or any(np.shape(x) != arrays[k].shape
                                   for x, k in zip(deriv, "abcd", strict=True)):
