@@ -192,11 +192,12 @@ def as_in_range(value, name, low, high, detail=""):
         The accepted range (both ends included).
     detail : str, optional
         Unit or reason, written after the range (e.g. ``"m/s"``).
+
+    See Also
+    --------
+    as_in_interval : The same check (and message), of any real number.
     """
-    if not low <= value <= high:
-        suffix = f" {detail}" if detail else ""
-        raise ValueError(f"{name} must be in [{low:g}, {high:g}]{suffix}; got {value!r}")
-    return value
+    return as_in_interval(value, name, low, high, detail=detail)
 
 
 def as_names(value, name, choices=None, distinct=True):
