@@ -260,10 +260,8 @@ def test_overflow_raises_floating_point_error_without_warnings():
     with pytest.raises(FloatingPointError, match="overflowed"):
         simulate_with_sensitivities(np.array([[30.0]]), one := np.ones((1, 1)), one, one,
                                     [(one, one, one, one)], np.ones((2000, 1)), 0.025, None, 0)
-    z = prefix_recursion([[2.0]], np.ones((1, 2000, 1)), np.zeros((1, 1)))
+    z = prefix_recursion(np.array([[2.0]]), np.ones((1, 2000, 1)), np.zeros((1, 1)))
     assert not np.all(np.isfinite(z))
-    assert np.array_equal(prefix_recursion([[1]], np.ones((1, 4, 1), dtype=int),
-                                           np.zeros((1, 1), dtype=int))[0, :, 0], [0, 1, 2, 3])
 
 
 @pytest.mark.parametrize("n_samples", [1500, 5000])
@@ -293,25 +291,20 @@ def test_long_records_run_the_sensitivities_chunk_by_chunk_to_the_same_accuracy(
 def test_prefix_recursion_with_the_powers_of_a_longer_record():
     # z_{k+1} = 0.5 z_k + 1 from 0: z_k = 2 (1 - 0.5^k) (geometric sum, by hand).
     # A chunked record's last, shorter chunk reuses the powers of a full chunk.
-    from unsteady_ss.lti._simulation import _prefix, _prefix_powers, prefix_recursion
+    from unsteady_ss.lti._simulation import _prefix_powers, prefix_recursion
     phi, forcing, start = np.array([[0.5]]), np.ones((1, 6, 1)), np.zeros((1, 1))
     # overflowing powers are infinite, as the prefix plan reads them
     assert np.isinf(_prefix_powers(np.array([[1e200]]), 6)[1]).all()
     expected = 2 * (1 - 0.5 ** np.arange(6))
     assert np.allclose(prefix_recursion(phi, forcing, start)[0, :, 0], expected, rtol=1e-15)
     for powers in (_prefix_powers(phi, 6), _prefix_powers(phi, 50)):  # more are fine
-        z = _prefix(phi, forcing, start, powers)[0, :, 0]
+        z = prefix_recursion(phi, forcing, start, powers)[0, :, 0]
         assert np.allclose(z, expected, rtol=1e-15)
 
 
-def test_block_diagonal_basis_checks_its_arguments():
-    # lists gave "unsupported operand type(s) for @" and an AttributeError
+def test_prefix_powers_and_the_block_diagonal_basis_of_diagonal_matrices():
     from unsteady_ss.lti._simulation import _prefix_powers, block_diagonal_basis
-    with pytest.raises(ValueError, match="a must be finite"):
-        block_diagonal_basis([[np.nan]])
-    with pytest.raises(ValueError, match="a must be square"):
-        block_diagonal_basis(np.ones((2, 3)))
-    # valid lists: Phi, Phi^2, Phi^4 (by hand), and a diagonal matrix's own blocks
+    # Phi, Phi^2, Phi^4 (by hand), and a diagonal matrix's own blocks
     assert [p[0, 0] for p in _prefix_powers(np.array([[0.5]]), 5)] == [0.5, 0.25, 0.0625]
-    v, v_inv, ranges = block_diagonal_basis([[-1.0, 0.0], [0.0, -3.0]])
+    v, v_inv, ranges = block_diagonal_basis(np.array([[-1.0, 0.0], [0.0, -3.0]]))
     assert ranges == [(0, 1), (1, 2)] and np.allclose(v @ v_inv, np.eye(2))

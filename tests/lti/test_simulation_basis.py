@@ -135,8 +135,8 @@ def test_short_records_take_the_prefix_path_and_agree_with_the_basis(monkeypatch
     u = rng.normal(size=(1499, 1))
     assert sim.uses_prefix(5, 1499) and not sim.uses_prefix(5, 1500)
     calls = []
-    kernel = sim._block_diagonal_basis  # what simulate calls once its arguments are checked
-    monkeypatch.setattr(sim, "_block_diagonal_basis", lambda m: calls.append(m) or kernel(m))
+    kernel = sim.block_diagonal_basis  # what simulate calls once its arguments are checked
+    monkeypatch.setattr(sim, "block_diagonal_basis", lambda m: calls.append(m) or kernel(m))
     short = simulate(a, b, c, d, u, 0.01)
     assert not calls
     longer = simulate(a, b, c, d, np.vstack([u, u[:1]]), 0.01)

@@ -247,20 +247,13 @@ def block_diagonal_basis(a):
     Parameters
     ----------
     a : ndarray, shape (n, n)
-        A real square matrix, n >= 1.
+        A real square float matrix, n >= 1 (validated by the caller, as
+        :func:`simulate` does; not checked again).
 
     Returns
     -------
     tuple
     """
-    a = as_float_array(a, "a", ndim=2)
-    if a.shape[0] != a.shape[1]:
-        raise ValueError(f"a must be square; got shape {a.shape}")
-    return _block_diagonal_basis(a)
-
-
-def _block_diagonal_basis(a):
-    """:func:`block_diagonal_basis` of a validated square float array."""
     n = a.shape[0]
     tri, v = linalg.schur(a, output="real")
     blocks = _schur_blocks(tri)
@@ -373,7 +366,7 @@ def _simulate(a, b, c, d, u, dt, x0):
             x = _prefix_states(phi, np.hstack([g1 - g2, g2]), _input_pairs(u), x0, powers,
                                n_samples)
             return _checked(x.T @ c.T + u @ d.T)
-    v, v_inv, ranges = _block_diagonal_basis(a)
+    v, v_inv, ranges = block_diagonal_basis(a)
     # the discretisation in the block basis (block diagonal, as A there)
     a_blk, phi_blk, c_blk = v_inv @ a @ v, v_inv @ phi @ v, c @ v
     gd_blk, g2_blk = v_inv @ (g1 - g2), v_inv @ g2
@@ -777,7 +770,26 @@ def _sensitivity_outputs(c, xs, derivs, x, u):
     return sens
 
 
-def prefix_recursion(phi, forcing, start):
+def _chunked_prefix(phi, forcing, start, powers, chunk):
+    """:func:`prefix_recursion` over records of any length, `chunk` samples at a time.
+
+    Each chunk starts from the state after the previous one's last sample,
+    ``Phi z + f`` (one step of the recursion itself), so the work is
+    ``n^2 N log2(chunk)``, linear in N; `powers` are those for `chunk` (a
+    shorter last chunk uses the first of them).
+    """
+    n_samples = forcing.shape[1]
+    if n_samples <= chunk:
+        return prefix_recursion(phi, forcing, start, powers)
+    z = np.empty_like(forcing)
+    for lo in range(0, n_samples, chunk):
+        hi = min(lo + chunk, n_samples)
+        z[:, lo:hi] = prefix_recursion(phi, forcing[:, lo:hi], start, powers)
+        start = phi @ z[:, hi - 1] + forcing[:, hi - 1]  # z at the next chunk's first sample
+    return z
+
+
+def prefix_recursion(phi, forcing, start, powers=None):
     """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
 
     The recursion unrolled, ``z_k = Phi^k z_0 + sum_{j<k} Phi^{k-1-j} f_j``,
@@ -795,49 +807,22 @@ def prefix_recursion(phi, forcing, start):
 
     Parameters
     ----------
-    phi : array_like (n, n)
+    phi : ndarray (n, n)
         The transition matrix.
-    forcing : array_like (n, N, P)
+    forcing : ndarray (n, N, P)
         ``f_k`` of each column (the last sample's is not used).
-    start : array_like (n, P)
+    start : ndarray (n, P)
         ``z_0`` of each column.
+    powers : list of ndarray, optional
+        :func:`_prefix_powers` of `phi` for N or more samples (computed if
+        not given). The arrays are the simulators' own, of consistent
+        shapes: not checked.
 
     Returns
     -------
     ndarray (n, N, P)
         Where the recursion overflows, infinite or NaN values (no warning).
     """
-    phi = as_float_array(phi, "phi", ndim=2)
-    forcing = as_float_array(forcing, "forcing", ndim=3, allow_empty=True)
-    n, _, n_cols = forcing.shape
-    start = as_float_array(start, "start", ndim=2, allow_empty=True)
-    if phi.shape != (n, n) or start.shape != (n, n_cols):
-        raise ValueError(f"phi must be ({n}, {n}) and start ({n}, {n_cols}) for forcing of shape "
-                         f"{forcing.shape}; got {phi.shape} and {start.shape}")
-    return _prefix(phi, forcing, start)
-
-
-def _chunked_prefix(phi, forcing, start, powers, chunk):
-    """:func:`_prefix` over records of any length, `chunk` samples at a time.
-
-    Each chunk starts from the state after the previous one's last sample,
-    ``Phi z + f`` (one step of the recursion itself), so the work is
-    ``n^2 N log2(chunk)``, linear in N; `powers` are those for `chunk` (a
-    shorter last chunk uses the first of them).
-    """
-    n_samples = forcing.shape[1]
-    if n_samples <= chunk:
-        return _prefix(phi, forcing, start, powers)
-    z = np.empty_like(forcing)
-    for lo in range(0, n_samples, chunk):
-        hi = min(lo + chunk, n_samples)
-        z[:, lo:hi] = _prefix(phi, forcing[:, lo:hi], start, powers)
-        start = phi @ z[:, hi - 1] + forcing[:, hi - 1]  # z at the next chunk's first sample
-    return z
-
-
-def _prefix(phi, forcing, start, powers=None):
-    """:func:`prefix_recursion` on float arrays of consistent shapes (not checked)."""
     n, n_samples, n_cols = forcing.shape
     z = np.empty_like(forcing)
     if z.size == 0:
