@@ -437,9 +437,8 @@ def _encode_mapping(value, encode, encoding, where, str_keys):
     if len(out) != len(value):  # e.g. 1 and "1": one would silently replace the other
         raise ValueError(_at(where, f"keys {list(value)} are not distinct as strings"))
     if encoding.lossless and (_ARRAY in out or _FLOAT in out):  # read back as an array, a float
-        raise ValueError(_at(where, f"the keys {_ARRAY!r} and {_FLOAT!r} are reserved for the "
-                                    f"tags of the JSON form and cannot be saved; got "
-                                    f"{sorted(out)}"))
+        raise ValueError(_at(where, f"the keys {_ARRAY!r} and {_FLOAT!r} are reserved for the tags"
+                                    f" of the JSON form and cannot be saved; got {sorted(out)}"))
     return out
 
 
@@ -676,9 +675,8 @@ class _RecordKind(_Kind):
 
     def decode(self, data, encoding, where):
         where = where or "data"
-        if not isinstance(data, dict):
-            raise ValueError(f"{where} must be an object of the fields of {self.cls.__name__}; "
-                             f"got {_name(data)}")
+        _check(isinstance(data, dict), where, f"an object of the fields of {self.cls.__name__}",
+               data)
         names = {name for name, _, _ in self.fields}
         required = {name for name, _, optional in self.fields if not optional}
         given = set(data)
