@@ -272,6 +272,14 @@ def _number_from_json(data, where, *, null, tagged):
 
 
 class _Float(_Kind):
+    #: How :func:`validate` names a plain float's JSON, which it reads by :meth:`reads`.
+    expected_json = "a number"
+
+    @staticmethod
+    def reads(data):
+        """Whether the plain JSON `data` is a number or null (a non-finite float)."""
+        return data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
+
     def freeze(self, value, where):
         return _real(value, where)
 
@@ -325,7 +333,7 @@ _INT = _Scalar((int, np.integer), int, (bool, np.bool_), int, "an integer", "an 
 _BOOL = _Scalar((bool, np.bool_), bool, (), bool, "True or False", "true or false", BOOL)
 _STR = _Scalar(str, str, (), str, "a string", "a string", STR)
 #: The scalar kinds by their schema (:func:`validate` reads JSON as they do).
-_SCHEMA_SCALARS = {kind.schema_name: kind for kind in (_INT, _BOOL, _STR)}
+_SCHEMA_SCALARS = {kind.schema(): kind for kind in (_Float(), _INT, _BOOL, _STR)}
 
 
 def _floats_to_json(data, encoding):
@@ -942,17 +950,13 @@ def validate(data, schema, path="", *, strict=False):
 def _validate_scalar(data, schema, path):
     if schema == ANY:
         return []
-    if schema == NUMBER:
-        if isinstance(data, float) and not math.isfinite(data):  # written null: JSON has none
-            return [f"{path}: expected a number or null (JSON has no NaN or Infinity); "
-                    f"got {data!r}"]
-        ok = data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
-        expected = "a number"
-    elif schema in _SCHEMA_SCALARS:
-        ok, expected = _SCHEMA_SCALARS[schema].reads(data), _SCHEMA_SCALARS[schema].expected_json
-    else:
+    if schema not in _SCHEMA_SCALARS:
         raise ValueError(f"unknown schema {schema!r}")
-    return [] if ok else [f"{path}: expected {expected}; got {_name(data)}"]
+    if schema == NUMBER and isinstance(data, float) and not math.isfinite(data):  # written null
+        return [f"{path}: expected a number or null (JSON has no NaN or Infinity); got {data!r}"]
+    kind = _SCHEMA_SCALARS[schema]
+    return [] if kind.reads(data) else [f"{path}: expected {kind.expected_json}; got "
+                                        f"{_name(data)}"]
 
 
 def _validate_object(data, schema, path, strict):
