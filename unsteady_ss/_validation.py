@@ -135,10 +135,8 @@ def as_sorted_times(value, name, *, min_length=2):
         raise ValueError(f"{name} must hold at least {min_length} samples; got {arr.size}")
     if np.any(np.diff(arr) <= 0):
         i = int(np.argmax(np.diff(arr) <= 0))
-        raise ValueError(
-            f"{name} must be strictly increasing; got {name}[{i}] = {float(arr[i])!r} "
-            f"followed by {float(arr[i + 1])!r}"
-        )
+        raise ValueError(f"{name} must be strictly increasing; got {name}[{i}] = "
+                         f"{float(arr[i])!r} followed by {float(arr[i + 1])!r}")
     return arr
 
 

@@ -109,13 +109,12 @@ class RationalModel:
             if poles.shape != residues.shape:
                 raise ValueError(f"{kind}_poles and {kind}_residues must have the same length "
                                  f"(one residue per pole); got {poles.size} and {residues.size}")
-        if np.any(rp >= 0):
-            raise ValueError(f"real_poles must be < 0 (stable); got {float(rp[rp >= 0][0])!r}")
-        if np.any(cp.real >= 0):
-            raise ValueError(f"complex_poles must have Re < 0 (stable); got "
-                             f"{complex(cp[cp.real >= 0][0])!r}")
-        if np.any(cp.imag <= 0):
-            raise ValueError("complex_poles must have Im > 0 (one of each conjugate pair)")
+        for name, poles, bad, rule in (
+                ("real_poles", rp, rp >= 0, "be < 0 (stable)"),
+                ("complex_poles", cp, cp.real >= 0, "have Re < 0 (stable)"),
+                ("complex_poles", cp, cp.imag <= 0, "have Im > 0 (one of each conjugate pair)")):
+            if np.any(bad):
+                raise ValueError(f"{name} must {rule}; got {poles[bad][0].item()!r}")
         for name, arr in (("real_poles", rp), ("real_residues", rr), ("complex_poles", cp),
                           ("complex_residues", cr)):
             arr.flags.writeable = False
