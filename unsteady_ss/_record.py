@@ -408,10 +408,9 @@ class _Sequence(_Kind):
         self.item = item
 
     def _items(self, value, where):
-        if isinstance(value, (str, bytes)):  # not its letters
-            raise TypeError(f"{where or 'value'} must be a sequence; got the string {value!r}")
-        if isinstance(value, Mapping) or not hasattr(value, "__iter__"):
-            raise TypeError(f"{where or 'value'} must be a sequence; got {_name(value)}")
+        if isinstance(value, (str, bytes, Mapping)) or not hasattr(value, "__iter__"):
+            got = f"the string {value!r}" if isinstance(value, (str, bytes)) else _name(value)
+            raise TypeError(f"{where or 'value'} must be a sequence; got {got}")  # not its letters
         return value
 
     def freeze(self, value, where):
