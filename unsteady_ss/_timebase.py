@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ._validation import as_choice, as_in_range, as_instance, as_positive_scalar
+from ._validation import as_choice, as_in_range, as_positive_scalar
 
 __all__ = ["AIRSPEED_ATTRIBUTE", "AIRSPEED_RANGE", "AIRSPEED_RTOL", "CHORD_RANGE", "HALF_CHORDS",
            "SECONDS", "TIME_BASES", "TIME_BASE_ATTRIBUTE", "TimeBase", "airspeed_of",
@@ -273,19 +273,15 @@ def mark_time_base(sys, time_base):
     sys : control.StateSpace
         A model built by one of the package's factories.
     time_base : TimeBase
-        Its time base (already checked by the factory).
+        Its time base (already checked by the factory, :func:`as_time_base`;
+        not checked again).
 
     Returns
     -------
     control.StateSpace
         `sys` itself.
-
-    Raises
-    ------
-    TypeError
-        If `time_base` is not a TimeBase (a string is no longer a time base).
     """
-    setattr(sys, TIME_BASE_ATTRIBUTE, as_instance(time_base, "time_base", TimeBase))
+    setattr(sys, TIME_BASE_ATTRIBUTE, time_base)
     return sys
 
 

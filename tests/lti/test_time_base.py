@@ -117,9 +117,6 @@ def test_time_base_of_other_objects_and_operations():
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
         _timebase.require_seconds(half)
     assert _timebase.require_seconds(control.feedback(half, 1)) is not None
-    # a string is no time base: marking with one is refused, not recorded as unknown
-    with pytest.raises(TypeError, match="time_base must be a TimeBase"):
-        _timebase.mark_time_base(half.copy(), "seconds")
 
 
 def test_plunge_models_keep_the_chosen_outputs():
