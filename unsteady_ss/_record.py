@@ -715,9 +715,7 @@ class _RecordKind(_Kind):
                                                                   f"{where}.{name}")
 
     def _check_constructible(self, where):
-        if not dataclasses.is_dataclass(self.cls):
-            return
-        for f in dataclasses.fields(self.cls):
+        for f in dataclasses.fields(self.cls) if dataclasses.is_dataclass(self.cls) else ():
             if (f.init and not f.metadata.get(WRITTEN, True) and f.default is dataclasses.MISSING
                     and f.default_factory is dataclasses.MISSING):
                 raise ValueError(f"{where}: a {self.cls.__name__} cannot be read from JSON: its "
