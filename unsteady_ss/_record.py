@@ -101,7 +101,7 @@ import numpy as np
 
 from ._files import write_atomic
 from ._frozen import ReadOnlyDict
-from ._validation import as_flag, as_path
+from ._validation import as_flag, as_instance, as_path
 
 __all__ = [
     "ANY", "BOOL", "INT", "LOSSLESS", "Matrix", "NDim", "NUMBER", "PLAIN", "Record", "STR",
@@ -201,6 +201,12 @@ def _name(value):
     return type(value).__name__
 
 
+def _check(ok, where, expected, value, error=ValueError):
+    """Unless `ok`, raise `error` ``"<where>: expected <expected>; got <value's type>"``."""
+    if not ok:
+        raise error(_at(where, f"expected {expected}; got {_name(value)}"))
+
+
 class _Kind(abc.ABC):
     """The four operations of one kind of annotation."""
 
@@ -219,6 +225,14 @@ class _Kind(abc.ABC):
     @abc.abstractmethod
     def schema(self):
         """The schema of the plain JSON."""
+
+
+def _check_keys(data, keys, where, what):
+    """Unless `data` is a dict of exactly the `keys`, a ValueError naming `where` and `what`."""
+    if not isinstance(data, dict) or set(data) != set(keys):
+        found = sorted(data) if isinstance(data, dict) else _name(data)
+        raise ValueError(_at(where, f"{what} must have the keys {list(keys)}; got {found} (a "
+                                    "damaged file?)"))
 
 
 def _real(value, where):
@@ -253,12 +267,19 @@ def _number_from_json(data, where, *, null, tagged):
         return math.nan
     if tagged and isinstance(data, dict) and set(data) == {_FLOAT}:
         return _decode_tagged_float(data, where)
-    if isinstance(data, bool) or not isinstance(data, (int, float)):
-        raise ValueError(_at(where, f"expected a number; got {_name(data)}"))
+    _check(isinstance(data, (int, float)) and not isinstance(data, bool), where, "a number", data)
     return data
 
 
 class _Float(_Kind):
+    #: How :func:`validate` names a plain float's JSON, which it reads by :meth:`reads`.
+    expected_json = "a number"
+
+    @staticmethod
+    def reads(data):
+        """Whether the plain JSON `data` is a number or null (a non-finite float)."""
+        return data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
+
     def freeze(self, value, where):
         return _real(value, where)
 
@@ -293,16 +314,15 @@ class _Scalar(_Kind):
         return isinstance(data, self.read) and not isinstance(data, self.refused)
 
     def freeze(self, value, where):
-        if isinstance(value, self.refused) or not isinstance(value, self.held):
-            raise TypeError(_at(where, f"expected {self.expected}; got {_name(value)}"))
+        _check(isinstance(value, self.held) and not isinstance(value, self.refused), where,
+               self.expected, value, TypeError)
         return self.convert(value)
 
     def encode(self, value, encoding, where):
         return self.freeze(value, where)
 
     def decode(self, data, encoding, where):
-        if not self.reads(data):
-            raise ValueError(_at(where, f"expected {self.expected_json}; got {_name(data)}"))
+        _check(self.reads(data), where, self.expected_json, data)
         return data
 
     def schema(self):
@@ -313,7 +333,7 @@ _INT = _Scalar((int, np.integer), int, (bool, np.bool_), int, "an integer", "an 
 _BOOL = _Scalar((bool, np.bool_), bool, (), bool, "True or False", "true or false", BOOL)
 _STR = _Scalar(str, str, (), str, "a string", "a string", STR)
 #: The scalar kinds by their schema (:func:`validate` reads JSON as they do).
-_SCHEMA_SCALARS = {kind.schema_name: kind for kind in (_INT, _BOOL, _STR)}
+_SCHEMA_SCALARS = {kind.schema(): kind for kind in (_Float(), _INT, _BOOL, _STR)}
 
 
 def _floats_to_json(data, encoding):
@@ -362,8 +382,7 @@ class _Array(_Kind):
     def decode(self, data, encoding, where):
         if encoding.lossless:
             return _decode_tagged_array(data, where, self.freeze)
-        if not isinstance(data, list):
-            raise ValueError(_at(where, f"expected a list of numbers; got {_name(data)}"))
+        _check(isinstance(data, list), where, "a list of numbers", data)
         return self.freeze(_floats_from_json(data, where), where)
 
     def schema(self):
@@ -375,10 +394,7 @@ class _Array(_Kind):
 
 def _decode_tagged_array(data, where, freeze):
     """The array of a tagged ``{"__ndarray__", "dtype", "shape"}``, frozen by `freeze`."""
-    if not isinstance(data, dict) or set(data) != {_ARRAY, "dtype", "shape"}:
-        found = sorted(data) if isinstance(data, dict) else _name(data)
-        raise ValueError(_at(where, f"a tagged array must have the keys {_ARRAY!r}, 'dtype' and "
-                                    f"'shape'; got {found} (a damaged file?)"))
+    _check_keys(data, (_ARRAY, "dtype", "shape"), where, "a tagged array")
     try:
         array = np.array(_floats_from_json(data[_ARRAY], where), dtype=np.dtype(data["dtype"]))
         array = array.reshape(data["shape"])
@@ -392,10 +408,9 @@ class _Sequence(_Kind):
         self.item = item
 
     def _items(self, value, where):
-        if isinstance(value, (str, bytes)):  # not its letters
-            raise TypeError(f"{where or 'value'} must be a sequence; got the string {value!r}")
-        if isinstance(value, Mapping) or not hasattr(value, "__iter__"):
-            raise TypeError(f"{where or 'value'} must be a sequence; got {_name(value)}")
+        if isinstance(value, (str, bytes, Mapping)) or not hasattr(value, "__iter__"):
+            got = f"the string {value!r}" if isinstance(value, (str, bytes)) else _name(value)
+            raise TypeError(f"{where or 'value'} must be a sequence; got {got}")  # not its letters
         return value
 
     def freeze(self, value, where):
@@ -407,8 +422,7 @@ class _Sequence(_Kind):
                 for i, v in enumerate(self._items(value, where))]
 
     def decode(self, data, encoding, where):
-        if not isinstance(data, list):
-            raise ValueError(_at(where, f"expected a list; got {_name(data)}"))
+        _check(isinstance(data, list), where, "a list", data)
         return tuple(self.item.decode(v, encoding, f"{where}[{i}]") for i, v in enumerate(data))
 
     def schema(self):
@@ -421,8 +435,7 @@ def _encode_mapping(value, encode, encoding, where, str_keys):
     Keys become strings (refused unless str when `str_keys` or lossless);
     the lossless form refuses the keys of its tags.
     """
-    if not isinstance(value, Mapping):
-        raise TypeError(_at(where, f"expected a dict; got {_name(value)}"))
+    _check(isinstance(value, Mapping), where, "a dict", value, TypeError)
     out = {}
     for key, item in value.items():
         if not isinstance(key, str) and (str_keys or encoding.lossless):
@@ -431,9 +444,8 @@ def _encode_mapping(value, encode, encoding, where, str_keys):
     if len(out) != len(value):  # e.g. 1 and "1": one would silently replace the other
         raise ValueError(_at(where, f"keys {list(value)} are not distinct as strings"))
     if encoding.lossless and (_ARRAY in out or _FLOAT in out):  # read back as an array, a float
-        raise ValueError(_at(where, f"the keys {_ARRAY!r} and {_FLOAT!r} are reserved for the "
-                                    f"tags of the JSON form and cannot be saved; got "
-                                    f"{sorted(out)}"))
+        raise ValueError(_at(where, f"the keys {_ARRAY!r} and {_FLOAT!r} are reserved for the tags"
+                                    f" of the JSON form and cannot be saved; got {sorted(out)}"))
     return out
 
 
@@ -457,8 +469,7 @@ class _Mapping(_Kind):
         return key
 
     def freeze(self, value, where):
-        if not isinstance(value, Mapping):
-            raise TypeError(f"{where or 'value'} must be a dict; got {_name(value)}")
+        as_instance(value, where or "value", Mapping, "a dict")
         return ReadOnlyDict({self._key(k, where): self.value.freeze(v, f"{where}[{k!r}]")
                              for k, v in value.items()})
 
@@ -469,8 +480,7 @@ class _Mapping(_Kind):
                                where, str_keys=False)
 
     def decode(self, data, encoding, where):
-        if not isinstance(data, dict):
-            raise ValueError(_at(where, f"expected an object; got {_name(data)}"))
+        _check(isinstance(data, dict), where, "an object", data)
         out = {}
         for k, v in data.items():
             key = k if self.key_names is None else tuple(k.split(_KEY_SEPARATOR))
@@ -506,8 +516,8 @@ class _Complex(_Kind):
     """A complex number, written as ``{"real": x, "imag": y}`` (each part as a float)."""
 
     def freeze(self, value, where):
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Number):
-            raise TypeError(_at(where, f"expected a complex number; got {_name(value)}"))
+        _check(isinstance(value, numbers.Number) and not isinstance(value, (bool, np.bool_)),
+               where, "a complex number", value, TypeError)
         return complex(value)
 
     def encode(self, value, encoding, where):
@@ -516,10 +526,7 @@ class _Complex(_Kind):
                 "imag": _encode_float(value.imag, encoding)}
 
     def decode(self, data, encoding, where):
-        if not isinstance(data, dict) or set(data) != set(_COMPLEX_PARTS):
-            found = sorted(data) if isinstance(data, dict) else _name(data)
-            raise ValueError(_at(where, f"expected an object with the keys 'real' and 'imag'; "
-                                        f"got {found}"))
+        _check_keys(data, _COMPLEX_PARTS, where, "a complex number")
         real, imag = (_Float().decode(data[k], encoding, f"{where}.{k}") for k in _COMPLEX_PARTS)
         return complex(real, imag)
 
@@ -574,9 +581,7 @@ class _Dynamic(_Kind):
             if encoding.lossless and _ARRAY in data:
                 return _decode_tagged_array(data, where, lambda array, at: array)
             if encoding.lossless and _FLOAT in data:
-                if set(data) != {_FLOAT}:
-                    raise ValueError(_at(where, f"a tagged float must have the one key "
-                                                f"{_FLOAT!r}; got {sorted(data)}"))
+                _check_keys(data, (_FLOAT,), where, "a tagged float")
                 return _decode_tagged_float(data, where)
             return {k: self._parse(v, encoding, f"{where}[{k!r}]") for k, v in data.items()}
         if isinstance(data, list):
@@ -661,8 +666,7 @@ class _RecordKind(_Kind):
                      for name, hint, optional in written_fields(self.cls))
 
     def freeze(self, value, where):
-        if not isinstance(value, self.cls):
-            raise TypeError(_at(where, f"expected {self.cls.__name__}; got {_name(value)}"))
+        _check(isinstance(value, self.cls), where, self.cls.__name__, value, TypeError)
         return value
 
     def encode(self, value, encoding, where):
@@ -678,9 +682,8 @@ class _RecordKind(_Kind):
 
     def decode(self, data, encoding, where):
         where = where or "data"
-        if not isinstance(data, dict):
-            raise ValueError(f"{where} must be an object of the fields of {self.cls.__name__}; "
-                             f"got {_name(data)}")
+        _check(isinstance(data, dict), where, f"an object of the fields of {self.cls.__name__}",
+               data)
         names = {name for name, _, _ in self.fields}
         required = {name for name, _, optional in self.fields if not optional}
         given = set(data)
@@ -712,9 +715,7 @@ class _RecordKind(_Kind):
                                                                   f"{where}.{name}")
 
     def _check_constructible(self, where):
-        if not dataclasses.is_dataclass(self.cls):
-            return
-        for f in dataclasses.fields(self.cls):
+        for f in dataclasses.fields(self.cls) if dataclasses.is_dataclass(self.cls) else ():
             if (f.init and not f.metadata.get(WRITTEN, True) and f.default is dataclasses.MISSING
                     and f.default_factory is dataclasses.MISSING):
                 raise ValueError(f"{where}: a {self.cls.__name__} cannot be read from JSON: its "
@@ -770,9 +771,7 @@ def _kind(hint):
 def _encoding_of(hint, encoding):
     """`encoding` if given, else a record class's own, else :data:`PLAIN`."""
     if encoding is not None:
-        if not isinstance(encoding, Encoding):
-            raise TypeError(f"encoding must be LOSSLESS or PLAIN; got {encoding!r}")
-        return encoding
+        return as_instance(encoding, "encoding", Encoding, "LOSSLESS or PLAIN")
     if isinstance(hint, type) and issubclass(hint, Record):
         return hint.record_encoding
     return PLAIN
@@ -948,17 +947,13 @@ def validate(data, schema, path="", *, strict=False):
 def _validate_scalar(data, schema, path):
     if schema == ANY:
         return []
-    if schema == NUMBER:
-        if isinstance(data, float) and not math.isfinite(data):  # written null: JSON has none
-            return [f"{path}: expected a number or null (JSON has no NaN or Infinity); "
-                    f"got {data!r}"]
-        ok = data is None or (isinstance(data, (int, float)) and not isinstance(data, bool))
-        expected = "a number"
-    elif schema in _SCHEMA_SCALARS:
-        ok, expected = _SCHEMA_SCALARS[schema].reads(data), _SCHEMA_SCALARS[schema].expected_json
-    else:
+    if schema not in _SCHEMA_SCALARS:
         raise ValueError(f"unknown schema {schema!r}")
-    return [] if ok else [f"{path}: expected {expected}; got {_name(data)}"]
+    if schema == NUMBER and isinstance(data, float) and not math.isfinite(data):  # written null
+        return [f"{path}: expected a number or null (JSON has no NaN or Infinity); got {data!r}"]
+    kind = _SCHEMA_SCALARS[schema]
+    return [] if kind.reads(data) else [f"{path}: expected {kind.expected_json}; got "
+                                        f"{_name(data)}"]
 
 
 def _validate_object(data, schema, path, strict):
@@ -1104,9 +1099,7 @@ class Record:
     def __init_subclass__(cls, *, format=None, kw_only=False, **kwargs):
         super().__init_subclass__(**kwargs)
         if format is not None:
-            if not isinstance(format, str) or not format:
-                raise TypeError(f"format must be a nonempty str; got {format!r}")
-            cls.record_format = format
+            cls.record_format = as_instance(format, "format", str, "a nonempty str", nonempty=True)
             cls.record_encoding = LOSSLESS
         own = cls.__dict__.get("__post_init__")
         if own is not None:

@@ -125,9 +125,8 @@ class ExponentialModel:
         amplitudes = _readonly(self.amplitudes, "amplitudes")
         rates = _readonly(self.rates, "rates")
         if amplitudes.shape != rates.shape:
-            raise ValueError(
-                f"amplitudes and rates must have the same length; got {amplitudes.size} and {rates.size}"
-            )
+            raise ValueError(f"amplitudes and rates must have the same length; got "
+                             f"{amplitudes.size} and {rates.size}")
         if np.any(rates <= 0):
             raise ValueError(f"rates must be > 0; got {float(rates[rates <= 0][0])!r}")
         object.__setattr__(self, "amplitudes", amplitudes)

@@ -23,9 +23,9 @@ from scipy import linalg, signal
 from scipy.linalg import lapack
 
 from .._threads import single_blas_thread
-from .._validation import as_float_array, as_int, as_positive_scalar
+from .._validation import as_float_array, as_instance, as_int, as_positive_scalar
 
-__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_powers", "prefix_recursion", "simulate",
+__all__ = ["block_diagonal_basis", "foh_matrices", "prefix_recursion", "simulate",
            "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
 
 
@@ -247,20 +247,13 @@ def block_diagonal_basis(a):
     Parameters
     ----------
     a : ndarray, shape (n, n)
-        A real square matrix, n >= 1.
+        A real square float matrix, n >= 1 (validated by the caller, as
+        :func:`simulate` does; not checked again).
 
     Returns
     -------
     tuple
     """
-    a = as_float_array(a, "a", ndim=2)
-    if a.shape[0] != a.shape[1]:
-        raise ValueError(f"a must be square; got shape {a.shape}")
-    return _block_diagonal_basis(a)
-
-
-def _block_diagonal_basis(a):
-    """:func:`block_diagonal_basis` of a validated square float array."""
     n = a.shape[0]
     tri, v = linalg.schur(a, output="real")
     blocks = _schur_blocks(tri)
@@ -373,7 +366,7 @@ def _simulate(a, b, c, d, u, dt, x0):
             x = _prefix_states(phi, np.hstack([g1 - g2, g2]), _input_pairs(u), x0, powers,
                                n_samples)
             return _checked(x.T @ c.T + u @ d.T)
-    v, v_inv, ranges = _block_diagonal_basis(a)
+    v, v_inv, ranges = block_diagonal_basis(a)
     # the discretisation in the block basis (block diagonal, as A there)
     a_blk, phi_blk, c_blk = v_inv @ a @ v, v_inv @ phi @ v, c @ v
     gd_blk, g2_blk = v_inv @ (g1 - g2), v_inv @ g2
@@ -431,29 +424,12 @@ def uses_prefix(n, n_samples):
     return n * n_samples * np.log2(max(n_samples, 2)) <= PREFIX_MAX_WORK
 
 
-def prefix_powers(phi, n_samples):
-    """``[Phi, Phi^2, Phi^4, ...]``: the powers :func:`prefix_recursion` uses for `n_samples`.
-
-    Parameters
-    ----------
-    phi : ndarray (n, n)
-        The transition matrix.
-    n_samples : int
-        The record's length N: the powers ``Phi^(2^j)`` with ``2^j < N``.
-
-    Returns
-    -------
-    list of ndarray
-        Overflowing powers are infinite (no warning).
-    """
-    phi = as_float_array(phi, "phi", ndim=2, allow_empty=True)
-    if phi.shape[0] != phi.shape[1]:
-        raise ValueError(f"phi must be square; got shape {phi.shape}")
-    return _prefix_powers(phi, as_int(n_samples, "n_samples", minimum=0))
-
-
 def _prefix_powers(phi, n_samples):
-    """:func:`prefix_powers` of validated arguments."""
+    """``[Phi, Phi^2, Phi^4, ...]``: the powers the prefix recursion uses for `n_samples`.
+
+    ``Phi^(2^j)`` with ``2^j < n_samples``; overflowing powers are infinite
+    (no warning).
+    """
     powers, shift, power = [], 1, phi
     with np.errstate(over="ignore", invalid="ignore"):
         while shift < n_samples:
@@ -686,18 +662,15 @@ def _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0):
             raise TypeError(f"{name} must be a 2-D float ndarray (validated, e.g. by "
                             f"system_matrices); got {type(arr).__name__} "
                             f"{getattr(arr, 'shape', '')}")
-    n, m = b.shape
-    shapes = {"a": (n, n), "b": (n, m), "c": (c.shape[0], n), "d": (c.shape[0], m)}
+    (n, m), (p, n_samples) = b.shape, (c.shape[0], u.shape[0])  # b's shape is the reference
+    shapes = {"a": (n, n), "c": (p, n), "d": (p, m), "u": (n_samples, m)}
     for name, shape in shapes.items():
         if arrays[name].shape != shape:
             raise ValueError(f"{name} must have shape {shape}; got {arrays[name].shape}")
-    if u.shape[1] != m:
-        raise ValueError(f"u must have shape (N, {m}) (one column per input); got {u.shape}")
     if x0 is not None and np.shape(x0) != (n,):
         raise ValueError(f"x0 must be None or have shape ({n},); got {np.shape(x0)}")
     as_int(n_x0, "n_x0", minimum=0, maximum=n)
-    if isinstance(derivs, (str, bytes)) or not hasattr(derivs, "__iter__"):
-        raise TypeError(f"derivs must be a list of (A, B, C, D) derivatives; got {derivs!r}")
+    as_instance(derivs, "derivs", (list, tuple), "a list of (A, B, C, D) derivatives")
     for i, deriv in enumerate(derivs):
         if len(deriv) != 4 or any(np.shape(x) != arrays[k].shape
                                   for x, k in zip(deriv, "abcd", strict=True)):
@@ -797,6 +770,25 @@ def _sensitivity_outputs(c, xs, derivs, x, u):
     return sens
 
 
+def _chunked_prefix(phi, forcing, start, powers, chunk):
+    """:func:`prefix_recursion` over records of any length, `chunk` samples at a time.
+
+    Each chunk starts from the state after the previous one's last sample,
+    ``Phi z + f`` (one step of the recursion itself), so the work is
+    ``n^2 N log2(chunk)``, linear in N; `powers` are those for `chunk` (a
+    shorter last chunk uses the first of them).
+    """
+    n_samples = forcing.shape[1]
+    if n_samples <= chunk:
+        return prefix_recursion(phi, forcing, start, powers)
+    z = np.empty_like(forcing)
+    for lo in range(0, n_samples, chunk):
+        hi = min(lo + chunk, n_samples)
+        z[:, lo:hi] = prefix_recursion(phi, forcing[:, lo:hi], start, powers)
+        start = phi @ z[:, hi - 1] + forcing[:, hi - 1]  # z at the next chunk's first sample
+    return z
+
+
 def prefix_recursion(phi, forcing, start, powers=None):
     """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
 
@@ -815,86 +807,22 @@ def prefix_recursion(phi, forcing, start, powers=None):
 
     Parameters
     ----------
-    phi : array_like (n, n)
+    phi : ndarray (n, n)
         The transition matrix.
-    forcing : array_like (n, N, P)
+    forcing : ndarray (n, N, P)
         ``f_k`` of each column (the last sample's is not used).
-    start : array_like (n, P)
+    start : ndarray (n, P)
         ``z_0`` of each column.
     powers : list of ndarray, optional
-        :func:`prefix_powers` of `phi` for N samples (computed if not given).
+        :func:`_prefix_powers` of `phi` for N or more samples (computed if
+        not given). The arrays are the simulators' own, of consistent
+        shapes: not checked.
 
     Returns
     -------
     ndarray (n, N, P)
         Where the recursion overflows, infinite or NaN values (no warning).
     """
-    phi = as_float_array(phi, "phi", ndim=2)
-    forcing = as_float_array(forcing, "forcing", ndim=3, allow_empty=True)
-    n, _, n_cols = forcing.shape
-    start = as_float_array(start, "start", ndim=2, allow_empty=True)
-    if phi.shape != (n, n) or start.shape != (n, n_cols):
-        raise ValueError(f"phi must be ({n}, {n}) and start ({n}, {n_cols}) for forcing of shape "
-                         f"{forcing.shape}; got {phi.shape} and {start.shape}")
-    if powers is not None:
-        _check_powers(phi, powers, forcing.shape[1])
-    return _prefix(phi, forcing, start, powers)
-
-
-#: How close each power given to :func:`prefix_recursion` must be to the
-#: square of the one before, relative to its largest entry: rounding only
-#: (a list of the powers of another matrix after ``phi`` itself is refused).
-POWERS_RTOL = 1e-12
-
-
-def _check_powers(phi, powers, n_samples):
-    """Refuse `powers` that are not :func:`prefix_powers` of `phi` for `n_samples` or more.
-
-    Powers of another matrix, or too few of them (the sums would stop short
-    of the record's start), give a plausible but wrong recursion.
-    """
-    needed = len(_prefix_powers(np.zeros((0, 0)), n_samples))  # one per doubling step
-    if isinstance(powers, (str, bytes, np.ndarray)) or not hasattr(powers, "__len__"):
-        raise TypeError(f"powers must be the list prefix_powers(phi, N); got {powers!r}")
-    first_is_phi = len(powers) > 0 and np.array_equal(powers[0], phi)
-    if len(powers) < needed or (needed and not first_is_phi):
-        raise ValueError(f"powers must be prefix_powers(phi, N) for N >= {n_samples} samples "
-                         f"({needed} powers, the first phi itself); got {len(powers)} powers"
-                         + ("" if first_is_phi or not len(powers) else " whose first is not phi"))
-    with np.errstate(over="ignore", invalid="ignore"):  # overflowing powers are inf
-        for j in range(1, needed):  # each the square of the one before, to rounding
-            before = np.asarray(powers[j - 1], dtype=float)
-            square, given = before @ before, np.asarray(powers[j], dtype=float)
-            finite = np.isfinite(square)
-            scale = np.max(np.abs(square[finite]), initial=0.0)
-            if given.shape != square.shape or not np.array_equal(np.isfinite(given), finite) \
-                    or np.any(np.abs(given[finite] - square[finite]) > POWERS_RTOL * scale):
-                raise ValueError(f"powers must be prefix_powers(phi, N): powers[{j}] is not "
-                                 f"powers[{j - 1}] squared (to {POWERS_RTOL:g} of its largest "
-                                 "entry)")
-
-
-def _chunked_prefix(phi, forcing, start, powers, chunk):
-    """:func:`_prefix` over records of any length, `chunk` samples at a time.
-
-    Each chunk starts from the state after the previous one's last sample,
-    ``Phi z + f`` (one step of the recursion itself), so the work is
-    ``n^2 N log2(chunk)``, linear in N; `powers` are those for `chunk` (a
-    shorter last chunk uses the first of them).
-    """
-    n_samples = forcing.shape[1]
-    if n_samples <= chunk:
-        return _prefix(phi, forcing, start, powers)
-    z = np.empty_like(forcing)
-    for lo in range(0, n_samples, chunk):
-        hi = min(lo + chunk, n_samples)
-        z[:, lo:hi] = _prefix(phi, forcing[:, lo:hi], start, powers)
-        start = phi @ z[:, hi - 1] + forcing[:, hi - 1]  # z at the next chunk's first sample
-    return z
-
-
-def _prefix(phi, forcing, start, powers=None):
-    """:func:`prefix_recursion` on float arrays of consistent shapes (not checked)."""
     n, n_samples, n_cols = forcing.shape
     z = np.empty_like(forcing)
     if z.size == 0:
