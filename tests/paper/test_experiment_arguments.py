@@ -44,12 +44,12 @@ def test_a_thread_pool_is_an_executor():
 @pytest.mark.parametrize("call, error, match", [
     # a record under one sample interval raised an IndexError deep inside
     (lambda: ex.simulate_flight_data(AC, duration=0.01), ValueError,
-     "duration must be at least one sample interval"),
+     r"duration must be in \[0.025, 3600\] \[s\]: at least one sample interval"),
     # a repeated parameter was estimated once, silently
     (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters=["Cmq", "Cmq"]), ValueError,
-     "parameters must name at least one parameter, each once"),
+     r"parameters must be distinct: parameters names \['Cmq'\] more than once"),
     (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters="Cmq"), TypeError,
-     "parameters must be a sequence"),
+     r"parameters must be a list of names \(a sequence of str, not one str\)"),
     # parameters were silently ignored when initial named others
     (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters=["Cmq"],
                               initial={"Czde": -0.5}), ValueError,
@@ -57,9 +57,9 @@ def test_a_thread_pool_is_an_executor():
     # a pulse no sample falls in, or of zero amplitude, gave 0/0 relative errors
     # a repeated case or input ran every seed twice and counted it twice (n = 2 x seeds)
     (lambda: ex.monte_carlo([1], cases=("quasisteady_on_unsteady",) * 2, progress=False),
-     ValueError, "cases must name each once"),
+     ValueError, "cases must be distinct"),
     (lambda: ex.monte_carlo([1], input_kinds=["3211", "3211"], progress=False), ValueError,
-     "input_kinds must name each once"),
+     "input_kinds must be distinct"),
     # a repeated output set was estimated twice, the second overwriting the first
     (lambda: ex.tables_by_outputs(output_sets=[("q",), ["q"]]), ValueError,
      r"output_sets must name each set once \(in any order\); got \['q', 'q'\]"),

@@ -33,11 +33,13 @@ against 0.62, 1.08, 0.33, 0.52 without ``a_z``), and the main job
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
+from .._validation import (as_choice, as_float_array, as_in_interval, as_instance, as_int,
+                           as_names, as_positive_scalar)
 from ..aircraft import (
     AERODYNAMICS,
     TABLE1_ALIASES,
@@ -226,16 +228,12 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
     >>> data.time.size, list(data.outputs), list(data.inputs)
     (201, ['u', 'alpha', 'q', 'theta'], ['elevator'])
     """
-    aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
+    aircraft = navion() if aircraft is None else as_instance(aircraft, "aircraft", Aircraft)
     as_choice(aerodynamics, "aerodynamics", AERODYNAMICS)
     as_choice(input_kind, "input_kind", INPUT_KINDS)
-    duration = as_positive_scalar(duration, "duration")
-    if duration < 1.0 / SAMPLE_RATE:  # a record needs two samples
-        raise ValueError(f"duration must be at least one sample interval, {1.0 / SAMPLE_RATE:g} s "
-                         f"(a record of two samples at {SAMPLE_RATE:g}/s); got {duration!r}")
-    if duration > MAX_DURATION:
-        raise ValueError(f"duration must be at most {MAX_DURATION:g} s (an hour of data at "
-                         f"{SAMPLE_RATE:g}/s); got {duration!r}")
+    duration = as_in_interval(duration, "duration", 1.0 / SAMPLE_RATE, MAX_DURATION,
+                              detail=f"[s]: at least one sample interval (a record of two "
+                                     f"samples at {SAMPLE_RATE:g}/s), at most an hour")
     seed = as_int(seed, "seed", minimum=0)
     outputs = _output_names(outputs)
     defaults = {**NOISE_STD, **ACCELEROMETER_NOISE_STD}
@@ -245,9 +243,8 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
                          f"{noise_std!r}")
     noise_std = {k: as_positive_scalar(v, f"noise_std[{k!r}]", allow_zero=True)
                  for k, v in noise_std.items()}
-    if elevator is not None and not callable(elevator):
-        raise TypeError(f"elevator must be a callable timepts -> ndarray; got "
-                        f"{type(elevator).__name__}")
+    if elevator is not None:
+        as_instance(elevator, "elevator", Callable, "a callable timepts -> ndarray")
     t = np.arange(0.0, duration + 0.5 / SAMPLE_RATE, 1.0 / SAMPLE_RATE)
     elevator = elevator_input(input_kind, t) if elevator is None else as_float_array(
         elevator(t), "elevator(timepts)", ndim=1)
@@ -268,14 +265,9 @@ def _output_names(outputs):
     """`outputs` as a tuple of measurable output names (default :data:`MEASURED_OUTPUTS`)."""
     if outputs is None:
         return MEASURED_OUTPUTS
-    if isinstance(outputs, (str, bytes)) or not isinstance(outputs, (list, tuple)) or not outputs:
-        raise TypeError(f"outputs must be a nonempty list or tuple of output names; got "
-                        f"{outputs!r}")
-    for name in outputs:
-        as_choice(name, "outputs", _NOISE_ORDER)
-    if len(set(outputs)) != len(outputs):
-        raise ValueError(f"outputs must name each output once; got {list(outputs)}")
-    return tuple(outputs)
+    return as_names(as_instance(outputs, "outputs", (list, tuple),
+                                "a nonempty list or tuple of output names", nonempty=True),
+                    "outputs", _NOISE_ORDER)
 
 
 def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=None,
@@ -336,7 +328,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
     (True, ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
     """
     as_choice(case, "case", tuple(CASES))
-    aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
+    aircraft = navion() if aircraft is None else as_instance(aircraft, "aircraft", Aircraft)
     data_aero, model_aero = CASES[case]
     if fits is None and "unsteady" in (data_aero, model_aero):
         fits = fit_aerodynamics(aircraft)
@@ -363,12 +355,10 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
 
 def _parameter_names(parameters):
     """`parameters` as a nonempty list of distinct names (a repeat would be estimated once)."""
-    if isinstance(parameters, (str, bytes)) or not hasattr(parameters, "__iter__"):
-        raise TypeError(f"parameters must be a sequence of parameter names; got {parameters!r}")
-    names = list(parameters)
-    if not names or len(set(names)) != len(names):
-        raise ValueError(f"parameters must name at least one parameter, each once; got {names}")
-    return names
+    names = as_names(parameters, "parameters")
+    if not names:
+        raise ValueError("parameters must name at least one parameter; got none")
+    return list(names)
 
 
 def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=MEASURED_OUTPUTS):
@@ -478,10 +468,10 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
     >>> row.estimate < row.true  # the quasi-steady estimator's bias, as in the paper
     True
     """
-    aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
+    aircraft = navion() if aircraft is None else as_instance(aircraft, "aircraft", Aircraft)
     sets = list(OUTPUT_SETS.values()) if output_sets is None else output_sets
-    if isinstance(sets, (str, bytes)) or not isinstance(sets, (list, tuple)) or not sets:
-        raise TypeError(f"output_sets must be a nonempty list of output sets; got {sets!r}")
+    as_instance(sets, "output_sets", (list, tuple), "a nonempty list of output sets",
+                nonempty=True)
     sets = [_output_names(s) for s in sets]
     keys = [",".join(outputs) for outputs in sets]
     if len({frozenset(outputs) for outputs in sets}) != len(sets):  # the same set twice
@@ -490,12 +480,6 @@ def tables_by_outputs(*, aircraft=None, input_kind="3211", seed=1978, fits=None,
     return TablesByOutputs({",".join(outputs): table1(aircraft=aircraft, input_kind=input_kind,
                                                       seed=seed, fits=fits, outputs=outputs)
                             for outputs in sets})
-
-
-def _check_aircraft(aircraft):
-    if not isinstance(aircraft, Aircraft):
-        raise TypeError(f"aircraft must be an Aircraft; got {type(aircraft).__name__}")
-    return aircraft
 
 
 # --- The Monte-Carlo study: unsteady_ss.monte_carlo over the cases and inputs ---
@@ -520,14 +504,12 @@ def _study_progress(progress, done, pairs, count, total):
 
 
 def _distinct_names(values, name, choices):
-    """Refuse `values` unless a nonempty list or tuple of distinct `choices`."""
-    if isinstance(values, str) or not isinstance(values, (list, tuple)) or not values:
-        raise TypeError(f"{name} must be a nonempty list or tuple of names; got {values!r}")
-    for value in values:
-        as_choice(value, name, choices)
-    if len(set(values)) != len(values):  # each seed would count twice in the scatter
-        raise ValueError(f"{name} must name each once (a repeat runs every seed again and "
-                         f"counts it twice); got {list(values)}")
+    """Refuse `values` unless a nonempty list or tuple of distinct `choices`.
+
+    A repeat would run every seed again and count it twice in the scatter.
+    """
+    as_names(as_instance(values, name, (list, tuple), "a nonempty list or tuple of names",
+                         nonempty=True), name, choices)
 
 
 def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211",),
@@ -587,7 +569,7 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
     >>> summary.n, summary.true, abs(summary.bias) < 3 * summary.mean_cr_std
     (3, -18.1, True)
     """
-    aircraft = navion() if aircraft is None else _check_aircraft(aircraft)
+    aircraft = navion() if aircraft is None else as_instance(aircraft, "aircraft", Aircraft)
     _distinct_names(cases, "cases", tuple(CASES))
     _distinct_names(input_kinds, "input_kinds", INPUT_KINDS)
     if not isinstance(seeds, (str, bytes)) and hasattr(seeds, "__iter__"):
