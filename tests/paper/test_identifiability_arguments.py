@@ -27,10 +27,10 @@ def test_ds_criterion_of_every_parameter_is_minus_log_det_of_the_covariance():
 
 @pytest.mark.parametrize("names, focus, match", [
     (NAMES[:3] + ["b", "h"], ("b", "h"), "info must be square with a row and a column per name"),
-    (NAMES, ("b", "b"), "focus must name at least one parameter, each once"),
+    (NAMES, ("b", "b"), r"focus must be distinct: focus names \['b'\] more than once"),
     (NAMES, (), "focus must name at least one parameter"),
     (NAMES, ("x",), "focus must be one of"),
-    (["CLa_t"] * 6, ("CLa_t",), "names must name each parameter once"),
+    (["CLa_t"] * 6, ("CLa_t",), r"names must be distinct: names names \['CLa_t'\] more than once"),
 ])
 def test_ds_criterion_refuses_names_that_do_not_fit_the_matrix(names, focus, match):
     # five names for six rows gave the criterion without the sixth parameter (1.95 for
@@ -66,7 +66,8 @@ def test_information_matrix_refuses_a_noise_that_is_not_positive():
 
 
 @pytest.mark.parametrize("outputs, error, match", [
-    (("alpha", "alpha", "q"), ValueError, "outputs must name each output once"),
+    (("alpha", "alpha", "q"), ValueError,
+     r"outputs must be distinct: outputs names \['alpha'\] more than once"),
     (("alpha", "beta"), ValueError, "outputs must be one of"),
     ("alpha", TypeError, "outputs must be a nonempty list or tuple"),
 ])
@@ -79,9 +80,9 @@ def test_design_input_refuses_outputs_it_cannot_measure_once_each(outputs, error
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    ({"input_kinds": ("3211", "3211")}, "input_kinds must name each once"),
+    ({"input_kinds": ("3211", "3211")}, "input_kinds must be distinct"),
     # 1 and 1.0 print the same in the case keys ("noise x1"): the second overwrote the first
-    ({"noise_scales": (1, 1.0)}, "noise_scales must name each once"),
+    ({"noise_scales": (1, 1.0)}, r"noise_scales must be distinct: noise_scales names \['1'\]"),
 ])
 def test_unsteady_identifiability_refuses_a_repeated_case_before_any_work(kwargs, match,
                                                                           monkeypatch):

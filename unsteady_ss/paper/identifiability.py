@@ -43,7 +43,8 @@ import numpy as np
 
 from .._optional import optional_module
 from .._record import Record
-from .._validation import as_choice, as_float_array, as_int, as_positive_scalar
+from .._validation import (as_choice, as_float_array, as_instance, as_int, as_names,
+                           as_positive_scalar)
 from ..aircraft import Aerodynamics, LongitudinalModel, fit_aerodynamics, navion
 from ..identification import (
     MULTISTEP_PATTERNS,
@@ -496,28 +497,21 @@ def equal_energy_amplitude(kind, unit):
 def _noise(outputs, scale):
     """The experiment's noise of each of `outputs` (checked: known, each once) times `scale`."""
     every = {**NOISE_STD, **ACCELEROMETER_NOISE_STD}
-    if isinstance(outputs, (str, bytes)) or not isinstance(outputs, (list, tuple)) or not outputs:
-        raise TypeError(f"outputs must be a nonempty list or tuple of output names; got "
-                        f"{outputs!r}")
-    for name in outputs:
-        as_choice(name, "outputs", tuple(every))
-    if len(set(outputs)) != len(outputs):  # a dict of noises would silently drop the repeat
-        raise ValueError(f"outputs must name each output once; got {list(outputs)}")
+    # distinct: a dict of noises would silently drop the repeat
+    as_names(as_instance(outputs, "outputs", (list, tuple),
+                         "a nonempty list or tuple of output names", nonempty=True),
+             "outputs", tuple(every))
     return {k: scale * every[k] for k in outputs}
 
 
 def _checked_information(info, names):
     """`info` as a finite square array with a row per name, and `names` (distinct) as a list."""
-    if isinstance(names, (str, bytes)) or not hasattr(names, "__iter__"):
-        raise TypeError(f"names must be a sequence of parameter names; got {names!r}")
-    names = list(names)
-    if len(set(names)) != len(names):
-        raise ValueError(f"names must name each parameter once; got {names}")
+    names = as_names(names, "names")
     info = as_float_array(info, "info", ndim=2)
     if info.shape != (len(names), len(names)):
         raise ValueError(f"info must be square with a row and a column per name "
                          f"({len(names)} x {len(names)}); got shape {info.shape}")
-    return info, names
+    return info, list(names)
 
 
 def information_matrix(model, params, elevator, dt, noise_std):
@@ -569,9 +563,8 @@ def information_matrix(model, params, elevator, dt, noise_std):
     >>> info.shape, cramer_rao_bounds(info, ["Cmq", "h"]).std["h"] < 0.01
     ((2, 2), True)
     """
-    if not isinstance(noise_std, dict) or not noise_std:
-        raise TypeError(f"noise_std must be a nonempty dict of output -> standard deviation; "
-                        f"got {noise_std!r}")
+    as_instance(noise_std, "noise_std", dict, "a nonempty dict of output -> standard deviation",
+                nonempty=True)
     for k, v in noise_std.items():  # a negative one would pass squared
         as_positive_scalar(v, f"noise_std[{k!r}]")
     return _information(_sensitivities(model, params, elevator, dt, list(noise_std)), noise_std)
@@ -690,13 +683,9 @@ def ds_criterion(info, names, focus=("b", "h")):
     True
     """
     info, names = _checked_information(info, names)
-    if isinstance(focus, (str, bytes)) or not hasattr(focus, "__iter__"):
-        raise TypeError(f"focus must be a sequence of parameter names; got {focus!r}")
-    focus = list(focus)
-    for k in focus:
-        as_choice(k, "focus", tuple(names))
-    if not focus or len(set(focus)) != len(focus):
-        raise ValueError(f"focus must name at least one parameter, each once; got {focus}")
+    focus = as_names(focus, "focus", tuple(names))
+    if not focus:
+        raise ValueError("focus must name at least one parameter; got none")
     s = [names.index(k) for k in focus]
     n = [i for i in range(len(names)) if i not in s]
     schur = info[np.ix_(s, s)] - info[np.ix_(s, n)] @ np.linalg.solve(info[np.ix_(n, n)],
@@ -837,13 +826,6 @@ def _cases_of_input(model, input_kind, elevator, scales, sets, seeds, outputs, d
     return cases
 
 
-def _each_once(keys, name):
-    """Refuse a repeat among `keys`: its case would run every seed again under the same key."""
-    if len(set(keys)) != len(keys):
-        raise ValueError(f"{name} must name each once (a repeat runs its cases again and "
-                         f"overwrites them); got {keys}")
-
-
 def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=INPUT_KINDS,
                              noise_scales=NOISE_SCALES, outputs=PAPER_OUTPUTS, duration=30.0,
                              design=True, design_units=DESIGN_UNITS, designed_cases=True,
@@ -913,11 +895,10 @@ def unsteady_identifiability(seeds=8, *, aircraft=None, fits=None, input_kinds=I
     aircraft = navion() if aircraft is None else aircraft
     fits = fit_aerodynamics(aircraft) if fits is None else fits
     model = LongitudinalModel(aircraft, "unsteady", fits)
-    for kind in input_kinds:
-        as_choice(kind, "input_kinds", INPUT_KINDS)
-    _each_once(list(input_kinds), "input_kinds")
+    # distinct, as the case keys print them: a repeat would run its cases again, overwriting them
+    input_kinds = as_names(input_kinds, "input_kinds", INPUT_KINDS)
     scales = [as_positive_scalar(scale, "noise_scales") for scale in noise_scales]
-    _each_once([f"{scale:g}" for scale in scales], "noise_scales")  # as the case keys print them
+    as_names([f"{scale:g}" for scale in scales], "noise_scales")
     plan = None
     kinds = list(input_kinds)
     if design:
