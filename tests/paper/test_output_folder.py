@@ -34,8 +34,8 @@ def test_reproduce_checks_monte_carlo_runs_before_any_work(tmp_path, monkeypatch
 
 @pytest.mark.parametrize("make_out, match", [
     (lambda p: str(p / "afile" / "sub"), "is a file"),
-    (lambda p: "", "out must name a folder"),
-    (lambda p: "   ", "out must name a folder"),
+    (lambda p: "", "out must name a file or folder"),
+    (lambda p: "   ", "out must name a file or folder"),
     (lambda p: str(p / "afile"), "out must be a folder"),
     (lambda p: "/proc/unsteady_ss_out", "cannot be written"),
 ])
@@ -230,13 +230,13 @@ def test_the_current_working_folder_is_refused_as_out(tmp_path, monkeypatch, for
     assert output_folder.checked_output_path("sub", force) == run / "sub"  # a subfolder is fine
 
 
-def test_force_must_be_a_bool(tmp_path):
+def test_force_must_be_a_bool(tmp_path, monkeypatch):
     out = tmp_path / "out"
     out.mkdir()
     (out / "results.json").write_text("old", encoding="utf-8")
+    monkeypatch.setattr(reproduce_module, "_run", _no_work)
     with pytest.raises(TypeError, match="force must be True or False; got 'no'"):
-        output_folder.checked_output_path(out, "no")  # was: taken as True, the output replaced
+        reproduce_module.reproduce(out, force="no")  # was: taken as True, the output replaced
     with pytest.raises(TypeError, match="force must be True or False"):
-        with output_folder.staged_output(out, force=1):
-            pass
+        reproduce_module.reproduce(out, force=1)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]

@@ -19,7 +19,7 @@ import uuid
 from pathlib import Path
 
 from .._files import current_umask
-from .._validation import as_flag
+from .._validation import as_path
 
 __all__ = ["checked_output_path", "staged_output"]
 
@@ -34,7 +34,8 @@ def checked_output_path(out, force):
         folder with an earlier output; a symbolic link stands for the
         folder it links to. Not the current working folder.
     force : bool
-        Whether a non-empty folder may be replaced.
+        Whether a non-empty folder may be replaced (a bool: the caller's
+        face, :func:`unsteady_ss.paper.reproduce.reproduce`, checked it).
 
     Returns
     -------
@@ -44,7 +45,7 @@ def checked_output_path(out, force):
     Raises
     ------
     TypeError
-        If `out` is not a path or `force` not a bool.
+        If `out` is not a path.
     ValueError
         If `out` is a file, the working folder, not empty (without
         `force`), or cannot be created or written.
@@ -68,12 +69,7 @@ def checked_output_path(out, force):
     new
     use --force to replace its output
     """
-    force = as_flag(force, "force")  # "no" would be a True
-    if isinstance(out, bytes) or not isinstance(out, (str, os.PathLike)):
-        raise TypeError(f"out must be a path (str or os.PathLike); got {type(out).__name__}")
-    if not str(out).strip():
-        raise ValueError(f"out must name a folder; got {str(out)!r}")
-    path = Path(out).expanduser().absolute()
+    path = as_path(out, "out").expanduser().absolute()
     if path.is_symlink():  # fill the folder it links to: the swap would replace the link
         path = path.resolve()
     if path.exists() and not path.is_dir():

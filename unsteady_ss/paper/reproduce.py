@@ -14,13 +14,14 @@ import contextlib
 import csv
 import io
 import time
+from collections.abc import Callable
 
 import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
 from .._files import write_atomic
-from .._validation import as_flag, as_int
+from .._validation import as_flag, as_instance, as_int
 from .experiment import CASES, OUTPUT_SETS, PAPER_OUTPUTS, monte_carlo, tables_by_outputs
 from .figures import fig3_data, fig5_data, fig6_data, jones_fehlner_indicial_data
 from .gust_figures import gust_results
@@ -111,8 +112,7 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
         For a bad argument or an output place that cannot be written.
     """
     force = as_flag(force, "force")
-    if not callable(log):
-        raise TypeError(f"log must be callable; got {type(log).__name__}")
+    as_instance(log, "log", Callable, "callable")
     monte_carlo_runs = as_int(monte_carlo_runs, "monte_carlo_runs", minimum=0,
                               maximum=MAX_MONTE_CARLO_RUNS)
     matplotlib.use("Agg")
