@@ -77,7 +77,7 @@ def test_bode_comparison_in_decibels(comparison):
     assert np.allclose(10 ** (mag / 20), comparison["quasisteady"].magnitude, rtol=1e-12)
     assert "dB" in drawn.axes[0, 0].get_ylabel() and drawn.axes[0, 0].get_yscale() == "linear"
     plt.close(drawn.figure)
-    with pytest.raises(TypeError, match="dB must be a bool"):
+    with pytest.raises(TypeError, match="dB must be True or False; got 'yes'"):
         plotting.plot_bode_comparison(comparison, dB="yes")
     with pytest.raises(ValueError, match="ax must hold 2 Axes; got 1"):
         plotting.plot_bode_comparison(comparison, ax=plt.subplots()[1])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from .._validation import as_instance
+
 __all__ = ["check_data"]
 
 
@@ -36,6 +38,4 @@ def check_data(data, cls, source):
     ...     print(exc)
     data must be a Fig3Data (from fig3_data); got dict
     """
-    if not isinstance(data, cls):
-        raise TypeError(f"data must be a {cls.__name__} (from {source}); got "
-                        f"{type(data).__name__}")
+    as_instance(data, "data", cls, f"a {cls.__name__} (from {source})")

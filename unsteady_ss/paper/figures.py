@@ -15,7 +15,7 @@ import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
 from .._record import Record, not_written
-from .._validation import as_finite_scalar, as_int, as_positive_scalar
+from .._validation import as_finite_scalar, as_instance, as_int, as_positive_scalar
 from ..aero import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
@@ -837,8 +837,7 @@ def jones_fehlner_indicial_data(geometry=JONES_FEHLNER_GEOMETRY, s_max=FIT_WINDO
     >>> float(data.s[-1]), round(data.wing_lift.max_error, 4)
     (30.0, 0.0042)
     """
-    if not isinstance(geometry, WingTailGeometry):
-        raise TypeError(f"geometry must be WingTailGeometry; got {type(geometry).__name__}")
+    as_instance(geometry, "geometry", WingTailGeometry)
     s_max = as_positive_scalar(s_max, "s_max")
     n_points = as_int(n_points, "n_points", minimum=2)
     wing_terms = as_int(wing_terms, "wing_terms", minimum=1, maximum=8)
@@ -1064,28 +1063,21 @@ def fig6_data(aircraft=None, *, omega=None, timepts=None, pulse_width=0.1,
     """
     t = np.linspace(0.0, as_positive_scalar(verification_time, "verification_time"),
                     as_int(verification_samples, "verification_samples", minimum=100))
-    pulse = _check_pulse(t, pulse_width, pulse_deg)
-    aircraft = navion() if aircraft is None else aircraft
-    fits = fit_aerodynamics(aircraft)
-    data = compare_models(aircraft, omega=omega, timepts=timepts, fits=fits)
-    return Fig6Data(data.models, data.output, data.input,
-                    verification=_verification(aircraft, fits, t, pulse))
-
-
-def _check_pulse(t, pulse_width, pulse_deg):
-    """The check's elevator pulse on `t` [rad]; refused if it is zero at every sample.
-
-    A pulse that no sample falls in (or of zero amplitude) would give zero
-    responses, whose relative differences are 0/0.
-    """
     pulse_width = as_positive_scalar(pulse_width, "pulse_width")
     pulse_deg = as_finite_scalar(pulse_deg, "pulse_deg")
+    # a pulse that no sample falls in (or of zero amplitude) would give zero responses,
+    # whose relative differences are 0/0
     if pulse_deg == 0.0:
         raise ValueError("pulse_deg must not be 0: the check compares responses to the pulse")
     if pulse_width < t[1]:
         raise ValueError(f"pulse_width must cover at least one sample of the check (its step "
                          f"is {t[1]:g} s); got {pulse_width!r}")
-    return np.where((t > 0) & (t <= pulse_width), np.radians(pulse_deg), 0.0)
+    pulse = np.where((t > 0) & (t <= pulse_width), np.radians(pulse_deg), 0.0)
+    aircraft = navion() if aircraft is None else aircraft
+    fits = fit_aerodynamics(aircraft)
+    data = compare_models(aircraft, omega=omega, timepts=timepts, fits=fits)
+    return Fig6Data(data.models, data.output, data.input,
+                    verification=_verification(aircraft, fits, t, pulse))
 
 
 def _verification(aircraft, fits, t, pulse):

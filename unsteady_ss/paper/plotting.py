@@ -17,7 +17,7 @@ import matplotlib.axes
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .._validation import as_float_array, as_positive_scalar
+from .._validation import as_flag, as_float_array, as_positive_scalar
 from ..aircraft import ModelComparisonData
 from ._plot_checks import check_data
 from .estimation_plotting import plot_estimation_fit  # moved there; importable here as before
@@ -456,11 +456,10 @@ def plot_bode_comparison(data, ax=None, title=None, *, dB=False):
     >>> plt.close(cplt.figure)
     """
     check_data(data, ModelComparisonData, "unsteady_ss.compare_models or fig6_data")
+    as_flag(dB, "dB")  # before a figure is made
     if ax is None:
         _, ax = plt.subplots(2, 1, figsize=(7, 6.5), sharex=True, layout="constrained")
     axes = _axes_array(ax, 2)
-    if not isinstance(dB, (bool, np.bool_)):
-        raise TypeError(f"dB must be a bool; got {type(dB).__name__}")
     omega = data.omega
     unit, input_unit = _unit(data.output, "output"), _unit(data.input, "input")
     others = 0

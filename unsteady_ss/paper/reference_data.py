@@ -88,9 +88,8 @@ def jones_elliptic_wing(aspect_ratio, chord_basis="root"):
     """
     key = as_finite_scalar(aspect_ratio, "aspect_ratio")
     if key not in JONES_ELLIPTIC_COEFFICIENTS:
-        raise ValueError(
-            f"aspect_ratio must be one of {sorted(JONES_ELLIPTIC_COEFFICIENTS)}; got {key!r}"
-        )
+        raise ValueError(f"aspect_ratio must be one of {sorted(JONES_ELLIPTIC_COEFFICIENTS)}; "
+                         f"got {key!r}")
     as_choice(chord_basis, "chord_basis", ("root", "mean"))
     amplitude, rate = JONES_ELLIPTIC_COEFFICIENTS[key]
     if chord_basis == "root":
