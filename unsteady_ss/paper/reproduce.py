@@ -22,6 +22,7 @@ import numpy as np
 
 from .._files import write_atomic
 from .._validation import as_flag, as_instance, as_int
+from .estimation_plotting import plot_estimation_fit
 from .experiment import CASES, OUTPUT_SETS, PAPER_OUTPUTS, monte_carlo, tables_by_outputs
 from .figures import fig3_data, fig5_data, fig6_data, jones_fehlner_indicial_data
 from .gust_figures import gust_results
@@ -29,7 +30,6 @@ from .gust_plotting import plot_discrete_gust, plot_gust_bode, plot_kussner, plo
 from .identifiability import unsteady_identifiability
 from .plotting import (
     plot_bode_comparison,
-    plot_estimation_fit,
     plot_fig3,
     plot_fig5,
     plot_fig5_error_vs_order,
@@ -110,6 +110,27 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     ------
     ValueError, TypeError
         For a bad argument or an output place that cannot be written.
+
+    See Also
+    --------
+    unsteady_ss.paper.results.Results : The record returned and written.
+    unsteady_ss.paper.results.validate_results : Check a results.json read back.
+
+    Examples
+    --------
+    The whole job takes some 20 s (``unsteady-ss reproduce --out results``
+    on the command line). Its arguments are checked before any work, so a
+    bad one leaves the folder as it was:
+
+    >>> import pathlib, tempfile
+    >>> from unsteady_ss.paper.reproduce import reproduce
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "results"
+    >>> reproduce(out, monte_carlo_runs=-1)
+    Traceback (most recent call last):
+    ...
+    ValueError: monte_carlo_runs must be >= 0; got -1
+    >>> out.exists()
+    False
     """
     force = as_flag(force, "force")
     as_instance(log, "log", Callable, "callable")
