@@ -239,8 +239,7 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
     defaults = {**NOISE_STD, **ACCELEROMETER_NOISE_STD}
     noise_std = {k: defaults[k] for k in outputs} if noise_std is None else noise_std
     if not isinstance(noise_std, dict) or set(noise_std) != set(outputs):
-        raise ValueError(f"noise_std must give the outputs {sorted(outputs)}; got "
-                         f"{noise_std!r}")
+        raise ValueError(f"noise_std must give the outputs {sorted(outputs)}; got {noise_std!r}")
     noise_std = {k: as_positive_scalar(v, f"noise_std[{k!r}]", allow_zero=True)
                  for k, v in noise_std.items()}
     if elevator is not None:

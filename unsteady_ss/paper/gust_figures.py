@@ -17,11 +17,13 @@ of 14 CFR 23.341(c).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import control
 import numpy as np
 
 from .._record import Record, not_written
-from .._validation import as_float_array, as_int, as_positive_scalar
+from .._validation import as_float_array, as_instance, as_int, as_positive_scalar
 from ..aero import (
     VON_KARMAN_BAND,
     duhamel,
@@ -94,9 +96,7 @@ def _gust_omega(omega):
 
 def _gust_models(models):
     """`models` checked: a mapping of exactly :data:`_GUST_MODELS` to models with ``w_gust``."""
-    if not hasattr(models, "keys") or not hasattr(models, "__getitem__"):
-        raise TypeError(f"models must be a dict of {list(_GUST_MODELS)} to models; got "
-                        f"{type(models).__name__}")
+    as_instance(models, "models", Mapping, f"a dict of {list(_GUST_MODELS)} to models")
     if set(models) != set(_GUST_MODELS):
         raise ValueError(f"models must have the keys {list(_GUST_MODELS)}; got {list(models)}")
     for key in _GUST_MODELS:

@@ -567,12 +567,13 @@ def information_matrix(model, params, elevator, dt, noise_std):
                 nonempty=True)
     for k, v in noise_std.items():  # a negative one would pass squared
         as_positive_scalar(v, f"noise_std[{k!r}]")
+    elevator = as_float_array(elevator, "elevator", ndim=1)
     return _information(_sensitivities(model, params, elevator, dt, list(noise_std)), noise_std)
 
 
 def _sensitivities(model, params, elevator, dt, outputs):
     """``S_k`` of :func:`information_matrix` by central differences: (N, outputs, parameters)."""
-    u = as_float_array(elevator, "elevator", ndim=1)[:, None]
+    u = elevator[:, None]  # 1-D: checked by information_matrix, or made by the study
 
     builder = model.builder(list(params))
 
