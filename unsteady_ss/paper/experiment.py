@@ -262,11 +262,8 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
 
 def _output_names(outputs):
     """`outputs` as a tuple of measurable output names (default :data:`MEASURED_OUTPUTS`)."""
-    if outputs is None:
-        return MEASURED_OUTPUTS
-    return as_names(as_instance(outputs, "outputs", (list, tuple),
-                                "a nonempty list or tuple of output names", nonempty=True),
-                    "outputs", _NOISE_ORDER)
+    return MEASURED_OUTPUTS if outputs is None else _distinct_names(outputs, "outputs",
+                                                                      _NOISE_ORDER)
 
 
 def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=None,
@@ -503,12 +500,13 @@ def _study_progress(progress, done, pairs, count, total):
 
 
 def _distinct_names(values, name, choices):
-    """Refuse `values` unless a nonempty list or tuple of distinct `choices`.
+    """`values` as a tuple of distinct `choices`; refused unless a nonempty list or tuple.
 
-    A repeat would run every seed again and count it twice in the scatter.
+    A repeated output would be measured once; a repeated case or input of
+    the study would run every seed again and count it twice in the scatter.
     """
-    as_names(as_instance(values, name, (list, tuple), "a nonempty list or tuple of names",
-                         nonempty=True), name, choices)
+    return as_names(as_instance(values, name, (list, tuple), "a nonempty list or tuple of names",
+                                nonempty=True), name, choices)
 
 
 def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211",),
