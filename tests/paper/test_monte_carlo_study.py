@@ -61,8 +61,10 @@ def test_failed_runs_are_named_by_case_input_and_seed():
 
 @pytest.mark.parametrize("edit, message", [
     # a key without its input kind was read as the kind ""
-    (lambda d: d.update(results={"a": d["results"]["a/3211"]}), "case/input_kind"),
-    (lambda d: d.update(results={"a/b/3211": d["results"]["a/3211"]}), "case/input_kind"),
+    (lambda d: d.update(results={"a": d["results"]["a/3211"]}),
+     r"results: keys must be tuples of 2 nonempty str without '/'; got \('a',\)"),
+    (lambda d: d.update(results={"a/b/3211": d["results"]["a/3211"]}),
+     r"results: keys must be tuples of 2 .*; got \('a', 'b', '3211'\)"),
     (lambda d: d.update(results=[]), r"data\.results: expected an object"),
     (lambda d: d.update(format="other"), "format"),
 ])

@@ -344,15 +344,8 @@ class MonteCarloStudy(Record, format=MONTE_CARLO_STUDY_FORMAT):
     True
     """
 
+    # the record's codec refuses keys other than pairs of names without "/"
     results: dict[tuple[str, str], MonteCarloResult]
-
-    def __post_init__(self):
-        for key in getattr(self.results, "keys", tuple)():
-            if (not isinstance(key, tuple) or len(key) != 2
-                    or not all(isinstance(part, str) and part and "/" not in part
-                               for part in key)):  # the JSON key is "case/input_kind"
-                raise ValueError(f"results: keys must be (case, input_kind) pairs of names "
-                                 f"without '/' (written 'case/input_kind'); got {key!r}")
 
     @property
     def failed(self):
