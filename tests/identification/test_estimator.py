@@ -201,8 +201,8 @@ def test_no_excitation_and_unknown_names_are_errors():
     with pytest.raises(ValueError, match="do not excite the model"):
         output_error(QS, START, zero)
     data = FlightData(t, {"elevator": np.sin(t)}, {"w": np.sin(t)})
-    with pytest.raises(ValueError, match=r"outputs \(outputs of the model\) must be one of .*; "
-                                         r"got 'w'"):
+    with pytest.raises(ValueError, match=r"data\[0\]'s outputs \(the default outputs\) "
+                                         r"must be one of .*; got 'w'"):
         output_error(QS, START, data)
     data = FlightData(t, {"stick": np.sin(t)}, {"q": np.sin(t)})
     with pytest.raises(ValueError, match=r"lack the model inputs \['elevator'\]"):

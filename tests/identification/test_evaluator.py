@@ -14,7 +14,7 @@ import control
 import numpy as np
 import pytest
 
-from unsteady_ss.identification import FlightData
+from unsteady_ss.identification import FlightData, output_error
 from unsteady_ss.identification._evaluator import (
     ModelEvaluator,
     ModelRefused,
@@ -224,6 +224,22 @@ def test_used_outputs_checks_the_data_against_the_model():
     with pytest.raises(ValueError, match=r"lack the model inputs \['u'\]"):
         used_outputs(model, [other])
     extra = FlightData(T, {"u": np.ones_like(T)}, {"w": np.zeros_like(T)})
-    with pytest.raises(ValueError, match=r"outputs \(outputs of the model\) must be one of .*; "
-                                         r"got 'w'"):
+    with pytest.raises(ValueError, match=r"data\[0\]'s outputs \(the default outputs\) "
+                                         r"must be one of .*; got 'w'"):
         used_outputs(model, [extra])
+
+
+def test_a_static_gain_with_python_controls_unspecified_dt_is_continuous():
+    # control.ss of a gain alone has dt None ("either"), not 0: it runs as
+    # continuous-time; the estimate is checked against the least-squares
+    # gain of y = k u, which the data were made with (k = 2)
+    t = np.arange(0.0, 5.0, 0.05)
+    data = FlightData(t, {"u": np.sin(t)}, {"y": 2.0 * np.sin(t)})
+
+    def gain(p):
+        return control.ss([], [], [], [[p["k"]]], inputs=["u"], outputs=["y"])
+
+    assert gain({"k": 1.0}).dt is None
+    result = output_error(gain, {"k": 1.0}, data)
+    assert result.success
+    assert result.params["k"] == pytest.approx(2.0, rel=1e-9)

@@ -128,7 +128,7 @@ def check_model(model, reference=None):
     """
     if not hasattr(model, "output_labels") or not hasattr(model, "A"):
         raise TypeError("builder must return a control.StateSpace")
-    if not model.isctime(strict=True):
+    if not model.isctime():  # dt None: a static gain, as python-control makes it
         raise ValueError("builder must return a continuous-time model (time in seconds); "
                          f"got dt = {model.dt!r}")
     require_seconds(model, "the builder's model")
@@ -193,7 +193,8 @@ def used_outputs(model, manoeuvres, outputs=None):
             raise ValueError(f"data[{j}] measures the model outputs {unused}, which data[0] "
                              f"does not: by default only data[0]'s outputs {use} are used; "
                              "name the outputs to use (outputs=...)")
-    as_names(use, "outputs (outputs of the model)", choices=tuple(model.output_labels))
+    as_names(use, "outputs" if outputs is not None else "data[0]'s outputs (the default outputs)",
+             choices=tuple(model.output_labels))
     return use
 
 
