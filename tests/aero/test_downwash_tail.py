@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.aero._downwash_tail import downwash_blocks, downwash_tail_blocks, tail_lift_blocks
+from unsteady_ss.aero import downwash_tail_blocks
 from unsteady_ss.lti._blocks import connect_blocks
 
 CFG = us.jones_fehlner_example()
@@ -64,8 +64,9 @@ def test_aircraft_and_plunge_models_share_signal_and_state_names():
 
 
 def test_downwash_without_pole_keeps_only_the_lag():
-    blocks = downwash_blocks(CFG.constants, None, CFG.downwash_gradient, pole=False)
-    sys = connect_blocks(blocks, ["alpha"], ["eps"], "eps")
+    blocks = downwash_tail_blocks(CFG.constants, None, CFG.tail_lift_slope, CFG.downwash_gradient,
+                                  downwash_pole=False, unsteady_tail=False)
+    sys = connect_blocks(blocks, ["alpha"], ["eps", "CL_t"], "eps")
     assert sys.state_labels == ["eps_lag1"]
     # 1 - g p/(p + h) times d eps/d alpha (Eq. 16 without its pole), closed form
     p = 1j * OMEGA
@@ -75,37 +76,40 @@ def test_downwash_without_pole_keeps_only_the_lag():
 
 def test_downwash_with_pole_needs_the_ei_model():
     with pytest.raises(ValueError, match="ei_model must be given"):
-        downwash_blocks(CFG.constants, None, CFG.downwash_gradient)
+        downwash_tail_blocks(CFG.constants, None, CFG.tail_lift_slope, CFG.downwash_gradient)
 
 
 def test_tail_lift_blocks_in_seconds_scale_the_lag_rate():
     # In seconds the Eq. 15 lag rate is b 2U/c (Eq. 11).
     seconds = us.TimeBase.seconds(50.0, 2.0)
-    sys = connect_blocks(tail_lift_blocks(CFG.constants, 3.0, time_base=seconds),
-                         ["alpha", "eps"], ["CL_t"], "tail")
+    sys = connect_blocks(downwash_tail_blocks(CFG.constants, None, 3.0, 0.5,
+                                              unsteady_downwash=False, time_base=seconds),
+                         ["alpha"], ["CL_t"], "tail")
     assert np.allclose(np.linalg.eigvals(sys.A), [-CFG.constants.b * 50.0])
-    # CL_t = C_La,t (alpha - eps) in steady flow (Eq. 10)
-    assert np.allclose(control.dcgain(sys), [3.0, -3.0], rtol=1e-14)
+    # CL_t = C_La,t (alpha - eps) = C_La,t (1 - d eps/d alpha) alpha in steady flow (Eq. 10)
+    assert np.allclose(control.dcgain(sys), 3.0 * (1.0 - 0.5), rtol=1e-14)
 
 
 @pytest.mark.parametrize("call, error, match", [
     # an Exponential model has a to_statespace of the same signature: it was
     # realised as the Ei term E(p) without a word
-    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, us.JONES_WAGNER, 0.5), TypeError,
+    (lambda fits: downwash_tail_blocks(us.PAPER_CONSTANTS, us.JONES_WAGNER, 3.0, 0.5), TypeError,
      "ei_model must be the RationalModel"),
-    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, np.nan), ValueError,
+    (lambda fits: downwash_tail_blocks(us.PAPER_CONSTANTS, fits, 3.0, np.nan), ValueError,
      "downwash_gradient must be finite"),  # gave a nan model
-    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, unsteady="no"), TypeError,
-     "unsteady must be True or False"),  # "no" was taken as True
-    (lambda fits: downwash_blocks(fits, fits, 0.5), TypeError,
+    (lambda fits: downwash_tail_blocks(us.PAPER_CONSTANTS, fits, 3.0, 0.5,
+                                       unsteady_downwash="no"), TypeError,
+     "unsteady_downwash must be True or False"),  # "no" was taken as True
+    (lambda fits: downwash_tail_blocks(fits, fits, 3.0, 0.5), TypeError,
      "constants must be WingTailConstants"),  # an AttributeError
-    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, time_base={"speed": 70.0}),
+    (lambda fits: downwash_tail_blocks(us.PAPER_CONSTANTS, fits, 3.0, 0.5,
+                                       time_base={"speed": 70.0}),
      TypeError, "time_base must be a TimeBase"),
     # "seconds" alone has no airspeed and chord to scale the rates with
-    (lambda fits: downwash_blocks(us.PAPER_CONSTANTS, fits, 0.5, time_base="seconds"),
+    (lambda fits: downwash_tail_blocks(us.PAPER_CONSTANTS, fits, 3.0, 0.5, time_base="seconds"),
      ValueError, r"time_base='seconds' needs the airspeed and chord: pass "
                  r"time_base=TimeBase.seconds\(airspeed, chord\)"),
-    (lambda fits: tail_lift_blocks(us.PAPER_CONSTANTS, np.nan), ValueError,
+    (lambda fits: downwash_tail_blocks(us.PAPER_CONSTANTS, fits, np.nan, 0.5), ValueError,
      "tail_lift_slope must be finite"),  # named 'gain'
 ])
 def test_chain_blocks_refuse_bad_arguments_naming_them(call, error, match):

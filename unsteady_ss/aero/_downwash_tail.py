@@ -31,8 +31,7 @@ from ..lti import gain_block, summing_block
 from ..lti import RationalModel
 from ._wing_tail import WingTailConstants
 
-__all__ = ["downwash_blocks", "downwash_tail_blocks", "downwash_tail_chain", "tail_lift_blocks",
-           "tail_lift_chain"]
+__all__ = ["downwash_tail_blocks", "downwash_tail_chain", "tail_lift_chain"]
 
 
 def _constants(constants):
@@ -51,7 +50,7 @@ def _ei_model(ei_model):
 
 
 def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base):
-    """The blocks of :func:`downwash_blocks`, from checked arguments."""
+    """The blocks from ``alpha`` to the downwash ``eps`` (Eq. 9, 16-17), from checked arguments."""
     if not unsteady:
         return [gain_block(downwash_gradient, "alpha", "eps", "downwash")]
     lag = constants.downwash_lag_model().to_statespace(
@@ -67,92 +66,11 @@ def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base)
     return [ei, lag, combine]
 
 
-def downwash_blocks(constants, ei_model, downwash_gradient, *, unsteady=True, pole=True,
-                    time_base=HALF_CHORDS):
-    """Build the blocks from ``alpha`` to the downwash at the tail ``eps`` (Eq. 9, 16-17).
-
-    Parameters
-    ----------
-    constants : WingTailConstants
-        ``f, g, h`` of Eq. 16 (used when `unsteady`).
-    ei_model : RationalModel or None
-        Rational model of the Ei term (:func:`unsteady_ss.fit_ei_term`);
-        needed when `unsteady` and `pole`.
-    downwash_gradient : float
-        ``(d eps/d alpha)_inf``.
-    unsteady : bool
-        False: ``eps = (d eps/d alpha)_inf alpha`` (quasi-steady).
-    pole : bool
-        Keep the Ei term (the pole of Eq. 16). Without it the remaining lag
-        ``1 - g e^{-h s}`` was fitted with the pole present: use it to see
-        the pole's share, not as a model of its own.
-    time_base : TimeBase or "half_chords"
-        ``TimeBase.seconds(airspeed, chord)`` for blocks in seconds (Eq. 11);
-        default :data:`unsteady_ss.HALF_CHORDS`.
-
-    Returns
-    -------
-    list of control.StateSpace
-        Input ``alpha``, output ``eps``.
-
-    Raises
-    ------
-    TypeError
-        For `constants` or `ei_model` of the wrong type (where used), a
-        switch that is not a bool, or a bad `time_base`.
-    ValueError
-        For a non-finite `downwash_gradient`, a missing `ei_model`, or a
-        `time_base` of None or ``"seconds"``.
-    """
-    downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
-    unsteady, pole = as_flag(unsteady, "unsteady"), as_flag(pole, "pole")
-    time_base = as_time_base(time_base)
-    if unsteady:
-        _constants(constants)
-        if pole:
-            _ei_model(ei_model)
-    return _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base)
-
-
-def tail_lift_blocks(constants, tail_lift_slope, *, unsteady=True, time_base=HALF_CHORDS):
-    """Build the blocks from ``alpha`` and ``eps`` to the tail lift ``CL_t`` (Eq. 10, 14-15).
-
-    Parameters
-    ----------
-    constants : WingTailConstants
-        ``a, b`` of Eq. 15 (used when `unsteady`).
-    tail_lift_slope : float
-        ``(C_La)_inf,t`` [1/rad], on the tail area.
-    unsteady : bool
-        False: ``CL_t = (C_La)_inf,t alpha_t`` (quasi-steady).
-    time_base : TimeBase or "half_chords"
-        As for :func:`downwash_blocks`.
-
-    Returns
-    -------
-    list of control.StateSpace
-        Inputs ``alpha`` and ``eps``; output ``CL_t`` (and the internal
-        ``alpha_t = alpha - eps``).
-
-    Raises
-    ------
-    TypeError
-        For `constants` of the wrong type (when used), a switch that is not
-        a bool, or a bad `time_base`.
-    ValueError
-        For a non-finite `tail_lift_slope`, or a `time_base` of None or
-        ``"seconds"``.
-    """
-    tail_lift_slope = as_finite_scalar(tail_lift_slope, "tail_lift_slope")
-    unsteady = as_flag(unsteady, "unsteady")
-    time_base = as_time_base(time_base)
-    if unsteady:
-        _constants(constants)
-    return tail_lift_chain(constants, tail_lift_slope, unsteady, time_base)
-
-
 def tail_lift_chain(constants, tail_lift_slope, unsteady, time_base):
-    """The blocks of :func:`tail_lift_blocks` from checked arguments (the layer's kernel).
+    """The blocks from ``alpha`` and ``eps`` to ``CL_t`` (Eq. 10, 15), from checked arguments.
+
+    The layer's kernel (:func:`downwash_tail_chain`, and the plunge model
+    with the downwash as a delay).
 
     Parameters
     ----------
