@@ -144,7 +144,7 @@ def test_plunge_rejects_bad_input():
         plunge_tail_lift(OMEGA, {"A": 6})
     with pytest.raises(TypeError, match="apply only to method='statespace'"):
         plunge_tail_lift(OMEGA, CFG, "eq17", ei_rtol=1e-2)
-    with pytest.raises(ValueError, match="downwash_gradient must be < 1"):
+    with pytest.raises(ValueError, match=r"downwash_gradient must be in \[0, 1\)"):
         WingTailConfiguration(JONES_FEHLNER_GEOMETRY, 3.363, 1.2, PAPER_CONSTANTS)
     with pytest.raises(ValueError, match="tail_lift_slope must be > 0"):
         WingTailConfiguration(JONES_FEHLNER_GEOMETRY, -3.363, 0.5, PAPER_CONSTANTS)

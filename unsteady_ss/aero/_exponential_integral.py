@@ -51,11 +51,12 @@ from scipy.special import exp1, expi
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, EI_SAMPLES
 from .._frozen import ReadOnlyDict
 from .._record import Record
-from .._validation import as_complex_array, as_finite_scalar, as_int, as_positive_scalar
+from .._validation import (as_complex_array, as_finite_scalar, as_in_interval, as_int,
+                           as_positive_scalar)
 from ..lti import RationalModel, vector_fit
 
 __all__ = ["pv_kernel_transform", "ei_term", "EiFitOptions", "EiTermFit", "fit_ei_term",
-           "ei_fit_of_options", "ei_fit_options", "MAX_EI_ORDER"]
+           "ei_fit_of_options", "ei_fit_options", "ei_term_values", "MAX_EI_ORDER"]
 
 
 def _p_array(p, delay=None):
@@ -169,7 +170,11 @@ def ei_term(p, delay):
     array([ 0.    +0.j    , -0.1871+0.0944j,  1.5425+0.7003j])
     """
     delay = as_positive_scalar(delay, "delay")
-    p = _p_array(p, delay)
+    return ei_term_values(_p_array(p, delay), delay)
+
+
+def ei_term_values(p, delay):
+    """:func:`ei_term` of a checked complex array `p` and delay (the layer's kernel)."""
     with np.errstate(invalid="ignore"):
         out = -p * _pv_transform(p, delay)  # Eq. 17
     return np.where(p == 0, 0j, out)
@@ -424,19 +429,13 @@ def ei_fit_options(band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples
         raise ValueError(f"{n['band']} must satisfy 0 <= omega_min < omega_max; got {band!r}")
     return EiFitOptions(
         band=(low, high),
-        rtol=_tolerance(rtol, n["rtol"]),
+        rtol=as_in_interval(rtol, n["rtol"], 0.0, 0.5, closed=(False, True),
+                            detail="(a relative error)"),
         max_order=as_int(max_order, n["max_order"], minimum=1, maximum=MAX_EI_ORDER),
         n_samples=as_int(n_samples, n["n_samples"], minimum=20, maximum=100_000),
         order=None if order is None else as_int(order, n["order"], minimum=1,
                                                 maximum=MAX_EI_ORDER),
     )
-
-
-def _tolerance(rtol, name):
-    rtol = as_positive_scalar(rtol, name)
-    if rtol > 0.5:
-        raise ValueError(f"{name} must be in (0, 0.5] (a relative error); got {rtol!r}")
-    return rtol
 
 
 #: Largest Ei-term model order that can be asked for.
@@ -448,8 +447,8 @@ def _fit_ei_term_cached(delay, low, high, rtol, max_order, n_samples, order):
     band = (low, high)
     omega = _band_grid(low, high, n_samples)
     check = _band_grid(low, high, 4 * n_samples)
-    values = ei_term(1j * omega, delay)
-    exact = ei_term(1j * check, delay)
+    values = ei_term_values(1j * omega, delay)
+    exact = ei_term_values(1j * check, delay)
     norm = float(np.max(np.abs(exact)))
     errors = {}
     if order is not None:

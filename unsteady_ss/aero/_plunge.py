@@ -36,12 +36,13 @@ from scipy import integrate
 from scipy.special import exp1
 
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, PADE_ORDER
-from .._validation import (as_choice, as_flag, as_float_array, as_instance, as_int, as_names,
-                           as_positive_scalar)
+from .._validation import (as_choice, as_flag, as_float_array, as_in_interval, as_instance,
+                           as_int, as_names, as_positive_scalar)
 from .._timebase import HALF_CHORDS, as_time_base, mark_time_base
 from ..lti import connect_blocks, signal_name
 from ._downwash_tail import downwash_tail_chain, tail_lift_chain
-from ._exponential_integral import ei_fit_of_options, ei_fit_options, ei_term, pv_kernel_transform
+from ._exponential_integral import (ei_fit_of_options, ei_fit_options, ei_term_values,
+                                   pv_kernel_transform)
 from ._gust_penetration import DELAY_MAX_ORDER
 from ._indicial import finite_wing_factor
 from ._wing_tail import (
@@ -131,9 +132,8 @@ class WingTailConfiguration:
         as_instance(self.constants, "constants", WingTailConstants)
         object.__setattr__(self, "tail_lift_slope",
                            as_positive_scalar(self.tail_lift_slope, "tail_lift_slope"))
-        gradient = as_positive_scalar(self.downwash_gradient, "downwash_gradient", allow_zero=True)
-        if gradient >= 1:
-            raise ValueError(f"downwash_gradient must be < 1; got {gradient!r}")
+        gradient = as_in_interval(self.downwash_gradient, "downwash_gradient", 0.0, 1.0,
+                                  closed=(True, False))
         object.__setattr__(self, "downwash_gradient", gradient)
 
     @classmethod
@@ -261,9 +261,10 @@ def _omega(omega):
 
 def _eq17(omega, config):
     c = config.constants
-    p = 1j * omega
+    p = np.asarray(1j * omega)
     tail = 1.0 - c.a * p / (p + c.b)  # Eq. 15 -> 1 - a p/(p + b)
-    downwash = 1.0 - 2.0 * c.f * ei_term(p, config.ei_delay) - c.g * p / (p + c.h)  # Eq. 17 bracket
+    ei = ei_term_values(p, config.ei_delay)
+    downwash = 1.0 - 2.0 * c.f * ei - c.g * p / (p + c.h)  # Eq. 17 bracket
     return config.tail_lift_slope * tail * (1.0 - config.downwash_gradient * downwash)  # Eq. 17
 
 
