@@ -199,8 +199,6 @@ def test_bad_arguments_name_themselves():
         finite_wing_kussner(1.0, 6.0, wake_speed_ratio=0.0)
     with pytest.raises(ValueError, match="s"):
         gust_effective_angle([np.nan])
-    with pytest.raises(TypeError, match="indicial"):
-        gust_indicial_from_alpha(1.0, None, None)
     # a derivative of one value for all nodes: "cannot reshape array of size 1";
     # a complex one (a transfer function) had its imaginary part dropped
     ones = np.ones_like

@@ -56,12 +56,14 @@ resolved only to first order by the pole part near ``s_kink + s*``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import control
 import numpy as np
 from scipy import signal
 from scipy.special import xlogy
 
-from .._validation import as_choice, as_float_array, as_sorted_times, uniform_step
+from .._validation import as_choice, as_float_array, as_instance, as_sorted_times, uniform_step
 from ..lti import RationalModel
 from ._indicial import SingularIndicial, kernel_values
 
@@ -248,8 +250,7 @@ def duhamel(indicial, s, alpha, method="direct"):
     alpha = as_float_array(alpha, "alpha", ndim=1)
     if alpha.shape != s.shape:
         raise ValueError(f"alpha must have the same shape as s {s.shape}; got {alpha.shape}")
-    if not callable(indicial):
-        raise TypeError(f"indicial must be callable; got {type(indicial).__name__}")
+    as_instance(indicial, "indicial", Callable, "callable")
     if isinstance(indicial, (RationalModel, control.StateSpace)):  # callables of p, not s
         raise TypeError(f"indicial must be a function of half-chord time s; got a "
                         f"{type(indicial).__name__}, whose call is its transfer function of p "

@@ -181,7 +181,7 @@ from scipy import special
 from .._quadrature import geometric_gauss_rule
 from .._defaults import SHED_VORTEX_X0
 from .._threads import single_blas_thread
-from .._validation import as_choice, as_float_array, as_in_range, as_positive_scalar
+from .._validation import as_choice, as_float_array, as_in_interval
 from ..lti import ExponentialModel
 from ._indicial import ASPECT_RATIO_RANGE, X0_RANGE, finite_wing_factor, kernel_values
 
@@ -649,7 +649,9 @@ def gust_indicial_from_alpha(s, indicial, indicial_derivative):
         finite and <= :data:`GUST_S_MAX` (0 before arrival).
     indicial, indicial_derivative : callable
         ``phi(t)`` and ``phi'(t)`` of an array of ``t >= 0`` (smooth: the
-        quadrature is Gauss-Legendre on graded panels).
+        quadrature is Gauss-Legendre on graded panels). The caller's own
+        functions (:func:`finite_wing_kussner`'s), trusted to be callable;
+        the values of ``phi'`` are checked (by ``kernel_values``).
 
     Returns
     -------
@@ -664,8 +666,6 @@ def gust_indicial_from_alpha(s, indicial, indicial_derivative):
     ``t = s``; panels halving down to 0.01, 10 nodes each (error ~1e-10
     with Wagner's function on ``s <= 200``, tested against :func:`kussner`).
     """
-    if not (callable(indicial) and callable(indicial_derivative)):
-        raise TypeError("indicial and indicial_derivative must be callable")
     s = as_float_array(s, "s", allow_empty=True)
     if s.size and float(np.max(s)) > GUST_S_MAX:
         raise ValueError(f"s must be <= {GUST_S_MAX:g} half-chords; got {float(np.max(s))!r}")
@@ -779,11 +779,10 @@ def finite_wing_kussner(s, aspect_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=LIF
     >>> bool(float(finite_wing_kussner(20.0, 6.0)) > 0.8)
     True
     """
-    aspect_ratio = as_in_range(as_positive_scalar(aspect_ratio, "aspect_ratio"), "aspect_ratio",
-                               *ASPECT_RATIO_RANGE, "(a wing's aspect ratio)")
-    x0 = as_in_range(as_positive_scalar(x0, "x0"), "x0", *X0_RANGE, "(half-chords)")
-    k = as_in_range(as_positive_scalar(wake_speed_ratio, "wake_speed_ratio"), "wake_speed_ratio",
-                    *WAKE_SPEED_RANGE)
+    aspect_ratio = as_in_interval(aspect_ratio, "aspect_ratio", *ASPECT_RATIO_RANGE,
+                                  detail="(a wing's aspect ratio)")
+    x0 = as_in_interval(x0, "x0", *X0_RANGE, detail="(half-chords)")
+    k = as_in_interval(wake_speed_ratio, "wake_speed_ratio", *WAKE_SPEED_RANGE)
     big_r = np.hypot(aspect_ratio, 1.0)
 
     def phi(t):

@@ -82,7 +82,7 @@ from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
 from .._timebase import TimeBase, as_time_base, mark_time_base
-from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_range, as_instance,
+from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_interval, as_instance,
                            as_int, as_positive_scalar)
 from ..lti import gain_block, signal_name, summing_block
 from ..lti import ExponentialModel, fit_exponentials
@@ -308,8 +308,7 @@ def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_
     >>> us.fit_pade_delay(7.29).order, us.fit_pade_delay(7.29, rtol=1e-6).order
     (5, 7)
     """
-    delay = as_in_range(as_positive_scalar(delay, "delay"), "delay", *DELAY_RANGE,
-                        "(half-chords)")
+    delay = as_in_interval(delay, "delay", *DELAY_RANGE, detail="(half-chords)")
     options = ei_fit_options(band, rtol)
     low, high = options.band
     max_order = as_int(max_order, "max_order", minimum=1, maximum=DELAY_MAX_ORDER)

@@ -666,9 +666,10 @@ def tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio):
 def kernel_values(function, x, name, *, complex_hint="", pole_hint=""):
     """``function(x)`` checked as the values of a real kernel of half-chord time.
 
-    The one check of a user's indicial function (or its derivative) before
-    a Duhamel integral uses it (:func:`unsteady_ss.duhamel`,
-    :func:`unsteady_ss.gust_indicial_from_alpha`).
+    The one check of the values of an indicial function (or of its
+    derivative) before a Duhamel integral uses them: a user's in
+    :func:`unsteady_ss.duhamel`, a finite wing's in the gust function of
+    :func:`unsteady_ss.finite_wing_kussner`.
 
     Parameters
     ----------
