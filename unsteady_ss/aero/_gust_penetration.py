@@ -83,13 +83,13 @@ from scipy import linalg
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
 from .._timebase import TimeBase, as_time_base, mark_time_base
 from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_interval, as_instance,
-                           as_int, as_positive_scalar)
+                           as_int)
 from ..lti import gain_block, signal_name, summing_block
 from ..lti import ExponentialModel, fit_exponentials
 from ._exponential_integral import ei_fit_options, fit_ei_term
 from ._gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
 from ._indicial import SingularIndicial, pole_geometry
-from ._wing_tail import WingTailGeometry
+from ._wing_tail import WingTailGeometry, as_fit_window
 
 __all__ = [
     "DELAY_MAX_ORDER",
@@ -506,10 +506,7 @@ def fit_gust_penetration(geometry, *, angle_terms=GUST_ANGLE_TERMS,
     angle_terms = as_int(angle_terms, "angle_terms", minimum=1, maximum=6)
     downwash_terms = as_int(downwash_terms, "downwash_terms", minimum=1, maximum=6)
     s_max = (max(FIT_WINDOW, 3.0 * geometry.singularity_location) if s_max is None
-             else as_positive_scalar(s_max, "s_max"))
-    if s_max < 2.0 * geometry.singularity_location:
-        raise ValueError(f"s_max must be >= 2 s* = {2.0 * geometry.singularity_location!r} "
-                         f"(the fit must see the downwash settle); got {s_max!r}")
+             else as_fit_window(s_max, geometry))
     return _fit_cached(geometry, angle_terms, downwash_terms, delay_rtol, options.band,
                        options.rtol, s_max)
 

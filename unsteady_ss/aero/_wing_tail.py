@@ -56,6 +56,7 @@ __all__ = [
     "PAPER_CONSTANTS",
     "fit_wing_tail_constants",
     "constants_fit_errors",
+    "as_fit_window",
 ]
 
 
@@ -573,6 +574,31 @@ def _tail_lift_moments(geometry):
     return a, a / area
 
 
+def as_fit_window(s_max, geometry):
+    """Return the fit window `s_max` if it is >= ``2 s*`` of `geometry`, or raise naming it.
+
+    The one check of the window of the downwash fits (:func:`fit_wing_tail_constants`,
+    :func:`unsteady_ss.fit_gust_penetration`): a shorter one would not see the
+    downwash settle after its singularity.
+
+    Parameters
+    ----------
+    s_max : float
+        The window [wing half-chords].
+    geometry : WingTailGeometry
+        A checked geometry.
+
+    Returns
+    -------
+    float
+    """
+    s_max, least = as_positive_scalar(s_max, "s_max"), 2.0 * geometry.singularity_location
+    if s_max < least:
+        raise ValueError(f"s_max must be >= 2 s* = {least!r} so that the fit sees the downwash "
+                         f"settle after its singularity; got {s_max!r}")
+    return s_max
+
+
 def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXCLUDE_HALFWIDTH,
                             tail_lift_method="least_squares"):
     """Fit ``a, b, f, g, h`` of Eq. 15 and Eq. 16 to Eq. 14 and Eq. 13.
@@ -628,13 +654,8 @@ def fit_wing_tail_constants(geometry, *, s_max=FIT_WINDOW, exclude_halfwidth=EXC
     1.2402
     """
     as_instance(geometry, "geometry", WingTailGeometry)
-    s_max = as_positive_scalar(s_max, "s_max")
+    s_max = as_fit_window(s_max, geometry)
     exclude_halfwidth = as_positive_scalar(exclude_halfwidth, "exclude_halfwidth", allow_zero=True)
-    if s_max < 2.0 * geometry.singularity_location:
-        raise ValueError(
-            f"s_max must be >= 2 s* = {2.0 * geometry.singularity_location!r} so that the fit "
-            f"sees the downwash settle after its singularity; got {s_max!r}"
-        )
     as_choice(tail_lift_method, "tail_lift_method", ("least_squares", "moments"))
     s = _grid(s_max)
     kernel = geometry.downwash()
