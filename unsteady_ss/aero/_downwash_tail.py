@@ -34,21 +34,6 @@ from ._wing_tail import WingTailConstants
 __all__ = ["downwash_tail_blocks", "downwash_tail_chain", "tail_lift_chain"]
 
 
-def _constants(constants):
-    """`constants` if it is a WingTailConstants (needed by an unsteady element)."""
-    return as_instance(constants, "constants", WingTailConstants,
-                       "WingTailConstants for the unsteady elements")
-
-
-def _ei_model(ei_model):
-    """`ei_model` if it is the RationalModel of the Ei term (needed by the downwash pole)."""
-    if ei_model is None:
-        raise ValueError("ei_model must be given for the unsteady downwash with its pole")
-    # an ExponentialModel (same to_statespace) would be taken as E(p)
-    return as_instance(ei_model, "ei_model", RationalModel,
-                       "the RationalModel of the Ei term (fit_ei_term(...).model)")
-
-
 def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base):
     """The blocks from ``alpha`` to the downwash ``eps`` (Eq. 9, 16-17), from checked arguments."""
     if not unsteady:
@@ -159,9 +144,14 @@ def downwash_tail_blocks(constants, ei_model, tail_lift_slope, downwash_gradient
     unsteady_downwash, downwash_pole, unsteady_tail = flags
     time_base = as_time_base(time_base)
     if unsteady_downwash or unsteady_tail:
-        _constants(constants)
+        as_instance(constants, "constants", WingTailConstants,
+                    "WingTailConstants for the unsteady elements")
     if unsteady_downwash and downwash_pole:
-        _ei_model(ei_model)
+        if ei_model is None:
+            raise ValueError("ei_model must be given for the unsteady downwash with its pole")
+        # an ExponentialModel (same to_statespace) would be taken as E(p)
+        as_instance(ei_model, "ei_model", RationalModel,
+                    "the RationalModel of the Ei term (fit_ei_term(...).model)")
     return downwash_tail_chain(constants, ei_model, tail_lift_slope, downwash_gradient,
                                unsteady_downwash, downwash_pole, unsteady_tail, time_base)
 
