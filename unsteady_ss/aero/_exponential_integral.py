@@ -62,14 +62,11 @@ __all__ = ["pv_kernel_transform", "ei_term", "EiFitOptions", "EiTermFit", "fit_e
 def _p_array(p, delay=None):
     arr = as_complex_array(p, "p")
     if np.any(arr.real < 0):
-        raise ValueError(
-            f"p must have Re p >= 0 (the causal transform converges there); got "
-            f"{complex(arr[arr.real < 0].ravel()[0])!r}"
-        )
+        raise ValueError(f"p must have Re p >= 0 (the causal transform converges there); got "
+                         f"{complex(arr[arr.real < 0].ravel()[0])!r}")
     if delay is not None and np.any(delay * arr.real > 700.0):
-        raise ValueError(
-            f"p must have delay * Re p <= 700 (beyond, e^(-a p) E1(-a p) over- and "
-            f"underflows); got delay * Re p = {float(np.max(delay * arr.real))!r}")
+        raise ValueError(f"p must have delay * Re p <= 700 (beyond, e^(-a p) E1(-a p) over- and "
+                         f"underflows); got delay * Re p = {float(np.max(delay * arr.real))!r}")
     return arr
 
 
@@ -467,10 +464,8 @@ def _fit_ei_term_cached(delay, low, high, rtol, max_order, n_samples, order):
         if err <= rtol:
             return EiTermFit(model, model.order, err, ReadOnlyDict(errors), band, rtol, delay)
     reached = "none" if best is None else f"{best[1]:.3g} (order {best[0].order})"
-    raise ValueError(
-        f"rtol = {rtol:g} cannot be met with max_order = {max_order} on band {band!r}; "
-        f"best relative error reached: {reached}"
-    )
+    raise ValueError(f"rtol = {rtol:g} cannot be met with max_order = {max_order} on band "
+                     f"{band!r}; best relative error reached: {reached}")
 
 
 def _has_spurious_pole(model, omega, threshold):

@@ -606,8 +606,7 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
     wing_time = as_time_base(time_base)
     if wing_time.kind != "seconds":
         raise ValueError("time_base must be TimeBase.seconds(airspeed, wing_chord): the gust "
-                         "blocks run in seconds (w_gust / U needs the airspeed); got "
-                         f"{wing_time}")
+                         f"blocks run in seconds (w_gust / U needs the airspeed); got {wing_time}")
     downwash_gradient = as_finite_scalar(downwash_gradient, "downwash_gradient")
     flags = [as_flag(v, n) for v, n in ((unsteady_wing, "unsteady_wing"),
                                         (unsteady_tail, "unsteady_tail"),

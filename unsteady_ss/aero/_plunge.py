@@ -427,10 +427,9 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
             raise TypeError(f"options {refused} do not apply: {reason}")
     band = ei_fit_options(model_options.get("band", EI_BAND)).band
     if omega.size and np.max(omega) > band[1]:
-        raise ValueError(
-            f"omega must lie in the model's band [{band[0]!r}, {band[1]!r}] (the Ei-term model "
-            f"is fitted there and departs from Eq. 17 above it); got {float(np.max(omega))!r}; "
-            "pass band=(0, omega_max) to fit a wider one")
+        raise ValueError(f"omega must lie in the model's band [{band[0]!r}, {band[1]!r}] (the "
+                         "Ei-term model is fitted there and departs from Eq. 17 above it); got "
+                         f"{float(np.max(omega))!r}; pass band=(0, omega_max) to fit a wider one")
     sys = plunge_tail_lift_model(config, time_base=HALF_CHORDS, **model_options)
     if omega.size == 0:
         return np.zeros(omega.shape, dtype=complex)
