@@ -21,8 +21,8 @@ from typing import NamedTuple
 import numpy as np
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import (as_finite_scalar, as_float_array, as_in_range, as_instance,
-                           as_positive_scalar)
+from .._validation import (as_finite_scalar, as_float_array, as_in_interval, as_in_range,
+                           as_instance, as_positive_scalar)
 
 __all__ = [
     "wing_lift_indicial",
@@ -176,10 +176,9 @@ def pole_geometry(aspect_ratio, tail_arm, x0, *, pole=True):
     tuple of float
         ``(aspect_ratio, tail_arm, x0, K, s*)``.
     """
-    aspect_ratio = as_in_range(as_positive_scalar(aspect_ratio, "aspect_ratio"), "aspect_ratio",
-                               *ASPECT_RATIO_RANGE, "(a wing's aspect ratio)")
-    x0 = as_in_range(as_positive_scalar(x0, "x0"), "x0", *X0_RANGE,
-                     "(shed-vortex distance in half-chords)")
+    aspect_ratio = as_in_interval(aspect_ratio, "aspect_ratio", *ASPECT_RATIO_RANGE,
+                                  detail="(a wing's aspect ratio)")
+    x0 = as_in_interval(x0, "x0", *X0_RANGE, detail="(shed-vortex distance in half-chords)")
     tail_arm = as_in_range(as_tail_arm(tail_arm, x0 if pole else None), "tail_arm", 0.0,
                            TAIL_ARM_MAX, "(tail arm in wing half-chords)")
     # K = sqrt((A / (l_t/c))^2 + 4) = sqrt((b/l_t)^2 + 4), l_t/c = tail_arm/2  (Eq. 13)
