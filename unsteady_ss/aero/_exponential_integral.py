@@ -59,12 +59,12 @@ __all__ = ["pv_kernel_transform", "ei_term", "EiFitOptions", "EiTermFit", "fit_e
            "ei_fit_of_options", "ei_fit_options", "ei_term_values", "MAX_EI_ORDER"]
 
 
-def _p_array(p, delay=None):
+def _p_array(p, delay):
     arr = as_complex_array(p, "p")
     if np.any(arr.real < 0):
         raise ValueError(f"p must have Re p >= 0 (the causal transform converges there); got "
                          f"{complex(arr[arr.real < 0].ravel()[0])!r}")
-    if delay is not None and np.any(delay * arr.real > 700.0):
+    if np.any(delay * arr.real > 700.0):
         raise ValueError(f"p must have delay * Re p <= 700 (beyond, e^(-a p) E1(-a p) over- and "
                          f"underflows); got delay * Re p = {float(np.max(delay * arr.real))!r}")
     return arr

@@ -635,12 +635,9 @@ def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wak
     >>> us.tail_lift_indicial([0.0, 5.0, 50.0], tail_aspect_ratio=3.0, chord_ratio=2.0).round(4)
     array([0.6581, 0.9913, 0.9999])
     """
-    s = _times(s)
-    tail_aspect_ratio = as_positive_scalar(tail_aspect_ratio, "tail_aspect_ratio")
-    chord_ratio = as_positive_scalar(chord_ratio, "chord_ratio")
-    x0 = as_positive_scalar(x0, "x0")
-    wake_speed_ratio = as_positive_scalar(wake_speed_ratio, "wake_speed_ratio")
-    return tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio)
+    scalars = {"tail_aspect_ratio": tail_aspect_ratio, "chord_ratio": chord_ratio, "x0": x0,
+               "wake_speed_ratio": wake_speed_ratio}  # each > 0, as WingTailGeometry's
+    return tail_lift_values(_times(s), *(as_positive_scalar(v, n) for n, v in scalars.items()))
 
 
 def tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio):
