@@ -171,7 +171,20 @@ def ei_term(p, delay):
 
 
 def ei_term_values(p, delay):
-    """:func:`ei_term` of a checked complex array `p` and delay (the layer's kernel)."""
+    """:func:`ei_term` of a checked `p` and delay (the layer's kernel: the Ei-term fit, Eq. 17).
+
+    Parameters
+    ----------
+    p : ndarray of complex
+        ``Re p >= 0`` and ``delay * Re p <= 700`` (``1j * omega`` with real
+        ``omega``, as its callers give it).
+    delay : float
+        ``a > 0`` [wing half-chords].
+
+    Returns
+    -------
+    ndarray of complex
+    """
     with np.errstate(invalid="ignore"):
         out = -p * _pv_transform(p, delay)  # Eq. 17
     return np.where(p == 0, 0j, out)
