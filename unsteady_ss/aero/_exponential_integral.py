@@ -51,24 +51,22 @@ from scipy.special import exp1, expi
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, EI_SAMPLES
 from .._frozen import ReadOnlyDict
 from .._record import Record
-from .._validation import as_complex_array, as_finite_scalar, as_int, as_positive_scalar
+from .._validation import (as_complex_array, as_finite_scalar, as_in_interval, as_int,
+                           as_positive_scalar)
 from ..lti import RationalModel, vector_fit
 
 __all__ = ["pv_kernel_transform", "ei_term", "EiFitOptions", "EiTermFit", "fit_ei_term",
-           "ei_fit_of_options", "ei_fit_options", "MAX_EI_ORDER"]
+           "ei_fit_of_options", "ei_fit_options", "ei_term_values", "MAX_EI_ORDER"]
 
 
-def _p_array(p, delay=None):
+def _p_array(p, delay):
     arr = as_complex_array(p, "p")
     if np.any(arr.real < 0):
-        raise ValueError(
-            f"p must have Re p >= 0 (the causal transform converges there); got "
-            f"{complex(arr[arr.real < 0].ravel()[0])!r}"
-        )
-    if delay is not None and np.any(delay * arr.real > 700.0):
-        raise ValueError(
-            f"p must have delay * Re p <= 700 (beyond, e^(-a p) E1(-a p) over- and "
-            f"underflows); got delay * Re p = {float(np.max(delay * arr.real))!r}")
+        raise ValueError(f"p must have Re p >= 0 (the causal transform converges there); got "
+                         f"{complex(arr[arr.real < 0].ravel()[0])!r}")
+    if np.any(delay * arr.real > 700.0):
+        raise ValueError(f"p must have delay * Re p <= 700 (beyond, e^(-a p) E1(-a p) over- and "
+                         f"underflows); got delay * Re p = {float(np.max(delay * arr.real))!r}")
     return arr
 
 
@@ -169,7 +167,24 @@ def ei_term(p, delay):
     array([ 0.    +0.j    , -0.1871+0.0944j,  1.5425+0.7003j])
     """
     delay = as_positive_scalar(delay, "delay")
-    p = _p_array(p, delay)
+    return ei_term_values(_p_array(p, delay), delay)
+
+
+def ei_term_values(p, delay):
+    """:func:`ei_term` of a checked `p` and delay (the layer's kernel: the Ei-term fit, Eq. 17).
+
+    Parameters
+    ----------
+    p : ndarray of complex
+        ``Re p >= 0`` and ``delay * Re p <= 700`` (``1j * omega`` with real
+        ``omega``, as its callers give it).
+    delay : float
+        ``a > 0`` [wing half-chords].
+
+    Returns
+    -------
+    ndarray of complex
+    """
     with np.errstate(invalid="ignore"):
         out = -p * _pv_transform(p, delay)  # Eq. 17
     return np.where(p == 0, 0j, out)
@@ -424,19 +439,13 @@ def ei_fit_options(band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples
         raise ValueError(f"{n['band']} must satisfy 0 <= omega_min < omega_max; got {band!r}")
     return EiFitOptions(
         band=(low, high),
-        rtol=_tolerance(rtol, n["rtol"]),
+        rtol=as_in_interval(rtol, n["rtol"], 0.0, 0.5, closed=(False, True),
+                            detail="(a relative error)"),
         max_order=as_int(max_order, n["max_order"], minimum=1, maximum=MAX_EI_ORDER),
         n_samples=as_int(n_samples, n["n_samples"], minimum=20, maximum=100_000),
         order=None if order is None else as_int(order, n["order"], minimum=1,
                                                 maximum=MAX_EI_ORDER),
     )
-
-
-def _tolerance(rtol, name):
-    rtol = as_positive_scalar(rtol, name)
-    if rtol > 0.5:
-        raise ValueError(f"{name} must be in (0, 0.5] (a relative error); got {rtol!r}")
-    return rtol
 
 
 #: Largest Ei-term model order that can be asked for.
@@ -448,8 +457,8 @@ def _fit_ei_term_cached(delay, low, high, rtol, max_order, n_samples, order):
     band = (low, high)
     omega = _band_grid(low, high, n_samples)
     check = _band_grid(low, high, 4 * n_samples)
-    values = ei_term(1j * omega, delay)
-    exact = ei_term(1j * check, delay)
+    values = ei_term_values(1j * omega, delay)
+    exact = ei_term_values(1j * check, delay)
     norm = float(np.max(np.abs(exact)))
     errors = {}
     if order is not None:
@@ -468,10 +477,8 @@ def _fit_ei_term_cached(delay, low, high, rtol, max_order, n_samples, order):
         if err <= rtol:
             return EiTermFit(model, model.order, err, ReadOnlyDict(errors), band, rtol, delay)
     reached = "none" if best is None else f"{best[1]:.3g} (order {best[0].order})"
-    raise ValueError(
-        f"rtol = {rtol:g} cannot be met with max_order = {max_order} on band {band!r}; "
-        f"best relative error reached: {reached}"
-    )
+    raise ValueError(f"rtol = {rtol:g} cannot be met with max_order = {max_order} on band "
+                     f"{band!r}; best relative error reached: {reached}")
 
 
 def _has_spurious_pole(model, omega, threshold):

@@ -21,8 +21,8 @@ from typing import NamedTuple
 import numpy as np
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import (as_finite_scalar, as_float_array, as_in_range, as_instance,
-                           as_positive_scalar)
+from .._validation import (as_finite_scalar, as_float_array, as_in_interval, as_in_range,
+                           as_instance, as_positive_scalar)
 
 __all__ = [
     "wing_lift_indicial",
@@ -176,10 +176,9 @@ def pole_geometry(aspect_ratio, tail_arm, x0, *, pole=True):
     tuple of float
         ``(aspect_ratio, tail_arm, x0, K, s*)``.
     """
-    aspect_ratio = as_in_range(as_positive_scalar(aspect_ratio, "aspect_ratio"), "aspect_ratio",
-                               *ASPECT_RATIO_RANGE, "(a wing's aspect ratio)")
-    x0 = as_in_range(as_positive_scalar(x0, "x0"), "x0", *X0_RANGE,
-                     "(shed-vortex distance in half-chords)")
+    aspect_ratio = as_in_interval(aspect_ratio, "aspect_ratio", *ASPECT_RATIO_RANGE,
+                                  detail="(a wing's aspect ratio)")
+    x0 = as_in_interval(x0, "x0", *X0_RANGE, detail="(shed-vortex distance in half-chords)")
     tail_arm = as_in_range(as_tail_arm(tail_arm, x0 if pole else None), "tail_arm", 0.0,
                            TAIL_ARM_MAX, "(tail arm in wing half-chords)")
     # K = sqrt((A / (l_t/c))^2 + 4) = sqrt((b/l_t)^2 + 4), l_t/c = tail_arm/2  (Eq. 13)
@@ -636,12 +635,9 @@ def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wak
     >>> us.tail_lift_indicial([0.0, 5.0, 50.0], tail_aspect_ratio=3.0, chord_ratio=2.0).round(4)
     array([0.6581, 0.9913, 0.9999])
     """
-    s = _times(s)
-    tail_aspect_ratio = as_positive_scalar(tail_aspect_ratio, "tail_aspect_ratio")
-    chord_ratio = as_positive_scalar(chord_ratio, "chord_ratio")
-    x0 = as_positive_scalar(x0, "x0")
-    wake_speed_ratio = as_positive_scalar(wake_speed_ratio, "wake_speed_ratio")
-    return tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio)
+    scalars = {"tail_aspect_ratio": tail_aspect_ratio, "chord_ratio": chord_ratio, "x0": x0,
+               "wake_speed_ratio": wake_speed_ratio}  # each > 0, as WingTailGeometry's
+    return tail_lift_values(_times(s), *(as_positive_scalar(v, n) for n, v in scalars.items()))
 
 
 def tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio):
@@ -666,9 +662,10 @@ def tail_lift_values(s, tail_aspect_ratio, chord_ratio, x0, wake_speed_ratio):
 def kernel_values(function, x, name, *, complex_hint="", pole_hint=""):
     """``function(x)`` checked as the values of a real kernel of half-chord time.
 
-    The one check of a user's indicial function (or its derivative) before
-    a Duhamel integral uses it (:func:`unsteady_ss.duhamel`,
-    :func:`unsteady_ss.gust_indicial_from_alpha`).
+    The one check of the values of an indicial function (or of its
+    derivative) before a Duhamel integral uses them: a user's in
+    :func:`unsteady_ss.duhamel`, a finite wing's in the gust function of
+    :func:`unsteady_ss.finite_wing_kussner`.
 
     Parameters
     ----------
