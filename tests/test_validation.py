@@ -152,3 +152,13 @@ def test_as_uniform_times_from_zero_refuses_a_late_start_and_passes_exact_binary
     with pytest.raises(ValueError, match=r"timepts must be uniformly spaced \(to 1e-09 of the "
                                          r"mean spacing\); got spacings from 0.25 to 0.5"):
         as_uniform_times([0.0, 0.25, 0.75], "timepts")  # exact binary spacings
+
+
+def test_as_names_nonempty_refuses_no_names_and_lists_the_choices():
+    assert as_names([], "focus") == ()
+    assert as_names(["a"], "focus", nonempty=True) == ("a",)
+    with pytest.raises(ValueError, match=r"^focus must name at least one of \['a', 'b'\]; "
+                                         r"got none$"):
+        as_names((), "focus", ("a", "b"), nonempty=True)
+    with pytest.raises(ValueError, match=r"^inputs must name at least one; got none$"):
+        as_names(iter(()), "inputs", nonempty=True)

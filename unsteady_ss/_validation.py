@@ -198,20 +198,22 @@ def as_in_range(value, name, low, high, detail=""):
     return as_in_interval(value, name, low, high, detail=detail)
 
 
-def as_names(value, name, choices=None, distinct=True):
+def as_names(value, name, choices=None, distinct=True, *, nonempty=False):
     """Return `value` as a tuple of nonempty names, or raise naming `name`.
 
     Parameters
     ----------
     value : sequence of str
         The names (any iterable of str but a str itself: ``list("ab")``
-        would be the names ``"a"`` and ``"b"``). May be empty.
+        would be the names ``"a"`` and ``"b"``). May be empty unless `nonempty`.
     name : str
         Argument name used in the messages.
     choices : sequence of str, optional
         The names accepted (default any nonempty str).
     distinct : bool
         Refuse a name given twice (default True).
+    nonempty : bool
+        Refuse an empty `value` (default False: no names is a valid choice).
 
     Returns
     -------
@@ -226,6 +228,7 @@ def as_names(value, name, choices=None, distinct=True):
     ValueError
         For a name not among `choices` (the message lists them), or, with
         `distinct`, a name given twice (the message lists the repeated ones).
+        With `nonempty`, for no names.
     """
     if isinstance(value, (str, bytes)) or not isinstance(value, Iterable):
         raise TypeError(f"{name} must be a list of names (a sequence of str, not one str); "
@@ -237,6 +240,9 @@ def as_names(value, name, choices=None, distinct=True):
                             f"{item!r} at position {i}")
         if choices is not None:
             as_choice(item, name, choices)  # the message lists them
+    if nonempty and not names:
+        among = f" of {list(choices)}" if choices is not None else ""
+        raise ValueError(f"{name} must name at least one{among}; got none")
     if distinct and len(set(names)) != len(names):
         repeated = sorted({item for item in names if names.count(item) > 1})
         raise ValueError(f"{name} must be distinct: {name} names {repeated} more than once; "

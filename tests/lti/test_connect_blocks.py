@@ -256,7 +256,7 @@ def test_gain_and_summing_blocks_refuse_bad_signal_names():
         summing_block("ab", "y", "s")
     with pytest.raises(TypeError, match="inputs must be a nonempty string"):
         summing_block(["a", 2], "y", "s")
-    with pytest.raises(ValueError, match="inputs must name at least one signal"):
+    with pytest.raises(ValueError, match="inputs must name at least one; got none"):
         summing_block([], "y", "s")
     assert summing_block(("a", "-b"), "y", "s").D.tolist() == [[1.0, -1.0]]  # valid: a - b
 

@@ -28,7 +28,7 @@ def test_ds_criterion_of_every_parameter_is_minus_log_det_of_the_covariance():
 @pytest.mark.parametrize("names, focus, match", [
     (NAMES[:3] + ["b", "h"], ("b", "h"), "info must be square with a row and a column per name"),
     (NAMES, ("b", "b"), r"focus must be distinct: focus names \['b'\] more than once"),
-    (NAMES, (), "focus must name at least one parameter"),
+    (NAMES, (), r"focus must name at least one of \[.*\]; got none"),
     (NAMES, ("x",), "focus must be one of"),
     (["CLa_t"] * 6, ("CLa_t",), r"names must be distinct: names names \['CLa_t'\] more than once"),
 ])

@@ -482,10 +482,7 @@ def _outputs(outputs):
     """The chosen outputs of a plunge model, in the order given."""
     if outputs is None:
         return list(PLUNGE_OUTPUTS)
-    chosen = list(as_names(outputs, "outputs", PLUNGE_OUTPUTS))
-    if not chosen:
-        raise ValueError(f"outputs must name at least one of {PLUNGE_OUTPUTS}; got none")
-    return chosen
+    return list(as_names(outputs, "outputs", PLUNGE_OUTPUTS, nonempty=True))
 
 
 def _select_outputs(sys, outputs, time_base):

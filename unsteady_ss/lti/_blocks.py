@@ -141,9 +141,7 @@ def summing_block(inputs, output, name):
     >>> total.D, total.input_labels
     (array([[ 1., -1.]]), ['CL_w', 'CL_t'])
     """
-    inputs = list(as_names(inputs, "inputs", distinct=False))
-    if not inputs:
-        raise ValueError("inputs must name at least one signal; got none")
+    inputs = list(as_names(inputs, "inputs", distinct=False, nonempty=True))
     # "x" and "-x" are one signal: control.ss would keep one label for two inputs
     as_names([label[1:] if label.startswith("-") else label for label in inputs], "inputs")
     return control.summing_junction(inputs=inputs, output=signal_name(output, "output"),

@@ -351,10 +351,7 @@ def estimate_case(case, *, aircraft=None, input_kind="3211", seed=1978, fits=Non
 
 def _parameter_names(parameters):
     """`parameters` as a nonempty list of distinct names (a repeat would be estimated once)."""
-    names = as_names(parameters, "parameters")
-    if not names:
-        raise ValueError("parameters must name at least one parameter; got none")
-    return list(names)
+    return list(as_names(parameters, "parameters", nonempty=True))
 
 
 def table1(*, aircraft=None, input_kind="3211", seed=1978, fits=None, outputs=MEASURED_OUTPUTS):

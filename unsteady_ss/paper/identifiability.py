@@ -684,9 +684,7 @@ def ds_criterion(info, names, focus=("b", "h")):
     True
     """
     info, names = _checked_information(info, names)
-    focus = as_names(focus, "focus", tuple(names))
-    if not focus:
-        raise ValueError("focus must name at least one parameter; got none")
+    focus = as_names(focus, "focus", tuple(names), nonempty=True)
     s = [names.index(k) for k in focus]
     n = [i for i in range(len(names)) if i not in s]
     schur = info[np.ix_(s, s)] - info[np.ix_(s, n)] @ np.linalg.solve(info[np.ix_(n, n)],
