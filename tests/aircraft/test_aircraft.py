@@ -87,10 +87,10 @@ def _write(tmp_path, text):
 @pytest.mark.parametrize(
     ("extra", "error", "match"),
     [("wingspan = 3.0\n", ValueError, r"unknown keys \['wingspan'\]"),
-     ('density = { value = 1.0, unit = "g/cm^3" }\n', ValueError, r"density: unknown unit 'g/cm\^3'"),
+     ('density = { value = 1.0, unit = "g/cm^3" }\n', ValueError, r"density: unit must be one of .*got 'g/cm\^3'"),
      ('cz_q = { value = 1.0, units = "-" }\n', ValueError, r"cz_q: unknown entries \['units'\]"),
-     ('cz_q = "large"\n', TypeError, r"cz_q must be a number"),
-     ("cz_q = [1, 2]\n", TypeError, r"cz_q must be a number")],
+     ('cz_q = "large"\n', TypeError, r"cz_q must be a real number"),
+     ("cz_q = [1, 2]\n", TypeError, r"cz_q must be a real number")],
 )
 def test_toml_errors_name_the_key(tmp_path, extra, error, match):
     with pytest.raises(error, match=match):

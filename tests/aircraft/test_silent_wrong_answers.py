@@ -113,7 +113,7 @@ def test_a_unit_that_is_not_text_is_named(tmp_path, unit):
     path = tmp_path / "unit.toml"
     path.write_text(_navion_text('value = 2750.0, unit = "lb"', f"value = 2750.0, unit = {unit}"),
                     encoding="utf-8")
-    with pytest.raises(ValueError, match=r"mass: unknown unit .*expected one of \['kg'"):
+    with pytest.raises(ValueError, match=r"mass: unit must be one of 'kg'"):
         us.read_aircraft(path)
 
 

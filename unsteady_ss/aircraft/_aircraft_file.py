@@ -49,7 +49,7 @@ import tomllib
 import tomli_w
 
 from .._files import write_atomic
-from .._validation import as_instance, as_path
+from .._validation import as_choice, as_finite_scalar, as_instance, as_path
 from ._aircraft import FIELD_PARTS, Aircraft, navion_file
 from ._airframe import AIRFRAME_FIELDS, Airframe
 from ._atmosphere import isa_density, standard_atmosphere
@@ -77,15 +77,30 @@ TOTALS_KINDS = {
 _SAME_NAMED = ("cm_q", "cm_delta_e", "cx_alpha", "cm_u", "lift_coefficient",
                "drag_coefficient", "thrust_speed_exponent", "tail_lift_slope",
                "downwash_gradient")
-#: Keys of each table of format 2 beside the fields: the Mach number (condition).
-_TABLES = {"airframe": AIRFRAME_FIELDS, "condition": ("airspeed", "density", "altitude",
-                                                      "gravity", "mach"),
-           "longitudinal": LONGITUDINAL_FIELDS}
-#: The keys a format-1 file must give, in the order its messages list them.
-_V1_REQUIRED = ("name", "mass", "pitch_inertia", "wing_area", "wing_span", "wing_chord",
-                "tail_area", "tail_aspect_ratio", "tail_arm", "airspeed", "wing_lift_slope",
-                "tail_lift_slope", "downwash_gradient", "cx_alpha", "cm_q", "cz_delta_e",
-                "cm_delta_e")
+
+
+def _required(cls):
+    """The fields of the dataclass `cls` without a default, each as a one-key alternative."""
+    return tuple((f.name,) for f in dataclasses.fields(cls)
+                 if f.default is dataclasses.MISSING and f.name != "name")
+
+
+_V2_TABLES = ("airframe", "condition", "longitudinal", "longitudinal_totals")
+#: ``{table: (allowed keys, required keys)}``, a required entry a tuple of alternatives
+#: (``("density", "altitude")``: one of them); the tables 2 and 1 are the documents of
+#: format 2 and of format 1 (flat).
+_KEYS = {
+    "airframe": (AIRFRAME_FIELDS, _required(Airframe)),
+    "condition": (("airspeed", "density", "altitude", "gravity", "mach"),
+                  (("airspeed", "mach"), ("density", "altitude"))),
+    "longitudinal": (LONGITUDINAL_FIELDS, _required(LongitudinalDerivatives)),
+    "longitudinal_totals": (tuple(TOTALS_KINDS), tuple(
+        (k,) for k in ("cl_alpha", "cm_alpha", "cm_q", "cl_delta_e", "cm_delta_e"))),
+    2: (("format", "name", *_V2_TABLES), (("name",), ("airframe",), ("condition",))),
+    1: (("format", "name", *FIELD_KINDS, "mach"),
+        (("name",), *_required(Airframe), ("airspeed", "mach"),
+         *_required(LongitudinalDerivatives), ("density", "altitude"))),
+}
 _HEADER = "# unsteady_ss aircraft description (SI units; derivatives per radian)\n"
 
 
@@ -102,9 +117,7 @@ def _convert(key, entry, kind):
             raise ValueError(f"{key}: missing 'unit' (every dimensional value and every "
                              f"derivative per angle needs its unit, e.g. unit = "
                              f"{SI_UNIT[kind]!r}; one of {list(UNITS[kind])})")
-        unit = entry.get("unit", SI_UNIT[kind])
-        if not isinstance(unit, str) or unit not in UNITS[kind]:
-            raise ValueError(f"{key}: unknown unit {unit!r}; expected one of {list(UNITS[kind])}")
+        unit = as_choice(entry.get("unit", SI_UNIT[kind]), f"{key}: unit", tuple(UNITS[kind]))
         value, source = entry["value"], entry.get("source", "")
         check_text(source, f"{key}: source")
     else:
@@ -113,9 +126,7 @@ def _convert(key, entry, kind):
                 f"{key}: a dimensional value needs its unit, e.g. "
                 f"{key} = {{ value = {entry!r}, unit = {SI_UNIT[kind]!r} }}")
         value, unit, source = entry, SI_UNIT[kind], ""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise TypeError(f"{key} must be a number; got {value!r}")
-    return float(value) * UNITS[kind][unit], source
+    return as_finite_scalar(value, key) * UNITS[kind][unit], source
 
 
 def _load_toml(path):
@@ -152,13 +163,26 @@ def _name_entry(entry):
     return name, source
 
 
-def _table(entries, allowed, kinds, where):
-    """``({key: SI value}, {key: source})`` of one table, its keys among `allowed`."""
-    if not isinstance(entries, dict):
-        raise ValueError(f"{where} must be a table; got {entries!r}")
-    unknown = sorted(set(entries) - set(allowed))
+def _check_keys(keys, table):
+    """Refuse keys of `table` (a key of :data:`_KEYS`) it does not allow, and ones it lacks.
+
+    One pass for every table and both formats: the message names the keys
+    (``'density or altitude'`` for a missing pair of alternatives) and the
+    table (none for the document itself).
+    """
+    allowed, required = _KEYS[table]
+    where = f" in [{table}]" if isinstance(table, str) else ""
+    unknown = sorted(set(keys) - set(allowed))
     if unknown:
-        raise ValueError(f"unknown keys {unknown}" + (f" in [{where}]" if where else ""))
+        raise ValueError(f"unknown keys {unknown}{where}")
+    missing = [" or ".join(keys_) for keys_ in required if not set(keys_) & set(keys)]
+    if missing:
+        raise ValueError(f"missing keys {missing}{where}")
+
+
+def _table(entries, table, kinds):
+    """``({key: SI value}, {key: source})`` of the table `table`, its keys checked."""
+    _check_keys(as_instance(entries, table, dict, "a table"), table)
     values, sources = {}, {}
     for key, entry in entries.items():
         values[key], source = _convert(key, entry, kinds[key])
@@ -181,98 +205,58 @@ def _condition(values, sources):
         note = f"mach = {mach!r} at the standard speed of sound {air.speed_of_sound:.6g} m/s"
         text = sources.pop("mach", "")
         sources["airspeed"] = f"{note}; {text}" if text else note
-    missing = [k for k in ("airspeed",) if k not in values]
-    if "density" not in values and "altitude" not in values:
-        missing.append("density or altitude")
-    if missing:
-        raise ValueError(f"missing keys {missing}")
     if "density" not in values:
         values["density"] = isa_density(values["altitude"])
     return FlightCondition(**values, sources=tuple(sources.items()))
 
 
-def _required(cls, values, where):
-    """Refuse `values` that lack a required field of the dataclass `cls`."""
-    missing = [f.name for f in dataclasses.fields(cls)
-               if f.default is dataclasses.MISSING and f.name not in values]
-    if missing:
-        raise ValueError(f"missing keys {missing}" + (f" in [{where}]" if where else ""))
-
-
 def _totals(frame, entries):
     """The :class:`LongitudinalDerivatives` split from a ``[longitudinal_totals]`` table."""
-    entries = dict(entries)
+    entries = dict(as_instance(entries, "longitudinal_totals", dict, "a table"))
     source = entries.pop("source", "")
     check_text(source, "longitudinal_totals.source")
-    values, sources = _table(entries, TOTALS_KINDS, TOTALS_KINDS, "longitudinal_totals")
-    for key in ("cl_alpha", "cm_alpha", "cm_q", "cl_delta_e", "cm_delta_e"):
-        if key not in values:
-            raise ValueError(f"missing keys [{key!r}] in [longitudinal_totals]")
+    values, sources = _table(entries, "longitudinal_totals", TOTALS_KINDS)
     data = LongitudinalDerivatives.from_totals(frame, **values, source=source)
     notes = dict(data.sources)
     notes.update({k: v for k, v in sources.items() if k in _SAME_NAMED})
     return data.replace(sources=tuple(notes.items()))
 
 
-def _parts_v2(data):
-    """The parts of a format-2 document."""
-    unknown = sorted(set(data) - {"format", "name", *_TABLES, "longitudinal_totals"})
-    if unknown:
-        raise ValueError(f"unknown keys {unknown}")
-    if "name" not in data:
-        raise ValueError("missing keys ['name']")
-    name, name_source = _name_entry(data["name"])
-    for table in ("airframe", "condition"):
-        if table not in data:
-            raise ValueError(f"missing table [{table}]")
-    if ("longitudinal" in data) == ("longitudinal_totals" in data):
-        raise ValueError("give one of the tables [longitudinal] (components) and "
-                         "[longitudinal_totals] (published totals)")
+def _parts(name_entry, tables):
+    """The parts of a document: its ``name`` entry and its tables ``{table: entries}``."""
+    name, name_source = _name_entry(name_entry)
     kinds = {**FIELD_KINDS, "mach": "number"}
-    values, sources = _table(data["airframe"], AIRFRAME_FIELDS, kinds, "airframe")
-    _required(Airframe, {**values, "name": name}, "airframe")
+    values, sources = _table(tables["airframe"], "airframe", kinds)
     if name_source:
         sources["name"] = name_source
     frame = Airframe(name=name, **values, sources=tuple(sources.items()))
-    condition = _condition(*_table(data["condition"], _TABLES["condition"], kinds, "condition"))
-    if "longitudinal_totals" in data:
-        return frame, condition, _totals(frame, data["longitudinal_totals"])
-    values, sources = _table(data["longitudinal"], LONGITUDINAL_FIELDS, kinds, "longitudinal")
-    _required(LongitudinalDerivatives, values, "longitudinal")
+    condition = _condition(*_table(tables["condition"], "condition", kinds))
+    if "longitudinal_totals" in tables:
+        return frame, condition, _totals(frame, tables["longitudinal_totals"])
+    values, sources = _table(tables["longitudinal"], "longitudinal", kinds)
     return frame, condition, LongitudinalDerivatives(**values, sources=tuple(sources.items()))
+
+
+def _parts_v2(data):
+    """The parts of a format-2 document."""
+    _check_keys(data, 2)
+    if ("longitudinal" in data) == ("longitudinal_totals" in data):
+        raise ValueError("give one of the tables [longitudinal] (components) and "
+                         "[longitudinal_totals] (published totals)")
+    return _parts(data["name"], data)
 
 
 def _parts_v1(data):
-    """The parts of a format-1 (flat) document."""
-    tables = sorted(k for k in data if k in (*_TABLES, "longitudinal_totals"))
+    """The parts of a format-1 (flat) document: its fields grouped into the tables of format 2."""
+    tables = sorted(k for k in data if k in _V2_TABLES)
     if tables:
         raise ValueError(f"tables {tables} belong to format 2: add format = 2 at the top")
-    kinds = {**FIELD_KINDS, "mach": "number"}
-    unknown = sorted(set(data) - set(kinds) - {"name", "format"})
-    if unknown:
-        raise ValueError(f"unknown keys {unknown}")
-    grouped = {"airframe": ({}, {}), "condition": ({}, {}), "longitudinal": ({}, {})}
-    name, name_source = _name_entry(data["name"]) if "name" in data else (None, "")
+    _check_keys(data, 1)
+    grouped = {"airframe": {}, "condition": {}, "longitudinal": {}}
     for key, entry in data.items():
-        if key in ("format", "name"):
-            continue
-        values, sources = grouped["condition" if key == "mach" else FIELD_PARTS[key]]
-        values[key], source = _convert(key, entry, kinds[key])
-        if source:
-            sources[key] = source
-    frame_values, frame_sources = grouped["airframe"]
-    given = {*data, *(("airspeed",) if "mach" in data else ())}
-    missing = [k for k in _V1_REQUIRED if k not in given]
-    if "density" not in data and "altitude" not in data:
-        missing.append("density or altitude")
-    if missing:
-        raise ValueError(f"missing keys {missing}")
-    if name_source:
-        frame_sources["name"] = name_source
-    frame = Airframe(name=name, **frame_values, sources=tuple(frame_sources.items()))
-    condition = _condition(*grouped["condition"])
-    values, sources = grouped["longitudinal"]
-    return frame, condition, LongitudinalDerivatives(**values, sources=tuple(sources.items()))
+        if key not in ("format", "name"):
+            grouped["condition" if key == "mach" else FIELD_PARTS[key]][key] = entry
+    return _parts(data["name"], grouped)
 
 
 def read_aircraft(path):
@@ -301,8 +285,8 @@ def read_aircraft(path):
         refuse (the message starts with the file's name and names the key;
         values are quoted in SI).
     TypeError
-        For a `path` that is not a path, or a value that is not a number (or
-        a source that is not text).
+        For a `path` that is not a path, a table that is not a table, or a
+        value that is not a number (or a source that is not text).
 
     See Also
     --------
