@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
+from .._validation import as_names
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
@@ -34,19 +35,15 @@ def checked_sources(sources, fields, owner):
     if isinstance(sources, (str, bytes)) or not isinstance(sources, (tuple, list)):
         raise TypeError(f"sources must be (field, text) pairs or a dict; got "
                         f"{type(sources).__name__}")
-    seen = set()
-    for item in sources:
-        if (not isinstance(item, (tuple, list)) or len(item) != 2
-                or not all(isinstance(v, str) for v in item)):
-            raise TypeError(f"sources must be (field, text) string pairs; got {item!r}")
-        if item[0] not in fields:
-            raise ValueError(f"sources names an unknown field {item[0]!r} (the fields of "
-                             f"{owner}: {', '.join(sorted(fields))})")
-        if item[0] in seen:  # a dict of them would keep only the last
-            raise ValueError(f"sources names the field {item[0]!r} twice; give one source "
-                             "per field")
-        seen.add(item[0])
-        check_text(item[1], f"sources[{item[0]!r}]")
+    if not all(isinstance(item, (tuple, list)) and len(item) == 2 for item in sources):
+        raise TypeError(f"sources must be (field, text) string pairs; got {sources!r}")
+    keys = as_names([item[0] for item in sources], "sources")  # a dict would keep the last twin
+    unknown = [k for k in keys if k not in fields]
+    if unknown:
+        raise ValueError(f"sources names an unknown field {unknown[0]!r} (the fields of "
+                         f"{owner}: {', '.join(sorted(fields))})")
+    for key, text in sources:
+        check_text(text, f"sources[{key!r}]")
     return tuple(tuple(item) for item in sources)
 
 
