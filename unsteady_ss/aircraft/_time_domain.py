@@ -21,6 +21,7 @@ number of iterations is reported).
 from __future__ import annotations
 
 import types
+from collections.abc import Callable
 
 import numpy as np
 
@@ -274,11 +275,10 @@ def _deficiency_kernels(geo, kernels, s_end):
     if not isinstance(kernels, dict) or set(kernels) != {"wing", "tail", "downwash"}:
         raise TypeError("kernels must be a dict with the keys 'wing', 'tail' and 'downwash'; "
                         f"got {kernels!r}")
+    for key, kind, what in (("wing", Callable, "callable"), ("tail", Callable, "callable"),
+                            ("downwash", SingularIndicial, "a SingularIndicial")):
+        as_instance(kernels[key], f"kernels[{key!r}]", kind, what)
     wing, tail, down = kernels["wing"], kernels["tail"], kernels["downwash"]
-    if not callable(wing) or not callable(tail):
-        raise TypeError("kernels['wing'] and kernels['tail'] must be callable")
-    if not isinstance(down, SingularIndicial):
-        raise TypeError("kernels['downwash'] must be a SingularIndicial")
     for key, kernel, regular in (("wing", wing, wing), ("tail", tail, tail), (
             "downwash", lambda x: down.regular(x) + down.strength / (x - down.location),
             down.regular)):
@@ -304,14 +304,11 @@ def _check_normalised(key, kernel, regular, s_end):
     except (ValueError, IndexError):  # defined over the record only
         at, value = s_end, regular(np.array([s_end]))
     value = np.asarray(value, dtype=float).ravel()
-    if value.size == 1 and at == KERNEL_FINAL_S and abs(value[0] - 1.0) <= KERNEL_FINAL_ATOL:
-        return
-    if value.size == 1 and at != KERNEL_FINAL_S and -KERNEL_FINAL_ATOL <= value[0] \
-            <= 1.0 + KERNEL_FINAL_ATOL:
-        return
-    raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending to 1"
-                     + (")" if at == KERNEL_FINAL_S else ", in [0, 1] at the record's end)")
-                     + f"; got {value!r} at s = {at:g} half-chords")
+    low = 1.0 - KERNEL_FINAL_ATOL if at == KERNEL_FINAL_S else -KERNEL_FINAL_ATOL  # 1, or [0, 1]
+    if value.size != 1 or not low <= value[0] <= 1.0 + KERNEL_FINAL_ATOL:
+        raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending to 1"
+                         + (")" if at == KERNEL_FINAL_S else ", in [0, 1] at the record's end)")
+                         + f"; got {value!r} at s = {at:g} half-chords")
 
 
 def _unsteady_loads(ac, s, alpha, deficiencies, method):
