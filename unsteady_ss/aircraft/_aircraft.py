@@ -351,11 +351,8 @@ def _retrimmed(aircraft, parts, moved):
 
 def _check_trim_lift(aircraft):
     """A nonzero ``lift_coefficient`` must be the level-flight ``m g/(q S)`` (to 5 %)."""
-    given = aircraft.longitudinal.lift_coefficient
-    if given == 0.0:
-        return
-    level = aircraft.trim_lift_coefficient
-    if abs(given - level) > TRIM_LIFT_RTOL * level:
+    given, level = aircraft.longitudinal.lift_coefficient, aircraft.trim_lift_coefficient
+    if given != 0.0 and abs(given - level) > TRIM_LIFT_RTOL * level:
         raise ValueError(
             f"lift_coefficient {given!r} is not the level-flight lift coefficient m g/(q S) = "
             f"{level!r} of this mass, airspeed and density (to {TRIM_LIFT_RTOL:.0%}); the "

@@ -472,10 +472,8 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
 
 def _variants(aerodynamics):
     """`aerodynamics` as a nonempty tuple of distinct :class:`Aerodynamics`."""
-    if isinstance(aerodynamics, (str, Aerodynamics)) or not isinstance(aerodynamics,
-                                                                        (list, tuple)):
-        raise TypeError(f"aerodynamics must be a list or tuple of Aerodynamics or preset "
-                        f"names; got {aerodynamics!r}")
+    as_instance(aerodynamics, "aerodynamics", (list, tuple),
+                "a list or tuple of Aerodynamics or preset names")
     variants = tuple(Aerodynamics.of(v) for v in aerodynamics)
     if not variants or len(set(variants)) != len(variants):
         raise ValueError(f"aerodynamics must name at least one variant, each once; got "

@@ -73,6 +73,7 @@ from .._validation import (
     as_finite_scalar,
     as_float_array,
     as_in_range,
+    as_instance,
     as_positive_scalar,
     as_uniform_times,
     uniform_step,
@@ -384,9 +385,8 @@ def _channels(sys, outputs, input):
         outputs = list(sys.output_labels)
     elif isinstance(outputs, str):
         outputs = [outputs]
-    if not isinstance(outputs, (list, tuple)) or not outputs:
-        raise TypeError(f"outputs must be a signal name or a nonempty list of them; got "
-                        f"{outputs!r}")
+    as_instance(outputs, "outputs", (list, tuple), "a signal name or a nonempty list of them",
+                nonempty=True)
     return [signal_index(sys, k, "output", "outputs") for k in outputs], list(outputs), col
 
 

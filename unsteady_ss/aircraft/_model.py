@@ -617,9 +617,7 @@ class ModelBuilder:
         >>> round(float(abs(short_period)), 3)        # [rad/s]
         6.427
         """
-        if not isinstance(params, Mapping):
-            raise TypeError(f"params must be a dict of parameter name -> value; got "
-                            f"{type(params).__name__}")
+        as_instance(params, "params", Mapping, "a dict of parameter name -> value")
         unknown = [k for k in params if k not in self.names]
         if unknown:
             raise ValueError(f"unknown parameters {unknown}: this builder takes {list(self.names)}")

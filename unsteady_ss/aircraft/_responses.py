@@ -6,7 +6,7 @@ import control
 import numpy as np
 
 from .._timebase import require_seconds
-from .._validation import as_float_array
+from .._validation import as_float_array, as_instance
 
 __all__ = ["channel_frequency_response", "channel_impulse_response", "checked_omega",
            "checked_system", "impulse_without_feedthrough", "signal_index"]
@@ -55,9 +55,7 @@ def checked_system(sys, name="sys", *, seconds=True):
     is resolved before it); the reduction keeps any time base
     (``seconds=False``).
     """
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"{name} must be a LongitudinalModel or a control.StateSpace; got "
-                        f"{type(sys).__name__}")
+    as_instance(sys, name, control.StateSpace, "a LongitudinalModel or a control.StateSpace")
     if not sys.isctime(strict=True):  # eigenvalues, reductions, rad/s: not of e^{A T}
         raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
     return require_seconds(sys, name) if seconds else sys
