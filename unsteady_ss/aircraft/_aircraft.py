@@ -92,8 +92,7 @@ class Aircraft:
                           ("longitudinal", LongitudinalDerivatives)):
             as_instance(getattr(self, key), key, kind)
         if self.lateral is not None:
-            raise TypeError("lateral must be None: lateral-directional data are not modelled "
-                            "yet")
+            raise TypeError("lateral must be None: lateral-directional data are not modelled yet")
         _check_trim_lift(self)
 
     @property

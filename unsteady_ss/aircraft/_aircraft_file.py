@@ -122,9 +122,8 @@ def _convert(key, entry, kind):
         check_text(source, f"{key}: source")
     else:
         if kind != "number":
-            raise ValueError(
-                f"{key}: a dimensional value needs its unit, e.g. "
-                f"{key} = {{ value = {entry!r}, unit = {SI_UNIT[kind]!r} }}")
+            raise ValueError(f"{key}: a dimensional value needs its unit, e.g. {key} = {{ value = "
+                             f"{entry!r}, unit = {SI_UNIT[kind]!r} }}")
         value, unit, source = entry, SI_UNIT[kind], ""
     return as_finite_scalar(value, key) * UNITS[kind][unit], source
 
@@ -197,8 +196,7 @@ def _condition(values, sources):
         if "airspeed" in values:
             raise ValueError("give airspeed or mach, not both")
         if "altitude" not in values:
-            raise ValueError("mach needs altitude (the speed of sound of the standard "
-                             "atmosphere)")
+            raise ValueError("mach needs altitude (the speed of sound of the standard atmosphere)")
         air = standard_atmosphere(values["altitude"])
         mach = values.pop("mach")
         values["airspeed"] = airspeed_from(None, mach, air)

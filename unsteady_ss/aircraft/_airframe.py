@@ -132,9 +132,8 @@ class Airframe:
         check_fields(self, AIRFRAME_FIELDS)
         limit = (1.0 + self.x0) * self.wing_chord / 2.0
         if self.tail_arm <= limit:
-            raise ValueError(
-                f"tail_arm must be > (1 + x0) c/2 = {limit!r} m (the tail must lie behind the "
-                f"wing's starting vortex); got {self.tail_arm!r}")
+            raise ValueError(f"tail_arm must be > (1 + x0) c/2 = {limit!r} m (the tail must lie "
+                             f"behind the wing's starting vortex); got {self.tail_arm!r}")
         if self.tail_area >= self.wing_area:
             raise ValueError(f"tail_area must be < wing_area = {self.wing_area!r}; "
                              f"got {self.tail_area!r}")

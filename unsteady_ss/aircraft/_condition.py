@@ -215,10 +215,9 @@ def _check_density_at_altitude(density, air):
     """Refuse a `density` more than 0.5 % off the standard atmosphere `air`'s."""
     standard = air.density
     if abs(density - standard) > DENSITY_ALTITUDE_RTOL * standard:
-        raise ValueError(
-            f"density {density!r} kg/m^3 disagrees with the standard atmosphere's "
-            f"{standard!r} at altitude {air.altitude!r} m; give one of them (or change both: "
-            "FlightCondition.at_altitude)")
+        raise ValueError(f"density {density!r} kg/m^3 disagrees with the standard atmosphere's "
+                         f"{standard!r} at altitude {air.altitude!r} m; give one of them (or "
+                         "change both: FlightCondition.at_altitude)")
 
 
 def airspeed_from(airspeed, mach, atmosphere):

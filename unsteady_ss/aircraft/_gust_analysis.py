@@ -574,9 +574,8 @@ def _require_stable(gust, names):
         keep = _observed_and_driven(a, b, c[[j]])
         if keep.size and np.max(np.linalg.eigvals(a[np.ix_(keep, keep)]).real) \
                 > -_STABLE_MARGIN:
-            raise ValueError(f"outputs: {k!r} sees a mode that the gust excites and that is "
-                             "not asymptotically stable, so its variance in turbulence is "
-                             "infinite")
+            raise ValueError(f"outputs: {k!r} sees a mode that the gust excites and that is not "
+                             "asymptotically stable, so its variance in turbulence is infinite")
 
 
 def turbulence_rms(sys, sigma, length_scale, airspeed=None, *, outputs=None, input="w_gust",

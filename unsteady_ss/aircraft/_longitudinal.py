@@ -341,9 +341,8 @@ def check_fits(airframe, fits, name="fits"):
         raise TypeError(f"{name} must be AerodynamicFits; got {type(fits).__name__}")
     geometry = airframe.wing_tail_geometry()
     if fits.geometry is not None and fits.geometry != geometry:
-        raise ValueError(
-            f"{name} were made for another wing-tail geometry ({fits.geometry}); this "
-            f"aircraft has {geometry}: refit with fit_aerodynamics(aircraft)")
+        raise ValueError(f"{name} were made for another wing-tail geometry ({fits.geometry}); "
+                         f"this aircraft has {geometry}: refit with fit_aerodynamics(aircraft)")
     return fits
 
 

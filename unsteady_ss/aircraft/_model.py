@@ -544,10 +544,9 @@ class ModelBuilder:
         refit = as_flag(self.refit, "refit")
         geometry = [k for k in names if k in GEOMETRY_FIELDS]
         if geometry and self.model.fits is not None and not refit and self.names is not None:
-            raise ValueError(
-                f"parameters {geometry} change the wing-tail geometry, hence the unsteady fits: "
-                "use builder(..., refit=True) (refits at each build), or estimate them with "
-                "the quasi-steady model")
+            raise ValueError(f"parameters {geometry} change the wing-tail geometry, hence the "
+                             "unsteady fits: use builder(..., refit=True) (refits at each build), "
+                             "or estimate them with the quasi-steady model")
         object.__setattr__(self, "_open", self.names is None)  # any name: check pairs per call
         object.__setattr__(self, "names", names)
         object.__setattr__(self, "refit", refit)

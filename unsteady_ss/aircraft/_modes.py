@@ -155,8 +155,7 @@ class ModeTable(Record):
             for mode in self.modes:
                 if mode.name == key:
                     return mode
-            raise KeyError(f"no mode named {key!r}; the modes are "
-                           f"{[m.name for m in self.modes]}")
+            raise KeyError(f"no mode named {key!r}; the modes are {[m.name for m in self.modes]}")
         return self.modes[key]
 
     def names(self):
@@ -226,10 +225,9 @@ def rigid_body_indices(sys, name="sys"):
         ends = [k for k, lab in enumerate(labels)
                 if any(lab.endswith(sep + state) for sep in _NAME_SEPARATORS)]
         if len(ends) != 1:
-            raise ValueError(
-                f"{name} must have the states {list(RIGID_BODY_STATES)} (or one state each "
-                f"whose name ends in _<state>, as in an interconnection); "
-                f"{'none' if not ends else 'several'} for {state!r} among {labels}")
+            raise ValueError(f"{name} must have the states {list(RIGID_BODY_STATES)} (or one "
+                             "state each whose name ends in _<state>, as in an interconnection); "
+                             f"{'none' if not ends else 'several'} for {state!r} among {labels}")
         found.append(ends[0])
     return found
 
@@ -270,10 +268,9 @@ def resolve_mode_arguments(sys, airspeed, chord, reference):
         rigid_body_indices(reference, "reference")
     index = rigid_body_indices(sys)
     if sys.nstates > len(index) and reference is None:
-        raise ValueError(
-            "sys has states besides u, alpha, q, theta: give reference= (its quasi-steady "
-            "twin) so that the short period and phugoid can be named; lag states carry most "
-            "of their eigenvectors")
+        raise ValueError("sys has states besides u, alpha, q, theta: give reference= (its "
+                         "quasi-steady twin) so that the short period and phugoid can be named; "
+                         "lag states carry most of their eigenvectors")
     if airspeed is None and airspeed_of(sys) is None and reference is not None:
         airspeed = airspeed_of(reference)
     airspeed = model_airspeed(sys, airspeed, "airspeed")
