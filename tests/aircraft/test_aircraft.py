@@ -88,7 +88,7 @@ def _write(tmp_path, text):
     ("extra", "error", "match"),
     [("wingspan = 3.0\n", ValueError, r"unknown keys \['wingspan'\]"),
      ('density = { value = 1.0, unit = "g/cm^3" }\n', ValueError, r"density: unit must be one of .*got 'g/cm\^3'"),
-     ('cz_q = { value = 1.0, units = "-" }\n', ValueError, r"cz_q: unknown entries \['units'\]"),
+     ('cz_q = { value = 1.0, units = "-" }\n', ValueError, r"unknown keys \['units'\] in \[cz_q\]; allowed are value, unit, source"),
      ('cz_q = "large"\n', TypeError, r"cz_q must be a real number"),
      ("cz_q = [1, 2]\n", TypeError, r"cz_q must be a real number")],
 )

@@ -88,7 +88,7 @@ def _required(cls):
 _V2_TABLES = ("airframe", "condition", "longitudinal", "longitudinal_totals")
 #: ``{table: (allowed keys, required keys)}``, a required entry a tuple of alternatives
 #: (``("density", "altitude")``: one of them); the tables 2 and 1 are the documents of
-#: format 2 and of format 1 (flat).
+#: format 2 and of format 1 (flat), "entry" and "name" the keys of a value's own table.
 _KEYS = {
     "airframe": (AIRFRAME_FIELDS, _required(Airframe)),
     "condition": (("airspeed", "density", "altitude", "gravity", "mach"),
@@ -96,6 +96,8 @@ _KEYS = {
     "longitudinal": (LONGITUDINAL_FIELDS, _required(LongitudinalDerivatives)),
     "longitudinal_totals": (tuple(TOTALS_KINDS), tuple(
         (k,) for k in ("cl_alpha", "cm_alpha", "cm_q", "cl_delta_e", "cm_delta_e"))),
+    "entry": (("value", "unit", "source"), (("value",),)),  # mass = { value, unit, source }
+    "name": (("value", "source"), (("value",),)),
     2: (("format", "name", *_V2_TABLES), (("name",), ("airframe",), ("condition",))),
     1: (("format", "name", *FIELD_KINDS, "mach"),
         (("name",), *_required(Airframe), ("airspeed", "mach"),
@@ -107,12 +109,7 @@ _HEADER = "# unsteady_ss aircraft description (SI units; derivatives per radian)
 def _convert(key, entry, kind):
     """``(SI value, source)`` of one TOML entry (a bare number or a table)."""
     if isinstance(entry, dict):
-        unknown = set(entry) - {"value", "unit", "source"}
-        if unknown:
-            raise ValueError(f"{key}: unknown entries {sorted(unknown)}; "
-                             "allowed are value, unit, source")
-        if "value" not in entry:
-            raise ValueError(f"{key}: missing 'value'")
+        _check_keys(entry, "entry", key)
         if "unit" not in entry and kind != "number":
             raise ValueError(f"{key}: missing 'unit' (every dimensional value and every "
                              f"derivative per angle needs its unit, e.g. unit = "
@@ -150,10 +147,7 @@ def _load_toml(path):
 def _name_entry(entry):
     """``(name, source)`` of the ``name`` entry: a string or ``{value, source}``."""
     if isinstance(entry, dict):
-        unknown = set(entry) - {"value", "source"}
-        if unknown or "value" not in entry:
-            raise ValueError(f"name: expected a string or {{ value = ..., source = ... }}; "
-                             f"got the keys {sorted(entry)}")
+        _check_keys(entry, "name")
         name, source = entry["value"], entry.get("source", "")
     else:
         name, source = entry, ""
@@ -162,18 +156,19 @@ def _name_entry(entry):
     return name, source
 
 
-def _check_keys(keys, table):
+def _check_keys(keys, table, where=None):
     """Refuse keys of `table` (a key of :data:`_KEYS`) it does not allow, and ones it lacks.
 
-    One pass for every table and both formats: the message names the keys
-    (``'density or altitude'`` for a missing pair of alternatives) and the
-    table (none for the document itself).
+    One pass for every table, both formats and the entries: the message
+    names the keys (``'density or altitude'`` for a missing pair of
+    alternatives, the allowed ones for an unknown key) and `where` (default
+    `table`; none for a document).
     """
     allowed, required = _KEYS[table]
-    where = f" in [{table}]" if isinstance(table, str) else ""
+    where = f" in [{table if where is None else where}]" if isinstance(table, str) else ""
     unknown = sorted(set(keys) - set(allowed))
     if unknown:
-        raise ValueError(f"unknown keys {unknown}{where}")
+        raise ValueError(f"unknown keys {unknown}{where}; allowed are {', '.join(allowed)}")
     missing = [" or ".join(keys_) for keys_ in required if not set(keys_) & set(keys)]
     if missing:
         raise ValueError(f"missing keys {missing}{where}")
