@@ -194,7 +194,7 @@ def test_fits_of_another_geometry_are_refused(navion_aircraft, navion_fits):
     other = navion_aircraft.replace(tail_arm=1.6 * navion_aircraft.airframe.tail_arm)
     with pytest.raises(ValueError, match="fits were made for another wing-tail geometry"):
         longitudinal_model(other, fits=navion_fits)
-    with pytest.raises(TypeError, match="fits must be AerodynamicFits"):
+    with pytest.raises(TypeError, match="fits must be an AerodynamicFits"):
         longitudinal_model(navion_aircraft, fits="x")
     with pytest.raises(TypeError, match="sys must be a LongitudinalModel or a control.StateSpace"):
         modes_table({}, airspeed=1.0, chord=1.0)

@@ -144,7 +144,7 @@ def test_builder_bounds_keep_the_estimator_physical():
     (lambda: US([1.0]), TypeError, "params must be a dict"),
     (lambda: US({"b": -1.0}), ValueError, "b must be"),
     (lambda: US({"downwash_gradient": 1.0}), ValueError, "downwash_gradient must be"),
-    (lambda: US_MODEL.builder("b"), TypeError, "names must be an iterable"),
+    (lambda: US_MODEL.builder("b"), TypeError, "names must be a list of names"),
     (lambda: US_MODEL.builder(["b", "b"]), ValueError, "twice"),
     (lambda: US_MODEL.builder(["b"])({"h": 0.1}), ValueError, r"unknown parameters \['h'\]"),
     (lambda: US_MODEL.builder(["b"], refit="yes"), TypeError, "refit"),

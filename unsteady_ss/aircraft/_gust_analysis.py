@@ -142,6 +142,8 @@ _PANEL_NODES = 16
 _PSD_DECAY = {"dryden": 2.0, "von_karman": 5.0 / 3.0}
 # Largest real part [1/s] of an eigenvalue that counts as stable in Eq. A3.
 _STABLE_MARGIN = 1e-9
+# The remedy of both omega errors of response_psd (an output's pole at a frequency given).
+_LEAVE_OUT = "leave that frequency out of omega or that output out of outputs"
 #: Fewest samples of `timepts` over a discrete gust's length
 #: (:func:`discrete_gust_response`): coarser, the sampled 1 - cos misses its
 #: shape and peak (the first-order hold is exact only for a gust linear
@@ -464,8 +466,7 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
         if not np.all(np.isfinite(v)):
             raise ValueError(f"omega: the PSD of {k!r} overflows at omega = "
                              f"{omega[~np.isfinite(v)][0]!r} (a pole of the model near that "
-                             "frequency, e.g. an integrator near omega = 0): leave that "
-                             "frequency out of omega or that output out of outputs")
+                             f"frequency, e.g. an integrator near omega = 0): {_LEAVE_OUT}")
     return ResponsePSD(omega, np.asarray(phi), psd, sigma, length_scale,
                        airspeed, model)
 
@@ -491,8 +492,7 @@ def _gust_responses(sys, rows, col, omega):
             except np.linalg.LinAlgError:
                 raise ValueError(f"omega: a pole of {sys.output_labels[i]!r} per the gust lies "
                                  "on the imaginary axis at one of the frequencies (e.g. an "
-                                 "integrator at omega = 0): leave that frequency out of omega "
-                                 "or that output out of outputs") from None
+                                 f"integrator at omega = 0): {_LEAVE_OUT}") from None
         out[j] = solved[key] @ c[i, keep] + d[i, col]
     return out
 

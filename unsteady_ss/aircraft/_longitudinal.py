@@ -337,8 +337,7 @@ def check_fits(airframe, fits, name="fits"):
     """
     if fits is None:
         return None
-    if not isinstance(fits, AerodynamicFits):
-        raise TypeError(f"{name} must be AerodynamicFits; got {type(fits).__name__}")
+    as_instance(fits, name, AerodynamicFits)
     geometry = airframe.wing_tail_geometry()
     if fits.geometry is not None and fits.geometry != geometry:
         raise ValueError(f"{name} were made for another wing-tail geometry ({fits.geometry}); "

@@ -708,9 +708,7 @@ def system_name(name):
 
 def _parameter_names(model, names, *, distinct_fields=True):
     """`names` as a list of accepted parameter names of `model` (distinct fields if asked)."""
-    if isinstance(names, (str, bytes)) or not hasattr(names, "__iter__"):
-        raise TypeError(f"names must be an iterable of parameter names; got {names!r}")
-    names = list(names)
+    names = list(as_names(names, "names", distinct=False))  # twins: below, with the aliases
     accepted = model.parameter_names
     unknown = [k for k in names if k not in accepted]
     if unknown:
