@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import as_names
+from .._validation import as_instance, as_names
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
@@ -32,9 +32,7 @@ def checked_sources(sources, fields, owner):
     """
     if isinstance(sources, dict):
         sources = tuple(sources.items())
-    if isinstance(sources, (str, bytes)) or not isinstance(sources, (tuple, list)):
-        raise TypeError(f"sources must be (field, text) pairs or a dict; got "
-                        f"{type(sources).__name__}")
+    as_instance(sources, "sources", (tuple, list), "(field, text) pairs or a dict")
     if not all(isinstance(item, (tuple, list)) and len(item) == 2 for item in sources):
         raise TypeError(f"sources must be (field, text) string pairs; got {sources!r}")
     keys = as_names([item[0] for item in sources], "sources")  # a dict would keep the last twin

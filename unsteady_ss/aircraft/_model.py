@@ -712,11 +712,10 @@ def _parameter_names(model, names, *, distinct_fields=True):
     accepted = model.parameter_names
     unknown = [k for k in names if k not in accepted]
     if unknown:
-        lag = "" if model.fits is not None else (
-            "; the lag constants a, b, f, g, h belong to models with an unsteady element")
-        raise ValueError(f"unknown parameters {unknown}: expected fields "
-                         f"{list(PARAMETER_FIELDS)}, the Table 1 names "
-                         f"{list(TABLE1_ALIASES)}{lag}")
+        raise ValueError(f"unknown parameters {unknown}: expected fields {list(PARAMETER_FIELDS)},"
+                         f" the Table 1 names {list(TABLE1_ALIASES)}" + (
+                             "" if model.fits is not None else "; the lag constants a, b, f, "
+                             "g, h belong to models with an unsteady element"))
     fields = [TABLE1_ALIASES.get(k, k) for k in names] if distinct_fields else names
     twice = sorted({f for f in fields if fields.count(f) > 1})
     if twice:
