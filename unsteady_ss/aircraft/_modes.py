@@ -152,10 +152,10 @@ class ModeTable(Record):
 
     def __getitem__(self, key):
         if isinstance(key, str):
-            for mode in self.modes:
-                if mode.name == key:
-                    return mode
-            raise KeyError(f"no mode named {key!r}; the modes are {[m.name for m in self.modes]}")
+            mode = next((m for m in self.modes if m.name == key), None)
+            if mode is None:
+                raise KeyError(f"no mode named {key!r}; the modes are {self.names()}")
+            return mode
         return self.modes[key]
 
     def names(self):
