@@ -137,7 +137,7 @@ def test_toml_mach_with_airspeed_is_refused(tmp_path):
                                                              "[condition]\nmach = 0.22\n")
     path = tmp_path / "both.toml"
     path.write_text(text, encoding="utf-8")
-    with pytest.raises(ValueError, match=r"both\.toml: give airspeed or mach, not both"):
+    with pytest.raises(ValueError, match=r"both\.toml: give exactly one of airspeed and mach; got both"):
         us.read_aircraft(path)
 
 

@@ -21,7 +21,7 @@ def test_a_table_entry_without_its_unit_is_refused(tmp_path):
     # Regression: mass = { value = 2750.0 } (meant in lb) was read as kg.
     text = us.NAVION_FILE.read_text(encoding="utf-8").replace(
         'mass = { value = 2750.0, unit = "lb",', 'mass = { value = 2750.0,')
-    with pytest.raises(ValueError, match=r"a\.toml: mass: missing 'unit'.*'lb'"):
+    with pytest.raises(ValueError, match=r"a\.toml: mass: a dimensional value needs its unit.*'lb'"):
         us.read_aircraft(_write(tmp_path, text))
 
 

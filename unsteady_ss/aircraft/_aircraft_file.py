@@ -110,19 +110,16 @@ def _convert(key, entry, kind):
     """``(SI value, source)`` of one TOML entry (a bare number or a table)."""
     if isinstance(entry, dict):
         _check_keys(entry, "entry", key)
-        if "unit" not in entry and kind != "number":
-            raise ValueError(f"{key}: missing 'unit' (every dimensional value and every "
-                             f"derivative per angle needs its unit, e.g. unit = "
-                             f"{SI_UNIT[kind]!r}; one of {list(UNITS[kind])})")
-        unit = as_choice(entry.get("unit", SI_UNIT[kind]), f"{key}: unit", tuple(UNITS[kind]))
-        value, source = entry["value"], entry.get("source", "")
-        check_text(source, f"{key}: source")
     else:
-        if kind != "number":
-            raise ValueError(f"{key}: a dimensional value needs its unit, e.g. {key} = {{ value = "
-                             f"{entry!r}, unit = {SI_UNIT[kind]!r} }}")
-        value, unit, source = entry, SI_UNIT[kind], ""
-    return as_finite_scalar(value, key) * UNITS[kind][unit], source
+        entry = {"value": entry}
+    if "unit" not in entry and kind != "number":
+        raise ValueError(f"{key}: a dimensional value needs its unit (so does a derivative per "
+                         f"angle), e.g. {key} = {{ value = {entry['value']!r}, unit = "
+                         f"{SI_UNIT[kind]!r} }}; one of {list(UNITS[kind])}")
+    unit = as_choice(entry.get("unit", SI_UNIT[kind]), f"{key}: unit", tuple(UNITS[kind]))
+    source = entry.get("source", "")
+    check_text(source, f"{key}: source")
+    return as_finite_scalar(entry["value"], key) * UNITS[kind][unit], source
 
 
 def _load_toml(path):
@@ -188,13 +185,11 @@ def _table(entries, table, kinds):
 def _condition(values, sources):
     """The :class:`FlightCondition` of a file's condition entries (``mach`` or ``airspeed``)."""
     if "mach" in values:
-        if "airspeed" in values:
-            raise ValueError("give airspeed or mach, not both")
         if "altitude" not in values:
             raise ValueError("mach needs altitude (the speed of sound of the standard atmosphere)")
         air = standard_atmosphere(values["altitude"])
         mach = values.pop("mach")
-        values["airspeed"] = airspeed_from(None, mach, air)
+        values["airspeed"] = airspeed_from(values.get("airspeed"), mach, air)  # not both
         note = f"mach = {mach!r} at the standard speed of sound {air.speed_of_sound:.6g} m/s"
         text = sources.pop("mach", "")
         sources["airspeed"] = f"{note}; {text}" if text else note
