@@ -142,15 +142,14 @@ def _load_toml(path):
 
 
 def _name_entry(entry):
-    """``(name, source)`` of the ``name`` entry: a string or ``{value, source}``."""
-    if isinstance(entry, dict):
-        _check_keys(entry, "name")
-        name, source = entry["value"], entry.get("source", "")
-    else:
-        name, source = entry, ""
-    if not isinstance(name, str) or not isinstance(source, str):
-        raise TypeError(f"name must be a string (and its source a string); got {entry!r}")
-    return name, source
+    """``(name, source)`` of the ``name`` entry: a string or ``{value, source}``.
+
+    The name itself is the airframe's to check (a nonempty string).
+    """
+    entry = entry if isinstance(entry, dict) else {"value": entry}
+    _check_keys(entry, "name")
+    check_text(entry.get("source", ""), "name: source")
+    return entry["value"], entry.get("source", "")
 
 
 def _check_keys(keys, table, where=None):

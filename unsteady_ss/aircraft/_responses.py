@@ -40,8 +40,7 @@ def signal_index(sys, signal, kind, name=None):
     """
     labels = list(sys.input_labels if kind == "input" else sys.output_labels)
     name = kind if name is None else name
-    if not isinstance(signal, str):
-        raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
+    as_instance(signal, name, str, "a signal name (str)")
     if signal not in labels:
         raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
     return labels.index(signal)
