@@ -96,7 +96,7 @@ def test_modes_table_refuses_an_airspeed_other_than_the_models():
 def test_a_field_given_two_sources_is_refused():
     # A dict of the pairs kept only the last: source("mass") said "b" and "a"
     # was lost without a word.
-    with pytest.raises(ValueError, match="sources names the field 'mass' twice"):
+    with pytest.raises(ValueError, match=r"sources names \['mass'\] more than once"):
         NAVION.replace(sources=(("mass", "a"), ("cm_q", "c"), ("mass", "b")))
     assert NAVION.replace(sources={"mass": "a"}).source("mass") == "a"
 
@@ -113,7 +113,7 @@ def test_a_unit_that_is_not_text_is_named(tmp_path, unit):
     path = tmp_path / "unit.toml"
     path.write_text(_navion_text('value = 2750.0, unit = "lb"', f"value = 2750.0, unit = {unit}"),
                     encoding="utf-8")
-    with pytest.raises(ValueError, match=r"mass: unknown unit .*expected one of \['kg'"):
+    with pytest.raises(ValueError, match=r"mass: unit must be one of 'kg'"):
         us.read_aircraft(path)
 
 

@@ -7,6 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
+from .._validation import as_instance, as_names
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
@@ -31,22 +32,16 @@ def checked_sources(sources, fields, owner):
     """
     if isinstance(sources, dict):
         sources = tuple(sources.items())
-    if isinstance(sources, (str, bytes)) or not isinstance(sources, (tuple, list)):
-        raise TypeError(f"sources must be (field, text) pairs or a dict; got "
-                        f"{type(sources).__name__}")
-    seen = set()
-    for item in sources:
-        if (not isinstance(item, (tuple, list)) or len(item) != 2
-                or not all(isinstance(v, str) for v in item)):
-            raise TypeError(f"sources must be (field, text) string pairs; got {item!r}")
-        if item[0] not in fields:
-            raise ValueError(f"sources names an unknown field {item[0]!r} (the fields of "
-                             f"{owner}: {', '.join(sorted(fields))})")
-        if item[0] in seen:  # a dict of them would keep only the last
-            raise ValueError(f"sources names the field {item[0]!r} twice; give one source "
-                             "per field")
-        seen.add(item[0])
-        check_text(item[1], f"sources[{item[0]!r}]")
+    as_instance(sources, "sources", (tuple, list), "(field, text) pairs or a dict")
+    if not all(isinstance(item, (tuple, list)) and len(item) == 2 for item in sources):
+        raise TypeError(f"sources must be (field, text) string pairs; got {sources!r}")
+    keys = as_names([item[0] for item in sources], "sources")  # a dict would keep the last twin
+    unknown = [k for k in keys if k not in fields]
+    if unknown:
+        raise ValueError(f"sources names an unknown field {unknown[0]!r} (the fields of "
+                         f"{owner}: {', '.join(sorted(fields))})")
+    for key, text in sources:
+        check_text(text, f"sources[{key!r}]")
     return tuple(tuple(item) for item in sources)
 
 
@@ -135,9 +130,8 @@ class Airframe:
         check_fields(self, AIRFRAME_FIELDS)
         limit = (1.0 + self.x0) * self.wing_chord / 2.0
         if self.tail_arm <= limit:
-            raise ValueError(
-                f"tail_arm must be > (1 + x0) c/2 = {limit!r} m (the tail must lie behind the "
-                f"wing's starting vortex); got {self.tail_arm!r}")
+            raise ValueError(f"tail_arm must be > (1 + x0) c/2 = {limit!r} m (the tail must lie "
+                             f"behind the wing's starting vortex); got {self.tail_arm!r}")
         if self.tail_area >= self.wing_area:
             raise ValueError(f"tail_area must be < wing_area = {self.wing_area!r}; "
                              f"got {self.tail_area!r}")

@@ -544,10 +544,9 @@ class ModelBuilder:
         refit = as_flag(self.refit, "refit")
         geometry = [k for k in names if k in GEOMETRY_FIELDS]
         if geometry and self.model.fits is not None and not refit and self.names is not None:
-            raise ValueError(
-                f"parameters {geometry} change the wing-tail geometry, hence the unsteady fits: "
-                "use builder(..., refit=True) (refits at each build), or estimate them with "
-                "the quasi-steady model")
+            raise ValueError(f"parameters {geometry} change the wing-tail geometry, hence the "
+                             "unsteady fits: use builder(..., refit=True) (refits at each build), "
+                             "or estimate them with the quasi-steady model")
         object.__setattr__(self, "_open", self.names is None)  # any name: check pairs per call
         object.__setattr__(self, "names", names)
         object.__setattr__(self, "refit", refit)
@@ -617,9 +616,7 @@ class ModelBuilder:
         >>> round(float(abs(short_period)), 3)        # [rad/s]
         6.427
         """
-        if not isinstance(params, Mapping):
-            raise TypeError(f"params must be a dict of parameter name -> value; got "
-                            f"{type(params).__name__}")
+        as_instance(params, "params", Mapping, "a dict of parameter name -> value")
         unknown = [k for k in params if k not in self.names]
         if unknown:
             raise ValueError(f"unknown parameters {unknown}: this builder takes {list(self.names)}")
@@ -711,17 +708,14 @@ def system_name(name):
 
 def _parameter_names(model, names, *, distinct_fields=True):
     """`names` as a list of accepted parameter names of `model` (distinct fields if asked)."""
-    if isinstance(names, (str, bytes)) or not hasattr(names, "__iter__"):
-        raise TypeError(f"names must be an iterable of parameter names; got {names!r}")
-    names = list(names)
+    names = list(as_names(names, "names", distinct=False))  # twins: below, with the aliases
     accepted = model.parameter_names
     unknown = [k for k in names if k not in accepted]
     if unknown:
-        lag = "" if model.fits is not None else (
-            "; the lag constants a, b, f, g, h belong to models with an unsteady element")
-        raise ValueError(f"unknown parameters {unknown}: expected fields "
-                         f"{list(PARAMETER_FIELDS)}, the Table 1 names "
-                         f"{list(TABLE1_ALIASES)}{lag}")
+        raise ValueError(f"unknown parameters {unknown}: expected fields {list(PARAMETER_FIELDS)},"
+                         f" the Table 1 names {list(TABLE1_ALIASES)}" + (
+                             "" if model.fits is not None else "; the lag constants a, b, f, "
+                             "g, h belong to models with an unsteady element"))
     fields = [TABLE1_ALIASES.get(k, k) for k in names] if distinct_fields else names
     twice = sorted({f for f in fields if fields.count(f) > 1})
     if twice:

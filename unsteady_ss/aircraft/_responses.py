@@ -6,7 +6,7 @@ import control
 import numpy as np
 
 from .._timebase import require_seconds
-from .._validation import as_float_array
+from .._validation import as_float_array, as_instance
 
 __all__ = ["channel_frequency_response", "channel_impulse_response", "checked_omega",
            "checked_system", "impulse_without_feedthrough", "signal_index"]
@@ -40,8 +40,7 @@ def signal_index(sys, signal, kind, name=None):
     """
     labels = list(sys.input_labels if kind == "input" else sys.output_labels)
     name = kind if name is None else name
-    if not isinstance(signal, str):
-        raise TypeError(f"{name} must be a signal name (str); got {type(signal).__name__}")
+    as_instance(signal, name, str, "a signal name (str)")
     if signal not in labels:
         raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
     return labels.index(signal)
@@ -55,9 +54,7 @@ def checked_system(sys, name="sys", *, seconds=True):
     is resolved before it); the reduction keeps any time base
     (``seconds=False``).
     """
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"{name} must be a LongitudinalModel or a control.StateSpace; got "
-                        f"{type(sys).__name__}")
+    as_instance(sys, name, control.StateSpace, "a LongitudinalModel or a control.StateSpace")
     if not sys.isctime(strict=True):  # eigenvalues, reductions, rad/s: not of e^{A T}
         raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
     return require_seconds(sys, name) if seconds else sys
