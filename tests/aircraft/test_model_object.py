@@ -163,3 +163,13 @@ def test_with_values_is_the_builder_at_those_values():
     assert _same(changed.statespace(), MODEL.builder(["Cmq", "b"])({"Cmq": -22.0, "b": 0.6}))
     assert changed.aircraft.longitudinal.cm_q == -22.0 and changed.fits.constants.b == 0.6
     assert MODEL.fits.constants.b != 0.6  # the original is unchanged
+
+
+def test_statespace_refuses_an_empty_or_unknown_output_set():
+    model = QUASI
+    with pytest.raises(ValueError, match=r"^outputs must name at least one of \[.*'q'.*\]; "
+                                         r"got none$"):
+        model.statespace(outputs=[])
+    with pytest.raises(ValueError, match="outputs must be one of"):
+        model.statespace(outputs=["beta"])
+    assert model.statespace(outputs=["q"]).output_labels == ["q"]

@@ -691,10 +691,7 @@ def _output_names(outputs):
     """`outputs` as a nonempty tuple of distinct names of :data:`MODEL_OUTPUTS` (default all)."""
     if outputs is None:
         return MODEL_OUTPUTS
-    names = as_names(outputs, "outputs", choices=MODEL_OUTPUTS)
-    if not names:
-        raise ValueError("outputs must name at least one output")
-    return names
+    return as_names(outputs, "outputs", choices=MODEL_OUTPUTS, nonempty=True)
 
 
 def system_name(name):
