@@ -143,14 +143,22 @@ def test_from_totals_without_the_tail_data_uses_helmbold_and_lifting_line():
 @pytest.mark.parametrize("change, error, match", [
     ({"cd_alpha": None}, ValueError, "exactly one of cx_alpha and cd_alpha"),
     ({"cx_alpha": 0.1}, ValueError, "exactly one of cx_alpha and cd_alpha"),
-    ({"cl_alpha": 0.3}, ValueError, r"cl_alpha 0.3 less the tail's quasi-steady share"),
+    ({"cl_alpha": 0.3, "downwash_gradient": 0.45}, ValueError,
+     r"cl_alpha 0.3 less the tail's quasi-steady share"),
+    # the lifting-line downwash of a too-small cl_alpha is negative: named first
+    ({"cl_alpha": 0.3}, ValueError, r"downwash gradient .* check cl_alpha and tail_lift_slope"),
+    ({"tail_lift_slope": -1e6}, ValueError, r"tail_lift_slope must be in \(0, "),
     ({"cl_alpha": None}, TypeError, "cl_alpha must be a real number"),
     ({"cm_alpha_dot": 5.0}, ValueError, r"downwash gradient .* outside \[0, 1\)"),
+    # a total far outside any airplane: the component it splits into names it
+    ({"cl_alpha": 1e300, "downwash_gradient": 0.45}, ValueError,
+     r"wing_lift_slope \(split from cl_alpha and the tail's share\) must be in \(0, "),
+    ({"cl_delta_e": -5e3}, ValueError, r"cz_delta_e \(split from cl_delta_e\) must be in"),
 ])
 def test_from_totals_refusals_name_the_total(change, error, match):
     with pytest.raises(error, match=match):
-        us.LongitudinalDerivatives.from_totals(COMPLETE.airframe, **{**NELSON, **change},
-                                               tail_lift_slope=3.91)
+        us.LongitudinalDerivatives.from_totals(COMPLETE.airframe,
+                                               **{**NELSON, "tail_lift_slope": 3.91, **change})
 
 
 @pytest.mark.parametrize("package, old", [

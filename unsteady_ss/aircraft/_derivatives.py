@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 from .._record import Record
 from .._validation import as_finite_scalar, as_instance
 from ._airframe import Airframe, checked_sources, recorded_source
-from ._ranges import check_fields, check_text
+from ._ranges import check_fields, check_text, plausible
 
 __all__ = ["LONGITUDINAL_FIELDS", "LongitudinalDerivatives", "LongitudinalTotals", "TailShare",
            "tail_shares"]
@@ -52,6 +52,12 @@ __all__ = ["LONGITUDINAL_FIELDS", "LongitudinalDerivatives", "LongitudinalTotals
 LONGITUDINAL_FIELDS = ("wing_lift_slope", "tail_lift_slope", "downwash_gradient", "cx_alpha",
                        "cm_q", "cz_delta_e", "cm_delta_e", "cx_u", "cz_u", "cm_u", "cm_alpha",
                        "cz_q", "lift_coefficient", "drag_coefficient", "thrust_speed_exponent")
+
+#: The published totals each split component comes from (T1-T5), named in
+#: the message when a component leaves its plausible range.
+_SPLIT_FROM = {"wing_lift_slope": "cl_alpha and the tail's share", "cm_alpha": "cm_alpha and "
+               "the tail's share", "cx_alpha": "cx_alpha, or lift_coefficient - cd_alpha",
+               "cz_q": "cl_q", "cz_delta_e": "cl_delta_e", "cx_u": "cd_u", "cz_u": "cl_u"}
 
 
 class LongitudinalTotals(Record):
@@ -452,8 +458,13 @@ class LongitudinalDerivatives:
                     ("downwash_gradient", downwash_gradient))
         given = {k: as_finite_scalar(v, k) for k, v in required}
         given.update({k: as_finite_scalar(v, k) for k, v in optional if v is not None})
+        for key in ("tail_lift_slope", "downwash_gradient"):  # components given as they are
+            if key in given:
+                plausible(given[key], key)
         check_text(source, "source")
         values, notes = _split(airframe, given)
+        for key, origin in _SPLIT_FROM.items():
+            plausible(values[key], key, f"{key} (split from {origin})")
         prefix = f"{source}; " if source else ""
         return cls(**values, sources=tuple((k, prefix + v) for k, v in notes.items()))
 
@@ -512,12 +523,12 @@ def _split(frame, given):
     }
     for key in values:
         notes.setdefault(key, "from totals (T5)")
+    if not 0.0 <= eps < 1.0:
+        raise ValueError(f"the downwash gradient from the totals is {eps!r}, outside [0, 1): "
+                         f"check {eps_from}")
     if not values["wing_lift_slope"] > 0.0:
         raise ValueError(f"cl_alpha {cl_alpha!r} less the tail's quasi-steady share {share!r} "
                          f"leaves the wing a lift slope of {values['wing_lift_slope']!r} <= 0: "
                          "cl_alpha is the airplane's total, and the tail's slope or downwash "
                          "may be wrong")
-    if not 0.0 <= eps < 1.0:
-        raise ValueError(f"the downwash gradient from the totals is {eps!r}, outside [0, 1): "
-                         f"check {eps_from}")
     return values, notes
