@@ -1,10 +1,13 @@
 """The main job's output folder is written whole or not at all (issue: no silent answers)."""
 
+import contextlib
 import os
+import re
 import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -240,3 +243,225 @@ def test_force_must_be_a_bool(tmp_path, monkeypatch):
     with pytest.raises(TypeError, match="force must be True or False"):
         reproduce_module.reproduce(out, force=1)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+# --- the swap: a folder filled during the run, a failed rename, killed runs, the mode ---------
+
+def _fill_as_folder(out):
+    out.mkdir()
+    (out / "results.json").write_text("mine results.json")  # a job file name: it was deleted
+    (out / "mine.txt").write_text("mine")
+
+
+def test_a_folder_made_and_filled_during_a_run_without_force_is_refused_and_kept(tmp_path,
+                                                                                 monkeypatch):
+    # was: `out` absent at the start, made and filled by the user while the job ran,
+    # was swapped out as an earlier output: the user's results.json deleted, no error
+    out = tmp_path / "out"
+    monkeypatch.setattr(reproduce_module, "_run",
+                        lambda stage, log, runs: (_fill_as_folder(out), {})[1])
+    with pytest.raises(ValueError, match="out .* was filled during the run"):
+        reproduce_module.reproduce(out, log=lambda m: None)
+    assert {p.name: p.read_text() for p in out.iterdir()} == {
+        "results.json": "mine results.json", "mine.txt": "mine"}
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]  # no staging folder left
+
+
+@pytest.mark.parametrize("fill", [_fill_as_folder, lambda out: out.write_text("a file")])
+def test_a_folder_filled_between_the_check_and_the_rename_is_refused_and_kept(tmp_path,
+                                                                              monkeypatch, fill):
+    # the re-check at the swap cannot close the race alone: the user fills `out` just
+    # before the stage is renamed onto it; the rename must not replace it either
+    out = tmp_path / "out"
+    real_replace = os.replace
+
+    def replace(src, dst):
+        if os.fspath(dst) == os.fspath(out) and not os.path.lexists(out):
+            fill(out)
+        return real_replace(src, dst)
+
+    with pytest.raises(ValueError, match="out .* was filled during the run"):
+        with output_folder.staged_output(out, owned=("results.json",)) as stage:
+            (stage / "results.json").write_text("new")
+            monkeypatch.setattr(os, "replace", replace)
+    monkeypatch.undo()
+    before = tmp_path / "expected"
+    fill(before)
+    if before.is_dir():
+        assert {p.name: p.read_text() for p in out.iterdir()} == {
+            p.name: p.read_text() for p in before.iterdir()}
+    else:
+        assert out.read_text() == before.read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["expected", "out"]
+
+
+def _earlier_output(out):
+    out.mkdir()
+    for name in ("fig3.png", "results.json", "monte_carlo.md", "notes.txt", "z_notes.txt"):
+        (out / name).write_text(f"old {name}")
+    return {p.name: p.read_text() for p in out.iterdir()}
+
+
+@pytest.mark.parametrize("failing", ["stage", "notes.txt", "z_notes.txt"])
+def test_a_rename_failing_during_the_swap_puts_the_earlier_output_back(tmp_path, monkeypatch,
+                                                                       failing):
+    # was: the rename of the stage onto `out` failing after `out` had been moved aside
+    # left no `out` at all and the earlier output in a hidden folder beside it
+    out = tmp_path / "out"
+    expected = _earlier_output(out)
+    real_replace = os.replace
+    failed = []
+
+    def replace(src, dst):  # fails once: the stage's rename onto `out`, or a kept file's
+        moving_stage = os.fspath(dst) == os.fspath(out)
+        if not failed and ((failing == "stage" and moving_stage)
+                           or os.path.basename(src) == failing):
+            failed.append(src)
+            raise OSError(5, "Input/output error (simulated)")
+        return real_replace(src, dst)
+
+    monkeypatch.setattr(reproduce_module, "_run", _fake_run(["fig3.png", "results.json"]))
+    monkeypatch.setattr(os, "replace", replace)
+    with pytest.raises(OSError, match="simulated"):
+        reproduce_module.reproduce(out, force=True, log=lambda m: None)
+    monkeypatch.undo()
+    assert failed
+    assert {p.name: p.read_text() for p in out.iterdir()} == expected
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+_KILLED_RUN = """
+import os, signal, sys
+from pathlib import Path
+from unsteady_ss.paper import _output_folder as output_folder
+out, when = Path(sys.argv[1]), sys.argv[2]
+real_replace = os.replace
+def replace(src, dst):
+    if when == "swap" and os.fspath(dst) == os.fspath(out):
+        os.kill(os.getpid(), signal.SIGKILL)  # between the two renames of the swap
+    return real_replace(src, dst)
+os.replace = replace
+with output_folder.staged_output(out, force=True, owned=("results.json",)) as stage:
+    (stage / "results.json").write_text("killed run")
+    if when == "run":
+        os.kill(os.getpid(), signal.SIGKILL)
+"""
+
+
+@pytest.mark.parametrize("when", ["run", "swap"])
+def test_a_killed_run_s_leftovers_are_cleaned_by_the_next_run(tmp_path, when):
+    # was: a run killed (SIGKILL, power cut) left its hidden staging folder for ever;
+    # killed between the renames of the swap, `out` was gone and the earlier output hidden
+    out = tmp_path / "out"
+    expected = _earlier_output(out)
+    proc = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(out), when],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr
+    assert len(list(tmp_path.iterdir())) == (2 if when == "run" else 1)  # the leftover
+    user_folder = tmp_path / ".out.partial-mine"  # a user's folder of that name is kept
+    user_folder.mkdir()
+    with contextlib.ExitStack() as stack:
+        if when == "swap":  # the earlier output is put back, and said so
+            stack.enter_context(pytest.warns(RuntimeWarning, match="killed run .* put back"))
+        with output_folder.staged_output(out, force=True, owned=("results.json",)) as stage:
+            (stage / "results.json").write_text("new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".out.partial-mine", "out"]
+    expected["results.json"] = "new"  # the rest of the earlier output is not in `owned`: kept
+    assert {p.name: p.read_text() for p in out.iterdir()} == expected
+
+
+def test_a_killed_run_s_earlier_output_is_put_back_before_the_check(tmp_path):
+    # the earlier output hidden by a run killed mid-swap is put back first, so a run
+    # without force is refused as "not empty" instead of writing a fresh `out`
+    out = tmp_path / "out"
+    expected = _earlier_output(out)
+    proc = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(out), "swap"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr
+    assert not out.exists()
+    with pytest.raises(ValueError, match="not empty"):
+        with pytest.warns(RuntimeWarning, match="put back"):
+            with output_folder.staged_output(out, owned=("results.json",)):
+                raise AssertionError("a run without force started on a hidden earlier output")
+    assert {p.name: p.read_text() for p in out.iterdir()} == expected
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_a_live_run_s_staging_folder_is_not_cleaned(tmp_path):
+    out = tmp_path / "out"
+    with output_folder.staged_output(out, force=True, owned=("a",)) as outer:
+        (outer / "a").write_text("outer")
+        with output_folder.staged_output(out, force=True, owned=("a",)) as inner:
+            (inner / "a").write_text("inner")
+        assert (outer / "a").read_text() == "outer"  # this process is alive: not cleaned
+    assert (out / "a").read_text() == "outer"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+@pytest.mark.parametrize("force, filled", [(True, True), (False, False)])
+def test_an_existing_folder_keeps_its_mode(tmp_path, monkeypatch, force, filled):
+    # was: --force turned a 700 folder (or an empty one given as out) into 755
+    out = tmp_path / "out"
+    out.mkdir()
+    if filled:
+        (out / "results.json").write_text("old")
+    out.chmod(0o700)
+    monkeypatch.setattr(reproduce_module, "_run", _write_real_files)
+    old = os.umask(0o022)
+    try:
+        reproduce_module.reproduce(out, force=force, log=lambda m: None)
+    finally:
+        os.umask(old)
+    assert out.stat().st_mode & 0o7777 == 0o700
+    assert (out / "tables.md").read_text() == "x"
+
+
+_WAITING_RUN = """
+import sys
+from pathlib import Path
+from unsteady_ss.paper import _output_folder as output_folder
+with output_folder.staged_output(Path(sys.argv[1]), force=True, owned=("a",)) as stage:
+    (stage / "a").write_text("other")
+    print("ready", flush=True)
+    sys.stdin.read()
+"""
+
+
+def test_another_live_run_s_staging_folder_is_not_cleaned(tmp_path):
+    # the clean-up removes only the boxes of runs that died: a run still going keeps its own
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-c", _WAITING_RUN, str(out)], text=True,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    try:
+        assert proc.stdout.readline() == "ready\n"
+        with output_folder.staged_output(out, owned=("a",)) as stage:
+            (stage / "a").write_text("this")
+        assert (out / "a").read_text() == "this"
+        assert len(list(tmp_path.iterdir())) == 2  # the other run's box is still there
+    finally:
+        proc.communicate("", timeout=120)
+    assert proc.returncode == 0
+    assert (out / "a").read_text() == "other"  # it swapped its output in with force
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_a_failed_roll_back_names_the_folder_holding_the_earlier_output(tmp_path, monkeypatch):
+    # nothing silent: if putting the earlier output back fails too, the error says where it is
+    out = tmp_path / "out"
+    expected = _earlier_output(out)
+    real_replace = os.replace
+
+    def replace(src, dst):  # every rename onto `out` fails: the swap's and the roll-back's
+        if os.fspath(dst) == os.fspath(out):
+            raise OSError(5, "Input/output error (simulated)")
+        return real_replace(src, dst)
+
+    monkeypatch.setattr(os, "replace", replace)
+    with pytest.raises(OSError, match="putting the earlier output back .* move it back by "
+                                      "hand") as info:
+        with output_folder.staged_output(out, force=True, owned=("results.json",)) as stage:
+            (stage / "results.json").write_text("new")
+    monkeypatch.undo()
+    held = Path(re.search(r"it is in '([^']*)'", str(info.value)).group(1))
+    assert {p.name: p.read_text() for p in held.iterdir()} == expected
+    assert not out.exists()

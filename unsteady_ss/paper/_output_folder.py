@@ -4,24 +4,38 @@ Every file of a run is written into a temporary sibling of the output
 folder; only when the run is complete is that folder swapped in. An
 interrupted run (an error, Ctrl-C, ``SIGTERM``) removes its staging folder
 and leaves the output folder as it was: either absent, or the previous,
-complete output.
+complete output. The output folder is checked again at the swap (a folder
+another program filled meanwhile is refused, not replaced), a failed swap
+is rolled back, and what a killed run (``SIGKILL``) left is cleaned up by
+the next run into the same folder.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
+import glob
 import os
 import shutil
 import signal
+import socket
+import stat
 import tempfile
 import threading
-import uuid
+import warnings
 from pathlib import Path
 
-from .._files import current_umask
 from .._validation import as_path
 
 __all__ = ["checked_output_path", "staged_output"]
+
+#: In the box (the hidden sibling ``.<out>.partial-*`` that a run makes):
+#: the process that made it (``"<pid> <host>"``), the staged output, and the
+#: earlier output while the swap lasts. Only boxes with the marker are ever
+#: removed by another run.
+_MARKER, _STAGE, _EARLIER = ".unsteady-ss-run", "output", "earlier"
+_BOX_INFIX = ".partial-"
+
 
 
 def checked_output_path(out, force):
@@ -107,10 +121,19 @@ def staged_output(out, *, force=False, owned=()):
     Files of an earlier output whose names are in `owned` (the files the job
     may write) are replaced or, if this run does not write them, removed, so
     that no stale output stays beside the new one; any other file of the
-    folder is kept (moved into the new folder). The folder gets the usual
-    permissions (``0o777`` less the umask). ``SIGTERM`` is turned into
-    ``KeyboardInterrupt`` while the run lasts (in the main thread), so that
-    the staging folder is removed on either signal.
+    folder is kept (moved into the new folder). A new folder gets the usual
+    permissions (``0o777`` less the umask), a folder replaced keeps its
+    mode. ``SIGTERM`` is turned into ``KeyboardInterrupt`` while the run
+    lasts (in the main thread), so that the staging folder is removed on
+    either signal.
+
+    `out` is checked again at the swap: a folder made or filled while the
+    run lasted is refused, not replaced, unless `force`; a file or a link
+    put there is always refused. A rename of the swap that fails puts the earlier output
+    back. The staging folders (hidden siblings of `out`, marked with the
+    process that made them) of runs that were killed are removed when the
+    next run into `out` starts; an earlier output such a run had moved
+    aside is put back first (with a :class:`RuntimeWarning`).
 
     Parameters
     ----------
@@ -129,7 +152,18 @@ def staged_output(out, *, force=False, owned=()):
     Raises
     ------
     ValueError, TypeError
-        If `out` cannot take the output (checked before any work).
+        If `out` cannot take the output (checked before any work), or, at
+        the swap, `out` was filled during the run (without `force`), or
+        made a file or a link; `out` is then left as it is and the run's
+        output discarded.
+    OSError
+        If a rename of the swap fails (the earlier output is put back; if
+        that fails too, the message names the hidden folder holding it).
+
+    Warns
+    -----
+    RuntimeWarning
+        When the earlier output of a killed run is put back as `out`.
 
     See Also
     --------
@@ -150,35 +184,146 @@ def staged_output(out, *, force=False, owned=()):
     False
     ['a.txt']
     """
+    owned = set(owned)
     target = checked_output_path(out, force)
-    try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        stage = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.partial-"))
-        stage.chmod(0o777 & ~current_umask())
-    except OSError as exc:
-        raise ValueError(f"out {str(out)!r} cannot be written: {exc.strerror or exc}") from exc
+    if _recover_dead_runs(target, owned):  # an earlier output is back: check it as such
+        target = checked_output_path(out, force)
     with _termination_as_interrupt():
+        box = None
         try:
-            yield stage
-            _swap_in(stage, target, set(owned))
+            with _signals_blocked():  # a signal now would leave a box (with no marker)
+                box = _new_box(target, out)
+            yield box / _STAGE
+            _swap_in(box, target, out, force, owned)
         except BaseException:
-            shutil.rmtree(stage, ignore_errors=True)
+            if box is not None and not (box / _EARLIER).exists():  # else: see _roll_back
+                shutil.rmtree(box, ignore_errors=True)
             raise
 
 
-def _swap_in(stage, target, owned):
-    """Replace `target` by `stage` with renames; keep the old folder's files not in `owned`."""
+def _new_box(target, out):
+    """Make the box of a run beside `target`: the marker and the (empty) staging folder."""
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        box = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}{_BOX_INFIX}"))
+    except OSError as exc:
+        raise ValueError(f"out {str(out)!r} cannot be written: {exc.strerror or exc}") from exc
+    try:
+        (box / _MARKER).write_text(f"{os.getpid()} {socket.gethostname()}\n", encoding="utf-8")
+        (box / _STAGE).mkdir()  # 0o777 less the umask
+    except OSError as exc:
+        shutil.rmtree(box, ignore_errors=True)
+        raise ValueError(f"out {str(out)!r} cannot be written: {exc.strerror or exc}") from exc
+    return box
+
+
+def _swap_in(box, target, out, force, owned):
+    """Replace `target` by the box's stage; keep the old folder's files not in `owned`."""
+    stage = box / _STAGE
     with _signals_blocked():
-        if not target.exists() or not any(target.iterdir()):
-            os.replace(stage, target)  # onto nothing or onto an empty folder
-            return
-        old = target.with_name(f".{target.name}.old-{uuid.uuid4().hex[:8]}")
-        os.replace(target, old)
+        _refuse_if_changed(target, out, force)
+        if target.is_dir():  # a folder replaced keeps its mode
+            stage.chmod(stat.S_IMODE(target.stat().st_mode))
+        if force and target.is_dir() and any(target.iterdir()):
+            _replace_keeping(stage, box / _EARLIER, target, owned)
+        else:
+            try:
+                os.replace(stage, target)  # onto nothing or an empty folder, else it fails
+            except OSError as exc:
+                if exc.errno not in (errno.ENOTEMPTY, errno.EEXIST, errno.ENOTDIR,
+                                     errno.EISDIR):
+                    raise
+                raise _filled_during_run(target, out) from exc
+        shutil.rmtree(box)
+
+
+def _refuse_if_changed(target, out, force):
+    """Refuse a `target` made a file or link, or (without `force`) filled, during the run."""
+    if target.is_symlink() or (target.exists() and not target.is_dir()) or (
+            not force and target.is_dir() and any(target.iterdir())):
+        raise _filled_during_run(target, out)
+
+
+def _filled_during_run(target, out):
+    """The ValueError for an `out` that another program filled while the run lasted."""
+    now = ("a link" if target.is_symlink() else "a folder with files" if target.is_dir()
+           else "a file")
+    return ValueError(f"out {str(out)!r} was filled during the run (by another program?): it "
+                      f"is now {now}; it was left as it is and this run's output discarded; "
+                      "use --force to replace a folder's output, or give another folder")
+
+
+def _replace_keeping(stage, earlier, target, owned):
+    """Swap `stage` in as `target` by renames; on any failure put the earlier output back."""
+    os.replace(target, earlier)
+    kept = []  # the names moved into the new folder so far
+    try:
         os.replace(stage, target)
-        for entry in old.iterdir():
-            if entry.name not in owned and not (target / entry.name).exists():
-                os.replace(entry, target / entry.name)
-        shutil.rmtree(old)
+        _move_kept(earlier, target, owned, kept)
+    except BaseException as exc:
+        _roll_back(stage, earlier, target, kept, exc)
+        raise
+
+
+def _move_kept(earlier, target, owned, kept):
+    """Move the files of `earlier` not in `owned` (nor in `target`) into `target`, into `kept`."""
+    for entry in sorted(earlier.iterdir()):
+        if entry.name not in owned and not os.path.lexists(target / entry.name):
+            os.replace(entry, target / entry.name)
+            kept.append(entry.name)
+
+
+def _roll_back(stage, earlier, target, kept, error):
+    """Put the earlier output back as `target` (the stage back aside); name it if that fails."""
+    try:
+        for name in reversed(kept):
+            os.replace(target / name, earlier / name)
+        if not stage.exists():  # the stage had been swapped in
+            os.replace(target, stage)
+        os.replace(earlier, target)
+    except OSError as exc:
+        raise OSError(f"the swap of the new output into {str(target)!r} failed ({error}), and "
+                      f"so did putting the earlier output back ({exc}): it is in "
+                      f"{str(earlier)!r}; move it back by hand") from exc
+
+
+def _recover_dead_runs(target, owned):
+    """Remove the boxes of killed runs into `target`; return whether an earlier output is back."""
+    restored = False
+    boxes = sorted(target.parent.glob(f".{glob.escape(target.name)}{_BOX_INFIX}*"))
+    for box in boxes:
+        if not _run_died(box):
+            continue
+        earlier = box / _EARLIER
+        if earlier.is_dir() and not os.path.lexists(target):  # killed between the renames
+            os.replace(earlier, target)
+            restored = True
+        elif earlier.is_dir():  # killed after the stage was swapped in: finish the swap
+            _move_kept(earlier, target, owned, [])
+        shutil.rmtree(box, ignore_errors=True)
+    if restored:
+        warnings.warn(f"an earlier output in {str(target)!r} that a killed run had moved aside "
+                      "was put back", RuntimeWarning,
+                      stacklevel=4)  # the `with staged_output(...)`: past the generator
+    return restored
+
+
+def _run_died(box):
+    """Whether `box` is a box of this package's whose run (on this host) no longer lives."""
+    try:
+        pid, host = (box / _MARKER).read_text(encoding="utf-8").split()
+        pid = int(pid)
+    except (OSError, ValueError):  # no marker: not a box of this package's, or a user's folder
+        return False
+    if host != socket.gethostname() or pid <= 0 or pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)  # POSIX: signal 0 only asks whether the process exists
+    except ProcessLookupError:
+        return True
+    except OSError:  # it exists, but is another user's
+        return False
+    return False
 
 
 @contextlib.contextmanager
