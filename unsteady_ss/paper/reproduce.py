@@ -83,12 +83,15 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     work. The files are written into a temporary sibling folder that
     replaces `out` only once the run is complete
     (:func:`unsteady_ss.paper._output_folder.staged_output`): an interrupted
-    run leaves `out` as it was.
+    run leaves `out` as it was. `out` is checked again when the run is
+    complete: a folder that another program made or filled meanwhile is
+    refused, not replaced (unless `force`).
 
     Parameters
     ----------
     out : path-like
         Output folder: created if missing; it must be empty unless `force`.
+        A folder replaced keeps its mode.
     force : bool
         Replace an earlier output in a non-empty folder: the files of
         :data:`JOB_FILES` are replaced (or removed if this run does not write
@@ -109,7 +112,13 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     Raises
     ------
     ValueError, TypeError
-        For a bad argument or an output place that cannot be written.
+        For a bad argument or an output place that cannot be written; or,
+        when the run is complete, for an `out` that was filled during the
+        run (without `force`) or made a file or a link: it is left as it
+        is and the run's output discarded.
+    OSError
+        If renaming the output into place fails (the earlier output is put
+        back).
 
     See Also
     --------
