@@ -34,13 +34,14 @@ DEGREE = math.pi / 180.0  # rad (exact)
 #: Units of measured signals (flight-test records) with their SI factors:
 #: angles and rates to rad, rad/s; lengths, speeds, accelerations to m,
 #: m/s, m/s^2 ("g": an acceleration in standard gravities); "-" and "s"
-#: unchanged.
+#: unchanged; times in ms, us (microseconds), min and h to s.
 SIGNAL_UNITS = {
     "-": 1.0, "s": 1.0,
     "rad": 1.0, "deg": DEGREE, "rad/s": 1.0, "deg/s": DEGREE,
     "m": 1.0, "ft": FOOT,
     "m/s": 1.0, "ft/s": FOOT, "kt": KNOT,
     "m/s^2": 1.0, "ft/s^2": FOOT, "g": STANDARD_GRAVITY,
+    "ms": 1e-3, "us": 1e-6, "min": 60.0, "h": 3600.0,
 }
 
 #: The dimension each unit of :data:`SIGNAL_UNITS` measures, so that a unit
@@ -51,4 +52,5 @@ UNIT_DIMENSIONS = {
     "m": "length", "ft": "length",
     "m/s": "speed", "ft/s": "speed", "kt": "speed",
     "m/s^2": "acceleration", "ft/s^2": "acceleration", "g": "acceleration",
+    "ms": "time", "us": "time", "min": "time", "h": "time",
 }

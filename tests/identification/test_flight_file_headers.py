@@ -12,6 +12,7 @@ Reference for the converted values: the degree is exactly pi/180 rad
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -73,11 +74,74 @@ def test_headers_in_si_or_unknown_brackets_or_a_load_factor_in_g_read_as_before(
     np.testing.assert_array_equal(data.time, [0.0, 0.1, 0.2, 0.3])
 
 
-@pytest.mark.parametrize("name", ["Time [ms]", "TIME_MS", "t (min)"])
-def test_a_time_column_headed_in_other_units_than_seconds_is_refused(tmp_path, name):
+# The SI factors of the time units, from their definitions (1 ms = 1e-3 s,
+# 1 us = 1e-6 s, 1 min = 60 s, 1 h = 3600 s; NIST SP 811, 2008, App. B.9).
+TIME_FACTORS = {"ms": 1e-3, "us": 1e-6, "min": 60.0, "h": 3600.0}
+
+
+@pytest.mark.parametrize(("name", "unit"), [
+    ("Time [ms]", "ms"), ("TIME_MS", "ms"), ("TIME_MSEC", "ms"), ("Time [millisec]", "ms"),
+    ("Time (milliseconds)", "ms"), ("time_us", "us"), ("Time [\u00b5s]", "us"),
+    ("time [usec]", "us"), ("t (min)", "min"), ("t_min", "min"), ("time [minutes]", "min"),
+    ("Time_Hours", "h"), ("time (hr)", "h"),
+])
+def test_a_time_column_in_another_unit_is_refused_or_converted_by_units(tmp_path, name, unit):
+    # Regression (audit): TIME_MSEC, Time [millisec], time_us, t_min and
+    # time [minutes] escaped the header check and were read as seconds
+    # (1000, 1e6 or 1/60 times off); the time units now have one alias table
+    # for brackets, parentheses and suffixes, and units= converts them
+    path = _file(tmp_path / "run.csv", f"{name},de,a,q",
+                 rows=("0,1,2,3", "20,1,2,3", "40,1,2,4", "60,2,2,4"))
+    columns = {name: "time", "de": "elevator", "q": "q"}
+    with pytest.raises(ValueError, match=rf"its header says '{unit}', but units gives it no unit"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    data = read_flight_data(path, columns, inputs=["elevator"], units={name: unit})
+    np.testing.assert_allclose(data.time, np.array([0, 20, 40, 60]) * TIME_FACTORS[unit],
+                               rtol=1e-15, atol=0)
+    if name.endswith((")", "]")):  # a bracketed unit must agree with units (a suffix yields)
+        other = "min" if unit == "us" else "us"
+        with pytest.raises(ValueError, match=rf"= '{other}' contradicts the column's header, "
+                                             rf"which says '{unit}'"):
+            read_flight_data(path, columns, inputs=["elevator"], units={name: other})
+
+
+@pytest.mark.parametrize("name", ["Time [s]", "TIME_SEC", "time_s", "Time (seconds)",
+                                  "t [secs]", "Time"])
+def test_a_time_column_in_seconds_reads_as_before(tmp_path, name):
     path = _file(tmp_path / "run.csv", f"{name},de,a,q")
-    with pytest.raises(ValueError, match="the time must be in seconds"):
-        read_flight_data(path, {name: "time", "de": "elevator", "q": "q"}, inputs=["elevator"])
+    data = read_flight_data(path, {name: "time", "de": "elevator", "q": "q"},
+                            inputs=["elevator"])
+    np.testing.assert_array_equal(data.time, [0.0, 0.1, 0.2, 0.3])
+
+
+@pytest.mark.parametrize("name", ["Time [ticks]", "time (UTC)", "Time [deg]", "t [-]"])
+def test_a_time_column_headed_in_a_word_that_is_no_time_unit_is_refused(tmp_path, name):
+    # Regression (audit): a time header in a word the reader does not know
+    # (not a unit of time) was read as seconds; units= may say what it is
+    path = _file(tmp_path / "run.csv", f"{name},de,a,q")
+    columns = {name: "time", "de": "elevator", "q": "q"}
+    with pytest.raises(ValueError, match=rf"time column {re.escape(repr(name))}: its header "
+                                         r"says .*, which is no unit of time"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    if name in ("Time [deg]", "t [-]"):  # a unit the reader knows must agree with units
+        with pytest.raises(ValueError, match="contradicts the column's header"):
+            read_flight_data(path, columns, inputs=["elevator"], units={name: "ms"})
+    else:  # a word it does not know yields to the unit units= gives
+        data = read_flight_data(path, columns, inputs=["elevator"], units={name: "ms"})
+        np.testing.assert_allclose(data.time, [0.0, 1e-4, 2e-4, 3e-4], rtol=1e-15)
+
+
+@pytest.mark.parametrize("name", ["delay [ms]", "lag (msec)", "age [min]"])
+def test_a_time_unit_on_another_column_needs_its_unit(tmp_path, name):
+    # Regression (audit): "delay [ms]" on a column other than the time was
+    # read as SI (seconds) without a word, 1000 times too large
+    path = _file(tmp_path / "run.csv", f"t,de,{name},q")
+    columns = {"t": "time", "de": "elevator", name: "delay"}
+    unit = "min" if "min" in name else "ms"
+    with pytest.raises(ValueError, match=rf"its header says '{unit}', but units gives it no unit"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    data = read_flight_data(path, columns, inputs=["elevator"], units={name: unit})
+    np.testing.assert_allclose(data.outputs["delay"], 2 * TIME_FACTORS[unit], rtol=1e-15)
 
 
 def test_a_field_with_a_digit_separator_is_refused(tmp_path):

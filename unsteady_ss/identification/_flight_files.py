@@ -14,10 +14,20 @@ A column in g mapped to the models' ``n_z``, itself in g, takes no unit; to
 sign. A unit of the wrong dimension for a model signal of
 :data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``) is
 refused. A unit that a header name declares (``"AOA [deg]"``, ``"AOA
-(deg)"``, ``"AOA_DEG"``; spellings of :data:`HEADER_UNIT_ALIASES`) must be
-given in ``units`` unless it is SI: a bracketed one must agree with the
-unit given, a ``_DEG``-style suffix yields to it; a time column headed in
-``ms``, ``min``, ... (:data:`TIME_UNITS_REFUSED`) is refused.
+(deg)"``, ``"AOA_DEG"``, ``"delay [ms]"``; spellings of
+:data:`HEADER_UNIT_ALIASES`) must be given in ``units`` unless it is SI: a
+bracketed one must agree with the unit given, a ``_DEG``-style suffix
+yields to it.
+
+The time column is in seconds, or converted from the unit of time that
+``units`` gives it (``"ms"``, ``"us"``, ``"min"``, ``"h"``): a header
+``"TIME_MSEC"``, ``"Time [millisec]"``, ``"time_us"``, ``"t (min)"`` needs
+``units={column: "ms"}`` (or ``"us"``, ``"min"``) as any other header
+unit, and a time header in a word that is no unit of time (``"Time
+[ticks]"``, ``"time (UTC)"``) is refused unless ``units`` gives the
+column's unit. Suffixes of time units (``_ms``, ``_min``, ``_h``) are read
+on the time column only: elsewhere they may mean m/s, a minimum or a
+height; bracketed ones are read on every column.
 """
 
 from __future__ import annotations
@@ -33,16 +43,20 @@ from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
 from .._validation import as_choice, as_flag, as_instance, as_names, as_path, as_positive_scalar
 from ._flight_data import FlightData
 
-__all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
-           "read_flight_data"]
+__all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "read_flight_data"]
 
 #: Field separators: a character, or "whitespace" (any run of blanks and tabs).
 DELIMITERS = (",", ";", "\t", "whitespace")
 
-#: Spellings of units in header names (``"AOA [degrees]"``), lower case, to
-#: their keys of :data:`SIGNAL_UNITS`; ``"dps"``: degrees per second.
+#: Spellings of units in header names (``"AOA [degrees]"``, ``"TIME_MSEC"``),
+#: lower case, to their keys of :data:`SIGNAL_UNITS`; ``"dps"``: degrees per
+#: second. The one table of the bracketed, parenthesised and suffix forms.
 HEADER_UNIT_ALIASES = {
-    "sec": "s", "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
+    "sec": "s", "secs": "s", "second": "s", "seconds": "s",
+    "msec": "ms", "msecs": "ms", "millisec": "ms", "millisecond": "ms", "milliseconds": "ms",
+    "usec": "us", "usecs": "us", "microsec": "us", "microsecond": "us", "microseconds": "us",
+    "\u00b5s": "us", "\u03bcs": "us", "mins": "min", "minute": "min", "minutes": "min",
+    "hr": "h", "hrs": "h", "hour": "h", "hours": "h", "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
     "deg/sec": "deg/s", "rad/sec": "rad/s", "ft/sec": "ft/s", "kts": "kt", "knots": "kt",
     "m/s2": "m/s^2", "ft/s2": "ft/s^2", "m/sec^2": "m/s^2", "ft/sec^2": "ft/s^2",
     "\u00b0": "deg", "\u00b0/s": "deg/s", "fps": "ft/s", "ktas": "kt", "kias": "kt",
@@ -50,9 +64,16 @@ HEADER_UNIT_ALIASES = {
     "rad_sec": "rad/s",
 }
 
-#: Time units a header may declare that the time column (in seconds, no
-#: conversion) cannot have.
-TIME_UNITS_REFUSED = ("ms", "msec", "us", "min", "h", "hr")
+#: A header name's suffix naming an angle or rate unit, on every column.
+_ANGLE_SUFFIX = re.compile(r"_((?:deg|rad)_s(?:ec)?|deg|dps|rad)$")
+
+#: A header name's suffix naming a unit of time (``_s``, ``_msec``,
+#: ``_minutes``: the time units of :data:`HEADER_UNIT_ALIASES` and
+#: :data:`SIGNAL_UNITS`), on the time column.
+_TIME_SUFFIX = re.compile(r"_({})$".format("|".join(sorted(
+    (w for w, u in [*HEADER_UNIT_ALIASES.items(), *((u, u) for u in SIGNAL_UNITS)]
+     if UNIT_DIMENSIONS.get(u) == "time" and w.isascii() and w.isalpha()),
+    key=len, reverse=True))))
 
 #: The dimension of each signal the longitudinal models output, as their
 #: documentation gives the units (``unsteady_ss.longitudinal_model``: ``u``
@@ -86,13 +107,16 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         ``{file column: unit}``, a unit of
         :data:`unsteady_ss._units.SIGNAL_UNITS` (``"deg"``, ``"deg/s"``,
         ``"ft"``, ``"ft/s"``, ``"kt"``, ``"g"``, ``"rad"``, ``"m/s"``,
-        ``"m/s^2"``, ...); converted to SI (rad, rad/s, m, m/s, m/s^2).
-        Columns not named are SI already. A unit of the wrong dimension for
-        the model signal, or a header's unit (``"AOA [deg]"``) left out, is
+        ``"m/s^2"``, ``"ms"``, ``"us"``, ``"min"``, ``"h"``, ...); converted
+        to SI (rad, rad/s, m, m/s, m/s^2, s). Columns not named are SI
+        already. A unit of the wrong dimension for the model signal, or a
+        header's unit (``"AOA [deg]"``, ``"TIME_MSEC"``) left out, is
         refused (the module's notes on units: load factors in g, header
         names, the time column).
     time : str
-        The signal name of the time column [s] (default ``"time"``).
+        The signal name of the time column (default ``"time"``): in s, or
+        in the unit of time `units` gives it (a header in a word that is
+        no unit of time, ``"Time [ticks]"``, needs one).
     delimiter : {",", ";", "\\t", "whitespace"}, optional
         Field separator; default ``","`` for a ``.csv`` file, else
         ``"whitespace"``.
@@ -119,7 +143,8 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     ValueError
         For a file that cannot be read; naming the column (and line): a
         column the file lacks or names twice, an unknown unit or one of the
-        wrong dimension, a unit in a header name not converted, a field
+        wrong dimension, a unit in a header name not converted (or a time
+        header in a word that is no unit of time), a field
         that is not a number, a NaN or empty field, a row of another
         length, fewer than three samples, time not uniformly spaced; or an
         input not among the signals read.
@@ -230,29 +255,32 @@ def _check_dimension(column, signal, unit, wanted=None):
                      f"of {wanted} as the signal {signal!r} needs; choose from {fits}")
 
 
-def _header_unit(column):
+def _header_unit(column, is_time):
     """The unit a header name declares: ``"AOA [deg]"``, ``"q (deg/s)"``, ``"DE_DEG"``.
 
     Parameters
     ----------
     column : str
         A header name.
+    is_time : bool
+        Whether the column is the time: suffixes of time units
+        (``"TIME_MSEC"``) are read on it only.
 
     Returns
     -------
     (str, bool) or None
-        The unit (a key of :data:`SIGNAL_UNITS`, or one of
-        :data:`TIME_UNITS_REFUSED`) and whether it is bracketed (explicit)
-        rather than a ``_deg``-style suffix; None if the name declares none
-        (or an unknown one: the brackets may say something else).
+        The unit (a key of :data:`SIGNAL_UNITS`; for a bracketed word that
+        is none, the word as written) and whether it is bracketed
+        (explicit) rather than a ``_deg``-style suffix; None if the name
+        declares none.
     """
     match = re.search(r"[\[(]\s*([^\[\]()]+?)\s*[\])]\s*$", column)
     if match:
         unit = re.sub(r"\s+", "", match.group(1).lower()).rstrip(".")  # "deg / s", "deg."
         unit = HEADER_UNIT_ALIASES.get(unit, unit)
-        known = unit in SIGNAL_UNITS or unit in TIME_UNITS_REFUSED
-        return (unit, True) if known else None
-    match = re.search(r"_((?:deg|rad)_s(?:ec)?|deg|dps|rad|ms)$", column.lower())
+        return (unit if unit in SIGNAL_UNITS else match.group(1)), True
+    match = _ANGLE_SUFFIX.search(column.lower()) or (
+        _TIME_SUFFIX.search(column.lower()) if is_time else None)
     if match:
         return HEADER_UNIT_ALIASES.get(match.group(1), match.group(1)), False
     return None
@@ -263,18 +291,23 @@ def _check_header_units(columns, units, time):
 
     A ``_deg``-style suffix yields to an explicit `units` entry; a bracketed
     unit must agree with it (the same SI factor). A column of g mapped to a
-    load factor (``n_z``, in g already) takes no unit or ``"-"``.
+    load factor (``n_z``, in g already) takes no unit or ``"-"``. The time
+    column's header, if it declares anything, must declare a unit of time,
+    or `units` must give one; other columns' bracketed words that are no
+    unit (``"alpha (vane 1)"``) are names.
     """
     for col, signal in columns.items():
-        if (declared := _header_unit(col)) is None:
+        if (declared := _header_unit(col, signal == time)) is None:
             continue
         unit, explicit = declared
-        if unit in TIME_UNITS_REFUSED:
-            if signal == time:
-                raise ValueError(f"time column {col!r}: its header says {unit!r}, but the time "
-                                 "must be in seconds; convert the column to s")
-            continue
         given = units.get(col)
+        if signal == time and given is None and UNIT_DIMENSIONS.get(unit) != "time":
+            fits = [u for u, d in UNIT_DIMENSIONS.items() if d == "time"]
+            raise ValueError(f"time column {col!r}: its header says {unit!r}, which is no unit "
+                             f"of time the reader knows; give the column its unit of time in "
+                             f"units ({{{col!r}: unit}}, unit one of {fits})")
+        if unit not in SIGNAL_UNITS:  # a word of the name, or one units= has given a unit
+            continue
         factor = SIGNAL_UNITS["-" if given is None else given]
         if factor == SIGNAL_UNITS[unit] or (given is not None and not explicit):
             continue
