@@ -6,6 +6,7 @@ App. B: 1 ft = 0.3048 m, 1 kt = 1852/3600 m/s, g = 9.80665 m/s^2 exactly;
 """
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -201,3 +202,23 @@ def test_read_flight_data_empty_inputs_message_fits_a_list(tmp_path):
     with pytest.raises(ValueError, match="inputs must list at least one signal name"):
         read_flight_data(_small(tmp_path / "r.csv"), {"time": "time", "de": "elevator", "q": "q"},
                          inputs=[])
+
+
+@pytest.mark.parametrize(("row", "what"), [
+    ('0.1,"' + "9" * 200_000 + '",2', "field larger than field limit"),
+    ("0.1," + "9" * 200_000 + ",2", "field larger than field limit"),
+    ('0.1,"1,2', "unexpected end of data"),
+    ('0.1,"1"2,2', "',' expected after '\"'"),
+])
+@pytest.mark.parametrize("sep", [",", ";"])
+def test_read_flight_data_a_row_csv_cannot_split_is_named_by_file_and_line(tmp_path, row, what,
+                                                                         sep):
+    # Regression (audit): csv's own errors surfaced raw (_csv.Error: field
+    # larger than field limit), and an unterminated quote swallowed the next
+    # line, ending in "zip() argument 2 is shorter than argument 1"
+    path = _small(tmp_path / "bad.csv", header=sep.join(["time", "de", "q"]),
+                  rows=("0,1,2", row.replace(",", sep), "0.2,1,2", "0.3,1,2"))
+    what = re.escape(what.replace(",", sep))
+    with pytest.raises(ValueError, match=rf"bad.csv line 3: not a row of .*{what}"):
+        read_flight_data(path, {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
+                         delimiter=sep)

@@ -56,7 +56,8 @@ HEADER_UNIT_ALIASES = {
     "msec": "ms", "msecs": "ms", "millisec": "ms", "millisecond": "ms", "milliseconds": "ms",
     "usec": "us", "usecs": "us", "microsec": "us", "microsecond": "us", "microseconds": "us",
     "\u00b5s": "us", "\u03bcs": "us", "mins": "min", "minute": "min", "minutes": "min",
-    "hr": "h", "hrs": "h", "hour": "h", "hours": "h", "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
+    "hr": "h", "hrs": "h", "hour": "h", "hours": "h",
+    "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
     "deg/sec": "deg/s", "rad/sec": "rad/s", "ft/sec": "ft/s", "kts": "kt", "knots": "kt",
     "m/s2": "m/s^2", "ft/s2": "ft/s^2", "m/sec^2": "m/s^2", "ft/sec^2": "ft/s^2",
     "\u00b0": "deg", "\u00b0/s": "deg/s", "fps": "ft/s", "ktas": "kt", "kias": "kt",
@@ -339,11 +340,9 @@ def _rows(path, delimiter, header):
     except UnicodeDecodeError as exc:
         raise ValueError(f"path {str(path)!r}: not UTF-8 text ({exc.reason} at byte "
                          f"{exc.start}); save the file as UTF-8") from exc
-    if delimiter == "whitespace":
-        rows = [(n, line.split()) for n, line in text]
-    else:
-        rows = [(n, fields) for (n, _), fields in zip(
-            text, csv.reader([line for _, line in text], delimiter=delimiter), strict=True)]
+    split = ((lambda _, line: line.split()) if delimiter == "whitespace"
+             else _csv_splitter(path, delimiter))
+    rows = [(n, split(n, line)) for n, line in text]
     if not header:
         return None, rows
     if not rows:
@@ -354,6 +353,24 @@ def _rows(path, delimiter, header):
         raise ValueError(f"{path.name} line {rows[0][0]}: the header names the column "
                          f"{twice[0]!r} more than once; columns must have unique names")
     return names, rows[1:]
+
+
+def _csv_splitter(path, delimiter):
+    """``split(line number, line)``: the fields of one line, or ValueError naming the line.
+
+    Each line is one row (a quote left open at its end is an error, not a
+    field running on into the next line); a quote followed by other than
+    the delimiter, a field longer than ``csv.field_size_limit()``, and the
+    like (csv's strict mode) are refused.
+    """
+    def split(number, line):
+        try:
+            return next(csv.reader((line,), delimiter=delimiter, strict=True))
+        except csv.Error as exc:
+            raise ValueError(f"{path.name} line {number}: not a row of {delimiter!r}-separated "
+                             f"fields ({exc}; an unclosed quote, text after a closing quote or "
+                             "an oversized field?)") from exc
+    return split
 
 
 def _column_index(columns, names, header):
