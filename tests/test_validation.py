@@ -6,6 +6,7 @@ order, as a tuple, or the very model).
 """
 
 from collections.abc import Callable, Mapping
+from fractions import Fraction
 
 import control
 import numpy as np
@@ -17,6 +18,8 @@ from unsteady_ss._validation import (
     as_names,
     as_statespace,
     as_uniform_times,
+    float_resolution,
+    uniform_step,
 )
 
 
@@ -162,3 +165,20 @@ def test_as_names_nonempty_refuses_no_names_and_lists_the_choices():
         as_names((), "focus", ("a", "b"), nonempty=True)
     with pytest.raises(ValueError, match=r"^inputs must name at least one; got none$"):
         as_names(iter(()), "inputs", nonempty=True)
+
+
+def test_uniform_times_allow_their_float64_resolution_and_negative_times_when_asked():
+    # Unix time stamps (1.7e9 s) are held by float64 to 2**-22 s = 2.4e-7 s:
+    # the nearest doubles of the exact 50 Hz grid have steps 0.02 s +- that,
+    # 1e-5 of the step, and must count as uniform; a 1e-5 s jitter must not
+    t = np.array([float(Fraction(1_700_000_000) + Fraction(k, 50)) for k in range(500)])
+    assert np.ptp(np.diff(t)) >= 2.0**-22  # the steps do differ by the resolution
+    assert abs(uniform_step(t) - 0.02) <= 2.0**-22 / 499 * 2
+    jitter = t.copy()
+    jitter[250] += 1e-5
+    assert uniform_step(jitter) is None
+    assert float_resolution(t) == 4 * np.finfo(float).eps * t[-1]
+    pre = np.arange(-4, 8) * 0.05  # a record from before its trigger
+    with pytest.raises(ValueError, match="must be >= 0"):
+        as_uniform_times(pre, "time")
+    np.testing.assert_array_equal(as_uniform_times(pre, "time", nonnegative=False), pre)

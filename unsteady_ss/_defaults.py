@@ -16,6 +16,7 @@ __all__ = [
     "FIT_WINDOW",
     "PADE_ORDER",
     "SHED_VORTEX_X0",
+    "UNIFORM_SPACING_EPS",
     "UNIFORM_SPACING_RTOL",
     "WAKE_SPEED_RATIO",
     "WING_TERMS",
@@ -69,3 +70,12 @@ EI_SAMPLES = 300
 #: through rounding; treating a grid within 1e-9 as uniform changes results
 #: by that relative amount only (first-order hold, Duhamel convolutions).
 UNIFORM_SPACING_RTOL = 1e-9
+
+#: ... and a spacing may differ from the mean by this many machine epsilons
+#: of the largest ``|time|`` besides: the float64 resolution of the times.
+#: A Unix time stamp (1.7e9 s) is held to 2.4e-7 s only, so the steps of a
+#: 50 Hz record differ by that (1e-5 of the step); the stamp and the step
+#: are each rounded once, a time converted from ms once more. 4 eps |t| is
+#: 1.5e-6 s at 1.7e9 s and 4.4e-14 s at 50 s, where the relative tolerance
+#: rules.
+UNIFORM_SPACING_EPS = 4.0

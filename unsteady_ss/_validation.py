@@ -14,7 +14,7 @@ from pathlib import Path
 import control
 import numpy as np
 
-from ._defaults import UNIFORM_SPACING_RTOL
+from ._defaults import UNIFORM_SPACING_EPS, UNIFORM_SPACING_RTOL
 
 __all__ = [
     "as_complex_array",
@@ -29,6 +29,7 @@ __all__ = [
     "as_names",
     "as_path",
     "as_statespace",
+    "float_resolution",
     "uniform_step",
 ]
 
@@ -128,9 +129,9 @@ def as_int(value, name, *, minimum=None, maximum=None):
     return n
 
 
-def as_sorted_times(value, name, *, min_length=2):
-    """Return a 1-D, finite, nonnegative, strictly increasing time array."""
-    arr = as_float_array(value, name, nonnegative=True, ndim=1)
+def as_sorted_times(value, name, *, min_length=2, nonnegative=True):
+    """Return a 1-D, finite, strictly increasing time array (nonnegative, unless told not)."""
+    arr = as_float_array(value, name, nonnegative=nonnegative, ndim=1)
     if arr.size < min_length:
         raise ValueError(f"{name} must hold at least {min_length} samples; got {arr.size}")
     if np.any(np.diff(arr) <= 0):
@@ -292,8 +293,26 @@ def as_path(value, name):
     return Path(value)
 
 
+def float_resolution(times):
+    """The float64 resolution of sample times [s] that a spacing may differ by besides.
+
+    :data:`~unsteady_ss._defaults.UNIFORM_SPACING_EPS` machine epsilons of
+    the largest ``|time|``: 1.5e-6 s for Unix time stamps (1.7e9 s).
+
+    Parameters
+    ----------
+    times : ndarray
+        Finite sample times, at least one.
+    """
+    return UNIFORM_SPACING_EPS * np.finfo(float).eps * float(np.max(np.abs(times)))
+
+
 def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     """The spacing of `times` if uniform to `rtol` relative, else None.
+
+    A spacing may differ from the mean by `rtol` of it plus the float64
+    resolution of the times (:func:`float_resolution`): Unix time stamps
+    are uniform to 2.4e-7 s only.
 
     Parameters
     ----------
@@ -307,7 +326,8 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
         return None
     h = np.diff(times)
     mean = float(h.mean())
-    return mean if np.all(np.abs(h - mean) <= rtol * mean) else None
+    tol = rtol * mean + float_resolution(times)
+    return mean if np.all(np.abs(h - mean) <= tol) else None
 
 
 def as_instance(value, name, types, what=None, *, nonempty=False):
@@ -411,7 +431,8 @@ def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
 __all__ += ["as_in_interval"]
 
 
-def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail=""):
+def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail="",
+                     nonnegative=True):
     """Return sorted times (:func:`as_sorted_times`) that are uniformly spaced, or raise.
 
     Parameters
@@ -427,12 +448,16 @@ def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail=""):
     detail : str, optional
         A hint written after the tolerance in the message (e.g. ``"a gap
         in the data?"``).
+    nonnegative : bool
+        Whether the times must be >= 0 (default; False: a record's times
+        from before a trigger).
 
     Returns
     -------
     ndarray, shape (N,)
         The times, every spacing within
-        :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` of the mean.
+        :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` of the mean
+        (and the float64 resolution of the times, :func:`uniform_step`).
 
     Raises
     ------
@@ -441,7 +466,7 @@ def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail=""):
         0 (with `from_zero`), or naming the smallest and the largest
         spacing if they are not uniform.
     """
-    t = as_sorted_times(value, name, min_length=min_length)
+    t = as_sorted_times(value, name, min_length=min_length, nonnegative=nonnegative)
     if from_zero and t[0] != 0.0:
         raise ValueError(f"{name} must start at 0; got {float(t[0])!r}")
     if uniform_step(t) is None:

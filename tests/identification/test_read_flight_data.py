@@ -6,6 +6,7 @@ App. B: 1 ft = 0.3048 m, 1 kt = 1852/3600 m/s, g = 9.80665 m/s^2 exactly;
 """
 
 import math
+from fractions import Fraction
 import re
 
 import numpy as np
@@ -222,3 +223,84 @@ def test_read_flight_data_a_row_csv_cannot_split_is_named_by_file_and_line(tmp_p
     with pytest.raises(ValueError, match=rf"bad.csv line 3: not a row of .*{what}"):
         read_flight_data(path, {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
                          delimiter=sep)
+
+
+def _stamped(path, stamps):
+    """A record whose time column holds `stamps` (str, as written), elevator 1, q = k."""
+    return _small(path, rows=[f"{s},1,{k}" for k, s in enumerate(stamps)])
+
+
+@pytest.mark.parametrize("resolution", [None, 0.001])
+def test_read_flight_data_reads_pre_trigger_negative_times(tmp_path, resolution):
+    # Regression (audit): a record whose time starts before the trigger
+    # (t < 0) was refused ("time must be >= 0") although valid
+    stamps = [f"{(k - 4) * 0.05:.2f}" for k in range(12)]  # -0.20 ... 0.35
+    data = read_flight_data(_stamped(tmp_path / "pre.csv", stamps),
+                            {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
+                            time_resolution=resolution)
+    np.testing.assert_allclose(data.time, [float(s) for s in stamps], rtol=0, atol=1e-15)
+    assert math.isclose(data.dt, 0.05, rel_tol=1e-12) and data.time[0] == -0.2
+    assert FlightData(data.time, data.inputs, data.outputs) == data
+
+
+EPOCH = 1_700_000_000  # s, a Unix time stamp (2023-11-14); float64 resolves it to 2**-22 s
+EPOCH_ULP = 2.0**-22  # np.spacing(1.7e9): the float64 resolution of such stamps [s]
+
+
+def _epoch_stamps(n=1501, rate=50):
+    """Unix time stamps of a 50 Hz record written with three decimals; the exact times."""
+    exact = [Fraction(EPOCH) + Fraction(k, rate) for k in range(n)]
+    return [f"{EPOCH + k // rate}.{(k % rate) * 1000 // rate:03d}" for k in range(n)], exact
+
+
+@pytest.mark.parametrize("resolution", [None, 0.001])
+def test_read_flight_data_reads_epoch_time_stamps(tmp_path, resolution):
+    # Regression (audit): Unix time stamps (1.7e9 s) were refused, with
+    # time_resolution or without: at 1.7e9 s float64 resolves 2.4e-7 s, so
+    # the steps of 0.02 s differ by that, far more than 1e-9 of the step.
+    # The uniform time must stay within the stamps' float64 resolution of
+    # the exact grid t0 + k / 50, built here in exact rational arithmetic.
+    stamps, exact = _epoch_stamps()
+    assert [Fraction(s) for s in stamps] == exact  # what the file holds: the exact grid
+    data = read_flight_data(_stamped(tmp_path / "epoch.csv", stamps),
+                            {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
+                            time_resolution=resolution)
+    error = [abs(Fraction(float(t)) - x) for t, x in zip(data.time, exact, strict=True)]
+    assert max(error) <= 2 * EPOCH_ULP  # the nearest float64 is within EPOCH_ULP / 2
+    # the sample interval: over the record it adds up to the stamps' resolution, no more
+    assert abs(Fraction(data.dt) * (len(stamps) - 1) - (exact[-1] - exact[0])) <= 2 * EPOCH_ULP
+    np.testing.assert_array_equal(data.outputs["q"], np.arange(len(stamps)))
+
+
+def test_epoch_time_stamps_still_refuse_a_jitter_and_a_missing_sample(tmp_path):
+    # the float64 resolution admitted for epoch stamps (2.4e-7 s) hides no
+    # jitter of the clock (1e-5 s here) and no missing sample
+    stamps, _ = _epoch_stamps(n=200)
+    columns = {"time": "time", "de": "elevator", "q": "q"}
+    jitter = list(stamps)
+    jitter[100] = jitter[100] + "01"  # 10 us late
+    with pytest.raises(ValueError, match="must be uniformly spaced.*line 102"):
+        read_flight_data(_stamped(tmp_path / "jit.csv", jitter), columns, inputs=["elevator"])
+    late = list(stamps)
+    late[100] = late[100][:-1] + "3"  # 3 ms late
+    with pytest.raises(ValueError, match="must be uniformly spaced.*line 102"):
+        read_flight_data(_stamped(tmp_path / "late.csv", late), columns, inputs=["elevator"],
+                         time_resolution=0.001)
+    with pytest.raises(ValueError, match="must be uniformly spaced.*line 102"):
+        read_flight_data(_stamped(tmp_path / "gap.csv", stamps[:100] + stamps[101:]), columns,
+                         inputs=["elevator"], time_resolution=0.001)
+
+
+def test_flight_data_at_epoch_times_drives_the_model_as_the_same_record_from_zero():
+    # the delayed inputs of a record stamped in Unix time are those of the
+    # same record stamped from 0 (np.interp at 1.7e9 s would round every
+    # delayed time to 2.4e-7 s, 1e-5 of a 0.02 s step)
+    _, exact = _epoch_stamps(n=101)
+    t = np.array([float(x) for x in exact])
+    u = {"elevator": np.sin(np.arange(101) / 7.0)}
+    z = {"q": np.zeros(101)}
+    epoch = FlightData(t, u, z, input_delays={"elevator": 0.025})
+    zero = FlightData(np.arange(101) * 0.02, u, z, input_delays={"elevator": 0.025})
+    assert epoch.refinement == zero.refinement == 4
+    np.testing.assert_allclose(epoch.model_inputs(["elevator"]), zero.model_inputs(["elevator"]),
+                               rtol=0, atol=1e-12)

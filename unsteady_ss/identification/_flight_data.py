@@ -18,6 +18,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from .._defaults import UNIFORM_SPACING_RTOL
 from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record
@@ -55,7 +56,9 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     Parameters
     ----------
     time : array_like, shape (N,)
-        Uniformly spaced sample times [s].
+        Uniformly spaced sample times [s]; they may start before 0 (a
+        trigger) or be Unix time stamps (uniform then to their float64
+        resolution, 2.4e-7 s at 1.7e9 s: see :attr:`dt`).
     inputs : dict of str -> array_like (N,)
         Input histories by the model's input names (e.g. ``"elevator"`` [rad]),
         linear between samples.
@@ -123,7 +126,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     input_delays: dict[str, float] | None = None
 
     def __post_init__(self):
-        t = as_uniform_times(self.time, "time", min_length=3, detail="a gap in the data?")
+        t = as_uniform_times(self.time, "time", min_length=3, detail="a gap in the data?",
+                             nonnegative=False)
         object.__setattr__(self, "time", t)  # then frozen (copied, read-only) by Record
         for what in ("inputs", "outputs"):
             mapping = as_instance(getattr(self, what), what, Mapping,
@@ -187,17 +191,18 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         input_labels = as_names(input_labels, "input_labels (inputs of the data)",
                                 choices=tuple(self.inputs))
         r = self._refinement
-        t = self.time
-        fine = t[0] + np.arange((t.size - 1) * r + 1) * (self.dt / r)
-        fine[::r] = t  # the sample times exactly
+        n = self.time.size
+        # in samples from time[0], not in s: exact for Unix time stamps too,
+        # which float64 holds to 2.4e-7 s only; fine[::r] are the samples
+        fine = np.arange((n - 1) * r + 1) / r
         delays = self.input_delays or {}
         columns = []
         for k in input_labels:
             u = self.inputs[k]
             # u(t - tau): linear between grid points (breakpoints on the grid);
             # before the record np.interp holds the first sample
-            columns.append(np.interp(fine - delays.get(k, 0.0), t, u) if r > 1 or k in delays
-                           else u)
+            columns.append(np.interp(fine - delays.get(k, 0.0) / self.dt, np.arange(n), u)
+                           if r > 1 or k in delays else u)
         return np.column_stack(columns) if columns else np.empty((fine.size, 0))
 
     def initial_state_vector(self, state_labels):
@@ -252,8 +257,17 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
 
     @property
     def dt(self):
-        """Sample interval [s]."""
-        return float(self.time[1] - self.time[0])
+        """Sample interval [s]: the first step, or the mean step if they differ.
+
+        They differ by more than
+        :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` only for times
+        whose float64 resolution is coarser (Unix time stamps: 2.4e-7 s at
+        1.7e9 s, 1e-5 of a 0.02 s step); the mean step ``(time[-1] -
+        time[0]) / (N - 1)`` is off by that resolution over the record.
+        """
+        t = self.time
+        first, mean = float(t[1] - t[0]), float(t[-1] - t[0]) / (t.size - 1)
+        return first if abs(first - mean) <= UNIFORM_SPACING_RTOL * mean else mean
 
     def to_pandas(self):
         """Return the samples as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).

@@ -40,7 +40,15 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
-from .._validation import as_choice, as_flag, as_instance, as_names, as_path, as_positive_scalar
+from .._validation import (
+    as_choice,
+    as_flag,
+    as_instance,
+    as_names,
+    as_path,
+    as_positive_scalar,
+    float_resolution,
+)
 from ._flight_data import FlightData
 
 __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "read_flight_data"]
@@ -129,7 +137,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         every step may then differ from the mean step by up to this, and the
         time is taken as uniform, ``t0 + k (t_end - t0) / (N - 1)``, provided
         every stamp lies within this of its uniform time (a missing sample is
-        refused). Default: the steps must agree to 1e-9 relative.
+        refused). Default: the steps must agree to 1e-9 relative. Both
+        allow the float64 resolution of the stamps besides, so that Unix
+        time stamps (1.7e9 s, held to 2.4e-7 s) are uniform; times may be
+        negative (before a trigger). In s, after conversion by `units`.
     initial_state, input_delays : optional
         Passed to :class:`~unsteady_ss.FlightData`.
 
@@ -142,7 +153,9 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     Raises
     ------
     ValueError
-        For a file that cannot be read; naming the column (and line): a
+        For a file that cannot be read; naming the line, one that csv
+        cannot split (an unclosed quote, a field over csv's size limit);
+        naming the column (and line): a
         column the file lacks or names twice, an unknown unit or one of the
         wrong dimension, a unit in a header name not converted (or a time
         header in a word that is no unit of time), a field
@@ -401,19 +414,26 @@ def _number(field, column, line, name):
 
 
 def _check_time(t, column, lines, resolution):
-    """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise."""
+    """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise.
+
+    Both tolerances take the float64 resolution of the stamps besides
+    (:func:`~unsteady_ss._validation.float_resolution`: 2.4e-7 s steps at
+    1.7e9 s, Unix time), as FlightData does.
+    """
     h = np.diff(t)
     if np.any(h <= 0):
         k = int(np.argmax(h <= 0))
         raise ValueError(f"time column {column!r} must increase: line {lines[k + 1]} has "
                          f"{t[k + 1]!r} after {t[k]!r}")
     mean = float(h.mean())
-    tol = UNIFORM_SPACING_RTOL * mean if resolution is None else resolution
-    if tol > mean / 2:  # a given resolution only: the relative tolerance is far below
-        raise ValueError(f"time_resolution {tol:g} s is more than half the sample interval of "
-                         f"time column {column!r} ({mean:g} s): it would hide a missing sample")
+    if resolution is not None and resolution > mean / 2:  # the relative tolerance is far below
+        raise ValueError(f"time_resolution {resolution:g} s is more than half the sample "
+                         f"interval of time column {column!r} ({mean:g} s): it would hide a "
+                         "missing sample")
+    tol = (UNIFORM_SPACING_RTOL * mean if resolution is None else resolution) \
+        + float_resolution(t)
     what = (f"{UNIFORM_SPACING_RTOL:g} of the mean spacing" if resolution is None
-            else f"time_resolution {tol:g} s")
+            else f"time_resolution {resolution:g} s")
     off = np.abs(h - mean) > tol
     if np.any(off):
         k = int(np.argmax(off))
@@ -422,11 +442,13 @@ def _check_time(t, column, lines, resolution):
                          "(a gap or a jitter in the record?)")
     if resolution is None:
         return t
-    uniform = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))  # rounded stamps
+    # the stamps as rounded in the file: t0 + k (t_end - t0) / (N - 1), within two
+    # float64 resolutions of the exact grid for Unix time too (t_end - t0 is exact)
+    uniform = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))
     off = np.abs(uniform - t) > tol
     if np.any(off):
         k = int(np.argmax(off))
         raise ValueError(f"time column {column!r}: the stamp {t[k]!r} at line {lines[k]} is "
                          f"{abs(uniform[k] - t[k]):g} s from its uniform time {uniform[k]:g} s, "
-                         f"more than time_resolution {tol:g} s (a missing sample?)")
+                         f"more than time_resolution {resolution:g} s (a missing sample?)")
     return uniform
