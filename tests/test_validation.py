@@ -182,3 +182,6 @@ def test_uniform_times_allow_their_float64_resolution_and_negative_times_when_as
     with pytest.raises(ValueError, match="must be >= 0"):
         as_uniform_times(pre, "time")
     np.testing.assert_array_equal(as_uniform_times(pre, "time", nonnegative=False), pre)
+    # times that float64 holds to more than half their spacing are not uniform
+    coarse = 1e16 + 8.0 * np.arange(10)  # held to 2 s, 4 eps |t| = 8.9 s > 4 s
+    assert np.all(np.diff(coarse) == 8.0) and uniform_step(coarse) is None

@@ -71,8 +71,9 @@ EI_SAMPLES = 300
 #: by that relative amount only (first-order hold, Duhamel convolutions).
 UNIFORM_SPACING_RTOL = 1e-9
 
-#: ... and a spacing may differ from the mean by this many machine epsilons
-#: of the largest ``|time|`` besides: the float64 resolution of the times.
+#: Besides :data:`UNIFORM_SPACING_RTOL` of it, a spacing may differ from
+#: the mean by this many machine epsilons of the largest ``|time|``: the
+#: float64 resolution of the times (at most half the mean spacing).
 #: A Unix time stamp (1.7e9 s) is held to 2.4e-7 s only, so the steps of a
 #: 50 Hz record differ by that (1e-5 of the step); the stamp and the step
 #: are each rounded once, a time converted from ms once more. 4 eps |t| is

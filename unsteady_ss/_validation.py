@@ -312,7 +312,8 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
 
     A spacing may differ from the mean by `rtol` of it plus the float64
     resolution of the times (:func:`float_resolution`): Unix time stamps
-    are uniform to 2.4e-7 s only.
+    are uniform to 2.4e-7 s only. Times that float64 holds to more than
+    half the mean spacing are not uniform.
 
     Parameters
     ----------
@@ -326,8 +327,10 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
         return None
     h = np.diff(times)
     mean = float(h.mean())
-    tol = rtol * mean + float_resolution(times)
-    return mean if np.all(np.abs(h - mean) <= tol) else None
+    resolution = float_resolution(times)
+    if resolution > mean / 2:
+        return None
+    return mean if np.all(np.abs(h - mean) <= rtol * mean + resolution) else None
 
 
 def as_instance(value, name, types, what=None, *, nonempty=False):

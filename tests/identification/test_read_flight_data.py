@@ -304,3 +304,14 @@ def test_flight_data_at_epoch_times_drives_the_model_as_the_same_record_from_zer
     assert epoch.refinement == zero.refinement == 4
     np.testing.assert_allclose(epoch.model_inputs(["elevator"]), zero.model_inputs(["elevator"]),
                                rtol=0, atol=1e-12)
+
+
+def test_read_flight_data_refuses_stamps_float64_cannot_resolve(tmp_path):
+    # 1e13 s in steps of 5 ms: float64 holds 1e13 to 2**-9 s = 2 ms, so the
+    # resolution allowed for the stamps (4 eps |t| = 8.9 ms) would hide any
+    # jitter; such a time column is refused, not taken as uniform
+    stamps = [f"10000000000000.{5 * k:03d}" for k in range(100)]
+    with pytest.raises(ValueError, match=r"time column 'time': float64 holds its stamps \(up to "
+                                         r"1e\+13 s\) to 0.00888.* s only, more than half"):
+        read_flight_data(_stamped(tmp_path / "far.csv", stamps),
+                         {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"])

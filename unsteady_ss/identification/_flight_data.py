@@ -263,7 +263,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         :data:`~unsteady_ss._defaults.UNIFORM_SPACING_RTOL` only for times
         whose float64 resolution is coarser (Unix time stamps: 2.4e-7 s at
         1.7e9 s, 1e-5 of a 0.02 s step); the mean step ``(time[-1] -
-        time[0]) / (N - 1)`` is off by that resolution over the record.
+        time[0]) / (N - 1)``, N - 1 times over, is off the record's length
+        by that resolution.
         """
         t = self.time
         first, mean = float(t[1] - t[0]), float(t[-1] - t[0]) / (t.size - 1)

@@ -426,12 +426,16 @@ def _check_time(t, column, lines, resolution):
         raise ValueError(f"time column {column!r} must increase: line {lines[k + 1]} has "
                          f"{t[k + 1]!r} after {t[k]!r}")
     mean = float(h.mean())
+    if (floor := float_resolution(t)) > mean / 2:
+        raise ValueError(f"time column {column!r}: float64 holds its stamps (up to "
+                         f"{float(np.max(np.abs(t))):g} s) to {floor:g} s only, more than half "
+                         f"the sample interval ({mean:g} s); subtract a start time from the "
+                         "column")
     if resolution is not None and resolution > mean / 2:  # the relative tolerance is far below
         raise ValueError(f"time_resolution {resolution:g} s is more than half the sample "
                          f"interval of time column {column!r} ({mean:g} s): it would hide a "
                          "missing sample")
-    tol = (UNIFORM_SPACING_RTOL * mean if resolution is None else resolution) \
-        + float_resolution(t)
+    tol = (UNIFORM_SPACING_RTOL * mean if resolution is None else resolution) + floor
     what = (f"{UNIFORM_SPACING_RTOL:g} of the mean spacing" if resolution is None
             else f"time_resolution {resolution:g} s")
     off = np.abs(h - mean) > tol
