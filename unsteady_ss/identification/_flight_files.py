@@ -14,10 +14,20 @@ A column in g mapped to the models' ``n_z``, itself in g, takes no unit; to
 sign. A unit of the wrong dimension for a model signal of
 :data:`SIGNAL_DIMENSIONS` (``"deg"`` for ``q``, ``"g"`` for ``n_z``) is
 refused. A unit that a header name declares (``"AOA [deg]"``, ``"AOA
-(deg)"``, ``"AOA_DEG"``; spellings of :data:`HEADER_UNIT_ALIASES`) must be
-given in ``units`` unless it is SI: a bracketed one must agree with the
-unit given, a ``_DEG``-style suffix yields to it; a time column headed in
-``ms``, ``min``, ... (:data:`TIME_UNITS_REFUSED`) is refused.
+(deg)"``, ``"AOA_DEG"``, ``"delay [ms]"``; spellings of
+:data:`HEADER_UNIT_ALIASES`) must be given in ``units`` unless it is SI: a
+bracketed one must agree with the unit given, a ``_DEG``-style suffix
+yields to it.
+
+The time column is in seconds, or converted from the unit of time that
+``units`` gives it (``"ms"``, ``"us"``, ``"min"``, ``"h"``): a header
+``"TIME_MSEC"``, ``"Time [millisec]"``, ``"time_us"``, ``"t (min)"`` needs
+``units={column: "ms"}`` (or ``"us"``, ``"min"``) as any other header
+unit, and a time header in a word that is no unit of time (``"Time
+[ticks]"``, ``"time (UTC)"``) is refused unless ``units`` gives the
+column's unit. Suffixes of time units (``_ms``, ``_min``, ``_h``) are read
+on the time column only: elsewhere they may mean m/s, a minimum or a
+height; bracketed ones are read on every column.
 """
 
 from __future__ import annotations
@@ -30,19 +40,32 @@ import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
-from .._validation import as_choice, as_flag, as_instance, as_names, as_path, as_positive_scalar
+from .._validation import (
+    as_choice,
+    as_flag,
+    as_instance,
+    as_names,
+    as_path,
+    as_positive_scalar,
+    float_resolution,
+)
 from ._flight_data import FlightData
 
-__all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "TIME_UNITS_REFUSED",
-           "read_flight_data"]
+__all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "read_flight_data"]
 
 #: Field separators: a character, or "whitespace" (any run of blanks and tabs).
 DELIMITERS = (",", ";", "\t", "whitespace")
 
-#: Spellings of units in header names (``"AOA [degrees]"``), lower case, to
-#: their keys of :data:`SIGNAL_UNITS`; ``"dps"``: degrees per second.
+#: Spellings of units in header names (``"AOA [degrees]"``, ``"TIME_MSEC"``),
+#: lower case, to their keys of :data:`SIGNAL_UNITS`; ``"dps"``: degrees per
+#: second. The one table of the bracketed, parenthesised and suffix forms.
 HEADER_UNIT_ALIASES = {
-    "sec": "s", "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
+    "sec": "s", "secs": "s", "second": "s", "seconds": "s",
+    "msec": "ms", "msecs": "ms", "millisec": "ms", "millisecond": "ms", "milliseconds": "ms",
+    "usec": "us", "usecs": "us", "microsec": "us", "microsecond": "us", "microseconds": "us",
+    "\u00b5s": "us", "\u03bcs": "us", "mins": "min", "minute": "min", "minutes": "min",
+    "hr": "h", "hrs": "h", "hour": "h", "hours": "h",
+    "degrees": "deg", "degree": "deg", "radians": "rad", "dps": "deg/s",
     "deg/sec": "deg/s", "rad/sec": "rad/s", "ft/sec": "ft/s", "kts": "kt", "knots": "kt",
     "m/s2": "m/s^2", "ft/s2": "ft/s^2", "m/sec^2": "m/s^2", "ft/sec^2": "ft/s^2",
     "\u00b0": "deg", "\u00b0/s": "deg/s", "fps": "ft/s", "ktas": "kt", "kias": "kt",
@@ -50,9 +73,16 @@ HEADER_UNIT_ALIASES = {
     "rad_sec": "rad/s",
 }
 
-#: Time units a header may declare that the time column (in seconds, no
-#: conversion) cannot have.
-TIME_UNITS_REFUSED = ("ms", "msec", "us", "min", "h", "hr")
+#: A header name's suffix naming an angle or rate unit, on every column.
+_ANGLE_SUFFIX = re.compile(r"_((?:deg|rad)_s(?:ec)?|deg|dps|rad)$")
+
+#: A header name's suffix naming a unit of time (``_s``, ``_msec``,
+#: ``_minutes``: the time units of :data:`HEADER_UNIT_ALIASES` and
+#: :data:`SIGNAL_UNITS`), on the time column.
+_TIME_SUFFIX = re.compile(r"_({})$".format("|".join(sorted(
+    (w for w, u in [*HEADER_UNIT_ALIASES.items(), *((u, u) for u in SIGNAL_UNITS)]
+     if UNIT_DIMENSIONS.get(u) == "time" and w.isascii() and w.isalpha()),
+    key=len, reverse=True))))
 
 #: The dimension of each signal the longitudinal models output, as their
 #: documentation gives the units (``unsteady_ss.longitudinal_model``: ``u``
@@ -86,13 +116,16 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         ``{file column: unit}``, a unit of
         :data:`unsteady_ss._units.SIGNAL_UNITS` (``"deg"``, ``"deg/s"``,
         ``"ft"``, ``"ft/s"``, ``"kt"``, ``"g"``, ``"rad"``, ``"m/s"``,
-        ``"m/s^2"``, ...); converted to SI (rad, rad/s, m, m/s, m/s^2).
-        Columns not named are SI already. A unit of the wrong dimension for
-        the model signal, or a header's unit (``"AOA [deg]"``) left out, is
+        ``"m/s^2"``, ``"ms"``, ``"us"``, ``"min"``, ``"h"``, ...); converted
+        to SI (rad, rad/s, m, m/s, m/s^2, s). Columns not named are SI
+        already. A unit of the wrong dimension for the model signal, or a
+        header's unit (``"AOA [deg]"``, ``"TIME_MSEC"``) left out, is
         refused (the module's notes on units: load factors in g, header
         names, the time column).
     time : str
-        The signal name of the time column [s] (default ``"time"``).
+        The signal name of the time column (default ``"time"``): in s, or
+        in the unit of time `units` gives it (a header in a word that is
+        no unit of time, ``"Time [ticks]"``, needs one).
     delimiter : {",", ";", "\\t", "whitespace"}, optional
         Field separator; default ``","`` for a ``.csv`` file, else
         ``"whitespace"``.
@@ -104,7 +137,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         every step may then differ from the mean step by up to this, and the
         time is taken as uniform, ``t0 + k (t_end - t0) / (N - 1)``, provided
         every stamp lies within this of its uniform time (a missing sample is
-        refused). Default: the steps must agree to 1e-9 relative.
+        refused). Default: the steps must agree to 1e-9 relative. Both
+        allow the float64 resolution of the stamps besides, so that Unix
+        time stamps (1.7e9 s, held to 2.4e-7 s) are uniform; times may be
+        negative (before a trigger). In s, after conversion by `units`.
     initial_state, input_delays : optional
         Passed to :class:`~unsteady_ss.FlightData`.
 
@@ -117,9 +153,12 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     Raises
     ------
     ValueError
-        For a file that cannot be read; naming the column (and line): a
+        For a file that cannot be read; naming the line, one that csv
+        cannot split (an unclosed quote, a field over csv's size limit);
+        naming the column (and line): a
         column the file lacks or names twice, an unknown unit or one of the
-        wrong dimension, a unit in a header name not converted, a field
+        wrong dimension, a unit in a header name not converted (or a time
+        header in a word that is no unit of time), a field
         that is not a number, a NaN or empty field, a row of another
         length, fewer than three samples, time not uniformly spaced; or an
         input not among the signals read.
@@ -230,29 +269,32 @@ def _check_dimension(column, signal, unit, wanted=None):
                      f"of {wanted} as the signal {signal!r} needs; choose from {fits}")
 
 
-def _header_unit(column):
+def _header_unit(column, is_time):
     """The unit a header name declares: ``"AOA [deg]"``, ``"q (deg/s)"``, ``"DE_DEG"``.
 
     Parameters
     ----------
     column : str
         A header name.
+    is_time : bool
+        Whether the column is the time: suffixes of time units
+        (``"TIME_MSEC"``) are read on it only.
 
     Returns
     -------
     (str, bool) or None
-        The unit (a key of :data:`SIGNAL_UNITS`, or one of
-        :data:`TIME_UNITS_REFUSED`) and whether it is bracketed (explicit)
-        rather than a ``_deg``-style suffix; None if the name declares none
-        (or an unknown one: the brackets may say something else).
+        The unit (a key of :data:`SIGNAL_UNITS`; for a bracketed word that
+        is none, the word as written) and whether it is bracketed
+        (explicit) rather than a ``_deg``-style suffix; None if the name
+        declares none.
     """
     match = re.search(r"[\[(]\s*([^\[\]()]+?)\s*[\])]\s*$", column)
     if match:
         unit = re.sub(r"\s+", "", match.group(1).lower()).rstrip(".")  # "deg / s", "deg."
         unit = HEADER_UNIT_ALIASES.get(unit, unit)
-        known = unit in SIGNAL_UNITS or unit in TIME_UNITS_REFUSED
-        return (unit, True) if known else None
-    match = re.search(r"_((?:deg|rad)_s(?:ec)?|deg|dps|rad|ms)$", column.lower())
+        return (unit if unit in SIGNAL_UNITS else match.group(1)), True
+    match = _ANGLE_SUFFIX.search(column.lower()) or (
+        _TIME_SUFFIX.search(column.lower()) if is_time else None)
     if match:
         return HEADER_UNIT_ALIASES.get(match.group(1), match.group(1)), False
     return None
@@ -263,18 +305,23 @@ def _check_header_units(columns, units, time):
 
     A ``_deg``-style suffix yields to an explicit `units` entry; a bracketed
     unit must agree with it (the same SI factor). A column of g mapped to a
-    load factor (``n_z``, in g already) takes no unit or ``"-"``.
+    load factor (``n_z``, in g already) takes no unit or ``"-"``. The time
+    column's header, if it declares anything, must declare a unit of time,
+    or `units` must give one; other columns' bracketed words that are no
+    unit (``"alpha (vane 1)"``) are names.
     """
     for col, signal in columns.items():
-        if (declared := _header_unit(col)) is None:
+        if (declared := _header_unit(col, signal == time)) is None:
             continue
         unit, explicit = declared
-        if unit in TIME_UNITS_REFUSED:
-            if signal == time:
-                raise ValueError(f"time column {col!r}: its header says {unit!r}, but the time "
-                                 "must be in seconds; convert the column to s")
-            continue
         given = units.get(col)
+        if signal == time and given is None and UNIT_DIMENSIONS.get(unit) != "time":
+            fits = [u for u, d in UNIT_DIMENSIONS.items() if d == "time"]
+            raise ValueError(f"time column {col!r}: its header says {unit!r}, which is no unit "
+                             f"of time the reader knows; give the column its unit of time in "
+                             f"units ({{{col!r}: unit}}, unit one of {fits})")
+        if unit not in SIGNAL_UNITS:  # a word of the name, or one units= has given a unit
+            continue
         factor = SIGNAL_UNITS["-" if given is None else given]
         if factor == SIGNAL_UNITS[unit] or (given is not None and not explicit):
             continue
@@ -306,11 +353,9 @@ def _rows(path, delimiter, header):
     except UnicodeDecodeError as exc:
         raise ValueError(f"path {str(path)!r}: not UTF-8 text ({exc.reason} at byte "
                          f"{exc.start}); save the file as UTF-8") from exc
-    if delimiter == "whitespace":
-        rows = [(n, line.split()) for n, line in text]
-    else:
-        rows = [(n, fields) for (n, _), fields in zip(
-            text, csv.reader([line for _, line in text], delimiter=delimiter), strict=True)]
+    split = ((lambda _, line: line.split()) if delimiter == "whitespace"
+             else _csv_splitter(path, delimiter))
+    rows = [(n, split(n, line)) for n, line in text]
     if not header:
         return None, rows
     if not rows:
@@ -321,6 +366,24 @@ def _rows(path, delimiter, header):
         raise ValueError(f"{path.name} line {rows[0][0]}: the header names the column "
                          f"{twice[0]!r} more than once; columns must have unique names")
     return names, rows[1:]
+
+
+def _csv_splitter(path, delimiter):
+    """``split(line number, line)``: the fields of one line, or ValueError naming the line.
+
+    Each line is one row (a quote left open at its end is an error, not a
+    field running on into the next line); a quote followed by other than
+    the delimiter, a field longer than ``csv.field_size_limit()``, and the
+    like (csv's strict mode) are refused.
+    """
+    def split(number, line):
+        try:
+            return next(csv.reader((line,), delimiter=delimiter, strict=True))
+        except csv.Error as exc:
+            raise ValueError(f"{path.name} line {number}: not a row of {delimiter!r}-separated "
+                             f"fields ({exc}; an unclosed quote, text after a closing quote or "
+                             "an oversized field?)") from exc
+    return split
 
 
 def _column_index(columns, names, header):
@@ -351,19 +414,30 @@ def _number(field, column, line, name):
 
 
 def _check_time(t, column, lines, resolution):
-    """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise."""
+    """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise.
+
+    Both tolerances take the float64 resolution of the stamps besides
+    (:func:`~unsteady_ss._validation.float_resolution`: 2.4e-7 s steps at
+    1.7e9 s, Unix time), as FlightData does.
+    """
     h = np.diff(t)
     if np.any(h <= 0):
         k = int(np.argmax(h <= 0))
         raise ValueError(f"time column {column!r} must increase: line {lines[k + 1]} has "
                          f"{t[k + 1]!r} after {t[k]!r}")
     mean = float(h.mean())
-    tol = UNIFORM_SPACING_RTOL * mean if resolution is None else resolution
-    if tol > mean / 2:  # a given resolution only: the relative tolerance is far below
-        raise ValueError(f"time_resolution {tol:g} s is more than half the sample interval of "
-                         f"time column {column!r} ({mean:g} s): it would hide a missing sample")
+    if (floor := float_resolution(t)) > mean / 2:
+        raise ValueError(f"time column {column!r}: float64 holds its stamps (up to "
+                         f"{float(np.max(np.abs(t))):g} s) to {floor:g} s only, more than half "
+                         f"the sample interval ({mean:g} s); subtract a start time from the "
+                         "column")
+    if resolution is not None and resolution > mean / 2:  # the relative tolerance is far below
+        raise ValueError(f"time_resolution {resolution:g} s is more than half the sample "
+                         f"interval of time column {column!r} ({mean:g} s): it would hide a "
+                         "missing sample")
+    tol = (UNIFORM_SPACING_RTOL * mean if resolution is None else resolution) + floor
     what = (f"{UNIFORM_SPACING_RTOL:g} of the mean spacing" if resolution is None
-            else f"time_resolution {tol:g} s")
+            else f"time_resolution {resolution:g} s")
     off = np.abs(h - mean) > tol
     if np.any(off):
         k = int(np.argmax(off))
@@ -372,11 +446,13 @@ def _check_time(t, column, lines, resolution):
                          "(a gap or a jitter in the record?)")
     if resolution is None:
         return t
-    uniform = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))  # rounded stamps
+    # the stamps as rounded in the file: t0 + k (t_end - t0) / (N - 1), within two
+    # float64 resolutions of the exact grid for Unix time too (t_end - t0 is exact)
+    uniform = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))
     off = np.abs(uniform - t) > tol
     if np.any(off):
         k = int(np.argmax(off))
         raise ValueError(f"time column {column!r}: the stamp {t[k]!r} at line {lines[k]} is "
                          f"{abs(uniform[k] - t[k]):g} s from its uniform time {uniform[k]:g} s, "
-                         f"more than time_resolution {tol:g} s (a missing sample?)")
+                         f"more than time_resolution {resolution:g} s (a missing sample?)")
     return uniform
