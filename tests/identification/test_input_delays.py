@@ -118,6 +118,20 @@ def test_input_delays_are_validated():
         data.input_delays["elevator"] = 0.0  # read-only, like the rest of the record
 
 
+@pytest.mark.parametrize("delay", [0.98, 50.0, 1e300])
+def test_an_input_delay_as_long_as_the_record_is_refused_naming_it_and_the_record(delay):
+    # audit: a delay of the record's length or longer (50 s, even 1e300 s,
+    # on a 0.98 s record) was accepted; the delayed input then holds its
+    # first sample throughout, and the estimator's later refusal (the data
+    # identify nothing) did not name the delay
+    t = np.arange(0, 1, DT)  # 50 samples: the record lasts 49 * 0.02 = 0.98 s
+    u, z = _inputs(t), {"alpha": np.zeros(t.size)}
+    with pytest.raises(ValueError, match=r"input_delays\['flap'\] = .* s must be shorter than "
+                                         r"the record \(0\.98 s"):
+        FlightData(t, u, z, input_delays={"elevator": 0.0, "flap": delay})
+    assert FlightData(t, u, z, input_delays={"flap": 0.96}).input_delays["flap"] == 0.96
+
+
 def test_input_delays_with_finite_differences_initial_states_and_constants():
     t = np.arange(0, 6 + DT / 2, DT)
     delays = {"elevator": 0.05}
