@@ -428,3 +428,31 @@ def test_monte_carlo_runs_on_a_dask_distributed_executor():
     entry = mc.results[("quasisteady_on_quasisteady", "3211")].summary
     assert entry["CLa_t"].n == 2 and not mc.failed
     assert abs(entry["CLa_t"].mean - 3.88) < 4 * entry["CLa_t"].mean_cr_std
+
+
+def _lag_in_units(scale):
+    """``y' = -a y + b u`` with ``b`` given in units 1/`scale` as large (``b = b_given / scale``)."""
+    def builder(p):
+        return control.ss([[-p["a"]]], [[p["b"] / scale]], [[1.0]], [[0.0]], inputs=["u"],
+                          outputs=["y"], states=["x"])
+    return builder
+
+
+def test_a_parameter_in_other_units_gives_the_same_estimate():
+    # audit: the rank test inside the iteration was made on the unscaled
+    # information matrix, so a parameter in units 1e9 times smaller (its
+    # diagonal entry 1e-18 of the other's) was declared unidentifiable,
+    # though the start check, on the unit-diagonal matrix, passed. The
+    # estimate must not depend on the units: b in the rescaled units is
+    # 1e9 times the unscaled b, and the standard deviation with it.
+    t = np.arange(0.0, 6.0, 0.02)
+    u = us.multistep(t, "3211", 0.4, 1.0, start=0.5)
+    clean = control.forced_response(_lag_in_units(1.0)({"a": 2.0, "b": 1.5}), t, u).outputs
+    data = FlightData(t, {"u": u}, {"y": clean + 0.02 * np.random.default_rng(4).standard_normal(
+        t.size)})
+    plain = output_error(_lag_in_units(1.0), {"a": 1.6, "b": 1.2}, data)
+    scaled = output_error(_lag_in_units(1e9), {"a": 1.6, "b": 1.2e9}, data)
+    assert plain.success and scaled.success, (plain.message, scaled.message)
+    assert scaled.params["a"] == pytest.approx(plain.params["a"], rel=1e-6)
+    assert scaled.params["b"] == pytest.approx(1e9 * plain.params["b"], rel=1e-6)
+    assert scaled.std["b"] == pytest.approx(1e9 * plain.std["b"], rel=1e-5)

@@ -235,6 +235,12 @@ def test_singular_information_and_rounding_level():
     assert is_singular(np.array([[1.0, 2.0], [2.0, 4.0]]))
     assert is_singular(np.array([[1.0, np.nan], [0.0, 1.0]]))
     assert not is_singular(np.eye(2))
+    # audit: the rank is that of the unit-diagonal matrix, the same in any
+    # units: a parameter 1e9 times smaller in its units (diagonal 1e-18 of
+    # the other's) is identified; one the outputs ignore (diagonal 0) is not
+    x = np.random.default_rng(1).normal(size=(40, 2)) * [1.0, 1e-9]
+    assert not is_singular(x.T @ x)
+    assert is_singular(np.diag([1.0, 0.0]))
     z = [np.column_stack([np.full(10, 3.0), np.zeros(10)]), np.column_stack([np.full(30, 3.0),
                                                                               np.zeros(30)])]
     rms = signal_rms(z)

@@ -50,6 +50,7 @@ __all__ = [
     "normal_equations",
     "signal_rms",
     "solve_damped",
+    "unit_diagonal",
 ]
 
 #: Damping after the first failed step: small beside the diagonal of M, so
@@ -209,9 +210,44 @@ def normal_equations(residuals, sensitivities, noise):
     return info, grad
 
 
+def unit_diagonal(info):
+    """The information matrix scaled to unit diagonal, and the scale.
+
+    ``D^-1 M D^-1`` with ``D = diag(sqrt(diag M))`` (`info` symmetrised
+    first): the correlation form, the same whatever the parameters' units.
+    A parameter the outputs do not depend on (a zero diagonal entry) keeps
+    the scale 1 and a zero row and column.
+
+    Parameters
+    ----------
+    info : ndarray (n, n)
+        The information matrix ``M`` (finite).
+
+    Returns
+    -------
+    scaled : ndarray (n, n)
+    scale : ndarray (n,)
+        The diagonal of ``D`` (1 where ``M`` has a zero diagonal entry).
+    """
+    info = 0.5 * (info + info.T)
+    scale = np.sqrt(np.clip(np.diag(info), 0.0, None))
+    dead = ~(scale > 0)  # outputs do not depend on these at all
+    scale = np.where(dead, 1.0, scale)
+    scaled = info / np.outer(scale, scale)
+    scaled[dead, :] = scaled[:, dead] = 0.0
+    return scaled, scale
+
+
 def is_singular(info):
-    """Whether the information matrix is not finite or not of full rank."""
-    return not np.all(np.isfinite(info)) or np.linalg.matrix_rank(info) < info.shape[0]
+    """Whether the information matrix is not finite or not of full rank.
+
+    The rank is that of the matrix scaled to unit diagonal
+    (:func:`unit_diagonal`), so that a parameter in other units (its
+    diagonal entry 1e-18 of another's) does not count as unidentified.
+    """
+    if not np.all(np.isfinite(info)):
+        return True
+    return np.linalg.matrix_rank(unit_diagonal(info)[0], hermitian=True) < info.shape[0]
 
 
 def free_parameters(vector, lower, upper, grad):

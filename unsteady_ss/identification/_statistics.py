@@ -19,7 +19,7 @@ from scipy import fft, linalg
 
 from .._record import Matrix, Record
 from .._validation import as_float_array
-from ._gauss_newton import fits_to_rounding, normal_equations
+from ._gauss_newton import fits_to_rounding, normal_equations, unit_diagonal
 
 __all__ = [
     "Covariance",
@@ -295,8 +295,12 @@ def outlier_counts(residuals, noise, rounding, outputs):
 
 
 def weakest_direction_names(info, labels):
-    """The parameters that dominate the weakest direction of the information matrix."""
-    _, vecs = np.linalg.eigh(0.5 * (info + info.T))
+    """The parameters that dominate the weakest direction of the information matrix.
+
+    The direction of the matrix scaled to unit diagonal (:func:`unit_diagonal`):
+    the same whatever the parameters' units.
+    """
+    _, vecs = np.linalg.eigh(unit_diagonal(info)[0])
     weakest = np.abs(vecs[:, 0])
     return [labels[i] for i in np.argsort(-weakest) if weakest[i] > NULL_SHARE * weakest.max()]
 
@@ -362,12 +366,7 @@ def identifiability(info, labels):
     -------
     Identifiability
     """
-    info = 0.5 * (info + info.T)
-    scale = np.sqrt(np.clip(np.diag(info), 0.0, None))
-    dead = ~(scale > 0)  # outputs do not depend on these at all
-    safe = np.where(dead, 1.0, scale)
-    scaled = info / np.outer(safe, safe)
-    scaled[dead, :] = scaled[:, dead] = 0.0
+    scaled, safe = unit_diagonal(info)
     eigvals, vecs = np.linalg.eigh(scaled)
     top = max(float(eigvals[-1]), 0.0)
     weak = eigvals <= UNIDENTIFIABLE_RCOND * top
