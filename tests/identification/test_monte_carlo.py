@@ -11,6 +11,8 @@ right model; Klein and Morelli 2006, Sec. 6.3).
 
 import concurrent.futures
 import json
+import multiprocessing
+import os
 from types import SimpleNamespace
 
 import control
@@ -169,3 +171,49 @@ def test_the_result_reads_back_equal_and_as_tables(serial, tmp_path):
     table = serial.to_pandas(per_seed=True)
     assert list(table.index) == SEEDS and table.loc[11, "std[a]"] == serial.runs[2].std["a"]
     assert isinstance(table, pandas.DataFrame)
+
+
+BLAS_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def test_the_pool_leaves_the_environment_alone(monkeypatch, serial):
+    # audit: the default pool set the BLAS thread variables of os.environ to
+    # 1 while it ran (and restored them after): process-wide, so another
+    # thread's subprocesses saw them, and two studies in threads restored
+    # each other's values. The environment seen during the run (from the
+    # progress callback, in this process) must be the caller's.
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "2")
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    monkeypatch.delenv("MKL_NUM_THREADS", raising=False)
+    seen = []
+    got = us.monte_carlo(fit_lag, SEEDS, truth=TRUE, workers=1, chunksize=2,
+                         progress=lambda *_: seen.append({k: os.environ.get(k)
+                                                          for k in BLAS_VARIABLES}))
+    assert got == serial  # one BLAS thread in the worker all the same: bit for bit
+    assert seen == [{"OPENBLAS_NUM_THREADS": "2", "OMP_NUM_THREADS": None,
+                     "MKL_NUM_THREADS": None}] * 3
+
+
+class _CountingPool(concurrent.futures.ProcessPoolExecutor):
+    """A process pool that records the workers asked of it."""
+
+    sizes = []
+
+    def __init__(self, max_workers=None, **kwargs):
+        self.sizes.append(max_workers)
+        super().__init__(max_workers=max_workers, **kwargs)
+
+
+@pytest.mark.parametrize(("seeds", "chunksize", "expected"), [
+    (SEEDS[:2], None, 2),  # two seeds: two workers, not eight
+    (SEEDS, 5, 1),  # one chunk of five: one worker
+])
+def test_the_pool_has_no_more_workers_than_chunks(monkeypatch, seeds, chunksize, expected):
+    # audit: workers=8 started eight processes for two seeds
+    monkeypatch.setattr(_CountingPool, "sizes", [])
+    monkeypatch.setattr(concurrent.futures, "ProcessPoolExecutor", _CountingPool)
+    children = []
+    mc = us.monte_carlo(fit_lag, seeds, workers=8, chunksize=chunksize,
+                        progress=lambda *_: children.append(len(multiprocessing.active_children())))
+    assert mc.seeds == seeds and _CountingPool.sizes == [expected]
+    assert max(children) <= expected

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import concurrent.futures
 import multiprocessing
-import os
 import sys
 import threading
 from collections.abc import Callable, Mapping
@@ -34,8 +33,6 @@ MONTE_CARLO_WORKERS = 2
 #: fixed costs are paid rarely, enough for the progress report and for
 #: balancing the load.
 MONTE_CARLO_CHUNKS_PER_WORKER = 4
-#: The environment variables that size a spawned worker's BLAS thread pool.
-_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 #: The estimate function of a pool's worker, set once by its initializer.
 _WORKER = {}
 
@@ -67,7 +64,8 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
         installed, else a line per chunk); a callable gets ``(done, total)``
         estimates after each chunk; ``False`` is silent.
     workers : int, optional
-        Processes of the default pool (default :data:`MONTE_CARLO_WORKERS`);
+        Processes of the default pool (default :data:`MONTE_CARLO_WORKERS`),
+        at most one per chunk of seeds (so never more than the seeds);
         0 runs the serial loop in this process. Not with `executor`.
     chunksize : int, optional
         Seeds per task (default: :data:`MONTE_CARLO_CHUNKS_PER_WORKER`
@@ -108,6 +106,7 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
     """
     seeds, truth, workers, chunksize = _checked(estimate, seeds, truth, executor, progress,
                                                 workers, chunksize)
+    workers = min(workers, len(seeds))  # no more workers than seeds
     if chunksize is None:  # a few chunks per worker
         chunksize = -(-len(seeds) // (MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1)))
     chunks = [seeds[i:i + chunksize] for i in range(0, len(seeds), chunksize)]
@@ -162,7 +161,13 @@ def _row(seed, result):
 
 
 def _init_worker(estimate):
-    """Initializer of a pool's worker: one BLAS thread, the estimate function kept."""
+    """Initializer of a pool's worker: one BLAS thread, the estimate function kept.
+
+    The limit is set in the worker (by threadpoolctl), never through the
+    parent's environment: ``os.environ`` is the whole process's, and
+    changing it while the pool starts would reach every thread's
+    subprocesses and race with studies run in other threads.
+    """
     limit_process_blas(1)
     _WORKER["estimate"] = estimate
 
@@ -204,13 +209,8 @@ def _run(chunks, estimate, executor, workers, report):
             report.update(len(seeds))
         return results
     own = executor is None
-    saved = {k: os.environ.get(k) for k in _THREAD_VARIABLES}
-    if own:
-        # one BLAS thread per worker (a spawned worker's numpy reads these at
-        # import; a forked one is limited by the initializer), or the threads
-        # spin against each other (10-100 times slower)
-        os.environ.update({k: "1" for k in _THREAD_VARIABLES})
-        executor = _pool(workers, estimate)
+    if own:  # no more workers than chunks (a worker without a chunk is started for nothing)
+        executor = _pool(min(workers, len(chunks)), estimate)
     try:
         futures = {executor.submit(_task, (seeds, None if own else estimate)): i
                    for i, seeds in enumerate(chunks)}
@@ -222,11 +222,6 @@ def _run(chunks, estimate, executor, workers, report):
     finally:
         if own:
             executor.shutdown()
-            for k, v in saved.items():
-                if v is None:
-                    os.environ.pop(k, None)
-                else:
-                    os.environ[k] = v
 
 
 class _Progress:
