@@ -13,6 +13,7 @@ import pytest
 
 import test_state_bias as sp
 from unsteady_ss import FlightData, Nuisance, OutputErrorOptions, output_error
+from unsteady_ss.identification import _evaluator
 from unsteady_ss.identification._flight_data import MAX_DELAY_REFINEMENT
 
 DT = 0.02
@@ -147,3 +148,35 @@ def test_input_delays_with_finite_differences_initial_states_and_constants():
     assert eq.success and fd.success
     for k in eq.params:
         assert fd.params[k] == pytest.approx(eq.params[k], rel=1e-5, abs=1e-8), k
+
+
+@pytest.mark.parametrize("pieces", [1, 7])
+def test_a_delayed_record_simulated_in_pieces_is_exact(monkeypatch, pieces):
+    # audit: the grid r times finer was simulated whole, every sensitivity
+    # kept on it (2e4 samples at r = 100: 2e6 rows each, 1 GB); it now runs
+    # in pieces of STREAM_SAMPLES samples, each started from the state and
+    # state sensitivities where the last ended. Made small here, so that the
+    # record runs in several pieces (the last one shorter): the outputs must
+    # still be the exact response (control.forced_response on a grid 40
+    # times finer), and the sensitivities those of finite differences, with
+    # the initial states and a state-equation constant estimated too.
+    t = np.arange(0, 6 + DT / 2, DT)  # 301 samples
+    monkeypatch.setattr(_evaluator, "STREAM_SAMPLES", -(-(t.size - 1) // pieces))
+    delays = {"elevator": 0.05, "flap": 0.013}  # r = 20
+    exact = _reference(delays, t)
+    data = FlightData(t, _inputs(t), exact, input_delays=delays)
+    fitted, _ = _estimate_outputs(data)
+    for k in exact:
+        assert np.max(np.abs(fitted[k] - exact[k])) < 1e-9 * np.abs(exact[k]).max(), k
+    rng = np.random.default_rng(7)
+    noisy = FlightData(t, _inputs(t), {k: v + rng.normal(0, 0.05 * v.std(), v.size)
+                                       for k, v in exact.items()}, input_delays=delays)
+    start = {k: 0.8 * v for k, v in sp.TRUE.items()}
+    kw = {"estimate": Nuisance(initial_state=True, state_bias=["q"])}
+    eq = output_error(_two_input_model, start, noisy, **kw)
+    fd = output_error(_two_input_model, start, noisy, **kw,
+                      options=OutputErrorOptions(sensitivity="finite_difference"))
+    assert eq.success and fd.success, (eq.message, fd.message)
+    for k in eq.params:
+        assert fd.params[k] == pytest.approx(eq.params[k], rel=1e-5, abs=1e-8), k
+        assert fd.std[k] == pytest.approx(eq.std[k], rel=1e-4), k

@@ -26,6 +26,11 @@ confirm that ``M(theta) = M0 + sum dM_i (theta - theta0)_i`` predicts a new
 build, and once more at the final estimate (:meth:`ModelEvaluator.confirm_final`).
 Until confirmed, and for models that are not affine, every evaluation builds.
 
+A manoeuvre with input delays is simulated on a grid ``r`` times finer
+than its samples, :data:`STREAM_SAMPLES` samples at a time
+(:func:`strided_simulation`, :func:`strided_sensitivities`), and only the
+rows at the samples are kept.
+
 Every model the builder returns must be a continuous-time
 ``control.StateSpace`` with the first model's inputs, outputs and number of
 states; a model that breaks this contract is an error of the builder and
@@ -53,8 +58,11 @@ __all__ = [
     "ModelRefused",
     "SENSITIVITIES",
     "SIMULATION_OVERFLOWS",
+    "STREAM_SAMPLES",
     "check_model",
     "model_matrices",
+    "strided_sensitivities",
+    "strided_simulation",
     "used_outputs",
 ]
 
@@ -93,6 +101,102 @@ AFFINE_ATOL = 1e-10
 FINAL_AFFINE_RTOL = 1e-7
 #: Absolute tolerance of the final comparison, per unit of the matrix's scale.
 FINAL_AFFINE_ATOL = 1e-9
+
+
+#: A manoeuvre simulated on a grid finer than its samples (input delays)
+#: runs this many samples at a time (``r`` times as many grid points), each
+#: piece started from the state and state sensitivities where the last one
+#: ended, and keeps only the rows at the samples: memory bounded by the
+#: piece, not the record (2e4 samples at r = 100 held 2e6 rows of every
+#: sensitivity at once: a peak of 975 MB, 265 MB in pieces of this size,
+#: in about the same time).
+STREAM_SAMPLES = 1000
+
+
+def _pieces(n_fine, stride):
+    """``(lo, hi)`` of the pieces of a fine grid of `n_fine` points, inclusive.
+
+    Each starts at a sample (a multiple of `stride`) where the last ended
+    (the shared point is the last one's end state and the next one's start).
+    """
+    step = STREAM_SAMPLES * stride
+    return [(lo, min(lo + step, n_fine - 1)) for lo in range(0, max(n_fine - 1, 1), step)]
+
+
+def _kept(rows, lo, hi, n_fine, stride):
+    """The rows of a piece ``[lo, hi]`` at the samples (its end once, as the next one's start).
+
+    A copy: a view would keep the piece's whole grid alive.
+    """
+    return rows[0:hi - lo + (hi == n_fine - 1):stride].copy()
+
+
+def strided_simulation(a, b, c, d, u, dt, x0, stride):
+    """:func:`~unsteady_ss.lti.simulate` on the fine grid, piece by piece: the rows at the samples.
+
+    The states ride along as extra outputs (``C`` stacked on the identity),
+    so each piece starts from the state where the last ended.
+    """
+    n, q = a.shape[0], c.shape[0]
+    c_aug = np.vstack([c, np.eye(n)])
+    d_aug = np.vstack([d, np.zeros((n, d.shape[1]))])
+    x = np.zeros(n) if x0 is None else np.asarray(x0, float)
+    kept = []
+    for lo, hi in _pieces(u.shape[0], stride):
+        y = simulate(a, b, c_aug, d_aug, u[lo:hi + 1], dt, x)
+        kept.append(_kept(y[:, :q], lo, hi, u.shape[0], stride))
+        x = y[-1, q:].copy()  # not a view, which would keep the piece alive
+    return np.concatenate(kept)
+
+
+def strided_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0, stride):
+    """:func:`~unsteady_ss.lti.simulate_with_sensitivities` piece by piece: the rows at the samples.
+
+    The states and the state sensitivities ride along as extra outputs.
+    A piece's sensitivities start from rest; the state sensitivities ``X``
+    reached at its start (``n x P``, and ``dx/dx0`` for the estimated
+    initial states) add ``sum_k X[k, i] dy/dx(start)_k``, the responses to
+    each start state, which the piece computes for all ``n`` states.
+    """
+    n, q, p_model = a.shape[0], c.shape[0], len(derivs)
+    c_aug = np.vstack([c, np.eye(n)])
+    d_aug = np.vstack([d, np.zeros((n, d.shape[1]))])
+    derivs = [(da, db, np.vstack([dc, np.zeros((n, n))]), np.vstack([dd, np.zeros((n, dd.shape[1]))]))
+              for da, db, dc, dd in derivs]
+    x = np.zeros(n) if x0 is None else np.asarray(x0, float)
+    # state sensitivities at the piece's start: model parameters from rest, initial states e_i
+    reached = np.hstack([np.zeros((n, p_model)), np.eye(n)[:, :n_x0]])
+    outs, sens = [], []
+    for lo, hi in _pieces(u.shape[0], stride):
+        y, s, x, reached = _sensitivity_piece(a, b, c_aug, d_aug, derivs, u, dt, x, reached,
+                                              (lo, hi), stride)
+        outs.append(y[:, :q])
+        sens.append(s[:, :q])
+    sens = np.concatenate(sens)
+    return np.concatenate(outs), [sens[:, :, i] for i in range(sens.shape[2])]
+
+
+def _sensitivity_piece(a, b, c, d, derivs, u, dt, x, reached, piece, stride):
+    """One piece of :func:`strided_sensitivities`: its rows at the samples, outputs and
+    sensitivities ``(rows, q + n, P)``, and the state and state sensitivities at its end.
+
+    The piece's whole grid is freed on return.
+    """
+    lo, hi = piece
+    n, p_model = a.shape[0], len(derivs)
+    y, s = simulate_with_sensitivities(a, b, c, d, derivs, u[lo:hi + 1], dt, x, n)
+    # the rows kept and the last one, (rows, q + n, p_model + n): combined there only
+    kept = np.stack([_kept(column, lo, hi, u.shape[0], stride) for column in s], axis=2)
+    end = np.stack([column[-1] for column in s], axis=1)
+
+    def combined(part):  # plus the responses to the start state's sensitivities
+        total = part[..., p_model:] @ reached
+        total[..., :p_model] += part[..., :p_model]
+        return total
+
+    q = c.shape[0] - n
+    return _kept(y, lo, hi, u.shape[0], stride), combined(kept), y[-1, q:].copy(), \
+        combined(end)[q:]
 
 
 class ModelRefused(Exception):
@@ -204,6 +308,20 @@ def _agree(guess, mats, rtol, atol):
                for g, m in zip(guess, mats, strict=True))
 
 
+def _outputs(stride):
+    """The outputs at the samples of a grid `stride` times finer: ``f(a, b, c, d, u, dt, x0)``."""
+    if stride == 1:
+        return simulate
+    return lambda a, b, c, d, u, dt, x0: strided_simulation(a, b, c, d, u, dt, x0, stride)
+
+
+def _with_sensitivities(stride):
+    """The outputs and sensitivities at the samples of a grid `stride` times finer."""
+    if stride == 1:
+        return simulate_with_sensitivities
+    return lambda *args: strided_sensitivities(*args, stride)
+
+
 class ModelEvaluator:
     """Responses and output sensitivities of the model at parameter vectors.
 
@@ -297,16 +415,15 @@ class ModelEvaluator:
             x0, bias = self.layout.unpack(vector, j)
             x0 = self._known[j] if x0 is None else x0
             mats = self._constant_column((a, b, c, d), self.layout.state_bias_values(vector, j))
+            r = self._strides[j]  # the simulation grid r times finer than the samples
             if self.sensitivity == "equations":
-                y, sens = self._simulated(trial, simulate_with_sensitivities, *mats, derivs, u,
-                                          dt, x0, self.layout.n_x0)
+                y, sens = self._simulated(trial, _with_sensitivities(r), *mats, derivs, u, dt,
+                                          x0, self.layout.n_x0)
                 self.simulations += 1
             else:
                 y, sens = self._output_differences(theta, (a, b, c, d),
                                                    self.layout.state_bias_values(vector, j), u,
-                                                   dt, x0, trial)
-            r = self._strides[j]  # back from the simulation grid to the samples
-            y, sens = y[::r], [s[::r] for s in sens]
+                                                   dt, x0, trial, _outputs(r))
             results.append((y + bias, self.layout.embed(j, sens, y.shape[0])))
         return results
 
@@ -429,11 +546,12 @@ class ModelEvaluator:
         except SIMULATION_OVERFLOWS as exc:
             raise ModelRefused(str(exc)) from exc
 
-    def _output_differences(self, theta, plain, values, u, dt, x0, trial):
+    def _output_differences(self, theta, plain, values, u, dt, x0, trial, simulate):
         """Outputs and their central-difference sensitivities for one manoeuvre.
 
         The sensitivities to the state-equation constants are exact: the
         response to the constant input through ``e_i`` from rest.
+        `simulate` is the simulator of the manoeuvre's grid (:func:`_outputs`).
         """
         a, b, c, d = self._constant_column(plain, values)
         y = self._simulated(trial, simulate, a, b, c, d, u, dt, x0)
