@@ -42,6 +42,11 @@ unit diagonal, an eigenvalue below 1e-10 of the largest is a parameter
 combination that the outputs do not depend on, and the estimator refuses
 the problem naming it (``OutputErrorOptions(check_identifiability=False)`` iterates anyway);
 its rank, condition and combinations are ``result.extra.identifiability``.
+At every iteration the information matrix scaled to unit diagonal must have
+full numerical rank (:func:`~unsteady_ss.identification._gauss_newton.is_singular`),
+or the estimator stops with ``success = False`` naming the weakest
+direction: scaled, so that a parameter's units (a derivative given per
+degree, or 1e9 times smaller) change neither test.
 
 Constants in the state equations, ``x' = A x + B u + b``
 (``Nuisance(state_bias=...)``),
