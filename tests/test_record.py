@@ -192,7 +192,8 @@ def test_inner_fields_are_named_on_construction():
      r"data\.by_name\['b'\] must have the fields .*unknown \['y'\]"),
     (lambda d: d.pop("count"), r"data must have the fields .* missing \['count'\]"),
     (lambda d: d.update(count=3.0), r"data\.count: expected an integer; got float"),
-    (lambda d: d["values"].update(shape=[7]), r"data\.values: the tagged array cannot be read"),
+    (lambda d: d["values"].update(shape=[7]),
+     r"data\.values: the tagged array holds data of the shape \(6,\), not \[7\]"),
     (lambda d: d.update(values=[1.0, 2.0]), r"data\.values: a tagged array must have the keys"),
     (lambda d: d["table"].update(__ndarray__=[[{"__float__": "x"}]], shape=[1, 1]),
      r"data\.table: a tagged float must hold 'nan', 'inf' or '-inf'; got 'x'"),
@@ -211,6 +212,8 @@ def test_what_the_lossless_form_could_not_read_back_is_refused_on_writing():
         _outer(anything={"__float__": 1.0}).to_dict()
     with pytest.raises(TypeError, match=r"anything: only str keys can be saved; got 1"):
         _outer(anything={1: 2.0}).to_dict()
+    with pytest.raises(ValueError, match=r"anything\['s'\]: a tagged array's dtype must be one"):
+        _outer(anything={"s": np.array(["text"])}).to_dict()  # not read back (an allocation)
     with pytest.raises(TypeError, match=r"anything\['s'\]: cannot save a set as JSON"):
         _outer(anything={"s": {1, 2}}).to_dict()
     with pytest.raises(TypeError, match=r"no JSON form .*a record holds tuple\[X, \.\.\.\]"):
@@ -385,3 +388,106 @@ def test_a_complex_field_round_trips_through_a_file_and_is_refused_when_not_a_nu
         Pole.from_dict({"format": "test.Pole/1", "eigenvalue": {"real": 1.0, "imag": "2"}})
     assert rec.validate({"real": 1.0}, rec.json_schema(complex), "x") == [
         "x: missing key 'imag'"]
+
+
+# --- hostile files: what a file says is checked before it is believed --------
+
+class Sample(rec.Record, format="test.Sample/1"):
+    values: np.ndarray
+    anything: object = None
+
+
+def _tagged(data, dtype, shape):
+    return {"__ndarray__": data, "dtype": dtype, "shape": shape}
+
+
+def _sample_file(tmp_path, values=None, anything=None, text=None):
+    """A Sample's file written by hand (the lossless form of the module docstring)."""
+    doc = {"format": "test.Sample/1", "values": values or _tagged([1.0, 2.0], "<f8", [2]),
+           "anything": anything}
+    path = tmp_path / "sample.json"
+    path.write_text(json.dumps(doc) if text is None else text, encoding="utf-8")
+    return path
+
+
+def test_a_hand_written_sample_file_reads_as_written(tmp_path):
+    # the reference of the hostile files below: the same document undoctored
+    anything = {"i": _tagged([[1, -2]], "<i8", [1, 2]), "b": _tagged([True, False], "|b1", [2]),
+                "h": _tagged([0.5, 0.25], "<f4", [2]), "e": _tagged([], "<f8", [0, 3])}
+    got = Sample.load(_sample_file(tmp_path, anything=anything))
+    assert _same_bits(got.values, np.array([1.0, 2.0]))
+    assert _same_bits(got.anything["i"], np.array([[1, -2]], dtype="<i8"))
+    # a bool array was written as true/false and refused on reading ("expected a number")
+    assert _same_bits(got.anything["b"], np.array([True, False]))
+    assert _same_bits(got.anything["h"], np.array([0.5, 0.25], dtype="<f4"))
+    assert _same_bits(got.anything["e"], np.zeros((0, 3)))
+
+
+@pytest.mark.parametrize("dtype", ["<U20000000", "|O", "|V8", "|S5", "<M8[s]", "<c16", "<f16",
+                                   "float64", "(1000,1000)f8", 8, None])
+def test_a_tagged_array_of_a_dtype_the_codec_does_not_write_is_refused_before_allocating(
+        tmp_path, dtype):
+    # a file's dtype was handed to numpy as it stood: "<U20000000" allocated 80 MB per
+    # element, "|O" and strings read back as other arrays than the codec ever writes
+    import tracemalloc
+    path = _sample_file(tmp_path, values=_tagged([1.0, 2.0, 3.0], dtype, [3]))
+    tracemalloc.start()
+    try:
+        with pytest.raises(ValueError, match=r"sample\.json.*data\.values: a tagged array's dtype "
+                                             r"must be one of .*'<f8'.*; got"):
+            Sample.load(path)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 10**6  # bytes: nothing of the dtype's size was allocated
+
+
+@pytest.mark.parametrize("values, message", [
+    # a shape of -1 let numpy infer it; a shape of another nesting reshaped the data silently
+    (_tagged([1.0, 2.0], "<f8", [-1]), r"shape must be a list of integers >= 0; got \[-1\]"),
+    (_tagged([1.0, 2.0], "<f8", [2.0]), r"shape must be a list of integers >= 0; got \[2\.0\]"),
+    (_tagged([1.0, 2.0], "<f8", "2"), r"shape must be a list of integers >= 0; got '2'"),
+    (_tagged([[1.0, 2.0]], "<f8", [2]), r"holds data of the shape \(1, 2\), not \[2\]"),
+    (_tagged([1.0, 2.0], "<f8", [10**12]),
+     r"holds data of the shape \(2,\), not \[1000000000000\]"),
+    (_tagged([[1.0, 2.0], [3.0]], "<f8", [2, 2]), r"the tagged array cannot be read: .*inhomog"),
+    # an integer array took 1.5 as 1, and 2**70 raised an OverflowError
+    (_tagged([1, 1.5], "<i8", [2]), r"data\.values\[1\]: expected an integer of <i8; got 1\.5"),
+    (_tagged([2**70], "<i8", [1]), r"data\.values\[0\]: expected an integer of <i8; got 1180"),
+    (_tagged([True, 1], "|b1", [2]), r"data\.values\[1\]: expected true or false; got int"),
+    (_tagged([1, True], "<f8", [2]), r"expected a number; got bool"),
+    # a float32 array took 0.1 as the nearest float32, not the value written
+    (_tagged([0.1], "<f4", [1]), r"data\.values: the values \[0\.1\] are not exactly of <f4"),
+])
+def test_a_tagged_array_that_does_not_hold_what_it_says_is_refused(tmp_path, values, message):
+    with pytest.raises(ValueError, match=r"sample\.json.*" + message):
+        Sample.load(_sample_file(tmp_path, values=values))
+
+
+@pytest.mark.parametrize("text, message", [
+    ('{"format": "test.Sample/1", "values": ', r"is not JSON: Expecting value: line 1 column 39"),
+    ("not json at all", r"is not JSON: Expecting value: line 1 column 1"),
+    ("[" * 100000, r"is not JSON that can be read: it is nested too deeply"),  # a RecursionError
+    ('{"a": ' + "1" * 5000 + "}", r"is not JSON that can be read: .*4300 digits"),  # no file
+    # a repeated key was read as its last value, silently
+    ('{"format": "test.Sample/1", "format": "test.Other/1"}',
+     r"is not JSON that can be read: the key 'format' appears twice in one object"),
+])
+def test_damaged_json_is_refused_naming_the_file(tmp_path, text, message):
+    path = _sample_file(tmp_path, text=text)
+    with pytest.raises(ValueError, match=r"path '.*sample\.json' " + message):
+        Sample.load(path)
+
+
+def test_a_wrong_field_of_a_file_is_refused_naming_the_file_and_the_key(tmp_path):
+    # the codec named the key but not the file it came from
+    path = _sample_file(tmp_path, values=_tagged(["1.0"], "<f8", [1]))
+    with pytest.raises(ValueError, match=r"path '.*sample\.json' does not hold a Sample: "
+                                         r"data\.values: expected a number; got str"):
+        Sample.load(path)
+    deep = None
+    for _ in range(600):  # deeper than the codec's recursion, not json's
+        deep = [deep]
+    with pytest.raises(ValueError, match=r"sample\.json' does not hold a Sample: data holds a "
+                                         r"value nested too deeply"):
+        Sample.load(_sample_file(tmp_path, anything=deep))

@@ -16,7 +16,9 @@ are written.
 
 :data:`LOSSLESS`
     Every field reads back bit for bit. An array is ``{"__ndarray__":
-    nested lists, "dtype": ..., "shape": [...]}``, a non-finite float
+    nested lists, "dtype": ..., "shape": [...]}`` (of a bool, integer or
+    float dtype, each leaf exactly of it; the dtype and shape of a file are
+    checked before anything is allocated), a non-finite float
     ``{"__float__": "nan"}`` (strict JSON has no NaN or Infinity), a field
     that is None is written as null. For files of their own: a saved
     estimate, a manoeuvre of flight data.
@@ -69,7 +71,7 @@ a record (a :class:`Record`, or any dataclass or ``NamedTuple``)
     None).
 ``object`` (or a bare ``dict``, ``list``, ``tuple``, ``typing.Any``)
     any nested value of dicts with str keys, lists and tuples (held as
-    tuples), arrays (any dtype and shape, read-only), bools, ints,
+    tuples), arrays (bool, integer or float, any shape, read-only), bools, ints,
     floats, strings and None -> the same, tagged in the lossless encoding
     as above (``"any"``).
 
@@ -88,11 +90,13 @@ with messages of its own, and to derive), then every field is frozen.
 from __future__ import annotations
 
 import abc
+import collections
 import dataclasses
 import functools
 import json
 import math
 import numbers
+import reprlib
 import types
 import typing
 from collections.abc import Mapping
@@ -392,14 +396,100 @@ class _Array(_Kind):
         return schema
 
 
-def _decode_tagged_array(data, where, freeze):
-    """The array of a tagged ``{"__ndarray__", "dtype", "shape"}``, frozen by `freeze`."""
-    _check_keys(data, (_ARRAY, "dtype", "shape"), where, "a tagged array")
+#: The dtypes (``dtype.str``, either byte order) of the arrays that the lossless form
+#: writes and reads: bools, integers and floats (a ``"<U20000000"``, an object or a
+#: complex array is refused before anything of its size is allocated).
+_ARRAY_DTYPES = tuple(sorted({np.dtype(t).newbyteorder(order).str for order in "<>" for t in (
+    np.bool_, np.int8, np.int16, np.int32, np.int64, np.uint8, np.uint16, np.uint32, np.uint64,
+    np.float16, np.float32, np.float64)}))
+
+
+def _array_dtype(text, where):
+    """The dtype of a tagged array's ``"dtype"``: one of :data:`_ARRAY_DTYPES`."""
+    if not isinstance(text, str) or text not in _ARRAY_DTYPES:
+        raise ValueError(_at(where, f"a tagged array's dtype must be one of {list(_ARRAY_DTYPES)};"
+                                    f" got {reprlib.repr(text)} (a damaged file?)"))
+    return np.dtype(text)
+
+
+def _array_shape(shape, where):
+    """A tagged array's ``"shape"``: a list of integers >= 0, as a tuple."""
+    if not isinstance(shape, list) or not all(
+            isinstance(n, int) and not isinstance(n, bool) and n >= 0 for n in shape):
+        raise ValueError(_at(where, f"a tagged array's shape must be a list of integers >= 0; got "
+                                    f"{reprlib.repr(shape)}"))
+    return tuple(shape)
+
+
+def _leaves(data, read, where):
+    """Nested lists with every leaf checked (and converted) by ``read(leaf, where)``."""
+    if isinstance(data, list):
+        return [_leaves(x, read, f"{where}[{i}]") for i, x in enumerate(data)]
+    return read(data, where)
+
+
+def _integer_leaf(dtype):
+    info = np.iinfo(dtype)
+
+    def read(data, where):
+        if not (isinstance(data, int) and not isinstance(data, bool)
+                and info.min <= data <= info.max):
+            raise ValueError(_at(where, f"expected an integer of {dtype.str}; got "
+                                        f"{reprlib.repr(data)}"))
+        return data
+    return read
+
+
+def _bool_leaf(data, where):
+    _check(isinstance(data, bool), where, "true or false", data)
+    return data
+
+
+def _nested_array(nested, dtype, where):
+    """``numpy.array(nested, dtype)``; lists of unequal lengths refused naming `where`."""
     try:
-        array = np.array(_floats_from_json(data[_ARRAY], where), dtype=np.dtype(data["dtype"]))
-        array = array.reshape(data["shape"])
-    except (TypeError, ValueError) as exc:
+        return np.array(nested, dtype=dtype)
+    except ValueError as exc:
         raise ValueError(_at(where, f"the tagged array cannot be read: {exc}")) from None
+
+
+def _array_values(data, dtype, where):
+    """The array of a tagged array's nested lists, every leaf of `dtype` exactly."""
+    if dtype.kind == "f":  # numbers and tagged floats, read as float64, then held exactly?
+        wide = _nested_array(_floats_from_json(data, where), float, where)
+        with np.errstate(all="ignore"):  # an overflow is refused below
+            array = wide.astype(dtype)
+        if not np.array_equal(array.astype(float), wide, equal_nan=True):
+            inexact = wide[array.astype(float) != wide]
+            raise ValueError(_at(where, f"the values {reprlib.repr(inexact.tolist())} are not "
+                                        f"exactly of {dtype.str} (a damaged file?)"))
+        return array
+    read = _bool_leaf if dtype.kind == "b" else _integer_leaf(dtype)
+    return _nested_array(_leaves(data, read, where), dtype, where)
+
+
+def _reshaped_empty(array, shape, where):
+    """An empty `array` in the `shape` of no elements (its lists do not hold it)."""
+    try:
+        return array.reshape(shape)
+    except ValueError as exc:  # more dimensions than numpy has
+        raise ValueError(_at(where, f"the tagged array cannot be read: {exc}")) from None
+
+
+def _decode_tagged_array(data, where, freeze):
+    """The array of a tagged ``{"__ndarray__", "dtype", "shape"}``, frozen by `freeze`.
+
+    The dtype and the shape are checked before anything is allocated, the
+    leaves against the dtype, and the nesting of the data against the shape.
+    """
+    _check_keys(data, (_ARRAY, "dtype", "shape"), where, "a tagged array")
+    dtype, shape = _array_dtype(data["dtype"], where), _array_shape(data["shape"], where)
+    array = _array_values(data[_ARRAY], dtype, where)
+    if array.size == 0 and math.prod(shape) == 0:
+        array = _reshaped_empty(array, shape, where)  # an empty array's lists do not hold its shape
+    if array.shape != shape:
+        raise ValueError(_at(where, f"the tagged array holds data of the shape {array.shape}, "
+                                    f"not {list(shape)} (a damaged file?)"))
     return freeze(array, where)
 
 
@@ -554,6 +644,8 @@ class _Dynamic(_Kind):
 
     def encode(self, value, encoding, where):
         if isinstance(value, np.ndarray):
+            if encoding.lossless:  # what it could not read back
+                _array_dtype(value.dtype.str, where)
             data = self.encode(value.tolist(), encoding, where)
             if not encoding.lossless:
                 return data
@@ -1017,6 +1109,16 @@ def save_json(path, document, indent=None):
     write_atomic(as_path(path, "path"), json.dumps(document, allow_nan=False, indent=indent))
 
 
+def _object_of_distinct_keys(pairs):
+    """A JSON object as a dict; a key given twice (read as its last value by json) refused."""
+    obj = dict(pairs)
+    if len(obj) != len(pairs):
+        twice = sorted(k for k, n in collections.Counter(k for k, _ in pairs).items() if n > 1)
+        raise ValueError(f"the key {reprlib.repr(twice[0])} appears twice in one object (which "
+                         "value is meant?)")
+    return obj
+
+
 def load_json(path):
     """Read the JSON document in `path`.
 
@@ -1032,7 +1134,10 @@ def load_json(path):
     Raises
     ------
     ValueError
-        Naming `path` if it cannot be read or is not JSON.
+        Naming `path` if it cannot be read or is not JSON (with the line
+        and column where it stops being JSON): damaged or truncated, nested
+        too deeply, an integer of more digits than Python reads, or an
+        object that gives a key twice.
     """
     path = as_path(path, "path")
     try:
@@ -1041,9 +1146,12 @@ def load_json(path):
         raise ValueError(f"path {str(path)!r} cannot be read: "
                          f"{getattr(exc, 'strerror', None) or exc}") from None
     try:
-        return json.loads(text)
-    except json.JSONDecodeError as exc:
+        return json.loads(text, object_pairs_hook=_object_of_distinct_keys)
+    except json.JSONDecodeError as exc:  # its message gives the line and column
         raise ValueError(f"path {str(path)!r} is not JSON: {exc}") from None
+    except (ValueError, RecursionError) as exc:
+        reason = "it is nested too deeply" if isinstance(exc, RecursionError) else exc
+        raise ValueError(f"path {str(path)!r} is not JSON that can be read: {reason}") from None
 
 
 # --- the record base ---------------------------------------------------------
@@ -1159,7 +1267,11 @@ class Record:
         if cls.record_format is not None:
             check_format(data, cls.record_format, cls.__name__)
             data = {k: v for k, v in data.items() if k != "format"}
-        return from_json(data, cls)
+        try:
+            return from_json(data, cls)
+        except RecursionError:  # nested deeper than the codec reads, not a crash
+            raise ValueError(f"data holds a value nested too deeply to be a {cls.__name__} "
+                             "(a damaged file?)") from None
 
     def save(self, path):
         """Write the record's document to a JSON file, whole or not at all.
@@ -1198,10 +1310,21 @@ class Record:
         Raises
         ------
         ValueError
-            If the file cannot be read, is not JSON or not the record's document.
+            If the file cannot be read, is not JSON or not the record's
+            document; the message names the file, and the key where the
+            document is not the record's (``data.params['Cmq']``).
+        TypeError
+            If `path` is not a path, or a value read is refused by the
+            record's own checks as of a wrong type (naming the file).
 
         See Also
         --------
         save : The inverse.
         """
-        return cls.from_dict(load_json(path))
+        path = as_path(path, "path")
+        data = load_json(path)
+        try:
+            return cls.from_dict(data)
+        except (TypeError, ValueError) as exc:
+            error = TypeError if isinstance(exc, TypeError) else ValueError
+            raise error(f"path {str(path)!r} does not hold a {cls.__name__}: {exc}") from None
