@@ -791,7 +791,11 @@ class _RecordKind(_Kind):
                 continue
             absent = optional and data.get(name) is None  # left out, or null
             values[name] = None if absent else kind.decode(data[name], encoding, f"{where}.{name}")
-        record = self.cls(**values)
+        try:
+            record = self.cls(**values)
+        except (TypeError, ValueError) as exc:  # the class's own checks: say where in the document
+            error = TypeError if isinstance(exc, TypeError) else ValueError
+            raise error(f"{where}: {exc}") from None
         for name, kind, optional in self.fields:
             if name in derived and data.get(name) != self._encode_field(
                     record, name, kind, optional, encoding, where):
