@@ -11,6 +11,9 @@ same through a file.
 
 from __future__ import annotations
 
+import numbers
+from collections.abc import Mapping
+
 import numpy as np
 
 from .._optional import optional_module
@@ -162,6 +165,17 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         label), ``cost``, ``step`` (the accepted step by label; None at the
         start) and ``damping`` (of that step).
 
+    Raises
+    ------
+    TypeError
+        For a field not of its type (``state_biases`` included: None, a
+        mapping of state to float or a sequence of them).
+    ValueError
+        If ``params``, ``std`` or ``std_corrected`` name other parameters
+        than ``names``, or ``corr`` or ``cov`` is not ``(n, n)`` for its n
+        names. :meth:`load` refuses a file of such fields naming the file
+        and the key.
+
     Notes
     -----
     ``params``, ``std``, ``std_corrected``, ``corr``, ``cov`` and ``names``
@@ -221,6 +235,10 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     state_biases: object | None = None
     history: tuple[Iteration, ...] = ()
 
+    def __post_init__(self):
+        object.__setattr__(self, "state_biases", _state_biases(self.state_biases))
+        _check_names(self)
+
     def to_pandas(self):
         """Return the estimates as a ``pandas.DataFrame`` (needs pandas, the "pandas" extra).
 
@@ -261,3 +279,55 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
              "std_corrected": [corrected.get(k, float("nan")) for k in self.names]},
             index=pandas.Index(list(self.names), name="parameter"))
 
+
+
+def _state_biases(value):
+    """`value` as None, a ``{state: float}`` or a tuple of them (one per manoeuvre), or raise.
+
+    The field is annotated ``object`` (the codec has no form for the union),
+    so its form is checked here.
+    """
+    if value is None or isinstance(value, Mapping):
+        return None if value is None else _state_bias_map(value, "state_biases")
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+        raise TypeError("state_biases must be None, a mapping {state: float} or a sequence of "
+                        f"such mappings (one per manoeuvre); got {type(value).__name__}")
+    return tuple(_state_bias_map(m, f"state_biases[{j}]") for j, m in enumerate(value))
+
+
+def _state_bias_map(value, where):
+    if not isinstance(value, Mapping):
+        raise TypeError(f"{where} must be a mapping {{state: float}}; got {type(value).__name__}")
+    out = {}
+    for key, x in value.items():
+        if not isinstance(key, str):
+            raise TypeError(f"{where} must be keyed by state names; got {key!r}")
+        if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+            raise TypeError(f"{where}[{key!r}] must be a real number; got {type(x).__name__}")
+        out[key] = float(x)
+    return out
+
+
+def _check_names(result):
+    """Refuse estimates, standard deviations or matrices not of the parameters of `names`.
+
+    Checked where the fields have their types (else freezing them refuses them).
+    """
+    names = result.names
+    if isinstance(names, (str, bytes, Mapping)) or not hasattr(names, "__iter__"):
+        return
+    names = list(names)
+    for field in ("params", "std", "std_corrected"):
+        value = getattr(result, field)
+        if isinstance(value, Mapping) and set(value) != set(names):
+            raise ValueError(f"{field} names {sorted(value)}, not the parameters of names "
+                             f"{sorted(names)}")
+    for field in ("corr", "cov"):
+        value = getattr(result, field)
+        try:
+            shape = np.shape(value) if isinstance(value, (np.ndarray, list, tuple)) else None
+        except ValueError:  # ragged lists
+            shape = None
+        if shape is not None and shape != (len(names), len(names)):
+            raise ValueError(f"{field} must have the shape {(len(names), len(names))} of the "
+                             f"{len(names)} names; got {shape}")
