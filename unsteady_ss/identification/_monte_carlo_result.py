@@ -14,7 +14,9 @@ summary is written for readers and, on reading, derived again from the runs.
 
 from __future__ import annotations
 
+import collections
 import math
+import numbers
 from collections.abc import Mapping
 from dataclasses import field
 
@@ -48,8 +50,8 @@ class MonteCarloRun(Record):
     Raises
     ------
     TypeError, ValueError
-        For a seed that is not an integer >= 0, or fields not of their
-        types.
+        For a seed that is not an integer >= 0, a standard deviation < 0
+        (nan stands for one not known), or fields not of their types.
 
     See Also
     --------
@@ -72,6 +74,11 @@ class MonteCarloRun(Record):
 
     def __post_init__(self):
         as_int(self.seed, "seed", minimum=0)  # the seeds of numpy's generators
+        stds = self.std.items() if isinstance(self.std, Mapping) else ()
+        for name, std in stds:  # (values not numbers are refused by their annotation)
+            if isinstance(std, numbers.Real) and not isinstance(std, bool) and std < 0:
+                raise ValueError(f"std[{name!r}] must be >= 0 (or nan); got {float(std)!r} for "
+                                 f"seed {self.seed}")
 
 
 class ParameterSummary(Record):
@@ -156,8 +163,9 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
     Raises
     ------
     ValueError
-        If a run names other parameters than the first, or `truth` a
-        parameter that the runs do not have.
+        If two runs have the same seed, a run names other parameters than
+        the first (its estimates or its standard deviations), or `truth`
+        a parameter that the runs do not have.
 
     See Also
     --------
@@ -190,6 +198,11 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
         if not all(isinstance(run, MonteCarloRun) for run in runs):
             return  # refused, naming the run, when the fields are frozen (runs comes first)
         names = tuple(runs[0].params) if runs else ()
+        seeds = collections.Counter(run.seed for run in runs)
+        if len(seeds) < len(runs):
+            raise ValueError(f"runs name the seeds {sorted(s for s, n in seeds.items() if n > 1)} "
+                             "more than once; each run is the estimate of one seed (a repeated "
+                             "seed repeats its noise)")
         for i, run in enumerate(runs):
             if set(run.params) != set(names) or set(run.std) != set(names):
                 raise ValueError(f"runs[{i}] names other parameters than runs[0]: "
