@@ -491,3 +491,16 @@ def test_a_wrong_field_of_a_file_is_refused_naming_the_file_and_the_key(tmp_path
     with pytest.raises(ValueError, match=r"sample\.json' does not hold a Sample: data holds a "
                                          r"value nested too deeply"):
         Sample.load(_sample_file(tmp_path, anything=deep))
+
+
+@pytest.mark.parametrize("hint, data, where", [
+    # an integer beyond the range of a float raised an OverflowError naming nothing
+    (np.ndarray, _tagged([10**400], "<f8", [1]), "data"),  # an array is named as one value
+    (float, 10**400, "data"),
+    (complex, {"real": 10**400, "imag": 0.0}, r"data\.real"),
+    (tuple[float, ...], [1.0, -10**400], r"data\[1\]"),
+])
+def test_an_integer_beyond_a_float_is_refused_naming_where(hint, data, where):
+    with pytest.raises(ValueError, match=where + r": expected a number within the range of a "
+                                                 r"float; got an integer of 401 digits"):
+        rec.from_json(data, hint, encoding=rec.LOSSLESS)

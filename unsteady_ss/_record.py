@@ -272,7 +272,11 @@ def _number_from_json(data, where, *, null, tagged):
     if tagged and isinstance(data, dict) and set(data) == {_FLOAT}:
         return _decode_tagged_float(data, where)
     _check(isinstance(data, (int, float)) and not isinstance(data, bool), where, "a number", data)
-    return data
+    try:
+        return float(data)
+    except OverflowError:  # an int of JSON has any number of digits
+        raise ValueError(_at(where, f"expected a number within the range of a float; got an "
+                                    f"integer of {len(str(abs(data)))} digits")) from None
 
 
 class _Float(_Kind):
