@@ -7,6 +7,8 @@ of the delayed piecewise-linear input, so its linear interpolation is exact
 and the reference is the exact response, to python-control's rounding.
 """
 
+import re
+
 import control
 import numpy as np
 import pytest
@@ -113,6 +115,14 @@ def test_input_delays_are_validated():
         FlightData(t, u, z, input_delays={"elevator": 0.01, "flap": 0.0137})
     with pytest.raises(TypeError, match="input_delays must be a dict"):
         FlightData(t, u, z, input_delays=[0.1])
+    # a delay beyond the record (a delay in ms given as s) left the model only the first
+    # sample; 1e308 s raised an OverflowError
+    duration = float(t[-1] - t[0])
+    for delay in (duration + DT, 1e308):
+        with pytest.raises(ValueError, match=re.escape(f"input_delays['elevator'] = {delay!r} s is "
+                                                       f"longer than the record ({duration!r} s)")):
+            FlightData(t, u, z, input_delays={"elevator": delay})
+    assert FlightData(t, u, z, input_delays={"elevator": duration}).refinement == 1
     data = FlightData(t, u, z, input_delays={"elevator": 0.01})
     with pytest.raises(TypeError):
         data.input_delays["elevator"] = 0.0  # read-only, like the rest of the record

@@ -70,11 +70,12 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         with ``estimate=Nuisance(initial_state=True)``, starts the estimate
         of it there).
     input_delays : dict of str -> float, optional
-        Known time delay [s] (>= 0) of each input named, e.g. a control
-        surface measured ahead of where it acts: the model is driven by
-        ``u(t - tau)``, exact for the first-order hold (see the module
-        notes). Each delay must be a multiple of ``dt / r`` for an integer
-        ``r <= MAX_DELAY_REFINEMENT``. Default: no delays.
+        Known time delay [s] (>= 0, at most the record's duration) of each
+        input named, e.g. a control surface measured ahead of where it
+        acts: the model is driven by ``u(t - tau)``, exact for the
+        first-order hold (see the module notes). Each delay must be a
+        multiple of ``dt / r`` for an integer ``r <= MAX_DELAY_REFINEMENT``.
+        Default: no delays.
 
     Raises
     ------
@@ -84,8 +85,9 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
     ValueError
         For fewer than three samples, time not strictly increasing or not
         uniformly spaced, a signal of another length than `time`, a NaN,
-        an initial state or a delay of an unknown name, a negative delay,
-        or delays that no refinement ``r`` puts on one grid.
+        an initial state or a delay of an unknown name, a negative delay
+        or one longer than the record, or delays that no refinement ``r``
+        puts on one grid.
 
     See Also
     --------
@@ -138,7 +140,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
                 clean[name] = arr
             object.__setattr__(self, what, ReadOnlyDict(clean))
         object.__setattr__(self, "initial_state", _initial_state(self.initial_state))
-        delays = _input_delays(self.input_delays, self.inputs)
+        delays = _input_delays(self.input_delays, self.inputs, float(t[-1] - t[0]))
         object.__setattr__(self, "input_delays", delays)
         object.__setattr__(self, "_refinement", _refinement(delays, self.dt))
 
@@ -294,14 +296,20 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         return frame
 
 
-def _input_delays(value, inputs):
-    """None or a read-only ``{input: delay [s]}``, each named input known, delays >= 0."""
+def _input_delays(value, inputs, duration):
+    """None or a read-only ``{input: delay [s]}``, inputs known, 0 <= delay <= duration."""
     if value is None:
         return None
     as_instance(value, "input_delays", Mapping, "a dict of input name -> delay [s]")
     as_names(value, "input_delays (inputs of the data)", choices=tuple(inputs))
-    return ReadOnlyDict({name: as_positive_scalar(delay, f"input_delays[{name!r}]", allow_zero=True)
-                         for name, delay in value.items()})
+    delays = {name: as_positive_scalar(delay, f"input_delays[{name!r}]", allow_zero=True)
+              for name, delay in value.items()}
+    for name, delay in delays.items():
+        if delay > duration:  # the model would see the first sample only
+            raise ValueError(f"input_delays[{name!r}] = {delay!r} s is longer than the record "
+                             f"({duration!r} s): the model would see only the input's first "
+                             "sample (a delay in ms given in s?)")
+    return ReadOnlyDict(delays)
 
 
 def _refinement(delays, dt):
