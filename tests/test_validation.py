@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from unsteady_ss._validation import (
+    as_float_array,
     as_in_interval,
     as_instance,
     as_names,
@@ -162,3 +163,11 @@ def test_as_names_nonempty_refuses_no_names_and_lists_the_choices():
         as_names((), "focus", ("a", "b"), nonempty=True)
     with pytest.raises(ValueError, match=r"^inputs must name at least one; got none$"):
         as_names(iter(()), "inputs", nonempty=True)
+
+
+@pytest.mark.parametrize("value", [10**400, [1.0, -(10**400)]])
+def test_as_float_array_refuses_an_integer_beyond_a_float_naming_the_argument(value):
+    # an int of more than 308 digits (a JSON file may hold one) raised an OverflowError
+    with pytest.raises(ValueError, match=r"^initial_state must be finite; got an integer beyond "
+                                         r"the range of a float$"):
+        as_float_array(value, "initial_state")

@@ -81,7 +81,11 @@ def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=No
     arr = _numbers(value, name, "real numbers", numbers.Real, "iuf")
     if isinstance(value, np.ma.MaskedArray) and np.ma.is_masked(value):
         raise ValueError(f"{name} must not have masked values; fill or drop them first")
-    arr = arr.astype(float, copy=False)
+    try:
+        arr = arr.astype(float, copy=False)
+    except OverflowError:  # an int of more digits than a float holds
+        raise ValueError(f"{name} must be finite; got an integer beyond the range of a float"
+                         ) from None
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must have {ndim} dimension(s); got shape {arr.shape}")
     if arr.size == 0 and not allow_empty:
