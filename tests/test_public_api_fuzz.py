@@ -596,7 +596,7 @@ def _v_simulate(d):
 
 
 def _v_flight_data(d):
-    n = d(st.integers(3, 100))
+    n = d(st.integers(4, 100))  # a record of 3 dt at least: no longer than a delay of 2.5 dt
     t = np.arange(n) * d(floats(0.001, 1.0))
     return {"time": t, "inputs": {"elevator": np.zeros(n)}, "outputs": {"q": np.sin(t)},
             "initial_state": d(st.sampled_from([None, {"q": 0.1}, np.zeros(4)])),

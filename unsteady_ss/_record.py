@@ -1266,7 +1266,8 @@ class Record:
         ------
         ValueError
             For a document of another format tag, with fields missing or
-            unknown, or a value not of its field's annotation.
+            unknown, a value not of its field's annotation (naming its key,
+            ``data.runs[1].seed``), or nested too deeply to be read.
 
         See Also
         --------
