@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from unsteady_ss._validation import (
+    as_float_array,
     as_in_interval,
     as_instance,
     as_names,
@@ -185,3 +186,11 @@ def test_uniform_times_allow_their_float64_resolution_and_negative_times_when_as
     # times that float64 holds to more than half their spacing are not uniform
     coarse = 1e16 + 8.0 * np.arange(10)  # held to 2 s, 4 eps |t| = 8.9 s > 4 s
     assert np.all(np.diff(coarse) == 8.0) and uniform_step(coarse) is None
+
+
+@pytest.mark.parametrize("value", [10**400, [1.0, -(10**400)]])
+def test_as_float_array_refuses_an_integer_beyond_a_float_naming_the_argument(value):
+    # an int of more than 308 digits (a JSON file may hold one) raised an OverflowError
+    with pytest.raises(ValueError, match=r"^initial_state must be finite; got an integer beyond "
+                                         r"the range of a float$"):
+        as_float_array(value, "initial_state")
