@@ -119,11 +119,11 @@ def test_input_delays_are_validated():
     # a delay beyond the record (a delay in ms given as s) left the model only the first
     # sample; 1e308 s raised an OverflowError
     duration = float(t[-1] - t[0])
-    for delay in (duration + DT, 1e308):
-        with pytest.raises(ValueError, match=re.escape(f"input_delays['elevator'] = {delay!r} s is "
-                                                       f"longer than the record ({duration!r} s)")):
+    for delay in (duration, duration + DT, 1e308):  # as long as the record drives nothing too
+        with pytest.raises(ValueError, match=re.escape(f"input_delays['elevator'] = {delay:g} s "
+                                                       f"must be shorter than the record "
+                                                       f"({duration:g} s")):
             FlightData(t, u, z, input_delays={"elevator": delay})
-    assert FlightData(t, u, z, input_delays={"elevator": duration}).refinement == 1
     data = FlightData(t, u, z, input_delays={"elevator": 0.01})
     with pytest.raises(TypeError):
         data.input_delays["elevator"] = 0.0  # read-only, like the rest of the record
