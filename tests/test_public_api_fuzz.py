@@ -625,6 +625,19 @@ def _v_output_error(d):
                 max_iterations=d(st.integers(1, 20)), colored_residuals=d(st.booleans()))}
 
 
+#: An estimate made by hand at the true parameters, for predict.
+PREDICTED_FROM = us.OutputErrorResult(
+    params=TRUE, std={k: 0.1 for k in TRUE}, std_corrected=None, corr=np.eye(len(TRUE)),
+    cov=0.01 * np.eye(len(TRUE)), names=list(TRUE), noise_cov={k: 1e-6 for k in DATA.outputs},
+    residuals=(), fitted=(), initial_states=None, biases=None, cost_history=[0.0],
+    iterations=0, simulations=1, success=True, message="made by hand")
+
+
+def _v_predict(d):
+    return {"result": PREDICTED_FROM, "builder": QS_OBJECT.builder(),
+            "data": d(st.sampled_from([DATA, [DATA], [DATA, DATA]]))}
+
+
 def _v_nuisance(d):
     return {"output_bias": d(st.sampled_from([False, True, ["q"]])),
             "state_bias": d(st.sampled_from([False, ["q"], "per_manoeuvre"])),
@@ -891,6 +904,7 @@ REGISTRY = {
     "discrete_gust_response": Entry(us.discrete_gust_response, _v_discrete_gust, examples=60),
     "FlightData": Entry(us.FlightData, _v_flight_data),
     "output_error": Entry(us.output_error, _v_output_error, examples=60, valid_share=0.2),
+    "predict": Entry(us.predict, _v_predict, examples=40),
     "Nuisance": Entry(us.Nuisance, _v_nuisance),
     "OutputErrorOptions": Entry(us.OutputErrorOptions, _v_output_error_options),
     "read_flight_data": Entry(us.read_flight_data, _v_read_flight_data, examples=40),
@@ -920,7 +934,7 @@ REGISTRY = {
 NOT_CALLED = {
     "AerodynamicFits", "DuhamelSimulation", "EiTermFit", "ExponentialFit", "Mode",
     "GustPenetrationFit", "PadeDelayFit",
-    "OutputErrorResult", "MonteCarloResult", "MonteCarloRun", "ParameterSummary",
+    "OutputErrorResult", "MonteCarloResult", "MonteCarloRun", "ParameterSummary", "Prediction",
     "PlungeModelReport", "SingularIndicial", "Singularity", "WingTailFit",
     "ConstantsFitErrors", "ErrorSummary", "VonKarmanError",
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",

@@ -136,9 +136,11 @@ from .identification import (
     OutputErrorOptions,
     OutputErrorResult,
     ParameterSummary,
+    Prediction,
     monte_carlo,
     multistep,
     output_error,
+    predict,
     read_flight_data,
 )
 from .lti import (
@@ -205,6 +207,7 @@ __all__ = [
     "ParameterSummary",
     "PlungeModelReport",
     "PrattLoadFactor",
+    "Prediction",
     "RationalModel",
     "ResponsePSD",
     "SEARS_SPARKS_KUSSNER",
@@ -261,6 +264,7 @@ __all__ = [
     "plunge_tail_lift",
     "plunge_tail_lift_model",
     "pratt_load_factor",
+    "predict",
     "pv_kernel_transform",
     "read_aircraft",
     "read_flight_data",

@@ -19,6 +19,7 @@ _result       :class:`OutputErrorResult` (save/load, to_dict/from_dict, to_panda
               :class:`OutputErrorDiagnostics` and its history of :class:`Iteration`
 _monte_carlo  :func:`monte_carlo`: any estimate function over many seeds, on warm workers
 _monte_carlo_result  :class:`MonteCarloResult`: the per-seed table and the summaries
+_predict      :func:`predict`: the estimate on other manoeuvres, Theil's U, R^2, RMS error
 
 :class:`FlightData`, :class:`OutputErrorResult` and :class:`MonteCarloResult`
 are records of the core codec (:mod:`unsteady_ss._record`), saved in its
@@ -31,6 +32,7 @@ from ._flight_data import FlightData
 from ._flight_files import read_flight_data
 from ._inputs import MULTISTEP_PATTERNS, multistep
 from ._monte_carlo import monte_carlo
+from ._predict import Prediction, predict
 from ._monte_carlo_result import MonteCarloResult, MonteCarloRun, ParameterSummary
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import Covariance, Identifiability, covariance
@@ -48,9 +50,11 @@ __all__ = [
     "OutputErrorOptions",
     "OutputErrorResult",
     "ParameterSummary",
+    "Prediction",
     "covariance",
     "monte_carlo",
     "multistep",
     "output_error",
+    "predict",
     "read_flight_data",
 ]

@@ -121,7 +121,7 @@ from ._parameters import (
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
-__all__ = ["Nuisance", "OutputErrorOptions", "output_error"]
+__all__ = ["Nuisance", "OutputErrorOptions", "as_manoeuvres", "output_error"]
 
 #: A starting model whose fastest-growing mode grows by more than this factor
 #: over the record is refused: its response swamps any fit (an output-error
@@ -348,7 +348,7 @@ def _request(builder, initial, data, outputs, bounds, estimate, options):
     low, high = _bounds(builder, names, bounds)
     theta = np.array([as_in_interval(v, f"initial[{k!r}]", lo, hi, detail=_BOUNDS_DETAIL)
                       for (k, v), lo, hi in zip(initial.items(), low, high, strict=True)])
-    manoeuvres = _manoeuvres(data)
+    manoeuvres = as_manoeuvres(data)
     estimate = as_instance(Nuisance() if estimate is None else estimate, "estimate", Nuisance,
                            "a Nuisance (what is estimated beside the parameters) or None")
     options = as_instance(OutputErrorOptions() if options is None else options, "options",
@@ -455,8 +455,11 @@ def _held_at_bounds(layout, vector):
             "deviations are not those of free estimates; widen or drop the bounds to check")
 
 
-def _manoeuvres(data):
-    """`data` as a nonempty list of FlightData, or raise TypeError naming it."""
+def as_manoeuvres(data, distinct=True):
+    """`data` as a nonempty list of FlightData, or raise TypeError naming it.
+
+    `distinct`: refuse a manoeuvre given twice (it would count twice in a likelihood).
+    """
     message = "data must be a FlightData or a nonempty sequence of FlightData"
     if isinstance(data, FlightData):
         return [data]
@@ -466,7 +469,7 @@ def _manoeuvres(data):
         raise TypeError(f"{message}; got {type(data).__name__}") from exc
     if not manoeuvres or not all(isinstance(m, FlightData) for m in manoeuvres):
         raise TypeError(message)
-    for j, later in enumerate(manoeuvres):
+    for j, later in enumerate(manoeuvres if distinct else ()):
         for i, earlier in enumerate(manoeuvres[:j]):
             if _same_record(earlier, later):
                 raise ValueError(f"data[{j}] holds the same samples as data[{i}]: a manoeuvre "

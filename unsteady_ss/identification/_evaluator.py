@@ -427,6 +427,33 @@ class ModelEvaluator:
             results.append((y + bias, self.layout.embed(j, sens, y.shape[0])))
         return results
 
+    def outputs(self, vector):
+        """The outputs of every manoeuvre at `vector` (biases added), without sensitivities.
+
+        Each manoeuvre is simulated as :meth:`responses` simulates it (its
+        delayed inputs on the finer grid, its known initial state or the
+        estimated one, the state-equation constants as one more input).
+
+        Parameters
+        ----------
+        vector : ndarray, shape (layout.n_total,)
+            The whole parameter vector.
+
+        Returns
+        -------
+        list of ndarray (N_j, n_out)
+        """
+        a, b, c, d = self._matrices(self.layout.system(vector), trial=False)
+        c, d = c[self._index], d[self._index]
+        results = []
+        for j, (u, dt) in enumerate(zip(self._inputs, self._dts, strict=True)):
+            x0, bias = self.layout.unpack(vector, j)
+            x0 = self._known[j] if x0 is None else x0
+            mats = self._constant_column((a, b, c, d), self.layout.state_bias_values(vector, j))
+            results.append(_outputs(self._strides[j])(*mats, u, dt, x0) + bias)
+            self.simulations += 1
+        return results
+
     @staticmethod
     def _model_inputs(manoeuvre, labels, n_sb):
         """A manoeuvre's (delayed) inputs on its simulation grid, the constant 1 appended."""
