@@ -186,3 +186,22 @@ def test_a_builder_of_the_wrong_model_is_named():
         raise ValueError("k must be positive")
     with pytest.raises(ValueError, match="builder refuses result.params: k must be positive"):
         us.predict(result, refuses, GOOD)
+
+
+def test_an_estimate_that_does_not_fit_the_manoeuvre_or_the_model_is_named():
+    # A state-equation constant of a state the builder's model lacks.
+    shared = estimate({"k": 1.0, "state_bias[q]": 0.1}, ["y"], state_biases={"q": 0.1})
+    with pytest.raises(ValueError, match=r"result.state_biases\); it lacks \['q'\]"):
+        us.predict(shared, gain, GOOD)
+    # A manoeuvre's known initial state of another length than the model's states.
+    started = us.FlightData(T, {"u": U1}, {"y": U1}, initial_state=[0.0, 1.0])
+    with pytest.raises(ValueError, match=r"data\[1\]: initial_state must have one value per "
+                                         r"state of the model \(1\)"):
+        us.predict(estimate({"k": 1.0}, ["y"]), gain, [GOOD, started])
+    # A model unstable over the record: its overflow names result.params.
+    def unstable(p):
+        return control.ss([[p["k"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
+                          states=["s"])
+    with pytest.raises(ValueError, match=r"result.params: the model's response to data "
+                                         r"overflows"):
+        us.predict(estimate({"k": 200.0}, ["y"]), unstable, GOOD)

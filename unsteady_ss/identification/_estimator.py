@@ -247,6 +247,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
     Nuisance : initial states, output biases, state-equation constants.
     FlightData : one manoeuvre's samples.
     monte_carlo : the estimate repeated over noise seeds.
+    predict : the estimate on other manoeuvres (Theil's U, R^2).
 
     Examples
     --------

@@ -195,8 +195,8 @@ def predict(result, builder, data):
     try:
         predicted = evaluator.outputs(vector)
     except SIMULATION_OVERFLOWS as exc:
-        raise ValueError(f"result.params: the model's response to data overflows ({exc}); "
-                         "the model is unstable") from exc
+        raise ValueError(f"result.params: the model's response to data overflows ({exc})"
+                         ) from exc
     statistics = [_statistics(y, evaluator.measured[j], use)
                   for j, y in enumerate(predicted)]
     responses = tuple(control.TimeResponseData(
