@@ -6,7 +6,10 @@ This layer knows nothing of aerodynamics: a model is any
 Modules (private; this namespace is the layer's API)
 ----------------------------------------------------
 _flight_data  one manoeuvre's sampled inputs and measured outputs (known input delays)
-_flight_files :func:`read_flight_data`: CSV / ASCII records, columns, units, checks
+_flight_files :func:`read_flight_data`: CSV / ASCII and MATLAB .mat records
+_signals      the columns shared by the readers (files, frames): names, units, time
+_mat_files    the variables of a MATLAB .mat file (v5 by scipy; v7.3 by h5py)
+_flight_plot  :meth:`FlightData.plot`: the signals against time, axes with units
 _estimator    :func:`output_error`: validation, the Gauss-Newton loop, the result
 _inputs       :func:`multistep`: pulse, doublet, 3-2-1-1 and any sequence of steps
 _options      :class:`OutputErrorOptions` (the settings), :class:`Nuisance` (what else is estimated)
