@@ -1,6 +1,8 @@
 """Optional dependencies, imported when first used.
 
-pandas (the ``pandas`` extra) is needed only by ``to_pandas`` and tqdm
+pandas (the ``pandas`` extra) is needed only by ``to_pandas`` and
+``FlightData.from_dataframe``, h5py (the ``hdf5`` extra) only to read a
+MATLAB v7.3 file, and tqdm
 (the ``progress`` extra) only by the Monte-Carlo study's bar on a terminal;
 importing pandas with the package would add about 0.13 s to ``import
 unsteady_ss`` for every user. This is the one module that loads another by name
@@ -17,7 +19,7 @@ from ._validation import as_choice
 __all__ = ["optional_module"]
 
 #: Optional packages and the extra that installs each.
-OPTIONAL_PACKAGES = {"pandas": "pandas", "tqdm": "progress"}
+OPTIONAL_PACKAGES = {"h5py": "hdf5", "pandas": "pandas", "tqdm": "progress"}
 
 
 def optional_module(name):

@@ -1,4 +1,4 @@
-"""Reading flight-test records: CSV and whitespace-separated ASCII files.
+"""Reading flight-test records: CSV, whitespace-separated ASCII and MATLAB .mat files.
 
 :func:`read_flight_data` maps a file's columns to the model's signal names,
 converts their units to SI (:data:`unsteady_ss._units.SIGNAL_UNITS`: deg,
@@ -38,6 +38,7 @@ import numpy as np
 
 from .._validation import as_choice, as_flag, as_path, as_positive_scalar
 from ._flight_data import FlightData
+from ._mat_files import read_mat_variables
 from ._signals import (
     HEADER_UNIT_ALIASES,
     SIGNAL_DIMENSIONS,
@@ -55,16 +56,22 @@ DELIMITERS = (",", ";", "\t", "whitespace")
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
                      header=True, time_resolution=None, initial_state=None, input_delays=None):
-    """Read one manoeuvre from a CSV or whitespace-separated ASCII file.
+    """Read one manoeuvre from a CSV, whitespace-separated ASCII or MATLAB ``.mat`` file.
 
     Parameters
     ----------
     path : path-like
-        The file. Lines starting with ``#`` and blank lines are skipped.
+        The file. Of a text file, lines starting with ``#`` and blank lines
+        are skipped. A ``.mat`` file (by its suffix) is MATLAB's: v4 / v5
+        (``save -v7``) read by :func:`scipy.io.loadmat`, v7.3 (HDF5) by
+        h5py, the ``hdf5`` extra; its columns are real numeric vector
+        variables (``N``, ``1 x N`` or ``N x 1``) of one length.
     columns : dict
         ``{file column: model signal name}`` for every column to read; the
         file column is its header name (an int, its 0-based index, when
-        ``header=False``). One of them maps to `time`.
+        ``header=False``), of a MAT file the variable's name (whose
+        ``_deg``-style suffix is read as a header's). One of them maps to
+        `time`.
     inputs : sequence of str
         The signal names (values of `columns`) that are model inputs; the
         others (but `time`) are measured outputs.
@@ -83,10 +90,11 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         in the unit of time `units` gives it (a header in a word that is
         no unit of time, ``"Time [ticks]"``, needs one).
     delimiter : {",", ";", "\\t", "whitespace"}, optional
-        Field separator; default ``","`` for a ``.csv`` file, else
-        ``"whitespace"``.
+        Field separator of a text file; default ``","`` for a ``.csv``
+        file, else ``"whitespace"``. Not for a ``.mat`` file.
     header : bool
-        Whether the first line read names the columns (default True).
+        Whether the first line read names the columns (default True); a
+        ``.mat`` file's variables are always named.
     time_resolution : float, optional
         The resolution [s] of the time stamps as written (e.g. 0.001 for
         three decimals of a 30 Hz record), at most half the sample interval:
@@ -117,13 +125,20 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         header in a word that is no unit of time), a field
         that is not a number, a NaN or empty field, a row of another
         length, fewer than three samples, time not uniformly spaced; or an
-        input not among the signals read.
+        input not among the signals read. Of a ``.mat`` file: one that is
+        no MAT file, a variable it lacks, one that is no real numeric
+        vector or of another length than the others, `delimiter` or
+        ``header=False`` given.
     TypeError
         For arguments of the wrong type.
+    ImportError
+        For a MATLAB v7.3 file without h5py, naming the file and the
+        ``hdf5`` extra.
 
     See Also
     --------
     FlightData : the record returned (and its lossless JSON file).
+    FlightData.from_dataframe : the same record from a pandas DataFrame.
     output_error : estimates a model's parameters from the manoeuvres read.
 
     Examples
@@ -138,6 +153,17 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     ...     inputs=["elevator"], units={"AOA [deg]": "deg", "DE [deg]": "deg"})
     >>> data.dt, list(data.outputs), round(float(data.outputs["alpha"][1]), 6)  # 1.2 deg in rad
     (0.05, ['alpha'], 0.020944)
+
+    A MATLAB file's variables, by name:
+
+    >>> import numpy as np, scipy.io
+    >>> mat = pathlib.Path(folder.name) / "run.mat"
+    >>> scipy.io.savemat(mat, {"t": np.arange(4) * 0.02, "q_deg_s": [0.0, 1.0, 2.0, 1.0],
+    ...                        "de": np.zeros((4, 1))})
+    >>> data = us.read_flight_data(mat, {"t": "time", "q_deg_s": "q", "de": "elevator"},
+    ...                            inputs=["elevator"], units={"q_deg_s": "deg/s"})
+    >>> data.dt, round(float(data.outputs["q"][1]), 6)  # 1 deg/s in rad/s
+    (0.02, 0.017453)
     >>> folder.cleanup()
     """
     path = as_path(path, "path")
@@ -145,23 +171,43 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     factors = unit_factors(columns, units, time)
     if time_resolution is not None:  # its bound, half the sample interval, once the time is read
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
-    delimiter = _delimiter(delimiter, path)
-    names, rows = _rows(path, delimiter, as_flag(header, "header"))
-    index = _column_index(columns, names, header)
+    header = as_flag(header, "header")
+    if path.suffix.lower() == ".mat":
+        table, places = _mat_table(path, columns, delimiter, header)
+    else:
+        table, places = _text_table(path, columns, delimiter, header)
     if header:
         check_header_units(columns, units or {}, time)
-    table = _table(path, rows, columns, index, len(names) if header else None)
-    if len(rows) < 3:
-        raise ValueError(f"{path.name} has {len(rows)} samples; a manoeuvre needs at least 3")
-    signals = {}
-    for c, (col, signal) in enumerate(columns.items()):
-        signals[signal] = table[:, c] * factors[col]
+    if len(places) < 3:
+        raise ValueError(f"{path.name} has {len(places)} samples; a manoeuvre needs at least 3")
+    signals = {signal: table[:, c] * factors[col] for c, (col, signal) in enumerate(columns.items())}
     time_col = next(col for col, s in columns.items() if s == time)
-    signals[time] = checked_time(signals[time], time_col, [f"line {line}" for line, _ in rows],
-                                time_resolution)
+    signals[time] = checked_time(signals[time], time_col, places, time_resolution)
     return FlightData(signals[time], {k: signals[k] for k in inputs},
                       {k: v for k, v in signals.items() if k != time and k not in inputs},
                       initial_state=initial_state, input_delays=input_delays)
+
+
+def _text_table(path, columns, delimiter, header):
+    """The numbers of `columns` of a text file and the places (``"line 12"``) of its rows."""
+    names, rows = _rows(path, _delimiter(delimiter, path), header)
+    index = _column_index(columns, names, header)
+    table = _table(path, rows, columns, index, len(names) if header else None)
+    return table, [f"line {line}" for line, _ in rows]
+
+
+def _mat_table(path, columns, delimiter, header):
+    """The variables `columns` of a MAT file, as a table, and the places (``"sample 3"``)."""
+    if delimiter is not None or not header:
+        raise ValueError(f"{path.name} is a MAT file: its columns are its variables, by name; "
+                         "delimiter and header=False apply to text files only")
+    bad = [c for c in columns if not isinstance(c, str)]
+    if bad:
+        raise TypeError(f"columns of a MAT file must be keyed by variable name (str); "
+                        f"got {bad[0]!r}")
+    values = read_mat_variables(path, list(columns))
+    table = np.column_stack([values[c] for c in columns])
+    return table, [f"sample {k}" for k in range(1, table.shape[0] + 1)]
 
 
 def _table(path, rows, columns, index, width):

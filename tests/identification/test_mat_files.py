@@ -1,0 +1,135 @@
+"""read_flight_data of MATLAB .mat files: variables mapped by columns, as the CSV path.
+
+Every expectation is the array the test wrote into the file, converted by
+the unit's definition (1 deg = pi/180 rad, 1 ft = 0.3048 m exactly).
+"""
+
+import importlib.util
+import math
+
+import numpy as np
+import pytest
+import scipy.io
+
+from unsteady_ss import read_flight_data
+
+T = np.arange(50) * 0.02
+DE_DEG = 2.0 * np.sin(3 * T)
+ALPHA_DEG = 4.0 + np.cos(2 * T)
+H_FT = 5000.0 + 10 * T
+COLUMNS = {"t": "time", "de": "elevator", "aoa": "alpha", "alt": "h"}
+UNITS = {"de": "deg", "aoa": "deg", "alt": "ft"}
+
+
+@pytest.mark.parametrize("shape", ["row", "column", "flat"])
+@pytest.mark.parametrize("compress", [False, True])
+def test_mat_variables_read_as_columns_with_units(tmp_path, shape, compress):
+    # the reader of MAT files: each variable, whatever its vector shape,
+    # is the column `columns` maps it to, converted as the CSV path converts
+    def as_shape(x):
+        return {"row": x[None, :], "column": x[:, None], "flat": x}[shape]
+    path = tmp_path / "run.mat"
+    scipy.io.savemat(path, {"t": as_shape(T), "de": as_shape(DE_DEG), "aoa": as_shape(ALPHA_DEG),
+                            "alt": as_shape(H_FT), "other": np.eye(3)},
+                     do_compression=compress)
+    data = read_flight_data(path, COLUMNS, inputs=["elevator"], units=UNITS)
+    np.testing.assert_array_equal(data.time, T)
+    np.testing.assert_allclose(data.inputs["elevator"], DE_DEG * math.pi / 180, rtol=1e-15)
+    np.testing.assert_allclose(data.outputs["alpha"], ALPHA_DEG * math.pi / 180, rtol=1e-15)
+    np.testing.assert_allclose(data.outputs["h"], H_FT * 0.3048, rtol=1e-15)
+    assert list(data.outputs) == ["alpha", "h"]
+
+
+def test_mat_v4_and_integer_and_single_variables(tmp_path):
+    path = tmp_path / "v4.mat"
+    counts = np.arange(50, dtype=np.int16)
+    scipy.io.savemat(path, {"t": T, "de": DE_DEG.astype(np.float32), "aoa": counts,
+                            "alt": H_FT}, format="4")
+    data = read_flight_data(path, COLUMNS, inputs=["elevator"])
+    np.testing.assert_array_equal(data.inputs["elevator"], DE_DEG.astype(np.float32))
+    np.testing.assert_array_equal(data.outputs["alpha"], counts)
+
+
+def test_mat_missing_variable_names_file_and_variables(tmp_path):
+    path = tmp_path / "run.mat"
+    scipy.io.savemat(path, {"t": T, "de": DE_DEG, "aoa": ALPHA_DEG})
+    with pytest.raises(ValueError, match=r"run\.mat has no variable 'alt'; its variables are "
+                                         r"\['aoa', 'de', 't'\]"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
+@pytest.mark.parametrize("bad, what", [
+    (np.ones((50, 2)), r"must be a vector .* 50 x 2"),
+    (np.array(["abc"]), r"real numeric vector; it holds <U3"),
+    (np.ones(50) + 1j, r"real numeric vector; it holds complex128"),
+    ({"a": 1.0}, r"real numeric vector"),
+])
+def test_mat_variable_that_is_no_signal_is_refused(tmp_path, bad, what):
+    path = tmp_path / "run.mat"
+    scipy.io.savemat(path, {"t": T, "de": DE_DEG, "aoa": ALPHA_DEG, "alt": bad})
+    with pytest.raises(ValueError, match=r"variable 'alt' of run\.mat " + "(?:.*)" + what):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
+def test_mat_variables_of_other_lengths_are_refused(tmp_path):
+    path = tmp_path / "run.mat"
+    scipy.io.savemat(path, {"t": T, "de": DE_DEG, "aoa": ALPHA_DEG, "alt": H_FT[:-1]})
+    with pytest.raises(ValueError, match=r"variable 'alt' of run\.mat has 49 samples; 't' has 50"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
+def test_mat_time_checked_as_a_csv_column_naming_the_sample(tmp_path):
+    # a missing sample: refused as in a CSV file, the place named by sample number
+    path = tmp_path / "run.mat"
+    gap = np.delete(T, 10)
+    scipy.io.savemat(path, {"t": gap, "de": gap, "aoa": gap, "alt": gap})
+    with pytest.raises(ValueError, match=r"time column 't' must be uniformly spaced.*the step "
+                                         r"to sample \d+ is"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
+def test_mat_name_suffix_units_are_checked_as_header_units(tmp_path):
+    path = tmp_path / "run.mat"
+    scipy.io.savemat(path, {"t": T, "de": DE_DEG, "alpha_deg": ALPHA_DEG})
+    with pytest.raises(ValueError, match=r"column 'alpha_deg': its header says 'deg'"):
+        read_flight_data(path, {"t": "time", "de": "elevator", "alpha_deg": "alpha"},
+                         inputs=["elevator"])
+
+
+def test_mat_refuses_text_options_and_damaged_files(tmp_path):
+    path = tmp_path / "run.mat"
+    scipy.io.savemat(path, {"t": T, "de": DE_DEG, "aoa": ALPHA_DEG, "alt": H_FT})
+    with pytest.raises(ValueError, match=r"run\.mat is a MAT file.*delimiter"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"], delimiter=",")
+    with pytest.raises(ValueError, match=r"header=False"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"], header=False)
+    damaged = tmp_path / "damaged.mat"
+    damaged.write_bytes(b"not a MAT file at all" * 10)
+    with pytest.raises(ValueError, match=r"damaged\.mat' cannot be read as a MAT file"):
+        read_flight_data(damaged, COLUMNS, inputs=["elevator"])
+    with pytest.raises(ValueError, match=r"missing\.mat' cannot be read"):
+        read_flight_data(tmp_path / "missing.mat", COLUMNS, inputs=["elevator"])
+
+
+@pytest.mark.skipif(importlib.util.find_spec("h5py") is not None, reason="h5py is installed")
+def test_mat_v73_without_h5py_names_the_file_and_the_extra(tmp_path):
+    # a v7.3 file: a 128-byte MATLAB header (version 0x0200 at byte 124) then HDF5
+    path = tmp_path / "big.mat"
+    text = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Thu Jan  1 00:00:00 2026 HDF5"
+    path.write_bytes(text.ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM" + b"\0" * 384)
+    with pytest.raises(ImportError, match=r"big\.mat is a MATLAB v7\.3 \(HDF5\) file.*"
+                                          r"unsteady_ss\[hdf5\]"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
+@pytest.mark.skipif(importlib.util.find_spec("h5py") is None, reason="needs h5py")
+def test_mat_v73_read_by_h5py(tmp_path):
+    import h5py
+    path = tmp_path / "big.mat"
+    with h5py.File(path, "w", userblock_size=512) as fh:
+        for name, x in {"t": T, "de": DE_DEG, "aoa": ALPHA_DEG, "alt": H_FT}.items():
+            fh[name] = x[None, :]  # MATLAB writes a column vector transposed
+    with open(path, "r+b") as fh:
+        fh.write(b"MATLAB 7.3 MAT-file".ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM")
+    data = read_flight_data(path, COLUMNS, inputs=["elevator"], units=UNITS)
+    np.testing.assert_allclose(data.outputs["h"], H_FT * 0.3048, rtol=1e-15)
