@@ -9,6 +9,7 @@ _flight_data  one manoeuvre's sampled inputs and measured outputs (known input d
 _flight_files :func:`read_flight_data`: CSV / ASCII and MATLAB .mat records
 _signals      the columns shared by the readers (files, frames): names, units, time
 _mat_files    the variables of a MATLAB .mat file (v5 by scipy; v7.3 by h5py)
+_frames       :meth:`FlightData.from_dataframe`: a pandas DataFrame's signals, as a file's
 _flight_plot  :meth:`FlightData.plot`: the signals against time, axes with units
 _estimator    :func:`output_error`: validation, the Gauss-Newton loop, the result
 _inputs       :func:`multistep`: pulse, doublet, 3-2-1-1 and any sequence of steps

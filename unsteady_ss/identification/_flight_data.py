@@ -30,6 +30,8 @@ from .._validation import (
     as_positive_scalar,
     as_uniform_times,
 )
+from ._flight_plot import plot_flight_data
+from ._frames import frame_signals
 
 __all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT"]
 
@@ -93,7 +95,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
 
     See Also
     --------
-    read_flight_data : one manoeuvre from a CSV or ASCII file.
+    read_flight_data : one manoeuvre from a CSV, ASCII or MATLAB file.
     output_error : estimates a model's parameters from one or several.
     multistep : an input for a simulated manoeuvre.
 
@@ -288,6 +290,7 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
 
         See Also
         --------
+        from_dataframe : the other way: the record of such a frame.
         read_flight_data : the other way in, from a file.
 
         Examples
@@ -308,6 +311,137 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         frame = pandas.DataFrame(columns, index=pandas.Index(self.time, name="time"))
         frame.columns.names = ["kind", "signal"]
         return frame
+
+
+    @classmethod
+    def from_dataframe(cls, frame, *, time=None, inputs, units=None, columns=None,
+                       time_resolution=None, initial_state=None, input_delays=None):
+        """Return the manoeuvre that a ``pandas.DataFrame`` holds (needs pandas, the "pandas" extra).
+
+        The frame's columns are read as :func:`read_flight_data` reads a
+        file's: the same units, the same checks, every error naming the
+        column (and row).
+
+        Parameters
+        ----------
+        frame : pandas.DataFrame
+            One row per sample. Its columns are signals by label, or the
+            pairs ``("input", name)`` / ``("output", name)`` of
+            :meth:`to_pandas` (then the names are the labels, and `inputs`
+            must name exactly the ``"input"`` ones).
+        time : label, optional
+            The column that is the time. Default: the index (its label in
+            `units` and messages is its name, ``"time"`` from
+            :meth:`to_pandas`, or ``"index"`` if unnamed).
+        inputs : sequence of str
+            The signal names that are model inputs; the other signals read
+            are measured outputs.
+        units : dict, optional
+            ``{column label: unit}`` as in :func:`read_flight_data` (a unit
+            of :data:`unsteady_ss._units.SIGNAL_UNITS`, converted to SI;
+            units of the wrong dimension, or a unit a column's name declares,
+            ``"AOA [deg]"``, left out, are refused). The time's label takes
+            a unit of time (``"ms"``).
+        columns : dict, optional
+            ``{column label: model signal name}`` of the columns to read
+            (not the time). Default: every column, named by its label.
+        time_resolution : float, optional
+            As in :func:`read_flight_data`: the resolution [s] of the time
+            stamps, within which they are taken as uniform.
+        initial_state, input_delays : optional
+            As in :class:`FlightData`.
+
+        Returns
+        -------
+        FlightData
+            In SI units.
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed.
+        TypeError
+            For a `frame` that is no DataFrame, arguments of the wrong type.
+        ValueError
+            Naming the column: one the frame lacks or holds twice, one not
+            of real numbers (a datetime time included), a NaN (and its
+            row), a unit unknown or of the wrong dimension or left out;
+            fewer than three rows, a time not uniformly spaced; two-level
+            columns whose kinds disagree with `inputs`.
+
+        See Also
+        --------
+        to_pandas : the other way; ``from_dataframe(data.to_pandas(),
+            inputs=list(data.inputs))`` is `data`.
+        read_flight_data : the same from a CSV, ASCII or MATLAB file.
+
+        Examples
+        --------
+        >>> import numpy as np, pandas as pd
+        >>> import unsteady_ss as us
+        >>> frame = pd.DataFrame({"t": [0.0, 0.02, 0.04], "de": [0.0, 1.0, 1.0],
+        ...                       "q": [0.0, 0.0, 0.5]})
+        >>> data = us.FlightData.from_dataframe(frame, time="t", inputs=["elevator"],
+        ...                                     columns={"de": "elevator", "q": "q"},
+        ...                                     units={"de": "deg", "q": "deg/s"})
+        >>> data.dt, round(float(data.inputs["elevator"][1]), 6)  # 1 deg in rad
+        (0.02, 0.017453)
+        >>> us.FlightData.from_dataframe(data.to_pandas(), inputs=["elevator"]) == data
+        True
+        """
+        t, ins, outs = frame_signals(frame, time=time, inputs=inputs, units=units,
+                                     columns=columns, time_resolution=time_resolution)
+        return cls(t, ins, outs, initial_state=initial_state, input_delays=input_delays)
+
+    def plot(self, ax=None):
+        """Plot the inputs and the outputs against time, one panel each, and return what it drew.
+
+        Parameters
+        ----------
+        ax : sequence of matplotlib.axes.Axes, optional
+            One Axes per signal, inputs first (``len(inputs) +
+            len(outputs)``). Default: a new figure of that many panels,
+            one above the other, sharing the time axis.
+
+        Returns
+        -------
+        control.ControlPlot
+            ``.lines`` (shape ``(n, 1)``: each entry the list of the one
+            ``Line2D`` of a signal, its ``gid`` ``"input:name"`` or
+            ``"output:name"``), ``.axes``, ``.figure``.
+
+        Raises
+        ------
+        ValueError
+            For `ax` of another number of Axes.
+        TypeError
+            For `ax` that are not Axes.
+
+        See Also
+        --------
+        to_pandas : the samples as a table.
+        unsteady_ss.paper.plotting : the package's other plots.
+
+        Notes
+        -----
+        The axes are labelled with the signals' SI units where the
+        longitudinal models give them (``q`` [rad/s], ``elevator`` [rad],
+        ``n_z`` [g]); another signal's axis says its unit is the model's.
+        The plot computes nothing: it draws the samples as they are.
+
+        Examples
+        --------
+        >>> import matplotlib.pyplot as plt
+        >>> import numpy as np
+        >>> import unsteady_ss as us
+        >>> t = np.arange(0.0, 1.0, 0.05)
+        >>> data = us.FlightData(t, {"elevator": 0.01 * np.sin(t)}, {"q": 0.1 * t})
+        >>> cplt = data.plot()
+        >>> cplt.axes.shape, cplt.axes[1, 0].get_ylabel()
+        ((2, 1), 'q [rad/s]')
+        >>> plt.close(cplt.figure)
+        """
+        return plot_flight_data(self.time, self.inputs, self.outputs, ax)
 
 
 def _input_delays(value, inputs, duration):

@@ -1,0 +1,141 @@
+"""FlightData.from_dataframe (and its round trip with to_pandas) and FlightData.plot.
+
+The expectations are the arrays the test put into the frame, converted by
+the units' definitions (1 deg = pi/180 rad, 1 ft = 0.3048 m, 1 ms = 1e-3 s).
+"""
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from unsteady_ss import FlightData  # noqa: E402
+
+pd = pytest.importorskip("pandas")
+
+T = np.arange(40) * 0.025
+DE_DEG = 2.0 * np.sin(3 * T)
+ALPHA_DEG = 4.0 + np.cos(2 * T)
+H_FT = 5000.0 + 10 * T
+
+
+def _frame():
+    return pd.DataFrame({"t": T, "de": DE_DEG, "AOA [deg]": ALPHA_DEG, "alt": H_FT})
+
+
+def test_from_dataframe_time_column_columns_and_units():
+    data = FlightData.from_dataframe(
+        _frame(), time="t", inputs=["elevator"],
+        columns={"de": "elevator", "AOA [deg]": "alpha", "alt": "h"},
+        units={"de": "deg", "AOA [deg]": "deg", "alt": "ft"})
+    np.testing.assert_array_equal(data.time, T)
+    np.testing.assert_allclose(data.inputs["elevator"], DE_DEG * math.pi / 180, rtol=1e-15)
+    np.testing.assert_allclose(data.outputs["alpha"], ALPHA_DEG * math.pi / 180, rtol=1e-15)
+    np.testing.assert_allclose(data.outputs["h"], H_FT * 0.3048, rtol=1e-15)
+    assert list(data.outputs) == ["alpha", "h"]
+
+
+def test_from_dataframe_index_as_time_in_ms():
+    frame = pd.DataFrame({"elevator": DE_DEG, "q": ALPHA_DEG},
+                         index=pd.Index(T * 1000.0, name="t_ms"))
+    data = FlightData.from_dataframe(frame, inputs=["elevator"], units={"t_ms": "ms"})
+    np.testing.assert_allclose(data.time, T, rtol=1e-15, atol=1e-15)
+    np.testing.assert_array_equal(data.outputs["q"], ALPHA_DEG)
+    unnamed = pd.DataFrame({"elevator": DE_DEG, "q": ALPHA_DEG}, index=T)
+    assert np.array_equal(FlightData.from_dataframe(unnamed, inputs=["elevator"]).time, T)
+
+
+def test_from_dataframe_round_trip_with_to_pandas():
+    data = FlightData(T, {"elevator": DE_DEG, "thrust": H_FT},
+                      {"q": ALPHA_DEG, "alpha": DE_DEG[::-1]},
+                      initial_state={"q": 0.1}, input_delays={"elevator": 0.05})
+    frame = data.to_pandas()
+    back = FlightData.from_dataframe(frame, inputs=["elevator", "thrust"],
+                                     initial_state={"q": 0.1}, input_delays={"elevator": 0.05})
+    assert back == data  # every sample bit for bit
+    flat = pd.DataFrame({"elevator": DE_DEG, "thrust": H_FT, "q": ALPHA_DEG,
+                         "alpha": DE_DEG[::-1]}, index=pd.Index(T, name="time"))
+    back_flat = FlightData.from_dataframe(flat, inputs=["elevator", "thrust"])
+    pd.testing.assert_frame_equal(back_flat.to_pandas(), FlightData(
+        T, {"elevator": DE_DEG, "thrust": H_FT}, {"q": ALPHA_DEG, "alpha": DE_DEG[::-1]}
+    ).to_pandas())
+
+
+def test_from_dataframe_two_level_kinds_must_agree_with_inputs():
+    frame = FlightData(T, {"elevator": DE_DEG}, {"q": ALPHA_DEG}).to_pandas()
+    with pytest.raises(ValueError, match=r"\('output', 'q'\) says 'q' is an output, but inputs"):
+        FlightData.from_dataframe(frame, inputs=["elevator", "q"])
+    with pytest.raises(ValueError, match=r"\('input', 'elevator'\) says 'elevator' is an input"):
+        FlightData.from_dataframe(frame, inputs=["q"])
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda f: f.assign(alt=f["alt"].where(f.index != 7)),
+     r"frame column 'alt' row 7 \(index 7\) is nan, not a finite number"),
+    (lambda f: f.assign(alt="x"), r"frame column 'alt' must hold real numbers; it holds "
+                                  r"dtype object"),
+    (lambda f: f.assign(t=pd.to_datetime(f["t"], unit="s")),
+     r"frame column 't' must hold real numbers; it holds times of day"),
+    (lambda f: f.drop(index=[10]), r"time column 't' must be uniformly spaced.*row \d+"),
+    (lambda f: f.head(2), r"frame has 2 rows; a manoeuvre needs at least 3"),
+])
+def test_from_dataframe_refuses_what_a_file_reader_refuses(change, message):
+    with pytest.raises(ValueError, match=message):
+        FlightData.from_dataframe(change(_frame()), time="t", inputs=["de"],
+                                  units={"AOA [deg]": "deg"})
+
+
+def test_from_dataframe_checks_units_as_read_flight_data():
+    with pytest.raises(ValueError, match=r"column 'AOA \[deg\]': its header says 'deg', but "
+                                         r"units gives it no unit"):
+        FlightData.from_dataframe(_frame(), time="t", inputs=["de"])
+    with pytest.raises(ValueError, match=r"units\['de'\] = 'deg/s' is a unit of angular rate, "
+                                         r"not of angle"):
+        FlightData.from_dataframe(_frame(), time="t", inputs=["elevator"],
+                                  columns={"de": "elevator", "alt": "h"},
+                                  units={"de": "deg/s"})
+    with pytest.raises(ValueError, match=r"time='clock' is no column of frame"):
+        FlightData.from_dataframe(_frame(), time="clock", inputs=["de"])
+    with pytest.raises(ValueError, match=r"frame has no column 'pitch'"):
+        FlightData.from_dataframe(_frame(), time="t", inputs=["de"], columns={"pitch": "q",
+                                                                               "de": "de"})
+    with pytest.raises(TypeError, match=r"frame must be a pandas.DataFrame"):
+        FlightData.from_dataframe(_frame().to_numpy(), time="t", inputs=["de"])
+
+
+def test_plot_draws_each_signal_with_its_unit_and_returns_it():
+    data = FlightData(T, {"elevator": DE_DEG}, {"q": ALPHA_DEG, "n_z": H_FT, "vane": T})
+    cplt = data.plot()
+    try:
+        assert cplt.lines.shape == cplt.axes.shape == (4, 1)
+        labels = [a.get_ylabel() for a in cplt.axes[:, 0]]
+        assert labels == ["elevator [rad]", "q [rad/s]", "n_z [g]", "vane [model's unit]"]
+        assert cplt.axes[-1, 0].get_xlabel() == "time [s]"
+        for (line,), values, gid in zip(cplt.lines[:, 0], [DE_DEG, ALPHA_DEG, H_FT, T],
+                                        ["input:elevator", "output:q", "output:n_z",
+                                         "output:vane"]):
+            np.testing.assert_array_equal(line.get_xdata(), T)
+            np.testing.assert_array_equal(line.get_ydata(), values)
+            assert line.get_gid() == gid
+    finally:
+        plt.close(cplt.figure)
+
+
+def test_plot_into_given_axes_checked():
+    data = FlightData(T, {"elevator": DE_DEG}, {"q": ALPHA_DEG})
+    fig, axes = plt.subplots(1, 2)
+    try:
+        cplt = data.plot(ax=axes)
+        assert cplt.figure is fig and list(cplt.axes[:, 0]) == list(axes)
+        with pytest.raises(ValueError, match=r"ax must hold 2 Axes \(one per input and output\); "
+                                             r"got 1"):
+            data.plot(ax=axes[0])
+        with pytest.raises(TypeError, match=r"ax must be matplotlib Axes; got str"):
+            data.plot(ax=["a", "b"])
+    finally:
+        plt.close(fig)
