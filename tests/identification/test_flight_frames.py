@@ -139,3 +139,11 @@ def test_plot_into_given_axes_checked():
             data.plot(ax=["a", "b"])
     finally:
         plt.close(fig)
+
+
+def test_from_dataframe_without_pandas_names_the_extra(monkeypatch):
+    # pandas is an optional extra: imported when a frame is read, and its
+    # absence named with the extra that installs it
+    monkeypatch.setitem(__import__("sys").modules, "pandas", None)
+    with pytest.raises(ImportError, match=r"pip install 'unsteady_ss\[pandas\]'"):
+        FlightData.from_dataframe(object(), inputs=["elevator"])

@@ -129,6 +129,7 @@ def test_mat_v73_read_by_h5py(tmp_path):
     with h5py.File(path, "w", userblock_size=512) as fh:
         for name, x in {"t": T, "de": DE_DEG, "aoa": ALPHA_DEG, "alt": H_FT}.items():
             fh[name] = x[None, :]  # MATLAB writes a column vector transposed
+            fh[name].attrs["MATLAB_class"] = b"double"
     with open(path, "r+b") as fh:
         fh.write(b"MATLAB 7.3 MAT-file".ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM")
     data = read_flight_data(path, COLUMNS, inputs=["elevator"], units=UNITS)

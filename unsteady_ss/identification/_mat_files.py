@@ -16,12 +16,16 @@ import scipy.io.matlab
 
 from .._optional import optional_module
 
-__all__ = ["MAT_DTYPE_KINDS", "read_mat_variables"]
+__all__ = ["MAT_DTYPE_KINDS", "MAT_NUMERIC_CLASSES", "read_mat_variables"]
 
 #: numpy dtype kinds a variable may hold: signed and unsigned integers,
 #: floats (MATLAB's double, single, int8 ... uint64). Not bool (MATLAB's
 #: logical), complex, text or objects (cells, structs).
 MAT_DTYPE_KINDS = "iuf"
+
+#: MATLAB classes of a v7.3 variable that hold numbers (its ``MATLAB_class``).
+MAT_NUMERIC_CLASSES = ("double", "single", "int8", "uint8", "int16", "uint16", "int32",
+                       "uint32", "int64", "uint64")
 
 
 def read_mat_variables(path, names):
@@ -84,10 +88,23 @@ def _hdf5_variables(path, names):
                           "it with save -v7 in MATLAB") from exc
     try:
         with h5py.File(path, "r") as fh:
-            return {key: (fh[key][()] if key in names and isinstance(fh[key], h5py.Dataset)
-                          else fh[key]) for key in fh if not key.startswith("#")}
+            return {key: _hdf5_value(fh[key], key in names, h5py)
+                    for key in fh if not key.startswith("#")}
     except (OSError, ValueError) as exc:
         raise ValueError(f"path {str(path)!r} cannot be read as a MAT v7.3 file: {exc}") from exc
+
+
+def _hdf5_value(node, wanted, h5py):
+    """A v7.3 variable's samples if `wanted` and numeric; else what it is (a class name).
+
+    MATLAB stores char as uint16 and logical as uint8: its ``MATLAB_class``
+    attribute, not the dtype, says whether a variable holds numbers.
+    """
+    matlab_class = node.attrs.get("MATLAB_class", b"") if isinstance(node, h5py.Dataset) else b""
+    matlab_class = matlab_class.decode() if isinstance(matlab_class, bytes) else str(matlab_class)
+    if not wanted or matlab_class not in MAT_NUMERIC_CLASSES:
+        return f"MATLAB class {matlab_class or type(node).__name__}"
+    return node[()]
 
 
 def _vector(value, name, file_name):
