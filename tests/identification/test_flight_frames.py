@@ -147,3 +147,18 @@ def test_from_dataframe_without_pandas_names_the_extra(monkeypatch):
     monkeypatch.setitem(__import__("sys").modules, "pandas", None)
     with pytest.raises(ImportError, match=r"pip install 'unsteady_ss\[pandas\]'"):
         FlightData.from_dataframe(object(), inputs=["elevator"])
+
+
+def test_from_dataframe_refuses_row_numbers_as_the_time():
+    # a frame built without a time index has row numbers 0, 1, 2, ...: read
+    # as the time they would be a silent 1 s sampling
+    frame = pd.DataFrame({"elevator": DE_DEG, "q": ALPHA_DEG})
+    with pytest.raises(ValueError, match=r"frame's index is a RangeIndex \(row numbers, not "
+                                         r"times\): give time="):
+        FlightData.from_dataframe(frame, inputs=["elevator"])
+
+
+def test_from_dataframe_refuses_a_signal_both_input_and_output():
+    frame = FlightData(T, {"elevator": DE_DEG}, {"elevator": DE_DEG, "q": T}).to_pandas()
+    with pytest.raises(ValueError, match=r"frame has the signal 'elevator' more than once \(an input and an output\?\)"):
+        FlightData.from_dataframe(frame, inputs=["elevator"])

@@ -332,7 +332,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         time : label, optional
             The column that is the time. Default: the index (its label in
             `units` and messages is its name, ``"time"`` from
-            :meth:`to_pandas`, or ``"index"`` if unnamed).
+            :meth:`to_pandas`, or ``"index"`` if unnamed); a RangeIndex,
+            row numbers, is refused.
         inputs : sequence of str
             The signal names that are model inputs; the other signals read
             are measured outputs.
@@ -366,6 +367,9 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
             Naming the column: one the frame lacks or holds twice, one not
             of real numbers (a datetime time included), a NaN (and its
             row), a unit unknown or of the wrong dimension or left out;
+            the index as the time when it is a RangeIndex; a signal both
+            an input and an output of :meth:`to_pandas` (a signal name
+            twice);
             fewer than three rows, a time not uniformly spaced; two-level
             columns whose kinds disagree with `inputs`.
 

@@ -43,6 +43,10 @@ def frame_signals(frame, *, time, inputs, units, columns, time_resolution):
         raise ValueError(f"frame has the column {twice!r} more than once; columns must be "
                          "unique")
     data = dict(zip(labels, (frame.iloc[:, k] for k in range(frame.shape[1]))))
+    if time is None and isinstance(frame.index, pandas.RangeIndex):
+        raise ValueError("frame's index is a RangeIndex (row numbers, not times): give time= "
+                         "the column that is the time, or make the time the index "
+                         "(frame.set_index(column))")
     if time is None:  # the index is the time
         time_label = UNNAMED_INDEX if frame.index.name is None else frame.index.name
         if time_label in data:
@@ -82,6 +86,10 @@ def _flat_labels(frame, inputs):
                          f"FlightData.to_pandas (kind one of {FRAME_KINDS}); got "
                          f"{list(frame.columns)[:3]}")
     names = list(frame.columns.get_level_values(1))
+    twice = [name for name in names if names.count(name) > 1]
+    if twice:
+        raise ValueError(f"frame has the signal {twice[0]!r} more than once (an input and an "
+                         "output?); a frame's signal names must be unique")
     chosen = set(inputs) if isinstance(inputs, (list, tuple, set, frozenset)) else set()
     for kind, name in zip(kinds, names):
         if (kind == "input") != (name in chosen):
