@@ -33,6 +33,7 @@ height; bracketed ones are read on every column.
 from __future__ import annotations
 
 import csv
+import operator
 import re
 from collections.abc import Mapping
 
@@ -190,22 +191,113 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     if time_resolution is not None:  # its bound, half the sample interval, once the time is read
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     delimiter = _delimiter(delimiter, path)
-    names, rows = _rows(path, delimiter, as_flag(header, "header"))
+    plain = _plain_lines(path, delimiter, as_flag(header, "header"))  # None: read line by line
+    names, rows = _rows(path, delimiter, header) if plain is None else plain[:2]
     index = _column_index(columns, names, header)
     if header:
         _check_header_units(columns, units or {}, time)
-    table = _table(path, rows, columns, index, len(names) if header else None)
-    if len(rows) < 3:
-        raise ValueError(f"{path.name} has {len(rows)} samples; a manoeuvre needs at least 3")
+    table = None if plain is None else _plain_table(path, *plain[1:], delimiter, columns, index,
+                                                    names)
+    if table is None:  # the line-by-line path names the file, line and column at fault
+        if plain is not None:
+            names, rows = _rows(path, delimiter, header)
+        table = _table(path, rows, columns, index, len(names) if header else None)
+        if len(rows) < 3:
+            raise ValueError(f"{path.name} has {len(rows)} samples; a manoeuvre needs at least 3")
+        lines = [line for line, _ in rows]
+    else:  # no blank or comment line among the rows: they are consecutive lines of the file
+        lines = np.arange(plain[2], plain[2] + len(table))
     signals = {}
     for c, (col, signal) in enumerate(columns.items()):
         signals[signal] = table[:, c] * factors[col]
     time_col = next(col for col, s in columns.items() if s == time)
-    signals[time] = _check_time(signals[time], time_col, [line for line, _ in rows],
-                                time_resolution)
+    signals[time] = _check_time(signals[time], time_col, lines, time_resolution)
     return FlightData(signals[time], {k: signals[k] for k in inputs},
                       {k: v for k, v in signals.items() if k != time and k not in inputs},
                       initial_state=initial_state, input_delays=input_delays)
+
+
+#: The characters of rows numpy parses as the line-by-line path does:
+#: printable ASCII and the tab but quotes, comments and digit separators.
+_PLAIN = bytes(c for c in [9, 10, *range(0x20, 0x7f)] if chr(c) not in '"#_')
+
+
+def _plain_lines(path, delimiter, header):
+    """``(names, rows' text, its first line's number)`` of a file numpy may parse, else None.
+
+    The rows (from the header, or the file's first line read, to the last
+    line read) must be of :data:`_PLAIN` characters only, so without
+    comment lines; anything else (a file that cannot be read included) is
+    left to :func:`_rows`. The header is split as :func:`_rows` splits it.
+    """
+    try:  # universal newlines: the lines are those of _rows
+        text = path.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError):
+        return None
+    start, number = 0, 1
+    while start < len(text):  # to the first line read
+        stop = text.find("\n", start) % (len(text) + 1)  # -1: the end
+        line = text[start:stop]
+        if line.strip() and not line.lstrip().startswith("#"):
+            break
+        start, number = stop + 1, number + 1
+    else:
+        return None
+    names = None
+    if header:
+        try:
+            names = [f.strip() for f in (line.split() if delimiter == "whitespace"
+                                         else _csv_splitter(path, delimiter)(number, line))]
+        except ValueError:  # named by _rows
+            return None
+        if len(set(names)) < len(names):
+            return None
+        start, number = stop + 1, number + 1
+    end = len(text)
+    while end > start:  # trailing blank lines cut
+        last = text.rfind("\n", start, end)
+        if text[last + 1 if last >= 0 else start:end].strip():
+            break
+        end = max(last, start)
+    body = text[start:end]
+    if not body.isascii() or body.encode("ascii").translate(None, _PLAIN):
+        return None
+    return names, body, number
+
+
+def _plain_table(path, body, first, delimiter, columns, index, names):
+    """The numbers of `columns` in the plain rows by numpy, or None for any fault.
+
+    `body` is the rows' text, from line `first` of the file at `path`.
+
+    Every line must hold as many fields as the header (the first line
+    without one), more than the columns' largest index, be shorter than
+    csv's field size limit, and every field read must be a finite number;
+    a blank line, of one field or none, fails (the columns are three at
+    least).
+    """
+    raw = np.frombuffer(body.encode("ascii") + b"\n", np.uint8)
+    newline = np.flatnonzero(raw == 10)
+    if delimiter == "whitespace":  # a field starts where a blank is followed by another
+        filled = (raw != 32) & (raw != 9) & (raw != 10)
+        marks, extra = filled & ~np.concatenate(([False], filled[:-1])), 0
+    else:
+        marks, extra = raw == ord(delimiter), 1
+    marks[newline] = True
+    counts = np.diff(np.flatnonzero(raw[np.flatnonzero(marks)] == 10), prepend=-1) - 1 + extra
+    width = len(names) if names is not None else int(counts[0])
+    if (len(counts) < 3 or np.any(counts != width) or width <= max(index.values())
+            or np.diff(newline, prepend=-1).max() > csv.field_size_limit()):
+        return None
+    del raw, marks, newline
+    try:  # from the file: numpy reads it in chunks, with universal newlines as _rows
+        table = np.loadtxt(path, usecols=[index[c] for c in columns], ndmin=2,
+                           delimiter=None if delimiter == "whitespace" else delimiter,
+                           comments=None, skiprows=first - 1, max_rows=len(counts),
+                           encoding="utf-8-sig")
+    except (ValueError, OSError):
+        return None
+    return table if np.isfinite(table).all() else None
 
 
 def _table(path, rows, columns, index, width):
