@@ -315,3 +315,41 @@ def test_read_flight_data_refuses_stamps_float64_cannot_resolve(tmp_path):
                                          r"1e\+13 s\) to 0.00888.* s only, more than half"):
         read_flight_data(_stamped(tmp_path / "far.csv", stamps),
                          {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"])
+
+
+# Plain files are parsed by numpy in one pass, others line by line; the two
+# must agree. Guards the fast path: newlines of each kind, a BOM, comment and
+# blank lines before the header and blank lines after the rows keep the
+# values written and the line numbers of the file in messages.
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r"])
+def test_read_flight_data_plain_files_keep_values_and_line_numbers(tmp_path, newline):
+    rows = [f"{0.1 * k:.1f},{k},{-k}" for k in range(6)]
+    head = ["\ufeff# flight 1", "", "t,a,e"]
+    path = tmp_path / "plain.csv"
+    path.write_text(newline.join(head + rows + ["", "  ", ""]), newline="")
+    data = read_flight_data(path, {"t": "time", "a": "alpha", "e": "elevator"},
+                            inputs=["elevator"])
+    assert np.array_equal(data.outputs["alpha"], np.arange(6.0))
+    assert np.array_equal(data.inputs["elevator"], -np.arange(6.0))
+    rows[3] = "0.35,3,-3"  # line 7 of the file (4 lines before the fourth row)
+    path.write_text(newline.join(head + rows), newline="")
+    with pytest.raises(ValueError, match=r"uniformly spaced.*the step to line 7 is"):
+        read_flight_data(path, {"t": "time", "a": "alpha", "e": "elevator"},
+                         inputs=["elevator"])
+
+
+@pytest.mark.parametrize("row, what", [
+    ("0.6,1_0,2", r"column 'a' of f.csv line 8 is '1_0'"),
+    ("0.6,inf,2", r"column 'a' of f.csv line 8 is 'inf'"),
+    ("0.6,,2", r"column 'a' of f.csv line 8 is empty"),
+    ("0.6,1", r"f.csv line 8 has 2 fields; the header has 3"),
+    ("0.6,1,2,3", r"f.csv line 8 has 4 fields; the header has 3"),
+    ("0.6,0x1p3,2", r"column 'a' of f.csv line 8 is '0x1p3'")])
+def test_read_flight_data_a_fault_in_a_plain_looking_file_is_named(tmp_path, row, what):
+    # numpy refuses the fault (or reads it non-finite): the message is the line-by-line one
+    lines = ["t,a,e", *(f"{0.1 * k:.1f},{k},{k}" for k in range(6)), row]
+    path = tmp_path / "f.csv"
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(ValueError, match=what):
+        read_flight_data(path, {"t": "time", "a": "alpha", "e": "elevator"},
+                         inputs=["elevator"])
