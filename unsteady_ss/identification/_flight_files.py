@@ -219,11 +219,11 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
 
 #: The characters of rows numpy parses as the line-by-line path does:
 #: printable ASCII and the tab but quotes, comments and digit separators.
-_PLAIN = bytes(c for c in [9, 10, *range(0x20, 0x7f)] if chr(c) not in '"#_')
+_PLAIN = np.isin(np.arange(256), [c for c in [9, 10, *range(0x20, 0x7f)] if chr(c) not in '"#_'])
 
 
 def _plain_lines(path, delimiter, header):
-    """``(names, rows' text, its first line's number)`` of a file numpy may parse, else None.
+    """``(names, rows' bytes, first row's line number)`` of a file numpy may parse, else None.
 
     The rows (from the header, or the file's first line read, to the last
     line read) must be of :data:`_PLAIN` characters only, so without
@@ -259,16 +259,17 @@ def _plain_lines(path, delimiter, header):
         if text[last + 1 if last >= 0 else start:end].strip():
             break
         end = max(last, start)
-    body = text[start:end]
-    if not body.isascii() or body.encode("ascii").translate(None, _PLAIN):
-        return None
-    return names, body, number
+    data = text.encode("utf-8")  # the rows as a view of it, text dropped: one copy in memory
+    start, end = len(text[:start].encode("utf-8")), len(data) - len(text[end:].encode("utf-8"))
+    del text
+    raw = np.frombuffer(data, np.uint8, end - start, start)
+    return (names, raw, number) if _PLAIN[raw].all() else None
 
 
-def _plain_table(path, body, first, delimiter, columns, index, names):
+def _plain_table(path, raw, first, delimiter, columns, index, names):
     """The numbers of `columns` in the plain rows by numpy, or None for any fault.
 
-    `body` is the rows' text, from line `first` of the file at `path`.
+    `raw` holds the rows' bytes, from line `first` of the file at `path`.
 
     Every line must hold as many fields as the header (the first line
     without one), more than the columns' largest index, be shorter than
@@ -276,20 +277,18 @@ def _plain_table(path, body, first, delimiter, columns, index, names):
     a blank line, of one field or none, fails (the columns are three at
     least).
     """
-    raw = np.frombuffer(body.encode("ascii") + b"\n", np.uint8)
-    newline = np.flatnonzero(raw == 10)
+    newline = np.append(np.flatnonzero(raw == 10), raw.size)  # where each line ends
     if delimiter == "whitespace":  # a field starts where a blank is followed by another
         filled = (raw != 32) & (raw != 9) & (raw != 10)
-        marks, extra = filled & ~np.concatenate(([False], filled[:-1])), 0
+        marks, extra = np.flatnonzero(filled & ~np.concatenate(([False], filled[:-1]))), 0
     else:
-        marks, extra = raw == ord(delimiter), 1
-    marks[newline] = True
-    counts = np.diff(np.flatnonzero(raw[np.flatnonzero(marks)] == 10), prepend=-1) - 1 + extra
+        marks, extra = np.flatnonzero(raw == ord(delimiter)), 1
+    counts = np.diff(np.searchsorted(marks, newline), prepend=0) + extra  # fields of each line
     width = len(names) if names is not None else int(counts[0])
     if (len(counts) < 3 or np.any(counts != width) or width <= max(index.values())
             or np.diff(newline, prepend=-1).max() > csv.field_size_limit()):
         return None
-    del raw, marks, newline
+    del marks, newline
     try:  # from the file: numpy reads it in chunks, with universal newlines as _rows
         table = np.loadtxt(path, usecols=[index[c] for c in columns], ndmin=2,
                            delimiter=None if delimiter == "whitespace" else delimiter,
