@@ -189,11 +189,37 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
 
 
 def _text_table(path, columns, delimiter, header):
-    """The numbers of `columns` of a text file and the places (``"line 12"``) of its rows."""
-    names, rows = _rows(path, _delimiter(delimiter, path), header)
+    """The numbers of `columns` of a text file and the places (``"line 12"``) of its rows.
+
+    A plain file (:func:`_plain_lines`) is parsed by numpy; any other, or
+    any fault numpy's path meets, is read line by line (:func:`_rows`),
+    whose messages name the file, line and column at fault.
+    """
+    delimiter = _delimiter(delimiter, path)
+    plain = _plain_lines(path, delimiter, header)  # None: read line by line
+    if plain is not None:
+        names, raw, first = plain
+        index = _column_index(columns, names, header)
+        table = _plain_table(path, raw, first, delimiter, columns, index, names)
+        if table is not None:  # no blank or comment line among the rows: consecutive lines
+            return table, _Lines(range(first, first + len(table)))
+    names, rows = _rows(path, delimiter, header)
     index = _column_index(columns, names, header)
     table = _table(path, rows, columns, index, len(names) if header else None)
-    return table, [f"line {line}" for line, _ in rows]
+    return table, _Lines([line for line, _ in rows])
+
+
+class _Lines:
+    """``"line N"`` of each row, written only when a message names one."""
+
+    def __init__(self, numbers):
+        self.numbers = numbers
+
+    def __len__(self):
+        return len(self.numbers)
+
+    def __getitem__(self, k):
+        return f"line {self.numbers[k]}"
 
 
 def _mat_table(path, columns, delimiter, header):
@@ -208,6 +234,88 @@ def _mat_table(path, columns, delimiter, header):
     values = read_mat_variables(path, list(columns))
     table = np.column_stack([values[c] for c in columns])
     return table, [f"sample {k}" for k in range(1, table.shape[0] + 1)]
+
+
+#: The characters of rows numpy parses as the line-by-line path does:
+#: printable ASCII and the tab but quotes, comments and digit separators.
+_PLAIN = np.isin(np.arange(256), [c for c in [9, 10, *range(0x20, 0x7f)] if chr(c) not in '"#_'])
+
+
+def _plain_lines(path, delimiter, header):
+    """``(names, rows' bytes, first row's line number)`` of a file numpy may parse, else None.
+
+    The rows (from the header, or the file's first line read, to the last
+    line read) must be of :data:`_PLAIN` characters only, so without
+    comment lines; anything else (a file that cannot be read included) is
+    left to :func:`_rows`. The header is split as :func:`_rows` splits it.
+    """
+    try:  # universal newlines: the lines are those of _rows
+        text = path.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError):
+        return None
+    start, number = 0, 1
+    while start < len(text):  # to the first line read
+        stop = text.find("\n", start) % (len(text) + 1)  # -1: the end
+        line = text[start:stop]
+        if line.strip() and not line.lstrip().startswith("#"):
+            break
+        start, number = stop + 1, number + 1
+    else:
+        return None
+    names = None
+    if header:
+        try:
+            names = [f.strip() for f in (line.split() if delimiter == "whitespace"
+                                         else _csv_splitter(path, delimiter)(number, line))]
+        except ValueError:  # named by _rows
+            return None
+        if len(set(names)) < len(names):
+            return None
+        start, number = stop + 1, number + 1
+    end = len(text)
+    while end > start:  # trailing blank lines cut
+        last = text.rfind("\n", start, end)
+        if text[last + 1 if last >= 0 else start:end].strip():
+            break
+        end = max(last, start)
+    data = text.encode("utf-8")  # the rows as a view of it, text dropped: one copy in memory
+    start, end = len(text[:start].encode("utf-8")), len(data) - len(text[end:].encode("utf-8"))
+    del text
+    raw = np.frombuffer(data, np.uint8, end - start, start)
+    return (names, raw, number) if _PLAIN[raw].all() else None
+
+
+def _plain_table(path, raw, first, delimiter, columns, index, names):
+    """The numbers of `columns` in the plain rows by numpy, or None for any fault.
+
+    `raw` holds the rows' bytes, from line `first` of the file at `path`.
+
+    Every line must hold as many fields as the header (the first line
+    without one), more than the columns' largest index, be shorter than
+    csv's field size limit, and every field read must be a finite number;
+    a blank line, of one field or none, fails (the columns are three at
+    least).
+    """
+    newline = np.append(np.flatnonzero(raw == 10), raw.size)  # where each line ends
+    if delimiter == "whitespace":  # a field starts where a blank is followed by another
+        filled = (raw != 32) & (raw != 9) & (raw != 10)
+        marks, extra = np.flatnonzero(filled & ~np.concatenate(([False], filled[:-1]))), 0
+    else:
+        marks, extra = np.flatnonzero(raw == ord(delimiter)), 1
+    counts = np.diff(np.searchsorted(marks, newline), prepend=0) + extra  # fields of each line
+    width = len(names) if names is not None else int(counts[0])
+    if (len(counts) < 3 or np.any(counts != width) or width <= max(index.values())
+            or np.diff(newline, prepend=-1).max() > csv.field_size_limit()):
+        return None
+    del marks, newline
+    try:  # from the file: numpy reads it in chunks, with universal newlines as _rows
+        table = np.loadtxt(path, usecols=[index[c] for c in columns], ndmin=2,
+                           delimiter=None if delimiter == "whitespace" else delimiter,
+                           comments=None, skiprows=first - 1, max_rows=len(counts),
+                           encoding="utf-8-sig")
+    except (ValueError, OSError):
+        return None
+    return table if np.isfinite(table).all() else None
 
 
 def _table(path, rows, columns, index, width):
