@@ -141,7 +141,6 @@ from ._gauss_newton import (
     solve_damped,
 )
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
-from ._options import Nuisance
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
 from ._result import state_bias_record
 
@@ -448,14 +447,9 @@ def filter_error(builder, initial, data, *, process_noise=None, input_noise=None
     >>> round(fit.biases[0]["x"], 1), round(fit.params["a"], 1)
     (0.5, -1.0)
     """
-    if builds_nonlinear(builder, initial):  # a control.nlsys: the path of _nonlinear_filter
-        if estimate is not None and estimate != Nuisance():
-            raise ValueError("estimate: a nonlinear model's filter error estimates no initial "
-                             f"states, biases or constants yet; got {estimate!r}")
-        return FilterErrorResult(**nonlinear_filter_error(
-            builder, initial, data, process_noise=process_noise, input_noise=input_noise,
-            outputs=outputs, bounds=bounds, options=options))
     request = checked_request(builder, initial, data, outputs, bounds, estimate, options)
+    if builds_nonlinear(builder, initial):  # a control.nlsys: the path of _nonlinear_filter
+        return FilterErrorResult(**nonlinear_filter_error(request, process_noise, input_noise))
     return _estimate(_set_up(request, process_noise, input_noise))
 
 

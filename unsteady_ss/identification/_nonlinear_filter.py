@@ -6,16 +6,26 @@ innovations of the stochastic model (Jategaonkar, *Flight Vehicle System
 Identification*, 2nd ed., AIAA 2015, Sec. 5.8, the filter-error method for
 nonlinear systems)::
 
-    x' = f(x, u) + F w,    z_k = g(x_k, u_k) + v_k                          (1)
+    x' = f(x, u) + b + F w,    z_k = g(x_k, u_k) + c + v_k                  (1)
 
 (``w`` unit-intensity white noise, ``F`` diagonal on the named states,
-``v_k`` white of diagonal covariance ``R``) through a filter whose gain is
-fixed over the record::
+``v_k`` white of diagonal covariance ``R``; ``b`` the state-equation
+constants and ``c`` the output biases, zero unless estimated) through a
+filter whose gain is fixed over the record::
 
-    nu_k = z_k - g(x~_k, u_k)                                               (2)
+    nu_k = z_k - c - g(x~_k, u_k)                                           (2)
     x^_k = x~_k + K nu_k                                                    (3)
-    x~_{k+1} = x^_k propagated by f over one sample (Runge-Kutta 4, inputs
-               linear between samples: Eq. 1 of ``_nonlinear``)            (4)
+    x~_{k+1} = x^_k propagated by f + b over one sample (Runge-Kutta 4,
+               inputs linear between samples: Eq. 1 of ``_nonlinear``)     (4)
+
+from the manoeuvre's initial state ``x~_0`` (known from the data, zero at
+rest, or estimated). The nuisance parameters are :func:`~unsteady_ss.output_error`'s
+(:class:`~unsteady_ss.identification.Nuisance`, laid out by the same
+``ParameterLayout``), as in the linear filter (Eq. 13 of
+:mod:`._filter_error`). Known input delays give inputs linear between the
+points of a grid ``r`` times finer (``FlightData.model_inputs``): Eq. 4
+then takes ``r`` Runge-Kutta steps of ``dt / r``, the output and the
+update (Eqs. 2-3) stay at the samples.
 
 The gain ``K`` and the innovations' covariance ``B`` are those of the
 steady-state Kalman filter of the model *linearised at the manoeuvre's
@@ -37,18 +47,18 @@ and central ones at the estimate (for the Cramér-Rao bounds), step
 ``fd_steps(vector, options.fd_step)``. Every perturbed filter runs as one
 column of a single integration (:class:`~._nonlinear.Columns`); a trial
 step is filtered together with its own forward differences, so that an
-accepted step costs one integration.
+accepted step costs one integration. A manoeuvre filters once the columns
+that differ only in another manoeuvre's initial state or biases.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 
 import numpy as np
 import scipy.linalg
 
 from .._validation import as_finite_scalar, as_instance, as_names
-from ._estimator import as_manoeuvres
 from ._evaluator import BUILDER_REFUSALS, check_model, used_outputs
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
@@ -60,8 +70,7 @@ from ._gauss_newton import (
     solve_damped,
 )
 from ._nonlinear import Columns, fd_steps, held_inputs, is_nonlinear, rk4_step
-from ._options import OutputErrorOptions
-from ._parameters import parse_bounds
+from ._parameters import nuisance_layout
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
            "nonlinear_filter_error"]
@@ -90,36 +99,55 @@ def builds_nonlinear(builder, initial):
 
 
 class _Problem:
-    """The checked request: names, bounds, the data on their grids and the first model."""
+    """The checked request: the layout of the vector, its start and bounds, the data.
 
-    def __init__(self, builder, names, theta, states, f0, outputs, manoeuvres, options, first):
-        self.builder, self.names, self.states, self.outputs = builder, names, states, outputs
-        self.options, self.manoeuvres, self.first = options, manoeuvres, first
-        self.n_theta = len(names)
+    The vector is ``ParameterLayout``'s (the model parameters, the
+    state-equation constants, each manoeuvre's initial state and output
+    biases, as for :func:`~unsteady_ss.output_error`), then ``F_ii``, then
+    ``sqrt(R_ii)``. The inputs and their times are on each manoeuvre's
+    finer grid of input delays (every ``r``-th point a sample).
+    """
+
+    def __init__(self, request, states, f0, outputs, first):
+        self.builder, self.names, self.states, self.outputs = (request.builder, request.names,
+                                                               states, outputs)
+        self.options, self.manoeuvres, self.first = request.options, request.manoeuvres, first
         labels = list(first.state_labels)
+        self.layout = nuisance_layout(self.names, outputs, len(self.manoeuvres),
+                                      request.estimate, labels, request.low, request.high)
+        self.n_model, self.n_layout = self.layout.n_model, self.layout.n_total
         self.state_index = [labels.index(s) for s in states]
+        self.sb_rows = [labels.index(s) for s in self.layout.state_biases]
         self.output_index = [list(first.output_labels).index(o) for o in outputs]
-        self.u = [m.model_inputs(first.input_labels) for m in manoeuvres]
-        self.z = [np.column_stack([m.outputs[k] for k in outputs]) for m in manoeuvres]
-        self.x0 = [np.zeros(first.nstates) if x is None else np.asarray(x, float)
-                   for x in (m.initial_state_vector(labels) for m in manoeuvres)]
-        self.times = [m.time[0] + m.dt * np.arange(m.time.size) for m in manoeuvres]
-        self.start = np.concatenate([theta, f0, np.zeros(len(outputs))])
-        self.low = self.high = None
+        self.u = [m.model_inputs(first.input_labels) for m in self.manoeuvres]
+        self.z = [np.column_stack([m.outputs[k] for k in outputs]) for m in self.manoeuvres]
+        self.known = [m.initial_state_vector(labels) for m in self.manoeuvres]
+        self.times = [m.time[0] + (m.dt / m.refinement) * np.arange(u.shape[0])
+                      for m, u in zip(self.manoeuvres, self.u, strict=True)]
+        starts = ([np.zeros(first.nstates) if x is None else x for x in self.known]
+                  if request.estimate.initial_state else None)  # estimated: start there
+        head = self.layout.pack(request.theta, initial_states=starts)
+        self.start = np.concatenate([head, f0, np.zeros(len(outputs))])
+        n_noise = len(states) + len(outputs)
+        self.low = np.concatenate([self.layout.lower, np.full(n_noise, -np.inf)])
+        self.high = np.concatenate([self.layout.upper, np.full(n_noise, np.inf)])
         self.vectorised = True
 
     @property
     def all_names(self):
-        return [*self.names, *(f"F[{s}]" for s in self.states), *(f"R[{o}]" for o in self.outputs)]
+        """A name for every entry of the vector."""
+        return [*self.layout.labels, *(f"F[{s}]" for s in self.states),
+                *(f"R[{o}]" for o in self.outputs)]
+
+    def relevant(self, j):
+        """The entries of the vector that manoeuvre `j`'s filter depends on."""
+        layout = self.layout
+        own = range(layout.offset(j), layout.offset(j) + layout.n_own)
+        return [*range(layout.n_head), *own, *range(self.n_layout, self.start.size)]
 
 
-def _set_up(builder, initial, data, process_noise, input_noise, outputs, bounds, options):
-    """Check the arguments once and lay out the vector (params, F, sqrt R)."""
-    as_instance(builder, "builder", Callable, "callable")
-    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
-                nonempty=True)
-    names = list(as_names(initial, "initial (its parameter names)"))
-    theta = np.array([as_finite_scalar(v, f"initial[{k!r}]") for k, v in initial.items()])
+def _set_up(request, process_noise, input_noise):
+    """Check the noise arguments against the model and lay out the vector (params, F, sqrt R)."""
     process_noise = {} if process_noise is None else as_instance(
         process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
     if input_noise:
@@ -128,13 +156,7 @@ def _set_up(builder, initial, data, process_noise, input_noise, outputs, bounds,
     if not process_noise:
         raise ValueError("process_noise: give at least one noise source (without process noise "
                          "the method is output_error)")
-    manoeuvres = as_manoeuvres(data)
-    options = as_instance(OutputErrorOptions() if options is None else options, "options",
-                          OutputErrorOptions, "an OutputErrorOptions or None")
-    if bounds is None and hasattr(builder, "bounds"):
-        bounds = {k: v for k, v in builder.bounds.items() if k in names}
-    low, high = parse_bounds(names, bounds)
-    first = builder(dict(zip(names, theta, strict=True)))
+    first = request.builder(dict(zip(request.names, request.theta, strict=True)))
     check_model(first, kind="NonlinearIOSystem")
     states = list(as_names(process_noise, "process_noise (its states)",
                            tuple(first.state_labels)))
@@ -142,16 +164,9 @@ def _set_up(builder, initial, data, process_noise, input_noise, outputs, bounds,
     if np.any(f0 == 0.0):
         raise ValueError("process_noise: every start value must be nonzero (F_ii = 0 is a "
                          "saddle of the likelihood); leave a state out to hold it at 0")
-    delayed = [j for j, m in enumerate(manoeuvres) if m.input_delays]
-    if delayed:
-        raise ValueError(f"data[{delayed[0]}].input_delays: the filter-error method does not "
-                         "take input delays yet; give the record undelayed")
-    use = used_outputs(first, manoeuvres, None if outputs is None else as_names(outputs, "outputs"))
-    problem = _Problem(builder, names, theta, states, f0, use, manoeuvres, options, first)
+    use = used_outputs(first, request.manoeuvres, request.outputs)
+    problem = _Problem(request, states, f0, use, first)
     problem.start[-len(use):] = _start_noise(problem)
-    n_noise = len(states) + len(use)
-    problem.low = np.concatenate([low, np.full(n_noise, -np.inf)])
-    problem.high = np.concatenate([high, np.full(n_noise, np.inf)])
     return problem
 
 
@@ -170,7 +185,7 @@ def _start_noise(problem):
     positive on noise-free data.
     """
     vector = problem.start.copy()
-    vector[problem.n_theta:problem.n_theta + len(problem.states)] = 0.0  # K = 0: simulated
+    vector[problem.n_layout:problem.n_layout + len(problem.states)] = 0.0  # K = 0: simulated
     vector[-len(problem.outputs):] = 1.0
     result = _evaluate(problem, [vector])
     if result is None or result[0] is None:
@@ -188,10 +203,10 @@ def _models(problem, vectors):
     """The model of each column (one build per distinct parameter set), or None if refused."""
     built, models = {}, []
     for vector in vectors:
-        key = vector[:problem.n_theta].tobytes()
+        key = vector[:problem.n_model].tobytes()
         if key not in built:
             try:
-                model = problem.builder(dict(zip(problem.names, vector[:problem.n_theta],
+                model = problem.builder(dict(zip(problem.names, vector[:problem.n_model],
                                                  strict=True)))
             except BUILDER_REFUSALS:
                 return None
@@ -243,22 +258,72 @@ def _gains(a, c, ff, r2, dt):
     return np.array(gains), np.array(innovations)
 
 
-def _filtered(problem, columns, j, gains):
-    """Eqs. 2-4 of manoeuvre `j` for every column: the innovations ``(N, n_out, m)``."""
-    z, times = problem.z[j], problem.times[j]
-    m = gains.shape[0]
-    h = problem.manoeuvres[j].dt
-    inputs, mids = held_inputs(problem.u[j], m)
-    x = np.repeat(problem.x0[j][:, None], m, axis=1)
-    nus = np.empty((times.size, z.shape[1], m))
+def _nuisance(problem, vectors, j):
+    """Manoeuvre `j`'s initial states ``(n, m)``, constants ``(n, m)`` (None: none) and output
+    biases ``(n_out, m)`` of the columns `vectors` ``(m, size)``."""
+    layout, n = problem.layout, problem.first.nstates
+    known = np.zeros(n) if problem.known[j] is None else problem.known[j]
+    x0 = np.empty((n, len(vectors)))
+    b = np.zeros((n, len(vectors))) if problem.sb_rows else None
+    bias = np.empty((len(problem.outputs), len(vectors)))
+    for col, vector in enumerate(vectors):
+        estimated, bias[:, col] = layout.unpack(vector, j)
+        x0[:, col] = known if estimated is None else estimated
+        if b is not None:  # x' = f(x, u) + b (Eq. 1 of _nonlinear)
+            b[problem.sb_rows, col] = layout.state_bias_values(vector, j)
+    return x0, b, bias
+
+
+def _filtered(problem, columns, j, gains, x0, b, bias):
+    """Eqs. 2-4 of manoeuvre `j` for every column: the innovations ``(N, n_out, m)``.
+
+    Between samples the state is propagated over the ``r`` steps of the
+    grid of input delays (``FlightData.refinement``), `b` the state-equation
+    constants, `bias` the output biases subtracted in Eq. 2.
+    """
+    z, times, r = problem.z[j], problem.times[j], problem.manoeuvres[j].refinement
+    h = problem.manoeuvres[j].dt / r
+    inputs, mids = held_inputs(problem.u[j], gains.shape[0])
+    x = x0
+    nus = np.empty((z.shape[0], z.shape[1], gains.shape[0]))
     index = problem.output_index
-    for k in range(times.size):
-        nu = z[k][:, None] - columns.out(times[k], x, inputs[k])[index]  # (2)
+    for k in range(z.shape[0]):
+        nu = z[k][:, None] - bias - columns.out(times[k * r], x, inputs[k * r])[index]  # (2)
         nus[k] = nu
-        if k + 1 < times.size:
+        if k + 1 < z.shape[0]:
             x = x + (gains @ nu.T[:, :, None])[:, :, 0].T  # (3)
-            x = rk4_step(columns, times[k], h, x, inputs[k], mids[k], inputs[k + 1])  # (4)
+            for i in range(k * r, (k + 1) * r):  # (4)
+                x = rk4_step(columns, times[i], h, x, inputs[i], mids[i], inputs[i + 1], b)
     return nus
+
+
+def _noises(problem, vectors):
+    """The columns' ``F F^T`` ``(m, n, n)`` and ``R`` diagonals ``(m, n_out)``."""
+    n, n_f, n_x = problem.n_layout, len(problem.states), problem.first.nstates
+    ff = np.zeros((len(vectors), n_x, n_x))
+    ff[:, problem.state_index, problem.state_index] = vectors[:, n:n + n_f] ** 2  # F F^T
+    return ff, vectors[:, n + n_f:] ** 2
+
+
+def _manoeuvre(problem, models, vectors, j):
+    """Manoeuvre `j`'s innovations ``(N, n_out, m)`` and ``B`` ``(m, n_out, n_out)``.
+
+    Columns alike in what the manoeuvre depends on (another manoeuvre's
+    initial state or bias perturbed) are filtered once.
+    """
+    _, first, inverse = np.unique(vectors[:, problem.relevant(j)], axis=0, return_index=True,
+                                  return_inverse=True)
+    inverse = inverse.reshape(-1)
+    vectors = vectors[first]
+    columns = Columns([models[i] for i in first], vectorised=problem.vectorised)
+    x0, b, bias = _nuisance(problem, vectors, j)
+    u0 = np.repeat(problem.u[j][0][:, None], len(vectors), axis=1)
+    if problem.vectorised:
+        problem.vectorised = columns.check(0.0, x0, u0)
+    a, c = _linearised(columns, x0, u0, problem.output_index)
+    gains, innovations = _gains(a, c, *_noises(problem, vectors), problem.manoeuvres[j].dt)
+    nus = _filtered(problem, columns, j, gains, x0, b, bias)
+    return nus[:, :, inverse], innovations[inverse]
 
 
 def _evaluate(problem, vectors):
@@ -269,25 +334,14 @@ def _evaluate(problem, vectors):
     models = _models(problem, vectors)
     if models is None:
         return None
-    columns = Columns(models, vectorised=problem.vectorised)
-    n, n_f = problem.n_theta, len(problem.states)
     vectors = np.array(vectors)
-    ff = np.zeros((len(vectors), problem.first.nstates, problem.first.nstates))
-    ff[:, problem.state_index, problem.state_index] = vectors[:, n:n + n_f] ** 2  # F F^T
-    r2 = vectors[:, n + n_f:] ** 2
     per = []
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        for j, m in enumerate(problem.manoeuvres):
-            x0 = np.repeat(problem.x0[j][:, None], len(vectors), axis=1)
-            u0 = np.repeat(problem.u[j][0][:, None], len(vectors), axis=1)
-            if problem.vectorised and j == 0:
-                problem.vectorised = columns.check(0.0, x0, u0)
+        for j in range(len(problem.manoeuvres)):
             try:
-                a, c = _linearised(columns, x0, u0, problem.output_index)
-                gains, innovations = _gains(a, c, ff, r2, m.dt)
+                per.append(_manoeuvre(problem, models, vectors, j))
             except (ValueError, np.linalg.LinAlgError):
                 return [None] * len(vectors)
-            per.append((_filtered(problem, columns, j, gains), innovations))
     out = []
     for col in range(len(vectors)):
         result = [(nus[:, :, col], innovations[col]) for nus, innovations in per]
@@ -344,20 +398,19 @@ def _point(problem, vector, central=False):
     return results[0], innovation_cost(results[0]), _scoring(results, steps, central)
 
 
-def nonlinear_filter_error(builder, initial, data, *, process_noise=None, input_noise=None,
-                           outputs=None, bounds=None, options=None):
+def nonlinear_filter_error(request, process_noise, input_noise):
     """The filter-error estimate of a nonlinear model (module notes): the result's fields.
 
-    The arguments are :func:`~unsteady_ss.filter_error`'s (`input_noise`
-    refused); checked here, once.
+    `request` holds :func:`~unsteady_ss.filter_error`'s other arguments,
+    checked as :func:`~unsteady_ss.output_error`'s (``checked_request``);
+    the noise arguments are checked here, once (`input_noise` refused).
 
     Returns
     -------
     dict
         The fields of a :class:`~unsteady_ss.FilterErrorResult`.
     """
-    problem = _set_up(builder, initial, data, process_noise, input_noise, outputs, bounds,
-                      options)
+    problem = _set_up(request, process_noise, input_noise)
     opts = problem.options
     vector = problem.start
     point = _point(problem, vector)
@@ -409,7 +462,7 @@ def _damped(problem, vector, cost, info, grad, free, damping):
 
 def _result(problem, vector, cost, history, message, iterations):
     """The fields of the :class:`~unsteady_ss.FilterErrorResult` at `vector`."""
-    n, n_f = problem.n_theta, len(problem.states)
+    n, n_f, layout = problem.n_layout, len(problem.states), problem.layout
     success = message is not None and message.startswith("converged")
     message = message or f"stopped: {problem.options.max_iterations} iterations"
     final = _point(problem, vector, central=True) if success else None
@@ -424,7 +477,7 @@ def _result(problem, vector, cost, history, message, iterations):
             success, message = False, "singular information matrix at the estimate"
     gain, innovation = _filter_of(problem, vector)
     f, r2 = np.abs(vector[n:n + n_f]), vector[n + n_f:] ** 2
-    return {"params": dict(zip(problem.names, map(float, vector[:n]), strict=True)),
+    return {"params": layout.reported_params(vector),
             "std": dict(zip(problem.all_names, map(float, std), strict=True)),
             "process_noise": dict(zip(problem.states, map(float, f), strict=True)),
             "input_noise": {},
@@ -432,17 +485,17 @@ def _result(problem, vector, cost, history, message, iterations):
             "innovation_cov": innovation, "kalman_gain": gain,
             "filter_states": tuple(problem.first.state_labels), "corr": corr,
             "success": bool(success), "message": message, "iterations": iterations,
-            "cost": float(cost), "history": tuple(map(float, history))}
+            "cost": float(cost), "history": tuple(map(float, history)),
+            "initial_states": layout.initial_state_estimates(vector),
+            "biases": layout.bias_estimates(vector),
+            "state_biases": layout.state_bias_estimates(vector)}
 
 
 def _filter_of(problem, vector):
     """``K`` and ``B`` of the first manoeuvre's linearisation at `vector`."""
-    models = _models(problem, [vector])
-    columns = Columns(models, vectorised=problem.vectorised)
-    n, n_f = problem.n_theta, len(problem.states)
-    ff = np.zeros((1, problem.first.nstates, problem.first.nstates))
-    ff[:, problem.state_index, problem.state_index] = vector[n:n + n_f] ** 2
-    a, c = _linearised(columns, problem.x0[0][:, None], problem.u[0][0][:, None],
-                       problem.output_index)
-    gains, innovations = _gains(a, c, ff, vector[None, n + n_f:] ** 2, problem.manoeuvres[0].dt)
+    vectors = vector[None, :]
+    columns = Columns(_models(problem, vectors), vectorised=problem.vectorised)
+    x0, _, _ = _nuisance(problem, vectors, 0)
+    a, c = _linearised(columns, x0, problem.u[0][0][:, None], problem.output_index)
+    gains, innovations = _gains(a, c, *_noises(problem, vectors), problem.manoeuvres[0].dt)
     return gains[0], innovations[0]

@@ -24,8 +24,8 @@ import numpy as np
 
 from .._validation import as_finite_scalar, as_instance, as_names
 
-__all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "parse_bounds",
-           "state_bias_states"]
+__all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_layout",
+           "parse_bounds", "state_bias_states"]
 
 #: The string value of ``state_bias`` for one set of constants per manoeuvre
 #: (``True``: one set shared by all manoeuvres).
@@ -372,3 +372,27 @@ class ParameterLayout:
             return None
         return [{k: float(self.unpack(vec, j)[1][self.outputs.index(k)]) for k in self.bias_outputs}
                 for j in range(self.n_manoeuvres)]
+
+
+def nuisance_layout(names, outputs, n_manoeuvres, estimate, states, low, high):
+    """The layout of the system parameters and what `estimate` (a ``Nuisance``) adds.
+
+    Parameters
+    ----------
+    names, outputs, n_manoeuvres, low, high
+        As for :class:`ParameterLayout`.
+    estimate : Nuisance
+        Its initial states (of all `states`), output biases and
+        state-equation constants.
+    states : sequence of str
+        The model's states.
+
+    Returns
+    -------
+    ParameterLayout
+    """
+    biased, shared = state_bias_states(estimate.state_bias, states)
+    return ParameterLayout(names, outputs, n_manoeuvres,
+                           initial_states=tuple(states) if estimate.initial_state else (),
+                           bias_outputs=bias_outputs(estimate.output_bias, outputs),
+                           low=low, high=high, state_biases=biased, state_bias_shared=shared)
