@@ -53,9 +53,14 @@ def test_linear_model_as_nlsys_matches_the_linear_estimators():
     np.testing.assert_allclose(fe_nonlinear.kalman_gain, fe_linear.kalman_gain, rtol=1e-4)
 
 
-def process_noise_record(seed, f, dt=DT, n=601, sub=10):
+def process_noise_record(seed, f, dt=DT, n=601, sub=10, *, delay=0.0, dx0=None, bias=None):
     """The aircraft in process noise F w: Runge-Kutta 4 at dt/sub, w held over each substep
-    with variance 1/(dt/sub) (white noise of unit intensity), then measurement noise."""
+    with variance 1/(dt/sub) (white noise of unit intensity), then measurement noise.
+
+    `delay` [s] delays the elevator (linear between samples, held before the record),
+    `dx0` {state: offset} moves the initial state off the trim (the record's own
+    initial_state stays the trim), `bias` {output: value} is added to the measurements.
+    """
     builder = us.NonlinearLongitudinalBuilder(us.navion("complete"), EXTRA)
     sys, trim = builder({}), builder.trim()
     clean = aircraft_record(None, dt=dt, n=n)
@@ -63,11 +68,13 @@ def process_noise_record(seed, f, dt=DT, n=601, sub=10):
     rng = np.random.default_rng(seed)
     scale = np.array([f.get(s, 0.0) for s in sys.state_labels])
     h = dt / sub
-    x, states = np.array(trim.state), [np.array(trim.state)]
+    x = np.array(trim.state) + [(dx0 or {}).get(s, 0.0) for s in sys.state_labels]
+    states = [x]
+    elevator = lambda tt: np.interp(tt - delay, clean.time, de)  # noqa: E731
     for k in range(n - 1):
         for i in range(sub):
-            u0 = np.array([de[k] + (de[k + 1] - de[k]) * i / sub, thrust[k]])
-            u1 = np.array([de[k] + (de[k + 1] - de[k]) * (i + 1) / sub, thrust[k]])
+            t0 = clean.time[k] + i * h
+            u0, u1 = np.array([elevator(t0), thrust[k]]), np.array([elevator(t0 + h), thrust[k]])
             w = scale * rng.standard_normal(4) / np.sqrt(h)
             rhs = lambda xx, uu: sys.updfcn(0.0, xx, uu, sys.params) + w  # noqa: E731
             um = 0.5 * (u0 + u1)
@@ -78,11 +85,13 @@ def process_noise_record(seed, f, dt=DT, n=601, sub=10):
             x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         states.append(x)
     states = np.array(states).T
-    y = sys.outfcn(0.0, states, np.array([de, thrust]), sys.params)
+    y = sys.outfcn(0.0, states, np.array([elevator(clean.time), thrust]), sys.params)
     names = list(sys.output_labels)
-    outputs = {k: y[names.index(k)] + s * rng.standard_normal(n) for k, s in SIGMA.items()}
+    outputs = {k: y[names.index(k)] + (bias or {}).get(k, 0.0) + s * rng.standard_normal(n)
+               for k, s in SIGMA.items()}
     return us.FlightData(clean.time, dict(clean.inputs), outputs,
-                         initial_state=clean.initial_state)
+                         initial_state=clean.initial_state,
+                         input_delays={"elevator": delay} if delay else None)
 
 
 F_TRUE = {"alpha": 0.01, "q": 0.02}

@@ -133,6 +133,7 @@ from ._estimator import checked_request
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
+    STALLED_STEPS,
     TINY_DECREMENT,
     free_parameters,
     innovation_cost,
@@ -145,7 +146,7 @@ from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias
 from ._result import state_bias_record
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICCATI_RTOL",
-           "RUNS_KEPT", "SAMPLING_CACHE", "STALLED_STEPS", "ShapingFilter",
+           "RUNS_KEPT", "SAMPLING_CACHE", "ShapingFilter",
            "filter_error"]
 
 #: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
@@ -161,11 +162,6 @@ FILTER_FD_STEP = 1e-5
 RICCATI_MAX_DOUBLINGS = 60
 #: The doubling stops when its last change is below this share of ``P``.
 RICCATI_RTOL = 1e-14
-#: Successive steps whose cost changes are all below ``ftol`` end the
-#: iteration: a process noise ``F_ii`` at 0 drifts on at an unchanged cost
-#: (the cost is even in it, its steps do not shrink); three make a chance
-#: stall of a converging iteration unlikely.
-STALLED_STEPS = 3
 #: Filter runs kept per manoeuvre: the trial steps of one iteration, the
 #: accepted one linearised at the next.
 RUNS_KEPT = 4

@@ -33,12 +33,14 @@ __all__ = [
     "MAX_STEP_ATTEMPTS",
     "Point",
     "RESIDUAL_LIMIT",
+    "STALLED_STEPS",
     "Step",
     "TINY_DECREMENT",
     "VARIANCE_FLOOR",
     "converged_at_point",
     "convergence",
     "damped_step",
+    "filter_stop",
     "fits_to_rounding",
     "free_parameters",
     "innovation_cost",
@@ -92,6 +94,11 @@ EXACT_FIT_RATIO = 1e-10
 #: A step with ``d^T M d`` below this is below 1e-3 standard deviations in
 #: every direction: further steps change nothing the data can resolve.
 TINY_DECREMENT = 1e-6
+#: Successive steps whose cost changes are all below ``ftol`` end a
+#: filter-error iteration: a process noise ``F_ii`` at 0 drifts on at an
+#: unchanged cost (the cost is even in it, its steps do not shrink); three
+#: make a chance stall of a converging iteration unlikely.
+STALLED_STEPS = 3
 
 #: Message of convergence by the cost and step tests.
 CONVERGED = ("converged: cost change below ftol and the last step below xtol "
@@ -417,3 +424,24 @@ def innovation_cost(result):
         total += (0.5 * np.einsum("ki,ij,kj->", nu, inv, nu)
                   + 0.5 * nu.shape[0] * np.linalg.slogdet(innovation)[1])
     return total
+
+
+def filter_stop(history, delta, vector, info, damping, ftol, xtol):
+    """The filter-error method's convergence message after a step, or None to go on.
+
+    Converged when the cost change is below `ftol` and the step `delta`
+    (to `vector`) below `xtol`, or below 1e-3 standard deviations
+    (:data:`TINY_DECREMENT` of ``d^T M d``, undamped), or the cost has not
+    changed over :data:`STALLED_STEPS` steps (an ``F_ii`` drifting at 0:
+    its scoring step is ``-2 alpha / (beta F)``, it never shrinks).
+    """
+    changes = np.abs(np.diff(history[-STALLED_STEPS - 1:]))
+    cost = history[-1]
+    small_f = changes[-1] <= ftol * max(abs(cost), 1.0)
+    small_x = np.all(np.abs(delta) <= xtol * np.maximum(np.abs(vector), 1e-3))
+    tiny = damping == 0.0 and float(delta @ info @ delta) <= TINY_DECREMENT
+    stalled = changes.size == STALLED_STEPS and np.all(changes <= ftol * max(abs(cost), 1.0))
+    if small_f and (small_x or tiny or stalled):
+        return ("converged: cost change below ftol and the last step below xtol (or 1e-3 "
+                f"standard deviations, or the cost unchanged over {STALLED_STEPS} steps)")
+    return None

@@ -62,7 +62,7 @@ from .._validation import as_finite_scalar, as_instance, as_names
 from ._evaluator import BUILDER_REFUSALS, check_model, used_outputs
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
-    TINY_DECREMENT,
+    filter_stop,
     free_parameters,
     innovation_cost,
     less_damping,
@@ -430,13 +430,8 @@ def nonlinear_filter_error(request, process_noise, input_noise):
         iterations += 1
         delta, vector = new - vector, new
         history.append(cost)
-        small_f = abs(history[-2] - cost) <= opts.ftol * max(abs(cost), 1.0)
-        small_x = np.all(np.abs(delta) <= opts.xtol * np.maximum(np.abs(vector), 1e-3))
-        tiny = damping == 0.0 and float(delta @ info @ delta) <= TINY_DECREMENT
-        if small_f and (small_x or tiny):
-            message = ("converged: cost change below ftol and the last step below xtol "
-                       "(or 1e-3 standard deviations)")
-        elif scoring is None:
+        message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol)
+        if message is None and scoring is None:
             message = "stopped: the filter fails beside the estimate"
     return _result(problem, vector, cost, history, message, iterations)
 
