@@ -112,5 +112,3 @@ def test_filter_error_recovers_the_process_noise_of_a_nonlinear_model():
         assert abs(fit.process_noise[k] - v) < 4.0 * fit.std[f"F[{k}]"], k
     assert fit.filter_states == ("V", "alpha", "q", "theta")
     assert us.FilterErrorResult.from_dict(fit.to_dict()) == fit
-
-

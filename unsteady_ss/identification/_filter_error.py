@@ -357,7 +357,8 @@ def filter_error(builder, initial, data, *, process_noise=None, input_noise=None
         seconds, as for :func:`output_error` (a ``bounds`` attribute is
         used when `bounds` is None); or ``-> control.NonlinearIOSystem``,
         through a fixed-gain extended Kalman filter
-        (``unsteady_ss.identification._nonlinear_filter``).
+        (``unsteady_ss.identification._nonlinear_filter``), with the same
+        options except `input_noise`.
     initial : dict of str to float
         The model parameters to estimate, with their start values.
     data : FlightData or sequence of FlightData
