@@ -6,7 +6,7 @@ _reduced_time         wing half-chords travelled, s = 2 U t / c (Eq. 11)
 _wagner_function      exact Wagner function, Theodorsen's function, approximations (Eq. 1)
 _indicial             finite-wing lift, tail downwash and tail lift (Eq. 2-7, 12-14)
 _gust                 Sears's and Kussner's functions, the gust's effective angle, finite-wing gust
-_gust_penetration     gust blocks of a wing-tail aircraft: wing, delayed tail, gust downwash
+_gust_penetration     gust blocks of a wing-tail aircraft: wing, delayed tail, gust downwash (ring or superposed)
 _duhamel_integral     Duhamel integrals of sampled alpha histories (Eq. 8-10)
 _wing_tail            the constants a, b, f, g, h of Eq. 15-16 for a geometry
 _exponential_integral the Ei term of Eq. 17, exact (causal branch) and rational
@@ -30,6 +30,7 @@ from ._gust import (
     sears,
 )
 from ._gust_penetration import (
+    GUST_DOWNWASH_MODELS,
     GustPenetrationFit,
     PadeDelayFit,
     fit_gust_angle,
@@ -113,6 +114,7 @@ __all__ = [
     "EiFitOptions",
     "EiTermFit",
     "ErrorSummary",
+    "GUST_DOWNWASH_MODELS",
     "GustPenetrationFit",
     "JONES_FEHLNER_GEOMETRY",
     "JONES_KUSSNER",

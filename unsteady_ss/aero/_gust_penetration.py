@@ -58,6 +58,21 @@ Time ``s`` is in wing half-chords (Eq. 11), ``p`` its Laplace variable.
      (``downwash_pole=False``) the step starts at ``(d eps/d alpha)_inf
      r_g E_i(inf)``: that model shows the pole's share, as for alpha.
 
+(P4) The gust downwash superposed (``gust_downwash="superposed"``). The
+     ring of (P3) puts the whole growing gust circulation in its first shed
+     vortex. Eq. 9 builds the downwash of ``alpha`` instead by superposing
+     Eq. 13 over the increments of ``alpha``: each increment of circulation
+     is shed when it grows. The wing's gust lift is its alpha lift driven by
+     the effective angle ``alpha_g`` (P1, G12), so the same superposition
+     over ``alpha_g`` gives the gust's downwash as the alpha downwash's own
+     operator: ``eps = (d eps/d alpha)_inf p L[Eq. 13](p) (alpha + alpha_g)``
+     (Eq. 9 with the wing's angle ``alpha_w = alpha + alpha_g``, realised by
+     the Eq. 16-17 blocks of the alpha downwash). :func:`gust_blocks` then
+     has no downwash block, and :func:`gust_summing_blocks` no downwash
+     junction: the model drives its downwash chain by ``alpha_w``. The
+     paper has no gust model; this is the package's second reading of it,
+     beside the ring (the default).
+
 Quasi-steady model: every indicial function at its final value (the wing
 sees ``alpha + alpha_gust``, the downwash is ``(d eps/d alpha)_inf
 alpha_gust``), but the penetration delay ``l_t/U`` is kept (it is
@@ -82,8 +97,8 @@ from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
 from .._timebase import TimeBase, as_time_base, mark_time_base
-from .._validation import (as_finite_scalar, as_flag, as_float_array, as_in_interval, as_instance,
-                           as_int)
+from .._validation import (as_choice, as_finite_scalar, as_flag, as_float_array, as_in_interval,
+                           as_instance, as_int)
 from ..lti import gain_block, signal_name, summing_block
 from ..lti import ExponentialModel, fit_exponentials
 from ._exponential_integral import ei_fit_options, fit_ei_term
@@ -93,6 +108,7 @@ from ._wing_tail import WingTailGeometry, as_fit_window
 
 __all__ = [
     "DELAY_MAX_ORDER",
+    "GUST_DOWNWASH_MODELS",
     "DELAY_RANGE",
     "DELAY_RTOL",
     "GUST_ANGLE_TERMS",
@@ -108,6 +124,11 @@ __all__ = [
     "gust_summing_blocks",
 ]
 
+#: The models of the downwash of the wing's gust circulation at the tail:
+#: ``"ring"`` (P3, the one-vortex ring with the whole gust circulation in its
+#: first shed vortex; the default) and ``"superposed"`` (P4, Eq. 13 superposed
+#: over the gust's effective angle, as Eq. 9 does over alpha).
+GUST_DOWNWASH_MODELS = ("ring", "superposed")
 #: Exponential terms of the gust's effective-angle fit (Eq. G10): 3 give a
 #: max error ~0.023 (near s = 0, where alpha_g rises like sqrt(s)).
 GUST_ANGLE_TERMS = 3
@@ -585,7 +606,8 @@ def _penetration(model, unsteady, input_name, output_name, prefix, time_base):
 
 
 def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
-                unsteady_tail=True, unsteady_downwash=True, downwash_pole=True):
+                unsteady_tail=True, unsteady_downwash=True, downwash_pole=True,
+                gust_downwash="ring"):
     """Build the gust blocks (P1-P3) in seconds, from ``w_gust`` [m/s].
 
     Parameters
@@ -602,6 +624,11 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
         False: that element quasi-steady (the effective angle equal to
         ``alpha_gust``; the downwash ``(d eps/d alpha)_inf alpha_gust``).
         The penetration delay is always kept.
+    gust_downwash : {"ring", "superposed"}
+        The downwash of the gust (:data:`GUST_DOWNWASH_MODELS`): the ring's
+        blocks (P3, default), or none (P4: the model's alpha downwash chain,
+        driven by ``alpha_w``, makes it; `unsteady_downwash` and
+        `downwash_pole` are then that chain's).
 
     Returns
     -------
@@ -610,7 +637,8 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
         (the wing's effective gust angle), ``alpha_g_t`` (the tail's,
         delayed) and ``eps_gust`` (downwash of the wing's gust circulation);
         states ``gust_delay_*``, ``alpha_g_w_*``, ``alpha_g_t_*``,
-        ``eps_gust_*``, ``ei_gust_*`` (of the unsteady elements).
+        ``eps_gust_*``, ``ei_gust_*`` (of the unsteady elements). With
+        ``gust_downwash="superposed"``, no ``eps_gust`` (nor its states).
 
     Raises
     ------
@@ -618,8 +646,9 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
         If `fit` is not a GustPenetrationFit, `time_base` not a time base,
         or a switch not a bool.
     ValueError
-        If `time_base` is not in seconds with an airspeed and chord, or
-        `downwash_gradient` is not finite.
+        If `time_base` is not in seconds with an airspeed and chord,
+        `downwash_gradient` is not finite, or `gust_downwash` is not one of
+        :data:`GUST_DOWNWASH_MODELS`.
 
     See Also
     --------
@@ -636,6 +665,9 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
     >>> [block.output_labels[0] for block in blocks]
     ['alpha_gust', 'alpha_g_w', 'alpha_gust_t', 'alpha_g_t', 'ei_gust', 'eps_gust_regular',
      'eps_gust']
+    >>> len(gust_blocks(fit, 0.5, time_base=us.TimeBase.seconds(50.0, 1.5),
+    ...                 gust_downwash="superposed"))
+    4
     """
     as_instance(fit, "fit", GustPenetrationFit)
     wing_time = as_time_base(time_base)
@@ -648,6 +680,7 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
                                         (unsteady_downwash, "unsteady_downwash"),
                                         (downwash_pole, "downwash_pole"))]
     unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole = flags
+    gust_downwash = as_choice(gust_downwash, "gust_downwash", GUST_DOWNWASH_MODELS)
     # (P2): the tail's effective angle runs in tail half-chords, s c_w / c_t
     tail_time = TimeBase.seconds(wing_time.airspeed, wing_time.chord / fit.geometry.chord_ratio)
     blocks = [
@@ -659,6 +692,8 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
         _penetration(fit.angle, unsteady_tail, "alpha_gust_t", "alpha_g_t", "alpha_g_t",
                      tail_time),  # (P2): E(p) in tail half-chords
     ]
+    if gust_downwash == "superposed":  # (P4): the alpha downwash chain, driven by alpha_w
+        return blocks
     return blocks + _gust_downwash_blocks(fit, downwash_gradient, unsteady_downwash,
                                           downwash_pole, wing_time)
 
@@ -684,15 +719,27 @@ def _gust_downwash_blocks(fit, downwash_gradient, unsteady, pole, time_base):
     return [ei, lag, combine]
 
 
-def gust_summing_blocks():
-    """Build the summing junctions of the gust inputs (P1-P3) into the wing and tail angles.
+def gust_summing_blocks(gust_downwash="ring"):
+    """Build the summing junctions of the gust inputs (P1-P4) into the wing and tail angles.
+
+    Parameters
+    ----------
+    gust_downwash : {"ring", "superposed"}
+        As for :func:`gust_blocks`: ``"superposed"`` (P4) has no downwash
+        junction (the downwash chain's ``eps`` is the total).
 
     Returns
     -------
     list of control.StateSpace
         ``alpha_w = alpha + alpha_g_w`` (the wing's angle, input of its lift
-        block), ``eps = eps_alpha + eps_gust`` (total downwash at the tail)
-        and ``alpha_t = alpha - eps + alpha_g_t`` (Eq. 10 with the gust).
+        block), ``eps = eps_alpha + eps_gust`` (total downwash at the tail;
+        the ring only) and ``alpha_t = alpha - eps + alpha_g_t`` (Eq. 10
+        with the gust).
+
+    Raises
+    ------
+    ValueError
+        If `gust_downwash` is not one of :data:`GUST_DOWNWASH_MODELS`.
 
     See Also
     --------
@@ -707,7 +754,11 @@ def gust_summing_blocks():
     wing_angle ['alpha', 'alpha_g_w'] -> ['alpha_w']
     downwash_total ['eps_alpha', 'eps_gust'] -> ['eps']
     alpha_t ['alpha', 'eps', 'alpha_g_t'] -> ['alpha_t']
+    >>> [block.name for block in gust_summing_blocks("superposed")]
+    ['wing_angle', 'alpha_t']
     """
-    return [summing_block(["alpha", "alpha_g_w"], "alpha_w", "wing_angle"),
-            summing_block(["eps_alpha", "eps_gust"], "eps", "downwash_total"),
+    gust_downwash = as_choice(gust_downwash, "gust_downwash", GUST_DOWNWASH_MODELS)
+    total = ([] if gust_downwash == "superposed" else  # (P4): eps is the chain's, of alpha_w
+             [summing_block(["eps_alpha", "eps_gust"], "eps", "downwash_total")])
+    return [summing_block(["alpha", "alpha_g_w"], "alpha_w", "wing_angle"), *total,
             summing_block(["alpha", "-eps", "alpha_g_t"], "alpha_t", "alpha_t")]

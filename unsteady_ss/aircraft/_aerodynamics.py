@@ -5,7 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from .._validation import as_flag
+from .._validation import as_choice, as_flag
+from ..aero import GUST_DOWNWASH_MODELS
 
 __all__ = ["AERODYNAMICS", "Aerodynamics"]
 
@@ -41,6 +42,17 @@ class Aerodynamics:
         The quasi-steady downwash lags by ``l_t/U`` (the alpha-dot
         derivatives of :func:`~unsteady_ss.alpha_dot_derivatives`); only
         with ``downwash=False``. Default False.
+    gust_downwash : {"ring", "superposed"}, optional
+        The unsteady downwash of the gust at the tail (gust models only;
+        :data:`~unsteady_ss.aero.GUST_DOWNWASH_MODELS`). ``"ring"``
+        (default, the presets): the one-vortex ring of Eq. 3-6 with the
+        whole growing gust circulation in its first shed vortex.
+        ``"superposed"``: Eq. 13 superposed over the gust's effective angle
+        of attack, as Eq. 9 superposes it over alpha (each increment of
+        circulation shed when it grows): the downwash is the alpha
+        downwash's own operator of ``alpha + alpha_g_w``. Only with
+        ``downwash=True``. A model without the gust input is the same with
+        either.
 
     Raises
     ------
@@ -48,7 +60,9 @@ class Aerodynamics:
         For a switch that is not a bool.
     ValueError
         For ``downwash_pole=True`` without the unsteady downwash, or
-        ``alpha_dot=True`` with it (the two would model the downwash lag twice).
+        ``alpha_dot=True`` with it (the two would model the downwash lag twice),
+        `gust_downwash` not one of the models, or ``"superposed"`` without
+        the unsteady downwash (it is Eq. 13's).
 
     See Also
     --------
@@ -61,6 +75,8 @@ class Aerodynamics:
     ('unsteady', 'unsteady (tail, downwash)')
     >>> us.Aerodynamics.of("quasisteady") is us.Aerodynamics.QUASISTEADY
     True
+    >>> us.Aerodynamics(gust_downwash="superposed").name
+    'unsteady (wing, tail, downwash; gust downwash superposed)'
     """
 
     wing: bool = True
@@ -68,6 +84,7 @@ class Aerodynamics:
     downwash: bool = True
     downwash_pole: bool | None = None
     alpha_dot: bool = False
+    gust_downwash: str = "ring"
 
     #: The paper's unsteady model: every element with its lag states.
     UNSTEADY: ClassVar[Aerodynamics]
@@ -84,6 +101,10 @@ class Aerodynamics:
         if self.downwash_pole and not self.downwash:
             raise ValueError("downwash_pole=True needs the unsteady downwash (downwash=True): "
                              "the pole is the Ei term of Eq. 16")
+        as_choice(self.gust_downwash, "gust_downwash", GUST_DOWNWASH_MODELS)
+        if self.gust_downwash == "superposed" and not self.downwash:
+            raise ValueError("gust_downwash='superposed' needs the unsteady downwash "
+                             "(downwash=True): it superposes Eq. 13 over the gust's angle")
         if self.alpha_dot and self.downwash:
             raise ValueError("alpha_dot=True needs downwash=False: the alpha-dot terms are the "
                              "quasi-steady downwash's lag, which the unsteady downwash models "
@@ -147,7 +168,8 @@ class Aerodynamics:
         parts = list(self.unsteady_elements)
         if self.downwash and not self.downwash_pole:
             parts[-1] = "downwash without pole"
-        return f"unsteady ({', '.join(parts)})"
+        gust = "; gust downwash superposed" if self.gust_downwash == "superposed" else ""
+        return f"unsteady ({', '.join(parts)}{gust})"
 
     def __str__(self):
         return self.name

@@ -33,6 +33,11 @@ What the gust does (derivations in :mod:`unsteady_ss.aero._gust_penetration`):
   final value) keeps only the penetration delay: the wing sees ``alpha +
   w/U``, the downwash is ``(d eps/d alpha) w/U`` at once, the tail ``alpha
   - eps + w(t - l_t/U)/U``;
+* with ``aero.gust_downwash == "superposed"`` the gust's downwash is not
+  the ring's: the alpha downwash chain (Eq. 16-17) is driven by the wing's
+  angle ``alpha_w`` (Eq. 13 superposed over the gust's effective angle,
+  (P4) of :mod:`unsteady_ss.aero._gust_penetration`), and its ``eps`` is
+  the whole downwash (no ``eps_gust`` states);
 * the textbook alpha-dot model lags the downwash by ``tau = l_t/U`` for
   the gust as for alpha (the downwash of the wing's gust circulation
   travels to the tail with the flow): ``eps_gust = (d eps/d alpha) w(t -
@@ -53,6 +58,8 @@ __all__ = ["GUST_INPUT", "add_gust", "gust_inputs"]
 
 #: Name of the gust input of the longitudinal models [m/s, positive up].
 GUST_INPUT = "w_gust"
+# The signals of the alpha downwash chain (Eq. 16-17) whose input is alpha.
+_DOWNWASH_SIGNALS = frozenset({"eps", "eps_regular", "ei"})
 
 
 def _renamed(block, inputs=None, outputs=None):
@@ -65,8 +72,12 @@ def _renamed(block, inputs=None, outputs=None):
                       name=block.name)
 
 
-def _rewire(blocks):
-    """Rename the wing's input and the downwash output, drop the alpha_t junction."""
+def _rewire(blocks, superposed):
+    """Rename the wing's input and the downwash output, drop the alpha_t junction.
+
+    `superposed`: the downwash chain's input is renamed instead (``alpha ->
+    alpha_w``, (P4)), its output ``eps`` kept.
+    """
     out = []
     found = {"wing": False, "eps": False, "alpha_t": False}
     for block in blocks:
@@ -78,7 +89,11 @@ def _rewire(blocks):
             block = _renamed(block, inputs={"alpha": "alpha_w"})
         if "eps" in block.output_labels:
             found["eps"] = True
-            block = _renamed(block, outputs={"eps": "eps_alpha"})
+            if not superposed:
+                block = _renamed(block, outputs={"eps": "eps_alpha"})
+        if superposed and "alpha" in block.input_labels and _DOWNWASH_SIGNALS & set(
+                block.output_labels):
+            block = _renamed(block, inputs={"alpha": "alpha_w"})  # (P4): Eq. 9 of alpha_w
         out.append(block)
     missing = [k for k, v in found.items() if not v]
     if missing:
@@ -102,7 +117,8 @@ def add_gust(blocks, ac, aero):
         Its unsteady elements switch the gust's too; a model without any
         keeps every gust element at its final value except the penetration
         delay ``l_t/U`` (Padé states only), and ``aero.alpha_dot`` lags the
-        gust downwash by it like the alpha downwash.
+        gust downwash by it like the alpha downwash; ``aero.gust_downwash``
+        chooses the unsteady downwash of the gust.
 
     Returns
     -------
@@ -113,11 +129,13 @@ def add_gust(blocks, ac, aero):
     fit = fit_gust_penetration(ac.airframe.wing_tail_geometry())
     gust = gust_blocks(fit, ac.longitudinal.downwash_gradient, time_base=ac.time_base,
                        unsteady_wing=aero.wing, unsteady_tail=aero.tail,
-                       unsteady_downwash=aero.downwash, downwash_pole=aero.downwash_pole)
+                       unsteady_downwash=aero.downwash, downwash_pole=aero.downwash_pole,
+                       gust_downwash=aero.gust_downwash)
     if aero.alpha_dot:  # eps_gust = (d eps/d alpha) w(t - l_t/U)/U
         gust = [_renamed(b, inputs={"alpha_gust": "alpha_gust_t"})
                 if b.name == "gust_downwash" else b for b in gust]
-    return _rewire(blocks) + gust + gust_summing_blocks()
+    superposed = aero.gust_downwash == "superposed"
+    return _rewire(blocks, superposed) + gust + gust_summing_blocks(aero.gust_downwash)
 
 
 def gust_inputs(blocks, ac, aero, gust):

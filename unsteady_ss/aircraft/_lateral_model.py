@@ -247,9 +247,10 @@ class LateralModel:
     def __post_init__(self):
         _checked_aircraft(self.aircraft)
         aero = Aerodynamics.of(self.aerodynamics)
-        if aero.alpha_dot:
-            raise ValueError(f"aerodynamics {aero.name!r} has the alpha-dot lag, which a lateral "
-                             "model has no counterpart of: give 'quasisteady' or 'unsteady'")
+        if aero.alpha_dot or aero.gust_downwash != "ring":
+            raise ValueError(f"aerodynamics {aero.name!r} has the alpha-dot lag or a gust "
+                             "downwash option, which a lateral model has no counterpart of: "
+                             "give 'quasisteady' or 'unsteady'")
         object.__setattr__(self, "aerodynamics", aero)
         if self.fin is not None:
             as_instance(self.fin, "fin", FinGeometry)

@@ -20,7 +20,8 @@ the gust rules, for the quasi-steady and the unsteady gust model:
   gust responses against two quasi-steady baselines, the paper's (the
   downwash of the gust at the tail at once) and the textbook one (the
   downwash travelling to the tail in ``l_t/U``, the alpha-dot model), with
-  the lift lags alone beside them to show which element does what
+  the lift lags alone beside them to show which element does what, and the
+  unsteady model with the gust's downwash superposed from Eq. 13
   (docs/guide/gusts-and-turbulence.md, "The baseline question").
 """
 
@@ -60,14 +61,17 @@ TUNED_GUST_OUTPUTS = ("n_z", "q", "alpha", "CL_w", "CL_t")
 # The gust models compared.
 _MODELS = ("quasisteady", "unsteady")
 #: The gust models of the baseline question: the two quasi-steady baselines,
-#: the unsteady model, and the wing's and tail's lift lags alone (the
-#: downwash quasi-steady, at once or delayed by ``l_t/U``).
+#: the unsteady model, the wing's and tail's lift lags alone (the downwash
+#: quasi-steady, at once or delayed by ``l_t/U``), and the unsteady model with
+#: Eq. 13 superposed over the gust's effective angle for the gust's downwash
+#: (``gust_downwash="superposed"``, instead of the one-vortex ring).
 BASELINE_MODELS = {
     "quasisteady": Aerodynamics.QUASISTEADY,
     "quasisteady_alpha_dot": Aerodynamics.QUASISTEADY_ALPHA_DOT,
     "unsteady": Aerodynamics.UNSTEADY,
     "lift_lags": Aerodynamics(downwash=False),
     "lift_lags_alpha_dot": Aerodynamics(downwash=False, alpha_dot=True),
+    "unsteady_superposed": Aerodynamics(gust_downwash="superposed"),
 }
 #: The outputs of the baseline question: pitch rate [rad/s] and load factor [g].
 BASELINE_OUTPUTS = ("q", "n_z")
@@ -263,6 +267,9 @@ def gust_baselines(aircraft=None):
     >>> row = gust_baselines().models["unsteady"]
     >>> round(row.ratios["rms_dryden/quasisteady"]["n_z"], 3)
     0.916
+    >>> superposed = gust_baselines().models["unsteady_superposed"]
+    >>> round(superposed.ratios["rms_dryden/quasisteady_alpha_dot"]["n_z"], 3)
+    0.976
     """
     aircraft = navion() if aircraft is None else aircraft
     return _gust_baselines(aircraft, part23_gust_loads(LongitudinalModel(aircraft, "quasisteady")))
