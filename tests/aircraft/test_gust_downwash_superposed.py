@@ -77,7 +77,7 @@ def test_superposed_downwash_is_eq13_times_the_gust_angle():
         errors[name] = (np.max(np.abs(response[0, 1] - product) / np.abs(product)),
                         e_d * (1 + e_e) + e_e)
     error, bound = errors["superposed"]
-    assert error <= bound, errors  # measured: 0.039 against 0.050 (e_D 0.039, e_E 0.009)
+    assert error <= bound, errors  # measured: 0.039 against 0.050
     assert bound < 0.06
     assert errors["ring"][0] > 5 * bound  # 0.42: the ring's downwash is another function
 

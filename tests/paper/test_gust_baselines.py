@@ -30,6 +30,15 @@ ahead of the lifting line), stepped in time with the pitch-plunge
 equations. It tests the frequency model's signs, the quarter-chord
 reference of its Sears functions, the tail's reduced frequency and the
 delayed downwash of the lagged lift.
+
+The row of the gust downwash superposed from Eq. 13
+(``Aerodynamics(gust_downwash="superposed")``) is checked against the same
+pitch-plunge model with the paper's kernels exact instead of fitted: Eq. 12,
+13 and 14 as Duhamel operators at ``j omega`` (Fourier integrals by
+QUADPACK, :func:`unsteady_ss.aero.indicial_operators`), the gust's effective
+angle ``E(p) = e^{-p}/(p K_1(p))`` in closed form (scipy's ``kve``, each
+surface at its own reduced frequency), and the downwash of the gust the
+product of Eq. 13's operator and the wing's ``E``.
 """
 
 import control
@@ -38,7 +47,7 @@ import pytest
 import scipy.special as sp
 
 import unsteady_ss as us
-from unsteady_ss.aero import downwash_tail_blocks, gust_blocks
+from unsteady_ss.aero import downwash_tail_blocks, gust_blocks, indicial_operators
 from unsteady_ss.lti import connect_blocks
 from unsteady_ss.paper.gust_loads import BASELINE_MODELS, gust_baselines
 
@@ -56,8 +65,19 @@ def _sears_quarter_chord(k):
     return mid_chord * np.exp(-1j * k / 2)  # the mid-chord is c/4 behind
 
 
+def _effective_angle(k):
+    """The gust's effective angle E(i k), (G10): ``1/(p kve(1, p))``, ``p = i k`` per half-chord."""
+    p = 1j * k
+    return 1.0 / (p * sp.kve(1, p))
+
+
 def _kernels(kind, jw, kw, kt, delay):
     one = np.ones_like(jw)
+    if kind == "exact_superposed":  # Eq. 12-14 exact; the gust's downwash Eq. 13 times E
+        wing, downwash, tail = indicial_operators(kw, AF.wing_tail_geometry())
+        wing_angle = _effective_angle(kw)
+        return (wing, wing * wing_angle, tail, tail * _effective_angle(kt), downwash,
+                downwash * wing_angle)
     if kind == "quasisteady":
         return one, one, one, one, one, one
     if kind == "quasisteady_alpha_dot":
@@ -99,9 +119,9 @@ def independent_response(omega, kind):
     return {"alpha": alpha, "q": q, "n_z": U * (q - jw * alpha) / FC.gravity}  # n_z = U gamma'/g
 
 
-def independent_rms(kind, length_scale):
+def independent_rms(kind, length_scale, points=200001):
     """RMS per unit sigma_w in Dryden turbulence (MIL-F-8785C form), trapezoid on a log grid."""
-    omega = np.logspace(-5, np.log10(4e3), 200001)
+    omega = np.logspace(-5, np.log10(4e3), points)
     x = length_scale * omega / U
     psd = length_scale / (np.pi * U) * (1 + 3 * x ** 2) / (1 + x ** 2) ** 2
     response = independent_response(omega, kind)
@@ -287,3 +307,45 @@ def test_the_gust_form_of_the_ring_concentrates_the_shed_vorticity():
     assert swing["ring"][0] < -1.5 and swing["ring"][1] > 1.9  # "about twice the steady downwash"
     assert swing["ring"][0] < swing["superposed"][0] - 0.2
     assert swing["ring"][1] > swing["superposed"][1] + 0.2
+
+
+def test_superposed_row_against_the_exact_kernels(baselines):
+    """The superposed gust downwash's RMS ratios against the textbook baseline, with exact kernels.
+
+    Measured: the row (fitted lag states) 0.976 (n_z) and 1.077 (q); the exact
+    kernels 0.983 and 1.101 (4001 points suffice: 8001 change them by 1e-6).
+    Tolerance: the lag states' fits of Eq. 12-16 and of ``E``, whose frequency
+    responses differ from the exact ones by up to 3 % (n_z) and 7 % (q) in
+    the fits' band (checked here; the default ring model differs by 25 % and
+    52 %, so the exact model is the superposed one).
+    """
+    scale = baselines.length_scale_dryden
+    base = independent_rms("quasisteady_alpha_dot", scale)
+    exact = independent_rms("exact_superposed", scale, points=4001)
+    row = baselines.models["unsteady_superposed"].ratios["rms_dryden/quasisteady_alpha_dot"]
+    assert row["n_z"] == pytest.approx(exact["n_z"] / base["n_z"], abs=0.01)
+    assert row["q"] == pytest.approx(exact["q"] / base["q"], abs=0.03)
+    omega = np.logspace(-2, np.log10(0.5 * 2 * U / AF.wing_chord), 40)
+    mine = independent_response(omega, "exact_superposed")
+    for aero, bounds in ((BASELINE_MODELS["unsteady_superposed"], (0.07, 0.03)),
+                         (BASELINE_MODELS["unsteady"], (0.4, 0.2))):
+        sys = us.longitudinal_model(AIRCRAFT, aero, gust=True, outputs=["q", "n_z"])
+        package = sys.frequency_response(omega).complex[:, sys.input_labels.index("w_gust")]
+        errors = [np.max(np.abs(package[i] - mine[n]) / np.abs(mine[n]))
+                  for i, n in enumerate(("q", "n_z"))]
+        if aero.gust_downwash == "superposed":
+            assert errors[0] < bounds[0] and errors[1] < bounds[1], errors
+        else:
+            assert errors[0] > bounds[0] and errors[1] > bounds[1], errors
+
+
+def test_the_superposed_downwash_takes_back_less_of_the_lift_lags_alleviation(baselines):
+    """What the guide says: n_z between the lift lags alone and the ring on every measure; less q."""
+    models = baselines.models
+    for measure in ("rms_dryden", "rms_von_karman", "peak_part23"):
+        key = f"{measure}/quasisteady_alpha_dot"
+        lags, superposed, ring = (models[name].ratios[key]["n_z"] for name in
+                                  ("lift_lags_alpha_dot", "unsteady_superposed", "unsteady"))
+        assert lags < superposed < ring, (measure, lags, superposed, ring)
+    assert models["unsteady_superposed"].ratios["rms_dryden/quasisteady_alpha_dot"]["q"] < (
+        models["unsteady"].ratios["rms_dryden/quasisteady_alpha_dot"]["q"] - 0.03)
