@@ -421,7 +421,8 @@ def _v_from_totals(d):
 def _v_aerodynamics(d):
     downwash = d(st.booleans())
     return {"wing": d(st.booleans()), "tail": d(st.booleans()), "downwash": downwash,
-            "alpha_dot": False if downwash else d(st.booleans())}
+            "alpha_dot": False if downwash else d(st.booleans()),
+            "gust_downwash": d(st.sampled_from(["ring", "superposed"])) if downwash else "ring"}
 
 
 def _v_model_object(d):
