@@ -250,7 +250,9 @@ class LongitudinalModel:
             (default False). The gust raises the aerodynamic angle in every
             alpha term (lift, and ``C_x_alpha``, ``-C_D0 alpha``, wing-body
             ``C_m_alpha``); the paper's quasi-steady gust downwash acts at
-            once, the alpha-dot variant lags it by ``tau = l_t/U``.
+            once, the alpha-dot variant lags it by ``tau = l_t/U``; the
+            unsteady one is the vortex ring's or Eq. 13 superposed over the
+            gust's angle (``Aerodynamics(gust_downwash=...)``).
         time_base : {"seconds", "half_chords"} or TimeBase
             Rates per second (default; :attr:`Aircraft.time_base`, the
             aircraft's own ``TimeBase.seconds(U, c_w)``) or per wing
