@@ -120,3 +120,40 @@ def test_an_unconverged_estimate_reports_the_cost_of_the_point_it_returns():
     assert res.cost_history[-1] == pytest.approx(cost, rel=1e-10)
     assert res.cost_history[-1] < res.cost_history[0] and len(res.history) == 2
     np.testing.assert_allclose(res.residuals[0]["q"], v, rtol=1e-9, atol=1e-12)
+
+
+class _Wrapped:
+    """A state space seen only through ``frequency_response``: the estimator's generic path."""
+
+    def __init__(self, sys):
+        self.sys, self.input_labels, self.output_labels = sys, sys.input_labels, sys.output_labels
+
+    def frequency_response(self, omega):
+        return us.frequency_values(self.sys, omega)
+
+
+def _repeated_lag(p):
+    """``y = b / (s + a)^2 u`` and ``x1``: a Jordan block (one eigenvector), ``a`` twice."""
+    return control.ss([[-p["a"], 1.0], [0.0, -p["a"]]], [[0.0], [p["b"]]],
+                      [[1.0, 0.0], [0.0, p["c"]]], [[0.0], [0.0]], inputs="elevator",
+                      outputs=["y", "x2"], states=["x1", "x2"])
+
+
+def test_a_defective_state_space_fits_as_its_frequency_response_does():
+    # reference: the same model evaluated through frequency_response only (python-control's
+    # matrices solved frequency by frequency, sensitivities by central differences); the
+    # state-space path (one Schur form, analytic sensitivities) must give the same estimate
+    truth = {"a": 1.5, "b": 2.0, "c": 0.7}
+    clean = control.forced_response(_repeated_lag(truth), T, U).outputs
+    rng = np.random.default_rng(11)
+    y = {k: clean[i] + 0.01 * rng.standard_normal(T.size) for i, k in enumerate(["y", "x2"])}
+    fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, y), OMEGA)
+    start = {"a": 1.0, "b": 1.0, "c": 1.0}
+    fast = us.frequency_output_error(_repeated_lag, start, fd)
+    generic = us.frequency_output_error(lambda p: _Wrapped(_repeated_lag(p)), start, fd)
+    assert fast.success and generic.success
+    for k, v in truth.items():
+        assert fast.params[k] == pytest.approx(generic.params[k], rel=1e-7)
+        assert fast.std[k] == pytest.approx(generic.std[k], rel=1e-5)
+        assert abs(fast.params[k] - v) < 4.5 * fast.std[k]
+    assert fast.extra.builds < generic.extra.builds  # affine in a, b, c: matrices predicted

@@ -36,6 +36,7 @@ V. Klein and E. A. Morelli, "Aircraft System Identification", AIAA 2006, Ch. 7.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 
 import numpy as np
@@ -46,8 +47,8 @@ from .._record import ComplexVector, Record
 from .._validation import as_choice, as_complex_array, as_instance, as_names, as_sorted_times
 from ._flight_data import FlightData
 
-__all__ = ["FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS", "MIN_TRANSFORM_SAMPLES",
-           "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform", "sampled_sums"]
+__all__ = ["CHIRP_Z_PLANS", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
+           "MIN_TRANSFORM_SAMPLES", "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform", "sampled_sums"]
 
 #: How :func:`fourier_transform` takes the inputs between their samples.
 INPUT_HOLDS = ("linear", "cubic")
@@ -69,6 +70,10 @@ SERIES_THETA = 0.1
 #: A frequency grid whose steps agree to this (relative to the mean step)
 #: is uniform: one chirp-z transform computes it.
 UNIFORM_GRID_RTOL = 1e-9
+
+#: Chirp-z transforms kept set up (by record length and frequency grid):
+#: several records of one length on one grid set one up.
+CHIRP_Z_PLANS = 16
 
 
 class FrequencyData(Record, format=FREQUENCY_DATA_FORMAT):
@@ -231,8 +236,11 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     if np.max(np.abs(omega)) > nyquist * (1.0 + UNIFORM_GRID_RTOL):
         raise ValueError(f"omega must be within the Nyquist band |omega| <= pi / dt = "
                          f"{nyquist:.6g} rad/s; got {float(np.max(np.abs(omega)))!r}")
-    transforms = [_finite_integral(np.stack(list(signals.values())), data.dt, omega, kind)
-                  for signals, kind in ((data.inputs, hold), (data.outputs, "cubic"))]
+    x = np.stack(list(data.inputs.values()) + list(data.outputs.values()))
+    sums = sampled_sums(x, data.dt, omega)  # every signal in one transform
+    n_in = len(data.inputs)
+    transforms = [_finite_integral(x[rows], sums[rows], data.dt, omega, kind)
+                  for rows, kind in ((slice(0, n_in), hold), (slice(n_in, None), "cubic"))]
     return FrequencyData(omega, dict(zip(data.inputs, transforms[0])),
                          dict(zip(data.outputs, transforms[1])))
 
@@ -249,20 +257,33 @@ def sampled_sums(x, dt, omega):
         step = (omega[-1] - omega[0]) / (omega.size - 1)
         if np.all(np.abs(np.diff(omega) - step) <= UNIFORM_GRID_RTOL * abs(step)):
             # X_m = sum_k x_k A^-k W^(mk): A = exp(j omega_0 dt), W = exp(-j step dt)
-            return scipy.signal.czt(x, omega.size, np.exp(-1j * step * dt),
-                                    np.exp(1j * omega[0] * dt), axis=-1)
+            return _chirp_z(x.shape[-1], omega.size, np.exp(-1j * step * dt),
+                            np.exp(1j * omega[0] * dt))(x, axis=-1)
     return np.concatenate([scipy.signal.czt(x, 1, 1.0, np.exp(1j * w * dt), axis=-1)
                            for w in omega], axis=-1)
 
 
-def _finite_integral(x, dt, omega, hold):
-    """Rows of `x` (samples dt apart), as `hold` interpolates them, against exp(-j omega s)."""
+@functools.lru_cache(maxsize=CHIRP_Z_PLANS)
+def _chirp_z(n, m, w, a):
+    """The chirp-z transform of `n` points to `m` (``scipy.signal.CZT``), made once per grid.
+
+    Its set-up (the chirp and its FFT) costs several times one transform;
+    records of one length on one frequency grid share it.
+    """
+    return scipy.signal.CZT(n, m, w, a)
+
+
+def _finite_integral(x, sums, dt, omega, hold):
+    """Rows of `x` (samples dt apart), as `hold` interpolates them, against exp(-j omega s).
+
+    `sums` are their :func:`sampled_sums` at `omega`.
+    """
     theta = -omega * dt  # Numerical Recipes' exp(+j omega t) weights at -theta
     weight, alphas = (_weights if hold == "cubic" else _linear_weights)(theta)
     m = x.shape[-1] - 1
     start = sum(a * x[:, [i]] for i, a in enumerate(alphas))
     end = sum(np.conj(a) * x[:, [m - i]] for i, a in enumerate(alphas))
-    return dt * (weight * sampled_sums(x, dt, omega) + start  # Eq. 13.9.13
+    return dt * (weight * sums + start  # Eq. 13.9.13
                  + np.exp(-1j * omega * m * dt) * end)
 
 

@@ -56,6 +56,7 @@ from collections.abc import Callable, Mapping
 
 import control
 import numpy as np
+import scipy.linalg
 
 from .._record import ComplexVector
 from .._threads import single_blas_thread
@@ -69,7 +70,7 @@ from ._gauss_newton import fits_to_rounding
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import correlation, covariance, identifiability, outlier_counts, signal_to_noise
 
-__all__ = ["EIGENVECTOR_CONDITION", "FREQUENCY_OUTPUT_ERROR_FORMAT", "FrequencyOutputErrorResult", "MAX_HALVINGS",
+__all__ = ["FREQUENCY_OUTPUT_ERROR_FORMAT", "FrequencyOutputErrorResult", "MAX_HALVINGS",
            "RELATIVE_STEP", "frequency_equation_error", "frequency_output_error"]
 
 #: Format tag of :meth:`FrequencyOutputErrorResult.to_dict`.
@@ -77,10 +78,6 @@ FREQUENCY_OUTPUT_ERROR_FORMAT = "unsteady_ss.FrequencyOutputErrorResult/2"
 
 #: Central-difference step of a parameter, relative to ``max(|theta|, 1)``.
 RELATIVE_STEP = 1e-6
-
-#: Above this condition number of the eigenvectors of ``A`` the responses
-#: of a state space are solved frequency by frequency, not by its modes.
-EIGENVECTOR_CONDITION = 1e6
 
 #: Most halvings of a Gauss-Newton step that raises the cost.
 MAX_HALVINGS = 20
@@ -446,7 +443,8 @@ class _StateSpaceModel:
     ``Y = (C R B + D) U``, ``R = (j omega I - A)^-1``; the sensitivity to
     ``theta_i`` is ``dY = C_i R B U + C R (A_i R B U + B_i U) + D_i U``
     with the matrix derivatives ``M_i`` by forward differences of the
-    builder. Affine shortcut (as :func:`output_error`'s): once a build
+    builder, every parameter and frequency at once from ``X = R B U`` and
+    ``W = C R`` of one Schur form of ``A`` (:meth:`_solve`). Affine shortcut (as :func:`output_error`'s): once a build
     agrees with ``M0 + sum M_i (theta - theta0)_i`` (``AFFINE_RTOL``,
     ``AFFINE_ATOL``), the matrices are predicted without the builder, and
     the estimate is built for real at the end (:meth:`confirm`).
@@ -456,7 +454,9 @@ class _StateSpaceModel:
         self.plain, self.names, self.records = plain, plain.names, plain.records
         self.rows = plain.rows
         self.cols = [list(first.input_labels).index(k) for k in plain.inputs]
-        self.inputs = [np.stack([rec.inputs[k] for k in plain.inputs]) for rec in self.records]
+        self.u = np.concatenate([np.stack([rec.inputs[k] for k in plain.inputs])
+                                 for rec in self.records], axis=1)  # (inputs, K), every manoeuvre
+        self.shift = 1j * np.concatenate([rec.omega for rec in self.records])
         self.affine, self.base, self.derivs = None, None, None
         a, b, c, d = model_matrices(first)
         self.first = (theta.copy(), (a, b[:, self.cols], c[self.rows], d[np.ix_(self.rows,
@@ -477,8 +477,7 @@ class _StateSpaceModel:
     def _predicted(self, theta):
         th0, mats0 = self.base
         step = theta - th0
-        return tuple(m0 + sum(dm[k] * step[i] for i, dm in enumerate(self.derivs))
-                     for k, m0 in enumerate(mats0))
+        return tuple(m0 + np.tensordot(step, dm, axes=1) for m0, dm in zip(mats0, self.derivs))
 
     def matrices(self, theta):
         if self.affine:
@@ -496,61 +495,69 @@ class _StateSpaceModel:
                       FINAL_AFFINE_ATOL)
 
     def _solve(self, theta):
-        """The matrices at `theta` and per manoeuvre ``(apply_r, X = R B U)`` (the last kept).
+        """The matrices at `theta`, ``X = R B U`` and ``W = C R`` at every frequency (the last kept).
 
-        ``R = V diag(1 / (j omega - lambda)) V^-1`` from the eigenvectors
-        of ``A`` (one decomposition for every frequency), or one batched
-        solve per frequency when they are ill-conditioned
-        (:data:`EIGENVECTOR_CONDITION`).
+        One complex Schur form ``A = Z T Z^H`` (``T`` upper triangular) serves
+        every frequency of every manoeuvre: ``R = Z (j omega I - T)^-1 Z^H``,
+        each solve a triangular substitution over all frequencies at once
+        (backward stable, defective or repeated eigenvalues included, as a
+        lag-state chain's are). ``X`` is (states, K), ``W`` (states, outputs, K).
         """
         if self.cache is not None and np.array_equal(self.cache[0], theta):
             return self.cache[1:]
         mats = self.matrices(theta)
         a, b, c = mats[0], mats[1], mats[2]
-        lam, vec = np.linalg.eig(a)
-        modal = np.linalg.cond(vec) < EIGENVECTOR_CONDITION
-        inv_vec = np.linalg.inv(vec) if modal else None
-        parts = []
-        for rec, u in zip(self.records, self.inputs):
-            if modal:
-                g = 1.0 / (1j * rec.omega[None, :] - lam[:, None])  # (n, K)
-                cv = c @ vec
-
-                def c_r(v, g=g, cv=cv):  # C R v, v (..., n, K)
-                    return cv @ (g * (inv_vec @ v))
-            else:
-                r = np.linalg.inv(1j * rec.omega[:, None, None] * np.eye(a.shape[0]) - a)
-                cr = np.einsum("oi,kij->koj", c, r)
-
-                def c_r(v, cr=cr):
-                    return np.einsum("koj,...jk->...ok", cr, v)
-            x = vec @ (g * (inv_vec @ (b @ u))) if modal else np.einsum("kij,jk->ik", r, b @ u)
-            parts.append((c_r, x))
-        self.cache = (theta.copy(), mats, parts)
-        return mats, parts
+        t, z = scipy.linalg.schur(a, output="complex")
+        x = z @ _triangular_solve(t, self.shift, z.conj().T @ (b @ self.u))
+        rows = np.broadcast_to((c @ z).T[:, :, None], (a.shape[0],) + c.shape[:1]
+                               + self.shift.shape)  # (states, outputs, K)
+        w = _triangular_solve(t, self.shift, rows, transpose=True)
+        w = (np.conj(z) @ w.reshape(a.shape[0], -1)).reshape(w.shape)
+        self.cache = (theta.copy(), mats, x, w)
+        return mats, x, w
 
     def __call__(self, theta):
         self.evaluations += 1
-        (_, _, c, d), parts = self._solve(theta)
-        return np.concatenate([c @ x + d @ u for (_, x), u in zip(parts, self.inputs)], axis=1)
+        (_, _, c, d), x, _ = self._solve(theta)
+        return c @ x + d @ self.u
 
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
-        mats, parts = self._solve(theta)
+        mats, x, w = self._solve(theta)
         if self.affine:
             derivs = self.derivs
         else:
-            derivs = []
+            columns = []
             for i in range(theta.size):
                 h = RELATIVE_STEP * max(abs(theta[i]), 1.0)
                 shifted = theta.copy()
                 shifted[i] += h
-                derivs.append(tuple((m2 - m) / h for m2, m in zip(self._built(shifted), mats)))
+                columns.append(tuple((m2 - m) / h for m2, m in zip(self._built(shifted), mats)))
+            derivs = tuple(np.array([m[k] for m in columns]) for k in range(4))  # (p, ., .)
             if self.affine is None:
                 self.base, self.derivs = (theta.copy(), mats), derivs
-        da, db, dc, dd = (np.array([m[k] for m in derivs]) for k in range(4))  # (p, ., .)
-        return np.concatenate([dc @ x + c_r(da @ x + db @ u) + dd @ u  # every parameter at once
-                               for (c_r, x), u in zip(parts, self.inputs)], axis=2)
+        da, db, dc, dd = derivs
+        # dY = dC X + C R (dA X + dB U) + dD U, every parameter at once
+        v = (da @ x + db @ self.u).transpose(2, 1, 0)  # (K, states, p)
+        return dc @ x + dd @ self.u + (w.transpose(2, 1, 0) @ v).transpose(2, 1, 0)
+
+
+def _triangular_solve(t, shift, rhs, transpose=False):
+    """Solve ``(s_k I - T) y_k = r_k`` (or with ``T^T``) for every frequency ``k`` at once.
+
+    `t` upper triangular (n, n), `shift` the ``s_k = j omega_k`` (K,), `rhs`
+    (n, ..., K): back substitution (forward for ``T^T``), one state at a
+    time, vectorised over the frequencies and the other axes.
+    """
+    n = t.shape[0]
+    strict = np.triu(t, 1)
+    coefficients, order = (strict.T, range(n)) if transpose else (strict, range(n - 1, -1, -1))
+    pivots = shift[None, :] - np.diag(t)[:, None]  # (n, K)
+    y = np.zeros(rhs.shape, dtype=complex)
+    flat = y.reshape(n, -1)  # a view: the solved states, zero where not yet solved
+    for i in order:
+        y[i] = (rhs[i] + (coefficients[i] @ flat).reshape(rhs.shape[1:])) / pivots[i]
+    return y
 
 
 def _agree(guess, mats, rtol, atol):
@@ -596,7 +603,9 @@ def _jacobian(model, theta):
 def _information(jac, s):
     """``M = 2 Re sum_k J_k^H S^-1 J_k`` (Fisher, complex Gaussian) and ``S^-1``."""
     s_inv = np.linalg.pinv(s)
-    return 2 * np.real(np.einsum("pik,ij,qjk->pq", jac.conj(), s_inv, jac)), s_inv
+    flat = jac.reshape(jac.shape[0], -1)  # (parameters, outputs * frequencies)
+    weighted = (s_inv @ jac).reshape(flat.shape)
+    return 2 * np.real(flat.conj() @ weighted.T), s_inv
 
 
 def _fit(model, names, theta, z, outs, records, max_iterations, tolerance):
@@ -610,7 +619,7 @@ def _fit(model, names, theta, z, outs, records, max_iterations, tolerance):
         jac = model.jacobian(theta)
         info, s_inv = _information(jac, s)
         start = identifiability(info, names) if start is None else start
-        gradient = 2 * np.real(np.einsum("pik,ij,jk->p", jac.conj(), s_inv, v))
+        gradient = 2 * np.real(jac.reshape(jac.shape[0], -1).conj() @ (s_inv @ v).ravel())
         delta = np.linalg.lstsq(info, gradient, rcond=None)[0]  # the Gauss-Newton step
         for _ in range(MAX_HALVINGS):
             try:
