@@ -290,3 +290,15 @@ def test_repeated_signal_names_within_a_block_are_refused():
     by_hand = control.ss([], [], [], [[1.0, 2.0]], inputs=["a", "a"], outputs=["y"], name="h")
     with pytest.raises(ValueError, match=r"blocks\[0\] \('h'\) has repeated signal or state"):
         connect_blocks([by_hand], ["a"], ["y"], "bad")
+
+
+@pytest.mark.parametrize("inputs", [["alpha", "-eps"], ["a"], ["-a", "b", "-c"]])
+def test_a_summing_block_is_the_block_control_summing_junction_makes(inputs):
+    # reference: python-control's own summing junction of the same signals
+    ours = summing_block(inputs, "y", "s")
+    ref = control.summing_junction(inputs=inputs, output="y", name="s")
+    assert (ours.input_labels, ours.output_labels, ours.state_labels, ours.name, ours.dt) == (
+        ref.input_labels, ref.output_labels, ref.state_labels, ref.name, ref.dt)
+    for key in "ABCD":
+        assert getattr(ours, key).shape == getattr(ref, key).shape
+        np.testing.assert_array_equal(getattr(ours, key), getattr(ref, key))
