@@ -157,3 +157,20 @@ def test_a_defective_state_space_fits_as_its_frequency_response_does():
         assert fast.std[k] == pytest.approx(generic.std[k], rel=1e-5)
         assert abs(fast.params[k] - v) < 4.5 * fast.std[k]
     assert fast.extra.builds < generic.extra.builds  # affine in a, b, c: matrices predicted
+
+
+def test_a_static_gain_state_space_is_the_least_squares_ratio_of_the_transforms():
+    # reference: for Y = k U with circular complex residuals, the likelihood's minimum over a
+    # real k is the closed form k = Re(sum conj(U) Y) / sum |U|^2 (a state space of no states)
+    y = 2.5 * U + 0.05 * np.random.default_rng(3).standard_normal(T.size)
+    fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, {"q": y}), OMEGA)
+
+    def gain(p):
+        return control.ss(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), [[p["k"]]],
+                          inputs="elevator", outputs="q")
+
+    res = us.frequency_output_error(gain, {"k": 1.0}, fd)
+    u, z = fd.inputs["elevator"], fd.outputs["q"]
+    assert res.success
+    assert res.params["k"] == pytest.approx(np.real(np.vdot(u, z)) / np.vdot(u, u).real,
+                                            rel=1e-9)

@@ -512,7 +512,7 @@ class _StateSpaceModel:
         rows = np.broadcast_to((c @ z).T[:, :, None], (a.shape[0],) + c.shape[:1]
                                + self.shift.shape)  # (states, outputs, K)
         w = _triangular_solve(t, self.shift, rows, transpose=True)
-        w = (np.conj(z) @ w.reshape(a.shape[0], -1)).reshape(w.shape)
+        w = (np.conj(z) @ w.reshape(a.shape[0], w[0:1].size)).reshape(w.shape)
         self.cache = (theta.copy(), mats, x, w)
         return mats, x, w
 
@@ -553,8 +553,11 @@ def _triangular_solve(t, shift, rhs, transpose=False):
     strict = np.triu(t, 1)
     coefficients, order = (strict.T, range(n)) if transpose else (strict, range(n - 1, -1, -1))
     pivots = shift[None, :] - np.diag(t)[:, None]  # (n, K)
+    if not np.all(pivots):  # as frequency_values refuses it: a failed step in a search
+        raise ValueError("the model has a pole on the imaginary axis at one of the "
+                         "frequencies (its response is infinite there)")
     y = np.zeros(rhs.shape, dtype=complex)
-    flat = y.reshape(n, -1)  # a view: the solved states, zero where not yet solved
+    flat = y.reshape(n, y[0:1].size)  # a view: the solved states, zero where not yet solved
     for i in order:
         y[i] = (rhs[i] + (coefficients[i] @ flat).reshape(rhs.shape[1:])) / pivots[i]
     return y
