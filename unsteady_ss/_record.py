@@ -100,6 +100,7 @@ import functools
 import json
 import math
 import numbers
+import os
 import reprlib
 import types
 import typing
@@ -1389,10 +1390,9 @@ class Record:
         --------
         save : The inverse.
         """
-        path = as_path(path, "path")
-        data = load_json(path)
+        data = load_json(path)  # checks `path` (as_readable_file)
         try:
             return cls.from_dict(data)
         except (TypeError, ValueError) as exc:
             error = TypeError if isinstance(exc, TypeError) else ValueError
-            raise error(f"path {str(path)!r} does not hold a {cls.__name__}: {exc}") from None
+            raise error(f"path {os.fspath(path)!r} does not hold a {cls.__name__}: {exc}") from None

@@ -40,7 +40,6 @@ from .._validation import (
     as_in_interval,
     as_instance,
     as_positive_scalar,
-    as_uniform_times,
 )
 from ._aircraft import Aircraft
 from ._atmosphere import SEA_LEVEL_DENSITY, isa_density
@@ -438,10 +437,8 @@ def part23_gust_loads(model, *, speed="V_C", gust_velocity=None, timepts=None):
     if timepts is None:
         step = gust.duration / DISCRETE_GUST_SAMPLES
         timepts = np.arange(round(DISCRETE_GUST_WINDOW * DISCRETE_GUST_SAMPLES) + 1) * step
-    else:
-        timepts = as_uniform_times(timepts, "timepts", from_zero=True)
     response = discrete_gust_response(model, timepts, gust.amplitude, gust.length,
-                                      outputs=["n_z"])  # (G4)
+                                      outputs=["n_z"])  # (G4), which checks timepts
     pratt = _pratt(aircraft, gust.equivalent_amplitude)
     return Part23GustLoads(
         gust.equivalent_amplitude, gust.amplitude, gust.length,
