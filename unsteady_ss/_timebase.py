@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ._validation import as_choice, as_in_range, as_positive_scalar
+from ._validation import as_choice, as_in_interval, as_positive_scalar
 
 __all__ = ["AIRSPEED_ATTRIBUTE", "AIRSPEED_RANGE", "AIRSPEED_RTOL", "CHORD_RANGE", "HALF_CHORDS",
            "SECONDS", "TIME_BASES", "TIME_BASE_ATTRIBUTE", "TimeBase", "airspeed_of",
@@ -50,7 +50,7 @@ _SCALE_RANGES = {"airspeed": (AIRSPEED_RANGE, "m/s"), "chord": (CHORD_RANGE, "m"
 def _scale(name, value):
     """`value` of the time scale's `name` (``"airspeed"`` or ``"chord"``), > 0 and in range."""
     (low, high), unit = _SCALE_RANGES[name]
-    return as_in_range(as_positive_scalar(value, name), name, low, high, unit)
+    return as_in_interval(as_positive_scalar(value, name), name, low, high, unit)
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,6 @@ __all__ = [
     "as_sorted_times",
     "as_choice",
     "as_flag",
-    "as_in_range",
     "as_names",
     "as_path",
     "as_readable_file",
@@ -182,27 +181,6 @@ def as_flag(value, name):
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
     raise TypeError(f"{name} must be True or False; got {value!r} ({type(value).__name__})")
-
-
-def as_in_range(value, name, low, high, detail=""):
-    """Return the float `value` if ``low <= value <= high``, or raise naming `name`.
-
-    Parameters
-    ----------
-    value : float
-        Already a validated finite float.
-    name : str
-        Argument name used in the message.
-    low, high : float
-        The accepted range (both ends included).
-    detail : str, optional
-        Unit or reason, written after the range (e.g. ``"m/s"``).
-
-    See Also
-    --------
-    as_in_interval : The same check (and message), of any real number.
-    """
-    return as_in_interval(value, name, low, high, detail=detail)
 
 
 def as_names(value, name, choices=None, distinct=True, *, nonempty=False):
@@ -437,7 +415,7 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
 __all__ += ["as_instance"]
 
 
-def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
+def as_in_interval(value, name, low, high, detail="", *, closed=(True, True)):
     """Return `value` as a finite float between `low` and `high`, or raise naming `name`.
 
     Parameters
@@ -448,12 +426,12 @@ def as_in_interval(value, name, low, high, *, closed=(True, True), detail=""):
         Argument name used in the messages.
     low, high : float
         The ends of the interval.
+    detail : str, optional
+        Unit or reason, written after the interval (e.g. ``"m/s"`` or
+        ``"(a relative change)"``).
     closed : (bool, bool)
         Whether the low and the high end belong to it (default both:
         ``[low, high]``; ``(False, False)`` is ``(low, high)``).
-    detail : str, optional
-        Unit or reason, written after the interval (e.g. ``"(a relative
-        change)"``).
 
     Returns
     -------

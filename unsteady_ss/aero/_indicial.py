@@ -21,7 +21,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import (as_finite_scalar, as_float_array, as_in_interval, as_in_range,
+from .._validation import (as_finite_scalar, as_float_array, as_in_interval,
                            as_instance, as_positive_scalar)
 
 __all__ = [
@@ -179,8 +179,8 @@ def pole_geometry(aspect_ratio, tail_arm, x0, *, pole=True):
     aspect_ratio = as_in_interval(aspect_ratio, "aspect_ratio", *ASPECT_RATIO_RANGE,
                                   detail="(a wing's aspect ratio)")
     x0 = as_in_interval(x0, "x0", *X0_RANGE, detail="(shed-vortex distance in half-chords)")
-    tail_arm = as_in_range(as_tail_arm(tail_arm, x0 if pole else None), "tail_arm", 0.0,
-                           TAIL_ARM_MAX, "(tail arm in wing half-chords)")
+    tail_arm = as_in_interval(as_tail_arm(tail_arm, x0 if pole else None), "tail_arm", 0.0,
+                              TAIL_ARM_MAX, "(tail arm in wing half-chords)")
     # K = sqrt((A / (l_t/c))^2 + 4) = sqrt((b/l_t)^2 + 4), l_t/c = tail_arm/2  (Eq. 13)
     with np.errstate(over="ignore"):
         k_tail = 2.0 * np.hypot(aspect_ratio / tail_arm, 1.0)

@@ -79,7 +79,7 @@ import control
 import numpy as np
 
 from .._timebase import AIRSPEED_RANGE, SECONDS, mark_time_base
-from .._validation import as_choice, as_float_array, as_in_range, as_positive_scalar
+from .._validation import as_choice, as_float_array, as_in_interval, as_positive_scalar
 from ..lti import signal_name
 from ._turbulence import (
     LENGTH_SCALE_RANGE,
@@ -133,7 +133,7 @@ def checked_span(span):
     >>> checked_span(10.18)
     10.18
     """
-    return as_in_range(as_positive_scalar(span, "span"), "span", *LENGTH_SCALE_RANGE, "m")
+    return as_in_interval(as_positive_scalar(span, "span"), "span", *LENGTH_SCALE_RANGE, "m")
 
 
 def checked_roll_scales(sigma_w, length_scale_w, sigma, length_scale):
@@ -160,9 +160,9 @@ def checked_roll_scales(sigma_w, length_scale_w, sigma, length_scale):
     >>> checked_roll_scales(None, 300.0, 3.0, 533.0)
     (3.0, 300.0)
     """
-    sigma_w = sigma if sigma_w is None else as_in_range(
+    sigma_w = sigma if sigma_w is None else as_in_interval(
         as_positive_scalar(sigma_w, "sigma_w", allow_zero=True), "sigma_w", 0.0, MAX_SIGMA, "m/s")
-    length_scale_w = length_scale if length_scale_w is None else as_in_range(
+    length_scale_w = length_scale if length_scale_w is None else as_in_interval(
         as_positive_scalar(length_scale_w, "length_scale_w"), "length_scale_w",
         *LENGTH_SCALE_RANGE, "m")
     return float(sigma_w), float(length_scale_w)
@@ -415,8 +415,8 @@ def yaw_gust_filter(airspeed, span, *, name="yaw_gust"):
     >>> round(complex(g(1e-4j) / (1e-4j / 53.6)).real, 6)
     1.0
     """
-    airspeed = as_in_range(as_positive_scalar(airspeed, "airspeed"), "airspeed", *AIRSPEED_RANGE,
-                           "m/s")
+    airspeed = as_in_interval(as_positive_scalar(airspeed, "airspeed"), "airspeed", *AIRSPEED_RANGE,
+                              "m/s")
     span, name = checked_span(span), signal_name(name, "name")
     tau_r = rotary_gust_lags(airspeed, span)[1]  # (R2)
     gain = 1.0 / (airspeed * tau_r)

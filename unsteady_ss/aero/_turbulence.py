@@ -98,7 +98,7 @@ from scipy import optimize, special
 
 from .._record import Record
 from .._timebase import AIRSPEED_RANGE, SECONDS, mark_time_base
-from .._validation import as_choice, as_float_array, as_in_range, as_int, as_positive_scalar
+from .._validation import as_choice, as_float_array, as_in_interval, as_int, as_positive_scalar
 from ..lti import signal_name
 
 __all__ = [
@@ -187,8 +187,8 @@ def checked_scalars(sigma, length_scale, airspeed):
     True
     """
     sigma, length_scale, airspeed = (
-        as_in_range(as_positive_scalar(value, name, allow_zero=name == "sigma"), name,
-                    *_SCALAR_RANGES[name])
+        as_in_interval(as_positive_scalar(value, name, allow_zero=name == "sigma"), name,
+                       *_SCALAR_RANGES[name])
         for name, value in (("sigma", sigma), ("length_scale", length_scale),
                             ("airspeed", airspeed)))
     return sigma, length_scale / airspeed

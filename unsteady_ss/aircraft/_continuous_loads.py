@@ -43,7 +43,7 @@ from .._timebase import model_airspeed
 from .._validation import (
     as_choice,
     as_finite_scalar,
-    as_in_range,
+    as_in_interval,
     as_instance,
     as_names,
     as_positive_scalar,
@@ -216,15 +216,15 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
     rows, names, col = output_channels(sys, outputs, input)
     airspeed = model_airspeed(sys, airspeed)
     _, tau = checked_scalars(1.0, length_scale, airspeed)
-    factor = as_in_range(as_positive_scalar(flight_profile_factor, "flight_profile_factor"),
-                         "flight_profile_factor", 0.0, 1.0)
+    factor = as_in_interval(as_positive_scalar(flight_profile_factor, "flight_profile_factor"),
+                            "flight_profile_factor", 0.0, 1.0)
     as_choice(speed, "speed", tuple(SPEED_FACTORS))
     if altitude is None and isinstance(sys_model, LongitudinalModel):
         altitude = sys_model.aircraft.condition.altitude
     if altitude is not None:
-        altitude = as_in_range(as_positive_scalar(altitude, "altitude", allow_zero=True),
-                               "altitude", 0.0, U_SIGMA_REF["altitude_ft"][-1] * FOOT,
-                               "m (60000 ft, the top of 25.341(b)(3))")
+        altitude = as_in_interval(as_positive_scalar(altitude, "altitude", allow_zero=True),
+                                  "altitude", 0.0, U_SIGMA_REF["altitude_ft"][-1] * FOOT,
+                                  "m (60000 ft, the top of 25.341(b)(3))")
     steady = {} if steady is None else dict(as_instance(steady, "steady", dict))
     as_names(steady, "steady", names)  # keys among the outputs
     p1g = {k: as_finite_scalar(steady.get(k, 0.0), f"steady[{k!r}]") for k in names}

@@ -78,7 +78,7 @@ from .._validation import (
     as_choice,
     as_finite_scalar,
     as_float_array,
-    as_in_range,
+    as_in_interval,
     as_instance,
     as_positive_scalar,
     as_uniform_times,
@@ -402,8 +402,8 @@ def turbulence_scales(altitude, severity, model="dryden"):
     >>> round(low.sigma, 3), low.length_scale, round(high.sigma, 3), round(high.length_scale, 1)
     (0.772, 100.0, 1.842, 533.4)
     """
-    altitude = as_in_range(as_positive_scalar(altitude, "altitude"), "altitude", 0.0, _TOP,
-                           "m (80000 ft, the top of MIL-F-8785C Fig. 7)")
+    altitude = as_in_interval(as_positive_scalar(altitude, "altitude"), "altitude", 0.0, _TOP,
+                              "m (80000 ft, the top of MIL-F-8785C Fig. 7)")
     as_choice(severity, "severity", TURBULENCE_SEVERITIES)
     as_choice(model, "model", TURBULENCE_MODELS)
     low_sigma = 0.1 * LOW_ALTITUDE_WIND_20FT[severity]  # sigma_w = 0.1 W_20 (A5)
