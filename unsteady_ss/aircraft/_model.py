@@ -783,9 +783,7 @@ class ModelBuilder:
         if self.names is None:
             names = self.model.parameter_names
         else:
-            names = tuple(_parameter_names(self.model, self.names))
-        if not names:
-            raise ValueError("names must name at least one parameter")
+            names = tuple(_parameter_names(self.model, self.names, nonempty=True))
         refit = as_flag(self.refit, "refit")
         geometry = [k for k in names if k in GEOMETRY_FIELDS]
         if geometry and self.model.fits is not None and not refit and self.names is not None:
@@ -941,14 +939,12 @@ class ExactBuilder:
         as_instance(self.model, "model", LongitudinalModel)
         names = [k for k in self.model.parameter_names if k not in LAG_CONSTANTS
                  and TABLE1_ALIASES.get(k, k) not in GEOMETRY_FIELDS + EXACT_REFUSED] \
-            if self.names is None else _parameter_names(self.model, self.names)
+            if self.names is None else _parameter_names(self.model, self.names, nonempty=True)
         refused = [k for k in names if k in LAG_CONSTANTS
                    or TABLE1_ALIASES.get(k, k) in GEOMETRY_FIELDS + EXACT_REFUSED]
         if refused:
             raise ValueError(f"the exact model does not take {refused}: it has no lag constants, "
                              "and its kernels are computed once for the geometry and airspeed")
-        if not names:
-            raise ValueError("names must name at least one parameter")
         object.__setattr__(self, "names", tuple(names))
 
     def values(self):
@@ -1134,9 +1130,10 @@ def system_name(name):
     return clean.strip() or "_"
 
 
-def _parameter_names(model, names, *, distinct_fields=True):
-    """`names` as a list of accepted parameter names of `model` (distinct fields if asked)."""
-    names = list(as_names(names, "names", distinct=False))  # twins: below, with the aliases
+def _parameter_names(model, names, *, distinct_fields=True, nonempty=False):
+    """`names` as a list of accepted parameter names of `model` (distinct, nonempty if asked)."""
+    # twins are refused below, with the aliases
+    names = list(as_names(names, "names", distinct=False, nonempty=nonempty))
     accepted = model.parameter_names
     unknown = [k for k in names if k not in accepted]
     if unknown:
