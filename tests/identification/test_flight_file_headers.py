@@ -224,5 +224,6 @@ def test_without_a_header_every_row_has_the_first_rows_fields(tmp_path):
 
 def test_an_empty_iterable_of_inputs_is_named(tmp_path):
     path = _file(tmp_path / "run.csv", "t,de,a,q")
-    with pytest.raises(ValueError, match="inputs must list at least one signal name"):
+    with pytest.raises(ValueError, match=r"inputs \(signals read by columns, not the time\) "
+                       r"must name at least one of \['elevator', 'q'\]; got none"):
         read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"}, inputs=iter([]))

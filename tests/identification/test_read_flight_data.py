@@ -201,7 +201,8 @@ def test_read_flight_data_time_resolution_cannot_hide_a_missing_sample(tmp_path)
 
 
 def test_read_flight_data_empty_inputs_message_fits_a_list(tmp_path):
-    with pytest.raises(ValueError, match="inputs must list at least one signal name"):
+    with pytest.raises(ValueError, match=r"inputs \(signals read by columns, not the time\) "
+                       r"must name at least one of \['elevator', 'q'\]; got none"):
         read_flight_data(_small(tmp_path / "r.csv"), {"time": "time", "de": "elevator", "q": "q"},
                          inputs=[])
 

@@ -99,10 +99,7 @@ def checked_mapping(columns, inputs, time):
         raise ValueError(f"columns must map one column to the time signal {time!r}; "
                          f"got signals {signals}")
     inputs = as_names(inputs, "inputs (signals read by columns, not the time)",
-                      choices=[k for k in signals if k != time])
-    if not inputs:
-        raise ValueError("inputs must list at least one signal name (a value of columns) that "
-                         "is a model input; got an empty list")
+                      choices=[k for k in signals if k != time], nonempty=True)
     if len(signals) - len(inputs) < 2:
         raise ValueError("columns must map at least one measured output (a signal not in inputs)")
     return dict(columns), inputs, time
