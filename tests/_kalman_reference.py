@@ -20,11 +20,12 @@ def quadrature_q(a, gg, dt):
                                     epsabs=1e-16, epsrel=1e-12)[0]
 
 
-def textbook_filter(a, b, c, d, gg, r, u, z, dt):
+def textbook_filter(a, b, c, d, gg, r, u, z, dt, x0=None, innovations=False):
     """``(K, B, J)``: the steady-state gain, the innovations' covariance and the cost.
 
     ``z_k = C x_k + D u_k + v_k``, ``E[v v^T] = r``; ``gg = F F^T``; `u`
-    (N, m) and `z` (N, p) the samples.
+    (N, m) and `z` (N, p) the samples; `x0` the filter's start (default
+    zero); `innovations`: also return them, (N, p).
     """
     n, m = a.shape[0], b.shape[1]
     phi, q = scipy.linalg.expm(a * dt), quadrature_q(a, gg, dt)
@@ -42,7 +43,7 @@ def textbook_filter(a, b, c, d, gg, r, u, z, dt):
     big[:n, :n], big[:n, n:n + m], big[n:n + m, n + m:] = a * dt, b * dt, np.eye(m)
     e = scipy.linalg.expm(big)
     g1, g2 = e[:n, n:n + m], e[:n, n + m:]
-    x, nus = np.zeros(n), []
+    x, nus = np.zeros(n) if x0 is None else np.asarray(x0, float), []
     for i in range(z.shape[0]):
         nus.append(z[i] - c @ x - d @ u[i])
         if i + 1 < z.shape[0]:
@@ -50,4 +51,38 @@ def textbook_filter(a, b, c, d, gg, r, u, z, dt):
     nus = np.array(nus)
     cost = (0.5 * np.einsum("ki,ij,kj->", nus, np.linalg.inv(s), nus)
             + 0.5 * z.shape[0] * np.linalg.slogdet(s)[1])
-    return k, s, cost
+    return (k, s, cost, nus) if innovations else (k, s, cost)
+
+
+def textbook_time_varying_cost(a, b, c, d, gg, r, u, z, dt, p0):
+    """``J`` of the time-varying Kalman filter started at ``x = 0`` with prediction covariance
+    `p0`: ``1/2 sum nu_k^T S_k^-1 nu_k + 1/2 sum ln det S_k``, step by step (Maybeck 1979, Ch. 5)."""
+    n, m = a.shape[0], b.shape[1]
+    phi, q = scipy.linalg.expm(a * dt), quadrature_q(a, gg, dt)
+    big = np.zeros((n + 2 * m,) * 2)
+    big[:n, :n], big[:n, n:n + m], big[n:n + m, n + m:] = a * dt, b * dt, np.eye(m)
+    e = scipy.linalg.expm(big)
+    g1, g2 = e[:n, n:n + m], e[:n, n + m:]
+    x, p, cost = np.zeros(n), np.array(p0, float), 0.0
+    for i in range(z.shape[0]):
+        s = c @ p @ c.T + r
+        k = p @ c.T @ np.linalg.inv(s)
+        nu = z[i] - c @ x - d @ u[i]
+        cost += 0.5 * nu @ np.linalg.solve(s, nu) + 0.5 * np.linalg.slogdet(s)[1]
+        x, p = x + k @ nu, (np.eye(n) - k @ c) @ p
+        if i + 1 < z.shape[0]:
+            x = phi @ x + (g1 - g2) @ u[i] + g2 @ u[i + 1]
+            p = phi @ p @ phi.T + q
+    return cost
+
+
+def stationary_covariance(a, gg, dt):
+    """The stationary covariance of ``x' = A x + F w`` by iterating ``X = Phi X Phi^T + Q``."""
+    phi, q = scipy.linalg.expm(a * dt), quadrature_q(a, gg, dt)
+    x = q.copy()
+    for _ in range(200000):
+        x_new = phi @ x @ phi.T + q
+        if np.max(np.abs(x_new - x)) <= 1e-15 * np.max(np.abs(x_new)):
+            return x_new
+        x = x_new
+    raise RuntimeError("the stationary covariance did not converge")

@@ -15,11 +15,18 @@ References, each written here and not taken from the package:
   noise by the exact discrete recursion.
 """
 
+from types import SimpleNamespace
+
 import control
 import numpy as np
 import pytest
 import scipy.linalg
-from _kalman_reference import quadrature_q, textbook_filter
+from _kalman_reference import (
+    quadrature_q,
+    stationary_covariance,
+    textbook_filter,
+    textbook_time_varying_cost,
+)
 
 import unsteady_ss as us
 
@@ -64,12 +71,14 @@ def test_gust_filter_against_the_textbook_filter_on_the_series_model():
     # x_a = (alpha, q, lag1, lag2): A_a = [[A, b_w C_f], [0, A_f]], B_a = [b_elevator; 0],
     # the filter's noise pi B_f B_f^T plus white noise F_q^2 on q (Eq. 12 written out)
     data = gust_record(4, f_q=0.05)
-    shaping = us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=np.pi)
+    shaping = us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=np.pi,
+                               initial_state="estimated")
     fit = us.filter_error(gust_short_period, {k: 0.8 * v for k, v in SP_TRUTH.items()}, data,
                           process_noise={"q": 0.01}, input_noise={"w_gust": shaping})
     assert fit.success, fit.message
     assert fit.filter_states == ("alpha", "q", "w_gust_lag1", "w_gust_lag2")
-    assert set(fit.std) == {*SP_TRUTH, "sigma_w", "F[q]", "R[alpha]", "R[q]"}
+    starts = {f"x0[{k}] of manoeuvre 0" for k in ("w_gust_lag1", "w_gust_lag2")}
+    assert set(fit.std) == {*SP_TRUTH, "sigma_w", "F[q]", "R[alpha]", "R[q]", *starts}
     model = gust_short_period(fit.params)
     filt = dryden(fit.input_noise["w_gust"])
     a_m, b_m = np.asarray(model.A), np.asarray(model.B)
@@ -83,10 +92,69 @@ def test_gust_filter_against_the_textbook_filter_on_the_series_model():
     r = np.diag([fit.noise_cov["alpha"], fit.noise_cov["q"]])
     u = data.inputs["elevator"][:, None]
     z = np.column_stack([data.outputs["alpha"], data.outputs["q"]])
-    k, s, cost = textbook_filter(a, b, c, np.zeros((2, 1)), gg, r, u, z, DT)
+    x0 = [0.0, 0.0, *fit.input_noise_states[0].values()]  # the gust filter's estimated start
+    k, s, cost = textbook_filter(a, b, c, np.zeros((2, 1)), gg, r, u, z, DT, x0)
     np.testing.assert_allclose(np.asarray(fit.kalman_gain), k, rtol=1e-7, atol=1e-12)
     np.testing.assert_allclose(np.asarray(fit.innovation_cov), s, rtol=1e-7)
     assert fit.cost == pytest.approx(cost, rel=1e-9, abs=1e-6)
+    # the start minimises the likelihood: the innovations are affine in it (nu_0 - Z x0), so
+    # the textbook filter's from 0 and from each unit start give the weighted least squares
+    nu0 = textbook_filter(a, b, c, np.zeros((2, 1)), gg, r, u, z, DT, innovations=True)[3]
+    unit = [nu0 - textbook_filter(a, b, c, np.zeros((2, 1)), gg, r, u, z, DT, np.eye(4)[i],
+                                  innovations=True)[3] for i in (2, 3)]
+    white = np.linalg.cholesky(np.linalg.inv(s)).T  # rows: nu^T B^-1 nu = |white nu|^2
+    zz = np.column_stack([(white @ m.T).T.ravel() for m in unit])
+    best = np.linalg.lstsq(zz, (white @ nu0.T).T.ravel(), rcond=None)[0]
+    bound = [fit.std[k] for k in sorted(starts)]  # converged to 1e-3 of its bound
+    assert np.all(np.abs(np.subtract(x0[2:], best)) < 1e-3 * np.array(bound)), (x0, best, bound)
+
+
+def series_matrices(fit, q_noise=0.0):
+    """The model in series with its Dryden filter at the estimate, as block matrices (Eq. 11
+    written out), and ``F F^T``: the filter's ``pi B_f B_f^T`` plus ``F_q^2`` on q."""
+    model = gust_short_period(fit.params)
+    filt = dryden(fit.input_noise["w_gust"])
+    a_m, b_m = np.asarray(model.A), np.asarray(model.B)
+    a_f, b_f, c_f = (np.asarray(m, float) for m in (filt.A, filt.B, filt.C))
+    a = np.block([[a_m, b_m[:, [1]] @ c_f], [np.zeros((2, 2)), a_f]])
+    b = np.vstack([b_m[:, [0]], np.zeros((2, 1))])
+    c = np.hstack([np.eye(2), np.zeros((2, 2))])
+    gg = np.zeros((4, 4))
+    gg[1, 1] = q_noise**2
+    gg[2:, 2:] = np.pi * b_f @ b_f.T
+    return a, b, c, gg
+
+
+def test_stationary_gust_start_is_the_time_varying_filters_likelihood():
+    # the default start: the gust filter's state drawn from its stationary distribution, the
+    # model's known (zero). Its likelihood is that of the time-varying Kalman filter started
+    # with the prediction covariance P0 = blockdiag(0, X), X the filter's stationary covariance
+    # (the discrete Lyapunov recursion iterated), written step by step in the test
+    data = gust_record(5, duration=12.0)
+    shaping = us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=np.pi)
+    assert shaping.initial_state == "stationary"
+    fit = us.filter_error(gust_short_period, {k: 0.8 * v for k, v in SP_TRUTH.items()}, data,
+                          input_noise={"w_gust": shaping})
+    assert fit.success, fit.message
+    assert fit.input_noise_states is None and not any(k.startswith("x0") for k in fit.std)
+    u = data.inputs["elevator"][:, None]
+    z = np.column_stack([data.outputs["alpha"], data.outputs["q"]])
+    r = np.diag([fit.noise_cov["alpha"], fit.noise_cov["q"]])
+
+    def cost(sigma_w):
+        moved = SimpleNamespace(params=fit.params, input_noise={"w_gust": {"sigma_w": sigma_w}})
+        a, b, c, gg = series_matrices(moved)
+        p0 = np.zeros((4, 4))
+        p0[2:, 2:] = stationary_covariance(a[2:, 2:], gg[2:, 2:], DT)
+        return textbook_time_varying_cost(a, b, c, np.zeros((2, 1)), gg, r, u, z, DT, p0)
+
+    sigma, std = fit.input_noise["w_gust"]["sigma_w"], fit.std["sigma_w"]
+    assert fit.cost == pytest.approx(cost(sigma), rel=1e-9, abs=1e-6)
+    # the estimate is the exact likelihood's optimum: its slope in sigma_w is nil there (a
+    # step of one bound raises J by about 1/2; the slope at 1e-2 bound off is 1e-2 per bound)
+    h = 1e-3 * std
+    slope = (cost(sigma + h) - cost(sigma - h)) / (2 * h) * std
+    assert abs(slope) < 1e-2, slope
 
 
 def navion_record(seed, model, sigma_w=1.5):

@@ -144,7 +144,8 @@ from ._parameters import (
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
-__all__ = ["Nuisance", "OutputErrorOptions", "as_manoeuvres", "checked_request", "output_error"]
+__all__ = ["Nuisance", "OutputErrorOptions", "as_manoeuvres", "checked_request", "history_entry",
+           "output_error", "start_report"]
 
 #: A starting model whose fastest-growing mode grows by more than this factor
 #: over the record is refused: its response swamps any fit (an output-error
@@ -320,7 +321,7 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
     problem = _set_up(checked_request(builder, initial, data, outputs, bounds, estimate, options))
     point = problem.start_point()
     start = normal_equations(point.residuals, point.sensitivities, point.noise)
-    report = _start_report(start[0], problem.layout, problem.options.check_identifiability)
+    report = start_report(start[0], problem.layout.labels, problem.options.check_identifiability)
     point, history, steps, iterations, outcome = _iterate(problem, point, start)
     success, message = outcome or (False, MAX_REACHED)
     return _result(problem, point, history, iterations, success, message, steps, report)
@@ -331,7 +332,8 @@ def _iterate(problem, point, normal):
     are `normal`: the last point, the cost and step histories, the iteration
     count (steps taken) and the outcome ``(success, message)`` or None when
     `max_iterations` ran out."""
-    history, steps = [point.cost], [_history_entry(problem.layout, point, None, None)]
+    history, steps = [point.cost], [history_entry(problem.layout.labels, point.vector,
+                                                  point.cost, None, None)]
     damping, outcome = 0.0, None
     lower, upper = problem.layout.lower, problem.layout.upper
     ftol, xtol = problem.options.ftol, problem.options.xtol
@@ -348,7 +350,8 @@ def _iterate(problem, point, normal):
             outcome = (False, NO_STEP)
             break
         history.append(step.point.cost)
-        steps.append(_history_entry(problem.layout, step.point, step.delta, step.damping))
+        steps.append(history_entry(problem.layout.labels, step.point.vector, step.point.cost,
+                                   step.delta, step.damping))
         converged = convergence(history, step, problem.rms, ftol, xtol)
         point, damping = step.point, step.damping
         if converged:
@@ -362,10 +365,10 @@ def _iterate(problem, point, normal):
     return point, history, steps, len(history) - 1, outcome
 
 
-def _start_report(info, layout, check):
-    """The identifiability of the start (information matrix `info`); raise
-    ValueError if rank-deficient and `check`."""
-    report = identifiability(info, layout.labels)
+def start_report(info, labels, check):
+    """The identifiability of the start (information matrix `info`, its entries' `labels`);
+    raise ValueError if rank-deficient and `check`. Shared with the filter-error estimator."""
+    report = identifiability(info, labels)
     if check and not report.identified:
         raise ValueError(
             f"the data do not identify every parameter at the start (information matrix of rank "
@@ -375,11 +378,11 @@ def _start_report(info, layout, check):
     return report
 
 
-def _history_entry(layout, point, delta, damping):
-    """One entry of ``result.history``: iteration's vector, cost, step and damping."""
-    labels = layout.labels
-    return Iteration(params=dict(zip(labels, point.vector.tolist(), strict=True)),
-                     cost=float(point.cost),
+def history_entry(labels, vector, cost, delta, damping):
+    """One entry of ``result.history``: iteration's vector (its entries' `labels`), cost, step
+    and damping. Shared with the filter-error estimator."""
+    return Iteration(params=dict(zip(labels, vector.tolist(), strict=True)),
+                     cost=float(cost),
                      step=None if delta is None else dict(zip(labels, delta.tolist(), strict=True)),
                      damping=None if damping is None else float(damping))
 

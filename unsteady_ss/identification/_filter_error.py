@@ -126,27 +126,44 @@ import scipy.linalg
 
 from .._record import Matrix, Record
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar, as_instance, as_names, as_positive_scalar
+from .._validation import (
+    as_choice,
+    as_finite_scalar,
+    as_instance,
+    as_names,
+    as_positive_scalar,
+)
 from ..lti import foh_matrices, prefix_recursion
-from ._diagnostics import FitDiagnostics, fit_diagnostics
-from ._estimator import checked_request
+from ._diagnostics import FitDiagnostics, channel_faults, fit_diagnostics
+from ._estimator import checked_request, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
     TINY_DECREMENT,
+    fits_to_rounding,
     free_parameters,
     innovation_cost,
+    is_singular,
     less_damping,
     more_damping,
+    signal_rms,
     solve_damped,
 )
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
 from ._options import Nuisance
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
-from ._result import state_bias_record
+from ._result import Iteration, state_bias_record
+from ._statistics import (
+    Identifiability,
+    Statistics,
+    not_identified,
+    outlier_counts,
+    signal_to_noise,
+    verdict,
+)
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICCATI_RTOL",
-           "RUNS_KEPT", "SAMPLING_CACHE", "STALLED_STEPS", "ShapingFilter",
+           "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "STALLED_STEPS", "ShapingFilter",
            "filter_error"]
 
 #: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
@@ -173,6 +190,9 @@ RUNS_KEPT = 4
 #: Models whose sampling (and filters) are kept: the current one and its
 #: perturbations, one per parameter.
 SAMPLING_CACHE = 64
+#: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
+#: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
+SHAPING_STARTS = ("stationary", "estimated", "zero")
 
 
 @dataclass(frozen=True)
@@ -199,6 +219,12 @@ class ShapingFilter:
         else 1 (unit-intensity white noise).
     bounds : dict of str to (float, float), optional
         Bounds of the filter's parameters (``None`` for an open side).
+    initial_state : {"stationary", "estimated", "zero"}, optional
+        The filter's state at the start of each manoeuvre: drawn from its
+        stationary distribution (default: a record taken in steady
+        turbulence starts inside a gust; the exact likelihood, Eq. 17),
+        estimated per manoeuvre (any start, e.g. a gust front; Eq. 16) or
+        zero.
 
     See Also
     --------
@@ -222,6 +248,7 @@ class ShapingFilter:
     initial: Mapping
     intensity: float | None = None
     bounds: Mapping | None = None
+    initial_state: str = "stationary"
 
     def __post_init__(self):
         as_instance(self.builder, "ShapingFilter.builder", Callable, "callable")
@@ -240,9 +267,11 @@ class ShapingFilter:
                            as_positive_scalar(intensity, "ShapingFilter.intensity"))
         parse_bounds(list(initial), bounds, "ShapingFilter.bounds")
         object.__setattr__(self, "bounds", dict(bounds))
+        object.__setattr__(self, "initial_state", as_choice(
+            self.initial_state, "ShapingFilter.initial_state", SHAPING_STARTS))
 
 
-class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/2"):
+class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/3"):
     """The estimates of :func:`filter_error`, with their bounds and the filter at the estimate.
 
     Attributes
@@ -286,11 +315,25 @@ class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/2"):
         Fisher-scoring iterations.
     cost : float
         ``J`` at the estimate (Eq. 8).
-    history : tuple of float
+    cost_history : tuple of float
         ``J`` after each iteration, the start first.
+    history : tuple of Iteration
+        Each iteration's whole vector (by the labels of `std`), cost, step
+        and damping, the start first, as :func:`output_error` records them
+        (empty for a nonlinear model).
+    identifiability : Identifiability or None
+        The information matrix at the start: rank, condition, the changes
+        the data do not identify (as ``OutputErrorResult.extra``'s; a
+        rank-deficient start is refused unless
+        ``OutputErrorOptions(check_identifiability=False)``).
+    warnings : tuple of str
+        What qualifies a success (a few outliers among the innovations).
     initial_states : tuple of ndarray, or None
         Estimated initial states per manoeuvre (the builder's states), or
         None if known.
+    input_noise_states : tuple of dict of str to float, or None
+        The shaping filters' estimated states at the start of each
+        manoeuvre (Eq. 16) ``{state: value}``, or None if none is estimated.
     biases : tuple of dict of str to float, or None
         Estimated output biases ``c`` (Eq. 13) per manoeuvre, or None.
     state_biases : dict, tuple of dict, or None
@@ -335,8 +378,12 @@ class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/2"):
     message: str
     iterations: int
     cost: float
-    history: tuple[float, ...]
+    cost_history: tuple[float, ...]
+    history: tuple[Iteration, ...] = ()
+    identifiability: Identifiability | None = None
+    warnings: tuple[str, ...] = ()
     initial_states: tuple[np.ndarray, ...] | None = None
+    input_noise_states: tuple[dict[str, float], ...] | None = None
     biases: tuple[dict[str, float], ...] | None = None
     state_biases: object | None = None
     diagnostics: FitDiagnostics | None = None
@@ -389,7 +436,13 @@ def filter_error(builder, initial, data, *, process_noise=None, input_noise=None
         :func:`output_error` (Eq. 13): initial states, output biases,
         state-equation constants (default none).
     options : OutputErrorOptions, optional
-        Its `max_iterations`, `ftol` and `xtol` are used.
+        Its `max_iterations`, `ftol` and `xtol`, and (linear models) the checks
+        of the result as for :func:`output_error`: `check_identifiability`,
+        `max_outlier_fraction` (of the innovations); a channel whose
+        innovations the fit diagnostics fail makes ``success`` False, naming
+        it. Not `min_snr`: the filter's predictions follow the process noise
+        as well as the inputs, and a record dominated by that noise is what
+        the method is for.
 
     Returns
     -------
@@ -452,9 +505,11 @@ def filter_error(builder, initial, data, *, process_noise=None, input_noise=None
         if estimate is not None and estimate != Nuisance():
             raise ValueError("estimate: a nonlinear model's filter error estimates no initial "
                              f"states, biases or constants yet; got {estimate!r}")
-        return FilterErrorResult(**nonlinear_filter_error(
+        fields = nonlinear_filter_error(
             builder, initial, data, process_noise=process_noise, input_noise=input_noise,
-            outputs=outputs, bounds=bounds, options=options))
+            outputs=outputs, bounds=bounds, options=options)
+        costs = fields.pop("history")  # of J: the nonlinear path records no Iteration yet
+        return FilterErrorResult(**fields, cost_history=costs)
     request = checked_request(builder, initial, data, outputs, bounds, estimate, options)
     return _estimate(_set_up(request, process_noise, input_noise))
 
@@ -470,9 +525,10 @@ class _Problem:
     `columns` their inputs' columns in the builder's model.
     """
 
-    def __init__(self, request, model, first, shaping, columns, states, outputs):
+    def __init__(self, request, model, first, shaping, columns, states, outputs, started):
         self.builder, self.names = request.builder, request.names
         self.options, self.manoeuvres = request.options, request.manoeuvres
+        self.units = request.units
         self.states, self.outputs = states, outputs
         self.shaping, self.columns = shaping, columns
         self.filter_names = [k for _, sh in shaping for k in sh.initial]
@@ -485,19 +541,26 @@ class _Problem:
         model_states = list(model.state_labels) if estimate.initial_state else []
         for what, chosen in (("process_noise", states),
                              ("estimate: initial_state", model_states),
+                             ("input_noise: initial_state", started["estimated"]),
                              ("estimate: state_bias", biased)):
             unseen = [s for s in chosen if s not in labels]
             if unseen:
                 raise ValueError(f"{what}: no measured output sees the states {unseen} (the "
                                  f"filter keeps {labels}); leave them out")
         self.state_labels = labels
+        # the shaping filters' states drawn from their stationary distribution (17)
+        self.stationary = [labels.index(s) for s in started["stationary"] if s in labels]
+        started = started["estimated"]
+        self.n_x0_model = len(model_states)
+        self.filter_starts = list(started)  # the shaping filters' states started by estimate (16)
+        self.x0_rows = [list(first.state_labels).index(s) for s in (*model_states, *started)]
         self.state_index = [labels.index(s) for s in states]
         self.sb_rows = [labels.index(s) for s in biased]
         filter_bounds = [parse_bounds(list(sh.initial), sh.bounds, f"input_noise[{k!r}].bounds")
                          for k, sh in shaping]
         self.layout = ParameterLayout(
             [*self.names, *self.filter_names], outputs, len(self.manoeuvres),
-            initial_states=model_states, bias_outputs=bias_outputs(estimate.output_bias, outputs),
+            initial_states=[*model_states, *started], bias_outputs=bias_outputs(estimate.output_bias, outputs),
             low=np.concatenate([request.low, *(b[0] for b in filter_bounds)]),
             high=np.concatenate([request.high, *(b[1] for b in filter_bounds)]),
             state_biases=biased, state_bias_shared=shared)
@@ -508,6 +571,7 @@ class _Problem:
         self.z = [np.column_stack([m.outputs[k] for k in outputs]) for m in self.manoeuvres]
         self.known = [m.initial_state_vector(model.state_labels) for m in self.manoeuvres]
         self.sampling, self.filters, self.models, self.runs = {}, {}, {}, {}
+        self.start_terms = {}  # Eq. 17's terms by vector
         # the builder's matrices and their derivatives, with output_error's affine
         # shortcut (a matrix provider: it simulates no manoeuvre)
         self.evaluator = ModelEvaluator(
@@ -602,7 +666,8 @@ def _noise(problem, w, f):
 
 
 def _series(model, shaping, columns):
-    """Eq. 11 as a named ``control.StateSpace`` (at the start, for the checks and the names)."""
+    """Eq. 11 as a named ``control.StateSpace`` (at the start, for the checks and the names),
+    and the states of the shaping filters whose start is estimated (Eq. 16)."""
     filters = [sh.builder(sh.initial) for _, sh in shaping]
     for (name, _), f in zip(shaping, filters, strict=True):
         check_model(f)
@@ -618,7 +683,11 @@ def _series(model, shaping, columns):
     a, b, c, d, _ = _augmented(model_matrices(model), [model_matrices(f)[:3] for f in filters],
                                np.ones(len(filters)), columns)
     inputs = [k for i, k in enumerate(model.input_labels) if i not in columns]
-    return control.ss(a, b, c, d, states=states, inputs=inputs, outputs=list(model.output_labels))
+    started = {kind: [s for (_, sh), f in zip(shaping, filters, strict=True)
+                      if sh.initial_state == kind for s in f.state_labels]
+               for kind in SHAPING_STARTS[:2]}
+    return (control.ss(a, b, c, d, states=states, inputs=inputs,
+                       outputs=list(model.output_labels)), started)
 
 
 def _set_up(request, process_noise, input_noise):
@@ -642,7 +711,7 @@ def _set_up(request, process_noise, input_noise):
         raise ValueError(f"input_noise: the shaping filters' parameters {taken} must be named "
                          "apart from the model's and each other's")
     columns = [list(model.input_labels).index(k) for k in inputs]
-    first = _series(model, shaping, columns)
+    first, started = _series(model, shaping, columns)
     states = list(as_names(process_noise, "process_noise (its states)",
                            tuple(first.state_labels)))
     f0 = np.array([as_finite_scalar(v, f"process_noise[{k!r}]") for k, v in process_noise.items()])
@@ -650,10 +719,12 @@ def _set_up(request, process_noise, input_noise):
         raise ValueError("process_noise: every start value must be nonzero (F_ii = 0 is a "
                          "saddle of the likelihood); leave a state out to hold it at 0")
     use = used_outputs(first, request.manoeuvres, request.outputs)
-    problem = _Problem(request, model, first, shaping, columns, states, use)
+    problem = _Problem(request, model, first, shaping, columns, states, use, started)
+    started = started["estimated"]
     eta = [v for _, sh in shaping for v in sh.initial.values()]
-    starts = ([np.zeros(model.nstates) if x is None else x for x in problem.known]
-              if request.estimate.initial_state else None)
+    starts = ([np.concatenate([np.zeros(model.nstates) if x is None else x, np.zeros(len(started))])
+               if request.estimate.initial_state else np.zeros(len(started))
+               for x in problem.known] if problem.layout.n_x0 else None)
     head = problem.layout.pack(np.concatenate([request.theta, eta]), initial_states=starts)
     r0 = _start_noise(problem, head)
     problem.start = np.concatenate([head, f0, r0])
@@ -753,11 +824,14 @@ def _with_constants(problem, mats, vector, j):
     return b, d
 
 
-def _start(problem, x0):
-    """The filter's start on its states from the builder's states' `x0` (None: zero)."""
+def _start(problem, x0, known=None):
+    """The filter's start on its states: the builder's states `known` (None: zero), then the
+    estimated entries `x0` (the layout's initial states, None if none) in their places."""
     start = np.zeros(problem.n_states)
+    if known is not None:
+        start[:problem.n_model_states] = known
     if x0 is not None:
-        start[:problem.n_model_states] = x0
+        start[problem.x0_rows] = x0
     return start[problem.kept]
 
 
@@ -784,7 +858,7 @@ def _run(problem, mats, ff, r2, vector, j):
     bu = b @ u.T
     forcing = phi @ gain @ direct.T + _drive(terms, bu, direct.shape[0], r)
     closed = phi - phi @ gain @ c
-    start = _start(problem, problem.known[j] if x0 is None else x0)
+    start = _start(problem, x0, problem.known[j])
     x = prefix_recursion(closed, forcing[:, :, None], start[:, None])[:, :, 0]  # (7)
     if len(problem.runs) >= RUNS_KEPT * len(problem.manoeuvres):
         problem.runs.clear()
@@ -813,11 +887,74 @@ def _evaluate(problem, vector, only=None, *, no_noise=False, model=None, trial=F
         result = [None] * len(problem.manoeuvres)
         for j in only:
             result[j] = _innovations(problem, mats, ff, r**2, vector, j)
+        if problem.stationary and not no_noise:  # Eq. 17's terms, for _cost
+            if len(problem.start_terms) >= SAMPLING_CACHE:
+                problem.start_terms.clear()
+            problem.start_terms[vector.tobytes()] = sum(
+                _stationary_term(problem, _run(problem, mats, ff, r**2, vector, j), mats, ff,
+                                 result[j][0]) for j in only)
     except (ModelRefused, ValueError, np.linalg.LinAlgError, FloatingPointError):
         return None
     if not all(np.all(np.isfinite(item[0])) for item in result if item is not None):
         return None
     return result
+
+
+def _cost(problem, vector, result):
+    """``J`` at `vector`: Eq. 8, plus Eq. 17's terms of the stationary starts."""
+    return innovation_cost(result) + problem.start_terms.get(vector.tobytes(), 0.0)
+
+
+def _stationary_term(problem, run, mats, ff, nu, gradient=False):
+    """Eq. 17: what a stationary start of the shaping filters adds to Eq. 8 of one manoeuvre.
+
+    ``Z_k = C A~^k`` (the innovations' response to the start's error), ``G =
+    sum Z_k^T B^-1 Z_k``, ``g = sum Z_k^T B^-1 nu_k``, ``Delta = P_0 - P``
+    with ``P_0`` the filters' stationary covariance (the Lyapunov equation
+    of their block of Eq. 11 and Eq. 12's noise) and 0 on the model's
+    states (known). `gradient`: also ``dJ/d nu_k`` (N, n_out), the
+    innovations held.
+    """
+    f, a, c = problem.stationary, mats[0], mats[2]
+    delta = -run.p
+    delta[np.ix_(f, f)] += scipy.linalg.solve_continuous_lyapunov(a[np.ix_(f, f)],
+                                                                  -ff[np.ix_(f, f)])  # (17)
+    n_x, n = delta.shape[0], nu.shape[0]
+    z = np.einsum("oi,ikp->kop", c, prefix_recursion(run.closed, np.zeros((n_x, n, n_x)),
+                                                     np.eye(n_x)))
+    bz = np.linalg.solve(run.innovation, z)  # B^-1 Z_k, (N, n_out, n_x)
+    m = np.eye(n_x) + delta @ np.einsum("kop,koq->pq", z, bz)
+    g = np.einsum("ko,kop->p", nu, bz)
+    sign, logdet = np.linalg.slogdet(m)
+    if sign <= 0.0:
+        raise np.linalg.LinAlgError("Eq. 17: the innovations' covariance is not positive")
+    y = np.linalg.solve(m, delta @ g)
+    term = 0.5 * logdet - 0.5 * g @ y  # (17)
+    return (term, -bz @ y) if gradient else term
+
+
+def _stationary_gradient(problem, vector, result, diffs):
+    """``dJ`` of Eq. 17's terms: the innovations' part by their sensitivities (`diffs`), the
+    filter's matrices' by forward differences (:func:`_moves`, the innovations held)."""
+    point, moves = _moves(problem, vector)
+    mats, ff, r2 = point
+    grad = np.zeros(vector.size)
+    for j, (nu, _) in enumerate(result):
+        run = _run(problem, mats, ff, r2, vector, j)
+        term, dnu = _stationary_term(problem, run, mats, ff, nu, gradient=True)
+        m = problem.manoeuvres[j]
+        for i, move in enumerate(moves):
+            if diffs[i][j] is not None:
+                grad[i] += np.sum(diffs[i][j][0] * dnu)
+            if move is None or j not in problem.depends(i):
+                continue
+            h, mats_i, ff_i, r2_i = move
+            phi, _, gain, innovation, p = _filter_matrices(problem, mats_i, ff_i, r2_i, m.dt,
+                                                           m.refinement)
+            moved = SimpleNamespace(closed=phi - phi @ gain @ mats_i[2], innovation=innovation,
+                                    p=p.copy())
+            grad[i] += (_stationary_term(problem, moved, mats_i, ff_i, nu) - term) / h
+    return grad
 
 
 def _differences(problem, vector, result, central):
@@ -1035,6 +1172,8 @@ def _scoring(problem, vector, result, central=False):
                                   - np.einsum("pij,ij->p", db, scatter))
             info[np.ix_(noisy, noisy)] += 0.5 * nu.shape[0] * np.einsum(
                 "iab,kba->ik", dbb, dbb)  # (9)
+    if problem.stationary and not central:  # Eq. 17's part (its curvature, O(1/N), left out)
+        grad += _stationary_gradient(problem, vector, result, diffs)
     return info, grad, sensitivities
 
 
@@ -1046,24 +1185,31 @@ def _estimate(problem):
     if result is None:
         raise ValueError("initial: the filter fails at the start values (an unstable model or "
                          "a Riccati equation without a solution); start elsewhere")
-    cost = innovation_cost(result)
-    history, damping, message, iterations = [cost], 0.0, None, 0
+    cost, labels = _cost(problem, vector, result), problem.all_names
+    history, steps = [cost], [history_entry(labels, vector, cost, None, None)]
+    damping, message, iterations, report = 0.0, None, 0, None
     while message is None and iterations < opts.max_iterations:
         scoring = _scoring(problem, vector, result)
         if scoring is None:
             message = "stopped: the filter fails beside the estimate"
             break
         info, grad, _ = scoring
+        if report is None:  # the start's, as output_error checks it
+            report = start_report(info, labels, opts.check_identifiability)
+        if is_singular(info):
+            message = not_identified(info, labels)
+            break
         free = free_parameters(vector, problem.low, problem.high, grad)
         step = _damped(problem, vector, cost, info, grad, free, damping)
         if step is None:
             message = "stopped: no damped step lowers the cost"
             break
-        new, new_result, new_cost, damping = step
+        new, new_result, new_cost, used, damping = step
         iterations += 1
         delta = new - vector
         vector, result, cost = new, new_result, new_cost
         history.append(cost)
+        steps.append(history_entry(labels, vector, cost, delta, used))
         changes = np.abs(np.diff(history[-STALLED_STEPS - 1:]))
         small_f = changes[-1] <= opts.ftol * max(abs(cost), 1.0)
         small_x = np.all(np.abs(delta) <= opts.xtol * np.maximum(np.abs(vector), 1e-3))
@@ -1078,11 +1224,12 @@ def _estimate(problem):
             message = ("converged: cost change below ftol and the last step below xtol "
                        "(or 1e-3 standard deviations, or the cost unchanged over "
                        f"{STALLED_STEPS} steps)")
-    return _result(problem, vector, result, cost, history, message, iterations)
+    return _result(problem, vector, result, cost, (history, steps), message, iterations, report)
 
 
 def _damped(problem, vector, cost, info, grad, free, damping):
-    """The first damped step that lowers Eq. 8: (vector, result, cost, next damping), or None."""
+    """The first damped step that lowers Eq. 8: (vector, result, cost, its damping, the next
+    damping), or None."""
     for _attempt in range(MAX_STEP_ATTEMPTS):
         try:
             delta = solve_damped(info, grad, free, damping)
@@ -1092,9 +1239,9 @@ def _damped(problem, vector, cost, info, grad, free, damping):
         new = np.clip(vector + delta, problem.low, problem.high)
         result = _evaluate(problem, new, trial=True)
         if result is not None:
-            new_cost = innovation_cost(result)
+            new_cost = _cost(problem, new, result)
             if new_cost < cost or np.allclose(new, vector):
-                return new, result, new_cost, less_damping(damping)
+                return new, result, new_cost, damping, less_damping(damping)
         damping = more_damping(damping)
     return None
 
@@ -1124,20 +1271,43 @@ def _bounds_and_diagnostics(problem, vector, result, success):
                                   [z - nu for z, nu in zip(problem.z, innovations, strict=True)],
                                   innovations, noise, information, problem.outputs,
                                   problem.layout.bias_outputs)
-    return cov, diagnostics, message
+    return cov, diagnostics, message, noise
 
 
-def _result(problem, vector, result, cost, history, message, iterations):
+def _verdict(problem, vector, result, stats, diagnostics, success, message):
+    """output_error's checks of the result on the innovations (their variance ``diag B``):
+    channels not fitted, outliers; ``(success, message, warnings)``. Not its floor of the
+    signal to noise (a record dominated by process noise is the method's case)."""
+    innovations = [nu for nu, _ in result]
+    fitted = [z - nu for z, nu in zip(problem.z, innovations, strict=True)]
+    noise, outputs, opts = stats.noise, problem.outputs, problem.options
+    rounding = fits_to_rounding(noise, signal_rms(problem.z))
+    checked = Statistics(
+        cov=stats.cov, std=stats.std, corr=stats.corr, std_corrected=None,
+        signal_to_noise=signal_to_noise(fitted, noise, outputs),
+        outliers=outlier_counts(innovations, noise, rounding, outputs), singular=False,
+        n_residuals=int(sum(nu.size for nu in innovations)))
+    faults = [] if diagnostics is None else channel_faults(
+        diagnostics, problem.units, skip=[k for k, exact in zip(outputs, rounding, strict=True)
+                                          if exact])
+    return verdict(success, message, checked, vector, 0.0, opts.max_outlier_fraction, faults)
+
+
+def _result(problem, vector, result, cost, histories, message, iterations, report):
     n, n_f = problem.n_layout, len(problem.states)
     layout = problem.layout
     success = message is not None and message.startswith("converged")
     message = message or f"stopped: {problem.options.max_iterations} iterations"
-    cov, diagnostics, failure = _bounds_and_diagnostics(problem, vector, result, success)
+    cov, diagnostics, failure, noise = _bounds_and_diagnostics(problem, vector, result, success)
     failure = failure or problem.evaluator.confirm_final(vector[:len(problem.names)])
     if failure and success:
         success, message = False, failure
     std = np.sqrt(np.diag(cov))
     corr = cov / np.outer(std, std)
+    success, message, warnings = _verdict(
+        problem, vector, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
+        diagnostics, success, message)
+    history, steps = histories
     labels = problem.all_names
     mats, w = _matrices(problem, layout.system(vector))
     f, r2 = np.abs(vector[n:n + n_f]), vector[n + n_f:] ** 2
@@ -1155,8 +1325,24 @@ def _result(problem, vector, result, cost, history, message, iterations):
         innovation_cov=innovation, kalman_gain=gain, filter_states=tuple(problem.state_labels),
         corr=corr, success=bool(success),
         message=message, iterations=iterations, cost=float(cost),
-        history=tuple(map(float, history)),
-        initial_states=layout.initial_state_estimates(vector),
+        cost_history=tuple(map(float, history)), history=tuple(steps),
+        identifiability=report, warnings=tuple(warnings),
+        initial_states=_model_starts(problem, vector),
+        input_noise_states=_filter_starts(problem, vector),
         biases=layout.bias_estimates(vector),
         state_biases=layout.state_bias_estimates(vector),
         diagnostics=diagnostics)
+
+
+def _model_starts(problem, vector):
+    """Each manoeuvre's estimated initial state of the builder's states, or None."""
+    starts = problem.layout.initial_state_estimates(vector)
+    return None if not problem.n_x0_model else [x[:problem.n_x0_model] for x in starts]
+
+
+def _filter_starts(problem, vector):
+    """Each manoeuvre's estimated start ``{state: value}`` of the shaping filters, or None."""
+    if not problem.filter_starts:
+        return None
+    return [dict(zip(problem.filter_starts, x[problem.n_x0_model:].tolist(), strict=True))
+            for x in problem.layout.initial_state_estimates(vector)]
