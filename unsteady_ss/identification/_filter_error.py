@@ -112,6 +112,47 @@ is fixed by the filter's convention: 1 for unit-intensity white noise,
 ``pi`` for the package's turbulence filters (:func:`~unsteady_ss.dryden_filter`,
 whose one-sided input PSD is 1 per rad/s, so that Eq. 12 with ``s = pi``
 gives its output the variance ``sigma^2``).
+
+The shaping filters' start (``ShapingFilter.initial_state``). A record
+taken in turbulence starts inside a gust: its filter state is not zero,
+and the gust's correlation time (``L / U``, 7 s for the Navion at
+``L = 533 m``) is a good part of a 30 s record, so that a zero start
+inflates the first seconds' innovations and with them ``sigma`` (by some
+0.6 bounds there). Two remedies, the first the default:
+
+- ``"stationary"``: the start drawn from the filter's stationary
+  distribution, the model's own states known (the exact likelihood of a
+  record cut from steady turbulence, and no more parameters). The
+  steady-state filter started at ``x~_0`` (its prediction error ``e_0``,
+  of covariance ``P_0``: ``X`` on the filters' states, the solution of
+  their block's Lyapunov equation ``A_f X + X A_f^T + s B_f B_f^T = 0``,
+  zero on the model's) has the innovations ``nu = Z e_0 + n``, ``Z_k =
+  C A~^k``, ``n`` independent of ``e_0``; were ``P_0 = P`` they would be
+  white of covariance ``B``, so their covariance is ``I (x) B + Z Delta
+  Z^T`` with ``Delta = P_0 - P``. By the determinant lemma and Woodbury's
+  identity (``G = sum Z_k^T B^-1 Z_k``, ``g = sum Z_k^T B^-1 nu_k``) the
+  exact likelihood is Eq. 8 plus::
+
+      1/2 ln det (I + Delta G) - 1/2 g^T (I + Delta G)^-1 Delta g             (17)
+
+  the same as the time-varying Kalman filter started with ``P_0``, at the
+  cost of one response ``Z`` per filter. Its gradient: the innovations'
+  part by their sensitivities, the matrices' by forward differences; its
+  curvature, ``O(1)`` against Eq. 9's ``O(N)``, is left out of the
+  scoring.
+- ``"estimated"``: the start of each manoeuvre a parameter, as the
+  model's initial states are (Eq. 13: the innovations are linear in it),
+  the conditional likelihood of any start (a gust front, a record not cut
+  from steady turbulence)::
+
+      x~_0 = (x_0 of the model, x_f0 of each manoeuvre)                       (16)
+
+  Its price is the degrees of freedom: ``sigma`` comes out low by about
+  as much as the zero start puts it high.
+
+Why the stationary start and not a time-varying filter over the whole
+record: Eq. 17 is that filter's likelihood exactly, and keeps the
+steady-state gain and its sensitivity equations (Eqs. 5-7, 15).
 """
 
 from __future__ import annotations
@@ -163,7 +204,8 @@ from ._statistics import (
 )
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICCATI_RTOL",
-           "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "STALLED_STEPS", "ShapingFilter",
+           "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "STALLED_STEPS",
+           "START_RESPONSE_RTOL", "ShapingFilter",
            "filter_error"]
 
 #: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
@@ -190,6 +232,10 @@ RUNS_KEPT = 4
 #: Models whose sampling (and filters) are kept: the current one and its
 #: perturbations, one per parameter.
 SAMPLING_CACHE = 64
+#: The response of the innovations to the start (Eq. 17) is cut where the
+#: filter's transition powers have fallen below this (of the unit start): a
+#: stable filter forgets its start, and the terms left are below rounding.
+START_RESPONSE_RTOL = 1e-14
 #: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
 #: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
 SHAPING_STARTS = ("stationary", "estimated", "zero")
@@ -919,18 +965,31 @@ def _stationary_term(problem, run, mats, ff, nu, gradient=False):
     delta = -run.p
     delta[np.ix_(f, f)] += scipy.linalg.solve_continuous_lyapunov(a[np.ix_(f, f)],
                                                                   -ff[np.ix_(f, f)])  # (17)
-    n_x, n = delta.shape[0], nu.shape[0]
-    z = np.einsum("oi,ikp->kop", c, prefix_recursion(run.closed, np.zeros((n_x, n, n_x)),
-                                                     np.eye(n_x)))
-    bz = np.linalg.solve(run.innovation, z)  # B^-1 Z_k, (N, n_out, n_x)
+    n_x = delta.shape[0]
+    z = c @ _powers(run.closed, nu.shape[0])  # Z_k = C A~^k, (K, n_out, n_x)
+    bz = np.linalg.solve(run.innovation, z)  # B^-1 Z_k
     m = np.eye(n_x) + delta @ np.einsum("kop,koq->pq", z, bz)
-    g = np.einsum("ko,kop->p", nu, bz)
+    g = np.einsum("ko,kop->p", nu[:z.shape[0]], bz)
     sign, logdet = np.linalg.slogdet(m)
     if sign <= 0.0:
         raise np.linalg.LinAlgError("Eq. 17: the innovations' covariance is not positive")
     y = np.linalg.solve(m, delta @ g)
     term = 0.5 * logdet - 0.5 * g @ y  # (17)
-    return (term, -bz @ y) if gradient else term
+    if not gradient:
+        return term
+    dnu = np.zeros(nu.shape)
+    dnu[:z.shape[0]] = -bz @ y
+    return term, dnu
+
+
+def _powers(closed, n):
+    """``A~^k`` for ``k < n`` by doubling (``A~^(m..2m-1) = A~^m A~^(0..m-1)``), cut once they
+    have decayed below :data:`START_RESPONSE_RTOL` (their terms of Eq. 17 with them)."""
+    x, power = np.eye(closed.shape[0])[None], closed
+    while x.shape[0] < n and np.max(np.abs(x[-1])) > START_RESPONSE_RTOL:
+        x = np.concatenate([x, power @ x])
+        power = power @ power
+    return x[:n]
 
 
 def _stationary_gradient(problem, vector, result, diffs):
