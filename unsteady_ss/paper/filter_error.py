@@ -14,7 +14,9 @@ estimated from 0.8 times their truth by
   residuals carry the gust response: biased estimates, bounds too narrow;
 - :func:`~unsteady_ss.filter_error` with the gust as its process noise: the
   Dryden filter (:class:`~unsteady_ss.DrydenFilterBuilder`, ``L`` fixed) on
-  the gust input, ``sigma_w`` estimated with the derivatives.
+  the gust input, ``sigma_w`` estimated with the derivatives, the filter's
+  state starting in its stationary distribution (the default start of
+  :class:`~unsteady_ss.ShapingFilter`: each record starts inside a gust).
 
 A second case has white process noise of known intensity on the states
 (``F_alpha = 0.01 rad/sqrt(s)``, ``F_q = 0.04 rad/s/sqrt(s)``, the same
