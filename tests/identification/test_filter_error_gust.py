@@ -174,7 +174,7 @@ def navion_record(seed, model, sigma_w=1.5):
 
 def test_navion_in_dryden_turbulence_against_output_error():
     # 8 seeds: sigma_w and the derivatives within 3 bounds of the truth, the filter-error
-    # scatter near its bounds (50 seeds measured: 0.97-1.17), output error's well above
+    # scatter near its bounds (50 seeds measured: 0.98-1.14), output error's well above
     # (50 seeds: 3.4-4.5); the spread of a scatter/CRB ratio over 8 seeds is ~0.27.
     # A wrong noise intensity (1 for pi) would give sigma_w sqrt(pi) times the truth.
     model = us.LongitudinalModel(us.navion(), "quasisteady")
@@ -221,5 +221,7 @@ def test_gust_input_noise_refused_by_name():
             us.filter_error(gust_short_period, start, data, **kwargs)
     with pytest.raises(ValueError, match="ShapingFilter.intensity"):
         us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=-1.0)
+    with pytest.raises(ValueError, match="ShapingFilter.initial_state"):
+        us.ShapingFilter(dryden, {"sigma_w": 0.5}, initial_state="random")
     with pytest.raises(ValueError, match="ShapingFilter.bounds"):
         us.ShapingFilter(dryden, {"sigma_w": 0.5}, bounds={"L": (0.0, 1.0)})

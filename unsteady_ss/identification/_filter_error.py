@@ -360,7 +360,7 @@ class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/3"):
     iterations : int
         Fisher-scoring iterations.
     cost : float
-        ``J`` at the estimate (Eq. 8).
+        ``J`` at the estimate (Eq. 8, with Eq. 17's terms of stationary starts).
     cost_history : tuple of float
         ``J`` after each iteration, the start first.
     history : tuple of Iteration
