@@ -56,7 +56,8 @@ def textbook_filter(a, b, c, d, gg, r, u, z, dt, x0=None, innovations=False):
 
 def textbook_time_varying_cost(a, b, c, d, gg, r, u, z, dt, p0):
     """``J`` of the time-varying Kalman filter started at ``x = 0`` with prediction covariance
-    `p0`: ``1/2 sum nu_k^T S_k^-1 nu_k + 1/2 sum ln det S_k``, step by step (Maybeck 1979, Ch. 5)."""
+    `p0`: ``1/2 sum nu_k^T S_k^-1 nu_k + 1/2 sum ln det S_k``, step by step (Maybeck 1979,
+    Ch. 5)."""
     n, m = a.shape[0], b.shape[1]
     phi, q = scipy.linalg.expm(a * dt), quadrature_q(a, gg, dt)
     big = np.zeros((n + 2 * m,) * 2)

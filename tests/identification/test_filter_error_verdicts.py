@@ -31,7 +31,8 @@ def record(seed, offset=0.0):
     noise = np.zeros(t.size)
     for k in range(1, t.size):
         noise[k] = phi * noise[k - 1] + np.sqrt(q) * rng.standard_normal()
-    return us.FlightData(t, {"u": u}, {"x": x + noise + offset + 0.02 * rng.standard_normal(t.size)})
+    z = x + noise + offset + 0.02 * rng.standard_normal(t.size)
+    return us.FlightData(t, {"u": u}, {"x": z})
 
 
 def builder(p):

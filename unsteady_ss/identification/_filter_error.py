@@ -606,7 +606,8 @@ class _Problem:
                          for k, sh in shaping]
         self.layout = ParameterLayout(
             [*self.names, *self.filter_names], outputs, len(self.manoeuvres),
-            initial_states=[*model_states, *started], bias_outputs=bias_outputs(estimate.output_bias, outputs),
+            initial_states=[*model_states, *started],
+            bias_outputs=bias_outputs(estimate.output_bias, outputs),
             low=np.concatenate([request.low, *(b[0] for b in filter_bounds)]),
             high=np.concatenate([request.high, *(b[1] for b in filter_bounds)]),
             state_biases=biased, state_bias_shared=shared)
