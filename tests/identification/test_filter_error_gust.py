@@ -130,15 +130,13 @@ def test_stationary_gust_start_is_the_time_varying_filters_likelihood():
     # model's known (zero). Its likelihood is that of the time-varying Kalman filter started
     # with the prediction covariance P0 = blockdiag(0, X), X the filter's stationary covariance
     # (the discrete Lyapunov recursion iterated), written step by step in the test
-    data = gust_record(5, duration=12.0)
+    data = [gust_record(5, duration=12.0), gust_record(6, duration=8.0)]  # each starts so
     shaping = us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=np.pi)
     assert shaping.initial_state == "stationary"
     fit = us.filter_error(gust_short_period, {k: 0.8 * v for k, v in SP_TRUTH.items()}, data,
                           input_noise={"w_gust": shaping})
     assert fit.success, fit.message
     assert fit.input_noise_states is None and not any(k.startswith("x0") for k in fit.std)
-    u = data.inputs["elevator"][:, None]
-    z = np.column_stack([data.outputs["alpha"], data.outputs["q"]])
     r = np.diag([fit.noise_cov["alpha"], fit.noise_cov["q"]])
 
     def cost(sigma_w):
@@ -146,7 +144,9 @@ def test_stationary_gust_start_is_the_time_varying_filters_likelihood():
         a, b, c, gg = series_matrices(moved)
         p0 = np.zeros((4, 4))
         p0[2:, 2:] = stationary_covariance(a[2:, 2:], gg[2:, 2:], DT)
-        return textbook_time_varying_cost(a, b, c, np.zeros((2, 1)), gg, r, u, z, DT, p0)
+        return sum(textbook_time_varying_cost(
+            a, b, c, np.zeros((2, 1)), gg, r, d.inputs["elevator"][:, None],
+            np.column_stack([d.outputs["alpha"], d.outputs["q"]]), DT, p0) for d in data)
 
     sigma, std = fit.input_noise["w_gust"]["sigma_w"], fit.std["sigma_w"]
     assert fit.cost == pytest.approx(cost(sigma), rel=1e-9, abs=1e-6)

@@ -136,7 +136,8 @@ inflates the first seconds' innovations and with them ``sigma`` (by some
       1/2 ln det (I + Delta G) - 1/2 g^T (I + Delta G)^-1 Delta g             (17)
 
   the same as the time-varying Kalman filter started with ``P_0``, at the
-  cost of one response ``Z`` per filter. Its gradient: the innovations'
+  cost of one Stein equation (``G``) and two recursions of the record
+  (``g`` and the gradient) per filter. Its gradient: the innovations'
   part by their sensitivities, the matrices' by forward differences; its
   curvature, ``O(1)`` against Eq. 9's ``O(N)``, is left out of the
   scoring.
@@ -204,8 +205,7 @@ from ._statistics import (
 )
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICCATI_RTOL",
-           "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "STALLED_STEPS",
-           "START_RESPONSE_RTOL", "ShapingFilter",
+           "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "STALLED_STEPS", "ShapingFilter",
            "filter_error"]
 
 #: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
@@ -232,10 +232,6 @@ RUNS_KEPT = 4
 #: Models whose sampling (and filters) are kept: the current one and its
 #: perturbations, one per parameter.
 SAMPLING_CACHE = 64
-#: The response of the innovations to the start (Eq. 17) is cut where the
-#: filter's transition powers have fallen below this (of the unit start): a
-#: stable filter forgets its start, and the terms left are below rounding.
-START_RESPONSE_RTOL = 1e-14
 #: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
 #: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
 SHAPING_STARTS = ("stationary", "estimated", "zero")
@@ -619,6 +615,7 @@ class _Problem:
         self.known = [m.initial_state_vector(model.state_labels) for m in self.manoeuvres]
         self.sampling, self.filters, self.models, self.runs = {}, {}, {}, {}
         self.start_terms = {}  # Eq. 17's terms by vector
+        self.last_moves = (None, None)  # (vector, _moves of it)
         # the builder's matrices and their derivatives, with output_error's affine
         # shortcut (a matrix provider: it simulates no manoeuvre)
         self.evaluator = ModelEvaluator(
@@ -956,21 +953,26 @@ def _stationary_term(problem, run, mats, ff, nu, gradient=False):
     """Eq. 17: what a stationary start of the shaping filters adds to Eq. 8 of one manoeuvre.
 
     ``Z_k = C A~^k`` (the innovations' response to the start's error), ``G =
-    sum Z_k^T B^-1 Z_k``, ``g = sum Z_k^T B^-1 nu_k``, ``Delta = P_0 - P``
-    with ``P_0`` the filters' stationary covariance (the Lyapunov equation
-    of their block of Eq. 11 and Eq. 12's noise) and 0 on the model's
-    states (known). `gradient`: also ``dJ/d nu_k`` (N, n_out), the
-    innovations held.
+    sum Z_k^T B^-1 Z_k`` by the Stein equation ``G = A~^T G A~ + C^T B^-1 C``
+    (less its tail beyond the record, ``A~^N^T G A~^N``), ``g = sum Z_k^T
+    B^-1 nu_k`` by one backward recursion, ``Delta = P_0 - P`` with ``P_0``
+    the filters' stationary covariance (the Lyapunov equation of their block
+    of Eq. 11 and Eq. 12's noise) and 0 on the model's states (known).
+    `gradient`: also ``dJ/d nu_k`` (N, n_out), the innovations held.
     """
-    f, a, c = problem.stationary, mats[0], mats[2]
+    f, a, c, closed = problem.stationary, mats[0], mats[2], run.closed
     delta = -run.p
     delta[np.ix_(f, f)] += scipy.linalg.solve_continuous_lyapunov(a[np.ix_(f, f)],
                                                                   -ff[np.ix_(f, f)])  # (17)
-    n_x = delta.shape[0]
-    z = c @ _powers(run.closed, nu.shape[0])  # Z_k = C A~^k, (K, n_out, n_x)
-    bz = np.linalg.solve(run.innovation, z)  # B^-1 Z_k
-    m = np.eye(n_x) + delta @ np.einsum("kop,koq->pq", z, bz)
-    g = np.einsum("ko,kop->p", nu[:z.shape[0]], bz)
+    n_x, n = delta.shape[0], nu.shape[0]
+    inv = np.linalg.inv(run.innovation)
+    whole = scipy.linalg.solve_discrete_lyapunov(closed.T, c.T @ inv @ c)
+    tail = np.linalg.matrix_power(closed, n)
+    gram = whole - tail.T @ whole @ tail
+    drive = (nu @ (inv @ c))[::-1].T[:, :, None]  # C^T B^-1 nu_k, the last first
+    back = prefix_recursion(closed.T, drive, np.zeros((n_x, 1)))[:, -1, 0]
+    g = closed.T @ back + drive[:, -1, 0]
+    m = np.eye(n_x) + delta @ gram
     sign, logdet = np.linalg.slogdet(m)
     if sign <= 0.0:
         raise np.linalg.LinAlgError("Eq. 17: the innovations' covariance is not positive")
@@ -978,19 +980,8 @@ def _stationary_term(problem, run, mats, ff, nu, gradient=False):
     term = 0.5 * logdet - 0.5 * g @ y  # (17)
     if not gradient:
         return term
-    dnu = np.zeros(nu.shape)
-    dnu[:z.shape[0]] = -bz @ y
-    return term, dnu
-
-
-def _powers(closed, n):
-    """``A~^k`` for ``k < n`` by doubling (``A~^(m..2m-1) = A~^m A~^(0..m-1)``), cut once they
-    have decayed below :data:`START_RESPONSE_RTOL` (their terms of Eq. 17 with them)."""
-    x, power = np.eye(closed.shape[0])[None], closed
-    while x.shape[0] < n and np.max(np.abs(x[-1])) > START_RESPONSE_RTOL:
-        x = np.concatenate([x, power @ x])
-        power = power @ power
-    return x[:n]
+    path = prefix_recursion(closed, np.zeros((n_x, n, 1)), y[:, None])[:, :, 0]  # A~^k y
+    return term, -(inv @ c @ path).T
 
 
 def _stationary_gradient(problem, vector, result, diffs):
@@ -1050,7 +1041,16 @@ def _differences(problem, vector, result, central):
 
 def _moves(problem, vector):
     """Per entry of the vector, ``(h, matrices, F F^T, R)`` a forward step away (None for the
-    nuisance entries, which the innovations are linear in), and the point's own."""
+    nuisance entries, which the innovations are linear in), and the point's own; the last
+    vector's kept (the sensitivities and Eq. 17's gradient take them at the same point)."""
+    key = vector.tobytes()
+    if problem.last_moves[0] != key:
+        problem.last_moves = (key, _new_moves(problem, vector))
+    return problem.last_moves[1]
+
+
+def _new_moves(problem, vector):
+    """:func:`_moves` computed."""
     n_lay, n_f, n = problem.n_layout, len(problem.states), len(problem.names)
     system = problem.layout.system(vector)
     f, root = vector[n_lay:n_lay + n_f], vector[n_lay + n_f:]
