@@ -8,16 +8,21 @@ References, each independent of the package's nonlinear path:
   derivative (Squire & Trapp, SIAM Review 40, 1998) is the sensitivity
   exact to rounding;
 - the package's linear estimators (exact first-order-hold sampling, the
-  sensitivity equations) on the same linear model written as an nlsys.
+  sensitivity equations) on the same linear model written as an nlsys;
+- python-control's ``sys.dynamics``/``sys.output`` and the per-column path for
+  the batched evaluation, ``scipy.linalg.solve_discrete_are`` (QZ) for the
+  batched Riccati solutions.
 """
 
 import control
 import numpy as np
 import pytest
+import scipy.linalg
 
 import unsteady_ss as us
 from unsteady_ss.identification._estimator import _set_up, checked_request
-from unsteady_ss.identification._nonlinear import Columns, simulate_columns
+from unsteady_ss.identification import _nonlinear
+from unsteady_ss.identification._nonlinear import Columns, riccati_columns, simulate_columns
 
 DT = 0.05
 #: The second-order coefficients of the simulated aircraft (the truth).
@@ -102,6 +107,53 @@ def test_batched_columns_equal_one_by_one_and_closures():
     assert not one.check(0.0, x0, np.ones((1, 3)))
     np.testing.assert_allclose(simulate_columns(batched, t, u, x0),
                                simulate_columns(one, t, u, x0), rtol=1e-13, atol=1e-15)
+
+
+def test_aircraft_columns_batched_equal_the_models_one_by_one():
+    # reference: python-control's own sys.dynamics / sys.output of each model, and
+    # the per-column integration (the path of models that cannot batch); the
+    # batched functions differ from them by rounding only (one sum order)
+    builder = us.NonlinearLongitudinalBuilder(us.navion("complete"), {**EXTRA, "CD_de2": 0.4})
+    trim = builder.trim()
+    rng = np.random.default_rng(3)
+    models = [builder({"Cm_q": -9.0 - i, "CL_alpha2": -3.0 + 0.5 * i, "CD0": 0.05 + 0.01 * i})
+              for i in range(5)]
+    x = np.array(trim.state)[:, None] + np.array([5.0, 0.1, 0.2, 0.1])[:, None] * rng.uniform(
+        -1.0, 1.0, (4, 5))
+    u = np.array([trim.elevator, trim.thrust])[:, None] + np.array([0.05, 300.0])[:, None] * (
+        rng.uniform(-1.0, 1.0, (2, 5)))
+    batched = Columns(models)
+    assert batched.check(0.0, x, u)
+    rhs, out = batched.rhs(0.0, x, u), batched.out(0.0, x, u)
+    for j, sys in enumerate(models):
+        xj, uj = x[:, j], u[:, j]
+        np.testing.assert_allclose(rhs[:, j], sys.dynamics(0.0, xj, uj), rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(out[:, j], sys.output(0.0, xj, uj), rtol=1e-13, atol=1e-13)
+    t = np.arange(0.0, 10.0, DT)
+    inputs = np.column_stack([trim.elevator + 0.05 * np.sin(t), np.full(t.size, trim.thrust)])
+    x0 = np.repeat(np.array(trim.state)[:, None], 5, axis=1)
+    one = simulate_columns(Columns(models, vectorised=False), t, inputs, x0)
+    scale = np.max(np.abs(one), axis=(0, 2))[None, :, None]
+    assert np.max(np.abs(simulate_columns(batched, t, inputs, x0) - one) / scale) < 1e-12
+
+
+def test_riccati_columns_against_scipy_one_by_one(monkeypatch):
+    # reference: scipy.linalg.solve_discrete_are (QZ) column by column
+    rng = np.random.default_rng(5)
+    m, n, n_out = 6, 4, 3
+    a = rng.normal(size=(m, n, n))
+    phi = 0.95 * a / np.max(np.abs(np.linalg.eigvals(a)), axis=1)[:, None, None]  # stable
+    phi[0, 0, 0] += 0.2  # one column with a mode outside the unit circle, detectable
+    c = rng.normal(size=(m, n_out, n))
+    f = rng.normal(size=(m, n, n)) * 0.1
+    q = f @ np.swapaxes(f, 1, 2)
+    r2 = rng.uniform(0.01, 1.0, (m, n_out))
+    reference = np.array([scipy.linalg.solve_discrete_are(phi[j].T, c[j].T, q[j], np.diag(r2[j]))
+                          for j in range(m)])
+    scale = np.max(np.abs(reference), axis=(1, 2))[:, None, None]
+    assert np.max(np.abs(riccati_columns(phi, c, q, r2) - reference) / scale) < 1e-10
+    monkeypatch.setattr(_nonlinear, "RICCATI_MAX_DOUBLINGS", 1)  # none converges: QZ for all
+    np.testing.assert_array_equal(riccati_columns(phi, c, q, r2), reference)
 
 
 def test_difference_sensitivities_against_the_complex_step_and_a_second_step():

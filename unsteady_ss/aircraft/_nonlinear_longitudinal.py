@@ -126,52 +126,53 @@ def _coefficients(ac):
 
 
 def _constants(ac):
-    """The physical constants the update function reads from ``params``."""
+    """The physical constants the update function reads from ``params``, and the products of
+    them it uses (``rho S / 2``, ``c / 2``, ``c / I_y``, ``m g``: fewer operations a call)."""
     f, c = ac.airframe, ac.condition
     return {"mass": f.mass, "pitch_inertia": f.pitch_inertia, "wing_area": f.wing_area,
             "wing_chord": f.wing_chord, "density": c.density, "gravity": c.gravity,
             "airspeed": c.airspeed,
-            "thrust_speed_exponent": ac.longitudinal.thrust_speed_exponent}
+            "thrust_speed_exponent": ac.longitudinal.thrust_speed_exponent,
+            "pressure_area": 0.5 * c.density * f.wing_area, "half_chord": 0.5 * f.wing_chord,
+            "moment_arm_inertia": f.wing_chord / f.pitch_inertia, "weight": f.mass * c.gravity}
 
 
 def _aerodynamics(x, u, p):
-    """``qbar S``, ``C_L``, ``C_D``, ``C_m`` and ``T`` (Eqs. 5-8) at states `x`, inputs `u`.
+    """The forces ``qbar S (C_L, C_D, C_m)`` (Eqs. 6-8) and the thrust (Eq. 5) at `x`, `u`.
 
-    The polynomials are one product of ``p["coefficients"]`` (rows C_L, C_D,
-    C_m; columns :data:`NONLINEAR_TERMS`) with the terms.
+    The polynomials are one contraction of ``p["coefficients"]`` (rows C_L,
+    C_D, C_m; columns :data:`NONLINEAR_TERMS`) with the terms; few array
+    operations, as the estimators call this at every Runge-Kutta stage.
     """
-    speed, alpha = x[0], x[1]
-    elevator = u[0]
+    speed, alpha, elevator = x[0], x[1], u[0]
     ratio = speed / p["airspeed"]
-    terms = np.array([alpha, alpha * alpha, x[2] * p["wing_chord"] / (2.0 * speed), elevator,
+    terms = np.array([alpha, alpha * alpha, x[2] * p["half_chord"] / speed, elevator,
                       elevator * elevator, ratio - 1.0])
     k = p["coefficients"]  # (3, 7), or (3, 7, m) with m columns of parameters
-    k = k.reshape(k.shape + (1,) * (terms.ndim + 1 - k.ndim))  # unstacked ones broadcast too
-    cl, cd, cm = k[:, 0] + (k[:, 1:] * terms).sum(axis=1)  # (6)-(8)
-    force = 0.5 * p["density"] * p["wing_area"] * speed * speed  # qbar S
-    return force, cl, cd, cm, u[1] * ratio ** p["thrust_speed_exponent"]  # (5)
+    constant = k[:, 0] if k.ndim == terms.ndim + 1 else k[:, 0, None]  # unstacked ones broadcast
+    force = p["pressure_area"] * speed * speed  # qbar S
+    forces = force * (constant + np.einsum("ct...,t...->c...", k[:, 1:], terms))  # (6)-(8)
+    return forces, u[1] * ratio ** p["thrust_speed_exponent"]  # (5)
 
 
 def _dynamics(t, x, u, params):
     """Eqs. 1-4: ``x'`` of the states ``(V, alpha, q, theta)`` (broadcasts over columns)."""
-    force, cl, cd, cm, thrust = _aerodynamics(x, u, params)
+    (lift, drag, moment), thrust = _aerodynamics(x, u, params)
     speed, alpha, q = x[0], x[1], x[2]
-    mass, g = params["mass"], params["gravity"]
-    gamma = x[3] - alpha
-    sin_a, cos_a = np.sin(alpha), np.cos(alpha)
-    return np.array([(thrust * cos_a - force * cd) / mass - g * np.sin(gamma),  # (1)
-                     q - (force * cl + thrust * sin_a - mass * g * np.cos(gamma))
+    mass, g, gamma = params["mass"], params["gravity"], x[3] - alpha
+    return np.array([(thrust * np.cos(alpha) - drag) / mass - g * np.sin(gamma),  # (1)
+                     q - (lift + thrust * np.sin(alpha) - params["weight"] * np.cos(gamma))
                      / (mass * speed),  # (2)
-                     force * params["wing_chord"] * cm / params["pitch_inertia"],  # (3)
+                     moment * params["moment_arm_inertia"],  # (3)
                      q])  # (4)
 
 
 def _outputs(t, x, u, params):
     """Eqs. 9-10: the states, ``a_x``, ``a_z`` [m/s^2] and ``n_z`` [g] (broadcasts)."""
-    force, cl, cd, _, thrust = _aerodynamics(x, u, params)
+    (lift, drag, _), thrust = _aerodynamics(x, u, params)
     sin_a, cos_a = np.sin(x[1]), np.cos(x[1])
-    a_x = (thrust + force * (cl * sin_a - cd * cos_a)) / params["mass"]  # (9)
-    a_z = -force * (cl * cos_a + cd * sin_a) / params["mass"]  # (10)
+    a_x = (thrust + lift * sin_a - drag * cos_a) / params["mass"]  # (9)
+    a_z = -(lift * cos_a + drag * sin_a) / params["mass"]  # (10)
     return np.array([x[0], x[1], x[2], x[3], a_x, a_z, -a_z / params["gravity"]])
 
 

@@ -37,21 +37,32 @@ broadcast over columns (states ``(n, m)``, inputs ``(n_u, m)``, each
 parameter stacked on a last axis of length ``m``); the first batch is
 checked against the models evaluated one by one (to 1e-12), and a model that
 fails the check is integrated one column at a time, with the same results.
+The filter's Riccati equations of all columns are solved together as well
+(:func:`riccati_columns`, batched doubling).
 """
 
 from __future__ import annotations
 
 import control
 import numpy as np
+import scipy.linalg
 
 from ._evaluator import BUILDER_REFUSALS, SIMULATION_OVERFLOWS, ModelRefused, check_model
 
-__all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "fd_steps", "held_inputs",
-           "is_nonlinear", "rk4_step", "simulate_columns"]
+__all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "RICCATI_MAX_DOUBLINGS",
+           "RICCATI_RTOL", "fd_steps", "held_inputs", "is_nonlinear", "riccati_columns",
+           "rk4_step", "simulate_columns"]
 
 #: The batched evaluation of the update and output functions must match the
 #: models' own, one by one, to this relative tolerance (rounding only).
 BATCH_RTOL = 1e-12
+
+#: Doublings of the Riccati iteration at most: each squares the
+#: contraction, so 60 reach any filter whose closed loop is not within
+#: 1e-16 of the unit circle.
+RICCATI_MAX_DOUBLINGS = 60
+#: The doubling stops when its last change is below this share of ``P``.
+RICCATI_RTOL = 1e-14
 
 
 def is_nonlinear(model):
@@ -95,6 +106,7 @@ class Columns:
         self.systems = systems
         self.params = _stacked(systems) if vectorised else None
         self.n_outputs = systems[0].noutputs
+        self._updfcn, self._outfcn = systems[0].updfcn, systems[0].outfcn
 
     def check(self, t, x, u):
         """Keep the batched evaluation only if it matches the models one by one at `x`, `u`.
@@ -122,17 +134,17 @@ class Columns:
     def rhs(self, t, x, u):
         """``f(t, x, u)`` of every column: `x` ``(n, m)``, `u` ``(n_u, m)``."""
         if self.params is not None:
-            return np.asarray(self.systems[0].updfcn(t, x, u, self.params), float)
+            return np.asarray(self._updfcn(t, x, u, self.params), float)
         return np.column_stack([np.asarray(s.updfcn(t, x[:, j], u[:, j], s.params),
                                            float).reshape(-1)
                                 for j, s in enumerate(self.systems)])
 
     def out(self, t, x, u):
         """``g(t, x, u)`` of every column (the states when a model has no output function)."""
-        if self.systems[0].outfcn is None:
+        if self._outfcn is None:
             return x[:self.n_outputs]
         if self.params is not None:
-            return np.asarray(self.systems[0].outfcn(t, x, u, self.params), float)
+            return np.asarray(self._outfcn(t, x, u, self.params), float)
         return np.column_stack([np.asarray(s.outfcn(t, x[:, j], u[:, j], s.params),
                                            float).reshape(-1)
                                 for j, s in enumerate(self.systems)])
@@ -229,6 +241,44 @@ def simulate_columns(columns, times, u, x0, b=0.0):
     if not np.all(np.isfinite(y)):
         raise FloatingPointError("the nonlinear model's response is not finite (it diverges)")
     return y
+
+
+def riccati_columns(phi, c, q, r2):
+    """``P`` of every column's steady-state Kalman filter, by structure-preserving doubling.
+
+    The a priori covariance ``P = Phi P Phi^T - Phi P C^T (C P C^T +
+    R)^-1 C P Phi^T + Q`` (what ``scipy.linalg.solve_discrete_are(Phi^T,
+    C^T, Q, R)`` solves) of the columns ``phi`` ``(m, n, n)``, ``c`` ``(m,
+    n_out, n)``, ``q`` ``(m, n, n)`` and ``R = diag(r2)``, ``r2`` ``(m,
+    n_out)``, all at once: E. K.-W. Chu, H.-Y. Fan and W.-W. Lin, "A
+    structure-preserving doubling algorithm for discrete-time algebraic
+    Riccati equations", Linear Algebra Appl. 396, 2005, Eq. 2.6, each column
+    kept at the doubling where its change falls below :data:`RICCATI_RTOL`;
+    a column not converged in :data:`RICCATI_MAX_DOUBLINGS` is solved by
+    scipy (QZ).
+    """
+    a, h = np.swapaxes(phi, 1, 2), q
+    g = (np.swapaxes(c, 1, 2) / r2[:, None, :]) @ c  # C^T R^-1 C
+    eye = np.eye(phi.shape[1])
+    p, open_ = np.empty_like(q), np.ones(phi.shape[0], bool)
+    try:
+        for _ in range(RICCATI_MAX_DOUBLINGS):
+            w = eye + g @ h
+            wa, wg = np.linalg.solve(w, a), np.linalg.solve(w, g)
+            h_new = h + np.swapaxes(a, 1, 2) @ h @ wa
+            a, g = a @ wa, g + a @ wg @ np.swapaxes(a, 1, 2)
+            done = open_ & (np.max(np.abs(h_new - h), axis=(1, 2))
+                            <= RICCATI_RTOL * np.max(np.abs(h_new), axis=(1, 2)))
+            p[done] = 0.5 * (h_new[done] + np.swapaxes(h_new[done], 1, 2))
+            open_ &= ~done
+            if not open_.any():
+                return p
+            h = h_new
+    except np.linalg.LinAlgError:  # a singular step in some column: scipy for every one
+        open_[:] = True
+    for j in np.flatnonzero(open_):
+        p[j] = scipy.linalg.solve_discrete_are(phi[j].T, c[j].T, q[j], np.diag(r2[j]))
+    return p
 
 
 class NonlinearEvaluator:

@@ -23,8 +23,8 @@ initial state and first input* (the trim the record starts from):
 ``A = df/dx``, ``C = dg/dx`` by central differences (step
 :func:`~unsteady_ss.identification._nonlinear.fd_steps` with
 :data:`LINEARISATION_STEP`), ``Phi = exp(A dt)``, ``Q`` by Van Loan's
-method, ``P`` from the discrete algebraic Riccati equation
-(``scipy.linalg.solve_discrete_are``), ``B = C P C^T + R``, ``K = P C^T
+method, ``P`` from the discrete algebraic Riccati equation (every column at
+once: :func:`~._nonlinear.riccati_columns`), ``B = C P C^T + R``, ``K = P C^T
 B^-1`` (Eqs. 3-5 of :mod:`._filter_error`). Around the trim that is the
 linear filter; far from it the gain is suboptimal but the innovations stay
 those of the nonlinear model, and the likelihood
@@ -59,7 +59,14 @@ from ._gauss_newton import (
     more_damping,
     solve_damped,
 )
-from ._nonlinear import Columns, fd_steps, held_inputs, is_nonlinear, rk4_step
+from ._nonlinear import (
+    Columns,
+    fd_steps,
+    held_inputs,
+    is_nonlinear,
+    riccati_columns,
+    rk4_step,
+)
 from ._options import OutputErrorOptions
 from ._parameters import parse_bounds
 
@@ -230,17 +237,15 @@ def _gains(a, c, ff, r2, dt):
     blocks[:, :n, :n], blocks[:, :n, n:], blocks[:, n:, n:] = -a, ff, np.swapaxes(a, 1, 2)
     van_loan = scipy.linalg.expm(blocks * dt)
     phi = np.swapaxes(van_loan[:, n:, n:], 1, 2)  # exp(A dt)
-    gains, innovations = [], []
-    for j in range(m):
-        q = phi[j] @ van_loan[j, :n, n:]  # Q = int exp(A s) F F^T exp(A^T s) ds
-        q = 0.5 * (q + q.T)
-        rmat = np.diag(r2[j])
-        p = (scipy.linalg.solve_discrete_are(phi[j].T, c[j].T, q, rmat) if np.any(ff[j])
-             else np.zeros((n, n)))
-        innovation = c[j] @ p @ c[j].T + rmat
-        gains.append(p @ c[j].T @ np.linalg.inv(innovation))
-        innovations.append(innovation)
-    return np.array(gains), np.array(innovations)
+    q = phi @ van_loan[:, :n, n:]  # Q = int exp(A s) F F^T exp(A^T s) ds
+    q = 0.5 * (q + np.swapaxes(q, 1, 2))
+    noisy = np.any(ff, axis=(1, 2))
+    p = np.zeros((m, n, n))
+    if noisy.any():
+        p[noisy] = riccati_columns(phi[noisy], c[noisy], q[noisy], r2[noisy])
+    c_t = np.swapaxes(c, 1, 2)
+    innovations = c @ p @ c_t + r2[:, :, None] * np.eye(r2.shape[1])
+    return p @ c_t @ np.linalg.inv(innovations), innovations
 
 
 def _filtered(problem, columns, j, gains):
@@ -251,12 +256,13 @@ def _filtered(problem, columns, j, gains):
     inputs, mids = held_inputs(problem.u[j], m)
     x = np.repeat(problem.x0[j][:, None], m, axis=1)
     nus = np.empty((times.size, z.shape[1], m))
-    index = problem.output_index
+    index = np.asarray(problem.output_index)
+    gain = np.ascontiguousarray(np.moveaxis(gains, 0, -1))  # (n, n_out, m)
     for k in range(times.size):
-        nu = z[k][:, None] - columns.out(times[k], x, inputs[k])[index]  # (2)
+        nu = z[k][:, None] - columns.out(times[k], x, inputs[k]).take(index, axis=0)  # (2)
         nus[k] = nu
         if k + 1 < times.size:
-            x = x + (gains @ nu.T[:, :, None])[:, :, 0].T  # (3)
+            x = x + np.einsum("iom,om->im", gain, nu)  # (3)
             x = rk4_step(columns, times[k], h, x, inputs[k], mids[k], inputs[k + 1])  # (4)
     return nus
 
