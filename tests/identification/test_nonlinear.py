@@ -112,7 +112,7 @@ def test_batched_columns_equal_one_by_one_and_closures():
 def test_aircraft_columns_batched_equal_the_models_one_by_one():
     # reference: python-control's own sys.dynamics / sys.output of each model, and
     # the per-column integration (the path of models that cannot batch); the
-    # batched functions differ from them by rounding only (one sum order)
+    # batched functions sum in the same order, so they agree to the bit
     builder = us.NonlinearLongitudinalBuilder(us.navion("complete"), {**EXTRA, "CD_de2": 0.4})
     trim = builder.trim()
     rng = np.random.default_rng(3)
@@ -127,14 +127,14 @@ def test_aircraft_columns_batched_equal_the_models_one_by_one():
     rhs, out = batched.rhs(0.0, x, u), batched.out(0.0, x, u)
     for j, sys in enumerate(models):
         xj, uj = x[:, j], u[:, j]
-        np.testing.assert_allclose(rhs[:, j], sys.dynamics(0.0, xj, uj), rtol=1e-13, atol=1e-13)
-        np.testing.assert_allclose(out[:, j], sys.output(0.0, xj, uj), rtol=1e-13, atol=1e-13)
+        np.testing.assert_array_equal(rhs[:, j], sys.dynamics(0.0, xj, uj))
+        np.testing.assert_array_equal(out[:, j], sys.output(0.0, xj, uj))
     t = np.arange(0.0, 10.0, DT)
     inputs = np.column_stack([trim.elevator + 0.05 * np.sin(t), np.full(t.size, trim.thrust)])
     x0 = np.repeat(np.array(trim.state)[:, None], 5, axis=1)
-    one = simulate_columns(Columns(models, vectorised=False), t, inputs, x0)
-    scale = np.max(np.abs(one), axis=(0, 2))[None, :, None]
-    assert np.max(np.abs(simulate_columns(batched, t, inputs, x0) - one) / scale) < 1e-12
+    one = Columns(models, vectorised=False)
+    np.testing.assert_array_equal(simulate_columns(batched, t, inputs, x0),
+                                  simulate_columns(one, t, inputs, x0))
 
 
 def test_riccati_columns_against_scipy_one_by_one(monkeypatch):
@@ -324,3 +324,29 @@ def test_a_model_of_one_column_only_is_integrated_column_by_column():
     np.testing.assert_allclose(simulate_columns(one, t, np.sin(t)[:, None], x0),
                                simulate_columns(Columns([duffing(v) for v in values]), t,
                                                 np.sin(t)[:, None], x0), rtol=1e-13)
+
+
+def test_filter_error_batched_equals_one_column_at_a_time():
+    # reference: the same iterations with models whose functions are new closures at
+    # every build (they cannot batch: every column integrated and filtered on its
+    # own, each model's functions called one state vector at a time); the
+    # aircraft's functions sum in one order for both, so they agree to the bit
+    names = ["CL_alpha2", "Cm_q"]
+    builder = us.NonlinearLongitudinalBuilder(us.navion("complete"), EXTRA, names=names)
+
+    def one_by_one(params):
+        sys = builder(params)
+        f, g = sys.updfcn, sys.outfcn
+        return control.nlsys(lambda t, x, u, p: f(t, x, u, p), lambda t, x, u, p: g(t, x, u, p),
+                             params=sys.params, states=sys.state_labels,
+                             inputs=sys.input_labels, outputs=sys.output_labels)
+
+    data = aircraft_record(4, n=201)
+    start = {k: 1.1 * v for k, v in builder.values().items()}
+    fits = [us.filter_error(b, start, data, process_noise={"alpha": 0.01, "q": 0.02},
+                            options=us.OutputErrorOptions(max_iterations=3))
+            for b in (builder, one_by_one)]
+    assert fits[0].iterations == fits[1].iterations == 3
+    assert fits[0].history == fits[1].history
+    assert fits[0].params == fits[1].params and fits[0].noise_cov == fits[1].noise_cov
+    assert fits[0].process_noise == fits[1].process_noise

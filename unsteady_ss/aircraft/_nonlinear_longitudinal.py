@@ -67,10 +67,12 @@ two agree exactly when that is the trim value ``m g / (qbar S)``
 matched.
 
 The system's update and output functions take their parameters from
-``sys.params`` (the constants, and ``"coefficients"``, the 3 x 7 matrix of
-Eqs. 6-8) and broadcast over columns (states ``(4, m)``, inputs ``(2, m)``,
-every parameter stacked on a last axis of length ``m``), so that the
-estimators integrate many parameter vectors at once.
+``sys.params`` (the constants, a few products of them, and
+``"coefficients"``, the 3 x 7 matrix of Eqs. 6-8) and broadcast over columns
+(states ``(4, m)``, inputs ``(2, m)``, every parameter stacked on a last axis
+of length ``m``), so that the estimators integrate many parameter vectors at
+once; they are written in few array operations, each costing about as much
+as the arithmetic of a few dozen columns.
 """
 
 from __future__ import annotations
@@ -140,18 +142,20 @@ def _constants(ac):
 def _aerodynamics(x, u, p):
     """The forces ``qbar S (C_L, C_D, C_m)`` (Eqs. 6-8) and the thrust (Eq. 5) at `x`, `u`.
 
-    The polynomials are one contraction of ``p["coefficients"]`` (rows C_L,
-    C_D, C_m; columns :data:`NONLINEAR_TERMS`) with the terms; few array
-    operations, as the estimators call this at every Runge-Kutta stage.
+    The polynomials are one product of ``p["coefficients"]`` (rows C_L, C_D,
+    C_m; columns :data:`NONLINEAR_TERMS`) with the terms, summed in the same
+    order for one column and many (the batched columns equal the models one
+    by one to the last bit); few array operations, as the estimators call
+    this at every Runge-Kutta stage.
     """
     speed, alpha, elevator = x[0], x[1], u[0]
     ratio = speed / p["airspeed"]
     terms = np.array([alpha, alpha * alpha, x[2] * p["half_chord"] / speed, elevator,
                       elevator * elevator, ratio - 1.0])
     k = p["coefficients"]  # (3, 7), or (3, 7, m) with m columns of parameters
-    constant = k[:, 0] if k.ndim == terms.ndim + 1 else k[:, 0, None]  # unstacked ones broadcast
+    k = k[..., None] if k.ndim == terms.ndim else k  # unstacked ones broadcast over columns
     force = p["pressure_area"] * speed * speed  # qbar S
-    forces = force * (constant + np.einsum("ct...,t...->c...", k[:, 1:], terms))  # (6)-(8)
+    forces = force * (k[:, 0] + np.add.reduce(k[:, 1:] * terms, axis=1))  # (6)-(8)
     return forces, u[1] * ratio ** p["thrust_speed_exponent"]  # (5)
 
 
@@ -327,7 +331,9 @@ class NonlinearLongitudinalBuilder:
         -------
         control.NonlinearIOSystem
             Continuous, in seconds; ``sys.params`` holds the constants of
-            Eqs. 1-10 and ``"coefficients"``, the matrix of Eqs. 6-8 (rows
+            Eqs. 1-10 (and the products ``pressure_area = rho S / 2``,
+            ``half_chord``, ``moment_arm_inertia = c / I_y``, ``weight = m
+            g``) and ``"coefficients"``, the matrix of Eqs. 6-8 (rows
             ``C_L``, ``C_D``, ``C_m``; columns :data:`NONLINEAR_TERMS`).
 
         Raises
