@@ -140,6 +140,7 @@ from ._gauss_newton import (
     more_damping,
     solve_damped,
 )
+from ._nonlinear import RICCATI_MAX_DOUBLINGS, RICCATI_RTOL
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
 from ._options import Nuisance
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
@@ -156,12 +157,6 @@ __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICC
 #: central at the estimate: truncation near 1e-10 relative).
 FILTER_FD_STEP = 1e-5
 
-#: Doublings of the Riccati iteration at most: each squares the
-#: contraction, so 60 reach any filter whose closed loop is not within
-#: 1e-16 of the unit circle.
-RICCATI_MAX_DOUBLINGS = 60
-#: The doubling stops when its last change is below this share of ``P``.
-RICCATI_RTOL = 1e-14
 #: Successive steps whose cost changes are all below ``ftol`` end the
 #: iteration: a process noise ``F_ii`` at 0 drifts on at an unchanged cost
 #: (the cost is even in it, its steps do not shrink); three make a chance
