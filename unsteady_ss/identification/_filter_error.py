@@ -140,7 +140,7 @@ from ._gauss_newton import (
     more_damping,
     solve_damped,
 )
-from ._nonlinear import RICCATI_MAX_DOUBLINGS, RICCATI_RTOL
+from ._nonlinear import RICCATI_MAX_DOUBLINGS, RICCATI_RTOL, riccati_columns
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
 from ._options import Nuisance
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
@@ -715,19 +715,10 @@ def _riccati(phi, c, q, r2):
     Algebra Appl. 396, 2005, Eq. 2.6: quadratic convergence in a few
     products of ``n x n`` matrices, some 50 times faster than
     ``scipy.linalg.solve_discrete_are`` (QZ) on the small models here, to
-    which it falls back if the iteration has not converged.
+    which it falls back if the iteration has not converged (the nonlinear
+    path's solver of many filters at once, with one column).
     """
-    a, g, h = phi.T, (c.T / r2) @ c, q
-    eye = np.eye(phi.shape[0])
-    for _ in range(RICCATI_MAX_DOUBLINGS):
-        w = eye + g @ h
-        wa, wg = np.linalg.solve(w, a), np.linalg.solve(w, g)
-        h_new = h + a.T @ h @ wa
-        a, g = a @ wa, g + a @ wg @ a.T
-        if np.max(np.abs(h_new - h)) <= RICCATI_RTOL * np.max(np.abs(h_new)):
-            return 0.5 * (h_new + h_new.T)
-        h = h_new
-    return scipy.linalg.solve_discrete_are(phi.T, c.T, q, np.diag(r2))
+    return riccati_columns(phi[None], c[None], q[None], r2[None])[0]
 
 
 def _drive(terms, bu, n, r):
