@@ -192,6 +192,7 @@ from ._gauss_newton import (
     signal_rms,
     solve_damped,
 )
+from ._nonlinear import RICCATI_MAX_DOUBLINGS, RICCATI_RTOL, riccati_columns
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
 from ._result import Iteration, state_bias_record
@@ -215,12 +216,6 @@ __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICC
 #: central at the estimate: truncation near 1e-10 relative).
 FILTER_FD_STEP = 1e-5
 
-#: Doublings of the Riccati iteration at most: each squares the
-#: contraction, so 60 reach any filter whose closed loop is not within
-#: 1e-16 of the unit circle.
-RICCATI_MAX_DOUBLINGS = 60
-#: The doubling stops when its last change is below this share of ``P``.
-RICCATI_RTOL = 1e-14
 #: Filter runs kept per manoeuvre: the trial steps of one iteration, the
 #: accepted one linearised at the next.
 RUNS_KEPT = 4
@@ -826,19 +821,10 @@ def _riccati(phi, c, q, r2):
     Algebra Appl. 396, 2005, Eq. 2.6: quadratic convergence in a few
     products of ``n x n`` matrices, some 50 times faster than
     ``scipy.linalg.solve_discrete_are`` (QZ) on the small models here, to
-    which it falls back if the iteration has not converged.
+    which it falls back if the iteration has not converged (the nonlinear
+    path's solver of many filters at once, with one column).
     """
-    a, g, h = phi.T, (c.T / r2) @ c, q
-    eye = np.eye(phi.shape[0])
-    for _ in range(RICCATI_MAX_DOUBLINGS):
-        w = eye + g @ h
-        wa, wg = np.linalg.solve(w, a), np.linalg.solve(w, g)
-        h_new = h + a.T @ h @ wa
-        a, g = a @ wa, g + a @ wg @ a.T
-        if np.max(np.abs(h_new - h)) <= RICCATI_RTOL * np.max(np.abs(h_new)):
-            return 0.5 * (h_new + h_new.T)
-        h = h_new
-    return scipy.linalg.solve_discrete_are(phi.T, c.T, q, np.diag(r2))
+    return riccati_columns(phi[None], c[None], q[None], r2[None])[0]
 
 
 def _drive(terms, bu, n, r):

@@ -33,8 +33,8 @@ initial state and first input* (the trim the record starts from):
 ``A = df/dx``, ``C = dg/dx`` by central differences (step
 :func:`~unsteady_ss.identification._nonlinear.fd_steps` with
 :data:`LINEARISATION_STEP`), ``Phi = exp(A dt)``, ``Q`` by Van Loan's
-method, ``P`` from the discrete algebraic Riccati equation
-(``scipy.linalg.solve_discrete_are``), ``B = C P C^T + R``, ``K = P C^T
+method, ``P`` from the discrete algebraic Riccati equation (every column at
+once: :func:`~._nonlinear.riccati_columns`), ``B = C P C^T + R``, ``K = P C^T
 B^-1`` (Eqs. 3-5 of :mod:`._filter_error`). Around the trim that is the
 linear filter; far from it the gain is suboptimal but the innovations stay
 those of the nonlinear model, and the likelihood
@@ -69,7 +69,14 @@ from ._gauss_newton import (
     more_damping,
     solve_damped,
 )
-from ._nonlinear import Columns, fd_steps, held_inputs, is_nonlinear, rk4_step
+from ._nonlinear import (
+    Columns,
+    fd_steps,
+    held_inputs,
+    is_nonlinear,
+    riccati_columns,
+    rk4_step,
+)
 from ._parameters import nuisance_layout
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
@@ -245,17 +252,15 @@ def _gains(a, c, ff, r2, dt):
     blocks[:, :n, :n], blocks[:, :n, n:], blocks[:, n:, n:] = -a, ff, np.swapaxes(a, 1, 2)
     van_loan = scipy.linalg.expm(blocks * dt)
     phi = np.swapaxes(van_loan[:, n:, n:], 1, 2)  # exp(A dt)
-    gains, innovations = [], []
-    for j in range(m):
-        q = phi[j] @ van_loan[j, :n, n:]  # Q = int exp(A s) F F^T exp(A^T s) ds
-        q = 0.5 * (q + q.T)
-        rmat = np.diag(r2[j])
-        p = (scipy.linalg.solve_discrete_are(phi[j].T, c[j].T, q, rmat) if np.any(ff[j])
-             else np.zeros((n, n)))
-        innovation = c[j] @ p @ c[j].T + rmat
-        gains.append(p @ c[j].T @ np.linalg.inv(innovation))
-        innovations.append(innovation)
-    return np.array(gains), np.array(innovations)
+    q = phi @ van_loan[:, :n, n:]  # Q = int exp(A s) F F^T exp(A^T s) ds
+    q = 0.5 * (q + np.swapaxes(q, 1, 2))
+    noisy = np.any(ff, axis=(1, 2))
+    p = np.zeros((m, n, n))
+    if noisy.any():
+        p[noisy] = riccati_columns(phi[noisy], c[noisy], q[noisy], r2[noisy])
+    c_t = np.swapaxes(c, 1, 2)
+    innovations = c @ p @ c_t + r2[:, :, None] * np.eye(r2.shape[1])
+    return p @ c_t @ np.linalg.inv(innovations), innovations
 
 
 def _nuisance(problem, vectors, j):
@@ -283,15 +288,18 @@ def _filtered(problem, columns, j, gains, x0, b, bias):
     """
     z, times, r = problem.z[j], problem.times[j], problem.manoeuvres[j].refinement
     h = problem.manoeuvres[j].dt / r
-    inputs, mids = held_inputs(problem.u[j], gains.shape[0])
+    m = gains.shape[0]
+    inputs, mids = held_inputs(problem.u[j], m)
     x = x0
-    nus = np.empty((z.shape[0], z.shape[1], gains.shape[0]))
-    index = problem.output_index
+    nus = np.empty((z.shape[0], z.shape[1], m))
+    index = np.asarray(problem.output_index)
+    gain = np.ascontiguousarray(np.moveaxis(gains, 0, -1))  # (n, n_out, m)
     for k in range(z.shape[0]):
-        nu = z[k][:, None] - bias - columns.out(times[k * r], x, inputs[k * r])[index]  # (2)
+        nu = z[k][:, None] - bias - columns.out(times[k * r], x, inputs[k * r]).take(
+            index, axis=0)  # (2)
         nus[k] = nu
         if k + 1 < z.shape[0]:
-            x = x + (gains @ nu.T[:, :, None])[:, :, 0].T  # (3)
+            x = x + np.einsum("iom,om->im", gain, nu)  # (3)
             for i in range(k * r, (k + 1) * r):  # (4)
                 x = rk4_step(columns, times[i], h, x, inputs[i], mids[i], inputs[i + 1], b)
     return nus
