@@ -248,6 +248,8 @@ def _check_keys(data, keys, where, what):
 
 def _real(value, where):
     """`value` as a float: a real number, not a bool, a string or a complex number."""
+    if type(value) is float:  # the common case, a record's numbers made by float()
+        return value
     if not isinstance(value, (bool, np.bool_, str, bytes)) and not np.iscomplexobj(value):
         try:
             return float(value)

@@ -37,7 +37,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from scipy import fft, stats
+from scipy import fft, special
 
 from .._optional import optional_module
 from .._record import Record
@@ -316,8 +316,7 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     -------
     FitDiagnostics
     """
-    per = [[_channel(t, v[:, i], max_lag) for i in range(len(outputs))]
-           for t, v in zip(times, residuals, strict=True)]
+    per = [_channels(t, v, max_lag) for t, v in zip(times, residuals, strict=True)]
     n_samples = sum(v.shape[0] for v in residuals)
     square = sum(np.sum(v ** 2, axis=0) for v in residuals)
     centred_z = [z - z.mean(axis=0) for z in measured]
@@ -337,8 +336,10 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     pooled = [_pooled([row[i] for row in per], square[i]) for i in range(len(outputs))]
     q = np.array([[c.ljung_box for c in row] for row in per])  # (manoeuvre, output)
     dof = np.array([[c.lags for c in row] for row in per])
-    p_values = stats.chi2.sf(q, dof)  # one call: the pooled Q of independent records adds
-    p_pooled = stats.chi2.sf(q.sum(axis=0), dof.sum(axis=0))
+    # the chi-square survival function (scipy.stats.chi2.sf's own kernel, without its
+    # argument handling); the pooled Q of independent records adds
+    p_values = special.chdtrc(dof, q)
+    p_pooled = special.chdtrc(dof.sum(axis=0), q.sum(axis=0))
 
     def by_output(values):
         return dict(zip(outputs, (float(x) for x in values), strict=True))
@@ -386,25 +387,34 @@ def likelihood_shares(information):
     return np.mean(information[:, alive] / total[alive], axis=1)
 
 
-def _channel(time, v, max_lag):
-    """The :class:`_Channel` of one residual `v` sampled at `time`."""
-    n = v.size
-    mean = float(v.mean())
-    centred = v - mean
-    variance = float(np.mean(centred ** 2))
-    acf = autocorrelation(centred)
+def _channels(time, v, max_lag):
+    """The :class:`_Channel` of each column of one manoeuvre's residuals `v` (N, n_out).
+
+    Every output's statistics at once (one FFT of all columns for the
+    autocorrelations, :func:`autocorrelation`).
+    """
+    n = v.shape[0]
+    rows = np.ascontiguousarray(v.T)  # one output per row, each summed as on its own
+    mean = rows.mean(axis=1)
+    centred = rows - mean[:, None]
+    variance = np.mean(centred ** 2, axis=1)
+    acf = autocorrelation(centred)  # (n_out, N)
     lags = int(max(1, min(max_lag, n // 4)))
-    positive = acf[1:] > 0
-    stop = int(np.argmin(positive)) if not positive.all() else positive.size  # first rho <= 0
-    effective = float(np.clip(n / (1.0 + 2.0 * acf[1:1 + stop].sum()), 1.0, n))
+    positive = acf[:, 1:] > 0
+    # the first lag whose rho <= 0 (all lags positive: every one)
+    stops = np.where(positive.all(axis=1), positive.shape[1], np.argmin(positive, axis=1))
     k = np.arange(1, lags + 1)
-    ljung_box = float(n * (n + 2) * np.sum(acf[1:lags + 1] ** 2 / (n - k)))
+    ljung_box = n * (n + 2) * np.sum(acf[:, 1:lags + 1] ** 2 / (n - k), axis=1)
     tc = time - time.mean()
     moment = float(tc @ tc)
-    product = float(tc @ centred)
-    slope = product / moment if moment > 0 else 0.0
-    return _Channel(n, mean, variance, effective, acf[:lags + 1].copy(), ljung_box, lags,
-                    slope, moment, product)
+    channels = []
+    for i, stop in enumerate(stops.tolist()):
+        effective = float(np.clip(n / (1.0 + 2.0 * acf[i, 1:1 + stop].sum()), 1.0, n))
+        product = float(tc @ centred[i])
+        channels.append(_Channel(n, float(mean[i]), float(variance[i]), effective,
+                                 acf[i, :lags + 1].copy(), float(ljung_box[i]), lags,
+                                 product / moment if moment > 0 else 0.0, moment, product))
+    return channels
 
 
 def autocorrelation(centred):
@@ -413,17 +423,18 @@ def autocorrelation(centred):
     The biased estimator (divided by ``N``, not ``N - k``), as the
     Ljung-Box test and the variance of the mean take it; by FFT, zero-padded
     to at least ``2 N`` so that no lag wraps. A constant residual (no
-    variance) has 1 at lag 0 and 0 elsewhere.
+    variance) has 1 at lag 0 and 0 elsewhere. `centred` is one residual
+    ``(N,)`` or one per row ``(n_out, N)``.
     """
-    n = centred.size
+    n = centred.shape[-1]
     size = fft.next_fast_len(2 * n, real=True)
     spectrum = fft.rfft(centred, size)
-    acov = fft.irfft(spectrum.real ** 2 + spectrum.imag ** 2, size)[:n]
-    if not acov[0] > _TINY:
-        out = np.zeros(n)
-        out[0] = 1.0
-        return out
-    return acov / acov[0]
+    acov = np.atleast_2d(fft.irfft(spectrum.real ** 2 + spectrum.imag ** 2, size)[..., :n])
+    flat = ~(acov[:, 0] > _TINY)
+    rho = acov / np.where(flat, 1.0, acov[:, 0])[:, None]
+    rho[flat] = 0.0
+    rho[flat, 0] = 1.0
+    return rho.reshape(centred.shape)
 
 
 def _pooled(channels, square):

@@ -321,16 +321,17 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
     point = problem.start_point()
     start = normal_equations(point.residuals, point.sensitivities, point.noise)
     report = _start_report(start[0], problem.layout, problem.options.check_identifiability)
-    point, history, steps, iterations, outcome = _iterate(problem, point, start)
+    point, normal, history, steps, iterations, outcome = _iterate(problem, point, start)
     success, message = outcome or (False, MAX_REACHED)
-    return _result(problem, point, history, iterations, success, message, steps, report)
+    return _result(problem, point, normal, history, iterations, success, message, steps, report)
 
 
 def _iterate(problem, point, normal):
     """Damped Gauss-Newton from `point`, whose normal equations ``(info, grad)``
-    are `normal`: the last point, the cost and step histories, the iteration
-    count (steps taken) and the outcome ``(success, message)`` or None when
-    `max_iterations` ran out."""
+    are `normal`: the last point, its normal equations (None if not formed
+    there), the cost and step histories, the iteration count (steps taken)
+    and the outcome ``(success, message)`` or None when `max_iterations`
+    ran out."""
     history, steps = [point.cost], [_history_entry(problem.layout, point, None, None)]
     damping, outcome = 0.0, None
     lower, upper = problem.layout.lower, problem.layout.upper
@@ -352,14 +353,14 @@ def _iterate(problem, point, normal):
         converged = convergence(history, step, problem.rms, ftol, xtol)
         point, damping = step.point, step.damping
         if converged:
-            outcome = (True, converged)
+            outcome, normal = (True, converged), None  # not formed at the new point
             break
         normal = normal_equations(point.residuals, point.sensitivities, point.noise)
     else:  # the iterations ran out: the last point may be converged all the same
         if not is_singular(normal[0]) and converged_at_point(point, *normal, lower, upper,
                                                              ftol):
             outcome = (True, CONVERGED_AT_POINT)
-    return point, history, steps, len(history) - 1, outcome
+    return point, normal, history, steps, len(history) - 1, outcome
 
 
 def _start_report(info, layout, check):
@@ -586,14 +587,18 @@ def _same_record(a, b):
             and all(np.array_equal(a.outputs[k], b.outputs[k]) for k in a.outputs))
 
 
-def _result(problem, point, history, iterations, success, message, steps, report):
-    """The :class:`OutputErrorResult` at the estimate, after the checks of the result."""
+def _result(problem, point, normal, history, iterations, success, message, steps, report):
+    """The :class:`OutputErrorResult` at the estimate, after the checks of the result.
+
+    `normal`: the normal equations at `point` if the iteration formed them (else None).
+    """
     evaluator, layout = problem.evaluator, problem.layout
     final = evaluator.confirm_final(point.vector)
     if final is not None:
         success, message = False, final
     options = problem.options
-    stats = estimate_statistics(point, layout.outputs, problem.rms, options.colored_residuals)
+    stats = estimate_statistics(point, layout.outputs, problem.rms, options.colored_residuals,
+                                None if normal is None else normal[0])
     diagnostics = _fit_diagnostics(problem, point)
     faults = channel_faults(diagnostics, problem.units,
                             skip=[k for k, exact in zip(layout.outputs, fits_to_rounding(

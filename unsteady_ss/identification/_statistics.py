@@ -107,7 +107,7 @@ class Statistics:
     n_residuals: int = 0
 
 
-def estimate_statistics(point, outputs, rms, colored=True):
+def estimate_statistics(point, outputs, rms, colored=True, info=None):
     """The statistics at a point of the iteration.
 
     Parameters
@@ -120,12 +120,16 @@ def estimate_statistics(point, outputs, rms, colored=True):
         The measured outputs' RMS (:func:`gauss_newton.signal_rms`).
     colored : bool
         Also compute the colored-residual correction.
+    info : ndarray (n_total, n_total), optional
+        The information matrix at `point`, if the iteration formed it
+        (default: formed here).
 
     Returns
     -------
     Statistics
     """
-    info, _ = normal_equations(point.residuals, point.sensitivities, point.noise)
+    if info is None:
+        info, _ = normal_equations(point.residuals, point.sensitivities, point.noise)
     cov, singular = _inverse(info)
     std, corr = correlation(cov)
     std_corrected = None
