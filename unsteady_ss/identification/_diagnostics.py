@@ -409,7 +409,7 @@ def _channels(time, v, max_lag):
     moment = float(tc @ tc)
     channels = []
     for i, stop in enumerate(stops.tolist()):
-        effective = float(np.clip(n / (1.0 + 2.0 * acf[i, 1:1 + stop].sum()), 1.0, n))
+        effective = float(min(max(n / (1.0 + 2.0 * acf[i, 1:1 + stop].sum()), 1.0), n))
         product = float(tc @ centred[i])
         channels.append(_Channel(n, float(mean[i]), float(variance[i]), effective,
                                  acf[i, :lags + 1].copy(), float(ljung_box[i]), lags,

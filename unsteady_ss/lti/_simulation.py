@@ -739,18 +739,22 @@ def _pair_discretisations(a, b, derivs, dt):
         return phi, np.hstack([g1 - g2, g2]), np.zeros((0, n, n + 2 * m))
     joint = n * (1 + p) + 2 * m <= JOINT_EXPM_MAX_ORDER
     width = n * (1 + p) if joint else 2 * n  # the states of the exponentiated system
+    das, dbs = np.stack([da for da, _, _, _ in derivs]), np.stack([db for _, db, _, _ in derivs])
     model_size = max(np.abs(a).sum(axis=1).max() + np.abs(b).sum(axis=1).max(), 1e-300)
-    scales = np.array([max(1.0, (np.abs(da).sum(axis=1).max() + np.abs(db).sum(axis=1).max())
-                           / model_size) for da, db, _, _ in derivs])
+    scales = np.maximum(1.0, (np.abs(das).sum(axis=2).max(axis=1)
+                              + np.abs(dbs).sum(axis=2).max(axis=1)) / model_size)
     big = np.zeros((1 if joint else p, width + 2 * m, width + 2 * m))
     big[:, :n, :n] = a * dt
     big[:, :n, width:width + m] = b * dt
-    for i, (da, db, _, _) in enumerate(derivs):
-        rows = slice(n * (i + 1), n * (i + 2)) if joint else slice(n, 2 * n)
-        k = 0 if joint else i
-        big[k, rows, rows] = a * dt
-        big[k, rows, :n] = da * (dt / scales[i])  # x_theta' = A x_theta + A_theta x + B_theta u
-        big[k, rows, width:width + m] = db * (dt / scales[i])
+    # the lower block rows, one (n, width + 2m) block per parameter (views of `big`)
+    rows = big[0, n:width].reshape(p, n, width + 2 * m) if joint else big[:, n:2 * n]
+    step = (dt / scales)[:, None, None]
+    rows[:, :, :n] = das * step  # x_theta' = A x_theta + A_theta x + B_theta u
+    rows[:, :, width:width + m] = dbs * step
+    a_dt = a * dt
+    for i in range(p):
+        column = n * (i + 1) if joint else n
+        rows[i, :, column:column + n] = a_dt
     big[:, width:width + m, width + m:] = np.eye(m)
     e = _expm(big)
     phi, g1, g2 = e[0, :n, :n], e[0, :n, width:width + m], e[0, :n, width + m:]
