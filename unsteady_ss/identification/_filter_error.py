@@ -133,8 +133,7 @@ from ._estimator import checked_request
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
-    STALLED_STEPS,
-    TINY_DECREMENT,
+    filter_stop,
     free_parameters,
     innovation_cost,
     less_damping,
@@ -1055,20 +1054,9 @@ def _estimate(problem):
         delta = new - vector
         vector, result, cost = new, new_result, new_cost
         history.append(cost)
-        changes = np.abs(np.diff(history[-STALLED_STEPS - 1:]))
-        small_f = changes[-1] <= opts.ftol * max(abs(cost), 1.0)
-        small_x = np.all(np.abs(delta) <= opts.xtol * np.maximum(np.abs(vector), 1e-3))
-        # the step in standard deviations, d^T M d: below 1e-3 of one, nothing moves that
-        # the data resolve (a noise parameter creeping to its bound at 0 included)
-        tiny = damping == 0.0 and float(delta @ info @ delta) <= TINY_DECREMENT
-        # an F_ii at 0 drifts on: the cost is even in it, so its scoring step is
-        # -2 alpha / (beta F) and the step never shrinks in standard deviations
-        stalled = changes.size == STALLED_STEPS and np.all(
-            changes <= opts.ftol * max(abs(cost), 1.0))
-        if small_f and (small_x or tiny or stalled):
-            message = ("converged: cost change below ftol and the last step below xtol "
-                       "(or 1e-3 standard deviations, or the cost unchanged over "
-                       f"{STALLED_STEPS} steps)")
+        # converged on the cost and a small step, d^T M d below 1e-3 of a standard deviation
+        # (a noise parameter creeping to its bound at 0 included), or an F_ii drifting at 0
+        message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol)
     return _result(problem, vector, result, cost, history, message, iterations)
 
 
