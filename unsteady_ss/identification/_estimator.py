@@ -135,12 +135,7 @@ from ._gauss_newton import (
 )
 from ._nonlinear import NonlinearEvaluator, is_nonlinear
 from ._options import Nuisance, OutputErrorOptions
-from ._parameters import (
-    ParameterLayout,
-    bias_outputs,
-    parse_bounds,
-    state_bias_states,
-)
+from ._parameters import ParameterLayout, nuisance_layout, parse_bounds
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
@@ -451,17 +446,14 @@ def _set_up(request):
         _check_start_stability(first, manoeuvres)
     use = used_outputs(first, manoeuvres, request.outputs)
     known = [m.initial_state_vector(first.state_labels) for m in manoeuvres]
-    biased, shared = state_bias_states(estimate.state_bias, first.state_labels)
-    if not (estimate.initial_state or biased or any(x is not None and np.any(x) for x in known)
+    layout = nuisance_layout(names, use, len(manoeuvres), estimate, first.state_labels,
+                             request.low, request.high)
+    if not (estimate.initial_state or layout.state_biases
+            or any(x is not None and np.any(x) for x in known)
             or any(np.any(m.inputs[k]) for m in manoeuvres for k in first.input_labels)):
         raise ValueError("the inputs are zero throughout and the initial state is not "
                          "estimated: the data do not excite the model")
     n_samples = sum(m.time.size for m in manoeuvres)
-    layout = ParameterLayout(names, use, len(manoeuvres),
-                             initial_states=first.state_labels if estimate.initial_state else (),
-                             bias_outputs=bias_outputs(estimate.output_bias, use),
-                             low=request.low, high=request.high, state_biases=biased,
-                             state_bias_shared=shared)
     _check_labels(layout)
     if n_samples * len(use) <= layout.n_total:
         raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
