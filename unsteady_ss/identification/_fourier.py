@@ -48,7 +48,8 @@ from .._validation import as_choice, as_complex_array, as_instance, as_names, as
 from ._flight_data import FlightData
 
 __all__ = ["CHIRP_Z_PLANS", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
-           "MIN_TRANSFORM_SAMPLES", "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform", "sampled_sums"]
+           "MIN_TRANSFORM_SAMPLES", "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform",
+           "sampled_sums"]
 
 #: How :func:`fourier_transform` takes the inputs between their samples.
 INPUT_HOLDS = ("linear", "cubic")

@@ -444,10 +444,11 @@ class _StateSpaceModel:
     ``theta_i`` is ``dY = C_i R B U + C R (A_i R B U + B_i U) + D_i U``
     with the matrix derivatives ``M_i`` by forward differences of the
     builder, every parameter and frequency at once from ``X = R B U`` and
-    ``W = C R`` of one Schur form of ``A`` (:meth:`_solve`). Affine shortcut (as :func:`output_error`'s): once a build
-    agrees with ``M0 + sum M_i (theta - theta0)_i`` (``AFFINE_RTOL``,
-    ``AFFINE_ATOL``), the matrices are predicted without the builder, and
-    the estimate is built for real at the end (:meth:`confirm`).
+    ``W = C R`` of one Schur form of ``A`` (:meth:`_solve`). Affine
+    shortcut (as :func:`output_error`'s): once a build agrees with ``M0 +
+    sum M_i (theta - theta0)_i`` (``AFFINE_RTOL``, ``AFFINE_ATOL``), the
+    matrices are predicted without the builder, and the estimate is built
+    for real at the end (:meth:`confirm`).
     """
 
     def __init__(self, plain, first, theta):
