@@ -138,3 +138,54 @@ def test_without_process_noise_filter_error_equals_output_error(case):
             assert abs(fe.initial_states[0][i] - oe.initial_states[0][i]) \
                 < 0.2 * fe.std[f"x0[{s}] of manoeuvre 0"], s
     assert set(fe.params) == set(oe.params) and set(SP_TRUTH) <= set(fe.params)
+
+
+def test_nonlinear_result_has_the_linear_filters_diagnostics_checks_and_history():
+    # reference: the linear filter_error's result on the same model and record (its
+    # diagnostics, identifiability check and Iteration history come from the same
+    # functions, but from its own innovations and sensitivities: exact sampling and
+    # the Stein sensitivity equations); the innovations differ by < 7e-7 of the RMS
+    # (previous test), so the residual statistics agree to 1e-4 relative
+    make, estimate = CASES["output bias, known initial state"]
+    data = make()
+    linear = us.filter_error(short_period, START, data, process_noise=NOISE, estimate=estimate)
+    nonlinear = us.filter_error(as_nlsys, START, data, process_noise=NOISE, estimate=estimate)
+    assert nonlinear.diagnostics is not None and linear.diagnostics is not None
+    for field in ("rms_error", "mean", "mean_std"):
+        want, got = getattr(linear.diagnostics, field), getattr(nonlinear.diagnostics, field)
+        assert set(got) == set(want) == {"alpha", "q"}
+        for k in want:
+            assert got[k] == pytest.approx(want[k], rel=1e-4,
+                                           abs=1e-3 * linear.diagnostics.rms_error[k]), \
+                (field, k)
+    assert nonlinear.identifiability.identified and linear.identifiability.identified
+    assert nonlinear.identifiability.rank == linear.identifiability.rank
+    assert nonlinear.warnings == linear.warnings
+    # the history: one Iteration per step plus the start, its costs those of cost_history,
+    # its steps the differences of its vectors
+    assert len(nonlinear.history) == nonlinear.iterations + 1 == len(nonlinear.cost_history)
+    assert [it.cost for it in nonlinear.history] == list(nonlinear.cost_history)
+    for before, after in zip(nonlinear.history, nonlinear.history[1:]):
+        for k, d in after.step.items():
+            assert d == pytest.approx(after.params[k] - before.params[k], abs=1e-12), k
+    assert nonlinear.history[-1].cost == nonlinear.cost
+
+
+def test_nonlinear_filter_refuses_a_pair_the_data_cannot_separate():
+    # reference: output_error's refusal of a rank-deficient start. Two parameters that
+    # enter only as their sum (M_q = a1 + a2) leave the innovations unchanged along
+    # d[a1] = -d[a2]: the start's information matrix has rank one less than its size
+    start = {**{k: v for k, v in START.items() if k != "m_q"}, "a1": START["m_q"] / 2,
+             "a2": START["m_q"] / 2}
+
+    def builder(p):
+        return as_nlsys({**{k: v for k, v in p.items() if k not in ("a1", "a2")},
+                         "m_q": p["a1"] + p["a2"]})
+
+    data = sp_record(3, F_SP, duration=6.0)
+    with pytest.raises(ValueError, match="do not identify"):
+        us.filter_error(builder, start, data, process_noise=NOISE)
+    fit = us.filter_error(builder, start, data, process_noise=NOISE,
+                          options=us.OutputErrorOptions(check_identifiability=False))
+    assert not fit.success and "a1" in fit.message and "a2" in fit.message
+    assert not fit.identifiability.identified

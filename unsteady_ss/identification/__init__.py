@@ -46,6 +46,7 @@ _predict      :func:`predict`: the estimate on other manoeuvres, Theil's U, R^2,
 _smoothing    :func:`smooth_derivative`: Savitzky-Golay or global Fourier smoothing, derivative
 _regression   :func:`least_squares`, :func:`stepwise_regression` (partial F, PRESS)
 _regression_start  :func:`regression_start`: output error's start by equation-error regression
+_filter_checks   the filter-error method's diagnostics and checks of the innovations (both filters)
 _filter_error    :func:`filter_error`, :class:`ShapingFilter`: maximum likelihood through a Kalman filter
 _nonlinear_filter  :func:`filter_error` of a nonlinear model: a fixed-gain extended Kalman filter
 _reconstruction  :func:`flight_path_reconstruction`: sensor biases, scale factors, delays from the kinematics

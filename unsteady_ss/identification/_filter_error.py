@@ -176,33 +176,25 @@ from .._validation import (
     as_positive_scalar,
 )
 from ..lti import foh_matrices, prefix_recursion
-from ._diagnostics import FitDiagnostics, channel_faults, fit_diagnostics
+from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
+from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
     filter_stop,
-    fits_to_rounding,
     free_parameters,
     innovation_cost,
     is_singular,
     less_damping,
     more_damping,
-    signal_rms,
     solve_damped,
 )
 from ._nonlinear import RICCATI_MAX_DOUBLINGS, RICCATI_RTOL, riccati_columns
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
 from ._result import Iteration, state_bias_record
-from ._statistics import (
-    Identifiability,
-    Statistics,
-    not_identified,
-    outlier_counts,
-    signal_to_noise,
-    verdict,
-)
+from ._statistics import Identifiability, not_identified
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICCATI_RTOL",
            "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "ShapingFilter",
@@ -535,9 +527,7 @@ def filter_error(builder, initial, data, *, process_noise=None, input_noise=None
     """
     request = checked_request(builder, initial, data, outputs, bounds, estimate, options)
     if builds_nonlinear(builder, initial):  # a control.nlsys: the path of _nonlinear_filter
-        fields = nonlinear_filter_error(request, process_noise, input_noise)
-        costs = fields.pop("history")  # of J: the nonlinear path records no Iteration yet
-        return FilterErrorResult(**fields, cost_history=costs)
+        return FilterErrorResult(**nonlinear_filter_error(request, process_noise, input_noise))
     return _estimate(_set_up(request, process_noise, input_noise))
 
 
@@ -1276,46 +1266,17 @@ def _bounds_and_diagnostics(problem, vector, result, success):
     n = vector.size
     cov = np.full((n, n), np.nan)
     scoring = _scoring(problem, vector, result, central=True)
-    if scoring is None:
-        return cov, None, "the filter fails beside the estimate"
-    info, _, sensitivities = scoring
-    message = None
-    if success:
+    info, _, sensitivities = scoring or (None, None, None)
+    message = None if scoring else "the filter fails beside the estimate"
+    if success and scoring:
         try:
             cov = np.linalg.inv(info)
         except np.linalg.LinAlgError:
             message = "singular information matrix at the estimate"
-    variances = np.array([np.diag(b) for _, b in result])
-    samples = np.array([nu.shape[0] for nu, _ in result])
-    noise = samples @ variances / samples.sum()
-    shown = problem.layout.reported
-    information = sum(np.einsum("kip,kip->ip", s[:, :, shown], s[:, :, shown]) / np.diag(b)[:, None]
-                      for s, (_, b) in zip(sensitivities, result, strict=True))
-    innovations = [nu for nu, _ in result]
-    diagnostics = fit_diagnostics([m.time for m in problem.manoeuvres], problem.z,
-                                  [z - nu for z, nu in zip(problem.z, innovations, strict=True)],
-                                  innovations, noise, information, problem.outputs,
-                                  problem.layout.bias_outputs)
+    diagnostics, noise = innovation_diagnostics(
+        [m.time for m in problem.manoeuvres], problem.z, result, sensitivities,
+        problem.layout.reported, problem.outputs, problem.layout.bias_outputs)
     return cov, diagnostics, message, noise
-
-
-def _verdict(problem, vector, result, stats, diagnostics, success, message):
-    """output_error's checks of the result on the innovations (their variance ``diag B``):
-    channels not fitted, outliers; ``(success, message, warnings)``. Not its floor of the
-    signal to noise (a record dominated by process noise is the method's case)."""
-    innovations = [nu for nu, _ in result]
-    fitted = [z - nu for z, nu in zip(problem.z, innovations, strict=True)]
-    noise, outputs, opts = stats.noise, problem.outputs, problem.options
-    rounding = fits_to_rounding(noise, signal_rms(problem.z))
-    checked = Statistics(
-        cov=stats.cov, std=stats.std, corr=stats.corr, std_corrected=None,
-        signal_to_noise=signal_to_noise(fitted, noise, outputs),
-        outliers=outlier_counts(innovations, noise, rounding, outputs), singular=False,
-        n_residuals=int(sum(nu.size for nu in innovations)))
-    faults = [] if diagnostics is None else channel_faults(
-        diagnostics, problem.units, skip=[k for k, exact in zip(outputs, rounding, strict=True)
-                                          if exact])
-    return verdict(success, message, checked, vector, 0.0, opts.max_outlier_fraction, faults)
 
 
 def _result(problem, vector, result, cost, histories, message, iterations, report):
@@ -1329,9 +1290,9 @@ def _result(problem, vector, result, cost, histories, message, iterations, repor
         success, message = False, failure
     std = np.sqrt(np.diag(cov))
     corr = cov / np.outer(std, std)
-    success, message, warnings = _verdict(
-        problem, vector, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
-        diagnostics, success, message)
+    success, message, warnings = innovation_verdict(
+        problem.z, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
+        diagnostics, problem.outputs, problem.units, problem.options, vector, success, message)
     history, steps = histories
     labels = problem.all_names
     mats, w = _matrices(problem, layout.system(vector))

@@ -54,17 +54,21 @@ that differ only in another manoeuvre's initial state or biases.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from types import SimpleNamespace
 
 import numpy as np
 import scipy.linalg
 
 from .._validation import as_finite_scalar, as_instance, as_names
+from ._estimator import history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, check_model, used_outputs
+from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
     MAX_STEP_ATTEMPTS,
     filter_stop,
     free_parameters,
     innovation_cost,
+    is_singular,
     less_damping,
     more_damping,
     solve_damped,
@@ -78,6 +82,7 @@ from ._nonlinear import (
     rk4_step,
 )
 from ._parameters import nuisance_layout
+from ._statistics import not_identified
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
            "nonlinear_filter_error"]
@@ -119,6 +124,7 @@ class _Problem:
         self.builder, self.names, self.states, self.outputs = (request.builder, request.names,
                                                                states, outputs)
         self.options, self.manoeuvres, self.first = request.options, request.manoeuvres, first
+        self.units = request.units
         labels = list(first.state_labels)
         self.layout = nuisance_layout(self.names, outputs, len(self.manoeuvres),
                                       request.estimate, labels, request.low, request.high)
@@ -368,18 +374,20 @@ def _perturbed(vector, fd_step, central):
 
 
 def _scoring(results, steps, central):
-    """Eq. 9 of ``_filter_error`` and the gradient of Eq. 8 from the columns' results.
+    """Eq. 9 of ``_filter_error``, the gradient of Eq. 8 and each manoeuvre's innovation
+    sensitivities ``(N, n_out, p)`` from the columns' results.
 
     `results` per column (:func:`_perturbed`'s order), per manoeuvre ``(nu, B)``.
     """
     p = steps.size
-    info, grad = np.zeros((p, p)), np.zeros(p)
+    info, grad, sensitivities = np.zeros((p, p)), np.zeros(p), []
     for j, (nu, innovation) in enumerate(results[0]):
         ups = [results[1 + i][j] for i in range(p)]
         downs = [results[1 + p + i][j] for i in range(p)] if central else [results[0][j]] * p
         width = (2.0 if central else 1.0) * steps
         s = np.stack([(up[0] - down[0]) / w for up, down, w in zip(ups, downs, width,
                                                                    strict=True)], axis=2)
+        sensitivities.append(s)
         db = np.stack([(up[1] - down[1]) / w for up, down, w in zip(ups, downs, width,
                                                                     strict=True)])
         inv = np.linalg.inv(innovation)
@@ -392,7 +400,7 @@ def _scoring(results, steps, central):
         grad += -0.5 * np.einsum("ki,pij,kj->p", white, db, white) + 0.5 * n_k * np.einsum(
             "pii->p", dbb)
         info += 0.5 * n_k * np.einsum("pij,qji->pq", dbb, dbb)  # (9), second term
-    return info, grad
+    return info, grad, sensitivities
 
 
 def _point(problem, vector, central=False):
@@ -426,26 +434,34 @@ def nonlinear_filter_error(request, process_noise, input_noise):
         raise ValueError("initial: the filter fails at the start values (a diverging model or "
                          "a Riccati equation without a solution); start elsewhere")
     result, cost, scoring = point
-    history, damping, message, iterations = [cost], 0.0, None, 0
+    labels = problem.all_names
+    history, steps = [cost], [history_entry(labels, vector, cost, None, None)]
+    report = start_report(scoring[0], labels, opts.check_identifiability)  # as output_error's
+    damping, message, iterations = 0.0, None, 0
     while message is None and iterations < opts.max_iterations:
-        info, grad = scoring
+        info, grad, _ = scoring
+        if is_singular(info):
+            message = not_identified(info, labels)
+            break
         free = free_parameters(vector, problem.low, problem.high, grad)
         step = _damped(problem, vector, cost, info, grad, free, damping)
         if step is None:
             message = "stopped: no damped step lowers the cost"
             break
-        new, (result, cost, scoring), damping = step
+        new, (result, cost, scoring), used, damping = step
         iterations += 1
         delta, vector = new - vector, new
         history.append(cost)
+        steps.append(history_entry(labels, vector, cost, delta, used))
         message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol)
         if message is None and scoring is None:
             message = "stopped: the filter fails beside the estimate"
-    return _result(problem, vector, cost, history, message, iterations)
+    return _result(problem, vector, cost, (history, steps), message, iterations, report)
 
 
 def _damped(problem, vector, cost, info, grad, free, damping):
-    """The first damped step that lowers the cost: (vector, point, next damping), or None.
+    """The first damped step that lowers the cost: (vector, point, its damping, the next
+    damping), or None.
 
     Each trial is filtered with its forward differences (:func:`_point`).
     """
@@ -458,28 +474,38 @@ def _damped(problem, vector, cost, info, grad, free, damping):
         trial = np.clip(vector + delta, problem.low, problem.high)
         point = _point(problem, trial)
         if point is not None and (point[1] < cost or np.allclose(trial, vector)):
-            return trial, point, less_damping(damping)
+            return trial, point, damping, less_damping(damping)
         damping = more_damping(damping)
     return None
 
 
-def _result(problem, vector, cost, history, message, iterations):
-    """The fields of the :class:`~unsteady_ss.FilterErrorResult` at `vector`."""
+def _result(problem, vector, cost, histories, message, iterations, report):
+    """The fields of the :class:`~unsteady_ss.FilterErrorResult` at `vector`, after
+    ``output_error``'s checks of the result on the innovations (``_filter_checks``)."""
     n, n_f, layout = problem.n_layout, len(problem.states), problem.layout
     success = message is not None and message.startswith("converged")
     message = message or f"stopped: {problem.options.max_iterations} iterations"
-    final = _point(problem, vector, central=True) if success else None
-    std = np.full(vector.size, np.nan)
-    corr = np.full((vector.size, vector.size), np.nan)
-    if final is not None and final[2] is not None:
+    result, _, scoring = _point(problem, vector, central=True)
+    cov = np.full((vector.size, vector.size), np.nan)
+    if scoring is None:
+        success, message = False, "stopped: the filter fails beside the estimate"
+    elif success:
         try:
-            cov = np.linalg.inv(final[2][0])
-            std = np.sqrt(np.diag(cov))
-            corr = cov / np.outer(std, std)
+            cov = np.linalg.inv(scoring[0])
         except np.linalg.LinAlgError:
             success, message = False, "singular information matrix at the estimate"
+    diagnostics, noise = innovation_diagnostics(
+        [m.time for m in problem.manoeuvres], problem.z, result,
+        None if scoring is None else scoring[2], layout.reported, problem.outputs,
+        layout.bias_outputs)
+    std = np.sqrt(np.diag(cov))
+    corr = cov / np.outer(std, std)
+    success, message, warnings = innovation_verdict(
+        problem.z, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
+        diagnostics, problem.outputs, problem.units, problem.options, vector, success, message)
     gain, innovation = _filter_of(problem, vector)
     f, r2 = np.abs(vector[n:n + n_f]), vector[n + n_f:] ** 2
+    history, steps = histories
     return {"params": layout.reported_params(vector),
             "std": dict(zip(problem.all_names, map(float, std), strict=True)),
             "process_noise": dict(zip(problem.states, map(float, f), strict=True)),
@@ -488,10 +514,12 @@ def _result(problem, vector, cost, history, message, iterations):
             "innovation_cov": innovation, "kalman_gain": gain,
             "filter_states": tuple(problem.first.state_labels), "corr": corr,
             "success": bool(success), "message": message, "iterations": iterations,
-            "cost": float(cost), "history": tuple(map(float, history)),
+            "cost": float(cost), "cost_history": tuple(map(float, history)),
+            "history": tuple(steps), "identifiability": report, "warnings": tuple(warnings),
             "initial_states": layout.initial_state_estimates(vector),
             "biases": layout.bias_estimates(vector),
-            "state_biases": layout.state_bias_estimates(vector)}
+            "state_biases": layout.state_bias_estimates(vector),
+            "diagnostics": diagnostics}
 
 
 def _filter_of(problem, vector):

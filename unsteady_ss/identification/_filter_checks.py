@@ -1,0 +1,77 @@
+"""The filter-error method's checks of an estimate, on its innovations.
+
+The linear (:mod:`~unsteady_ss.identification._filter_error`) and the
+nonlinear (:mod:`~unsteady_ss.identification._nonlinear_filter`) filters
+end in the same records: the fit diagnostics of the innovations
+(:class:`~unsteady_ss.identification.FitDiagnostics`, with each output's
+noise the sample-weighted mean of the innovation variances ``diag B``) and
+:func:`~unsteady_ss.output_error`'s checks of the result (channels not
+fitted, outliers), both computed here once. The floor of the
+signal-to-noise ratio is not applied: a record dominated by process noise
+is the method's case.
+"""
+
+import numpy as np
+
+from ._diagnostics import channel_faults, fit_diagnostics
+from ._gauss_newton import fits_to_rounding, signal_rms
+from ._statistics import Statistics, outlier_counts, signal_to_noise, verdict
+
+__all__ = ["innovation_diagnostics", "innovation_verdict"]
+
+
+def innovation_diagnostics(times, measured, result, sensitivities, shown, outputs, biased):
+    """The diagnostics of the innovations and each output's noise variance.
+
+    Parameters
+    ----------
+    times, measured : sequence of ndarray
+        Each manoeuvre's sample times ``(N_j,)`` and measured outputs ``(N_j, n_out)``.
+    result : sequence of (ndarray, ndarray)
+        Each manoeuvre's innovations ``(N_j, n_out)`` and their covariance ``B``.
+    sensitivities : sequence of ndarray or None
+        Each manoeuvre's innovation sensitivities ``(N_j, n_out, n_vector)``;
+        None where the filter fails beside the estimate (no diagnostics).
+    shown : sequence of int
+        The entries of the vector whose shares of the information are measured.
+    outputs, biased : sequence of str
+        The outputs, and those whose bias is estimated.
+
+    Returns
+    -------
+    (FitDiagnostics or None, ndarray)
+        The diagnostics, and the noise variances ``(n_out,)``.
+    """
+    variances = np.array([np.diag(b) for _, b in result])
+    samples = np.array([nu.shape[0] for nu, _ in result])
+    noise = samples @ variances / samples.sum()
+    if sensitivities is None:
+        return None, noise
+    information = sum(np.einsum("kip,kip->ip", s[:, :, shown], s[:, :, shown]) / np.diag(b)[:, None]
+                      for s, (_, b) in zip(sensitivities, result, strict=True))
+    innovations = [nu for nu, _ in result]
+    fitted = [z - nu for z, nu in zip(measured, innovations, strict=True)]
+    return fit_diagnostics(times, measured, fitted, innovations, noise, information, outputs,
+                           biased), noise
+
+
+def innovation_verdict(measured, result, stats, diagnostics, outputs, units, options, vector,
+                       success, message):
+    """``output_error``'s checks of the result on the innovations: ``(success, message,
+    warnings)``.
+
+    `stats` holds ``cov``, ``std``, ``corr`` and ``noise`` (the variances of
+    :func:`innovation_diagnostics`); `diagnostics` may be None (not formed),
+    then no channel is checked; `units` the outputs' units by name.
+    """
+    innovations = [nu for nu, _ in result]
+    fitted = [z - nu for z, nu in zip(measured, innovations, strict=True)]
+    rounding = fits_to_rounding(stats.noise, signal_rms(measured))
+    checked = Statistics(
+        cov=stats.cov, std=stats.std, corr=stats.corr, std_corrected=None,
+        signal_to_noise=signal_to_noise(fitted, stats.noise, outputs),
+        outliers=outlier_counts(innovations, stats.noise, rounding, outputs), singular=False,
+        n_residuals=int(sum(nu.size for nu in innovations)))
+    faults = [] if diagnostics is None else channel_faults(
+        diagnostics, units, skip=[k for k, exact in zip(outputs, rounding, strict=True) if exact])
+    return verdict(success, message, checked, vector, 0.0, options.max_outlier_fraction, faults)
