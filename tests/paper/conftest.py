@@ -1,6 +1,17 @@
-"""Shared fixtures of the paper tests: one run of the main job for all of them."""
+"""Shared fixtures of the paper tests: one run of the main job for all of them.
+
+The tests of the main job check its files, its records, their documents and
+their schema, and the numbers of every study but one: the filter-error
+Monte-Carlo, whose numbers ``test_filter_error_study.py`` checks against
+independent computations. So the run here makes that study on
+`MAIN_JOB_FILTER_ERROR_RUNS` seeds per case, not the job's own
+``FILTER_ERROR_RUNS`` (the documentation build runs the full study, in
+notebook 10). The records several test modules check (gusts, lateral modes,
+frequency domain) are this run's, not computed again.
+"""
 
 import contextlib
+import functools
 
 import matplotlib
 import numpy as np
@@ -11,6 +22,10 @@ matplotlib.use("Agg")
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 
 from unsteady_ss.paper import reproduce as reproduce_module  # noqa: E402
+from unsteady_ss.paper.filter_error import filter_error_results  # noqa: E402
+
+#: Seeds per case of the filter-error Monte-Carlo in the run of `produced`.
+MAIN_JOB_FILTER_ERROR_RUNS = 4
 
 # The figures the run of `produced` drew, by file name (closed, kept for inspection).
 _FIGURES = {}
@@ -34,7 +49,10 @@ def produced(tmp_path_factory):
     messages = []
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(reproduce_module, "_figure", _keeping)
+        patch.setattr(reproduce_module, "filter_error_results",
+                      functools.partial(filter_error_results, MAIN_JOB_FILTER_ERROR_RUNS))
         results = reproduce_module.reproduce(out, force=True, log=messages.append)
+    assert results.filter_error.runs == MAIN_JOB_FILTER_ERROR_RUNS  # the study the job made
     return out, results, messages
 
 

@@ -12,16 +12,13 @@ import numpy as np
 import pytest
 
 from unsteady_ss.paper import results
-from unsteady_ss.paper.frequency_domain import (
-    ESTIMATED,
-    FrequencyDomainResults,
-    frequency_domain_results,
-)
+from unsteady_ss.paper.frequency_domain import ESTIMATED, FrequencyDomainResults
 
 
 @pytest.fixture(scope="module")
-def record():
-    return frequency_domain_results()
+def record(produced):
+    """``frequency_domain_results()``, as the main job's run (`produced`) computed it."""
+    return produced[1].frequency_domain
 
 
 def test_the_estimates_are_within_their_bounds_of_the_truth(record):

@@ -28,8 +28,9 @@ from unsteady_ss.paper.gust_plotting import (
 
 
 @pytest.fixture(scope="module")
-def gust():
-    return gust_figures.gust_results()
+def gust(produced):
+    """``gust_results()``, as the main job's run (`produced`) computed it."""
+    return produced[1].gust
 
 
 @pytest.fixture(scope="module")

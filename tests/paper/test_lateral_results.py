@@ -18,15 +18,16 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.paper import results
-from unsteady_ss.paper.lateral import LateralResults, lateral_results
+from unsteady_ss.paper.lateral import LateralResults
 from unsteady_ss.paper.reference_data import NELSON_NAVION_LATERAL_MODES
 
 AC = us.navion("complete")
 
 
 @pytest.fixture(scope="module")
-def record():
-    return lateral_results()
+def record(produced):
+    """``lateral_results()``, as the main job's run (`produced`) computed it."""
+    return produced[1].lateral
 
 
 def _textbook():
