@@ -65,6 +65,7 @@ __all__ = [
     "AFFINE_MIN_MOVE",
     "AFFINE_RTOL",
     "BUILDER_REFUSALS",
+    "EvaluatorBase",
     "FINAL_AFFINE_ATOL",
     "FINAL_AFFINE_RTOL",
     "ModelEvaluator",
@@ -352,7 +353,35 @@ def _with_sensitivities(stride):
     return lambda *args: strided_sensitivities(*args, stride)
 
 
-class ModelEvaluator:
+class EvaluatorBase:
+    """What every evaluator of a builder keeps about its problem (the linear and nonlinear ones).
+
+    Sets ``layout``, ``fd_step``, the counts ``simulations`` (0) and
+    ``builds`` (1: the first model), ``measured`` (each manoeuvre's outputs
+    in the order of ``layout.outputs``), and the builder, the first model,
+    the rows of the measured outputs among its outputs, each manoeuvre's
+    stride of input delays, the rows of the state-equation constants and
+    the known initial states (None where not given).
+    """
+
+    def __init__(self, builder, layout, first_model, manoeuvres, fd_step, known_states):
+        self.layout = layout
+        self.fd_step = fd_step
+        self.simulations = 0
+        self.builds = 1
+        self.measured = [np.column_stack([m.outputs[k] for k in layout.outputs])
+                         for m in manoeuvres]
+        self._builder = builder
+        self._reference = first_model
+        self._index = [list(first_model.output_labels).index(k) for k in layout.outputs]
+        self._strides = [m.refinement for m in manoeuvres]
+        states = list(first_model.state_labels)
+        self._sb_rows = [states.index(k) for k in layout.state_biases]
+        self._known = (list(known_states) if known_states is not None
+                       else [None] * len(manoeuvres))
+
+
+class ModelEvaluator(EvaluatorBase):
     """Responses and output sensitivities of the model at parameter vectors.
 
     Parameters
@@ -387,29 +416,15 @@ class ModelEvaluator:
 
     def __init__(self, builder, layout, theta, first_model, manoeuvres, sensitivity, fd_step,
                  known_states=None):
-        self.layout = layout
+        super().__init__(builder, layout, first_model, manoeuvres, fd_step, known_states)
         self.sensitivity = sensitivity
-        self.fd_step = fd_step
-        self.simulations = 0
-        self.builds = 1
         self.affine = None
-        self.measured = [np.column_stack([m.outputs[k] for k in layout.outputs])
-                         for m in manoeuvres]
-        self._builder = builder
-        self._reference = first_model
         self._first = (np.array(theta, float), model_matrices(first_model))
-        self._index = [list(first_model.output_labels).index(k) for k in layout.outputs]
         # the inputs on each manoeuvre's simulation grid (finer by m.refinement for
         # input delays), and the constant 1 that drives the state-equation constants
         self._inputs = [self._model_inputs(m, first_model.input_labels, layout.n_sb)
                         for m in manoeuvres]
-        self._strides = [m.refinement for m in manoeuvres]
-        states = list(first_model.state_labels)
-        self._sb_rows = [states.index(k) for k in layout.state_biases]
         self._dts = [m.dt / m.refinement for m in manoeuvres]
-        # known initial states (used where the initial state is not estimated)
-        self._known = list(known_states) if known_states is not None else [None] * len(
-            manoeuvres)
         self._base = None  # (theta0, matrices at theta0) of the affine form
         self._derivs = None  # forward-difference matrix derivatives at theta0
         self._constant = None  # per system parameter, its derivatives confirmed constant

@@ -47,7 +47,13 @@ import control
 import numpy as np
 import scipy.linalg
 
-from ._evaluator import BUILDER_REFUSALS, SIMULATION_OVERFLOWS, ModelRefused, check_model
+from ._evaluator import (
+    BUILDER_REFUSALS,
+    SIMULATION_OVERFLOWS,
+    EvaluatorBase,
+    ModelRefused,
+    check_model,
+)
 
 __all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "RICCATI_MAX_DOUBLINGS",
            "RICCATI_RTOL", "fd_steps", "held_inputs", "is_nonlinear", "riccati_columns",
@@ -281,7 +287,7 @@ def riccati_columns(phi, c, q, r2):
     return p
 
 
-class NonlinearEvaluator:
+class NonlinearEvaluator(EvaluatorBase):
     """Responses and output sensitivities of a nonlinear model at parameter vectors.
 
     The interface of :class:`~unsteady_ss.identification._evaluator.ModelEvaluator`
@@ -294,25 +300,12 @@ class NonlinearEvaluator:
 
     def __init__(self, builder, layout, theta, first_model, manoeuvres, sensitivity, fd_step,
                  known_states=None):
-        self.layout = layout
-        self.fd_step = fd_step
-        self.simulations = 0
-        self.builds = 1
+        super().__init__(builder, layout, first_model, manoeuvres, fd_step, known_states)
         self.affine = False
-        self.measured = [np.column_stack([m.outputs[k] for k in layout.outputs])
-                         for m in manoeuvres]
-        self._builder = builder
-        self._reference = first_model
         self._first = (np.array(theta, float), first_model)
-        self._index = [list(first_model.output_labels).index(k) for k in layout.outputs]
         self._inputs = [m.model_inputs(first_model.input_labels) for m in manoeuvres]
-        self._strides = [m.refinement for m in manoeuvres]
         self._times = [m.time[0] + np.arange(u.shape[0]) * (m.dt / m.refinement)
                        for m, u in zip(manoeuvres, self._inputs, strict=True)]
-        states = list(first_model.state_labels)
-        self._sb_rows = [states.index(k) for k in layout.state_biases]
-        self._known = (list(known_states) if known_states is not None
-                       else [None] * len(manoeuvres))
         self._vectorised = None  # decided on the first batch
 
     def confirm_final(self, vector):
