@@ -181,24 +181,20 @@ from ._estimator import checked_request, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
-    MAX_STEP_ATTEMPTS,
+    filter_damped_step,
     filter_stop,
     free_parameters,
     innovation_cost,
     is_singular,
-    less_damping,
-    more_damping,
-    solve_damped,
 )
-from ._nonlinear import RICCATI_MAX_DOUBLINGS, RICCATI_RTOL, riccati_columns
+from ._nonlinear import riccati_columns
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
 from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
 from ._result import Iteration, state_bias_record
 from ._statistics import Identifiability, not_identified
 
-__all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RICCATI_MAX_DOUBLINGS", "RICCATI_RTOL",
-           "RUNS_KEPT", "SAMPLING_CACHE", "SHAPING_STARTS", "ShapingFilter",
-           "filter_error"]
+__all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
+           "SHAPING_STARTS", "ShapingFilter", "filter_error"]
 
 #: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
 #: of the small matrices in the sensitivity equations (forward: their
@@ -1226,14 +1222,14 @@ def _estimate(problem):
             message = not_identified(info, labels)
             break
         free = free_parameters(vector, problem.low, problem.high, grad)
-        step = _damped(problem, vector, cost, info, grad, free, damping)
+        step = filter_damped_step(vector, cost, info, grad, free, damping, problem.low,
+                                  problem.high, lambda trial: _trial(problem, trial))
         if step is None:
             message = "stopped: no damped step lowers the cost"
             break
-        new, new_result, new_cost, used, damping = step
+        new, cost, result, used, damping = step
         iterations += 1
-        delta = new - vector
-        vector, result, cost = new, new_result, new_cost
+        delta, vector = new - vector, new
         history.append(cost)
         steps.append(history_entry(labels, vector, cost, delta, used))
         # converged on the cost and a small step, d^T M d below 1e-3 of a standard deviation
@@ -1242,23 +1238,10 @@ def _estimate(problem):
     return _result(problem, vector, result, cost, (history, steps), message, iterations, report)
 
 
-def _damped(problem, vector, cost, info, grad, free, damping):
-    """The first damped step that lowers Eq. 8: (vector, result, cost, its damping, the next
-    damping), or None."""
-    for _attempt in range(MAX_STEP_ATTEMPTS):
-        try:
-            delta = solve_damped(info, grad, free, damping)
-        except np.linalg.LinAlgError:
-            damping = more_damping(damping)
-            continue
-        new = np.clip(vector + delta, problem.low, problem.high)
-        result = _evaluate(problem, new, trial=True)
-        if result is not None:
-            new_cost = _cost(problem, new, result)
-            if new_cost < cost or np.allclose(new, vector):
-                return new, result, new_cost, damping, less_damping(damping)
-        damping = more_damping(damping)
-    return None
+def _trial(problem, vector):
+    """A trial step's ``(cost of Eq. 8, filter results)``, or None where the filter fails."""
+    result = _evaluate(problem, vector, trial=True)
+    return None if result is None else (_cost(problem, vector, result), result)
 
 
 def _bounds_and_diagnostics(problem, vector, result, success):

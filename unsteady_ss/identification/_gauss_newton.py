@@ -40,6 +40,7 @@ __all__ = [
     "converged_at_point",
     "convergence",
     "damped_step",
+    "filter_damped_step",
     "filter_stop",
     "fits_to_rounding",
     "free_parameters",
@@ -424,6 +425,49 @@ def innovation_cost(result):
         total += (0.5 * np.einsum("ki,ij,kj->", nu, inv, nu)
                   + 0.5 * nu.shape[0] * np.linalg.slogdet(innovation)[1])
     return total
+
+
+def filter_damped_step(vector, cost, info, grad, free, damping, lower, upper, evaluate):
+    """The filter-error method's first damped step from `vector` that lowers its `cost`.
+
+    A singular damped system, or a trial that `evaluate` rejects or that
+    raises the cost, multiplies the damping (:func:`more_damping`), up to
+    :data:`MAX_STEP_ATTEMPTS` tries; a trial equal to `vector` (every free
+    entry at a bound) is taken.
+
+    Parameters
+    ----------
+    vector : ndarray
+        The current vector; `cost` its cost.
+    info, grad : ndarray
+        The information matrix and gradient at `vector`.
+    free : ndarray of bool
+        The entries free to move (:func:`free_parameters`).
+    damping : float
+        The damping to start with.
+    lower, upper : ndarray
+        Bounds of the vector.
+    evaluate : callable
+        ``evaluate(trial) -> (cost, payload) or None``.
+
+    Returns
+    -------
+    tuple or None
+        ``(trial, cost, payload, damping used, next damping)``, or None if
+        no damping gave a lower cost.
+    """
+    for _attempt in range(MAX_STEP_ATTEMPTS):
+        try:
+            delta = solve_damped(info, grad, free, damping)
+        except np.linalg.LinAlgError:
+            damping = more_damping(damping)
+            continue
+        trial = np.clip(vector + delta, lower, upper)
+        new = evaluate(trial)
+        if new is not None and (new[0] < cost or np.allclose(trial, vector)):
+            return trial, new[0], new[1], damping, less_damping(damping)
+        damping = more_damping(damping)
+    return None
 
 
 def filter_stop(history, delta, vector, info, damping, ftol, xtol):

@@ -64,14 +64,11 @@ from ._estimator import history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, check_model, used_outputs
 from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
-    MAX_STEP_ATTEMPTS,
+    filter_damped_step,
     filter_stop,
     free_parameters,
     innovation_cost,
     is_singular,
-    less_damping,
-    more_damping,
-    solve_damped,
 )
 from ._nonlinear import (
     Columns,
@@ -444,11 +441,12 @@ def nonlinear_filter_error(request, process_noise, input_noise):
             message = not_identified(info, labels)
             break
         free = free_parameters(vector, problem.low, problem.high, grad)
-        step = _damped(problem, vector, cost, info, grad, free, damping)
+        step = filter_damped_step(vector, cost, info, grad, free, damping, problem.low,
+                                  problem.high, lambda trial: _trial(problem, trial))
         if step is None:
             message = "stopped: no damped step lowers the cost"
             break
-        new, (result, cost, scoring), used, damping = step
+        new, cost, (result, _, scoring), used, damping = step
         iterations += 1
         delta, vector = new - vector, new
         history.append(cost)
@@ -459,24 +457,11 @@ def nonlinear_filter_error(request, process_noise, input_noise):
     return _result(problem, vector, cost, (history, steps), message, iterations, report)
 
 
-def _damped(problem, vector, cost, info, grad, free, damping):
-    """The first damped step that lowers the cost: (vector, point, its damping, the next
-    damping), or None.
-
-    Each trial is filtered with its forward differences (:func:`_point`).
-    """
-    for _attempt in range(MAX_STEP_ATTEMPTS):
-        try:
-            delta = solve_damped(info, grad, free, damping)
-        except np.linalg.LinAlgError:
-            damping = more_damping(damping)
-            continue
-        trial = np.clip(vector + delta, problem.low, problem.high)
-        point = _point(problem, trial)
-        if point is not None and (point[1] < cost or np.allclose(trial, vector)):
-            return trial, point, damping, less_damping(damping)
-        damping = more_damping(damping)
-    return None
+def _trial(problem, vector):
+    """A trial's ``(cost, (result, cost, scoring))``, filtered with its forward differences
+    (:func:`_point`), or None where the filter fails."""
+    point = _point(problem, vector)
+    return None if point is None else (point[1], point)
 
 
 def _result(problem, vector, cost, histories, message, iterations, report):
