@@ -76,7 +76,7 @@ def _dask(estimate, seed_sets, repeat):
     distributed = __import__("distributed")
     t0 = time.perf_counter()
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, \
+                                  dashboard_address="127.0.0.1:0") as cluster, \
             distributed.Client(cluster) as client:
         start = time.perf_counter() - t0
         seconds, tables = {}, {}

@@ -422,7 +422,7 @@ def test_monte_carlo_runs_on_a_dask_distributed_executor():
     from distributed import Client
 
     with Client(processes=False, n_workers=1, threads_per_worker=2,
-                dashboard_address=None) as client:
+                dashboard_address="127.0.0.1:0") as client:
         mc = monte_carlo([1, 2], cases=("quasisteady_on_quasisteady",),
                          executor=client.get_executor(), progress=False)
     entry = mc.results[("quasisteady_on_quasisteady", "3211")].summary

@@ -93,7 +93,7 @@ def test_a_dask_executor_gives_the_serial_table(serial):
     from distributed import Client
 
     with Client(processes=False, n_workers=1, threads_per_worker=2,
-                dashboard_address=None) as client:
+                dashboard_address="127.0.0.1:0") as client:
         got = us.monte_carlo(fit_lag, SEEDS, truth=TRUE, executor=client.get_executor(),
                              chunksize=2, progress=False)
     assert got == serial

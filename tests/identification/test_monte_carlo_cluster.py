@@ -166,7 +166,7 @@ def test_an_executor_needs_only_submit_and_result(serial):
 def test_a_dask_local_cluster_gives_the_serial_table_bit_for_bit(serial):
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
-                                  dashboard_address=None) as cluster, \
+                                  dashboard_address="127.0.0.1:0") as cluster, \
             distributed.Client(cluster) as client:
         seen = []
         got = us.monte_carlo(FIT, SEEDS, truth=TRUTH, executor=client, chunksize=1,

@@ -45,7 +45,7 @@ def test_dask_executor_gets_the_same_chunks_and_results(serial):
     from distributed import Client
 
     with Client(processes=False, n_workers=1, threads_per_worker=2,
-                dashboard_address=None) as client:
+                dashboard_address="127.0.0.1:0") as client:
         got = ex.monte_carlo(SEEDS, cases=(CASE,), executor=client.get_executor(),
                              chunksize=2, progress=False)
     assert got == serial
