@@ -555,3 +555,119 @@ def as_builder_params(params, names, what="parameter"):
 
 
 __all__ += ["as_builder_params"]
+
+
+def as_keys(value, name, allowed, required=()):
+    """Return the mapping `value` if its keys are among `allowed` and hold `required`, or raise.
+
+    Parameters
+    ----------
+    value : Mapping
+        A table (a parsed TOML or JSON object).
+    name : str
+        Where the table is, as the messages say it (``"[lateral]"``); empty
+        for a whole document (the messages then name no place).
+    allowed : sequence of str
+        The keys the table may have.
+    required : sequence of str or tuple of str
+        The keys it must have; a tuple is alternatives, one of which it
+        must have (``("density", "altitude")``).
+
+    Returns
+    -------
+    Mapping
+        `value` itself.
+
+    Raises
+    ------
+    TypeError
+        If `value` is not a mapping.
+    ValueError
+        Listing the unknown keys (and the allowed ones), or the missing ones
+        (alternatives joined by ``or``).
+
+    See Also
+    --------
+    as_table : A table read by a schema of its keys.
+
+    Examples
+    --------
+    >>> as_keys({"mass": 1.0}, "[airframe]", ("mass", "span"), ("mass",))
+    {'mass': 1.0}
+    >>> as_keys({"density": 1.2}, "[condition]", ("density", "altitude", "airspeed"),
+    ...         (("density", "altitude"), "airspeed"))
+    Traceback (most recent call last):
+    ...
+    ValueError: missing keys ['airspeed'] in [condition]
+    """
+    as_instance(value, name or "the document", Mapping, "a table")
+    where = f" in {name}" if name else ""
+    unknown = sorted(set(value) - set(allowed))
+    if unknown:
+        raise ValueError(f"unknown keys {unknown}{where}; allowed are {', '.join(allowed)}")
+    missing = [" or ".join(keys) for keys in ((k,) if isinstance(k, str) else k for k in required)
+               if not set(keys) & set(value)]
+    if missing:
+        raise ValueError(f"missing keys {missing}{where}")
+    return value
+
+
+def as_table(value, name, schema):
+    """Return the table `value` read by `schema`, each entry by its validator, or raise.
+
+    The one reader of configuration tables: what each key holds is a row of
+    `schema`, and every refusal names the key at fault by its path
+    (``data.columns``, ``parameters['Cmq']``).
+
+    Parameters
+    ----------
+    value : Mapping
+        The table (a parsed TOML or JSON object).
+    name : str
+        Its path in the messages (empty for a whole document).
+    schema : dict
+        ``{key: reader}``, ``"key?"`` for an optional key; or ``{"*":
+        reader}``, a nonempty table of any keys each read by `reader`. A
+        reader is a validator called as ``reader(entry, path)`` (such as
+        :func:`as_finite_scalar` or :func:`as_flag`), or a dict: a
+        sub-table read by this function.
+
+    Returns
+    -------
+    dict
+        ``{key: what its reader returned}`` in the order of `value`.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a table that is not a table, unknown or missing keys
+        (:func:`as_keys`), or what a reader refuses, naming the key's path.
+
+    See Also
+    --------
+    as_keys : The check of a table's keys.
+
+    Examples
+    --------
+    >>> schema = {"gain": as_finite_scalar, "limits?": {"*": as_finite_scalar}}
+    >>> as_table({"gain": 2, "limits": {"low": -1}}, "", schema)
+    {'gain': 2.0, 'limits': {'low': -1.0}}
+    >>> as_table({"gain": 2, "limits": {"low": "-1"}}, "", schema)
+    Traceback (most recent call last):
+    ...
+    TypeError: limits['low'] must be a real number; got str
+    """
+    if "*" in schema:
+        as_instance(value, name, Mapping, "a nonempty table", nonempty=True)
+        return {k: _entry(v, f"{name}[{k!r}]", schema["*"]) for k, v in value.items()}
+    keys = {key.removesuffix("?"): key for key in schema}
+    as_keys(value, name, tuple(keys), [k for k, key in keys.items() if k == key])
+    return {k: _entry(v, f"{name}.{k}" if name else k, schema[keys[k]]) for k, v in value.items()}
+
+
+def _entry(value, name, reader):
+    """One entry of :func:`as_table`: a sub-table, or what its validator returns."""
+    return as_table(value, name, reader) if isinstance(reader, dict) else reader(value, name)
+
+
+__all__ += ["as_keys", "as_table"]

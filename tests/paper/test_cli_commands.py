@@ -216,13 +216,13 @@ def test_a_folder_with_files_is_refused_without_force(tmp_path, capsys, command)
 
 
 BAD_CONFIGS = {
-    "columns not a table": ({"columns = {": 'columns = "t" #'}, "[data] columns",
-                            "must be a table of file column = signal name"),
+    "columns not a table": ({"columns = {": 'columns = "t" #'}, "data.columns",
+                            "must be a nonempty table; got str"),
     "unknown top-level key": ({"[parameters]": "colour = 1\n[parameters]"}, "colour",
                               "unknown keys"),
-    "unknown data key": ({"inputs = [": 'fiel = "x"\ninputs = ['}, "fiel", "[data]"),
-    "start value a string": ({"Cmq = -15.0": 'Cmq = "minus fifteen"'}, "[parameters] 'Cmq'",
-                             "finite number"),
+    "unknown data key": ({"inputs = [": 'fiel = "x"\ninputs = ['}, "fiel", "in data"),
+    "start value a string": ({"Cmq = -15.0": 'Cmq = "minus fifteen"'}, "parameters['Cmq']",
+                             "must be a real number; got str"),
     "unknown aerodynamics": ({'aerodynamics = "unsteady"': 'aerodynamics = "supersonic"'},
                              "[model]", "supersonic"),
     "unknown parameter": ({"Cmq = -15.0": "Cmqq = -15.0",
@@ -235,7 +235,7 @@ BAD_CONFIGS = {
     "start out of its bounds": ({"CLa_t = 3.0": "CLa_t = -3.0"}, "initial['CLa_t']",
                                 "[parameters]"),
     "nuisance flag not a bool": ({"[parameters]": "[nuisance]\ninitial_state = 3\n[parameters]"},
-                                 "[nuisance] initial_state", "true or false"),
+                                 "nuisance.initial_state", "True or False"),
 }
 
 
@@ -259,7 +259,7 @@ def test_a_bad_config_exits_2_in_one_line_naming_the_key(tmp_path, capsys, case)
 def test_a_missing_section_and_a_file_that_is_no_toml(tmp_path, capsys):
     status, _, err = _run(capsys, "identify", _config(tmp_path, "[data]\n"), "--out",
                           tmp_path / "o")
-    assert status == 2 and "lacks the tables ['model', 'parameters']" in err
+    assert status == 2 and "missing keys ['model', 'parameters']" in err
     (tmp_path / "x.toml").write_text("[data\n", encoding="utf-8")
     status, _, err = _run(capsys, "identify", tmp_path / "x.toml", "--out", tmp_path / "o")
     assert status == 2 and "x.toml is not a TOML file" in err and len(err.splitlines()) == 1

@@ -58,7 +58,8 @@ import tomllib
 import tomli_w
 
 from .._files import write_atomic
-from .._validation import as_choice, as_finite_scalar, as_instance, as_path, as_readable_file
+from .._validation import (as_choice, as_finite_scalar, as_instance, as_keys, as_path,
+                           as_readable_file)
 from ._aircraft import BOEING747_FILE, FIELD_PARTS, Aircraft, navion_file
 from ._airframe import AIRFRAME_FIELDS, LATERAL_INERTIA_FIELDS, Airframe
 from ._atmosphere import isa_density, standard_atmosphere
@@ -98,8 +99,9 @@ def _required(cls):
 
 _V2_TABLES = ("airframe", "condition", "longitudinal", "longitudinal_totals", "lateral")
 #: ``{table: (allowed keys, required keys)}``, a required entry a tuple of alternatives
-#: (``("density", "altitude")``: one of them); the tables 2 and 1 are the documents of
-#: format 2 and of format 1 (flat), "entry" and "name" the keys of a value's own table.
+#: (``("density", "altitude")``: one of them), as :func:`~unsteady_ss._validation.as_keys`
+#: checks them; the tables 2 and 1 are the documents of format 2 and of format 1 (flat),
+#: "entry" and "name" the keys of a value's own table.
 _KEYS = {
     "airframe": ((*AIRFRAME_FIELDS, *LATERAL_INERTIA_FIELDS), _required(Airframe)),
     "condition": (("airspeed", "density", "altitude", "gravity", "mach"),
@@ -121,7 +123,7 @@ _HEADER = "# unsteady_ss aircraft description (SI units; derivatives per radian)
 def _convert(key, entry, kind):
     """``(SI value, source)`` of one TOML entry (a bare number or a table)."""
     if isinstance(entry, dict):
-        _check_keys(entry, "entry", key)
+        as_keys(entry, f"[{key}]", *_KEYS["entry"])
     else:
         entry = {"value": entry}
     if "unit" not in entry and kind != "number":
@@ -162,32 +164,14 @@ def _name_entry(entry):
     The name itself is the airframe's to check (a nonempty string).
     """
     entry = entry if isinstance(entry, dict) else {"value": entry}
-    _check_keys(entry, "name")
+    as_keys(entry, "[name]", *_KEYS["name"])
     check_text(entry.get("source", ""), "name: source")
     return entry["value"], entry.get("source", "")
 
 
-def _check_keys(keys, table, where=None):
-    """Refuse keys of `table` (a key of :data:`_KEYS`) it does not allow, and ones it lacks.
-
-    One pass for every table, both formats and the entries: the message
-    names the keys (``'density or altitude'`` for a missing pair of
-    alternatives, the allowed ones for an unknown key) and `where` (default
-    `table`; none for a document).
-    """
-    allowed, required = _KEYS[table]
-    where = f" in [{table if where is None else where}]" if isinstance(table, str) else ""
-    unknown = sorted(set(keys) - set(allowed))
-    if unknown:
-        raise ValueError(f"unknown keys {unknown}{where}; allowed are {', '.join(allowed)}")
-    missing = [" or ".join(keys_) for keys_ in required if not set(keys_) & set(keys)]
-    if missing:
-        raise ValueError(f"missing keys {missing}{where}")
-
-
 def _table(entries, table, kinds):
     """``({key: SI value}, {key: source})`` of the table `table`, its keys checked."""
-    _check_keys(as_instance(entries, table, dict, "a table"), table)
+    as_keys(as_instance(entries, table, dict, "a table"), f"[{table}]", *_KEYS[table])
     values, sources = {}, {}
     for key, entry in entries.items():
         values[key], source = _convert(key, entry, kinds[key])
@@ -246,7 +230,7 @@ def _parts(name_entry, tables):
 
 def _parts_v2(data):
     """The parts of a format-2 document."""
-    _check_keys(data, 2)
+    as_keys(data, "", *_KEYS[2])
     if ("longitudinal" in data) == ("longitudinal_totals" in data):
         raise ValueError("give one of the tables [longitudinal] (components) and "
                          "[longitudinal_totals] (published totals)")
@@ -258,7 +242,7 @@ def _parts_v1(data):
     tables = sorted(k for k in data if k in _V2_TABLES)
     if tables:
         raise ValueError(f"tables {tables} belong to format 2: add format = 2 at the top")
-    _check_keys(data, 1)
+    as_keys(data, "", *_KEYS[1])
     grouped = {"airframe": {}, "condition": {}, "longitudinal": {}}
     for key, entry in data.items():
         if key not in ("format", "name"):

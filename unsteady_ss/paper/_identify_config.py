@@ -19,30 +19,55 @@ A TOML file (``examples/identify_navion.toml``) with the tables
 ``[nuisance]`` (optional)
     ``initial_state``, ``output_bias``, ``state_bias``: :class:`~unsteady_ss.Nuisance`.
 
-Every refusal is one line naming the key: ``identify config: [data]
-columns must be a table of file column = signal name``.
+Every refusal is one line naming the key by its path (:data:`CONFIG_SCHEMA`
+says what each holds): ``identify config: data.columns must be a nonempty
+table; got str``.
 """
 
 from __future__ import annotations
 
-import math
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from .._validation import as_readable_file
+from .._validation import (as_finite_scalar, as_flag, as_instance, as_names, as_readable_file,
+                           as_table)
 
-__all__ = ["CONFIG_KEYS", "IdentifyConfig", "read_identify_config"]
+__all__ = ["CONFIG_SCHEMA", "IdentifyConfig", "read_identify_config"]
 
-#: The keys of each table of the configuration: required, optional.
-CONFIG_KEYS = {
-    "": (("data", "model", "parameters"), ("nuisance",)),
-    "data": (("file", "columns", "inputs"),
-             ("units", "time", "delimiter", "header", "time_resolution", "trim",
-              "input_delays")),
-    "model": (("aircraft",), ("aerodynamics", "outputs", "sensors")),
-    "model.sensors": ((), ("accelerometer", "alpha_vane")),
-    "nuisance": ((), ("initial_state", "output_bias", "state_bias")),
+
+def _text(value, name):
+    return as_instance(value, name, str, "a nonempty string", nonempty=True)
+
+
+def _names(value, name):
+    return as_names(value, name, nonempty=True)
+
+
+def _flag_or_names(value, name):
+    return value if isinstance(value, bool) else _names(value, name)
+
+
+def _state_bias(value, name):  # a text is a mode ("per_manoeuvre"), Nuisance's to check
+    return value if isinstance(value, str) else _flag_or_names(value, name)
+
+
+def _as_given(value, name):  # checked where it is used ([model.sensors]: SensorPositions)
+    return value
+
+
+#: What each key of the configuration holds (:func:`~unsteady_ss._validation.as_table`'s
+#: schema: ``"key?"`` optional, ``{"*": reader}`` a table of any keys).
+CONFIG_SCHEMA = {
+    "data": {"file": _text, "columns": {"*": _text}, "inputs": _names, "units?": {"*": _text},
+             "time?": _text, "delimiter?": _text, "header?": as_flag,
+             "time_resolution?": as_finite_scalar, "trim?": {"*": as_finite_scalar},
+             "input_delays?": {"*": as_finite_scalar}},
+    "model": {"aircraft": _text, "aerodynamics?": _text, "outputs?": _names,
+              "sensors?": {"accelerometer?": _as_given, "alpha_vane?": _as_given}},
+    "parameters": {"*": as_finite_scalar},
+    "nuisance?": {"initial_state?": as_flag, "output_bias?": _flag_or_names,
+                  "state_bias?": _state_bias},
 }
 #: The ``aircraft`` of ``[model]`` that names the package's Navion, not a file.
 NAVION = "navion"
@@ -129,128 +154,20 @@ def read_identify_config(path):
         doc = tomllib.loads(path.read_text(encoding="utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise ValueError(f"{_PREFIX} {path.name} is not a TOML file: {exc}") from None
-    _keys(doc, "")
-    data, model = _table(doc, "data"), _table(doc, "model")
-    _keys(data, "data")
-    _keys(model, "model")
-    sensors = _table(model, "sensors", "[model] sensors") if "sensors" in model else None
-    if sensors is not None:
-        _keys(sensors, "model.sensors")
-    nuisance = _table(doc, "nuisance") if "nuisance" in doc else {}
-    _keys(nuisance, "nuisance")
-    return IdentifyConfig(path=path, data=_data(data, path.parent),
-                          aircraft=_aircraft(model["aircraft"], path.parent),
-                          aerodynamics=_string(model.get("aerodynamics", "unsteady"),
-                                               "[model] aerodynamics"),
-                          outputs=(None if "outputs" not in model else
-                                   _strings(model["outputs"], "[model] outputs")),
-                          sensors=sensors, parameters=_parameters(doc["parameters"]),
-                          nuisance=_nuisance(nuisance))
-
-
-def _fail(text):
-    return ValueError(f"{_PREFIX} {text}")
-
-
-def _table(doc, key, where=None):
-    value = doc[key]
-    if not isinstance(value, dict):
-        raise _fail(f"{where or f'[{key}]'} must be a table; got {_kind(value)}")
-    return value
-
-
-def _kind(value):
-    return {str: "a string", bool: "a boolean", int: "an integer", float: "a number",
-            list: "an array", dict: "a table"}.get(type(value), type(value).__name__)
-
-
-def _keys(table, where):
-    """Refuse the unknown keys of `table` and report its missing ones, naming them."""
-    required, optional = CONFIG_KEYS[where]
-    place = f"[{where}]" if where else "the file's top level"
-    unknown = [k for k in table if k not in required + optional]
-    if unknown:
-        raise _fail(f"unknown keys {unknown} in {place}; it takes {list(required + optional)}")
-    missing = [k for k in required if k not in table]
-    if missing:
-        raise _fail(f"{place} lacks the {'keys' if where else 'tables'} {missing}")
-
-
-def _string(value, where):
-    if not isinstance(value, str) or not value:
-        raise _fail(f"{where} must be a nonempty string; got {_kind(value)}")
-    return value
-
-
-def _strings(value, where):
-    if (not isinstance(value, list) or not value
-            or not all(isinstance(v, str) and v for v in value)):
-        raise _fail(f"{where} must be a nonempty array of names; got {value!r}")
-    return tuple(value)
-
-
-def _number(value, where):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise _fail(f"{where} must be a finite number; got {value!r}")
-    return float(value)
-
-
-def _mapping(value, where, what, check):
-    """A table of ``key = value``, each value passed through `check`."""
-    if not isinstance(value, dict) or not value:
-        raise _fail(f"{where} must be a table of {what}")
-    return {k: check(v, f"{where} {k!r}") for k, v in value.items()}
-
-
-def _data(data, folder):
-    """``[data]`` checked; ``file`` resolved against `folder`."""
-    out = {"file": folder / _string(data["file"], "[data] file"),
-           "columns": _mapping(data["columns"], "[data] columns",
-                               "file column = signal name", _string),
-           "inputs": _strings(data["inputs"], "[data] inputs")}
-    if "units" in data:
-        out["units"] = _mapping(data["units"], "[data] units", "file column = unit", _string)
-    for key in ("time", "delimiter"):
-        if key in data:
-            out[key] = _string(data[key], f"[data] {key}")
-    if "header" in data:
-        if not isinstance(data["header"], bool):
-            raise _fail(f"[data] header must be true or false; got {data['header']!r}")
-        out["header"] = data["header"]
-        if not data["header"]:  # columns by 0-based index: TOML keys are strings
-            if not all(k.isdigit() for k in out["columns"]):
-                raise _fail("[data] columns must name the columns by 0-based index "
-                            "(\"0\" = \"time\") when header = false")
-            out["columns"] = {int(k): v for k, v in out["columns"].items()}
-    if "time_resolution" in data:
-        out["time_resolution"] = _number(data["time_resolution"], "[data] time_resolution")
-    for key, what in (("trim", "signal name = value at trim (SI, n_z in g)"),
-                      ("input_delays", "input name = delay [s]")):
-        if key in data:
-            out[key] = _mapping(data[key], f"[data] {key}", what, _number)
-    return out
-
-
-def _aircraft(value, folder):
-    value = _string(value, "[model] aircraft")
-    return NAVION if value == NAVION else folder / value
-
-
-def _parameters(value):
-    return _mapping(value, "[parameters]", "parameter name = start value", _number)
-
-
-def _nuisance(table):
-    """``[nuisance]``: booleans, or names (``state_bias`` also ``"per_manoeuvre"``)."""
-    out = {}
-    for key, value in table.items():
-        where = f"[nuisance] {key}"
-        if isinstance(value, bool):
-            out[key] = value
-        elif key == "initial_state":
-            raise _fail(f"{where} must be true or false; got {value!r}")
-        elif key == "state_bias" and isinstance(value, str):
-            out[key] = value
-        else:
-            out[key] = _strings(value, where)
-    return out
+    try:
+        doc = as_table(doc, "", CONFIG_SCHEMA)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{_PREFIX} {exc}") from None
+    data, model = doc["data"], doc["model"]
+    data["file"] = path.parent / data["file"]
+    if not data.get("header", True):  # columns by 0-based index: TOML keys are strings
+        if not all(k.isdigit() for k in data["columns"]):
+            raise ValueError(f"{_PREFIX} data.columns must name the columns by 0-based index "
+                             "(\"0\" = \"time\") when header = false")
+        data["columns"] = {int(k): v for k, v in data["columns"].items()}
+    return IdentifyConfig(path=path, data=data,
+                          aircraft=(NAVION if model["aircraft"] == NAVION
+                                    else path.parent / model["aircraft"]),
+                          aerodynamics=model.get("aerodynamics", "unsteady"),
+                          outputs=model.get("outputs"), sensors=model.get("sensors"),
+                          parameters=doc["parameters"], nuisance=doc.get("nuisance", {}))
