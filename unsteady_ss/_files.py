@@ -1,14 +1,15 @@
-"""Files written whole or not at all."""
+"""Files written whole or not at all, and text files read whole (UTF-8, TOML)."""
 
 from __future__ import annotations
 
 import os
 import tempfile
+import tomllib
 from pathlib import Path
 
 from ._validation import as_choice
 
-__all__ = ["current_umask", "write_atomic"]
+__all__ = ["current_umask", "load_toml", "read_text", "write_atomic"]
 
 
 def current_umask():
@@ -64,3 +65,39 @@ def write_atomic(path, data, mode="w"):
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def read_text(path, encoding="utf-8-sig"):
+    """The UTF-8 text of the file `path`, or ValueError naming it.
+
+    The one reading of the text readers' files (the caller has checked the
+    path, :func:`~unsteady_ss._validation.as_readable_file`): a file that
+    cannot be read gives the system's reason; one that is not UTF-8, the
+    byte where it stops being so. `encoding` ``"utf-8-sig"`` drops a
+    byte-order mark (which some Windows editors write); ``"utf-8"`` keeps
+    it, for a format that has none (JSON).
+    """
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as exc:
+        raise ValueError(f"path {str(path)!r} cannot be read: {exc.strerror or exc}") from exc
+    try:
+        return raw.decode(as_choice(encoding, "encoding", ("utf-8-sig", "utf-8")))
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"path {str(path)!r}: not UTF-8 text ({exc.reason} at byte {exc.start}: "
+                         f"{raw[exc.start]:#04x}); save the file as UTF-8") from exc
+
+
+def load_toml(path):
+    """The TOML document of the file `path` as a dict, or ValueError naming the file.
+
+    Read by :func:`read_text`; a file that is no TOML gives where it stops
+    being TOML, one nested too deeply for ``tomllib`` (which recurses) says so.
+    """
+    text = read_text(path)
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"path {str(path)!r} is not valid TOML: {exc}") from exc
+    except RecursionError:
+        raise ValueError(f"path {str(path)!r} is nested too deeply for TOML to be read") from None

@@ -108,7 +108,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from ._files import write_atomic
+from ._files import read_text, write_atomic
 from ._frozen import ReadOnlyDict
 from ._validation import as_flag, as_instance, as_path, as_readable_file
 
@@ -1207,12 +1207,7 @@ def load_json(path):
         beyond float64's range, ``NaN`` or ``Infinity`` (which Python's
         json reads, but JSON has not), or an object that gives a key twice.
     """
-    path = as_readable_file(path, "path")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ValueError(f"path {str(path)!r} cannot be read: "
-                         f"{getattr(exc, 'strerror', None) or exc}") from None
+    text = read_text(as_readable_file(path, "path"), "utf-8")  # JSON has no byte-order mark
     try:
         return json.loads(text, object_pairs_hook=_object_of_distinct_keys,
                           parse_float=_finite_float, parse_constant=_no_constant)

@@ -29,7 +29,7 @@ def test_a_table_entry_without_its_unit_is_refused(tmp_path):
 def test_a_file_that_is_not_utf8_names_the_file(tmp_path):
     path = tmp_path / "latin1.toml"
     path.write_bytes('name = "Flugzeug für Tests"\n'.encode("latin-1"))
-    with pytest.raises(ValueError, match=r"latin1\.toml: not UTF-8 text"):
+    with pytest.raises(ValueError, match=r"latin1\.toml': not UTF-8 text"):
         us.read_aircraft(path)
 
 

@@ -262,7 +262,7 @@ def test_a_missing_section_and_a_file_that_is_no_toml(tmp_path, capsys):
     assert status == 2 and "missing keys ['model', 'parameters']" in err
     (tmp_path / "x.toml").write_text("[data\n", encoding="utf-8")
     status, _, err = _run(capsys, "identify", tmp_path / "x.toml", "--out", tmp_path / "o")
-    assert status == 2 and "x.toml is not a TOML file" in err and len(err.splitlines()) == 1
+    assert status == 2 and "x.toml' is not valid TOML" in err and len(err.splitlines()) == 1
 
 
 def test_a_bad_aircraft_file_exits_2_in_one_line(tmp_path, capsys):

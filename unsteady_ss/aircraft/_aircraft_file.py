@@ -51,13 +51,12 @@ and unknown units are errors.
 
 from __future__ import annotations
 
-import codecs
 import dataclasses
 import tomllib
 
 import tomli_w
 
-from .._files import write_atomic
+from .._files import load_toml, write_atomic
 from .._validation import (as_choice, as_finite_scalar, as_instance, as_keys, as_path,
                            as_readable_file)
 from ._aircraft import BOEING747_FILE, FIELD_PARTS, Aircraft, navion_file
@@ -134,28 +133,6 @@ def _convert(key, entry, kind):
     source = entry.get("source", "")
     check_text(source, f"{key}: source")
     return as_finite_scalar(entry["value"], key) * UNITS[kind][unit], source
-
-
-def _load_toml(path):
-    """The TOML document of `path` as a dict, or a ValueError naming the file."""
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise ValueError(f"path {str(path)!r} cannot be read: {exc.strerror or exc}") from exc
-    if raw.startswith(codecs.BOM_UTF8):  # some Windows editors begin UTF-8 with a BOM
-        raw = raw[len(codecs.BOM_UTF8):]
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"{path}: not UTF-8 text (byte {exc.start}: {raw[exc.start]:#04x}); "
-                         "save the file as UTF-8") from exc
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"{path}: not valid TOML: {exc}") from exc
-    except RecursionError:  # tomllib recurses into nested arrays and tables
-        raise ValueError(f"{path}: not an aircraft file: its values are nested too deeply "
-                         "for TOML to be read") from None
 
 
 def _name_entry(entry):
@@ -292,7 +269,7 @@ def read_aircraft(path):
     """
     path = as_readable_file(path, "path")
     try:
-        data = _load_toml(path)
+        data = load_toml(path)
         version = data.get("format", 1)
         if isinstance(version, bool) or version not in READABLE_VERSIONS:
             raise ValueError(f"format must be one of {list(READABLE_VERSIONS)} (the versions "
@@ -301,7 +278,8 @@ def read_aircraft(path):
         return Aircraft(*parts)
     except (TypeError, ValueError) as exc:
         text = str(exc)
-        raise type(exc)(text if text.startswith(f"{path}:") else f"{path}: {text}") from exc
+        named = text.startswith((f"{path}:", f"path {str(path)!r}"))
+        raise type(exc)(text if named else f"{path}: {text}") from exc
 
 
 def _entries(part, fields):

@@ -57,9 +57,11 @@ column labels are read as header names. An HDF5 dataset's ``units`` (or
 from __future__ import annotations
 
 import csv
+import io
 
 import numpy as np
 
+from .._files import read_text
 from .._units import SIGNAL_UNITS
 from .._validation import as_choice, as_flag, as_positive_scalar, as_readable_file
 from ._flight_data import FlightData
@@ -490,15 +492,9 @@ def _delimiter(delimiter, path):
 
 def _rows(path, delimiter, header):
     """The header's names (None without) and the ``(line number, fields)`` of the data rows."""
-    try:
-        with open(path, encoding="utf-8-sig", newline="") as fh:  # a BOM is dropped
-            text = [(n, line) for n, line in enumerate(fh, start=1)
-                    if line.strip() and not line.lstrip().startswith("#")]
-    except OSError as exc:
-        raise ValueError(f"path {str(path)!r} cannot be read: {exc.strerror or exc}") from exc
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"path {str(path)!r}: not UTF-8 text ({exc.reason} at byte "
-                         f"{exc.start}); save the file as UTF-8") from exc
+    lines = io.StringIO(read_text(path), newline="")  # split as a file's lines are
+    text = [(n, line) for n, line in enumerate(lines, start=1)
+            if line.strip() and not line.lstrip().startswith("#")]
     split = ((lambda _, line: line.split()) if delimiter == "whitespace"
              else _csv_splitter(path, delimiter))
     rows = [(n, split(n, line)) for n, line in text]

@@ -26,10 +26,10 @@ table; got str``.
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from .._files import load_toml
 from .._validation import (as_finite_scalar, as_flag, as_instance, as_names, as_readable_file,
                            as_table)
 
@@ -151,11 +151,7 @@ def read_identify_config(path):
     """
     path = as_readable_file(path, "config")
     try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ValueError(f"{_PREFIX} {path.name} is not a TOML file: {exc}") from None
-    try:
-        doc = as_table(doc, "", CONFIG_SCHEMA)
+        doc = as_table(load_toml(path), "", CONFIG_SCHEMA)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{_PREFIX} {exc}") from None
     data, model = doc["data"], doc["model"]
