@@ -13,11 +13,15 @@ import numpy as np
 import pytest
 
 from unsteady_ss._validation import (
+    as_finite_scalar,
+    as_flag,
     as_float_array,
     as_in_interval,
     as_instance,
+    as_keys,
     as_names,
     as_statespace,
+    as_table,
     as_uniform_times,
     float_resolution,
     uniform_step,
@@ -194,3 +198,61 @@ def test_as_float_array_refuses_an_integer_beyond_a_float_naming_the_argument(va
     with pytest.raises(ValueError, match=r"^initial_state must be finite; got an integer beyond "
                                          r"the range of a float$"):
         as_float_array(value, "initial_state")
+
+
+# --- the schema reader of configuration tables -----------------------------
+# The references: what each row's validator returns for the entry by itself
+# (as_finite_scalar(2, ...) is 2.0), and the keys as written in the table.
+
+_SCHEMA = {"gain": as_finite_scalar, "on?": as_flag,
+           "limits?": {"*": as_finite_scalar},
+           "sensor?": {"x": as_finite_scalar, "z?": as_finite_scalar}}
+
+
+def test_as_table_returns_each_entry_as_its_validator_returns_it_in_the_tables_order():
+    table = {"on": True, "gain": 2, "limits": {"low": -1, "high": np.float32(3.5)},
+             "sensor": {"x": 1}}
+    got = as_table(table, "", _SCHEMA)
+    assert got == {"on": True, "gain": 2.0, "limits": {"low": -1.0, "high": 3.5},
+                   "sensor": {"x": 1.0}}
+    assert list(got) == list(table) and list(got["limits"]) == ["low", "high"]
+    assert all(type(v) is float for v in got["limits"].values())
+
+
+@pytest.mark.parametrize("table, error, match", [
+    ({"gain": 2, "colour": 1}, ValueError,
+     r"^unknown keys \['colour'\]; allowed are gain, on, limits, sensor$"),
+    ({"on": True}, ValueError, r"^missing keys \['gain'\]$"),
+    ({"gain": "2"}, TypeError, r"^gain must be a real number; got str$"),
+    ({"gain": 2, "on": 1}, TypeError, r"^on must be True or False; got 1 \(int\)$"),
+    ({"gain": 2, "limits": {"low": float("inf")}}, ValueError,
+     r"^limits\['low'\] must be finite; got inf$"),
+    ({"gain": 2, "limits": {}}, TypeError, r"^limits must be a nonempty table; got an empty dict$"),
+    ({"gain": 2, "limits": [1.0]}, TypeError, r"^limits must be a nonempty table; got list$"),
+    ({"gain": 2, "sensor": {"z": 1}}, ValueError, r"^missing keys \['x'\] in sensor$"),
+    ({"gain": 2, "sensor": {"x": 1, "y": 2}}, ValueError,
+     r"^unknown keys \['y'\] in sensor; allowed are x, z$"),
+    ({"gain": 2, "sensor": {"x": None}}, TypeError,
+     r"^sensor\.x must be a real number; got NoneType$"),
+    ("gain = 2", TypeError, r"^the document must be a table; got str$"),
+])
+def test_as_table_refuses_naming_the_keys_path_and_what_it_expected(table, error, match):
+    with pytest.raises(error, match=match):
+        as_table(table, "", _SCHEMA)
+
+
+def test_as_table_names_a_nested_table_by_its_path_from_the_given_name():
+    with pytest.raises(TypeError, match=r"^config\.sensor\.z must be a real number; got str$"):
+        as_table({"gain": 1, "sensor": {"x": 0, "z": "up"}}, "config", _SCHEMA)
+
+
+def test_as_keys_joins_alternatives_and_names_no_place_for_a_document():
+    allowed, required = ("density", "altitude", "airspeed"), (("density", "altitude"), "airspeed")
+    assert as_keys({"altitude": 0.0, "airspeed": 50.0}, "[condition]", allowed, required) == {
+        "altitude": 0.0, "airspeed": 50.0}
+    with pytest.raises(ValueError, match=r"^missing keys \['density or altitude', 'airspeed'\]$"):
+        as_keys({}, "", allowed, required)
+    with pytest.raises(ValueError, match=r"^unknown keys \['mach', 'speed'\] in \[condition\]; "
+                                         r"allowed are density, altitude, airspeed$"):
+        as_keys({"speed": 1, "mach": 2, "airspeed": 3, "density": 1}, "[condition]", allowed,
+                required)
