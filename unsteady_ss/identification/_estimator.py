@@ -104,7 +104,7 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from typing import NamedTuple
 
 import numpy as np
@@ -543,26 +543,24 @@ def _undetermined(layout, vector, std):
             f"{UNDETERMINED_STD:g} times the estimate: {listed}): fix them, or excite them more")
 
 
-def as_manoeuvres(data, distinct=True):
-    """`data` as a nonempty list of FlightData, or raise TypeError naming it.
+def as_manoeuvres(data, distinct=True, name="data"):
+    """`data` as a nonempty list of FlightData, or raise TypeError naming it (`name`).
 
     `distinct`: refuse a manoeuvre given twice (it would count twice in a likelihood).
     """
-    message = "data must be a FlightData or a nonempty sequence of FlightData"
     if isinstance(data, FlightData):
         return [data]
-    try:
-        manoeuvres = list(data)
-    except TypeError as exc:
-        raise TypeError(f"{message}; got {type(data).__name__}") from exc
-    if not manoeuvres or not all(isinstance(m, FlightData) for m in manoeuvres):
-        raise TypeError(message)
-    for j, later in enumerate(manoeuvres if distinct else ()):
-        for i, earlier in enumerate(manoeuvres[:j]):
+    expected = "a FlightData or a nonempty sequence of FlightData"
+    if isinstance(data, (str, bytes, Mapping)) or not isinstance(data, Iterable):
+        raise TypeError(f"{name} must be {expected}; got {type(data).__name__}")
+    manoeuvres = as_instance(list(data), name, list, expected, nonempty=True)
+    for j, later in enumerate(manoeuvres):
+        as_instance(later, f"{name}[{j}]", FlightData)
+        for i, earlier in enumerate(manoeuvres[:j] if distinct else ()):
             if _same_record(earlier, later):
-                raise ValueError(f"data[{j}] holds the same samples as data[{i}]: a manoeuvre "
-                                 "given twice counts twice (standard deviations too small by "
-                                 "sqrt(2)); give each once")
+                raise ValueError(f"{name}[{j}] holds the same samples as {name}[{i}]: a "
+                                 "manoeuvre given twice counts twice (standard deviations too "
+                                 "small by sqrt(2)); give each once")
     return manoeuvres
 
 

@@ -47,8 +47,8 @@ import control
 import numpy as np
 import scipy.signal
 
-from .._validation import as_in_interval, as_instance, as_names, as_positive_scalar, as_sorted_times
-from ._flight_data import FlightData
+from .._validation import as_in_interval, as_names, as_positive_scalar, as_sorted_times
+from ._estimator import as_manoeuvres
 from ._fourier import sampled_sums
 
 __all__ = ["DEFAULT_FREQUENCIES", "DEFAULT_WINDOW_SHARES", "ERROR_FLOOR", "MIN_PERIODS_PER_WINDOW",
@@ -187,12 +187,7 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
 
 def _records(data):
     """`data` as a list of FlightData of one sample interval."""
-    records = list(data) if isinstance(data, (list, tuple)) else [data]
-    as_instance(records, "data", list, "a FlightData or a nonempty sequence of them",
-                nonempty=True)
-    for k, rec in enumerate(records):
-        as_instance(rec, f"data[{k}]" if len(records) > 1 else "data", FlightData,
-                    "a FlightData record")
+    records = as_manoeuvres(data, distinct=False)
     dt = records[0].dt
     for k, rec in enumerate(records[1:], 1):
         if not np.isclose(rec.dt, dt, rtol=1e-9, atol=0.0):

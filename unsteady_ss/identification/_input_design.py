@@ -38,8 +38,8 @@ import numpy as np
 
 from .._record import Matrix, Record
 from .._validation import as_choice, as_finite_scalar, as_instance, as_names, as_positive_scalar
+from ._estimator import as_manoeuvres
 from ._evaluator import ModelEvaluator, check_model, used_outputs
-from ._flight_data import FlightData
 from ._gauss_newton import normal_equations
 from ._options import OutputErrorOptions
 from ._parameters import ParameterLayout
@@ -160,7 +160,7 @@ def design_input(builder, params, candidates, noise_std, *, criterion="D", param
     as_instance(candidates, "candidates", Mapping, "a nonempty dict of label -> FlightData",
                 nonempty=True)
     labels = list(as_names(candidates, "candidates (its keys, the labels)"))
-    family = {k: _records(candidates[k], f"candidates[{k!r}]") for k in labels}
+    family = {k: as_manoeuvres(candidates[k], False, f"candidates[{k!r}]") for k in labels}
     as_instance(noise_std, "noise_std", Mapping, "a nonempty dict of output -> standard "
                 "deviation", nonempty=True)
     outputs = list(as_names(noise_std, "noise_std (its keys, the outputs)"))
@@ -180,17 +180,6 @@ def design_input(builder, params, candidates, noise_std, *, criterion="D", param
     best = max(labels, key=lambda k: values[k])
     return InputDesign(criterion, tuple(chosen), tuple(names), values, best, bounds,
                        information)
-
-
-def _records(value, name):
-    """A candidate as a nonempty list of FlightData."""
-    if isinstance(value, FlightData):
-        return [value]
-    records = list(as_instance(value, name, (list, tuple), "a FlightData or a nonempty "
-                               "sequence of them", nonempty=True))
-    for k, rec in enumerate(records):
-        as_instance(rec, f"{name}[{k}]", FlightData, "a FlightData record")
-    return records
 
 
 def _information(builder, names, theta, family, outputs, variance):
