@@ -23,7 +23,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss import cli
-from unsteady_ss.paper.commands import IDENTIFY_FILES, MODEL_FILES
+from unsteady_ss.paper.commands import IDENTIFY_FILES, MODEL_FILES, read_identify_config
 from unsteady_ss.paper._model_command import MAX_REDUCED_FREQUENCY
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -218,6 +218,10 @@ def test_a_folder_with_files_is_refused_without_force(tmp_path, capsys, command)
 BAD_CONFIGS = {
     "columns not a table": ({"columns = {": 'columns = "t" #'}, "data.columns",
                             "must be a nonempty table; got str"),
+    "inputs a table": ({'inputs = ["elevator"]': "inputs = { elevator = 1 }"}, "data.inputs",
+                       "must be an array of names; got dict"),
+    "inputs empty": ({'inputs = ["elevator"]': "inputs = []"}, "data.inputs",
+                     "must name at least one"),
     "unknown top-level key": ({"[parameters]": "colour = 1\n[parameters]"}, "colour",
                               "unknown keys"),
     "unknown data key": ({"inputs = [": 'fiel = "x"\ninputs = ['}, "fiel", "in data"),
@@ -345,3 +349,20 @@ def test_identify_prints_the_estimates_it_saved(tmp_path, capsys):
     assert f"converged in {saved.iterations} iterations" in printed
     for name in saved.names:
         assert f"  {name} = {saved.params[name]:.6g} +- {saved.std[name]:.2g}" in printed
+
+
+def test_a_config_without_a_header_names_columns_by_index_or_is_refused(tmp_path):
+    # the reference: the columns as written, their TOML string keys read as 0-based indices
+    columns = '{ "time [s]" = "time", "DE [deg]" = "elevator", "AOA [deg]" = "alpha", ' \
+              '"Q [deg/s]" = "q", "NZ [g]" = "n_z" }'
+    text = CONFIG.read_text(encoding="utf-8")
+    assert columns in text
+    indexed = text.replace(columns, '{ "0" = "time", "1" = "elevator", "4" = "n_z" }')
+    indexed = indexed.replace("inputs = [", "header = false\ninputs = [", 1)
+    config = read_identify_config(_config(tmp_path, indexed))
+    assert config.data["columns"] == {0: "time", 1: "elevator", 4: "n_z"}
+    assert config.data["header"] is False
+    named = text.replace("inputs = [", "header = false\ninputs = [", 1)
+    with pytest.raises(ValueError, match=r"^identify config: data\.columns must name the columns "
+                                         r"by 0-based index"):
+        read_identify_config(_config(tmp_path, named))

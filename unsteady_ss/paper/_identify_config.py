@@ -40,8 +40,8 @@ def _text(value, name):
     return as_instance(value, name, str, "a nonempty string", nonempty=True)
 
 
-def _names(value, name):
-    return as_names(value, name, nonempty=True)
+def _names(value, name):  # an array: a table's keys would pass as names
+    return as_names(as_instance(value, name, list, "an array of names"), name, nonempty=True)
 
 
 def _flag_or_names(value, name):
