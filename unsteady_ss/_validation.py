@@ -64,7 +64,8 @@ def _numbers(value, name, what, number, kinds):
     return arr
 
 
-def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=None):
+def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=None, shape=None,
+                   shape_of=""):
     """Return `value` as a finite float array, or raise naming `name`.
 
     Parameters
@@ -79,6 +80,11 @@ def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=No
         Require every element to be >= 0.
     ndim : int, optional
         Required number of dimensions (scalars count as 0).
+    shape : tuple of int, optional
+        Required shape (that of another argument, named by `shape_of` in
+        the message: ``"elevator must have the shape (201,) of timepts"``).
+    shape_of : str
+        What `shape` is the shape of.
     """
     arr = _numbers(value, name, "real numbers", numbers.Real, "iuf")
     if isinstance(value, np.ma.MaskedArray) and np.ma.is_masked(value):
@@ -90,6 +96,9 @@ def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=No
                          ) from None
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must have {ndim} dimension(s); got shape {arr.shape}")
+    if shape is not None and arr.shape != tuple(shape):
+        raise ValueError(f"{name} must have the shape {tuple(shape)}{' of ' * bool(shape_of)}"
+                         f"{shape_of}; got {arr.shape}")
     if arr.size == 0 and not allow_empty:
         raise ValueError(f"{name} must not be empty")
     if not np.all(np.isfinite(arr)):

@@ -195,7 +195,7 @@ def test_duhamel_eq16_paper_kernel_has_finite_response_to_smooth_input():
 @pytest.mark.parametrize(
     ("s", "alpha", "error", "match"),
     [([0.0, 1.0, 1.0], [0, 1, 2], ValueError, r"s must be strictly increasing; got s\[1\] = 1.0"),
-     ([0.0, 1.0], [0, 1, 2], ValueError, r"alpha must have the same shape as s"),
+     ([0.0, 1.0], [0, 1, 2], ValueError, r"alpha must have the shape \(2,\) of s; got \(3,\)"),
      ([-1.0, 1.0], [0, 1], ValueError, r"s must be >= 0"),
      ([0.0, 1.0], [0, np.nan], ValueError, r"alpha must be finite"),
      ([[0.0, 1.0]], [[0, 1]], ValueError, r"s must have 1 dimension")],

@@ -184,7 +184,7 @@ def test_diverging_start_is_never_a_silent_wrong_answer():
 @pytest.mark.parametrize(
     ("make", "match"),
     [(lambda t, z: FlightData(t, {"elevator": z}, {"q": np.where(t > 1, np.nan, z)}), "must be finite"),
-     (lambda t, z: FlightData(t, {"elevator": z}, {"q": z[:-3]}), "must have the length of time"),
+     (lambda t, z: FlightData(t, {"elevator": z}, {"q": z[:-3]}), r"outputs\[.q.\] must have the shape \(\d+,\) of time"),
      (lambda t, z: FlightData(np.r_[t[:10], t[12:]], {"elevator": np.r_[z[:10], z[12:]]},
                               {"q": np.r_[z[:10], z[12:]]}), "uniformly spaced"),
      (lambda t, z: FlightData(t, {}, {"q": z}), "nonempty dict")],

@@ -231,7 +231,7 @@ def test_fourier_derivative_of_a_sine_and_a_trend():
 
 @pytest.mark.parametrize("kwargs, match", [
     ({"time": [0.0, 0.1, 0.3, 0.4, 0.5], "signal": np.ones(5)}, "time must be uniformly"),
-    ({"time": np.arange(20.0), "signal": np.ones(19)}, "signal must have one sample"),
+    ({"time": np.arange(20.0), "signal": np.ones(19)}, r"signal must have the shape \(20,\) of time; got \(19,\)"),
     ({"time": np.arange(20.0), "signal": np.ones(20), "window": 10}, "window must be an odd"),
     ({"time": np.arange(20.0), "signal": np.ones(20), "window": 21}, "window"),
     ({"time": np.arange(20.0), "signal": np.ones(20), "order": 0}, "order"),

@@ -247,9 +247,7 @@ def duhamel(indicial, s, alpha, method="direct"):
     """
     as_choice(method, "method", DUHAMEL_METHODS)
     s = as_sorted_times(s, "s", min_length=1)
-    alpha = as_float_array(alpha, "alpha", ndim=1)
-    if alpha.shape != s.shape:
-        raise ValueError(f"alpha must have the same shape as s {s.shape}; got {alpha.shape}")
+    alpha = as_float_array(alpha, "alpha", shape=s.shape, shape_of="s")
     as_instance(indicial, "indicial", Callable, "callable")
     if isinstance(indicial, (RationalModel, control.StateSpace)):  # callables of p, not s
         raise TypeError(f"indicial must be a function of half-chord time s; got a "

@@ -220,9 +220,7 @@ def integrate_longitudinal(aircraft, timepts, elevator, *, kernels=None, tol=1e-
     as_instance(aircraft, "aircraft", Aircraft)
     t = as_uniform_times(timepts, "timepts", from_zero=True, min_length=3)
     h = np.diff(t)
-    elevator = as_float_array(elevator, "elevator", ndim=1)
-    if elevator.shape != t.shape:
-        raise ValueError(f"elevator must have the shape of timepts {t.shape}; got {elevator.shape}")
+    elevator = as_float_array(elevator, "elevator", shape=t.shape, shape_of="timepts")
     tol = as_positive_scalar(tol, "tol")
     as_choice(method, "method", DUHAMEL_METHODS)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)

@@ -199,11 +199,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
             as_names(mapping, f"{what} (its keys, the signal names)")
             clean = {}
             for name, values in mapping.items():
-                arr = as_float_array(values, f"{what}[{name!r}]", ndim=1)
-                if arr.shape != t.shape:
-                    raise ValueError(f"{what}[{name!r}] must have the length of time {t.size}; "
-                                     f"got {arr.size}")
-                clean[name] = arr
+                clean[name] = as_float_array(values, f"{what}[{name!r}]", shape=t.shape,
+                                             shape_of="time")
             object.__setattr__(self, what, clean)
         trim = _trim(self.trim, self.inputs, self.outputs)
         subtracted = self.trim_subtracted is not None and as_flag(self.trim_subtracted,

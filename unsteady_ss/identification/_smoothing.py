@@ -158,9 +158,7 @@ def smooth_derivative(time, signal, *, method="savgol", window=SAVGOL_WINDOW,
     True
     """
     t = as_uniform_times(time, "time", min_length=4, nonnegative=False)
-    x = as_float_array(signal, "signal", ndim=1)
-    if x.size != t.size:
-        raise ValueError(f"signal must have one sample per time ({t.size}); got {x.size}")
+    x = as_float_array(signal, "signal", shape=t.shape, shape_of="time")
     method = as_choice(method, "method", SMOOTHING_METHODS)
     if method == "fourier":
         return smoothed(t, x, method)

@@ -246,10 +246,7 @@ def simulate_flight_data(aircraft=None, *, aerodynamics="unsteady", input_kind="
         as_instance(elevator, "elevator", Callable, "a callable timepts -> ndarray")
     t = np.arange(0.0, duration + 0.5 / SAMPLE_RATE, 1.0 / SAMPLE_RATE)
     elevator = elevator_input(input_kind, t) if elevator is None else as_float_array(
-        elevator(t), "elevator(timepts)", ndim=1)
-    if elevator.shape != t.shape:
-        raise ValueError(f"elevator(timepts) must have one value per sample ({t.size}); got "
-                         f"{elevator.shape}")
+        elevator(t), "elevator(timepts)", shape=t.shape, shape_of="timepts (one value per sample)")
     sys = LongitudinalModel(aircraft, aerodynamics, fits).statespace()
     y = simulate(np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C), np.asarray(sys.D),
                  elevator[:, None], t[1] - t[0])
