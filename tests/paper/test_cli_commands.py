@@ -23,7 +23,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss import cli
-from unsteady_ss.paper.commands import IDENTIFY_FILES, MODEL_FILES
+from unsteady_ss.paper.commands import IDENTIFY_FILES, MODEL_FILES, read_identify_config
 from unsteady_ss.paper._model_command import MAX_REDUCED_FREQUENCY
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -216,13 +216,17 @@ def test_a_folder_with_files_is_refused_without_force(tmp_path, capsys, command)
 
 
 BAD_CONFIGS = {
-    "columns not a table": ({"columns = {": 'columns = "t" #'}, "[data] columns",
-                            "must be a table of file column = signal name"),
+    "columns not a table": ({"columns = {": 'columns = "t" #'}, "data.columns",
+                            "must be a nonempty table; got str"),
+    "inputs a table": ({'inputs = ["elevator"]': "inputs = { elevator = 1 }"}, "data.inputs",
+                       "must be an array of names; got dict"),
+    "inputs empty": ({'inputs = ["elevator"]': "inputs = []"}, "data.inputs",
+                     "must name at least one"),
     "unknown top-level key": ({"[parameters]": "colour = 1\n[parameters]"}, "colour",
                               "unknown keys"),
-    "unknown data key": ({"inputs = [": 'fiel = "x"\ninputs = ['}, "fiel", "[data]"),
-    "start value a string": ({"Cmq = -15.0": 'Cmq = "minus fifteen"'}, "[parameters] 'Cmq'",
-                             "finite number"),
+    "unknown data key": ({"inputs = [": 'fiel = "x"\ninputs = ['}, "fiel", "in data"),
+    "start value a string": ({"Cmq = -15.0": 'Cmq = "minus fifteen"'}, "parameters['Cmq']",
+                             "must be a real number; got str"),
     "unknown aerodynamics": ({'aerodynamics = "unsteady"': 'aerodynamics = "supersonic"'},
                              "[model]", "supersonic"),
     "unknown parameter": ({"Cmq = -15.0": "Cmqq = -15.0",
@@ -235,7 +239,7 @@ BAD_CONFIGS = {
     "start out of its bounds": ({"CLa_t = 3.0": "CLa_t = -3.0"}, "initial['CLa_t']",
                                 "[parameters]"),
     "nuisance flag not a bool": ({"[parameters]": "[nuisance]\ninitial_state = 3\n[parameters]"},
-                                 "[nuisance] initial_state", "true or false"),
+                                 "nuisance.initial_state", "True or False"),
 }
 
 
@@ -259,10 +263,10 @@ def test_a_bad_config_exits_2_in_one_line_naming_the_key(tmp_path, capsys, case)
 def test_a_missing_section_and_a_file_that_is_no_toml(tmp_path, capsys):
     status, _, err = _run(capsys, "identify", _config(tmp_path, "[data]\n"), "--out",
                           tmp_path / "o")
-    assert status == 2 and "lacks the tables ['model', 'parameters']" in err
+    assert status == 2 and "missing keys ['model', 'parameters']" in err
     (tmp_path / "x.toml").write_text("[data\n", encoding="utf-8")
     status, _, err = _run(capsys, "identify", tmp_path / "x.toml", "--out", tmp_path / "o")
-    assert status == 2 and "x.toml is not a TOML file" in err and len(err.splitlines()) == 1
+    assert status == 2 and "x.toml' is not valid TOML" in err and len(err.splitlines()) == 1
 
 
 def test_a_bad_aircraft_file_exits_2_in_one_line(tmp_path, capsys):
@@ -345,3 +349,20 @@ def test_identify_prints_the_estimates_it_saved(tmp_path, capsys):
     assert f"converged in {saved.iterations} iterations" in printed
     for name in saved.names:
         assert f"  {name} = {saved.params[name]:.6g} +- {saved.std[name]:.2g}" in printed
+
+
+def test_a_config_without_a_header_names_columns_by_index_or_is_refused(tmp_path):
+    # the reference: the columns as written, their TOML string keys read as 0-based indices
+    columns = '{ "time [s]" = "time", "DE [deg]" = "elevator", "AOA [deg]" = "alpha", ' \
+              '"Q [deg/s]" = "q", "NZ [g]" = "n_z" }'
+    text = CONFIG.read_text(encoding="utf-8")
+    assert columns in text
+    indexed = text.replace(columns, '{ "0" = "time", "1" = "elevator", "4" = "n_z" }')
+    indexed = indexed.replace("inputs = [", "header = false\ninputs = [", 1)
+    config = read_identify_config(_config(tmp_path, indexed))
+    assert config.data["columns"] == {0: "time", 1: "elevator", 4: "n_z"}
+    assert config.data["header"] is False
+    named = text.replace("inputs = [", "header = false\ninputs = [", 1)
+    with pytest.raises(ValueError, match=r"^identify config: data\.columns must name the columns "
+                                         r"by 0-based index"):
+        read_identify_config(_config(tmp_path, named))
