@@ -175,7 +175,7 @@ from .._validation import (
     as_names,
     as_positive_scalar,
 )
-from ..lti import foh_matrices, prefix_recursion
+from ..lti import prefix_recursion
 from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
@@ -765,22 +765,56 @@ def _sampled(problem, a, ff, dt, r):
     moves (a control derivative, a state-equation constant) is not sampled
     again; over ``r`` fine steps they are the ``r`` pairs of Eq. 14.
     """
-    key = (a.tobytes(), dt, r)
-    if key not in problem.sampling:
-        if len(problem.sampling) >= SAMPLING_CACHE:
-            problem.sampling.clear()
-        n = a.shape[0]
-        phi_h, g1, g2 = foh_matrices(a, np.eye(n), dt / r)
-        powers = [np.linalg.matrix_power(phi_h, r - 1 - i) for i in range(r)]
-        terms = [(p @ (g1 - g2), p @ g2) for p in powers]  # (14)
-        problem.sampling[key] = (phi_h @ powers[0], terms, {})
-    phi, terms, noises = problem.sampling[key]
-    if ff.tobytes() not in noises:
-        n = a.shape[0]
-        van_loan = scipy.linalg.expm(np.block([[-a, ff], [np.zeros((n, n)), a.T]]) * dt)
-        q = phi @ van_loan[:n, n:]  # (4)
-        noises[ff.tobytes()] = 0.5 * (q + q.T)
-    return phi, terms, noises[ff.tobytes()]
+    return _sampled_all(problem, [(a, ff)], dt, r)[0]
+
+
+def _sampled_all(problem, pairs, dt, r):
+    """:func:`_sampled` of every ``(A, F F^T)`` of `pairs`, those not kept by one batched
+    ``expm`` of the first-order-hold blocks (:func:`~unsteady_ss.lti.foh_matrices`' of ``B =
+    I``) and one of Van Loan's (Eqs. 3-4): per matrix the same arithmetic as one at a time."""
+    n = pairs[0][0].shape[0]
+    keys = [(a.tobytes(), dt, r) for a, _ in pairs]
+    new = {key: a for key, (a, _) in zip(keys, pairs, strict=True) if key not in problem.sampling}
+    if len(problem.sampling) + len(new) > SAMPLING_CACHE:
+        problem.sampling.clear()
+        new = dict(zip(keys, (a for a, _ in pairs), strict=True))
+    if new:  # foh_matrices(A, I, dt / r) of each, in one call
+        big = np.zeros((len(new), 3 * n, 3 * n))
+        big[:, :n, :n] = np.array(list(new.values())) * (dt / r)
+        big[:, :n, n:2 * n] = np.eye(n) * (dt / r)
+        big[:, n:2 * n, 2 * n:] = np.eye(n)
+        for key, e in zip(new, _expm(big), strict=True):
+            phi_h, g1, g2 = e[:n, :n], e[:n, n:2 * n], e[:n, 2 * n:]
+            powers = [np.linalg.matrix_power(phi_h, r - 1 - i) for i in range(r)]
+            terms = [(p @ (g1 - g2), p @ g2) for p in powers]  # (14)
+            problem.sampling[key] = (phi_h @ powers[0], terms, {})
+    kept = [problem.sampling[key] for key in keys]
+    noise_keys = [ff.tobytes() for _, ff in pairs]
+    todo = {}
+    for (a, ff), nk, (_, _, noises) in zip(pairs, noise_keys, kept, strict=True):
+        if nk not in noises and (id(noises), nk) not in todo:
+            todo[id(noises), nk] = (a, ff, noises)
+    if todo:  # Van Loan's matrices of each, in one call
+        van_loan = np.zeros((len(todo), 2 * n, 2 * n))
+        for k, (a, ff, _) in enumerate(todo.values()):
+            van_loan[k] = np.block([[-a, ff], [np.zeros((n, n)), a.T]])
+        exps = scipy.linalg.expm(van_loan * dt)
+        for ((_, nk), (a, _, noises)), e in zip(todo.items(), exps, strict=True):
+            phi = problem.sampling[(a.tobytes(), dt, r)][0]
+            q = phi @ e[:n, n:]  # (4)
+            noises[nk] = 0.5 * (q + q.T)
+    return [(phi, terms, noises[nk]) for (phi, terms, noises), nk in zip(kept, noise_keys,
+                                                                           strict=True)]
+
+
+def _expm(blocks):
+    """``scipy.linalg.expm`` of a stack, a FloatingPointError where it overflows."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = scipy.linalg.expm(blocks)
+    if not np.all(np.isfinite(e)):
+        raise FloatingPointError("the transition matrix exp(A dt) overflows: the model grows by "
+                                 "more than 1e308 within one sample")
+    return e
 
 
 def _filter_matrices(problem, mats, ff, r2, dt, r):
@@ -813,10 +847,13 @@ def _riccati(phi, c, q, r2):
 
 
 def _drive(terms, bu, n, r):
-    """Eq. 14's input terms ``(n_x, N)`` of the driven ``B u`` (the last sample's 0: unused)."""
-    out = np.zeros((terms[0][0].shape[0], n))
+    """Eq. 14's input terms ``(..., n_x, N)`` of the driven ``B u`` (the last sample's 0: unused);
+    the terms' matrices ``(..., n_x, n_x)`` and `bu` ``(..., n_x, N r)`` stacked alike or not."""
+    first = terms[0][0]
+    out = np.zeros((*np.broadcast_shapes(first.shape[:-2], bu.shape[:-2]), first.shape[-2], n))
     for i, (first, second) in enumerate(terms):  # (14)
-        out[:, :-1] += first @ bu[:, i:(n - 1) * r:r] + second @ bu[:, i + 1:(n - 1) * r + 1:r]
+        out[..., :-1] += (first @ bu[..., i:(n - 1) * r:r]
+                          + second @ bu[..., i + 1:(n - 1) * r + 1:r])
     return out
 
 
@@ -1070,91 +1107,102 @@ def _linearised(problem, vector):
     return out
 
 
-def _filter_derivatives(problem, run, point, move, dt):
-    """``dPhi, dterms, dC, dD, dB_u (the input matrix), dB, dK, dP``-ready parts of one move."""
-    h, mats_i, ff_i, r2_i = move
-    mats, ff, r2 = point
-    phi_i, terms_i, q_i = _sampled(problem, mats_i[0], ff_i, dt, run.r)
-    q = run.q
-    dphi = (phi_i - run.phi) / h
-    dterms = [((a1 - a0) / h, (b1 - b0) / h)
-              for (a1, b1), (a0, b0) in zip(terms_i, run.terms, strict=True)]
-    dc, dd, db = ((mats_i[k] - mats[k]) / h for k in (2, 3, 1))
-    return dphi, dterms, (q_i - q) / h, dc, dd, db, np.diag((r2_i - r2) / h)
+def _filter_derivatives(problem, run, point, moves, dt):
+    """The forward differences over `moves` (each ``(h, matrices, F F^T, R)``) of the small
+    matrices, stacked: ``dPhi, dterms (Eq. 14), dQ, dC, dD, dB_u (the input matrix), dR``."""
+    mats, _, r2 = point
+    sampled = _sampled_all(problem, [(move[1][0], move[2]) for move in moves], dt, run.r)
+    h = np.array([move[0] for move in moves])[:, None, None]
+    dphi = (np.array([s[0] for s in sampled]) - run.phi) / h
+    dterms = [((np.array([s[1][k][0] for s in sampled]) - a0) / h,
+               (np.array([s[1][k][1] for s in sampled]) - b0) / h)
+              for k, (a0, b0) in enumerate(run.terms)]
+    dq = (np.array([s[2] for s in sampled]) - run.q) / h
+    dc, dd, db = ((np.array([move[1][k] for move in moves]) - mats[k]) / h for k in (2, 3, 1))
+    dr = ((np.array([move[3] for move in moves]) - r2) / h[:, :, 0])[:, :, None] * np.eye(r2.size)
+    return dphi, dterms, dq, dc, dd, db, dr
 
 
 def _linear_parts(problem, vector, j, run, point, moves):
     """Manoeuvre `j`'s ``{entry: (d nu, d B)}`` (:func:`_linearised`), or None."""
     layout, mats = problem.layout, point[0]
-    c, gain, p, phi = mats[2], run.gain, run.p, run.phi
+    c, gain, phi = mats[2], run.gain, run.phi
     n_x = phi.shape[0]
-    ikc = np.eye(n_x) - gain @ c
-    mm = ikc @ p
-    dt = problem.manoeuvres[j].dt
     moved = [i for i in range(vector.size) if j in problem.depends(i)]
-    derivs, rhs = {}, []
-    for i in moved:
-        if moves[i] is None:
-            continue
-        dphi, dterms, dq, dc, dd, db, dr = _filter_derivatives(problem, run, point, moves[i], dt)
-        derivs[i] = (dphi, dterms, dc, dd, db, dr)
-        rhs.append(dphi @ mm @ phi.T + phi @ mm @ dphi.T + dq + phi @ (
-            gain @ dr @ gain.T - ikc @ p @ dc.T @ gain.T - gain @ dc @ mm.T) @ phi.T)  # (15)
-    stein = np.eye(n_x * n_x) - np.kron(run.closed, run.closed)
-    try:
-        dps = (np.linalg.solve(stein, np.array(rhs).reshape(len(rhs), -1).T).T
-               .reshape(-1, n_x, n_x) if rhs else [])
-    except np.linalg.LinAlgError:
-        return None
-    if not np.all(np.isfinite(dps)):
-        return None
-    inv = np.linalg.inv(run.innovation)
+    cols = [col for col, i in enumerate(moved) if moves[i] is not None]  # the filter moves
     n, n_out = run.direct.shape
     forcing = np.zeros((n_x, n, len(moved)))
     starts = np.zeros((n_x, len(moved)))
     direct = np.zeros((n, n_out, len(moved)))
-    dcs, dbs = {}, {}
-    b, d = _with_constants(problem, mats, vector, j)
-    u_s = run.u[::run.r]
-    bu, pg = b @ run.u.T, phi @ gain
+    dbs = np.zeros((len(moved), n_out, n_out))
+    if cols:
+        derivs = _filter_derivatives(problem, run, point, [moves[moved[col]] for col in cols],
+                                     problem.manoeuvres[j].dt)
+        parts = _filter_parts(problem, vector, j, run, mats, derivs)
+        if parts is None:
+            return None
+        forcing[:, :, cols], direct[:, :, cols], dbs[cols], dcx = parts
+    pg = phi @ gain
     for col, i in enumerate(moved):
-        if i not in derivs:  # a nuisance entry: a bias, an initial state or a constant
-            unit = np.zeros(vector.size)
-            unit[i] = 1.0
-            dx0, dbias = layout.unpack(unit, j)
-            b_i, _ = _with_constants(problem, (None, np.zeros_like(mats[1]), None, mats[3]),
-                                     unit, j)
-            direct[:, :, col] = -dbias
-            if dx0 is not None:
-                starts[:, col] = _start(problem, dx0)
-            forcing[:, :, col] = pg @ direct[:, :, col].T
-            if np.any(b_i):
-                forcing[:, :, col] += _drive(run.terms, b_i @ run.u.T, n, run.r)
+        if moves[i] is not None:
             continue
-        dphi, dterms, dc, dd, db, dr = derivs[i]
-        dp = dps[list(derivs).index(i)]
-        dbb = dc @ p @ c.T + c @ dp @ c.T + c @ p @ dc.T + dr
-        dk = (dp @ c.T + p @ dc.T - gain @ dbb) @ inv
-        dclosed = dphi @ ikc - phi @ (dk @ c + gain @ dc)
-        forcing[:, :, col] = dclosed @ run.x + (dphi @ gain + phi @ dk) @ run.direct.T
-        if np.any(dd):
-            dd_full = np.hstack([dd, np.zeros((dd.shape[0], d.shape[1] - dd.shape[1]))])
-            direct[:, :, col] -= u_s @ dd_full.T
-            forcing[:, :, col] += pg @ direct[:, :, col].T
-        if np.any(dphi):  # the model moves: its input terms too
-            forcing[:, :, col] += _drive(dterms, bu, n, run.r)
-        if np.any(db):
-            db_full = np.hstack([db, np.zeros((db.shape[0], b.shape[1] - db.shape[1]))])
-            forcing[:, :, col] += _drive(run.terms, db_full @ run.u.T, n, run.r)
-        dcs[i], dbs[i] = dc, dbb
+        # a nuisance entry: a bias, an initial state or a constant (the innovations linear in it)
+        unit = np.zeros(vector.size)
+        unit[i] = 1.0
+        dx0, dbias = layout.unpack(unit, j)
+        b_i, _ = _with_constants(problem, (None, np.zeros_like(mats[1]), None, mats[3]), unit, j)
+        direct[:, :, col] = -dbias
+        if dx0 is not None:
+            starts[:, col] = _start(problem, dx0)
+        forcing[:, :, col] = pg @ direct[:, :, col].T
+        if np.any(b_i):
+            forcing[:, :, col] += _drive(run.terms, b_i @ run.u.T, n, run.r)
     dx = prefix_recursion(run.closed, forcing, starts)  # (n_x, N, P): Eq. 7 differentiated
-    parts = {}
-    for col, i in enumerate(moved):
-        dnu = direct[:, :, col] - (c @ dx[:, :, col]).T
-        if i in dcs:
-            dnu -= (dcs[i] @ run.x).T
-        parts[i] = (dnu, dbs.get(i, np.zeros((n_out, n_out))))
-    return parts
+    dnu = direct - (c @ dx.reshape(n_x, -1)).reshape(n_out, n, -1).transpose(1, 0, 2)
+    if cols:
+        dnu[:, :, cols] -= dcx
+    return {i: (dnu[:, :, col], dbs[col]) for col, i in enumerate(moved)}
+
+
+def _filter_parts(problem, vector, j, run, mats, derivs):
+    """The filter moves' ``dP`` (Eq. 15), ``dB``, ``dK``: their forcing of Eq. 7 differentiated
+    ``(n_x, N, P)``, ``d(z - c - D u)`` ``(N, n_out, P)``, ``dB`` ``(P, n_out, n_out)`` and
+    ``dC x~`` ``(N, n_out, P)``, all moves at once; None where Eq. 15 has no solution."""
+    dphi, dterms, dq, dc, dd, db, dr = derivs
+    c, gain, p, phi = mats[2], run.gain, run.p, run.phi
+    n_x, (n, n_out), dct = phi.shape[0], run.direct.shape, np.swapaxes(dc, 1, 2)
+    ikc = np.eye(n_x) - gain @ c
+    mm = ikc @ p
+    rhs = dphi @ mm @ phi.T + phi @ mm @ np.swapaxes(dphi, 1, 2) + dq + phi @ (
+        gain @ dr @ gain.T - ikc @ p @ dct @ gain.T - gain @ dc @ mm.T) @ phi.T  # (15)
+    stein = np.eye(n_x * n_x) - np.kron(run.closed, run.closed)
+    try:
+        dps = np.linalg.solve(stein, rhs.reshape(len(rhs), -1).T).T.reshape(-1, n_x, n_x)
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(dps)):
+        return None
+    dbb = dc @ p @ c.T + c @ dps @ c.T + c @ p @ dct + dr
+    dk = (dps @ c.T + p @ dct - gain @ dbb) @ np.linalg.inv(run.innovation)
+    dclosed = dphi @ ikc - phi @ (dk @ c + gain @ dc)
+    forcing = dclosed @ run.x + (dphi @ gain + phi @ dk) @ run.direct.T  # (P, n_x, N)
+    b, d = _with_constants(problem, mats, vector, j)
+    direct, pg = np.zeros((len(dphi), n, n_out)), phi @ gain
+    for k in np.flatnonzero(np.any(dd, axis=(1, 2))):  # D moves
+        dd_full = np.hstack([dd[k], np.zeros((n_out, d.shape[1] - dd.shape[2]))])
+        direct[k] -= run.u[::run.r] @ dd_full.T
+        forcing[k] += pg @ direct[k].T
+    moving = np.flatnonzero(np.any(dphi, axis=(1, 2)))  # the model moves: its input terms too
+    if moving.size:
+        forcing[moving] += _drive([(g[moving], h[moving]) for g, h in dterms], b @ run.u.T, n,
+                                  run.r)
+    driven = np.flatnonzero(np.any(db, axis=(1, 2)))  # B moves
+    if driven.size:
+        db_full = np.concatenate([db[driven], np.zeros((driven.size, n_x,
+                                                        b.shape[1] - db.shape[2]))], axis=2)
+        forcing[driven] += _drive(run.terms, db_full @ run.u.T, n, run.r)
+    return (forcing.transpose(1, 2, 0), direct.transpose(1, 2, 0), dbb,
+            (dc @ run.x).transpose(2, 1, 0))
 
 
 def _scoring(problem, vector, result, central=False):
