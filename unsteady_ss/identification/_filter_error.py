@@ -667,10 +667,15 @@ def _matrices(problem, system, model=None, trial=False):
             at += len(sh.initial)
         intensities = np.array([sh.intensity for _, sh in problem.shaping])
         a, b, c, d, w = _augmented(model, filters, intensities, problem.columns)
-        k, out = problem.kept, problem.output_index
-        problem.models[key] = ((a[np.ix_(k, k)], b[k], c[np.ix_(out, k)], d[out]),
-                               w[np.ix_(k, k)])
+        problem.models[key] = (_kept(problem, (a, b, c, d)), w[np.ix_(problem.kept, problem.kept)])
     return problem.models[key]
+
+
+def _kept(problem, mats):
+    """``(A, B, C, D)`` on the kept states and the measured outputs."""
+    a, b, c, d = mats
+    k, out = problem.kept, problem.output_index
+    return a[np.ix_(k, k)], b[k], c[np.ix_(out, k)], d[out]
 
 
 def _noise(problem, w, f):
@@ -796,9 +801,10 @@ def _sampled_all(problem, pairs, dt, r):
             todo[id(noises), nk] = (a, ff, noises)
     if todo:  # Van Loan's matrices of each, in one call
         van_loan = np.zeros((len(todo), 2 * n, 2 * n))
-        for k, (a, ff, _) in enumerate(todo.values()):
-            van_loan[k] = np.block([[-a, ff], [np.zeros((n, n)), a.T]])
-        exps = scipy.linalg.expm(van_loan * dt)
+        models = np.array([a for a, _, _ in todo.values()])
+        van_loan[:, :n, :n], van_loan[:, n:, n:] = -models, np.swapaxes(models, 1, 2)
+        van_loan[:, :n, n:] = [ff for _, ff, _ in todo.values()]
+        exps = scipy.linalg.expm(van_loan * dt)  # [[-A, F F^T], [0, A^T]] dt
         for ((_, nk), (a, _, noises)), e in zip(todo.items(), exps, strict=True):
             phi = problem.sampling[(a.tobytes(), dt, r)][0]
             q = phi @ e[:n, n:]  # (4)
@@ -1056,9 +1062,14 @@ def _new_moves(problem, vector):
     full, derivs = problem.evaluator.matrices(vector[:n], derivatives=True)
     mats, w = _matrices(problem, system, full)
     point = (mats, _noise(problem, w, np.abs(f)), root**2)
+    # without shaping filters the kept matrices move as the builder's, entry by entry
+    kept = None if problem.shaping else [_kept(problem, dm) for dm in derivs]
     moves = []
     for i, h in enumerate(FILTER_FD_STEP * np.maximum(np.abs(vector), 1e-3)):
-        if i < problem.layout.n_model:  # a model or shaping-filter parameter
+        if kept is not None and i < n:
+            moves.append((h, tuple(m + h * dm for m, dm in zip(mats, kept[i], strict=True)),
+                          point[1], point[2]))
+        elif i < problem.layout.n_model:  # a model or shaping-filter parameter
             shifted = system.copy()
             shifted[i] += h
             model = (tuple(m + h * dm for m, dm in zip(full, derivs[i], strict=True))
