@@ -547,6 +547,7 @@ class _Problem:
         self.filter_names = [k for _, sh in shaping for k in sh.initial]
         self.output_index = [list(first.output_labels).index(o) for o in outputs]
         self.kept = _seen_states(model_matrices(first), self.output_index)
+        self.kept_index = (np.ix_(self.kept, self.kept), np.ix_(self.output_index, self.kept))
         labels = [first.state_labels[i] for i in self.kept]
         self.n_model_states, self.n_states = model.nstates, first.nstates
         estimate = request.estimate
@@ -667,15 +668,15 @@ def _matrices(problem, system, model=None, trial=False):
             at += len(sh.initial)
         intensities = np.array([sh.intensity for _, sh in problem.shaping])
         a, b, c, d, w = _augmented(model, filters, intensities, problem.columns)
-        problem.models[key] = (_kept(problem, (a, b, c, d)), w[np.ix_(problem.kept, problem.kept)])
+        problem.models[key] = (_kept(problem, (a, b, c, d)), w[problem.kept_index[0]])
     return problem.models[key]
 
 
 def _kept(problem, mats):
     """``(A, B, C, D)`` on the kept states and the measured outputs."""
     a, b, c, d = mats
-    k, out = problem.kept, problem.output_index
-    return a[np.ix_(k, k)], b[k], c[np.ix_(out, k)], d[out]
+    states, outputs = problem.kept_index
+    return a[states], b[problem.kept], c[outputs], d[problem.output_index]
 
 
 def _noise(problem, w, f):
@@ -1239,8 +1240,10 @@ def _scoring(problem, vector, result, central=False):
         for i in moved:
             s[:, :, i] = diffs[i][j][0]
         sensitivities.append(s)
-        flat = s[:, :, moved].reshape(-1, len(moved))  # (N n_out, moved)
-        weighted = (inv @ s[:, :, moved]).reshape(-1, len(moved))
+        some = s if len(moved) == n_total else s[:, :, moved]  # (N, n_out, moved)
+        flat = some.reshape(-1, len(moved))  # (N n_out, moved)
+        weighted = (inv @ some.transpose(1, 0, 2).reshape(len(inv), -1)).reshape(
+            len(inv), nu.shape[0], -1).transpose(1, 0, 2).reshape(-1, len(moved))  # one product
         info[np.ix_(moved, moved)] += flat.T @ weighted  # (9)
         grad[moved] += nu.reshape(-1) @ weighted
         white = nu @ inv
