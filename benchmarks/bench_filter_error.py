@@ -4,11 +4,12 @@ The short-period model of ``tests/identification/test_filter_error.py``
 (states alpha and q, four derivatives; process noise on both states, 20 s
 at 50 Hz, 1000 samples, two outputs), sampled exactly from the stochastic
 model. Both estimators start from 0.8 times the truth; the time per
-iteration of each (best of ``--repeat`` whole fits, in the same run) and
-their ratio are printed. Target: at most 3 (the filter-error method's
-sensitivities come from the filter's sensitivity equations: a sampling of
-the model per parameter, one Stein equation and one recursion for all,
-against output error's one augmented simulation).
+iteration of each (best of ``--repeat`` whole fits, in the same run, in
+wall and in CPU time) and their ratios are printed. Target: at most 3 (the
+filter-error method's sensitivities come from the filter's sensitivity
+equations: the moved models sampled in one batched ``expm``, one Stein
+equation and one recursion for all parameters, against output error's one
+augmented simulation).
 
 A second case: the Navion (quasi-steady, four derivatives) in Dryden
 turbulence of ``tests/identification/test_filter_error_gust.py``, 30 s at
@@ -43,12 +44,15 @@ import test_filter_error_gust as gust_case  # noqa: E402  (the turbulence case)
 
 
 def per_iteration(function, repeat):
-    best = float("inf")
+    """The best wall time per iteration of `repeat` whole fits, the best CPU time, the fit."""
+    best = cpu = float("inf")
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         result = function()
-        best = min(best, (time.perf_counter() - t0) / max(result.iterations, 1))
-    return best, result
+        n = max(result.iterations, 1)
+        best = min(best, (time.perf_counter() - t0) / n)
+        cpu = min(cpu, (time.process_time() - c0) / n)
+    return best, cpu, result
 
 
 LATERAL = ("cy_beta", "cl_beta", "cn_beta", "cl_p", "cn_p", "cl_r", "cn_r", "cl_delta_a",
@@ -100,20 +104,20 @@ def main():
     data = case.short_period_record(3)
     start = {k: 0.8 * v for k, v in case.SP_TRUTH.items()}
     noise = {"alpha": 0.01, "q": 0.01}
-    fem_time, fem = per_iteration(lambda: us.filter_error(case.short_period, start, data,
-                                                          process_noise=noise), args.repeat)
-    oem_time, oem = per_iteration(lambda: us.output_error(case.short_period, start, data),
-                                  args.repeat)
-    ratio = fem_time / oem_time
+    fem_time, fem_cpu, fem = per_iteration(lambda: us.filter_error(
+        case.short_period, start, data, process_noise=noise), args.repeat)
+    oem_time, oem_cpu, oem = per_iteration(lambda: us.output_error(case.short_period, start,
+                                                                   data), args.repeat)
+    ratio, cpu_ratio = fem_time / oem_time, fem_cpu / oem_cpu
     model = us.LongitudinalModel(us.navion(), "quasisteady")
     names = ["Cmq", "Cmde", "CLa_t", "Czde"]
     navion = gust_case.navion_record(0, model)
     navion_start = {k: 0.8 * v for k, v in model.values(names).items()}
     gust = us.ShapingFilter(us.DrydenFilterBuilder(model.aircraft, 533.0), {"sigma_w": 1.0})
-    gust_time, gust_fit = per_iteration(lambda: us.filter_error(
+    gust_time, _, gust_fit = per_iteration(lambda: us.filter_error(
         model.builder(names, gust=True), navion_start, navion, input_noise={"w_gust": gust}),
         args.repeat)
-    gust_oe_time, gust_oe = per_iteration(lambda: us.output_error(
+    gust_oe_time, _, gust_oe = per_iteration(lambda: us.output_error(
         model.builder(names), navion_start, navion), args.repeat)
     print(f"Navion in turbulence: filter_error {gust_fit.iterations} iterations, "
           f"{1e3 * gust_time:.1f} ms each; output_error {gust_oe.iterations}, "
@@ -121,12 +125,16 @@ def main():
     lateral_time, lateral = lateral_fit(args.repeat)
     print(f"lateral, {len(lateral.std)} parameters: {lateral.iterations} iterations, "
           f"{lateral_time:.2f} s (target < 2 s), success {lateral.success}")
-    print(f"filter_error: {fem.iterations} iterations, {1e3 * fem_time:.1f} ms each")
-    print(f"output_error: {oem.iterations} iterations, {1e3 * oem_time:.1f} ms each")
-    print(f"ratio per iteration: {ratio:.1f} (target <= 3)")
+    print(f"filter_error: {fem.iterations} iterations, {1e3 * fem_time:.1f} ms each "
+          f"({1e3 * fem_cpu:.1f} ms CPU)")
+    print(f"output_error: {oem.iterations} iterations, {1e3 * oem_time:.1f} ms each "
+          f"({1e3 * oem_cpu:.1f} ms CPU)")
+    print(f"ratio per iteration: {ratio:.1f} wall, {cpu_ratio:.1f} CPU (target <= 3)")
     figures = {"filter_error_ms_per_iteration": 1e3 * fem_time,
                "output_error_ms_per_iteration": 1e3 * oem_time,
-               "ratio": ratio, "filter_error_iterations": fem.iterations,
+               "ratio": ratio, "filter_error_cpu_ms_per_iteration": 1e3 * fem_cpu,
+               "output_error_cpu_ms_per_iteration": 1e3 * oem_cpu, "cpu_ratio": cpu_ratio,
+               "filter_error_iterations": fem.iterations,
                "output_error_iterations": oem.iterations,
                "gust_filter_error_ms_per_iteration": 1e3 * gust_time,
                "gust_filter_error_iterations": gust_fit.iterations,
@@ -135,7 +143,7 @@ def main():
                "lateral_seconds": lateral_time}
     _record.record("bench_filter_error", figures,
                    f"filter_error {1e3 * fem_time:.1f} ms per iteration, "
-                   f"{ratio:.1f}x output_error's (target <= 3)")
+                   f"{ratio:.1f}x output_error's (CPU {cpu_ratio:.1f}x; target <= 3)")
 
 
 if __name__ == "__main__":
