@@ -775,16 +775,17 @@ def _sampled(problem, a, ff, dt, r):
 
 
 def _sampled_all(problem, pairs, dt, r):
-    """:func:`_sampled` of every ``(A, F F^T)`` of `pairs`, those not kept by one batched
-    ``expm`` of the first-order-hold blocks (:func:`~unsteady_ss.lti.foh_matrices`' of ``B =
-    I``) and one of Van Loan's (Eqs. 3-4): per matrix the same arithmetic as one at a time."""
+    """:func:`_sampled` of every ``(A, F F^T)`` of `pairs`: those not kept by one batched
+    ``expm`` of the first-order-hold blocks (those of :func:`~unsteady_ss.lti.foh_matrices`
+    with ``B = I``) and one of Van Loan's (Eqs. 3-4), the same arithmetic per matrix as one
+    at a time."""
     n = pairs[0][0].shape[0]
     keys = [(a.tobytes(), dt, r) for a, _ in pairs]
     new = {key: a for key, (a, _) in zip(keys, pairs, strict=True) if key not in problem.sampling}
     if len(problem.sampling) + len(new) > SAMPLING_CACHE:
         problem.sampling.clear()
         new = dict(zip(keys, (a for a, _ in pairs), strict=True))
-    if new:  # foh_matrices(A, I, dt / r) of each, in one call
+    if new:  # foh_matrices(A, I, dt / r) of each, in one call (3)
         big = np.zeros((len(new), 3 * n, 3 * n))
         big[:, :n, :n] = np.array(list(new.values())) * (dt / r)
         big[:, :n, n:2 * n] = np.eye(n) * (dt / r)
