@@ -771,6 +771,9 @@ def _sampled(problem, a, ff, dt, r):
     moves (a control derivative, a state-equation constant) is not sampled
     again; over ``r`` fine steps they are the ``r`` pairs of Eq. 14.
     """
+    kept = problem.sampling.get((a.tobytes(), dt, r))
+    if kept is not None and ff.tobytes() in kept[2]:
+        return kept[0], kept[1], kept[2][ff.tobytes()]
     return _sampled_all(problem, [(a, ff)], dt, r)[0]
 
 
