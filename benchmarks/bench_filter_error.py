@@ -4,12 +4,12 @@ The short-period model of ``tests/identification/test_filter_error.py``
 (states alpha and q, four derivatives; process noise on both states, 20 s
 at 50 Hz, 1000 samples, two outputs), sampled exactly from the stochastic
 model. Both estimators start from 0.8 times the truth; the time per
-iteration of each (best of ``--repeat`` whole fits, in the same run, in
-wall and in CPU time) and their ratios are printed. Target: at most 3 (the
-filter-error method's sensitivities come from the filter's sensitivity
-equations: the moved models sampled in one batched ``expm``, one Stein
-equation and one recursion for all parameters, against output error's one
-augmented simulation).
+iteration of each (best of ``--repeat`` whole fits, the two in turn in
+each round, in wall and in CPU time) and their ratios are printed. Target:
+at most 3 (the filter-error method's sensitivities come from the filter's
+sensitivity equations: the moved models sampled in one batched ``expm``,
+one Stein equation and one recursion for all parameters, against output
+error's one augmented simulation).
 
 A second case: the Navion (quasi-steady, four derivatives) in Dryden
 turbulence of ``tests/identification/test_filter_error_gust.py``, 30 s at
@@ -43,16 +43,20 @@ import test_filter_error as case  # noqa: E402  (the test's model and record)
 import test_filter_error_gust as gust_case  # noqa: E402  (the turbulence case)
 
 
-def per_iteration(function, repeat):
-    """The best wall time per iteration of `repeat` whole fits, the best CPU time, the fit."""
-    best = cpu = float("inf")
+def per_iteration(functions, repeat):
+    """Per function the best wall time per iteration of `repeat` whole fits, the best CPU
+    time, and the fit; the functions run in turn in each round (a shared machine's load
+    then weighs on each alike)."""
+    best = [[float("inf"), float("inf"), None] for _ in functions]
     for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        result = function()
-        n = max(result.iterations, 1)
-        best = min(best, (time.perf_counter() - t0) / n)
-        cpu = min(cpu, (time.process_time() - c0) / n)
-    return best, cpu, result
+        for entry, function in zip(best, functions, strict=True):
+            t0, c0 = time.perf_counter(), time.process_time()
+            result = function()
+            n = max(result.iterations, 1)
+            entry[0] = min(entry[0], (time.perf_counter() - t0) / n)
+            entry[1] = min(entry[1], (time.process_time() - c0) / n)
+            entry[2] = result
+    return best
 
 
 LATERAL = ("cy_beta", "cl_beta", "cn_beta", "cl_p", "cn_p", "cl_r", "cn_r", "cl_delta_a",
@@ -104,21 +108,19 @@ def main():
     data = case.short_period_record(3)
     start = {k: 0.8 * v for k, v in case.SP_TRUTH.items()}
     noise = {"alpha": 0.01, "q": 0.01}
-    fem_time, fem_cpu, fem = per_iteration(lambda: us.filter_error(
-        case.short_period, start, data, process_noise=noise), args.repeat)
-    oem_time, oem_cpu, oem = per_iteration(lambda: us.output_error(case.short_period, start,
-                                                                   data), args.repeat)
+    (fem_time, fem_cpu, fem), (oem_time, oem_cpu, oem) = per_iteration(
+        [lambda: us.filter_error(case.short_period, start, data, process_noise=noise),
+         lambda: us.output_error(case.short_period, start, data)], args.repeat)
     ratio, cpu_ratio = fem_time / oem_time, fem_cpu / oem_cpu
     model = us.LongitudinalModel(us.navion(), "quasisteady")
     names = ["Cmq", "Cmde", "CLa_t", "Czde"]
     navion = gust_case.navion_record(0, model)
     navion_start = {k: 0.8 * v for k, v in model.values(names).items()}
     gust = us.ShapingFilter(us.DrydenFilterBuilder(model.aircraft, 533.0), {"sigma_w": 1.0})
-    gust_time, _, gust_fit = per_iteration(lambda: us.filter_error(
-        model.builder(names, gust=True), navion_start, navion, input_noise={"w_gust": gust}),
-        args.repeat)
-    gust_oe_time, _, gust_oe = per_iteration(lambda: us.output_error(
-        model.builder(names), navion_start, navion), args.repeat)
+    (gust_time, _, gust_fit), (gust_oe_time, _, gust_oe) = per_iteration(
+        [lambda: us.filter_error(model.builder(names, gust=True), navion_start, navion,
+                                 input_noise={"w_gust": gust}),
+         lambda: us.output_error(model.builder(names), navion_start, navion)], args.repeat)
     print(f"Navion in turbulence: filter_error {gust_fit.iterations} iterations, "
           f"{1e3 * gust_time:.1f} ms each; output_error {gust_oe.iterations}, "
           f"{1e3 * gust_oe_time:.1f} ms each")
