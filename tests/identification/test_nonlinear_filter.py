@@ -5,13 +5,18 @@ References, each independent of the package's nonlinear path:
   sensitivity equations, the linear filter) on the same linear model written
   as a ``control.nlsys``;
 - the truth of a record simulated here with known process noise: Runge-Kutta 4
-  on a grid ten times finer, unit-intensity white noise held over each substep.
+  on a grid ten times finer, unit-intensity white noise held over each substep;
+- on noise-free data the filter-error estimate is the output-error one (the
+  innovations vanish at the model that reproduces the data, whatever the gain):
+  the nonlinear output_error, its own iteration and convergence test.
 """
 
 import control
 import numpy as np
 import pytest
 from test_nonlinear import DT, EXTRA, SIGMA, aircraft_record
+
+from unsteady_ss.identification._nonlinear import Columns, simulate_columns
 
 import unsteady_ss as us
 
@@ -112,3 +117,31 @@ def test_filter_error_recovers_the_process_noise_of_a_nonlinear_model():
         assert abs(fit.process_noise[k] - v) < 4.0 * fit.std[f"F[{k}]"], k
     assert fit.filter_states == ("V", "alpha", "q", "theta")
     assert us.FilterErrorResult.from_dict(fit.to_dict()) == fit
+
+
+def test_noise_free_nonlinear_filter_error_converges_to_output_error():
+    # reference: the nonlinear output_error on the same noise-free record (the model's own
+    # Runge-Kutta 4 on the samples), which reproduces it to rounding in 4 iterations.
+    # The likelihood has no minimum in F and R there (ln det B falls without end, each
+    # scoring step halving them): the iteration ends on the innovations fitted to
+    # rounding (measured: 25 iterations, 2.2 s CPU, estimates within 1e-9 relative)
+    names = ["CL_alpha", "CL_alpha2", "Cm_alpha", "Cm_alpha2", "Cm_q", "Cm_de"]
+    builder = us.NonlinearLongitudinalBuilder(us.navion("complete"), EXTRA, names=names)
+    clean = aircraft_record(None, n=301)
+    u = np.column_stack([clean.inputs["elevator"], clean.inputs["thrust"]])
+    y = simulate_columns(Columns([builder({})]), clean.time, u,
+                         np.array(builder.trim().state)[:, None])[:, :, 0]
+    labels = list(builder({}).output_labels)
+    data = us.FlightData(clean.time, dict(clean.inputs),
+                         {k: y[:, labels.index(k)] for k in SIGMA},
+                         initial_state=clean.initial_state)
+    start = {k: 1.1 * v for k, v in builder.values().items()}
+    oe = us.output_error(builder, start, data)
+    fit = us.filter_error(builder, start, data, process_noise={"alpha": 0.01, "q": 0.01})
+    assert oe.success and fit.success, (oe.message, fit.message)
+    assert fit.message == "converged: the model reproduces the data to rounding"
+    assert fit.iterations < us.OutputErrorOptions().max_iterations
+    for k in names:
+        assert fit.params[k] == pytest.approx(oe.params[k], rel=1e-8), k
+    for k, v in fit.diagnostics.rms_error.items():  # the innovations at rounding
+        assert v < 1e-9 * np.sqrt(np.mean(data.outputs[k] ** 2)), k

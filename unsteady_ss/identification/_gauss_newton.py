@@ -41,6 +41,7 @@ __all__ = [
     "convergence",
     "damped_step",
     "filter_damped_step",
+    "filter_exact_fit",
     "filter_stop",
     "fits_to_rounding",
     "free_parameters",
@@ -470,15 +471,51 @@ def filter_damped_step(vector, cost, info, grad, free, damping, lower, upper, ev
     return None
 
 
-def filter_stop(history, delta, vector, info, damping, ftol, xtol):
+def filter_exact_fit(result, measured, delta, vector, xtol):
+    """Whether a filter-error step ends on noise-free data: the innovations fitted to rounding.
+
+    Every output's innovation RMS (over all manoeuvres) below
+    :data:`EXACT_FIT_RATIO` of its signal RMS (:func:`fits_to_rounding`, as
+    :func:`convergence` tests the residuals), and every step of `delta`
+    below `xtol` of ``max(|vector|, 1e-3)``. The caller passes the model's
+    and the nuisance entries only: on noise-free data the likelihood has no
+    minimum in ``F`` and ``R`` (``ln det B`` falls without end as both go
+    to 0, each scoring step halving them), while the innovations, zero at
+    the model that reproduces the data whatever the gain, fix the rest.
+
+    Parameters
+    ----------
+    result : sequence of (ndarray, ndarray)
+        Per manoeuvre the innovations ``(N_j, n_out)`` and their covariance.
+    measured : sequence of ndarray
+        Per manoeuvre the measured outputs ``(N_j, n_out)``.
+    delta, vector : ndarray
+        The last step and the vector it led to (the entries tested).
+    xtol : float
+        The step tolerance.
+
+    Returns
+    -------
+    bool
+    """
+    innovations = [nu for nu, _ in result]
+    variance = noise_variance(innovations)
+    small = np.all(np.abs(delta) <= xtol * np.maximum(np.abs(vector), 1e-3))
+    return bool(small and np.all(fits_to_rounding(variance, signal_rms(measured))))
+
+
+def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=False):
     """The filter-error method's convergence message after a step, or None to go on.
 
     Converged when the cost change is below `ftol` and the step `delta`
     (to `vector`) below `xtol`, or below 1e-3 standard deviations
     (:data:`TINY_DECREMENT` of ``d^T M d``, undamped), or the cost has not
     changed over :data:`STALLED_STEPS` steps (an ``F_ii`` drifting at 0:
-    its scoring step is ``-2 alpha / (beta F)``, it never shrinks).
+    its scoring step is ``-2 alpha / (beta F)``, it never shrinks); or on
+    noise-free data, `exact` (:func:`filter_exact_fit`): :data:`EXACT_FIT`.
     """
+    if exact:
+        return EXACT_FIT
     changes = np.abs(np.diff(history[-STALLED_STEPS - 1:]))
     cost = history[-1]
     small_f = changes[-1] <= ftol * max(abs(cost), 1.0)

@@ -65,6 +65,7 @@ from ._evaluator import BUILDER_REFUSALS, check_model, used_outputs
 from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
     filter_damped_step,
+    filter_exact_fit,
     filter_stop,
     free_parameters,
     innovation_cost,
@@ -451,7 +452,10 @@ def nonlinear_filter_error(request, process_noise, input_noise):
         delta, vector = new - vector, new
         history.append(cost)
         steps.append(history_entry(labels, vector, cost, delta, used))
-        message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol)
+        head = slice(0, problem.n_layout)  # noise-free data: F and R fall without end
+        message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol,
+                              exact=filter_exact_fit(result, problem.z, delta[head],
+                                                     vector[head], opts.xtol))
         if message is None and scoring is None:
             message = "stopped: the filter fails beside the estimate"
     return _result(problem, vector, cost, (history, steps), message, iterations, report)
