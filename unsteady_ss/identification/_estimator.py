@@ -135,7 +135,7 @@ from ._gauss_newton import (
 )
 from ._nonlinear import NonlinearEvaluator, is_nonlinear
 from ._options import Nuisance, OutputErrorOptions
-from ._parameters import ParameterLayout, nuisance_layout, parse_bounds
+from ._parameters import ParameterLayout, nuisance_layout, parse_bounds, refuse_clashes
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
@@ -458,7 +458,7 @@ def _set_up(request):
         raise ValueError("the inputs are zero throughout and the initial state is not "
                          "estimated: the data do not excite the model")
     n_samples = sum(m.time.size for m in manoeuvres)
-    _check_labels(layout)
+    refuse_clashes(layout.labels, layout.names, "initial")
     if n_samples * len(use) <= layout.n_total:
         raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
                          f"{layout.n_total} parameters")
@@ -483,16 +483,6 @@ def _first_model(builder, names, theta):
             raise
         raise ValueError(f"initial: the builder looks up {exc}, which initial does not name "
                          f"(initial names {names})") from exc
-
-
-def _check_labels(layout):
-    """Refuse a parameter named like another entry of the vector (its results would merge)."""
-    labels = layout.labels
-    clash = sorted(set(layout.names) & set(labels[layout.n_model:]))
-    if clash:
-        raise ValueError(f"initial names the parameters {clash}, which are also the names of "
-                         "estimated state-equation constants, initial states or biases (results "
-                         "are keyed by name): rename them")
 
 
 def _check_start_stability(model, manoeuvres):

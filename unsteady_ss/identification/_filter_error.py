@@ -189,7 +189,13 @@ from ._gauss_newton import (
 )
 from ._nonlinear import riccati_columns
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
-from ._parameters import ParameterLayout, bias_outputs, parse_bounds, state_bias_states
+from ._parameters import (
+    ParameterLayout,
+    bias_outputs,
+    parse_bounds,
+    refuse_clashes,
+    state_bias_states,
+)
 from ._result import Iteration, state_bias_record
 from ._statistics import Identifiability, not_identified
 
@@ -735,6 +741,8 @@ def _set_up(request, process_noise, input_noise):
                          "saddle of the likelihood); leave a state out to hold it at 0")
     use = used_outputs(first, request.manoeuvres, request.outputs)
     problem = _Problem(request, model, first, shaping, columns, states, use, started)
+    refuse_clashes(problem.all_names, names, "initial")
+    refuse_clashes(problem.all_names, filter_names, "input_noise")
     started = started["estimated"]
     eta = [v for _, sh in shaping for v in sh.initial.values()]
     starts = ([np.concatenate([np.zeros(model.nstates) if x is None else x, np.zeros(len(started))])

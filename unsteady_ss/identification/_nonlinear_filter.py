@@ -79,7 +79,7 @@ from ._nonlinear import (
     riccati_columns,
     rk4_step,
 )
-from ._parameters import nuisance_layout
+from ._parameters import nuisance_layout, refuse_clashes
 from ._statistics import not_identified
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
@@ -177,6 +177,7 @@ def _set_up(request, process_noise, input_noise):
                          "saddle of the likelihood); leave a state out to hold it at 0")
     use = used_outputs(first, request.manoeuvres, request.outputs)
     problem = _Problem(request, states, f0, use, first)
+    refuse_clashes(problem.all_names, request.names, "initial")
     problem.start[-len(use):] = _start_noise(problem)
     return problem
 

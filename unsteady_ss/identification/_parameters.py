@@ -25,7 +25,7 @@ import numpy as np
 from .._validation import as_finite_scalar, as_instance, as_names
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_layout",
-           "parse_bounds", "state_bias_states"]
+           "parse_bounds", "refuse_clashes", "state_bias_states"]
 
 #: The string value of ``state_bias`` for one set of constants per manoeuvre
 #: (``True``: one set shared by all manoeuvres).
@@ -73,6 +73,39 @@ def parse_bounds(names, bounds, name="bounds"):
             raise ValueError(f"{name}[{key!r}] must have low < high (to fix a parameter, leave "
                              f"it out of initial); got ({float(low[i])!r}, {float(high[i])!r})")
     return low, high
+
+
+def refuse_clashes(labels, own, argument):
+    """Refuse parameters `own` (named by `argument`) named like another entry of `labels`.
+
+    Results are keyed by these names (a parameter ``"x0[alpha] of manoeuvre
+    0"`` would merge with the estimated initial state): the labels the
+    estimators create, :attr:`ParameterLayout.labels` and the filter-error
+    method's ``F[state]`` and ``R[output]``, are reserved.
+
+    Parameters
+    ----------
+    labels : sequence of str
+        Every entry of the vector, `own` among them.
+    own : sequence of str
+        The entries the caller named.
+    argument : str
+        The argument that named them, for the message.
+
+    Raises
+    ------
+    ValueError
+        Naming `argument` and the clashing names.
+    """
+    others = list(labels)
+    for name in own:
+        others.remove(name)
+    clash = sorted(set(own) & set(others))
+    if clash:
+        raise ValueError(f"{argument} names the parameters {clash}, which are also the names of "
+                         "entries the estimator adds (state-equation constants, initial states, "
+                         "output biases, process or measurement noise; results are keyed by "
+                         "name): rename them")
 
 
 def bias_outputs(output_bias, outputs):
