@@ -126,3 +126,33 @@ def test_builder_checks_and_pickles():
     np.testing.assert_array_equal(copy({"Cm_q": -12.0}).dynamics(0.0, x, u),
                                   builder({"Cm_q": -12.0}).dynamics(0.0, x, u))
     assert builder.values() == {"Cm_q": -9.96, "CD0": 0.05}
+
+
+def test_gust_input_at_trim_is_the_linear_models_gust_input():
+    # reference: the quasi-steady linear model's w_gust column (statespace(gust=True)) on
+    # the rigid-body states and the outputs, and its steady gain (a steady updraft: alpha
+    # -> -w/U, u, q, theta, n_z -> 0; its tail penetration delay has unit gain), against the
+    # nonlinear model's Jacobians at trim by the complex step
+    ac = trimmed(us.navion("complete"))
+    builder = us.NonlinearLongitudinalBuilder(ac, {"CL_alpha2": -3.0, "Cm_alpha2": -1.5,
+                                                   "CD_alpha2": 1.2}, gust=True)
+    trim = builder.trim()
+    sys = builder({})
+    assert sys.input_labels == ["elevator", "thrust", "w_gust"]
+    a, b, c, d = jacobians(sys, trim.state, [trim.elevator, trim.thrust, 0.0])
+    linear = us.LongitudinalModel(ac, "quasisteady").statespace(OUTPUTS, gust=True)
+    column = list(linear.input_labels).index("w_gust")
+    for mine, theirs in ((b[:, 2], np.asarray(linear.B)[:4, column]),
+                         (d[:, 2], np.asarray(linear.D)[:, column])):
+        assert np.max(np.abs(mine - theirs) / np.maximum(np.abs(theirs), 1.0)) < 1e-8
+    steady = -c @ np.linalg.solve(a, b[:, 2]) + d[:, 2]
+    theirs = np.asarray(linear.dcgain())[:, column]
+    assert np.max(np.abs(steady - theirs)) < 1e-8 * np.max(np.abs(theirs))
+    assert steady[1] == pytest.approx(-1.0 / ac.condition.airspeed, rel=1e-10)
+    # still air: the gust input at 0 leaves the model as it was, to the bit
+    still = us.NonlinearLongitudinalBuilder(ac, {"CL_alpha2": -3.0, "Cm_alpha2": -1.5,
+                                                 "CD_alpha2": 1.2})({})
+    x = np.array(trim.state) + [1.0, 0.05, 0.02, -0.03]
+    u = [trim.elevator + 0.01, trim.thrust]
+    assert np.array_equal(sys.dynamics(0.0, x, [*u, 0.0]), still.dynamics(0.0, x, u))
+    assert np.array_equal(sys.output(0.0, x, [*u, 0.0]), still.output(0.0, x, u))

@@ -46,6 +46,31 @@ body (stability) axes, gravity excluded, as in the linear models::
     a_x = (T + qbar S (C_L sin(alpha) - C_D cos(alpha))) / m               (9)
     a_z = -qbar S (C_L cos(alpha) + C_D sin(alpha)) / m,   n_z = -a_z / g  (10)
 
+**Gust** (``NonlinearLongitudinalBuilder(gust=True)``: the input ``w_gust``,
+the vertical gust velocity, m/s positive up). The states stay those of the
+velocity over the ground; the aerodynamic forces act on the velocity
+relative to the air, which in the wind axes (``x`` along ``V``, ``z``
+down) is ``(V - w sin(gamma), w cos(gamma))``: the airspeed ``V_a`` and the
+gust's angle ``delta`` raise the aerodynamic angle of attack::
+
+    V_a = |(V - w sin(gamma), w cos(gamma))|,
+    delta = atan(w cos(gamma) / (V - w sin(gamma))),  alpha_a = alpha + delta  (11)
+
+Eqs. 5-8 (the coefficients, ``qbar``, ``qhat``, ``dV`` and the thrust) take
+``V_a`` and ``alpha_a``; lift and drag, perpendicular and along the
+relative velocity, are turned by ``delta`` into the wind axes of Eqs. 1-2::
+
+    Eq. 1's -D  ->  L sin(delta) - D cos(delta),
+    Eq. 2's  L  ->  L cos(delta) + D sin(delta)                             (12)
+
+and Eqs. 9-10 take ``alpha_a`` (the forces turned from the relative wind to
+the body axes); the thrust (along the body axis, at ``alpha`` to ``V``) and
+gravity (on ``gamma = theta - alpha``) are as in still air. About level
+trim ``delta = w / U`` and ``V_a = U`` to first order, so that the gust's
+column of the linearisation is the aerodynamic angle's, ``w / U`` in the
+alpha column: the linear models' gust input (``statespace(gust=True)``)
+without the tail's penetration delay, which the quasi-steady model keeps.
+
 Trim (:meth:`NonlinearLongitudinalBuilder.trim`): level flight (``gamma =
 0``, ``theta = alpha``, ``q = 0``) at an airspeed, the three unknowns
 ``alpha``, ``delta_e``, ``T_ref`` solved from ``V' = alpha' = q' = 0`` by
@@ -86,10 +111,18 @@ import scipy.optimize
 
 from .._frozen import ReadOnlyDict
 from .._record import Record
-from .._validation import as_builder_params, as_finite_scalar, as_instance, as_names, as_positive_scalar
+from .._validation import (
+    as_builder_params,
+    as_finite_scalar,
+    as_flag,
+    as_instance,
+    as_names,
+    as_positive_scalar,
+)
 from ._aircraft import Aircraft
+from ._gust_model import GUST_INPUT
 
-__all__ = ["NONLINEAR_COEFFICIENTS", "NONLINEAR_INPUTS", "NONLINEAR_OUTPUTS",
+__all__ = ["GUST_INPUTS", "NONLINEAR_COEFFICIENTS", "NONLINEAR_INPUTS", "NONLINEAR_OUTPUTS",
            "NONLINEAR_OUTPUT_UNITS", "NONLINEAR_STATES", "NONLINEAR_TERMS",
            "NonlinearLongitudinalBuilder",
            "NonlinearTrim", "TRIM_TOLERANCE"]
@@ -98,6 +131,9 @@ __all__ = ["NONLINEAR_COEFFICIENTS", "NONLINEAR_INPUTS", "NONLINEAR_OUTPUTS",
 NONLINEAR_STATES = ("V", "alpha", "q", "theta")
 #: Its inputs: the elevator [rad] and the thrust at the reference airspeed [N] (Eq. 5).
 NONLINEAR_INPUTS = ("elevator", "thrust")
+#: Its inputs with the gust (``NonlinearLongitudinalBuilder(gust=True)``): the vertical gust
+#: velocity ``w_gust`` [m/s, positive up] last (Eq. 11).
+GUST_INPUTS = (*NONLINEAR_INPUTS, GUST_INPUT)
 #: Its outputs, in order.
 NONLINEAR_OUTPUTS = ("V", "alpha", "q", "theta", "a_x", "a_z", "n_z")
 #: The unit of each output: absolute values (``V`` the airspeed, ``n_z`` 1 g in level flight).
@@ -139,16 +175,18 @@ def _constants(ac):
             "moment_arm_inertia": f.wing_chord / f.pitch_inertia, "weight": f.mass * c.gravity}
 
 
-def _aerodynamics(x, u, p):
+def _aerodynamics(x, u, p, speed, alpha):
     """The forces ``qbar S (C_L, C_D, C_m)`` (Eqs. 6-8) and the thrust (Eq. 5) at `x`, `u`.
 
-    The polynomials are one product of ``p["coefficients"]`` (rows C_L, C_D,
-    C_m; columns :data:`NONLINEAR_TERMS`) with the terms, summed in the same
-    order for one column and many (the batched columns equal the models one
-    by one to the last bit); few array operations, as the estimators call
-    this at every Runge-Kutta stage.
+    `speed` and `alpha` are the aerodynamic ones (Eq. 11: the states
+    ``V``, ``alpha`` in still air). The polynomials are one product of
+    ``p["coefficients"]`` (rows C_L, C_D, C_m; columns
+    :data:`NONLINEAR_TERMS`) with the terms, summed in the same order for
+    one column and many (the batched columns equal the models one by one
+    to the last bit); few array operations, as the estimators call this at
+    every Runge-Kutta stage.
     """
-    speed, alpha, elevator = x[0], x[1], u[0]
+    elevator = u[0]
     ratio = speed / p["airspeed"]
     terms = np.array([alpha, alpha * alpha, x[2] * p["half_chord"] / speed, elevator,
                       elevator * elevator, ratio - 1.0])
@@ -159,13 +197,35 @@ def _aerodynamics(x, u, p):
     return forces, u[1] * ratio ** p["thrust_speed_exponent"]  # (5)
 
 
+def _air(x, u):
+    """Eq. 11: the airspeed ``V_a`` and the gust's angle ``delta`` (0 without the gust input)."""
+    if len(u) < len(GUST_INPUTS):
+        return x[0], 0.0
+    gust, gamma = u[2], x[3] - x[1]
+    along, normal = x[0] - gust * np.sin(gamma), gust * np.cos(gamma)  # (11)
+    return np.sqrt(along * along + normal * normal), np.arctan(normal / along)  # along > 0
+
+
+def _forces(x, u, params):
+    """The aerodynamic forces and the thrust, the lift and drag in the inertial wind axes
+    (Eq. 12; ``L``, ``D`` themselves in still air), and the aerodynamic angle."""
+    speed, delta = _air(x, u)
+    alpha = x[1] + delta  # (11)
+    (lift, drag, moment), thrust = _aerodynamics(x, u, params, speed, alpha)
+    if np.ndim(delta) == 0 and delta == 0.0:
+        return lift, drag, moment, thrust, -drag, lift, alpha
+    cos_d, sin_d = np.cos(delta), np.sin(delta)
+    return (lift, drag, moment, thrust, lift * sin_d - drag * cos_d,  # (12)
+            lift * cos_d + drag * sin_d, alpha)
+
+
 def _dynamics(t, x, u, params):
     """Eqs. 1-4: ``x'`` of the states ``(V, alpha, q, theta)`` (broadcasts over columns)."""
-    (lift, drag, moment), thrust = _aerodynamics(x, u, params)
+    _, _, moment, thrust, along, normal, _ = _forces(x, u, params)
     speed, alpha, q = x[0], x[1], x[2]
     mass, g, gamma = params["mass"], params["gravity"], x[3] - alpha
-    return np.array([(thrust * np.cos(alpha) - drag) / mass - g * np.sin(gamma),  # (1)
-                     q - (lift + thrust * np.sin(alpha) - params["weight"] * np.cos(gamma))
+    return np.array([(thrust * np.cos(alpha) + along) / mass - g * np.sin(gamma),  # (1)
+                     q - (normal + thrust * np.sin(alpha) - params["weight"] * np.cos(gamma))
                      / (mass * speed),  # (2)
                      moment * params["moment_arm_inertia"],  # (3)
                      q])  # (4)
@@ -173,8 +233,8 @@ def _dynamics(t, x, u, params):
 
 def _outputs(t, x, u, params):
     """Eqs. 9-10: the states, ``a_x``, ``a_z`` [m/s^2] and ``n_z`` [g] (broadcasts)."""
-    (lift, drag, _), thrust = _aerodynamics(x, u, params)
-    sin_a, cos_a = np.sin(x[1]), np.cos(x[1])
+    lift, drag, _, thrust, _, _, alpha = _forces(x, u, params)
+    sin_a, cos_a = np.sin(alpha), np.cos(alpha)
     a_x = (thrust + lift * sin_a - drag * cos_a) / params["mass"]  # (9)
     a_z = -(lift * cos_a + drag * sin_a) / params["mass"]  # (10)
     return np.array([x[0], x[1], x[2], x[3], a_x, a_z, -a_z / params["gravity"]])
@@ -246,6 +306,10 @@ class NonlinearLongitudinalBuilder:
         aircraft's (e.g. the second-order terms ``{"CL_alpha2": -2.0}``).
     names : sequence of str, optional
         The coefficients a call may give (default all).
+    gust : bool, optional
+        Add the input ``w_gust`` [m/s, positive up], the vertical gust
+        velocity (Eqs. 11-12; default False: still air), as the linear
+        models' ``statespace(gust=True)`` have it.
 
     Attributes
     ----------
@@ -271,9 +335,11 @@ class NonlinearLongitudinalBuilder:
     aircraft: Aircraft
     coefficients: Mapping | None = None
     names: tuple | None = None
+    gust: bool = False
 
     def __post_init__(self):
         as_instance(self.aircraft, "aircraft", Aircraft)
+        object.__setattr__(self, "gust", as_flag(self.gust, "gust"))
         given = {} if self.coefficients is None else as_instance(
             self.coefficients, "coefficients", Mapping, "a dict {coefficient: value} or None")
         as_names(tuple(given), "coefficients (their names)", NONLINEAR_COEFFICIENTS)
@@ -358,7 +424,8 @@ class NonlinearLongitudinalBuilder:
         """
         return control.nlsys(_dynamics, _outputs,
                              params=self._params(params), states=list(NONLINEAR_STATES),
-                             inputs=list(NONLINEAR_INPUTS), outputs=list(NONLINEAR_OUTPUTS),
+                             inputs=list(GUST_INPUTS if self.gust else NONLINEAR_INPUTS),
+                             outputs=list(NONLINEAR_OUTPUTS),
                              name=f"{self.aircraft.name} nonlinear")
 
     def trim(self, params=None, *, airspeed=None):
