@@ -47,7 +47,8 @@ _smoothing    :func:`smooth_derivative`: Savitzky-Golay or global Fourier smooth
 _regression   :func:`least_squares`, :func:`stepwise_regression` (partial F, PRESS)
 _regression_start  :func:`regression_start`: output error's start by equation-error regression
 _filter_checks   the filter-error method's diagnostics and checks of the innovations (both filters)
-_filter_error    :func:`filter_error`, :class:`ShapingFilter`: maximum likelihood through a Kalman filter
+_filter_error    :func:`filter_error`: maximum likelihood through a Kalman filter
+_shaping         :class:`ShapingFilter`: coloured process noise on a model input, its checks
 _nonlinear_filter  :func:`filter_error` of a nonlinear model: a fixed-gain extended Kalman filter
 _reconstruction  :func:`flight_path_reconstruction`: sensor biases, scale factors, delays from the kinematics
 
@@ -81,7 +82,8 @@ from ._regression import (
     stepwise_regression,
 )
 from ._regression_start import RegressionStart, regression_start
-from ._filter_error import FilterErrorResult, ShapingFilter, filter_error
+from ._filter_error import FilterErrorResult, filter_error
+from ._shaping import ShapingFilter
 from ._reconstruction import ReconstructionResult, flight_path_reconstruction
 from ._smoothing import SmoothedSignal, smooth_derivative
 from ._monte_carlo_result import MonteCarloResult, MonteCarloRun, ParameterSummary

@@ -158,8 +158,7 @@ steady-state gain and its sensitivity equations (Eqs. 5-7, 15).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping
 from types import SimpleNamespace
 
 import control
@@ -168,13 +167,7 @@ import scipy.linalg
 
 from .._record import Matrix, Record
 from .._threads import single_blas_thread
-from .._validation import (
-    as_choice,
-    as_finite_scalar,
-    as_instance,
-    as_names,
-    as_positive_scalar,
-)
+from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import foh_matrices, prefix_recursion
 from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, history_entry, start_report
@@ -197,10 +190,11 @@ from ._parameters import (
     state_bias_states,
 )
 from ._result import Iteration, state_bias_record
+from ._shaping import checked_shaping
 from ._statistics import Identifiability, not_identified
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
-           "SHAPING_STARTS", "ShapingFilter", "filter_error"]
+           "filter_error"]
 
 #: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
 #: of the small matrices in the sensitivity equations (forward: their
@@ -215,85 +209,6 @@ RUNS_KEPT = 4
 #: Models whose sampling (and filters) are kept: the current one and its
 #: perturbations, one per parameter.
 SAMPLING_CACHE = 64
-#: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
-#: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
-SHAPING_STARTS = ("stationary", "estimated", "zero")
-
-
-@dataclass(frozen=True)
-class ShapingFilter:
-    """A model input driven by coloured noise: white noise through a filter (Eqs. 10-12).
-
-    For :func:`filter_error`'s ``input_noise={input: ShapingFilter(...)}``:
-    the input is not measured, the filter's parameters are estimated with
-    the model's.
-
-    Parameters
-    ----------
-    builder : callable
-        ``builder(params) -> control.StateSpace``: continuous, one input
-        (the white noise), one output (the model input), no feedthrough
-        (Eq. 10); its states named apart from the model's. A ``bounds``
-        attribute (``{name: (low, high)}``) and a ``noise_intensity``
-        attribute are used when the arguments below are None.
-    initial : dict of str to float
-        The filter's parameters to estimate, with their start values
-        (empty: a fixed filter); names apart from the model's.
-    intensity : float, optional
-        ``s`` of Eq. 10, ``> 0``; default the builder's ``noise_intensity``,
-        else 1 (unit-intensity white noise).
-    bounds : dict of str to (float, float), optional
-        Bounds of the filter's parameters (``None`` for an open side).
-    initial_state : {"stationary", "estimated", "zero"}, optional
-        The filter's state at the start of each manoeuvre: drawn from its
-        stationary distribution (default: a record taken in steady
-        turbulence starts inside a gust; the exact likelihood, Eq. 17),
-        estimated per manoeuvre (any start, e.g. a gust front; Eq. 16) or
-        zero.
-
-    See Also
-    --------
-    filter_error : takes it.
-    unsteady_ss.DrydenFilterBuilder : the Dryden turbulence filter as a builder.
-
-    Examples
-    --------
-    A first-order Gauss-Markov input of RMS ``sigma`` and correlation time
-    1 s (``s = 1``: ``sigma^2 = s b^2 / 2``):
-
-    >>> import control, numpy as np, unsteady_ss as us
-    >>> lag = lambda p: control.ss([[-1.0]], [[np.sqrt(2.0) * p["sigma"]]], [[1.0]], [[0.0]],
-    ...                            states=["u_lag"], inputs=["n"], outputs=["u"])
-    >>> shaping = us.ShapingFilter(lag, {"sigma": 0.5})
-    >>> shaping.intensity, float(control.lyap(lag({"sigma": 0.5}).A, 2 * 0.25 * np.eye(1))[0, 0])
-    (1.0, 0.25)
-    """
-
-    builder: Callable
-    initial: Mapping
-    intensity: float | None = None
-    bounds: Mapping | None = None
-    initial_state: str = "stationary"
-
-    def __post_init__(self):
-        as_instance(self.builder, "ShapingFilter.builder", Callable, "callable")
-        as_instance(self.initial, "ShapingFilter.initial", Mapping,
-                    "a dict of parameter name -> start value")
-        names = as_names(tuple(self.initial), "ShapingFilter.initial (its parameter names)")
-        initial = {k: as_finite_scalar(self.initial[k], f"ShapingFilter.initial[{k!r}]")
-                   for k in names}
-        intensity = (getattr(self.builder, "noise_intensity", 1.0) if self.intensity is None
-                     else self.intensity)
-        bounds = (self.bounds if self.bounds is not None
-                  else {k: v for k, v in getattr(self.builder, "bounds", {}).items()
-                        if k in initial})
-        object.__setattr__(self, "initial", initial)
-        object.__setattr__(self, "intensity",
-                           as_positive_scalar(intensity, "ShapingFilter.intensity"))
-        parse_bounds(list(initial), bounds, "ShapingFilter.bounds")
-        object.__setattr__(self, "bounds", dict(bounds))
-        object.__setattr__(self, "initial_state", as_choice(
-            self.initial_state, "ShapingFilter.initial_state", SHAPING_STARTS))
 
 
 class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/3"):
@@ -686,53 +601,31 @@ def _noise(problem, w, f):
     return ff
 
 
-def _series(model, shaping, columns):
-    """Eq. 11 as a named ``control.StateSpace`` (at the start, for the checks and the names),
-    and the states of the shaping filters whose start is estimated (Eq. 16)."""
-    filters = [sh.builder(sh.initial) for _, sh in shaping]
-    for (name, _), f in zip(shaping, filters, strict=True):
-        check_model(f)
-        if f.ninputs != 1 or f.noutputs != 1 or np.any(np.asarray(f.D) != 0.0):
-            raise ValueError(f"input_noise[{name!r}]: its builder must return a filter of one "
-                             "input (the white noise) and one output without feedthrough "
-                             f"(Eq. 10); got {f.ninputs} inputs, {f.noutputs} outputs, D = "
-                             f"{np.asarray(f.D).tolist()}")
+def _series(model, shaping, filters, columns):
+    """Eq. 11 as a named ``control.StateSpace`` (at the start, for the checks and the names)."""
     states = [*model.state_labels, *(s for f in filters for s in f.state_labels)]
-    if len(set(states)) < len(states):
-        raise ValueError(f"input_noise: the shaping filters' states must be named apart from "
-                         f"the model's and each other's; got {states}")
     a, b, c, d, _ = _augmented(model_matrices(model), [model_matrices(f)[:3] for f in filters],
                                np.ones(len(filters)), columns)
     inputs = [k for i, k in enumerate(model.input_labels) if i not in columns]
-    started = {kind: [s for (_, sh), f in zip(shaping, filters, strict=True)
-                      if sh.initial_state == kind for s in f.state_labels]
-               for kind in SHAPING_STARTS[:2]}
-    return (control.ss(a, b, c, d, states=states, inputs=inputs,
-                       outputs=list(model.output_labels)), started)
+    return control.ss(a, b, c, d, states=states, inputs=inputs,
+                      outputs=list(model.output_labels))
 
 
 def _set_up(request, process_noise, input_noise):
     """Check the noise arguments against the model and lay out the vector (Eq. 13's too)."""
     process_noise = {} if process_noise is None else as_instance(
         process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
-    input_noise = {} if input_noise is None else as_instance(
-        input_noise, "input_noise", Mapping, "a dict {input: ShapingFilter} or None")
     if not process_noise and not input_noise:
         raise ValueError("process_noise, input_noise: give at least one noise source (without "
                          "process noise the method is output_error)")
     names = request.names
     model = request.builder(dict(zip(names, request.theta, strict=True)))
     check_model(model)
-    inputs = as_names(tuple(input_noise), "input_noise (its inputs)", tuple(model.input_labels))
-    shaping = [(k, as_instance(input_noise[k], f"input_noise[{k!r}]", ShapingFilter))
-               for k in inputs]
+    shaping, filters, started = checked_shaping(input_noise, names, model.input_labels,
+                                                model.state_labels)
     filter_names = [k for _, sh in shaping for k in sh.initial]
-    taken = [k for k in filter_names if k in names or filter_names.count(k) > 1]
-    if taken:
-        raise ValueError(f"input_noise: the shaping filters' parameters {taken} must be named "
-                         "apart from the model's and each other's")
-    columns = [list(model.input_labels).index(k) for k in inputs]
-    first, started = _series(model, shaping, columns)
+    columns = [list(model.input_labels).index(k) for k, _ in shaping]
+    first = _series(model, shaping, filters, columns)
     states = list(as_names(process_noise, "process_noise (its states)",
                            tuple(first.state_labels)))
     f0 = np.array([as_finite_scalar(v, f"process_noise[{k!r}]") for k, v in process_noise.items()])
