@@ -263,9 +263,13 @@ def test_noise_free_aircraft_is_recovered_exactly():
 
 def test_nonlinear_refusals():
     data = duffing_record(dt=0.1)
-    with pytest.raises(ValueError, match="input_noise"):
+    with pytest.raises(TypeError, match=r"input_noise\['u'\] must be a ShapingFilter"):
         us.filter_error(duffing, DUFFING, data, process_noise={"x": 0.1},
                         input_noise={"u": object()})
+    with pytest.raises(ValueError, match="input_noise"):  # an input the model lacks
+        us.filter_error(duffing, DUFFING, data, process_noise={"x": 0.1},
+                        input_noise={"w_gust": us.ShapingFilter(us.DrydenFilterBuilder(
+                            us.navion(), 150.0), {"sigma_w": 1.0})})
     with pytest.raises(ValueError, match="process_noise"):
         us.filter_error(duffing, DUFFING, data, process_noise={"nope": 0.1})
 

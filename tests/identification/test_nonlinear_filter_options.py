@@ -101,7 +101,7 @@ def test_linear_model_as_nlsys_equals_the_linear_filter_with_each_option(case):
                              NOISE, None)
     assert nl_problem.all_names == lin_problem.all_names == list(linear.std)
     want = fem._evaluate(lin_problem, vector)
-    got = nlf._evaluate(nl_problem, [vector])[0]
+    got = nlf._evaluate(nl_problem, [vector])[0][0]  # (results, Eq. 6 terms): column 0
     for (nu_w, b_w), (nu_g, b_g), z in zip(want, got, lin_problem.z, strict=True):
         assert np.max(np.abs(nu_g - nu_w)) < 2e-6 * np.sqrt(np.mean(z**2))
         np.testing.assert_allclose(b_g, b_w, rtol=1e-9)
