@@ -8,8 +8,9 @@ References, each independent of the nonlinear filter's code:
   sampling;
 - records of turbulence from us.turbulence, which samples the Dryden
   autocorrelation of MIL-F-8785C exactly (no shaping filter), through the
-  nonlinear aircraft integrated by control.input_output_response (scipy's
-  adaptive Runge-Kutta at rtol 1e-10): the truth sigma_w is known;
+  nonlinear aircraft integrated here (Runge-Kutta 4 on a grid four times
+  finer than the estimator's, the inputs linear between samples): the truth
+  sigma_w is known;
 - for small inputs and gusts the linear filter_error of the nonlinear model's
   linearisation at trim (control.linearize) on the same record: the models
   differ to second order in the signals.
@@ -70,6 +71,23 @@ def test_linear_model_as_nlsys_equals_the_linear_filter_with_a_shaping_filter(st
             assert got == pytest.approx(want, rel=1e-3, abs=1e-3)
 
 
+def _rk4(sys, t, u, x0, sub):
+    """The states ``(n, N)``: Runge-Kutta 4 on a grid `sub` times finer, `u` ``(n_u, N)``
+    linear between the samples."""
+    x, states = x0, [x0]
+    for k in range(t.size - 1):
+        h = (t[k + 1] - t[k]) / sub
+        for i in range(sub):
+            a, b = u[:, k] + (u[:, k + 1] - u[:, k]) * np.array([i, i + 1])[:, None] / sub
+            f = lambda xx, uu: sys.updfcn(0.0, xx, uu, sys.params)  # noqa: E731
+            k1 = f(x, a)
+            k2 = f(x + h / 2 * k1, (a + b) / 2)
+            k3 = f(x + h / 2 * k2, (a + b) / 2)
+            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + f(x + h * k3, b))
+        states.append(x)
+    return np.array(states).T
+
+
 def aircraft_gust_record(seed, sigma_w, amplitude, noise=1.0, dt=0.05, n=601):
     """Exact Dryden samples (us.turbulence) through the nonlinear aircraft, a 3-2-1-1-like
     elevator about trim, then sensor noise `noise` SIGMA; the data carry no gust."""
@@ -82,9 +100,8 @@ def aircraft_gust_record(seed, sigma_w, amplitude, noise=1.0, dt=0.05, n=601):
     w = us.turbulence(t, sigma_w, LENGTH, builder.aircraft.condition.airspeed,
                       seed=seed).outputs[0]
     sys = builder({})
-    y = control.input_output_response(sys, t, [de, np.full(n, trim.thrust), w], trim.state,
-                                      solve_ivp_kwargs={"rtol": 1e-10, "atol": 1e-12,
-                                                        "max_step": dt / 4}).outputs
+    u = np.array([de, np.full(n, trim.thrust), w])
+    y = sys.outfcn(0.0, _rk4(sys, t, u, np.array(trim.state), 4), u, sys.params)
     rng = np.random.default_rng(seed + 1000)
     names = list(sys.output_labels)
     outputs = {k: y[names.index(k)] + noise * s * rng.standard_normal(n)
