@@ -763,7 +763,8 @@ def _v_nonlinear_builder(d):
     return {"aircraft": COMPLETE.replace(airspeed=d(floats(40.0, 90.0))),
             "coefficients": d(st.sampled_from([None, {"CL_alpha2": -2.0},
                                                {"Cm_alpha2": -1.0, "CD_de2": 0.5}])),
-            "names": d(st.sampled_from([None, ["Cm_q"], ("CD0", "Cm_alpha")]))}
+            "names": d(st.sampled_from([None, ["Cm_q"], ("CD0", "Cm_alpha")])),
+            "gust": d(st.booleans())}
 
 
 def _v_lateral_statespace(d):

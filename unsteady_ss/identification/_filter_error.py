@@ -350,7 +350,7 @@ def filter_error(builder, initial, data, *, process_noise=None, input_noise=None
         used when `bounds` is None); or ``-> control.NonlinearIOSystem``,
         through a fixed-gain extended Kalman filter
         (``unsteady_ss.identification._nonlinear_filter``), with the same
-        options except `input_noise`.
+        options.
     initial : dict of str to float
         The model parameters to estimate, with their start values.
     data : FlightData or sequence of FlightData
