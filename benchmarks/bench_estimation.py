@@ -68,7 +68,7 @@ import unsteady_ss as us
 from unsteady_ss.aero import _plunge as plunge
 from unsteady_ss.aircraft import _longitudinal as longitudinal
 from unsteady_ss.identification import _evaluator as evaluator
-from unsteady_ss.lti import connect_blocks, simulate_with_sensitivities
+from unsteady_ss.lti import connect_blocks, connect_named, simulate_with_sensitivities
 from unsteady_ss.paper.experiment import NOISE_STD, TABLE1_PARAMETERS, simulate_flight_data
 
 OUTPUTS = ["u", "alpha", "q", "theta"]
@@ -437,11 +437,15 @@ def build_times(ac, fits, repeat=30):
             calls.append((blocks, inputs, outputs, name))
             return connect_blocks(blocks, inputs, outputs, name)
 
-        longitudinal.connect_blocks = plunge.connect_blocks = spy
+        def kernel_spy(blocks, inputs, outputs, name):  # the aircraft's NamedBlock records
+            calls.append(([b.to_statespace() for b in blocks], list(inputs), list(outputs), name))
+            return connect_named(blocks, inputs, outputs, name)
+
+        plunge.connect_blocks, longitudinal.connect_named = spy, kernel_spy
         try:
             build()
         finally:
-            longitudinal.connect_blocks = plunge.connect_blocks = connect_blocks
+            plunge.connect_blocks, longitudinal.connect_named = connect_blocks, connect_named
         blocks, inputs, outputs, name = calls[-1]
         rows[label] = {
             "model_ms": _best_ms(build, repeat),

@@ -26,7 +26,7 @@ import unsteady_ss as us
 from unsteady_ss._defaults import EI_BAND
 from unsteady_ss.aero import downwash_tail_blocks, indicial_operators
 from unsteady_ss.aircraft._gust_model import add_gust
-from unsteady_ss.lti import connect_blocks
+from unsteady_ss.lti import NamedBlock, connect_blocks
 
 AC = us.navion()
 AF, LD = AC.airframe, AC.longitudinal
@@ -42,7 +42,8 @@ def _held(aero):
         input_name="alpha", output_name="CL_w", name="wing", time_base=AC.time_base)
     blocks = [wing] + downwash_tail_blocks(fits.constants, fits.ei.model, LD.tail_lift_slope,
                                            LD.downwash_gradient, time_base=AC.time_base)
-    return connect_blocks(add_gust(blocks, AC, aero), ["alpha", "w_gust"],
+    blocks = add_gust([NamedBlock.of(block) for block in blocks], AC, aero)
+    return connect_blocks([block.to_statespace() for block in blocks], ["alpha", "w_gust"],
                           ["eps", "alpha_g_w", "CL_w", "CL_t"], "held")
 
 

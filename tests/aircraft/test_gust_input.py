@@ -20,6 +20,7 @@ from unsteady_ss._defaults import EI_BAND
 from unsteady_ss.aero._downwash_tail import downwash_tail_blocks
 from unsteady_ss.aero._gust_penetration import DELAY_RTOL, fit_gust_penetration
 from unsteady_ss.aircraft._gust_model import add_gust
+from unsteady_ss.lti import NamedBlock
 from unsteady_ss.lti._blocks import connect_blocks, gain_block
 
 AC = us.navion()
@@ -43,9 +44,10 @@ def _aero_only(ac, aerodynamics):
         None if quasi else fits.constants, None if quasi else fits.ei.model,
         ac.longitudinal.tail_lift_slope, ac.longitudinal.downwash_gradient, unsteady_downwash=not quasi,
         unsteady_tail=not quasi, time_base=seconds)
-    blocks = add_gust(blocks, ac, us.Aerodynamics.of(aerodynamics))
-    return connect_blocks(blocks, ["alpha", "w_gust"], ["CL_w", "CL_t", "eps", "alpha_t"],
-                          "aero")
+    blocks = add_gust([NamedBlock.of(block) for block in blocks], ac,
+                      us.Aerodynamics.of(aerodynamics))
+    return connect_blocks([block.to_statespace() for block in blocks], ["alpha", "w_gust"],
+                          ["CL_w", "CL_t", "eps", "alpha_t"], "aero")
 
 
 def test_model_without_gust_is_unchanged_and_the_gust_model_extends_it():
@@ -195,7 +197,7 @@ def test_gust_keyword_is_validated():
 def test_add_gust_refuses_blocks_of_another_structure():
     wing = gain_block(AC.longitudinal.wing_lift_slope, "alpha", "CL_w", "wing")
     with pytest.raises(RuntimeError, match="eps"):
-        add_gust([wing], AC, us.Aerodynamics.QUASISTEADY)
+        add_gust([NamedBlock.of(wing)], AC, us.Aerodynamics.QUASISTEADY)
 
 
 @pytest.mark.parametrize("aerodynamics", ["quasisteady", "unsteady", "quasisteady_alpha_dot"])

@@ -20,7 +20,7 @@ import unsteady_ss as us
 from unsteady_ss.aero import _plunge as plunge
 from unsteady_ss.aero._downwash_tail import downwash_tail_blocks
 from unsteady_ss.aircraft import _longitudinal as longitudinal
-from unsteady_ss.lti._blocks import connect_blocks, gain_block, summing_block
+from unsteady_ss.lti._blocks import connect_blocks, connect_named, gain_block, summing_block
 
 RTOL = 1e-13  # the issue's agreement with control.interconnect
 
@@ -48,15 +48,26 @@ def _assert_same(sys, ref, blocks):
 
 @pytest.fixture
 def recorded(monkeypatch):
-    """Every call the package's model builders make to connect_blocks."""
+    """Every call the package's model builders make to connect_blocks (or its kernel).
+
+    The aircraft models connect :class:`~unsteady_ss.lti.NamedBlock` records
+    with the kernel ``connect_named``; their blocks are recorded as the
+    ``control.StateSpace`` each stands for, which ``connect_blocks`` and the
+    reference connect.
+    """
     calls = []
 
     def spy(blocks, inputs, outputs, name):
         calls.append((list(blocks), list(inputs), list(outputs), name))
         return connect_blocks(blocks, inputs, outputs, name)
 
-    for module in (longitudinal, plunge):
-        monkeypatch.setattr(module, "connect_blocks", spy)
+    def kernel_spy(blocks, inputs, outputs, name):
+        calls.append(([block.to_statespace() for block in blocks], list(inputs), list(outputs),
+                      name))
+        return connect_named(blocks, inputs, outputs, name)
+
+    monkeypatch.setattr(plunge, "connect_blocks", spy)
+    monkeypatch.setattr(longitudinal, "connect_named", kernel_spy)
     return calls
 
 

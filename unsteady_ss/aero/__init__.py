@@ -37,7 +37,9 @@ from ._gust_penetration import (
     fit_gust_penetration,
     fit_pade_delay,
     gust_blocks,
+    gust_chain,
     gust_downwash_kernel,
+    gust_junctions,
     gust_summing_blocks,
 )
 from ._exponential_integral import (
@@ -106,7 +108,7 @@ from ._wing_tail import (
     constants_fit_errors,
     fit_wing_tail_constants,
 )
-from ._downwash_tail import downwash_tail_blocks
+from ._downwash_tail import downwash_tail_blocks, downwash_tail_chain
 
 __all__ = [
     "ConstantsFitErrors",
@@ -143,6 +145,7 @@ __all__ = [
     "delay_tail_lift",
     "delay_tail_lift_model",
     "downwash_tail_blocks",
+    "downwash_tail_chain",
     "dryden_filter",
     "duhamel",
     "ei_fit_options",
@@ -154,8 +157,10 @@ __all__ = [
     "fit_pade_delay",
     "fit_wing_tail_constants",
     "gust_blocks",
+    "gust_chain",
     "gust_downwash_kernel",
     "gust_effective_angle",
+    "gust_junctions",
     "gust_summing_blocks",
     "half_chord_rate",
     "indicial_operators",

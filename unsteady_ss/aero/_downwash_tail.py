@@ -23,12 +23,11 @@ blocks are in the given :class:`~unsteady_ss.TimeBase`: half-chord time
 
 from __future__ import annotations
 
-import control
+import numpy as np
 
 from .._timebase import HALF_CHORDS, as_time_base
 from .._validation import as_finite_scalar, as_flag, as_instance
-from ..lti import gain_block, summing_block
-from ..lti import RationalModel
+from ..lti import NamedBlock, RationalModel, exponential_block, rational_block
 from ._wing_tail import WingTailConstants
 
 __all__ = ["downwash_tail_blocks", "downwash_tail_chain", "tail_lift_chain"]
@@ -37,17 +36,17 @@ __all__ = ["downwash_tail_blocks", "downwash_tail_chain", "tail_lift_chain"]
 def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base):
     """The blocks from ``alpha`` to the downwash ``eps`` (Eq. 9, 16-17), from checked arguments."""
     if not unsteady:
-        return [gain_block(downwash_gradient, "alpha", "eps", "downwash")]
-    lag = constants.downwash_lag_model().to_statespace(
-        input_name="alpha", output_name="eps_regular", state_prefix="eps", name="downwash_lag",
-        time_base=time_base)  # Eq. 16: 1 - g p/(p + h)
+        return [NamedBlock.gain(downwash_gradient, "alpha", "eps", "downwash")]
+    # Eq. 16: 1 - g p/(p + h), WingTailConstants.downwash_lag_model's terms (no model made)
+    lag = exponential_block(1.0, np.array([constants.g]), np.array([constants.h]), "alpha",
+                            "eps_regular", "eps", time_base, "downwash_lag")
     if not pole:
-        return [lag, gain_block(downwash_gradient, "eps_regular", "eps", "downwash")]
-    ei = ei_model.to_statespace(input_name="alpha", output_name="ei", state_prefix="ei",
-                                name="ei_term", time_base=time_base)  # Eq. 17: E(p)
+        return [lag, NamedBlock.gain(downwash_gradient, "eps_regular", "eps", "downwash")]
+    ei = rational_block(ei_model, "alpha", "ei", "ei", time_base, "ei_term")  # Eq. 17: E(p)
     # eps = (d eps/d alpha)_inf [ (1 - g p/(p+h)) alpha - 2 f E(p) alpha ]   (Eq. 16-17)
-    combine = control.ss([], [], [], [[downwash_gradient, -2.0 * constants.f * downwash_gradient]],
-                         inputs=["eps_regular", "ei"], outputs=["eps"], name="downwash")
+    combine = NamedBlock(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)),
+                         np.array([[downwash_gradient, -2.0 * constants.f * downwash_gradient]]),
+                         (), ("eps_regular", "ei"), ("eps",), "downwash")
     return [ei, lag, combine]
 
 
@@ -70,14 +69,14 @@ def tail_lift_chain(constants, tail_lift_slope, unsteady, time_base):
 
     Returns
     -------
-    list of control.StateSpace
+    list of NamedBlock
     """
-    alpha_t = summing_block(["alpha", "-eps"], "alpha_t", "alpha_t")  # Eq. 10: alpha - eps
+    alpha_t = NamedBlock.summing(["alpha", "-eps"], "alpha_t", "alpha_t")  # Eq. 10: alpha - eps
     if not unsteady:
-        return [alpha_t, gain_block(tail_lift_slope, "alpha_t", "CL_t", "tail_lift")]
-    tail = constants.tail_lift_model().scaled(tail_lift_slope).to_statespace(
-        input_name="alpha_t", output_name="CL_t", state_prefix="CL_t", name="tail_lift",
-        time_base=time_base)  # Eq. 15
+        return [alpha_t, NamedBlock.gain(tail_lift_slope, "alpha_t", "CL_t", "tail_lift")]
+    # Eq. 15: 1 - a p/(p + b), WingTailConstants.tail_lift_model's terms (no model made)
+    tail = exponential_block(1.0, np.array([constants.a]), np.array([constants.b]), "alpha_t",
+                             "CL_t", "CL_t", time_base, "tail_lift", gain=tail_lift_slope)
     return [alpha_t, tail]
 
 
@@ -152,13 +151,14 @@ def downwash_tail_blocks(constants, ei_model, tail_lift_slope, downwash_gradient
         # an ExponentialModel (same to_statespace) would be taken as E(p)
         as_instance(ei_model, "ei_model", RationalModel,
                     "the RationalModel of the Ei term (fit_ei_term(...).model)")
-    return downwash_tail_chain(constants, ei_model, tail_lift_slope, downwash_gradient,
-                               unsteady_downwash, downwash_pole, unsteady_tail, time_base)
+    return [block.to_statespace() for block in downwash_tail_chain(
+        constants, ei_model, tail_lift_slope, downwash_gradient, unsteady_downwash,
+        downwash_pole, unsteady_tail, time_base)]
 
 
 def downwash_tail_chain(constants, ei_model, tail_lift_slope, downwash_gradient,
                         unsteady_downwash, downwash_pole, unsteady_tail, time_base):
-    """The blocks of :func:`downwash_tail_blocks` from checked arguments (the layer's kernel).
+    """Build the blocks of :func:`downwash_tail_blocks` from checked arguments (the kernel).
 
     Parameters
     ----------
@@ -175,7 +175,20 @@ def downwash_tail_chain(constants, ei_model, tail_lift_slope, downwash_gradient,
 
     Returns
     -------
-    list of control.StateSpace
+    list of NamedBlock
+
+    See Also
+    --------
+    downwash_tail_blocks : the checked ``control.StateSpace`` blocks.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.aero import downwash_tail_chain
+    >>> blocks = downwash_tail_chain(us.PAPER_CONSTANTS, None, 3.363, 0.5, True, False, True,
+    ...                              us.TimeBase.seconds(50.0, 1.5))
+    >>> [block.name for block in blocks]
+    ['downwash_lag', 'downwash', 'alpha_t', 'tail_lift']
     """
     return (_downwash(constants, ei_model, downwash_gradient, unsteady_downwash, downwash_pole,
                       time_base)

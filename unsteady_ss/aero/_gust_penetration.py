@@ -96,11 +96,17 @@ import numpy as np
 from scipy import linalg
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, SHED_VORTEX_X0
-from .._timebase import TimeBase, as_time_base, mark_time_base
+from .._timebase import TimeBase, as_time_base
 from .._validation import (as_choice, as_finite_scalar, as_flag, as_float_array, as_in_interval,
                            as_instance, as_int)
-from ..lti import gain_block, signal_name, summing_block
-from ..lti import ExponentialModel, fit_exponentials
+from ..lti import (
+    ExponentialModel,
+    NamedBlock,
+    exponential_block,
+    fit_exponentials,
+    rational_block,
+    signal_name,
+)
 from ._exponential_integral import ei_fit_options, fit_ei_term
 from ._gust import GUST_S_MAX, finite_wing_kussner, gust_effective_angle
 from ._indicial import SingularIndicial, pole_geometry
@@ -120,7 +126,9 @@ __all__ = [
     "fit_gust_penetration",
     "fit_pade_delay",
     "gust_blocks",
+    "gust_chain",
     "gust_downwash_kernel",
+    "gust_junctions",
     "gust_summing_blocks",
 ]
 
@@ -150,6 +158,8 @@ DELAY_RTOL = EI_RTOL
 DELAY_MAX_ORDER = 20
 #: Delays [half-chords] that :func:`fit_pade_delay` accepts.
 DELAY_RANGE = (1e-6, 1e4)
+#: Padé realisations kept (one per delay and order: per aircraft geometry).
+PADE_CACHE_SIZE = 32
 # Samples of the fits: quadratic grid u^2 s_max, dense near s = 0.
 _GRID_POINTS = 1201
 
@@ -279,15 +289,34 @@ class PadeDelayFit:
         input_name = signal_name(input_name, "input_name")
         output_name = signal_name(output_name, "output_name")
         state_prefix = signal_name(state_prefix, "state_prefix")
-        time_base = as_time_base(time_base)
-        scale = time_base.rate
-        num, den = control.pade(self.delay, self.order)
-        sys = control.ss(control.tf(num, den))
-        a, (d, _) = linalg.matrix_balance(sys.A, permute=False, separate=True)
-        return mark_time_base(
-            control.ss(scale * a, scale * sys.B / d[:, None], sys.C * d[None, :], sys.D,
-                       states=[f"{state_prefix}_{i + 1}" for i in range(sys.nstates)],
-                       inputs=[input_name], outputs=[output_name], name=state_prefix), time_base)
+        return _delay_block(self, input_name, output_name, state_prefix,
+                            as_time_base(time_base)).to_statespace()
+
+
+def _delay_block(fit, input_name, output_name, state_prefix, time_base):
+    """:meth:`PadeDelayFit.to_statespace` of checked arguments, a :class:`NamedBlock`."""
+    scale = time_base.rate
+    a, b, c, d, balance = _balanced_pade(fit.delay, fit.order)
+    return NamedBlock(scale * a, scale * b / balance[:, None], c * balance[None, :], d.copy(),
+                      tuple(f"{state_prefix}_{i + 1}" for i in range(a.shape[0])), (input_name,),
+                      (output_name,), state_prefix, time_base)
+
+
+@functools.lru_cache(maxsize=PADE_CACHE_SIZE)
+def _balanced_pade(delay, order):
+    """``A`` balanced, ``B``, ``C``, ``D`` and the balancing of ``control.pade``'s realisation.
+
+    Controllable form of the transfer function, diagonally balanced
+    (``scipy.linalg.matrix_balance``); read-only arrays, the same for every
+    model of one delay (0.2 ms a realisation, which every gust model build paid).
+    """
+    num, den = control.pade(delay, order)
+    sys = control.ss(control.tf(num, den))
+    a, (balance, _) = linalg.matrix_balance(sys.A, permute=False, separate=True)
+    parts = (a, np.array(sys.B), np.array(sys.C), np.array(sys.D), balance)
+    for part in parts:
+        part.flags.writeable = False
+    return parts
 
 
 def fit_pade_delay(delay, *, band=EI_BAND, rtol=DELAY_RTOL, max_order=DELAY_MAX_ORDER):
@@ -600,9 +629,9 @@ def _fit_cached(geometry, angle_terms, downwash_terms, delay_rtol, band, ei_rtol
 
 def _penetration(model, unsteady, input_name, output_name, prefix, time_base):
     if not unsteady:
-        return gain_block(1.0, input_name, output_name, prefix)
-    return model.to_statespace(input_name=input_name, output_name=output_name,
-                               state_prefix=prefix, name=prefix, time_base=time_base)
+        return NamedBlock.gain(1.0, input_name, output_name, prefix)
+    return exponential_block(model.final_value, model.amplitudes, model.rates, input_name,
+                             output_name, prefix, time_base, prefix)
 
 
 def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
@@ -679,43 +708,78 @@ def gust_blocks(fit, downwash_gradient, *, time_base=None, unsteady_wing=True,
                                         (unsteady_tail, "unsteady_tail"),
                                         (unsteady_downwash, "unsteady_downwash"),
                                         (downwash_pole, "downwash_pole"))]
-    unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole = flags
     gust_downwash = as_choice(gust_downwash, "gust_downwash", GUST_DOWNWASH_MODELS)
+    return [block.to_statespace() for block in gust_chain(fit, downwash_gradient, wing_time,
+                                                          *flags, gust_downwash)]
+
+
+def gust_chain(fit, downwash_gradient, time_base, unsteady_wing, unsteady_tail,
+               unsteady_downwash, downwash_pole, gust_downwash):
+    """Build the blocks of :func:`gust_blocks` from checked arguments (the layer's kernel).
+
+    Parameters
+    ----------
+    fit : GustPenetrationFit
+    downwash_gradient : float
+        Finite.
+    time_base : TimeBase
+        In seconds.
+    unsteady_wing, unsteady_tail, unsteady_downwash, downwash_pole : bool
+        As for :func:`gust_blocks`.
+    gust_downwash : str
+        One of :data:`GUST_DOWNWASH_MODELS`.
+
+    Returns
+    -------
+    list of NamedBlock
+
+    See Also
+    --------
+    gust_blocks : the checked ``control.StateSpace`` blocks.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.aero import gust_chain
+    >>> fit = us.fit_gust_penetration(us.JONES_FEHLNER_GEOMETRY)
+    >>> blocks = gust_chain(fit, 0.5, us.TimeBase.seconds(50.0, 1.5), True, True, True, True,
+    ...                     "superposed")
+    >>> [block.name for block in blocks]
+    ['gust_angle', 'alpha_g_w', 'gust_delay', 'alpha_g_t']
+    """
     # (P2): the tail's effective angle runs in tail half-chords, s c_w / c_t
-    tail_time = TimeBase.seconds(wing_time.airspeed, wing_time.chord / fit.geometry.chord_ratio)
+    tail_time = TimeBase.seconds(time_base.airspeed, time_base.chord / fit.geometry.chord_ratio)
     blocks = [
-        gain_block(1.0 / wing_time.airspeed, "w_gust", "alpha_gust", "gust_angle"),  # w/U
+        NamedBlock.gain(1.0 / time_base.airspeed, "w_gust", "alpha_gust", "gust_angle"),  # w/U
         _penetration(fit.angle, unsteady_wing, "alpha_gust", "alpha_g_w", "alpha_g_w",
-                     wing_time),  # (P1): E(p)
-        fit.delay.to_statespace(input_name="alpha_gust", output_name="alpha_gust_t",
-                                state_prefix="gust_delay", time_base=wing_time),  # e^{-tau p}
+                     time_base),  # (P1): E(p)
+        _delay_block(fit.delay, "alpha_gust", "alpha_gust_t", "gust_delay",
+                     time_base),  # e^{-tau p}
         _penetration(fit.angle, unsteady_tail, "alpha_gust_t", "alpha_g_t", "alpha_g_t",
                      tail_time),  # (P2): E(p) in tail half-chords
     ]
     if gust_downwash == "superposed":  # (P4): the alpha downwash chain, driven by alpha_w
         return blocks
     return blocks + _gust_downwash_blocks(fit, downwash_gradient, unsteady_downwash,
-                                          downwash_pole, wing_time)
+                                          downwash_pole, time_base)
 
 
 def _gust_downwash_blocks(fit, downwash_gradient, unsteady, pole, time_base):
     """``alpha_gust -> eps_gust`` (P3)."""
     if not unsteady:
-        return [gain_block(downwash_gradient, "alpha_gust", "eps_gust", "gust_downwash")]
-    lag = fit.downwash_regular.to_statespace(input_name="alpha_gust",
-                                             output_name="eps_gust_regular",
-                                             state_prefix="eps_gust", name="gust_downwash_lag",
-                                             time_base=time_base)
+        return [NamedBlock.gain(downwash_gradient, "alpha_gust", "eps_gust", "gust_downwash")]
+    regular = fit.downwash_regular
+    lag = exponential_block(regular.final_value, regular.amplitudes, regular.rates, "alpha_gust",
+                            "eps_gust_regular", "eps_gust", time_base, "gust_downwash_lag")
     if not pole:
-        return [lag, gain_block(downwash_gradient, "eps_gust_regular", "eps_gust",
-                                "gust_downwash")]
-    ei = fit.ei.model.to_statespace(input_name="alpha_gust", output_name="ei_gust",
-                                    state_prefix="ei_gust", name="gust_ei_term",
-                                    time_base=time_base)
+        return [lag, NamedBlock.gain(downwash_gradient, "eps_gust_regular", "eps_gust",
+                                     "gust_downwash")]
+    ei = rational_block(fit.ei.model, "alpha_gust", "ei_gust", "ei_gust", time_base,
+                        "gust_ei_term")
     # eps_g = (d eps/d alpha)_inf [R_g(p) - r_g E(p)] alpha_gust   (P3), Eq. 17
-    combine = control.ss([], [], [], [[downwash_gradient, -fit.downwash_strength * downwash_gradient]],
-                         inputs=["eps_gust_regular", "ei_gust"], outputs=["eps_gust"],
-                         name="gust_downwash")
+    combine = NamedBlock(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)), np.array(
+        [[downwash_gradient, -fit.downwash_strength * downwash_gradient]]), (),
+        ("eps_gust_regular", "ei_gust"), ("eps_gust",), "gust_downwash")
     return [ei, lag, combine]
 
 
@@ -758,7 +822,32 @@ def gust_summing_blocks(gust_downwash="ring"):
     ['wing_angle', 'alpha_t']
     """
     gust_downwash = as_choice(gust_downwash, "gust_downwash", GUST_DOWNWASH_MODELS)
+    return [block.to_statespace() for block in gust_junctions(gust_downwash)]
+
+
+def gust_junctions(gust_downwash):
+    """Build the junctions of :func:`gust_summing_blocks` of a checked `gust_downwash` (kernel).
+
+    Parameters
+    ----------
+    gust_downwash : str
+        One of :data:`GUST_DOWNWASH_MODELS`.
+
+    Returns
+    -------
+    list of NamedBlock
+
+    See Also
+    --------
+    gust_summing_blocks : the checked ``control.StateSpace`` junctions.
+
+    Examples
+    --------
+    >>> from unsteady_ss.aero import gust_junctions
+    >>> [block.output_labels for block in gust_junctions("superposed")]
+    [('alpha_w',), ('alpha_t',)]
+    """
     total = ([] if gust_downwash == "superposed" else  # (P4): eps is the chain's, of alpha_w
-             [summing_block(["eps_alpha", "eps_gust"], "eps", "downwash_total")])
-    return [summing_block(["alpha", "alpha_g_w"], "alpha_w", "wing_angle"), *total,
-            summing_block(["alpha", "-eps", "alpha_g_t"], "alpha_t", "alpha_t")]
+             [NamedBlock.summing(["eps_alpha", "eps_gust"], "eps", "downwash_total")])
+    return [NamedBlock.summing(["alpha", "alpha_g_w"], "alpha_w", "wing_angle"), *total,
+            NamedBlock.summing(["alpha", "-eps", "alpha_g_t"], "alpha_t", "alpha_t")]

@@ -710,7 +710,8 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
         raise ValueError(f"ei_rtol: {exc}") from exc
     blocks = downwash_tail_chain(config.constants, fit.model, config.tail_lift_slope,
                                  config.downwash_gradient, True, True, True, time_base)  # Eq. 17
-    full = connect_blocks(blocks, ["alpha"], list(PLUNGE_OUTPUTS), name)
+    full = connect_blocks([block.to_statespace() for block in blocks], ["alpha"],
+                          list(PLUNGE_OUTPUTS), name)
     sys = _select_outputs(full, outputs, time_base)
     if not report:
         return sys
@@ -845,5 +846,6 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
                        inputs=["alpha"], outputs=["eps"], name="downwash_delay")
     tail = tail_lift_chain(config.constants, config.tail_lift_slope, tail_lag,
                            time_base)  # Eq. 10, 15
-    return _select_outputs(connect_blocks([delay] + tail, ["alpha"], list(PLUNGE_OUTPUTS), name),
+    blocks = [delay] + [block.to_statespace() for block in tail]
+    return _select_outputs(connect_blocks(blocks, ["alpha"], list(PLUNGE_OUTPUTS), name),
                            outputs, time_base)

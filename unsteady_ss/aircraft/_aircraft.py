@@ -260,7 +260,7 @@ class Aircraft:
         parts = {part: getattr(self, part).replace(**values) for part, values in by_part.items()}
         moved = {k: changes[k] for k in TRIM_FIELDS if k in changes}
         if "lift_coefficient" in changes or not moved:
-            return dataclasses.replace(self, **parts)
+            return _kept_time_base(self, dataclasses.replace(self, **parts))
         return _retrimmed(self, parts, moved)
 
     def source(self, key):
@@ -342,6 +342,18 @@ def _part_of(key, aircraft):
         raise ValueError(f"key {key!r} is a lateral-directional field, and {aircraft.name!r} "
                          "has no lateral data (Aircraft(..., lateral=LateralDerivatives(...)))")
     return _ALL_PARTS[key]
+
+
+def _kept_time_base(old, new):
+    """`new`, with the :attr:`~Aircraft.time_base` of `old` when it has the same airspeed and chord.
+
+    The time base is made once per aircraft (a cached property, 10 us); a
+    model build of new derivatives would make it again.
+    """
+    if (new.airframe.wing_chord == old.airframe.wing_chord
+            and new.condition.airspeed == old.condition.airspeed):
+        vars(new)["time_base"] = old.time_base  # what the cached property would store
+    return new
 
 
 def _retrimmed(aircraft, parts, moved):

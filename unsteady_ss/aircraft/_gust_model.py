@@ -50,9 +50,9 @@ aircraft's geometry (cached), whatever `fits` the model was given.
 
 from __future__ import annotations
 
-import control
+import functools
 
-from ..aero import fit_gust_penetration, gust_blocks, gust_summing_blocks
+from ..aero import fit_gust_penetration, gust_chain, gust_junctions
 
 __all__ = ["GUST_INPUT", "add_gust", "gust_inputs"]
 
@@ -60,16 +60,16 @@ __all__ = ["GUST_INPUT", "add_gust", "gust_inputs"]
 GUST_INPUT = "w_gust"
 # The signals of the alpha downwash chain (Eq. 16-17) whose input is alpha.
 _DOWNWASH_SIGNALS = frozenset({"eps", "eps_regular", "ei"})
+#: Airframes whose gust fits :func:`add_gust` keeps at hand (the fits are kept
+#: per geometry by ``fit_gust_penetration``; this skips making and checking
+#: the geometry and the options at each build, 0.1 ms).
+GUST_FIT_CACHE_SIZE = 32
 
 
-def _renamed(block, inputs=None, outputs=None):
-    """A copy of `block` with some signals renamed (``{old: new}``)."""
-    inputs = inputs or {}
-    outputs = outputs or {}
-    return control.ss(block.A, block.B, block.C, block.D, states=list(block.state_labels),
-                      inputs=[inputs.get(n, n) for n in block.input_labels],
-                      outputs=[outputs.get(n, n) for n in block.output_labels],
-                      name=block.name)
+@functools.lru_cache(maxsize=GUST_FIT_CACHE_SIZE)
+def _gust_fit(airframe):
+    """The gust fits of `airframe`'s wing-tail geometry (kept)."""
+    return fit_gust_penetration(airframe.wing_tail_geometry())
 
 
 def _rewire(blocks, superposed):
@@ -86,14 +86,14 @@ def _rewire(blocks, superposed):
             continue  # replaced by alpha - eps + alpha_g_t
         if "CL_w" in block.output_labels:
             found["wing"] = True
-            block = _renamed(block, inputs={"alpha": "alpha_w"})
+            block = block.renamed(inputs={"alpha": "alpha_w"})
         if "eps" in block.output_labels:
             found["eps"] = True
             if not superposed:
-                block = _renamed(block, outputs={"eps": "eps_alpha"})
+                block = block.renamed(outputs={"eps": "eps_alpha"})
         if superposed and "alpha" in block.input_labels and _DOWNWASH_SIGNALS & set(
                 block.output_labels):
-            block = _renamed(block, inputs={"alpha": "alpha_w"})  # (P4): Eq. 9 of alpha_w
+            block = block.renamed(inputs={"alpha": "alpha_w"})  # (P4): Eq. 9 of alpha_w
         out.append(block)
     missing = [k for k, v in found.items() if not v]
     if missing:
@@ -107,7 +107,7 @@ def add_gust(blocks, ac, aero):
 
     Parameters
     ----------
-    blocks : list of control.StateSpace
+    blocks : list of NamedBlock
         The model's blocks (rigid body, wing lift with input ``alpha`` and
         output ``CL_w``, the downwash with output ``eps``, the junction
         ``alpha_t = alpha - eps``, the tail lift).
@@ -122,20 +122,18 @@ def add_gust(blocks, ac, aero):
 
     Returns
     -------
-    list of control.StateSpace
+    list of NamedBlock
         The rewired blocks followed by the gust blocks; external input
         ``w_gust``.
     """
-    fit = fit_gust_penetration(ac.airframe.wing_tail_geometry())
-    gust = gust_blocks(fit, ac.longitudinal.downwash_gradient, time_base=ac.time_base,
-                       unsteady_wing=aero.wing, unsteady_tail=aero.tail,
-                       unsteady_downwash=aero.downwash, downwash_pole=aero.downwash_pole,
-                       gust_downwash=aero.gust_downwash)
+    fit = _gust_fit(ac.airframe)
+    gust = gust_chain(fit, ac.longitudinal.downwash_gradient, ac.time_base, aero.wing, aero.tail,
+                      aero.downwash, aero.downwash_pole, aero.gust_downwash)
     if aero.alpha_dot:  # eps_gust = (d eps/d alpha) w(t - l_t/U)/U
-        gust = [_renamed(b, inputs={"alpha_gust": "alpha_gust_t"})
+        gust = [b.renamed(inputs={"alpha_gust": "alpha_gust_t"})
                 if b.name == "gust_downwash" else b for b in gust]
     superposed = aero.gust_downwash == "superposed"
-    return _rewire(blocks, superposed) + gust + gust_summing_blocks(aero.gust_downwash)
+    return _rewire(blocks, superposed) + gust + gust_junctions(aero.gust_downwash)
 
 
 def gust_inputs(blocks, ac, aero, gust):
@@ -143,7 +141,7 @@ def gust_inputs(blocks, ac, aero, gust):
 
     Parameters
     ----------
-    blocks : list of control.StateSpace
+    blocks : list of NamedBlock
         As for :func:`add_gust`.
     ac : Aircraft
     aero : Aerodynamics
@@ -154,7 +152,7 @@ def gust_inputs(blocks, ac, aero, gust):
 
     Returns
     -------
-    blocks : list of control.StateSpace
+    blocks : list of NamedBlock
     inputs : list of str
         ``["elevator"]`` or ``["elevator", "w_gust"]``.
     """

@@ -70,22 +70,21 @@ import functools
 import warnings
 from dataclasses import dataclass
 
-import control
 import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, FIT_GRID_POINTS, FIT_WINDOW, WING_TERMS
 from .._frozen import ReadOnlyDict
 from .._record import Record
-from .._timebase import mark_airspeed, mark_time_base
+from .._timebase import mark_airspeed
 from .._validation import as_instance, as_int, as_positive_scalar
 from ..aero import (
-    downwash_tail_blocks,
+    downwash_tail_chain,
     ei_fit_options,
     fit_ei_term,
     fit_wing_tail_constants,
     wing_lift_indicial,
 )
-from ..lti import ExponentialModel, connect_blocks, fit_exponentials, gain_block
+from ..lti import ExponentialModel, NamedBlock, connect_named, exponential_block, fit_exponentials
 from ._aircraft import Aircraft
 from ._airframe import Airframe
 from ._gust_model import gust_inputs
@@ -105,6 +104,7 @@ __all__ = [
     "check_fits",
     "fit_aerodynamics",
     "rigid_body",
+    "rigid_body_block",
 ]
 
 #: The rigid-body states of every longitudinal model, first and in this order.
@@ -427,6 +427,11 @@ def _alpha_dot(ac):
 
 
 def rigid_body(ac, alpha_dot=False, gust=False):
+    """:func:`rigid_body_block` as a ``control.StateSpace`` (name ``"rigid_body"``)."""
+    return rigid_body_block(ac, alpha_dot, gust).to_statespace()
+
+
+def rigid_body_block(ac, alpha_dot=False, gust=False):
     """Eq. 18-24 (with the complete equations' terms) without the lift terms:
     states u, alpha, q, theta; inputs elevator, CL_w, CL_t (the aerodynamic
     blocks close the loop). With `alpha_dot`, the alpha-dot derivatives of
@@ -467,10 +472,15 @@ def rigid_body(ac, alpha_dot=False, gust=False):
         e = np.eye(4)  # E x' = A x + B u: alpha' on the right of Eq. 19 and 20, moved left
         e[1, 1] = 1.0 - kz * cz_ad * qc
         e[2, 1] = -km * cm_ad * qc
-        a, b = np.linalg.solve(e, a), np.linalg.solve(e, b)
+        ab = np.linalg.solve(e, np.hstack([a, b]))  # one factorisation of E
+        a, b = ab[:, :4], ab[:, 4:]
     cc, dd = _acceleration_outputs(a, b, c.airspeed, c.gravity)
-    return control.ss(a, b, cc, dd, states=list(RIGID_BODY_STATES), inputs=inputs,
-                      outputs=list(RIGID_BODY_STATES) + list(ACCELERATIONS), name="rigid_body")
+    return NamedBlock(a, b, cc, dd, RIGID_BODY_STATES, tuple(inputs),
+                      RIGID_BODY_STATES + ACCELERATIONS, "rigid_body")
+
+
+_EYE4 = np.eye(4)
+_EYE4.flags.writeable = False
 
 
 def _acceleration_outputs(a, b, airspeed, gravity):
@@ -482,12 +492,11 @@ def _acceleration_outputs(a, b, airspeed, gravity):
     ``alpha' = q + (rho U S / 2m) C_z``, so ``a_z = (rho U^2 S / 2m) C_z =
     U (alpha' - q)`` (positive down); ``n_z = -a_z / g`` (positive up).
     """
-    n_in = b.shape[1]
-    c = np.vstack([np.eye(4), a[0] + gravity * np.eye(4)[3],  # a_x = u' + g theta
-                   airspeed * (a[1] - np.eye(4)[2])])  # a_z = U (alpha' - q)
-    d = np.vstack([np.zeros((4, n_in)), b[0], airspeed * b[1]])
-    c = np.vstack([c, -c[5] / gravity])  # n_z = -a_z / g
-    d = np.vstack([d, -d[5] / gravity])
+    c, d = np.zeros((7, 4)), np.zeros((7, b.shape[1]))
+    c[:4] = _EYE4
+    c[4], d[4] = a[0] + gravity * _EYE4[3], b[0]  # a_x = u' + g theta
+    c[5], d[5] = airspeed * (a[1] - _EYE4[2]), airspeed * b[1]  # a_z = U (alpha' - q)
+    c[6], d[6] = -c[5] / gravity, -d[5] / gravity  # n_z = -a_z / g
     return c, d
 
 
@@ -495,13 +504,18 @@ def _wing_block(ac, fits, unsteady):
     """Wing lift ``alpha -> CL_w``: Eq. 12's lag states, or its final value (Eq. 8)."""
     slope = ac.longitudinal.wing_lift_slope
     if not unsteady:
-        return gain_block(slope, "alpha", "CL_w", "wing")
-    return fits.wing.scaled(slope).to_statespace(input_name="alpha", output_name="CL_w",
-                                                 name="wing", time_base=ac.time_base)
+        return NamedBlock.gain(slope, "alpha", "CL_w", "wing")
+    wing = fits.wing
+    return exponential_block(wing.final_value, wing.amplitudes, wing.rates, "alpha", "CL_w",
+                             "CL_w", ac.time_base, "wing", gain=slope)
 
 
 def build_statespace(ac, aero, fits, *, gust, outputs, name, sensors=None):
     """The longitudinal model of `ac` (kernel: every argument checked by the caller).
+
+    The blocks are :class:`~unsteady_ss.lti.NamedBlock` records, connected
+    without python-control (:func:`~unsteady_ss.lti.connect_named`); the
+    model is the one ``control.StateSpace`` made.
 
     Parameters
     ----------
@@ -525,23 +539,24 @@ def build_statespace(ac, aero, fits, *, gust, outputs, name, sensors=None):
         :attr:`~unsteady_ss.Aircraft.time_base`, and ``airspeed``).
     """
     d = ac.longitudinal
-    blocks = [rigid_body(ac, alpha_dot=aero.alpha_dot, gust=gust), _wing_block(ac, fits, aero.wing)]
+    blocks = [rigid_body_block(ac, alpha_dot=aero.alpha_dot, gust=gust),
+              _wing_block(ac, fits, aero.wing)]
     # Downwash at the tail (Eq. 9 / 13 / 16) and tail lift (Eq. 10 / 14 / 15)
-    blocks += downwash_tail_blocks(
+    blocks += downwash_tail_chain(
         None if fits is None else fits.constants, None if fits is None else fits.ei.model,
-        d.tail_lift_slope, d.downwash_gradient, unsteady_downwash=aero.downwash,
-        downwash_pole=aero.downwash_pole, unsteady_tail=aero.tail, time_base=ac.time_base)
+        d.tail_lift_slope, d.downwash_gradient, aero.downwash, aero.downwash_pole, aero.tail,
+        ac.time_base)
     blocks, inputs = gust_inputs(blocks, ac, aero, gust)
-    sys = connect_blocks(blocks, inputs, list(MODEL_OUTPUTS), name)
+    sys = connect_named(blocks, inputs, MODEL_OUTPUTS, name)
     if aero.alpha_dot:
         sys = _lagged_downwash_outputs(sys, ac)
     if sensors is not None:
         sys = sensor_outputs(sys, ac.condition.airspeed, ac.condition.gravity, sensors)
-    rows = [MODEL_OUTPUTS.index(o) for o in outputs]
-    sys = control.ss(sys.A, sys.B, np.asarray(sys.C)[rows], np.asarray(sys.D)[rows],
-                     states=list(sys.state_labels), inputs=list(sys.input_labels),
-                     outputs=list(outputs), name=sys.name, dt=0)
-    return mark_airspeed(mark_time_base(sys, ac.time_base), ac.condition.airspeed)
+    if outputs != MODEL_OUTPUTS:
+        rows = [MODEL_OUTPUTS.index(o) for o in outputs]
+        sys = sys._replace(C=sys.C[rows], D=sys.D[rows], output_labels=tuple(outputs))
+    sys = sys._replace(time_base=ac.time_base).to_statespace(dt=0)
+    return mark_airspeed(sys, ac.condition.airspeed)
 
 
 def _lagged_downwash_outputs(sys, ac):
@@ -552,7 +567,7 @@ def _lagged_downwash_outputs(sys, ac):
     alpha'`` (``tau = l_t/U``), added here with ``alpha' = A[1] x + B[1] u``.
     """
     labels = list(sys.output_labels)
-    a, b = np.asarray(sys.A), np.asarray(sys.B)
+    a, b = sys.A, sys.B
     c, d = np.array(sys.C), np.array(sys.D)
     data = ac.longitudinal
     lag = data.downwash_gradient * ac.airframe.tail_arm / ac.condition.airspeed  # (d eps/d a) tau
@@ -560,5 +575,4 @@ def _lagged_downwash_outputs(sys, ac):
         k = labels.index(output)
         c[k] += gain * a[1]
         d[k] += gain * b[1]
-    return control.ss(a, b, c, d, states=list(sys.state_labels), inputs=list(sys.input_labels),
-                      outputs=labels, name=sys.name, dt=0)
+    return sys._replace(C=c, D=d)

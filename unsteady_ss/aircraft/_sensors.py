@@ -39,7 +39,6 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import control
 import numpy as np
 
 from .._validation import as_finite_scalar, as_float_array, as_in_interval, as_instance
@@ -183,7 +182,7 @@ def sensor_outputs(sys, airspeed, gravity, sensors):
 
     Parameters
     ----------
-    sys : control.StateSpace
+    sys : NamedBlock
         The interconnected model: states with ``q``; outputs with ``q``,
         ``alpha``, ``a_x``, ``a_z``, ``n_z`` (at the cg).
     airspeed, gravity : float
@@ -192,14 +191,14 @@ def sensor_outputs(sys, airspeed, gravity, sensors):
 
     Returns
     -------
-    control.StateSpace
+    NamedBlock
         `sys` itself when both sensors sit at the cg (bit for bit), else
         the same states and inputs with the corrected output rows.
     """
     if sensors.at_cg:
         return sys
     outputs, states = list(sys.output_labels), list(sys.state_labels)
-    a, b = np.asarray(sys.A), np.asarray(sys.B)
+    a, b = sys.A, sys.B
     c, d = np.array(sys.C), np.array(sys.D)
     k = {name: outputs.index(name) for name in ("q", "alpha", "a_x", "a_z", "n_z")}
     iq = states.index("q")
@@ -216,8 +215,7 @@ def sensor_outputs(sys, airspeed, gravity, sensors):
     if x_v != 0.0:  # (S4) alpha_v = alpha - x_v q / V
         c[k["alpha"]] = c[k["alpha"]] - (x_v / airspeed) * c[k["q"]]
         d[k["alpha"]] = d[k["alpha"]] - (x_v / airspeed) * d[k["q"]]
-    return control.ss(a, b, c, d, states=states, inputs=list(sys.input_labels),
-                      outputs=outputs, name=sys.name, dt=0)
+    return sys._replace(C=c, D=d)
 
 
 def trim_readings(aircraft, outputs, flight_path_angle, angle_of_attack):

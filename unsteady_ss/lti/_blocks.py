@@ -6,17 +6,224 @@ and outputs are named; larger models are built from named blocks by
 follow one convention everywhere (see the README, "Signal names"):
 ``CL_w``, ``CL_t`` for the wing and tail lift, ``eps`` for the downwash,
 ``alpha_t`` for the tail's angle of attack, lag states ``<output>_lag<i>``.
+
+The model builders of the layers above work in :class:`NamedBlock` records
+(the matrices and the names, no checks) and make one ``control.StateSpace``
+at the end (:meth:`NamedBlock.to_statespace`): a python-control system costs
+about 35 us to make, and a model of a dozen blocks made each block, and the
+interconnection, as one. The public functions here check their arguments
+and build the same blocks.
 """
 
 from __future__ import annotations
 
+import functools
+from typing import NamedTuple
+
 import control
 import numpy as np
 
-from .._timebase import TIME_BASE_ATTRIBUTE, mark_time_base, time_base_of
+from .._timebase import TIME_BASE_ATTRIBUTE, TimeBase, mark_time_base, time_base_of
 from .._validation import as_finite_scalar, as_names, as_statespace
 
-__all__ = ["connect_blocks", "gain_block", "signal_name", "summing_block"]
+__all__ = ["NamedBlock", "connect_blocks", "connect_named", "gain_block", "signal_name",
+           "summing_block"]
+
+#: Connection structures (block names and signals) kept by :func:`connect_named`:
+#: a model's builds share one.
+CONNECTION_CACHE_SIZE = 256
+
+class NamedBlock(NamedTuple):
+    """A named linear block ``x' = A x + B u``, ``y = C x + D u``, unchecked (a kernel's record).
+
+    What the model builders pass between them in place of a
+    ``control.StateSpace``: the same matrices and names, made without
+    python-control's checks and signal processing. Whoever makes one
+    trusts its parts (2-D float arrays of matching shapes, distinct
+    names); :meth:`to_statespace` makes the checked system.
+
+    Parameters
+    ----------
+    A, B, C, D : ndarray
+        ``(n, n)``, ``(n, m)``, ``(p, n)``, ``(p, m)``.
+    state_labels, input_labels, output_labels : tuple of str
+        ``n``, ``m`` and ``p`` names.
+    name : str or None
+        The system name (None: python-control names it).
+    time_base : TimeBase or None
+        The time base its rates are in (None: a static block, any).
+
+    See Also
+    --------
+    connect_named : connects such blocks.
+    connect_blocks : the same for ``control.StateSpace`` blocks, checked.
+
+    Examples
+    --------
+    >>> from unsteady_ss.lti import NamedBlock
+    >>> gain = NamedBlock.gain(2.0, "alpha", "CL", "lift")
+    >>> sys = gain.to_statespace()
+    >>> sys.D, sys.input_labels, sys.name
+    (array([[2.]]), ['alpha'], 'lift')
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    state_labels: tuple
+    input_labels: tuple
+    output_labels: tuple
+    name: str | None
+    time_base: TimeBase | None = None
+
+    @property
+    def nstates(self):
+        """Number of states (int)."""
+        return len(self.state_labels)
+
+    @classmethod
+    def of(cls, sys):
+        """Return the block of a ``control.StateSpace`` (its matrices, labels, name and time base).
+
+        Parameters
+        ----------
+        sys : control.StateSpace
+
+        Returns
+        -------
+        NamedBlock
+
+        See Also
+        --------
+        to_statespace : the way back.
+
+        Examples
+        --------
+        >>> import control
+        >>> from unsteady_ss.lti import NamedBlock
+        >>> NamedBlock.of(control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]], name="lag")).nstates
+        1
+        """
+        return cls(np.asarray(sys.A), np.asarray(sys.B), np.asarray(sys.C), np.asarray(sys.D),
+                   tuple(sys.state_labels), tuple(sys.input_labels), tuple(sys.output_labels),
+                   sys.name, time_base_of(sys))
+
+    @classmethod
+    def gain(cls, value, input_name, output_name, name):
+        """Return the static gain ``output = value * input`` (:func:`gain_block` unchecked).
+
+        Parameters
+        ----------
+        value : float
+        input_name, output_name, name : str
+
+        Returns
+        -------
+        NamedBlock
+
+        See Also
+        --------
+        gain_block : the checked ``control.StateSpace``.
+
+        Examples
+        --------
+        >>> from unsteady_ss.lti import NamedBlock
+        >>> NamedBlock.gain(0.5, "alpha", "eps", "downwash").D
+        array([[0.5]])
+        """
+        return cls(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.array([[value]]), (),
+                   (input_name,), (output_name,), name)
+
+    @classmethod
+    def summing(cls, inputs, output, name):
+        """Return the summing junction of `inputs`, ``"-x"`` subtracted (:func:`summing_block` unchecked).
+
+        Parameters
+        ----------
+        inputs : sequence of str
+            Distinct signals, each ``"x"`` or ``"-x"``.
+        output, name : str
+
+        Returns
+        -------
+        NamedBlock
+
+        See Also
+        --------
+        summing_block : the checked ``control.StateSpace``.
+
+        Examples
+        --------
+        >>> from unsteady_ss.lti import NamedBlock
+        >>> NamedBlock.summing(["alpha", "-eps"], "alpha_t", "alpha_t").D
+        array([[ 1., -1.]])
+        """
+        labels = tuple(label[1:] if label.startswith("-") else label for label in inputs)
+        signs = [[-1.0 if label.startswith("-") else 1.0 for label in inputs]]
+        return cls(np.zeros((0, 0)), np.zeros((0, len(labels))), np.zeros((1, 0)), np.array(signs),
+                   (), labels, (output,), name)
+
+    def renamed(self, inputs=None, outputs=None):
+        """Return the block with some signals renamed.
+
+        Parameters
+        ----------
+        inputs, outputs : dict, optional
+            ``{old: new}`` names of inputs and outputs.
+
+        Returns
+        -------
+        NamedBlock
+
+        See Also
+        --------
+        NamedBlock : the record.
+
+        Examples
+        --------
+        >>> from unsteady_ss.lti import NamedBlock
+        >>> NamedBlock.gain(2.0, "alpha", "CL", "lift").renamed({"alpha": "alpha_w"}).input_labels
+        ('alpha_w',)
+        """
+        inputs, outputs = inputs or {}, outputs or {}
+        return self._replace(input_labels=tuple(inputs.get(n, n) for n in self.input_labels),
+                             output_labels=tuple(outputs.get(n, n) for n in self.output_labels))
+
+    def to_statespace(self, name=None, *, dt=None):
+        """Return the block as a continuous ``control.StateSpace`` (its time base recorded).
+
+        Parameters
+        ----------
+        name : str, optional
+            The system name (default the block's).
+        dt : 0, optional
+            python-control's time step; default 0 for a block with states,
+            and for a static one python-control's default (None,
+            unspecified, what ``control.ss`` gives a static gain).
+
+        Returns
+        -------
+        control.StateSpace
+
+        See Also
+        --------
+        of : the way back.
+
+        Examples
+        --------
+        >>> from unsteady_ss.lti import NamedBlock
+        >>> NamedBlock.summing(["a", "-b"], "y", "sum").to_statespace().input_labels
+        ['a', 'b']
+        """
+        name = self.name if name is None else name
+        kwargs = {} if name is None else {"name": name}
+        if dt is not None or self.state_labels:
+            kwargs["dt"] = 0 if dt is None else dt
+        sys = control.ss(self.A, self.B, self.C, self.D, states=list(self.state_labels),
+                         inputs=list(self.input_labels), outputs=list(self.output_labels),
+                         **kwargs)
+        return sys if self.time_base is None else mark_time_base(sys, self.time_base)
 
 
 def signal_name(value, what):
@@ -99,9 +306,9 @@ def gain_block(value, input_name, output_name, name):
     (array([[2.]]), ['alpha'], ['CL'])
     """
     value = as_finite_scalar(value, "value")
-    return control.ss([], [], [], [[value]], inputs=[signal_name(input_name, "input_name")],
-                      outputs=[signal_name(output_name, "output_name")],
-                      name=signal_name(name, "name"))
+    return NamedBlock.gain(value, signal_name(input_name, "input_name"),
+                           signal_name(output_name, "output_name"),
+                           signal_name(name, "name")).to_statespace()
 
 
 def summing_block(inputs, output, name):
@@ -109,7 +316,8 @@ def summing_block(inputs, output, name):
 
     The same block as ``control.summing_junction`` makes, made by
     ``control.ss`` directly: one object where that function made two,
-    0.18 against 0.05 ms a call, which every aircraft model build paid.
+    0.18 against 0.05 ms a call (the model builds now connect
+    :meth:`NamedBlock.summing` records, without python-control).
 
     Parameters
     ----------
@@ -147,12 +355,9 @@ def summing_block(inputs, output, name):
     """
     inputs = list(as_names(inputs, "inputs", distinct=False, nonempty=True))
     # "x" and "-x" are one signal: control.ss would keep one label for two inputs
-    labels = as_names([label[1:] if label.startswith("-") else label for label in inputs],
-                      "inputs")
-    signs = [[-1.0 if label.startswith("-") else 1.0 for label in inputs]]
-    return control.ss(np.zeros((0, 0)), np.zeros((0, len(inputs))), np.zeros((1, 0)), signs,
-                      inputs=list(labels), outputs=[signal_name(output, "output")],
-                      name=signal_name(name, "name"))
+    as_names([label[1:] if label.startswith("-") else label for label in inputs], "inputs")
+    return NamedBlock.summing(inputs, signal_name(output, "output"),
+                              signal_name(name, "name")).to_statespace()
 
 
 def connect_blocks(blocks, inputs, outputs, name):
@@ -232,23 +437,103 @@ def connect_blocks(blocks, inputs, outputs, name):
     (['CL_w_lag1', 'CL_w_lag2'], 1.5, 'half_chords')
     """
     blocks = _checked_blocks(blocks)
-    time_base = _common_time_base(blocks)
+    _common_time_base(blocks)
     inputs, outputs = list(as_names(inputs, "inputs")), list(as_names(outputs, "outputs"))
     name = signal_name(name, "name")
-    a, b, c, d = _stacked_matrices(blocks)
-    in_labels = [label for block in blocks for label in block.input_labels]
-    out_labels = _owned_labels(blocks, "output")
-    _check_signals(in_labels, out_labels, inputs, outputs)
-    # Connection maps: block inputs from block outputs (M), from external inputs (E)
-    m = _match(in_labels, out_labels)
-    e = _match(in_labels, inputs)
-    gain = _loop_solve(np.eye(len(in_labels)) - m @ d, np.hstack([m @ c, e]), in_labels)
+    _check_signals([label for block in blocks for label in block.input_labels],
+                   _owned_labels(blocks, "output"), inputs, outputs)
+    _owned_labels(blocks, "state")
+    return connect_named([NamedBlock.of(block) for block in blocks], inputs, outputs,
+                         name).to_statespace(dt=0)
+
+
+def connect_named(blocks, inputs, outputs, name):
+    """Interconnect named blocks by signal names (:func:`connect_blocks` of checked blocks).
+
+    The kernel of :func:`connect_blocks`, and of the model builders, which
+    check what they connect once, where they are called.
+
+    Parameters
+    ----------
+    blocks : sequence of NamedBlock
+        Continuous blocks, each state and output name of one block only,
+        in one time base (static blocks: none).
+    inputs, outputs : sequence of str
+        External signals, distinct; every block input fed, every block
+        output used, every external output a block output.
+    name : str
+        System name.
+
+    Returns
+    -------
+    NamedBlock
+        States the blocks' own, in block order; the time base of the first
+        block that has one.
+
+    Raises
+    ------
+    ValueError
+        For a singular algebraic loop.
+
+    See Also
+    --------
+    connect_blocks : the same, checked, of ``control.StateSpace`` blocks.
+
+    Examples
+    --------
+    >>> from unsteady_ss.lti import NamedBlock, connect_named
+    >>> blocks = [NamedBlock.gain(2.0, "r", "a", "g1"), NamedBlock.gain(-3.0, "a", "y", "g2")]
+    >>> connect_named(blocks, ["r"], ["y"], "chain").D
+    array([[-6.]])
+    """
+    inputs, outputs = tuple(inputs), tuple(outputs)
+    plan = _plan(tuple((block.state_labels, block.input_labels, block.output_labels)
+                       for block in blocks), inputs, outputs)
+    a, b, c, d = _stacked_matrices(blocks, plan)
+    m, e = plan.from_outputs, plan.from_inputs
+    gain = _loop_solve(plan.identity - m @ d, np.hstack([m @ c, e]), plan.in_labels,
+                       plan.identity)
     feed_x, feed_w = gain[:, :a.shape[0]], gain[:, a.shape[0]:]  # u = feed_x x + feed_w w
-    rows = [out_labels.index(label) for label in outputs]
-    states = _owned_labels(blocks, "state")
-    sys = control.ss(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
-                     states=states, inputs=inputs, outputs=outputs, name=name, dt=0)
-    return sys if time_base is None else mark_time_base(sys, time_base)
+    rows = plan.rows
+    time_base = next((block.time_base for block in blocks if block.time_base is not None), None)
+    return NamedBlock(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
+                      plan.states, inputs, outputs, name, time_base)
+
+
+class _Plan(NamedTuple):
+    """What :func:`connect_named` derives from the names alone (kept per structure)."""
+
+    slices: tuple  # per block: (x0, x1, i0, i1, o0, o1) of its states, inputs, outputs
+    sizes: tuple  # (n, m, p) stacked
+    from_outputs: np.ndarray  # M: block inputs from block outputs (read-only)
+    from_inputs: np.ndarray  # E: block inputs from external inputs (read-only)
+    identity: np.ndarray  # I of the block inputs (read-only)
+    rows: np.ndarray  # the external outputs' rows of the stacked outputs (read-only)
+    states: tuple
+    in_labels: list
+
+
+@functools.lru_cache(maxsize=CONNECTION_CACHE_SIZE)
+def _plan(structure, inputs, outputs):
+    """The :class:`_Plan` of blocks of `structure` ((states, inputs, outputs) names per block).
+
+    Every build of one model connects blocks of the same names: the
+    connection maps, the slices and the rows are made once (about 60 us).
+    """
+    slices, ends = [], (0, 0, 0)
+    for states, ins, outs in structure:
+        start, ends = ends, (ends[0] + len(states), ends[1] + len(ins), ends[2] + len(outs))
+        slices.append((start[0], ends[0], start[1], ends[1], start[2], ends[2]))
+    in_labels = [label for _, ins, _ in structure for label in ins]
+    out_labels = [label for _, _, outs in structure for label in outs]
+    # Connection maps: block inputs from block outputs (M), from external inputs (E)
+    maps = (_match(in_labels, out_labels), _match(in_labels, inputs), np.eye(len(in_labels)))
+    for matrix in maps:
+        matrix.flags.writeable = False
+    rows = np.array([out_labels.index(label) for label in outputs], dtype=np.intp)
+    rows.flags.writeable = False
+    return _Plan(tuple(slices), ends, *maps, rows,
+                 tuple(label for states, _, _ in structure for label in states), in_labels)
 
 
 def _common_time_base(blocks):
@@ -294,20 +579,19 @@ def _checked_blocks(blocks):
     return blocks
 
 
-def _stacked_matrices(blocks):
-    """Block-diagonal A, B, C, D of `blocks`, in block order.
+def _stacked_matrices(blocks, plan):
+    """Block-diagonal A, B, C, D of `blocks`, in block order (slices of their `plan`).
 
     Written out rather than ``scipy.linalg.block_diag``, which took 70 us a
     call here (its array-API dispatch), a fifth of a quasi-steady build.
     """
-    sizes = np.array([(block.nstates, block.ninputs, block.noutputs) for block in blocks])
-    ends = np.cumsum(sizes, axis=0)
-    n, m, p = ends[-1]
+    n, m, p = plan.sizes
     a, b, c, d = np.zeros((n, n)), np.zeros((n, m)), np.zeros((p, n)), np.zeros((p, m))
-    for block, (ns, ni, no), (xe, ie, oe) in zip(blocks, sizes, ends, strict=True):
-        xs, is_, os_ = xe - ns, ie - ni, oe - no
-        a[xs:xe, xs:xe], b[xs:xe, is_:ie] = block.A, block.B
-        c[os_:oe, xs:xe], d[os_:oe, is_:ie] = block.C, block.D
+    for block, (xs, xe, is_, ie, os_, oe) in zip(blocks, plan.slices, strict=True):
+        if xe > xs:  # a static block has no A, B, C
+            a[xs:xe, xs:xe], b[xs:xe, is_:ie] = block.A, block.B
+            c[os_:oe, xs:xe] = block.C
+        d[os_:oe, is_:ie] = block.D
     return a, b, c, d
 
 
@@ -353,23 +637,25 @@ def _match(rows, cols):
                                                                              len(cols))
 
 
-def _loop_solve(loop, rhs, in_labels):
+def _loop_solve(loop, rhs, in_labels, identity):
     """Solve ``(I - L) gain = rhs``, ``L = M D``; refuse a singular algebraic loop.
 
     Feed-through chains without a loop (the graph of ``L`` acyclic) are
     resolved by passes ``gain = rhs + L gain`` until nothing changes, as
     control.interconnect does: each entry is then a product along the chain,
     the same bits whatever other blocks are connected (a gust added to a
-    model leaves its other entries unchanged). A true loop is solved by LU.
+    model leaves its other entries unchanged). An entry is final after as
+    many passes as the longest chain from it, so that many passes are made
+    (the passes until nothing changes, without comparing). A true loop is
+    solved by LU.
     """
-    feed = np.eye(loop.shape[0]) - loop
-    if _acyclic(feed != 0.0):
+    feed = identity - loop
+    pattern = feed != 0.0
+    passes = _longest_chain(pattern.shape[0], pattern.tobytes())
+    if passes is not None:
         gain = rhs
-        for _ in range(loop.shape[0] + 1):  # at most the chain length
-            step = rhs + feed @ gain
-            if np.array_equal(step, gain):
-                break
-            gain = step
+        for _ in range(passes):
+            gain = rhs + feed @ gain
         return gain
     if np.linalg.cond(loop) > 1.0 / np.finfo(float).eps:
         involved = [in_labels[i] for i in np.flatnonzero(np.any(feed != 0.0, 1))]
@@ -378,12 +664,16 @@ def _loop_solve(loop, rhs, in_labels):
     return np.linalg.solve(loop, rhs)
 
 
-def _acyclic(pattern):
-    """Whether the directed graph of the boolean matrix `pattern` has no cycle."""
-    pattern = pattern.astype(np.int64)
-    reach = pattern
-    for _ in range(pattern.shape[0]):
+@functools.lru_cache(maxsize=CONNECTION_CACHE_SIZE)
+def _longest_chain(n, pattern):
+    """The edges of the longest path of the graph of the boolean ``(n, n)`` matrix (its bytes).
+
+    None if the graph has a cycle. Kept: a model's builds share the pattern.
+    """
+    pattern = np.frombuffer(pattern, dtype=bool).reshape(n, n).astype(np.int64)
+    reach = pattern  # paths of k + 1 edges
+    for k in range(n + 1):
         if not reach.any():
-            return True
+            return k
         reach = np.minimum(reach @ pattern, 1)
-    return not reach.any()
+    return None

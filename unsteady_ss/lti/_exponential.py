@@ -38,17 +38,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import control
 import numpy as np
 from scipy import optimize
 
 from .._threads import single_blas_thread
 from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_instance, as_int
-from .._timebase import as_time_base, mark_time_base
-from ._blocks import signal_name
+from .._timebase import as_time_base
+from ._blocks import NamedBlock, signal_name
 
-__all__ = ["ExponentialModel", "ExponentialFit", "fit_exponentials", "exponential_statespace",
-           "MAX_TERMS"]
+__all__ = ["ExponentialModel", "ExponentialFit", "fit_exponentials", "exponential_block",
+           "exponential_statespace", "MAX_TERMS"]
 
 #: Most exponential terms :func:`fit_exponentials` fits (beyond, the
 #: problem is hopelessly ill-conditioned on any sampled indicial function).
@@ -807,16 +806,60 @@ def exponential_statespace(model, *, input_name="alpha", output_name="y", state_
     input_name = signal_name(input_name, "input_name")
     output_name = signal_name(output_name, "output_name")
     prefix = output_name if state_prefix is None else signal_name(state_prefix, "state_prefix")
-    time_base = as_time_base(time_base)
+    name = None if name is None else signal_name(name, "name")
+    return exponential_block(model.final_value, model.amplitudes, model.rates, input_name,
+                             output_name, prefix, as_time_base(time_base), name).to_statespace()
+
+
+def exponential_block(final_value, amplitudes, rates, input_name, output_name, state_prefix,
+                      time_base, name=None, gain=1.0):
+    """Realise ``gain (c0 - sum a_i exp(-b_i s))`` as a :class:`NamedBlock` (checked arguments).
+
+    The kernel of :func:`exponential_statespace` (the same matrices), for
+    the model builders, which give the terms of an :class:`ExponentialModel`
+    or terms they have checked (no model is made). With `gain`, the block of
+    ``model.scaled(gain)`` (the same floating-point values).
+
+    Parameters
+    ----------
+    final_value : float
+        ``c0``.
+    amplitudes, rates : ndarray, shape (n,)
+        ``a_i`` and ``b_i > 0`` (per half-chord).
+    input_name, output_name, state_prefix : str
+        Lag states ``f"{state_prefix}_lag{i}"``.
+    time_base : TimeBase
+        With a rate.
+    name : str, optional
+        System name.
+    gain : float, optional
+        Finite factor (default 1).
+
+    Returns
+    -------
+    NamedBlock
+
+    See Also
+    --------
+    exponential_statespace : the checked ``control.StateSpace`` of a model.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.lti import exponential_block
+    >>> phi = us.JONES_WAGNER
+    >>> block = exponential_block(phi.final_value, phi.amplitudes, phi.rates, "alpha", "CL", "CL",
+    ...                           us.HALF_CHORDS, gain=2.0)
+    >>> block.state_labels, block.D
+    (('CL_lag1', 'CL_lag2'), array([[1.]]))
+    """
     scale = time_base.rate
-    b = model.rates
-    a_mat = np.diag(-scale * b)  # x_i' = b_i (alpha - x_i)
-    b_mat = (scale * b).reshape(-1, 1)
-    c_mat = model.amplitudes.reshape(1, -1)  # y = (c0 - sum a) alpha + sum a_i x_i
-    d_mat = np.array([[model.initial_value]])
-    kwargs = {"dt": 0} if name is None else {"dt": 0, "name": signal_name(name, "name")}
-    return mark_time_base(control.ss(
-        a_mat, b_mat, c_mat, d_mat,
-        states=[f"{prefix}_lag{i + 1}" for i in range(model.n_terms)],
-        inputs=[input_name], outputs=[output_name], **kwargs,
-    ), time_base)
+    if gain != 1.0:
+        final_value, amplitudes = gain * final_value, gain * amplitudes
+    return NamedBlock(
+        np.diag(-scale * rates),  # x_i' = b_i (alpha - x_i)
+        (scale * rates).reshape(-1, 1),
+        amplitudes.reshape(1, -1),  # y = (c0 - sum a) alpha + sum a_i x_i
+        np.array([[float(final_value - amplitudes.sum())]]),
+        tuple(f"{state_prefix}_lag{i + 1}" for i in range(rates.size)), (input_name,),
+        (output_name,), name, time_base)

@@ -35,22 +35,25 @@ References
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
-import control
 import numpy as np
 
 from .._threads import single_blas_thread
 from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_int
-from .._timebase import as_time_base, mark_time_base
-from ._blocks import signal_name
+from .._timebase import as_time_base
+from ._blocks import NamedBlock, signal_name
 
-__all__ = ["RationalModel", "vector_fit"]
+__all__ = ["RationalModel", "rational_block", "vector_fit"]
 
 #: A value of a real function at ``omega = 0`` is real: :func:`vector_fit`
 #: refuses one whose imaginary part exceeds this fraction of ``max |values|``
 #: (the real fit would drop it silently).
 REAL_AT_ZERO_RTOL = 1e-9
+#: Realisations kept by :func:`rational_block` (per model: the models are
+#: immutable, and every build of an aircraft model realises its Ei terms).
+MODAL_CACHE_SIZE = 64
 
 
 @dataclass(frozen=True, eq=False)
@@ -307,27 +310,70 @@ class RationalModel:
         input_name = signal_name(input_name, "input_name")
         output_name = signal_name(output_name, "output_name")
         prefix = output_name if state_prefix is None else signal_name(state_prefix, "state_prefix")
-        time_base = as_time_base(time_base)
-        scale = time_base.rate
-        n = self.order
-        a = np.zeros((n, n))
-        b = np.zeros((n, 1))
-        c = np.zeros((1, n))
-        i = 0
-        for q, r in zip(self.real_poles, self.real_residues, strict=True):
-            a[i, i], b[i, 0], c[0, i] = q, 1.0, r
-            i += 1
-        for lam, res in zip(self.complex_poles, self.complex_residues, strict=True):
-            a[i:i + 2, i:i + 2] = [[lam.real, lam.imag], [-lam.imag, lam.real]]
-            b[i + 1, 0] = 1.0
-            c[0, i:i + 2] = [-2.0 * res.imag, 2.0 * res.real]
-            i += 2
-        kwargs = {"dt": 0} if name is None else {"dt": 0, "name": signal_name(name, "name")}
-        # Time scaling: A and B times 2U/c keep C (p) = R(p c/(2U)).
-        return mark_time_base(control.ss(scale * a, scale * b, c, [[self.constant]],
-                                         states=[f"{prefix}_{k + 1}" for k in range(n)],
-                                         inputs=[input_name], outputs=[output_name], **kwargs),
-                              time_base)
+        name = None if name is None else signal_name(name, "name")
+        return rational_block(self, input_name, output_name, prefix, as_time_base(time_base),
+                              name).to_statespace()
+
+
+def rational_block(model, input_name, output_name, state_prefix, time_base, name=None):
+    """Realise a rational model as a :class:`NamedBlock` (checked arguments).
+
+    The kernel of :meth:`RationalModel.to_statespace` (the same matrices),
+    for the model builders.
+
+    Parameters
+    ----------
+    model : RationalModel
+    input_name, output_name, state_prefix : str
+        States ``f"{state_prefix}_{i}"``.
+    time_base : TimeBase
+        With a rate.
+    name : str, optional
+        System name.
+
+    Returns
+    -------
+    NamedBlock
+
+    See Also
+    --------
+    RationalModel.to_statespace : the checked ``control.StateSpace``.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.lti import rational_block
+    >>> model = us.RationalModel(0.0, [-2.0], [2.0], [], [])
+    >>> rational_block(model, "u", "y", "x", us.TimeBase.seconds(10.0, 2.0)).A
+    array([[-20.]])
+    """
+    scale = time_base.rate
+    a, b, c = _modal(model)
+    # Time scaling: A and B times 2U/c keep C (p) = R(p c/(2U)).
+    return NamedBlock(scale * a, scale * b, c, np.array([[model.constant]]),
+                      tuple(f"{state_prefix}_{k + 1}" for k in range(a.shape[0])), (input_name,),
+                      (output_name,), name, time_base)
+
+
+@functools.lru_cache(maxsize=MODAL_CACHE_SIZE)
+def _modal(model):
+    """``A``, ``B``, ``C`` of the real modal realisation of `model` (read-only, kept per model)."""
+    n = model.order
+    a = np.zeros((n, n))
+    b = np.zeros((n, 1))
+    c = np.zeros((1, n))
+    i = 0
+    for q, r in zip(model.real_poles, model.real_residues, strict=True):
+        a[i, i], b[i, 0], c[0, i] = q, 1.0, r
+        i += 1
+    for lam, res in zip(model.complex_poles, model.complex_residues, strict=True):
+        a[i:i + 2, i:i + 2] = [[lam.real, lam.imag], [-lam.imag, lam.real]]
+        b[i + 1, 0] = 1.0
+        c[0, i:i + 2] = [-2.0 * res.imag, 2.0 * res.real]
+        i += 2
+    for matrix in (a, b, c):
+        matrix.flags.writeable = False
+    return a, b, c
 
 
 def _basis(p, real_poles, complex_poles):
