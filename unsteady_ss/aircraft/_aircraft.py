@@ -261,7 +261,7 @@ class Aircraft:
         moved = {k: changes[k] for k in TRIM_FIELDS if k in changes}
         if "lift_coefficient" in changes or not moved:
             return _kept_time_base(self, dataclasses.replace(self, **parts))
-        return _retrimmed(self, parts, moved)
+        return _kept_time_base(self, _retrimmed(self, parts, moved))
 
     def source(self, key):
         """Return where the value of the field `key` came from ('' if not recorded).

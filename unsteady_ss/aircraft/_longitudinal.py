@@ -134,6 +134,8 @@ MODEL_OUTPUTS = ("u", "alpha", "q", "theta", "a_x", "a_z", "n_z", "CL_w", "CL_t"
 OUTPUT_UNITS = ReadOnlyDict({"u": "m/s", "alpha": "rad", "q": "rad/s", "theta": "rad",
                              "a_x": "m/s^2", "a_z": "m/s^2", "n_z": "g", "CL_w": "-",
                              "CL_t": "-", "eps": "rad"})
+_EYE4 = np.eye(4)  # read-only: rows of the identity of the rigid-body states
+_EYE4.flags.writeable = False
 #: Fits kept by :func:`fit_aerodynamics`, per geometry and options (the fit
 #: is deterministic and costs about 0.2 s; a Monte-Carlo study, the main
 #: job and a notebook ask for the same aircraft's fits again and again).
@@ -469,7 +471,7 @@ def rigid_body_block(ac, alpha_dot=False, gust=False):
         inputs.append("alpha_g_w")
     if alpha_dot:
         cz_ad, cm_ad = _alpha_dot(ac)
-        e = np.eye(4)  # E x' = A x + B u: alpha' on the right of Eq. 19 and 20, moved left
+        e = _EYE4.copy()  # E x' = A x + B u: alpha' on the right of Eq. 19 and 20, moved left
         e[1, 1] = 1.0 - kz * cz_ad * qc
         e[2, 1] = -km * cm_ad * qc
         ab = np.linalg.solve(e, np.hstack([a, b]))  # one factorisation of E
@@ -477,10 +479,6 @@ def rigid_body_block(ac, alpha_dot=False, gust=False):
     cc, dd = _acceleration_outputs(a, b, c.airspeed, c.gravity)
     return NamedBlock(a, b, cc, dd, RIGID_BODY_STATES, tuple(inputs),
                       RIGID_BODY_STATES + ACCELERATIONS, "rigid_body")
-
-
-_EYE4 = np.eye(4)
-_EYE4.flags.writeable = False
 
 
 def _acceleration_outputs(a, b, airspeed, gravity):
@@ -566,7 +564,7 @@ def _lagged_downwash_outputs(sys, ac):
     quasi-steady blocks lack the lagged downwash ``-(d eps/d alpha) tau
     alpha'`` (``tau = l_t/U``), added here with ``alpha' = A[1] x + B[1] u``.
     """
-    labels = list(sys.output_labels)
+    labels = sys.output_labels
     a, b = sys.A, sys.B
     c, d = np.array(sys.C), np.array(sys.D)
     data = ac.longitudinal
