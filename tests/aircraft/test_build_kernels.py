@@ -13,8 +13,8 @@ builds. References, each independent of that path:
 * ``control.interconnect`` (python-control's own interconnection, by
   numerical linearisation) of the very blocks each build connects, made
   ``control.StateSpace``: the connection to 1e-12;
-* ``dataclasses.replace`` of the longitudinal data for the field-by-field
-  replace, values refused included (the same message).
+* ``dataclasses.replace`` of the longitudinal and lateral data for their
+  field-by-field replace, values refused included (the same message).
 """
 
 from __future__ import annotations
@@ -117,10 +117,12 @@ def test_each_build_connects_its_blocks_as_control_interconnect(monkeypatch, nav
     assert ref.state_labels == [f"{b.name}_{s}" for b in blocks for s in b.state_labels]
 
 
-def test_longitudinal_replace_is_the_checked_replace_values_refused_included(navion_aircraft):
-    data = navion_aircraft.longitudinal
+@pytest.mark.parametrize(("part", "keys"), [
+    ("longitudinal", ["cm_q", "tail_lift_slope", "downwash_gradient", "wing_lift_slope", "cz_q"]),
+    ("lateral", ["cl_p", "cn_beta", "cy_beta", "cn_r", "cl_delta_a"])])
+def test_derivatives_replace_is_the_checked_replace_values_refused_included(part, keys):
+    data = getattr(us.navion("complete"), part)
     rng = np.random.default_rng(3)
-    keys = ["cm_q", "tail_lift_slope", "downwash_gradient", "wing_lift_slope", "cz_q"]
     for _ in range(40):  # some values out of their plausible ranges
         changes = {k: getattr(data, k) * rng.uniform(-3.0, 3.0) + rng.normal() for k in
                    rng.choice(keys, size=3, replace=False)}
@@ -133,7 +135,7 @@ def test_longitudinal_replace_is_the_checked_replace_values_refused_included(nav
             continue
         new = data.replace(**changes)
         assert new == expected and vars(new) == vars(expected)
-    for bad, error in (({"cm_q": "x"}, TypeError), ({"cm_q": np.nan}, ValueError),
+    for bad, error in (({keys[0]: "x"}, TypeError), ({keys[0]: np.nan}, ValueError),
                        ({"no_such_field": 1.0}, TypeError)):
         with pytest.raises(error):
             data.replace(**bad)

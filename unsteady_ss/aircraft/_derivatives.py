@@ -36,14 +36,13 @@ airframe's aspect ratios ``A`` (wing) and ``A_t`` (tail):
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 
 from .._record import Record
 from .._validation import as_finite_scalar, as_instance
 from ._airframe import Airframe, checked_sources, recorded_source
-from ._ranges import check_fields, check_text, plausible
+from ._ranges import check_fields, check_text, plausible, replaced_fields
 
 __all__ = ["LONGITUDINAL_FIELDS", "LongitudinalDerivatives", "LongitudinalTotals", "TailShare",
            "tail_shares"]
@@ -53,7 +52,6 @@ LONGITUDINAL_FIELDS = ("wing_lift_slope", "tail_lift_slope", "downwash_gradient"
                        "cm_q", "cz_delta_e", "cm_delta_e", "cx_u", "cz_u", "cm_u", "cm_alpha",
                        "cz_q", "lift_coefficient", "drag_coefficient", "thrust_speed_exponent")
 
-_FIELD_SET = frozenset(LONGITUDINAL_FIELDS)
 #: The published totals each split component comes from (T1-T5), named in
 #: the message when a component leaves its plausible range.
 _SPLIT_FROM = {"wing_lift_slope": "cl_alpha and the tail's share", "cm_alpha": "cm_alpha and "
@@ -264,14 +262,7 @@ class LongitudinalDerivatives:
         >>> us.navion().longitudinal.replace(cm_q=-20.0).cm_q
         -20.0
         """
-        if "sources" in changes or not changes.keys() <= _FIELD_SET:
-            return dataclasses.replace(self, **changes)  # the sources checked, or a TypeError
-        # Each check of the fields is of one field (check_fields): the unchanged ones
-        # stand, the changed are checked as __post_init__ checks them, in its order.
-        new = object.__new__(type(self))
-        new.__dict__.update(self.__dict__, **changes)
-        check_fields(new, [key for key in LONGITUDINAL_FIELDS if key in changes])
-        return new
+        return replaced_fields(self, changes, LONGITUDINAL_FIELDS)  # the changed checked
 
     def source(self, key):
         """Return where the value of the field `key` came from ('' if not recorded).

@@ -30,13 +30,12 @@ from ``I_x p' - I_xz r' = L``, ``I_z r' - I_xz p' = N`` (Etkin & Reid
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ._airframe import checked_sources, recorded_source
-from ._ranges import check_fields
+from ._ranges import check_fields, replaced_fields
 
 __all__ = ["LATERAL_FIELDS", "LateralDerivatives", "lateral_forcing"]
 
@@ -139,7 +138,7 @@ class LateralDerivatives:
         >>> us.navion("complete").lateral.replace(cl_p=-0.5).cl_p
         -0.5
         """
-        return dataclasses.replace(self, **changes)
+        return replaced_fields(self, changes, LATERAL_FIELDS)  # the changed checked
 
     def source(self, key):
         """Return where the value of the field `key` came from ('' if not recorded).

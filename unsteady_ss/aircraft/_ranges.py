@@ -9,12 +9,14 @@ nowhere else: a value outside is a typing or unit mistake.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 from .._validation import as_choice, as_finite_scalar, as_instance
 from ._units import SI_UNIT
 
-__all__ = ["FIELD_KINDS", "PLAUSIBLE_RANGES", "check_fields", "check_text", "plausible"]
+__all__ = ["FIELD_KINDS", "PLAUSIBLE_RANGES", "check_fields", "check_text", "plausible",
+           "replaced_fields"]
 
 #: Quantity kind of each numeric field (for the units of aircraft files).
 FIELD_KINDS = {
@@ -135,6 +137,24 @@ def check_fields(obj, keys):
     """
     for key in keys:
         object.__setattr__(obj, key, _plausible(getattr(obj, key), key, key))
+
+
+def replaced_fields(obj, changes, keys):
+    """A copy of the frozen dataclass `obj` with `changes`, checked as its ``__post_init__`` would.
+
+    For a value class whose ``__post_init__`` checks each numeric field
+    `keys` on its own (:func:`check_fields`) and nothing across fields:
+    only the changed fields are checked (the others stand), in the order
+    of `keys`, so a value is refused with the message the full check gives.
+    Changes of other names (``sources``, a name that is no field) take
+    ``dataclasses.replace``: every check, or its TypeError.
+    """
+    if not changes.keys() <= set(keys):
+        return dataclasses.replace(obj, **changes)
+    new = object.__new__(type(obj))
+    new.__dict__.update(obj.__dict__, **changes)
+    check_fields(new, [key for key in keys if key in changes])
+    return new
 
 
 def check_text(text, name):
