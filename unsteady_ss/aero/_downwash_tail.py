@@ -44,9 +44,8 @@ def _downwash(constants, ei_model, downwash_gradient, unsteady, pole, time_base)
         return [lag, NamedBlock.gain(downwash_gradient, "eps_regular", "eps", "downwash")]
     ei = rational_block(ei_model, "alpha", "ei", "ei", time_base, "ei_term")  # Eq. 17: E(p)
     # eps = (d eps/d alpha)_inf [ (1 - g p/(p+h)) alpha - 2 f E(p) alpha ]   (Eq. 16-17)
-    combine = NamedBlock(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)),
-                         np.array([[downwash_gradient, -2.0 * constants.f * downwash_gradient]]),
-                         (), ("eps_regular", "ei"), ("eps",), "downwash")
+    combine = NamedBlock.static([downwash_gradient, -2.0 * constants.f * downwash_gradient],
+                                ["eps_regular", "ei"], "eps", "downwash")
     return [ei, lag, combine]
 
 

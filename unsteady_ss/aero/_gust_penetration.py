@@ -122,6 +122,7 @@ __all__ = [
     "GUST_DOWNWASH_TERMS",
     "GustPenetrationFit",
     "PadeDelayFit",
+    "delay_block",
     "fit_gust_angle",
     "fit_gust_penetration",
     "fit_pade_delay",
@@ -289,12 +290,39 @@ class PadeDelayFit:
         input_name = signal_name(input_name, "input_name")
         output_name = signal_name(output_name, "output_name")
         state_prefix = signal_name(state_prefix, "state_prefix")
-        return _delay_block(self, input_name, output_name, state_prefix,
-                            as_time_base(time_base)).to_statespace()
+        return delay_block(self, input_name, output_name, state_prefix,
+                           as_time_base(time_base)).to_statespace()
 
 
-def _delay_block(fit, input_name, output_name, state_prefix, time_base):
-    """:meth:`PadeDelayFit.to_statespace` of checked arguments, a :class:`NamedBlock`."""
+def delay_block(fit, input_name, output_name, state_prefix, time_base):
+    """Realise a Padé delay as a :class:`~unsteady_ss.lti.NamedBlock` (checked arguments).
+
+    The kernel of :meth:`PadeDelayFit.to_statespace` (the same matrices;
+    the realisation in half-chord time is kept per delay and order).
+
+    Parameters
+    ----------
+    fit : PadeDelayFit
+    input_name, output_name, state_prefix : str
+        States ``f"{state_prefix}_{i}"``; the block is named `state_prefix`.
+    time_base : TimeBase
+        With a rate.
+
+    Returns
+    -------
+    NamedBlock
+
+    See Also
+    --------
+    PadeDelayFit.to_statespace : the checked ``control.StateSpace``.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.aero import delay_block
+    >>> delay_block(us.fit_pade_delay(7.29), "alpha", "alpha_t", "delay", us.HALF_CHORDS).nstates
+    5
+    """
     scale = time_base.rate
     a, b, c, d, balance = _balanced_pade(fit.delay, fit.order)
     return NamedBlock(scale * a, scale * b / balance[:, None], c * balance[None, :], d.copy(),
@@ -753,8 +781,8 @@ def gust_chain(fit, downwash_gradient, time_base, unsteady_wing, unsteady_tail,
         NamedBlock.gain(1.0 / time_base.airspeed, "w_gust", "alpha_gust", "gust_angle"),  # w/U
         _penetration(fit.angle, unsteady_wing, "alpha_gust", "alpha_g_w", "alpha_g_w",
                      time_base),  # (P1): E(p)
-        _delay_block(fit.delay, "alpha_gust", "alpha_gust_t", "gust_delay",
-                     time_base),  # e^{-tau p}
+        delay_block(fit.delay, "alpha_gust", "alpha_gust_t", "gust_delay",
+                    time_base),  # e^{-tau p}
         _penetration(fit.angle, unsteady_tail, "alpha_gust_t", "alpha_g_t", "alpha_g_t",
                      tail_time),  # (P2): E(p) in tail half-chords
     ]
@@ -777,9 +805,8 @@ def _gust_downwash_blocks(fit, downwash_gradient, unsteady, pole, time_base):
     ei = rational_block(fit.ei.model, "alpha_gust", "ei_gust", "ei_gust", time_base,
                         "gust_ei_term")
     # eps_g = (d eps/d alpha)_inf [R_g(p) - r_g E(p)] alpha_gust   (P3), Eq. 17
-    combine = NamedBlock(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)), np.array(
-        [[downwash_gradient, -fit.downwash_strength * downwash_gradient]]), (),
-        ("eps_gust_regular", "ei_gust"), ("eps_gust",), "gust_downwash")
+    combine = NamedBlock.static([downwash_gradient, -fit.downwash_strength * downwash_gradient],
+                                ["eps_gust_regular", "ei_gust"], "eps_gust", "gust_downwash")
     return [ei, lag, combine]
 
 

@@ -70,6 +70,7 @@ import numpy as np
 from .._frozen import ReadOnlyDict
 from .._timebase import mark_airspeed, mark_time_base
 from .._validation import as_builder_params, as_choice, as_finite_scalar, as_flag, as_instance, as_names
+from ..lti import NamedBlock
 from ._aerodynamics import Aerodynamics
 from ._aircraft import Aircraft
 from ._airframe import LATERAL_INERTIA_FIELDS
@@ -148,30 +149,34 @@ def _roll_yaw(aircraft, outputs, name):
     return mark_airspeed(mark_time_base(sys, aircraft.time_base), aircraft.condition.airspeed)
 
 
-def _build(aircraft, outputs, gust, heading, name, rotary=False):
-    """The named ``control.StateSpace`` of checked arguments, in seconds."""
+def _body_block(aircraft, outputs, gust, heading, name, rotary=False):
+    """The quasi-steady model of checked arguments as a ``NamedBlock``, in seconds."""
     a, b, c, d = _matrices(aircraft, gust, heading, rotary)
-    states = [*LATERAL_STATES, "psi"] if heading else list(LATERAL_STATES)
+    states = (*LATERAL_STATES, "psi") if heading else LATERAL_STATES
     every = [*states, *LATERAL_OUTPUTS[4:]]
     rows = [every.index(k) for k in outputs]
-    sys = control.ss(a, b, c[rows], d[rows], states=states,
-                     inputs=[*LATERAL_INPUTS, *(["v_gust"] if gust else []),
-                             *(ROTARY_GUST_INPUTS if rotary else ())],
-                     outputs=list(outputs), name=name)
-    return mark_airspeed(mark_time_base(sys, aircraft.time_base), aircraft.condition.airspeed)
+    inputs = (*LATERAL_INPUTS, *(["v_gust"] if gust else []),
+              *(ROTARY_GUST_INPUTS if rotary else ()))
+    return NamedBlock(a, b, c[rows], d[rows], states, inputs, tuple(outputs), name,
+                      aircraft.time_base)
+
+
+def _build(aircraft, outputs, gust, heading, name, rotary=False):
+    """The named ``control.StateSpace`` of checked arguments, in seconds."""
+    sys = _body_block(aircraft, outputs, gust, heading, name, rotary).to_statespace()
+    return mark_airspeed(sys, aircraft.condition.airspeed)
 
 
 def _build_unsteady(aircraft, fin, aero, outputs, gust, heading, name, rotary=False):
     """The unsteady model (``unsteady_ss.aircraft._lateral_unsteady``) of checked arguments."""
     states = [*LATERAL_STATES, "psi"] if heading else list(LATERAL_STATES)
-    body = _build(aircraft, [*states, *LATERAL_OUTPUTS[4:]], gust, heading, "rigid_body", rotary)
+    body = _body_block(aircraft, [*states, *LATERAL_OUTPUTS[4:]], gust, heading, "rigid_body",
+                       rotary)
     sys = unsteady_lateral(body, aircraft, fin, aero, gust, name)
-    every = list(sys.output_labels)
-    rows = [every.index(k) for k in outputs]
-    sys = control.ss(sys.A, sys.B, np.asarray(sys.C)[rows], np.asarray(sys.D)[rows],
-                     states=list(sys.state_labels), inputs=list(sys.input_labels),
-                     outputs=list(outputs), name=name)
-    return mark_airspeed(mark_time_base(sys, aircraft.time_base), aircraft.condition.airspeed)
+    rows = [sys.output_labels.index(k) for k in outputs]
+    sys = sys._replace(C=sys.C[rows], D=sys.D[rows], output_labels=tuple(outputs),
+                       time_base=aircraft.time_base).to_statespace(dt=0)
+    return mark_airspeed(sys, aircraft.condition.airspeed)
 
 
 def _checked_aircraft(aircraft, name="aircraft"):

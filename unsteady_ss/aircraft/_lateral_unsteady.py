@@ -78,14 +78,13 @@ import functools
 import math
 from dataclasses import dataclass, field
 
-import control
 import numpy as np
 
 from .._defaults import FIT_GRID_POINTS, SHED_VORTEX_X0
 from .._timebase import TimeBase
 from .._validation import as_finite_scalar, as_in_interval, as_instance, as_positive_scalar
-from ..aero import fit_gust_angle, fit_pade_delay, wing_lift_indicial
-from ..lti import ExponentialModel, connect_blocks, fit_exponentials, gain_block, summing_block
+from ..aero import delay_block, fit_gust_angle, fit_pade_delay, wing_lift_indicial
+from ..lti import ExponentialModel, NamedBlock, connect_named, exponential_block, fit_exponentials
 from ._aircraft import Aircraft
 from ._airframe import checked_sources, recorded_source
 from ._lateral import lateral_forcing
@@ -466,10 +465,9 @@ def _body(body, aircraft, fin):
     column[[states.index(k) for k in ("beta", "p", "r")]] = f
     rows = {"a_y": u * f[0], "n_y": u * f[0] / g, "pdot": f[1], "rdot": f[2]}  # a_y = U(beta'+r)...
     feed = np.array([rows.get(k, 0.0) for k in body.output_labels])
-    return control.ss(body.A, np.column_stack([body.B, column]), body.C,
-                      np.column_stack([body.D, feed]), states=states,
-                      inputs=[*body.input_labels, "dCY_v"], outputs=list(body.output_labels),
-                      name="rigid_body")
+    return NamedBlock(body.A, np.column_stack([body.B, column]), body.C,
+                      np.column_stack([body.D, feed]), body.state_labels,
+                      (*body.input_labels, "dCY_v"), body.output_labels, "rigid_body")
 
 
 def _fin_blocks(aircraft, fin, aero, gust):
@@ -482,40 +480,37 @@ def _fin_blocks(aircraft, fin, aero, gust):
     rates = [1.0, fin.height / u, -fin.arm / u]  # (F1)
     static = ["beta", "p", "r", "v_gust"] if gust else ["beta", "p", "r"]
     qs = [gain * (1.0 + sigma), gain * rates[1], gain * rates[2], -gain * (1.0 + sigma) / u]
-    blocks = [control.ss([], [], [], [rates], inputs=["beta", "p", "r"], outputs=["beta_v_body"],
-                         name="fin_kinematics"),
-              control.ss([], [], [], [qs[:len(static)]], inputs=static, outputs=["CY_v_qs"],
-                         name="fin_quasisteady")]  # (F5): the share the totals hold
+    blocks = [NamedBlock.static(rates, ["beta", "p", "r"], "beta_v_body", "fin_kinematics"),
+              NamedBlock.static(qs[:len(static)], static, "CY_v_qs",
+                                "fin_quasisteady")]  # (F5): the share the totals hold
     source = "beta"
     if gust:  # the wing-body's aerodynamic sideslip beta - v_gust/U
         source = "beta_a"
-        blocks.append(control.ss([], [], [], [[1.0, -1.0 / u]], inputs=["beta", "v_gust"],
-                                 outputs=["beta_a"], name="wing_body_sideslip"))
+        blocks.append(NamedBlock.static([1.0, -1.0 / u], ["beta", "v_gust"], "beta_a",
+                                        "wing_body_sideslip"))
     if aero.downwash:  # (F3): the sidewash l_v/U later
-        blocks.append(fits.delay.to_statespace(input_name=source, output_name="beta_a_at_fin",
-                                               state_prefix="sidewash_delay", time_base=tb))
+        blocks.append(delay_block(fits.delay, source, "beta_a_at_fin", "sidewash_delay", tb))
         source = "beta_a_at_fin"
-    blocks.append(gain_block(sigma, source, "sigma", "sidewash"))
+    blocks.append(NamedBlock.gain(sigma, source, "sigma", "sidewash"))
     angles = ["beta_v_body", "sigma"]
     if gust:  # (F4): the gust l_v/U later, then its entry into the fin's chord
-        blocks += [fits.delay.to_statespace(input_name="v_gust", output_name="v_gust_at_fin",
-                                            state_prefix="fin_gust_delay", time_base=tb),
-                   gain_block(-1.0 / u, "v_gust_at_fin", "beta_gust_v", "fin_gust_angle"),
+        blocks += [delay_block(fits.delay, "v_gust", "v_gust_at_fin", "fin_gust_delay", tb),
+                   NamedBlock.gain(-1.0 / u, "v_gust_at_fin", "beta_gust_v", "fin_gust_angle"),
                    _lag(fit_gust_angle().model, aero.tail, "beta_gust_v", "beta_g_v",
                         "beta_g_v", fin_time)]
         angles.append("beta_g_v")
-    blocks += [summing_block(angles, "beta_v", "fin_angle"),  # (F1)
+    blocks += [NamedBlock.summing(angles, "beta_v", "fin_angle"),  # (F1)
                _lag(fits.lift.scaled(gain), aero.tail, "beta_v", "CY_v", "CY_v", fin_time),  # (F2)
-               summing_block(["CY_v", "-CY_v_qs"], "dCY_v", "fin_correction")]  # (F5)
+               NamedBlock.summing(["CY_v", "-CY_v_qs"], "dCY_v", "fin_correction")]  # (F5)
     return blocks
 
 
 def _lag(model, unsteady, input_name, output_name, prefix, time_base):
     """The lag states of `model` (a normalised or scaled fit), or its final value."""
     if not unsteady:
-        return gain_block(model.final_value, input_name, output_name, prefix)
-    return model.to_statespace(input_name=input_name, output_name=output_name,
-                               state_prefix=prefix, name=prefix, time_base=time_base)
+        return NamedBlock.gain(model.final_value, input_name, output_name, prefix)
+    return exponential_block(model.final_value, model.amplitudes, model.rates, input_name,
+                             output_name, prefix, time_base, prefix)
 
 
 def unsteady_lateral(body, aircraft, fin, aero, gust, name):
@@ -523,7 +518,7 @@ def unsteady_lateral(body, aircraft, fin, aero, gust, name):
 
     Parameters
     ----------
-    body : control.StateSpace
+    body : NamedBlock
         The quasi-steady model in seconds: states ``beta, p, r, phi`` (and
         ``psi``) first, inputs ``aileron, rudder`` (and ``v_gust``), every
         output.
@@ -538,10 +533,10 @@ def unsteady_lateral(body, aircraft, fin, aero, gust, name):
 
     Returns
     -------
-    control.StateSpace
+    NamedBlock
         In seconds: the body's states, then the lag states; the body's
         inputs; the body's outputs, then :data:`FIN_OUTPUTS`.
     """
-    inputs, outputs = list(body.input_labels), [*body.output_labels, *FIN_OUTPUTS]
+    inputs, outputs = body.input_labels, (*body.output_labels, *FIN_OUTPUTS)
     blocks = [_body(body, aircraft, fin), *_fin_blocks(aircraft, fin, aero, gust)]
-    return connect_blocks(blocks, inputs, outputs, name)
+    return connect_named(blocks, inputs, outputs, name)

@@ -136,6 +136,35 @@ class NamedBlock(NamedTuple):
                    (input_name,), (output_name,), name)
 
     @classmethod
+    def static(cls, gains, inputs, output, name):
+        """Return the static block ``output = sum gains_i inputs_i`` (no checks).
+
+        Parameters
+        ----------
+        gains : sequence of float
+            One per input.
+        inputs : sequence of str
+            Distinct signals.
+        output, name : str
+
+        Returns
+        -------
+        NamedBlock
+
+        See Also
+        --------
+        gain : one input.
+
+        Examples
+        --------
+        >>> from unsteady_ss.lti import NamedBlock
+        >>> NamedBlock.static([0.5, -1.0], ["eps_regular", "ei"], "eps", "downwash").D
+        array([[ 0.5, -1. ]])
+        """
+        return cls(np.zeros((0, 0)), np.zeros((0, len(inputs))), np.zeros((1, 0)),
+                   np.array([gains], dtype=float), (), tuple(inputs), (output,), name)
+
+    @classmethod
     def summing(cls, inputs, output, name):
         """Return the summing junction of `inputs`, ``"-x"`` subtracted (:func:`summing_block` unchecked).
 
@@ -159,10 +188,9 @@ class NamedBlock(NamedTuple):
         >>> NamedBlock.summing(["alpha", "-eps"], "alpha_t", "alpha_t").D
         array([[ 1., -1.]])
         """
-        labels = tuple(label[1:] if label.startswith("-") else label for label in inputs)
-        signs = [[-1.0 if label.startswith("-") else 1.0 for label in inputs]]
-        return cls(np.zeros((0, 0)), np.zeros((0, len(labels))), np.zeros((1, 0)), np.array(signs),
-                   (), labels, (output,), name)
+        return cls.static([-1.0 if label.startswith("-") else 1.0 for label in inputs],
+                          [label[1:] if label.startswith("-") else label for label in inputs],
+                          output, name)
 
     def renamed(self, inputs=None, outputs=None):
         """Return the block with some signals renamed.
