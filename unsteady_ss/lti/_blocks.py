@@ -32,6 +32,11 @@ __all__ = ["NamedBlock", "connect_blocks", "connect_named", "gain_block", "signa
 #: Connection structures (block names and signals) kept by :func:`connect_named`:
 #: a model's builds share one.
 CONNECTION_CACHE_SIZE = 256
+# The empty A, B, C of the static blocks (no states; shared, read-only).
+_EMPTY, _EMPTY_COLUMN = np.zeros((0, 0)), np.zeros((1, 0))
+_EMPTY_ROWS = tuple(np.zeros((0, m)) for m in range(8))
+for _matrix in (_EMPTY, _EMPTY_COLUMN, *_EMPTY_ROWS):
+    _matrix.flags.writeable = False
 
 class NamedBlock(NamedTuple):
     """A named linear block ``x' = A x + B u``, ``y = C x + D u``, unchecked (a kernel's record).
@@ -132,8 +137,8 @@ class NamedBlock(NamedTuple):
         >>> NamedBlock.gain(0.5, "alpha", "eps", "downwash").D
         array([[0.5]])
         """
-        return cls(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.array([[value]]), (),
-                   (input_name,), (output_name,), name)
+        return cls(_EMPTY, _EMPTY_ROWS[1], _EMPTY_COLUMN, np.array([[value]]), (), (input_name,),
+                   (output_name,), name)
 
     @classmethod
     def static(cls, gains, inputs, output, name):
@@ -161,8 +166,10 @@ class NamedBlock(NamedTuple):
         >>> NamedBlock.static([0.5, -1.0], ["eps_regular", "ei"], "eps", "downwash").D
         array([[ 0.5, -1. ]])
         """
-        return cls(np.zeros((0, 0)), np.zeros((0, len(inputs))), np.zeros((1, 0)),
-                   np.array([gains], dtype=float), (), tuple(inputs), (output,), name)
+        b = _EMPTY_ROWS[len(inputs)] if len(inputs) < len(_EMPTY_ROWS) else np.zeros(
+            (0, len(inputs)))
+        return cls(_EMPTY, b, _EMPTY_COLUMN, np.array([gains], dtype=float), (), tuple(inputs),
+                   (output,), name)
 
     @classmethod
     def summing(cls, inputs, output, name):
@@ -248,9 +255,9 @@ class NamedBlock(NamedTuple):
         kwargs = {} if name is None else {"name": name}
         if dt is not None or self.state_labels:
             kwargs["dt"] = 0 if dt is None else dt
-        sys = control.ss(self.A, self.B, self.C, self.D, states=list(self.state_labels),
-                         inputs=list(self.input_labels), outputs=list(self.output_labels),
-                         **kwargs)
+        sys = control.StateSpace(self.A, self.B, self.C, self.D,
+                                 states=list(self.state_labels), inputs=list(self.input_labels),
+                                 outputs=list(self.output_labels), **kwargs)
         return sys if self.time_base is None else mark_time_base(sys, self.time_base)
 
 
