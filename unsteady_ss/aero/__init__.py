@@ -33,11 +33,14 @@ from ._gust_penetration import (
     GUST_DOWNWASH_MODELS,
     GustPenetrationFit,
     PadeDelayFit,
+    delay_block,
     fit_gust_angle,
     fit_gust_penetration,
     fit_pade_delay,
     gust_blocks,
+    gust_chain,
     gust_downwash_kernel,
+    gust_junctions,
     gust_summing_blocks,
 )
 from ._exponential_integral import (
@@ -106,7 +109,7 @@ from ._wing_tail import (
     constants_fit_errors,
     fit_wing_tail_constants,
 )
-from ._downwash_tail import downwash_tail_blocks
+from ._downwash_tail import downwash_tail_blocks, downwash_tail_chain
 
 __all__ = [
     "ConstantsFitErrors",
@@ -140,9 +143,11 @@ __all__ = [
     "checked_scalars",
     "checked_span",
     "constants_fit_errors",
+    "delay_block",
     "delay_tail_lift",
     "delay_tail_lift_model",
     "downwash_tail_blocks",
+    "downwash_tail_chain",
     "dryden_filter",
     "duhamel",
     "ei_fit_options",
@@ -154,8 +159,10 @@ __all__ = [
     "fit_pade_delay",
     "fit_wing_tail_constants",
     "gust_blocks",
+    "gust_chain",
     "gust_downwash_kernel",
     "gust_effective_angle",
+    "gust_junctions",
     "gust_summing_blocks",
     "half_chord_rate",
     "indicial_operators",

@@ -36,14 +36,13 @@ airframe's aspect ratios ``A`` (wing) and ``A_t`` (tail):
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 
 from .._record import Record
 from .._validation import as_finite_scalar, as_instance
 from ._airframe import Airframe, checked_sources, recorded_source
-from ._ranges import check_fields, check_text, plausible
+from ._ranges import check_fields, check_text, plausible, replaced_fields
 
 __all__ = ["LONGITUDINAL_FIELDS", "LongitudinalDerivatives", "LongitudinalTotals", "TailShare",
            "tail_shares"]
@@ -263,7 +262,7 @@ class LongitudinalDerivatives:
         >>> us.navion().longitudinal.replace(cm_q=-20.0).cm_q
         -20.0
         """
-        return dataclasses.replace(self, **changes)
+        return replaced_fields(self, changes, LONGITUDINAL_FIELDS)  # the changed checked
 
     def source(self, key):
         """Return where the value of the field `key` came from ('' if not recorded).
