@@ -240,7 +240,8 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     x = np.stack(list(data.inputs.values()) + list(data.outputs.values()))
     sums = sampled_sums(x, data.dt, omega)  # every signal in one transform
     n_in = len(data.inputs)
-    transforms = [_finite_integral(x[rows], sums[rows], data.dt, omega, kind)
+    transforms = [_finite_integral(x[rows], sums[rows],
+                                   _end_weights(x.shape[-1], data.dt, omega.tobytes(), kind))
                   for rows, kind in ((slice(0, n_in), hold), (slice(n_in, None), "cubic"))]
     return FrequencyData(omega, dict(zip(data.inputs, transforms[0])),
                          dict(zip(data.outputs, transforms[1])))
@@ -274,18 +275,30 @@ def _chirp_z(n, m, w, a):
     return scipy.signal.CZT(n, m, w, a)
 
 
-def _finite_integral(x, sums, dt, omega, hold):
-    """Rows of `x` (samples dt apart), as `hold` interpolates them, against exp(-j omega s).
+@functools.lru_cache(maxsize=CHIRP_Z_PLANS)
+def _end_weights(samples, dt, grid, hold):
+    """``dt W``, ``dt alpha_i`` (i, K) and ``exp(-j omega m dt)`` of `samples` samples on `grid`.
 
-    `sums` are their :func:`sampled_sums` at `omega`.
+    `grid` the frequencies' bytes; made once per record length, interval,
+    grid and hold (like the chirp-z transform, :data:`CHIRP_Z_PLANS` kept).
     """
-    theta = -omega * dt  # Numerical Recipes' exp(+j omega t) weights at -theta
-    weight, alphas = (_weights if hold == "cubic" else _linear_weights)(theta)
-    m = x.shape[-1] - 1
-    start = sum(a * x[:, [i]] for i, a in enumerate(alphas))
-    end = sum(np.conj(a) * x[:, [m - i]] for i, a in enumerate(alphas))
-    return dt * (weight * sums + start  # Eq. 13.9.13
-                 + np.exp(-1j * omega * m * dt) * end)
+    omega = np.frombuffer(grid)
+    weight, alphas = (_weights if hold == "cubic" else _linear_weights)(-omega * dt)
+    # Numerical Recipes' exp(+j omega t) weights at -theta
+    end = np.exp(-1j * omega * (samples - 1) * dt)
+    return dt * weight, dt * np.array(alphas), end
+
+
+def _finite_integral(x, sums, weights):
+    """Rows of `x` (samples dt apart) against exp(-j omega s): their `sums` and `weights`.
+
+    `sums` are their :func:`sampled_sums`, `weights` the :func:`_end_weights`
+    of the interpolation.
+    """
+    weight, alphas, end = weights
+    j = alphas.shape[0]
+    # Eq. 13.9.13: the first and the last j samples (x_m, x_m-1, ...) corrected
+    return weight * sums + x[:, :j] @ alphas + end * (x[:, :-j - 1:-1] @ np.conj(alphas))
 
 
 def _linear_weights(theta):

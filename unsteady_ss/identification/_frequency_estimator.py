@@ -53,6 +53,7 @@ Ch. 6 and 7.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from typing import NamedTuple
 
 import control
 import numpy as np
@@ -237,12 +238,10 @@ def frequency_output_error(builder, initial, data, *, outputs=None, max_iteratio
     model.check(first)  # the model checked once, at the start
     if isinstance(first, control.StateSpace):  # its matrices, and the affine shortcut
         model = _StateSpaceModel(model, first, theta)
-    result = _fit(model, names, theta, z, outs, records, max_iterations, tolerance)
-    if getattr(model, "affine", False) and not model.confirm(np.array(list(result.params.values()))):
-        model.affine = False  # not affine after all: on from there, building every model
-        result = _fit(model, names, np.array(list(result.params.values())), z, outs, records,
-                      max_iterations, tolerance)
-    return result
+        fit = _affine_fit(model, names, theta, z, max_iterations, tolerance)
+    else:
+        fit = _fit(model, names, theta, z, max_iterations, tolerance)
+    return _result(model, names, fit, z, outs, records)
 
 
 @single_blas_thread
@@ -329,7 +328,8 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
     model.prepare(sys, rows)
     z = np.concatenate([1j * rec.omega * np.stack([rec.outputs[k] for k in rows])
                         for rec in records], axis=1)  # the transform of x' (at rest at the ends)
-    return _fit(model, names, theta, z, rows, records, max_iterations, tolerance)
+    return _result(model, names, _fit(model, names, theta, z, max_iterations, tolerance), z, rows,
+                   records)
 
 
 def _checked(builder, initial, data, max_iterations, tolerance):
@@ -380,8 +380,8 @@ class _OutputModel:
             lacking = [k for k in sys.input_labels if k not in rec.inputs]
             if lacking:
                 raise ValueError(f"data[{j}] lacks the model inputs {lacking}")
-        for rec in self.records:  # the model's response of the right shape, once
-            frequency_values(sys, rec.omega[:1])
+        for rec in self.records if not isinstance(sys, control.StateSpace) else ():
+            frequency_values(sys, rec.omega[:1])  # the model's response of the right shape, once
         self.rows, self.inputs = [labels.index(k) for k in self.outs], list(sys.input_labels)
 
     def jacobian(self, theta):
@@ -444,11 +444,13 @@ class _StateSpaceModel:
     ``theta_i`` is ``dY = C_i R B U + C R (A_i R B U + B_i U) + D_i U``
     with the matrix derivatives ``M_i`` by forward differences of the
     builder, every parameter and frequency at once from ``X = R B U`` and
-    ``W = C R`` of one Schur form of ``A`` (:meth:`_solve`). Affine
-    shortcut (as :func:`output_error`'s): once a build agrees with ``M0 +
-    sum M_i (theta - theta0)_i`` (``AFFINE_RTOL``, ``AFFINE_ATOL``), the
-    matrices are predicted without the builder, and the estimate is built
-    for real at the end (:meth:`confirm`).
+    ``W = C R`` of one Schur form of ``A`` (:meth:`_solve`). The matrices
+    are held as one vector (``A, B, C, D`` in turn), their derivatives as
+    one matrix (parameters, entries). Affine form (as :func:`output_error`'s):
+    ``M0 + sum M_i (theta - theta0)_i`` predicts the matrices without the
+    builder, once a build agrees with it (:meth:`matrices`, ``AFFINE_RTOL``,
+    ``AFFINE_ATOL``) or from the start when assumed (:func:`_affine_fit`,
+    which confirms it by a build at the estimate, :meth:`confirm`).
     """
 
     def __init__(self, plain, first, theta):
@@ -458,116 +460,170 @@ class _StateSpaceModel:
         self.u = np.concatenate([np.stack([rec.inputs[k] for k in plain.inputs])
                                  for rec in self.records], axis=1)  # (inputs, K), every manoeuvre
         self.shift = 1j * np.concatenate([rec.omega for rec in self.records])
-        self.affine, self.base, self.derivs = None, None, None
-        a, b, c, d = model_matrices(first)
-        self.first = (theta.copy(), (a, b[:, self.cols], c[self.rows], d[np.ix_(self.rows,
-                                                                               self.cols)]))
-        self.cache = None
+        mats = self._selected(first)
+        self.layout = [m.shape for m in mats]
+        # the builds at the start and its differences, kept: a fit started again reuses them
+        self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
+        self.assume, self.refused = False, False
+        self.affine = self.base = self.derivs = self.blocks = self.cache = None
         self.evaluations = 0
 
     @property
     def builds(self):
         return self.plain.builds
 
-    def _built(self, theta):
-        if self.first is not None and np.array_equal(theta, self.first[0]):
-            return self.first[1]
-        a, b, c, d = model_matrices(self.plain.build(theta))
+    def _selected(self, sys):
+        a, b, c, d = model_matrices(sys)
         return a, b[:, self.cols], c[self.rows], d[np.ix_(self.rows, self.cols)]
 
+    def _built(self, theta, keep=False):
+        """The matrices (one vector) of a real build at `theta` (or a kept one)."""
+        flat = self.saved.get(theta.tobytes())
+        if flat is None:
+            flat = np.concatenate([m.ravel() for m in self._selected(self.plain.build(theta))])
+            if keep:
+                self.saved[theta.tobytes()] = flat
+        return flat
+
+    def _split(self, flat):
+        """``A, B, C, D`` (views) of the vector `flat` (..., entries), leading axes kept."""
+        parts, at = [], 0
+        for shape in self.layout:
+            size = shape[0] * shape[1]
+            parts.append(flat[..., at:at + size].reshape(flat.shape[:-1] + shape))
+            at += size
+        return parts
+
     def _predicted(self, theta):
-        th0, mats0 = self.base
-        step = theta - th0
-        return tuple(m0 + np.tensordot(step, dm, axes=1) for m0, dm in zip(mats0, self.derivs))
+        th0, flat0 = self.base
+        return flat0 + (theta - th0) @ self.derivs
 
     def matrices(self, theta):
+        """The matrices at `theta` (one vector): predicted by the affine form, or built."""
         if self.affine:
             return self._predicted(theta)
-        mats = self._built(theta)
+        flat = self._built(theta)
         if self.affine is None and self.base is not None and not np.allclose(theta,
                                                                               self.base[0]):
-            self.affine = _agree(self._predicted(theta), mats, AFFINE_RTOL, AFFINE_ATOL)
-        return mats
+            self.affine = _agree(self._predicted(theta), flat, self._split, AFFINE_RTOL,
+                                 AFFINE_ATOL)
+        return flat
 
-    def confirm(self, theta):
-        """Whether a real build at `theta` agrees with the affine form."""
-        self.first = None
-        return _agree(self._predicted(theta), self._built(theta), FINAL_AFFINE_RTOL,
-                      FINAL_AFFINE_ATOL)
+    def confirm(self, theta, rtol, atol):
+        """Whether a real build at `theta` agrees with the affine form (not if it is refused)."""
+        try:
+            built = self._built(theta)
+        except ValueError:  # the builder refuses the affine form's estimate
+            self.refused = True
+            return False
+        return _agree(self._predicted(theta), built, self._split, rtol, atol)
+
+    def restart(self):
+        """Forget the affine form: a new fit checks it at its first step, as for any builder."""
+        self.assume, self.affine, self.base, self.derivs, self.cache = False, None, None, None, None
 
     def _solve(self, theta):
         """The matrices at `theta`, ``X = R B U`` and ``W = C R`` at every frequency (the last kept).
 
         One complex Schur form ``A = Z T Z^H`` (``T`` upper triangular) serves
         every frequency of every manoeuvre: ``R = Z (j omega I - T)^-1 Z^H``,
-        each solve a triangular substitution over all frequencies at once
+        both solves back substitutions over all frequencies at once
         (backward stable, defective or repeated eigenvalues included, as a
-        lag-state chain's are). ``X`` is (states, K), ``W`` (states, outputs, K).
+        lag-state chain's are), ``(s I - T) x' = Z^H B U`` and ``(s I -
+        T)^T w' = (C Z)^T`` side by side, the second with its states in
+        reverse order (an upper triangular system then). ``X`` is (states,
+        K), ``W`` (states, outputs, K).
         """
         if self.cache is not None and np.array_equal(self.cache[0], theta):
             return self.cache[1:]
-        mats = self.matrices(theta)
-        a, b, c = mats[0], mats[1], mats[2]
+        flat = self.matrices(theta)
+        a, b, c, _ = self._split(flat)
         t, z = scipy.linalg.schur(a, output="complex")
-        x = z @ _triangular_solve(t, self.shift, z.conj().T @ (b @ self.u))
-        rows = np.broadcast_to((c @ z).T[:, :, None], (a.shape[0],) + c.shape[:1]
-                               + self.shift.shape)  # (states, outputs, K)
-        w = _triangular_solve(t, self.shift, rows, transpose=True)
-        w = (np.conj(z) @ w.reshape(a.shape[0], w[0:1].size)).reshape(w.shape)
-        self.cache = (theta.copy(), mats, x, w)
-        return mats, x, w
+        n, outs, count = a.shape[0], c.shape[0], self.shift.size
+        x = z @ _back_substitution(t, self.shift, z.conj().T @ _real_times(b, self.u))
+        rows = np.broadcast_to((c @ z).T[::-1, :, None], (n, outs, count))
+        w = _back_substitution(t.T[::-1, ::-1], self.shift, rows)[::-1]  # states reversed
+        w = (np.conj(z) @ w.reshape(n, outs * count)).reshape(n, outs, count)
+        self.cache = (theta.copy(), flat, x, w)
+        return flat, x, w
 
     def __call__(self, theta):
         self.evaluations += 1
-        (_, _, c, d), x, _ = self._solve(theta)
-        return c @ x + d @ self.u
+        flat, x, _ = self._solve(theta)
+        _, _, c, d = self._split(flat)
+        return _real_times(c, x) + _real_times(d, self.u)
+
+    def _differences(self, theta, flat):
+        """Forward differences of the matrices at `theta`: (parameters, entries)."""
+        keep = self.base is None  # the start's: kept for a fit started again
+        columns = []
+        for i in range(theta.size):
+            h = RELATIVE_STEP * max(abs(theta[i]), 1.0)
+            shifted = theta.copy()
+            shifted[i] += h
+            columns.append((self._built(shifted, keep) - flat) / h)
+        return np.array(columns)
+
+    def _stacked(self, derivs):
+        """``dA (p n, n), dB U (p n, K), dC (p o, n), dD U (p o, K)``: each parameter's rows in turn."""
+        da, db, dc, dd = (np.ascontiguousarray(m.reshape(m.shape[0] * m.shape[1], m.shape[2]))
+                          for m in self._split(derivs))
+        return da, _real_times(db, self.u), dc, _real_times(dd, self.u)
 
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
-        mats, x, w = self._solve(theta)
+        flat, x, w = self._solve(theta)
         if self.affine:
-            derivs = self.derivs
+            blocks = self.blocks
         else:
-            columns = []
-            for i in range(theta.size):
-                h = RELATIVE_STEP * max(abs(theta[i]), 1.0)
-                shifted = theta.copy()
-                shifted[i] += h
-                columns.append(tuple((m2 - m) / h for m2, m in zip(self._built(shifted), mats)))
-            derivs = tuple(np.array([m[k] for m in columns]) for k in range(4))  # (p, ., .)
+            derivs = self._differences(theta, flat)
+            blocks = self._stacked(derivs)
             if self.affine is None:
-                self.base, self.derivs = (theta.copy(), mats), derivs
-        da, db, dc, dd = derivs
-        # dY = dC X + C R (dA X + dB U) + dD U, every parameter at once
-        v = (da @ x + db @ self.u).transpose(2, 1, 0)  # (K, states, p)
-        return dc @ x + dd @ self.u + (w.transpose(2, 1, 0) @ v).transpose(2, 1, 0)
+                self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
+                self.affine = True if self.assume else None  # assumed: predicted from here
+        da, dbu, dc, ddu = blocks
+        p, (n, count), outs = theta.size, x.shape, w.shape[1]
+        g = (_real_times(da, x) + dbu).reshape(p, n, count)  # dA X + dB U
+        # dY = dC X + dD U + C R (dA X + dB U), every parameter at once
+        return ((_real_times(dc, x) + ddu).reshape(p, outs, count)
+                + (w.transpose(2, 1, 0) @ g.transpose(2, 1, 0)).transpose(2, 1, 0))
 
 
-def _triangular_solve(t, shift, rhs, transpose=False):
-    """Solve ``(s_k I - T) y_k = r_k`` (or with ``T^T``) for every frequency ``k`` at once.
+def _back_substitution(upper, shift, rhs):
+    """Solve ``(s_k I - U) y_k = r_k`` for an upper triangular ``U`` and every ``s_k`` at once.
 
-    `t` upper triangular (n, n), `shift` the ``s_k = j omega_k`` (K,), `rhs`
-    (n, ..., K): back substitution (forward for ``T^T``), one state at a
-    time, vectorised over the frequencies and the other axes.
+    `upper` (n, n), `shift` the ``s_k = j omega_k`` (K,), `rhs` (n, ..., K),
+    the state first: back substitution, one state at a time, vectorised
+    over the frequencies and the other axes (``y_i = r_i / p_i + (sum_j
+    U_ij y_j) / p_i``, the pivots ``p_i = s_k - U_ii`` inverted once).
     """
-    n = t.shape[0]
-    strict = np.triu(t, 1)
-    coefficients, order = (strict.T, range(n)) if transpose else (strict, range(n - 1, -1, -1))
-    pivots = shift[None, :] - np.diag(t)[:, None]  # (n, K)
+    n = upper.shape[0]
+    pivots = shift - np.diag(upper)[:, None]  # (n, K)
     if not np.all(pivots):  # as frequency_values refuses it: a failed step in a search
         raise ValueError("the model has a pole on the imaginary axis at one of the "
                          "frequencies (its response is infinite there)")
-    y = np.zeros(rhs.shape, dtype=complex)
-    flat = y.reshape(n, y[0:1].size)  # a view: the solved states, zero where not yet solved
-    for i in order:
-        y[i] = (rhs[i] + (coefficients[i] @ flat).reshape(rhs.shape[1:])) / pivots[i]
-    return y
+    columns = int(np.prod(rhs.shape[1:]))
+    inverse = np.broadcast_to((1.0 / pivots).reshape((n,) + (1,) * (rhs.ndim - 2)
+                                                     + shift.shape), rhs.shape).reshape(n, columns)
+    y = rhs.reshape(n, columns) * inverse  # r_i / p_i, then the sums added state by state
+    strict = np.triu(upper, 1)
+    part = np.empty(columns, dtype=complex)
+    for i in range(n - 2, -1, -1):  # the states below i solved
+        np.matmul(strict[i, i + 1:], y[i + 1:], out=part)
+        part *= inverse[i]
+        y[i] += part
+    return y.reshape(rhs.shape)
 
 
-def _agree(guess, mats, rtol, atol):
+def _real_times(m, x):
+    """``m @ x`` for a real `m` and a complex `x`, in real arithmetic (x's parts side by side)."""
+    return (m @ np.ascontiguousarray(x).view(np.float64)).view(np.complex128)
+
+
+def _agree(guess, built, split, rtol, atol):
     """Whether predicted matrices match built ones (atol relative to each matrix's scale)."""
     return all(np.allclose(g, m, rtol=rtol, atol=atol * max(np.abs(m).max(initial=0.0), 1.0))
-               for g, m in zip(guess, mats))
+               for g, m in zip(split(guess), split(built)))
 
 
 def _point(model, theta, z):
@@ -612,11 +668,53 @@ def _information(jac, s):
     return 2 * np.real(flat.conj() @ weighted.T), s_inv
 
 
-def _fit(model, names, theta, z, outs, records, max_iterations, tolerance):
+class _Fit(NamedTuple):
+    """Where a fit stopped: the estimate, its sensitivities and residuals, the way there."""
+
+    theta: np.ndarray
+    jac: np.ndarray
+    info: np.ndarray
+    start: object  # the identifiability at the start
+    v: np.ndarray
+    s: np.ndarray
+    history: list  # (theta, cost, step or None), the start first
+    iterations: int
+    success: bool
+    message: str
+
+
+def _affine_fit(model, names, theta, z, max_iterations, tolerance):
+    """:func:`_fit` of a state-space model, its matrices assumed affine, then confirmed.
+
+    The affine form (the start's build and its forward differences) predicts
+    every model of the fit; one build at the estimate confirms it (to
+    ``AFFINE_RTOL``, ``AFFINE_ATOL``, as a step's check). Where it does not
+    (not affine, the builder refuses the estimate, or the estimate did not
+    move), the fit starts again as for any builder: the first step's model
+    built and checked, every model built from there if it disagrees, and
+    an affine form confirmed at the final estimate once more
+    (``FINAL_AFFINE_RTOL``, ``FINAL_AFFINE_ATOL``), the fit resumed from
+    that estimate with every model built if not (from the start if the
+    builder refuses it).
+    """
+    model.assume = True
+    fit = _fit(model, names, theta, z, max_iterations, tolerance)
+    if not np.allclose(fit.theta, theta) and model.confirm(fit.theta, AFFINE_RTOL, AFFINE_ATOL):
+        return fit
+    model.restart()
+    fit = _fit(model, names, theta, z, max_iterations, tolerance)
+    if model.affine and not model.confirm(fit.theta, FINAL_AFFINE_RTOL, FINAL_AFFINE_ATOL):
+        model.affine = False  # not affine after all: on from there, building every model
+        fit = _fit(model, names, theta if model.refused else fit.theta, z, max_iterations,
+                   tolerance)
+    return fit
+
+
+def _fit(model, names, theta, z, max_iterations, tolerance):
     """Damped Gauss-Newton on the complex likelihood, the noise covariance relaxed each step."""
     count = z.shape[1]
     v, s, cost = _point(model, theta, z)
-    history = [Iteration(dict(zip(names, theta.tolist())), cost)]
+    history = [(theta, cost, None)]
     start = None
     success, message, iteration = False, f"not converged in {max_iterations} iterations", 0
     for iteration in range(1, max_iterations + 1):
@@ -639,8 +737,7 @@ def _fit(model, names, theta, z, outs, records, max_iterations, tolerance):
             break
         step = float(np.max(np.abs(delta) / np.maximum(np.abs(theta), 1.0)))
         theta, (v, s, new_cost) = theta + delta, trial
-        history.append(Iteration(dict(zip(names, theta.tolist())), new_cost,
-                                 dict(zip(names, delta.tolist())), 0.0))
+        history.append((theta, new_cost, delta))
         settled = abs(cost - new_cost) <= tolerance * count or step <= tolerance
         cost = new_cost
         if settled:
@@ -648,13 +745,13 @@ def _fit(model, names, theta, z, outs, records, max_iterations, tolerance):
             break
     jac = model.jacobian(theta)  # at the estimate
     info, _ = _information(jac, s)
-    return _result(model, names, theta, jac, info, start or identifiability(info, names), v, s,
-                   z, outs, records, history, iteration, success, message)
+    return _Fit(theta, jac, info, start, v, s, history, iteration, success, message)
 
 
-def _result(model, names, theta, jac, info, start, v, s, z, outs, records, history, iterations,
-            success, message):
+def _result(model, names, fit, z, outs, records):
     """The :class:`FrequencyOutputErrorResult` of an estimate, with its diagnostics."""
+    theta, jac, info, v, s, success, message = (fit.theta, fit.jac, fit.info, fit.v, fit.s,
+                                                fit.success, fit.message)
     inverse = covariance(info)
     if inverse.singular or np.linalg.matrix_rank(info) < len(names):
         success, message = False, message + "; the information matrix is singular"
@@ -673,16 +770,19 @@ def _result(model, names, theta, jac, info, start, v, s, z, outs, records, histo
     outliers = outlier_counts(res, half, fits_to_rounding(half, rms), outs)
     warnings = tuple(f"{k}: {n} residuals beyond 6 noise standard deviations"
                      for k, n in outliers.items() if n)
+    history = [Iteration(dict(zip(names, th.tolist())), cost) if step is None else
+               Iteration(dict(zip(names, th.tolist())), cost, dict(zip(names, step.tolist())),
+                         0.0) for th, cost, step in fit.history]
     return FrequencyOutputErrorResult(
         params=dict(zip(names, theta.tolist())), std=dict(zip(names, std.tolist())),
         std_corrected=None, corr=corr, cov=inverse.cov, names=names,
         noise_cov=dict(zip(outs, noise.tolist())),
         residuals=[dict(zip(outs, r)) for r in residuals],
         fitted=[dict(zip(outs, f)) for f in fitted], initial_states=None, biases=None,
-        cost_history=[h.cost for h in history], iterations=iterations,
+        cost_history=[h.cost for h in history], iterations=fit.iterations,
         simulations=model.evaluations, success=bool(success), message=message,
         extra=OutputErrorDiagnostics(signal_to_noise(fits, half, outs), outliers, model.builds,
-                                     False, warnings, start),
+                                     False, warnings, fit.start or identifiability(info, names)),
         history=history,
         diagnostics=fit_diagnostics(times, measured, fits, res, half, information, outs),
         omega=[rec.omega for rec in records])
