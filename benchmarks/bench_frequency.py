@@ -4,8 +4,8 @@ The unsteady Navion (the lag-state model of ``LongitudinalModel(navion(),
 "unsteady")``, 14 states), eight parameters in which its matrices are
 affine (the four of Table 1, ``Cmq``, ``Cmde``, ``Czde``, ``CLa_t``, the
 wing's lift slope, the downwash lag's rate ``h`` of Eq. 16, the wing-body
-``cm_alpha`` and ``cz_q``: both estimators then call the builder p + 3
-times), two manoeuvres of 1,400 samples (35 s at 40 samples per
+``cm_alpha`` and ``cz_q``: ``output_error`` then calls the builder p + 3
+times, ``frequency_output_error`` p + 2), two manoeuvres of 1,400 samples (35 s at 40 samples per
 second: logarithmic sweeps of 0.4-12 and 0.8-15 rad/s over 28 s, then at
 rest), alpha, q and n_z measured with white noise. Both estimators start
 from 0.8 times the truth; the time domain fits the samples, the frequency
@@ -13,9 +13,9 @@ domain the finite Fourier transforms on 1-15 rad/s (the transforms are
 inside its timing). The best of ``--repeat`` whole fits of each, and their
 ratio, are printed. Target: ``frequency_output_error`` at least 10 times
 faster. Printed too: the CPU times (the machine is shared), the time of
-one build, and the ratio without the builds (the builder's p + 3 calls,
-which both estimators pay, bound the ratio: 11 builds of about 2 ms CPU
-against output_error's 0.15 s CPU allow at most 7x).
+one build, and the ratio without the builds (the builder's calls, which
+both estimators pay, bound the ratio: 10 builds of about 1.3 ms against
+output_error's 0.14 s allow at most 11x).
 
 Run: ``python benchmarks/bench_frequency.py [--repeat 3]``
 """

@@ -167,3 +167,59 @@ def test_a_delay_started_at_zero_is_differentiated_one_sided():
     assert res.success and res.params["tau"] == pytest.approx(TRUTH["tau"], rel=1e-4)
     with pytest.raises(ValueError, match="tau"):
         us.with_delay(delayed(TRUTH).sys, -1e-9)
+
+
+def _cost(sys, records):
+    """``K log det S`` of a model's residuals, by python-control's evaluation at j omega."""
+    v = np.concatenate([np.stack([rec.outputs[k] for k in ("alpha", "q")])
+                        - sys(1j * rec.omega, squeeze=False)[:, 0] * rec.inputs["elevator"]
+                        for rec in records], axis=1)
+    return v.shape[1] * np.linalg.slogdet(v @ v.conj().T / v.shape[1])[1]
+
+
+def test_an_affine_builder_is_called_p_plus_two_times_and_a_refused_affine_estimate_is_refit():
+    # reference: the builder's calls, counted by a wrapper: the start, its p forward
+    # differences and the one build at the estimate that confirms the affine form. A builder
+    # that refuses the affine form's estimate (Md below -5.5, the data's -6.0) is fitted by
+    # building its models: python-control's evaluation of the model it builds at the returned
+    # estimate gives the reported cost (a built model's, not the affine prediction's)
+    records = _short_period_records(2e-3)
+    start = {k: 0.7 * v for k, v in SP_TRUTH.items()}
+    calls = []
+
+    def counted(p):
+        calls.append(p)
+        return short_period(p)
+
+    res = us.frequency_output_error(counted, start, records)
+    assert res.success and len(calls) == res.extra.builds == len(SP_TRUTH) + 2
+    assert res.cost_history[-1] == pytest.approx(_cost(short_period(res.params), records),
+                                                 rel=1e-9)
+
+    def bounded(p):
+        if p["Md"] < -5.5:
+            raise ValueError(f"Md must be >= -5.5; got {p['Md']}")
+        return short_period(p)
+
+    capped = us.frequency_output_error(bounded, start, records)
+    assert capped.params["Md"] >= -5.5 and capped.extra.builds > 3 * len(SP_TRUTH)
+    assert capped.cost_history[-1] == pytest.approx(_cost(bounded(capped.params), records),
+                                                    rel=1e-9)
+    assert capped.cost_history[-1] < capped.cost_history[0]
+
+
+def test_the_fit_diagnostics_of_parts_on_one_frequency_array_are_each_part_s_own():
+    # reference: the same parts each on a copy of its frequencies (every part's statistics
+    # computed alone, as for records on different time arrays)
+    from unsteady_ss.identification._diagnostics import fit_diagnostics
+
+    rng = np.random.default_rng(2)
+    first, second = np.linspace(1.0, 9.0, 40), np.linspace(0.5, 12.0, 60)
+    times = [first, first, second, second]
+    parts = [rng.standard_normal((t.size, 2)) for t in times]
+    fits = [p + rng.standard_normal(p.shape) for p in parts]
+    args = (parts, fits, [p - f for p, f in zip(parts, fits)], np.array([0.5, 2.0]),
+            np.array([[1.0, 2.0], [3.0, 0.5]]), ["y", "z"])
+    shared = fit_diagnostics(times, *args)
+    apart = fit_diagnostics([t.copy() for t in times], *args)
+    assert shared == apart and shared.manoeuvre_samples == (40, 40, 60, 60)

@@ -316,7 +316,7 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     -------
     FitDiagnostics
     """
-    per = [_channels(t, v, max_lag) for t, v in zip(times, residuals, strict=True)]
+    per = _grouped_channels(times, residuals, max_lag)
     n_samples = sum(v.shape[0] for v in residuals)
     square = sum(np.sum(v ** 2, axis=0) for v in residuals)
     centred_z = [z - z.mean(axis=0) for z in measured]
@@ -385,6 +385,24 @@ def likelihood_shares(information):
     if not np.any(alive):
         return np.zeros(information.shape[0])
     return np.mean(information[:, alive] / total[alive], axis=1)
+
+
+def _grouped_channels(times, residuals, max_lag):
+    """:func:`_channels` of each record, neighbours on one time array (the same object) at once.
+
+    A frequency-domain fit's real and imaginary parts share their
+    frequencies: one call for both (each column's statistics are its own).
+    """
+    per, j = [], 0
+    while j < len(times):
+        k = j + 1
+        while k < len(times) and times[k] is times[j]:
+            k += 1
+        channels = _channels(times[j], np.hstack(residuals[j:k]), max_lag)
+        ends = np.cumsum([v.shape[1] for v in residuals[j:k]]).tolist()
+        per += [channels[a:b] for a, b in zip([0] + ends[:-1], ends)]
+        j = k
+    return per
 
 
 def _channels(time, v, max_lag):

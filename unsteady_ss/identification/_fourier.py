@@ -72,8 +72,8 @@ SERIES_THETA = 0.1
 #: is uniform: one chirp-z transform computes it.
 UNIFORM_GRID_RTOL = 1e-9
 
-#: Chirp-z transforms kept set up (by record length and frequency grid):
-#: several records of one length on one grid set one up.
+#: Chirp-z transforms, and end weights, kept set up (by record length and
+#: frequency grid): several records of one length on one grid set one up.
 CHIRP_Z_PLANS = 16
 
 
