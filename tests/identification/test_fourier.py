@@ -186,3 +186,21 @@ def test_fourier_transform_refuses_what_it_cannot_integrate():
     short, _ = record(6, np.sin)
     with pytest.raises(ValueError, match="data must hold at least 8 samples"):
         us.fourier_transform(short, [1.0])
+
+
+@pytest.mark.parametrize("bins", [np.arange(3, 20), np.arange(-6, 9), np.arange(40, 56)],
+                         ids=["positive", "both signs", "beyond half the length"])
+def test_a_grid_on_dft_bins_gives_the_sums_written_out(bins):
+    # a grid on the bins of a DFT of 60 samples (the record of 50 zero-padded) is one FFT;
+    # the reference: the sums written out at the grid's own frequencies
+    rng = np.random.default_rng(5)
+    x = rng.standard_normal((3, 50))
+    dt = 0.1
+    omega = 2 * np.pi * bins / (60 * dt)
+    assert _fourier._dft_bins(50, dt, omega, omega[1] - omega[0])[0] == 60
+    written = x @ np.exp(-1j * np.outer(np.arange(50) * dt, omega))
+    np.testing.assert_allclose(_fourier.sampled_sums(x, dt, omega), written, rtol=0, atol=1e-12)
+    off = omega * (1 + 1e-9)  # off the bins by more than the phase tolerance: a chirp-z transform
+    assert _fourier._dft_bins(50, dt, off, off[1] - off[0]) is None
+    np.testing.assert_allclose(_fourier.sampled_sums(x, dt, off),
+                               x @ np.exp(-1j * np.outer(np.arange(50) * dt, off)), atol=1e-12)

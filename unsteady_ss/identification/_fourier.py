@@ -23,8 +23,10 @@ section, ``W = 2 (1 - cos theta) / theta^2`` and one end correction), so
 that a model's ``Y = H(j omega) U`` holds between the transforms of its
 simulated output and of its input. The sum itself is a chirp-z
 transform (:func:`scipy.signal.czt`) on a uniform frequency grid (any
-start and step, not only the DFT's bins), and one chirp-z point per
-frequency on a grid that is not uniform.
+start and step), an FFT where that grid is the bins of a DFT of the
+record (zero-padded, :data:`DFT_PHASE_ATOL`), and one chirp-z point per
+frequency on a grid that is not uniform. The end weights of a record
+length and grid are made once (:data:`CHIRP_Z_PLANS`).
 
 References
 ----------
@@ -40,6 +42,7 @@ import functools
 from collections.abc import Mapping
 
 import numpy as np
+import scipy.fft
 import scipy.signal
 
 from .._optional import optional_module
@@ -47,7 +50,7 @@ from .._record import ComplexVector, Record
 from .._validation import as_choice, as_complex_array, as_instance, as_names, as_sorted_times
 from ._flight_data import FlightData
 
-__all__ = ["CHIRP_Z_PLANS", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
+__all__ = ["CHIRP_Z_PLANS", "DFT_PHASE_ATOL", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
            "MIN_TRANSFORM_SAMPLES", "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform",
            "sampled_sums"]
 
@@ -71,6 +74,12 @@ SERIES_THETA = 0.1
 #: A frequency grid whose steps agree to this (relative to the mean step)
 #: is uniform: one chirp-z transform computes it.
 UNIFORM_GRID_RTOL = 1e-9
+
+#: A uniform grid is a DFT's bins (one FFT, :func:`sampled_sums`) where
+#: their phases ``omega t`` over the record are the grid's to this [rad]:
+#: the sums then differ from the grid's by at most this times ``sum |x_k|``,
+#: a chirp-z transform's own rounding on a record of a thousand samples.
+DFT_PHASE_ATOL = 1e-12
 
 #: Chirp-z transforms, and end weights, kept set up (by record length and
 #: frequency grid): several records of one length on one grid set one up.
@@ -251,18 +260,42 @@ def sampled_sums(x, dt, omega):
     """The sums ``sum_k x[..., k] exp(-j omega k dt)`` at each `omega`, by chirp-z transforms.
 
     `x` of shape ``(..., N)``; the result ``(..., K)``. A uniform `omega`
-    (steps equal within :data:`UNIFORM_GRID_RTOL`) is one transform, any
-    other grid one transform of one point per frequency.
+    (steps equal within :data:`UNIFORM_GRID_RTOL`) is one transform: an
+    FFT if it lies on the bins of a DFT of the record zero-padded to at most
+    twice ``N + K`` samples (to :data:`DFT_PHASE_ATOL`), else a chirp-z
+    transform; any other grid one transform of one point per frequency.
     """
     x = np.asarray(x)
     if omega.size > 1:
         step = (omega[-1] - omega[0]) / (omega.size - 1)
         if np.all(np.abs(np.diff(omega) - step) <= UNIFORM_GRID_RTOL * abs(step)):
+            bins = _dft_bins(x.shape[-1], dt, omega, step)
+            if bins is not None:  # X_m is bin b_m of the DFT of `length` samples
+                length, index = bins
+                real = not np.iscomplexobj(x) and index.max() <= length // 2
+                return (scipy.fft.rfft if real else scipy.fft.fft)(x, n=length)[..., index]
             # X_m = sum_k x_k A^-k W^(mk): A = exp(j omega_0 dt), W = exp(-j step dt)
             return _chirp_z(x.shape[-1], omega.size, np.exp(-1j * step * dt),
                             np.exp(1j * omega[0] * dt))(x, axis=-1)
     return np.concatenate([scipy.signal.czt(x, 1, 1.0, np.exp(1j * w * dt), axis=-1)
                            for w in omega], axis=-1)
+
+
+def _dft_bins(n, dt, omega, step):
+    """The DFT length and the bins that are the uniform `omega` for `n` samples, or None.
+
+    The bins' frequencies ``2 pi b / (length dt)`` are `omega`'s where their
+    phases over the record differ by at most :data:`DFT_PHASE_ATOL`, the
+    length (at least `n`: no sample wraps) at most twice ``n + K`` (dearer
+    than the chirp-z transform's two beyond).
+    """
+    length = round(2 * np.pi / (step * dt))
+    if not n <= length <= 2 * (n + omega.size):
+        return None
+    bins = np.rint(omega * length * dt / (2 * np.pi))
+    if (n - 1) * dt * np.max(np.abs(omega - 2 * np.pi * bins / (length * dt))) > DFT_PHASE_ATOL:
+        return None
+    return length, bins.astype(int) % length
 
 
 @functools.lru_cache(maxsize=CHIRP_Z_PLANS)
