@@ -455,8 +455,8 @@ class _StateSpaceModel:
 
     def __init__(self, plain, first, theta):
         self.plain, self.names, self.records = plain, plain.names, plain.records
-        self.rows = plain.rows
-        self.cols = [list(first.input_labels).index(k) for k in plain.inputs]
+        every = plain.rows == list(range(len(first.output_labels)))
+        self.rows = slice(None) if every else plain.rows  # the fitted outputs (the inputs all)
         self.u = np.concatenate([np.stack([rec.inputs[k] for k in plain.inputs])
                                  for rec in self.records], axis=1)  # (inputs, K), every manoeuvre
         self.shift = 1j * np.concatenate([rec.omega for rec in self.records])
@@ -474,7 +474,7 @@ class _StateSpaceModel:
 
     def _selected(self, sys):
         a, b, c, d = model_matrices(sys)
-        return a, b[:, self.cols], c[self.rows], d[np.ix_(self.rows, self.cols)]
+        return a, b, c[self.rows], d[self.rows]
 
     def _built(self, theta, keep=False):
         """The matrices (one vector) of a real build at `theta` (or a kept one)."""
@@ -622,8 +622,8 @@ def _real_times(m, x):
 
 def _agree(guess, built, split, rtol, atol):
     """Whether predicted matrices match built ones (atol relative to each matrix's scale)."""
-    return all(np.allclose(g, m, rtol=rtol, atol=atol * max(np.abs(m).max(initial=0.0), 1.0))
-               for g, m in zip(split(guess), split(built)))
+    return all(np.all(np.abs(g - m) <= atol * max(np.abs(m).max(initial=0.0), 1.0)
+                      + rtol * np.abs(m)) for g, m in zip(split(guess), split(built)))
 
 
 def _point(model, theta, z):
