@@ -565,10 +565,17 @@ class _StateSpaceModel:
         return np.array(columns)
 
     def _stacked(self, derivs):
-        """``dA (p n, n), dB U (p n, K), dC (p o, n), dD U (p o, K)``: each parameter's rows in turn."""
+        """The derivatives as :meth:`jacobian` takes them.
+
+        The rows ``p n + i`` of ``[dA, dB]`` (state ``i``'s equation, for
+        parameter ``p``) that are not zero, their ``dA`` and ``dB U``, and
+        ``dC (p o, n)``, ``dD U (p o, K)``: a parameter of an aircraft model
+        enters a few equations.
+        """
         da, db, dc, dd = (np.ascontiguousarray(m.reshape(m.shape[0] * m.shape[1], m.shape[2]))
                           for m in self._split(derivs))
-        return da, _real_times(db, self.u), dc, _real_times(dd, self.u)
+        changed = np.flatnonzero(np.any(da != 0, axis=1) | np.any(db != 0, axis=1))
+        return changed, da[changed], _real_times(db[changed], self.u), dc, _real_times(dd, self.u)
 
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
@@ -581,12 +588,17 @@ class _StateSpaceModel:
             if self.affine is None:
                 self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
                 self.affine = True if self.assume else None  # assumed: predicted from here
-        da, dbu, dc, ddu = blocks
+        changed, da, dbu, dc, ddu = blocks
         p, (n, count), outs = theta.size, x.shape, w.shape[1]
-        g = (_real_times(da, x) + dbu).reshape(p, n, count)  # dA X + dB U
-        # dY = dC X + dD U + C R (dA X + dB U), every parameter at once
-        return ((_real_times(dc, x) + ddu).reshape(p, outs, count)
-                + (w.transpose(2, 1, 0) @ g.transpose(2, 1, 0)).transpose(2, 1, 0))
+        # dY = dC X + dD U + C R (dA X + dB U), every parameter at once; C R = W summed
+        # over the equations a parameter changes
+        sens = (_real_times(dc, x) + ddu).reshape(p, outs, count)
+        if changed.size:
+            owner, state = np.divmod(changed, n)
+            firsts = np.flatnonzero(np.r_[True, owner[1:] != owner[:-1]])
+            g = _real_times(da, x) + dbu  # those rows of dA X + dB U
+            sens[owner[firsts]] += np.add.reduceat(w[state] * g[:, None, :], firsts, axis=0)
+        return sens
 
 
 def _back_substitution(upper, shift, rhs):
