@@ -516,6 +516,7 @@ class _StateSpaceModel:
         except ValueError:  # the builder refuses the affine form's estimate
             self.refused = True
             return False
+        self.refused = False
         return _agree(self._predicted(theta), built, self._split, rtol, atol)
 
     def restart(self):
