@@ -465,7 +465,7 @@ class _StateSpaceModel:
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
         self.assume, self.refused = False, False
-        self.affine = self.base = self.derivs = self.blocks = self.cache = None
+        self.affine = self.base = self.derivs = self.blocks = self.cover = self.cache = None
         self.evaluations = 0
 
     @property
@@ -533,7 +533,11 @@ class _StateSpaceModel:
         lag-state chain's are), ``(s I - T) x' = Z^H B U`` and ``(s I -
         T)^T w' = (C Z)^T`` side by side, the second with its states in
         reverse order (an upper triangular system then). ``X`` is (states,
-        K), ``W`` (states, outputs, K).
+        K), ``W`` (states, outputs, K). Once the affine form holds, and its
+        parameters enter no more state equations than there are outputs,
+        ``W``'s rows of those equations alone, ``C R e_i``, from columns of
+        ``R`` solved with ``X``: one back substitution. Returned as
+        ``(equations or None for all, W's rows)``.
         """
         if self.cache is not None and np.array_equal(self.cache[0], theta):
             return self.cache[1:]
@@ -541,12 +545,23 @@ class _StateSpaceModel:
         a, b, c, _ = self._split(flat)
         t, z = scipy.linalg.schur(a, output="complex")
         n, outs, count = a.shape[0], c.shape[0], self.shift.size
-        x = z @ _back_substitution(t, self.shift, z.conj().T @ _real_times(b, self.u))
-        rows = np.broadcast_to((c @ z).T[::-1, :, None], (n, outs, count))
-        w = _back_substitution(t.T[::-1, ::-1], self.shift, rows)[::-1]  # states reversed
-        w = (np.conj(z) @ w.reshape(n, outs * count)).reshape(n, outs, count)
-        self.cache = (theta.copy(), flat, x, w)
-        return flat, x, w
+        rhs = z.conj().T @ _real_times(b, self.u)
+        cover = self.cover if self.affine else None
+        if cover is not None and cover.size <= outs:  # R's columns of those equations alone
+            rhs = np.concatenate([rhs[:, None], np.broadcast_to(
+                z.conj()[cover].T[:, :, None], (n, cover.size, count))], axis=1)
+            y = _back_substitution(t, self.shift, rhs)
+            x = z @ y[:, 0]
+            w = ((c @ z) @ y[:, 1:].reshape(n, cover.size * count)).reshape(
+                outs, cover.size, count).transpose(1, 0, 2)  # C R e_i, i in cover
+        else:
+            cover = None
+            x = z @ _back_substitution(t, self.shift, rhs)
+            rows = np.broadcast_to((c @ z).T[::-1, :, None], (n, outs, count))
+            w = _back_substitution(t.T[::-1, ::-1], self.shift, rows)[::-1]  # states reversed
+            w = (np.conj(z) @ w.reshape(n, outs * count)).reshape(n, outs, count)
+        self.cache = (theta.copy(), flat, x, (cover, w))
+        return flat, x, (cover, w)
 
     def __call__(self, theta):
         self.evaluations += 1
@@ -580,7 +595,7 @@ class _StateSpaceModel:
 
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
-        flat, x, w = self._solve(theta)
+        flat, x, (cover, w) = self._solve(theta)
         if self.affine:
             blocks = self.blocks
         else:
@@ -588,6 +603,7 @@ class _StateSpaceModel:
             blocks = self._stacked(derivs)
             if self.affine is None:
                 self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
+                self.cover = np.unique(blocks[0] % x.shape[0])  # the equations they change
                 self.affine = True if self.assume else None  # assumed: predicted from here
         changed, da, dbu, dc, ddu = blocks
         p, (n, count), outs = theta.size, x.shape, w.shape[1]
@@ -598,7 +614,8 @@ class _StateSpaceModel:
             owner, state = np.divmod(changed, n)
             firsts = np.flatnonzero(np.r_[True, owner[1:] != owner[:-1]])
             g = _real_times(da, x) + dbu  # those rows of dA X + dB U
-            sens[owner[firsts]] += np.add.reduceat(w[state] * g[:, None, :], firsts, axis=0)
+            rows = state if cover is None else np.searchsorted(cover, state)
+            sens[owner[firsts]] += np.add.reduceat(w[rows] * g[:, None, :], firsts, axis=0)
         return sens
 
 
