@@ -23,8 +23,10 @@ section, ``W = 2 (1 - cos theta) / theta^2`` and one end correction), so
 that a model's ``Y = H(j omega) U`` holds between the transforms of its
 simulated output and of its input. The sum itself is a chirp-z
 transform (:func:`scipy.signal.czt`) on a uniform frequency grid (any
-start and step, not only the DFT's bins), and one chirp-z point per
-frequency on a grid that is not uniform.
+start and step), an FFT where that grid is the bins of a DFT of the
+record (zero-padded, :data:`DFT_PHASE_ATOL`), and one chirp-z point per
+frequency on a grid that is not uniform. The end weights of a record
+length and grid are made once (:data:`CHIRP_Z_PLANS`).
 
 References
 ----------
@@ -40,6 +42,7 @@ import functools
 from collections.abc import Mapping
 
 import numpy as np
+import scipy.fft
 import scipy.signal
 
 from .._optional import optional_module
@@ -47,7 +50,7 @@ from .._record import ComplexVector, Record
 from .._validation import as_choice, as_complex_array, as_instance, as_names, as_sorted_times
 from ._flight_data import FlightData
 
-__all__ = ["CHIRP_Z_PLANS", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
+__all__ = ["CHIRP_Z_PLANS", "DFT_PHASE_ATOL", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
            "MIN_TRANSFORM_SAMPLES", "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform",
            "sampled_sums"]
 
@@ -72,8 +75,14 @@ SERIES_THETA = 0.1
 #: is uniform: one chirp-z transform computes it.
 UNIFORM_GRID_RTOL = 1e-9
 
-#: Chirp-z transforms kept set up (by record length and frequency grid):
-#: several records of one length on one grid set one up.
+#: A uniform grid is a DFT's bins (one FFT, :func:`sampled_sums`) where
+#: their phases ``omega t`` over the record are the grid's to this [rad]:
+#: the sums then differ from the grid's by at most this times ``sum |x_k|``,
+#: a chirp-z transform's own rounding on a record of a thousand samples.
+DFT_PHASE_ATOL = 1e-12
+
+#: Chirp-z transforms, and end weights, kept set up (by record length and
+#: frequency grid): several records of one length on one grid set one up.
 CHIRP_Z_PLANS = 16
 
 
@@ -240,7 +249,8 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     x = np.stack(list(data.inputs.values()) + list(data.outputs.values()))
     sums = sampled_sums(x, data.dt, omega)  # every signal in one transform
     n_in = len(data.inputs)
-    transforms = [_finite_integral(x[rows], sums[rows], data.dt, omega, kind)
+    transforms = [_finite_integral(x[rows], sums[rows],
+                                   _end_weights(x.shape[-1], data.dt, omega.tobytes(), kind))
                   for rows, kind in ((slice(0, n_in), hold), (slice(n_in, None), "cubic"))]
     return FrequencyData(omega, dict(zip(data.inputs, transforms[0])),
                          dict(zip(data.outputs, transforms[1])))
@@ -250,18 +260,42 @@ def sampled_sums(x, dt, omega):
     """The sums ``sum_k x[..., k] exp(-j omega k dt)`` at each `omega`, by chirp-z transforms.
 
     `x` of shape ``(..., N)``; the result ``(..., K)``. A uniform `omega`
-    (steps equal within :data:`UNIFORM_GRID_RTOL`) is one transform, any
-    other grid one transform of one point per frequency.
+    (steps equal within :data:`UNIFORM_GRID_RTOL`) is one transform: an
+    FFT if it lies on the bins of a DFT of the record zero-padded to at most
+    twice ``N + K`` samples (to :data:`DFT_PHASE_ATOL`), else a chirp-z
+    transform; any other grid one transform of one point per frequency.
     """
     x = np.asarray(x)
     if omega.size > 1:
         step = (omega[-1] - omega[0]) / (omega.size - 1)
         if np.all(np.abs(np.diff(omega) - step) <= UNIFORM_GRID_RTOL * abs(step)):
+            bins = _dft_bins(x.shape[-1], dt, omega, step)
+            if bins is not None:  # X_m is bin b_m of the DFT of `length` samples
+                length, index = bins
+                real = not np.iscomplexobj(x) and index.max() <= length // 2
+                return (scipy.fft.rfft if real else scipy.fft.fft)(x, n=length)[..., index]
             # X_m = sum_k x_k A^-k W^(mk): A = exp(j omega_0 dt), W = exp(-j step dt)
             return _chirp_z(x.shape[-1], omega.size, np.exp(-1j * step * dt),
                             np.exp(1j * omega[0] * dt))(x, axis=-1)
     return np.concatenate([scipy.signal.czt(x, 1, 1.0, np.exp(1j * w * dt), axis=-1)
                            for w in omega], axis=-1)
+
+
+def _dft_bins(n, dt, omega, step):
+    """The DFT length and the bins that are the uniform `omega` for `n` samples, or None.
+
+    The bins' frequencies ``2 pi b / (length dt)`` are `omega`'s where their
+    phases over the record differ by at most :data:`DFT_PHASE_ATOL`, the
+    length (at least `n`: no sample wraps) at most twice ``n + K`` (dearer
+    than the chirp-z transform's two beyond).
+    """
+    length = round(2 * np.pi / (step * dt))
+    if not n <= length <= 2 * (n + omega.size):
+        return None
+    bins = np.rint(omega * length * dt / (2 * np.pi))
+    if (n - 1) * dt * np.max(np.abs(omega - 2 * np.pi * bins / (length * dt))) > DFT_PHASE_ATOL:
+        return None
+    return length, bins.astype(int) % length
 
 
 @functools.lru_cache(maxsize=CHIRP_Z_PLANS)
@@ -274,18 +308,30 @@ def _chirp_z(n, m, w, a):
     return scipy.signal.CZT(n, m, w, a)
 
 
-def _finite_integral(x, sums, dt, omega, hold):
-    """Rows of `x` (samples dt apart), as `hold` interpolates them, against exp(-j omega s).
+@functools.lru_cache(maxsize=CHIRP_Z_PLANS)
+def _end_weights(samples, dt, grid, hold):
+    """``dt W``, ``dt alpha_i`` (i, K) and ``exp(-j omega m dt)`` of `samples` samples on `grid`.
 
-    `sums` are their :func:`sampled_sums` at `omega`.
+    `grid` the frequencies' bytes; made once per record length, interval,
+    grid and hold (like the chirp-z transform, :data:`CHIRP_Z_PLANS` kept).
     """
-    theta = -omega * dt  # Numerical Recipes' exp(+j omega t) weights at -theta
-    weight, alphas = (_weights if hold == "cubic" else _linear_weights)(theta)
-    m = x.shape[-1] - 1
-    start = sum(a * x[:, [i]] for i, a in enumerate(alphas))
-    end = sum(np.conj(a) * x[:, [m - i]] for i, a in enumerate(alphas))
-    return dt * (weight * sums + start  # Eq. 13.9.13
-                 + np.exp(-1j * omega * m * dt) * end)
+    omega = np.frombuffer(grid)
+    weight, alphas = (_weights if hold == "cubic" else _linear_weights)(-omega * dt)
+    # Numerical Recipes' exp(+j omega t) weights at -theta
+    end = np.exp(-1j * omega * (samples - 1) * dt)
+    return dt * weight, dt * np.array(alphas), end
+
+
+def _finite_integral(x, sums, weights):
+    """Rows of `x` (samples dt apart) against exp(-j omega s): their `sums` and `weights`.
+
+    `sums` are their :func:`sampled_sums`, `weights` the :func:`_end_weights`
+    of the interpolation.
+    """
+    weight, alphas, end = weights
+    j = alphas.shape[0]
+    # Eq. 13.9.13: the first and the last j samples (x_m, x_m-1, ...) corrected
+    return weight * sums + x[:, :j] @ alphas + end * (x[:, :-j - 1:-1] @ np.conj(alphas))
 
 
 def _linear_weights(theta):
