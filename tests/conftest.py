@@ -162,7 +162,6 @@ def bad_scalar(request):
 #: the xdist workers are to start it: node-id prefixes.
 SLOW_FIRST = (
     "tests/paper/test_notebooks.py::test_notebook_executes[",  # 5-11 s each
-    "tests/test_readme.py::test_readme_block_runs_as_a_script[",  # a subprocess each
     "tests/lti/test_exponential.py::test_fit_with_more_terms_than_the_data_support",
     "tests/paper/test_reproduce.py::test_command_line_help",  # two subprocesses
     "tests/identification/test_estimator.py::test_monte_carlo_default_executor",
@@ -182,9 +181,10 @@ SLOW_FIRST = (
     "tests/identification/test_monte_carlo_cluster.py::test_every_start_method_gives_the_serial_table_",
 )
 #: Fixtures that take seconds to make (``produced``: one run of the main job,
-#: tests/paper): the tests that use one form one xdist work unit, handed out
-#: first, so that it is made once, not once on each worker.
-ONE_UNIT_FIXTURES = ("produced",)
+#: tests/paper; ``forked_block_runs``: every README and guide block, run by
+#: tests/test_readme.py): the tests that use one form one xdist work unit,
+#: handed out first, so that it is made once, not once on each worker.
+ONE_UNIT_FIXTURES = ("produced", "forked_block_runs")
 
 
 @pytest.hookimpl(trylast=True)

@@ -4,15 +4,22 @@ The pages read: ``README.md`` (its five-minute tour) and every page of the
 user guide, ``docs/guide/*.md`` (the worked examples moved there from the
 README).
 
-Each block is written to a file and run by a fresh interpreter (``python
-block.py``: as a user who pastes it into a script, so that ``__name__`` is
-``"__main__"`` and the process pool's ``spawn`` workers re-import it), in a
-temporary folder holding a copy of the repository's ``examples/``. A block
-preceded by the line ``<!-- readme-test: skip -->`` is not run (only the MPI
-recipe of the cluster page is: CI has no MPI library; use it only for a block
-that cannot run in CI, and say why beside it).
+Each block is written to a file and run as ``python block.py`` would run it
+(as a user who pastes it into a script, so that ``__name__`` is
+``"__main__"`` and the process pool's ``spawn`` workers re-import it), each
+in a temporary folder of its own holding a copy of the repository's
+``examples/``. Each block runs in a fresh process: a block that imports the
+package (all of them, today) in a process forked from one interpreter that
+has imported ``unsteady_ss`` and nothing of its own (``tests/_block_runner.py``:
+the import, 2.5 s of CPU, is made once, not once per block); any other block
+in a fresh interpreter. A block preceded by the line
+``<!-- readme-test: skip -->`` is not run (only the MPI recipe of the
+cluster page is: CI has no MPI library; use it only for a block that cannot
+run in CI, and say why beside it).
 """
 
+import ast
+import json
 import os
 import re
 import shutil
@@ -64,15 +71,105 @@ def test_the_tour_and_the_guide_examples_are_among_the_blocks_run():
     assert "us.read_flight_data(" in codes["docs/guide/records-as-recorded.md"]
 
 
+def imports_the_package(code):
+    """Whether `code` imports ``unsteady_ss`` (or a module of it) at its top level."""
+    for node in ast.parse(code).body:
+        if isinstance(node, ast.Import) and any(
+                alias.name.split(".")[0] == "unsteady_ss" for alias in node.names):
+            return True
+        if isinstance(node, ast.ImportFrom) and (node.module or "").split(".")[0] == "unsteady_ss":
+            return True
+    return False
+
+
+def test_the_package_import_finder():
+    assert imports_the_package("import numpy as np\nimport unsteady_ss as us\n")
+    assert imports_the_package("from unsteady_ss.paper.gust_loads import transport_loads\n")
+    assert not imports_the_package("import numpy\nimport unsteady_ss_other\n")
+    assert not imports_the_package("def f():\n    import unsteady_ss\n")  # not at the top
+
+
+def _script(folder, page, line, code):
+    """`code` written to a script in `folder` beside a copy of ``examples/``."""
+    folder.mkdir(parents=True)
+    shutil.copytree(ROOT / "examples", folder / "examples")
+    script = folder / f"block_{Path(page).stem}_{line}.py"
+    script.write_text(code, encoding="utf-8")
+    return script
+
+
+#: Seconds a block may run.
+BLOCK_TIMEOUT = 600
+_ENV = {"MPLBACKEND": "Agg", "PYTHONWARNINGS": "error"}
+FORKED = [(page, line) for page, line, code, skipped in BLOCKS
+          if not skipped and imports_the_package(code)]
+
+
+@pytest.fixture(scope="session")
+def forked_block_runs(tmp_path_factory):
+    """``{(page, line): (returncode, stderr)}`` of every block of `FORKED`, each
+    run in a process of its own forked by one ``tests/_block_runner.py``."""
+    base = tmp_path_factory.mktemp("blocks")
+    codes = {(page, line): code for page, line, code, _ in BLOCKS}
+    scripts = {key: _script(base / f"{Path(key[0]).stem}_{key[1]}", *key, codes[key])
+               for key in FORKED}
+    results = base / "results.json"
+    run = subprocess.run(
+        [sys.executable, str(Path(__file__).with_name("_block_runner.py")), str(results),
+         str(BLOCK_TIMEOUT), *map(str, scripts.values())],
+        cwd=base, env={**os.environ, **_ENV}, capture_output=True, text=True,
+        timeout=BLOCK_TIMEOUT * len(scripts) + 60)
+    assert run.returncode == 0, f"the block runner failed:\n{run.stderr[-3000:]}"
+    ran = json.loads(results.read_text(encoding="utf-8"))
+    return {key: (ran[str(script)]["returncode"], ran[str(script)]["stderr"])
+            for key, script in scripts.items()}
+
+
+def test_a_forked_block_is_a_fresh_main_script(tmp_path):
+    # The runner's children against what ``python script.py`` gives: run as
+    # __main__ from the script's file, argv and path[0] the script's, its
+    # folder the working directory, no name of the runner or of an earlier
+    # script; a failing script's exit status and traceback reach the report,
+    # and one script's changes to the process do not reach the next.
+    checks = _script(tmp_path / "a", "a.md", 1, (
+        "import sys, os, pathlib\n"
+        "here = pathlib.Path(__file__).resolve()\n"
+        "assert __name__ == '__main__' and sys.modules['__main__'].__file__ == __file__\n"
+        "assert pathlib.Path(sys.argv[0]).resolve() == here and len(sys.argv) == 1\n"
+        "assert pathlib.Path(sys.path[0]).resolve() == here.parent\n"
+        "assert pathlib.Path.cwd().resolve() == here.parent\n"
+        "assert set(globals()) - {'sys', 'os', 'pathlib', 'here'} == {\n"
+        "    '__name__', '__doc__', '__package__', '__loader__', '__spec__', '__file__',\n"
+        "    '__cached__', '__builtins__', '__annotations__'}\n"
+        "os.environ['LEAK'] = '1'\n"
+        "sys.modules['leak'] = sys\n"
+        "print('ran')\n"))
+    leak = _script(tmp_path / "b", "b.md", 2, (
+        "import os, sys\nassert 'LEAK' not in os.environ and 'leak' not in sys.modules\n"))
+    failing = _script(tmp_path / "c", "c.md", 3, "import unsteady_ss\nraise KeyError('broken')\n")
+    exiting = _script(tmp_path / "d", "d.md", 4, "import sys\nsys.exit(3)\n")
+    results = tmp_path / "results.json"
+    subprocess.run([sys.executable, str(Path(__file__).with_name("_block_runner.py")),
+                    str(results), "60", *map(str, (checks, leak, failing, exiting))],
+                   cwd=tmp_path, env={**os.environ, **_ENV}, check=True, timeout=300)
+    ran = json.loads(results.read_text(encoding="utf-8"))
+    assert [ran[str(s)]["returncode"] for s in (checks, leak, failing, exiting)] == [0, 0, 1, 3]
+    assert ran[str(checks)]["stderr"] == ""
+    assert (checks.parent / "stdout.txt").read_text() == "ran\n"
+    assert "KeyError: 'broken'" in ran[str(failing)]["stderr"]
+
+
 @pytest.mark.parametrize("page,line,code,skipped", BLOCKS,
                          ids=[f"{b[0]}:line{b[1]}" for b in BLOCKS])
-def test_readme_block_runs_as_a_script(tmp_path, page, line, code, skipped):
+def test_readme_block_runs_as_a_script(forked_block_runs, tmp_path, page, line, code, skipped):
     if skipped:
         pytest.skip(f"{page} block at line {line} is marked {SKIP_MARKER}")
-    shutil.copytree(ROOT / "examples", tmp_path / "examples")
-    script = tmp_path / f"block_{Path(page).stem}_{line}.py"
-    script.write_text(code, encoding="utf-8")
-    env = {**os.environ, "MPLBACKEND": "Agg", "PYTHONWARNINGS": "error"}
-    run = subprocess.run([sys.executable, script.name], cwd=tmp_path, env=env,
-                         capture_output=True, text=True, timeout=600)
-    assert run.returncode == 0, (f"{page} block at line {line} failed:\n{run.stderr[-3000:]}")
+    if (page, line) in FORKED:
+        returncode, stderr = forked_block_runs[page, line]
+    else:
+        script = _script(tmp_path / "block", page, line, code)
+        run = subprocess.run([sys.executable, script.name], cwd=script.parent,
+                             env={**os.environ, **_ENV}, capture_output=True, text=True,
+                             timeout=BLOCK_TIMEOUT)
+        returncode, stderr = run.returncode, run.stderr
+    assert returncode == 0, f"{page} block at line {line} failed:\n{stderr[-3000:]}"
