@@ -99,13 +99,15 @@ def test_reproduce_refuses_a_non_empty_folder(tmp_path):
         reproduce_module.reproduce(tmp_path / "file", log=lambda m: None)
 
 
-def test_command_line_help():
+def test_command_line_help(capsys):
+    # `python -m unsteady_ss.cli` in a process of its own (the module's entry
+    # point); the subcommand's help from the same parser, in this process
     done = subprocess.run([sys.executable, "-m", "unsteady_ss.cli", "--help"], capture_output=True,
                           text=True, check=True)
     assert "reproduce" in done.stdout
-    done = subprocess.run([sys.executable, "-m", "unsteady_ss.cli", "reproduce", "--help"],
-                          capture_output=True, text=True, check=True)
-    assert "--out DIR" in done.stdout and "--force" in done.stdout
+    assert cli.main(["reproduce", "--help"]) == 0
+    help_text = capsys.readouterr().out
+    assert "--out DIR" in help_text and "--force" in help_text
 
 
 def test_plots_label_axes_and_return_what_they_drew():
