@@ -161,7 +161,6 @@ def bad_scalar(request):
 #: Work measured at seconds (``--durations``, 2-core machine), in the order
 #: the xdist workers are to start it: node-id prefixes.
 SLOW_FIRST = (
-    "tests/paper/test_notebooks.py::test_notebook_executes[",  # 5-11 s each
     "tests/lti/test_exponential.py::test_fit_with_more_terms_than_the_data_support",
     "tests/paper/test_reproduce.py::test_command_line_help",  # two subprocesses
     "tests/identification/test_estimator.py::test_monte_carlo_default_executor",

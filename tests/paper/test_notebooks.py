@@ -5,6 +5,13 @@ code cell tagged ``parameters``. The documentation build executes the
 notebooks as stored, the full studies; here a cell that sets smaller sizes (`SMALL_STUDIES`) is inserted after that cell, so that every cell
 still runs, on fewer seeds: the statistics of the full studies are not what
 these tests check (the studies' functions have their own tests).
+
+The notebooks run in two kernels, not eleven (`KERNEL_GROUPS`): each kernel
+runs its notebooks one after another, brought back to a new kernel's state
+before each (``%reset -f``, the package's modules dropped, settings put
+back: `_KERNEL_STATE`; ``test_a_shared_kernel_is_reset_between_notebooks``
+checks it), so that a kernel's start and the third-party imports (about
+3.5 s of CPU) are made twice, not eleven times.
 """
 
 import ast
@@ -79,19 +86,151 @@ def test_small_study_overrides_the_parameters_cell(path):
     assert all(2 <= small[k] < stored[k] for k in small), (small, stored)
 
 
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_notebook_executes(path, monkeypatch):
+#: What a kernel that has run a notebook must be brought back to before the
+#: next, taken when it starts (after the imports every notebook makes), in a
+#: module of its own that ``%reset`` leaves: the user namespace is emptied by
+#: ``%reset -f``, and the package is imported afresh by the next notebook (its
+#: modules are dropped from ``sys.modules``: a notebook that used a module it
+#: did not import fails as in a new kernel); figures, matplotlib's rcParams,
+#: the warning filters, numpy's print and error settings, python-control's
+#: defaults, the working directory, ``sys.path`` and the environment are put back.
+_KERNEL_STATE = """\
+import copy, os, sys, warnings
+import control, matplotlib, matplotlib.pyplot, numpy
+
+rc, filters = copy.deepcopy(dict(matplotlib.rcParams)), list(warnings.filters)
+printoptions, err = numpy.get_printoptions(), numpy.geterr()
+cwd, path, environ = os.getcwd(), list(sys.path), dict(os.environ)
+main = {k: v for k, v in vars(sys.modules["__main__"]).items() if k.startswith("__")}
+
+
+def reset():
+    for name, value in main.items():  # %reset -f removed __spec__ & co.
+        vars(sys.modules["__main__"]).setdefault(name, value)
+    matplotlib.pyplot.close("all")
+    for name in [m for m in sys.modules if m.split(".")[0] == "unsteady_ss"]:
+        del sys.modules[name]
+    matplotlib.rcParams.update(rc)
+    warnings.filters[:] = filters
+    warnings._filters_mutated()
+    numpy.set_printoptions(**printoptions)
+    numpy.seterr(**err)
+    control.reset_defaults()
+    os.chdir(cwd)
+    sys.path[:] = path
+    os.environ.clear()
+    os.environ.update(environ)
+"""
+_KERNEL_START = f"""\
+import sys, types
+sys.modules["_notebook_test_kernel"] = types.ModuleType("_notebook_test_kernel")
+exec({_KERNEL_STATE!r}, sys.modules["_notebook_test_kernel"].__dict__)
+del sys, types
+"""
+_KERNEL_RESET = """\
+%reset -f
+import _notebook_test_kernel
+_notebook_test_kernel.reset()
+del _notebook_test_kernel
+"""
+#: The notebooks share kernels: ``test_notebook_executes`` runs each in the
+#: kernel of its group (one xdist work unit each, so one kernel per group),
+#: reset as `_KERNEL_RESET` says. A kernel's start and the imports cost about
+#: 3.5 s of CPU; the groups are of about equal run time.
+KERNEL_GROUPS = {"a": ("02_", "09_", "04_", "11_", "08_", "06_"),
+                 "b": ("05_", "01_", "07_", "03_", "10_")}
+
+
+def _kernel_group(path):
+    (group,) = [g for g, prefixes in KERNEL_GROUPS.items() if path.name.startswith(prefixes)]
+    return group
+
+
+def _execute(nb, km):
+    """Run every cell of `nb` in the kernel of `km` (raises CellExecutionError)."""
+    from nbclient import NotebookClient
+
+    client = NotebookClient(nb, km=km, timeout=600, kernel_name="python3",
+                            resources={"metadata": {"path": str(NOTEBOOK_DIR)}})
+    try:
+        client.execute()
+    finally:
+        if client.kc is not None:
+            client.kc.stop_channels()
+    return nb
+
+
+@pytest.fixture(scope="session")
+def notebook_kernels():
+    """``group -> started kernel manager`` (`KERNEL_GROUPS`), each kernel
+    started on first use, with `_KERNEL_START` run, in ``notebooks/``."""
     # Some jupyter_core 5.x releases emit a DeprecationWarning ("Jupyter is
     # migrating its paths to use standard platformdirs ...") that
     # `filterwarnings = error` would turn into a failure. The versions in the
     # project venv (jupyter_core 5.9.1, jupyter_client 8.10) emit none; as a
     # guard we opt in to the platformdirs paths with the environment variable
-    # the warning asks for (test-scoped via monkeypatch, set before nbclient /
-    # jupyter_client are imported here), rather than filtering warnings.
-    monkeypatch.setenv("JUPYTER_PLATFORM_DIRS", "1")
-    from nbclient import NotebookClient
+    # the warning asks for (set before nbclient / jupyter_client are imported
+    # here, for the session of the kernels), rather than filtering warnings.
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("JUPYTER_PLATFORM_DIRS", "1")
+        from jupyter_client.manager import AsyncKernelManager
+        from jupyter_core.utils import run_sync
 
-    nb = _with_small_study(nbformat.read(path, as_version=4), path.name)
-    client = NotebookClient(nb, timeout=600, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}})
-    client.execute()  # raises CellExecutionError on the first failing cell
+        kernels = {}
+
+        def kernel(group):
+            if group not in kernels:
+                km = AsyncKernelManager(kernel_name="python3")
+                run_sync(km.start_kernel)(cwd=str(NOTEBOOK_DIR))
+                kernels[group] = km
+                _execute(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(_KERNEL_START)]), km)
+            return kernels[group]
+
+        yield kernel
+        for km in kernels.values():
+            run_sync(km.shutdown_kernel)(now=True)
+
+
+def _with_reset(nb):
+    """`nb` with the cell `_KERNEL_RESET` first."""
+    nb.cells.insert(0, nbformat.v4.new_code_cell(_KERNEL_RESET, metadata={"tags": ["injected-reset"]}))
+    return nb
+
+
+def test_every_notebook_is_in_one_kernel_group():
+    assert sorted(p.name for p in NOTEBOOKS) == sorted(
+        p.name for g in KERNEL_GROUPS for p in NOTEBOOKS if _kernel_group(p) == g)
+
+
+@pytest.mark.xdist_group("notebook-kernel-test")
+def test_a_shared_kernel_is_reset_between_notebooks(notebook_kernels):
+    # Against a new kernel's state: what one notebook makes or changes is gone
+    # for the next; a name the next uses without making it is a NameError, a
+    # package module it did not import is not there.
+    km = notebook_kernels("test")
+    cell = nbformat.v4.new_code_cell
+    _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell(
+        "import os, sys, warnings\nimport matplotlib.pyplot as plt\nimport numpy as np\n"
+        "import unsteady_ss.paper.figures\nleak = 1\nplt.figure()\n"
+        "plt.rcParams['lines.linewidth'] = 9.0\nwarnings.simplefilter('ignore')\n"
+        "np.set_printoptions(precision=2)\nos.environ['LEAK'] = '1'\nos.chdir('/')\n")])), km)
+    _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell(
+        "import os, sys, warnings\nimport matplotlib.pyplot as plt\nimport numpy as np\n"
+        "assert 'leak' not in dir() and not plt.get_fignums()\n"
+        "assert plt.rcParams['lines.linewidth'] != 9.0 and np.get_printoptions()['precision'] == 8\n"
+        "assert ('ignore', None, Warning, None, 0) not in warnings.filters\n"
+        "assert 'LEAK' not in os.environ and os.getcwd().endswith('notebooks')\n"
+        "left = [m for m in sys.modules if m.startswith('unsteady_ss')]\n"
+        "assert sys.modules['__main__'].__spec__ is None and __name__ == '__main__'\n"
+        "assert not left, left\n")])), km)
+    from nbclient.exceptions import CellExecutionError
+
+    with pytest.raises(CellExecutionError, match="NameError"):
+        _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell("print(leak)")])), km)
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xdist_group(
+    f"notebook-kernel-{_kernel_group(p)}")) for p in NOTEBOOKS], ids=lambda p: p.name)
+def test_notebook_executes(path, notebook_kernels):
+    nb = _with_reset(_with_small_study(nbformat.read(path, as_version=4), path.name))
+    _execute(nb, notebook_kernels(_kernel_group(path)))
