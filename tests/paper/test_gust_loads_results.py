@@ -1,18 +1,21 @@
 """results.json["gust_loads"]: the records hold what the aircraft layer's analyses return.
 
 Reference: the analyses called directly (part23_gust_loads, tuned_gust_sweep)
-on the same models; the record's JSON read back.
+on the same models; the record's JSON read back. The record and sweeps are
+the main job's own (one ``gust_loads_results()`` call for the job and these
+tests).
 """
 
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.paper.gust_loads import TUNED_GUST_OUTPUTS, GustLoadsResults, gust_loads_results
+from unsteady_ss.paper.gust_loads import TUNED_GUST_OUTPUTS, GustLoadsResults
 
 
 @pytest.fixture(scope="module")
-def computed():
-    return gust_loads_results()
+def computed(main_job_gust_loads):
+    # the main job's own call (tests/paper/conftest.py), not a second one
+    return main_job_gust_loads
 
 
 def test_the_rows_are_the_analyses_numbers(computed):
