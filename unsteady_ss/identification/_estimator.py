@@ -139,8 +139,8 @@ from ._parameters import ParameterLayout, nuisance_layout, parse_bounds, refuse_
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
-__all__ = ["Nuisance", "OutputErrorOptions", "as_manoeuvres", "checked_request", "history_entry",
-           "output_error", "start_report"]
+__all__ = ["Nuisance", "OutputErrorOptions", "as_manoeuvres", "checked_request", "first_model",
+           "history_entry", "output_error", "start_report"]
 
 #: A starting model whose fastest-growing mode grows by more than this factor
 #: over the record is refused: its response swamps any fit (an output-error
@@ -443,7 +443,7 @@ def _set_up(request):
     """
     names, theta, manoeuvres = request.names, request.theta, request.manoeuvres
     estimate, options = request.estimate, request.options
-    first = _first_model(request.builder, names, theta)
+    first = first_model(request.builder, names, theta)
     nonlinear = is_nonlinear(first)  # a control.nlsys: the path of _nonlinear
     check_model(first, kind="NonlinearIOSystem" if nonlinear else "StateSpace")
     if not nonlinear:  # a diverging nonlinear start overflows at its first simulation
@@ -472,17 +472,21 @@ def _set_up(request):
                     request.units)
 
 
-def _first_model(builder, names, theta):
-    """The builder's model at the starting values; a refusal is a ValueError naming `initial`."""
+def first_model(builder, names, theta, argument="initial"):
+    """The builder's model at the starting values; a refusal is a ValueError naming `argument`.
+
+    `argument` names the start values (``"initial"``; a shaping filter's
+    ``"input_noise['w_gust'].initial"``) in the messages.
+    """
     try:
         return builder(dict(zip(names, theta, strict=True)))
     except BUILDER_REFUSALS as exc:
-        raise ValueError(f"initial: the builder refuses the starting values: {exc}") from exc
-    except KeyError as exc:  # a parameter it looks up that initial does not name
+        raise ValueError(f"{argument}: the builder refuses the starting values: {exc}") from exc
+    except KeyError as exc:  # a parameter it looks up that the start values do not name
         if not exc.args or exc.args[0] in names:
             raise
-        raise ValueError(f"initial: the builder looks up {exc}, which initial does not name "
-                         f"(initial names {names})") from exc
+        raise ValueError(f"{argument}: the builder looks up {exc}, which {argument} does not "
+                         f"name ({argument} names {list(names)})") from exc
 
 
 def _check_start_stability(model, manoeuvres):

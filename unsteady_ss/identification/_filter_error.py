@@ -170,7 +170,7 @@ from .._threads import single_blas_thread
 from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import prefix_recursion
 from ._diagnostics import FitDiagnostics
-from ._estimator import checked_request, history_entry, start_report
+from ._estimator import checked_request, first_model, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
@@ -625,7 +625,7 @@ def _set_up(request, process_noise, input_noise):
         raise ValueError("process_noise, input_noise: give at least one noise source (without "
                          "process noise the method is output_error)")
     names = request.names
-    model = request.builder(dict(zip(names, request.theta, strict=True)))
+    model = first_model(request.builder, names, request.theta)
     check_model(model)
     shaping, filters, started = checked_shaping(input_noise, names, model.input_labels,
                                                 model.state_labels)

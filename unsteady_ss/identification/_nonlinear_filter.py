@@ -87,7 +87,7 @@ import scipy.linalg
 
 from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import prefix_recursion
-from ._estimator import history_entry, start_report
+from ._estimator import first_model, history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices, used_outputs
 from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
@@ -221,7 +221,7 @@ def _set_up(request, process_noise, input_noise):
     """Check the noise arguments against the model and lay out the vector (params, F, sqrt R)."""
     process_noise = {} if process_noise is None else as_instance(
         process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
-    first = request.builder(dict(zip(request.names, request.theta, strict=True)))
+    first = first_model(request.builder, request.names, request.theta)
     check_model(first, kind="NonlinearIOSystem")
     shaping = checked_shaping(input_noise, request.names, first.input_labels,
                               first.state_labels)

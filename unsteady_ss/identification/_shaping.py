@@ -19,11 +19,12 @@ import numpy as np
 
 from .._validation import (
     as_choice,
-    as_finite_scalar,
+    as_in_interval,
     as_instance,
     as_names,
     as_positive_scalar,
 )
+from ._estimator import first_model
 from ._evaluator import check_model
 from ._parameters import parse_bounds
 
@@ -95,17 +96,18 @@ class ShapingFilter:
         as_instance(self.initial, "ShapingFilter.initial", Mapping,
                     "a dict of parameter name -> start value")
         names = as_names(tuple(self.initial), "ShapingFilter.initial (its parameter names)")
-        initial = {k: as_finite_scalar(self.initial[k], f"ShapingFilter.initial[{k!r}]")
-                   for k in names}
         intensity = (getattr(self.builder, "noise_intensity", 1.0) if self.intensity is None
                      else self.intensity)
         bounds = (self.bounds if self.bounds is not None
                   else {k: v for k, v in getattr(self.builder, "bounds", {}).items()
-                        if k in initial})
+                        if k in names})
+        low, high = parse_bounds(list(names), bounds, "ShapingFilter.bounds")
+        initial = {k: as_in_interval(self.initial[k], f"ShapingFilter.initial[{k!r}]", lo, hi,
+                                     detail="(its bounds: bounds=, or the builder's own)")
+                   for k, lo, hi in zip(names, low, high, strict=True)}
         object.__setattr__(self, "initial", initial)
         object.__setattr__(self, "intensity",
                            as_positive_scalar(intensity, "ShapingFilter.intensity"))
-        parse_bounds(list(initial), bounds, "ShapingFilter.bounds")
         object.__setattr__(self, "bounds", dict(bounds))
         object.__setattr__(self, "initial_state", as_choice(
             self.initial_state, "ShapingFilter.initial_state", SHAPING_STARTS))
@@ -137,9 +139,10 @@ def checked_shaping(input_noise, names, inputs, states):
     TypeError
         For `input_noise` not a dict or a value not a ShapingFilter.
     ValueError
-        For an input the model lacks, a filter that is not one-input
-        one-output without feedthrough, or parameters or states not named
-        apart from the model's.
+        For an input the model lacks, a builder that refuses its start
+        values, a filter that is not one-input one-output without
+        feedthrough, a stationary start of a filter that is not stable, or
+        parameters or states not named apart from the model's.
     """
     input_noise = {} if input_noise is None else as_instance(
         input_noise, "input_noise", Mapping, "a dict {input: ShapingFilter} or None")
@@ -151,14 +154,23 @@ def checked_shaping(input_noise, names, inputs, states):
     if taken:
         raise ValueError(f"input_noise: the shaping filters' parameters {taken} must be named "
                          "apart from the model's and each other's")
-    filters = [sh.builder(sh.initial) for _, sh in shaping]
-    for (name, _), f in zip(shaping, filters, strict=True):
-        check_model(f)
+    filters = [first_model(sh.builder, list(sh.initial), list(sh.initial.values()),
+                           f"input_noise[{name!r}].initial") for name, sh in shaping]
+    for (name, sh), f in zip(shaping, filters, strict=True):
+        try:
+            check_model(f)
+        except (TypeError, ValueError) as exc:
+            raise type(exc)(f"input_noise[{name!r}]: its {exc}") from None
         if f.ninputs != 1 or f.noutputs != 1 or np.any(np.asarray(f.D) != 0.0):
             raise ValueError(f"input_noise[{name!r}]: its builder must return a filter of one "
                              "input (the white noise) and one output without feedthrough "
                              f"(Eq. 10); got {f.ninputs} inputs, {f.noutputs} outputs, D = "
                              f"{np.asarray(f.D).tolist()}")
+        poles = np.linalg.eigvals(np.asarray(f.A))
+        if sh.initial_state == "stationary" and np.any(poles.real >= 0.0):
+            raise ValueError(f"input_noise[{name!r}]: a stationary start (Eq. 17) needs a stable "
+                             f"filter, which has a stationary distribution; got the poles "
+                             f"{poles.tolist()}: give initial_state='estimated' or 'zero'")
     every = [*states, *(s for f in filters for s in f.state_labels)]
     if len(set(every)) < len(every):
         raise ValueError(f"input_noise: the shaping filters' states must be named apart from "
