@@ -174,6 +174,7 @@ from ._estimator import checked_request, first_model, history_entry, start_repor
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._filter_checks import innovation_diagnostics, innovation_verdict
 from ._gauss_newton import (
+    FILTER_SCALE_FLOOR,
     filter_damped_step,
     filter_stop,
     free_parameters,
@@ -196,7 +197,7 @@ from ._statistics import Identifiability, not_identified
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
            "filter_error"]
 
-#: Difference step of each parameter relative to ``max(|value|, 1e-3)``:
+#: Difference step of each parameter relative to ``max(|value|, FILTER_SCALE_FLOOR)``:
 #: of the small matrices in the sensitivity equations (forward: their
 #: truncation near 1e-5 relative, far below any bound's resolution), and of
 #: the whole filter where those have no solution (forward while iterating,
@@ -927,7 +928,7 @@ def _differences(problem, vector, result, central):
     derivative (the chain rule; exact for matrices affine in it), so that
     the differences build no model.
     """
-    steps = FILTER_FD_STEP * np.maximum(np.abs(vector), 1e-3)
+    steps = FILTER_FD_STEP * np.maximum(np.abs(vector), FILTER_SCALE_FLOOR)
     n = len(problem.names)
     mats, derivs = problem.evaluator.matrices(vector[:n], derivatives=True)
     out = []
@@ -971,7 +972,7 @@ def _new_moves(problem, vector):
     # without shaping filters the kept matrices move as the builder's, entry by entry
     kept = None if problem.shaping else [_kept(problem, dm) for dm in derivs]
     moves = []
-    for i, h in enumerate(FILTER_FD_STEP * np.maximum(np.abs(vector), 1e-3)):
+    for i, h in enumerate(FILTER_FD_STEP * np.maximum(np.abs(vector), FILTER_SCALE_FLOOR)):
         if kept is not None and i < n:
             moves.append((h, tuple(m + h * dm for m, dm in zip(mats, kept[i], strict=True)),
                           point[1], point[2]))

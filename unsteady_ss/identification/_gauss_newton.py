@@ -29,6 +29,7 @@ __all__ = [
     "DAMPING_RTOL",
     "EXACT_FIT",
     "EXACT_FIT_RATIO",
+    "FILTER_SCALE_FLOOR",
     "FIRST_DAMPING",
     "MAX_STEP_ATTEMPTS",
     "Point",
@@ -92,6 +93,11 @@ VARIANCE_FLOOR = 1e-300
 #: reproduced to rounding (noise-free data): 1e-10 is a million times the
 #: double-precision epsilon, well above the simulator's rounding.
 EXACT_FIT_RATIO = 1e-10
+
+#: The filter-error method's scale of an entry near 0: a step is small below ``xtol``
+#: of ``max(|value|, FILTER_SCALE_FLOOR)`` (the noise entries ``F_ii``, ``sqrt(R_ii)``
+#: are small numbers), and differences step relative to it.
+FILTER_SCALE_FLOOR = 1e-3
 
 #: A step with ``d^T M d`` below this is below 1e-3 standard deviations in
 #: every direction: further steps change nothing the data can resolve.
@@ -477,7 +483,7 @@ def filter_exact_fit(result, measured, delta, vector, xtol):
     Every output's innovation RMS (over all manoeuvres) below
     :data:`EXACT_FIT_RATIO` of its signal RMS (:func:`fits_to_rounding`, as
     :func:`convergence` tests the residuals), and every step of `delta`
-    below `xtol` of ``max(|vector|, 1e-3)``. The caller passes the model's
+    below `xtol` of ``max(|vector|, FILTER_SCALE_FLOOR)``. The caller passes the model's
     and the nuisance entries only: on noise-free data the likelihood has no
     minimum in ``F`` and ``R`` (``ln det B`` falls without end as both go
     to 0, each scoring step halving them), while the innovations, zero at
@@ -500,8 +506,13 @@ def filter_exact_fit(result, measured, delta, vector, xtol):
     """
     innovations = [nu for nu, _ in result]
     variance = noise_variance(innovations)
-    small = np.all(np.abs(delta) <= xtol * np.maximum(np.abs(vector), 1e-3))
-    return bool(small and np.all(fits_to_rounding(variance, signal_rms(measured))))
+    return bool(_small_filter_step(delta, vector, xtol)
+                and np.all(fits_to_rounding(variance, signal_rms(measured))))
+
+
+def _small_filter_step(delta, vector, xtol):
+    """Whether every entry of the step `delta` (to `vector`) is below `xtol` of its scale."""
+    return bool(np.all(np.abs(delta) <= xtol * np.maximum(np.abs(vector), FILTER_SCALE_FLOOR)))
 
 
 def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=False):
@@ -519,7 +530,7 @@ def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=Fals
     changes = np.abs(np.diff(history[-STALLED_STEPS - 1:]))
     cost = history[-1]
     small_f = changes[-1] <= ftol * max(abs(cost), 1.0)
-    small_x = np.all(np.abs(delta) <= xtol * np.maximum(np.abs(vector), 1e-3))
+    small_x = _small_filter_step(delta, vector, xtol)
     tiny = damping == 0.0 and float(delta @ info @ delta) <= TINY_DECREMENT
     stalled = changes.size == STALLED_STEPS and np.all(changes <= ftol * max(abs(cost), 1.0))
     if small_f and (small_x or tiny or stalled):
