@@ -21,7 +21,7 @@ from unsteady_ss.identification._nonlinear import Columns, simulate_columns
 import unsteady_ss as us
 
 
-def _linear_rhs(t, x, u, p):
+def linear_rhs(t, x, u, p):
     """``A x + B u`` for one column or many (``A`` of shape (n, n) or (n, n, m))."""
     return (np.einsum("ij...,j...->i...", p["a"], x)
             + np.einsum("ij...,j...->i...", p["b"], u))
@@ -34,7 +34,7 @@ def test_linear_model_as_nlsys_matches_the_linear_estimators():
 
     def as_nlsys(p):  # x' = A x + B u, the matrices in sys.params (broadcast over columns)
         lin = short_period(p)
-        return control.nlsys(_linear_rhs, None, params={"a": lin.A, "b": lin.B},
+        return control.nlsys(linear_rhs, None, params={"a": lin.A, "b": lin.B},
                              states=["alpha", "q"], inputs=["elevator"], outputs=["alpha", "q"])
 
     data = short_period_record(3)

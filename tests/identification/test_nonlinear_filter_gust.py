@@ -20,6 +20,7 @@ import control
 import numpy as np
 import pytest
 from test_filter_error_gust import SP_TRUTH, dryden, gust_record, gust_short_period
+from test_nonlinear_filter import linear_rhs
 
 import unsteady_ss as us
 
@@ -30,16 +31,10 @@ SIGMA = {"V": 0.1, "alpha": 0.002, "q": 0.002, "theta": 0.002}
 LENGTH = 150.0  # the Dryden scale length [m]: a correlation time L / U of 2.8 s
 
 
-def _linear_rhs(t, x, u, p):
-    """``A x + B u`` for one column or many (``A`` of shape (n, n) or (n, n, m))."""
-    return (np.einsum("ij...,j...->i...", p["a"], x)
-            + np.einsum("ij...,j...->i...", p["b"], u))
-
-
 def gust_nlsys(p):
     """The short-period gust model x' = A x + B (elevator, w_gust) as a control.nlsys."""
     lin = gust_short_period(p)
-    return control.nlsys(_linear_rhs, None, params={"a": lin.A, "b": lin.B},
+    return control.nlsys(linear_rhs, None, params={"a": lin.A, "b": lin.B},
                          states=["alpha", "q"], inputs=["elevator", "w_gust"],
                          outputs=["alpha", "q"])
 

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 from test_filter_error import SP_TRUTH, short_period
 from test_filter_error_options import START, sp_record
+from test_nonlinear_filter import linear_rhs
 
 import unsteady_ss as us
 from unsteady_ss.identification import _filter_error as fem
@@ -27,16 +28,10 @@ F_SP = (0.02, 0.05)  # process noise on alpha and q of the records
 NOISE = {"alpha": 0.01, "q": 0.01}  # its start values
 
 
-def _linear_rhs(t, x, u, p):
-    """``A x + B u`` for one column or many (``A`` of shape (n, n) or (n, n, m))."""
-    return (np.einsum("ij...,j...->i...", p["a"], x)
-            + np.einsum("ij...,j...->i...", p["b"], u))
-
-
 def as_nlsys(p):
     """The short-period model x' = A x + B u as a control.nlsys (matrices in sys.params)."""
     lin = short_period(p)
-    return control.nlsys(_linear_rhs, None, params={"a": lin.A, "b": lin.B},
+    return control.nlsys(linear_rhs, None, params={"a": lin.A, "b": lin.B},
                          states=["alpha", "q"], inputs=["elevator"], outputs=["alpha", "q"])
 
 
