@@ -12,6 +12,7 @@ import csv
 import importlib.metadata
 import json
 import math
+import re
 import tomllib
 import warnings
 from pathlib import Path
@@ -366,3 +367,18 @@ def test_a_config_without_a_header_names_columns_by_index_or_is_refused(tmp_path
     with pytest.raises(ValueError, match=r"^identify config: data\.columns must name the columns "
                                          r"by 0-based index"):
         read_identify_config(_config(tmp_path, named))
+
+
+@pytest.mark.parametrize("keys", [("0", "00"), ("0", "²"), ("0", " 1")])
+def test_column_indices_that_are_not_plain_numbers_are_refused_naming_them(tmp_path, keys):
+    # reference: the keys as written; "00" and "0" would both be column 0 (the time lost to
+    # the elevator), "²" is a digit to str.isdigit but no int, " 1" is not an index
+    columns = '{ "time [s]" = "time", "DE [deg]" = "elevator", "AOA [deg]" = "alpha", ' \
+              '"Q [deg/s]" = "q", "NZ [g]" = "n_z" }'
+    text = CONFIG.read_text(encoding="utf-8").replace(
+        columns, f'{{ "{keys[0]}" = "time", "{keys[1]}" = "elevator" }}')
+    text = text.replace("inputs = [", "header = false\ninputs = [", 1)
+    with pytest.raises(ValueError, match=r"^identify config: data\.columns must name the columns "
+                                         r"by 0-based index .* when header = false; got "
+                                         + re.escape(repr([keys[1]])) + "$"):
+        read_identify_config(_config(tmp_path, text))

@@ -157,9 +157,12 @@ def read_identify_config(path):
     data, model = doc["data"], doc["model"]
     data["file"] = path.parent / data["file"]
     if not data.get("header", True):  # columns by 0-based index: TOML keys are strings
-        if not all(k.isdigit() for k in data["columns"]):
+        wrong = [k for k in data["columns"]  # "00" would be column 0 twice, "²" no int
+                 if not (k.isascii() and k.isdigit()) or str(int(k)) != k]
+        if wrong:
             raise ValueError(f"{_PREFIX} data.columns must name the columns by 0-based index "
-                             "(\"0\" = \"time\") when header = false")
+                             f"(\"0\" = \"time\", no leading zeros) when header = false; "
+                             f"got {wrong}")
         data["columns"] = {int(k): v for k, v in data["columns"].items()}
     return IdentifyConfig(path=path, data=data,
                           aircraft=(NAVION if model["aircraft"] == NAVION
