@@ -68,7 +68,7 @@ def write_atomic(path, data, mode="w"):
 
 
 def read_text(path, encoding="utf-8-sig"):
-    """The UTF-8 text of the file `path`, or ValueError naming it.
+    """Return the UTF-8 text of the file `path`, or raise ValueError naming it.
 
     The one reading of the text readers' files (the caller has checked the
     path, :func:`~unsteady_ss._validation.as_readable_file`): a file that
@@ -89,7 +89,7 @@ def read_text(path, encoding="utf-8-sig"):
 
 
 def load_toml(path):
-    """The TOML document of the file `path` as a dict, or ValueError naming the file.
+    """Return the TOML document of the file `path` as a dict, or raise ValueError naming it.
 
     Read by :func:`read_text`; a file that is no TOML gives where it stops
     being TOML, one nested too deeply for ``tomllib`` (which recurses) says so.

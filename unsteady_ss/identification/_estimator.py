@@ -473,7 +473,7 @@ def _set_up(request):
 
 
 def first_model(builder, names, theta, argument="initial"):
-    """The builder's model at the starting values; a refusal is a ValueError naming `argument`.
+    """Build the model at the starting values; a refusal is a ValueError naming `argument`.
 
     `argument` names the start values (``"initial"``; a shaping filter's
     ``"input_noise['w_gust'].initial"``) in the messages.

@@ -478,7 +478,7 @@ def filter_damped_step(vector, cost, info, grad, free, damping, lower, upper, ev
 
 
 def filter_exact_fit(result, measured, delta, vector, xtol):
-    """Whether a filter-error step ends on noise-free data: the innovations fitted to rounding.
+    """Tell whether a filter-error step ends on noise-free data (innovations fitted to rounding).
 
     Every output's innovation RMS (over all manoeuvres) below
     :data:`EXACT_FIT_RATIO` of its signal RMS (:func:`fits_to_rounding`, as
