@@ -126,3 +126,30 @@ def test_foh_matrices_of_a_first_order_lag_match_the_closed_form():
     e = np.exp(-dt)
     assert np.allclose([phi[0, 0], g1[0, 0], g2[0, 0]], [e, 1 - e, (dt - 1 + e) / dt],
                        rtol=1e-13)
+
+
+def test_foh_matrices_of_a_stack_equal_each_model_sampled_alone():
+    # reference: the same function called once per model (the 2-D path), and
+    # the lags' closed forms e^{-k dt}, (1 - e^{-k dt}) / k
+    rng = np.random.default_rng(3)
+    stack = rng.normal(size=(4, 3, 3)) - 2 * np.eye(3)
+    b = rng.normal(size=(3, 2))
+    for shared in (b, np.array([b * (i + 1) for i in range(4)])):
+        phi, g1, g2 = foh_matrices(stack, shared, 0.05)
+        for i, a in enumerate(stack):
+            alone = foh_matrices(a, shared if shared.ndim == 2 else shared[i], 0.05)
+            for batched, single in zip((phi[i], g1[i], g2[i]), alone, strict=True):
+                assert np.array_equal(batched, single)
+    phi, g1, _ = foh_matrices([[[-1.0]], [[-2.0]]], [[1.0]], 0.1)
+    assert np.allclose(phi.ravel(), np.exp([-0.1, -0.2]), rtol=1e-14)
+    assert np.allclose(g1.ravel(), [1 - np.exp(-0.1), (1 - np.exp(-0.2)) / 2], rtol=1e-13)
+
+
+@pytest.mark.parametrize("a, b", [
+    (np.zeros((2, 1, 2, 2)), np.zeros((2, 1))),  # four dimensions
+    (np.zeros((2, 2, 2)), np.zeros((3, 2, 1))),  # stacks of different k
+    (np.zeros((2, 2, 2)), np.zeros((2, 3, 1))),  # n differs
+])
+def test_foh_matrices_refuses_stacks_of_the_wrong_shapes(a, b):
+    with pytest.raises(ValueError, match="a must be square .* or a stack"):
+        foh_matrices(a, b, 0.05)

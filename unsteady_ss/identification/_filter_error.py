@@ -168,7 +168,7 @@ import scipy.linalg
 from .._record import Matrix, Record
 from .._threads import single_blas_thread
 from .._validation import as_finite_scalar, as_instance, as_names
-from ..lti import prefix_recursion
+from ..lti import foh_matrices, prefix_recursion
 from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, first_model, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
@@ -680,23 +680,18 @@ def _sampled(problem, a, ff, dt, r):
 
 
 def _sampled_all(problem, pairs, dt, r):
-    """:func:`_sampled` of every ``(A, F F^T)`` of `pairs`: those not kept by one batched
-    ``expm`` of the first-order-hold blocks (those of :func:`~unsteady_ss.lti.foh_matrices`
-    with ``B = I``) and one of Van Loan's (Eqs. 3-4), the same arithmetic per matrix as one
-    at a time."""
+    """:func:`_sampled` of every ``(A, F F^T)`` of `pairs`: those not kept by one
+    :func:`~unsteady_ss.lti.foh_matrices` of their stack with ``B = I`` and one ``expm``
+    of Van Loan's (Eqs. 3-4), the same arithmetic per matrix as one at a time."""
     n = pairs[0][0].shape[0]
     keys = [(a.tobytes(), dt, r) for a, _ in pairs]
     new = {key: a for key, (a, _) in zip(keys, pairs, strict=True) if key not in problem.sampling}
     if len(problem.sampling) + len(new) > SAMPLING_CACHE:
         problem.sampling.clear()
         new = dict(zip(keys, (a for a, _ in pairs), strict=True))
-    if new:  # foh_matrices(A, I, dt / r) of each, in one call (3)
-        big = np.zeros((len(new), 3 * n, 3 * n))
-        big[:, :n, :n] = np.array(list(new.values())) * (dt / r)
-        big[:, :n, n:2 * n] = np.eye(n) * (dt / r)
-        big[:, n:2 * n, 2 * n:] = np.eye(n)
-        for key, e in zip(new, _expm(big), strict=True):
-            phi_h, g1, g2 = e[:n, :n], e[:n, n:2 * n], e[:n, 2 * n:]
+    if new:  # the first-order-hold matrices of each, in one call (3)
+        sampled = foh_matrices(np.array(list(new.values())), np.eye(n), dt / r)
+        for key, phi_h, g1, g2 in zip(new, *sampled, strict=True):
             powers = [np.linalg.matrix_power(phi_h, r - 1 - i) for i in range(r)]
             terms = [(p @ (g1 - g2), p @ g2) for p in powers]  # (14)
             problem.sampling[key] = (phi_h @ powers[0], terms, {})
@@ -718,16 +713,6 @@ def _sampled_all(problem, pairs, dt, r):
             noises[nk] = 0.5 * (q + q.T)
     return [(phi, terms, noises[nk]) for (phi, terms, noises), nk in zip(kept, noise_keys,
                                                                            strict=True)]
-
-
-def _expm(blocks):
-    """``scipy.linalg.expm`` of a stack, a FloatingPointError where it overflows."""
-    with np.errstate(over="ignore", invalid="ignore"):
-        e = scipy.linalg.expm(blocks)
-    if not np.all(np.isfinite(e)):
-        raise FloatingPointError("the transition matrix exp(A dt) overflows: the model grows by "
-                                 "more than 1e308 within one sample")
-    return e
 
 
 def _filter_matrices(problem, mats, ff, r2, dt, r):

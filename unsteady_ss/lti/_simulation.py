@@ -87,21 +87,21 @@ def foh_matrices(a, b, dt):
 
     Parameters
     ----------
-    a : array_like, shape (n, n)
+    a : array_like, shape (n, n) or (k, n, n)
         State matrix, finite, in the time unit of `dt` (per second for the
-        aircraft models).
-    b : array_like, shape (n, m)
-        Input matrix, finite.
+        aircraft models); or a stack of `k` of them, sampled in one call.
+    b : array_like, shape (n, m) or (k, n, m)
+        Input matrix, finite: one for all the stack's models, or one each.
     dt : float
         Sample interval, > 0 (seconds for the aircraft models).
 
     Returns
     -------
-    Phi : ndarray, shape (n, n)
+    Phi : ndarray, shape (n, n) or (k, n, n)
         ``exp(A dt)``.
-    G1 : ndarray, shape (n, m)
+    G1 : ndarray, shape (n, m) or (k, n, m)
         ``int_0^dt exp(A (dt - tau)) B dtau``.
-    G2 : ndarray, shape (n, m)
+    G2 : ndarray, shape (n, m) or (k, n, m)
         ``int_0^dt exp(A (dt - tau)) B tau / dt dtau``.
 
     Raises
@@ -129,24 +129,31 @@ def foh_matrices(a, b, dt):
     >>> from unsteady_ss.lti import foh_matrices
     >>> [m.round(6) for m in foh_matrices([[-1.0]], [[1.0]], dt=0.1)]
     [array([[0.904837]]), array([[0.095163]]), array([[0.048374]])]
+
+    Two lags at once, each matrix as if sampled alone:
+
+    >>> phi, g1, g2 = foh_matrices([[[-1.0]], [[-2.0]]], [[1.0]], dt=0.1)
+    >>> phi.ravel().round(6), g1.ravel().round(6)
+    (array([0.904837, 0.818731]), array([0.095163, 0.090635]))
     """
-    a = as_float_array(a, "a", ndim=2)
-    b = as_float_array(b, "b", allow_empty=True, ndim=2)
-    if a.shape[0] != a.shape[1] or b.shape[0] != a.shape[0]:
-        raise ValueError(f"a must be square (n, n) and b (n, m) with the same n; got "
-                         f"{a.shape} and {b.shape}")
+    a = as_float_array(a, "a")
+    b = as_float_array(b, "b", allow_empty=True)
+    if a.ndim not in (2, 3) or a.shape[-1] != a.shape[-2] or b.ndim not in (2, a.ndim) \
+            or b.shape[-2] != a.shape[-1] or (b.ndim == 3 and b.shape[0] != a.shape[0]):
+        raise ValueError(f"a must be square (n, n) or a stack (k, n, n), and b (n, m) or "
+                         f"(k, n, m) with the same n (and k); got {a.shape} and {b.shape}")
     return _foh_matrices(a, b, as_positive_scalar(dt, "dt"))
 
 
 def _foh_matrices(a, b, dt):
-    """:func:`foh_matrices` of validated arguments."""
-    n, m = b.shape
-    big = np.zeros((n + 2 * m, n + 2 * m), dtype=np.result_type(a, b, float))
-    big[:n, :n] = a * dt
-    big[:n, n:n + m] = b * dt
-    big[n:n + m, n + m:] = np.eye(m)
-    e = _expm(big)
-    return e[:n, :n], e[:n, n:n + m], e[:n, n + m:]
+    """:func:`foh_matrices` of validated arguments (a stack on the first axis too)."""
+    n, m = b.shape[-2:]
+    big = np.zeros(a.shape[:-2] + (n + 2 * m, n + 2 * m), dtype=np.result_type(a, b, float))
+    big[..., :n, :n] = a * dt
+    big[..., :n, n:n + m] = b * dt
+    big[..., n:n + m, n + m:] = np.eye(m)
+    e = _expm(big)  # scipy's expm of a stack: slice by slice, each as alone
+    return e[..., :n, :n], e[..., :n, n:n + m], e[..., :n, n + m:]
 
 
 def _expm(big):
