@@ -280,6 +280,30 @@ def test_nonlinear_refusals():
         us.output_error(switching, DUFFING, data)
 
 
+def _missing_parameter(p):
+    """duffing without ``e`` in its params (its right-hand side reads ``p["e"]``)."""
+    return duffing({k: p[k] for k in ("k", "c")})
+
+
+def _missing_attribute(p):
+    """A system whose right-hand side reads an attribute its params do not have."""
+    return control.nlsys(lambda t, x, u, q: q.missing, None, states=["x", "v"], inputs=["u"],
+                         outputs=["x", "v"], params=dict(p))
+
+
+@pytest.mark.parametrize("builder, raised", [(_missing_parameter, "KeyError: 'e'"),
+                                             (_missing_attribute, "AttributeError")])
+def test_a_model_whose_functions_cannot_run_is_refused_naming_the_builder(builder, raised):
+    # before: the raw KeyError from deep inside the integrator (output_error) or
+    # the filter's "initial: the model's response ... is not finite"
+    data = duffing_record(dt=0.1)
+    for estimate, options in ((us.output_error, {}),
+                              (us.filter_error, {"process_noise": {"v": 0.01}})):
+        with pytest.raises(TypeError, match=r"builder must return systems whose updfcn .*"
+                                            + raised):
+            estimate(builder, {"k": 4.0, "c": 0.6}, data, **options)
+
+
 def test_predict_a_nonlinear_estimate_on_another_record():
     # reference: the other record simulated by control.input_output_response
     fit = us.output_error(duffing, {"k": 3.0, "c": 1.0, "e": 1.0}, duffing_record(0))

@@ -97,6 +97,13 @@ def _stacked(systems):
         return None
 
 
+#: What a nonlinear model's own functions raise when they cannot run at all
+#: (a parameter missing from their ``params``, a wrong signature), whatever
+#: the values: the builder is refused. A ``ValueError`` or arithmetic error
+#: stays a refusal of the values, as a trial step's.
+MODEL_FAILURES = (TypeError, IndexError, KeyError, AttributeError)
+
+
 class Columns:
     """Models evaluated together, one column each (module notes: vectorisation).
 
@@ -122,15 +129,23 @@ class Columns:
         bool
             Whether the batch is evaluated together.
         """
-        if self.params is None:
+        params, self.params = self.params, None
+        try:
+            single = (self.rhs(t, x, u), self.out(t, x, u))
+        except MODEL_FAILURES as exc:
+            raise TypeError(f"builder must return systems whose updfcn and outfcn take the "
+                            f"state, the input and the system's params; they "
+                            f"raise {type(exc).__name__}: {exc} (does a function read a "
+                            "parameter its system's params lack?)") from exc
+        if params is None:
             return False
+        self.params = params
         try:
             batched = (self.rhs(t, x, u), self.out(t, x, u))
         except (TypeError, ValueError, IndexError):  # functions of one column only
             self.params = None
             return False
-        params, self.params = self.params, None
-        single = (self.rhs(t, x, u), self.out(t, x, u))
+        self.params = None
         if all(np.shape(a) == np.shape(b) and np.allclose(a, b, rtol=BATCH_RTOL, atol=0.0,
                                                           equal_nan=True)
                for a, b in zip(batched, single, strict=True)):
