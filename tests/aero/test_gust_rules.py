@@ -2,7 +2,10 @@
 
 Küssner's function (G5, G6) and the gust's effective angle (G10) subtract the
 closed-form ``x^(-3/2)`` tail from their densities on the same fixed rule;
-``_branch_cut_rule(density, tail_coefficient)`` builds both.
+``_branch_cut_rule(density, tail_coefficient)`` builds both. The sum over the
+rule skips the terms far out in ``x`` and takes those near 0 by their Taylor
+moments; it is checked against the direct sum of every term in extended
+precision (``numpy.longdouble``), its reference.
 """
 
 import numpy as np
@@ -32,8 +35,36 @@ def test_both_sums_are_bit_for_bit_those_of_their_former_rules(function, density
     built = gust._branch_cut_rule(density, coefficient)
     assert np.array_equal(built[0], rule[0]) and np.array_equal(built[1], rule[1])
     assert not built[1].flags.writeable  # the cached arrays cannot be changed by a caller
-    expected = single_blas_thread(gust._branch_cut_sum)(S, rule, coefficient)
+    assert np.array_equal(built[2], gust._taylor_moments(*rule))
+    expected = single_blas_thread(gust._branch_cut_sum)(S, (*rule, built[2]), coefficient)
     assert np.array_equal(function(S), expected)
+
+
+def _direct_sum_in_extended_precision(s, rule, coefficient):
+    # 1 - c T(s) - sum_j w_j exp(-x_j s) over every node, in numpy.longdouble
+    # (64-bit mantissa on x86-64): the sum the fast path must equal to rounding
+    x, wf = (np.asarray(a, dtype=np.longdouble) for a in rule[:2])
+    with np.errstate(under="ignore", over="ignore"):
+        lag = np.exp(-np.outer(np.asarray(s, dtype=np.longdouble), x)) @ wf
+    return 1.0 - coefficient * np.asarray(gust._tail_transform(s), dtype=np.longdouble) - lag
+
+
+@pytest.mark.parametrize("density, coefficient", [
+    (gust._branch_cut_density, gust._TAIL_COEFFICIENT),
+    (gust._angle_density, gust._ANGLE_TAIL_COEFFICIENT),
+])
+def test_the_sum_by_moments_and_cutoffs_is_the_direct_sum_to_rounding(density, coefficient):
+    # tiny to huge s, a dense grid (blocks of several ratios and the element cap),
+    # unsorted: measured 1.7e-16 and 1.2e-16 (the direct double sum: 2.9e-16, 3.3e-16)
+    s = np.concatenate([np.geomspace(1e-300, 1e13, 900), np.linspace(1e-6, 300.0, 9000)[::-1],
+                        [1e20, 1e100, 1e300, np.finfo(float).max]])
+    rule = gust._branch_cut_rule(density, coefficient)
+    fast = single_blas_thread(gust._branch_cut_sum)(s, rule, coefficient)
+    reference = _direct_sum_in_extended_precision(s, rule, coefficient)
+    assert np.max(np.abs(fast - reference)) < 4e-16
+    # one point at a time (its own block) agrees with the blocks to rounding
+    pointwise = [gust._branch_cut_sum(s[i : i + 1], rule, coefficient)[0] for i in range(0, s.size, 97)]
+    np.testing.assert_allclose(pointwise, fast[::97], rtol=0, atol=4e-16)
 
 
 def test_kussner_and_the_effective_angle_share_the_one_builder(monkeypatch):

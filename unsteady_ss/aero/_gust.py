@@ -254,7 +254,15 @@ _PANEL_RATIO = 4.0
 _PANEL_NODES = 16
 # Nodes with x s beyond this are left out of the sum (e^-50 ~ 2e-22).
 _EXP_CUTOFF = 50.0
-# Upper bound on the number of elements of one exp(-outer(s, x)) block.
+# Nodes with x s_max below this enter the sum of a block by their moments,
+# a Taylor polynomial of this order in s: remainder < 1/21! ~ 2e-20 of the
+# weights (whose magnitudes add up to ~1).
+_TAYLOR_REACH = 1.0
+_TAYLOR_ORDER = 20
+# A block's points span at most this ratio s_max/s_min (so ~4 panels, some
+# 70 nodes, remain between the Taylor reach and the cutoff) ...
+_BLOCK_RATIO = 2.0
+# ... and at most this many elements of exp(-outer(s, x)).
 _BLOCK_ELEMENTS = 1 << 19
 
 
@@ -369,11 +377,11 @@ def _tail_transform(s):
 
 @functools.lru_cache(maxsize=2)
 def _branch_cut_rule(density, tail_coefficient):
-    """Nodes ``x`` and weights ``w * (density - c h)(x)`` of the fixed rule for (G6).
+    """Nodes ``x``, weights ``w * (density - c h)(x)`` and moments of the fixed rule for (G6).
 
     One builder for both branch-cut densities: Küssner's ``g`` (G5) with
     ``c = c_inf`` and the effective angle's ``g_e`` (G10) with
-    ``c = 2 c_inf``; each pair is built once and cached (read-only arrays).
+    ``c = 2 c_inf``; each rule is built once and cached (read-only arrays).
 
     Composite 16-point Gauss-Legendre on geometrically graded panels
     ``[x_j, 4 x_j]`` from ``1e-14`` to beyond ``1e10``: the panels resolve
@@ -392,32 +400,56 @@ def _branch_cut_rule(density, tail_coefficient):
 
     Returns
     -------
-    (ndarray, ndarray)
-        Nodes (ascending) and weights times the remainder density.
+    (ndarray, ndarray, ndarray)
+        Nodes (ascending), weights times the remainder density, and their
+        prefix moments (:func:`_taylor_moments`).
     """
     x, weights = geometric_gauss_rule(_X_LOW, _X_HIGH, _PANEL_RATIO, _PANEL_NODES)
     remainder = density(x) - tail_coefficient * _tail_density(x)  # (G6)
     wf = weights * remainder
-    x.setflags(write=False)
-    wf.setflags(write=False)
-    return x, wf
+    moments = _taylor_moments(x, wf)
+    for array in (x, wf, moments):
+        array.setflags(write=False)
+    return x, wf, moments
+
+
+def _taylor_moments(x, wf):
+    """Prefix moments ``M[i, k] = sum_{j<i} wf_j (-x_j)^k / k!``, ``k <= _TAYLOR_ORDER``.
+
+    ``sum_{j<i} wf_j e^{-x_j s} = sum_k M[i, k] s^k`` to below ``1e-19``
+    while ``x_{i-1} s <= _TAYLOR_REACH``. Summed in extended precision
+    (``numpy.longdouble``), then rounded once: each moment is exact to
+    rounding; ``x^k`` stays below ``1e213``.
+    """
+    k = np.arange(_TAYLOR_ORDER + 1)
+    wide = np.longdouble
+    factorials = np.cumprod(np.concatenate(([1], k[1:]))).astype(wide)
+    terms = wf.astype(wide)[:, None] * (-x.astype(wide)[:, None]) ** k / factorials
+    moments = np.zeros((x.size + 1, k.size), dtype=wide)
+    moments[1:] = np.cumsum(terms, axis=0)
+    return moments.astype(float)
 
 
 def _branch_cut_sum(s, rule, tail_coefficient):
     """``1 - c T(s) - sum_j w_j e^{-x_j s}`` (G6) for validated 1-D ``s > 0``.
 
-    The points are taken in ascending order, block by block; in a block
-    whose smallest point is ``s_min`` the nodes with
-    ``x s_min > _EXP_CUTOFF`` are skipped (their terms are below
-    ``e^-50`` times the weights, whose magnitudes add up to ~1), which
-    spares the slow underflowing exponentials.
+    The points are taken in ascending order, in blocks spanning at most a
+    ratio :data:`_BLOCK_RATIO`. In a block of points ``s_min .. s_max``
+    the nodes with ``x s_min > _EXP_CUTOFF`` are skipped (their terms are
+    below ``e^-50`` times the weights, whose magnitudes add up to ~1),
+    those with ``x s_max < _TAYLOR_REACH`` are summed at once by their
+    Taylor moments (Horner's rule in ``s``), and only the few panels
+    between (~70 nodes instead of ~400) by ``exp(-outer(s, x))``. Equal
+    to the direct sum of every term to rounding (tested against it in
+    extended precision).
 
     Parameters
     ----------
     s : ndarray
         Reduced times [half-chords], > 0.
-    rule : (ndarray, ndarray)
-        Nodes ``x`` (ascending) and weights times the remainder density.
+    rule : (ndarray, ndarray, ndarray)
+        Nodes ``x`` (ascending), weights times the remainder density and
+        their prefix moments (:func:`_branch_cut_rule`).
     tail_coefficient : float
         ``c``, the coefficient of the closed-form ``x^{-3/2}`` tail ``T(s)``.
 
@@ -425,19 +457,26 @@ def _branch_cut_sum(s, rule, tail_coefficient):
     -------
     ndarray
     """
-    x, wf = rule
+    x, wf, moments = rule
     order = np.argsort(s, kind="stable")
     ascending = s[order]
     values = np.empty_like(ascending)
-    block = max(1, _BLOCK_ELEMENTS // x.size)
+    start = 0
     with np.errstate(over="ignore", under="ignore"):
-        for start in range(0, ascending.size, block):
-            chunk = ascending[start : start + block]
-            used = int(np.searchsorted(x, _EXP_CUTOFF / chunk[0]))
-            lag = np.exp(-np.outer(chunk, x[:used])) @ wf[:used]
-            values[start : start + block] = (
-                1.0 - tail_coefficient * _tail_transform(chunk) - lag  # (G6)
-            )
+        while start < ascending.size:
+            lowest = ascending[start]
+            used = int(np.searchsorted(x, _EXP_CUTOFF / lowest))
+            stop = int(np.searchsorted(ascending, _BLOCK_RATIO * lowest, side="right"))
+            first = min(int(np.searchsorted(x, _TAYLOR_REACH / ascending[stop - 1])), used)
+            stop = min(stop, start + max(1, _BLOCK_ELEMENTS // max(1, used - first)))
+            chunk = ascending[start:stop]
+            first = min(int(np.searchsorted(x, _TAYLOR_REACH / chunk[-1])), used)
+            near = np.full(chunk.size, moments[first, -1])
+            for moment in moments[first, -2::-1]:
+                near = near * chunk + moment  # sum_{x_j < reach/s_max} w_j e^{-x_j s}
+            lag = near + np.exp(-np.outer(chunk, x[first:used])) @ wf[first:used]
+            values[start:stop] = 1.0 - tail_coefficient * _tail_transform(chunk) - lag  # (G6)
+            start = stop
     out = np.empty_like(values)
     out[order] = values
     return out
