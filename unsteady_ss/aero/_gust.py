@@ -259,10 +259,10 @@ _EXP_CUTOFF = 50.0
 # weights (whose magnitudes add up to ~1).
 _TAYLOR_REACH = 1.0
 _TAYLOR_ORDER = 20
-# A block's points span at most this ratio s_max/s_min (so ~4 panels, some
-# 70 nodes, remain between the Taylor reach and the cutoff) ...
+# A block's points span at most this ratio s_max/s_min (so ~5 panels remain
+# between the Taylor reach and the cutoff) ...
 _BLOCK_RATIO = 2.0
-# ... and at most this many elements of exp(-outer(s, x)).
+# ... and at most this many elements of one panel's exp(-outer(s, x)).
 _BLOCK_ELEMENTS = 1 << 19
 
 
@@ -434,22 +434,32 @@ def _branch_cut_sum(s, rule, tail_coefficient):
     """``1 - c T(s) - sum_j w_j e^{-x_j s}`` (G6) for validated 1-D ``s > 0``.
 
     The points are taken in ascending order, in blocks spanning at most a
-    ratio :data:`_BLOCK_RATIO`. In a block of points ``s_min .. s_max``
-    the nodes with ``x s_min > _EXP_CUTOFF`` are skipped (their terms are
-    below ``e^-50`` times the weights, whose magnitudes add up to ~1),
-    those with ``x s_max < _TAYLOR_REACH`` are summed at once by their
-    Taylor moments (Horner's rule in ``s``), and only the few panels
-    between (~70 nodes instead of ~400) by ``exp(-outer(s, x))``. Equal
-    to the direct sum of every term to rounding (tested against it in
-    extended precision).
+    ratio :data:`_BLOCK_RATIO`. In a block of points ``s_min .. s_max``:
+
+    * the nodes with ``x s_max < _TAYLOR_REACH``, up to the start of a
+      panel, are summed at once by their Taylor moments (Horner's rule);
+    * those with ``x s_min > _EXP_CUTOFF``, beyond the end of a panel, are
+      skipped (their terms are below ``e^-50`` times the weights, whose
+      magnitudes add up to ~1);
+    * the ~5 panels between take 16 exponentials per point, those of the
+      first: the nodes of a panel are exactly 4 times those of the one
+      below (``_PANEL_RATIO = 2^2``), so ``e^{-4 x s}``, the next panel's
+      terms, is the square of the square. The relative error of
+      ``e^{-X}`` so made grows like ``X / X_0`` from its first panel's
+      ``X_0 >= _TAYLOR_REACH / 8``: its absolute error stays below
+      ``8 max(X e^{-X}) eps ~ 3 eps``.
+
+    Equal to the direct sum of every term to rounding (tested against it
+    in extended precision); some 16 exponentials per point instead of ~400.
 
     Parameters
     ----------
     s : ndarray
         Reduced times [half-chords], > 0.
     rule : (ndarray, ndarray, ndarray)
-        Nodes ``x`` (ascending), weights times the remainder density and
-        their prefix moments (:func:`_branch_cut_rule`).
+        Nodes ``x`` (ascending: a midpoint node, then panels of
+        ``_PANEL_NODES``), weights times the remainder density, and their
+        prefix moments (:func:`_branch_cut_rule`).
     tail_coefficient : float
         ``c``, the coefficient of the closed-form ``x^{-3/2}`` tail ``T(s)``.
 
@@ -458,25 +468,36 @@ def _branch_cut_sum(s, rule, tail_coefficient):
     ndarray
     """
     x, wf, moments = rule
+    n = _PANEL_NODES
     order = np.argsort(s, kind="stable")
     ascending = s[order]
     values = np.empty_like(ascending)
     start = 0
     with np.errstate(over="ignore", under="ignore"):
         while start < ascending.size:
-            lowest = ascending[start]
-            used = int(np.searchsorted(x, _EXP_CUTOFF / lowest))
-            stop = int(np.searchsorted(ascending, _BLOCK_RATIO * lowest, side="right"))
-            first = min(int(np.searchsorted(x, _TAYLOR_REACH / ascending[stop - 1])), used)
-            stop = min(stop, start + max(1, _BLOCK_ELEMENTS // max(1, used - first)))
-            chunk = ascending[start:stop]
-            first = min(int(np.searchsorted(x, _TAYLOR_REACH / chunk[-1])), used)
-            near = np.full(chunk.size, moments[first, -1])
-            for moment in moments[first, -2::-1]:
-                near = near * chunk + moment  # sum_{x_j < reach/s_max} w_j e^{-x_j s}
-            lag = near + np.exp(-np.outer(chunk, x[first:used])) @ wf[first:used]
-            values[start:stop] = 1.0 - tail_coefficient * _tail_transform(chunk) - lag  # (G6)
-            start = stop
+            stop = int(np.searchsorted(ascending, _BLOCK_RATIO * ascending[start], side="right"))
+            chunk = ascending[start : min(stop, start + _BLOCK_ELEMENTS // n)]
+            used = int(np.searchsorted(x, _EXP_CUTOFF / chunk[0]))  # nodes before the cutoff
+            first = int(np.searchsorted(x, _TAYLOR_REACH / chunk[-1]))
+            panel = max(first - 1, 0) // n  # the panel of node `first`
+            taylor = 1 + panel * n if first else 0  # nodes [0, taylor) by their moments
+            lag = np.full(chunk.size, moments[taylor, -1])
+            for moment in moments[taylor, -2::-1]:
+                lag = lag * chunk + moment  # sum_{j < taylor} w_j e^{-x_j s}
+            if taylor == 0 and used:
+                lag += np.exp(-chunk * x[0]) * wf[0]  # s > 1e14: the midpoint node too
+            terms = None
+            for low in range(1 + panel * n, used, n):
+                if terms is None:
+                    terms = np.exp(-np.outer(chunk, x[low : low + n]))
+                else:
+                    terms *= terms
+                    terms *= terms  # e^{-4 x s}: this panel's nodes are 4 x the last's
+                lag += terms @ wf[low : low + n]
+            values[start : start + chunk.size] = (
+                1.0 - tail_coefficient * _tail_transform(chunk) - lag  # (G6)
+            )
+            start += chunk.size
     out = np.empty_like(values)
     out[order] = values
     return out
