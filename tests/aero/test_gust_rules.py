@@ -61,10 +61,21 @@ def test_the_sum_by_moments_and_cutoffs_is_the_direct_sum_to_rounding(density, c
     rule = gust._branch_cut_rule(density, coefficient)
     fast = single_blas_thread(gust._branch_cut_sum)(s, rule, coefficient)
     reference = _direct_sum_in_extended_precision(s, rule, coefficient)
-    assert np.max(np.abs(fast - reference)) < 4e-16
+    # (where numpy.longdouble is only double, the reference has the direct sum's rounding)
+    bound = 4e-16 if np.finfo(np.longdouble).eps < 1e-18 else 1.5e-15
+    assert np.max(np.abs(fast - reference)) < bound
     # one point at a time (its own block) agrees with the blocks to rounding
     pointwise = [gust._branch_cut_sum(s[i : i + 1], rule, coefficient)[0] for i in range(0, s.size, 97)]
-    np.testing.assert_allclose(pointwise, fast[::97], rtol=0, atol=4e-16)
+    np.testing.assert_allclose(pointwise, fast[::97], rtol=0, atol=bound)
+
+
+def test_each_panel_of_the_rule_is_exactly_four_times_the_one_below():
+    # the squaring in _branch_cut_sum needs x_{p+1,k} = 4 x_{p,k} bit for bit
+    # (panels [x_j, 4 x_j] scale by a power of 2, which floating point keeps exact)
+    x = gust._branch_cut_rule(gust._branch_cut_density, gust._TAIL_COEFFICIENT)[0]
+    n = gust._PANEL_NODES
+    assert gust._PANEL_RATIO == 4.0 and (x.size - 1) % n == 0
+    assert np.array_equal(x[1 + n :], 4.0 * x[1:-n])
 
 
 def test_kussner_and_the_effective_angle_share_the_one_builder(monkeypatch):

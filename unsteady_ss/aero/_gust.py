@@ -423,7 +423,7 @@ def _taylor_moments(x, wf):
     """
     k = np.arange(_TAYLOR_ORDER + 1)
     wide = np.longdouble
-    factorials = np.cumprod(np.concatenate(([1], k[1:]))).astype(wide)
+    factorials = np.cumprod(np.maximum(k, 1).astype(wide))  # k!
     terms = wf.astype(wide)[:, None] * (-x.astype(wide)[:, None]) ** k / factorials
     moments = np.zeros((x.size + 1, k.size), dtype=wide)
     moments[1:] = np.cumsum(terms, axis=0)
