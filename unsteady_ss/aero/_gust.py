@@ -254,7 +254,15 @@ _PANEL_RATIO = 4.0
 _PANEL_NODES = 16
 # Nodes with x s beyond this are left out of the sum (e^-50 ~ 2e-22).
 _EXP_CUTOFF = 50.0
-# Upper bound on the number of elements of one exp(-outer(s, x)) block.
+# Nodes with x s_max below this enter the sum of a block by their moments,
+# a Taylor polynomial of this order in s: remainder < 1/21! ~ 2e-20 of the
+# weights (whose magnitudes add up to ~1).
+_TAYLOR_REACH = 1.0
+_TAYLOR_ORDER = 20
+# A block's points span at most this ratio s_max/s_min (so ~5 panels remain
+# between the Taylor reach and the cutoff) ...
+_BLOCK_RATIO = 2.0
+# ... and at most this many elements of one panel's exp(-outer(s, x)).
 _BLOCK_ELEMENTS = 1 << 19
 
 
@@ -369,11 +377,11 @@ def _tail_transform(s):
 
 @functools.lru_cache(maxsize=2)
 def _branch_cut_rule(density, tail_coefficient):
-    """Nodes ``x`` and weights ``w * (density - c h)(x)`` of the fixed rule for (G6).
+    """Nodes ``x``, weights ``w * (density - c h)(x)`` and moments of the fixed rule for (G6).
 
     One builder for both branch-cut densities: Küssner's ``g`` (G5) with
     ``c = c_inf`` and the effective angle's ``g_e`` (G10) with
-    ``c = 2 c_inf``; each pair is built once and cached (read-only arrays).
+    ``c = 2 c_inf``; each rule is built once and cached (read-only arrays).
 
     Composite 16-point Gauss-Legendre on geometrically graded panels
     ``[x_j, 4 x_j]`` from ``1e-14`` to beyond ``1e10``: the panels resolve
@@ -392,32 +400,66 @@ def _branch_cut_rule(density, tail_coefficient):
 
     Returns
     -------
-    (ndarray, ndarray)
-        Nodes (ascending) and weights times the remainder density.
+    (ndarray, ndarray, ndarray)
+        Nodes (ascending), weights times the remainder density, and their
+        prefix moments (:func:`_taylor_moments`).
     """
     x, weights = geometric_gauss_rule(_X_LOW, _X_HIGH, _PANEL_RATIO, _PANEL_NODES)
     remainder = density(x) - tail_coefficient * _tail_density(x)  # (G6)
     wf = weights * remainder
-    x.setflags(write=False)
-    wf.setflags(write=False)
-    return x, wf
+    moments = _taylor_moments(x, wf)
+    for array in (x, wf, moments):
+        array.setflags(write=False)
+    return x, wf, moments
+
+
+def _taylor_moments(x, wf):
+    """Prefix moments ``M[i, k] = sum_{j<i} wf_j (-x_j)^k / k!``, ``k <= _TAYLOR_ORDER``.
+
+    ``sum_{j<i} wf_j e^{-x_j s} = sum_k M[i, k] s^k`` to below ``1e-19``
+    while ``x_{i-1} s <= _TAYLOR_REACH``. Summed in extended precision
+    (``numpy.longdouble``), then rounded once: each moment is exact to
+    rounding; ``x^k`` stays below ``1e213``.
+    """
+    k = np.arange(_TAYLOR_ORDER + 1)
+    wide = np.longdouble
+    factorials = np.cumprod(np.maximum(k, 1).astype(wide))  # k!
+    terms = wf.astype(wide)[:, None] * (-x.astype(wide)[:, None]) ** k / factorials
+    moments = np.zeros((x.size + 1, k.size), dtype=wide)
+    moments[1:] = np.cumsum(terms, axis=0)
+    return moments.astype(float)
 
 
 def _branch_cut_sum(s, rule, tail_coefficient):
     """``1 - c T(s) - sum_j w_j e^{-x_j s}`` (G6) for validated 1-D ``s > 0``.
 
-    The points are taken in ascending order, block by block; in a block
-    whose smallest point is ``s_min`` the nodes with
-    ``x s_min > _EXP_CUTOFF`` are skipped (their terms are below
-    ``e^-50`` times the weights, whose magnitudes add up to ~1), which
-    spares the slow underflowing exponentials.
+    The points are taken in ascending order, in blocks spanning at most a
+    ratio :data:`_BLOCK_RATIO`. In a block of points ``s_min .. s_max``:
+
+    * the nodes with ``x s_max < _TAYLOR_REACH``, up to the start of a
+      panel, are summed at once by their Taylor moments (Horner's rule);
+    * those with ``x s_min > _EXP_CUTOFF``, beyond the end of a panel, are
+      skipped (their terms are below ``e^-50`` times the weights, whose
+      magnitudes add up to ~1);
+    * the ~5 panels between take 16 exponentials per point, those of the
+      first: the nodes of a panel are exactly 4 times those of the one
+      below (``_PANEL_RATIO = 2^2``), so ``e^{-4 x s}``, the next panel's
+      terms, is the square of the square. The relative error of
+      ``e^{-X}`` so made grows like ``X / X_0`` from its first panel's
+      ``X_0 >= _TAYLOR_REACH / 8``: its absolute error stays below
+      ``8 max(X e^{-X}) eps ~ 3 eps``.
+
+    Equal to the direct sum of every term to rounding (tested against it
+    in extended precision); some 16 exponentials per point instead of ~400.
 
     Parameters
     ----------
     s : ndarray
         Reduced times [half-chords], > 0.
-    rule : (ndarray, ndarray)
-        Nodes ``x`` (ascending) and weights times the remainder density.
+    rule : (ndarray, ndarray, ndarray)
+        Nodes ``x`` (ascending: a midpoint node, then panels of
+        ``_PANEL_NODES``), weights times the remainder density, and their
+        prefix moments (:func:`_branch_cut_rule`).
     tail_coefficient : float
         ``c``, the coefficient of the closed-form ``x^{-3/2}`` tail ``T(s)``.
 
@@ -425,19 +467,37 @@ def _branch_cut_sum(s, rule, tail_coefficient):
     -------
     ndarray
     """
-    x, wf = rule
+    x, wf, moments = rule
+    n = _PANEL_NODES
     order = np.argsort(s, kind="stable")
     ascending = s[order]
     values = np.empty_like(ascending)
-    block = max(1, _BLOCK_ELEMENTS // x.size)
+    start = 0
     with np.errstate(over="ignore", under="ignore"):
-        for start in range(0, ascending.size, block):
-            chunk = ascending[start : start + block]
-            used = int(np.searchsorted(x, _EXP_CUTOFF / chunk[0]))
-            lag = np.exp(-np.outer(chunk, x[:used])) @ wf[:used]
-            values[start : start + block] = (
+        while start < ascending.size:
+            stop = int(np.searchsorted(ascending, _BLOCK_RATIO * ascending[start], side="right"))
+            chunk = ascending[start : min(stop, start + _BLOCK_ELEMENTS // n)]
+            used = int(np.searchsorted(x, _EXP_CUTOFF / chunk[0]))  # nodes before the cutoff
+            first = int(np.searchsorted(x, _TAYLOR_REACH / chunk[-1]))
+            panel = max(first - 1, 0) // n  # the panel of node `first`
+            taylor = 1 + panel * n if first else 0  # nodes [0, taylor) by their moments
+            lag = np.full(chunk.size, moments[taylor, -1])
+            for moment in moments[taylor, -2::-1]:
+                lag = lag * chunk + moment  # sum_{j < taylor} w_j e^{-x_j s}
+            if taylor == 0 and used:
+                lag += np.exp(-chunk * x[0]) * wf[0]  # s > 1e14: the midpoint node too
+            terms = None
+            for low in range(1 + panel * n, used, n):
+                if terms is None:
+                    terms = np.exp(-np.outer(chunk, x[low : low + n]))
+                else:
+                    terms *= terms
+                    terms *= terms  # e^{-4 x s}: this panel's nodes are 4 x the last's
+                lag += terms @ wf[low : low + n]
+            values[start : start + chunk.size] = (
                 1.0 - tail_coefficient * _tail_transform(chunk) - lag  # (G6)
             )
+            start += chunk.size
     out = np.empty_like(values)
     out[order] = values
     return out
