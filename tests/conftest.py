@@ -169,13 +169,10 @@ SLOW_FIRST = (
     "tests/aero/test_aero_robustness.py::test_plunge_tail_lift_model_over_random_geometries",
     "tests/identification/test_estimator.py::test_spread_over_seeds",
     # 10-40 s each under load (final CI run of the previous session)
-    "tests/aircraft/test_gust_input.py::test_wing_gust_lift_against_duhamel_of_the_exact_finite_",
     "tests/paper/test_fuzz_output_folder.py::test_writers_in_processes_leave_the_folder_whole",
-    "tests/aero/test_gust_penetration.py::test_gust_downwash_step_against_duhamel_of_the_exact_kernel",
     "tests/test_doctests.py::test_docstring_examples_run[unsteady_ss.paper.gust_figures]",
     "tests/test_doctests.py::test_docstring_examples_run[unsteady_ss.paper.gust_loads]",
     "tests/aero/test_finite_wing_gust.py::test_effective_angle_against_mpmath_talbot_inversion[",
-    "tests/aircraft/test_gust_input.py::test_long_tail_against_a_hand_calculation",
     "tests/identification/test_nonlinear.py::test_large_alpha_excursion_recovered_within_its_bounds",
     "tests/identification/test_monte_carlo_cluster.py::test_every_start_method_gives_the_serial_table_",
 )
