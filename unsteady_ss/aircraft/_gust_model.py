@@ -60,7 +60,7 @@ __all__ = ["GUST_INPUT", "add_gust", "gust_inputs"]
 GUST_INPUT = "w_gust"
 # The signals of the alpha downwash chain (Eq. 16-17) whose input is alpha.
 _DOWNWASH_SIGNALS = frozenset({"eps", "eps_regular", "ei"})
-#: Airframes whose gust fits :func:`add_gust` keeps at hand (the fits are kept
+#: Airframes whose gust fits ``add_gust`` keeps at hand (the fits are kept
 #: per geometry by ``fit_gust_penetration``; this skips making and checking
 #: the geometry and the options at each build, 0.1 ms).
 GUST_FIT_CACHE_SIZE = 32

@@ -75,7 +75,7 @@ SERIES_THETA = 0.1
 #: is uniform: one chirp-z transform computes it.
 UNIFORM_GRID_RTOL = 1e-9
 
-#: A uniform grid is a DFT's bins (one FFT, :func:`sampled_sums`) where
+#: A uniform grid is a DFT's bins (one FFT, in ``sampled_sums``) where
 #: their phases ``omega t`` over the record are the grid's to this [rad]:
 #: the sums then differ from the grid's by at most this times ``sum |x_k|``,
 #: a chirp-z transform's own rounding on a record of a thousand samples.

@@ -56,7 +56,7 @@ def _as_given(value, name):  # checked where it is used ([model.sensors]: Sensor
     return value
 
 
-#: What each key of the configuration holds (:func:`~unsteady_ss._validation.as_table`'s
+#: What each key of the configuration holds (in the package's table reader's
 #: schema: ``"key?"`` optional, ``{"*": reader}`` a table of any keys).
 CONFIG_SCHEMA = {
     "data": {"file": _text, "columns": {"*": _text}, "inputs": _names, "units?": {"*": _text},
