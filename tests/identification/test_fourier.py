@@ -153,6 +153,24 @@ def test_the_chirp_z_sums_are_the_sums_written_out(omega):
     np.testing.assert_allclose(_fourier.sampled_sums(x, dt, omega), written, rtol=0, atol=1e-12)
 
 
+def test_long_records_do_not_keep_their_chirp_z_plans():
+    # a plan holds an FFT of about twice the record: beyond CHIRP_Z_KEPT_POINTS
+    # it is set up each time (the cache does not grow); the sums stay those
+    # written out (reference: the direct sum, in blocks to bound memory)
+    n = _fourier.CHIRP_Z_KEPT_POINTS + 1000
+    omega = np.linspace(0.3, 2.0, 5)  # uniform, off the DFT bins: the chirp-z path
+    x = np.random.default_rng(2).standard_normal((1, n))
+    dt = 0.01
+    _fourier._kept_chirp_z.cache_clear()
+    got = _fourier.sampled_sums(x, dt, omega)
+    assert _fourier._kept_chirp_z.cache_info().currsize == 0
+    written = sum(x[:, k:k + 8192] @ np.exp(-1j * np.outer(np.arange(k, min(k + 8192, n)) * dt,
+                                                            omega)) for k in range(0, n, 8192))
+    np.testing.assert_allclose(got, written, rtol=0, atol=1e-12 * np.abs(x).sum())
+    _fourier.sampled_sums(x[:, :500], dt, omega)  # a short record's plan is kept
+    assert _fourier._kept_chirp_z.cache_info().currsize == 1
+
+
 def test_frequency_data_is_a_record_built_from_given_transforms():
     fd = us.FrequencyData([0.5, 1.0], {"elevator": [1 + 2j, 3.0]}, {"q": [1e-300j, -1.0]})
     assert fd.inputs["elevator"].dtype == complex and not fd.inputs["elevator"].flags.writeable

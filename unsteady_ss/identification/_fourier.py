@@ -50,7 +50,7 @@ from .._record import ComplexVector, Record
 from .._validation import as_choice, as_complex_array, as_instance, as_names, as_sorted_times
 from ._flight_data import FlightData
 
-__all__ = ["CHIRP_Z_PLANS", "DFT_PHASE_ATOL", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
+__all__ = ["CHIRP_Z_KEPT_POINTS", "CHIRP_Z_PLANS", "DFT_PHASE_ATOL", "FREQUENCY_DATA_FORMAT", "FrequencyData", "INPUT_HOLDS",
            "MIN_TRANSFORM_SAMPLES", "SERIES_THETA", "UNIFORM_GRID_RTOL", "fourier_transform",
            "sampled_sums"]
 
@@ -84,6 +84,10 @@ DFT_PHASE_ATOL = 1e-12
 #: Chirp-z transforms, and end weights, kept set up (by record length and
 #: frequency grid): several records of one length on one grid set one up.
 CHIRP_Z_PLANS = 16
+#: Largest transform (record samples plus frequencies) whose chirp-z plan is
+#: kept: a plan holds an FFT of about twice that many complex numbers, so the
+#: kept plans stay under about 40 MB; longer records set theirs up each time.
+CHIRP_Z_KEPT_POINTS = 1 << 16
 
 
 class FrequencyData(Record, format=FREQUENCY_DATA_FORMAT):
@@ -299,13 +303,19 @@ def _dft_bins(n, dt, omega, step):
 
 
 @functools.lru_cache(maxsize=CHIRP_Z_PLANS)
-def _chirp_z(n, m, w, a):
+def _kept_chirp_z(n, m, w, a):
     """The chirp-z transform of `n` points to `m` (``scipy.signal.CZT``), made once per grid.
 
     Its set-up (the chirp and its FFT) costs several times one transform;
     records of one length on one frequency grid share it.
     """
     return scipy.signal.CZT(n, m, w, a)
+
+
+def _chirp_z(n, m, w, a):
+    """:func:`_kept_chirp_z`, kept only up to :data:`CHIRP_Z_KEPT_POINTS` points."""
+    make = _kept_chirp_z if n + m <= CHIRP_Z_KEPT_POINTS else _kept_chirp_z.__wrapped__
+    return make(n, m, w, a)
 
 
 @functools.lru_cache(maxsize=CHIRP_Z_PLANS)
