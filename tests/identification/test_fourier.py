@@ -156,7 +156,8 @@ def test_the_chirp_z_sums_are_the_sums_written_out(omega):
 def test_long_records_do_not_keep_their_chirp_z_plans():
     # a plan holds an FFT of about twice the record: beyond CHIRP_Z_KEPT_POINTS
     # it is set up each time (the cache does not grow); the sums stay those
-    # written out (reference: the direct sum, in blocks to bound memory)
+    # written out (reference: the direct sum, in blocks to bound memory; both
+    # round phases of up to 1,300 rad, hence 1e-11 of the sum of |x|)
     n = _fourier.CHIRP_Z_KEPT_POINTS + 1000
     omega = np.linspace(0.3, 2.0, 5)  # uniform, off the DFT bins: the chirp-z path
     x = np.random.default_rng(2).standard_normal((1, n))
@@ -166,7 +167,7 @@ def test_long_records_do_not_keep_their_chirp_z_plans():
     assert _fourier._kept_chirp_z.cache_info().currsize == 0
     written = sum(x[:, k:k + 8192] @ np.exp(-1j * np.outer(np.arange(k, min(k + 8192, n)) * dt,
                                                             omega)) for k in range(0, n, 8192))
-    np.testing.assert_allclose(got, written, rtol=0, atol=1e-12 * np.abs(x).sum())
+    np.testing.assert_allclose(got, written, rtol=0, atol=1e-11 * np.abs(x).sum())
     _fourier.sampled_sums(x[:, :500], dt, omega)  # a short record's plan is kept
     assert _fourier._kept_chirp_z.cache_info().currsize == 1
 
