@@ -1167,6 +1167,8 @@ REGISTRY = {
     "LongitudinalModel.impulse_response": Entry(_method("impulse_response"), _v_model_impulse,
                                                 mutable=("output", "input", "timepts")),
     "ModelBuilder.__call__": Entry(_call_parameter_model, _v_builder_call, mutable=("params",)),
+    "ModelBuilder.matrix_derivatives": Entry(_method("matrix_derivatives"), _v_builder_call,
+                                             mutable=("params",)),
     "LateralDerivatives": Entry(us.LateralDerivatives, _v_lateral_fields,
                                 mutable=("cn_beta", "cl_p", "cy_r", "sources")),
     "LateralModel": Entry(us.LateralModel, _v_lateral_model, examples=40),

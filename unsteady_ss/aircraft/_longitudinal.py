@@ -84,9 +84,17 @@ from ..aero import (
     fit_wing_tail_constants,
     wing_lift_indicial,
 )
-from ..lti import ExponentialModel, NamedBlock, connect_named, exponential_block, fit_exponentials
+from ..lti import (
+    ExponentialModel,
+    NamedBlock,
+    connect_named,
+    connect_named_derivatives,
+    exponential_block,
+    fit_exponentials,
+)
 from ._aircraft import Aircraft
 from ._airframe import Airframe
+from ._derivatives import LONGITUDINAL_FIELDS
 from ._gust_model import gust_inputs
 from ._sensors import sensor_outputs
 
@@ -536,16 +544,57 @@ def build_statespace(ac, aero, fits, *, gust, outputs, name, sensors=None):
         In seconds (attributes ``time_base``, the aircraft's
         :attr:`~unsteady_ss.Aircraft.time_base`, and ``airspeed``).
     """
+    blocks, inputs = model_blocks(ac, aero, fits, gust)
+    sys = _finished(connect_named(blocks, inputs, MODEL_OUTPUTS, name), ac, aero, outputs,
+                    sensors)
+    sys = sys._replace(time_base=ac.time_base).to_statespace(dt=0)
+    return mark_airspeed(sys, ac.condition.airspeed)
+
+
+def model_blocks(ac, aero, fits, gust, *, base=None, moved=None):
+    """The blocks and external inputs of :func:`build_statespace` (kernel).
+
+    The rigid body, the wing, the downwash-tail chain (Eq. 9-10, 13-16)
+    and the gust's blocks. With `base` (the blocks of a model whose
+    aircraft differs in the field or lag constant `moved` alone), the
+    blocks that do not read `moved` are taken from it (``_UNREAD``).
+    """
     d = ac.longitudinal
-    blocks = [rigid_body_block(ac, alpha_dot=aero.alpha_dot, gust=gust),
-              _wing_block(ac, fits, aero.wing)]
+    kept = set() if base is None or gust else _UNREAD.get((moved, aero.alpha_dot), set())
+    rigid = base[0] if "rigid_body" in kept else rigid_body_block(
+        ac, alpha_dot=aero.alpha_dot, gust=gust)
+    wing = base[1] if "wing" in kept else _wing_block(ac, fits, aero.wing)
     # Downwash at the tail (Eq. 9 / 13 / 16) and tail lift (Eq. 10 / 14 / 15)
-    blocks += downwash_tail_chain(
+    chain = base[2:] if "chain" in kept else downwash_tail_chain(
         None if fits is None else fits.constants, None if fits is None else fits.ei.model,
         d.tail_lift_slope, d.downwash_gradient, aero.downwash, aero.downwash_pole, aero.tail,
         ac.time_base)
-    blocks, inputs = gust_inputs(blocks, ac, aero, gust)
-    sys = connect_named(blocks, inputs, MODEL_OUTPUTS, name)
+    return gust_inputs([rigid, wing, *chain], ac, aero, gust)
+
+
+#: ``(moved, alpha_dot) -> the blocks that do not read moved`` (the rest read every field):
+#: the lag constants are the chain's, the wing's lift slope the wing's, the tail's lift
+#: slope and the downwash gradient the chain's (and the rigid body's alpha-dot terms'),
+#: the other stability derivatives the rigid body's.
+_UNREAD = {**{(k, dot): {"rigid_body", "wing"} for k in ("a", "b", "f", "g", "h")
+              for dot in (False, True)},
+           **{(k, dot): {"wing", "chain"} for k in LONGITUDINAL_FIELDS
+              if k not in ("wing_lift_slope", "tail_lift_slope", "downwash_gradient")
+              for dot in (False, True)},
+           ("wing_lift_slope", False): {"rigid_body", "chain"},
+           ("wing_lift_slope", True): {"rigid_body", "chain"},
+           ("tail_lift_slope", False): {"rigid_body", "wing"},
+           ("downwash_gradient", False): {"rigid_body", "wing"},
+           ("tail_lift_slope", True): {"wing"}, ("downwash_gradient", True): {"wing"}}
+
+
+def _finished(sys, ac, aero, outputs, sensors):
+    """The connected model with its alpha-dot lag, sensors and output rows.
+
+    Linear in the model's matrices, with coefficients of the aircraft
+    (:func:`_finish_coefficients`): applied to their derivatives, it gives
+    the derivatives of its result where those coefficients stay.
+    """
     if aero.alpha_dot:
         sys = _lagged_downwash_outputs(sys, ac)
     if sensors is not None:
@@ -553,8 +602,89 @@ def build_statespace(ac, aero, fits, *, gust, outputs, name, sensors=None):
     if outputs != MODEL_OUTPUTS:
         rows = [MODEL_OUTPUTS.index(o) for o in outputs]
         sys = sys._replace(C=sys.C[rows], D=sys.D[rows], output_labels=tuple(outputs))
-    sys = sys._replace(time_base=ac.time_base).to_statespace(dt=0)
-    return mark_airspeed(sys, ac.condition.airspeed)
+    return sys
+
+
+def _finish_coefficients(ac, aero):
+    """What :func:`_finished` reads of the aircraft besides the matrices."""
+    c, data = ac.condition, ac.longitudinal
+    lag = (data.downwash_gradient, data.tail_lift_slope, ac.airframe.tail_arm) \
+        if aero.alpha_dot else ()
+    return (c.airspeed, c.gravity) + lag
+
+
+def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=None):
+    """:func:`build_statespace` and its matrices' derivatives (kernel: arguments checked).
+
+    Each parameter's derivative is the chain rule through the
+    interconnection (:func:`~unsteady_ss.lti.connect_named_derivatives`),
+    of the blocks' differences (central, or one-sided where the caller
+    knows the blocks affine in the parameter, as every block is in the
+    stability derivatives; the blocks that do not read it are not built
+    again). Where the parameter
+    moves a coefficient of the finishing step (the airspeed, say), the
+    central difference of the whole connected model instead.
+
+    Parameters
+    ----------
+    ac, aero, fits, gust, outputs, name, sensors
+        As for :func:`build_statespace`.
+    moves : sequence of tuple
+        Per parameter ``(moved, step, (ac_plus, fits_plus), (ac_minus,
+        fits_minus))``: the field or lag constant moved, the step between
+        the two models (``2 h``), the aircraft and fits at ``theta + h``
+        and ``theta - h``; or ``(moved, h, (ac_plus, fits_plus), None)``,
+        one-sided (the model itself the other side).
+
+    Returns
+    -------
+    sys : control.StateSpace
+        :func:`build_statespace`'s model.
+    derivatives : tuple of numpy.ndarray
+        ``(dA, dB, dC, dD)``, the parameters first, in the order of `moves`.
+    """
+    blocks, inputs = model_blocks(ac, aero, fits, gust)
+    coefficients = _finish_coefficients(ac, aero)
+    chained, whole = [], []
+    for k, (moved, step, plus, minus) in enumerate(moves):
+        if minus is None:  # one-sided: the model itself the other side
+            minus = (ac, fits)
+            sides = [model_blocks(plus[0], aero, plus[1], gust, base=blocks,
+                                  moved=moved)[0], blocks]
+        else:
+            sides = [model_blocks(side[0], aero, side[1], gust, base=blocks, moved=moved)[0]
+                     for side in (plus, minus)]
+        if all(_finish_coefficients(side[0], aero) == coefficients for side in (plus, minus)):
+            chained.append((k, step, sides))
+        else:
+            whole.append((k, step, sides, plus, minus))
+    derivs = [_block_differences(j, block, chained) for j, block in enumerate(blocks)]
+    sys, parts = connect_named_derivatives(blocks, derivs, inputs, MODEL_OUTPUTS, name)
+    done = _finished(sys, ac, aero, outputs, sensors)
+    out = [np.zeros((len(moves),) + m.shape) for m in (done.A, done.B, done.C, done.D)]
+    for i, (k, _, _) in enumerate(chained):  # the finishing step, linear: of the derivatives
+        part = _finished(sys._replace(A=parts[0][i], B=parts[1][i], C=parts[2][i],
+                                      D=parts[3][i]), ac, aero, outputs, sensors)
+        for m, value in zip(out, (part.A, part.B, part.C, part.D)):
+            m[k] = value
+    for k, step, sides, plus, minus in whole:
+        hi, lo = (_finished(connect_named(side, inputs, MODEL_OUTPUTS, name), move[0], aero,
+                            outputs, sensors) for side, move in zip(sides, (plus, minus)))
+        for m, a, b in zip(out, (hi.A, hi.B, hi.C, hi.D), (lo.A, lo.B, lo.C, lo.D)):
+            m[k] = (np.asarray(a) - np.asarray(b)) / step
+    model = done._replace(time_base=ac.time_base).to_statespace(dt=0)
+    return mark_airspeed(model, ac.condition.airspeed), tuple(out)
+
+
+def _block_differences(j, block, chained):
+    """Block `j`'s central differences ``(dA, dB, dC, dD)``, parameters first (zero where kept)."""
+    out = [np.zeros((len(chained),) + np.shape(m)) for m in (block.A, block.B, block.C, block.D)]
+    for i, (_, step, (plus, minus)) in enumerate(chained):
+        hi, lo = plus[j], minus[j]
+        if hi is not block or lo is not block:  # built again: it reads the parameter
+            for m, a, b in zip(out, (hi.A, hi.B, hi.C, hi.D), (lo.A, lo.B, lo.C, lo.D)):
+                m[i] = (np.asarray(a) - np.asarray(b)) / step
+    return tuple(out)
 
 
 def _lagged_downwash_outputs(sys, ac):

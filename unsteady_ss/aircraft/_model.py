@@ -79,6 +79,7 @@ from ._exact_response import ExactLongitudinalResponse
 from ._longitudinal import (
     MODEL_OUTPUTS,
     OUTPUT_UNITS,
+    build_derivatives,
     build_statespace,
     check_fits,
     fit_aerodynamics,
@@ -113,6 +114,13 @@ PARAMETER_FIELDS = tuple(k for k in (*AIRFRAME_FIELDS, *CONDITION_FIELDS, *LONGI
 #: Fields that change the wing-tail geometry (Eq. 12-16), hence the fits.
 GEOMETRY_FIELDS = ("wing_area", "wing_span", "wing_chord", "tail_area", "tail_aspect_ratio",
                    "tail_arm", "x0", "wake_speed_ratio")
+#: Half the central-difference step of a block's derivative in
+#: :meth:`ModelBuilder.matrix_derivatives`, relative to ``max(|value|, 1)``
+#: (exact for the blocks affine in the parameter, to rounding).
+DERIVATIVE_STEP = 1e-5
+#: The fields the alpha-dot model's rigid body reads through the solve of
+#: Eq. 19-20 for alpha' (not affine in them).
+ALPHA_DOT_FIELDS = ("tail_lift_slope", "downwash_gradient")
 #: The constants of the lag models (Eq. 15-16), models with fits only.
 LAG_CONSTANTS = ("a", "b", "f", "g", "h")
 #: Their bounds: the rates b and h (Eq. 15-16) decay, so they are positive;
@@ -888,6 +896,90 @@ class ModelBuilder:
         model = self.model
         return build_statespace(aircraft, model.aerodynamics, fits, gust=self.gust,
                                 outputs=MODEL_OUTPUTS, name=model.name, sensors=model.sensors)
+
+
+    def matrix_derivatives(self, params):
+        """Build the model at `params` and the derivatives of its matrices with respect to them.
+
+        The estimators' optional protocol (:func:`~unsteady_ss.frequency_output_error`
+        calls it in place of a build and its forward differences): one
+        call checks the values and builds the model, and each parameter's
+        derivatives of ``A, B, C, D`` follow by the chain rule through the
+        interconnection of the blocks
+        (:func:`~unsteady_ss.lti.connect_named_derivatives`) from the
+        central differences of the blocks that read it (step
+        :data:`DERIVATIVE_STEP`; one-sided for the stability derivatives,
+        in which every block is affine (exact to rounding), but for those
+        of :data:`ALPHA_DOT_FIELDS` in the alpha-dot model; the lag
+        constants ``b`` and ``h`` are rates, not affine, their central
+        difference within ``h^2``). A parameter that moves the airspeed (or the
+        alpha-dot model's lagged-downwash outputs) is differenced through
+        the whole connection instead.
+
+        Parameters
+        ----------
+        params : Mapping
+            As for :meth:`__call__`.
+
+        Returns
+        -------
+        sys : control.StateSpace
+            The model at `params`, as :meth:`__call__` builds it.
+        derivatives : tuple of numpy.ndarray
+            ``(dA, dB, dC, dD)``: shapes ``(len(params),) + sys.A.shape``
+            and so on, the parameters in the order of `params`.
+
+        Raises
+        ------
+        TypeError, ValueError
+            As for :meth:`__call__` (also for a value whose step the
+            aircraft refuses).
+
+        See Also
+        --------
+        __call__ : the model alone.
+        unsteady_ss.lti.connect_named_derivatives : the interconnection's chain rule.
+
+        Examples
+        --------
+        ``dA/dCmq`` is ``A``'s one entry of ``q'`` in ``q``, ``(rho U^2 S c /
+        2 I_y) c / (2 U)`` (Eq. 20):
+
+        >>> import numpy as np, unsteady_ss as us
+        >>> ac = us.navion()
+        >>> builder = us.LongitudinalModel(ac, "quasisteady").builder(["Cmq"])
+        >>> sys, (da, db, dc, dd) = builder.matrix_derivatives({"Cmq": -20.0})
+        >>> f, c = ac.airframe, ac.condition
+        >>> km = c.density * c.airspeed**2 * f.wing_area * f.wing_chord / (2 * f.pitch_inertia)
+        >>> int(np.count_nonzero(np.abs(da[0]) > 1e-9))
+        1
+        >>> bool(np.isclose(da[0, 2, 2], km * f.wing_chord / (2 * c.airspeed), rtol=1e-9))
+        True
+        """
+        params = _call_params(self, params, aliases=self._open)
+        aircraft, fits = _changed(self.model, params, refit=self.refit)
+        moves, alpha_dot = [], self.model.aerodynamics.alpha_dot
+        for name, value in params.items():
+            h, field = DERIVATIVE_STEP * max(abs(value), 1.0), TABLE1_ALIASES.get(name, name)
+            plus = self._moved(params, aircraft, fits, name, value + h)
+            if field in LONGITUDINAL_FIELDS and not (alpha_dot and field in ALPHA_DOT_FIELDS):
+                moves.append((field, h, plus, None))  # the blocks affine in it: one side
+            else:
+                moves.append((field, 2.0 * h, plus,
+                              self._moved(params, aircraft, fits, name, value - h)))
+        model = self.model
+        return build_derivatives(aircraft, model.aerodynamics, fits, moves, gust=self.gust,
+                                 outputs=MODEL_OUTPUTS, name=model.name, sensors=model.sensors)
+
+    def _moved(self, params, aircraft, fits, name, value):
+        """The aircraft and fits of `params` with `name` at `value` (from those of `params`)."""
+        field = TABLE1_ALIASES.get(name, name)
+        if name in LAG_CONSTANTS:
+            return aircraft, dataclasses.replace(fits, constants=dataclasses.replace(
+                fits.constants, **{name: value}))
+        if fits is not None and field in GEOMETRY_FIELDS:  # refits (or refuses): as a build
+            return _changed(self.model, {**params, name: value}, refit=self.refit)
+        return aircraft.replace(**{field: value}), fits
 
 
 #: Parameters the exact model's builder refuses besides the geometry: the

@@ -234,10 +234,11 @@ def frequency_output_error(builder, initial, data, *, outputs=None, max_iteratio
                          choices=tuple(records[0].outputs), nonempty=True))
     z = np.concatenate([np.stack([rec.outputs[k] for k in outs]) for rec in records], axis=1)
     model = _OutputModel(builder, names, records, outs)
-    first = model.build(theta)
+    stated = callable(getattr(builder, "matrix_derivatives", None))
+    first, derivs = model.derivatives(theta) if stated else (model.build(theta), None)
     model.check(first)  # the model checked once, at the start
     if isinstance(first, control.StateSpace):  # its matrices, and the affine shortcut
-        model = _StateSpaceModel(model, first, theta)
+        model = _StateSpaceModel(model, first, theta, derivs if stated else None)
         fit = _affine_fit(model, names, theta, z, max_iterations, tolerance)
     else:
         fit = _fit(model, names, theta, z, max_iterations, tolerance)
@@ -362,6 +363,11 @@ class _OutputModel:
         self.builds += 1
         return self.builder(dict(zip(self.names, theta.tolist())))
 
+    def derivatives(self, theta):
+        """The builder's model and its matrices' derivatives at `theta` (one build counted)."""
+        self.builds += 1
+        return self.builder.matrix_derivatives(dict(zip(self.names, theta.tolist())))
+
     def check(self, sys):
         """Check the first model's kind and signals; keep its output rows and input order."""
         if not isinstance(sys, control.LTI) and not (
@@ -453,7 +459,7 @@ class _StateSpaceModel:
     which confirms it by a build at the estimate, :meth:`confirm`).
     """
 
-    def __init__(self, plain, first, theta):
+    def __init__(self, plain, first, theta, stated=None):
         self.plain, self.names, self.records = plain, plain.names, plain.records
         every = plain.rows == list(range(len(first.output_labels)))
         self.rows = slice(None) if every else plain.rows  # the fitted outputs (the inputs all)
@@ -464,6 +470,8 @@ class _StateSpaceModel:
         self.layout = [m.shape for m in mats]
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
+        # the builder's own derivatives (its matrix_derivatives), if it states them
+        self.stated = None if stated is None else {theta.tobytes(): self._flat(stated)}
         self.assume, self.refused = False, False
         self.affine = self.base = self.derivs = self.blocks = self.cover = self.cache = None
         self.evaluations = 0
@@ -569,8 +577,28 @@ class _StateSpaceModel:
         _, _, c, d = self._split(flat)
         return _real_times(c, x) + _real_times(d, self.u)
 
+    def _flat(self, derivs):
+        """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
+        da, db, dc, dd = (np.asarray(m, dtype=float) for m in derivs)
+        parts = (da, db, dc[:, self.rows], dd[:, self.rows])
+        p = len(self.names)
+        if any(m.shape != (p,) + shape for m, shape in zip(parts, self.layout)):
+            raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, "
+                             "dD)) with shapes (parameters,) + those of sys.A, B, C, D; got "
+                             f"{[m.shape for m in (da, db, dc, dd)]}")
+        return np.concatenate([m.reshape(p, -1) for m in parts], axis=1)
+
     def _differences(self, theta, flat):
-        """Forward differences of the matrices at `theta`: (parameters, entries)."""
+        """The matrices' derivatives at `theta`: (parameters, entries).
+
+        The builder's own (its ``matrix_derivatives``) where it states them,
+        else forward differences of builds.
+        """
+        if self.stated is not None:
+            derivs = self.stated.get(theta.tobytes())
+            if derivs is None:
+                derivs = self._flat(self.plain.derivatives(theta)[1])
+            return derivs
         keep = self.base is None  # the start's: kept for a fit started again
         columns = []
         for i in range(theta.size):

@@ -535,6 +535,87 @@ def connect_named(blocks, inputs, outputs, name):
                       plan.states, inputs, outputs, name, time_base)
 
 
+def connect_named_derivatives(blocks, derivatives, inputs, outputs, name):
+    """Interconnect named blocks and differentiate the result (:func:`connect_named`'s chain rule).
+
+    With the stacked block matrices ``a, b, c, d``, the connection ``u = M
+    y + E w`` and ``G = (I - M d)^-1 [M c, E] = [F_x, F_w]`` (the block
+    inputs ``u = F_x x + F_w w``), the model is ``A = a + b F_x``, ``B = b
+    F_w``, ``C = c + d F_x``, ``D = d F_w`` (its output rows). Their
+    derivatives with respect to a parameter ``theta_k``, given the blocks'
+    own ``da, db, dc, dd``, are ``dG = (I - M d)^-1 (M dd G + [M dc, 0])``
+    and ``dA = da + db F_x + b dF_x``, ``dB = db F_w + b dF_w``, ``dC = dc
+    + dd F_x + d dF_x``, ``dD = dd F_w + d dF_w``: exact, every parameter at
+    once, the algebraic loop's inverse differentiated rather than the
+    connection made again per parameter.
+
+    Parameters
+    ----------
+    blocks : sequence of NamedBlock
+        As for :func:`connect_named` (checked by the caller).
+    derivatives : sequence of tuple
+        Per block, ``(dA, dB, dC, dD)`` with the parameters first: shapes
+        ``(p,) + block.A.shape`` and so on (zeros where a parameter does
+        not enter the block).
+    inputs, outputs : sequence of str
+        External signals, as for :func:`connect_named`.
+    name : str
+        System name.
+
+    Returns
+    -------
+    sys : NamedBlock
+        :func:`connect_named`'s result.
+    derivatives : tuple of numpy.ndarray
+        ``(dA, dB, dC, dD)`` of `sys`, shapes ``(p,) + sys.A.shape`` and so on.
+
+    Raises
+    ------
+    ValueError
+        For a singular algebraic loop.
+
+    See Also
+    --------
+    connect_named : the interconnection alone.
+
+    Examples
+    --------
+    ``y = k2 k1 r`` through two gains; ``dD/dk1 = k2``:
+
+    >>> import numpy as np
+    >>> from unsteady_ss.lti import NamedBlock, connect_named_derivatives
+    >>> blocks = [NamedBlock.gain(2.0, "r", "a", "g1"), NamedBlock.gain(-3.0, "a", "y", "g2")]
+    >>> e, z = np.ones((1, 1, 1)), np.zeros((1, 1, 1))
+    >>> sys, (da, db, dc, dd) = connect_named_derivatives(
+    ...     blocks, [(z[:, :0, :0], z[:, :0], z[:, :, :0], e), (z[:, :0, :0], z[:, :0],
+    ...                                                       z[:, :, :0], z)],
+    ...     ["r"], ["y"], "chain")
+    >>> float(sys.D[0, 0]), float(dd[0, 0, 0])
+    (-6.0, -3.0)
+    """
+    inputs, outputs = tuple(inputs), tuple(outputs)
+    plan = _plan(tuple((block.state_labels, block.input_labels, block.output_labels)
+                       for block in blocks), inputs, outputs)
+    a, b, c, d = _stacked_matrices(blocks, plan)
+    count = derivatives[0][0].shape[0] if derivatives else 0
+    da, db, dc, dd = _stacked_derivatives(derivatives, plan, count)
+    m, e = plan.from_outputs, plan.from_inputs
+    loop = plan.identity - m @ d
+    gain = _loop_solve(loop, np.hstack([m @ c, e]), plan.in_labels, plan.identity)
+    n = a.shape[0]
+    feed_x, feed_w = gain[:, :n], gain[:, n:]
+    rhs = m @ dd @ gain  # (p, inputs, n + w): M dd G + [M dc, 0]
+    rhs[:, :, :n] += m @ dc
+    dgain = np.linalg.solve(loop, rhs) if count else rhs  # (I - M d)^-1 (M dd G + [M dc, 0])
+    dfx, dfw = dgain[:, :, :n], dgain[:, :, n:]
+    rows = plan.rows
+    time_base = next((block.time_base for block in blocks if block.time_base is not None), None)
+    sys = NamedBlock(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
+                     plan.states, inputs, outputs, name, time_base)
+    return sys, (da + db @ feed_x + b @ dfx, db @ feed_w + b @ dfw,
+                 (dc + dd @ feed_x + d @ dfx)[:, rows], (dd @ feed_w + d @ dfw)[:, rows])
+
+
 class _Plan(NamedTuple):
     """What :func:`connect_named` derives from the names alone (kept per structure)."""
 
@@ -628,6 +709,20 @@ def _stacked_matrices(blocks, plan):
             c[os_:oe, xs:xe] = block.C
         d[os_:oe, is_:ie] = block.D
     return a, b, c, d
+
+
+def _stacked_derivatives(derivatives, plan, count):
+    """:func:`_stacked_matrices` of the blocks' derivatives, the parameters first."""
+    n, m, p = plan.sizes
+    da, db = np.zeros((count, n, n)), np.zeros((count, n, m))
+    dc, dd = np.zeros((count, p, n)), np.zeros((count, p, m))
+    for (bda, bdb, bdc, bdd), (xs, xe, is_, ie, os_, oe) in zip(derivatives, plan.slices,
+                                                                strict=True):
+        if xe > xs:
+            da[:, xs:xe, xs:xe], db[:, xs:xe, is_:ie] = bda, bdb
+            dc[:, os_:oe, xs:xe] = bdc
+        dd[:, os_:oe, is_:ie] = bdd
+    return da, db, dc, dd
 
 
 def _owned_labels(blocks, kind):
