@@ -228,7 +228,10 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
         `bounds`) and ``output_units``, a mapping ``{output: unit string}``
         (e.g. ``{"n_z": "g", "alpha": "rad"}``) with which the messages of
         the fit diagnostics print their numbers (without it, in the
-        output's units). Or ``-> control.NonlinearIOSystem``: integrated by
+        output's units), and ``matrix_derivatives(params) -> (sys, (dA, dB,
+        dC, dD))``, the matrices' derivatives (the parameters first, in the
+        order of `params`), asked in place of forward-difference builds.
+        Or ``-> control.NonlinearIOSystem``: integrated by
         Runge-Kutta 4, sensitivities by central differences
         (``unsteady_ss.identification._nonlinear``).
     initial : mapping

@@ -25,6 +25,10 @@ start, p times for the forward-difference matrix derivatives, once to
 confirm that ``M(theta) = M0 + sum dM_i (theta - theta0)_i`` predicts a new
 build, and once more at the final estimate (:meth:`ModelEvaluator.confirm_final`).
 Until confirmed, and for models that are not affine, every evaluation builds.
+A builder that states its matrix derivatives (an optional method
+``matrix_derivatives(params) -> (sys, (dA, dB, dC, dD))``, the parameters
+first) gives them in one call instead of the p forward differences: p + 3
+calls become 4.
 
 Partly affine models (an unsteady model's lag constants multiply its lift
 slopes, while its other derivatives enter alone): where the confirming
@@ -645,15 +649,17 @@ class ModelEvaluator(EvaluatorBase):
         return mats
 
     def _derivatives(self, theta, mats, trial):
-        """Forward-difference derivatives of the matrices, per system parameter.
+        """Derivatives of the matrices, per system parameter.
 
-        A parameter whose derivatives are confirmed constant (:meth:`_classify`)
+        The builder's own where it states them (:meth:`_stated`), else
+        forward differences of builds. A parameter whose derivatives are confirmed constant (:meth:`_classify`)
         keeps those of the start, without a build.
         """
         if self.affine:
             return self._derivs
+        stated = self._stated(theta, trial)  # the builder's own, if it states them
         derivs = []
-        for i in range(theta.size):
+        for i in range(theta.size if stated is None else 0):
             if self._constant is not None and self._constant[i]:
                 derivs.append(self._derivs[i])
                 continue
@@ -662,11 +668,37 @@ class ModelEvaluator(EvaluatorBase):
             shifted[i] += h
             shifted_mats = self._build(shifted, trial)
             derivs.append(tuple((m2 - m) / h for m2, m in zip(shifted_mats, mats, strict=True)))
+        derivs = derivs if stated is None else stated
         if self.affine is None:
             self._base, self._derivs = (theta.copy(), mats), derivs
         elif self._constant is None:
             self._classify(theta, derivs)
         return derivs
+
+    def _stated(self, theta, trial):
+        """The builder's derivatives at `theta` (its ``matrix_derivatives``), or None without it.
+
+        One builder call, counted as a build; the model it returns is
+        checked as a build's is. Per system parameter ``(dA, dB, dC, dD)``.
+        """
+        method = getattr(self._builder, "matrix_derivatives", None)
+        if not callable(method):
+            return None
+        try:
+            model, stated = method(dict(zip(self.layout.names, theta, strict=True)))
+        except BUILDER_REFUSALS as exc:
+            if trial:
+                raise ModelRefused(str(exc)) from exc
+            raise
+        self.builds += 1
+        check_model(model, self._reference)
+        shapes = [m.shape for m in model_matrices(model)]
+        stated = [np.asarray(m, dtype=float) for m in stated]
+        if [m.shape for m in stated] != [(theta.size,) + shape for shape in shapes]:
+            raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, "
+                             "dD)) with shapes (parameters,) + those of sys.A, B, C, D; got "
+                             f"{[m.shape for m in stated]}")
+        return [tuple(m[i] for m in stated) for i in range(theta.size)]
 
     def _classify(self, theta, derivs):
         """Mark the parameters whose derivative matrices at `theta` are those of the start.

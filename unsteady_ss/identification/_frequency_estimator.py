@@ -172,7 +172,12 @@ def frequency_output_error(builder, initial, data, *, outputs=None, max_iteratio
         :func:`~unsteady_ss.with_delay` model, or any object with
         ``input_labels``, ``output_labels`` and ``frequency_response(omega)
         -> (outputs, inputs, K)`` complex array; in seconds, its signals
-        named as the data's. Checked on the first call only.
+        named as the data's. Checked on the first call only. A state-space
+        builder may state its matrices' derivatives, an optional method
+        ``matrix_derivatives(params) -> (sys, (dA, dB, dC, dD))`` (the
+        parameters first, in the order of `params`; e.g.
+        :meth:`~unsteady_ss.aircraft.ModelBuilder.matrix_derivatives`):
+        called in place of the first build and its forward differences.
     initial : mapping
         Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FrequencyData or sequence of FrequencyData

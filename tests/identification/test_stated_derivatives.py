@@ -1,4 +1,4 @@
-"""frequency_output_error with a builder that states its matrix derivatives (matrix_derivatives).
+"""frequency_output_error and output_error with a builder that states its matrix derivatives.
 
 References: the same builder without the method (a plain function: the
 estimator's own forward differences of builds), a second method whose
@@ -54,7 +54,7 @@ class Stated:
         return sys, tuple(out)
 
 
-def _records(noise=2e-3, seed=5):
+def _flights(noise=2e-3, seed=5):
     rng = np.random.default_rng(seed)
     out = []
     for band in ((0.3, 8.0), (0.6, 12.0)):
@@ -62,13 +62,13 @@ def _records(noise=2e-3, seed=5):
         on = T <= 24.0
         u[on] = us.frequency_sweep(T[on], band, 0.05, method="logarithmic")
         y = control.forced_response(short_period(TRUTH), T, u).outputs
-        out.append(us.fourier_transform(us.FlightData(T, {"elevator": u}, {
-            k: y[i] + noise * rng.standard_normal(T.size) for i, k in enumerate(["alpha", "q"])}),
-            OMEGA))
+        out.append(us.FlightData(T, {"elevator": u}, {
+            k: y[i] + noise * rng.standard_normal(T.size) for i, k in enumerate(["alpha", "q"])}))
     return out
 
 
-RECORDS = _records()
+FLIGHTS = _flights()
+RECORDS = [us.fourier_transform(f, OMEGA) for f in FLIGHTS]
 START = {k: 0.7 * v for k, v in TRUTH.items()}
 
 
@@ -129,3 +129,18 @@ def test_derivatives_of_the_wrong_shape_are_refused_naming_the_method():
 
     with pytest.raises(ValueError, match="matrix_derivatives"):
         us.frequency_output_error(Wrong(), START, RECORDS)
+
+
+def test_output_error_takes_the_stated_derivatives_and_keeps_its_estimate():
+    # reference: output_error of the plain function (forward differences of p builds at the
+    # start); with the method: the first model, one call stating the derivatives, the first
+    # step's build that confirms the affine form and the final estimate's build
+    stated = Stated()
+    res = us.output_error(stated, START, FLIGHTS)
+    plain = us.output_error(short_period, START, FLIGHTS)
+    assert res.success and plain.success
+    for k in TRUTH:
+        assert res.params[k] == pytest.approx(plain.params[k], rel=1e-9)
+        assert res.std[k] == pytest.approx(plain.std[k], rel=1e-6)
+    assert stated.stated == 1 and res.extra.builds == stated.calls + 1 == 4
+    assert plain.extra.builds == len(TRUTH) + 3
