@@ -33,7 +33,8 @@ loosest ftol = xtol that ends at most twice as far from its optimum as
 land some 25 times closer, for one more evaluation).
 
 Where the time goes: one counted run of each method gives its builder
-calls, simulations and sensitivity simulations; times the best time of
+calls (those for the builder's stated matrix derivatives apart: ``3+1d``),
+simulations and sensitivity simulations; times the best time of
 one of each (measured alone), they are the time every method spends in the
 package's shared primitives, and the rest is the optimiser's own work
 (with the primitives' extra cost inside a run). For ``output_error`` both
@@ -202,14 +203,19 @@ def _methods(builder, start, data, problem, tol=None):
 
 
 class CountingBuilder:
-    """The builder, counting its calls (its bounds passed on)."""
+    """The builder, counting its calls, those for its matrix derivatives apart (bounds passed on)."""
 
     def __init__(self, builder):
         self.builder, self.calls, self.bounds = builder, 0, builder.bounds
+        self.derivative_calls = 0
 
     def __call__(self, params):
         self.calls += 1
         return self.builder(params)
+
+    def matrix_derivatives(self, params):
+        self.derivative_calls += 1
+        return self.builder.matrix_derivatives(params)
 
 
 def operation_counts(builder, start, data, tol, affine):
@@ -219,7 +225,7 @@ def operation_counts(builder, start, data, tol, affine):
                                                                    start, affine)):
         counter = CountingBuilder(builder)
         problem = LeastSquaresProblem(counter, list(start), data, start, affine)
-        counter.calls = 0  # the handed-over derivatives are not counted
+        counter.calls = counter.derivative_calls = 0  # the handed-over ones are not counted
         out = _methods(counter, start, data, problem, tol)[name]()
         if name.startswith("output_error"):
             sens = out[2] if name == "output_error" else 0
@@ -228,8 +234,8 @@ def operation_counts(builder, start, data, tol, affine):
             plain, sens = problem.simulations, problem.sensitivity_simulations
             if name.startswith("least_squares_jac_end_to_end"):  # its own problem: sensitivity runs
                 plain, sens = 0, out[2]
-        counts[name] = {"builds": counter.calls, "simulations": plain,
-                        "sensitivity_simulations": sens}
+        counts[name] = {"builds": counter.calls, "derivative_calls": counter.derivative_calls,
+                        "simulations": plain, "sensitivity_simulations": sens}
     return counts
 
 
@@ -238,6 +244,7 @@ def unit_costs(builder, start, data, problem, repeat=30):
     a, b, c, d = problem._mats(np.array(list(start.values())))
     derivs = [(da, db, dc[problem.idx], dd[problem.idx]) for da, db, dc, dd in problem.derivs]
     return {"build_ms": _best_ms(lambda: builder(start), repeat),
+            "derivatives_ms": _best_ms(lambda: builder.matrix_derivatives(start), repeat),
             "simulation_ms": _best_ms(lambda: us.simulate(a, b, c, d, problem.u, problem.dt),
                                       repeat),
             "sensitivity_simulation_ms": _best_ms(lambda: simulate_with_sensitivities(
@@ -245,13 +252,16 @@ def unit_costs(builder, start, data, problem, repeat=30):
 
 
 class _Through:
-    """`builder` answered through ``call(params)`` (its bounds passed on)."""
+    """`builder` answered through ``call(params)``, its derivatives through ``derivatives``."""
 
-    def __init__(self, builder, call):
-        self.bounds, self._call = builder.bounds, call
+    def __init__(self, builder, call, derivatives):
+        self.bounds, self._call, self._derivatives = builder.bounds, call, derivatives
 
     def __call__(self, params):
         return self._call(params)
+
+    def matrix_derivatives(self, params):
+        return self._derivatives(params)
 
 
 @contextlib.contextmanager
@@ -277,10 +287,10 @@ def own_work_ms(builder, start, data, repeat=20, *, simulations=True):
     """
     models, runs = {}, {}
 
-    def build(params):
-        key = tuple(sorted(params.items()))
+    def build(params, method=builder):
+        key = (method is builder, *sorted(params.items()))
         if key not in models:
-            models[key] = builder(params)
+            models[key] = method(params)
         return models[key]
 
     def remembering(simulate_sens):
@@ -291,7 +301,7 @@ def own_work_ms(builder, start, data, repeat=20, *, simulations=True):
             return runs[key]
         return remembered
 
-    memo = _Through(builder, build)
+    memo = _Through(builder, build, lambda params: build(params, builder.matrix_derivatives))
     replace = remembering if simulations else (lambda original: original)
     with _sensitivity_simulations(replace):
         return _best_ms(lambda: us.output_error(memo, start, data), repeat)
@@ -301,7 +311,8 @@ def decompose(best, counts, costs):
     """Per method: ms in builds and simulations, and the rest (the optimiser's own work)."""
     rows = {}
     for k, n in counts.items():
-        shared = (n["builds"] * costs["build_ms"] + n["simulations"] * costs["simulation_ms"]
+        shared = (n["builds"] * costs["build_ms"]
+                  + n["derivative_calls"] * costs["derivatives_ms"] + n["simulations"] * costs["simulation_ms"]
                   + n["sensitivity_simulations"] * costs["sensitivity_simulation_ms"])
         rows[k] = {**n, "builds_and_simulations_ms": shared, "rest_ms": 1e3 * best[k] - shared}
     return rows
@@ -341,7 +352,8 @@ def inside_ms(builder, start, data):
             return call
         return wrap
 
-    timed_builder = _Through(builder, timed("builds_inside_ms")(builder))
+    timed_builder = _Through(builder, timed("builds_inside_ms")(builder),
+                             timed("builds_inside_ms")(builder.matrix_derivatives))
     best = None
     with _sensitivity_simulations(timed("sensitivity_simulations_inside_ms")):
         for _ in range(5):  # the run with the least time inside the primitives
@@ -504,7 +516,7 @@ def _print_comparison(c, label):
     print(f"{'where the time goes':<44} {'builds':>7} {'sims':>5} {'sens sims':>9} "
           f"{'builds+sims [ms]':>17} {'rest [ms]':>10}")
     for k, r in parts.items():
-        print(f"{k:<44} {r['builds']:7d} {r['simulations']:5d} {r['sensitivity_simulations']:9d} "
+        print(f"{k:<44} {_calls(r):>7} {r['simulations']:5d} {r['sensitivity_simulations']:9d} "
               f"{r['builds_and_simulations_ms']:17.2f} {r['rest_ms']:10.2f}")
     oe = parts["output_error"]
     print(f"output_error inside one run: builds {oe['builds_inside_ms']:.2f} ms, sensitivity "
@@ -513,6 +525,11 @@ def _print_comparison(c, label):
           f"from memory {oe['free_builds_ms']:.2f} ms, which would be "
           f"{1e3 * best['least_squares_fd'] / oe['free_builds_ms']:.1f}x and "
           f"{1e3 * best['least_squares_jac_end_to_end'] / oe['free_builds_ms']:.1f}x")
+
+
+def _calls(r):
+    """A method's builder calls: builds, and the calls for the matrix derivatives (``"3+1d"``)."""
+    return f"{r['builds']}+{r['derivative_calls']}d" if r["derivative_calls"] else str(r["builds"])
 
 
 def _case_summary(c, label, repeat):
@@ -533,7 +550,7 @@ def _case_summary(c, label, repeat):
             f"Jacobian); at scipy's default tolerances {ratio['least_squares_fd_scipy_defaults']:.1f}x"
             f" and {ratio['least_squares_jac_end_to_end_scipy_defaults']:.1f}x. Builder calls + "
             "simulations + sensitivity simulations: "
-            + "; ".join(f"{k} {r['builds']} + {r['simulations']} + {r['sensitivity_simulations']}"
+            + "; ".join(f"{k} {_calls(r)} + {r['simulations']} + {r['sensitivity_simulations']}"
                         for k, r in c["parts"].items() if "defaults" not in k)
             + f". Inside one `output_error` run: builds {oe['builds_inside_ms']:.1f} ms, "
             f"sensitivity simulations {oe['sensitivity_simulations_inside_ms']:.1f} ms, its own "

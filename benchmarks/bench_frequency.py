@@ -4,8 +4,10 @@ The unsteady Navion (the lag-state model of ``LongitudinalModel(navion(),
 "unsteady")``, 14 states), eight parameters in which its matrices are
 affine (the four of Table 1, ``Cmq``, ``Cmde``, ``Czde``, ``CLa_t``, the
 wing's lift slope, the downwash lag's rate ``h`` of Eq. 16, the wing-body
-``cm_alpha`` and ``cz_q``: ``output_error`` then calls the builder p + 3
-times, ``frequency_output_error`` p + 2), two manoeuvres of 1,400 samples (35 s at 40 samples per
+``cm_alpha`` and ``cz_q``; the builder states its matrix derivatives, so
+``output_error`` calls it 4 times, one of them for the derivatives,
+``frequency_output_error`` twice, the derivatives and the build that
+confirms the estimate), two manoeuvres of 1,400 samples (35 s at 40 samples per
 second: logarithmic sweeps of 0.4-12 and 0.8-15 rad/s over 28 s, then at
 rest), alpha, q and n_z measured with white noise. Both estimators start
 from 0.8 times the truth; the time domain fits the samples, the frequency
@@ -13,9 +15,8 @@ domain the finite Fourier transforms on 1-15 rad/s (the transforms are
 inside its timing). The best of ``--repeat`` whole fits of each, and their
 ratio, are printed. Target: ``frequency_output_error`` at least 10 times
 faster. Printed too: the CPU times (the machine is shared), the time of
-one build, and the ratio without the builds (the builder's calls, which
-both estimators pay, bound the ratio: 10 builds of about 1.3 ms against
-output_error's 0.14 s allow at most 11x).
+one build and of one call for the derivatives, and the ratio without the
+builder's calls (which both estimators pay, and which bound the ratio).
 
 Run: ``python benchmarks/bench_frequency.py [--repeat 3]``
 """
@@ -92,31 +93,39 @@ def main():
     for j in range(20):  # builds at moving values, as in a fit
         builder({k: v * (0.8 + 0.01 * j) for k, v in truth.items()})
     build_time = (time.perf_counter() - t0) / 20
-    builds = fe.extra.builds * build_time
+    t0 = time.perf_counter()
+    for j in range(20):
+        builder.matrix_derivatives({k: v * (0.8 + 0.01 * j) for k, v in truth.items()})
+    derivative_time = (time.perf_counter() - t0) / 20
+    # each fit asks for the derivatives once (the start: the model is affine), the rest builds
+    builds = derivative_time + (fe.extra.builds - 1) * build_time
+    oe_builds = derivative_time + (oe.extra.builds - 1) * build_time
     print(f"output_error: {time_fit:.2f} s, {oe.iterations} iterations, success {oe.success}")
     print(f"frequency_output_error: {freq_fit:.3f} s, {fe.iterations} iterations, "
           f"success {fe.success}")
     for k in NAMES:
         print(f"  {k:18s} truth {truth[k]:9.4f}  time {oe.params[k]:9.4f} +- {oe.std[k]:.4f}  "
               f"frequency {fe.params[k]:9.4f} +- {fe.std[k]:.4f}")
-    print(f"ratio: {ratio:.1f} (target >= 10); one build {1e3 * build_time:.1f} ms, "
-          f"{fe.extra.builds} builds = {builds:.3f} s of the frequency fit, "
-          f"{oe.extra.builds} of output_error's; ratio without the builds "
-          f"{(time_fit - oe.extra.builds * build_time) / (freq_fit - builds):.1f}; CPU time "
+    print(f"ratio: {ratio:.1f} (target >= 10); one build {1e3 * build_time:.2f} ms, the "
+          f"derivatives {1e3 * derivative_time:.2f} ms; {fe.extra.builds} builder calls = "
+          f"{builds:.4f} s of the frequency fit, {oe.extra.builds} of output_error's; ratio "
+          f"without them {(time_fit - oe_builds) / (freq_fit - builds):.1f}; CPU time "
           f"{CPU[in_time]:.3f} s against {CPU[in_frequency]:.3f} s, ratio {cpu_ratio:.1f}")
     figures = {"output_error_s": time_fit, "frequency_output_error_s": freq_fit,
                "ratio": ratio, "cpu_ratio": cpu_ratio, "output_error_cpu_s": CPU[in_time],
                "frequency_output_error_cpu_s": CPU[in_frequency],
                "output_error_iterations": oe.iterations,
                "frequency_output_error_iterations": fe.iterations,
-               "build_ms": 1e3 * build_time, "frequency_builds": fe.extra.builds,
+               "build_ms": 1e3 * build_time, "derivatives_ms": 1e3 * derivative_time,
+               "frequency_builds": fe.extra.builds,
                "output_error_builds": oe.extra.builds,
                "samples": 2 * SAMPLES, "frequencies": 2 * OMEGA.size, "parameters": len(NAMES)}
     _record.record("bench_frequency", figures,
                    f"frequency_output_error {freq_fit:.2f} s, {ratio:.1f}x faster than "
                    f"output_error (CPU time {cpu_ratio:.1f}x; target >= 10), 2 x 1400 samples, "
-                   f"8 parameters; {fe.extra.builds} builds of {1e3 * build_time:.1f} ms each, "
-                   "which both pay")
+                   f"8 parameters; {fe.extra.builds} builder calls (the derivatives "
+                   f"{1e3 * derivative_time:.1f} ms, a build {1e3 * build_time:.1f} ms), "
+                   f"{oe.extra.builds} of output_error's")
 
 
 if __name__ == "__main__":
