@@ -677,13 +677,15 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
 
 
 def _block_differences(j, block, chained):
-    """Block `j`'s central differences ``(dA, dB, dC, dD)``, parameters first (zero where kept)."""
+    """Block `j`'s differences ``(dA, dB, dC, dD)``, parameters first (None: built by none)."""
+    moved = [(i, step, plus[j], minus[j]) for i, (_, step, (plus, minus)) in enumerate(chained)
+             if plus[j] is not block or minus[j] is not block]  # built again: it reads it
+    if not moved:
+        return None
     out = [np.zeros((len(chained),) + np.shape(m)) for m in (block.A, block.B, block.C, block.D)]
-    for i, (_, step, (plus, minus)) in enumerate(chained):
-        hi, lo = plus[j], minus[j]
-        if hi is not block or lo is not block:  # built again: it reads the parameter
-            for m, a, b in zip(out, (hi.A, hi.B, hi.C, hi.D), (lo.A, lo.B, lo.C, lo.D)):
-                m[i] = (np.asarray(a) - np.asarray(b)) / step
+    for i, step, hi, lo in moved:
+        for m, a, b in zip(out, (hi.A, hi.B, hi.C, hi.D), (lo.A, lo.B, lo.C, lo.D)):
+            m[i] = np.subtract(a, b) / step
     return tuple(out)
 
 

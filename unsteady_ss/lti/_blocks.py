@@ -553,10 +553,10 @@ def connect_named_derivatives(blocks, derivatives, inputs, outputs, name):
     ----------
     blocks : sequence of NamedBlock
         As for :func:`connect_named` (checked by the caller).
-    derivatives : sequence of tuple
+    derivatives : sequence of tuple or None
         Per block, ``(dA, dB, dC, dD)`` with the parameters first: shapes
         ``(p,) + block.A.shape`` and so on (zeros where a parameter does
-        not enter the block).
+        not enter the block); None for a block no parameter enters.
     inputs, outputs : sequence of str
         External signals, as for :func:`connect_named`.
     name : str
@@ -597,23 +597,34 @@ def connect_named_derivatives(blocks, derivatives, inputs, outputs, name):
     plan = _plan(tuple((block.state_labels, block.input_labels, block.output_labels)
                        for block in blocks), inputs, outputs)
     a, b, c, d = _stacked_matrices(blocks, plan)
-    count = derivatives[0][0].shape[0] if derivatives else 0
+    count = next((part[0].shape[0] for part in derivatives if part is not None), 0)
+    # the derivatives held (rows, parameters, columns): a product from either side is one
+    # two-dimensional product for every parameter at once
     da, db, dc, dd = _stacked_derivatives(derivatives, plan, count)
     m, e = plan.from_outputs, plan.from_inputs
     loop = plan.identity - m @ d
     gain = _loop_solve(loop, np.hstack([m @ c, e]), plan.in_labels, plan.identity)
-    n = a.shape[0]
+    n, (ins, k) = a.shape[0], gain.shape
     feed_x, feed_w = gain[:, :n], gain[:, n:]
-    rhs = m @ dd @ gain  # (p, inputs, n + w): M dd G + [M dc, 0]
-    rhs[:, :, :n] += m @ dc
-    dgain = np.linalg.solve(loop, rhs) if count else rhs  # (I - M d)^-1 (M dd G + [M dc, 0])
+
+    def right(x, g):  # x (r, p, q) @ g (q, s), every parameter
+        return (x.reshape(-1, x.shape[2]) @ g).reshape(x.shape[0], count, g.shape[1])
+
+    def left(g, x):  # g (s, r) @ x (r, p, q), every parameter
+        return (g @ x.reshape(x.shape[0], -1)).reshape(g.shape[0], count, x.shape[2])
+
+    rhs = left(m, right(dd, gain))  # M dd G + [M dc, 0]
+    rhs[:, :, :n] += left(m, dc)
+    dgain = np.linalg.solve(loop, rhs.reshape(ins, -1)).reshape(ins, count, k)
     dfx, dfw = dgain[:, :, :n], dgain[:, :, n:]
     rows = plan.rows
     time_base = next((block.time_base for block in blocks if block.time_base is not None), None)
     sys = NamedBlock(a + b @ feed_x, b @ feed_w, (c + d @ feed_x)[rows], (d @ feed_w)[rows],
                      plan.states, inputs, outputs, name, time_base)
-    return sys, (da + db @ feed_x + b @ dfx, db @ feed_w + b @ dfw,
-                 (dc + dd @ feed_x + d @ dfx)[:, rows], (dd @ feed_w + d @ dfw)[:, rows])
+    parts = (da + right(db, feed_x) + left(b, dfx), right(db, feed_w) + left(b, dfw),
+             (dc + right(dd, feed_x) + left(d, dfx))[rows],
+             (right(dd, feed_w) + left(d, dfw))[rows])
+    return sys, tuple(np.ascontiguousarray(part.transpose(1, 0, 2)) for part in parts)
 
 
 class _Plan(NamedTuple):
@@ -712,16 +723,18 @@ def _stacked_matrices(blocks, plan):
 
 
 def _stacked_derivatives(derivatives, plan, count):
-    """:func:`_stacked_matrices` of the blocks' derivatives, the parameters first."""
+    """:func:`_stacked_matrices` of the blocks' derivatives (None: zero), as (rows, p, columns)."""
     n, m, p = plan.sizes
-    da, db = np.zeros((count, n, n)), np.zeros((count, n, m))
-    dc, dd = np.zeros((count, p, n)), np.zeros((count, p, m))
-    for (bda, bdb, bdc, bdd), (xs, xe, is_, ie, os_, oe) in zip(derivatives, plan.slices,
-                                                                strict=True):
+    da, db = np.zeros((n, count, n)), np.zeros((n, count, m))
+    dc, dd = np.zeros((p, count, n)), np.zeros((p, count, m))
+    for part, (xs, xe, is_, ie, os_, oe) in zip(derivatives, plan.slices, strict=True):
+        if part is None:
+            continue
+        bda, bdb, bdc, bdd = (np.asarray(x).transpose(1, 0, 2) for x in part)
         if xe > xs:
-            da[:, xs:xe, xs:xe], db[:, xs:xe, is_:ie] = bda, bdb
-            dc[:, os_:oe, xs:xe] = bdc
-        dd[:, os_:oe, is_:ie] = bdd
+            da[xs:xe, :, xs:xe], db[xs:xe, :, is_:ie] = bda, bdb
+            dc[os_:oe, :, xs:xe] = bdc
+        dd[os_:oe, :, is_:ie] = bdd
     return da, db, dc, dd
 
 
