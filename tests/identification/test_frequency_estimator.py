@@ -174,3 +174,28 @@ def test_a_static_gain_state_space_is_the_least_squares_ratio_of_the_transforms(
     assert res.success
     assert res.params["k"] == pytest.approx(np.real(np.vdot(u, z)) / np.vdot(u, u).real,
                                             rel=1e-9)
+
+
+def _oscillator(p):
+    """x'' + c x' + k x = u as a state space (a pole at j sqrt(k) when c = 0)."""
+    return control.ss([[0.0, 1.0], [-p["k"], -p["c"]]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]],
+                      states=["x", "v"], inputs=["elevator"], outputs=["q"])
+
+
+@pytest.mark.parametrize("damping", [0.0, 1e-13, 1e-11])
+def test_a_start_with_a_pole_on_the_grid_is_refused_naming_initial(damping):
+    # before: a start at c = 0 with 2 rad/s on the grid "converged" in one
+    # iteration at c = 3e-31, success True, bounds 1e-16 (the truth is c = 0.8);
+    # the Schur pivots j omega - U_ii were checked for exact zeros only, and
+    # rounding never gives one. The reference: the truth the record is made from.
+    t = np.arange(2000) * 0.01
+    u = us.frequency_sweep(t, (0.5, 6.0), 1.0, method="logarithmic")
+    truth = {"k": 4.0, "c": 0.8}
+    y = control.forced_response(_oscillator(truth), t, u).outputs
+    noise = 0.001 * np.random.default_rng(0).standard_normal(t.size)
+    data = us.fourier_transform(us.FlightData(t, {"elevator": u}, {"q": y + noise}),
+                                np.linspace(0.5, 6.0, 56))  # 2 rad/s on the grid
+    with pytest.raises(ValueError, match="initial: the model has a pole on the imaginary axis"):
+        us.frequency_output_error(_oscillator, {"k": 4.0, "c": damping}, data)
+    fit = us.frequency_output_error(_oscillator, {"k": 4.0, "c": 1e-6}, data)  # near, not on
+    assert fit.success and abs(fit.params["c"] - truth["c"]) < 5 * fit.std["c"] + 0.05

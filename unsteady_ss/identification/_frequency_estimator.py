@@ -72,7 +72,7 @@ from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import correlation, covariance, identifiability, outlier_counts, signal_to_noise
 
 __all__ = ["FREQUENCY_OUTPUT_ERROR_FORMAT", "FrequencyOutputErrorResult", "MAX_HALVINGS",
-           "RELATIVE_STEP", "frequency_equation_error", "frequency_output_error"]
+           "POLE_RTOL", "RELATIVE_STEP", "frequency_equation_error", "frequency_output_error"]
 
 #: Format tag of :meth:`FrequencyOutputErrorResult.to_dict`.
 FREQUENCY_OUTPUT_ERROR_FORMAT = "unsteady_ss.FrequencyOutputErrorResult/2"
@@ -82,6 +82,13 @@ RELATIVE_STEP = 1e-6
 
 #: Most halvings of a Gauss-Newton step that raises the cost.
 MAX_HALVINGS = 20
+
+#: A model is refused at a frequency where a pivot ``j omega - U_ii`` of its
+#: Schur form is within this of its matrices' scale (``1 + max|j omega| +
+#: max|U|``): a pole that close to the axis amplifies by more than 1e10 there,
+#: and a search started on it settles in place (the fit cannot see past the
+#: one frequency's residual).
+POLE_RTOL = 1e-10
 
 
 class FrequencyOutputErrorResult(OutputErrorResult, format=FREQUENCY_OUTPUT_ERROR_FORMAT):
@@ -662,9 +669,11 @@ def _back_substitution(upper, shift, rhs):
     """
     n = upper.shape[0]
     pivots = shift - np.diag(upper)[:, None]  # (n, K)
-    if not np.all(pivots):  # as frequency_values refuses it: a failed step in a search
+    scale = 1.0 + np.abs(shift).max(initial=0.0) + np.abs(upper).max(initial=0.0)
+    if np.any(np.abs(pivots) <= POLE_RTOL * scale):  # a failed step in a search
         raise ValueError("the model has a pole on the imaginary axis at one of the "
-                         "frequencies (its response is infinite there)")
+                         "frequencies (its response is infinite there, or beyond "
+                         "1 / POLE_RTOL of its matrices' scale)")
     columns = int(np.prod(rhs.shape[1:]))
     inverse = np.broadcast_to((1.0 / pivots).reshape((n,) + (1,) * (rhs.ndim - 2)
                                                      + shift.shape), rhs.shape).reshape(n, columns)
@@ -776,7 +785,10 @@ def _affine_fit(model, names, theta, z, max_iterations, tolerance):
 def _fit(model, names, theta, z, max_iterations, tolerance):
     """Damped Gauss-Newton on the complex likelihood, the noise covariance relaxed each step."""
     count = z.shape[1]
-    v, s, cost = _point(model, theta, z)
+    try:
+        v, s, cost = _point(model, theta, z)
+    except ValueError as exc:  # a pole on the axis at the start
+        raise ValueError(f"initial: {exc}; start elsewhere") from None
     history = [(theta, cost, None)]
     start = None
     success, message, iteration = False, f"not converged in {max_iterations} iterations", 0
