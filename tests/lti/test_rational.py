@@ -6,6 +6,9 @@ realisation. The realistic model used is the Ei term's rational fit
 (fixture ``ei_term_fit``: five real poles and one complex pair).
 """
 
+import copy
+import pickle
+
 import control
 import numpy as np
 import pytest
@@ -85,3 +88,23 @@ def test_vector_fit_refuses_a_complex_value_at_zero_frequency():
     fit = vector_fit(omega, values, 1)
     assert np.allclose(fit.poles(), [-1.0], atol=1e-8)
     assert np.allclose(fit(1j * omega), values, atol=1e-10)
+
+
+@pytest.mark.parametrize("copied", [copy.deepcopy, lambda m: pickle.loads(pickle.dumps(m))],
+                         ids=["deepcopy", "pickle"])
+def test_copies_of_a_rational_model_stay_read_only_and_realise_their_own_poles(copied):
+    # The realisation is kept per model (a model build realises its Ei term
+    # each time): a copy whose arrays could be written (deepcopy and pickle
+    # of numpy arrays make writeable ones) would be realised from the kept
+    # matrices of its poles before the write. Reference: the eigenvalues of
+    # the copy's A are its poles (numpy.linalg.eigvals, not the realisation).
+    model = copied(RationalModel(0.5, [-2.0], [1.0], [-0.5 + 2j], [0.25 - 0.1j]))
+    sys = model.to_statespace(input_name="u", output_name="y", time_base="half_chords")
+    for name in ("real_poles", "real_residues", "complex_poles", "complex_residues"):
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(model, name)[0] = -5.0
+    assert np.allclose(np.sort_complex(np.linalg.eigvals(sys.A)),
+                       np.sort_complex(model.poles()), rtol=1e-14)
+    assert np.allclose(model([0.0, 1j]), RationalModel(0.5, [-2.0], [1.0], [-0.5 + 2j],
+                                                       [0.25 - 0.1j])([0.0, 1j]), rtol=0.0,
+                       atol=0.0)

@@ -123,6 +123,15 @@ class RationalModel:
             arr.flags.writeable = False
             object.__setattr__(self, name, arr)
 
+    # Copies keep the arrays read-only: the realisation is kept per model
+    # (rational_block), and numpy's deepcopy and pickle make writeable arrays.
+    def __deepcopy__(self, memo):
+        return self  # immutable, as a tuple of numbers is
+
+    def __reduce__(self):
+        return type(self), (self.constant, self.real_poles, self.real_residues,
+                            self.complex_poles, self.complex_residues)
+
     @property
     def order(self):
         """Number of states: one per real pole, two per complex pair."""
