@@ -93,7 +93,9 @@ def test_small_study_overrides_the_parameters_cell(path):
 #: modules are dropped from ``sys.modules``: a notebook that used a module it
 #: did not import fails as in a new kernel); figures, matplotlib's rcParams,
 #: the warning filters, numpy's print and error settings, python-control's
-#: defaults, the working directory, ``sys.path`` and the environment are put back.
+#: defaults, the working directory, ``sys.path`` and the environment are put back;
+#: numpy's legacy global generator is seeded afresh from the operating system,
+#: as a new kernel's is.
 _KERNEL_STATE = """\
 import copy, os, sys, warnings
 import control, matplotlib, matplotlib.pyplot, numpy
@@ -115,6 +117,7 @@ def reset():
     warnings._filters_mutated()
     numpy.set_printoptions(**printoptions)
     numpy.seterr(**err)
+    numpy.random.seed()
     control.reset_defaults()
     os.chdir(cwd)
     sys.path[:] = path
@@ -213,7 +216,8 @@ def test_a_shared_kernel_is_reset_between_notebooks(notebook_kernels):
         "import os, sys, warnings\nimport matplotlib.pyplot as plt\nimport numpy as np\n"
         "import unsteady_ss.paper.figures\nleak = 1\nplt.figure()\n"
         "plt.rcParams['lines.linewidth'] = 9.0\nwarnings.simplefilter('ignore')\n"
-        "np.set_printoptions(precision=2)\nos.environ['LEAK'] = '1'\nos.chdir('/')\n")])), km)
+        "np.set_printoptions(precision=2)\nos.environ['LEAK'] = '1'\nos.chdir('/')\n"
+        "np.random.seed(0)\n")])), km)
     _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell(
         "import os, sys, warnings\nimport matplotlib.pyplot as plt\nimport numpy as np\n"
         "assert 'leak' not in dir() and not plt.get_fignums()\n"
@@ -222,7 +226,10 @@ def test_a_shared_kernel_is_reset_between_notebooks(notebook_kernels):
         "assert 'LEAK' not in os.environ and os.getcwd().endswith('notebooks')\n"
         "left = [m for m in sys.modules if m.startswith('unsteady_ss')]\n"
         "assert sys.modules['__main__'].__spec__ is None and __name__ == '__main__'\n"
-        "assert not left, left\n")])), km)
+        "assert not left, left\n"
+        # seeded afresh: not the state of seed(0) (numpy's own RandomState(0))
+        "assert not np.array_equal(np.random.get_state()[1],\n"
+        "                          np.random.RandomState(0).get_state()[1])\n")])), km)
     from nbclient.exceptions import CellExecutionError
 
     with pytest.raises(CellExecutionError, match="NameError"):
