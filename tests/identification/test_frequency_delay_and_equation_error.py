@@ -223,3 +223,26 @@ def test_the_fit_diagnostics_of_parts_on_one_frequency_array_are_each_part_s_own
     shared = fit_diagnostics(times, *args)
     apart = fit_diagnostics([t.copy() for t in times], *args)
     assert shared == apart and shared.manoeuvre_samples == (40, 40, 60, 60)
+
+
+@pytest.mark.xfail(strict=True, reason="the resumed fit reads the affine form's kept point at "
+                   "its start (_StateSpaceModel.cache, kept through _affine_fit's "
+                   "'not affine after all' branch): its differences are built minus predicted")
+def test_a_builder_affine_only_near_the_start_is_fitted_to_the_truth():
+    # reference: the truth the noise-free data are simulated with (control.forced_response
+    # of the builder's own model at a = 2.5, b = 3). The builder is affine for a < 1.9 only:
+    # the first step of the fit started at a = 0.05 stays there, so the affine form passes
+    # its first check and fails the final one, and the fit resumes building every model
+    def lag(p):
+        a = p["a"] + 5.0 * max(p["a"] - 1.9, 0.0) ** 2
+        return control.ss([[-a]], [[p["b"]]], [[1.0]], [[0.0]], inputs="u", outputs="y")
+
+    t = np.arange(0.0, 60.0, 0.02)
+    u = us.frequency_sweep(t, (0.2, 8.0), 1.0) * (t < 50.0)
+    y = control.forced_response(lag({"a": 2.5, "b": 3.0}), t, u).outputs
+    fd = us.fourier_transform(us.FlightData(t, {"u": u}, {"y": y}),
+                              np.arange(10, 400) * 2 * np.pi / 60.0)
+    res = us.frequency_output_error(lag, {"a": 0.05, "b": 1.0}, fd)
+    assert res.success
+    assert res.params["a"] == pytest.approx(2.5, rel=1e-5)  # not 4.3, the affine form's
+    assert res.params["b"] == pytest.approx(3.0, rel=1e-5)
