@@ -225,9 +225,6 @@ def test_the_fit_diagnostics_of_parts_on_one_frequency_array_are_each_part_s_own
     assert shared == apart and shared.manoeuvre_samples == (40, 40, 60, 60)
 
 
-@pytest.mark.xfail(strict=True, reason="the resumed fit reads the affine form's kept point at "
-                   "its start (_StateSpaceModel.cache, kept through _affine_fit's "
-                   "'not affine after all' branch): its differences are built minus predicted")
 def test_a_builder_affine_only_near_the_start_is_fitted_to_the_truth():
     # reference: the truth the noise-free data are simulated with (control.forced_response
     # of the builder's own model at a = 2.5, b = 3). The builder is affine for a < 1.9 only:

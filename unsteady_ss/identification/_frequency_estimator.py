@@ -776,7 +776,9 @@ def _affine_fit(model, names, theta, z, max_iterations, tolerance):
     model.restart()
     fit = _fit(model, names, theta, z, max_iterations, tolerance)
     if model.affine and not model.confirm(fit.theta, FINAL_AFFINE_RTOL, FINAL_AFFINE_ATOL):
-        model.affine = False  # not affine after all: on from there, building every model
+        # not affine after all: on from there, building every model (the kept point is the
+        # prediction's)
+        model.affine, model.cache = False, None
         fit = _fit(model, names, theta if model.refused else fit.theta, z, max_iterations,
                    tolerance)
     return fit
