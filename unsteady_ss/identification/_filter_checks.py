@@ -9,6 +9,14 @@ noise the sample-weighted mean of the innovation variances ``diag B``) and
 fitted, outliers), both computed here once. The floor of the
 signal-to-noise ratio is not applied: a record dominated by process noise
 is the method's case.
+
+On noise-free data (the iteration's :data:`~._gauss_newton.EXACT_FIT`)
+the innovations identify the model but not the noise: the likelihood
+falls without end as ``F`` and ``R`` go to 0, and their information comes
+from ``B`` alone. :func:`filter_covariance` then bounds the model's and
+the nuisance entries by their own block of the information (``F`` and
+``R`` held at the values the iteration stopped at), ``F`` and ``R``
+NaN, and :data:`NOISE_FREE` says so among the result's warnings.
 """
 
 import numpy as np
@@ -17,7 +25,47 @@ from ._diagnostics import channel_faults, fit_diagnostics
 from ._gauss_newton import fits_to_rounding, signal_rms
 from ._statistics import Statistics, outlier_counts, signal_to_noise, verdict
 
-__all__ = ["innovation_diagnostics", "innovation_verdict"]
+__all__ = ["NOISE_FREE", "filter_covariance", "innovation_diagnostics", "innovation_verdict"]
+
+#: The warning of a filter-error estimate on noise-free data.
+NOISE_FREE = ("noise-free data: the innovations reproduce the data to rounding, which "
+              "identifies the model but not the process noise F or the measurement noise R "
+              "(the likelihood falls without end as both go to 0); their estimates are where "
+              "the iteration stopped, their bounds NaN, the model's bounds those with F and R "
+              "held there")
+
+
+def filter_covariance(info, n_model, exact):
+    """Return the covariance of a filter-error estimate from its information matrix.
+
+    ``M^-1``; on noise-free data (`exact`, the iteration's exact fit) the
+    inverse of the block of the first `n_model` entries (the model's and
+    the nuisance entries) there, NaN on the noise entries ``F_ii`` and
+    ``sqrt(R_ii)``, which the data do not identify.
+
+    Parameters
+    ----------
+    info : ndarray (n, n)
+        The information matrix at the estimate (Eq. 9 of ``_filter_error``).
+    n_model : int
+        The entries before the noise entries.
+    exact : bool
+        Whether the iteration ended on the exact fit.
+
+    Returns
+    -------
+    ndarray (n, n)
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        For a singular matrix (or block).
+    """
+    if not exact:
+        return np.linalg.inv(info)
+    cov = np.full(info.shape, np.nan)
+    cov[:n_model, :n_model] = np.linalg.inv(info[:n_model, :n_model])
+    return cov
 
 
 def innovation_diagnostics(times, measured, result, sensitivities, shown, outputs, biased):

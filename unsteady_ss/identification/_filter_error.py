@@ -172,10 +172,17 @@ from ..lti import foh_matrices, prefix_recursion
 from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, first_model, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
-from ._filter_checks import innovation_diagnostics, innovation_verdict
+from ._filter_checks import (
+    NOISE_FREE,
+    filter_covariance,
+    innovation_diagnostics,
+    innovation_verdict,
+)
 from ._gauss_newton import (
+    EXACT_FIT,
     FILTER_SCALE_FLOOR,
     filter_damped_step,
+    filter_exact_fit,
     filter_stop,
     free_parameters,
     innovation_cost,
@@ -1171,9 +1178,12 @@ def _estimate(problem):
         info, grad, _ = scoring
         if report is None:  # the start's, as output_error checks it
             report = start_report(info, labels, opts.check_identifiability)
-        if is_singular(info):
-            message = not_identified(info, labels)
-            break
+        lost = None
+        if is_singular(info):  # noise-free data lose F and R only: on to the exact fit
+            lost = not_identified(info, labels)
+            if is_singular(info[:problem.n_layout, :problem.n_layout]):
+                message = lost
+                break
         free = free_parameters(vector, problem.low, problem.high, grad)
         step = filter_damped_step(vector, cost, info, grad, free, damping, problem.low,
                                   problem.high, lambda trial: _trial(problem, trial))
@@ -1186,8 +1196,12 @@ def _estimate(problem):
         history.append(cost)
         steps.append(history_entry(labels, vector, cost, delta, used))
         # converged on the cost and a small step, d^T M d below 1e-3 of a standard deviation
-        # (a noise parameter creeping to its bound at 0 included), or an F_ii drifting at 0
-        message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol)
+        # (a noise parameter creeping to its bound at 0 included), or an F_ii drifting at 0;
+        # on noise-free data once the innovations reproduce the data to rounding
+        head = slice(0, problem.n_layout)
+        message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol,
+                              exact=filter_exact_fit(result, problem.z, delta[head],
+                                                     vector[head], opts.xtol), lost=lost)
     return _result(problem, vector, result, cost, (history, steps), message, iterations, report)
 
 
@@ -1197,8 +1211,9 @@ def _trial(problem, vector):
     return None if result is None else (_cost(problem, vector, result), result)
 
 
-def _bounds_and_diagnostics(problem, vector, result, success):
-    """The covariance of the estimates (NaN without success) and the innovations' diagnostics."""
+def _bounds_and_diagnostics(problem, vector, result, success, exact):
+    """The covariance of the estimates (NaN without success; `exact`: noise-free data,
+    :func:`filter_covariance`) and the innovations' diagnostics."""
     n = vector.size
     cov = np.full((n, n), np.nan)
     scoring = _scoring(problem, vector, result, central=True)
@@ -1206,7 +1221,7 @@ def _bounds_and_diagnostics(problem, vector, result, success):
     message = None if scoring else "the filter fails beside the estimate"
     if success and scoring:
         try:
-            cov = np.linalg.inv(info)
+            cov = filter_covariance(info, problem.n_layout, exact)
         except np.linalg.LinAlgError:
             message = "singular information matrix at the estimate"
     diagnostics, noise = innovation_diagnostics(
@@ -1219,8 +1234,10 @@ def _result(problem, vector, result, cost, histories, message, iterations, repor
     n, n_f = problem.n_layout, len(problem.states)
     layout = problem.layout
     success = message is not None and message.startswith("converged")
+    exact = message == EXACT_FIT  # noise-free data: F and R not identified
     message = message or f"stopped: {problem.options.max_iterations} iterations"
-    cov, diagnostics, failure, noise = _bounds_and_diagnostics(problem, vector, result, success)
+    cov, diagnostics, failure, noise = _bounds_and_diagnostics(problem, vector, result, success,
+                                                               exact)
     failure = failure or problem.evaluator.confirm_final(vector[:len(problem.names)])
     if failure and success:
         success, message = False, failure
@@ -1229,6 +1246,8 @@ def _result(problem, vector, result, cost, histories, message, iterations, repor
     success, message, warnings = innovation_verdict(
         problem.z, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
         diagnostics, problem.outputs, problem.units, problem.options, vector, success, message)
+    if exact and success:
+        warnings.append(NOISE_FREE)
     history, steps = histories
     labels = problem.all_names
     mats, w = _matrices(problem, layout.system(vector))

@@ -515,7 +515,7 @@ def _small_filter_step(delta, vector, xtol):
     return bool(np.all(np.abs(delta) <= xtol * np.maximum(np.abs(vector), FILTER_SCALE_FLOOR)))
 
 
-def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=False):
+def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=False, lost=None):
     """The filter-error method's convergence message after a step, or None to go on.
 
     Converged when the cost change is below `ftol` and the step `delta`
@@ -524,6 +524,10 @@ def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=Fals
     changed over :data:`STALLED_STEPS` steps (an ``F_ii`` drifting at 0:
     its scoring step is ``-2 alpha / (beta F)``, it never shrinks); or on
     noise-free data, `exact` (:func:`filter_exact_fit`): :data:`EXACT_FIT`.
+    `lost`: the message of a step taken from an information matrix singular
+    in the noise entries only (noise-free data's, on the way to the exact
+    fit), the verdict if it converges without the exact fit (data that do
+    not separate ``F`` and ``R``).
     """
     if exact:
         return EXACT_FIT
@@ -534,6 +538,7 @@ def filter_stop(history, delta, vector, info, damping, ftol, xtol, *, exact=Fals
     tiny = damping == 0.0 and float(delta @ info @ delta) <= TINY_DECREMENT
     stalled = changes.size == STALLED_STEPS and np.all(changes <= ftol * max(abs(cost), 1.0))
     if small_f and (small_x or tiny or stalled):
-        return ("converged: cost change below ftol and the last step below xtol (or 1e-3 "
-                f"standard deviations, or the cost unchanged over {STALLED_STEPS} steps)")
+        return lost or ("converged: cost change below ftol and the last step below xtol (or "
+                        f"1e-3 standard deviations, or the cost unchanged over {STALLED_STEPS} "
+                        "steps)")
     return None

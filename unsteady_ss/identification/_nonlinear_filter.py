@@ -89,8 +89,14 @@ from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import prefix_recursion
 from ._estimator import first_model, history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices, used_outputs
-from ._filter_checks import innovation_diagnostics, innovation_verdict
+from ._filter_checks import (
+    NOISE_FREE,
+    filter_covariance,
+    innovation_diagnostics,
+    innovation_verdict,
+)
 from ._gauss_newton import (
+    EXACT_FIT,
     filter_damped_step,
     filter_exact_fit,
     filter_stop,
@@ -259,9 +265,13 @@ def _start_noise(problem):
     the sample rate adds little; their median absolute value over ``0.6745
     sqrt(6)`` ignores the few samples at the input's steps. A start far
     above the noise costs a halving of ``sqrt(R)`` per Fisher-scoring step
-    (a model with process noise fits much closer than its simulation); the
-    floor, :data:`START_NOISE_FLOOR` of each output's RMS, keeps ``R``
-    positive on noise-free data.
+    (a model with process noise fits much closer than its simulation). A
+    level below :data:`START_NOISE_FLOOR` of the output's RMS is no level
+    (noise-free data: rounding): the start is then half the simulated
+    residuals, as the linear filter's; a start at rounding would let the
+    filter follow the data whatever the model, its innovations too
+    insensitive to the model for the iteration to move it. The floor keeps
+    ``R`` positive.
     """
     vector = problem.start.copy()
     vector[problem.n_layout:problem.n_layout + len(problem.states)] = 0.0  # K = 0: simulated
@@ -274,8 +284,9 @@ def _start_noise(problem):
     simulated = 0.5 * np.sqrt(np.mean(residuals**2, axis=0))
     second = np.concatenate([z[2:] - 2.0 * z[1:-1] + z[:-2] for z in problem.z])
     level = np.median(np.abs(second), axis=0) / (0.6745 * np.sqrt(6.0))
-    rms = np.sqrt(np.mean(np.concatenate(problem.z) ** 2, axis=0))
-    return np.maximum(np.minimum(simulated, level), START_NOISE_FLOOR * rms + 1e-300)
+    floor = START_NOISE_FLOOR * np.sqrt(np.mean(np.concatenate(problem.z) ** 2, axis=0))
+    level = np.where(level < floor, simulated, level)  # noise-free: no level to start from
+    return np.maximum(np.minimum(simulated, level), floor + 1e-300)
 
 
 def _models(problem, vectors):
@@ -624,9 +635,12 @@ def nonlinear_filter_error(request, process_noise, input_noise):
     damping, message, iterations = 0.0, None, 0
     while message is None and iterations < opts.max_iterations:
         info, grad, _ = scoring
-        if is_singular(info):
-            message = not_identified(info, labels)
-            break
+        lost = None
+        if is_singular(info):  # noise-free data lose F and R only: on to the exact fit
+            lost = not_identified(info, labels)
+            if is_singular(info[:problem.n_layout, :problem.n_layout]):
+                message = lost
+                break
         free = free_parameters(vector, problem.low, problem.high, grad)
         step = filter_damped_step(vector, cost, info, grad, free, damping, problem.low,
                                   problem.high, lambda trial: _trial(problem, trial))
@@ -641,7 +655,7 @@ def nonlinear_filter_error(request, process_noise, input_noise):
         head = slice(0, problem.n_layout)  # noise-free data: F and R fall without end
         message = filter_stop(history, delta, vector, info, damping, opts.ftol, opts.xtol,
                               exact=filter_exact_fit(result, problem.z, delta[head],
-                                                     vector[head], opts.xtol))
+                                                     vector[head], opts.xtol), lost=lost)
         if message is None and scoring is None:
             message = "stopped: the filter fails beside the estimate"
     return _result(problem, vector, cost, (history, steps), message, iterations, report)
@@ -659,6 +673,7 @@ def _result(problem, vector, cost, histories, message, iterations, report):
     ``output_error``'s checks of the result on the innovations (``_filter_checks``)."""
     n, n_f, layout = problem.n_layout, len(problem.states), problem.layout
     success = message is not None and message.startswith("converged")
+    exact = message == EXACT_FIT  # noise-free data: F and R not identified
     message = message or f"stopped: {problem.options.max_iterations} iterations"
     result, _, scoring = _point(problem, vector, central=True)
     cov = np.full((vector.size, vector.size), np.nan)
@@ -666,7 +681,7 @@ def _result(problem, vector, cost, histories, message, iterations, report):
         success, message = False, "stopped: the filter fails beside the estimate"
     elif success:
         try:
-            cov = np.linalg.inv(scoring[0])
+            cov = filter_covariance(scoring[0], n, exact)
         except np.linalg.LinAlgError:
             success, message = False, "singular information matrix at the estimate"
     diagnostics, noise = innovation_diagnostics(
@@ -678,6 +693,8 @@ def _result(problem, vector, cost, histories, message, iterations, report):
     success, message, warnings = innovation_verdict(
         problem.z, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
         diagnostics, problem.outputs, problem.units, problem.options, vector, success, message)
+    if exact and success:
+        warnings.append(NOISE_FREE)
     gain, innovation = _filter_of(problem, vector)
     f, r2 = np.abs(vector[n:n + n_f]), vector[n + n_f:] ** 2
     history, steps = histories
