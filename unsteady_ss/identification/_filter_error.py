@@ -49,6 +49,11 @@ the Riccati solution's by one Stein equation for all parameters,
 Eq. 15 below, the states' by one recursion of Eq. 7 for all parameters;
 central differences of the whole filter where the Stein equation has no
 solution). The Cramér-Rao bounds are ``sqrt(diag M^-1)`` at the estimate.
+On noise-free data (the innovations at rounding) ``J`` has no minimum in
+``F`` and ``R``, whose information comes from ``B`` alone and turns ``M``
+singular in them: the iteration goes on to the exact fit, the model's
+bounds from its own block of ``M``, ``F`` and ``R`` unbounded (NaN, a
+warning; ``_filter_checks``).
 
 Why no constraint on the gain: Jategaonkar's formulation estimates ``B``
 from the innovations and derives ``R = B - C P C^T``, which must stay
@@ -236,7 +241,9 @@ class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/3"):
         entries of :func:`output_error`'s ``history``: ``"x0[<state>] of
         manoeuvre <j>"``, ``"bias[<output>] of manoeuvre <j>"``), the
         process noise ``F[state]`` and the measurement noise ``R[output]``
-        (of its standard deviation ``sqrt(R)``); NaN if not success.
+        (of its standard deviation ``sqrt(R)``); NaN if not success. On
+        noise-free data (the exact fit) ``F`` and ``R`` NaN, the rest from
+        their own block of the information (``F``, ``R`` held).
     process_noise : dict of str to float
         ``F_ii`` of each named state (Eq. 1), ``>= 0``, in the state's unit
         per ``sqrt(s)``.
@@ -275,7 +282,8 @@ class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/3"):
         rank-deficient start is refused unless
         ``OutputErrorOptions(check_identifiability=False)``).
     warnings : tuple of str
-        What qualifies a success (a few outliers among the innovations).
+        What qualifies a success (a few outliers among the innovations;
+        noise-free data, which do not identify ``F`` and ``R``).
     initial_states : tuple of ndarray, or None
         Estimated initial states per manoeuvre (the builder's states), or
         None if known.
