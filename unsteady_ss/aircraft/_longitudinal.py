@@ -452,11 +452,7 @@ def rigid_body_block(ac, alpha_dot=False, gust=False):
     in other columns), so the gust raises the aerodynamic angle in them by
     the same column, and a steady gust changes alpha by ``-w/U`` only."""
     f, c, d = ac.airframe, ac.condition, ac.longitudinal
-    kx = c.density * c.airspeed**2 * f.wing_area / (2.0 * f.mass)  # Eq. 18
-    kz = c.density * c.airspeed * f.wing_area / (2.0 * f.mass)  # Eq. 19
-    km = c.density * c.airspeed**2 * f.wing_area * f.wing_chord / (2.0 * f.pitch_inertia)  # Eq. 20
-    qc = f.wing_chord / (2.0 * c.airspeed)
-    inv_u = 1.0 / c.airspeed
+    kx, kz, km, qc, inv_u = _rigid_body_scales(ac)
     tail_ratio = f.tail_area / f.wing_area
     tail_moment = f.tail_arm * f.tail_area / (f.wing_chord * f.wing_area)
     cx_u = d.cx_u + (d.thrust_speed_exponent - 2.0) * d.drag_coefficient  # C_xu + C_Tu
@@ -478,15 +474,85 @@ def rigid_body_block(ac, alpha_dot=False, gust=False):
         b = np.hstack([b, a[:, 1:2]])
         inputs.append("alpha_g_w")
     if alpha_dot:
-        cz_ad, cm_ad = _alpha_dot(ac)
-        e = _EYE4.copy()  # E x' = A x + B u: alpha' on the right of Eq. 19 and 20, moved left
-        e[1, 1] = 1.0 - kz * cz_ad * qc
-        e[2, 1] = -km * cm_ad * qc
-        ab = np.linalg.solve(e, np.hstack([a, b]))  # one factorisation of E
+        ab = np.linalg.solve(_alpha_dot_lhs(ac, kz, km, qc), np.hstack([a, b]))  # one factorisation
         a, b = ab[:, :4], ab[:, 4:]
     cc, dd = _acceleration_outputs(a, b, c.airspeed, c.gravity)
     return NamedBlock(a, b, cc, dd, RIGID_BODY_STATES, tuple(inputs),
                       RIGID_BODY_STATES + ACCELERATIONS, "rigid_body")
+
+
+def _rigid_body_scales(ac):
+    """``(kx, kz, km, c/(2U), 1/U)``: the dynamic-pressure factors of Eq. 18-20."""
+    f, c = ac.airframe, ac.condition
+    kx = c.density * c.airspeed**2 * f.wing_area / (2.0 * f.mass)  # Eq. 18
+    kz = c.density * c.airspeed * f.wing_area / (2.0 * f.mass)  # Eq. 19
+    km = c.density * c.airspeed**2 * f.wing_area * f.wing_chord / (2.0 * f.pitch_inertia)  # Eq. 20
+    return kx, kz, km, f.wing_chord / (2.0 * c.airspeed), 1.0 / c.airspeed
+
+
+def _alpha_dot_lhs(ac, kz, km, qc):
+    """``E`` of ``E x' = A x + B u``: alpha' on the right of Eq. 19 and 20, moved left."""
+    cz_ad, cm_ad = _alpha_dot(ac)
+    e = _EYE4.copy()
+    e[1, 1] = 1.0 - kz * cz_ad * qc
+    e[2, 1] = -km * cm_ad * qc
+    return e
+
+
+#: The fields the rigid body alone reads, each in the matrices of Eq. 25-27
+#: (and in no other block, nor the alpha-dot model's ``E``) affinely:
+#: :func:`rigid_body_partials` writes their derivatives in closed form.
+RIGID_BODY_AFFINE = ("cx_alpha", "cm_q", "cz_delta_e", "cm_delta_e", "cx_u", "cz_u", "cm_u",
+                     "cm_alpha", "cz_q", "lift_coefficient", "drag_coefficient",
+                     "thrust_speed_exponent")
+
+
+def rigid_body_partials(ac, fields, alpha_dot=False, gust=False):
+    """The derivatives of :func:`rigid_body_block`'s matrices with respect to `fields`.
+
+    Closed form of Eq. 25-27 (the rows of :func:`rigid_body_block`), every
+    field of :data:`RIGID_BODY_AFFINE`: ``dA``, ``dB`` have the one or two
+    entries of the field's coefficient; the gust column is ``dA``'s alpha
+    column; the alpha-dot model's ``E`` does not read them, so its solve
+    applies to the derivatives as they are; and the output rows of
+    :func:`_acceleration_outputs` are linear in ``A`` and ``B``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(dA, dB, dC, dD)``, shapes ``(len(fields), 4, 4)``, ``(len(fields),
+        4, m)``, ``(len(fields), 7, 4)``, ``(len(fields), 7, m)``.
+    """
+    d, c = ac.longitudinal, ac.condition
+    kx, kz, km, qc, inv_u = _rigid_body_scales(ac)
+    entries = {  # field -> ((row, column of [A B], value), ...)
+        "cx_u": ((0, 0, kx * inv_u),),  # Eq. 18, 22 (25)
+        "thrust_speed_exponent": ((0, 0, kx * d.drag_coefficient * inv_u),),
+        "drag_coefficient": ((0, 0, kx * (d.thrust_speed_exponent - 2.0) * inv_u),
+                             (1, 1, -kz)),  # Eq. 19, 23 (26)
+        "cx_alpha": ((0, 1, kx),),
+        "cz_u": ((1, 0, kz * inv_u),),
+        "lift_coefficient": ((1, 0, -2.0 * kz * inv_u),),
+        "cz_q": ((1, 2, kz * qc),),
+        "cz_delta_e": ((1, 4, kz),),
+        "cm_u": ((2, 0, km * inv_u),),  # Eq. 20, 24 (27)
+        "cm_alpha": ((2, 1, km),),
+        "cm_q": ((2, 2, km * qc),),
+        "cm_delta_e": ((2, 4, km),),
+    }
+    ab = np.zeros((len(fields), 4, 8 if gust else 7))
+    for k, field in enumerate(fields):
+        for row, column, value in entries[field]:
+            ab[k, row, column] = value
+    if gust:  # the gust column is A's alpha column (rigid_body_block)
+        ab[:, :, 7] = ab[:, :, 1]
+    if alpha_dot:
+        ab = np.linalg.solve(_alpha_dot_lhs(ac, kz, km, qc), ab)  # E^-1 d[A B], E fixed
+    cd = np.zeros((len(fields), 7, ab.shape[2]))
+    cd[:, 4] = ab[:, 0]  # a_x = u' + g theta
+    cd[:, 5] = c.airspeed * ab[:, 1]  # a_z = U (alpha' - q)
+    cd[:, 6] = -cd[:, 5] / c.gravity  # n_z = -a_z / g
+    return ab[:, :, :4], ab[:, :, 4:], cd[:, :, :4], cd[:, :, 4:]
 
 
 def _acceleration_outputs(a, b, airspeed, gravity):
@@ -618,10 +684,10 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
 
     Each parameter's derivative is the chain rule through the
     interconnection (:func:`~unsteady_ss.lti.connect_named_derivatives`),
-    of the blocks' differences (central, or one-sided where the caller
-    knows the blocks affine in the parameter, as every block is in the
-    stability derivatives; the blocks that do not read it are not built
-    again). Where the parameter
+    of the blocks' derivatives: in closed form where the caller says so
+    (:func:`has_closed_form`), else differences (central, or one-sided
+    where the caller knows the blocks affine in the parameter; the blocks
+    that do not read it are not built again). Where the parameter
     moves a coefficient of the finishing step (the airspeed, say), the
     central difference of the whole connected model instead.
 
@@ -634,7 +700,10 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
         fits_minus))``: the field or lag constant moved, the step between
         the two models (``2 h``), the aircraft and fits at ``theta + h``
         and ``theta - h``; or ``(moved, h, (ac_plus, fits_plus), None)``,
-        one-sided (the model itself the other side).
+        one-sided (the model itself the other side); or ``(moved, None,
+        None, None)`` for a field or constant of :func:`has_closed_form`,
+        whose derivatives are written without a build
+        (:func:`rigid_body_partials`, :data:`_PROPORTIONAL`).
 
     Returns
     -------
@@ -647,6 +716,9 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
     coefficients = _finish_coefficients(ac, aero)
     chained, whole = [], []
     for k, (moved, step, plus, minus) in enumerate(moves):
+        if step is None:  # a closed form (has_closed_form), no build
+            chained.append((k, None, None))
+            continue
         if minus is None:  # one-sided: the model itself the other side
             minus = (ac, fits)
             sides = [model_blocks(plus[0], aero, plus[1], gust, base=blocks,
@@ -659,8 +731,13 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
         else:
             whole.append((k, step, sides, plus, minus))
     derivs = [_block_differences(j, block, chained) for j, block in enumerate(blocks)]
+    _closed_partials(derivs, blocks, [moves[k][0] if step is None else None
+                                      for k, step, _ in chained], ac, aero, fits, gust)
     sys, parts = connect_named_derivatives(blocks, derivs, inputs, MODEL_OUTPUTS, name)
     done = _finished(sys, ac, aero, outputs, sensors)
+    if done is sys and not whole:  # nothing to finish (Eq. 18-28's outputs as connected)
+        model = done._replace(time_base=ac.time_base).to_statespace(dt=0)
+        return mark_airspeed(model, ac.condition.airspeed), tuple(parts)
     out = [np.zeros((len(moves),) + m.shape) for m in (done.A, done.B, done.C, done.D)]
     for i, (k, _, _) in enumerate(chained):  # the finishing step, linear: of the derivatives
         part = _finished(sys._replace(A=parts[0][i], B=parts[1][i], C=parts[2][i],
@@ -678,8 +755,8 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
 
 def _block_differences(j, block, chained):
     """Block `j`'s differences ``(dA, dB, dC, dD)``, parameters first (None: built by none)."""
-    moved = [(i, step, plus[j], minus[j]) for i, (_, step, (plus, minus)) in enumerate(chained)
-             if plus[j] is not block or minus[j] is not block]  # built again: it reads it
+    moved = [(i, step, sides[0][j], sides[1][j]) for i, (_, step, sides) in enumerate(chained)
+             if sides is not None and (sides[0][j] is not block or sides[1][j] is not block)]
     if not moved:
         return None
     out = [np.zeros((len(chained),) + np.shape(m)) for m in (block.A, block.B, block.C, block.D)]
@@ -687,6 +764,56 @@ def _block_differences(j, block, chained):
         for m, a, b in zip(out, (hi.A, hi.B, hi.C, hi.D), (lo.A, lo.B, lo.C, lo.D)):
             m[i] = np.subtract(a, b) / step
     return tuple(out)
+
+
+#: ``moved -> (block, matrices)``: the one block that reads the field or lag
+#: constant, its matrices `matrices` proportional to it, the others
+#: independent of it: the lift slopes are the gains of the wing (Eq. 8, 12)
+#: and the tail lift (Eq. 10, 15), the rates ``b`` and ``h`` scale the lag
+#: states of Eq. 15 and 16 (``x' = rate (u - x)``). Their derivatives are
+#: the matrices over the value (exact to an ulp; the four are positive).
+_PROPORTIONAL = {"wing_lift_slope": ("wing", "CD"), "tail_lift_slope": ("tail_lift", "CD"),
+                 "b": ("tail_lift", "AB"), "h": ("downwash_lag", "AB")}
+
+
+#: The fields the alpha-dot model's rigid body reads through the solve of
+#: Eq. 19-20 for alpha' (``E``; not affine in them).
+ALPHA_DOT_FIELDS = ("tail_lift_slope", "downwash_gradient")
+
+
+def has_closed_form(moved, aero):
+    """Whether :func:`build_derivatives` writes the derivatives in `moved` without a build."""
+    return moved in RIGID_BODY_AFFINE or (moved in _PROPORTIONAL and not (
+        aero.alpha_dot and moved in ALPHA_DOT_FIELDS))
+
+
+def _closed_partials(derivs, blocks, closed, ac, aero, fits, gust):
+    """Fill `derivs` at the parameters whose `closed` entry names a closed-form field.
+
+    The rigid body's (:func:`rigid_body_partials`, ``blocks[0]``: the gust
+    keeps it first) at once; a :data:`_PROPORTIONAL` one's block by block.
+    """
+    def filled(j):
+        if derivs[j] is None:
+            derivs[j] = tuple(np.zeros((len(closed),) + np.shape(m))
+                              for m in (blocks[j].A, blocks[j].B, blocks[j].C, blocks[j].D))
+        return derivs[j]
+
+    rows = [i for i, moved in enumerate(closed) if moved in RIGID_BODY_AFFINE]
+    if rows:
+        for m, part in zip(filled(0), rigid_body_partials(ac, [closed[i] for i in rows],
+                                                          aero.alpha_dot, gust)):
+            m[rows] = part
+    for i, moved in enumerate(closed):
+        if moved not in _PROPORTIONAL:
+            continue
+        name, scaled = _PROPORTIONAL[moved]
+        value = getattr(fits.constants if moved in ("b", "h") else ac.longitudinal, moved)
+        for j, block in enumerate(blocks):
+            if block.name == name:
+                for key, m, part in zip("ABCD", filled(j), (block.A, block.B, block.C, block.D)):
+                    if key in scaled:
+                        m[i] = np.divide(part, value)
 
 
 def _lagged_downwash_outputs(sys, ac):

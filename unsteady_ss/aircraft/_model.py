@@ -77,12 +77,14 @@ from ._condition import CONDITION_FIELDS
 from ._derivatives import LONGITUDINAL_FIELDS
 from ._exact_response import ExactLongitudinalResponse
 from ._longitudinal import (
+    ALPHA_DOT_FIELDS,
     MODEL_OUTPUTS,
     OUTPUT_UNITS,
     build_derivatives,
     build_statespace,
     check_fits,
     fit_aerodynamics,
+    has_closed_form,
 )
 from ._modes import modes_of
 from ._ranges import PLAUSIBLE_RANGES
@@ -118,9 +120,6 @@ GEOMETRY_FIELDS = ("wing_area", "wing_span", "wing_chord", "tail_area", "tail_as
 #: :meth:`ModelBuilder.matrix_derivatives`, relative to ``max(|value|, 1)``
 #: (exact for the blocks affine in the parameter, to rounding).
 DERIVATIVE_STEP = 1e-5
-#: The fields the alpha-dot model's rigid body reads through the solve of
-#: Eq. 19-20 for alpha' (not affine in them).
-ALPHA_DOT_FIELDS = ("tail_lift_slope", "downwash_gradient")
 #: The constants of the lag models (Eq. 15-16), models with fits only.
 LAG_CONSTANTS = ("a", "b", "f", "g", "h")
 #: Their bounds: the rates b and h (Eq. 15-16) decay, so they are positive;
@@ -907,12 +906,16 @@ class ModelBuilder:
         derivatives of ``A, B, C, D`` follow by the chain rule through the
         interconnection of the blocks
         (:func:`~unsteady_ss.lti.connect_named_derivatives`) from the
-        central differences of the blocks that read it (step
-        :data:`DERIVATIVE_STEP`; one-sided for the stability derivatives,
-        in which every block is affine (exact to rounding), but for those
-        of :data:`ALPHA_DOT_FIELDS` in the alpha-dot model; the lag
-        constants ``b`` and ``h`` are rates, not affine, their central
-        difference within ``h^2``). A parameter that moves the airspeed (or the
+        derivatives of the blocks that read it. Those are written in
+        closed form, without a build, for the rigid body's stability and
+        control derivatives (Eq. 25-27, in which it is affine), the lift
+        slopes (the gains of the wing and tail-lift blocks) and the lag
+        rates ``b`` and ``h`` (Eq. 15-16; the matrices of their lag
+        blocks are proportional to them); the others are the differences
+        of the blocks that read them (step :data:`DERIVATIVE_STEP`;
+        one-sided for the stability derivatives of
+        :data:`ALPHA_DOT_FIELDS` outside the alpha-dot model, central
+        for the rest). A parameter that moves the airspeed (or the
         alpha-dot model's lagged-downwash outputs) is differenced through
         the whole connection instead.
 
@@ -933,7 +936,7 @@ class ModelBuilder:
         ------
         TypeError, ValueError
             As for :meth:`__call__` (also for a value whose step the
-            aircraft refuses).
+            aircraft refuses, of a parameter differenced).
 
         See Also
         --------
@@ -961,6 +964,9 @@ class ModelBuilder:
         moves, alpha_dot = [], self.model.aerodynamics.alpha_dot
         for name, value in params.items():
             h, field = DERIVATIVE_STEP * max(abs(value), 1.0), TABLE1_ALIASES.get(name, name)
+            if has_closed_form(field, self.model.aerodynamics):  # no step, no build
+                moves.append((field, None, None, None))
+                continue
             plus = self._moved(params, aircraft, fits, name, value + h)
             if field in LONGITUDINAL_FIELDS and not (alpha_dot and field in ALPHA_DOT_FIELDS):
                 moves.append((field, h, plus, None))  # the blocks affine in it: one side
