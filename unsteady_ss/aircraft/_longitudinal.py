@@ -739,11 +739,13 @@ def build_derivatives(ac, aero, fits, moves, *, gust, outputs, name, sensors=Non
         model = done._replace(time_base=ac.time_base).to_statespace(dt=0)
         return mark_airspeed(model, ac.condition.airspeed), tuple(parts)
     out = [np.zeros((len(moves),) + m.shape) for m in (done.A, done.B, done.C, done.D)]
-    for i, (k, _, _) in enumerate(chained):  # the finishing step, linear: of the derivatives
-        part = _finished(sys._replace(A=parts[0][i], B=parts[1][i], C=parts[2][i],
-                                      D=parts[3][i]), ac, aero, outputs, sensors)
+    if chained:  # the finishing step, linear in rows: of every derivative side by side
+        count, rows = len(chained), [k for k, _, _ in chained]
+        wide = [part.transpose(1, 0, 2).reshape(part.shape[1], -1) for part in parts]
+        part = _finished(sys._replace(A=wide[0], B=wide[1], C=wide[2], D=wide[3]), ac, aero,
+                         outputs, sensors)
         for m, value in zip(out, (part.A, part.B, part.C, part.D)):
-            m[k] = value
+            m[rows] = np.reshape(value, (len(value), count, -1)).transpose(1, 0, 2)
     for k, step, sides, plus, minus in whole:
         hi, lo = (_finished(connect_named(side, inputs, MODEL_OUTPUTS, name), move[0], aero,
                             outputs, sensors) for side, move in zip(sides, (plus, minus)))
