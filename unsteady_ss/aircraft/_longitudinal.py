@@ -806,16 +806,17 @@ def _closed_partials(derivs, blocks, closed, ac, aero, fits, gust):
         for m, part in zip(filled(0), rigid_body_partials(ac, [closed[i] for i in rows],
                                                           aero.alpha_dot, gust)):
             m[rows] = part
+    where = {block.name: j for j, block in enumerate(blocks)}
     for i, moved in enumerate(closed):
-        if moved not in _PROPORTIONAL:
+        name, scaled = _PROPORTIONAL.get(moved, (None, ""))
+        if name not in where:  # not proportional, or no block reads it (zero)
             continue
-        name, scaled = _PROPORTIONAL[moved]
         value = getattr(fits.constants if moved in ("b", "h") else ac.longitudinal, moved)
-        for j, block in enumerate(blocks):
-            if block.name == name:
-                for key, m, part in zip("ABCD", filled(j), (block.A, block.B, block.C, block.D)):
-                    if key in scaled:
-                        m[i] = np.divide(part, value)
+        block = blocks[where[name]]
+        for key, m, part in zip("ABCD", filled(where[name]), (block.A, block.B, block.C,
+                                                               block.D)):
+            if key in scaled:
+                m[i] = np.divide(part, value)
 
 
 def _lagged_downwash_outputs(sys, ac):
