@@ -222,6 +222,10 @@ def _check(ok, where, expected, value, error=ValueError):
 class _Kind(abc.ABC):
     """The four operations of one kind of annotation."""
 
+    #: The type whose instances (that type exactly) :meth:`freeze` returns as they are: a
+    #: container of this kind's items passes them on unchecked (None: every item checked).
+    exact = None
+
     @abc.abstractmethod
     def freeze(self, value, where):
         """`value` as a record holds it (checked, copied, read-only)."""
@@ -292,6 +296,7 @@ def _number_from_json(data, where, *, null, tagged):
 class _Float(_Kind):
     #: How :func:`validate` names a plain float's JSON, which it reads by :meth:`reads`.
     expected_json = "a number"
+    exact = float
 
     @staticmethod
     def reads(data):
@@ -325,6 +330,7 @@ class _Scalar(_Kind):
 
     def __init__(self, held, read, refused, convert, expected, expected_json, schema):
         self.held, self.read, self.refused, self.convert = held, read, refused, convert
+        self.exact = convert  # int, bool, str: an instance of exactly that type is itself
         self.expected, self.expected_json, self.schema_name = expected, expected_json, schema
 
     def reads(self, data):
@@ -374,7 +380,13 @@ def _read_only(array):
 
 
 def _frozen_array(value, where, dtype, ndim):
-    """`value` as a read-only copy of `dtype` (float or complex) and `ndim` dimensions."""
+    """`value` as a read-only copy of `dtype` (float or complex) and `ndim` dimensions.
+
+    An array already so (read-only, owning its data: a record's) is itself.
+    """
+    if (type(value) is np.ndarray and value.dtype == dtype and value.ndim == ndim
+            and value.base is None and not value.flags.writeable):
+        return value
     where = where or "value"
     if dtype is float and np.iscomplexobj(value):  # a float copy would drop the imaginary part
         raise TypeError(f"{where} must be real numbers; got complex values")
@@ -523,7 +535,8 @@ class _Sequence(_Kind):
         return value
 
     def freeze(self, value, where):
-        return tuple(self.item.freeze(v, f"{where}[{i}]")
+        exact, item = self.item.exact, self.item
+        return tuple(v if type(v) is exact else item.freeze(v, f"{where}[{i}]")
                      for i, v in enumerate(self._items(value, where)))
 
     def encode(self, value, encoding, where):
@@ -579,7 +592,11 @@ class _Mapping(_Kind):
 
     def freeze(self, value, where):
         as_instance(value, where or "value", Mapping, "a dict")
-        return ReadOnlyDict({self._key(k, where): self.value.freeze(v, f"{where}[{k!r}]")
+        exact, item = self.value.exact, self.value
+        if self.key_names is None:  # str keys, any (as a dict's)
+            return ReadOnlyDict({k: v if type(v) is exact else item.freeze(v, f"{where}[{k!r}]")
+                                 for k, v in value.items()})
+        return ReadOnlyDict({self._key(k, where): item.freeze(v, f"{where}[{k!r}]")
                              for k, v in value.items()})
 
     def encode(self, value, encoding, where):

@@ -271,19 +271,26 @@ _COLUMNS = ("mean", "mean_std", "effective_samples", "rms_error", "noise_std", "
             "trend_share", "ljung_box", "ljung_box_p", "likelihood_share")
 
 
-class _Channel(NamedTuple):
-    """One output's residual statistics on one manoeuvre."""
+class _Columns(NamedTuple):
+    """The statistics of manoeuvres' columns (one output of one manoeuvre each), as arrays.
 
-    samples: int
-    mean: float
-    variance: float  # about the mean
-    effective: float  # effective sample size of the mean
-    acf: np.ndarray  # lags 0..lags
-    ljung_box: float
-    lags: int
-    slope: float  # least-squares slope [units per s]
-    time_moment: float  # sum (t - mean t)^2
-    time_product: float  # sum (t - mean t)(v - mean v)
+    Leading axes ``(manoeuvre, output)``; `acf` per manoeuvre, ``(output, lags + 1)``.
+    """
+
+    samples: np.ndarray  # (manoeuvre,) N_j
+    mean: np.ndarray  # the residual's mean
+    variance: np.ndarray  # about the mean
+    effective: np.ndarray  # effective sample size of the mean
+    acf: list  # lags 0..lags, read-only
+    ljung_box: np.ndarray
+    lags: np.ndarray  # (manoeuvre,)
+    slope: np.ndarray  # least-squares slope [units per s]
+    time_moment: np.ndarray  # (manoeuvre,) sum (t - mean t)^2
+    time_product: np.ndarray  # sum (t - mean t)(v - mean v)
+    square: np.ndarray  # sum v^2
+    spread: np.ndarray  # (2, manoeuvre, output): sum (z - mean z)^2, likewise y
+    product: np.ndarray  # sum (z - mean z)(y - mean y)
+    power: np.ndarray  # (2, manoeuvre, output): sum z^2, sum y^2
 
 
 def fit_diagnostics(times, measured, fitted, residuals, noise, information, outputs, biased=(),
@@ -316,53 +323,45 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     -------
     FitDiagnostics
     """
-    per = _grouped_channels(times, residuals, max_lag)
-    n_samples = sum(v.shape[0] for v in residuals)
-    square = sum(np.sum(v ** 2, axis=0) for v in residuals)
-    centred_z = [z - z.mean(axis=0) for z in measured]
-    centred_y = [y - y.mean(axis=0) for y in fitted]
-    spread_z = sum(np.sum(c ** 2, axis=0) for c in centred_z)
-    spread_y = sum(np.sum(c ** 2, axis=0) for c in centred_y)
-    product = sum(np.sum(a * b, axis=0) for a, b in zip(centred_z, centred_y, strict=True))
+    c = _grouped_columns(times, measured, fitted, residuals, max_lag)
+    n_samples = int(c.samples.sum())
+    square = c.square.sum(axis=0)
+    spread_z, spread_y = c.spread.sum(axis=1)
     rms = np.sqrt(square / n_samples)
     signal = np.sqrt(spread_z / n_samples)
-    scale = (np.sqrt(sum(np.sum(z ** 2, axis=0) for z in measured) / n_samples)
-             + np.sqrt(sum(np.sum(y ** 2, axis=0) for y in fitted) / n_samples))
+    scale = np.sum(np.sqrt(c.power.sum(axis=1) / n_samples), axis=0)
     with np.errstate(invalid="ignore", divide="ignore"):
         correlation = np.where((spread_z > _TINY) & (spread_y > _TINY),
-                               product / np.sqrt(spread_z * spread_y), np.nan)
+                               c.product.sum(axis=0) / np.sqrt(spread_z * spread_y), np.nan)
         to_signal = np.where(signal > 0, rms / signal, np.where(rms > 0, np.inf, 0.0))
         theil = np.where(scale > 0, rms / scale, 0.0)
-    pooled = [_pooled([row[i] for row in per], square[i]) for i in range(len(outputs))]
-    q = np.array([[c.ljung_box for c in row] for row in per])  # (manoeuvre, output)
-    dof = np.array([[c.lags for c in row] for row in per])
+    pooled = _pooled(c, square)
+    dof = np.broadcast_to(c.lags[:, None], c.ljung_box.shape)
     # the chi-square survival function (scipy.stats.chi2.sf's own kernel, without its
     # argument handling); the pooled Q of independent records adds
-    p_values = special.chdtrc(dof, q)
-    p_pooled = special.chdtrc(dof.sum(axis=0), q.sum(axis=0))
+    p_values = special.chdtrc(dof, c.ljung_box)
+    p_pooled = special.chdtrc(dof.sum(axis=0), c.ljung_box.sum(axis=0))
 
     def by_output(values):
-        return dict(zip(outputs, (float(x) for x in values), strict=True))
+        return dict(zip(outputs, np.asarray(values, dtype=float).tolist(), strict=True))
 
     return FitDiagnostics(
-        outputs=outputs, samples=int(n_samples),
-        mean=by_output(p["mean"] for p in pooled),
-        mean_std=by_output(p["mean_std"] for p in pooled),
-        effective_samples=by_output(p["effective"] for p in pooled),
+        outputs=outputs, samples=n_samples,
+        mean=by_output(pooled["mean"]), mean_std=by_output(pooled["mean_std"]),
+        effective_samples=by_output(pooled["effective"]),
         rms_error=by_output(rms), noise_std=by_output(np.sqrt(noise)),
         fit_to_noise=by_output(rms / np.sqrt(noise)), signal_rms=by_output(signal),
         noise_to_signal=by_output(to_signal), theil=by_output(theil),
         correlation=by_output(correlation),
-        constant_share=by_output(p["constant_share"] for p in pooled),
-        trend=by_output(p["trend"] for p in pooled),
-        trend_share=by_output(p["trend_share"] for p in pooled),
-        ljung_box=by_output(q.sum(axis=0)), ljung_box_p=by_output(p_pooled),
+        constant_share=by_output(pooled["constant_share"]),
+        trend=by_output(pooled["trend"]), trend_share=by_output(pooled["trend_share"]),
+        ljung_box=by_output(c.ljung_box.sum(axis=0)), ljung_box_p=by_output(p_pooled),
         likelihood_share=by_output(likelihood_shares(information)),
         biased=tuple(k for k in outputs if k in set(biased)), max_lag=int(max_lag),
-        acf=[{k: c.acf for k, c in zip(outputs, row, strict=True)} for row in per],
-        manoeuvre_samples=[int(v.shape[0]) for v in residuals],
-        manoeuvre_mean=[by_output(c.mean for c in row) for row in per],
-        manoeuvre_trend=[by_output(c.slope for c in row) for row in per],
+        acf=[dict(zip(outputs, acf, strict=True)) for acf in c.acf],
+        manoeuvre_samples=c.samples.tolist(),
+        manoeuvre_mean=[by_output(row) for row in c.mean],
+        manoeuvre_trend=[by_output(row) for row in c.slope],
         manoeuvre_ljung_box_p=[by_output(row) for row in p_values])
 
 
@@ -387,52 +386,81 @@ def likelihood_shares(information):
     return np.mean(information[:, alive] / total[alive], axis=1)
 
 
-def _grouped_channels(times, residuals, max_lag):
-    """:func:`_channels` of each record, neighbours on one time array (the same object) at once.
+def _grouped_columns(times, measured, fitted, residuals, max_lag):
+    """The :class:`_Columns` of all manoeuvres, neighbours of as many samples at once.
 
-    A frequency-domain fit's real and imaginary parts share their
-    frequencies: one call for both (each column's statistics are its own).
+    Each column's statistics are its own: one call for all manoeuvres of
+    the same length (a frequency-domain fit's real and imaginary parts).
     """
-    per, j = [], 0
+    groups, j, n_out = [], 0, residuals[0].shape[1]
     while j < len(times):
         k = j + 1
-        while k < len(times) and times[k] is times[j]:
+        while k < len(times) and times[k].size == times[j].size:
             k += 1
-        channels = _channels(times[j], np.hstack(residuals[j:k]), max_lag)
-        ends = np.cumsum([v.shape[1] for v in residuals[j:k]]).tolist()
-        per += [channels[a:b] for a, b in zip([0] + ends[:-1], ends)]
+        rows = [np.vstack([a.T for a in arrays[j:k]])  # one column per row, part after part
+                for arrays in (measured, fitted, residuals)]
+        groups.append(_columns(np.repeat(np.vstack(times[j:k]), n_out, axis=0), *rows,
+                               max_lag))
         j = k
-    return per
+
+    def joined(name):  # each group's values (part, output)
+        return np.concatenate([np.reshape(g[name], (-1, n_out)) for g in groups], axis=0)
+
+    parts = [g["acf"].shape[0] // n_out for g in groups]
+    return _Columns(
+        samples=np.concatenate([np.full(p, g["samples"]) for p, g in zip(parts, groups)]),
+        acf=[_read_only(a) for p, g in zip(parts, groups) for a in np.split(g["acf"], p)],
+        lags=np.concatenate([np.full(p, g["lags"]) for p, g in zip(parts, groups)]),
+        time_moment=joined("time_moment")[:, 0],
+        spread=np.stack([joined("spread_z"), joined("spread_y")]),
+        power=np.stack([joined("power_z"), joined("power_y")]),
+        **{name: joined(name) for name in ("mean", "variance", "effective", "ljung_box",
+                                           "slope", "time_product", "square", "product")})
 
 
-def _channels(time, v, max_lag):
-    """The :class:`_Channel` of each column of one manoeuvre's residuals `v` (N, n_out).
+def _read_only(array):
+    """Each row of `array` (output, lags + 1): its own read-only copy."""
+    rows = []
+    for row in array:
+        row = row.copy()
+        row.flags.writeable = False
+        rows.append(row)
+    return rows
 
-    Every output's statistics at once (one FFT of all columns for the
-    autocorrelations, :func:`autocorrelation`).
+
+def _columns(time, z, y, v, max_lag):
+    """The statistics of each row of `z`, `y`, `v` (column, N), its times the row of `time`.
+
+    Every column's on its own (one FFT of all residuals for the
+    autocorrelations, :func:`autocorrelation`), by the names of
+    :class:`_Columns` (``spread_z``, ``spread_y``, ``power_z``, ``power_y``
+    its `spread` and `power`; `samples`, `lags` numbers).
     """
-    n = v.shape[0]
-    rows = np.ascontiguousarray(v.T)  # one output per row, each summed as on its own
-    mean = rows.mean(axis=1)
-    centred = rows - mean[:, None]
+    n = v.shape[1]
+    mean = v.mean(axis=1)
+    centred = v - mean[:, None]
     variance = np.mean(centred ** 2, axis=1)
-    acf = autocorrelation(centred)  # (n_out, N)
+    acf = autocorrelation(centred)  # (column, N)
     lags = int(max(1, min(max_lag, n // 4)))
     positive = acf[:, 1:] > 0
     # the first lag whose rho <= 0 (all lags positive: every one)
     stops = np.where(positive.all(axis=1), positive.shape[1], np.argmin(positive, axis=1))
+    summed = np.where(np.arange(1, n)[None, :] <= stops[:, None], acf[:, 1:], 0.0).sum(axis=1)
     k = np.arange(1, lags + 1)
     ljung_box = n * (n + 2) * np.sum(acf[:, 1:lags + 1] ** 2 / (n - k), axis=1)
-    tc = time - time.mean()
-    moment = float(tc @ tc)
-    channels = []
-    for i, stop in enumerate(stops.tolist()):
-        effective = float(min(max(n / (1.0 + 2.0 * acf[i, 1:1 + stop].sum()), 1.0), n))
-        product = float(tc @ centred[i])
-        channels.append(_Channel(n, float(mean[i]), float(variance[i]), effective,
-                                 acf[i, :lags + 1].copy(), float(ljung_box[i]), lags,
-                                 product / moment if moment > 0 else 0.0, moment, product))
-    return channels
+    tc = time - time.mean(axis=1)[:, None]
+    moment = np.sum(tc ** 2, axis=1)
+    product = np.sum(tc * centred, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        slope = np.where(moment > 0, product / moment, 0.0)
+    cz, cy = z - z.mean(axis=1)[:, None], y - y.mean(axis=1)[:, None]
+    return {"samples": n, "mean": mean, "variance": variance,
+            "effective": np.clip(n / (1.0 + 2.0 * summed), 1.0, n), "acf": acf[:, :lags + 1],
+            "ljung_box": ljung_box, "lags": lags, "slope": slope, "time_moment": moment,
+            "time_product": product, "square": np.sum(v ** 2, axis=1),
+            "spread_z": np.sum(cz ** 2, axis=1), "spread_y": np.sum(cy ** 2, axis=1),
+            "product": np.sum(cz * cy, axis=1), "power_z": np.sum(z ** 2, axis=1),
+            "power_y": np.sum(y ** 2, axis=1)}
 
 
 def autocorrelation(centred):
@@ -455,19 +483,20 @@ def autocorrelation(centred):
     return rho.reshape(centred.shape)
 
 
-def _pooled(channels, square):
-    """One output's statistics over all manoeuvres, from its per-manoeuvre :class:`_Channel`."""
-    n_total = sum(c.samples for c in channels)
-    mean = sum(c.samples * c.mean for c in channels) / n_total
-    mean_var = sum(c.samples ** 2 * c.variance / c.effective for c in channels) / n_total ** 2
-    constant = sum(c.samples * c.mean ** 2 for c in channels)
-    trend = sum(c.slope ** 2 * c.time_moment for c in channels)
-    moment = sum(c.time_moment for c in channels)
-    return {"mean": mean, "mean_std": np.sqrt(mean_var),
-            "effective": sum(c.effective for c in channels),
-            "constant_share": constant / square if square > 0 else 0.0,
-            "trend_share": trend / square if square > 0 else 0.0,
-            "trend": sum(c.time_product for c in channels) / moment if moment > 0 else 0.0}
+def _pooled(c, square):
+    """Each output's statistics over all manoeuvres (arrays by output), from :class:`_Columns`."""
+    n_total = c.samples.sum()
+    samples, moment = c.samples[:, None], c.time_moment.sum()
+    mean_var = np.sum(samples ** 2 * c.variance / c.effective, axis=0) / n_total ** 2
+    constant = np.sum(samples * c.mean ** 2, axis=0)
+    trend = np.sum(c.slope ** 2 * c.time_moment[:, None], axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {"mean": np.sum(samples * c.mean, axis=0) / n_total, "mean_std": np.sqrt(mean_var),
+                "effective": c.effective.sum(axis=0),
+                "constant_share": np.where(square > 0, constant / square, 0.0),
+                "trend_share": np.where(square > 0, trend / square, 0.0),
+                "trend": c.time_product.sum(axis=0) / moment if moment > 0
+                else np.zeros_like(square)}
 
 
 def channel_faults(diagnostics, units=None, skip=()):
