@@ -345,6 +345,9 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     def by_output(values):
         return dict(zip(outputs, np.asarray(values, dtype=float).tolist(), strict=True))
 
+    def by_manoeuvre(values):  # (manoeuvre, output)
+        return [dict(zip(outputs, row, strict=True)) for row in values.tolist()]
+
     return FitDiagnostics(
         outputs=outputs, samples=n_samples,
         mean=by_output(pooled["mean"]), mean_std=by_output(pooled["mean_std"]),
@@ -360,9 +363,8 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
         biased=tuple(k for k in outputs if k in set(biased)), max_lag=int(max_lag),
         acf=[dict(zip(outputs, acf, strict=True)) for acf in c.acf],
         manoeuvre_samples=c.samples.tolist(),
-        manoeuvre_mean=[by_output(row) for row in c.mean],
-        manoeuvre_trend=[by_output(row) for row in c.slope],
-        manoeuvre_ljung_box_p=[by_output(row) for row in p_values])
+        manoeuvre_mean=by_manoeuvre(c.mean), manoeuvre_trend=by_manoeuvre(c.slope),
+        manoeuvre_ljung_box_p=by_manoeuvre(p_values))
 
 
 def likelihood_shares(information):
@@ -397,19 +399,20 @@ def _grouped_columns(times, measured, fitted, residuals, max_lag):
         k = j + 1
         while k < len(times) and times[k].size == times[j].size:
             k += 1
-        rows = [np.vstack([a.T for a in arrays[j:k]])  # one column per row, part after part
-                for arrays in (measured, fitted, residuals)]
-        groups.append(_columns(np.repeat(np.vstack(times[j:k]), n_out, axis=0), *rows,
-                               max_lag))
+        # one column per row, part after part: measured, fitted, residual rows
+        rows = np.vstack([a.T for arrays in (measured, fitted, residuals) for a in arrays[j:k]])
+        groups.append(_columns(np.repeat(np.vstack(times[j:k]), n_out, axis=0), rows, max_lag))
         j = k
 
     def joined(name):  # each group's values (part, output)
-        return np.concatenate([np.reshape(g[name], (-1, n_out)) for g in groups], axis=0)
+        blocks = [np.reshape(g[name], (-1, n_out)) for g in groups]
+        return blocks[0] if len(blocks) == 1 else np.concatenate(blocks, axis=0)
 
     parts = [g["acf"].shape[0] // n_out for g in groups]
     return _Columns(
         samples=np.concatenate([np.full(p, g["samples"]) for p, g in zip(parts, groups)]),
-        acf=[_read_only(a) for p, g in zip(parts, groups) for a in np.split(g["acf"], p)],
+        acf=[_read_only(a) for p, g in zip(parts, groups)
+             for a in np.reshape(g["acf"], (p, n_out, -1))],
         lags=np.concatenate([np.full(p, g["lags"]) for p, g in zip(parts, groups)]),
         time_moment=joined("time_moment")[:, 0],
         spread=np.stack([joined("spread_z"), joined("spread_y")]),
@@ -428,18 +431,22 @@ def _read_only(array):
     return rows
 
 
-def _columns(time, z, y, v, max_lag):
-    """The statistics of each row of `z`, `y`, `v` (column, N), its times the row of `time`.
+def _columns(time, rows, max_lag):
+    """The statistics of each column, its measured, fitted and residual samples `rows`.
 
-    Every column's on its own (one FFT of all residuals for the
-    autocorrelations, :func:`autocorrelation`), by the names of
+    `rows` is ``(3 columns, N)``: every column's measured samples ``z``, then
+    its fitted ``y``, then its residuals ``v``; `time` ``(columns, N)`` their
+    times. Each column's statistics are its own (one FFT of all residuals for
+    the autocorrelations, :func:`autocorrelation`), by the names of
     :class:`_Columns` (``spread_z``, ``spread_y``, ``power_z``, ``power_y``
     its `spread` and `power`; `samples`, `lags` numbers).
     """
-    n = v.shape[1]
-    mean = v.mean(axis=1)
-    centred = v - mean[:, None]
-    variance = np.mean(centred ** 2, axis=1)
+    n, m = rows.shape[1], rows.shape[0] // 3
+    means = rows.mean(axis=1)
+    centred_all = rows - means[:, None]
+    spread = np.sum(centred_all ** 2, axis=1)  # z, y, v about their means
+    power = np.sum(rows ** 2, axis=1)
+    mean, centred = means[2 * m:], centred_all[2 * m:]
     acf = autocorrelation(centred)  # (column, N)
     lags = int(max(1, min(max_lag, n // 4)))
     positive = acf[:, 1:] > 0
@@ -453,14 +460,12 @@ def _columns(time, z, y, v, max_lag):
     product = np.sum(tc * centred, axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
         slope = np.where(moment > 0, product / moment, 0.0)
-    cz, cy = z - z.mean(axis=1)[:, None], y - y.mean(axis=1)[:, None]
-    return {"samples": n, "mean": mean, "variance": variance,
+    return {"samples": n, "mean": mean, "variance": spread[2 * m:] / n,
             "effective": np.clip(n / (1.0 + 2.0 * summed), 1.0, n), "acf": acf[:, :lags + 1],
             "ljung_box": ljung_box, "lags": lags, "slope": slope, "time_moment": moment,
-            "time_product": product, "square": np.sum(v ** 2, axis=1),
-            "spread_z": np.sum(cz ** 2, axis=1), "spread_y": np.sum(cy ** 2, axis=1),
-            "product": np.sum(cz * cy, axis=1), "power_z": np.sum(z ** 2, axis=1),
-            "power_y": np.sum(y ** 2, axis=1)}
+            "time_product": product, "square": power[2 * m:], "spread_z": spread[:m],
+            "spread_y": spread[m:2 * m], "power_z": power[:m], "power_y": power[m:2 * m],
+            "product": np.sum(centred_all[:m] * centred_all[m:2 * m], axis=1)}
 
 
 def autocorrelation(centred):

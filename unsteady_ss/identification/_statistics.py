@@ -291,8 +291,8 @@ def signal_to_noise(fitted, noise, outputs):
 
     The mean square is averaged over the manoeuvres.
     """
-    return {k: float(np.sqrt(sum(np.mean((y[:, i] - y[:, i].mean()) ** 2) for y in fitted)
-                             / len(fitted)) / np.sqrt(noise[i])) for i, k in enumerate(outputs)}
+    square = sum(np.mean((y - y.mean(axis=0)) ** 2, axis=0) for y in fitted)  # every output
+    return dict(zip(outputs, (np.sqrt(square / len(fitted)) / np.sqrt(noise)).tolist()))
 
 
 def outlier_counts(residuals, noise, rounding, outputs):
