@@ -819,14 +819,15 @@ def _result(model, names, fit, z, outs, records):
     if inverse.singular or np.linalg.matrix_rank(info) < len(names):
         success, message = False, message + "; the information matrix is singular"
     std, corr = correlation(inverse.cov)
-    splits = np.cumsum([rec.omega.size for rec in records])[:-1]
-    fitted = np.split(z - v, splits, axis=1)
-    residuals = np.split(v, splits, axis=1)
+    ends = np.cumsum([rec.omega.size for rec in records]).tolist()
+    spans = [slice(a, b) for a, b in zip([0, *ends[:-1]], ends)]
+    y = z - v
+    fitted, residuals = [y[:, k] for k in spans], [v[:, k] for k in spans]
     noise = np.real(np.diag(s))
-    parts = [(rec.omega, part(m), part(f), part(r))  # real and imaginary parts: records of their own
-             for rec, m, f, r in zip(records, np.split(z, splits, axis=1), fitted, residuals)
-             for part in (lambda a: np.real(a).T, lambda a: np.imag(a).T)]
-    times, measured, fits, res = (list(x) for x in zip(*parts))
+    # real and imaginary parts: records of their own
+    times = [rec.omega for rec in records for _ in "ri"]
+    measured, fits, res = ([p for k in spans for p in (a[:, k].real.T, a[:, k].imag.T)]
+                           for a in (z, y, v))
     half = noise / 2  # each part's variance
     information = 2 * np.einsum("pik->ip", np.abs(jac) ** 2) / noise[:, None]  # per output
     rms = np.sqrt(sum(np.mean(m ** 2, axis=0) for m in measured) / len(measured))
