@@ -274,23 +274,25 @@ _COLUMNS = ("mean", "mean_std", "effective_samples", "rms_error", "noise_std", "
 class _Columns(NamedTuple):
     """The statistics of manoeuvres' columns (one output of one manoeuvre each), as arrays.
 
-    Leading axes ``(manoeuvre, output)``; `acf` per manoeuvre, ``(output, lags + 1)``.
+    Axes ``(manoeuvre, output)`` but where said; `acf` per manoeuvre.
     """
 
     samples: np.ndarray  # (manoeuvre,) N_j
+    lags: np.ndarray  # (manoeuvre,)
+    time_moment: np.ndarray  # (manoeuvre,) sum (t - mean t)^2
+    acf: list  # per manoeuvre, (output, lags + 1): lags 0..lags, each row read-only
     mean: np.ndarray  # the residual's mean
     variance: np.ndarray  # about the mean
     effective: np.ndarray  # effective sample size of the mean
-    acf: list  # lags 0..lags, read-only
     ljung_box: np.ndarray
-    lags: np.ndarray  # (manoeuvre,)
     slope: np.ndarray  # least-squares slope [units per s]
-    time_moment: np.ndarray  # (manoeuvre,) sum (t - mean t)^2
     time_product: np.ndarray  # sum (t - mean t)(v - mean v)
     square: np.ndarray  # sum v^2
-    spread: np.ndarray  # (2, manoeuvre, output): sum (z - mean z)^2, likewise y
+    spread_z: np.ndarray  # sum (z - mean z)^2
+    spread_y: np.ndarray  # sum (y - mean y)^2
     product: np.ndarray  # sum (z - mean z)(y - mean y)
-    power: np.ndarray  # (2, manoeuvre, output): sum z^2, sum y^2
+    power_z: np.ndarray  # sum z^2
+    power_y: np.ndarray  # sum y^2
 
 
 def fit_diagnostics(times, measured, fitted, residuals, noise, information, outputs, biased=(),
@@ -326,21 +328,21 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     c = _grouped_columns(times, measured, fitted, residuals, max_lag)
     n_samples = int(c.samples.sum())
     square = c.square.sum(axis=0)
-    spread_z, spread_y = c.spread.sum(axis=1)
+    spread_z, spread_y = c.spread_z.sum(axis=0), c.spread_y.sum(axis=0)
     rms = np.sqrt(square / n_samples)
     signal = np.sqrt(spread_z / n_samples)
-    scale = np.sum(np.sqrt(c.power.sum(axis=1) / n_samples), axis=0)
+    scale = (np.sqrt(c.power_z.sum(axis=0) / n_samples)
+             + np.sqrt(c.power_y.sum(axis=0) / n_samples))
     with np.errstate(invalid="ignore", divide="ignore"):
         correlation = np.where((spread_z > _TINY) & (spread_y > _TINY),
                                c.product.sum(axis=0) / np.sqrt(spread_z * spread_y), np.nan)
         to_signal = np.where(signal > 0, rms / signal, np.where(rms > 0, np.inf, 0.0))
         theil = np.where(scale > 0, rms / scale, 0.0)
     pooled = _pooled(c, square)
-    dof = np.broadcast_to(c.lags[:, None], c.ljung_box.shape)
     # the chi-square survival function (scipy.stats.chi2.sf's own kernel, without its
     # argument handling); the pooled Q of independent records adds
-    p_values = special.chdtrc(dof, c.ljung_box)
-    p_pooled = special.chdtrc(dof.sum(axis=0), c.ljung_box.sum(axis=0))
+    p_values = special.chdtrc(c.lags[:, None], c.ljung_box)
+    p_pooled = special.chdtrc(c.lags.sum(), c.ljung_box.sum(axis=0))
 
     def by_output(values):
         return dict(zip(outputs, np.asarray(values, dtype=float).tolist(), strict=True))
@@ -410,15 +412,12 @@ def _grouped_columns(times, measured, fitted, residuals, max_lag):
 
     parts = [g["acf"].shape[0] // n_out for g in groups]
     return _Columns(
-        samples=np.concatenate([np.full(p, g["samples"]) for p, g in zip(parts, groups)]),
+        samples=np.repeat([g["samples"] for g in groups], parts),
+        lags=np.repeat([g["lags"] for g in groups], parts),
+        time_moment=joined("time_moment")[:, 0],
         acf=[_read_only(a) for p, g in zip(parts, groups)
              for a in np.reshape(g["acf"], (p, n_out, -1))],
-        lags=np.concatenate([np.full(p, g["lags"]) for p, g in zip(parts, groups)]),
-        time_moment=joined("time_moment")[:, 0],
-        spread=np.stack([joined("spread_z"), joined("spread_y")]),
-        power=np.stack([joined("power_z"), joined("power_y")]),
-        **{name: joined(name) for name in ("mean", "variance", "effective", "ljung_box",
-                                           "slope", "time_product", "square", "product")})
+        **{name: joined(name) for name in _Columns._fields[4:]})
 
 
 def _read_only(array):
@@ -438,8 +437,7 @@ def _columns(time, rows, max_lag):
     its fitted ``y``, then its residuals ``v``; `time` ``(columns, N)`` their
     times. Each column's statistics are its own (one FFT of all residuals for
     the autocorrelations, :func:`autocorrelation`), by the names of
-    :class:`_Columns` (``spread_z``, ``spread_y``, ``power_z``, ``power_y``
-    its `spread` and `power`; `samples`, `lags` numbers).
+    :class:`_Columns` (`samples` and `lags` numbers).
     """
     n, m = rows.shape[1], rows.shape[0] // 3
     means = rows.mean(axis=1)
@@ -458,8 +456,7 @@ def _columns(time, rows, max_lag):
     tc = time - time.mean(axis=1)[:, None]
     moment = np.sum(tc ** 2, axis=1)
     product = np.sum(tc * centred, axis=1)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        slope = np.where(moment > 0, product / moment, 0.0)
+    slope = np.divide(product, moment, out=np.zeros_like(product), where=moment > 0)
     return {"samples": n, "mean": mean, "variance": spread[2 * m:] / n,
             "effective": np.clip(n / (1.0 + 2.0 * summed), 1.0, n), "acf": acf[:, :lags + 1],
             "ljung_box": ljung_box, "lags": lags, "slope": slope, "time_moment": moment,
