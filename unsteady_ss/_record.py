@@ -591,7 +591,8 @@ class _Mapping(_Kind):
         return key
 
     def freeze(self, value, where):
-        as_instance(value, where or "value", Mapping, "a dict")
+        if type(value) is not dict:
+            as_instance(value, where or "value", Mapping, "a dict")
         exact, item = self.value.exact, self.value
         if self.key_names is None:  # str keys, any (as a dict's)
             return ReadOnlyDict({k: v if type(v) is exact else item.freeze(v, f"{where}[{k!r}]")

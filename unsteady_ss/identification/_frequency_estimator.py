@@ -830,7 +830,8 @@ def _result(model, names, fit, z, outs, records):
                            for a in (z, y, v))
     half = noise / 2  # each part's variance
     information = 2 * np.einsum("pik->ip", np.abs(jac) ** 2) / noise[:, None]  # per output
-    rms = np.sqrt(sum(np.mean(m ** 2, axis=0) for m in measured) / len(measured))
+    squares = np.add.reduceat(np.stack([z.real, z.imag]) ** 2, [k.start for k in spans], axis=2)
+    rms = np.sqrt(np.sum(squares / np.diff([0, *ends]), axis=(0, 2)) / len(measured))
     outliers = outlier_counts(res, half, fits_to_rounding(half, rms), outs)
     warnings = tuple(f"{k}: {n} residuals beyond 6 noise standard deviations"
                      for k, n in outliers.items() if n)
