@@ -39,6 +39,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy import fft, special
 
+from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record
 
@@ -344,11 +345,11 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     p_values = special.chdtrc(c.lags[:, None], c.ljung_box)
     p_pooled = special.chdtrc(c.lags.sum(), c.ljung_box.sum(axis=0))
 
-    def by_output(values):
-        return dict(zip(outputs, np.asarray(values, dtype=float).tolist(), strict=True))
+    def by_output(values):  # as the record holds it
+        return ReadOnlyDict(zip(outputs, np.asarray(values, dtype=float).tolist(), strict=True))
 
     def by_manoeuvre(values):  # (manoeuvre, output)
-        return [dict(zip(outputs, row, strict=True)) for row in values.tolist()]
+        return [ReadOnlyDict(zip(outputs, row, strict=True)) for row in values.tolist()]
 
     return FitDiagnostics(
         outputs=outputs, samples=n_samples,
