@@ -477,8 +477,8 @@ def autocorrelation(centred):
     """
     n = centred.shape[-1]
     size = fft.next_fast_len(2 * n, real=True)
-    spectrum = fft.rfft(centred, size)
-    acov = np.atleast_2d(fft.irfft(spectrum.real ** 2 + spectrum.imag ** 2, size)[..., :n])
+    spectrum = np.fft.rfft(centred, size)
+    acov = np.atleast_2d(np.fft.irfft(spectrum.real ** 2 + spectrum.imag ** 2, size)[..., :n])
     flat = ~(acov[:, 0] > _TINY)
     rho = acov / np.where(flat, 1.0, acov[:, 0])[:, None]
     rho[flat] = 0.0

@@ -59,6 +59,7 @@ import control
 import numpy as np
 import scipy.linalg
 
+from .._frozen import ReadOnlyDict
 from .._record import ComplexVector
 from .._threads import single_blas_thread
 from .._validation import as_finite_scalar, as_instance, as_int, as_names, as_positive_scalar
@@ -835,13 +836,17 @@ def _result(model, names, fit, z, outs, records):
     outliers = outlier_counts(res, half, fits_to_rounding(half, rms), outs)
     warnings = tuple(f"{k}: {n} residuals beyond 6 noise standard deviations"
                      for k, n in outliers.items() if n)
-    history = [Iteration(dict(zip(names, th.tolist())), cost) if step is None else
-               Iteration(dict(zip(names, th.tolist())), cost, dict(zip(names, step.tolist())),
-                         0.0) for th, cost, step in fit.history]
+
+    def frozen(keys, values):  # a mapping as the records hold it
+        return ReadOnlyDict(zip(keys, values.tolist()))
+
+    history = [Iteration(frozen(names, th), cost) if step is None else
+               Iteration(frozen(names, th), cost, frozen(names, step), 0.0)
+               for th, cost, step in fit.history]
     return FrequencyOutputErrorResult(
-        params=dict(zip(names, theta.tolist())), std=dict(zip(names, std.tolist())),
+        params=frozen(names, theta), std=frozen(names, std),
         std_corrected=None, corr=corr, cov=inverse.cov, names=names,
-        noise_cov=dict(zip(outs, noise.tolist())),
+        noise_cov=frozen(outs, noise),
         residuals=[dict(zip(outs, r)) for r in residuals],
         fitted=[dict(zip(outs, f)) for f in fitted], initial_states=None, biases=None,
         cost_history=[h.cost for h in history], iterations=fit.iterations,

@@ -300,10 +300,9 @@ def outlier_counts(residuals, noise, rounding, outputs):
 
     Outputs fitted to rounding (`rounding` true: noise-free data) count 0.
     """
-    limit = OUTLIER_SIGMAS * np.sqrt(noise)  # every output's
-    beyond = sum((np.count_nonzero(np.abs(v) > limit, axis=0) for v in residuals),
-                 np.zeros(len(outputs), int))
-    return {k: 0 if rounding[i] else int(beyond[i]) for i, k in enumerate(outputs)}
+    return {k: 0 if rounding[i] else int(sum(
+        np.count_nonzero(np.abs(v[:, i]) > OUTLIER_SIGMAS * np.sqrt(noise[i])) for v in residuals))
+        for i, k in enumerate(outputs)}
 
 
 def weakest_direction_names(info, labels):
