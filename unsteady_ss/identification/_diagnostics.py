@@ -39,6 +39,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy import fft, special
 
+from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record
 
@@ -271,19 +272,28 @@ _COLUMNS = ("mean", "mean_std", "effective_samples", "rms_error", "noise_std", "
             "trend_share", "ljung_box", "ljung_box_p", "likelihood_share")
 
 
-class _Channel(NamedTuple):
-    """One output's residual statistics on one manoeuvre."""
+class _Columns(NamedTuple):
+    """The statistics of manoeuvres' columns (one output of one manoeuvre each), as arrays.
 
-    samples: int
-    mean: float
-    variance: float  # about the mean
-    effective: float  # effective sample size of the mean
-    acf: np.ndarray  # lags 0..lags
-    ljung_box: float
-    lags: int
-    slope: float  # least-squares slope [units per s]
-    time_moment: float  # sum (t - mean t)^2
-    time_product: float  # sum (t - mean t)(v - mean v)
+    Axes ``(manoeuvre, output)`` but where said; `acf` per manoeuvre.
+    """
+
+    samples: np.ndarray  # (manoeuvre,) N_j
+    lags: np.ndarray  # (manoeuvre,)
+    time_moment: np.ndarray  # (manoeuvre,) sum (t - mean t)^2
+    acf: list  # per manoeuvre, (output, lags + 1): lags 0..lags, each row read-only
+    mean: np.ndarray  # the residual's mean
+    variance: np.ndarray  # about the mean
+    effective: np.ndarray  # effective sample size of the mean
+    ljung_box: np.ndarray
+    slope: np.ndarray  # least-squares slope [units per s]
+    time_product: np.ndarray  # sum (t - mean t)(v - mean v)
+    square: np.ndarray  # sum v^2
+    spread_z: np.ndarray  # sum (z - mean z)^2
+    spread_y: np.ndarray  # sum (y - mean y)^2
+    product: np.ndarray  # sum (z - mean z)(y - mean y)
+    power_z: np.ndarray  # sum z^2
+    power_y: np.ndarray  # sum y^2
 
 
 def fit_diagnostics(times, measured, fitted, residuals, noise, information, outputs, biased=(),
@@ -316,54 +326,48 @@ def fit_diagnostics(times, measured, fitted, residuals, noise, information, outp
     -------
     FitDiagnostics
     """
-    per = _grouped_channels(times, residuals, max_lag)
-    n_samples = sum(v.shape[0] for v in residuals)
-    square = sum(np.sum(v ** 2, axis=0) for v in residuals)
-    centred_z = [z - z.mean(axis=0) for z in measured]
-    centred_y = [y - y.mean(axis=0) for y in fitted]
-    spread_z = sum(np.sum(c ** 2, axis=0) for c in centred_z)
-    spread_y = sum(np.sum(c ** 2, axis=0) for c in centred_y)
-    product = sum(np.sum(a * b, axis=0) for a, b in zip(centred_z, centred_y, strict=True))
+    c = _grouped_columns(times, measured, fitted, residuals, max_lag)
+    n_samples = int(c.samples.sum())
+    square = c.square.sum(axis=0)
+    spread_z, spread_y = c.spread_z.sum(axis=0), c.spread_y.sum(axis=0)
     rms = np.sqrt(square / n_samples)
     signal = np.sqrt(spread_z / n_samples)
-    scale = (np.sqrt(sum(np.sum(z ** 2, axis=0) for z in measured) / n_samples)
-             + np.sqrt(sum(np.sum(y ** 2, axis=0) for y in fitted) / n_samples))
+    scale = (np.sqrt(c.power_z.sum(axis=0) / n_samples)
+             + np.sqrt(c.power_y.sum(axis=0) / n_samples))
     with np.errstate(invalid="ignore", divide="ignore"):
         correlation = np.where((spread_z > _TINY) & (spread_y > _TINY),
-                               product / np.sqrt(spread_z * spread_y), np.nan)
+                               c.product.sum(axis=0) / np.sqrt(spread_z * spread_y), np.nan)
         to_signal = np.where(signal > 0, rms / signal, np.where(rms > 0, np.inf, 0.0))
         theil = np.where(scale > 0, rms / scale, 0.0)
-    pooled = [_pooled([row[i] for row in per], square[i]) for i in range(len(outputs))]
-    q = np.array([[c.ljung_box for c in row] for row in per])  # (manoeuvre, output)
-    dof = np.array([[c.lags for c in row] for row in per])
+    pooled = _pooled(c, square)
     # the chi-square survival function (scipy.stats.chi2.sf's own kernel, without its
     # argument handling); the pooled Q of independent records adds
-    p_values = special.chdtrc(dof, q)
-    p_pooled = special.chdtrc(dof.sum(axis=0), q.sum(axis=0))
+    p_values = special.chdtrc(c.lags[:, None], c.ljung_box)
+    p_pooled = special.chdtrc(c.lags.sum(), c.ljung_box.sum(axis=0))
 
-    def by_output(values):
-        return dict(zip(outputs, (float(x) for x in values), strict=True))
+    def by_output(values):  # as the record holds it
+        return ReadOnlyDict(zip(outputs, np.asarray(values, dtype=float).tolist(), strict=True))
+
+    def by_manoeuvre(values):  # (manoeuvre, output)
+        return [ReadOnlyDict(zip(outputs, row, strict=True)) for row in values.tolist()]
 
     return FitDiagnostics(
-        outputs=outputs, samples=int(n_samples),
-        mean=by_output(p["mean"] for p in pooled),
-        mean_std=by_output(p["mean_std"] for p in pooled),
-        effective_samples=by_output(p["effective"] for p in pooled),
+        outputs=outputs, samples=n_samples,
+        mean=by_output(pooled["mean"]), mean_std=by_output(pooled["mean_std"]),
+        effective_samples=by_output(pooled["effective"]),
         rms_error=by_output(rms), noise_std=by_output(np.sqrt(noise)),
         fit_to_noise=by_output(rms / np.sqrt(noise)), signal_rms=by_output(signal),
         noise_to_signal=by_output(to_signal), theil=by_output(theil),
         correlation=by_output(correlation),
-        constant_share=by_output(p["constant_share"] for p in pooled),
-        trend=by_output(p["trend"] for p in pooled),
-        trend_share=by_output(p["trend_share"] for p in pooled),
-        ljung_box=by_output(q.sum(axis=0)), ljung_box_p=by_output(p_pooled),
+        constant_share=by_output(pooled["constant_share"]),
+        trend=by_output(pooled["trend"]), trend_share=by_output(pooled["trend_share"]),
+        ljung_box=by_output(c.ljung_box.sum(axis=0)), ljung_box_p=by_output(p_pooled),
         likelihood_share=by_output(likelihood_shares(information)),
         biased=tuple(k for k in outputs if k in set(biased)), max_lag=int(max_lag),
-        acf=[{k: c.acf for k, c in zip(outputs, row, strict=True)} for row in per],
-        manoeuvre_samples=[int(v.shape[0]) for v in residuals],
-        manoeuvre_mean=[by_output(c.mean for c in row) for row in per],
-        manoeuvre_trend=[by_output(c.slope for c in row) for row in per],
-        manoeuvre_ljung_box_p=[by_output(row) for row in p_values])
+        acf=[dict(zip(outputs, acf, strict=True)) for acf in c.acf],
+        manoeuvre_samples=c.samples.tolist(),
+        manoeuvre_mean=by_manoeuvre(c.mean), manoeuvre_trend=by_manoeuvre(c.slope),
+        manoeuvre_ljung_box_p=by_manoeuvre(p_values))
 
 
 def likelihood_shares(information):
@@ -387,52 +391,79 @@ def likelihood_shares(information):
     return np.mean(information[:, alive] / total[alive], axis=1)
 
 
-def _grouped_channels(times, residuals, max_lag):
-    """:func:`_channels` of each record, neighbours on one time array (the same object) at once.
+def _grouped_columns(times, measured, fitted, residuals, max_lag):
+    """The :class:`_Columns` of all manoeuvres, neighbours of as many samples at once.
 
-    A frequency-domain fit's real and imaginary parts share their
-    frequencies: one call for both (each column's statistics are its own).
+    Each column's statistics are its own: one call for all manoeuvres of
+    the same length (a frequency-domain fit's real and imaginary parts).
     """
-    per, j = [], 0
+    groups, j, n_out = [], 0, residuals[0].shape[1]
     while j < len(times):
         k = j + 1
-        while k < len(times) and times[k] is times[j]:
+        while k < len(times) and times[k].size == times[j].size:
             k += 1
-        channels = _channels(times[j], np.hstack(residuals[j:k]), max_lag)
-        ends = np.cumsum([v.shape[1] for v in residuals[j:k]]).tolist()
-        per += [channels[a:b] for a, b in zip([0] + ends[:-1], ends)]
+        # one column per row, part after part: measured, fitted, residual rows
+        rows = np.vstack([a.T for arrays in (measured, fitted, residuals) for a in arrays[j:k]])
+        groups.append(_columns(np.repeat(np.vstack(times[j:k]), n_out, axis=0), rows, max_lag))
         j = k
-    return per
+
+    def joined(name):  # each group's values (part, output)
+        blocks = [np.reshape(g[name], (-1, n_out)) for g in groups]
+        return blocks[0] if len(blocks) == 1 else np.concatenate(blocks, axis=0)
+
+    parts = [g["acf"].shape[0] // n_out for g in groups]
+    return _Columns(
+        samples=np.repeat([g["samples"] for g in groups], parts),
+        lags=np.repeat([g["lags"] for g in groups], parts),
+        time_moment=joined("time_moment")[:, 0],
+        acf=[_read_only(a) for p, g in zip(parts, groups)
+             for a in np.reshape(g["acf"], (p, n_out, -1))],
+        **{name: joined(name) for name in _Columns._fields[4:]})
 
 
-def _channels(time, v, max_lag):
-    """The :class:`_Channel` of each column of one manoeuvre's residuals `v` (N, n_out).
+def _read_only(array):
+    """Each row of `array` (output, lags + 1): its own read-only copy."""
+    rows = []
+    for row in array:
+        row = row.copy()
+        row.flags.writeable = False
+        rows.append(row)
+    return rows
 
-    Every output's statistics at once (one FFT of all columns for the
-    autocorrelations, :func:`autocorrelation`).
+
+def _columns(time, rows, max_lag):
+    """The statistics of each column, its measured, fitted and residual samples `rows`.
+
+    `rows` is ``(3 columns, N)``: every column's measured samples ``z``, then
+    its fitted ``y``, then its residuals ``v``; `time` ``(columns, N)`` their
+    times. Each column's statistics are its own (one FFT of all residuals for
+    the autocorrelations, :func:`autocorrelation`), by the names of
+    :class:`_Columns` (`samples` and `lags` numbers).
     """
-    n = v.shape[0]
-    rows = np.ascontiguousarray(v.T)  # one output per row, each summed as on its own
-    mean = rows.mean(axis=1)
-    centred = rows - mean[:, None]
-    variance = np.mean(centred ** 2, axis=1)
-    acf = autocorrelation(centred)  # (n_out, N)
+    n, m = rows.shape[1], rows.shape[0] // 3
+    means = rows.mean(axis=1)
+    centred_all = rows - means[:, None]
+    spread = np.sum(centred_all ** 2, axis=1)  # z, y, v about their means
+    power = np.sum(rows ** 2, axis=1)
+    mean, centred = means[2 * m:], centred_all[2 * m:]
+    acf = autocorrelation(centred)  # (column, N)
     lags = int(max(1, min(max_lag, n // 4)))
     positive = acf[:, 1:] > 0
     # the first lag whose rho <= 0 (all lags positive: every one)
     stops = np.where(positive.all(axis=1), positive.shape[1], np.argmin(positive, axis=1))
+    summed = np.where(np.arange(1, n)[None, :] <= stops[:, None], acf[:, 1:], 0.0).sum(axis=1)
     k = np.arange(1, lags + 1)
     ljung_box = n * (n + 2) * np.sum(acf[:, 1:lags + 1] ** 2 / (n - k), axis=1)
-    tc = time - time.mean()
-    moment = float(tc @ tc)
-    channels = []
-    for i, stop in enumerate(stops.tolist()):
-        effective = float(min(max(n / (1.0 + 2.0 * acf[i, 1:1 + stop].sum()), 1.0), n))
-        product = float(tc @ centred[i])
-        channels.append(_Channel(n, float(mean[i]), float(variance[i]), effective,
-                                 acf[i, :lags + 1].copy(), float(ljung_box[i]), lags,
-                                 product / moment if moment > 0 else 0.0, moment, product))
-    return channels
+    tc = time - time.mean(axis=1)[:, None]
+    moment = np.sum(tc ** 2, axis=1)
+    product = np.sum(tc * centred, axis=1)
+    slope = np.divide(product, moment, out=np.zeros_like(product), where=moment > 0)
+    return {"samples": n, "mean": mean, "variance": spread[2 * m:] / n,
+            "effective": np.clip(n / (1.0 + 2.0 * summed), 1.0, n), "acf": acf[:, :lags + 1],
+            "ljung_box": ljung_box, "lags": lags, "slope": slope, "time_moment": moment,
+            "time_product": product, "square": power[2 * m:], "spread_z": spread[:m],
+            "spread_y": spread[m:2 * m], "power_z": power[:m], "power_y": power[m:2 * m],
+            "product": np.sum(centred_all[:m] * centred_all[m:2 * m], axis=1)}
 
 
 def autocorrelation(centred):
@@ -446,8 +477,8 @@ def autocorrelation(centred):
     """
     n = centred.shape[-1]
     size = fft.next_fast_len(2 * n, real=True)
-    spectrum = fft.rfft(centred, size)
-    acov = np.atleast_2d(fft.irfft(spectrum.real ** 2 + spectrum.imag ** 2, size)[..., :n])
+    spectrum = np.fft.rfft(centred, size)
+    acov = np.atleast_2d(np.fft.irfft(spectrum.real ** 2 + spectrum.imag ** 2, size)[..., :n])
     flat = ~(acov[:, 0] > _TINY)
     rho = acov / np.where(flat, 1.0, acov[:, 0])[:, None]
     rho[flat] = 0.0
@@ -455,19 +486,20 @@ def autocorrelation(centred):
     return rho.reshape(centred.shape)
 
 
-def _pooled(channels, square):
-    """One output's statistics over all manoeuvres, from its per-manoeuvre :class:`_Channel`."""
-    n_total = sum(c.samples for c in channels)
-    mean = sum(c.samples * c.mean for c in channels) / n_total
-    mean_var = sum(c.samples ** 2 * c.variance / c.effective for c in channels) / n_total ** 2
-    constant = sum(c.samples * c.mean ** 2 for c in channels)
-    trend = sum(c.slope ** 2 * c.time_moment for c in channels)
-    moment = sum(c.time_moment for c in channels)
-    return {"mean": mean, "mean_std": np.sqrt(mean_var),
-            "effective": sum(c.effective for c in channels),
-            "constant_share": constant / square if square > 0 else 0.0,
-            "trend_share": trend / square if square > 0 else 0.0,
-            "trend": sum(c.time_product for c in channels) / moment if moment > 0 else 0.0}
+def _pooled(c, square):
+    """Each output's statistics over all manoeuvres (arrays by output), from :class:`_Columns`."""
+    n_total = c.samples.sum()
+    samples, moment = c.samples[:, None], c.time_moment.sum()
+    mean_var = np.sum(samples ** 2 * c.variance / c.effective, axis=0) / n_total ** 2
+    constant = np.sum(samples * c.mean ** 2, axis=0)
+    trend = np.sum(c.slope ** 2 * c.time_moment[:, None], axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {"mean": np.sum(samples * c.mean, axis=0) / n_total, "mean_std": np.sqrt(mean_var),
+                "effective": c.effective.sum(axis=0),
+                "constant_share": np.where(square > 0, constant / square, 0.0),
+                "trend_share": np.where(square > 0, trend / square, 0.0),
+                "trend": c.time_product.sum(axis=0) / moment if moment > 0
+                else np.zeros_like(square)}
 
 
 def channel_faults(diagnostics, units=None, skip=()):

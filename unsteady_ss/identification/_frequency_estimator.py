@@ -59,6 +59,7 @@ import control
 import numpy as np
 import scipy.linalg
 
+from .._frozen import ReadOnlyDict
 from .._record import ComplexVector
 from .._threads import single_blas_thread
 from .._validation import as_finite_scalar, as_instance, as_int, as_names, as_positive_scalar
@@ -833,27 +834,33 @@ def _result(model, names, fit, z, outs, records):
     if inverse.singular or np.linalg.matrix_rank(info) < len(names):
         success, message = False, message + "; the information matrix is singular"
     std, corr = correlation(inverse.cov)
-    splits = np.cumsum([rec.omega.size for rec in records])[:-1]
-    fitted = np.split(z - v, splits, axis=1)
-    residuals = np.split(v, splits, axis=1)
+    ends = np.cumsum([rec.omega.size for rec in records]).tolist()
+    spans = [slice(a, b) for a, b in zip([0, *ends[:-1]], ends)]
+    y = z - v
+    fitted, residuals = [y[:, k] for k in spans], [v[:, k] for k in spans]
     noise = np.real(np.diag(s))
-    parts = [(rec.omega, part(m), part(f), part(r))  # real and imaginary parts: records of their own
-             for rec, m, f, r in zip(records, np.split(z, splits, axis=1), fitted, residuals)
-             for part in (lambda a: np.real(a).T, lambda a: np.imag(a).T)]
-    times, measured, fits, res = (list(x) for x in zip(*parts))
+    # real and imaginary parts: records of their own
+    times = [rec.omega for rec in records for _ in "ri"]
+    measured, fits, res = ([p for k in spans for p in (a[:, k].real.T, a[:, k].imag.T)]
+                           for a in (z, y, v))
     half = noise / 2  # each part's variance
     information = 2 * np.einsum("pik->ip", np.abs(jac) ** 2) / noise[:, None]  # per output
-    rms = np.sqrt(sum(np.mean(m ** 2, axis=0) for m in measured) / len(measured))
+    squares = np.add.reduceat(np.stack([z.real, z.imag]) ** 2, [k.start for k in spans], axis=2)
+    rms = np.sqrt(np.sum(squares / np.diff([0, *ends]), axis=(0, 2)) / len(measured))
     outliers = outlier_counts(res, half, fits_to_rounding(half, rms), outs)
     warnings = tuple(f"{k}: {n} residuals beyond 6 noise standard deviations"
                      for k, n in outliers.items() if n)
-    history = [Iteration(dict(zip(names, th.tolist())), cost) if step is None else
-               Iteration(dict(zip(names, th.tolist())), cost, dict(zip(names, step.tolist())),
-                         0.0) for th, cost, step in fit.history]
+
+    def frozen(keys, values):  # a mapping as the records hold it
+        return ReadOnlyDict(zip(keys, values.tolist()))
+
+    history = [Iteration(frozen(names, th), cost) if step is None else
+               Iteration(frozen(names, th), cost, frozen(names, step), 0.0)
+               for th, cost, step in fit.history]
     return FrequencyOutputErrorResult(
-        params=dict(zip(names, theta.tolist())), std=dict(zip(names, std.tolist())),
+        params=frozen(names, theta), std=frozen(names, std),
         std_corrected=None, corr=corr, cov=inverse.cov, names=names,
-        noise_cov=dict(zip(outs, noise.tolist())),
+        noise_cov=frozen(outs, noise),
         residuals=[dict(zip(outs, r)) for r in residuals],
         fitted=[dict(zip(outs, f)) for f in fitted], initial_states=None, biases=None,
         cost_history=[h.cost for h in history], iterations=fit.iterations,
