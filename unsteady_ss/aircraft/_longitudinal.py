@@ -501,7 +501,7 @@ def _alpha_dot_lhs(ac, kz, km, qc):
 
 #: The fields the rigid body alone reads, each in the matrices of Eq. 25-27
 #: (and in no other block, nor the alpha-dot model's ``E``) affinely:
-#: :func:`rigid_body_partials` writes their derivatives in closed form.
+#: ``rigid_body_partials`` writes their derivatives in closed form.
 RIGID_BODY_AFFINE = ("cx_alpha", "cm_q", "cz_delta_e", "cm_delta_e", "cx_u", "cz_u", "cm_u",
                      "cm_alpha", "cz_q", "lift_coefficient", "drag_coefficient",
                      "thrust_speed_exponent")
