@@ -79,16 +79,7 @@ def test_gust_filter_against_the_textbook_filter_on_the_series_model():
     assert fit.filter_states == ("alpha", "q", "w_gust_lag1", "w_gust_lag2")
     starts = {f"x0[{k}] of manoeuvre 0" for k in ("w_gust_lag1", "w_gust_lag2")}
     assert set(fit.std) == {*SP_TRUTH, "sigma_w", "F[q]", "R[alpha]", "R[q]", *starts}
-    model = gust_short_period(fit.params)
-    filt = dryden(fit.input_noise["w_gust"])
-    a_m, b_m = np.asarray(model.A), np.asarray(model.B)
-    a_f, b_f, c_f = (np.asarray(m, float) for m in (filt.A, filt.B, filt.C))
-    a = np.block([[a_m, b_m[:, [1]] @ c_f], [np.zeros((2, 2)), a_f]])
-    b = np.vstack([b_m[:, [0]], np.zeros((2, 1))])
-    c = np.hstack([np.eye(2), np.zeros((2, 2))])
-    gg = np.zeros((4, 4))
-    gg[1, 1] = fit.process_noise["q"] ** 2
-    gg[2:, 2:] = np.pi * b_f @ b_f.T
+    a, b, c, gg = series_matrices(fit, fit.process_noise["q"])
     r = np.diag([fit.noise_cov["alpha"], fit.noise_cov["q"]])
     u = data.inputs["elevator"][:, None]
     z = np.column_stack([data.outputs["alpha"], data.outputs["q"]])

@@ -22,10 +22,11 @@ NaN, and :data:`NOISE_FREE` says so among the result's warnings.
 import numpy as np
 
 from ._diagnostics import channel_faults, fit_diagnostics
-from ._gauss_newton import fits_to_rounding, signal_rms
-from ._statistics import Statistics, outlier_counts, signal_to_noise, verdict
+from ._gauss_newton import fits_to_rounding, is_singular, signal_rms
+from ._statistics import Statistics, not_identified, outlier_counts, signal_to_noise, verdict
 
-__all__ = ["NOISE_FREE", "filter_covariance", "innovation_diagnostics", "innovation_verdict"]
+__all__ = ["NOISE_FREE", "filter_covariance", "innovation_diagnostics", "innovation_verdict",
+           "lost_noise"]
 
 #: The warning of a filter-error estimate on noise-free data.
 NOISE_FREE = ("noise-free data: the innovations reproduce the data to rounding, which "
@@ -103,23 +104,47 @@ def innovation_diagnostics(times, measured, result, sensitivities, shown, output
                            biased), noise
 
 
-def innovation_verdict(measured, result, stats, diagnostics, outputs, units, options, vector,
-                       success, message):
+def innovation_verdict(problem, result, cov, noise, diagnostics, vector, success, message,
+                       exact):
     """``output_error``'s checks of the result on the innovations: ``(success, message,
-    warnings)``.
+    warnings, std, corr)``.
 
-    `stats` holds ``cov``, ``std``, ``corr`` and ``noise`` (the variances of
-    :func:`innovation_diagnostics`); `diagnostics` may be None (not formed),
-    then no channel is checked; `units` the outputs' units by name.
+    `problem` gives the measured records ``z``, the ``outputs``, their
+    ``units`` by name and the ``options``; `noise` holds the variances of
+    :func:`innovation_diagnostics`; `diagnostics` may be None (not formed),
+    then no channel is checked. An `exact` fit (noise-free data) that
+    succeeds carries :data:`NOISE_FREE` among its warnings.
     """
+    measured, outputs = problem.z, problem.outputs
+    std = np.sqrt(np.diag(cov))
+    corr = cov / np.outer(std, std)
     innovations = [nu for nu, _ in result]
     fitted = [z - nu for z, nu in zip(measured, innovations, strict=True)]
-    rounding = fits_to_rounding(stats.noise, signal_rms(measured))
+    rounding = fits_to_rounding(noise, signal_rms(measured))
     checked = Statistics(
-        cov=stats.cov, std=stats.std, corr=stats.corr, std_corrected=None,
-        signal_to_noise=signal_to_noise(fitted, stats.noise, outputs),
-        outliers=outlier_counts(innovations, stats.noise, rounding, outputs), singular=False,
+        cov=cov, std=std, corr=corr, std_corrected=None,
+        signal_to_noise=signal_to_noise(fitted, noise, outputs),
+        outliers=outlier_counts(innovations, noise, rounding, outputs), singular=False,
         n_residuals=int(sum(nu.size for nu in innovations)))
     faults = [] if diagnostics is None else channel_faults(
-        diagnostics, units, skip=[k for k, exact in zip(outputs, rounding, strict=True) if exact])
-    return verdict(success, message, checked, vector, 0.0, options.max_outlier_fraction, faults)
+        diagnostics, problem.units,
+        skip=[k for k, fits in zip(outputs, rounding, strict=True) if fits])
+    success, message, warnings = verdict(success, message, checked, vector, 0.0,
+                                         problem.options.max_outlier_fraction, faults)
+    if exact and success:
+        warnings.append(NOISE_FREE)
+    return success, message, warnings, std, corr
+
+
+def lost_noise(info, labels, n_model):
+    """What a singular information matrix means for a filter's iteration: ``(lost, stop)``.
+
+    `lost` is the estimator's verdict (:func:`~._statistics.not_identified`),
+    None where `info` is regular; `stop` whether the iteration ends there: only
+    if the first `n_model` entries' own block (the model's and the nuisance
+    parameters') is singular too. Noise-free data lose F and R alone, and the
+    iteration goes on to the exact fit.
+    """
+    if not is_singular(info):
+        return None, False
+    return not_identified(info, labels), bool(is_singular(info[:n_model, :n_model]))

@@ -178,10 +178,10 @@ from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, first_model, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
 from ._filter_checks import (
-    NOISE_FREE,
     filter_covariance,
     innovation_diagnostics,
     innovation_verdict,
+    lost_noise,
 )
 from ._gauss_newton import (
     EXACT_FIT,
@@ -191,7 +191,6 @@ from ._gauss_newton import (
     filter_stop,
     free_parameters,
     innovation_cost,
-    is_singular,
 )
 from ._nonlinear import riccati_columns
 from ._nonlinear_filter import builds_nonlinear, nonlinear_filter_error
@@ -204,7 +203,7 @@ from ._parameters import (
 )
 from ._result import Iteration, state_bias_record
 from ._shaping import checked_shaping
-from ._statistics import Identifiability, not_identified
+from ._statistics import Identifiability
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
            "filter_error"]
@@ -1186,12 +1185,10 @@ def _estimate(problem):
         info, grad, _ = scoring
         if report is None:  # the start's, as output_error checks it
             report = start_report(info, labels, opts.check_identifiability)
-        lost = None
-        if is_singular(info):  # noise-free data lose F and R only: on to the exact fit
-            lost = not_identified(info, labels)
-            if is_singular(info[:problem.n_layout, :problem.n_layout]):
-                message = lost
-                break
+        lost, stop = lost_noise(info, labels, problem.n_layout)
+        if stop:
+            message = lost
+            break
         free = free_parameters(vector, problem.low, problem.high, grad)
         step = filter_damped_step(vector, cost, info, grad, free, damping, problem.low,
                                   problem.high, lambda trial: _trial(problem, trial))
@@ -1249,13 +1246,8 @@ def _result(problem, vector, result, cost, histories, message, iterations, repor
     failure = failure or problem.evaluator.confirm_final(vector[:len(problem.names)])
     if failure and success:
         success, message = False, failure
-    std = np.sqrt(np.diag(cov))
-    corr = cov / np.outer(std, std)
-    success, message, warnings = innovation_verdict(
-        problem.z, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
-        diagnostics, problem.outputs, problem.units, problem.options, vector, success, message)
-    if exact and success:
-        warnings.append(NOISE_FREE)
+    success, message, warnings, std, corr = innovation_verdict(
+        problem, result, cov, noise, diagnostics, vector, success, message, exact)
     history, steps = histories
     labels = problem.all_names
     mats, w = _matrices(problem, layout.system(vector))

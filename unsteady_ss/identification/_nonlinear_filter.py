@@ -90,10 +90,10 @@ from ..lti import prefix_recursion
 from ._estimator import first_model, history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices, used_outputs
 from ._filter_checks import (
-    NOISE_FREE,
     filter_covariance,
     innovation_diagnostics,
     innovation_verdict,
+    lost_noise,
 )
 from ._gauss_newton import (
     EXACT_FIT,
@@ -102,7 +102,6 @@ from ._gauss_newton import (
     filter_stop,
     free_parameters,
     innovation_cost,
-    is_singular,
 )
 from ._nonlinear import (
     Columns,
@@ -120,7 +119,6 @@ from ._parameters import (
     state_bias_states,
 )
 from ._shaping import checked_shaping
-from ._statistics import not_identified
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
            "nonlinear_filter_error"]
@@ -635,12 +633,10 @@ def nonlinear_filter_error(request, process_noise, input_noise):
     damping, message, iterations = 0.0, None, 0
     while message is None and iterations < opts.max_iterations:
         info, grad, _ = scoring
-        lost = None
-        if is_singular(info):  # noise-free data lose F and R only: on to the exact fit
-            lost = not_identified(info, labels)
-            if is_singular(info[:problem.n_layout, :problem.n_layout]):
-                message = lost
-                break
+        lost, stop = lost_noise(info, labels, problem.n_layout)
+        if stop:
+            message = lost
+            break
         free = free_parameters(vector, problem.low, problem.high, grad)
         step = filter_damped_step(vector, cost, info, grad, free, damping, problem.low,
                                   problem.high, lambda trial: _trial(problem, trial))
@@ -688,13 +684,8 @@ def _result(problem, vector, cost, histories, message, iterations, report):
         [m.time for m in problem.manoeuvres], problem.z, result,
         None if scoring is None else scoring[2], layout.reported, problem.outputs,
         layout.bias_outputs)
-    std = np.sqrt(np.diag(cov))
-    corr = cov / np.outer(std, std)
-    success, message, warnings = innovation_verdict(
-        problem.z, result, SimpleNamespace(cov=cov, std=std, corr=corr, noise=noise),
-        diagnostics, problem.outputs, problem.units, problem.options, vector, success, message)
-    if exact and success:
-        warnings.append(NOISE_FREE)
+    success, message, warnings, std, corr = innovation_verdict(
+        problem, result, cov, noise, diagnostics, vector, success, message, exact)
     gain, innovation = _filter_of(problem, vector)
     f, r2 = np.abs(vector[n:n + n_f]), vector[n + n_f:] ** 2
     history, steps = histories
