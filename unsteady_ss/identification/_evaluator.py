@@ -384,6 +384,18 @@ class EvaluatorBase:
         self._known = (list(known_states) if known_states is not None
                        else [None] * len(manoeuvres))
 
+    def _called(self, function, theta, trial):
+        """`function` (the builder or its ``matrix_derivatives``) at `theta`, counted as a
+        build; a trial's refusal raised as :class:`ModelRefused`."""
+        try:
+            out = function(dict(zip(self.layout.names, theta, strict=True)))
+        except BUILDER_REFUSALS as exc:
+            if trial:
+                raise ModelRefused(str(exc)) from exc
+            raise
+        self.builds += 1
+        return out
+
 
 class ModelEvaluator(EvaluatorBase):
     """Responses and output sensitivities of the model at parameter vectors.
@@ -620,13 +632,7 @@ class ModelEvaluator(EvaluatorBase):
             mats = self._first[1]
             self._first = None  # the first model, built to check the signals, serves once
             return mats
-        try:
-            model = self._builder(dict(zip(self.layout.names, theta, strict=True)))
-        except BUILDER_REFUSALS as exc:
-            if trial:
-                raise ModelRefused(str(exc)) from exc
-            raise
-        self.builds += 1
+        model = self._called(self._builder, theta, trial)
         check_model(model, self._reference)
         return model_matrices(model)
 
@@ -684,13 +690,7 @@ class ModelEvaluator(EvaluatorBase):
         method = getattr(self._builder, "matrix_derivatives", None)
         if not callable(method):
             return None
-        try:
-            model, stated = method(dict(zip(self.layout.names, theta, strict=True)))
-        except BUILDER_REFUSALS as exc:
-            if trial:
-                raise ModelRefused(str(exc)) from exc
-            raise
-        self.builds += 1
+        model, stated = self._called(method, theta, trial)
         check_model(model, self._reference)
         shapes = [m.shape for m in model_matrices(model)]
         stated = [np.asarray(m, dtype=float) for m in stated]

@@ -48,7 +48,6 @@ import numpy as np
 import scipy.linalg
 
 from ._evaluator import (
-    BUILDER_REFUSALS,
     SIMULATION_OVERFLOWS,
     EvaluatorBase,
     ModelRefused,
@@ -332,13 +331,7 @@ class NonlinearEvaluator(EvaluatorBase):
         if self._first is not None and np.array_equal(theta, self._first[0]):
             model, self._first = self._first[1], None
             return model
-        try:
-            model = self._builder(dict(zip(self.layout.names, theta, strict=True)))
-        except BUILDER_REFUSALS as exc:
-            if trial:
-                raise ModelRefused(str(exc)) from exc
-            raise
-        self.builds += 1
+        model = self._called(self._builder, theta, trial)
         if not is_nonlinear(model):
             raise TypeError("builder must return a control.NonlinearIOSystem each time (its "
                             f"first model was one); got {type(model).__name__}")
