@@ -597,11 +597,8 @@ class _Mapping(_Kind):
         if (type(value) is ReadOnlyDict and self.key_names is None and exact is not None
                 and all(type(v) is exact for v in value.values())):
             return value  # frozen already: nothing in it can change
-        if self.key_names is None:  # str keys, any (as a dict's)
-            return ReadOnlyDict({k: v if type(v) is exact else item.freeze(v, f"{where}[{k!r}]")
-                                 for k, v in value.items()})
-        return ReadOnlyDict({self._key(k, where): item.freeze(v, f"{where}[{k!r}]")
-                             for k, v in value.items()})
+        return ReadOnlyDict({self._key(k, where): v if type(v) is exact
+                             else item.freeze(v, f"{where}[{k!r}]") for k, v in value.items()})
 
     def encode(self, value, encoding, where):
         if self.key_names is not None and isinstance(value, Mapping):
