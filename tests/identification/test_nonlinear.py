@@ -102,9 +102,9 @@ def test_batched_columns_equal_one_by_one_and_closures():
     values = [{"k": 4.0 + i, "c": 0.6, "e": 2.0 - i} for i in range(3)]
     batched = Columns([duffing(v) for v in values])
     x0 = np.full((2, 3), 0.1)
-    assert batched.check(0.0, x0, np.ones((1, 3)))
+    assert batched.keep_batch(0.0, x0, np.ones((1, 3)))
     one = Columns([duffing_closure(v) for v in values])
-    assert not one.check(0.0, x0, np.ones((1, 3)))
+    assert not one.keep_batch(0.0, x0, np.ones((1, 3)))
     np.testing.assert_allclose(simulate_columns(batched, t, u, x0),
                                simulate_columns(one, t, u, x0), rtol=1e-13, atol=1e-15)
 
@@ -123,7 +123,7 @@ def test_aircraft_columns_batched_equal_the_models_one_by_one():
     u = np.array([trim.elevator, trim.thrust])[:, None] + np.array([0.05, 300.0])[:, None] * (
         rng.uniform(-1.0, 1.0, (2, 5)))
     batched = Columns(models)
-    assert batched.check(0.0, x, u)
+    assert batched.keep_batch(0.0, x, u)
     rhs, out = batched.rhs(0.0, x, u), batched.out(0.0, x, u)
     for j, sys in enumerate(models):
         xj, uj = x[:, j], u[:, j]
@@ -348,7 +348,7 @@ def test_a_model_of_one_column_only_is_integrated_column_by_column():
     t = np.arange(0.0, 2.0, DT)
     x0 = np.full((2, 3), 0.1)
     one = Columns([scalar(v) for v in values])
-    assert not one.check(0.0, x0, np.ones((1, 3)))
+    assert not one.keep_batch(0.0, x0, np.ones((1, 3)))
     np.testing.assert_allclose(simulate_columns(one, t, np.sin(t)[:, None], x0),
                                simulate_columns(Columns([duffing(v) for v in values]), t,
                                                 np.sin(t)[:, None], x0), rtol=1e-13)

@@ -120,8 +120,11 @@ class Columns:
         self.n_outputs = systems[0].noutputs
         self._updfcn, self._outfcn = systems[0].updfcn, systems[0].outfcn
 
-    def check(self, t, x, u):
+    def keep_batch(self, t, x, u):
         """Keep the batched evaluation only if it matches the models one by one at `x`, `u`.
+
+        The models' own functions are called first (:meth:`_check_functions`:
+        a builder whose functions cannot run is refused whatever the batch).
 
         Returns
         -------
@@ -129,13 +132,7 @@ class Columns:
             Whether the batch is evaluated together.
         """
         params, self.params = self.params, None
-        try:
-            single = (self.rhs(t, x, u), self.out(t, x, u))
-        except MODEL_FAILURES as exc:
-            raise TypeError(f"builder must return systems whose updfcn and outfcn take the "
-                            f"state, the input and the system's params; they "
-                            f"raise {type(exc).__name__}: {exc} (does a function read a "
-                            "parameter its system's params lack?)") from exc
+        single = self._check_functions(t, x, u)
         if params is None:
             return False
         self.params = params
@@ -144,12 +141,21 @@ class Columns:
         except (TypeError, ValueError, IndexError):  # functions of one column only
             self.params = None
             return False
-        self.params = None
-        if all(np.shape(a) == np.shape(b) and np.allclose(a, b, rtol=BATCH_RTOL, atol=0.0,
-                                                          equal_nan=True)
-               for a, b in zip(batched, single, strict=True)):
-            self.params = params
+        if not all(np.shape(a) == np.shape(b) and np.allclose(a, b, rtol=BATCH_RTOL, atol=0.0,
+                                                              equal_nan=True)
+                   for a, b in zip(batched, single, strict=True)):
+            self.params = None
         return self.params is not None
+
+    def _check_functions(self, t, x, u):
+        """``(f, g)`` of the models one by one at `x`, `u`, or TypeError if they cannot run."""
+        try:
+            return self.rhs(t, x, u), self.out(t, x, u)
+        except MODEL_FAILURES as exc:
+            raise TypeError(f"builder must return systems whose updfcn and outfcn take the "
+                            f"state, the input and the system's params; they "
+                            f"raise {type(exc).__name__}: {exc} (does a function read a "
+                            "parameter its system's params lack?)") from exc
 
     def rhs(self, t, x, u):
         """``f(t, x, u)`` of every column: `x` ``(n, m)``, `u` ``(n_u, m)``."""
@@ -374,8 +380,8 @@ class NonlinearEvaluator(EvaluatorBase):
         columns = Columns(models, vectorised=self._vectorised is not False)
         u, times = self._inputs[j], self._times[j]
         if self._vectorised is None:
-            self._vectorised = columns.check(times[0], x0, np.repeat(u[0][:, None], x0.shape[1],
-                                                                     axis=1))
+            self._vectorised = columns.keep_batch(
+                times[0], x0, np.repeat(u[0][:, None], x0.shape[1], axis=1))
         self.simulations += len(models)
         try:
             with np.errstate(over="ignore", invalid="ignore", divide="ignore"):

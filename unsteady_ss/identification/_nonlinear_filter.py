@@ -410,9 +410,9 @@ class _Series:
         full[self.gust] = np.einsum("mgf,fm->gm", self.c_f, x[self.n:])
         return full
 
-    def check(self, t, x, u):
-        """The model's columns' check (:meth:`~._nonlinear.Columns.check`)."""
-        return self.columns.check(t, x[:self.n], self._inputs(x, u))
+    def keep_batch(self, t, x, u):
+        """Whether the model's columns stay batched (:meth:`~._nonlinear.Columns.keep_batch`)."""
+        return self.columns.keep_batch(t, x[:self.n], self._inputs(x, u))
 
     def rhs(self, t, x, u):
         """``(x', x_f')`` of every column (Eq. 5)."""
@@ -485,7 +485,7 @@ def _manoeuvre(problem, models, filters, vectors, j, simulated):
     x0, b, bias = _nuisance(problem, vectors, j)
     u0 = np.repeat(problem.u[j][0][:, None], len(vectors), axis=1)
     if problem.vectorised:
-        problem.vectorised = columns.check(0.0, x0, u0)
+        problem.vectorised = columns.keep_batch(0.0, x0, u0)
     a, c = _linearised(columns, x0, u0, problem.output_index)
     ff, r2 = _noises(problem, vectors, filters, simulated)
     phi, p, gains, innovations = _gains(a, c, ff, r2, problem.manoeuvres[j].dt)
