@@ -190,20 +190,20 @@ def _check_storage(node, name, file_name):
         where = "a virtual dataset" if node.is_virtual else "stored in external raw files"
         raise ValueError(f"dataset {name!r} of {file_name} is {where}: its samples are not in "
                          "the file; copy them into it")
-    declared = node.size * node.dtype.itemsize
-    if node.chunks is not None:
-        needed = math.prod(-(-n // c) for n, c in zip(node.shape, node.chunks))
-        stored = node.id.get_num_chunks()
-        short = stored < needed
-        what = f"{stored} of its {needed} chunks"
-    else:
-        stored = node.id.get_storage_size()
-        short = stored < declared
-        what = f"{stored} of its {declared} bytes"
-    if short:
+    stored, needed, unit = _storage(node)
+    if stored < needed:
         raise ValueError(f"dataset {name!r} of {file_name} declares {node.size} samples but the "
-                         f"file stores {what} (never written, or written in part); it is not "
-                         "read")
+                         f"file stores {stored} of its {needed} {unit} (never written, or "
+                         "written in part); it is not read")
+
+
+def _storage(node):
+    """``(stored, needed, unit)``: the chunks (``"chunks"``) of a chunked dataset that the file
+    holds and its shape needs, else the bytes (``"bytes"``) stored and declared."""
+    if node.chunks is not None:
+        return (node.id.get_num_chunks(),
+                math.prod(-(-n // c) for n, c in zip(node.shape, node.chunks)), "chunks")
+    return node.id.get_storage_size(), node.size * node.dtype.itemsize, "bytes"
 
 
 def _declared_unit(node, name, file_name, h5py):

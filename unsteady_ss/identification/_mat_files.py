@@ -145,6 +145,16 @@ def _check_v4(raw, names):
 
 def _check_v5(raw, names):
     """Every v5 variable within the file; a variable of `names`, its parts as declared."""
+    for kind, body, at in _v5_elements(raw):
+        if kind == _V5_MATRIX:
+            _check_matrix(body, names, at)
+
+
+def _v5_elements(raw):
+    """The top-level elements of a v5 file: ``(type, data, byte offset)``, a compressed one inflated.
+
+    Each element's tag is read by :func:`_tag` (its data within the file).
+    """
     at = 128
     while at < len(raw):
         kind, size, start = _tag(raw, at, len(raw))
@@ -154,8 +164,7 @@ def _check_v5(raw, names):
             body = _inflated(body, at)
             kind, size, inner = _tag(body, 0, len(body))
             body = body[inner:inner + size]
-        if kind == _V5_MATRIX:
-            _check_matrix(body, names, at)
+        yield kind, body, at
         at = after
 
 
@@ -183,13 +192,7 @@ def _tag(raw, at, end):
 
 def _check_matrix(body, names, at):
     """A v5 matrix's flags, dimensions and name; if it is to be read, its numeric parts."""
-    parts, offset = [], 0
-    while offset < len(body):
-        kind, size, start = _tag(body, offset, len(body))
-        parts.append((kind, body[start:start + size]))
-        offset = start + size + (-(start + size) % 8)
-        if len(parts) == 3:
-            break
+    parts, offset = _matrix_header(body)
     if len(parts) < 3 or parts[0][0] != 6 or len(parts[0][1]) < 8 or parts[1][0] != 5 \
             or parts[2][0] not in (1, 2):
         raise _Damaged(f"the variable at byte {at} has no flags, dimensions and name")
@@ -206,6 +209,17 @@ def _check_matrix(body, names, at):
         if kind not in _V5_NUMERIC or size != count * _V5_NUMERIC[kind]:
             raise _Damaged(f"the {part} part of variable {name!r} is not its {dims} numbers")
         offset = start + size + (-(start + size) % 8)
+
+
+def _matrix_header(body):
+    """The first three sub-elements of a v5 matrix, ``[(type, data)]`` (its flags, dimensions
+    and name if it is whole), and the byte offset after them."""
+    parts, offset = [], 0
+    while offset < len(body) and len(parts) < 3:
+        kind, size, start = _tag(body, offset, len(body))
+        parts.append((kind, body[start:start + size]))
+        offset = start + size + (-(start + size) % 8)
+    return parts, offset
 
 
 def _hdf5_variables(path, names):
