@@ -202,7 +202,7 @@ from ._parameters import (
     state_bias_states,
 )
 from ._result import Iteration, state_bias_record
-from ._shaping import checked_shaping
+from ._shaping import shaping_filters
 from ._statistics import Identifiability
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
@@ -642,8 +642,8 @@ def _set_up(request, process_noise, input_noise):
     names = request.names
     model = first_model(request.builder, names, request.theta)
     check_model(model)
-    shaping, filters, started = checked_shaping(input_noise, names, model.input_labels,
-                                                model.state_labels)
+    shaping, filters, started = shaping_filters(input_noise, names, model.input_labels,
+                                                 model.state_labels)
     filter_names = [k for _, sh in shaping for k in sh.initial]
     columns = [list(model.input_labels).index(k) for k, _ in shaping]
     first = _series(model, shaping, filters, columns)

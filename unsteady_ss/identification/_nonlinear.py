@@ -54,7 +54,7 @@ from ._evaluator import (
     check_model,
 )
 
-__all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "RICCATI_MAX_DOUBLINGS",
+__all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "check_nonlinear", "RICCATI_MAX_DOUBLINGS",
            "RICCATI_RTOL", "fd_steps", "held_inputs", "is_nonlinear", "riccati_columns",
            "rk4_step", "simulate_columns"]
 
@@ -74,6 +74,15 @@ def is_nonlinear(model):
     """Whether `model` is a ``control.NonlinearIOSystem`` that is not a ``control.StateSpace``."""
     return isinstance(model, control.NonlinearIOSystem) and not isinstance(
         model, control.StateSpace)
+
+
+def check_nonlinear(model, first):
+    """Refuse a build after the `first` that is no nonlinear system or differs from it in its
+    signals (:func:`~._evaluator.check_model`): the builder's contract at every trial."""
+    if not is_nonlinear(model):
+        raise TypeError("builder must return a control.NonlinearIOSystem each time (its "
+                        f"first model was one); got {type(model).__name__}")
+    check_model(model, first, kind="NonlinearIOSystem")
 
 
 def fd_steps(values, fd_step):
@@ -338,10 +347,7 @@ class NonlinearEvaluator(EvaluatorBase):
             model, self._first = self._first[1], None
             return model
         model = self._called(self._builder, theta, trial)
-        if not is_nonlinear(model):
-            raise TypeError("builder must return a control.NonlinearIOSystem each time (its "
-                            f"first model was one); got {type(model).__name__}")
-        check_model(model, self._reference, kind="NonlinearIOSystem")
+        check_nonlinear(model, self._reference)
         return model
 
     def _columns_of(self, vector, j, perturb):

@@ -105,6 +105,7 @@ from ._gauss_newton import (
 )
 from ._nonlinear import (
     Columns,
+    check_nonlinear,
     fd_steps,
     held_inputs,
     is_nonlinear,
@@ -118,7 +119,7 @@ from ._parameters import (
     refuse_clashes,
     state_bias_states,
 )
-from ._shaping import checked_shaping
+from ._shaping import shaping_filters
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
            "nonlinear_filter_error"]
@@ -227,7 +228,7 @@ def _set_up(request, process_noise, input_noise):
         process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
     first = first_model(request.builder, request.names, request.theta)
     check_model(first, kind="NonlinearIOSystem")
-    shaping = checked_shaping(input_noise, request.names, first.input_labels,
+    shaping = shaping_filters(input_noise, request.names, first.input_labels,
                               first.state_labels)
     if not process_noise and not shaping[0]:
         raise ValueError("process_noise, input_noise: give at least one noise source (without "
@@ -298,10 +299,7 @@ def _models(problem, vectors):
                                                  strict=True)))
             except BUILDER_REFUSALS:
                 return None
-            if not is_nonlinear(model):
-                raise TypeError("builder must return a control.NonlinearIOSystem each time (its "
-                                f"first model was one); got {type(model).__name__}")
-            check_model(model, problem.first, kind="NonlinearIOSystem")
+            check_nonlinear(model, problem.first)
             built[key] = model
         models.append(built[key])
     return models

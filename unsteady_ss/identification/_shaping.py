@@ -6,8 +6,8 @@ A :class:`ShapingFilter` makes an unmeasured model input (e.g. the gust
 :func:`~unsteady_ss.filter_error`'s ``input_noise``. The linear filter puts
 the model in series with it (Eq. 11 there); the nonlinear one
 (:mod:`~unsteady_ss.identification._nonlinear_filter`) integrates the
-filter's states beside the model's. :func:`checked_shaping` checks the
-argument against the model once, for both.
+filter's states beside the model's. :func:`shaping_filters` checks the
+argument against the model once, for both, and builds the filters at their start.
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ from ._estimator import first_model
 from ._evaluator import check_model
 from ._parameters import parse_bounds
 
-__all__ = ["SHAPING_STARTS", "ShapingFilter", "checked_shaping"]
+__all__ = ["SHAPING_STARTS", "ShapingFilter", "check_filters", "checked_shaping",
+           "shaping_filters"]
 
 #: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
 #: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
@@ -113,13 +114,14 @@ class ShapingFilter:
             self.initial_state, "ShapingFilter.initial_state", SHAPING_STARTS))
 
 
-def checked_shaping(input_noise, names, inputs, states):
-    """Check `input_noise` against the model: its inputs, filters and names (the public face).
+def shaping_filters(input_noise, names, inputs, states):
+    """Return the shaping filters of `input_noise`, checked against the model, at their start.
 
     Parameters
     ----------
     input_noise : dict of str to ShapingFilter, or None
-        :func:`~unsteady_ss.filter_error`'s argument.
+        :func:`~unsteady_ss.filter_error`'s argument (the public face's,
+        checked here: :func:`checked_shaping`, :func:`check_filters`).
     names : sequence of str
         The model's parameters (``initial``).
     inputs, states : sequence of str
@@ -144,6 +146,19 @@ def checked_shaping(input_noise, names, inputs, states):
         feedthrough, a stationary start of a filter that is not stable, or
         parameters or states not named apart from the model's.
     """
+    shaping = checked_shaping(input_noise, names, inputs)
+    filters = [first_model(sh.builder, list(sh.initial), list(sh.initial.values()),
+                           f"input_noise[{name!r}].initial") for name, sh in shaping]
+    check_filters(shaping, filters, states)
+    started = {kind: [s for (_, sh), f in zip(shaping, filters, strict=True)
+                      if sh.initial_state == kind for s in f.state_labels]
+               for kind in SHAPING_STARTS[:2]}
+    return shaping, filters, started
+
+
+def checked_shaping(input_noise, names, inputs):
+    """``[(input, ShapingFilter)]`` of `input_noise`: a dict of the model's `inputs`, its
+    filters' parameters named apart from the model's `names` and each other's."""
     input_noise = {} if input_noise is None else as_instance(
         input_noise, "input_noise", Mapping, "a dict {input: ShapingFilter} or None")
     chosen = as_names(tuple(input_noise), "input_noise (its inputs)", tuple(inputs))
@@ -154,8 +169,12 @@ def checked_shaping(input_noise, names, inputs, states):
     if taken:
         raise ValueError(f"input_noise: the shaping filters' parameters {taken} must be named "
                          "apart from the model's and each other's")
-    filters = [first_model(sh.builder, list(sh.initial), list(sh.initial.values()),
-                           f"input_noise[{name!r}].initial") for name, sh in shaping]
+    return shaping
+
+
+def check_filters(shaping, filters, states):
+    """Refuse a shaping filter at its start that breaks the builder contract or Eq. 10, a
+    stationary start of an unstable one, or states not named apart from the model's `states`."""
     for (name, sh), f in zip(shaping, filters, strict=True):
         try:
             check_model(f)
@@ -175,7 +194,3 @@ def checked_shaping(input_noise, names, inputs, states):
     if len(set(every)) < len(every):
         raise ValueError(f"input_noise: the shaping filters' states must be named apart from "
                          f"the model's and each other's; got {every}")
-    started = {kind: [s for (_, sh), f in zip(shaping, filters, strict=True)
-                      if sh.initial_state == kind for s in f.state_labels]
-               for kind in SHAPING_STARTS[:2]}
-    return shaping, filters, started
