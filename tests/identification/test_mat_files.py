@@ -140,3 +140,42 @@ def test_mat_v73_read_by_h5py(tmp_path):
         fh.write(b"MATLAB 7.3 MAT-file".ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM")
     data = read_flight_data(path, COLUMNS, inputs=["elevator"], units=UNITS)
     np.testing.assert_allclose(data.outputs["h"], H_FT * 0.3048, rtol=1e-15)
+
+
+def _damaged(tmp_path, edit, compress=False):
+    """A v5 file of T alone (``t``, 1 x 50 doubles, the first variable at byte 128), edited."""
+    path = tmp_path / "damaged.mat"
+    scipy.io.savemat(path, {"t": T}, do_compression=compress)
+    raw = bytearray(path.read_bytes())
+    edit(raw)
+    path.write_bytes(bytes(raw))
+    return path
+
+
+@pytest.mark.parametrize("edit, message", [
+    # the matrix's tag at 128, its flags' tag at 136, dimensions (1, 50) at 160
+    (lambda raw: raw.__setitem__(slice(164, 168), (51).to_bytes(4, "little")),
+     r"the real part of variable 't' is not its \(1, 51\) numbers"),
+    (lambda raw: raw.__setitem__(slice(136, 140), (7).to_bytes(4, "little")),
+     r"the variable at byte 128 has no flags, dimensions and name"),
+    (lambda raw: raw.__delitem__(slice(300, None)),
+     r"the element at byte 128 declares \d+ bytes beyond its end"),
+])
+def test_mat_v5_layout_faults_are_refused_naming_the_file(tmp_path, edit, message):
+    # the layout (MathWorks, "MAT-File Format", Ch. 1) checked before scipy reads
+    # the file: each fault a ValueError naming it, whatever scipy would do
+    path = _damaged(tmp_path, edit)
+    with pytest.raises(ValueError, match=r"damaged\.mat' is a damaged MAT file: " + message):
+        read_flight_data(path, {"t": "time", "t2": "elevator", "t3": "alpha"},
+                         inputs=["elevator"])
+
+
+def test_mat_v5_compressed_element_that_cannot_inflate_is_refused(tmp_path):
+    # a compressed element (type 15 at 128, its deflate stream from 136) cut in its stream
+    def edit(raw):
+        raw[140:150] = bytes(10)
+    path = _damaged(tmp_path, edit, compress=True)
+    with pytest.raises(ValueError, match=r"damaged\.mat' is a damaged MAT file: the compressed "
+                                         r"variable at byte 128 cannot be inflated"):
+        read_flight_data(path, {"t": "time", "t2": "elevator", "t3": "alpha"},
+                         inputs=["elevator"])

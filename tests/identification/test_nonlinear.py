@@ -378,3 +378,27 @@ def test_filter_error_batched_equals_one_column_at_a_time():
     assert fits[0].history == fits[1].history
     assert fits[0].params == fits[1].params and fits[0].noise_cov == fits[1].noise_cov
     assert fits[0].process_noise == fits[1].process_noise
+
+
+def test_a_builder_whose_functions_cannot_run_or_that_turns_linear_is_refused():
+    # the builder contract (module notes), at the face: functions that read a
+    # parameter their system's params lack are refused whatever the values, and
+    # so is a later build that is no nonlinear system (here the perturbed k)
+    data = duffing_record(duration=2.0)
+
+    def missing(p):
+        return control.nlsys(lambda t, x, u, q: np.array([x[1], -q["k"] * x[0] + u[0]]), None,
+                             params={"c": p["k"]}, states=["x", "v"], inputs=["u"],
+                             outputs=["x", "v"])
+    with pytest.raises(TypeError, match=r"builder must return systems whose updfcn and outfcn "
+                                        r"take .*raise KeyError: 'k'"):
+        us.output_error(missing, {"k": 4.0}, data)
+
+    def turns_linear(p):
+        if p["k"] == 4.0:
+            return duffing({**DUFFING, "k": p["k"]})
+        return control.ss([[0.0, 1.0], [-p["k"], -0.6]], [[0.0], [1.0]], np.eye(2),
+                          np.zeros((2, 1)), states=["x", "v"], inputs=["u"], outputs=["x", "v"])
+    with pytest.raises(TypeError, match=r"builder must return a control\.NonlinearIOSystem each "
+                                        r"time \(its first model was one\); got StateSpace"):
+        us.output_error(turns_linear, {"k": 4.0}, data)
