@@ -18,7 +18,7 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.paper import results
-from unsteady_ss.paper.lateral import LateralResults
+from unsteady_ss.paper.lateral import LateralResults, yaw_damper_check
 from unsteady_ss.paper.reference_data import NELSON_NAVION_LATERAL_MODES
 
 AC = us.navion("complete")
@@ -148,6 +148,18 @@ def test_the_yaw_damper_meets_its_design_and_the_unsteady_loop_is_built_by_hand(
     # designed on the quasi-steady model, the damper leaves the unsteady one less damped
     assert check.unsteady_closed.damping_ratio < check.quasisteady_closed.damping_ratio
     assert check.unsteady_open == record.unsteady["Dutch roll"]
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(washout=0.0), r"washout must be > 0"),
+    (dict(washout="1"), r"washout must be a real number"),
+    (dict(damping=1.0), r"damping must be in \(0, 1\)"),
+    (dict(damping=-0.1), r"damping must be in \(0, 1\)"),
+])
+def test_the_yaw_damper_design_refuses_a_bad_washout_or_damping(kwargs, match):
+    # checked at the face, before any model is built (brentq would fail obscurely on them)
+    with pytest.raises((TypeError, ValueError), match=match):
+        yaw_damper_check(AC, **kwargs)
 
 
 def test_turbulence_rms_with_and_without_the_rotary_gusts(record):

@@ -34,6 +34,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._record import Record
+from .._validation import as_in_interval, as_positive_scalar
 from ..aircraft import (
     Aerodynamics,
     LateralModel,
@@ -458,6 +459,11 @@ def yaw_damper_check(aircraft=None, *, washout=WASHOUT_TIME_CONSTANT,
     -------
     YawDamperCheck
 
+    Raises
+    ------
+    ValueError
+        If `washout` is not > 0 or `damping` not in (0, 1).
+
     See Also
     --------
     lateral_results : the record that keeps it.
@@ -469,7 +475,14 @@ def yaw_damper_check(aircraft=None, *, washout=WASHOUT_TIME_CONSTANT,
     >>> round(check.gain, 3), round(check.unsteady_closed.damping_ratio, 3)
     (0.222, 0.377)
     """
-    aircraft = navion("complete") if aircraft is None else aircraft
+    washout = as_positive_scalar(washout, "washout")
+    damping = as_in_interval(damping, "damping", 0.0, 1.0, closed=(False, False),
+                             detail="(a damping ratio of an oscillatory Dutch roll)")
+    return _tuned_yaw_damper(navion("complete") if aircraft is None else aircraft, washout, damping)
+
+
+def _tuned_yaw_damper(aircraft, washout, damping):
+    """:func:`yaw_damper_check` of checked arguments: the gain, then both loops closed."""
     models = [LateralModel(aircraft, aero) for aero in (Aerodynamics.QUASISTEADY,
                                                         Aerodynamics.UNSTEADY)]
     plants = [m.statespace(outputs=["r"])[0, 1] for m in models]  # r per rudder
