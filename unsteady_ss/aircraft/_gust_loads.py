@@ -187,16 +187,21 @@ def derived_gust_velocity(altitude, speed="V_C"):
 
 
 def _checked(aircraft, gust_velocity, speed):
-    """``U_de`` [m/s EAS]: `gust_velocity` checked, or (None) the rule's at the condition (G1).
+    """``U_de`` [m/s EAS]: `gust_velocity` checked, or (None) the rule's at the condition (G1)."""
+    as_instance(aircraft, "aircraft", Aircraft)
+    as_choice(speed, "speed", DESIGN_SPEEDS)
+    if gust_velocity is not None:
+        return as_positive_scalar(gust_velocity, "gust_velocity")
+    return _condition_velocity(aircraft, speed)
+
+
+def _condition_velocity(aircraft, speed):
+    """The rule's ``U_de`` [m/s EAS] at a checked aircraft's flight condition (G1).
 
     A condition without an altitude takes the value below 20 000 ft when
     its density is at least the standard atmosphere's there (the rule's
     value does not depend on the altitude below it), and is refused else.
     """
-    as_instance(aircraft, "aircraft", Aircraft)
-    as_choice(speed, "speed", DESIGN_SPEEDS)
-    if gust_velocity is not None:
-        return as_positive_scalar(gust_velocity, "gust_velocity")
     condition, (floor, top) = aircraft.condition, PART23_GUST_TABLE["altitude_ft"]
     altitude = condition.altitude
     if altitude is None and condition.density >= isa_density(floor * FOOT):
