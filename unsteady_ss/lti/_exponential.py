@@ -656,12 +656,9 @@ def _fixed_value(value, name, scale):
 def _fit_samples(s, values, weights):
     """Validated sample points, values and weights (default 1) of a fit."""
     s = as_float_array(s, "s", nonnegative=True, ndim=1)
-    values = as_float_array(values, "values", ndim=1)
+    values = as_float_array(values, "values", shape=s.shape, shape_of="s")
     if weights is not None:
-        weights = as_float_array(weights, "weights", nonnegative=True, ndim=1)
-    for name, arr in (("values", values), ("weights", weights)):
-        if arr is not None and arr.shape != s.shape:
-            raise ValueError(f"{name} must have the same shape as s {s.shape}; got {arr.shape}")
+        weights = as_float_array(weights, "weights", nonnegative=True, shape=s.shape, shape_of="s")
     return s, values, np.ones_like(s) if weights is None else weights
 
 
