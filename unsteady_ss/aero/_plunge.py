@@ -261,6 +261,13 @@ def _omega(omega):
     return as_float_array(omega, "omega", allow_empty=True, nonnegative=True)
 
 
+def _config_or_example(config):
+    """`config` checked, or (None) the paper's configuration."""
+    if config is None:
+        return jones_fehlner_example()
+    return as_instance(config, "config", WingTailConfiguration)
+
+
 def _eq17(omega, config):
     c = config.constants
     p = np.asarray(1j * omega)
@@ -543,8 +550,7 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
     array([1.6175+0.8217j, 8.8043+1.6043j])
     """
     omega = _omega(omega)
-    config = jones_fehlner_example() if config is None else config
-    as_instance(config, "config", WingTailConfiguration)
+    config = _config_or_example(config)
     as_choice(method, "method", PLUNGE_METHODS)
     if model_options and method != "statespace":
         raise TypeError(f"options {sorted(model_options)} apply only to method='statespace'")
@@ -696,8 +702,7 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
     >>> print(seconds.time_base)
     seconds (U = 73 m/s, c = 1.74 m)
     """
-    config = jones_fehlner_example() if config is None else config
-    as_instance(config, "config", WingTailConfiguration)
+    config = _config_or_example(config)
     time_base = as_time_base(time_base)
     report = as_flag(report, "report")
     outputs = _outputs(outputs)
@@ -769,8 +774,7 @@ def delay_tail_lift(omega, config=None, *, pade_order=None, tail_lag=True):
     array([1.6815+0.j    , 2.1398+1.0398j, 4.3392-1.3872j])
     """
     omega = _omega(omega)
-    config = jones_fehlner_example() if config is None else config
-    as_instance(config, "config", WingTailConfiguration)
+    config = _config_or_example(config)
     tail_lag = as_flag(tail_lag, "tail_lag")
     p = 1j * omega
     tau = config.geometry.tail_arm  # l_t/U in half-chords: l_t/(c/2)
@@ -830,8 +834,7 @@ def delay_tail_lift_model(config=None, *, pade_order=PADE_ORDER, tail_lag=True, 
     >>> sys.state_labels
     ['delay_1', 'delay_2', 'delay_3', 'delay_4', 'delay_5', 'delay_6', 'CL_t_lag1']
     """
-    config = jones_fehlner_example() if config is None else config
-    as_instance(config, "config", WingTailConfiguration)
+    config = _config_or_example(config)
     tail_lag = as_flag(tail_lag, "tail_lag")
     name = signal_name(name, "name")
     time_base = as_time_base(time_base)
