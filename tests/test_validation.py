@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from unsteady_ss._validation import (
+    as_frequencies,
     as_finite_scalar,
     as_flag,
     as_float_array,
@@ -256,3 +257,22 @@ def test_as_keys_joins_alternatives_and_names_no_place_for_a_document():
                                          r"allowed are density, altitude, airspeed$"):
         as_keys({"speed": 1, "mach": 2, "airspeed": 3, "density": 1}, "[condition]", allowed,
                 required)
+
+
+@pytest.mark.parametrize("value, increasing, error, match", [
+    ([1.0, 0.0], False, ValueError, r"omega must be > 0 \[rad/s\]; got 0.0"),
+    ([-2.0, 1.0], True, ValueError, r"omega must be > 0 \[rad/s\]; got -2.0"),
+    ([2.0, 1.0], True, ValueError, r"omega must be strictly increasing; got omega\[0\] = 2.0"),
+    ([[1.0, 2.0]], False, ValueError, r"omega must have 1 dimension"),
+    ("1", False, TypeError, r"omega must be real numbers; got a string"),
+])
+def test_as_frequencies_refuses_naming_the_argument_and_the_first_bad_frequency(
+        value, increasing, error, match):
+    with pytest.raises(error, match=match):
+        as_frequencies(value, increasing=increasing)
+
+
+def test_as_frequencies_passes_positive_frequencies_in_any_order_unless_asked():
+    # reference: the values themselves, as float64 (no sorting, no copy of their order)
+    assert as_frequencies([3, 1.0, 2.0]).tolist() == [3.0, 1.0, 2.0]
+    assert as_frequencies(np.array([0.5, 4.0]), "w", increasing=True).dtype == np.float64

@@ -515,6 +515,39 @@ def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail="",
 __all__ += ["as_uniform_times"]
 
 
+def as_frequencies(value, name="omega", *, increasing=False):
+    """Return a 1-D array of frequencies > 0 [rad/s], or raise.
+
+    Parameters
+    ----------
+    value : array_like, shape (N,)
+        The frequencies [rad/s].
+    name : str
+        Argument name used in the messages.
+    increasing : bool
+        Also require them strictly increasing (:func:`as_sorted_times`), as
+        a phase unwrapped along them needs.
+
+    Returns
+    -------
+    ndarray, shape (N,)
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`as_float_array` (or :func:`as_sorted_times`); ValueError
+        naming the first frequency <= 0.
+    """
+    omega = as_sorted_times(value, name, min_length=1, nonnegative=False) if increasing \
+        else as_float_array(value, name, ndim=1)
+    if np.any(omega <= 0):
+        raise ValueError(f"{name} must be > 0 [rad/s]; got {float(omega[omega <= 0][0])!r}")
+    return omega
+
+
+__all__ += ["as_frequencies"]
+
+
 def as_builder_params(params, names, what="parameter"):
     """Return a builder call's `params` as ``{name: float}``, or raise naming what is wrong.
 

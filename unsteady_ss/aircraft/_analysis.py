@@ -21,7 +21,7 @@ import control
 import numpy as np
 
 from .._record import Record, not_written
-from .._validation import as_instance, as_uniform_times
+from .._validation import as_frequencies, as_instance, as_uniform_times
 from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
 from ._longitudinal import fit_aerodynamics
@@ -30,7 +30,6 @@ from ._modes import ModeTable, modes_of, resolve_mode_arguments
 from ._responses import (
     channel_frequency_response,
     channel_impulse_response,
-    checked_omega,
     checked_system,
     impulse_without_feedthrough,
     signal_index,
@@ -114,7 +113,7 @@ def frequency_response_data(sys, output, input, omega):
     """
     if isinstance(sys, LongitudinalModel):
         return sys.frequency_response(output, input, omega)
-    omega = checked_omega(omega)
+    omega = as_frequencies(omega)
     sys = analysis_system(sys)
     i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
     return channel_frequency_response(sys, i, j, omega)
@@ -455,7 +454,7 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
     >>> frame = data["unsteady"].impulse_response.to_pandas()
     """
     as_instance(aircraft, "aircraft", Aircraft)
-    omega = checked_omega(np.geomspace(0.01, 100.0, 400) if omega is None else omega)
+    omega = as_frequencies(np.geomspace(0.01, 100.0, 400) if omega is None else omega)
     timepts = as_uniform_times(np.linspace(0.0, 5.0, 1001) if timepts is None else timepts,
                                "timepts", from_zero=True)
     variants = _variants(aerodynamics)

@@ -63,6 +63,7 @@ from .._validation import (
     as_choice,
     as_finite_scalar,
     as_flag,
+    as_frequencies,
     as_in_interval,
     as_instance,
     as_names,
@@ -90,7 +91,6 @@ from ._modes import modes_of
 from ._ranges import PLAUSIBLE_RANGES
 from ._responses import (
     channel_frequency_response,
-    checked_omega,
     impulse_without_feedthrough,
     signal_index,
 )
@@ -398,7 +398,7 @@ class LongitudinalModel:
         >>> np.round(fr.magnitude, 3)                 # [rad/s per rad]
         array([1.83, 4.47])
         """
-        omega = checked_omega(omega)
+        omega = as_frequencies(omega)
         sys = self._built(MODEL_OUTPUTS, _is_gust(input), False, self.name, stacklevel=3)
         i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
         return channel_frequency_response(sys, i, j, omega)

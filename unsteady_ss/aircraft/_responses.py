@@ -1,4 +1,4 @@
-"""Frequency and impulse responses of one channel: the kernels, the checks of a model and omega."""
+"""Frequency and impulse responses of one channel: the kernels and the check of a model."""
 
 from __future__ import annotations
 
@@ -6,10 +6,10 @@ import control
 import numpy as np
 
 from .._timebase import require_seconds
-from .._validation import as_float_array, as_instance
+from .._validation import as_instance
 
-__all__ = ["channel_frequency_response", "channel_impulse_response", "checked_omega",
-           "checked_system", "impulse_without_feedthrough", "signal_index"]
+__all__ = ["channel_frequency_response", "channel_impulse_response", "checked_system",
+           "impulse_without_feedthrough", "signal_index"]
 
 
 def signal_index(sys, signal, kind, name=None):
@@ -59,13 +59,6 @@ def checked_system(sys, name="sys", *, seconds=True):
         raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
     return require_seconds(sys, name) if seconds else sys
 
-
-def checked_omega(omega):
-    """`omega` as a 1-D array of finite frequencies > 0 [rad/s]."""
-    omega = as_float_array(omega, "omega", ndim=1)
-    if np.any(omega <= 0):
-        raise ValueError("omega must be > 0")
-    return omega
 
 
 def channel_frequency_response(sys, i, j, omega):

@@ -24,7 +24,7 @@ import numpy as np
 
 from .._defaults import EI_BAND
 from .._record import Record, not_written
-from .._validation import as_float_array, as_instance, as_int, as_positive_scalar
+from .._validation import as_frequencies, as_instance, as_int, as_positive_scalar
 from ..aero import (
     VON_KARMAN_BAND,
     duhamel,
@@ -90,12 +90,7 @@ def _gust_omega(omega):
     """
     if omega is None:
         return np.geomspace(*_OMEGA)
-    omega = as_float_array(omega, "omega", ndim=1)
-    if np.any(omega <= 0.0):
-        raise ValueError(f"omega must be > 0 [rad/s]; got {float(omega[omega <= 0][0])!r}")
-    if np.any(np.diff(omega) <= 0.0):
-        raise ValueError("omega must be strictly increasing (the phase is unwrapped along it)")
-    return omega
+    return as_frequencies(omega, "omega", increasing=True)
 
 
 def _gust_models(models):
