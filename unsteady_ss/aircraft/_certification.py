@@ -113,12 +113,6 @@ def _reference_velocity(altitude, speed):
     return tabulated_speed(CS25_REFERENCE_GUST, "velocity_ft_s", altitude) * SPEED_FACTOR[speed]
 
 
-def _checked_altitude(altitude, top_ft, rule):
-    """`altitude` [m] checked within 0 and `top_ft` feet, the table of `rule`."""
-    return as_in_interval(altitude, "altitude", 0.0, top_ft * FOOT,
-                          detail=f"m (sea level to {top_ft:,.0f} ft, the altitudes of {rule})")
-
-
 def reference_gust_velocity(altitude, speed="V_C"):
     """Return the reference gust velocity ``U_ref`` of 14 CFR 25.341(a)(5) at an altitude.
 
@@ -153,8 +147,9 @@ def reference_gust_velocity(altitude, speed="V_C"):
     >>> [round(us.reference_gust_velocity(h * 0.3048) / 0.3048, 2) for h in (0, 15000, 60000)]
     [56.0, 44.0, 20.86]
     """
-    altitude = _checked_altitude(altitude, CS25_REFERENCE_GUST["altitude_ft"][-1],
-                                 "14 CFR 25.341(a)(5)")
+    top_ft = CS25_REFERENCE_GUST["altitude_ft"][-1]
+    altitude = as_in_interval(altitude, "altitude", 0.0, top_ft * FOOT, detail=f"m (sea level "
+                              f"to {top_ft:,.0f} ft, the altitudes of 14 CFR 25.341(a)(5))")
     as_choice(speed, "speed", DESIGN_SPEEDS)
     return _reference_velocity(altitude, speed)
 
