@@ -160,8 +160,8 @@ def checked_roll_scales(sigma_w, length_scale_w, sigma, length_scale):
     >>> checked_roll_scales(None, 300.0, 3.0, 533.0)
     (3.0, 300.0)
     """
-    sigma_w = sigma if sigma_w is None else as_in_interval(
-        as_positive_scalar(sigma_w, "sigma_w", allow_zero=True), "sigma_w", 0.0, MAX_SIGMA, "m/s")
+    sigma_w = sigma if sigma_w is None else as_in_interval(sigma_w, "sigma_w", 0.0, MAX_SIGMA,
+                                                           "m/s")
     length_scale_w = length_scale if length_scale_w is None else as_in_interval(
         as_positive_scalar(length_scale_w, "length_scale_w"), "length_scale_w",
         *LENGTH_SCALE_RANGE, "m")

@@ -40,7 +40,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .._validation import as_finite_scalar, as_in_interval
+from .._validation import as_in_interval
 from ._units import STANDARD_GRAVITY
 
 __all__ = ["Atmosphere", "CompressibilityWarning", "isa_density", "standard_atmosphere"]
@@ -186,7 +186,7 @@ def standard_atmosphere(altitude):
     >>> round(air.temperature, 2), round(air.pressure), round(air.speed_of_sound, 2)
     (216.65, 22632, 295.07)
     """
-    h = as_in_interval(as_finite_scalar(altitude, "altitude"), "altitude", *ALTITUDE_RANGE,
+    h = as_in_interval(altitude, "altitude", *ALTITUDE_RANGE,
                        "m (geopotential; the U.S. Standard Atmosphere 1976 to the stratopause)")
     layer = [b for b in LAYER_BASES if b[0] <= h][-1] if h >= 0.0 else LAYER_BASES[0]
     temperature, pressure = _temperature_pressure(h, layer)

@@ -222,8 +222,7 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
     if altitude is None and isinstance(sys_model, LongitudinalModel):
         altitude = sys_model.aircraft.condition.altitude
     if altitude is not None:
-        altitude = as_in_interval(as_positive_scalar(altitude, "altitude", allow_zero=True),
-                                  "altitude", 0.0, U_SIGMA_REF["altitude_ft"][-1] * FOOT,
+        altitude = as_in_interval(altitude, "altitude", 0.0, U_SIGMA_REF["altitude_ft"][-1] * FOOT,
                                   "m (60000 ft, the top of 25.341(b)(3))")
     steady = {} if steady is None else dict(as_instance(steady, "steady", dict))
     as_names(steady, "steady", names)  # keys among the outputs
