@@ -206,6 +206,13 @@ def test_a_document_not_of_the_record_is_refused_naming_where(edit, message):
         Outer.from_dict(doc)
 
 
+@pytest.mark.parametrize("data, found", [([1, 2], "'list'"), ({"values": []}, "None")])
+def test_a_tagged_record_refuses_data_without_its_format_naming_what_it_found(data, found):
+    with pytest.raises(ValueError, match=rf"data must be a dict of format 'test.Outer/1' \(from "
+                                         rf"Outer.to_dict\); got {found}"):
+        Outer.from_dict(data)
+
+
 def test_what_the_lossless_form_could_not_read_back_is_refused_on_writing():
     with pytest.raises(ValueError, match=r"anything: the keys '__ndarray__' and '__float__' are "
                                          r"reserved"):

@@ -114,7 +114,7 @@ from ._validation import as_flag, as_instance, as_path, as_readable_file
 
 __all__ = [
     "ANY", "BOOL", "INT", "LOSSLESS", "ComplexVector", "Matrix", "NDim", "NUMBER", "PLAIN", "Record", "STR",
-    "WRITTEN", "Encoding", "check_format", "from_json", "json_schema", "load_json",
+    "WRITTEN", "Encoding", "from_json", "json_schema", "load_json",
     "not_written", "save_json", "to_json", "validate", "written_fields",
 ]
 
@@ -1134,29 +1134,6 @@ def _validate_object(data, schema, path, strict):
 
 # --- files -------------------------------------------------------------------
 
-def check_format(data, tag, what):
-    """Refuse `data` unless it is a mapping with ``data["format"] == tag``.
-
-    Parameters
-    ----------
-    data : object
-        A document read back.
-    tag : str
-        The format tag its writer puts in it.
-    what : str
-        The record's class name, for the message.
-
-    Raises
-    ------
-    ValueError
-        For data of another format, or no mapping.
-    """
-    found = data.get("format") if isinstance(data, Mapping) else _name(data)
-    if not isinstance(data, Mapping) or found != tag:
-        raise ValueError(f"data must be a dict of format {tag!r} (from {what}.to_dict); "
-                         f"got {found!r}")
-
-
 def save_json(path, document, indent=None):
     """Write `document` as strict JSON (no NaN) to `path`, whole or not at all.
 
@@ -1348,7 +1325,10 @@ class Record:
         to_dict : The inverse.
         """
         if cls.record_format is not None:
-            check_format(data, cls.record_format, cls.__name__)
+            found = data.get("format") if isinstance(data, Mapping) else _name(data)
+            if not isinstance(data, Mapping) or found != cls.record_format:
+                raise ValueError(f"data must be a dict of format {cls.record_format!r} (from "
+                                 f"{cls.__name__}.to_dict); got {found!r}")
             data = {k: v for k, v in data.items() if k != "format"}
         try:
             return from_json(data, cls)
