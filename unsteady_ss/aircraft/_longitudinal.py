@@ -109,7 +109,6 @@ __all__ = [
     "RIGID_BODY_STATES",
     "alpha_dot_derivatives",
     "build_statespace",
-    "check_fits",
     "fit_aerodynamics",
     "rigid_body",
     "rigid_body_block",
@@ -344,39 +343,6 @@ def _fitted(geometry, x0, wing_terms, band, rtol, s_max):
         raise ValueError(f"ei_rtol: {exc}") from exc
     return AerodynamicFits(wing.model, wing.max_error, constants.constants, constants.errors, ei,
                            geometry)
-
-
-def check_fits(airframe, fits, name="fits"):
-    """Refuse `fits` that are not :class:`AerodynamicFits` of `airframe`'s wing-tail geometry.
-
-    Parameters
-    ----------
-    airframe : Airframe
-    fits : AerodynamicFits or None
-        None passes (nothing to check).
-    name : str
-        The argument's name, for the messages.
-
-    Returns
-    -------
-    AerodynamicFits or None
-        `fits`.
-
-    Raises
-    ------
-    TypeError
-        If `fits` is not AerodynamicFits.
-    ValueError
-        If they were made for another wing-tail geometry.
-    """
-    if fits is None:
-        return None
-    as_instance(fits, name, AerodynamicFits)
-    geometry = airframe.wing_tail_geometry()
-    if fits.geometry is not None and fits.geometry != geometry:
-        raise ValueError(f"{name} were made for another wing-tail geometry ({fits.geometry}); "
-                         f"this aircraft has {geometry}: refit with fit_aerodynamics(aircraft)")
-    return fits
 
 
 def alpha_dot_derivatives(aircraft):

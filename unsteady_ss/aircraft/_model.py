@@ -81,9 +81,9 @@ from ._longitudinal import (
     ALPHA_DOT_FIELDS,
     MODEL_OUTPUTS,
     OUTPUT_UNITS,
+    AerodynamicFits,
     build_derivatives,
     build_statespace,
-    check_fits,
     fit_aerodynamics,
     has_closed_form,
 )
@@ -198,7 +198,14 @@ class LongitudinalModel:
         object.__setattr__(self, "sensors", check_sensors(self.sensors, self.aircraft.airframe))
         aero = Aerodynamics.of(self.aerodynamics)
         object.__setattr__(self, "aerodynamics", aero)
-        fits = check_fits(self.aircraft.airframe, self.fits)
+        fits = self.fits
+        if fits is not None:
+            as_instance(fits, "fits", AerodynamicFits)
+            geometry = self.aircraft.airframe.wing_tail_geometry()
+            if fits.geometry is not None and fits.geometry != geometry:
+                raise ValueError(f"fits were made for another wing-tail geometry ({fits.geometry});"
+                                 f" this aircraft has {geometry}: refit with "
+                                 "fit_aerodynamics(aircraft)")
         if aero.is_quasisteady:
             fits = None  # nothing lags: the fits are not used
         elif fits is None:
