@@ -106,7 +106,12 @@ class Aircraft:
             as_instance(getattr(self, key), key, kind)
         if self.lateral is not None:
             as_instance(self.lateral, "lateral", LateralDerivatives, "LateralDerivatives or None")
-        _check_trim_lift(self)
+        given, level = self.longitudinal.lift_coefficient, self.trim_lift_coefficient
+        if given != 0.0 and abs(given - level) > TRIM_LIFT_RTOL * level:
+            raise ValueError(
+                f"lift_coefficient {given!r} is not the level-flight lift coefficient m g/(q S) = "
+                f"{level!r} of this mass, airspeed and density (to {TRIM_LIFT_RTOL:.0%}); the "
+                "complete equations are linearised about level, trimmed flight")
 
     @property
     def name(self):
@@ -378,16 +383,6 @@ def _retrimmed(aircraft, parts, moved):
                          f"[{low:g}, {high:g}] (no aircraft flies level there)")
     return dataclasses.replace(free, longitudinal=free.longitudinal.replace(
         lift_coefficient=new))
-
-
-def _check_trim_lift(aircraft):
-    """A nonzero ``lift_coefficient`` must be the level-flight ``m g/(q S)`` (to 5 %)."""
-    given, level = aircraft.longitudinal.lift_coefficient, aircraft.trim_lift_coefficient
-    if given != 0.0 and abs(given - level) > TRIM_LIFT_RTOL * level:
-        raise ValueError(
-            f"lift_coefficient {given!r} is not the level-flight lift coefficient m g/(q S) = "
-            f"{level!r} of this mass, airspeed and density (to {TRIM_LIFT_RTOL:.0%}); the "
-            "complete equations are linearised about level, trimmed flight")
 
 
 #: The Navion data file shipped with the package.

@@ -67,7 +67,10 @@ class FlightCondition:
         if self.altitude is not None:
             air = standard_atmosphere(self.altitude)
             object.__setattr__(self, "altitude", air.altitude)
-            _check_density_at_altitude(self.density, air)
+            if abs(self.density - air.density) > DENSITY_ALTITUDE_RTOL * air.density:
+                raise ValueError(f"density {self.density!r} kg/m^3 disagrees with the standard "
+                                 f"atmosphere's {air.density!r} at altitude {air.altitude!r} m; "
+                                 "give one of them (or change both: FlightCondition.at_altitude)")
         object.__setattr__(self, "sources", checked_sources(self.sources, CONDITION_FIELDS,
                                                             "FlightCondition"))
 
@@ -209,15 +212,6 @@ class FlightCondition:
         'WQ Sec. VI trim condition'
         """
         return recorded_source(self.sources, key, CONDITION_FIELDS, "FlightCondition")
-
-
-def _check_density_at_altitude(density, air):
-    """Refuse a `density` more than 0.5 % off the standard atmosphere `air`'s."""
-    standard = air.density
-    if abs(density - standard) > DENSITY_ALTITUDE_RTOL * standard:
-        raise ValueError(f"density {density!r} kg/m^3 disagrees with the standard atmosphere's "
-                         f"{standard!r} at altitude {air.altitude!r} m; give one of them (or "
-                         "change both: FlightCondition.at_altitude)")
 
 
 def airspeed_from(airspeed, mach, atmosphere):
