@@ -149,7 +149,16 @@ class Airframe:
         if self.tail_area >= self.wing_area:
             raise ValueError(f"tail_area must be < wing_area = {self.wing_area!r}; "
                              f"got {self.tail_area!r}")
-        _check_lateral_inertias(self)
+        given = [k for k in LATERAL_INERTIA_FIELDS if getattr(self, k) is not None]
+        check_fields(self, given)
+        if given and not {"roll_inertia", "yaw_inertia"} <= set(given):
+            raise ValueError(f"roll_inertia and yaw_inertia must be given together (and "
+                             f"product_of_inertia only with them); got only {given}")
+        if self.product_of_inertia is not None and \
+                self.product_of_inertia**2 >= self.roll_inertia * self.yaw_inertia:
+            raise ValueError(f"product_of_inertia must satisfy I_xz^2 < I_x I_z (a positive "
+                             f"inertia tensor); got I_xz = {self.product_of_inertia!r} with I_x "
+                             f"= {self.roll_inertia!r}, I_z = {self.yaw_inertia!r}")
         object.__setattr__(self, "sources", checked_sources(
             self.sources, (*AIRFRAME_FIELDS, *LATERAL_INERTIA_FIELDS, "name"), "Airframe"))
 
@@ -270,18 +279,3 @@ class Airframe:
         """
         return recorded_source(self.sources, key, (*AIRFRAME_FIELDS, *LATERAL_INERTIA_FIELDS,
                                                    "name"), "Airframe")
-
-
-def _check_lateral_inertias(frame):
-    """The lateral inertias of `frame`: both or neither, I_xz with them, a positive tensor."""
-    given = [k for k in LATERAL_INERTIA_FIELDS if getattr(frame, k) is not None]
-    check_fields(frame, given)
-    if given and not {"roll_inertia", "yaw_inertia"} <= set(given):
-        raise ValueError(f"roll_inertia and yaw_inertia must be given together (and "
-                         f"product_of_inertia only with them); got only {given}")
-    if frame.product_of_inertia is not None and \
-            frame.product_of_inertia**2 >= frame.roll_inertia * frame.yaw_inertia:
-        raise ValueError(f"product_of_inertia must satisfy I_xz^2 < I_x I_z (a positive "
-                         f"inertia tensor); got I_xz = {frame.product_of_inertia!r} with I_x = "
-                         f"{frame.roll_inertia!r}, I_z = {frame.yaw_inertia!r}")
-
