@@ -63,6 +63,7 @@ from .._validation import (
     as_choice,
     as_finite_scalar,
     as_flag,
+    as_frequencies,
     as_in_interval,
     as_instance,
     as_names,
@@ -80,9 +81,9 @@ from ._longitudinal import (
     ALPHA_DOT_FIELDS,
     MODEL_OUTPUTS,
     OUTPUT_UNITS,
+    AerodynamicFits,
     build_derivatives,
     build_statespace,
-    check_fits,
     fit_aerodynamics,
     has_closed_form,
 )
@@ -90,7 +91,6 @@ from ._modes import modes_of
 from ._ranges import PLAUSIBLE_RANGES
 from ._responses import (
     channel_frequency_response,
-    checked_omega,
     impulse_without_feedthrough,
     signal_index,
 )
@@ -198,7 +198,14 @@ class LongitudinalModel:
         object.__setattr__(self, "sensors", check_sensors(self.sensors, self.aircraft.airframe))
         aero = Aerodynamics.of(self.aerodynamics)
         object.__setattr__(self, "aerodynamics", aero)
-        fits = check_fits(self.aircraft.airframe, self.fits)
+        fits = self.fits
+        if fits is not None:
+            as_instance(fits, "fits", AerodynamicFits)
+            geometry = self.aircraft.airframe.wing_tail_geometry()
+            if fits.geometry is not None and fits.geometry != geometry:
+                raise ValueError(f"fits were made for another wing-tail geometry ({fits.geometry});"
+                                 f" this aircraft has {geometry}: refit with "
+                                 "fit_aerodynamics(aircraft)")
         if aero.is_quasisteady:
             fits = None  # nothing lags: the fits are not used
         elif fits is None:
@@ -398,7 +405,7 @@ class LongitudinalModel:
         >>> np.round(fr.magnitude, 3)                 # [rad/s per rad]
         array([1.83, 4.47])
         """
-        omega = checked_omega(omega)
+        omega = as_frequencies(omega)
         sys = self._built(MODEL_OUTPUTS, _is_gust(input), False, self.name, stacklevel=3)
         i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
         return channel_frequency_response(sys, i, j, omega)
