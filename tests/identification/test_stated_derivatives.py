@@ -133,8 +133,8 @@ def test_derivatives_of_the_wrong_shape_are_refused_naming_the_method():
 
 def test_output_error_takes_the_stated_derivatives_and_keeps_its_estimate():
     # reference: output_error of the plain function (forward differences of p builds at the
-    # start); with the method: the first model, one call stating the derivatives, the first
-    # step's build that confirms the affine form and the final estimate's build
+    # start); with the method: one call stating the first model and its derivatives, the
+    # first step's build that confirms the affine form and the final estimate's build
     stated = Stated()
     res = us.output_error(stated, START, FLIGHTS)
     plain = us.output_error(short_period, START, FLIGHTS)
@@ -142,5 +142,25 @@ def test_output_error_takes_the_stated_derivatives_and_keeps_its_estimate():
     for k in TRUTH:
         assert res.params[k] == pytest.approx(plain.params[k], rel=1e-9)
         assert res.std[k] == pytest.approx(plain.std[k], rel=1e-6)
-    assert stated.stated == 1 and res.extra.builds == stated.calls + 1 == 4
+    assert stated.stated == 1 and res.extra.builds == stated.calls + 1 == 3
     assert plain.extra.builds == len(TRUTH) + 3
+
+
+def test_output_error_asks_a_model_not_affine_for_model_and_derivatives_in_one_call():
+    # reference: output_error of the same model as a plain function (forward differences of
+    # builds); the builder's own counts: one call stating the model and its derivatives per
+    # evaluation (the first model's included), one build that finds the form not affine at
+    # the first step and one that checks the constant derivatives at the final estimate
+    stated = Stated(squash=True)
+    res = us.output_error(stated, START, FLIGHTS)
+
+    def plain(p):
+        return short_period({**p, "Mq": p["Mq"] * p["Ma"] / TRUTH["Ma"]})
+
+    ref = us.output_error(plain, START, FLIGHTS)
+    assert res.success and ref.success
+    for k in TRUTH:  # exact derivatives against forward differences: the same optimum
+        assert res.params[k] == pytest.approx(ref.params[k], rel=1e-6)
+    evaluations = res.simulations // len(FLIGHTS)
+    assert evaluations == len(res.cost_history) and stated.stated == evaluations
+    assert stated.calls == 2 and res.extra.builds == stated.stated + stated.calls

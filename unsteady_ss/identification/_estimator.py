@@ -446,7 +446,12 @@ def _set_up(request):
     """
     names, theta, manoeuvres = request.names, request.theta, request.manoeuvres
     estimate, options = request.estimate, request.options
-    first = first_model(request.builder, names, theta)
+    # a builder that states its derivatives gives the first model with those the first
+    # evaluation asks for (one call, not a build and then that call)
+    method = getattr(request.builder, "matrix_derivatives", None)
+    stated = options.sensitivity == "equations" and callable(method)
+    first, first_derivatives = (first_model(method, names, theta) if stated
+                                else (first_model(request.builder, names, theta), None))
     nonlinear = is_nonlinear(first)  # a control.nlsys: the path of _nonlinear
     check_model(first, kind="NonlinearIOSystem" if nonlinear else "StateSpace")
     if not nonlinear:  # a diverging nonlinear start overflows at its first simulation
@@ -465,9 +470,10 @@ def _set_up(request):
     if n_samples * len(use) <= layout.n_total:
         raise ValueError(f"too few samples ({n_samples} x {len(use)} outputs) for "
                          f"{layout.n_total} parameters")
-    evaluator = (NonlinearEvaluator if nonlinear else ModelEvaluator)(
-        request.builder, layout, theta, first, manoeuvres, options.sensitivity, options.fd_step,
-        None if estimate.initial_state else known)
+    args = (request.builder, layout, theta, first, manoeuvres, options.sensitivity,
+            options.fd_step, None if estimate.initial_state else known)
+    evaluator = NonlinearEvaluator(*args) if nonlinear else ModelEvaluator(*args,
+                                                                           first_derivatives)
     starts = ([np.zeros(first.nstates) if x is None else x for x in known]
               if estimate.initial_state else None)  # estimated initial states start there
     return _Problem(evaluator, layout, layout.pack(theta, initial_states=starts),

@@ -27,8 +27,11 @@ build, and once more at the final estimate (:meth:`ModelEvaluator.confirm_final`
 Until confirmed, and for models that are not affine, every evaluation builds.
 A builder that states its matrix derivatives (an optional method
 ``matrix_derivatives(params) -> (sys, (dA, dB, dC, dD))``, the parameters
-first) gives them in one call instead of the p forward differences: p + 3
-calls become 4.
+first) gives them in one call instead of the p forward differences, and
+the model with them (:func:`~unsteady_ss.output_error` asks it for the
+first model): p + 3 calls become 3. Where such a model is not affine,
+each evaluation after the failed confirmation is that one call, not a
+build and then the call.
 
 Partly affine models (an unsteady model's lag constants multiply its lift
 slopes, while its other derivatives enter alone): where the confirming
@@ -431,11 +434,12 @@ class ModelEvaluator(EvaluatorBase):
     """
 
     def __init__(self, builder, layout, theta, first_model, manoeuvres, sensitivity, fd_step,
-                 known_states=None):
+                 known_states=None, first_derivatives=None):
         super().__init__(builder, layout, first_model, manoeuvres, fd_step, known_states)
         self.sensitivity = sensitivity
         self.affine = None
-        self._first = (np.array(theta, float), model_matrices(first_model))
+        # the first model (and its stated derivatives, if asked with it) serve once at theta
+        self._first = (np.array(theta, float), model_matrices(first_model), first_derivatives)
         # the inputs on each manoeuvre's simulation grid (finer by m.refinement for
         # input delays), and the constant 1 that drives the state-equation constants
         self._inputs = [self._model_inputs(m, first_model.input_labels, layout.n_sb)
@@ -445,6 +449,8 @@ class ModelEvaluator(EvaluatorBase):
         self._derivs = None  # forward-difference matrix derivatives at theta0
         self._constant = None  # per system parameter, its derivatives confirmed constant
         self._last = None  # (theta, matrices) of the last build at an evaluated vector
+        self._stacks = None  # the affine form's derivatives stacked per matrix, once confirmed
+        self._kept = (None, None)  # (derivatives, the simulator's form of them): reused when affine
 
     def responses(self, vector, *, trial=False):
         """Outputs and sensitivities of every manoeuvre at `vector`.
@@ -465,14 +471,10 @@ class ModelEvaluator(EvaluatorBase):
             sensitivities to the vector.
         """
         theta = self.layout.system(vector)
-        full_mats = self._matrices(theta, trial)
-        a, b, c, d = full_mats
+        equations = self.sensitivity == "equations"
+        (a, b, c, d), own = self._evaluated(theta, trial, equations)
         c, d = c[self._index], d[self._index]
-        derivs = []
-        if self.sensitivity == "equations":
-            derivs = [self._constant_column((da, db, dc[self._index], dd[self._index]))
-                      for da, db, dc, dd in self._derivatives(theta, full_mats, trial)]
-            derivs += [self._state_bias_derivative(a, b, c, d, i) for i in range(self.layout.n_sb)]
+        derivs = self._restricted(own, (a, b, c, d)) if equations else []
         results = []
         for j, (u, dt) in enumerate(zip(self._inputs, self._dts, strict=True)):
             x0, bias = self.layout.unpack(vector, j)
@@ -567,9 +569,8 @@ class ModelEvaluator(EvaluatorBase):
             ``(A, B, C, D)``; with `derivatives` also ``(dA, dB, dC, dD)``
             per system parameter.
         """
-        theta = self.layout.system(vector)
-        mats = self._matrices(theta, trial)
-        return (mats, self._derivatives(theta, mats, trial)) if derivatives else mats
+        mats, derivs = self._evaluated(self.layout.system(vector), trial, derivatives)
+        return (mats, derivs) if derivatives else mats
 
     def confirm_final(self, vector):
         """Build the final estimate for real once the affine shortcut was in use.
@@ -639,31 +640,63 @@ class ModelEvaluator(EvaluatorBase):
     def _predicted(self, theta):
         """The matrices at `theta` from the affine form."""
         th0, mats0 = self._base
+        if self._stacks is None:  # the derivatives of each matrix as one (p, ...) array
+            self._stacks = [np.stack([dm[k] for dm in self._derivs]) for k in range(4)]
         delta = theta - th0
-        return tuple(m0 + sum(dm[k] * delta[i] for i, dm in enumerate(self._derivs))
-                     for k, m0 in enumerate(mats0))
+        return tuple(m0 + np.tensordot(delta, stack, axes=1)
+                     for m0, stack in zip(mats0, self._stacks, strict=True))
 
-    def _matrices(self, theta, trial):
-        """The model's matrices at `theta` (from the affine form once confirmed)."""
+    def _evaluated(self, theta, trial, derivatives):
+        """The matrices at `theta` and, if asked, their derivatives (else None).
+
+        A builder that states its derivatives gives both in one call, except
+        while the affine form waits for its confirming build (a build alone:
+        once confirmed, the derivatives are the start's).
+        """
+        if self.affine:
+            return self._predicted(theta), self._derivs if derivatives else None
+        pending = self._derivs is not None and self.affine is None
+        stated = self._stated(theta, trial) if derivatives and not pending else None
+        mats = self._matrices(theta, trial, None if stated is None else stated[0])
+        if not derivatives:
+            return mats, None
+        return mats, self._derivatives(theta, mats, trial, None if stated is None else stated[1])
+
+    def _restricted(self, derivs, mats):
+        """The derivatives as the simulator takes them: the outputs used, the constant input's
+        column, the state-equation constants' own (the same list object kept once affine)."""
+        if derivs is not self._kept[0]:
+            a, b, c, d = mats
+            own = [self._constant_column((da, db, dc[self._index], dd[self._index]))
+                   for da, db, dc, dd in derivs]
+            own += [self._state_bias_derivative(a, b, c, d, i) for i in range(self.layout.n_sb)]
+            self._kept = (derivs, own)
+        return self._kept[1]
+
+    def _matrices(self, theta, trial, built=None):
+        """The model's matrices at `theta` (from the affine form once confirmed; `built`: those
+        the builder's stated derivatives came with)."""
         if self.affine:
             return self._predicted(theta)
-        mats = self._build(theta, trial)
+        mats = self._build(theta, trial) if built is None else built
         self._last = (theta.copy(), mats)
         if self._derivs is not None and self.affine is None \
                 and not np.allclose(theta, self._base[0]):
             self.affine = _agree(self._predicted(theta), mats, AFFINE_RTOL, AFFINE_ATOL)
         return mats
 
-    def _derivatives(self, theta, mats, trial):
+    def _derivatives(self, theta, mats, trial, stated=None):
         """Derivatives of the matrices, per system parameter.
 
-        The builder's own where it states them (:meth:`_stated`), else
-        forward differences of builds. A parameter whose derivatives are confirmed constant (:meth:`_classify`)
-        keeps those of the start, without a build.
+        The builder's own where it states them (`stated`, else asked of
+        :meth:`_stated`), else forward differences of builds. A parameter
+        whose derivatives are confirmed constant (:meth:`_classify`) keeps
+        those of the start, without a build.
         """
         if self.affine:
             return self._derivs
-        stated = self._stated(theta, trial)  # the builder's own, if it states them
+        if stated is None:  # the builder's own, if it states them
+            stated = (self._stated(theta, trial) or (None, None))[1]
         derivs = []
         for i in range(theta.size if stated is None else 0):
             if self._constant is not None and self._constant[i]:
@@ -682,23 +715,31 @@ class ModelEvaluator(EvaluatorBase):
         return derivs
 
     def _stated(self, theta, trial):
-        """The builder's derivatives at `theta` (its ``matrix_derivatives``), or None without it.
+        """The matrices and the builder's derivatives at `theta` (its ``matrix_derivatives``),
+        or None without it.
 
-        One builder call, counted as a build; the model it returns is
-        checked as a build's is. Per system parameter ``(dA, dB, dC, dD)``.
+        One builder call, counted as a build (none at the first model's
+        vector if they came with it); the model it returns is checked as a
+        build's is. ``(A, B, C, D)`` and per system parameter ``(dA, dB, dC, dD)``.
         """
         method = getattr(self._builder, "matrix_derivatives", None)
         if not callable(method):
             return None
-        model, stated = self._called(method, theta, trial)
-        check_model(model, self._reference)
-        shapes = [m.shape for m in model_matrices(model)]
+        first = self._first
+        if first is not None and first[2] is not None and np.array_equal(theta, first[0]):
+            self._first = None  # asked with the first model: serves once
+            mats, stated = first[1], first[2]
+        else:
+            model, stated = self._called(method, theta, trial)
+            check_model(model, self._reference)
+            mats = model_matrices(model)
+        shapes = [m.shape for m in mats]
         stated = [np.asarray(m, dtype=float) for m in stated]
         if [m.shape for m in stated] != [(theta.size,) + shape for shape in shapes]:
             raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, "
                              "dD)) with shapes (parameters,) + those of sys.A, B, C, D; got "
                              f"{[m.shape for m in stated]}")
-        return [tuple(m[i] for m in stated) for i in range(theta.size)]
+        return mats, [tuple(m[i] for m in stated) for i in range(theta.size)]
 
     def _classify(self, theta, derivs):
         """Mark the parameters whose derivative matrices at `theta` are those of the start.
