@@ -44,7 +44,11 @@ build and simulation answered from memory (its own work; the memo keys a
 simulation by ``A`` and ``B``, enough here, where C, D and the matrix
 derivatives do not change).
 
-Interleaved repeats, minimum wall time of each. Then the time of building
+Interleaved repeats, minimum wall time of each; ``least_squares`` runs
+with BLAS limited to one thread, as the package's kernels run (on a
+2-core machine at load 4 its second thread made the 12-parameter
+finite-difference fit 5.8 times slower, 1.77 s against 0.31 s, which
+flattered the ratios). Then the time of building
 each model through ``connect_blocks`` (the package's direct interconnection)
 against ``control.interconnect`` of the same blocks, and the cost per
 Gauss-Newton iteration of ``output_error`` for records of N = 1.2e3, 1.2e4
@@ -60,6 +64,7 @@ from typing import NamedTuple
 
 import numpy as np
 from scipy import optimize
+from threadpoolctl import threadpool_limits
 
 import control
 
@@ -181,8 +186,9 @@ def _methods(builder, start, data, problem, tol=None):
         def run():
             p = make_problem()
             p.simulations = p.sensitivity_simulations = 0
-            r = _least_squares(getattr(p, fun), x0, jac if jac == "2-point" else getattr(p, jac),
-                               tol)
+            with threadpool_limits(limits=1, user_api="blas"):  # as the package's kernels run
+                r = _least_squares(getattr(p, fun), x0,
+                                   jac if jac == "2-point" else getattr(p, jac), tol)
             return r.x, int(r.nfev), p.simulations + p.sensitivity_simulations
         return run
 
