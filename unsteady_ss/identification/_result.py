@@ -101,7 +101,7 @@ class OutputErrorDiagnostics(Record):
     >>> builder = us.LongitudinalModel(us.navion(), "quasisteady").builder()
     >>> res = us.output_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data)
     >>> res.extra.warnings, res.extra.builds, res.extra.affine_model
-    ((), 4, True)
+    ((), 3, True)
     >>> snr = res.extra.signal_to_noise  # the best-excited output, its fit 4.9 noise std
     >>> max(snr, key=snr.get), round(snr["u"], 1)
     ('u', 4.9)
