@@ -33,7 +33,7 @@ loosest ftol = xtol that ends at most twice as far from its optimum as
 land some 25 times closer, for one more evaluation).
 
 Where the time goes: one counted run of each method gives its builder
-calls (those for the builder's stated matrix derivatives apart: ``3+1d``),
+calls (those for the builder's stated matrix derivatives apart: ``2+1d``),
 simulations and sensitivity simulations; times the best time of
 one of each (measured alone), they are the time every method spends in the
 package's shared primitives, and the rest is the optimiser's own work
@@ -373,8 +373,9 @@ def inside_ms(builder, start, data):
 #: The 12-parameter unsteady case: the unsteady Navion's downwash lag constants
 #: (Eq. 16: f, g, h) and nine derivatives free. Its matrices are affine in all
 #: but f, g and the tail lift slope, which multiply each other in the tail's
-#: lift (so ``output_error`` keeps the other nine parameters' derivatives and
-#: builds 4 times per evaluation, where the 4-parameter case needs no build).
+#: lift (the builder states its derivatives, so ``output_error`` asks it for
+#: the model and its derivatives once per evaluation, where the affine
+#: 4-parameter case needs no call).
 UNSTEADY_PARAMETERS = ("f", "g", "h", "cx_u", "cz_u", "cm_u", "cx_alpha", "cm_alpha", "cm_q",
                        "cz_delta_e", "cm_delta_e", "tail_lift_slope")
 
@@ -534,7 +535,7 @@ def _print_comparison(c, label):
 
 
 def _calls(r):
-    """A method's builder calls: builds, and the calls for the matrix derivatives (``"3+1d"``)."""
+    """A method's builder calls: builds, and the calls for the matrix derivatives (``"2+1d"``)."""
     return f"{r['builds']}+{r['derivative_calls']}d" if r["derivative_calls"] else str(r["builds"])
 
 
