@@ -33,7 +33,7 @@ loosest ftol = xtol that ends at most twice as far from its optimum as
 land some 25 times closer, for one more evaluation).
 
 Where the time goes: one counted run of each method gives its builder
-calls (those for the builder's stated matrix derivatives apart: ``3+1d``),
+calls (those for the builder's stated matrix derivatives apart: ``2+1d``),
 simulations and sensitivity simulations; times the best time of
 one of each (measured alone), they are the time every method spends in the
 package's shared primitives, and the rest is the optimiser's own work
@@ -44,7 +44,11 @@ build and simulation answered from memory (its own work; the memo keys a
 simulation by ``A`` and ``B``, enough here, where C, D and the matrix
 derivatives do not change).
 
-Interleaved repeats, minimum wall time of each. Then the time of building
+Interleaved repeats, minimum wall time of each; ``least_squares`` runs
+with BLAS limited to one thread, as the package's kernels run (on a
+2-core machine at load 4 its second thread made the 12-parameter
+finite-difference fit 5.8 times slower, 1.77 s against 0.31 s, which
+flattered the ratios). Then the time of building
 each model through ``connect_blocks`` (the package's direct interconnection)
 against ``control.interconnect`` of the same blocks, and the cost per
 Gauss-Newton iteration of ``output_error`` for records of N = 1.2e3, 1.2e4
@@ -60,6 +64,7 @@ from typing import NamedTuple
 
 import numpy as np
 from scipy import optimize
+from threadpoolctl import threadpool_limits
 
 import control
 
@@ -181,8 +186,9 @@ def _methods(builder, start, data, problem, tol=None):
         def run():
             p = make_problem()
             p.simulations = p.sensitivity_simulations = 0
-            r = _least_squares(getattr(p, fun), x0, jac if jac == "2-point" else getattr(p, jac),
-                               tol)
+            with threadpool_limits(limits=1, user_api="blas"):  # as the package's kernels run
+                r = _least_squares(getattr(p, fun), x0,
+                                   jac if jac == "2-point" else getattr(p, jac), tol)
             return r.x, int(r.nfev), p.simulations + p.sensitivity_simulations
         return run
 
@@ -367,8 +373,9 @@ def inside_ms(builder, start, data):
 #: The 12-parameter unsteady case: the unsteady Navion's downwash lag constants
 #: (Eq. 16: f, g, h) and nine derivatives free. Its matrices are affine in all
 #: but f, g and the tail lift slope, which multiply each other in the tail's
-#: lift (so ``output_error`` keeps the other nine parameters' derivatives and
-#: builds 4 times per evaluation, where the 4-parameter case needs no build).
+#: lift (the builder states its derivatives, so ``output_error`` asks it for
+#: the model and its derivatives once per evaluation, where the affine
+#: 4-parameter case needs no call).
 UNSTEADY_PARAMETERS = ("f", "g", "h", "cx_u", "cz_u", "cm_u", "cx_alpha", "cm_alpha", "cm_q",
                        "cz_delta_e", "cm_delta_e", "tail_lift_slope")
 
@@ -528,7 +535,7 @@ def _print_comparison(c, label):
 
 
 def _calls(r):
-    """A method's builder calls: builds, and the calls for the matrix derivatives (``"3+1d"``)."""
+    """A method's builder calls: builds, and the calls for the matrix derivatives (``"2+1d"``)."""
     return f"{r['builds']}+{r['derivative_calls']}d" if r["derivative_calls"] else str(r["builds"])
 
 
