@@ -58,6 +58,7 @@ from typing import NamedTuple
 import control
 import numpy as np
 import scipy.linalg
+from scipy.linalg import lapack
 
 from .._frozen import ReadOnlyDict
 from .._record import ComplexVector
@@ -83,6 +84,10 @@ RELATIVE_STEP = 1e-6
 
 #: Most halvings of a Gauss-Newton step that raises the cost.
 MAX_HALVINGS = 20
+
+# Eigenvalues of the residual covariance ``S`` below this share of the
+# largest are dropped from its inverse (numpy's ``pinv`` default).
+_PINV_RCOND = 1e-15
 
 #: A model is refused at a frequency where a pivot ``j omega - U_ii`` of its
 #: Schur form is within this of its matrices' scale (``1 + max|j omega| +
@@ -479,14 +484,23 @@ class _StateSpaceModel:
         self.u = np.concatenate([np.stack([rec.inputs[k] for k in plain.inputs])
                                  for rec in self.records], axis=1)  # (inputs, K), every manoeuvre
         self.shift = 1j * np.concatenate([rec.omega for rec in self.records])
+        # the distinct frequencies of every manoeuvre (each frequency's index among them):
+        # R's columns there serve every manoeuvre, and R B too where that is fewer columns
+        # than R B U at each manoeuvre's frequencies
+        distinct, self.where = np.unique(self.shift.imag, return_inverse=True)
+        self.distinct = 1j * distinct
+        self.by_input = self.u.shape[0] * distinct.size < self.shift.size
+        self.lead_shift = np.tile(self.distinct, self.u.shape[0]) if self.by_input else self.shift
         mats = self._selected(first)
         self.layout = [m.shape for m in mats]
+        self.output_shift = np.tile(self.distinct, mats[2].shape[0])  # W's columns, all states
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
         # the builder's own derivatives (its matrix_derivatives), if it states them
         self.stated = None if stated is None else {theta.tobytes(): self._flat(stated)}
         self.assume, self.refused = False, False
         self.affine = self.base = self.derivs = self.blocks = self.cover = self.cache = None
+        self.cover_shift = self.cover_rows = None
         self.evaluations = 0
 
     @property
@@ -549,40 +563,56 @@ class _StateSpaceModel:
 
         One complex Schur form ``A = Z T Z^H`` (``T`` upper triangular) serves
         every frequency of every manoeuvre: ``R = Z (j omega I - T)^-1 Z^H``,
-        both solves back substitutions over all frequencies at once
+        the solves one back substitution over all their columns at once
         (backward stable, defective or repeated eigenvalues included, as a
-        lag-state chain's are), ``(s I - T) x' = Z^H B U`` and ``(s I -
-        T)^T w' = (C Z)^T`` side by side, the second with its states in
-        reverse order (an upper triangular system then). ``X`` is (states,
-        K), ``W`` (states, outputs, K). Once the affine form holds, and its
-        parameters enter no more state equations than there are outputs,
-        ``W``'s rows of those equations alone, ``C R e_i``, from columns of
-        ``R`` solved with ``X``: one back substitution. Returned as
-        ``(equations or None for all, W's rows)``.
+        lag-state chain's are), each column at its own frequency. ``R``'s
+        columns are solved at the manoeuvres' distinct frequencies (once
+        for manoeuvres on one grid): ``R B`` there if that is fewer columns
+        than ``R B U`` at each manoeuvre's frequencies. ``X`` is (states,
+        K), ``W`` (states, outputs, K); ``W`` from ``(s I - T)^T w' = (C
+        Z)^T``, its states in reverse order (an upper triangular system
+        then). Once the affine form holds, and its parameters enter no
+        more state equations than there are outputs, ``W``'s rows of those
+        equations alone, ``C R e_i``, from columns of ``R`` solved with
+        ``X``: one back substitution. Returned as ``(equations or None for
+        all, W's rows)``.
         """
         if self.cache is not None and np.array_equal(self.cache[0], theta):
             return self.cache[1:]
         flat = self.matrices(theta)
         a, b, c, _ = self._split(flat)
-        t, z = scipy.linalg.schur(a, output="complex")
-        n, outs, count = a.shape[0], c.shape[0], self.shift.size
-        rhs = z.conj().T @ _real_times(b, self.u)
+        t, z = _schur(a)
+        zh, (n, outs, count) = z.conj().T, (a.shape[0], c.shape[0], self.distinct.size)
         cover = self.cover if self.affine else None
-        if cover is not None and cover.size <= outs:  # R's columns of those equations alone
-            rhs = np.concatenate([rhs[:, None], np.broadcast_to(
-                z.conj()[cover].T[:, :, None], (n, cover.size, count))], axis=1)
-            y = _back_substitution(t, self.shift, rhs)
-            x = z @ y[:, 0]
-            w = ((c @ z) @ y[:, 1:].reshape(n, cover.size * count)).reshape(
-                outs, cover.size, count).transpose(1, 0, 2)  # C R e_i, i in cover
+        if cover is None or cover.size > outs:
+            cover, columns = None, self.lead_shift
+        else:  # R's columns of those equations alone, solved with X's
+            columns = self.cover_shift
+        if self.by_input:  # R B at each distinct frequency
+            lead = zh @ b if cover is None else np.hstack([zh @ b, zh[:, cover]])
+            rhs = lead.repeat(count, axis=1)
+        else:  # R B U at each frequency
+            lead = zh @ _real_times(b, self.u)
+            rhs = lead if cover is None else np.hstack([lead, zh[:, cover].repeat(count, axis=1)])
+        solved = z @ _back_substitution(t, columns, rhs)
+        split = self.lead_shift.size
+        x = self._states(solved[:, :split])
+        if cover is not None:  # C R e_i, i in cover
+            w = (c @ solved[:, split:]).reshape(outs, cover.size, count).transpose(1, 0, 2)
         else:
-            cover = None
-            x = z @ _back_substitution(t, self.shift, rhs)
-            rows = np.broadcast_to((c @ z).T[::-1, :, None], (n, outs, count))
-            w = _back_substitution(t.T[::-1, ::-1], self.shift, rows)[::-1]  # states reversed
-            w = (np.conj(z) @ w.reshape(n, outs * count)).reshape(n, outs, count)
+            rows = (c @ z).T[::-1].repeat(count, axis=1)  # (states reversed, outs * count)
+            w = _back_substitution(t.T[::-1, ::-1], self.output_shift, rows)[::-1]
+            w = (np.conj(z) @ w).reshape(n, outs, count)
+        w = w[..., self.where]
         self.cache = (theta.copy(), flat, x, (cover, w))
         return flat, x, (cover, w)
+
+    def _states(self, solved):
+        """``X = R B U`` (states, K) from the solved ``Z y``: ``R B U`` itself, or ``R B`` by input."""
+        if not self.by_input:
+            return solved
+        rb = solved.reshape(solved.shape[0], self.u.shape[0], self.distinct.size)
+        return (rb[..., self.where] * self.u).sum(axis=1)  # (states, inputs, K) by U
 
     def __call__(self, theta):
         self.evaluations += 1
@@ -627,12 +657,16 @@ class _StateSpaceModel:
         The rows ``p n + i`` of ``[dA, dB]`` (state ``i``'s equation, for
         parameter ``p``) that are not zero, their ``dA`` and ``dB U``, and
         ``dC (p o, n)``, ``dD U (p o, K)``: a parameter of an aircraft model
-        enters a few equations.
+        enters a few equations. Then those rows' states ``i``, where each
+        parameter's rows start among them, and those parameters.
         """
         da, db, dc, dd = (np.ascontiguousarray(m.reshape(m.shape[0] * m.shape[1], m.shape[2]))
                           for m in self._split(derivs))
         changed = np.flatnonzero(np.any(da != 0, axis=1) | np.any(db != 0, axis=1))
-        return changed, da[changed], _real_times(db[changed], self.u), dc, _real_times(dd, self.u)
+        owner, state = np.divmod(changed, max(self.layout[0][0], 1))
+        firsts = np.flatnonzero(np.diff(owner, prepend=-1))  # where each parameter's rows start
+        return (da[changed], _real_times(db[changed], self.u), dc, _real_times(dd, self.u),
+                state, firsts, owner[firsts])
 
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
@@ -644,48 +678,68 @@ class _StateSpaceModel:
             blocks = self._stacked(derivs)
             if self.affine is None:
                 self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
-                self.cover = np.unique(blocks[0] % x.shape[0])  # the equations they change
+                self.cover = np.unique(blocks[4])  # the equations they change
+                self.cover_shift = np.concatenate([self.lead_shift, np.tile(
+                    self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
+                self.cover_rows = np.searchsorted(self.cover, blocks[4])  # W's row of each
                 self.affine = True if self.assume else None  # assumed: predicted from here
-        changed, da, dbu, dc, ddu = blocks
-        p, (n, count), outs = theta.size, x.shape, w.shape[1]
+        da, dbu, dc, ddu, state, firsts, owners = blocks
+        p, count, outs = theta.size, x.shape[1], w.shape[1]
         # dY = dC X + dD U + C R (dA X + dB U), every parameter at once; C R = W summed
         # over the equations a parameter changes
         sens = (_real_times(dc, x) + ddu).reshape(p, outs, count)
-        if changed.size:
-            owner, state = np.divmod(changed, n)
-            firsts = np.flatnonzero(np.r_[True, owner[1:] != owner[:-1]])
+        if state.size:
             g = _real_times(da, x) + dbu  # those rows of dA X + dB U
-            rows = state if cover is None else np.searchsorted(cover, state)
-            sens[owner[firsts]] += np.add.reduceat(w[rows] * g[:, None, :], firsts, axis=0)
+            rows = state if cover is None else self.cover_rows
+            sens[owners] += np.add.reduceat(w[rows] * g[:, None, :], firsts, axis=0)
         return sens
 
 
-def _back_substitution(upper, shift, rhs):
-    """Solve ``(s_k I - U) y_k = r_k`` for an upper triangular ``U`` and every ``s_k`` at once.
+def _schur(a):
+    """The complex Schur form ``(T, Z)`` of a real `a`: ``scipy.linalg.schur(a, "complex")``.
 
-    `upper` (n, n), `shift` the ``s_k = j omega_k`` (K,), `rhs` (n, ..., K),
-    the state first: back substitution, one state at a time, vectorised
-    over the frequencies and the other axes (``y_i = r_i / p_i + (sum_j
-    U_ij y_j) / p_i``, the pivots ``p_i = s_k - U_ii`` inverted once).
+    LAPACK's ``zgees`` called once (the wrapper asks it for its workspace
+    first, a second call); not finite, or no convergence, is a ``ValueError``
+    as there (a failed step in a search).
+    """
+    if not np.isfinite(a).all():
+        raise ValueError("the model's A is not finite")
+    if a.size == 0:  # no states (zgees refuses an empty matrix)
+        return np.zeros(a.shape, dtype=complex), np.zeros(a.shape, dtype=complex)
+    t, _, _, z, _, info = lapack.zgees(_unsorted, a)
+    if info:
+        raise ValueError(f"no Schur form of the model's A (LAPACK zgees info {info})")
+    return t, z
+
+
+def _unsorted(_):
+    """``zgees``'s eigenvalue selection, unused (no ordering asked)."""
+    return None
+
+
+def _back_substitution(upper, shift, rhs):
+    """Solve ``(s_c I - U) y_c = r_c`` for an upper triangular ``U``, each column at its own ``s_c``.
+
+    `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, C): back
+    substitution, one state at a time, vectorised over the columns (``y_i =
+    r_i / p_i + (sum_j U_ij y_j) / p_i``, the pivots ``p_i = s_c - U_ii``
+    inverted once).
     """
     n = upper.shape[0]
-    pivots = shift - np.diag(upper)[:, None]  # (n, K)
+    pivots = shift - np.diag(upper)[:, None]  # (n, C)
     scale = 1.0 + np.abs(shift).max(initial=0.0) + np.abs(upper).max(initial=0.0)
-    if np.any(np.abs(pivots) <= POLE_RTOL * scale):  # a failed step in a search
+    if (np.abs(pivots) <= POLE_RTOL * scale).any():  # a failed step in a search
         raise ValueError("the model has a pole on the imaginary axis at one of the "
                          "frequencies (its response is infinite there, or beyond "
                          "1 / POLE_RTOL of its matrices' scale)")
-    columns = int(np.prod(rhs.shape[1:]))
-    inverse = np.broadcast_to((1.0 / pivots).reshape((n,) + (1,) * (rhs.ndim - 2)
-                                                     + shift.shape), rhs.shape).reshape(n, columns)
-    y = rhs.reshape(n, columns) * inverse  # r_i / p_i, then the sums added state by state
-    strict = np.triu(upper, 1)
-    part = np.empty(columns, dtype=complex)
-    for i in range(n - 2, -1, -1):  # the states below i solved
-        np.matmul(strict[i, i + 1:], y[i + 1:], out=part)
+    inverse = 1.0 / pivots
+    y = rhs * inverse  # r_i / p_i, then the sums added state by state
+    part = np.empty(shift.size, dtype=complex)
+    for i in range(n - 2, -1, -1):  # the states below i solved (row i right of the diagonal)
+        np.matmul(upper[i, i + 1:], y[i + 1:], out=part)
         part *= inverse[i]
         y[i] += part
-    return y.reshape(rhs.shape)
+    return y
 
 
 def _real_times(m, x):
@@ -733,12 +787,31 @@ def _jacobian(model, theta):
     return np.array(columns)
 
 
-def _information(jac, s):
-    """``M = 2 Re sum_k J_k^H S^-1 J_k`` (Fisher, complex Gaussian) and ``S^-1``."""
-    s_inv = np.linalg.pinv(s)
-    flat = jac.reshape(jac.shape[0], -1)  # (parameters, outputs * frequencies)
-    weighted = (s_inv @ jac).reshape(flat.shape)
-    return 2 * np.real(flat.conj() @ weighted.T), s_inv
+def _information(jac, s, v=None):
+    """``M = 2 Re sum_k J_k^H S^-1 J_k`` (Fisher, complex Gaussian) and, with `v`, the gradient.
+
+    The gradient ``2 Re sum_k J_k^H S^-1 v_k`` of the residuals `v` is the
+    last column of the same product with `v` beside ``J`` (None without).
+    """
+    p = jac.shape[0]
+    both = jac if v is None else np.concatenate([jac, v[None]])
+    flat = both.reshape(both.shape[0], -1)  # (parameters [, v], outputs * frequencies)
+    weighted = (_pseudo_inverse(s) @ both).reshape(flat.shape)
+    product = 2 * np.real(flat.conj() @ weighted.T)
+    return product[:p, :p], None if v is None else product[:p, p]
+
+
+def _pseudo_inverse(s):
+    """``np.linalg.pinv(s, hermitian=True)`` of a Hermitian `s`, by one ``eigh``.
+
+    Its rule (eigenvalues below ``1e-15`` of the largest in magnitude
+    dropped) without its general set-up, most of the cost for the few
+    outputs' ``S``.
+    """
+    values, vectors = np.linalg.eigh(s)
+    size = np.abs(values)
+    kept = size > _PINV_RCOND * size.max(initial=0.0)
+    return (vectors[:, kept] / values[kept]) @ vectors[:, kept].conj().T
 
 
 class _Fit(NamedTuple):
@@ -797,9 +870,8 @@ def _fit(model, names, theta, z, max_iterations, tolerance):
     success, message, iteration = False, f"not converged in {max_iterations} iterations", 0
     for iteration in range(1, max_iterations + 1):
         jac = model.jacobian(theta)
-        info, s_inv = _information(jac, s)
+        info, gradient = _information(jac, s, v)
         start = identifiability(info, names) if start is None else start
-        gradient = 2 * np.real(jac.reshape(jac.shape[0], -1).conj() @ (s_inv @ v).ravel())
         delta = np.linalg.lstsq(info, gradient, rcond=None)[0]  # the Gauss-Newton step
         for _ in range(MAX_HALVINGS):
             try:
