@@ -608,7 +608,7 @@ class _StateSpaceModel:
         return flat, x, (cover, w)
 
     def _states(self, solved):
-        """``X = R B U`` (states, K) from the solved ``Z y``: ``R B U`` itself, or ``R B`` by input."""
+        """``X = R B U`` (states, K) from the solved ``Z y``: ``R B U``, or ``R B`` by input."""
         if not self.by_input:
             return solved
         rb = solved.reshape(solved.shape[0], self.u.shape[0], self.distinct.size)
@@ -718,7 +718,7 @@ def _unsorted(_):
 
 
 def _back_substitution(upper, shift, rhs):
-    """Solve ``(s_c I - U) y_c = r_c`` for an upper triangular ``U``, each column at its own ``s_c``.
+    """Solve ``(s_c I - U) y_c = r_c`` for an upper triangular ``U``, each column its own ``s_c``.
 
     `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, C): back
     substitution, one state at a time, vectorised over the columns (``y_i =
