@@ -1,4 +1,5 @@
-"""frequency_output_error and output_error with a builder that states its matrix derivatives.
+"""frequency_output_error, frequency_equation_error and output_error with a builder that
+states its matrix derivatives.
 
 References: the same builder without the method (a plain function: the
 estimator's own forward differences of builds), a second method whose
@@ -121,6 +122,32 @@ def test_the_aircraft_builder_states_its_derivatives_and_keeps_the_estimate():
     assert res.extra.builds == 2 and plain.extra.builds == len(names) + 2
 
 
+@pytest.mark.parametrize("squash", [False, True])
+def test_equation_error_takes_the_stated_derivatives_one_call_per_model(squash):
+    # reference: frequency_equation_error of the plain function (central differences of 2 p
+    # builds at every step, p + 1 builds to find the equations the parameters enter): the
+    # residual is linear in [A B], so the stated d[A B] [X; U] are its exact sensitivities
+    # and the estimates agree to the differences' rounding; with the method, one call per
+    # model (the start, each step's trial) and no build of its own
+    stated = Stated(squash)
+
+    def plain(p):
+        return short_period(stated._moved(p))
+
+    res = us.frequency_equation_error(stated, START, RECORDS)
+    ref = us.frequency_equation_error(plain, START, RECORDS)
+    assert res.success and ref.success and res.iterations == ref.iterations
+    assert tuple(res.noise_cov) == tuple(ref.noise_cov) == ("alpha", "q")
+    for k in TRUTH:
+        assert res.params[k] == pytest.approx(ref.params[k], rel=1e-9)
+        assert res.std[k] == pytest.approx(ref.std[k], rel=1e-8)
+    assert stated.calls == 0 and res.extra.builds == stated.stated == res.iterations + 1
+    # the plain one: the first model, the equations' p + 1, the start's point, each step's
+    # differences and trial, the final estimate's differences
+    p = len(TRUTH)
+    assert ref.extra.builds == 1 + (p + 1) + 1 + res.iterations * (2 * p + 1) + 2 * p
+
+
 def test_derivatives_of_the_wrong_shape_are_refused_naming_the_method():
     class Wrong(Stated):
         def matrix_derivatives(self, p):
@@ -129,6 +156,8 @@ def test_derivatives_of_the_wrong_shape_are_refused_naming_the_method():
 
     with pytest.raises(ValueError, match="matrix_derivatives"):
         us.frequency_output_error(Wrong(), START, RECORDS)
+    with pytest.raises(ValueError, match="matrix_derivatives"):
+        us.frequency_equation_error(Wrong(), START, RECORDS)
 
 
 def test_output_error_takes_the_stated_derivatives_and_keeps_its_estimate():

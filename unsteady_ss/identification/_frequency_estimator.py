@@ -277,7 +277,11 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
     ----------
     builder : callable
         ``builder(params: dict) -> control.StateSpace`` (continuous,
-        seconds, states and inputs named as the data's signals).
+        seconds, states and inputs named as the data's signals). A
+        builder that states its matrices' derivatives,
+        ``matrix_derivatives(params) -> (sys, (dA, dB, dC, dD))`` (as for
+        :func:`frequency_output_error`), is called for them in place of
+        each build: the sensitivities are then exact and cost no builds.
     initial : mapping
         Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FrequencyData or sequence of FrequencyData
@@ -333,7 +337,7 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
     names, theta, records, max_iterations, tolerance = _checked(
         builder, initial, data, max_iterations, tolerance)
     model = _EquationModel(builder, names, records)
-    sys = model.build(theta)
+    sys = model.at(theta)
     as_instance(sys, "builder(params)", control.StateSpace, "a control.StateSpace")
     labels = list(sys.state_labels)
     for j, rec in enumerate(records):
@@ -424,20 +428,53 @@ class _OutputModel:
 
 
 class _EquationModel(_OutputModel):
-    """``theta -> A X + B U`` of the fitted state equations, every manoeuvre stacked."""
+    """``theta -> A X + B U`` of the fitted state equations, every manoeuvre stacked.
+
+    A builder that states its matrices' derivatives (``matrix_derivatives``)
+    is called for them in place of each build: the sensitivities ``d[A
+    B] [X; U]`` are exact then (the residual is linear in ``[A B]``), and
+    need no builds of their own (central differences otherwise).
+    """
 
     def __init__(self, builder, names, records):
         super().__init__(builder, names, records, [])
         self.signals = None
+        self.stated = callable(getattr(builder, "matrix_derivatives", None))
+        self.kept = None  # (theta, model, its derivatives) of the last stated call
+
+    def at(self, theta):
+        """The model at `theta` (a build, or the builder's model with its derivatives kept)."""
+        if not self.stated:
+            return self.build(theta)
+        if self.kept is None or not np.array_equal(self.kept[0], theta):
+            self.kept = (theta.copy(), *self.derivatives(theta))
+        return self.kept[1]
+
+    def _stated_ab(self, theta):
+        """``d[A B]`` (parameters, states, states + inputs) stated by the builder at `theta`."""
+        sys = self.at(theta)
+        shapes = [(theta.size,) + np.shape(m) for m in (sys.A, sys.B, sys.C, sys.D)]
+        da, db, _, _ = _stated_derivatives(self.kept[2], shapes)
+        return np.concatenate([da, db], axis=2)
+
+    def jacobian(self, theta):
+        """d(model) / d theta: (parameters, equations, frequencies), exact where stated."""
+        if not self.stated:
+            return _jacobian(self, theta)
+        d = self._stated_ab(theta)[:, self.rows]  # (parameters, equations, states + inputs)
+        return np.concatenate([d @ w for w in self.signals], axis=2)
 
     def informed(self, theta, labels):
         """The state equations whose rows of ``[A B]`` change with some parameter."""
-        base = self._rows_ab(self.build(theta))
-        changed = np.zeros(base.shape[0], dtype=bool)
-        for i in range(theta.size):
-            up = theta.copy()
-            up[i] += RELATIVE_STEP * max(abs(theta[i]), 1.0)
-            changed |= np.any(self._rows_ab(self.build(up)) != base, axis=1)
+        if self.stated:  # rows of a derivative not zero
+            changed = np.any(self._stated_ab(theta) != 0, axis=(0, 2))
+        else:
+            base = self._rows_ab(self.build(theta))
+            changed = np.zeros(base.shape[0], dtype=bool)
+            for i in range(theta.size):
+                up = theta.copy()
+                up[i] += RELATIVE_STEP * max(abs(theta[i]), 1.0)
+                changed |= np.any(self._rows_ab(self.build(up)) != base, axis=1)
         rows = [k for k, c in zip(labels, changed) if c]
         if not rows:
             raise ValueError("no state equation of the model depends on the parameters of "
@@ -456,7 +493,7 @@ class _EquationModel(_OutputModel):
                         for rec in self.records]  # [X; U] per manoeuvre
 
     def __call__(self, theta):
-        ab = self._rows_ab(self.build(theta))[self.rows]
+        ab = self._rows_ab(self.at(theta))[self.rows]
         self.evaluations += 1
         return np.concatenate([ab @ w for w in self.signals], axis=1)
 
@@ -493,6 +530,7 @@ class _StateSpaceModel:
         self.lead_shift = np.tile(self.distinct, self.u.shape[0]) if self.by_input else self.shift
         mats = self._selected(first)
         self.layout = [m.shape for m in mats]
+        self.shapes = [np.shape(m) for m in (first.A, first.B, first.C, first.D)]  # every output
         self.output_shift = np.tile(self.distinct, mats[2].shape[0])  # W's columns, all states
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
@@ -622,13 +660,9 @@ class _StateSpaceModel:
 
     def _flat(self, derivs):
         """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
-        da, db, dc, dd = (np.asarray(m, dtype=float) for m in derivs)
-        parts = (da, db, dc[:, self.rows], dd[:, self.rows])
         p = len(self.names)
-        if any(m.shape != (p,) + shape for m, shape in zip(parts, self.layout)):
-            raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, "
-                             "dD)) with shapes (parameters,) + those of sys.A, B, C, D; got "
-                             f"{[m.shape for m in (da, db, dc, dd)]}")
+        da, db, dc, dd = _stated_derivatives(derivs, [(p,) + shape for shape in self.shapes])
+        parts = (da, db, dc[:, self.rows], dd[:, self.rows])
         return np.concatenate([m.reshape(p, -1) for m in parts], axis=1)
 
     def _differences(self, theta, flat):
@@ -693,6 +727,16 @@ class _StateSpaceModel:
             rows = state if cover is None else self.cover_rows
             sens[owners] += np.add.reduceat(w[rows] * g[:, None, :], firsts, axis=0)
         return sens
+
+
+def _stated_derivatives(derivs, shapes):
+    """A builder's stated ``(dA, dB, dC, dD)`` as float arrays, refused unless of `shapes`."""
+    mats = [np.asarray(m, dtype=float) for m in derivs]
+    if [m.shape for m in mats] != list(shapes):
+        raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, dD)) "
+                         "with shapes (parameters,) + those of sys.A, B, C, D; got "
+                         f"{[m.shape for m in mats]}")
+    return mats
 
 
 def _schur(a):
