@@ -199,3 +199,53 @@ def test_a_start_with_a_pole_on_the_grid_is_refused_naming_initial(damping):
         us.frequency_output_error(_oscillator, {"k": 4.0, "c": damping}, data)
     fit = us.frequency_output_error(_oscillator, {"k": 4.0, "c": 1e-6}, data)  # near, not on
     assert fit.success and abs(fit.params["c"] - truth["c"]) < 5 * fit.std["c"] + 0.05
+
+
+def _two_inputs(p):
+    """The short period driven by the elevator and a flap: two inputs, alpha and q measured."""
+    a = [[p["Za"], 1.0], [p["Ma"], p["Mq"]]]
+    return control.ss(a, [[-0.1, p["Zf"]], [p["Md"], 0.5]], np.eye(2), np.zeros((2, 2)),
+                      inputs=["elevator", "flap"], outputs=["alpha", "q"],
+                      states=["alpha", "q"])
+
+
+@pytest.mark.parametrize("grids", ["shared", "apart"])
+def test_manoeuvres_on_shared_or_other_grids_fit_as_the_frequency_by_frequency_solve(grids):
+    # reference: the generic path (the model seen through frequency_response: python-control's
+    # matrices solved at each frequency, sensitivities by central differences) and, at the
+    # estimate, the fitted transforms recomputed by np.linalg.solve of (j omega I - A) X = B
+    # at each frequency. Two inputs: the state-space path solves R B at the distinct
+    # frequencies when the manoeuvres share them (fewer columns than R B U), R B U otherwise
+    truth = {"Za": -1.2, "Ma": -8.0, "Mq": -1.5, "Md": -6.0, "Zf": -0.3}
+    sys = _two_inputs(truth)
+    rng = np.random.default_rng(4)
+    records = []
+    for j, band in enumerate(((0.5, 8.0), (1.0, 15.0), (0.3, 6.0))):
+        u = np.zeros((2, T.size))
+        on = T <= 50.0
+        u[0, on] = us.frequency_sweep(T[on], band, 0.05, method="logarithmic")
+        u[1, on] = us.frequency_sweep(T[on], band[::-1], 0.03, method="linear")
+        y = control.forced_response(sys, T, u).outputs
+        noisy = {k: y[i] + 0.002 * rng.standard_normal(T.size)
+                 for i, k in enumerate(["alpha", "q"])}
+        omega = OMEGA[::4] if grids == "shared" else OMEGA[j::4]
+        records.append(us.fourier_transform(us.FlightData(
+            T, {"elevator": u[0], "flap": u[1]}, noisy), omega))
+    start = {k: 0.7 * v for k, v in truth.items()}
+    fast = us.frequency_output_error(_two_inputs, start, records)
+    generic = us.frequency_output_error(lambda p: _Wrapped(_two_inputs(p)), start, records)
+    assert fast.success and generic.success
+    for k, v in truth.items():
+        assert fast.params[k] == pytest.approx(generic.params[k], rel=1e-7)
+        assert fast.std[k] == pytest.approx(generic.std[k], rel=1e-5)
+        assert abs(fast.params[k] - v) < 4.5 * fast.std[k]
+    # (the fit's models are the affine form's prediction from forward differences: within
+    # about 1e-11 of a build)
+    est = _two_inputs(fast.params)
+    a, b = np.asarray(est.A), np.asarray(est.B)
+    for rec, fitted in zip(records, fast.fitted):
+        u = np.stack([rec.inputs["elevator"], rec.inputs["flap"]])
+        x = np.stack([np.linalg.solve(1j * w * np.eye(2) - a, b @ u[:, k])
+                      for k, w in enumerate(rec.omega)], axis=1)
+        for i, k in enumerate(["alpha", "q"]):
+            np.testing.assert_allclose(fitted[k], x[i], rtol=1e-9, atol=1e-12 * np.abs(x).max())
