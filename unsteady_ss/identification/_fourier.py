@@ -246,15 +246,16 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     if data.time.size < MIN_TRANSFORM_SAMPLES:
         raise ValueError(f"data must hold at least {MIN_TRANSFORM_SAMPLES} samples for the "
                          f"transform's end corrections; got {data.time.size}")
-    nyquist = np.pi / data.dt
+    dt = data.dt
+    nyquist = np.pi / dt
     if np.max(np.abs(omega)) > nyquist * (1.0 + UNIFORM_GRID_RTOL):
         raise ValueError(f"omega must be within the Nyquist band |omega| <= pi / dt = "
                          f"{nyquist:.6g} rad/s; got {float(np.max(np.abs(omega)))!r}")
     x = np.stack(list(data.inputs.values()) + list(data.outputs.values()))
-    sums = sampled_sums(x, data.dt, omega)  # every signal in one transform
+    sums = sampled_sums(x, dt, omega)  # every signal in one transform
     n_in = len(data.inputs)
     transforms = [_finite_integral(x[rows], sums[rows],
-                                   _end_weights(x.shape[-1], data.dt, omega.tobytes(), kind))
+                                   _end_weights(x.shape[-1], dt, omega.tobytes(), kind))
                   for rows, kind in ((slice(0, n_in), hold), (slice(n_in, None), "cubic"))]
     return FrequencyData(omega, dict(zip(data.inputs, transforms[0])),
                          dict(zip(data.outputs, transforms[1])))

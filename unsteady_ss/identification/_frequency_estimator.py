@@ -688,18 +688,19 @@ class _StateSpaceModel:
     def _stacked(self, derivs):
         """The derivatives as :meth:`jacobian` takes them.
 
-        The rows ``p n + i`` of ``[dA, dB]`` (state ``i``'s equation, for
-        parameter ``p``) that are not zero, their ``dA`` and ``dB U``, and
-        ``dC (p o, n)``, ``dD U (p o, K)``: a parameter of an aircraft model
-        enters a few equations. Then those rows' states ``i``, where each
-        parameter's rows start among them, and those parameters.
+        ``dC (p o, n)`` over the rows ``p n + i`` of ``[dA, dB]`` (state
+        ``i``'s equation, for parameter ``p``) that are not zero, one matrix
+        (a parameter of an aircraft model enters a few equations), ``dD U``
+        over those rows' ``dB U`` (what does not depend on ``X``), then those
+        rows' states ``i``, where each parameter's rows start among them,
+        and those parameters.
         """
         da, db, dc, dd = (np.ascontiguousarray(m.reshape(m.shape[0] * m.shape[1], m.shape[2]))
                           for m in self._split(derivs))
         changed = np.flatnonzero(np.any(da != 0, axis=1) | np.any(db != 0, axis=1))
         owner, state = np.divmod(changed, max(self.layout[0][0], 1))
         firsts = np.flatnonzero(np.diff(owner, prepend=-1))  # where each parameter's rows start
-        return (da[changed], _real_times(db[changed], self.u), dc, _real_times(dd, self.u),
+        return (np.vstack([dc, da[changed]]), _real_times(np.vstack([dd, db[changed]]), self.u),
                 state, firsts, owner[firsts])
 
     def jacobian(self, theta):
@@ -712,20 +713,20 @@ class _StateSpaceModel:
             blocks = self._stacked(derivs)
             if self.affine is None:
                 self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
-                self.cover = np.unique(blocks[4])  # the equations they change
+                self.cover = np.unique(blocks[2])  # the equations they change
                 self.cover_shift = np.concatenate([self.lead_shift, np.tile(
                     self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
-                self.cover_rows = np.searchsorted(self.cover, blocks[4])  # W's row of each
+                self.cover_rows = np.searchsorted(self.cover, blocks[2])  # W's row of each
                 self.affine = True if self.assume else None  # assumed: predicted from here
-        da, dbu, dc, ddu, state, firsts, owners = blocks
+        dcda, ddbu, state, firsts, owners = blocks
         p, count, outs = theta.size, x.shape[1], w.shape[1]
         # dY = dC X + dD U + C R (dA X + dB U), every parameter at once; C R = W summed
         # over the equations a parameter changes
-        sens = (_real_times(dc, x) + ddu).reshape(p, outs, count)
+        both = _real_times(dcda, x) + ddbu  # dC X + dD U, then those rows of dA X + dB U
+        sens = both[:p * outs].reshape(p, outs, count)
         if state.size:
-            g = _real_times(da, x) + dbu  # those rows of dA X + dB U
             rows = state if cover is None else self.cover_rows
-            sens[owners] += np.add.reduceat(w[rows] * g[:, None, :], firsts, axis=0)
+            sens[owners] += np.add.reduceat(w[rows] * both[p * outs:, None, :], firsts, axis=0)
         return sens
 
 
@@ -839,23 +840,23 @@ def _information(jac, s, v=None):
     """
     p = jac.shape[0]
     both = jac if v is None else np.concatenate([jac, v[None]])
-    flat = both.reshape(both.shape[0], -1)  # (parameters [, v], outputs * frequencies)
-    weighted = (_pseudo_inverse(s) @ both).reshape(flat.shape)
-    product = 2 * np.real(flat.conj() @ weighted.T)
+    # Re(J^H S^+ J) = Re((L J)^H L J) = (L J)'s real and imaginary parts, side by side,
+    # times their transpose: one real product
+    white = (_whitening(s) @ both).reshape(both.shape[0], -1).view(np.float64)
+    product = 2 * (white @ white.T)
     return product[:p, :p], None if v is None else product[:p, p]
 
 
-def _pseudo_inverse(s):
-    """``np.linalg.pinv(s, hermitian=True)`` of a Hermitian `s`, by one ``eigh``.
+def _whitening(s):
+    """``L`` (rank, outputs) with ``L^H L = S^+`` for a positive semi-definite `s`, by one ``eigh``.
 
-    Its rule (eigenvalues below ``1e-15`` of the largest in magnitude
-    dropped) without its general set-up, most of the cost for the few
-    outputs' ``S``.
+    The pseudo-inverse's rule (numpy's ``pinv``: eigenvalues not above
+    ``1e-15`` of the largest dropped) with ``L = diag(lambda^-1/2) V^H``
+    of the ones kept.
     """
     values, vectors = np.linalg.eigh(s)
-    size = np.abs(values)
-    kept = size > _PINV_RCOND * size.max(initial=0.0)
-    return (vectors[:, kept] / values[kept]) @ vectors[:, kept].conj().T
+    kept = values > _PINV_RCOND * np.abs(values).max(initial=0.0)
+    return (vectors[:, kept] / np.sqrt(values[kept])).conj().T
 
 
 class _Fit(NamedTuple):
