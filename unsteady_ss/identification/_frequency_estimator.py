@@ -615,7 +615,7 @@ class _StateSpaceModel:
         ``X``: one back substitution. Returned as ``(equations or None for
         all, W's rows)``.
         """
-        if self.cache is not None and np.array_equal(self.cache[0], theta):
+        if self.cache is not None and (self.cache[0] == theta).all():
             return self.cache[1:]
         flat = self.matrices(theta)
         a, b, c, _ = self._split(flat)
@@ -632,11 +632,10 @@ class _StateSpaceModel:
         else:  # R B U at each frequency
             lead = zh @ _real_times(b, self.u)
             rhs = lead if cover is None else np.hstack([lead, zh[:, cover].repeat(count, axis=1)])
-        solved = z @ _back_substitution(t, columns, rhs)
-        split = self.lead_shift.size
-        x = self._states(solved[:, :split])
-        if cover is not None:  # C R e_i, i in cover
-            w = (c @ solved[:, split:]).reshape(outs, cover.size, count).transpose(1, 0, 2)
+        y, split = _back_substitution(t, columns, rhs), self.lead_shift.size
+        x = self._states(z @ y[:, :split])
+        if cover is not None:  # C R e_i = (C Z) y_i, i in cover
+            w = ((c @ z) @ y[:, split:]).reshape(outs, cover.size, count).transpose(1, 0, 2)
         else:
             rows = (c @ z).T[::-1].repeat(count, axis=1)  # (states reversed, outs * count)
             w = _back_substitution(t.T[::-1, ::-1], self.output_shift, rows)[::-1]
