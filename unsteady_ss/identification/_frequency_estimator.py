@@ -58,6 +58,7 @@ from typing import NamedTuple
 import control
 import numpy as np
 import scipy.linalg
+from scipy.linalg import lapack
 
 from .._frozen import ReadOnlyDict
 from .._record import ComplexVector
@@ -83,6 +84,10 @@ RELATIVE_STEP = 1e-6
 
 #: Most halvings of a Gauss-Newton step that raises the cost.
 MAX_HALVINGS = 20
+
+# Eigenvalues of the residual covariance ``S`` below this share of the
+# largest are dropped from its inverse (numpy's ``pinv`` default).
+_PINV_RCOND = 1e-15
 
 #: A model is refused at a frequency where a pivot ``j omega - U_ii`` of its
 #: Schur form is within this of its matrices' scale (``1 + max|j omega| +
@@ -272,7 +277,11 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
     ----------
     builder : callable
         ``builder(params: dict) -> control.StateSpace`` (continuous,
-        seconds, states and inputs named as the data's signals).
+        seconds, states and inputs named as the data's signals). A
+        builder that states its matrices' derivatives,
+        ``matrix_derivatives(params) -> (sys, (dA, dB, dC, dD))`` (as for
+        :func:`frequency_output_error`), is called for them in place of
+        each build: the sensitivities are then exact and cost no builds.
     initial : mapping
         Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FrequencyData or sequence of FrequencyData
@@ -328,7 +337,7 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
     names, theta, records, max_iterations, tolerance = _checked(
         builder, initial, data, max_iterations, tolerance)
     model = _EquationModel(builder, names, records)
-    sys = model.build(theta)
+    sys = model.at(theta)
     as_instance(sys, "builder(params)", control.StateSpace, "a control.StateSpace")
     labels = list(sys.state_labels)
     for j, rec in enumerate(records):
@@ -419,20 +428,53 @@ class _OutputModel:
 
 
 class _EquationModel(_OutputModel):
-    """``theta -> A X + B U`` of the fitted state equations, every manoeuvre stacked."""
+    """``theta -> A X + B U`` of the fitted state equations, every manoeuvre stacked.
+
+    A builder that states its matrices' derivatives (``matrix_derivatives``)
+    is called for them in place of each build: the sensitivities ``d[A
+    B] [X; U]`` are exact then (the residual is linear in ``[A B]``), and
+    need no builds of their own (central differences otherwise).
+    """
 
     def __init__(self, builder, names, records):
         super().__init__(builder, names, records, [])
         self.signals = None
+        self.stated = callable(getattr(builder, "matrix_derivatives", None))
+        self.kept = None  # (theta, model, its derivatives) of the last stated call
+
+    def at(self, theta):
+        """The model at `theta` (a build, or the builder's model with its derivatives kept)."""
+        if not self.stated:
+            return self.build(theta)
+        if self.kept is None or not np.array_equal(self.kept[0], theta):
+            self.kept = (theta.copy(), *self.derivatives(theta))
+        return self.kept[1]
+
+    def _stated_ab(self, theta):
+        """``d[A B]`` (parameters, states, states + inputs) stated by the builder at `theta`."""
+        sys = self.at(theta)
+        shapes = [(theta.size,) + np.shape(m) for m in (sys.A, sys.B, sys.C, sys.D)]
+        da, db, _, _ = _stated_derivatives(self.kept[2], shapes)
+        return np.concatenate([da, db], axis=2)
+
+    def jacobian(self, theta):
+        """d(model) / d theta: (parameters, equations, frequencies), exact where stated."""
+        if not self.stated:
+            return _jacobian(self, theta)
+        d = self._stated_ab(theta)[:, self.rows]  # (parameters, equations, states + inputs)
+        return np.concatenate([d @ w for w in self.signals], axis=2)
 
     def informed(self, theta, labels):
         """The state equations whose rows of ``[A B]`` change with some parameter."""
-        base = self._rows_ab(self.build(theta))
-        changed = np.zeros(base.shape[0], dtype=bool)
-        for i in range(theta.size):
-            up = theta.copy()
-            up[i] += RELATIVE_STEP * max(abs(theta[i]), 1.0)
-            changed |= np.any(self._rows_ab(self.build(up)) != base, axis=1)
+        if self.stated:  # rows of a derivative not zero
+            changed = np.any(self._stated_ab(theta) != 0, axis=(0, 2))
+        else:
+            base = self._rows_ab(self.build(theta))
+            changed = np.zeros(base.shape[0], dtype=bool)
+            for i in range(theta.size):
+                up = theta.copy()
+                up[i] += RELATIVE_STEP * max(abs(theta[i]), 1.0)
+                changed |= np.any(self._rows_ab(self.build(up)) != base, axis=1)
         rows = [k for k, c in zip(labels, changed) if c]
         if not rows:
             raise ValueError("no state equation of the model depends on the parameters of "
@@ -451,7 +493,7 @@ class _EquationModel(_OutputModel):
                         for rec in self.records]  # [X; U] per manoeuvre
 
     def __call__(self, theta):
-        ab = self._rows_ab(self.build(theta))[self.rows]
+        ab = self._rows_ab(self.at(theta))[self.rows]
         self.evaluations += 1
         return np.concatenate([ab @ w for w in self.signals], axis=1)
 
@@ -479,14 +521,24 @@ class _StateSpaceModel:
         self.u = np.concatenate([np.stack([rec.inputs[k] for k in plain.inputs])
                                  for rec in self.records], axis=1)  # (inputs, K), every manoeuvre
         self.shift = 1j * np.concatenate([rec.omega for rec in self.records])
+        # the distinct frequencies of every manoeuvre (each frequency's index among them):
+        # R's columns there serve every manoeuvre, and R B too where that is fewer columns
+        # than R B U at each manoeuvre's frequencies
+        distinct, self.where = np.unique(self.shift.imag, return_inverse=True)
+        self.distinct = 1j * distinct
+        self.by_input = self.u.shape[0] * distinct.size < self.shift.size
+        self.lead_shift = np.tile(self.distinct, self.u.shape[0]) if self.by_input else self.shift
         mats = self._selected(first)
         self.layout = [m.shape for m in mats]
+        self.shapes = [np.shape(m) for m in (first.A, first.B, first.C, first.D)]  # every output
+        self.output_shift = np.tile(self.distinct, mats[2].shape[0])  # W's columns, all states
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
         # the builder's own derivatives (its matrix_derivatives), if it states them
         self.stated = None if stated is None else {theta.tobytes(): self._flat(stated)}
         self.assume, self.refused = False, False
         self.affine = self.base = self.derivs = self.blocks = self.cover = self.cache = None
+        self.cover_shift = self.cover_rows = None
         self.evaluations = 0
 
     @property
@@ -549,40 +601,55 @@ class _StateSpaceModel:
 
         One complex Schur form ``A = Z T Z^H`` (``T`` upper triangular) serves
         every frequency of every manoeuvre: ``R = Z (j omega I - T)^-1 Z^H``,
-        both solves back substitutions over all frequencies at once
+        the solves one back substitution over all their columns at once
         (backward stable, defective or repeated eigenvalues included, as a
-        lag-state chain's are), ``(s I - T) x' = Z^H B U`` and ``(s I -
-        T)^T w' = (C Z)^T`` side by side, the second with its states in
-        reverse order (an upper triangular system then). ``X`` is (states,
-        K), ``W`` (states, outputs, K). Once the affine form holds, and its
-        parameters enter no more state equations than there are outputs,
-        ``W``'s rows of those equations alone, ``C R e_i``, from columns of
-        ``R`` solved with ``X``: one back substitution. Returned as
-        ``(equations or None for all, W's rows)``.
+        lag-state chain's are), each column at its own frequency. ``R``'s
+        columns are solved at the manoeuvres' distinct frequencies (once
+        for manoeuvres on one grid): ``R B`` there if that is fewer columns
+        than ``R B U`` at each manoeuvre's frequencies. ``X`` is (states,
+        K), ``W`` (states, outputs, K); ``W`` from ``(s I - T)^T w' = (C
+        Z)^T``, its states in reverse order (an upper triangular system
+        then). Once the affine form holds, and its parameters enter no
+        more state equations than there are outputs, ``W``'s rows of those
+        equations alone, ``C R e_i``, from columns of ``R`` solved with
+        ``X``: one back substitution. Returned as ``(equations or None for
+        all, W's rows)``.
         """
-        if self.cache is not None and np.array_equal(self.cache[0], theta):
+        if self.cache is not None and (self.cache[0] == theta).all():
             return self.cache[1:]
         flat = self.matrices(theta)
         a, b, c, _ = self._split(flat)
-        t, z = scipy.linalg.schur(a, output="complex")
-        n, outs, count = a.shape[0], c.shape[0], self.shift.size
-        rhs = z.conj().T @ _real_times(b, self.u)
+        t, z = _schur(a)
+        zh, (n, outs, count) = z.conj().T, (a.shape[0], c.shape[0], self.distinct.size)
         cover = self.cover if self.affine else None
-        if cover is not None and cover.size <= outs:  # R's columns of those equations alone
-            rhs = np.concatenate([rhs[:, None], np.broadcast_to(
-                z.conj()[cover].T[:, :, None], (n, cover.size, count))], axis=1)
-            y = _back_substitution(t, self.shift, rhs)
-            x = z @ y[:, 0]
-            w = ((c @ z) @ y[:, 1:].reshape(n, cover.size * count)).reshape(
-                outs, cover.size, count).transpose(1, 0, 2)  # C R e_i, i in cover
+        if cover is None or cover.size > outs:
+            cover, columns = None, self.lead_shift
+        else:  # R's columns of those equations alone, solved with X's
+            columns = self.cover_shift
+        if self.by_input:  # R B at each distinct frequency
+            lead = zh @ b if cover is None else np.hstack([zh @ b, zh[:, cover]])
+            rhs = lead.repeat(count, axis=1)
+        else:  # R B U at each frequency
+            lead = zh @ _real_times(b, self.u)
+            rhs = lead if cover is None else np.hstack([lead, zh[:, cover].repeat(count, axis=1)])
+        y, split = _back_substitution(t, columns, rhs), self.lead_shift.size
+        x = self._states(z @ y[:, :split])
+        if cover is not None:  # C R e_i = (C Z) y_i, i in cover
+            w = ((c @ z) @ y[:, split:]).reshape(outs, cover.size, count).transpose(1, 0, 2)
         else:
-            cover = None
-            x = z @ _back_substitution(t, self.shift, rhs)
-            rows = np.broadcast_to((c @ z).T[::-1, :, None], (n, outs, count))
-            w = _back_substitution(t.T[::-1, ::-1], self.shift, rows)[::-1]  # states reversed
-            w = (np.conj(z) @ w.reshape(n, outs * count)).reshape(n, outs, count)
+            rows = (c @ z).T[::-1].repeat(count, axis=1)  # (states reversed, outs * count)
+            w = _back_substitution(t.T[::-1, ::-1], self.output_shift, rows)[::-1]
+            w = (np.conj(z) @ w).reshape(n, outs, count)
+        w = w[..., self.where]
         self.cache = (theta.copy(), flat, x, (cover, w))
         return flat, x, (cover, w)
+
+    def _states(self, solved):
+        """``X = R B U`` (states, K) from the solved ``Z y``: ``R B U``, or ``R B`` by input."""
+        if not self.by_input:
+            return solved
+        rb = solved.reshape(solved.shape[0], self.u.shape[0], self.distinct.size)
+        return (rb[..., self.where] * self.u).sum(axis=1)  # (states, inputs, K) by U
 
     def __call__(self, theta):
         self.evaluations += 1
@@ -592,13 +659,9 @@ class _StateSpaceModel:
 
     def _flat(self, derivs):
         """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
-        da, db, dc, dd = (np.asarray(m, dtype=float) for m in derivs)
-        parts = (da, db, dc[:, self.rows], dd[:, self.rows])
         p = len(self.names)
-        if any(m.shape != (p,) + shape for m, shape in zip(parts, self.layout)):
-            raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, "
-                             "dD)) with shapes (parameters,) + those of sys.A, B, C, D; got "
-                             f"{[m.shape for m in (da, db, dc, dd)]}")
+        da, db, dc, dd = _stated_derivatives(derivs, [(p,) + shape for shape in self.shapes])
+        parts = (da, db, dc[:, self.rows], dd[:, self.rows])
         return np.concatenate([m.reshape(p, -1) for m in parts], axis=1)
 
     def _differences(self, theta, flat):
@@ -624,15 +687,20 @@ class _StateSpaceModel:
     def _stacked(self, derivs):
         """The derivatives as :meth:`jacobian` takes them.
 
-        The rows ``p n + i`` of ``[dA, dB]`` (state ``i``'s equation, for
-        parameter ``p``) that are not zero, their ``dA`` and ``dB U``, and
-        ``dC (p o, n)``, ``dD U (p o, K)``: a parameter of an aircraft model
-        enters a few equations.
+        ``dC (p o, n)`` over the rows ``p n + i`` of ``[dA, dB]`` (state
+        ``i``'s equation, for parameter ``p``) that are not zero, one matrix
+        (a parameter of an aircraft model enters a few equations), ``dD U``
+        over those rows' ``dB U`` (what does not depend on ``X``), then those
+        rows' states ``i``, where each parameter's rows start among them,
+        and those parameters.
         """
         da, db, dc, dd = (np.ascontiguousarray(m.reshape(m.shape[0] * m.shape[1], m.shape[2]))
                           for m in self._split(derivs))
         changed = np.flatnonzero(np.any(da != 0, axis=1) | np.any(db != 0, axis=1))
-        return changed, da[changed], _real_times(db[changed], self.u), dc, _real_times(dd, self.u)
+        owner, state = np.divmod(changed, max(self.layout[0][0], 1))
+        firsts = np.flatnonzero(np.diff(owner, prepend=-1))  # where each parameter's rows start
+        return (np.vstack([dc, da[changed]]), _real_times(np.vstack([dd, db[changed]]), self.u),
+                state, firsts, owner[firsts])
 
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
@@ -644,48 +712,78 @@ class _StateSpaceModel:
             blocks = self._stacked(derivs)
             if self.affine is None:
                 self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
-                self.cover = np.unique(blocks[0] % x.shape[0])  # the equations they change
+                self.cover = np.unique(blocks[2])  # the equations they change
+                self.cover_shift = np.concatenate([self.lead_shift, np.tile(
+                    self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
+                self.cover_rows = np.searchsorted(self.cover, blocks[2])  # W's row of each
                 self.affine = True if self.assume else None  # assumed: predicted from here
-        changed, da, dbu, dc, ddu = blocks
-        p, (n, count), outs = theta.size, x.shape, w.shape[1]
+        dcda, ddbu, state, firsts, owners = blocks
+        p, count, outs = theta.size, x.shape[1], w.shape[1]
         # dY = dC X + dD U + C R (dA X + dB U), every parameter at once; C R = W summed
         # over the equations a parameter changes
-        sens = (_real_times(dc, x) + ddu).reshape(p, outs, count)
-        if changed.size:
-            owner, state = np.divmod(changed, n)
-            firsts = np.flatnonzero(np.r_[True, owner[1:] != owner[:-1]])
-            g = _real_times(da, x) + dbu  # those rows of dA X + dB U
-            rows = state if cover is None else np.searchsorted(cover, state)
-            sens[owner[firsts]] += np.add.reduceat(w[rows] * g[:, None, :], firsts, axis=0)
+        both = _real_times(dcda, x) + ddbu  # dC X + dD U, then those rows of dA X + dB U
+        sens = both[:p * outs].reshape(p, outs, count)
+        if state.size:
+            rows = state if cover is None else self.cover_rows
+            sens[owners] += np.add.reduceat(w[rows] * both[p * outs:, None, :], firsts, axis=0)
         return sens
 
 
-def _back_substitution(upper, shift, rhs):
-    """Solve ``(s_k I - U) y_k = r_k`` for an upper triangular ``U`` and every ``s_k`` at once.
+def _stated_derivatives(derivs, shapes):
+    """A builder's stated ``(dA, dB, dC, dD)`` as float arrays, refused unless of `shapes`."""
+    mats = [np.asarray(m, dtype=float) for m in derivs]
+    if [m.shape for m in mats] != list(shapes):
+        raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, dD)) "
+                         "with shapes (parameters,) + those of sys.A, B, C, D; got "
+                         f"{[m.shape for m in mats]}")
+    return mats
 
-    `upper` (n, n), `shift` the ``s_k = j omega_k`` (K,), `rhs` (n, ..., K),
-    the state first: back substitution, one state at a time, vectorised
-    over the frequencies and the other axes (``y_i = r_i / p_i + (sum_j
-    U_ij y_j) / p_i``, the pivots ``p_i = s_k - U_ii`` inverted once).
+
+def _schur(a):
+    """The complex Schur form ``(T, Z)`` of a real `a`: ``scipy.linalg.schur(a, "complex")``.
+
+    LAPACK's ``zgees`` called once (the wrapper asks it for its workspace
+    first, a second call); not finite, or no convergence, is a ``ValueError``
+    as there (a failed step in a search).
+    """
+    if not np.isfinite(a).all():
+        raise ValueError("the model's A is not finite")
+    if a.size == 0:  # no states (zgees refuses an empty matrix)
+        return np.zeros(a.shape, dtype=complex), np.zeros(a.shape, dtype=complex)
+    t, _, _, z, _, info = lapack.zgees(_unsorted, a)
+    if info:
+        raise ValueError(f"no Schur form of the model's A (LAPACK zgees info {info})")
+    return t, z
+
+
+def _unsorted(_):
+    """``zgees``'s eigenvalue selection, unused (no ordering asked)."""
+    return None
+
+
+def _back_substitution(upper, shift, rhs):
+    """Solve ``(s_c I - U) y_c = r_c`` for an upper triangular ``U``, each column its own ``s_c``.
+
+    `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, C): back
+    substitution, one state at a time, vectorised over the columns (``y_i =
+    r_i / p_i + (sum_j U_ij y_j) / p_i``, the pivots ``p_i = s_c - U_ii``
+    inverted once).
     """
     n = upper.shape[0]
-    pivots = shift - np.diag(upper)[:, None]  # (n, K)
+    pivots = shift - np.diag(upper)[:, None]  # (n, C)
     scale = 1.0 + np.abs(shift).max(initial=0.0) + np.abs(upper).max(initial=0.0)
-    if np.any(np.abs(pivots) <= POLE_RTOL * scale):  # a failed step in a search
+    if (np.abs(pivots) <= POLE_RTOL * scale).any():  # a failed step in a search
         raise ValueError("the model has a pole on the imaginary axis at one of the "
                          "frequencies (its response is infinite there, or beyond "
                          "1 / POLE_RTOL of its matrices' scale)")
-    columns = int(np.prod(rhs.shape[1:]))
-    inverse = np.broadcast_to((1.0 / pivots).reshape((n,) + (1,) * (rhs.ndim - 2)
-                                                     + shift.shape), rhs.shape).reshape(n, columns)
-    y = rhs.reshape(n, columns) * inverse  # r_i / p_i, then the sums added state by state
-    strict = np.triu(upper, 1)
-    part = np.empty(columns, dtype=complex)
-    for i in range(n - 2, -1, -1):  # the states below i solved
-        np.matmul(strict[i, i + 1:], y[i + 1:], out=part)
+    inverse = 1.0 / pivots
+    y = rhs * inverse  # r_i / p_i, then the sums added state by state
+    part = np.empty(shift.size, dtype=complex)
+    for i in range(n - 2, -1, -1):  # the states below i solved (row i right of the diagonal)
+        np.matmul(upper[i, i + 1:], y[i + 1:], out=part)
         part *= inverse[i]
         y[i] += part
-    return y.reshape(rhs.shape)
+    return y
 
 
 def _real_times(m, x):
@@ -733,12 +831,31 @@ def _jacobian(model, theta):
     return np.array(columns)
 
 
-def _information(jac, s):
-    """``M = 2 Re sum_k J_k^H S^-1 J_k`` (Fisher, complex Gaussian) and ``S^-1``."""
-    s_inv = np.linalg.pinv(s)
-    flat = jac.reshape(jac.shape[0], -1)  # (parameters, outputs * frequencies)
-    weighted = (s_inv @ jac).reshape(flat.shape)
-    return 2 * np.real(flat.conj() @ weighted.T), s_inv
+def _information(jac, s, v=None):
+    """``M = 2 Re sum_k J_k^H S^-1 J_k`` (Fisher, complex Gaussian) and, with `v`, the gradient.
+
+    The gradient ``2 Re sum_k J_k^H S^-1 v_k`` of the residuals `v` is the
+    last column of the same product with `v` beside ``J`` (None without).
+    """
+    p = jac.shape[0]
+    both = jac if v is None else np.concatenate([jac, v[None]])
+    # Re(J^H S^+ J) = Re((L J)^H L J) = (L J)'s real and imaginary parts, side by side,
+    # times their transpose: one real product
+    white = (_whitening(s) @ both).reshape(both.shape[0], -1).view(np.float64)
+    product = 2 * (white @ white.T)
+    return product[:p, :p], None if v is None else product[:p, p]
+
+
+def _whitening(s):
+    """``L`` (rank, outputs) with ``L^H L = S^+`` for a positive semi-definite `s`, by one ``eigh``.
+
+    The pseudo-inverse's rule (numpy's ``pinv``: eigenvalues not above
+    ``1e-15`` of the largest dropped) with ``L = diag(lambda^-1/2) V^H``
+    of the ones kept.
+    """
+    values, vectors = np.linalg.eigh(s)
+    kept = values > _PINV_RCOND * np.abs(values).max(initial=0.0)
+    return (vectors[:, kept] / np.sqrt(values[kept])).conj().T
 
 
 class _Fit(NamedTuple):
@@ -797,9 +914,8 @@ def _fit(model, names, theta, z, max_iterations, tolerance):
     success, message, iteration = False, f"not converged in {max_iterations} iterations", 0
     for iteration in range(1, max_iterations + 1):
         jac = model.jacobian(theta)
-        info, s_inv = _information(jac, s)
+        info, gradient = _information(jac, s, v)
         start = identifiability(info, names) if start is None else start
-        gradient = 2 * np.real(jac.reshape(jac.shape[0], -1).conj() @ (s_inv @ v).ravel())
         delta = np.linalg.lstsq(info, gradient, rcond=None)[0]  # the Gauss-Newton step
         for _ in range(MAX_HALVINGS):
             try:
