@@ -5,7 +5,11 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
-from unsteady_ss.lti import foh_matrices, simulate_with_sensitivities
+from unsteady_ss.lti import (
+    foh_matrices,
+    simulate_with_sensitivities,
+    simulate_with_sensitivities_trusted,
+)
 
 SYS = control.ss([[-1.0, 0.0], [1.0, -2.0]], [[1.0], [0.0]], [[0.0, 1.0]], [[0.0]])
 U = np.zeros((50, 1))
@@ -79,11 +83,13 @@ def _sensitivity_args(**changes):
     ({"n_x0": 3}, ValueError, "n_x0 must be <= 2"),  # a numpy broadcasting error
     ({"n_x0": -1}, ValueError, "n_x0 must be >= 0"),
     ({"n_x0": True}, TypeError, "n_x0 must be an integer"),
-    ({"u": U[:, 0]}, TypeError, "u must be a 2-D float ndarray"),  # an IndexError
-    ({"u": np.zeros((50, 2))}, ValueError, r"u must have shape \(50, 1\); got \(50, 2\)"),
-    ({"a": [[-1.0, 0.0], [1.0, -2.0]]}, TypeError, "a must be a 2-D float ndarray"),
+    ({"u": None}, TypeError, "u must be real numbers"),
+    ({"u": np.zeros((50, 2))}, ValueError, r"u must have shape \(N, 1\) .*; got \(50, 2\)"),
+    ({"u": np.full((50, 1), np.nan)}, ValueError, "u must be finite"),
+    ({"a": [[np.nan, 0.0], [1.0, -2.0]]}, ValueError, "a must be finite"),
+    ({"d": "x"}, TypeError, "d must be real numbers"),
     ({"c": np.ones((1, 3))}, ValueError, r"c must have shape \(1, 2\)"),
-    ({"x0": np.zeros(3)}, ValueError, r"x0 must be None or have shape \(2,\)"),
+    ({"x0": np.zeros(3)}, ValueError, r"x0 must have one value per state \(2\); got 3"),
     ({"derivs": [(np.eye(3), SYS.B, SYS.C, SYS.D)]}, ValueError, r"derivs\[0\] must be"),
     # a generator would be used up by the checks before the simulation
     ({"derivs": iter([])}, TypeError, "derivs must be a list of .*; got list_iterator"),
@@ -91,6 +97,18 @@ def _sensitivity_args(**changes):
 def test_simulate_with_sensitivities_refuses_bad_arguments_naming_them(changes, error, match):
     with pytest.raises(error, match=match):
         simulate_with_sensitivities(**_sensitivity_args(**changes))
+
+
+def test_simulate_with_sensitivities_reads_array_likes_as_simulate_does():
+    # lists and a 1-D single input, as simulate takes them: the same numbers as
+    # the float arrays give (and as the kernel, which checks nothing, gives them)
+    args = _sensitivity_args()
+    y, sens = simulate_with_sensitivities(**{**args, "a": args["a"].tolist(),
+                                             "u": U[:, 0].tolist(), "x0": [0.0, 0.0]})
+    y_kernel, sens_kernel = simulate_with_sensitivities_trusted(**{**args,
+                                                                   "x0": np.zeros(2)})
+    assert np.array_equal(y, y_kernel)
+    assert all(np.array_equal(s, k) for s, k in zip(sens, sens_kernel, strict=True))
 
 
 def test_simulate_with_sensitivities_of_valid_arguments_matches_simulate():

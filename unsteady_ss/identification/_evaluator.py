@@ -65,7 +65,7 @@ import numpy as np
 
 from .._timebase import require_seconds
 from .._validation import as_names
-from ..lti import simulate, simulate_with_sensitivities
+from ..lti import simulate, simulate_with_sensitivities_trusted
 
 __all__ = [
     "AFFINE_ATOL",
@@ -214,7 +214,7 @@ def _sensitivity_piece(a, b, c, d, derivs, u, dt, x, reached, piece, stride):
     """
     lo, hi = piece
     n, p_model = a.shape[0], len(derivs)
-    y, s = simulate_with_sensitivities(a, b, c, d, derivs, u[lo:hi + 1], dt, x, n)
+    y, s = simulate_with_sensitivities_trusted(a, b, c, d, derivs, u[lo:hi + 1], dt, x, n)
     # the rows kept and the last one, (rows, q + n, p_model + n): combined there only
     kept = np.stack([_kept(column, lo, hi, u.shape[0], stride) for column in s], axis=2)
     end = np.stack([column[-1] for column in s], axis=1)
@@ -355,8 +355,8 @@ def _outputs(stride):
 
 def _with_sensitivities(stride):
     """The outputs and sensitivities at the samples of a grid `stride` times finer."""
-    if stride == 1:
-        return simulate_with_sensitivities
+    if stride == 1:  # arrays this evaluator made: the simulator need not check them
+        return simulate_with_sensitivities_trusted
     return lambda *args: strided_sensitivities(*args, stride)
 
 

@@ -10,7 +10,7 @@ Modules (private; this namespace is the layer's API)
 _exponential sums of exponentials, their fits and their lag-state realisation
 _rational    real, stable pole-residue models; vector fitting
 _blocks      named gains, summing junctions, interconnection; the unchecked NamedBlock record
-_simulation  the first-order-hold simulator, with sensitivity equations
+_simulation  the first-order-hold simulator, with sensitivity equations (and their kernel)
 _picklable   a picklable description of control.StateSpace (pickle of models)
 _frequency   with_delay: an exact delay at j omega, Padé for time; models evaluated at j omega
 """
@@ -35,7 +35,13 @@ from ._exponential import (
 )
 from ._picklable import StateSpaceDescription
 from ._rational import RationalModel, rational_block, vector_fit
-from ._simulation import foh_matrices, prefix_recursion, simulate, simulate_with_sensitivities
+from ._simulation import (
+    foh_matrices,
+    prefix_recursion,
+    simulate,
+    simulate_with_sensitivities,
+    simulate_with_sensitivities_trusted,
+)
 
 __all__ = [
     "DelayedSystem",
@@ -61,6 +67,7 @@ __all__ = [
     "signal_name",
     "simulate",
     "simulate_with_sensitivities",
+    "simulate_with_sensitivities_trusted",
     "summing_block",
     "time_base_of",
     "vector_fit",

@@ -26,7 +26,8 @@ from .._threads import single_blas_thread
 from .._validation import as_float_array, as_instance, as_int, as_positive_scalar
 
 __all__ = ["block_diagonal_basis", "foh_matrices", "prefix_recursion", "simulate",
-           "simulate_with_sensitivities", "system_matrices", "uses_prefix"]
+           "simulate_with_sensitivities", "simulate_with_sensitivities_trusted",
+           "system_matrices", "uses_prefix"]
 
 
 def system_matrices(a, b, c, d):
@@ -570,7 +571,6 @@ class _Cluster:
         return z if self.q is None else (self.q @ z).real
 
 
-@single_blas_thread
 def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     """Simulate a model and its sensitivity equations, exactly, as one augmented FOH system.
 
@@ -586,16 +586,17 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
 
     Parameters
     ----------
-    a, b, c, d : ndarray
+    a, b, c, d : array_like
         The model's matrices ``A (n, n)``, ``B (n, m)``, ``C (q, n)``,
-        ``D (q, m)`` (already validated, as by ``system_matrices``).
-    derivs : list of tuple of ndarray
-        Per model parameter, ``(A_theta, B_theta, C_theta, D_theta)``.
-    u : ndarray, shape (N, m)
-        Inputs at the samples.
+        ``D (q, m)``, finite and real (as for :func:`simulate`).
+    derivs : list or tuple of tuple of ndarray
+        Per model parameter, ``(A_theta, B_theta, C_theta, D_theta)``, of
+        the shapes of ``A, B, C, D``.
+    u : array_like, shape (N, m)
+        Inputs at the samples (a 1-D array for a single input).
     dt : float
-        Sample interval.
-    x0 : ndarray (n,) or None
+        Sample interval, > 0.
+    x0 : array_like (n,) or None
         Initial state (None: 0).
     n_x0 : int
         Also the sensitivities to the first `n_x0` initial states (last).
@@ -610,14 +611,17 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     Raises
     ------
     ValueError, TypeError
-        For a `dt` that is not > 0, arrays of inconsistent shapes or a bad
-        `n_x0` (naming the argument; values are not checked again).
+        As :func:`simulate` for the matrices, `u`, `dt` and `x0`; for
+        `derivs` not a list of four matrices of the shapes of `a`, `b`,
+        `c`, `d`, or an `n_x0` not an integer in ``[0, n]`` (naming the
+        argument).
     FloatingPointError
         If the response overflows.
 
     See Also
     --------
     simulate : the outputs alone.
+    simulate_with_sensitivities_trusted : the same of arguments already checked.
     unsteady_ss.output_error : the estimator whose Gauss-Newton steps use them.
 
     Examples
@@ -633,7 +637,75 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
     >>> y[-1].round(6), sens[0][-1].round(6), round(1 - 2 / np.e, 6)
     (array([0.632121]), array([0.264241]), 0.264241)
     """
-    dt = _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0)
+    a, b, c, d = system_matrices(a, b, c, d)
+    dt = as_positive_scalar(dt, "dt")
+    u, x0 = _inputs_and_start(u, x0, a.shape[0], b.shape[1])
+    n_x0 = as_int(n_x0, "n_x0", minimum=0, maximum=a.shape[0])
+    as_instance(derivs, "derivs", (list, tuple), "a list of (A, B, C, D) derivatives")
+    for i, deriv in enumerate(derivs):
+        if len(deriv) != 4 or any(np.shape(x) != m.shape
+                                  for x, m in zip(deriv, (a, b, c, d), strict=True)):
+            raise ValueError(f"derivs[{i}] must be (A_theta, B_theta, C_theta, D_theta) of the "
+                             f"shapes of a, b, c, d; got {[np.shape(x) for x in deriv]}")
+    return simulate_with_sensitivities_trusted(a, b, c, d, derivs, u, dt, x0, n_x0)
+
+
+@single_blas_thread
+def simulate_with_sensitivities_trusted(a, b, c, d, derivs, u, dt, x0, n_x0):
+    """Simulate a model and its sensitivity equations, trusting its inputs (no checks).
+
+    The kernel of :func:`simulate_with_sensitivities`, for a caller that
+    made the arguments itself (the estimators, once per evaluation): it
+    checks nothing, and arguments of another form fail in numpy's own terms
+    or give wrong numbers.
+
+    Parameters
+    ----------
+    a, b, c, d : ndarray
+        Finite 2-D float arrays ``A (n, n)``, ``B (n, m)``, ``C (q, n)``,
+        ``D (q, m)``.
+    derivs : list of tuple of ndarray
+        Per model parameter, ``(A_theta, B_theta, C_theta, D_theta)`` of
+        those shapes.
+    u : ndarray, shape (N, m)
+        Float inputs at the samples.
+    dt : float
+        Sample interval, > 0.
+    x0 : ndarray (n,) or None
+        Float initial state (None: 0).
+    n_x0 : int
+        Also the sensitivities to the first `n_x0` initial states (last),
+        ``0 <= n_x0 <= n``.
+
+    Returns
+    -------
+    outs : ndarray (N, q)
+        The outputs at the samples.
+    sens : list of ndarray (N, q)
+        Per model parameter, then per initial state, ``dy/dtheta``.
+
+    Raises
+    ------
+    FloatingPointError
+        If the response overflows.
+
+    See Also
+    --------
+    simulate_with_sensitivities : the same, its arguments checked.
+
+    Examples
+    --------
+    ``x' = a x + u``, ``y = x`` at ``a = -1``, as for
+    :func:`simulate_with_sensitivities` (``dy/da = 1 - 2/e`` at ``t = 1``):
+
+    >>> import numpy as np
+    >>> from unsteady_ss.lti import simulate_with_sensitivities_trusted
+    >>> one, zero = np.ones((1, 1)), np.zeros((1, 1))
+    >>> y, sens = simulate_with_sensitivities_trusted(
+    ...     -one, one, one, zero, [(one, zero, zero, zero)], np.ones((11, 1)), 0.1, None, 0)
+    >>> sens[0][-1].round(6), round(1 - 2 / np.e, 6)
+    (array([0.264241]), 0.264241)
+    """
     n, n_samples = a.shape[0], u.shape[0]
     if n == 0:  # a static gain: y_theta = D_theta u
         return u @ d.T, [u @ dd.T for _, _, _, dd in derivs]
@@ -654,36 +726,6 @@ def simulate_with_sensitivities(a, b, c, d, derivs, u, dt, x0, n_x0):
                              _sensitivity_chunk(n, len(derivs) + n_x0, chunk))  # (n, N, P)
         sens = _checked(_sensitivity_outputs(c, xs, derivs, x, u))  # (q, N, P)
     return _checked(outs), [sens[:, :, i].T for i in range(sens.shape[2])]
-
-
-def _check_sensitivity_arguments(a, b, c, d, derivs, u, dt, x0, n_x0):
-    """The checks of :func:`simulate_with_sensitivities` that cost no pass over the data.
-
-    Its arrays come validated from the evaluator; what is checked here are
-    their types and shapes, `dt` (0 gave zeros, < 0 a backward run) and
-    `n_x0`. Returns `dt` as a float.
-    """
-    arrays = {"a": a, "b": b, "c": c, "d": d, "u": u}
-    for name, arr in arrays.items():
-        if not isinstance(arr, np.ndarray) or arr.ndim != 2 or arr.dtype.kind != "f":
-            raise TypeError(f"{name} must be a 2-D float ndarray (validated, e.g. by "
-                            f"system_matrices); got {type(arr).__name__} "
-                            f"{getattr(arr, 'shape', '')}")
-    (n, m), (p, n_samples) = b.shape, (c.shape[0], u.shape[0])  # b's shape is the reference
-    shapes = {"a": (n, n), "c": (p, n), "d": (p, m), "u": (n_samples, m)}
-    for name, shape in shapes.items():
-        if arrays[name].shape != shape:
-            raise ValueError(f"{name} must have shape {shape}; got {arrays[name].shape}")
-    if x0 is not None and np.shape(x0) != (n,):
-        raise ValueError(f"x0 must be None or have shape ({n},); got {np.shape(x0)}")
-    as_int(n_x0, "n_x0", minimum=0, maximum=n)
-    as_instance(derivs, "derivs", (list, tuple), "a list of (A, B, C, D) derivatives")
-    for i, deriv in enumerate(derivs):
-        if len(deriv) != 4 or any(np.shape(x) != arrays[k].shape
-                                  for x, k in zip(deriv, "abcd", strict=True)):
-            raise ValueError(f"derivs[{i}] must be (A_theta, B_theta, C_theta, D_theta) of the "
-                             f"shapes of a, b, c, d; got {[np.shape(x) for x in deriv]}")
-    return as_positive_scalar(dt, "dt")
 
 
 #: Samples per pass of the sensitivity equations' prefix recursion: records
