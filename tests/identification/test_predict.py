@@ -178,13 +178,15 @@ def test_a_builder_of_the_wrong_model_is_named():
         us.predict(result, lambda p: second_order({"w": 1.0, **p}), GOOD)
     with pytest.raises(TypeError, match="builder must return a control.StateSpace"):
         us.predict(result, lambda p: np.eye(2), GOOD)
-    with pytest.raises(ValueError, match=r"builder looks up 'w', which result.params does "
-                                         r"not name"):
+    with pytest.raises(ValueError, match=r"^result.params: the builder looks up 'w', which "
+                                         r"result.params does not name \(result.params names "
+                                         r"\['k'\]\): the builder of another estimate\?$"):
         us.predict(result, second_order, GOOD)
 
     def refuses(p):
         raise ValueError("k must be positive")
-    with pytest.raises(ValueError, match="builder refuses result.params: k must be positive"):
+    with pytest.raises(ValueError, match="^result.params: the builder refuses the estimate: k "
+                                         "must be positive$"):
         us.predict(result, refuses, GOOD)
 
 

@@ -481,21 +481,24 @@ def _set_up(request):
                     request.units)
 
 
-def first_model(builder, names, theta, argument="initial"):
+def first_model(builder, names, theta, argument="initial", values="the starting values",
+                hint=""):
     """Build the model at the starting values; a refusal is a ValueError naming `argument`.
 
     `argument` names the start values (``"initial"``; a shaping filter's
-    ``"input_noise['w_gust'].initial"``) in the messages.
+    ``"input_noise['w_gust'].initial"``; an estimate's ``"result.params"``)
+    in the messages, `values` what they are (``"the starting values"``);
+    `hint` ends the message of a name the builder looks up and they lack.
     """
     try:
         return builder(dict(zip(names, theta, strict=True)))
     except BUILDER_REFUSALS as exc:
-        raise ValueError(f"{argument}: the builder refuses the starting values: {exc}") from exc
+        raise ValueError(f"{argument}: the builder refuses {values}: {exc}") from exc
     except KeyError as exc:  # a parameter it looks up that the start values do not name
         if not exc.args or exc.args[0] in names:
             raise
         raise ValueError(f"{argument}: the builder looks up {exc}, which {argument} does not "
-                         f"name ({argument} names {list(names)})") from exc
+                         f"name ({argument} names {list(names)}){hint}") from exc
 
 
 def _check_start_stability(model, manoeuvres):

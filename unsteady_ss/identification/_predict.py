@@ -17,9 +17,8 @@ import numpy as np
 from .._optional import optional_module
 from .._record import Record, not_written
 from .._validation import as_instance
-from ._estimator import as_manoeuvres
+from ._estimator import as_manoeuvres, first_model
 from ._evaluator import (
-    BUILDER_REFUSALS,
     SIMULATION_OVERFLOWS,
     ModelEvaluator,
     check_model,
@@ -218,13 +217,8 @@ def _model(result, builder, outputs, n_manoeuvres):
         f"state_bias[{s}] of manoeuvre {j}" for j, m in enumerate(per_manoeuvre) for s in m}
     names = [k for k in result.names if k not in constants]
     theta = np.array([result.params[k] for k in names], float)
-    try:
-        model = builder(dict(zip(names, theta.tolist(), strict=True)))
-    except BUILDER_REFUSALS as exc:
-        raise ValueError(f"builder refuses result.params: {exc}") from exc
-    except KeyError as exc:
-        raise ValueError(f"builder looks up {exc}, which result.params does not name (it "
-                         f"names {names}): the builder of another estimate?") from exc
+    model = first_model(builder, names, theta.tolist(), "result.params", "the estimate",
+                        ": the builder of another estimate?")
     check_model(model, kind="NonlinearIOSystem" if is_nonlinear(model) else "StateSpace")
     missing = [k for k in outputs if k not in model.output_labels]
     if missing:
