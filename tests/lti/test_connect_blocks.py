@@ -191,7 +191,8 @@ def test_duplicate_output_names_are_refused_naming_both_blocks():
 
 def test_duplicate_block_names_are_refused():
     blocks = [gain_block(1.0, "r", "a", "g"), gain_block(2.0, "a", "y", "g")]
-    with pytest.raises(ValueError, match="name 'g' is given to two blocks"):
+    with pytest.raises(ValueError, match=r"blocks \(their names\) must be distinct: .* names "
+                                         r"\['g'\] more than once"):
         connect_blocks(blocks, ["r"], ["y"], "dup")
 
 

@@ -692,7 +692,6 @@ def _checked_blocks(blocks):
     blocks = list(blocks)
     if not blocks:
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
-    names = set()
     for i, block in enumerate(blocks):
         as_statespace(block, f"blocks[{i}]")
         counts = (len(block.state_labels), len(block.input_labels), len(block.output_labels))
@@ -700,9 +699,8 @@ def _checked_blocks(blocks):
             raise ValueError(f"blocks[{i}] ({block.name!r}) has repeated signal or state names: "
                              f"{counts} labels for {block.nstates} states, {block.ninputs} "
                              f"inputs and {block.noutputs} outputs")
-        if block.name in names:  # control.interconnect warns on this
-            raise ValueError(f"blocks: the name {block.name!r} is given to two blocks")
-        names.add(block.name)
+    # a name given to two blocks: control.interconnect warns on this
+    as_names([block.name for block in blocks], "blocks (their names)")
     return blocks
 
 
