@@ -60,6 +60,11 @@ def test_the_hand_written_result_reads_as_written(tmp_path):
      r"data: state_biases\[0\]\['u'\] must be a real number; got str"),
     ({"state_biases": {"u": True}}, TypeError,
      r"data: state_biases\['u'\] must be a real number; got bool"),
+    ({"state_biases": [{"u": 0.25}, 5]}, TypeError,
+     r"data: state_biases\[1\] must be a mapping \{state: float\}; got int"),
+    ({"state_biases": {"": 0.25}}, TypeError,
+     r"data: state_biases \(its state names\) must be a nonempty string at every position; "
+     r"got '' at position 0"),
     # estimates of parameters that the names do not list, a covariance of another size
     ({"names": ["Cmq", "Cmde"]}, ValueError,
      r"data: params names \['Cmq'\], not the parameters of names \['Cmde', 'Cmq'\]"),
@@ -74,6 +79,16 @@ def test_a_result_file_of_wrong_fields_is_refused_naming_the_file_and_the_key(
     with pytest.raises(error, match=r"path '.*fit\.json' does not hold an? OutputErrorResult: "
                                     + message):
         OutputErrorResult.load(path)
+
+
+def test_a_result_of_state_biases_not_keyed_by_names_is_refused():
+    # made in Python (a file's keys are strings): a key that names no state
+    doc = _result_document()
+    kwargs = {k: v for k, v in doc.items() if k != "format"}
+    kwargs.update(corr=[[1.0]], cov=[[0.16]], residuals=(), fitted=(), state_biases={1: 0.5})
+    with pytest.raises(TypeError, match=r"state_biases \(its state names\) must be a nonempty "
+                                        r"string at every position; got 1 at position 0"):
+        OutputErrorResult(**kwargs)
 
 
 def test_a_truncated_result_file_is_refused_naming_the_file_line_and_column(tmp_path):

@@ -18,6 +18,7 @@ import numpy as np
 
 from .._optional import optional_module
 from .._record import Matrix, Record
+from .._validation import as_instance, as_names
 from ._diagnostics import FitDiagnostics
 from ._statistics import Identifiability
 
@@ -361,16 +362,13 @@ def state_bias_record(value):
 
 
 def _state_bias_map(value, where):
-    if not isinstance(value, Mapping):
-        raise TypeError(f"{where} must be a mapping {{state: float}}; got {type(value).__name__}")
-    out = {}
+    """`value` as ``{state: float}``, or raise naming `where` (the field or its entry)."""
+    as_instance(value, where, Mapping, "a mapping {state: float}")
+    as_names(value, f"{where} (its state names)")
     for key, x in value.items():
-        if not isinstance(key, str):
-            raise TypeError(f"{where} must be keyed by state names; got {key!r}")
         if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
             raise TypeError(f"{where}[{key!r}] must be a real number; got {type(x).__name__}")
-        out[key] = float(x)
-    return out
+    return {key: float(x) for key, x in value.items()}
 
 
 def _check_names(result):
