@@ -121,3 +121,20 @@ def test_arguments_are_checked_at_the_face():
         us.design_input(_lag, p, {"step": np.ones(3)}, {"y": 0.1})
     with pytest.raises(ValueError, match="outputs|noise_std"):
         us.design_input(_lag, p, family, {"z": 0.1})
+
+
+def test_a_builder_that_refuses_the_nominal_values_or_lacks_one_is_named():
+    # the refusal and the unknown name reached the caller as the builder raised
+    # them (a bare KeyError 'b'); output_error names its initial values alike
+    family = {"step": _record(np.ones(T.size))}
+
+    def refuses(p):
+        raise ValueError("a must be positive")
+    with pytest.raises(ValueError, match="^params: the builder refuses the nominal values: a "
+                                         "must be positive$"):
+        us.design_input(refuses, {"a": 1.0, "k": 1.0}, family, {"y": 0.1})
+    with pytest.raises(ValueError, match=r"^params: the builder looks up 'k', which params "
+                                         r"does not name \(params names \['a'\]\)$"):
+        us.design_input(_lag, {"a": 1.0}, family, {"y": 0.1})
+    with pytest.raises(TypeError, match="builder must return a control.StateSpace"):
+        us.design_input(lambda p: np.eye(1), {"a": 1.0}, family, {"y": 0.1})

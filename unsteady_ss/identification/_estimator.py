@@ -482,16 +482,19 @@ def _set_up(request):
 
 
 def first_model(builder, names, theta, argument="initial", values="the starting values",
-                hint=""):
+                hint="", kind=None):
     """Build the model at the starting values; a refusal is a ValueError naming `argument`.
 
     `argument` names the start values (``"initial"``; a shaping filter's
     ``"input_noise['w_gust'].initial"``; an estimate's ``"result.params"``)
     in the messages, `values` what they are (``"the starting values"``);
     `hint` ends the message of a name the builder looks up and they lack.
+    `kind`: also check the builder contract (:func:`check_model`) for a
+    model of this kind (``"StateSpace"``, ``"NonlinearIOSystem"``, or
+    ``"either"``: the kind the model is); None: the caller checks.
     """
     try:
-        return builder(dict(zip(names, theta, strict=True)))
+        model = builder(dict(zip(names, theta, strict=True)))
     except BUILDER_REFUSALS as exc:
         raise ValueError(f"{argument}: the builder refuses {values}: {exc}") from exc
     except KeyError as exc:  # a parameter it looks up that the start values do not name
@@ -499,6 +502,10 @@ def first_model(builder, names, theta, argument="initial", values="the starting 
             raise
         raise ValueError(f"{argument}: the builder looks up {exc}, which {argument} does not "
                          f"name ({argument} names {list(names)}){hint}") from exc
+    if kind is not None:
+        check_model(model, kind=("NonlinearIOSystem" if is_nonlinear(model) else "StateSpace")
+                    if kind == "either" else kind)
+    return model
 
 
 def _check_start_stability(model, manoeuvres):

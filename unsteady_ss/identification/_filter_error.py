@@ -176,7 +176,7 @@ from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import foh_matrices, prefix_recursion
 from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, first_model, history_entry, start_report
-from ._evaluator import ModelEvaluator, ModelRefused, check_model, model_matrices, used_outputs
+from ._evaluator import ModelEvaluator, ModelRefused, model_matrices, used_outputs
 from ._filter_checks import (
     filter_covariance,
     innovation_diagnostics,
@@ -640,8 +640,7 @@ def _set_up(request, process_noise, input_noise):
         raise ValueError("process_noise, input_noise: give at least one noise source (without "
                          "process noise the method is output_error)")
     names = request.names
-    model = first_model(request.builder, names, request.theta)
-    check_model(model)
+    model = first_model(request.builder, names, request.theta, kind="StateSpace")
     shaping, filters, started = shaping_filters(input_noise, names, model.input_labels,
                                                  model.state_labels)
     filter_names = [k for _, sh in shaping for k in sh.initial]

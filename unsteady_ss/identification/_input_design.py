@@ -38,8 +38,8 @@ import numpy as np
 
 from .._record import Matrix, Record
 from .._validation import as_choice, as_finite_scalar, as_instance, as_names, as_positive_scalar
-from ._estimator import as_manoeuvres
-from ._evaluator import ModelEvaluator, check_model, used_outputs
+from ._estimator import as_manoeuvres, first_model
+from ._evaluator import ModelEvaluator, used_outputs
 from ._gauss_newton import normal_equations
 from ._options import OutputErrorOptions
 from ._parameters import ParameterLayout
@@ -184,8 +184,8 @@ def design_input(builder, params, candidates, noise_std, *, criterion="D", param
 
 def _information(builder, names, theta, family, outputs, variance):
     """[FI] of every candidate: one evaluator over all the manoeuvres, summed per candidate."""
-    first = builder(dict(zip(names, theta.tolist())))
-    check_model(first)
+    first = first_model(builder, names, theta.tolist(), "params", "the nominal values",
+                        kind="StateSpace")
     manoeuvres, owner = [], []
     for label, records in family.items():
         for m in records:  # the outputs replaced by the ones measured (their values unused)

@@ -88,7 +88,7 @@ import scipy.linalg
 from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import prefix_recursion
 from ._estimator import first_model, history_entry, start_report
-from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices, used_outputs
+from ._evaluator import BUILDER_REFUSALS, model_matrices, used_outputs
 from ._filter_checks import (
     filter_covariance,
     innovation_diagnostics,
@@ -226,8 +226,7 @@ def _set_up(request, process_noise, input_noise):
     """Check the noise arguments against the model and lay out the vector (params, F, sqrt R)."""
     process_noise = {} if process_noise is None else as_instance(
         process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
-    first = first_model(request.builder, request.names, request.theta)
-    check_model(first, kind="NonlinearIOSystem")
+    first = first_model(request.builder, request.names, request.theta, kind="NonlinearIOSystem")
     shaping = shaping_filters(input_noise, request.names, first.input_labels,
                               first.state_labels)
     if not process_noise and not shaping[0]:

@@ -21,7 +21,6 @@ from ._estimator import as_manoeuvres, first_model
 from ._evaluator import (
     SIMULATION_OVERFLOWS,
     ModelEvaluator,
-    check_model,
     used_outputs,
 )
 from ._nonlinear import NonlinearEvaluator, is_nonlinear
@@ -218,8 +217,7 @@ def _model(result, builder, outputs, n_manoeuvres):
     names = [k for k in result.names if k not in constants]
     theta = np.array([result.params[k] for k in names], float)
     model = first_model(builder, names, theta.tolist(), "result.params", "the estimate",
-                        ": the builder of another estimate?")
-    check_model(model, kind="NonlinearIOSystem" if is_nonlinear(model) else "StateSpace")
+                        ": the builder of another estimate?", kind="either")
     missing = [k for k in outputs if k not in model.output_labels]
     if missing:
         raise ValueError(f"builder must return a model with the estimate's outputs; it lacks "
