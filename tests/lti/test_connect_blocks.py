@@ -20,7 +20,8 @@ import unsteady_ss as us
 from unsteady_ss.aero import _plunge as plunge
 from unsteady_ss.aero._downwash_tail import downwash_tail_blocks
 from unsteady_ss.aircraft import _longitudinal as longitudinal
-from unsteady_ss.lti._blocks import connect_blocks, connect_named, gain_block, summing_block
+from unsteady_ss.lti._blocks import (NamedBlock, connect_blocks, connect_named, gain_block,
+                                     summing_block)
 
 RTOL = 1e-13  # the agreement with control.interconnect
 
@@ -163,7 +164,7 @@ def test_algebraic_loop_is_solved_where_interconnect_refuses():
 
 def test_singular_algebraic_loop_is_refused_naming_it():
     blocks = [summing_block(["r", "y"], "e", "sum"), gain_block(1.0, "e", "y", "unit")]
-    with pytest.raises(ValueError, match=r"algebraic loop through \['y', 'e'\] is singular"):
+    with pytest.raises(ValueError, match=r"^singular: the algebraic loop through \['y', 'e'\] is singular"):
         connect_blocks(blocks, ["r"], ["y"], "singular")
 
 
@@ -314,3 +315,11 @@ def test_a_summing_block_is_the_block_control_summing_junction_makes(inputs):
     for key in "ABCD":
         assert getattr(ours, key).shape == getattr(ref, key).shape
         np.testing.assert_array_equal(getattr(ours, key), getattr(ref, key))
+
+
+def test_singular_loop_of_light_blocks_names_the_system_being_built():
+    # a model build goes through connect_named, not connect_blocks: the refusal
+    # names the system the caller is building
+    blocks = [NamedBlock.summing(["r", "y"], "e", "sum"), NamedBlock.gain(1.0, "e", "y", "unit")]
+    with pytest.raises(ValueError, match=r"^my model: the algebraic loop through \['y', 'e'\]"):
+        connect_named(blocks, ["r"], ["y"], "my model")

@@ -527,7 +527,7 @@ def connect_named(blocks, inputs, outputs, name):
     a, b, c, d = _stacked_matrices(blocks, plan)
     m, e = plan.from_outputs, plan.from_inputs
     gain = _loop_solve(plan.identity - m @ d, np.hstack([m @ c, e]), plan.in_labels,
-                       plan.identity)
+                       plan.identity, name)
     feed_x, feed_w = gain[:, :a.shape[0]], gain[:, a.shape[0]:]  # u = feed_x x + feed_w w
     rows = plan.rows
     time_base = next((block.time_base for block in blocks if block.time_base is not None), None)
@@ -603,7 +603,7 @@ def connect_named_derivatives(blocks, derivatives, inputs, outputs, name):
     da, db, dc, dd = _stacked_derivatives(derivatives, plan, count)
     m, e = plan.from_outputs, plan.from_inputs
     loop = plan.identity - m @ d
-    gain = _loop_solve(loop, np.hstack([m @ c, e]), plan.in_labels, plan.identity)
+    gain = _loop_solve(loop, np.hstack([m @ c, e]), plan.in_labels, plan.identity, name)
     n, (ins, k) = a.shape[0], gain.shape
     feed_x, feed_w = gain[:, :n], gain[:, n:]
 
@@ -778,8 +778,8 @@ def _match(rows, cols):
                                                                              len(cols))
 
 
-def _loop_solve(loop, rhs, in_labels, identity):
-    """Solve ``(I - L) gain = rhs``, ``L = M D``; refuse a singular algebraic loop.
+def _loop_solve(loop, rhs, in_labels, identity, name):
+    """Solve ``(I - L) gain = rhs``, ``L = M D``; refuse a singular loop of system `name`.
 
     Feed-through chains without a loop (the graph of ``L`` acyclic) are
     resolved by passes ``gain = rhs + L gain`` until nothing changes, as
@@ -800,8 +800,8 @@ def _loop_solve(loop, rhs, in_labels, identity):
         return gain
     if np.linalg.cond(loop) > 1.0 / np.finfo(float).eps:
         involved = [in_labels[i] for i in np.flatnonzero(np.any(feed != 0.0, 1))]
-        raise ValueError(f"connect_blocks: the algebraic loop through {involved} is singular "
-                         "(I - M D has no inverse)")
+        raise ValueError(f"{name}: the algebraic loop through {involved} is singular (I - M D "
+                         "has no inverse)")
     return np.linalg.solve(loop, rhs)
 
 
