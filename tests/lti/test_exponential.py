@@ -6,7 +6,9 @@ Report 681) as known parameters to recover; the exact Wagner function for
 the error-versus-terms check.
 """
 
+import copy
 import dataclasses
+import pickle
 
 import numpy as np
 import pytest
@@ -230,3 +232,19 @@ def test_model_laplace_at_zero_and_bad_p():
         MODEL.transfer_function("a")
     with pytest.raises(ValueError, match="p must be finite"):
         MODEL.transfer_function(np.nan)
+
+
+@pytest.mark.parametrize("copied", [copy.deepcopy, lambda m: pickle.loads(pickle.dumps(m))],
+                         ids=["deepcopy", "pickle"])
+def test_copies_of_an_exponential_model_stay_read_only_and_equal(copied):
+    # The model promises read-only arrays; numpy's deepcopy and pickle of an
+    # array make writeable ones. Reference for the values: the closed form
+    # c0 - sum a_i exp(-b_i s) written here, not the model's own evaluation.
+    model = copied(ExponentialModel(1.0, [0.165, 0.335], [0.0455, 0.3]))
+    for name in ("amplitudes", "rates"):
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(model, name)[0] = 5.0
+    s = np.array([0.0, 2.0, 40.0])
+    closed = 1.0 - 0.165 * np.exp(-0.0455 * s) - 0.335 * np.exp(-0.3 * s)
+    np.testing.assert_allclose(model(s), closed, rtol=1e-15)
+    assert model == JONES_WAGNER

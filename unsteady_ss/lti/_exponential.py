@@ -131,6 +131,14 @@ class ExponentialModel:
         object.__setattr__(self, "amplitudes", amplitudes)
         object.__setattr__(self, "rates", rates)
 
+    # Copies keep the arrays read-only, as the model promises (numpy's
+    # deepcopy and pickle make writeable arrays).
+    def __deepcopy__(self, memo):
+        return self  # immutable, as a tuple of numbers is
+
+    def __reduce__(self):
+        return type(self), (self.final_value, self.amplitudes, self.rates)
+
     @classmethod
     def _trusted(cls, final_value, amplitudes, rates):
         """A model of values already checked (finite; 1-D read-only arrays of one length)."""
