@@ -257,8 +257,22 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     transforms = [_finite_integral(x[rows], sums[rows],
                                    _end_weights(x.shape[-1], dt, omega.tobytes(), kind))
                   for rows, kind in ((slice(0, n_in), hold), (slice(n_in, None), "cubic"))]
-    return FrequencyData(omega, dict(zip(data.inputs, transforms[0])),
-                         dict(zip(data.outputs, transforms[1])))
+    return _made(omega, dict(zip(data.inputs, transforms[0])),
+                 dict(zip(data.outputs, transforms[1])))
+
+
+def _made(omega, inputs, outputs):
+    """The :class:`FrequencyData` of transforms made here from checked data, not checked again.
+
+    `omega` checked, the transforms complex rows of its length, by the
+    record's names: its fields frozen as any record's (the base's
+    ``__post_init__``), without the public constructor's checks.
+    """
+    made = object.__new__(FrequencyData)
+    for name, value in (("omega", omega), ("inputs", inputs), ("outputs", outputs)):
+        object.__setattr__(made, name, value)
+    Record.__post_init__(made)
+    return made
 
 
 def sampled_sums(x, dt, omega):
@@ -271,19 +285,40 @@ def sampled_sums(x, dt, omega):
     transform; any other grid one transform of one point per frequency.
     """
     x = np.asarray(x)
-    if omega.size > 1:
-        step = (omega[-1] - omega[0]) / (omega.size - 1)
-        if np.all(np.abs(np.diff(omega) - step) <= UNIFORM_GRID_RTOL * abs(step)):
-            bins = _dft_bins(x.shape[-1], dt, omega, step)
-            if bins is not None:  # X_m is bin b_m of the DFT of `length` samples
-                length, index = bins
-                real = not np.iscomplexobj(x) and index.max() <= length // 2
-                return (scipy.fft.rfft if real else scipy.fft.fft)(x, n=length)[..., index]
-            # X_m = sum_k x_k A^-k W^(mk): A = exp(j omega_0 dt), W = exp(-j step dt)
-            return _chirp_z(x.shape[-1], omega.size, np.exp(-1j * step * dt),
-                            np.exp(1j * omega[0] * dt))(x, axis=-1)
+    plan = _grid_plan(x.shape[-1], dt, omega.tobytes())
+    if plan is not None:
+        step, bins = plan
+        if bins is not None:  # X_m is bin b_m of the DFT of `length` samples
+            length, index, half = bins
+            real = half and not np.iscomplexobj(x)
+            return (scipy.fft.rfft if real else scipy.fft.fft)(x, n=length)[..., index]
+        # X_m = sum_k x_k A^-k W^(mk): A = exp(j omega_0 dt), W = exp(-j step dt)
+        return _chirp_z(x.shape[-1], omega.size, np.exp(-1j * step * dt),
+                        np.exp(1j * omega[0] * dt))(x, axis=-1)
     return np.concatenate([scipy.signal.czt(x, 1, 1.0, np.exp(1j * w * dt), axis=-1)
                            for w in omega], axis=-1)
+
+
+@functools.lru_cache(maxsize=CHIRP_Z_PLANS)
+def _grid_plan(n, dt, grid):
+    """How :func:`sampled_sums` transforms `n` samples `dt` apart onto `grid` (its bytes).
+
+    None for a grid that is not uniform (one transform per frequency), else
+    its step and, where it is a DFT's bins (:func:`_dft_bins`), ``(length,
+    bins, whether they lie in the real FFT's half)``; made once per record
+    length, interval and grid (as the chirp-z transforms, :data:`CHIRP_Z_PLANS` kept).
+    """
+    omega = np.frombuffer(grid)
+    if omega.size < 2:
+        return None
+    step = (omega[-1] - omega[0]) / (omega.size - 1)
+    if not np.all(np.abs(np.diff(omega) - step) <= UNIFORM_GRID_RTOL * abs(step)):
+        return None
+    bins = _dft_bins(n, dt, omega, step)
+    if bins is not None:
+        bins = (*bins, bool(bins[1].max() <= bins[0] // 2))
+        bins[1].flags.writeable = False  # kept: shared by the calls
+    return step, bins
 
 
 def _dft_bins(n, dt, omega, step):

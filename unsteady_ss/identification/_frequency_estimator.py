@@ -52,6 +52,7 @@ Ch. 6 and 7.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
@@ -84,6 +85,9 @@ RELATIVE_STEP = 1e-6
 
 #: Most halvings of a Gauss-Newton step that raises the cost.
 MAX_HALVINGS = 20
+
+# numpy's lstsq cut-off per row (rcond=None: eps * max(M, N)).
+_LSTSQ_EPS = np.finfo(float).eps
 
 # Eigenvalues of the residual covariance ``S`` below this share of the
 # largest are dropped from its inverse (numpy's ``pinv`` default).
@@ -530,6 +534,7 @@ class _StateSpaceModel:
         self.lead_shift = np.tile(self.distinct, self.u.shape[0]) if self.by_input else self.shift
         mats = self._selected(first)
         self.layout = [m.shape for m in mats]
+        self.d_size = mats[3].size  # D last in the matrices' vector
         self.shapes = [np.shape(m) for m in (first.A, first.B, first.C, first.D)]  # every output
         self.output_shift = np.tile(self.distinct, mats[2].shape[0])  # W's columns, all states
         # the builds at the start and its differences, kept: a fit started again reuses them
@@ -615,8 +620,9 @@ class _StateSpaceModel:
         ``X``: one back substitution. Returned as ``(equations or None for
         all, W's rows)``.
         """
-        if self.cache is not None and (self.cache[0] == theta).all():
-            return self.cache[1:]
+        key = theta.tobytes()
+        if self.cache is not None and self.cache[0] == key:
+            return self.cache[1:4]
         flat = self.matrices(theta)
         a, b, c, _ = self._split(flat)
         t, z = _schur(a)
@@ -641,7 +647,7 @@ class _StateSpaceModel:
             w = _back_substitution(t.T[::-1, ::-1], self.output_shift, rows)[::-1]
             w = (np.conj(z) @ w).reshape(n, outs, count)
         w = w[..., self.where]
-        self.cache = (theta.copy(), flat, x, (cover, w))
+        self.cache = (key, flat, x, (cover, w), c)  # C for the outputs (D split off there)
         return flat, x, (cover, w)
 
     def _states(self, solved):
@@ -654,8 +660,8 @@ class _StateSpaceModel:
     def __call__(self, theta):
         self.evaluations += 1
         flat, x, _ = self._solve(theta)
-        _, _, c, d = self._split(flat)
-        return _real_times(c, x) + _real_times(d, self.u)
+        d = flat[flat.size - self.d_size:].reshape(self.layout[3])
+        return _real_times(self.cache[4], x) + _real_times(d, self.u)
 
     def _flat(self, derivs):
         """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
@@ -702,21 +708,38 @@ class _StateSpaceModel:
         return (np.vstack([dc, da[changed]]), _real_times(np.vstack([dd, db[changed]]), self.u),
                 state, firsts, owner[firsts])
 
+    def assume_affine(self, theta):
+        """Take the affine form from `theta` (the start) on, before its first point is solved.
+
+        Its matrices (the start's build, kept) and their derivatives set up
+        here, the start's point is solved as every later one (``W``'s rows
+        of the equations the parameters change alone, :meth:`_solve`), not
+        with every row first.
+        """
+        self.assume = True
+        self._base_form(theta, self._built(theta))
+
+    def _base_form(self, theta, flat):
+        """The affine form's base at `theta` (its matrices `flat`): derivatives and their blocks."""
+        derivs = self._differences(theta, flat)
+        blocks = self._stacked(derivs)
+        self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
+        self.cover = np.unique(blocks[2])  # the equations they change
+        self.cover_shift = np.concatenate([self.lead_shift, np.tile(
+            self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
+        self.cover_rows = np.searchsorted(self.cover, blocks[2])  # W's row of each
+        self.affine = True if self.assume else None  # assumed: predicted from here
+        return blocks
+
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
         flat, x, (cover, w) = self._solve(theta)
         if self.affine:
             blocks = self.blocks
+        elif self.affine is None:
+            blocks = self._base_form(theta, flat)
         else:
-            derivs = self._differences(theta, flat)
-            blocks = self._stacked(derivs)
-            if self.affine is None:
-                self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
-                self.cover = np.unique(blocks[2])  # the equations they change
-                self.cover_shift = np.concatenate([self.lead_shift, np.tile(
-                    self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
-                self.cover_rows = np.searchsorted(self.cover, blocks[2])  # W's row of each
-                self.affine = True if self.assume else None  # assumed: predicted from here
+            blocks = self._stacked(self._differences(theta, flat))
         dcda, ddbu, state, firsts, owners = blocks
         p, count, outs = theta.size, x.shape[1], w.shape[1]
         # dY = dC X + dD U + C R (dA X + dB U), every parameter at once; C R = W summed
@@ -846,6 +869,25 @@ def _information(jac, s, v=None):
     return product[:p, :p], None if v is None else product[:p, p]
 
 
+def _least_squares(info, gradient):
+    """``numpy.linalg.lstsq(info, gradient, rcond=None)[0]``: LAPACK's ``dgelsd`` called directly.
+
+    The same routine and cut-off (singular values below ``eps * p`` of the
+    largest dropped) without numpy's wrapper; numpy's call where LAPACK
+    reports a failure (its error then).
+    """
+    cond, (work, iwork) = _LSTSQ_EPS * gradient.size, _dgelsd_work(gradient.size)
+    x, _, _, status = lapack.dgelsd(info, gradient, work, iwork, cond)
+    return np.linalg.lstsq(info, gradient, rcond=None)[0] if status else x
+
+
+@functools.lru_cache(maxsize=64)
+def _dgelsd_work(p):
+    """``dgelsd``'s workspace sizes for a ``(p, p)`` system of one right-hand side."""
+    work, iwork, _ = lapack.dgelsd_lwork(p, p, 1, _LSTSQ_EPS * p)
+    return int(work), int(iwork)
+
+
 def _whitening(s):
     """``L`` (rank, outputs) with ``L^H L = S^+`` for a positive semi-definite `s`, by one ``eigh``.
 
@@ -853,7 +895,9 @@ def _whitening(s):
     ``1e-15`` of the largest dropped) with ``L = diag(lambda^-1/2) V^H``
     of the ones kept.
     """
-    values, vectors = np.linalg.eigh(s)
+    values, vectors, info = lapack.zheevd(s, lower=1)  # numpy eigh's LAPACK call, unwrapped
+    if info:  # no convergence (not finite): numpy's error
+        values, vectors = np.linalg.eigh(s)
     kept = values > _PINV_RCOND * np.abs(values).max(initial=0.0)
     return (vectors[:, kept] / np.sqrt(values[kept])).conj().T
 
@@ -887,7 +931,7 @@ def _affine_fit(model, names, theta, z, max_iterations, tolerance):
     that estimate with every model built if not (from the start if the
     builder refuses it).
     """
-    model.assume = True
+    model.assume_affine(theta)
     fit = _fit(model, names, theta, z, max_iterations, tolerance)
     if not np.allclose(fit.theta, theta) and model.confirm(fit.theta, AFFINE_RTOL, AFFINE_ATOL):
         return fit
@@ -916,7 +960,7 @@ def _fit(model, names, theta, z, max_iterations, tolerance):
         jac = model.jacobian(theta)
         info, gradient = _information(jac, s, v)
         start = identifiability(info, names) if start is None else start
-        delta = np.linalg.lstsq(info, gradient, rcond=None)[0]  # the Gauss-Newton step
+        delta = _least_squares(info, gradient)  # the Gauss-Newton step
         for _ in range(MAX_HALVINGS):
             try:
                 trial = _point(model, theta + delta, z)
