@@ -536,7 +536,6 @@ class _StateSpaceModel:
         self.layout = [m.shape for m in mats]
         self.d_size = mats[3].size  # D last in the matrices' vector
         self.shapes = [np.shape(m) for m in (first.A, first.B, first.C, first.D)]  # every output
-        self.output_shift = np.tile(self.distinct, mats[2].shape[0])  # W's columns, all states
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
         # the builder's own derivatives (its matrix_derivatives), if it states them
@@ -632,19 +631,22 @@ class _StateSpaceModel:
             cover, columns = None, self.lead_shift
         else:  # R's columns of those equations alone, solved with X's
             columns = self.cover_shift
-        if self.by_input:  # R B at each distinct frequency
+        if self.by_input:  # R B at each distinct frequency: groups of columns over them
             lead = zh @ b if cover is None else np.hstack([zh @ b, zh[:, cover]])
-            rhs = lead.repeat(count, axis=1)
+            y = _back_substitution(t, self.distinct, lead[..., None]).reshape(
+                n, lead.shape[1] * count)
         else:  # R B U at each frequency
             lead = zh @ _real_times(b, self.u)
             rhs = lead if cover is None else np.hstack([lead, zh[:, cover].repeat(count, axis=1)])
-        y, split = _back_substitution(t, columns, rhs), self.lead_shift.size
+            y = _back_substitution(t, columns, rhs[:, None])[:, 0]
+        split = self.lead_shift.size
         x = self._states(z @ y[:, :split])
         if cover is not None:  # C R e_i = (C Z) y_i, i in cover
             w = ((c @ z) @ y[:, split:]).reshape(outs, cover.size, count).transpose(1, 0, 2)
         else:
-            rows = (c @ z).T[::-1].repeat(count, axis=1)  # (states reversed, outs * count)
-            w = _back_substitution(t.T[::-1, ::-1], self.output_shift, rows)[::-1]
+            rows = (c @ z).T[::-1, :, None]  # (states reversed, outs, 1): every frequency
+            w = _back_substitution(t.T[::-1, ::-1], self.distinct, rows)[::-1].reshape(
+                n, outs * count)
             w = (np.conj(z) @ w).reshape(n, outs, count)
         w = w[..., self.where]
         self.cache = (key, flat, x, (cover, w), c)  # C for the outputs (D split off there)
@@ -785,12 +787,14 @@ def _unsorted(_):
 
 
 def _back_substitution(upper, shift, rhs):
-    """Solve ``(s_c I - U) y_c = r_c`` for an upper triangular ``U``, each column its own ``s_c``.
+    """Solve ``(s_c I - U) y_gc = r_gc`` for an upper triangular ``U``, each column at its ``s_c``.
 
-    `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, C): back
-    substitution, one state at a time, vectorised over the columns (``y_i =
-    r_i / p_i + (sum_j U_ij y_j) / p_i``, the pivots ``p_i = s_c - U_ii``
-    inverted once).
+    `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, G, C) or (n, G, 1)
+    for columns the same at every shift (G groups of columns, each over
+    every shift): back substitution, one state at a time, vectorised over
+    the columns (``y_i = r_i / p_i + (sum_j U_ij y_j) / p_i``, the pivots
+    ``p_i = s_c - U_ii`` made and inverted once per shift, not per column).
+    Returns ``y`` (n, G, C).
     """
     n = upper.shape[0]
     pivots = shift - np.diag(upper)[:, None]  # (n, C)
@@ -800,12 +804,15 @@ def _back_substitution(upper, shift, rhs):
                          "frequencies (its response is infinite there, or beyond "
                          "1 / POLE_RTOL of its matrices' scale)")
     inverse = 1.0 / pivots
-    y = rhs * inverse  # r_i / p_i, then the sums added state by state
-    part = np.empty(shift.size, dtype=complex)
+    y = np.empty((n, rhs.shape[1], shift.size), dtype=complex)  # C order: `flat` a view
+    np.multiply(rhs, inverse[:, None, :], out=y)  # r_i / p_i, then the sums added state by state
+    flat = y.reshape(n, y.shape[1] * y.shape[2])  # the same numbers: every column of every group
+    part = np.empty(y.shape[1:], dtype=complex)
+    row = part.reshape(-1)
     for i in range(n - 2, -1, -1):  # the states below i solved (row i right of the diagonal)
-        np.matmul(upper[i, i + 1:], y[i + 1:], out=part)
+        np.matmul(upper[i, i + 1:], flat[i + 1:], out=row)
         part *= inverse[i]
-        y[i] += part
+        flat[i] += row
     return y
 
 
