@@ -121,3 +121,13 @@ def test_the_transform_record_is_the_public_constructors():
     bins = np.rint(OMEGA * T.size * 0.025 / (2 * np.pi)).astype(int)
     np.testing.assert_allclose(_fourier.sampled_sums(x, 0.025, OMEGA),
                                np.fft.rfft(x)[:, bins], rtol=0, atol=1e-12 * np.abs(x).sum())
+
+
+def test_the_distinct_frequencies_are_numpys_unique():
+    # reference: numpy's unique with its inverse, for manoeuvres on one grid and on others
+    a, b = np.linspace(1.0, 5.0, 9), np.linspace(0.5, 4.5, 9)
+    for grids in ([a, a.copy(), a.copy()], [a, b], [b]):
+        got, where = fe._distinct(grids)
+        ref, inverse = np.unique(np.concatenate(grids), return_inverse=True)
+        np.testing.assert_array_equal(got, ref)
+        np.testing.assert_array_equal(where, inverse)

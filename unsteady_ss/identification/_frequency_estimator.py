@@ -528,7 +528,7 @@ class _StateSpaceModel:
         # the distinct frequencies of every manoeuvre (each frequency's index among them):
         # R's columns there serve every manoeuvre, and R B too where that is fewer columns
         # than R B U at each manoeuvre's frequencies
-        distinct, self.where = np.unique(self.shift.imag, return_inverse=True)
+        distinct, self.where = _distinct([rec.omega for rec in self.records])
         self.distinct = 1j * distinct
         self.by_input = self.u.shape[0] * distinct.size < self.shift.size
         self.lead_shift = np.tile(self.distinct, self.u.shape[0]) if self.by_input else self.shift
@@ -657,6 +657,8 @@ class _StateSpaceModel:
         if not self.by_input:
             return solved
         rb = solved.reshape(solved.shape[0], self.u.shape[0], self.distinct.size)
+        if self.u.shape[0] == 1:  # one input: its column times U
+            return rb[:, 0, self.where] * self.u[0]
         return (rb[..., self.where] * self.u).sum(axis=1)  # (states, inputs, K) by U
 
     def __call__(self, theta):
@@ -752,6 +754,19 @@ class _StateSpaceModel:
             rows = state if cover is None else self.cover_rows
             sens[owners] += np.add.reduceat(w[rows] * both[p * outs:, None, :], firsts, axis=0)
         return sens
+
+
+def _distinct(grids):
+    """The distinct frequencies of the manoeuvres' `grids` and each one's index among them.
+
+    ``numpy.unique(..., return_inverse=True)`` of them all, the first grid
+    and its indices tiled where every manoeuvre has that grid (each grid
+    strictly increasing).
+    """
+    first = grids[0]
+    if all(np.array_equal(g, first) for g in grids[1:]):
+        return first, np.tile(np.arange(first.size), len(grids))
+    return np.unique(np.concatenate(grids), return_inverse=True)
 
 
 def _stated_derivatives(derivs, shapes):
