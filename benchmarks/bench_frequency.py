@@ -5,9 +5,10 @@ The unsteady Navion (the lag-state model of ``LongitudinalModel(navion(),
 affine (the four of Table 1, ``Cmq``, ``Cmde``, ``Czde``, ``CLa_t``, the
 wing's lift slope, the downwash lag's rate ``h`` of Eq. 16, the wing-body
 ``cm_alpha`` and ``cz_q``; the builder states its matrix derivatives, so
-``output_error`` calls it 4 times, one of them for the derivatives,
-``frequency_output_error`` twice, the derivatives and the build that
-confirms the estimate), two manoeuvres of 1,400 samples (35 s at 40 samples per
+``output_error`` calls it 3 times, the first model with its derivatives,
+the build that confirms the affine form at the first step and the final
+estimate's, ``frequency_output_error`` twice, the first model with its
+derivatives and the build that confirms the estimate), two manoeuvres of 1,400 samples (35 s at 40 samples per
 second: logarithmic sweeps of 0.4-12 and 0.8-15 rad/s over 28 s, then at
 rest), alpha, q and n_z measured with white noise. Both estimators start
 from 0.8 times the truth; the time domain fits the samples, the frequency
