@@ -52,6 +52,7 @@ Ch. 6 and 7.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
@@ -84,6 +85,9 @@ RELATIVE_STEP = 1e-6
 
 #: Most halvings of a Gauss-Newton step that raises the cost.
 MAX_HALVINGS = 20
+
+# numpy's lstsq cut-off per row (rcond=None: eps * max(M, N)).
+_LSTSQ_EPS = np.finfo(float).eps
 
 # Eigenvalues of the residual covariance ``S`` below this share of the
 # largest are dropped from its inverse (numpy's ``pinv`` default).
@@ -524,14 +528,14 @@ class _StateSpaceModel:
         # the distinct frequencies of every manoeuvre (each frequency's index among them):
         # R's columns there serve every manoeuvre, and R B too where that is fewer columns
         # than R B U at each manoeuvre's frequencies
-        distinct, self.where = np.unique(self.shift.imag, return_inverse=True)
+        distinct, self.where = _distinct([rec.omega for rec in self.records])
         self.distinct = 1j * distinct
         self.by_input = self.u.shape[0] * distinct.size < self.shift.size
         self.lead_shift = np.tile(self.distinct, self.u.shape[0]) if self.by_input else self.shift
         mats = self._selected(first)
         self.layout = [m.shape for m in mats]
+        self.d_size = mats[3].size  # D last in the matrices' vector
         self.shapes = [np.shape(m) for m in (first.A, first.B, first.C, first.D)]  # every output
-        self.output_shift = np.tile(self.distinct, mats[2].shape[0])  # W's columns, all states
         # the builds at the start and its differences, kept: a fit started again reuses them
         self.saved = {theta.tobytes(): np.concatenate([m.ravel() for m in mats])}
         # the builder's own derivatives (its matrix_derivatives), if it states them
@@ -615,8 +619,9 @@ class _StateSpaceModel:
         ``X``: one back substitution. Returned as ``(equations or None for
         all, W's rows)``.
         """
-        if self.cache is not None and (self.cache[0] == theta).all():
-            return self.cache[1:]
+        key = theta.tobytes()
+        if self.cache is not None and self.cache[0] == key:
+            return self.cache[1:4]
         flat = self.matrices(theta)
         a, b, c, _ = self._split(flat)
         t, z = _schur(a)
@@ -626,22 +631,25 @@ class _StateSpaceModel:
             cover, columns = None, self.lead_shift
         else:  # R's columns of those equations alone, solved with X's
             columns = self.cover_shift
-        if self.by_input:  # R B at each distinct frequency
+        if self.by_input:  # R B at each distinct frequency: groups of columns over them
             lead = zh @ b if cover is None else np.hstack([zh @ b, zh[:, cover]])
-            rhs = lead.repeat(count, axis=1)
+            y = _back_substitution(t, self.distinct, lead[..., None]).reshape(
+                n, lead.shape[1] * count)
         else:  # R B U at each frequency
             lead = zh @ _real_times(b, self.u)
             rhs = lead if cover is None else np.hstack([lead, zh[:, cover].repeat(count, axis=1)])
-        y, split = _back_substitution(t, columns, rhs), self.lead_shift.size
+            y = _back_substitution(t, columns, rhs[:, None])[:, 0]
+        split = self.lead_shift.size
         x = self._states(z @ y[:, :split])
         if cover is not None:  # C R e_i = (C Z) y_i, i in cover
             w = ((c @ z) @ y[:, split:]).reshape(outs, cover.size, count).transpose(1, 0, 2)
         else:
-            rows = (c @ z).T[::-1].repeat(count, axis=1)  # (states reversed, outs * count)
-            w = _back_substitution(t.T[::-1, ::-1], self.output_shift, rows)[::-1]
+            rows = (c @ z).T[::-1, :, None]  # (states reversed, outs, 1): every frequency
+            w = _back_substitution(t.T[::-1, ::-1], self.distinct, rows)[::-1].reshape(
+                n, outs * count)
             w = (np.conj(z) @ w).reshape(n, outs, count)
         w = w[..., self.where]
-        self.cache = (theta.copy(), flat, x, (cover, w))
+        self.cache = (key, flat, x, (cover, w), c)  # C for the outputs (D split off there)
         return flat, x, (cover, w)
 
     def _states(self, solved):
@@ -649,13 +657,15 @@ class _StateSpaceModel:
         if not self.by_input:
             return solved
         rb = solved.reshape(solved.shape[0], self.u.shape[0], self.distinct.size)
+        if self.u.shape[0] == 1:  # one input: its column times U
+            return rb[:, 0, self.where] * self.u[0]
         return (rb[..., self.where] * self.u).sum(axis=1)  # (states, inputs, K) by U
 
     def __call__(self, theta):
         self.evaluations += 1
         flat, x, _ = self._solve(theta)
-        _, _, c, d = self._split(flat)
-        return _real_times(c, x) + _real_times(d, self.u)
+        d = flat[flat.size - self.d_size:].reshape(self.layout[3])
+        return _real_times(self.cache[4], x) + _real_times(d, self.u)
 
     def _flat(self, derivs):
         """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
@@ -702,21 +712,38 @@ class _StateSpaceModel:
         return (np.vstack([dc, da[changed]]), _real_times(np.vstack([dd, db[changed]]), self.u),
                 state, firsts, owner[firsts])
 
+    def assume_affine(self, theta):
+        """Take the affine form from `theta` (the start) on, before its first point is solved.
+
+        Its matrices (the start's build, kept) and their derivatives set up
+        here, the start's point is solved as every later one (``W``'s rows
+        of the equations the parameters change alone, :meth:`_solve`), not
+        with every row first.
+        """
+        self.assume = True
+        self._base_form(theta, self._built(theta))
+
+    def _base_form(self, theta, flat):
+        """The affine form's base at `theta` (its matrices `flat`): derivatives and their blocks."""
+        derivs = self._differences(theta, flat)
+        blocks = self._stacked(derivs)
+        self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
+        self.cover = np.unique(blocks[2])  # the equations they change
+        self.cover_shift = np.concatenate([self.lead_shift, np.tile(
+            self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
+        self.cover_rows = np.searchsorted(self.cover, blocks[2])  # W's row of each
+        self.affine = True if self.assume else None  # assumed: predicted from here
+        return blocks
+
     def jacobian(self, theta):
         """The analytic sensitivities: (parameters, outputs, frequencies)."""
         flat, x, (cover, w) = self._solve(theta)
         if self.affine:
             blocks = self.blocks
+        elif self.affine is None:
+            blocks = self._base_form(theta, flat)
         else:
-            derivs = self._differences(theta, flat)
-            blocks = self._stacked(derivs)
-            if self.affine is None:
-                self.base, self.derivs, self.blocks = (theta.copy(), flat), derivs, blocks
-                self.cover = np.unique(blocks[2])  # the equations they change
-                self.cover_shift = np.concatenate([self.lead_shift, np.tile(
-                    self.distinct, self.cover.size)])  # the columns of X and R e_i, i in cover
-                self.cover_rows = np.searchsorted(self.cover, blocks[2])  # W's row of each
-                self.affine = True if self.assume else None  # assumed: predicted from here
+            blocks = self._stacked(self._differences(theta, flat))
         dcda, ddbu, state, firsts, owners = blocks
         p, count, outs = theta.size, x.shape[1], w.shape[1]
         # dY = dC X + dD U + C R (dA X + dB U), every parameter at once; C R = W summed
@@ -727,6 +754,19 @@ class _StateSpaceModel:
             rows = state if cover is None else self.cover_rows
             sens[owners] += np.add.reduceat(w[rows] * both[p * outs:, None, :], firsts, axis=0)
         return sens
+
+
+def _distinct(grids):
+    """The distinct frequencies of the manoeuvres' `grids` and each one's index among them.
+
+    ``numpy.unique(..., return_inverse=True)`` of them all, the first grid
+    and its indices tiled where every manoeuvre has that grid (each grid
+    strictly increasing).
+    """
+    first = grids[0]
+    if all(np.array_equal(g, first) for g in grids[1:]):
+        return first, np.tile(np.arange(first.size), len(grids))
+    return np.unique(np.concatenate(grids), return_inverse=True)
 
 
 def _stated_derivatives(derivs, shapes):
@@ -762,12 +802,14 @@ def _unsorted(_):
 
 
 def _back_substitution(upper, shift, rhs):
-    """Solve ``(s_c I - U) y_c = r_c`` for an upper triangular ``U``, each column its own ``s_c``.
+    """Solve ``(s_c I - U) y_gc = r_gc`` for an upper triangular ``U``, each column at its ``s_c``.
 
-    `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, C): back
-    substitution, one state at a time, vectorised over the columns (``y_i =
-    r_i / p_i + (sum_j U_ij y_j) / p_i``, the pivots ``p_i = s_c - U_ii``
-    inverted once).
+    `upper` (n, n), `shift` the ``s_c`` (C,), `rhs` (n, G, C) or (n, G, 1)
+    for columns the same at every shift (G groups of columns, each over
+    every shift): back substitution, one state at a time, vectorised over
+    the columns (``y_i = r_i / p_i + (sum_j U_ij y_j) / p_i``, the pivots
+    ``p_i = s_c - U_ii`` made and inverted once per shift, not per column).
+    Returns ``y`` (n, G, C).
     """
     n = upper.shape[0]
     pivots = shift - np.diag(upper)[:, None]  # (n, C)
@@ -777,12 +819,15 @@ def _back_substitution(upper, shift, rhs):
                          "frequencies (its response is infinite there, or beyond "
                          "1 / POLE_RTOL of its matrices' scale)")
     inverse = 1.0 / pivots
-    y = rhs * inverse  # r_i / p_i, then the sums added state by state
-    part = np.empty(shift.size, dtype=complex)
+    y = np.empty((n, rhs.shape[1], shift.size), dtype=complex)  # C order: `flat` a view
+    np.multiply(rhs, inverse[:, None, :], out=y)  # r_i / p_i, then the sums added state by state
+    flat = y.reshape(n, y.shape[1] * y.shape[2])  # the same numbers: every column of every group
+    part = np.empty(y.shape[1:], dtype=complex)
+    row = part.reshape(-1)
     for i in range(n - 2, -1, -1):  # the states below i solved (row i right of the diagonal)
-        np.matmul(upper[i, i + 1:], y[i + 1:], out=part)
+        np.matmul(upper[i, i + 1:], flat[i + 1:], out=row)
         part *= inverse[i]
-        y[i] += part
+        flat[i] += row
     return y
 
 
@@ -846,6 +891,25 @@ def _information(jac, s, v=None):
     return product[:p, :p], None if v is None else product[:p, p]
 
 
+def _least_squares(info, gradient):
+    """``numpy.linalg.lstsq(info, gradient, rcond=None)[0]``: LAPACK's ``dgelsd`` called directly.
+
+    The same routine and cut-off (singular values below ``eps * p`` of the
+    largest dropped) without numpy's wrapper; numpy's call where LAPACK
+    reports a failure (its error then).
+    """
+    cond, (work, iwork) = _LSTSQ_EPS * gradient.size, _dgelsd_work(gradient.size)
+    x, _, _, status = lapack.dgelsd(info, gradient, work, iwork, cond)
+    return np.linalg.lstsq(info, gradient, rcond=None)[0] if status else x
+
+
+@functools.lru_cache(maxsize=64)
+def _dgelsd_work(p):
+    """``dgelsd``'s workspace sizes for a ``(p, p)`` system of one right-hand side."""
+    work, iwork, _ = lapack.dgelsd_lwork(p, p, 1, _LSTSQ_EPS * p)
+    return int(work), int(iwork)
+
+
 def _whitening(s):
     """``L`` (rank, outputs) with ``L^H L = S^+`` for a positive semi-definite `s`, by one ``eigh``.
 
@@ -853,7 +917,9 @@ def _whitening(s):
     ``1e-15`` of the largest dropped) with ``L = diag(lambda^-1/2) V^H``
     of the ones kept.
     """
-    values, vectors = np.linalg.eigh(s)
+    values, vectors, info = lapack.zheevd(s, lower=1)  # numpy eigh's LAPACK call, unwrapped
+    if info:  # no convergence (not finite): numpy's error
+        values, vectors = np.linalg.eigh(s)
     kept = values > _PINV_RCOND * np.abs(values).max(initial=0.0)
     return (vectors[:, kept] / np.sqrt(values[kept])).conj().T
 
@@ -887,7 +953,7 @@ def _affine_fit(model, names, theta, z, max_iterations, tolerance):
     that estimate with every model built if not (from the start if the
     builder refuses it).
     """
-    model.assume = True
+    model.assume_affine(theta)
     fit = _fit(model, names, theta, z, max_iterations, tolerance)
     if not np.allclose(fit.theta, theta) and model.confirm(fit.theta, AFFINE_RTOL, AFFINE_ATOL):
         return fit
@@ -916,7 +982,7 @@ def _fit(model, names, theta, z, max_iterations, tolerance):
         jac = model.jacobian(theta)
         info, gradient = _information(jac, s, v)
         start = identifiability(info, names) if start is None else start
-        delta = np.linalg.lstsq(info, gradient, rcond=None)[0]  # the Gauss-Newton step
+        delta = _least_squares(info, gradient)  # the Gauss-Newton step
         for _ in range(MAX_HALVINGS):
             try:
                 trial = _point(model, theta + delta, z)
