@@ -13,13 +13,13 @@ second: logarithmic sweeps of 0.4-12 and 0.8-15 rad/s over 28 s, then at
 rest), alpha, q and n_z measured with white noise. Both estimators start
 from 0.8 times the truth; the time domain fits the samples, the frequency
 domain the finite Fourier transforms on 1-15 rad/s (the transforms are
-inside its timing). The best of ``--repeat`` whole fits of each, and their
-ratio, are printed. Target: ``frequency_output_error`` at least 10 times
+inside its timing). The best of ``--repeat`` whole fits of each, the fits
+of the two alternating, and their ratio, are printed. Target: ``frequency_output_error`` at least 10 times
 faster. Printed too: the CPU times (the machine is shared), the time of
 one build and of one call for the derivatives, and the ratio without the
 builder's calls (which both estimators pay, and which bound the ratio).
 
-Run: ``python benchmarks/bench_frequency.py [--repeat 3]``
+Run: ``python benchmarks/bench_frequency.py [--repeat 7]``
 """
 
 import argparse
@@ -54,24 +54,27 @@ def manoeuvres(model, seed=0):
     return records
 
 
-def best(function, repeat):
-    """The best wall-clock time of `repeat` calls (and the best CPU time, kept in CPU)."""
-    times, cpu = [], []
+def best(functions, repeat):
+    """The best wall-clock and CPU times of `repeat` calls of each function, interleaved.
+
+    The calls alternate (one of each in turn), so a change of the machine's
+    load during the run falls on both estimators alike; returns
+    ``{function: (wall s, CPU s, result)}``.
+    """
+    times = {f: ([], []) for f in functions}
+    results = {}
     for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        result = function()
-        times.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    CPU[function] = min(cpu)
-    return min(times), result
-
-
-CPU = {}
+        for function in functions:
+            t0, c0 = time.perf_counter(), time.process_time()
+            results[function] = function()
+            times[function][0].append(time.perf_counter() - t0)
+            times[function][1].append(time.process_time() - c0)
+    return {f: (min(wall), min(cpu), results[f]) for f, (wall, cpu) in times.items()}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=7)
     args = parser.parse_args()
     model = us.LongitudinalModel(us.navion(), "unsteady")
     records = manoeuvres(model)
@@ -86,10 +89,10 @@ def main():
     def in_time():
         return us.output_error(builder, start, records)
 
-    time_fit, oe = best(in_time, args.repeat)
-    freq_fit, fe = best(in_frequency, args.repeat)
+    timed = best([in_time, in_frequency], args.repeat)
+    (time_fit, time_cpu, oe), (freq_fit, freq_cpu, fe) = timed[in_time], timed[in_frequency]
     ratio = time_fit / freq_fit
-    cpu_ratio = CPU[in_time] / CPU[in_frequency]
+    cpu_ratio = time_cpu / freq_cpu
     t0 = time.perf_counter()
     for j in range(20):  # builds at moving values, as in a fit
         builder({k: v * (0.8 + 0.01 * j) for k, v in truth.items()})
@@ -111,10 +114,10 @@ def main():
           f"derivatives {1e3 * derivative_time:.2f} ms; {fe.extra.builds} builder calls = "
           f"{builds:.4f} s of the frequency fit, {oe.extra.builds} of output_error's; ratio "
           f"without them {(time_fit - oe_builds) / (freq_fit - builds):.1f}; CPU time "
-          f"{CPU[in_time]:.3f} s against {CPU[in_frequency]:.3f} s, ratio {cpu_ratio:.1f}")
+          f"{time_cpu:.3f} s against {freq_cpu:.3f} s, ratio {cpu_ratio:.1f}")
     figures = {"output_error_s": time_fit, "frequency_output_error_s": freq_fit,
-               "ratio": ratio, "cpu_ratio": cpu_ratio, "output_error_cpu_s": CPU[in_time],
-               "frequency_output_error_cpu_s": CPU[in_frequency],
+               "ratio": ratio, "cpu_ratio": cpu_ratio, "output_error_cpu_s": time_cpu,
+               "frequency_output_error_cpu_s": freq_cpu,
                "output_error_iterations": oe.iterations,
                "frequency_output_error_iterations": fe.iterations,
                "build_ms": 1e3 * build_time, "derivatives_ms": 1e3 * derivative_time,
