@@ -15,9 +15,10 @@ derivatives at every point):
   accuracy, below, and at scipy's default tolerances) on the residuals weighted by the
   known noise standard deviations, (a) with 2-point finite differences and
   (b) handed the package's analytic Jacobian: the sensitivity equations
-  (``simulate_with_sensitivities``) with the matrix derivatives by forward
-  differences of the builder (the model is affine in these parameters, as
-  ``output_error`` confirms), the residuals and the Jacobian from one
+  (``simulate_with_sensitivities_trusted``, the kernel ``output_error``
+  runs) with the matrix derivatives by forward differences of the builder
+  (the model is affine in these parameters, as ``output_error``
+  confirms), the residuals and the Jacobian from one
   simulation per point (cached). (b) is timed twice: end to end, the
   matrix derivatives (five builds) computed inside the timing as
   ``output_error`` computes its own, and with them handed over for free;
@@ -74,7 +75,7 @@ import unsteady_ss as us
 from unsteady_ss.aero import _plunge as plunge
 from unsteady_ss.aircraft import _longitudinal as longitudinal
 from unsteady_ss.identification import _evaluator as evaluator
-from unsteady_ss.lti import connect_blocks, connect_named, simulate_with_sensitivities
+from unsteady_ss.lti import connect_blocks, connect_named, simulate_with_sensitivities_trusted
 from unsteady_ss.paper.experiment import NOISE_STD, TABLE1_PARAMETERS, simulate_flight_data
 
 OUTPUTS = ["u", "alpha", "q", "theta"]
@@ -134,7 +135,7 @@ class LeastSquaresProblem:
             dict(zip(self.names, x, strict=True)), full)
         derivs = [(da, db, dc[self.idx], dd[self.idx]) for da, db, dc, dd in own]
         self.sensitivity_simulations += 1
-        y, sens = simulate_with_sensitivities(a, b, c, d, derivs, self.u, self.dt, None, 0)
+        y, sens = simulate_with_sensitivities_trusted(a, b, c, d, derivs, self.u, self.dt, None, 0)
         jac = -np.stack([(s / self.sigma).ravel() for s in sens], axis=1)
         self._cache = (np.array(x), jac)
         return ((self.z - y) / self.sigma).ravel()
@@ -253,7 +254,7 @@ def unit_costs(builder, start, data, problem, repeat=30):
             "derivatives_ms": _best_ms(lambda: builder.matrix_derivatives(start), repeat),
             "simulation_ms": _best_ms(lambda: us.simulate(a, b, c, d, problem.u, problem.dt),
                                       repeat),
-            "sensitivity_simulation_ms": _best_ms(lambda: simulate_with_sensitivities(
+            "sensitivity_simulation_ms": _best_ms(lambda: simulate_with_sensitivities_trusted(
                 a, b, c, d, derivs, problem.u, problem.dt, None, 0), repeat)}
 
 
@@ -272,13 +273,13 @@ class _Through:
 
 @contextlib.contextmanager
 def _sensitivity_simulations(replace):
-    """The estimator's ``simulate_with_sensitivities`` is ``replace(original)`` inside."""
-    original = evaluator.simulate_with_sensitivities
-    evaluator.simulate_with_sensitivities = replace(original)
+    """The estimator's sensitivity simulation is ``replace(original)`` inside."""
+    original = evaluator.simulate_with_sensitivities_trusted
+    evaluator.simulate_with_sensitivities_trusted = replace(original)
     try:
         yield
     finally:
-        evaluator.simulate_with_sensitivities = original
+        evaluator.simulate_with_sensitivities_trusted = original
 
 
 def own_work_ms(builder, start, data, repeat=20, *, simulations=True):
