@@ -8,16 +8,18 @@ wing's lift slope, the downwash lag's rate ``h`` of Eq. 16, the wing-body
 ``output_error`` calls it 3 times, the first model with its derivatives,
 the build that confirms the affine form at the first step and the final
 estimate's, ``frequency_output_error`` twice, the first model with its
-derivatives and the build that confirms the estimate), two manoeuvres of 1,400 samples (35 s at 40 samples per
-second: logarithmic sweeps of 0.4-12 and 0.8-15 rad/s over 28 s, then at
-rest), alpha, q and n_z measured with white noise. Both estimators start
-from 0.8 times the truth; the time domain fits the samples, the frequency
-domain the finite Fourier transforms on 1-15 rad/s (the transforms are
-inside its timing). The best of ``--repeat`` whole fits of each, the fits
-of the two alternating, and their ratio, are printed. Target: ``frequency_output_error`` at least 10 times
-faster. Printed too: the CPU times (the machine is shared), the time of
-one build and of one call for the derivatives, and the ratio without the
-builder's calls (which both estimators pay, and which bound the ratio).
+derivatives and the build that confirms the estimate), two manoeuvres of
+1,400 samples (35 s at 40 samples per second: logarithmic sweeps of 0.4-12
+and 0.8-15 rad/s over 28 s, then at rest), alpha, q and n_z measured with
+white noise. Both estimators start from 0.8 times the truth; the time
+domain fits the samples, the frequency domain the finite Fourier
+transforms on 1-15 rad/s (the transforms are inside its timing). The best
+of ``--repeat`` whole fits of each, the fits of the two alternating, and
+their ratio, are printed. Target: ``frequency_output_error`` at least 10
+times faster. Printed too: the CPU times (the machine is shared), the time
+of one build and of one call for the derivatives, and the ratio without
+the builder's calls (which both estimators pay, and which bound the
+ratio).
 
 Run: ``python benchmarks/bench_frequency.py [--repeat 7]``
 """
