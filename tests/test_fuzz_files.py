@@ -32,8 +32,6 @@ import math
 import os
 import re
 import struct
-import subprocess
-import sys
 import tomllib
 import tracemalloc
 import zlib
@@ -45,6 +43,7 @@ import scipy.io
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import _forked as forked
 import unsteady_ss as us
 from _fuzz_counts import record, write_report
 
@@ -435,6 +434,7 @@ except ValueError as exc:
 """
 
 
+@forked.ONE_SERVER
 def test_a_variable_flagged_complex_with_one_part_is_refused_not_a_crash(tmp_path):
     # was: scipy.io.loadmat read the next variable's tag as the imaginary part and
     # crashed the interpreter (SIGSEGV); in a process of its own, so that a crash
@@ -445,8 +445,7 @@ def test_a_variable_flagged_complex_with_one_part_is_refused_not_a_crash(tmp_pat
     raw = bytearray(path.read_bytes())
     raw[145] |= 0x08  # the complex flag of the first variable, "t"
     path.write_bytes(bytes(raw))
-    proc = subprocess.run([sys.executable, "-c", _CRASHED, str(path)], capture_output=True,
-                          text=True, timeout=120)
+    proc = forked.run(_CRASHED, path, timeout=120)
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "run.mat' is a damaged MAT file: variable 't' has no imaginary part" in proc.stdout
 

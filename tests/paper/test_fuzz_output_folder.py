@@ -27,8 +27,6 @@ The counts go to ``tests/_fuzz_counts.py`` (category ``output_folder``).
 from __future__ import annotations
 
 import os
-import subprocess
-import sys
 import threading
 import time
 import traceback
@@ -38,6 +36,7 @@ import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
+import _forked as forked
 from _fuzz_counts import record, write_report
 from unsteady_ss._files import current_umask
 from unsteady_ss.paper import _output_folder as output_folder
@@ -241,6 +240,7 @@ except ValueError as exc:
 """
 
 
+@forked.ONE_SERVER
 @fuzz(3)
 @given(start=st.sampled_from(["absent", "earlier"]),
        writers=st.lists(st.booleans(), min_size=2, max_size=2),
@@ -254,9 +254,7 @@ def test_writers_in_processes_leave_the_folder_whole(tmp_path_factory, start, wr
     if start == "earlier":
         writers = [True, *writers[1:]]
     tagged = [(f"p{k}", force) for k, force in enumerate(writers)]
-    procs = [subprocess.Popen([sys.executable, "-c", _PROCESS_WRITER, str(out), tag,
-                               "1" if force else "0"], stdin=subprocess.PIPE,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    procs = [forked.popen(_PROCESS_WRITER, out, tag, "1" if force else "0")
              for tag, force in tagged]
     for proc in procs:
         assert proc.stdout.readline() == "ready\n"

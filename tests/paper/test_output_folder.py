@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+import _forked as forked
 from unsteady_ss import cli
 from unsteady_ss._files import write_atomic
 from unsteady_ss.paper import _output_folder as output_folder
@@ -348,14 +349,14 @@ with output_folder.staged_output(out, force=True, owned=("results.json",)) as st
 """
 
 
+@forked.ONE_SERVER
 @pytest.mark.parametrize("when", ["run", "swap"])
 def test_a_killed_run_s_leftovers_are_cleaned_by_the_next_run(tmp_path, when):
     # was: a run killed (SIGKILL, power cut) left its hidden staging folder for ever;
     # killed between the renames of the swap, `out` was gone and the earlier output hidden
     out = tmp_path / "out"
     expected = _earlier_output(out)
-    proc = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(out), when],
-                          capture_output=True, text=True, timeout=120)
+    proc = forked.run(_KILLED_RUN, out, when, timeout=120)
     assert proc.returncode == -signal.SIGKILL, proc.stderr
     assert len(list(tmp_path.iterdir())) == (2 if when == "run" else 1)  # the leftover
     user_folder = tmp_path / ".out.partial-mine"  # a user's folder of that name is kept
@@ -370,13 +371,13 @@ def test_a_killed_run_s_leftovers_are_cleaned_by_the_next_run(tmp_path, when):
     assert {p.name: p.read_text() for p in out.iterdir()} == expected
 
 
+@forked.ONE_SERVER
 def test_a_killed_run_s_earlier_output_is_put_back_before_the_check(tmp_path):
     # the earlier output hidden by a run killed mid-swap is put back first, so a run
     # without force is refused as "not empty" instead of writing a fresh `out`
     out = tmp_path / "out"
     expected = _earlier_output(out)
-    proc = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(out), "swap"],
-                          capture_output=True, text=True, timeout=120)
+    proc = forked.run(_KILLED_RUN, out, "swap", timeout=120)
     assert proc.returncode == -signal.SIGKILL, proc.stderr
     assert not out.exists()
     with pytest.raises(ValueError, match="not empty"):
@@ -427,11 +428,11 @@ with output_folder.staged_output(Path(sys.argv[1]), force=True, owned=("a",)) as
 """
 
 
+@forked.ONE_SERVER
 def test_another_live_run_s_staging_folder_is_not_cleaned(tmp_path):
     # the clean-up removes only the boxes of runs that died: a run still going keeps its own
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-c", _WAITING_RUN, str(out)], text=True,
-                            stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    proc = forked.popen(_WAITING_RUN, out)
     try:
         assert proc.stdout.readline() == "ready\n"
         with output_folder.staged_output(out, owned=("a",)) as stage:
