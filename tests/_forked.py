@@ -100,6 +100,10 @@ class ForkedProcess:
         self.stderr.close()
         return out, err
 
+    def send_signal(self, signum):
+        """Send the signal `signum` to the child."""
+        os.kill(self.pid, signum)
+
     def wait(self, timeout=None):
         """The exit status, after the child has ended (TimeoutError if it outlasts `timeout`)."""
         self._process.join(timeout)

@@ -4,8 +4,6 @@ import contextlib
 import os
 import re
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -152,13 +150,13 @@ def test_checked_output_path_refuses_what_is_not_a_path():
         output_folder.checked_output_path(None, False)
 
 
+@forked.ONE_SERVER
 def test_sigterm_ends_the_command_in_one_line_and_writes_nothing(tmp_path):
     # A real process: SIGTERM during the job must leave no output folder and no
     # staging folder, print one line and exit with 130.
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-c", "import sys; from unsteady_ss import cli; "
-                             "sys.exit(cli.main(sys.argv[1:]))", "reproduce", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = forked.popen("import sys; from unsteady_ss import cli; sys.exit(cli.main(sys.argv[1:]))",
+                        "reproduce", "--out", out)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not any(
             any(stage.iterdir()) for stage in tmp_path.iterdir()):
