@@ -105,33 +105,10 @@ FORKED = [(page, line) for page, line, code, skipped in BLOCKS
           if not skipped and imports_the_package(code)]
 
 
-@pytest.fixture(scope="session")
-def forked_block_runs(tmp_path_factory):
-    """``{(page, line): (returncode, stderr)}`` of every block of `FORKED`, each
-    run in a process of its own forked by one ``tests/_block_runner.py``."""
-    base = tmp_path_factory.mktemp("blocks")
-    codes = {(page, line): code for page, line, code, _ in BLOCKS}
-    scripts = {key: _script(base / f"{Path(key[0]).stem}_{key[1]}", *key, codes[key])
-               for key in FORKED}
-    results = base / "results.json"
-    run = subprocess.run(
-        [sys.executable, str(Path(__file__).with_name("_block_runner.py")), str(results),
-         str(BLOCK_TIMEOUT), *map(str, scripts.values())],
-        cwd=base, env={**os.environ, **_ENV}, capture_output=True, text=True,
-        timeout=BLOCK_TIMEOUT * len(scripts) + 60)
-    assert run.returncode == 0, f"the block runner failed:\n{run.stderr[-3000:]}"
-    ran = json.loads(results.read_text(encoding="utf-8"))
-    return {key: (ran[str(script)]["returncode"], ran[str(script)]["stderr"])
-            for key, script in scripts.items()}
-
-
-def test_a_forked_block_is_a_fresh_main_script(tmp_path):
-    # The runner's children against what ``python script.py`` gives: run as
-    # __main__ from the script's file, argv and path[0] the script's, its
-    # folder the working directory, no name of the runner or of an earlier
-    # script; a failing script's exit status and traceback reach the report,
-    # and one script's changes to the process do not reach the next.
-    checks = _script(tmp_path / "a", "a.md", 1, (
+#: The runner's own checks (``test_a_forked_block_is_a_fresh_main_script``),
+#: run first in the same run as the blocks: ``name -> code``.
+RUNNER_CHECKS = {
+    "checks": (
         "import sys, os, pathlib\n"
         "here = pathlib.Path(__file__).resolve()\n"
         "assert __name__ == '__main__' and sys.modules['__main__'].__file__ == __file__\n"
@@ -143,20 +120,49 @@ def test_a_forked_block_is_a_fresh_main_script(tmp_path):
         "    '__cached__', '__builtins__', '__annotations__'}\n"
         "os.environ['LEAK'] = '1'\n"
         "sys.modules['leak'] = sys\n"
-        "print('ran')\n"))
-    leak = _script(tmp_path / "b", "b.md", 2, (
-        "import os, sys\nassert 'LEAK' not in os.environ and 'leak' not in sys.modules\n"))
-    failing = _script(tmp_path / "c", "c.md", 3, "import unsteady_ss\nraise KeyError('broken')\n")
-    exiting = _script(tmp_path / "d", "d.md", 4, "import sys\nsys.exit(3)\n")
-    results = tmp_path / "results.json"
-    subprocess.run([sys.executable, str(Path(__file__).with_name("_block_runner.py")),
-                    str(results), "60", *map(str, (checks, leak, failing, exiting))],
-                   cwd=tmp_path, env={**os.environ, **_ENV}, check=True, timeout=300)
+        "print('ran')\n"),
+    "leak": "import os, sys\nassert 'LEAK' not in os.environ and 'leak' not in sys.modules\n",
+    "failing": "import unsteady_ss\nraise KeyError('broken')\n",
+    "exiting": "import sys\nsys.exit(3)\n",
+}
+
+
+@pytest.fixture(scope="session")
+def forked_block_runs(tmp_path_factory):
+    """``{key: (returncode, stderr, stdout)}`` of every block of `FORKED` (key
+    ``(page, line)``) and of every script of `RUNNER_CHECKS` (key ``("runner",
+    name)``), each run in a process of its own forked by one ``tests/_block_runner.py``."""
+    base = tmp_path_factory.mktemp("blocks")
+    codes = {(page, line): code for page, line, code, _ in BLOCKS}
+    codes.update({("runner", name): code for name, code in RUNNER_CHECKS.items()})
+    keys = [("runner", name) for name in RUNNER_CHECKS] + FORKED
+    scripts = {key: _script(base / f"{Path(key[0]).stem}_{key[1]}", *key, codes[key])
+               for key in keys}
+    results = base / "results.json"
+    run = subprocess.run(
+        [sys.executable, str(Path(__file__).with_name("_block_runner.py")), str(results),
+         str(BLOCK_TIMEOUT), *map(str, scripts.values())],
+        cwd=base, env={**os.environ, **_ENV}, capture_output=True, text=True,
+        timeout=BLOCK_TIMEOUT * len(scripts) + 60)
+    assert run.returncode == 0, f"the block runner failed:\n{run.stderr[-3000:]}"
     ran = json.loads(results.read_text(encoding="utf-8"))
-    assert [ran[str(s)]["returncode"] for s in (checks, leak, failing, exiting)] == [0, 0, 1, 3]
-    assert ran[str(checks)]["stderr"] == ""
-    assert (checks.parent / "stdout.txt").read_text() == "ran\n"
-    assert "KeyError: 'broken'" in ran[str(failing)]["stderr"]
+    return {key: (ran[str(script)]["returncode"], ran[str(script)]["stderr"],
+                  (script.parent / "stdout.txt").read_text(encoding="utf-8"))
+            for key, script in scripts.items()}
+
+
+def test_a_forked_block_is_a_fresh_main_script(forked_block_runs):
+    # The runner's children against what ``python script.py`` gives: run as
+    # __main__ from the script's file, argv and path[0] the script's, its
+    # folder the working directory, no name of the runner or of an earlier
+    # script; a failing script's exit status and traceback reach the report,
+    # and one script's changes to the process do not reach the next (nor the
+    # blocks, run after these in the same run).
+    ran = {name: forked_block_runs["runner", name] for name in RUNNER_CHECKS}
+    assert [ran[name][0] for name in ("checks", "leak", "failing", "exiting")] == [0, 0, 1, 3]
+    assert ran["checks"][1] == ""
+    assert ran["checks"][2] == "ran\n"
+    assert "KeyError: 'broken'" in ran["failing"][1]
 
 
 @pytest.mark.parametrize("page,line,code,skipped", BLOCKS,
@@ -165,7 +171,7 @@ def test_readme_block_runs_as_a_script(forked_block_runs, tmp_path, page, line, 
     if skipped:
         pytest.skip(f"{page} block at line {line} is marked {SKIP_MARKER}")
     if (page, line) in FORKED:
-        returncode, stderr = forked_block_runs[page, line]
+        returncode, stderr, _ = forked_block_runs[page, line]
     else:
         script = _script(tmp_path / "block", page, line, code)
         run = subprocess.run([sys.executable, script.name], cwd=script.parent,
