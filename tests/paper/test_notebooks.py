@@ -11,7 +11,20 @@ runs its notebooks one after another, brought back to a new kernel's state
 before each (``%reset -f``, the package's modules dropped, settings put
 back: `_KERNEL_STATE`; ``test_a_shared_kernel_is_reset_between_notebooks``
 checks it), so that a kernel's start and the third-party imports (about
-3.5 s of CPU) are made twice, not eleven times.
+3.5 s of CPU) are made twice, not eleven times; the test of the reset runs
+in one of them (before its notebooks), not in a third.
+
+A figure a cell shows is not drawn into the inline backend's PNG here: every
+text of it is laid out instead (`_KERNEL_STATE`'s ``lay_out_texts``: its
+mathtext parsed, its size measured, as a draw does first), and any error
+output fails the notebook. Drawing the PNGs took 45 % of the notebooks' CPU
+time (31 of 70 s; laying the texts out takes 6), and an error in it (a label
+of bad mathtext) went to an error output that failed nothing: the
+documentation build draws the figures, and now such a label fails here
+first (``test_a_shown_figure_s_texts_are_laid_out``). The inline backend is
+started before the kernel's state is taken, so that the reset keeps what it
+set (matplotlib's interactive mode, on: every figure is shown at the end of
+its cell, as in a new kernel).
 """
 
 import ast
@@ -106,6 +119,12 @@ cwd, path, environ = os.getcwd(), list(sys.path), dict(os.environ)
 main = {k: v for k, v in vars(sys.modules["__main__"]).items() if k.startswith("__")}
 
 
+def lay_out_texts(fig):  # in place of the PNG of `fig`: its texts laid out, nothing drawn
+    renderer = fig.canvas.get_renderer()
+    for text in fig.findobj(matplotlib.text.Text):
+        text.get_window_extent(renderer)
+
+
 def reset():
     for name, value in main.items():  # %reset -f removed __spec__ & co.
         vars(sys.modules["__main__"]).setdefault(name, value)
@@ -126,9 +145,12 @@ def reset():
 """
 _KERNEL_START = f"""\
 import sys, types
+import matplotlib.figure, matplotlib_inline.backend_inline  # its PNG printer set up, then replaced
 sys.modules["_notebook_test_kernel"] = types.ModuleType("_notebook_test_kernel")
 exec({_KERNEL_STATE!r}, sys.modules["_notebook_test_kernel"].__dict__)
-del sys, types
+get_ipython().display_formatter.formatters["image/png"].for_type(
+    matplotlib.figure.Figure, sys.modules["_notebook_test_kernel"].lay_out_texts)
+del sys, types, matplotlib, matplotlib_inline
 """
 _KERNEL_RESET = """\
 %reset -f
@@ -150,8 +172,10 @@ def _kernel_group(path):
 
 
 def _execute(nb, km):
-    """Run every cell of `nb` in the kernel of `km` (raises CellExecutionError)."""
+    """Run every cell of `nb` in the kernel of `km` (raises CellExecutionError, also for
+    an error output of a cell that ran on)."""
     from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError
 
     client = NotebookClient(nb, km=km, timeout=600, kernel_name="python3",
                             resources={"metadata": {"path": str(NOTEBOOK_DIR)}})
@@ -160,6 +184,10 @@ def _execute(nb, km):
     finally:
         if client.kc is not None:
             client.kc.stop_channels()
+    for cell in nb.cells:  # an error the cell survived: one in showing its figure
+        for output in cell.get("outputs", ()):
+            if output.output_type == "error":
+                raise CellExecutionError.from_cell_and_msg(cell, output)
     return nb
 
 
@@ -205,12 +233,12 @@ def test_every_notebook_is_in_one_kernel_group():
         p.name for g in KERNEL_GROUPS for p in NOTEBOOKS if _kernel_group(p) == g)
 
 
-@pytest.mark.xdist_group("notebook-kernel-test")
+@pytest.mark.xdist_group("notebook-kernel-b")  # in the kernel of group b, before its notebooks
 def test_a_shared_kernel_is_reset_between_notebooks(notebook_kernels):
     # Against a new kernel's state: what one notebook makes or changes is gone
     # for the next; a name the next uses without making it is a NameError, a
     # package module it did not import is not there.
-    km = notebook_kernels("test")
+    km = notebook_kernels("b")
     cell = nbformat.v4.new_code_cell
     _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell(
         "import os, sys, warnings\nimport matplotlib.pyplot as plt\nimport numpy as np\n"
@@ -234,6 +262,37 @@ def test_a_shared_kernel_is_reset_between_notebooks(notebook_kernels):
 
     with pytest.raises(CellExecutionError, match="NameError"):
         _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell("print(leak)")])), km)
+
+
+@pytest.mark.xdist_group("notebook-kernel-b")
+def test_a_shown_figure_s_texts_are_laid_out(notebook_kernels):
+    # A label that fails only when drawn (bad mathtext) fails the notebook, as
+    # matplotlib's own draw of the same figure fails (the reference, here with
+    # Agg). A good figure is shown at the cell's end without plt.show(), as in
+    # a new kernel (was: after the first reset matplotlib's interactive mode
+    # was put back to its value before the inline backend had started, off,
+    # and such figures were never shown), laid out, without a PNG.
+    import io
+
+    import matplotlib.pyplot as plt
+    from nbclient.exceptions import CellExecutionError
+
+    figure = "import matplotlib.pyplot as plt\nplt.plot([0, 1])\nplt.title(r'{}')\n"
+    fig = plt.figure()
+    plt.title(r"$\alpha_{t$")
+    with pytest.raises(ValueError, match="alpha"):
+        fig.savefig(io.BytesIO(), format="png")
+    plt.close(fig)
+    km, cell = notebook_kernels("b"), nbformat.v4.new_code_cell
+    with pytest.raises(CellExecutionError, match="ValueError"):
+        _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell(
+            figure.format(r"$\alpha_{t$") + "plt.show()\n")])), km)
+    for _ in range(2):  # in the notebook after a reset too
+        nb = _execute(_with_reset(nbformat.v4.new_notebook(cells=[cell(
+            figure.format(r"$\alpha_t$"))])), km)
+        shown = [o for o in nb.cells[-1].outputs if o.output_type == "display_data"]
+        assert len(shown) == 1 and set(shown[0].data) == {"text/plain"}, nb.cells[-1].outputs
+        assert shown[0].data["text/plain"].startswith("<Figure size")
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.xdist_group(
