@@ -264,10 +264,11 @@ def gust_baselines(aircraft=None):
     Examples
     --------
     >>> from unsteady_ss.paper.gust_loads import gust_baselines
-    >>> row = gust_baselines().models["unsteady"]
+    >>> baselines = gust_baselines()
+    >>> row = baselines.models["unsteady"]
     >>> round(row.ratios["rms_dryden/quasisteady"]["n_z"], 3)
     0.916
-    >>> superposed = gust_baselines().models["unsteady_superposed"]
+    >>> superposed = baselines.models["unsteady_superposed"]
     >>> round(superposed.ratios["rms_dryden/quasisteady_alpha_dot"]["n_z"], 3)
     0.976
     """
