@@ -4,13 +4,12 @@ import contextlib
 import os
 import re
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
+import _forked as forked
 from unsteady_ss import cli
 from unsteady_ss._files import write_atomic
 from unsteady_ss.paper import _output_folder as output_folder
@@ -151,13 +150,13 @@ def test_checked_output_path_refuses_what_is_not_a_path():
         output_folder.checked_output_path(None, False)
 
 
+@forked.ONE_SERVER
 def test_sigterm_ends_the_command_in_one_line_and_writes_nothing(tmp_path):
     # A real process: SIGTERM during the job must leave no output folder and no
     # staging folder, print one line and exit with 130.
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-c", "import sys; from unsteady_ss import cli; "
-                             "sys.exit(cli.main(sys.argv[1:]))", "reproduce", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = forked.popen("import sys; from unsteady_ss import cli; sys.exit(cli.main(sys.argv[1:]))",
+                        "reproduce", "--out", out)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not any(
             any(stage.iterdir()) for stage in tmp_path.iterdir()):
@@ -348,14 +347,14 @@ with output_folder.staged_output(out, force=True, owned=("results.json",)) as st
 """
 
 
+@forked.ONE_SERVER
 @pytest.mark.parametrize("when", ["run", "swap"])
 def test_a_killed_run_s_leftovers_are_cleaned_by_the_next_run(tmp_path, when):
     # was: a run killed (SIGKILL, power cut) left its hidden staging folder for ever;
     # killed between the renames of the swap, `out` was gone and the earlier output hidden
     out = tmp_path / "out"
     expected = _earlier_output(out)
-    proc = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(out), when],
-                          capture_output=True, text=True, timeout=120)
+    proc = forked.run(_KILLED_RUN, out, when, timeout=120)
     assert proc.returncode == -signal.SIGKILL, proc.stderr
     assert len(list(tmp_path.iterdir())) == (2 if when == "run" else 1)  # the leftover
     user_folder = tmp_path / ".out.partial-mine"  # a user's folder of that name is kept
@@ -370,13 +369,13 @@ def test_a_killed_run_s_leftovers_are_cleaned_by_the_next_run(tmp_path, when):
     assert {p.name: p.read_text() for p in out.iterdir()} == expected
 
 
+@forked.ONE_SERVER
 def test_a_killed_run_s_earlier_output_is_put_back_before_the_check(tmp_path):
     # the earlier output hidden by a run killed mid-swap is put back first, so a run
     # without force is refused as "not empty" instead of writing a fresh `out`
     out = tmp_path / "out"
     expected = _earlier_output(out)
-    proc = subprocess.run([sys.executable, "-c", _KILLED_RUN, str(out), "swap"],
-                          capture_output=True, text=True, timeout=120)
+    proc = forked.run(_KILLED_RUN, out, "swap", timeout=120)
     assert proc.returncode == -signal.SIGKILL, proc.stderr
     assert not out.exists()
     with pytest.raises(ValueError, match="not empty"):
@@ -427,11 +426,11 @@ with output_folder.staged_output(Path(sys.argv[1]), force=True, owned=("a",)) as
 """
 
 
+@forked.ONE_SERVER
 def test_another_live_run_s_staging_folder_is_not_cleaned(tmp_path):
     # the clean-up removes only the boxes of runs that died: a run still going keeps its own
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-c", _WAITING_RUN, str(out)], text=True,
-                            stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    proc = forked.popen(_WAITING_RUN, out)
     try:
         assert proc.stdout.readline() == "ready\n"
         with output_folder.staged_output(out, owned=("a",)) as stage:
