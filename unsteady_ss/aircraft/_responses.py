@@ -60,7 +60,6 @@ def checked_system(sys, name="sys", *, seconds=True):
     return require_seconds(sys, name) if seconds else sys
 
 
-
 def channel_frequency_response(sys, i, j, omega):
     """``H_ij(i omega)`` of `sys` as a SISO ``control.FrequencyResponseData`` (kernel)."""
     response = np.asarray(sys[i, j](1j * omega, squeeze=False))[0, 0]  # that channel only

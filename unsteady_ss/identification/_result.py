@@ -346,7 +346,6 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
                                 index=pandas.Index(names, name="parameter"), columns=columns)
 
 
-
 def state_bias_record(value):
     """`value` as None, a ``{state: float}`` or a tuple of them (one per manoeuvre), or raise.
 

@@ -40,7 +40,6 @@ _BOX_INFIX = ".partial-"
 _OCCUPIED = (errno.ENOTEMPTY, errno.EEXIST, errno.ENOTDIR, errno.EISDIR)
 
 
-
 def checked_output_path(out, force):
     """Return `out` as an absolute Path that the job may fill, or refuse it naming `out`.
 
