@@ -151,7 +151,7 @@ def _check_v5(raw, names):
 
 
 def _v5_elements(raw):
-    """The top-level elements of a v5 file: ``(type, data, byte offset)``, a compressed one inflated.
+    """The v5 file's top-level elements ``(type, data, byte offset)``, compressed ones inflated.
 
     Each element's tag is read by :func:`_tag` (its data within the file).
     """

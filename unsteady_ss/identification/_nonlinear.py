@@ -54,9 +54,9 @@ from ._evaluator import (
     check_model,
 )
 
-__all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "check_nonlinear", "RICCATI_MAX_DOUBLINGS",
-           "RICCATI_RTOL", "fd_steps", "held_inputs", "is_nonlinear", "riccati_columns",
-           "rk4_step", "simulate_columns"]
+__all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "RICCATI_MAX_DOUBLINGS",
+           "RICCATI_RTOL", "check_nonlinear", "fd_steps", "held_inputs", "is_nonlinear",
+           "riccati_columns", "rk4_step", "simulate_columns"]
 
 #: The batched evaluation of the update and output functions must match the
 #: models' own, one by one, to this relative tolerance (rounding only).
