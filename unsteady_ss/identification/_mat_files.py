@@ -158,7 +158,7 @@ def _v5_elements(raw):
     at = 128
     while at < len(raw):
         kind, size, start = _tag(raw, at, len(raw))
-        after = start + size + (-(start + size) % 8 if kind != _V5_COMPRESSED else 0)
+        after = start + size if kind == _V5_COMPRESSED else _aligned(start + size)
         body = raw[start:start + size]
         if kind == _V5_COMPRESSED:  # a whole element, deflated (not padded)
             body = _inflated(body, at)
@@ -166,6 +166,11 @@ def _v5_elements(raw):
             body = body[inner:inner + size]
         yield kind, body, at
         at = after
+
+
+def _aligned(end):
+    """The byte offset of the element after data ending at `end`: v5 pads to 8 bytes."""
+    return end + (-end % 8)
 
 
 def _inflated(data, at):
@@ -208,7 +213,7 @@ def _check_matrix(body, names, at):
         kind, size, start = _tag(body, offset, len(body))
         if kind not in _V5_NUMERIC or size != count * _V5_NUMERIC[kind]:
             raise _Damaged(f"the {part} part of variable {name!r} is not its {dims} numbers")
-        offset = start + size + (-(start + size) % 8)
+        offset = _aligned(start + size)
 
 
 def _matrix_header(body):
@@ -218,7 +223,7 @@ def _matrix_header(body):
     while offset < len(body) and len(parts) < 3:
         kind, size, start = _tag(body, offset, len(body))
         parts.append((kind, body[start:start + size]))
-        offset = start + size + (-(start + size) % 8)
+        offset = _aligned(start + size)
     return parts, offset
 
 
