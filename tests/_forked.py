@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import subprocess
 import sys
 import traceback
 
@@ -120,15 +121,8 @@ def popen(code, *args):
     return ForkedProcess(code, args)
 
 
-class Completed:
-    """What `run` returns: ``returncode``, ``stdout``, ``stderr`` (as ``subprocess.run``'s)."""
-
-    def __init__(self, returncode, stdout, stderr):
-        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
-
-
 def run(code, *args, timeout=None):
-    """Run ``python -c code *args`` forked to its end, stdin empty: a `Completed`."""
+    """Run ``python -c code *args`` forked to its end, stdin empty (``subprocess.run``'s record)."""
     proc = popen(code, *args)
     out, err = proc.communicate(timeout=timeout)
-    return Completed(proc.returncode, out, err)
+    return subprocess.CompletedProcess(["-c", code, *args], proc.returncode, out, err)
