@@ -5,6 +5,7 @@ are the inputs themselves (what a valid call returns is what was given, in
 order, as a tuple, or the very model).
 """
 
+import re
 from collections.abc import Callable, Mapping
 from fractions import Fraction
 
@@ -276,3 +277,16 @@ def test_as_frequencies_passes_positive_frequencies_in_any_order_unless_asked():
     # reference: the values themselves, as float64 (no sorting, no copy of their order)
     assert as_frequencies([3, 1.0, 2.0]).tolist() == [3.0, 1.0, 2.0]
     assert as_frequencies(np.array([0.5, 4.0]), "w", increasing=True).dtype == np.float64
+
+
+def test_as_sequence_gives_the_items_and_refuses_a_string_a_scalar_a_refused_type_and_a_length():
+    # The reference: what tuple() of the iterables gives, and the rule the
+    # faces state (a str is one value, never its letters).
+    from unsteady_ss._validation import as_sequence
+    assert as_sequence((x for x in (1, 2)), "v", "two numbers") == (1, 2)  # any iterable, once
+    assert as_sequence(np.array([0.5, 1.0]), "band", "a pair", length=2) == (0.5, 1.0)
+    assert as_sequence([], "v", "a list") == ()
+    for value, got in (("ab", "the str 'ab'"), (b"ab", "the bytes b'ab'"), (3.0, "float"),
+                       ({"a": 1}, "dict"), ([1, 2, 3], "3 items")):
+        with pytest.raises(TypeError, match=f"^v must be a pair; got {re.escape(got)}$"):
+            as_sequence(value, "v", "a pair", length=2, refused=(dict,))

@@ -424,6 +424,65 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
 __all__ += ["as_instance"]
 
 
+def as_sequence(value, name, what, *, length=None, refused=()):
+    """Return the items of `value`, an iterable other than a string, as a tuple, or raise.
+
+    One check for the many "a sequence, not one str" arguments (whose
+    letters would otherwise be taken for its items) and the pairs
+    ``(low, high)``; the items themselves are the caller's to check.
+
+    Parameters
+    ----------
+    value : object
+        The argument.
+    name : str
+        Argument name used in the message.
+    what : str
+        What is expected, as the message says it (``"a pair (low, high)"``).
+    length : int, optional
+        The number of items required.
+    refused : tuple of type
+        Iterable types refused as well (a mapping, a single model).
+
+    Returns
+    -------
+    tuple
+        The items, in their order.
+
+    Raises
+    ------
+    TypeError
+        ``"<name> must be <what>; got <its type>"`` for a str, bytes, a
+        non-iterable or a `refused` type, and ``"...; got N items"`` for
+        the wrong number of items.
+
+    See Also
+    --------
+    as_names : A sequence of names.
+    as_instance : An argument of a given class.
+
+    Examples
+    --------
+    >>> as_sequence([0.1, 2.0], "band", "a pair (low, high)", length=2)
+    (0.1, 2.0)
+    >>> as_sequence("ab", "seeds", "a sequence of integers")
+    Traceback (most recent call last):
+    ...
+    TypeError: seeds must be a sequence of integers; got the str 'ab'
+    """
+    if isinstance(value, (str, bytes, *refused)) or not isinstance(value, Iterable):
+        got = (f"the {type(value).__name__} {value!r}" if isinstance(value, (str, bytes))
+               else type(value).__name__)
+        raise TypeError(f"{name} must be {what}; got {got}")
+    items = tuple(value)
+    if length is not None and len(items) != length:
+        raise TypeError(f"{name} must be {what}; got {len(items)} items")
+    return items
+
+
+__all__ += ["as_sequence"]
+
+
 def as_in_interval(value, name, low, high, detail="", *, closed=(True, True)):
     """Return `value` as a finite float between `low` and `high`, or raise naming `name`.
 

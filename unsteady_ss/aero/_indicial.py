@@ -14,6 +14,7 @@ References
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -564,14 +565,27 @@ def tail_downwash_kernel(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     >>> kernel.location, round(kernel.strength, 4), round(kernel.final_value, 9)
     (5.29, 2.4804, 1.0)
     """
-    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
-    strength = _pole_strength(aspect_ratio, x0, k_tail, location)
+    trusted, location, strength = downwash_parts(aspect_ratio, tail_arm, x0)
 
     def regular(s):
-        s = _times(s)
-        return _downwash_regular(s, aspect_ratio, x0, k_tail, location, strength)
+        return trusted(_times(s))
 
     return SingularIndicial(regular, location, strength)
+
+
+def downwash_parts(aspect_ratio, tail_arm, x0):
+    """Eq. 13 of a checked geometry: ``(regular, location, strength)``.
+
+    ``regular(s)`` is the smooth part of :func:`tail_downwash_kernel`
+    without its check of ``s`` (a float or an array of floats >= 0), for
+    the integrands of this layer's quadratures, which call it once per
+    node.
+    """
+    aspect_ratio, tail_arm, x0, k_tail, location = pole_geometry(aspect_ratio, tail_arm, x0)
+    strength = _pole_strength(aspect_ratio, x0, k_tail, location)
+    regular = functools.partial(_downwash_regular, aspect_ratio=aspect_ratio, x0=x0,
+                                k_tail=k_tail, location=location, strength=strength)
+    return regular, location, strength
 
 
 def tail_lift_indicial(s, tail_aspect_ratio, chord_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=WAKE_SPEED_RATIO):

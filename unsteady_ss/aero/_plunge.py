@@ -45,7 +45,7 @@ from ._downwash_tail import downwash_tail_chain, tail_lift_chain
 from ._exponential_integral import (ei_fit_of_options, ei_fit_options, ei_term_values,
                                    pv_kernel_transform)
 from ._gust_penetration import DELAY_MAX_ORDER
-from ._indicial import finite_wing_factor
+from ._indicial import downwash_parts, finite_wing_factor
 from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
@@ -478,13 +478,14 @@ _OPERATOR_RULE = _operator_rule(OPERATOR_SPAN, OPERATOR_PANEL)
 def _indicial(omega, config):
     geo = config.geometry
     kernel = geo.downwash()
+    regular, _, _ = downwash_parts(geo.aspect_ratio, geo.tail_arm, geo.x0)
 
     def tail_minus_one(s):  # Eq. 14 - 1
         return float(finite_wing_factor(geo.x0 + geo.wake_speed_ratio * s * geo.chord_ratio,
                                          geo.tail_aspect_ratio)) - 1.0
 
     def downwash_regular_minus_one(s):  # Eq. 13 minus its pole, minus 1 (~ -r/s)
-        return float(kernel.regular(np.array([s]))[0]) - 1.0
+        return float(regular(s)) - 1.0
 
     p = 1j * omega
     tail = _fourier_operator(omega, tail_minus_one)
