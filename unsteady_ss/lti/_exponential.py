@@ -509,14 +509,13 @@ class ExponentialFit:
     nfev: int
 
 
-def _linear_solve(basis, values, weights, n_terms, final_value, initial_value):
-    """Amplitudes (and c0) for fixed rates: weighted linear least squares.
+def _constraints(n_terms, final_value, initial_value):
+    """``(z_part, null)`` of the equality constraints of :func:`_linear_solve`.
 
-    Unknowns ``z = [c0, a_1..a_n]``; columns ``[1, -exp(-b_i s)]``.
-    Equality constraints ``c0 = final_value`` and ``c0 - sum a = initial_value``
-    are eliminated by a null-space parametrisation.
+    ``c0 = final_value`` and ``c0 - sum a = initial_value`` on the unknowns
+    ``z = [c0, a_1..a_n]``: a particular solution and a basis of the null
+    space, made once per fit (they do not depend on the rates).
     """
-    design = np.column_stack([np.ones(basis.shape[0]), -basis])
     rows, rhs = [], []
     if final_value is not None:
         rows.append(np.r_[1.0, np.zeros(n_terms)])
@@ -524,13 +523,21 @@ def _linear_solve(basis, values, weights, n_terms, final_value, initial_value):
     if initial_value is not None:
         rows.append(np.r_[1.0, -np.ones(n_terms)])
         rhs.append(initial_value)
-    if rows:
-        con = np.array(rows)
-        z_part = np.linalg.lstsq(con, np.array(rhs), rcond=None)[0]
-        null = np.linalg.svd(con)[2][len(rows):].T
-    else:
-        z_part = np.zeros(n_terms + 1)
-        null = np.eye(n_terms + 1)
+    if not rows:
+        return np.zeros(n_terms + 1), np.eye(n_terms + 1)
+    con = np.array(rows)
+    return np.linalg.lstsq(con, np.array(rhs), rcond=None)[0], np.linalg.svd(con)[2][len(rows):].T
+
+
+def _linear_solve(basis, values, weights, constraints):
+    """Amplitudes (and c0) for fixed rates: weighted linear least squares.
+
+    Unknowns ``z = [c0, a_1..a_n]``; columns ``[1, -exp(-b_i s)]``. The
+    equality constraints (:func:`_constraints`) are eliminated by their
+    null-space parametrisation ``z = z_part + null y``.
+    """
+    z_part, null = constraints
+    design = np.column_stack([np.ones(basis.shape[0]), -basis])
     wd = weights[:, None] * design
     target = weights * (values - design @ z_part)
     y = np.linalg.lstsq(wd @ null, target, rcond=None)[0] if null.shape[1] else np.zeros(0)
@@ -612,9 +619,11 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
     spacing = float(np.min(np.diff(np.unique(s[active]))))
     low, high = _rate_bounds(rate_bounds, span, spacing)
 
+    constraints = _constraints(n_terms, final_value, initial_value)
+
     def amplitudes_for(log_rates):
         basis = np.exp(-np.multiply.outer(s, np.exp(log_rates)))
-        return _linear_solve(basis, values, weights, n_terms, final_value, initial_value), basis
+        return _linear_solve(basis, values, weights, constraints), basis
 
     def residual(log_rates):
         z, basis = amplitudes_for(log_rates)
