@@ -166,7 +166,7 @@ def test_a_nested_record_in_the_plain_encoding_leaves_none_out_and_reads_nan_for
     ({"values": [[1.0]]}, ValueError, r"values must be a 1-D array; got the shape \(1, 1\)"),
     ({"table": [1.0]}, ValueError, r"table must be a 2-D array; got the shape \(1,\)"),
     ({"values": [1j]}, TypeError, "values must be real numbers; got complex values"),
-    ({"items": "ab"}, TypeError, "items must be a sequence; got the string 'ab'"),
+    ({"items": "ab"}, TypeError, "items must be a sequence; got 'ab'"),
     ({"items": [{"x": 1.0, "label": "a"}]}, TypeError, r"items\[0\]: expected Inner; got dict"),
     ({"by_name": [Inner(1.0, "a")]}, TypeError, "by_name must be a dict; got list"),
     ({"by_name": {"b": 3}}, TypeError, r"by_name\['b'\]: expected Inner; got int"),

@@ -286,7 +286,12 @@ def test_as_sequence_gives_the_items_and_refuses_a_string_a_scalar_a_refused_typ
     assert as_sequence((x for x in (1, 2)), "v", "two numbers") == (1, 2)  # any iterable, once
     assert as_sequence(np.array([0.5, 1.0]), "band", "a pair", length=2) == (0.5, 1.0)
     assert as_sequence([], "v", "a list") == ()
-    for value, got in (("ab", "the str 'ab'"), (b"ab", "the bytes b'ab'"), (3.0, "float"),
-                       ({"a": 1}, "dict"), ([1, 2, 3], "3 items")):
+    for value, got in (("ab", "'ab'"), (b"ab", "b'ab'"), (3.0, "3.0"), (np.float64(2), "2.0"),
+                       (np.array(2.0), "2.0"), ({"a": 1}, "dict"), ([1, 2, 3], "3 items")):
         with pytest.raises(TypeError, match=f"^v must be a pair; got {re.escape(got)}$"):
             as_sequence(value, "v", "a pair", length=2, refused=(dict,))
+    # a set's order is its hashes', a dict's items its keys: refused where the order is meant
+    assert as_sequence({2.0}, "v", "one number") == (2.0,)
+    for value, got in (({0.1, 2.0}, "set"), ({0.1: 1, 2.0: 2}, "dict")):
+        with pytest.raises(TypeError, match=f"^v must be a pair; got {got}$"):
+            as_sequence(value, "v", "a pair", length=2, ordered=True)

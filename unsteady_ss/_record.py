@@ -110,7 +110,7 @@ import numpy as np
 
 from ._files import read_text, write_atomic
 from ._frozen import ReadOnlyDict
-from ._validation import as_flag, as_instance, as_path, as_readable_file
+from ._validation import as_flag, as_instance, as_path, as_readable_file, as_sequence
 
 __all__ = [
     "ANY", "BOOL", "INT", "LOSSLESS", "ComplexVector", "Matrix", "NDim", "NUMBER", "PLAIN", "Record", "STR",
@@ -529,10 +529,7 @@ class _Sequence(_Kind):
         self.item = item
 
     def _items(self, value, where):
-        if isinstance(value, (str, bytes, Mapping)) or not hasattr(value, "__iter__"):
-            got = f"the string {value!r}" if isinstance(value, (str, bytes)) else _name(value)
-            raise TypeError(f"{where or 'value'} must be a sequence; got {got}")  # not its letters
-        return value
+        return as_sequence(value, where or "value", "a sequence", refused=(Mapping,))  # not letters
 
     def freeze(self, value, where):
         exact, item = self.item.exact, self.item

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numbers
 import os
 import stat
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Set
 from pathlib import Path
 
 import control
@@ -224,10 +224,7 @@ def as_names(value, name, choices=None, distinct=True, *, nonempty=False):
         `distinct`, a name given twice (the message lists the repeated ones).
         With `nonempty`, for no names.
     """
-    if isinstance(value, (str, bytes)) or not isinstance(value, Iterable):
-        raise TypeError(f"{name} must be a list of names (a sequence of str, not one str); "
-                        f"got {value!r}")
-    names = tuple(value)
+    names = as_sequence(value, name, "a list of names (a sequence of str, not one str)")
     for i, item in enumerate(names):
         if not isinstance(item, str) or not item:
             raise TypeError(f"{name} must be a nonempty string at every position; got "
@@ -424,7 +421,7 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
 __all__ += ["as_instance"]
 
 
-def as_sequence(value, name, what, *, length=None, refused=()):
+def as_sequence(value, name, what, *, length=None, refused=(), ordered=False):
     """Return the items of `value`, an iterable other than a string, as a tuple, or raise.
 
     One check for the many "a sequence, not one str" arguments (whose
@@ -443,6 +440,9 @@ def as_sequence(value, name, what, *, length=None, refused=()):
         The number of items required.
     refused : tuple of type
         Iterable types refused as well (a mapping, a single model).
+    ordered : bool
+        Also refuse a set and a mapping, whose order is not the one
+        written (a pair, coordinates).
 
     Returns
     -------
@@ -452,9 +452,10 @@ def as_sequence(value, name, what, *, length=None, refused=()):
     Raises
     ------
     TypeError
-        ``"<name> must be <what>; got <its type>"`` for a str, bytes, a
-        non-iterable or a `refused` type, and ``"...; got N items"`` for
-        the wrong number of items.
+        ``"<name> must be <what>; got <it>"`` for a str, bytes, a
+        non-iterable (a 0-d array too), a `refused` type (or an unordered one) (`it` the value
+        for a string or a number, else its type), and ``"...; got N
+        items"`` for the wrong number of items.
 
     See Also
     --------
@@ -468,10 +469,12 @@ def as_sequence(value, name, what, *, length=None, refused=()):
     >>> as_sequence("ab", "seeds", "a sequence of integers")
     Traceback (most recent call last):
     ...
-    TypeError: seeds must be a sequence of integers; got the str 'ab'
+    TypeError: seeds must be a sequence of integers; got 'ab'
     """
-    if isinstance(value, (str, bytes, *refused)) or not isinstance(value, Iterable):
-        got = (f"the {type(value).__name__} {value!r}" if isinstance(value, (str, bytes))
+    unordered = (Set, Mapping) if ordered else ()
+    if isinstance(value, (str, bytes, *refused, *unordered)) or not isinstance(value, Iterable) \
+            or getattr(value, "shape", None) == ():  # a 0-d array is one number
+        got = (_describe(value) if isinstance(value, (str, bytes, numbers.Number, np.ndarray))
                else type(value).__name__)
         raise TypeError(f"{name} must be {what}; got {got}")
     items = tuple(value)

@@ -5,6 +5,8 @@ References: mpmath quadrature of the principal-value transform of
 limits. RationalModel and vector_fit themselves: tests/lti/test_rational.py.
 """
 
+import re
+
 import mpmath as mp
 import numpy as np
 import pytest
@@ -123,3 +125,14 @@ def test_fit_ei_term_impossible_tolerance_is_an_error():
         fit_ei_term(A, rtol=1e-9, max_order=6)
     with pytest.raises(ValueError, match="band must satisfy"):
         fit_ei_term(A, band=(0.5, 0.1))
+
+
+@pytest.mark.parametrize("band, got", [("ab", "'ab'"), (0.5, "0.5"), ((0.0, 0.2, 0.5), "3 items"),
+                                       ({0.0, 0.5}, "set"), ({0.0: 1, 0.5: 2}, "dict")])
+def test_fit_ei_term_refuses_a_band_that_is_not_a_pair_in_order(band, got):
+    # the rule of the docstring: (omega_min, omega_max) as written; a set's order
+    # is its hashes' and a dict's items its keys, so neither is a pair
+    with pytest.raises(TypeError, match=rf"^band must be a pair \(omega_min, omega_max\); "
+                                        rf"got {re.escape(got)}$"):
+        fit_ei_term(A, band=band)
+    assert fit_ei_term(A, band=np.array([0.0, 0.5])).band == (0.0, 0.5)  # an array is a pair

@@ -227,6 +227,8 @@ def test_sensor_positions_are_stored_as_floats_and_compare_by_value():
     ({"accelerometer": "ab"}, TypeError, "accelerometer"),
     ({"accelerometer": ("a", "b")}, TypeError, "accelerometer"),
     ({"accelerometer": [[1.0, 2.0]]}, ValueError, "accelerometer"),
+    ({"accelerometer": {1.0, 2.0}}, TypeError, "accelerometer"),  # unordered: which is x?
+    ({"accelerometer": {1.0: 0, 2.0: 0}}, TypeError, "accelerometer"),
     ({"alpha_vane": np.nan}, ValueError, "alpha_vane"),
     ({"alpha_vane": "front"}, TypeError, "alpha_vane"),
     ({"alpha_vane": True}, TypeError, "alpha_vane"),

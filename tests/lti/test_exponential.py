@@ -219,6 +219,8 @@ def test_fit_rejects_malformed_rate_bounds():
         fit_exponentials(s, np.ones(50), 1, rate_bounds=0.5)
     with pytest.raises(TypeError, match=r"rate_bounds must be a pair"):
         fit_exponentials(s, np.ones(50), 1, rate_bounds=(0.1, 0.2, 0.3))
+    with pytest.raises(TypeError, match=r"rate_bounds must be a pair \(low, high\); got set"):
+        fit_exponentials(s, np.ones(50), 1, rate_bounds={0.1, 2.0})
 
 
 def test_model_laplace_at_zero_and_bad_p():

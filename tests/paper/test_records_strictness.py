@@ -54,7 +54,7 @@ def test_a_mode_of_an_eigenvalue_and_its_refusals():
 def test_records_refuse_a_string_for_a_sequence_and_complex_values_for_an_array():
     from unsteady_ss.paper.figures import TailLiftResponse
     from unsteady_ss.paper.experiment import Table2
-    with pytest.raises(TypeError, match="parameters must be a sequence; got the string 'Cmq'"):
+    with pytest.raises(TypeError, match="parameters must be a sequence; got 'Cmq'"):
         Table2("Cmq", ((1.0,),))  # was: the parameters ('C', 'm', 'q')
     with pytest.raises(TypeError, match="A must be real numbers; got complex values"):
         TailLiftResponse(np.array([1.0 + 2.0j]), np.array([1.0]))  # was: the real part kept

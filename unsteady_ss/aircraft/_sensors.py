@@ -36,12 +36,12 @@ it).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_finite_scalar, as_float_array, as_in_interval, as_instance
+from .._validation import (as_finite_scalar, as_float_array, as_in_interval, as_instance,
+                           as_sequence)
 
 __all__ = ["SENSOR_REACH", "SensorPositions", "check_sensors", "sensor_outputs",
            "TRIM_OUTPUTS", "trim_readings"]
@@ -124,13 +124,9 @@ class SensorPositions:
     alpha_vane: float = 0.0
 
     def __post_init__(self):
-        where = self.accelerometer
-        if isinstance(where, (str, bytes)) or not isinstance(where, (Sequence, np.ndarray)):
-            raise TypeError(f"accelerometer must be a pair (x, z) of numbers [m]; got "
-                            f"{type(where).__name__}")
-        xz = as_float_array(where, "accelerometer", ndim=1)
-        if xz.shape != (2,):
-            raise ValueError(f"accelerometer must be a pair (x, z) [m]; got {xz.size} values")
+        where = as_sequence(self.accelerometer, "accelerometer", "a pair (x, z) of numbers [m]",
+                            ordered=True)
+        xz = as_float_array(where, "accelerometer", shape=(2,))
         object.__setattr__(self, "accelerometer", (float(xz[0]), float(xz[1])))
         object.__setattr__(self, "alpha_vane", as_finite_scalar(self.alpha_vane, "alpha_vane"))
 

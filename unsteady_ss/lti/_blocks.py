@@ -24,7 +24,7 @@ import control
 import numpy as np
 
 from .._timebase import TIME_BASE_ATTRIBUTE, TimeBase, mark_time_base, time_base_of
-from .._validation import as_finite_scalar, as_names, as_statespace
+from .._validation import as_finite_scalar, as_names, as_sequence, as_statespace
 
 __all__ = ["NamedBlock", "connect_blocks", "connect_named", "gain_block", "signal_name",
            "summing_block"]
@@ -686,10 +686,8 @@ def _common_time_base(blocks):
 
 def _checked_blocks(blocks):
     """The blocks as a list of continuous ``control.StateSpace`` with distinct names."""
-    if isinstance(blocks, control.StateSpace) or not hasattr(blocks, "__iter__"):
-        raise TypeError(f"blocks must be a list of control.StateSpace; got "
-                        f"{type(blocks).__name__} (put a single block in a list)")
-    blocks = list(blocks)
+    blocks = list(as_sequence(blocks, "blocks", "a list of control.StateSpace (put a single "
+                              "block in a list)", refused=(control.StateSpace,)))
     if not blocks:
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
     for i, block in enumerate(blocks):

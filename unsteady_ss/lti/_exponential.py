@@ -42,7 +42,8 @@ import numpy as np
 from scipy import optimize
 
 from .._threads import single_blas_thread
-from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_instance, as_int
+from .._validation import (as_complex_array, as_finite_scalar, as_float_array, as_instance, as_int,
+                           as_sequence)
 from .._timebase import as_time_base
 from ._blocks import NamedBlock, signal_name
 
@@ -676,9 +677,8 @@ def _rate_bounds(rate_bounds, span, spacing):
         # Rates the samples can express: far slower than the span looks like
         # a shifted constant, far faster than the spacing like a jump.
         return 1e-4 / span, 10.0 / spacing
-    if not isinstance(rate_bounds, (tuple, list)) or len(rate_bounds) != 2:
-        raise TypeError(f"rate_bounds must be a pair (low, high); got {rate_bounds!r}")
-    low, high = (as_finite_scalar(v, "rate_bounds") for v in rate_bounds)
+    pair = as_sequence(rate_bounds, "rate_bounds", "a pair (low, high)", length=2, ordered=True)
+    low, high = (as_finite_scalar(v, "rate_bounds") for v in pair)
     if not 0 < low < high:
         raise ValueError(f"rate_bounds must satisfy 0 < low < high; got {rate_bounds!r}")
     return low, high

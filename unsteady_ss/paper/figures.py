@@ -15,7 +15,7 @@ import numpy as np
 
 from .._defaults import EI_BAND, EI_RTOL, EXCLUDE_HALFWIDTH, FIT_WINDOW, PADE_ORDER, WING_TERMS
 from .._record import Record, not_written
-from .._validation import as_finite_scalar, as_instance, as_int, as_positive_scalar
+from .._validation import as_finite_scalar, as_instance, as_int, as_positive_scalar, as_sequence
 from ..aero import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
@@ -1022,9 +1022,8 @@ def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTO
 
 def _ei_orders(orders):
     """`orders` of :func:`fig5_data` as a tuple of increasing ints >= 1 (may be empty)."""
-    if isinstance(orders, (str, bytes)) or not hasattr(orders, "__iter__"):
-        raise TypeError(f"orders must be a sequence of integers; got {type(orders).__name__}")
-    orders = tuple(as_int(order, "orders", minimum=1) for order in orders)
+    orders = tuple(as_int(order, "orders", minimum=1)
+                   for order in as_sequence(orders, "orders", "a sequence of integers"))
     if any(b <= a for a, b in zip(orders, orders[1:])):  # a repeat would be a second row
         raise ValueError(f"orders must be increasing, each order once; got {list(orders)}")
     return orders
