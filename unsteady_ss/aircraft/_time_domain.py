@@ -287,21 +287,29 @@ def _deficiency_kernels(geo, kernels, s_end):
                              down.strength))
 
 
-def _check_normalised(key, kernel, regular, s_end):
-    """Refuse a given kernel that does not tend to 1 (e.g. scaled by a lift slope).
+def _final_value(kernel, regular, s_end):
+    """``(s, values)``: `kernel` at :data:`KERNEL_FINAL_S`, else `regular` at `s_end`.
 
-    Checked at :data:`KERNEL_FINAL_S`. A kernel defined only over the record
-    (a table such as scipy's ``interp1d``, raising ValueError or IndexError
-    beyond it) is checked instead at the record's end `s_end`, where an
-    indicial function lies in [0, 1] (to :data:`KERNEL_FINAL_ATOL`; the
-    downwash's `regular` part alone, its pole term being large near the
-    pole): that catches a scaling by a lift slope, not one below 1.
+    A kernel defined only over the record (a table such as scipy's
+    ``interp1d``) raises ValueError or IndexError beyond it.
     """
     try:
         at, value = KERNEL_FINAL_S, kernel(np.array([KERNEL_FINAL_S]))
     except (ValueError, IndexError):  # defined over the record only
         at, value = s_end, regular(np.array([s_end]))
-    value = np.asarray(value, dtype=float).ravel()
+    return at, np.asarray(value, dtype=float).ravel()
+
+
+def _check_normalised(key, kernel, regular, s_end):
+    """Refuse a given kernel that does not tend to 1 (e.g. scaled by a lift slope).
+
+    Checked at :data:`KERNEL_FINAL_S`. A kernel defined only over the record
+    is checked instead at the record's end `s_end` (:func:`_final_value`),
+    where an indicial function lies in [0, 1] (to :data:`KERNEL_FINAL_ATOL`;
+    the downwash's `regular` part alone, its pole term being large near the
+    pole): that catches a scaling by a lift slope, not one below 1.
+    """
+    at, value = _final_value(kernel, regular, s_end)
     low = 1.0 - KERNEL_FINAL_ATOL if at == KERNEL_FINAL_S else -KERNEL_FINAL_ATOL  # 1, or [0, 1]
     if value.size != 1 or not low <= value[0] <= 1.0 + KERNEL_FINAL_ATOL:
         raise ValueError(f"kernels[{key!r}] must be a normalised indicial function (tending to 1"
