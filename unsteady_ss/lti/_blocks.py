@@ -754,10 +754,10 @@ def _owned_labels(blocks, kind):
     return list(owner)
 
 
-def _check_signals(in_labels, out_labels, inputs, outputs):
-    """Refuse unknown external signals and unconnected block inputs or outputs."""
+def _unmatched_signals(in_labels, out_labels, inputs, outputs):
+    """``"<kind> '<label>' <fault>"`` of every external signal or block signal that matches none."""
     fed, made = set(in_labels), set(out_labels)
-    problems = [f"{kind} {label!r} {fault}" for labels, known, kind, fault in (
+    return [f"{kind} {label!r} {fault}" for labels, known, kind, fault in (
         (inputs, fed, "external input", "feeds no block input"),
         (outputs, made, "external output", "is no block output"),
         (dict.fromkeys(in_labels), made | set(inputs), "block input",
@@ -765,6 +765,11 @@ def _check_signals(in_labels, out_labels, inputs, outputs):
         (out_labels, fed | set(outputs), "block output",
          "is used by no block input or external output"))
         for label in labels if label not in known]
+
+
+def _check_signals(in_labels, out_labels, inputs, outputs):
+    """Refuse unknown external signals and unconnected block inputs or outputs."""
+    problems = _unmatched_signals(in_labels, out_labels, inputs, outputs)
     if problems:
         raise ValueError("connect_blocks: " + "; ".join(problems))
 
