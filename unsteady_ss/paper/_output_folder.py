@@ -85,9 +85,7 @@ def checked_output_path(out, force):
     new
     use --force to replace its output
     """
-    path = as_path(out, "out").expanduser().absolute()
-    if path.is_symlink():  # fill the folder it links to: the swap would replace the link
-        path = path.resolve()
+    path = _target(as_path(out, "out"))
     if path.exists() and not path.is_dir():
         raise ValueError(f"out must be a folder; got the file {str(out)!r}")
     if path.is_dir() and _is_working_folder(path):
@@ -97,14 +95,26 @@ def checked_output_path(out, force):
                          "another folder")
     if not force and _now(path)[0] == "filled":  # (a folder renamed meanwhile: absent)
         raise ValueError(f"out {str(out)!r} is not empty; use --force to replace its output")
-    ancestor = path.parent
-    while not ancestor.exists():
-        ancestor = ancestor.parent
+    ancestor = _nearest_existing(path.parent)
     if not ancestor.is_dir():
         raise ValueError(f"out {str(out)!r} cannot be created: {str(ancestor)!r} is a file")
     if not os.access(ancestor, os.W_OK | os.X_OK):
         raise ValueError(f"out {str(out)!r} cannot be written: no write permission in "
                          f"{str(ancestor)!r}")
+    return path
+
+
+def _target(path):
+    """`path` absolute (``~`` expanded); a symbolic link: the folder it links to."""
+    path = path.expanduser().absolute()
+    # fill the folder it links to: the swap would replace the link
+    return path.resolve() if path.is_symlink() else path
+
+
+def _nearest_existing(path):
+    """`path`, or its nearest ancestor that exists (a folder is created below it)."""
+    while not path.exists():
+        path = path.parent
     return path
 
 
