@@ -591,18 +591,29 @@ def gust_channel(sys, rows, col):
     return control.ss(sys.A, sys.B[:, [col]], sys.C[rows], sys.D[rows][:, [col]])
 
 
+def _growth_rates(gust, names):
+    """``{name: largest real part of the modes its output sees and the gust excites}``.
+
+    On the states each output sees and the input reaches
+    (:func:`observed_and_driven`); ``-inf`` for an output that sees none.
+    """
+    a, b, c = (np.asarray(m) for m in (gust.A, gust.B, gust.C))
+    rates = {}
+    for j, k in enumerate(names):
+        keep = observed_and_driven(a, b, c[[j]])
+        rates[k] = np.max(np.linalg.eigvals(a[np.ix_(keep, keep)]).real) if keep.size else -np.inf
+    return rates
+
+
 def require_stable(gust, names):
     """Refuse an output of `gust` that sees a mode the gust excites and that is not stable (A3).
 
     On the states each output sees and the input reaches
-    (:func:`observed_and_driven`), so that an integrator no output sees
+    (:func:`_growth_rates`), so that an integrator no output sees
     (``u``, ``theta`` of the rigid body) passes.
     """
-    a, b, c = (np.asarray(m) for m in (gust.A, gust.B, gust.C))
-    for j, k in enumerate(names):
-        keep = observed_and_driven(a, b, c[[j]])
-        if keep.size and np.max(np.linalg.eigvals(a[np.ix_(keep, keep)]).real) \
-                > -_STABLE_MARGIN:
+    for k, rate in _growth_rates(gust, names).items():
+        if rate > -_STABLE_MARGIN:
             raise ValueError(f"outputs: {k!r} sees a mode that the gust excites and that is not "
                              "asymptotically stable, so its variance in turbulence is infinite")
 
