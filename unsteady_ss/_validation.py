@@ -361,6 +361,13 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     return mean if np.all(np.abs(h - mean) <= rtol * mean + resolution) else None
 
 
+def _with_articles(types):
+    """The names of `types` (a type or a tuple), each with its article, joined by ``" or "``."""
+    classes = types if isinstance(types, tuple) else (types,)
+    return " or ".join(("an " if c.__name__[0] in "aeiouAEIOU" else "a ") + c.__name__
+                       for c in classes)
+
+
 def as_instance(value, name, types, what=None, *, nonempty=False):
     """Return `value` if it is an instance of `types` (and not empty, if asked), or raise.
 
@@ -410,10 +417,7 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
     """
     if isinstance(value, types) and not (nonempty and len(value) == 0):
         return value
-    if what is None:
-        classes = types if isinstance(types, tuple) else (types,)
-        what = " or ".join(("an " if c.__name__[0] in "aeiouAEIOU" else "a ") + c.__name__
-                           for c in classes)
+    what = _with_articles(types) if what is None else what
     got = f"an empty {type(value).__name__}" if isinstance(value, types) else type(value).__name__
     raise TypeError(f"{name} must be {what}; got {got}")
 
