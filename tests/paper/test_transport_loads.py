@@ -64,3 +64,15 @@ def test_the_unsteady_model_lightens_the_load_factor_and_pitch_rate(loads):
 def test_refuses_what_is_not_an_aircraft():
     with pytest.raises(TypeError, match="aircraft must be an Aircraft"):
         transport_loads("boeing747")
+
+
+@pytest.mark.parametrize("profile, error, match", [
+    ([1.0, 0.7, 0.7], TypeError, "flight_profile must be a Mapping; got list"),
+    ({"zmo": 1.0e4, "r1": 0.7}, ValueError, r"missing keys \['r2'\] in flight_profile"),
+    ({"zmo": 1.0e4, "r1": 0.7, "r2": 0.7, "r3": 0.7}, ValueError,
+     r"unknown keys \['r3'\] in flight_profile; allowed are zmo, r1, r2"),
+])
+def test_a_flight_profile_without_the_three_keys_of_25_341_is_refused(profile, error, match):
+    # 25.341(a)(6)'s F_g is of Z_mo, R1 and R2 exactly: any other set is a mistake
+    with pytest.raises(error, match=match):
+        transport_loads(flight_profile=profile)

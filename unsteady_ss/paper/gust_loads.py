@@ -33,7 +33,7 @@ import numpy as np
 
 from .._record import Record
 from .._units import FOOT
-from .._validation import as_instance
+from .._validation import as_instance, as_keys
 from ..aircraft import (
     Aerodynamics,
     Aircraft,
@@ -394,11 +394,10 @@ def transport_loads(aircraft=None, flight_profile=None):
     """
     aircraft = boeing747() if aircraft is None else as_instance(aircraft, "aircraft", Aircraft)
     altitude = aircraft.condition.altitude
-    profile = dict(BOEING747_FLIGHT_PROFILE if flight_profile is None else
-                   as_instance(flight_profile, "flight_profile", Mapping))
-    if set(profile) != set(BOEING747_FLIGHT_PROFILE):
-        raise ValueError(f"flight_profile: expected the keys {sorted(BOEING747_FLIGHT_PROFILE)}; "
-                         f"got {sorted(profile)}")
+    keys = tuple(BOEING747_FLIGHT_PROFILE)
+    if flight_profile is not None:
+        as_keys(as_instance(flight_profile, "flight_profile", Mapping), "flight_profile", keys, keys)
+    profile = dict(BOEING747_FLIGHT_PROFILE if flight_profile is None else flight_profile)
     factor = flight_profile_factor(**profile, altitude=altitude)
     outputs = list(TRANSPORT_OUTPUTS)
     tuned, continuous = {}, {}
