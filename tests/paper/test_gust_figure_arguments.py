@@ -48,9 +48,10 @@ def test_gust_bode_phase_is_the_model_phase_on_an_increasing_grid(models):
 def test_gust_data_refuse_other_model_sets(models):
     aircraft = us.navion()
     extra = {**models, "other": models["unsteady"]}  # was: written beside the two
-    with pytest.raises(ValueError, match="models must have the keys"):
+    with pytest.raises(ValueError, match=r"unknown keys \['other'\] in models; allowed are "
+                                         "unsteady, quasisteady"):
         gf.gust_bode_data(extra, [1.0, 2.0])
-    with pytest.raises(ValueError, match="models must have the keys"):
+    with pytest.raises(ValueError, match=r"missing keys \['quasisteady'\] in models"):
         gf.discrete_gust_data(aircraft, {"unsteady": models["unsteady"]}, None)
     still = {k: us.longitudinal_model(aircraft, k) for k in models}  # was: "'w_gust' is not in list"
     with pytest.raises(ValueError, match=r"models\['unsteady'\] must be a model with the input"):

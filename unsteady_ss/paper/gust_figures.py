@@ -24,7 +24,7 @@ import numpy as np
 
 from .._defaults import EI_BAND
 from .._record import Record, not_written
-from .._validation import as_frequencies, as_instance, as_int, as_positive_scalar
+from .._validation import as_frequencies, as_instance, as_int, as_keys, as_positive_scalar
 from ..aero import (
     VON_KARMAN_BAND,
     duhamel,
@@ -95,9 +95,8 @@ def _gust_omega(omega):
 
 def _gust_models(models):
     """`models` checked: a mapping of exactly :data:`_GUST_MODELS` to models with ``w_gust``."""
-    as_instance(models, "models", Mapping, f"a dict of {list(_GUST_MODELS)} to models")
-    if set(models) != set(_GUST_MODELS):
-        raise ValueError(f"models must have the keys {list(_GUST_MODELS)}; got {list(models)}")
+    as_keys(as_instance(models, "models", Mapping, f"a dict of {list(_GUST_MODELS)} to models"),
+            "models", _GUST_MODELS, _GUST_MODELS)
     for key in _GUST_MODELS:
         labels = getattr(models[key], "input_labels", None)
         if labels is None or "w_gust" not in labels:
