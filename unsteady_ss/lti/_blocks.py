@@ -24,7 +24,7 @@ import control
 import numpy as np
 
 from .._timebase import TIME_BASE_ATTRIBUTE, TimeBase, mark_time_base, time_base_of
-from .._validation import as_finite_scalar, as_names, as_sequence, as_statespace
+from .._validation import as_finite_scalar, as_instance, as_names, as_sequence, as_statespace
 
 __all__ = ["NamedBlock", "connect_blocks", "connect_named", "gain_block", "signal_name",
            "summing_block"]
@@ -296,11 +296,9 @@ def signal_name(value, what):
     >>> signal_name("", "output_name")
     Traceback (most recent call last):
         ...
-    TypeError: output_name must be a nonempty string; got ''
+    TypeError: output_name must be a nonempty string; got an empty str
     """
-    if not isinstance(value, str) or not value:
-        raise TypeError(f"{what} must be a nonempty string; got {value!r}")
-    return value
+    return as_instance(value, what, str, "a nonempty string", nonempty=True)
 
 
 def gain_block(value, input_name, output_name, name):
