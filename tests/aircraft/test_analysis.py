@@ -199,8 +199,7 @@ def test_check_model_and_signal_index_refuse_with_the_argument_named():
             assert responses.signal_index(seconds, label, kind) == k
     with pytest.raises(TypeError, match=r"outputs must be a signal name \(str\); got int"):
         responses.signal_index(seconds, 3, "output", "outputs")
-    with pytest.raises(ValueError, match=r"input must be one of \['elevator', 'w_gust'\]; "
-                                         r"got 'q'"):
+    with pytest.raises(ValueError, match=r"input must be one of 'elevator', 'w_gust'; got 'q'"):
         responses.signal_index(seconds, "q", "input")
     # (kind is the package's own "input" or "output", never a user's: not checked)
 

@@ -6,7 +6,7 @@ import control
 import numpy as np
 
 from .._timebase import require_seconds
-from .._validation import as_instance
+from .._validation import as_choice, as_instance
 
 __all__ = ["channel_frequency_response", "channel_impulse_response", "checked_system",
            "impulse_without_feedthrough", "signal_index"]
@@ -40,9 +40,7 @@ def signal_index(sys, signal, kind, name=None):
     """
     labels = list(sys.input_labels if kind == "input" else sys.output_labels)
     name = kind if name is None else name
-    as_instance(signal, name, str, "a signal name (str)")
-    if signal not in labels:
-        raise ValueError(f"{name} must be one of {labels}; got {signal!r}")
+    as_choice(as_instance(signal, name, str, "a signal name (str)"), name, labels)
     return labels.index(signal)
 
 
