@@ -315,10 +315,15 @@ def as_readable_file(value, name):
         raise ValueError(f"{name} {str(path)!r} cannot be read: "
                          f"{getattr(exc, 'strerror', None) or exc}") from None
     if not stat.S_ISREG(mode):
-        what = next((kind for test, kind in _NOT_REGULAR if test(mode)), "not a file")
-        hint = "" if stat.S_ISDIR(mode) else "; write what it streams to a file first"
-        raise ValueError(f"{name} {str(path)!r} is {what}, not a regular file{hint}")
+        raise ValueError(f"{name} {str(path)!r} is {_kind_of_file(mode)}")
     return path
+
+
+def _kind_of_file(mode):
+    """What a path of the ``st_mode`` `mode` that is not a regular file is, and what to do."""
+    what = next((kind for test, kind in _NOT_REGULAR if test(mode)), "not a file")
+    hint = "" if stat.S_ISDIR(mode) else "; write what it streams to a file first"
+    return f"{what}, not a regular file{hint}"
 
 
 def float_resolution(times):
@@ -713,11 +718,16 @@ def as_keys(value, name, allowed, required=()):
     unknown = sorted(set(value) - set(allowed))
     if unknown:
         raise ValueError(f"unknown keys {unknown}{where}; allowed are {', '.join(allowed)}")
-    missing = [" or ".join(keys) for keys in ((k,) if isinstance(k, str) else k for k in required)
-               if not set(keys) & set(value)]
+    missing = _missing_keys(value, required)
     if missing:
         raise ValueError(f"missing keys {missing}{where}")
     return value
+
+
+def _missing_keys(value, required):
+    """The `required` keys (:func:`as_keys`) that `value` lacks, alternatives joined by ``or``."""
+    return [" or ".join(keys) for keys in ((k,) if isinstance(k, str) else k for k in required)
+            if not set(keys) & set(value)]
 
 
 def as_table(value, name, schema):
