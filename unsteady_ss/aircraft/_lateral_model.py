@@ -179,13 +179,17 @@ def _build_unsteady(aircraft, fin, aero, outputs, gust, heading, name, rotary=Fa
     return mark_airspeed(sys, aircraft.condition.airspeed)
 
 
+def _lateral_data_missing(aircraft):
+    """The names of the lateral data and inertias that `aircraft` lacks (empty: none)."""
+    return (["lateral"] if aircraft.lateral is None else []) + (
+        ["roll_inertia", "yaw_inertia"] if aircraft.airframe.roll_inertia is None else [])
+
+
 def _checked_aircraft(aircraft, name="aircraft"):
     """`aircraft` if it has the lateral data and inertias a lateral model needs."""
     as_instance(aircraft, name, Aircraft)
-    frame = aircraft.airframe
-    if aircraft.lateral is None or frame.roll_inertia is None:
-        missing = (["lateral"] if aircraft.lateral is None else []) + (
-            ["roll_inertia", "yaw_inertia"] if frame.roll_inertia is None else [])
+    missing = _lateral_data_missing(aircraft)
+    if missing:
         raise ValueError(f"{name} {aircraft.name!r} lacks {missing}: a lateral model needs "
                          "LateralDerivatives and the airframe's roll and yaw inertias")
     return aircraft
