@@ -26,7 +26,8 @@ def test_ds_criterion_of_every_parameter_is_minus_log_det_of_the_covariance():
 
 
 @pytest.mark.parametrize("names, focus, match", [
-    (NAMES[:3] + ["b", "h"], ("b", "h"), "info must be square with a row and a column per name"),
+    (NAMES[:3] + ["b", "h"], ("b", "h"),
+     r"info must have the shape \(5, 5\) of a row and a column per name; got \(6, 6\)"),
     (NAMES, ("b", "b"), r"focus must be distinct: focus names \['b'\] more than once"),
     (NAMES, (), r"focus must name at least one of \[.*\]; got none"),
     (NAMES, ("x",), "focus must be one of"),
@@ -40,9 +41,9 @@ def test_ds_criterion_refuses_names_that_do_not_fit_the_matrix(names, focus, mat
 
 
 @pytest.mark.parametrize("info, names, match", [
-    (np.eye(3)[:2], ["x", "y"], "info must be square"),
+    (np.eye(3)[:2], ["x", "y"], r"info must have the shape \(2, 2\) .*; got \(2, 3\)"),
     (np.diag([1.0, np.nan]), ["x", "y"], "info must be finite"),
-    (np.eye(3), ["x", "y"], "info must be square"),
+    (np.eye(3), ["x", "y"], r"info must have the shape \(2, 2\) .*; got \(3, 3\)"),
 ])
 def test_cramer_rao_bounds_refuses_a_matrix_that_is_not_the_names(info, names, match):
     # these were taken as singular: every bound infinite

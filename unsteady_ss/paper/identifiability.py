@@ -516,10 +516,8 @@ def _unsteady_model(model):
 def _checked_information(info, names):
     """`info` as a finite square array with a row per name, and `names` (distinct) as a list."""
     names = as_names(names, "names")
-    info = as_float_array(info, "info", ndim=2)
-    if info.shape != (len(names), len(names)):
-        raise ValueError(f"info must be square with a row and a column per name "
-                         f"({len(names)} x {len(names)}); got shape {info.shape}")
+    info = as_float_array(info, "info", shape=(len(names),) * 2,
+                          shape_of="a row and a column per name")
     return info, list(names)
 
 
