@@ -70,7 +70,8 @@ def test_model_scaled():
 @pytest.mark.parametrize(
     ("args", "error", "match"),
     [((1.0, [0.1], [-0.2]), ValueError, r"rates must be > 0; got -0.2"),
-     ((1.0, [0.1, 0.2], [0.2]), ValueError, r"amplitudes and rates must have the same length"),
+     ((1.0, [0.1, 0.2], [0.2]), ValueError,
+      r"rates must have the shape \(2,\) of amplitudes; got \(1,\)"),
      ((np.nan, [0.1], [0.2]), ValueError, r"final_value must be finite"),
      ((1.0, [[0.1]], [[0.2]]), ValueError, r"amplitudes must have 1 dimension\(s\)"),
      ((1.0, ["x"], [0.2]), TypeError, r"amplitudes must be real numbers")],

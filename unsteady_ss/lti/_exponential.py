@@ -66,9 +66,10 @@ NEGLIGIBLE_AMPLITUDE = 1e-6
 AMPLITUDE_LIMIT = 100.0
 
 
-def _readonly(values, name):
-    """`values` as a read-only 1-D float copy, checked (finite)."""
-    arr = as_float_array(values, name, allow_empty=True, ndim=1).copy()
+def _readonly(values, name, shape=None, shape_of=""):
+    """`values` as a read-only 1-D float copy, checked (finite; of `shape`, if given)."""
+    arr = as_float_array(values, name, allow_empty=True, ndim=1, shape=shape,
+                         shape_of=shape_of).copy()
     arr.flags.writeable = False
     return arr
 
@@ -123,10 +124,7 @@ class ExponentialModel:
     def __post_init__(self):
         object.__setattr__(self, "final_value", as_finite_scalar(self.final_value, "final_value"))
         amplitudes = _readonly(self.amplitudes, "amplitudes")
-        rates = _readonly(self.rates, "rates")
-        if amplitudes.shape != rates.shape:
-            raise ValueError(f"amplitudes and rates must have the same length; got "
-                             f"{amplitudes.size} and {rates.size}")
+        rates = _readonly(self.rates, "rates", amplitudes.shape, "amplitudes")
         if np.any(rates <= 0):
             raise ValueError(f"rates must be > 0; got {float(rates[rates <= 0][0])!r}")
         object.__setattr__(self, "amplitudes", amplitudes)
