@@ -9,7 +9,7 @@ from __future__ import annotations
 import numbers
 import os
 import stat
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Set
 from pathlib import Path
 
 import control
@@ -224,10 +224,7 @@ def as_names(value, name, choices=None, distinct=True, *, nonempty=False):
         `distinct`, a name given twice (the message lists the repeated ones).
         With `nonempty`, for no names.
     """
-    if isinstance(value, (str, bytes)) or not isinstance(value, Iterable):
-        raise TypeError(f"{name} must be a list of names (a sequence of str, not one str); "
-                        f"got {value!r}")
-    names = tuple(value)
+    names = as_sequence(value, name, "a list of names (a sequence of str, not one str)")
     for i, item in enumerate(names):
         if not isinstance(item, str) or not item:
             raise TypeError(f"{name} must be a nonempty string at every position; got "
@@ -318,10 +315,15 @@ def as_readable_file(value, name):
         raise ValueError(f"{name} {str(path)!r} cannot be read: "
                          f"{getattr(exc, 'strerror', None) or exc}") from None
     if not stat.S_ISREG(mode):
-        what = next((kind for test, kind in _NOT_REGULAR if test(mode)), "not a file")
-        hint = "" if stat.S_ISDIR(mode) else "; write what it streams to a file first"
-        raise ValueError(f"{name} {str(path)!r} is {what}, not a regular file{hint}")
+        raise ValueError(f"{name} {str(path)!r} is {_kind_of_file(mode)}")
     return path
+
+
+def _kind_of_file(mode):
+    """What a path of the ``st_mode`` `mode` that is not a regular file is, and what to do."""
+    what = next((kind for test, kind in _NOT_REGULAR if test(mode)), "not a file")
+    hint = "" if stat.S_ISDIR(mode) else "; write what it streams to a file first"
+    return f"{what}, not a regular file{hint}"
 
 
 def float_resolution(times):
@@ -362,6 +364,13 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     if resolution > mean / 2:
         return None
     return mean if np.all(np.abs(h - mean) <= rtol * mean + resolution) else None
+
+
+def _with_articles(types):
+    """The names of `types` (a type or a tuple), each with its article, joined by ``" or "``."""
+    classes = types if isinstance(types, tuple) else (types,)
+    return " or ".join(("an " if c.__name__[0] in "aeiouAEIOU" else "a ") + c.__name__
+                       for c in classes)
 
 
 def as_instance(value, name, types, what=None, *, nonempty=False):
@@ -413,10 +422,7 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
     """
     if isinstance(value, types) and not (nonempty and len(value) == 0):
         return value
-    if what is None:
-        classes = types if isinstance(types, tuple) else (types,)
-        what = " or ".join(("an " if c.__name__[0] in "aeiouAEIOU" else "a ") + c.__name__
-                           for c in classes)
+    what = _with_articles(types) if what is None else what
     got = f"an empty {type(value).__name__}" if isinstance(value, types) else type(value).__name__
     raise TypeError(f"{name} must be {what}; got {got}")
 
@@ -424,7 +430,7 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
 __all__ += ["as_instance"]
 
 
-def as_sequence(value, name, what, *, length=None, refused=()):
+def as_sequence(value, name, what, *, length=None, refused=(), ordered=False):
     """Return the items of `value`, an iterable other than a string, as a tuple, or raise.
 
     One check for the many "a sequence, not one str" arguments (whose
@@ -443,6 +449,9 @@ def as_sequence(value, name, what, *, length=None, refused=()):
         The number of items required.
     refused : tuple of type
         Iterable types refused as well (a mapping, a single model).
+    ordered : bool
+        Also refuse a set and a mapping, whose order is not the one
+        written (a pair, coordinates).
 
     Returns
     -------
@@ -452,9 +461,10 @@ def as_sequence(value, name, what, *, length=None, refused=()):
     Raises
     ------
     TypeError
-        ``"<name> must be <what>; got <its type>"`` for a str, bytes, a
-        non-iterable or a `refused` type, and ``"...; got N items"`` for
-        the wrong number of items.
+        ``"<name> must be <what>; got <it>"`` for a str, bytes, a
+        non-iterable (a 0-d array too), a `refused` type (or an unordered one) (`it` the value
+        for a string or a number, else its type), and ``"...; got N
+        items"`` for the wrong number of items.
 
     See Also
     --------
@@ -468,10 +478,12 @@ def as_sequence(value, name, what, *, length=None, refused=()):
     >>> as_sequence("ab", "seeds", "a sequence of integers")
     Traceback (most recent call last):
     ...
-    TypeError: seeds must be a sequence of integers; got the str 'ab'
+    TypeError: seeds must be a sequence of integers; got 'ab'
     """
-    if isinstance(value, (str, bytes, *refused)) or not isinstance(value, Iterable):
-        got = (f"the {type(value).__name__} {value!r}" if isinstance(value, (str, bytes))
+    unordered = (Set, Mapping) if ordered else ()
+    if isinstance(value, (str, bytes, *refused, *unordered)) or not isinstance(value, Iterable) \
+            or getattr(value, "shape", None) == ():  # a 0-d array is one number
+        got = (_describe(value) if isinstance(value, (str, bytes, numbers.Number, np.ndarray))
                else type(value).__name__)
         raise TypeError(f"{name} must be {what}; got {got}")
     items = tuple(value)
@@ -706,11 +718,16 @@ def as_keys(value, name, allowed, required=()):
     unknown = sorted(set(value) - set(allowed))
     if unknown:
         raise ValueError(f"unknown keys {unknown}{where}; allowed are {', '.join(allowed)}")
-    missing = [" or ".join(keys) for keys in ((k,) if isinstance(k, str) else k for k in required)
-               if not set(keys) & set(value)]
+    missing = _missing_keys(value, required)
     if missing:
         raise ValueError(f"missing keys {missing}{where}")
     return value
+
+
+def _missing_keys(value, required):
+    """The `required` keys (:func:`as_keys`) that `value` lacks, alternatives joined by ``or``."""
+    return [" or ".join(keys) for keys in ((k,) if isinstance(k, str) else k for k in required)
+            if not set(keys) & set(value)]
 
 
 def as_table(value, name, schema):

@@ -24,7 +24,7 @@ import control
 import numpy as np
 
 from .._timebase import TIME_BASE_ATTRIBUTE, TimeBase, mark_time_base, time_base_of
-from .._validation import as_finite_scalar, as_names, as_statespace
+from .._validation import as_finite_scalar, as_instance, as_names, as_sequence, as_statespace
 
 __all__ = ["NamedBlock", "connect_blocks", "connect_named", "gain_block", "signal_name",
            "summing_block"]
@@ -296,11 +296,9 @@ def signal_name(value, what):
     >>> signal_name("", "output_name")
     Traceback (most recent call last):
         ...
-    TypeError: output_name must be a nonempty string; got ''
+    TypeError: output_name must be a nonempty string; got an empty str
     """
-    if not isinstance(value, str) or not value:
-        raise TypeError(f"{what} must be a nonempty string; got {value!r}")
-    return value
+    return as_instance(value, what, str, "a nonempty string", nonempty=True)
 
 
 def gain_block(value, input_name, output_name, name):
@@ -686,10 +684,8 @@ def _common_time_base(blocks):
 
 def _checked_blocks(blocks):
     """The blocks as a list of continuous ``control.StateSpace`` with distinct names."""
-    if isinstance(blocks, control.StateSpace) or not hasattr(blocks, "__iter__"):
-        raise TypeError(f"blocks must be a list of control.StateSpace; got "
-                        f"{type(blocks).__name__} (put a single block in a list)")
-    blocks = list(blocks)
+    blocks = list(as_sequence(blocks, "blocks", "a list of control.StateSpace (put a single "
+                              "block in a list)", refused=(control.StateSpace,)))
     if not blocks:
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
     for i, block in enumerate(blocks):
@@ -756,10 +752,10 @@ def _owned_labels(blocks, kind):
     return list(owner)
 
 
-def _check_signals(in_labels, out_labels, inputs, outputs):
-    """Refuse unknown external signals and unconnected block inputs or outputs."""
+def _unmatched_signals(in_labels, out_labels, inputs, outputs):
+    """``"<kind> '<label>' <fault>"`` of every external signal or block signal that matches none."""
     fed, made = set(in_labels), set(out_labels)
-    problems = [f"{kind} {label!r} {fault}" for labels, known, kind, fault in (
+    return [f"{kind} {label!r} {fault}" for labels, known, kind, fault in (
         (inputs, fed, "external input", "feeds no block input"),
         (outputs, made, "external output", "is no block output"),
         (dict.fromkeys(in_labels), made | set(inputs), "block input",
@@ -767,6 +763,11 @@ def _check_signals(in_labels, out_labels, inputs, outputs):
         (out_labels, fed | set(outputs), "block output",
          "is used by no block input or external output"))
         for label in labels if label not in known]
+
+
+def _check_signals(in_labels, out_labels, inputs, outputs):
+    """Refuse unknown external signals and unconnected block inputs or outputs."""
+    problems = _unmatched_signals(in_labels, out_labels, inputs, outputs)
     if problems:
         raise ValueError("connect_blocks: " + "; ".join(problems))
 

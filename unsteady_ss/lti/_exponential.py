@@ -42,7 +42,8 @@ import numpy as np
 from scipy import optimize
 
 from .._threads import single_blas_thread
-from .._validation import as_complex_array, as_finite_scalar, as_float_array, as_instance, as_int
+from .._validation import (as_complex_array, as_finite_scalar, as_float_array, as_instance, as_int,
+                           as_sequence)
 from .._timebase import as_time_base
 from ._blocks import NamedBlock, signal_name
 
@@ -65,9 +66,10 @@ NEGLIGIBLE_AMPLITUDE = 1e-6
 AMPLITUDE_LIMIT = 100.0
 
 
-def _readonly(values, name):
-    """`values` as a read-only 1-D float copy, checked (finite)."""
-    arr = as_float_array(values, name, allow_empty=True, ndim=1).copy()
+def _readonly(values, name, shape=None, shape_of=""):
+    """`values` as a read-only 1-D float copy, checked (finite; of `shape`, if given)."""
+    arr = as_float_array(values, name, allow_empty=True, ndim=1, shape=shape,
+                         shape_of=shape_of).copy()
     arr.flags.writeable = False
     return arr
 
@@ -122,10 +124,7 @@ class ExponentialModel:
     def __post_init__(self):
         object.__setattr__(self, "final_value", as_finite_scalar(self.final_value, "final_value"))
         amplitudes = _readonly(self.amplitudes, "amplitudes")
-        rates = _readonly(self.rates, "rates")
-        if amplitudes.shape != rates.shape:
-            raise ValueError(f"amplitudes and rates must have the same length; got "
-                             f"{amplitudes.size} and {rates.size}")
+        rates = _readonly(self.rates, "rates", amplitudes.shape, "amplitudes")
         if np.any(rates <= 0):
             raise ValueError(f"rates must be > 0; got {float(rates[rates <= 0][0])!r}")
         object.__setattr__(self, "amplitudes", amplitudes)
@@ -685,9 +684,8 @@ def _rate_bounds(rate_bounds, span, spacing):
         # Rates the samples can express: far slower than the span looks like
         # a shifted constant, far faster than the spacing like a jump.
         return 1e-4 / span, 10.0 / spacing
-    if not isinstance(rate_bounds, (tuple, list)) or len(rate_bounds) != 2:
-        raise TypeError(f"rate_bounds must be a pair (low, high); got {rate_bounds!r}")
-    low, high = (as_finite_scalar(v, "rate_bounds") for v in rate_bounds)
+    pair = as_sequence(rate_bounds, "rate_bounds", "a pair (low, high)", length=2, ordered=True)
+    low, high = (as_finite_scalar(v, "rate_bounds") for v in pair)
     if not 0 < low < high:
         raise ValueError(f"rate_bounds must satisfy 0 < low < high; got {rate_bounds!r}")
     return low, high
