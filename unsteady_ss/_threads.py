@@ -30,8 +30,8 @@ import threading
 import threadpoolctl
 
 #: Guards the state below: the controller (made on first use), the count of
-#: decorated calls running, the limit that the first of them set (restored
-#: by the last) and the thread count set by :func:`limit_process_blas`.
+#: decorated calls running, the thread counts that the first of them found
+#: (restored by the last) and the thread count set by :func:`limit_process_blas`.
 _LOCK = threading.Lock()
 _STATE = {"controller": None, "running": 0, "limiter": None, "process_threads": None}
 
@@ -75,12 +75,33 @@ def _set_limit(change):
         _clear_gate()
 
 
+def _counts():
+    """Each BLAS library's controller and its thread count (reading a count starts no thread)."""
+    return [(lib, lib.num_threads) for lib in _controller().select(user_api="blas").lib_controllers]
+
+
+def _apply(found, targets):
+    """Set each library of `found` (:func:`_counts`) to its count in `targets`, where it differs.
+
+    Call with the lock held. A forked process finds OpenBLAS's thread pool
+    gone (a fork copies only the forking thread), and a call that sets a
+    count, even to the count it has, builds the pool again, whose new
+    threads spin for about 0.1 s: so a count already right is not set
+    again, and a worker forked with one thread (the Monte-Carlo pool forks
+    its workers under the limit) never builds the pool.
+    """
+    for (lib, now), want in zip(found, targets, strict=True):
+        if now != want:
+            _set_limit(lambda lib=lib, want=want: lib.set_num_threads(want))
+
+
 def _enter():
     """A decorated call starts: the first of those running limits BLAS to one thread."""
     with _LOCK:
         if _STATE["running"] == 0:
-            _STATE["limiter"] = _set_limit(lambda: _controller().limit(limits=1,
-                                                                       user_api="blas"))
+            found = _counts()
+            _STATE["limiter"] = [n for _, n in found]  # the counts the last call restores
+            _apply(found, [1] * len(found))
         _STATE["running"] += 1
 
 
@@ -89,12 +110,11 @@ def _leave():
     with _LOCK:
         _STATE["running"] -= 1
         if _STATE["running"] == 0:
-            limiter, threads = _STATE["limiter"], _STATE["process_threads"]
+            original, threads = _STATE["limiter"], _STATE["process_threads"]
             _STATE["limiter"] = None
-            if threads is None:
-                _set_limit(limiter.restore_original_limits)
-            else:  # the process's limit (perhaps set while calls ran) from now on
-                _set_limit(lambda: _controller().limit(limits=threads, user_api="blas"))
+            found = _counts()
+            # the process's limit (perhaps set while calls ran) from now on, else the setting found
+            _apply(found, original if threads is None else [threads] * len(found))
 
 
 def single_blas_thread(function):
@@ -122,4 +142,5 @@ def limit_process_blas(threads=1):
     with _LOCK:
         _STATE["process_threads"] = threads
         if _STATE["running"] == 0:
-            _set_limit(lambda: _controller().limit(limits=threads, user_api="blas"))
+            found = _counts()
+            _apply(found, [threads] * len(found))

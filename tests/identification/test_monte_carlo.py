@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 import unsteady_ss as us
+from unsteady_ss.identification._monte_carlo import MONTE_CARLO_CHUNKS_PER_WORKER
 
 TRUE = {"a": 2.0, "b": 1.5}
 T = np.arange(0.0, 6.0, 0.02)
@@ -215,3 +216,46 @@ def test_the_pool_has_no_more_workers_than_chunks(seeds, chunksize, expected):
                         progress=lambda *_: started.update(
                             p.pid for p in multiprocessing.active_children()))
     assert mc.seeds == seeds and len(started - before) == expected
+
+
+def _seed_itself(seed):
+    return SimpleNamespace(params={"s": float(seed)}, std={"s": 1.0}, success=True, message="")
+
+
+@pytest.mark.parametrize("n", [1, 7, 10, 100, 101])
+def test_default_chunks_are_balanced_consecutive_runs_of_the_seeds(n):
+    # The reference: numpy.array_split's sizes (differing by one at most)
+    # for the default chunks of the serial loop's one worker, and the seeds
+    # in order.
+    seen = []
+    mc = us.monte_carlo(_seed_itself, range(n), workers=0,
+                        progress=lambda done, total: seen.append(done))
+    sizes = np.diff([0, *seen])
+    expected = [len(part) for part in np.array_split(np.arange(n), min(n, MONTE_CARLO_CHUNKS_PER_WORKER))]
+    assert sorted(sizes) == sorted(expected) and sum(sizes) == n
+    assert [run.params["s"] for run in mc.runs] == list(range(n))
+
+
+def _threads_of_the_worker(seed):
+    """The threads of the process that runs the estimate (Linux's /proc/self/task)."""
+    count = float(len(os.listdir("/proc/self/task")))
+    return SimpleNamespace(params={"threads": count}, std={"threads": 0.0}, success=True,
+                           message="")
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/task") or (os.cpu_count() or 1) < 2
+                    or "fork" not in multiprocessing.get_all_start_methods(),
+                    reason="needs fork, two cores and Linux's /proc/self/task")
+def test_forked_workers_run_one_thread_though_the_parents_blas_runs_two():
+    # Reference: the kernel's list of each worker's threads. A fork copies
+    # only the forking thread and leaves OpenBLAS's pool behind; a worker
+    # forked while the parent ran two BLAS threads built the pool again when
+    # its initializer set the limit (three threads: its own and one per BLAS
+    # library), whose threads spun beside the other worker.
+    from threadpoolctl import threadpool_limits
+    a = np.random.default_rng(0).random((300, 300))
+    with threadpool_limits(limits=2, user_api="blas"):
+        a @ a  # the parent's pool is running
+        mc = us.monte_carlo(_threads_of_the_worker, range(4), workers=2, start_method="fork",
+                            keep_workers=False, progress=False)
+    assert [run.params["threads"] for run in mc.runs] == [1.0] * 4

@@ -42,8 +42,10 @@ __all__ = ["MONTE_CARLO_CHUNKS_PER_WORKER", "MONTE_CARLO_WORKERS", "monte_carlo"
 MONTE_CARLO_WORKERS = 2
 #: Default chunks of seeds per worker: few enough that a warm worker's
 #: fixed costs are paid rarely, enough for the progress report and for
-#: balancing the load.
-MONTE_CARLO_CHUNKS_PER_WORKER = 4
+#: balancing the load (the paper's study of 100 seeds on two workers: the
+#: workers' last chunks ended 0.14 s apart on average with 4 chunks per
+#: worker, 0.07 s with 8, 0.04 s with 16).
+MONTE_CARLO_CHUNKS_PER_WORKER = 8
 #: Modules a forkserver imports once, before it forks the pool's workers
 #: ("__main__" is the standard library's default).
 _FORKSERVER_PRELOAD = ("__main__", __name__.split(".", 1)[0])
@@ -108,7 +110,7 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
         0 runs the serial loop in this process. Not with `executor`.
     chunksize : int, optional
         Seeds per task (default: :data:`MONTE_CARLO_CHUNKS_PER_WORKER`
-        chunks per worker).
+        chunks per worker, their sizes differing by one seed at most).
     start_method : {"fork", "forkserver", "spawn"}, optional
         How the default pool starts its workers (those of
         ``multiprocessing.get_all_start_methods()``). Default: forked where
@@ -162,9 +164,7 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
                                                 workers, chunksize, start_method)
     keep_workers = as_flag(keep_workers, "keep_workers")
     workers = min(workers, len(seeds))  # no more workers than seeds
-    if chunksize is None:  # a few chunks per worker
-        chunksize = -(-len(seeds) // (MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1)))
-    chunks = [seeds[i:i + chunksize] for i in range(0, len(seeds), chunksize)]
+    chunks = _chunks(seeds, workers, chunksize)
     payload = _pickled(estimate) if executor is None and workers > 0 else None
     report = _Progress(progress, len(seeds))
     try:
@@ -177,6 +177,21 @@ def monte_carlo(estimate, seeds, *, truth=None, executor=None, progress=True, wo
         report.close()
     runs = [run for chunk in results for run in chunk]
     return MonteCarloResult(runs, truth)  # refuses runs, or a truth, naming other parameters
+
+
+def _chunks(seeds, workers, chunksize):
+    """`seeds` in consecutive chunks: of `chunksize` seeds, or (None) balanced.
+
+    Balanced: :data:`MONTE_CARLO_CHUNKS_PER_WORKER` chunks per worker (at
+    most one per seed) whose sizes differ by one at most, so that the
+    workers' shares differ by a seed or two, not by a chunk's remainder
+    (100 seeds in chunks of 13 would give one of two workers 52).
+    """
+    if chunksize is not None:
+        return [seeds[i:i + chunksize] for i in range(0, len(seeds), chunksize)]
+    n = min(len(seeds), MONTE_CARLO_CHUNKS_PER_WORKER * max(workers, 1))
+    edges = [len(seeds) * k // n for k in range(n + 1)]
+    return [seeds[a:b] for a, b in zip(edges[:-1], edges[1:])]
 
 
 def _checked(estimate, seeds, truth, executor, progress, workers, chunksize, start_method):
@@ -303,13 +318,31 @@ class _KeptPool(concurrent.futures.ProcessPoolExecutor):
     def __init__(self, workers, start_method, payload):
         super().__init__(max_workers=workers, mp_context=_context(start_method),
                          initializer=_init_worker, initargs=(payload,))
+        self._started = False
 
     def submit(self, fn, /, *args, **kwargs):
         try:
-            return super().submit(fn, *args, **kwargs)
+            if self._started:
+                return super().submit(fn, *args, **kwargs)
+            self._started = True
+            return self._first_submit(fn, *args, **kwargs)
         except concurrent.futures.BrokenExecutor:  # a worker died: the next study gets a new pool
             self.shutdown(wait=False)
             raise
+
+    @single_blas_thread
+    def _first_submit(self, fn, /, *args, **kwargs):
+        """The first submit, which forks the workers (start method fork), with one BLAS thread.
+
+        A worker forked while OpenBLAS runs more than one thread finds its
+        thread pool gone (a fork copies only the forking thread) and builds
+        it again when the initializer sets its limit; the new threads spin
+        beside the workers for about 0.1 s. That made a forked worker's
+        first estimate of the paper's case cost 0.09 s of CPU instead of
+        0.04 s. A worker forked under the one-thread limit inherits it and
+        never builds the pool.
+        """
+        return super().submit(fn, *args, **kwargs)
 
     def shutdown(self, wait=True, *, cancel_futures=False):
         with _KEPT_LOCK:

@@ -538,7 +538,9 @@ def monte_carlo(seeds, *, cases=("quasisteady_on_unsteady",), input_kinds=("3211
         :data:`~unsteady_ss.identification._monte_carlo.MONTE_CARLO_WORKERS`, 2); 0 runs
         the serial loop in this process. Not with `executor`.
     chunksize : int, optional
-        Seeds per task (default: four chunks per worker).
+        Seeds per task (default
+        :data:`~unsteady_ss.identification._monte_carlo.MONTE_CARLO_CHUNKS_PER_WORKER`
+        chunks per worker).
 
     Returns
     -------
