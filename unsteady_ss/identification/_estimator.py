@@ -104,14 +104,14 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_in_interval, as_instance, as_names
+from .._validation import as_in_interval, as_instance, as_names, as_sequence
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -564,9 +564,8 @@ def as_manoeuvres(data, distinct=True, name="data"):
     if isinstance(data, FlightData):
         return [data]
     expected = "a FlightData or a nonempty sequence of FlightData"
-    if isinstance(data, (str, bytes, Mapping)) or not isinstance(data, Iterable):
-        raise TypeError(f"{name} must be {expected}; got {type(data).__name__}")
-    manoeuvres = as_instance(list(data), name, list, expected, nonempty=True)
+    manoeuvres = as_instance(list(as_sequence(data, name, expected, refused=(Mapping,))), name,
+                             list, expected, nonempty=True)
     for j, later in enumerate(manoeuvres):
         as_instance(later, f"{name}[{j}]", FlightData)
         for i, earlier in enumerate(manoeuvres[:j] if distinct else ()):

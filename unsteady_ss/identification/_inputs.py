@@ -18,6 +18,8 @@ V. Klein and E. A. Morelli, "Aircraft System Identification", AIAA 2006.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Set
+
 import numpy as np
 
 from .._validation import (
@@ -26,6 +28,7 @@ from .._validation import (
     as_float_array,
     as_instance,
     as_positive_scalar,
+    as_sequence,
 )
 
 __all__ = ["MULTISTEP_PATTERNS", "multistep"]
@@ -113,8 +116,7 @@ def _steps(steps):
         return list(MULTISTEP_PATTERNS[as_choice(steps, "steps", tuple(MULTISTEP_PATTERNS))])
     as_instance(steps, "steps", (list, tuple), f"a pattern's name ({', '.join(MULTISTEP_PATTERNS)})"
                 " or a nonempty list or tuple of (length, level) pairs", nonempty=True)
-    for step in steps:
-        if not isinstance(step, (list, tuple)) or len(step) != 2:
-            raise TypeError(f"steps must hold (length, level) pairs; got {step!r}")
+    pairs = [as_sequence(step, "steps", "a list or tuple of (length, level) pairs", length=2,
+                         refused=(Set, Mapping)) for step in steps]
     return [(as_positive_scalar(length, "steps length"), as_finite_scalar(level, "steps level"))
-            for length, level in steps]
+            for length, level in pairs]

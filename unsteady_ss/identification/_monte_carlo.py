@@ -32,7 +32,8 @@ from typing import Protocol, runtime_checkable
 
 from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
-from .._validation import as_choice, as_finite_scalar, as_flag, as_instance, as_int, as_names
+from .._validation import (as_choice, as_finite_scalar, as_flag, as_instance, as_int, as_names,
+                           as_sequence)
 from ._monte_carlo_result import MonteCarloResult, MonteCarloRun
 
 __all__ = ["MONTE_CARLO_CHUNKS_PER_WORKER", "MONTE_CARLO_WORKERS", "monte_carlo"]
@@ -185,9 +186,8 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize, sta
     A chunksize not given stays None (the caller sizes it by the seeds and workers).
     """
     as_instance(estimate, "estimate", Callable, "a callable seed -> result")
-    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__iter__"):
-        raise TypeError(f"seeds must be a sequence of integers; got {type(seeds).__name__}")
-    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
+    seeds = [as_int(s, "seeds", minimum=0)
+             for s in as_sequence(seeds, "seeds", "a sequence of integers")]
     if not seeds:
         raise ValueError("seeds must not be empty")
     repeated = sorted({s for s in seeds if seeds.count(s) > 1})

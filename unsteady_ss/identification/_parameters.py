@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_finite_scalar, as_instance, as_names
+from .._validation import as_finite_scalar, as_instance, as_names, as_sequence
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_layout",
            "parse_bounds", "refuse_clashes", "state_bias_states"]
@@ -63,9 +63,7 @@ def parse_bounds(names, bounds, name="bounds"):
     for key, pair in bounds.items():
         if key not in names:
             raise ValueError(f"{name} names an unknown parameter {key!r}; parameters are {names}")
-        if not isinstance(pair, (tuple, list)) or len(pair) != 2:
-            raise TypeError(f"{name}[{key!r}] must be a pair (low, high); got {pair!r}")
-        lo, hi = pair
+        lo, hi = as_sequence(pair, f"{name}[{key!r}]", "a pair (low, high)", length=2)
         i = names.index(key)
         low[i] = -np.inf if lo is None else as_finite_scalar(lo, f"{name}[{key!r}]")
         high[i] = np.inf if hi is None else as_finite_scalar(hi, f"{name}[{key!r}]")

@@ -18,7 +18,7 @@ import numpy as np
 
 from .._optional import optional_module
 from .._record import Matrix, Record
-from .._validation import as_instance, as_names
+from .._validation import as_instance, as_names, as_sequence
 from ._diagnostics import FitDiagnostics
 from ._statistics import Identifiability
 
@@ -354,10 +354,9 @@ def state_bias_record(value):
     """
     if value is None or isinstance(value, Mapping):
         return None if value is None else _state_bias_map(value, "state_biases")
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
-        raise TypeError("state_biases must be None, a mapping {state: float} or a sequence of "
-                        f"such mappings (one per manoeuvre); got {type(value).__name__}")
-    return tuple(_state_bias_map(m, f"state_biases[{j}]") for j, m in enumerate(value))
+    maps = as_sequence(value, "state_biases", "None, a mapping {state: float} or a sequence of "
+                       "such mappings (one per manoeuvre)")
+    return tuple(_state_bias_map(m, f"state_biases[{j}]") for j, m in enumerate(maps))
 
 
 def _state_bias_map(value, where):
