@@ -163,7 +163,6 @@ steady-state gain and its sensitivity equations (Eqs. 5-7, 15).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from types import SimpleNamespace
 
 import control
@@ -172,7 +171,6 @@ import scipy.linalg
 
 from .._record import Matrix, Record
 from .._threads import single_blas_thread
-from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import foh_matrices, prefix_recursion
 from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, first_model, history_entry, start_report
@@ -202,7 +200,7 @@ from ._parameters import (
     state_bias_states,
 )
 from ._result import Iteration, state_bias_record
-from ._shaping import shaping_filters
+from ._shaping import process_noise_starts, shaping_filters
 from ._statistics import Identifiability
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
@@ -634,11 +632,6 @@ def _series(model, shaping, filters, columns):
 
 def _set_up(request, process_noise, input_noise):
     """Check the noise arguments against the model and lay out the vector (Eq. 13's too)."""
-    process_noise = {} if process_noise is None else as_instance(
-        process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
-    if not process_noise and not input_noise:
-        raise ValueError("process_noise, input_noise: give at least one noise source (without "
-                         "process noise the method is output_error)")
     names = request.names
     model = first_model(request.builder, names, request.theta, kind="StateSpace")
     shaping, filters, started = shaping_filters(input_noise, names, model.input_labels,
@@ -646,12 +639,7 @@ def _set_up(request, process_noise, input_noise):
     filter_names = [k for _, sh in shaping for k in sh.initial]
     columns = [list(model.input_labels).index(k) for k, _ in shaping]
     first = _series(model, shaping, filters, columns)
-    states = list(as_names(process_noise, "process_noise (its states)",
-                           tuple(first.state_labels)))
-    f0 = np.array([as_finite_scalar(v, f"process_noise[{k!r}]") for k, v in process_noise.items()])
-    if np.any(f0 == 0.0):
-        raise ValueError("process_noise: every start value must be nonzero (F_ii = 0 is a "
-                         "saddle of the likelihood); leave a state out to hold it at 0")
+    states, f0 = process_noise_starts(process_noise, shaping, first.state_labels)
     use = used_outputs(first, request.manoeuvres, request.outputs)
     problem = _Problem(request, model, first, shaping, columns, states, use, started)
     refuse_clashes(problem.all_names, names, "initial")

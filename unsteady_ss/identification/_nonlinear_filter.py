@@ -85,7 +85,6 @@ from types import SimpleNamespace
 import numpy as np
 import scipy.linalg
 
-from .._validation import as_finite_scalar, as_instance, as_names
 from ..lti import prefix_recursion
 from ._estimator import first_model, history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, model_matrices, used_outputs
@@ -119,7 +118,7 @@ from ._parameters import (
     refuse_clashes,
     state_bias_states,
 )
-from ._shaping import shaping_filters
+from ._shaping import process_noise_starts, shaping_filters
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
            "nonlinear_filter_error"]
@@ -224,20 +223,11 @@ class _Problem:
 
 def _set_up(request, process_noise, input_noise):
     """Check the noise arguments against the model and lay out the vector (params, F, sqrt R)."""
-    process_noise = {} if process_noise is None else as_instance(
-        process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
     first = first_model(request.builder, request.names, request.theta, kind="NonlinearIOSystem")
     shaping = shaping_filters(input_noise, request.names, first.input_labels,
                               first.state_labels)
-    if not process_noise and not shaping[0]:
-        raise ValueError("process_noise, input_noise: give at least one noise source (without "
-                         "process noise the method is output_error)")
     labels = [*first.state_labels, *(s for f in shaping[1] for s in f.state_labels)]
-    states = list(as_names(process_noise, "process_noise (its states)", tuple(labels)))
-    f0 = np.array([as_finite_scalar(v, f"process_noise[{k!r}]") for k, v in process_noise.items()])
-    if np.any(f0 == 0.0):
-        raise ValueError("process_noise: every start value must be nonzero (F_ii = 0 is a "
-                         "saddle of the likelihood); leave a state out to hold it at 0")
+    states, f0 = process_noise_starts(process_noise, shaping[0], labels)
     use = used_outputs(_without(first, shaping[0]), request.manoeuvres, request.outputs)
     problem = _Problem(request, states, f0, use, first, shaping)
     refuse_clashes(problem.all_names, request.names, "initial")

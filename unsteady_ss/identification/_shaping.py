@@ -19,6 +19,7 @@ import numpy as np
 
 from .._validation import (
     as_choice,
+    as_finite_scalar,
     as_in_interval,
     as_instance,
     as_names,
@@ -29,7 +30,7 @@ from ._evaluator import check_model
 from ._parameters import parse_bounds
 
 __all__ = ["SHAPING_STARTS", "ShapingFilter", "check_filters", "checked_shaping",
-           "shaping_filters"]
+           "process_noise_starts", "shaping_filters"]
 
 #: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
 #: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
@@ -194,3 +195,20 @@ def check_filters(shaping, filters, states):
     if len(set(every)) < len(every):
         raise ValueError(f"input_noise: the shaping filters' states must be named apart from "
                          f"the model's and each other's; got {every}")
+
+
+def process_noise_starts(process_noise, shaping, states):
+    """``(states, start F_ii)`` of `process_noise` (None or a dict of the `states`, the model's
+    and its shaping filters', to nonzero starts), checked, for both filters; `shaping` (the
+    input noise) the other noise source."""
+    process_noise = {} if process_noise is None else as_instance(
+        process_noise, "process_noise", Mapping, "a dict {state: start F_ii} or None")
+    if not process_noise and not shaping:
+        raise ValueError("process_noise, input_noise: give at least one noise source (without "
+                         "process noise the method is output_error)")
+    names = list(as_names(process_noise, "process_noise (its states)", tuple(states)))
+    f0 = np.array([as_finite_scalar(v, f"process_noise[{k!r}]") for k, v in process_noise.items()])
+    if np.any(f0 == 0.0):
+        raise ValueError("process_noise: every start value must be nonzero (F_ii = 0 is a "
+                         "saddle of the likelihood); leave a state out to hold it at 0")
+    return names, f0
