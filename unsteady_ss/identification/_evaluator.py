@@ -82,6 +82,7 @@ __all__ = [
     "STREAM_SAMPLES",
     "check_model",
     "model_matrices",
+    "stated_derivatives",
     "strided_sensitivities",
     "strided_simulation",
     "used_outputs",
@@ -278,6 +279,17 @@ def check_model(model, reference=None, kind="StateSpace"):
             raise ValueError(f"builder must return models with the same {what}s in the same "
                              "order (the data's signals, initial states and state-equation "
                              f"constants go by them); got {labels} after {first}")
+
+
+def stated_derivatives(derivs, shapes):
+    """A builder's stated ``(dA, dB, dC, dD)`` as float arrays, refused unless of `shapes`
+    (the output-error and the frequency-domain evaluators')."""
+    mats = [np.asarray(m, dtype=float) for m in derivs]
+    if [m.shape for m in mats] != list(shapes):
+        raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, dD)) "
+                         "with shapes (parameters,) + those of sys.A, B, C, D; got "
+                         f"{[m.shape for m in mats]}")
+    return mats
 
 
 def used_outputs(model, manoeuvres, outputs=None):
@@ -733,12 +745,7 @@ class ModelEvaluator(EvaluatorBase):
             model, stated = self._called(method, theta, trial)
             check_model(model, self._reference)
             mats = model_matrices(model)
-        shapes = [m.shape for m in mats]
-        stated = [np.asarray(m, dtype=float) for m in stated]
-        if [m.shape for m in stated] != [(theta.size,) + shape for shape in shapes]:
-            raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, "
-                             "dD)) with shapes (parameters,) + those of sys.A, B, C, D; got "
-                             f"{[m.shape for m in stated]}")
+        stated = stated_derivatives(stated, [(theta.size,) + m.shape for m in mats])
         return mats, [tuple(m[i] for m in stated) for i in range(theta.size)]
 
     def _classify(self, theta, derivs):

@@ -68,7 +68,7 @@ from .._validation import as_finite_scalar, as_instance, as_int, as_names, as_po
 from ..lti import frequency_values
 from ._diagnostics import fit_diagnostics
 from ._evaluator import (AFFINE_ATOL, AFFINE_RTOL, FINAL_AFFINE_ATOL, FINAL_AFFINE_RTOL,
-                         model_matrices)
+                         model_matrices, stated_derivatives)
 from ._fourier import FrequencyData
 from ._gauss_newton import fits_to_rounding
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
@@ -458,7 +458,7 @@ class _EquationModel(_OutputModel):
         """``d[A B]`` (parameters, states, states + inputs) stated by the builder at `theta`."""
         sys = self.at(theta)
         shapes = [(theta.size,) + np.shape(m) for m in (sys.A, sys.B, sys.C, sys.D)]
-        da, db, _, _ = _stated_derivatives(self.kept[2], shapes)
+        da, db, _, _ = stated_derivatives(self.kept[2], shapes)
         return np.concatenate([da, db], axis=2)
 
     def jacobian(self, theta):
@@ -670,7 +670,7 @@ class _StateSpaceModel:
     def _flat(self, derivs):
         """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
         p = len(self.names)
-        da, db, dc, dd = _stated_derivatives(derivs, [(p,) + shape for shape in self.shapes])
+        da, db, dc, dd = stated_derivatives(derivs, [(p,) + shape for shape in self.shapes])
         parts = (da, db, dc[:, self.rows], dd[:, self.rows])
         return np.concatenate([m.reshape(p, -1) for m in parts], axis=1)
 
@@ -767,16 +767,6 @@ def _distinct(grids):
     if all(np.array_equal(g, first) for g in grids[1:]):
         return first, np.tile(np.arange(first.size), len(grids))
     return np.unique(np.concatenate(grids), return_inverse=True)
-
-
-def _stated_derivatives(derivs, shapes):
-    """A builder's stated ``(dA, dB, dC, dD)`` as float arrays, refused unless of `shapes`."""
-    mats = [np.asarray(m, dtype=float) for m in derivs]
-    if [m.shape for m in mats] != list(shapes):
-        raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, dD)) "
-                         "with shapes (parameters,) + those of sys.A, B, C, D; got "
-                         f"{[m.shape for m in mats]}")
-    return mats
 
 
 def _schur(a):
