@@ -116,7 +116,8 @@ def _steps(steps):
         return list(MULTISTEP_PATTERNS[as_choice(steps, "steps", tuple(MULTISTEP_PATTERNS))])
     as_instance(steps, "steps", (list, tuple), f"a pattern's name ({', '.join(MULTISTEP_PATTERNS)})"
                 " or a nonempty list or tuple of (length, level) pairs", nonempty=True)
-    pairs = [as_sequence(step, "steps", "a list or tuple of (length, level) pairs", length=2,
-                         refused=(Set, Mapping)) for step in steps]
+    for step in steps:
+        as_sequence(step, "steps", "a list or tuple of (length, level) pairs", length=2,
+                    refused=(Set, Mapping))
     return [(as_positive_scalar(length, "steps length"), as_finite_scalar(level, "steps level"))
-            for length, level in pairs]
+            for length, level in steps]

@@ -186,8 +186,8 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize, sta
     A chunksize not given stays None (the caller sizes it by the seeds and workers).
     """
     as_instance(estimate, "estimate", Callable, "a callable seed -> result")
-    seeds = [as_int(s, "seeds", minimum=0)
-             for s in as_sequence(seeds, "seeds", "a sequence of integers")]
+    seeds = as_sequence(seeds, "seeds", "a sequence of integers")
+    seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
     if not seeds:
         raise ValueError("seeds must not be empty")
     repeated = sorted({s for s in seeds if seeds.count(s) > 1})
