@@ -113,6 +113,8 @@ def test_a_sweep_runs_its_instantaneous_frequency_law(method, law):
 def test_frequency_sweep_refuses_bad_arguments_by_name():
     with pytest.raises(ValueError, match="band must hold two different frequencies"):
         us.frequency_sweep(T, (1.0, 1.0), 1.0)
+    with pytest.raises(ValueError, match=r"band must have the shape \(2,\) of two frequencies"):
+        us.frequency_sweep(T, (1.0, 2.0, 3.0), 1.0)
     with pytest.raises(ValueError, match="method must be one of"):
         us.frequency_sweep(T, (1.0, 2.0), 1.0, method="cubic")
     with pytest.raises(ValueError, match="timepts must be strictly increasing"):

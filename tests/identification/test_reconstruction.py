@@ -181,7 +181,8 @@ def test_sensors_off_the_centre_of_gravity():
     ({"scale_factors": "alpha"}, TypeError, "scale_factors"),
     ({"gravity": -1.0}, ValueError, "gravity"),
     ({"sensor_positions": {"pitot": (1.0, 0.0, 0.0)}}, ValueError, "sensor_positions"),
-    ({"sensor_positions": {"alpha_vane": (1.0, 0.0)}}, ValueError, "alpha_vane"),
+    ({"sensor_positions": {"alpha_vane": (1.0, 0.0)}}, ValueError,
+     r"sensor_positions\['alpha_vane'\] must have the shape \(3,\) of a position"),
     ({"sensor_positions": [1.0, 0.0, 0.0]}, TypeError, "sensor_positions"),
 ])
 def test_bad_arguments_refused_by_name(kwargs, error, names):

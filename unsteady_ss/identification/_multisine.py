@@ -304,9 +304,7 @@ def _optimised_phases(s, omega, start):
 
 def _pair(value, name):
     """`value` as two finite floats, each > 0, or an error naming `name`."""
-    pair = as_float_array(value, name, ndim=1)
-    if pair.size != 2:
-        raise ValueError(f"{name} must hold two frequencies [rad/s]; got {pair.size}")
+    pair = as_float_array(value, name, shape=(2,), shape_of="two frequencies [rad/s]")
     return tuple(as_positive_scalar(x, f"{name}[{i}]") for i, x in enumerate(pair))
 
 

@@ -385,11 +385,8 @@ def _positions(value):
     as_names(value, "sensor_positions (its keys)", SENSORS)
     positions = {}
     for k, v in value.items():
-        arr = as_float_array(v, f"sensor_positions[{k!r}]", ndim=1)
-        if arr.shape != (3,):
-            raise ValueError(f"sensor_positions[{k!r}] must be three finite numbers (x, y, z) "
-                             f"[m]; got {v!r}")
-        positions[k] = arr
+        positions[k] = as_float_array(v, f"sensor_positions[{k!r}]", shape=(3,),
+                                      shape_of="a position (x, y, z) [m]")
     return positions
 
 
