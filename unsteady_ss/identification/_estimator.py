@@ -104,7 +104,7 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from typing import NamedTuple
 
 import numpy as np
@@ -135,7 +135,8 @@ from ._gauss_newton import (
 )
 from ._nonlinear import NonlinearEvaluator, is_nonlinear
 from ._options import Nuisance, OutputErrorOptions
-from ._parameters import ParameterLayout, nuisance_layout, parse_bounds, refuse_clashes
+from ._parameters import (ParameterLayout, nuisance_layout, parameter_names, parse_bounds,
+                          refuse_clashes)
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
@@ -402,10 +403,7 @@ def checked_request(builder, initial, data, outputs, bounds, estimate, options):
 
     Shared with the filter-error estimator, which takes the same arguments.
     """
-    as_instance(builder, "builder", Callable, "callable")
-    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
-                nonempty=True)  # a result's read-only params too
-    names = list(as_names(initial, "initial (its parameter names)"))
+    names = parameter_names(builder, initial)
     low, high = _bounds(builder, names, bounds)
     theta = np.array([as_in_interval(v, f"initial[{k!r}]", lo, hi, detail=_BOUNDS_DETAIL)
                       for (k, v), lo, hi in zip(initial.items(), low, high, strict=True)])

@@ -53,7 +53,6 @@ Ch. 6 and 7.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
 import control
@@ -71,6 +70,7 @@ from ._evaluator import (AFFINE_ATOL, AFFINE_RTOL, FINAL_AFFINE_ATOL, FINAL_AFFI
                          model_matrices, stated_derivatives)
 from ._fourier import FrequencyData
 from ._gauss_newton import fits_to_rounding
+from ._parameters import parameter_names
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import correlation, covariance, identifiability, outlier_counts, signal_to_noise
 
@@ -361,10 +361,7 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
 
 def _checked(builder, initial, data, max_iterations, tolerance):
     """The arguments both estimators share, checked: names, start, records, limits."""
-    as_instance(builder, "builder", Callable, "callable (params -> model)")
-    as_instance(initial, "initial", Mapping, "a nonempty dict of name -> starting value",
-                nonempty=True)
-    names = list(as_names(initial, "initial (its keys, the parameters)"))
+    names = parameter_names(builder, initial)
     theta = np.array([as_finite_scalar(initial[k], f"initial[{k!r}]") for k in names])
     records = list(data) if isinstance(data, (list, tuple)) else [data]
     as_instance(records, "data", list, "a FrequencyData or a nonempty sequence of them",

@@ -18,6 +18,7 @@ sensitivities in the columns of the whole vector.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,11 +26,20 @@ import numpy as np
 from .._validation import as_finite_scalar, as_instance, as_names, as_sequence
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_layout",
-           "parse_bounds", "refuse_clashes", "state_bias_states"]
+           "parameter_names", "parse_bounds", "refuse_clashes", "state_bias_states"]
 
 #: The string value of ``state_bias`` for one set of constants per manoeuvre
 #: (``True``: one set shared by all manoeuvres).
 STATE_BIAS_CHOICES = ("per_manoeuvre",)
+
+
+def parameter_names(builder, initial):
+    """The parameters of `initial` (a nonempty dict of name -> start value) for `builder` (a
+    callable params -> model), in order: the estimators' one check of the two arguments."""
+    as_instance(builder, "builder", Callable, "callable (params -> model)")
+    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
+                nonempty=True)  # a result's read-only params too
+    return list(as_names(initial, "initial (its parameter names)"))
 
 
 def parse_bounds(names, bounds, name="bounds"):

@@ -27,15 +27,14 @@ manoeuvre is left out (the filter's end polynomials are not the same filter).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-
 import numpy as np
 import scipy.linalg
 
 from .._record import Record
-from .._validation import as_choice, as_finite_scalar, as_instance, as_int, as_names
+from .._validation import as_choice, as_finite_scalar, as_int
 from ._estimator import as_manoeuvres
 from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices
+from ._parameters import parameter_names
 from ._regression import RegressionFit, collinear_groups, fit_columns
 from ._smoothing import SAVGOL_ORDER, SAVGOL_WINDOW, SMOOTHING_METHODS, smoothed
 
@@ -173,8 +172,7 @@ def regression_start(builder, initial, data, *, method="savgol", window=SAVGOL_W
     >>> result.success, result.iterations                     # from `guess`: 7 iterations
     (True, 2)
     """
-    as_instance(initial, "initial", Mapping, "a dict of parameter name -> value", nonempty=True)
-    names = tuple(as_names(list(initial), "initial (its keys)", nonempty=True))
+    names = tuple(parameter_names(builder, initial))
     theta = np.array([as_finite_scalar(initial[k], k) for k in names])
     manoeuvres = as_manoeuvres(data)
     method = as_choice(method, "method", SMOOTHING_METHODS)
@@ -182,7 +180,6 @@ def regression_start(builder, initial, data, *, method="savgol", window=SAVGOL_W
     window = as_int(window, "window", minimum=order + 1)
     if window % 2 == 0:
         raise ValueError(f"window must be an odd number of samples; got {window}")
-    as_instance(builder, "builder", Callable, "callable (params -> control.StateSpace)")
     model = _built(builder, names, theta, "initial")
     jacobian = _jacobian(builder, names, theta, model)
     rows, dependent = _structure(model, names, jacobian)
