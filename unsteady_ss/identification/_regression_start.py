@@ -31,12 +31,12 @@ import numpy as np
 import scipy.linalg
 
 from .._record import Record
-from .._validation import as_choice, as_finite_scalar, as_int
+from .._validation import as_choice, as_finite_scalar
 from ._estimator import as_manoeuvres
 from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices
 from ._parameters import parameter_names
 from ._regression import RegressionFit, collinear_groups, fit_columns
-from ._smoothing import SAVGOL_ORDER, SAVGOL_WINDOW, SMOOTHING_METHODS, smoothed
+from ._smoothing import SAVGOL_ORDER, SAVGOL_WINDOW, SMOOTHING_METHODS, savgol_window, smoothed
 
 __all__ = ["MAPPING_ITERATIONS", "MAPPING_RTOL", "PARAMETER_STEP", "RegressionStart",
            "regression_start"]
@@ -176,10 +176,7 @@ def regression_start(builder, initial, data, *, method="savgol", window=SAVGOL_W
     theta = np.array([as_finite_scalar(initial[k], k) for k in names])
     manoeuvres = as_manoeuvres(data)
     method = as_choice(method, "method", SMOOTHING_METHODS)
-    order = as_int(order, "order", minimum=1)
-    window = as_int(window, "window", minimum=order + 1)
-    if window % 2 == 0:
-        raise ValueError(f"window must be an odd number of samples; got {window}")
+    order, window = savgol_window(order, window)
     model = _built(builder, names, theta, "initial")
     jacobian = _jacobian(builder, names, theta, model)
     rows, dependent = _structure(model, names, jacobian)
