@@ -65,6 +65,14 @@ def test_the_result_is_a_record_and_bad_arguments_are_named():
     fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, {"q": CLEAN}), OMEGA[:20])
     with pytest.raises(TypeError, match="builder must be callable"):
         us.frequency_output_error(None, TRUTH, fd)
+    # data: one record or a nonempty sequence of them, each refused by its position
+    with pytest.raises(TypeError, match="data must be a FrequencyData or a nonempty sequence"):
+        us.frequency_output_error(builder, TRUTH, 3.0)
+    with pytest.raises(TypeError, match="data must be a FrequencyData or a nonempty sequence"):
+        us.frequency_output_error(builder, TRUTH, [])
+    with pytest.raises(TypeError, match=r"data\[1\] must be a FrequencyData; got FlightData"):
+        us.frequency_output_error(builder, TRUTH, [fd, us.FlightData(T, {"elevator": U},
+                                                                        {"q": CLEAN})])
     with pytest.raises(ValueError, match="initial"):
         us.frequency_output_error(builder, {"w2": np.nan}, fd)
     with pytest.raises(ValueError, match="outputs"):

@@ -554,18 +554,20 @@ def _undetermined(layout, vector, std):
             f"{UNDETERMINED_STD:g} times the estimate: {listed}): fix them, or excite them more")
 
 
-def as_manoeuvres(data, distinct=True, name="data"):
-    """`data` as a nonempty list of FlightData, or raise TypeError naming it (`name`).
+def as_manoeuvres(data, distinct=True, name="data", kind=FlightData):
+    """`data` as a nonempty list of FlightData (or `kind`), or raise TypeError naming it (`name`).
 
-    `distinct`: refuse a manoeuvre given twice (it would count twice in a likelihood).
+    `distinct`: refuse a manoeuvre given twice (it would count twice in a
+    likelihood; FlightData only). `kind`: the record class (FrequencyData
+    for the frequency-domain estimators).
     """
-    if isinstance(data, FlightData):
+    if isinstance(data, kind):
         return [data]
-    expected = "a FlightData or a nonempty sequence of FlightData"
+    expected = f"a {kind.__name__} or a nonempty sequence of {kind.__name__}"
     manoeuvres = as_instance(list(as_sequence(data, name, expected, refused=(Mapping,))), name,
                              list, expected, nonempty=True)
     for j, later in enumerate(manoeuvres):
-        as_instance(later, f"{name}[{j}]", FlightData)
+        as_instance(later, f"{name}[{j}]", kind)
         for i, earlier in enumerate(manoeuvres[:j] if distinct else ()):
             if _same_record(earlier, later):
                 raise ValueError(f"{name}[{j}] holds the same samples as {name}[{i}]: a "

@@ -66,6 +66,7 @@ from .._threads import single_blas_thread
 from .._validation import as_finite_scalar, as_instance, as_int, as_names, as_positive_scalar
 from ..lti import frequency_values
 from ._diagnostics import fit_diagnostics
+from ._estimator import as_manoeuvres
 from ._evaluator import (AFFINE_ATOL, AFFINE_RTOL, FINAL_AFFINE_ATOL, FINAL_AFFINE_RTOL,
                          model_matrices, stated_derivatives)
 from ._fourier import FrequencyData
@@ -363,12 +364,7 @@ def _checked(builder, initial, data, max_iterations, tolerance):
     """The arguments both estimators share, checked: names, start, records, limits."""
     names = parameter_names(builder, initial)
     theta = np.array([as_finite_scalar(initial[k], f"initial[{k!r}]") for k in names])
-    records = list(data) if isinstance(data, (list, tuple)) else [data]
-    as_instance(records, "data", list, "a FrequencyData or a nonempty sequence of them",
-                nonempty=True)
-    for k, rec in enumerate(records):
-        as_instance(rec, f"data[{k}]" if len(records) > 1 else "data", FrequencyData,
-                    "a FrequencyData record (fourier_transform)")
+    records = as_manoeuvres(data, distinct=False, kind=FrequencyData)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
     tolerance = as_positive_scalar(tolerance, "tolerance")
     return names, theta, records, max_iterations, tolerance
