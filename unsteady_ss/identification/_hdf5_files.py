@@ -28,7 +28,7 @@ import numpy as np
 from .._optional import optional_module
 
 __all__ = ["HDF5_SUFFIXES", "REAL_DTYPE_KINDS", "UNIT_ATTRIBUTES", "read_hdf5_datasets",
-           "stored_samples"]
+           "refuse_other_lengths", "stored_samples"]
 
 #: numpy dtype kinds a signal may hold: signed and unsigned integers,
 #: floats. Not bool, complex, text or objects (nor, of a MAT file, MATLAB's
@@ -85,11 +85,8 @@ def read_hdf5_datasets(path, names):
         raise ValueError(f"path {str(path)!r} cannot be read as an HDF5 file: {exc}") from exc
     with fh:
         datasets = {name: _dataset(fh, name, path.name, h5py) for name in names}
-        first = names[0]
-        for name, node in datasets.items():
-            if node.size != datasets[first].size:
-                raise ValueError(f"dataset {name!r} of {path.name} has {node.size} samples; "
-                                 f"{first!r} has {datasets[first].size}")
+        refuse_other_lengths({name: node.size for name, node in datasets.items()}, "dataset",
+                             path.name)
         for name, node in datasets.items():
             _check_storage(node, name, path.name)
         units = {name: unit for name, node in datasets.items()
@@ -97,6 +94,16 @@ def read_hdf5_datasets(path, names):
         values = {name: _samples(node, name, path.name).ravel()
                   for name, node in datasets.items()}
     return values, units
+
+
+def refuse_other_lengths(sizes, what, file_name):
+    """Refuse a `what` (``"dataset"``, ``"variable"``) of `file_name` of another size than the
+    first (`sizes`: ``{name: size}``), for the HDF5 and the MAT reader: the samples of one time."""
+    first = next(iter(sizes))
+    for name, size in sizes.items():
+        if size != sizes[first]:
+            raise ValueError(f"{what} {name!r} of {file_name} has {size} samples; {first!r} has "
+                             f"{sizes[first]}")
 
 
 def stored_samples(node, name, file_name):
