@@ -369,6 +369,14 @@ def _state_bias_map(value, where):
     return {key: float(x) for key, x in value.items()}
 
 
+def _matrix_shape(value):
+    """The shape of an array or a list of lists, None of anything else (ragged lists too)."""
+    try:
+        return np.shape(value) if isinstance(value, (np.ndarray, list, tuple)) else None
+    except ValueError:  # ragged lists
+        return None
+
+
 def _check_names(result):
     """Refuse estimates, standard deviations or matrices not of the parameters of `names`.
 
@@ -384,11 +392,7 @@ def _check_names(result):
             raise ValueError(f"{field} names {sorted(value)}, not the parameters of names "
                              f"{sorted(names)}")
     for field in ("corr", "cov"):
-        value = getattr(result, field)
-        try:
-            shape = np.shape(value) if isinstance(value, (np.ndarray, list, tuple)) else None
-        except ValueError:  # ragged lists
-            shape = None
+        shape = _matrix_shape(getattr(result, field))
         if shape is not None and shape != (len(names), len(names)):
             raise ValueError(f"{field} must have the shape {(len(names), len(names))} of the "
                              f"{len(names)} names; got {shape}")
