@@ -120,16 +120,12 @@ def _v5_variables(path, names, major):
 
 
 def _check_v4(raw, names):
-    """Every v4 variable's header, name and data within the file, of a known type code.
-
-    scipy's own test of the byte order: a little-endian type code is below 5000.
-    """
+    """Every v4 variable's header, name and data within the file, of a known type code."""
     at = 0
     while at < len(raw):
         if at + 20 > len(raw):
             raise _Damaged(f"a variable header at byte {at} is cut short")
-        order = "<" if struct.unpack_from("<i", raw, at)[0] in range(0, 5000) else ">"
-        code, rows, cols, imag, size = struct.unpack_from(f"{order}5i", raw, at)
+        code, rows, cols, imag, size = _v4_header(raw, at)
         precision = code % 100 // 10
         if not 0 <= code < 5000 or precision not in _V4_SIZES or min(rows, cols, size) < 0 \
                 or imag not in (0, 1):
@@ -138,6 +134,14 @@ def _check_v4(raw, names):
         at += 20 + size + data
         if at > len(raw):
             raise _Damaged(f"a variable declares {data} bytes of data beyond the file's end")
+
+
+def _v4_header(raw, at):
+    """The five int32 of the v4 variable header at byte `at` (type code, rows, columns,
+    imaginary flag, name length), little-endian if its type code read so is below 5000
+    (scipy's own test of the byte order), else big-endian."""
+    order = "<" if struct.unpack_from("<i", raw, at)[0] in range(0, 5000) else ">"
+    return struct.unpack_from(f"{order}5i", raw, at)
 
 
 def _check_v5(raw, names):
@@ -198,11 +202,9 @@ def _check_matrix(body, names, at):
     if len(parts) < 3 or parts[0][0] != 6 or len(parts[0][1]) < 8 or parts[1][0] != 5 \
             or parts[2][0] not in (1, 2):
         raise _Damaged(f"the variable at byte {at} has no flags, dimensions and name")
-    name = parts[2][1].decode("latin-1")
-    klass, flags = parts[0][1][0], parts[0][1][1]
+    name, klass, flags, dims = _matrix_fields(parts)
     if name not in names or klass not in _V5_NUMERIC_CLASSES:
         return  # read by its header only, or refused by its class when read
-    dims = struct.unpack_from(f"<{len(parts[1][1]) // 4}i", parts[1][1])
     count = math.prod(dims) if all(n >= 0 for n in dims) else -1
     for part in ("real", "imaginary")[:1 + bool(flags & 0x08)]:
         if offset >= len(body):
@@ -211,6 +213,13 @@ def _check_matrix(body, names, at):
         if kind not in _V5_NUMERIC or size != count * _V5_NUMERIC[kind]:
             raise _Damaged(f"the {part} part of variable {name!r} is not its {dims} numbers")
         offset = _aligned(start + size)
+
+
+def _matrix_fields(parts):
+    """A whole v5 matrix header's name, class, flags and dimensions (of :func:`_matrix_header`)."""
+    klass, flags = parts[0][1][0], parts[0][1][1]
+    dims = struct.unpack_from(f"<{len(parts[1][1]) // 4}i", parts[1][1])
+    return parts[2][1].decode("latin-1"), klass, flags, dims
 
 
 def _matrix_header(body):
