@@ -23,6 +23,7 @@ from .._validation import (
     as_int,
     as_names,
     as_positive_scalar,
+    as_sequence,
 )
 from ._evaluator import SENSITIVITIES
 from ._parameters import STATE_BIAS_CHOICES
@@ -170,10 +171,8 @@ def _all_or_names(value, name, what, more=""):
     """`value` as a bool, or a tuple of distinct names of `what`; `more`: further choices."""
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
-    if value is None or isinstance(value, str):
-        raise TypeError(f"{name} must be True, False{more} or a sequence of {what} names; got "
-                        f"{value!r}")
-    return as_names(value, name)
+    names = as_sequence(value, name, f"True, False{more} or a sequence of {what} names")
+    return as_names(names, name)
 
 
 @_render_fields
