@@ -121,6 +121,11 @@ def test_arguments_are_checked_at_the_face():
         us.design_input(_lag, p, {"step": np.ones(3)}, {"y": 0.1})
     with pytest.raises(ValueError, match="outputs|noise_std"):
         us.design_input(_lag, p, family, {"z": 0.1})
+    with pytest.raises(TypeError, match=r"^builder must be callable \(params -> model\); got int"):
+        us.design_input(3, p, family, {"y": 0.1})
+    with pytest.raises(TypeError, match="^params must be a nonempty dict of parameter name -> "
+                                        "value; got an empty dict"):
+        us.design_input(_lag, {}, family, {"y": 0.1})
 
 
 def test_a_builder_that_refuses_the_nominal_values_or_lacks_one_is_named():

@@ -33,13 +33,14 @@ __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_la
 STATE_BIAS_CHOICES = ("per_manoeuvre",)
 
 
-def parameter_names(builder, initial):
-    """The parameters of `initial` (a nonempty dict of name -> start value) for `builder` (a
-    callable params -> model), in order: the estimators' one check of the two arguments."""
+def parameter_names(builder, initial, name="initial"):
+    """The parameters of `initial` (a nonempty dict of name -> start value; the argument `name`)
+    for `builder` (a callable params -> model), in order: the one check of the two arguments of
+    the estimators and the input design."""
     as_instance(builder, "builder", Callable, "callable (params -> model)")
-    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
+    as_instance(initial, name, Mapping, "a nonempty dict of parameter name -> value",
                 nonempty=True)  # a result's read-only params too
-    return list(as_names(initial, "initial (its parameter names)"))
+    return list(as_names(initial, f"{name} (its parameter names)"))
 
 
 def parse_bounds(names, bounds, name="bounds"):
