@@ -241,6 +241,14 @@ def _header_factor(col, signal, declared, given, wanted):
                      f"unit in units ({{{col!r}: unit}}, unit one of {_fits(wanted)})")
 
 
+def _tolerance(mean, floor, resolution):
+    """The largest deviation [s] of a step (and a stamp) from uniform, and what the messages
+    call it: `resolution` if given, else a share of the `mean` step, plus the float64 `floor`."""
+    if resolution is None:
+        return UNIFORM_SPACING_RTOL * mean + floor, f"{UNIFORM_SPACING_RTOL:g} of the mean spacing"
+    return resolution + floor, f"time_resolution {resolution:g} s"
+
+
 def checked_time(t, column, places, resolution):
     """The time, strictly increasing and uniform (to `resolution` [s], > 0, if given), or raise.
 
@@ -272,9 +280,7 @@ def checked_time(t, column, places, resolution):
         raise ValueError(f"time_resolution {resolution:g} s is more than half the sample "
                          f"interval of {column} ({mean:g} s): it would hide a "
                          "missing sample")
-    tol = (UNIFORM_SPACING_RTOL * mean if resolution is None else resolution) + floor
-    what = (f"{UNIFORM_SPACING_RTOL:g} of the mean spacing" if resolution is None
-            else f"time_resolution {resolution:g} s")
+    tol, what = _tolerance(mean, floor, resolution)
     off = np.abs(h - mean) > tol
     if np.any(off):
         k = int(np.argmax(off))
