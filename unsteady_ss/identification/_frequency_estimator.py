@@ -260,6 +260,7 @@ def frequency_output_error(builder, initial, data, *, outputs=None, max_iteratio
     stated = callable(getattr(builder, "matrix_derivatives", None))
     first, derivs = model.derivatives(theta) if stated else (model.build(theta), None)
     model.check(first)  # the model checked once, at the start
+    model.keep(first)
     if isinstance(first, control.StateSpace):  # its matrices, and the affine shortcut
         model = _StateSpaceModel(model, first, theta, derivs if stated else None)
         fit = _affine_fit(model, names, theta, z, max_iterations, tolerance)
@@ -388,7 +389,7 @@ class _OutputModel:
         return self.builder.matrix_derivatives(dict(zip(self.names, theta.tolist())))
 
     def check(self, sys):
-        """Check the first model's kind and signals; keep its output rows and input order."""
+        """Check the first model's kind and signals (then :meth:`keep` what it gives)."""
         if not isinstance(sys, control.LTI) and not (
                 callable(getattr(sys, "frequency_response", None))
                 and hasattr(sys, "input_labels") and hasattr(sys, "output_labels")):
@@ -407,6 +408,10 @@ class _OutputModel:
                 raise ValueError(f"data[{j}] lacks the model inputs {lacking}")
         for rec in self.records if not isinstance(sys, control.StateSpace) else ():
             frequency_values(sys, rec.omega[:1])  # the model's response of the right shape, once
+
+    def keep(self, sys):
+        """Keep the first model's rows of the outputs used and its order of the inputs."""
+        labels = list(sys.output_labels)
         self.rows, self.inputs = [labels.index(k) for k in self.outs], list(sys.input_labels)
 
     def jacobian(self, theta):
