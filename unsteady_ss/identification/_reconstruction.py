@@ -419,12 +419,19 @@ def _channels(value, name, allowed, kin):
     return tuple(names)
 
 
+def _kinematics(m):
+    """The kinematics of a manoeuvre (the full ones with a_y, p or r among its inputs, else the
+    longitudinal) and the outputs of them it measures."""
+    kin = _FULL if any(c in m.inputs for c in ("a_y", "p", "r")) else _LONGITUDINAL
+    return kin, tuple(c for c in kin.outputs if c in m.outputs)
+
+
 def _check_manoeuvres(manoeuvres):
     """The kinematics and the measured outputs (the same in every manoeuvre), or raise."""
     found = None
     for j, m in enumerate(manoeuvres):
         where = f"data[{j}]" if len(manoeuvres) > 1 else "data"
-        kin = _FULL if any(c in m.inputs for c in ("a_y", "p", "r")) else _LONGITUDINAL
+        kin, here = _kinematics(m)
         missing = [c for c in kin.inputs if c not in m.inputs]
         if missing:
             raise ValueError(f"{where}.inputs must hold {list(kin.inputs)}; missing {missing}")
@@ -437,7 +444,6 @@ def _check_manoeuvres(manoeuvres):
         if lateral:
             raise ValueError(f"{where}.outputs {lateral} need the lateral kinematics: give the "
                              "inputs a_y, p, r as well")
-        here = tuple(c for c in kin.outputs if c in m.outputs)
         if not here:
             raise ValueError(f"{where}.outputs must hold one of {list(kin.outputs)}")
         if found is not None and (kin, here) != found:
