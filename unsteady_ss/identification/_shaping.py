@@ -7,7 +7,8 @@ A :class:`ShapingFilter` makes an unmeasured model input (e.g. the gust
 the model in series with it (Eq. 11 there); the nonlinear one
 (:mod:`~unsteady_ss.identification._nonlinear_filter`) integrates the
 filter's states beside the model's. :func:`shaping_filters` checks the
-argument against the model once, for both, and builds the filters at their start.
+argument against the model once, for both, and builds the filters at their start;
+:func:`process_noise_starts` reads the other noise source, ``process_noise``, for both.
 """
 
 from __future__ import annotations
