@@ -104,14 +104,14 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Mapping
 from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
 from .._threads import single_blas_thread
-from .._validation import as_in_interval, as_instance, as_names
+from .._validation import as_in_interval, as_instance, as_names, as_sequence
 from ._evaluator import (
     BUILDER_REFUSALS,
     ModelEvaluator,
@@ -135,7 +135,8 @@ from ._gauss_newton import (
 )
 from ._nonlinear import NonlinearEvaluator, is_nonlinear
 from ._options import Nuisance, OutputErrorOptions
-from ._parameters import ParameterLayout, nuisance_layout, parse_bounds, refuse_clashes
+from ._parameters import (ParameterLayout, nuisance_layout, parameter_names, parse_bounds,
+                          refuse_clashes)
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
 
@@ -402,10 +403,7 @@ def checked_request(builder, initial, data, outputs, bounds, estimate, options):
 
     Shared with the filter-error estimator, which takes the same arguments.
     """
-    as_instance(builder, "builder", Callable, "callable")
-    as_instance(initial, "initial", Mapping, "a nonempty dict of parameter name -> value",
-                nonempty=True)  # a result's read-only params too
-    names = list(as_names(initial, "initial (its parameter names)"))
+    names = parameter_names(builder, initial)
     low, high = _bounds(builder, names, bounds)
     theta = np.array([as_in_interval(v, f"initial[{k!r}]", lo, hi, detail=_BOUNDS_DETAIL)
                       for (k, v), lo, hi in zip(initial.items(), low, high, strict=True)])
@@ -556,19 +554,20 @@ def _undetermined(layout, vector, std):
             f"{UNDETERMINED_STD:g} times the estimate: {listed}): fix them, or excite them more")
 
 
-def as_manoeuvres(data, distinct=True, name="data"):
-    """`data` as a nonempty list of FlightData, or raise TypeError naming it (`name`).
+def as_manoeuvres(data, distinct=True, name="data", kind=FlightData):
+    """`data` as a nonempty list of FlightData (or `kind`), or raise TypeError naming it (`name`).
 
-    `distinct`: refuse a manoeuvre given twice (it would count twice in a likelihood).
+    `distinct`: refuse a manoeuvre given twice (it would count twice in a
+    likelihood; FlightData only). `kind`: the record class (FrequencyData
+    for the frequency-domain estimators).
     """
-    if isinstance(data, FlightData):
+    if isinstance(data, kind):
         return [data]
-    expected = "a FlightData or a nonempty sequence of FlightData"
-    if isinstance(data, (str, bytes, Mapping)) or not isinstance(data, Iterable):
-        raise TypeError(f"{name} must be {expected}; got {type(data).__name__}")
-    manoeuvres = as_instance(list(data), name, list, expected, nonempty=True)
+    expected = f"a {kind.__name__} or a nonempty sequence of {kind.__name__}"
+    manoeuvres = as_instance(list(as_sequence(data, name, expected, refused=(Mapping,))), name,
+                             list, expected, nonempty=True)
     for j, later in enumerate(manoeuvres):
-        as_instance(later, f"{name}[{j}]", FlightData)
+        as_instance(later, f"{name}[{j}]", kind)
         for i, earlier in enumerate(manoeuvres[:j] if distinct else ()):
             if _same_record(earlier, later):
                 raise ValueError(f"{name}[{j}] holds the same samples as {name}[{i}]: a "

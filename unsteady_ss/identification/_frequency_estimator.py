@@ -53,7 +53,6 @@ Ch. 6 and 7.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
 import control
@@ -67,10 +66,12 @@ from .._threads import single_blas_thread
 from .._validation import as_finite_scalar, as_instance, as_int, as_names, as_positive_scalar
 from ..lti import frequency_values
 from ._diagnostics import fit_diagnostics
+from ._estimator import as_manoeuvres
 from ._evaluator import (AFFINE_ATOL, AFFINE_RTOL, FINAL_AFFINE_ATOL, FINAL_AFFINE_RTOL,
-                         model_matrices)
+                         model_matrices, stated_derivatives)
 from ._fourier import FrequencyData
 from ._gauss_newton import fits_to_rounding
+from ._parameters import parameter_names
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import correlation, covariance, identifiability, outlier_counts, signal_to_noise
 
@@ -259,6 +260,7 @@ def frequency_output_error(builder, initial, data, *, outputs=None, max_iteratio
     stated = callable(getattr(builder, "matrix_derivatives", None))
     first, derivs = model.derivatives(theta) if stated else (model.build(theta), None)
     model.check(first)  # the model checked once, at the start
+    model.keep(first)
     if isinstance(first, control.StateSpace):  # its matrices, and the affine shortcut
         model = _StateSpaceModel(model, first, theta, derivs if stated else None)
         fit = _affine_fit(model, names, theta, z, max_iterations, tolerance)
@@ -361,17 +363,9 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
 
 def _checked(builder, initial, data, max_iterations, tolerance):
     """The arguments both estimators share, checked: names, start, records, limits."""
-    as_instance(builder, "builder", Callable, "callable (params -> model)")
-    as_instance(initial, "initial", Mapping, "a nonempty dict of name -> starting value",
-                nonempty=True)
-    names = list(as_names(initial, "initial (its keys, the parameters)"))
+    names = parameter_names(builder, initial)
     theta = np.array([as_finite_scalar(initial[k], f"initial[{k!r}]") for k in names])
-    records = list(data) if isinstance(data, (list, tuple)) else [data]
-    as_instance(records, "data", list, "a FrequencyData or a nonempty sequence of them",
-                nonempty=True)
-    for k, rec in enumerate(records):
-        as_instance(rec, f"data[{k}]" if len(records) > 1 else "data", FrequencyData,
-                    "a FrequencyData record (fourier_transform)")
+    records = as_manoeuvres(data, distinct=False, kind=FrequencyData)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
     tolerance = as_positive_scalar(tolerance, "tolerance")
     return names, theta, records, max_iterations, tolerance
@@ -395,7 +389,7 @@ class _OutputModel:
         return self.builder.matrix_derivatives(dict(zip(self.names, theta.tolist())))
 
     def check(self, sys):
-        """Check the first model's kind and signals; keep its output rows and input order."""
+        """Check the first model's kind and signals (then :meth:`keep` what it gives)."""
         if not isinstance(sys, control.LTI) and not (
                 callable(getattr(sys, "frequency_response", None))
                 and hasattr(sys, "input_labels") and hasattr(sys, "output_labels")):
@@ -414,6 +408,10 @@ class _OutputModel:
                 raise ValueError(f"data[{j}] lacks the model inputs {lacking}")
         for rec in self.records if not isinstance(sys, control.StateSpace) else ():
             frequency_values(sys, rec.omega[:1])  # the model's response of the right shape, once
+
+    def keep(self, sys):
+        """Keep the first model's rows of the outputs used and its order of the inputs."""
+        labels = list(sys.output_labels)
         self.rows, self.inputs = [labels.index(k) for k in self.outs], list(sys.input_labels)
 
     def jacobian(self, theta):
@@ -458,7 +456,7 @@ class _EquationModel(_OutputModel):
         """``d[A B]`` (parameters, states, states + inputs) stated by the builder at `theta`."""
         sys = self.at(theta)
         shapes = [(theta.size,) + np.shape(m) for m in (sys.A, sys.B, sys.C, sys.D)]
-        da, db, _, _ = _stated_derivatives(self.kept[2], shapes)
+        da, db, _, _ = stated_derivatives(self.kept[2], shapes)
         return np.concatenate([da, db], axis=2)
 
     def jacobian(self, theta):
@@ -670,7 +668,7 @@ class _StateSpaceModel:
     def _flat(self, derivs):
         """A builder's stated ``(dA, dB, dC, dD)`` as (parameters, entries), the fitted rows."""
         p = len(self.names)
-        da, db, dc, dd = _stated_derivatives(derivs, [(p,) + shape for shape in self.shapes])
+        da, db, dc, dd = stated_derivatives(derivs, [(p,) + shape for shape in self.shapes])
         parts = (da, db, dc[:, self.rows], dd[:, self.rows])
         return np.concatenate([m.reshape(p, -1) for m in parts], axis=1)
 
@@ -767,16 +765,6 @@ def _distinct(grids):
     if all(np.array_equal(g, first) for g in grids[1:]):
         return first, np.tile(np.arange(first.size), len(grids))
     return np.unique(np.concatenate(grids), return_inverse=True)
-
-
-def _stated_derivatives(derivs, shapes):
-    """A builder's stated ``(dA, dB, dC, dD)`` as float arrays, refused unless of `shapes`."""
-    mats = [np.asarray(m, dtype=float) for m in derivs]
-    if [m.shape for m in mats] != list(shapes):
-        raise ValueError("builder.matrix_derivatives(params) must return (sys, (dA, dB, dC, dD)) "
-                         "with shapes (parameters,) + those of sys.A, B, C, D; got "
-                         f"{[m.shape for m in mats]}")
-    return mats
 
 
 def _schur(a):

@@ -18,18 +18,29 @@ sensitivities in the columns of the whole vector.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
-from .._validation import as_finite_scalar, as_instance, as_names
+from .._validation import as_finite_scalar, as_instance, as_names, as_sequence
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_layout",
-           "parse_bounds", "refuse_clashes", "state_bias_states"]
+           "parameter_names", "parse_bounds", "refuse_clashes", "state_bias_states"]
 
 #: The string value of ``state_bias`` for one set of constants per manoeuvre
 #: (``True``: one set shared by all manoeuvres).
 STATE_BIAS_CHOICES = ("per_manoeuvre",)
+
+
+def parameter_names(builder, initial, name="initial"):
+    """The parameters of `initial` (a nonempty dict of name -> start value; the argument `name`)
+    for `builder` (a callable params -> model), in order: the one check of the two arguments of
+    the estimators and the input design."""
+    as_instance(builder, "builder", Callable, "callable (params -> model)")
+    as_instance(initial, name, Mapping, "a nonempty dict of parameter name -> value",
+                nonempty=True)  # a result's read-only params too
+    return list(as_names(initial, f"{name} (its parameter names)"))
 
 
 def parse_bounds(names, bounds, name="bounds"):
@@ -63,9 +74,7 @@ def parse_bounds(names, bounds, name="bounds"):
     for key, pair in bounds.items():
         if key not in names:
             raise ValueError(f"{name} names an unknown parameter {key!r}; parameters are {names}")
-        if not isinstance(pair, (tuple, list)) or len(pair) != 2:
-            raise TypeError(f"{name}[{key!r}] must be a pair (low, high); got {pair!r}")
-        lo, hi = pair
+        lo, hi = as_sequence(pair, f"{name}[{key!r}]", "a pair (low, high)", length=2)
         i = names.index(key)
         low[i] = -np.inf if lo is None else as_finite_scalar(lo, f"{name}[{key!r}]")
         high[i] = np.inf if hi is None else as_finite_scalar(hi, f"{name}[{key!r}]")

@@ -18,7 +18,7 @@ import numpy as np
 
 from .._optional import optional_module
 from .._record import Matrix, Record
-from .._validation import as_instance, as_names
+from .._validation import as_instance, as_names, as_sequence
 from ._diagnostics import FitDiagnostics
 from ._statistics import Identifiability
 
@@ -354,10 +354,9 @@ def state_bias_record(value):
     """
     if value is None or isinstance(value, Mapping):
         return None if value is None else _state_bias_map(value, "state_biases")
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
-        raise TypeError("state_biases must be None, a mapping {state: float} or a sequence of "
-                        f"such mappings (one per manoeuvre); got {type(value).__name__}")
-    return tuple(_state_bias_map(m, f"state_biases[{j}]") for j, m in enumerate(value))
+    maps = as_sequence(value, "state_biases", "None, a mapping {state: float} or a sequence of "
+                       "such mappings (one per manoeuvre)")
+    return tuple(_state_bias_map(m, f"state_biases[{j}]") for j, m in enumerate(maps))
 
 
 def _state_bias_map(value, where):
@@ -368,6 +367,14 @@ def _state_bias_map(value, where):
         if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
             raise TypeError(f"{where}[{key!r}] must be a real number; got {type(x).__name__}")
     return {key: float(x) for key, x in value.items()}
+
+
+def _matrix_shape(value):
+    """The shape of an array or a list of lists, None of anything else (ragged lists too)."""
+    try:
+        return np.shape(value) if isinstance(value, (np.ndarray, list, tuple)) else None
+    except ValueError:  # ragged lists
+        return None
 
 
 def _check_names(result):
@@ -385,11 +392,7 @@ def _check_names(result):
             raise ValueError(f"{field} names {sorted(value)}, not the parameters of names "
                              f"{sorted(names)}")
     for field in ("corr", "cov"):
-        value = getattr(result, field)
-        try:
-            shape = np.shape(value) if isinstance(value, (np.ndarray, list, tuple)) else None
-        except ValueError:  # ragged lists
-            shape = None
+        shape = _matrix_shape(getattr(result, field))
         if shape is not None and shape != (len(names), len(names)):
             raise ValueError(f"{field} must have the shape {(len(names), len(names))} of the "
                              f"{len(names)} names; got {shape}")
