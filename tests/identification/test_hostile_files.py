@@ -55,7 +55,7 @@ def test_the_hand_written_result_reads_as_written(tmp_path):
     # state_biases (an object field) loaded whatever the file held
     ({"state_biases": "abc"}, TypeError,
      r"data: state_biases must be None, a mapping \{state: float\} or a sequence of such "
-     r"mappings .*; got the str 'abc'"),
+     r"mappings .*; got 'abc'"),
     ({"state_biases": [{"u": "0.25"}]}, TypeError,
      r"data: state_biases\[0\]\['u'\] must be a real number; got str"),
     ({"state_biases": {"u": True}}, TypeError,

@@ -58,7 +58,7 @@ def test_a_sequence_of_steps_holds_each_on_its_interval():
     ("step", ValueError, "steps must be one of 'pulse', 'doublet', '3211'"),
     ({"3211": 1}, TypeError, "steps must be a pattern's name"),
     ([(0.1,)], TypeError, "steps must be a list or tuple of .length, level. pairs; got 1 items"),
-    ([0.1, 1], TypeError, "steps must be a list or tuple of .length, level. pairs; got float"),
+    ([0.1, 1], TypeError, "steps must be a list or tuple of .length, level. pairs; got 0.1"),
     ([{0.1, 1.0}], TypeError, "steps must be a list or tuple of .length, level. pairs; got set"),
     ([(0.0, 1)], ValueError, "steps length must be > 0"),
     ([(np.nan, 1)], ValueError, "steps length must be finite"),

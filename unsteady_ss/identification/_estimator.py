@@ -135,7 +135,7 @@ from ._gauss_newton import (
 )
 from ._nonlinear import NonlinearEvaluator, is_nonlinear
 from ._options import Nuisance, OutputErrorOptions
-from ._parameters import (ParameterLayout, nuisance_layout, parameter_names, parse_bounds,
+from ._parameters import (ParameterLayout, checked_parameter_names, nuisance_layout, parse_bounds,
                           refuse_clashes)
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import estimate_statistics, identifiability, not_identified, verdict
@@ -403,7 +403,7 @@ def checked_request(builder, initial, data, outputs, bounds, estimate, options):
 
     Shared with the filter-error estimator, which takes the same arguments.
     """
-    names = parameter_names(builder, initial)
+    names = checked_parameter_names(builder, initial)
     low, high = _bounds(builder, names, bounds)
     theta = np.array([as_in_interval(v, f"initial[{k!r}]", lo, hi, detail=_BOUNDS_DETAIL)
                       for (k, v), lo, hi in zip(initial.items(), low, high, strict=True)])

@@ -200,7 +200,7 @@ from ._parameters import (
     state_bias_states,
 )
 from ._result import Iteration, state_bias_record
-from ._shaping import process_noise_starts, shaping_filters
+from ._shaping import checked_process_noise, shaping_filters
 from ._statistics import Identifiability
 
 __all__ = ["FILTER_FD_STEP", "FilterErrorResult", "RUNS_KEPT", "SAMPLING_CACHE",
@@ -639,7 +639,7 @@ def _set_up(request, process_noise, input_noise):
     filter_names = [k for _, sh in shaping for k in sh.initial]
     columns = [list(model.input_labels).index(k) for k, _ in shaping]
     first = _series(model, shaping, filters, columns)
-    states, f0 = process_noise_starts(process_noise, shaping, first.state_labels)
+    states, f0 = checked_process_noise(process_noise, shaping, first.state_labels)
     use = used_outputs(first, request.manoeuvres, request.outputs)
     problem = _Problem(request, model, first, shaping, columns, states, use, started)
     refuse_clashes(problem.all_names, names, "initial")

@@ -71,7 +71,7 @@ from ._evaluator import (AFFINE_ATOL, AFFINE_RTOL, FINAL_AFFINE_ATOL, FINAL_AFFI
                          model_matrices, stated_derivatives)
 from ._fourier import FrequencyData
 from ._gauss_newton import fits_to_rounding
-from ._parameters import parameter_names
+from ._parameters import checked_parameter_names
 from ._result import Iteration, OutputErrorDiagnostics, OutputErrorResult
 from ._statistics import correlation, covariance, identifiability, outlier_counts, signal_to_noise
 
@@ -363,7 +363,7 @@ def frequency_equation_error(builder, initial, data, *, states=None, max_iterati
 
 def _checked(builder, initial, data, max_iterations, tolerance):
     """The arguments both estimators share, checked: names, start, records, limits."""
-    names = parameter_names(builder, initial)
+    names = checked_parameter_names(builder, initial)
     theta = np.array([as_finite_scalar(initial[k], f"initial[{k!r}]") for k in names])
     records = as_manoeuvres(data, distinct=False, kind=FrequencyData)
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)

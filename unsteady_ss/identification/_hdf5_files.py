@@ -28,7 +28,7 @@ import numpy as np
 from .._optional import optional_module
 
 __all__ = ["HDF5_SUFFIXES", "REAL_DTYPE_KINDS", "UNIT_ATTRIBUTES", "read_hdf5_datasets",
-           "refuse_other_lengths", "stored_samples"]
+           "check_equal_lengths", "stored_samples"]
 
 #: numpy dtype kinds a signal may hold: signed and unsigned integers,
 #: floats. Not bool, complex, text or objects (nor, of a MAT file, MATLAB's
@@ -85,7 +85,7 @@ def read_hdf5_datasets(path, names):
         raise ValueError(f"path {str(path)!r} cannot be read as an HDF5 file: {exc}") from exc
     with fh:
         datasets = {name: _dataset(fh, name, path.name, h5py) for name in names}
-        refuse_other_lengths({name: node.size for name, node in datasets.items()}, "dataset",
+        check_equal_lengths({name: node.size for name, node in datasets.items()}, "dataset",
                              path.name)
         for name, node in datasets.items():
             _check_storage(node, name, path.name)
@@ -96,7 +96,7 @@ def read_hdf5_datasets(path, names):
     return values, units
 
 
-def refuse_other_lengths(sizes, what, file_name):
+def check_equal_lengths(sizes, what, file_name):
     """Refuse a `what` (``"dataset"``, ``"variable"``) of `file_name` of another size than the
     first (`sizes`: ``{name: size}``), for the HDF5 and the MAT reader: the samples of one time."""
     first = next(iter(sizes))

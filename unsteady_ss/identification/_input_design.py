@@ -42,7 +42,7 @@ from ._estimator import as_manoeuvres, first_model
 from ._evaluator import ModelEvaluator, used_outputs
 from ._gauss_newton import normal_equations
 from ._options import OutputErrorOptions
-from ._parameters import ParameterLayout, parameter_names
+from ._parameters import ParameterLayout, checked_parameter_names
 from ._statistics import covariance
 
 __all__ = ["DESIGN_CRITERIA", "InputDesign", "design_input"]
@@ -152,7 +152,7 @@ def design_input(builder, params, candidates, noise_std, *, criterion="D", param
     >>> design.best, round(design.standard_errors[design.best]["a"], 4)
     ('4.0 s', 0.0012)
     """
-    names = parameter_names(builder, params, "params")
+    names = checked_parameter_names(builder, params, "params")
     theta = np.array([as_finite_scalar(params[k], f"params[{k!r}]") for k in names])
     as_instance(candidates, "candidates", Mapping, "a nonempty dict of label -> FlightData",
                 nonempty=True)

@@ -34,7 +34,7 @@ import scipy.io
 import scipy.io.matlab
 
 from .._optional import optional_module
-from ._hdf5_files import REAL_DTYPE_KINDS, refuse_other_lengths, stored_samples
+from ._hdf5_files import REAL_DTYPE_KINDS, check_equal_lengths, stored_samples
 
 __all__ = ["MAT_NUMERIC_CLASSES", "read_mat_variables"]
 
@@ -96,7 +96,7 @@ def read_mat_variables(path, names):
             raise ValueError(f"{path.name} has no variable {name!r}; its variables are "
                              f"{sorted(raw)}")
         values[name] = _vector(raw[name], name, path.name)
-    refuse_other_lengths({name: v.size for name, v in values.items()}, "variable", path.name)
+    check_equal_lengths({name: v.size for name, v in values.items()}, "variable", path.name)
     return values
 
 

@@ -118,7 +118,7 @@ from ._parameters import (
     refuse_clashes,
     state_bias_states,
 )
-from ._shaping import process_noise_starts, shaping_filters
+from ._shaping import checked_process_noise, shaping_filters
 
 __all__ = ["LINEARISATION_STEP", "START_NOISE_FLOOR", "builds_nonlinear",
            "nonlinear_filter_error"]
@@ -227,7 +227,7 @@ def _set_up(request, process_noise, input_noise):
     shaping = shaping_filters(input_noise, request.names, first.input_labels,
                               first.state_labels)
     labels = [*first.state_labels, *(s for f in shaping[1] for s in f.state_labels)]
-    states, f0 = process_noise_starts(process_noise, shaping[0], labels)
+    states, f0 = checked_process_noise(process_noise, shaping[0], labels)
     use = used_outputs(_without(first, shaping[0]), request.manoeuvres, request.outputs)
     problem = _Problem(request, states, f0, use, first, shaping)
     refuse_clashes(problem.all_names, request.names, "initial")

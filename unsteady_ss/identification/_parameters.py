@@ -26,14 +26,14 @@ import numpy as np
 from .._validation import as_finite_scalar, as_instance, as_names, as_sequence
 
 __all__ = ["STATE_BIAS_CHOICES", "ParameterLayout", "bias_outputs", "nuisance_layout",
-           "parameter_names", "parse_bounds", "refuse_clashes", "state_bias_states"]
+           "checked_parameter_names", "parse_bounds", "refuse_clashes", "state_bias_states"]
 
 #: The string value of ``state_bias`` for one set of constants per manoeuvre
 #: (``True``: one set shared by all manoeuvres).
 STATE_BIAS_CHOICES = ("per_manoeuvre",)
 
 
-def parameter_names(builder, initial, name="initial"):
+def checked_parameter_names(builder, initial, name="initial"):
     """The parameters of `initial` (a nonempty dict of name -> start value; the argument `name`)
     for `builder` (a callable params -> model), in order: the one check of the two arguments of
     the estimators and the input design."""

@@ -34,9 +34,10 @@ from .._record import Record
 from .._validation import as_choice, as_finite_scalar
 from ._estimator import as_manoeuvres
 from ._evaluator import BUILDER_REFUSALS, check_model, model_matrices
-from ._parameters import parameter_names
+from ._parameters import checked_parameter_names
 from ._regression import RegressionFit, collinear_groups, fit_columns
-from ._smoothing import SAVGOL_ORDER, SAVGOL_WINDOW, SMOOTHING_METHODS, savgol_window, smoothed
+from ._smoothing import (SAVGOL_ORDER, SAVGOL_WINDOW, SMOOTHING_METHODS, checked_savgol_window,
+                         smoothed)
 
 __all__ = ["MAPPING_ITERATIONS", "MAPPING_RTOL", "PARAMETER_STEP", "RegressionStart",
            "regression_start"]
@@ -172,11 +173,11 @@ def regression_start(builder, initial, data, *, method="savgol", window=SAVGOL_W
     >>> result.success, result.iterations                     # from `guess`: 7 iterations
     (True, 2)
     """
-    names = tuple(parameter_names(builder, initial))
+    names = tuple(checked_parameter_names(builder, initial))
     theta = np.array([as_finite_scalar(initial[k], k) for k in names])
     manoeuvres = as_manoeuvres(data)
     method = as_choice(method, "method", SMOOTHING_METHODS)
-    order, window = savgol_window(order, window)
+    order, window = checked_savgol_window(order, window)
     model = _built(builder, names, theta, "initial")
     jacobian = _jacobian(builder, names, theta, model)
     rows, dependent = _structure(model, names, jacobian)

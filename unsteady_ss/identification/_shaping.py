@@ -8,7 +8,7 @@ the model in series with it (Eq. 11 there); the nonlinear one
 (:mod:`~unsteady_ss.identification._nonlinear_filter`) integrates the
 filter's states beside the model's. :func:`shaping_filters` checks the
 argument against the model once, for both, and builds the filters at their start;
-:func:`process_noise_starts` reads the other noise source, ``process_noise``, for both.
+:func:`checked_process_noise` reads the other noise source, ``process_noise``, for both.
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ from ._evaluator import check_model
 from ._parameters import parse_bounds
 
 __all__ = ["SHAPING_STARTS", "ShapingFilter", "check_filters", "checked_shaping",
-           "process_noise_starts", "shaping_filters"]
+           "checked_process_noise", "shaping_filters"]
 
 #: A shaping filter's start (``ShapingFilter.initial_state``): its stationary
 #: distribution (Eq. 17), estimated per manoeuvre (Eq. 16), or zero.
@@ -198,7 +198,7 @@ def check_filters(shaping, filters, states):
                          f"the model's and each other's; got {every}")
 
 
-def process_noise_starts(process_noise, shaping, states):
+def checked_process_noise(process_noise, shaping, states):
     """``(states, start F_ii)`` of `process_noise` (None or a dict of the `states`, the model's
     and its shaping filters', to nonzero starts), checked, for both filters; `shaping` (the
     input noise) the other noise source."""

@@ -35,7 +35,7 @@ from .._record import Record
 from .._validation import as_choice, as_float_array, as_int, as_uniform_times
 
 __all__ = ["FOURIER_FLOOR", "FOURIER_RUN", "SAVGOL_ORDER", "SAVGOL_WINDOW", "SMOOTHING_METHODS",
-           "SmoothedSignal", "savgol_window", "smooth_derivative", "smoothed"]
+           "SmoothedSignal", "checked_savgol_window", "smooth_derivative", "smoothed"]
 
 #: The smoothers of :func:`smooth_derivative`.
 SMOOTHING_METHODS = ("savgol", "fourier")
@@ -162,11 +162,11 @@ def smooth_derivative(time, signal, *, method="savgol", window=SAVGOL_WINDOW,
     method = as_choice(method, "method", SMOOTHING_METHODS)
     if method == "fourier":
         return smoothed(t, x, method)
-    order, window = savgol_window(order, window, t.size)
+    order, window = checked_savgol_window(order, window, t.size)
     return smoothed(t, x, method, window, order)
 
 
-def savgol_window(order, window, samples=None):
+def checked_savgol_window(order, window, samples=None):
     """``(order, window)`` of the Savitzky-Golay smoother, checked: an order >= 1 and an odd
     window of more samples than the order (at most `samples`), for every face that smooths."""
     order = as_int(order, "order", minimum=1)
