@@ -22,6 +22,7 @@ import dataclasses
 import hashlib
 import pickle
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
@@ -31,6 +32,19 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.load_profile("ci")
+
+
+#: mpmath's default working precision (decimal digits).
+MPMATH_DPS = 15
+
+
+@pytest.fixture(autouse=True)
+def _mpmath_default_precision():
+    """Each test starts at mpmath's default precision: a reference that sets
+    ``mpmath.mp.dps = 50`` would otherwise leave every later mpmath
+    computation of its worker at 50 digits (slower, and its result
+    depending on the order the tests ran in)."""
+    mpmath.mp.dps = MPMATH_DPS
 
 
 # ------------------------------------------------------ shared fitted objects

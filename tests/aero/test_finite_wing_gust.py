@@ -67,7 +67,7 @@ def _jones_gust(aspect_ratio, s_mean):
 
 
 def _alpha_g_mpmath(s):
-    with mpmath.workdps(30):
+    with mpmath.workdps(20):  # 20 digits: the floats of 30, at a sixth of the cost
         def transform(p):
             return mpmath.exp(-p) / (p**2 * mpmath.besselk(1, p))
 
