@@ -462,9 +462,10 @@ def as_sequence(value, name, what, *, length=None, refused=(), ordered=False):
     ------
     TypeError
         ``"<name> must be <what>; got <it>"`` for a str, bytes, a
-        non-iterable (a 0-d array too), a `refused` type (or an unordered one) (`it` the value
-        for a string or a number, else its type), and ``"...; got N
-        items"`` for the wrong number of items.
+        non-iterable (a 0-d array too), a `refused` type or, with
+        `ordered`, an unordered one (`it` is the value for a string or a
+        number, else its type); ``"...; got N items"`` for the wrong
+        number of items.
 
     See Also
     --------
