@@ -19,6 +19,7 @@ import pytest
 import unsteady_ss as us
 from unsteady_ss.aircraft import _airframe
 from unsteady_ss.aircraft._airframe import LATERAL_INERTIA_FIELDS
+from unsteady_ss.aircraft._sensors import check_sensors
 
 DATA = Path(__file__).with_name("data")
 PAPER = us.navion()
@@ -232,3 +233,31 @@ def test_sources_are_checked_per_part():
     with pytest.raises(ValueError, match=r"unknown field 'cm_q' \(the fields of FlightCondition"):
         us.FlightCondition(70.0, 1.2, sources=(("cm_q", "x"),))
     assert _airframe.checked_sources({"mass": "a"}, ("mass",), "Airframe") == (("mass", "a"),)
+
+
+def test_an_airframes_wing_tail_geometry_is_made_once_and_follows_a_replaced_field():
+    # Reference: the geometry's definition written out (aspect ratios, chord
+    # ratio, tail arm in wing half-chords). Made once per airframe (a model
+    # build asked for it, and checked it, on every build); a replaced airframe
+    # is another value with its own geometry, and a pickled one has the same.
+    frame = us.navion().airframe
+    expected = us.WingTailGeometry(
+        aspect_ratio=frame.wing_aspect_ratio, tail_aspect_ratio=frame.tail_aspect_ratio,
+        chord_ratio=frame.wing_chord / frame.tail_chord,
+        tail_arm=frame.tail_arm / (frame.wing_chord / 2.0), x0=frame.x0,
+        wake_speed_ratio=frame.wake_speed_ratio)
+    assert frame.wing_tail_geometry() == expected
+    assert frame.wing_tail_geometry() is frame.wing_tail_geometry()
+    longer = dataclasses.replace(frame, tail_arm=1.25 * frame.tail_arm)
+    assert longer.wing_tail_geometry().tail_arm == pytest.approx(1.25 * expected.tail_arm)
+    assert frame.wing_tail_geometry() == expected  # the first airframe's is untouched
+    copy = pickle.loads(pickle.dumps(frame))
+    assert copy == frame and copy.wing_tail_geometry() == expected
+    assert longer != frame and hash(copy) == hash(frame)
+
+
+def test_default_sensors_are_the_cg_positions_of_sensor_positions():
+    # Reference: SensorPositions() itself (every sensor at the cg).
+    frame = us.navion().airframe
+    assert check_sensors(None, frame) == us.SensorPositions()
+    assert check_sensors(None, frame) is check_sensors(None, frame)

@@ -241,14 +241,18 @@ class Airframe:
         >>> round(geometry.tail_arm, 3), round(geometry.chord_ratio, 3)
         (5.614, 1.738)
         """
-        return WingTailGeometry(
-            aspect_ratio=self.wing_aspect_ratio,
-            tail_aspect_ratio=self.tail_aspect_ratio,
-            chord_ratio=self.wing_chord / self.tail_chord,
-            tail_arm=self.tail_arm / (self.wing_chord / 2.0),
-            x0=self.x0,
-            wake_speed_ratio=self.wake_speed_ratio,
-        )
+        geometry = self.__dict__.get("_wing_tail_geometry")
+        if geometry is None:  # made and checked once per airframe (both are frozen)
+            geometry = WingTailGeometry(
+                aspect_ratio=self.wing_aspect_ratio,
+                tail_aspect_ratio=self.tail_aspect_ratio,
+                chord_ratio=self.wing_chord / self.tail_chord,
+                tail_arm=self.tail_arm / (self.wing_chord / 2.0),
+                x0=self.x0,
+                wake_speed_ratio=self.wake_speed_ratio,
+            )
+            object.__setattr__(self, "_wing_tail_geometry", geometry)
+        return geometry
 
     def source(self, key):
         """Return where the value of the field `key` came from ('' if not recorded).

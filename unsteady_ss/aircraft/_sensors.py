@@ -136,6 +136,10 @@ class SensorPositions:
         return self.accelerometer == (0.0, 0.0) and self.alpha_vane == 0.0
 
 
+# The default sensors (at the cg, the vane too), made and checked once.
+_DEFAULT_SENSORS = SensorPositions()
+
+
 def check_sensors(sensors, airframe, name="sensors"):
     """`sensors` checked against `airframe`: a :class:`SensorPositions` within reach.
 
@@ -160,7 +164,7 @@ def check_sensors(sensors, airframe, name="sensors"):
         lengths (``l_t + c_w``) from the cg.
     """
     if sensors is None:
-        return SensorPositions()
+        return _DEFAULT_SENSORS
     as_instance(sensors, name, SensorPositions,
                 "a SensorPositions, e.g. SensorPositions(accelerometer=(x, z), alpha_vane=x_v)")
     reach = SENSOR_REACH * (airframe.tail_arm + airframe.wing_chord)
