@@ -477,8 +477,7 @@ _OPERATOR_RULE = _operator_rule(OPERATOR_SPAN, OPERATOR_PANEL)
 
 def _indicial(omega, config):
     geo = config.geometry
-    kernel = geo.downwash()
-    regular, _, _ = downwash_parts(geo.aspect_ratio, geo.tail_arm, geo.x0)
+    regular, location, strength = downwash_parts(geo.aspect_ratio, geo.tail_arm, geo.x0)
 
     def tail_minus_one(s):  # Eq. 14 - 1
         return float(finite_wing_factor(geo.x0 + geo.wake_speed_ratio * s * geo.chord_ratio,
@@ -491,9 +490,9 @@ def _indicial(omega, config):
     tail = _fourier_operator(omega, tail_minus_one)
     # The pole r/(s - s*) transformed analytically: p * r * F(p) (Eq. 17's Ei term).
     with np.errstate(invalid="ignore"):
-        pole = np.where(omega == 0, 0j, p * kernel.strength
-                        * pv_kernel_transform(np.where(omega == 0, 1.0, p), kernel.location))
-    downwash = _fourier_operator(omega, downwash_regular_minus_one, kernel.strength) + pole
+        pole = np.where(omega == 0, 0j, p * strength
+                        * pv_kernel_transform(np.where(omega == 0, 1.0, p), location))
+    downwash = _fourier_operator(omega, downwash_regular_minus_one, strength) + pole
     return config.tail_lift_slope * tail * (1.0 - config.downwash_gradient * downwash)
 
 
