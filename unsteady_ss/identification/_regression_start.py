@@ -173,7 +173,8 @@ def regression_start(builder, initial, data, *, method="savgol", window=SAVGOL_W
     >>> result.success, result.iterations                     # from `guess`: 7 iterations
     (True, 2)
     """
-    names = tuple(checked_parameter_names(builder, initial))
+    names = checked_parameter_names(builder, initial)
+    names = tuple(names)
     theta = np.array([as_finite_scalar(initial[k], k) for k in names])
     manoeuvres = as_manoeuvres(data)
     method = as_choice(method, "method", SMOOTHING_METHODS)

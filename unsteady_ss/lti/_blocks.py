@@ -684,8 +684,8 @@ def _common_time_base(blocks):
 
 def _checked_blocks(blocks):
     """The blocks as a list of continuous ``control.StateSpace`` with distinct names."""
-    blocks = list(as_sequence(blocks, "blocks", "a list of control.StateSpace (put a single "
-                              "block in a list)", refused=(control.StateSpace,)))
+    blocks = as_sequence(blocks, "blocks", "a list of control.StateSpace (put a single block "
+                         "in a list)", refused=(control.StateSpace,))
     if not blocks:
         raise ValueError("blocks must hold at least one control.StateSpace; got none")
     for i, block in enumerate(blocks):
@@ -697,7 +697,7 @@ def _checked_blocks(blocks):
                              f"inputs and {block.noutputs} outputs")
     # a name given to two blocks: control.interconnect warns on this
     as_names([block.name for block in blocks], "blocks (their names)")
-    return blocks
+    return list(blocks)
 
 
 def _stacked_matrices(blocks, plan):

@@ -1022,8 +1022,8 @@ def fig5_data(config=None, *, omega_max=EI_BAND[1], n_points=101, ei_rtol=EI_RTO
 
 def _ei_orders(orders):
     """`orders` of :func:`fig5_data` as a tuple of increasing ints >= 1 (may be empty)."""
-    orders = tuple(as_int(order, "orders", minimum=1)
-                   for order in as_sequence(orders, "orders", "a sequence of integers"))
+    orders = as_sequence(orders, "orders", "a sequence of integers")
+    orders = tuple(as_int(order, "orders", minimum=1) for order in orders)
     if any(b <= a for a, b in zip(orders, orders[1:])):  # a repeat would be a second row
         raise ValueError(f"orders must be increasing, each order once; got {list(orders)}")
     return orders
