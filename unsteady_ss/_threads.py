@@ -33,7 +33,7 @@ import threadpoolctl
 #: decorated calls running, the thread counts that the first of them found
 #: (restored by the last) and the thread count set by :func:`limit_process_blas`.
 _LOCK = threading.Lock()
-_STATE = {"controller": None, "running": 0, "limiter": None, "process_threads": None}
+_STATE = {"controller": None, "running": 0, "original": None, "process_threads": None}
 
 
 def _reset_in_child():
@@ -41,7 +41,7 @@ def _reset_in_child():
     parent's threads, and the forking thread's own, do not run on in it)."""
     global _LOCK
     _LOCK = threading.Lock()
-    _STATE.update(running=0, limiter=None)
+    _STATE.update(running=0, original=None)
 
 
 os.register_at_fork(after_in_child=_reset_in_child)
@@ -100,7 +100,7 @@ def _enter():
     with _LOCK:
         if _STATE["running"] == 0:
             found = _counts()
-            _STATE["limiter"] = [n for _, n in found]  # the counts the last call restores
+            _STATE["original"] = [n for _, n in found]  # the counts the last call restores
             _apply(found, [1] * len(found))
         _STATE["running"] += 1
 
@@ -110,8 +110,8 @@ def _leave():
     with _LOCK:
         _STATE["running"] -= 1
         if _STATE["running"] == 0:
-            original, threads = _STATE["limiter"], _STATE["process_threads"]
-            _STATE["limiter"] = None
+            original, threads = _STATE["original"], _STATE["process_threads"]
+            _STATE["original"] = None
             found = _counts()
             # the process's limit (perhaps set while calls ran) from now on, else the setting found
             _apply(found, original if threads is None else [threads] * len(found))
