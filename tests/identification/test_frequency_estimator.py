@@ -140,6 +140,19 @@ class _Wrapped:
         return us.frequency_values(self.sys, omega)
 
 
+def _fast_against_generic(builder, start, data, truth):
+    """Fit `builder` both ways (its state space, and through :class:`_Wrapped`): the two must
+    agree and hold `truth` within 4.5 bounds; ``(fast, generic)``."""
+    fast = us.frequency_output_error(builder, start, data)
+    generic = us.frequency_output_error(lambda p: _Wrapped(builder(p)), start, data)
+    assert fast.success and generic.success
+    for k, v in truth.items():
+        assert fast.params[k] == pytest.approx(generic.params[k], rel=1e-7)
+        assert fast.std[k] == pytest.approx(generic.std[k], rel=1e-5)
+        assert abs(fast.params[k] - v) < 4.5 * fast.std[k]
+    return fast, generic
+
+
 def _repeated_lag(p):
     """``y = b / (s + a)^2 u`` and ``x1``: a Jordan block (one eigenvector), ``a`` twice."""
     return control.ss([[-p["a"], 1.0], [0.0, -p["a"]]], [[0.0], [p["b"]]],
@@ -157,13 +170,7 @@ def test_a_defective_state_space_fits_as_its_frequency_response_does():
     y = {k: clean[i] + 0.01 * rng.standard_normal(T.size) for i, k in enumerate(["y", "x2"])}
     fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, y), OMEGA)
     start = {"a": 1.0, "b": 1.0, "c": 1.0}
-    fast = us.frequency_output_error(_repeated_lag, start, fd)
-    generic = us.frequency_output_error(lambda p: _Wrapped(_repeated_lag(p)), start, fd)
-    assert fast.success and generic.success
-    for k, v in truth.items():
-        assert fast.params[k] == pytest.approx(generic.params[k], rel=1e-7)
-        assert fast.std[k] == pytest.approx(generic.std[k], rel=1e-5)
-        assert abs(fast.params[k] - v) < 4.5 * fast.std[k]
+    fast, generic = _fast_against_generic(_repeated_lag, start, fd, truth)
     assert fast.extra.builds < generic.extra.builds  # affine in a, b, c: matrices predicted
 
 
@@ -240,13 +247,7 @@ def test_manoeuvres_on_shared_or_other_grids_fit_as_the_frequency_by_frequency_s
         records.append(us.fourier_transform(us.FlightData(
             T, {"elevator": u[0], "flap": u[1]}, noisy), omega))
     start = {k: 0.7 * v for k, v in truth.items()}
-    fast = us.frequency_output_error(_two_inputs, start, records)
-    generic = us.frequency_output_error(lambda p: _Wrapped(_two_inputs(p)), start, records)
-    assert fast.success and generic.success
-    for k, v in truth.items():
-        assert fast.params[k] == pytest.approx(generic.params[k], rel=1e-7)
-        assert fast.std[k] == pytest.approx(generic.std[k], rel=1e-5)
-        assert abs(fast.params[k] - v) < 4.5 * fast.std[k]
+    fast, _ = _fast_against_generic(_two_inputs, start, records, truth)
     # (the fit's models are the affine form's prediction from forward differences: within
     # about 1e-11 of a build)
     est = _two_inputs(fast.params)
