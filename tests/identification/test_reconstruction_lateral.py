@@ -19,6 +19,8 @@ import pytest
 import scipy.integrate
 
 import unsteady_ss as us
+from unsteady_ss.identification import _gauss_newton as gauss_newton
+from unsteady_ss.identification import _reconstruction as recon
 
 G = 9.80665
 V0, ALPHA0 = 60.0, 0.05
@@ -134,6 +136,24 @@ def test_error_free_record_is_reproduced():
     *_, states = clean_record()
     for name, value in zip(("u", "v", "w", "phi", "theta"), states):
         assert fit.estimates[f"{name}(0)"] == pytest.approx(value[0], abs=1e-6), name
+
+
+def test_rounding_sized_undamped_steps_converge_however_the_cost_wobbles():
+    # The error-free record's last iterations (numpy 2.4, scipy 1.17): undamped steps of
+    # 1e-13 of the parameters' sizes, the cost (-3.78e4, the log-determinant of a residual
+    # covariance at rounding level) changing by +-1e-2 between them, 30 times FTOL |cost|.
+    # Such a step has converged; a damped one, or one of 1e-9 of the sizes, has not.
+    typical = np.array([1.0, 0.1, 60.0])
+    costs = [-37823.49, -37823.48]
+    assert abs(costs[1] - costs[0]) > 10 * recon.FTOL * abs(costs[1])
+
+    def step(relative, damping):
+        return gauss_newton.Step(None, relative * typical, 1e-4, damping)
+
+    assert recon._converged(costs, step(1e-13, 0.0), typical) == recon.CONVERGED
+    assert recon._converged(costs, step(1e-13, 1e-4), typical) is None
+    assert recon._converged(costs, step(1e-9, 0.0), typical) is None
+    assert recon._converged([costs[0], costs[0]], step(1e-13, 1e-4), typical) == recon.CONVERGED
 
 
 def test_planted_errors_recovered_from_a_noise_free_record():

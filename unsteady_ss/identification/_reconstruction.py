@@ -121,8 +121,8 @@ SENSORS = ("accelerometer", "alpha_vane", "beta_vane")
 RECONSTRUCTION_FD_STEP = 1e-5
 
 #: Convergence: every parameter's step below this share of its typical size
-#: (with the cost change below FTOL); 1e-10 reaches the rounding of the
-#: simulation on a noise-free record.
+#: (an undamped step, or one with the cost change below FTOL); 1e-10 reaches
+#: the rounding of the simulation on a noise-free record.
 RECONSTRUCTION_XTOL = 1e-10
 
 #: The information matrix (unit diagonal) counts as singular when an
@@ -674,15 +674,20 @@ def _converged(costs, step, typical):
     """Why the iteration has converged after `step`, or None.
 
     Either the undamped step is below :data:`TINY_DECREMENT` (``d^T M d``:
-    1e-3 standard deviations), or the relative cost change is below
-    :data:`FTOL` and every parameter moved by less than
-    :data:`RECONSTRUCTION_XTOL` of its typical size (noise-free records,
-    whose bounds shrink with the residuals).
+    1e-3 standard deviations), or every parameter moved by less than
+    :data:`RECONSTRUCTION_XTOL` of its typical size in an undamped step or
+    with a relative cost change below :data:`FTOL`. The second is for
+    noise-free records, whose bounds shrink with the residuals: there the
+    cost, the log-determinant of a residual covariance at rounding level,
+    changes by some 1e-7 of itself from one rounding-sized step to the next
+    (measured on the lateral reference record), above FTOL, however small
+    the steps.
     """
     if step.damping == 0.0 and step.decrement <= TINY_DECREMENT:
         return CONVERGED
     small_f = abs(costs[-2] - costs[-1]) <= FTOL * max(abs(costs[-1]), 1.0)
-    if small_f and np.all(np.abs(step.delta) <= RECONSTRUCTION_XTOL * typical):
+    if (small_f or step.damping == 0.0) and np.all(
+            np.abs(step.delta) <= RECONSTRUCTION_XTOL * typical):
         return CONVERGED
     return None
 
