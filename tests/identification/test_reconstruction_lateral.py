@@ -130,6 +130,7 @@ def test_error_free_record_is_reproduced():
     fit = us.flight_path_reconstruction(measured(errors={}, channels=FLOW_AND_ATTITUDE),
                                         **ERRORS)
     assert fit.success, fit.message
+    assert fit.message.startswith("converged")
     for name in TRUTH:
         scale = 1.0 if name.startswith(("scale", "delay")) else 0.1
         assert abs(fit.estimates[name]) < 1e-6 * scale, name
@@ -150,7 +151,7 @@ def test_rounding_sized_undamped_steps_converge_however_the_cost_wobbles():
     def step(relative, damping):
         return gauss_newton.Step(None, relative * typical, 1e-4, damping)
 
-    assert recon._converged(costs, step(1e-13, 0.0), typical) == recon.CONVERGED
+    assert recon._converged(costs, step(1e-13, 0.0), typical) == recon.STEP_CONVERGED
     assert recon._converged(costs, step(1e-13, 1e-4), typical) is None
     assert recon._converged(costs, step(1e-9, 0.0), typical) is None
     assert recon._converged([costs[0], costs[0]], step(1e-13, 1e-4), typical) == recon.CONVERGED

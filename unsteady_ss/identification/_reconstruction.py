@@ -125,6 +125,11 @@ RECONSTRUCTION_FD_STEP = 1e-5
 #: the rounding of the simulation on a noise-free record.
 RECONSTRUCTION_XTOL = 1e-10
 
+#: Message of convergence by an undamped step below RECONSTRUCTION_XTOL
+#: whatever the cost change (a noise-free record).
+STEP_CONVERGED = (f"converged: the undamped step moves no parameter by more than "
+                  f"{RECONSTRUCTION_XTOL:g} of its typical size")
+
 #: The information matrix (unit diagonal) counts as singular when an
 #: eigenvalue is below this share of the largest: a combination the record
 #: determines to no better than ~1e-4 of its parts' own bounds.
@@ -686,10 +691,11 @@ def _converged(costs, step, typical):
     if step.damping == 0.0 and step.decrement <= TINY_DECREMENT:
         return CONVERGED
     small_f = abs(costs[-2] - costs[-1]) <= FTOL * max(abs(costs[-1]), 1.0)
-    if (small_f or step.damping == 0.0) and np.all(
-            np.abs(step.delta) <= RECONSTRUCTION_XTOL * typical):
+    if not np.all(np.abs(step.delta) <= RECONSTRUCTION_XTOL * typical):
+        return None
+    if small_f:
         return CONVERGED
-    return None
+    return STEP_CONVERGED if step.damping == 0.0 else None
 
 
 def _result(point, names, problem, message, iterations, move_to_cg):
