@@ -169,3 +169,29 @@ def test_from_dataframe_refuses_a_signal_both_input_and_output():
     frame = FlightData(T, {"elevator": DE_DEG}, {"elevator": DE_DEG, "q": T}).to_pandas()
     with pytest.raises(ValueError, match=r"frame has the signal 'elevator' more than once \(an input and an output\?\)"):
         FlightData.from_dataframe(frame, inputs=["elevator"])
+
+
+def test_from_dataframe_refuses_a_repeated_column():
+    frame = pd.concat([_frame(), _frame()[["alt"]]], axis=1)  # 'alt' twice
+    with pytest.raises(ValueError, match=r"frame has the column 'alt' more than once; columns "
+                                         r"must be unique"):
+        FlightData.from_dataframe(frame, time="t", inputs=["de"])
+
+
+def test_from_dataframe_refuses_a_column_named_as_the_time_index():
+    frame = pd.DataFrame({"elevator": DE_DEG, "time": T}, index=pd.Index(T, name="time"))
+    with pytest.raises(ValueError, match=r"frame has a column 'time' besides its index of that "
+                                         r"name; give time="):
+        FlightData.from_dataframe(frame, inputs=["elevator"])
+
+
+@pytest.mark.parametrize("columns", [
+    [("input", "elevator"), ("state", "q")],  # a kind not of to_pandas
+    [("input", "elevator", "a"), ("output", "q", "b")],  # three levels
+])
+def test_from_dataframe_refuses_columns_not_of_to_pandas(columns):
+    frame = pd.DataFrame(np.column_stack([DE_DEG, ALPHA_DEG]), index=pd.Index(T, name="time"),
+                         columns=pd.MultiIndex.from_tuples(columns))
+    with pytest.raises(ValueError, match=r"frame's columns must be labels, or the pairs "
+                                         r"\(kind, signal\) of FlightData.to_pandas"):
+        FlightData.from_dataframe(frame, inputs=["elevator"])
