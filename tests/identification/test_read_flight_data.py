@@ -356,3 +356,11 @@ def test_read_flight_data_a_fault_in_a_plain_looking_file_is_named(tmp_path, row
     with pytest.raises(ValueError, match=what):
         read_flight_data(path, {"t": "time", "a": "alpha", "e": "elevator"},
                          inputs=["elevator"])
+
+
+@pytest.mark.parametrize("text", ["", "# flight 12, run 3\n\n"])
+def test_read_flight_data_refuses_a_file_without_a_header_line(tmp_path, text):
+    path = tmp_path / "run.csv"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=r"^run\.csv is empty: no header line$"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
