@@ -258,3 +258,34 @@ def test_manoeuvres_on_shared_or_other_grids_fit_as_the_frequency_by_frequency_s
                       for k, w in enumerate(rec.omega)], axis=1)
         for i, k in enumerate(["alpha", "q"]):
             np.testing.assert_allclose(fitted[k], x[i], rtol=1e-9, atol=1e-12 * np.abs(x).max())
+
+
+def _first_order(a, inputs="elevator", outputs="q", dt=0):
+    return control.ss([[a]], [[1.0]], [[1.0]], [[0.0]], dt, inputs=inputs, outputs=outputs)
+
+
+@pytest.mark.parametrize(("model", "match"), [
+    (lambda p: _first_order(0.5, dt=0.1), r"builder\(params\) must be continuous-time; got dt "
+                                          r"= 0\.1"),
+    (lambda p: _first_order(p["a"], outputs="alpha"),
+     r"outputs \['q'\] are not outputs of the model \(\['alpha'\]\)"),
+    (lambda p: _first_order(p["a"], inputs="rudder"), r"data\[0\] lacks the model inputs "
+                                                      r"\['rudder'\]"),
+    (lambda p: _first_order(np.nan * p["a"]),  # no earlier check of the start's matrices
+     r"initial: the model's A is not finite; start elsewhere"),
+])
+def test_a_first_model_that_does_not_fit_the_data_is_refused(model, match):
+    fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, {"q": CLEAN}), OMEGA[:20])
+    with pytest.raises(ValueError, match=match):
+        us.frequency_output_error(model, {"a": -1.0}, fd)
+
+
+def test_a_builder_refusing_both_sides_of_a_start_value_has_no_derivative():
+    def fixed_b(p):  # a transfer function: the derivatives by central differences
+        if p["b"] != TRUTH["b"]:
+            raise ValueError("b is fixed")
+        return builder(p)
+    fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, {"q": CLEAN}), OMEGA[:20])
+    with pytest.raises(ValueError, match=r"the builder refuses 'b' on both sides of .*4\.0.* "
+                                         r"\(step .*\): no derivative"):
+        us.frequency_output_error(fixed_b, TRUTH, fd)
