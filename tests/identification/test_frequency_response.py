@@ -190,6 +190,11 @@ def test_several_manoeuvres_average_together():
     (dict(windows=[190.0], overlap=0.0), ValueError, "give too few segments"),
     (dict(overlap=0.95), ValueError, "overlap must be in"),
     (dict(data="x"), TypeError, "data must be"),
+    (dict(windows=[]), ValueError, r"^windows must not be empty$"),
+    (dict(data=[lag_data(0, 0.1, 4000), us.FlightData(2 * T[:2000], {"u": np.ones(2000)},
+                                                      {"y": np.ones(2000)})]),
+     ValueError, r"data\[1\] has the sample interval 0\.1 s, data\[0\] 0\.05 s: the "
+                 r"manoeuvres must share one"),
 ])
 def test_estimate_frequency_response_refuses_bad_arguments_by_name(kwargs, error, match):
     arguments = dict(data=lag_data(0, 0.1, 4000), input="u", output="y", omega=OMEGA[:5])
