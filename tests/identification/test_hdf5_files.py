@@ -431,3 +431,23 @@ def test_mat_v73_complex_and_empty_variables_are_refused_by_name(tmp_path, write
     with pytest.raises(ValueError, match=r"variable 'alt' of run\.mat must be a real numeric "
                                          r"vector; " + what):
         read_flight_data(path, MAT_COLUMNS, inputs=["elevator"])
+
+
+def test_named_datatype_is_refused_as_no_dataset(tmp_path):
+    path = _flat(tmp_path, alt=np.dtype("f8"))  # a committed (named) datatype, not a dataset
+    with pytest.raises(ValueError, match=r"^'alt' of run\.h5 is a Datatype, not a dataset$"):
+        read_flight_data(path, {**FLAT, "alt": "h"}, inputs=["elevator"])
+
+
+def test_damaged_compressed_chunk_is_refused_naming_the_dataset(tmp_path):
+    h5py = _h5py()
+    path = _flat(tmp_path, alt=lambda fh, name: fh.create_dataset(
+        name, data=H_FT, chunks=(50,), compression="gzip"))
+    with h5py.File(path, "r") as fh:  # where the file holds the one chunk's deflated bytes
+        chunk = fh["alt"].id.get_chunk_info(0)
+    with open(path, "r+b") as fh:  # damage them: inflate fails, as on a corrupted disk
+        fh.seek(chunk.byte_offset)
+        fh.write(b"\xff" * chunk.size)
+    with pytest.raises(ValueError, match=r"^dataset 'alt' of run\.h5 cannot be read: .* "
+                                         r"\(damaged, or compressed by a filter h5py lacks\?\)$"):
+        read_flight_data(path, {**FLAT, "alt": "h"}, inputs=["elevator"])
