@@ -433,6 +433,18 @@ def test_mat_v73_complex_and_empty_variables_are_refused_by_name(tmp_path, write
         read_flight_data(path, MAT_COLUMNS, inputs=["elevator"])
 
 
+def test_mat_v73_variable_written_in_part_is_a_damaged_file(tmp_path):
+    # the HDF5 reader's storage check (2 of 5 chunks written) as a damaged MAT file
+    def part(fh, name):
+        fh.create_dataset(name, shape=(1, 50), dtype="f8", chunks=(1, 10))[0, :20] = H_FT[:20]
+    path = tmp_path / "run.mat"
+    _mat73(path, {"t": _row(T), "de": _row(DE_DEG), "aoa": _row(ALPHA_DEG), "alt": part})
+    with pytest.raises(ValueError, match=r"run\.mat' is a damaged MAT file: dataset 'alt' of "
+                                         r"run\.mat declares 50 samples but the file stores 2 "
+                                         r"of its 5 chunks"):
+        read_flight_data(path, MAT_COLUMNS, inputs=["elevator"])
+
+
 def test_named_datatype_is_refused_as_no_dataset(tmp_path):
     path = _flat(tmp_path, alt=np.dtype("f8"))  # a committed (named) datatype, not a dataset
     with pytest.raises(ValueError, match=r"^'alt' of run\.h5 is a Datatype, not a dataset$"):

@@ -6,6 +6,7 @@ the unit's definition (1 deg = pi/180 rad, 1 ft = 0.3048 m exactly).
 
 import importlib.util
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -128,6 +129,17 @@ def test_mat_v73_without_h5py_names_the_file_and_the_extra(tmp_path):
         read_flight_data(path, COLUMNS, inputs=["elevator"])
 
 
+def test_mat_v73_with_h5py_hidden_names_the_file_and_the_extra(tmp_path, monkeypatch):
+    # the test above where h5py is installed: hidden, importing it fails as if it were not
+    monkeypatch.setitem(sys.modules, "h5py", None)
+    path = tmp_path / "big.mat"
+    text = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Thu Jan  1 00:00:00 2026 HDF5"
+    path.write_bytes(text.ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM" + b"\0" * 384)
+    with pytest.raises(ImportError, match=r"big\.mat is a MATLAB v7\.3 \(HDF5\) file: reading "
+                                          r"it .*unsteady_ss\[hdf5\].*; or save it with save -v7"):
+        read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
 @pytest.mark.skipif(importlib.util.find_spec("h5py") is None, reason="needs h5py")
 def test_mat_v73_read_by_h5py(tmp_path):
     import h5py
@@ -160,11 +172,31 @@ def _damaged(tmp_path, edit, compress=False):
      r"the variable at byte 128 has no flags, dimensions and name"),
     (lambda raw: raw.__delitem__(slice(300, None)),
      r"the element at byte 128 declares \d+ bytes beyond its end"),
+    # 4 bytes after the last element (the file is 584 bytes): less than a tag
+    (lambda raw: raw.extend(bytes(4)), r"an element at byte 584 is cut short"),
+    # the matrix's tag as a small element (bytes in its upper half) of 8 bytes: at most 4 fit
+    (lambda raw: raw.__setitem__(slice(128, 132), (8 << 16 | 14).to_bytes(4, "little")),
+     r"the small element at byte 128 declares 8 bytes"),
 ])
 def test_mat_v5_layout_faults_are_refused_naming_the_file(tmp_path, edit, message):
     # the layout (MathWorks, "MAT-File Format", Ch. 1) checked before scipy reads
     # the file: each fault a ValueError naming it, whatever scipy would do
     path = _damaged(tmp_path, edit)
+    with pytest.raises(ValueError, match=r"damaged\.mat' is a damaged MAT file: " + message):
+        read_flight_data(path, {"t": "time", "t2": "elevator", "t3": "alpha"},
+                         inputs=["elevator"])
+
+
+@pytest.mark.parametrize("tail, message", [
+    (bytes(10), r"a variable header at byte 422 is cut short"),  # < 20 bytes: no header
+    (b"\xff" * 20, r"the variable header at byte 422 is no v4 header"),  # type code -1
+])
+def test_mat_v4_layout_faults_are_refused_naming_the_file(tmp_path, tail, message):
+    # a v4 file of T alone (a 20-byte header, the name "t\0", 50 doubles: 422 bytes), then
+    # `tail`; the layout (MathWorks, "MAT-File Format", Level 4) checked before scipy reads
+    path = tmp_path / "damaged.mat"
+    scipy.io.savemat(path, {"t": T}, format="4")
+    path.write_bytes(path.read_bytes() + tail)
     with pytest.raises(ValueError, match=r"damaged\.mat' is a damaged MAT file: " + message):
         read_flight_data(path, {"t": "time", "t2": "elevator", "t3": "alpha"},
                          inputs=["elevator"])
