@@ -456,3 +456,38 @@ def test_a_parameter_in_other_units_gives_the_same_estimate():
     assert scaled.params["a"] == pytest.approx(plain.params["a"], rel=1e-6)
     assert scaled.params["b"] == pytest.approx(1e9 * plain.params["b"], rel=1e-6)
     assert scaled.std["b"] == pytest.approx(1e9 * plain.std["b"], rel=1e-5)
+
+
+def test_fewer_samples_than_parameters_are_refused():
+    # 4 samples of one output for the 4 parameters of START: no residual left
+    t = np.arange(4) / 40
+    data = FlightData(t, {"elevator": np.ones(4)}, {"q": np.ones(4)})
+    with pytest.raises(ValueError, match=r"^too few samples \(4 x 1 outputs\) for 4 parameters$"):
+        output_error(QS, START, data)
+
+
+def test_an_overflowing_nonlinear_start_is_refused_naming_initial():
+    # x' = a x^2 + 1 from 0 reaches infinity at t = pi / (2 sqrt(a)), 0.7 s for a = 5,
+    # within the 2 s record; a nonlinear start has no eigenvalue test before its first
+    # simulation
+    def blowing_up(p):
+        return control.nlsys(lambda t, x, u, q: np.array([q["a"] * x[0] ** 2 + u[0]]), None,
+                             params=dict(p), states=["x"], inputs=["u"], outputs=["x"])
+
+    t = np.arange(0.0, 2.0, 0.05)
+    data = FlightData(t, {"u": np.ones_like(t)}, {"x": t})
+    with pytest.raises(ValueError, match=r"^initial: the starting model's response overflows "
+                                         r"\(.*\); the starting values give an unstable model"):
+        output_error(blowing_up, {"a": 5.0}, data)
+
+
+@pytest.mark.parametrize("error", [KeyError("Cmq"), KeyError()])
+def test_a_key_error_of_the_builder_not_about_initial_reaches_the_caller(error):
+    # a KeyError of a name initial does give (or of none) is the builder's own
+    # fault: raised as it is, not reported as a name initial lacks
+    def broken(p):
+        raise error
+
+    with pytest.raises(KeyError) as info:
+        output_error(broken, START, _data(QS, duration=5.0))
+    assert info.value is error
