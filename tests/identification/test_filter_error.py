@@ -213,3 +213,29 @@ def test_states_no_output_sees_are_left_out_of_the_filter():
     assert abs(fit.process_noise["q"] - f_q) < 3 * fit.std["F[q]"]
     with pytest.raises(ValueError, match="no measured output sees the states"):
         us.filter_error(builder, {"Cmq": -15.0, "Cmde": -1.1}, data, process_noise={"u": 0.1})
+
+
+def _nan_builder(p):
+    sys = builder(p)
+    return control.ss(sys.A, sys.B * np.nan, sys.C, sys.D, states=["x"], inputs=["u"],
+                      outputs=["x"])
+
+
+@pytest.mark.parametrize("make, a", [(builder, 20.0), (builder, 40.0), (_nan_builder, -0.5)])
+def test_start_whose_simulation_is_not_finite_is_refused_naming_initial(make, a):
+    # x' = a x + u over 20 s: e^(20 a) overflows the simulation (a = 40) or the square of
+    # its residuals (a = 20), so the measurement noise has no start; a model with NaN in B
+    # is the same. Before: TypeError "'NoneType' object is not iterable", or an overflow
+    # RuntimeWarning.
+    with pytest.raises(ValueError, match=r"^initial: the model's simulation .* not finite"):
+        us.filter_error(make, {"a": a, "b": 1.0}, record(0, duration=20.0),
+                        process_noise={"x": 0.1})
+
+
+def test_start_where_the_filter_fails_is_refused_naming_initial():
+    # a = 14: the simulation is finite (e^280, its residuals' square 1e243), the filter at
+    # that measurement noise overflows in its Riccati doubling; refused without a warning
+    # (pytest turns warnings into errors)
+    with pytest.raises(ValueError, match=r"^initial: the filter fails at the start values"):
+        us.filter_error(builder, {"a": 14.0, "b": 1.0}, record(0, duration=20.0),
+                        process_noise={"x": 0.1})

@@ -662,8 +662,16 @@ def _start_noise(problem, head):
     """Start values of ``sqrt(R_ii)``: half the RMS of the simulated model's residuals."""
     vector = np.concatenate([head, np.zeros(len(problem.states)),
                              np.full(len(problem.outputs), 1e150)])
-    residuals = np.concatenate([nu for nu, _ in _evaluate(problem, vector, no_noise=True)])
-    return 0.5 * np.sqrt(np.maximum(np.mean(residuals**2, axis=0), 1e-300))
+    result = _evaluate(problem, vector, no_noise=True)
+    with np.errstate(over="ignore"):
+        mean_square = None if result is None else np.mean(
+            np.concatenate([nu for nu, _ in result])**2, axis=0)
+    if mean_square is None or not np.all(np.isfinite(mean_square)):
+        raise ValueError("initial: the model's simulation at the start values is not finite "
+                         "(a model that diverges over the record, or matrices with NaN or inf), "
+                         "so the measurement noise cannot start from its residuals; start "
+                         "elsewhere")
+    return 0.5 * np.sqrt(np.maximum(mean_square, 1e-300))
 
 
 def _sampled(problem, a, ff, dt, r):
@@ -823,18 +831,19 @@ def _evaluate(problem, vector, only=None, *, no_noise=False, model=None, trial=F
     n, n_f = problem.n_layout, len(problem.states)
     f, r = vector[n:n + n_f], vector[n + n_f:]
     only = range(len(problem.manoeuvres)) if only is None else only
-    try:
-        mats, w = _matrices(problem, problem.layout.system(vector), model, trial)
-        ff = 0.0 * w if no_noise else _noise(problem, w, np.abs(f))
-        result = [None] * len(problem.manoeuvres)
-        for j in only:
-            result[j] = _innovations(problem, mats, ff, r**2, vector, j)
-        if problem.stationary and not no_noise:  # Eq. 17's terms, for _cost
-            if len(problem.start_terms) >= SAMPLING_CACHE:
-                problem.start_terms.clear()
-            problem.start_terms[vector.tobytes()] = sum(
-                _stationary_term(problem, _run(problem, mats, ff, r**2, vector, j), mats, ff,
-                                 result[j][0]) for j in only)
+    try:  # an overflow is no warning: a result that is not finite is a failure (below)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            mats, w = _matrices(problem, problem.layout.system(vector), model, trial)
+            ff = 0.0 * w if no_noise else _noise(problem, w, np.abs(f))
+            result = [None] * len(problem.manoeuvres)
+            for j in only:
+                result[j] = _innovations(problem, mats, ff, r**2, vector, j)
+            if problem.stationary and not no_noise:  # Eq. 17's terms, for _cost
+                if len(problem.start_terms) >= SAMPLING_CACHE:
+                    problem.start_terms.clear()
+                problem.start_terms[vector.tobytes()] = sum(
+                    _stationary_term(problem, _run(problem, mats, ff, r**2, vector, j), mats,
+                                     ff, result[j][0]) for j in only)
     except (ModelRefused, ValueError, np.linalg.LinAlgError, FloatingPointError):
         return None
     if not all(np.all(np.isfinite(item[0])) for item in result if item is not None):
