@@ -123,6 +123,15 @@ def test_the_schema_of_each_kind_is_the_plain_json_it_describes():
     assert rec.json_schema(Outer)["anything"] == "any" and "cache" not in rec.json_schema(Outer)
 
 
+def test_an_optional_alone_and_an_unknown_schema_name_are_refused():
+    # X | None has its schema as a record's optional key ("note?": "str", above), not alone
+    with pytest.raises(TypeError, match=r"X \| None has a schema only as a record field"):
+        rec.json_schema(float | None)
+    # a misspelt scalar schema would otherwise pass or fail every value silently
+    with pytest.raises(ValueError, match="unknown schema 'numbr'"):
+        rec.validate({"x": 1.0}, {"x": "numbr"})
+
+
 # --- a nested record, both encodings ------------------------------------------
 
 def test_a_nested_record_round_trips_bit_for_bit_through_a_lossless_file(tmp_path):
@@ -166,6 +175,7 @@ def test_a_nested_record_in_the_plain_encoding_leaves_none_out_and_reads_nan_for
     ({"values": [[1.0]]}, ValueError, r"values must be a 1-D array; got the shape \(1, 1\)"),
     ({"table": [1.0]}, ValueError, r"table must be a 2-D array; got the shape \(1,\)"),
     ({"values": [1j]}, TypeError, "values must be real numbers; got complex values"),
+    ({"values": ["a"]}, TypeError, "values must be an array of numbers; got list"),
     ({"items": "ab"}, TypeError, "items must be a sequence; got 'ab'"),
     ({"items": [{"x": 1.0, "label": "a"}]}, TypeError, r"items\[0\]: expected Inner; got dict"),
     ({"by_name": [Inner(1.0, "a")]}, TypeError, "by_name must be a dict; got list"),
@@ -458,6 +468,8 @@ def test_a_tagged_array_of_a_dtype_the_codec_does_not_write_is_refused_before_al
     (_tagged([1.0, 2.0], "<f8", [10**12]),
      r"holds data of the shape \(2,\), not \[1000000000000\]"),
     (_tagged([[1.0, 2.0], [3.0]], "<f8", [2, 2]), r"the tagged array cannot be read: .*inhomog"),
+    # an empty array of more dimensions than numpy has (its data cannot be reshaped)
+    (_tagged([], "<f8", [0] * 65), r"the tagged array cannot be read: .*dimension"),
     # an integer array took 1.5 as 1, and 2**70 raised an OverflowError
     (_tagged([1, 1.5], "<i8", [2]), r"data\.values\[1\]: expected an integer of <i8; got 1\.5"),
     (_tagged([2**70], "<i8", [1]), r"data\.values\[0\]: expected an integer of <i8; got 1180"),
