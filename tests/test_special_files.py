@@ -117,3 +117,22 @@ def test_a_path_with_a_nul_byte_or_of_bytes_is_refused(reader):
         READERS[reader]("a\x00b.json")
     with pytest.raises(TypeError, match=r"^path must be a path \(str or os\.PathLike\); got bytes"):
         READERS[reader](b"record.json")
+
+
+@pytest.mark.parametrize("reader", [name for name in READERS if name != "read_flight_data"])
+def test_a_regular_file_that_cannot_be_read_is_refused_with_the_systems_reason(
+        tmp_path, monkeypatch, reader):
+    # A file of mode 000 gives a user EACCES on reading; root reads any file (so the
+    # suite may not see it), so the system's refusal is given by hand, at the one read
+    # of the JSON and TOML readers (unsteady_ss._files.read_text).
+    path = tmp_path / "record.json"
+    path.write_text("{}", encoding="utf-8")  # a regular file: the path check lets it by
+    reason = os.strerror(errno.EACCES)
+
+    def refused(self):
+        raise PermissionError(errno.EACCES, reason, str(self))
+
+    monkeypatch.setattr(Path, "read_bytes", refused)
+    with pytest.raises(ValueError, match=f"^path {re.escape(repr(str(path)))} cannot be read: "
+                                         f"{re.escape(reason)}$"):
+        READERS[reader](path)
