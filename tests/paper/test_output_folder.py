@@ -1,6 +1,7 @@
 """The main job's output folder is written whole or not at all (issue: no silent answers)."""
 
 import contextlib
+import errno
 import os
 import re
 import signal
@@ -181,6 +182,51 @@ def test_write_atomic_names_a_folder_or_a_missing_folder_and_leaves_nothing(tmp_
     assert list(tmp_path.iterdir()) == []
     write_atomic(tmp_path / "a.json", "x")  # a file in an existing folder is written whole
     assert (tmp_path / "a.json").read_text(encoding="utf-8") == "x"
+
+
+def test_write_atomic_that_fails_writing_leaves_the_old_file_and_no_temporary_file(tmp_path):
+    # the failure reaches the caller (it is not swallowed), and the file is the old one
+    path = tmp_path / "a.json"
+    path.write_text("old", encoding="utf-8")
+    with pytest.raises(TypeError, match="must be str, not bytes"):
+        write_atomic(path, b"new", mode="w")  # fails in the write, after mkstemp
+    assert path.read_text(encoding="utf-8") == "old"
+    assert list(tmp_path.iterdir()) == [path]
+
+
+def test_a_folder_without_write_permission_is_refused_before_any_work(
+        tmp_path, monkeypatch, capsys):
+    # os.access is the system's answer for this user; root may write anywhere (so the
+    # suite may not see a folder of mode 555 refused), so the answer is given by hand
+    access = os.access
+    monkeypatch.setattr(os, "access", lambda path, mode, **kw: (
+        False if Path(path) == tmp_path else access(path, mode, **kw)))
+    monkeypatch.setattr(reproduce_module, "_run", _no_work)
+    assert cli.main(["reproduce", "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"unsteady-ss: error: out {str(tmp_path / 'out')!r} cannot be written: no "
+                   f"write permission in {str(tmp_path)!r}"]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_run_that_cannot_write_its_marker_is_refused_and_leaves_nothing(
+        tmp_path, monkeypatch, capsys):
+    # a full disk (ENOSPC) after the staging folder was made: the system's reason,
+    # in one line, and the half-made box removed
+    write_text = Path.write_text
+
+    def full(self, *args, **kwargs):
+        if self.name == ".unsteady-ss-run":
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(self))
+        return write_text(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "write_text", full)
+    monkeypatch.setattr(reproduce_module, "_run", _no_work)
+    assert cli.main(["reproduce", "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"unsteady-ss: error: out {str(tmp_path / 'out')!r} cannot be written: "
+                   f"{os.strerror(errno.ENOSPC)}"]
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_an_output_folder_given_as_a_symbolic_link_is_filled_through_the_link(tmp_path):
