@@ -13,6 +13,7 @@ import control
 import numpy as np
 import pytest
 
+import unsteady_ss as us
 from unsteady_ss._validation import (
     as_frequencies,
     as_finite_scalar,
@@ -126,6 +127,19 @@ def test_as_in_interval_passes_values_inside_as_floats(value, closed, expected):
 def test_as_in_interval_refuses_naming_the_interval_and_its_ends(value, closed, error, match):
     with pytest.raises(error, match=match):
         as_in_interval(value, "ftol", 0.0, 1.0, closed=closed, detail="(a relative change)")
+
+
+@pytest.mark.parametrize("value, dtype", [
+    (np.bool_(True), "bool"), (np.array(True), "bool"),  # numpy's bool is no numbers.Real
+    (np.complex128(0.1), "complex128"), (np.array(0.1 + 0j), "complex128"),
+    (np.datetime64(1, "s"), "datetime64"),
+])
+def test_as_finite_scalar_refuses_a_numpy_scalar_of_no_real_dtype_naming_it(value, dtype):
+    with pytest.raises(TypeError, match=rf"^dt must be a real number; got dtype {dtype}"):
+        as_finite_scalar(value, "dt")
+    # at a public face: the step of simulate (a complex step would drop its imaginary part)
+    with pytest.raises(TypeError, match=rf"^dt must be a real number; got dtype {dtype}"):
+        us.simulate([[-1.0]], [[1.0]], [[1.0]], [[0.0]], np.ones(3), value)
 
 
 def test_as_uniform_times_passes_uniform_times_and_names_the_spacings_otherwise():
