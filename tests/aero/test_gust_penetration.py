@@ -150,6 +150,19 @@ def test_bad_arguments():
             gust_blocks(fit_gust_penetration(GEOMETRY), 0.5, time_base=time_base)
 
 
+def test_a_tolerance_or_band_the_fits_cannot_meet_is_refused_naming_it():
+    # best errors (Jones-Fehlner tail): Ei term 4.8e-6 at 16 states, Padé delay 6e-16
+    # (rounding) at order 20; with a band to 5 per half-chord the downwash fit fails
+    # (its two rates coincide, measured with scipy 1.17)
+    geometry = us.JONES_FEHLNER_GEOMETRY
+    with pytest.raises(ValueError, match=r"^ei_rtol: rtol = 1e-12 cannot be met"):
+        fit_gust_penetration(geometry, ei_rtol=1e-12)
+    with pytest.raises(ValueError, match=r"^delay_rtol: rtol = 1e-300 cannot be met by a Padé"):
+        fit_gust_penetration(geometry, delay_rtol=1e-300)
+    with pytest.raises(ValueError, match=r"^the gust fits for this geometry failed: "):
+        fit_gust_penetration(geometry, band=(0.0, 5.0))
+
+
 def test_pade_delay_statespace_says_its_time_base():
     # issue 14: no silent default time base; seconds scale the rates by 2U/c (Eq. 11)
     fit = us.fit_pade_delay(8.0)
