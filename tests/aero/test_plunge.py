@@ -150,6 +150,13 @@ def test_plunge_rejects_bad_input():
         WingTailConfiguration(JONES_FEHLNER_GEOMETRY, -3.363, 0.5, PAPER_CONSTANTS)
     with pytest.raises(ValueError, match="chord must be given"):
         plunge_tail_lift_model(CFG, time_base=TimeBase("seconds", airspeed=70.0))
+    # the Ei term's best relative error is 4.8e-6 at 16 states (the Jones-Fehlner delay)
+    with pytest.raises(ValueError, match=r"^ei_rtol: rtol = 1e-12 cannot be met"):
+        plunge_tail_lift_model(CFG, time_base="half_chords", ei_rtol=1e-12)
+    # a window of 1e6 half-chords: one sample every 333, too coarse for either rate
+    with pytest.raises(ValueError, match=r"^the constants could not be fitted: downwash: .*do "
+                                         r"not resolve it"):
+        WingTailConfiguration.from_geometry(JONES_FEHLNER_GEOMETRY, 3.363, 0.5, s_max=1e6)
 
 
 def test_indicial_downwash_against_independent_principal_value_transform():
