@@ -174,7 +174,10 @@ def test_fit_flags_a_rate_slower_than_the_data():
      ({"n_terms": 1, "rate_bounds": (2.0, 1.0)}, ValueError, r"rate_bounds must satisfy"),
      ({"n_terms": 8, "s": np.linspace(0, 1, 10), "values": np.ones(10)}, ValueError,
       r"more weighted samples than the 17 free parameters"),
-     ({"n_terms": 1, "values": np.full(50, np.nan)}, ValueError, r"values must be finite")],
+     ({"n_terms": 1, "values": np.full(50, np.nan)}, ValueError, r"values must be finite"),
+     # enough samples, all at one point: no span to find a rate on
+     ({"n_terms": 1, "s": np.full(5, 2.0), "values": np.ones(5)}, ValueError,
+      r"s must span a nonzero range")],
 )
 def test_fit_rejects_bad_input(kwargs, error, match):
     args = {"s": np.linspace(0, 10, 50), "values": np.ones(50)}
