@@ -63,3 +63,24 @@ def test_a_state_space_is_evaluated_as_python_control_does_and_bad_input_is_name
         us.with_delay(LAG, 0.1).to_statespace(0)
     with pytest.raises(AttributeError, match="frozen"):
         us.with_delay(LAG, 0.1).delay = 0.2
+
+
+class _OneOutputTooMany:
+    """A model of kernels with one input and output that answers with two outputs."""
+
+    input_labels, output_labels = ["u"], ["y"]
+
+    def frequency_response(self, omega):
+        return np.ones((2, 1, np.size(omega)), dtype=complex)
+
+
+def test_a_response_of_the_wrong_shape_or_at_a_pole_is_refused_naming_the_model():
+    with pytest.raises(ValueError, match=r"^frequency_response\(omega\) of _OneOutputTooMany "
+                                         r"must be an array of shape \(outputs, inputs, K\) = "
+                                         r"\(1, 1, 3\); got \(2, 1, 3\)"):
+        us.frequency_values(_OneOutputTooMany(), [0.0, 1.0, 2.0])
+    # 1/s at omega = 0: the pencil j omega I - A is exactly singular
+    integrator = control.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]], name="integrator")
+    with pytest.raises(ValueError, match=r"^integrator has a pole on the imaginary axis at one "
+                                         r"of the frequencies of omega"):
+        us.frequency_values(integrator, [0.0, 1.0])
