@@ -77,6 +77,21 @@ def test_vector_fit_rejects_too_few_samples():
         vector_fit([0.1, 0.2], [1, 2], 5)
 
 
+@pytest.mark.parametrize("weights", [np.ones(39), np.r_[np.ones(39), 0.0],
+                                     np.r_[np.ones(39), -1.0]],
+                         ids=["shape", "zero", "negative"])
+def test_vector_fit_refuses_weights_not_positive_or_not_shaped_like_omega(weights):
+    omega = np.linspace(0, 3.0, 40)
+    with pytest.raises(ValueError, match=r"^weights must be finite, > 0 and shaped like omega"):
+        vector_fit(omega, 1 / (1j * omega + 1), 1, weights=weights)
+
+
+def test_vector_fit_refuses_frequencies_that_are_all_zero():
+    # enough samples, all at omega = 0: no frequency to scale the poles by
+    with pytest.raises(ValueError, match=r"^omega must contain a frequency > 0"):
+        vector_fit(np.zeros(5), np.ones(5), 1)
+
+
 def test_vector_fit_refuses_a_complex_value_at_zero_frequency():
     # 1/(p + 1) + 0.3i is no real function: the fit dropped the 0.3i silently
     # and returned a model of 1/(p + 1) alone
