@@ -43,6 +43,7 @@ def test_simulate_refuses_a_bad_sample_interval(dt, error, match):
     ({"u": np.full((5, 1), np.nan)}, ValueError, "u must be finite"),
     ({"x0": [1.0, 2.0, 3.0]}, ValueError, "x0 must have one value per state"),
     ({"x0": [np.inf, 0.0]}, ValueError, "x0 must be finite"),
+    ({"a": np.ones((2, 3))}, ValueError, r"a must be square; got shape \(2, 3\)"),
     ({"a": np.eye(3)}, ValueError, r"b must have shape \(3, 1\)"),
     ({"c": np.ones((1, 3))}, ValueError, r"c must have shape \(1, 2\)"),
     ({"a": [[1.0, np.nan], [0.0, 1.0]]}, ValueError, "a must be finite"),
