@@ -126,3 +126,17 @@ def test_plot_estimation_convergence_refuses_a_string_or_repeated_names(run):
     out = plot_estimation_convergence(res, names=[name])
     assert [line.get_label() for line in out.lines[1, 0]] == [name]
     plt.close("all")
+
+
+def test_plot_estimation_convergence_refuses_a_result_without_history():
+    # a result made by hand (as in OutputErrorResult.to_pandas's example) has no iterations
+    res = us.OutputErrorResult(
+        params={"Cmq": -12.3}, std={"Cmq": 0.4}, std_corrected=None, corr=[[1.0]],
+        cov=[[0.16]], names=["Cmq"], noise_cov={"q": 1e-6}, residuals=(), fitted=(),
+        initial_states=None, biases=None, cost_history=[0.0], iterations=0,
+        simulations=1, success=True, message="made by hand")
+    assert res.history == ()
+    figures = plt.get_fignums()
+    with pytest.raises(ValueError, match="^result has no history to plot$"):
+        plot_estimation_convergence(res)
+    assert plt.get_fignums() == figures  # refused before a figure was made
