@@ -54,6 +54,11 @@ def test_a_thread_pool_is_an_executor():
     (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters=["Cmq"],
                               initial={"Czde": -0.5}), ValueError,
      r"parameters \['Cmq'\] and the names of initial \['Czde'\] differ"),
+    (lambda: ex.estimate_case("quasisteady_on_quasisteady", initial={}, duration=10.0),
+     TypeError, "initial must be a nonempty dict of parameter name -> value"),
+    (lambda: ex.estimate_case("quasisteady_on_quasisteady", initial=[("Cmq", -10.0)],
+                              duration=10.0),
+     TypeError, "initial must be a nonempty dict of parameter name -> value"),
     # a pulse no sample falls in, or of zero amplitude, gave 0/0 relative errors
     # a repeated case or input ran every seed twice and counted it twice (n = 2 x seeds)
     (lambda: ex.monte_carlo([1], cases=("quasisteady_on_unsteady",) * 2, progress=False),
