@@ -65,6 +65,9 @@ def test_kussner_figure_data_and_turbulence_plot_name_their_bad_arguments(models
         gf.kussner_figure_data(s_max=-5.0)
     with pytest.raises(TypeError, match="samples must be an integer"):
         gf.kussner_figure_data(samples=801.5)
+    # 20 samples over 1e4 half-chords: one every 526, too coarse for any rate of the fits
+    with pytest.raises(RuntimeError, match=r"^the 1-term Küssner fit failed: .*do not resolve"):
+        gf.kussner_figure_data(s_max=1e4, samples=20)
     data = gf.turbulence_figure_data(us.navion(), models, [1.0, 2.0])
     with pytest.raises(ValueError, match="output must be one of 'q', 'n_z'; got 'alpha'"):
         gp.plot_turbulence(data, output="alpha")  # was: KeyError 'alpha'
