@@ -159,6 +159,18 @@ def test_plunge_rejects_bad_input():
         WingTailConfiguration.from_geometry(JONES_FEHLNER_GEOMETRY, 3.363, 0.5, s_max=1e6)
 
 
+def test_a_fourier_integral_quadpack_cannot_converge_is_refused_not_returned():
+    # a tail 100 half-chords back: at omega = 1e-3 (the lowest taken by QAWF, SMALL_OMEGA)
+    # QUADPACK reports bad integrand behaviour in the cycles (measured, scipy 1.17); the
+    # number it returns with that report is not given as the response
+    far = WingTailGeometry(aspect_ratio=6.0, tail_aspect_ratio=3.0, chord_ratio=2.0,
+                           tail_arm=100.0)
+    config = WingTailConfiguration(far, 3.0, 0.4, PAPER_CONSTANTS)
+    with pytest.raises(RuntimeError, match=r"^the Fourier integral did not converge at "
+                                           r"omega = 0\.001: "):
+        plunge_tail_lift([1e-3], config, "indicial")
+
+
 def test_indicial_downwash_against_independent_principal_value_transform():
     # D(i w) = 1 + i w PV int (phi - 1) e^{-i w s} ds for Eq. 13 written out
     # here: QAWC (Cauchy weight) on [0, 2a] for the pole, QAWF beyond; the
