@@ -94,3 +94,12 @@ def test_parameters_and_initial_naming_the_same_parameters_are_accepted():
     assert list(frame.columns[:2]) == ["true", "estimate"]
     assert frame.loc["Cmq", "true"] == both.true["Cmq"]
     assert frame.loc["Cmq", "estimate"] == both.result.params["Cmq"]
+
+
+def test_table1_refuses_a_case_whose_estimate_did_not_converge():
+    # one pulse seen in q alone: the first case's fitted response stays within 3 noise
+    # levels (measured: 1.2), which the estimator reports as not converged; a table of it
+    # would print estimates that are not
+    with pytest.raises(RuntimeError, match=r"^case quasisteady_on_unsteady: the estimator did "
+                                           r"not converge: "):
+        ex.table1(input_kind="pulse", outputs=("q",))
