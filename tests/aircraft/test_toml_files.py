@@ -1,13 +1,16 @@
 """TOML files: every value with its unit, clear errors, files that always read back."""
 
+import errno
 import math
 
 import numpy as np
 import pytest
+import tomli_w
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import unsteady_ss as us
+from unsteady_ss import _files
 from unsteady_ss.aircraft import PLAUSIBLE_RANGES
 from unsteady_ss.aircraft._aircraft import LATERAL_FIELD_PARTS
 
@@ -105,6 +108,34 @@ def test_write_is_atomic_when_the_folder_is_missing(tmp_path):
     with pytest.raises(ValueError, match="cannot be read"):
         us.read_aircraft(tmp_path / "missing.toml")
     assert not list(tmp_path.iterdir())
+
+
+def test_a_folder_the_system_refuses_is_named_and_the_old_file_kept(tmp_path, monkeypatch):
+    # The OS error of a folder that cannot be written (mkstemp raises what a
+    # read-only folder gives; as root no folder is read-only, so it is raised
+    # here) becomes one ValueError naming the path and the system's reason.
+    path = tmp_path / "a.toml"
+    path.write_text("old", encoding="utf-8")
+
+    def refuse(*args, **kwargs):
+        raise PermissionError(errno.EACCES, "Permission denied", str(tmp_path))
+
+    monkeypatch.setattr(_files.tempfile, "mkstemp", refuse)
+    with pytest.raises(ValueError, match=r"path '.*a\.toml' cannot be written: Permission denied"):
+        us.write_aircraft(us.navion(), path)
+    assert path.read_text(encoding="utf-8") == "old"
+
+
+def test_a_document_that_does_not_read_back_is_not_written(tmp_path, monkeypatch):
+    # tomli_w's guarantee, checked before the file is replaced: a writer that
+    # loses a line (here the last) leaves the old file as it was.
+    path = tmp_path / "a.toml"
+    path.write_text("old", encoding="utf-8")
+    dumps = tomli_w.dumps
+    monkeypatch.setattr(tomli_w, "dumps", lambda document: dumps(document).rsplit("\n", 2)[0])
+    with pytest.raises(RuntimeError, match="did not reproduce the aircraft; not written"):
+        us.write_aircraft(us.navion(), path)
+    assert path.read_text(encoding="utf-8") == "old"
 
 
 def test_write_refuses_what_is_not_an_aircraft(tmp_path):
