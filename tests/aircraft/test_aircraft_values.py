@@ -235,6 +235,19 @@ def test_sources_are_checked_per_part():
     assert _airframe.checked_sources({"mass": "a"}, ("mass",), "Airframe") == (("mass", "a"),)
 
 
+@pytest.mark.parametrize("part, owner, known", [
+    (COMPLETE.airframe, "Airframe", "mass"), (COMPLETE.condition, "FlightCondition", "airspeed"),
+    (COMPLETE.longitudinal, "LongitudinalDerivatives", "cm_q"),
+    (COMPLETE.lateral, "LateralDerivatives", "cn_r"),
+    (us.estimate_fin(COMPLETE), "FinGeometry", "arm")])
+def test_a_part_refuses_the_source_of_a_field_it_does_not_have(part, owner, known):
+    # Each part's source() reads its own fields: a typo (or another part's
+    # field) is an error naming the part, not an empty "no source".
+    with pytest.raises(ValueError, match=rf"key must be a field of {owner}; got 'wing_arae'"):
+        part.source("wing_arae")
+    assert isinstance(part.source(known), str)
+
+
 def test_an_airframes_wing_tail_geometry_is_made_once_and_follows_a_replaced_field():
     # Reference: the geometry's definition written out (aspect ratios, chord
     # ratio, tail arm in wing half-chords). Made once per airframe (a model
