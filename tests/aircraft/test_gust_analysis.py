@@ -115,6 +115,20 @@ def test_lyapunov_leaves_out_unobserved_integrators_and_refuses_observed_ones():
             turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, outputs="z", method=method).rms
 
 
+@pytest.mark.parametrize("rate, match", [
+    (0.0, "omega: a pole of 'y' per the gust lies on the imaginary axis"),
+    (-1e-200, "omega: the PSD of 'y' overflows at omega = ")])
+def test_response_psd_refuses_a_frequency_at_a_pole_naming_omega_and_the_output(rate, match):
+    # dx/dt = rate x + w_gust, y = x: at omega = 0 an integrator (rate 0) makes
+    # the solve singular; a pole 1e-200 from the axis gives |H(0)|^2 = 1e400,
+    # which overflows. A frequency away from the pole stays finite.
+    sys = control.ss([[rate]], [[1.0]], [[1.0]], [[0.0]], inputs=["w_gust"], outputs=["y"],
+                     states=["x"])
+    with pytest.raises(ValueError, match=match):
+        response_psd(sys, [0.0, 1.0], SIGMA, LENGTH, AIRSPEED)
+    assert np.isfinite(response_psd(sys, [1.0], SIGMA, LENGTH, AIRSPEED).psd["y"][0])
+
+
 def test_one_minus_cosine_gust_shape():
     length = 25 * CHORD  # 14 CFR 23.333(c): 25 chords
     t = np.linspace(0.0, 2.0, 2001)
