@@ -69,6 +69,9 @@ def test_short_period_model_refuses_other_systems():
         us.short_period_model(control.ss(np.eye(2), np.ones((2, 1)), np.eye(2), 0))
     with pytest.raises(TypeError, match="name"):
         us.short_period_model(us.longitudinal_model(PAPER, "quasisteady"), name=3)
+    # outputs u and theta only: the reduction drops both, nothing is left
+    with pytest.raises(ValueError, match="sys has no output other than u and theta"):
+        us.short_period_model(us.LongitudinalModel(PAPER, "quasisteady").statespace(["u", "theta"]))
 
 
 def test_short_period_model_name_is_sanitised_like_a_model_name():
@@ -99,6 +102,19 @@ def test_handling_qualities(preset, aerodynamics):
         eig = np.linalg.eigvals(_two_state(ac, aerodynamics != "quasisteady")[0])
         assert hq.frequency == pytest.approx(abs(eig[0]), rel=1e-10)
         assert hq.damping == pytest.approx(-eig[0].real / abs(eig[0]), rel=1e-10)
+
+
+def test_handling_qualities_refuses_a_model_with_options_and_an_overdamped_short_period():
+    model = us.LongitudinalModel(PAPER, "quasisteady")
+    for options in ({"aerodynamics": "unsteady"}, {"fits": FITS["paper"]}):
+        with pytest.raises(TypeError, match="a LongitudinalModel brings its aerodynamics and fits"):
+            us.handling_qualities(model, **options)
+    # Cm_q = -100: the hand-built two-state matrix (no u coupling in the paper's
+    # preset, so it is the whole rigid body) has two real roots: no short period.
+    heavy = PAPER.replace(cm_q=-100.0)
+    assert np.all(np.linalg.eigvals(_two_state(heavy, False)[0]).imag == 0.0)
+    with pytest.raises(ValueError, match="Navion: the model has no oscillatory short period"):
+        us.handling_qualities(heavy)
 
 
 def test_alpha_dot_recovery_numbers():
