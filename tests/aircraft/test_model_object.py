@@ -122,6 +122,11 @@ def test_modes_table_refuses_what_it_cannot_name():
         us.modes_table(QUASI.statespace(), airspeed=73.152)
     with pytest.raises(TypeError, match="brings its airspeed"):
         us.modes_table(MODEL, chord=1.7)
+    # a reference with lag states (the unsteady model itself) names nothing
+    with pytest.raises(ValueError, match=r"reference must be the quasi-steady model \(states "
+                                         r"\['u', 'alpha', 'q', 'theta'\]\); got the states "
+                                         r"\['u', 'alpha', 'q', 'theta', 'CL_w_lag1'"):
+        us.modes_table(MODEL.statespace(), reference=MODEL.statespace(), chord=1.7)
 
 
 def test_mode_table_reads_by_name_and_to_pandas():
