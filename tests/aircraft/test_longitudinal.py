@@ -183,6 +183,20 @@ def test_model_arguments_are_checked(navion_aircraft):
         integrate_longitudinal(navion_aircraft, t, np.zeros(5))
 
 
+@pytest.mark.parametrize("options, match", [
+    # a window so long that its 3001 samples (FIT_GRID_POINTS: one per 6.7
+    # half-chords) do not resolve the wing's fastest rate, then (one per 1.7)
+    # the tail lift's, the wing's still resolved
+    ({"s_max": 20000.0}, "the wing-lift fit failed: the fastest rate"),
+    ({"s_max": 5000.0}, "the wing-tail constants could not be fitted: .*tail lift: the fastest"),
+    # no order up to 16 meets it (the best is about 5e-6)
+    ({"ei_rtol": 1e-12}, "ei_rtol: rtol = 1e-12 cannot be met with max_order = 16"),
+])
+def test_fits_that_fail_are_refused(navion_aircraft, options, match):
+    with pytest.raises(ValueError, match=match):
+        us.fit_aerodynamics(navion_aircraft, **options)
+
+
 def test_modes_table_of_a_model_with_lag_states_needs_its_reference(navion_aircraft,
                                                                     navion_unsteady):
     with pytest.raises(ValueError, match="give reference="):
