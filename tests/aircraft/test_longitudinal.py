@@ -181,6 +181,10 @@ def test_model_arguments_are_checked(navion_aircraft):
         integrate_longitudinal(navion_aircraft, t**2, np.zeros(11))
     with pytest.raises(ValueError, match="elevator must have the shape"):
         integrate_longitudinal(navion_aircraft, t, np.zeros(5))
+    for kernels in ({"wing": np.ones_like}, [np.ones_like] * 3):  # not the three keyed kernels
+        with pytest.raises(TypeError, match="kernels must be a dict with the keys 'wing', 'tail' "
+                                            "and 'downwash'"):
+            integrate_longitudinal(navion_aircraft, t, np.zeros(11), kernels=kernels)
 
 
 @pytest.mark.parametrize("options, match", [
