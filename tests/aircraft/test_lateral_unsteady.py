@@ -279,6 +279,10 @@ def test_the_builder_builds_the_unsteady_model_at_its_values():
     (lambda: us.estimate_fin(AC, volume_coefficient=0.0), ValueError, "volume_coefficient"),
     (lambda: UNSTEADY.builder(["cn_r"], structure="roll_yaw"), ValueError, "quasi-steady only"),
     (lambda: QS.statespace(outputs=["CY_v"]), ValueError, "outputs"),
+    # a fin of A_eff = 155 whose vortex starts 1000 half-chords away: over the
+    # fit window its indicial lift supports fewer than the FIN_LIFT_TERMS = 3
+    (lambda: us.LateralModel(AC, "unsteady", fin=FIN.replace(aspect_ratio=100.0, x0=1000.0))
+     .statespace(), ValueError, "the fin's lift fit failed: term 3 .* carries no amplitude"),
 ])
 def test_bad_input_is_refused_by_name(call, error, match):
     with pytest.raises(error, match=match):
