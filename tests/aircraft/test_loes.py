@@ -180,6 +180,14 @@ def test_a_measured_response_needs_its_airspeed_and_enough_points():
         us.fit_loes(frd, airspeed=60.0, outputs=["n_z"])
 
 
+def test_more_than_two_outputs_are_refused_though_the_model_has_them():
+    # the fit takes q and at most n_z; alpha is an output of the model
+    sys = us.LongitudinalModel(us.navion(), "quasisteady").statespace(["q", "n_z", "alpha"])
+    with pytest.raises(ValueError, match=r"outputs must be the pitch rate and at most the load "
+                                         r"factor; got \['q', 'n_z', 'alpha'\]"):
+        us.fit_loes(sys, outputs=["q", "n_z", "alpha"])
+
+
 def test_the_plot_draws_both_responses_with_units():
     import matplotlib.pyplot as plt
     model = us.LongitudinalModel(us.navion(), "unsteady")
