@@ -107,6 +107,12 @@ def test_on_duhamel_data_the_exact_kernels_find_the_truth_and_the_lag_states_do_
 def test_bad_variants_and_names_are_refused():
     with pytest.raises(ValueError, match="no exact form"):
         us.LongitudinalModel(AIRCRAFT, "quasisteady_alpha_dot").exact_response()
+    offset = us.LongitudinalModel(AIRCRAFT, "unsteady",
+                                  sensors=us.SensorPositions(accelerometer=(2.0, 0.0)))
+    for call in (offset.exact_response, offset.exact_builder):  # the kernels see the cg only
+        with pytest.raises(ValueError, match=r"exact-kernel response is of sensors at the cg; this "
+                                             r"model has SensorPositions\(accelerometer=\(2.0"):
+            call()
     with pytest.raises(ValueError, match="does not take"):
         MODEL.exact_builder(["Cmq", "b"])
     with pytest.raises(ValueError, match="does not take"):
