@@ -84,6 +84,15 @@ def test_trim_balances_the_forces_at_another_airspeed():
     assert us.NonlinearTrim.from_dict(trim.to_dict()) == trim
 
 
+def test_an_airspeed_without_a_level_flight_found_is_refused():
+    # at 1 mm/s (dynamic pressure 6e-7 Pa) the solver, started at alpha = 0 and
+    # the drag, is left with a residual of the weight's order, far above TRIM_TOLERANCE
+    builder = us.NonlinearLongitudinalBuilder(us.navion("complete"))
+    with pytest.raises(ValueError, match=r"airspeed: no level flight found at 0\.001 m/s \(a "
+                                         r"residual of [0-9.e+]+ left"):
+        builder.trim(airspeed=1e-3)
+
+
 def _difference(amplitude):
     """Max |nonlinear - linear| of alpha, q and n_z for an elevator doublet of `amplitude`."""
     ac = trimmed(us.navion("complete"))
