@@ -419,6 +419,13 @@ def test_six_dof_model_is_the_two_blocks_side_by_side():
     assert sys.state_labels[n:][0].endswith("_beta")
 
 
+def test_six_dof_model_refuses_an_alpha_dot_lateral_block_naming_lateral():
+    # checked before the lateral model is built, so the message names lateral
+    # (LateralModel's own refusal would name aerodynamics)
+    with pytest.raises(ValueError, match="^lateral 'quasisteady_alpha_dot' has the alpha-dot lag"):
+        us.six_dof_model(AC, "quasisteady", lateral="quasisteady_alpha_dot")
+
+
 def _yaw_damper_roots(gain, tau):
     """Closed-loop roots of rudder = gain * washout(r), the loop joined by signal names."""
     lat = MODEL.statespace(outputs=["beta", "p", "r", "phi"])
