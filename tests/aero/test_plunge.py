@@ -150,6 +150,25 @@ def test_plunge_rejects_bad_input():
         WingTailConfiguration(JONES_FEHLNER_GEOMETRY, -3.363, 0.5, PAPER_CONSTANTS)
     with pytest.raises(ValueError, match="chord must be given"):
         plunge_tail_lift_model(CFG, time_base=TimeBase("seconds", airspeed=70.0))
+    # the Ei term's best relative error is 4.8e-6 at 16 states (the Jones-Fehlner delay)
+    with pytest.raises(ValueError, match=r"^ei_rtol: rtol = 1e-12 cannot be met"):
+        plunge_tail_lift_model(CFG, time_base="half_chords", ei_rtol=1e-12)
+    # a window of 1e6 half-chords: one sample every 333, too coarse for either rate
+    with pytest.raises(ValueError, match=r"^the constants could not be fitted: downwash: .*do "
+                                         r"not resolve it"):
+        WingTailConfiguration.from_geometry(JONES_FEHLNER_GEOMETRY, 3.363, 0.5, s_max=1e6)
+
+
+def test_a_fourier_integral_quadpack_cannot_converge_is_refused_not_returned():
+    # a tail 100 half-chords back: at omega = 1e-3 (the lowest taken by QAWF, SMALL_OMEGA)
+    # QUADPACK reports bad integrand behaviour in the cycles (measured, scipy 1.17); the
+    # number it returns with that report is not given as the response
+    far = WingTailGeometry(aspect_ratio=6.0, tail_aspect_ratio=3.0, chord_ratio=2.0,
+                           tail_arm=100.0)
+    config = WingTailConfiguration(far, 3.0, 0.4, PAPER_CONSTANTS)
+    with pytest.raises(RuntimeError, match=r"^the Fourier integral did not converge at "
+                                           r"omega = 0\.001: "):
+        plunge_tail_lift([1e-3], config, "indicial")
 
 
 def test_indicial_downwash_against_independent_principal_value_transform():

@@ -54,6 +54,11 @@ def test_a_thread_pool_is_an_executor():
     (lambda: ex.estimate_case("quasisteady_on_unsteady", parameters=["Cmq"],
                               initial={"Czde": -0.5}), ValueError,
      r"parameters \['Cmq'\] and the names of initial \['Czde'\] differ"),
+    (lambda: ex.estimate_case("quasisteady_on_quasisteady", initial={}, duration=10.0),
+     TypeError, "initial must be a nonempty dict of parameter name -> value"),
+    (lambda: ex.estimate_case("quasisteady_on_quasisteady", initial=[("Cmq", -10.0)],
+                              duration=10.0),
+     TypeError, "initial must be a nonempty dict of parameter name -> value"),
     # a pulse no sample falls in, or of zero amplitude, gave 0/0 relative errors
     # a repeated case or input ran every seed twice and counted it twice (n = 2 x seeds)
     (lambda: ex.monte_carlo([1], cases=("quasisteady_on_unsteady",) * 2, progress=False),
@@ -89,3 +94,12 @@ def test_parameters_and_initial_naming_the_same_parameters_are_accepted():
     assert list(frame.columns[:2]) == ["true", "estimate"]
     assert frame.loc["Cmq", "true"] == both.true["Cmq"]
     assert frame.loc["Cmq", "estimate"] == both.result.params["Cmq"]
+
+
+def test_table1_refuses_a_case_whose_estimate_did_not_converge():
+    # one pulse seen in q alone: the first case's fitted response stays within 3 noise
+    # levels (measured: 1.2), which the estimator reports as not converged; a table of it
+    # would print estimates that are not
+    with pytest.raises(RuntimeError, match=r"^case quasisteady_on_unsteady: the estimator did "
+                                           r"not converge: "):
+        ex.table1(input_kind="pulse", outputs=("q",))
