@@ -117,6 +117,30 @@ def test_handling_qualities_refuses_a_model_with_options_and_an_overdamped_short
         us.handling_qualities(heavy)
 
 
+def test_an_overdamped_short_period_leaves_the_phugoid_named_phugoid():
+    # The complete Navion at Cm_q = -100: the short period's roots are real (the
+    # hand-built two-state matrix of the alpha-q motion has two real roots), so the
+    # complete model's one oscillation is the phugoid: the speed moves in it far more
+    # than alpha and q (scaled eigenvector u/U, alpha, q c/2U, theta). Before, it was
+    # named "short period" and handling_qualities reported a 0.1 rad/s short period
+    # with a reduction error of 2200 %.
+    heavy = us.navion("complete").replace(cm_q=-100.0)
+    assert np.all(np.linalg.eigvals(_two_state(heavy, False)[0]).imag == 0.0)
+    model = us.LongitudinalModel(heavy, "quasisteady")
+    names = [mode.name for mode in model.modes()]
+    assert names.count("phugoid") == 1 and "short period" not in names
+    sys = model.statespace()
+    values, vectors = np.linalg.eig(sys.A)
+    k = int(np.argmax(values.imag))
+    scale = np.array([1.0 / heavy.condition.airspeed, 1.0,
+                      heavy.airframe.wing_chord / (2.0 * heavy.condition.airspeed), 1.0])
+    v = np.abs(vectors[:, k] * scale) ** 2
+    assert v[0] > v[1] + v[2]  # u dominates alpha and q: a phugoid
+    assert model.modes()["phugoid"].eigenvalue == pytest.approx(values[k], rel=1e-12)
+    with pytest.raises(ValueError, match="no oscillatory short period"):
+        us.handling_qualities(heavy)
+
+
 def test_alpha_dot_recovery_numbers():
     rec = us.alpha_dot_recovery(PAPER, fits=FITS["paper"])
     freq = rec.values["short period frequency"]

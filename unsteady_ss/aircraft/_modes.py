@@ -256,7 +256,7 @@ def modes_of(sys, airspeed, chord, reference=None):
     if reference is not None:
         _name_by_reference(modes, modes_of(reference, airspeed, chord))
     modes.sort(key=lambda m: m[2])
-    return ModeTable(tuple(Mode(*m[:-1]) for m in modes))
+    return ModeTable(tuple(Mode(*m[:-2]) for m in modes))
 
 
 def resolve_mode_arguments(sys, airspeed, chord, reference):
@@ -286,7 +286,7 @@ def resolve_mode_arguments(sys, airspeed, chord, reference):
 
 
 def _eigen_modes(a, scale, index):
-    """``[name, eigenvalue, |lambda|, damping, tau, share, alpha-q share]`` per mode.
+    """``[name, eigenvalue, |lambda|, damping, tau, share, alpha-q share, u share]`` per mode.
 
     One row per real eigenvalue and per complex pair (its upper member);
     names are provisional: integrators, "rigid-body" or "aerodynamic lag".
@@ -310,17 +310,27 @@ def _eigen_modes(a, scale, index):
             name = "rigid-body" if share > 0.5 else "aerodynamic lag"
         modes.append([name, complex(lam) if abs(lam.imag) > EIGENVALUE_RTOL * max(1.0, mag)
                       else complex(lam.real), float(mag), damping, tau, share,
-                      float(v[alpha] ** 2 + v[q] ** 2)])
+                      float(v[alpha] ** 2 + v[q] ** 2), float(v[u] ** 2)])
     return modes
 
 
 def _name_oscillations(modes):
-    """The oscillatory rigid-body mode with most alpha-q share is the short period."""
+    """The oscillatory rigid-body mode with most alpha-q share is the short period, if
+    alpha and q move in it more than the speed does; the others are phugoids.
+
+    In the scaled eigenvector (u / U, q c / 2U) a short period moves at nearly
+    constant speed and a phugoid at nearly constant alpha (the classical
+    picture of the two modes, e.g. Etkin & Reid, *Dynamics of Flight*): the
+    Navion's short period has
+    an alpha-q share of 0.59, its phugoid 0.002. So where the short period
+    is overdamped (two real roots), the one oscillation left is the
+    phugoid, not a short period.
+    """
     oscillatory = [m for m in modes if m[0] == "rigid-body"
                    and abs(m[1].imag) > EIGENVALUE_RTOL * max(1.0, m[2])]
-    oscillatory.sort(key=lambda m: m[-1], reverse=True)
+    oscillatory.sort(key=lambda m: m[-2], reverse=True)
     for k, m in enumerate(oscillatory):
-        m[0] = "short period" if k == 0 else "phugoid"
+        m[0] = "short period" if k == 0 and m[-2] > m[-1] else "phugoid"
 
 
 def _name_integrators(modes):
