@@ -83,6 +83,10 @@ def test_read_flight_data_errors_name_the_column(tmp_path):
         read_flight_data(good, COLUMNS, inputs=["rudder"])
     with pytest.raises(ValueError, match="map one column to the time signal 'time'"):
         read_flight_data(good, {"DE": "elevator", "Q": "q"}, inputs=["elevator"])
+    with pytest.raises(ValueError, match=r"columns must map at least one measured output"):
+        read_flight_data(good, {"Time": "time", "DE": "elevator"}, inputs=["elevator"])
+    with pytest.raises(ValueError, match="units names the column 'QQ', which columns does not read"):
+        read_flight_data(good, COLUMNS, inputs=["elevator"], units={"QQ": "deg/s"})
     rows = [",".join(repr(float(x)) for x in r) for r in np.column_stack(
         [T, DE_DEG, ALPHA_DEG, Q_DEGS, V_KT, H_FT, NZ_G])]
     nan = list(rows)
