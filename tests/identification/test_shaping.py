@@ -88,6 +88,19 @@ def test_a_stationary_start_of_a_filter_that_is_not_stable_is_refused(kind, pole
     assert fit.iterations == 1 and set(fit.input_noise["w"]) == {"sigma"}
 
 
+@pytest.mark.parametrize("kind", ["linear", "nonlinear"])
+def test_a_filter_state_named_as_a_model_state_is_refused(kind):
+    # reference: the model's one state is "x" (model, nonlinear above); the filter's is
+    # named "x" too, so the filter's states and the model's could not be told apart
+    def named_x(p):
+        return control.ss([[-1.0]], [[np.sqrt(2.0) * p["sigma"]]], [[1.0]], [[0.0]],
+                          states=["x"], inputs=["n"], outputs=["w"])
+
+    with pytest.raises(ValueError, match=r"^input_noise: the shaping filters' states must be "
+                                         r"named apart from the model's .*got \['x', 'x'\]"):
+        _fit(kind, us.ShapingFilter(named_x, {"sigma": 0.5}))
+
+
 def test_a_start_outside_the_filters_bounds_is_refused_naming_it():
     # reference: the bounds as given, and the builder's own ({"sigma": (0, None)}) by default
     with pytest.raises(ValueError, match=r"^ShapingFilter\.initial\['sigma'\] must be in "
