@@ -206,3 +206,19 @@ def test_bad_data_refused_by_name():
                                                     {"theta": z}))
     with pytest.raises(TypeError, match="data"):
         us.flight_path_reconstruction("record")
+    longitudinal = {"a_x": z, "a_z": z - G, "q": z}
+    with pytest.raises(ValueError, match=r"data\.input_delays: known input delays are not "):
+        us.flight_path_reconstruction(us.FlightData(t, longitudinal, {"V": z + 50},
+                                                    input_delays={"q": DT}))
+    with pytest.raises(ValueError, match=r"data\.outputs must hold one of \['V', 'alpha', "):
+        us.flight_path_reconstruction(us.FlightData(t, longitudinal, {"n_z": z}))
+    one = us.FlightData(t, longitudinal, {"V": z + 50})
+    with pytest.raises(ValueError, match=r"data\[1\]: every manoeuvre must have the same "
+                                         r"kinematic inputs and outputs"):
+        us.flight_path_reconstruction([one, us.FlightData(t, longitudinal,
+                                                          {"V": z + 51, "theta": z})])
+    # 8 samples, under the smoothing window (11): q cannot be differentiated for qdot
+    eight = us.FlightData(t[:8], {k: v[:8] for k, v in longitudinal.items()}, {"V": z[:8] + 50})
+    with pytest.raises(ValueError, match=r"data\.inputs must hold 'qdot' for the "
+                                         r"accelerometer's position: the record is shorter"):
+        us.flight_path_reconstruction(eight, sensor_positions={"accelerometer": (1.0, 0.0, 0.0)})
