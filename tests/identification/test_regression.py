@@ -313,3 +313,34 @@ def test_regression_start_refusals_name_what_is_missing():
         us.regression_start(builder, {"mq": -1.0}, data, window=12)
     with pytest.raises(TypeError, match="data"):
         us.regression_start(builder, {"mq": -1.0}, "data.csv")
+
+
+def test_regression_start_refuses_what_the_regression_cannot_take():
+    builder = _ShortPeriod()
+    data = _flight(builder, {})
+
+    def whole(params):  # a builder that takes whole numbers only: no step of mq is built
+        if params["mq"] != round(params["mq"]):
+            raise ValueError("mq must be a whole number")
+        return builder(params)
+
+    # the step is PARAMETER_STEP (1e-4) of max(|mq|, 1) = 2
+    with pytest.raises(ValueError, match=r"builder refused mq within 0\.0002 of .*-2\.0.* on "
+                                         "either side"):
+        us.regression_start(whole, {"mq": -2.0}, data)
+    # 20 samples: fewer than two windows of 11 and the 4 the fit needs
+    short = us.FlightData(data.time[:20], {"u": data.inputs["u"][:20]},
+                          {k: v[:20] for k, v in data.outputs.items()})
+    with pytest.raises(ValueError, match=r"data has 20 samples: too few for a window of 11 "
+                                         r"\(at least 26\)"):
+        us.regression_start(builder, {"mq": -1.0}, short)
+    # a constant input: its column in the equation of a is the bias column, scaled
+    flat = us.FlightData(data.time, {"u": np.full(data.time.size, 0.05)}, data.outputs)
+    with pytest.raises(ValueError, match=r"the data do not separate the regressors "
+                                         r"\[\['u', '1'\]\] of the state equation of 'a'"):
+        us.regression_start(builder, {"zd": -0.3, "mq": -1.0}, flat)
+    # two parameters that enter A only as their sum ma = m1 + m2
+    with pytest.raises(ValueError, match=r"the regressed entries do not determine the "
+                                         r"parameters \[\['m1', 'm2'\]\] together"):
+        us.regression_start(lambda p: builder({"ma": p["m1"] + p["m2"]}),
+                            {"m1": -4.0, "m2": -3.0}, data)
