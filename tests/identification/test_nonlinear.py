@@ -402,3 +402,39 @@ def test_a_builder_whose_functions_cannot_run_or_that_turns_linear_is_refused():
     with pytest.raises(TypeError, match=r"builder must return a control\.NonlinearIOSystem each "
                                         r"time \(its first model was one\); got StateSpace"):
         us.output_error(turns_linear, {"k": 4.0}, data)
+
+
+def test_a_diverging_start_is_refused_naming_initial():
+    # a softening spring of negative stiffness, x'' = 4 x + 2 x^3 - 0.6 x' + u: the
+    # duffing record's input drives it past any bound in finite time (x^3), so its
+    # response at the start is not finite whichever estimator simulates it
+    data = duffing_record(dt=0.1, duration=4.0)
+    escaping = {"k": -4.0, "c": 0.6, "e": -2.0}
+    with pytest.raises(ValueError, match=r"^initial: the starting model's response overflows "
+                                         r"\(the nonlinear model's response is not finite"):
+        us.output_error(duffing, escaping, data)
+    with pytest.raises(ValueError, match=r"^initial: the model's response at the start values "
+                                         "is not finite"):
+        us.filter_error(duffing, escaping, data, process_noise={"v": 0.01})
+
+
+def _nonlinear_lag(p):
+    """x' = -a x + b u as a control.nlsys."""
+    return control.nlsys(lambda t, x, u, q: -q["a"] * x + q["b"] * u, None, params=dict(p),
+                         states=["x"], inputs=["u"], outputs=["x"])
+
+
+def test_a_trial_step_to_a_diverging_model_is_a_failed_step():
+    # reference: the linear lag's response by control.forced_response (a = 1, b = 2).
+    # From a = 20 the model's response is about b u / a, its sensitivity to a about
+    # -b u / a^2: the first Gauss-Newton steps go to a of -400 to -880, lags growing
+    # as exp(|a| t) whose responses overflow over the 5 s. Each such trial is a failed
+    # step (damped further), not an error, and the fit reaches the truth.
+    t = np.arange(0.0, 5.0, 0.05)
+    u = np.sign(np.sin(0.7 * t))
+    y = control.forced_response(control.ss([[-1.0]], [[2.0]], [[1.0]], [[0.0]]), t, u).outputs
+    fit = us.output_error(_nonlinear_lag, {"a": 20.0, "b": 2.0},
+                          us.FlightData(t, {"u": u}, {"x": y}))
+    assert fit.success, fit.message
+    assert fit.params["a"] == pytest.approx(1.0, rel=1e-6)
+    assert fit.params["b"] == pytest.approx(2.0, rel=1e-6)
