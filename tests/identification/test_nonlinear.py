@@ -438,3 +438,24 @@ def test_a_trial_step_to_a_diverging_model_is_a_failed_step():
     assert fit.success, fit.message
     assert fit.params["a"] == pytest.approx(1.0, rel=1e-6)
     assert fit.params["b"] == pytest.approx(2.0, rel=1e-6)
+
+
+def test_a_filter_without_a_riccati_solution_at_the_start_is_refused_naming_initial():
+    # x' = -a x + b u measured, w' = c w unmeasured and unstable (c > 0) and driven by
+    # process noise: no gain can keep the error of w bounded (the pair (Phi, C) is not
+    # detectable), so the Riccati equation has no stabilising solution (scipy's
+    # solve_discrete_are: "Failed to find a finite solution"), though the model's own
+    # response, with w(0) = 0, is finite
+    def hidden_growth(p):
+        return control.nlsys(lambda t, x, u, q: np.array([-q["a"] * x[0] + q["b"] * u[0],
+                                                          q["c"] * x[1]]),
+                             lambda t, x, u, q: x[:1], params=dict(p), states=["x", "w"],
+                             inputs=["u"], outputs=["x"])
+
+    t = np.arange(0.0, 5.0, 0.05)
+    u = np.sign(np.sin(0.7 * t))
+    y = control.forced_response(control.ss([[-1.0]], [[2.0]], [[1.0]], [[0.0]]), t, u).outputs
+    data = us.FlightData(t, {"u": u}, {"x": y + 0.01 * np.cos(17 * t)})
+    with pytest.raises(ValueError, match=r"^initial: the filter fails at the start values"):
+        us.filter_error(hidden_growth, {"a": 1.2, "b": 1.8, "c": 0.1}, data,
+                        process_noise={"w": 0.1})
