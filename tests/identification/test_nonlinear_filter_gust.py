@@ -160,3 +160,37 @@ def test_nonlinear_aircraft_against_its_linearisation_for_small_inputs():
         want = ref.params.get(k, ref.input_noise["w_gust"].get(k))
         assert abs(got - want) < 0.25 * ref.std[k], k
         assert fit.std[k] == pytest.approx(ref.std[k], rel=0.05), k
+
+
+def test_a_stationary_start_keeps_a_trial_filter_stable():
+    # x' = -x + 2 u + w, the gust w a first-order Gauss-Markov process simulated here
+    # with the pole +0.3 (unstable: it grows as exp(0.3 t)), the filter's pole -r
+    # estimated. The likelihood pulls r towards -0.3, where the filter has no
+    # stationary distribution: the stationary start's term (Eq. 6 of the nonlinear
+    # filter: ln det (I + Delta G), Delta the stationary covariance less P) has then
+    # no positive determinant, and each such trial is a failed step (the fit, let
+    # run, converges at r = 0.019, the stable edge). Without the check the first
+    # step went to r = -0.40, and the fit "converged" at r = -0.27.
+    def model(p):
+        return control.nlsys(lambda t, x, u, q: q["a"] * x + q["b"] * u[0] + u[1], None,
+                             params=dict(p), states=["x"], inputs=["u", "w"], outputs=["x"])
+
+    def lag(p):
+        return control.ss([[-p["r"]]], [[p["s"]]], [[1.0]], [[0.0]], states=["w_lag"],
+                          inputs=["n"], outputs=["w"])
+
+    dt = 0.05
+    t = np.arange(0.0, 10.0, dt)
+    u = np.sign(np.sin(0.7 * t))
+    rng = np.random.default_rng(0)
+    gust = np.zeros(t.size)
+    for k in range(1, t.size):
+        gust[k] = np.exp(0.3 * dt) * gust[k - 1] + 0.3 * np.sqrt(dt) * rng.standard_normal()
+    x = control.forced_response(control.ss([[-1.0]], [[2.0, 1.0]], [[1.0]], [[0.0, 0.0]]), t,
+                                np.vstack([u, gust])).outputs[0]
+    data = us.FlightData(t, {"u": u}, {"x": x + 0.01 * rng.standard_normal(t.size)})
+    shaping = us.ShapingFilter(lag, {"r": 0.5, "s": 0.3}, bounds={"r": (None, None)})
+    fit = us.filter_error(model, {"a": -0.8, "b": 1.5}, data, input_noise={"w": shaping},
+                          options=us.OutputErrorOptions(max_iterations=1))
+    assert fit.iterations == 1
+    assert all(step.params["r"] > 0.0 for step in fit.history), fit.history
