@@ -149,6 +149,30 @@ def test_a_dead_worker_breaks_the_study_and_the_next_study_gets_a_new_pool():
     assert [run.params["a"] for run in got.runs] == list(range(6))
 
 
+def test_a_worker_killed_between_studies_breaks_the_next_and_the_one_after_gets_a_new_pool():
+    # a kept pool's idle worker killed (as the system's out-of-memory killer would):
+    # the pool is broken before the next study submits, whose first submit then
+    # raises BrokenProcessPool; that pool must not stay kept for the study after
+    import signal
+    import time
+    first = _pids(us.monte_carlo(worker_pid, range(4), workers=2, start_method="fork",
+                                 progress=False))
+    pool = {p.pid for p in multiprocessing.active_children()}  # the kept pool's processes
+    assert first <= pool and len(pool) == 2  # (fork starts both at once)
+    os.kill(min(first), signal.SIGKILL)  # one of this study's own workers
+    # the pool marks itself broken, then ends its other worker: once both are gone,
+    # the next submit finds it broken
+    deadline = time.monotonic() + 10.0
+    while pool & {p.pid for p in multiprocessing.active_children()}:
+        assert time.monotonic() < deadline, "the pool did not notice its dead worker"
+        time.sleep(0.01)
+    with pytest.raises(concurrent.futures.process.BrokenProcessPool):
+        us.monte_carlo(worker_pid, range(4), workers=2, start_method="fork", progress=False)
+    again = _pids(us.monte_carlo(worker_pid, range(4), workers=2, start_method="fork",
+                                 progress=False, keep_workers=False))
+    assert again and not again & pool  # a new pool
+
+
 class ResultOnly:
     """A minimal executor: ``submit`` runs at once; its futures have ``result()`` and nothing
     else (no ``concurrent.futures`` machinery, as dask's futures have none)."""
