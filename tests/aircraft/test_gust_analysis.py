@@ -117,7 +117,7 @@ def test_lyapunov_leaves_out_unobserved_integrators_and_refuses_observed_ones():
 
 @pytest.mark.parametrize("rate, match", [
     (0.0, "omega: a pole of 'y' per the gust lies on the imaginary axis"),
-    (-1e-200, "omega: the PSD of 'y' overflows at omega = ")])
+    (-1e-200, r"omega: the PSD of 'y' overflows at omega = 0\.0 \(a pole")])
 def test_response_psd_refuses_a_frequency_at_a_pole_naming_omega_and_the_output(rate, match):
     # dx/dt = rate x + w_gust, y = x: at omega = 0 an integrator (rate 0) makes
     # the solve singular; a pole 1e-200 from the axis gives |H(0)|^2 = 1e400,

@@ -286,6 +286,6 @@ def test_a_builder_refusing_both_sides_of_a_start_value_has_no_derivative():
             raise ValueError("b is fixed")
         return builder(p)
     fd = us.fourier_transform(us.FlightData(T, {"elevator": U}, {"q": CLEAN}), OMEGA[:20])
-    with pytest.raises(ValueError, match=r"the builder refuses 'b' on both sides of .*4\.0.* "
-                                         r"\(step .*\): no derivative"):
+    with pytest.raises(ValueError, match=r"the builder refuses 'b' on both sides of 4\.0 "
+                                         r"\(step [0-9.e-]+\): no derivative"):
         us.frequency_output_error(fixed_b, TRUTH, fd)

@@ -325,7 +325,7 @@ def test_regression_start_refuses_what_the_regression_cannot_take():
         return builder(params)
 
     # the step is PARAMETER_STEP (1e-4) of max(|mq|, 1) = 2
-    with pytest.raises(ValueError, match=r"builder refused mq within 0\.0002 of .*-2\.0.* on "
+    with pytest.raises(ValueError, match=r"builder refused mq within 0\.0002 of -2\.0 on "
                                          "either side"):
         us.regression_start(whole, {"mq": -2.0}, data)
     # 20 samples: fewer than two windows of 11 and the 4 the fit needs

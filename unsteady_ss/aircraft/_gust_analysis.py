@@ -509,7 +509,7 @@ def response_psd(sys, omega, sigma, length_scale, airspeed=None, *, outputs=None
     for k, v in psd.items():
         if not np.all(np.isfinite(v)):
             raise ValueError(f"omega: the PSD of {k!r} overflows at omega = "
-                             f"{omega[~np.isfinite(v)][0]!r} (a pole of the model near that "
+                             f"{float(omega[~np.isfinite(v)][0])!r} (a pole of the model near that "
                              f"frequency, e.g. an integrator near omega = 0): {_LEAVE_OUT}")
     return ResponsePSD(omega, np.asarray(phi), psd, sigma, length_scale,
                        airspeed, model)

@@ -860,7 +860,7 @@ def _jacobian(model, theta):
             columns.append(sides[0][0] * (sides[0][1] - here) / step)
         else:
             raise ValueError(f"the builder refuses {model.names[i]!r} on both sides of "
-                             f"{theta[i]!r} (step {step!r}): no derivative")
+                             f"{float(theta[i])!r} (step {float(step)!r}): no derivative")
     return np.array(columns)
 
 

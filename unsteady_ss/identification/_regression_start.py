@@ -221,7 +221,7 @@ def _jacobian(builder, names, theta, model):
             slopes.append((_stacked(other) - base) / h)
             break
         else:
-            raise ValueError(f"builder refused {name} within {step:g} of {theta[k]!r} on "
+            raise ValueError(f"builder refused {name} within {step:g} of {float(theta[k])!r} on "
                              "either side: its dependence cannot be taken there")
     return np.array(slopes)
 
