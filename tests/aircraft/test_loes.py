@@ -188,6 +188,30 @@ def test_more_than_two_outputs_are_refused_though_the_model_has_them():
         us.fit_loes(sys, outputs=["q", "n_z", "alpha"])
 
 
+@pytest.mark.parametrize("outputs", [["n_z", "q"], ["alpha"], ["alpha", "n_z"], ["q", "alpha"]])
+def test_outputs_in_the_wrong_place_are_refused(outputs):
+    # Before: fitted silently by position, ["n_z", "q"] giving a 14.2 rad/s "short period"
+    # (the model's is 6.3) and ["alpha"] alpha's response as the pitch rate's.
+    sys = us.LongitudinalModel(us.navion(), "quasisteady").statespace(["q", "n_z", "alpha"])
+    with pytest.raises(ValueError, match=r"outputs are the pitch rate, then the load factor: "
+                                         r"'q' and 'n_z' of this response, in that order"):
+        us.fit_loes(sys, outputs=outputs)
+
+
+def test_outputs_of_other_names_are_taken_in_order():
+    # A response that names its signals otherwise: the first is the pitch rate, the second
+    # the load factor, the same fit as of the same response named q and n_z.
+    model = us.LongitudinalModel(us.navion(), "quasisteady")
+    sys = model.statespace(["q", "n_z"])
+    renamed = control.ss(sys.A, sys.B, sys.C, sys.D, inputs=sys.input_labels,
+                         outputs=["pitch_rate", "load_factor"], states=sys.state_labels)
+    airspeed = model.aircraft.condition.airspeed
+    own = us.fit_loes(sys)
+    other = us.fit_loes(renamed, outputs=["pitch_rate", "load_factor"], airspeed=airspeed)
+    assert other.frequency == pytest.approx(own.frequency, rel=1e-12)
+    assert other.cap == pytest.approx(own.cap, rel=1e-12)
+
+
 def test_the_plot_draws_both_responses_with_units():
     import matplotlib.pyplot as plt
     model = us.LongitudinalModel(us.navion(), "unsteady")

@@ -309,8 +309,9 @@ def fit_loes(response, *, omega=None, airspeed=None, input=None, outputs=None):
         The elevator (default ``"elevator"``, or the only input).
     outputs : sequence of str, optional
         The pitch rate [rad/s], and optionally the load factor [g] fitted
-        with it (default ``("q", "n_z")``, or ``("q",)`` if the response
-        has no ``n_z``).
+        with it, in that order (default ``("q", "n_z")``, or ``("q",)`` if
+        the response has no ``n_z``). A response with an output named
+        ``q`` (``n_z``) has that one as its pitch rate (load factor).
 
     Returns
     -------
@@ -321,7 +322,9 @@ def fit_loes(response, *, omega=None, airspeed=None, input=None, outputs=None):
     TypeError
         For a response of another type.
     ValueError
-        For signals the response lacks, too few frequencies in the band
+        For signals the response lacks or in the wrong place (``n_z`` as
+        the pitch rate, ``alpha`` where the response has ``q``), too few
+        frequencies in the band
         (fewer than twice the parameters), a missing airspeed.
 
     See Also
@@ -350,6 +353,11 @@ def fit_loes(response, *, omega=None, airspeed=None, input=None, outputs=None):
                          choices=tuple(response.output_labels), nonempty=True))
     if len(outs) > 2:
         raise ValueError(f"outputs must be the pitch rate and at most the load factor; got {outs}")
+    misplaced = [k for k, own in zip(outs, ("q", "n_z")) if own in response.output_labels
+                 and k != own]  # the response names its pitch rate (load factor): that one
+    if misplaced:
+        raise ValueError(f"outputs are the pitch rate, then the load factor: 'q' and 'n_z' of "
+                         f"this response, in that order; got {outs}")
     airspeed = model_airspeed(response, airspeed)
     w, h = _high_order(response, omega, name_in, outs)
     x, gains, result = _fit(w, h)
