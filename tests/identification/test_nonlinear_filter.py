@@ -145,3 +145,38 @@ def test_noise_free_nonlinear_filter_error_converges_to_output_error():
         assert fit.params[k] == pytest.approx(oe.params[k], rel=1e-8), k
     for k, v in fit.diagnostics.rms_error.items():  # the innovations at rounding
         assert v < 1e-9 * np.sqrt(np.mean(data.outputs[k] ** 2)), k
+
+
+def test_a_builder_refusing_a_difference_step_beside_the_estimate_fails_the_bounds():
+    # x' = a x + b u + w (Euler, process noise 0.3), measured in noise 0.02. The same fit
+    # with a builder that refuses a below the estimate less 1e-9: the iteration never
+    # steps there, but the bounds' central differences do. Before: TypeError "cannot
+    # unpack non-iterable NoneType" from the result; now the estimate with success=False.
+    dt, rng = 0.05, np.random.default_rng(1)
+    t = np.arange(0.0, 30.0, dt)
+    u = np.sign(np.sin(0.7 * t))
+    x = np.zeros(t.size)
+    for k in range(t.size - 1):
+        x[k + 1] = x[k] + dt * (-x[k] + 2.0 * u[k]) + np.sqrt(dt) * 0.3 * rng.standard_normal()
+    data = us.FlightData(t, {"u": u}, {"x": x + 0.02 * rng.standard_normal(t.size)})
+
+    def rhs(t, x, u, p):
+        return p["a"] * x + p["b"] * u
+
+    def builder(limit):
+        def build(p):
+            if p["a"] < limit:
+                raise ValueError("a is below its limit")
+            return control.nlsys(rhs, None, params=dict(p), states=["x"], inputs=["u"],
+                                 outputs=["x"])
+        return build
+
+    start, noise = {"a": -0.8, "b": 1.5}, {"x": 0.1}
+    free = us.filter_error(builder(-np.inf), start, data, process_noise=noise)
+    assert free.success, free.message
+    a = free.params["a"]
+    edge = us.filter_error(builder(a - 1e-9 * abs(a)), start, data, process_noise=noise)
+    assert not edge.success
+    assert edge.message == "stopped: the filter fails beside the estimate"
+    assert edge.params["a"] == pytest.approx(a, rel=1e-12)
+    assert np.isnan(edge.std["a"])

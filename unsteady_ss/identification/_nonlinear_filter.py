@@ -658,7 +658,10 @@ def _result(problem, vector, cost, histories, message, iterations, report):
     success = message is not None and message.startswith("converged")
     exact = message == EXACT_FIT  # noise-free data: F and R not identified
     message = message or f"stopped: {problem.options.max_iterations} iterations"
-    result, _, scoring = _point(problem, vector, central=True)
+    point = _point(problem, vector, central=True)
+    if point is None:  # the builder refuses a column beside the estimate: no central bounds
+        point = (_point(problem, vector)[0], None, None)
+    result, _, scoring = point
     cov = np.full((vector.size, vector.size), np.nan)
     if scoring is None:
         success, message = False, "stopped: the filter fails beside the estimate"
