@@ -93,6 +93,19 @@ def test_an_airspeed_without_a_level_flight_found_is_refused():
         builder.trim(airspeed=1e-3)
 
 
+@pytest.mark.parametrize("airspeed", [1.0, 5.0])
+def test_a_trim_beyond_90_degrees_is_refused(airspeed):
+    # The polynomials of Eqs. 6-8 have a root far below the Navion's speeds: at 1 and
+    # 5 m/s alpha = 249 and 11.9 rad (the residual below TRIM_TOLERANCE). Eqs. 1-3
+    # are 2 pi-periodic in alpha (theta = alpha in level flight), so alpha = 249 rad is an
+    # aircraft at 237 deg; before, each was returned as a trim. The model's own speed trims.
+    builder = us.NonlinearLongitudinalBuilder(us.navion("complete"))
+    with pytest.raises(ValueError, match=r"airspeed: no level flight found at [0-9.]+ m/s "
+                                         r"with alpha and the elevator within 90 deg"):
+        builder.trim(airspeed=airspeed)
+    assert abs(builder.trim(airspeed=30.0).alpha) < np.pi / 2
+
+
 def _difference(amplitude):
     """Max |nonlinear - linear| of alpha, q and n_z for an elevator doublet of `amplitude`."""
     ac = trimmed(us.navion("complete"))

@@ -447,7 +447,8 @@ class NonlinearLongitudinalBuilder:
         ------
         ValueError
             For bad `params` or `airspeed`, or when no level flight is
-            found (the residual above :data:`TRIM_TOLERANCE`).
+            found (the residual above :data:`TRIM_TOLERANCE`, or alpha or
+            the elevator beyond 90 deg).
 
         See Also
         --------
@@ -476,4 +477,9 @@ class NonlinearLongitudinalBuilder:
             raise ValueError(f"airspeed: no level flight found at {speed:g} m/s (a residual "
                              f"of {worst:.3g} left; {solution.message})")
         alpha, elevator, thrust = (float(v) for v in solution.x)
+        if not (abs(alpha) < np.pi / 2 and abs(elevator) < np.pi / 2):  # 2 pi-periodic in alpha
+            raise ValueError(f"airspeed: no level flight found at {speed:g} m/s with alpha and "
+                             f"the elevator within 90 deg (the polynomials of Eqs. 6-8 trim at "
+                             f"alpha = {alpha:.3g} rad, elevator {elevator:.3g} rad): a speed "
+                             "far below the aircraft's")
         return NonlinearTrim(float(speed), alpha, elevator, thrust, worst)
