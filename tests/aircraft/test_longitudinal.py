@@ -191,8 +191,11 @@ def test_model_arguments_are_checked(navion_aircraft):
     # a window so long that its 3001 samples (FIT_GRID_POINTS: one per 6.7
     # half-chords) do not resolve the wing's fastest rate, then (one per 1.7)
     # the tail lift's, the wing's still resolved
-    ({"s_max": 20000.0}, "the wing-lift fit failed: the fastest rate"),
-    ({"s_max": 5000.0}, "the wing-tail constants could not be fitted: .*tail lift: the fastest"),
+    # the message names the lever, a smaller s_max
+    ({"s_max": 20000.0}, r"the wing-lift fit failed: the fastest rate .*\(the fits sample s in "
+                         r"\[0, 20000\] at 3001 points: a smaller s_max resolves faster terms\)"),
+    ({"s_max": 5000.0}, r"the wing-tail constants could not be fitted: .*tail lift: the fastest"
+                        r".*\[0, 5000\] at 3001 points: a smaller s_max"),
     # no order up to 16 meets it (the best is about 5e-6)
     ({"ei_rtol": 1e-12}, "ei_rtol: rtol = 1e-12 cannot be met with max_order = 16"),
 ])

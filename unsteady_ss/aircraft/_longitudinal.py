@@ -332,11 +332,14 @@ def _fitted(geometry, x0, wing_terms, band, rtol, s_max):
     s = np.linspace(0.0, s_max, FIT_GRID_POINTS)
     wing = fit_exponentials(s, wing_lift_indicial(s, geometry.aspect_ratio, x0), wing_terms,
                             final_value=1.0)
+    grid = (f" (the fits sample s in [0, {s_max:g}] at {FIT_GRID_POINTS} points: a smaller "
+            "s_max resolves faster terms)")
     if not wing.success:
-        raise ValueError(f"the wing-lift fit failed: {wing.message}")
+        raise ValueError(f"the wing-lift fit failed: {wing.message}{grid}")
     constants = fit_wing_tail_constants(geometry, s_max=s_max)
     if not constants.success:
-        raise ValueError(f"the wing-tail constants could not be fitted: {constants.message}")
+        raise ValueError(f"the wing-tail constants could not be fitted: {constants.message}"
+                         f"{grid}")
     try:
         ei = fit_ei_term(geometry.singularity_location, band=band, rtol=rtol)
     except ValueError as exc:  # the tolerance cannot be met
