@@ -118,12 +118,16 @@ def test_mat_refuses_text_options_and_damaged_files(tmp_path):
         read_flight_data(tmp_path / "missing.mat", COLUMNS, inputs=["elevator"])
 
 
-@pytest.mark.skipif(importlib.util.find_spec("h5py") is not None, reason="h5py is installed")
-def test_mat_v73_without_h5py_names_the_file_and_the_extra(tmp_path):
-    # a v7.3 file: a 128-byte MATLAB header (version 0x0200 at byte 124) then HDF5
-    path = tmp_path / "big.mat"
+def _v73_header_only(path):
+    """A v7.3 file: a 128-byte MATLAB header (version 0x0200 at byte 124), then zeros."""
     text = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Thu Jan  1 00:00:00 2026 HDF5"
     path.write_bytes(text.ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM" + b"\0" * 384)
+    return path
+
+
+@pytest.mark.skipif(importlib.util.find_spec("h5py") is not None, reason="h5py is installed")
+def test_mat_v73_without_h5py_names_the_file_and_the_extra(tmp_path):
+    path = _v73_header_only(tmp_path / "big.mat")
     with pytest.raises(ImportError, match=r"big\.mat is a MATLAB v7\.3 \(HDF5\) file.*"
                                           r"unsteady_ss\[hdf5\]"):
         read_flight_data(path, COLUMNS, inputs=["elevator"])
@@ -132,9 +136,7 @@ def test_mat_v73_without_h5py_names_the_file_and_the_extra(tmp_path):
 def test_mat_v73_with_h5py_hidden_names_the_file_and_the_extra(tmp_path, monkeypatch):
     # the test above where h5py is installed: hidden, importing it fails as if it were not
     monkeypatch.setitem(sys.modules, "h5py", None)
-    path = tmp_path / "big.mat"
-    text = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Thu Jan  1 00:00:00 2026 HDF5"
-    path.write_bytes(text.ljust(116, b" ") + b"\0" * 8 + b"\x00\x02IM" + b"\0" * 384)
+    path = _v73_header_only(tmp_path / "big.mat")
     with pytest.raises(ImportError, match=r"big\.mat is a MATLAB v7\.3 \(HDF5\) file: reading "
                                           r"it .*unsteady_ss\[hdf5\].*; or save it with save -v7"):
         read_flight_data(path, COLUMNS, inputs=["elevator"])
