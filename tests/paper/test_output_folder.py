@@ -5,6 +5,7 @@ import errno
 import os
 import re
 import signal
+import socket
 import time
 from pathlib import Path
 
@@ -626,3 +627,142 @@ def test_a_file_put_between_the_renames_over_user_files_sets_the_earlier_output_
     aside = [p for p in tmp_path.iterdir() if p.name != "out"]
     assert [p.name.startswith("out.earlier-") for p in aside] == [True]
     assert {p.name: p.read_text() for p in aside[0].iterdir()} == expected
+
+
+@pytest.mark.xfail(strict=True, reason="bug (s38-f report): _give_kept has moved the kept files "
+                   "before the clash (monte_carlo.md) into the user's folder when it gives up, "
+                   "so the folder is changed and the output set beside is not whole")
+def test_a_folder_made_between_the_renames_holding_a_kept_name_sets_the_earlier_output_beside(
+        tmp_path, monkeypatch):
+    # the folder the user made at `out` has a file of the name of a kept one (notes.txt):
+    # nothing is overwritten, so the earlier output, whole, goes to a visible sibling that
+    # the refusal names, and the user's folder stays as the user left it
+    out = tmp_path / "out"
+    expected = _earlier_output(out)
+
+    def make_folder():
+        out.mkdir()
+        (out / "notes.txt").write_text("user notes.txt")
+
+    _user_meddles_before_the_swap(out, monkeypatch, make_folder)
+    with pytest.raises(ValueError, match="earlier output moved to") as info:
+        with output_folder.staged_output(out, force=True, owned=("fig3.png", "results.json")) \
+                as stage:
+            (stage / "results.json").write_text("new")
+    monkeypatch.undo()
+    assert {p.name: p.read_text() for p in out.iterdir()} == {"notes.txt": "user notes.txt"}
+    aside = [p for p in tmp_path.iterdir() if p.name != "out"]
+    assert [p.name.startswith("out.earlier-") for p in aside] == [True]
+    assert str(aside[0]) in str(info.value)
+    assert {p.name: p.read_text() for p in aside[0].iterdir()} == expected
+
+
+def test_a_folder_renamed_just_before_the_force_swap_is_left_where_the_user_put_it(
+        tmp_path, monkeypatch):
+    # `out` is filled when the swap looks at it, then renamed by the user before its own
+    # rename aside: nothing is left to keep, and the new output goes in as `out` alone
+    out = tmp_path / "out"
+    expected = _earlier_output(out)
+    renamed = tmp_path / "renamed"
+    real_replace = os.replace
+
+    def replace(src, dst):
+        if os.fspath(src) == os.fspath(out) and os.path.basename(dst) == "earlier":
+            real_replace(out, renamed)  # the user's rename, just before
+        return real_replace(src, dst)
+
+    monkeypatch.setattr(os, "replace", replace)
+    with output_folder.staged_output(out, force=True, owned=("fig3.png", "results.json")) as st:
+        (st / "results.json").write_text("new")
+    monkeypatch.undo()
+    assert {p.name: p.read_text() for p in out.iterdir()} == {"results.json": "new"}
+    assert {p.name: p.read_text() for p in renamed.iterdir()} == expected
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out", "renamed"]
+
+
+@pytest.mark.parametrize("put, now", [(lambda out, tmp: out.write_text("a file"), "a file"),
+                                      (lambda out, tmp: out.symlink_to(tmp / "elsewhere"),
+                                       "a link")])
+def test_a_file_or_a_link_put_as_out_during_the_run_is_refused_and_kept(tmp_path, monkeypatch,
+                                                                        put, now):
+    # always refused, even with force: the swap would replace the user's file or link
+    out = tmp_path / "out"
+    (tmp_path / "elsewhere").mkdir()
+    monkeypatch.setattr(reproduce_module, "_run",
+                        lambda stage, log, runs: (put(out, tmp_path), {})[1])
+    with pytest.raises(ValueError, match=f"was filled during the run .* it is now {now};"):
+        reproduce_module.reproduce(out, force=True, log=lambda m: None)
+    if now == "a file":
+        assert out.read_text() == "a file"
+    else:
+        assert out.is_symlink() and os.readlink(out) == str(tmp_path / "elsewhere")
+        assert list((tmp_path / "elsewhere").iterdir()) == []
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["elsewhere", "out"]
+
+
+def test_an_out_below_missing_folders_is_made_with_them(tmp_path, monkeypatch):
+    # the check walks up to the nearest folder that exists (tmp_path) and finds it writable
+    monkeypatch.setattr(reproduce_module, "_run", _write_real_files)
+    out = tmp_path / "a" / "b" / "out"
+    reproduce_module.reproduce(out, log=lambda m: None)
+    assert {p.name: p.read_text() for p in out.iterdir()} == {"tables.md": "x"}
+    assert [p.name for p in (tmp_path / "a" / "b").iterdir()] == ["out"]
+
+
+def test_a_removed_working_folder_does_not_stop_a_run_into_another_folder(tmp_path,
+                                                                          monkeypatch):
+    # os.getcwd() fails once the working folder is removed: `out` cannot be it
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    monkeypatch.chdir(gone)
+    gone.rmdir()
+    out = tmp_path / "out"
+    out.mkdir()
+    monkeypatch.setattr(reproduce_module, "_run", _write_real_files)
+    reproduce_module.reproduce(out, log=lambda m: None)
+    assert {p.name: p.read_text() for p in out.iterdir()} == {"tables.md": "x"}
+
+
+def test_a_parent_folder_that_cannot_be_opened_is_written_unlocked(tmp_path, monkeypatch):
+    # the flock needs the folder open for reading; where the OS refuses that (a folder of
+    # mode 0o300, for a user other than root), the run still writes its output
+    real_open = os.open
+    opened = []
+
+    def refusing_open(path, flags, *args, **kwargs):
+        if flags & os.O_DIRECTORY:
+            opened.append(os.fspath(path))
+            raise PermissionError(errno.EACCES, "Permission denied (simulated)", path)
+        return real_open(path, flags, *args, **kwargs)
+
+    monkeypatch.setattr(reproduce_module, "_run", _write_real_files)
+    monkeypatch.setattr(os, "open", refusing_open)
+    reproduce_module.reproduce(tmp_path / "out", log=lambda m: None)
+    monkeypatch.undo()
+    assert opened and set(opened) == {str(tmp_path)}  # the lock was tried, and refused
+    assert {p.name: p.read_text() for p in (tmp_path / "out").iterdir()} == {"tables.md": "x"}
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+def test_the_box_of_another_user_s_live_run_is_not_cleaned(tmp_path, monkeypatch):
+    # os.kill(pid, 0) raises PermissionError for a live process of another user (the
+    # tests run as root here, so the OS's answer is simulated): that run lives, its box stays
+    out = tmp_path / "out"
+    box = tmp_path / ".out.partial-other"
+    (box / "output").mkdir(parents=True)
+    (box / "output" / "a").write_text("other")
+    (box / ".unsteady-ss-run").write_text(f"424242 {socket.gethostname()}\n", encoding="utf-8")
+    asked = []
+
+    def kill(pid, sig):
+        asked.append((pid, sig))
+        raise PermissionError(errno.EPERM, "Operation not permitted (simulated)")
+
+    monkeypatch.setattr(os, "kill", kill)
+    with output_folder.staged_output(out, owned=("a",)) as stage:
+        (stage / "a").write_text("this")
+    monkeypatch.undo()
+    assert asked == [(424242, 0)]
+    assert (out / "a").read_text() == "this"
+    assert (box / "output" / "a").read_text() == "other"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".out.partial-other", "out"]
