@@ -382,3 +382,119 @@ def test_column_indices_that_are_not_plain_numbers_are_refused_naming_them(tmp_p
                                          r"by 0-based index .* when header = false; got "
                                          + re.escape(repr([keys[1]])) + "$"):
         read_identify_config(_config(tmp_path, text))
+
+
+# --- branches of main(): no command, --monte-carlo N, an interrupt, no installed version --------
+
+def test_no_command_prints_the_help_and_exits_2(capsys):
+    status, out, err = _run(capsys)
+    assert status == 2 and err == ""
+    assert out.startswith("usage: unsteady-ss") and "reproduce" in out and "identify" in out
+
+
+def test_reproduce_passes_monte_carlo_n_and_exits_0(tmp_path, monkeypatch, capsys):
+    from unsteady_ss.paper import reproduce as reproduce_module
+
+    seen = []
+
+    def run(out, log, runs):  # the job reduced to what it was given
+        seen.append(runs)
+        (out / "results.json").write_text("{}")
+        return {}
+
+    monkeypatch.setattr(reproduce_module, "_run", run)
+    status, _, err = _run(capsys, "reproduce", "--out", tmp_path / "out", "--monte-carlo", "3")
+    assert (status, seen, err) == (0, [3], "")
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["results.json"]
+
+
+def test_an_interrupt_exits_130_in_one_line_and_leaves_out_as_it_was(tmp_path, monkeypatch,
+                                                                    capsys):
+    # in this process (Ctrl-C); SIGTERM in a process of its own: test_output_folder.py
+    from unsteady_ss.paper import reproduce as reproduce_module
+
+    def run(out, log, runs):
+        (out / "fig3.png").write_text("new")
+        raise KeyboardInterrupt()
+
+    monkeypatch.setattr(reproduce_module, "_run", run)
+    status, _, err = _run(capsys, "reproduce", "--out", tmp_path / "out")
+    assert status == 130
+    assert err.splitlines() == ["unsteady-ss: interrupted; the output folder was left as it was"]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_version_of_a_source_tree_that_is_not_installed(monkeypatch, capsys):
+    def not_installed(name):
+        raise importlib.metadata.PackageNotFoundError(name)
+
+    monkeypatch.setattr(importlib.metadata, "version", not_installed)
+    assert cli.main(["--version"]) == 0
+    assert capsys.readouterr().out == "unsteady-ss unknown (not installed)\n"
+
+
+# --- identify: an aircraft file, two inputs, the nuisance and sensor keys ----------------------
+
+def test_identify_with_an_aircraft_file_that_is_refused_names_model(tmp_path, capsys):
+    (tmp_path / "plane.toml").write_text("[aircraft]\nname = 3\n", encoding="utf-8")
+    config = _config(tmp_path, **{'aircraft = "navion"': 'aircraft = "plane.toml"'})
+    status, _, err = _run(capsys, "identify", config, "--out", tmp_path / "out")
+    lines = err.strip().splitlines()
+    assert status == 2 and len(lines) == 1
+    assert lines[0].startswith("unsteady-ss: error: identify config: [model] ")
+    assert "plane.toml" in lines[0]
+    assert not (tmp_path / "out").exists()
+
+
+
+@pytest.mark.parametrize("keys, nuisance", [
+    ('output_bias = true\nstate_bias = "per_manoeuvre"',
+     {"output_bias": True, "state_bias": "per_manoeuvre"}),
+    ('output_bias = ["n_z"]\nstate_bias = ["q"]', {"output_bias": ("n_z",), "state_bias": ("q",)}),
+    ("state_bias = false", {"state_bias": False})])
+def test_nuisance_flags_names_and_modes_and_the_sensors_are_read(tmp_path, keys, nuisance):
+    # a flag, names or (state_bias) a mode, kept for Nuisance; [model.sensors] as given,
+    # for SensorPositions to check
+    config = _config(tmp_path, **{"[parameters]": "[model.sensors]\naccelerometer = [0.5, 0.0]\n"
+                                                 f"alpha_vane = 1.0\n[nuisance]\n{keys}\n"
+                                                 "[parameters]"})
+    cfg = read_identify_config(config)
+    assert {k: tuple(v) if isinstance(v, list) else v for k, v in cfg.nuisance.items()} \
+        == nuisance
+    assert cfg.sensors == {"accelerometer": [0.5, 0.0], "alpha_vane": 1.0}
+
+
+def test_a_state_bias_that_is_no_flag_mode_or_names_is_refused_naming_it(tmp_path):
+    config = _config(tmp_path, **{"[parameters]": "[nuisance]\nstate_bias = 3\n[parameters]"})
+    with pytest.raises(ValueError, match=r"identify config: nuisance\.state_bias .*an array of "
+                                         r"names"):
+        read_identify_config(config)
+
+
+def test_identify_with_two_inputs_draws_both_in_the_input_panel_with_a_legend(tmp_path, capsys,
+                                                                             monkeypatch):
+    # the record with a second input column (w_gust, zero); the fit plot's last panel
+    from unsteady_ss.paper import _identify_command
+
+    with open(EXAMPLES / "navion_record.csv", newline="", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    with open(tmp_path / "two.csv", "w", newline="", encoding="utf-8") as fh:
+        csv.writer(fh).writerows([rows[0] + ["W [m/s]"]] + [r + ["0"] for r in rows[1:]])
+    config = _config(tmp_path, **{f'file = "{EXAMPLES / "navion_record.csv"}"': 'file = "two.csv"',
+                                  '"NZ [g]" = "n_z" }': '"NZ [g]" = "n_z", "W [m/s]" = "w_gust" }',
+                                  'inputs = ["elevator"]': 'inputs = ["elevator", "w_gust"]'})
+    drawn = []
+    real_save = _identify_command._save
+
+    def save(fig, path):
+        last = fig.axes[-1]
+        legend = last.get_legend()
+        drawn.append((path.name, last.get_ylabel(),
+                      None if legend is None else [t.get_text() for t in legend.get_texts()]))
+        real_save(fig, path)
+
+    monkeypatch.setattr(_identify_command, "_save", save)
+    status, _, _ = _run(capsys, "identify", config, "--out", tmp_path / "out")
+    assert status == 0
+    fit = [d for d in drawn if d[0] == "fit.png"]
+    assert fit == [("fit.png", "input [model units]", ["elevator", "w_gust"])]

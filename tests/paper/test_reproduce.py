@@ -155,3 +155,36 @@ def test_monte_carlo_flag_above_the_limit_is_a_usage_error_naming_the_flag(tmp_p
     err = capsys.readouterr().err
     assert f"--monte-carlo: expected an integer from 0 to {limit}; got {limit + 1}" in err
     assert not out.exists()
+
+
+def test_the_monte_carlo_step_writes_the_study_s_table(tmp_path, monkeypatch, capsys):
+    # through reproduce(monte_carlo_runs=2), the job reduced to its Monte-Carlo step (the
+    # others take some 13 s); the reference: the same study run serially in this process
+    from unsteady_ss.paper.experiment import monte_carlo
+
+    steps = {}
+
+    def run(out, log, runs):
+        steps["rows"] = reproduce_module._monte_carlo_step(out, log, runs)
+        return {}
+
+    monkeypatch.setattr(reproduce_module, "_run", run)
+    messages = []
+    reproduce_module.reproduce(tmp_path / "out", monte_carlo_runs=2, log=messages.append)
+    assert any(m.startswith("Monte Carlo: 2 seeds x 3 inputs") for m in messages)
+    assert "Monte Carlo: 2/2 estimates" in capsys.readouterr().err  # progress=True, no tty
+    serial = monte_carlo(range(2), input_kinds=("pulse", "doublet", "3211"), workers=0,
+                         progress=False)
+    assert sorted(steps["rows"]) == sorted(f"{c}/{k}" for c, k in serial.results)
+    lines = (tmp_path / "out" / "monte_carlo.md").read_text().splitlines()
+    assert lines[0] == "# Monte Carlo: bias against standard deviation"
+    assert lines[-1] == f"failed runs: {len(serial.failed)}"
+    table = [[cell.strip() for cell in line.strip("|").split("|")] for line in lines[4:-2]]
+    expected = [(case, kind, name, v) for (case, kind), result in serial.results.items()
+                for name, v in result.summary.items()]
+    assert len(table) == len(expected) > 0
+    for row, (case, kind, name, v) in zip(table, expected):
+        assert row[:3] == [case, kind, name]
+        assert [float(x) for x in row[3:8]] == pytest.approx(
+            [v.true, v.mean, v.bias, v.sample_std, v.mean_cr_std], abs=6e-4)
+        assert int(row[8]) == v.n
