@@ -195,3 +195,18 @@ def test_from_dataframe_refuses_columns_not_of_to_pandas(columns):
     with pytest.raises(ValueError, match=r"frame's columns must be labels, or the pairs "
                                          r"\(kind, signal\) of FlightData.to_pandas"):
         FlightData.from_dataframe(frame, inputs=["elevator"])
+
+
+def test_from_dataframe_time_resolution_takes_rounded_stamps_as_uniform():
+    # 30 Hz stamps rounded to ms (steps 0.033 / 0.034 s), as read_flight_data's test: refused
+    # as non-uniform without time_resolution, the uniform grid from 0 to 1.3 s with it
+    t = np.round(np.arange(40) / 30.0, 3)
+    frame = pd.DataFrame({"t": t, "elevator": np.sin(t), "q": np.cos(t)})
+    with pytest.raises(ValueError, match="time column 't' must be uniformly spaced"):
+        FlightData.from_dataframe(frame, time="t", inputs=["elevator"])
+    data = FlightData.from_dataframe(frame, time="t", inputs=["elevator"], time_resolution=0.001)
+    np.testing.assert_allclose(np.diff(data.time), 1.3 / 39, rtol=1e-12)
+    assert data.time[-1] == 1.3 and np.max(np.abs(data.time - t)) <= 0.0005
+    for bad, error in ((-1.0, ValueError), (0.0, ValueError), ("1 ms", TypeError)):
+        with pytest.raises(error, match="time_resolution"):
+            FlightData.from_dataframe(frame, time="t", inputs=["elevator"], time_resolution=bad)

@@ -8,6 +8,7 @@ numbers (written with ``repr``, which reads back bit for bit).
 """
 
 import math
+import re
 import sys
 import tracemalloc
 
@@ -219,6 +220,12 @@ def _enum(fh, name):
                       dtype=h5py.enum_dtype({"OFF": 0, "ON": 1}, basetype="u1"))
 
 
+def _array_of_3(fh, name):  # 50 elements of an HDF5 array type (h5py would make it 50 x 3)
+    h5py = _h5py()
+    h5py.h5d.create(fh.id, name.encode(), h5py.h5t.array_create(h5py.h5t.IEEE_F64LE, (3,)),
+                    h5py.h5s.create_simple((50,)))
+
+
 @pytest.mark.parametrize("bad, what", [
     (np.array([b"abc"] * 50), r"must hold real numbers \(integers or floats\); it holds strings"),
     (np.ones(50) + 1j, r"it holds complex numbers \(complex128\)"),
@@ -226,6 +233,9 @@ def _enum(fh, name):
     (_enum, r"it holds an enumeration of \['OFF', 'ON'\]"),
     (np.zeros(50, dtype=[("a", "f8"), ("b", "i4")]),
      r"it holds a compound type of fields \['a', 'b'\]"),
+    (_array_of_3, r"it holds arrays of \(3,\) per element"),
+    (lambda fh, name: fh.create_dataset(name, (50,), dtype=_h5py().vlen_dtype(np.float64)),
+     r"it holds variable-length sequences"),
     (np.ones((50, 2)), r"must be a vector \(N, N x 1 or 1 x N\); it is 50 x 2"),
     (np.ones((50, 1, 1)), r"must be a vector .*; it is 50 x 1 x 1"),
     (1.0, r"must be a vector of samples; it is a scalar"),
@@ -463,3 +473,35 @@ def test_damaged_compressed_chunk_is_refused_naming_the_dataset(tmp_path):
     with pytest.raises(ValueError, match=r"^dataset 'alt' of run\.h5 cannot be read: .* "
                                          r"\(damaged, or compressed by a filter h5py lacks\?\)$"):
         read_flight_data(path, {**FLAT, "alt": "h"}, inputs=["elevator"])
+
+
+def test_an_object_whose_header_is_damaged_is_refused_naming_the_dataset(tmp_path):
+    # a hard link to an object h5py cannot open: its header overwritten, as on a bad disk
+    h5py = _h5py()
+    path = _flat(tmp_path, alt=H_FT)
+    with h5py.File(path, "r") as fh:  # where the file holds the dataset's object header
+        address = h5py.h5o.get_info(fh["alt"].id).addr
+    with open(path, "r+b") as fh:
+        fh.seek(address)
+        fh.write(b"\xff" * 8)
+    with pytest.raises(ValueError, match=r"^dataset 'alt' of run\.h5 is an object that cannot be "
+                                         r"opened \(.*\)$"):
+        read_flight_data(path, {**FLAT, "alt": "h"}, inputs=["elevator"])
+    data = read_flight_data(path, FLAT, inputs=["elevator"])  # the others are read
+    np.testing.assert_array_equal(data.time, T)
+
+
+def test_a_long_listing_names_the_first_datasets_and_counts_the_others(tmp_path):
+    # LISTED_DATASETS (30) names, sorted, then how many more: 3 + 32 datasets in all
+    path = _flat(tmp_path, **{f"s{k:02d}": T for k in range(32)})
+    every = sorted(["/t", "/de", "/aoa"] + [f"/s{k:02d}" for k in range(32)])
+    listed = re.escape(f"its datasets are {every[:30]} and 5 more")
+    with pytest.raises(ValueError, match=rf"run\.h5 has no dataset 'alt'; {listed}$"):
+        read_flight_data(path, {**FLAT, "alt": "h"}, inputs=["elevator"])
+    with _h5py().File(path, "a") as fh:
+        for k in range(32):
+            fh.move(f"s{k:02d}", f"g/s{k:02d}")
+    members = re.escape(str([f"s{k:02d}" for k in range(30)]) + " and 2 more")
+    with pytest.raises(ValueError, match=rf"'g' of run\.h5 is a group, not a dataset; it holds "
+                                         rf"{members}$"):
+        read_flight_data(path, {**FLAT, "g": "h"}, inputs=["elevator"])

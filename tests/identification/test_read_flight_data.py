@@ -368,3 +368,24 @@ def test_read_flight_data_refuses_a_file_without_a_header_line(tmp_path, text):
     path.write_text(text)
     with pytest.raises(ValueError, match=r"^run\.csv is empty: no header line$"):
         read_flight_data(path, COLUMNS, inputs=["elevator"])
+
+
+@pytest.mark.parametrize("sep", [",", ";"])
+def test_read_flight_data_a_header_csv_cannot_split_is_named_by_file_and_line(tmp_path, sep):
+    # plain rows below a header csv refuses (text after a closing quote): the fast numpy
+    # path gives up on the header, and the line-by-line reader names it (line 2, after the
+    # comment line)
+    path = _small(tmp_path / "bad.csv", header=f'# run 1\ntime{sep}"de"x{sep}q')
+    with pytest.raises(ValueError, match=rf"bad.csv line 2: not a row of '{sep}'-separated "
+                                         rf"fields \('{sep}' expected after '\"'"):
+        read_flight_data(path, {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"],
+                         delimiter=sep)
+
+
+def test_read_flight_data_a_quoted_header_over_plain_rows_is_read(tmp_path):
+    # the header's quotes are csv's (its fields de and q); the rows are read by numpy
+    path = _small(tmp_path / "quoted.csv", header='time,"de","q"')
+    data = read_flight_data(path, {"time": "time", "de": "elevator", "q": "q"},
+                            inputs=["elevator"])
+    np.testing.assert_array_equal(data.time, [0.0, 0.1, 0.2, 0.3])
+    np.testing.assert_array_equal(data.outputs["q"], [2.0] * 4)
