@@ -10,9 +10,11 @@ right model; Klein and Morelli 2006, Sec. 6.3).
 """
 
 import concurrent.futures
+import io
 import json
 import multiprocessing
 import os
+import sys
 from types import SimpleNamespace
 
 import control
@@ -259,3 +261,58 @@ def test_forked_workers_run_one_thread_though_the_parents_blas_runs_two():
         mc = us.monte_carlo(_threads_of_the_worker, range(4), workers=2, start_method="fork",
                             keep_workers=False, progress=False)
     assert [run.params["threads"] for run in mc.runs] == [1.0] * 4
+
+
+class _Terminal(io.StringIO):
+    """A stderr that says it is a terminal (what it was written is kept)."""
+
+    def isatty(self):
+        return True
+
+
+def test_progress_on_a_terminal_without_tqdm_is_one_line_rewritten(monkeypatch):
+    # tqdm absent (the "progress" extra not installed; refused here even where it is): the
+    # line is rewritten in place ("\r") and ended by a newline when the study is done
+    from unsteady_ss.identification import _monte_carlo
+
+    real = _monte_carlo.optional_module
+
+    def without_tqdm(name, *args, **kwargs):
+        if name == "tqdm":
+            raise ImportError("tqdm is not installed (simulated)")
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(_monte_carlo, "optional_module", without_tqdm)
+    monkeypatch.setattr(sys, "stderr", _Terminal())
+    us.monte_carlo(fit_lag, SEEDS[:4], workers=0, chunksize=2, progress=True)
+    assert sys.stderr.getvalue() == ("\rMonte Carlo: 2/4 estimates\rMonte Carlo: 4/4 "
+                                     "estimates\n")
+
+
+def test_progress_on_a_terminal_with_tqdm_is_its_bar(monkeypatch):
+    # tqdm's bar where tqdm is installed: made with the study's total, advanced by each
+    # chunk's count, closed at the end; nothing else on stderr. tqdm is not installed in
+    # the test environment: a recorder stands in for its module (only what the study calls)
+    from unsteady_ss.identification import _monte_carlo
+
+    calls = []
+
+    class Bar:
+        def __init__(self, **kwargs):
+            calls.append(("new", kwargs))
+
+        def update(self, count):
+            calls.append(("update", count))
+
+        def close(self):
+            calls.append(("close",))
+
+    real = _monte_carlo.optional_module
+    monkeypatch.setattr(_monte_carlo, "optional_module", lambda name, *a, **k: (
+        SimpleNamespace(tqdm=Bar) if name == "tqdm" else real(name, *a, **k)))
+    monkeypatch.setattr(sys, "stderr", _Terminal())
+    got = us.monte_carlo(fit_lag, SEEDS, truth=TRUE, workers=0, chunksize=2, progress=True)
+    assert calls == [("new", {"total": 5, "desc": "Monte Carlo", "unit": "estimate"}),
+                     ("update", 2), ("update", 2), ("update", 1), ("close",)]
+    assert sys.stderr.getvalue() == ""
+    assert got.seeds == SEEDS

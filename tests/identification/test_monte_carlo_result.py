@@ -100,3 +100,20 @@ def test_the_file_is_the_record_codecs_lossless_form(tmp_path):
         "summary": {"Cmq": {"mean": nan, "sample_std": nan, "mean_cr_std": nan, "n": 0,
                             "true": 1.0, "bias": nan}}}
     assert MonteCarloResult(RUNS[:1]).to_dict()["truth"] is None
+
+
+@pytest.mark.parametrize("runs, message", [
+    ([1], r"^runs\[0\]: expected MonteCarloRun; got int$"),
+    ([RUNS[0], "x"], r"^runs\[1\]: expected MonteCarloRun; got str$"),
+    (3, r"^runs must be a sequence; got 3$")])
+def test_runs_that_are_not_monte_carlo_runs_are_refused_naming_the_run(runs, message):
+    # the summary is not computed from them: the field check names the first wrong run
+    with pytest.raises(TypeError, match=message):
+        MonteCarloResult(runs)
+
+
+def test_the_repr_counts_the_seeds_and_the_failed_runs():
+    assert repr(MonteCarloResult(RUNS, {"Cmq": -18.1})) == (
+        "MonteCarloResult(3 seeds, parameters=['Cmq'], failed=1)")
+    assert repr(MonteCarloResult(RUNS[:2])) == (
+        "MonteCarloResult(2 seeds, parameters=['Cmq'], failed=0)")
