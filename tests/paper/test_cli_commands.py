@@ -498,3 +498,33 @@ def test_identify_with_two_inputs_draws_both_in_the_input_panel_with_a_legend(tm
     assert status == 0
     fit = [d for d in drawn if d[0] == "fit.png"]
     assert fit == [("fit.png", "input [model units]", ["elevator", "w_gust"])]
+
+
+def test_model_of_an_unstable_aircraft_writes_no_gust_rms_and_says_why(tmp_path, capsys,
+                                                                       monkeypatch):
+    # Cm_q = +400 (pitch damping turned into pitch driving): a mode in the right half plane
+    # (numpy's eigenvalues of A), which alpha, q and n_z see, so no finite RMS in turbulence:
+    # empty fields in gust_rms.csv, null and one note per output in model.json. The Bode
+    # figure (1.5 s; drawn in model_out's tests) is left out.
+    from unsteady_ss.paper import _model_command
+
+    monkeypatch.setattr(_model_command, "_plot_bode", lambda *args: None)
+    plane = tmp_path / "unstable.toml"
+    text = AIRCRAFT.read_text(encoding="utf-8")
+    assert "cm_q = { value = -12.4" in text
+    plane.write_text(text.replace("cm_q = { value = -12.4", "cm_q = { value = 400.0"),
+                     encoding="utf-8")
+    for aero in ("unsteady", "quasisteady"):
+        sys_ = us.LongitudinalModel(us.read_aircraft(plane), aero).statespace()
+        assert np.linalg.eigvals(sys_.A).real.max() > 0
+    status, _, _ = _run(capsys, "model", plane, "--out", tmp_path / "out")
+    assert status == 0
+    rows = _rows(tmp_path / "out" / "gust_rms.csv")
+    assert [(r["aerodynamics"], r["output"], r["rms"]) for r in rows] == [
+        (v, name, "") for v in ("unsteady", "quasisteady") for name in ("alpha", "q", "n_z")]
+    gust = json.loads((tmp_path / "out" / "model.json").read_text())["gust_rms"]
+    assert gust["rms"] == {v: {"alpha": None, "q": None, "n_z": None}
+                           for v in ("unsteady", "quasisteady")}
+    assert [n.split(":")[0] for n in gust["notes"]] == [
+        f"{v} {name}" for v in ("unsteady", "quasisteady") for name in ("alpha", "q", "n_z")]
+    assert all("not asymptotically stable" in n for n in gust["notes"])

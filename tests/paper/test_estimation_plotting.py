@@ -140,3 +140,27 @@ def test_plot_estimation_convergence_refuses_a_result_without_history():
     with pytest.raises(ValueError, match="^result has no history to plot$"):
         plot_estimation_convergence(res)
     assert plt.get_fignums() == figures  # refused before a figure was made
+
+
+def test_plot_estimation_fit_window_as_start_and_end_zooms_every_panel(run):
+    # x from 1 s to 3 s on every panel; the y axis fitted to the samples drawn there (the
+    # measured q and its fit: their extremes within the window, 5 % padded)
+    out = plot_estimation_fit(run["result"], run["data"], window=(1, 3.0))
+    assert all(ax.get_xlim() == (1.0, 3.0) for ax in out.axes.flat)
+    for j, m in enumerate(run["data"]):
+        inside = (m.time >= 1.0) & (m.time <= 3.0)
+        shown = np.degrees(np.concatenate([m.outputs["q"][inside],
+                                           run["result"].fitted[j]["q"][inside]]))
+        pad = 0.05 * (shown.max() - shown.min())
+        np.testing.assert_allclose(out.axes[3, j].get_ylim(), (shown.min() - pad,
+                                                               shown.max() + pad), rtol=1e-12)
+    plt.close(out.figure)
+
+
+def test_manoeuvre_window_of_a_record_whose_inputs_never_move_is_the_whole_record():
+    from unsteady_ss.paper.estimation_plotting import manoeuvre_window
+
+    t = np.arange(2.0, 30.0, 0.5)  # a trimmed elevator, held: no manoeuvre to centre on
+    data = FlightData(t, {"elevator": np.full(t.size, 0.01), "throttle": np.zeros(t.size)},
+                      {"q": np.sin(t)})
+    assert manoeuvre_window(data) == (2.0, 29.5)
