@@ -119,3 +119,32 @@ def test_study_arguments_are_checked():
         idf.unsteady_identifiability(2, input_kinds=("step",))
     with pytest.raises(TypeError, match="model must be an unsteady LongitudinalModel"):
         idf.design_input(us.LongitudinalModel(AC, "quasisteady"))
+
+
+def test_designed_cases_follow_the_designed_input():
+    # the "designed" cases' bounds at the truth are the information matrix of the design's
+    # multistep (us.multistep of its kind, unit and amplitude, from 1 s as the experiment's
+    # inputs), not of the standard 3211's
+    study = idf.unsteady_identifiability(2, fits=FITS, input_kinds=("3211",),
+                                         noise_scales=(1.0,), design_units=(0.25,),
+                                         many_parameters=False)
+    design = study.design
+    assert set(study.cases) == {f"{kind}/noise x1/{n} parameters" for kind in ("3211", "designed")
+                                for n in (5, 6)}
+    every = {**ex.NOISE_STD, **ex.ACCELEROMETER_NOISE_STD}
+    noise = {k: every[k] for k in ex.PAPER_OUTPUTS}
+    t = ex.simulate_flight_data(AC, input_kind="3211", noise_std=noise, seed=0, fits=FITS,
+                                outputs=ex.PAPER_OUTPUTS).time
+    elevator = us.multistep(t, design.kind, design.unit, design.amplitude, start=1.0)
+    assert not np.allclose(elevator, ex.elevator_input("3211", t))
+    for names in (list(idf.IDENTIFIABILITY_PARAMETERS),
+                  [k for k in idf.IDENTIFIABILITY_PARAMETERS if k != "b"]):
+        truth = MODEL.values(names)
+        crb = idf.cramer_rao_bounds(idf.information_matrix(MODEL, truth, elevator, t[1] - t[0],
+                                                           noise), names).std
+        case = study.cases[f"designed/noise x1/{len(names)} parameters"]
+        assert case.input_kind == "designed" and case.runs == 2
+        for k in names:
+            assert case.rows[k].crb_at_truth == pytest.approx(crb[k], rel=1e-12), k
+        standard = study.cases[f"3211/noise x1/{len(names)} parameters"]
+        assert standard.rows["h"].crb_at_truth != pytest.approx(crb["h"], rel=1e-3)
