@@ -117,3 +117,13 @@ def test_the_repr_counts_the_seeds_and_the_failed_runs():
         "MonteCarloResult(3 seeds, parameters=['Cmq'], failed=1)")
     assert repr(MonteCarloResult(RUNS[:2])) == (
         "MonteCarloResult(2 seeds, parameters=['Cmq'], failed=0)")
+
+
+def test_runs_given_as_an_iterator_are_kept():
+    # an iterator is read once: before, the summary was of its two runs and runs was ()
+    runs = [MonteCarloRun(1, True, {"a": 1.0}, {"a": 0.1}, ""),
+            MonteCarloRun(2, True, {"a": 2.0}, {"a": 0.1}, "")]
+    from_iterator = MonteCarloResult(iter(runs))
+    assert from_iterator.runs == tuple(runs) and from_iterator.seeds == [1, 2]
+    assert from_iterator == MonteCarloResult(runs)
+    assert from_iterator.summary["a"].n == 2 and from_iterator.summary["a"].mean == 1.5

@@ -195,6 +195,8 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
 
     def __post_init__(self):
         runs = tuple(self.runs) if hasattr(self.runs, "__iter__") else ()
+        if hasattr(self.runs, "__iter__") and not isinstance(self.runs, (str, bytes, Mapping)):
+            object.__setattr__(self, "runs", runs)  # an iterator is read once: keep what it gave
         if not all(isinstance(run, MonteCarloRun) for run in runs):
             return  # refused, naming the run, when the fields are frozen (runs comes first)
         names = tuple(runs[0].params) if runs else ()
