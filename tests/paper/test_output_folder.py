@@ -629,9 +629,6 @@ def test_a_file_put_between_the_renames_over_user_files_sets_the_earlier_output_
     assert {p.name: p.read_text() for p in aside[0].iterdir()} == expected
 
 
-@pytest.mark.xfail(strict=True, reason="bug (s38-f report): _give_kept has moved the kept files "
-                   "before the clash (monte_carlo.md) into the user's folder when it gives up, "
-                   "so the folder is changed and the output set beside is not whole")
 def test_a_folder_made_between_the_renames_holding_a_kept_name_sets_the_earlier_output_beside(
         tmp_path, monkeypatch):
     # the folder the user made at `out` has a file of the name of a kept one (notes.txt):
@@ -645,7 +642,10 @@ def test_a_folder_made_between_the_renames_holding_a_kept_name_sets_the_earlier_
         (out / "notes.txt").write_text("user notes.txt")
 
     _user_meddles_before_the_swap(out, monkeypatch, make_folder)
-    with pytest.raises(ValueError, match="earlier output moved to") as info:
+    # before: the kept files before the clash in name order had gone into the user's
+    # folder, and the refusal said "was made a file"
+    with pytest.raises(ValueError, match=r"was made a folder that holds 'notes\.txt' during "
+                                         "the run.*earlier output moved to") as info:
         with output_folder.staged_output(out, force=True, owned=("fig3.png", "results.json")) \
                 as stage:
             (stage / "results.json").write_text("new")

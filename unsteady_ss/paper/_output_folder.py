@@ -343,10 +343,11 @@ def _roll_back(stage, earlier, target, kept, error):
         except OSError as exc:
             if exc.errno not in _OCCUPIED:
                 raise
-            if not _give_kept(earlier, target, kept):  # a file there: set the output beside it
+            taken = _give_kept(earlier, target, kept)
+            if taken is not None:  # set the earlier output beside what took its place
                 aside = tempfile.mkdtemp(dir=target.parent, prefix=f"{target.name}.earlier-")
                 os.replace(earlier, aside)
-                raise ValueError(f"out {str(target)!r} was made a file during the run (by "
+                raise ValueError(f"out {str(target)!r} was made {taken} during the run (by "
                                  f"another program?): it was left as it is, this run's output "
                                  f"discarded, and the earlier output moved to {aside!r}") \
                     from error
@@ -359,16 +360,18 @@ def _roll_back(stage, earlier, target, kept, error):
 def _give_kept(earlier, target, kept):
     """Move the `kept` files of `earlier` into the folder another program made as `target`
     between the swap's renames (that folder replaced the earlier output, as this run's
-    would have); return whether all went, `earlier` then removed. Nothing is overwritten;
-    with no kept files, what took the place of `target` may be a file too."""
+    would have), `earlier` then removed; return None, or what took the place of `target`
+    if they cannot all go (nothing moved then). Nothing is overwritten; with no kept
+    files, what took the place of `target` may be a file too."""
     if kept and (target.is_symlink() or not target.is_dir()):
-        return False
+        return "a link" if target.is_symlink() else "a file"
+    clash = [name for name in kept if os.path.lexists(target / name)]
+    if clash:
+        return f"a folder that holds {clash[0]!r}"
     for name in kept:
-        if os.path.lexists(target / name):
-            return False
         os.replace(earlier / name, target / name)
     shutil.rmtree(earlier)
-    return True
+    return None
 
 
 def _recover_dead_runs(target, owned):
