@@ -535,3 +535,13 @@ def test_namespace_all_is_sorted_and_documented(module):
         elif name not in commented:
             undocumented.append(name)
     assert undocumented == []
+
+
+def test_dir_of_the_package_lists_the_lazily_loaded_names_and_each_loads():
+    # the reference: the module or attribute each lazy name stands for, imported directly
+    listed = dir(unsteady_ss)
+    assert listed == sorted(listed) and {"paper", "jones_elliptic_wing", "navion"} <= set(listed)
+    for name, (module_name, attribute) in unsteady_ss._LAZY.items():
+        module = importlib.import_module(module_name)
+        assert name in listed
+        assert getattr(unsteady_ss, name) is (module if attribute is None else getattr(module, attribute))

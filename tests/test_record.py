@@ -10,6 +10,7 @@ exactly (Python's shortest round-tripping repr, IEEE 754 binary64).
 import dataclasses
 import json
 import math
+import typing
 
 import numpy as np
 import pytest
@@ -541,3 +542,64 @@ def test_a_complex_vector_is_written_as_its_parts_and_reads_back_bit_for_bit():
                       encoding=rec.PLAIN)
     with pytest.raises(ValueError, match="1-D"):
         rec.to_json(np.zeros((2, 2), complex), rec.ComplexVector)
+
+
+# --- branches the rest of the suite does not take (coverage sweep, session 38) --
+
+class Point(typing.NamedTuple):
+    """A NamedTuple record: no dataclass, so no derived (init=False) fields to skip."""
+
+    x: float
+    n: int
+
+
+def test_a_namedtuple_record_reads_back_from_its_json():
+    # the reference: the JSON form of a record is the object of its fields (module docstring)
+    back = rec.from_json({"x": 1.5, "n": 2}, Point, encoding=rec.LOSSLESS)
+    assert type(back) is Point and back == Point(1.5, 2)
+    assert rec.to_json(Point(-0.0, 3), Point, encoding=rec.LOSSLESS) == {"x": -0.0, "n": 3}
+
+
+def test_a_float_field_given_something_float_cannot_read_is_refused_naming_it():
+    # float([1.0]) and float(None) raise inside the check: the field is named, not float's error
+    for value, got in (([1.0], "list"), (None, "NoneType"), (object(), "object")):
+        with pytest.raises(TypeError, match=rf"^x: expected a number; got {got}$"):
+            Inner(value, "a")
+
+
+def test_numpy_scalars_in_an_object_field_are_frozen_as_python_numbers():
+    # the reference: the Python number of each numpy scalar (bool(), int(), float() of it)
+    data = {"b": np.bool_(True), "i": np.int64(-3), "f": np.float32(0.1)}
+    frozen = _outer(anything=data).anything
+    assert {k: type(v) for k, v in frozen.items()} == {"b": bool, "i": int, "f": float}
+    assert frozen == {"b": True, "i": -3, "f": float(np.float32(0.1))}
+
+
+def test_an_array_in_an_object_field_is_its_plain_list_in_the_plain_encoding():
+    # plain JSON has no tag: the list of its numbers, null for a non-finite one
+    value = np.array([[1.0, INF], [NAN, -2.5]])
+    assert rec.to_json(value, object, encoding=rec.PLAIN) == [[1.0, None], [None, -2.5]]
+    assert rec.to_json(value, object, encoding=rec.LOSSLESS)["__ndarray__"][1][1] == -2.5
+
+
+def test_the_schema_of_a_complex_vector_is_its_two_number_lists():
+    schema = rec.json_schema(rec.ComplexVector)
+    assert schema == {"real": ["number"], "imag": ["number"]}
+    assert rec.validate({"real": [1.0], "imag": [None]}, schema, "x", strict=True) == []
+    assert rec.validate({"real": 1.0, "imag": []}, schema, "x") == [
+        "x.real: expected a list; got float"]
+
+
+def test_validate_names_a_list_that_is_not_one_and_stops_after_its_error_cap():
+    assert rec.validate({"n": 3}, ["number"], "doc") == ["doc: expected a list; got dict"]
+    errors = rec.validate(["a"] * 50, ["number"], "doc")
+    # one error past the cap, then it stops: not 50 lines for one repeated mistake
+    assert len(errors) == rec._MAX_LIST_ERRORS + 1
+    assert errors[-1] == f"doc[{rec._MAX_LIST_ERRORS}]: expected a number; got str"
+
+
+def test_a_read_only_dict_merged_with_or_is_a_new_editable_dict():
+    base = ReadOnlyDict({"a": 1, "b": 2})
+    merged = base | {"b": 3, "c": 4}
+    assert type(merged) is dict and merged == {"a": 1, "b": 3, "c": 4}
+    assert dict(base) == {"a": 1, "b": 2}  # the original unchanged
