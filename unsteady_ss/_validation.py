@@ -37,10 +37,8 @@ __all__ = [
 
 def _describe(value):
     """Short text of a value for an error message."""
-    arr = np.asarray(value)
-    if arr.ndim == 0:
-        return repr(arr.item()) if arr.dtype.kind in "biufc" else repr(value)
-    return f"an array of shape {arr.shape}"
+    arr = np.asarray(value)  # 0-d: its callers pass one number, string or 0-d array
+    return repr(arr.item()) if arr.dtype.kind in "biufc" else repr(value)
 
 
 def _numbers(value, name, what, number, kinds):
@@ -351,13 +349,12 @@ def uniform_step(times, rtol=UNIFORM_SPACING_RTOL):
     Parameters
     ----------
     times : ndarray
-        Strictly increasing sample times (validated by the caller).
+        Strictly increasing sample times, at least two (validated by the
+        caller).
     rtol : float
         Largest relative deviation of a spacing from the mean spacing
         (default :data:`unsteady_ss._defaults.UNIFORM_SPACING_RTOL`).
     """
-    if times.size < 2:
-        return None
     h = np.diff(times)
     mean = float(h.mean())
     resolution = float_resolution(times)
