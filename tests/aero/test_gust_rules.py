@@ -92,3 +92,20 @@ def test_kussner_and_the_effective_angle_share_the_one_builder(monkeypatch):
     assert calls == [(gust._branch_cut_density, gust._TAIL_COEFFICIENT),
                      (gust._angle_density, gust._ANGLE_TAIL_COEFFICIENT)]
     assert gust._ANGLE_TAIL_COEFFICIENT == 2.0 * gust._TAIL_COEFFICIENT  # (G10)
+
+
+@pytest.mark.parametrize("function, density, coefficient", [
+    (gust.kussner, gust._branch_cut_density, gust._TAIL_COEFFICIENT),
+    (gust.gust_effective_angle, gust._angle_density, gust._ANGLE_TAIL_COEFFICIENT),
+])
+def test_beyond_every_taylor_panel_the_midpoint_node_is_still_summed(function, density,
+                                                                     coefficient):
+    # s from 1 / x_0 = 2e14 to 50 / x_0 = 1e16: no panel is taken by its moments, and the
+    # midpoint node x_0 = 5e-15 (weight ~1e-14) alone is left before the cutoff; its term
+    # w_0 e^{-x_0 s} is 3e-15 at 2.5e14, some 25 ulps of the result
+    s = np.array([2.5e14, 1e15, 5e15])
+    rule = gust._branch_cut_rule(density, coefficient)
+    assert rule[0][0] * s[0] > gust._TAYLOR_REACH and rule[0][0] * s[-1] < gust._EXP_CUTOFF
+    reference = _direct_sum_in_extended_precision(s, rule, coefficient)
+    bound = 4e-16 if np.finfo(np.longdouble).eps < 1e-18 else 1.5e-15
+    assert np.max(np.abs(function(s) - reference)) < bound
