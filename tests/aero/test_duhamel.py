@@ -260,3 +260,12 @@ def test_duhamel_fft_equals_direct(which):
     assert np.max(np.abs(fft - direct)) < 1e-10 * np.max(np.abs(direct))
     with pytest.raises(ValueError, match="method must be one of 'direct', 'fft'"):
         duhamel(indicial, s, alpha, method="spectral")
+
+
+def test_duhamel_of_a_singular_indicial_at_one_sample_is_its_step_value():
+    # one sample: no interval to integrate, only the step alpha_0 phi(0) of the regular
+    # part plus the pole's alpha_0 strength / (0 - location) (Eq. 13 at s = s_0)
+    kernel = SingularIndicial(wagner, 2.0, 0.5)
+    expected = 3.0 * float(wagner(0.0)) + 3.0 * 0.5 / (0.0 - 2.0)
+    got = duhamel(kernel, [1.0], [3.0])
+    assert got.shape == (1,) and got[0] == pytest.approx(expected, rel=1e-14)

@@ -234,3 +234,13 @@ def test_tail_lift_rejects_bad_parameters():
         tail_lift_indicial(S, 3.0, 2.0, wake_speed_ratio=-0.5)
     with pytest.raises(TypeError, match="tail_aspect_ratio must be a real number"):
         tail_lift_indicial(S, "3", 2.0)
+
+
+def test_the_singularity_of_the_tail_kernel_is_the_one_of_eq_13():
+    # the kernel's pole as a Singularity: where tail_downwash_singularity puts it, at
+    # s* = l_t/(c/2) - 1 - x0 = 7.29 - 2 (the closed form of its docstring)
+    pole = tail_downwash_kernel(6.0, 7.29).singularity
+    expected = tail_downwash_singularity(6.0, 7.29)
+    assert type(pole) is type(expected)
+    assert (pole.location, pole.strength) == (expected.location, expected.strength)
+    assert pole.location == pytest.approx(5.29, rel=1e-14) and pole.strength > 0.0

@@ -254,3 +254,24 @@ def test_copies_of_an_exponential_model_stay_read_only_and_equal(copied):
     closed = 1.0 - 0.165 * np.exp(-0.0455 * s) - 0.335 * np.exp(-0.3 * s)
     np.testing.assert_allclose(model(s), closed, rtol=1e-15)
     assert model == JONES_WAGNER
+
+
+def test_an_exponential_model_is_not_equal_to_another_kind_of_object():
+    # __eq__ defers (NotImplemented) to the other side: == is then identity, False here
+    model = ExponentialModel(1.0, [-0.5], [0.3])
+    assert (model == 1.0) is False and (model != "a model") is True
+    assert model == ExponentialModel(1.0, [-0.5], [0.3])
+
+
+def test_a_final_value_far_outside_the_data_is_not_a_success():
+    # made up so that only the final-value test can fail: F - a e^{-r s} with F = 150,
+    # a = 151 and r s_end = ln(151/149) runs from -1 to 1 (max |value| 1, range 2), so
+    # sum |a| = 151 is within AMPLITUDE_LIMIT = 100 times the range but F is not within
+    # 100 times max |value|; the rate, 1.3e-3 per unit of s, settles 1.3% over the span
+    s = np.linspace(0.0, 10.0, 201)
+    rate = np.log(151.0 / 149.0) / 10.0
+    fit = fit_exponentials(s, 150.0 - 151.0 * np.exp(-rate * s), 1)
+    assert not fit.success
+    assert fit.message.startswith("the final value 150 lies far outside the data (max |value| 1)")
+    assert fit.model.final_value == pytest.approx(150.0, rel=1e-8)  # the fit itself is exact
+    assert fit.model.rates[0] == pytest.approx(rate, rel=1e-8)
