@@ -84,3 +84,27 @@ def test_a_response_of_the_wrong_shape_or_at_a_pole_is_refused_naming_the_model(
     with pytest.raises(ValueError, match=r"^integrator has a pole on the imaginary axis at one "
                                          r"of the frequencies of omega"):
         us.frequency_values(integrator, [0.0, 1.0])
+
+
+def test_a_zero_delay_state_space_is_the_system_itself_and_the_repr_names_both():
+    sys = control.ss([[0.0, 1.0], [-4.0, -3.0]], [[0.0], [1.0]], [[1.0, 2.0]], [[0.5]],
+                     inputs=["u"], outputs=["y"], states=["x1", "x2"], name="plant")
+    g = us.with_delay(sys, 0.0)
+    assert repr(g) == "with_delay('plant', 0.0)" and repr(us.with_delay(LAG, 0.08)) == \
+        "with_delay('lag', 0.08)"
+    same = g.to_statespace(4)  # no Padé states: u(t - 0) is u(t)
+    assert same.state_labels == ["x1", "x2"] and same.name == "plant"
+    for got, want in zip((same.A, same.B, same.C, same.D), (sys.A, sys.B, sys.C, sys.D),
+                         strict=True):
+        np.testing.assert_array_equal(got, want)
+
+
+def test_a_static_gain_has_its_feedthrough_at_every_frequency():
+    # no states: H(j omega) = D, complex; with a delay, D e^{-j omega tau} (the closed form)
+    gain = control.ss([], [], [], [[2.0, -1.0]], inputs=["a", "b"], outputs=["y"])
+    omega = np.array([0.0, 0.5, 30.0])
+    values = us.frequency_values(gain, omega)
+    assert values.shape == (1, 2, 3) and values.dtype == complex
+    np.testing.assert_array_equal(values[0], [[2.0] * 3, [-1.0] * 3])
+    delayed = us.frequency_values(us.with_delay(gain, 0.1), omega)
+    np.testing.assert_allclose(delayed[0, 0], 2.0 * np.exp(-0.1j * omega), rtol=1e-15)
