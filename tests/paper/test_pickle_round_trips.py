@@ -127,3 +127,19 @@ def test_models_cross_a_process_pool(models):
         sent = {name: pool.submit(copy.copy, sys) for name, sys in models.items()}
         for name, future in sent.items():
             _same_system(models[name], future.result(timeout=120))
+
+
+def test_an_interconnection_keeps_the_attributes_added_to_it():
+    # a LinearICSystem pickles by its description and its parts; an attribute set on it
+    # (the package's time_base, or a user's own) travels in the description and is set
+    # again on the rebuilt system: the reference is the attribute as set
+    lag = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
+    gain = control.ss([], [], [], [[2.0]], inputs=["CL"], outputs=["z"], name="k")
+    loop = control.interconnect([lag, gain], inputs=["alpha"], outputs=["z"], name="loop")
+    assert us.time_base_of(loop) is None  # python-control does not carry it over
+    loop.time_base, loop.note = us.HALF_CHORDS, ("made", "by hand")
+    back = pickle.loads(pickle.dumps(loop))
+    assert type(back) is control.LinearICSystem and [s.name for s in back.syslist] == [
+        lag.name, "k"]
+    assert us.time_base_of(back) == us.HALF_CHORDS and back.note == ("made", "by hand")
+    _same_system(control.ss(loop), control.ss(back))  # the matrices, names, response
