@@ -136,3 +136,17 @@ def test_fit_ei_term_refuses_a_band_that_is_not_a_pair_in_order(band, got):
                                         rf"got {re.escape(got)}$"):
         fit_ei_term(A, band=band)
     assert fit_ei_term(A, band=np.array([0.0, 0.5])).band == (0.0, 0.5)  # an array is a pair
+
+
+def test_an_order_whose_pole_carries_no_weight_is_not_taken_even_as_the_best():
+    # delay 20 on (0.1, 1): the one-state fit puts its pole at -9e-4 with a residue of
+    # 1.8e-5, a term below rtol/100 of max |E| over the whole band (the spurious pole-zero
+    # pair of fit_ei_term's docstring), checked here on a grid of our own; so with
+    # max_order = 1 no order qualifies and the error says so ("none", not "order 1")
+    delay, band, rtol = 20.0, (0.1, 1.0), 1e-2
+    one = fit_ei_term(delay, band=band, order=1).model  # the same vector fit, not judged
+    p = 1j * np.linspace(*band, 2001)
+    term = np.abs(one.real_residues[0] / (p - one.real_poles[0]))
+    assert one.order == 1 and np.max(term) < rtol / 100 * np.max(np.abs(ei_term(p, delay)))
+    with pytest.raises(ValueError, match=re.escape("best relative error reached: none")):
+        fit_ei_term(delay, band=band, rtol=rtol, max_order=1)
