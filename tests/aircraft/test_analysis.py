@@ -285,3 +285,22 @@ def test_compare_models_builds_no_copy_of_the_whole_model(monkeypatch):
                              timepts=TIME, gust=True)
     assert all(entry.feedthrough != 0.0 for entry in data.models.values())
     assert built == [(1, 1)] * len(AERODYNAMICS)  # one single channel per model
+
+
+def test_the_channel_helpers_take_a_longitudinal_model_as_its_state_space():
+    # a LongitudinalModel is answered by its own methods: the same channel of the
+    # model's state space (the reference: a direct solve, and C expm(A t) B)
+    model = us.LongitudinalModel(us.navion(), "quasisteady")
+    sys = model.statespace()
+    i, j = sys.output_labels.index("q"), sys.input_labels.index("elevator")
+    fr = us.frequency_response_data(model, "q", "elevator", OMEGA)
+    assert fr.output_labels == ["q"] and fr.input_labels == ["elevator"]
+    np.testing.assert_allclose(fr.complex.ravel(), _direct_response(sys, i, j, OMEGA),
+                               rtol=1e-11)
+    imp = us.impulse_response_data(model, "q", "elevator", TIME)
+    assert imp.output_labels == ["q"] and imp.outputs.shape == TIME.shape
+    a, b, c = (np.asarray(m) for m in (sys.A, sys.B, sys.C))
+    exact = [c[i] @ expm(a * t) @ b[:, j] for t in TIME]
+    np.testing.assert_allclose(imp.outputs, exact, rtol=1e-9, atol=1e-12)
+    with pytest.raises(ValueError, match="timepts"):  # checked by the model's own method
+        us.impulse_response_data(model, "q", "elevator", [0.1, 0.2, 0.3])
