@@ -326,3 +326,18 @@ def test_pratts_alleviation_factor_against_a_plunging_2d_wing():
     pratt = us.pratt_load_factor(AC)  # the Navion, mu_g = 17.2
     assert pratt.alleviation_factor == pytest.approx(_plunge_alleviation(pratt.mass_ratio),
                                                      rel=5e-3)
+
+
+def test_a_sweep_on_times_of_its_own_is_simulated_on_them():
+    # the caller's grid, finer than the default, is the one simulated: the lag's peak
+    # matches the closed form to the first-order hold of its own step
+    a, airspeed, altitude, h = 4.0, 100.0, 3000.0, 100 * FT
+    timepts = np.linspace(0.0, 3.0, 6001)  # 0.5 ms, against the default's 6 ms
+    sweep = us.tuned_gust_sweep(_first_order(a), altitude, airspeed, gust_gradients=[h],
+                                timepts=timepts)
+    assert np.array_equal(sweep.time, timepts)
+    u_ds = sweep.design_velocities[0] * math.sqrt(1.225 / us.isa_density(altitude))
+    assert sweep.maxima["y"][0] == pytest.approx(
+        _first_order_peak(a, u_ds, 2 * h / airspeed), rel=2e-6)
+    with pytest.raises(ValueError, match="timepts must start at 0"):
+        us.tuned_gust_sweep(_first_order(a), altitude, airspeed, timepts=timepts + 0.1)
