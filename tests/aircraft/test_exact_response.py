@@ -122,3 +122,8 @@ def test_bad_variants_and_names_are_refused():
     assert "Cmq" in MODEL.exact_builder().names and "b" not in MODEL.exact_builder().names
     with pytest.raises(ValueError, match="twice"):
         MODEL.exact_builder()({"Cmq": -20.0, "cm_q": -20.0})
+
+
+def test_the_exact_response_is_shown_by_its_model_name_and_outputs():
+    assert repr(MODEL.exact_response(["q", "n_z"])) == (
+        f"ExactLongitudinalResponse({MODEL.name!r}, outputs=['q', 'n_z'])")

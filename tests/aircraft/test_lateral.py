@@ -465,3 +465,10 @@ def test_yaw_damper_with_washout_damps_the_dutch_roll_and_keeps_the_spiral():
     plain = max(_yaw_damper_roots(gain, None).real)
     assert abs(plain - open_loop["spiral"].eigenvalue.real) > \
         2 * abs(spiral - open_loop["spiral"].eigenvalue.real)
+
+
+def test_the_model_is_shown_by_its_names_and_accepts_each_of_its_parameter_names():
+    assert repr(MODEL) == f"LateralModel({AC.name!r}, 'quasisteady')"
+    assert MODEL.parameter_names == LATERAL_PARAMETERS
+    assert list(MODEL.values()) == list(LATERAL_PARAMETERS)  # the default: every name
+    assert list(MODEL.values(MODEL.parameter_names[::-1])) == list(LATERAL_PARAMETERS[::-1])

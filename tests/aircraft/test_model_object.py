@@ -140,6 +140,14 @@ def test_mode_table_reads_by_name_and_to_pandas():
     assert frame["natural_frequency"].tolist() == [m.natural_frequency for m in table]
 
 
+def test_mode_table_reads_by_position_as_its_list():
+    # the reference: the modes in the order the table iterates them
+    table = MODEL.modes()
+    listed = list(table)
+    assert table[0] is listed[0] and table[-1] is listed[-1]
+    assert table[1:] == tuple(listed[1:])
+
+
 def test_aerodynamics_values_and_their_names():
     assert us.Aerodynamics.of("unsteady") is us.Aerodynamics.UNSTEADY
     assert us.Aerodynamics(downwash_pole=False).name == "unsteady (wing, tail, downwash without pole)"
