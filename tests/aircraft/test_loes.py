@@ -226,3 +226,21 @@ def test_the_plot_draws_both_responses_with_units():
     np.testing.assert_allclose(drawn.get_ydata(), 20 * np.log10(np.abs(
         loes.frequency_response(w).frdata[0, 0])))
     plt.close(cplt.figure)
+
+
+def test_the_plot_of_a_measured_response_draws_it_at_its_own_frequencies():
+    # a FrequencyResponseData is drawn as measured (its own omega, its rows by name, here in
+    # the other order): the reference is the closed form the data were sampled from
+    import matplotlib.pyplot as plt
+    w = np.geomspace(0.1, 10.0, 33)
+    q, nz = _standard_forms(w, **TRUTH)
+    frd = control.FrequencyResponseData(np.array([[nz], [q]]), w, inputs=["elevator"],
+                                        outputs=["n_z", "q"])
+    loes = us.fit_loes(frd, airspeed=60.0)
+    cplt = us.plot_loes(loes, frd)
+    for name, exact in (("q", q), ("n_z", nz)):
+        drawn = next(line for line in cplt.lines[0, 0] if line.get_gid() == f"response:{name}")
+        np.testing.assert_array_equal(drawn.get_xdata(), w)
+        np.testing.assert_allclose(drawn.get_ydata(), 20 * np.log10(np.abs(exact)),
+                                   rtol=1e-12)
+    plt.close(cplt.figure)
