@@ -116,3 +116,22 @@ def test_the_closed_forms_agree_with_the_kernels_difference_path():
         for k, name in enumerate(fields):
             np.testing.assert_allclose(d[k], fd[k], rtol=1e-8, atol=1e-8 * np.abs(fd[k]).max(),
                                        err_msg=name)
+
+
+def test_a_geometry_parameter_of_a_fitted_model_is_differenced_through_refits():
+    # the tail's aspect ratio moves its lift lags: with refit, each side of the difference
+    # is a model refitted at its own geometry, as the builder makes it (without the refit
+    # the lag rows would not move at all). The reference: the builder's central
+    # differences at 1e-3. A refit is not smooth in the geometry: the lag rows' entries
+    # differ by up to 3 % between steps (measured 9e-4 of the largest entry here, see
+    # the session 38 report), so the tolerance is 2e-3 of the largest entry.
+    builder = us.LongitudinalModel(AC, "unsteady", FITS).builder(["tail_aspect_ratio"],
+                                                                 refit=True)
+    params = builder.values()
+    _, derivs = builder.matrix_derivatives(params)
+    for m, d, fd in zip("ABCD", derivs, _central(builder, params, "tail_aspect_ratio",
+                                                 rel=1e-3), strict=True):
+        np.testing.assert_allclose(d[0], fd, rtol=0, atol=2e-3 * max(np.abs(fd).max(), 1.0),
+                                   err_msg=m)
+    lags = [k for k, label in enumerate(builder(params).state_labels) if "_lag" in label]
+    assert np.abs(derivs[0][0][lags]).max() > 0.05  # the lag rows move
