@@ -336,3 +336,16 @@ def test_turbulence_rms_refuses_an_unstable_output_alike_by_both_methods():
         # still air: every output at rest, the unstable ones too (the two methods differed)
         assert turbulence_rms(sys, 0.0, LENGTH, AIRSPEED, method=method).rms == \
             {"x": 0.0, "z": 0.0, "v": 0.0}
+
+
+def test_an_output_the_gust_does_not_reach_has_zero_rms_by_both_methods():
+    # states: x (a lag the gust drives) and z (a lag of its own, not driven): z's rms in
+    # turbulence is exactly 0, by the filter's Lyapunov solve as by the exact quadrature,
+    # and x's is the lag's alone (the reference: first_order_lag(0.5) by itself)
+    a = [[-2.0, 0.0], [0.0, -1.0]]
+    sys = control.ss(a, [[2.0], [0.0]], [[1.0, 0.0], [0.0, 1.0]], [[0.0], [0.0]],
+                     inputs=["w_gust"], outputs=["x", "z"], states=["x", "z"])
+    alone = turbulence_rms(first_order_lag(0.5), SIGMA, LENGTH, AIRSPEED, method="filter")
+    for method in ("filter", "quadrature"):
+        rms = turbulence_rms(sys, SIGMA, LENGTH, AIRSPEED, method=method).rms
+        assert rms["z"] == 0.0 and rms["x"] == pytest.approx(alone.rms["y"], rel=1e-12)
