@@ -72,6 +72,21 @@ def test_vector_fit_recovers_a_known_rational_function():
     assert np.max(np.abs(fit(1j * omega) - true(1j * omega))) < 1e-10
 
 
+@pytest.mark.parametrize("gain", [1e-300, 1e-20, 1e-6, 1.0, 1e6, 1e20, 1e300])
+def test_vector_fit_is_the_same_at_every_scale_of_the_values(gain):
+    # gain / ((p + 1)(p + 10)): the poles -1 and -10 at any gain, and the fit within rounding
+    # of the data. Before: 9e-8 relative at 1e10, a pair -3e-27 +- 0.91j at 1e20 (error 1),
+    # -1 +- 100j at 1e-20, a raw LinAlgError at 1e300 (the least squares mixed columns of the
+    # values' size with columns of 1)
+    omega = np.geomspace(0.01, 100.0, 50)
+    p = 1j * omega
+    values = gain / ((p + 1.0) * (p + 10.0))
+    fit = vector_fit(omega, values, 2)
+    assert fit.complex_poles.size == 0
+    np.testing.assert_allclose(np.sort(fit.real_poles), [-10.0, -1.0], rtol=1e-9)
+    assert np.max(np.abs(fit(p) - values)) < 1e-12 * np.max(np.abs(values))
+
+
 def test_vector_fit_rejects_too_few_samples():
     with pytest.raises(ValueError, match="omega must hold more than"):
         vector_fit([0.1, 0.2], [1, 2], 5)

@@ -36,6 +36,7 @@ References
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -566,8 +567,14 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
     if scale <= 0:
         raise ValueError("omega must contain a frequency > 0")
     p = 1j * omega
+    # the values scaled by a power of two (exact) to a largest magnitude in [1, 2): the least
+    # squares systems mix columns of the values' size with columns of 1
+    peak = float(np.max(np.abs(values)))
+    gain = 2.0 ** -math.floor(math.log2(peak)) if peak > 0 else 1.0
+    values = values * gain
     real, upper = _relocated_poles(p, values, weights, order, iterations, scale)
-    x = _solve_residues(p, values, weights, real, upper, None if dc_value is None else dc_value)
+    x = _solve_residues(p, values, weights, real, upper,
+                        None if dc_value is None else dc_value * gain) / gain
     nr = real.size
     coef = x[1:]
     return RationalModel(
