@@ -686,10 +686,8 @@ class ModelEvaluator(EvaluatorBase):
         return self._kept[1]
 
     def _matrices(self, theta, trial, built=None):
-        """The model's matrices at `theta` (from the affine form once confirmed; `built`: those
-        the builder's stated derivatives came with)."""
-        if self.affine:
-            return self._predicted(theta)
+        """The model's matrices at `theta`, built (`built`: those the builder's stated
+        derivatives came with); once the affine form is confirmed its callers predict them."""
         mats = self._build(theta, trial) if built is None else built
         self._last = (theta.copy(), mats)
         if self._derivs is not None and self.affine is None \
