@@ -79,7 +79,6 @@ that differ only in another manoeuvre's initial state or biases.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from types import SimpleNamespace
 
 import numpy as np
@@ -136,10 +135,8 @@ START_NOISE_FLOOR = 1e-6
 def builds_nonlinear(builder, initial):
     """Whether `builder` builds a nonlinear system at `initial` (a probe: False on any failure).
 
-    The linear path then checks the arguments and reports what is wrong.
+    The linear path then reports what is wrong.
     """
-    if not callable(builder) or not isinstance(initial, Mapping):
-        return False
     try:
         return is_nonlinear(builder(dict(initial)))
     except Exception:  # noqa: BLE001  (any refusal is the linear path's to report)
