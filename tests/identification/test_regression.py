@@ -178,6 +178,18 @@ def test_stepwise_never_enters_a_dependent_candidate_and_names_bad_arguments():
         us.stepwise_regression(X[:, 2:], rng.normal(size=100), ["c"], f_in=1e6, f_out=1.0)
 
 
+def test_stepwise_enters_a_regressor_that_fits_exactly_with_an_infinite_partial_f():
+    """y = 3 x exactly (integers: lstsq leaves no rounding): x's partial F has
+    s^2 = 0 under it, so it is infinite (not a division by zero), and x
+    enters. Reference: the closed form y = 3 x."""
+    x = np.arange(1.0, 21.0)
+    result = us.stepwise_regression(x[:, None], 3.0 * x, ["x"])
+    assert result.selected == ("x",)
+    enter = result.steps[1]
+    assert (enter.action, enter.regressor, enter.partial_f) == ("enter", "x", np.inf)
+    assert enter.fit_error == 0.0 and result.params["x"] == 3.0
+
+
 def test_a_stepwise_result_round_trips():
     rng = np.random.default_rng(8)
     X = rng.normal(size=(80, 3))
