@@ -145,3 +145,21 @@ def test_a_results_read_only_params_start_another_estimate():
     # reference: the estimate is a stationary point, so starting there stays there
     assert again.params == pytest.approx(dict(first.params), rel=1e-6)
     assert again.iterations <= 1
+
+
+def _one_parameter_result(**fields):
+    """A made-up result of one parameter (its fields, not an estimate), `fields` replaced."""
+    values = dict(params={"a": -1.0}, std={"a": 0.1}, std_corrected=None, corr=[[1.0]],
+                  cov=[[0.01]], names=["a"], noise_cov={"y": 1.0}, residuals=[{"y": np.zeros(3)}],
+                  fitted=[{"y": np.zeros(3)}], initial_states=None, biases=None,
+                  cost_history=[0.0], iterations=0, simulations=1, success=True, message="")
+    return OutputErrorResult(**{**values, **fields})
+
+
+@pytest.mark.parametrize("names", [3, "a"])
+def test_names_that_are_not_a_sequence_are_refused_by_name(names):
+    # the names check leaves names that are no list of names to the field's own check
+    # (else list(3) would raise the bare "'int' object is not iterable")
+    assert _one_parameter_result().names == ("a",)
+    with pytest.raises(TypeError, match="^names must be a sequence; got"):
+        _one_parameter_result(names=names)
