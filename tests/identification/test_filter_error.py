@@ -19,6 +19,7 @@ import scipy.linalg
 from _kalman_reference import quadrature_q, textbook_filter
 
 import unsteady_ss as us
+import unsteady_ss.identification._filter_error as filter_error_module
 
 DT = 0.05
 TRUTH = {"a": -1.0, "b": 2.0}
@@ -239,3 +240,84 @@ def test_start_where_the_filter_fails_is_refused_naming_initial():
     with pytest.raises(ValueError, match=r"^initial: the filter fails at the start values"):
         us.filter_error(builder, {"a": 14.0, "b": 1.0}, record(0, duration=20.0),
                         process_noise={"x": 0.1})
+
+
+class _PinnedAtTheStart:
+    """The first-order builder, refusing every parameter vector but the start; it states its
+    derivatives (dA/da = 1, dB/db = 1), so that no forward difference asks it elsewhere."""
+
+    def __init__(self, start):
+        self.start = dict(start)
+
+    def __call__(self, p):
+        if dict(p) != self.start:
+            raise ValueError("only the start is built")
+        return builder(p)
+
+    def matrix_derivatives(self, p):
+        sys = builder(p)
+        d = [np.zeros((2, *np.shape(m))) for m in (sys.A, sys.B, sys.C, sys.D)]
+        d[0][0, 0, 0] = d[1][1, 0, 0] = 1.0
+        return sys, tuple(d)
+
+
+def test_a_builder_refusing_every_step_stops_without_success_at_the_start():
+    # every damped trial is refused (ModelRefused): after the last damping no step lowers
+    # the cost; the estimate stays at the start, unsuccessful
+    start = {"a": -0.5, "b": 1.0}
+    fit = us.filter_error(_PinnedAtTheStart(start), start, record(0, duration=20.0),
+                          process_noise={"x": 0.1})
+    assert not fit.success
+    assert fit.message == "stopped: no damped step lowers the cost"
+    assert fit.iterations == 0 and dict(fit.params) == start
+
+
+def test_a_final_estimate_the_builder_refuses_is_no_success():
+    # the affine shortcut predicts the matrices once confirmed, so the search reaches
+    # a = -1 (the truth) unasked; the final build is refused there
+    def refusing(p):
+        if p["a"] < -0.95:
+            raise ValueError("a below -0.95 refused")
+        return builder(p)
+
+    fit = us.filter_error(refusing, {"a": -0.5, "b": 1.0}, record(0, duration=20.0),
+                          process_noise={"x": 0.1})
+    plain = us.filter_error(builder, {"a": -0.5, "b": 1.0}, record(0, duration=20.0),
+                            process_noise={"x": 0.1})
+    assert plain.success and fit.params == pytest.approx(dict(plain.params), rel=1e-9)
+    assert not fit.success
+    assert fit.message == "the builder refuses the final estimate: a below -0.95 refused"
+
+
+def test_where_the_sensitivity_equations_fail_the_filters_differences_serve(monkeypatch):
+    # Eq. 15's Stein equation without a finite solution (LAPACK's singular system, or
+    # not finite) is made to happen at every point: the forward differences of the whole
+    # filter then give the scoring; the estimate is the sensitivity equations' (the
+    # reference, a second method) to the differences' truncation
+    data = record(0, duration=20.0)
+    start = {"a": -0.5, "b": 1.0}
+    plain = us.filter_error(builder, start, data, process_noise={"x": 0.1})
+    monkeypatch.setattr(filter_error_module, "_filter_parts", lambda *args: None)
+    fit = us.filter_error(builder, start, data, process_noise={"x": 0.1})
+    assert plain.success and fit.success, fit.message
+    for name in ("a", "b"):
+        assert abs(fit.params[name] - plain.params[name]) < 1e-3 * plain.std[name]
+        assert fit.std[name] == pytest.approx(plain.std[name], rel=1e-3)
+
+
+def test_a_filter_failing_beside_the_start_stops_without_success(monkeypatch):
+    # the sensitivity equations fail (as above) and so does the filter a forward step away
+    # (every evaluation with the stepped matrices of the differences): no scoring, no step
+    real = filter_error_module._evaluate
+
+    def failing_beside(problem, vector, only=None, **kw):
+        return None if kw.get("model") is not None else real(problem, vector, only, **kw)
+
+    monkeypatch.setattr(filter_error_module, "_filter_parts", lambda *args: None)
+    monkeypatch.setattr(filter_error_module, "_evaluate", failing_beside)
+    start = {"a": -0.5, "b": 1.0}
+    fit = us.filter_error(builder, start, record(0, duration=20.0), process_noise={"x": 0.1})
+    assert not fit.success
+    assert fit.message == "stopped: the filter fails beside the estimate"
+    assert fit.iterations == 0 and dict(fit.params) == start
+    assert all(np.isnan(v) for v in fit.std.values())
