@@ -216,3 +216,50 @@ def test_gust_input_noise_refused_by_name():
         us.ShapingFilter(dryden, {"sigma_w": 0.5}, initial_state="random")
     with pytest.raises(ValueError, match="ShapingFilter.bounds"):
         us.ShapingFilter(dryden, {"sigma_w": 0.5}, bounds={"L": (0.0, 1.0)})
+
+
+def _biased_gust_fit():
+    """A stationary-start gust fit with an output bias on alpha (0.01 planted)."""
+    d = gust_record(5, duration=12.0)
+    d = us.FlightData(d.time, dict(d.inputs), {"alpha": d.outputs["alpha"] + 0.01,
+                                               "q": d.outputs["q"]})
+    shaping = us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=np.pi)
+    return us.filter_error(gust_short_period, {k: 0.8 * v for k, v in SP_TRUTH.items()}, d,
+                           input_noise={"w_gust": shaping},
+                           estimate=us.Nuisance(output_bias=["alpha"]))
+
+
+@pytest.fixture(scope="module")
+def biased_gust_fit():
+    return _biased_gust_fit()
+
+
+def test_stationary_gust_start_with_an_output_bias_recovers_the_bias(biased_gust_fit):
+    # Eq. 17's gradient skips the bias (the filter's matrices do not move with it); the
+    # reference is the truth the record was made with
+    fit = biased_gust_fit
+    assert fit.success, fit.message
+    assert abs(fit.biases[0]["alpha"] - 0.01) < 3 * fit.std["bias[alpha] of manoeuvre 0"]
+    for name, value in SP_TRUTH.items():
+        assert abs(fit.params[name] - value) < 3 * fit.std[name], name
+
+
+def test_eq_17s_cache_is_cleared_when_full_and_the_estimate_is_the_same(biased_gust_fit,
+                                                                        monkeypatch):
+    # caches of 2 entries (the sampling's and the filters' too): Eq. 17's terms cleared on the
+    # way (never more than 2 kept) and the cost finds the term of the vector it was computed
+    # at, so the estimate is bit for bit the default's
+    from unsteady_ss.identification import _filter_error
+
+    reference = biased_gust_fit
+    sizes, cost = [], _filter_error._cost
+
+    def counting(problem, vector, result):
+        sizes.append(len(problem.start_terms))
+        return cost(problem, vector, result)
+
+    monkeypatch.setattr(_filter_error, "SAMPLING_CACHE", 2)
+    monkeypatch.setattr(_filter_error, "_cost", counting)
+    fit = _biased_gust_fit()
+    assert max(sizes) == 2 and len(sizes) > 2
+    assert dict(fit.params) == dict(reference.params) and fit.cost == reference.cost
