@@ -321,3 +321,19 @@ def test_a_filter_failing_beside_the_start_stops_without_success(monkeypatch):
     assert fit.message == "stopped: the filter fails beside the estimate"
     assert fit.iterations == 0 and dict(fit.params) == start
     assert all(np.isnan(v) for v in fit.std.values())
+
+
+def test_a_singular_information_matrix_at_the_estimate_is_no_success(monkeypatch):
+    # LAPACK's verdict on the inverse made singular (np.linalg.inv raises for an exactly
+    # singular matrix only): the converged estimate is kept, without success or bounds
+    def singular(*args):
+        raise np.linalg.LinAlgError("Singular matrix")
+
+    data, start = record(0, duration=20.0), {"a": -0.5, "b": 1.0}
+    plain = us.filter_error(builder, start, data, process_noise={"x": 0.1})
+    monkeypatch.setattr(filter_error_module, "filter_covariance", singular)
+    fit = us.filter_error(builder, start, data, process_noise={"x": 0.1})
+    assert plain.success, plain.message
+    assert not fit.success
+    assert fit.message == "singular information matrix at the estimate"
+    assert dict(fit.params) == dict(plain.params) and np.isnan(fit.std["a"])

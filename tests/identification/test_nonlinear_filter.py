@@ -180,3 +180,100 @@ def test_a_builder_refusing_a_difference_step_beside_the_estimate_fails_the_boun
     assert edge.message == "stopped: the filter fails beside the estimate"
     assert edge.params["a"] == pytest.approx(a, rel=1e-12)
     assert np.isnan(edge.std["a"])
+
+
+def _first_order_record(seed=1):
+    """x' = -x + 2 u + w (Euler, process noise 0.3), measured in noise 0.02."""
+    dt, rng = 0.05, np.random.default_rng(seed)
+    t = np.arange(0.0, 20.0, dt)
+    u = np.sign(np.sin(0.7 * t))
+    x = np.zeros(t.size)
+    for k in range(t.size - 1):
+        x[k + 1] = x[k] + dt * (-x[k] + 2.0 * u[k]) + np.sqrt(dt) * 0.3 * rng.standard_normal()
+    return us.FlightData(t, {"u": u}, {"x": x + 0.02 * rng.standard_normal(t.size)})
+
+
+def _first_order_nlsys(p):
+    return control.nlsys(lambda t, x, u, q: q["a"] * x + q["b"] * u, None, params=dict(p),
+                         states=["x"], inputs=["u"], outputs=["x"])
+
+
+FIRST_START, FIRST_NOISE = {"a": -0.5, "b": 1.0}, {"x": 0.1}
+
+
+def test_a_builder_refusing_every_step_stops_without_success_at_the_start():
+    # the builder takes a move of one parameter (each difference column moves one) but not
+    # of both, as every damped trial does: no damped step lowers the cost
+    def one_at_a_time(p):
+        if p["a"] != FIRST_START["a"] and p["b"] != FIRST_START["b"]:
+            raise ValueError("a and b moved together")
+        return _first_order_nlsys(p)
+
+    fit = us.filter_error(one_at_a_time, FIRST_START, _first_order_record(),
+                          process_noise=FIRST_NOISE)
+    assert not fit.success
+    assert fit.message.startswith("stopped: no damped step lowers the cost")
+    assert fit.iterations == 0 and dict(fit.params) == FIRST_START
+
+
+def test_a_shaping_filter_refusing_a_difference_step_at_the_start_is_refused_naming_initial():
+    # the lag's builder refuses s above its start: the start's forward difference column
+    # in s is refused, so the start has no scoring
+    def lag(p):
+        if p["s"] > 0.3:
+            raise ValueError("s above 0.3 refused")
+        return control.ss([[-p["r"]]], [[p["s"]]], [[1.0]], [[0.0]], states=["w_lag"],
+                          inputs=["n"], outputs=["w"])
+
+    def model(p):
+        return control.nlsys(lambda t, x, u, q: q["a"] * x + q["b"] * u[0] + u[1], None,
+                             params=dict(p), states=["x"], inputs=["u", "w"], outputs=["x"])
+
+    shaping = us.ShapingFilter(lag, {"r": 0.5, "s": 0.3})
+    with pytest.raises(ValueError, match=r"^initial: the filter fails at the start values"):
+        us.filter_error(model, FIRST_START, _first_order_record(), input_noise={"w": shaping})
+
+
+def test_a_filter_failing_beside_an_accepted_step_stops_without_success(monkeypatch):
+    # the filter's difference columns made to fail (not finite) from the first trial on
+    # (after the start's point; the simulations that set the noise's start are left):
+    # the trial's cost is lower, so it is taken, but it has no scoring to go on with
+    from unsteady_ss.identification import _nonlinear_filter
+
+    real, calls = _nonlinear_filter._evaluate, []
+
+    def failing_beside(problem, vectors, simulated=False):
+        out = real(problem, vectors, simulated)
+        if simulated or out is None:
+            return out
+        calls.append(len(vectors))
+        if len(calls) == 1:
+            return out
+        return [out[0][0]] + [None] * (len(vectors) - 1), out[1]
+
+    monkeypatch.setattr(_nonlinear_filter, "_evaluate", failing_beside)
+    fit = us.filter_error(_first_order_nlsys, FIRST_START, _first_order_record(),
+                          process_noise=FIRST_NOISE)
+    assert not fit.success
+    assert fit.message == "stopped: the filter fails beside the estimate"
+    assert fit.iterations == 1 and fit.cost < fit.cost_history[0]
+    assert np.isnan(fit.std["a"])
+
+
+def test_a_singular_information_matrix_at_the_estimate_is_no_success(monkeypatch):
+    # LAPACK's verdict on the inverse made singular (np.linalg.inv raises for an exactly
+    # singular matrix only): the converged estimate is kept, without success or bounds
+    from unsteady_ss.identification import _nonlinear_filter
+
+    def singular(*args):
+        raise np.linalg.LinAlgError("Singular matrix")
+
+    plain = us.filter_error(_first_order_nlsys, FIRST_START, _first_order_record(),
+                            process_noise=FIRST_NOISE)
+    monkeypatch.setattr(_nonlinear_filter, "filter_covariance", singular)
+    fit = us.filter_error(_first_order_nlsys, FIRST_START, _first_order_record(),
+                          process_noise=FIRST_NOISE)
+    assert plain.success, plain.message
+    assert not fit.success
+    assert fit.message == "singular information matrix at the estimate"
+    assert dict(fit.params) == dict(plain.params) and np.isnan(fit.std["a"])
