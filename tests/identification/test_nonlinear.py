@@ -459,3 +459,44 @@ def test_a_filter_without_a_riccati_solution_at_the_start_is_refused_naming_init
     with pytest.raises(ValueError, match=r"^initial: the filter fails at the start values"):
         us.filter_error(hidden_growth, {"a": 1.2, "b": 1.8, "c": 0.1}, data,
                         process_noise={"w": 0.1})
+
+
+def test_a_model_with_a_parameter_that_is_no_number_is_fitted_column_by_column():
+    # a text entry in sys.params cannot be stacked over the columns: each model's functions
+    # run on their own; reference: the noise-free record's truth, as for the batched
+    # duffing (test_noise_free_duffing_is_recovered_exactly; Runge-Kutta 4 at 20 samples
+    # per second: 3e-5)
+    def labelled(p):
+        return control.nlsys(_duffing_rhs, None, params={**p, "label": "duffing"},
+                             states=["x", "v"], inputs=["u"], outputs=["x", "v"])
+
+    fit = us.output_error(labelled, {"k": 3.0, "c": 1.0, "e": 1.0},
+                          duffing_record(dt=0.05, duration=10.0))
+    assert fit.success, fit.message
+    for k, v in DUFFING.items():
+        assert abs(fit.params[k] - v) < 1e-4 * abs(v)
+
+
+def test_functions_whose_batch_differs_from_the_columns_are_evaluated_one_by_one():
+    # k - mean(k) is 0 for one model but not for a batch of columns of other k (at any state,
+    # the start's zero included): the check of the batch against the models one by one
+    # rejects it, and the model is the duffing oscillator; reference: the noise-free
+    # record's truth, as for the batched
+    # duffing (test_noise_free_duffing_is_recovered_exactly; Runge-Kutta 4 at 20 samples per
+    # second: 3e-5)
+    def averaging_rhs(t, x, u, p):
+        return np.array([x[1], -p["k"] * x[0] - p["c"] * x[1] - p["e"] * x[0] ** 3 + u[0]
+                         + (p["k"] - np.mean(p["k"]))])
+
+    def averaging(p):
+        return control.nlsys(averaging_rhs, None, params=dict(p), states=["x", "v"],
+                             inputs=["u"], outputs=["x", "v"])
+
+    values = [{"k": 4.0 + i, "c": 0.6, "e": 2.0} for i in range(3)]
+    assert not Columns([averaging(v) for v in values]).keep_batch(
+        0.0, np.zeros((2, 3)), np.zeros((1, 3)))
+    fit = us.output_error(averaging, {"k": 3.0, "c": 1.0, "e": 1.0},
+                          duffing_record(dt=0.05, duration=10.0))
+    assert fit.success, fit.message
+    for k, v in DUFFING.items():
+        assert abs(fit.params[k] - v) < 1e-4 * abs(v)
