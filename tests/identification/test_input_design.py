@@ -61,6 +61,20 @@ def test_d_and_ds_can_choose_different_inputs():
     assert ds.values["lopsided"] == pytest.approx(np.log(9 * r2), rel=1e-6)
 
 
+def test_ds_of_an_input_that_leaves_a_nuisance_parameter_unexcited_is_minus_infinity():
+    # without u2, g2 has no information: M_nn = 0 has no inverse, so the chosen g1's
+    # Schur complement is undefined (-inf, never chosen); with orthogonal inputs it is
+    # M_11 = |u1|^2 / sigma^2 (by hand)
+    w = 2 * np.pi / (T[-1] - T[0])
+    s, c = np.sin(3 * w * T), np.cos(5 * w * T)
+    family = {"u1 only": us.FlightData(T, {"u1": 3 * s, "u2": 0 * T}, {"y": 0 * T}),
+              "both": us.FlightData(T, {"u1": s, "u2": c}, {"y": 0 * T})}
+    ds = us.design_input(_gains, {"g1": 1.0, "g2": 1.0}, family, {"y": 0.1}, criterion="Ds",
+                         parameters=["g1"])
+    assert ds.values["u1 only"] == -np.inf and ds.best == "both"
+    assert ds.values["both"] == pytest.approx(np.log(np.sum(s ** 2) / 0.1 ** 2), rel=1e-6)
+
+
 def test_an_input_that_excites_nothing_is_never_chosen():
     family = {"zero": _record(np.zeros(T.size)), "step": _record(np.ones(T.size))}
     design = us.design_input(_lag, {"a": 1.0, "k": 1.0}, family, {"y": 0.1})
