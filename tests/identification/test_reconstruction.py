@@ -222,3 +222,24 @@ def test_bad_data_refused_by_name():
     with pytest.raises(ValueError, match=r"data\.inputs must hold 'qdot' for the "
                                          r"accelerometer's position: the record is shorter"):
         us.flight_path_reconstruction(eight, sensor_positions={"accelerometer": (1.0, 0.0, 0.0)})
+
+
+def test_every_trial_step_overflowing_stops_without_success(monkeypatch):
+    # the kinematics made to overflow everywhere but at the start (monkeypatched: residuals
+    # of 1e200, a wildly unstable trial's): each damped trial fails, none lowers the cost
+    from unsteady_ss.identification import _reconstruction
+
+    real, seen = _reconstruction._responses, []
+
+    def overflowing_off_the_start(vector, layout, problem):
+        seen.append(vector.copy())
+        responses = real(vector, layout, problem)
+        if np.array_equal(vector, seen[0]):
+            return responses
+        return [(1e200 * np.ones_like(y), s) for y, s in responses]
+
+    monkeypatch.setattr(_reconstruction, "_responses", overflowing_off_the_start)
+    fit = us.flight_path_reconstruction(measured(seed=1, duration=4.0), **ERRORS)
+    assert not fit.success
+    assert fit.message.startswith("stopped: no damped step lowers the cost")
+    assert fit.iterations == 0 and len(seen) > 2
