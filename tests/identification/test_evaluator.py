@@ -322,3 +322,54 @@ def test_a_static_gain_with_python_controls_unspecified_dt_is_continuous():
     result = output_error(gain, {"k": 1.0}, data)
     assert result.success
     assert result.params["k"] == pytest.approx(2.0, rel=1e-9)
+
+
+def _gain_scaled_record():
+    """Noise-free data of ``gain_scaled`` at a = 1.5, b = 2, k = 0.5 (a square-wave input)."""
+    t = np.arange(0, 20, 0.05)
+    u = np.sign(np.sin(0.7 * t))
+    y = control.forced_response(gain_scaled({"a": 1.5, "b": 2.0, "k": 0.5}), t, u).outputs
+    return t, u, FlightData(t, {"u": u}, {"y": y[0], "z": y[1]})
+
+
+def test_a_constant_parameter_back_at_its_start_needs_no_confirming_build():
+    """a (constant derivatives) held at its bound 1.0, its start: it moves below and comes
+    back to the bound exactly, so the final check of the constant derivatives has nothing
+    to move and builds nothing. Reference: with a = 1, y = b x1 and z = (k b^2) x1 for x1
+    the response of x' = -x + u, two linear least-squares fits (lstsq)."""
+    t, u, data = _gain_scaled_record()
+    calls = []
+
+    def counted(p):
+        calls.append(dict(p))
+        return gain_scaled(p)
+
+    res = output_error(counted, {"a": 1.0, "b": 0.5, "k": 0.1}, data, bounds={"a": (None, 1.0)})
+    assert res.success, res.message
+    assert min(c["a"] for c in calls) < 1.0 - 0.1 and res.params["a"] == 1.0
+    x1 = control.forced_response(control.ss(-1.0, 1.0, 1.0, 0.0), t, u).outputs[:, None]
+    b = np.linalg.lstsq(x1, data.outputs["y"], rcond=None)[0][0]
+    kbb = np.linalg.lstsq(x1, data.outputs["z"], rcond=None)[0][0]
+    # (to the estimator's convergence tolerance: some 2e-6 here)
+    assert res.params["b"] == pytest.approx(b, rel=1e-5)
+    assert res.params["k"] == pytest.approx(kbb / b**2, rel=1e-5)
+    # the last build is a forward difference beside the estimate, not one at it
+    assert calls[-1] != dict(res.params)
+
+
+def test_a_refused_check_of_the_constant_derivatives_fails_the_estimate():
+    """The final check builds the estimate with a back at its start (1.0): the builder
+    refuses that point (it is never asked there during the search), so the estimate,
+    the truth of the noise-free record, is no success."""
+    _, _, data = _gain_scaled_record()
+
+    def refusing(p):
+        if p["a"] < 1.05 and p["k"] < 0.55:
+            raise ValueError("a near its start with k below 0.55 refused")
+        return gain_scaled(p)
+
+    res = output_error(refusing, {"a": 1.0, "b": 1.5, "k": 0.8}, data)
+    assert not res.success
+    assert res.message == ("the builder refuses the final estimate or its check of the affine "
+                           "form: a near its start with k below 0.55 refused")
+    assert res.params == pytest.approx({"a": 1.5, "b": 2.0, "k": 0.5}, rel=1e-9)
