@@ -176,7 +176,13 @@ def test_a_nested_record_in_the_plain_encoding_leaves_none_out_and_reads_nan_for
     ({"values": [[1.0]]}, ValueError, r"values must be a 1-D array; got the shape \(1, 1\)"),
     ({"table": [1.0]}, ValueError, r"table must be a 2-D array; got the shape \(1,\)"),
     ({"values": [1j]}, TypeError, "values must be real numbers; got complex values"),
-    ({"values": ["a"]}, TypeError, "values must be an array of numbers; got list"),
+    ({"values": ["a"]}, TypeError, r"values must be an array of numbers \(rows of one length\); "
+                                   "got list"),
+    # ragged rows: numpy's own "inhomogeneous shape" error, naming nothing, before
+    ({"table": [[1.0], [1.0, 2.0]]}, TypeError, r"table must be an array of numbers \(rows of one "
+                                                r"length\); got list"),
+    ({"table": [[1.0], [1j, 2.0]]}, TypeError, r"table must be an array of numbers \(rows of one "
+                                               r"length\); got list"),
     ({"items": "ab"}, TypeError, "items must be a sequence; got 'ab'"),
     ({"items": [{"x": 1.0, "label": "a"}]}, TypeError, r"items\[0\]: expected Inner; got dict"),
     ({"by_name": [Inner(1.0, "a")]}, TypeError, "by_name must be a dict; got list"),

@@ -388,12 +388,14 @@ def _frozen_array(value, where, dtype, ndim):
             and value.base is None and not value.flags.writeable):
         return value
     where = where or "value"
-    if dtype is float and np.iscomplexobj(value):  # a float copy would drop the imaginary part
-        raise TypeError(f"{where} must be real numbers; got complex values")
-    try:
-        array = np.array(value, dtype=dtype)
+    try:  # a ragged list: numpy refuses it in iscomplexobj already
+        complex_given = dtype is float and np.iscomplexobj(value)
+        array = np.array(value, dtype=complex if complex_given else dtype)
     except (TypeError, ValueError):
-        raise TypeError(f"{where} must be an array of numbers; got {_name(value)}") from None
+        raise TypeError(f"{where} must be an array of numbers (rows of one length); got "
+                        f"{_name(value)}") from None
+    if complex_given:  # a float copy would drop the imaginary part
+        raise TypeError(f"{where} must be real numbers; got complex values")
     if array.ndim != ndim:
         raise ValueError(f"{where} must be a {ndim}-D array; got the shape {array.shape}")
     return _read_only(array)
