@@ -190,6 +190,20 @@ def test_stepwise_enters_a_regressor_that_fits_exactly_with_an_infinite_partial_
     assert enter.fit_error == 0.0 and result.params["x"] == 3.0
 
 
+@pytest.mark.parametrize("seed", range(10))
+def test_a_regressor_added_to_an_exact_fit_does_not_enter(seed):
+    # y = 3 x exactly: x enters with F infinite, and a noise column beside it lowers an SSE
+    # of rounding (0 or 1e-27, against y^T y = 2.6e4) by nothing, so its F is 0. Before:
+    # where both SSEs came out exactly 0 (seed 9), n1 entered with F infinite and stayed.
+    rng = np.random.default_rng(seed)
+    x = np.arange(1.0, 21.0)
+    X = np.column_stack([x, rng.normal(size=(20, 2))])
+    result = us.stepwise_regression(X, 3.0 * x, ["x", "n1", "n2"])
+    assert result.selected == ("x",)
+    assert [(s.action, s.regressor, s.partial_f) for s in result.steps[1:]] == [
+        ("enter", "x", np.inf)]
+
+
 def test_a_stepwise_result_round_trips():
     rng = np.random.default_rng(8)
     X = rng.normal(size=(80, 3))

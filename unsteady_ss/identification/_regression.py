@@ -406,16 +406,21 @@ def _step_record(action, regressor, partial_f, X, y, names, columns):
                         result.r_squared, result.press, result.fit_error)
 
 
-def _partial_f(sse_without, sse_with, n, p_with):
-    """``(SSE_without - SSE_with) / s^2_with`` with ``s^2_with = SSE_with / (n - p_with)``."""
-    if sse_with <= 0.0:
-        return float("inf")
+def _partial_f(sse_without, sse_with, n, p_with, floor):
+    """``(SSE_without - SSE_with) / s^2_with`` with ``s^2_with = SSE_with / (n - p_with)``.
+
+    An SSE at or below `floor` is an exact fit (rounding): a regressor that an exact fit
+    needs has F infinite, one added to an exact fit F = 0 (it lowers nothing).
+    """
+    if sse_with <= floor:
+        return float("inf") if sse_without > floor else 0.0
     return (sse_without - sse_with) / (sse_with / (n - p_with))
 
 
 def _steps(X, y, names, f_in, f_out, kept):
     """The forward-backward steps: the selected column indices and the step records."""
     n, p = X.shape
+    floor = (n * np.finfo(float).eps) ** 2 * float(y @ y)  # an SSE of rounding: an exact fit
     selected = list(kept)
     steps = [_step_record("start", "", float("nan"), X, y, names, selected)]
     for _ in range(4 * p + 4):  # F_OUT <= F_IN ends it sooner; a guard against rounding
@@ -423,7 +428,7 @@ def _steps(X, y, names, f_in, f_out, kept):
         removable = [i for i in selected if i not in kept]
         if removable:
             f = {i: _partial_f(_sse(X, y, [j for j in selected if j != i]), sse, n,
-                               len(selected)) for i in removable}
+                               len(selected), floor) for i in removable}
             worst = min(f, key=f.get)
             if f[worst] < f_out:
                 selected.remove(worst)
@@ -435,7 +440,7 @@ def _steps(X, y, names, f_in, f_out, kept):
                                                                       selected + [i]])]
         if not candidates:
             break
-        f = {i: _partial_f(sse, _sse(X, y, selected + [i]), n, len(selected) + 1)
+        f = {i: _partial_f(sse, _sse(X, y, selected + [i]), n, len(selected) + 1, floor)
              for i in candidates}
         best = max(f, key=f.get)
         if not f[best] > f_in:
