@@ -500,3 +500,23 @@ def test_functions_whose_batch_differs_from_the_columns_are_evaluated_one_by_one
     assert fit.success, fit.message
     for k, v in DUFFING.items():
         assert abs(fit.params[k] - v) < 1e-4 * abs(v)
+
+
+def test_a_batch_that_differs_only_off_the_start_is_not_kept():
+    # k enters as mean(k) x: for one model the Duffing oscillator, for a batch of columns
+    # their mean k times x, which vanishes at the start x = 0 where the batch was compared.
+    # Before, the batch was kept, every column saw the mean k, and the fit stopped with
+    # "the data do not identify k". Reference: the same fit of the plain Duffing builder.
+    def mean_k(t, x, u, p):
+        return np.array([x[1], -np.mean(p["k"]) * x[0] - p["c"] * x[1] - p["e"] * x[0] ** 3
+                         + u[0]])
+
+    def builder(p):
+        return control.nlsys(mean_k, None, params=dict(p), states=["x", "v"], inputs=["u"],
+                             outputs=["x", "v"])
+
+    data, start = duffing_record(dt=0.05, duration=10.0), {"k": 3.0, "c": 1.0, "e": 1.0}
+    fit, plain = us.output_error(builder, start, data), us.output_error(duffing, start, data)
+    assert fit.success and plain.success, (fit.message, plain.message)
+    for k, v in plain.params.items():
+        assert fit.params[k] == pytest.approx(v, rel=1e-9), k

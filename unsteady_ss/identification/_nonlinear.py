@@ -61,6 +61,10 @@ __all__ = ["BATCH_RTOL", "Columns", "NonlinearEvaluator", "RICCATI_MAX_DOUBLINGS
 #: The batched evaluation of the update and output functions must match the
 #: models' own, one by one, to this relative tolerance (rounding only).
 BATCH_RTOL = 1e-12
+#: ... at the first state and input and at a second point moved off them by this
+#: share of ``1 + |value|``: a term that vanishes at the first (a product with a
+#: state or an input at trim) must match too.
+BATCH_PROBE = 1e-3
 
 #: Doublings of the Riccati iteration at most: each squares the
 #: contraction, so 60 reach any filter whose closed loop is not within
@@ -130,7 +134,8 @@ class Columns:
         self._updfcn, self._outfcn = systems[0].updfcn, systems[0].outfcn
 
     def keep_batch(self, t, x, u):
-        """Keep the batched evaluation only if it matches the models one by one at `x`, `u`.
+        """Keep the batched evaluation only if it matches the models one by one at `x`, `u`
+        and at a point moved off them (:data:`BATCH_PROBE`).
 
         The models' own functions are called first (:meth:`_check_functions`:
         a builder whose functions cannot run is refused whatever the batch).
@@ -144,10 +149,14 @@ class Columns:
         single = self._check_functions(t, x, u)
         if params is None:
             return False
-        self.params = params
+        moved = (x + BATCH_PROBE * (1.0 + np.abs(x)), u + BATCH_PROBE * (1.0 + np.abs(u)))
         try:
-            batched = (self.rhs(t, x, u), self.out(t, x, u))
-        except (TypeError, ValueError, IndexError):  # functions of one column only
+            with np.errstate(all="ignore"):
+                single += (self.rhs(t, *moved), self.out(t, *moved))
+                self.params = params
+                batched = (self.rhs(t, x, u), self.out(t, x, u), self.rhs(t, *moved),
+                           self.out(t, *moved))
+        except (ValueError, ArithmeticError, *MODEL_FAILURES):  # functions of one column only
             self.params = None
             return False
         if not all(np.shape(a) == np.shape(b) and np.allclose(a, b, rtol=BATCH_RTOL, atol=0.0,
