@@ -121,17 +121,19 @@ def test_the_closed_forms_agree_with_the_kernels_difference_path():
 def test_a_geometry_parameter_of_a_fitted_model_is_differenced_through_refits():
     # the tail's aspect ratio moves its lift lags: with refit, each side of the difference
     # is a model refitted at its own geometry, as the builder makes it (without the refit
-    # the lag rows would not move at all). The reference: the builder's central
-    # differences at 1e-3. A refit is not smooth in the geometry: the lag rows' entries
-    # differ by up to 3 % between steps (measured 9e-4 of the largest entry here, see
-    # the session 38 report), so the tolerance is 2e-3 of the largest entry.
+    # the lag rows would not move at all). The references: the builder's central
+    # differences at 1e-2 and at 1e-3, steps other than the method's own. A refit is smooth
+    # in the geometry only to the fits' tolerances: at the 1e-5 step the method took before
+    # (DERIVATIVE_STEP), A[13, 1] was 3 % off; the two references agree with each other to
+    # 1e-4 of the largest entry, and so must the method.
     builder = us.LongitudinalModel(AC, "unsteady", FITS).builder(["tail_aspect_ratio"],
                                                                  refit=True)
     params = builder.values()
     _, derivs = builder.matrix_derivatives(params)
-    for m, d, fd in zip("ABCD", derivs, _central(builder, params, "tail_aspect_ratio",
-                                                 rel=1e-3), strict=True):
-        np.testing.assert_allclose(d[0], fd, rtol=0, atol=2e-3 * max(np.abs(fd).max(), 1.0),
-                                   err_msg=m)
+    for rel in (1e-2, 1e-3):
+        for m, d, fd in zip("ABCD", derivs, _central(builder, params, "tail_aspect_ratio",
+                                                     rel=rel), strict=True):
+            np.testing.assert_allclose(d[0], fd, rtol=0,
+                                       atol=2e-4 * max(np.abs(fd).max(), 1.0), err_msg=m)
     lags = [k for k, label in enumerate(builder(params).state_labels) if "_lag" in label]
     assert np.abs(derivs[0][0][lags]).max() > 0.05  # the lag rows move

@@ -120,6 +120,12 @@ GEOMETRY_FIELDS = ("wing_area", "wing_span", "wing_chord", "tail_area", "tail_as
 #: :meth:`ModelBuilder.matrix_derivatives`, relative to ``max(|value|, 1)``
 #: (exact for the blocks affine in the parameter, to rounding).
 DERIVATIVE_STEP = 1e-5
+#: The same for a geometry field of a model with fits (each side refits): the
+#: refitted constants are smooth in the geometry only to the fits' tolerances,
+#: so a step of DERIVATIVE_STEP differences their noise (A of the unsteady
+#: Navion per tail_aspect_ratio 3 % off); central differences settle from
+#: steps of 1e-2 to 1e-3 (to 1e-4 relative) and are taken at 3e-3.
+REFIT_DERIVATIVE_STEP = 3e-3
 #: The constants of the lag models (Eq. 15-16), models with fits only.
 LAG_CONSTANTS = ("a", "b", "f", "g", "h")
 #: Their bounds: the rates b and h (Eq. 15-16) decay, so they are positive;
@@ -970,7 +976,9 @@ class ModelBuilder:
         aircraft, fits = _changed(self.model, params, refit=self.refit)
         moves, alpha_dot = [], self.model.aerodynamics.alpha_dot
         for name, value in params.items():
-            h, field = DERIVATIVE_STEP * max(abs(value), 1.0), TABLE1_ALIASES.get(name, name)
+            field = TABLE1_ALIASES.get(name, name)
+            refits = fits is not None and field in GEOMETRY_FIELDS
+            h = (REFIT_DERIVATIVE_STEP if refits else DERIVATIVE_STEP) * max(abs(value), 1.0)
             if has_closed_form(field, self.model.aerodynamics):  # no step, no build
                 moves.append((field, None, None, None))
                 continue
