@@ -35,7 +35,12 @@ SIGMA = {"V": 0.1, "alpha": 0.002, "q": 0.002, "theta": 0.002, "n_z": 0.01}
 
 def duffing(p):
     """x'' = -k x - c x' - e x^3 + u: a nonlinear oscillator, parameters in sys.params."""
-    return control.nlsys(_duffing_rhs, None, params=dict(p), states=["x", "v"], inputs=["u"],
+    return _oscillator(_duffing_rhs, p)
+
+
+def _oscillator(rhs, p):
+    """The system of states x, v (both measured) and input u whose update is `rhs`."""
+    return control.nlsys(rhs, None, params=dict(p), states=["x", "v"], inputs=["u"],
                          outputs=["x", "v"])
 
 
@@ -489,8 +494,7 @@ def test_functions_whose_batch_differs_from_the_columns_are_evaluated_one_by_one
                          + (p["k"] - np.mean(p["k"]))])
 
     def averaging(p):
-        return control.nlsys(averaging_rhs, None, params=dict(p), states=["x", "v"],
-                             inputs=["u"], outputs=["x", "v"])
+        return _oscillator(averaging_rhs, p)
 
     values = [{"k": 4.0 + i, "c": 0.6, "e": 2.0} for i in range(3)]
     assert not Columns([averaging(v) for v in values]).keep_batch(
@@ -512,8 +516,7 @@ def test_a_batch_that_differs_only_off_the_start_is_not_kept():
                          + u[0]])
 
     def builder(p):
-        return control.nlsys(mean_k, None, params=dict(p), states=["x", "v"], inputs=["u"],
-                             outputs=["x", "v"])
+        return _oscillator(mean_k, p)
 
     data, start = duffing_record(dt=0.05, duration=10.0), {"k": 3.0, "c": 1.0, "e": 1.0}
     fit, plain = us.output_error(builder, start, data), us.output_error(duffing, start, data)
