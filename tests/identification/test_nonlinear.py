@@ -475,7 +475,12 @@ def test_a_model_with_a_parameter_that_is_no_number_is_fitted_column_by_column()
         return control.nlsys(_duffing_rhs, None, params={**p, "label": "duffing"},
                              states=["x", "v"], inputs=["u"], outputs=["x", "v"])
 
-    fit = us.output_error(labelled, {"k": 3.0, "c": 1.0, "e": 1.0},
+    _recovers_the_duffing(labelled)
+
+
+def _recovers_the_duffing(builder):
+    """output_error of `builder` from (3, 1, 1) on the 10 s noise-free record: the truth."""
+    fit = us.output_error(builder, {"k": 3.0, "c": 1.0, "e": 1.0},
                           duffing_record(dt=0.05, duration=10.0))
     assert fit.success, fit.message
     for k, v in DUFFING.items():
@@ -499,11 +504,7 @@ def test_functions_whose_batch_differs_from_the_columns_are_evaluated_one_by_one
     values = [{"k": 4.0 + i, "c": 0.6, "e": 2.0} for i in range(3)]
     assert not Columns([averaging(v) for v in values]).keep_batch(
         0.0, np.zeros((2, 3)), np.zeros((1, 3)))
-    fit = us.output_error(averaging, {"k": 3.0, "c": 1.0, "e": 1.0},
-                          duffing_record(dt=0.05, duration=10.0))
-    assert fit.success, fit.message
-    for k, v in DUFFING.items():
-        assert abs(fit.params[k] - v) < 1e-4 * abs(v)
+    _recovers_the_duffing(averaging)
 
 
 def test_a_batch_that_differs_only_off_the_start_is_not_kept():
