@@ -246,6 +246,23 @@ def test_what_the_lossless_form_could_not_read_back_is_refused_on_writing():
         rec.to_json(b"1", bytes)  # (a complex number has one: its real and imaginary parts)
 
 
+@pytest.mark.parametrize("hint", [
+    int | str,  # a union of two, no None: not an X | None
+    int | str | None,  # None and two others: not an X | None either
+    typing.Annotated[np.ndarray, "unit"],  # an annotated array without its NDim
+    typing.Annotated[np.ndarray, rec.NDim(1), rec.NDim(2)],  # two NDims: which?
+])
+def test_an_annotation_that_only_resembles_a_known_one_has_no_json_form(hint):
+    # the module docstring's table knows X | None and Annotated[ndarray, NDim(n)] only
+    class Odd(rec.Record):
+        value: hint
+
+    with pytest.raises(TypeError, match=r"no JSON form for the annotation .*(str|ndarray)"):
+        rec.json_schema(hint)
+    with pytest.raises(TypeError, match=r"no JSON form for the annotation"):
+        Odd(1).to_dict()
+
+
 def test_a_record_with_an_unwritten_field_without_default_cannot_be_read_back():
     class Cached(rec.Record):
         x: float
