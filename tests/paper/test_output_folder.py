@@ -195,6 +195,26 @@ def test_write_atomic_that_fails_writing_leaves_the_old_file_and_no_temporary_fi
     assert list(tmp_path.iterdir()) == [path]
 
 
+def test_write_atomic_interrupted_after_the_rename_keeps_the_new_file_and_the_interruption(
+        tmp_path, monkeypatch):
+    # an interruption (Ctrl-C) that lands after os.replace has renamed the temporary file:
+    # there is no temporary file left to remove, and the caller gets the KeyboardInterrupt,
+    # not a FileNotFoundError from removing one; the file is the new one, whole
+    path = tmp_path / "a.json"
+    path.write_text("old", encoding="utf-8")
+    real_replace = os.replace
+
+    def replace_then_interrupt(src, dst):
+        real_replace(src, dst)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(os, "replace", replace_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        write_atomic(path, "new")
+    assert path.read_text(encoding="utf-8") == "new"
+    assert list(tmp_path.iterdir()) == [path]
+
+
 def test_a_folder_without_write_permission_is_refused_before_any_work(
         tmp_path, monkeypatch, capsys):
     # os.access is the system's answer for this user; root may write anywhere (so the
