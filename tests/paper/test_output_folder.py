@@ -405,7 +405,9 @@ real_replace = os.replace
 def replace(src, dst):
     if when == "swap" and os.fspath(dst) == os.fspath(out):
         os.kill(os.getpid(), signal.SIGKILL)  # between the two renames of the swap
-    return real_replace(src, dst)
+    real_replace(src, dst)
+    if when == "swapped" and os.fspath(dst) == os.fspath(out):
+        os.kill(os.getpid(), signal.SIGKILL)  # the new output in place, its box not yet removed
 os.replace = replace
 with output_folder.staged_output(out, force=True, owned=("results.json",)) as stage:
     (stage / "results.json").write_text("killed run")
@@ -451,6 +453,26 @@ def test_a_killed_run_s_earlier_output_is_put_back_before_the_check(tmp_path):
                 raise AssertionError("a run without force started on a hidden earlier output")
     assert {p.name: p.read_text() for p in out.iterdir()} == expected
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+@forked.ONE_SERVER
+def test_a_run_killed_after_its_swap_whose_output_was_moved_away_gets_its_earlier_back(
+        tmp_path):
+    # killed once the stage was renamed onto `out` (its box, with the earlier output's
+    # owned files, not yet removed), and the new output then renamed away by the user: the
+    # box holds the earlier output but no stage, and nothing is moved back from one
+    out, mine = tmp_path / "out", tmp_path / "mine"
+    expected = _earlier_output(out)
+    proc = forked.run(_KILLED_RUN, out, "swapped", timeout=120)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr
+    out.rename(mine)  # the new output, whole: the kept files and the killed run's own
+    assert {p.name: p.read_text() for p in mine.iterdir()} == expected | {
+        "results.json": "killed run"}
+    with pytest.warns(RuntimeWarning, match="killed run .* put back"):
+        with output_folder.staged_output(out, force=True, owned=("results.json",)) as stage:
+            (stage / "results.json").write_text("new")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["mine", "out"]
+    assert {p.name: p.read_text() for p in out.iterdir()} == {"results.json": "new"}
 
 
 def test_a_live_run_s_staging_folder_is_not_cleaned(tmp_path):
