@@ -157,6 +157,23 @@ def test_plot_estimation_fit_window_as_start_and_end_zooms_every_panel(run):
     plt.close(out.figure)
 
 
+@pytest.mark.parametrize("window, rows", [
+    ((2.0, 3.0), [0]),  # the elevator is held at 0 there: a flat line, nothing to fit
+    ((6.0, 8.0), range(5)),  # past the end of the record (4.98 s): no sample in any panel
+])
+def test_a_window_with_no_spread_of_samples_keeps_the_whole_records_y_axis(run, window, rows):
+    # nothing to fit the y axis to: it stays matplotlib's own of every sample, as the plot
+    # of the whole record (window=None) has it (a zero-height y axis would be refused)
+    whole = plot_estimation_fit(run["result"], run["data"])
+    out = plot_estimation_fit(run["result"], run["data"], window=window)
+    assert all(ax.get_xlim() == window for ax in out.axes.flat)
+    for row in rows:
+        for j in range(len(run["data"])):
+            assert out.axes[row, j].get_ylim() == whole.axes[row, j].get_ylim()
+    plt.close(whole.figure)
+    plt.close(out.figure)
+
+
 def test_manoeuvre_window_of_a_record_whose_inputs_never_move_is_the_whole_record():
     from unsteady_ss.paper.estimation_plotting import manoeuvre_window
 
