@@ -145,8 +145,7 @@ def _yaw_gust(v, dt, airspeed, span):
     omega = 2.0 * np.pi * fft.fftfreq(v.size, dt)
     tau_r = rotary_gust_lags(airspeed, span)[1]  # (R2)
     g = (1j * omega / airspeed) / (1.0 + 1j * tau_r * omega)  # (R2): G_r(i omega)
-    if v.size % 2 == 0:
-        g[v.size // 2] = g[v.size // 2].real  # a real filter at the Nyquist bin
+    g[v.size // 2] = g[v.size // 2].real  # a real filter at the Nyquist bin (an even period)
     return fft.ifft(g * fft.fft(v)).real  # (H5)
 
 
