@@ -57,6 +57,28 @@ def test_the_derivatives_are_the_builders_central_differences(variant, options):
             np.testing.assert_allclose(d[k], fd, rtol=1e-7, atol=scale, err_msg=name)
 
 
+@pytest.mark.parametrize(("variant", "names"), [
+    ("quasisteady", ["airspeed"]), ("unsteady", ["airspeed"]),
+    ("quasisteady_alpha_dot", ["downwash_gradient", "airspeed"]),
+])
+def test_parameters_all_of_the_finishing_step_are_each_differenced_whole(variant, names):
+    # every parameter moves a coefficient of the finishing step (the airspeed; in the
+    # alpha-dot model the downwash gradient too): none is chained through the blocks, all
+    # are differenced through the whole connection. Reference: the builder's central
+    # differences (step 1e-4 relative, not the method's), as above.
+    model = us.LongitudinalModel(AC, variant, None if variant.startswith("quasi") else FITS)
+    builder = model.builder(names)
+    params = builder.values()
+    sys, derivs = builder.matrix_derivatives(params)
+    plain = builder(params)
+    for k, name in enumerate(names):
+        for m, d, fd in zip("ABCD", derivs, _central(builder, params, name)):
+            assert d.shape == (len(names),) + getattr(plain, m).shape
+            scale = max(1e-7 * np.abs(fd).max(), 1e-9 * np.abs(getattr(plain, m)).max())
+            np.testing.assert_allclose(d[k], fd, rtol=1e-7, atol=scale, err_msg=name)
+    assert np.abs(derivs[0][-1]).max() > 0  # the airspeed moves A
+
+
 def test_the_derivatives_follow_the_order_of_params_and_refuse_what_a_build_refuses():
     builder = us.LongitudinalModel(AC, "quasisteady").builder(["Cmq", "Cmde"])
     _, (da, _, _, _) = builder.matrix_derivatives({"Cmde": -1.4, "Cmq": -20.0})
