@@ -137,6 +137,29 @@ def test_unsteady_model_modes_table(navion_aircraft, navion_quasisteady, navion_
     assert sp.eigenvalue != pytest.approx(sp_q.eigenvalue, rel=1e-3)
 
 
+def test_a_reference_mode_with_no_mode_of_its_kind_in_sys_names_none():
+    # Hand-made models, u-theta and alpha-q uncoupled: the same phugoid (-0.02 +- 0.2i) in
+    # both; in sys an oscillating alpha-q pair (-1 +- 3i), in the reference two real roots
+    # (-1, -4), its "rigid-body" modes. A real reference mode has no real mode of sys to
+    # name (sys has none): it names nothing, and the phugoid is still named by its twin.
+    def uncoupled(alpha_q):
+        a = np.zeros((4, 4))
+        a[np.ix_([0, 3], [0, 3])] = [[-0.02, 0.2], [-0.2, -0.02]]
+        a[np.ix_([1, 2], [1, 2])] = alpha_q
+        return control.ss(a, np.ones((4, 1)), np.eye(4), 0, states=["u", "alpha", "q", "theta"])
+
+    sys, reference = uncoupled([[-1.0, 3.0], [-3.0, -1.0]]), uncoupled([[-1.0, 0.0], [0.0, -4.0]])
+    units = {"airspeed": 50.0, "chord": 1.5}
+    assert [m.name for m in modes_table(reference, **units)] == ["phugoid", "rigid-body",
+                                                                 "rigid-body"]
+    modes = modes_table(sys, **units, reference=reference)
+    names = [m.name for m in modes]
+    # (what names[1] is called, "aerodynamic lag" now, is not this branch's choice)
+    assert names[0] == "phugoid" and "rigid-body" not in names
+    np.testing.assert_allclose([m.eigenvalue for m in modes], [-0.02 + 0.2j, -1.0 + 3.0j],
+                               rtol=1e-12)
+
+
 def test_phugoid_appears_with_speed_derivatives(navion_aircraft):
     ac = navion_aircraft.replace(cx_u=-0.1, cz_u=-0.5)
     sys = longitudinal_model(ac, "quasisteady")
