@@ -107,7 +107,7 @@ def break_frequencies(a, corner):
         sigma, w_d = abs(lam.real), abs(lam.imag)
         if w_d > sigma:  # underdamped: a peak of half-width ~ sigma at w_d (M2)
             points += [w_d] + [w_d + s * k * sigma for k in _RESONANCE_WIDTHS for s in (-1, 1)]
-        elif abs(lam) > 0.0:
+        else:
             points.append(abs(lam))
     points = np.unique(np.array([p for p in points if p > 0.0]))
     keep = np.concatenate(([True], points[1:] / points[:-1] > _MERGE_RATIO))
