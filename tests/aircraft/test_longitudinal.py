@@ -154,8 +154,10 @@ def test_a_reference_mode_with_no_mode_of_its_kind_in_sys_names_none():
                                                                  "rigid-body"]
     modes = modes_table(sys, **units, reference=reference)
     names = [m.name for m in modes]
-    # (what names[1] is called, "aerodynamic lag" now, is not this branch's choice)
     assert names[0] == "phugoid" and "rigid-body" not in names
+    # the oscillation the reference has no short period for keeps its own name, as
+    # modes_table(sys) without a reference gives it; before, it was called a lag
+    assert names[1] == "short period" == [m.name for m in modes_table(sys, **units)][1]
     np.testing.assert_allclose([m.eigenvalue for m in modes], [-0.02 + 0.2j, -1.0 + 3.0j],
                                rtol=1e-12)
 

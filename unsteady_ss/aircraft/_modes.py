@@ -344,10 +344,17 @@ def _name_integrators(modes):
 
 
 def _name_by_reference(modes, reference_modes):
-    """Name each mode of the reference's by the nearest eigenvalue of the same kind."""
+    """Name each mode of the reference's by the nearest eigenvalue of the same kind.
+
+    An oscillation `modes` name a short period or phugoid of their own keeps that name
+    where the reference has no mode of the name (a short period overdamped in the
+    reference, oscillating here), instead of being called a lag.
+    """
+    own = [m[0] for m in modes]
     for m in modes:
         if m[0] in ("rigid-body", "aerodynamic lag", "short period", "phugoid"):
             m[0] = "aerodynamic lag"
+    named = set()
     for ref in reference_modes:
         if ref.name in ("short period", "phugoid", "rigid-body") and ref.natural_frequency > 0:
             candidates = [m for m in modes if m[0] == "aerodynamic lag"
@@ -355,3 +362,7 @@ def _name_by_reference(modes, reference_modes):
             if candidates:
                 best = min(candidates, key=lambda m: abs(m[1] - ref.eigenvalue))
                 best[0] = ref.name
+                named.add(ref.name)
+    for m, name in zip(modes, own, strict=True):
+        if m[0] == "aerodynamic lag" and name in ("short period", "phugoid") and name not in named:
+            m[0] = name
