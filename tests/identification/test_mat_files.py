@@ -204,6 +204,29 @@ def test_mat_v4_layout_faults_are_refused_naming_the_file(tmp_path, tail, messag
                          inputs=["elevator"])
 
 
+def test_mat_v4_variable_cut_in_its_data_is_refused_naming_the_file(tmp_path):
+    # the v4 file of T alone less its last 8 bytes: the header declares 50 doubles
+    # (400 bytes) of which 392 are in the file
+    path = tmp_path / "damaged.mat"
+    scipy.io.savemat(path, {"t": T}, format="4")
+    path.write_bytes(path.read_bytes()[:-8])
+    with pytest.raises(ValueError, match=r"damaged\.mat' is a damaged MAT file: a variable "
+                                         r"declares 400 bytes of data beyond the file's end$"):
+        read_flight_data(path, {"t": "time", "t2": "elevator", "t3": "alpha"},
+                         inputs=["elevator"])
+
+
+def test_mat_v5_top_level_element_that_is_no_matrix_is_left_to_scipy(tmp_path):
+    # an int8 element (type 1, 8 bytes) after the matrix (the file is 584 bytes): the layout
+    # check reads only matrices' parts, so it passes; scipy's refusal is named with the file
+    path = _damaged(tmp_path, lambda raw: raw.extend((1).to_bytes(4, "little")
+                                                     + (8).to_bytes(4, "little") + bytes(8)))
+    with pytest.raises(ValueError, match=r"damaged\.mat' cannot be read as a MAT file: "
+                                         r"TypeError: .*miMATRIX"):
+        read_flight_data(path, {"t": "time", "t2": "elevator", "t3": "alpha"},
+                         inputs=["elevator"])
+
+
 def test_mat_v5_compressed_element_that_cannot_inflate_is_refused(tmp_path):
     # a compressed element (type 15 at 128, its deflate stream from 136) cut in its stream
     def edit(raw):
