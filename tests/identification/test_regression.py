@@ -8,6 +8,8 @@ Savitzky-Golay coefficients of scipy.signal.savgol_coeffs; noise-free
 responses of control.forced_response.
 """
 
+import math
+
 import control
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ import scipy.signal
 
 import unsteady_ss as us
 from unsteady_ss.identification._regression import F_IN, F_OUT
+from unsteady_ss.identification._regression_start import MAPPING_ITERATIONS, PARAMETER_STEP
 from unsteady_ss.identification._smoothing import SAVGOL_ORDER, SAVGOL_WINDOW
 
 
@@ -317,6 +320,29 @@ def test_regression_start_iterates_an_entry_that_is_not_affine():
     start = us.regression_start(builder, {"k": 1.0, "mq": -1.0}, data)
     assert start.params["k"] == pytest.approx(3.0, rel=5e-3)
     assert start.iterations > 2
+
+
+def test_regression_start_stops_its_mapping_after_its_iterations():
+    """ma = -exp(k) from k = 40 (ma = -2e17; the truth k = ln 9): each Gauss-Newton step
+    lowers k by about 1, so the mapping ends at its limit, far from converged. The
+    reference is the same Newton recurrence written out for the one entry, with the
+    mapping's one-sided difference slope: the whitening cancels from a square system
+    (two entries, each moved by one parameter)."""
+    def builder(params):
+        p = {"k": math.log(9.0), "mq": -2.5, **params}
+        a = [[-1.0, 1.0], [-math.exp(p["k"]), p["mq"]]]
+        return control.ss(a, [[-0.1], [-10.0]], np.eye(2), np.zeros((2, 1)),
+                          states=["a", "w"], inputs=["u"], outputs=["a", "w"])
+
+    start = us.regression_start(builder, {"k": 40.0, "mq": -1.0}, _flight(builder, {}))
+    assert start.iterations == MAPPING_ITERATIONS
+    target, k = -start.coefficients[("w", "a")], 40.0
+    for _ in range(MAPPING_ITERATIONS):
+        h = PARAMETER_STEP * max(abs(k), 1.0)
+        k -= (math.exp(k) - target) / (math.exp(k) * math.expm1(h) / h)
+    assert start.params["k"] == pytest.approx(k, rel=1e-9)
+    assert 19.0 < start.params["k"] < 21.0  # about one per step: unconverged
+    assert start.model_coefficients[("w", "a")] == pytest.approx(-math.exp(start.params["k"]))
 
 
 def test_regression_start_refusals_name_what_is_missing():
