@@ -302,6 +302,29 @@ def test_chunked_dataset_written_in_part_is_refused(tmp_path):
         read_flight_data(path, {**FLAT, "alt": "h"}, inputs=["elevator"])
 
 
+@pytest.mark.parametrize("old_h5py", [False, True])
+def test_empty_datasets_are_refused_as_too_short_a_record(tmp_path, monkeypatch, old_h5py):
+    # datasets of shape (0,) are vectors of no samples: not read (h5py before 3.14, which the
+    # hdf5 extra allows, raised ZeroDivisionError in read_direct of a 0 in the shape: h5py
+    # issue 870, fixed by its pull request 2577; `old_h5py` puts that back)
+    h5py = _h5py()
+    if old_h5py:
+        read_direct = h5py.Dataset.read_direct
+
+        def zero_division(self, dest, *args, **kwargs):
+            if 0 in self.shape:
+                raise ZeroDivisionError("integer division or modulo by zero")
+            return read_direct(self, dest, *args, **kwargs)
+        monkeypatch.setattr(h5py.Dataset, "read_direct", zero_division)
+    path = tmp_path / "run.h5"
+    with h5py.File(path, "w") as fh:
+        for name in FLAT:
+            fh.create_dataset(name, shape=(0,), dtype="f8")
+    with pytest.raises(ValueError, match=r"^run\.h5 has 0 samples; a manoeuvre needs at least "
+                                         r"3$"):
+        read_flight_data(path, FLAT, inputs=["elevator"])
+
+
 def test_compressed_chunked_dataset_fully_written_is_read(tmp_path):
     def packed(fh, name):
         fh.create_dataset(name, data=H_FT, chunks=(7,), compression="gzip", shuffle=True)
