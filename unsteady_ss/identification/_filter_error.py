@@ -1042,19 +1042,19 @@ def _linear_parts(problem, vector, j, run, point, moves):
     c, gain, phi = mats[2], run.gain, run.phi
     n_x = phi.shape[0]
     moved = [i for i in range(vector.size) if j in problem.depends(i)]
-    cols = [col for col, i in enumerate(moved) if moves[i] is not None]  # the filter moves
+    # the filter moves: never none, as every R entry moves it and every manoeuvre's innovations
+    cols = [col for col, i in enumerate(moved) if moves[i] is not None]
     n, n_out = run.direct.shape
     forcing = np.zeros((n_x, n, len(moved)))
     starts = np.zeros((n_x, len(moved)))
     direct = np.zeros((n, n_out, len(moved)))
     dbs = np.zeros((len(moved), n_out, n_out))
-    if cols:
-        derivs = _filter_derivatives(problem, run, point, [moves[moved[col]] for col in cols],
-                                     problem.manoeuvres[j].dt)
-        parts = _filter_parts(problem, vector, j, run, mats, derivs)
-        if parts is None:
-            return None
-        forcing[:, :, cols], direct[:, :, cols], dbs[cols], dcx = parts
+    derivs = _filter_derivatives(problem, run, point, [moves[moved[col]] for col in cols],
+                                 problem.manoeuvres[j].dt)
+    parts = _filter_parts(problem, vector, j, run, mats, derivs)
+    if parts is None:
+        return None
+    forcing[:, :, cols], direct[:, :, cols], dbs[cols], dcx = parts
     pg = phi @ gain
     for col, i in enumerate(moved):
         if moves[i] is not None:
@@ -1072,8 +1072,7 @@ def _linear_parts(problem, vector, j, run, point, moves):
             forcing[:, :, col] += _drive(run.terms, b_i @ run.u.T, n, run.r)
     dx = prefix_recursion(run.closed, forcing, starts)  # (n_x, N, P): Eq. 7 differentiated
     dnu = direct - (c @ dx.reshape(n_x, -1)).reshape(n_out, n, -1).transpose(1, 0, 2)
-    if cols:
-        dnu[:, :, cols] -= dcx
+    dnu[:, :, cols] -= dcx
     return {i: (dnu[:, :, col], dbs[col]) for col, i in enumerate(moved)}
 
 
