@@ -244,6 +244,25 @@ def test_stationary_gust_start_with_an_output_bias_recovers_the_bias(biased_gust
         assert abs(fit.params[name] - value) < 3 * fit.std[name], name
 
 
+def test_stationary_gust_start_with_a_bias_per_manoeuvre_recovers_each_bias():
+    # two manoeuvres, alpha biased by +0.01 and -0.01: each bias moves its own manoeuvre's
+    # innovations alone, so Eq. 17's gradient of the other manoeuvre has no sensitivity of it;
+    # the references are the values the records were made with
+    records = []
+    for seed, bias in ((5, 0.01), (6, -0.01)):
+        d = gust_record(seed, duration=6.0)
+        records.append(us.FlightData(d.time, dict(d.inputs),
+                                     {"alpha": d.outputs["alpha"] + bias, "q": d.outputs["q"]}))
+    shaping = us.ShapingFilter(dryden, {"sigma_w": 0.5}, intensity=np.pi)
+    fit = us.filter_error(lambda p: gust_short_period({**SP_TRUTH, **p}), {"m_de": -6.4},
+                          records, input_noise={"w_gust": shaping},
+                          estimate=us.Nuisance(output_bias=["alpha"]))
+    assert fit.success, fit.message
+    for j, bias in enumerate((0.01, -0.01)):
+        assert abs(fit.biases[j]["alpha"] - bias) < 3 * fit.std[f"bias[alpha] of manoeuvre {j}"]
+    assert abs(fit.params["m_de"] - SP_TRUTH["m_de"]) < 3 * fit.std["m_de"]
+
+
 def test_eq_17s_cache_is_cleared_when_full_and_the_estimate_is_the_same(biased_gust_fit,
                                                                         monkeypatch):
     # caches of 2 entries (the sampling's and the filters' too): Eq. 17's terms cleared on the
