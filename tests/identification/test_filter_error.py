@@ -95,6 +95,17 @@ def test_first_order_system_in_process_noise():
     assert set(fit.std) == {"a", "b", "F[x]", "R[x]"}
 
 
+def test_a_parameter_of_b_alone_is_estimated_with_the_noise():
+    # a fixed at its truth, b estimated: no entry moves the filter's Phi (the sensitivity
+    # equations skip the model's input terms); the references are the record's truth
+    fit = us.filter_error(lambda p: builder({"a": TRUTH["a"], **p}), {"b": 1.0},
+                          record(0, duration=30.0), process_noise={"x": 0.1})
+    assert fit.success, fit.message
+    assert abs(fit.params["b"] - TRUTH["b"]) < 3 * fit.std["b"]
+    assert abs(fit.process_noise["x"] - F_TRUE) < 3 * fit.std["F[x]"]
+    assert abs(np.sqrt(fit.noise_cov["x"]) - SIGMA_V) < 3 * fit.std["R[x]"]
+
+
 def test_filter_at_the_estimate_against_the_textbook_filter():
     data = short_period_record(3)
     start = {k: 0.8 * v for k, v in SP_TRUTH.items()}
