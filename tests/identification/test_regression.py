@@ -334,7 +334,12 @@ def test_regression_start_stops_its_mapping_after_its_iterations():
         return control.ss(a, [[-0.1], [-10.0]], np.eye(2), np.zeros((2, 1)),
                           states=["a", "w"], inputs=["u"], outputs=["a", "w"])
 
-    start = us.regression_start(builder, {"k": 40.0, "mq": -1.0}, _flight(builder, {}))
+    # the start does not reproduce the regressed entries, and says so (it was silent)
+    with pytest.warns(RuntimeWarning, match=r"regression_start: the parameters' mapping to the "
+                                            r"regressed entries did not converge in 20 "
+                                            r"iterations") as record:
+        start = us.regression_start(builder, {"k": 40.0, "mq": -1.0}, _flight(builder, {}))
+    assert record[0].filename == __file__  # the caller's line
     assert start.iterations == MAPPING_ITERATIONS
     target, k = -start.coefficients[("w", "a")], 40.0
     for _ in range(MAPPING_ITERATIONS):

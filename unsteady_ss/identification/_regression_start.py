@@ -27,6 +27,8 @@ manoeuvre is left out (the filter's end polynomials are not the same filter).
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import scipy.linalg
 
@@ -150,6 +152,13 @@ def regression_start(builder, initial, data, *, method="savgol", window=SAVGOL_W
         parameter's state equations, states or inputs the data do not
         measure, too short a record, or parameters the regressed entries
         do not determine (naming them).
+
+    Warns
+    -----
+    RuntimeWarning
+        If the mapping to the regressed entries does not converge in
+        :data:`MAPPING_ITERATIONS` steps (a start far from them): the start
+        does not reproduce them.
 
     See Also
     --------
@@ -329,6 +338,11 @@ def _mapped(builder, names, theta, model, jacobian, rows, dependent, equations):
         if np.all(np.abs(delta) <= MAPPING_RTOL * np.maximum(np.abs(theta), 1.0)):
             break
         jacobian = _jacobian(builder, names, theta, model)
+    else:  # stacklevel 3: the user's call of regression_start
+        warnings.warn(f"regression_start: the parameters' mapping to the regressed entries did "
+                      f"not converge in {MAPPING_ITERATIONS} iterations (the last step "
+                      f"{np.abs(delta).max():.3g}); the start does not reproduce them: start "
+                      "the parameters nearer", RuntimeWarning, stacklevel=3)
     covariance = np.linalg.inv(slopes.T @ slopes)
     se = np.sqrt(np.diag(covariance))
     key = lambda i, j: (states[i], labels[j])  # noqa: E731
