@@ -321,10 +321,9 @@ def _name_oscillations(modes):
     In the scaled eigenvector (u / U, q c / 2U) a short period moves at nearly
     constant speed and a phugoid at nearly constant alpha (the classical
     picture of the two modes, e.g. Etkin & Reid, *Dynamics of Flight*): the
-    Navion's short period has
-    an alpha-q share of 0.59, its phugoid 0.002. So where the short period
-    is overdamped (two real roots), the one oscillation left is the
-    phugoid, not a short period.
+    Navion's short period has an alpha-q share of 0.59, its phugoid 0.002.
+    So where the short period is overdamped (two real roots), the one
+    oscillation left is the phugoid, not a short period.
     """
     oscillatory = [m for m in modes if m[0] == "rigid-body"
                    and abs(m[1].imag) > EIGENVALUE_RTOL * max(1.0, m[2])]

@@ -256,9 +256,9 @@ def _fig6_step(out, log):
         plot_impulse_comparison(data, ax=axes[0])
         plot_verification(data.verification, ax=axes[1])
     for key, model in data.models.items():
-        sp = [m for m in model.modes if m.name == "short period"]
+        sp = model.modes["short period"]
         log(f"  {key:>21}: {model.nstates} states, short period "
-            f"{sp[0].natural_frequency:.3f} rad/s, damping {sp[0].damping_ratio:.3f}")
+            f"{sp.natural_frequency:.3f} rad/s, damping {sp.damping_ratio:.3f}")
     v = data.verification
     log(f"  elevator pulse: state space vs Duhamel (exact indicial) "
         f"{100 * v.statespace_vs_exact:.2f} % of peak q, vs Duhamel (fitted kernels) "
