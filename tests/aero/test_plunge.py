@@ -63,10 +63,11 @@ def test_indicial_method_agrees_with_eq17_within_the_approximation_error(jones_f
     assert got[0] == pytest.approx(CFG.quasisteady_tail_lift, rel=1e-12)
 
 
-def test_indicial_method_against_independent_fourier_quadrature():
+@pytest.mark.parametrize("w", [0.3, 30.0])  # below and above RULE_MAX_OMEGA
+def test_indicial_method_against_independent_fourier_quadrature(w):
     # p L[phi](p) at one frequency by mpmath: phi(0) + int phi'(s) e^{-i w s} ds
     # for the tail (Eq. 14), i.e. with only the tail lag active (downwash 0).
-    w = 0.3
+    # At 30 the rule alone was 3.9 % off (its panels span too many cycles).
     mp.mp.dps = 15
     at, cr = 3.0, 2.0
     rt = mp.sqrt(at**2 + 1)
@@ -157,18 +158,6 @@ def test_plunge_rejects_bad_input():
     with pytest.raises(ValueError, match=r"^the constants could not be fitted: downwash: .*do "
                                          r"not resolve it"):
         WingTailConfiguration.from_geometry(JONES_FEHLNER_GEOMETRY, 3.363, 0.5, s_max=1e6)
-
-
-def test_a_fourier_integral_quadpack_cannot_converge_is_refused_not_returned():
-    # a tail 100 half-chords back: at omega = 1e-3 (the lowest taken by QAWF, SMALL_OMEGA)
-    # QUADPACK reports bad integrand behaviour in the cycles (measured, scipy 1.17); the
-    # number it returns with that report is not given as the response
-    far = WingTailGeometry(aspect_ratio=6.0, tail_aspect_ratio=3.0, chord_ratio=2.0,
-                           tail_arm=100.0)
-    config = WingTailConfiguration(far, 3.0, 0.4, PAPER_CONSTANTS)
-    with pytest.raises(RuntimeError, match=r"^the Fourier integral did not converge at "
-                                           r"omega = 0\.001: "):
-        plunge_tail_lift([1e-3], config, "indicial")
 
 
 def test_indicial_downwash_against_independent_principal_value_transform():

@@ -45,7 +45,7 @@ from ._downwash_tail import downwash_tail_chain, tail_lift_chain
 from ._exponential_integral import (ei_fit_of_options, ei_fit_options, ei_term_values,
                                    pv_kernel_transform)
 from ._gust_penetration import DELAY_MAX_ORDER
-from ._indicial import downwash_parts, finite_wing_factor
+from ._indicial import finite_wing_factor
 from ._wing_tail import (
     JONES_FEHLNER_GEOMETRY,
     PAPER_CONSTANTS,
@@ -71,10 +71,13 @@ PLUNGE_METHODS = ("eq17", "indicial", "statespace")
 #: Argument names of the Ei-term options in the plunge model's signature.
 _EI_NAMES = {"rtol": "ei_rtol", "max_order": "ei_max_order", "order": "ei_order"}
 
-#: Reduced frequency below which the ``"indicial"`` method takes the Fourier
-#: integral of the indicial functions' remainder at its small-omega limit
-#: (QUADPACK's QAWF stops converging near 1e-4).
-SMALL_OMEGA = 1e-3
+#: Reduced frequency up to which the exact operators (:func:`indicial_operators`,
+#: the ``"indicial"`` plunge) are integrated by the composite Gauss rule,
+#: above it by QUADPACK's QAWF. Measured against mpmath's ``quadosc`` (the
+#: tail of the Jones-Fehlner example): the rule within 4e-12 up to 12, 4e-6
+#: at 20 and 4 % at 30 (its panels span too many cycles); QAWF within 2e-12
+#: from 0.3 to 100, but it stops converging at low frequency for a far tail.
+RULE_MAX_OMEGA = 10.0
 
 # Options of plunge_tail_lift_model that plunge_tail_lift refuses, and why (with
 # outputs=["eps", ...] the value returned as C_Lt would be eps).
@@ -278,19 +281,19 @@ def _eq17(omega, config):
 
 
 def _fourier_operator(omega, minus_one, tail_strength=0.0):
-    """``p L[phi](p)`` at ``p = i omega`` for phi -> 1 (Duhamel operator, Eq. 8).
+    """``p L[phi](p)`` at ``p = i omega`` for phi -> 1 (Duhamel operator, Eq. 8), by QUADPACK.
 
     ``p L[phi] = 1 + i omega int_0^inf (phi - 1) e^{-i omega s} ds``, with
     ``minus_one(s) = phi(s) - 1`` (scalar in, scalar out). A slowly decaying
     tail ``-tail_strength/(s + 1)`` is subtracted and transformed in closed
     form, ``int_0^inf e^{-i omega s}/(s + 1) ds = e^{i omega} E1(i omega)``;
-    what remains decays like ``1/s^2`` and QUADPACK's QAWF integrates it.
-    Below :data:`SMALL_OMEGA` (where QAWF's cycles become far longer than
-    the remainder's decay and it stops converging) the remainder's
-    ``c2/(s+1)^2`` tail is transformed in closed form too and the rest by its
-    integral (:func:`_small_omega_parts`): continuous with the value 1 at
-    ``omega = 0``, its error falls like ``omega^2`` (below 2e-5 of
-    ``|C_Lt|`` at the threshold for the Jones-Fehlner example).
+    what remains decays like ``1/s^2`` and QUADPACK's QAWF integrates it,
+    one frequency at a time. For the frequencies above
+    :data:`RULE_MAX_OMEGA` (``omega > 0``), where the cycles are short
+    against the remainder's decay: at low frequency QAWF can stop
+    converging (a tail 100 half-chords back, ``omega <= 7e-3``) or, with no
+    report, miss by 2e-4 (the same tail at 0.91), which the composite rule
+    of :func:`_operator_by_rule` does not.
 
     Raises
     ------
@@ -302,46 +305,18 @@ def _fourier_operator(omega, minus_one, tail_strength=0.0):
     def remainder(s):
         return minus_one(s) + tail_strength / (s + 1.0)
 
-    small = None
     for i, w in enumerate(omega.ravel()):
-        if w == 0:
-            out.flat[i] = 1.0
-            continue
-        if w < SMALL_OMEGA:
-            small = _small_omega_parts(remainder) if small is None else small
-            area, c2 = small
-            # int r e^{-iws} = int r3 + c2 (1 - i w e^{iw} E1(iw)) + O(w),  r3 = r - c2/(s+1)^2
-            transform = area + c2 * (1.0 - 1j * w * np.exp(1j * w) * exp1(1j * w))
-        else:
-            transform = _quadrature(remainder, "cos", w) - 1j * _quadrature(remainder, "sin", w)
+        transform = _quadrature(remainder, "cos", w) - 1j * _quadrature(remainder, "sin", w)
         transform -= tail_strength * np.exp(1j * w) * exp1(1j * w)  # closed-form tail
         out.flat[i] = 1.0 + 1j * w * transform
     return out
 
 
-def _small_omega_parts(remainder):
-    """``(int_0^inf r3 ds, c2)``, ``r3 = r - c2/(s+1)^2``, ``c2 = lim s^2 r(s)``.
-
-    The remainder ``r`` decays like ``c2/s^2``; that tail is transformed in
-    closed form, and what is left, ``r3``, by its integral: the transform's
-    error is ``O(omega)``, so that of ``p L[phi]`` is ``O(omega^2)``
-    (measured for the Jones-Fehlner tail: 2.8e-5 at omega = 1e-3,
-    7.0e-6 at 5e-4, 3.4e-6 at 3.5e-4, against QAWF).
-    """
-    far = 1e4  # r(s) (s+1)^2 -> c2 with a relative error O(1/s)
-    c2 = float(remainder(far) * (far + 1.0) ** 2)
-
-    def rest(x):
-        return remainder(x) - c2 / (x + 1.0) ** 2
-
-    return _quadrature(rest, None, 0.0), c2
-
-
 def _quadrature(function, weight, w):
-    """``int_0^inf f(s) [cos|sin](w s) ds`` by QUADPACK (QAWF), or ``int f`` if no weight."""
-    options = {"weight": weight, "wvar": w, "limlst": 100} if weight else {"limit": 200}
-    result = integrate.quad(function, 0.0, np.inf, epsabs=1e-11, full_output=1, **options)
-    if len(result) > 3 and (weight or "roundoff" not in result[3]):  # not converged
+    """``int_0^inf f(s) [cos|sin](w s) ds`` by QUADPACK (QAWF), or raise if it did not converge."""
+    result = integrate.quad(function, 0.0, np.inf, weight=weight, wvar=w, limlst=100,
+                            epsabs=1e-11, full_output=1)
+    if len(result) > 3:  # QUADPACK's message: not converged
         raise RuntimeError(f"the Fourier integral did not converge at omega = "
                            f"{float(w)!r}: {result[3].splitlines()[0]}")
     return result[0]
@@ -355,7 +330,8 @@ def indicial_operators(omega, geometry):
     alpha)_inf``) and the tail lift (Eq. 14, per ``(C_La)_inf,t``) of
     their Duhamel integrals (Eq. 8-10), evaluated without the exponential
     approximations Eq. 15-16 or a rational Ei term: each indicial function
-    Fourier-transformed numerically (QUADPACK QAWF), the pole of Eq. 13
+    Fourier-transformed numerically (a composite Gauss-Legendre rule up to
+    :data:`RULE_MAX_OMEGA`, QUADPACK's QAWF above), the pole of Eq. 13
     analytically (its causal Ei term, Eq. 17). Each tends to 1 at
     ``omega = 0``.
 
@@ -418,9 +394,20 @@ def _operators(omega, geo):
     with np.errstate(invalid="ignore"):
         pole = np.where(omega == 0, 0j, p * kernel.strength
                         * pv_kernel_transform(np.where(omega == 0, 1.0, p), kernel.location))
-    downwash = _operator_by_rule(omega, downwash_regular_minus_one, kernel.strength) + pole
-    return tuple(x.reshape(shape) for x in (_operator_by_rule(omega, wing_minus_one), downwash,
-                                            _operator_by_rule(omega, tail_minus_one)))
+    downwash = _operator(omega, downwash_regular_minus_one, kernel.strength) + pole
+    return tuple(x.reshape(shape) for x in (_operator(omega, wing_minus_one), downwash,
+                                            _operator(omega, tail_minus_one)))
+
+
+def _operator(omega, minus_one, tail_strength=0.0):
+    """``p L[phi](i omega)`` at every frequency: by the composite rule up to
+    :data:`RULE_MAX_OMEGA`, by QUADPACK above (`minus_one` takes floats and arrays)."""
+    out = np.empty(omega.shape, dtype=complex)
+    low = omega <= RULE_MAX_OMEGA
+    if low.any():
+        out[low] = _operator_by_rule(omega[low], minus_one, tail_strength)
+    out[~low] = _fourier_operator(omega[~low], minus_one, tail_strength)
+    return out
 
 
 def _operator_by_rule(omega, minus_one, tail_strength=0.0):
@@ -435,8 +422,10 @@ def _operator_by_rule(omega, minus_one, tail_strength=0.0):
     cycle or less for ``omega <= 0.5``), where ``e^{-i w s}`` factors into
     the panel's centre and the node's offset (two small tables of
     exponentials instead of one per node). The truncation error is about
-    ``1/(2 OPERATOR_SPAN^2)`` of the remainder's ``s^3`` coefficient;
-    QUADPACK's QAWF, one frequency at a time, agrees to 1e-9 (tested).
+    ``1/(2 OPERATOR_SPAN^2)`` of the remainder's ``s^3`` coefficient (1e-11
+    of the Jones-Fehlner example's tail lift, 1.6e-7 of a tail 100
+    half-chords back, whose downwash pole lies far out); for
+    ``omega <= RULE_MAX_OMEGA`` only (the panels hold too many cycles above).
     """
     far = 1e4  # r(s) (s+1)^2 -> c2 with a relative error O(1/s)
     c2 = float(minus_one(np.array([far]))[0] * (far + 1.0) ** 2 + tail_strength * (far + 1.0))
@@ -476,23 +465,8 @@ _OPERATOR_RULE = _operator_rule(OPERATOR_SPAN, OPERATOR_PANEL)
 
 
 def _indicial(omega, config):
-    geo = config.geometry
-    regular, location, strength = downwash_parts(geo.aspect_ratio, geo.tail_arm, geo.x0)
-
-    def tail_minus_one(s):  # Eq. 14 - 1
-        return float(finite_wing_factor(geo.x0 + geo.wake_speed_ratio * s * geo.chord_ratio,
-                                         geo.tail_aspect_ratio)) - 1.0
-
-    def downwash_regular_minus_one(s):  # Eq. 13 minus its pole, minus 1 (~ -r/s)
-        return float(regular(s)) - 1.0
-
-    p = 1j * omega
-    tail = _fourier_operator(omega, tail_minus_one)
-    # The pole r/(s - s*) transformed analytically: p * r * F(p) (Eq. 17's Ei term).
-    with np.errstate(invalid="ignore"):
-        pole = np.where(omega == 0, 0j, p * strength
-                        * pv_kernel_transform(np.where(omega == 0, 1.0, p), location))
-    downwash = _fourier_operator(omega, downwash_regular_minus_one, strength) + pole
+    """Eq. 13-14's exact operators combined as in Eq. 17 (:func:`plunge_tail_lift`'s "indicial")."""
+    _, downwash, tail = _operators(omega, config.geometry)
     return config.tail_lift_slope * tail * (1.0 - config.downwash_gradient * downwash)
 
 
@@ -508,8 +482,8 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
     method : {"eq17", "indicial", "statespace"}
         ``"eq17"``: Eq. 17 with the configuration's constants and the exact
         Ei term. ``"indicial"``: the exact Eq. 13 and Eq. 14 by numerical
-        Fourier transform (QUADPACK QAWF), the pole of Eq. 13 transformed
-        analytically; this checks Eq. 15-16 themselves. ``"statespace"``:
+        Fourier transform (:func:`indicial_operators`), the pole of Eq. 13
+        transformed analytically; this checks Eq. 15-16 themselves. ``"statespace"``:
         the frequency response of :func:`plunge_tail_lift_model`.
     **model_options
         For ``"statespace"``: passed to :func:`plunge_tail_lift_model`
