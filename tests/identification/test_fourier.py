@@ -223,3 +223,39 @@ def test_a_grid_on_dft_bins_gives_the_sums_written_out(bins):
     assert _fourier._dft_bins(50, dt, off, off[1] - off[0]) is None
     np.testing.assert_allclose(_fourier.sampled_sums(x, dt, off),
                                x @ np.exp(-1j * np.outer(np.arange(50) * dt, off)), atol=1e-12)
+
+
+@pytest.mark.parametrize("delay", [0.05, 0.0125, 0.37])  # 1 sample; dt / 4; 7.4 samples
+def test_a_delayed_input_is_integrated_as_the_delayed_linear_interpolant(delay):
+    # Regression: input_delays were ignored (the transforms of a delayed record were those
+    # of the undelayed one), and frequency_output_error fitted the delay into the
+    # derivatives without a word. Reference: u(t - tau), the linear interpolant of the
+    # samples delayed (its first sample held before the record), integrated piece by
+    # piece in closed form over [0, T]: a constant on [0, tau], then each delayed piece.
+    rng = np.random.default_rng(5)
+    t = np.arange(0.0, 5.0 + 1e-9, 0.05)
+    u = rng.standard_normal(t.size)
+    data = us.FlightData(t, {"u": u}, {"y": np.zeros(t.size)}, input_delays={"u": delay})
+    omega = np.array([0.7, 3.3, 20.0])
+    fd = us.fourier_transform(data, omega)
+    slope = np.diff(u) / 0.05
+    lo, hi = t[:-1] + delay, np.minimum(t[1:] + delay, t[-1])
+    keep = lo < t[-1]
+    lo, hi, b = lo[keep], hi[keep], slope[keep]
+    a = u[:-1][keep] - b * lo  # u(s - tau) = a + b s on [lo, hi]
+    for w, got in zip(omega, fd.inputs["u"]):
+        def primitive(s, a, b):
+            return np.exp(-1j * w * s) * (-(a + b * s) / (1j * w) + b / w ** 2)
+        exact = (np.sum(primitive(hi, a, b) - primitive(lo, a, b))
+                 + u[0] * (1 - np.exp(-1j * w * delay)) / (1j * w))
+        assert abs(got - exact) < 1e-10 * np.sum(np.abs(u)) * 0.05
+    # the outputs are not delayed
+    assert np.array_equal(fd.outputs["y"], us.fourier_transform(
+        us.FlightData(t, {"u": u}, {"y": np.zeros(t.size)}), omega).outputs["y"])
+
+
+def test_a_cubic_input_hold_with_input_delays_is_refused():
+    t = np.arange(0.0, 5.0 + 1e-9, 0.05)
+    data = us.FlightData(t, {"u": np.sin(t)}, {"y": np.zeros(t.size)}, input_delays={"u": 0.1})
+    with pytest.raises(ValueError, match="input_hold='cubic' cannot delay the inputs exactly"):
+        us.fourier_transform(data, [1.0], input_hold="cubic")

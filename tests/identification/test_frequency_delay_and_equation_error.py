@@ -243,3 +243,21 @@ def test_a_builder_affine_only_near_the_start_is_fitted_to_the_truth():
     assert res.success
     assert res.params["a"] == pytest.approx(2.5, rel=1e-5)  # not 4.3, the affine form's
     assert res.params["b"] == pytest.approx(3.0, rel=1e-5)
+
+
+def test_a_known_input_delay_of_the_record_is_applied_to_its_transform():
+    # Regression: FlightData.input_delays were dropped by fourier_transform, and the
+    # undelayed model was fitted to the delayed response (w2 7.50 for 9, b 3.33 for 4,
+    # "converged"). The truth: the simulation of the undelayed plant on the input
+    # shifted by tau (above); the record holds the input as measured, with its delay.
+    record = us.FlightData(T, {"elevator": U}, {"q": CLEAN}, input_delays={"elevator": SHIFT * DT})
+    fd = us.fourier_transform(record, OMEGA)
+
+    def plain(p):
+        return control.tf([p["b"]], [1.0, p["c"], p["w2"]], inputs="elevator", outputs="q")
+
+    start = {k: v for k, v in START.items() if k != "tau"}
+    est = us.frequency_output_error(plain, start, fd)
+    assert est.success
+    for k in start:
+        assert est.params[k] == pytest.approx(TRUTH[k], rel=1e-4)

@@ -191,12 +191,16 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     sample (the module notes): a chirp-z transform of the samples with
     fourth-order end corrections, exact to ``O(dt^4)`` for smooth signals
     where the plain DFT is only ``O(dt)``. Each input is integrated as it
-    drives a model, linear between samples (exactly), or as a cubic.
+    drives a model, linear between samples (exactly), or as a cubic. An
+    input with a known delay (``FlightData(input_delays=...)``) is
+    integrated delayed, ``u(t - tau)``, as the time-domain estimators drive
+    the model with it: linear between the points of the grid ``r`` times
+    finer (:meth:`FlightData.model_inputs`), exactly.
 
     Parameters
     ----------
     data : FlightData
-        The manoeuvre (its inputs as recorded, less the trim, not delayed).
+        The manoeuvre (its inputs as recorded, less the trim).
     omega : array_like, shape (K,)
         Frequencies [rad/s], strictly increasing, within the Nyquist band
         ``|omega| <= pi / dt``; any grid (a uniform one is one chirp-z
@@ -217,7 +221,8 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     ValueError
         For `omega` not strictly increasing, not finite or beyond the
         Nyquist frequency, a record of fewer than
-        :data:`MIN_TRANSFORM_SAMPLES` samples, an unknown `input_hold`.
+        :data:`MIN_TRANSFORM_SAMPLES` samples, an unknown `input_hold`, or
+        ``input_hold="cubic"`` for a record with input delays.
 
     See Also
     --------
@@ -251,14 +256,37 @@ def fourier_transform(data, omega, *, input_hold="linear"):
     if np.max(np.abs(omega)) > nyquist * (1.0 + UNIFORM_GRID_RTOL):
         raise ValueError(f"omega must be within the Nyquist band |omega| <= pi / dt = "
                          f"{nyquist:.6g} rad/s; got {float(np.max(np.abs(omega)))!r}")
+    if data.input_delays and hold != "linear":
+        raise ValueError("input_hold='cubic' cannot delay the inputs exactly; a record with "
+                         "input_delays takes the linear hold (the first-order hold the "
+                         "time-domain estimators delay)")
+    if data.input_delays:  # the delayed inputs, on the finer grid, and the outputs apart
+        ins = data.model_inputs(list(data.inputs)).T
+        return _made(omega, dict(zip(data.inputs, _transform(ins, dt / data.refinement, omega,
+                                                             hold))),
+                     dict(zip(data.outputs, _transform(np.stack(list(data.outputs.values())),
+                                                       dt, omega, "cubic"))))
     x = np.stack(list(data.inputs.values()) + list(data.outputs.values()))
-    sums = sampled_sums(x, dt, omega)  # every signal in one transform
     n_in = len(data.inputs)
-    transforms = [_finite_integral(x[rows], sums[rows],
-                                   _end_weights(x.shape[-1], dt, omega.tobytes(), kind))
-                  for rows, kind in ((slice(0, n_in), hold), (slice(n_in, None), "cubic"))]
-    return _made(omega, dict(zip(data.inputs, transforms[0])),
-                 dict(zip(data.outputs, transforms[1])))
+    transforms = _transform(x, dt, omega, [hold] * n_in + ["cubic"] * len(data.outputs))
+    return _made(omega, dict(zip(data.inputs, transforms[:n_in])),
+                 dict(zip(data.outputs, transforms[n_in:])))
+
+
+def _transform(x, dt, omega, holds):
+    """The finite Fourier integrals of the rows of `x` (samples `dt` apart), each by its hold.
+
+    `holds` one hold for every row, or one per row (one chirp-z transform
+    of every row, the end corrections by hold).
+    """
+    sums = sampled_sums(x, dt, omega)
+    holds = [holds] * x.shape[0] if isinstance(holds, str) else holds
+    out = np.empty(sums.shape, dtype=complex)
+    for kind in dict.fromkeys(holds):
+        rows = np.array([h == kind for h in holds])
+        out[rows] = _finite_integral(x[rows], sums[rows],
+                                     _end_weights(x.shape[-1], dt, omega.tobytes(), kind))
+    return out
 
 
 def _made(omega, inputs, outputs):

@@ -87,6 +87,8 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
     ----------
     data : FlightData or sequence of FlightData
         The manoeuvres (of one sample interval); their segments average.
+        The inputs are taken as recorded (a record's ``input_delays`` are
+        not applied): the measured response includes a delay.
     input : str or sequence of str
         The input(s), all used together.
     output : str or sequence of str
