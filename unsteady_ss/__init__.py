@@ -222,6 +222,7 @@ from .identification import (
     stepwise_regression,
 )
 from .lti import (
+    HALF_CHORD_TAG,
     HALF_CHORDS,
     TIME_BASES,
     DelayedSystem,
@@ -276,6 +277,7 @@ __all__ = [
     "FrequencyOutputErrorResult",
     "GustPenetrationFit",
     "HALF_CHORDS",
+    "HALF_CHORD_TAG",
     "HandlingQualities",
     "InputDesign",
     "JONES_FEHLNER_GEOMETRY",

@@ -136,7 +136,8 @@ def test_an_interconnection_keeps_the_attributes_added_to_it():
     lag = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
     gain = control.ss([], [], [], [[2.0]], inputs=["CL"], outputs=["z"], name="k")
     loop = control.interconnect([lag, gain], inputs=["alpha"], outputs=["z"], name="loop")
-    assert us.time_base_of(loop) is None  # python-control does not carry it over
+    assert getattr(loop, "time_base", None) is None  # python-control does not carry it over
+    assert us.time_base_of(loop) == us.HALF_CHORDS  # read from the tag in its state names
     loop.time_base, loop.note = us.HALF_CHORDS, ("made", "by hand")
     back = pickle.loads(pickle.dumps(loop))
     assert type(back) is control.LinearICSystem and [s.name for s in back.syslist] == [
