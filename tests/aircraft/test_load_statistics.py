@@ -11,6 +11,7 @@ correlated Gaussian loads (the share of samples inside the ellipse is
 import functools
 import math
 
+import control
 import numpy as np
 import pytest
 
@@ -34,6 +35,27 @@ def test_exceedance_curve_by_hand():
         assert n == pytest.approx(n0 * (0.8 * math.exp(-d / 2.5) + 2e-3 * math.exp(-d / 7.0)),
                                   rel=1e-14)
     assert curve.output == "q" and np.all(curve.levels == levels)
+
+
+def test_exceedance_curve_is_centred_on_the_steady_load_the_loads_were_computed_with():
+    # Regression: the default y_1g was 0 whatever the loads' steady={"n_z": 1.0} (the
+    # limit loads and the ellipse centred at 1 g, the exceedances of 2 g at 0 g: 40
+    # times too few for the unsteady Navion's n_z). Reference: Eq. E1 by hand at y_1g = 1.
+    model = us.LongitudinalModel(us.navion(), "unsteady")
+    rec = us.continuous_turbulence_loads(model, outputs=["n_z"], steady={"n_z": 1.0})
+    assert dict(rec.steady) == {"n_z": 1.0}
+    with pytest.warns(UserWarning, match=r"'n_z': 97% of its N0's second moment comes from above"):
+        curve = us.exceedance_curve(rec, "n_z", [2.0, 0.5], p1=1.0, b1=2.0, p2=0.01, b2=5.0)
+    for y, n in zip([2.0, 0.5], curve.per_second, strict=True):
+        d = abs(y - 1.0) / rec.a_bar["n_z"]
+        assert n == pytest.approx(rec.n0["n_z"] * (math.exp(-d / 2.0) + 0.01 * math.exp(-d / 5.0)),
+                                  rel=1e-14)
+    # a steady given here wins; loads computed without one record 0
+    with pytest.warns(UserWarning, match="above the model's band"):
+        at_zero = us.exceedance_curve(rec, "n_z", [2.0], p1=1.0, b1=2.0, p2=0.01, b2=5.0,
+                                      steady=0.0)
+    assert at_zero.per_second[0] < curve.per_second[0] / 30
+    assert dict(us.continuous_turbulence_loads(model, outputs=["n_z"]).steady) == {"n_z": 0.0}
 
 
 def test_exceedance_curve_refuses_an_infinite_n0_and_bad_arguments():
@@ -100,3 +122,50 @@ def test_ellipse_needs_u_sigma_and_two_outputs():
         us.load_ellipse(loads(), "q", "q")
     with pytest.raises(ValueError, match="points"):
         us.load_ellipse(loads(), "n_z", "q", points=3)
+
+
+def _von_karman(omega, L, U):
+    # one-sided vertical von Karman PSD per unit sigma^2 (MIL-F-8785C, written out here)
+    x = 1.339 * L * omega / U
+    return (L / (np.pi * U)) * (1 + 8 / 3 * x**2) / (1 + x**2) ** (11 / 6)
+
+
+@pytest.mark.parametrize("aerodynamics", ["unsteady", "quasisteady"])
+def test_the_band_share_of_n0_against_an_independent_quadrature(aerodynamics):
+    # Reference: m_2 = int w^2 |H|^2 Phi dw below and above k = 0.5 (w = 0.5 * 2U/c), |H|
+    # from python-control's evaluation of the gust model, Phi written out above, QUADPACK.
+    from scipy import integrate
+
+    ac = us.navion()
+    model = us.LongitudinalModel(ac, aerodynamics)
+    rec = us.continuous_turbulence_loads(model, outputs=["q", "alpha"])
+    sys = model.statespace(gust=True)
+    U, c, L = ac.condition.airspeed, ac.airframe.wing_chord, rec.length_scale
+    edge = 0.5 * 2 * U / c
+    col = sys.input_labels.index("w_gust")
+    for out in ("q", "alpha"):
+        row = sys.output_labels.index(out)
+
+        def g(w, row=row):
+            return w**2 * abs(np.asarray(sys(1j * w))[row, col]) ** 2 * _von_karman(w, L, U)
+
+        below = integrate.quad(g, 0, edge, limit=400)[0]
+        above = integrate.quad(g, edge, np.inf, limit=400)[0]
+        # measured: within 2.1e-6 (the reference's quadrature of the unsteady alpha's tail)
+        assert rec.n0_band_share[out] == pytest.approx(above / (below + above), abs=1e-5)
+    # measured: the quasi-steady q 0.39, alpha 0.05 (no warning); the unsteady q 0.69
+    if aerodynamics == "quasisteady":
+        us.exceedance_curve(rec, "q", [0.1], p1=1.0, b1=2.0, p2=0.0, b2=5.0)
+    else:
+        with pytest.warns(UserWarning, match="'q': 69% of its N0's second moment"):
+            us.exceedance_curve(rec, "q", [0.1], p1=1.0, b1=2.0, p2=0.0, b2=5.0)
+
+
+def test_a_state_space_of_ones_own_has_no_band_and_no_warning():
+    ac = us.navion()
+    sys = us.LongitudinalModel(ac, "unsteady").statespace(gust=True)
+    own = control.ss(sys.A, sys.B, sys.C, sys.D, inputs=sys.input_labels,
+                     outputs=sys.output_labels)  # no recorded time base: no chord, no band
+    rec = us.continuous_turbulence_loads(own, outputs=["n_z"], airspeed=ac.condition.airspeed)
+    assert np.isnan(rec.n0_band_share["n_z"]) and rec.n0_success["n_z"]
+    us.exceedance_curve(rec, "n_z", [1.0], p1=1.0, b1=2.0, p2=0.0, b2=5.0)

@@ -37,9 +37,11 @@ References
 from __future__ import annotations
 
 import numpy as np
+from scipy import integrate
 
+from .._defaults import EI_BAND
 from .._record import Matrix, Record
-from .._timebase import model_airspeed
+from .._timebase import model_airspeed, time_base_of
 from .._validation import (
     as_choice,
     as_finite_scalar,
@@ -53,11 +55,13 @@ from ._analysis import analysis_system
 from ._certification import tabulated_speed
 from ._gust_analysis import gust_channel, output_channels, require_stable
 from ._model import LongitudinalModel
-from ._spectral_moments import QUADRATURE_RTOL, moment
+from ._spectral_moments import (QUADRATURE_RTOL, GustChannels, break_frequencies, moment,
+                                observed_and_driven)
 from ._units import FOOT
 
 __all__ = [
     "CS25_LENGTH_SCALE",
+    "N0_MAX_BAND_SHARE",
     "U_SIGMA_REF",
     "ContinuousTurbulenceLoads",
     "continuous_turbulence_loads",
@@ -67,6 +71,14 @@ __all__ = [
 CS25_LENGTH_SCALE = 2500.0 * FOOT
 #: ``U_sigma_ref`` of 25.341(b)(3) (Eq. C3): altitudes [ft] and intensities [ft/s TAS].
 U_SIGMA_REF = {"altitude_ft": (0.0, 24000.0, 60000.0), "u_sigma_ft_s": (90.0, 79.0, 79.0)}
+#: Share of ``m_2`` (Eq. C2) above the model's band beyond which an ``N0``
+#: is the model's response where its aerodynamics do not hold (the fits of
+#: the unsteady models, the quasi-steady lift) more than the aircraft's:
+#: :func:`exceedance_curve` warns. The unsteady Navion's ``n_z`` has 97 % of
+#: its ``m_2`` above ``k = 0.5`` (the exact kernel's ``m_2`` is infinite
+#: under von Kármán: Sears' function falls like ``k^-1/2``), its ``q`` 69 %,
+#: the quasi-steady ``q`` 39 %.
+N0_MAX_BAND_SHARE = 0.5
 #: Design speeds of Eq. C3 and the factor on ``U_sigma`` at each.
 SPEED_FACTORS = {"V_C": 1.0, "V_D": 0.5}
 # The reason given for an infinite N0 (Eq. C2).
@@ -101,6 +113,16 @@ class ContinuousTurbulenceLoads(Record):
         (Eq. C4), None without an altitude.
     quadrature_error : Mapping[str, float]
         Output name -> the estimated relative error of ``A-bar``.
+    steady : Mapping[str, float]
+        Output name -> ``P_1g``, the steady 1-g load the limit loads are
+        centred on (0 where none was given): the exceedance curves' default.
+    n0_band_share : Mapping[str, float]
+        Output name -> the share of ``m_2`` (Eq. C2) from frequencies above
+        the band of the model's aerodynamics, the reduced frequency
+        ``k = omega c / (2U) = 0.5`` (``EI_BAND``): above
+        :data:`N0_MAX_BAND_SHARE`, ``N0`` says more of the model beyond its
+        band than of the aircraft. NaN where ``N0`` is infinite, or the
+        model's chord and airspeed are not known (a state space of one's own).
 
     See Also
     --------
@@ -127,6 +149,8 @@ class ContinuousTurbulenceLoads(Record):
     u_sigma: float | None
     limit_loads: dict[str, tuple[float, ...]] | None
     quadrature_error: dict[str, float]
+    steady: dict[str, float]
+    n0_band_share: dict[str, float]
 
 
 def turbulence_intensity(altitude, flight_profile_factor, speed):
@@ -148,6 +172,31 @@ def _moments(gust, names, tau):
             tol = QUADRATURE_RTOL * np.sqrt(cross[i, i] * cross[j, j])
             cross[i, j] = cross[j, i] = moment(a, b, c, d, (i, j), *args, 0, tol)[0]  # (C5)
     return m0, m2, cross
+
+
+def _band_share(gust, row, tau, m2, edge):
+    """The share of `m2` (Eq. C2) of output `row` above `edge` [rad/s] (NaN: no edge or m2)."""
+    if edge is None or not np.isfinite(m2) or m2 <= 0.0:
+        return float("nan")
+    a, b, c, d = (np.asarray(m) for m in (gust.A, gust.B, gust.C[[row]], gust.D[[row]]))
+    keep = observed_and_driven(a, b, c)
+    channel = GustChannels(a[np.ix_(keep, keep)], b[keep, 0], c[:, keep], d[:, 0])
+
+    def g(omega):  # (C2)'s integrand below the edge
+        return omega**2 * abs(channel(omega)[0]) ** 2 * psd_kernel(omega, 1.0, tau, "von_karman")
+
+    points = [w for w in break_frequencies(channel.a, 1.0 / tau) if w < edge]
+    below = integrate.quad(g, 0.0, edge, points=points or None, limit=400, epsrel=1e-8)[0]
+    return float(min(1.0, max(0.0, 1.0 - below / m2)))
+
+
+def _band_edge(model):
+    """[rad/s] ``k = EI_BAND[1]`` of a model whose chord and airspeed are known, else None."""
+    base = (model.aircraft.time_base if isinstance(model, LongitudinalModel)
+            else time_base_of(model))
+    if base is None or base.airspeed is None:
+        return None
+    return EI_BAND[1] * base.rate
 
 
 def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS25_LENGTH_SCALE,
@@ -174,10 +223,13 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
         ``F_g`` of 25.341(a)(6), in (0, 1] (from the flight profile: ``Z_mo``,
         ``R_1``, ``R_2``).
     speed : {"V_C", "V_D"}
-        ``U_sigma`` at V_B to V_C, or half of it at V_D (25.341(b)(3)).
+        ``U_sigma`` at V_B to V_C, or half of it at V_D (25.341(b)(3)); it
+        chooses the gust only: the loads are those at the aircraft's (the
+        model's) own airspeed, so for ``"V_D"`` give one at ``V_D``
+        (``aircraft.replace(airspeed=...)``).
     steady : Mapping[str, float], optional
         Output name -> ``P_1g``, the steady 1-g load (default 0: the
-        limit loads are increments).
+        limit loads are increments); recorded, for :func:`exceedance_curve`.
     input : str
         The gust input (default ``"w_gust"`` [m/s]).
 
@@ -186,7 +238,9 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
     ContinuousTurbulenceLoads
         ``.a_bar``, ``.n0`` [Hz] (NaN with ``.n0_success`` False and the
         reason in ``.n0_reason`` for an output with feedthrough from the
-        gust), ``.correlation``, ``.u_sigma`` [m/s TAS], ``.limit_loads``.
+        gust; ``.n0_band_share``, how much of it the model's response
+        beyond its band makes), ``.correlation``, ``.u_sigma`` [m/s TAS],
+        ``.limit_loads``, ``.steady``.
         ``A-bar`` to the accuracy :data:`RMS_RTOL` (1e-8).
 
     Raises
@@ -246,4 +300,7 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
         correlation=rho, outputs=tuple(names), length_scale=float(length_scale),
         airspeed=float(airspeed), u_sigma=u_sigma, limit_loads=limits,
         quadrature_error={k: float(m0[j][1] / (2.0 * m0[j][0])) if m0[j][0] else 0.0
-                          for j, k in enumerate(names)})
+                          for j, k in enumerate(names)},
+        steady=p1g,
+        n0_band_share={k: _band_share(gust, j, tau, m2[j], _band_edge(sys_model))
+                       for j, k in enumerate(names)})

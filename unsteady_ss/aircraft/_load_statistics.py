@@ -27,11 +27,13 @@ From the ``A-bar``, ``N0`` and correlations of
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from .._record import Record
 from .._validation import as_float_array, as_in_interval, as_instance, as_int, as_names
-from ._continuous_loads import ContinuousTurbulenceLoads
+from ._continuous_loads import N0_MAX_BAND_SHARE, ContinuousTurbulenceLoads
 
 __all__ = ["ELLIPSE_POINTS", "Exceedances", "LoadEllipse", "exceedance_curve", "load_ellipse"]
 
@@ -98,7 +100,7 @@ class LoadEllipse(Record):
     correlation: float
 
 
-def exceedance_curve(loads, output, levels, *, p1, b1, p2, b2, steady=0.0):
+def exceedance_curve(loads, output, levels, *, p1, b1, p2, b2, steady=None):
     """Return the expected exceedances per second of load levels in patchy turbulence (Eq. E1).
 
     Parameters
@@ -113,8 +115,10 @@ def exceedance_curve(loads, output, levels, *, p1, b1, p2, b2, steady=0.0):
         Probabilities of flight in each turbulence family, in [0, 1].
     b1, b2 : float
         Their intensity scales [m/s TAS], > 0.
-    steady : float
-        The 1-g value ``y_1g`` of the load.
+    steady : float, optional
+        The 1-g value ``y_1g`` of the load: default the one `loads` were
+        computed with (``loads.steady``, as their limit loads and
+        :func:`load_ellipse` are centred).
 
     Returns
     -------
@@ -127,6 +131,15 @@ def exceedance_curve(loads, output, levels, *, p1, b1, p2, b2, steady=0.0):
     ValueError
         For an output not in `loads`, one whose ``N0`` is infinite (the
         reason given), or probabilities or scales out of range.
+
+    Warns
+    -----
+    UserWarning
+        When more than :data:`N0_MAX_BAND_SHARE` of the output's ``m_2``
+        lies above the model's band (``loads.n0_band_share``): ``N0``, and
+        with it every exceedance, is then set by the model's response where
+        its aerodynamics do not hold (the unsteady models' ``n_z``, 97 %
+        for the Navion).
 
     See Also
     --------
@@ -153,7 +166,14 @@ def exceedance_curve(loads, output, levels, *, p1, b1, p2, b2, steady=0.0):
     p1, p2 = (as_in_interval(v, k, 0.0, 1.0) for k, v in (("p1", p1), ("p2", p2)))
     b1, b2 = (as_in_interval(v, k, 0.0, np.inf, closed=(False, False))
               for k, v in (("b1", b1), ("b2", b2)))
-    steady = as_in_interval(steady, "steady", -np.inf, np.inf)
+    steady = (loads.steady[output] if steady is None
+              else as_in_interval(steady, "steady", -np.inf, np.inf))
+    share = loads.n0_band_share[output]
+    if share > N0_MAX_BAND_SHARE:
+        warnings.warn(f"output {output!r}: {share:.0%} of its N0's second moment comes from above "
+                      "the model's band (k = omega c / (2U) > 0.5), where its aerodynamics do not "
+                      "hold: N0 and these exceedances are the model's beyond its band more than "
+                      "the aircraft's", UserWarning, stacklevel=2)
     distance = np.abs(levels - steady) / loads.a_bar[output]
     rate = loads.n0[output] * (p1 * np.exp(-distance / b1) + p2 * np.exp(-distance / b2))  # (E1)
     return Exceedances(output=output, levels=levels, per_second=rate)
