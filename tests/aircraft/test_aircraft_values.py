@@ -127,6 +127,24 @@ def test_from_totals_and_totals_are_inverse():
     assert sys.A[1, 1] == pytest.approx(-kz * (totals.cl_alpha + 0.05), rel=1e-12)
 
 
+def test_a_cm_alpha_dot_given_with_the_downwash_gradient_is_noted_and_warned_of():
+    # Regression: with downwash_gradient given, a published C_m_alphadot was dropped
+    # without a word (Nelson's -4.36 against the model's -6.48). Reference: the downwash
+    # lag's C_m_alphadot = -2 V_H a_t (l_t/c) d eps/d alpha (T2), by hand.
+    f = COMPLETE.airframe
+    lag = -2.0 * f.tail_volume * 3.91 * f.tail_arm / f.wing_chord * 0.45
+    kwargs = dict(NELSON, tail_lift_slope=3.91, downwash_gradient=0.45)
+    kwargs.pop("cm_alpha_dot", None)
+    with pytest.warns(UserWarning, match=r"C_m_alphadot = -4\.36 given, not used: .* = "
+                                         + f"{lag:.6g}".replace(".", r"\.")):
+        data = us.LongitudinalDerivatives.from_totals(f, **kwargs, cm_alpha_dot=-4.36)
+    assert data.totals(f).cm_alpha_dot == pytest.approx(lag, rel=1e-12)
+    assert "C_m_alphadot = -4.36 given, not used" in data.source("downwash_gradient")
+    # the value the gradient makes is no news: no warning, the same split
+    same = us.LongitudinalDerivatives.from_totals(f, **kwargs, cm_alpha_dot=lag)
+    assert same.downwash_gradient == data.downwash_gradient == 0.45
+
+
 def test_from_totals_without_the_tail_data_uses_helmbold_and_lifting_line():
     data = us.LongitudinalDerivatives.from_totals(COMPLETE.airframe, **NELSON)
     # Helmbold at A_t = 4 by hand: 2 pi 4 / (2 + sqrt(20)) = 25.1327 / 6.47214 = 3.88322

@@ -506,7 +506,10 @@ def tuned_gust_sweep(sys, altitude=None, airspeed=None, *, flight_profile_factor
         ``F_g`` at `altitude`, in (0, 1] (default 1;
         :func:`flight_profile_factor`).
     speed : {"V_C", "V_D"}
-        The design speed (``U_ref`` halved at ``V_D``).
+        The design speed (``U_ref`` halved at ``V_D``); it chooses the gust
+        only: the loads are those at the aircraft's (the model's) own airspeed,
+        so for ``"V_D"`` give one at ``V_D``
+        (``aircraft.replace(airspeed=...)``).
     gust_gradients : array_like, optional
         The grid of ``H`` [m], within 30 to 350 ft (default
         :data:`TUNED_GUST_GRADIENTS` = 33 gradients, every 10 ft); each

@@ -37,6 +37,7 @@ airframe's aspect ratios ``A`` (wing) and ``A_t`` (tail):
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 from .._record import Record
@@ -401,7 +402,10 @@ class LongitudinalDerivatives:
             ``C_Lq`` per ``q c/(2U)`` (default 0).
         cm_alpha_dot : float, optional
             ``C_m_alphadot`` per ``alpha' c/(2U)``: gives the downwash
-            gradient by (T2) when `downwash_gradient` is not given.
+            gradient by (T2) when `downwash_gradient` is not given. The
+            model's ``C_m_alphadot`` is the downwash lag's (T2): given with a
+            `downwash_gradient` it is not used, and one the gradient does
+            not reproduce is warned of (UserWarning) and noted in the source.
         cd_u, cl_u, cm_u : float, optional
             Speed derivatives per ``u/U`` (default 0).
         lift_coefficient, drag_coefficient, thrust_speed_exponent : float, optional
@@ -473,6 +477,20 @@ def helmbold_lift_slope(aspect_ratio):
     return 2.0 * math.pi * aspect_ratio / (2.0 + math.sqrt(aspect_ratio**2 + 4.0))  # (T1)
 
 
+def _unused_alpha_dot(given, lag, notes):
+    """Note (and warn of) a given ``C_m_alphadot`` the given downwash gradient does not make (T2).
+
+    `lag` is ``V_H a_t l_t / c``: the model's ``C_m_alphadot = -2 lag d eps/d alpha``.
+    """
+    given_value, model = given["cm_alpha_dot"], -2.0 * lag * given["downwash_gradient"]  # (T2)
+    text = (f"C_m_alphadot = {given_value:.6g} given, not used: the model's is the downwash "
+            f"lag's (T2), -2 V_H a_t (l_t/c) d eps/d alpha = {model:.6g}")
+    notes["downwash_gradient"] = f"given; {text}"
+    if not math.isclose(given_value, model, rel_tol=1e-6, abs_tol=1e-12):
+        warnings.warn(f"{text} (give cm_alpha_dot without downwash_gradient to take the "
+                      "gradient from it)", UserWarning, stacklevel=4)
+
+
 def _split(frame, given):
     """Component values and their sources from checked totals `given` (T1-T5)."""
     tau, volume = frame.tail_area / frame.wing_area, frame.tail_volume
@@ -497,6 +515,8 @@ def _split(frame, given):
         eps_from = "cl_alpha and tail_lift_slope (or give downwash_gradient)"
         notes["downwash_gradient"] = ("split from totals (T2): lifting line, d eps/d alpha = "
                                       "2 a_w/(pi A)")
+    if "cm_alpha_dot" in given and "downwash_gradient" in given:
+        _unused_alpha_dot(given, volume * a_t * frame.tail_arm / frame.wing_chord, notes)
     share = tau * a_t * (1.0 - eps)
     notes["wing_lift_slope"] = (f"split from totals (T3): C_La = {cl_alpha:.6g} less the "
                                 f"quasi-steady tail share (S_t/S) a_t (1 - d eps/d alpha) = "

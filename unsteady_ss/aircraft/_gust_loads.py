@@ -155,7 +155,9 @@ def derived_gust_velocity(altitude, speed="V_C"):
     altitude : float
         Altitude [m], 0 to 50 000 ft (15 240 m).
     speed : {"V_C", "V_D"}
-        The design cruising or the design dive speed.
+        The design cruising or the design dive speed; it chooses the gust only:
+        the loads are those at the aircraft's (the model's) own airspeed, so
+        for ``"V_D"`` give one at ``V_D`` (``aircraft.replace(airspeed=...)``).
 
     Returns
     -------
@@ -262,7 +264,10 @@ def part23_discrete_gust(aircraft, gust_velocity=None, *, speed="V_C"):
         `speed` and the condition's altitude, :func:`derived_gust_velocity`;
         below 20 000 ft for a condition without an altitude).
     speed : {"V_C", "V_D"}
-        The design speed of the default `gust_velocity`.
+        The design speed of the default `gust_velocity`; it chooses the gust
+        only: the loads are those at the aircraft's (the model's) own airspeed,
+        so for ``"V_D"`` give one at ``V_D``
+        (``aircraft.replace(airspeed=...)``).
 
     Returns
     -------
@@ -303,7 +308,10 @@ def pratt_load_factor(aircraft, gust_velocity=None, *, speed="V_C"):
         ``U_de`` [m/s EAS] (default: the rule's, as for
         :func:`part23_discrete_gust`).
     speed : {"V_C", "V_D"}
-        The design speed of the default `gust_velocity`.
+        The design speed of the default `gust_velocity`; it chooses the gust
+        only: the loads are those at the aircraft's (the model's) own airspeed,
+        so for ``"V_D"`` give one at ``V_D``
+        (``aircraft.replace(airspeed=...)``).
 
     Returns
     -------
@@ -400,7 +408,10 @@ def part23_gust_loads(model, *, speed="V_C", gust_velocity=None, timepts=None):
         The aircraft (its condition, airframe and lift slope) and the
         aerodynamics of its gust model.
     speed : {"V_C", "V_D"}
-        The design speed of the default `gust_velocity`.
+        The design speed of the default `gust_velocity`; it chooses the gust
+        only: the loads are those at the aircraft's (the model's) own airspeed,
+        so for ``"V_D"`` give one at ``V_D``
+        (``aircraft.replace(airspeed=...)``).
     gust_velocity : float, optional
         ``U_de`` [m/s EAS] (default: the rule's at the condition's
         altitude, :func:`derived_gust_velocity`).
