@@ -58,6 +58,31 @@ def test_spaced_dotted_and_per_second_suffix_spellings_are_recognised(tmp_path, 
                                   [math.radians(x) for x in (2, 2, 2, 2)])
 
 
+@pytest.mark.parametrize("name", ["Q_degps", "Q_DEGPS", "Q_rads", "Q_rad_per_sec",
+                                  "Q_deg_p_s"])
+def test_an_angle_suffix_the_reader_does_not_know_is_ambiguous_not_si(tmp_path, name):
+    # Regression (a new user's record): "Q_degps" was no known suffix, so the name was
+    # read as declaring nothing and the column as rad/s, 57 times too large, with the fit
+    # "converged" and q weighted out; a suffix that spells an angle is now a unit to name
+    path = _file(tmp_path / "run.csv", f"t,de,AOA,{name}")
+    columns = {"t": "time", "de": "elevator", "AOA": "alpha", name: "q"}
+    with pytest.raises(ValueError, match=rf"column {re.escape(repr(name))}: its suffix says "
+                                         r"'[a-z_]+', which is no unit the reader knows, so "
+                                         r"the column's unit is ambiguous; give it in units"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    data = read_flight_data(path, columns, inputs=["elevator"], units={name: "deg/s"})
+    np.testing.assert_array_equal(data.outputs["q"], [math.radians(x) for x in (3, 3, 4, 4)])
+
+
+@pytest.mark.parametrize("name", ["AOA_degrees", "AOA_DEGREE", "AOA_radians"])
+def test_a_spelled_out_angle_suffix_is_applied(tmp_path, name):
+    path = _file(tmp_path / "run.csv", f"t,de,{name},q")
+    data = read_flight_data(path, {"t": "time", "de": "elevator", name: "alpha", "q": "q"},
+                            inputs=["elevator"])
+    expected = [math.radians(2)] * 4 if "deg" in name.lower() else [2.0] * 4
+    np.testing.assert_array_equal(data.outputs["alpha"], expected)
+
+
 def test_a_bracketed_unit_must_agree_with_units_and_an_ambiguous_suffix_needs_one(tmp_path):
     path = _file(tmp_path / "run.csv", "t,de,AOA (deg),Q_DEG")
     columns = {"t": "time", "de": "elevator", "AOA (deg)": "alpha", "Q_DEG": "q"}
@@ -227,3 +252,18 @@ def test_an_empty_iterable_of_inputs_is_named(tmp_path):
     with pytest.raises(ValueError, match=r"inputs \(signals read by columns, not the time\) "
                        r"must name at least one of \['elevator', 'q'\]; got none"):
         read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"}, inputs=iter([]))
+
+
+def test_a_row_of_units_is_named_as_such_and_a_gap_says_how_to_repair_it(tmp_path):
+    # A data system's export with a units row under the header: the message spoke of NaN
+    # and gaps ("must be repaired"), which the file has none of
+    path = _file(tmp_path / "run.csv", "t,de,AOA,q", ("s,rad,rad,rad/s", *ROWS))
+    with pytest.raises(ValueError, match=r"column 't' of run\.csv line 2 is 's', not a number "
+                                         r"\(a row of units\? remove it, and give the units"):
+        read_flight_data(path, {"t": "time", "de": "elevator", "AOA": "alpha", "q": "q"},
+                         inputs=["elevator"])
+    gap = _file(tmp_path / "gap.csv", "t,de,AOA,q", ("0,1,2,3", "0.1,1,,3", "0.2,1,2,4"))
+    with pytest.raises(ValueError, match=r"column 'AOA' of gap\.csv line 3 is empty \(NaN and "
+                                         r"gaps must be repaired before estimation: interpolate"):
+        read_flight_data(gap, {"t": "time", "de": "elevator", "AOA": "alpha", "q": "q"},
+                         inputs=["elevator"])

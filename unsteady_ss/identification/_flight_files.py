@@ -83,6 +83,9 @@ __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "SUFFIX_UNI
 
 #: Field separators: a character, or "whitespace" (any run of blanks and tabs).
 DELIMITERS = (",", ";", "\t", "whitespace")
+#: How a record with NaN or a gap is made one the estimators take (their messages).
+_REPAIR = ("NaN and gaps must be repaired before estimation: interpolate over them, or cut the "
+           "record at them into manoeuvres, each a FlightData, estimated together")
 
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
@@ -353,8 +356,7 @@ def _named_table(path, columns, delimiter, header, hdf5):
     if not np.isfinite(table).all():  # as a text file's fields (_number), by name and sample
         k, c = np.argwhere(~np.isfinite(table))[0]
         raise ValueError(f"{what} {list(columns)[c]!r} of {path.name} sample {k + 1} is "
-                         f"{float(table[k, c])}, not a finite number (NaN and gaps must be "
-                         "repaired before estimation)")
+                         f"{float(table[k, c])}, not a finite number ({_REPAIR})")
     return table, [f"sample {k}" for k in range(1, table.shape[0] + 1)], declared
 
 
@@ -558,9 +560,12 @@ def _number(field, column, line, name):
         value = None if "_" in field else float(field)
     except ValueError:
         value = None
+    if value is None and field.strip():  # a word: no NaN or gap
+        raise ValueError(f"column {column!r} of {name} line {line} is {field.strip()!r}, not a "
+                         "number (a row of units? remove it, and give the units in the header, "
+                         f"'q [deg/s]', or in units=)")
     if value is None or not np.isfinite(value):
         what = "is empty" if not field.strip() else f"is {field.strip()!r}, not a finite number"
-        raise ValueError(f"column {column!r} of {name} line {line} {what} (NaN and gaps must be "
-                         "repaired before estimation)")
+        raise ValueError(f"column {column!r} of {name} line {line} {what} ({_REPAIR})")
     return value
 

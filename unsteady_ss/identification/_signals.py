@@ -50,6 +50,13 @@ SUFFIX_UNITS = {
 #: A header name's suffix naming a unit of :data:`SUFFIX_UNITS`, on every column.
 _SUFFIX = re.compile(r"_({})$".format("|".join(sorted(SUFFIX_UNITS, key=len, reverse=True))))
 
+#: A header name's suffix that spells an angle or an angular rate in a way
+#: :data:`SUFFIX_UNITS` does not (``"Q_DEGPS"``, ``"AOA_DEGREES"``,
+#: ``"P_RAD_PER_SEC"``): a known spelling is read (``degrees``), another is an
+#: ambiguous unit (refused for a signal of a known dimension unless `units`
+#: names it), never a name read in SI.
+_ANGLE_SUFFIX = re.compile(r"_((?:deg|rad)(?:rees?|ians?)?(?:_?(?:p|per)_?(?:s|sec|second)|s)?)$")
+
 #: A header name's suffix naming a unit of time (``_s``, ``_msec``,
 #: ``_minutes``: the time units of :data:`HEADER_UNIT_ALIASES` and
 #: :data:`SIGNAL_UNITS`), on the time column.
@@ -164,6 +171,9 @@ def header_unit(column, is_time):
         return HEADER_UNIT_ALIASES.get(match.group(1), match.group(1)), False
     if match := _SUFFIX.search(name):
         return SUFFIX_UNITS[match.group(1)], False
+    if match := _ANGLE_SUFFIX.search(name):  # a unit, if not one the reader knows
+        unit = HEADER_UNIT_ALIASES.get(match.group(1), match.group(1))
+        return (unit if unit in SIGNAL_UNITS else match.group(1)), False
     return None
 
 
