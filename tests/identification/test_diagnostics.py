@@ -380,7 +380,12 @@ def test_an_undetermined_parameter_is_warned_of():
     res = us.output_error(builder, {"k": 1.5, "w": 1.0}, data, bounds={"w": (1e-3, None)})
     assert res.params["w"] == 1e-3 and res.std["w"] > 1e3 * abs(res.params["w"])
     assert res.success and "estimates the data do not determine" in res.message
-    assert "w = 0.001 +- " in res.extra.warnings[-1] and "k = " not in res.extra.warnings[-1]
+    undetermined = [w for w in res.extra.warnings if "do not determine" in w]
+    assert len(undetermined) == 1 and "w = 0.001 +- " in undetermined[0]
+    assert "k = " not in undetermined[0]
+    # the feed held at its bound leaves -0.01 u in the residuals: a square wave, coloured
+    assert any(w.startswith("the residuals are coloured on every output") for w in
+               res.extra.warnings)
 
 
 def test_the_messages_of_the_rules_on_constructed_residuals():
@@ -396,7 +401,8 @@ def test_the_messages_of_the_rules_on_constructed_residuals():
     assert faults(y + noise) == []
     assert faults(y + 0.5 + noise, {"y0": "m"}) == [
         "y0: a constant 0.500 m offset (100% of its residual sum of squares): estimate a bias "
-        "(Nuisance(output_bias=['y0'])) or subtract the trim"]
+        "(Nuisance(output_bias=['y0']); in an identify file, [nuisance] output_bias = "
+        "[\"y0\"]) or subtract the trim"]  # the second for a CLI user (a new user's review)
     ramp = faults(y + 0.1 * t[:, None] + noise, {"y0": "rad"})[0]  # 3/4 of it in the mean
     assert ramp.startswith("y0: a trend of 0.0999 rad/s in the residual") and "offset" not in ramp
     # a ramp on an offset: named by the larger (the slope's share 1/4 of a ramp from zero)
@@ -409,3 +415,47 @@ def test_the_messages_of_the_rules_on_constructed_residuals():
     assert "sign convention" not in faults(0.1 * y + noise)[0]  # a scale: worse than the mean
     biased = _diagnose([t], [y + 0.5 + noise], [y + 0.5], biased=["y0"])
     assert channel_faults(biased) == []
+
+
+def _ljung_box_p(v, lags=20):
+    # Ljung & Box (1978), written out: Q = N (N + 2) sum_k rho_k^2 / (N - k), chi-square(lags)
+    from scipy import stats
+
+    c = v - v.mean()
+    n = c.size
+    rho = np.array([np.sum(c[:-k] * c[k:]) for k in range(1, lags + 1)]) / np.sum(c * c)
+    q = n * (n + 2) * np.sum(rho**2 / (n - np.arange(1, lags + 1)))
+    return stats.chi2.sf(q, lags)
+
+
+def test_a_forgotten_input_delay_is_warned_of_through_the_coloured_residuals():
+    # A new user's record: a 30 ms elevator delay not given. The fit "converged" with the
+    # derivatives 20 standard deviations off and said nothing of the residuals, coloured
+    # on every output; the warning names the likely causes. Reference: the Ljung-Box p of
+    # each output's residuals, computed here.
+    def builder(p):
+        return control.ss([[p["za"], 1.0], [p["ma"], p["mq"]]], [[0.0], [p["mde"]]],
+                          np.eye(2), np.zeros((2, 1)), inputs=["elevator"],
+                          outputs=["alpha", "q"], states=["alpha", "q"])
+
+    truth = {"za": -1.2, "ma": -6.0, "mq": -2.5, "mde": -8.0}
+    t = np.arange(0.0, 15.0, 0.01)
+    de = us.multistep(t, "3211", 0.4, 0.035, start=1.0)
+    shifted = np.concatenate([np.zeros(3), de[:-3]])  # 30 ms, three samples
+    y = control.forced_response(builder(truth), t, shifted).outputs
+    rng = np.random.default_rng(8)
+    outs = {"alpha": y[0] + 2e-4 * rng.standard_normal(t.size),
+            "q": y[1] + 5e-4 * rng.standard_normal(t.size)}
+    start = {k: 0.8 * v for k, v in truth.items()}
+    forgot = us.output_error(builder, start, us.FlightData(t, {"elevator": de}, outs))
+    assert forgot.success
+    for k in ("alpha", "q"):
+        assert _ljung_box_p(np.asarray(forgot.residuals[0][k])) < 1e-3
+    assert any(w.startswith("the residuals are coloured on every output") and
+               "input delay not given" in w for w in forgot.extra.warnings)
+    assert "the residuals are coloured on every output" in forgot.message
+    given = us.output_error(builder, start, us.FlightData(t, {"elevator": de}, outs,
+                                                           input_delays={"elevator": 0.03}))
+    assert given.success and not any("coloured" in w for w in given.extra.warnings)
+    for k, v in truth.items():
+        assert abs(given.params[k] - v) < 4 * given.std[k]

@@ -159,8 +159,12 @@ def test_the_outlier_and_excitation_messages():
     assert ok and warnings == ["a few outliers in the residuals (samples beyond 6 sigma: q 2); "
                                "check those samples"] and msg == "ok; " + warnings[0]
     _, msg, _ = verdict(True, "ok", _Stats(snr={"q": 2.0, "a": 1.25}), np.ones(1), 3.0)
+    # the "noise" is the residuals' RMS, which holds any process noise too: the message
+    # says so, and names the estimator that models it (a new user read it as "fly bigger")
     assert msg == ("too little excitation: the fitted response is below 3 times the noise on "
-                   "every output (q 2, a 1.2)")
+                   "every output (q 2, a 1.2); the noise is the residuals' RMS: a larger input "
+                   "raises the ratio, and if the residuals hold process noise (turbulence, "
+                   "coloured residuals) filter_error models it")
 
 
 def test_statistics_reuse_the_loops_normal_equations():

@@ -44,6 +44,7 @@ from .._optional import optional_module
 from .._record import Record
 
 __all__ = [
+    "COLOURED_P",
     "DOMINANT_SHARE",
     "FLIPPED_CORRELATION",
     "MAX_LAG",
@@ -51,6 +52,7 @@ __all__ = [
     "TREND_FRACTION",
     "FitDiagnostics",
     "channel_faults",
+    "coloured_everywhere",
     "fit_diagnostics",
 ]
 
@@ -91,6 +93,12 @@ MAX_NOISE_TO_SIGNAL = 1.1
 #: convention flipped (a correlation of -0.5 is far beyond chance for any
 #: record of more than a few tens of samples).
 FLIPPED_CORRELATION = -0.5
+
+#: Ljung-Box p-value below which an output's residuals are coloured beyond
+#: doubt: when every output's are, the estimate warns of unmodelled dynamics,
+#: an input delay or process noise (a record of white noise on the right
+#: model falls below it once in a thousand per output).
+COLOURED_P = 1e-3
 
 #: Smallest sample variance counted as a varying signal (a constant
 #: residual or measurement has no autocorrelation or correlation).
@@ -502,6 +510,30 @@ def _pooled(c, square):
                 else np.zeros_like(square)}
 
 
+def coloured_everywhere(diagnostics, skip=()):
+    """A warning when every output's residuals are coloured (Ljung-Box p < :data:`COLOURED_P`), or None.
+
+    Parameters
+    ----------
+    diagnostics : FitDiagnostics
+    skip : sequence of str
+        Outputs not judged: those fitted to rounding (their residuals are
+        rounding, coloured whatever the model).
+
+    Returns
+    -------
+    str or None
+    """
+    p = [v for k, v in diagnostics.ljung_box_p.items() if k not in skip]
+    if not p or not all(v < COLOURED_P for v in p):
+        return None
+    return (f"the residuals are coloured on every output (Ljung-Box p < {COLOURED_P:g}): "
+            "unmodelled dynamics, an input delay not given (FlightData(input_delays=...)) or "
+            "process noise (turbulence; filter_error models it) are in them, and the "
+            "Cramer-Rao bounds understate the scatter (result.std_corrected allows for the "
+            "colour)")
+
+
 def channel_faults(diagnostics, units=None, skip=()):
     """The messages of the channels whose fit is not credible, one per channel.
 
@@ -560,7 +592,8 @@ def _offset_or_trend(d, k, unit):
         return (f"{k}: a trend of {d.trend[k]:#.3g} {rate} in the residual ({share}): detrend "
                 "the channel or check the sensor for a drift")
     return (f"{k}: a constant {_amount(d.mean[k], unit)} offset ({share}): estimate a bias "
-            f"(Nuisance(output_bias=[{k!r}])) or subtract the trim")
+            f"(Nuisance(output_bias=[{k!r}]); in an identify file, [nuisance] output_bias = "
+            f"[\"{k}\"]) or subtract the trim")
 
 
 def _weighted_out(d, k, unit):

@@ -120,7 +120,7 @@ from ._evaluator import (
     model_matrices,
     used_outputs,
 )
-from ._diagnostics import channel_faults, fit_diagnostics
+from ._diagnostics import channel_faults, coloured_everywhere, fit_diagnostics
 from ._flight_data import FlightData
 from ._gauss_newton import (
     CONVERGED_AT_POINT,
@@ -605,13 +605,14 @@ def _result(problem, point, normal, history, iterations, success, message, steps
     stats = estimate_statistics(point, layout.outputs, problem.rms, options.colored_residuals,
                                 None if normal is None else normal[0])
     diagnostics = _fit_diagnostics(problem, point)
-    faults = channel_faults(diagnostics, problem.units,
-                            skip=[k for k, exact in zip(layout.outputs, fits_to_rounding(
-                                point.noise, problem.rms), strict=True) if exact])
+    exact = [k for k, rounding in zip(layout.outputs, fits_to_rounding(point.noise, problem.rms),
+                                      strict=True) if rounding]
+    faults = channel_faults(diagnostics, problem.units, skip=exact)
     success, message, warnings = verdict(success, message, stats, point.vector, options.min_snr,
                                          options.max_outlier_fraction, faults)
     for warning in (_held_at_bounds(layout, point.vector),
-                    _undetermined(layout, point.vector, stats.std) if success else None):
+                    _undetermined(layout, point.vector, stats.std) if success else None,
+                    coloured_everywhere(diagnostics, exact) if success else None):
         if warning:
             warnings.append(warning)
             message = f"{message}; {warning}"

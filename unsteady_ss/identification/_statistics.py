@@ -474,5 +474,7 @@ def verdict(success, message, stats, vector, min_snr, max_outlier_fraction=0.0, 
         success = False
         message = ("too little excitation: the fitted response is below "
                    f"{min_snr:g} times the noise on every output ("
-                   + ", ".join(f"{k} {v:.2g}" for k, v in snr.items()) + ")")
+                   + ", ".join(f"{k} {v:.2g}" for k, v in snr.items()) + "); the noise is "
+                   "the residuals' RMS: a larger input raises the ratio, and if the residuals "
+                   "hold process noise (turbulence, coloured residuals) filter_error models it")
     return success, message, warnings
