@@ -157,10 +157,13 @@ def _zero_eigenvalue_modes(result):
 
 
 def _infinite_n0(result):
-    """N0 is nan exactly where n0_success is False, with the reason (documented)."""
+    """N0 is nan exactly where n0_success is False, with the reason (documented); its band
+    share is nan there and where the model records no chord and airspeed (documented)."""
     n0 = {k: 0.0 if not result.n0_success[k] and result.n0_reason[k] else v
           for k, v in result.n0.items()}
-    return _numbers_finite(dataclasses.replace(result, n0=n0))
+    share = {k: 0.0 if not result.n0_success[k] or np.isnan(v) else v
+             for k, v in result.n0_band_share.items()}
+    return _numbers_finite(dataclasses.replace(result, n0=n0, n0_band_share=share))
 
 
 def _pole_nan(result, kwargs):
@@ -1286,7 +1289,8 @@ REGISTRY = {
         "loads": _LOADS_QS, "output": d(st.sampled_from(["q", "alpha"])),
         "levels": arrays(d, -1.0, 1.0, min_size=1), "p1": d(floats(0.0, 1.0)),
         "b1": d(floats(0.1, 20.0)),
-        "p2": d(floats(0.0, 1.0)), "b2": d(floats(0.1, 20.0)), "steady": d(floats(-1.0, 1.0))},
+        "p2": d(floats(0.0, 1.0)), "b2": d(floats(0.1, 20.0)),
+        "steady": d(st.one_of(st.none(), floats(-1.0, 1.0)))},
         examples=40),
     "load_ellipse": Entry(us.load_ellipse, lambda d: {
         "loads": _LOADS_QS, "first": d(st.sampled_from(["n_z", "q"])), "second": "alpha",
@@ -1571,7 +1575,7 @@ NOT_CALLED = {
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",
-    "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS",
+    "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS", "HALF_CHORD_TAG",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
     # records the aircraft layer returns, and its builder (made by LongitudinalModel.builder)

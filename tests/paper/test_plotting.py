@@ -117,6 +117,9 @@ def test_verification_plot():
     ("a_z", "elevator", "[m/s^2 per rad]", "[(m/s^2) per (rad s)]"),
     ("n_z", "alpha_g_w", "[g per rad]", "[(g) per (rad s)]"),
     ("q", "CL_t", "[rad/s per -]", "[(rad/s) per (- s)]"),
+    # the guide's gust comparison (compare_models(..., input="w_gust", gust=True)) was
+    # refused: "data.input 'w_gust' has no known unit"
+    ("n_z", "w_gust", "[g per m/s]", "[(g) per (m/s s)]"),
 ])
 def test_comparison_plots_label_each_signal_with_its_own_unit(comparison, output, input,
                                                               magnitude_unit, impulse_unit):

@@ -673,6 +673,7 @@ def gust_effective_angle(s):
 
     Examples
     --------
+    >>> from unsteady_ss import gust_effective_angle
     >>> float(gust_effective_angle(0.0))
     0.0
     >>> bool(0.9 < float(gust_effective_angle(5.0)) < 1.0)
@@ -834,6 +835,7 @@ def finite_wing_kussner(s, aspect_ratio, x0=SHED_VORTEX_X0, wake_speed_ratio=LIF
 
     Examples
     --------
+    >>> from unsteady_ss import finite_wing_kussner
     >>> float(finite_wing_kussner(0.0, 6.0))
     0.0
     >>> bool(float(finite_wing_kussner(20.0, 6.0)) > 0.8)

@@ -448,7 +448,7 @@ class LongitudinalModel:
         >>> import numpy as np, unsteady_ss as us
         >>> model = us.LongitudinalModel(us.navion(), "quasisteady")
         >>> imp = model.impulse_response("q", "elevator", np.linspace(0.0, 1.0, 11))
-        >>> round(float(imp.outputs[0]), 2)           # q'(0+) per unit impulse: C_mde's moment
+        >>> round(float(imp.outputs[0]), 2)           # q(0+) per unit impulse: B_q, C_mde's moment
         -29.28
         """
         t = as_uniform_times(timepts, "timepts", from_zero=True)

@@ -34,8 +34,8 @@ __all__ = ["plot_fig3", "plot_jones_fehlner_indicial", "plot_fig5", "plot_fig5_e
 
 # Units of the longitudinal models' signals (unsteady_ss.longitudinal_model):
 # the outputs' (unsteady_ss.OUTPUT_UNITS), then the inputs ("elevator" and the
-# gust angle in rad).
-_UNITS = {**OUTPUT_UNITS, "elevator": "rad", "alpha_g_w": "rad"}
+# gust angle in rad, the gust velocity in m/s).
+_UNITS = {**OUTPUT_UNITS, "elevator": "rad", "alpha_g_w": "rad", "w_gust": "m/s"}
 
 
 def _unit(signal, role):
