@@ -163,6 +163,24 @@ def test_unsteady_against_quasi_steady_navion():
     assert max(max(f.mismatch.values()) for f in fits.values()) < 4.0
 
 
+def test_a_fit_that_is_no_equivalent_system_is_not_a_success():
+    # Regression (a student's review): the complete Navion's default fit had mismatches
+    # of 1672 (q) and 1944 (n_z), and came back success=True, "ftol satisfied", Level 1
+    # everywhere. Its phugoid (0.216 rad/s) lies within LOES_BAND, where the forms hold
+    # no phugoid. Reference: the short period from the model's eigenvalues (modes()).
+    model = us.LongitudinalModel(us.navion("complete"), "quasisteady")
+    bad = us.fit_loes(model)
+    assert min(bad.mismatch.values()) > us.aircraft.MAX_MISMATCH and not bad.success
+    assert bad.message.startswith("no equivalent system: the mismatch of q 1672, n_z 1945")
+    assert "omega= above the phugoid" in bad.message
+    # above the phugoid the pitch rate is matched, and its frequency is the short period's
+    good = us.fit_loes(model, outputs=["q"], omega=np.geomspace(1.0, 10.0, 41))
+    assert good.success and good.mismatch["q"] < 1.0
+    sp = model.modes()["short period"]
+    assert good.frequency == pytest.approx(sp.natural_frequency, rel=0.01)
+    assert good.damping == pytest.approx(sp.damping_ratio, rel=0.02)
+
+
 def test_a_measured_response_needs_its_airspeed_and_enough_points():
     w = np.geomspace(0.1, 10.0, 33)
     frd = control.FrequencyResponseData(_standard_forms(w, **TRUTH)[0], w, inputs="elevator",

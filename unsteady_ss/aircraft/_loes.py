@@ -69,7 +69,8 @@ from .._validation import as_finite_scalar, as_instance, as_names, as_positive_s
 from ._model import LongitudinalModel
 
 __all__ = ["CAP_LIMITS", "CATEGORIES", "DAMPING_LIMITS", "DELAY_LIMITS", "EquivalentSystem",
-           "FREQUENCY_FLOORS", "LOES_BAND", "LOES_FREQUENCIES", "PHASE_WEIGHT", "fit_loes",
+           "FREQUENCY_FLOORS", "LOES_BAND", "LOES_FREQUENCIES", "MAX_MISMATCH", "PHASE_WEIGHT",
+           "fit_loes",
            "plot_loes", "short_period_levels"]
 
 #: The band of the fit [rad/s] (MIL-STD-1797A, 4.2.1.2 guidance).
@@ -82,6 +83,13 @@ LOES_FREQUENCIES = 41
 #: Weight of the squared phase difference [dB^2/deg^2] in the mismatch
 #: (Hodgkinson 1999: 0.01745, one degree weighed as 0.132 dB).
 PHASE_WEIGHT = 0.01745
+
+#: Largest mismatch [MM] (normalised to twenty frequencies) of an output
+#: whose equivalent system stands for the response: Hodgkinson's (1999,
+#: Ch. 3) reading of the pilots' comparisons, about 200. Above it the fit is
+#: no equivalent system, and its criteria and Levels do not apply
+#: (``success`` False, the message names the outputs).
+MAX_MISMATCH = 200.0
 
 #: The flight-phase categories (A: non-terminal, rapid manoeuvring; B:
 #: non-terminal, gradual; C: terminal).
@@ -151,9 +159,10 @@ class EquivalentSystem(Record):
         ``"frequency"`` in the categories of :data:`FREQUENCY_FLOORS`
         (:func:`short_period_levels` of the fitted ``omega_sp``).
     success : bool
-        Whether the optimiser converged.
+        Whether the optimiser converged and every output's mismatch is
+        within :data:`MAX_MISMATCH`: only then do the Levels apply.
     message : str
-        Its message.
+        The optimiser's message, or why the fit is no equivalent system.
 
     See Also
     --------
@@ -366,10 +375,20 @@ def fit_loes(response, *, omega=None, airspeed=None, input=None, outputs=None):
     n_alpha = airspeed * x[2] / STANDARD_GRAVITY  # [NA]: U / (g T_theta2)
     cap = x[1] ** 2 / n_alpha  # [CAP]
     nz = (gains[1], x[4]) if len(outs) == 2 else (np.nan, np.nan)
+    success, message = bool(result.success), str(result.message)
+    poor = {k: v for k, v in mismatch.items() if v > MAX_MISMATCH}
+    if success and poor:
+        success, message = False, (
+            "no equivalent system: the mismatch of " + ", ".join(f"{k} {v:.4g}" for k, v in
+                                                                  poor.items())
+            + f" exceeds {MAX_MISMATCH:g} (Hodgkinson's bound for a match the pilot does not "
+            "notice), so the criteria and Levels do not apply: the response holds what the "
+            "forms do not (a phugoid within the band, the elevator's direct lift in n_z?); "
+            "try outputs=('q',), or omega= above the phugoid")
     return EquivalentSystem(
         float(gains[0]), float(x[0]), float(x[1]), float(x[2]), float(x[3]), float(nz[0]),
         float(nz[1]), tuple(outs), w, mismatch, float(airspeed), float(n_alpha), float(cap),
-        short_period_levels(cap, x[0], x[3], x[1]), bool(result.success), str(result.message))
+        short_period_levels(cap, x[0], x[3], x[1]), success, message)
 
 
 def _high_order(response, omega, name_in, outs):
