@@ -748,6 +748,17 @@ def _call_parameter_model(self, params):
 LAT_OBJECT = us.LateralModel(COMPLETE)
 
 
+def _v_lateral_modes_table(d):
+    # the lateral model's state space, or a yaw-damper loop of it (airspeed and span given)
+    plant = LAT_OBJECT.statespace(outputs=["r"])
+    gain = d(floats(-1.0, 1.0))
+    damper = control.ss([], [], [], [[gain]], inputs=["r"], outputs=["rudder"])
+    loop = control.interconnect([plant, damper], inplist=["aileron"], outlist=["r"],
+                                inputs=["aileron"], outputs=["r"])
+    return {"sys": d(st.sampled_from([plant, loop])), "airspeed": COMPLETE.condition.airspeed,
+            "span": d(floats(1.0, 40.0))}
+
+
 def _v_lateral_fields(d):
     fields = {f.name: getattr(COMPLETE.lateral, f.name)
               for f in dataclasses.fields(us.LateralDerivatives)}
@@ -1223,6 +1234,8 @@ REGISTRY = {
     "fit_aerodynamics": Entry(us.fit_aerodynamics, _v_fit_aero, examples=30, valid_share=0.15),
     "longitudinal_model": Entry(us.longitudinal_model, _v_long_model, examples=60),
     "modes_table": Entry(us.modes_table, _v_modes, singular=_zero_eigenvalue_modes),
+    "lateral_modes_table": Entry(us.lateral_modes_table, _v_lateral_modes_table, examples=30,
+                                 singular=_zero_eigenvalue_modes),
     "alpha_dot_derivatives": Entry(us.alpha_dot_derivatives, lambda d: {"aircraft": d(
         st.sampled_from([AC, us.navion("complete")]))}),
     "short_period_model": Entry(us.short_period_model, lambda d: {

@@ -57,6 +57,7 @@ from ._analysis import (
     compare_models,
     frequency_response_data,
     impulse_response_data,
+    lateral_modes_table,
     modes_table,
 )
 from ._atmosphere import Atmosphere, CompressibilityWarning, isa_density, standard_atmosphere
@@ -265,6 +266,7 @@ __all__ = [
     "integrate_longitudinal",
     "isa_density",
     "lateral_approximations",
+    "lateral_modes_table",
     "lateral_turbulence_rms",
     "load_ellipse",
     "longitudinal_model",

@@ -25,8 +25,11 @@ from .._validation import as_frequencies, as_instance, as_uniform_times
 from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
 from ._longitudinal import fit_aerodynamics
+from ._lateral_model import LateralModel
+from ._lateral_modes import lateral_modes_of
 from ._model import LongitudinalModel
-from ._modes import ModeTable, modes_of, resolve_mode_arguments
+from ._modes import (ModeTable, modes_of, resolve_lateral_mode_arguments,
+                     resolve_mode_arguments)
 from ._responses import (
     channel_frequency_response,
     channel_impulse_response,
@@ -50,8 +53,8 @@ def analysis_system(sys, name="sys", *, gust=False):
 
     Parameters
     ----------
-    sys : LongitudinalModel or control.StateSpace
-        A model (its state space is built, with the gust input if `gust`),
+    sys : LongitudinalModel, LateralModel or control.StateSpace
+        A model (its state space is built, with the gust inputs if `gust`),
         or a continuous-time state space in seconds.
     name : str
         Its argument name, for the messages.
@@ -69,7 +72,7 @@ def analysis_system(sys, name="sys", *, gust=False):
     ValueError
         If it is discrete-time, or recorded in half-chord time.
     """
-    if isinstance(sys, LongitudinalModel):
+    if isinstance(sys, (LongitudinalModel, LateralModel)):
         return sys.statespace(gust=gust)
     return checked_system(sys, name)
 
@@ -209,12 +212,13 @@ def modes_table(sys, *, airspeed=None, chord=None, reference=None):
     ------
     ValueError
         For a discrete-time or half-chord-time model, an `airspeed` other
-        than the recorded one, missing rigid-body states, or lag states
-        without a `reference`.
+        than the recorded one, missing rigid-body states, lag states
+        without a `reference`, or lateral-directional states (a lateral or
+        six-DOF model: :func:`lateral_modes_table`).
 
     See Also
     --------
-    LongitudinalModel.modes, short_period_model
+    LongitudinalModel.modes, short_period_model, lateral_modes_table
 
     Examples
     --------
@@ -233,6 +237,73 @@ def modes_table(sys, *, airspeed=None, chord=None, reference=None):
         reference = reference.quasisteady.statespace()
     airspeed, chord = resolve_mode_arguments(sys, airspeed, chord, reference)
     return modes_of(sys, airspeed, chord, reference)
+
+
+def lateral_modes_table(sys, *, airspeed=None, span=None):
+    """Classify the eigenvalues of a lateral-directional model into modes.
+
+    Spiral, roll subsidence and Dutch roll (and a roll-spiral oscillation),
+    named as :meth:`LateralModel.modes` names them (the module notes of
+    :mod:`unsteady_ss.aircraft._lateral_modes`), for a state space of one's
+    own too: a closed loop of a lateral model (a yaw damper,
+    ``control.interconnect``), whose states ``beta, p, r, phi`` are found by
+    their names' ending (``..._beta``). A mode the four states take part in
+    by half or less is an ``"aerodynamic lag"`` (the fin's lags, a delay's
+    Padé states, and a loop's own states: a washout filter, an actuator).
+
+    Parameters
+    ----------
+    sys : LateralModel or control.StateSpace
+        A model, or a continuous-time state space in seconds with the states
+        ``beta, p, r, phi`` (or names ending so), and not the longitudinal ones.
+    airspeed : float, optional
+        [m/s]: for a state space, the one it records if None (another is
+        refused); required for a loop, which records none.
+    span : float, optional
+        Wing span [m], which scales the rates (``p b/(2U)``): required for a
+        state space.
+
+    Returns
+    -------
+    ModeTable
+        One :class:`Mode` per real eigenvalue and per complex pair, sorted by
+        frequency; ``table["Dutch roll"]`` looks one up by name.
+
+    Raises
+    ------
+    TypeError
+        For a `sys` of another type, or `airspeed` or `span` with a LateralModel.
+    ValueError
+        For a discrete-time or half-chord-time model, missing lateral states,
+        longitudinal ones besides (a six-DOF model), a missing span or airspeed.
+
+    See Also
+    --------
+    LateralModel.modes, lateral_approximations, modes_table
+
+    Examples
+    --------
+    A yaw damper closed round the complete Navion, ``rudder = 0.2 r`` (its
+    ``C_n,dr < 0``: a positive rudder yaws the nose left, against a positive
+    ``r``; the Dutch roll's damping rises from 0.20):
+
+    >>> import control, unsteady_ss as us
+    >>> ac = us.navion("complete")
+    >>> plant = us.LateralModel(ac).statespace(outputs=["r"])
+    >>> damper = control.ss([], [], [], [[0.2]], inputs=["r"], outputs=["rudder"])
+    >>> loop = control.interconnect([plant, damper], inplist=["aileron"], outlist=["r"],
+    ...                             inputs=["aileron"], outputs=["r"])
+    >>> dutch = us.lateral_modes_table(loop, airspeed=ac.condition.airspeed,
+    ...                                span=ac.airframe.wing_span)["Dutch roll"]
+    >>> round(us.LateralModel(ac).modes()["Dutch roll"].damping_ratio, 3), round(dutch.damping_ratio, 3)
+    (0.203, 0.389)
+    """
+    if isinstance(sys, LateralModel):
+        if airspeed is not None or span is not None:
+            raise TypeError("a LateralModel brings its airspeed and span: give neither")
+        return sys.modes()
+    index, airspeed, span = resolve_lateral_mode_arguments(sys, airspeed, span)
+    return lateral_modes_of(np.asarray(sys.A), index, airspeed, span)
 
 
 class ChannelResponse(Record):

@@ -16,7 +16,8 @@ from ._longitudinal import RIGID_BODY_STATES
 from ._ranges import plausible
 from ._responses import checked_system
 
-__all__ = ["EIGENVALUE_RTOL", "Mode", "ModeTable", "modes_of", "rigid_body_indices"]
+__all__ = ["EIGENVALUE_RTOL", "LATERAL_STATES", "Mode", "ModeTable", "has_states", "modes_of",
+           "resolve_lateral_mode_arguments", "rigid_body_indices"]
 
 #: An eigenvalue below this magnitude [1/s] is zero (an integrator), and an
 #: imaginary part below this fraction of ``max(1, |lambda|)`` is rounding (a real
@@ -25,6 +26,8 @@ EIGENVALUE_RTOL = 1e-9
 #: Separators python-control puts between a subsystem's name and its signal's
 #: in an interconnection (``"Navion quasisteady_alpha"``), and ours (``"."``).
 _NAME_SEPARATORS = ("_", ".")
+#: The rigid-body states of a lateral-directional model (``unsteady_ss.LateralModel``).
+LATERAL_STATES = ("beta", "p", "r", "phi")
 
 
 class Mode(Record):
@@ -208,8 +211,22 @@ class ModeTable(Record):
                                 columns=columns)
 
 
-def rigid_body_indices(sys, name="sys"):
-    """Indices of the states ``u, alpha, q, theta`` of `sys`, found by name.
+def _state_index(labels, state):
+    """The indices of the states named `state`, or ending in ``_<state>`` / ``.<state>``."""
+    if state in labels:
+        return [labels.index(state)]
+    return [k for k, lab in enumerate(labels)
+            if any(lab.endswith(sep + state) for sep in _NAME_SEPARATORS)]
+
+
+def has_states(sys, states):
+    """Whether `sys` has one state of each of `states` (by name, as :func:`rigid_body_indices`)."""
+    labels = list(sys.state_labels)
+    return all(len(_state_index(labels, state)) == 1 for state in states)
+
+
+def rigid_body_indices(sys, name="sys", states=RIGID_BODY_STATES):
+    """Indices of the states ``u, alpha, q, theta`` (or `states`) of `sys`, found by name.
 
     A state named exactly so, else the one state whose name ends with
     ``_<name>`` or ``.<name>`` (a python-control interconnection prefixes
@@ -221,14 +238,10 @@ def rigid_body_indices(sys, name="sys"):
     """
     labels = list(sys.state_labels)
     found = []
-    for state in RIGID_BODY_STATES:
-        if state in labels:
-            found.append(labels.index(state))
-            continue
-        ends = [k for k, lab in enumerate(labels)
-                if any(lab.endswith(sep + state) for sep in _NAME_SEPARATORS)]
+    for state in states:
+        ends = _state_index(labels, state)
         if len(ends) != 1:
-            raise ValueError(f"{name} must have the states {list(RIGID_BODY_STATES)} (or one "
+            raise ValueError(f"{name} must have the states {list(states)} (or one "
                              "state each whose name ends in _<state>, as in an interconnection); "
                              f"{'none' if not ends else 'several'} for {state!r} among {labels}")
         found.append(ends[0])
@@ -262,6 +275,14 @@ def modes_of(sys, airspeed, chord, reference=None):
 def resolve_mode_arguments(sys, airspeed, chord, reference):
     """Checked ``(airspeed, chord)`` of :func:`~unsteady_ss.modes_table`'s arguments."""
     checked_system(sys, "sys")
+    if has_states(sys, LATERAL_STATES):
+        six = has_states(sys, RIGID_BODY_STATES)
+        raise ValueError(f"sys holds the lateral-directional states {list(LATERAL_STATES)}"
+                         + (" besides the longitudinal ones (a six-DOF model)" if six else "")
+                         + ": modes_table names the longitudinal modes only; "
+                         + ("name each part's from its own model (LongitudinalModel.modes(), "
+                            "LateralModel.modes())" if six else
+                            "lateral_modes_table names the lateral ones"))
     if reference is not None:
         checked_system(reference, "reference")
         if len(reference.state_labels) != len(RIGID_BODY_STATES):
@@ -283,6 +304,21 @@ def resolve_mode_arguments(sys, airspeed, chord, reference):
         raise ValueError("chord must be given: the wing chord [m] scales q (q c/(2U)); a "
                          "LongitudinalModel knows it")
     return plausible(airspeed, "airspeed"), plausible(chord, "wing_chord", "chord")
+
+
+def resolve_lateral_mode_arguments(sys, airspeed, span):
+    """Checked ``(indices of beta, p, r, phi, airspeed, span)`` of a lateral state space."""
+    checked_system(sys, "sys")
+    index = rigid_body_indices(sys, "sys", LATERAL_STATES)
+    if has_states(sys, RIGID_BODY_STATES):
+        raise ValueError("sys holds the longitudinal states besides the lateral ones (a six-DOF "
+                         "model): name each part's modes from its own model "
+                         "(LongitudinalModel.modes(), LateralModel.modes())")
+    airspeed = model_airspeed(sys, airspeed, "airspeed")
+    if span is None:
+        raise ValueError("span must be given: the wing span [m] scales p and r (p b/(2U)); a "
+                         "LateralModel knows it")
+    return index, plausible(airspeed, "airspeed"), plausible(span, "wing_span", "span")
 
 
 def _eigen_modes(a, scale, index):
