@@ -82,13 +82,13 @@ def test_plot_estimation_fit_reads_the_old_order_with_a_future_warning(run):
 def test_plot_estimation_fit_single_manoeuvre_on_given_axes(run):
     single = (output_error(_model, TRUE, run["data"][0]), run["data"][0])
     fig, axes = plt.subplots(2, 1)
-    out = plot_estimation_fit(*single, axes=axes, residuals=False, inputs=False)
+    out = plot_estimation_fit(*single, ax=axes, residuals=False, inputs=False)
     assert out.figure is fig and out.lines.shape == (2, 1)
     assert us.plot_estimation_fit is plot_estimation_fit
-    with pytest.raises(ValueError, match="axes must hold 5 x 1 Axes"):
-        plot_estimation_fit(*single, axes=axes)
-    with pytest.raises(TypeError, match="axes must be matplotlib Axes; got str"):  # not its .figure
-        plot_estimation_fit(*single, axes=["a", "b"], residuals=False, inputs=False)
+    with pytest.raises(ValueError, match="ax must hold 5 x 1 Axes"):
+        plot_estimation_fit(*single, ax=axes)
+    with pytest.raises(TypeError, match="ax must be matplotlib Axes; got str"):  # not its .figure
+        plot_estimation_fit(*single, ax=["a", "b"], residuals=False, inputs=False)
     with pytest.raises(ValueError, match="data has 1 manoeuvres but the result 2"):
         plot_estimation_fit(run["result"], run["data"][0])
     plt.close("all")

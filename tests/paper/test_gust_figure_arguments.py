@@ -81,8 +81,8 @@ def test_gust_plots_refuse_another_record_and_the_wrong_number_of_axes(models):
     with pytest.raises(TypeError, match="data must be a TurbulenceFigureData"):
         gp.plot_turbulence(bode)
     fig, axes = plt.subplots(1, 3)
-    with pytest.raises(ValueError, match="axes must hold 2 x 2 Axes; got 3"):
-        gp.plot_gust_bode(bode, axes=axes)  # was: numpy's "cannot reshape array of size 3"
-    with pytest.raises(TypeError, match="axes must be matplotlib Axes; got str"):
-        gp.plot_gust_bode(bode, axes=["a", "b", "c", "d"])
+    with pytest.raises(ValueError, match="ax must hold 2 x 2 Axes; got 3"):
+        gp.plot_gust_bode(bode, ax=axes)  # was: numpy's "cannot reshape array of size 3"
+    with pytest.raises(TypeError, match="ax must be matplotlib Axes; got str"):
+        gp.plot_gust_bode(bode, ax=["a", "b", "c", "d"])
     plt.close("all")

@@ -4,7 +4,7 @@
 column per manoeuvre, with the residuals below each output;
 :func:`plot_estimation_convergence` draws the cost and each parameter's
 distance from the estimate over the iterations (``result.history``). Both
-take ``ax``/``axes`` and return a ``control.ControlPlot``; neither computes
+take ``ax`` and return a ``control.ControlPlot``; neither computes
 anything beyond unit conversion for display.
 """
 
@@ -52,7 +52,7 @@ def _grid(axes, rows, cols, sharex):
         fig, grid = plt.subplots(rows, cols, figsize=(4.5 * cols + 2, 1.9 * rows + 0.6),
                                  sharex=sharex, squeeze=False, layout="constrained")
         return fig, grid
-    grid = given_axes(axes, rows * cols, "axes",
+    grid = given_axes(axes, rows * cols, "ax",
                       f"{rows} x {cols} Axes (rows x manoeuvres)").reshape(rows, cols)
     return grid[0, 0].figure, grid
 
@@ -190,7 +190,7 @@ class _Rows(NamedTuple):
         return len(self.inputs) + self.per * len(self.outputs)
 
 
-def plot_estimation_fit(result, data, axes=None, title=None, *, residuals=True, inputs=True,
+def plot_estimation_fit(result, data, ax=None, title=None, *, residuals=True, inputs=True,
                         window=None):
     """Plot measured against fitted outputs of every manoeuvre of one estimation.
 
@@ -203,7 +203,7 @@ def plot_estimation_fit(result, data, axes=None, title=None, *, residuals=True, 
         The manoeuvres it was estimated from, in the order they were
         estimated (``run.data``). The order ``(data, result)`` of earlier
         versions is still read, with a FutureWarning.
-    axes : array_like of Axes, optional
+    ax : array_like of Axes, optional
         ``(rows, manoeuvres)``: one row per input with `inputs`, then per
         output two rows (fit, residual) with `residuals`, else one (a 1-D
         sequence for one manoeuvre); a new figure if None.
@@ -228,7 +228,7 @@ def plot_estimation_fit(result, data, axes=None, title=None, *, residuals=True, 
     ValueError, TypeError
         If `result` is not an OutputErrorResult, `data` no FlightData or
         list of them, `data` and `result` have different numbers of
-        manoeuvres, `window` is none of the above, or `axes` does not hold
+        manoeuvres, `window` is none of the above, or `ax` does not hold
         the panels.
 
     Warns
@@ -264,7 +264,7 @@ def plot_estimation_fit(result, data, axes=None, title=None, *, residuals=True, 
     limits = [_window(window, m) for m in manoeuvres]
     rows = _Rows(list(manoeuvres[0].inputs) if inputs else [], list(result.fitted[0]),
                  2 if residuals else 1)
-    fig, grid = _grid(axes, rows.count, len(manoeuvres), "col")
+    fig, grid = _grid(ax, rows.count, len(manoeuvres), "col")
     lines = np.empty(grid.shape, dtype=object)
     for j, m in enumerate(manoeuvres):
         for row, drawn in _draw_fit(grid, j, m, result, residuals, rows).items():
@@ -287,7 +287,7 @@ def _above_rounding(values, final):
     return np.where(values > _ROUNDING_EPS * np.finfo(float).eps * abs(final), values, np.nan)
 
 
-def plot_estimation_convergence(result, names=None, axes=None, title=None):
+def plot_estimation_convergence(result, names=None, ax=None, title=None):
     """Plot the cost and the parameters over the iterations of an estimate.
 
     Parameters
@@ -296,7 +296,7 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
         With its ``history``.
     names : sequence of str, optional
         The parameters to draw (default ``result.names``).
-    axes : sequence of two Axes, optional
+    ax : sequence of two Axes, optional
         Cost, then parameters (a new figure if None).
     title : str, optional
         Figure title.
@@ -323,7 +323,7 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
     ------
     ValueError, TypeError
         If `result` has no history, `names` is not a list of distinct
-        parameters of `result`, or `axes` does not hold 2 Axes.
+        parameters of `result`, or `ax` does not hold 2 Axes.
 
     See Also
     --------
@@ -346,7 +346,7 @@ def plot_estimation_convergence(result, names=None, axes=None, title=None):
         raise ValueError("result has no history to plot")
     # a str would be read letter by letter, a repeated name drawn twice, one line over the other
     names = list(result.names) if names is None else as_names(names, "names", result.names)
-    fig, grid = _grid(axes, 2, 1, True)
+    fig, grid = _grid(ax, 2, 1, True)
     it = np.arange(len(history) - 1)  # the last iterate is the estimate: its distance is 0
     cost = np.array([h.cost for h in history])
     lines = np.empty((2, 1), dtype=object)

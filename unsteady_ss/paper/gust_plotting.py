@@ -34,7 +34,7 @@ def _axes(axes, rows, cols, figsize):
     if axes is None:
         _, axes = plt.subplots(rows, cols, figsize=figsize, layout="constrained",
                                squeeze=False)
-    return given_axes(axes, rows * cols, "axes", f"{rows} x {cols} Axes").reshape(rows, cols)
+    return given_axes(axes, rows * cols, "ax", f"{rows} x {cols} Axes").reshape(rows, cols)
 
 
 def _result(lines, axes):
@@ -44,14 +44,14 @@ def _result(lines, axes):
     return control.ControlPlot(out, axes, axes.flat[0].figure)
 
 
-def plot_kussner(data, axes=None):
+def plot_kussner(data, ax=None):
     """Plot Küssner's function: exact, Sears-Sparks, Jones and the exponential fits.
 
     Parameters
     ----------
     data : KussnerFigureData
         From :func:`unsteady_ss.paper.gust_figures.kussner_figure_data`.
-    axes : sequence of 2 Axes, optional
+    ax : sequence of 2 Axes, optional
         The functions and their errors (a new 1x2 figure if None).
 
     Returns
@@ -62,9 +62,9 @@ def plot_kussner(data, axes=None):
     Raises
     ------
     TypeError
-        If `data` is not a KussnerFigureData or `axes` not Axes.
+        If `data` is not a KussnerFigureData or `ax` not Axes.
     ValueError
-        If `axes` does not hold 2 Axes.
+        If `ax` does not hold 2 Axes.
 
     See Also
     --------
@@ -90,7 +90,7 @@ def plot_kussner(data, axes=None):
     >>> plt.close(cplt.figure)
     """
     check_data(data, KussnerFigureData, "kussner_figure_data")
-    axes = _axes(axes, 1, 2, (12, 4.5))
+    axes = _axes(ax, 1, 2, (12, 4.5))
     s = data.s
     curves = {"Sears-Sparks": data.sears_sparks, "R. T. Jones": data.jones}
     for row in data.fits:
@@ -116,7 +116,7 @@ def plot_kussner(data, axes=None):
     return _result({(0, 0): left, (0, 1): right}, axes)
 
 
-def plot_gust_bode(data, axes=None):
+def plot_gust_bode(data, ax=None):
     """Plot the Bode diagrams of ``q`` and ``n_z`` per ``w_gust``, unsteady against quasi-steady.
 
     Drawn within the models' valid band, ``data.valid_band`` (the whole
@@ -131,7 +131,7 @@ def plot_gust_bode(data, axes=None):
     ----------
     data : GustBodeData
         From :func:`unsteady_ss.paper.gust_figures.gust_bode_data`.
-    axes : 2x2 Axes, optional
+    ax : 2x2 Axes, optional
         Rows magnitude and phase, a column per output.
 
     Returns
@@ -142,9 +142,9 @@ def plot_gust_bode(data, axes=None):
     Raises
     ------
     TypeError
-        If `data` is not a GustBodeData or `axes` not Axes.
+        If `data` is not a GustBodeData or `ax` not Axes.
     ValueError
-        If `axes` does not hold 2 x (number of outputs) Axes.
+        If `ax` does not hold 2 x (number of outputs) Axes.
 
     See Also
     --------
@@ -173,7 +173,7 @@ def plot_gust_bode(data, axes=None):
     """
     check_data(data, GustBodeData, "gust_bode_data")
     outputs = list(data.unsteady)
-    axes = _axes(axes, 2, len(outputs), (12, 6.5))
+    axes = _axes(ax, 2, len(outputs), (12, 6.5))
     shown = in_band(data.omega, data.valid_band)
     omega = data.omega[shown]
     band = ("" if data.valid_band is None else
@@ -199,14 +199,14 @@ def plot_gust_bode(data, axes=None):
     return _result(lines, axes)
 
 
-def plot_turbulence(data, axes=None, output="n_z"):
+def plot_turbulence(data, ax=None, output="n_z"):
     """Plot the turbulence spectra, one output's PSD and the RMS values by severity.
 
     Parameters
     ----------
     data : TurbulenceFigureData
         From :func:`unsteady_ss.paper.gust_figures.turbulence_figure_data`.
-    axes : sequence of 3 Axes, optional
+    ax : sequence of 3 Axes, optional
         Gust PSDs, the output's PSD, RMS bars (a new 1x3 figure if None).
     output : str
         The output of the middle panel (``"n_z"`` or ``"q"``).
@@ -220,9 +220,9 @@ def plot_turbulence(data, axes=None, output="n_z"):
     Raises
     ------
     TypeError
-        If `data` is not a TurbulenceFigureData or `axes` not Axes.
+        If `data` is not a TurbulenceFigureData or `ax` not Axes.
     ValueError
-        If `output` is not one of ``q``, ``n_z`` or `axes` does not hold 3 Axes.
+        If `output` is not one of ``q``, ``n_z`` or `ax` does not hold 3 Axes.
 
     See Also
     --------
@@ -257,7 +257,7 @@ def plot_turbulence(data, axes=None, output="n_z"):
     """
     check_data(data, TurbulenceFigureData, "turbulence_figure_data")
     as_choice(output, "output", GUST_OUTPUTS)
-    axes = _axes(axes, 1, 3, (16, 4.5))
+    axes = _axes(ax, 1, 3, (16, 4.5))
     omega, unit = data.omega, _UNITS[output]
     labels = {"dryden": "Dryden", "von_karman": "von Kármán",
               "von_karman_handbook": "von Kármán, MIL-HDBK-1797 3rd-order filter"}
@@ -292,14 +292,14 @@ def plot_turbulence(data, axes=None, output="n_z"):
     return _result({(0, 0): first, (0, 1): second, (0, 2): third}, axes)
 
 
-def plot_discrete_gust(data, axes=None):
+def plot_discrete_gust(data, ax=None):
     """Plot the responses of both models to the discrete ``1 - cos`` gust.
 
     Parameters
     ----------
     data : DiscreteGustData
         From :func:`unsteady_ss.paper.gust_figures.discrete_gust_data`.
-    axes : sequence of Axes, optional
+    ax : sequence of Axes, optional
         One per output (a new row if None).
 
     Returns
@@ -310,9 +310,9 @@ def plot_discrete_gust(data, axes=None):
     Raises
     ------
     TypeError
-        If `data` is not a DiscreteGustData or `axes` not Axes.
+        If `data` is not a DiscreteGustData or `ax` not Axes.
     ValueError
-        If `axes` does not hold one Axes per output.
+        If `ax` does not hold one Axes per output.
 
     See Also
     --------
@@ -341,7 +341,7 @@ def plot_discrete_gust(data, axes=None):
     """
     check_data(data, DiscreteGustData, "discrete_gust_data")
     outputs = list(data.peaks["unsteady"])
-    axes = _axes(axes, 1, len(outputs), (12, 4.2))
+    axes = _axes(ax, 1, len(outputs), (12, 4.2))
     lines = {}
     for j, out in enumerate(outputs):
         ax = axes[0, j]

@@ -289,7 +289,7 @@ def _tables_step(out, log):
     run = tables.tables[paper_key].runs["quasisteady_on_unsteady"]
     with _figure(out / "table1_fit.png", len(run.data.inputs) + len(PAPER_OUTPUTS), 1,
                  figsize=(9, 8), sharex=True) as axes:
-        plot_estimation_fit(run.result, run.data, axes=axes, residuals=False,
+        plot_estimation_fit(run.result, run.data, ax=axes, residuals=False,
                             window="manoeuvre",
                             title="Table 1: unsteady-model data (measured) against the "
                                   "quasi-steady model fitted to it")
@@ -334,13 +334,13 @@ def _gust_step(out, log):
     log("Gusts: Kussner's function, the Navion in turbulence and in a 1 - cos gust ...")
     data = gust_results()
     with _figure(out / "kussner.png", 1, 2, figsize=(12, 4.5), squeeze=False) as axes:
-        plot_kussner(data.kussner, axes=axes)
+        plot_kussner(data.kussner, ax=axes)
     with _figure(out / "gust_bode.png", 2, 2, figsize=(12, 6.5), squeeze=False) as axes:
-        plot_gust_bode(data.bode, axes=axes)
+        plot_gust_bode(data.bode, ax=axes)
     with _figure(out / "turbulence.png", 1, 3, figsize=(16, 4.5), squeeze=False) as axes:
-        plot_turbulence(data.turbulence, axes=axes)
+        plot_turbulence(data.turbulence, ax=axes)
     with _figure(out / "gust_1cos.png", 1, 2, figsize=(12, 4.2), squeeze=False) as axes:
-        plot_discrete_gust(data.discrete_gust, axes=axes)
+        plot_discrete_gust(data.discrete_gust, ax=axes)
     for severity, case in data.turbulence.cases.items():
         log(f"  {severity:>8}: sigma_w {case.sigma:.2f} m/s, RMS ratio unsteady/quasi-steady "
             + ", ".join(f"{k} {v:.3f}" for k, v in case.rms_ratio.items())
