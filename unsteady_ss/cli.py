@@ -12,7 +12,8 @@ import importlib.metadata
 import sys
 import warnings
 
-from .paper.commands import IDENTIFY_FILES, MODEL_FILES, identify_report, model_report
+from .paper.commands import (IDENTIFY_FILES, MODEL_FILES, identify_report, model_report,
+                             nuisance_estimates)
 from .paper.reproduce import MAX_MONTE_CARLO_RUNS, reproduce
 
 __all__ = ["main"]
@@ -160,6 +161,8 @@ def _run(args):
           "iterations:")
     for name in result.names:  # the estimates with their Cramer-Rao bounds
         print(f"  {name} = {result.params[name]:.6g} +- {result.std[name]:.2g}")
+    for name, value, std in nuisance_estimates(result):  # biases, initial states
+        print(f"  {name} = {value:.6g} +- {std:.2g}")
     return 0
 
 

@@ -528,3 +528,22 @@ def test_model_of_an_unstable_aircraft_writes_no_gust_rms_and_says_why(tmp_path,
     assert [n.split(":")[0] for n in gust["notes"]] == [
         f"{v} {name}" for v in ("unsteady", "quasisteady") for name in ("alpha", "q", "n_z")]
     assert all("not asymptotically stable" in n for n in gust["notes"])
+
+
+def test_an_estimated_bias_is_written_and_printed_with_its_bound(tmp_path, capsys):
+    # Regression (a new user's review): [nuisance] output_bias = ["n_z"] estimated the
+    # bias, but neither estimates.csv nor the printout had it (result.json only, without
+    # a bound). Reference: the saved result read back, its biases and biases_std.
+    out = tmp_path / "out"
+    config = _config(tmp_path, **{"[parameters]": '[nuisance]\noutput_bias = ["n_z"]\n'
+                                                 "[parameters]"})
+    status, printed, _ = _run(capsys, "identify", config, "--out", out)
+    assert status == 0
+    saved = us.OutputErrorResult.load(out / "result.json")
+    bias, std = saved.biases[0]["n_z"], saved.biases_std[0]["n_z"]
+    assert std > 0
+    rows = {r["parameter"]: r for r in _rows(out / "estimates.csv")}
+    assert list(rows)[-1] == "bias[n_z]" and list(rows)[:-1] == list(saved.names)
+    assert float(rows["bias[n_z]"]["estimate"]) == bias
+    assert float(rows["bias[n_z]"]["std"]) == std
+    assert f"  bias[n_z] = {bias:.6g} +- {std:.2g}" in printed

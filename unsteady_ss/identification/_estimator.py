@@ -644,6 +644,8 @@ def _result(problem, point, normal, history, iterations, success, message, steps
         state_biases=layout.state_bias_estimates(point.vector),
         history=steps,
         diagnostics=diagnostics,
+        initial_states_std=layout.initial_state_estimates(stats.std),
+        biases_std=layout.bias_estimates(stats.std),
     )
 
 

@@ -173,6 +173,10 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         U, residual autocorrelation and whiteness, share of the
         information (``.to_pandas()``, a frame by output); None for a
         result made by hand or saved before they were computed.
+    initial_states_std, biases_std : tuple, or None
+        The Cramér-Rao standard deviations of ``initial_states`` and
+        ``biases``, of their shapes; None where those are (or for a result
+        saved before they were kept).
 
     Raises
     ------
@@ -191,7 +195,8 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     hold the system parameters and any state-equation constants (named
     ``"state_bias[<state>]"``, ``"... of manoeuvre <j>"`` when estimated per
     manoeuvre); initial states and output biases are in ``initial_states``
-    and ``biases``.
+    and ``biases``, their standard deviations in ``initial_states_std`` and
+    ``biases_std``.
 
     The result is frozen all the way down: mappings are read-only
     (:class:`~unsteady_ss._frozen.ReadOnlyDict`; ``dict(m)`` is an editable
@@ -244,6 +249,8 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
     state_biases: object | None = None
     history: tuple[Iteration, ...] = ()
     diagnostics: FitDiagnostics | None = None
+    initial_states_std: tuple[np.ndarray, ...] | None = None
+    biases_std: tuple[dict[str, float], ...] | None = None
 
     def __post_init__(self):
         object.__setattr__(self, "state_biases", state_bias_record(self.state_biases))

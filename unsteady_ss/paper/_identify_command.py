@@ -132,15 +132,60 @@ def _model(cfg):
     return builder, nuisance
 
 
+def nuisance_estimates(result):
+    """The estimated output biases and initial states of a fit of one record, with their bounds.
+
+    Parameters
+    ----------
+    result : OutputErrorResult
+        A fit of one manoeuvre (the identify command's).
+
+    Returns
+    -------
+    list of (str, float, float)
+        ``(name, estimate, std)``, named ``bias[<output>]`` and ``x0[<state>]``
+        (the labels of ``result.history``), biases first; empty if none
+        were estimated.
+
+    See Also
+    --------
+    identify_report : writes them to ``estimates.csv`` after the parameters.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> from unsteady_ss.paper.commands import nuisance_estimates
+    >>> fit = us.OutputErrorResult(params={"k": 1.0}, std={"k": 0.1}, std_corrected=None,
+    ...     corr=[[1.0]], cov=[[0.01]], names=["k"], noise_cov={"y": 1.0}, residuals=[{}],
+    ...     fitted=[{}], initial_states=None, biases=[{"y": 0.5}], cost_history=[0.0],
+    ...     iterations=0, simulations=1, success=True, message="", biases_std=[{"y": 0.02}])
+    >>> nuisance_estimates(fit)
+    [('bias[y]', 0.5, 0.02)]
+    """
+    rows = []
+    if result.biases is not None and result.biases_std is not None:
+        rows += [(f"bias[{k}]", float(v), float(result.biases_std[0][k]))
+                 for k, v in result.biases[0].items()]
+    if result.initial_states is not None and result.initial_states_std is not None:
+        first = result.history[0].params if result.history else {}
+        labels = [k.split(" of ")[0] for k in first
+                  if k.startswith("x0[") and not k.endswith(tuple(f" {j}" for j in range(1, 10)))]
+        labels = labels or [f"x0[{i}]" for i in range(len(result.initial_states[0]))]
+        rows += [(name, float(v), float(s)) for name, v, s in
+                 zip(labels, result.initial_states[0], result.initial_states_std[0], strict=True)]
+    return rows
+
+
 def _write_estimates(path, result):
-    """``estimates.csv``: one row per parameter (the columns of :meth:`fit_statistics`)."""
+    """``estimates.csv``: one row per parameter (the columns of :meth:`fit_statistics`), then
+    the output biases and initial states estimated (:func:`nuisance_estimates`)."""
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(["parameter", "estimate", "std", "std_percent", "t_ratio",
                      "std_corrected"])
     corrected = result.std_corrected or {}
-    for name in result.names:
-        value, std = result.params[name], result.std[name]
+    rows = [(name, result.params[name], result.std[name]) for name in result.names]
+    for name, value, std in rows + nuisance_estimates(result):
         writer.writerow([name, repr(value), repr(std),
                          repr(100.0 * std / abs(value)) if value else "inf",
                          repr(value / std) if std else "inf",
