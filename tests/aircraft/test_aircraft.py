@@ -163,3 +163,36 @@ def test_toml_needs_units_and_consistent_density(tmp_path):
     path.write_text(NAVION_FILE.read_text() + 'density = { value = 1.225, unit = "kg/m^3" }\n')
     with pytest.raises(ValueError, match="disagrees with the standard atmosphere"):
         read_aircraft(path)
+
+
+def _guide_totals_file(tmp_path, replace=None):
+    """examples/my_aircraft.toml with its [longitudinal] table replaced by the guide's
+    [longitudinal_totals] example (docs/guide/aircraft-models.md)."""
+    import re
+
+    root = Path(__file__).resolve().parents[2]
+    base = (root / "examples" / "my_aircraft.toml").read_text(encoding="utf-8")
+    guide = (root / "docs" / "guide" / "aircraft-models.md").read_text(encoding="utf-8")
+    block = re.search(r"```toml\n(\[longitudinal_totals\].*?)```", guide, re.S).group(1)
+    i = base.index("[longitudinal]")
+    j = base.find("\n[", i + 1)
+    text = base[:i] + block + ("" if j < 0 else base[j:])
+    for old, new in (replace or {}).items():
+        text = text.replace(old, new)
+    path = tmp_path / "totals.toml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_the_guides_totals_table_reads_and_a_rate_derivative_per_rad_is_explained(tmp_path):
+    # the guide's example is a file the reader takes: the totals split (T3), cm_q as given
+    ac = read_aircraft(_guide_totals_file(tmp_path))
+    assert ac.longitudinal.cm_q == -12.4
+    assert "split from totals (T3)" in ac.longitudinal.source("wing_lift_slope")
+    # Regression (a gust-loads engineer's review): cm_q "per rad" got only "unit must be
+    # one of '-'"; the message says why, and what to write
+    with pytest.raises(ValueError, match=r"cm_q: unit must be '-' \(a pure number\); got "
+                                         r"'1/rad': a rate or alpha-dot derivative is per "
+                                         r"q c/\(2U\).*give the value bare \(cm_q = -12\.4\)"):
+        read_aircraft(_guide_totals_file(tmp_path, {
+            "cm_q = -12.4 ": 'cm_q = { value = -12.4, unit = "1/rad" } '}))

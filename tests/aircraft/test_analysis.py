@@ -304,3 +304,13 @@ def test_the_channel_helpers_take_a_longitudinal_model_as_its_state_space():
     np.testing.assert_allclose(imp.outputs, exact, rtol=1e-9, atol=1e-12)
     with pytest.raises(ValueError, match="timepts"):  # checked by the model's own method
         us.impulse_response_data(model, "q", "elevator", [0.1, 0.2, 0.3])
+
+
+def test_a_gust_input_of_a_model_built_without_gusts_says_how_to_get_it():
+    # a gust-loads engineer's review: "input must be one of 'elevator'; got 'w_gust'"
+    sys = us.LongitudinalModel(us.navion(), "quasisteady").statespace()
+    with pytest.raises(ValueError, match=r"input 'w_gust' is a gust input, which the model was "
+                                         r"built without: build it with gust=True"):
+        us.frequency_response_data(sys, "n_z", "w_gust", [1.0])
+    with pytest.raises(ValueError, match=r"input must be one of 'elevator'; got 'thrust'"):
+        us.frequency_response_data(sys, "n_z", "thrust", [1.0])

@@ -84,3 +84,4 @@ def test_the_analyses_take_a_lateral_model():
                                          sys.input_labels.index("rudder")], omega)
     np.testing.assert_allclose(np.asarray(got.complex).ravel(), np.asarray(ref.complex).ravel(),
                                rtol=1e-12)
+

@@ -129,6 +129,11 @@ def _convert(key, entry, kind):
         raise ValueError(f"{key}: a dimensional value needs its unit (so does a derivative per "
                          f"angle), e.g. {key} = {{ value = {entry['value']!r}, unit = "
                          f"{SI_UNIT[kind]!r} }}; one of {list(UNITS[kind])}")
+    if kind == "number" and entry.get("unit", "-") != "-":
+        raise ValueError(f"{key}: unit must be '-' (a pure number); got {entry['unit']!r}: a "
+                         "rate or alpha-dot derivative is per q c/(2U) or alpha' c/(2U), so "
+                         "the 'per rad' of a published one is that of q c/(2U): give the value "
+                         f"bare ({key} = {entry['value']!r})")
     unit = as_choice(entry.get("unit", SI_UNIT[kind]), f"{key}: unit", tuple(UNITS[kind]))
     source = entry.get("source", "")
     check_text(source, f"{key}: source")

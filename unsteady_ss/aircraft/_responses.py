@@ -40,7 +40,11 @@ def signal_index(sys, signal, kind, name=None):
     """
     labels = list(sys.input_labels if kind == "input" else sys.output_labels)
     name = kind if name is None else name
-    as_choice(as_instance(signal, name, str, "a signal name (str)"), name, labels)
+    as_instance(signal, name, str, "a signal name (str)")
+    if kind == "input" and signal.endswith("_gust") and signal not in labels:
+        raise ValueError(f"{name} {signal!r} is a gust input, which the model was built "
+                         f"without: build it with gust=True (its inputs: {labels})")
+    as_choice(signal, name, labels)
     return labels.index(signal)
 
 

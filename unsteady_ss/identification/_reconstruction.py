@@ -68,6 +68,17 @@ differences of Eqs. 1-13 (all perturbed vectors integrated at once, as a
 batch), and the Cramer-Rao bounds ``sqrt(diag M^-1)`` of the information
 matrix ``M = sum S^T R^-1 S`` at the estimate. A combination of errors the
 record cannot tell apart (a singular ``M``) is named in the message.
+
+As in every output-error reconstruction, the inertial channels (the
+accelerometers and rate gyros, the inputs of Eqs. 1-13) are taken as
+exact: their noise integrates into the reconstructed outputs, colours their
+residuals, and is not in ``M``. The bounds are then optimistic: on records
+with gyro noise of 0.05 deg/s and accelerometer noise of 0.02 and 0.05
+m/s^2, the scatter of ``bias[q]``, ``bias[a_z]``, ``w(0)`` and ``theta(0)``
+over 12 records was 3.5 to 5.6 times their bounds (a user's review; the
+bounds hold, 0.94 to 1.08, where the inputs are clean). Filter the inputs
+first (``smooth_derivative`` and its kin), or read the bounds as lower
+bounds.
 """
 
 from __future__ import annotations
@@ -152,7 +163,9 @@ class ReconstructionResult(Record, format="unsteady_ss.ReconstructionResult/1"):
         estimated; of several manoeuvres, manoeuvre ``j``'s own are
         ``u(0)[j]`` and ``bias[c][j]`` (`manoeuvre_biases`).
     crb : dict of str to float
-        Their Cramer-Rao bounds ``sqrt(diag M^-1)`` (NaN if not success).
+        Their Cramer-Rao bounds ``sqrt(diag M^-1)`` (NaN if not success),
+        with the inertial inputs taken as exact (the module notes: their
+        noise makes the bounds optimistic).
     correlation : Matrix
         Their correlation matrix, in the order of `estimates` (NaN if not success).
     noise_cov : dict of str to float
