@@ -41,12 +41,13 @@ NO_TRIM = {"trim": None, "trim_subtracted": None}
 @pytest.mark.parametrize("name", RESULTS)
 def test_a_result_saved_before_loads_and_is_written_again_byte_for_byte(name, tmp_path):
     res = OutputErrorResult.load(DATA / name)
-    assert res.diagnostics is None  # a field added since, absent from the file: None
+    added = {"diagnostics": None, "initial_states_std": None, "biases_std": None}
+    assert all(getattr(res, k) is None for k in added)  # fields added since, absent: None
     res.save(tmp_path / name)
-    # the file's bytes, with the new field written last as null
+    # the file's bytes, with the new fields written last as null
     assert (tmp_path / name).read_bytes() == (DATA / name).read_bytes()[:-1] + \
-        b', "diagnostics": null}'
-    assert res.to_dict() == {**json.loads((DATA / name).read_text()), "diagnostics": None}
+        b', "diagnostics": null, "initial_states_std": null, "biases_std": null}'
+    assert res.to_dict() == {**json.loads((DATA / name).read_text()), **added}
 
 
 def test_the_fields_of_a_result_saved_before_have_their_types():

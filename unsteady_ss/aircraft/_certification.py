@@ -92,7 +92,10 @@ TUNED_GUST_GRADIENTS = 33
 #: Samples per gust duration (of the shortest gust) in the default times of
 #: the discrete-gust analyses (:func:`tuned_gust_sweep`,
 #: :func:`~unsteady_ss.part23_gust_loads`): the first-order hold's error
-#: in the sampled peak is then about ``(pi / 100)^2 / 12``, 1e-4 of it.
+#: in the sampled peak is then about ``(pi / 100)^2 / 12``, 1e-4 of it, and
+#: more where the response peaks sharper than the gust (between two
+#: samples): measured against 20001 samples, 1e-4 for the Navion, 3.6e-4
+#: and 4.8e-4 (quasi-steady, unsteady) for a Cessna 172 (a user's review).
 DISCRETE_GUST_SAMPLES = 100
 #: Length of their default record in durations of the (longest) gust: the
 #: gust, then as long again for the peak that follows it.

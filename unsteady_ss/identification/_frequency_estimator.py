@@ -149,6 +149,8 @@ class FrequencyOutputErrorResult(OutputErrorResult, format=FREQUENCY_OUTPUT_ERRO
         The start and each step.
     diagnostics : FitDiagnostics
         The fit of each output, over frequency (module notes).
+    initial_states_std, biases_std : None
+        (Not estimated in the frequency domain.)
     omega : tuple of ndarray
         Per manoeuvre, its frequencies [rad/s].
 

@@ -133,7 +133,7 @@ def _model(cfg):
 
 
 def nuisance_estimates(result):
-    """The estimated output biases and initial states of a fit of one record, with their bounds.
+    """Return the estimated output biases and initial states of a fit of one record, with bounds.
 
     Parameters
     ----------
