@@ -258,10 +258,45 @@ def test_a_row_of_units_is_named_as_such_and_a_gap_says_how_to_repair_it(tmp_pat
     # A data system's export with a units row under the header: the message spoke of NaN
     # and gaps ("must be repaired"), which the file has none of
     path = _file(tmp_path / "run.csv", "t,de,AOA,q", ("s,rad,rad,rad/s", *ROWS))
+    columns = {"t": "time", "de": "elevator", "AOA": "alpha", "q": "q"}
     with pytest.raises(ValueError, match=r"column 't' of run\.csv line 2 is 's', not a number "
-                                         r"\(a row of units\? remove it, and give the units"):
-        read_flight_data(path, {"t": "time", "de": "elevator", "AOA": "alpha", "q": "q"},
-                         inputs=["elevator"])
+                                         r"\(a row of units\? read it with units_row=True\)"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    # read so, the row's units are applied as a header's bracket would be (1 deg = pi/180 rad)
+    data = read_flight_data(path, columns, inputs=["elevator"], units_row=True)
+    np.testing.assert_array_equal(data.outputs["alpha"], [2.0] * 4)  # rad: as given
+    np.testing.assert_array_equal(data.outputs["q"], [3.0, 3.0, 4.0, 4.0])
+    degrees = _file(tmp_path / "deg.csv", "t,de,AOA,q", ("s,deg,deg,deg/s", *ROWS))
+    data = read_flight_data(degrees, columns, inputs=["elevator"], units_row=True)
+    np.testing.assert_array_equal(data.outputs["q"], [math.radians(x) for x in (3, 3, 4, 4)])
+    np.testing.assert_array_equal(data.inputs["elevator"], [math.radians(x) for x in (1, 1, 1, 2)])
+    # a comment among the rows takes the line-by-line reader: the same record
+    commented = _file(tmp_path / "c.csv", "t,de,AOA,q", ("s,deg,deg,deg/s", "# run 3", *ROWS))
+    assert read_flight_data(commented, columns, inputs=["elevator"], units_row=True) == data
+    with pytest.raises(ValueError, match=r"units\['q'\] = 'rad/s' contradicts the column's "
+                                         r"header, which says 'deg/s'"):
+        read_flight_data(degrees, columns, inputs=["elevator"], units_row=True,
+                         units={"q": "rad/s"})
+    short = _file(tmp_path / "s.csv", "t,de,AOA,q", ("s,deg,deg", *ROWS))
+    with pytest.raises(ValueError, match=r"s\.csv line 2: the units row has 3 fields; the "
+                                         r"header has 4"):
+        read_flight_data(short, columns, inputs=["elevator"], units_row=True)
+    own = _file(tmp_path / "o.csv", "t,de [rad],AOA,q", ("s,deg,deg,deg/s", *ROWS))
+    with pytest.raises(ValueError, match=r"column 'de \[rad\]' of o\.csv: its header says "
+                                         r"'rad' and the units row 'deg'"):
+        read_flight_data(own, {"t": "time", "de [rad]": "elevator", "AOA": "alpha", "q": "q"},
+                         inputs=["elevator"], units_row=True)
+    with pytest.raises(ValueError, match="units_row applies to a text file with a header"):
+        read_flight_data(path, {0: "time", 1: "elevator", 2: "alpha", 3: "q"},
+                         inputs=["elevator"], header=False, units_row=True)
+    # the markers of a missing value are gaps, not a units row
+    for marker in ("NA", "#N/A", "null", "--"):
+        gap = _file(tmp_path / "g.csv", "t,de,AOA,q", ("0,1,2,3", f"0.1,1,{marker},3",
+                                                         "0.2,1,2,4"))
+        with pytest.raises(ValueError, match=rf"column 'AOA' of g\.csv line 3 is "
+                                             rf"{re.escape(repr(marker))}, a missing value "
+                                             r"\(NaN and gaps must be repaired"):
+            read_flight_data(gap, columns, inputs=["elevator"])
     gap = _file(tmp_path / "gap.csv", "t,de,AOA,q", ("0,1,2,3", "0.1,1,,3", "0.2,1,2,4"))
     with pytest.raises(ValueError, match=r"column 'AOA' of gap\.csv line 3 is empty \(NaN and "
                                          r"gaps must be repaired before estimation: interpolate"):

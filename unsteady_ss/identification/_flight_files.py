@@ -83,14 +83,16 @@ __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "SUFFIX_UNI
 
 #: Field separators: a character, or "whitespace" (any run of blanks and tabs).
 DELIMITERS = (",", ";", "\t", "whitespace")
+#: Markers of a missing value that data systems and spreadsheets write (lower case): gaps.
+_MISSING = frozenset({"na", "n/a", "#n/a", "null", "none", "--", "-", "?", "missing"})
 #: How a record with NaN or a gap is made one the estimators take (their messages).
 _REPAIR = ("NaN and gaps must be repaired before estimation: interpolate over them, or cut the "
            "record at them into manoeuvres, each a FlightData, estimated together")
 
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
-                     header=True, time_resolution=None, initial_state=None, input_delays=None,
-                     trim=None):
+                     header=True, units_row=False, time_resolution=None, initial_state=None,
+                     input_delays=None, trim=None):
     """Read one manoeuvre from a CSV, whitespace-separated ASCII, MATLAB ``.mat`` or HDF5 file.
 
     Parameters
@@ -141,6 +143,13 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         Whether the first line read names the columns (default True); a
         ``.mat`` file's variables and an HDF5 file's datasets are always
         named.
+    units_row : bool
+        Whether the line after the header gives each column's unit (``s,
+        deg, deg/s, g``, as many data systems export them; a blank field:
+        none), read as the header's bracket (``"Q [deg/s]"``) would be:
+        applied, and `units` must agree with it. A header name that
+        brackets a unit of its own must agree with the row. Text files
+        with a header only (default False).
     time_resolution : float, optional
         The resolution [s] of the time stamps as written (e.g. 0.001 for
         three decimals of a 30 Hz record), at most half the sample interval:
@@ -261,14 +270,20 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     if time_resolution is not None:  # its bound, half the sample interval, once the time is read
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     header = as_flag(header, "header")
-    declared = {}  # the units an HDF5 file's attributes declare
+    units_row = as_flag(units_row, "units_row")
+    declared, named = {}, {}  # the units an HDF5 file's attributes declare; a units row's
+    if units_row and (not header or path.suffix.lower() in (".mat", *HDF5_SUFFIXES)):
+        raise ValueError("units_row applies to a text file with a header (its line after the "
+                         f"header); got {'header=False' if not header else path.name}")
     if path.suffix.lower() in (".mat", *HDF5_SUFFIXES):
         table, places, declared = _named_table(path, columns, delimiter, header,
                                                path.suffix.lower() != ".mat")
     else:
-        table, places = _text_table(path, columns, delimiter, header)
+        table, places, row = _text_table(path, columns, delimiter, header, units_row)
+        named = _with_row_units(columns, row, path.name)
     plain = {col: signal for col, signal in columns.items() if col not in declared}
-    factors = column_factors(plain, {c: u for c, u in units.items() if c in plain}, time, header)
+    factors = column_factors(plain, {c: u for c, u in units.items() if c in plain}, time, header,
+                             named)
     factors.update({col: _attribute_factor(path.name, col, columns[col], unit, units.get(col),
                                            time) for col, unit in declared.items()})
     if len(places) < 3:
@@ -302,25 +317,60 @@ def _si_signals(of_file, kind, table, columns, factors, places):
     return signals
 
 
-def _text_table(path, columns, delimiter, header):
-    """The numbers of `columns` of a text file and the places (``"line 12"``) of its rows.
+def _text_table(path, columns, delimiter, header, units_row=False):
+    """The numbers of `columns` of a text file, the places (``"line 12"``) of its rows, and
+    ``{header name: unit}`` of a units row (empty without one).
 
     A plain file (:func:`_plain_lines`) is parsed by numpy; any other, or
     any fault numpy's path meets, is read line by line (:func:`_rows`),
     whose messages name the file, line and column at fault.
     """
     delimiter = _delimiter(delimiter, path)
-    plain = _plain_lines(path, delimiter, header)  # None: read line by line
+    plain = _plain_lines(path, delimiter, header, units_row)  # None: read line by line
     if plain is not None:
-        names, raw, first = plain
+        names, raw, first, row = plain
         index = _column_index(columns, names, header, path.name, delimiter)
         table = _plain_table(path, raw, first, delimiter, columns, index, names)
         if table is not None:  # no blank or comment line among the rows: consecutive lines
-            return table, _Lines(range(first, first + len(table)))
+            return table, _Lines(range(first, first + len(table))), _row_units(names, row,
+                                                                               path.name)
     names, rows = _rows(path, delimiter, header)
+    row = None
+    if units_row:
+        if not rows:
+            raise ValueError(f"{path.name} has no line after its header for units_row")
+        row, rows = rows[0], rows[1:]
     index = _column_index(columns, names, header, path.name, delimiter)
     table = _table(path, rows, columns, index, len(names) if header else None)
-    return table, _Lines([line for line, _ in rows])
+    return table, _Lines([line for line, _ in rows]), _row_units(names, row, path.name)
+
+
+def _row_units(names, row, file_name):
+    """``{header name: unit}`` of a units row ``(line, fields)`` (None: no row), blanks left out."""
+    if row is None:
+        return {}
+    line, fields = row
+    if len(fields) != len(names):
+        raise ValueError(f"{file_name} line {line}: the units row has {len(fields)} fields; the "
+                         f"header has {len(names)}")
+    return {name: unit.strip() for name, unit in zip(names, fields) if unit.strip()}
+
+
+def _with_row_units(columns, row, file_name):
+    """``{column: header text}`` that declares a units row's unit, as a bracket would.
+
+    A header that brackets a unit of its own must name the same one.
+    """
+    named = {}
+    for col, signal in columns.items():
+        if not isinstance(col, str) or col not in row:
+            continue
+        own = header_unit(col, False)
+        if own is not None and own[1] and header_unit(f"x [{row[col]}]", False)[0] != own[0]:
+            raise ValueError(f"column {col!r} of {file_name}: its header says {own[0]!r} and "
+                             f"the units row {row[col]!r}")
+        named[col] = f"{col} [{row[col]}]"
+    return named
 
 
 class _Lines:
@@ -393,8 +443,10 @@ _BRACKETS = str.maketrans("[]()", "    ")
 _PLAIN = np.isin(np.arange(256), [c for c in [9, 10, *range(0x20, 0x7f)] if chr(c) not in '"#_'])
 
 
-def _plain_lines(path, delimiter, header):
-    """``(names, rows' bytes, first row's line number)`` of a file numpy may parse, else None.
+def _plain_lines(path, delimiter, header, units_row=False):
+    """``(names, rows' bytes, first row's line number, units row)`` of a file numpy may parse,
+    else None; the units row ``(line, fields)`` with `units_row` (the line after the header),
+    else None.
 
     The rows (from the header, or the file's first line read, to the last
     line read) must be of :data:`_PLAIN` characters only, so without
@@ -424,6 +476,18 @@ def _plain_lines(path, delimiter, header):
         if len(set(names)) < len(names):
             return None
         start, number = stop + 1, number + 1
+    row = None
+    if units_row:  # the line right after the header
+        stop = text.find("\n", start) % (len(text) + 1)
+        if start >= len(text):
+            return None  # named by _rows
+        line = text[start:stop]
+        try:
+            row = (number, line.split() if delimiter == "whitespace"
+                   else _csv_splitter(path, delimiter)(number, line))
+        except ValueError:
+            return None
+        start, number = stop + 1, number + 1
     end = len(text)
     while end > start:  # trailing blank lines cut
         last = text.rfind("\n", start, end)
@@ -434,7 +498,7 @@ def _plain_lines(path, delimiter, header):
     start, end = len(text[:start].encode("utf-8")), len(data) - len(text[end:].encode("utf-8"))
     del text
     raw = np.frombuffer(data, np.uint8, end - start, start)
-    return (names, raw, number) if _PLAIN[raw].all() else None
+    return (names, raw, number, row) if _PLAIN[raw].all() else None
 
 
 def _plain_table(path, raw, first, delimiter, columns, index, names):
@@ -560,12 +624,13 @@ def _number(field, column, line, name):
         value = None if "_" in field else float(field)
     except ValueError:
         value = None
-    if value is None and field.strip():  # a word: no NaN or gap
+    if value is None and field.strip() and field.strip().lower() not in _MISSING:  # a word
         raise ValueError(f"column {column!r} of {name} line {line} is {field.strip()!r}, not a "
-                         "number (a row of units? remove it, and give the units in the header, "
-                         f"'q [deg/s]', or in units=)")
+                         "number (a row of units? read it with units_row=True)")
     if value is None or not np.isfinite(value):
-        what = "is empty" if not field.strip() else f"is {field.strip()!r}, not a finite number"
+        marker = field.strip()
+        what = ("is empty" if not marker else f"is {marker!r}, a missing value" if value is None
+                else f"is {marker!r}, not a finite number")
         raise ValueError(f"column {column!r} of {name} line {line} {what} ({_REPAIR})")
     return value
 

@@ -177,17 +177,19 @@ def header_unit(column, is_time):
     return None
 
 
-def column_factors(columns, units, time, header=True):
+def column_factors(columns, units, time, header=True, named=None):
     """``{file column: SI factor}``: of the unit a header declares, else of `units`, else 1.
 
     `units` is :func:`given_units`' (checked). With `header`, each str
-    column's header is read (:func:`header_unit`) and resolved by
+    column's header is read (:func:`header_unit`; or the text `named` gives
+    it, ``"Q [deg/s]"`` of a units row) and resolved by
     :func:`_header_factor`: the unit it declares is applied, and `units`
     must agree with it; without (columns by index), `units` alone.
     """
-    factors = {}
+    factors, named = {}, named or {}
     for col, signal in columns.items():
-        declared = header_unit(col, signal == time) if header and isinstance(col, str) else None
+        text = named.get(col, col)
+        declared = header_unit(text, signal == time) if header and isinstance(col, str) else None
         given = units.get(col)
         if declared is None:
             factors[col] = SIGNAL_UNITS["-" if given is None else given]
