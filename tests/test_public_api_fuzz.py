@@ -1588,7 +1588,7 @@ NOT_CALLED = {
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
     "HandlingQualities",
-    "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS", "HALF_CHORD_TAG",
+    "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",
     # records the aircraft layer returns, and its builder (made by LongitudinalModel.builder)

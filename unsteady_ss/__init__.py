@@ -223,7 +223,6 @@ from .identification import (
     stepwise_regression,
 )
 from .lti import (
-    HALF_CHORD_TAG,
     HALF_CHORDS,
     TIME_BASES,
     DelayedSystem,
@@ -278,7 +277,6 @@ __all__ = [
     "FrequencyOutputErrorResult",
     "GustPenetrationFit",
     "HALF_CHORDS",
-    "HALF_CHORD_TAG",
     "HandlingQualities",
     "InputDesign",
     "JONES_FEHLNER_GEOMETRY",

@@ -26,11 +26,6 @@ TIME_BASES = ("seconds", "half_chords")
 #: Attribute of every ``control.StateSpace`` built by the package's factories
 #: that holds its :class:`TimeBase`; see :func:`time_base_of`.
 TIME_BASE_ATTRIBUTE = "time_base"
-#: Appended to the name of a model in half-chord time: python-control's
-#: ``interconnect`` keeps it in the state names of a loop (``"<name>_<state>"``) and
-#: ``sys[i, j]`` in the name, where the attribute is lost, so that a loop holding
-#: such a model is still known to run in half-chord time (:func:`time_base_of`).
-HALF_CHORD_TAG = " [half-chords]"
 #: Attribute of the aircraft models (``longitudinal_model``) that records the
 #: true airspeed [m/s] they were built at; see ``airspeed_of``.
 AIRSPEED_ATTRIBUTE = "airspeed"
@@ -284,11 +279,9 @@ def mark_time_base(sys, time_base):
     Returns
     -------
     control.StateSpace
-        `sys` itself; in half-chord time, its name ends in :data:`HALF_CHORD_TAG`.
+        `sys` itself.
     """
     setattr(sys, TIME_BASE_ATTRIBUTE, time_base)
-    if time_base.kind == "half_chords" and HALF_CHORD_TAG not in sys.name:
-        sys.name = sys.name + HALF_CHORD_TAG
     return sys
 
 
@@ -298,12 +291,12 @@ def time_base_of(sys):
     The package's factories record it on every model they build (an
     attribute ``time_base``, kept by ``copy`` and ``pickle``); the results of
     python-control's operations (``feedback``, ``interconnect``, ``sys[i, j]``)
-    and systems made by hand do not carry it. A model in half-chord time
-    also has its name end in :data:`HALF_CHORD_TAG`, which ``interconnect``
-    keeps in the state names and ``sys[i, j]`` in the name: a system with
-    such a name or state is in half-chord time (:data:`HALF_CHORDS`, its
-    airspeed unknown). Others give None, among them ``feedback``'s loops,
-    which keep no names (build loops of models in seconds, the default).
+    and systems made by hand do not carry it. An ``interconnect`` keeps the
+    systems it connects (``syslist``): a loop holding one in half-chord
+    time is in half-chord time (:data:`HALF_CHORDS`, its airspeed unknown),
+    so that the analyses refuse it. Others give None, among them
+    ``feedback``'s loops and ``sys[i, j]``, which keep nothing of their
+    parts (close loops of models in seconds, the default).
 
     Parameters
     ----------
@@ -330,8 +323,8 @@ def time_base_of(sys):
     value = getattr(sys, TIME_BASE_ATTRIBUTE, None)
     if isinstance(value, TimeBase):
         return value
-    names = [getattr(sys, "name", None), *getattr(sys, "state_labels", ())]
-    return HALF_CHORDS if any(isinstance(k, str) and HALF_CHORD_TAG in k for k in names) else None
+    parts = [time_base_of(part) for part in getattr(sys, "syslist", ())]  # an interconnect's
+    return HALF_CHORDS if any(p is not None and p.kind == "half_chords" for p in parts) else None
 
 
 def mark_airspeed(sys, airspeed):

@@ -34,16 +34,22 @@ def _pitch_loop(model_sys):
 
 
 def test_a_loop_holding_a_half_chord_model_is_still_known_to_run_in_half_chords():
-    # Regression: interconnect and sys[i, j] drop the time-base attribute, and a loop of a
-    # model in half-chords was analysed as if in seconds: its short period 0.867 "rad/s"
-    # (3.72 in seconds) and |q/pilot| 0.064 at 3 rad/s (2.93). The model's name carries
-    # the tag, which interconnect keeps in the loop's state names.
+    # Regression: interconnect drops the time-base attribute, and a loop of a model in
+    # half-chords was analysed as if in seconds: its short period 0.867 "rad/s" (3.72 in
+    # seconds) and |q/pilot| 0.064 at 3 rad/s (2.93). The loop keeps the model it
+    # connects (syslist), whose time base time_base_of reads; the names are the user's.
     model = us.LongitudinalModel(us.navion("complete"), "unsteady")
-    half = model.statespace(outputs=["q"], time_base=us.HALF_CHORDS)
-    assert half.name.endswith(us.HALF_CHORD_TAG)
+    half = model.statespace(outputs=["q"], time_base=us.HALF_CHORDS, name="ac")
+    assert half.name == "ac"  # python-control's lookups by name ("ac.elevator") work
     loop = _pitch_loop(half)
     assert us.time_base_of(loop) == us.HALF_CHORDS
-    assert us.time_base_of(half[0, 0]) == us.HALF_CHORDS
+    # a loop of a loop too
+    nested = control.interconnect([loop, control.ss([], [], [], [[1.0]], inputs=["q"],
+                                                    outputs=["r"], name="g")],
+                                  inputs=["pilot"], outputs=["r"])
+    assert us.time_base_of(nested) == us.HALF_CHORDS
+    # sys[i, j] and feedback keep nothing of their parts (documented): no time base
+    assert us.time_base_of(half[0, 0]) is None
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
         us.modes_table(loop, reference=model.quasisteady)
     with pytest.raises(ValueError, match="sys runs in half-chord time"):
@@ -51,7 +57,7 @@ def test_a_loop_holding_a_half_chord_model_is_still_known_to_run_in_half_chords(
     # the same loop of the model in seconds: no tag, analysed in seconds; its short period
     # against numpy's eigenvalues of the loop's own A (the oscillation nearest 3.7 rad/s)
     seconds = _pitch_loop(model.statespace(outputs=["q"]))
-    assert us.time_base_of(seconds) is None and us.HALF_CHORD_TAG not in seconds.name
+    assert us.time_base_of(seconds) is None
     sp = us.modes_table(seconds, reference=model.quasisteady)["short period"]
     eig = np.linalg.eigvals(seconds.A)
     nearest = eig[np.argmin(np.abs(np.abs(eig) - sp.natural_frequency))]

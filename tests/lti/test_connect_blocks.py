@@ -44,9 +44,7 @@ def _assert_same(sys, ref, blocks):
     # interconnect names the states <block>_<state> in block order; ours keep <state>
     assert ref.state_labels == [f"{b.name}_{s}" for b in blocks for s in b.state_labels]
     assert sys.state_labels == [s for b in blocks for s in b.state_labels]
-    # a model in half-chord time has the tag in its name (kept by interconnect and sys[i, j])
-    half = us.time_base_of(sys) is not None and us.time_base_of(sys).kind == "half_chords"
-    assert sys.isctime(strict=True) and sys.name == ref.name + (us.HALF_CHORD_TAG if half else "")
+    assert sys.isctime(strict=True) and sys.name == ref.name
 
 
 @pytest.fixture
@@ -238,8 +236,7 @@ def test_blocks_of_different_time_bases_are_refused_and_a_common_one_is_kept():
                                          time_base="half_chords", name="wing")
     lag = us.JONES_WAGNER.to_statespace(input_name="CL", output_name="z",
                                         time_base=us.TimeBase.seconds(50.0, 1.5), name="lag")
-    with pytest.raises(ValueError,
-                       match=r"blocks must share one time base.*'wing \[half-chords\]'.*'lag'"):
+    with pytest.raises(ValueError, match="blocks must share one time base.*'wing'.*'lag'"):
         connect_blocks([wing, lag], ["alpha"], ["z"], "mixed")
     # all in seconds (gains record none and agree with any): the result says seconds
     wing_s = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="CL",
@@ -285,8 +282,7 @@ def test_a_state_name_of_two_blocks_is_refused_naming_both():
     second = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y2",
                                            state_prefix="x", time_base="half_chords",
                                            name="second")
-    with pytest.raises(ValueError, match=r"state 'x_lag1' is in both 'first \[half-chords\]' and "
-                                         r"'second \[half-chords\]'"):
+    with pytest.raises(ValueError, match="state 'x_lag1' is in both 'first' and 'second'"):
         connect_blocks([first, second], ["alpha"], ["y1", "y2"], "twins")
     # distinct prefixes: one label per state, the same matrices as interconnect
     second = us.JONES_WAGNER.to_statespace(input_name="alpha", output_name="y2",

@@ -12,7 +12,6 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-import unsteady_ss as us
 from unsteady_ss import (
     JONES_WAGNER,
     ExponentialModel,
@@ -29,7 +28,7 @@ def test_statespace_names_shape_and_dc_gain():
     sys = JONES_WAGNER.to_statespace(output_name="CL", name="wagner", time_base="half_chords")
     assert sys.state_labels == ["CL_lag1", "CL_lag2"]
     assert sys.input_labels == ["alpha"] and sys.output_labels == ["CL"]
-    assert sys.name == "wagner" + us.HALF_CHORD_TAG  # its time, kept by interconnect
+    assert sys.name == "wagner"
     assert sys.isctime()
     assert control.dcgain(sys) == pytest.approx(1.0, abs=1e-14)
     other = JONES_WAGNER.to_statespace(input_name="alpha_t", output_name="CL_t", state_prefix="tail",

@@ -137,7 +137,7 @@ def test_an_interconnection_keeps_the_attributes_added_to_it():
     gain = control.ss([], [], [], [[2.0]], inputs=["CL"], outputs=["z"], name="k")
     loop = control.interconnect([lag, gain], inputs=["alpha"], outputs=["z"], name="loop")
     assert getattr(loop, "time_base", None) is None  # python-control does not carry it over
-    assert us.time_base_of(loop) == us.HALF_CHORDS  # read from the tag in its state names
+    assert us.time_base_of(loop) == us.HALF_CHORDS  # read from the part it keeps
     loop.time_base, loop.note = us.HALF_CHORDS, ("made", "by hand")
     back = pickle.loads(pickle.dumps(loop))
     assert type(back) is control.LinearICSystem and [s.name for s in back.syslist] == [

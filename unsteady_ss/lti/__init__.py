@@ -15,7 +15,7 @@ _picklable   a picklable description of control.StateSpace (pickle of models)
 _frequency   with_delay: an exact delay at j omega, Padé for time; models evaluated at j omega
 """
 
-from .._timebase import HALF_CHORD_TAG, HALF_CHORDS, TIME_BASES, TimeBase, time_base_of
+from .._timebase import HALF_CHORDS, TIME_BASES, TimeBase, time_base_of
 from ._blocks import (
     NamedBlock,
     connect_blocks,
@@ -48,7 +48,6 @@ __all__ = [
     "ExponentialFit",
     "ExponentialModel",
     "HALF_CHORDS",
-    "HALF_CHORD_TAG",
     "NamedBlock",
     "RationalModel",
     "StateSpaceDescription",
