@@ -196,3 +196,8 @@ def test_the_guides_totals_table_reads_and_a_rate_derivative_per_rad_is_explaine
                                          r"q c/\(2U\).*give the value bare \(cm_q = -12\.4\)"):
         read_aircraft(_guide_totals_file(tmp_path, {
             "cm_q = -12.4 ": 'cm_q = { value = -12.4, unit = "1/rad" } '}))
+    # a pure number that is no rate derivative gets the plain refusal (a reviewer's finding)
+    with pytest.raises(ValueError, match=r"lift_coefficient: unit must be one of '-'; got "
+                                         r"'1/rad'"):
+        read_aircraft(_guide_totals_file(tmp_path, {
+            "lift_coefficient = 0.31": 'lift_coefficient = { value = 0.31, unit = "1/rad" }'}))

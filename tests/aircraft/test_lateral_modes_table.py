@@ -85,3 +85,22 @@ def test_the_analyses_take_a_lateral_model():
     np.testing.assert_allclose(np.asarray(got.complex).ravel(), np.asarray(ref.complex).ravel(),
                                rtol=1e-12)
 
+
+
+def test_an_overdamped_dutch_roll_leaves_one_roll_subsidence_the_fastest():
+    # A reviewer's finding: at gain 1.0 the Dutch roll splits into two real roots, and all
+    # three real modes but the spiral were named "roll subsidence" (the lookup gave the
+    # slowest, 1.13 rad/s). Reference: numpy's eigenvalues of the loop (all real here).
+    loop = _yaw_damper(1.0)
+    table = us.lateral_modes_table(loop, airspeed=U, span=SPAN)
+    eig = np.sort(np.abs(np.linalg.eigvals(loop.A)))
+    assert np.all(np.abs(np.linalg.eigvals(loop.A).imag) < 1e-12)
+    assert table.names() == ["spiral", "rigid-body", "rigid-body", "roll subsidence"]
+    assert table["roll subsidence"].natural_frequency == pytest.approx(eig[-1], rel=1e-12)
+    assert table["spiral"].natural_frequency == pytest.approx(eig[0], rel=1e-12)
+    with pytest.raises(KeyError):
+        table["Dutch roll"]
+    # a washout loop (gain 0.5, 1 s): its washout mode is no roll subsidence either
+    washed = us.lateral_modes_table(_yaw_damper(0.5, washout=1.0), airspeed=U, span=SPAN)
+    assert washed.names().count("roll subsidence") == 1
+    assert washed["roll subsidence"].natural_frequency > 8.0

@@ -169,3 +169,23 @@ def test_a_state_space_of_ones_own_has_no_band_and_no_warning():
     rec = us.continuous_turbulence_loads(own, outputs=["n_z"], airspeed=ac.condition.airspeed)
     assert np.isnan(rec.n0_band_share["n_z"]) and rec.n0_success["n_z"]
     us.exceedance_curve(rec, "n_z", [1.0], p1=1.0, b1=2.0, p2=0.0, b2=5.0)
+
+
+def test_the_band_share_of_a_lateral_model_against_an_independent_quadrature():
+    # A reviewer's finding: NaN for a LateralModel (its chord and airspeed were not read)
+    from scipy import integrate
+
+    ac = us.navion("complete")
+    model = us.LateralModel(ac)
+    rec = us.continuous_turbulence_loads(model, outputs=["r"], input="v_gust")
+    sys = model.statespace(gust=True)
+    U, c, L = ac.condition.airspeed, ac.airframe.wing_chord, rec.length_scale
+    row, col = sys.output_labels.index("r"), sys.input_labels.index("v_gust")
+
+    def g(w):
+        return w**2 * abs(np.asarray(sys(1j * w))[row, col]) ** 2 * _von_karman(w, L, U)
+
+    edge = 0.5 * 2 * U / c
+    below, above = (integrate.quad(g, lo, hi, limit=400)[0] for lo, hi in ((0, edge),
+                                                                          (edge, np.inf)))
+    assert rec.n0_band_share["r"] == pytest.approx(above / (below + above), abs=1e-5)

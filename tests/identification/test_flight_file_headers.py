@@ -58,7 +58,7 @@ def test_spaced_dotted_and_per_second_suffix_spellings_are_recognised(tmp_path, 
                                   [math.radians(x) for x in (2, 2, 2, 2)])
 
 
-@pytest.mark.parametrize("name", ["Q_degps", "Q_DEGPS", "Q_rads", "Q_rad_per_sec",
+@pytest.mark.parametrize("name", ["Q_degps", "Q_DEGPS", "Q_rads", "Q_radps",
                                   "Q_deg_p_s"])
 def test_an_angle_suffix_the_reader_does_not_know_is_ambiguous_not_si(tmp_path, name):
     # Regression (a new user's record): "Q_degps" was no known suffix, so the name was
@@ -302,3 +302,28 @@ def test_a_row_of_units_is_named_as_such_and_a_gap_says_how_to_repair_it(tmp_pat
                                          r"gaps must be repaired before estimation: interpolate"):
         read_flight_data(gap, {"t": "time", "de": "elevator", "AOA": "alpha", "q": "q"},
                          inputs=["elevator"])
+
+
+@pytest.mark.parametrize("name", ["Q_DEGPS", "Q_rads"])
+def test_an_unknown_angle_suffix_is_ambiguous_for_a_signal_of_no_known_dimension_too(tmp_path,
+                                                                                     name):
+    # A reviewer's finding: mapped to a builder's own output name ("pitch_rate", of no
+    # dimension the reader knows) the column was still read in SI, 57 times too large
+    path = _file(tmp_path / "run.csv", f"t,de,AOA,{name}")
+    columns = {"t": "time", "de": "elevator", "AOA": "alpha", name: "pitch_rate"}
+    with pytest.raises(ValueError, match=r"which is no unit the reader knows, so the column's "
+                                         r"unit is ambiguous; give it in units .*'deg/s'"):
+        read_flight_data(path, columns, inputs=["elevator"])
+    data = read_flight_data(path, columns, inputs=["elevator"], units={name: "deg/s"})
+    np.testing.assert_array_equal(data.outputs["pitch_rate"],
+                                  [math.radians(x) for x in (3, 3, 4, 4)])
+
+
+@pytest.mark.parametrize("name", ["P_RAD_PER_SEC", "p_deg_per_s"])
+def test_per_second_suffixes_spelled_out_are_applied(tmp_path, name):
+    path = _file(tmp_path / "run.csv", f"t,de,AOA,{name}")
+    data = read_flight_data(path, {"t": "time", "de": "elevator", "AOA": "alpha", name: "q"},
+                            inputs=["elevator"])
+    expected = [3.0, 3.0, 4.0, 4.0] if "rad" in name.lower() else \
+        [math.radians(x) for x in (3, 3, 4, 4)]
+    np.testing.assert_array_equal(data.outputs["q"], expected)

@@ -84,6 +84,10 @@ TOTALS_KINDS = {
     "thrust_speed_exponent": "number", "tail_lift_slope": "per_angle",
     "downwash_gradient": "number",
 }
+#: The rate and alpha-dot derivatives, per ``q c/(2U)``, ``alpha' c/(2U)``, ``p b/(2U)``,
+#: ``r b/(2U)``: pure numbers whose "per rad" in a publication is that of the rate.
+_RATE_DERIVATIVES = ("cm_q", "cl_q", "cz_q", "cm_alpha_dot", "cz_alpha_dot", "cl_p", "cl_r",
+                     "cn_p", "cn_r", "cy_p", "cy_r")
 #: Totals that are also component fields, under the same name (their sources carry over).
 _SAME_NAMED = ("cm_q", "cm_delta_e", "cx_alpha", "cm_u", "lift_coefficient",
                "drag_coefficient", "thrust_speed_exponent", "tail_lift_slope",
@@ -129,11 +133,11 @@ def _convert(key, entry, kind):
         raise ValueError(f"{key}: a dimensional value needs its unit (so does a derivative per "
                          f"angle), e.g. {key} = {{ value = {entry['value']!r}, unit = "
                          f"{SI_UNIT[kind]!r} }}; one of {list(UNITS[kind])}")
-    if kind == "number" and entry.get("unit", "-") != "-":
+    if kind == "number" and entry.get("unit", "-") != "-" and key in _RATE_DERIVATIVES:
         raise ValueError(f"{key}: unit must be '-' (a pure number); got {entry['unit']!r}: a "
-                         "rate or alpha-dot derivative is per q c/(2U) or alpha' c/(2U), so "
-                         "the 'per rad' of a published one is that of q c/(2U): give the value "
-                         f"bare ({key} = {entry['value']!r})")
+                         "rate or alpha-dot derivative is per q c/(2U) or alpha' c/(2U) (p "
+                         "b/(2U), r b/(2U)), so the 'per rad' of a published one is that of the "
+                         f"rate's: give the value bare ({key} = {entry['value']!r})")
     unit = as_choice(entry.get("unit", SI_UNIT[kind]), f"{key}: unit", tuple(UNITS[kind]))
     source = entry.get("source", "")
     check_text(source, f"{key}: source")

@@ -249,7 +249,9 @@ def lateral_modes_table(sys, *, airspeed=None, span=None):
     ``control.interconnect``), whose states ``beta, p, r, phi`` are found by
     their names' ending (``..._beta``). A mode the four states take part in
     by half or less is an ``"aerodynamic lag"`` (the fin's lags, a delay's
-    Padé states, and a loop's own states: a washout filter, an actuator).
+    Padé states, most of a loop's own states); a real mode between the
+    spiral and the roll is ``"rigid-body"`` (a Dutch roll that a damper
+    overdamps into two real roots: the table then has no ``"Dutch roll"``).
 
     Parameters
     ----------

@@ -190,10 +190,9 @@ def _band_share(gust, row, tau, m2, edge):
     return float(min(1.0, max(0.0, 1.0 - below / m2)))
 
 
-def _band_edge(model):
-    """[rad/s] ``k = EI_BAND[1]`` of a model whose chord and airspeed are known, else None."""
-    base = (model.aircraft.time_base if isinstance(model, LongitudinalModel)
-            else time_base_of(model))
+def _band_edge(sys):
+    """[rad/s] ``k = EI_BAND[1]`` of a model whose chord and airspeed are recorded, else None."""
+    base = time_base_of(sys)
     if base is None or base.airspeed is None:
         return None
     return EI_BAND[1] * base.rate
@@ -302,5 +301,5 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
         quadrature_error={k: float(m0[j][1] / (2.0 * m0[j][0])) if m0[j][0] else 0.0
                           for j, k in enumerate(names)},
         steady=p1g,
-        n0_band_share={k: _band_share(gust, j, tau, m2[j], _band_edge(sys_model))
+        n0_band_share={k: _band_share(gust, j, tau, m2[j], _band_edge(sys))
                        for j, k in enumerate(names)})

@@ -6,9 +6,11 @@ most sideslip and yaw in its eigenvector (states scaled ``beta``, ``p
 b/(2U)``, ``r b/(2U)``, ``phi``) is the ``"Dutch roll"`` (another pair, the
 coupled roll-spiral oscillation of some airplanes, ``"roll-spiral
 oscillation"``); of the real modes the fastest is the ``"roll
-subsidence"`` and the slowest the ``"spiral"`` (a zero one, below
+subsidence"``, the slowest the ``"spiral"`` (a zero one, below
 :data:`~unsteady_ss.aircraft._modes.EIGENVALUE_RTOL`, is a neutral spiral:
-damping nan, time constant inf). A mode's ``rigid_body_share`` is its
+damping nan, time constant inf) and any between them ``"rigid-body"`` (the
+two real roots of a Dutch roll that a yaw damper overdamps; a loop's own
+state in which the four take part by more than half). A mode's ``rigid_body_share`` is its
 eigenvector's share in those four states. A mode of an unsteady model in
 whose eigenvalue the four states participate by half or less is an
 ``"aerodynamic lag"`` (the fin's lags, the delays' Padé states): the
@@ -79,9 +81,10 @@ def lateral_modes_of(a, index, airspeed, span):
     for k, (lam, share, *_) in enumerate(pairs):
         named.append(_mode("Dutch roll" if k == 0 else "roll-spiral oscillation", lam, share))
     reals = sorted((r for r in rows if r[3]), key=lambda r: abs(r[0]))
-    for k, (lam, share, *_) in enumerate(reals):
-        named.append(_mode("spiral" if k == 0 and len(reals) > 1 else "roll subsidence",
-                           lam, share))
+    for k, (lam, share, *_) in enumerate(reals):  # the slowest, the fastest, between them
+        name = ("roll subsidence" if k == len(reals) - 1 else "spiral" if k == 0
+                else "rigid-body")
+        named.append(_mode(name, lam, share))
     named.sort(key=lambda m: m.natural_frequency)
     return ModeTable(tuple(named))
 

@@ -384,7 +384,7 @@ def fit_loes(response, *, omega=None, airspeed=None, input=None, outputs=None):
             + f" exceeds {MAX_MISMATCH:g} (Hodgkinson's bound for a match the pilot does not "
             "notice), so the criteria and Levels do not apply: the response holds what the "
             "forms do not (a phugoid within the band, the elevator's direct lift in n_z?); "
-            "try outputs=('q',), or omega= above the phugoid")
+            "try omega= above the phugoid, or outputs=('q',)")
     return EquivalentSystem(
         float(gains[0]), float(x[0]), float(x[1]), float(x[2]), float(x[3]), float(nz[0]),
         float(nz[1]), tuple(outs), w, mismatch, float(airspeed), float(n_alpha), float(cap),

@@ -530,8 +530,8 @@ def coloured_everywhere(diagnostics, skip=()):
     return (f"the residuals are coloured on every output (Ljung-Box p < {COLOURED_P:g}): "
             "unmodelled dynamics, an input delay not given (FlightData(input_delays=...)) or "
             "process noise (turbulence; filter_error models it) are in them, and the "
-            "Cramer-Rao bounds understate the scatter (result.std_corrected allows for the "
-            "colour)")
+            "Cramer-Rao bounds understate the scatter (result.std_corrected, of "
+            "OutputErrorOptions(colored_residuals=True), allows for the colour)")
 
 
 def channel_faults(diagnostics, units=None, skip=()):

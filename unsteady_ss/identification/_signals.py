@@ -42,7 +42,8 @@ HEADER_UNIT_ALIASES = {
 #: are not among them: elsewhere they may mean m/s, a minimum or a height.
 SUFFIX_UNITS = {
     "deg": "deg", "rad": "rad", "deg_s": "deg/s", "deg_sec": "deg/s", "dps": "deg/s",
-    "rad_s": "rad/s", "rad_sec": "rad/s", "kt": "kt", "kts": "kt", "knots": "kt",
+    "rad_s": "rad/s", "rad_sec": "rad/s", "deg_per_s": "deg/s", "deg_per_sec": "deg/s",
+    "rad_per_s": "rad/s", "rad_per_sec": "rad/s", "kt": "kt", "kts": "kt", "knots": "kt",
     "ktas": "kt", "kias": "kt", "kcas": "kt", "keas": "kt", "ft": "ft", "fps": "ft/s",
     "ft_s": "ft/s", "ft_sec": "ft/s", "ft_s2": "ft/s^2", "m_s2": "m/s^2", "g": "g",
 }
@@ -52,9 +53,9 @@ _SUFFIX = re.compile(r"_({})$".format("|".join(sorted(SUFFIX_UNITS, key=len, rev
 
 #: A header name's suffix that spells an angle or an angular rate in a way
 #: :data:`SUFFIX_UNITS` does not (``"Q_DEGPS"``, ``"AOA_DEGREES"``,
-#: ``"P_RAD_PER_SEC"``): a known spelling is read (``degrees``), another is an
-#: ambiguous unit (refused for a signal of a known dimension unless `units`
-#: names it), never a name read in SI.
+#: ``"Q_RADS"``): a known spelling is read (``degrees``), another is an
+#: ambiguous unit (refused unless `units` names it, whatever the signal),
+#: never a name read in SI.
 _ANGLE_SUFFIX = re.compile(r"_((?:deg|rad)(?:rees?|ians?)?(?:_?(?:p|per)_?(?:s|sec|second)|s)?)$")
 
 #: A header name's suffix naming a unit of time (``_s``, ``_msec``,
@@ -214,8 +215,9 @@ def _header_factor(col, signal, declared, given, wanted):
     unit, explicit = declared
     wanted = wanted or SIGNAL_DIMENSIONS.get(signal)
     what = f"its header says {unit!r}" if explicit else f"its suffix says {unit!r}"
-    known = unit in SIGNAL_UNITS  # else a bracketed word the reader does not know
-    if not known and (given is not None or wanted is None):
+    known = unit in SIGNAL_UNITS  # else a word the reader does not know (bracketed, or a suffix
+    # spelling an angle: a unit, ambiguous whatever the signal)
+    if not known and (given is not None or (wanted is None and explicit)):
         # given: its unit; none: a word of the name ("alpha (vane 1)"), the signal's units the user's
         return 1.0 if given is None else SIGNAL_UNITS[given]
     if known:
@@ -232,9 +234,10 @@ def _header_factor(col, signal, declared, given, wanted):
                          f"time{'' if known else ' the reader knows'}; give the column its unit "
                          f"of time in units ({{{col!r}: unit}}, unit one of {_fits('time')})")
     if not known:
+        choices = _fits(wanted) if wanted else _fits("angle") + _fits("angular rate")
         raise ValueError(f"column {col!r}: {what}, which is no unit the reader knows, so the "
                          f"column's unit is ambiguous; give it in units ({{{col!r}: unit}}, unit "
-                         f"one of {_fits(wanted)})")
+                         f"one of {choices})")
     if wanted is None:
         raise ValueError(f"column {col!r}: {what}, but the signal {signal!r} has no dimension "
                          f"the reader knows, so a suffix is ambiguous; give its unit in units "
