@@ -270,9 +270,12 @@ def test_a_row_of_units_is_named_as_such_and_a_gap_says_how_to_repair_it(tmp_pat
     data = read_flight_data(degrees, columns, inputs=["elevator"], units_row=True)
     np.testing.assert_array_equal(data.outputs["q"], [math.radians(x) for x in (3, 3, 4, 4)])
     np.testing.assert_array_equal(data.inputs["elevator"], [math.radians(x) for x in (1, 1, 1, 2)])
-    # a comment among the rows takes the line-by-line reader: the same record
+    # a comment among the rows, or a blank line before the units, takes the line-by-line
+    # reader: the same record
     commented = _file(tmp_path / "c.csv", "t,de,AOA,q", ("s,deg,deg,deg/s", "# run 3", *ROWS))
     assert read_flight_data(commented, columns, inputs=["elevator"], units_row=True) == data
+    spaced = _file(tmp_path / "b.csv", "t,de,AOA,q", ("", "s,deg,deg,deg/s", *ROWS))
+    assert read_flight_data(spaced, columns, inputs=["elevator"], units_row=True) == data
     with pytest.raises(ValueError, match=r"units\['q'\] = 'rad/s' contradicts the column's "
                                          r"header, which says 'deg/s'"):
         read_flight_data(degrees, columns, inputs=["elevator"], units_row=True,

@@ -482,6 +482,8 @@ def _plain_lines(path, delimiter, header, units_row=False):
         if start >= len(text):
             return None  # named by _rows
         line = text[start:stop]
+        if not line.strip() or line.lstrip().startswith("#"):
+            return None  # the line-by-line reader takes the next line read
         try:
             row = (number, line.split() if delimiter == "whitespace"
                    else _csv_splitter(path, delimiter)(number, line))
