@@ -294,7 +294,8 @@ def time_base_of(sys):
     and systems made by hand do not carry it. An ``interconnect`` keeps the
     systems it connects (``syslist``): a loop holding one in half-chord
     time is in half-chord time (:data:`HALF_CHORDS`, its airspeed unknown),
-    so that the analyses refuse it. Others give None, among them
+    so that the analyses refuse it; one whose parts in seconds record one
+    airspeed and chord has their time base. Others give None, among them
     ``feedback``'s loops and ``sys[i, j]``, which keep nothing of their
     parts (close loops of models in seconds, the default).
 
@@ -324,7 +325,10 @@ def time_base_of(sys):
     if isinstance(value, TimeBase):
         return value
     parts = [time_base_of(part) for part in getattr(sys, "syslist", ())]  # an interconnect's
-    return HALF_CHORDS if any(p is not None and p.kind == "half_chords" for p in parts) else None
+    if any(p is not None and p.kind == "half_chords" for p in parts):
+        return HALF_CHORDS
+    timed = {p for p in parts if p is not None and p.airspeed is not None}
+    return timed.pop() if len(timed) == 1 else None  # the one airspeed and chord of its parts
 
 
 def mark_airspeed(sys, airspeed):

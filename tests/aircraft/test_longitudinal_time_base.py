@@ -57,7 +57,8 @@ def test_a_loop_holding_a_half_chord_model_is_still_known_to_run_in_half_chords(
     # the same loop of the model in seconds: no tag, analysed in seconds; its short period
     # against numpy's eigenvalues of the loop's own A (the oscillation nearest 3.7 rad/s)
     seconds = _pitch_loop(model.statespace(outputs=["q"]))
-    assert us.time_base_of(seconds) is None
+    # in seconds: the model's time base (the damper records none), so its airspeed and chord
+    assert us.time_base_of(seconds) == model.aircraft.time_base
     sp = us.modes_table(seconds, reference=model.quasisteady)["short period"]
     eig = np.linalg.eigvals(seconds.A)
     nearest = eig[np.argmin(np.abs(np.abs(eig) - sp.natural_frequency))]

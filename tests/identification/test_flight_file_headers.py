@@ -277,7 +277,7 @@ def test_a_row_of_units_is_named_as_such_and_a_gap_says_how_to_repair_it(tmp_pat
     spaced = _file(tmp_path / "b.csv", "t,de,AOA,q", ("", "s,deg,deg,deg/s", *ROWS))
     assert read_flight_data(spaced, columns, inputs=["elevator"], units_row=True) == data
     with pytest.raises(ValueError, match=r"units\['q'\] = 'rad/s' contradicts the column's "
-                                         r"header, which says 'deg/s'"):
+                                         r"units row, which says 'deg/s'"):
         read_flight_data(degrees, columns, inputs=["elevator"], units_row=True,
                          units={"q": "rad/s"})
     short = _file(tmp_path / "s.csv", "t,de,AOA,q", ("s,deg,deg", *ROWS))
@@ -330,3 +330,33 @@ def test_per_second_suffixes_spelled_out_are_applied(tmp_path, name):
     expected = [3.0, 3.0, 4.0, 4.0] if "rad" in name.lower() else \
         [math.radians(x) for x in (3, 3, 4, 4)]
     np.testing.assert_array_equal(data.outputs["q"], expected)
+
+
+def test_a_units_row_bracketed_or_unreadable_or_against_the_header_is_not_read_as_si(tmp_path):
+    # A second review's findings: "[deg/s]" in the row was read as SI (57 times too large),
+    # "deg/s (filt)" crashed, a suffix the row contradicts was overridden, and a comment
+    # line before the row made the first data row the units
+    columns = {"t": "time", "de": "elevator", "AOA": "alpha", "q": "q"}
+    bracketed = _file(tmp_path / "b.csv", "t,de,AOA,q", ("[s],[deg],(deg),[deg/s]", *ROWS))
+    data = read_flight_data(bracketed, columns, inputs=["elevator"], units_row=True)
+    np.testing.assert_array_equal(data.outputs["q"], [math.radians(x) for x in (3, 3, 4, 4)])
+    np.testing.assert_array_equal(data.outputs["alpha"], [math.radians(2)] * 4)
+    odd = _file(tmp_path / "o.csv", "t,de,AOA,q", ("s,deg,deg,deg/s (filt)", *ROWS))
+    with pytest.raises(ValueError, match=r"column 'q' of o\.csv: the units row says "
+                                         r"'deg/s \(filt\)', which the reader cannot read"):
+        read_flight_data(odd, columns, inputs=["elevator"], units_row=True)
+    suffix = _file(tmp_path / "s.csv", "t,de,AOA_RAD,q", ("s,deg,deg,deg/s", *ROWS))
+    with pytest.raises(ValueError, match=r"column 'AOA_RAD' of s\.csv: its header says 'rad' "
+                                         r"and the units row 'deg'"):
+        read_flight_data(suffix, {**{k: v for k, v in columns.items() if k != "AOA"},
+                                  "AOA_RAD": "alpha"}, inputs=["elevator"], units_row=True)
+    commented = _file(tmp_path / "c.csv", "t,de,AOA,q", ("# s,deg,deg,deg/s", *ROWS))
+    with pytest.raises(ValueError, match=r"c\.csv line 3: the units row holds numbers, a data "
+                                         r"row\?"):
+        read_flight_data(commented, columns, inputs=["elevator"], units_row=True)
+    # a contradiction names where the unit was written
+    degrees = _file(tmp_path / "d.csv", "t,de,AOA,q", ("s,deg,deg,rad/s", *ROWS))
+    with pytest.raises(ValueError, match=r"units\['q'\] = 'deg/s' contradicts the column's "
+                                         r"units row, which says 'rad/s'"):
+        read_flight_data(degrees, columns, inputs=["elevator"], units_row=True,
+                         units={"q": "deg/s"})

@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 
 import numpy as np
 
@@ -280,7 +281,7 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
                                                path.suffix.lower() != ".mat")
     else:
         table, places, row = _text_table(path, columns, delimiter, header, units_row)
-        named = _with_row_units(columns, row, path.name)
+        named = _with_row_units(columns, row, path.name, time)
     plain = {col: signal for col, signal in columns.items() if col not in declared}
     factors = column_factors(plain, {c: u for c, u in units.items() if c in plain}, time, header,
                              named)
@@ -353,23 +354,46 @@ def _row_units(names, row, file_name):
     if len(fields) != len(names):
         raise ValueError(f"{file_name} line {line}: the units row has {len(fields)} fields; the "
                          f"header has {len(names)}")
+    words = [f.strip() for f in fields if f.strip()]
+    if words and all(_is_number(w) for w in words):  # a data row taken for the units
+        raise ValueError(f"{file_name} line {line}: the units row holds numbers, a data row? "
+                         "units_row reads the first line after the header that is no comment "
+                         "or blank")
     return {name: unit.strip() for name, unit in zip(names, fields) if unit.strip()}
 
 
-def _with_row_units(columns, row, file_name):
+def _is_number(text):
+    """Whether `text` reads as a float."""
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _with_row_units(columns, row, file_name, time):
     """``{column: header text}`` that declares a units row's unit, as a bracket would.
 
-    A header that brackets a unit of its own must name the same one.
+    A row unit may be bracketed itself (``[deg]``); one the reader cannot
+    read as a unit is refused, and a header that declares a known unit of
+    its own (a bracket or a suffix) must name the same one.
     """
     named = {}
     for col, signal in columns.items():
         if not isinstance(col, str) or col not in row:
             continue
-        own = header_unit(col, False)
-        if own is not None and own[1] and header_unit(f"x [{row[col]}]", False)[0] != own[0]:
+        unit = re.sub(r"^\s*[\[(]\s*(.*?)\s*[\])]\s*$", r"\1", row[col])  # "[deg]": deg
+        text = f"{col} [{unit}]"
+        read = header_unit(text, signal == time)
+        if read is None:
+            raise ValueError(f"column {col!r} of {file_name}: the units row says {row[col]!r}, "
+                             "which the reader cannot read as one unit; give the column's unit "
+                             "in units=")
+        own = header_unit(col, signal == time)
+        if own is not None and own[0] in SIGNAL_UNITS and own[0] != read[0]:
             raise ValueError(f"column {col!r} of {file_name}: its header says {own[0]!r} and "
                              f"the units row {row[col]!r}")
-        named[col] = f"{col} [{row[col]}]"
+        named[col] = text
     return named
 
 

@@ -196,12 +196,15 @@ def column_factors(columns, units, time, header=True, named=None):
             factors[col] = SIGNAL_UNITS["-" if given is None else given]
         else:
             factors[col] = _header_factor(col, signal, declared, given,
-                                          "time" if signal == time else None)
+                                          "time" if signal == time else None,
+                                          "units row" if col in named else "header")
     return factors
 
 
-def _header_factor(col, signal, declared, given, wanted):
+def _header_factor(col, signal, declared, given, wanted, source="header"):
     """The SI factor of a column whose header declares `declared` (``(unit, explicit)``).
+
+    `source` names where the unit is written in the messages (``"units row"``).
 
     A known unit of the signal's dimension (`wanted`, else
     :data:`SIGNAL_DIMENSIONS`) is applied, and a `given` unit must have
@@ -214,7 +217,7 @@ def _header_factor(col, signal, declared, given, wanted):
     """
     unit, explicit = declared
     wanted = wanted or SIGNAL_DIMENSIONS.get(signal)
-    what = f"its header says {unit!r}" if explicit else f"its suffix says {unit!r}"
+    what = f"its {source} says {unit!r}" if explicit else f"its suffix says {unit!r}"
     known = unit in SIGNAL_UNITS  # else a word the reader does not know (bracketed, or a suffix
     # spelling an angle: a unit, ambiguous whatever the signal)
     if not known and (given is not None or (wanted is None and explicit)):
@@ -225,12 +228,12 @@ def _header_factor(col, signal, declared, given, wanted):
         factor = 1.0 if load_factor else SIGNAL_UNITS[unit]
         fits = load_factor or wanted == UNIT_DIMENSIONS[unit] or (wanted is None and explicit)
         if given is not None and (fits or explicit) and SIGNAL_UNITS[given] != factor:
-            raise ValueError(f"units[{col!r}] = {given!r} contradicts the column's header, "
+            raise ValueError(f"units[{col!r}] = {given!r} contradicts the column's {source}, "
                              f"which says {unit!r}")
         if fits or given is not None:  # a loose header or an ambiguous suffix: given its unit
             return factor if fits else SIGNAL_UNITS[given]
     if wanted == "time":
-        raise ValueError(f"time column {col!r}: its header says {unit!r}, which is no unit of "
+        raise ValueError(f"time column {col!r}: its {source} says {unit!r}, which is no unit of "
                          f"time{'' if known else ' the reader knows'}; give the column its unit "
                          f"of time in units ({{{col!r}: unit}}, unit one of {_fits('time')})")
     if not known:
