@@ -37,7 +37,6 @@ References
 from __future__ import annotations
 
 import numpy as np
-from scipy import integrate
 
 from .._defaults import EI_BAND
 from .._record import Matrix, Record
@@ -55,8 +54,7 @@ from ._analysis import analysis_system
 from ._certification import tabulated_speed
 from ._gust_analysis import gust_channel, output_channels, require_stable
 from ._model import LongitudinalModel
-from ._spectral_moments import (QUADRATURE_RTOL, GustChannels, break_frequencies, moment,
-                                observed_and_driven)
+from ._spectral_moments import QUADRATURE_RTOL, moment
 from ._units import FOOT
 
 __all__ = [
@@ -159,35 +157,23 @@ def turbulence_intensity(altitude, flight_profile_factor, speed):
     return ref * flight_profile_factor * SPEED_FACTORS[speed]  # (C3)
 
 
-def _moments(gust, names, tau):
-    """``m_0``, ``m_2`` and their errors per output, and the ``m_0`` cross matrix (C1, C2, C5)."""
+def _moments(gust, names, tau, edge):
+    """``m_0``, ``m_2`` and their errors per output, the ``m_0`` cross matrix (C1, C2, C5),
+    and each output's share of ``m_2`` above `edge` [rad/s] (NaN: no edge, or ``m_2``)."""
     a, b, c, d = (np.asarray(m) for m in (gust.A, gust.B, gust.C, gust.D))
     psd = lambda w: psd_kernel(w, 1.0, tau, "von_karman")  # noqa: E731 (T3, sigma = 1)
     args = (psd, 1.0 / tau, 5.0 / 3.0)
     m0 = [moment(a, b, c, d, (j, j), *args, 0) for j in range(len(names))]  # (C1)
     m2 = [moment(a, b, c, d, (j, j), *args, 2)[0] for j in range(len(names))]  # (C2)
+    share = [float("nan") if edge is None or not np.isfinite(v) or v <= 0.0 else
+             min(1.0, max(0.0, 1.0 - moment(a, b, c, d, (j, j), *args, 2, upper=edge)[0] / v))
+             for j, v in enumerate(m2)]
     cross = np.diag([v for v, _ in m0])
     for i in range(len(names)):
         for j in range(i + 1, len(names)):
             tol = QUADRATURE_RTOL * np.sqrt(cross[i, i] * cross[j, j])
             cross[i, j] = cross[j, i] = moment(a, b, c, d, (i, j), *args, 0, tol)[0]  # (C5)
-    return m0, m2, cross
-
-
-def _band_share(gust, row, tau, m2, edge):
-    """The share of `m2` (Eq. C2) of output `row` above `edge` [rad/s] (NaN: no edge or m2)."""
-    if edge is None or not np.isfinite(m2) or m2 <= 0.0:
-        return float("nan")
-    a, b, c, d = (np.asarray(m) for m in (gust.A, gust.B, gust.C[[row]], gust.D[[row]]))
-    keep = observed_and_driven(a, b, c)
-    channel = GustChannels(a[np.ix_(keep, keep)], b[keep, 0], c[:, keep], d[:, 0])
-
-    def g(omega):  # (C2)'s integrand below the edge
-        return omega**2 * abs(channel(omega)[0]) ** 2 * psd_kernel(omega, 1.0, tau, "von_karman")
-
-    points = [w for w in break_frequencies(channel.a, 1.0 / tau) if w < edge]
-    below = integrate.quad(g, 0.0, edge, points=points or None, limit=400, epsrel=1e-8)[0]
-    return float(min(1.0, max(0.0, 1.0 - below / m2)))
+    return m0, m2, cross, share
 
 
 def _band_edge(sys):
@@ -282,7 +268,7 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
     p1g = {k: as_finite_scalar(steady.get(k, 0.0), f"steady[{k!r}]") for k in names}
     gust = gust_channel(sys, rows, col)
     require_stable(gust, names)
-    m0, m2, cross = _moments(gust, names, tau)
+    m0, m2, cross, share = _moments(gust, names, tau, _band_edge(sys))
     a_bar = {k: float(np.sqrt(m0[j][0])) for j, k in enumerate(names)}  # (C1)
     finite = {k: bool(np.isfinite(m2[j]) and m0[j][0] > 0.0) for j, k in enumerate(names)}
     n0 = {k: float(np.sqrt(m2[j] / m0[j][0]) / (2.0 * np.pi)) if finite[k] else float("nan")
@@ -301,5 +287,4 @@ def continuous_turbulence_loads(sys, *, outputs, airspeed=None, length_scale=CS2
         quadrature_error={k: float(m0[j][1] / (2.0 * m0[j][0])) if m0[j][0] else 0.0
                           for j, k in enumerate(names)},
         steady=p1g,
-        n0_band_share={k: _band_share(gust, j, tau, m2[j], _band_edge(sys))
-                       for j, k in enumerate(names)})
+        n0_band_share=dict(zip(names, share)))

@@ -125,7 +125,7 @@ def _quad(f, low, high, epsabs):
     return value, error
 
 
-def spectral_moment(channels, rows, psd, power, decay, points, epsabs=0.0):
+def spectral_moment(channels, rows, psd, power, decay, points, epsabs=0.0, upper=None):
     """Eq. M1 for the outputs ``rows = (i, j)`` of `channels`: ``(value, error estimate)``.
 
     Parameters
@@ -144,6 +144,9 @@ def spectral_moment(channels, rows, psd, power, decay, points, epsabs=0.0):
         The break points of Eq. M2, ascending, > 0.
     epsabs : float
         Absolute tolerance per piece (0: relative only, Eq. M4).
+    upper : float, optional
+        Integrate to this frequency only (the pieces of Eq. M2 below it, no
+        tail); default to infinity.
     """
     i, j = rows
 
@@ -161,10 +164,14 @@ def spectral_moment(channels, rows, psd, power, decay, points, epsabs=0.0):
         omega = omega_end * s ** (-1.0 / (decay - 1.0))
         return g(omega) * omega_end * s ** (-decay / (decay - 1.0)) / (decay - 1.0)
 
+    if upper is not None:  # the pieces below it, the last ending there
+        points = points[points < upper]
+        omega_end = upper
     edges = np.log(np.append(points, omega_end))
-    pieces = [_quad(g, 0.0, points[0], epsabs)]
+    pieces = [_quad(g, 0.0, points[0] if points.size else omega_end, epsabs)]
     pieces += [_quad(in_log, lo, hi, epsabs) for lo, hi in zip(edges[:-1], edges[1:])]
-    pieces.append(_quad(tail, 0.0, 1.0, epsabs))
+    if upper is None:
+        pieces.append(_quad(tail, 0.0, 1.0, epsabs))
     return sum(p[0] for p in pieces), sum(p[1] for p in pieces)
 
 
@@ -196,7 +203,7 @@ def observed_and_driven(a, b, c):
         seen, reached = more_seen, more_reached
 
 
-def moment(a, b, c, d, rows, psd, corner, spectrum_decay, power, epsabs=0.0):
+def moment(a, b, c, d, rows, psd, corner, spectrum_decay, power, epsabs=0.0, upper=None):
     """Eq. M1 for two outputs of a single-input gust channel: ``(value, error estimate)``.
 
     Parameters
@@ -216,12 +223,15 @@ def moment(a, b, c, d, rows, psd, corner, spectrum_decay, power, epsabs=0.0):
         ``p`` of Eq. M1.
     epsabs : float
         Absolute tolerance per piece (Eq. M4).
+    upper : float, optional
+        Integrate to this frequency [rad/s] only (default to infinity).
 
     Returns
     -------
     value, error : float
         The moment and QUADPACK's estimate of its error; ``(inf, 0)`` when
-        the integrand falls no faster than ``1 / omega`` (``e <= 1``, Eq. M3).
+        the integrand falls no faster than ``1 / omega`` (``e <= 1``, Eq. M3)
+        and no `upper` bounds it.
     """
     rows = list(dict.fromkeys(rows))  # one row for an auto-moment
     keep = observed_and_driven(a, b, c[rows])
@@ -231,6 +241,7 @@ def moment(a, b, c, d, rows, psd, corner, spectrum_decay, power, epsabs=0.0):
     gains = np.max([np.abs(channels(w)) for w in points], axis=0)
     channels.d[np.abs(channels.d) <= FEEDTHROUGH_RTOL * gains] = 0.0
     decay = spectrum_decay - power + sum(0.0 if channels.d[k] else 1.0 for k in (0, -1))
-    if decay <= 1.0:  # (M3): a divergent integral
+    if decay <= 1.0 and upper is None:  # (M3): a divergent integral
         return np.inf, 0.0
-    return spectral_moment(channels, (0, len(rows) - 1), psd, power, decay, points, epsabs)
+    return spectral_moment(channels, (0, len(rows) - 1), psd, power, decay, points, epsabs,
+                           upper)
