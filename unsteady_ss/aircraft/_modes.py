@@ -28,6 +28,9 @@ EIGENVALUE_RTOL = 1e-9
 _NAME_SEPARATORS = ("_", ".")
 #: The rigid-body states of a lateral-directional model (``unsteady_ss.LateralModel``).
 LATERAL_STATES = ("beta", "p", "r", "phi")
+# What the mode tables say of a six-DOF model, which neither names.
+_SIX_DOF = ("name each part's modes from its own model (LongitudinalModel.modes(), "
+            "LateralModel.modes())")
 
 
 class Mode(Record):
@@ -280,9 +283,7 @@ def resolve_mode_arguments(sys, airspeed, chord, reference):
         raise ValueError(f"sys holds the lateral-directional states {list(LATERAL_STATES)}"
                          + (" besides the longitudinal ones (a six-DOF model)" if six else "")
                          + ": modes_table names the longitudinal modes only; "
-                         + ("name each part's from its own model (LongitudinalModel.modes(), "
-                            "LateralModel.modes())" if six else
-                            "lateral_modes_table names the lateral ones"))
+                         + (_SIX_DOF if six else "lateral_modes_table names the lateral ones"))
     if reference is not None:
         checked_system(reference, "reference")
         if len(reference.state_labels) != len(RIGID_BODY_STATES):
@@ -312,8 +313,7 @@ def resolve_lateral_mode_arguments(sys, airspeed, span):
     index = rigid_body_indices(sys, "sys", LATERAL_STATES)
     if has_states(sys, RIGID_BODY_STATES):
         raise ValueError("sys holds the longitudinal states besides the lateral ones (a six-DOF "
-                         "model): name each part's modes from its own model "
-                         "(LongitudinalModel.modes(), LateralModel.modes())")
+                         f"model): {_SIX_DOF}")
     airspeed = model_airspeed(sys, airspeed, "airspeed")
     if span is None:
         raise ValueError("span must be given: the wing span [m] scales p and r (p b/(2U)); a "

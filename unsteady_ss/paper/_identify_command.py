@@ -168,8 +168,8 @@ def nuisance_estimates(result):
                  for k, v in result.biases[0].items()]
     if result.initial_states is not None and result.initial_states_std is not None:
         first = result.history[0].params if result.history else {}
-        labels = [k.split(" of ")[0] for k in first
-                  if k.startswith("x0[") and not k.endswith(tuple(f" {j}" for j in range(1, 10)))]
+        labels = [k.split(" of ")[0] for k in first  # the first manoeuvre's, or the one's
+                  if k.startswith("x0[") and (" of " not in k or k.endswith(" of manoeuvre 0"))]
         labels = labels or [f"x0[{i}]" for i in range(len(result.initial_states[0]))]
         rows += [(name, float(v), float(s)) for name, v, s in
                  zip(labels, result.initial_states[0], result.initial_states_std[0], strict=True)]
