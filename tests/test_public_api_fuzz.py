@@ -1243,6 +1243,8 @@ REGISTRY = {
     "handling_qualities": Entry(us.handling_qualities, _v_handling, examples=30),
     "alpha_dot_recovery": Entry(us.alpha_dot_recovery, lambda d: {"aircraft": AC,
                                                                   "fits": FITS}, examples=20),
+    "static_margins": Entry(us.static_margins, lambda d: {"aircraft": d(st.sampled_from(
+        [AC, COMPLETE, us.LongitudinalModel(AC, "quasisteady")]))}, examples=10),
     "compare_models": Entry(us.compare_models, _v_compare, examples=30,
                             singular=_zero_eigenvalue_modes),
     "frequency_response_data": Entry(us.frequency_response_data, _v_freq),
@@ -1587,7 +1589,7 @@ NOT_CALLED = {
     "ConstantsFitErrors", "ErrorSummary", "VonKarmanError",
     "JONES_FEHLNER_GEOMETRY", "NAVION_FILE", "PAPER_CONSTANTS", "Atmosphere", "MULTISTEP_PATTERNS",
     "CompressibilityWarning", "FitQualityWarning", "NAVION_COMPLETE_FILE", "AlphaDotRecovery",
-    "HandlingQualities",
+    "HandlingQualities", "StaticMargins",
     "ChannelResponse", "ModelComparisonData", "TIME_BASES", "HALF_CHORDS",
     "StateSpaceDescription",  # its classmethod .of is the input API (registry entry)
     "DiscreteGustResponse", "TurbulenceScales",

@@ -235,3 +235,39 @@ def test_short_period_model_refuses_discrete_time_and_keeps_the_time_base():
     assert us.time_base_of(reduced) == us.HALF_CHORDS and not hasattr(reduced, "airspeed")
     with pytest.raises(ValueError, match="half-chord time"):
         us.frequency_response_data(reduced, "q", "elevator", [1.0])
+
+
+# --- static and manoeuvre margins -------------------------------------------------------
+
+
+def test_static_margin_of_nelsons_navion_against_his_totals():
+    """Nelson (1998), App. B, prints C_La = 4.44 and C_ma = -0.683 for the Navion (a
+    comparison with the published totals: h_n - h = 0.683/4.44)."""
+    margins = us.static_margins(COMPLETE)
+    assert margins.static_margin == pytest.approx(0.683 / 4.44, rel=1e-3)
+    assert margins.relative_density == pytest.approx(
+        2 * COMPLETE.airframe.mass / (1.225 * COMPLETE.airframe.wing_area
+                                       * COMPLETE.airframe.wing_chord), rel=1e-12)
+
+
+@pytest.mark.parametrize("ac", [PAPER, COMPLETE.replace(drag_coefficient=0.0),
+                                PAPER.replace(cz_q=-4.0)], ids=["paper", "complete", "cz_q"])
+def test_manoeuvre_margin_is_the_short_period_stiffness(ac):
+    """Reference: the determinant of the quasi-steady model's alpha-q block, which is
+    (q S c / I_y) C_La (h_m - h) when C_D0 = 0 (Etkin & Reid 1996, Ch. 3-4: a
+    second computation, from the state matrix the model builder writes)."""
+    sys = us.LongitudinalModel(ac, "quasisteady").statespace()
+    i, j = sys.state_labels.index("alpha"), sys.state_labels.index("q")
+    stiffness = np.linalg.det(sys.A[np.ix_([i, j], [i, j])])
+    frame, margins = ac.airframe, us.static_margins(ac)
+    scale = ac.condition.dynamic_pressure * frame.wing_area * frame.wing_chord / frame.pitch_inertia
+    assert stiffness == pytest.approx(scale * margins.cl_alpha * margins.manoeuvre_margin,
+                                      rel=1e-10)
+    assert margins.manoeuvre_margin > margins.static_margin  # C_mq < 0 adds to it
+
+
+def test_static_margins_of_a_model_is_of_its_aircraft_and_bad_input_is_refused():
+    model = us.LongitudinalModel(COMPLETE, "unsteady", FITS["complete"])
+    assert us.static_margins(model) == us.static_margins(COMPLETE)
+    with pytest.raises(TypeError, match="aircraft"):
+        us.static_margins(COMPLETE.longitudinal)

@@ -120,9 +120,11 @@ from ._six_dof import six_dof_model
 from ._handling import (
     AlphaDotRecovery,
     HandlingQualities,
+    StaticMargins,
     alpha_dot_recovery,
     handling_qualities,
     short_period_model,
+    static_margins,
 )
 from ._loes import (
     CAP_LIMITS,
@@ -238,6 +240,7 @@ __all__ = [
     "SENSOR_REACH",
     "SYSTEM_NAME_RESERVED",
     "SensorPositions",
+    "StaticMargins",
     "TABLE1_ALIASES",
     "TUNED_GUST_GRADIENTS",
     "TURBULENCE_SEVERITIES",
@@ -286,6 +289,7 @@ __all__ = [
     "short_period_model",
     "six_dof_model",
     "standard_atmosphere",
+    "static_margins",
     "system_name",
     "true_airspeed",
     "tuned_gust_sweep",

@@ -1,7 +1,8 @@
-"""Short-period reduction, handling-qualities figures and the alpha-dot comparison.
+"""Short-period reduction, handling-qualities figures, static margins, the alpha-dot comparison.
 
 :func:`short_period_model` reduces any longitudinal model to its short
-period; :func:`handling_qualities` gives the short-period frequency and
+period; :func:`static_margins` gives the stick-fixed static and manoeuvre
+margins of an aircraft's total derivatives; :func:`handling_qualities` gives the short-period frequency and
 damping, ``n_z`` per ``alpha`` and the control anticipation parameter (CAP)
 of one aerodynamics option, with the reduction's error against the full
 model; :func:`alpha_dot_recovery` says how much of the unsteady model's
@@ -24,7 +25,7 @@ from ._modes import modes_of, rigid_body_indices
 from ._responses import checked_system
 
 __all__ = ["short_period_model", "HandlingQualities", "handling_qualities",
-           "AlphaDotRecovery", "alpha_dot_recovery"]
+           "AlphaDotRecovery", "alpha_dot_recovery", "StaticMargins", "static_margins"]
 
 #: States that the short-period reduction drops (constant speed; the pitch
 #: attitude enters only the speed equation, through gravity).
@@ -317,3 +318,104 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     fraction = {k: (v["quasisteady_alpha_dot"] - v["quasisteady"])
                 / (v["unsteady"] - v["quasisteady"]) for k, v in values.items()}
     return AlphaDotRecovery(values, fraction)
+
+
+class StaticMargins(Record):
+    """Stick-fixed static and manoeuvre margins of an aircraft (:func:`static_margins`).
+
+    Attributes
+    ----------
+    static_margin : float
+        ``h_n - h = -C_ma / C_La`` [mean aerodynamic chords]: the neutral
+        point's distance behind the centre of gravity; positive is
+        statically stable (Etkin & Reid 1996, Ch. 2).
+    manoeuvre_margin : float
+        ``h_m - h = -(C_ma / C_La) (1 - C_Lq / (2 mu)) - C_mq / (2 mu)``
+        [mean aerodynamic chords]: the stick-fixed manoeuvre point's
+        distance behind the centre of gravity, ``-dC_m/dC_L`` in a steady
+        pull-up at fixed elevator (Etkin & Reid 1996, Ch. 3, manoeuvring
+        flight; ``C_Lq`` kept).
+    relative_density : float
+        ``mu = 2 m / (rho S c)`` of the pull-up's pitch rate
+        ``q c / (2 U) = Delta C_L / (2 mu)``.
+    cl_alpha, cm_alpha, cm_q, cl_q : float
+        The total derivatives the margins are of
+        (:meth:`~unsteady_ss.LongitudinalDerivatives.totals`).
+
+    See Also
+    --------
+    static_margins : computes them.
+    handling_qualities : the short-period figures.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> margins = us.static_margins(us.navion("complete"))
+    >>> round(margins.static_margin, 4), round(margins.manoeuvre_margin, 4)
+    (0.1538, 0.2222)
+    """
+
+    static_margin: float
+    manoeuvre_margin: float
+    relative_density: float
+    cl_alpha: float
+    cm_alpha: float
+    cm_q: float
+    cl_q: float
+
+
+def static_margins(aircraft):
+    """Return the stick-fixed static and manoeuvre margins of an aircraft.
+
+    Of the airplane's total derivatives (those of its quasi-steady model,
+    :meth:`~unsteady_ss.LongitudinalDerivatives.totals`) at its flight
+    condition. In a steady pull-up the pitch rate is ``q c/(2 U) = Delta
+    C_L / (2 mu)``; the manoeuvre point is where the elevator to hold it
+    does not change with the load factor (``C_m_alphadot`` does not enter:
+    ``alpha`` is steady).
+
+    Parameters
+    ----------
+    aircraft : Aircraft or LongitudinalModel
+        The aircraft (a model's own).
+
+    Returns
+    -------
+    StaticMargins
+
+    Raises
+    ------
+    TypeError
+        If `aircraft` is neither.
+
+    See Also
+    --------
+    handling_qualities : the short-period frequency, damping and CAP.
+    unsteady_ss.LongitudinalDerivatives.totals : the totals used.
+
+    Notes
+    -----
+    Etkin & Reid (1996, Ch. 2-3). The quasi-steady model's ``alpha``-``q``
+    block, with ``Z_alpha = -q S C_La / m`` (``C_D0 = 0``) and the
+    ``C_Lq`` term of ``alpha'``, has the determinant ``(q S c / I_y) C_La
+    (h_m - h)``: the manoeuvre margin is the short period's stiffness.
+
+    Examples
+    --------
+    The Navion of Nelson (1998), App. B, at sea level and 176 ft/s:
+
+    >>> import unsteady_ss as us
+    >>> margins = us.static_margins(us.navion("complete"))
+    >>> round(margins.static_margin, 3), round(margins.relative_density, 1)
+    (0.154, 68.6)
+    """
+    if isinstance(aircraft, LongitudinalModel):
+        aircraft = aircraft.aircraft
+    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
+    frame = aircraft.airframe
+    totals = aircraft.longitudinal.totals(frame)
+    mu = 2.0 * frame.mass / (aircraft.condition.density * frame.wing_area * frame.wing_chord)
+    static = -totals.cm_alpha / totals.cl_alpha  # h_n - h
+    manoeuvre = static * (1.0 - totals.cl_q / (2.0 * mu)) - totals.cm_q / (2.0 * mu)  # h_m - h
+    return StaticMargins(float(static), float(manoeuvre), float(mu), totals.cl_alpha,
+                         totals.cm_alpha, totals.cm_q, totals.cl_q)
