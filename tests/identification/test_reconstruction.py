@@ -88,10 +88,10 @@ def test_noise_free_record_recovers_the_planted_errors():
     assert fit.success, fit.message
     for name in ("bias[a_x]", "bias[a_z]", "bias[q]", "scale[alpha]", "delay[alpha]"):
         # relative 1e-6, and 1e-6 of the smallest planted error where none is planted
-        assert fit.estimates[name] == pytest.approx(planted(name), rel=1e-6, abs=3e-9), name
+        assert fit.params[name] == pytest.approx(planted(name), rel=1e-6, abs=3e-9), name
     x0 = {"u(0)": V0 * np.cos(ALPHA0), "w(0)": V0 * np.sin(ALPHA0), "theta(0)": ALPHA0}
     for name, value in x0.items():
-        assert fit.estimates[name] == pytest.approx(value, rel=1e-6), name
+        assert fit.params[name] == pytest.approx(value, rel=1e-6), name
     # the corrected record: the planted errors removed (the inputs exactly by Eq. 8)
     t, ax, az, q, v, alpha, _, theta = clean_record(8.0, 0.01)
     corrected = fit.corrected[0]
@@ -105,7 +105,7 @@ def test_noisy_record_within_three_bounds():
     fit = us.flight_path_reconstruction(measured(seed=1), **ERRORS)
     assert fit.success, fit.message
     for name in ("bias[a_x]", "bias[a_z]", "bias[q]", "scale[alpha]", "delay[alpha]"):
-        assert abs(fit.estimates[name] - planted(name)) < 3 * fit.crb[name], name
+        assert abs(fit.params[name] - planted(name)) < 3 * fit.std[name], name
     for k, s in NOISE.items():  # the noise variances found are those planted
         assert fit.noise_cov[k] == pytest.approx(s**2, rel=0.15), k
     np.testing.assert_allclose(np.diag(fit.correlation), 1.0)
@@ -117,8 +117,8 @@ def test_monte_carlo_scatter_matches_the_bounds():
             for s in range(20)]
     assert all(f.success for f in fits)
     for name in names:
-        values = np.array([f.estimates[name] for f in fits])
-        ratio = values.std(ddof=1) / np.mean([f.crb[name] for f in fits])
+        values = np.array([f.params[name] for f in fits])
+        ratio = values.std(ddof=1) / np.mean([f.std[name] for f in fits])
         assert 0.6 < ratio < 1.6, (name, ratio)
 
 
@@ -127,9 +127,9 @@ def test_several_manoeuvres_share_the_errors_each_its_initial_state():
     fit = us.flight_path_reconstruction(records, **ERRORS)
     assert fit.success, fit.message
     for name in ("bias[a_z]", "bias[q]", "scale[alpha]", "delay[alpha]"):
-        assert fit.estimates[name] == pytest.approx(planted(name), rel=1e-6), name
+        assert fit.params[name] == pytest.approx(planted(name), rel=1e-6), name
     for j in (0, 1):  # both start in the same trim
-        assert fit.estimates[f"theta(0)[{j}]"] == pytest.approx(ALPHA0, rel=1e-6)
+        assert fit.params[f"theta(0)[{j}]"] == pytest.approx(ALPHA0, rel=1e-6)
     assert len(fit.corrected) == 2 and fit.corrected[1].time.size == records[1].time.size
 
 
@@ -142,7 +142,7 @@ def test_combination_that_cannot_be_identified_is_named():
     assert not fit.success
     assert "bias[theta]" in fit.message and "theta(0)" in fit.message
     assert "bias[q]" not in fit.message
-    assert np.isnan(fit.crb["bias[theta]"])
+    assert np.isnan(fit.std["bias[theta]"])
 
 
 def test_sensors_off_the_centre_of_gravity():
@@ -160,16 +160,16 @@ def test_sensors_off_the_centre_of_gravity():
     fit = us.flight_path_reconstruction(data, sensor_positions=positions)
     assert fit.success, fit.message
     for name in ("bias[a_x]", "bias[a_z]", "bias[q]"):
-        assert fit.estimates[name] == pytest.approx(planted(name), rel=1e-6, abs=3e-9), name
+        assert fit.params[name] == pytest.approx(planted(name), rel=1e-6, abs=3e-9), name
     # without qdot recorded it is the Savitzky-Golay derivative of q: close, not exact
     derived = dict(inputs)
     del derived["qdot"]
     smoothed = us.flight_path_reconstruction(us.FlightData(t, derived, outputs),
                                              sensor_positions=positions)
-    assert smoothed.estimates["bias[a_z]"] == pytest.approx(TRUTH["bias[a_z]"], rel=1e-3)
+    assert smoothed.params["bias[a_z]"] == pytest.approx(TRUTH["bias[a_z]"], rel=1e-3)
     # ignoring the positions leaves the record inconsistent: the a_z bias is then off
     ignored = us.flight_path_reconstruction(data)
-    assert abs(ignored.estimates["bias[a_z]"] - TRUTH["bias[a_z]"]) > 1e-3
+    assert abs(ignored.params["bias[a_z]"] - TRUTH["bias[a_z]"]) > 1e-3
 
 
 @pytest.mark.parametrize(("kwargs", "error", "names"), [

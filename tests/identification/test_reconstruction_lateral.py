@@ -133,10 +133,10 @@ def test_error_free_record_is_reproduced():
     assert fit.message.startswith("converged")
     for name in TRUTH:
         scale = 1.0 if name.startswith(("scale", "delay")) else 0.1
-        assert abs(fit.estimates[name]) < 1e-6 * scale, name
+        assert abs(fit.params[name]) < 1e-6 * scale, name
     *_, states = clean_record()
     for name, value in zip(("u", "v", "w", "phi", "theta"), states):
-        assert fit.estimates[f"{name}(0)"] == pytest.approx(value[0], abs=1e-6), name
+        assert fit.params[f"{name}(0)"] == pytest.approx(value[0], abs=1e-6), name
 
 
 def test_rounding_sized_undamped_steps_converge_however_the_cost_wobbles():
@@ -163,10 +163,10 @@ def test_planted_errors_recovered_from_a_noise_free_record():
     # to 1e-4 of the planted errors: the package's RK4 at 50 Hz (its error ~dt^4) on
     # inputs linear between samples against the LSODA reference at 1e-12
     for name in (f"bias[{c}]" for c in ERRORS["biases"]):
-        assert fit.estimates[name] == pytest.approx(TRUTH.get(name, 0.0), rel=1e-4,
+        assert fit.params[name] == pytest.approx(TRUTH.get(name, 0.0), rel=1e-4,
                                                     abs=1e-6), name
     for name in ("scale[alpha]", "scale[beta]", "delay[p]"):
-        assert fit.estimates[name] == pytest.approx(TRUTH[name], rel=1e-4), name
+        assert fit.params[name] == pytest.approx(TRUTH[name], rel=1e-4), name
     # the corrected record: the inputs' biases removed and the roll gyro's delay undone,
     # to the accuracy of the estimates (1e-4 of the errors)
     t, omega, acc, states = clean_record()
@@ -184,14 +184,14 @@ def test_noisy_record_within_three_bounds_and_monte_carlo_scatter():
     assert all(f.success for f in fits), [f.message for f in fits]
     first = fits[0]
     for name in names:
-        assert abs(first.estimates[name] - TRUTH.get(name, 0.0)) < 3 * first.crb[name], name
+        assert abs(first.params[name] - TRUTH.get(name, 0.0)) < 3 * first.std[name], name
     for k, s in NOISE.items():  # the noise variances found are those planted
         assert first.noise_cov[k] == pytest.approx(s**2, rel=0.2), k
     # 10 seeds: a ratio's sampling spread is 1/sqrt(18) = 0.24, and nine are tested:
     # bounds at about 3.2 spreads (40 seeds gave 0.94-1.08 for all nine)
     for name in names:
-        values = np.array([f.estimates[name] for f in fits])
-        ratio = values.std(ddof=1) / np.mean([f.crb[name] for f in fits])
+        values = np.array([f.params[name] for f in fits])
+        ratio = values.std(ddof=1) / np.mean([f.std[name] for f in fits])
         assert 0.45 < ratio < 1.75, (name, ratio)
 
 
@@ -204,9 +204,9 @@ def test_biases_per_manoeuvre():
                                         scale_factors=ERRORS["scale_factors"], delays=("p",))
     assert fit.success, fit.message
     # to 1e-4, as above (RK4 at 50 Hz)
-    assert fit.estimates["bias[a_z][0]"] == pytest.approx(0.1, rel=1e-4)
-    assert fit.estimates["bias[a_z][1]"] == pytest.approx(-0.2, rel=1e-4)
-    assert fit.estimates["bias[p]"] == pytest.approx(TRUTH["bias[p]"], rel=1e-4)
+    assert fit.params["bias[a_z][0]"] == pytest.approx(0.1, rel=1e-4)
+    assert fit.params["bias[a_z][1]"] == pytest.approx(-0.2, rel=1e-4)
+    assert fit.params["bias[p]"] == pytest.approx(TRUTH["bias[p]"], rel=1e-4)
     # shared instead, the two offsets cannot both be matched: the fit is poorer
     shared = us.flight_path_reconstruction(records, biases=(*shared_biases, "a_z"),
                                            scale_factors=ERRORS["scale_factors"], delays=("p",))
@@ -236,7 +236,7 @@ def test_sensors_off_the_centre_of_gravity_and_moved_to_it():
     fit = us.flight_path_reconstruction(data, biases=ERRORS["biases"],
                                         sensor_positions=positions, move_to_cg=True)
     assert fit.success, fit.message
-    assert fit.estimates["bias[a_y]"] == pytest.approx(0.05, rel=1e-4)
+    assert fit.params["bias[a_y]"] == pytest.approx(0.05, rel=1e-4)
     corrected = fit.corrected[0]
     # moved to the cg: the cg's specific force, to the accuracy of the biases removed
     # (1e-4 of 0.05 at 50 Hz, as above)
@@ -246,7 +246,7 @@ def test_sensors_off_the_centre_of_gravity_and_moved_to_it():
         np.testing.assert_allclose(corrected.outputs[c], true[c], atol=1e-6, err_msg=c)
     # ignoring the positions leaves the record inconsistent: the a_y bias is then off
     ignored = us.flight_path_reconstruction(data, biases=ERRORS["biases"])
-    assert abs(ignored.estimates["bias[a_y]"] - 0.05) > 1e-3
+    assert abs(ignored.params["bias[a_y]"] - 0.05) > 1e-3
 
 
 def test_heading_bias_and_initial_heading_named_as_inseparable():

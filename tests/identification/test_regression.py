@@ -35,7 +35,7 @@ def test_least_squares_matches_lstsq_and_the_normal_equations():
     fit = us.least_squares(X, y, names=["1", "x", "x2"])
     reference = np.linalg.lstsq(X, y, rcond=None)[0]
     normal = np.linalg.solve(X.T @ X, X.T @ y)
-    estimates = np.array([fit.estimates[k] for k in ["1", "x", "x2"]])
+    estimates = np.array([fit.params[k] for k in ["1", "x", "x2"]])
     np.testing.assert_allclose(estimates, reference, rtol=1e-12)
     np.testing.assert_allclose(estimates, normal, rtol=1e-10)
     v = y - X @ normal
@@ -49,7 +49,7 @@ def test_least_squares_matches_lstsq_and_the_normal_equations():
     np.testing.assert_allclose(fit.r_squared, 1.0 - v @ v / np.sum((y - y.mean()) ** 2),
                                rtol=1e-12)
     np.testing.assert_allclose(fit.residuals, v, atol=1e-12)
-    assert fit.params == dict(fit.estimates) and fit.samples == y.size
+    assert fit.samples == y.size
 
 
 def test_standard_errors_agree_with_a_monte_carlo_scatter():
@@ -61,7 +61,7 @@ def test_standard_errors_agree_with_a_monte_carlo_scatter():
     for seed in range(400):
         y = X @ theta + np.random.default_rng(1000 + seed).normal(0.0, 0.3, X.shape[0])
         fit = us.least_squares(X, y)
-        draws.append([fit.estimates[k] for k in fit.names])
+        draws.append([fit.params[k] for k in fit.names])
         reported.append([fit.standard_errors[k] for k in fit.names])
     ratio = np.std(draws, axis=0, ddof=1) / np.mean(reported, axis=0)
     np.testing.assert_allclose(ratio, 1.0, atol=0.15)
@@ -91,7 +91,7 @@ def test_linearly_dependent_columns_are_refused_by_name():
         us.least_squares(np.column_stack([a, np.zeros(50)]), d, names=["a", "zero"])
     # a column in other units is not dependent: the rank is taken on the unit diagonal
     fit = us.least_squares(np.column_stack([a, 1e-9 * b]), a + b, names=["a", "small"])
-    np.testing.assert_allclose(fit.estimates["small"], 1e9, rtol=1e-8)
+    np.testing.assert_allclose(fit.params["small"], 1e9, rtol=1e-8)
 
 
 @pytest.mark.parametrize("X, y, names, match", [

@@ -151,23 +151,24 @@ SINGULAR_RTOL = 1e-8
 COMBINATION_SHARE = 0.2
 
 
-class ReconstructionResult(Record, format="unsteady_ss.ReconstructionResult/1"):
+class ReconstructionResult(Record, format="unsteady_ss.ReconstructionResult/2"):
     """The sensor errors a flight-path reconstruction estimated, and the corrected records.
 
     Attributes
     ----------
-    estimates : dict of str to float
-        ``bias[c]`` (in the channel's units), ``scale[c]`` (1), ``delay[c]``
+    params : dict of str to float
+        The estimates (named as :class:`~unsteady_ss.OutputErrorResult`
+        names its own): ``bias[c]`` (in the channel's units), ``scale[c]`` (1), ``delay[c]``
         [s] and the initial states ``u(0)``, ``v(0)``, ``w(0)`` [m/s],
         ``phi(0)``, ``theta(0)``, ``psi(0)`` [rad], ``h(0)`` [m] that were
         estimated; of several manoeuvres, manoeuvre ``j``'s own are
         ``u(0)[j]`` and ``bias[c][j]`` (`manoeuvre_biases`).
-    crb : dict of str to float
+    std : dict of str to float
         Their Cramer-Rao bounds ``sqrt(diag M^-1)`` (NaN if not success),
         with the inertial inputs taken as exact (the module notes: their
         noise makes the bounds optimistic).
     correlation : Matrix
-        Their correlation matrix, in the order of `estimates` (NaN if not success).
+        Their correlation matrix, in the order of `params` (NaN if not success).
     noise_cov : dict of str to float
         The estimated noise variance of each measured output.
     success : bool
@@ -199,14 +200,14 @@ class ReconstructionResult(Record, format="unsteady_ss.ReconstructionResult/1"):
     ...                          "q": 0.02 * np.cos(t)}, {"theta": theta + 0.01},
     ...                      initial_state={"u": 50.0, "w": 0.0, "theta": 0.05})
     >>> fit = us.flight_path_reconstruction(data, biases=["theta"])
-    >>> round(fit.estimates["bias[theta]"], 4), list(fit.crb)
+    >>> round(fit.params["bias[theta]"], 4), list(fit.std)
     (0.01, ['bias[theta]'])
     >>> us.ReconstructionResult.from_dict(fit.to_dict()) == fit
     True
     """
 
-    estimates: dict[str, float]
-    crb: dict[str, float]
+    params: dict[str, float]
+    std: dict[str, float]
     correlation: Matrix
     noise_cov: dict[str, float]
     success: bool
@@ -298,7 +299,7 @@ def flight_path_reconstruction(data, *, biases=LONGITUDINAL_INPUTS, scale_factor
     ...                          - 0.05 * 50.0, "q": q + 0.01}, {"theta": theta, "V": 50.0 + 0 * t},
     ...                      initial_state={"w": 0.0})
     >>> fit = us.flight_path_reconstruction(data, biases=["q"])
-    >>> fit.success, round(fit.estimates["bias[q]"], 6), round(fit.estimates["u(0)"], 3)
+    >>> fit.success, round(fit.params["bias[q]"], 6), round(fit.params["u(0)"], 3)
     (True, 0.01, 50.0)
 
     A steady level turn at 30 degrees of bank, its roll gyro reading
@@ -313,7 +314,7 @@ def flight_path_reconstruction(data, *, biases=LONGITUDINAL_INPUTS, scale_factor
     ...                      {"V": V * one, "phi": phi * one, "theta": 0 * t},
     ...                      initial_state={"v": 0.0, "w": 0.0})
     >>> fit = us.flight_path_reconstruction(turn, biases=["p"])
-    >>> fit.success, round(fit.estimates["bias[p]"], 6), round(fit.estimates["phi(0)"], 4)
+    >>> fit.success, round(fit.params["bias[p]"], 6), round(fit.params["phi(0)"], 4)
     (True, 0.002, 0.5236)
     """
     manoeuvres = as_manoeuvres(data)
@@ -717,17 +718,17 @@ def _result(point, names, problem, message, iterations, move_to_cg):
     message = message or f"stopped: {MAX_ITERATIONS} iterations"
     if success and _singular_combination(info, names) is None:
         cov = np.linalg.inv(info)
-        crb = np.sqrt(np.diag(cov))
-        corr = cov / np.outer(crb, crb)
+        std = np.sqrt(np.diag(cov))
+        corr = cov / np.outer(std, std)
     else:
         success = False
-        crb = np.full(len(names), np.nan)
+        std = np.full(len(names), np.nan)
         corr = np.full((len(names), len(names)), np.nan)
-    estimates = dict(zip(names, map(float, point.vector), strict=True))
     corrected = tuple(_corrected(point.vector, names, m, j, problem, move_to_cg)
                       for j, m in enumerate(problem.manoeuvres))
     return ReconstructionResult(
-        estimates=estimates, crb=dict(zip(names, map(float, crb), strict=True)),
+        params=dict(zip(names, map(float, point.vector), strict=True)),
+        std=dict(zip(names, map(float, std), strict=True)),
         correlation=corr, noise_cov=dict(zip(problem.outputs, map(float, point.noise), strict=True)),
         success=success, message=message, iterations=iterations, corrected=corrected)
 

@@ -51,15 +51,15 @@ F_OUT = 4.0
 COLLINEAR_SHARE = 0.1
 
 
-class RegressionFit(Record, format="unsteady_ss.RegressionFit/1"):
+class RegressionFit(Record, format="unsteady_ss.RegressionFit/2"):
     """An ordinary least-squares fit ``y = X theta + v`` and its statistics.
 
     Attributes
     ----------
     names : tuple of str
         The regressors (columns of X), in order.
-    estimates : dict of str to float
-        ``{name: theta}``; ``params`` is the same dict (a start for
+    params : dict of str to float
+        ``{name: theta}``, the estimates (a start for
         :func:`~unsteady_ss.output_error` when the names are a builder's).
     standard_errors : dict of str to float
         ``sqrt(diag(s^2 (X^T X)^-1))``: the white-residual standard errors.
@@ -95,7 +95,7 @@ class RegressionFit(Record, format="unsteady_ss.RegressionFit/1"):
     """
 
     names: tuple[str, ...]
-    estimates: dict[str, float]
+    params: dict[str, float]
     standard_errors: dict[str, float]
     covariance: Matrix
     t_ratios: dict[str, float]
@@ -104,11 +104,6 @@ class RegressionFit(Record, format="unsteady_ss.RegressionFit/1"):
     press: float
     samples: int
     residuals: np.ndarray
-
-    @property
-    def params(self):
-        """``{name: estimate}`` (a new dict): e.g. ``output_error``'s `initial`."""
-        return dict(self.estimates)
 
 
 class StepwiseStep(Record):
@@ -155,7 +150,7 @@ class StepwiseStep(Record):
     fit_error: float
 
 
-class StepwiseRegression(Record, format="unsteady_ss.StepwiseRegression/1"):
+class StepwiseRegression(Record, format="unsteady_ss.StepwiseRegression/2"):
     """The model a stepwise regression chose, its fit and its steps.
 
     Attributes

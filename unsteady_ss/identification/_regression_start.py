@@ -61,7 +61,7 @@ MAPPING_ITERATIONS = 20
 DEPENDENCE_RTOL = 1e-9
 
 
-class RegressionStart(Record, format="unsteady_ss.RegressionStart/1"):
+class RegressionStart(Record, format="unsteady_ss.RegressionStart/2"):
     """Start values from equation-error regression, with the regressions behind them.
 
     Attributes
@@ -321,7 +321,7 @@ def _mapped(builder, names, theta, model, jacobian, rows, dependent, equations):
     """The parameters whose entries match the regressed ones (weighted Gauss-Newton)."""
     states, labels = list(model.state_labels), list(model.state_labels) + list(model.input_labels)
     entries = [(i, j) for i in rows for j in np.flatnonzero(dependent[i])]
-    estimated = np.array([equations[states[i]].estimates[labels[j]] for i, j in entries])
+    estimated = np.array([equations[states[i]].params[labels[j]] for i, j in entries])
     whiten = _whitening(rows, dependent, equations, states)
     index = tuple(np.array(entries).T)
     for iteration in range(1, MAPPING_ITERATIONS + 1):
