@@ -72,8 +72,9 @@ def test_coherence_is_the_textbook_signal_to_noise_value_within_its_random_error
                                             / np.sqrt(expected * n_d)))  # B&P's random error of the coherence
         magnitude_scores.append((np.abs(frd.frdata[0, 0]) - np.abs(truth)) / np.abs(truth) / eps)
     scores, magnitude_scores = np.array(scores), np.array(magnitude_scores)
-    # 99 Hann segments overlapped by half: 92.9 equivalent averages (Welch 1967)
-    assert n_d == pytest.approx(92.9, abs=0.1)
+    # 99 Hann segments of 401 samples overlapped by half, 200 apart (the first at 0, the
+    # last ending at the record's last sample): 93.8 equivalent averages (Welch 1967)
+    assert n_d == pytest.approx(93.8, abs=0.1)
     assert 0.5 < np.sqrt(np.mean(scores ** 2)) < 1.2 and abs(np.mean(scores)) < 0.3
     assert 0.8 < np.sqrt(np.mean(magnitude_scores ** 2)) < 1.2  # eps is the 1-sigma error
     assert abs(np.mean(magnitude_scores)) < 0.3
@@ -117,12 +118,41 @@ def test_a_sweep_measures_the_transfer_function_by_transforms_and_by_windows():
     assert np.max(np.abs(truth / continuous - 1)) > 0.02  # which the samples' relation is not
     # windows on a sweep: a segment holds a frequency's input near its edge and cuts off
     # part of the response; the bias (not in the random error, which is that of
-    # stationary data) stays within 15 % where the coherence is above 0.6
+    # stationary data) stays within 6 % (3.8 % measured; 15 % before the segments
+    # covered the record's end)
     frd = us.estimate_frequency_response(data, "elevator", "q", omega)
     good = frd.coherence[0, 0] > 0.6
     assert good.all()
     relative = np.abs(frd.frdata[0, 0] - truth) / np.abs(truth)
-    assert np.max(relative) < 0.15 and np.median(relative) < 0.05
+    assert np.max(relative) < 0.06 and np.median(relative) < 0.02
+
+
+def test_the_segments_cover_the_record_to_its_last_sample():
+    # a sweep that reaches the top of its band in the record's last 20 s, in a record
+    # whose length leaves a remainder after whole hops (6000 samples: with the 48 s window,
+    # segments every 24 s from 0 would end at 96 s, and that window would see no input at
+    # 8-10 rad/s; a reviewer measured |H| 12 to 1289 times too large there, coherence 0.99).
+    # Reference: the exact relation between the samples (first-order hold).
+    dt = 0.02
+    t = np.arange(0.0, 120.0, dt)
+    plant = SHORT_PERIOD * control.tf([15.0], [1.0, 15.0])
+    u = us.frequency_sweep(t, (0.3, 15.0), 0.02, method="logarithmic")
+    y = control.forced_response(plant, t, u).outputs
+    omega = np.array([5.0, 8.0, 9.0, 10.0])
+    truth = control.sample_system(plant, dt, method="foh")(np.exp(1j * omega * dt))
+    data = us.FlightData(t, {"elevator": u}, {"q": y})
+    for windows in (None, [48.0]):
+        frd = us.estimate_frequency_response(data, "elevator", "q", omega, windows=windows)
+        assert np.max(np.abs(frd.frdata[0, 0] / truth - 1)) < 0.05, windows
+    # every window reads the last second (the taper weighs the very last samples ~0):
+    # changing it changes the window's estimate
+    late = y.copy()
+    late[-50:] += 1.0
+    changed = us.FlightData(t, {"elevator": u}, {"q": late})
+    for w in (48.0, 24.0, 12.0):
+        a = us.estimate_frequency_response(data, "elevator", "q", omega, windows=[w])
+        b = us.estimate_frequency_response(changed, "elevator", "q", omega, windows=[w])
+        assert np.all(np.abs(a.frdata - b.frdata) > 1e-6), w
 
 
 def test_two_correlated_inputs_are_separated_by_conditioning():

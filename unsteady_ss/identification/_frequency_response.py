@@ -1,7 +1,8 @@
 """Frequency responses measured from flight data (:func:`estimate_frequency_response`).
 
 Each window length cuts the records into overlapping segments (a Hann
-taper, the segment mean removed); their Fourier sums at the frequencies
+taper, the segment mean removed), spread evenly from a record's first
+sample to its last (hops of at most ``(1 - overlap)`` of the window); their Fourier sums at the frequencies
 asked for (chirp-z transforms, :func:`~unsteady_ss.identification._fourier.sampled_sums`)
 average into the spectral matrix of the inputs and the output (Welch's
 method). With the inputs ``x_1 ... x_q`` and the output ``y``, ``S[a, b] =
@@ -214,17 +215,30 @@ def _windows(windows, records, dt):
 
 
 def _segments(length, overlap, dt):
-    """A window's samples and hop [samples]."""
+    """A window's samples and largest hop [samples]."""
     n = int(round(length / dt)) + 1
     return n, max(1, int(round(n * (1 - overlap))))
+
+
+def _starts(size, n, hop):
+    """The first samples of the segments of `n` samples that cover a record of `size`: as
+    few as hops of at most `hop` need from its first sample to its last, evenly spread
+    (a record's end is never left out)."""
+    count = -(-(size - n) // hop) + 1
+    return np.round(np.linspace(0, size - n, count)).astype(int)
 
 
 def _averages(records, length, overlap, dt):
     """The equivalent number of independent averages of a window over the records."""
     n, hop = _segments(length, overlap, dt)
     taper = scipy.signal.windows.hann(n)
-    return sum(_equivalent_averages(taper, hop, len(range(0, rec.time.size - n + 1, hop)))
-               for rec in records)
+    total = 0.0
+    for rec in records:
+        starts = _starts(rec.time.size, n, hop)
+        mean_hop = int(round((starts[-1] - starts[0]) / (starts.size - 1))) if starts.size > 1 \
+            else hop
+        total += _equivalent_averages(taper, mean_hop, starts.size)
+    return total
 
 
 def _window_estimate(records, inputs, outputs, omega, length, overlap):
@@ -234,7 +248,7 @@ def _window_estimate(records, inputs, outputs, omega, length, overlap):
     taper = scipy.signal.windows.hann(n)
     sums = 0.0
     for rec in records:
-        starts = np.arange(0, rec.time.size - n + 1, hop)
+        starts = _starts(rec.time.size, n, hop)
         signals = np.stack([rec.inputs[k] for k in inputs] + [rec.outputs[k] for k in outputs])
         segments = signals[:, starts[:, None] + np.arange(n)]  # (signals, segments, n)
         segments = (segments - segments.mean(axis=-1, keepdims=True)) * taper
