@@ -974,7 +974,9 @@ def _v_multisine(d):
 
 def _v_frequency_sweep(d):
     start, end = d(floats(0.1, 5.0)), d(floats(5.5, 30.0))
-    return {"timepts": grid(d, 0.0, 30.0), "band": d(st.sampled_from([(start, end), (end, start)])),
+    step = d(floats(0.01, np.pi / end))  # the band within the Nyquist frequency
+    return {"timepts": np.arange(0.0, d(floats(2.0, 30.0)), step),
+            "band": d(st.sampled_from([(start, end), (end, start)])),
             "amplitude": d(floats(0.01, 2.0)),
             "method": d(st.sampled_from(["linear", "logarithmic"]))}
 

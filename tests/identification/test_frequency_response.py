@@ -232,6 +232,27 @@ def test_estimate_frequency_response_refuses_bad_arguments_by_name(kwargs, error
         us.estimate_frequency_response(**{**arguments, **kwargs})
 
 
+def test_inputs_that_are_not_excited_or_move_together_are_named():
+    # a zero input, and two inputs of which one is the other doubled: their spectral matrix
+    # is singular (it was numpy's bare "LinAlgError: Singular matrix")
+    data = lag_data(0, 0.1, 4000)
+    u = data.inputs["u"]
+    for inputs in ({"u": np.zeros_like(u)}, {"u": u, "v": 2.0 * u}):
+        record = us.FlightData(data.time, inputs, data.outputs)
+        with pytest.raises(ValueError, match=r"input \[.*\]: the inputs' spectral matrix is "
+                                             r"singular"):
+            us.estimate_frequency_response(record, list(inputs), "y", OMEGA[:5])
+
+
+def test_a_record_too_short_for_the_default_grid_says_so():
+    # 1 s at 20 Hz: the longest window (0.38 s) resolves from 33 rad/s, above half the
+    # Nyquist frequency (31.4 rad/s); the message named omega, which was not given
+    t = np.arange(0.0, 1.0, DT)
+    record = us.FlightData(t, {"u": t ** 2}, {"y": t})
+    with pytest.raises(ValueError, match="the record is too short for it; give omega"):
+        us.estimate_frequency_response(record, "u", "y")
+
+
 def test_the_plot_draws_the_measured_response_its_coherence_and_the_models():
     frd = us.estimate_frequency_response(lag_data(0, 0.3, 8000), "u", "y", OMEGA)
     model = control.tf(*LAG, DT, inputs="u", outputs="y")

@@ -62,11 +62,45 @@ def test_optimised_phases_lower_schroeders_relative_peak_factor(names):
 
 
 def test_schroeder_phases_are_the_closed_form():
-    ms = us.multisine(T, ["u"], BAND, 2.0, phases="schroeder")
+    ms = us.multisine(T, ["u"], BAND, 2.0, phases="schroeder", zero_start=False)
     m = ms.frequencies["u"].size
     np.testing.assert_allclose(ms.phases["u"], -np.pi * np.arange(1, m + 1) ** 2 / m)
     clean = np.cos(np.outer(T, ms.frequencies["u"]) + ms.phases["u"]).sum(axis=1)
     np.testing.assert_allclose(ms.inputs["u"], 2.0 * clean / np.max(np.abs(clean)), atol=1e-14)
+
+
+def _first_zero(omega, phi, period):
+    """The first zero of sum cos(omega t + phi) on [0, period): a fine grid, then bisection
+    (an independent root finder)."""
+    f = lambda x: np.cos(np.multiply.outer(x, omega) + phi).sum(axis=-1)
+    grid = np.linspace(0.0, period, 200001)
+    values = f(grid)
+    k = int(np.nonzero(np.sign(values[:-1]) != np.sign(values[1:]))[0][0])
+    a, b = grid[k], grid[k + 1]
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        a, b = (a, m) if np.sign(f(a)) != np.sign(f(m)) else (m, b)
+    return 0.5 * (a + b)
+
+
+@pytest.mark.parametrize("phases", ["optimized", "schroeder"])
+@pytest.mark.parametrize("names", [["u"], ["elevator", "aileron"], ["a", "b", "c"]])
+def test_a_multisine_starts_at_zero_the_same_waveform_shifted_in_time(names, phases):
+    # Morelli (2003): each input shifted within its period to start (and end) at zero
+    shifted = us.multisine(T, names, BAND, 0.1, phases=phases)
+    designed = us.multisine(T, names, BAND, 0.1, phases=phases, zero_start=False)
+    for k in names:
+        assert abs(shifted.inputs[k][0]) < 1e-12
+        np.testing.assert_array_equal(shifted.frequencies[k], designed.frequencies[k])
+        omega = designed.frequencies[k]
+        tau = _first_zero(omega, designed.phases[k], 20.0)
+        late = np.cos(np.outer(T + tau, omega) + designed.phases[k]).sum(axis=1)
+        own = np.cos(np.outer(T, omega) + shifted.phases[k]).sum(axis=1)
+        np.testing.assert_allclose(own, late, atol=1e-9 * np.max(np.abs(late)))
+        assert shifted.relative_peak_factor[k] == pytest.approx(
+            designed.relative_peak_factor[k], rel=0.01)  # the samples move on the waveform
+    with pytest.raises(TypeError, match="zero_start"):
+        us.multisine(T, names, BAND, 0.1, zero_start="yes")
 
 
 def test_a_multisine_is_a_record_and_amplitudes_may_differ_by_input():
@@ -89,6 +123,15 @@ def test_multisine_refuses_what_it_cannot_design_by_name(kwargs, match):
     arguments = dict(timepts=T, inputs=["a", "b"], band=BAND, amplitude=1.0)
     with pytest.raises(ValueError, match=match):
         us.multisine(**{**arguments, **kwargs})
+
+
+def test_a_sweep_beyond_the_nyquist_frequency_is_refused_naming_its_band():
+    t = np.arange(0.0, 10.0, 0.02)  # Nyquist: pi / 0.02 = 157 rad/s
+    with pytest.raises(ValueError, match=r"band\[1\] must be in \(0, 157.08\] \(up to the Nyquist"):
+        us.frequency_sweep(t, (1.0, 500.0), 1.0)
+    with pytest.raises(ValueError, match=r"band\[0\] must be in"):  # a falling sweep
+        us.frequency_sweep(t, (500.0, 1.0), 1.0)
+    us.frequency_sweep(t, (1.0, np.pi / 0.02), 1.0)  # up to it is taken
 
 
 def _crossing_frequencies(t, u):

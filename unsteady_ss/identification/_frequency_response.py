@@ -129,7 +129,9 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
         For an unknown signal, records of different sample intervals,
         windows longer than a record or that give too few segments, a
         frequency below the lowest of the longest window used or beyond the
-        Nyquist frequency, an overlap out of range.
+        Nyquist frequency, an overlap out of range, a record too short for
+        the default grid, inputs whose spectral matrix is singular (an
+        input never excited, or collinear inputs).
 
     See Also
     --------
@@ -151,7 +153,7 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
     >>> frd = us.estimate_frequency_response(data, "u", "y", [0.5, 1.0, 2.0])
     >>> bool(np.all(frd.coherence > 0.99))
     True
-    >>> bool(np.allclose(frd.frequency_response([1.0]).magnitude, 1 / np.sqrt(2), rtol=0.02))
+    >>> bool(np.allclose(frd.frequency_response([1.0]).magnitude, 1 / np.sqrt(2), rtol=0.03))
     True
     """
     records = _records(data)
@@ -173,6 +175,11 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
                          "for this many inputs): shorten them or raise the overlap")
     lowest = 2 * np.pi * MIN_PERIODS_PER_WINDOW / max(used)
     nyquist = np.pi / dt
+    if omega is None and lowest >= nyquist / 2:
+        raise ValueError(f"data: the longest window used ({max(used):g} s) resolves from "
+                         f"{lowest:.4g} rad/s, above half the Nyquist frequency "
+                         f"({nyquist / 2:.4g} rad/s), where the default grid ends: the record "
+                         "is too short for it; give omega, or longer windows and records")
     if omega is None:
         omega = np.geomspace(lowest, nyquist / 2, DEFAULT_FREQUENCIES)
     omega = as_sorted_times(omega, "omega", min_length=1)
@@ -180,7 +187,13 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
         raise ValueError(f"omega must be within [{lowest:.4g}, {nyquist:.4g}] rad/s (two periods "
                          f"in the longest window used, {max(used):g} s, to the Nyquist "
                          f"frequency); got [{omega[0]:g}, {omega[-1]:g}]")
-    estimates = [_window_estimate(records, inputs, outputs, omega, w, overlap) for w in used]
+    try:
+        estimates = [_window_estimate(records, inputs, outputs, omega, w, overlap) for w in used]
+    except np.linalg.LinAlgError:
+        raise ValueError(f"input {inputs}: the inputs' spectral matrix is singular (an input "
+                         "without excitation at some of omega, or inputs that move together: "
+                         "one is a linear combination of the others); give inputs with "
+                         "excitation of their own") from None
     response, coherence, multiple, error = _composite(estimates, used, omega)
     frd = control.FrequencyResponseData(response, omega, inputs=inputs, outputs=outputs)
     frd.coherence, frd.multiple_coherence, frd.random_error = coherence, multiple, error

@@ -63,7 +63,12 @@ def multistep(timepts, steps, unit, amplitude, start=0.0):
         ``(length, level)`` pairs: the length in unit times (> 0) and the
         level, a finite factor on `amplitude`.
     unit : float
-        Unit time [s], > 0.
+        Unit time [s], > 0. The steps are sampled as they fall: a unit
+        below the sample interval may leave a step no sample (a doublet's
+        second half lost), and a pattern longer than `timepts` is cut at
+        its end (as :func:`~unsteady_ss.design_input` evaluates its
+        candidates); compare ``unit`` with the interval and the pattern's
+        length with the record.
     amplitude : float
         Amplitude of a step of level 1 (in the input's unit, e.g. rad),
         finite.

@@ -12,7 +12,11 @@ peak in closed form; the optimised phases start there and minimise a
 high-order norm of the signal (the norm tends to its peak) by BFGS
 (:func:`scipy.optimize.minimize`). The peak for the power is the relative
 peak factor [RPF] (Morelli 2003): ``RPF = (max u - min u) / (2 sqrt(2)
-rms(u))``, 1 for a single sine.
+rms(u))``, 1 for a single sine. Each input is then shifted in time,
+within its period, to start at a zero of its sum (Morelli 2003: the inputs
+start and end at zero, no step into a manoeuvre flown from trim); its
+harmonics and their powers, and so the waveform and its peak factor, are
+those of the unshifted signal.
 
 Sweeps (:func:`frequency_sweep`) are :func:`scipy.signal.chirp` signals,
 their frequency linear or exponential in time over the band.
@@ -37,6 +41,7 @@ import scipy.signal
 from .._record import Record
 from .._validation import (
     as_choice,
+    as_flag,
     as_float_array,
     as_in_interval,
     as_names,
@@ -100,7 +105,7 @@ class Multisine(Record, format=MULTISINE_FORMAT):
     relative_peak_factor: dict[str, float]
 
 
-def multisine(timepts, inputs, band, amplitude, *, phases="optimized"):
+def multisine(timepts, inputs, band, amplitude, *, phases="optimized", zero_start=True):
     """Return orthogonal multisines for `inputs`, each on its own harmonics in `band`.
 
     The harmonics ``k 2 pi / T`` (``T = N dt``, the whole record one
@@ -123,6 +128,12 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized"):
     phases : {"optimized", "schroeder"}
         Schroeder's phases ``phi_k = -pi k^2 / M`` (``k = 1 ... M``, an
         input's ``M`` harmonics), or those phases optimised (default).
+    zero_start : bool
+        Shift each input in time to start at a zero of its sum (default;
+        the phases become ``phi_k + omega_k tau``, ``tau`` the first zero):
+        it then starts, and the record being its period ends, at zero.
+        False keeps the phases as designed (the input may start at most
+        of its peak).
 
     Returns
     -------
@@ -165,6 +176,7 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized"):
     low, high = _band(band, dt)
     peaks = _amplitudes(amplitude, names)
     kind = as_choice(phases, "phases", MULTISINE_PHASES)
+    shift = as_flag(zero_start, "zero_start")
     fundamental = 2 * np.pi / period
     harmonics = np.arange(int(np.ceil(low / fundamental - 1e-9)),
                           int(np.floor(high / fundamental + 1e-9)) + 1)
@@ -180,12 +192,24 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized"):
         phi = -np.pi * np.arange(1, omega.size + 1) ** 2 / omega.size  # Schroeder 1970
         if kind == "optimized":
             phi = _optimised_phases(s, omega, phi)
+        if shift:
+            phi = _zero_start(s, omega, phi)
         u = np.cos(np.outer(s, omega) + phi).sum(axis=1)
         u *= peaks[name] / np.max(np.abs(u))
         for key, value in (("inputs", u), ("frequencies", omega), ("phases", phi),
                            ("relative_peak_factor", relative_peak_factor(u))):
             out[key][name] = value
     return Multisine(t, **out)
+
+
+def _zero_start(s, omega, phi):
+    """The phases of the same sum shifted by its first zero ``tau`` (between the samples
+    where it first changes sign; it has no mean, so it does), so that it starts at zero."""
+    u = np.cos(np.outer(s, omega) + phi).sum(axis=1)
+    k = int(np.argmax(np.sign(u[1:]) != np.sign(u[:-1])))
+    tau = scipy.optimize.brentq(lambda x: np.cos(omega * x + phi).sum(), s[k], s[k + 1],
+                                xtol=1e-14, rtol=1e-15)
+    return np.mod(phi + omega * tau + np.pi, 2 * np.pi) - np.pi
 
 
 def relative_peak_factor(signal):
@@ -241,8 +265,8 @@ def frequency_sweep(timepts, band, amplitude, method="linear"):
     timepts : array_like, shape (N,)
         Sample times [s], strictly increasing.
     band : (float, float)
-        Start and end frequencies [rad/s], each > 0 (a falling sweep has
-        the first larger).
+        Start and end frequencies [rad/s], each > 0 and up to the Nyquist
+        frequency ``pi / dt`` (a falling sweep has the first larger).
     amplitude : float
         The amplitude ``A`` (> 0).
     method : {"linear", "logarithmic"}
@@ -257,8 +281,9 @@ def frequency_sweep(timepts, band, amplitude, method="linear"):
     TypeError
         For arguments of the wrong type.
     ValueError
-        For times not increasing, frequencies not > 0 or equal, an
-        amplitude not > 0, an unknown `method`.
+        For times not increasing, frequencies not > 0 or equal or above
+        the Nyquist frequency of the largest step, an amplitude not > 0,
+        an unknown `method`.
 
     See Also
     --------
@@ -274,10 +299,14 @@ def frequency_sweep(timepts, band, amplitude, method="linear"):
     >>> bool(abs(u[0]) < 1e-17 and u[1] > 0 and np.max(np.abs(u)) <= 0.02)
     True
     """
-    t = as_sorted_times(timepts, "timepts", nonnegative=False)
+    t = as_sorted_times(timepts, "timepts", nonnegative=False, min_length=2)
     start, end = _pair(band, "band")
     if start == end:
         raise ValueError(f"band must hold two different frequencies; got {start:g} twice")
+    top = int(end > start)
+    as_in_interval((start, end)[top], f"band[{top}]", 0.0, np.pi / np.max(np.diff(t)) * (1 + 1e-12),
+                   closed=(False, True), detail="(up to the Nyquist frequency pi / dt of the "
+                   "largest step of timepts: above it the samples alias)")
     amplitude = as_positive_scalar(amplitude, "amplitude")
     method = as_choice(method, "method", SWEEPS)
     s = t - t[0]
@@ -312,7 +341,7 @@ def _band(band, dt):
     """`band` as ``0 < low < high <= pi / dt``, or an error naming `band`."""
     low, high = _pair(band, "band")
     as_in_interval(high, "band[1]", low, np.pi / dt * (1 + 1e-12), closed=(False, True),
-                   detail=" (above band[0], up to the Nyquist frequency pi / dt)")
+                   detail="(above band[0], up to the Nyquist frequency pi / dt)")
     return low, high
 
 

@@ -180,8 +180,8 @@ def frequency_domain_results(seed=SEED):
     >>> from unsteady_ss.paper.frequency_domain import frequency_domain_results
     >>> record = frequency_domain_results()
     >>> {k: round(v.damping, 3) for k, v in record.loes.items()}  # doctest: +NORMALIZE_WHITESPACE
-    {'quasisteady': 0.519, 'unsteady': 0.567, 'measured sweep': 0.578,
-     'measured multisine': 0.579}
+    {'quasisteady': 0.519, 'unsteady': 0.567, 'measured sweep': 0.577,
+     'measured multisine': 0.572}
     >>> record.design.best
     'multisine 1-12 rad/s'
     """
