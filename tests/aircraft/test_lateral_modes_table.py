@@ -104,3 +104,94 @@ def test_an_overdamped_dutch_roll_leaves_one_roll_subsidence_the_fastest():
     washed = us.lateral_modes_table(_yaw_damper(0.5, washout=1.0), airspeed=U, span=SPAN)
     assert washed.names().count("roll subsidence") == 1
     assert washed["roll subsidence"].natural_frequency > 8.0
+
+
+def _with_actuator(gain, bandwidth=20.0):
+    """The yaw damper ``rudder = gain r`` through a first-order actuator ``w/(s + w)``."""
+    plant = MODEL.statespace(outputs=["r"])
+    law = control.ss([], [], [], [[gain]], inputs=["r"], outputs=["command"], name="damper")
+    actuator = control.ss([[-bandwidth]], [[bandwidth]], [[1.0]], [[0.0]], inputs=["command"],
+                          outputs=["rudder"], states=["deflection"], name="actuator")
+    return control.interconnect([plant, law, actuator], inplist=["aileron"], outlist=["r"],
+                                inputs=["aileron"], outputs=["r"])
+
+
+def _numpy_modes(sys):
+    """Reference: numpy's eigen-analysis of the loop, written out here.
+
+    Per upper-half-plane eigenvalue: the scaled eigenvector's share in beta, p b/2U,
+    r b/2U, phi (2-norm), its beta-r share, and the participation (|w_ik v_ki|, W = V^-1)
+    of the four states; rigid-body when the participation is > 1/2 and the share > 1/10
+    (the documented rule, the constants' values written again).
+    """
+    labels = list(sys.state_labels)
+    index = [next(k for k, lab in enumerate(labels) if lab.endswith("_" + s) or lab == s)
+             for s in ("beta", "p", "r", "phi")]
+    values, vectors = np.linalg.eig(np.asarray(sys.A))
+    scale = np.ones(len(values))
+    scale[index[1]] = scale[index[2]] = SPAN / (2.0 * U)
+    part = np.abs(np.linalg.inv(vectors).T * vectors)
+    rows = []
+    for k, lam in enumerate(values):
+        if lam.imag < -1e-9:
+            continue
+        v = np.abs(vectors[:, k] * scale) ** 2
+        v /= v.sum()
+        taking = part[index, k].sum() / part[:, k].sum()
+        rigid = len(values) == 4 or (taking > 0.5 and v[index].sum() > 0.1)
+        rows.append((lam, v[index].sum(), v[index[0]] + v[index[2]], rigid))
+    return rows
+
+
+def _check_dutch_roll(table, rows):
+    """The table's Dutch roll is the rigid-body pair of most beta-r share, or absent."""
+    pairs = [r for r in rows if r[3] and r[0].imag > 1e-9]
+    if not pairs:
+        assert "Dutch roll" not in table.names()
+        return None
+    lam, share, _, _ = max(pairs, key=lambda r: r[2])
+    assert table["Dutch roll"].eigenvalue == pytest.approx(complex(lam), rel=1e-10)
+    assert table["Dutch roll"].rigid_body_share == pytest.approx(share, rel=1e-10)
+    return lam
+
+
+@pytest.mark.parametrize("case", ["open", "damper", 0.5, 1.0, 2.0, 100.0])
+def test_rigid_body_names_need_the_rigid_body_in_the_mode(case):
+    # A review's finding: with a 20 rad/s rudder actuator at gain 1, a 7.83 rad/s pair with
+    # a rigid-body share of 0.049 (participation 0.70: yaw rate and actuator) was named
+    # "Dutch roll", the loop's own states tested by participation only and the first pair
+    # always the Dutch roll. Reference: _numpy_modes, numpy's eigenvectors of each loop.
+    sys = {"open": MODEL.statespace(), "damper": _yaw_damper(0.2)}.get(case)
+    sys = _with_actuator(case) if sys is None else sys
+    table = us.lateral_modes_table(sys, airspeed=U, span=SPAN)
+    rows = _numpy_modes(sys)
+    assert len(table) == len(rows)
+    for lam, share, _, rigid in rows:
+        mode = min(table, key=lambda m: abs(m.eigenvalue - lam))
+        assert mode.eigenvalue == pytest.approx(complex(lam), rel=1e-10)
+        assert mode.rigid_body_share == pytest.approx(share, rel=1e-10)
+        assert (mode.name != "aerodynamic lag") == rigid, (case, lam, share, mode.name)
+    dutch = _check_dutch_roll(table, rows)
+    if case in ("open", "damper", 0.5):  # the Dutch roll of the root locus: 2.4 to 2.6 rad/s
+        assert 2.3 < abs(dutch) < 2.7
+    if case == 1.0:  # the reviewer's pair, now a loop's mode; the Dutch roll overdamped
+        loop_pair = [m for m in table if m.eigenvalue.imag > 0]
+        assert len(loop_pair) == 1 and loop_pair[0].name == "aerodynamic lag"
+        assert loop_pair[0].natural_frequency == pytest.approx(7.83, abs=0.01)
+        assert loop_pair[0].rigid_body_share < 0.06
+    if case in (2.0, 100.0):  # yaw rate and actuator: a fast pair, the airplane still
+        fast = max(table, key=lambda m: m.natural_frequency)
+        assert fast.name == "aerodynamic lag" and fast.rigid_body_share < 0.01
+        assert table.names().count("Dutch roll") == 1
+
+
+def test_the_unsteady_dutch_roll_survives_its_lag_states():
+    # The fin's lag and the sidewash delay's Pade states hold most of the Dutch roll's
+    # eigenvector (share 0.35) but not its participation (0.98): it stays the Dutch roll.
+    # Reference: the quasi-steady Dutch roll, which the fin's lags move by 2 % (0.051 of
+    # 2.40 rad/s).
+    unsteady = us.LateralModel(AC, "unsteady").modes()
+    dutch = unsteady["Dutch roll"]
+    assert 0.1 < dutch.rigid_body_share < 0.5
+    assert dutch.eigenvalue == pytest.approx(MODEL.modes()["Dutch roll"].eigenvalue, rel=5e-2)
+    assert unsteady.names().count("Dutch roll") == 1

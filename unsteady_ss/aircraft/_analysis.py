@@ -248,8 +248,10 @@ def lateral_modes_table(sys, *, airspeed=None, span=None):
     own too: a closed loop of a lateral model (a yaw damper,
     ``control.interconnect``), whose states ``beta, p, r, phi`` are found by
     their names' ending (``..._beta``). A mode the four states take part in
-    by half or less is an ``"aerodynamic lag"`` (the fin's lags, a delay's
-    Padé states, most of a loop's own states); a real mode between the
+    by half or less, or whose eigenvector they hold a tenth or less of, is an
+    ``"aerodynamic lag"`` (the fin's lags, a delay's Padé states, a loop's
+    washout or actuator; :data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE`,
+    :data:`~unsteady_ss.aircraft._lateral_modes.LAG_MOTION_SHARE`); a real mode between the
     spiral and the roll is ``"rigid-body"`` (a Dutch roll that a damper
     overdamps into two real roots: the table then has no ``"Dutch roll"``).
 

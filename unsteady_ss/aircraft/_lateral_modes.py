@@ -1,23 +1,30 @@
 """The lateral-directional modes: spiral, roll subsidence, Dutch roll; their approximations.
 
 Naming (``lateral_modes_of``): each eigenvalue of the state matrix is
-one mode (a complex pair once, by its upper member). The oscillatory pair with
-most sideslip and yaw in its eigenvector (states scaled ``beta``, ``p
-b/(2U)``, ``r b/(2U)``, ``phi``) is the ``"Dutch roll"`` (another pair, the
-coupled roll-spiral oscillation of some airplanes, ``"roll-spiral
-oscillation"``); of the real modes the fastest is the ``"roll
-subsidence"``, the slowest the ``"spiral"`` (a zero one, below
+one mode (a complex pair once, by its upper member). A mode's
+``rigid_body_share`` is its eigenvector's share in ``beta``, ``p b/(2U)``,
+``r b/(2U)``, ``phi`` (2-norm). A mode of a model with more states (the fin's
+lags, a delay's Padé states, a loop's filter or actuator) is the rigid
+body's only if those four states take part in it by more than
+:data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE` of its participation
+*and* by more than :data:`LAG_MOTION_SHARE` of its eigenvector; otherwise it
+is an ``"aerodynamic lag"``. The participation of state k in mode i is
+``|w_ik v_ki|`` over its sum over the states (``W = V^-1``, the left
+eigenvectors; Pérez-Arriaga, Verghese & Schweppe 1982), which no scaling of
+the states changes, whereas the lags' states (a delay's Padé states, copies
+of ``beta``) may dominate an eigenvector's norm: the unsteady Navion's Dutch
+roll has a share of 0.35 and a participation of 0.98. Participation alone
+cannot tell the mode of a yaw-rate loop and its actuator, though: the two
+states take part equally (0.50 to 0.70 with a 20 rad/s actuator at gains 1
+to 100) while the rigid body hardly moves (eigenvector shares 0.05 to 0). Of
+the rigid-body modes, the oscillatory pair with most sideslip and yaw in its
+eigenvector is the ``"Dutch roll"`` (another pair, the coupled roll-spiral
+oscillation of some airplanes, ``"roll-spiral oscillation"``); of the real
+modes the fastest is the ``"roll subsidence"``, the slowest the
+``"spiral"`` (a zero one, below
 :data:`~unsteady_ss.aircraft._modes.EIGENVALUE_RTOL`, is a neutral spiral:
 damping nan, time constant inf) and any between them ``"rigid-body"`` (the
-two real roots of a Dutch roll that a yaw damper overdamps; a loop's own
-state in which the four take part by more than half). A mode's ``rigid_body_share`` is its
-eigenvector's share in those four states. A mode of an unsteady model in
-whose eigenvalue the four states participate by half or less is an
-``"aerodynamic lag"`` (the fin's lags, the delays' Padé states): the
-participation of state k in mode i is ``|w_ik v_ki|`` over its sum over the
-states (``W = V^-1``, the left eigenvectors; Pérez-Arriaga, Verghese &
-Schweppe 1982), which no scaling of the states changes, whereas the lags'
-states (a delay's Padé states, say) may dominate an eigenvector's norm.
+two real roots of a Dutch roll that a yaw damper overdamps).
 
 The approximations (:func:`~unsteady_ss.lateral_approximations`), in the primed
 dimensional derivatives of the state matrix (``L'_x``, ``N'_x`` [1/s^2 per
@@ -37,12 +44,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._modes import EIGENVALUE_RTOL, Mode, ModeTable
+from ._modes import EIGENVALUE_RTOL, RIGID_BODY_SHARE, Mode, ModeTable
 
-__all__ = ["LATERAL_MODE_NAMES", "lateral_approximations_of", "lateral_modes_of"]
+__all__ = ["LAG_MOTION_SHARE", "LATERAL_MODE_NAMES", "lateral_approximations_of",
+           "lateral_modes_of"]
 
 #: The names of the lateral-directional modes.
 LATERAL_MODE_NAMES = ("spiral", "roll subsidence", "Dutch roll", "roll-spiral oscillation")
+#: A mode of a lateral model with more states whose eigenvector has this share
+#: or less in ``beta, p b/(2U), r b/(2U), phi`` is a lag's or a loop's own
+#: (its actuator moves, the airplane hardly does), however the states take
+#: part in it. Measured on the Navion's yaw dampers: at most 0.05 in such
+#: modes, at least 0.12 in rigid-body ones (0.35, the unsteady Dutch roll,
+#: 0.46, the Dutch roll with a 20 rad/s actuator at gain 0.5), so not
+#: :data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE`, which would lose both.
+LAG_MOTION_SHARE = 0.1
 
 
 def lateral_modes_of(a, index, airspeed, span):
@@ -61,9 +77,11 @@ def lateral_modes_of(a, index, airspeed, span):
     scale[index[1]] = scale[index[2]] = span / (2.0 * airspeed)
     values, vectors = np.linalg.eig(a)
     lags = [False] * len(values)
-    if a.shape[0] > len(index):  # participation of the rigid-body states in each mode
+    if a.shape[0] > len(index):  # participation and share of the rigid-body states
         part = np.abs(np.linalg.inv(vectors).T * vectors)
-        lags = np.sum(part[list(index)], axis=0) <= 0.5 * np.sum(part, axis=0)
+        moves = np.abs(vectors * scale[:, None]) ** 2
+        lags = ((np.sum(part[list(index)], axis=0) <= RIGID_BODY_SHARE * np.sum(part, axis=0))
+                | (np.sum(moves[list(index)], axis=0) <= LAG_MOTION_SHARE * np.sum(moves, axis=0)))
     rows = []
     for lam, vec, lag in zip(values, vectors.T, lags, strict=True):
         mag = abs(lam)

@@ -16,13 +16,19 @@ from ._longitudinal import RIGID_BODY_STATES
 from ._ranges import plausible
 from ._responses import checked_system
 
-__all__ = ["EIGENVALUE_RTOL", "LATERAL_STATES", "Mode", "ModeTable", "has_states", "modes_of",
-           "resolve_lateral_mode_arguments", "rigid_body_indices"]
+__all__ = ["EIGENVALUE_RTOL", "LATERAL_STATES", "Mode", "ModeTable", "RIGID_BODY_SHARE",
+           "has_states", "modes_of", "resolve_lateral_mode_arguments", "rigid_body_indices"]
 
 #: An eigenvalue below this magnitude [1/s] is zero (an integrator), and an
 #: imaginary part below this fraction of ``max(1, |lambda|)`` is rounding (a real
 #: mode): eigenvalues of these models are computed to ~1e-14.
 EIGENVALUE_RTOL = 1e-9
+#: A mode is the rigid body's (short period, phugoid; Dutch roll, roll, spiral)
+#: only if the four rigid-body states take part in it by more than this share:
+#: more than half of its scaled eigenvector (longitudinal), of its
+#: participation (lateral, :mod:`~unsteady_ss.aircraft._lateral_modes`);
+#: otherwise it is an ``"aerodynamic lag"`` (a lag's or a loop's own mode).
+RIGID_BODY_SHARE = 0.5
 #: Separators python-control puts between a subsystem's name and its signal's
 #: in an interconnection (``"Navion quasisteady_alpha"``), and ours (``"."``).
 _NAME_SEPARATORS = ("_", ".")
@@ -343,7 +349,7 @@ def _eigen_modes(a, scale, index):
         else:
             damping = float(-lam.real / mag)
             tau = float(-1.0 / lam.real) if lam.real != 0 else float("inf")
-            name = "rigid-body" if share > 0.5 else "aerodynamic lag"
+            name = "rigid-body" if share > RIGID_BODY_SHARE else "aerodynamic lag"
         modes.append([name, complex(lam) if abs(lam.imag) > EIGENVALUE_RTOL * max(1.0, mag)
                       else complex(lam.real), float(mag), damping, tau, share,
                       float(v[alpha] ** 2 + v[q] ** 2), float(v[u] ** 2)])
