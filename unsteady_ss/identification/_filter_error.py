@@ -199,7 +199,7 @@ from ._parameters import (
     refuse_clashes,
     state_bias_states,
 )
-from ._result import Iteration, state_bias_record
+from ._result import Iteration, estimate_table, state_bias_record
 from ._shaping import checked_process_noise, shaping_filters
 from ._statistics import Identifiability
 
@@ -343,6 +343,62 @@ class FilterErrorResult(Record, format="unsteady_ss.FilterErrorResult/3"):
 
     def __post_init__(self):
         object.__setattr__(self, "state_biases", state_bias_record(self.state_biases))
+
+    def fit_statistics(self):
+        """Return the table of the estimates: estimate, Cramér-Rao bound, its %, t-ratio, correlations.
+
+        The table of :meth:`OutputErrorResult.fit_statistics`, by the same
+        function, for the model parameters (and state-equation constants),
+        the shaping filters' parameters, the process noise ``F[state]`` and
+        the measurement noise ``R[output]`` (as ``sqrt(R_ii)``, whose bound
+        `std` holds). The bounds are the filter-error method's: from the
+        information matrix of the innovations, the Kalman filter's one-step
+        prediction errors ``nu_k = z_k - y(k|k-1)`` (Eq. 6), which are this
+        method's residuals (``diagnostics`` holds each output's fit of them:
+        RMS, Theil's U, whiteness). Initial states and output biases are not
+        in it (`std` has their bounds).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by name (the order of `std`); columns ``("estimate",
+            "")``, ``("std", "")``, ``("std_percent", "")`` (``100 std /
+            |estimate|``), ``("t_ratio", "")`` (``estimate / std``), then
+            ``("correlation", name)`` for every row.
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed.
+
+        See Also
+        --------
+        OutputErrorResult.fit_statistics : the same table of an output-error fit.
+        FitDiagnostics.to_pandas : the fit of each output's innovations.
+
+        Examples
+        --------
+        >>> import numpy as np, control, unsteady_ss as us
+        >>> t = np.arange(0.0, 20.0, 0.1)
+        >>> u = np.sign(np.sin(t))
+        >>> x = control.forced_response(control.ss(-1.0, 1.0, 1.0, 0.0), t, u).outputs
+        >>> data = us.FlightData(t, {"u": u}, {"x": x + 0.01 * np.cos(17 * t)})
+        >>> sys = lambda p: control.ss([[p["a"]]], [[1.0]], [[1.0]], [[0.0]], states=["x"],
+        ...                            inputs=["u"], outputs=["x"])
+        >>> fit = us.filter_error(sys, {"a": -0.5}, data, process_noise={"x": 0.1})
+        >>> table = fit.fit_statistics()
+        >>> table.index.tolist(), round(float(table.loc["a", ("estimate", "")]), 2)
+        (['a', 'F[x]', 'R[x]'], -1.0)
+        """
+        estimates = {**self.params, **{f"F[{k}]": v for k, v in self.process_noise.items()},
+                     **{f"R[{k}]": float(np.sqrt(v)) for k, v in self.noise_cov.items()}}
+        for shaping in self.input_noise.values():
+            estimates.update(shaping)
+        labels = list(self.std)
+        index = [i for i, k in enumerate(labels) if k in estimates]
+        names = [labels[i] for i in index]
+        return estimate_table(names, [estimates[k] for k in names], [self.std[k] for k in names],
+                              np.asarray(self.corr)[np.ix_(index, index)])
 
 
 @single_blas_thread

@@ -23,7 +23,7 @@ from ._diagnostics import FitDiagnostics
 from ._statistics import Identifiability
 
 __all__ = ["Iteration", "OutputErrorDiagnostics", "OutputErrorResult", "RESULT_FORMAT",
-           "state_bias_record"]
+           "estimate_table", "state_bias_record"]
 
 #: Format tag of the saved JSON, checked on loading.
 RESULT_FORMAT = "unsteady_ss.OutputErrorResult/1"
@@ -339,18 +339,27 @@ class OutputErrorResult(Record, format=RESULT_FORMAT):
         >>> float(table["correlation"].loc["a", "b"])
         -0.3
         """
-        pandas = optional_module("pandas")
         names = list(self.names)
-        estimate = np.array([self.params[k] for k in names], dtype=float)
-        std = np.array([self.std[k] for k in names], dtype=float)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            percent = 100.0 * std / np.abs(estimate)
-            ratio = estimate / std
-        columns = pandas.MultiIndex.from_tuples(
-            [("estimate", ""), ("std", ""), ("std_percent", ""), ("t_ratio", "")]
-            + [("correlation", k) for k in names])
-        return pandas.DataFrame(np.column_stack([estimate, std, percent, ratio, self.corr]),
-                                index=pandas.Index(names, name="parameter"), columns=columns)
+        return estimate_table(names, [self.params[k] for k in names],
+                              [self.std[k] for k in names], self.corr)
+
+
+def estimate_table(names, estimate, std, corr):
+    """The table of :meth:`OutputErrorResult.fit_statistics` (and the filter-error result's).
+
+    `names` (n), `estimate` and `std` (n), `corr` (n, n): of one fit, trusted.
+    """
+    pandas = optional_module("pandas")
+    estimate, std = np.asarray(estimate, dtype=float), np.asarray(std, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        percent = 100.0 * std / np.abs(estimate)
+        ratio = estimate / std
+    columns = pandas.MultiIndex.from_tuples(
+        [("estimate", ""), ("std", ""), ("std_percent", ""), ("t_ratio", "")]
+        + [("correlation", k) for k in names])
+    return pandas.DataFrame(np.column_stack([estimate, std, percent, ratio,
+                                             np.reshape(corr, (len(names), len(names)))]),
+                            index=pandas.Index(list(names), name="parameter"), columns=columns)
 
 
 def state_bias_record(value):
