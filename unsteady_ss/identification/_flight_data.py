@@ -36,6 +36,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import warnings
+
 import numpy as np
 
 from .._defaults import UNIFORM_SPACING_RTOL
@@ -53,8 +55,10 @@ from .._validation import (
 )
 from ._flight_plot import plot_flight_data
 from ._frames import frame_signals
+from ._signals import MIN_PIECE_SAMPLES, checked_time, time_pieces
 
-__all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT"]
+__all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT",
+           "flight_record"]
 
 #: Format tag of :meth:`FlightData.to_dict` (the lossless JSON of the record),
 #: checked by :meth:`FlightData.from_dict`.
@@ -384,7 +388,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
 
     @classmethod
     def from_dataframe(cls, frame, *, time=None, inputs, units=None, columns=None,
-                       time_resolution=None, initial_state=None, input_delays=None, trim=None):
+                       time_resolution=None, initial_state=None, input_delays=None, trim=None,
+                       gaps="refuse"):
         """Return the manoeuvre that a ``pandas.DataFrame`` holds (needs pandas, the "pandas" extra).
 
         The frame's columns are read as :func:`read_flight_data` reads a
@@ -468,10 +473,10 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         >>> us.FlightData.from_dataframe(data.to_pandas(), inputs=["elevator"]) == data
         True
         """
-        t, ins, outs = frame_signals(frame, time=time, inputs=inputs, units=units,
-                                     columns=columns, time_resolution=time_resolution)
-        return cls(t, ins, outs, initial_state=initial_state, input_delays=input_delays,
-                   trim=trim)
+        signals = frame_signals(frame, time=time, inputs=inputs, units=units, columns=columns,
+                                time_resolution=time_resolution, gaps=gaps)
+        return flight_record(*signals, gaps, stacklevel=3, initial_state=initial_state,
+                             input_delays=input_delays, trim=trim)
 
     def plot(self, ax=None):
         """Plot the inputs and the outputs against time, one panel each, and return what it drew.
@@ -588,3 +593,47 @@ def _initial_state(value):
         return ReadOnlyDict({name: as_finite_scalar(x, f"initial_state[{name!r}]")
                              for name, x in value.items()})
     return as_float_array(value, "initial_state", ndim=1)
+
+
+def flight_record(signals, inputs, time, where, resolution, gaps, *, stacklevel, **fields):
+    """The FlightData of a reader's `signals` (gaps ``"refuse"``), or its gap-free pieces.
+
+    `signals` is ``{signal: samples in SI}`` of every row (NaN where a
+    value is missing), `time` the time signal's name, `where` ``(column,
+    places)`` that name it and its rows in messages, `resolution` the
+    checked ``time_resolution``; `fields` the keywords of FlightData.
+    With ``"split"``, the list of FlightData of the stretches that
+    :func:`~._signals.time_pieces` cuts between the rows dropped (any value
+    non-finite) and the missing stamps, each as the record's columns, delays
+    and trim, the initial state the first's only (which must then start at
+    the record's first row). Pieces of fewer than :data:`MIN_PIECE_SAMPLES`
+    are dropped, warned `stacklevel` frames up (the user's call).
+    """
+    def data(rows, t, **given):
+        return FlightData(t, {k: signals[k][rows] for k in inputs},
+                          {k: v[rows] for k, v in signals.items() if k != time and k not in inputs},
+                          **{**fields, **given})
+
+    if gaps == "refuse":
+        return data(slice(None), checked_time(signals[time], *where, resolution))
+    rows = np.flatnonzero(np.logical_and.reduce([np.isfinite(v) for v in signals.values()]))
+    pieces = time_pieces(signals[time][rows], rows, *where, resolution) if rows.size else []
+    short = [t for (a, b), t in pieces if b - a < MIN_PIECE_SAMPLES]
+    if short:
+        spans = [f"{t[0]:g} s" if t.size == 1 else f"{t[0]:g} to {t[-1]:g} s" for t in short]
+        warnings.warn(f"{where[0]}: {len(short)} piece(s) between the record's gaps dropped, "
+                      f"shorter than {MIN_PIECE_SAMPLES} samples: {', '.join(spans[:10])}"
+                      f"{f' and {len(spans) - 10} more' if len(spans) > 10 else ''}",
+                      UserWarning, stacklevel=stacklevel)
+    kept = [(rows[a:b], t) for (a, b), t in pieces if b - a >= MIN_PIECE_SAMPLES]
+    if not kept:
+        raise ValueError(f"{where[0]}: no piece of {MIN_PIECE_SAMPLES} samples or more is left "
+                         f"between the record's gaps ({rows.size} of {signals[time].size} rows "
+                         "complete); nothing to estimate from")
+    if fields.get("initial_state") is not None and kept[0][0][0] != 0:
+        raise ValueError(f"initial_state is the state at the record's first row, but its first "
+                         f"piece starts at {where[1][kept[0][0][0]]} ({kept[0][1][0]:g} s), the "
+                         "rows before dropped: give that piece's initial state, or none "
+                         "(estimate=Nuisance(initial_state=True))")
+    return [data(r, t, **({} if j == 0 else {"initial_state": None}))
+            for j, (r, t) in enumerate(kept)]

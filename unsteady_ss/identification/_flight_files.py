@@ -65,15 +65,16 @@ import numpy as np
 from .._files import read_text
 from .._units import SIGNAL_UNITS
 from .._validation import as_choice, as_flag, as_positive_scalar, as_readable_file
-from ._flight_data import FlightData
+from ._flight_data import flight_record
 from ._hdf5_files import HDF5_SUFFIXES, read_hdf5_datasets
 from ._mat_files import read_mat_variables
 from ._signals import (
+    GAP_REPAIR,
+    GAPS,
     HEADER_UNIT_ALIASES,
     SIGNAL_DIMENSIONS,
     SUFFIX_UNITS,
     checked_mapping,
-    checked_time,
     column_factors,
     given_units,
     header_unit,
@@ -86,14 +87,11 @@ __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "SUFFIX_UNI
 DELIMITERS = (",", ";", "\t", "whitespace")
 #: Markers of a missing value that data systems and spreadsheets write (lower case): gaps.
 _MISSING = frozenset({"na", "n/a", "#n/a", "null", "none", "--", "-", "?", "missing"})
-#: How a record with NaN or a gap is made one the estimators take (their messages).
-_REPAIR = ("NaN and gaps must be repaired before estimation: interpolate over them, or cut the "
-           "record at them into manoeuvres, each a FlightData, estimated together")
 
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
                      header=True, units_row=False, time_resolution=None, initial_state=None,
-                     input_delays=None, trim=None):
+                     input_delays=None, trim=None, gaps="refuse"):
     """Read one manoeuvre from a CSV, whitespace-separated ASCII, MATLAB ``.mat`` or HDF5 file.
 
     Parameters
@@ -272,15 +270,16 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     header = as_flag(header, "header")
     units_row = as_flag(units_row, "units_row")
+    split = as_choice(gaps, "gaps", GAPS) == "split"
     declared, named = {}, {}  # the units an HDF5 file's attributes declare; a units row's
     if units_row and (not header or path.suffix.lower() in (".mat", *HDF5_SUFFIXES)):
         raise ValueError("units_row applies to a text file with a header (its line after the "
                          f"header); got {'header=False' if not header else path.name}")
     if path.suffix.lower() in (".mat", *HDF5_SUFFIXES):
         table, places, declared = _named_table(path, columns, delimiter, header,
-                                               path.suffix.lower() != ".mat")
+                                               path.suffix.lower() != ".mat", split)
     else:
-        table, places, row = _text_table(path, columns, delimiter, header, units_row)
+        table, places, row = _text_table(path, columns, delimiter, header, units_row, split)
         named = _with_row_units(columns, row, path.name, time)
     plain = {col: signal for col, signal in columns.items() if col not in declared}
     factors = column_factors(plain, {c: u for c, u in units.items() if c in plain}, time, header,
@@ -293,11 +292,9 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         path.suffix.lower(), "column")
     signals = _si_signals(f"of {path.name}", kind, table, columns, factors, places)
     time_col = next(col for col, s in columns.items() if s == time)
-    signals[time] = checked_time(signals[time], f"time column {time_col!r} of {path.name}",
-                                 places, time_resolution)
-    return FlightData(signals[time], {k: signals[k] for k in inputs},
-                      {k: v for k, v in signals.items() if k != time and k not in inputs},
-                      initial_state=initial_state, input_delays=input_delays, trim=trim)
+    return flight_record(signals, inputs, time, (f"time column {time_col!r} of {path.name}",
+                                                 places), time_resolution, gaps, stacklevel=3,
+                         initial_state=initial_state, input_delays=input_delays, trim=trim)
 
 
 def _si_signals(of_file, kind, table, columns, factors, places):
@@ -310,17 +307,19 @@ def _si_signals(of_file, kind, table, columns, factors, places):
         signals = {signal: table[:, c] * factors[col]
                    for c, (col, signal) in enumerate(columns.items())}
     for c, (col, signal) in enumerate(columns.items()):
-        if not np.isfinite(signals[signal]).all():  # the table is finite: the factor overflowed
-            k = int(np.argmin(np.isfinite(signals[signal])))
+        overflow = np.isfinite(table[:, c]) & ~np.isfinite(signals[signal])  # the factor's doing
+        if overflow.any():
+            k = int(np.argmax(overflow))
             raise ValueError(f"{kind} {col!r} {of_file} {places[k]} is "
                              f"{float(table[k, c]):g}, beyond float64's range once converted "
                              f"to SI (times {factors[col]:g})")
     return signals
 
 
-def _text_table(path, columns, delimiter, header, units_row=False):
+def _text_table(path, columns, delimiter, header, units_row=False, split=False):
     """The numbers of `columns` of a text file, the places (``"line 12"``) of its rows, and
-    ``{header name: unit}`` of a units row (empty without one).
+    ``{header name: unit}`` of a units row (empty without one); with `split`, a missing
+    value is NaN (:func:`_number`).
 
     A plain file (:func:`_plain_lines`) is parsed by numpy; any other, or
     any fault numpy's path meets, is read line by line (:func:`_rows`),
@@ -331,7 +330,7 @@ def _text_table(path, columns, delimiter, header, units_row=False):
     if plain is not None:
         names, raw, first, row = plain
         index = _column_index(columns, names, header, path.name, delimiter)
-        table = _plain_table(path, raw, first, delimiter, columns, index, names)
+        table = _plain_table(path, raw, first, delimiter, columns, index, names, split)
         if table is not None:  # no blank or comment line among the rows: consecutive lines
             return table, _Lines(range(first, first + len(table))), _row_units(names, row,
                                                                                path.name)
@@ -342,7 +341,7 @@ def _text_table(path, columns, delimiter, header, units_row=False):
             raise ValueError(f"{path.name} has no line after its header for units_row")
         row, rows = rows[0], rows[1:]
     index = _column_index(columns, names, header, path.name, delimiter)
-    table = _table(path, rows, columns, index, len(names) if header else None)
+    table = _table(path, rows, columns, index, len(names) if header else None, split)
     return table, _Lines([line for line, _ in rows]), _row_units(names, row, path.name)
 
 
@@ -410,8 +409,10 @@ class _Lines:
         return f"line {self.numbers[k]}"
 
 
-def _named_table(path, columns, delimiter, header, hdf5):
+def _named_table(path, columns, delimiter, header, hdf5, split=False):
     """The `columns` of a MAT or (`hdf5`) HDF5 file: the table, the places, the declared units.
+
+    A non-finite sample is refused, unless `split` (a gap, cut out by the caller).
 
     The places name the samples (``"sample 3"``); the units are those an
     HDF5 file's attributes declare (``{dataset: unit}``; none of a MAT file).
@@ -427,10 +428,10 @@ def _named_table(path, columns, delimiter, header, hdf5):
     values, declared = (read_hdf5_datasets(path, list(columns)) if hdf5
                         else (read_mat_variables(path, list(columns)), {}))
     table = np.column_stack([values[c] for c in columns])
-    if not np.isfinite(table).all():  # as a text file's fields (_number), by name and sample
+    if not split and not np.isfinite(table).all():  # as a text file's fields (_number)
         k, c = np.argwhere(~np.isfinite(table))[0]
         raise ValueError(f"{what} {list(columns)[c]!r} of {path.name} sample {k + 1} is "
-                         f"{float(table[k, c])}, not a finite number ({_REPAIR})")
+                         f"{float(table[k, c])}, not a finite number ({GAP_REPAIR})")
     return table, [f"sample {k}" for k in range(1, table.shape[0] + 1)], declared
 
 
@@ -527,14 +528,15 @@ def _plain_lines(path, delimiter, header, units_row=False):
     return (names, raw, number, row) if _PLAIN[raw].all() else None
 
 
-def _plain_table(path, raw, first, delimiter, columns, index, names):
+def _plain_table(path, raw, first, delimiter, columns, index, names, split=False):
     """The numbers of `columns` in the plain rows by numpy, or None for any fault.
 
     `raw` holds the rows' bytes, from line `first` of the file at `path`.
 
     Every line must hold as many fields as the header (the first line
     without one), more than the columns' largest index, be shorter than
-    csv's field size limit, and every field read must be a finite number;
+    csv's field size limit, and every field read must be a finite number (a
+    number, with `split`);
     a blank line, of one field or none, fails (the columns are three at
     least).
     """
@@ -557,11 +559,12 @@ def _plain_table(path, raw, first, delimiter, columns, index, names):
                            encoding="utf-8-sig")
     except (ValueError, OSError):
         return None
-    return table if np.isfinite(table).all() else None
+    return table if split or np.isfinite(table).all() else None
 
 
-def _table(path, rows, columns, index, width):
-    """The numbers of `columns` in every row; `width`: the header's fields (None: no header)."""
+def _table(path, rows, columns, index, width, split=False):
+    """The numbers of `columns` in every row; `width`: the header's fields (None: no header);
+    a missing value NaN with `split` (:func:`_number`)."""
     header = width is not None
     width = width if header else len(rows[0][1]) if rows else 0
     table = np.empty((len(rows), len(columns)))
@@ -571,7 +574,7 @@ def _table(path, rows, columns, index, width):
                              f"{'header has' if header else 'first row has'} {width} and the "
                              f"columns need {max(index.values()) + 1}")
         for c, col in enumerate(columns):
-            table[r, c] = _number(fields[index[col]], col, line, path.name)
+            table[r, c] = _number(fields[index[col]], col, line, path.name, split)
     return table
 
 
@@ -644,8 +647,9 @@ def _column_index(columns, names, header, file_name, delimiter):
     return {c: c for c in columns}
 
 
-def _number(field, column, line, name):
-    """A field as a finite float, or ValueError naming the column and line."""
+def _number(field, column, line, name, split=False):
+    """A field as a finite float, or ValueError naming the column and line; with `split`, a
+    missing value (empty, a marker of :data:`_MISSING`, NaN or inf) is NaN."""
     try:  # float() also reads "1_0" as 10: a digit separator is no number of a record
         value = None if "_" in field else float(field)
     except ValueError:
@@ -653,10 +657,12 @@ def _number(field, column, line, name):
     if value is None and field.strip() and field.strip().lower() not in _MISSING:  # a word
         raise ValueError(f"column {column!r} of {name} line {line} is {field.strip()!r}, not a "
                          "number (a row of units? read it with units_row=True)")
+    if split and (value is None or not np.isfinite(value)):
+        return np.nan
     if value is None or not np.isfinite(value):
         marker = field.strip()
         what = ("is empty" if not marker else f"is {marker!r}, a missing value" if value is None
                 else f"is {marker!r}, not a finite number")
-        raise ValueError(f"column {column!r} of {name} line {line} {what} ({_REPAIR})")
+        raise ValueError(f"column {column!r} of {name} line {line} {what} ({GAP_REPAIR})")
     return value
 

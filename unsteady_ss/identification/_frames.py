@@ -14,8 +14,8 @@ from collections.abc import Mapping
 import numpy as np
 
 from .._optional import optional_module
-from .._validation import as_instance, as_positive_scalar
-from ._signals import checked_mapping, checked_time, column_factors, given_units
+from .._validation import as_choice, as_instance, as_positive_scalar
+from ._signals import GAP_REPAIR, GAPS, checked_mapping, column_factors, given_units
 
 __all__ = ["FRAME_KINDS", "UNNAMED_INDEX", "frame_signals"]
 
@@ -29,15 +29,19 @@ UNNAMED_INDEX = "index"
 _TIME = "time"
 
 
-def frame_signals(frame, *, time, inputs, units, columns, time_resolution):
-    """Return ``(time, {input: samples}, {output: samples})`` of `frame`, in SI.
+def frame_signals(frame, *, time, inputs, units, columns, time_resolution, gaps):
+    """Return ``({signal: samples in SI}, inputs, time signal, (column, places), resolution)``.
 
-    The arguments are those of :meth:`unsteady_ss.FlightData.from_dataframe`.
+    The arguments are those of :meth:`unsteady_ss.FlightData.from_dataframe`;
+    the time signal is its column of the frame's time, `column` names it in
+    messages, `places` its rows. A non-finite value is refused unless
+    `gaps` is ``"split"`` (then NaN, cut out by :func:`flight_record`).
     """
     pandas = optional_module("pandas")
     as_instance(frame, "frame", pandas.DataFrame, "a pandas.DataFrame")
     if time_resolution is not None:
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
+    split = as_choice(gaps, "gaps", GAPS) == "split"
     labels = _flat_labels(frame, inputs)
     if frame.columns.duplicated().any() or len(set(labels)) != len(labels):
         twice = next(k for k in labels if labels.count(k) > 1)
@@ -68,11 +72,9 @@ def frame_signals(frame, *, time, inputs, units, columns, time_resolution):
     factors = column_factors(mapping, given_units(mapping, units, _TIME), _TIME)
     if frame.shape[0] < 3:
         raise ValueError(f"frame has {frame.shape[0]} rows; a manoeuvre needs at least 3")
-    signals = {s: _numbers(data[k], k, frame.index) * factors[k] for k, s in mapping.items()}
-    signals[_TIME] = checked_time(signals[_TIME], f"time column {time_label!r}",
-                                  [f"row {k}" for k in range(frame.shape[0])], time_resolution)
-    return (signals[_TIME], {k: signals[k] for k in inputs},
-            {k: v for k, v in signals.items() if k != _TIME and k not in inputs})
+    signals = {s: _numbers(data[k], k, frame.index, split) * factors[k]
+               for k, s in mapping.items()}
+    return (signals, inputs, _TIME, (f"time column {time_label!r}", _Rows()), time_resolution)
 
 
 def _flat_labels(frame, inputs):
@@ -97,8 +99,16 @@ def _flat_labels(frame, inputs):
     return names
 
 
-def _numbers(values, label, index):
-    """A column (or the index) as floats, or ValueError naming it and the row at fault."""
+class _Rows:
+    """``"row k"`` of each row of a frame, written only when a message names one."""
+
+    def __getitem__(self, k):
+        return f"row {k}"
+
+
+def _numbers(values, label, index, split=False):
+    """A column (or the index) as floats, or ValueError naming it and the row at fault (a
+    non-finite value too, unless `split`)."""
     array = np.asarray(values)
     if array.dtype.kind not in "iuf":
         what = ("times of day: subtract the start and give seconds" if array.dtype.kind in "mM"
@@ -106,10 +116,9 @@ def _numbers(values, label, index):
         raise ValueError(f"frame column {label!r} must hold real numbers; it holds {what}")
     array = array.astype(float)
     bad = ~np.isfinite(array)
-    if bad.any():
+    if bad.any() and not split:
         k = int(np.argmax(bad))
         at = getattr(index[k], "item", lambda: index[k])()  # a numpy scalar as a plain number
         raise ValueError(f"frame column {label!r} row {k} (index {at!r}) is "
-                         f"{float(array[k])!r}, not a finite number (NaN and gaps must be "
-                         "repaired before estimation)")
+                         f"{float(array[k])!r}, not a finite number ({GAP_REPAIR})")
     return array

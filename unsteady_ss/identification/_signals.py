@@ -16,8 +16,27 @@ from .._defaults import UNIFORM_SPACING_RTOL
 from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
 from .._validation import as_choice, as_instance, as_names, float_resolution
 
-__all__ = ["HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "SUFFIX_UNITS", "check_dimension",
-           "checked_mapping", "checked_time", "column_factors", "given_units", "header_unit"]
+__all__ = ["GAPS", "GAP_REPAIR", "GAP_STEPS", "HEADER_UNIT_ALIASES", "MIN_PIECE_SAMPLES",
+           "SIGNAL_DIMENSIONS", "SUFFIX_UNITS", "check_dimension", "checked_mapping", "checked_time", "column_factors",
+           "given_units", "header_unit", "time_pieces"]
+
+#: What the readers do with a record's gaps (a NaN or missing marker, a missing stamp):
+#: ``"refuse"`` it, or ``"split"`` the record at them into gap-free pieces.
+GAPS = ("refuse", "split")
+
+#: How a record with NaN or a gap is made one the estimators take (the readers' messages).
+GAP_REPAIR = ("NaN and gaps must be repaired before estimation: interpolate over them, or read "
+              "the record with gaps='split', cut at them into manoeuvres estimated together")
+
+#: With ``gaps="split"``, a step of the time of this many median steps or more is a gap
+#: (missing stamps; 2 steps and more nominally); a shorter step off the interval is a jitter,
+#: refused as without.
+GAP_STEPS = 1.5
+
+#: With ``gaps="split"``, the fewest samples of a piece kept: shorter ones (a sensor
+#: flickering between dropouts) carry little beyond their own initial state, and are
+#: dropped with a warning. Above FlightData's 3.
+MIN_PIECE_SAMPLES = 10
 
 #: Spellings of units in header names (``"AOA [degrees]"``, ``"TIME_MSEC"``),
 #: lower case, to their keys of :data:`SIGNAL_UNITS`; ``"dps"``: degrees per
@@ -279,16 +298,55 @@ def checked_time(t, column, places, resolution):
     (:func:`~unsteady_ss._validation.float_resolution`: 2.4e-7 s steps at
     1.7e9 s, Unix time), as FlightData does.
     """
+    h = _steps(t, column, places.__getitem__)
+    return _uniform(t, column, places.__getitem__, resolution, h, np.ones(h.size, bool),
+                    [0, t.size])[0]
+
+
+def time_pieces(t, rows, column, places, resolution):
+    """``[(start, stop)]`` of the gap-free stretches of `t` and their times, on one interval.
+
+    `t` holds the finite stamps of the rows `rows` (indices into `places`,
+    increasing) of a record. A stretch ends where a row is missing or the
+    step is :data:`GAP_STEPS` times the median step or more (a missing
+    stamp); every other step must be the record's interval, the mean of
+    these steps, to the tolerance of :func:`checked_time`, which refuses
+    as it does. With `resolution`, the times of every stretch are its first
+    stamp plus multiples of that interval, each stamp within `resolution`.
+    The stretches index `t`.
+    """
+    def place(k):  # the name of stamp k
+        return places[rows[k]]
+
+    h = _steps(t, column, place)
+    regular = np.diff(rows) == 1
+    if regular.any():
+        regular &= h < GAP_STEPS * np.median(h[regular])
+    bounds = [0, *(np.flatnonzero(~regular) + 1), t.size]
+    if not regular.any():  # single stamps, each too short to be a piece: no interval to check
+        return [((a, b), t[a:b]) for a, b in zip(bounds, bounds[1:])]
+    times = _uniform(t, column, place, resolution, h, regular, bounds)
+    return [((a, b), times_ab) for a, b, times_ab in zip(bounds, bounds[1:], times)]
+
+
+def _steps(t, column, place):
+    """The steps of `t`, finite and > 0, or ValueError naming (``place(k)``) the first that is not."""
     with np.errstate(over="ignore", invalid="ignore"):
         h = np.diff(t)
     if not np.isfinite(h).all():  # steps beyond float64: from -1.7e308 to 1.7e308
         k = int(np.argmin(np.isfinite(h)))
-        raise ValueError(f"{column}: the step to {places[k + 1]} is beyond float64's range")
+        raise ValueError(f"{column}: the step to {place(k + 1)} is beyond float64's range")
     if np.any(h <= 0):
         k = int(np.argmax(h <= 0))
-        raise ValueError(f"{column} must increase: {places[k + 1]} has "
+        raise ValueError(f"{column} must increase: {place(k + 1)} has "
                          f"{float(t[k + 1])!r} after {float(t[k])!r}")
-    mean = float(h.mean())
+    return h
+
+
+def _uniform(t, column, place, resolution, h, regular, bounds):
+    """The times of each stretch ``t[a:b]`` of `bounds`, whose `regular` steps `h` must be one
+    interval (their mean) to the tolerance; with `resolution`, t[a] plus multiples of it."""
+    mean = float(h[regular].mean())
     if (floor := float_resolution(t)) > mean / 2:
         raise ValueError(f"{column}: float64 holds its stamps (up to "
                          f"{float(np.max(np.abs(t))):g} s) to {floor:g} s only, more than half "
@@ -299,21 +357,24 @@ def checked_time(t, column, places, resolution):
                          f"interval of {column} ({mean:g} s): it would hide a "
                          "missing sample")
     tol, what = _tolerance(mean, floor, resolution)
-    off = np.abs(h - mean) > tol
+    off = regular & (np.abs(h - mean) > tol)
     if np.any(off):
         k = int(np.argmax(off))
         raise ValueError(f"{column} must be uniformly spaced (to {what}; mean "
-                         f"spacing {mean:g} s): the step to {places[k + 1]} is {h[k]:g} s "
+                         f"spacing {mean:g} s): the step to {place(k + 1)} is {h[k]:g} s "
                          "(a gap or a jitter in the record?)")
+    pieces = list(zip(bounds, bounds[1:]))
     if resolution is None:
-        return t
-    # the stamps as rounded in the file: t0 + k (t_end - t0) / (N - 1), within two
-    # float64 resolutions of the exact grid for Unix time too (t_end - t0 is exact)
-    uniform = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))
+        return [t[a:b] for a, b in pieces]
+    # the stamps as rounded in the file: t0 + k (t_end - t0) / (N - 1), of several stretches
+    # their spans and steps summed; within two float64 resolutions of the exact grid for
+    # Unix time too (t_end - t0 is exact)
+    step = sum(float(t[b - 1] - t[a]) for a, b in pieces) / sum(b - a - 1 for a, b in pieces)
+    uniform = np.concatenate([t[a] + np.arange(b - a) * step for a, b in pieces])
     off = np.abs(uniform - t) > tol
     if np.any(off):
         k = int(np.argmax(off))
-        raise ValueError(f"{column}: the stamp {float(t[k])!r} at {places[k]} is "
+        raise ValueError(f"{column}: the stamp {float(t[k])!r} at {place(k)} is "
                          f"{abs(uniform[k] - t[k]):g} s from its uniform time {uniform[k]:g} s, "
                          f"more than time_resolution {resolution:g} s (a missing sample?)")
-    return uniform
+    return [uniform[a:b] for a, b in pieces]
