@@ -429,11 +429,26 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         trim : dict of str -> float, optional
             As in :func:`read_flight_data`: ``{signal name: recorded value
             at trim}`` in SI units, after the conversion, subtracted.
+        gaps : {"refuse", "split"}
+            As in :func:`read_flight_data` (its notes): ``"refuse"``
+            (default) refuses a NaN (or inf) and a missing time stamp;
+            ``"split"`` drops the rows with a value missing in a column
+            read and cuts the frame there and at the missing stamps into
+            its gap-free pieces, on one sample interval, pieces of fewer
+            than 10 samples dropped with a warning, `initial_state` the
+            first piece's.
 
         Returns
         -------
-        FlightData
-            In SI units, less the trim.
+        FlightData or list of FlightData
+            In SI units, less the trim; with ``gaps="split"``, one per
+            gap-free piece, in order.
+
+        Warns
+        -----
+        UserWarning
+            With ``gaps="split"``, naming the time spans of the pieces
+            dropped as too short.
 
         Raises
         ------
@@ -450,7 +465,10 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
             an input and an output of :meth:`to_pandas` (a signal name
             twice);
             fewer than three rows, a time not uniformly spaced; two-level
-            columns whose kinds disagree with `inputs`.
+            columns whose kinds disagree with `inputs`. With
+            ``gaps="split"``: no piece long enough left, or an
+            `initial_state` given when the first row is not in the first
+            piece.
 
         See Also
         --------
@@ -472,6 +490,15 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         (0.02, 0.017453)
         >>> us.FlightData.from_dataframe(data.to_pandas(), inputs=["elevator"]) == data
         True
+
+        A frame with a row of NaN, cut there into its two pieces:
+
+        >>> t = np.arange(30) * 0.02
+        >>> frame = pd.DataFrame({"de": np.sin(t), "q": np.cos(t)}, index=pd.Index(t, name="t"))
+        >>> frame.iloc[14] = np.nan
+        >>> [p.time.size for p in us.FlightData.from_dataframe(frame, inputs=["de"],
+        ...                                                    gaps="split")]
+        [14, 15]
         """
         signals = frame_signals(frame, time=time, inputs=inputs, units=units, columns=columns,
                                 time_resolution=time_resolution, gaps=gaps)

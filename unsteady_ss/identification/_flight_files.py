@@ -5,7 +5,9 @@ converts their units to SI (:data:`unsteady_ss._units.SIGNAL_UNITS`: deg,
 deg/s, ft, ft/s, kt, g, ...), checks the record (numbers throughout, no NaN,
 every row complete, at least three samples, uniform sampling) and returns a
 :class:`~unsteady_ss.FlightData`. Every error names the file and
-the column (and the line or sample) at fault.
+the column (and the line or sample) at fault. With ``gaps="split"`` a
+record with missing values or time stamps is cut into its gap-free pieces
+instead, a list of FlightData (:func:`read_flight_data`'s notes).
 
 Units
 -----
@@ -168,12 +170,28 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         from the signal's samples (:class:`~unsteady_ss.FlightData`'s
         `trim`; the signs are those of the module's notes on units). E.g.
         ``{"n_z": 1.0}`` for a total load factor.
+    gaps : {"refuse", "split"}
+        What a gap does: a row with a value missing in a column read (NaN
+        or inf, an empty field, a data system's marker: ``NA``, ``#N/A``,
+        ``null``, ``--``, ...; a non-finite sample of a MAT or HDF5 file)
+        or a missing time stamp (a step of ``GAP_STEPS`` = 1.5 median
+        steps or more). ``"refuse"`` (default): refused, naming the column
+        and line. ``"split"``: such rows are dropped and the record is cut
+        there into its gap-free pieces, returned as a list of FlightData
+        (the notes below).
 
     Returns
     -------
-    FlightData
+    FlightData or list of FlightData
         The signals by their model names, in SI units, less the trim; the
         outputs are the signals read that are neither `time` nor `inputs`.
+        With ``gaps="split"``, one FlightData per gap-free piece, in order.
+
+    Warns
+    -----
+    UserWarning
+        With ``gaps="split"``, naming the time spans of the pieces dropped
+        as shorter than ``MIN_PIECE_SAMPLES`` (10) samples.
 
     Raises
     ------
@@ -199,7 +217,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         real numeric vector (bool, enumerated, string, complex, compound,
         2-D) or of another length, one stored short of its declared
         shape (never written), virtual or in external raw files, a units
-        attribute that is no string or that contradicts the name's.
+        attribute that is no string or that contradicts the name's. With
+        ``gaps="split"``: no piece of 10 samples or more left, or an
+        `initial_state` given when the record's first row is not in the
+        first piece.
     TypeError
         For arguments of the wrong type.
     ImportError
@@ -211,6 +232,25 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     FlightData : the record returned (and its lossless JSON file).
     FlightData.from_dataframe : the same record from a pandas DataFrame.
     output_error : estimates a model's parameters from the manoeuvres read.
+
+    Notes
+    -----
+    With ``gaps="split"`` the pieces are the stretches between the rows
+    dropped and the missing stamps. They keep the columns, units, trim and
+    `input_delays` of the record, and share its one sample interval: the
+    mean of the steps within the pieces, every step within the tolerance
+    that ``"refuse"`` applies to a whole record (`time_resolution`, or
+    1e-9 relative), so that a jitter or a short step is refused as it is
+    without; with `time_resolution`, each piece's times are its first
+    stamp plus multiples of that interval. A record without gaps gives
+    ``[read_flight_data(...)]``. An `initial_state` is the state at the
+    record's first row: it goes to the first piece, and is refused when
+    that row was dropped (or its piece was too short), since it would be
+    the state at another time. The other pieces start mid-manoeuvre, not
+    at rest: estimate their initial states
+    (``output_error(..., estimate=Nuisance(initial_state=True))``) unless
+    they do start at rest. Each piece must be longer than the input
+    delays (FlightData refuses one that is not, naming the delay).
 
     Examples
     --------
@@ -261,6 +301,18 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     ...                            inputs=["elevator"], trim={"n_z": 1.0})
     >>> data.outputs["n_z"].tolist(), dict(data.trim)
     ([0.0, 0.0, 0.25], {'n_z': 1.0})
+
+    A record with a dropout (``NA``) and a missing time stamp, cut into
+    its three gap-free pieces, to be estimated together:
+
+    >>> lines = [f"{x:.2f},{np.sin(x):.4f},{0.1 * x:.4f}" for x in np.arange(40) * 0.05]
+    >>> lines[12] = "0.60,NA,0.0600"  # the elevator's sample dropped out
+    >>> del lines[26]                 # the data system missed a sample
+    >>> _ = path.write_text("t,de,q\\n" + "\\n".join(lines) + "\\n")
+    >>> pieces = us.read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"},
+    ...                              inputs=["elevator"], gaps="split")
+    >>> [(float(p.time[0]), float(p.time[-1]), p.time.size) for p in pieces]
+    [(0.0, 0.55, 12), (0.65, 1.25, 13), (1.35, 1.95, 13)]
     >>> folder.cleanup()
     """
     path = as_readable_file(path, "path")
