@@ -659,7 +659,9 @@ def _v_read_flight_data(d):
     path.write_text(sep.join(["t", "de", "q"]) + "\n" + "\n".join(rows) + "\n")
     return {"path": path, "columns": {"t": "time", "de": "elevator", "q": "q"},
             "inputs": ["elevator"], "units": d(st.sampled_from([None, {"q": "deg/s"}])),
-            "trim": d(st.sampled_from([None, {"q": 1.0}]))}
+            "trim": d(st.sampled_from([None, {"q": 1.0}])),
+            # a record shorter than a piece's fewest samples is all gap: refused with a warning
+            "gaps": d(st.sampled_from(["refuse", "split"])) if n >= 10 else "refuse"}
 
 
 def _v_output_error(d):

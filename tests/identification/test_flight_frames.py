@@ -210,3 +210,54 @@ def test_from_dataframe_time_resolution_takes_rounded_stamps_as_uniform():
     for bad, error in ((-1.0, ValueError), (0.0, ValueError), ("1 ms", TypeError)):
         with pytest.raises(error, match="time_resolution"):
             FlightData.from_dataframe(frame, time="t", inputs=["elevator"], time_resolution=bad)
+
+
+def test_from_dataframe_gaps_split_cuts_at_nan_rows_and_missing_stamps():
+    # the reference: the arrays the frame was made of, sliced by numpy where the test cut it
+    t = np.arange(60) * 0.025
+    de, alpha, alt = 2.0 * np.sin(3 * t), 4.0 + np.cos(2 * t), 5000.0 + 10 * t
+
+    def frame():
+        return pd.DataFrame({"t": t, "de": de, "AOA [deg]": alpha, "alt": alt})
+
+    gappy = frame()
+    gappy.loc[12, "alt"] = np.nan
+    gappy.loc[25, "t"] = np.nan  # a row without its time stamp
+    gappy = gappy.drop(index=[40, 41])  # two missing stamps
+    kwargs = dict(time="t", inputs=["elevator"], columns={"de": "elevator", "AOA [deg]": "alpha",
+                                                          "alt": "h"},
+                  units={"de": "deg", "alt": "ft"}, trim={"h": 1524.0})
+    pieces = FlightData.from_dataframe(gappy, gaps="split", initial_state={"alpha": 0.01},
+                                       **kwargs)
+    whole = FlightData.from_dataframe(frame(), **kwargs)
+    slices = [slice(0, 12), slice(13, 25), slice(26, 40), slice(42, 60)]
+    assert [p.time.size for p in pieces] == [12, 12, 14, 18]
+    for piece, s in zip(pieces, slices, strict=True):
+        np.testing.assert_array_equal(piece.time, t[s])
+        np.testing.assert_array_equal(piece.inputs["elevator"], whole.inputs["elevator"][s])
+        np.testing.assert_array_equal(piece.outputs["h"], whole.outputs["h"][s])
+        np.testing.assert_allclose(piece.inputs["elevator"], np.radians(de[s]), rtol=1e-15)
+        np.testing.assert_allclose(piece.outputs["alpha"], np.radians(alpha[s]), rtol=1e-15)
+        np.testing.assert_allclose(piece.outputs["h"], alt[s] * 0.3048 - 1524.0, rtol=0,
+                                   atol=1e-12)
+        assert piece.trim == {"h": 1524.0}
+    assert [p.initial_state for p in pieces] == [{"alpha": 0.01}, None, None, None]
+
+
+def test_from_dataframe_gaps_split_warns_of_short_pieces_and_refuses_a_bad_value():
+    frame = _frame()
+    frame.loc[12, "de"] = np.inf
+    frame = frame.drop(index=[30])
+    with pytest.warns(UserWarning, match=r"time column 't': 1 piece\(s\) .* shorter than 10 "
+                      r"samples: 0\.775 to 0\.975 s$") as caught:
+        pieces = FlightData.from_dataframe(frame, time="t", inputs=["de"], gaps="split")
+    assert caught[0].filename == __file__
+    assert [(p.time[0], p.time.size) for p in pieces] == [(0.0, 12), (T[13], 17)]
+    with pytest.raises(ValueError, match=r"gaps must be one of 'refuse', 'split'; got 'cut'"):
+        FlightData.from_dataframe(frame, time="t", inputs=["de"], gaps="cut")
+    with pytest.raises(ValueError, match=r"row 12 \(index 12\) is inf, not a finite number "
+                                         r"\(.*gaps='split'"):
+        FlightData.from_dataframe(frame, time="t", inputs=["de"])
+    # a frame without gaps, split, is the frame's record
+    assert FlightData.from_dataframe(_frame(), time="t", inputs=["de"], gaps="split") == [
+        FlightData.from_dataframe(_frame(), time="t", inputs=["de"])]

@@ -389,3 +389,195 @@ def test_read_flight_data_a_quoted_header_over_plain_rows_is_read(tmp_path):
                             inputs=["elevator"])
     np.testing.assert_array_equal(data.time, [0.0, 0.1, 0.2, 0.3])
     np.testing.assert_array_equal(data.outputs["q"], [2.0] * 4)
+
+
+# gaps="split": the pieces are compared with numpy slices of the arrays the test wrote (as
+# the clean record reads them, or converted by hand), the record's rows dropped and cut by hand
+
+def _rows(table):
+    return [",".join(repr(float(x)) for x in row) for row in table]
+
+
+def _clean_table():
+    return np.column_stack([T, DE_DEG, ALPHA_DEG, Q_DEGS, V_KT, H_FT, NZ_G])
+
+
+def _assert_pieces(pieces, whole, slices):
+    """Each piece is `whole` (the record without gaps, read) sliced: bit for bit."""
+    assert [p.time.size for p in pieces] == [s.stop - s.start for s in slices]
+    for piece, s in zip(pieces, slices, strict=True):
+        np.testing.assert_array_equal(piece.time, whole.time[s])
+        for kind in ("inputs", "outputs"):
+            got, ref = getattr(piece, kind), getattr(whole, kind)
+            assert list(got) == list(ref)
+            for k in ref:
+                np.testing.assert_array_equal(got[k], ref[k][s])
+
+
+def test_gaps_split_cuts_a_csv_at_nan_rows_and_a_missing_stamp(tmp_path):
+    rows = _rows(_clean_table())
+    rows[12] = rows[12].replace(repr(float(Q_DEGS[12])), "nan")
+    rows[13] = rows[13].replace(repr(float(ALPHA_DEG[13])), "NA")  # two rows dropped, one cut
+    del rows[30]  # a missing stamp: the step from T[29] to T[31] is two intervals
+    kwargs = dict(inputs=["elevator"], units=UNITS, trim={"a_z": 9.80665},
+                  input_delays={"elevator": 0.04})
+    pieces = read_flight_data(_write(tmp_path / "gaps.csv", rows=rows), COLUMNS, gaps="split",
+                              initial_state={"alpha": 0.07}, **kwargs)
+    whole = read_flight_data(_write(tmp_path / "clean.csv"), COLUMNS, **kwargs)
+    _assert_pieces(pieces, whole, [slice(0, 12), slice(14, 30), slice(31, 50)])
+    # and by hand: the written degrees and knots in SI, the trim off
+    np.testing.assert_allclose(pieces[1].outputs["q"], np.radians(Q_DEGS[14:30]), rtol=1e-15)
+    np.testing.assert_allclose(pieces[2].outputs["u"], V_KT[31:] * 1852 / 3600, rtol=1e-15)
+    np.testing.assert_allclose(pieces[2].outputs["a_z"], (NZ_G[31:] - 1.0) * 9.80665,
+                               rtol=1e-13, atol=1e-15)
+    assert all(p.trim == {"a_z": 9.80665} and p.input_delays == {"elevator": 0.04}
+               for p in pieces)
+    assert [p.initial_state for p in pieces] == [{"alpha": 0.07}, None, None]
+    # one interval, to the 1e-9 of uniform steps (the stamps as written are kept)
+    assert np.ptp([p.dt for p in pieces]) <= 1e-9 * 0.02 and abs(pieces[0].dt - 0.02) <= 1e-15
+    # a record without gaps, split, is the record
+    assert read_flight_data(_write(tmp_path / "clean.csv"), COLUMNS, gaps="split",
+                            **kwargs) == [whole]
+
+
+@pytest.mark.parametrize("marker", ["NA", "n/a", "#N/A", "null", "None", "--", "-", "?",
+                                    "missing", "", "  ", "nan", "inf", "-inf", "1e999"])
+def test_gaps_split_drops_a_row_with_any_missing_marker(tmp_path, marker):
+    rows = _rows(_clean_table())
+    fields = rows[20].split(",")
+    fields[3] = marker  # Q
+    rows[20] = ",".join(fields)
+    pieces = read_flight_data(_write(tmp_path / "m.csv", rows=rows), COLUMNS,
+                              inputs=["elevator"], gaps="split")
+    whole = read_flight_data(_write(tmp_path / "clean.csv"), COLUMNS, inputs=["elevator"])
+    _assert_pieces(pieces, whole, [slice(0, 20), slice(21, 50)])
+
+
+def test_gaps_split_the_time_column_missing_and_whitespace_files(tmp_path):
+    # a row without its stamp is dropped like any other; a whitespace file alike
+    table = _clean_table()
+    rows = [("   ".join(repr(float(x)) for x in row)) for row in table]
+    rows[25] = "   ".join(["NA", *rows[25].split()[1:]])
+    pieces = read_flight_data(_write(tmp_path / "t.dat", sep="   ", rows=rows), COLUMNS,
+                              inputs=["elevator"], gaps="split")
+    whole = read_flight_data(_write(tmp_path / "clean.dat", sep="   "), COLUMNS,
+                             inputs=["elevator"])
+    _assert_pieces(pieces, whole, [slice(0, 25), slice(26, 50)])
+
+
+def test_gaps_split_warns_of_pieces_too_short_and_refuses_when_none_is_left(tmp_path):
+    rows = _rows(_clean_table())
+    for k in (3, 9, 40):  # pieces 0:3 (0-0.04 s), 4:9 (0.08-0.16 s), 10:40, 41:50 (0.82-0.98)
+        rows[k] = rows[k].replace(repr(float(DE_DEG[k])), "")
+    with pytest.warns(UserWarning, match=r"3 piece\(s\) between the record's gaps dropped, "
+                      r"shorter than 10 samples: 0 to 0\.04 s, 0\.08 to 0\.16 s, "
+                      r"0\.82 to 0\.98 s") as caught:
+        pieces = read_flight_data(_write(tmp_path / "short.csv", rows=rows), COLUMNS,
+                                  inputs=["elevator"], gaps="split")
+    assert caught[0].filename == __file__  # stacklevel: the user's call
+    whole = read_flight_data(_write(tmp_path / "clean.csv"), COLUMNS, inputs=["elevator"])
+    _assert_pieces(pieces, whole, [slice(10, 40)])
+    # the given initial state is the first row's: its piece dropped, it is refused
+    with pytest.warns(UserWarning), pytest.raises(ValueError, match=r"initial_state is the "
+                                                  r"state at the record's first row, but its "
+                                                  r"first piece starts at line 13 \(0\.2 s\)"):
+        read_flight_data(tmp_path / "short.csv", COLUMNS, inputs=["elevator"], gaps="split",
+                         initial_state={"alpha": 0.1})
+    # every fourth row missing: no piece of 10 samples; 13 pieces, ten spans named
+    holes = _rows(_clean_table())
+    for k in range(3, 50, 4):
+        holes[k] = holes[k].replace(repr(float(Q_DEGS[k])), "--")
+    with pytest.warns(UserWarning, match=r"13 piece\(s\) .*: 0 to 0\.04 s, 0\.08 to 0\.12 s, "
+                      r"(\S+ to \S+ s, ){7}0\.72 to 0\.76 s and 3 more$"), \
+            pytest.raises(ValueError, match=r"time column 'Time' of holes\.csv: no piece of 10 "
+                          r"samples or more is left between the record's gaps \(38 of 50 rows "
+                          r"complete\)"):
+        read_flight_data(_write(tmp_path / "holes.csv", rows=holes), COLUMNS,
+                         inputs=["elevator"], gaps="split")
+    empty = [",".join(["NA"] * 7)] * 5
+    with pytest.raises(ValueError, match=r"no piece .* \(0 of 5 rows complete\)"):
+        read_flight_data(_write(tmp_path / "empty.csv", rows=empty), COLUMNS,
+                         inputs=["elevator"], gaps="split")
+
+
+def test_gaps_split_refuses_an_initial_state_whose_first_row_was_dropped(tmp_path):
+    rows = _rows(_clean_table())
+    rows[0] = rows[0].replace(repr(float(ALPHA_DEG[0])), "NA")
+    with pytest.raises(ValueError, match=r"initial_state .* first piece starts at line 4 "
+                                         r"\(0\.02 s\)"):
+        read_flight_data(_write(tmp_path / "late.csv", rows=rows), COLUMNS,
+                         inputs=["elevator"], gaps="split", initial_state={"alpha": 0.1})
+    pieces = read_flight_data(tmp_path / "late.csv", COLUMNS, inputs=["elevator"], gaps="split")
+    assert [p.time.size for p in pieces] == [49] and pieces[0].initial_state is None
+
+
+def test_gaps_split_keeps_the_jitter_tolerance_and_refuses_a_bad_gaps_value(tmp_path):
+    table = _clean_table()
+    table[20, 0] += 0.004  # a step of 1.2 intervals, then 0.8: a jitter, no missing stamp
+    with pytest.raises(ValueError, match=r"must be uniformly spaced .*line 23 is 0\.024 s"):
+        read_flight_data(_write(tmp_path / "jit.csv", rows=table), COLUMNS,
+                         inputs=["elevator"], gaps="split")
+    back = _clean_table()
+    back[20, 0] = back[18, 0]
+    with pytest.raises(ValueError, match=r"must increase: line 23"):
+        read_flight_data(_write(tmp_path / "back.csv", rows=back), COLUMNS,
+                         inputs=["elevator"], gaps="split")
+    for bad in ("drop", "Split", True, None):
+        with pytest.raises(ValueError, match=r"gaps must be one of 'refuse', 'split'; got"):
+            read_flight_data(tmp_path / "jit.csv", COLUMNS, inputs=["elevator"], gaps=bad)
+    # the refusal without split points to it
+    rows = _rows(_clean_table())
+    rows[5] = rows[5].replace(repr(float(Q_DEGS[5])), "NA")
+    with pytest.raises(ValueError, match=r"line 8 is 'NA', a missing value .*gaps='split'"):
+        read_flight_data(_write(tmp_path / "na.csv", rows=rows), COLUMNS, inputs=["elevator"])
+
+
+def test_gaps_split_pieces_share_one_interval_with_rounded_stamps(tmp_path):
+    # 30 Hz with three decimals (steps 0.033 / 0.034 s), samples 40-44 missing: the pieces'
+    # times are within the resolution of the exact stamps k / 30, on one interval near 1/30
+    exact = np.arange(120) / 30.0
+    keep = np.r_[0:40, 45:120]
+    t = np.round(exact[keep], 3)
+    rows = np.column_stack([t, np.sin(t), np.cos(t), t, t, t, t])
+    path = _write(tmp_path / "30hz.csv", rows=rows)
+    pieces = read_flight_data(path, COLUMNS, inputs=["elevator"], time_resolution=0.001,
+                              gaps="split")
+    assert [p.time.size for p in pieces] == [40, 75]
+    dts = [np.diff(p.time) for p in pieces]
+    assert np.ptp(np.concatenate(dts)) <= 1e-15 and abs(dts[0][0] - 1 / 30) <= 1e-5
+    np.testing.assert_allclose(np.concatenate([p.time for p in pieces]), exact[keep],
+                               rtol=0, atol=0.001)
+    np.testing.assert_array_equal(pieces[1].outputs["alpha"], np.cos(t[40:]))
+    with pytest.raises(ValueError, match="must be uniformly spaced"):  # without the resolution
+        read_flight_data(path, COLUMNS, inputs=["elevator"], gaps="split")
+
+
+def test_gaps_split_pieces_estimated_together_as_the_pieces_by_hand(tmp_path):
+    # x' = -a x + b u, y = x, noise-free, simulated by the first-order hold; cut by hand
+    import control
+
+    from unsteady_ss import Nuisance, output_error, simulate
+
+    def lag(p):
+        return control.ss([[-p["a"]]], [[p["b"]]], [[1.0]], [[0.0]], inputs=["u"],
+                          outputs=["y"], states=["x"])
+
+    t = np.arange(121) * 0.05
+    u = np.sin(1.3 * t) + np.sign(np.sin(0.7 * t))
+    y = simulate(np.array([[-2.0]]), np.array([[1.5]]), np.array([[1.0]]), np.array([[0.0]]),
+                 u[:, None], 0.05)[:, 0]
+    rows = [f"{float(a)!r},{float(b)!r},{float(c)!r}" for a, b, c in zip(t, u, y)]
+    rows[40] = f"{float(t[40])!r},NA,{float(y[40])!r}"
+    del rows[80:83]
+    path = tmp_path / "lag.csv"
+    path.write_text("t,u,y\n" + "\n".join(rows) + "\n")
+    pieces = read_flight_data(path, {"t": "time", "u": "u", "y": "y"}, inputs=["u"],
+                              gaps="split")
+    by_hand = [FlightData(t[s], {"u": u[s]}, {"y": y[s]})
+               for s in (slice(0, 40), slice(41, 80), slice(83, 121))]
+    assert pieces == by_hand
+    nuisance = Nuisance(initial_state=True)  # the later pieces start mid-response
+    fit = output_error(lag, {"a": 1.5, "b": 1.0}, pieces, estimate=nuisance)
+    ref = output_error(lag, {"a": 1.5, "b": 1.0}, by_hand, estimate=nuisance)
+    assert fit.params == ref.params and fit.std == ref.std
+    assert fit.success and abs(fit.params["a"] - 2.0) < 1e-6 and abs(fit.params["b"] - 1.5) < 1e-6

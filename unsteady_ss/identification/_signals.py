@@ -17,8 +17,8 @@ from .._units import SIGNAL_UNITS, UNIT_DIMENSIONS
 from .._validation import as_choice, as_instance, as_names, float_resolution
 
 __all__ = ["GAPS", "GAP_REPAIR", "GAP_STEPS", "HEADER_UNIT_ALIASES", "MIN_PIECE_SAMPLES",
-           "SIGNAL_DIMENSIONS", "SUFFIX_UNITS", "check_dimension", "checked_mapping", "checked_time", "column_factors",
-           "given_units", "header_unit", "time_pieces"]
+           "SIGNAL_DIMENSIONS", "SUFFIX_UNITS", "check_dimension", "checked_mapping",
+           "checked_time", "column_factors", "given_units", "header_unit", "time_pieces"]
 
 #: What the readers do with a record's gaps (a NaN or missing marker, a missing stamp):
 #: ``"refuse"`` it, or ``"split"`` the record at them into gap-free pieces.
