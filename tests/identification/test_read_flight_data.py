@@ -581,3 +581,23 @@ def test_gaps_split_pieces_estimated_together_as_the_pieces_by_hand(tmp_path):
     ref = output_error(lag, {"a": 1.5, "b": 1.0}, by_hand, estimate=nuisance)
     assert fit.params == ref.params and fit.std == ref.std
     assert fit.success and abs(fit.params["a"] - 2.0) < 1e-6 and abs(fit.params["b"] - 1.5) < 1e-6
+
+
+def test_gaps_split_a_mat_file_with_a_nan_sample(tmp_path):
+    # a MAT variable's NaN is a gap as a text field's is; the reference: the arrays written
+    import scipy.io
+
+    t = np.arange(40) * 0.025
+    de, q = np.sin(t), np.cos(t)
+    gappy = q.copy()
+    gappy[15] = np.nan
+    scipy.io.savemat(tmp_path / "run.mat", {"t": t, "de": de, "q_deg_s": gappy})
+    columns = {"t": "time", "de": "elevator", "q_deg_s": "q"}
+    with pytest.raises(ValueError, match=r"variable 'q_deg_s' of run\.mat sample 16 is nan.*"
+                                         r"gaps='split'"):
+        read_flight_data(tmp_path / "run.mat", columns, inputs=["elevator"])
+    pieces = read_flight_data(tmp_path / "run.mat", columns, inputs=["elevator"], gaps="split")
+    for piece, s in zip(pieces, (slice(0, 15), slice(16, 40)), strict=True):
+        np.testing.assert_array_equal(piece.time, t[s])
+        np.testing.assert_array_equal(piece.inputs["elevator"], de[s])
+        np.testing.assert_array_equal(piece.outputs["q"], q[s] * (math.pi / 180))

@@ -7,7 +7,7 @@ Modules (private; this namespace is the layer's API)
 ----------------------------------------------------
 _flight_data  one manoeuvre's sampled inputs and measured outputs (known input delays)
 _flight_files :func:`read_flight_data`: CSV / ASCII, MATLAB .mat and HDF5 records
-_signals      the columns shared by the readers (files, frames): names, units, time
+_signals      the columns shared by the readers (files, frames): names, units, time, gaps
 _mat_files    the variables of a MATLAB .mat file (v5 by scipy; v7.3 by h5py)
 _hdf5_files   the datasets of a plain HDF5 record (h5py), their units attributes, storage checked
 _frames       :meth:`FlightData.from_dataframe`: a pandas DataFrame's signals, as a file's
