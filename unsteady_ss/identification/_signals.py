@@ -300,7 +300,8 @@ def checked_time(t, column, places, resolution):
     """
     h = _steps(t, column, places.__getitem__)
     return _uniform(t, column, places.__getitem__, resolution, h, np.ones(h.size, bool),
-                    [0, t.size])[0]
+                    [0, t.size], "a gap or a jitter in the record? gaps='split' cuts it at "
+                    "missing stamps")[0]
 
 
 def time_pieces(t, rows, column, places, resolution):
@@ -325,7 +326,9 @@ def time_pieces(t, rows, column, places, resolution):
     bounds = [0, *(np.flatnonzero(~regular) + 1), t.size]
     if not regular.any():  # single stamps, each too short to be a piece: no interval to check
         return [((a, b), t[a:b]) for a, b in zip(bounds, bounds[1:])]
-    times = _uniform(t, column, place, resolution, h, regular, bounds)
+    times = _uniform(t, column, place, resolution, h, regular, bounds,
+                     "a jitter in the record? a step shorter than the interval, or one of "
+                     f"less than {GAP_STEPS:g} of them, is no gap")
     return [((a, b), times_ab) for a, b, times_ab in zip(bounds, bounds[1:], times)]
 
 
@@ -343,9 +346,10 @@ def _steps(t, column, place):
     return h
 
 
-def _uniform(t, column, place, resolution, h, regular, bounds):
+def _uniform(t, column, place, resolution, h, regular, bounds, hint):
     """The times of each stretch ``t[a:b]`` of `bounds`, whose `regular` steps `h` must be one
-    interval (their mean) to the tolerance; with `resolution`, t[a] plus multiples of it."""
+    interval (their mean) to the tolerance; with `resolution`, t[a] plus multiples of it.
+    `hint` ends the message of a step off the interval."""
     mean = float(h[regular].mean())
     if (floor := float_resolution(t)) > mean / 2:
         raise ValueError(f"{column}: float64 holds its stamps (up to "
@@ -362,7 +366,7 @@ def _uniform(t, column, place, resolution, h, regular, bounds):
         k = int(np.argmax(off))
         raise ValueError(f"{column} must be uniformly spaced (to {what}; mean "
                          f"spacing {mean:g} s): the step to {place(k + 1)} is {h[k]:g} s "
-                         "(a gap or a jitter in the record?)")
+                         f"({hint})")
     pieces = list(zip(bounds, bounds[1:]))
     if resolution is None:
         return [t[a:b] for a, b in pieces]
