@@ -34,9 +34,8 @@ units in the last place of the larger of the sample and the trim).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import warnings
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -623,7 +622,7 @@ def _initial_state(value):
 
 
 def flight_record(signals, inputs, time, where, resolution, gaps, *, stacklevel, **fields):
-    """The FlightData of a reader's `signals` (gaps ``"refuse"``), or its gap-free pieces.
+    """Return the FlightData of a reader's `signals` (gaps ``"refuse"``), or its gap-free pieces.
 
     `signals` is ``{signal: samples in SI}`` of every row (NaN where a
     value is missing), `time` the time signal's name, `where` ``(column,
