@@ -34,6 +34,7 @@ units in the last place of the larger of the sample and the trim).
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping
 
 import numpy as np
@@ -53,8 +54,10 @@ from .._validation import (
 )
 from ._flight_plot import plot_flight_data
 from ._frames import frame_signals
+from ._signals import MIN_PIECE_SAMPLES, checked_time, time_pieces
 
-__all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT"]
+__all__ = ["DELAY_GRID_RTOL", "FLIGHT_DATA_FORMAT", "FlightData", "MAX_DELAY_REFINEMENT",
+           "flight_record"]
 
 #: Format tag of :meth:`FlightData.to_dict` (the lossless JSON of the record),
 #: checked by :meth:`FlightData.from_dict`.
@@ -384,7 +387,8 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
 
     @classmethod
     def from_dataframe(cls, frame, *, time=None, inputs, units=None, columns=None,
-                       time_resolution=None, initial_state=None, input_delays=None, trim=None):
+                       time_resolution=None, initial_state=None, input_delays=None, trim=None,
+                       gaps="refuse"):
         """Return the manoeuvre that a ``pandas.DataFrame`` holds (needs pandas, the "pandas" extra).
 
         The frame's columns are read as :func:`read_flight_data` reads a
@@ -424,11 +428,26 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         trim : dict of str -> float, optional
             As in :func:`read_flight_data`: ``{signal name: recorded value
             at trim}`` in SI units, after the conversion, subtracted.
+        gaps : {"refuse", "split"}
+            As in :func:`read_flight_data` (its notes): ``"refuse"``
+            (default) refuses a NaN (or inf) and a missing time stamp;
+            ``"split"`` drops the rows with a value missing in a column
+            read and cuts the frame there and at the missing stamps into
+            its gap-free pieces, on one sample interval, pieces of fewer
+            than 10 samples dropped with a warning, `initial_state` the
+            first piece's.
 
         Returns
         -------
-        FlightData
-            In SI units, less the trim.
+        FlightData or list of FlightData
+            In SI units, less the trim; with ``gaps="split"``, one per
+            gap-free piece, in order.
+
+        Warns
+        -----
+        UserWarning
+            With ``gaps="split"``, naming the time spans of the pieces
+            dropped as too short.
 
         Raises
         ------
@@ -445,7 +464,10 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
             an input and an output of :meth:`to_pandas` (a signal name
             twice);
             fewer than three rows, a time not uniformly spaced; two-level
-            columns whose kinds disagree with `inputs`.
+            columns whose kinds disagree with `inputs`. With
+            ``gaps="split"``: no piece long enough left, or an
+            `initial_state` given when the first row is not in the first
+            piece.
 
         See Also
         --------
@@ -467,11 +489,20 @@ class FlightData(Record, format=FLIGHT_DATA_FORMAT):
         (0.02, 0.017453)
         >>> us.FlightData.from_dataframe(data.to_pandas(), inputs=["elevator"]) == data
         True
+
+        A frame with a row of NaN, cut there into its two pieces:
+
+        >>> t = np.arange(30) * 0.02
+        >>> frame = pd.DataFrame({"de": np.sin(t), "q": np.cos(t)}, index=pd.Index(t, name="t"))
+        >>> frame.iloc[14] = np.nan
+        >>> [p.time.size for p in us.FlightData.from_dataframe(frame, inputs=["de"],
+        ...                                                    gaps="split")]
+        [14, 15]
         """
-        t, ins, outs = frame_signals(frame, time=time, inputs=inputs, units=units,
-                                     columns=columns, time_resolution=time_resolution)
-        return cls(t, ins, outs, initial_state=initial_state, input_delays=input_delays,
-                   trim=trim)
+        signals = frame_signals(frame, time=time, inputs=inputs, units=units, columns=columns,
+                                time_resolution=time_resolution, gaps=gaps)
+        return flight_record(*signals, gaps, stacklevel=3, initial_state=initial_state,
+                             input_delays=input_delays, trim=trim)
 
     def plot(self, ax=None):
         """Plot the inputs and the outputs against time, one panel each, and return what it drew.
@@ -588,3 +619,47 @@ def _initial_state(value):
         return ReadOnlyDict({name: as_finite_scalar(x, f"initial_state[{name!r}]")
                              for name, x in value.items()})
     return as_float_array(value, "initial_state", ndim=1)
+
+
+def flight_record(signals, inputs, time, where, resolution, gaps, *, stacklevel, **fields):
+    """Return the FlightData of a reader's `signals` (gaps ``"refuse"``), or its gap-free pieces.
+
+    `signals` is ``{signal: samples in SI}`` of every row (NaN where a
+    value is missing), `time` the time signal's name, `where` ``(column,
+    places)`` that name it and its rows in messages, `resolution` the
+    checked ``time_resolution``; `fields` the keywords of FlightData.
+    With ``"split"``, the list of FlightData of the stretches that
+    :func:`~._signals.time_pieces` cuts between the rows dropped (any value
+    non-finite) and the missing stamps, each as the record's columns, delays
+    and trim, the initial state the first's only (which must then start at
+    the record's first row). Pieces of fewer than :data:`MIN_PIECE_SAMPLES`
+    are dropped, warned `stacklevel` frames up (the user's call).
+    """
+    def data(rows, t, **given):
+        return FlightData(t, {k: signals[k][rows] for k in inputs},
+                          {k: v[rows] for k, v in signals.items() if k != time and k not in inputs},
+                          **{**fields, **given})
+
+    if gaps == "refuse":
+        return data(slice(None), checked_time(signals[time], *where, resolution))
+    rows = np.flatnonzero(np.logical_and.reduce([np.isfinite(v) for v in signals.values()]))
+    pieces = time_pieces(signals[time][rows], rows, *where, resolution) if rows.size else []
+    short = [t for (a, b), t in pieces if b - a < MIN_PIECE_SAMPLES]
+    if short:
+        spans = [f"{t[0]:g} s" if t.size == 1 else f"{t[0]:g} to {t[-1]:g} s" for t in short]
+        warnings.warn(f"{where[0]}: {len(short)} piece(s) between the record's gaps dropped, "
+                      f"shorter than {MIN_PIECE_SAMPLES} samples: {', '.join(spans[:10])}"
+                      f"{f' and {len(spans) - 10} more' if len(spans) > 10 else ''}",
+                      UserWarning, stacklevel=stacklevel)
+    kept = [(rows[a:b], t) for (a, b), t in pieces if b - a >= MIN_PIECE_SAMPLES]
+    if not kept:
+        raise ValueError(f"{where[0]}: no piece of {MIN_PIECE_SAMPLES} samples or more is left "
+                         f"between the record's gaps ({rows.size} of {signals[time].size} rows "
+                         "complete); nothing to estimate from")
+    if fields.get("initial_state") is not None and kept[0][0][0] != 0:
+        raise ValueError(f"initial_state is the state at the record's first row, but its first "
+                         f"piece starts at {where[1][kept[0][0][0]]} ({kept[0][1][0]:g} s), the "
+                         "rows before dropped: give that piece's initial state, or none "
+                         "(estimate=Nuisance(initial_state=True))")
+    return [data(r, t, **({} if j == 0 else {"initial_state": None}))
+            for j, (r, t) in enumerate(kept)]

@@ -5,7 +5,9 @@ converts their units to SI (:data:`unsteady_ss._units.SIGNAL_UNITS`: deg,
 deg/s, ft, ft/s, kt, g, ...), checks the record (numbers throughout, no NaN,
 every row complete, at least three samples, uniform sampling) and returns a
 :class:`~unsteady_ss.FlightData`. Every error names the file and
-the column (and the line or sample) at fault.
+the column (and the line or sample) at fault. With ``gaps="split"`` a
+record with missing values or time stamps is cut into its gap-free pieces
+instead, a list of FlightData (:func:`read_flight_data`'s notes).
 
 Units
 -----
@@ -65,15 +67,16 @@ import numpy as np
 from .._files import read_text
 from .._units import SIGNAL_UNITS
 from .._validation import as_choice, as_flag, as_positive_scalar, as_readable_file
-from ._flight_data import FlightData
+from ._flight_data import flight_record
 from ._hdf5_files import HDF5_SUFFIXES, read_hdf5_datasets
 from ._mat_files import read_mat_variables
 from ._signals import (
+    GAP_REPAIR,
+    GAPS,
     HEADER_UNIT_ALIASES,
     SIGNAL_DIMENSIONS,
     SUFFIX_UNITS,
     checked_mapping,
-    checked_time,
     column_factors,
     given_units,
     header_unit,
@@ -86,14 +89,11 @@ __all__ = ["DELIMITERS", "HEADER_UNIT_ALIASES", "SIGNAL_DIMENSIONS", "SUFFIX_UNI
 DELIMITERS = (",", ";", "\t", "whitespace")
 #: Markers of a missing value that data systems and spreadsheets write (lower case): gaps.
 _MISSING = frozenset({"na", "n/a", "#n/a", "null", "none", "--", "-", "?", "missing"})
-#: How a record with NaN or a gap is made one the estimators take (their messages).
-_REPAIR = ("NaN and gaps must be repaired before estimation: interpolate over them, or cut the "
-           "record at them into manoeuvres, each a FlightData, estimated together")
 
 
 def read_flight_data(path, columns, *, inputs, units=None, time="time", delimiter=None,
                      header=True, units_row=False, time_resolution=None, initial_state=None,
-                     input_delays=None, trim=None):
+                     input_delays=None, trim=None, gaps="refuse"):
     """Read one manoeuvre from a CSV, whitespace-separated ASCII, MATLAB ``.mat`` or HDF5 file.
 
     Parameters
@@ -170,12 +170,28 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         from the signal's samples (:class:`~unsteady_ss.FlightData`'s
         `trim`; the signs are those of the module's notes on units). E.g.
         ``{"n_z": 1.0}`` for a total load factor.
+    gaps : {"refuse", "split"}
+        What a gap does: a row with a value missing in a column read (NaN
+        or inf, an empty field, a data system's marker: ``NA``, ``#N/A``,
+        ``null``, ``--``, ...; a non-finite sample of a MAT or HDF5 file)
+        or a missing time stamp (a step of ``GAP_STEPS`` = 1.5 median
+        steps or more). ``"refuse"`` (default): refused, naming the column
+        and line. ``"split"``: such rows are dropped and the record is cut
+        there into its gap-free pieces, returned as a list of FlightData
+        (the notes below).
 
     Returns
     -------
-    FlightData
+    FlightData or list of FlightData
         The signals by their model names, in SI units, less the trim; the
         outputs are the signals read that are neither `time` nor `inputs`.
+        With ``gaps="split"``, one FlightData per gap-free piece, in order.
+
+    Warns
+    -----
+    UserWarning
+        With ``gaps="split"``, naming the time spans of the pieces dropped
+        as shorter than ``MIN_PIECE_SAMPLES`` (10) samples.
 
     Raises
     ------
@@ -201,7 +217,10 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         real numeric vector (bool, enumerated, string, complex, compound,
         2-D) or of another length, one stored short of its declared
         shape (never written), virtual or in external raw files, a units
-        attribute that is no string or that contradicts the name's.
+        attribute that is no string or that contradicts the name's. With
+        ``gaps="split"``: no piece of 10 samples or more left, or an
+        `initial_state` given when the record's first row is not in the
+        first piece.
     TypeError
         For arguments of the wrong type.
     ImportError
@@ -213,6 +232,25 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     FlightData : the record returned (and its lossless JSON file).
     FlightData.from_dataframe : the same record from a pandas DataFrame.
     output_error : estimates a model's parameters from the manoeuvres read.
+
+    Notes
+    -----
+    With ``gaps="split"`` the pieces are the stretches between the rows
+    dropped and the missing stamps. They keep the columns, units, trim and
+    `input_delays` of the record, and share its one sample interval: the
+    mean of the steps within the pieces, every step within the tolerance
+    that ``"refuse"`` applies to a whole record (`time_resolution`, or
+    1e-9 relative), so that a jitter or a short step is refused as it is
+    without; with `time_resolution`, each piece's times are its first
+    stamp plus multiples of that interval. A record without gaps gives
+    ``[read_flight_data(...)]``. An `initial_state` is the state at the
+    record's first row: it goes to the first piece, and is refused when
+    that row was dropped (or its piece was too short), since it would be
+    the state at another time. The other pieces start mid-manoeuvre, not
+    at rest: estimate their initial states
+    (``output_error(..., estimate=Nuisance(initial_state=True))``) unless
+    they do start at rest. Each piece must be longer than the input
+    delays (FlightData refuses one that is not, naming the delay).
 
     Examples
     --------
@@ -263,6 +301,18 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
     ...                            inputs=["elevator"], trim={"n_z": 1.0})
     >>> data.outputs["n_z"].tolist(), dict(data.trim)
     ([0.0, 0.0, 0.25], {'n_z': 1.0})
+
+    A record with a dropout (``NA``) and a missing time stamp, cut into
+    its three gap-free pieces, to be estimated together:
+
+    >>> lines = [f"{x:.2f},{np.sin(x):.4f},{0.1 * x:.4f}" for x in np.arange(40) * 0.05]
+    >>> lines[12] = "0.60,NA,0.0600"  # the elevator's sample dropped out
+    >>> del lines[26]                 # the data system missed a sample
+    >>> _ = path.write_text("t,de,q\\n" + "\\n".join(lines) + "\\n")
+    >>> pieces = us.read_flight_data(path, {"t": "time", "de": "elevator", "q": "q"},
+    ...                              inputs=["elevator"], gaps="split")
+    >>> [(float(p.time[0]), float(p.time[-1]), p.time.size) for p in pieces]
+    [(0.0, 0.55, 12), (0.65, 1.25, 13), (1.35, 1.95, 13)]
     >>> folder.cleanup()
     """
     path = as_readable_file(path, "path")
@@ -272,15 +322,16 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     header = as_flag(header, "header")
     units_row = as_flag(units_row, "units_row")
+    split = as_choice(gaps, "gaps", GAPS) == "split"
     declared, named = {}, {}  # the units an HDF5 file's attributes declare; a units row's
     if units_row and (not header or path.suffix.lower() in (".mat", *HDF5_SUFFIXES)):
         raise ValueError("units_row applies to a text file with a header (its line after the "
                          f"header); got {'header=False' if not header else path.name}")
     if path.suffix.lower() in (".mat", *HDF5_SUFFIXES):
         table, places, declared = _named_table(path, columns, delimiter, header,
-                                               path.suffix.lower() != ".mat")
+                                               path.suffix.lower() != ".mat", split)
     else:
-        table, places, row = _text_table(path, columns, delimiter, header, units_row)
+        table, places, row = _text_table(path, columns, delimiter, header, units_row, split)
         named = _with_row_units(columns, row, path.name, time)
     plain = {col: signal for col, signal in columns.items() if col not in declared}
     factors = column_factors(plain, {c: u for c, u in units.items() if c in plain}, time, header,
@@ -293,11 +344,9 @@ def read_flight_data(path, columns, *, inputs, units=None, time="time", delimite
         path.suffix.lower(), "column")
     signals = _si_signals(f"of {path.name}", kind, table, columns, factors, places)
     time_col = next(col for col, s in columns.items() if s == time)
-    signals[time] = checked_time(signals[time], f"time column {time_col!r} of {path.name}",
-                                 places, time_resolution)
-    return FlightData(signals[time], {k: signals[k] for k in inputs},
-                      {k: v for k, v in signals.items() if k != time and k not in inputs},
-                      initial_state=initial_state, input_delays=input_delays, trim=trim)
+    return flight_record(signals, inputs, time, (f"time column {time_col!r} of {path.name}",
+                                                 places), time_resolution, gaps, stacklevel=3,
+                         initial_state=initial_state, input_delays=input_delays, trim=trim)
 
 
 def _si_signals(of_file, kind, table, columns, factors, places):
@@ -310,17 +359,19 @@ def _si_signals(of_file, kind, table, columns, factors, places):
         signals = {signal: table[:, c] * factors[col]
                    for c, (col, signal) in enumerate(columns.items())}
     for c, (col, signal) in enumerate(columns.items()):
-        if not np.isfinite(signals[signal]).all():  # the table is finite: the factor overflowed
-            k = int(np.argmin(np.isfinite(signals[signal])))
+        overflow = np.isfinite(table[:, c]) & ~np.isfinite(signals[signal])  # the factor's doing
+        if overflow.any():
+            k = int(np.argmax(overflow))
             raise ValueError(f"{kind} {col!r} {of_file} {places[k]} is "
                              f"{float(table[k, c]):g}, beyond float64's range once converted "
                              f"to SI (times {factors[col]:g})")
     return signals
 
 
-def _text_table(path, columns, delimiter, header, units_row=False):
+def _text_table(path, columns, delimiter, header, units_row=False, split=False):
     """The numbers of `columns` of a text file, the places (``"line 12"``) of its rows, and
-    ``{header name: unit}`` of a units row (empty without one).
+    ``{header name: unit}`` of a units row (empty without one); with `split`, a missing
+    value is NaN (:func:`_number`).
 
     A plain file (:func:`_plain_lines`) is parsed by numpy; any other, or
     any fault numpy's path meets, is read line by line (:func:`_rows`),
@@ -331,7 +382,7 @@ def _text_table(path, columns, delimiter, header, units_row=False):
     if plain is not None:
         names, raw, first, row = plain
         index = _column_index(columns, names, header, path.name, delimiter)
-        table = _plain_table(path, raw, first, delimiter, columns, index, names)
+        table = _plain_table(path, raw, first, delimiter, columns, index, names, split)
         if table is not None:  # no blank or comment line among the rows: consecutive lines
             return table, _Lines(range(first, first + len(table))), _row_units(names, row,
                                                                                path.name)
@@ -342,7 +393,7 @@ def _text_table(path, columns, delimiter, header, units_row=False):
             raise ValueError(f"{path.name} has no line after its header for units_row")
         row, rows = rows[0], rows[1:]
     index = _column_index(columns, names, header, path.name, delimiter)
-    table = _table(path, rows, columns, index, len(names) if header else None)
+    table = _table(path, rows, columns, index, len(names) if header else None, split)
     return table, _Lines([line for line, _ in rows]), _row_units(names, row, path.name)
 
 
@@ -410,8 +461,10 @@ class _Lines:
         return f"line {self.numbers[k]}"
 
 
-def _named_table(path, columns, delimiter, header, hdf5):
+def _named_table(path, columns, delimiter, header, hdf5, split=False):
     """The `columns` of a MAT or (`hdf5`) HDF5 file: the table, the places, the declared units.
+
+    A non-finite sample is refused, unless `split` (a gap, cut out by the caller).
 
     The places name the samples (``"sample 3"``); the units are those an
     HDF5 file's attributes declare (``{dataset: unit}``; none of a MAT file).
@@ -427,10 +480,10 @@ def _named_table(path, columns, delimiter, header, hdf5):
     values, declared = (read_hdf5_datasets(path, list(columns)) if hdf5
                         else (read_mat_variables(path, list(columns)), {}))
     table = np.column_stack([values[c] for c in columns])
-    if not np.isfinite(table).all():  # as a text file's fields (_number), by name and sample
+    if not split and not np.isfinite(table).all():  # as a text file's fields (_number)
         k, c = np.argwhere(~np.isfinite(table))[0]
         raise ValueError(f"{what} {list(columns)[c]!r} of {path.name} sample {k + 1} is "
-                         f"{float(table[k, c])}, not a finite number ({_REPAIR})")
+                         f"{float(table[k, c])}, not a finite number ({GAP_REPAIR})")
     return table, [f"sample {k}" for k in range(1, table.shape[0] + 1)], declared
 
 
@@ -527,14 +580,15 @@ def _plain_lines(path, delimiter, header, units_row=False):
     return (names, raw, number, row) if _PLAIN[raw].all() else None
 
 
-def _plain_table(path, raw, first, delimiter, columns, index, names):
+def _plain_table(path, raw, first, delimiter, columns, index, names, split=False):
     """The numbers of `columns` in the plain rows by numpy, or None for any fault.
 
     `raw` holds the rows' bytes, from line `first` of the file at `path`.
 
     Every line must hold as many fields as the header (the first line
     without one), more than the columns' largest index, be shorter than
-    csv's field size limit, and every field read must be a finite number;
+    csv's field size limit, and every field read must be a finite number (a
+    number, with `split`);
     a blank line, of one field or none, fails (the columns are three at
     least).
     """
@@ -557,11 +611,12 @@ def _plain_table(path, raw, first, delimiter, columns, index, names):
                            encoding="utf-8-sig")
     except (ValueError, OSError):
         return None
-    return table if np.isfinite(table).all() else None
+    return table if split or np.isfinite(table).all() else None
 
 
-def _table(path, rows, columns, index, width):
-    """The numbers of `columns` in every row; `width`: the header's fields (None: no header)."""
+def _table(path, rows, columns, index, width, split=False):
+    """The numbers of `columns` in every row; `width`: the header's fields (None: no header);
+    a missing value NaN with `split` (:func:`_number`)."""
     header = width is not None
     width = width if header else len(rows[0][1]) if rows else 0
     table = np.empty((len(rows), len(columns)))
@@ -571,7 +626,7 @@ def _table(path, rows, columns, index, width):
                              f"{'header has' if header else 'first row has'} {width} and the "
                              f"columns need {max(index.values()) + 1}")
         for c, col in enumerate(columns):
-            table[r, c] = _number(fields[index[col]], col, line, path.name)
+            table[r, c] = _number(fields[index[col]], col, line, path.name, split)
     return table
 
 
@@ -644,8 +699,9 @@ def _column_index(columns, names, header, file_name, delimiter):
     return {c: c for c in columns}
 
 
-def _number(field, column, line, name):
-    """A field as a finite float, or ValueError naming the column and line."""
+def _number(field, column, line, name, split=False):
+    """A field as a finite float, or ValueError naming the column and line; with `split`, a
+    missing value (empty, a marker of :data:`_MISSING`, NaN or inf) is NaN."""
     try:  # float() also reads "1_0" as 10: a digit separator is no number of a record
         value = None if "_" in field else float(field)
     except ValueError:
@@ -653,10 +709,12 @@ def _number(field, column, line, name):
     if value is None and field.strip() and field.strip().lower() not in _MISSING:  # a word
         raise ValueError(f"column {column!r} of {name} line {line} is {field.strip()!r}, not a "
                          "number (a row of units? read it with units_row=True)")
+    if split and (value is None or not np.isfinite(value)):
+        return np.nan
     if value is None or not np.isfinite(value):
         marker = field.strip()
         what = ("is empty" if not marker else f"is {marker!r}, a missing value" if value is None
                 else f"is {marker!r}, not a finite number")
-        raise ValueError(f"column {column!r} of {name} line {line} {what} ({_REPAIR})")
+        raise ValueError(f"column {column!r} of {name} line {line} {what} ({GAP_REPAIR})")
     return value
 
