@@ -26,6 +26,7 @@ import numpy as np
 import pytest
 from scipy import integrate, special
 
+import unsteady_ss as us
 from unsteady_ss.aero._wagner_function import (
     JONES_WAGNER_AMPLITUDES,
     JONES_WAGNER_RATES,
@@ -275,11 +276,21 @@ def test_wagner_empty_in_empty_out(method):
     assert out.shape == (0,) and out.dtype == float
 
 
+@pytest.mark.parametrize("method", WAGNER_METHODS)
+def test_wagner_is_zero_before_the_step_as_kussner_is_before_the_gust(method):
+    # a step at s = 0: nothing before it (causality), phi(0) = 1/2 after it; the same
+    # convention as kussner's psi(s <= 0) = 0, so shifted kernels need no clipping
+    s = np.array([-5.0, -1e-9, 0.0, 1.0, 7.0])
+    phi = wagner(s, method=method)
+    np.testing.assert_array_equal(phi[:2], 0.0)
+    np.testing.assert_array_equal(phi[2:], wagner(s[2:], method=method))
+    assert float(wagner(-1.0, method=method)) == 0.0 and wagner(-1.0).shape == ()
+    np.testing.assert_array_equal(us.kussner(s[:2]), 0.0)
+
+
 @pytest.mark.parametrize(
     ("bad", "error", "match"),
     [
-        (-1.0, ValueError, r"s must be >= 0; got (np\.float64\()?-1\.0"),
-        ([0.0, 1.0, -2.0], ValueError, r"s must be >= 0; got (np\.float64\()?-2\.0"),
         (np.nan, ValueError, "s must be finite; got nan"),
         ([1.0, np.inf], ValueError, "s must be finite; got inf"),
         ("1.0", TypeError, "s must be real numbers; got a string"),

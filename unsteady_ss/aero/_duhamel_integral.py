@@ -18,7 +18,9 @@ Between samples ``alpha`` is linear (``alpha'`` constant on each interval).
   piecewise-linear ``alpha``.
 * Otherwise each interval uses the midpoint rule,
   ``phi(s_n - sigma_{j+1/2}) * (alpha_{j+1} - alpha_j)``: second order in
-  the sample spacing for a smooth ``phi``.
+  the sample spacing for a smooth ``phi``; a kernel that starts like
+  ``sqrt(s)``, as Küssner's, converges as ``h^1.5`` (its error falls by
+  2.8, not 4, per halving of the spacing).
 
 Principal-value kernels
 -----------------------

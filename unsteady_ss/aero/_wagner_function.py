@@ -223,7 +223,9 @@ def wagner(s, method="exact"):
     ----------
     s : array_like
         Half-chord time, the number of half-chords travelled since the step
-        (see :func:`~unsteady_ss.reduced_time`), >= 0.
+        (see :func:`~unsteady_ss.reduced_time`); any finite value (``phi =
+        0`` before the step, as :func:`~unsteady_ss.kussner` is before the
+        gust: shifted kernels ``wagner(s - s_0)`` need no clipping).
     method : {"exact", "garrick", "jones"}
         ``"exact"``: the branch-cut inversion of the Laplace transform
         ``C(p)/p`` of Theodorsen's function (module docstring, Eq. W3),
@@ -251,7 +253,7 @@ def wagner(s, method="exact"):
     TypeError
         If `s` is not real numbers (a string, complex values, ...).
     ValueError
-        If `s` is negative, NaN or infinite, or `method` is not one of
+        If `s` is NaN or infinite, or `method` is not one of
         :data:`WAGNER_METHODS`.
 
     Notes
@@ -281,14 +283,16 @@ def wagner(s, method="exact"):
     array([0.6       , 0.85714286])
     """
     as_choice(method, "method", WAGNER_METHODS)
-    s = as_float_array(s, "s", allow_empty=True, nonnegative=True)
+    given = as_float_array(s, "s", allow_empty=True)
+    s = np.maximum(given, 0.0)
     if method == "exact":
-        return _wagner_exact(s)
-    if method == "garrick":
-        return np.asarray(1.0 - 1.0 / (2.0 + s / 2.0), dtype=float)  # Eq. 1
-    # R. T. Jones (1940), NACA Report 681
-    phi = np.ones_like(s)
-    with np.errstate(under="ignore"):
-        for amplitude, rate in zip(JONES_WAGNER_AMPLITUDES, JONES_WAGNER_RATES, strict=True):
-            phi -= amplitude * np.exp(-rate * s)
-    return phi
+        phi = _wagner_exact(s)
+    elif method == "garrick":
+        phi = np.asarray(1.0 - 1.0 / (2.0 + s / 2.0), dtype=float)  # Eq. 1
+    else:  # R. T. Jones (1940), NACA Report 681
+        phi = np.ones_like(s)
+        with np.errstate(under="ignore"):
+            for amplitude, rate in zip(JONES_WAGNER_AMPLITUDES, JONES_WAGNER_RATES,
+                                       strict=True):
+                phi -= amplitude * np.exp(-rate * s)
+    return np.where(given < 0.0, 0.0, phi)  # 0 before the step

@@ -272,7 +272,13 @@ class LongitudinalModel:
             ``C_m_alpha``); the paper's quasi-steady gust downwash acts at
             once, the alpha-dot variant lags it by ``tau = l_t/U``; the
             unsteady one is the vortex ring's or Eq. 13 superposed over the
-            gust's angle (``Aerodynamics(gust_downwash=...)``).
+            gust's angle (``Aerodynamics(gust_downwash=...)``). The tail
+            sees the gust ``l_t/U`` later through a Padé delay, which is
+            all-pass: a *sharp-edged* gust (a step in ``w_gust``) moves the
+            tail's lift before it arrives (the Navion's ``CL_t`` reaches 86 %
+            of its quasi-steady value in the first ``l_t/U``, and the
+            downwash turns to upwash); smooth gusts (1 - cos, turbulence)
+            are delayed correctly.
         time_base : {"seconds", "half_chords"} or TimeBase
             Rates per second (default; :attr:`Aircraft.time_base`, the
             aircraft's own ``TimeBase.seconds(U, c_w)``) or per wing
