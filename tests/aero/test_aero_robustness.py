@@ -55,9 +55,10 @@ def test_aero_functions_reject_bad_scalars_naming_the_argument(call, bad_scalar)
     assert match in text
 
 
-# a negative time is a valid input of reduced_time (it is not a duration)
+# a negative time is a valid input of reduced_time (it is not a duration) and of wagner
+# (0 before the step, as kussner before the gust)
 BAD_ARRAY_CASES = [(call, *case) for call in ARRAY_CALLS for case in BAD_ARRAYS
-                   if not (call == "reduced_time" and case[2] == ">= 0")]
+                   if not (call in ("reduced_time", "wagner") and case[2] == ">= 0")]
 
 
 @pytest.mark.parametrize(("call", "value", "error", "match"), BAD_ARRAY_CASES,
