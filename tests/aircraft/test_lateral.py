@@ -6,6 +6,7 @@ import control
 
 import numpy as np
 import pytest
+import scipy.linalg
 from scipy.integrate import quad
 
 import unsteady_ss as us
@@ -472,3 +473,21 @@ def test_the_model_is_shown_by_its_names_and_accepts_each_of_its_parameter_names
     assert MODEL.parameter_names == LATERAL_PARAMETERS
     assert list(MODEL.values()) == list(LATERAL_PARAMETERS)  # the default: every name
     assert list(MODEL.values(MODEL.parameter_names[::-1])) == list(LATERAL_PARAMETERS[::-1])
+
+
+def test_the_analyses_build_a_lateral_model_with_its_gust_inputs_when_asked_for_one():
+    # frequency_response_data(LateralModel, ..., "v_gust") was refused ("built without
+    # gust=True") where a LongitudinalModel builds its gust model for "w_gust". Reference:
+    # C (j omega I - A)^-1 B + D of the gust-built state space, by numpy.
+    sys = MODEL.statespace(gust=True)
+    omega = np.array([0.3, 1.0, 3.0])
+    i, j = sys.output_labels.index("r"), sys.input_labels.index("v_gust")
+    ref = [(sys.C[i] @ np.linalg.solve(1j * w * np.eye(sys.nstates) - sys.A, sys.B[:, j])
+            + sys.D[i, j]) for w in omega]
+    got = us.frequency_response_data(MODEL, "r", "v_gust", omega)
+    np.testing.assert_allclose(np.ravel(got.complex), ref, rtol=1e-12)
+    t = np.linspace(0.0, 2.0, 5)
+    impulse = us.impulse_response_data(MODEL, "r", "v_gust", t)
+    # the exact impulse (no feedthrough from the gust to r): C e^{A t} B
+    expected = [sys.C[i] @ scipy.linalg.expm(sys.A * tk) @ sys.B[:, j] for tk in t]
+    np.testing.assert_allclose(impulse.outputs, expected, rtol=1e-9, atol=1e-12)

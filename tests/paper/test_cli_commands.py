@@ -500,6 +500,31 @@ def test_identify_with_two_inputs_draws_both_in_the_input_panel_with_a_legend(tm
     assert fit == [("fit.png", "input [model units]", ["elevator", "w_gust"])]
 
 
+def test_model_of_a_sea_level_aircraft_takes_the_turbulence_at_20_ft(tmp_path, capsys,
+                                                                     monkeypatch):
+    # the package's own complete Navion (Nelson's sea-level condition) failed with
+    # "altitude must be > 0; got 0.0" from turbulence_scales; the low-altitude model's
+    # intensity is given at 20 ft, and its scale length L_w = h vanishes at the ground.
+    # Reference: turbulence_rms at 20 ft (6.096 m), called directly (Eq. A2 quadrature).
+    from unsteady_ss.paper import _model_command
+
+    monkeypatch.setattr(_model_command, "_plot_bode", lambda *args: None)
+    ac = us.navion("complete")
+    assert ac.condition.altitude == 0.0
+    source = Path(us.__file__).parent / "aircraft" / "data" / "navion_complete.toml"
+    status, _, _ = _run(capsys, "model", source, "--out", tmp_path / "out")
+    assert status == 0
+    gust = json.loads((tmp_path / "out" / "model.json").read_text())["gust_rms"]
+    assert gust["altitude_m"] == pytest.approx(20 * 0.3048)
+    assert "20 ft" in gust["notes"][0]
+    scales = us.turbulence_scales(20 * 0.3048, "moderate")
+    for r in _rows(tmp_path / "out" / "gust_rms.csv"):
+        ref = us.turbulence_rms(us.LongitudinalModel(ac, r["aerodynamics"]), scales.sigma,
+                                scales.length_scale, outputs=[r["output"]],
+                                method="quadrature").rms[r["output"]]
+        assert float(r["rms"]) == pytest.approx(ref, rel=1e-6)
+
+
 def test_model_of_an_unstable_aircraft_writes_no_gust_rms_and_says_why(tmp_path, capsys,
                                                                        monkeypatch):
     # Cm_q = +400 (pitch damping turned into pitch driving): a mode in the right half plane

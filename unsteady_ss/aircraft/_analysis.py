@@ -82,8 +82,9 @@ def frequency_response_data(sys, output, input, omega):
 
     Parameters
     ----------
-    sys : LongitudinalModel or control.StateSpace
-        A model (``input="w_gust"`` builds its gust model), or a
+    sys : LongitudinalModel, LateralModel or control.StateSpace
+        A model (a gust input, ``"w_gust"`` or a lateral model's
+        ``"v_gust"``, builds the model with its gust inputs), or a
         continuous-time state space in seconds (a model whose ``time_base``
         is ``"half_chords"`` is refused).
     output : str
@@ -117,9 +118,15 @@ def frequency_response_data(sys, output, input, omega):
     if isinstance(sys, LongitudinalModel):
         return sys.frequency_response(output, input, omega)
     omega = as_frequencies(omega)
-    sys = analysis_system(sys)
+    sys = analysis_system(sys, gust=_lateral_gust(sys, input))
     i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
     return channel_frequency_response(sys, i, j, omega)
+
+
+def _lateral_gust(sys, input):
+    """Whether a LateralModel `sys` is to be built with its gust inputs: `input` is one of
+    them (as a LongitudinalModel builds its gust model for ``w_gust``)."""
+    return isinstance(sys, LateralModel) and isinstance(input, str) and input.endswith("_gust")
 
 
 def _phase_deg(frd):
@@ -134,7 +141,7 @@ def impulse_response_data(sys, output, input, timepts):
 
     Parameters
     ----------
-    sys : LongitudinalModel or control.StateSpace
+    sys : LongitudinalModel, LateralModel or control.StateSpace
         A model, or a continuous-time state space in seconds (a half-chord
         model is refused).
     output : str
@@ -166,7 +173,7 @@ def impulse_response_data(sys, output, input, timepts):
     if isinstance(sys, LongitudinalModel):
         return sys.impulse_response(output, input, timepts)
     t = as_uniform_times(timepts, "timepts", from_zero=True)
-    sys = analysis_system(sys)
+    sys = analysis_system(sys, gust=_lateral_gust(sys, input))
     i, j = signal_index(sys, output, "output"), signal_index(sys, input, "input")
     return impulse_without_feedthrough(sys, i, j, t)
 

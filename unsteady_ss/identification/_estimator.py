@@ -239,7 +239,10 @@ def output_error(builder, initial, data, *, outputs=None, bounds=None, estimate=
         Starting values ``{name: value}``; the keys name the estimated parameters.
     data : FlightData or sequence of FlightData
         One or several manoeuvres (estimated together), each once (a record
-        given twice, the same samples, is refused).
+        given twice, the same samples, is refused). The inputs drive the
+        model linear between their samples (a first-order hold); inputs
+        held constant over each interval (a zero-order hold) bias the
+        estimates (the identification guide, "Inputs between samples").
     outputs : sequence of str, optional
         Outputs used in the likelihood (default: every output the first
         manoeuvre measures; a model output that only a later manoeuvre

@@ -55,6 +55,10 @@ GUST_OUTPUTS = (("alpha", "rad"), ("q", "rad/s"), ("n_z", "g"))
 #: taken for an aircraft file whose condition gives a density, not an
 #: altitude (5000 ft).
 GUST_SEVERITY, GUST_SPECTRUM, GUST_ALTITUDE_DEFAULT = "moderate", "dryden", 1524.0
+#: [m] The lowest altitude of the gust RMS table: 20 ft, the reference height of
+#: MIL-F-8785C's low-altitude intensity (its scale length ``L_w = h`` vanishes at
+#: the ground); an aircraft below it (a sea-level condition) is taken there.
+GUST_ALTITUDE_MIN = 6.096
 
 
 def model_report(aircraft_file, out, *, force=False):
@@ -172,10 +176,14 @@ def _gust(models, aircraft):
     An output the gust drives into a mode that is not asymptotically stable
     (an integrator) has no finite RMS: None, with the reason in ``"notes"``.
     """
-    altitude = aircraft.condition.altitude
-    altitude = GUST_ALTITUDE_DEFAULT if altitude is None else altitude
+    given = aircraft.condition.altitude
+    altitude = GUST_ALTITUDE_DEFAULT if given is None else max(given, GUST_ALTITUDE_MIN)
     scales = turbulence_scales(altitude, GUST_SEVERITY, GUST_SPECTRUM)
     rms, notes = {}, []
+    if given is not None and given < GUST_ALTITUDE_MIN:
+        notes.append(f"the aircraft's altitude {given:g} m is below the low-altitude model's "
+                     f"{GUST_ALTITUDE_MIN:g} m (20 ft, where its intensity is given; its scale "
+                     "length L_w = h vanishes at the ground): the turbulence is taken there")
     for v in VARIANTS:
         rms[v] = {}
         for name, _ in GUST_OUTPUTS:
