@@ -7,6 +7,7 @@ import math
 import control
 import numpy as np
 import pytest
+import scipy.optimize
 from scipy.linalg import expm
 
 import unsteady_ss as us
@@ -314,3 +315,30 @@ def test_a_gust_input_of_a_model_built_without_gusts_says_how_to_get_it():
         us.frequency_response_data(sys, "n_z", "w_gust", [1.0])
     with pytest.raises(ValueError, match=r"input must be one of 'elevator'; got 'thrust'"):
         us.frequency_response_data(sys, "n_z", "thrust", [1.0])
+
+
+@pytest.mark.parametrize("eigenvalue", [-2.06 + 2.92j, -0.3, 0.04, 0.01 + 0.5j, 1.5j])
+def test_a_modes_period_and_times_to_half_and_double_amplitude(eigenvalue):
+    # Reference: the envelope |exp(lambda t)| = exp(Re lambda t) simulated and its half or
+    # double found by a root finder; the period from the zero crossings of Re exp(lambda t)
+    mode = us.Mode.of("m", eigenvalue)
+    lam = complex(eigenvalue)
+    envelope = lambda t, level: np.exp(lam.real * t) - level
+    if lam.real < 0:
+        assert mode.time_to_half == pytest.approx(scipy.optimize.brentq(envelope, 0, 1e3,
+                                                                        args=(0.5,)), rel=1e-9)
+        assert mode.time_to_double == np.inf
+    elif lam.real > 0:
+        assert mode.time_to_double == pytest.approx(scipy.optimize.brentq(envelope, 0, 1e3,
+                                                                          args=(2.0,)), rel=1e-9)
+        assert mode.time_to_half == np.inf
+    else:
+        assert mode.time_to_half == mode.time_to_double == np.inf
+    if lam.imag:
+        t = np.linspace(0.0, 40.0, 400001)
+        x = np.cos(abs(lam.imag) * t)  # the oscillation of Re exp(lambda t) without its envelope
+        crossings = t[:-1][np.sign(x[:-1]) != np.sign(x[1:])]
+        assert mode.period == pytest.approx(2 * np.mean(np.diff(crossings)), rel=1e-4)
+        assert mode.damped_frequency == pytest.approx(abs(lam.imag))
+    else:
+        assert mode.period == np.inf and mode.damped_frequency == 0.0

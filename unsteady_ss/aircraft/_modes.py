@@ -63,6 +63,10 @@ class Mode(Record):
         theta`` (a lateral mode's: in ``beta, p b/(2U), r b/(2U), phi``);
         None for a mode known by its eigenvalue alone
         (:meth:`of`).
+    damped_frequency, period, time_to_half, time_to_double : float
+        Properties: ``Im(lambda)`` [rad/s], ``2 pi / Im(lambda)`` [s], and
+        ``ln 2 / |Re(lambda)|`` [s] of a decaying or a divergent mode (inf
+        otherwise).
 
     See Also
     --------
@@ -77,6 +81,8 @@ class Mode(Record):
     (3.57, 0.58)
     >>> sp.to_dict()["eigenvalue"].keys()
     dict_keys(['real', 'imag'])
+    >>> round(sp.period, 2), round(sp.time_to_half, 3), sp.time_to_double
+    (2.15, 0.337, inf)
     """
 
     name: str
@@ -85,6 +91,31 @@ class Mode(Record):
     damping_ratio: float
     time_constant: float
     rigid_body_share: float | None = None
+
+    @property
+    def damped_frequency(self):
+        """``Im(lambda)`` [rad/s]: the frequency of the oscillation (0 for a real mode)."""
+        return abs(self.eigenvalue.imag)
+
+    @property
+    def period(self):
+        """``2 pi / Im(lambda)`` [s] (inf for a real mode)."""
+        omega = self.damped_frequency
+        return 2.0 * np.pi / omega if omega > 0.0 else float("inf")
+
+    @property
+    def time_to_half(self):
+        """``ln 2 / -Re(lambda)`` [s], the time to half amplitude of a decaying mode (inf
+        for one that does not decay)."""
+        decay = -self.eigenvalue.real
+        return float(np.log(2.0) / decay) if decay > 0.0 else float("inf")
+
+    @property
+    def time_to_double(self):
+        """``ln 2 / Re(lambda)`` [s], the time to double amplitude of a divergent mode (an
+        unstable spiral's, MIL-F-8785C 3.3.1.3; inf for one that does not grow)."""
+        growth = self.eigenvalue.real
+        return float(np.log(2.0) / growth) if growth > 0.0 else float("inf")
 
     @classmethod
     def of(cls, name, eigenvalue):
