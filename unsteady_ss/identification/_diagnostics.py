@@ -56,6 +56,9 @@ __all__ = [
     "fit_diagnostics",
 ]
 
+#: The other cause of a residual's offset or trend that the messages name.
+_SLOW_GUST = ("or slow turbulence the model lacks leaves one (filter_error with a Dryden "
+              "ShapingFilter on the gust input models it)")
 #: Lags of the residual autocorrelation kept and tested (Ljung-Box): about
 #: 20 lags is the usual choice for records of a hundred samples and more
 #: (Box, Jenkins & Reinsel, "Time Series Analysis", 4th ed., 2008, Sec.
@@ -590,10 +593,11 @@ def _offset_or_trend(d, k, unit):
     if d.trend_share[k] >= TREND_FRACTION * explained:
         rate = f"{unit}/s" if unit else "per s"
         return (f"{k}: a trend of {d.trend[k]:#.3g} {rate} in the residual ({share}): detrend "
-                "the channel or check the sensor for a drift")
+                f"the channel or check the sensor for a drift; {_SLOW_GUST}")
     return (f"{k}: a constant {_amount(d.mean[k], unit)} offset ({share}): estimate a bias "
             f"(Nuisance(output_bias=[{k!r}]); in an identify file, [nuisance] output_bias = "
-            f"[\"{k}\"]) or subtract the trim")
+            f"[\"{k}\"]) or subtract the trim; {_SLOW_GUST}")
+
 
 
 def _weighted_out(d, k, unit):
