@@ -402,9 +402,13 @@ def test_the_messages_of_the_rules_on_constructed_residuals():
     assert faults(y + 0.5 + noise, {"y0": "m"}) == [
         "y0: a constant 0.500 m offset (100% of its residual sum of squares): estimate a bias "
         "(Nuisance(output_bias=['y0']); in an identify file, [nuisance] output_bias = "
-        "[\"y0\"]) or subtract the trim"]  # the second for a CLI user (a new user's review)
+        "[\"y0\"]) or subtract the trim; or slow turbulence the model lacks leaves one "
+        "(filter_error with a Dryden ShapingFilter on the gust input models it)"]
+    # the second for a CLI user (a new user's review), the third for a record in turbulence
+    # (a lateral review's fits in side gusts)
     ramp = faults(y + 0.1 * t[:, None] + noise, {"y0": "rad"})[0]  # 3/4 of it in the mean
     assert ramp.startswith("y0: a trend of 0.0999 rad/s in the residual") and "offset" not in ramp
+    assert "slow turbulence" in ramp
     # a ramp on an offset: named by the larger (the slope's share 1/4 of a ramp from zero)
     assert faults(y + 1.0 + 0.1 * t[:, None] + noise)[0].startswith("y0: a constant 1.50 offset")
     both = faults(y - 0.2 + 0.1 * t[:, None] + noise)[0]  # from -0.2 to 0.8: a ramp

@@ -80,6 +80,39 @@ def test_coherence_is_the_textbook_signal_to_noise_value_within_its_random_error
     assert abs(np.mean(magnitude_scores)) < 0.3
 
 
+def _hann(n):
+    return 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / (n - 1))
+
+
+def _welch_averages(n, starts):
+    """Welch (1967): K^2 / sum_ij rho(s_i - s_j)^2 over the segments' starts, written out."""
+    w = _hann(n)
+    rho = lambda d: w[d:] @ w[:n - d] / (w @ w) if d < n else 0.0
+    return len(starts) ** 2 / sum(rho(abs(a - b)) ** 2 for a in starts for b in starts)
+
+
+@pytest.mark.parametrize("samples", [4001, 4000, 3790])
+def test_the_random_error_counts_the_averages_of_the_segments_as_placed(samples):
+    # a 20 s window (401 samples, hops of at most 200) over records of 4001 samples (19
+    # segments exactly 200 apart: Welch's K / (1 + 2 sum (1 - k/K) rho_k^2)), and of 4000 and
+    # 3790 samples, whose segments are spread a sample more or less apart; n_d read back
+    # from the public random error, eps^2 = (1 - gamma^2) / (2 n_d gamma^2)
+    frd = us.estimate_frequency_response(lag_data(4, 0.3, samples), "u", "y", OMEGA[:5],
+                                         windows=[20.0])
+    g2, eps = frd.coherence[0, 0], frd.random_error[0, 0]
+    n_d = (1 - g2) / (2 * eps ** 2 * g2)
+    count = -(-(samples - 401) // 200) + 1
+    starts = np.round(np.linspace(0, samples - 401, count)).astype(int)
+    expected = _welch_averages(401, list(starts))
+    if samples == 4001:
+        w, k = _hann(401), np.arange(1, count)
+        rho = np.array([w[j * 200:] @ w[:401 - j * 200] / (w @ w) if j * 200 < 401 else 0.0
+                        for j in k])
+        assert expected == pytest.approx(count / (1 + 2 * np.sum((1 - k / count) * rho ** 2)),
+                                         rel=1e-12)
+    np.testing.assert_allclose(n_d, expected, rtol=1e-9)
+
+
 SHORT_PERIOD = control.tf([4.0, 4.0], [1.0, 2.4, 9.0])  # a short-period-like q / elevator
 
 

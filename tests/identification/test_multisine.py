@@ -69,38 +69,31 @@ def test_schroeder_phases_are_the_closed_form():
     np.testing.assert_allclose(ms.inputs["u"], 2.0 * clean / np.max(np.abs(clean)), atol=1e-14)
 
 
-def _first_zero(omega, phi, period):
-    """The first zero of sum cos(omega t + phi) on [0, period): a fine grid, then bisection
-    (an independent root finder)."""
-    f = lambda x: np.cos(np.multiply.outer(x, omega) + phi).sum(axis=-1)
-    grid = np.linspace(0.0, period, 200001)
-    values = f(grid)
-    k = int(np.nonzero(np.sign(values[:-1]) != np.sign(values[1:]))[0][0])
-    a, b = grid[k], grid[k + 1]
-    for _ in range(60):
-        m = 0.5 * (a + b)
-        a, b = (a, m) if np.sign(f(a)) != np.sign(f(m)) else (m, b)
-    return 0.5 * (a + b)
-
-
+@pytest.mark.parametrize("times, band", [(T, BAND), (T[:200], (2.0, np.pi / 0.02))],
+                         ids=["low", "to Nyquist"])  # 4 s to Nyquist: 100 harmonics, quick
 @pytest.mark.parametrize("phases", ["optimized", "schroeder"])
 @pytest.mark.parametrize("names", [["u"], ["elevator", "aileron"], ["a", "b", "c"]])
-def test_a_multisine_starts_at_zero_the_same_waveform_shifted_in_time(names, phases):
-    # Morelli (2003): each input shifted within its period to start (and end) at zero
-    shifted = us.multisine(T, names, BAND, 0.1, phases=phases)
-    designed = us.multisine(T, names, BAND, 0.1, phases=phases, zero_start=False)
+def test_a_multisine_starts_at_its_sample_nearest_zero_a_circular_shift(names, phases, times,
+                                                                        band):
+    # Morelli (2003): each input shifted within its period to start near zero. Reference:
+    # numpy's roll of the design's samples to their smallest |u| (a whole-sample shift, so
+    # the sampled peak factor is the design's even with harmonics up to Nyquist, where a
+    # sub-sample shift had doubled it in a review)
+    shifted = us.multisine(times, names, band, 0.1, phases=phases)
+    designed = us.multisine(times, names, band, 0.1, phases=phases, zero_start=False)
     for k in names:
-        assert abs(shifted.inputs[k][0]) < 1e-12
+        u = designed.inputs[k]
+        j = int(np.argmin(np.abs(u)))
+        np.testing.assert_allclose(shifted.inputs[k], np.roll(u, -j), atol=1e-12)
+        assert abs(shifted.inputs[k][0]) == pytest.approx(np.min(np.abs(u)), abs=1e-12)
         np.testing.assert_array_equal(shifted.frequencies[k], designed.frequencies[k])
-        omega = designed.frequencies[k]
-        tau = _first_zero(omega, designed.phases[k], 20.0)
-        late = np.cos(np.outer(T + tau, omega) + designed.phases[k]).sum(axis=1)
-        own = np.cos(np.outer(T, omega) + shifted.phases[k]).sum(axis=1)
-        np.testing.assert_allclose(own, late, atol=1e-9 * np.max(np.abs(late)))
         assert shifted.relative_peak_factor[k] == pytest.approx(
-            designed.relative_peak_factor[k], rel=0.01)  # the samples move on the waveform
+            designed.relative_peak_factor[k], rel=1e-9)
+        clean = np.cos(np.outer(times, shifted.frequencies[k]) + shifted.phases[k]).sum(axis=1)
+        np.testing.assert_allclose(shifted.inputs[k], 0.1 * clean / np.max(np.abs(clean)),
+                                   atol=1e-12)  # the phases returned make the samples
     with pytest.raises(TypeError, match="zero_start"):
-        us.multisine(T, names, BAND, 0.1, zero_start="yes")
+        us.multisine(times, names, band, 0.1, zero_start="yes")
 
 
 def test_a_multisine_is_a_record_and_amplitudes_may_differ_by_input():

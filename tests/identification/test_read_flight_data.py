@@ -440,6 +440,22 @@ def test_gaps_split_cuts_a_csv_at_nan_rows_and_a_missing_stamp(tmp_path):
                             **kwargs) == [whole]
 
 
+def test_gaps_split_keeps_a_short_record_without_gaps_whole(tmp_path):
+    # 6 rows and no gap: "split" is the record as "refuse" reads it (it was refused as a
+    # piece below MIN_PIECE_SAMPLES, the message speaking of gaps there were none of)
+    path = _write(tmp_path / "short.csv", rows=_rows(_clean_table()[:6]))
+    whole = read_flight_data(path, COLUMNS, inputs=["elevator"])
+    assert whole.time.size == 6
+    assert read_flight_data(path, COLUMNS, inputs=["elevator"], gaps="split") == [whole]
+    # with a gap, pieces of fewer than MIN_PIECE_SAMPLES are still dropped, and warned
+    rows = _rows(_clean_table()[:30])
+    rows[4] = rows[4].replace(rows[4].split(",")[3], "NA", 1)
+    with pytest.warns(UserWarning, match=r"1 piece\(s\) between the record's gaps dropped"):
+        pieces = read_flight_data(_write(tmp_path / "gap.csv", rows=rows), COLUMNS,
+                                  inputs=["elevator"], gaps="split")
+    assert [p.time.size for p in pieces] == [25]
+
+
 @pytest.mark.parametrize("marker", ["NA", "n/a", "#N/A", "null", "None", "--", "-", "?",
                                     "missing", "", "  ", "nan", "inf", "-inf", "1e999"])
 def test_gaps_split_drops_a_row_with_any_missing_marker(tmp_path, marker):

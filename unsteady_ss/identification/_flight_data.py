@@ -633,7 +633,8 @@ def flight_record(signals, inputs, time, where, resolution, gaps, *, stacklevel,
     non-finite) and the missing stamps, each as the record's columns, delays
     and trim, the initial state the first's only (which must then start at
     the record's first row). Pieces of fewer than :data:`MIN_PIECE_SAMPLES`
-    are dropped, warned `stacklevel` frames up (the user's call).
+    are dropped, warned `stacklevel` frames up (the user's call); a record
+    without a gap is its one piece, whatever its length.
     """
     def data(rows, t, **given):
         return FlightData(t, {k: signals[k][rows] for k in inputs},
@@ -644,14 +645,16 @@ def flight_record(signals, inputs, time, where, resolution, gaps, *, stacklevel,
         return data(slice(None), checked_time(signals[time], *where, resolution))
     rows = np.flatnonzero(np.logical_and.reduce([np.isfinite(v) for v in signals.values()]))
     pieces = time_pieces(signals[time][rows], rows, *where, resolution) if rows.size else []
-    short = [t for (a, b), t in pieces if b - a < MIN_PIECE_SAMPLES]
+    # a record without a gap is kept whatever its length, as "refuse" reads it
+    least = 0 if len(pieces) == 1 and rows.size == signals[time].size else MIN_PIECE_SAMPLES
+    short = [t for (a, b), t in pieces if b - a < least]
     if short:
         spans = [f"{t[0]:g} s" if t.size == 1 else f"{t[0]:g} to {t[-1]:g} s" for t in short]
         warnings.warn(f"{where[0]}: {len(short)} piece(s) between the record's gaps dropped, "
                       f"shorter than {MIN_PIECE_SAMPLES} samples: {', '.join(spans[:10])}"
                       f"{f' and {len(spans) - 10} more' if len(spans) > 10 else ''}",
                       UserWarning, stacklevel=stacklevel)
-    kept = [(rows[a:b], t) for (a, b), t in pieces if b - a >= MIN_PIECE_SAMPLES]
+    kept = [(rows[a:b], t) for (a, b), t in pieces if b - a >= least]
     if not kept:
         raise ValueError(f"{where[0]}: no piece of {MIN_PIECE_SAMPLES} samples or more is left "
                          f"between the record's gaps ({rows.size} of {signals[time].size} rows "

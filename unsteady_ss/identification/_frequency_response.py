@@ -245,13 +245,7 @@ def _averages(records, length, overlap, dt):
     """The equivalent number of independent averages of a window over the records."""
     n, hop = _segments(length, overlap, dt)
     taper = scipy.signal.windows.hann(n)
-    total = 0.0
-    for rec in records:
-        starts = _starts(rec.time.size, n, hop)
-        mean_hop = int(round((starts[-1] - starts[0]) / (starts.size - 1))) if starts.size > 1 \
-            else hop
-        total += _equivalent_averages(taper, mean_hop, starts.size)
-    return total
+    return sum(_equivalent_averages(taper, _starts(rec.time.size, n, hop)) for rec in records)
 
 
 def _window_estimate(records, inputs, outputs, omega, length, overlap):
@@ -286,13 +280,20 @@ def _window_estimate(records, inputs, outputs, omega, length, overlap):
     return np.array(response), np.array(coherence), np.array(multiple), np.array(error)
 
 
-def _equivalent_averages(taper, hop, count):
-    """Welch's (1967) equivalent number of independent averages of `count` overlapped segments."""
+def _equivalent_averages(taper, starts):
+    """Welch's (1967) equivalent number of independent averages of segments at `starts`.
+
+    ``K^2 / sum_ij rho(s_i - s_j)^2``, ``rho(d)`` the correlation of the taper
+    with itself `d` samples on (0 from its length on): Welch's ``K / (1 + 2
+    sum_k (1 - k/K) rho_k^2)`` for segments one hop apart, and exact for the
+    starts as spread (a sample more or less between some).
+    """
     energy = taper @ taper
-    lags = np.arange(1, count)
-    rho = np.array([taper[k * hop:] @ taper[:taper.size - k * hop] / energy
-                    if k * hop < taper.size else 0.0 for k in lags])
-    return count / (1 + 2 * np.sum((1 - lags / count) * rho ** 2))
+    lags = np.abs(starts[:, None] - starts[None, :])
+    unique, index = np.unique(lags, return_inverse=True)
+    rho = np.array([taper[d:] @ taper[:taper.size - d] / energy if d < taper.size else 0.0
+                    for d in unique])
+    return starts.size ** 2 / np.sum(rho[index] ** 2)
 
 
 def _composite(estimates, lengths, omega):

@@ -13,10 +13,13 @@ high-order norm of the signal (the norm tends to its peak) by BFGS
 (:func:`scipy.optimize.minimize`). The peak for the power is the relative
 peak factor [RPF] (Morelli 2003): ``RPF = (max u - min u) / (2 sqrt(2)
 rms(u))``, 1 for a single sine. Each input is then shifted in time,
-within its period, to start at a zero of its sum (Morelli 2003: the inputs
-start and end at zero, no step into a manoeuvre flown from trim); its
-harmonics and their powers, and so the waveform and its peak factor, are
-those of the unshifted signal.
+within its period, by whole samples to start at its sample nearest zero
+(Morelli 2003: the inputs start near zero, no step into a manoeuvre flown
+from trim): the samples are a circular shift of the design's, so its
+harmonics, their powers and its sampled peak factor are the design's. A
+shift by a fraction of a sample would start at an exact zero but move
+the samples on the waveform, and with harmonics near the Nyquist
+frequency change the sampled peak factor (up to twice, in a review).
 
 Sweeps (:func:`frequency_sweep`) are :func:`scipy.signal.chirp` signals,
 their frequency linear or exponential in time over the band.
@@ -129,9 +132,11 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized", zero_star
         Schroeder's phases ``phi_k = -pi k^2 / M`` (``k = 1 ... M``, an
         input's ``M`` harmonics), or those phases optimised (default).
     zero_start : bool
-        Shift each input in time to start at a zero of its sum (default;
-        the phases become ``phi_k + omega_k tau``, ``tau`` the first zero):
-        it then starts, and the record being its period ends, at zero.
+        Shift each input in time by whole samples to start at its sample
+        nearest zero (default; the phases become ``phi_k + omega_k tau``,
+        ``tau`` that sample's time, and the samples are a circular shift
+        of the design's: the same peak factor). It starts within about
+        ``|u'| dt`` of zero; its last sample is ``u(T - dt)``, not zero.
         False keeps the phases as designed (the input may start at most
         of its peak).
 
@@ -203,12 +208,10 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized", zero_star
 
 
 def _zero_start(s, omega, phi):
-    """The phases of the same sum shifted by its first zero ``tau`` (between the samples
-    where it first changes sign; it has no mean, so it does), so that it starts at zero."""
+    """The phases of the same sum shifted by whole samples to start at its sample nearest
+    zero (a circular shift of the samples: the harmonics are of the period)."""
     u = np.cos(np.outer(s, omega) + phi).sum(axis=1)
-    k = int(np.argmax(np.sign(u[1:]) != np.sign(u[:-1])))
-    tau = scipy.optimize.brentq(lambda x: np.cos(omega * x + phi).sum(), s[k], s[k + 1],
-                                xtol=1e-14, rtol=1e-15)
+    tau = s[int(np.argmin(np.abs(u)))]
     return np.mod(phi + omega * tau + np.pi, 2 * np.pi) - np.pi
 
 

@@ -187,7 +187,8 @@ class StepwiseRegression(Record, format="unsteady_ss.StepwiseRegression/2"):
 
     @property
     def params(self):
-        """``{name: estimate}`` of the selected regressors (a new dict)."""
+        """``{name: estimate}`` of the selected regressors (``fit.params``, read-only:
+        ``dict(...)`` makes a copy to change)."""
         return self.fit.params
 
 

@@ -181,7 +181,7 @@ def frequency_domain_results(seed=SEED):
     >>> record = frequency_domain_results()
     >>> {k: round(v.damping, 3) for k, v in record.loes.items()}  # doctest: +NORMALIZE_WHITESPACE
     {'quasisteady': 0.519, 'unsteady': 0.567, 'measured sweep': 0.577,
-     'measured multisine': 0.572}
+     'measured multisine': 0.582}
     >>> record.design.best
     'multisine 1-12 rad/s'
     """
