@@ -6,6 +6,7 @@ its message reads ``ValueError("aspect_ratio must be > 0; got -1")``.
 
 from __future__ import annotations
 
+import collections
 import numbers
 import os
 import stat
@@ -232,11 +233,58 @@ def as_names(value, name, choices=None, distinct=True, *, nonempty=False):
     if nonempty and not names:
         among = f" of {list(choices)}" if choices is not None else ""
         raise ValueError(f"{name} must name at least one{among}; got none")
-    if distinct and len(set(names)) != len(names):
-        repeated = sorted({item for item in names if names.count(item) > 1})
-        raise ValueError(f"{name} must be distinct: {name} names {repeated} more than once; "
-                         f"got {list(names)}")
+    if distinct:
+        require_distinct(names, name)
     return names
+
+
+def require_distinct(items, name, why=""):
+    """Return `items` if none is given twice, or raise naming `name` and the repeated ones.
+
+    The one check of "each once" (names, seeds, a file's column names):
+    `why` says, after ``"must be distinct"``, what a repeat would do.
+
+    Parameters
+    ----------
+    items : sequence
+        Hashable items (of any types: they are listed, not sorted).
+    name : str
+        What they are, as the message says it.
+    why : str, optional
+        A reason or hint, e.g. ``" (a repeated seed repeats its noise)"``.
+
+    Returns
+    -------
+    sequence
+        `items` itself.
+
+    Raises
+    ------
+    ValueError
+        ``"<name> must be distinct<why>: <name> names [repeated] more than
+        once; got [items]"``, the repeated items in their first order.
+
+    See Also
+    --------
+    as_names : A sequence of names, distinct by default.
+
+    Examples
+    --------
+    >>> require_distinct([3, 1, 2], "seeds")
+    [3, 1, 2]
+    >>> require_distinct([3, 1, 3], "seeds")
+    Traceback (most recent call last):
+    ...
+    ValueError: seeds must be distinct: seeds names [3] more than once; got [3, 1, 3]
+    """
+    repeated = [item for item, n in collections.Counter(items).items() if n > 1]
+    if repeated:
+        raise ValueError(f"{name} must be distinct{why}: {name} names {repeated} more than once; "
+                         f"got {list(items)}")
+    return items
+
+
+__all__ += ["require_distinct"]
 
 
 def as_statespace(sys, name="sys", continuous=True):

@@ -140,9 +140,11 @@ def test_aircraft_validation_names_the_field(navion_aircraft, change, error, mat
 
 
 def test_part_sources_name_their_own_fields(navion_aircraft):
-    with pytest.raises(ValueError, match=r"unknown field 'nonsense'"):
+    with pytest.raises(ValueError,
+                       match=r"sources \(fields of Airframe\) must be one of .*; got 'nonsense'"):
         navion_aircraft.airframe.replace(sources=(("nonsense", "x"),))
-    with pytest.raises(ValueError, match=r"unknown field 'cm_q' \(the fields of Airframe"):
+    with pytest.raises(ValueError,
+                       match=r"sources \(fields of Airframe\) must be one of 'mass', .*; got 'cm_q'"):
         navion_aircraft.airframe.replace(sources=(("cm_q", "x"),))
 
 

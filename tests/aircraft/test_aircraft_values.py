@@ -248,7 +248,8 @@ def test_format_2_errors_name_the_table_and_key(tmp_path, edit, match):
 
 
 def test_sources_are_checked_per_part():
-    with pytest.raises(ValueError, match=r"unknown field 'cm_q' \(the fields of FlightCondition"):
+    with pytest.raises(ValueError,
+                       match=r"sources \(fields of FlightCondition\) must be one of .*; got 'cm_q'"):
         us.FlightCondition(70.0, 1.2, sources=(("cm_q", "x"),))
     assert _airframe.checked_sources({"mass": "a"}, ("mass",), "Airframe") == (("mass", "a"),)
 

@@ -120,7 +120,8 @@ def test_bad_variants_and_names_are_refused():
     with pytest.raises(ValueError, match="unknown parameters"):
         MODEL.exact_builder(["Cmq"])({"Cmde": -1.0})
     assert "Cmq" in MODEL.exact_builder().names and "b" not in MODEL.exact_builder().names
-    with pytest.raises(ValueError, match="twice"):
+    with pytest.raises(ValueError, match=r"names \(their fields\) names \['cm_q'\] more "
+                                         r"than once"):
         MODEL.exact_builder()({"Cmq": -20.0, "cm_q": -20.0})
 
 

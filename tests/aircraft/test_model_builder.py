@@ -61,9 +61,11 @@ def test_builder_refuses_the_trim_lift_coefficient():
 def test_builder_table1_names_are_aliases(alias, field):
     value = 1.1 * AC.value(field)
     assert _same(US({alias: value}), US({field: value}))
-    with pytest.raises(ValueError, match="twice"):
+    with pytest.raises(ValueError, match=r"names \(their fields\) must be distinct \(a field "
+                                         r"and its Table 1 alias"):
         US({alias: value, field: value})
-    with pytest.raises(ValueError, match="twice"):
+    with pytest.raises(ValueError, match=r"names \(their fields\) must be distinct \(a field "
+                                         r"and its Table 1 alias"):
         US_MODEL.builder([alias, field])
 
 
@@ -148,7 +150,8 @@ def test_builder_bounds_keep_the_estimator_physical():
     (lambda: US({"b": -1.0}), ValueError, "b must be"),
     (lambda: US({"downwash_gradient": 1.0}), ValueError, "downwash_gradient must be"),
     (lambda: US_MODEL.builder("b"), TypeError, "names must be a list of names"),
-    (lambda: US_MODEL.builder(["b", "b"]), ValueError, "twice"),
+    (lambda: US_MODEL.builder(["b", "b"]), ValueError,
+     r"names \(their fields\) names \['b'\] more than once"),
     (lambda: US_MODEL.builder(["b"])({"h": 0.1}), ValueError, r"unknown parameters \['h'\]"),
     (lambda: US_MODEL.builder(["b"], refit="yes"), TypeError, "refit"),
     (lambda: us.LongitudinalModel(AC, "unsteady", fits=1), TypeError, "fits must be"),

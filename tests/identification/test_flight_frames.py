@@ -167,7 +167,9 @@ def test_from_dataframe_refuses_row_numbers_as_the_time():
 
 def test_from_dataframe_refuses_a_signal_both_input_and_output():
     frame = FlightData(T, {"elevator": DE_DEG}, {"elevator": DE_DEG, "q": T}).to_pandas()
-    with pytest.raises(ValueError, match=r"frame has the signal 'elevator' more than once \(an input and an output\?\)"):
+    with pytest.raises(ValueError, match=r"frame's signals must be distinct \(an input and an "
+                       r"output of one name\?\): frame's signals names \['elevator'\] more than "
+                       r"once"):
         FlightData.from_dataframe(frame, inputs=["elevator"])
 
 

@@ -136,7 +136,8 @@ def _study_document(*rows):
 @pytest.mark.parametrize("rows, message", [
     # a seed twice: one seed's noise counted twice in the scatter
     (((1, 1.0, 0.5), (2, 2.0, 0.5), (1, 1.0, 0.5)),
-     r"data: runs name the seeds \[1\] more than once"),
+     r"data: runs \(their seeds\) must be distinct \(each run is the estimate of one seed; "
+     r"a repeated seed repeats its noise\): runs \(their seeds\) names \[1\] more than once"),
     # a negative standard deviation was averaged into the mean Cramér-Rao bound
     (((1, 1.0, 0.5), (2, 2.0, -0.5)),
      r"data\.runs\[1\]: std\['a'\] must be >= 0 \(or nan\); got -0\.5"),

@@ -178,7 +178,8 @@ def test_read_flight_data_units_that_fit_and_unknown_signals(tmp_path):
 def test_read_flight_data_refuses_a_duplicate_header_and_reads_a_bom(tmp_path):
     dup = _small(tmp_path / "dup.csv", header="time,de,q,q", rows=("0,1,2,5", "0.1,1,2,5",
                                                                     "0.2,1,2,5"))
-    with pytest.raises(ValueError, match="names the column 'q' more than once"):
+    with pytest.raises(ValueError, match=r"the header of dup\.csv \(line 1\) must be distinct \("
+                       r"columns must have unique names\): .* names \['q'\] more than once"):
         read_flight_data(dup, {"time": "time", "de": "elevator", "q": "q"}, inputs=["elevator"])
     bom = _small(tmp_path / "bom.csv", encoding="utf-8-sig")
     assert bom.read_bytes()[:3] == b"\xef\xbb\xbf"

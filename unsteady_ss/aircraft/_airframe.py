@@ -38,11 +38,8 @@ def checked_sources(sources, fields, owner):
     as_instance(sources, "sources", (tuple, list), "(field, text) pairs or a dict")
     if not all(isinstance(item, (tuple, list)) and len(item) == 2 for item in sources):
         raise TypeError(f"sources must be (field, text) string pairs; got {sources!r}")
-    keys = as_names([item[0] for item in sources], "sources")  # a dict would keep the last twin
-    unknown = [k for k in keys if k not in fields]
-    if unknown:
-        raise ValueError(f"sources names an unknown field {unknown[0]!r} (the fields of "
-                         f"{owner}: {', '.join(sorted(fields))})")
+    # distinct: a dict would keep the last twin
+    as_names([item[0] for item in sources], f"sources (fields of {owner})", tuple(sorted(fields)))
     for key, text in sources:
         check_text(text, f"sources[{key!r}]")
     return tuple(tuple(item) for item in sources)

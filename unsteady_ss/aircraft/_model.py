@@ -68,6 +68,7 @@ from .._validation import (
     as_instance,
     as_names,
     as_uniform_times,
+    require_distinct,
 )
 from ..lti import signal_name
 from ._aerodynamics import Aerodynamics
@@ -1263,10 +1264,8 @@ def _parameter_names(model, names, *, distinct_fields=True, nonempty=False):
                              "" if model.fits is not None else "; the lag constants a, b, f, "
                              "g, h belong to models with an unsteady element"))
     fields = [TABLE1_ALIASES.get(k, k) for k in names] if distinct_fields else names
-    twice = sorted({f for f in fields if fields.count(f) > 1})
-    if twice:
-        raise ValueError(f"names give {twice} twice (a field and its Table 1 alias, or a "
-                         "repeat); give each parameter once")
+    require_distinct(fields, "names (their fields)", " (a field and its Table 1 alias are one "
+                     "parameter: give each once)")
     return names
 
 

@@ -66,7 +66,8 @@ import numpy as np
 
 from .._files import read_text
 from .._units import SIGNAL_UNITS
-from .._validation import as_choice, as_flag, as_positive_scalar, as_readable_file
+from .._validation import (as_choice, as_flag, as_positive_scalar, as_readable_file,
+                           require_distinct)
 from ._flight_data import flight_record
 from ._hdf5_files import HDF5_SUFFIXES, read_hdf5_datasets
 from ._mat_files import read_mat_variables
@@ -649,11 +650,8 @@ def _rows(path, delimiter, header):
         return None, rows
     if not rows:
         raise ValueError(f"{path.name} is empty: no header line")
-    names = [f.strip() for f in rows[0][1]]
-    twice = sorted({n for n in names if names.count(n) > 1})
-    if twice:
-        raise ValueError(f"{path.name} line {rows[0][0]}: the header names the column "
-                         f"{twice[0]!r} more than once; columns must have unique names")
+    names = require_distinct([f.strip() for f in rows[0][1]], f"the header of {path.name} "
+                             f"(line {rows[0][0]})", " (columns must have unique names)")
     return names, rows[1:]
 
 

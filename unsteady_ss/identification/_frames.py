@@ -14,7 +14,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from .._optional import optional_module
-from .._validation import as_choice, as_instance, as_positive_scalar
+from .._validation import as_choice, as_instance, as_positive_scalar, require_distinct
 from ._signals import GAP_REPAIR, GAPS, checked_mapping, column_factors, given_units
 
 __all__ = ["FRAME_KINDS", "UNNAMED_INDEX", "frame_signals"]
@@ -87,10 +87,7 @@ def _flat_labels(frame, inputs):
                          f"FlightData.to_pandas (kind one of {FRAME_KINDS}); got "
                          f"{list(frame.columns)[:3]}")
     names = list(frame.columns.get_level_values(1))
-    twice = [name for name in names if names.count(name) > 1]
-    if twice:
-        raise ValueError(f"frame has the signal {twice[0]!r} more than once (an input and an "
-                         "output?); a frame's signal names must be unique")
+    require_distinct(names, "frame's signals", " (an input and an output of one name?)")
     chosen = set(inputs) if isinstance(inputs, (list, tuple, set, frozenset)) else set()
     for kind, name in zip(kinds, names):
         if (kind == "input") != (name in chosen):

@@ -33,7 +33,7 @@ from typing import Protocol, runtime_checkable
 from .._optional import optional_module
 from .._threads import limit_process_blas, single_blas_thread
 from .._validation import (as_choice, as_finite_scalar, as_flag, as_instance, as_int, as_names,
-                           as_sequence)
+                           as_sequence, require_distinct)
 from ._monte_carlo_result import MonteCarloResult, MonteCarloRun
 
 __all__ = ["MONTE_CARLO_CHUNKS_PER_WORKER", "MONTE_CARLO_WORKERS", "monte_carlo"]
@@ -205,10 +205,8 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize, sta
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
     if not seeds:
         raise ValueError("seeds must not be empty")
-    repeated = sorted({s for s in seeds if seeds.count(s) > 1})
-    if repeated:  # the same noise twice would shrink the scatter
-        raise ValueError(f"seeds must be distinct (a repeated seed repeats its noise and "
-                         f"understates the scatter); got {repeated} more than once")
+    require_distinct(seeds, "seeds", " (a repeated seed repeats its noise and understates the "
+                     "scatter)")
     if truth is not None:
         as_names(as_instance(truth, "truth", Mapping, "a mapping of parameter name -> value"),
                  "truth (its parameter names)")

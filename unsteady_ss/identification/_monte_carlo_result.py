@@ -14,7 +14,6 @@ summary is written for readers and, on reading, derived again from the runs.
 
 from __future__ import annotations
 
-import collections
 import math
 import numbers
 from collections.abc import Mapping
@@ -24,7 +23,7 @@ import numpy as np
 
 from .._optional import optional_module
 from .._record import Record, not_written
-from .._validation import as_int
+from .._validation import as_int, require_distinct
 
 __all__ = ["MONTE_CARLO_FORMAT", "MonteCarloResult", "MonteCarloRun", "ParameterSummary"]
 
@@ -200,11 +199,8 @@ class MonteCarloResult(Record, format=MONTE_CARLO_FORMAT):
         if not all(isinstance(run, MonteCarloRun) for run in runs):
             return  # refused, naming the run, when the fields are frozen (runs comes first)
         names = tuple(runs[0].params) if runs else ()
-        seeds = collections.Counter(run.seed for run in runs)
-        if len(seeds) < len(runs):
-            raise ValueError(f"runs name the seeds {sorted(s for s, n in seeds.items() if n > 1)} "
-                             "more than once; each run is the estimate of one seed (a repeated "
-                             "seed repeats its noise)")
+        require_distinct([run.seed for run in runs], "runs (their seeds)", " (each run is the "
+                         "estimate of one seed; a repeated seed repeats its noise)")
         for i, run in enumerate(runs):
             if set(run.params) != set(names) or set(run.std) != set(names):
                 raise ValueError(f"runs[{i}] names other parameters than runs[0]: "
