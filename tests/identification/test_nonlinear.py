@@ -418,7 +418,7 @@ def test_a_diverging_start_is_refused_naming_initial():
     with pytest.raises(ValueError, match=r"^initial: the starting model's response overflows "
                                          r"\(the nonlinear model's response is not finite"):
         us.output_error(duffing, escaping, data)
-    with pytest.raises(ValueError, match=r"^initial: the model's response at the start values "
+    with pytest.raises(ValueError, match=r"^initial: the model's simulation at the start values "
                                          "is not finite"):
         us.filter_error(duffing, escaping, data, process_noise={"v": 0.01})
 

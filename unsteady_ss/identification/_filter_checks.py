@@ -25,8 +25,18 @@ from ._diagnostics import channel_faults, fit_diagnostics
 from ._gauss_newton import fits_to_rounding, is_singular, signal_rms
 from ._statistics import Statistics, not_identified, outlier_counts, signal_to_noise, verdict
 
-__all__ = ["NOISE_FREE", "filter_covariance", "innovation_diagnostics", "innovation_verdict",
-           "lost_noise"]
+__all__ = ["FILTER_FAILS_AT_START", "NOISE_FREE", "SIMULATION_NOT_FINITE", "filter_covariance",
+           "innovation_diagnostics", "innovation_verdict", "lost_noise"]
+
+#: The refusal of start values at which the filter fails (both filters, Eq. 6 and 17).
+FILTER_FAILS_AT_START = ("initial: the filter fails at the start values (an unstable or diverging "
+                         "model, or a Riccati equation without a solution); start elsewhere")
+
+#: The refusal of start values whose simulation, which starts the measurement noise, is not finite.
+SIMULATION_NOT_FINITE = ("initial: the model's simulation at the start values is not finite (a "
+                         "model that diverges over the record, or matrices or functions that give "
+                         "NaN or inf), so the measurement noise cannot start from its residuals; "
+                         "start elsewhere")
 
 #: The warning of a filter-error estimate on noise-free data.
 NOISE_FREE = ("noise-free data: the innovations reproduce the data to rounding, which "

@@ -176,6 +176,8 @@ from ._diagnostics import FitDiagnostics
 from ._estimator import checked_request, first_model, history_entry, start_report
 from ._evaluator import ModelEvaluator, ModelRefused, model_matrices, used_outputs
 from ._filter_checks import (
+    FILTER_FAILS_AT_START,
+    SIMULATION_NOT_FINITE,
     filter_covariance,
     innovation_diagnostics,
     innovation_verdict,
@@ -723,10 +725,7 @@ def _start_noise(problem, head):
         mean_square = None if result is None else np.mean(
             np.concatenate([nu for nu, _ in result])**2, axis=0)
     if mean_square is None or not np.all(np.isfinite(mean_square)):
-        raise ValueError("initial: the model's simulation at the start values is not finite "
-                         "(a model that diverges over the record, or matrices with NaN or inf), "
-                         "so the measurement noise cannot start from its residuals; start "
-                         "elsewhere")
+        raise ValueError(SIMULATION_NOT_FINITE)
     return 0.5 * np.sqrt(np.maximum(mean_square, 1e-300))
 
 
@@ -1223,8 +1222,7 @@ def _estimate(problem):
     vector = problem.start
     result = _evaluate(problem, vector)
     if result is None:
-        raise ValueError("initial: the filter fails at the start values (an unstable model or "
-                         "a Riccati equation without a solution); start elsewhere")
+        raise ValueError(FILTER_FAILS_AT_START)
     cost, labels = _cost(problem, vector, result), problem.all_names
     history, steps = [cost], [history_entry(labels, vector, cost, None, None)]
     damping, message, iterations, report = 0.0, None, 0, None

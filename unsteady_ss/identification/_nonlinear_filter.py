@@ -88,6 +88,8 @@ from ..lti import prefix_recursion
 from ._estimator import first_model, history_entry, start_report
 from ._evaluator import BUILDER_REFUSALS, model_matrices, used_outputs
 from ._filter_checks import (
+    FILTER_FAILS_AT_START,
+    SIMULATION_NOT_FINITE,
     filter_covariance,
     innovation_diagnostics,
     innovation_verdict,
@@ -263,8 +265,7 @@ def _start_noise(problem):
     vector[-len(problem.outputs):] = 1.0
     result = _evaluate(problem, [vector], simulated=True)
     if result is None or result[0][0] is None:
-        raise ValueError("initial: the model's response at the start values is not finite; "
-                         "start elsewhere")
+        raise ValueError(SIMULATION_NOT_FINITE)
     residuals = np.concatenate([nu for nu, _ in result[0][0]])
     simulated = 0.5 * np.sqrt(np.mean(residuals**2, axis=0))
     second = np.concatenate([z[2:] - 2.0 * z[1:-1] + z[:-2] for z in problem.z])
@@ -608,8 +609,7 @@ def nonlinear_filter_error(request, process_noise, input_noise):
     vector = problem.start
     point = _point(problem, vector)
     if point is None or point[2] is None:
-        raise ValueError("initial: the filter fails at the start values (a diverging model or "
-                         "a Riccati equation without a solution); start elsewhere")
+        raise ValueError(FILTER_FAILS_AT_START)
     result, cost, scoring = point
     labels = problem.all_names
     history, steps = [cost], [history_entry(labels, vector, cost, None, None)]
