@@ -287,7 +287,8 @@ def require_distinct(items, name, why=""):
 __all__ += ["require_distinct"]
 
 
-def as_statespace(sys, name="sys", continuous=True):
+def as_statespace(sys, name="sys", continuous=True, *, types=control.StateSpace,
+                  what="a control.StateSpace", strict=False):
     """Return `sys` if it is a ``control.StateSpace`` (continuous-time if asked), or raise.
 
     Parameters
@@ -299,6 +300,14 @@ def as_statespace(sys, name="sys", continuous=True):
     continuous : bool
         Refuse a discrete-time model (python-control's ``sys.isctime()``:
         ``dt`` 0, or None, which python-control leaves unspecified).
+    types : type or tuple of type
+        The accepted model classes (a transfer function as well:
+        ``(control.StateSpace, control.TransferFunction)``).
+    what : str
+        What is expected, as the TypeError says it.
+    strict : bool
+        Refuse ``dt = None`` as well (``sys.isctime(strict=True)``): where
+        eigenvalues are read as rates, not as those of ``e^{A T}``.
 
     Returns
     -------
@@ -308,13 +317,12 @@ def as_statespace(sys, name="sys", continuous=True):
     Raises
     ------
     TypeError
-        If `sys` is not a ``control.StateSpace``.
+        If `sys` is not of `types` (``"<name> must be <what>; got <its type>"``).
     ValueError
         If `continuous` and `sys` is discrete-time.
     """
-    if not isinstance(sys, control.StateSpace):
-        raise TypeError(f"{name} must be a control.StateSpace; got {type(sys).__name__}")
-    if continuous and not sys.isctime():
+    as_instance(sys, name, types, what)
+    if continuous and not sys.isctime(strict=strict):
         raise ValueError(f"{name} must be continuous-time (a continuous-time model, dt = 0); "
                          f"got dt = {sys.dt!r}")
     return sys

@@ -185,7 +185,7 @@ def test_check_model_and_signal_index_refuse_with_the_argument_named():
                                         r"control.StateSpace; got ndarray"):
         analysis.analysis_system(np.eye(2), "model")
     discrete = control.ss([[0.5]], [[1.0]], [[1.0]], [[0.0]], dt=0.1)
-    with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.1"):
+    with pytest.raises(ValueError, match=r"sys must be continuous-time .*; got dt = 0.1"):
         analysis.analysis_system(discrete)
     half = us.JONES_WAGNER.to_statespace(output_name="CL", time_base="half_chords")
     with pytest.raises(ValueError, match="sys runs in half-chord time"):

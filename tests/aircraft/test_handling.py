@@ -220,7 +220,7 @@ def test_short_period_model_refuses_discrete_time_and_keeps_the_time_base():
     unmarked, so the analyses in seconds read it as seconds.
     """
     full = us.longitudinal_model(COMPLETE, "quasisteady", gust=True)
-    with pytest.raises(ValueError, match=r"sys must be a continuous-time model; got dt = 0.05"):
+    with pytest.raises(ValueError, match=r"sys must be continuous-time .*; got dt = 0.05"):
         us.short_period_model(control.c2d(full, 0.05))
     sp = us.short_period_model(full)
     assert us.time_base_of(sp) == us.TimeBase.seconds(COMPLETE.condition.airspeed, COMPLETE.airframe.wing_chord)

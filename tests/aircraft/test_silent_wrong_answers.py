@@ -67,10 +67,10 @@ def test_modes_table_refuses_a_discrete_time_model():
     # The eigenvalues of a discrete model's A are e^{lambda T}, not rates: they
     # were classified as modes (a "short period" of damping -0.999).
     discrete = control.c2d(QUASI, 0.01)
-    with pytest.raises(ValueError, match="sys must be a continuous-time model"):
+    with pytest.raises(ValueError, match="sys must be continuous-time"):
         us.modes_table(discrete, airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord)
     unsteady = us.longitudinal_model(NAVION, "unsteady")
-    with pytest.raises(ValueError, match="reference must be a continuous-time model"):
+    with pytest.raises(ValueError, match="reference must be continuous-time"):
         us.modes_table(unsteady, airspeed=NAVION.condition.airspeed, chord=NAVION.airframe.wing_chord,
                        reference=discrete)
 

@@ -6,7 +6,7 @@ import control
 import numpy as np
 
 from .._timebase import require_seconds
-from .._validation import as_choice, as_instance
+from .._validation import as_choice, as_instance, as_statespace
 
 __all__ = ["channel_frequency_response", "channel_impulse_response", "checked_system",
            "impulse_without_feedthrough", "signal_index"]
@@ -56,9 +56,8 @@ def checked_system(sys, name="sys", *, seconds=True):
     is resolved before it); the reduction keeps any time base
     (``seconds=False``).
     """
-    as_instance(sys, name, control.StateSpace, "a LongitudinalModel or a control.StateSpace")
-    if not sys.isctime(strict=True):  # eigenvalues, reductions, rad/s: not of e^{A T}
-        raise ValueError(f"{name} must be a continuous-time model; got dt = {sys.dt!r}")
+    # strict: eigenvalues, reductions, rad/s, not of e^{A T}
+    as_statespace(sys, name, what="a LongitudinalModel or a control.StateSpace", strict=True)
     return require_seconds(sys, name) if seconds else sys
 
 

@@ -25,7 +25,7 @@ import control
 import numpy as np
 
 from .._defaults import PADE_ORDER
-from .._validation import as_float_array, as_instance, as_int, as_positive_scalar
+from .._validation import as_float_array, as_int, as_positive_scalar, as_statespace
 
 __all__ = ["DelayedSystem", "MAX_PADE_ORDER", "frequency_values", "with_delay"]
 
@@ -214,10 +214,8 @@ def with_delay(sys, tau):
     >>> g.to_statespace().nstates  # the lag and a sixth-order Padé delay
     7
     """
-    as_instance(sys, "sys", (control.StateSpace, control.TransferFunction),
-                "a continuous-time control.StateSpace or control.TransferFunction")
-    if not sys.isctime():
-        raise ValueError(f"sys must be continuous-time (dt = 0); got dt = {sys.dt!r}")
+    as_statespace(sys, "sys", types=(control.StateSpace, control.TransferFunction),
+                  what="a continuous-time control.StateSpace or control.TransferFunction")
     return DelayedSystem(sys, as_positive_scalar(tau, "tau", allow_zero=True))
 
 
