@@ -262,7 +262,7 @@ def test_sources_are_checked_per_part():
 def test_a_part_refuses_the_source_of_a_field_it_does_not_have(part, owner, known):
     # Each part's source() reads its own fields: a typo (or another part's
     # field) is an error naming the part, not an empty "no source".
-    with pytest.raises(ValueError, match=rf"key must be a field of {owner}; got 'wing_arae'"):
+    with pytest.raises(ValueError, match=rf"key \(a field of {owner}\) must be one of .*; got 'wing_arae'"):
         part.source("wing_arae")
     assert isinstance(part.source(known), str)
 

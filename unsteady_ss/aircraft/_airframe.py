@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import as_instance, as_names
+from .._validation import as_choice, as_instance, as_names
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
@@ -58,8 +58,7 @@ def recorded_source(sources, key, fields, owner):
         The fields of the value class `owner` (its name, for the message).
     owner : str
     """
-    if key not in fields:
-        raise ValueError(f"key must be a field of {owner}; got {key!r}")
+    as_choice(key, f"key (a field of {owner})", fields)
     return dict(sources).get(key, "")
 
 

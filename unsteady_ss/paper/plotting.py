@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .._axes import given_axes
-from .._validation import as_flag, as_float_array, as_positive_scalar
+from .._validation import as_choice, as_flag, as_float_array, as_positive_scalar
 from ..aircraft import OUTPUT_UNITS, ModelComparisonData
 from ._plot_checks import check_data, in_band, phase_from_start
 from .figures import (
@@ -40,9 +40,7 @@ _UNITS = {**OUTPUT_UNITS, "elevator": "rad", "alpha_g_w": "rad", "w_gust": "m/s"
 
 def _unit(signal, role):
     """The unit of a model's `signal` (its `role`: ``"output"``/``"input"``) for a label."""
-    if signal not in _UNITS:
-        raise ValueError(f"data.{role} {signal!r} has no known unit; expected one of "
-                         f"{sorted(_UNITS)}")
+    as_choice(signal, f"data.{role} (a signal of known unit)", sorted(_UNITS))
     return _UNITS[signal]
 
 # Line styles of the models of Fig. 6, drawn in this order (then any other).
