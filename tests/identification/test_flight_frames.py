@@ -180,6 +180,15 @@ def test_from_dataframe_refuses_a_repeated_column():
         FlightData.from_dataframe(frame, time="t", inputs=["de"])
 
 
+def test_from_dataframe_refuses_two_nan_column_labels():
+    # Regression: pandas counts two NaN labels as a repeat, but list.count did not
+    # (nan != nan), and the search for the repeated label raised a bare StopIteration.
+    frame = _frame().set_index("t")[["de", "alt"]]
+    frame.columns = [np.nan, np.nan]
+    with pytest.raises(ValueError, match=r"frame has the column nan more than once"):
+        FlightData.from_dataframe(frame, inputs=[])
+
+
 def test_from_dataframe_refuses_a_column_named_as_the_time_index():
     frame = pd.DataFrame({"elevator": DE_DEG, "time": T}, index=pd.Index(T, name="time"))
     with pytest.raises(ValueError, match=r"frame has a column 'time' besides its index of that "

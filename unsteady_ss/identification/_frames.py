@@ -43,9 +43,10 @@ def frame_signals(frame, *, time, inputs, units, columns, time_resolution, gaps)
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     split = as_choice(gaps, "gaps", GAPS) == "split"
     labels = _flat_labels(frame, inputs)
-    if frame.columns.duplicated().any() or len(set(labels)) != len(labels):
-        twice = next(k for k in labels if labels.count(k) > 1)
-        raise ValueError(f"frame has the column {twice!r} more than once; columns must be "
+    # by pandas' equality, NaN labels too (two-level labels: _flat_labels refused repeats)
+    repeated = frame.columns[frame.columns.duplicated()].tolist()
+    if repeated:
+        raise ValueError(f"frame has the column {repeated[0]!r} more than once; columns must be "
                          "unique")
     data = dict(zip(labels, (frame.iloc[:, k] for k in range(frame.shape[1]))))
     if time is None and isinstance(frame.index, pandas.RangeIndex):
