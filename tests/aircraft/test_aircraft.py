@@ -144,7 +144,8 @@ def test_part_sources_name_their_own_fields(navion_aircraft):
                        match=r"sources \(fields of Airframe\) must be one of .*; got 'nonsense'"):
         navion_aircraft.airframe.replace(sources=(("nonsense", "x"),))
     with pytest.raises(ValueError,
-                       match=r"sources \(fields of Airframe\) must be one of 'mass', .*; got 'cm_q'"):
+                       match=r"sources \(fields of Airframe\) must be one of 'mass', .*; "
+                             r"got 'cm_q'"):
         navion_aircraft.airframe.replace(sources=(("cm_q", "x"),))
 
 

@@ -249,7 +249,8 @@ def test_format_2_errors_name_the_table_and_key(tmp_path, edit, match):
 
 def test_sources_are_checked_per_part():
     with pytest.raises(ValueError,
-                       match=r"sources \(fields of FlightCondition\) must be one of .*; got 'cm_q'"):
+                       match=r"sources \(fields of FlightCondition\) must be one of .*; "
+                             r"got 'cm_q'"):
         us.FlightCondition(70.0, 1.2, sources=(("cm_q", "x"),))
     assert _airframe.checked_sources({"mass": "a"}, ("mass",), "Airframe") == (("mass", "a"),)
 
@@ -262,7 +263,8 @@ def test_sources_are_checked_per_part():
 def test_a_part_refuses_the_source_of_a_field_it_does_not_have(part, owner, known):
     # Each part's source() reads its own fields: a typo (or another part's
     # field) is an error naming the part, not an empty "no source".
-    with pytest.raises(ValueError, match=rf"key \(a field of {owner}\) must be one of .*; got 'wing_arae'"):
+    with pytest.raises(ValueError,
+                       match=rf"key \(a field of {owner}\) must be one of .*; got 'wing_arae'"):
         part.source("wing_arae")
     assert isinstance(part.source(known), str)
 

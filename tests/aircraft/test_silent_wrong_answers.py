@@ -96,7 +96,8 @@ def test_modes_table_refuses_an_airspeed_other_than_the_models():
 def test_a_field_given_two_sources_is_refused():
     # A dict of the pairs kept only the last: source("mass") said "b" and "a"
     # was lost without a word.
-    with pytest.raises(ValueError, match=r"sources \(fields of \w+\) names \['mass'\] more than once"):
+    with pytest.raises(ValueError,
+                       match=r"sources \(fields of \w+\) names \['mass'\] more than once"):
         NAVION.replace(sources=(("mass", "a"), ("cm_q", "c"), ("mass", "b")))
     assert NAVION.replace(sources={"mass": "a"}).source("mass") == "a"
 

@@ -134,8 +134,10 @@ def test_comparison_plots_label_each_signal_with_its_own_unit(comparison, output
 
 def test_comparison_plots_refuse_a_signal_of_unknown_unit(comparison):
     data = dataclasses.replace(comparison, output="h_dot")
-    with pytest.raises(ValueError, match=r"data\.output \(a signal of known unit\) must be one of .*; got 'h_dot'"):
+    with pytest.raises(ValueError, match=r"data\.output \(a signal of known unit\) must be one "
+                                         r"of .*; got 'h_dot'"):
         plotting.plot_bode_comparison(data)
-    with pytest.raises(ValueError, match=r"data\.input \(a signal of known unit\) must be one of .*; got 'thrust'"):
+    with pytest.raises(ValueError, match=r"data\.input \(a signal of known unit\) must be one "
+                                         r"of .*; got 'thrust'"):
         plotting.plot_impulse_comparison(dataclasses.replace(comparison, input="thrust"))
     plt.close("all")
