@@ -268,7 +268,7 @@ def _first_order(a, inputs="elevator", outputs="q", dt=0):
     (lambda p: _first_order(0.5, dt=0.1), r"builder\(params\) must be continuous-time; got dt "
                                           r"= 0\.1"),
     (lambda p: _first_order(p["a"], outputs="alpha"),
-     r"outputs \['q'\] are not outputs of the model \(\['alpha'\]\)"),
+     r"outputs \(the model's\) must be one of 'alpha'; got 'q'"),
     (lambda p: _first_order(p["a"], inputs="rudder"), r"data\[0\] lacks the model inputs "
                                                       r"\['rudder'\]"),
     (lambda p: _first_order(np.nan * p["a"]),  # no earlier check of the start's matrices

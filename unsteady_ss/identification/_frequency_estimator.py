@@ -400,10 +400,7 @@ class _OutputModel:
                             f"{type(sys).__name__}")
         if isinstance(sys, control.LTI) and not sys.isctime():
             raise ValueError(f"builder(params) must be continuous-time; got dt = {sys.dt!r}")
-        labels = list(sys.output_labels)
-        missing = [k for k in self.outs if k not in labels]
-        if missing:
-            raise ValueError(f"outputs {missing} are not outputs of the model ({labels})")
+        as_names(self.outs, "outputs (the model's)", tuple(sys.output_labels))
         for j, rec in enumerate(self.records):
             lacking = [k for k in sys.input_labels if k not in rec.inputs]
             if lacking:
