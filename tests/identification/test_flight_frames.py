@@ -167,7 +167,9 @@ def test_from_dataframe_refuses_row_numbers_as_the_time():
 
 def test_from_dataframe_refuses_a_signal_both_input_and_output():
     frame = FlightData(T, {"elevator": DE_DEG}, {"elevator": DE_DEG, "q": T}).to_pandas()
-    with pytest.raises(ValueError, match=r"frame has the signal 'elevator' more than once \(an input and an output\?\)"):
+    with pytest.raises(ValueError, match=r"frame's signals must be distinct \(an input and an "
+                       r"output of one name\?\): frame's signals names \['elevator'\] more than "
+                       r"once"):
         FlightData.from_dataframe(frame, inputs=["elevator"])
 
 
@@ -176,6 +178,15 @@ def test_from_dataframe_refuses_a_repeated_column():
     with pytest.raises(ValueError, match=r"frame has the column 'alt' more than once; columns "
                                          r"must be unique"):
         FlightData.from_dataframe(frame, time="t", inputs=["de"])
+
+
+def test_from_dataframe_refuses_two_nan_column_labels():
+    # Regression: pandas counts two NaN labels as a repeat, but list.count did not
+    # (nan != nan), and the search for the repeated label raised a bare StopIteration.
+    frame = _frame().set_index("t")[["de", "alt"]]
+    frame.columns = [np.nan, np.nan]
+    with pytest.raises(ValueError, match=r"frame has the column nan more than once"):
+        FlightData.from_dataframe(frame, inputs=[])
 
 
 def test_from_dataframe_refuses_a_column_named_as_the_time_index():

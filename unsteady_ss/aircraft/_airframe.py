@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass, field
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
-from .._validation import as_instance, as_names
+from .._validation import as_choice, as_instance, as_names
 from ..aero import WingTailGeometry
 from ._ranges import check_fields, check_text
 
@@ -38,11 +38,8 @@ def checked_sources(sources, fields, owner):
     as_instance(sources, "sources", (tuple, list), "(field, text) pairs or a dict")
     if not all(isinstance(item, (tuple, list)) and len(item) == 2 for item in sources):
         raise TypeError(f"sources must be (field, text) string pairs; got {sources!r}")
-    keys = as_names([item[0] for item in sources], "sources")  # a dict would keep the last twin
-    unknown = [k for k in keys if k not in fields]
-    if unknown:
-        raise ValueError(f"sources names an unknown field {unknown[0]!r} (the fields of "
-                         f"{owner}: {', '.join(sorted(fields))})")
+    # distinct: a dict would keep the last twin
+    as_names([item[0] for item in sources], f"sources (fields of {owner})", tuple(sorted(fields)))
     for key, text in sources:
         check_text(text, f"sources[{key!r}]")
     return tuple(tuple(item) for item in sources)
@@ -61,8 +58,7 @@ def recorded_source(sources, key, fields, owner):
         The fields of the value class `owner` (its name, for the message).
     owner : str
     """
-    if key not in fields:
-        raise ValueError(f"key must be a field of {owner}; got {key!r}")
+    as_choice(key, f"key (a field of {owner})", fields)
     return dict(sources).get(key, "")
 
 

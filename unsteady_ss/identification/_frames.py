@@ -14,7 +14,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from .._optional import optional_module
-from .._validation import as_choice, as_instance, as_positive_scalar
+from .._validation import as_choice, as_instance, as_positive_scalar, require_distinct
 from ._signals import GAP_REPAIR, GAPS, checked_mapping, column_factors, given_units
 
 __all__ = ["FRAME_KINDS", "UNNAMED_INDEX", "frame_signals"]
@@ -43,9 +43,10 @@ def frame_signals(frame, *, time, inputs, units, columns, time_resolution, gaps)
         time_resolution = as_positive_scalar(time_resolution, "time_resolution")
     split = as_choice(gaps, "gaps", GAPS) == "split"
     labels = _flat_labels(frame, inputs)
-    if frame.columns.duplicated().any() or len(set(labels)) != len(labels):
-        twice = next(k for k in labels if labels.count(k) > 1)
-        raise ValueError(f"frame has the column {twice!r} more than once; columns must be "
+    # by pandas' equality, NaN labels too (two-level labels: _flat_labels refused repeats)
+    repeated = frame.columns[frame.columns.duplicated()].tolist()
+    if repeated:
+        raise ValueError(f"frame has the column {repeated[0]!r} more than once; columns must be "
                          "unique")
     data = dict(zip(labels, (frame.iloc[:, k] for k in range(frame.shape[1]))))
     if time is None and isinstance(frame.index, pandas.RangeIndex):
@@ -87,10 +88,7 @@ def _flat_labels(frame, inputs):
                          f"FlightData.to_pandas (kind one of {FRAME_KINDS}); got "
                          f"{list(frame.columns)[:3]}")
     names = list(frame.columns.get_level_values(1))
-    twice = [name for name in names if names.count(name) > 1]
-    if twice:
-        raise ValueError(f"frame has the signal {twice[0]!r} more than once (an input and an "
-                         "output?); a frame's signal names must be unique")
+    require_distinct(names, "frame's signals", " (an input and an output of one name?)")
     chosen = set(inputs) if isinstance(inputs, (list, tuple, set, frozenset)) else set()
     for kind, name in zip(kinds, names):
         if (kind == "input") != (name in chosen):
