@@ -254,13 +254,19 @@ def lateral_modes_table(sys, *, airspeed=None, span=None):
     :mod:`unsteady_ss.aircraft._lateral_modes`), for a state space of one's
     own too: a closed loop of a lateral model (a yaw damper,
     ``control.interconnect``), whose states ``beta, p, r, phi`` are found by
-    their names' ending (``..._beta``). A mode the four states take part in
-    by half or less, or whose eigenvector they hold a tenth or less of, is an
+    their names' ending (``..._beta``; ``psi`` too, if present). A mode the
+    rigid states take part in by half or less of its participation
+    (``|w_ik v_ki|``, which no scaling of the states changes;
+    :data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE`) is an
     ``"aerodynamic lag"`` (the fin's lags, a delay's Padé states, a loop's
-    washout or actuator; :data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE`,
-    :data:`~unsteady_ss.aircraft._lateral_modes.LAG_MOTION_SHARE`); a real mode between the
-    spiral and the roll is ``"rigid-body"`` (a Dutch roll that a damper
-    overdamps into two real roots: the table then has no ``"Dutch roll"``).
+    washout or actuator), the spiral excepted. The others are named by the
+    rigid state that takes most part in them, not by speed: the spiral
+    (``phi``, the slowest real such), the roll subsidence (``p``, real), the
+    Dutch roll (the pair most in ``beta``), ``"heading"`` (``psi``'s zero
+    root); a rigid mode of none of these characters is ``"rigid-body"`` (a
+    Dutch roll that a damper overdamps into two real roots: the table then
+    has no ``"Dutch roll"``). The rules and the measurements behind them:
+    :mod:`unsteady_ss.aircraft._lateral_modes`.
 
     Parameters
     ----------

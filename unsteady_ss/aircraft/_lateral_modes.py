@@ -1,30 +1,49 @@
 """The lateral-directional modes: spiral, roll subsidence, Dutch roll; their approximations.
 
 Naming (``lateral_modes_of``): each eigenvalue of the state matrix is
-one mode (a complex pair once, by its upper member). A mode's
-``rigid_body_share`` is its eigenvector's share in ``beta``, ``p b/(2U)``,
-``r b/(2U)``, ``phi`` (2-norm). A mode of a model with more states (the fin's
-lags, a delay's Padé states, a loop's filter or actuator) is the rigid
-body's only if those four states take part in it by more than
-:data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE` of its participation
-*and* by more than :data:`LAG_MOTION_SHARE` of its eigenvector; otherwise it
-is an ``"aerodynamic lag"``. The participation of state k in mode i is
-``|w_ik v_ki|`` over its sum over the states (``W = V^-1``, the left
-eigenvectors; Pérez-Arriaga, Verghese & Schweppe 1982), which no scaling of
-the states changes, whereas the lags' states (a delay's Padé states, copies
-of ``beta``) may dominate an eigenvector's norm: the unsteady Navion's Dutch
-roll has a share of 0.35 and a participation of 0.98. Participation alone
-cannot tell the mode of a yaw-rate loop and its actuator, though: the two
-states take part equally (0.50 to 0.70 with a 20 rad/s actuator at gains 1
-to 100) while the rigid body hardly moves (eigenvector shares 0.05 to 0). Of
-the rigid-body modes, the oscillatory pair with most sideslip and yaw in its
-eigenvector is the ``"Dutch roll"`` (another pair, the coupled roll-spiral
-oscillation of some airplanes, ``"roll-spiral oscillation"``); of the real
-modes the fastest is the ``"roll subsidence"``, the slowest the
-``"spiral"`` (a zero one, below
-:data:`~unsteady_ss.aircraft._modes.EIGENVALUE_RTOL`, is a neutral spiral:
-damping nan, time constant inf) and any between them ``"rigid-body"`` (the
-two real roots of a Dutch roll that a yaw damper overdamps).
+one mode (a complex pair once, by its upper member). The rigid states are
+``beta, p, r, phi`` and ``psi`` when the model has it (``heading=True``). The
+participation of state k in mode i is ``|w_ik v_ki|`` over its sum over the
+states (``W = V^-1``, the left eigenvectors; Pérez-Arriaga, Verghese &
+Schweppe 1982): no scaling of the states changes it, so a loop's washout
+realised in tenths names the modes as the unscaled one. A mode is the rigid
+body's if the rigid states take part in it by more than
+:data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE` of its participation,
+else it is an ``"aerodynamic lag"`` (the fin's lags, a delay's Padé states,
+a loop's filter or actuator), with one exception below (the spiral). Each
+mode is then named by the rigid state that takes the largest part in it
+(its *lead*), not by its speed:
+
+- ``"spiral"``: the slowest real mode led by ``phi``, whatever its
+  participation (a washout sets the spiral's speed at high yaw-damper gain
+  and takes most of its participation, 0.65 at gain 8 with a 1 s washout on
+  the Navion, 0.98 at gain 200, while its eigenvector stays a roll-off in
+  ``phi``, 0.97; no loop's mode of the Navion's yaw dampers is led by
+  ``phi``). A zero one, below
+  :data:`~unsteady_ss.aircraft._modes.EIGENVALUE_RTOL`, is a neutral spiral:
+  damping nan, time constant inf;
+- ``"roll subsidence"``: the rigid real mode led by ``p`` (the one ``p``
+  takes most part in, if several). Where a loop couples the roll into a pair
+  (a yaw damper at gain 1 through a 20 rad/s actuator: ``-7.57 +- 2.01j``)
+  no real mode is led by ``p`` and the table has no roll subsidence: the
+  pair is a ``"rigid-body"`` one (below), not an oscillating roll;
+- ``"Dutch roll"``: of the rigid pairs in which ``beta`` takes more part
+  than ``p`` (a sideslip, not a roll), the one ``beta`` takes most part in.
+  Sideslip, not yaw rate: a yaw damper feeds ``r`` back and shares its
+  participation with the loop's states, so ``r`` leads a loop's fast pairs;
+- ``"roll-spiral oscillation"``: of the other rigid pairs, the one ``p`` and
+  ``phi`` take most part in, if more than ``beta`` and ``r`` do (a roll and
+  a spiral coupled);
+- ``"heading"``: the rigid real mode led by ``psi`` (its zero root, neutral);
+- ``"rigid-body"``: any other rigid mode: the real roots led by ``beta`` or
+  ``r`` of a Dutch roll that a yaw damper overdamps (the table then has no
+  ``"Dutch roll"``), a second real mode led by ``phi`` or ``p``, a rigid pair
+  that matches none of the above.
+
+No two modes get one textbook name. A mode's ``rigid_body_share`` is its
+eigenvector's share in the rigid states (``p`` and ``r`` as ``p b/(2U)``,
+``r b/(2U)``; 2-norm): what it reports, not what names it, since it depends
+on how a loop's states are scaled.
 
 The approximations (:func:`~unsteady_ss.lateral_approximations`), in the primed
 dimensional derivatives of the state matrix (``L'_x``, ``N'_x`` [1/s^2 per
@@ -46,19 +65,14 @@ import numpy as np
 
 from ._modes import EIGENVALUE_RTOL, RIGID_BODY_SHARE, Mode, ModeTable
 
-__all__ = ["LAG_MOTION_SHARE", "LATERAL_MODE_NAMES", "lateral_approximations_of",
-           "lateral_modes_of"]
+__all__ = ["LATERAL_MODE_NAMES", "lateral_approximations_of", "lateral_modes_of"]
 
-#: The names of the lateral-directional modes.
-LATERAL_MODE_NAMES = ("spiral", "roll subsidence", "Dutch roll", "roll-spiral oscillation")
-#: A mode of a lateral model with more states whose eigenvector has this share
-#: or less in ``beta, p b/(2U), r b/(2U), phi`` is a lag's or a loop's own
-#: (its actuator moves, the airplane hardly does), however the states take
-#: part in it. Measured on the Navion's yaw dampers: at most 0.05 in such
-#: modes, at least 0.12 in rigid-body ones (0.35, the unsteady Dutch roll,
-#: 0.46, the Dutch roll with a 20 rad/s actuator at gain 0.5), so not
-#: :data:`~unsteady_ss.aircraft._modes.RIGID_BODY_SHARE`, which would lose both.
-LAG_MOTION_SHARE = 0.1
+#: The names of the lateral-directional modes (``"heading"``: the zero root of
+#: ``psi``, in a model with ``heading=True``).
+LATERAL_MODE_NAMES = ("spiral", "roll subsidence", "Dutch roll", "roll-spiral oscillation",
+                      "heading")
+#: The lead of a mode, by the position of its rigid state in ``beta, p, r, phi, psi``.
+_LEADS = ("beta", "p", "r", "phi", "psi")
 
 
 def lateral_modes_of(a, index, airspeed, span):
@@ -69,42 +83,64 @@ def lateral_modes_of(a, index, airspeed, span):
     a : ndarray
         The state matrix [1/s].
     index : sequence of int
-        The indices of ``beta, p, r, phi`` among the states.
+        The indices of ``beta, p, r, phi`` among the states, and of ``psi``
+        after them when the model has it.
     airspeed, span : float
         ``U`` [m/s] and ``b`` [m]: the rates scaled by ``b/(2U)``.
     """
+    index = list(index)
     scale = np.ones(a.shape[0])
     scale[index[1]] = scale[index[2]] = span / (2.0 * airspeed)
     values, vectors = np.linalg.eig(a)
-    lags = [False] * len(values)
-    if a.shape[0] > len(index):  # participation and share of the rigid-body states
-        part = np.abs(np.linalg.inv(vectors).T * vectors)
-        moves = np.abs(vectors * scale[:, None]) ** 2
-        lags = ((np.sum(part[list(index)], axis=0) <= RIGID_BODY_SHARE * np.sum(part, axis=0))
-                | (np.sum(moves[list(index)], axis=0) <= LAG_MOTION_SHARE * np.sum(moves, axis=0)))
+    part = np.abs(np.linalg.inv(vectors).T * vectors)
+    part = part / np.sum(part, axis=0)  # each mode's participation, summing to 1
     rows = []
-    for lam, vec, lag in zip(values, vectors.T, lags, strict=True):
+    for lam, vec, taking in zip(values, vectors.T, part.T, strict=True):
         mag = abs(lam)
         if lam.imag < -EIGENVALUE_RTOL * max(1.0, mag):
             continue  # the pair's lower member
         v = np.abs(vec * scale)
-        v = v / np.linalg.norm(v)
-        share = float(np.sum(v[list(index)] ** 2))
+        share = float(np.sum(v[index] ** 2) / np.sum(v ** 2))
         real = abs(lam.imag) <= EIGENVALUE_RTOL * max(1.0, mag)
-        lam = complex(lam.real) if real else complex(lam)
-        rows.append([lam, share, float(v[index[0]] ** 2 + v[index[2]] ** 2), real, lag])
-    named = [_mode("aerodynamic lag", r[0], r[1]) for r in rows if r[4]]
-    rows = [r for r in rows if not r[4]]
-    pairs = sorted((r for r in rows if not r[3]), key=lambda r: -r[2])
-    for k, (lam, share, *_) in enumerate(pairs):
-        named.append(_mode("Dutch roll" if k == 0 else "roll-spiral oscillation", lam, share))
-    reals = sorted((r for r in rows if r[3]), key=lambda r: abs(r[0]))
-    for k, (lam, share, *_) in enumerate(reals):  # the slowest, the fastest, between them
-        name = ("roll subsidence" if k == len(reals) - 1 else "spiral" if k == 0
-                else "rigid-body")
-        named.append(_mode(name, lam, share))
+        rows.append({"lam": complex(lam.real) if real else complex(lam), "share": share,
+                     "real": real, "part": dict(zip(_LEADS, taking[index], strict=False))})
+    names = _names(rows)
+    named = [_mode(name, r["lam"], r["share"]) for name, r in zip(names, rows, strict=True)]
     named.sort(key=lambda m: m.natural_frequency)
     return ModeTable(tuple(named))
+
+
+def _names(rows):
+    """The name of each mode of `rows` by its lead (the module notes)."""
+    names = []
+    for r in rows:
+        rigid = sum(r["part"].values()) > RIGID_BODY_SHARE
+        r["lead"] = max(r["part"], key=r["part"].get)
+        names.append("rigid-body" if rigid else "aerodynamic lag")
+    real = [k for k, r in enumerate(rows) if r["real"]]
+    pairs = [k for k, r in enumerate(rows) if not r["real"]]
+    spiral = [k for k in real if rows[k]["lead"] == "phi"
+              and rows[k]["part"]["phi"] > EIGENVALUE_RTOL]
+    if spiral:
+        names[min(spiral, key=lambda k: abs(rows[k]["lam"]))] = "spiral"
+    for name, lead in (("roll subsidence", "p"), ("heading", "psi")):
+        found = [k for k in real if names[k] == "rigid-body" and rows[k]["lead"] == lead]
+        if found:
+            names[max(found, key=lambda k: rows[k]["part"][lead])] = name
+    sideslips = [k for k in pairs if names[k] == "rigid-body"
+                 and rows[k]["part"]["beta"] > rows[k]["part"]["p"]]
+    if sideslips:
+        names[max(sideslips, key=lambda k: rows[k]["part"]["beta"])] = "Dutch roll"
+    rolls = [k for k in pairs if names[k] == "rigid-body" and _roll(rows[k]) > 0.0]
+    if rolls:
+        names[max(rolls, key=lambda k: _roll(rows[k]))] = "roll-spiral oscillation"
+    return names
+
+
+def _roll(row):
+    """How much more ``p`` and ``phi`` take part in the mode `row` than ``beta`` and ``r``."""
+    taking = row["part"]
+    return taking["p"] + taking["phi"] - taking["beta"] - taking["r"]
 
 
 def _mode(name, lam, share):

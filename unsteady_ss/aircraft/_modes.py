@@ -16,8 +16,8 @@ from ._longitudinal import RIGID_BODY_STATES
 from ._ranges import plausible
 from ._responses import checked_system
 
-__all__ = ["EIGENVALUE_RTOL", "LATERAL_STATES", "Mode", "ModeTable", "RIGID_BODY_SHARE",
-           "has_states", "modes_of", "resolve_lateral_mode_arguments", "rigid_body_indices"]
+__all__ = ["EIGENVALUE_RTOL", "HEADING_STATE", "LATERAL_STATES", "Mode", "ModeTable",
+           "RIGID_BODY_SHARE", "has_states", "modes_of", "resolve_lateral_mode_arguments", "rigid_body_indices"]
 
 #: An eigenvalue below this magnitude [1/s] is zero (an integrator), and an
 #: imaginary part below this fraction of ``max(1, |lambda|)`` is rounding (a real
@@ -34,6 +34,8 @@ RIGID_BODY_SHARE = 0.5
 _NAME_SEPARATORS = ("_", ".")
 #: The rigid-body states of a lateral-directional model (``unsteady_ss.LateralModel``).
 LATERAL_STATES = ("beta", "p", "r", "phi")
+#: The heading, a lateral model's fifth rigid-body state with ``heading=True``.
+HEADING_STATE = "psi"
 # What the mode tables say of a six-DOF model, which neither names.
 _SIX_DOF = ("name each part's modes from its own model (LongitudinalModel.modes(), "
             "LateralModel.modes())")
@@ -48,7 +50,7 @@ class Mode(Record):
         ``"short period"``, ``"phugoid"``, ``"integrator (u)"``,
         ``"integrator (theta)"``, ``"aerodynamic lag"`` or ``"rigid-body"``;
         a lateral model's ``"spiral"``, ``"roll subsidence"``, ``"Dutch
-        roll"`` or ``"roll-spiral oscillation"``.
+        roll"``, ``"roll-spiral oscillation"`` or ``"heading"``.
     eigenvalue : complex
         Upper-half-plane member for a pair [1/s] (written to JSON as
         ``{"real", "imag"}``).
@@ -60,7 +62,8 @@ class Mode(Record):
         ``-1/Re(lambda)`` [s] (inf at 0).
     rigid_body_share : float or None
         Fraction of the eigenvector (2-norm) in ``u/U, alpha, q c/(2U),
-        theta`` (a lateral mode's: in ``beta, p b/(2U), r b/(2U), phi``);
+        theta`` (a lateral mode's: in ``beta, p b/(2U), r b/(2U), phi`` and
+        ``psi`` if present);
         None for a mode known by its eigenvalue alone
         (:meth:`of`).
     damped_frequency, period, time_to_half, time_to_double : float
@@ -345,9 +348,11 @@ def resolve_mode_arguments(sys, airspeed, chord, reference):
 
 
 def resolve_lateral_mode_arguments(sys, airspeed, span):
-    """Checked ``(indices of beta, p, r, phi, airspeed, span)`` of a lateral state space."""
+    """Checked ``(indices of beta, p, r, phi [, psi], airspeed, span)`` of a lateral state space."""
     checked_system(sys, "sys")
     index = rigid_body_indices(sys, "sys", LATERAL_STATES)
+    if has_states(sys, (HEADING_STATE,)):  # heading=True: psi is the rigid body's too
+        index += rigid_body_indices(sys, "sys", (HEADING_STATE,))
     if has_states(sys, RIGID_BODY_STATES):
         raise ValueError("sys holds the longitudinal states besides the lateral ones (a six-DOF "
                          f"model): {_SIX_DOF}")
