@@ -152,7 +152,8 @@ def _run(args):
         model_report(args.aircraft, args.out, force=args.force)
         print(f"unsteady-ss model: wrote {args.out}")
         return 0
-    result = identify_report(args.config, args.out, force=args.force)
+    result = identify_report(args.config, args.out, force=args.force,
+                             log=lambda line: print(f"unsteady-ss identify: {line}"))
     if not result.success:
         print(f"unsteady-ss identify: the fit did not succeed (its files are in {args.out}): "
               f"{_one_line(result.message)}", file=sys.stderr)

@@ -61,6 +61,7 @@ from ._estimator import output_error
 from ._options import Nuisance, OutputErrorOptions
 from ._flight_data import FlightData
 from ._flight_files import read_flight_data
+from ._signals import GAPS
 from ._fourier import FrequencyData, fourier_transform
 from ._frequency_response import estimate_frequency_response
 from ._frequency_plot import plot_measured_response
@@ -100,6 +101,7 @@ __all__ = [
     "FlightData",
     "FrequencyData",
     "FrequencyOutputErrorResult",
+    "GAPS",
     "Identifiability",
     "InputDesign",
     "Iteration",

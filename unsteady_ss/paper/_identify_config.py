@@ -6,7 +6,9 @@ A TOML file (``examples/identify_navion.toml``) with the tables
     ``file`` (the data file, relative to the configuration file),
     ``columns`` (``file column = signal name``, one the time), ``inputs``;
     optional ``units``, ``time``, ``delimiter``, ``header``,
-    ``time_resolution``, ``trim`` and ``input_delays``: the arguments of
+    ``time_resolution``, ``trim``, ``input_delays`` and ``gaps``
+    (``"refuse"``, the default, or ``"split"``: the record cut at its gaps
+    into pieces estimated together): the arguments of
     :func:`~unsteady_ss.read_flight_data`.
 ``[model]``
     ``aircraft`` (``"navion"`` or an aircraft file, relative to the
@@ -30,8 +32,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .._files import load_toml
-from .._validation import (as_finite_scalar, as_flag, as_instance, as_names, as_readable_file,
-                           as_table)
+from .._validation import (as_choice, as_finite_scalar, as_flag, as_instance, as_names,
+                           as_readable_file, as_table)
+from ..identification import GAPS
 
 __all__ = ["CONFIG_SCHEMA", "IdentifyConfig", "read_identify_config"]
 
@@ -52,6 +55,10 @@ def _state_bias(value, name):  # a text is a mode ("per_manoeuvre"), Nuisance's 
     return value if isinstance(value, str) else _flag_or_names(value, name)
 
 
+def _gaps(value, name):
+    return as_choice(value, name, GAPS)
+
+
 def _as_given(value, name):  # checked where it is used ([model.sensors]: SensorPositions)
     return value
 
@@ -62,7 +69,7 @@ CONFIG_SCHEMA = {
     "data": {"file": _text, "columns": {"*": _text}, "inputs": _names, "units?": {"*": _text},
              "time?": _text, "delimiter?": _text, "header?": as_flag,
              "time_resolution?": as_finite_scalar, "trim?": {"*": as_finite_scalar},
-             "input_delays?": {"*": as_finite_scalar}},
+             "input_delays?": {"*": as_finite_scalar}, "gaps?": _gaps},
     "model": {"aircraft": _text, "aerodynamics?": _text, "outputs?": _names,
               "sensors?": {"accelerometer?": _as_given, "alpha_vane?": _as_given}},
     "parameters": {"*": as_finite_scalar},
