@@ -8,8 +8,10 @@ Lyapunov) against the quadrature of Eq. A2, the estimates against
 ``output_error`` called directly with the same arguments.
 """
 
+import contextlib
 import csv
 import importlib.metadata
+import io
 import json
 import math
 import re
@@ -24,7 +26,8 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss import cli
-from unsteady_ss.paper.commands import IDENTIFY_FILES, MODEL_FILES, read_identify_config
+from unsteady_ss.paper.commands import (IDENTIFY_FILES, MODEL_FILES, identify_report,
+                                        nuisance_estimates, read_identify_config)
 from unsteady_ss.paper._model_command import MAX_REDUCED_FREQUENCY
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -241,6 +244,10 @@ BAD_CONFIGS = {
                                 "[parameters]"),
     "nuisance flag not a bool": ({"[parameters]": "[nuisance]\ninitial_state = 3\n[parameters]"},
                                  "nuisance.initial_state", "True or False"),
+    "gaps not a choice": ({"time_resolution = 0.001": 'time_resolution = 0.001\ngaps = "skip"'},
+                          "data.gaps", "must be one of 'refuse', 'split'; got 'skip'"),
+    "gaps a flag": ({"time_resolution = 0.001": "time_resolution = 0.001\ngaps = true"},
+                    "data.gaps", "must be one of 'refuse', 'split'; got True"),
 }
 
 
@@ -547,3 +554,168 @@ def test_an_estimated_bias_is_written_and_printed_with_its_bound(tmp_path, capsy
     assert float(rows["bias[n_z]"]["estimate"]) == bias
     assert float(rows["bias[n_z]"]["std"]) == std
     assert f"  bias[n_z] = {bias:.6g} +- {std:.2g}" in printed
+
+
+# --- identify: a record with gaps, gaps = "split" ----------------------------------------------
+
+GAPPY_CONFIG = """[data]
+file = "gappy.csv"
+columns = { "TIME [s]" = "time", "DE [deg]" = "elevator", "U [m/s]" = "u", "AOA [deg]" = "alpha", "Q [deg/s]" = "q", "THETA [deg]" = "theta" }
+inputs = ["elevator"]
+time_resolution = 0.001
+gaps = "split"
+
+[model]
+aircraft = "navion"
+aerodynamics = "quasisteady"
+
+[parameters]
+CLa_t = 3.0
+Cmq = -15.0
+Czde = -0.4
+Cmde = -1.1
+
+[nuisance]
+initial_state = true
+output_bias = ["q"]
+"""
+GAPPY_NAMES = ["CLa_t", "Cmq", "Czde", "Cmde"]
+
+
+@pytest.fixture(scope="module")
+def gappy(tmp_path_factory):
+    """A 3-2-1-1 of the quasi-steady Navion (control.forced_response, noise added) written as a
+    data system with dropouts would: a vane sample "NA" at 2.5 s and an empty q at 2.6 s (the
+    3 rows between them a piece too short, dropped), 20 rows (0.5 s) of stamps missing after
+    12.475 s; run through ``unsteady-ss identify`` in this process. The reference pieces are
+    cut here from the rows written, not by the reader."""
+    folder = tmp_path_factory.mktemp("gappy")
+    model = us.LongitudinalModel(us.navion(), "quasisteady")
+    t = np.arange(801) / 40.0
+    de = us.multistep(t, "3211", unit=0.3, amplitude=math.radians(1.0), start=1.0)
+    y = control.forced_response(model.statespace(["u", "alpha", "q", "theta"]), t, de).outputs
+    y += np.random.default_rng(2).normal(0, 1, y.shape) * np.array([[0.05], [1e-3], [2e-3],
+                                                                     [1e-3]])
+    rows = [[f"{x:.3f}", f"{np.degrees(e):.4f}", f"{u:.4f}", *(f"{np.degrees(v):.4f}" for v in z)]
+            for x, e, u, *z in zip(t, de, *y)]
+    rows[100][3], rows[104][4] = "NA", ""
+    del rows[500:520]
+    (folder / "gappy.csv").write_text(
+        "TIME [s],DE [deg],U [m/s],AOA [deg],Q [deg/s],THETA [deg]\n"
+        + "\n".join(",".join(r) for r in rows) + "\n", encoding="utf-8")
+    (folder / "gappy.toml").write_text(GAPPY_CONFIG, encoding="utf-8")
+    numbers = np.array([[float(f) for f in r] for r in rows[:100] + rows[105:]])
+    # t = 0-2.475 s | (2.525-2.575 s, 3 rows, dropped) 2.625-12.475 s | 13-20 s
+    pieces = [numbers[a:b] for a, b in [(0, 100), (100, 495), (495, len(numbers))]]
+    reference = [us.FlightData(p[:, 0], {"elevator": np.radians(p[:, 1])},
+                               {"u": p[:, 2], **{k: np.radians(p[:, c]) for k, c in
+                                                 (("alpha", 3), ("q", 4), ("theta", 5))}})
+                 for p in pieces]
+    drawn = {}
+    from unsteady_ss.paper import _identify_command
+
+    real_save = _identify_command._save
+
+    def save(fig, path):  # what each figure drew, before it is written and closed
+        drawn[path.name] = fig
+        real_save(fig, path)
+
+    out, printed, err = folder / "out", io.StringIO(), io.StringIO()
+    with (pytest.MonkeyPatch.context() as mp, warnings.catch_warnings(),
+          contextlib.redirect_stdout(printed), contextlib.redirect_stderr(err)):
+        warnings.simplefilter("always")  # the reader's warning, which the command prints
+        mp.setattr(_identify_command, "_save", save)
+        status = cli.main(["identify", str(folder / "gappy.toml"), "--out", str(out)])
+    return {"out": out, "status": status, "reference": reference, "drawn": drawn,
+            "builder": model.builder(GAPPY_NAMES), "printed": printed.getvalue(),
+            "err": err.getvalue()}
+
+
+def _gappy_direct(gappy):
+    start = tomllib.loads(GAPPY_CONFIG)["parameters"]
+    return us.output_error(gappy["builder"], start, gappy["reference"],
+                           estimate=us.Nuisance(initial_state=True, output_bias=["q"]))
+
+
+def test_identify_of_a_record_with_gaps_estimates_its_pieces_together(gappy, capsys):
+    """Reference: output_error called directly on the three pieces cut by hand."""
+    assert gappy["status"] == 0
+    direct = _gappy_direct(gappy)
+    assert direct.success and len(direct.fitted) == 3
+    rows = _rows(gappy["out"] / "estimates.csv")
+    spans = ["0 to 2.475 s", "2.625 to 12.475 s", "13 to 20 s"]
+    assert [(float(p.time[0]), float(p.time[-1])) for p in gappy["reference"]] == [
+        (0.0, 2.475), (2.625, 12.475), (13.0, 20.0)]
+    states = ["u", "alpha", "q", "theta"]
+    expected = [*GAPPY_NAMES] + [f"{n} of manoeuvre {j} ({spans[j]})" for j in range(3)
+                                 for n in ["bias[q]", *(f"x0[{s}]" for s in states)]]
+    assert [r["parameter"] for r in rows] == expected
+    values = {r["parameter"]: (float(r["estimate"]), float(r["std"])) for r in rows}
+    for name in GAPPY_NAMES:
+        assert values[name] == pytest.approx((direct.params[name], direct.std[name]), rel=1e-6)
+    for j in range(3):
+        label = f" of manoeuvre {j} ({spans[j]})"
+        assert values[f"bias[q]{label}"] == pytest.approx(
+            (direct.biases[j]["q"], direct.biases_std[j]["q"]), rel=1e-5, abs=1e-12)
+        for i, s in enumerate(states):
+            assert values[f"x0[{s}]{label}"] == pytest.approx(
+                (direct.initial_states[j][i], direct.initial_states_std[j][i]), rel=1e-5,
+                abs=1e-12)
+    doc = json.loads((gappy["out"] / "diagnostics.json").read_text(encoding="utf-8"))
+    assert [(p["manoeuvre"], p["samples"]) for p in doc["pieces"]] == [(0, 100), (1, 395),
+                                                                          (2, 281)]
+    np.testing.assert_allclose([(p["start_s"], p["end_s"]) for p in doc["pieces"]],
+                               [(0.0, 2.475), (2.625, 12.475), (13.0, 20.0)], rtol=1e-12)
+    assert len(doc["reader_warnings"]) == 1 and "2.525 to 2.575 s" in doc["reader_warnings"][0]
+
+
+def test_identify_of_a_record_with_gaps_prints_its_pieces_and_the_dropped_one(gappy):
+    # the reader's UserWarning reaches the user as one line, not a traceback
+    printed, err = gappy["printed"], gappy["err"]
+    assert gappy["status"] == 0 and "Traceback" not in printed + err
+    assert err.splitlines() == [
+        "unsteady-ss: warning: time column 'TIME [s]' of gappy.csv: 1 piece(s) between the "
+        "record's gaps dropped, shorter than 10 samples: 2.525 to 2.575 s (UserWarning)"]
+    assert ("unsteady-ss identify: read 3 piece(s) of gappy.csv between its gaps, estimated "
+            "together as manoeuvres 0: 0 to 2.475 s, 1: 2.625 to 12.475 s, 2: 13 to 20 s; "
+            "short pieces dropped") in printed
+    saved = us.OutputErrorResult.load(gappy["out"] / "result.json")
+    assert f"  bias[q] of manoeuvre 2 = {saved.biases[2]['q']:.6g}" in printed
+    assert f"  x0[theta] of manoeuvre 1 = {saved.initial_states[1][3]:.6g}" in printed
+
+
+def test_identify_of_a_record_with_gaps_draws_every_piece(gappy):
+    # the fit: each output's measured and fitted line of every piece, the two gaps shaded
+    fig = gappy["drawn"]["fit.png"]
+    top = fig.axes[0]
+    assert top.get_ylabel() == "u [m/s]" and len(top.get_lines()) == 2 * 3
+    assert [line.get_label() for line in top.get_lines()][:2] == ["measured", "fitted"]
+    shaded = sorted(tuple(np.round(p.get_x() + np.array([0.0, p.get_width()]), 6))
+                    for p in top.patches)
+    assert shaded == [(2.475, 2.625), (12.475, 13.0)]
+    assert [t.get_text() for t in top.texts] == [f"manoeuvre {j}" for j in range(3)]
+    acf = gappy["drawn"]["residual_acf.png"]
+    assert len(acf.axes) == 4 * 3 and acf.axes[2].get_title().startswith("manoeuvre 2, 13 to 20 s")
+    for name in ("fit.png", "residual_acf.png"):
+        image = matplotlib.image.imread(gappy["out"] / name)
+        assert image.shape[0] > 400 and image[..., :3].std() > 0.05
+
+
+def test_nuisance_estimates_refuse_data_of_another_fit(tmp_path):
+    # reference: the fit has one manoeuvre (residuals, fitted), the data two
+    fit = us.OutputErrorResult(params={"k": 1.0}, std={"k": 0.1}, std_corrected=None,
+                               corr=[[1.0]], cov=[[0.01]], names=["k"], noise_cov={"y": 1.0},
+                               residuals=[{}], fitted=[{}], initial_states=None,
+                               biases=[{"y": 0.5}], cost_history=[0.0], iterations=0,
+                               simulations=1, success=True, message="",
+                               biases_std=[{"y": 0.02}])
+    t = np.arange(5.0)
+    piece = us.FlightData(t, {"e": np.zeros(5)}, {"y": np.zeros(5)})
+    assert nuisance_estimates(fit, piece) == [("bias[y]", 0.5, 0.02)]  # one: no span
+    with pytest.raises(ValueError, match=r"data must be the 1 manoeuvre\(s\) of the fit; got 2"):
+        nuisance_estimates(fit, [piece, piece])
+    with pytest.raises(TypeError, match=r"data\[1\] must be a FlightData"):
+        nuisance_estimates(fit, [piece, "piece"])
+    with pytest.raises(TypeError, match=r"^log must be callable"):
+        identify_report(CONFIG, tmp_path / "out", log="print")
+    assert not (tmp_path / "out").exists()
