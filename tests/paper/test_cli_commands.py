@@ -676,7 +676,7 @@ def test_identify_of_a_record_with_gaps_prints_its_pieces_and_the_dropped_one(ga
     assert err.splitlines() == [
         "unsteady-ss: warning: time column 'TIME [s]' of gappy.csv: 1 piece(s) between the "
         "record's gaps dropped, shorter than 10 samples: 2.525 to 2.575 s (UserWarning)"]
-    assert ("unsteady-ss identify: read 3 piece(s) of gappy.csv between its gaps, estimated "
+    assert ("unsteady-ss identify: read 3 pieces of gappy.csv between its gaps, estimated "
             "together as manoeuvres 0: 0 to 2.475 s, 1: 2.625 to 12.475 s, 2: 13 to 20 s; "
             "short pieces dropped") in printed
     saved = us.OutputErrorResult.load(gappy["out"] / "result.json")
@@ -719,3 +719,19 @@ def test_nuisance_estimates_refuse_data_of_another_fit(tmp_path):
     with pytest.raises(TypeError, match=r"^log must be callable"):
         identify_report(CONFIG, tmp_path / "out", log="print")
     assert not (tmp_path / "out").exists()
+
+
+def test_a_record_without_gaps_split_is_the_record_as_one_piece(tmp_path, capsys, identify_out):
+    # reference: the example's output read with gaps = "refuse" (the default), whose estimates
+    # are output_error's own (test_identify_estimates_are_output_errors_own)
+    config = _config(tmp_path, **{"time_resolution = 0.001": 'gaps = "split"\n'
+                                                             "time_resolution = 0.001"})
+    status, printed, err = _run(capsys, "identify", config, "--out", tmp_path / "out")
+    assert status == 0 and err == ""
+    assert "unsteady-ss identify: read 1 piece of navion_record.csv between its gaps: 0 to 20 s\n" \
+        in printed
+    for name in ("estimates.csv", "fit.png", "result.json"):
+        assert (tmp_path / "out" / name).read_bytes() == (identify_out / name).read_bytes(), name
+    doc = json.loads((tmp_path / "out" / "diagnostics.json").read_text(encoding="utf-8"))
+    assert doc["pieces"] == [{"manoeuvre": 0, "start_s": 0.0, "end_s": 20.0, "samples": 801}]
+    assert doc["reader_warnings"] == []

@@ -146,9 +146,11 @@ def _read_data(cfg):
 
 def _pieces_line(cfg, pieces, notes, nuisance):
     """The line :func:`identify_report` logs of a record read with ``gaps = "split"``."""
+    name = cfg.data["file"].name
     spans = ", ".join(f"{j}: {_span(p)}" for j, p in enumerate(pieces))
-    line = (f"read {len(pieces)} piece(s) of {cfg.data['file'].name} between its gaps, "
-            f"estimated together as manoeuvres {spans}")
+    line = (f"read 1 piece of {name} between its gaps: {_span(pieces[0])}" if len(pieces) == 1
+            else f"read {len(pieces)} pieces of {name} between its gaps, estimated together as "
+                 f"manoeuvres {spans}")
     if notes:
         line += ("; short pieces dropped, as the reader's warning says (diagnostics.json: "
                  "reader_warnings)")
@@ -189,7 +191,7 @@ def _model(cfg):
 
 
 def nuisance_estimates(result, data=None):
-    """Return the estimated output biases and initial states of each manoeuvre of a fit, with bounds.
+    """Return the estimated output biases and initial states of every manoeuvre, with bounds.
 
     Parameters
     ----------
