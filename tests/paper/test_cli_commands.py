@@ -677,8 +677,9 @@ def test_identify_of_a_record_with_gaps_prints_its_pieces_and_the_dropped_one(ga
         "unsteady-ss: warning: time column 'TIME [s]' of gappy.csv: 1 piece(s) between the "
         "record's gaps dropped, shorter than 10 samples: 2.525 to 2.575 s (UserWarning)"]
     assert ("unsteady-ss identify: read 3 pieces of gappy.csv between its gaps, estimated "
-            "together as manoeuvres 0: 0 to 2.475 s, 1: 2.625 to 12.475 s, 2: 13 to 20 s; "
-            "short pieces dropped") in printed
+            "together as manoeuvres 0: 0 to 2.475 s, 1: 2.625 to 12.475 s, 2: 13 to 20 s; the "
+            "reader warned: time column 'TIME [s]' of gappy.csv: 1 piece(s) between the record's "
+            "gaps dropped, shorter than 10 samples: 2.525 to 2.575 s\n") in printed
     saved = us.OutputErrorResult.load(gappy["out"] / "result.json")
     assert f"  bias[q] of manoeuvre 2 = {saved.biases[2]['q']:.6g}" in printed
     assert f"  x0[theta] of manoeuvre 1 = {saved.initial_states[1][3]:.6g}" in printed

@@ -151,9 +151,8 @@ def _pieces_line(cfg, pieces, notes, nuisance):
     line = (f"read 1 piece of {name} between its gaps: {_span(pieces[0])}" if len(pieces) == 1
             else f"read {len(pieces)} pieces of {name} between its gaps, estimated together as "
                  f"manoeuvres {spans}")
-    if notes:
-        line += ("; short pieces dropped, as the reader's warning says (diagnostics.json: "
-                 "reader_warnings)")
+    if notes:  # the pieces dropped as too short, in the reader's words
+        line += f"; the reader warned: {'; '.join(notes)}"
     if len(pieces) > 1 and not (nuisance is not None and nuisance.initial_state):
         line += ("; each piece starts from the trim (set [nuisance] initial_state = true "
                  "unless the aircraft is at rest where the record is cut)")
