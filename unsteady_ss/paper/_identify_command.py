@@ -61,7 +61,7 @@ def identify_report(config, out, *, force=False, log=print):
         Replace the files of :data:`IDENTIFY_FILES` in a non-empty folder.
     log : callable
         Called with one line of text: with ``gaps = "split"``, the pieces
-        read (default :func:`print`).
+        read (default the builtin ``print``).
 
     Returns
     -------
