@@ -66,3 +66,54 @@ def test_filter_error_recovers_the_lateral_derivatives_and_the_process_noise():
     # some estimate lies far outside its (too narrow) bounds
     oe = us.output_error(MODEL.builder(NAMES), start, data, outputs=list(SIGMA))
     assert max(abs(oe.params[k] - truth[k]) / oe.std[k] for k in NAMES) > 5
+
+
+def _side_gust(seed, t, length, sigma, airspeed):
+    """A Dryden side gust (MIL-F-8785C) by random-phase spectral synthesis, written here: an
+    independent realisation, not the package's filter."""
+    rng = np.random.default_rng(seed)
+    n, dt = 2 ** 16, t[1] - t[0]
+    omega = 2 * np.pi * np.fft.rfftfreq(n, dt)
+    x = length * omega / airspeed
+    psd = sigma ** 2 * length / (np.pi * airspeed) * (1 + 3 * x ** 2) / (1 + x ** 2) ** 2
+    amp = np.sqrt(psd * (omega[1] - omega[0]))
+    amp[0] = 0.0
+    phases = (rng.standard_normal(omega.size) + 1j * rng.standard_normal(omega.size)) / np.sqrt(2)
+    return (np.fft.irfft(amp * phases, n) * n / np.sqrt(2))[:t.size]
+
+
+def test_the_lateral_builder_takes_the_side_gust_for_a_dryden_filter_on_it():
+    # a record flown in side turbulence (sigma_v = 1 m/s); the builder with gust=True and
+    # DrydenFilterBuilder(gust="v_gust") estimate it without a wrapper of the user's (a
+    # lateral review had to write one: the builder had no gust input, the filter drove w_gust)
+    aircraft = MODEL.aircraft
+    t = np.arange(0.0, 30.0, DT)
+    aileron = us.multistep(t, "3211", 0.4, np.radians(3.0), start=1.0)
+    rudder = us.multistep(t, "doublet", 1.0, np.radians(4.0), start=8.0)
+    gust = _side_gust(1000, t, 533.4, 1.0, aircraft.condition.airspeed)
+    truth_sys = MODEL.statespace(["beta", "p", "r", "phi", "a_y"], gust=True)
+    y = control.forced_response(truth_sys, t, np.vstack([aileron, rudder, gust])).outputs
+    noise = {"beta": np.radians(0.1), "p": np.radians(0.2), "r": np.radians(0.1),
+             "phi": np.radians(0.2), "a_y": 0.05}
+    rng = np.random.default_rng(0)
+    data = us.FlightData(t, {"aileron": aileron, "rudder": rudder},
+                         {k: y[i] + rng.normal(0.0, s, t.size) for i, (k, s) in
+                          enumerate(noise.items())})
+    names = ["cn_beta", "cl_p", "cn_r", "cn_delta_r"]
+    truth = MODEL.values(names)
+    builder = MODEL.builder(names, gust=True)
+    assert builder(truth).input_labels == ["aileron", "rudder", "v_gust"]
+    filter_builder = us.DrydenFilterBuilder(aircraft, 533.4, gust="v_gust")
+    assert filter_builder.names == ("sigma_v",)
+    fit = us.filter_error(builder, {k: 0.8 * v for k, v in truth.items()}, data,
+                          input_noise={"v_gust": us.ShapingFilter(filter_builder,
+                                                                  {"sigma_v": 0.5})})
+    assert fit.success, fit.message
+    for k in names:
+        assert abs(fit.params[k] - truth[k]) < 3 * fit.std[k], k
+    sigma_v = fit.input_noise["v_gust"]["sigma_v"]
+    assert abs(sigma_v - 1.0) < 3 * fit.std["sigma_v"]
+    with pytest.raises(ValueError, match="roll_yaw' has no gust input"):
+        MODEL.builder(structure="roll_yaw", gust=True)
+    with pytest.raises(ValueError, match="gust must be one of"):
+        us.DrydenFilterBuilder(aircraft, 533.4, gust="u_gust")

@@ -317,17 +317,18 @@ def _filter(numerator, denominator, gain, tau, name):
                         gain * np.asarray(unit.C), gain * np.asarray(unit.D), name)
 
 
-def _gust_filter(a, b, c, d, name):
-    """A shaping filter's matrices as ``noise -> w_gust``, states ``w_gust_lag1 ...``, in seconds.
+def _gust_filter(a, b, c, d, name, output="w_gust"):
+    """A shaping filter's matrices as ``noise -> output``, states ``<output>_lag1 ...``, in
+    seconds.
 
     Its rates are per second (``tau = L / U`` [s]): recorded as its time base.
     """
-    return mark_time_base(control.ss(a, b, c, d, inputs=["noise"], outputs=["w_gust"],
-                                     states=[f"w_gust_lag{i + 1}" for i in range(a.shape[0])],
+    return mark_time_base(control.ss(a, b, c, d, inputs=["noise"], outputs=[output],
+                                     states=[f"{output}_lag{i + 1}" for i in range(a.shape[0])],
                                      name=name), SECONDS)
 
 
-def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
+def dryden_filter(sigma, length_scale, airspeed, *, name="dryden", output="w_gust"):
     """Build the Dryden shaping filter, unit-intensity white noise to ``w_gust``.
 
     Parameters
@@ -341,13 +342,16 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
         True airspeed [m/s], in ``AIRSPEED_RANGE`` (1e-3 to 1e4).
     name : str
         System name (nonempty).
+    output : str
+        The output's name (default ``"w_gust"``; ``"v_gust"`` for the side
+        gust, whose Dryden spectrum has the same form, MIL-F-8785C).
 
     Returns
     -------
     control.StateSpace
         Input ``noise`` (white, autocorrelation ``pi delta(t)``, one-sided
-        PSD 1: Eq. T4), output ``w_gust`` [m/s], states ``w_gust_lag1``
-        (``n / (1 + tau s)``) and ``w_gust_lag2`` (``n / (1 + tau s)^2``).
+        PSD 1: Eq. T4), output `output` [m/s], states ``<output>_lag1``
+        (``n / (1 + tau s)``) and ``<output>_lag2`` (``n / (1 + tau s)^2``).
         ``|H(i omega)|^2`` equals :func:`turbulence_psd` (``"dryden"``)
         exactly (Eq. T5); no feedthrough. In seconds: its attribute
         ``time_base`` is ``TimeBase("seconds")`` (made in seconds, so
@@ -379,12 +383,12 @@ def dryden_filter(sigma, length_scale, airspeed, *, name="dryden"):
     3.0
     """
     sigma, tau = checked_scalars(sigma, length_scale, airspeed)
-    name = signal_name(name, "name")
+    name, output = signal_name(name, "name"), signal_name(output, "output")
     gain = sigma * np.sqrt(tau / np.pi)  # (T5)
     a = np.array([[-1.0, 0.0], [1.0, -1.0]]) / tau  # two cascaded lags 1/(1 + tau s)
     b = np.array([[1.0 / tau], [0.0]])
     c = gain * np.array([[np.sqrt(3.0), 1.0 - np.sqrt(3.0)]])  # (T5), partial fractions
-    return _gust_filter(a, b, c, np.zeros((1, 1)), name)
+    return _gust_filter(a, b, c, np.zeros((1, 1)), name, output)
 
 
 def _fit_residual(params, x, target, order):

@@ -14,11 +14,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .._validation import as_flag, as_instance, as_positive_scalar
+from .._validation import as_choice, as_flag, as_instance, as_positive_scalar
 from ..aero import NOISE_INTENSITY, dryden_filter
 from ._aircraft import Aircraft
 
-__all__ = ["DrydenFilterBuilder"]
+__all__ = ["DrydenFilterBuilder", "GUST_COMPONENTS"]
+
+#: The gust inputs a Dryden filter can drive: the longitudinal models' vertical
+#: gust and the lateral models' side gust (the same spectral form, MIL-F-8785C).
+GUST_COMPONENTS = ("w_gust", "v_gust")
 
 
 @dataclass(frozen=True)
@@ -35,11 +39,17 @@ class DrydenFilterBuilder:
     estimate_length : bool, optional
         Take ``L_w`` as a parameter beside ``sigma_w`` (default False: ``L``
         fixed).
+    gust : {"w_gust", "v_gust"}, optional
+        The gust input it drives (default the vertical gust of the
+        longitudinal models; ``"v_gust"``, the side gust of a
+        :class:`~unsteady_ss.LateralModel` built with ``gust=True``, whose
+        parameters are then ``sigma_v`` and ``L_v``).
 
     Attributes
     ----------
     names : tuple of str
-        ``("sigma_w",)`` or ``("sigma_w", "L_w")``.
+        ``("sigma_w",)`` or ``("sigma_w", "L_w")`` (``sigma_v``, ``L_v`` for
+        the side gust).
     bounds : dict
         ``{name: (low, high)}``: both ``>= 0`` (a value the filter refuses,
         :func:`~unsteady_ss.dryden_filter`, is a failed step).
@@ -71,6 +81,7 @@ class DrydenFilterBuilder:
     aircraft: Aircraft
     length_scale: float
     estimate_length: bool = False
+    gust: str = "w_gust"
 
     noise_intensity = NOISE_INTENSITY
 
@@ -80,11 +91,13 @@ class DrydenFilterBuilder:
         object.__setattr__(self, "length_scale", length)
         object.__setattr__(self, "estimate_length", as_flag(self.estimate_length,
                                                             "estimate_length"))
+        as_choice(self.gust, "gust", GUST_COMPONENTS)
 
     @property
     def names(self):
         """The parameters of a build (tuple of str)."""
-        return ("sigma_w", "L_w") if self.estimate_length else ("sigma_w",)
+        c = self.gust[0]  # the component: w or v
+        return (f"sigma_{c}", f"L_{c}") if self.estimate_length else (f"sigma_{c}",)
 
     @property
     def bounds(self):
@@ -97,14 +110,15 @@ class DrydenFilterBuilder:
         Parameters
         ----------
         params : Mapping
-            ``{"sigma_w": value}`` (and ``"L_w"``); a value out of range
-            raises (a failed step of the estimator).
+            ``{"sigma_w": value}`` (and ``"L_w"``; ``sigma_v``, ``L_v`` of
+            the side gust); a value out of range raises (a failed step of
+            the estimator).
 
         Returns
         -------
         control.StateSpace
             :func:`~unsteady_ss.dryden_filter` at the aircraft's airspeed:
-            input ``noise``, output ``w_gust``.
+            input ``noise``, output `gust` (``w_gust`` or ``v_gust``).
 
         See Also
         --------
@@ -116,5 +130,6 @@ class DrydenFilterBuilder:
         >>> us.DrydenFilterBuilder(us.navion(), 533.0, True)({"sigma_w": 1.5, "L_w": 300.0}).A[0, 0]
         np.float64(-0.24384)
         """
-        length = params["L_w"] if self.estimate_length else self.length_scale
-        return dryden_filter(params["sigma_w"], length, self.aircraft.condition.airspeed)
+        sigma, *length = (params[k] for k in self.names)
+        return dryden_filter(sigma, length[0] if length else self.length_scale,
+                             self.aircraft.condition.airspeed, output=self.gust)

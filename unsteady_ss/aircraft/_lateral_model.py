@@ -461,7 +461,7 @@ class LateralModel:
         changes = {k: as_finite_scalar(v, k) for k, v in params.items()}
         return LateralModel(self.aircraft.replace(**changes), self.aerodynamics, self.fin)
 
-    def builder(self, names=None, *, structure="full"):
+    def builder(self, names=None, *, structure="full", gust=False):
         """Return a picklable builder ``params -> control.StateSpace`` for the estimators.
 
         Parameters
@@ -471,6 +471,11 @@ class LateralModel:
             :data:`LATERAL_PARAMETERS`).
         structure : {"full", "roll_yaw"}, optional
             The model each build gives (:meth:`statespace`; default full).
+        gust : bool, optional
+            Give the builds the input ``v_gust`` (as :meth:`statespace` with
+            ``gust=True``; the full structure only), e.g. for a side-gust
+            model on it in :func:`unsteady_ss.filter_error`
+            (``DrydenFilterBuilder(..., gust="v_gust")``); default False.
 
         Returns
         -------
@@ -492,7 +497,7 @@ class LateralModel:
         >>> builder({"cn_beta": 0.08}).input_labels, builder.bounds["cl_p"]
         (['aileron', 'rudder'], (-1000.0, 1000.0))
         """
-        return LateralBuilder(self, names, structure)
+        return LateralBuilder(self, names, structure, gust)
 
 
 @dataclass(frozen=True, eq=False)
@@ -510,6 +515,8 @@ class LateralBuilder:
         The parameters a call may give (None: :data:`LATERAL_PARAMETERS`).
     structure : {"full", "roll_yaw"}
         The model each call builds (:meth:`LateralModel.statespace`).
+    gust : bool
+        Build with the input ``v_gust`` (full structure only; default False).
 
     Attributes
     ----------
@@ -534,12 +541,16 @@ class LateralBuilder:
     model: LateralModel
     names: tuple = None
     structure: str = "full"
+    gust: bool = False
 
     def __post_init__(self):
         as_instance(self.model, "model", LateralModel)
         names = LATERAL_PARAMETERS if self.names is None else _names(self.names)
         object.__setattr__(self, "names", tuple(names))
-        _is_roll_yaw(self.structure, self.model.aerodynamics)
+        object.__setattr__(self, "gust", as_flag(self.gust, "gust"))
+        if _is_roll_yaw(self.structure, self.model.aerodynamics) and self.gust:
+            raise ValueError("structure='roll_yaw' has no gust input (its sideslip is measured, "
+                             "an input); give gust=False")
 
     @property
     def bounds(self):
@@ -582,7 +593,8 @@ class LateralBuilder:
         -------
         control.StateSpace
             In seconds: every output of :data:`LATERAL_OUTPUTS`, inputs
-            ``aileron``, ``rudder``; or the roll-yaw structure's.
+            ``aileron``, ``rudder`` (and ``v_gust`` with `gust`); or the
+            roll-yaw structure's.
 
         Raises
         ------
@@ -606,7 +618,8 @@ class LateralBuilder:
         aircraft = self.model.aircraft.replace(**changes) if changes else self.model.aircraft
         if self.structure == "roll_yaw":
             return _roll_yaw(aircraft, ROLL_YAW_OUTPUTS, self.model.name)
-        return self.model._statespace(aircraft, LATERAL_OUTPUTS, False, False, self.model.name)
+        return self.model._statespace(aircraft, LATERAL_OUTPUTS, self.gust, False,
+                                      self.model.name)
 
 
 def lateral_approximations(aircraft):
