@@ -491,3 +491,13 @@ def test_the_analyses_build_a_lateral_model_with_its_gust_inputs_when_asked_for_
     # the exact impulse (no feedthrough from the gust to r): C e^{A t} B
     expected = [sys.C[i] @ scipy.linalg.expm(sys.A * tk) @ sys.B[:, j] for tk in t]
     np.testing.assert_allclose(impulse.outputs, expected, rtol=1e-9, atol=1e-12)
+
+
+def test_the_roll_yaw_structure_refuses_the_inputs_it_lacks_by_name():
+    # its sideslip is a measured input: no gust, no heading (one check for the model and its
+    # builder, which name what they were given)
+    with pytest.raises(ValueError, match=r"give gust=False, heading=False, rotary_gust=False$"):
+        MODEL.statespace(structure="roll_yaw", heading=True)
+    with pytest.raises(ValueError, match=r"has neither gust nor heading .* give gust=False$"):
+        MODEL.builder(structure="roll_yaw", gust=True)
+    assert MODEL.builder(structure="roll_yaw")({}).input_labels == ["aileron", "rudder", "beta"]

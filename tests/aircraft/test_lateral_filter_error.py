@@ -113,7 +113,8 @@ def test_the_lateral_builder_takes_the_side_gust_for_a_dryden_filter_on_it():
         assert abs(fit.params[k] - truth[k]) < 3 * fit.std[k], k
     sigma_v = fit.input_noise["v_gust"]["sigma_v"]
     assert abs(sigma_v - 1.0) < 3 * fit.std["sigma_v"]
-    with pytest.raises(ValueError, match="roll_yaw' has no gust input"):
+    with pytest.raises(ValueError,
+                       match=r"roll_yaw' has neither gust nor heading .*give gust=False$"):
         MODEL.builder(structure="roll_yaw", gust=True)
     with pytest.raises(ValueError, match="gust must be one of"):
         us.DrydenFilterBuilder(aircraft, 533.4, gust="u_gust")

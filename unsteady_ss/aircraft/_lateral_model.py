@@ -350,11 +350,8 @@ class LateralModel:
         """
         gust, heading = as_flag(gust, "gust"), as_flag(heading, "heading")
         rotary = as_flag(rotary_gust, "rotary_gust")
-        roll_yaw = _is_roll_yaw(structure, self.aerodynamics)
-        if roll_yaw and (gust or heading or rotary):
-            raise ValueError("structure='roll_yaw' has neither gust nor heading (its sideslip is "
-                             "measured, an input); give gust=False, heading=False, "
-                             "rotary_gust=False")
+        roll_yaw = _is_roll_yaw(structure, self.aerodynamics, gust=gust, heading=heading,
+                                rotary_gust=rotary)
         choices = ROLL_YAW_OUTPUTS if roll_yaw else (
             (*LATERAL_OUTPUTS[:4], "psi", *LATERAL_OUTPUTS[4:]) if heading else LATERAL_OUTPUTS)
         if not (roll_yaw or self.aerodynamics.is_quasisteady):
@@ -548,9 +545,7 @@ class LateralBuilder:
         names = LATERAL_PARAMETERS if self.names is None else _names(self.names)
         object.__setattr__(self, "names", tuple(names))
         object.__setattr__(self, "gust", as_flag(self.gust, "gust"))
-        if _is_roll_yaw(self.structure, self.model.aerodynamics) and self.gust:
-            raise ValueError("structure='roll_yaw' has no gust input (its sideslip is measured, "
-                             "an input); give gust=False")
+        _is_roll_yaw(self.structure, self.model.aerodynamics, gust=self.gust)
 
     @property
     def bounds(self):
@@ -669,10 +664,14 @@ def _names(names):
     return as_names(names, "names", choices=LATERAL_PARAMETERS)
 
 
-def _is_roll_yaw(structure, aero):
-    """Whether `structure` (checked; quasi-steady `aero` only) is the roll-yaw structure."""
+def _is_roll_yaw(structure, aero, **options):
+    """Whether `structure` (checked; quasi-steady `aero` only, and none of the flags
+    `options` of what it lacks set) is the roll-yaw structure."""
     roll_yaw = as_choice(structure, "structure", LATERAL_STRUCTURES) == "roll_yaw"
     if roll_yaw and not aero.is_quasisteady:
         raise ValueError("structure='roll_yaw' is quasi-steady only (its measured beta replaces "
                          f"the side-force equation the fin's lags act in); got {aero.name!r}")
+    if roll_yaw and any(options.values()):
+        raise ValueError("structure='roll_yaw' has neither gust nor heading (its sideslip is "
+                         f"measured, an input); give {', '.join(f'{k}=False' for k in options)}")
     return roll_yaw
