@@ -197,22 +197,15 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized", zero_star
         phi = -np.pi * np.arange(1, omega.size + 1) ** 2 / omega.size  # Schroeder 1970
         if kind == "optimized":
             phi = _optimised_phases(s, omega, phi)
-        if shift:
-            phi = _zero_start(s, omega, phi)
         u = np.cos(np.outer(s, omega) + phi).sum(axis=1)
+        if shift:  # whole samples to the one nearest zero: the samples rolled
+            j = int(np.argmin(np.abs(u)))
+            phi, u = np.mod(phi + omega * s[j] + np.pi, 2 * np.pi) - np.pi, np.roll(u, -j)
         u *= peaks[name] / np.max(np.abs(u))
         for key, value in (("inputs", u), ("frequencies", omega), ("phases", phi),
                            ("relative_peak_factor", relative_peak_factor(u))):
             out[key][name] = value
     return Multisine(t, **out)
-
-
-def _zero_start(s, omega, phi):
-    """The phases of the same sum shifted by whole samples to start at its sample nearest
-    zero (a circular shift of the samples: the harmonics are of the period)."""
-    u = np.cos(np.outer(s, omega) + phi).sum(axis=1)
-    tau = s[int(np.argmin(np.abs(u)))]
-    return np.mod(phi + omega * tau + np.pi, 2 * np.pi) - np.pi
 
 
 def relative_peak_factor(signal):
