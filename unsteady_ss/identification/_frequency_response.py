@@ -167,8 +167,8 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
     dt = records[0].dt
     overlap = as_in_interval(overlap, "overlap", 0.0, 0.9)
     lengths = _windows(windows, records, dt)
-    used = [w for w in lengths if _averages(records, w, overlap, dt) - (len(inputs) - 1)
-            >= MIN_SEGMENTS]
+    dofs = {w: _averages(records, w, overlap, dt) - (len(inputs) - 1) for w in lengths}
+    used = [w for w in lengths if dofs[w] >= MIN_SEGMENTS]
     if not used:
         raise ValueError(f"windows {[round(w, 6) for w in lengths]} give too few segments "
                          f"({MIN_SEGMENTS} + {len(inputs) - 1} equivalent averages at least "
@@ -188,7 +188,8 @@ def estimate_frequency_response(data, input, output, omega=None, *, windows=None
                          f"in the longest window used, {max(used):g} s, to the Nyquist "
                          f"frequency); got [{omega[0]:g}, {omega[-1]:g}]")
     try:
-        estimates = [_window_estimate(records, inputs, outputs, omega, w, overlap) for w in used]
+        estimates = [_window_estimate(records, inputs, outputs, omega, w, overlap, dofs[w])
+                     for w in used]
     except np.linalg.LinAlgError:
         raise ValueError(f"input {inputs}: the inputs' spectral matrix is singular (an input "
                          "without excitation at some of omega, or inputs that move together: "
@@ -248,8 +249,9 @@ def _averages(records, length, overlap, dt):
     return sum(_equivalent_averages(taper, _starts(rec.time.size, n, hop)) for rec in records)
 
 
-def _window_estimate(records, inputs, outputs, omega, length, overlap):
-    """One window's response, partial and multiple coherences, random errors."""
+def _window_estimate(records, inputs, outputs, omega, length, overlap, dof):
+    """One window's response, partial and multiple coherences, random errors (`dof`: its
+    equivalent averages less ``q - 1``, :func:`_averages`)."""
     dt = records[0].dt
     n, hop = _segments(length, overlap, dt)
     taper = scipy.signal.windows.hann(n)
@@ -262,7 +264,6 @@ def _window_estimate(records, inputs, outputs, omega, length, overlap):
         x = sampled_sums(segments, dt, omega)  # (signals, segments, K)
         sums = sums + np.einsum("ask,bsk->kab", np.conj(x), x)  # S[a, b] = sum conj(X_a) X_b
     q = len(inputs)
-    dof = _averages(records, length, overlap, dt) - (q - 1)
     response, coherence, error = [], [], []
     multiple = []
     for j in range(len(outputs)):
