@@ -309,3 +309,55 @@ def test_as_sequence_gives_the_items_and_refuses_a_string_a_scalar_a_refused_typ
     for value, got in (({0.1, 2.0}, "set"), ({0.1: 1, 2.0: 2}, "dict")):
         with pytest.raises(TypeError, match=f"^v must be a pair; got {got}$"):
             as_sequence(value, "v", "a pair", length=2, ordered=True)
+
+
+def test_as_sequence_nonempty_refuses_no_items_with_a_value_error_naming_the_argument():
+    from unsteady_ss._validation import as_sequence
+    assert as_sequence([3], "seeds", "a sequence", nonempty=True) == (3,)
+    with pytest.raises(ValueError, match="^seeds must not be empty$"):
+        as_sequence([], "seeds", "a sequence", nonempty=True)
+    with pytest.raises(ValueError, match="^seeds must not be empty$"):
+        as_sequence(iter(()), "seeds", "a sequence", nonempty=True)  # an exhausted iterable
+
+
+def test_as_float_array_positive_refuses_zero_and_negatives_naming_the_first():
+    # the reference: numpy's own comparison arr > 0, element by element
+    values = np.array([[0.5, 2.0], [1e-300, 3.0]])
+    np.testing.assert_array_equal(as_float_array(values, "w", positive=True), values)
+    for bad, first in (([1.0, 0.0, -1.0], "0.0"), ([-2.0, 1.0], "-2.0"), (-0.0, "-0.0")):
+        with pytest.raises(ValueError, match=f"^w must be > 0; got {re.escape(first)}$"):
+            as_float_array(bad, "w", positive=True)
+    with pytest.raises(ValueError, match="^w must be >= 0; got -1.0$"):
+        as_float_array([0.0, -1.0], "w", nonnegative=True)  # zero passes, as before
+    assert as_float_array(0.0, "w", nonnegative=True) == 0.0
+
+
+@pytest.mark.parametrize(("value", "kwargs", "expected"), [
+    ([0.0, 0.5], {"minimum": 0.0}, (0.0, 0.5)),
+    (np.array([-3, 2]), {}, (-3.0, 2.0)),
+    ((1e-9, 1e9), {"minimum": 0.0, "strict": True}, (1e-9, 1e9)),
+])
+def test_as_pair_passes_an_increasing_pair_as_floats(value, kwargs, expected):
+    from unsteady_ss._validation import as_pair
+    got = as_pair(value, "band", **kwargs)
+    assert got == expected and all(type(x) is float for x in got)
+
+
+@pytest.mark.parametrize(("value", "kwargs", "error", "match"), [
+    ((2.0, 1.0), {}, ValueError, r"^band must satisfy low < high; got \(2.0, 1.0\)$"),
+    ((1.0, 1.0), {}, ValueError, r"^band must satisfy low < high"),
+    ((0.0, 1.0), {"minimum": 0.0, "strict": True}, ValueError,
+     r"^band must satisfy 0 < low < high; got \(0.0, 1.0\)$"),
+    ((-1.0, 1.0), {"minimum": 0.0}, ValueError, r"^band must satisfy 0 <= low < high"),
+    ((0.0, 1.0), {"labels": ("start", "end"), "minimum": 0.5}, ValueError,
+     r"^band must satisfy 0.5 <= start < end"),
+    ((0.0, np.inf), {}, ValueError, r"^band must be finite; got inf$"),
+    ((0.0, 1.0, 2.0), {}, TypeError, r"^band must be a pair \(low, high\); got 3 items$"),
+    ({0.0, 1.0}, {}, TypeError, r"^band must be a pair \(low, high\); got set$"),
+    ("ab", {}, TypeError, r"^band must be a pair \(low, high\); got 'ab'$"),
+    ((0.0, "1"), {}, TypeError, r"^band must be a real number; got str$"),
+])
+def test_as_pair_refuses_naming_the_argument_and_the_order_it_needs(value, kwargs, error, match):
+    from unsteady_ss._validation import as_pair
+    with pytest.raises(error, match=match):
+        as_pair(value, "band", **kwargs)

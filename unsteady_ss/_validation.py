@@ -64,7 +64,7 @@ def _numbers(value, name, what, number, kinds):
 
 
 def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=None, shape=None,
-                   shape_of=""):
+                   shape_of="", positive=False):
     """Return `value` as a finite float array, or raise naming `name`.
 
     Parameters
@@ -84,6 +84,8 @@ def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=No
         the message: ``"elevator must have the shape (201,) of timepts"``).
     shape_of : str
         What `shape` is the shape of.
+    positive : bool
+        Require every element to be > 0.
     """
     arr = _numbers(value, name, "real numbers", numbers.Real, "iuf")
     if isinstance(value, np.ma.MaskedArray) and np.ma.is_masked(value):
@@ -102,8 +104,10 @@ def as_float_array(value, name, *, allow_empty=False, nonnegative=False, ndim=No
         raise ValueError(f"{name} must not be empty")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite; got {_describe(arr[~np.isfinite(arr)].ravel()[0])}")
-    if nonnegative and np.any(arr < 0):
-        raise ValueError(f"{name} must be >= 0; got {float(arr[arr < 0].ravel()[0])!r}")
+    bad = (arr <= 0) if positive else (arr < 0) if nonnegative else None
+    if bad is not None and bad.any():
+        raise ValueError(f"{name} must be {'>' if positive else '>='} 0; got "
+                         f"{float(arr[bad][0])!r}")
     return arr
 
 
@@ -483,7 +487,7 @@ def as_instance(value, name, types, what=None, *, nonempty=False):
 __all__ += ["as_instance"]
 
 
-def as_sequence(value, name, what, *, length=None, refused=(), ordered=False):
+def as_sequence(value, name, what, *, length=None, refused=(), ordered=False, nonempty=False):
     """Return the items of `value`, an iterable other than a string, as a tuple, or raise.
 
     One check for the many "a sequence, not one str" arguments (whose
@@ -505,6 +509,8 @@ def as_sequence(value, name, what, *, length=None, refused=(), ordered=False):
     ordered : bool
         Also refuse a set and a mapping, whose order is not the one
         written (a pair, coordinates).
+    nonempty : bool
+        Refuse no items (ValueError ``"<name> must not be empty"``).
 
     Returns
     -------
@@ -543,6 +549,8 @@ def as_sequence(value, name, what, *, length=None, refused=(), ordered=False):
     items = tuple(value)
     if length is not None and len(items) != length:
         raise TypeError(f"{name} must be {what}; got {len(items)} items")
+    if nonempty and not items:
+        raise ValueError(f"{name} must not be empty")
     return items
 
 
@@ -588,6 +596,60 @@ def as_in_interval(value, name, low, high, detail="", *, closed=(True, True)):
 
 
 __all__ += ["as_in_interval"]
+
+
+def as_pair(value, name, labels=("low", "high"), *, minimum=None, strict=False):
+    """Return `value` as an increasing pair of finite floats ``(low, high)``, or raise.
+
+    The one check of the bounds, bands, limits and windows given as two
+    numbers in order.
+
+    Parameters
+    ----------
+    value : sequence of two real numbers
+        The argument (a list, tuple or array; not a set, whose order is not
+        the one written).
+    name : str
+        Argument name used in the messages.
+    labels : (str, str)
+        What the two numbers are, as the message says them (``("start",
+        "end")``).
+    minimum : float, optional
+        A bound on the first number: ``minimum <= low`` (``<`` if `strict`).
+    strict : bool
+        Whether `minimum` itself is refused.
+
+    Returns
+    -------
+    (float, float)
+
+    Raises
+    ------
+    TypeError
+        If `value` is not two real numbers.
+    ValueError
+        If a number is not finite, or they are not in order
+        (``"rate_bounds must satisfy 0 < low < high; got (2, 1)"``).
+
+    Examples
+    --------
+    >>> as_pair([0.0, 0.5], "band", ("omega_min", "omega_max"), minimum=0.0)
+    (0.0, 0.5)
+    >>> as_pair((2.0, 1.0), "rate_bounds", minimum=0.0, strict=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: rate_bounds must satisfy 0 < low < high; got (2.0, 1.0)
+    """
+    lo, hi = labels
+    low, high = (as_finite_scalar(v, name) for v in as_sequence(
+        value, name, f"a pair ({lo}, {hi})", length=2, ordered=True))
+    floor = "" if minimum is None else f"{minimum:g} {'<' if strict else '<='} "
+    if not low < high or (minimum is not None and (low <= minimum if strict else low < minimum)):
+        raise ValueError(f"{name} must satisfy {floor}{lo} < {hi}; got {value!r}")
+    return low, high
+
+
+__all__ += ["as_pair"]
 
 
 def as_uniform_times(value, name, *, min_length=2, from_zero=False, detail="",

@@ -165,8 +165,11 @@ def test_compare_models_takes_any_variants_once_each():
     data = us.compare_models(AC, omega=OMEGA, timepts=np.linspace(0.0, 2.0, 201),
                              aerodynamics=("quasisteady", us.Aerodynamics(tail=False)))
     assert list(data.models) == ["quasisteady", "unsteady (wing, downwash)"]
-    with pytest.raises(ValueError, match="each once"):
+    with pytest.raises(ValueError, match=r"aerodynamics \(their names\) must be distinct: .*"
+                                         r"\['quasisteady'\] more than once"):
         us.compare_models(AC, aerodynamics=("quasisteady", us.Aerodynamics.QUASISTEADY))
+    with pytest.raises(TypeError, match="aerodynamics must be a list or tuple .*got an empty list"):
+        us.compare_models(AC, aerodynamics=[])
     with pytest.raises(TypeError, match="aerodynamics must be a list or tuple"):
         us.compare_models(AC, aerodynamics="unsteady")
 

@@ -39,7 +39,7 @@ def test_an_empty_list_of_outputs_is_named():
         return control.ss([[p["a"]]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"],
                           states=["x"])
 
-    with pytest.raises(ValueError, match="outputs must name at least one measured output"):
+    with pytest.raises(ValueError, match=r"^outputs must name at least one of \['y'\]; got none"):
         output_error(builder, {"a": -1.0}, DATA, outputs=[])
 
 

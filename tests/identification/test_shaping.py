@@ -96,8 +96,9 @@ def test_a_filter_state_named_as_a_model_state_is_refused(kind):
         return control.ss([[-1.0]], [[np.sqrt(2.0) * p["sigma"]]], [[1.0]], [[0.0]],
                           states=["x"], inputs=["n"], outputs=["w"])
 
-    with pytest.raises(ValueError, match=r"^input_noise: the shaping filters' states must be "
-                                         r"named apart from the model's .*got \['x', 'x'\]"):
+    with pytest.raises(ValueError, match=r"^input_noise: the model's and the shaping filters' "
+                                         r"states must be distinct \(each filter's named apart "
+                                         r"from the model's.*got \['x', 'x'\]"):
         _fit(kind, us.ShapingFilter(named_x, {"sigma": 0.5}))
 
 

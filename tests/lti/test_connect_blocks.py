@@ -211,7 +211,7 @@ def test_bad_external_signals_are_refused(inputs, outputs, message):
 
 def test_bad_arguments_are_refused():
     block = gain_block(1.0, "r", "y", "g")
-    with pytest.raises(ValueError, match="at least one"):
+    with pytest.raises(ValueError, match="^blocks must not be empty$"):
         connect_blocks([], ["r"], ["y"], "none")
     with pytest.raises(TypeError, match=r"blocks\[1\] must be a control.StateSpace"):
         connect_blocks([block, control.tf([1], [1, 1])], ["r"], ["y"], "tf")

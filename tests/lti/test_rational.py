@@ -92,12 +92,15 @@ def test_vector_fit_rejects_too_few_samples():
         vector_fit([0.1, 0.2], [1, 2], 5)
 
 
-@pytest.mark.parametrize("weights", [np.ones(39), np.r_[np.ones(39), 0.0],
-                                     np.r_[np.ones(39), -1.0]],
-                         ids=["shape", "zero", "negative"])
-def test_vector_fit_refuses_weights_not_positive_or_not_shaped_like_omega(weights):
+@pytest.mark.parametrize(("weights", "message"), [
+    (np.ones(39), r"^weights must have the shape \(40,\) of omega; got \(39,\)$"),
+    (np.r_[np.ones(39), 0.0], r"^weights must be > 0; got 0.0$"),
+    (np.r_[np.ones(39), -1.0], r"^weights must be > 0; got -1.0$"),
+    (np.r_[np.ones(39), np.inf], r"^weights must be finite; got inf$")],
+    ids=["shape", "zero", "negative", "infinite"])
+def test_vector_fit_refuses_weights_not_positive_or_not_shaped_like_omega(weights, message):
     omega = np.linspace(0, 3.0, 40)
-    with pytest.raises(ValueError, match=r"^weights must be finite, > 0 and shaped like omega"):
+    with pytest.raises(ValueError, match=message):
         vector_fit(omega, 1 / (1j * omega + 1), 1, weights=weights)
 
 

@@ -62,17 +62,14 @@ def test_plot_estimation_fit_draws_one_column_per_manoeuvre_with_residuals(run):
     plt.close(out.figure)
 
 
-def test_plot_estimation_fit_reads_the_old_order_with_a_future_warning(run):
-    with pytest.warns(FutureWarning, match=r"plot_estimation_fit\(result, data\)") as record:
-        out = plot_estimation_fit(run["data"], run["result"])
-    assert record[0].filename == __file__  # stacklevel: the caller's line
-    np.testing.assert_allclose(out.lines[1, 0][1].get_ydata(),
-                               np.degrees(run["result"].fitted[0]["alpha"]))
+def test_plot_estimation_fit_refuses_bad_arguments_naming_them(run):
+    with pytest.raises(TypeError, match="result must be an OutputErrorResult; got list"):
+        plot_estimation_fit(run["data"], run["result"])  # the order (data, result): no shim
     with pytest.raises(TypeError, match="result must be an OutputErrorResult; got dict"):
         plot_estimation_fit({"a": 1}, run["data"])  # was: "'dict' object is not subscriptable"
     with pytest.raises(TypeError, match="data must be a FlightData or a list of FlightData"):
         plot_estimation_fit(run["result"], {"elevator": []})
-    with pytest.raises(ValueError, match="window must be"):
+    with pytest.raises(ValueError, match=r"^window must satisfy start < end; got \(2.0, 1.0\)$"):
         plot_estimation_fit(run["result"], run["data"], window=(2.0, 1.0))
     with pytest.raises(ValueError, match="window must be one of 'manoeuvre'"):
         plot_estimation_fit(run["result"], run["data"], window="input")

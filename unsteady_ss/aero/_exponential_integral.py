@@ -51,8 +51,7 @@ from scipy.special import exp1, expi
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, EI_SAMPLES
 from .._frozen import ReadOnlyDict
 from .._record import Record
-from .._validation import (as_complex_array, as_finite_scalar, as_in_interval, as_int,
-                           as_positive_scalar, as_sequence)
+from .._validation import as_complex_array, as_in_interval, as_int, as_pair, as_positive_scalar
 from ..lti import RationalModel, vector_fit
 
 __all__ = ["pv_kernel_transform", "ei_term", "EiFitOptions", "EiTermFit", "fit_ei_term",
@@ -432,10 +431,7 @@ def ei_fit_options(band=EI_BAND, rtol=EI_RTOL, max_order=EI_MAX_ORDER, n_samples
     ValueError: ei_rtol must be in (0, 0.5] (a relative error); got 2.0
     """
     n = {k: k for k in ("band", "rtol", "max_order", "n_samples", "order")} | (names or {})
-    pair = as_sequence(band, n["band"], "a pair (omega_min, omega_max)", length=2, ordered=True)
-    low, high = (as_finite_scalar(v, n["band"]) for v in pair)
-    if not 0 <= low < high:
-        raise ValueError(f"{n['band']} must satisfy 0 <= omega_min < omega_max; got {band!r}")
+    low, high = as_pair(band, n["band"], ("omega_min", "omega_max"), minimum=0.0)
     return EiFitOptions(
         band=(low, high),
         rtol=as_in_interval(rtol, n["rtol"], 0.0, 0.5, closed=(False, True),

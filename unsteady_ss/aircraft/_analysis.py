@@ -21,7 +21,7 @@ import control
 import numpy as np
 
 from .._record import Record, not_written
-from .._validation import as_frequencies, as_instance, as_uniform_times
+from .._validation import as_frequencies, as_instance, as_uniform_times, require_distinct
 from ._aerodynamics import AERODYNAMICS, Aerodynamics
 from ._aircraft import Aircraft
 from ._longitudinal import fit_aerodynamics
@@ -560,11 +560,9 @@ def compare_models(aircraft, *, output="q", input="elevator", omega=None, timept
 def _variants(aerodynamics):
     """`aerodynamics` as a nonempty tuple of distinct :class:`Aerodynamics`."""
     as_instance(aerodynamics, "aerodynamics", (list, tuple),
-                "a list or tuple of Aerodynamics or preset names")
+                "a list or tuple of Aerodynamics or preset names", nonempty=True)
     variants = tuple(Aerodynamics.of(v) for v in aerodynamics)
-    if not variants or len(set(variants)) != len(variants):
-        raise ValueError(f"aerodynamics must name at least one variant, each once; got "
-                         f"{[v.name for v in variants]}")
+    require_distinct([v.name for v in variants], "aerodynamics (their names)")
     return variants
 
 

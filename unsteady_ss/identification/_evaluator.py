@@ -319,8 +319,6 @@ def used_outputs(model, manoeuvres, outputs=None):
         or an output the data or the model lack.
     """
     use = list(manoeuvres[0].outputs) if outputs is None else list(outputs)
-    if not use:
-        raise ValueError("outputs must name at least one measured output; got none")
     for j, m in enumerate(manoeuvres):
         missing_in = [k for k in model.input_labels if k not in m.inputs]
         if missing_in:
@@ -341,7 +339,7 @@ def used_outputs(model, manoeuvres, outputs=None):
                              f"does not: by default only data[0]'s outputs {use} are used; "
                              "name the outputs to use (outputs=...)")
     as_names(use, "outputs" if outputs is not None else "data[0]'s outputs (the default outputs)",
-             choices=tuple(model.output_labels))
+             choices=tuple(model.output_labels), nonempty=True)
     return use
 
 

@@ -48,7 +48,8 @@ import control
 import numpy as np
 import scipy.signal
 
-from .._validation import as_in_interval, as_names, as_positive_scalar, as_sorted_times
+from .._validation import (as_in_interval, as_names, as_positive_scalar, as_sequence,
+                           as_sorted_times)
 from ._estimator import as_manoeuvres
 from ._fourier import sampled_sums
 
@@ -218,10 +219,9 @@ def _windows(windows, records, dt):
     shortest = min(rec.time[-1] - rec.time[0] for rec in records)
     if windows is None:
         return [share * shortest for share in DEFAULT_WINDOW_SHARES]
-    values = [as_positive_scalar(w, "windows")
-              for w in ([windows] if np.ndim(windows) == 0 else windows)]
-    if not values:
-        raise ValueError("windows must not be empty")
+    given = [windows] if np.ndim(windows) == 0 else as_sequence(
+        windows, "windows", "a length [s] or a list of lengths", nonempty=True)
+    values = [as_positive_scalar(w, "windows") for w in given]
     for w in values:
         as_in_interval(w, "windows", 4 * dt, shortest, detail="[s] (four samples to the "
                        "shortest record)")

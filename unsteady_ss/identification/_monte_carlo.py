@@ -201,10 +201,8 @@ def _checked(estimate, seeds, truth, executor, progress, workers, chunksize, sta
     A chunksize not given stays None (the caller sizes it by the seeds and workers).
     """
     as_instance(estimate, "estimate", Callable, "a callable seed -> result")
-    seeds = as_sequence(seeds, "seeds", "a sequence of integers")
+    seeds = as_sequence(seeds, "seeds", "a sequence of integers", nonempty=True)
     seeds = [as_int(s, "seeds", minimum=0) for s in seeds]
-    if not seeds:
-        raise ValueError("seeds must not be empty")
     require_distinct(seeds, "seeds", " (a repeated seed repeats its noise and understates the "
                      "scatter)")
     if truth is not None:

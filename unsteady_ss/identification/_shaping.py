@@ -25,6 +25,7 @@ from .._validation import (
     as_instance,
     as_names,
     as_positive_scalar,
+    require_distinct,
 )
 from ._estimator import first_model
 from ._evaluator import check_model
@@ -193,9 +194,8 @@ def check_filters(shaping, filters, states):
                              f"filter, which has a stationary distribution; got the poles "
                              f"{poles.tolist()}: give initial_state='estimated' or 'zero'")
     every = [*states, *(s for f in filters for s in f.state_labels)]
-    if len(set(every)) < len(every):
-        raise ValueError(f"input_noise: the shaping filters' states must be named apart from "
-                         f"the model's and each other's; got {every}")
+    require_distinct(every, "input_noise: the model's and the shaping filters' states",
+                     " (each filter's named apart from the model's and the others')")
 
 
 def checked_process_noise(process_noise, shaping, states):

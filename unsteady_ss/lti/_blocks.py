@@ -685,9 +685,7 @@ def _common_time_base(blocks):
 def _checked_blocks(blocks):
     """The blocks as a list of continuous ``control.StateSpace`` with distinct names."""
     blocks = as_sequence(blocks, "blocks", "a list of control.StateSpace (put a single block "
-                         "in a list)", refused=(control.StateSpace,))
-    if not blocks:
-        raise ValueError("blocks must hold at least one control.StateSpace; got none")
+                         "in a list)", refused=(control.StateSpace,), nonempty=True)
     for i, block in enumerate(blocks):
         as_statespace(block, f"blocks[{i}]")
         counts = (len(block.state_labels), len(block.input_labels), len(block.output_labels))

@@ -43,7 +43,7 @@ from scipy import optimize
 
 from .._threads import single_blas_thread
 from .._validation import (as_complex_array, as_finite_scalar, as_float_array, as_instance, as_int,
-                           as_sequence)
+                           as_pair)
 from .._timebase import as_time_base
 from ._blocks import NamedBlock, signal_name
 
@@ -66,10 +66,10 @@ NEGLIGIBLE_AMPLITUDE = 1e-6
 AMPLITUDE_LIMIT = 100.0
 
 
-def _readonly(values, name, shape=None, shape_of=""):
-    """`values` as a read-only 1-D float copy, checked (finite; of `shape`, if given)."""
+def _readonly(values, name, shape=None, shape_of="", positive=False):
+    """`values` as a read-only 1-D float copy, checked (finite; of `shape`; > 0, if asked)."""
     arr = as_float_array(values, name, allow_empty=True, ndim=1, shape=shape,
-                         shape_of=shape_of).copy()
+                         shape_of=shape_of, positive=positive).copy()
     arr.flags.writeable = False
     return arr
 
@@ -124,9 +124,7 @@ class ExponentialModel:
     def __post_init__(self):
         object.__setattr__(self, "final_value", as_finite_scalar(self.final_value, "final_value"))
         amplitudes = _readonly(self.amplitudes, "amplitudes")
-        rates = _readonly(self.rates, "rates", amplitudes.shape, "amplitudes")
-        if np.any(rates <= 0):
-            raise ValueError(f"rates must be > 0; got {float(rates[rates <= 0][0])!r}")
+        rates = _readonly(self.rates, "rates", amplitudes.shape, "amplitudes", positive=True)
         object.__setattr__(self, "amplitudes", amplitudes)
         object.__setattr__(self, "rates", rates)
 
@@ -684,11 +682,7 @@ def _rate_bounds(rate_bounds, span, spacing):
         # Rates the samples can express: far slower than the span looks like
         # a shifted constant, far faster than the spacing like a jump.
         return 1e-4 / span, 10.0 / spacing
-    pair = as_sequence(rate_bounds, "rate_bounds", "a pair (low, high)", length=2, ordered=True)
-    low, high = (as_finite_scalar(v, "rate_bounds") for v in pair)
-    if not 0 < low < high:
-        raise ValueError(f"rate_bounds must satisfy 0 < low < high; got {rate_bounds!r}")
-    return low, high
+    return as_pair(rate_bounds, "rate_bounds", minimum=0.0, strict=True)
 
 
 def _multistart_search(residual, n_terms, low, high, span, n_starts):

@@ -557,10 +557,8 @@ def vector_fit(omega, values, order, *, dc_value=None, weights=None, iterations=
     if 2 * omega.size < 2 * order + 2:
         raise ValueError(f"omega must hold more than {order + 1} samples for order {order}; "
                          f"got {omega.size}")
-    weights = (np.ones_like(omega) if weights is None
-               else as_float_array(weights, "weights").ravel())
-    if weights.shape != omega.shape or np.any(weights <= 0):  # finite: as_float_array
-        raise ValueError("weights must be finite, > 0 and shaped like omega")
+    weights = (np.ones_like(omega) if weights is None else as_float_array(
+        weights, "weights", shape=omega.shape, shape_of="omega", positive=True))
     if dc_value is not None:
         dc_value = as_finite_scalar(dc_value, "dc_value")
     scale = float(omega.max())

@@ -10,7 +10,6 @@ anything beyond unit conversion for display.
 
 from __future__ import annotations
 
-import warnings
 from typing import NamedTuple
 
 import control
@@ -19,7 +18,7 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from .._axes import given_axes
-from .._validation import as_choice, as_flag, as_float_array, as_instance, as_names
+from .._validation import as_choice, as_flag, as_instance, as_names, as_pair
 from ..aircraft import OUTPUT_UNITS
 from ..identification import FlightData, OutputErrorResult
 
@@ -132,10 +131,7 @@ def _window(window, manoeuvre):
     if isinstance(window, str):
         as_choice(window, "window", ("manoeuvre",))
         return manoeuvre_window(manoeuvre)
-    pair = as_float_array(window, "window", ndim=1)
-    if pair.size != 2 or not pair[0] < pair[1]:
-        raise ValueError(f"window must be (start, end) [s] with start < end; got {window!r}")
-    return float(pair[0]), float(pair[1])
+    return as_pair(window, "window", ("start", "end"))
 
 
 def _draw_fit(grid, j, m, fitted, residuals, rows):
@@ -201,8 +197,7 @@ def plot_estimation_fit(result, data, ax=None, title=None, *, residuals=True, in
         :func:`unsteady_ss.paper.experiment.estimate_case`).
     data : FlightData or list of FlightData
         The manoeuvres it was estimated from, in the order they were
-        estimated (``run.data``). The order ``(data, result)`` of earlier
-        versions is still read, with a FutureWarning.
+        estimated (``run.data``).
     ax : array_like of Axes, optional
         ``(rows, manoeuvres)``: one row per input with `inputs`, then per
         output two rows (fit, residual) with `residuals`, else one (a 1-D
@@ -231,11 +226,6 @@ def plot_estimation_fit(result, data, ax=None, title=None, *, residuals=True, in
         manoeuvres, `window` is none of the above, or `ax` does not hold
         the panels.
 
-    Warns
-    -----
-    FutureWarning
-        For the arguments in the old order, ``(data, result)``.
-
     See Also
     --------
     plot_estimation_convergence : The iterations of the estimate.
@@ -255,10 +245,6 @@ def plot_estimation_fit(result, data, ax=None, title=None, *, residuals=True, in
     (['measured', 'fitted'], 'elevator [deg]')
     >>> plt.close(cplt.figure)
     """
-    if _is_manoeuvres(result) and isinstance(data, OutputErrorResult):
-        warnings.warn("plot_estimation_fit(data, result) is deprecated: the order is "
-                      "plot_estimation_fit(result, data)", FutureWarning, stacklevel=2)
-        result, data = data, result
     result, manoeuvres = _fit_arguments(result, data)
     residuals, inputs = as_flag(residuals, "residuals"), as_flag(inputs, "inputs")
     limits = [_window(window, m) for m in manoeuvres]

@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .._axes import given_axes
-from .._validation import as_choice, as_flag, as_float_array, as_positive_scalar
+from .._validation import as_choice, as_flag, as_pair, as_positive_scalar
 from ..aircraft import OUTPUT_UNITS, ModelComparisonData
 from ._plot_checks import check_data, in_band, phase_from_start
 from .figures import (
@@ -220,10 +220,7 @@ def plot_jones_fehlner_indicial(data, ax=None, downwash_ylim=(-1.5, 2.5)):
     >>> plt.close(cplt.figure)
     """
     check_data(data, JonesFehlnerIndicialData, "jones_fehlner_indicial_data")
-    limits = as_float_array(downwash_ylim, "downwash_ylim", ndim=1)
-    if limits.size != 2 or not limits[0] < limits[1]:  # reversed, the lines were masked away
-        raise ValueError(f"downwash_ylim must be (low, high) with low < high; got "
-                         f"{downwash_ylim!r}")
+    limits = as_pair(downwash_ylim, "downwash_ylim")  # reversed, the lines were masked away
     axes = _axes_array(_new_axes(3, figsize=(14, 4.2)) if ax is None else ax, 3)
     s = data.s
     geo = data.geometry
