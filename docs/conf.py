@@ -136,10 +136,11 @@ MODULE_NOTES = {"identification": ("unsteady_ss.identification._reconstruction",
                 "aircraft": ("unsteady_ss.aircraft._lateral", "unsteady_ss.aircraft._lateral_modes")}
 
 #: The layers, in the order of their pages (the API reference's table of contents).
-LAYERS = ("aircraft", "aero", "identification", "lti", "core", "paper")
+LAYERS = ("aircraft", "aero", "identification", "lti", "core", "commands", "paper")
 #: The title of each layer's page (before its namespace).
 LAYER_TITLES = {"aircraft": "Aircraft and their models", "aero": "Unsteady aerodynamics",
                 "identification": "System identification", "lti": "The LTI toolkit",
+                "commands": "The commands for your own aircraft and data",
                 "paper": "The paper's reproduction"}
 #: The names of the private core modules that a user meets without importing
 #: them (documented on the core page): the types records are made of, the
@@ -218,9 +219,10 @@ def _layer_page(layer, top_names):
     lines = [*_title(f"{LAYER_TITLES[layer]}: ``unsteady_ss.{layer}``", "="),
              f".. py:module:: unsteady_ss.{layer}", "", ".. currentmodule:: unsteady_ss", "",
              *_guide(module)]
-    lines += [*_title("Names of the package namespace", "-"),
-              f"Importable from ``unsteady_ss`` (and from ``unsteady_ss.{layer}``).", "",
-              *_autosummary("unsteady_ss", top_names)]
+    if top_names:
+        lines += [*_title("Names of the package namespace", "-"),
+                  f"Importable from ``unsteady_ss`` (and from ``unsteady_ss.{layer}``).", "",
+                  *_autosummary("unsteady_ss", top_names)]
     if own:
         lines += [*_title("Names of the layer only", "-"),
                   f"Importable from ``unsteady_ss.{layer}``: the layer's own tools and constants.",
@@ -228,6 +230,9 @@ def _layer_page(layer, top_names):
     for path in MODULE_NOTES.get(layer, ()):
         lines += [*_title(f"Notes of ``{path}``", "-"), f".. automodule:: {path}",
                   "   :no-members:", ""]
+    if layer == "commands":  # the command line that runs them
+        lines += [*_title("``unsteady_ss.cli``", "-"), ".. automodule:: unsteady_ss.cli",
+                  "   :no-members:", "", *_autosummary("unsteady_ss.cli", sorted(cli.__all__))]
     return lines + _defaults_section(layer)
 
 
@@ -294,8 +299,6 @@ def _paper_page():
                   "   :no-members:", ""]
         if names:
             lines += _autosummary(m.__name__, names)
-    lines += [*_title("``unsteady_ss.cli``", "-"), ".. automodule:: unsteady_ss.cli",
-              "   :no-members:", "", *_autosummary("unsteady_ss.cli", sorted(cli.__all__))]
     return lines + _defaults_section("paper")
 
 
@@ -303,7 +306,7 @@ def _xref_aliases():
     """``{type word: target}``: each documented class by its short and its full name."""
     aliases = dict(EXTERNAL_TYPES) | {full: full for full in EXTERNAL_TYPES.values()}
     documented = {f"unsteady_ss.{n}": getattr(unsteady_ss, n) for n in unsteady_ss.__all__}
-    for layer in ("aero", "aircraft", "identification", "lti"):
+    for layer in ("aero", "aircraft", "identification", "lti", "commands"):
         module = importlib.import_module(f"unsteady_ss.{layer}")
         documented |= {f"unsteady_ss.{layer}.{n}": getattr(module, n) for n in module.__all__
                        if n not in unsteady_ss.__all__}

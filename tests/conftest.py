@@ -183,7 +183,7 @@ SLOW_FIRST = (
     "tests/aero/test_aero_robustness.py::test_plunge_tail_lift_model_over_random_geometries",
     "tests/identification/test_estimator.py::test_spread_over_seeds",
     # 10-40 s each under load (final CI run of the previous session)
-    "tests/paper/test_fuzz_output_folder.py::test_writers_in_processes_leave_the_folder_whole",
+    "tests/test_fuzz_output_folder.py::test_writers_in_processes_leave_the_folder_whole",
     "tests/test_doctests.py::test_docstring_examples_run[unsteady_ss.paper.gust_figures]",
     "tests/test_doctests.py::test_docstring_examples_run[unsteady_ss.paper.gust_loads]",
     "tests/aero/test_finite_wing_gust.py::test_effective_angle_against_mpmath_talbot_inversion[",

@@ -1,9 +1,11 @@
 """The package's layering rule, checked on its source.
 
-Layers (docs/architecture.md): ``cli -> paper -> {aircraft -> aero,
-identification} -> lti -> core``. Each module may import only its own layer
-and the layers below it; ``identification`` never imports ``aero`` or
-``aircraft``, and ``aircraft`` never imports ``identification``; the
+Layers (docs/architecture.md): ``cli -> {paper, commands} -> {aircraft ->
+aero, identification} -> lti -> core``. Each module may import only its own
+layer and the layers below it; ``identification`` never imports ``aero`` or
+``aircraft``, ``aircraft`` never imports ``identification``, and ``paper``
+and ``commands`` (the commands for a user's own files) never import each
+other; the
 top-level ``unsteady_ss/__init__.py`` (the curated public namespace) imports
 the library layers but not ``paper`` (loaded lazily). :data:`ALLOWED` is the
 true shape: every edge it allows is also used.
@@ -46,12 +48,13 @@ ALLOWED = {
     "identification": {"core", "lti", "identification"},
     "aircraft": {"core", "lti", "aero", "aircraft"},
     "paper": {"core", "lti", "aero", "identification", "aircraft", "paper"},
-    "cli": {"cli", "paper"},
+    "commands": {"core", "identification", "aircraft", "commands"},
+    "cli": {"cli", "paper", "commands"},
     "facade": {"facade", "lti", "aero", "identification", "aircraft"},
 }
-SUBPACKAGES = ("lti", "aero", "aircraft", "identification", "paper")
+SUBPACKAGES = ("lti", "aero", "aircraft", "identification", "commands", "paper")
 #: The layers whose modules are all private helpers behind the package.
-LIBRARY_LAYERS = ("lti", "aero", "aircraft", "identification")
+LIBRARY_LAYERS = ("lti", "aero", "aircraft", "identification", "commands")
 MAX_FUNCTION_LINES = 100
 
 

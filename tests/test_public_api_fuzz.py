@@ -1610,7 +1610,7 @@ NOT_CALLED = {
     "experiment.Table2",
     "FitDiagnostics",  # the fit of each output, in a result (result.diagnostics)
 }
-NOT_CALLED |= {"OUTPUT_UNITS", "LATERAL_OUTPUT_UNITS"}  # constants: the units of the outputs
+NOT_CALLED |= {"OUTPUT_UNITS", "LATERAL_OUTPUT_UNITS", "DISPLAY_UNITS"}  # constants: units
 NOT_CALLED |= {"Multisine", "FrequencyOutputErrorResult", "EquivalentSystem",
                "InputDesign"}  # records the package returns
 NOT_CALLED |= {"NonlinearTrim", "NONLINEAR_COEFFICIENTS"}  # the trim record, the names

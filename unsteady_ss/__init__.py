@@ -6,6 +6,7 @@ Nondimensional time throughout is ``s``, wing half-chords travelled
 Layers (each imports only the layers below it)
 ----------------------------------------------
 paper           the reproduction: reference data, experiment, figures, main job
+commands        `unsteady-ss model` and `identify` on a user's own aircraft and data
 aircraft        Airframe, FlightCondition, derivatives, Aircraft + TOML, LongitudinalModel, analysis
 aero            reduced time, Wagner, indicial functions, Duhamel, Ei term, plunge
 identification  flight data, inputs (multisteps, multisines, sweeps), output error, regression
@@ -91,6 +92,7 @@ from .aircraft import (
     ChannelResponse,
     CompressibilityWarning,
     ContinuousTurbulenceLoads,
+    DISPLAY_UNITS,
     DiscreteGust,
     DiscreteGustResponse,
     DrydenFilterBuilder,
@@ -256,6 +258,7 @@ __all__ = [
     "CompressibilityWarning",
     "ConstantsFitErrors",
     "ContinuousTurbulenceLoads",
+    "DISPLAY_UNITS",
     "DelayedSystem",
     "DiscreteGust",
     "DiscreteGustResponse",

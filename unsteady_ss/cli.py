@@ -1,8 +1,8 @@
 """Command line: ``unsteady-ss reproduce | model | identify ... --out DIR``, ``--version``.
 
 Argument parsing only; the work is :func:`unsteady_ss.paper.reproduce.reproduce`
-(the main job), :func:`unsteady_ss.paper.commands.model_report` and
-:func:`unsteady_ss.paper.commands.identify_report`.
+(the main job), :func:`unsteady_ss.commands.model_report` and
+:func:`unsteady_ss.commands.identify_report`.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import importlib.metadata
 import sys
 import warnings
 
-from .paper.commands import (IDENTIFY_FILES, MODEL_FILES, identify_report, model_report,
+from .commands import (IDENTIFY_FILES, MODEL_FILES, identify_report, model_report,
                              nuisance_estimates)
 from .paper.reproduce import MAX_MONTE_CARLO_RUNS, reproduce
 

@@ -144,6 +144,7 @@ from ._loes import (
 from ._longitudinal import (
     AerodynamicFits,
     AlphaDotDerivatives,
+    DISPLAY_UNITS,
     FitQualityWarning,
     OUTPUT_UNITS,
     alpha_dot_derivatives,
@@ -190,6 +191,7 @@ __all__ = [
     "DESIGN_SPEEDS",
     "DISCRETE_GUST_SAMPLES",
     "DISCRETE_GUST_WINDOW",
+    "DISPLAY_UNITS",
     "DiscreteGust",
     "DiscreteGustResponse",
     "DrydenFilterBuilder",

@@ -141,6 +141,16 @@ MODEL_OUTPUTS = ("u", "alpha", "q", "theta", "a_x", "a_z", "n_z", "CL_w", "CL_t"
 OUTPUT_UNITS = ReadOnlyDict({"u": "m/s", "alpha": "rad", "q": "rad/s", "theta": "rad",
                              "a_x": "m/s^2", "a_z": "m/s^2", "n_z": "g", "CL_w": "-",
                              "CL_t": "-", "eps": "rad"})
+#: Display factor and unit of each measured output and of the elevator input
+#: in plots and reports: angles in degrees, the units of :data:`OUTPUT_UNITS`
+#: otherwise (``factor * value`` is in ``unit``); other signals are drawn
+#: unscaled.
+DISPLAY_UNITS = ReadOnlyDict({
+    **{k: (float(np.degrees(1.0)), OUTPUT_UNITS[k].replace("rad", "deg"))
+       if OUTPUT_UNITS[k].startswith("rad") else (1.0, OUTPUT_UNITS[k])
+       for k in ("u", "alpha", "q", "theta", "a_x", "a_z", "n_z")},
+    "w": (1.0, "m/s"), "h": (1.0, "m"), "elevator": (float(np.degrees(1.0)), "deg"),
+})
 _EYE4 = np.eye(4)  # read-only: rows of the identity of the rigid-body states
 _EYE4.flags.writeable = False
 #: Fits kept by :func:`fit_aerodynamics`, per geometry and options (the fit

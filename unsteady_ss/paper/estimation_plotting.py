@@ -19,21 +19,11 @@ from matplotlib.ticker import MaxNLocator
 
 from .._axes import given_axes
 from .._validation import as_choice, as_flag, as_instance, as_names, as_pair
-from ..aircraft import OUTPUT_UNITS
+from ..aircraft import DISPLAY_UNITS
 from ..identification import FlightData, OutputErrorResult
 
-__all__ = ["DISPLAY_UNITS", "MANOEUVRE_PAD", "manoeuvre_window", "plot_estimation_convergence",
+__all__ = ["MANOEUVRE_PAD", "manoeuvre_window", "plot_estimation_convergence",
            "plot_estimation_fit"]
-
-#: Display factor and unit of each measured output and of the elevator input
-#: (angles in degrees; the models' units of :data:`unsteady_ss.OUTPUT_UNITS`
-#: otherwise); other signals are drawn unscaled.
-DISPLAY_UNITS = {
-    **{k: (np.degrees(1.0), OUTPUT_UNITS[k].replace("rad", "deg"))
-       if OUTPUT_UNITS[k].startswith("rad") else (1.0, OUTPUT_UNITS[k])
-       for k in ("u", "alpha", "q", "theta", "a_x", "a_z", "n_z")},
-    "w": (1.0, "m/s"), "h": (1.0, "m"), "elevator": (np.degrees(1.0), "deg"),
-}
 
 #: Seconds before a manoeuvre's input leaves its initial value and after it
 #: last differs from it that :func:`manoeuvre_window` shows: the short

@@ -43,7 +43,7 @@ from .plotting import (
     plot_jones_fehlner_indicial,
     plot_verification,
 )
-from ._output_folder import staged_output
+from .._output_folder import staged_output
 from .reference_data import PAPER_TABLE1, PAPER_TABLE2
 from .results import (
     RESULTS_SCHEMA,
@@ -89,7 +89,7 @@ def reproduce(out, *, force=False, log=print, monte_carlo_runs=0):
     Every argument, and whether `out` can be written, is checked before any
     work. The files are written into a temporary sibling folder that
     replaces `out` only once the run is complete
-    (``unsteady_ss.paper._output_folder.staged_output``): an interrupted
+    (``unsteady_ss._output_folder.staged_output``): an interrupted
     run leaves `out` as it was. `out` is checked again when the run is
     complete: a folder that another program made or filled meanwhile is
     refused, not replaced (unless `force`).

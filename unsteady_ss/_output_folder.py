@@ -26,7 +26,7 @@ import threading
 import warnings
 from pathlib import Path
 
-from .._validation import as_path
+from ._validation import as_path
 
 __all__ = ["checked_output_path", "staged_output"]
 
@@ -74,7 +74,7 @@ def checked_output_path(out, force):
     --------
     >>> import tempfile
     >>> from pathlib import Path
-    >>> from unsteady_ss.paper._output_folder import checked_output_path
+    >>> from unsteady_ss._output_folder import checked_output_path
     >>> with tempfile.TemporaryDirectory() as tmp:
     ...     _ = (Path(tmp) / "keep.txt").write_text("x")
     ...     print(checked_output_path(Path(tmp) / "new", force=False).name)
@@ -187,7 +187,7 @@ def staged_output(out, *, force=False, owned=()):
     --------
     >>> import tempfile
     >>> from pathlib import Path
-    >>> from unsteady_ss.paper._output_folder import staged_output
+    >>> from unsteady_ss._output_folder import staged_output
     >>> with tempfile.TemporaryDirectory() as tmp:
     ...     out = Path(tmp) / "out"
     ...     with staged_output(out, owned=["a.txt"]) as stage:

@@ -1,8 +1,8 @@
 """``unsteady-ss model AIRCRAFT.toml --out DIR``: a user's aircraft, unsteady against quasi-steady.
 
 For the aircraft of a file (:func:`~unsteady_ss.read_aircraft`) the
-command writes, through the main job's output folder (whole or not at
-all, :func:`~unsteady_ss.paper._output_folder.staged_output`):
+command writes, through the package's output folder (whole or not at
+all, :func:`~unsteady_ss._output_folder.staged_output`):
 
 * ``modes.csv``: the modes of the unsteady model and of its quasi-steady
   twin (:meth:`~unsteady_ss.LongitudinalModel.modes`), one row each
@@ -31,7 +31,7 @@ from .._defaults import EI_BAND
 from .._files import write_atomic
 from .._validation import as_flag, as_readable_file
 from ..aircraft import LongitudinalModel, read_aircraft, turbulence_rms, turbulence_scales
-from ._output_folder import staged_output
+from .._output_folder import staged_output
 
 __all__ = ["MAX_REDUCED_FREQUENCY", "MODEL_FILES", "model_report"]
 
@@ -94,7 +94,7 @@ def model_report(aircraft_file, out, *, force=False):
     Examples
     --------
     >>> import json, pathlib, tempfile
-    >>> from unsteady_ss.paper.commands import model_report
+    >>> from unsteady_ss.commands import model_report
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "model"
     >>> doc = model_report("examples/my_aircraft.toml", out)
     >>> sorted(p.name for p in out.iterdir())

@@ -26,9 +26,9 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss import cli
-from unsteady_ss.paper.commands import (IDENTIFY_FILES, MODEL_FILES, identify_report,
+from unsteady_ss.commands import (IDENTIFY_FILES, MODEL_FILES, identify_report,
                                         nuisance_estimates, read_identify_config)
-from unsteady_ss.paper._model_command import MAX_REDUCED_FREQUENCY
+from unsteady_ss.commands._model import MAX_REDUCED_FREQUENCY
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
@@ -481,7 +481,7 @@ def test_a_state_bias_that_is_no_flag_mode_or_names_is_refused_naming_it(tmp_pat
 def test_identify_with_two_inputs_draws_both_in_the_input_panel_with_a_legend(tmp_path, capsys,
                                                                              monkeypatch):
     # the record with a second input column (w_gust, zero); the fit plot's last panel
-    from unsteady_ss.paper import _identify_command
+    from unsteady_ss.commands import _identify as _identify_command
 
     with open(EXAMPLES / "navion_record.csv", newline="", encoding="utf-8") as fh:
         rows = list(csv.reader(fh))
@@ -513,7 +513,7 @@ def test_model_of_a_sea_level_aircraft_takes_the_turbulence_at_20_ft(tmp_path, c
     # "altitude must be > 0; got 0.0" from turbulence_scales; the low-altitude model's
     # intensity is given at 20 ft, and its scale length L_w = h vanishes at the ground.
     # Reference: turbulence_rms at 20 ft (6.096 m), called directly (Eq. A2 quadrature).
-    from unsteady_ss.paper import _model_command
+    from unsteady_ss.commands import _model as _model_command
 
     monkeypatch.setattr(_model_command, "_plot_bode", lambda *args: None)
     ac = us.navion("complete")
@@ -538,7 +538,7 @@ def test_model_of_an_unstable_aircraft_writes_no_gust_rms_and_says_why(tmp_path,
     # (numpy's eigenvalues of A), which alpha, q and n_z see, so no finite RMS in turbulence:
     # empty fields in gust_rms.csv, null and one note per output in model.json. The Bode
     # figure (1.5 s; drawn in model_out's tests) is left out.
-    from unsteady_ss.paper import _model_command
+    from unsteady_ss.commands import _model as _model_command
 
     monkeypatch.setattr(_model_command, "_plot_bode", lambda *args: None)
     plane = tmp_path / "unstable.toml"
@@ -637,7 +637,7 @@ def gappy(tmp_path_factory):
                                                  (("alpha", 3), ("q", 4), ("theta", 5))}})
                  for p in pieces]
     drawn = {}
-    from unsteady_ss.paper import _identify_command
+    from unsteady_ss.commands import _identify as _identify_command
 
     real_save = _identify_command._save
 

@@ -1,9 +1,9 @@
 """``unsteady-ss identify CONFIG.toml --out DIR``: output error on a user's flight data.
 
-The configuration (:mod:`unsteady_ss.paper._identify_config`) names the
+The configuration (:mod:`unsteady_ss.commands._identify_config`) names the
 data file, the aircraft and its model, the parameters and their start
 values; :func:`~unsteady_ss.output_error` runs with the builder's bounds.
-Written through the main job's output folder (whole or not at all):
+Written through the package's output folder (whole or not at all):
 
 * ``estimates.csv``: each parameter's estimate, Cramer-Rao standard
   deviation, its percentage of the estimate, the t-ratio and the
@@ -29,12 +29,11 @@ import matplotlib.pyplot as plt
 from .._files import write_atomic
 from .._record import to_json
 from .._validation import as_flag, as_instance
-from ..aircraft import LongitudinalModel, SensorPositions, navion, read_aircraft
+from ..aircraft import DISPLAY_UNITS, LongitudinalModel, SensorPositions, navion, read_aircraft
 from ..identification import (FlightData, Nuisance, output_error, plot_residual_acf,
                               read_flight_data)
 from ._identify_config import NAVION, read_identify_config
-from ._output_folder import staged_output
-from .estimation_plotting import DISPLAY_UNITS
+from .._output_folder import staged_output
 
 __all__ = ["IDENTIFY_FILES", "identify_report"]
 
@@ -52,7 +51,7 @@ def identify_report(config, out, *, force=False, log=print):
     Parameters
     ----------
     config : path-like
-        The configuration file (:func:`~unsteady_ss.paper.commands.read_identify_config`).
+        The configuration file (:func:`~unsteady_ss.commands.read_identify_config`).
     out : path-like
         The output folder: absent or empty, or (with `force`) a folder with
         an earlier output; written whole or not at all (also for a fit that
@@ -97,7 +96,7 @@ def identify_report(config, out, *, force=False, log=print):
     Examples
     --------
     >>> import pathlib, tempfile
-    >>> from unsteady_ss.paper.commands import identify_report
+    >>> from unsteady_ss.commands import identify_report
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "fit"
     >>> result = identify_report("examples/identify_navion.toml", out)
     >>> result.success, sorted(p.name for p in out.iterdir())
@@ -222,7 +221,7 @@ def nuisance_estimates(result, data=None):
     Examples
     --------
     >>> import unsteady_ss as us
-    >>> from unsteady_ss.paper.commands import nuisance_estimates
+    >>> from unsteady_ss.commands import nuisance_estimates
     >>> fit = us.OutputErrorResult(params={"k": 1.0}, std={"k": 0.1}, std_corrected=None,
     ...     corr=[[1.0]], cov=[[0.01]], names=["k"], noise_cov={"y": 1.0}, residuals=[{}],
     ...     fitted=[{}], initial_states=None, biases=[{"y": 0.5}], cost_history=[0.0],

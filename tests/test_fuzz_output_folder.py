@@ -1,7 +1,7 @@
 """Races on the main job's output folder, fuzzed: writers at once, and a user meddling meanwhile.
 
 The folder writer of ``unsteady-ss reproduce --out DIR``
-(``unsteady_ss.paper._output_folder.staged_output``) is driven directly, with
+(``unsteady_ss._output_folder.staged_output``) is driven directly, with
 payloads of two small files so that a try takes milliseconds: one to three
 writers (threads of this process, or other processes), each with or without
 ``force``, start together on one output folder that hypothesis prepares
@@ -39,7 +39,7 @@ from hypothesis import strategies as st
 import _forked as forked
 from _fuzz_counts import record, write_report
 from unsteady_ss._files import current_umask
-from unsteady_ss.paper import _output_folder as output_folder
+from unsteady_ss import _output_folder as output_folder
 
 CATEGORY = "output_folder"
 OWNED = ("fig.png", "results.json")  # the files the "job" writes
@@ -225,7 +225,7 @@ def test_writers_in_threads_and_a_meddling_user_leave_the_folder_whole(
 _PROCESS_WRITER = """
 import sys, time
 from pathlib import Path
-from unsteady_ss.paper import _output_folder as output_folder
+from unsteady_ss import _output_folder as output_folder
 out, tag, force = Path(sys.argv[1]), sys.argv[2], sys.argv[3] == "1"
 print("ready", flush=True)
 sys.stdin.readline()

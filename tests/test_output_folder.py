@@ -14,7 +14,7 @@ import pytest
 import _forked as forked
 from unsteady_ss import cli
 from unsteady_ss._files import write_atomic
-from unsteady_ss.paper import _output_folder as output_folder
+from unsteady_ss import _output_folder as output_folder
 from unsteady_ss.paper import reproduce as reproduce_module
 
 
@@ -399,7 +399,7 @@ def test_a_rename_failing_during_the_swap_puts_the_earlier_output_back(tmp_path,
 _KILLED_RUN = """
 import os, signal, sys
 from pathlib import Path
-from unsteady_ss.paper import _output_folder as output_folder
+from unsteady_ss import _output_folder as output_folder
 out, when = Path(sys.argv[1]), sys.argv[2]
 real_replace = os.replace
 def replace(src, dst):
@@ -507,7 +507,7 @@ def test_an_existing_folder_keeps_its_mode(tmp_path, monkeypatch, force, filled)
 _WAITING_RUN = """
 import sys
 from pathlib import Path
-from unsteady_ss.paper import _output_folder as output_folder
+from unsteady_ss import _output_folder as output_folder
 with output_folder.staged_output(Path(sys.argv[1]), force=True, owned=("a",)) as stage:
     (stage / "a").write_text("other")
     print("ready", flush=True)

@@ -111,7 +111,7 @@ class IdentifyConfig:
 
     Examples
     --------
-    >>> from unsteady_ss.paper.commands import read_identify_config
+    >>> from unsteady_ss.commands import read_identify_config
     >>> config = read_identify_config("examples/identify_navion.toml")
     >>> config.data["file"].name, config.data["inputs"], dict(config.data["trim"])
     ('navion_record.csv', ('elevator',), {'n_z': 1.0})
@@ -147,11 +147,11 @@ def read_identify_config(path):
 
     See Also
     --------
-    unsteady_ss.paper.commands.identify_report : runs it.
+    unsteady_ss.commands.identify_report : runs it.
 
     Examples
     --------
-    >>> from unsteady_ss.paper.commands import read_identify_config
+    >>> from unsteady_ss.commands import read_identify_config
     >>> config = read_identify_config("examples/identify_navion.toml")
     >>> config.aircraft, config.aerodynamics, sorted(config.parameters)
     ('navion', 'unsteady', ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
