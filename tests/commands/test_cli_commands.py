@@ -145,7 +145,27 @@ def test_model_json_loads_and_holds_the_tables(model_out):
     assert all(doc["gust_rms"]["rms"][r["aerodynamics"]][r["output"]] == float(r["rms"])
                for r in rows)
     modes = [r for r in _rows(model_out / "modes.csv") if r["aerodynamics"] == "unsteady"]
-    assert [m["mode"] for m in doc["modes"]["unsteady"]] == [r["mode"] for r in modes]
+    assert [m["name"] for m in doc["modes"]["unsteady"]] == [r["mode"] for r in modes]
+
+
+def test_model_json_is_the_model_report_record_of_the_models_modes(model_out):
+    # Reference: the aircraft file's models analysed directly (LongitudinalModel.modes).
+    from unsteady_ss.commands import ModelReport
+    report = ModelReport.load(model_out / "model.json")
+    ac = us.read_aircraft(AIRCRAFT)
+    for aero in ("unsteady", "quasisteady"):
+        direct = tuple(us.LongitudinalModel(ac, aero).modes())
+        assert [m.name for m in report.modes[aero]] == [m.name for m in direct]
+        np.testing.assert_allclose([m.eigenvalue for m in report.modes[aero]],
+                                   [m.eigenvalue for m in direct], rtol=1e-12, atol=1e-14)
+        # plain JSON: an integrator's infinite time constant is null, read back as NaN
+        for m, d in zip(report.modes[aero], direct, strict=True):
+            assert m.time_constant == d.time_constant or (np.isinf(d.time_constant)
+                                                         and np.isnan(m.time_constant))
+    assert report.aircraft.name == ac.name and report.files == MODEL_FILES
+    channel = report.bode.channels["q/elevator unsteady"]
+    assert (channel.output, channel.aerodynamics, channel.unit) == ("q", "unsteady", "(rad/s)/rad")
+    assert channel.magnitude.shape == report.bode.omega_rad_s.shape
 
 
 # --- identify --------------------------------------------------------------
@@ -181,6 +201,12 @@ def test_identify_writes_a_result_and_diagnostics_that_load_back(identify_out):
     doc = json.loads((identify_out / "diagnostics.json").read_text(encoding="utf-8"))
     assert doc["success"] is True and doc["message"] == result.message
     assert doc["fit"]["outputs"] == ["alpha", "q", "n_z"]
+    # the file is the IdentifyDiagnostics record of the saved estimate's own diagnostics
+    from unsteady_ss.commands import IdentifyDiagnostics
+    diagnostics = IdentifyDiagnostics.load(identify_out / "diagnostics.json")
+    assert diagnostics.fit == result.diagnostics and diagnostics.estimator == result.extra
+    assert (diagnostics.success, diagnostics.iterations) == (result.success, result.iterations)
+    assert diagnostics.pieces is None and "pieces" not in doc  # a record read whole
     for name in ("fit.png", "residual_acf.png"):
         image = matplotlib.image.imread(identify_out / name)
         assert image.shape[0] > 400 and image[..., :3].std() > 0.05

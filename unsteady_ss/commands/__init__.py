@@ -15,15 +15,24 @@ _identify         output error on a user's flight data: estimates, fit plots, di
 _identify_config  the identify configuration file, checked key by key
 """
 
-from ._identify import IDENTIFY_FILES, identify_report, nuisance_estimates
+from ._identify import (IDENTIFY_FILES, IdentifyDiagnostics, RecordPiece, identify_report,
+                        nuisance_estimates)
 from ._identify_config import CONFIG_SCHEMA, IdentifyConfig, read_identify_config
-from ._model import MODEL_FILES, model_report
+from ._model import (MODEL_FILES, BodeChannel, ModelAircraft, ModelBode, ModelGustRMS, ModelReport,
+                     model_report)
 
 __all__ = [
+    "BodeChannel",
     "CONFIG_SCHEMA",
     "IDENTIFY_FILES",
     "IdentifyConfig",
+    "IdentifyDiagnostics",
     "MODEL_FILES",
+    "ModelAircraft",
+    "ModelBode",
+    "ModelGustRMS",
+    "ModelReport",
+    "RecordPiece",
     "identify_report",
     "model_report",
     "nuisance_estimates",

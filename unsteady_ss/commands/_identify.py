@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import warnings
 from collections.abc import Callable
 
@@ -27,15 +26,15 @@ import matplotlib
 import matplotlib.pyplot as plt
 
 from .._files import write_atomic
-from .._record import to_json
+from .._record import Record
 from .._validation import as_flag, as_instance
 from ..aircraft import DISPLAY_UNITS, LongitudinalModel, SensorPositions, navion, read_aircraft
-from ..identification import (FlightData, Nuisance, output_error, plot_residual_acf,
-                              read_flight_data)
+from ..identification import (FitDiagnostics, FlightData, Nuisance, OutputErrorDiagnostics,
+                              output_error, plot_residual_acf, read_flight_data)
 from ._identify_config import NAVION, read_identify_config
 from .._output_folder import staged_output
 
-__all__ = ["IDENTIFY_FILES", "identify_report"]
+__all__ = ["IDENTIFY_FILES", "IdentifyDiagnostics", "RecordPiece", "identify_report"]
 
 #: The files the ``identify`` command writes (and replaces with ``--force``).
 IDENTIFY_FILES = ("diagnostics.json", "estimates.csv", "fit.png", "residual_acf.png",
@@ -43,6 +42,70 @@ IDENTIFY_FILES = ("diagnostics.json", "estimates.csv", "fit.png", "residual_acf.
 #: Where output_error's arguments come from, for its refusals (a start out of bounds, ...).
 _ESTIMATOR_KEYS = ("the estimator refused it (its initial = [parameters], outputs = [model] "
                    "outputs, estimate = [nuisance])")
+
+
+class RecordPiece(Record):
+    """One gap-free piece of a record read with ``gaps = "split"``: a manoeuvre of the fit.
+
+    Attributes
+    ----------
+    manoeuvre : int
+        Its index among the manoeuvres estimated.
+    start_s, end_s : float
+        Its first and last sample time [s], on the record's clock.
+    samples : int
+        Its number of samples.
+    """
+
+    manoeuvre: int
+    start_s: float
+    end_s: float
+    samples: int
+
+
+class IdentifyDiagnostics(Record):
+    """What ``unsteady-ss identify`` says of its fit: ``diagnostics.json``.
+
+    Attributes
+    ----------
+    success : bool
+        Whether the estimate succeeded (the exit status 0, else 1).
+    message : str
+        The estimator's message: why it stopped, or why it failed.
+    iterations : int
+        Its Gauss-Newton iterations.
+    fit : FitDiagnostics or None
+        Each output's fit (:attr:`~unsteady_ss.OutputErrorResult.diagnostics`).
+    estimator : OutputErrorDiagnostics or None
+        The estimator's own checks (:attr:`~unsteady_ss.OutputErrorResult.extra`).
+    pieces : tuple of RecordPiece or None
+        The pieces of a record read with ``gaps = "split"`` (None, and left
+        out of the file, otherwise).
+    reader_warnings : tuple of str or None
+        The reader's warnings with ``gaps = "split"``: the pieces dropped.
+
+    See Also
+    --------
+    identify_report : writes it beside the estimate (``result.json``).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from unsteady_ss.commands import IdentifyDiagnostics, identify_report
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "fit"
+    >>> result = identify_report("examples/identify_navion.toml", out)
+    >>> doc = IdentifyDiagnostics.load(out / "diagnostics.json")
+    >>> doc.success, doc.iterations == result.iterations, doc.pieces is None
+    (True, True, True)
+    """
+
+    success: bool
+    message: str
+    iterations: int
+    fit: FitDiagnostics | None
+    estimator: OutputErrorDiagnostics | None
+    pieces: tuple[RecordPiece, ...] | None = None
+    reader_warnings: tuple[str, ...] | None = None
 
 
 def identify_report(config, out, *, force=False, log=print):
@@ -115,16 +178,14 @@ def identify_report(config, out, *, force=False, log=print):
         result = _section(_ESTIMATOR_KEYS, output_error, builder, cfg.parameters, data,
                           outputs=cfg.outputs, estimate=nuisance)
         _write_estimates(stage / "estimates.csv", result, pieces)
-        document = {"success": result.success, "message": result.message,
-                    "iterations": result.iterations, "fit": to_json(result.diagnostics),
-                    "estimator": to_json(result.extra)}
-        if isinstance(data, list):
-            document["pieces"] = [{"manoeuvre": j, "start_s": float(p.time[0]),
-                                   "end_s": float(p.time[-1]), "samples": int(p.time.size)}
-                                  for j, p in enumerate(pieces)]
-            document["reader_warnings"] = notes
-        write_atomic(stage / "diagnostics.json",
-                     json.dumps(document, indent=2, allow_nan=False) + "\n")
+        split = isinstance(data, list)
+        IdentifyDiagnostics(
+            success=result.success, message=result.message, iterations=result.iterations,
+            fit=result.diagnostics, estimator=result.extra,
+            pieces=tuple(RecordPiece(manoeuvre=j, start_s=float(p.time[0]),
+                                     end_s=float(p.time[-1]), samples=int(p.time.size))
+                         for j, p in enumerate(pieces)) if split else None,
+            reader_warnings=tuple(notes) if split else None).save(stage / "diagnostics.json")
         _plot_fit(stage / "fit.png", pieces, result, cfg)
         _plot_acf(stage / "residual_acf.png", pieces, result, cfg)
         result.save(stage / "result.json")

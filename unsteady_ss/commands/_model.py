@@ -13,15 +13,15 @@ all, :func:`~unsteady_ss._output_folder.staged_output`):
 * ``gust_rms.csv``: the RMS of ``alpha``, ``q`` and ``n_z`` in moderate
   Dryden turbulence at the aircraft's altitude
   (:func:`~unsteady_ss.turbulence_scales`, :func:`~unsteady_ss.turbulence_rms`);
-* ``model.json``: all of it, with the aircraft and the settings.
+* ``model.json``: all of it, with the aircraft and the settings: the
+  :class:`ModelReport` the command returns, in the package's plain JSON
+  (``ModelReport.load`` reads it back).
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import json
-import math
 
 import matplotlib
 import matplotlib.pyplot as plt
@@ -29,11 +29,13 @@ import numpy as np
 
 from .._defaults import EI_BAND
 from .._files import write_atomic
+from .._record import Record
 from .._validation import as_flag, as_readable_file
-from ..aircraft import LongitudinalModel, read_aircraft, turbulence_rms, turbulence_scales
+from ..aircraft import LongitudinalModel, Mode, read_aircraft, turbulence_rms, turbulence_scales
 from .._output_folder import staged_output
 
-__all__ = ["MAX_REDUCED_FREQUENCY", "MODEL_FILES", "model_report"]
+__all__ = ["BodeChannel", "MAX_REDUCED_FREQUENCY", "MODEL_FILES", "ModelAircraft", "ModelBode",
+           "ModelGustRMS", "ModelReport", "model_report"]
 
 #: The files the ``model`` command writes (and replaces with ``--force``).
 MODEL_FILES = ("bode.csv", "bode.png", "gust_rms.csv", "model.json", "modes.csv")
@@ -61,6 +63,142 @@ GUST_SEVERITY, GUST_SPECTRUM, GUST_ALTITUDE_DEFAULT = "moderate", "dryden", 1524
 GUST_ALTITUDE_MIN = 6.096
 
 
+class ModelAircraft(Record):
+    """The aircraft of a :class:`ModelReport`: its name, file and flight condition (SI).
+
+    Attributes
+    ----------
+    name, file : str
+        The aircraft's name and the file it was read from.
+    airspeed_m_s, density_kg_m3, wing_chord_m : float
+        Its flight condition and chord.
+    altitude_m : float or None
+        Its altitude, None for a condition given by a density.
+    """
+
+    name: str
+    file: str
+    airspeed_m_s: float
+    density_kg_m3: float
+    altitude_m: float | None
+    wing_chord_m: float
+
+
+class BodeChannel(Record):
+    """One elevator channel of one model: magnitude and unwrapped phase at ``omega_rad_s``.
+
+    Attributes
+    ----------
+    output, aerodynamics, unit : str
+        The output (``"q"``, ``"n_z"``), the model (:data:`VARIANTS`) and
+        the magnitude's unit per rad of elevator.
+    magnitude : ndarray
+        ``|H(j omega)|``.
+    phase_deg : ndarray
+        The phase [deg], unwrapped from the first model's at the lowest
+        frequency (the models' phases start together).
+    """
+
+    output: str
+    aerodynamics: str
+    unit: str
+    magnitude: np.ndarray
+    phase_deg: np.ndarray
+
+
+class ModelBode(Record):
+    """The Bode data of a :class:`ModelReport`: every channel on one frequency grid.
+
+    Attributes
+    ----------
+    omega_rad_s : ndarray
+        The frequencies [rad/s], up to ``max_reduced_frequency`` 2U/c.
+    max_reduced_frequency : float
+        :data:`MAX_REDUCED_FREQUENCY`.
+    channels : dict of str to BodeChannel
+        By ``"<output>/elevator <aerodynamics>"``.
+    """
+
+    omega_rad_s: np.ndarray
+    max_reduced_frequency: float
+    channels: dict[str, BodeChannel]
+
+
+class ModelGustRMS(Record):
+    """The RMS responses of a :class:`ModelReport` in MIL-F-8785C turbulence.
+
+    Attributes
+    ----------
+    severity, spectrum : str
+        :data:`GUST_SEVERITY` and :data:`GUST_SPECTRUM`.
+    altitude_m, sigma_m_s, length_scale_m : float
+        Where the turbulence is taken, its intensity and scale length.
+    units : dict of str to str
+        The unit of each output of :data:`GUST_OUTPUTS`.
+    rms : dict of str to dict of str to float
+        ``rms[aerodynamics][output]``; NaN (null in JSON) for an output
+        without a finite RMS (a neutral mode the gust drives), which
+        `notes` explains.
+    notes : tuple of str
+        Why the turbulence's altitude differs from the aircraft's, why an
+        RMS is missing.
+    """
+
+    severity: str
+    spectrum: str
+    altitude_m: float
+    sigma_m_s: float
+    length_scale_m: float
+    units: dict[str, str]
+    rms: dict[str, dict[str, float]]
+    notes: tuple[str, ...]
+
+
+class ModelReport(Record):
+    """What ``unsteady-ss model`` found for an aircraft file: ``model.json``.
+
+    Attributes
+    ----------
+    aircraft : ModelAircraft
+        The aircraft and its flight condition.
+    modes : dict of str to tuple of Mode
+        Each model's modes (:meth:`~unsteady_ss.LongitudinalModel.modes`),
+        by :data:`VARIANTS`.
+    bode : ModelBode
+        The elevator responses of :data:`BODE_CHANNELS`.
+    gust_rms : ModelGustRMS
+        The RMS responses in turbulence.
+    files : tuple of str
+        :data:`MODEL_FILES`.
+
+    See Also
+    --------
+    model_report : makes it and writes its files.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from unsteady_ss.commands import ModelReport, model_report
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "model"
+    >>> report = model_report("examples/my_aircraft.toml", out)
+    >>> sp = next(m for m in report.modes["unsteady"] if m.name == "short period")
+    >>> round(sp.damping_ratio, 3), round(report.gust_rms.rms["unsteady"]["n_z"], 3)
+    (0.445, 0.168)
+    >>> ModelReport.load(out / "model.json").bode == report.bode
+    True
+
+    ``model.json`` is written in the plain encoding of published documents:
+    a non-finite number is null, so an integrator's infinite time constant
+    reads back as NaN.
+    """
+
+    aircraft: ModelAircraft
+    modes: dict[str, tuple[Mode, ...]]
+    bode: ModelBode
+    gust_rms: ModelGustRMS
+    files: tuple[str, ...]
+
+
 def model_report(aircraft_file, out, *, force=False):
     """Write the modes, Bode plots and gust RMS of an aircraft file's models into `out`.
 
@@ -77,8 +215,8 @@ def model_report(aircraft_file, out, *, force=False):
 
     Returns
     -------
-    dict
-        The document written to ``model.json``.
+    ModelReport
+        What the files hold (``model.json`` is its JSON).
 
     Raises
     ------
@@ -88,6 +226,7 @@ def model_report(aircraft_file, out, *, force=False):
 
     See Also
     --------
+    ModelReport : what it returns.
     unsteady_ss.LongitudinalModel : the models compared.
     unsteady_ss.paper.reproduce.reproduce : the main job, written the same way.
 
@@ -96,10 +235,12 @@ def model_report(aircraft_file, out, *, force=False):
     >>> import json, pathlib, tempfile
     >>> from unsteady_ss.commands import model_report
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "model"
-    >>> doc = model_report("examples/my_aircraft.toml", out)
+    >>> report = model_report("examples/my_aircraft.toml", out)
     >>> sorted(p.name for p in out.iterdir())
     ['bode.csv', 'bode.png', 'gust_rms.csv', 'model.json', 'modes.csv']
     >>> json.loads((out / "model.json").read_text())["aircraft"]["name"]
+    'Generic four-seater'
+    >>> report.aircraft.name
     'Generic four-seater'
     """
     path = as_readable_file(aircraft_file, "aircraft_file")
@@ -108,45 +249,42 @@ def model_report(aircraft_file, out, *, force=False):
     matplotlib.use("Agg")
     with staged_output(out, force=force, owned=MODEL_FILES) as stage:
         models = {v: LongitudinalModel(aircraft, v) for v in VARIANTS}
-        modes = {v: [_mode_row(m) for m in models[v].modes()] for v in VARIANTS}
-        bode = _bode(models, aircraft)
-        gust = _gust(models, aircraft)
-        doc = {"aircraft": _aircraft_summary(aircraft, path), "modes": modes, "bode": bode,
-               "gust_rms": gust, "files": list(MODEL_FILES)}
+        report = ModelReport(aircraft=_aircraft_summary(aircraft, path),
+                             modes={v: tuple(models[v].modes()) for v in VARIANTS},
+                             bode=_bode(models, aircraft), gust_rms=_gust(models, aircraft),
+                             files=MODEL_FILES)
         _write_csv(stage / "modes.csv", ["aerodynamics", "mode", "real_1_s", "imag_rad_s",
                                          "natural_frequency_rad_s", "damping_ratio",
                                          "time_constant_s"],
-                   [[v, *row.values()] for v in VARIANTS for row in modes[v]])
-        _write_bode_csv(stage / "bode.csv", bode)
+                   [[v, *_mode_row(m)] for v in VARIANTS for m in report.modes[v]])
+        _write_bode_csv(stage / "bode.csv", report.bode)
         _write_csv(stage / "gust_rms.csv", ["aerodynamics", "output", "unit", "rms"],
-                   [[v, name, unit, gust["rms"][v][name]] for v in VARIANTS
+                   [[v, name, unit, _number(report.gust_rms.rms[v][name])] for v in VARIANTS
                     for name, unit in GUST_OUTPUTS])
-        _plot_bode(stage / "bode.png", bode, aircraft.name)
-        write_atomic(stage / "model.json", json.dumps(doc, indent=2, allow_nan=False) + "\n")
-    return doc
+        _plot_bode(stage / "bode.png", report.bode, aircraft.name)
+        report.save(stage / "model.json")
+    return report
 
 
 def _aircraft_summary(aircraft, path):
     """The aircraft's name, file and flight condition (SI)."""
     cond = aircraft.condition
-    return {"name": aircraft.name, "file": str(path), "airspeed_m_s": cond.airspeed,
-            "density_kg_m3": cond.density, "altitude_m": cond.altitude,
-            "wing_chord_m": aircraft.airframe.wing_chord}
+    return ModelAircraft(name=aircraft.name, file=str(path), airspeed_m_s=cond.airspeed,
+                         density_kg_m3=cond.density, altitude_m=cond.altitude,
+                         wing_chord_m=aircraft.airframe.wing_chord)
 
 
 def _number(x):
-    """A float for JSON: None for NaN and infinity."""
+    """A float for a CSV field: None (an empty field) for NaN and infinity."""
     x = float(x)
-    return x if math.isfinite(x) else None
+    return x if np.isfinite(x) else None
 
 
 def _mode_row(mode):
-    """One mode as a flat row of plain numbers."""
+    """One mode as a row of plain numbers: eigenvalue, frequency, damping, time constant."""
     lam = complex(mode.eigenvalue)
-    return {"mode": mode.name, "real": lam.real, "imag": lam.imag,
-            "natural_frequency": _number(mode.natural_frequency),
-            "damping_ratio": _number(mode.damping_ratio),
-            "time_constant": _number(mode.time_constant)}
+    return [mode.name, lam.real, lam.imag, _number(mode.natural_frequency),
+            _number(mode.damping_ratio), _number(mode.time_constant)]
 
 
 def _bode(models, aircraft):
@@ -163,11 +301,11 @@ def _bode(models, aircraft):
             phase = np.unwrap(np.angle(h))
             first = np.angle(h[0]) if first is None else first  # in [-180, 180]
             phase -= 2.0 * np.pi * np.round((phase[0] - first) / (2.0 * np.pi))
-            channels[f"{output}/elevator {v}"] = {
-                "output": output, "aerodynamics": v, "unit": unit,
-                "magnitude": np.abs(h).tolist(), "phase_deg": np.degrees(phase).tolist()}
-    return {"omega_rad_s": omega.tolist(), "max_reduced_frequency": MAX_REDUCED_FREQUENCY,
-            "channels": channels}
+            channels[f"{output}/elevator {v}"] = BodeChannel(
+                output=output, aerodynamics=v, unit=unit, magnitude=np.abs(h),
+                phase_deg=np.degrees(phase))
+    return ModelBode(omega_rad_s=omega, max_reduced_frequency=MAX_REDUCED_FREQUENCY,
+                     channels=channels)
 
 
 def _gust(models, aircraft):
@@ -191,11 +329,11 @@ def _gust(models, aircraft):
                 rms[v][name] = turbulence_rms(models[v], scales.sigma, scales.length_scale,
                                               outputs=[name], model=GUST_SPECTRUM).rms[name]
             except ValueError as exc:  # an integrator seen: infinite variance
-                rms[v][name] = None
+                rms[v][name] = float("nan")
                 notes.append(f"{v} {name}: {exc}")
-    return {"severity": GUST_SEVERITY, "spectrum": GUST_SPECTRUM, "altitude_m": altitude,
-            "sigma_m_s": scales.sigma, "length_scale_m": scales.length_scale,
-            "units": dict(GUST_OUTPUTS), "rms": rms, "notes": notes}
+    return ModelGustRMS(severity=GUST_SEVERITY, spectrum=GUST_SPECTRUM, altitude_m=altitude,
+                        sigma_m_s=scales.sigma, length_scale_m=scales.length_scale,
+                        units=dict(GUST_OUTPUTS), rms=rms, notes=tuple(notes))
 
 
 def _write_csv(path, header, rows):
@@ -210,26 +348,26 @@ def _write_csv(path, header, rows):
 
 def _write_bode_csv(path, bode):
     """``omega_rad_s`` and each channel's magnitude and phase, one row per frequency."""
-    header, columns = ["omega_rad_s"], [bode["omega_rad_s"]]
-    for key, ch in bode["channels"].items():
+    header, columns = ["omega_rad_s"], [bode.omega_rad_s.tolist()]
+    for key, ch in bode.channels.items():
         tag = key.replace("/", "_per_").replace(" ", "_")
-        header += [f"{tag}_magnitude [{ch['unit']}]", f"{tag}_phase [deg]"]
-        columns += [ch["magnitude"], ch["phase_deg"]]
+        header += [f"{tag}_magnitude [{ch.unit}]", f"{tag}_phase [deg]"]
+        columns += [ch.magnitude.tolist(), ch.phase_deg.tolist()]
     _write_csv(path, header, [list(row) for row in zip(*columns)])
 
 
 def _plot_bode(path, bode, aircraft_name):
     """``bode.png``: magnitude and phase of each channel, unsteady against quasi-steady."""
-    omega = bode["omega_rad_s"]
+    omega = bode.omega_rad_s
     fig, axes = plt.subplots(2, len(BODE_CHANNELS), figsize=(10, 6), sharex=True,
                              layout="constrained")
     styles = {"unsteady": {"color": "C0", "ls": "-"}, "quasisteady": {"color": "C1", "ls": "--"}}
     try:
         for j, (output, unit) in enumerate(BODE_CHANNELS):
             for v in VARIANTS:
-                ch = bode["channels"][f"{output}/elevator {v}"]
-                axes[0, j].loglog(omega, ch["magnitude"], label=v, **styles[v])
-                axes[1, j].semilogx(omega, ch["phase_deg"], label=v, **styles[v])
+                ch = bode.channels[f"{output}/elevator {v}"]
+                axes[0, j].loglog(omega, ch.magnitude, label=v, **styles[v])
+                axes[1, j].semilogx(omega, ch.phase_deg, label=v, **styles[v])
             axes[0, j].set_title(f"{output} / elevator")
             axes[0, j].set_ylabel(f"|{output}/elevator| [{unit}]")
             axes[1, j].set_ylabel("phase [deg]")
@@ -238,7 +376,7 @@ def _plot_bode(path, bode, aircraft_name):
         for ax in axes.flat:
             ax.grid(True, which="both", alpha=0.3)
         fig.suptitle(f"{aircraft_name}: elevator responses, unsteady against quasi-steady "
-                     f"(to reduced frequency k = \u03c9c/2U = {bode['max_reduced_frequency']:g})")
+                     f"(to reduced frequency k = \u03c9c/2U = {bode.max_reduced_frequency:g})")
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=110)
         write_atomic(path, buf.getvalue(), mode="wb")
