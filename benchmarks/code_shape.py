@@ -148,7 +148,7 @@ def validator_visits():
 def exports():
     """``{namespace: len(__all__)}`` of the package and its layers."""
     names = ["unsteady_ss"] + [f"unsteady_ss.{layer}" for layer in
-                               ("lti", "aero", "identification", "aircraft", "paper")]
+                               ("lti", "aero", "identification", "aircraft", "commands", "paper")]
     return {name: len(getattr(importlib.import_module(name), "__all__", ())) for name in names}
 
 
