@@ -155,7 +155,8 @@ def test_downwash_is_nan_exactly_at_the_singularity():
 
 def test_downwash_singularity_location_and_strength_match_numerical_limit():
     for a_w, arm, x0 in ((6.0, 7.29, 1.0), (8.0, 10.0, 1.0), (4.0, 6.0, 1.5)):
-        loc, strength = tail_downwash_singularity(a_w, arm, x0)
+        pole = tail_downwash_singularity(a_w, arm, x0)
+        loc, strength = pole.location, pole.strength
         assert loc == pytest.approx(arm - 1.0 - x0, abs=1e-14)
         eps = np.array([1e-4, -1e-4, 1e-5, -1e-5])
         # (s - s*) phi(s) -> r: Richardson-free, the error is O(eps).
@@ -244,3 +245,8 @@ def test_the_singularity_of_the_tail_kernel_is_the_one_of_eq_13():
     assert type(pole) is type(expected)
     assert (pole.location, pole.strength) == (expected.location, expected.strength)
     assert pole.location == pytest.approx(5.29, rel=1e-14) and pole.strength > 0.0
+    # a record: its JSON reads back to the same pole, and it is no tuple to unpack
+    assert type(pole).from_dict(pole.to_dict()) == pole
+    assert pole.to_dict() == {"location": pole.location, "strength": pole.strength}
+    with pytest.raises(TypeError):
+        tuple(pole)

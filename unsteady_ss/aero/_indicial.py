@@ -17,11 +17,11 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
 from .._defaults import SHED_VORTEX_X0, WAKE_SPEED_RATIO
+from .._record import Record
 from .._validation import (as_finite_scalar, as_float_array, as_in_interval,
                            as_instance, as_positive_scalar)
 
@@ -128,7 +128,7 @@ def wing_lift_indicial(s, aspect_ratio, x0=SHED_VORTEX_X0):
     return finite_wing_factor(x0 + 0.5 * s, aspect_ratio)  # Eq. 2, Eq. 12
 
 
-class Singularity(NamedTuple):
+class Singularity(Record):
     """A simple pole ``strength / (s - location)`` of an indicial function.
 
     Attributes
@@ -149,6 +149,8 @@ class Singularity(NamedTuple):
     >>> pole = us.tail_downwash_singularity(aspect_ratio=6.0, tail_arm=7.29)
     >>> pole.location, round(pole.strength, 4)
     (5.29, 2.4804)
+    >>> pole.to_dict() == {"location": 5.29, "strength": pole.strength}
+    True
     """
 
     location: float
@@ -249,7 +251,7 @@ def tail_downwash_singularity(aspect_ratio, tail_arm, x0=SHED_VORTEX_X0):
     Returns
     -------
     Singularity
-        ``(location, strength)``: ``s*`` and ``r``, both in wing
+        ``.location`` and ``.strength``: ``s*`` and ``r``, both in wing
         half-chords (Eq. 13 is dimensionless).
 
     Raises
