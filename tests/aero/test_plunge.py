@@ -5,6 +5,8 @@ package's ei_term), closed-form limits, the exact indicial functions through
 an independent numerical Fourier transform, and python-control's pade.
 """
 
+import dataclasses
+
 import control
 import mpmath as mp
 import numpy as np
@@ -213,4 +215,9 @@ def test_statespace_method_guards_its_band_and_units():
 def test_plunge_model_report():
     sys, report = plunge_tail_lift_model(CFG, time_base="half_chords", report=True)
     assert report.states == sys.nstates and report.ei_order == sys.nstates - 2
+    # a frozen record: its JSON reads back to the same report, and it cannot be changed
+    assert type(report).from_dict(report.to_dict()) == report
+    assert report.to_dict()["band"] == [0.0, 0.5]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        report.states = 0
     assert report.max_error < 0.01 and report.ei_max_error <= 1e-3

@@ -37,6 +37,7 @@ from scipy import integrate
 from scipy.special import exp1
 
 from .._defaults import EI_BAND, EI_MAX_ORDER, EI_RTOL, PADE_ORDER
+from .._record import Record
 from .._validation import (as_choice, as_flag, as_float_array, as_in_interval, as_instance,
                            as_int, as_names, as_positive_scalar)
 from .._timebase import HALF_CHORDS, as_time_base, mark_time_base
@@ -547,8 +548,7 @@ def plunge_tail_lift(omega, config=None, method="eq17", **model_options):
     return resp[0, 0].reshape(omega.shape)
 
 
-@dataclass(frozen=True)
-class PlungeModelReport:
+class PlungeModelReport(Record):
     """The size and the errors of a plunge model (``plunge_tail_lift_model(..., report=True)``).
 
     Attributes
@@ -561,7 +561,7 @@ class PlungeModelReport:
         Its relative error on the band (``fit_ei_term``).
     max_error : float
         ``max |model - Eq. 17| / max |Eq. 17|`` over the band (201 points).
-    band : tuple
+    band : tuple of float
         ``(omega_min, omega_max)``, reduced frequencies per wing half-chord.
 
     See Also
@@ -575,13 +575,15 @@ class PlungeModelReport:
     >>> sys, report = us.plunge_tail_lift_model(time_base="half_chords", report=True)
     >>> report.states, report.ei_order, report.max_error < 1e-3, report.band
     (9, 7, True, (0.0, 0.5))
+    >>> us.PlungeModelReport.from_dict(report.to_dict()) == report
+    True
     """
 
     states: int
     ei_order: int
     ei_max_error: float
     max_error: float
-    band: tuple
+    band: tuple[float, ...]
 
 
 #: The outputs of the plunge models, in order: tail lift and downwash at the tail.
@@ -644,12 +646,19 @@ def plunge_tail_lift_model(config=None, *, time_base=None, ei_rtol=EI_RTOL, band
 
     Returns
     -------
-    control.StateSpace, or (control.StateSpace, PlungeModelReport)
+    sys : control.StateSpace
         Input ``alpha``; outputs ``CL_t`` and ``eps`` (the downwash angle at
         the tail per the model), or those of `outputs`. DC gain
         ``(C_La)_inf,t (1 - d eps/d alpha)`` and ``d eps/d alpha``. Its
         attribute ``time_base`` says the time base
         (:func:`unsteady_ss.time_base_of`).
+    report : PlungeModelReport
+        Only with ``report=True``: the pair ``(sys, report)``. A pair, as
+        python-control's ``return_x=True`` options give one, rather than a
+        record holding the model: ``sys`` is the python-control object that
+        ``control.interconnect`` and every analysis take as it is (a record
+        around it would be unwrapped at each use and could not be written to
+        JSON), and the default call keeps that one shape.
 
     Raises
     ------
