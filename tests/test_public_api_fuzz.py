@@ -1612,7 +1612,7 @@ NOT_CALLED = {
 }
 NOT_CALLED |= {"OUTPUT_UNITS", "LATERAL_OUTPUT_UNITS"}  # constants: the units of the outputs
 NOT_CALLED |= {"Multisine", "FrequencyOutputErrorResult", "EquivalentSystem",
-               "InputDesign"}  # records the package returns
+               "InputDesign", "ShortPeriodLevels", "CategoryLevels"}  # records the package returns
 NOT_CALLED |= {"NonlinearTrim", "NONLINEAR_COEFFICIENTS"}  # the trim record, the names
 NOT_CALLED |= {"Multisine", "FrequencyOutputErrorResult"}  # records the package returns
 # made by with_delay and by LongitudinalModel.exact_builder / exact_response

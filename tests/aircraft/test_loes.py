@@ -35,8 +35,9 @@ def test_an_exact_low_order_system_with_delay_is_recovered():
     n_alpha = 60.0 * 1.3 / 9.80665
     assert loes.n_alpha == pytest.approx(n_alpha, rel=1e-7)
     assert loes.cap == pytest.approx(3.2 ** 2 / n_alpha, rel=1e-6)  # 1.287: Level 1 in A
-    assert loes.levels["A"] == {"cap": 1, "damping": 1, "delay": 1, "frequency": 1, "overall": 1}
-    assert loes.levels["C"] == {"cap": 1, "damping": 1, "delay": 1, "overall": 1}
+    assert loes.levels["A"].to_dict() == {"cap": 1, "damping": 1, "delay": 1, "frequency": 1,
+                                          "overall": 1}
+    assert loes.levels["C"].to_dict() == {"cap": 1, "damping": 1, "delay": 1, "overall": 1}
     # the record's own response is the closed form with the exact delay
     back = loes.frequency_response(w).frdata[:, 0, :]
     np.testing.assert_allclose(back, [q, nz], rtol=1e-6)
@@ -53,9 +54,9 @@ def test_a_slow_short_period_is_level_2_in_category_a_by_its_frequency():
     loes = us.fit_loes(frd, airspeed=60.0)
     assert loes.frequency == pytest.approx(0.8, rel=1e-7)
     assert loes.cap == pytest.approx(0.8 ** 2 * 9.80665 / (60.0 * 0.5), rel=1e-6)
-    assert loes.levels["A"] == {"cap": 2, "damping": 1, "delay": 1, "frequency": 2,
-                                "overall": 2}
-    assert loes.levels["B"]["overall"] == 1 and loes.levels["C"]["overall"] == 1
+    assert loes.levels["A"] == us.CategoryLevels(cap=2, damping=1, delay=1, frequency=2)
+    assert loes.levels["A"].overall == 2
+    assert loes.levels["B"].overall == 1 and loes.levels["C"].overall == 1
 
 
 def test_the_pitch_rate_alone_is_recovered_from_a_model():
@@ -99,27 +100,27 @@ FREQUENCY_POINTS = [(1.0, 1), (0.9999, 2), (25.0, 1), (0.6, 2), (0.5999, 3), (0.
 
 @pytest.mark.parametrize("category, cap, level", CAP_POINTS)
 def test_cap_levels_at_the_table_points(category, cap, level):
-    assert us.short_period_levels(cap, 0.7, 0.05)[category]["cap"] == level
+    assert us.short_period_levels(cap, 0.7, 0.05)[category].cap == level
 
 
 @pytest.mark.parametrize("category, damping, level", DAMPING_POINTS)
 def test_damping_levels_at_the_table_points(category, damping, level):
-    assert us.short_period_levels(1.0, damping, 0.05)[category]["damping"] == level
+    assert us.short_period_levels(1.0, damping, 0.05)[category].damping == level
 
 
 @pytest.mark.parametrize("delay, level", DELAY_POINTS)
 def test_delay_levels_at_the_table_points(delay, level):
     levels = us.short_period_levels(1.0, 0.7, delay)
-    assert all(levels[c]["delay"] == level for c in "ABC")
+    assert all(levels[c].delay == level for c in "ABC")
 
 
 @pytest.mark.parametrize("frequency, level", FREQUENCY_POINTS)
 def test_category_a_frequency_floors_at_the_table_points(frequency, level):
     levels = us.short_period_levels(1.0, 0.7, 0.05, frequency=frequency)
-    assert levels["A"]["frequency"] == level and levels["A"]["overall"] == level
+    assert levels["A"].frequency == level and levels["A"].overall == level
     # no floors are checked in B and C (not verified: C's depend on the class)
-    assert "frequency" not in levels["B"] and "frequency" not in levels["C"]
-    assert "frequency" not in us.short_period_levels(1.0, 0.7, 0.05)["A"]
+    assert levels["B"].frequency is None and levels["C"].frequency is None
+    assert us.short_period_levels(1.0, 0.7, 0.05)["A"].frequency is None
 
 
 def test_a_bad_frequency_is_refused_by_name():
@@ -130,8 +131,11 @@ def test_a_bad_frequency_is_refused_by_name():
 
 def test_the_overall_level_is_the_worst():
     levels = us.short_period_levels(0.2, 0.3, 0.12)["A"]  # CAP 2, damping 2, delay 2
-    assert levels == {"cap": 2, "damping": 2, "delay": 2, "overall": 2}
-    assert us.short_period_levels(1.0, 0.1, 0.0)["B"]["overall"] == 4
+    assert (levels.cap, levels.damping, levels.delay, levels.overall) == (2, 2, 2, 2)
+    assert us.short_period_levels(1.0, 0.1, 0.0)["B"].overall == 4
+    # the worst of the given ones, a frequency's Level counted when there is one
+    assert us.CategoryLevels(cap=1, damping=3, delay=2).overall == 3
+    assert us.CategoryLevels(cap=1, damping=1, delay=1, frequency=4).overall == 4
 
 
 def test_the_quasi_steady_navion_is_its_own_short_period():
@@ -159,7 +163,7 @@ def test_unsteady_against_quasi_steady_navion():
     assert (qs.frequency, un.frequency) == pytest.approx((6.716, 6.617), abs=1e-3)
     assert (qs.cap, un.cap) == pytest.approx((2.404, 2.308), abs=1e-3)
     assert un.delay < qs.delay < 0.01
-    assert all(f.levels[c]["overall"] == 1 for f in fits.values() for c in "ABC")
+    assert all(f.levels[c].overall == 1 for f in fits.values() for c in "ABC")
     assert max(max(f.mismatch.values()) for f in fits.values()) < 4.0
 
 
@@ -262,3 +266,30 @@ def test_the_plot_of_a_measured_response_draws_it_at_its_own_frequencies():
         np.testing.assert_allclose(drawn.get_ydata(), 20 * np.log10(np.abs(exact)),
                                    rtol=1e-12)
     plt.close(cplt.figure)
+
+
+def test_the_levels_are_a_record_with_a_table():
+    # the record, its JSON and its table hold the Levels that short_period_levels computed
+    # (category A's floor of 1 rad/s: Level 2 at 0.8 rad/s, MIL-STD-1797A 4.2.1.2)
+    levels = us.short_period_levels(0.3, 0.7, 0.05, frequency=0.8)
+    assert [levels[c].overall for c in "ABC"] == [2, 1, 1]
+    assert us.ShortPeriodLevels.from_dict(levels.to_dict()) == levels
+    assert levels.to_dict()["B"] == {"cap": 1, "damping": 1, "delay": 1, "overall": 1}
+    frame = levels.to_pandas()
+    assert list(frame.index) == ["A", "B", "C"]
+    assert list(frame.columns) == ["cap", "damping", "delay", "frequency", "overall"]
+    assert frame.loc["A", "frequency"] == 2 and frame["frequency"].isna().tolist() == [
+        False, True, True]
+    with pytest.raises(KeyError, match="the categories are"):
+        levels["D"]
+
+
+def test_a_damaged_levels_document_is_refused():
+    # overall is derived: a file whose overall is not the worst Level is refused on reading,
+    # as is a Level out of 1..4
+    data = us.short_period_levels(1.0, 0.3, 0.15).to_dict()
+    data["A"]["overall"] = 1  # the worst of cap 1, damping 2, delay 2 is 2
+    with pytest.raises(ValueError, match="overall"):
+        us.ShortPeriodLevels.from_dict(data)
+    with pytest.raises(ValueError, match="damping must be <= 4"):
+        us.CategoryLevels(cap=1, damping=5, delay=1)

@@ -57,21 +57,25 @@ M. V. Cook, "Flight Dynamics Principles", 3rd ed., Elsevier 2013, Ch. 10.
 
 from __future__ import annotations
 
+import dataclasses
+
 import control
 import numpy as np
 import scipy.optimize
 
 from .._axes import stacked_axes
+from .._optional import optional_module
 from .._record import Record
 from .._timebase import model_airspeed, require_seconds
 from .._units import STANDARD_GRAVITY
-from .._validation import as_finite_scalar, as_instance, as_names, as_positive_scalar, as_sorted_times
+from .._validation import (as_finite_scalar, as_instance, as_int, as_names,
+                           as_positive_scalar, as_sorted_times)
 from ._model import LongitudinalModel
 
-__all__ = ["CAP_LIMITS", "CATEGORIES", "DAMPING_LIMITS", "DELAY_LIMITS", "EquivalentSystem",
-           "FREQUENCY_FLOORS", "LOES_BAND", "LOES_FREQUENCIES", "MAX_MISMATCH", "PHASE_WEIGHT",
-           "fit_loes",
-           "plot_loes", "short_period_levels"]
+__all__ = ["CAP_LIMITS", "CATEGORIES", "CategoryLevels", "DAMPING_LIMITS", "DELAY_LIMITS",
+           "EquivalentSystem", "FREQUENCY_FLOORS", "LOES_BAND", "LOES_FREQUENCIES",
+           "MAX_MISMATCH", "PHASE_WEIGHT", "ShortPeriodLevels", "fit_loes", "plot_loes",
+           "short_period_levels"]
 
 #: The band of the fit [rad/s] (MIL-STD-1797A, 4.2.1.2 guidance).
 LOES_BAND = (0.1, 10.0)
@@ -124,6 +128,118 @@ FIT_TOLERANCE = 1e-10
 #: Bounds of the fitted ``zeta, omega [rad/s], 1/T_theta2 [1/s], tau [s]``.
 _BOUNDS = ((0.0, 1e-3, 1e-4, 0.0), (10.0, 1e3, 1e3, 2.0))
 
+#: The Levels a criterion can have: 1, 2, 3, and 4 for worse than Level 3.
+_WORST_LEVEL = 4
+
+#: The criteria of a category, in the order of a table's columns.
+_CRITERIA = ("cap", "damping", "delay", "frequency", "overall")
+
+
+class CategoryLevels(Record):
+    """The MIL-STD-1797A Levels of a short period in one flight-phase category.
+
+    A Level is 1, 2 or 3 (the best whose limits hold: :data:`CAP_LIMITS`,
+    :data:`DAMPING_LIMITS`, :data:`DELAY_LIMITS`, :data:`FREQUENCY_FLOORS`)
+    or 4 (worse than Level 3).
+
+    Attributes
+    ----------
+    cap, damping, delay : int
+        The Levels of the control anticipation parameter, of ``zeta_sp``
+        and of the equivalent time delay.
+    frequency : int or None
+        The Level of ``omega_sp`` against the category's floors; None when
+        no frequency was given or the category has no floors (B and C).
+    overall : int
+        The worst of them (derived).
+
+    See Also
+    --------
+    short_period_levels : computes them, for every category.
+    ShortPeriodLevels : the three categories.
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> us.CategoryLevels(cap=1, damping=2, delay=1)
+    CategoryLevels(cap=1, damping=2, delay=1, frequency=None, overall=2)
+    """
+
+    cap: int
+    damping: int
+    delay: int
+    frequency: int | None = None
+    overall: int = dataclasses.field(init=False)
+
+    def __post_init__(self):
+        found = [as_int(getattr(self, k), k, minimum=1, maximum=_WORST_LEVEL)
+                 for k in _CRITERIA[:3]]
+        if self.frequency is not None:
+            found.append(as_int(self.frequency, "frequency", minimum=1, maximum=_WORST_LEVEL))
+        object.__setattr__(self, "overall", max(found))
+
+
+class ShortPeriodLevels(Record):
+    """The MIL-STD-1797A Levels of a short period in the categories A, B and C.
+
+    Attributes
+    ----------
+    A, B, C : CategoryLevels
+        The Levels of each flight-phase category of :data:`CATEGORIES`
+        (A: non-terminal, rapid manoeuvring; B: gradual; C: terminal).
+
+    See Also
+    --------
+    short_period_levels : computes them.
+    EquivalentSystem : the fit whose Levels they are (``.levels``).
+
+    Examples
+    --------
+    >>> import unsteady_ss as us
+    >>> levels = us.short_period_levels(1.0, 0.3, 0.15)
+    >>> levels["A"].overall, levels.B.damping  # zeta_sp 0.3: Level 2 in A, 1 in B
+    (2, 1)
+    """
+
+    A: CategoryLevels
+    B: CategoryLevels
+    C: CategoryLevels
+
+    def __getitem__(self, category):
+        """Return the Levels of `category`, one of :data:`CATEGORIES`."""
+        if category not in CATEGORIES:
+            raise KeyError(f"no category {category!r}; the categories are {CATEGORIES}")
+        return getattr(self, category)
+
+    def to_pandas(self):
+        """Return the Levels as a ``pandas.DataFrame``, one row per category.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``category``; columns ``cap``, ``damping``,
+            ``delay``, ``frequency`` (``<NA>`` where not checked) and
+            ``overall``, of pandas' nullable ``Int64``.
+
+        See Also
+        --------
+        short_period_levels : computes them.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> us.short_period_levels(0.3, 0.7, 0.05, frequency=0.8).to_pandas()
+                  cap  damping  delay  frequency  overall
+        category
+        A           1        1      1          2        2
+        B           1        1      1       <NA>        1
+        C           1        1      1       <NA>        1
+        """
+        pandas = optional_module("pandas")
+        rows = {c: [getattr(self[c], k) for k in _CRITERIA] for c in CATEGORIES}
+        frame = pandas.DataFrame.from_dict(rows, orient="index", columns=list(_CRITERIA))
+        return frame.astype("Int64").rename_axis("category")
+
 
 class EquivalentSystem(Record):
     """A low-order equivalent system of the pitch axis and its short-period levels.
@@ -154,10 +270,10 @@ class EquivalentSystem(Record):
         ``U / (g T_theta2)`` [g/rad].
     cap : float
         ``omega_sp^2 / n_alpha`` [1/(g s^2)].
-    levels : dict of str -> dict of str -> int
-        ``{category: {"cap", "damping", "delay", "overall": level}}``, and
-        ``"frequency"`` in the categories of :data:`FREQUENCY_FLOORS`
-        (:func:`short_period_levels` of the fitted ``omega_sp``).
+    levels : ShortPeriodLevels
+        The Levels of each category (:func:`short_period_levels` of the
+        fitted ``omega_sp``: its floors checked in the categories of
+        :data:`FREQUENCY_FLOORS`).
     success : bool
         Whether the optimiser converged and every output's mismatch is
         within :data:`MAX_MISMATCH`: only then do the Levels apply.
@@ -173,8 +289,8 @@ class EquivalentSystem(Record):
     --------
     >>> import unsteady_ss as us
     >>> loes = us.fit_loes(us.LongitudinalModel(us.navion(), "quasisteady"))
-    >>> dict(loes.levels["A"])
-    {'cap': 1, 'damping': 1, 'delay': 1, 'frequency': 1, 'overall': 1}
+    >>> loes.levels["A"]
+    CategoryLevels(cap=1, damping=1, delay=1, frequency=1, overall=1)
     """
 
     gain: float
@@ -190,7 +306,7 @@ class EquivalentSystem(Record):
     airspeed: float
     n_alpha: float
     cap: float
-    levels: dict[str, dict[str, int]]
+    levels: ShortPeriodLevels
     success: bool
     message: str
 
@@ -244,14 +360,12 @@ def short_period_levels(cap, damping, delay, frequency=None):
 
     Returns
     -------
-    dict of str -> dict of str -> int
-        ``{category: {"cap", "damping", "delay", "overall": level}}`` for
-        the categories :data:`CATEGORIES`, with ``"frequency"`` where
-        `frequency` is given and the category has floors; a level is 1, 2
-        or 3 (the best whose limits hold, :data:`CAP_LIMITS`,
-        :data:`DAMPING_LIMITS`, :data:`DELAY_LIMITS`,
-        :data:`FREQUENCY_FLOORS`) or 4 (worse than Level 3); ``"overall"``
-        is the worst of them.
+    ShortPeriodLevels
+        The Levels of each category of :data:`CATEGORIES`
+        (:class:`CategoryLevels`: ``cap``, ``damping``, ``delay``, and
+        ``frequency`` where `frequency` is given and the category has floors;
+        ``overall`` the worst of them). ``levels["A"]`` is category A's,
+        ``.to_pandas()`` the table.
 
     Raises
     ------
@@ -267,9 +381,9 @@ def short_period_levels(cap, damping, delay, frequency=None):
     --------
     >>> import unsteady_ss as us
     >>> us.short_period_levels(1.0, 0.3, 0.15)["A"]
-    {'cap': 1, 'damping': 2, 'delay': 2, 'overall': 2}
+    CategoryLevels(cap=1, damping=2, delay=2, frequency=None, overall=2)
     >>> us.short_period_levels(0.3, 0.7, 0.05, frequency=0.8)["A"]  # below 1 rad/s
-    {'cap': 1, 'damping': 1, 'delay': 1, 'frequency': 2, 'overall': 2}
+    CategoryLevels(cap=1, damping=1, delay=1, frequency=2, overall=2)
     """
     cap = as_positive_scalar(cap, "cap")
     damping = as_finite_scalar(damping, "damping")
@@ -279,19 +393,19 @@ def short_period_levels(cap, damping, delay, frequency=None):
     delay_level = _level(delay, [(0.0, hi) for hi in DELAY_LIMITS])
     levels = {}
     for category in CATEGORIES:
-        found = {"cap": _level(cap, CAP_LIMITS[category]),
-                 "damping": _level(damping, DAMPING_LIMITS[category]), "delay": delay_level}
+        floor = None
         if frequency is not None and category in FREQUENCY_FLOORS:
-            found["frequency"] = _level(frequency, [(lo, np.inf) for lo  # 1797A 4.2.1.2
-                                                    in FREQUENCY_FLOORS[category]])
-        found["overall"] = max(found.values())
-        levels[category] = found
-    return levels
+            floor = _level(frequency, [(lo, np.inf) for lo  # 1797A 4.2.1.2
+                                       in FREQUENCY_FLOORS[category]])
+        levels[category] = CategoryLevels(_level(cap, CAP_LIMITS[category]),
+                                          _level(damping, DAMPING_LIMITS[category]),
+                                          delay_level, floor)
+    return ShortPeriodLevels(**levels)
 
 
 def _level(value, limits):
     """The first Level whose ``(low, high)`` holds `value`; 4 if none does."""
-    return next((k for k, (lo, hi) in enumerate(limits, 1) if lo <= value <= hi), 4)
+    return next((k for k, (lo, hi) in enumerate(limits, 1) if lo <= value <= hi), _WORST_LEVEL)
 
 
 def fit_loes(response, *, omega=None, airspeed=None, input=None, outputs=None):

@@ -376,7 +376,7 @@ def _frequency_domain_step(log):
     record = frequency_domain_results()
     for name, loes in record.loes.items():
         log(f"  {name:>18}: zeta_sp {loes.damping:.3f}, omega_sp {loes.frequency:.3f} rad/s, "
-            f"tau {loes.delay:.4f} s, CAP {loes.cap:.3f}, Level {loes.levels['A']['overall']} (A)")
+            f"tau {loes.delay:.4f} s, CAP {loes.cap:.3f}, Level {loes.levels['A'].overall} (A)")
     return record
 
 
