@@ -172,6 +172,15 @@ def test_critical_gradient_of_a_second_order_system_against_quad_convolution():
     for i in (0, 20):
         assert sweep.envelope["y"][i] == pytest.approx(reference(sweep.gust_gradients[i]),
                                                        rel=2e-4)
+    # the envelope is a frozen field of the record: the larger of the up and down gusts' peaks
+    # (C5), read-only, and read back from its JSON (where it is checked against the peaks)
+    np.testing.assert_array_equal(sweep.envelope["y"],
+                                  np.maximum(sweep.maxima["y"], -sweep.minima["y"]))
+    with pytest.raises(ValueError, match="read-only"):
+        sweep.envelope["y"][0] = 0.0
+    with pytest.raises(TypeError, match="read-only"):
+        sweep.envelope["z"] = sweep.envelope["y"]
+    assert type(sweep).from_dict(sweep.to_dict()) == sweep
     # the stored time response is the one at the critical H, from rest
     t, y = sweep.time, sweep.responses["y"]
     assert y[0] == 0.0 and np.max(np.abs(y)) == sweep.peaks["y"]

@@ -35,6 +35,7 @@ References
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -341,6 +342,9 @@ class TunedGustSweep(Record):
         Output name -> True when its critical ``H`` is an end of the grid
         (the rule's 30 or 350 ft by default): the peak is the largest the
         rule asks for, but the response would still grow beyond the range.
+    envelope : Mapping[str, ndarray]
+        Output name -> ``max_t |y(t)|`` over both signs at each grid ``H``,
+        ``max(maxima, -minima)`` (C5; derived, read-only).
 
     See Also
     --------
@@ -371,11 +375,11 @@ class TunedGustSweep(Record):
     flight_profile_factor: float
     speed: str
     at_range_end: dict[str, bool] | None = None
+    envelope: dict[str, np.ndarray] = dataclasses.field(init=False)
 
-    @property
-    def envelope(self):
-        """Output name -> ``max_t |y(t)|`` over both signs at each grid ``H`` (C5)."""
-        return {k: np.maximum(self.maxima[k], -self.minima[k]) for k in self.maxima}
+    def __post_init__(self):
+        object.__setattr__(self, "envelope", {k: np.maximum(self.maxima[k], -np.asarray(
+            self.minima[k], dtype=float)) for k in self.maxima})  # C5
 
     def to_pandas(self, table="summary"):
         """Return the sweep as a ``pandas.DataFrame``.
