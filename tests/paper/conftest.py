@@ -30,16 +30,6 @@ MAIN_JOB_FILTER_ERROR_RUNS = 4
 # The figures the run of `produced` drew, by file name (closed, kept for inspection).
 _FIGURES = {}
 _FIGURE = reproduce_module._figure
-# What the run of `produced` computed on its way and did not keep (the gust
-# analyses' sweeps), by step.
-_COMPUTED = {}
-_GUST_LOADS_RESULTS = reproduce_module.gust_loads_results
-
-
-def _gust_loads_kept():
-    """The main job's own ``gust_loads_results()``, its return value kept."""
-    _COMPUTED["gust_loads"] = _GUST_LOADS_RESULTS()
-    return _COMPUTED["gust_loads"]
 
 
 @contextlib.contextmanager
@@ -59,7 +49,6 @@ def produced(tmp_path_factory):
     messages = []
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(reproduce_module, "_figure", _keeping)
-        patch.setattr(reproduce_module, "gust_loads_results", _gust_loads_kept)
         patch.setattr(reproduce_module, "filter_error_results",
                       functools.partial(filter_error_results, MAIN_JOB_FILTER_ERROR_RUNS))
         results = reproduce_module.reproduce(out, force=True, log=messages.append)
@@ -70,10 +59,10 @@ def produced(tmp_path_factory):
 @pytest.fixture(scope="session")
 def main_job_gust_loads(produced):
     """``(GustLoadsResults, {model: TunedGustSweep})``: ``gust_loads_results()``
-    as the run of `produced` made it (its record is ``results.gust_loads``)."""
-    record, sweeps = _COMPUTED["gust_loads"]
-    assert record == produced[1].gust_loads  # the record the job wrote
-    return record, sweeps
+    as the run of `produced` made it (``results.gust_loads`` and the sweeps it holds)."""
+    record = produced[1].gust_loads
+    assert record.sweeps is not None  # the sweeps the job drew, kept beside what it wrote
+    return record, record.sweeps
 
 
 @pytest.fixture(scope="session")

@@ -38,4 +38,7 @@ def test_the_rows_are_the_analyses_numbers(computed):
 
 def test_the_record_reads_back_from_its_json(computed):
     record, _ = computed
-    assert GustLoadsResults.from_dict(record.to_dict()) == record
+    back = GustLoadsResults.from_dict(record.to_dict())
+    assert back == record
+    # the sweeps are kept in memory only: not in the JSON, None when read back
+    assert "sweeps" not in record.to_dict() and back.sweeps is None

@@ -31,13 +31,14 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from .._record import Record
+from .._record import Record, not_written
 from .._units import FOOT
 from .._validation import as_instance, as_keys
 from ..aircraft import (
     Aerodynamics,
     Aircraft,
     LongitudinalModel,
+    TunedGustSweep,
     boeing747,
     continuous_turbulence_loads,
     discrete_gust_response,
@@ -433,6 +434,9 @@ class GustLoadsResults(Record):
         the textbook quasi-steady baselines.
     transport : TransportLoads
         The Boeing 747-100 preset under the CS-25 gust rules.
+    sweeps : Mapping[str, TunedGustSweep] or None
+        Gust model -> the tuned-gust sweep itself, for the figure (not
+        written to JSON; None in a record read back).
 
     See Also
     --------
@@ -454,6 +458,7 @@ class GustLoadsResults(Record):
     tuned_gust: dict[str, TunedGustRow]
     baselines: GustBaselines
     transport: TransportLoads
+    sweeps: dict[str, TunedGustSweep] | None = not_written(default=None)
 
 
 def gust_loads_results(aircraft=None):
@@ -466,9 +471,9 @@ def gust_loads_results(aircraft=None):
 
     Returns
     -------
-    tuple of (GustLoadsResults, dict of str to TunedGustSweep)
-        The record of results.json, and the sweeps themselves (per gust
-        model) for the figure.
+    GustLoadsResults
+        The record of results.json; its ``sweeps`` hold the sweeps
+        themselves (per gust model) for the figure.
 
     See Also
     --------
@@ -478,12 +483,14 @@ def gust_loads_results(aircraft=None):
     Examples
     --------
     >>> from unsteady_ss.paper.gust_loads import gust_loads_results
-    >>> record, sweeps = gust_loads_results()
+    >>> record = gust_loads_results()
     >>> row = record.part23["unsteady"]
     >>> round(row.alleviation_factor, 3), round(row.pratt_load_factor, 3)
     (0.672, 2.858)
     >>> round(record.tuned_gust["unsteady"].critical_gradients["n_z"] / 0.3048)
     105
+    >>> sorted(record.sweeps), "sweeps" in record.to_dict()
+    (['quasisteady', 'unsteady'], False)
     """
     aircraft = navion() if aircraft is None else aircraft
     part23, tuned, sweeps, setups = {}, {}, {}, {}
@@ -496,7 +503,6 @@ def gust_loads_results(aircraft=None):
         sweeps[name] = tuned_gust_sweep(model, outputs=list(TUNED_GUST_OUTPUTS))
         tuned[name] = _tuned_row(sweeps[name])
     condition = aircraft.condition
-    record = GustLoadsResults(aircraft.name, condition.altitude, condition.airspeed, part23,
-                              tuned, _gust_baselines(aircraft, setups["quasisteady"]),
-                              transport_loads())
-    return record, sweeps
+    return GustLoadsResults(aircraft.name, condition.altitude, condition.airspeed, part23,
+                            tuned, _gust_baselines(aircraft, setups["quasisteady"]),
+                            transport_loads(), sweeps)

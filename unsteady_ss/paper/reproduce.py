@@ -383,11 +383,11 @@ def _frequency_domain_step(log):
 def _gust_loads_step(out, log):
     """The gust rules: ``tuned_gust.png`` (the tuned-gust sweep of both gust models)."""
     log("Gust loads: the Navion under CS-23 (Pratt) and the CS-25 tuned-gust sweep ...")
-    record, sweeps = gust_loads_results()
+    record = gust_loads_results()
     shown = TUNED_GUST_OUTPUTS[:3]
     with _figure(out / "tuned_gust.png", len(shown), 1, figsize=(7.5, 8.0), sharex=True,
                  squeeze=False) as axes:
-        for name, sweep in sweeps.items():
+        for name, sweep in record.sweeps.items():
             plot_tuned_gust_sweep(sweep, ax=axes, outputs=shown, label=name)
         axes[0, 0].set_title("Navion: " + axes[0, 0].get_title()
                              + "\nthe unsteady against the quasi-steady gust model",
