@@ -18,7 +18,9 @@ import pytest
 
 import unsteady_ss as us
 from unsteady_ss.paper import results
-from unsteady_ss.paper.lateral import LateralResults, yaw_damper_check
+from unsteady_ss.paper.lateral import (LATERAL_CHANNELS, LateralResults,
+                                       UnsteadyChannelEffects, unsteady_channel_effects,
+                                       yaw_damper_check)
 from unsteady_ss.paper.reference_data import NELSON_NAVION_LATERAL_MODES
 
 AC = us.navion("complete")
@@ -130,6 +132,28 @@ def test_the_bode_differences_are_those_of_the_two_models(record):
         effect = record.unsteady_effects[channel]
         assert 0.005 < effect.max_relative_difference < 0.2
         assert 1.5 < effect.relative_frequency < 3.5
+
+
+def test_the_channel_effects_are_a_record_with_a_table():
+    # reference: python-control's responses of the two models at the three frequencies, the
+    # largest gain difference among those where the quasi-steady gain is a tenth of its peak
+    omega = [1.0, 2.4, 5.0]
+    effects = unsteady_channel_effects(AC, omega=omega)
+    assert list(effects.channels) == [f"{o}/{i}" for o, i in LATERAL_CHANNELS]
+    np.testing.assert_array_equal(effects.omega, omega)
+    assert effects["beta/rudder"] is effects.channels["beta/rudder"]
+    qs, un = (control.frequency_response(us.LateralModel(AC, aero).statespace(
+        outputs=["beta"])["beta", "rudder"], omega).magnitude for aero in ("quasisteady",
+                                                                          "unsteady"))
+    band = qs >= 0.1 * qs.max()
+    assert effects["beta/rudder"].max_gain_difference_db == pytest.approx(
+        np.max(np.abs(20 * np.log10(un / qs))[band]), rel=1e-9)
+    frame = effects.to_pandas()
+    assert list(frame.index) == list(effects.channels) and frame.index.name == "channel"
+    assert frame.loc["p/aileron", "gain_frequency"] == effects["p/aileron"].gain_frequency
+    assert UnsteadyChannelEffects.from_dict(effects.to_dict()) == effects
+    with pytest.raises(KeyError, match="the channels are"):
+        effects["q/elevator"]
 
 
 def test_the_yaw_damper_meets_its_design_and_the_unsteady_loop_is_built_by_hand(record):

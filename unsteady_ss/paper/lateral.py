@@ -33,6 +33,7 @@ import control
 import numpy as np
 from scipy.optimize import brentq
 
+from .._optional import optional_module
 from .._record import Record
 from .._validation import as_in_interval, as_positive_scalar
 from ..aircraft import (
@@ -47,7 +48,8 @@ from ..aircraft import (
 from .reference_data import NELSON_NAVION_LATERAL_MODES, NELSON_NAVION_LATERAL_SOURCE
 
 __all__ = ["COMPARISON_OMEGA", "LATERAL_CHANNELS", "LATERAL_TURBULENCE_CASES", "LateralResults",
-           "LateralTurbulenceResults", "UnsteadyChannelEffect", "WASHOUT_TIME_CONSTANT",
+           "LateralTurbulenceResults", "UnsteadyChannelEffect", "UnsteadyChannelEffects",
+           "WASHOUT_TIME_CONSTANT",
            "YAW_DAMPER_DAMPING", "YawDamperCheck", "lateral_results", "lateral_turbulence_results",
            "unsteady_channel_effects", "yaw_damper_check"]
 
@@ -109,6 +111,67 @@ class UnsteadyChannelEffect(Record):
     gain_frequency: float
     max_phase_difference_deg: float
     phase_frequency: float
+
+
+class UnsteadyChannelEffects(Record):
+    """The unsteady model's Bode plots against the quasi-steady model's, for each channel.
+
+    Attributes
+    ----------
+    channels : Mapping[str, UnsteadyChannelEffect]
+        ``"<output>/<input>"`` of :data:`LATERAL_CHANNELS` -> its largest
+        differences.
+    omega : ndarray
+        The frequencies compared [rad/s].
+
+    See Also
+    --------
+    unsteady_channel_effects : computes them.
+    LateralResults : keeps the channels (``unsteady_effects``).
+
+    Examples
+    --------
+    >>> from unsteady_ss.paper.lateral import unsteady_channel_effects
+    >>> effects = unsteady_channel_effects(omega=[1.0, 2.4, 5.0])
+    >>> list(effects.channels)[:2], effects.omega.size
+    (['beta/rudder', 'r/rudder'], 3)
+    """
+
+    channels: dict[str, UnsteadyChannelEffect]
+    omega: np.ndarray
+
+    def __getitem__(self, channel):
+        """Return the effect on `channel`, ``"<output>/<input>"``."""
+        if channel not in self.channels:
+            raise KeyError(f"no channel {channel!r}; the channels are {list(self.channels)}")
+        return self.channels[channel]
+
+    def to_pandas(self):
+        """Return the effects as a ``pandas.DataFrame``, one row per channel.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Indexed by ``channel``; a column per field of
+            :class:`UnsteadyChannelEffect`.
+
+        See Also
+        --------
+        unsteady_channel_effects : computes them.
+
+        Examples
+        --------
+        >>> from unsteady_ss.paper.lateral import unsteady_channel_effects
+        >>> frame = unsteady_channel_effects(omega=[1.0, 2.4, 5.0]).to_pandas()
+        >>> frame.loc["beta/rudder", ["max_gain_difference_db", "gain_frequency"]].round(2)
+        max_gain_difference_db    0.95
+        gain_frequency            2.40
+        Name: beta/rudder, dtype: float64
+        """
+        pandas = optional_module("pandas")
+        frame = pandas.DataFrame.from_dict({k: v.to_dict() for k, v in self.channels.items()},
+                                           orient="index")
+        return frame.rename_axis("channel")
 
 
 class YawDamperCheck(Record):
@@ -367,7 +430,7 @@ def lateral_results(aircraft=None):
                   for k, v in _ELEMENTS.items()}
     return LateralResults(aircraft.name, condition.altitude, condition.airspeed, model, approx,
                           published, NELSON_NAVION_LATERAL_SOURCE, errors, unsteady_modes,
-                          by_element, unsteady_channel_effects(aircraft),
+                          by_element, unsteady_channel_effects(aircraft).channels,
                           _fin_record(unsteady), yaw_damper_check(aircraft),
                           lateral_turbulence_results(aircraft))
 
@@ -398,9 +461,10 @@ def unsteady_channel_effects(aircraft=None, omega=COMPARISON_OMEGA):
 
     Returns
     -------
-    dict
-        ``"<output>/<input>"`` of :data:`LATERAL_CHANNELS` ->
-        :class:`UnsteadyChannelEffect`.
+    UnsteadyChannelEffects
+        ``.channels``: ``"<output>/<input>"`` of :data:`LATERAL_CHANNELS`
+        -> :class:`UnsteadyChannelEffect` (``effects["beta/rudder"]`` reads
+        one); ``.to_pandas()`` the table.
 
     See Also
     --------
@@ -432,7 +496,7 @@ def unsteady_channel_effects(aircraft=None, omega=COMPARISON_OMEGA):
         effects[f"{out}/{inp}"] = UnsteadyChannelEffect(
             float(difference[n]), float(omega[n]), float(gain[k]), float(omega[k]),
             float(phase[m]), float(omega[m]))
-    return effects
+    return UnsteadyChannelEffects(effects, omega)
 
 
 def yaw_damper_check(aircraft=None, *, washout=WASHOUT_TIME_CONSTANT,
