@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from unsteady_ss.paper import results
-from unsteady_ss.paper.frequency_domain import ESTIMATED, FrequencyDomainResults
+from unsteady_ss.paper.frequency_domain import (ESTIMATED, NOISE_STD, FrequencyDomainResults,
+                                               frequency_domain_manoeuvres)
 
 
 @pytest.fixture(scope="module")
@@ -70,3 +71,14 @@ def test_the_record_reads_back_and_fits_the_schema(record):
     schema = results.RESULTS_SCHEMA["frequency_domain?"]
     assert results.validate_results(record.to_dict(), schema, "frequency_domain",
                                     strict=True) == []
+
+
+def test_the_manoeuvres_are_a_read_only_mapping_of_their_records():
+    # reference: the noise that was added, by its seed: two calls with one seed give the same
+    # records, another seed other noise; the mapping cannot be changed in place
+    data = frequency_domain_manoeuvres()
+    assert list(data) == ["sweep", "multisine"] and data == frequency_domain_manoeuvres()
+    assert data["sweep"] != frequency_domain_manoeuvres(seed=12)["sweep"]
+    assert set(data["sweep"].outputs) == set(NOISE_STD)
+    with pytest.raises(TypeError, match="read-only"):
+        data["sweep"] = data["multisine"]

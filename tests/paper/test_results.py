@@ -252,3 +252,13 @@ def test_results_document_refuses_what_the_schema_refuses(monkeypatch):
     monkeypatch.setattr(results, "to_json", lambda value, hint: {"schema_version": 1})
     with pytest.raises(RuntimeError, match="does not follow its schema: results: missing key"):
         results.results_document(results.Results.__new__(results.Results))
+
+
+def test_write_results_writes_the_checked_document_and_returns_nothing(produced, tmp_path):
+    # reference: the main job's own results.json, written by the same call; a writer returns
+    # nothing, as Record.save does (results_document gives the document)
+    out, record, _ = produced
+    path = tmp_path / "results.json"
+    assert results.write_results(path, record) is None
+    assert json.loads(path.read_text()) == json.loads((out / "results.json").read_text())
+    assert json.loads(path.read_text()) == json.loads(json.dumps(results.results_document(record)))

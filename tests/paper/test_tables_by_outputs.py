@@ -59,6 +59,10 @@ def test_table_of_each_set_has_the_shape_of_table1(tables):
     paper = ex.table1(fits=FITS, outputs=ex.PAPER_OUTPUTS)
     assert _values(tables.table1_by_outputs[",".join(ex.PAPER_OUTPUTS)]) == _values(paper.table1)
     assert paper.outputs == ex.PAPER_OUTPUTS and set(paper.runs) == set(ex.CASES)
+    # the tables by set are read-only mappings of the records' own tables, as .tables is
+    assert tables.table2_by_outputs["u,alpha,q,theta"] is tables.tables["u,alpha,q,theta"].table2
+    with pytest.raises(TypeError, match="read-only"):
+        tables.table1_by_outputs["u,alpha,q,theta"] = today.table1
     for key, table in tables.table1_by_outputs.items():
         assert [f.name for f in dataclasses.fields(table)] == list(ex.CASES), key
         for f in dataclasses.fields(table):

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import fields
 
+from .._frozen import ReadOnlyDict
 from .._optional import optional_module
 from .._record import Record, not_written
 from ..identification import FlightData, MonteCarloResult, OutputErrorResult
@@ -271,13 +272,13 @@ class TablesByOutputs(Record):
 
     @property
     def table1_by_outputs(self):
-        """Set -> its :class:`Table1` (dict)."""
-        return {key: t.table1 for key, t in self.tables.items()}
+        """Set -> its :class:`Table1` (a read-only mapping, keyed as :attr:`tables`)."""
+        return ReadOnlyDict({key: t.table1 for key, t in self.tables.items()})
 
     @property
     def table2_by_outputs(self):
-        """Set -> its :class:`Table2` (dict)."""
-        return {key: t.table2 for key, t in self.tables.items()}
+        """Set -> its :class:`Table2` (a read-only mapping, keyed as :attr:`tables`)."""
+        return ReadOnlyDict({key: t.table2 for key, t in self.tables.items()})
 
     def to_pandas(self):
         """Return Table 1 of every set as one ``pandas.DataFrame`` (the "pandas" extra).

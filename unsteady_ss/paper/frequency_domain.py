@@ -25,6 +25,7 @@ from __future__ import annotations
 import control
 import numpy as np
 
+from .._frozen import ReadOnlyDict
 from .._record import Record
 from ..aircraft import EquivalentSystem, LongitudinalModel, fit_loes, navion
 from ..identification import (
@@ -124,9 +125,12 @@ def frequency_domain_manoeuvres(seed=SEED):
 
     Returns
     -------
-    dict of str -> FlightData
+    Mapping of str -> FlightData
         ``"sweep"`` and ``"multisine"``: input ``elevator`` [rad], outputs
         ``q`` [rad/s] and ``n_z`` [g] with the noise of :data:`NOISE_STD`.
+        A read-only mapping (each record is one of its own; the names key
+        the study's manoeuvres, as a record's dict fields do): ``dict(...)``
+        for a copy to change.
 
     See Also
     --------
@@ -155,7 +159,7 @@ def frequency_domain_manoeuvres(seed=SEED):
         data[name] = FlightData(t, {"elevator": u}, {
             k: y[i] + NOISE_STD[k] * rng.standard_normal(t.size) for i, k in
             enumerate(sys.output_labels)})
-    return data
+    return ReadOnlyDict(data)
 
 
 def frequency_domain_results(seed=SEED):

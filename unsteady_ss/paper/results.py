@@ -383,11 +383,6 @@ def write_results(path, results):
     path : path-like
     results : Results
 
-    Returns
-    -------
-    dict
-        The document written (see :func:`results_document`).
-
     Raises
     ------
     TypeError, RuntimeError
@@ -413,6 +408,4 @@ def write_results(path, results):
     >>> path.exists()
     False
     """
-    document = results_document(results)
-    save_json(path, document, indent=Results.record_encoding.indent)
-    return document
+    save_json(path, results_document(results), indent=Results.record_encoding.indent)
