@@ -447,8 +447,9 @@ class GustLoadsResults(Record):
     --------
     >>> import dataclasses
     >>> from unsteady_ss.paper.gust_loads import GustLoadsResults
-    >>> [f.name for f in dataclasses.fields(GustLoadsResults)]
-    ['aircraft', 'altitude', 'airspeed', 'part23', 'tuned_gust', 'baselines', 'transport']
+    >>> [f.name for f in dataclasses.fields(GustLoadsResults)]  # all but sweeps written
+    ['aircraft', 'altitude', 'airspeed', 'part23', 'tuned_gust', 'baselines', 'transport',
+     'sweeps']
     """
 
     aircraft: str
