@@ -173,6 +173,8 @@ def test_monte_carlo_rows_are_optional_and_follow_the_schema():
         "true": -18.0, "mean": -20.0, "bias": -2.0, "sample_std": None, "mean_cr_std": 0.2,
         "n": 1}}}
     assert records.validate(doc, results.RESULTS_SCHEMA["monte_carlo?"], strict=True) == []
+    with pytest.raises(TypeError, match="read-only"):  # a table keyed by names, not to edit
+        rows["quasisteady_on_unsteady/pulse"]["Cmq"] = None
 
 
 # --- the records and their JSON, on made-up records -------------------------

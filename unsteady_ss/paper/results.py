@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 
+from .._frozen import ReadOnlyDict
 from .._record import Record, json_schema, save_json, to_json, validate
 from .._validation import as_instance
 from ..aircraft import AERODYNAMICS, LongitudinalModel, Mode, fit_aerodynamics, navion
@@ -266,9 +267,10 @@ def monte_carlo_rows(study):
 
     Returns
     -------
-    dict
+    Mapping
         ``"case/input_kind"`` -> parameter -> :class:`MonteCarloRow` (the
-        ``monte_carlo`` field of :class:`Results`: a table keyed by names).
+        ``monte_carlo`` field of :class:`Results`: a table keyed by names),
+        read-only at both levels.
 
     See Also
     --------
@@ -285,11 +287,11 @@ def monte_carlo_rows(study):
     >>> list(rows), sorted(rows["quasisteady_on_quasisteady/3211"])
     (['quasisteady_on_quasisteady/3211'], ['CLa_t', 'Cmde', 'Cmq', 'Czde'])
     """
-    return {f"{case}/{kind}": {
+    return ReadOnlyDict({f"{case}/{kind}": ReadOnlyDict({
         name: MonteCarloRow(true=s.true, mean=s.mean, bias=s.bias, sample_std=s.sample_std,
                             mean_cr_std=s.mean_cr_std, n=s.n)
-        for name, s in result.summary.items()}
-        for (case, kind), result in study.results.items()}
+        for name, s in result.summary.items()})
+        for (case, kind), result in study.results.items()})
 
 
 def validate_results(data, schema=None, path="results", *, strict=False):
