@@ -173,6 +173,8 @@ def test_monte_carlo_rows_are_optional_and_follow_the_schema():
         "true": -18.0, "mean": -20.0, "bias": -2.0, "sample_std": None, "mean_cr_std": 0.2,
         "n": 1}}}
     assert records.validate(doc, results.RESULTS_SCHEMA["monte_carlo?"], strict=True) == []
+    with pytest.raises(TypeError, match="read-only"):  # a table keyed by names, not to edit
+        rows["quasisteady_on_unsteady/pulse"]["Cmq"] = None
 
 
 # --- the records and their JSON, on made-up records -------------------------
@@ -252,3 +254,13 @@ def test_results_document_refuses_what_the_schema_refuses(monkeypatch):
     monkeypatch.setattr(results, "to_json", lambda value, hint: {"schema_version": 1})
     with pytest.raises(RuntimeError, match="does not follow its schema: results: missing key"):
         results.results_document(results.Results.__new__(results.Results))
+
+
+def test_write_results_writes_the_checked_document_and_returns_nothing(produced, tmp_path):
+    # reference: the main job's own results.json, written by the same call; a writer returns
+    # nothing, as Record.save does (results_document gives the document)
+    out, record, _ = produced
+    path = tmp_path / "results.json"
+    assert results.write_results(path, record) is None
+    assert json.loads(path.read_text()) == json.loads((out / "results.json").read_text())
+    assert json.loads(path.read_text()) == json.loads(json.dumps(results.results_document(record)))
