@@ -12,6 +12,7 @@ __all__ = [
     "EI_RTOL",
     "EI_SAMPLES",
     "EXCLUDE_HALFWIDTH",
+    "FEEDTHROUGH_RTOL",
     "FIT_GRID_POINTS",
     "FIT_WINDOW",
     "PADE_ORDER",
@@ -46,6 +47,15 @@ FIT_GRID_POINTS = 3001
 #: out of the g, h fit and of the Eq. 16 error: any mismatch of pole
 #: strengths grows without bound there.
 EXCLUDE_HALFWIDTH = 0.5
+
+#: A channel's feedthrough ``D_ij`` smaller than this fraction of its largest
+#: gain ``|H_ij(i omega)|`` (at the model's own frequencies) is rounding and
+#: taken as none. The gust models' feedthroughs cancel analytically (the
+#: downwash's exponential fit starts at the Ei model's ``r_g E_i(inf)``) and
+#: leave ~1e-16 of the gain in float (the 747's n_z: 7.5e-18 against a
+#: peak gain of 0.14 per m/s); a true one is far larger (its n_z from the
+#: elevator: 0.31 against 129, 2.4e-3).
+FEEDTHROUGH_RTOL = 1e-10
 
 #: Exponential terms of the wing-lift (Eq. 12) fit of an aircraft model.
 WING_TERMS = 2

@@ -76,3 +76,23 @@ def test_an_impulse_response_with_feedthrough_is_refused(navion_aircraft):
     i = sys.output_labels.index("q")
     exact = [float((sys.C[i] @ expm(sys.A * tk) @ sys.B)[0]) for tk in t]
     assert np.allclose(q, exact, rtol=1e-8, atol=1e-10)
+
+
+@pytest.mark.parametrize("aircraft, output", [
+    (us.boeing747, "n_z"), (lambda: us.navion("complete"), "n_z"),
+    (lambda: us.navion("complete"), "a_z")])
+def test_the_gust_impulse_response_of_an_accelerometer_is_given(aircraft, output):
+    # The gust models' feedthroughs to n_z and a_z cancel analytically (the gust angle fit
+    # starts at 0, the downwash fit at the Ei model's r_g E_i(inf)) and leave ~1e-17 in
+    # float, which was refused as a "direct feedthrough" (the 747: D = -7.52e-18).
+    model = us.LongitudinalModel(aircraft(), "unsteady")
+    t = np.linspace(0.0, 5.0, 51)
+    response = model.impulse_response(output, "w_gust", t).outputs
+    # Reference: the exact impulse response C e^{At} B of the channel, by scipy's expm.
+    sys = model.statespace(gust=True)
+    i, j = sys.output_labels.index(output), sys.input_labels.index("w_gust")
+    exact = [float(sys.C[i] @ expm(sys.A * tk) @ sys.B[:, j]) for tk in t]
+    assert np.allclose(response, exact, rtol=1e-8, atol=1e-10 * np.max(np.abs(exact)))
+    # a true feedthrough is still refused: the elevator's to the same output
+    with pytest.raises(ValueError, match=f"output '{output}' has a direct feedthrough"):
+        model.impulse_response(output, "elevator", t)

@@ -127,6 +127,28 @@ def test_fit_honours_constraints():
     assert fit.model.initial_value == pytest.approx(0.5, abs=1e-12)
 
 
+@pytest.mark.parametrize("final_value, initial_value", [
+    (1.0, 0.0), (None, 0.0), (1.0, 0.1), (None, -0.3), (0.7, None)])
+def test_fit_meets_its_fixed_values_exactly(final_value, initial_value):
+    # The null-space solve met them to a few ulps only (the gust angle's fit had
+    # c0 = 0.9999999999999998 and phi(0) = -4.4e-16), which left a feedthrough of
+    # rounding in a realisation asked for phi(0) = 0. Reference: the values asked for
+    # (a nonzero phi(0) to the ulp of the amplitudes' sum, the float difference's grid).
+    s = np.linspace(0, 60, 400)
+    data = 1.0 - 0.6 * np.exp(-0.13 * s) - 0.4 * np.exp(-0.9 * s) + 0.02 * np.sin(s)
+    for n_terms in (2, 3):
+        model = fit_exponentials(s, data, n_terms, final_value=final_value,
+                                 initial_value=initial_value).model
+        if final_value is not None:
+            assert model.final_value == final_value
+        if initial_value == 0.0:  # exactly: the realisation has no feedthrough
+            assert model.initial_value == 0.0
+            assert model.to_statespace(time_base="half_chords").D[0, 0] == 0.0
+        elif initial_value is not None:  # c0 - sum a lies on the grid of sum a's ulp
+            ulp = np.spacing(np.sum(np.abs(model.amplitudes)))
+            assert abs(model.initial_value - initial_value) <= ulp
+
+
 def test_fit_report_is_consistent():
     s = np.linspace(0, 50, 300)
     values = wagner(s)

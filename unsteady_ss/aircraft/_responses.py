@@ -5,11 +5,12 @@ from __future__ import annotations
 import control
 import numpy as np
 
+from .._defaults import FEEDTHROUGH_RTOL
 from .._timebase import require_seconds
 from .._validation import as_choice, as_instance, as_statespace
 
-__all__ = ["channel_frequency_response", "channel_impulse_response", "checked_system",
-           "impulse_without_feedthrough", "signal_index"]
+__all__ = ["channel_frequency_response", "channel_impulse_response", "channel_peak_gain",
+           "checked_system", "impulse_without_feedthrough", "signal_index"]
 
 
 def signal_index(sys, signal, kind, name=None):
@@ -80,10 +81,30 @@ def channel_impulse_response(sys, i, j, t):
     return control.impulse_response(channel, t)
 
 
-def impulse_without_feedthrough(sys, i, j, t):
-    """The impulse response of channel ``(i, j)``, refused if it has a feedthrough."""
+def channel_peak_gain(sys, i, j):
+    """Largest ``|H_ij(i omega)|`` of `sys` at its own frequencies (the eigenvalues' moduli).
+
+    The scale of :data:`~unsteady_ss._defaults.FEEDTHROUGH_RTOL`: the size of
+    the terms whose sum is the channel's feedthrough. 0 for a channel of no
+    states and no gain.
+    """
+    a, b, c = np.asarray(sys.A), np.asarray(sys.B)[:, j], np.asarray(sys.C)[i]
     d = float(np.asarray(sys.D)[i, j])
-    if d != 0:
+    omega = np.unique(np.abs(np.linalg.eigvals(a))) if a.size else np.zeros(0)
+    gains = [abs(d)] + [abs(c @ np.linalg.solve(1j * w * np.eye(a.shape[0]) - a, b) + d)
+                        for w in omega if w > 0.0]
+    return max(gains)
+
+
+def impulse_without_feedthrough(sys, i, j, t):
+    """The impulse response of channel ``(i, j)``, refused if it has a feedthrough.
+
+    A feedthrough within :data:`~unsteady_ss._defaults.FEEDTHROUGH_RTOL` of
+    the channel's peak gain is rounding (the gust models' cancel
+    analytically) and taken as none.
+    """
+    d = float(np.asarray(sys.D)[i, j])
+    if d != 0 and abs(d) > FEEDTHROUGH_RTOL * channel_peak_gain(sys, i, j):
         raise ValueError(
             f"output {sys.output_labels[i]!r} has a direct feedthrough from "
             f"{sys.input_labels[j]!r} (D = {d:.3g}): its impulse response holds a Dirac delta "

@@ -44,8 +44,9 @@ from __future__ import annotations
 import numpy as np
 from scipy import integrate, linalg
 
+from .._defaults import FEEDTHROUGH_RTOL
+
 __all__ = [
-    "FEEDTHROUGH_RTOL",
     "QUADRATURE_RTOL",
     "TAIL_START",
     "GustChannels",
@@ -63,10 +64,6 @@ QUADRATURE_RTOL = 1e-11
 #: The last finite piece ends at this multiple of the largest break point
 #: (Eq. M2); the tail substitution (Eq. M3) takes it from there.
 TAIL_START = 10.0
-#: A feedthrough from the gust smaller than this fraction of the output's
-#: largest gain at the break points is rounding (a sum of terms that cancel)
-#: and taken as none (Eq. M3): it would make the moment of the rates diverge.
-FEEDTHROUGH_RTOL = 1e-10
 # Multiples k of the half-width zeta w_n of a resonance at w_d (Eq. M2).
 _RESONANCE_WIDTHS = (1.0, 3.0, 10.0)
 # Break points closer than this ratio are merged (Eq. M2).
@@ -239,6 +236,8 @@ def moment(a, b, c, d, rows, psd, corner, spectrum_decay, power, epsabs=0.0, upp
     channels = GustChannels(ak, b[keep, 0], c[rows][:, keep], d[rows, 0].copy())
     points = break_frequencies(ak, corner)
     gains = np.max([np.abs(channels(w)) for w in points], axis=0)
+    # a feedthrough below FEEDTHROUGH_RTOL of the largest gain is rounding (Eq. M3): it
+    # would make the moment of the rates diverge
     channels.d[np.abs(channels.d) <= FEEDTHROUGH_RTOL * gains] = 0.0
     decay = spectrum_decay - power + sum(0.0 if channels.d[k] else 1.0 for k in (0, -1))
     if decay <= 1.0 and upper is None:  # (M3): a divergent integral

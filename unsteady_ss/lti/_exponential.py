@@ -64,6 +64,9 @@ NEGLIGIBLE_AMPLITUDE = 1e-6
 #: Amplitudes adding up to more than this many times the data's variation
 #: cancel each other (an ill-conditioned fit, reported as unsuccessful).
 AMPLITUDE_LIMIT = 100.0
+# Steps of :func:`_held_exactly` that move an amplitude until the float sum
+# meets a fixed initial value (one does it in practice).
+_EXACT_STEPS = 4
 
 
 def _readonly(values, name, shape=None, shape_of="", positive=False):
@@ -526,6 +529,33 @@ def _constraints(n_terms, final_value, initial_value):
     return np.linalg.lstsq(con, np.array(rhs), rcond=None)[0], np.linalg.svd(con)[2][len(rows):].T
 
 
+def _held_exactly(z, final_value, initial_value):
+    """``z = [c0, a_1..a_n]`` with its fixed values met exactly, not to the solve's rounding.
+
+    The null-space solve of :func:`_linear_solve` meets ``c0 = final_value``
+    and ``c0 - sum a = initial_value`` to a few ulps (``c0 =
+    0.9999999999999998`` for 1), so a realisation asked for ``phi(0) = 0``
+    had a feedthrough ``c0 - sum a`` of ~1e-16. ``c0`` is set, then the
+    largest amplitude is moved by what the float sum misses (one step, at
+    most :data:`_EXACT_STEPS`); the change is of the order of the rounding.
+    ``phi(0) = 0`` is then met exactly (the realisation has no feedthrough);
+    another initial value to the ulp of ``sum a``, the grid on which the
+    float difference lies.
+    """
+    z = z.copy()
+    if final_value is not None:
+        z[0] = final_value
+    if initial_value is None:
+        return z
+    k = 1 + int(np.argmax(np.abs(z[1:])))
+    for _ in range(_EXACT_STEPS):
+        miss = (z[0] - z[1:].sum()) - initial_value
+        if miss == 0.0:
+            break
+        z[k] += miss
+    return z
+
+
 def _linear_solve(basis, values, weights, constraints):
     """Amplitudes (and c0) for fixed rates: weighted linear least squares.
 
@@ -562,7 +592,9 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
     final_value : float, optional
         Fix ``c0`` (e.g. 1 for a normalised function).
     initial_value : float, optional
-        Fix ``phi(0) = c0 - sum a_i``.
+        Fix ``phi(0) = c0 - sum a_i`` (0 exactly, so that a realisation of
+        the model has no feedthrough; another value to the rounding of the
+        sum).
     weights : array_like, shape (m,), optional
         Nonnegative residual weights (default 1).
     rate_bounds : (float, float), optional
@@ -628,7 +660,7 @@ def fit_exponentials(s, values, n_terms, *, final_value=None, initial_value=None
 
     best, nfev = _multistart_search(residual, n_terms, low, high, span, n_starts)
     log_rates = np.sort(best.x)
-    z, _ = amplitudes_for(log_rates)
+    z = _held_exactly(amplitudes_for(log_rates)[0], final_value, initial_value)
     success, message = _judge_rates(log_rates, span, spacing)
     if success:
         success, message = _judge_amplitudes(z, values[active])
