@@ -69,13 +69,29 @@ def _public_callables():
             key = f"{obj.__module__}.{obj.__qualname__}"
             found[key] = obj
             if inspect.isclass(obj):
-                for attr, member in vars(obj).items():
-                    if attr.startswith("_") and attr != "__call__":
-                        continue
-                    if isinstance(member, (classmethod, staticmethod)):
-                        member = member.__func__
-                    if inspect.isfunction(member):
-                        found[f"{key}.{attr}"] = member
+                found.update(_public_methods(obj))
+    return found
+
+
+def _public_methods(cls):
+    """``{qualified name: function}`` of the public methods `cls` has, inherited ones too.
+
+    Through the MRO (the package's classes only): a method is named by the
+    class that defines it, so ``Record.to_dict`` is checked once, whichever
+    record class reaches it, and an override where it is written.
+    """
+    found, seen = {}, set()
+    for owner in cls.__mro__:
+        if not owner.__module__.startswith("unsteady_ss"):
+            continue
+        for attr, member in vars(owner).items():
+            if attr in seen or (attr.startswith("_") and attr != "__call__"):
+                continue
+            seen.add(attr)
+            if isinstance(member, (classmethod, staticmethod)):
+                member = member.__func__
+            if inspect.isfunction(member):
+                found[f"{owner.__module__}.{owner.__qualname__}.{attr}"] = member
     return found
 
 
@@ -159,6 +175,7 @@ def test_the_checker_finds_missing_and_extra_parameters():
 
 def test_public_callables_were_found():
     assert "unsteady_ss.aircraft._analysis.compare_models" in PUBLIC
+    assert "unsteady_ss._record.Record.to_dict" in PUBLIC  # inherited by every record
     assert "unsteady_ss.lti._exponential.ExponentialModel.to_statespace" in PUBLIC
     assert len(PUBLIC) > 100
 

@@ -1295,6 +1295,15 @@ class Record:
         See Also
         --------
         from_dict : The inverse.
+        save : The document written to a file.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> margins = us.static_margins(us.navion())     # a record of the aircraft layer
+        >>> document = margins.to_dict()
+        >>> sorted(document)[:3], round(document["static_margin"], 4)
+        (['cl_alpha', 'cl_q', 'cm_alpha'], 0.2917)
         """
         body = to_json(self)
         return body if self.record_format is None else {"format": self.record_format, **body}
@@ -1322,6 +1331,18 @@ class Record:
         See Also
         --------
         to_dict : The inverse.
+        load : The record read from a file.
+
+        Examples
+        --------
+        >>> import unsteady_ss as us
+        >>> margins = us.static_margins(us.navion())
+        >>> us.StaticMargins.from_dict(margins.to_dict()) == margins
+        True
+        >>> us.StaticMargins.from_dict({"static_margin": 0.3})
+        Traceback (most recent call last):
+        ...
+        ValueError: data must have the fields [...]; missing ['cl_alpha', ...], unknown []
         """
         if cls.record_format is not None:
             found = data.get("format") if isinstance(data, Mapping) else _name(data)
@@ -1353,6 +1374,18 @@ class Record:
         See Also
         --------
         load : The inverse.
+        to_dict : The document written.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> import unsteady_ss as us
+        >>> margins = us.static_margins(us.navion())
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = pathlib.Path(folder) / "margins.json"
+        ...     margins.save(path)
+        ...     sorted(p.name for p in pathlib.Path(folder).iterdir())
+        ['margins.json']
         """
         save_json(path, self.to_dict(), indent=self.record_encoding.indent)
 
@@ -1383,6 +1416,18 @@ class Record:
         See Also
         --------
         save : The inverse.
+        from_dict : The record of a document in memory.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> import unsteady_ss as us
+        >>> margins = us.static_margins(us.navion())
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = pathlib.Path(folder) / "margins.json"
+        ...     margins.save(path)
+        ...     us.StaticMargins.load(path) == margins
+        True
         """
         data = load_json(path)  # checks `path` (as_readable_file)
         try:
