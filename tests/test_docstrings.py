@@ -185,10 +185,15 @@ def test_every_parameter_is_documented(name):
     assert _parameter_problems(name, PUBLIC[name]) == []
 
 
-#: First words of a summary that are not an imperative verb (functions and methods
-#: say what to do: "Return ...", "Build ...", not "Returns ..." or "The ...").
-NOT_IMPERATIVE = ("a", "an", "the", "this", "returns", "computes", "builds", "gives",
-                  "makes", "creates")
+#: The first words a summary of a function or method may have: imperative verbs,
+#: capitalised ("Return ...", "Build ...", not "Returns ...", "The ...", "Real modal
+#: realisation ...", "Validated ..." or a formula). The verbs the package uses; a new
+#: one is added here when a summary needs it.
+IMPERATIVE_VERBS = frozenset({
+    "Build", "Check", "Choose", "Classify", "Compare", "Compute", "Delay", "Design",
+    "Estimate", "Find", "Fit", "Generate", "Give", "Interconnect", "Invert", "Make", "Mark",
+    "Plot", "Predict", "Read", "Realise", "Reduce", "Refuse", "Return", "Run", "Shift",
+    "Simulate", "Solve", "Split", "Tabulate", "Write", "Yield"})
 
 
 def _sections(obj):
@@ -210,8 +215,18 @@ def test_summary_is_one_imperative_line(name):
     assert len(summary) == 1, f"{name}: the summary is {len(summary)} lines"
     if inspect.isclass(obj):
         return
-    first = summary[0].split()[0].strip("`").lower()
-    assert first not in NOT_IMPERATIVE, f"{name}: summary starts {first!r}, not a verb"
+    first = summary[0].split()[0]
+    assert first in IMPERATIVE_VERBS, (f"{name}: summary starts {first!r}, not an imperative "
+                                       "verb of IMPERATIVE_VERBS")
+
+
+@pytest.mark.parametrize("summary", ["Real modal realisation as a control.StateSpace.",
+                                     "``z_{k+1} = Phi z_k``, for all samples.",
+                                     "Validated sigma and tau.", "Returns the gain.",
+                                     "return the gain.", "The gain."])
+def test_the_summary_rule_refuses_what_is_no_imperative(summary):
+    # Reference: summaries the package had (issue 21's audit) and the usual slips.
+    assert summary.split()[0] not in IMPERATIVE_VERBS
 
 
 def test_no_issue_numbers_in_the_package_text():

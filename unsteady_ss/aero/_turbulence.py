@@ -165,7 +165,7 @@ _SCALAR_RANGES = {"sigma": (0.0, MAX_SIGMA, "m/s"), "length_scale": (*LENGTH_SCA
 
 
 def checked_scalars(sigma, length_scale, airspeed):
-    """Validated ``sigma`` [m/s] and ``tau = L / U`` [s] (Eq. T2), each in its range.
+    """Return the validated ``sigma`` [m/s] and ``tau = L / U`` [s] (Eq. T2), each in range.
 
     Parameters
     ----------

@@ -271,7 +271,7 @@ class RationalModel:
 
     def to_statespace(self, *, input_name="u", output_name="y", state_prefix=None,
                       time_base=None, name=None):
-        """Real modal realisation as a ``control.StateSpace``.
+        """Realise the model as a real modal ``control.StateSpace``.
 
         Real pole ``q``: ``x' = q x + u``, ``y += r x``. Pair
         ``lambda = sigma + i nu`` with residue ``c = rho + i kappa``: states

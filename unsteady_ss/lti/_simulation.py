@@ -861,7 +861,7 @@ def _chunked_prefix(phi, forcing, start, powers, chunk):
 
 
 def prefix_recursion(phi, forcing, start, powers=None):
-    """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
+    """Compute ``z_{k+1} = Phi z_k + f_k`` (``z_0 = start``) at all samples and columns at once.
 
     The recursion unrolled, ``z_k = Phi^k z_0 + sum_{j<k} Phi^{k-1-j} f_j``,
     is an inclusive prefix sum under the operator ``Phi``, computed by
