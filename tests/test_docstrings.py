@@ -229,13 +229,29 @@ def test_the_summary_rule_refuses_what_is_no_imperative(summary):
     assert summary.split()[0] not in IMPERATIVE_VERBS
 
 
-def test_no_issue_numbers_in_the_package_text():
-    # history lives in git and the issues, not in the code a user reads
+#: Provenance and history, which live in git and the issues, not in the code a user
+#: reads: issue numbers, and who found what where ("a user's review", "review of the
+#: change", "the closing notes of the issue", "in session 12").
+PROVENANCE = re.compile(r"\bissues? \d+|\breview(s|ers?|ed)?\b|\bclosing notes?\b"
+                        r"|\bsessions?\b", re.IGNORECASE)
+
+
+def test_no_issue_numbers_or_history_in_the_package_text():
     root = Path(unsteady_ss.__file__).parent
     hits = [f"{p.relative_to(root)}:{k}" for p in sorted(root.rglob("*.py"))
             for k, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
-            if re.search(r"\bissues? \d+", line, re.IGNORECASE)]
+            if PROVENANCE.search(line)]
     assert hits == []
+
+
+@pytest.mark.parametrize("line, history", [
+    ("see the closing notes of the issue", True), ("(9e-9, review of the change)", True),
+    ("up to twice, in a review", True), ("a user's review", True), ("issue 21", True),
+    ("found in session 41", True), ("a reviewer's loops", True),
+    ("the peak factor (up to twice)", False), ("the previous value", False)])
+def test_the_history_pattern_finds_provenance(line, history):
+    # Reference: the phrasings issue 21's audit found in the package, and plain text.
+    assert bool(PROVENANCE.search(line)) == history
 
 
 def documented_parameter_count():

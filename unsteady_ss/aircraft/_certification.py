@@ -96,7 +96,7 @@ TUNED_GUST_GRADIENTS = 33
 #: in the sampled peak is then about ``(pi / 100)^2 / 12``, 1e-4 of it, and
 #: more where the response peaks sharper than the gust (between two
 #: samples): measured against 20001 samples, 1e-4 for the Navion, 3.6e-4
-#: and 4.8e-4 (quasi-steady, unsteady) for a Cessna 172 (a user's review).
+#: and 4.8e-4 (quasi-steady, unsteady) for a Cessna 172.
 DISCRETE_GUST_SAMPLES = 100
 #: Length of their default record in durations of the (longest) gust: the
 #: gust, then as long again for the peak that follows it.

@@ -19,7 +19,7 @@ from trim): the samples are a circular shift of the design's, so its
 harmonics, their powers and its sampled peak factor are the design's. A
 shift by a fraction of a sample would start at an exact zero but move
 the samples on the waveform, and with harmonics near the Nyquist
-frequency change the sampled peak factor (up to twice, in a review).
+frequency change the sampled peak factor (up to twice).
 
 Sweeps (:func:`frequency_sweep`) are :func:`scipy.signal.chirp` signals,
 their frequency linear or exponential in time over the band.

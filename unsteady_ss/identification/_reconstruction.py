@@ -75,8 +75,8 @@ exact: their noise integrates into the reconstructed outputs, colours their
 residuals, and is not in ``M``. The bounds are then optimistic: on records
 with gyro noise of 0.05 deg/s and accelerometer noise of 0.02 and 0.05
 m/s^2, the scatter of ``bias[q]``, ``bias[a_z]``, ``w(0)`` and ``theta(0)``
-over 12 records was 3.5 to 5.6 times their bounds (a user's review; the
-bounds hold, 0.94 to 1.08, where the inputs are clean). Filter the inputs
+over 12 records was 3.5 to 5.6 times their bounds (the bounds hold, 0.94
+to 1.08, where the inputs are clean). Filter the inputs
 first (``smooth_derivative`` and its kin), or read the bounds as lower
 bounds.
 """

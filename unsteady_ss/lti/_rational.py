@@ -18,7 +18,7 @@ approximant about ``p = 0`` does not exist. scipy's AAA
 (``scipy.interpolate.AAA``) was tried first: on real-symmetric samples its
 poles come only approximately in conjugate pairs, some are unstable or
 spurious, and after those are removed the error did not fall steadily with
-the order (see the closing notes of the issue). Vector fitting (Gustavsen &
+the order. Vector fitting (Gustavsen &
 Semlyen 1999) relocates a real-symmetric pole set iteratively, flips
 unstable poles into the left half-plane at each step, and converged
 monotonically in the order. Neither scipy nor python-control provides it,

@@ -188,7 +188,7 @@ PREFIX_MAX_WORK = 1.5e6
 #: polynomial in 2^j for a defective one, the hump of a non-normal one): a
 #: model above this within the record runs in the block-diagonal basis. A
 #: 30-state non-normal model with a transient of 2e5 lost 300 times in
-#: accuracy on the prefix path (9e-9 against 3e-11, review of the change);
+#: accuracy on the prefix path (9e-9 against 3e-11);
 #: the Navion's models, whose double integrator makes it grow to 4e2-7e2
 #: over 30 s, run at 1e-14.
 PREFIX_MAX_TRANSIENT = 1e4
