@@ -268,3 +268,21 @@ def test_main_functions_have_examples(name):
         obj = obj.__func__
     _, doc = _documented(obj)
     assert doc["Examples"], f"{name} has no Examples section"
+
+
+def _listed_paper_modules():
+    """The module names of the ``Modules`` section of ``unsteady_ss.paper``'s docstring."""
+    paper = importlib.import_module("unsteady_ss.paper")
+    section = paper.__doc__.split("Modules\n-------\n", 1)[1]
+    return {line.split()[0] for line in section.splitlines() if line.strip()}
+
+
+def test_the_paper_module_list_names_modules_that_exist():
+    # Reference: the modules of the paper folder (pkgutil), public ones only.
+    paper = importlib.import_module("unsteady_ss.paper")
+    public = {info.name for info in pkgutil.iter_modules(paper.__path__)
+              if not info.name.startswith("_")}
+    listed = _listed_paper_modules()
+    assert listed <= public, sorted(listed - public)
+    # the four the list lacked (issue 21's audit)
+    assert {"gust_figures", "gust_plotting", "identifiability", "results"} <= listed
