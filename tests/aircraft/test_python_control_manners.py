@@ -119,6 +119,32 @@ def test_the_system_name_carries_through_interconnect_feedback_and_c2d():
     assert us.short_period_model(plant).name == f"{plant.name} short period"
 
 
+def test_modes_table_of_an_unnamed_feedback_loop_says_how_to_name_its_states():
+    # control.feedback names the loop's states x[0], x[1], ... unless told: modes_table
+    # cannot find the rigid body by name, and says how to keep the plant's names.
+    model = us.LongitudinalModel(CESSNA, "quasisteady")
+    plant = model.statespace(outputs=["q"])
+    gain = control.ss([], [], [], [[GAIN]])
+    loop = control.feedback(plant, gain, sign=1)
+    assert loop.state_labels == [f"x[{k}]" for k in range(plant.nstates)]
+    with pytest.raises(ValueError, match=r"python-control's generic x\[i\]: pass the plant's "
+                       r"names, control.feedback\(plant, k, \.\.\., states=plant.state_labels\)"
+                       r", or close the loop with control.interconnect"):
+        us.modes_table(loop, airspeed=CESSNA.condition.airspeed,
+                       chord=CESSNA.airframe.wing_chord)
+    # the recipe of the message (and of docs/python_control.md) works
+    named = control.feedback(plant, gain, sign=1, states=plant.state_labels)
+    table = us.modes_table(named, airspeed=CESSNA.condition.airspeed,
+                           chord=CESSNA.airframe.wing_chord)
+    assert "short period" in [m.name for m in table]
+    # a model whose states have their own names that lack one is not told about x[i]
+    renamed = control.ss(plant.A, plant.B, plant.C, plant.D, states=["a", "b", "c", "d"])
+    with pytest.raises(ValueError, match="none for 'u'") as caught:
+        us.modes_table(renamed, airspeed=CESSNA.condition.airspeed,
+                       chord=CESSNA.airframe.wing_chord)
+    assert "generic" not in str(caught.value)
+
+
 def test_a_python_control_legend_shows_the_system_name():
     models = [us.LongitudinalModel(CESSNA, a) for a in ("unsteady", "quasisteady")]
     omega = np.geomspace(0.1, 10.0, 5)

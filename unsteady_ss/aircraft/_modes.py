@@ -6,6 +6,7 @@ import cmath
 import dataclasses
 import math
 import numbers
+import re
 
 import numpy as np
 
@@ -32,6 +33,14 @@ RIGID_BODY_SHARE = 0.5
 #: Separators python-control puts between a subsystem's name and its signal's
 #: in an interconnection (``"Navion quasisteady_alpha"``), and ours (``"."``).
 _NAME_SEPARATORS = ("_", ".")
+# The state names python-control gives a system made without names (control.feedback,
+# series, parallel): x[0], x[1], ...
+_GENERIC_STATE = re.compile(r"x\[\d+\]")
+# How to keep the plant's state names through a loop (docs/python_control.md).
+_NAMED_LOOP_HINT = ("the loop's states are python-control's generic x[i]: pass the plant's "
+                    "names, control.feedback(plant, k, ..., states=plant.state_labels), or "
+                    "close the loop with control.interconnect, which names each state "
+                    "<system>_<state>")
 #: The rigid-body states of a lateral-directional model (``unsteady_ss.LateralModel``).
 LATERAL_STATES = ("beta", "p", "r", "phi")
 #: The heading, a lateral model's fifth rigid-body state with ``heading=True``.
@@ -284,9 +293,11 @@ def rigid_body_indices(sys, name="sys", states=RIGID_BODY_STATES):
     for state in states:
         ends = _state_index(labels, state)
         if len(ends) != 1:
+            generic = any(_GENERIC_STATE.fullmatch(label) for label in labels)
             raise ValueError(f"{name} must have the states {list(states)} (or one "
                              "state each whose name ends in _<state>, as in an interconnection); "
-                             f"{'none' if not ends else 'several'} for {state!r} among {labels}")
+                             f"{'none' if not ends else 'several'} for {state!r} among {labels}"
+                             + (f"; {_NAMED_LOOP_HINT}" if generic else ""))
         found.append(ends[0])
     return found
 
