@@ -1245,8 +1245,9 @@ REGISTRY = {
     "short_period_model": Entry(us.short_period_model, lambda d: {
         "sys": d(st.sampled_from([QS, US_MODEL])), "name": d(st.sampled_from([None, "sp"]))}),
     "handling_qualities": Entry(us.handling_qualities, _v_handling, examples=30),
-    "alpha_dot_recovery": Entry(us.alpha_dot_recovery, lambda d: {"aircraft": AC,
-                                                                  "fits": FITS}, examples=20),
+    "alpha_dot_recovery": Entry(us.alpha_dot_recovery, lambda d: d(st.sampled_from([
+        {"aircraft": AC, "fits": FITS}, {"aircraft": us.LongitudinalModel(AC, "unsteady", FITS)},
+        {"aircraft": us.LongitudinalModel(AC, "quasisteady")}])), examples=20),
     "static_margins": Entry(us.static_margins, lambda d: {"aircraft": d(st.sampled_from(
         [AC, COMPLETE, us.LongitudinalModel(AC, "quasisteady")]))}, examples=10),
     "compare_models": Entry(us.compare_models, _v_compare, examples=30,

@@ -185,6 +185,27 @@ def test_fits_are_checked_as_longitudinal_model_checks_them():
         PAPER, fits=FITS["paper"]).values
 
 
+@pytest.mark.parametrize("aerodynamics", AERODYNAMICS)
+def test_alpha_dot_recovery_of_a_model_takes_its_aircraft_and_fits(aerodynamics):
+    # It refused a LongitudinalModel, which the other analyses take. Reference: the
+    # (aircraft, fits) call, whose numbers test_alpha_dot_recovery_numbers checks.
+    model = us.LongitudinalModel(COMPLETE, aerodynamics, FITS["complete"])
+    expected = us.alpha_dot_recovery(COMPLETE, fits=FITS["complete"])
+    got = us.alpha_dot_recovery(model)
+    assert got.values == expected.values and got.fraction == expected.fraction
+    with pytest.raises(TypeError, match="a LongitudinalModel brings its fits: give no fits"):
+        us.alpha_dot_recovery(model, fits=FITS["complete"])
+
+
+def test_alpha_dot_recovery_of_a_model_keeps_its_changed_lag_constants():
+    # with_values changes the fits' constants: the recovery uses the model's, not a refit
+    model = us.LongitudinalModel(PAPER, "unsteady", FITS["paper"])
+    changed = model.with_values(b=1.5 * model.values()["b"])
+    expected = us.alpha_dot_recovery(changed.aircraft, fits=changed.fits)
+    assert us.alpha_dot_recovery(changed).values == expected.values
+    assert expected.values != us.alpha_dot_recovery(PAPER, fits=FITS["paper"]).values
+
+
 def test_alpha_dot_recovery_builds_each_model_once(monkeypatch):
     """Review finding: the quasi-steady model was built again to name the unsteady modes.
 

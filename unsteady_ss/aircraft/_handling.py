@@ -269,11 +269,14 @@ def alpha_dot_recovery(aircraft, *, fits=None):
 
     Parameters
     ----------
-    aircraft : Aircraft
-        The aircraft (its three models are built).
+    aircraft : Aircraft or LongitudinalModel
+        The aircraft (its three models are built), or a model: its aircraft
+        and fits (whatever its aerodynamics; a model without fits, as a
+        quasi-steady one, has them fitted here).
     fits : AerodynamicFits, optional
         For the unsteady model (else fitted here); checked against the
         aircraft's geometry as :func:`~unsteady_ss.longitudinal_model` does.
+        Not with a model.
 
     Returns
     -------
@@ -282,8 +285,9 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     Raises
     ------
     TypeError
-        If `aircraft` is not an :class:`~unsteady_ss.Aircraft`, or `fits`
-        not :class:`~unsteady_ss.AerodynamicFits`.
+        If `aircraft` is neither, `fits` not
+        :class:`~unsteady_ss.AerodynamicFits`, or `fits` is given with a
+        model.
     ValueError
         For `fits` of another geometry, or a model without an oscillatory
         short period.
@@ -302,8 +306,15 @@ def alpha_dot_recovery(aircraft, *, fits=None):
     >>> recovery = us.alpha_dot_recovery(us.navion())
     >>> round(recovery.fraction["short period damping"], 2)
     6.46
+    >>> model = us.LongitudinalModel(us.navion(), "unsteady")     # its aircraft and fits
+    >>> round(us.alpha_dot_recovery(model).fraction["short period damping"], 2)
+    6.46
     """
-    as_instance(aircraft, "aircraft", Aircraft)
+    if isinstance(aircraft, LongitudinalModel):
+        if fits is not None:
+            raise TypeError("a LongitudinalModel brings its fits: give no fits")
+        aircraft, fits = aircraft.aircraft, aircraft.fits
+    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
     built = {a: LongitudinalModel(aircraft, a, fits) for a in AERODYNAMICS}
     models = {a: m.statespace(["q"]) for a, m in built.items()}
     poles = {a: _short_period(built[a], m, models["quasisteady"]) for a, m in models.items()}
