@@ -277,12 +277,12 @@ def _listed_paper_modules():
     return {line.split()[0] for line in section.splitlines() if line.strip()}
 
 
-def test_the_paper_module_list_names_modules_that_exist():
-    # Reference: the modules of the paper folder (pkgutil), public ones only.
+def test_the_paper_module_list_names_every_public_module_and_no_other():
+    # Reference: the modules of the paper folder (pkgutil), public ones only; the list
+    # lacked gust_figures, gust_plotting, identifiability and results (issue 21's audit).
     paper = importlib.import_module("unsteady_ss.paper")
     public = {info.name for info in pkgutil.iter_modules(paper.__path__)
               if not info.name.startswith("_")}
     listed = _listed_paper_modules()
-    assert listed <= public, sorted(listed - public)
-    # the four the list lacked (issue 21's audit)
-    assert {"gust_figures", "gust_plotting", "identifiability", "results"} <= listed
+    assert sorted(public - listed) == [], "public modules the list does not name"
+    assert sorted(listed - public) == [], "names in the list that are no public module"
