@@ -49,12 +49,12 @@ FIT_GRID_POINTS = 3001
 EXCLUDE_HALFWIDTH = 0.5
 
 #: A channel's feedthrough ``D_ij`` smaller than this fraction of its largest
-#: gain ``|H_ij(i omega)|`` (at the model's own frequencies) is rounding and
-#: taken as none. The gust models' feedthroughs cancel analytically (the
+#: gain ``|H_ij(i omega)|`` (about the model's own frequencies) is rounding
+#: and taken as none. The gust models' feedthroughs cancel analytically (the
 #: downwash's exponential fit starts at the Ei model's ``r_g E_i(inf)``) and
-#: leave ~1e-16 of the gain in float (the 747's n_z: 7.5e-18 against a
-#: peak gain of 0.14 per m/s); a true one is far larger (its n_z from the
-#: elevator: 0.31 against 129, 2.4e-3).
+#: leave ~1e-16 of the gain in float (the 747's n_z: 1.0e-18 against a gain
+#: of 0.067 per m/s); a true one is far larger (its n_z from the elevator:
+#: 0.31 against 11.5, 2.7e-2).
 FEEDTHROUGH_RTOL = 1e-10
 
 #: Exponential terms of the wing-lift (Eq. 12) fit of an aircraft model.

@@ -1,5 +1,6 @@
 """Accelerometer outputs a_x, a_z, n_z of the longitudinal models (issue 11, item 1)."""
 
+import control
 import numpy as np
 import pytest
 from scipy.linalg import expm
@@ -96,3 +97,19 @@ def test_the_gust_impulse_response_of_an_accelerometer_is_given(aircraft, output
     # a true feedthrough is still refused: the elevator's to the same output
     with pytest.raises(ValueError, match=f"output '{output}' has a direct feedthrough"):
         model.impulse_response(output, "elevator", t)
+
+
+@pytest.mark.parametrize("d, refused", [(1e-20, False), (1e-3, True)])
+def test_a_feedthrough_is_rounding_only_against_the_channels_gain(d, refused):
+    # An undamped oscillator (poles on the imaginary axis, where i omega I - A is singular)
+    # with a gain of about 1: D = 1e-20 is rounding, D = 1e-3 a feedthrough. Reference:
+    # the impulse response of x'' = -x from x'(0) = 1 is sin t.
+    sys = control.ss([[0.0, 1.0], [-1.0, 0.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[d]],
+                     inputs=["u"], outputs=["y"], states=["x", "v"])
+    t = np.linspace(0.0, 3.0, 31)
+    if refused:
+        with pytest.raises(ValueError, match="output 'y' has a direct feedthrough"):
+            us.impulse_response_data(sys, "y", "u", t)
+    else:
+        y = us.impulse_response_data(sys, "y", "u", t).outputs
+        assert np.allclose(y, np.sin(t), atol=1e-9)

@@ -12,6 +12,10 @@ from .._validation import as_choice, as_instance, as_statespace
 __all__ = ["channel_frequency_response", "channel_impulse_response", "channel_peak_gain",
            "checked_system", "impulse_without_feedthrough", "signal_index"]
 
+# Multiples of each eigenvalue's modulus at which channel_peak_gain looks for the gain:
+# off the mode's own frequency, where even an undamped mode's gain is finite.
+_GAIN_FREQUENCY_FACTORS = (0.5, 2.0)
+
 
 def signal_index(sys, signal, kind, name=None):
     """Index of the input or output named `signal` of `sys`.
@@ -82,17 +86,24 @@ def channel_impulse_response(sys, i, j, t):
 
 
 def channel_peak_gain(sys, i, j):
-    """Largest ``|H_ij(i omega)|`` of `sys` at its own frequencies (the eigenvalues' moduli).
+    """Largest ``|H_ij(i omega)|`` of `sys` about its own frequencies (the eigenvalues' moduli).
 
     The scale of :data:`~unsteady_ss._defaults.FEEDTHROUGH_RTOL`: the size of
-    the terms whose sum is the channel's feedthrough. 0 for a channel of no
-    states and no gain.
+    the terms whose sum is the channel's feedthrough. At half and twice each
+    modulus, off the resonances (a lightly damped mode's peak is no size of
+    those terms; an undamped one's is infinite); a frequency where ``i omega
+    I - A`` is singular is left out. ``|D_ij|`` for a channel of no states.
     """
     a, b, c = np.asarray(sys.A), np.asarray(sys.B)[:, j], np.asarray(sys.C)[i]
     d = float(np.asarray(sys.D)[i, j])
-    omega = np.unique(np.abs(np.linalg.eigvals(a))) if a.size else np.zeros(0)
-    gains = [abs(d)] + [abs(c @ np.linalg.solve(1j * w * np.eye(a.shape[0]) - a, b) + d)
-                        for w in omega if w > 0.0]
+    moduli = np.abs(np.linalg.eigvals(a)) if a.size else np.zeros(0)
+    omega = np.unique(np.multiply.outer(moduli, _GAIN_FREQUENCY_FACTORS))
+    gains = [abs(d)]
+    for w in omega[omega > 0.0]:
+        try:
+            gains.append(abs(c @ np.linalg.solve(1j * w * np.eye(a.shape[0]) - a, b) + d))
+        except np.linalg.LinAlgError:
+            continue
     return max(gains)
 
 
