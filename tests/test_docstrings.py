@@ -69,13 +69,29 @@ def _public_callables():
             key = f"{obj.__module__}.{obj.__qualname__}"
             found[key] = obj
             if inspect.isclass(obj):
-                for attr, member in vars(obj).items():
-                    if attr.startswith("_") and attr != "__call__":
-                        continue
-                    if isinstance(member, (classmethod, staticmethod)):
-                        member = member.__func__
-                    if inspect.isfunction(member):
-                        found[f"{key}.{attr}"] = member
+                found.update(_public_methods(obj))
+    return found
+
+
+def _public_methods(cls):
+    """``{qualified name: function}`` of the public methods `cls` has, inherited ones too.
+
+    Through the MRO (the package's classes only): a method is named by the
+    class that defines it, so ``Record.to_dict`` is checked once, whichever
+    record class reaches it, and an override where it is written.
+    """
+    found, seen = {}, set()
+    for owner in cls.__mro__:
+        if not owner.__module__.startswith("unsteady_ss"):
+            continue
+        for attr, member in vars(owner).items():
+            if attr in seen or (attr.startswith("_") and attr != "__call__"):
+                continue
+            seen.add(attr)
+            if isinstance(member, (classmethod, staticmethod)):
+                member = member.__func__
+            if inspect.isfunction(member):
+                found[f"{owner.__module__}.{owner.__qualname__}.{attr}"] = member
     return found
 
 
@@ -159,6 +175,7 @@ def test_the_checker_finds_missing_and_extra_parameters():
 
 def test_public_callables_were_found():
     assert "unsteady_ss.aircraft._analysis.compare_models" in PUBLIC
+    assert "unsteady_ss._record.Record.to_dict" in PUBLIC  # inherited by every record
     assert "unsteady_ss.lti._exponential.ExponentialModel.to_statespace" in PUBLIC
     assert len(PUBLIC) > 100
 
@@ -168,10 +185,15 @@ def test_every_parameter_is_documented(name):
     assert _parameter_problems(name, PUBLIC[name]) == []
 
 
-#: First words of a summary that are not an imperative verb (functions and methods
-#: say what to do: "Return ...", "Build ...", not "Returns ..." or "The ...").
-NOT_IMPERATIVE = ("a", "an", "the", "this", "returns", "computes", "builds", "gives",
-                  "makes", "creates")
+#: The first words a summary of a function or method may have: imperative verbs,
+#: capitalised ("Return ...", "Build ...", not "Returns ...", "The ...", "Real modal
+#: realisation ...", "Validated ..." or a formula). The verbs the package uses; a new
+#: one is added here when a summary needs it.
+IMPERATIVE_VERBS = frozenset({
+    "Build", "Check", "Choose", "Classify", "Compare", "Compute", "Delay", "Design",
+    "Estimate", "Find", "Fit", "Generate", "Give", "Interconnect", "Invert", "Make", "Mark",
+    "Plot", "Predict", "Read", "Realise", "Reduce", "Refuse", "Return", "Run", "Shift",
+    "Simulate", "Solve", "Split", "Tabulate", "Write", "Yield"})
 
 
 def _sections(obj):
@@ -193,17 +215,43 @@ def test_summary_is_one_imperative_line(name):
     assert len(summary) == 1, f"{name}: the summary is {len(summary)} lines"
     if inspect.isclass(obj):
         return
-    first = summary[0].split()[0].strip("`").lower()
-    assert first not in NOT_IMPERATIVE, f"{name}: summary starts {first!r}, not a verb"
+    first = summary[0].split()[0]
+    assert first in IMPERATIVE_VERBS, (f"{name}: summary starts {first!r}, not an imperative "
+                                       "verb of IMPERATIVE_VERBS")
 
 
-def test_no_issue_numbers_in_the_package_text():
-    # history lives in git and the issues, not in the code a user reads
+@pytest.mark.parametrize("summary", ["Real modal realisation as a control.StateSpace.",
+                                     "``z_{k+1} = Phi z_k``, for all samples.",
+                                     "Validated sigma and tau.", "Returns the gain.",
+                                     "return the gain.", "The gain."])
+def test_the_summary_rule_refuses_what_is_no_imperative(summary):
+    # Reference: summaries the package had (issue 21's audit) and the usual slips.
+    assert summary.split()[0] not in IMPERATIVE_VERBS
+
+
+#: Provenance and history, which live in git and the issues, not in the code a user
+#: reads: issue numbers, and who found what where ("a user's review", "review of the
+#: change", "the closing notes of the issue", "in session 12").
+PROVENANCE = re.compile(r"\bissues? \d+|\breview(s|ers?|ed)?\b|\bclosing notes?\b"
+                        r"|\bsessions?\b", re.IGNORECASE)
+
+
+def test_no_issue_numbers_or_history_in_the_package_text():
     root = Path(unsteady_ss.__file__).parent
     hits = [f"{p.relative_to(root)}:{k}" for p in sorted(root.rglob("*.py"))
             for k, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
-            if re.search(r"\bissues? \d+", line, re.IGNORECASE)]
+            if PROVENANCE.search(line)]
     assert hits == []
+
+
+@pytest.mark.parametrize("line, history", [
+    ("see the closing notes of the issue", True), ("(9e-9, review of the change)", True),
+    ("up to twice, in a review", True), ("a user's review", True), ("issue 21", True),
+    ("found in session 41", True), ("a reviewer's loops", True),
+    ("the peak factor (up to twice)", False), ("the previous value", False)])
+def test_the_history_pattern_finds_provenance(line, history):
+    # Reference: the phrasings issue 21's audit found in the package, and plain text.
+    assert bool(PROVENANCE.search(line)) == history
 
 
 def documented_parameter_count():
@@ -220,3 +268,21 @@ def test_main_functions_have_examples(name):
         obj = obj.__func__
     _, doc = _documented(obj)
     assert doc["Examples"], f"{name} has no Examples section"
+
+
+def _listed_paper_modules():
+    """The module names of the ``Modules`` section of ``unsteady_ss.paper``'s docstring."""
+    paper = importlib.import_module("unsteady_ss.paper")
+    section = paper.__doc__.split("Modules\n-------\n", 1)[1]
+    return {line.split()[0] for line in section.splitlines() if line.strip()}
+
+
+def test_the_paper_module_list_names_every_public_module_and_no_other():
+    # Reference: the modules of the paper folder (pkgutil), public ones only; the list
+    # lacked gust_figures, gust_plotting, identifiability and results (issue 21's audit).
+    paper = importlib.import_module("unsteady_ss.paper")
+    public = {info.name for info in pkgutil.iter_modules(paper.__path__)
+              if not info.name.startswith("_")}
+    listed = _listed_paper_modules()
+    assert sorted(public - listed) == [], "public modules the list does not name"
+    assert sorted(listed - public) == [], "names in the list that are no public module"

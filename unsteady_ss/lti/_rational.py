@@ -18,7 +18,7 @@ approximant about ``p = 0`` does not exist. scipy's AAA
 (``scipy.interpolate.AAA``) was tried first: on real-symmetric samples its
 poles come only approximately in conjugate pairs, some are unstable or
 spurious, and after those are removed the error did not fall steadily with
-the order (see the closing notes of the issue). Vector fitting (Gustavsen &
+the order. Vector fitting (Gustavsen &
 Semlyen 1999) relocates a real-symmetric pole set iteratively, flips
 unstable poles into the left half-plane at each step, and converged
 monotonically in the order. Neither scipy nor python-control provides it,
@@ -271,7 +271,7 @@ class RationalModel:
 
     def to_statespace(self, *, input_name="u", output_name="y", state_prefix=None,
                       time_base=None, name=None):
-        """Real modal realisation as a ``control.StateSpace``.
+        """Realise the model as a real modal ``control.StateSpace``.
 
         Real pole ``q``: ``x' = q x + u``, ``y += r x``. Pair
         ``lambda = sigma + i nu`` with residue ``c = rho + i kappa``: states

@@ -188,7 +188,7 @@ PREFIX_MAX_WORK = 1.5e6
 #: polynomial in 2^j for a defective one, the hump of a non-normal one): a
 #: model above this within the record runs in the block-diagonal basis. A
 #: 30-state non-normal model with a transient of 2e5 lost 300 times in
-#: accuracy on the prefix path (9e-9 against 3e-11, review of the change);
+#: accuracy on the prefix path (9e-9 against 3e-11);
 #: the Navion's models, whose double integrator makes it grow to 4e2-7e2
 #: over 30 s, run at 1e-14.
 PREFIX_MAX_TRANSIENT = 1e4
@@ -861,7 +861,7 @@ def _chunked_prefix(phi, forcing, start, powers, chunk):
 
 
 def prefix_recursion(phi, forcing, start, powers=None):
-    """``z_{k+1} = Phi z_k + f_k``, ``z_0 = start``, for all samples and columns at once.
+    """Compute ``z_{k+1} = Phi z_k + f_k`` (``z_0 = start``) at all samples and columns at once.
 
     The recursion unrolled, ``z_k = Phi^k z_0 + sum_{j<k} Phi^{k-1-j} f_j``,
     is an inclusive prefix sum under the operator ``Phi``, computed by
