@@ -75,9 +75,9 @@ class IdentifyDiagnostics(Record):
     iterations : int
         Its Gauss-Newton iterations.
     fit : FitDiagnostics or None
-        Each output's fit (:attr:`~unsteady_ss.OutputErrorResult.diagnostics`).
+        Each output's fit (the estimate's ``diagnostics``).
     estimator : OutputErrorDiagnostics or None
-        The estimator's own checks (:attr:`~unsteady_ss.OutputErrorResult.extra`).
+        The estimator's own checks (the estimate's ``extra``).
     pieces : tuple of RecordPiece or None
         The pieces of a record read with ``gaps = "split"`` (None, and left
         out of the file, otherwise).

@@ -134,7 +134,7 @@ class ModelGustRMS(Record):
     altitude_m, sigma_m_s, length_scale_m : float
         Where the turbulence is taken, its intensity and scale length.
     units : dict of str to str
-        The unit of each output of :data:`GUST_OUTPUTS`.
+        The unit of each output of ``GUST_OUTPUTS`` (alpha, q, n_z).
     rms : dict of str to dict of str to float
         ``rms[aerodynamics][output]``; NaN (null in JSON) for an output
         without a finite RMS (a neutral mode the gust drives), which

@@ -272,12 +272,12 @@ class TablesByOutputs(Record):
 
     @property
     def table1_by_outputs(self):
-        """Set -> its :class:`Table1` (a read-only mapping, keyed as :attr:`tables`)."""
+        """Set -> its :class:`Table1` (a read-only mapping, keyed as ``tables``)."""
         return ReadOnlyDict({key: t.table1 for key, t in self.tables.items()})
 
     @property
     def table2_by_outputs(self):
-        """Set -> its :class:`Table2` (a read-only mapping, keyed as :attr:`tables`)."""
+        """Set -> its :class:`Table2` (a read-only mapping, keyed as ``tables``)."""
         return ReadOnlyDict({key: t.table2 for key, t in self.tables.items()})
 
     def to_pandas(self):
