@@ -223,7 +223,7 @@ def _model_of(aircraft, aerodynamics, fits):
         if aerodynamics != "quasisteady" or fits is not None:
             raise TypeError("a LongitudinalModel brings its aerodynamics and fits: give neither")
         return aircraft
-    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
+    as_instance(aircraft, "aircraft", Aircraft, "an Aircraft or a LongitudinalModel")
     return LongitudinalModel(aircraft, aerodynamics, fits)
 
 
@@ -314,7 +314,7 @@ def alpha_dot_recovery(aircraft, *, fits=None):
         if fits is not None:
             raise TypeError("a LongitudinalModel brings its fits: give no fits")
         aircraft, fits = aircraft.aircraft, aircraft.fits
-    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
+    as_instance(aircraft, "aircraft", Aircraft, "an Aircraft or a LongitudinalModel")
     built = {a: LongitudinalModel(aircraft, a, fits) for a in AERODYNAMICS}
     models = {a: m.statespace(["q"]) for a, m in built.items()}
     poles = {a: _short_period(built[a], m, models["quasisteady"]) for a, m in models.items()}
@@ -422,7 +422,7 @@ def static_margins(aircraft):
     """
     if isinstance(aircraft, LongitudinalModel):
         aircraft = aircraft.aircraft
-    as_instance(aircraft, "aircraft", (Aircraft, LongitudinalModel))
+    as_instance(aircraft, "aircraft", Aircraft, "an Aircraft or a LongitudinalModel")
     frame = aircraft.airframe
     totals = aircraft.longitudinal.totals(frame)
     mu = 2.0 * frame.mass / (aircraft.condition.density * frame.wing_area * frame.wing_chord)
