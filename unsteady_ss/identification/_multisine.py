@@ -200,7 +200,7 @@ def multisine(timepts, inputs, band, amplitude, *, phases="optimized", zero_star
         u = np.cos(np.outer(s, omega) + phi).sum(axis=1)
         if shift:  # whole samples to the one nearest zero: the samples rolled
             j = int(np.argmin(np.abs(u)))
-            phi, u = np.mod(phi + omega * s[j] + np.pi, 2 * np.pi) - np.pi, np.roll(u, -j)
+            phi, u = _wrapped(phi + omega * s[j]), np.roll(u, -j)
         u *= peaks[name] / np.max(np.abs(u))
         for key, value in (("inputs", u), ("frequencies", omega), ("phases", phi),
                            ("relative_peak_factor", relative_peak_factor(u))):
@@ -324,7 +324,12 @@ def _optimised_phases(s, omega, start):
         return value, gradient
 
     best = scipy.optimize.minimize(norm_and_gradient, start, jac=True, method="BFGS")
-    return np.mod(best.x + np.pi, 2 * np.pi) - np.pi
+    return _wrapped(best.x)
+
+
+def _wrapped(phases):
+    """`phases` [rad] wrapped into ``[-pi, pi)``."""
+    return np.mod(phases + np.pi, 2 * np.pi) - np.pi
 
 
 def _pair(value, name):
